@@ -1,0 +1,118 @@
+#include "mesh/export.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "util/errors.h"
+
+namespace partscope {
+namespace fs = std::filesystem;
+
+Mesh extractFaces(const Mesh& mesh, const std::vector<int>& faces, std::string name) {
+  std::vector<int> remap(static_cast<std::size_t>(mesh.numVertices()), -1);
+  Mesh::Faces F(static_cast<Eigen::Index>(faces.size()), 3);
+  int next = 0;
+  std::vector<int> used;
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int v = mesh.faces()(faces[i], k);
+      if (remap[v] < 0) {
+        remap[v] = next++;
+        used.push_back(v);
+      }
+      F(static_cast<Eigen::Index>(i), k) = remap[v];
+    }
+  Mesh::Vertices V(next, 3);
+  for (int i = 0; i < next; ++i) V.row(i) = mesh.vertices().row(used[static_cast<std::size_t>(i)]);
+  return Mesh(std::move(V), std::move(F), {}, std::move(name));
+}
+
+std::vector<int> labelSegments(const Mesh& mesh, const std::vector<int>& faceLabels, int* numSegments) {
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<int> seg(static_cast<std::size_t>(mesh.numFaces()), -1);
+  std::vector<int> stack;
+  int next = 0;
+  for (int s = 0; s < mesh.numFaces(); ++s) {
+    if (seg[s] >= 0) continue;
+    seg[s] = next;
+    stack.push_back(s);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+        const int g = adj.neighbours[e];
+        if (seg[g] < 0 && faceLabels[g] == faceLabels[s]) {
+          seg[g] = next;
+          stack.push_back(g);
+        }
+      }
+    }
+    ++next;
+  }
+  if (numSegments) *numSegments = next;
+  return seg;
+}
+
+namespace {
+std::string safeName(std::string s) {
+  for (char& c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  return s.empty() ? std::string("label") : s;
+}
+}  // namespace
+
+std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labels, const fs::path& outDir,
+                                          const ExportOptions& options) {
+  validateLabeling(labels, mesh);
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (!fs::is_directory(outDir, ec)) throw IoError(outDir.string(), "cannot create output folder");
+  const std::string base = safeName(mesh.name().empty() ? std::string("mesh") : mesh.name());
+  const std::string ext = "." + std::string(meshFormatName(options.format));
+  auto labelName = [&](int l) { return l < 0 ? std::string("unlabelled") : safeName(labels.names[static_cast<std::size_t>(l)]); };
+  std::vector<fs::path> written;
+  if (options.mode == ExportMode::Whole) {
+    std::vector<Rgb> colours(labels.faceLabels.size(), Rgb{180, 180, 180});
+    for (std::size_t f = 0; f < colours.size(); ++f)
+      if (labels.faceLabels[f] >= 0) colours[f] = labels.colours[static_cast<std::size_t>(labels.faceLabels[f])];
+    MeshWriteOptions w;
+    w.format = options.format;
+    w.faceLabels = &labels.faceLabels;
+    w.labelNames = &labels.names;
+    w.faceColours = &colours;
+    const fs::path p = outDir / (base + ext);
+    writeMesh(p, mesh, w);
+    written.push_back(p);
+    return written;
+  }
+  std::vector<int> group;  // per face: label (PerLabel) or segment (PerSegment)
+  int groups = 0;
+  if (options.mode == ExportMode::PerLabel) {
+    group = labels.faceLabels;
+    groups = labels.numLabels();
+  } else {
+    group = labelSegments(mesh, labels.faceLabels, &groups);
+  }
+  // Bucket faces by group; unlabelled PerLabel faces go to bucket "groups".
+  std::vector<std::vector<int>> buckets(static_cast<std::size_t>(groups) + 1);
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    const int g = group[static_cast<std::size_t>(f)];
+    buckets[g < 0 ? static_cast<std::size_t>(groups) : static_cast<std::size_t>(g)].push_back(f);
+  }
+  MeshWriteOptions w;
+  w.format = options.format;
+  for (std::size_t g = 0; g < buckets.size(); ++g) {
+    if (buckets[g].empty()) continue;
+    const int label = labels.faceLabels[static_cast<std::size_t>(buckets[g].front())];
+    if (label < 0 && !options.includeUnlabelled) continue;
+    std::string name = options.mode == ExportMode::PerLabel
+                           ? base + "_" + labelName(label)
+                           : base + "_seg" + std::to_string(g) + "_" + labelName(label);
+    const fs::path p = outDir / (name + ext);
+    writeMesh(p, extractFaces(mesh, buckets[g], name), w);
+    written.push_back(p);
+  }
+  return written;
+}
+
+}  // namespace partscope

@@ -1,0 +1,115 @@
+#include "mesh/shape_set.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "mesh/mesh_io.h"
+#include "util/errors.h"
+
+namespace partscope {
+namespace fs = std::filesystem;
+
+int ShapeSet::numLoaded() const {
+  return static_cast<int>(std::count_if(shapes.begin(), shapes.end(), [](const ShapeEntry& s) { return s.loaded; }));
+}
+
+std::optional<fs::path> findLabelFile(const fs::path& meshPath) {
+  const fs::path dir = meshPath.parent_path();
+  const std::string stem = meshPath.stem().string();
+  for (const std::string& candidate : {stem + ".json", stem + "_labels.txt", stem + ".seg", stem + ".labels.json"}) {
+    std::error_code ec;
+    const fs::path p = dir / candidate;
+    if (fs::is_regular_file(p, ec)) return p;
+  }
+  return std::nullopt;
+}
+
+std::vector<fs::path> listMeshFiles(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw IoError(folder.string(), "is not a folder");
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    if (!e.is_regular_file()) continue;
+    std::string ext = e.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply") {
+      // A .ply next to a mesh of the same stem is that mesh's label file, not a shape.
+      if (ext == ".ply") {
+        bool shadow = false;
+        for (const char* other : {".off", ".obj", ".stl"}) {
+          fs::path p = e.path();
+          p.replace_extension(other);
+          if (fs::exists(p, ec)) shadow = true;
+        }
+        if (shadow) continue;
+      }
+      out.push_back(e.path());
+    }
+  }
+  if (ec) throw IoError(folder.string(), "cannot list folder: " + ec.message());
+  // Natural order: numeric stems sort by value (1, 2, 10), others by name.
+  std::sort(out.begin(), out.end(), [](const fs::path& a, const fs::path& b) {
+    const std::string sa = a.stem().string(), sb = b.stem().string();
+    const bool na = !sa.empty() && std::all_of(sa.begin(), sa.end(), ::isdigit);
+    const bool nb = !sb.empty() && std::all_of(sb.begin(), sb.end(), ::isdigit);
+    if (na && nb && sa.size() != sb.size()) return sa.size() < sb.size();
+    return a.filename() < b.filename();
+  });
+  return out;
+}
+
+ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, const RunControl& control) {
+  ShapeSet set;
+  set.folder = folder;
+  const auto files = listMeshFiles(folder);
+  Labeling vocabulary;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    control.checkpoint(i, files.size(), "loading shapes");
+    ShapeEntry e;
+    e.name = files[i].stem().string();
+    e.meshPath = files[i];
+    try {
+      e.mesh = readMesh(files[i]);
+      if (options.loadLabels) {
+        e.labelPath = findLabelFile(files[i]);
+        if (e.labelPath) {
+          Labeling l = readLabels(*e.labelPath, e.mesh);
+          if (options.remapToVocabulary) {
+            std::vector<int> map(static_cast<std::size_t>(l.numLabels()));
+            for (int k = 0; k < l.numLabels(); ++k) {
+              const std::size_t before = vocabulary.names.size();
+              map[static_cast<std::size_t>(k)] = vocabulary.labelId(l.names[static_cast<std::size_t>(k)]);
+              if (vocabulary.names.size() > before && l.colours.size() > static_cast<std::size_t>(k))
+                vocabulary.colours.back() = l.colours[static_cast<std::size_t>(k)];
+            }
+            for (int& f : l.faceLabels)
+              if (f >= 0) f = map[static_cast<std::size_t>(f)];
+            l.names = vocabulary.names;
+            l.colours = vocabulary.colours;
+          }
+          e.labels = std::move(l);
+        }
+      }
+      e.loaded = true;
+    } catch (const Error& err) {
+      e.loaded = false;
+      e.error = err.what();
+      e.mesh = Mesh();
+      e.labels.reset();
+    }
+    set.shapes.push_back(std::move(e));
+  }
+  // Later shapes may have added labels: give every labelling the full vocabulary.
+  if (options.remapToVocabulary)
+    for (auto& s : set.shapes)
+      if (s.labels) {
+        s.labels->names = vocabulary.names;
+        s.labels->colours = vocabulary.colours;
+      }
+  set.vocabulary = vocabulary.names;
+  set.vocabularyColours = vocabulary.colours;
+  control.checkpoint(files.size(), files.size(), "loading shapes");
+  return set;
+}
+
+}  // namespace partscope

@@ -1,0 +1,50 @@
+#pragma once
+// ShapeSet: a folder of meshes with their label files, found by name, a merged label vocabulary,
+// and per-shape load status. A broken file is reported and skipped, never fatal.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mesh/labels.h"
+#include "mesh/mesh.h"
+#include "util/run_control.h"
+
+namespace partscope {
+
+struct ShapeSetOptions {
+  bool loadLabels = true;       // look for and read each mesh's label file
+  bool remapToVocabulary = true;  // label ids of every shape refer to the merged vocabulary
+};
+
+struct ShapeEntry {
+  std::string name;                               // file stem
+  std::filesystem::path meshPath;
+  std::optional<std::filesystem::path> labelPath;  // found by name, if any
+  bool loaded = false;                            // mesh (and labels, if present) read fine
+  std::string error;                              // why not, when !loaded (names the file)
+  Mesh mesh;
+  std::optional<Labeling> labels;                 // ids in the set's vocabulary when remapped
+};
+
+struct ShapeSet {
+  std::filesystem::path folder;
+  std::vector<ShapeEntry> shapes;      // sorted by file name
+  std::vector<std::string> vocabulary;  // merged label names, in order of first appearance
+  std::vector<Rgb> vocabularyColours;
+  int numLoaded() const;
+};
+
+// The label file of a mesh, by name: <stem>.json, <stem>_labels.txt, <stem>.seg, <stem>.labels.json
+// (the first that exists), in the mesh's folder.
+std::optional<std::filesystem::path> findLabelFile(const std::filesystem::path& meshPath);
+
+// Meshes (.off .obj .ply .stl) directly in folder. Throws IoError when folder is not a folder.
+std::vector<std::filesystem::path> listMeshFiles(const std::filesystem::path& folder);
+
+// Loads every mesh of a folder with its labels. Throws IoError only when the folder itself cannot
+// be read; Cancelled on cancellation.
+ShapeSet loadShapeSet(const std::filesystem::path& folder, const ShapeSetOptions& options = {},
+                      const RunControl& control = {});
+
+}  // namespace partscope

@@ -1,0 +1,1 @@
+# Sources of core/methods/supervised are added here with target_sources(partscope_core PRIVATE ...).

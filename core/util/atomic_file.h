@@ -1,0 +1,24 @@
+#pragma once
+// Atomic file writes: everything core writes goes to "<path>.tmp-XXXX" in the same folder, is
+// flushed, and is renamed over <path> only when complete. A crash or an exception mid-write
+// leaves the previous file untouched and no half-written file behind.
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace partscope {
+
+// Calls write(stream) on a temporary file next to path, then renames it to path.
+// Throws IoError (naming path) when the folder is not writable or the stream fails; rethrows
+// whatever write throws after removing the temporary file.
+void writeFileAtomically(const std::filesystem::path& path,
+                         const std::function<void(std::ostream&)>& write, bool binary = false);
+
+// Convenience: writes the bytes of text atomically.
+void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+// Reads a whole file into memory. Throws IoError naming the file.
+std::string readFileToString(const std::filesystem::path& path);
+
+}  // namespace partscope
