@@ -28,59 +28,79 @@ namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// Our own id of each directed arc, kept as a bundled property so that the CSR's reordering of
-// arcs can be mapped back. Arc 2k and 2k+1 are each other's reverse.
-struct ArcSlot {
-  int slot = 0;
-};
-using FlowGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, ArcSlot>;
+// 32-bit vertex and arc ids halve the CSR's footprint (the flow loop is memory bound).
+using FlowGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
+                                                     boost::no_property, std::uint32_t, std::uint32_t>;
 using Vertex = boost::graph_traits<FlowGraph>::vertex_descriptor;
 using Arc = boost::graph_traits<FlowGraph>::edge_descriptor;
 
-// The s-t network of one problem, reused by every move. Slots: node u has s->u = 4u, u->s = 4u+1,
-// u->t = 4u+2, t->u = 4u+3; problem edge k has u->v = 4n+2k, v->u = 4n+2k+1.
+// The s-t network of one problem, reused by every move. Arcs are emitted already sorted by source
+// (node u: u->s, u->t, then its n-links; then s->*, then t->*), so the CSR keeps our order, arc
+// index = position, and no permutation or bundled id is needed.
 class MoveNetwork {
  public:
-  MoveNetwork(int numNodes, const std::vector<int>& edgeU, const std::vector<int>& edgeV)
-      : m_numNodes(numNodes), m_numEdges(static_cast<int>(edgeU.size())) {
-    const int s = numNodes, t = numNodes + 1;
-    const std::size_t numArcs = 4 * static_cast<std::size_t>(numNodes) + 2 * edgeU.size();
-    std::vector<std::pair<int, int>> arcs;
-    std::vector<ArcSlot> slots;
-    arcs.reserve(numArcs);
-    slots.reserve(numArcs);
-    auto add = [&](int a, int b) {
-      slots.push_back({static_cast<int>(arcs.size())});
-      arcs.emplace_back(a, b);
-    };
-    for (int u = 0; u < numNodes; ++u) {
-      add(s, u);
-      add(u, s);
-      add(u, t);
-      add(t, u);
+  MoveNetwork(int numNodes, const std::vector<int>& edgeU, const std::vector<int>& edgeV) : m_numNodes(numNodes) {
+    const std::size_t n = static_cast<std::size_t>(numNodes), m = edgeU.size();
+    const std::size_t numArcs = 4 * n + 2 * m;
+    if (numArcs >= std::numeric_limits<std::uint32_t>::max())
+      throw InvalidInput("graph labeling: graph too large (more than 2^32 arcs)");
+    std::vector<std::uint32_t> start(n + 1, 0);
+    for (std::size_t k = 0; k < m; ++k) {
+      ++start[edgeU[k] + 1];
+      ++start[edgeV[k] + 1];
     }
-    for (int k = 0; k < m_numEdges; ++k) {
-      add(edgeU[k], edgeV[k]);
-      add(edgeV[k], edgeU[k]);
+    start[0] = 0;
+    for (std::size_t u = 0; u < n; ++u) start[u + 1] += start[u] + 2;  // + u->s, u->t
+    const std::uint32_t s = numNodes, t = numNodes + 1;
+    const std::uint32_t sBase = start[n], tBase = sBase + static_cast<std::uint32_t>(n);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs(numArcs);
+    std::vector<std::uint32_t> partner(numArcs);
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    m_sourceArc.resize(n);
+    m_sinkArc.resize(n);
+    for (std::uint32_t u = 0; u < n; ++u) {
+      const std::uint32_t toS = fill[u]++, toT = fill[u]++;
+      arcs[toS] = {u, s};
+      arcs[toT] = {u, t};
+      arcs[sBase + u] = {s, u};
+      arcs[tBase + u] = {t, u};
+      partner[toS] = sBase + u;
+      partner[sBase + u] = toS;
+      partner[toT] = tBase + u;
+      partner[tBase + u] = toT;
+      m_sourceArc[u] = sBase + u;
+      m_sinkArc[u] = toT;
     }
-    m_graph = FlowGraph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), slots.begin(),
-                        static_cast<std::size_t>(numNodes) + 2);
-    m_slotToArc.assign(numArcs, 0);
-    std::vector<Arc> arcOfSlot(numArcs);
+    m_forwardArc.resize(m);
+    m_backwardArc.resize(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t u = edgeU[k], v = edgeV[k];
+      const std::uint32_t a = fill[u]++, b = fill[v]++;
+      arcs[a] = {u, v};
+      arcs[b] = {v, u};
+      partner[a] = b;
+      partner[b] = a;
+      m_forwardArc[k] = a;
+      m_backwardArc[k] = b;
+    }
+    m_graph = FlowGraph(boost::edges_are_sorted, arcs.begin(), arcs.end(), static_cast<std::uint32_t>(n + 2));
+    // The arc index must be the position we chose; check once (cheap) instead of trusting it.
+    std::vector<Arc> arcAt(numArcs);
     for (auto [it, end] = boost::edges(m_graph); it != end; ++it) {
-      const int slot = m_graph[*it].slot;
-      m_slotToArc[slot] = static_cast<int>(boost::get(boost::edge_index, m_graph, *it));
-      arcOfSlot[slot] = *it;
+      const std::uint32_t i = boost::get(boost::edge_index, m_graph, *it);
+      if (boost::source(*it, m_graph) != arcs[i].first || boost::target(*it, m_graph) != arcs[i].second)
+        throw SolverError("graph labeling: unexpected CSR arc order");
+      arcAt[i] = *it;
     }
     m_reverse.resize(numArcs);
-    for (std::size_t slot = 0; slot < numArcs; ++slot) m_reverse[m_slotToArc[slot]] = arcOfSlot[slot ^ 1];
+    for (std::size_t i = 0; i < numArcs; ++i) m_reverse[i] = arcAt[partner[i]];
     m_capacity.assign(numArcs, 0.0);
     m_residual.assign(numArcs, 0.0);
-    m_pred.resize(static_cast<std::size_t>(numNodes) + 2);
-    m_color.resize(static_cast<std::size_t>(numNodes) + 2);
-    m_dist.resize(static_cast<std::size_t>(numNodes) + 2);
-    m_cost0.assign(numNodes, 0.0);
-    m_cost1.assign(numNodes, 0.0);
+    m_pred.resize(n + 2);
+    m_color.resize(n + 2);
+    m_dist.resize(n + 2);
+    m_cost0.assign(n, 0.0);
+    m_cost1.assign(n, 0.0);
   }
 
   // A move starts with every capacity zero and accumulates unary (cost of x=0 / x=1) and
@@ -96,8 +116,8 @@ class MoveNetwork {
   }
   // Cut of arc u->v (problem edge k, forward = as stored) is paid when x_u = 0 and x_v = 1.
   void setPairArcs(int k, double forward, double backward) {
-    m_capacity[m_slotToArc[4 * static_cast<std::size_t>(m_numNodes) + 2 * k]] = std::max(0.0, forward);
-    m_capacity[m_slotToArc[4 * static_cast<std::size_t>(m_numNodes) + 2 * k + 1]] = std::max(0.0, backward);
+    m_capacity[m_forwardArc[k]] = std::max(0.0, forward);
+    m_capacity[m_backwardArc[k]] = std::max(0.0, backward);
   }
 
   // Source side = x 0, sink side = x 1. s->u is cut when x_u = 1, so it carries cost1; u->t
@@ -106,8 +126,8 @@ class MoveNetwork {
   void solve(std::vector<std::uint8_t>& x) {
     for (int u = 0; u < m_numNodes; ++u) {
       const double base = std::min(m_cost0[u], m_cost1[u]);
-      m_capacity[m_slotToArc[4 * static_cast<std::size_t>(u)]] = m_cost1[u] - base;
-      m_capacity[m_slotToArc[4 * static_cast<std::size_t>(u) + 2]] = m_cost0[u] - base;
+      m_capacity[m_sourceArc[u]] = m_cost1[u] - base;
+      m_capacity[m_sinkArc[u]] = m_cost0[u] - base;
     }
     const auto arcIndex = boost::get(boost::edge_index, m_graph);
     const auto vertexIndex = boost::get(boost::vertex_index, m_graph);
@@ -126,9 +146,9 @@ class MoveNetwork {
 
  private:
   int m_numNodes;
-  int m_numEdges;
   FlowGraph m_graph;
-  std::vector<int> m_slotToArc;
+  std::vector<std::uint32_t> m_sourceArc, m_sinkArc;       // s->u, u->t per node
+  std::vector<std::uint32_t> m_forwardArc, m_backwardArc;  // u->v, v->u per problem edge
   std::vector<Arc> m_reverse;
   std::vector<double> m_capacity, m_residual;
   std::vector<Arc> m_pred;
