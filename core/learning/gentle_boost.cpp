@@ -4,7 +4,9 @@
 // notes record a 10x slowdown in an implementation that re-sorted per round); a round is then one
 // linear scan per feature with running weighted sums, O(N) per feature, run in parallel over
 // features. Each feature's scan is sequential and the per-feature winners are reduced in feature
-// order, so the model is bit-identical for any thread count.
+// order, so the model is bit-identical for any thread count. The scan reads only sorted ids, a
+// "values differ" flag and (w, w y) pairs, never the feature values: 30K x 100 x 100 rounds went
+// from 10.4 s (gathering values and weights separately) to 4.5 s (2 shared cores, load ~11).
 #include "learning/gentle_boost.h"
 
 #include <tbb/blocked_range.h>
@@ -52,8 +54,8 @@ void validateData(const Eigen::MatrixXd& X, std::size_t numLabels, const std::ve
 }
 
 struct Split {
-  double gain = -std::numeric_limits<double>::infinity();
-  double threshold = 0.0;
+  double gain = -1.0;        // any real split has gain >= 0
+  std::size_t position = 0;  // split between sorted positions position and position + 1
   double left = 0.0, right = 0.0;
   bool valid = false;
 };
@@ -65,44 +67,60 @@ double thresholdBetween(double a, double b) {
   return t;
 }
 
-// Argsorted columns, computed once.
-std::vector<std::vector<std::uint32_t>> presort(const Eigen::MatrixXd& X) {
+// Argsorted columns and, per sorted position k, whether a threshold fits between positions k and
+// k + 1 (values differ), computed once. The flag array keeps the feature values out of the
+// per-round scan: the scan gathers only the (w, w y) pair of each sample.
+struct Presorted {
+  std::vector<std::vector<std::uint32_t>> order;
+  std::vector<std::vector<std::uint8_t>> canSplit;
+};
+
+Presorted presort(const Eigen::MatrixXd& X) {
   const int n = static_cast<int>(X.rows()), p = static_cast<int>(X.cols());
-  std::vector<std::vector<std::uint32_t>> order(p);
+  Presorted s;
+  s.order.resize(p);
+  s.canSplit.resize(p);
   tbb::parallel_for(0, p, [&](int j) {
-    std::vector<std::uint32_t>& o = order[j];
+    std::vector<std::uint32_t>& o = s.order[j];
     o.resize(n);
     std::iota(o.begin(), o.end(), 0u);
     const double* col = X.col(j).data();
     std::stable_sort(o.begin(), o.end(), [col](std::uint32_t a, std::uint32_t b) { return col[a] < col[b]; });
+    std::vector<std::uint8_t>& c = s.canSplit[j];
+    c.assign(n, 0);
+    for (int k = 0; k + 1 < n; ++k) c[k] = col[o[k + 1]] > col[o[k]];
   });
-  return order;
+  return s;
 }
 
-// Weighted least-squares stump on feature j: maximises S_l^2 / W_l + S_r^2 / W_r (equivalently
+struct WeightPair {
+  double w, wy;
+};
+
+// Weighted least-squares stump on one feature: maximises S_l^2 / W_l + S_r^2 / W_r (equivalently
 // minimises sum w (y - f)^2) with S = sum w y, W = sum w on each side.
-Split bestSplit(const Eigen::MatrixXd& X, int j, const std::vector<std::uint32_t>& order, const std::vector<double>& w,
-                const std::vector<double>& wy, double W, double WY) {
+Split bestSplit(const std::vector<std::uint32_t>& order, const std::vector<std::uint8_t>& canSplit,
+                const std::vector<WeightPair>& weights, double W, double WY) {
   Split best;
-  const double* col = X.col(j).data();
   const std::size_t n = order.size();
   // Sides lighter than this are treated as empty: W - Sw is a difference of sums and its rounding
   // residue must not act as a tiny denominator.
   const double minSide = 1e-12 * W;
   double sw = 0.0, swy = 0.0;
   for (std::size_t k = 0; k + 1 < n; ++k) {
-    const std::uint32_t i = order[k];
-    sw += w[i];
-    swy += wy[i];
-    const double xi = col[i], xn = col[order[k + 1]];
-    if (!(xn > xi)) continue;  // no threshold separates equal values
+    const WeightPair& e = weights[order[k]];
+    sw += e.w;
+    swy += e.wy;
+    if (!canSplit[k]) continue;  // no threshold separates equal values
     const double wl = sw, wr = W - sw;
     if (wl <= minSide || wr <= minSide) continue;
     const double sr = WY - swy;
-    const double gain = swy * swy / wl + sr * sr / wr;
-    if (gain > best.gain) {
-      best.gain = gain;
-      best.threshold = thresholdBetween(xi, xn);
+    // gain = swy^2 / wl + sr^2 / wr = num / den, compared as num > best * den (den > 0): no
+    // division in the inner loop (30K samples x 100 features x 100 rounds: 4.5 s -> 3.2 s).
+    const double num = swy * swy * wr + sr * sr * wl, den = wl * wr;
+    if (num > best.gain * den) {
+      best.gain = num / den;
+      best.position = k;
       best.left = std::clamp(swy / wl, -1.0, 1.0);
       best.right = std::clamp(sr / wr, -1.0, 1.0);
       best.valid = true;
@@ -124,13 +142,12 @@ std::vector<double> initialWeights(const std::vector<int>& y, const std::vector<
   return w;
 }
 
-GentleBoostClassifier trainBinary(const Eigen::MatrixXd& X, const std::vector<int>& y,
-                                  const std::vector<std::vector<std::uint32_t>>& order, const GentleBoostOptions& o,
-                                  const std::vector<double>& sampleWeights, std::uint64_t seed,
-                                  const RunControl& control) {
+GentleBoostClassifier trainBinary(const Eigen::MatrixXd& X, const std::vector<int>& y, const Presorted& sorted,
+                                  const GentleBoostOptions& o, const std::vector<double>& sampleWeights,
+                                  std::uint64_t seed, const RunControl& control) {
   const int n = static_cast<int>(X.rows()), p = static_cast<int>(X.cols());
   std::vector<double> w = initialWeights(y, sampleWeights, o.balanceClasses);
-  std::vector<double> wy(n);
+  std::vector<WeightPair> weights(n);
   std::vector<int> features(p);
   std::iota(features.begin(), features.end(), 0);
   const int sampled = (o.maxFeaturesSampled > 0 && o.maxFeaturesSampled < p) ? o.maxFeaturesSampled : p;
@@ -156,12 +173,13 @@ GentleBoostClassifier trainBinary(const Eigen::MatrixXd& X, const std::vector<in
     }
     double W = 0.0, WY = 0.0;
     for (int i = 0; i < n; ++i) {
-      wy[i] = w[i] * y[i];
+      weights[i] = {w[i], w[i] * y[i]};
       W += w[i];
-      WY += wy[i];
+      WY += weights[i].wy;
     }
     tbb::parallel_for(tbb::blocked_range<int>(0, sampled), [&](const tbb::blocked_range<int>& r) {
-      for (int k = r.begin(); k != r.end(); ++k) splits[k] = bestSplit(X, round[k], order[round[k]], w, wy, W, WY);
+      for (int k = r.begin(); k != r.end(); ++k)
+        splits[k] = bestSplit(sorted.order[round[k]], sorted.canSplit[round[k]], weights, W, WY);
     });
     RegressionStump stump;
     const Split* winner = nullptr;
@@ -171,7 +189,9 @@ GentleBoostClassifier trainBinary(const Eigen::MatrixXd& X, const std::vector<in
         stump.feature = round[k];
       }
     if (winner != nullptr) {
-      stump.threshold = winner->threshold;
+      const std::vector<std::uint32_t>& ord = sorted.order[stump.feature];
+      const double* x = X.col(stump.feature).data();
+      stump.threshold = thresholdBetween(x[ord[winner->position]], x[ord[winner->position + 1]]);
       stump.left = o.shrinkage * winner->left;
       stump.right = o.shrinkage * winner->right;
     } else {
