@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -171,16 +172,25 @@ std::vector<int> expansionRebuild(const LabelingProblem& p, int cycles) {
   return labels;
 }
 
+struct Timing {
+  double wallMs = 0.0;  // median wall-clock time
+  double cpuMs = 0.0;   // median process CPU time: the labeling is single-threaded, so on a machine
+                        // shared with other jobs this is the figure closer to an idle-machine run
+};
+
 template <typename F>
-double medianMs(int runs, F&& f) {
-  std::vector<double> ms;
+Timing medianMs(int runs, F&& f) {
+  std::vector<double> wall, cpu;
   for (int r = 0; r < runs; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
     f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(1000.0 * double(std::clock() - c0) / CLOCKS_PER_SEC);
+    wall.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {wall[wall.size() / 2], cpu[cpu.size() / 2]};
 }
 
 }  // namespace
@@ -208,8 +218,9 @@ int main(int argc, char** argv) {
     const std::filesystem::path dir = env ? env : "/tmp/cgal-data/data/meshes";
     specs = {(dir / "man.off").string(), (dir / "mannequin-devil.off").string() + ":4"};
   }
-  std::printf("%-24s %7s %7s | %9s %6s %11s %11s %7s | %9s %6s %11s | %10s\n", "mesh", "faces", "edges", "expand ms",
-              "cycles", "E initial", "E expand", "changed", "swap ms", "cycles", "E swap", "rebuild ms");
+  std::printf("times: median of %d runs, wall ms / CPU ms; moved = faces not at their unary argmin\n", runs);
+  std::printf("%-22s %7s %7s | %15s %3s %10s %10s %6s | %15s %3s %10s | %15s\n", "mesh", "faces", "edges", "expansion",
+              "cyc", "E initial", "E expand", "moved", "swap", "cyc", "E swap", "rebuild/move");
   for (const std::string& spec : specs) {
     std::string path = spec;
     bool sub = false;
@@ -225,9 +236,9 @@ int main(int argc, char** argv) {
     if (sub) mesh = subdivide(mesh);
     const LabelingProblem p = makeProblem(mesh, 5, 42, noise, lambda);
     GraphLabelingResult exp, swp;
-    const double expMs = medianMs(runs, [&] { exp = alphaExpansion(p); });
-    const double swapMs = medianMs(runs, [&] { swp = alphaBetaSwap(p); });
-    double rebuildMs = 0.0;
+    const Timing expMs = medianMs(runs, [&] { exp = alphaExpansion(p); });
+    const Timing swapMs = medianMs(runs, [&] { swp = alphaBetaSwap(p); });
+    Timing rebuildMs;
     if (rebuild) {
       std::vector<int> ref;
       rebuildMs = medianMs(runs, [&] { ref = expansionRebuild(p, 20); });
@@ -240,10 +251,10 @@ int main(int argc, char** argv) {
       p.unary.row(u).minCoeff(&best);
       changed += exp.labels[u] != best;
     }
-    std::printf("%-24s %7d %7zu | %9.1f %6d %11.1f %11.1f %7d | %9.1f %6d %11.1f | %10.1f\n",
+    std::printf("%-22s %7d %7zu | %7.1f/%7.1f %3d %10.1f %10.1f %6d | %7.1f/%7.1f %3d %10.1f | %7.1f/%7.1f\n",
                 std::filesystem::path(path).filename().string().append(sub ? ":4" : "").c_str(), p.numNodes,
-                p.edgeU.size(), expMs, exp.cycles, exp.initialEnergy, exp.energy, changed, swapMs, swp.cycles,
-                swp.energy, rebuildMs);
+                p.edgeU.size(), expMs.wallMs, expMs.cpuMs, exp.cycles, exp.initialEnergy, exp.energy, changed,
+                swapMs.wallMs, swapMs.cpuMs, swp.cycles, swp.energy, rebuildMs.wallMs, rebuildMs.cpuMs);
   }
   std::printf(
       "CGAL published (i7 3.2 GHz, 5 clusters): Boost BK 1,279 ms @ 34,986 faces, 4,227 ms @ 100,332;\n"

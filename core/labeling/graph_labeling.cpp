@@ -272,8 +272,9 @@ double checkedEnergy(const LabelingProblem& p, const LabelCost& V, const std::ve
 
 // One expansion move: x = 0 keeps l_u, x = 1 takes alpha. Nodes already labelled alpha are fixed
 // (zero capacities, never change).
-void buildExpansion(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha,
+bool buildExpansion(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha,
                     MoveNetwork& net) {
+  if (std::find_if(labels.begin(), labels.end(), [alpha](int l) { return l != alpha; }) == labels.end()) return false;
   net.reset();
   for (int u = 0; u < p.numNodes; ++u)
     if (labels[u] != alpha) net.addUnary(u, p.unary(u, labels[u]), p.unary(u, alpha));
@@ -297,13 +298,15 @@ void buildExpansion(const LabelingProblem& p, const LabelCost& V, const std::vec
       net.setPairArcs(k, B + C - A - D, 0.0);
     }
   }
+  return true;
 }
 
 // One swap move on the nodes labelled alpha or beta: x = 0 -> alpha, x = 1 -> beta.
-void buildSwap(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha, int beta,
+bool buildSwap(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha, int beta,
                MoveNetwork& net) {
-  net.reset();
   auto active = [&](int l) { return l == alpha || l == beta; };
+  if (std::find_if(labels.begin(), labels.end(), active) == labels.end()) return false;
+  net.reset();
   for (int u = 0; u < p.numNodes; ++u)
     if (active(labels[u])) net.addUnary(u, p.unary(u, alpha), p.unary(u, beta));
   const double vab = V(alpha, beta), vba = V(beta, alpha);
@@ -323,6 +326,7 @@ void buildSwap(const LabelingProblem& p, const LabelCost& V, const std::vector<i
       net.addUnary(v, w * V(lu, alpha), w * V(lu, beta));
     }
   }
+  return true;
 }
 
 template <typename Moves, typename Build, typename Apply>
@@ -341,18 +345,22 @@ GraphLabelingResult runMoves(const LabelingProblem& p, const GraphLabelingOption
   std::vector<int> candidate;
   const std::size_t totalMoves = static_cast<std::size_t>(o.maxCycles) * moves.size();
   std::size_t done = 0;
-  // A move that did not change anything since a label's last (unsuccessful) move cannot succeed
-  // again; tracking the last accepted move lets a cycle stop once every move failed in a row.
+  // A move that failed on the current labeling fails again until another move changes it: once
+  // moves.size() consecutive moves failed, the labeling is a local minimum for every move.
   std::size_t movesSinceChange = 0;
   for (int cycle = 0; cycle < o.maxCycles; ++cycle) {
     const double cycleStart = result.energy;
     for (const auto& move : moves) {
       control.checkpoint(done++, totalMoves, stage);
-      build(result.labels, move, net);
-      net.solve(x);
-      candidate = result.labels;
-      apply(candidate, x, move);
-      const double e = energyUnchecked(p, V, candidate);
+      // build() returns false when the move has no node it could change (e.g. a swap pair with no
+      // node labelled alpha or beta): no flow problem to solve.
+      double e = std::numeric_limits<double>::infinity();
+      if (build(result.labels, move, net)) {
+        net.solve(x);
+        candidate = result.labels;
+        apply(candidate, x, move);
+        e = energyUnchecked(p, V, candidate);
+      }
       // Strictly lower only: with float costs a "free" move can evaluate a hair higher, and
       // accepting it could cycle; this keeps the energy monotone.
       if (std::isfinite(e) && e < result.energy) {
@@ -390,7 +398,7 @@ GraphLabelingResult alphaExpansion(const LabelingProblem& problem, const GraphLa
   const std::vector<int> allowed = validateOptions(problem, options);
   const LabelCost V = labelCostOf(problem);
   auto build = [&](const std::vector<int>& labels, int alpha, MoveNetwork& net) {
-    buildExpansion(problem, V, labels, alpha, net);
+    return buildExpansion(problem, V, labels, alpha, net);
   };
   auto apply = [](std::vector<int>& labels, const std::vector<std::uint8_t>& x, int alpha) {
     for (std::size_t u = 0; u < labels.size(); ++u)
@@ -408,7 +416,7 @@ GraphLabelingResult alphaBetaSwap(const LabelingProblem& problem, const GraphLab
   for (std::size_t i = 0; i < allowed.size(); ++i)
     for (std::size_t j = i + 1; j < allowed.size(); ++j) pairs.emplace_back(allowed[i], allowed[j]);
   auto build = [&](const std::vector<int>& labels, const std::pair<int, int>& ab, MoveNetwork& net) {
-    buildSwap(problem, V, labels, ab.first, ab.second, net);
+    return buildSwap(problem, V, labels, ab.first, ab.second, net);
   };
   auto apply = [](std::vector<int>& labels, const std::vector<std::uint8_t>& x, const std::pair<int, int>& ab) {
     for (std::size_t u = 0; u < labels.size(); ++u)
