@@ -6,6 +6,9 @@
 #include <random>
 
 #include "labeling/graph_labeling.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 using namespace partscope;
@@ -304,6 +307,62 @@ class TestLabeling : public QObject {
     QVERIFY(std::abs(exp.energy - expected) < 1e-9);
     QVERIFY(std::abs(labelingEnergy(p, truth) - expected) < 1e-9);
     QVERIFY(exp.initialEnergy > exp.energy);
+  }
+
+  // A real labelled mesh (dual graph, eq. 4.11 smoothness): a noisy classifier's unary is
+  // denoised by both moves. Invariants: monotone, finite, E(expansion) <= 2 E(ground truth)
+  // (Boykov bound, unary >= 0, E(opt) <= E(truth)), and more faces agree with the ground truth
+  // than the unary argmin does.
+  void realMeshDenoising() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    const auto dir = test::sharedData() / "labeledDb" / "Hand";
+    const Mesh mesh = readMesh(dir / "200.off");
+    const Labeling truth = readLabels(dir / "200_labels.txt", mesh);
+    const int k = truth.numLabels();
+    QVERIFY(k >= 2);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    LabelingProblem p;
+    p.numNodes = mesh.numFaces();
+    p.numLabels = k;
+    p.unary.resize(p.numNodes, k);
+    std::vector<int> gt(p.numNodes);
+    for (int f = 0; f < p.numNodes; ++f) {
+      gt[f] = std::max(0, truth.faceLabels[f]);
+      Eigen::VectorXd prob(k);
+      for (int l = 0; l < k; ++l) prob[l] = unit(rng) + (l == gt[f] ? 0.45 : 0.0);
+      prob /= prob.sum();
+      for (int l = 0; l < k; ++l) p.unary(f, l) = -std::log(prob[l]);
+    }
+    const FaceAdjacency& adj = mesh.adjacency();
+    for (int f = 0; f < p.numNodes; ++f)
+      for (int i = adj.offsets[f]; i < adj.offsets[f + 1]; ++i)
+        if (adj.neighbours[i] > f) {
+          p.edgeU.push_back(f);
+          p.edgeV.push_back(adj.neighbours[i]);
+          const double theta = std::clamp(adj.dihedral[i], 1e-3, M_PI);
+          p.edgeWeight.push_back(-std::log(theta / M_PI) * adj.edgeLength[i] / mesh.boundingDiagonal() * 100.0);
+        }
+    auto agree = [&](const std::vector<int>& l) {
+      int n = 0;
+      for (int f = 0; f < p.numNodes; ++f) n += l[f] == gt[f];
+      return n;
+    };
+    const auto exp = alphaExpansion(p);
+    const auto swap = alphaBetaSwap(p);
+    std::vector<int> argmin(p.numNodes);
+    for (int f = 0; f < p.numNodes; ++f) p.unary.row(f).minCoeff(&argmin[f]);
+    const double truthEnergy = labelingEnergy(p, gt);
+    for (const auto* r : {&exp, &swap}) {
+      checkMonotone(*r);
+      QVERIFY(std::isfinite(r->energy));
+      QCOMPARE(int(r->labels.size()), p.numNodes);
+      QVERIFY(r->energy <= 2.0 * truthEnergy);
+      QVERIFY2(agree(r->labels) > agree(argmin) + p.numNodes / 20,
+               qPrintable(QString("%1 vs argmin %2 of %3").arg(agree(r->labels)).arg(agree(argmin)).arg(p.numNodes)));
+    }
+    qInfo("faces %d, labels %d: agreement argmin %d, expansion %d, swap %d; E truth %.1f expansion %.1f swap %.1f",
+          p.numNodes, k, agree(argmin), agree(exp.labels), agree(swap.labels), truthEnergy, exp.energy, swap.energy);
   }
 
   void allowedLabelsRestrictMoves() {
