@@ -1,15 +1,17 @@
 // Alpha-expansion and alpha-beta swap [Boykov, Veksler, Zabih 2001] on Boost.Graph's
 // boykov_kolmogorov_max_flow.
 //
-// Performance decisions (bench/bench_labeling.cpp has the figures):
-// - CGAL's Boost back-end rebuilds an adjacency_list<listS, ...> with one auxiliary vertex per
-//   edge for every expansion move; that allocation dominated its 1,279 ms on 35K faces. Here the
-//   flow network is a compressed_sparse_row_graph built ONCE per call (all t-links and n-links of
-//   every node and edge); a move only rewrites the capacity array (O(V + E), contiguous).
+// Performance decisions (bench/bench_labeling.cpp; man.off, 34,986 faces, 5 labels, 4 cycles):
+// - CGAL's Boost back-end rebuilds an adjacency_list<listS, ...> for every expansion move. The
+//   same construction rebuilt per move measured 753 ms CPU here; this file builds one
+//   compressed_sparse_row_graph per call (all t-links and n-links of every node and edge) and a
+//   move only rewrites the contiguous capacity array: 84 ms CPU.
+// - The CSR arcs are emitted presorted by source with 32-bit ids: no permutation, no bundled ids,
+//   half the memory traffic (306 ms -> 129 ms wall against the first CSR version).
 // - For a metric V the expansion move is graph-representable without auxiliary nodes
 //   [Kolmogorov & Zabih 2004, "What energy functions can be minimized via graph cuts?"]: every
 //   pairwise term A,B,C,D is split into two unary parts plus one directed n-link B+C-A-D >= 0.
-// - A swap move leaves nodes outside {alpha, beta} with zero capacities: BK never visits them.
+// - A swap move leaves nodes outside {alpha, beta} with zero capacities: BK never grows into them.
 #include "labeling/graph_labeling.h"
 
 #include <algorithm>
