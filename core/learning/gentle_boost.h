@@ -7,6 +7,8 @@
 // each stump fitted by weighted least squares to y in {-1, +1}, shrunk by the learning rate, then
 // w_i <- w_i exp(-y_i f_m(x_i)). F is a real confidence: P(y = +1 | x) ~ 1 / (1 + exp(-2 F(x))).
 // Features are sorted once per column; a round scans each (sampled) feature once, in parallel.
+// Stumps make F additive in the features (sum_j g_j(x_j), no interactions): an XOR of two raw
+// features is out of reach (test_gentle_boost shows ~70%) unless a feature exposes the interaction.
 #include <Eigen/Core>
 #include <cstdint>
 #include <iosfwd>
