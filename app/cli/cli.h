@@ -1,0 +1,62 @@
+#pragma once
+// The partscope-cli command framework: a tiny argument parser and a registry of commands. Each
+// pipeline adds one cli_<area>.cpp that registers its commands with PARTSCOPE_CLI_COMMAND.
+// Exit status: 0 success, 1 bad input or usage (message on stderr naming the file), 2 internal.
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace partscope::cli {
+
+// Thrown for wrong usage (unknown option, missing argument): exit status 1 with the usage text.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+public:
+  // flags: options that take no value (e.g. "json"); every other --name takes one value.
+  Args(std::vector<std::string> raw, std::vector<std::string> flags);
+  const std::vector<std::string>& positional() const { return m_positional; }
+  // The i-th positional argument, or UsageError naming what was expected.
+  const std::string& positional(std::size_t i, const char* what) const;
+  bool flag(const std::string& name) const;
+  std::optional<std::string> value(const std::string& name) const;
+  std::vector<std::string> values(const std::string& name) const;  // repeated options
+  std::string valueOr(const std::string& name, const std::string& fallback) const;
+  long long intValue(const std::string& name, long long fallback) const;
+  double doubleValue(const std::string& name, double fallback) const;
+  // UsageError for any option not in `known` (call after reading all options).
+  void rejectUnknown(const std::vector<std::string>& known) const;
+
+private:
+  std::vector<std::string> m_positional;
+  std::multimap<std::string, std::string> m_options;
+  std::vector<std::string> m_flags;
+};
+
+struct Command {
+  std::string name;     // "info", or two words for a sub-command: "eval coseg"
+  std::string usage;    // one line: "info MESH [--labels FILE] [--json]"
+  std::string summary;  // one sentence
+  std::vector<std::string> flags;  // options without a value
+  std::function<int(const Args&)> run;
+};
+
+std::map<std::string, Command>& registry();
+struct Registrar {
+  explicit Registrar(Command c);
+};
+
+// Writes a JSON document (pretty, 2 spaces) to stdout.
+void printJson(const std::string& json);
+
+}  // namespace partscope::cli
+
+#define PARTSCOPE_CLI_CAT2(a, b) a##b
+#define PARTSCOPE_CLI_CAT(a, b) PARTSCOPE_CLI_CAT2(a, b)
+#define PARTSCOPE_CLI_COMMAND(...) \
+  static const ::partscope::cli::Registrar PARTSCOPE_CLI_CAT(kRegistrar, __LINE__){::partscope::cli::Command{__VA_ARGS__}}

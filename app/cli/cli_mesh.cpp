@@ -1,0 +1,146 @@
+// partscope-cli info / convert / export.
+#include <nlohmann/json.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "cli.h"
+#include "mesh/export.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "mesh/validation.h"
+#include "util/errors.h"
+
+namespace partscope::cli {
+namespace {
+namespace fs = std::filesystem;
+
+// Labels for a mesh: the --labels file, else labels the mesh file itself carries (PLY label
+// property, OBJ groups), else a label file found by name next to the mesh, else none.
+std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath, const std::optional<std::string>& labelsArg,
+                                  std::string* source) {
+  if (labelsArg) {
+    *source = *labelsArg;
+    return readLabels(*labelsArg, file.mesh);
+  }
+  if (!file.polygonLabels.empty()) {
+    *source = meshPath.string() + " (embedded)";
+    return labelingFromPolygons(file.mesh, file.polygonLabels, file.labelNames, meshPath.string());
+  }
+  if (auto found = findLabelFile(meshPath)) {
+    *source = found->string();
+    return readLabels(*found, file.mesh);
+  }
+  return std::nullopt;
+}
+
+int runInfo(const Args& args) {
+  args.rejectUnknown({"labels", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  const MeshFile file = readMeshFile(path);
+  const MeshReport r = computeMeshReport(file.mesh);
+  std::string source;
+  const auto labels = labelsFor(file, path, args.value("labels"), &source);
+  if (args.flag("json")) {
+    nlohmann::json j;
+    j["file"] = path.string();
+    j["format"] = std::string(meshFormatName(file.format));
+    j["vertices"] = r.vertices;
+    j["faces"] = r.faces;
+    j["polygons"] = r.polygons;
+    j["components"] = r.components;
+    j["boundary_loops"] = r.boundaryLoops;
+    j["boundary_edges"] = r.boundaryEdges;
+    j["non_manifold_edges"] = r.nonManifoldEdges;
+    j["non_manifold_vertices"] = r.nonManifoldVertices;
+    j["degenerate_faces"] = r.degenerateFaces;
+    j["duplicate_faces"] = r.duplicateFaces;
+    j["unreferenced_vertices"] = r.unreferencedVertices;
+    j["total_area"] = r.totalArea;
+    j["bounding_diagonal"] = r.boundingDiagonal;
+    if (labels) {
+      const LabelStatistics st = computeLabelStatistics(file.mesh, *labels);
+      j["labels_file"] = source;
+      j["labels"] = nlohmann::json::array();
+      for (const auto& l : st.labels) j["labels"].push_back({{"name", l.name}, {"faces", l.faces}, {"area", l.area}});
+      j["unlabelled_faces"] = st.unlabelledFaces;
+      j["unlabelled_area"] = st.unlabelledArea;
+    }
+    printJson(j.dump(2));
+    return 0;
+  }
+  std::printf("%s (%s)\n%s", path.string().c_str(), std::string(meshFormatName(file.format)).c_str(), formatMeshReport(r).c_str());
+  if (labels) {
+    const LabelStatistics st = computeLabelStatistics(file.mesh, *labels);
+    std::printf("labels from %s:\n", source.c_str());
+    std::printf("  %-24s %10s %14s %8s\n", "label", "faces", "area", "area %");
+    for (const auto& l : st.labels)
+      std::printf("  %-24s %10d %14.6g %7.2f%%\n", l.name.c_str(), l.faces, l.area, r.totalArea > 0 ? 100.0 * l.area / r.totalArea : 0.0);
+    std::printf("  %-24s %10d %14.6g %7.2f%%\n", "(unlabelled)", st.unlabelledFaces, st.unlabelledArea,
+                r.totalArea > 0 ? 100.0 * st.unlabelledArea / r.totalArea : 0.0);
+  } else {
+    std::printf("labels: none found\n");
+  }
+  return 0;
+}
+
+int runConvert(const Args& args) {
+  args.rejectUnknown({"labels", "labels-out", "ascii"});
+  const fs::path in = args.positional(0, "IN"), out = args.positional(1, "OUT");
+  const MeshFile file = readMeshFile(in);
+  std::string source;
+  std::optional<Labeling> labels;
+  if (args.value("labels") || !file.polygonLabels.empty()) labels = labelsFor(file, in, args.value("labels"), &source);
+  MeshWriteOptions w;
+  w.binary = !args.flag("ascii");
+  std::vector<Rgb> colours;
+  if (labels) {
+    w.faceLabels = &labels->faceLabels;
+    w.labelNames = &labels->names;
+    colours.assign(labels->faceLabels.size(), Rgb{180, 180, 180});
+    for (std::size_t f = 0; f < colours.size(); ++f)
+      if (labels->faceLabels[f] >= 0) colours[f] = labels->colours[static_cast<std::size_t>(labels->faceLabels[f])];
+    w.faceColours = &colours;
+  }
+  writeMesh(out, file.mesh, w);
+  if (const auto lo = args.value("labels-out")) {
+    if (!labels) throw InvalidInput("--labels-out given but " + in.string() + " has no labels (pass --labels FILE)");
+    writeLabels(*lo, file.mesh, *labels);
+  }
+  std::fprintf(stderr, "wrote %s (%d faces)\n", out.string().c_str(), file.mesh.numFaces());
+  return 0;
+}
+
+int runExport(const Args& args) {
+  args.rejectUnknown({"out", "per-label", "per-segment", "format", "no-unlabelled"});
+  const fs::path meshPath = args.positional(0, "MESH"), labelsPath = args.positional(1, "LABELS");
+  const auto outDir = args.value("out");
+  if (!outDir) throw UsageError("--out DIR is required");
+  if (args.flag("per-label") && args.flag("per-segment")) throw UsageError("choose one of --per-label and --per-segment");
+  const Mesh mesh = readMesh(meshPath);
+  const Labeling labels = readLabels(labelsPath, mesh);
+  ExportOptions o;
+  o.mode = args.flag("per-label") ? ExportMode::PerLabel : args.flag("per-segment") ? ExportMode::PerSegment : ExportMode::Whole;
+  const std::string fmt = args.valueOr("format", "ply");
+  if (fmt == "ply") o.format = MeshFormat::Ply;
+  else if (fmt == "obj") o.format = MeshFormat::Obj;
+  else if (fmt == "off") o.format = MeshFormat::Off;
+  else throw UsageError("--format must be ply, obj or off");
+  o.includeUnlabelled = !args.flag("no-unlabelled");
+  const auto files = exportSegmentedMesh(mesh, labels, *outDir, o);
+  for (const auto& f : files) std::printf("%s\n", f.string().c_str());
+  return 0;
+}
+
+}  // namespace
+
+PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json]",
+                      "Validation report and label statistics (faces and area per label).", {"json"}, runInfo);
+PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out FILE] [--ascii]",
+                      "Convert between OFF/OBJ/PLY/STL keeping face order; labels travel as PLY 'label' / OBJ groups.",
+                      {"ascii"}, runConvert);
+PARTSCOPE_CLI_COMMAND("export", "export MESH LABELS --out DIR [--per-label|--per-segment] [--format ply|obj|off]",
+                      "Export a segmented mesh: colour-per-label PLY / OBJ groups, or one file per label or segment.",
+                      {"per-label", "per-segment", "no-unlabelled"}, runExport);
+
+}  // namespace partscope::cli
