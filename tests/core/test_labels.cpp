@@ -1,0 +1,243 @@
+// Label formats (.seg, _labels.txt, JSON), polygon-to-triangle mapping, statistics, ShapeSet,
+// export.
+#include <QtTest>
+#include <filesystem>
+#include <fstream>
+
+#include "mesh/export.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "test_meshes.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+using namespace partscope;
+namespace fs = std::filesystem;
+
+namespace {
+Labeling cubeLabels() {
+  Labeling l = Labeling::unlabelled(12);
+  const int bottom = l.labelId("bottom"), side = l.labelId("side part");
+  for (int f = 0; f < 12; ++f) l.faceLabels[static_cast<std::size_t>(f)] = f < 2 ? bottom : (f < 4 ? kUnlabelled : side);
+  return l;
+}
+void writeFile(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+}  // namespace
+
+class TestLabels : public QObject {
+  Q_OBJECT
+  QTemporaryDir m_dir;
+  fs::path tmp(const std::string& name) const { return fs::path(m_dir.path().toStdString()) / name; }
+
+private slots:
+  void roundTripEveryFormat_data() {
+    QTest::addColumn<QString>("file");
+    QTest::newRow("seg") << "cube.seg";
+    QTest::newRow("json") << "cube.json";
+    QTest::newRow("txt") << "cube_labels.txt";
+    QTest::newRow("ply") << "cube_labels.ply";
+  }
+  void roundTripEveryFormat() {
+    QFETCH(QString, file);
+    const Mesh cube = test::unitCube();
+    const Labeling l = cubeLabels();
+    const fs::path p = tmp(file.toStdString());
+    writeLabels(p, cube, l);
+    const Labeling back = readLabels(p, cube);
+    QCOMPARE(back.faceLabels.size(), l.faceLabels.size());
+    // .seg and .ply carry ids only, .txt and .json carry names: compare by name where known.
+    for (std::size_t f = 0; f < l.faceLabels.size(); ++f) {
+      if (l.faceLabels[f] < 0) {
+        QCOMPARE(back.faceLabels[f], kUnlabelled);
+        continue;
+      }
+      if (file.endsWith(".json") || file.endsWith(".txt"))
+        QCOMPARE(back.names[static_cast<std::size_t>(back.faceLabels[f])], l.names[static_cast<std::size_t>(l.faceLabels[f])]);
+      else
+        QCOMPARE(back.faceLabels[f], l.faceLabels[f]);
+    }
+    if (file.endsWith(".json")) {
+      QCOMPARE(back.colours, l.colours);
+      // Byte-identical when written again.
+      QCOMPARE(labelsToJson(back, cube), readFileToString(p));
+    }
+  }
+
+  void labelsTxtFormat() {
+    const Mesh cube = test::unitCube();
+    const fs::path p = tmp("t_labels.txt");
+    writeFile(p, "top\n1 2 3\n\nsides\n4 5\n");
+    const Labeling l = readLabels(p, cube);
+    QCOMPARE(l.numLabels(), 2);
+    QCOMPARE(l.names[0], std::string("top"));
+    QCOMPARE(l.faceLabels[0], 0);
+    QCOMPARE(l.faceLabels[3], 1);
+    QCOMPARE(l.faceLabels[5], kUnlabelled);  // unlisted = unlabelled
+  }
+
+  void polygonLabelsFollowTriangulation() {
+    PolygonSoup s;
+    for (int i = 0; i < 4; ++i) s.addVertex(i & 1, i >> 1, 0);
+    s.addVertex(2, 0, 0);
+    s.polygonIndices = {0, 1, 3, 2};
+    s.closePolygon();
+    for (std::uint32_t i : {1u, 4u, 3u}) s.polygonIndices.push_back(i);
+    s.closePolygon();
+    const Mesh m = Mesh::fromPolygons(s);
+    QCOMPARE(m.numFaces(), 3);
+    const fs::path p = tmp("poly.seg");
+    writeFile(p, "5\n7\n");  // one label per file polygon
+    const Labeling l = readLabels(p, m);
+    QCOMPARE(l.faceLabels, (std::vector<int>{5, 5, 7}));
+  }
+
+  void malformedLabelFiles_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("content");
+    QTest::addColumn<QString>("mentions");
+    QTest::newRow("seg too few") << "a.seg" << "0\n1\n" << "labels but the mesh has";
+    QTest::newRow("seg too many") << "b.seg" << QString("0\n").repeated(20) << "more labels";
+    QTest::newRow("seg not a number") << "c.seg" << QString("0\n").repeated(5) + "x\n" << "expected an integer";
+    QTest::newRow("seg huge id") << "d.seg" << QString("0\n").repeated(11) + "99999999999\n" << "out of range";
+    QTest::newRow("txt id out of range") << "e_labels.txt" << "a\n1 13\n" << "out of range";
+    QTest::newRow("txt id zero") << "f_labels.txt" << "a\n0\n" << "out of range";
+    QTest::newRow("txt face twice") << "g_labels.txt" << "a\n1 2\nb\n2\n" << "listed under both";
+    QTest::newRow("txt ids first") << "h_labels.txt" << "1 2\n" << "before the first label";
+    QTest::newRow("json syntax") << "i.json" << "{\"format\": " << "invalid JSON";
+    QTest::newRow("json foreign") << "j.json" << "{\"a\": 1}" << "not a PartScope label file";
+    QTest::newRow("json count") << "k.json"
+                                << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[],\"face_labels\":[-1]}"
+                                << "face labels but the mesh has";
+    QTest::newRow("json id") << "l.json"
+                             << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[],\"face_labels\":[0,0,0,0,0,0,0,0,0,0,0,0]}"
+                             << "label id";
+    QTest::newRow("json version") << "m.json" << "{\"format\":\"partscope-labels\",\"version\":9,\"labels\":[],\"face_labels\":[]}"
+                                  << "newer";
+    QTest::newRow("unknown ext") << "n.lbl" << "0" << "unknown label format";
+  }
+  void malformedLabelFiles() {
+    QFETCH(QString, file);
+    QFETCH(QString, content);
+    QFETCH(QString, mentions);
+    const fs::path p = tmp(file.toStdString());
+    writeFile(p, content.toStdString());
+    try {
+      readLabels(p, test::unitCube());
+      QFAIL("no error");
+    } catch (const IoError& e) {
+      const QString msg = QString::fromStdString(e.what());
+      QVERIFY2(msg.contains(file), qPrintable(msg));
+      QVERIFY2(msg.contains(mentions), qPrintable(msg));
+    }
+  }
+
+  void statistics() {
+    const LabelStatistics st = computeLabelStatistics(test::unitCube(), cubeLabels());
+    QCOMPARE(st.labels[0].faces, 2);
+    QVERIFY(std::abs(st.labels[0].area - 1.0) < 1e-12);
+    QCOMPARE(st.labels[1].faces, 8);
+    QCOMPARE(st.unlabelledFaces, 2);
+  }
+
+  void writeRejectsMismatchAndKeepsOldFile() {
+    const Mesh cube = test::unitCube();
+    const fs::path p = tmp("keep.json");
+    writeLabels(p, cube, cubeLabels());
+    const std::string before = readFileToString(p);
+    Labeling bad = cubeLabels();
+    bad.faceLabels.pop_back();
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, writeLabels(p, cube, bad));
+    QCOMPARE(readFileToString(p), before);
+    bad = cubeLabels();
+    bad.faceLabels[0] = 7;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, writeLabels(p, cube, bad));
+    QCOMPARE(readFileToString(p), before);
+    // No temporary file is left behind.
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(p.parent_path()))
+      if (e.path().filename().string().find("keep.json") == 0) ++files;
+    QCOMPARE(files, 1);
+  }
+
+  void atomicWriteFailureLeavesNothing() {
+    const fs::path p = tmp("atomic.txt");
+    writeTextFileAtomically(p, "old");
+    QVERIFY_THROWS_EXCEPTION(std::runtime_error, writeFileAtomically(p, [](std::ostream& o) {
+                               o << "half";
+                               throw std::runtime_error("crash mid-write");
+                             }));
+    QCOMPARE(readFileToString(p), std::string("old"));
+    QVERIFY_THROWS_EXCEPTION(IoError, writeTextFileAtomically(tmp("missing-dir") / "x.txt", "x"));
+  }
+
+  void shapeSetReportsBrokenFiles() {
+    const fs::path dir = tmp("set");
+    fs::create_directories(dir);
+    const Mesh cube = test::unitCube();
+    writeMesh(dir / "1.off", cube);
+    writeLabels(dir / "1.json", cube, cubeLabels());
+    writeMesh(dir / "2.off", cube);
+    Labeling other = Labeling::unlabelled(12);
+    other.labelId("side part");
+    other.labelId("lid");
+    other.faceLabels.assign(12, 1);
+    writeLabels(dir / "2_labels.txt", cube, other);
+    writeFile(dir / "10.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n");  // truncated
+    writeMesh(dir / "3.off", cube);
+    writeFile(dir / "3.seg", "0\n");  // wrong count
+    const ShapeSet set = loadShapeSet(dir);
+    QCOMPARE(static_cast<int>(set.shapes.size()), 4);
+    QCOMPARE(set.shapes[0].name, std::string("1"));
+    QCOMPARE(set.shapes[1].name, std::string("2"));
+    QCOMPARE(set.shapes[2].name, std::string("3"));
+    QCOMPARE(set.shapes[3].name, std::string("10"));  // natural order
+    QCOMPARE(set.numLoaded(), 2);
+    QVERIFY(QString::fromStdString(set.shapes[3].error).contains("10.off"));
+    QVERIFY(QString::fromStdString(set.shapes[2].error).contains("3.seg"));
+    QCOMPARE(set.vocabulary, (std::vector<std::string>{"bottom", "side part", "lid"}));
+    // Shape 2's "lid" is id 2 in the merged vocabulary.
+    QCOMPARE(set.shapes[1].labels->faceLabels[0], 2);
+    QCOMPARE(set.shapes[1].labels->numLabels(), 3);
+    QCOMPARE(set.shapes[0].labels->numLabels(), 3);
+  }
+
+  void exportModes() {
+    const Mesh cube = test::unitCube();
+    const Labeling l = cubeLabels();
+    const fs::path out = tmp("export");
+    ExportOptions o;
+    o.mode = ExportMode::PerLabel;
+    o.format = MeshFormat::Off;
+    auto files = exportSegmentedMesh(cube, l, out, o);
+    QCOMPARE(static_cast<int>(files.size()), 3);  // bottom, side part, unlabelled
+    int faces = 0;
+    for (const auto& f : files) faces += readMesh(f).numFaces();
+    QCOMPARE(faces, 12);
+    o.mode = ExportMode::PerSegment;
+    files = exportSegmentedMesh(cube, l, out / "seg", o);
+    int segments = 0;
+    labelSegments(cube, l.faceLabels, &segments);
+    QCOMPARE(static_cast<int>(files.size()), segments);
+    QCOMPARE(segments, 3);  // bottom, top (unlabelled), the four sides are connected
+    o.includeUnlabelled = false;
+    QCOMPARE(static_cast<int>(exportSegmentedMesh(cube, l, out / "nolab", o).size()), 2);
+  }
+
+  void realLabelledMesh() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    const fs::path mesh = test::sharedData() / "labeledDb/Octopus/125.off";
+    const Mesh m = readMesh(mesh);
+    const Labeling l = readLabels(test::sharedData() / "labeledDb/Octopus/125_labels.txt", m);
+    QCOMPARE(static_cast<int>(l.faceLabels.size()), m.numFaces());
+    QVERIFY(std::none_of(l.faceLabels.begin(), l.faceLabels.end(), [](int x) { return x < 0; }));
+    // .txt round trip reproduces the file's partition.
+    const fs::path p = tmp("125_labels.txt");
+    writeLabels(p, m, l);
+    QCOMPARE(readLabels(p, m).faceLabels, l.faceLabels);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestLabels)
+#include "test_labels.moc"

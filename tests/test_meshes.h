@@ -1,0 +1,64 @@
+#pragma once
+// Synthetic meshes with analytic answers, shared by the core tests.
+#include <cmath>
+
+#include "mesh/mesh.h"
+
+namespace partscope::test {
+
+// Unit cube [0,1]^3, 12 outward-oriented triangles, 8 vertices.
+inline Mesh unitCube() {
+  Mesh::Vertices V(8, 3);
+  V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1;
+  Mesh::Faces F(12, 3);
+  F << 0, 2, 1, 0, 3, 2,  // z = 0 (normal -z)
+      4, 5, 6, 4, 6, 7,   // z = 1
+      0, 1, 5, 0, 5, 4,   // y = 0
+      3, 7, 6, 3, 6, 2,   // y = 1
+      0, 4, 7, 0, 7, 3,   // x = 0
+      1, 2, 6, 1, 6, 5;   // x = 1
+  return Mesh(V, F, {}, "cube");
+}
+
+// An n x n grid of unit squares in the z = 0 plane, 2 n^2 triangles (open, one boundary loop).
+inline Mesh planeGrid(int n, double size = 1.0) {
+  Mesh::Vertices V((n + 1) * (n + 1), 3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << size * i / n, size * j / n, 0.0;
+  Mesh::Faces F(2 * n * n, 3);
+  int f = 0;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      F.row(f++) << a, b, c;
+      F.row(f++) << a, c, d;
+    }
+  return Mesh(V, F, {}, "plane");
+}
+
+// UV sphere of radius r (closed, manifold).
+inline Mesh uvSphere(double r, int stacks = 24, int slices = 48) {
+  const int n = 2 + (stacks - 1) * slices;
+  Mesh::Vertices V(n, 3);
+  V.row(0) << 0, r, 0;
+  V.row(n - 1) << 0, -r, 0;
+  for (int s = 1; s < stacks; ++s)
+    for (int k = 0; k < slices; ++k) {
+      const double th = M_PI * s / stacks, ph = 2 * M_PI * k / slices;
+      V.row(1 + (s - 1) * slices + k) << r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph);
+    }
+  std::vector<std::array<int, 3>> tris;
+  auto id = [&](int s, int k) { return 1 + (s - 1) * slices + ((k % slices) + slices) % slices; };
+  for (int k = 0; k < slices; ++k) tris.push_back({0, id(1, k + 1), id(1, k)});
+  for (int s = 1; s < stacks - 1; ++s)
+    for (int k = 0; k < slices; ++k) {
+      tris.push_back({id(s, k), id(s, k + 1), id(s + 1, k + 1)});
+      tris.push_back({id(s, k), id(s + 1, k + 1), id(s + 1, k)});
+    }
+  for (int k = 0; k < slices; ++k) tris.push_back({n - 1, id(stacks - 1, k), id(stacks - 1, k + 1)});
+  Mesh::Faces F(static_cast<Eigen::Index>(tris.size()), 3);
+  for (std::size_t i = 0; i < tris.size(); ++i) F.row(static_cast<Eigen::Index>(i)) << tris[i][0], tris[i][1], tris[i][2];
+  return Mesh(V, F, {}, "sphere");
+}
+
+}  // namespace partscope::test
