@@ -4,6 +4,9 @@
 set(PARTSCOPE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared test data folder")
 set(PARTSCOPE_CGAL_DATA "${CMAKE_BINARY_DIR}/cgal-data/data/meshes" CACHE PATH "Unpacked CGAL demo meshes")
 
+# Builds every test labelled "core" (used by the sanitizer build in test.sh).
+add_custom_target(core-tests)
+
 function(partscope_add_test name)
   cmake_parse_arguments(T "GUI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
@@ -26,6 +29,9 @@ function(partscope_add_test name)
     list(APPEND labels gui)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
+  if("core" IN_LIST labels)
+    add_dependencies(core-tests ${name})
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs missing packages, builds everything and runs the whole test suite with CTest
+# (GUI tests under xvfb-run). Then, unless PARTSCOPE_SKIP_SANITIZERS=1, builds the core and I/O
+# tests with ASan+UBSan in build-asan/ and runs them, and runs each parser fuzzer for a bounded
+# time (PARTSCOPE_FUZZ_SECONDS, default 10) in build-fuzz/. Any failure fails the script.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+start=$(date +%s)
+cmake/install-deps.sh
+jobs=$(nproc)
+
+echo "== build (Release) =="
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPARTSCOPE_BUILD_TESTS=ON -DPARTSCOPE_WERROR=ON >/dev/null
+cmake --build build -j "$jobs"
+
+echo "== tests =="
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure -j "$jobs"
+
+if [ "${PARTSCOPE_SKIP_SANITIZERS:-0}" != "1" ]; then
+  echo "== core and I/O tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPARTSCOPE_BUILD_GUI=OFF \
+        -DPARTSCOPE_SANITIZE=address,undefined -DPARTSCOPE_BUILD_TESTS=ON >/dev/null
+  cmake --build build-asan -j "$jobs" --target core-tests
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-asan --output-on-failure -L "core" -LE slow -j "$jobs"
+
+  if [ -f fuzz/smoke.sh ] && command -v clang++ >/dev/null 2>&1; then
+    echo "== fuzz smoke run =="
+    CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DPARTSCOPE_BUILD_GUI=OFF -DPARTSCOPE_BUILD_TESTS=OFF -DPARTSCOPE_BUILD_FUZZERS=ON \
+        -DPARTSCOPE_SANITIZE=address,undefined >/dev/null
+    cmake --build build-fuzz -j "$jobs"
+    bash fuzz/smoke.sh build-fuzz "${PARTSCOPE_FUZZ_SECONDS:-10}"
+  fi
+fi
+echo "test.sh finished in $(( $(date +%s) - start )) s"
