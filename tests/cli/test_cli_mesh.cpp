@@ -1,0 +1,105 @@
+// partscope-cli info / convert / export, run as a subprocess: exit codes, messages, outputs.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QtTest>
+
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "test_support.h"
+
+using namespace partscope;
+
+namespace {
+struct Run {
+  int code = -1;
+  QByteArray out, err;
+};
+Run cli(const QStringList& args) {
+  QProcess p;
+  p.start(QString(PARTSCOPE_BIN_DIR) + "/partscope-cli", args);
+  p.waitForFinished(120000);
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(), p.readAllStandardError()};
+}
+QString example(const char* rel) { return QString::fromStdString((test::examples() / rel).string()); }
+}  // namespace
+
+class TestCliMesh : public QObject {
+  Q_OBJECT
+  QTemporaryDir m_dir;
+  QString tmp(const QString& n) const { return m_dir.filePath(n); }
+
+private slots:
+  void infoJson() {
+    const Run r = cli({"info", example("octopus/125.off"), "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["faces"].toInt(), 2682);
+    QCOMPARE(j["components"].toInt(), 1);
+    QCOMPARE(j["non_manifold_edges"].toInt(), 0);
+    const QJsonArray labels = j["labels"].toArray();
+    QCOMPARE(labels.size(), 2);
+    int faces = j["unlabelled_faces"].toInt();
+    for (const auto& l : labels) faces += l.toObject()["faces"].toInt();
+    QCOMPARE(faces, 2682);
+  }
+
+  void infoText() {
+    const Run r = cli({"info", example("octopus/125.off")});
+    QCOMPARE(r.code, 0);
+    QVERIFY(r.out.contains("faces (triangles):     2682"));
+    QVERIFY(r.out.contains("leg"));
+  }
+
+  void badInputExitsOneNamingFile() {
+    QFile f(tmp("broken.off"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n");
+    f.close();
+    Run r = cli({"info", tmp("broken.off")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("broken.off"), r.err.constData());
+    r = cli({"info"});
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.err.contains("usage"));
+    r = cli({"frobnicate"});
+    QCOMPARE(r.code, 1);
+    r = cli({"info", example("octopus/125.off"), "--bogus", "1"});
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.err.contains("--bogus"));
+    r = cli({"info", example("octopus/125.off"), "--labels", example("glasses/52_labels.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("52_labels.txt"), r.err.constData());
+  }
+
+  void convertKeepsLabels() {
+    const QString out = tmp("125.json");
+    const Run r = cli({"convert", example("octopus/125.off"), tmp("125.off"), "--labels", example("octopus/125_labels.txt"),
+                       "--labels-out", out});
+    QCOMPARE(r.code, 0);
+    const Mesh a = readMesh(example("octopus/125.off").toStdString());
+    const Mesh b = readMesh(tmp("125.off").toStdString());
+    QVERIFY(a.faces() == b.faces());
+    QVERIFY(a.vertices() == b.vertices());
+    const Labeling la = readLabels(example("octopus/125_labels.txt").toStdString(), a);
+    const Labeling lb = readLabels(out.toStdString(), b);
+    QCOMPARE(la.faceLabels, lb.faceLabels);
+    QCOMPARE(la.names, lb.names);
+  }
+
+  void exportPerLabel() {
+    const Run r = cli({"export", example("octopus/125.off"), example("octopus/125_labels.txt"), "--out", tmp("parts"),
+                       "--per-label", "--format", "off"});
+    QCOMPARE(r.code, 0);
+    const QStringList files = QString::fromUtf8(r.out).split('\n', Qt::SkipEmptyParts);
+    QCOMPARE(files.size(), 2);
+    int faces = 0;
+    for (const QString& f : files) faces += readMesh(f.toStdString()).numFaces();
+    QCOMPARE(faces, 2682);
+    QCOMPARE(cli({"export", example("octopus/125.off"), example("octopus/125_labels.txt")}).code, 1);  // no --out
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCliMesh)
+#include "test_cli_mesh.moc"
