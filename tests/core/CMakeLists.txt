@@ -1,3 +1,20 @@
 partscope_add_test(test_mesh SOURCES test_mesh.cpp LABELS core)
 partscope_add_test(test_labels SOURCES test_labels.cpp LABELS core io)
 partscope_add_test(test_mesh_io SOURCES test_mesh_io.cpp LABELS core io)
+partscope_add_test(test_io_formats SOURCES test_io_formats.cpp LABELS core io)
+set_target_properties(test_io_formats PROPERTIES AUTOMOC ON)  # the test includes its .moc
+
+# Debian's libcgal-demo ships varied real meshes (non-manifold, holes, polygons) in a tarball;
+# unpack only data/meshes into the build folder once, at configure time. test_datasets skips
+# with a message when the package is not installed.
+set(PARTSCOPE_CGAL_TARBALL "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH "libcgal-demo data tarball")
+if(EXISTS "${PARTSCOPE_CGAL_TARBALL}" AND NOT IS_DIRECTORY "${CMAKE_BINARY_DIR}/cgal-data/data/meshes")
+  file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/cgal-data")
+  execute_process(COMMAND ${CMAKE_COMMAND} -E tar xzf "${PARTSCOPE_CGAL_TARBALL}" data/meshes
+                  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}/cgal-data" RESULT_VARIABLE _cgal_untar)
+  if(NOT _cgal_untar EQUAL 0)
+    message(WARNING "could not unpack ${PARTSCOPE_CGAL_TARBALL} (${_cgal_untar}); test_datasets will skip CGAL meshes")
+  endif()
+endif()
+partscope_add_test(test_datasets SOURCES test_datasets.cpp LABELS core io data)
+set_target_properties(test_datasets PROPERTIES AUTOMOC ON)

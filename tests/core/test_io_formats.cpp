@@ -1,0 +1,513 @@
+// Mesh file formats: round trips through every writer/reader pair, format corner cases (PLY
+// endianness and property orders, OBJ index forms and groups, OFF header variants, STL binary
+// detection and welding) and one malformed fixture per parser failure mode.
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <cstring>
+
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+using namespace partscope;
+namespace fs = std::filesystem;
+
+Q_DECLARE_METATYPE(partscope::MeshFormat)
+
+namespace {
+
+// A bumpy open grid (rows x cols quads, 2 triangles each) with coordinates that are not exact
+// in float and have many significant digits, so text writers must print them exactly.
+Mesh makeGrid(int rows, int cols, bool floatExact) {
+  const int nv = (rows + 1) * (cols + 1);
+  Mesh::Vertices V(nv, 3);
+  for (int i = 0; i <= rows; ++i)
+    for (int j = 0; j <= cols; ++j) {
+      const int v = i * (cols + 1) + j;
+      if (floatExact) {
+        V.row(v) << j * 0.125, i * 0.25, ((i * 7 + j * 3) % 5) * 0.0625;
+      } else {
+        V.row(v) << j / 3.0 + 1e-9 * i, i * 0.1 - 2.0 / 7.0, std::sin(0.7 * i + 0.3 * j) * 1e3;
+      }
+    }
+  Mesh::Faces F(rows * cols * 2, 3);
+  int f = 0;
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      const int a = i * (cols + 1) + j, b = a + 1, c = a + cols + 1, d = c + 1;
+      F.row(f++) << a, b, d;
+      F.row(f++) << a, d, c;
+    }
+  return Mesh(std::move(V), std::move(F), {}, "grid");
+}
+
+std::vector<int> makeLabels(int m) {
+  std::vector<int> labels(static_cast<std::size_t>(m));
+  for (int f = 0; f < m; ++f) labels[static_cast<std::size_t>(f)] = (f % 7 == 3) ? -1 : (f / 5) % 4;
+  return labels;
+}
+
+Mesh toMesh(const PolygonSoup& soup) { return Mesh::fromPolygons(soup, "read"); }
+
+// Per-face corner positions equal (within tol; 0 = exactly).
+void compareCorners(const Mesh& a, const Mesh& b, double tol) {
+  QCOMPARE(b.numFaces(), a.numFaces());
+  for (int f = 0; f < a.numFaces(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d pa = a.vertex(a.faces()(f, k)), pb = b.vertex(b.faces()(f, k));
+      if (tol == 0.0) {
+        if (pa != pb) QFAIL(qPrintable(QString("face %1 corner %2 differs").arg(f).arg(k)));
+      } else if ((pa - pb).norm() > tol * (1.0 + pa.norm())) {
+        QFAIL(qPrintable(QString("face %1 corner %2 differs by %3").arg(f).arg(k).arg((pa - pb).norm())));
+      }
+    }
+}
+
+// Expect an IoError whose message names the file and contains the given problem text.
+template <typename Fn>
+IoError expectIoError(Fn&& fn, const QString& file, const QString& problem) {
+  try {
+    fn();
+  } catch (const IoError& e) {
+    const QString what = QString::fromStdString(e.what());
+    if (!what.contains(file)) qWarning() << "message" << what << "does not name" << file;
+    if (!what.contains(problem)) qWarning() << "message" << what << "lacks" << problem;
+    [&] {
+      QVERIFY(what.contains(file));
+      QVERIFY(what.contains(problem));
+    }();
+    return e;
+  } catch (const std::exception& e) {
+    qWarning() << "wrong exception type:" << e.what();
+  }
+  [] { QFAIL("no IoError thrown"); }();
+  return IoError("", "");
+}
+
+std::string slurp(const fs::path& p) { return readFileToString(p); }
+
+}  // namespace
+
+class TestIoFormats : public QObject {
+  Q_OBJECT
+
+private slots:
+  // ---- round trips on a synthetic mesh --------------------------------------------------------
+  void roundTripSynthetic_data() {
+    QTest::addColumn<MeshFormat>("format");
+    QTest::addColumn<bool>("binary");
+    QTest::addColumn<bool>("exact");       // coordinates survive bit for bit
+    QTest::addColumn<bool>("keepsLabels");  // format stores per-face labels
+    QTest::newRow("off") << MeshFormat::Off << false << true << false;
+    QTest::newRow("obj") << MeshFormat::Obj << false << true << true;
+    QTest::newRow("ply-ascii") << MeshFormat::Ply << false << true << true;
+    QTest::newRow("ply-binary") << MeshFormat::Ply << true << true << true;
+    QTest::newRow("stl-ascii") << MeshFormat::Stl << false << true << false;
+    QTest::newRow("stl-binary") << MeshFormat::Stl << true << false << false;  // float32 on disk
+  }
+  void roundTripSynthetic() {
+    QFETCH(MeshFormat, format);
+    QFETCH(bool, binary);
+    QFETCH(bool, exact);
+    QFETCH(bool, keepsLabels);
+    const Mesh mesh = makeGrid(6, 9, false);
+    const std::vector<int> labels = makeLabels(mesh.numFaces());
+    const std::vector<std::string> names = {"body", "wing one", "tail", "engine"};
+    std::vector<Rgb> colours(static_cast<std::size_t>(mesh.numFaces()));
+    for (std::size_t f = 0; f < colours.size(); ++f) colours[f] = Rgb{std::uint8_t(f), std::uint8_t(3 * f), 77};
+    MeshWriteOptions o;
+    o.binary = binary;
+    o.faceLabels = &labels;
+    o.labelNames = &names;
+    o.faceColours = &colours;
+    const std::string text = writeMeshToString(mesh, format, o);
+    const PolygonSoup soup = parseMeshBuffer(text, format, "mem");
+    const Mesh back = toMesh(soup);
+    compareCorners(mesh, back, exact ? 0.0 : 1e-6);
+    if (format != MeshFormat::Stl) {
+      // Indexed formats keep vertex ids and the face table exactly.
+      QCOMPARE(back.numVertices(), mesh.numVertices());
+      QVERIFY(back.faces() == mesh.faces());
+    } else {
+      QCOMPARE(back.numVertices(), mesh.numVertices());  // welding restores the shared vertices
+    }
+    if (keepsLabels) {
+      QCOMPARE(soup.polygonLabels, labels);
+      if (format == MeshFormat::Obj) {
+        QCOMPARE(soup.labelNames.size(), names.size());
+        QCOMPARE(soup.labelNames[0], std::string("body"));
+        QCOMPARE(soup.labelNames[1], std::string("wing_one"));  // whitespace cannot be in a group name
+      }
+    } else {
+      QVERIFY(soup.polygonLabels.empty());
+    }
+    if (format == MeshFormat::Ply || format == MeshFormat::Off) QCOMPARE(soup.polygonColours, colours);
+  }
+
+  // Labels without names: OBJ groups are called label<k>; unlabelled faces read back as -1.
+  void objDefaultGroupNames() {
+    const Mesh mesh = makeGrid(2, 2, true);
+    std::vector<int> labels = {2, 2, -1, 0, 0, 2, -1, -1};
+    MeshWriteOptions o;
+    o.faceLabels = &labels;
+    const std::string text = writeMeshToString(mesh, MeshFormat::Obj, o);
+    QVERIFY(text.find("g label1\n") != std::string::npos);  // declared though it has no face
+    QVERIFY(text.find("g unlabelled\n") != std::string::npos);
+    const PolygonSoup soup = parseObj(text, "mem.obj");
+    QCOMPARE(soup.polygonLabels, labels);
+    QCOMPARE(soup.labelNames, (std::vector<std::string>{"label0", "label1", "label2"}));
+  }
+
+  // ---- round trips on a real labelled mesh ----------------------------------------------------
+  void roundTripLabelledDb_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<bool>("binary");
+    QTest::addColumn<bool>("keepsLabels");
+    QTest::newRow("off") << "x.off" << false << false;
+    QTest::newRow("obj") << "x.obj" << false << true;
+    QTest::newRow("ply-ascii") << "x.ply" << false << true;
+    QTest::newRow("ply-binary") << "x.ply" << true << true;
+    QTest::newRow("stl-ascii") << "x.stl" << false << false;
+    QTest::newRow("stl-binary") << "x.stl" << true << false;
+  }
+  void roundTripLabelledDb() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    QFETCH(QString, file);
+    QFETCH(bool, binary);
+    QFETCH(bool, keepsLabels);
+    const fs::path dir = test::sharedData() / "labeledDb" / "Chair";
+    const Mesh mesh = readMesh(dir / "101.off");
+    const Labeling labels = readLabels(dir / "101_labels.txt", mesh);
+    QVERIFY(labels.numLabels() >= 2);
+    QTemporaryDir tmp;
+    const fs::path out = fs::path(tmp.path().toStdString()) / file.toStdString();
+    MeshWriteOptions o;
+    o.binary = binary;
+    o.faceLabels = &labels.faceLabels;
+    o.labelNames = &labels.names;
+    writeMesh(out, mesh, o);
+    const MeshFile back = readMeshFile(out);
+    // labeledDb coordinates have 6 decimals: binary STL's float32 keeps them to ~1e-7.
+    compareCorners(mesh, back.mesh, binary && file.endsWith(".stl") ? 1e-6 : 0.0);
+    if (!file.endsWith(".stl")) QCOMPARE(back.mesh.numVertices(), mesh.numVertices());
+    if (keepsLabels) {
+      const Labeling l2 = labelingFromPolygons(back.mesh, back.polygonLabels, back.labelNames, out.string());
+      QCOMPARE(l2.faceLabels, labels.faceLabels);
+      if (file.endsWith(".obj")) QCOMPARE(l2.names, labels.names);
+    }
+  }
+
+  // ---- PLY ------------------------------------------------------------------------------------
+  void plyFixtures_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<std::vector<int>>("labels");
+    QTest::addColumn<bool>("colours");
+    QTest::newRow("big-endian, props before list, unknown elements") << "cube_be.ply" << std::vector<int>{-1, 0, 1, 2, 3, 4} << true;
+    QTest::newRow("little-endian, int8/int16 list, ushort label") << "cube_le.ply" << std::vector<int>{0, 1, 2, 0, 1, 2} << false;
+    QTest::newRow("ascii CRLF, face element first, float indices") << "cube_ascii_crlf.ply" << std::vector<int>{0, 1, 2, 3, 4, 5} << false;
+  }
+  void plyFixtures() {
+    QFETCH(QString, file);
+    QFETCH(std::vector<int>, labels);
+    QFETCH(bool, colours);
+    const MeshFile m = readMeshFile(test::testData() / "io" / file.toStdString());
+    QCOMPARE(m.mesh.numVertices(), 8);
+    QCOMPARE(m.mesh.numPolygons(), 6);
+    QCOMPARE(m.mesh.numFaces(), 12);
+    QCOMPARE(m.mesh.totalArea(), 6.0);  // unit cube
+    QVERIFY(m.mesh.vertex(6) == Eigen::Vector3d(1, 1, 1));
+    QVERIFY(m.mesh.faces().row(0) == Eigen::RowVector3i(0, 3, 2));
+    QVERIFY(m.mesh.faces().row(1) == Eigen::RowVector3i(0, 2, 1));
+    QCOMPARE(m.polygonLabels, labels);
+    if (colours) {
+      QCOMPARE(m.vertexColours.size(), std::size_t(8));
+      QCOMPARE(m.vertexColours[3], (Rgb{30, 60, 90}));
+      QCOMPARE(m.polygonColours.size(), std::size_t(6));
+      QCOMPARE(m.polygonColours[2], (Rgb{102, 50, 198}));
+    } else {
+      QVERIFY(m.vertexColours.empty());
+      QVERIFY(m.polygonColours.empty());
+    }
+    // Per-face labels follow the fan triangulation.
+    const Labeling l = labelingFromPolygons(m.mesh, m.polygonLabels, m.labelNames, "x");
+    for (int f = 0; f < 12; ++f) QCOMPARE(l.faceLabels[static_cast<std::size_t>(f)], labels[static_cast<std::size_t>(f / 2)]);
+  }
+
+  // The binary writer reads back identically to the ASCII writer (same header, same values).
+  void plyBinaryMatchesAscii() {
+    const Mesh mesh = makeGrid(3, 4, false);
+    MeshWriteOptions o;
+    o.binary = false;
+    const PolygonSoup a = parsePly(writeMeshToString(mesh, MeshFormat::Ply, o), "a");
+    o.binary = true;
+    const std::string bin = writeMeshToString(mesh, MeshFormat::Ply, o);
+    QVERIFY(bin.find("binary_little_endian") != std::string::npos);
+    const PolygonSoup b = parsePly(bin, "b");
+    QCOMPARE(a.positions, b.positions);
+    QCOMPARE(a.polygonIndices, b.polygonIndices);
+    QCOMPARE(a.polygonOffsets, b.polygonOffsets);
+  }
+
+  // ---- OFF ------------------------------------------------------------------------------------
+  void offVariants_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<int>("vertices");
+    QTest::addColumn<int>("faces");
+    QTest::newRow("glued header") << "OFF4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n" << 4 << 2;
+    QTest::newRow("comments and blank lines") << "# c\n\nOFF # x\n\n# n\n4 2 0\n0 0 0 # v0\n\n1 0 0\n1 1 0\n0 1 0\n# f\n3 0 1 2\n\n3 0 2 3\n" << 4 << 2;
+    QTest::newRow("COFF") << "COFF\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n0 1 0 9 9 9 255\n3 0 1 2\n3 0 2 3\n" << 4 << 2;
+    QTest::newRow("NOFF") << "NOFF\n4 2 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n3 0 2 3\n" << 4 << 2;
+    QTest::newRow("quad + pentagon") << "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0.5 0\n2 2 0\n4 0 1 2 3\n5 1 4 5 2 0\n" << 6 << 5;
+    QTest::newRow("no edge count, CRLF") << "OFF\r\n3 1\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n" << 3 << 1;
+  }
+  void offVariants() {
+    QFETCH(QString, text);
+    QFETCH(int, vertices);
+    QFETCH(int, faces);
+    const Mesh m = toMesh(parseOff(text.toStdString(), "v.off"));
+    QCOMPARE(m.numVertices(), vertices);
+    QCOMPARE(m.numFaces(), faces);
+    QVERIFY(m.vertex(1) == Eigen::Vector3d(1, 0, 0));
+  }
+
+  // Polygons are fan-triangulated (v0 v1 v2, v0 v2 v3, ...) and faceToPolygon maps back.
+  void fanTriangulation() {
+    const std::string off = "OFF\n6 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0.5 0\n2 2 0\n4 0 1 2 3\n3 1 4 2\n5 1 4 5 2 0\n";
+    const Mesh m = toMesh(parseOff(off, "fan.off"));
+    QCOMPARE(m.numPolygons(), 3);
+    QCOMPARE(m.faceToPolygon(), (std::vector<int>{0, 0, 1, 2, 2, 2}));
+    QVERIFY(m.faces().row(1) == Eigen::RowVector3i(0, 2, 3));
+    QVERIFY(m.faces().row(2) == Eigen::RowVector3i(1, 4, 2));
+    QVERIFY(m.faces().row(5) == Eigen::RowVector3i(1, 2, 0));
+    // The same polygons through OBJ and PLY give the same triangles.
+    const std::string obj = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0.5 0\nv 2 2 0\nf 1 2 3 4\nf 2 5 3\nf 2 5 6 3 1\n";
+    QVERIFY(toMesh(parseObj(obj, "fan.obj")).faces() == m.faces());
+    const std::string ply =
+        "ply\nformat ascii 1.0\nelement vertex 6\nproperty float x\nproperty float y\nproperty float z\n"
+        "element face 3\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0.5 0\n2 2 0\n4 0 1 2 3\n3 1 4 2\n5 1 4 5 2 0\n";
+    const Mesh p = toMesh(parsePly(ply, "fan.ply"));
+    QVERIFY(p.faces() == m.faces());
+    QCOMPARE(p.faceToPolygon(), m.faceToPolygon());
+  }
+
+  // ---- OBJ ------------------------------------------------------------------------------------
+  void objForms_data() {
+    QTest::addColumn<QString>("faceLines");
+    QTest::newRow("plain") << "f 1 2 3\nf 1 3 4\n";
+    QTest::newRow("v/vt") << "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+    QTest::newRow("v/vt/vn") << "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+    QTest::newRow("v//vn") << "f 1//1 2//1 3//1\nf 1//1 3//1 4//1\n";
+    QTest::newRow("negative") << "f -4 -3 -2\nf -4/-4 -2/-2/-1 -1//-1\n";
+    QTest::newRow("mixed, tabs, comment") << "f\t1/1\t-3//1 3 # tri\nf -4 3/3/1 4\n";
+  }
+  void objForms() {
+    QFETCH(QString, faceLines);
+    const std::string text = "# test\nmtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0 1.0\nv 0 1 0 0.5 0.5 0.5\n"
+                             "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\ns off\nl 1 2\n" +
+                             faceLines.toStdString();
+    const PolygonSoup soup = parseObj(text, "forms.obj");
+    QVERIFY(soup.polygonLabels.empty());  // no groups: no labels
+    const Mesh m = toMesh(soup);
+    QCOMPARE(m.numVertices(), 4);
+    QCOMPARE(m.numFaces(), 2);
+    QVERIFY(m.faces().row(0) == Eigen::RowVector3i(0, 1, 2));
+    QVERIFY(m.faces().row(1) == Eigen::RowVector3i(0, 2, 3));
+  }
+
+  // Negative indices are relative to the vertices defined so far, not to the file's total.
+  void objRelativeIndicesInterleaved() {
+    const std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nv 5 5 5\nv 6 5 5\nf -4 -2 -1\n";
+    const Mesh m = toMesh(parseObj(text, "rel.obj"));
+    QVERIFY(m.faces().row(0) == Eigen::RowVector3i(0, 1, 2));
+    QVERIFY(m.faces().row(1) == Eigen::RowVector3i(1, 3, 4));
+  }
+
+  void objGroups() {
+    const std::string text =
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3\ng seat\nf 1 3 4\no back rest\nf 1 2 4\n"
+        "g seat\nf 2 3 4\ng\nf 1 2 3 4\ng back rest # again\nf 4 3 2\n";
+    const PolygonSoup soup = parseObj(text, "groups.obj");
+    QCOMPARE(soup.polygonLabels, (std::vector<int>{-1, 0, 1, 0, -1, 1}));
+    QCOMPARE(soup.labelNames, (std::vector<std::string>{"seat", "back rest"}));
+    const Mesh m = toMesh(soup);
+    const Labeling l = labelingFromPolygons(m, soup.polygonLabels, soup.labelNames, "groups.obj");
+    QCOMPARE(l.faceLabels, (std::vector<int>{-1, 0, 1, 0, -1, -1, 1}));  // the quad's two triangles
+  }
+
+  // ---- STL ------------------------------------------------------------------------------------
+  void stlBinaryWithSolidHeader() {
+    const MeshFile m = readMeshFile(test::testData() / "io" / "cube_solid_header.stl");
+    QCOMPARE(m.mesh.numFaces(), 12);
+    QCOMPARE(m.mesh.numVertices(), 8);  // corners welded
+    QCOMPARE(m.mesh.totalArea(), 6.0);
+    QCOMPARE(m.mesh.numComponents(), 1);
+    QVERIFY(m.mesh.boundaryLoops().empty());  // welded into a closed surface
+  }
+
+  void stlWeldTolerance_data() {
+    QTest::addColumn<double>("tolerance");
+    QTest::addColumn<int>("vertices");
+    QTest::newRow("exact") << 0.0 << 6;
+    QTest::newRow("1e-5 merges the 1e-7 gap") << 1e-5 << 4;
+    QTest::newRow("1e-9 keeps it") << 1e-9 << 6;
+  }
+  void stlWeldTolerance() {
+    QFETCH(double, tolerance);
+    QFETCH(int, vertices);
+    // Two triangles sharing an edge whose second copy is moved by 1e-7.
+    const std::string text =
+        "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+        "facet normal 0 0 1\nouter loop\nvertex 0.0000001 0 0\nvertex 1 1.0000001 0\nvertex 0 1 0\nendloop\nendfacet\n"
+        "endsolid s\n";
+    const Mesh m = toMesh(parseStl(text, "weld.stl", tolerance));
+    QCOMPARE(m.numVertices(), vertices);
+    QCOMPARE(m.numFaces(), 2);
+    if (vertices == 4) {
+      QCOMPARE(m.faces()(1, 0), 0);  // the lower id (first appearance) wins
+      QCOMPARE(m.faces()(1, 1), 2);
+      QCOMPARE(m.adjacency().degree(0), 1);
+    }
+  }
+
+  // Welding a large mesh with a tolerance equals exact welding when the tolerance is far below
+  // the edge length, and -0.0 and 0.0 weld together.
+  void stlWeldLarge() {
+    const Mesh mesh = makeGrid(60, 80, true);
+    MeshWriteOptions o;
+    const std::string bin = writeMeshToString(mesh, MeshFormat::Stl, o);
+    QCOMPARE(bin.size(), std::size_t(84 + 50 * mesh.numFaces()));
+    QVERIFY(bin.compare(0, 5, "solid") != 0);
+    const Mesh exact = toMesh(parseStl(bin, "big.stl", 0.0));
+    const Mesh tol = toMesh(parseStl(bin, "big.stl", 1e-4));
+    QCOMPARE(exact.numVertices(), mesh.numVertices());
+    QVERIFY(tol.faces() == exact.faces());
+    const std::string signedZero =
+        "solid z\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+        "facet normal 0 0 1\nouter loop\nvertex -0 -0.0 0\nvertex 0 -1 0\nvertex 1 0 -0\nendloop\nendfacet\nendsolid\n";
+    QCOMPARE(toMesh(parseStl(signedZero, "z.stl")).numVertices(), 4);
+  }
+
+  void stlMultipleSolidsAndCase() {
+    const std::string text =
+        "solid a\nFACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 1 0 0\nVERTEX 0 1 0\nENDLOOP\nENDFACET\nENDSOLID a\n"
+        "solid b\nfacet normal 0 0 1\nouter loop\nvertex 0 0 1\nvertex 1 0 1\nvertex 0 1 1\nendloop\nendfacet\nendsolid b\n";
+    const Mesh m = toMesh(parseStl(text, "two.stl"));
+    QCOMPARE(m.numFaces(), 2);
+    QCOMPARE(m.numVertices(), 6);
+  }
+
+  // ---- malformed input ------------------------------------------------------------------------
+  void malformed_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<QString>("problem");
+    QTest::addColumn<int>("line");  // expected line; 0 = binary (byte offset given); -1 = none checked
+    auto row = [](const char* f, const char* p, int line) { QTest::newRow(f) << f << p << line; };
+    row("off_no_header.off", "missing OFF header", 1);
+    row("off_truncated_vertices.off", "file ends after 2 of 4 vertices", -1);
+    row("off_truncated_faces.off", "file ends after 1 of 2 faces", -1);
+    row("off_bad_number.off", "expected a number", 4);
+    row("off_nan.off", "not finite", 4);
+    row("off_inf.off", "not finite", 4);
+    row("off_index_range.off", "refers to vertex 3", 6);
+    row("off_negative_index.off", "refers to vertex -1", 6);
+    row("off_huge_count.off", "header claims 1000000000000 vertices", -1);
+    row("off_two_corners.off", "has 2 corners", 6);
+    row("off_short_face.off", "ends after 2 of 3 indices", 6);
+    row("obj_bad_number.obj", "expected a number", 2);
+    row("obj_nan.obj", "not finite", 2);
+    row("obj_index_zero.obj", "vertex index 0", 4);
+    row("obj_index_range.obj", "refers to vertex 4", 4);
+    row("obj_relative_range.obj", "reaches before the first vertex", 4);
+    row("obj_two_corners.obj", "has 2 corners", 3);
+    row("obj_short_vertex.obj", "needs 3 coordinates", 1);
+    row("obj_bad_corner.obj", "expected an integer", 4);
+    row("obj_garbage.obj", "not an OBJ statement", 2);
+    row("ply_no_magic.ply", "missing 'ply' magic", 1);
+    row("ply_unknown_format.ply", "unknown PLY format", 2);
+    row("ply_unknown_header_line.ply", "unknown PLY header line", 3);
+    row("ply_unknown_type.ply", "unknown property type", 4);
+    row("ply_no_end_header.ply", "no end_header", -1);
+    row("ply_no_format.ply", "no format line", -1);
+    row("ply_huge_count.ply", "header claims 1000000000000", -1);
+    row("ply_no_face.ply", "no face element", -1);
+    row("ply_no_xyz.ply", "lacks an x, y or z", 3);
+    row("ply_truncated_binary.ply", "file ends inside", 0);
+    row("ply_truncated_ascii.ply", "file ends while reading", -1);
+    row("ply_index_range.ply", "refers to vertex 3", 0);
+    row("ply_negative_index.ply", "refers to vertex -1", 13);
+    row("ply_two_corners.ply", "has 2 corners", 0);
+    row("ply_nan_binary.ply", "non-finite coordinate", 0);
+    row("ply_ascii_bad_number.ply", "expected a number", 11);
+    row("ply_ascii_inf.ply", "not finite", 11);
+    row("ply_uchar_out_of_range.ply", "out of range", 13);
+    row("ply_bad_label.ply", "has label -7", 14);
+    row("ply_huge_list.ply", "file ends inside a face's index list", 0);
+    row("stl_short.stl", "neither an ASCII STL", -1);
+    row("stl_truncated_binary.stl", "claims 12 triangles", 0);
+    row("stl_huge_count.stl", "claims 4000000000 triangles", 0);
+    row("stl_nan_binary.stl", "non-finite coordinate", 0);
+    row("stl_ascii_truncated.stl", "file ends inside a facet", -1);
+    row("stl_ascii_bad_number.stl", "expected a number", 6);
+    row("stl_ascii_two_vertices.stl", "facet has 2 vertices", 6);
+    row("stl_ascii_bad_keyword.stl", "expected 'outer'", 3);
+    row("stl_ascii_no_endsolid.stl", "no endsolid", -1);
+  }
+  void malformed() {
+    QFETCH(QString, file);
+    QFETCH(QString, problem);
+    QFETCH(int, line);
+    const fs::path path = test::testData() / "malformed" / file.toStdString();
+    QVERIFY2(fs::file_size(path) < 1024, "malformed fixtures stay tiny");
+    const IoError e = expectIoError([&] { readMeshFile(path); }, file, problem);
+    if (QTest::currentTestFailed()) return;
+    if (line > 0) QCOMPARE(e.line(), std::int64_t(line));
+    if (line == 0) {
+      QVERIFY(e.byte() >= 0);
+      QVERIFY(e.byte() <= static_cast<std::int64_t>(fs::file_size(path)));
+    }
+    // The in-memory parser gives the same error.
+    const std::string data = slurp(path);
+    expectIoError([&] { parseMeshBuffer(data, meshFormatFromPath(path), file.toStdString()); }, file, problem);
+  }
+
+  // Every prefix of valid files either parses or throws IoError (no crash, no other exception).
+  void truncatedPrefixes_data() {
+    QTest::addColumn<QString>("file");
+    QTest::newRow("cube_be.ply") << "cube_be.ply";
+    QTest::newRow("cube_le.ply") << "cube_le.ply";
+    QTest::newRow("cube_ascii_crlf.ply") << "cube_ascii_crlf.ply";
+    QTest::newRow("cube_solid_header.stl") << "cube_solid_header.stl";
+  }
+  void truncatedPrefixes() {
+    QFETCH(QString, file);
+    const fs::path path = test::testData() / "io" / file.toStdString();
+    const std::string data = slurp(path);
+    const MeshFormat format = meshFormatFromPath(path);
+    int failures = 0;
+    for (std::size_t n = 0; n < data.size(); ++n) {
+      try {
+        parseMeshBuffer(std::string_view(data).substr(0, n), format, "prefix");
+      } catch (const IoError&) {
+        ++failures;
+      }
+    }
+    // A binary file cut anywhere is incomplete; an ASCII file can only end early at a newline
+    // of the last record, which parsePly accepts for the trailing CRLF alone.
+    QVERIFY(failures >= static_cast<int>(data.size()) - 2);
+  }
+
+  void writerRejectsMismatchedLabels() {
+    const Mesh mesh = makeGrid(2, 2, true);
+    std::vector<int> labels(3, 0);
+    MeshWriteOptions o;
+    o.faceLabels = &labels;
+    QVERIFY_THROWS_EXCEPTION(IoError, writeMeshToString(mesh, MeshFormat::Ply, o));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestIoFormats)
+#include "test_io_formats.moc"
