@@ -1,1 +1,14 @@
+# Benchmarks: programs that print figures (not pass/fail tests). Binaries land in build/bin.
+if(NOT DEFINED PARTSCOPE_SHARED_DATA)
+  set(PARTSCOPE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
+endif()
+if(NOT DEFINED PARTSCOPE_CGAL_DATA)
+  set(PARTSCOPE_CGAL_DATA "${CMAKE_BINARY_DIR}/cgal-data/data/meshes")
+endif()
 
+# Mesh readers vs OpenMesh's reader on a >= 1M-face mesh (binary PLY and OFF).
+add_executable(partscope-bench-read bench_read.cpp)
+target_link_libraries(partscope-bench-read PRIVATE partscope_core OpenMeshCore)
+target_compile_definitions(partscope-bench-read PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
+                                                        PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
+partscope_target_defaults(partscope-bench-read)
