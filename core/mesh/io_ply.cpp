@@ -91,7 +91,9 @@ bool inTypeRange(PlyType t, std::int64_t v) {
 std::uint8_t colourByte(double v, bool isFloat) {
   // Float colours are 0..1 by convention (MeshLab writes uchar, some tools write float).
   const double c = isFloat ? v * 255.0 + 0.5 : v;
-  return static_cast<std::uint8_t>(std::clamp(c, 0.0, 255.0));
+  if (!(c > 0.0)) return 0;  // also NaN (a binary float colour can be anything)
+  if (c >= 255.0) return 255;
+  return static_cast<std::uint8_t>(c);
 }
 
 // Bounds-checked reads from a binary body; errors name the byte offset.

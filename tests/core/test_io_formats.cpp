@@ -3,7 +3,9 @@
 // detection and welding) and one malformed fixture per parser failure mode.
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 
 #include "mesh/labels.h"
@@ -88,6 +90,66 @@ IoError expectIoError(Fn&& fn, const QString& file, const QString& problem) {
 }
 
 std::string slurp(const fs::path& p) { return readFileToString(p); }
+
+// Writes value v as PLY type `type` (binary, given endianness) or as text.
+void putPlyValue(std::string& out, const std::string& type, double v, bool binary, bool big) {
+  if (!binary) {
+    out += QString::number(v, 'g', 17).toStdString();
+    out += ' ';
+    return;
+  }
+  char b[8];
+  std::size_t n = 0;
+  auto store = [&](auto x) {
+    n = sizeof(x);
+    std::memcpy(b, &x, n);
+  };
+  if (type == "char" || type == "int8") store(static_cast<std::int8_t>(v));
+  else if (type == "uchar" || type == "uint8") store(static_cast<std::uint8_t>(v));
+  else if (type == "short" || type == "int16") store(static_cast<std::int16_t>(v));
+  else if (type == "ushort" || type == "uint16") store(static_cast<std::uint16_t>(v));
+  else if (type == "int" || type == "int32") store(static_cast<std::int32_t>(v));
+  else if (type == "uint" || type == "uint32") store(static_cast<std::uint32_t>(v));
+  else if (type == "float" || type == "float32") store(static_cast<float>(v));
+  else store(v);
+  if (big) std::reverse(b, b + n);
+  out.append(b, n);
+}
+
+// A tetrahedron as PLY with the given list count/index types, a label before the list, a
+// colour after it, an unknown per-vertex list and an unknown element in between.
+std::string makeTetraPly(const std::string& format, const std::string& countType, const std::string& indexType,
+                         const std::string& colourType) {
+  const bool binary = format != "ascii", big = format == "binary_big_endian";
+  std::string h = "ply\nformat " + format + " 1.0\nelement vertex 4\nproperty double x\nproperty float y\n"
+                  "property list uchar short junk\nproperty double z\nelement edge 1\nproperty list int uint16 ends\n"
+                  "element face 4\nproperty int16 label\nproperty list " + countType + " " + indexType +
+                  " vertex_indices\nproperty " + colourType + " red\nproperty " + colourType + " green\nproperty " +
+                  colourType + " blue\nend_header\n";
+  const double V[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const int F[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
+  for (const auto& v : V) {
+    putPlyValue(h, "double", v[0], binary, big);
+    putPlyValue(h, "float", v[1], binary, big);
+    putPlyValue(h, "uchar", 2, binary, big);
+    putPlyValue(h, "short", -5, binary, big);
+    putPlyValue(h, "short", 7, binary, big);
+    putPlyValue(h, "double", v[2], binary, big);
+    if (!binary) h += '\n';
+  }
+  putPlyValue(h, "int", 3, binary, big);
+  for (int i = 0; i < 3; ++i) putPlyValue(h, "uint16", i, binary, big);
+  if (!binary) h += '\n';
+  const bool floatColour = colourType == "float" || colourType == "double";
+  for (int f = 0; f < 4; ++f) {
+    putPlyValue(h, "int16", f - 1, binary, big);
+    putPlyValue(h, countType, 3, binary, big);
+    for (int k = 0; k < 3; ++k) putPlyValue(h, indexType, F[f][k], binary, big);
+    for (int k = 0; k < 3; ++k) putPlyValue(h, colourType, floatColour ? (f + k) / 8.0 : 40 * f + k, binary, big);
+    if (!binary) h += '\n';
+  }
+  return h;
+}
 
 }  // namespace
 
@@ -234,6 +296,62 @@ private slots:
     // Per-face labels follow the fan triangulation.
     const Labeling l = labelingFromPolygons(m.mesh, m.polygonLabels, m.labelNames, "x");
     for (int f = 0; f < 12; ++f) QCOMPARE(l.faceLabels[static_cast<std::size_t>(f)], labels[static_cast<std::size_t>(f / 2)]);
+  }
+
+
+  // Every combination of encoding and list count/index type reads the same tetrahedron.
+  void plyListTypes_data() {
+    QTest::addColumn<QString>("format");
+    QTest::addColumn<QString>("countType");
+    QTest::addColumn<QString>("indexType");
+    QTest::addColumn<QString>("colourType");
+    const char* formats[] = {"ascii", "binary_little_endian", "binary_big_endian"};
+    const char* counts[] = {"uchar", "char", "ushort", "short", "uint", "int", "uint8", "int32", "float"};
+    const char* indices[] = {"int", "uint", "uchar", "char", "short", "ushort", "float", "double", "int8", "uint16", "float32"};
+    int i = 0;
+    for (const char* f : formats)
+      for (const char* c : counts)
+        for (const char* x : indices) {
+          const char* colour = (i++ % 3 == 0) ? "float" : "uchar";
+          QTest::newRow(qPrintable(QString("%1 %2 %3 %4").arg(f, c, x, colour))) << f << c << x << colour;
+        }
+  }
+  void plyListTypes() {
+    QFETCH(QString, format);
+    QFETCH(QString, countType);
+    QFETCH(QString, indexType);
+    QFETCH(QString, colourType);
+    const std::string data = makeTetraPly(format.toStdString(), countType.toStdString(), indexType.toStdString(), colourType.toStdString());
+    const PolygonSoup soup = parsePly(data, "tetra.ply");
+    const Mesh m = toMesh(soup);
+    QCOMPARE(m.numVertices(), 4);
+    QCOMPARE(m.numFaces(), 4);
+    QVERIFY(m.vertex(3) == Eigen::Vector3d(0, 0, 1));
+    QVERIFY(m.faces().row(2) == Eigen::RowVector3i(1, 2, 3));
+    QVERIFY(m.boundaryLoops().empty());  // closed: the indices are right
+    QCOMPARE(soup.polygonLabels, (std::vector<int>{-1, 0, 1, 2}));
+    QCOMPARE(soup.polygonColours.size(), std::size_t(4));
+    if (colourType == "uchar") QCOMPARE(soup.polygonColours[3], (Rgb{120, 121, 122}));
+    else QCOMPARE(soup.polygonColours[3], (Rgb{96, 128, 159}));  // (3..5)/8 * 255, rounded
+  }
+
+  // Float colours that are NaN or out of 0..1 clamp instead of being undefined behaviour (found
+  // by fuzz_ply).
+  void plyFloatColourClamp() {
+    std::string h = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nproperty float red\nproperty float green\nproperty float blue\n"
+                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    const float v[3][6] = {{0, 0, 0, nan, 2.0f, 0.5f}, {1, 0, 0, -1.0f, 1e30f, 0.0f}, {0, 1, 0, 1.0f, 0.25f, -0.0f}};
+    for (const auto& row : v)
+      for (float x : row) putPlyValue(h, "float", x, true, false);
+    putPlyValue(h, "uchar", 3, true, false);
+    for (int i = 0; i < 3; ++i) putPlyValue(h, "int", i, true, false);
+    const PolygonSoup soup = parsePly(h, "c.ply");
+    QCOMPARE(soup.vertexColours.size(), std::size_t(3));
+    QCOMPARE(soup.vertexColours[0], (Rgb{0, 255, 128}));
+    QCOMPARE(soup.vertexColours[1], (Rgb{0, 255, 0}));
+    QCOMPARE(soup.vertexColours[2], (Rgb{255, 64, 0}));
   }
 
   // The binary writer reads back identically to the ASCII writer (same header, same values).
