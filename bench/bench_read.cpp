@@ -11,18 +11,16 @@
 // OpenMesh's reader header must come before any mesh type is declared.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-// clang-format off
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <functional>
 #include <random>
 #include <string>
 #include <unordered_map>
 #include <vector>
-// clang-format on
 
 #include "mesh/mesh.h"
 #include "mesh/mesh_io.h"
@@ -43,7 +41,8 @@ Mesh subdivide(const Mesh& m) {
   mid.reserve(static_cast<std::size_t>(m.numFaces()) * 2);
   std::vector<double> pos(V.data(), V.data() + V.size());
   auto midpoint = [&](int a, int b) {
-    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
+    const std::uint64_t key =
+        (static_cast<std::uint64_t>(std::min(a, b)) << 32) | static_cast<std::uint32_t>(std::max(a, b));
     const auto [it, added] = mid.try_emplace(key, static_cast<int>(pos.size() / 3));
     if (added)
       for (int k = 0; k < 3; ++k) pos.push_back(0.5 * (V(a, k) + V(b, k)));
@@ -122,7 +121,8 @@ int main(int argc, char** argv) {
       fs::path path;
       MeshFormat format;
     };
-    std::vector<Case> cases = {{"PLY binary", dir / "mesh.ply", MeshFormat::Ply}, {"OFF", dir / "mesh.off", MeshFormat::Off}};
+    std::vector<Case> cases = {{"PLY binary", dir / "mesh.ply", MeshFormat::Ply},
+                               {"OFF", dir / "mesh.off", MeshFormat::Off}};
     for (const Case& c : cases) {
       MeshWriteOptions o;
       o.binary = true;

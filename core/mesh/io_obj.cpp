@@ -25,8 +25,9 @@ bool isKeywordChar(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 
 
 void appendNumber(std::string& out, double v, int precision) {
   char buf[64];
-  const auto r = precision >= 17 ? std::to_chars(buf, buf + sizeof buf, v)
-                                 : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
+  const auto r = precision >= 17
+                     ? std::to_chars(buf, buf + sizeof buf, v)
+                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
   out.append(buf, r.ptr);
 }
 void appendInt(std::string& out, long long v) {
@@ -96,12 +97,13 @@ PolygonSoup parseObj(std::string_view data, const std::string& fileName) {
             maxForwardIndex = static_cast<std::uint64_t>(idx);
             maxForwardLine = s.line();
           }
-          if (zeroBased > std::numeric_limits<std::uint32_t>::max() - 1) s.fail("vertex index " + std::to_string(idx) + " is too large");
+          if (zeroBased > std::numeric_limits<std::uint32_t>::max() - 1)
+            s.fail("vertex index " + std::to_string(idx) + " is too large");
         } else if (idx < 0) {
           zeroBased = nv + idx;
           if (zeroBased < 0)
-            s.fail("relative vertex index " + std::to_string(idx) + " reaches before the first vertex (" + std::to_string(nv) +
-                   " defined so far)");
+            s.fail("relative vertex index " + std::to_string(idx) + " reaches before the first vertex (" +
+                   std::to_string(nv) + " defined so far)");
         } else {
           s.fail("vertex index 0 (OBJ indices start at 1)");
         }
@@ -166,7 +168,8 @@ void writeObj(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& optio
     const int count = std::max<int>(maxId + 1, options.labelNames ? static_cast<int>(options.labelNames->size()) : 0);
     for (int k = 0; k < count; ++k) {
       std::string n;
-      if (options.labelNames && k < static_cast<int>(options.labelNames->size())) n = groupName((*options.labelNames)[static_cast<std::size_t>(k)]);
+      if (options.labelNames && k < static_cast<int>(options.labelNames->size()))
+        n = groupName((*options.labelNames)[static_cast<std::size_t>(k)]);
       // Empty, reserved or repeated names would merge or drop labels on reading: fall back.
       const bool clash = n.empty() || n == kUnlabelledGroup || std::find(names.begin(), names.end(), n) != names.end();
       if (clash) n = "label" + std::to_string(k);

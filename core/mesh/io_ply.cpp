@@ -27,28 +27,41 @@ enum class PlyType : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, F
 std::size_t typeSize(PlyType t) {
   switch (t) {
     case PlyType::Int8:
-    case PlyType::UInt8: return 1;
+    case PlyType::UInt8:
+      return 1;
     case PlyType::Int16:
-    case PlyType::UInt16: return 2;
+    case PlyType::UInt16:
+      return 2;
     case PlyType::Int32:
     case PlyType::UInt32:
-    case PlyType::Float32: return 4;
-    case PlyType::Float64: return 8;
+    case PlyType::Float32:
+      return 4;
+    case PlyType::Float64:
+      return 8;
   }
   return 1;
 }
 bool isFloatType(PlyType t) { return t == PlyType::Float32 || t == PlyType::Float64; }
 
 bool typeFromName(std::string_view n, PlyType& t) {
-  if (n == "char" || n == "int8") t = PlyType::Int8;
-  else if (n == "uchar" || n == "uint8") t = PlyType::UInt8;
-  else if (n == "short" || n == "int16") t = PlyType::Int16;
-  else if (n == "ushort" || n == "uint16") t = PlyType::UInt16;
-  else if (n == "int" || n == "int32") t = PlyType::Int32;
-  else if (n == "uint" || n == "uint32") t = PlyType::UInt32;
-  else if (n == "float" || n == "float32") t = PlyType::Float32;
-  else if (n == "double" || n == "float64") t = PlyType::Float64;
-  else return false;
+  if (n == "char" || n == "int8")
+    t = PlyType::Int8;
+  else if (n == "uchar" || n == "uint8")
+    t = PlyType::UInt8;
+  else if (n == "short" || n == "int16")
+    t = PlyType::Int16;
+  else if (n == "ushort" || n == "uint16")
+    t = PlyType::UInt16;
+  else if (n == "int" || n == "int32")
+    t = PlyType::Int32;
+  else if (n == "uint" || n == "uint32")
+    t = PlyType::UInt32;
+  else if (n == "float" || n == "float32")
+    t = PlyType::Float32;
+  else if (n == "double" || n == "float64")
+    t = PlyType::Float64;
+  else
+    return false;
   return true;
 }
 
@@ -78,13 +91,20 @@ enum class PlyFormat { Ascii, BinaryLittle, BinaryBig };
 // Range of the integer types, for ASCII values and list counts.
 bool inTypeRange(PlyType t, std::int64_t v) {
   switch (t) {
-    case PlyType::Int8: return v >= -128 && v <= 127;
-    case PlyType::UInt8: return v >= 0 && v <= 255;
-    case PlyType::Int16: return v >= -32768 && v <= 32767;
-    case PlyType::UInt16: return v >= 0 && v <= 65535;
-    case PlyType::Int32: return v >= std::numeric_limits<std::int32_t>::min() && v <= std::numeric_limits<std::int32_t>::max();
-    case PlyType::UInt32: return v >= 0 && v <= std::numeric_limits<std::uint32_t>::max();
-    default: return true;
+    case PlyType::Int8:
+      return v >= -128 && v <= 127;
+    case PlyType::UInt8:
+      return v >= 0 && v <= 255;
+    case PlyType::Int16:
+      return v >= -32768 && v <= 32767;
+    case PlyType::UInt16:
+      return v >= 0 && v <= 65535;
+    case PlyType::Int32:
+      return v >= std::numeric_limits<std::int32_t>::min() && v <= std::numeric_limits<std::int32_t>::max();
+    case PlyType::UInt32:
+      return v >= 0 && v <= std::numeric_limits<std::uint32_t>::max();
+    default:
+      return true;
   }
 }
 
@@ -98,7 +118,7 @@ std::uint8_t colourByte(double v, bool isFloat) {
 
 // Bounds-checked reads from a binary body; errors name the byte offset.
 class ByteReader {
-public:
+ public:
   ByteReader(std::string_view data, std::size_t pos, bool bigEndian, const std::string& file)
       : m_data(data), m_pos(pos), m_big(bigEndian), m_file(file) {}
 
@@ -134,14 +154,22 @@ public:
   double readDouble(PlyType t, const char* what) {
     need(typeSize(t), what);
     switch (t) {
-      case PlyType::Int8: return static_cast<std::int8_t>(rawUnsigned<std::uint8_t>());
-      case PlyType::UInt8: return rawUnsigned<std::uint8_t>();
-      case PlyType::Int16: return static_cast<std::int16_t>(rawUnsigned<std::uint16_t>());
-      case PlyType::UInt16: return rawUnsigned<std::uint16_t>();
-      case PlyType::Int32: return static_cast<std::int32_t>(rawUnsigned<std::uint32_t>());
-      case PlyType::UInt32: return rawUnsigned<std::uint32_t>();
-      case PlyType::Float32: return std::bit_cast<float>(rawUnsigned<std::uint32_t>());
-      case PlyType::Float64: return std::bit_cast<double>(rawUnsigned<std::uint64_t>());
+      case PlyType::Int8:
+        return static_cast<std::int8_t>(rawUnsigned<std::uint8_t>());
+      case PlyType::UInt8:
+        return rawUnsigned<std::uint8_t>();
+      case PlyType::Int16:
+        return static_cast<std::int16_t>(rawUnsigned<std::uint16_t>());
+      case PlyType::UInt16:
+        return rawUnsigned<std::uint16_t>();
+      case PlyType::Int32:
+        return static_cast<std::int32_t>(rawUnsigned<std::uint32_t>());
+      case PlyType::UInt32:
+        return rawUnsigned<std::uint32_t>();
+      case PlyType::Float32:
+        return std::bit_cast<float>(rawUnsigned<std::uint32_t>());
+      case PlyType::Float64:
+        return std::bit_cast<double>(rawUnsigned<std::uint64_t>());
     }
     return 0.0;
   }
@@ -150,12 +178,18 @@ public:
     const std::size_t at = m_pos;
     need(typeSize(t), what);
     switch (t) {
-      case PlyType::Int8: return static_cast<std::int8_t>(rawUnsigned<std::uint8_t>());
-      case PlyType::UInt8: return rawUnsigned<std::uint8_t>();
-      case PlyType::Int16: return static_cast<std::int16_t>(rawUnsigned<std::uint16_t>());
-      case PlyType::UInt16: return rawUnsigned<std::uint16_t>();
-      case PlyType::Int32: return static_cast<std::int32_t>(rawUnsigned<std::uint32_t>());
-      case PlyType::UInt32: return rawUnsigned<std::uint32_t>();
+      case PlyType::Int8:
+        return static_cast<std::int8_t>(rawUnsigned<std::uint8_t>());
+      case PlyType::UInt8:
+        return rawUnsigned<std::uint8_t>();
+      case PlyType::Int16:
+        return static_cast<std::int16_t>(rawUnsigned<std::uint16_t>());
+      case PlyType::UInt16:
+        return rawUnsigned<std::uint16_t>();
+      case PlyType::Int32:
+        return static_cast<std::int32_t>(rawUnsigned<std::uint32_t>());
+      case PlyType::UInt32:
+        return rawUnsigned<std::uint32_t>();
       case PlyType::Float32:
       case PlyType::Float64: {
         const double v = t == PlyType::Float32 ? static_cast<double>(std::bit_cast<float>(rawUnsigned<std::uint32_t>()))
@@ -168,12 +202,15 @@ public:
     return 0;
   }
 
-private:
+ private:
   template <typename U>
   static U byteswap(U u) {
-    if constexpr (sizeof(U) == 2) return static_cast<U>(__builtin_bswap16(u));
-    else if constexpr (sizeof(U) == 4) return __builtin_bswap32(u);
-    else return __builtin_bswap64(u);
+    if constexpr (sizeof(U) == 2)
+      return static_cast<U>(__builtin_bswap16(u));
+    else if constexpr (sizeof(U) == 4)
+      return __builtin_bswap32(u);
+    else
+      return __builtin_bswap64(u);
   }
   std::string_view m_data;
   std::size_t m_pos;
@@ -218,11 +255,16 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
     if (kw == "format") {
       const std::string_view f = headerToken(s);
       const std::string_view version = headerToken(s);
-      if (f == "ascii") h.format = PlyFormat::Ascii;
-      else if (f == "binary_little_endian") h.format = PlyFormat::BinaryLittle;
-      else if (f == "binary_big_endian") h.format = PlyFormat::BinaryBig;
-      else s.fail("unknown PLY format '" + std::string(f.substr(0, 40)) + "'");
-      if (version.empty() || version[0] != '1') s.fail("unsupported PLY version '" + std::string(version.substr(0, 20)) + "'");
+      if (f == "ascii")
+        h.format = PlyFormat::Ascii;
+      else if (f == "binary_little_endian")
+        h.format = PlyFormat::BinaryLittle;
+      else if (f == "binary_big_endian")
+        h.format = PlyFormat::BinaryBig;
+      else
+        s.fail("unknown PLY format '" + std::string(f.substr(0, 40)) + "'");
+      if (version.empty() || version[0] != '1')
+        s.fail("unsupported PLY version '" + std::string(version.substr(0, 20)) + "'");
       if (haveFormat) s.fail("second format line");
       haveFormat = true;
     } else if (kw == "element") {
@@ -236,8 +278,10 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
       e.count = static_cast<std::uint64_t>(c);
       for (const PlyElement& o : h.elements)
         if (o.name == e.name) s.fail("element '" + e.name + "' declared twice");
-      if (e.name == "vertex") e.kind = ElementKind::Vertex;
-      else if (e.name == "face") e.kind = ElementKind::Face;
+      if (e.name == "vertex")
+        e.kind = ElementKind::Vertex;
+      else if (e.name == "face")
+        e.kind = ElementKind::Face;
       h.elements.push_back(std::move(e));
     } else if (kw == "property") {
       if (h.elements.empty()) s.fail("property before any element");
@@ -256,22 +300,32 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
         if (o.name == p.name) s.fail("property '" + p.name + "' declared twice in element '" + e.name + "'");
       const std::string& n = p.name;
       if (e.kind == ElementKind::Vertex && !p.isList) {
-        if (n == "x") p.role = Role::X;
-        else if (n == "y") p.role = Role::Y;
-        else if (n == "z") p.role = Role::Z;
-        else if (n == "red" || n == "diffuse_red") p.role = Role::Red;
-        else if (n == "green" || n == "diffuse_green") p.role = Role::Green;
-        else if (n == "blue" || n == "diffuse_blue") p.role = Role::Blue;
+        if (n == "x")
+          p.role = Role::X;
+        else if (n == "y")
+          p.role = Role::Y;
+        else if (n == "z")
+          p.role = Role::Z;
+        else if (n == "red" || n == "diffuse_red")
+          p.role = Role::Red;
+        else if (n == "green" || n == "diffuse_green")
+          p.role = Role::Green;
+        else if (n == "blue" || n == "diffuse_blue")
+          p.role = Role::Blue;
       } else if (e.kind == ElementKind::Face) {
         if (p.isList && (n == "vertex_indices" || n == "vertex_index")) {
           p.role = Role::Indices;
           for (const PlyProperty& o : e.properties)
             if (o.role == Role::Indices) p.role = Role::Other;  // keep the first index list
         } else if (!p.isList) {
-          if (n == "label" || n == "segment") p.role = Role::Label;
-          else if (n == "red" || n == "diffuse_red") p.role = Role::Red;
-          else if (n == "green" || n == "diffuse_green") p.role = Role::Green;
-          else if (n == "blue" || n == "diffuse_blue") p.role = Role::Blue;
+          if (n == "label" || n == "segment")
+            p.role = Role::Label;
+          else if (n == "red" || n == "diffuse_red")
+            p.role = Role::Red;
+          else if (n == "green" || n == "diffuse_green")
+            p.role = Role::Green;
+          else if (n == "blue" || n == "diffuse_blue")
+            p.role = Role::Blue;
         }
       }
       e.properties.push_back(std::move(p));
@@ -324,9 +378,9 @@ void prepare(const PlyHeader& h, std::string_view data, const std::string& file,
     b.hasFaceLabels = b.hasFaceLabels || p.role == Role::Label;
     fColours += p.role == Role::Red || p.role == Role::Green || p.role == Role::Blue;
   }
-  if (!indices)
-    throw IoError(file, "face element has no vertex_indices list", static_cast<std::int64_t>(face->line));
-  if (vertex->count > std::numeric_limits<std::uint32_t>::max() || face->count > std::numeric_limits<std::uint32_t>::max() / 4)
+  if (!indices) throw IoError(file, "face element has no vertex_indices list", static_cast<std::int64_t>(face->line));
+  if (vertex->count > std::numeric_limits<std::uint32_t>::max() ||
+      face->count > std::numeric_limits<std::uint32_t>::max() / 4)
     throw IoError(file, "too many elements for PartScope's 32-bit indices");
   b.hasVertexColours = vColours == 3;
   b.hasFaceColours = fColours == 3;
@@ -373,10 +427,12 @@ void parseBinaryBody(const PlyHeader& h, std::string_view data, const std::strin
             case Role::Blue: {
               const double c = r.readDouble(p.type, "a vertex colour");
               if (b.hasVertexColours)
-                soup.vertexColours[v][static_cast<int>(p.role) - static_cast<int>(Role::Red)] = colourByte(c, isFloatType(p.type));
+                soup.vertexColours[v][static_cast<int>(p.role) - static_cast<int>(Role::Red)] =
+                    colourByte(c, isFloatType(p.type));
               break;
             }
-            default: r.skip(typeSize(p.type), "a vertex property");
+            default:
+              r.skip(typeSize(p.type), "a vertex property");
           }
         }
       }
@@ -421,7 +477,8 @@ void parseBinaryBody(const PlyHeader& h, std::string_view data, const std::strin
               colour[static_cast<int>(p.role) - static_cast<int>(Role::Red)] =
                   colourByte(r.readDouble(p.type, "a face colour"), isFloatType(p.type));
               break;
-            default: r.skip(typeSize(p.type), "a face property");
+            default:
+              r.skip(typeSize(p.type), "a face property");
           }
         }
         if (b.hasFaceColours) soup.polygonColours.push_back(colour);
@@ -458,7 +515,7 @@ void parseBinaryBody(const PlyHeader& h, std::string_view data, const std::strin
 
 // ASCII body: values are whitespace separated; records normally one per line (not required).
 class AsciiBody {
-public:
+ public:
   AsciiBody(TextScanner& s) : m_s(s) {}
   std::string_view next(const char* what) {
     const std::string_view t = m_s.token();
@@ -473,7 +530,7 @@ public:
   std::int64_t readInt(PlyType t, const char* what) { return intValue(next(what), t, what); }
   [[noreturn]] void fail(const std::string& problem) const { m_s.fail(problem); }
 
-private:
+ private:
   std::int64_t intValue(std::string_view tok, PlyType t, const char* what) {
     std::int64_t v = 0;
     const char* b = tok.data();
@@ -531,10 +588,12 @@ void parseAsciiBody(const PlyHeader& h, TextScanner& s, SoupBuilder& b) {
             case Role::Blue: {
               const double c = r.readDouble(p.type, "a vertex colour");
               if (b.hasVertexColours)
-                soup.vertexColours[i][static_cast<int>(p.role) - static_cast<int>(Role::Red)] = colourByte(c, isFloatType(p.type));
+                soup.vertexColours[i][static_cast<int>(p.role) - static_cast<int>(Role::Red)] =
+                    colourByte(c, isFloatType(p.type));
               continue;
             }
-            default: break;
+            default:
+              break;
           }
         } else if (e.kind == ElementKind::Face) {
           switch (p.role) {
@@ -551,7 +610,8 @@ void parseAsciiBody(const PlyHeader& h, TextScanner& s, SoupBuilder& b) {
               colour[static_cast<int>(p.role) - static_cast<int>(Role::Red)] =
                   colourByte(r.readDouble(p.type, "a face colour"), isFloatType(p.type));
               continue;
-            default: break;
+            default:
+              break;
           }
         }
         r.next("a property value");  // unused scalar: skipped, not validated
@@ -573,8 +633,9 @@ void put(std::string& out, T v) {
 void appendNumber(std::string& out, double v, int precision) {
   char buf[64];
   // precision >= 17: shortest representation that reads back to the same double (exact).
-  const auto r = precision >= 17 ? std::to_chars(buf, buf + sizeof buf, v)
-                                 : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
+  const auto r = precision >= 17
+                     ? std::to_chars(buf, buf + sizeof buf, v)
+                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
   out.append(buf, r.ptr);
 }
 void appendInt(std::string& out, long long v) {
@@ -590,8 +651,10 @@ PolygonSoup parsePly(std::string_view data, const std::string& fileName) {
   const PlyHeader h = parseHeader(s, data);
   SoupBuilder b;
   prepare(h, data, fileName, b);
-  if (h.format == PlyFormat::Ascii) parseAsciiBody(h, s, b);
-  else parseBinaryBody(h, data, fileName, b);
+  if (h.format == PlyFormat::Ascii)
+    parseAsciiBody(h, s, b);
+  else
+    parseBinaryBody(h, data, fileName, b);
   return std::move(b.soup);
 }
 

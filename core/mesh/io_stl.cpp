@@ -35,7 +35,7 @@ std::uint64_t mix(std::uint64_t h) {
 // hashes grid cells of side tol and searches the 27 cells around a point, so each lookup is O(1)
 // (representatives are pairwise farther apart than tol, so a cell holds only a few of them).
 class VertexWelder {
-public:
+ public:
   VertexWelder(PolygonSoup& soup, double tolerance, std::size_t expectedVertices)
       : m_soup(soup), m_tol(tolerance), m_tol2(tolerance * tolerance) {
     std::size_t cap = 1024;
@@ -52,7 +52,7 @@ public:
     return addNear(x, y, z);
   }
 
-private:
+ private:
   struct Slot {
     std::int64_t key[3] = {0, 0, 0};
     std::uint32_t head = kEmpty;  // exact: the vertex; tolerance: first vertex of the cell's chain
@@ -65,8 +65,8 @@ private:
     return id;
   }
   static std::uint64_t hashKey(const std::int64_t k[3]) {
-    return mix(static_cast<std::uint64_t>(k[0]) * 0x9e3779b97f4a7c15ull ^ mix(static_cast<std::uint64_t>(k[1]) + 0x632be59bd9b4e019ull) ^
-               (static_cast<std::uint64_t>(k[2]) << 1));
+    return mix(static_cast<std::uint64_t>(k[0]) * 0x9e3779b97f4a7c15ull ^
+               mix(static_cast<std::uint64_t>(k[1]) + 0x632be59bd9b4e019ull) ^ (static_cast<std::uint64_t>(k[2]) << 1));
   }
   // Finds the slot of key, or the empty slot where it would go.
   Slot& find(const std::int64_t k[3]) {
@@ -93,7 +93,8 @@ private:
   }
 
   std::uint32_t addExact(double x, double y, double z) {
-    const std::int64_t k[3] = {std::bit_cast<std::int64_t>(x), std::bit_cast<std::int64_t>(y), std::bit_cast<std::int64_t>(z)};
+    const std::int64_t k[3] = {std::bit_cast<std::int64_t>(x), std::bit_cast<std::int64_t>(y),
+                               std::bit_cast<std::int64_t>(z)};
     const Slot& s = find(k);
     if (s.head != kEmpty) return s.head;
     const std::uint32_t id = newVertex(x, y, z);
@@ -151,12 +152,14 @@ std::uint32_t readU32LE(const char* p) {
 }
 
 PolygonSoup parseBinaryStl(std::string_view data, const std::string& file, double tol) {
-  if (data.size() < 84) throw IoError(file, "binary STL shorter than its 84-byte header", -1, static_cast<std::int64_t>(data.size()));
+  if (data.size() < 84)
+    throw IoError(file, "binary STL shorter than its 84-byte header", -1, static_cast<std::int64_t>(data.size()));
   const std::uint64_t n = readU32LE(data.data() + 80);
   if (84 + 50 * n > data.size())
     throw IoError(file,
                   "binary STL header claims " + std::to_string(n) + " triangles (" + std::to_string(84 + 50 * n) +
-                      " bytes) but the file has " + std::to_string(data.size()) + " bytes (truncated, or not an STL file)",
+                      " bytes) but the file has " + std::to_string(data.size()) +
+                      " bytes (truncated, or not an STL file)",
                   -1, 80);
   PolygonSoup soup;
   soup.polygonIndices.reserve(static_cast<std::size_t>(n) * 3);
@@ -200,7 +203,8 @@ PolygonSoup parseAsciiStl(std::string_view data, const std::string& file, double
   auto expect = [&](std::string_view word) {
     const std::string_view t = s.token();
     if (t.empty()) s.fail("file ends where '" + std::string(word) + "' was expected");
-    if (!equalsNoCase(t, word)) s.fail("expected '" + std::string(word) + "', found '" + std::string(t.substr(0, 40)) + "'");
+    if (!equalsNoCase(t, word))
+      s.fail("expected '" + std::string(word) + "', found '" + std::string(t.substr(0, 40)) + "'");
   };
   expect("solid");
   s.skipLine();  // solid name
@@ -212,7 +216,8 @@ PolygonSoup parseAsciiStl(std::string_view data, const std::string& file, double
       break;
     }
     if (!inSolid) {
-      if (!equalsNoCase(t, "solid")) s.fail("expected 'solid' after 'endsolid', found '" + std::string(t.substr(0, 40)) + "'");
+      if (!equalsNoCase(t, "solid"))
+        s.fail("expected 'solid' after 'endsolid', found '" + std::string(t.substr(0, 40)) + "'");
       inSolid = true;
       s.skipLine();
       continue;
@@ -222,7 +227,8 @@ PolygonSoup parseAsciiStl(std::string_view data, const std::string& file, double
       s.skipLine();
       continue;
     }
-    if (!equalsNoCase(t, "facet")) s.fail("expected 'facet' or 'endsolid', found '" + std::string(t.substr(0, 40)) + "'");
+    if (!equalsNoCase(t, "facet"))
+      s.fail("expected 'facet' or 'endsolid', found '" + std::string(t.substr(0, 40)) + "'");
     s.skipLine();  // "normal nx ny nz": recomputed from the corners
     expect("outer");
     expect("loop");
@@ -231,7 +237,8 @@ PolygonSoup parseAsciiStl(std::string_view data, const std::string& file, double
       const std::string_view w = s.token();
       if (w.empty()) s.fail("file ends inside a facet");
       if (equalsNoCase(w, "endloop")) break;
-      if (!equalsNoCase(w, "vertex")) s.fail("expected 'vertex' or 'endloop', found '" + std::string(w.substr(0, 40)) + "'");
+      if (!equalsNoCase(w, "vertex"))
+        s.fail("expected 'vertex' or 'endloop', found '" + std::string(w.substr(0, 40)) + "'");
       double c[3];
       for (double& v : c) {
         if (!s.moreOnLine()) s.fail("vertex line needs 3 coordinates");
@@ -250,8 +257,9 @@ PolygonSoup parseAsciiStl(std::string_view data, const std::string& file, double
 
 void appendNumber(std::string& out, double v, int precision) {
   char buf[64];
-  const auto r = precision >= 17 ? std::to_chars(buf, buf + sizeof buf, v)
-                                 : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
+  const auto r = precision >= 17
+                     ? std::to_chars(buf, buf + sizeof buf, v)
+                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
   out.append(buf, r.ptr);
 }
 void putFloat(std::string& out, double v) {
@@ -275,7 +283,8 @@ PolygonSoup parseStl(std::string_view data, const std::string& fileName, double 
   // Text never contains NUL bytes; binary headers usually are NUL padded.
   const bool hasNul = data.substr(0, std::min<std::size_t>(data.size(), 84)).find('\0') != std::string_view::npos;
   if (saysSolid && !hasNul) return parseAsciiStl(data, fileName, weldTolerance);
-  if (data.size() < 84) throw IoError(fileName, "neither an ASCII STL (no 'solid') nor a binary STL (shorter than 84 bytes)");
+  if (data.size() < 84)
+    throw IoError(fileName, "neither an ASCII STL (no 'solid') nor a binary STL (shorter than 84 bytes)");
   return parseBinaryStl(data, fileName, weldTolerance);
 }
 

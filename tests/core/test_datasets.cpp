@@ -86,7 +86,7 @@ long long countPlyFaces(const std::string& data) {
 class TestDatasets : public QObject {
   Q_OBJECT
 
-private slots:
+ private slots:
   void cgalDemoMeshes() {
     const fs::path dir = test::cgalMeshes();
     if (!fs::is_directory(dir))
@@ -114,16 +114,18 @@ private slots:
         ++loaded;
         totalFaces += m.mesh.numFaces();
         long long expected = -1;
-        if (format == MeshFormat::Off) expected = countOffTriangles(data);
-        else if (format == MeshFormat::Stl) expected = countStlTriangles(data);
-        else if (format == MeshFormat::Ply && m.mesh.numPolygons() == m.mesh.numFaces()) expected = countPlyFaces(data);
+        if (format == MeshFormat::Off)
+          expected = countOffTriangles(data);
+        else if (format == MeshFormat::Stl)
+          expected = countStlTriangles(data);
+        else if (format == MeshFormat::Ply && m.mesh.numPolygons() == m.mesh.numFaces())
+          expected = countPlyFaces(data);
         if (expected >= 0) {
           ++checked;
-          QVERIFY2(m.mesh.numFaces() == expected,
-                   qPrintable(QString("%1: %2 triangles read, independent count %3")
-                                  .arg(QString::fromStdString(p.filename().string()))
-                                  .arg(m.mesh.numFaces())
-                                  .arg(expected)));
+          QVERIFY2(m.mesh.numFaces() == expected, qPrintable(QString("%1: %2 triangles read, independent count %3")
+                                                                 .arg(QString::fromStdString(p.filename().string()))
+                                                                 .arg(m.mesh.numFaces())
+                                                                 .arg(expected)));
         } else {
           ++unchecked;
           qInfo() << "no independent count for" << p.filename().c_str();
@@ -157,7 +159,7 @@ private slots:
         // readLabels rejects a face listed twice; here every face must be listed once.
         const auto unlabelled = std::count(labels.faceLabels.begin(), labels.faceLabels.end(), kUnlabelled);
         QVERIFY2(unlabelled == 0, qPrintable(QString("%1: %2 faces unlabelled").arg(e.path().c_str()).arg(unlabelled)));
-        QVERIFY(labels.numLabels() >= 1);  // two Cup shapes are one part only
+        QVERIFY(labels.numLabels() >= 1);               // two Cup shapes are one part only
         QCOMPARE(mesh.numPolygons(), mesh.numFaces());  // triangle files: face i == file face i
         ++meshes;
       }

@@ -5,8 +5,8 @@
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstring>
+#include <limits>
 
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
@@ -104,14 +104,22 @@ void putPlyValue(std::string& out, const std::string& type, double v, bool binar
     n = sizeof(x);
     std::memcpy(b, &x, n);
   };
-  if (type == "char" || type == "int8") store(static_cast<std::int8_t>(v));
-  else if (type == "uchar" || type == "uint8") store(static_cast<std::uint8_t>(v));
-  else if (type == "short" || type == "int16") store(static_cast<std::int16_t>(v));
-  else if (type == "ushort" || type == "uint16") store(static_cast<std::uint16_t>(v));
-  else if (type == "int" || type == "int32") store(static_cast<std::int32_t>(v));
-  else if (type == "uint" || type == "uint32") store(static_cast<std::uint32_t>(v));
-  else if (type == "float" || type == "float32") store(static_cast<float>(v));
-  else store(v);
+  if (type == "char" || type == "int8")
+    store(static_cast<std::int8_t>(v));
+  else if (type == "uchar" || type == "uint8")
+    store(static_cast<std::uint8_t>(v));
+  else if (type == "short" || type == "int16")
+    store(static_cast<std::int16_t>(v));
+  else if (type == "ushort" || type == "uint16")
+    store(static_cast<std::uint16_t>(v));
+  else if (type == "int" || type == "int32")
+    store(static_cast<std::int32_t>(v));
+  else if (type == "uint" || type == "uint32")
+    store(static_cast<std::uint32_t>(v));
+  else if (type == "float" || type == "float32")
+    store(static_cast<float>(v));
+  else
+    store(v);
   if (big) std::reverse(b, b + n);
   out.append(b, n);
 }
@@ -121,11 +129,12 @@ void putPlyValue(std::string& out, const std::string& type, double v, bool binar
 std::string makeTetraPly(const std::string& format, const std::string& countType, const std::string& indexType,
                          const std::string& colourType) {
   const bool binary = format != "ascii", big = format == "binary_big_endian";
-  std::string h = "ply\nformat " + format + " 1.0\nelement vertex 4\nproperty double x\nproperty float y\n"
+  std::string h = "ply\nformat " + format +
+                  " 1.0\nelement vertex 4\nproperty double x\nproperty float y\n"
                   "property list uchar short junk\nproperty double z\nelement edge 1\nproperty list int uint16 ends\n"
-                  "element face 4\nproperty int16 label\nproperty list " + countType + " " + indexType +
-                  " vertex_indices\nproperty " + colourType + " red\nproperty " + colourType + " green\nproperty " +
-                  colourType + " blue\nend_header\n";
+                  "element face 4\nproperty int16 label\nproperty list " +
+                  countType + " " + indexType + " vertex_indices\nproperty " + colourType + " red\nproperty " +
+                  colourType + " green\nproperty " + colourType + " blue\nend_header\n";
   const double V[4][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const int F[4][3] = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}};
   for (const auto& v : V) {
@@ -156,12 +165,12 @@ std::string makeTetraPly(const std::string& format, const std::string& countType
 class TestIoFormats : public QObject {
   Q_OBJECT
 
-private slots:
+ private slots:
   // ---- round trips on a synthetic mesh --------------------------------------------------------
   void roundTripSynthetic_data() {
     QTest::addColumn<MeshFormat>("format");
     QTest::addColumn<bool>("binary");
-    QTest::addColumn<bool>("exact");       // coordinates survive bit for bit
+    QTest::addColumn<bool>("exact");        // coordinates survive bit for bit
     QTest::addColumn<bool>("keepsLabels");  // format stores per-face labels
     QTest::newRow("off") << MeshFormat::Off << false << true << false;
     QTest::newRow("obj") << MeshFormat::Obj << false << true << true;
@@ -267,9 +276,12 @@ private slots:
     QTest::addColumn<QString>("file");
     QTest::addColumn<std::vector<int>>("labels");
     QTest::addColumn<bool>("colours");
-    QTest::newRow("big-endian, props before list, unknown elements") << "cube_be.ply" << std::vector<int>{-1, 0, 1, 2, 3, 4} << true;
-    QTest::newRow("little-endian, int8/int16 list, ushort label") << "cube_le.ply" << std::vector<int>{0, 1, 2, 0, 1, 2} << false;
-    QTest::newRow("ascii CRLF, face element first, float indices") << "cube_ascii_crlf.ply" << std::vector<int>{0, 1, 2, 3, 4, 5} << false;
+    QTest::newRow("big-endian, props before list, unknown elements")
+        << "cube_be.ply" << std::vector<int>{-1, 0, 1, 2, 3, 4} << true;
+    QTest::newRow("little-endian, int8/int16 list, ushort label")
+        << "cube_le.ply" << std::vector<int>{0, 1, 2, 0, 1, 2} << false;
+    QTest::newRow("ascii CRLF, face element first, float indices")
+        << "cube_ascii_crlf.ply" << std::vector<int>{0, 1, 2, 3, 4, 5} << false;
   }
   void plyFixtures() {
     QFETCH(QString, file);
@@ -295,9 +307,9 @@ private slots:
     }
     // Per-face labels follow the fan triangulation.
     const Labeling l = labelingFromPolygons(m.mesh, m.polygonLabels, m.labelNames, "x");
-    for (int f = 0; f < 12; ++f) QCOMPARE(l.faceLabels[static_cast<std::size_t>(f)], labels[static_cast<std::size_t>(f / 2)]);
+    for (int f = 0; f < 12; ++f)
+      QCOMPARE(l.faceLabels[static_cast<std::size_t>(f)], labels[static_cast<std::size_t>(f / 2)]);
   }
-
 
   // Every combination of encoding and list count/index type reads the same tetrahedron.
   void plyListTypes_data() {
@@ -307,7 +319,8 @@ private slots:
     QTest::addColumn<QString>("colourType");
     const char* formats[] = {"ascii", "binary_little_endian", "binary_big_endian"};
     const char* counts[] = {"uchar", "char", "ushort", "short", "uint", "int", "uint8", "int32", "float"};
-    const char* indices[] = {"int", "uint", "uchar", "char", "short", "ushort", "float", "double", "int8", "uint16", "float32"};
+    const char* indices[] = {"int",   "uint",   "uchar", "char",   "short",  "ushort",
+                             "float", "double", "int8",  "uint16", "float32"};
     int i = 0;
     for (const char* f : formats)
       for (const char* c : counts)
@@ -321,7 +334,8 @@ private slots:
     QFETCH(QString, countType);
     QFETCH(QString, indexType);
     QFETCH(QString, colourType);
-    const std::string data = makeTetraPly(format.toStdString(), countType.toStdString(), indexType.toStdString(), colourType.toStdString());
+    const std::string data =
+        makeTetraPly(format.toStdString(), countType.toStdString(), indexType.toStdString(), colourType.toStdString());
     const PolygonSoup soup = parsePly(data, "tetra.ply");
     const Mesh m = toMesh(soup);
     QCOMPARE(m.numVertices(), 4);
@@ -331,16 +345,19 @@ private slots:
     QVERIFY(m.boundaryLoops().empty());  // closed: the indices are right
     QCOMPARE(soup.polygonLabels, (std::vector<int>{-1, 0, 1, 2}));
     QCOMPARE(soup.polygonColours.size(), std::size_t(4));
-    if (colourType == "uchar") QCOMPARE(soup.polygonColours[3], (Rgb{120, 121, 122}));
-    else QCOMPARE(soup.polygonColours[3], (Rgb{96, 128, 159}));  // (3..5)/8 * 255, rounded
+    if (colourType == "uchar")
+      QCOMPARE(soup.polygonColours[3], (Rgb{120, 121, 122}));
+    else
+      QCOMPARE(soup.polygonColours[3], (Rgb{96, 128, 159}));  // (3..5)/8 * 255, rounded
   }
 
   // Float colours that are NaN or out of 0..1 clamp instead of being undefined behaviour (found
   // by fuzz_ply).
   void plyFloatColourClamp() {
-    std::string h = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nproperty float red\nproperty float green\nproperty float blue\n"
-                    "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    std::string h =
+        "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nproperty float red\nproperty float green\nproperty float blue\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
     const float nan = std::numeric_limits<float>::quiet_NaN();
     const float v[3][6] = {{0, 0, 0, nan, 2.0f, 0.5f}, {1, 0, 0, -1.0f, 1e30f, 0.0f}, {0, 1, 0, 1.0f, 0.25f, -0.0f}};
     for (const auto& row : v)
@@ -375,10 +392,17 @@ private slots:
     QTest::addColumn<int>("vertices");
     QTest::addColumn<int>("faces");
     QTest::newRow("glued header") << "OFF4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n" << 4 << 2;
-    QTest::newRow("comments and blank lines") << "# c\n\nOFF # x\n\n# n\n4 2 0\n0 0 0 # v0\n\n1 0 0\n1 1 0\n0 1 0\n# f\n3 0 1 2\n\n3 0 2 3\n" << 4 << 2;
-    QTest::newRow("COFF") << "COFF\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n0 1 0 9 9 9 255\n3 0 1 2\n3 0 2 3\n" << 4 << 2;
-    QTest::newRow("NOFF") << "NOFF\n4 2 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n3 0 2 3\n" << 4 << 2;
-    QTest::newRow("quad + pentagon") << "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0.5 0\n2 2 0\n4 0 1 2 3\n5 1 4 5 2 0\n" << 6 << 5;
+    QTest::newRow("comments and blank lines")
+        << "# c\n\nOFF # x\n\n# n\n4 2 0\n0 0 0 # v0\n\n1 0 0\n1 1 0\n0 1 0\n# f\n3 0 1 2\n\n3 0 2 3\n"
+        << 4 << 2;
+    QTest::newRow("COFF")
+        << "COFF\n4 2 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n1 1 0 0 0 255 255\n0 1 0 9 9 9 255\n3 0 1 2\n3 0 2 3\n"
+        << 4 << 2;
+    QTest::newRow("NOFF") << "NOFF\n4 2 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 1 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n3 0 2 3\n"
+                          << 4 << 2;
+    QTest::newRow("quad + pentagon")
+        << "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0.5 0\n2 2 0\n4 0 1 2 3\n5 1 4 5 2 0\n"
+        << 6 << 5;
     QTest::newRow("no edge count, CRLF") << "OFF\r\n3 1\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n" << 3 << 1;
   }
   void offVariants() {
@@ -424,9 +448,10 @@ private slots:
   }
   void objForms() {
     QFETCH(QString, faceLines);
-    const std::string text = "# test\nmtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0 1.0\nv 0 1 0 0.5 0.5 0.5\n"
-                             "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\ns off\nl 1 2\n" +
-                             faceLines.toStdString();
+    const std::string text =
+        "# test\nmtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0 1.0\nv 0 1 0 0.5 0.5 0.5\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\nusemtl m\ns off\nl 1 2\n" +
+        faceLines.toStdString();
     const PolygonSoup soup = parseObj(text, "forms.obj");
     QVERIFY(soup.polygonLabels.empty());  // no groups: no labels
     const Mesh m = toMesh(soup);
@@ -511,8 +536,10 @@ private slots:
 
   void stlMultipleSolidsAndCase() {
     const std::string text =
-        "solid a\nFACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 1 0 0\nVERTEX 0 1 0\nENDLOOP\nENDFACET\nENDSOLID a\n"
-        "solid b\nfacet normal 0 0 1\nouter loop\nvertex 0 0 1\nvertex 1 0 1\nvertex 0 1 1\nendloop\nendfacet\nendsolid b\n";
+        "solid a\nFACET NORMAL 0 0 1\nOUTER LOOP\nVERTEX 0 0 0\nVERTEX 1 0 0\nVERTEX 0 1 "
+        "0\nENDLOOP\nENDFACET\nENDSOLID a\n"
+        "solid b\nfacet normal 0 0 1\nouter loop\nvertex 0 0 1\nvertex 1 0 1\nvertex 0 1 "
+        "1\nendloop\nendfacet\nendsolid b\n";
     const Mesh m = toMesh(parseStl(text, "two.stl"));
     QCOMPARE(m.numFaces(), 2);
     QCOMPARE(m.numVertices(), 6);
