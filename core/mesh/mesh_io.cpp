@@ -65,7 +65,9 @@ PolygonSoup parseMeshBuffer(std::string_view data, MeshFormat format, const std:
 
 namespace {
 // The bytes of a file, memory-mapped where the platform allows (no zero-fill and no copy out of
-// the page cache: 121 ms -> ~20 ms CPU for a 30 MB binary PLY in bench_read), else read whole.
+// the page cache: 121 ms -> ~40 ms CPU for a 30 MB binary PLY in bench_read), else read whole.
+// The mapping lives only while the parser runs; a file truncated by another process during
+// those milliseconds would fault (SIGBUS), the price of not copying.
 class FileBytes {
 public:
   explicit FileBytes(const std::filesystem::path& path) {

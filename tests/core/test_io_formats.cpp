@@ -645,6 +645,27 @@ class TestIoFormats : public QObject {
     QVERIFY(failures >= static_cast<int>(data.size()) - 2);
   }
 
+  // The fuzz seed corpora (including regression inputs that once crashed a sanitizer build)
+  // parse or fail with a partscope::Error in the ordinary build too.
+  void fuzzCorpusReplay() {
+    const fs::path corpus = test::testData().parent_path().parent_path() / "fuzz" / "corpus";
+    if (!fs::is_directory(corpus)) QSKIP("fuzz/corpus not found");
+    int files = 0;
+    for (const char* format : {"off", "obj", "ply", "stl"}) {
+      for (const auto& e : fs::directory_iterator(corpus / format)) {
+        const std::string data = slurp(e.path());
+        const MeshFormat f = meshFormatFromPath(fs::path(std::string("x.") + format));
+        try {
+          const PolygonSoup soup = parseMeshBuffer(data, f, e.path().string());
+          (void)toMesh(soup);
+        } catch (const Error&) {
+        }
+        ++files;
+      }
+    }
+    QVERIFY(files >= 10);
+  }
+
   void writerRejectsMismatchedLabels() {
     const Mesh mesh = makeGrid(2, 2, true);
     std::vector<int> labels(3, 0);
