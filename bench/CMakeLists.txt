@@ -12,3 +12,7 @@ target_link_libraries(partscope-bench-read PRIVATE partscope_core OpenMeshCore)
 target_compile_definitions(partscope-bench-read PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
                                                         PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-read)
+
+add_executable(partscope-bench-labeling bench_labeling.cpp)
+target_link_libraries(partscope-bench-labeling PRIVATE partscope_core)
+partscope_target_defaults(partscope-bench-labeling)

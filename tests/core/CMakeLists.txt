@@ -18,3 +18,5 @@ if(EXISTS "${PARTSCOPE_CGAL_TARBALL}" AND NOT IS_DIRECTORY "${CMAKE_BINARY_DIR}/
 endif()
 partscope_add_test(test_datasets SOURCES test_datasets.cpp LABELS core io data)
 set_target_properties(test_datasets PROPERTIES AUTOMOC ON)
+
+partscope_add_test(test_labeling SOURCES test_labeling.cpp LABELS core)
