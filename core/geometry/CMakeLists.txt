@@ -1,1 +1,4 @@
 # Sources of core/geometry are added here with target_sources(partscope_core PRIVATE ...).
+target_sources(partscope_core PRIVATE
+  ray_caster.cpp
+  shape_diameter.cpp)

@@ -1,0 +1,228 @@
+#include "geometry/ray_caster.h"
+
+#include <embree3/rtcore.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "util/errors.h"
+
+namespace partscope {
+
+struct RayCaster::Impl {
+  virtual ~Impl() = default;
+  virtual RayHit cast(const Ray& ray) const = 0;
+  virtual RayCasterBackend backend() const = 0;
+  int faces = 0;
+};
+
+namespace {
+
+bool usable(const Ray& ray) {
+  return ray.origin.allFinite() && ray.direction.allFinite() && ray.direction.squaredNorm() > 0.0 &&
+         std::isfinite(ray.tMin) && !(ray.tMax < ray.tMin);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Embree back-end.
+
+// One Embree device per process: creating a device costs a few milliseconds and starts Embree's
+// task system, so every caster shares it (devices are thread-safe). Never released: it lives as
+// long as the process, like Embree's own internal singletons.
+RTCDevice sharedDevice() {
+  static RTCDevice device = [] {
+    RTCDevice d = rtcNewDevice(nullptr);
+    return d;
+  }();
+  if (!device) throw SolverError("Embree: rtcNewDevice failed (CPU without SSE2?)");
+  return device;
+}
+
+void checkDevice(RTCDevice device, const char* what) {
+  const RTCError err = rtcGetDeviceError(device);
+  if (err != RTC_ERROR_NONE)
+    throw SolverError(std::string("Embree: ") + what + " failed (error " + std::to_string(static_cast<int>(err)) + ")");
+}
+
+struct EmbreeImpl final : RayCaster::Impl {
+  RTCScene scene = nullptr;
+  float skip = 0.0f;  // how far past the ignored face a re-cast starts (see cast())
+
+  explicit EmbreeImpl(const Mesh& mesh) {
+    RTCDevice device = sharedDevice();
+    faces = mesh.numFaces();
+    // A few float ulps of the largest coordinate: enough to step past the ignored face's plane
+    // wherever it is in the scene, far below any feature size the SDF resolves.
+    const double extent = std::max(mesh.boundsMax().cwiseAbs().maxCoeff(), mesh.boundsMin().cwiseAbs().maxCoeff());
+    skip = static_cast<float>(1e-6 * (extent + mesh.boundingDiagonal()));
+    scene = rtcNewScene(device);
+    if (!scene) checkDevice(device, "rtcNewScene");
+    // ROBUST: watertight traversal, so a ray through a shared edge or vertex hits one of the faces
+    // instead of slipping between them (which would turn an SDF ray into a bogus long one).
+    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
+    if (faces > 0) {
+      RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+      const auto nv = static_cast<std::size_t>(mesh.numVertices());
+      // rtcSetNewGeometryBuffer pads and aligns the buffer as Embree's SIMD loads require.
+      auto* vb = static_cast<float*>(
+          rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
+      auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                3 * sizeof(unsigned), static_cast<std::size_t>(faces)));
+      if (!vb || !ib) {
+        rtcReleaseGeometry(geom);
+        rtcReleaseScene(scene);
+        checkDevice(device, "rtcSetNewGeometryBuffer");
+        throw SolverError("Embree: could not allocate geometry buffers");
+      }
+      const auto& V = mesh.vertices();
+      for (std::size_t v = 0; v < nv; ++v)
+        for (int k = 0; k < 3; ++k) vb[3 * v + k] = static_cast<float>(V(static_cast<Eigen::Index>(v), k));
+      const auto& F = mesh.faces();
+      for (int f = 0; f < faces; ++f)
+        for (int k = 0; k < 3; ++k) ib[3 * f + k] = static_cast<unsigned>(F(f, k));
+      rtcCommitGeometry(geom);
+      rtcAttachGeometry(scene, geom);
+      rtcReleaseGeometry(geom);
+    }
+    rtcCommitScene(scene);
+    const RTCError err = rtcGetDeviceError(device);
+    if (err != RTC_ERROR_NONE) {
+      rtcReleaseScene(scene);
+      scene = nullptr;
+      throw SolverError("Embree: scene build failed (error " + std::to_string(static_cast<int>(err)) + ")");
+    }
+  }
+  ~EmbreeImpl() override {
+    if (scene) rtcReleaseScene(scene);
+  }
+
+  RayHit castOnce(const Ray& ray, float tnear) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    rh.ray.org_x = static_cast<float>(ray.origin.x());
+    rh.ray.org_y = static_cast<float>(ray.origin.y());
+    rh.ray.org_z = static_cast<float>(ray.origin.z());
+    rh.ray.dir_x = static_cast<float>(ray.direction.x());
+    rh.ray.dir_y = static_cast<float>(ray.direction.y());
+    rh.ray.dir_z = static_cast<float>(ray.direction.z());
+    rh.ray.tnear = tnear;
+    rh.ray.tfar = std::isfinite(ray.tMax) ? static_cast<float>(ray.tMax) : std::numeric_limits<float>::infinity();
+    rh.ray.time = 0.0f;
+    rh.ray.mask = 0xffffffffu;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &context, &rh);
+    RayHit out;
+    if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
+      out.face = static_cast<int>(rh.hit.primID);
+      out.distance = static_cast<double>(rh.ray.tfar);
+    }
+    return out;
+  }
+
+  RayHit cast(const Ray& ray) const override {
+    if (faces == 0) return {};
+    // The origin face is skipped by re-casting just past it rather than with an Embree filter
+    // callback: filters need RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION, which slows every traversal,
+    // while the re-cast only happens for the rare ray that actually hits its own face. A plane
+    // meets a ray at most once, so two casts suffice. The step is not one ulp: Embree runs with
+    // denormals flushed to zero, and a ray starting on its face meets it at t ~ 0.
+    RayHit hit = castOnce(ray, static_cast<float>(std::max(0.0, ray.tMin)));
+    if (hit.face >= 0 && hit.face == ray.ignoreFace) hit = castOnce(ray, static_cast<float>(hit.distance) + skip);
+    if (hit.face >= 0 && hit.face == ray.ignoreFace) return {};
+    return hit;
+  }
+  RayCasterBackend backend() const override { return RayCasterBackend::Embree; }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Brute-force back-end: Moeller-Trumbore in double precision against every triangle.
+
+struct BruteForceImpl final : RayCaster::Impl {
+  std::vector<Eigen::Vector3d> a, e1, e2;
+
+  explicit BruteForceImpl(const Mesh& mesh) {
+    faces = mesh.numFaces();
+    a.resize(static_cast<std::size_t>(faces));
+    e1.resize(a.size());
+    e2.resize(a.size());
+    for (int f = 0; f < faces; ++f) {
+      const Eigen::Vector3d p0 = mesh.vertex(mesh.faces()(f, 0)), p1 = mesh.vertex(mesh.faces()(f, 1)),
+                            p2 = mesh.vertex(mesh.faces()(f, 2));
+      a[f] = p0;
+      e1[f] = p1 - p0;
+      e2[f] = p2 - p0;
+    }
+  }
+
+  RayHit cast(const Ray& ray) const override {
+    RayHit best;
+    double bestT = ray.tMax;
+    const Eigen::Vector3d& d = ray.direction;
+    for (int f = 0; f < faces; ++f) {
+      if (f == ray.ignoreFace) continue;
+      const Eigen::Vector3d p = d.cross(e2[f]);
+      const double det = e1[f].dot(p);
+      // Relative test: a triangle seen exactly edge-on (or degenerate) is never hit, as in Embree.
+      const double scale = e1[f].norm() * e2[f].norm() * d.norm();
+      if (!(std::abs(det) > 1e-14 * scale)) continue;
+      const double inv = 1.0 / det;
+      const Eigen::Vector3d s = ray.origin - a[f];
+      const double u = s.dot(p) * inv;
+      if (u < 0.0 || u > 1.0) continue;
+      const Eigen::Vector3d q = s.cross(e1[f]);
+      const double v = d.dot(q) * inv;
+      if (v < 0.0 || u + v > 1.0) continue;
+      const double t = e2[f].dot(q) * inv;
+      if (t < ray.tMin || t > bestT) continue;
+      if (t == bestT && best.face >= 0 && f > best.face) continue;  // ties: lowest face id
+      bestT = t;
+      best.face = f;
+      best.distance = t;
+    }
+    return best;
+  }
+  RayCasterBackend backend() const override { return RayCasterBackend::BruteForce; }
+};
+
+}  // namespace
+
+RayCaster::RayCaster(const Mesh& mesh, const RayCasterOptions& options) {
+  switch (options.backend) {
+    case RayCasterBackend::Embree:
+      m_impl = std::make_unique<EmbreeImpl>(mesh);
+      break;
+    case RayCasterBackend::BruteForce:
+      m_impl = std::make_unique<BruteForceImpl>(mesh);
+      break;
+    default:
+      throw InvalidInput("RayCaster: unknown back-end");
+  }
+}
+
+RayCaster::~RayCaster() = default;
+RayCaster::RayCaster(RayCaster&&) noexcept = default;
+RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
+
+void RayCaster::closestHits(std::span<const Ray> rays, std::span<RayHit> hits) const {
+  if (rays.size() != hits.size())
+    throw InvalidInput("RayCaster::closestHits: " + std::to_string(rays.size()) + " rays but " +
+                       std::to_string(hits.size()) + " hit slots");
+  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = usable(rays[i]) ? m_impl->cast(rays[i]) : RayHit{};
+}
+
+RayHit RayCaster::closestHit(const Ray& ray) const { return usable(ray) ? m_impl->cast(ray) : RayHit{}; }
+
+RayCasterBackend RayCaster::backend() const { return m_impl->backend(); }
+int RayCaster::numFaces() const { return m_impl->faces; }
+
+}  // namespace partscope

@@ -1,0 +1,595 @@
+// Tests of core/geometry: ray casting, shape diameter function, geodesics, upright helpers.
+// Synthetic meshes with analytic answers first, then invariants on a few real meshes.
+#include <tbb/global_control.h>
+
+#include <QtTest>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <thread>
+
+#include "geometry/ray_caster.h"
+#include "geometry/shape_diameter.h"
+#include "mesh/mesh.h"
+#include "mesh/mesh_io.h"
+#include "test_support.h"
+#include "util/errors.h"
+#include "util/run_control.h"
+
+using namespace partscope;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Icosphere of radius r: the icosahedron subdivided `levels` times, vertices on the sphere,
+// faces counter-clockwise seen from outside (outward normals).
+Mesh icosphere(double r, int levels, Eigen::Vector3d centre = Eigen::Vector3d::Zero()) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (auto& p : v) p.normalize();
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      v.push_back((v[a] + v[b]).normalized());
+      return mid[key] = static_cast<int>(v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> g;
+    for (const auto& tri : f) {
+      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+      g.push_back({tri[0], a, c});
+      g.push_back({tri[1], b, a});
+      g.push_back({tri[2], c, b});
+      g.push_back({a, b, c});
+    }
+    f.swap(g);
+  }
+  Mesh::Vertices V(static_cast<Eigen::Index>(v.size()), 3);
+  for (std::size_t i = 0; i < v.size(); ++i) V.row(static_cast<Eigen::Index>(i)) = (centre + r * v[i]).transpose();
+  Mesh::Faces F(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < f.size(); ++i) F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+  return Mesh(std::move(V), std::move(F));
+}
+
+// Triangulated grid on a rectangle in the plane y = 0 with n x n cells, normals +y... unless
+// flipped. Spans [x0, x0 + w] x [z0, z0 + w].
+struct Builder {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<std::array<int, 3>> f;
+  // A quad grid over corner + s * du + t * dv, s, t in [0, 1]; normals along du x dv.
+  void grid(const Eigen::Vector3d& corner, const Eigen::Vector3d& du, const Eigen::Vector3d& dv, int nu, int nv) {
+    const int base = static_cast<int>(v.size());
+    for (int j = 0; j <= nv; ++j)
+      for (int i = 0; i <= nu; ++i) v.push_back(corner + du * (double(i) / nu) + dv * (double(j) / nv));
+    auto id = [&](int i, int j) { return base + j * (nu + 1) + i; };
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        f.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        f.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+  }
+  Mesh build() const {
+    Mesh::Vertices V(static_cast<Eigen::Index>(v.size()), 3);
+    for (std::size_t i = 0; i < v.size(); ++i) V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+    Mesh::Faces F(static_cast<Eigen::Index>(f.size()), 3);
+    for (std::size_t i = 0; i < f.size(); ++i) F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+    return Mesh(std::move(V), std::move(F));
+  }
+};
+
+// Closed box [0, sx] x [0, sy] x [0, sz] with outward normals, n cells per side on every face (a
+// triangle soup per side: the sides do not share vertices, which the ray caster does not need).
+Mesh box(double sx, double sy, double sz, int n) {
+  Builder b;
+  const Eigen::Vector3d X(sx, 0, 0), Y(0, sy, 0), Z(0, 0, sz), O(0, 0, 0);
+  b.grid(O, Z, X, n, n);      // bottom y = 0, normal Z x X = +Y ... flipped below
+  b.grid(O + Y, X, Z, n, n);  // top y = sy, normal X x Z = -Y ... flipped below
+  b.grid(O, X, Y, n, n);      // z = 0, normal X x Y = +Z
+  b.grid(O + Z, Y, X, n, n);  // z = sz, normal Y x X = -Z
+  b.grid(O, Y, Z, n, n);      // x = 0, normal Y x Z = +X
+  b.grid(O + X, Z, Y, n, n);  // x = sx, normal Z x Y = -X
+  // Every grid above has its normal pointing inwards: flip all faces to make them outward.
+  for (auto& tri : b.f) std::swap(tri[1], tri[2]);
+  return b.build();
+}
+
+double mean(const std::vector<double>& x) {
+  double s = 0;
+  for (double y : x) s += y;
+  return s / static_cast<double>(x.size());
+}
+
+// Independent model of Shapira's estimator for rays whose lengths are known analytically: the
+// robust weighted mean of {length(theta_i)} over the cone pattern.
+template <class Fn>
+double modelSdf(const ShapeDiameterOptions& o, Fn length) {
+  const auto cone = shapeDiameterCone(o);
+  std::vector<double> l, w;
+  for (const auto& c : cone) {
+    l.push_back(length(c.theta));
+    w.push_back(1.0 / c.theta);
+  }
+  std::vector<double> s = l;
+  std::sort(s.begin(), s.end());
+  const std::size_t n = s.size();
+  const double med = n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+  const double mu = mean(l);
+  double var = 0;
+  for (double x : l) var += (x - mu) * (x - mu);
+  const double sd = std::sqrt(var / n);
+  double sw = 0, swl = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!o.rejectOutliers || n <= 2 || std::abs(l[i] - med) <= sd) {
+      sw += w[i];
+      swl += w[i] * l[i];
+    }
+  return swl / sw;
+}
+
+std::filesystem::path realMesh(const char* cls, const char* id) {
+  return test::sharedData() / "labeledDb" / cls / (std::string(id) + ".off");
+}
+
+}  // namespace
+
+class TestGeometry : public QObject {
+  Q_OBJECT
+
+ private slots:
+  // ---------------------------------------------------------------------------------- ray caster
+  void rayCasterKnownHits_data();
+  void rayCasterKnownHits();
+  void rayCasterEmbreeMatchesBruteForce();
+  void rayCasterSkipsAndLimits();
+  void rayCasterBadInput();
+  void rayCasterConcurrentQueries();
+
+  // ------------------------------------------------------------------------------ shape diameter
+  void sdfConePattern();
+  void sdfSphere_data();
+  void sdfSphere();
+  void sdfSlabThickness_data();
+  void sdfSlabThickness();
+  void sdfScalesWithMesh();
+  void sdfEmbreeMatchesBruteForce();
+  void sdfDeterministicAcrossThreadCounts();
+  void sdfDegenerateFaces();
+  void sdfOpenMesh();
+  void sdfNormalizedRange();
+  void sdfBadOptions();
+  void sdfCancel();
+  void sdfRealMeshInvariants();
+};
+
+// ------------------------------------------------------------------------------------ ray caster
+
+void TestGeometry::rayCasterKnownHits_data() {
+  QTest::addColumn<int>("backend");
+  QTest::newRow("embree") << int(RayCasterBackend::Embree);
+  QTest::newRow("brute force") << int(RayCasterBackend::BruteForce);
+}
+
+void TestGeometry::rayCasterKnownHits() {
+  QFETCH(int, backend);
+  const Mesh m = box(2.0, 1.0, 3.0, 2);
+  const RayCaster rc(m, {static_cast<RayCasterBackend>(backend)});
+  QCOMPARE(rc.numFaces(), m.numFaces());
+  // From outside along -y onto the top y = 1 at (0.3, 0.7): distance 4.
+  Ray r;
+  r.origin = {0.3, 5.0, 0.7};
+  r.direction = {0, -1, 0};
+  RayHit h = rc.closestHit(r);
+  QVERIFY(h.hit());
+  QVERIFY(std::abs(h.distance - 4.0) < 1e-5);
+  QVERIFY(std::abs(m.faceCentroids()(h.face, 1) - 1.0) < 1e-12);  // a face of the top
+  // From inside towards +x: the wall x = 2 at distance 1.5.
+  r.origin = {0.5, 0.5, 1.0};
+  r.direction = Eigen::Vector3d(1, 0, 0);
+  h = rc.closestHit(r);
+  QVERIFY(h.hit());
+  QVERIFY(std::abs(h.distance - 1.5) < 1e-5);
+  QVERIFY(m.faceNormals().row(h.face).dot(r.direction.transpose()) > 0.99);  // inner side of +x wall
+  // Oblique: from the centre towards (1, 1, 1)/sqrt(3) -> leaves through y = 1 at t = 0.5 sqrt(3).
+  r.origin = {1.0, 0.5, 1.5};
+  r.direction = Eigen::Vector3d(1, 1, 1).normalized();
+  h = rc.closestHit(r);
+  QVERIFY(h.hit());
+  QVERIFY(std::abs(h.distance - 0.5 * std::sqrt(3.0)) < 1e-5);
+  // Away from the mesh: a miss.
+  r.origin = {0.5, 5.0, 0.5};
+  r.direction = {0, 1, 0};
+  h = rc.closestHit(r);
+  QVERIFY(!h.hit());
+  QVERIFY(std::isinf(h.distance));
+}
+
+void TestGeometry::rayCasterEmbreeMatchesBruteForce() {
+  const Mesh m = icosphere(1.5, 2, {0.2, -0.1, 0.3});  // 320 faces
+  const RayCaster embree(m), brute(m, {RayCasterBackend::BruteForce});
+  QCOMPARE(brute.backend(), RayCasterBackend::BruteForce);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-2.5, 2.5);
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::vector<Ray> rays(3000);
+  for (Ray& r : rays) {
+    r.origin = {U(rng), U(rng), U(rng)};
+    r.direction = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();
+  }
+  std::vector<RayHit> a(rays.size()), b(rays.size());
+  embree.closestHits(rays, a);
+  brute.closestHits(rays, b);
+  int hits = 0, sameFace = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    QCOMPARE(a[i].hit(), b[i].hit());
+    if (!a[i].hit()) continue;
+    ++hits;
+    QVERIFY2(std::abs(a[i].distance - b[i].distance) < 1e-5 * (1.0 + b[i].distance), qPrintable(QString::number(i)));
+    sameFace += a[i].face == b[i].face;
+  }
+  QVERIFY(hits > 300);            // the test is about hits: enough random rays meet the sphere
+  QVERIFY(sameFace >= hits - 2);  // only exact edge ties may pick the other face
+}
+
+void TestGeometry::rayCasterSkipsAndLimits() {
+  const Mesh m = box(1.0, 1.0, 1.0, 1);
+  for (auto backend : {RayCasterBackend::Embree, RayCasterBackend::BruteForce}) {
+    const RayCaster rc(m, {backend});
+    // Start on the centroid of a bottom face, going up: without skipping the face itself is hit
+    // at t ~ 0 (or the ray starts on it); ignoring it gives the top at distance 1.
+    int bottom = -1;
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (m.faceNormals()(f, 1) < -0.99) bottom = f;
+    QVERIFY(bottom >= 0);
+    Ray r;
+    r.origin = m.faceCentroids().row(bottom).transpose();
+    r.direction = {0, 1, 0};
+    r.ignoreFace = bottom;
+    RayHit h = rc.closestHit(r);
+    QVERIFY(h.hit());
+    QVERIFY(h.face != bottom);
+    QVERIFY(std::abs(h.distance - 1.0) < 1e-5);
+    // tMax below the distance: a miss; tMin past the top: a miss.
+    r.tMax = 0.9;
+    QVERIFY(!rc.closestHit(r).hit());
+    r.tMax = std::numeric_limits<double>::infinity();
+    r.tMin = 1.1;
+    QVERIFY(!rc.closestHit(r).hit());
+    // From below the box, tMin skips the bottom (distance 1) and returns the top (distance 2).
+    r = Ray{};
+    r.origin = {0.3, -1.0, 0.4};
+    r.direction = {0, 1, 0};
+    QVERIFY(std::abs(rc.closestHit(r).distance - 1.0) < 1e-5);
+    r.tMin = 1.5;
+    QVERIFY(std::abs(rc.closestHit(r).distance - 2.0) < 1e-5);
+  }
+}
+
+void TestGeometry::rayCasterBadInput() {
+  const Mesh m = box(1.0, 1.0, 1.0, 1);
+  const RayCaster rc(m);
+  std::vector<Ray> rays(3);
+  std::vector<RayHit> hits(2);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, rc.closestHits(rays, hits));
+  // Unusable rays report misses rather than garbage.
+  Ray r;
+  r.origin = {0.5, 0.5, 0.5};
+  r.direction = Eigen::Vector3d::Zero();
+  QVERIFY(!rc.closestHit(r).hit());
+  r.direction = {std::nan(""), 0, 1};
+  QVERIFY(!rc.closestHit(r).hit());
+  // An empty mesh builds and never hits.
+  const RayCaster empty(Mesh{});
+  r.direction = {0, 0, 1};
+  QVERIFY(!empty.closestHit(r).hit());
+}
+
+void TestGeometry::rayCasterConcurrentQueries() {
+  const Mesh m = icosphere(1.0, 3);
+  const RayCaster rc(m);
+  std::vector<Ray> rays(4000);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> N(0.0, 1.0);
+  for (Ray& r : rays) r.direction = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();  // from the centre
+  std::vector<RayHit> serial(rays.size()), parallel(rays.size());
+  rc.closestHits(rays, serial);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t i = static_cast<std::size_t>(t); i < rays.size(); i += 4) parallel[i] = rc.closestHit(rays[i]);
+    });
+  for (auto& th : threads) th.join();
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    QCOMPARE(parallel[i].face, serial[i].face);
+    QCOMPARE(parallel[i].distance, serial[i].distance);
+    // The polyhedron is inscribed in the unit sphere: every distance in (inradius, 1].
+    QVERIFY(serial[i].distance <= 1.0 + 1e-6 && serial[i].distance > 0.95);
+  }
+}
+
+// -------------------------------------------------------------------------------- shape diameter
+
+void TestGeometry::sdfConePattern() {
+  ShapeDiameterOptions o;
+  const auto cone = shapeDiameterCone(o);
+  QCOMPARE(int(cone.size()), 30);
+  for (const auto& c : cone) {
+    QVERIFY(c.theta > 0.0 && c.theta <= o.coneAngle / 2 + 1e-12);
+    QCOMPARE(c.weight, 1.0 / c.theta);
+  }
+  // Vogel's spiral mapped onto the cone: tan(theta_i) = (i + 1/2) / N * tan(half angle).
+  for (std::size_t i = 0; i < cone.size(); ++i)
+    QVERIFY(std::abs(std::tan(cone[i].theta) - (i + 0.5) / 30.0 * std::tan(o.coneAngle / 2)) < 1e-12);
+  o.raysPerFace = 1;
+  QCOMPARE(int(shapeDiameterCone(o).size()), 1);
+}
+
+void TestGeometry::sdfSphere_data() {
+  QTest::addColumn<double>("coneDegrees");
+  QTest::addColumn<double>("tolerance");  // relative
+  QTest::newRow("narrow cone: the diameter") << 6.0 << 0.01;
+  QTest::newRow("default cone") << 120.0 << 0.03;
+  QTest::newRow("wide cone") << 160.0 << 0.03;
+}
+
+void TestGeometry::sdfSphere() {
+  // From a point of a sphere, the ray at angle theta to the inward normal is the chord 2 r cos(theta):
+  // the SDF is the robust weighted mean of those chords (exactly 2r for a narrow cone).
+  QFETCH(double, coneDegrees);
+  QFETCH(double, tolerance);
+  const double r = 1.7;
+  const Mesh m = icosphere(r, 4);  // 5120 faces; centroids sit 0.1% inside the sphere
+  ShapeDiameterOptions o;
+  o.coneAngle = coneDegrees * kPi / 180.0;
+  const ShapeDiameterResult res = computeShapeDiameter(m, o);
+  QCOMPARE(res.values.size(), Eigen::Index(m.numFaces()));
+  QCOMPARE(res.facesWithoutHit, std::size_t(0));
+  QCOMPARE(res.degenerateFaces, std::size_t(0));
+  const double expected = modelSdf(o, [&](double th) { return 2 * r * std::cos(th); });
+  if (coneDegrees < 10) QVERIFY(std::abs(expected - 2 * r) < 0.005 * 2 * r);
+  // Per face the polygonal sphere and the rotated pattern perturb the chords a little; on average
+  // the model holds tightly.
+  double worst = 0, sum = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    worst = std::max(worst, std::abs(res.values[f] - expected) / expected);
+    sum += res.values[f];
+  }
+  const double avgError = std::abs(sum / m.numFaces() - expected) / expected;
+  QVERIFY2(worst < tolerance && avgError < 0.005,
+           qPrintable(QString("expected %1, worst relative error %2, mean %3").arg(expected).arg(worst).arg(avgError)));
+}
+
+void TestGeometry::sdfSlabThickness_data() {
+  QTest::addColumn<double>("coneDegrees");
+  QTest::newRow("narrow cone: the thickness") << 6.0;
+  QTest::newRow("default cone") << 120.0;
+}
+
+void TestGeometry::sdfSlabThickness() {
+  // A 20 x 1 x 20 slab: far from its rim, a ray at angle theta crosses it in t / cos(theta).
+  QFETCH(double, coneDegrees);
+  const double t = 1.0;
+  const Mesh m = box(20.0, t, 20.0, 20);
+  ShapeDiameterOptions o;
+  o.coneAngle = coneDegrees * kPi / 180.0;
+  const auto res = computeShapeDiameter(m, o);
+  const double expected = modelSdf(o, [&](double th) { return t / std::cos(th); });
+  if (coneDegrees < 10) QVERIFY(std::abs(expected - t) < 0.005 * t);
+  int checked = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const Eigen::Vector3d c = m.faceCentroids().row(f).transpose();
+    const bool large = std::abs(m.faceNormals()(f, 1)) > 0.99;
+    if (!large || c.x() < 5 || c.x() > 15 || c.z() < 5 || c.z() > 15) continue;  // > 2 t tan(60) from the rim
+    ++checked;
+    QVERIFY2(std::abs(res.values[f] - expected) < 1e-3 * expected,
+             qPrintable(QString("face %1: %2 vs %3").arg(f).arg(res.values[f]).arg(expected)));
+  }
+  QVERIFY(checked > 100);
+}
+
+void TestGeometry::sdfScalesWithMesh() {
+  // The SDF is a length: scaling the mesh by 3 scales every value by 3; normalized is unchanged.
+  Mesh a = box(2.0, 0.5, 1.0, 6);
+  Mesh::Vertices V = a.vertices() * 3.0;
+  Mesh b(V, a.faces());
+  const auto ra = computeShapeDiameter(a), rb = computeShapeDiameter(b);
+  for (int f = 0; f < a.numFaces(); ++f) {
+    QVERIFY(std::abs(rb.values[f] - 3.0 * ra.values[f]) < 1e-5 * rb.values[f]);
+    QVERIFY(std::abs(rb.normalized[f] - ra.normalized[f]) < 1e-5);
+  }
+}
+
+void TestGeometry::sdfEmbreeMatchesBruteForce() {
+  // A non-convex test object: two boxes of different thickness side by side, plus a sphere.
+  Builder bld;
+  Mesh parts[2] = {box(1.0, 0.3, 1.0, 3), icosphere(0.4, 2, {2.0, 0.5, 0.5})};
+  for (const Mesh& p : parts) {
+    const int base = static_cast<int>(bld.v.size());
+    for (int v = 0; v < p.numVertices(); ++v) bld.v.push_back(p.vertex(v));
+    for (int f = 0; f < p.numFaces(); ++f)
+      bld.f.push_back({base + p.faces()(f, 0), base + p.faces()(f, 1), base + p.faces()(f, 2)});
+  }
+  const Mesh m = bld.build();
+  const RayCaster brute(m, {RayCasterBackend::BruteForce});
+  ShapeDiameterOptions o;
+  o.raysPerFace = 20;
+  const auto fast = computeShapeDiameter(m, o);
+  const auto slow = computeShapeDiameter(m, brute, o);
+  QCOMPARE(fast.facesWithoutHit, slow.facesWithoutHit);
+  int differ = 0;
+  for (int f = 0; f < m.numFaces(); ++f) differ += !(std::abs(fast.values[f] - slow.values[f]) < 1e-4);
+  QVERIFY2(differ <= 2, qPrintable(QString::number(differ)));  // float vs double at an exact edge tie at most
+  // A caster for another mesh is refused.
+  const RayCaster other(box(1, 1, 1, 1));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, other, o));
+}
+
+void TestGeometry::sdfDeterministicAcrossThreadCounts() {
+  Mesh m = box(3.0, 0.7, 1.3, 8);
+  if (test::haveSharedData() && std::filesystem::exists(realMesh("Cup", "21"))) m = readMesh(realMesh("Cup", "21"));
+  ShapeDiameterResult one, two, again, otherSeed;
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+    one = computeShapeDiameter(m);
+  }
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    two = computeShapeDiameter(m);
+    again = computeShapeDiameter(m);
+    ShapeDiameterOptions o;
+    o.seed = 99;
+    otherSeed = computeShapeDiameter(m, o);
+  }
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const bool same = (std::isnan(one.values[f]) && std::isnan(two.values[f])) || one.values[f] == two.values[f];
+    QVERIFY2(same, qPrintable(QString("face %1").arg(f)));
+    QVERIFY((std::isnan(one.values[f]) && std::isnan(again.values[f])) || one.values[f] == again.values[f]);
+  }
+  QCOMPARE(one.facesWithoutHit, two.facesWithoutHit);
+  // The seed does rotate the pattern: another seed changes values somewhere (at a rim / corner).
+  int changed = 0;
+  for (int f = 0; f < m.numFaces(); ++f) changed += std::abs(otherSeed.values[f] - one.values[f]) > 1e-9;
+  QVERIFY(changed > 0);
+}
+
+void TestGeometry::sdfDegenerateFaces() {
+  const Mesh s = icosphere(1.0, 2);
+  Mesh::Vertices V = s.vertices();
+  Mesh::Faces F(s.numFaces() + 2, 3);
+  F.topRows(s.numFaces()) = s.faces();
+  const int a = s.faces()(0, 0), b = s.faces()(0, 1);
+  F.row(s.numFaces()) << a, b, a;  // zero area, shares edge (a, b) with face 0 and its neighbour
+  // An isolated degenerate face on three new collinear vertices.
+  V.conservativeResize(V.rows() + 3, 3);
+  V.row(V.rows() - 3) << 5, 5, 5;
+  V.row(V.rows() - 2) << 6, 6, 6;
+  V.row(V.rows() - 1) << 7, 7, 7;
+  F.row(s.numFaces() + 1) << int(V.rows() - 3), int(V.rows() - 2), int(V.rows() - 1);
+  const Mesh m(V, F);
+  const auto res = computeShapeDiameter(m);
+  QCOMPARE(res.degenerateFaces, std::size_t(2));
+  QCOMPARE(res.facesWithoutHit, std::size_t(0));
+  const int d = s.numFaces();
+  // The mean of its (two) neighbours' values.
+  const FaceAdjacency& adj = m.adjacency();
+  QVERIFY(adj.degree(d) >= 2);
+  double sum = 0;
+  for (int e = adj.offsets[d]; e < adj.offsets[d + 1]; ++e) sum += res.values[adj.neighbours[e]];
+  QVERIFY(std::abs(res.values[d] - sum / adj.degree(d)) < 1e-12);
+  QVERIFY(std::isnan(res.values[d + 1]));
+  QVERIFY(std::isnan(res.normalized[d + 1]));
+  for (int f = 0; f < s.numFaces(); ++f) QVERIFY(std::isfinite(res.values[f]));
+}
+
+void TestGeometry::sdfOpenMesh() {
+  // A flat sheet: no ray hits anything -> every value NaN and counted.
+  Builder b;
+  b.grid({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 4, 4);
+  const Mesh sheet = b.build();
+  const auto rs = computeShapeDiameter(sheet);
+  QCOMPARE(rs.facesWithoutHit, std::size_t(sheet.numFaces()));
+  for (int f = 0; f < sheet.numFaces(); ++f) QVERIFY(std::isnan(rs.values[f]) && std::isnan(rs.normalized[f]));
+  // A box without its top: bottom faces still see the walls; some faces near the opening may not.
+  Mesh closed = box(1.0, 1.0, 1.0, 4);
+  std::vector<int> keep;
+  for (int f = 0; f < closed.numFaces(); ++f)
+    if (closed.faceNormals()(f, 1) < 0.99) keep.push_back(f);
+  Mesh::Faces F(static_cast<Eigen::Index>(keep.size()), 3);
+  for (std::size_t i = 0; i < keep.size(); ++i) F.row(static_cast<Eigen::Index>(i)) = closed.faces().row(keep[i]);
+  const Mesh open(closed.vertices(), F);
+  const auto ro = computeShapeDiameter(open);
+  QVERIFY(ro.facesWithoutHit < std::size_t(open.numFaces()));
+  for (int f = 0; f < open.numFaces(); ++f)
+    if (std::isfinite(ro.values[f])) QVERIFY(ro.values[f] > 0 && ro.values[f] < 2.0 * std::sqrt(3.0));
+}
+
+void TestGeometry::sdfNormalizedRange() {
+  const Mesh m = box(4.0, 0.5, 1.0, 6);  // thin and thick directions: a spread of values
+  const auto res = computeShapeDiameter(m);
+  double lo = 1, hi = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    QVERIFY(std::isfinite(res.normalized[f]));
+    lo = std::min(lo, res.normalized[f]);
+    hi = std::max(hi, res.normalized[f]);
+  }
+  QCOMPARE(lo, 0.0);
+  QVERIFY(std::abs(hi - 1.0) < 1e-12);
+  // Monotone in the raw value, and the log curve: the midpoint maps to log(3) / log(5).
+  const double vmin = res.values.minCoeff(), vmax = res.values.maxCoeff();
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double x = (res.values[f] - vmin) / (vmax - vmin);
+    QVERIFY(std::abs(res.normalized[f] - std::log(4 * x + 1) / std::log(5.0)) < 1e-12);
+  }
+}
+
+void TestGeometry::sdfBadOptions() {
+  const Mesh m = box(1, 1, 1, 1);
+  ShapeDiameterOptions o;
+  o.coneAngle = 0.0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o.coneAngle = kPi;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o.coneAngle = std::nan("");
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o = {};
+  o.raysPerFace = 0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o.raysPerFace = -3;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeDiameterCone(o));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(Mesh{}));
+}
+
+void TestGeometry::sdfCancel() {
+  const Mesh m = icosphere(1.0, 3);
+  auto token = std::make_shared<CancelToken>();
+  token->cancel();
+  RunControl control([](double, std::string_view) {}, token);
+  QVERIFY_THROWS_EXCEPTION(Cancelled, computeShapeDiameter(m, {}, control));
+  // Progress reaches 1 on a normal run.
+  double last = 0;
+  std::mutex mu;
+  RunControl progress(
+      [&](double f, std::string_view) {
+        std::lock_guard lock(mu);
+        last = std::max(last, f);
+      },
+      nullptr, std::chrono::milliseconds(0));
+  computeShapeDiameter(m, {}, progress);
+  QVERIFY(last > 0.99);
+}
+
+void TestGeometry::sdfRealMeshInvariants() {
+  PARTSCOPE_REQUIRE_SHARED_DATA();
+  for (const auto& [cls, id] : {std::pair{"Plier", "201"}, std::pair{"Glasses", "41"}}) {
+    const auto path = realMesh(cls, id);
+    if (!std::filesystem::exists(path)) QSKIP("mesh missing");
+    const Mesh m = readMesh(path);
+    const auto res = computeShapeDiameter(m);
+    QCOMPARE(res.values.size(), Eigen::Index(m.numFaces()));
+    int finite = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      if (!std::isfinite(res.values[f])) continue;
+      ++finite;
+      QVERIFY(res.values[f] > 0 && res.values[f] <= m.boundingDiagonal() * 1.0001);
+      QVERIFY(res.normalized[f] >= 0 && res.normalized[f] <= 1);
+    }
+    const auto nan = std::size_t(m.numFaces() - finite);
+    QVERIFY(nan >= res.facesWithoutHit && nan <= res.facesWithoutHit + res.degenerateFaces);
+    // Real closed, outward-oriented meshes: nearly every face sees an inner wall.
+    QVERIFY2(finite > 0.97 * m.numFaces(), qPrintable(QString("%1 of %2").arg(finite).arg(m.numFaces())));
+  }
+}
+
+QTEST_GUILESS_MAIN(TestGeometry)
+#include "test_geometry.moc"
