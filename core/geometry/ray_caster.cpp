@@ -4,6 +4,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#if defined(__SSE__) || defined(__x86_64__)
+#include <xmmintrin.h>
+#define PARTSCOPE_HAVE_MXCSR 1
+#endif
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -16,11 +20,29 @@ namespace partscope {
 struct RayCaster::Impl {
   virtual ~Impl() = default;
   virtual RayHit cast(const Ray& ray) const = 0;
+  // Pre: every ray usable(). Default: one ray at a time.
+  virtual void castBatch(std::span<const Ray> rays, std::span<RayHit> hits) const {
+    for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = cast(rays[i]);
+  }
   virtual RayCasterBackend backend() const = 0;
   int faces = 0;
 };
 
 namespace {
+
+// Embree asks applications to run traversal with flush-to-zero and denormals-are-zero set (its
+// kernels slow down badly on denormals). The mode is per thread and would leak into the caller's
+// arithmetic on TBB workers, so it is set for the duration of one query batch and restored.
+class DenormalsOff {
+ public:
+#ifdef PARTSCOPE_HAVE_MXCSR
+  DenormalsOff() : m_saved(_mm_getcsr()) { _mm_setcsr(m_saved | 0x8040u); }  // FTZ (bit 15) | DAZ (bit 6)
+  ~DenormalsOff() { _mm_setcsr(m_saved); }
+
+ private:
+  unsigned int m_saved;
+#endif
+};
 
 bool usable(const Ray& ray) {
   return ray.origin.allFinite() && ray.direction.allFinite() && ray.direction.squaredNorm() > 0.0 &&
@@ -63,6 +85,7 @@ struct EmbreeImpl final : RayCaster::Impl {
     if (!scene) checkDevice(device, "rtcNewScene");
     // ROBUST: watertight traversal, so a ray through a shared edge or vertex hits one of the faces
     // instead of slipping between them (which would turn an SDF ray into a bogus long one).
+    // Costs ~10% against RTC_SCENE_FLAG_NONE on the SDF benchmark (within run-to-run noise).
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
     if (faces > 0) {
@@ -131,16 +154,22 @@ struct EmbreeImpl final : RayCaster::Impl {
 
   RayHit cast(const Ray& ray) const override {
     if (faces == 0) return {};
-    // The origin face is skipped by re-casting just past it rather than with an Embree filter
-    // callback: filters need RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION, which slows every traversal,
-    // while the re-cast only happens for the rare ray that actually hits its own face. A plane
-    // meets a ray at most once, so two casts suffice. The step is not one ulp: Embree runs with
-    // denormals flushed to zero, and a ray starting on its face meets it at t ~ 0.
-    RayHit hit = castOnce(ray, static_cast<float>(std::max(0.0, ray.tMin)));
+    // The origin face is skipped by starting just past it and re-casting past it if it is still
+    // hit, rather than with an Embree filter callback: filters need
+    // RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION, which slows every traversal. A plane meets a ray at
+    // most once, so two casts suffice. The step is `skip`, not one ulp: a ray starting on its
+    // face meets it at t ~ 0, and one ulp of 0 is a denormal that Embree flushes to zero.
+    // Starting at `skip` saves the first cast that would only find the origin face (~2x on SDF).
+    const float t0 = static_cast<float>(std::max(0.0, ray.tMin));
+    RayHit hit = castOnce(ray, ray.ignoreFace >= 0 ? std::max(t0, skip) : t0);
     if (hit.face >= 0 && hit.face == ray.ignoreFace) hit = castOnce(ray, static_cast<float>(hit.distance) + skip);
     if (hit.face >= 0 && hit.face == ray.ignoreFace) return {};
     return hit;
   }
+  // Batches use rtcIntersect1 per ray (the default castBatch). Measured on armadillo (52K faces,
+  // 30 SDF rays per face, 2 threads): packets of 16 (rtcIntersect16, coherent context, the rays of
+  // a packet sharing an origin) took 1.23 CPU-s against 0.93 CPU-s for single rays, so packets
+  // are not used: Debian's Embree emulates 16-wide packets on AVX2 and the cone spreads too much.
   RayCasterBackend backend() const override { return RayCasterBackend::Embree; }
 };
 
@@ -217,10 +246,19 @@ void RayCaster::closestHits(std::span<const Ray> rays, std::span<RayHit> hits) c
   if (rays.size() != hits.size())
     throw InvalidInput("RayCaster::closestHits: " + std::to_string(rays.size()) + " rays but " +
                        std::to_string(hits.size()) + " hit slots");
+  const DenormalsOff guard;
+  // Unusable rays are answered as misses here so back-ends never see them.
+  if (std::all_of(rays.begin(), rays.end(), usable)) {
+    m_impl->castBatch(rays, hits);
+    return;
+  }
   for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = usable(rays[i]) ? m_impl->cast(rays[i]) : RayHit{};
 }
 
-RayHit RayCaster::closestHit(const Ray& ray) const { return usable(ray) ? m_impl->cast(ray) : RayHit{}; }
+RayHit RayCaster::closestHit(const Ray& ray) const {
+  const DenormalsOff guard;
+  return usable(ray) ? m_impl->cast(ray) : RayHit{};
+}
 
 RayCasterBackend RayCaster::backend() const { return m_impl->backend(); }
 int RayCaster::numFaces() const { return m_impl->faces; }

@@ -28,7 +28,8 @@ struct Ray {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();   // unit length (distances are then lengths)
   double tMin = 0.0;                                      // >= 0: skips hits closer than this
   double tMax = std::numeric_limits<double>::infinity();  // > tMin
-  int ignoreFace = -1;  // hits on this face are skipped (the face a ray starts on); -1 = none
+  int ignoreFace = -1;  // hits on this face are skipped (the face a ray starts on); -1 = none. Embree:
+                        // also skips hits closer than 1e-6 x the scene's size (the step past it)
 };
 
 struct RayHit {
