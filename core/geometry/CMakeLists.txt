@@ -1,4 +1,5 @@
 # Sources of core/geometry are added here with target_sources(partscope_core PRIVATE ...).
 target_sources(partscope_core PRIVATE
   ray_caster.cpp
-  shape_diameter.cpp)
+  shape_diameter.cpp
+  geodesics.cpp)

@@ -12,6 +12,7 @@
 #include <random>
 #include <thread>
 
+#include "geometry/geodesics.h"
 #include "geometry/ray_caster.h"
 #include "geometry/shape_diameter.h"
 #include "mesh/mesh.h"
@@ -171,6 +172,16 @@ class TestGeometry : public QObject {
   void sdfBadOptions();
   void sdfCancel();
   void sdfRealMeshInvariants();
+
+  // ---------------------------------------------------------------------------------- geodesics
+  void faceGeodesicsPlaneVsEuclidean();
+  void faceGeodesicsComponentsAndNonManifold();
+  void faceGeodesicsBadInput();
+  void vertexGeodesicsGrid();
+  void heatGeodesicsPlane();
+  void heatGeodesicsSphere();
+  void heatGeodesicsRobustness();
+  void heatVsDijkstraRealMesh();
 };
 
 // ------------------------------------------------------------------------------------ ray caster
@@ -589,6 +600,232 @@ void TestGeometry::sdfRealMeshInvariants() {
     // Real closed, outward-oriented meshes: nearly every face sees an inner wall.
     QVERIFY2(finite > 0.97 * m.numFaces(), qPrintable(QString("%1 of %2").arg(finite).arg(m.numFaces())));
   }
+}
+
+// ------------------------------------------------------------------------------------ geodesics
+
+namespace {
+Mesh planeGrid(int n, double size) {
+  Builder b;
+  b.grid({0, 0, 0}, {size, 0, 0}, {0, 0, size}, n, n);
+  return b.build();
+}
+// Two meshes as one (second one's ids offset).
+Mesh concat(const Mesh& a, const Mesh& b) {
+  Builder bld;
+  for (const Mesh* p : {&a, &b}) {
+    const int base = static_cast<int>(bld.v.size());
+    for (int v = 0; v < p->numVertices(); ++v) bld.v.push_back(p->vertex(v));
+    for (int f = 0; f < p->numFaces(); ++f)
+      bld.f.push_back({base + p->faces()(f, 0), base + p->faces()(f, 1), base + p->faces()(f, 2)});
+  }
+  return bld.build();
+}
+}  // namespace
+
+void TestGeometry::faceGeodesicsPlaneVsEuclidean() {
+  // On a plane the true geodesic is the straight line. A dual-graph path is never shorter. On a
+  // grid of equilateral triangles the dual graph is the honeycomb lattice (centroid, edge midpoint
+  // and centroid are collinear), whose distortion is 2/sqrt(3) across the bonds and at worst 4/3
+  // along a bond direction (one straight bond, then two at 60 degrees advancing half a bond each),
+  // plus at most one bond (h / sqrt(3)) for where the path starts in that pattern.
+  const int n = 40;
+  const double h = 1.0 / n;
+  Builder b;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) b.v.push_back({(i + 0.5 * j) * h, 0.0, j * h * std::sqrt(3.0) / 2});
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      b.f.push_back({id(i, j), id(i, j + 1), id(i + 1, j)});
+      b.f.push_back({id(i + 1, j), id(i, j + 1), id(i + 1, j + 1)});
+    }
+  const Mesh m = b.build();
+  const int src = 2 * (n * (n / 2) + n / 3);
+  const Eigen::VectorXd d = faceGeodesicDistances(m, {src});
+  QCOMPARE(d[src], 0.0);
+  double worstRatio = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double e = (m.faceCentroids().row(f) - m.faceCentroids().row(src)).norm();
+    QVERIFY(std::isfinite(d[f]));
+    QVERIFY(d[f] >= e - 1e-12);
+    QVERIFY2(d[f] <= 4.0 / 3.0 * e + h / std::sqrt(3.0),
+             qPrintable(QString("face %1: %2 vs %3").arg(f).arg(d[f]).arg(e)));
+    if (e > 0.3) worstRatio = std::max(worstRatio, d[f] / e);
+  }
+  QVERIFY(worstRatio > 1.3);  // the bias exists (the graph is not the plane) and reaches its bound
+  // Multi-source: the minimum of the single-source fields.
+  const int src2 = 2 * (n * (n - 3) + n - 4);
+  const Eigen::VectorXd d2 = faceGeodesicDistances(m, {src2}), both = faceGeodesicDistances(m, {src, src2, src});
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::abs(both[f] - std::min(d[f], d2[f])) < 1e-12);
+  // Weights: neighbours' centroids are h / sqrt(3) apart, through the shared edge's midpoint.
+  const auto w = dualGraphWeights(m);
+  for (double x : w) QVERIFY(std::abs(x - h / std::sqrt(3.0)) < 1e-12);
+  // A right-triangle grid: the path between the two halves of a cell crosses the diagonal midpoint.
+  const Mesh grid = planeGrid(4, 1.0);
+  const auto wg = dualGraphWeights(grid);
+  const FaceAdjacency& adj = grid.adjacency();
+  bool seen = false;
+  for (int e = adj.offsets[0]; e < adj.offsets[1]; ++e)
+    if (adj.neighbours[e] == 1) {
+      seen = true;
+      QVERIFY(std::abs(wg[e] - 2.0 * std::sqrt(2.0) * 0.25 / 6.0) < 1e-12);  // 2 x |(h/6, -h/6)|
+    }
+  QVERIFY(seen);
+}
+
+void TestGeometry::faceGeodesicsComponentsAndNonManifold() {
+  const Mesh a = icosphere(1.0, 1), b = icosphere(1.0, 1, {5, 0, 0});
+  const Mesh m = concat(a, b);
+  const Eigen::VectorXd d = faceGeodesicDistances(m, {0});
+  for (int f = 0; f < a.numFaces(); ++f) QVERIFY(std::isfinite(d[f]) && d[f] < kPi * 1.3);
+  for (int f = a.numFaces(); f < m.numFaces(); ++f) QVERIFY(std::isinf(d[f]) && d[f] > 0);
+  // Sources in both: everything finite.
+  const Eigen::VectorXd d2 = faceGeodesicDistances(m, {0, a.numFaces() + 3});
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isfinite(d2[f]));
+  // Non-manifold: three fins on one edge (0,1) plus a duplicated face; all reachable.
+  Mesh::Vertices V(6, 3);
+  V << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1, 0.5, 3, 0;
+  Mesh::Faces F(5, 3);
+  F << 0, 1, 2, 1, 0, 3, 0, 1, 4, 0, 2, 1, 2, 1, 5;
+  const Mesh nm(V, F);
+  const Eigen::VectorXd dn = faceGeodesicDistances(nm, {2});
+  for (int f = 0; f < nm.numFaces(); ++f) QVERIFY(std::isfinite(dn[f]));
+  // Fin 2 to fin 1 crosses the shared edge at its midpoint (0.5, 0, 0).
+  const Eigen::Vector3d mid(0.5, 0, 0);
+  const Eigen::Vector3d c2 = nm.faceCentroids().row(2).transpose(), c1 = nm.faceCentroids().row(1).transpose();
+  QVERIFY(std::abs(dn[1] - ((c2 - mid).norm() + (mid - c1).norm())) < 1e-12);
+  const Eigen::VectorXd dv = vertexGeodesicDistances(nm, {5});
+  for (int v = 0; v < nm.numVertices(); ++v) QVERIFY(std::isfinite(dv[v]));
+}
+
+void TestGeometry::faceGeodesicsBadInput() {
+  const Mesh m = planeGrid(2, 1.0);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(m, {-1}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(m, {m.numFaces()}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, vertexGeodesicDistances(m, {m.numVertices()}));
+  const Eigen::VectorXd none = faceGeodesicDistances(m, {});
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isinf(none[f]));
+  auto token = std::make_shared<CancelToken>();
+  token->cancel();
+  QVERIFY_THROWS_EXCEPTION(Cancelled, faceGeodesicDistances(m, {0}, RunControl({}, token)));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, HeatGeodesicSolver(Mesh{}));
+  HeatGeodesicOptions o;
+  o.timeFactor = 0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, HeatGeodesicSolver(m, o));
+  const HeatGeodesicSolver solver(m);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, solver.distances({-2}));
+}
+
+void TestGeometry::vertexGeodesicsGrid() {
+  // Grid with one diagonal per cell: along grid lines and along the diagonal direction the edge
+  // path is exact; elsewhere it lies between the Euclidean and the L1-like bound.
+  const int n = 10;
+  const Mesh m = planeGrid(n, 1.0);
+  const Eigen::VectorXd d = vertexGeodesicDistances(m, {0});
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const int i = v % (n + 1), j = v / (n + 1);
+    const double x = double(i) / n, z = double(j) / n;
+    const double e = std::hypot(x, z);
+    QVERIFY(d[v] >= e - 1e-12);
+    // Best edge path: min(i, j) diagonal steps then straight ones.
+    const double exact = (std::sqrt(2.0) * std::min(i, j) + std::abs(i - j)) / n;
+    QVERIFY(std::abs(d[v] - exact) < 1e-12);
+  }
+}
+
+void TestGeometry::heatGeodesicsPlane() {
+  // Heat method vs Euclidean on a plane: accurate away from the source and the boundary
+  // (Neumann boundary condition bends isolines slightly near the border).
+  const int n = 40;
+  const Mesh m = planeGrid(n, 1.0);
+  const int src = (n + 1) * (n / 2) + n / 2;  // centre vertex
+  const HeatGeodesicSolver solver(m);
+  QVERIFY(solver.timeStep() > 0);
+  const Eigen::VectorXd d = solver.distances({src});
+  const Eigen::VectorXd dj = vertexGeodesicDistances(m, {src});
+  double errHeat = 0, errDijkstra = 0;
+  int count = 0;
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const double e = (m.vertex(v) - m.vertex(src)).norm();
+    QVERIFY(std::isfinite(d[v]) && d[v] >= 0);
+    if (e < 0.1 || e > 0.4) continue;  // away from the source and the border
+    ++count;
+    errHeat += std::abs(d[v] - e) / e;
+    errDijkstra += std::abs(dj[v] - e) / e;
+  }
+  errHeat /= count;
+  errDijkstra /= count;
+  QVERIFY2(errHeat < 0.03, qPrintable(QString("heat %1 dijkstra %2").arg(errHeat).arg(errDijkstra)));
+  QVERIFY(errDijkstra > 0.02);     // the edge-graph metric is biased on this grid ...
+  QVERIFY(errHeat < errDijkstra);  // ... and the heat method is closer to the truth
+  QCOMPARE(d[src], 0.0);
+}
+
+void TestGeometry::heatGeodesicsSphere() {
+  // Great-circle distance r * angle on a sphere from a vertex.
+  const double r = 2.0;
+  const Mesh m = icosphere(r, 4);
+  const HeatGeodesicSolver solver(m);
+  const Eigen::VectorXd d = solver.distances({0});
+  const Eigen::Vector3d p0 = m.vertex(0).normalized();
+  double err = 0;
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const double g = r * std::acos(std::clamp(m.vertex(v).normalized().dot(p0), -1.0, 1.0));
+    err += std::abs(d[v] - g);
+  }
+  err /= m.numVertices();
+  QVERIFY2(err < 0.02 * kPi * r, qPrintable(QString::number(err)));
+}
+
+void TestGeometry::heatGeodesicsRobustness() {
+  // Degenerate faces, two components and an unused vertex: finite where reachable, inf elsewhere.
+  const Mesh s = icosphere(1.0, 2), t = icosphere(1.0, 1, {4, 0, 0});
+  const Mesh two = concat(s, t);
+  Mesh::Vertices V = two.vertices();
+  V.conservativeResize(V.rows() + 1, 3);
+  V.row(V.rows() - 1) << 9, 9, 9;  // unused
+  Mesh::Faces F(two.numFaces() + 2, 3);
+  F.topRows(two.numFaces()) = two.faces();
+  F.row(two.numFaces()) << s.faces()(0, 0), s.faces()(0, 1), s.faces()(0, 0);  // zero area
+  const int a = s.faces()(5, 0), b = s.faces()(5, 1);
+  F.row(two.numFaces() + 1) << a, b, a;
+  const Mesh m(V, F);
+  const HeatGeodesicSolver solver(m);
+  const Eigen::VectorXd d = solver.distances({0});
+  for (int v = 0; v < s.numVertices(); ++v) QVERIFY(std::isfinite(d[v]) && d[v] >= 0 && d[v] < 1.2 * kPi);
+  for (int v = s.numVertices(); v < m.numVertices(); ++v) QVERIFY(std::isinf(d[v]));
+  const Eigen::VectorXd d2 = solver.distances({0, s.numVertices()});
+  for (int v = 0; v + 1 < m.numVertices(); ++v) QVERIFY(std::isfinite(d2[v]));
+  QVERIFY(std::isinf(d2[m.numVertices() - 1]));
+}
+
+void TestGeometry::heatVsDijkstraRealMesh() {
+  PARTSCOPE_REQUIRE_SHARED_DATA();
+  const auto path = realMesh("Plier", "201");
+  if (!std::filesystem::exists(path)) QSKIP("mesh missing");
+  const Mesh m = readMesh(path);
+  const HeatGeodesicSolver solver(m);
+  const int src = m.faces()(0, 0);
+  const Eigen::VectorXd heat = solver.distances({src}), dijkstra = vertexGeodesicDistances(m, {src});
+  double rel = 0;
+  int count = 0, above = 0;
+  const double diag = m.boundingDiagonal();
+  for (int v = 0; v < m.numVertices(); ++v) {
+    if (!std::isfinite(dijkstra[v])) {
+      QVERIFY(std::isinf(heat[v]));
+      continue;
+    }
+    QVERIFY(std::isfinite(heat[v]));
+    if (dijkstra[v] < 0.1 * diag) continue;
+    ++count;
+    rel += std::abs(heat[v] - dijkstra[v]) / dijkstra[v];
+    above += heat[v] > 1.02 * dijkstra[v];  // Dijkstra on edges overestimates: heat should rarely exceed it
+  }
+  QVERIFY(count > 100);
+  rel /= count;
+  QVERIFY2(rel < 0.15, qPrintable(QString::number(rel)));
+  QVERIFY2(above < 0.1 * count, qPrintable(QString("%1 of %2").arg(above).arg(count)));
 }
 
 QTEST_GUILESS_MAIN(TestGeometry)
