@@ -2,4 +2,5 @@
 target_sources(partscope_core PRIVATE
   ray_caster.cpp
   shape_diameter.cpp
-  geodesics.cpp)
+  geodesics.cpp
+  upright.cpp)

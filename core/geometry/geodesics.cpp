@@ -21,14 +21,16 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Multi-source Dijkstra on a CSR graph with a binary heap and lazy deletion.
 Eigen::VectorXd dijkstra(int n, const std::vector<int>& offsets, const std::vector<int>& targets,
                          const std::vector<double>& weights, const std::vector<int>& sources, const RunControl& control,
-                         const char* stage) {
+                         const char* stage, const std::vector<double>* offsets0 = nullptr) {
   Eigen::VectorXd dist = Eigen::VectorXd::Constant(n, kInf);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  for (int s : sources) {
-    if (dist[s] != 0.0) {
-      dist[s] = 0.0;
-      heap.push({0.0, s});
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    const int s = sources[i];
+    const double d0 = offsets0 ? (*offsets0)[i] : 0.0;
+    if (d0 < dist[s]) {
+      dist[s] = d0;
+      heap.push({d0, s});
     }
   }
   std::size_t settled = 0;
@@ -103,6 +105,22 @@ Eigen::VectorXd faceGeodesicDistances(const Mesh& mesh, const std::vector<int>& 
   if (sourceFaces.empty()) return Eigen::VectorXd::Constant(m, kInf);
   const FaceAdjacency& adj = mesh.adjacency();
   return dijkstra(m, adj.offsets, adj.neighbours, dualGraphWeights(mesh), sourceFaces, control, "geodesics");
+}
+
+Eigen::VectorXd faceGeodesicDistances(const Mesh& mesh, const std::vector<int>& sourceFaces,
+                                      const std::vector<double>& sourceOffsets, const RunControl& control) {
+  const int m = mesh.numFaces();
+  checkSources(sourceFaces, m, "faceGeodesicDistances");
+  if (sourceOffsets.size() != sourceFaces.size())
+    throw InvalidInput("faceGeodesicDistances: " + std::to_string(sourceFaces.size()) + " sources but " +
+                       std::to_string(sourceOffsets.size()) + " offsets");
+  for (double x : sourceOffsets)
+    if (!(x >= 0.0) || !std::isfinite(x)) throw InvalidInput("faceGeodesicDistances: offsets must be finite and >= 0");
+  control.throwIfCancelled();
+  if (sourceFaces.empty()) return Eigen::VectorXd::Constant(m, kInf);
+  const FaceAdjacency& adj = mesh.adjacency();
+  return dijkstra(m, adj.offsets, adj.neighbours, dualGraphWeights(mesh), sourceFaces, control, "geodesics",
+                  &sourceOffsets);
 }
 
 Eigen::VectorXd vertexGeodesicDistances(const Mesh& mesh, const std::vector<int>& sourceVertices,

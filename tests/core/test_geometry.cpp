@@ -2,6 +2,7 @@
 // Synthetic meshes with analytic answers first, then invariants on a few real meshes.
 #include <tbb/global_control.h>
 
+#include <Eigen/Geometry>
 #include <QtTest>
 #include <algorithm>
 #include <array>
@@ -15,6 +16,7 @@
 #include "geometry/geodesics.h"
 #include "geometry/ray_caster.h"
 #include "geometry/shape_diameter.h"
+#include "geometry/upright.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_io.h"
 #include "test_support.h"
@@ -182,6 +184,13 @@ class TestGeometry : public QObject {
   void heatGeodesicsSphere();
   void heatGeodesicsRobustness();
   void heatVsDijkstraRealMesh();
+
+  // ---------------------------------------------------------------------------------- upright
+  void uprightBox();
+  void uprightComponents();
+  void uprightBadOptions();
+  void upAxisPyramidAndPlate();
+  void upAxisRealMeshes();
 };
 
 // ------------------------------------------------------------------------------------ ray caster
@@ -826,6 +835,158 @@ void TestGeometry::heatVsDijkstraRealMesh() {
   rel /= count;
   QVERIFY2(rel < 0.15, qPrintable(QString::number(rel)));
   QVERIFY2(above < 0.1 * count, qPrintable(QString("%1 of %2").arg(above).arg(count)));
+}
+
+// ------------------------------------------------------------------------------------- upright
+
+namespace {
+Mesh transformed(const Mesh& m, const Eigen::Matrix3d& R, const Eigen::Vector3d& t = Eigen::Vector3d::Zero()) {
+  Mesh::Vertices V = m.vertices();
+  for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = (R * V.row(i).transpose() + t).transpose();
+  return Mesh(V, m.faces());
+}
+// Square pyramid: base [-1, 1]^2 at z = 0, apex (0, 0, 1.5); outward normals.
+Mesh pyramid() {
+  Mesh::Vertices V(5, 3);
+  V << -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0, 0, 0, 1.5;
+  Mesh::Faces F(6, 3);
+  F << 0, 2, 1, 0, 3, 2, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4;
+  return Mesh(V, F);
+}
+}  // namespace
+
+void TestGeometry::uprightBox() {
+  const Mesh m = box(2.0, 1.0, 1.5, 4);  // y in [0, 1]
+  const UprightResult r = computeUpright(m);
+  QVERIFY((r.up - Eigen::Vector3d::UnitY()).norm() < 1e-15);
+  // Base = exactly the bottom faces (side centroids are >= 1/12 above the floor, > 2%).
+  std::vector<int> bottom;
+  for (int f = 0; f < m.numFaces(); ++f)
+    if (m.faceNormals()(f, 1) < -0.99) bottom.push_back(f);
+  QCOMPARE(r.baseFaces, bottom);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double y = m.faceCentroids()(f, 1), ny = m.faceNormals()(f, 1);
+    QVERIFY(std::abs(r.height[f] - y) < 1e-12);
+    QVERIFY(std::abs(r.normalAngle[f] - std::acos(std::clamp(ny, -1.0, 1.0))) < 1e-9);
+    QVERIFY(r.baseDistance[f] >= 0 && r.baseDistance[f] <= 1);
+    if (ny < -0.99) QCOMPARE(r.baseDistance[f], 0.0);
+  }
+  QVERIFY(std::abs(r.baseDistance.maxCoeff() - 1.0) < 1e-12);
+  // Top faces are the farthest: every top face beyond every side face's lower half.
+  double minTop = 1, maxLowSide = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    if (m.faceNormals()(f, 1) > 0.99) minTop = std::min(minTop, r.baseDistance[f]);
+    if (std::abs(m.faceNormals()(f, 1)) < 0.01 && m.faceCentroids()(f, 1) < 0.5)
+      maxLowSide = std::max(maxLowSide, r.baseDistance[f]);
+  }
+  QVERIFY(minTop > maxLowSide);
+  // The raw maximum: at least the height (1) plus some way across the top.
+  QVERIFY(r.rawMaxBaseDistance > 1.0 && r.rawMaxBaseDistance < 1.0 + 2.5 * 1.34);
+  // Another up: -y turns the box over (the top becomes the base).
+  UprightOptions o;
+  o.up = {0, -3, 0};  // normalised on entry
+  const UprightResult flipped = computeUpright(m, o);
+  for (int f : flipped.baseFaces) QVERIFY(m.faceNormals()(f, 1) > 0.99);
+}
+
+void TestGeometry::uprightComponents() {
+  // A box with a sphere floating 1 above it: the sphere's field continues from its lowest faces
+  // at (about) their straight-line gap to the box top, not at infinity.
+  const Mesh b = box(2.0, 1.0, 2.0, 4), s = icosphere(0.5, 2, {1.0, 2.5, 1.0});
+  const Mesh m = concat(b, s);
+  QCOMPARE(m.numComponents(), 7);  // the test box is a soup of six sides, plus the sphere
+  const UprightResult r = computeUpright(m);
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isfinite(r.baseDistance[f]));
+  double sphereMin = std::numeric_limits<double>::infinity(), boxTopMax = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double raw = r.baseDistance[f] * r.rawMaxBaseDistance;
+    if (f >= b.numFaces())
+      sphereMin = std::min(sphereMin, raw);
+    else
+      boxTopMax = std::max(boxTopMax, raw);
+  }
+  QVERIFY(sphereMin > 1.0 + 1.0 - 0.05);  // box height + gap, at least
+  QVERIFY(sphereMin < boxTopMax + 1.5);
+  // Geodesic offsets overload: offsets add to graph distances.
+  const Eigen::VectorXd d0 = faceGeodesicDistances(b, {0}), d1 = faceGeodesicDistances(b, {0}, {0.25});
+  for (int f = 0; f < b.numFaces(); ++f)
+    QVERIFY((std::isinf(d0[f]) && std::isinf(d1[f])) || std::abs(d1[f] - d0[f] - 0.25) < 1e-12);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(b, {0}, {-1.0}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(b, {0, 1}, {0.0}));
+}
+
+void TestGeometry::uprightBadOptions() {
+  const Mesh m = box(1, 1, 1, 1);
+  UprightOptions o;
+  o.up = Eigen::Vector3d::Zero();
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  o.up = {0, std::nan(""), 0};
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  o = {};
+  o.baseFraction = 1.0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  o.baseFraction = -0.1;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(Mesh{}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, estimateUpAxis(Mesh{}));
+  // baseFraction 0 still yields a base: the lowest faces.
+  o = {};
+  o.baseFraction = 0.0;
+  QVERIFY(!computeUpright(m, o).baseFaces.empty());
+}
+
+void TestGeometry::upAxisPyramidAndPlate() {
+  // A pyramid stands on its square base (apex up), whatever the prior.
+  const Mesh p = pyramid();
+  std::vector<UpAxisCandidate> cands;
+  Eigen::Vector3d up = estimateUpAxis(p, Eigen::Vector3d::UnitY(), &cands);
+  QVERIFY2((up - Eigen::Vector3d::UnitZ()).norm() < 1e-9,
+           qPrintable(QString("%1 %2 %3").arg(up.x()).arg(up.y()).arg(up.z())));
+  QCOMPARE(int(cands.size()), 12);
+  // Rotated arbitrarily, the (PCA) estimate follows the rotation.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  up = estimateUpAxis(transformed(p, R, {3, -1, 2}));
+  QVERIFY2(up.dot(R * Eigen::Vector3d::UnitZ()) > 0.999,
+           qPrintable(QString::number(up.dot(R * Eigen::Vector3d::UnitZ()))));
+  // A plate is equally stable on both faces: the prior's sign wins.
+  const Mesh plate = box(4.0, 0.2, 2.0, 2);
+  QVERIFY((estimateUpAxis(plate) - Eigen::Vector3d::UnitY()).norm() < 1e-9);
+  QVERIFY((estimateUpAxis(plate, -Eigen::Vector3d::UnitY()) + Eigen::Vector3d::UnitY()).norm() < 1e-9);
+  // ... and a plate lying on its side is put flat, whatever the prior.
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  up = estimateUpAxis(transformed(plate, Rz));
+  QVERIFY(std::abs(up.x()) > 0.999);
+  // computeUpright with estimateUp uses it.
+  UprightOptions o;
+  o.estimateUp = true;
+  QVERIFY((computeUpright(transformed(p, R)).up - Eigen::Vector3d::UnitY()).norm() < 1e-12);
+  QVERIFY(computeUpright(transformed(p, R), o).up.dot(R * Eigen::Vector3d::UnitZ()) > 0.999);
+}
+
+void TestGeometry::upAxisRealMeshes() {
+  // Real meshes (one per class): the estimate is one of the unit candidates, and it is
+  // equivariant: rotating the mesh and the prior by 90 degrees about x rotates the answer.
+  // (Which way the PSB shapes stand is not uniform: Chair/Teddy are +y, Table/Human are +z in
+  // the files; the heuristic finds the physically stable pose, see upright.h.)
+  PARTSCOPE_REQUIRE_SHARED_DATA();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  int checked = 0;
+  for (const char* cls : {"Chair", "Table", "Cup", "Human"}) {
+    std::vector<std::filesystem::path> offs;
+    for (const auto& f : std::filesystem::directory_iterator(test::sharedData() / "labeledDb" / cls))
+      if (f.path().extension() == ".off") offs.push_back(f.path());
+    if (offs.empty()) continue;
+    std::sort(offs.begin(), offs.end());
+    const Mesh m = readMesh(offs.front());
+    std::vector<UpAxisCandidate> cands;
+    const Eigen::Vector3d up = estimateUpAxis(m, Eigen::Vector3d::UnitY(), &cands);
+    QVERIFY(std::abs(up.norm() - 1.0) < 1e-12);
+    QVERIFY(std::any_of(cands.begin(), cands.end(), [&](const auto& c) { return (c.up - up).norm() < 1e-12; }));
+    const Eigen::Vector3d rotated = estimateUpAxis(transformed(m, R), R * Eigen::Vector3d::UnitY());
+    QVERIFY2((rotated - R * up).norm() < 1e-6, cls);
+    ++checked;
+  }
+  QVERIFY(checked > 0);
 }
 
 QTEST_GUILESS_MAIN(TestGeometry)
