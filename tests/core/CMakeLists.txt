@@ -20,3 +20,6 @@ partscope_add_test(test_datasets SOURCES test_datasets.cpp LABELS core io data)
 set_target_properties(test_datasets PROPERTIES AUTOMOC ON)
 
 partscope_add_test(test_labeling SOURCES test_labeling.cpp LABELS core)
+
+partscope_add_test(test_geometry SOURCES test_geometry.cpp LIBS TBB::tbb LABELS core geometry)
+set_target_properties(test_geometry PROPERTIES AUTOMOC ON)  # Q_OBJECT test class in the .cpp

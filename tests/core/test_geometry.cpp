@@ -1,0 +1,993 @@
+// Tests of core/geometry: ray casting, shape diameter function, geodesics, upright helpers.
+// Synthetic meshes with analytic answers first, then invariants on a few real meshes.
+#include <tbb/global_control.h>
+
+#include <Eigen/Geometry>
+#include <QtTest>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numbers>
+#include <random>
+#include <thread>
+
+#include "geometry/geodesics.h"
+#include "geometry/ray_caster.h"
+#include "geometry/shape_diameter.h"
+#include "geometry/upright.h"
+#include "mesh/mesh.h"
+#include "mesh/mesh_io.h"
+#include "test_support.h"
+#include "util/errors.h"
+#include "util/run_control.h"
+
+using namespace partscope;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Icosphere of radius r: the icosahedron subdivided `levels` times, vertices on the sphere,
+// faces counter-clockwise seen from outside (outward normals).
+Mesh icosphere(double r, int levels, Eigen::Vector3d centre = Eigen::Vector3d::Zero()) {
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+  for (auto& p : v) p.normalize();
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::minmax(a, b);
+      auto it = mid.find(key);
+      if (it != mid.end()) return it->second;
+      v.push_back((v[a] + v[b]).normalized());
+      return mid[key] = static_cast<int>(v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> g;
+    for (const auto& tri : f) {
+      const int a = midpoint(tri[0], tri[1]), b = midpoint(tri[1], tri[2]), c = midpoint(tri[2], tri[0]);
+      g.push_back({tri[0], a, c});
+      g.push_back({tri[1], b, a});
+      g.push_back({tri[2], c, b});
+      g.push_back({a, b, c});
+    }
+    f.swap(g);
+  }
+  Mesh::Vertices V(static_cast<Eigen::Index>(v.size()), 3);
+  for (std::size_t i = 0; i < v.size(); ++i) V.row(static_cast<Eigen::Index>(i)) = (centre + r * v[i]).transpose();
+  Mesh::Faces F(static_cast<Eigen::Index>(f.size()), 3);
+  for (std::size_t i = 0; i < f.size(); ++i) F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+  return Mesh(std::move(V), std::move(F));
+}
+
+// Triangulated grid on a rectangle in the plane y = 0 with n x n cells, normals +y... unless
+// flipped. Spans [x0, x0 + w] x [z0, z0 + w].
+struct Builder {
+  std::vector<Eigen::Vector3d> v;
+  std::vector<std::array<int, 3>> f;
+  // A quad grid over corner + s * du + t * dv, s, t in [0, 1]; normals along du x dv.
+  void grid(const Eigen::Vector3d& corner, const Eigen::Vector3d& du, const Eigen::Vector3d& dv, int nu, int nv) {
+    const int base = static_cast<int>(v.size());
+    for (int j = 0; j <= nv; ++j)
+      for (int i = 0; i <= nu; ++i) v.push_back(corner + du * (double(i) / nu) + dv * (double(j) / nv));
+    auto id = [&](int i, int j) { return base + j * (nu + 1) + i; };
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        f.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        f.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+  }
+  Mesh build() const {
+    Mesh::Vertices V(static_cast<Eigen::Index>(v.size()), 3);
+    for (std::size_t i = 0; i < v.size(); ++i) V.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
+    Mesh::Faces F(static_cast<Eigen::Index>(f.size()), 3);
+    for (std::size_t i = 0; i < f.size(); ++i) F.row(static_cast<Eigen::Index>(i)) << f[i][0], f[i][1], f[i][2];
+    return Mesh(std::move(V), std::move(F));
+  }
+};
+
+// Closed box [0, sx] x [0, sy] x [0, sz] with outward normals, n cells per side on every face (a
+// triangle soup per side: the sides do not share vertices, which the ray caster does not need).
+Mesh box(double sx, double sy, double sz, int n) {
+  Builder b;
+  const Eigen::Vector3d X(sx, 0, 0), Y(0, sy, 0), Z(0, 0, sz), O(0, 0, 0);
+  b.grid(O, Z, X, n, n);      // bottom y = 0, normal Z x X = +Y ... flipped below
+  b.grid(O + Y, X, Z, n, n);  // top y = sy, normal X x Z = -Y ... flipped below
+  b.grid(O, X, Y, n, n);      // z = 0, normal X x Y = +Z
+  b.grid(O + Z, Y, X, n, n);  // z = sz, normal Y x X = -Z
+  b.grid(O, Y, Z, n, n);      // x = 0, normal Y x Z = +X
+  b.grid(O + X, Z, Y, n, n);  // x = sx, normal Z x Y = -X
+  // Every grid above has its normal pointing inwards: flip all faces to make them outward.
+  for (auto& tri : b.f) std::swap(tri[1], tri[2]);
+  return b.build();
+}
+
+double mean(const std::vector<double>& x) {
+  double s = 0;
+  for (double y : x) s += y;
+  return s / static_cast<double>(x.size());
+}
+
+// Independent model of Shapira's estimator for rays whose lengths are known analytically: the
+// robust weighted mean of {length(theta_i)} over the cone pattern.
+template <class Fn>
+double modelSdf(const ShapeDiameterOptions& o, Fn length) {
+  const auto cone = shapeDiameterCone(o);
+  std::vector<double> l, w;
+  for (const auto& c : cone) {
+    l.push_back(length(c.theta));
+    w.push_back(1.0 / c.theta);
+  }
+  std::vector<double> s = l;
+  std::sort(s.begin(), s.end());
+  const std::size_t n = s.size();
+  const double med = n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
+  const double mu = mean(l);
+  double var = 0;
+  for (double x : l) var += (x - mu) * (x - mu);
+  const double sd = std::sqrt(var / n);
+  double sw = 0, swl = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!o.rejectOutliers || n <= 2 || std::abs(l[i] - med) <= sd) {
+      sw += w[i];
+      swl += w[i] * l[i];
+    }
+  return swl / sw;
+}
+
+std::filesystem::path realMesh(const char* cls, const char* id) {
+  return test::sharedData() / "labeledDb" / cls / (std::string(id) + ".off");
+}
+
+}  // namespace
+
+class TestGeometry : public QObject {
+  Q_OBJECT
+
+ private slots:
+  // ---------------------------------------------------------------------------------- ray caster
+  void rayCasterKnownHits_data();
+  void rayCasterKnownHits();
+  void rayCasterEmbreeMatchesBruteForce();
+  void rayCasterSkipsAndLimits();
+  void rayCasterBadInput();
+  void rayCasterConcurrentQueries();
+
+  // ------------------------------------------------------------------------------ shape diameter
+  void sdfConePattern();
+  void sdfSphere_data();
+  void sdfSphere();
+  void sdfSlabThickness_data();
+  void sdfSlabThickness();
+  void sdfScalesWithMesh();
+  void sdfEmbreeMatchesBruteForce();
+  void sdfDeterministicAcrossThreadCounts();
+  void sdfDegenerateFaces();
+  void sdfOpenMesh();
+  void sdfNormalizedRange();
+  void sdfBadOptions();
+  void sdfCancel();
+  void sdfRealMeshInvariants();
+
+  // ---------------------------------------------------------------------------------- geodesics
+  void faceGeodesicsPlaneVsEuclidean();
+  void faceGeodesicsComponentsAndNonManifold();
+  void faceGeodesicsBadInput();
+  void vertexGeodesicsGrid();
+  void heatGeodesicsPlane();
+  void heatGeodesicsSphere();
+  void heatGeodesicsRobustness();
+  void heatVsDijkstraRealMesh();
+
+  // ---------------------------------------------------------------------------------- upright
+  void uprightBox();
+  void uprightComponents();
+  void uprightBadOptions();
+  void upAxisPyramidAndPlate();
+  void upAxisRealMeshes();
+};
+
+// ------------------------------------------------------------------------------------ ray caster
+
+void TestGeometry::rayCasterKnownHits_data() {
+  QTest::addColumn<int>("backend");
+  QTest::newRow("embree") << int(RayCasterBackend::Embree);
+  QTest::newRow("brute force") << int(RayCasterBackend::BruteForce);
+}
+
+void TestGeometry::rayCasterKnownHits() {
+  QFETCH(int, backend);
+  const Mesh m = box(2.0, 1.0, 3.0, 2);
+  const RayCaster rc(m, {static_cast<RayCasterBackend>(backend)});
+  QCOMPARE(rc.numFaces(), m.numFaces());
+  // From outside along -y onto the top y = 1 at (0.3, 0.7): distance 4.
+  Ray r;
+  r.origin = {0.3, 5.0, 0.7};
+  r.direction = {0, -1, 0};
+  RayHit h = rc.closestHit(r);
+  QVERIFY(h.hit());
+  QVERIFY(std::abs(h.distance - 4.0) < 1e-5);
+  QVERIFY(std::abs(m.faceCentroids()(h.face, 1) - 1.0) < 1e-12);  // a face of the top
+  // From inside towards +x: the wall x = 2 at distance 1.5.
+  r.origin = {0.5, 0.5, 1.0};
+  r.direction = Eigen::Vector3d(1, 0, 0);
+  h = rc.closestHit(r);
+  QVERIFY(h.hit());
+  QVERIFY(std::abs(h.distance - 1.5) < 1e-5);
+  QVERIFY(m.faceNormals().row(h.face).dot(r.direction.transpose()) > 0.99);  // inner side of +x wall
+  // Oblique: from the centre towards (1, 1, 1)/sqrt(3) -> leaves through y = 1 at t = 0.5 sqrt(3).
+  r.origin = {1.0, 0.5, 1.5};
+  r.direction = Eigen::Vector3d(1, 1, 1).normalized();
+  h = rc.closestHit(r);
+  QVERIFY(h.hit());
+  QVERIFY(std::abs(h.distance - 0.5 * std::sqrt(3.0)) < 1e-5);
+  // Away from the mesh: a miss.
+  r.origin = {0.5, 5.0, 0.5};
+  r.direction = {0, 1, 0};
+  h = rc.closestHit(r);
+  QVERIFY(!h.hit());
+  QVERIFY(std::isinf(h.distance));
+}
+
+void TestGeometry::rayCasterEmbreeMatchesBruteForce() {
+  const Mesh m = icosphere(1.5, 2, {0.2, -0.1, 0.3});  // 320 faces
+  const RayCaster embree(m), brute(m, {RayCasterBackend::BruteForce});
+  QCOMPARE(brute.backend(), RayCasterBackend::BruteForce);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> U(-2.5, 2.5);
+  std::normal_distribution<double> N(0.0, 1.0);
+  std::vector<Ray> rays(3000);
+  for (Ray& r : rays) {
+    r.origin = {U(rng), U(rng), U(rng)};
+    r.direction = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();
+  }
+  std::vector<RayHit> a(rays.size()), b(rays.size());
+  embree.closestHits(rays, a);
+  brute.closestHits(rays, b);
+  int hits = 0, sameFace = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    QCOMPARE(a[i].hit(), b[i].hit());
+    if (!a[i].hit()) continue;
+    ++hits;
+    QVERIFY2(std::abs(a[i].distance - b[i].distance) < 1e-5 * (1.0 + b[i].distance), qPrintable(QString::number(i)));
+    sameFace += a[i].face == b[i].face;
+  }
+  QVERIFY(hits > 300);            // the test is about hits: enough random rays meet the sphere
+  QVERIFY(sameFace >= hits - 2);  // only exact edge ties may pick the other face
+}
+
+void TestGeometry::rayCasterSkipsAndLimits() {
+  const Mesh m = box(1.0, 1.0, 1.0, 1);
+  for (auto backend : {RayCasterBackend::Embree, RayCasterBackend::BruteForce}) {
+    const RayCaster rc(m, {backend});
+    // Start on the centroid of a bottom face, going up: without skipping the face itself is hit
+    // at t ~ 0 (or the ray starts on it); ignoring it gives the top at distance 1.
+    int bottom = -1;
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (m.faceNormals()(f, 1) < -0.99) bottom = f;
+    QVERIFY(bottom >= 0);
+    Ray r;
+    r.origin = m.faceCentroids().row(bottom).transpose();
+    r.direction = {0, 1, 0};
+    r.ignoreFace = bottom;
+    RayHit h = rc.closestHit(r);
+    QVERIFY(h.hit());
+    QVERIFY(h.face != bottom);
+    QVERIFY(std::abs(h.distance - 1.0) < 1e-5);
+    // tMax below the distance: a miss; tMin past the top: a miss.
+    r.tMax = 0.9;
+    QVERIFY(!rc.closestHit(r).hit());
+    r.tMax = std::numeric_limits<double>::infinity();
+    r.tMin = 1.1;
+    QVERIFY(!rc.closestHit(r).hit());
+    // From below the box, tMin skips the bottom (distance 1) and returns the top (distance 2).
+    r = Ray{};
+    r.origin = {0.3, -1.0, 0.4};
+    r.direction = {0, 1, 0};
+    QVERIFY(std::abs(rc.closestHit(r).distance - 1.0) < 1e-5);
+    r.tMin = 1.5;
+    QVERIFY(std::abs(rc.closestHit(r).distance - 2.0) < 1e-5);
+  }
+}
+
+void TestGeometry::rayCasterBadInput() {
+  const Mesh m = box(1.0, 1.0, 1.0, 1);
+  const RayCaster rc(m);
+  std::vector<Ray> rays(3);
+  std::vector<RayHit> hits(2);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, rc.closestHits(rays, hits));
+  // Unusable rays report misses rather than garbage.
+  Ray r;
+  r.origin = {0.5, 0.5, 0.5};
+  r.direction = Eigen::Vector3d::Zero();
+  QVERIFY(!rc.closestHit(r).hit());
+  r.direction = {std::nan(""), 0, 1};
+  QVERIFY(!rc.closestHit(r).hit());
+  // An empty mesh builds and never hits.
+  const RayCaster empty(Mesh{});
+  r.direction = {0, 0, 1};
+  QVERIFY(!empty.closestHit(r).hit());
+}
+
+void TestGeometry::rayCasterConcurrentQueries() {
+  const Mesh m = icosphere(1.0, 3);
+  const RayCaster rc(m);
+  std::vector<Ray> rays(4000);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> N(0.0, 1.0);
+  for (Ray& r : rays) r.direction = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();  // from the centre
+  std::vector<RayHit> serial(rays.size()), parallel(rays.size());
+  rc.closestHits(rays, serial);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t)
+    threads.emplace_back([&, t] {
+      for (std::size_t i = static_cast<std::size_t>(t); i < rays.size(); i += 4) parallel[i] = rc.closestHit(rays[i]);
+    });
+  for (auto& th : threads) th.join();
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    QCOMPARE(parallel[i].face, serial[i].face);
+    QCOMPARE(parallel[i].distance, serial[i].distance);
+    // The polyhedron is inscribed in the unit sphere: every distance in (inradius, 1].
+    QVERIFY(serial[i].distance <= 1.0 + 1e-6 && serial[i].distance > 0.95);
+  }
+}
+
+// -------------------------------------------------------------------------------- shape diameter
+
+void TestGeometry::sdfConePattern() {
+  ShapeDiameterOptions o;
+  const auto cone = shapeDiameterCone(o);
+  QCOMPARE(int(cone.size()), 30);
+  for (const auto& c : cone) {
+    QVERIFY(c.theta > 0.0 && c.theta <= o.coneAngle / 2 + 1e-12);
+    QCOMPARE(c.weight, 1.0 / c.theta);
+  }
+  // Vogel's spiral mapped onto the cone: tan(theta_i) = (i + 1/2) / N * tan(half angle).
+  for (std::size_t i = 0; i < cone.size(); ++i)
+    QVERIFY(std::abs(std::tan(cone[i].theta) - (i + 0.5) / 30.0 * std::tan(o.coneAngle / 2)) < 1e-12);
+  o.raysPerFace = 1;
+  QCOMPARE(int(shapeDiameterCone(o).size()), 1);
+}
+
+void TestGeometry::sdfSphere_data() {
+  QTest::addColumn<double>("coneDegrees");
+  QTest::addColumn<double>("tolerance");  // relative
+  QTest::newRow("narrow cone: the diameter") << 6.0 << 0.01;
+  QTest::newRow("default cone") << 120.0 << 0.03;
+  QTest::newRow("wide cone") << 160.0 << 0.03;
+}
+
+void TestGeometry::sdfSphere() {
+  // From a point of a sphere, the ray at angle theta to the inward normal is the chord 2 r cos(theta):
+  // the SDF is the robust weighted mean of those chords (exactly 2r for a narrow cone).
+  QFETCH(double, coneDegrees);
+  QFETCH(double, tolerance);
+  const double r = 1.7;
+  const Mesh m = icosphere(r, 4);  // 5120 faces; centroids sit 0.1% inside the sphere
+  ShapeDiameterOptions o;
+  o.coneAngle = coneDegrees * kPi / 180.0;
+  const ShapeDiameterResult res = computeShapeDiameter(m, o);
+  QCOMPARE(res.values.size(), Eigen::Index(m.numFaces()));
+  QCOMPARE(res.facesWithoutHit, std::size_t(0));
+  QCOMPARE(res.degenerateFaces, std::size_t(0));
+  const double expected = modelSdf(o, [&](double th) { return 2 * r * std::cos(th); });
+  if (coneDegrees < 10) QVERIFY(std::abs(expected - 2 * r) < 0.005 * 2 * r);
+  // Per face the polygonal sphere and the rotated pattern perturb the chords a little; on average
+  // the model holds tightly.
+  double worst = 0, sum = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    worst = std::max(worst, std::abs(res.values[f] - expected) / expected);
+    sum += res.values[f];
+  }
+  const double avgError = std::abs(sum / m.numFaces() - expected) / expected;
+  QVERIFY2(worst < tolerance && avgError < 0.005,
+           qPrintable(QString("expected %1, worst relative error %2, mean %3").arg(expected).arg(worst).arg(avgError)));
+}
+
+void TestGeometry::sdfSlabThickness_data() {
+  QTest::addColumn<double>("coneDegrees");
+  QTest::newRow("narrow cone: the thickness") << 6.0;
+  QTest::newRow("default cone") << 120.0;
+}
+
+void TestGeometry::sdfSlabThickness() {
+  // A 20 x 1 x 20 slab: far from its rim, a ray at angle theta crosses it in t / cos(theta).
+  QFETCH(double, coneDegrees);
+  const double t = 1.0;
+  const Mesh m = box(20.0, t, 20.0, 20);
+  ShapeDiameterOptions o;
+  o.coneAngle = coneDegrees * kPi / 180.0;
+  const auto res = computeShapeDiameter(m, o);
+  const double expected = modelSdf(o, [&](double th) { return t / std::cos(th); });
+  if (coneDegrees < 10) QVERIFY(std::abs(expected - t) < 0.005 * t);
+  int checked = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const Eigen::Vector3d c = m.faceCentroids().row(f).transpose();
+    const bool large = std::abs(m.faceNormals()(f, 1)) > 0.99;
+    if (!large || c.x() < 5 || c.x() > 15 || c.z() < 5 || c.z() > 15) continue;  // > 2 t tan(60) from the rim
+    ++checked;
+    QVERIFY2(std::abs(res.values[f] - expected) < 1e-3 * expected,
+             qPrintable(QString("face %1: %2 vs %3").arg(f).arg(res.values[f]).arg(expected)));
+  }
+  QVERIFY(checked > 100);
+}
+
+void TestGeometry::sdfScalesWithMesh() {
+  // The SDF is a length: scaling the mesh by 3 scales every value by 3; normalized is unchanged.
+  Mesh a = box(2.0, 0.5, 1.0, 6);
+  Mesh::Vertices V = a.vertices() * 3.0;
+  Mesh b(V, a.faces());
+  const auto ra = computeShapeDiameter(a), rb = computeShapeDiameter(b);
+  for (int f = 0; f < a.numFaces(); ++f) {
+    QVERIFY(std::abs(rb.values[f] - 3.0 * ra.values[f]) < 1e-5 * rb.values[f]);
+    QVERIFY(std::abs(rb.normalized[f] - ra.normalized[f]) < 1e-5);
+  }
+}
+
+void TestGeometry::sdfEmbreeMatchesBruteForce() {
+  // A non-convex test object: two boxes of different thickness side by side, plus a sphere.
+  Builder bld;
+  Mesh parts[2] = {box(1.0, 0.3, 1.0, 3), icosphere(0.4, 2, {2.0, 0.5, 0.5})};
+  for (const Mesh& p : parts) {
+    const int base = static_cast<int>(bld.v.size());
+    for (int v = 0; v < p.numVertices(); ++v) bld.v.push_back(p.vertex(v));
+    for (int f = 0; f < p.numFaces(); ++f)
+      bld.f.push_back({base + p.faces()(f, 0), base + p.faces()(f, 1), base + p.faces()(f, 2)});
+  }
+  const Mesh m = bld.build();
+  const RayCaster brute(m, {RayCasterBackend::BruteForce});
+  ShapeDiameterOptions o;
+  o.raysPerFace = 20;
+  const auto fast = computeShapeDiameter(m, o);
+  const auto slow = computeShapeDiameter(m, brute, o);
+  QCOMPARE(fast.facesWithoutHit, slow.facesWithoutHit);
+  int differ = 0;
+  for (int f = 0; f < m.numFaces(); ++f) differ += !(std::abs(fast.values[f] - slow.values[f]) < 1e-4);
+  QVERIFY2(differ <= 2, qPrintable(QString::number(differ)));  // float vs double at an exact edge tie at most
+  // A caster for another mesh is refused.
+  const RayCaster other(box(1, 1, 1, 1));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, other, o));
+}
+
+void TestGeometry::sdfDeterministicAcrossThreadCounts() {
+  Mesh m = box(3.0, 0.7, 1.3, 8);
+  if (test::haveSharedData() && std::filesystem::exists(realMesh("Cup", "21"))) m = readMesh(realMesh("Cup", "21"));
+  ShapeDiameterResult one, two, again, otherSeed;
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+    one = computeShapeDiameter(m);
+  }
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    two = computeShapeDiameter(m);
+    again = computeShapeDiameter(m);
+    ShapeDiameterOptions o;
+    o.seed = 99;
+    otherSeed = computeShapeDiameter(m, o);
+  }
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const bool same = (std::isnan(one.values[f]) && std::isnan(two.values[f])) || one.values[f] == two.values[f];
+    QVERIFY2(same, qPrintable(QString("face %1").arg(f)));
+    QVERIFY((std::isnan(one.values[f]) && std::isnan(again.values[f])) || one.values[f] == again.values[f]);
+  }
+  QCOMPARE(one.facesWithoutHit, two.facesWithoutHit);
+  // The seed does rotate the pattern: another seed changes values somewhere (at a rim / corner).
+  int changed = 0;
+  for (int f = 0; f < m.numFaces(); ++f) changed += std::abs(otherSeed.values[f] - one.values[f]) > 1e-9;
+  QVERIFY(changed > 0);
+}
+
+void TestGeometry::sdfDegenerateFaces() {
+  const Mesh s = icosphere(1.0, 2);
+  Mesh::Vertices V = s.vertices();
+  Mesh::Faces F(s.numFaces() + 2, 3);
+  F.topRows(s.numFaces()) = s.faces();
+  const int a = s.faces()(0, 0), b = s.faces()(0, 1);
+  F.row(s.numFaces()) << a, b, a;  // zero area, shares edge (a, b) with face 0 and its neighbour
+  // An isolated degenerate face on three new collinear vertices.
+  V.conservativeResize(V.rows() + 3, 3);
+  V.row(V.rows() - 3) << 5, 5, 5;
+  V.row(V.rows() - 2) << 6, 6, 6;
+  V.row(V.rows() - 1) << 7, 7, 7;
+  F.row(s.numFaces() + 1) << int(V.rows() - 3), int(V.rows() - 2), int(V.rows() - 1);
+  const Mesh m(V, F);
+  const auto res = computeShapeDiameter(m);
+  QCOMPARE(res.degenerateFaces, std::size_t(2));
+  QCOMPARE(res.facesWithoutHit, std::size_t(0));
+  const int d = s.numFaces();
+  // The mean of its (two) neighbours' values.
+  const FaceAdjacency& adj = m.adjacency();
+  QVERIFY(adj.degree(d) >= 2);
+  double sum = 0;
+  for (int e = adj.offsets[d]; e < adj.offsets[d + 1]; ++e) sum += res.values[adj.neighbours[e]];
+  QVERIFY(std::abs(res.values[d] - sum / adj.degree(d)) < 1e-12);
+  QVERIFY(std::isnan(res.values[d + 1]));
+  QVERIFY(std::isnan(res.normalized[d + 1]));
+  for (int f = 0; f < s.numFaces(); ++f) QVERIFY(std::isfinite(res.values[f]));
+}
+
+void TestGeometry::sdfOpenMesh() {
+  // A flat sheet: no ray hits anything -> every value NaN and counted.
+  Builder b;
+  b.grid({0, 0, 0}, {1, 0, 0}, {0, 0, 1}, 4, 4);
+  const Mesh sheet = b.build();
+  const auto rs = computeShapeDiameter(sheet);
+  QCOMPARE(rs.facesWithoutHit, std::size_t(sheet.numFaces()));
+  for (int f = 0; f < sheet.numFaces(); ++f) QVERIFY(std::isnan(rs.values[f]) && std::isnan(rs.normalized[f]));
+  // A box without its top: bottom faces still see the walls; some faces near the opening may not.
+  Mesh closed = box(1.0, 1.0, 1.0, 4);
+  std::vector<int> keep;
+  for (int f = 0; f < closed.numFaces(); ++f)
+    if (closed.faceNormals()(f, 1) < 0.99) keep.push_back(f);
+  Mesh::Faces F(static_cast<Eigen::Index>(keep.size()), 3);
+  for (std::size_t i = 0; i < keep.size(); ++i) F.row(static_cast<Eigen::Index>(i)) = closed.faces().row(keep[i]);
+  const Mesh open(closed.vertices(), F);
+  const auto ro = computeShapeDiameter(open);
+  QVERIFY(ro.facesWithoutHit < std::size_t(open.numFaces()));
+  for (int f = 0; f < open.numFaces(); ++f)
+    if (std::isfinite(ro.values[f])) QVERIFY(ro.values[f] > 0 && ro.values[f] < 2.0 * std::sqrt(3.0));
+}
+
+void TestGeometry::sdfNormalizedRange() {
+  const Mesh m = box(4.0, 0.5, 1.0, 6);  // thin and thick directions: a spread of values
+  const auto res = computeShapeDiameter(m);
+  double lo = 1, hi = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    QVERIFY(std::isfinite(res.normalized[f]));
+    lo = std::min(lo, res.normalized[f]);
+    hi = std::max(hi, res.normalized[f]);
+  }
+  QCOMPARE(lo, 0.0);
+  QVERIFY(std::abs(hi - 1.0) < 1e-12);
+  // Monotone in the raw value, and the log curve: the midpoint maps to log(3) / log(5).
+  const double vmin = res.values.minCoeff(), vmax = res.values.maxCoeff();
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double x = (res.values[f] - vmin) / (vmax - vmin);
+    QVERIFY(std::abs(res.normalized[f] - std::log(4 * x + 1) / std::log(5.0)) < 1e-12);
+  }
+}
+
+void TestGeometry::sdfBadOptions() {
+  const Mesh m = box(1, 1, 1, 1);
+  ShapeDiameterOptions o;
+  o.coneAngle = 0.0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o.coneAngle = kPi;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o.coneAngle = std::nan("");
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o = {};
+  o.raysPerFace = 0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(m, o));
+  o.raysPerFace = -3;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeDiameterCone(o));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeShapeDiameter(Mesh{}));
+}
+
+void TestGeometry::sdfCancel() {
+  const Mesh m = icosphere(1.0, 3);
+  auto token = std::make_shared<CancelToken>();
+  token->cancel();
+  RunControl control([](double, std::string_view) {}, token);
+  QVERIFY_THROWS_EXCEPTION(Cancelled, computeShapeDiameter(m, {}, control));
+  // Progress reaches 1 on a normal run.
+  double last = 0;
+  std::mutex mu;
+  RunControl progress(
+      [&](double f, std::string_view) {
+        std::lock_guard lock(mu);
+        last = std::max(last, f);
+      },
+      nullptr, std::chrono::milliseconds(0));
+  computeShapeDiameter(m, {}, progress);
+  QVERIFY(last > 0.99);
+}
+
+void TestGeometry::sdfRealMeshInvariants() {
+  PARTSCOPE_REQUIRE_SHARED_DATA();
+  for (const auto& [cls, id] : {std::pair{"Plier", "201"}, std::pair{"Glasses", "41"}}) {
+    const auto path = realMesh(cls, id);
+    if (!std::filesystem::exists(path)) QSKIP("mesh missing");
+    const Mesh m = readMesh(path);
+    const auto res = computeShapeDiameter(m);
+    QCOMPARE(res.values.size(), Eigen::Index(m.numFaces()));
+    int finite = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      if (!std::isfinite(res.values[f])) continue;
+      ++finite;
+      QVERIFY(res.values[f] > 0 && res.values[f] <= m.boundingDiagonal() * 1.0001);
+      QVERIFY(res.normalized[f] >= 0 && res.normalized[f] <= 1);
+    }
+    const auto nan = std::size_t(m.numFaces() - finite);
+    QVERIFY(nan >= res.facesWithoutHit && nan <= res.facesWithoutHit + res.degenerateFaces);
+    // Real closed, outward-oriented meshes: nearly every face sees an inner wall.
+    QVERIFY2(finite > 0.97 * m.numFaces(), qPrintable(QString("%1 of %2").arg(finite).arg(m.numFaces())));
+  }
+}
+
+// ------------------------------------------------------------------------------------ geodesics
+
+namespace {
+Mesh planeGrid(int n, double size) {
+  Builder b;
+  b.grid({0, 0, 0}, {size, 0, 0}, {0, 0, size}, n, n);
+  return b.build();
+}
+// Two meshes as one (second one's ids offset).
+Mesh concat(const Mesh& a, const Mesh& b) {
+  Builder bld;
+  for (const Mesh* p : {&a, &b}) {
+    const int base = static_cast<int>(bld.v.size());
+    for (int v = 0; v < p->numVertices(); ++v) bld.v.push_back(p->vertex(v));
+    for (int f = 0; f < p->numFaces(); ++f)
+      bld.f.push_back({base + p->faces()(f, 0), base + p->faces()(f, 1), base + p->faces()(f, 2)});
+  }
+  return bld.build();
+}
+}  // namespace
+
+void TestGeometry::faceGeodesicsPlaneVsEuclidean() {
+  // On a plane the true geodesic is the straight line. A dual-graph path is never shorter. On a
+  // grid of equilateral triangles the dual graph is the honeycomb lattice (centroid, edge midpoint
+  // and centroid are collinear), whose distortion is 2/sqrt(3) across the bonds and at worst 4/3
+  // along a bond direction (one straight bond, then two at 60 degrees advancing half a bond each),
+  // plus at most one bond (h / sqrt(3)) for where the path starts in that pattern.
+  const int n = 40;
+  const double h = 1.0 / n;
+  Builder b;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) b.v.push_back({(i + 0.5 * j) * h, 0.0, j * h * std::sqrt(3.0) / 2});
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      b.f.push_back({id(i, j), id(i, j + 1), id(i + 1, j)});
+      b.f.push_back({id(i + 1, j), id(i, j + 1), id(i + 1, j + 1)});
+    }
+  const Mesh m = b.build();
+  const int src = 2 * (n * (n / 2) + n / 3);
+  const Eigen::VectorXd d = faceGeodesicDistances(m, {src});
+  QCOMPARE(d[src], 0.0);
+  double worstRatio = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double e = (m.faceCentroids().row(f) - m.faceCentroids().row(src)).norm();
+    QVERIFY(std::isfinite(d[f]));
+    QVERIFY(d[f] >= e - 1e-12);
+    QVERIFY2(d[f] <= 4.0 / 3.0 * e + h / std::sqrt(3.0),
+             qPrintable(QString("face %1: %2 vs %3").arg(f).arg(d[f]).arg(e)));
+    if (e > 0.3) worstRatio = std::max(worstRatio, d[f] / e);
+  }
+  QVERIFY(worstRatio > 1.3);  // the bias exists (the graph is not the plane) and reaches its bound
+  // Multi-source: the minimum of the single-source fields.
+  const int src2 = 2 * (n * (n - 3) + n - 4);
+  const Eigen::VectorXd d2 = faceGeodesicDistances(m, {src2}), both = faceGeodesicDistances(m, {src, src2, src});
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::abs(both[f] - std::min(d[f], d2[f])) < 1e-12);
+  // Weights: neighbours' centroids are h / sqrt(3) apart, through the shared edge's midpoint.
+  const auto w = dualGraphWeights(m);
+  for (double x : w) QVERIFY(std::abs(x - h / std::sqrt(3.0)) < 1e-12);
+  // A right-triangle grid: the path between the two halves of a cell crosses the diagonal midpoint.
+  const Mesh grid = planeGrid(4, 1.0);
+  const auto wg = dualGraphWeights(grid);
+  const FaceAdjacency& adj = grid.adjacency();
+  bool seen = false;
+  for (int e = adj.offsets[0]; e < adj.offsets[1]; ++e)
+    if (adj.neighbours[e] == 1) {
+      seen = true;
+      QVERIFY(std::abs(wg[e] - 2.0 * std::sqrt(2.0) * 0.25 / 6.0) < 1e-12);  // 2 x |(h/6, -h/6)|
+    }
+  QVERIFY(seen);
+}
+
+void TestGeometry::faceGeodesicsComponentsAndNonManifold() {
+  const Mesh a = icosphere(1.0, 1), b = icosphere(1.0, 1, {5, 0, 0});
+  const Mesh m = concat(a, b);
+  const Eigen::VectorXd d = faceGeodesicDistances(m, {0});
+  for (int f = 0; f < a.numFaces(); ++f) QVERIFY(std::isfinite(d[f]) && d[f] < kPi * 1.3);
+  for (int f = a.numFaces(); f < m.numFaces(); ++f) QVERIFY(std::isinf(d[f]) && d[f] > 0);
+  // Sources in both: everything finite.
+  const Eigen::VectorXd d2 = faceGeodesicDistances(m, {0, a.numFaces() + 3});
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isfinite(d2[f]));
+  // Non-manifold: three fins on one edge (0,1) plus a duplicated face; all reachable.
+  Mesh::Vertices V(6, 3);
+  V << 0, 0, 0, 1, 0, 0, 0.5, 1, 0, 0.5, -1, 0, 0.5, 0, 1, 0.5, 3, 0;
+  Mesh::Faces F(5, 3);
+  F << 0, 1, 2, 1, 0, 3, 0, 1, 4, 0, 2, 1, 2, 1, 5;
+  const Mesh nm(V, F);
+  const Eigen::VectorXd dn = faceGeodesicDistances(nm, {2});
+  for (int f = 0; f < nm.numFaces(); ++f) QVERIFY(std::isfinite(dn[f]));
+  // Fin 2 to fin 1 crosses the shared edge at its midpoint (0.5, 0, 0).
+  const Eigen::Vector3d mid(0.5, 0, 0);
+  const Eigen::Vector3d c2 = nm.faceCentroids().row(2).transpose(), c1 = nm.faceCentroids().row(1).transpose();
+  QVERIFY(std::abs(dn[1] - ((c2 - mid).norm() + (mid - c1).norm())) < 1e-12);
+  const Eigen::VectorXd dv = vertexGeodesicDistances(nm, {5});
+  for (int v = 0; v < nm.numVertices(); ++v) QVERIFY(std::isfinite(dv[v]));
+}
+
+void TestGeometry::faceGeodesicsBadInput() {
+  const Mesh m = planeGrid(2, 1.0);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(m, {-1}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(m, {m.numFaces()}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, vertexGeodesicDistances(m, {m.numVertices()}));
+  const Eigen::VectorXd none = faceGeodesicDistances(m, {});
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isinf(none[f]));
+  auto token = std::make_shared<CancelToken>();
+  token->cancel();
+  QVERIFY_THROWS_EXCEPTION(Cancelled, faceGeodesicDistances(m, {0}, RunControl({}, token)));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, HeatGeodesicSolver(Mesh{}));
+  HeatGeodesicOptions o;
+  o.timeFactor = 0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, HeatGeodesicSolver(m, o));
+  const HeatGeodesicSolver solver(m);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, solver.distances({-2}));
+}
+
+void TestGeometry::vertexGeodesicsGrid() {
+  // Grid with one diagonal per cell: along grid lines and along the diagonal direction the edge
+  // path is exact; elsewhere it lies between the Euclidean and the L1-like bound.
+  const int n = 10;
+  const Mesh m = planeGrid(n, 1.0);
+  const Eigen::VectorXd d = vertexGeodesicDistances(m, {0});
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const int i = v % (n + 1), j = v / (n + 1);
+    const double x = double(i) / n, z = double(j) / n;
+    const double e = std::hypot(x, z);
+    QVERIFY(d[v] >= e - 1e-12);
+    // Best edge path: min(i, j) diagonal steps then straight ones.
+    const double exact = (std::sqrt(2.0) * std::min(i, j) + std::abs(i - j)) / n;
+    QVERIFY(std::abs(d[v] - exact) < 1e-12);
+  }
+}
+
+void TestGeometry::heatGeodesicsPlane() {
+  // Heat method vs Euclidean on a plane: accurate away from the source and the boundary
+  // (Neumann boundary condition bends isolines slightly near the border).
+  const int n = 40;
+  const Mesh m = planeGrid(n, 1.0);
+  const int src = (n + 1) * (n / 2) + n / 2;  // centre vertex
+  const HeatGeodesicSolver solver(m);
+  QVERIFY(solver.timeStep() > 0);
+  const Eigen::VectorXd d = solver.distances({src});
+  const Eigen::VectorXd dj = vertexGeodesicDistances(m, {src});
+  double errHeat = 0, errDijkstra = 0;
+  int count = 0;
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const double e = (m.vertex(v) - m.vertex(src)).norm();
+    QVERIFY(std::isfinite(d[v]) && d[v] >= 0);
+    if (e < 0.1 || e > 0.4) continue;  // away from the source and the border
+    ++count;
+    errHeat += std::abs(d[v] - e) / e;
+    errDijkstra += std::abs(dj[v] - e) / e;
+  }
+  errHeat /= count;
+  errDijkstra /= count;
+  QVERIFY2(errHeat < 0.03, qPrintable(QString("heat %1 dijkstra %2").arg(errHeat).arg(errDijkstra)));
+  QVERIFY(errDijkstra > 0.02);     // the edge-graph metric is biased on this grid ...
+  QVERIFY(errHeat < errDijkstra);  // ... and the heat method is closer to the truth
+  QCOMPARE(d[src], 0.0);
+}
+
+void TestGeometry::heatGeodesicsSphere() {
+  // Great-circle distance r * angle on a sphere from a vertex.
+  const double r = 2.0;
+  const Mesh m = icosphere(r, 4);
+  const HeatGeodesicSolver solver(m);
+  const Eigen::VectorXd d = solver.distances({0});
+  const Eigen::Vector3d p0 = m.vertex(0).normalized();
+  double err = 0;
+  for (int v = 0; v < m.numVertices(); ++v) {
+    const double g = r * std::acos(std::clamp(m.vertex(v).normalized().dot(p0), -1.0, 1.0));
+    err += std::abs(d[v] - g);
+  }
+  err /= m.numVertices();
+  QVERIFY2(err < 0.02 * kPi * r, qPrintable(QString::number(err)));
+}
+
+void TestGeometry::heatGeodesicsRobustness() {
+  // Degenerate faces, two components and an unused vertex: finite where reachable, inf elsewhere.
+  const Mesh s = icosphere(1.0, 2), t = icosphere(1.0, 1, {4, 0, 0});
+  const Mesh two = concat(s, t);
+  Mesh::Vertices V = two.vertices();
+  V.conservativeResize(V.rows() + 1, 3);
+  V.row(V.rows() - 1) << 9, 9, 9;  // unused
+  Mesh::Faces F(two.numFaces() + 2, 3);
+  F.topRows(two.numFaces()) = two.faces();
+  F.row(two.numFaces()) << s.faces()(0, 0), s.faces()(0, 1), s.faces()(0, 0);  // zero area
+  const int a = s.faces()(5, 0), b = s.faces()(5, 1);
+  F.row(two.numFaces() + 1) << a, b, a;
+  const Mesh m(V, F);
+  const HeatGeodesicSolver solver(m);
+  const Eigen::VectorXd d = solver.distances({0});
+  for (int v = 0; v < s.numVertices(); ++v) QVERIFY(std::isfinite(d[v]) && d[v] >= 0 && d[v] < 1.2 * kPi);
+  for (int v = s.numVertices(); v < m.numVertices(); ++v) QVERIFY(std::isinf(d[v]));
+  const Eigen::VectorXd d2 = solver.distances({0, s.numVertices()});
+  for (int v = 0; v + 1 < m.numVertices(); ++v) QVERIFY(std::isfinite(d2[v]));
+  QVERIFY(std::isinf(d2[m.numVertices() - 1]));
+}
+
+void TestGeometry::heatVsDijkstraRealMesh() {
+  PARTSCOPE_REQUIRE_SHARED_DATA();
+  const auto path = realMesh("Plier", "201");
+  if (!std::filesystem::exists(path)) QSKIP("mesh missing");
+  const Mesh m = readMesh(path);
+  const HeatGeodesicSolver solver(m);
+  const int src = m.faces()(0, 0);
+  const Eigen::VectorXd heat = solver.distances({src}), dijkstra = vertexGeodesicDistances(m, {src});
+  double rel = 0;
+  int count = 0, above = 0;
+  const double diag = m.boundingDiagonal();
+  for (int v = 0; v < m.numVertices(); ++v) {
+    if (!std::isfinite(dijkstra[v])) {
+      QVERIFY(std::isinf(heat[v]));
+      continue;
+    }
+    QVERIFY(std::isfinite(heat[v]));
+    if (dijkstra[v] < 0.1 * diag) continue;
+    ++count;
+    rel += std::abs(heat[v] - dijkstra[v]) / dijkstra[v];
+    above += heat[v] > 1.02 * dijkstra[v];  // Dijkstra on edges overestimates: heat should rarely exceed it
+  }
+  QVERIFY(count > 100);
+  rel /= count;
+  QVERIFY2(rel < 0.15, qPrintable(QString::number(rel)));
+  QVERIFY2(above < 0.1 * count, qPrintable(QString("%1 of %2").arg(above).arg(count)));
+}
+
+// ------------------------------------------------------------------------------------- upright
+
+namespace {
+Mesh transformed(const Mesh& m, const Eigen::Matrix3d& R, const Eigen::Vector3d& t = Eigen::Vector3d::Zero()) {
+  Mesh::Vertices V = m.vertices();
+  for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = (R * V.row(i).transpose() + t).transpose();
+  return Mesh(V, m.faces());
+}
+// Square pyramid: base [-1, 1]^2 at z = 0, apex (0, 0, 1.5); outward normals.
+Mesh pyramid() {
+  Mesh::Vertices V(5, 3);
+  V << -1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0, 0, 0, 1.5;
+  Mesh::Faces F(6, 3);
+  F << 0, 2, 1, 0, 3, 2, 0, 1, 4, 1, 2, 4, 2, 3, 4, 3, 0, 4;
+  return Mesh(V, F);
+}
+}  // namespace
+
+void TestGeometry::uprightBox() {
+  const Mesh m = box(2.0, 1.0, 1.5, 4);  // y in [0, 1]
+  const UprightResult r = computeUpright(m);
+  QVERIFY((r.up - Eigen::Vector3d::UnitY()).norm() < 1e-15);
+  // Base = exactly the bottom faces (side centroids are >= 1/12 above the floor, > 2%).
+  std::vector<int> bottom;
+  for (int f = 0; f < m.numFaces(); ++f)
+    if (m.faceNormals()(f, 1) < -0.99) bottom.push_back(f);
+  QCOMPARE(r.baseFaces, bottom);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double y = m.faceCentroids()(f, 1), ny = m.faceNormals()(f, 1);
+    QVERIFY(std::abs(r.height[f] - y) < 1e-12);
+    QVERIFY(std::abs(r.normalAngle[f] - std::acos(std::clamp(ny, -1.0, 1.0))) < 1e-9);
+    QVERIFY(r.baseDistance[f] >= 0 && r.baseDistance[f] <= 1);
+    if (ny < -0.99) QCOMPARE(r.baseDistance[f], 0.0);
+  }
+  QVERIFY(std::abs(r.baseDistance.maxCoeff() - 1.0) < 1e-12);
+  // Top faces are the farthest: every top face beyond every side face's lower half.
+  double minTop = 1, maxLowSide = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    if (m.faceNormals()(f, 1) > 0.99) minTop = std::min(minTop, r.baseDistance[f]);
+    if (std::abs(m.faceNormals()(f, 1)) < 0.01 && m.faceCentroids()(f, 1) < 0.5)
+      maxLowSide = std::max(maxLowSide, r.baseDistance[f]);
+  }
+  QVERIFY(minTop > maxLowSide);
+  // The raw maximum: at least the height (1) plus some way across the top.
+  QVERIFY(r.rawMaxBaseDistance > 1.0 && r.rawMaxBaseDistance < 1.0 + 2.5 * 1.34);
+  // Another up: -y turns the box over (the top becomes the base).
+  UprightOptions o;
+  o.up = {0, -3, 0};  // normalised on entry
+  const UprightResult flipped = computeUpright(m, o);
+  for (int f : flipped.baseFaces) QVERIFY(m.faceNormals()(f, 1) > 0.99);
+}
+
+void TestGeometry::uprightComponents() {
+  // A box with a sphere floating 1 above it: the sphere's field continues from its lowest faces
+  // at (about) their straight-line gap to the box top, not at infinity.
+  const Mesh b = box(2.0, 1.0, 2.0, 4), s = icosphere(0.5, 2, {1.0, 2.5, 1.0});
+  const Mesh m = concat(b, s);
+  QCOMPARE(m.numComponents(), 7);  // the test box is a soup of six sides, plus the sphere
+  const UprightResult r = computeUpright(m);
+  for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isfinite(r.baseDistance[f]));
+  double sphereMin = std::numeric_limits<double>::infinity(), boxTopMax = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double raw = r.baseDistance[f] * r.rawMaxBaseDistance;
+    if (f >= b.numFaces())
+      sphereMin = std::min(sphereMin, raw);
+    else
+      boxTopMax = std::max(boxTopMax, raw);
+  }
+  QVERIFY(sphereMin > 1.0 + 1.0 - 0.05);  // box height + gap, at least
+  QVERIFY(sphereMin < boxTopMax + 1.5);
+  // Geodesic offsets overload: offsets add to graph distances.
+  const Eigen::VectorXd d0 = faceGeodesicDistances(b, {0}), d1 = faceGeodesicDistances(b, {0}, {0.25});
+  for (int f = 0; f < b.numFaces(); ++f)
+    QVERIFY((std::isinf(d0[f]) && std::isinf(d1[f])) || std::abs(d1[f] - d0[f] - 0.25) < 1e-12);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(b, {0}, {-1.0}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(b, {0, 1}, {0.0}));
+}
+
+void TestGeometry::uprightBadOptions() {
+  const Mesh m = box(1, 1, 1, 1);
+  UprightOptions o;
+  o.up = Eigen::Vector3d::Zero();
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  o.up = {0, std::nan(""), 0};
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  o = {};
+  o.baseFraction = 1.0;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  o.baseFraction = -0.1;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(m, o));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, computeUpright(Mesh{}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, estimateUpAxis(Mesh{}));
+  // baseFraction 0 still yields a base: the lowest faces.
+  o = {};
+  o.baseFraction = 0.0;
+  QVERIFY(!computeUpright(m, o).baseFaces.empty());
+}
+
+void TestGeometry::upAxisPyramidAndPlate() {
+  // A pyramid stands on its square base (apex up), whatever the prior.
+  const Mesh p = pyramid();
+  std::vector<UpAxisCandidate> cands;
+  Eigen::Vector3d up = estimateUpAxis(p, Eigen::Vector3d::UnitY(), &cands);
+  QVERIFY2((up - Eigen::Vector3d::UnitZ()).norm() < 1e-9,
+           qPrintable(QString("%1 %2 %3").arg(up.x()).arg(up.y()).arg(up.z())));
+  QCOMPARE(int(cands.size()), 12);
+  // Rotated arbitrarily, the (PCA) estimate follows the rotation.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  up = estimateUpAxis(transformed(p, R, {3, -1, 2}));
+  QVERIFY2(up.dot(R * Eigen::Vector3d::UnitZ()) > 0.999,
+           qPrintable(QString::number(up.dot(R * Eigen::Vector3d::UnitZ()))));
+  // A plate is equally stable on both faces: the prior's sign wins.
+  const Mesh plate = box(4.0, 0.2, 2.0, 2);
+  QVERIFY((estimateUpAxis(plate) - Eigen::Vector3d::UnitY()).norm() < 1e-9);
+  QVERIFY((estimateUpAxis(plate, -Eigen::Vector3d::UnitY()) + Eigen::Vector3d::UnitY()).norm() < 1e-9);
+  // ... and a plate lying on its side is put flat, whatever the prior.
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  up = estimateUpAxis(transformed(plate, Rz));
+  QVERIFY(std::abs(up.x()) > 0.999);
+  // computeUpright with estimateUp uses it.
+  UprightOptions o;
+  o.estimateUp = true;
+  QVERIFY((computeUpright(transformed(p, R)).up - Eigen::Vector3d::UnitY()).norm() < 1e-12);
+  QVERIFY(computeUpright(transformed(p, R), o).up.dot(R * Eigen::Vector3d::UnitZ()) > 0.999);
+}
+
+void TestGeometry::upAxisRealMeshes() {
+  // Real meshes (one per class): the estimate is one of the unit candidates, and it is
+  // equivariant: rotating the mesh and the prior by 90 degrees about x rotates the answer.
+  // (Which way the PSB shapes stand is not uniform: Chair/Teddy are +y, Table/Human are +z in
+  // the files; the heuristic finds the physically stable pose, see upright.h.)
+  PARTSCOPE_REQUIRE_SHARED_DATA();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  int checked = 0;
+  for (const char* cls : {"Chair", "Table", "Cup", "Human"}) {
+    std::vector<std::filesystem::path> offs;
+    for (const auto& f : std::filesystem::directory_iterator(test::sharedData() / "labeledDb" / cls))
+      if (f.path().extension() == ".off") offs.push_back(f.path());
+    if (offs.empty()) continue;
+    std::sort(offs.begin(), offs.end());
+    const Mesh m = readMesh(offs.front());
+    std::vector<UpAxisCandidate> cands;
+    const Eigen::Vector3d up = estimateUpAxis(m, Eigen::Vector3d::UnitY(), &cands);
+    QVERIFY(std::abs(up.norm() - 1.0) < 1e-12);
+    QVERIFY(std::any_of(cands.begin(), cands.end(), [&](const auto& c) { return (c.up - up).norm() < 1e-12; }));
+    const Eigen::Vector3d rotated = estimateUpAxis(transformed(m, R), R * Eigen::Vector3d::UnitY());
+    QVERIFY2((rotated - R * up).norm() < 1e-6, cls);
+    ++checked;
+  }
+  QVERIFY(checked > 0);
+}
+
+QTEST_GUILESS_MAIN(TestGeometry)
+#include "test_geometry.moc"
