@@ -1,8 +1,8 @@
 // Benchmark: PartScope's mesh readers against OpenMesh's own reader on a >= 1M-face mesh.
 //
 // Builds the test mesh by midpoint subdivision (each triangle -> 4) of a real mesh until it has
-// at least 1M faces, writes it as binary PLY and as OFF into a temporary folder, then reports the
-// best of 3 wall-clock times for
+// at least 1M faces, writes it as binary PLY, OFF, OBJ and binary STL into a temporary folder,
+// then reports the best of 3 runs (process CPU ms and wall-clock ms) for
 //   ours      readMesh(path): file read + parse + Mesh (areas, normals, bounds, content hash)
 //   parse     parseMeshBuffer on the bytes already in memory (the parser alone)
 //   OpenMesh  OpenMesh::IO::read_mesh into a default TriMesh (file read + parse + half-edges)
@@ -122,7 +122,9 @@ int main(int argc, char** argv) {
       MeshFormat format;
     };
     std::vector<Case> cases = {{"PLY binary", dir / "mesh.ply", MeshFormat::Ply},
-                               {"OFF", dir / "mesh.off", MeshFormat::Off}};
+                               {"OFF", dir / "mesh.off", MeshFormat::Off},
+                               {"OBJ", dir / "mesh.obj", MeshFormat::Obj},
+                               {"STL binary", dir / "mesh.stl", MeshFormat::Stl}};
     for (const Case& c : cases) {
       MeshWriteOptions o;
       o.binary = true;
