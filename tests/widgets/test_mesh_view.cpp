@@ -1,0 +1,162 @@
+// MeshView under Xvfb: the frame is drawn, label colours appear where they should, and picking
+// through the ID pass returns visible faces only, at the process's QT_SCALE_FACTOR.
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QtTest>
+#include <filesystem>
+
+#include "gui_test_support.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "mesh_view.h"
+#include "test_support.h"
+
+using namespace partscope;
+using partscope::widgets::MeshView;
+
+namespace {
+QString outDir() {
+  const QString d = QString(PARTSCOPE_BIN_DIR) + "/../test-screenshots";
+  QDir().mkpath(d);
+  return d;
+}
+QString scaleTag() { return QString::number(qApp->devicePixelRatio(), 'f', 2); }
+}  // namespace
+
+class TestMeshView : public QObject {
+  Q_OBJECT
+  std::unique_ptr<MeshView> view;
+  std::shared_ptr<const Mesh> sphere;
+  std::vector<int> halves;  // x < 0: label 0 (red), x >= 0: label 1 (blue)
+  const std::vector<Rgb> palette{{255, 0, 0}, {0, 0, 255}};
+
+ private slots:
+  void initTestCase() {
+    sphere = std::make_shared<const Mesh>(test::icosphere(4));
+    for (int f = 0; f < sphere->numFaces(); ++f) halves.push_back(sphere->faceCentroids()(f, 0) < 0 ? 0 : 1);
+    view = std::make_unique<MeshView>();
+    view->resize(400, 300);
+    view->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+    view->setMesh(sphere);
+    view->setLabels(halves, palette);
+  }
+
+  void rendersNonBlankWithLabelColours() {
+    const QImage img = view->screenshot();
+    QCOMPARE(img.width(), view->deviceWidth());
+    QVERIFY(test::distinctColours(img) > 20);
+    const int red = test::countDominant(img, 0), blue = test::countDominant(img, 2);
+    QVERIFY2(red > 2000 && blue > 2000, qPrintable(QString("red %1 blue %2").arg(red).arg(blue)));
+    // Looking down -z, label 0 (x < 0) is on the left half of the image, label 1 on the right.
+    const QImage left = img.copy(0, 0, img.width() / 2, img.height());
+    const QImage right = img.copy(img.width() / 2, 0, img.width() / 2, img.height());
+    QVERIFY(test::countDominant(left, 0) > 20 * test::countDominant(left, 2) + 1);
+    QVERIFY(test::countDominant(right, 2) > 20 * test::countDominant(right, 0) + 1);
+    QVERIFY(img.save(outDir() + "/mesh_view_labels_" + scaleTag() + ".png"));
+  }
+
+  void shadingAndScalarModes() {
+    view->setColourMode(MeshView::ColourMode::Shading);
+    QImage img = view->screenshot();
+    QCOMPARE(test::countDominant(img, 0), 0);
+    QCOMPARE(test::countDominant(img, 2, 60, 40) < 50, true);
+    std::vector<double> height;
+    for (int f = 0; f < sphere->numFaces(); ++f) height.push_back(sphere->faceCentroids()(f, 1));
+    view->setFaceScalars(height, "height");
+    view->setColourMode(MeshView::ColourMode::Scalar);
+    img = view->screenshot();
+    // Blue-to-red map over y: both ends appear.
+    QVERIFY(test::countDominant(img, 0, 120, 80) > 200);
+    QVERIFY(test::countDominant(img, 2, 120, 80) > 200);
+    QVERIFY(img.save(outDir() + "/mesh_view_scalar_" + scaleTag() + ".png"));
+    view->setWireframe(true);
+    view->setFlatShading(false);
+    view->setShowBoundaries(true);
+    view->setColourMode(MeshView::ColourMode::Labels);
+    img = view->screenshot();
+    QVERIFY(test::countDominant(img, 0) > 1000);
+    QVERIFY(img.save(outDir() + "/mesh_view_wire_" + scaleTag() + ".png"));
+    view->setWireframe(false);
+    view->setFlatShading(true);
+    view->setShowBoundaries(false);
+  }
+
+  void pickingReturnsVisibleFaceUnderCursor() {
+    view->resetView();
+    view->screenshot();
+    const int before = view->idPassCount();
+    const Eigen::Vector3d eye = view->cameraPosition();
+    int checked = 0, agree = 0;
+    for (int f = 0; f < sphere->numFaces(); f += 13) {
+      const Eigen::Vector3d c = sphere->faceCentroids().row(f).transpose();
+      const Eigen::Vector3d n = sphere->faceNormals().row(f).transpose();
+      const Eigen::Vector2d p = view->projectToWidget(c);
+      if (p.x() < 2 || p.y() < 2 || p.x() > view->width() - 2 || p.y() > view->height() - 2) continue;
+      const int picked = view->pickFace(QPointF(p.x(), p.y()));
+      // A face pointing well away from the eye is hidden by the front of the sphere.
+      if (n.dot((eye - c).normalized()) < -0.2) {
+        QVERIFY2(picked != f, "picked a back face");
+        QVERIFY(picked >= 0);
+        QVERIFY(sphere->faceNormals().row(picked).dot(
+                    (eye - sphere->faceCentroids().row(picked).transpose()).transpose()) > 0);
+      } else if (n.dot((eye - c).normalized()) > 0.5) {
+        ++checked;
+        if (picked == f) ++agree;
+      }
+    }
+    // Face centroids of a level-4 sphere are ~5 device pixels apart at this size: picking the
+    // projected centroid of a front face returns that face (rounding at edges tolerated).
+    QVERIFY2(checked > 60, qPrintable(QString("checked %1 agree %2").arg(checked).arg(agree)));
+    QVERIFY2(agree >= checked * 9 / 10, qPrintable(QString("%1 of %2").arg(agree).arg(checked)));
+    QVERIFY(view->pickFace(QPointF(3, 3)) == -1);  // background corner
+    // One ID pass for all of those picks.
+    QCOMPARE(view->idPassCount(), before + 1);
+  }
+
+  void visibleRegionExcludesBackFaces() {
+    const Eigen::Vector3d eye = view->cameraPosition();
+    const double r = view->dpr();
+    ScreenRegion disk;
+    disk.centre = {view->deviceWidth() / 2.0, view->deviceHeight() / 2.0};
+    disk.radius = 40 * r;
+    const auto vis = view->visibleFacesInRegion(disk);
+    const auto through = view->facesInRegionThrough(disk);
+    QVERIFY(vis.size() > 20);
+    for (int f : vis) QVERIFY(sphere->faceNormals().row(f).dot(eye.transpose() - sphere->faceCentroids().row(f)) > 0);
+    // Painting through reaches the back of the sphere too: about twice as many faces.
+    int back = 0;
+    for (int f : through)
+      if (sphere->faceNormals().row(f).dot(eye.transpose() - sphere->faceCentroids().row(f)) < 0) ++back;
+    QVERIFY(back > static_cast<int>(vis.size()) / 2);
+  }
+
+  void cameraChangeInvalidatesIds() {
+    const int before = view->idPassCount();
+    view->pickFace(QPointF(view->width() / 2.0, view->height() / 2.0));
+    QCOMPARE(view->idPassCount(), before);  // cached
+    view->renderer()->GetActiveCamera()->Azimuth(90);
+    view->pickFace(QPointF(view->width() / 2.0, view->height() / 2.0));
+    QCOMPARE(view->idPassCount(), before + 1);
+  }
+
+  void realMesh() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    const auto path = test::sharedData() / "labeledDb/Octopus/125.off";
+    auto mesh = std::make_shared<const Mesh>(readMesh(path));
+    const Labeling labels = readLabels(test::sharedData() / "labeledDb/Octopus/125_labels.txt", *mesh);
+    view->setMesh(mesh);
+    view->setLabels(labels.faceLabels, labels.colours);
+    const QImage img = view->screenshot();
+    QVERIFY(test::distinctColours(img) > 50);
+    QVERIFY(img.save(outDir() + "/mesh_view_octopus_" + scaleTag() + ".png"));
+    const int f = view->pickFace(QPointF(view->width() / 2.0, view->height() / 2.0));
+    QVERIFY(f >= -1 && f < mesh->numFaces());
+  }
+
+  void cleanupTestCase() { view.reset(); }
+};
+
+PARTSCOPE_GUI_TEST_MAIN(TestMeshView)
+#include "test_mesh_view.moc"

@@ -1,0 +1,378 @@
+#include "mesh_view.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkHardwareSelector.h>
+#include <vtkIdTypeArray.h>
+#include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
+#include <vtkOpenGLState.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataNormals.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace partscope::widgets {
+
+namespace {
+constexpr Rgb kUnlabelledColour{200, 200, 200};
+}
+
+MeshView::MeshView(QWidget* parent) : VtkViewport(parent) {
+  m_poly = vtkSmartPointer<vtkPolyData>::New();
+  m_mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  m_mapper->SetInputData(m_poly);
+  m_mapper->SetScalarModeToUseCellData();
+  m_mapper->SetColorModeToDirectScalars();
+  m_actor = vtkSmartPointer<vtkActor>::New();
+  m_actor->SetMapper(m_mapper);
+  m_actor->GetProperty()->SetInterpolationToFlat();
+  m_actor->GetProperty()->SetEdgeColor(0.15, 0.15, 0.15);
+  m_actor->GetProperty()->SetColor(0.85, 0.85, 0.85);
+  m_actor->GetProperty()->SetAmbient(0.15);
+  m_actor->GetProperty()->SetDiffuse(0.85);
+  m_actor->SetVisibility(false);
+  renderer()->AddActor(m_actor);
+
+  m_labelColours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  m_labelColours->SetName("label colours");
+  m_labelColours->SetNumberOfComponents(3);
+
+  m_lut = vtkSmartPointer<vtkLookupTable>::New();
+  m_lut->SetHueRange(0.667, 0.0);  // blue -> red
+  m_lut->SetNanColor(0.6, 0.6, 0.6, 1.0);
+  m_lut->Build();
+  m_scalarBar = vtkSmartPointer<vtkScalarBarActor>::New();
+  m_scalarBar->SetLookupTable(m_lut);
+  m_scalarBar->SetNumberOfLabels(5);
+  m_scalarBar->SetMaximumWidthInPixels(90);
+  m_scalarBar->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
+  m_scalarBar->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
+  m_scalarBar->SetPickable(false);
+  m_scalarBar->SetVisibility(false);
+  renderer()->AddActor2D(m_scalarBar);
+
+  m_boundaryPoly = vtkSmartPointer<vtkPolyData>::New();
+  auto boundaryMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  boundaryMapper->SetInputData(m_boundaryPoly);
+  boundaryMapper->ScalarVisibilityOff();
+  // Lines drawn slightly in front so they are not z-fighting with the faces they border.
+  boundaryMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  boundaryMapper->SetRelativeCoincidentTopologyLineOffsetParameters(0, -4);
+  m_boundaryActor = vtkSmartPointer<vtkActor>::New();
+  m_boundaryActor->SetMapper(boundaryMapper);
+  m_boundaryActor->GetProperty()->SetColor(0.05, 0.05, 0.05);
+  m_boundaryActor->GetProperty()->SetLineWidth(2.0);
+  m_boundaryActor->GetProperty()->LightingOff();
+  m_boundaryActor->SetPickable(false);
+  m_boundaryActor->SetVisibility(false);
+  renderer()->AddActor(m_boundaryActor);
+
+  m_selector = vtkSmartPointer<vtkHardwareSelector>::New();
+  m_selector->SetRenderer(renderer());
+  m_selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
+}
+
+MeshView::~MeshView() = default;
+
+void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
+  m_mesh = std::move(mesh);
+  m_poly = vtkSmartPointer<vtkPolyData>::New();
+  m_haveNormals = false;
+  const int nv = m_mesh ? m_mesh->numVertices() : 0;
+  const int nf = m_mesh ? m_mesh->numFaces() : 0;
+  if (m_mesh) {
+    // Copy core arrays into VTK arrays (GUI thread; VTK objects never cross threads).
+    auto coords = vtkSmartPointer<vtkFloatArray>::New();
+    coords->SetNumberOfComponents(3);
+    coords->SetNumberOfTuples(nv);
+    float* p = coords->GetPointer(0);
+    const auto& V = m_mesh->vertices();
+    for (int v = 0; v < nv; ++v)
+      for (int k = 0; k < 3; ++k) p[3 * v + k] = static_cast<float>(V(v, k));
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetData(coords);
+    auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+    offsets->SetNumberOfTuples(nf + 1);
+    auto conn = vtkSmartPointer<vtkIdTypeArray>::New();
+    conn->SetNumberOfTuples(3 * static_cast<vtkIdType>(nf));
+    const auto& F = m_mesh->faces();
+    for (int f = 0; f < nf; ++f) {
+      offsets->SetValue(f, 3 * static_cast<vtkIdType>(f));
+      for (int k = 0; k < 3; ++k) conn->SetValue(3 * static_cast<vtkIdType>(f) + k, F(f, k));
+    }
+    offsets->SetValue(nf, 3 * static_cast<vtkIdType>(nf));
+    auto cells = vtkSmartPointer<vtkCellArray>::New();
+    cells->SetData(offsets, conn);  // cell i == face i: picking returns core face ids
+    m_poly->SetPoints(points);
+    m_poly->SetPolys(cells);
+  }
+  m_labelColours->SetNumberOfTuples(nf);
+  m_faceLabels.assign(static_cast<std::size_t>(nf), kUnlabelled);
+  for (int f = 0; f < nf; ++f) m_labelColours->SetTypedTuple(f, kUnlabelledColour.data());
+  m_scalars = nullptr;
+  m_mapper->SetInputData(m_poly);
+  m_actor->SetVisibility(m_mesh != nullptr);
+  applyMode();
+  rebuildBoundaries();
+  m_idValid = false;
+  resetView();
+}
+
+Rgb MeshView::colourFor(int label, const std::vector<Rgb>& palette) const {
+  if (label < 0 || label >= static_cast<int>(palette.size())) return kUnlabelledColour;
+  return palette[static_cast<std::size_t>(label)];
+}
+
+void MeshView::setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette) {
+  if (!m_mesh || faceLabels.size() != static_cast<std::size_t>(m_mesh->numFaces())) return;
+  m_faceLabels = faceLabels;
+  m_palette = palette;
+  unsigned char* c = m_labelColours->GetPointer(0);
+  for (std::size_t f = 0; f < faceLabels.size(); ++f) {
+    const Rgb col = colourFor(faceLabels[f], palette);
+    std::copy(col.begin(), col.end(), c + 3 * f);
+  }
+  m_labelColours->Modified();
+  if (m_showBoundaries) rebuildBoundaries();
+  update();
+}
+
+void MeshView::updateFaceLabels(const std::vector<int>& faces, const std::vector<int>& faceLabels,
+                                const std::vector<Rgb>& palette) {
+  if (!m_mesh || faceLabels.size() != static_cast<std::size_t>(m_mesh->numFaces())) return;
+  m_palette = palette;
+  unsigned char* c = m_labelColours->GetPointer(0);
+  for (int f : faces) {
+    if (f < 0 || f >= m_mesh->numFaces()) continue;
+    m_faceLabels[static_cast<std::size_t>(f)] = faceLabels[static_cast<std::size_t>(f)];
+    const Rgb col = colourFor(faceLabels[static_cast<std::size_t>(f)], palette);
+    std::copy(col.begin(), col.end(), c + 3 * f);
+  }
+  m_labelColours->Modified();
+  if (m_showBoundaries) rebuildBoundaries();
+  update();
+}
+
+void MeshView::setFaceScalars(const std::vector<double>& values, const QString& title) {
+  if (!m_mesh || values.size() != static_cast<std::size_t>(m_mesh->numFaces())) return;
+  m_scalars = vtkSmartPointer<vtkDoubleArray>::New();
+  m_scalars->SetName("face scalar");
+  m_scalars->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t f = 0; f < values.size(); ++f) {
+    m_scalars->SetValue(static_cast<vtkIdType>(f), values[f]);
+    if (std::isfinite(values[f])) {
+      lo = std::min(lo, values[f]);
+      hi = std::max(hi, values[f]);
+    }
+  }
+  if (!(lo <= hi)) lo = 0.0, hi = 1.0;
+  if (lo == hi) hi = lo + 1.0;
+  m_lut->SetTableRange(lo, hi);
+  m_lut->Build();
+  m_scalarBar->SetTitle(title.toUtf8().constData());
+  applyMode();
+  update();
+}
+
+void MeshView::applyMode() {
+  vtkCellData* cd = m_poly->GetCellData();
+  if (m_mode == ColourMode::Labels) {
+    cd->SetScalars(m_labelColours);
+    m_mapper->ScalarVisibilityOn();
+    m_mapper->SetColorModeToDirectScalars();
+    m_scalarBar->SetVisibility(false);
+  } else if (m_mode == ColourMode::Scalar && m_scalars) {
+    cd->SetScalars(m_scalars);
+    m_mapper->ScalarVisibilityOn();
+    m_mapper->SetColorModeToMapScalars();
+    m_mapper->SetLookupTable(m_lut);
+    m_mapper->UseLookupTableScalarRangeOn();
+    m_scalarBar->SetVisibility(true);
+  } else {
+    m_mapper->ScalarVisibilityOff();
+    m_scalarBar->SetVisibility(false);
+  }
+  m_poly->Modified();
+}
+
+void MeshView::setColourMode(ColourMode mode) {
+  m_mode = mode;
+  applyMode();
+  update();
+}
+
+void MeshView::setWireframe(bool on) {
+  m_wireframe = on;
+  m_actor->GetProperty()->SetEdgeVisibility(on);
+  update();
+}
+
+void MeshView::setFlatShading(bool on) {
+  m_flat = on;
+  if (!on && !m_haveNormals && m_mesh) {
+    // Vertex normals for Gouraud shading. No splitting, no reordering: points and cells keep
+    // their ids, so the ID pass still returns core face ids.
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputData(m_poly);
+    normals->SplittingOff();
+    normals->ConsistencyOff();
+    normals->AutoOrientNormalsOff();
+    normals->ComputeCellNormalsOff();
+    normals->ComputePointNormalsOn();
+    normals->Update();
+    m_poly->GetPointData()->SetNormals(normals->GetOutput()->GetPointData()->GetNormals());
+    m_haveNormals = true;
+  }
+  if (on)
+    m_actor->GetProperty()->SetInterpolationToFlat();
+  else
+    m_actor->GetProperty()->SetInterpolationToGouraud();
+  update();
+}
+
+void MeshView::setShowBoundaries(bool on) {
+  m_showBoundaries = on;
+  rebuildBoundaries();
+  update();
+}
+
+void MeshView::rebuildBoundaries() {
+  m_boundaryActor->SetVisibility(m_showBoundaries && m_mesh != nullptr);
+  if (!m_showBoundaries || !m_mesh) return;
+  const auto edges = labelBoundaryEdges(*m_mesh, m_faceLabels);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  for (const auto& e : edges) {
+    const vtkIdType ids[2] = {e[0], e[1]};
+    lines->InsertNextCell(2, ids);
+  }
+  m_boundaryPoly->SetPoints(m_poly->GetPoints());
+  m_boundaryPoly->SetLines(lines);
+  m_boundaryPoly->Modified();
+}
+
+int MeshView::deviceWidth() const { return static_cast<int>(std::round(width() * devicePixelRatioF())); }
+int MeshView::deviceHeight() const { return static_cast<int>(std::round(height() * devicePixelRatioF())); }
+
+bool MeshView::ensureIdBuffer() {
+  if (!m_mesh || !isReady()) return false;
+  if (m_idValid && m_idGeneration == viewGeneration()) return true;
+  const int w = deviceWidth(), h = deviceHeight();
+  if (w <= 0 || h <= 0) return false;
+  // The selector renders ID passes (actor, cell id low/high 24 bits) into VTK's framebuffers
+  // and keeps the pixels; we read them until the camera, the size or the mesh changes.
+  makeCurrent();
+  vtkOpenGLState* st = renderWindow()->GetState();
+  st->Reset();  // Qt may have changed bindings behind VTK's cache
+  st->Push();
+  const bool boundaries = m_boundaryActor->GetVisibility();
+  m_boundaryActor->SetVisibility(false);
+  m_selector->SetArea(0, 0, static_cast<unsigned int>(w - 1), static_cast<unsigned int>(h - 1));
+  const bool ok = m_selector->CaptureBuffers();
+  m_boundaryActor->SetVisibility(boundaries);
+  st->Pop();
+  doneCurrent();
+  m_idValid = ok;
+  m_idGeneration = viewGeneration();
+  ++m_idPasses;
+  update();  // the visible frame is repainted (the selector drew into the render buffer)
+  return ok;
+}
+
+int MeshView::pickFace(const QPointF& widgetPos) {
+  if (!ensureIdBuffer()) return -1;
+  const QPointF d = toDisplay(widgetPos);
+  const int x = static_cast<int>(std::floor(d.x() + 0.5)), y = static_cast<int>(std::floor(d.y() + 0.5));
+  if (x < 0 || y < 0 || x >= deviceWidth() || y >= deviceHeight()) return -1;
+  unsigned int pos[2] = {static_cast<unsigned int>(x), static_cast<unsigned int>(y)};
+  const auto info = m_selector->GetPixelInformation(pos, 0);
+  if (!info.Valid || info.Prop != m_actor.Get()) return -1;
+  return static_cast<int>(info.AttributeID);
+}
+
+std::vector<int> MeshView::visibleFacesInRegion(const ScreenRegion& region) {
+  std::vector<int> out;
+  if (!ensureIdBuffer()) return out;
+  const int w = deviceWidth(), h = deviceHeight();
+  double x0, y0, x1, y1;
+  if (region.kind == ScreenRegion::Kind::Disk) {
+    x0 = region.centre.x() - region.radius, x1 = region.centre.x() + region.radius;
+    y0 = region.centre.y() - region.radius, y1 = region.centre.y() + region.radius;
+  } else if (region.kind == ScreenRegion::Kind::Rectangle) {
+    x0 = std::min(region.corner0.x(), region.corner1.x()), x1 = std::max(region.corner0.x(), region.corner1.x());
+    y0 = std::min(region.corner0.y(), region.corner1.y()), y1 = std::max(region.corner0.y(), region.corner1.y());
+  } else {
+    if (region.polygon.empty()) return out;
+    x0 = x1 = region.polygon[0].x(), y0 = y1 = region.polygon[0].y();
+    for (const auto& p : region.polygon) {
+      x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+    }
+  }
+  const int ix0 = std::max(0, static_cast<int>(std::floor(x0))), ix1 = std::min(w - 1, static_cast<int>(std::ceil(x1)));
+  const int iy0 = std::max(0, static_cast<int>(std::floor(y0))), iy1 = std::min(h - 1, static_cast<int>(std::ceil(y1)));
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(m_mesh->numFaces()), 0);
+  for (int y = iy0; y <= iy1; ++y)
+    for (int x = ix0; x <= ix1; ++x) {
+      if (!region.contains(Eigen::Vector2d(x, y))) continue;  // pixel (x, y) of a y-down image
+      unsigned int pos[2] = {static_cast<unsigned int>(x), static_cast<unsigned int>(h - 1 - y)};
+      const auto info = m_selector->GetPixelInformation(pos, 0);
+      if (!info.Valid || info.Prop != m_actor.Get()) continue;
+      const vtkIdType f = info.AttributeID;
+      if (f >= 0 && f < m_mesh->numFaces() && !seen[static_cast<std::size_t>(f)]) {
+        seen[static_cast<std::size_t>(f)] = 1;
+        out.push_back(static_cast<int>(f));
+      }
+    }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Eigen::Matrix4d MeshView::worldToClip() {
+  const int w = std::max(1, deviceWidth()), h = std::max(1, deviceHeight());
+  vtkMatrix4x4* m =
+      renderer()->GetActiveCamera()->GetCompositeProjectionTransformMatrix(static_cast<double>(w) / h, -1, 1);
+  Eigen::Matrix4d M;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) M(i, j) = m->GetElement(i, j);
+  return M;
+}
+
+Eigen::Vector3d MeshView::cameraPosition() {
+  double p[3];
+  renderer()->GetActiveCamera()->GetPosition(p);
+  return {p[0], p[1], p[2]};
+}
+
+std::vector<int> MeshView::facesInRegionThrough(const ScreenRegion& region) {
+  if (!m_mesh) return {};
+  renderer()->ResetCameraClippingRange();
+  return facesInScreenRegion(*m_mesh, worldToClip(), deviceWidth(), deviceHeight(), region);
+}
+
+Eigen::Vector2d MeshView::projectToWidget(const Eigen::Vector3d& world) {
+  const Eigen::Vector4d c = worldToClip() * Eigen::Vector4d(world.x(), world.y(), world.z(), 1.0);
+  const double r = devicePixelRatioF();
+  // NDC -> device pixels (y down) -> logical pixels. Pixel centres sit at integer + 0.5 in NDC
+  // terms; a device pixel index i covers [i, i+1).
+  const double xd = (c.x() / c.w() + 1.0) * 0.5 * deviceWidth();
+  const double yd = (1.0 - c.y() / c.w()) * 0.5 * deviceHeight();
+  return {xd / r, yd / r};
+}
+
+}  // namespace partscope::widgets

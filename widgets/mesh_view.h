@@ -1,0 +1,106 @@
+#pragma once
+// MeshView: shows a partscope::Mesh in a VtkViewport with per-face label colours, plain shading or
+// a per-face scalar with a colour bar; wireframe, flat/smooth shading and label-boundary lines.
+// Face picking reads a cached colour-buffer ID pass (vtkHardwareSelector), so only VISIBLE faces
+// are ever picked and a brush stroke does not re-render ids per mouse move.
+// GUI thread only: the vtkPolyData is built here from core arrays.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "mesh/labels.h"
+#include "mesh/mesh.h"
+#include "mesh/polygon_soup.h"
+#include "mesh/selection.h"
+#include "vtk_viewport.h"
+
+class vtkActor;
+class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkUnsignedCharArray;
+class vtkDoubleArray;
+class vtkScalarBarActor;
+class vtkLookupTable;
+class vtkHardwareSelector;
+
+namespace partscope::widgets {
+
+class MeshView : public VtkViewport {
+  Q_OBJECT
+ public:
+  enum class ColourMode { Labels, Shading, Scalar };
+
+  explicit MeshView(QWidget* parent = nullptr);
+  ~MeshView() override;
+
+  // Shows mesh (shared, immutable) and resets the camera. Labels are cleared to unlabelled.
+  void setMesh(std::shared_ptr<const Mesh> mesh);
+  const std::shared_ptr<const Mesh>& mesh() const { return m_mesh; }
+
+  // Colour per face from faceLabels (size numFaces; -1 = unlabelled grey) and palette (label id ->
+  // colour). Pre: sizes fit (faces with an id outside the palette are drawn unlabelled).
+  void setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette);
+  // Recolours only the given faces (the brush fast path); faceLabels is the whole array.
+  void updateFaceLabels(const std::vector<int>& faces, const std::vector<int>& faceLabels,
+                        const std::vector<Rgb>& palette);
+  // Per-face scalar (size numFaces; NaN drawn grey) shown in ColourMode::Scalar with a colour bar.
+  void setFaceScalars(const std::vector<double>& values, const QString& title);
+
+  void setColourMode(ColourMode mode);
+  ColourMode colourMode() const { return m_mode; }
+  void setWireframe(bool on);
+  bool wireframe() const { return m_wireframe; }
+  void setFlatShading(bool on);
+  bool flatShading() const { return m_flat; }
+  void setShowBoundaries(bool on);
+  bool showBoundaries() const { return m_showBoundaries; }
+
+  // Face under a widget position (logical pixels), or -1 (background). Visible faces only.
+  int pickFace(const QPointF& widgetPos);
+  // Visible faces with at least one pixel inside region (device pixels, y down), sorted.
+  std::vector<int> visibleFacesInRegion(const ScreenRegion& deviceRegion);
+  // Faces whose projected centroid is inside region, visible or not ("paint through"), sorted.
+  std::vector<int> facesInRegionThrough(const ScreenRegion& deviceRegion);
+  // Projection of a world point to widget (logical) coordinates using the current camera.
+  Eigen::Vector2d projectToWidget(const Eigen::Vector3d& world);
+  // World -> clip matrix of the current camera and viewport aspect.
+  Eigen::Matrix4d worldToClip();
+  Eigen::Vector3d cameraPosition();
+  int deviceWidth() const;
+  int deviceHeight() const;
+
+  // How many ID passes were rendered (each camera/mesh/size change costs one, lazily).
+  int idPassCount() const { return m_idPasses; }
+  // Forgets the ID buffer (mesh geometry or visibility changed).
+  void invalidatePicking() { m_idValid = false; }
+
+ private:
+  bool ensureIdBuffer();
+  void rebuildBoundaries();
+  void applyMode();
+  Rgb colourFor(int label, const std::vector<Rgb>& palette) const;
+
+  std::shared_ptr<const Mesh> m_mesh;
+  std::vector<int> m_faceLabels;
+  std::vector<Rgb> m_palette;
+  vtkSmartPointer<vtkPolyData> m_poly;
+  vtkSmartPointer<vtkPolyDataMapper> m_mapper;
+  vtkSmartPointer<vtkActor> m_actor;
+  vtkSmartPointer<vtkUnsignedCharArray> m_labelColours;
+  vtkSmartPointer<vtkDoubleArray> m_scalars;
+  vtkSmartPointer<vtkLookupTable> m_lut;
+  vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
+  vtkSmartPointer<vtkPolyData> m_boundaryPoly;
+  vtkSmartPointer<vtkActor> m_boundaryActor;
+  vtkSmartPointer<vtkHardwareSelector> m_selector;
+  ColourMode m_mode = ColourMode::Labels;
+  bool m_wireframe = false;
+  bool m_flat = true;
+  bool m_showBoundaries = false;
+  bool m_haveNormals = false;
+  bool m_idValid = false;
+  int m_idPasses = 0;
+  std::uint64_t m_idGeneration = 0;
+};
+
+}  // namespace partscope::widgets
