@@ -1,1 +1,22 @@
+# The programs. The GUI (target `partscope`, sources in app/gui/) needs Qt6 + VTK; a command-line
+# program can be added beside it (app/cli/) independently of PARTSCOPE_BUILD_GUI.
+if(PARTSCOPE_BUILD_GUI)
+  # Everything but main(): linked by the program and by the app tests.
+  add_library(partscope_app_gui STATIC
+    gui/label_document.h gui/label_document.cpp
+    gui/tool_controller.h gui/tool_controller.cpp
+    gui/label_palette.h gui/label_palette.cpp
+    gui/dataset_model.h gui/dataset_model.cpp
+    gui/job_runner.h gui/job_runner.cpp
+    gui/main_window.h gui/main_window.cpp
+    gui/bench.h gui/bench.cpp)
+  set_target_properties(partscope_app_gui PROPERTIES AUTOMOC ON)
+  target_include_directories(partscope_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+  target_link_libraries(partscope_app_gui PUBLIC partscope_widgets Qt6::Widgets Qt6::Concurrent)
+  partscope_target_defaults(partscope_app_gui)
 
+  add_executable(partscope gui/main.cpp)
+  target_compile_definitions(partscope PRIVATE PARTSCOPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(partscope PRIVATE partscope_app_gui)
+  partscope_target_defaults(partscope)
+endif()

@@ -1,0 +1,189 @@
+#include "bench.h"
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTemporaryDir>
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "label_document.h"
+#include "mesh/mesh_io.h"
+#include "mesh_view.h"
+#include "tool_controller.h"
+
+namespace partscope::app {
+namespace {
+
+// One step of midpoint subdivision (each triangle -> 4). Benchmark input only.
+Mesh subdivide(const Mesh& m) {
+  std::map<std::pair<int, int>, int> mid;
+  std::vector<Eigen::Vector3d> V;
+  for (int v = 0; v < m.numVertices(); ++v) V.push_back(m.vertex(v));
+  auto midpoint = [&](int a, int b) {
+    const auto key = std::minmax(a, b);
+    auto [it, inserted] = mid.emplace(key, static_cast<int>(V.size()));
+    if (inserted) V.push_back((V[a] + V[b]) / 2.0);
+    return it->second;
+  };
+  Mesh::Faces F(4 * m.numFaces(), 3);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int a = m.faces()(f, 0), b = m.faces()(f, 1), c = m.faces()(f, 2);
+    const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    F.row(4 * f) << a, ab, ca;
+    F.row(4 * f + 1) << b, bc, ab;
+    F.row(4 * f + 2) << c, ca, bc;
+    F.row(4 * f + 3) << ab, bc, ca;
+  }
+  Mesh::Vertices Vm(static_cast<Eigen::Index>(V.size()), 3);
+  for (std::size_t i = 0; i < V.size(); ++i) Vm.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
+  return Mesh(std::move(Vm), std::move(F), {}, m.name());
+}
+
+Mesh subdivideTo(Mesh m, int faces) {
+  while (m.numFaces() * 4 <= faces * 1.3) m = subdivide(m);
+  return m;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void settle() {
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+}  // namespace
+
+int runGuiBench(const QString& meshPath, int largeFaces) {
+  Mesh base;
+  try {
+    base = readMesh(std::filesystem::path(meshPath.toStdU16String()));
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "partscope --bench: %s\n", e.what());
+    return 1;
+  }
+  std::printf("input %s: %d faces\n", qPrintable(meshPath), base.numFaces());
+  widgets::MeshView view;
+  view.resize(1280, 800);
+  view.show();
+  settle();
+  std::printf("viewport %dx%d device pixels (dpr %.2f), GL renderer via Qt context\n", view.deviceWidth(),
+              view.deviceHeight(), view.dpr());
+
+  // --- brush and fill at ~100K faces ---
+  {
+    auto mesh = std::make_shared<const Mesh>(subdivideTo(base, 100000));
+    LabelDocument doc;
+    doc.reset(mesh, Labeling::unlabelled(mesh->numFaces()));
+    doc.addLabel("a");
+    doc.addLabel("b");
+    QObject::connect(&doc, &LabelDocument::facesChanged, &view, [&](const std::vector<int>& faces) {
+      view.updateFaceLabels(faces, doc.faceLabels(), doc.labeling().colours);
+    });
+    view.setMesh(mesh);
+    view.setLabels(doc.faceLabels(), doc.labeling().colours);
+    view.repaint();
+    settle();
+    ToolController tools(&view, &doc);
+    tools.setBrushRadius(20);
+    std::printf("\n[brush/fill] mesh %d faces\n", mesh->numFaces());
+    QElapsedTimer t;
+    t.start();
+    view.pickFace(QPointF(view.width() / 2.0, view.height() / 2.0));
+    std::printf("  first ID pass (hardware selector capture): %.1f ms\n", t.nsecsElapsed() / 1e6);
+    std::vector<double> pickMs, relabelMs, redrawMs, totalMs;
+    int painted = 0;
+    doc.beginStroke();
+    for (int i = 0; i < 60; ++i) {
+      const QPointF p(view.width() * (0.3 + 0.4 * i / 59.0), view.height() * (0.45 + 0.1 * std::sin(i * 0.3)));
+      t.restart();
+      ScreenRegion disk;
+      disk.centre = {p.x() * view.dpr(), p.y() * view.dpr()};
+      disk.radius = 20 * view.dpr();
+      const auto faces = view.visibleFacesInRegion(disk);
+      const double a = t.nsecsElapsed() / 1e6;
+      painted += doc.paintFaces(faces, i % 2);
+      const double b = t.nsecsElapsed() / 1e6;
+      view.repaint();
+      QApplication::processEvents();
+      const double c = t.nsecsElapsed() / 1e6;
+      pickMs.push_back(a);
+      relabelMs.push_back(b - a);
+      redrawMs.push_back(c - b);
+      totalMs.push_back(c);
+    }
+    doc.endStroke();
+    std::printf(
+        "  brush update, radius 20 px, 60 moves, %d face changes: median %.2f ms "
+        "(pick %.2f + relabel %.2f + redraw %.2f), max %.2f ms; ID passes %d\n",
+        painted, median(totalMs), median(pickMs), median(relabelMs), median(redrawMs),
+        *std::max_element(totalMs.begin(), totalMs.end()), view.idPassCount());
+    std::vector<double> fillMs;
+    int filled = 0;
+    for (int i = 0; i < 5; ++i) {
+      const QPointF p(view.width() / 2.0, view.height() / 2.0);
+      const int face = view.pickFace(p);
+      t.restart();
+      AngleFillOptions o;
+      const auto region = face >= 0 ? angleBoundedFill(*mesh, face, doc.faceLabels(), o) : std::vector<int>{};
+      fillMs.push_back(t.nsecsElapsed() / 1e6);
+      filled = static_cast<int>(region.size());
+      doc.paintFaces(region, i % 2);
+    }
+    std::printf("  angle-bounded fill (30 deg): %d faces in median %.2f ms (core only)\n", filled, median(fillMs));
+  }
+
+  // --- open-to-first-frame and orbit at ~largeFaces ---
+  {
+    QElapsedTimer t;
+    t.start();
+    const Mesh big = subdivideTo(base, largeFaces);
+    std::printf("\n[large] subdivided to %d faces in %.0f ms\n", big.numFaces(), t.nsecsElapsed() / 1e6);
+    QTemporaryDir dir;
+    const QString path = dir.path() + "/large.off";
+    writeMesh(std::filesystem::path(path.toStdString()), big);
+    LabelDocument doc;
+    t.restart();
+    doc.openMesh(path);
+    const double readMs = t.nsecsElapsed() / 1e6;
+    view.setMesh(doc.mesh());
+    view.setLabels(doc.faceLabels(), doc.labeling().colours);
+    const double buildMs = t.nsecsElapsed() / 1e6;
+    view.repaint();
+    QApplication::processEvents();
+    const double frameMs = t.nsecsElapsed() / 1e6;
+    std::printf("  open-to-first-frame: %.0f ms (read OFF %.0f + build VTK arrays %.0f + first frame %.0f)\n", frameMs,
+                readMs, buildMs - readMs, frameMs - buildMs);
+    std::vector<double> orbit;
+    for (int i = 0; i < 30; ++i) {
+      t.restart();
+      view.renderer()->GetActiveCamera()->Azimuth(3.0);
+      view.repaint();
+      QApplication::processEvents();
+      orbit.push_back(t.nsecsElapsed() / 1e6);
+    }
+    std::printf("  orbit frame time (30 frames, 3 deg each): median %.1f ms, max %.1f ms\n", median(orbit),
+                *std::max_element(orbit.begin(), orbit.end()));
+    t.restart();
+    view.pickFace(QPointF(view.width() / 2.0, view.height() / 2.0));
+    std::printf("  ID pass after orbit: %.0f ms\n", t.nsecsElapsed() / 1e6);
+    t.restart();
+    const int face = view.pickFace(QPointF(view.width() / 2.0, view.height() / 2.0));
+    std::printf("  cached pick: %.3f ms\n", t.nsecsElapsed() / 1e6);
+    if (face >= 0) {
+      t.restart();
+      const auto region = angleBoundedFill(*doc.mesh(), face, doc.faceLabels());
+      std::printf("  angle-bounded fill at %d faces: %zu faces in %.1f ms\n", big.numFaces(), region.size(),
+                  t.nsecsElapsed() / 1e6);
+    }
+  }
+  return 0;
+}
+
+}  // namespace partscope::app

@@ -1,0 +1,9 @@
+#pragma once
+#include <QString>
+
+namespace partscope::app {
+// GUI benchmark (prints figures, not pass/fail): brush update (pick + relabel + redraw) and fill
+// at ~100K faces, open-to-first-frame and orbit frame time at `largeFaces` faces, obtained by
+// midpoint subdivision of the given real mesh. Returns the process exit status.
+int runGuiBench(const QString& meshPath, int largeFaces);
+}  // namespace partscope::app

@@ -1,0 +1,257 @@
+#include "label_document.h"
+
+#include <QFileInfo>
+#include <QUndoCommand>
+#include <filesystem>
+#include <unordered_map>
+
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "util/errors.h"
+
+namespace partscope::app {
+namespace fs = std::filesystem;
+
+namespace {
+fs::path toPath(const QString& s) { return fs::path(s.toStdU16String()); }  // non-ASCII safe
+constexpr int kPaintCommandId = 1;
+}  // namespace
+
+// Changed faces with their old and new labels. Consecutive paints of one stroke merge: a face
+// painted twice keeps its first old label and its last new label, so undo restores exactly.
+class PaintCommand : public QUndoCommand {
+ public:
+  PaintCommand(LabelDocument* doc, std::vector<int> faces, std::vector<int> oldLabels, std::vector<int> newLabels,
+               int stroke, const QString& text)
+      : QUndoCommand(text),
+        m_doc(doc),
+        m_faces(std::move(faces)),
+        m_old(std::move(oldLabels)),
+        m_new(std::move(newLabels)),
+        m_stroke(stroke) {}
+  int id() const override { return kPaintCommandId; }
+  void redo() override { m_doc->applyFaces(m_faces, m_new); }
+  void undo() override { m_doc->applyFaces(m_faces, m_old); }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* o = static_cast<const PaintCommand*>(other);
+    if (m_stroke <= 0 || o->m_stroke != m_stroke) return false;
+    if (m_index.empty())
+      for (std::size_t i = 0; i < m_faces.size(); ++i) m_index.emplace(m_faces[i], i);
+    for (std::size_t i = 0; i < o->m_faces.size(); ++i) {
+      auto [it, inserted] = m_index.emplace(o->m_faces[i], m_faces.size());
+      if (inserted) {
+        m_faces.push_back(o->m_faces[i]);
+        m_old.push_back(o->m_old[i]);
+        m_new.push_back(o->m_new[i]);
+      } else {
+        m_new[it->second] = o->m_new[i];
+      }
+    }
+    return true;
+  }
+  std::size_t size() const { return m_faces.size(); }
+
+ private:
+  LabelDocument* m_doc;
+  std::vector<int> m_faces, m_old, m_new;
+  int m_stroke;
+  std::unordered_map<int, std::size_t> m_index;
+};
+
+// Whole-labeling replacement (palette edits that renumber ids, loads, recoveries).
+class ReplaceCommand : public QUndoCommand {
+ public:
+  ReplaceCommand(LabelDocument* doc, Labeling before, Labeling after, const QString& text)
+      : QUndoCommand(text), m_doc(doc), m_before(std::move(before)), m_after(std::move(after)) {}
+  void redo() override { m_doc->applyLabeling(m_after); }
+  void undo() override { m_doc->applyLabeling(m_before); }
+
+ private:
+  LabelDocument* m_doc;
+  Labeling m_before, m_after;
+};
+
+LabelDocument::LabelDocument(QObject* parent) : QObject(parent) {
+  connect(&m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { emit modifiedChanged(!clean); });
+  connect(&m_undo, &QUndoStack::indexChanged, this, [this] { m_autosaveCurrent = false; });
+}
+
+LabelDocument::~LabelDocument() {
+  // Commands reference this document; clear them before members go away.
+  m_undo.clear();
+}
+
+void LabelDocument::reset(std::shared_ptr<const Mesh> mesh, Labeling labels, const QString& meshPath,
+                          const QString& labelPath) {
+  if (!mesh) throw InvalidInput("LabelDocument::reset: no mesh");
+  validateLabeling(labels, *mesh);
+  m_undo.clear();
+  m_mesh = std::move(mesh);
+  m_labels = std::move(labels);
+  m_meshPath = meshPath;
+  m_labelPath = labelPath;
+  m_strokeId = 0;
+  m_autosaveCurrent = true;
+  m_undo.setClean();
+  emit meshReset();
+  emit modifiedChanged(false);
+}
+
+void LabelDocument::openMesh(const QString& meshPath) {
+  const fs::path path = toPath(meshPath);
+  MeshFile file = readMeshFile(path);
+  auto mesh = std::make_shared<const Mesh>(std::move(file.mesh));
+  Labeling labels;
+  QString labelPath;
+  if (const auto lp = findLabelFile(path)) {
+    labels = readLabels(*lp, *mesh);
+    labelPath = QString::fromStdU16String(lp->u16string());
+  } else if (!file.polygonLabels.empty()) {
+    labels = labelingFromPolygons(*mesh, file.polygonLabels, file.labelNames, path.string());
+  } else {
+    labels = Labeling::unlabelled(mesh->numFaces());
+  }
+  reset(std::move(mesh), std::move(labels), meshPath, labelPath);
+}
+
+void LabelDocument::applyFaces(const std::vector<int>& faces, const std::vector<int>& labels) {
+  for (std::size_t i = 0; i < faces.size(); ++i) m_labels.faceLabels[static_cast<std::size_t>(faces[i])] = labels[i];
+  emit facesChanged(faces);
+}
+
+void LabelDocument::applyLabeling(const Labeling& labels) {
+  m_labels = labels;
+  emit labelingChanged();
+}
+
+int LabelDocument::paintFaces(const std::vector<int>& faces, int label, const QString& text) {
+  if (!m_mesh) return 0;
+  if (label < kUnlabelled || label >= m_labels.numLabels())
+    throw InvalidInput("paintFaces: label " + std::to_string(label) + " does not exist");
+  std::vector<int> changed, oldLabels;
+  for (int f : faces) {
+    if (f < 0 || f >= m_mesh->numFaces()) throw InvalidInput("paintFaces: face " + std::to_string(f) + " out of range");
+    const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
+    if (old == label) continue;
+    changed.push_back(f);
+    oldLabels.push_back(old);
+  }
+  if (changed.empty()) return 0;
+  std::vector<int> newLabels(changed.size(), label);
+  const int n = static_cast<int>(changed.size());
+  m_undo.push(new PaintCommand(this, std::move(changed), std::move(oldLabels), std::move(newLabels), m_strokeId, text));
+  return n;
+}
+
+void LabelDocument::beginStroke() { m_strokeId = m_nextStroke++; }
+void LabelDocument::endStroke() { m_strokeId = 0; }
+
+void LabelDocument::replaceLabeling(Labeling labels, const QString& text) {
+  if (!m_mesh) return;
+  validateLabeling(labels, *m_mesh);
+  m_undo.push(new ReplaceCommand(this, m_labels, std::move(labels), text));
+}
+
+int LabelDocument::addLabel(const QString& name, const Rgb& colour) {
+  Labeling next = m_labels;
+  next.names.push_back(name.toStdString());
+  next.colours.push_back(colour);
+  replaceLabeling(std::move(next), tr("Add label %1").arg(name));
+  return m_labels.numLabels() - 1;
+}
+
+int LabelDocument::addLabel(const QString& name) { return addLabel(name, defaultLabelColour(m_labels.numLabels())); }
+
+void LabelDocument::renameLabel(int label, const QString& name) {
+  if (label < 0 || label >= m_labels.numLabels()) throw InvalidInput("renameLabel: no such label");
+  Labeling next = m_labels;
+  next.names[static_cast<std::size_t>(label)] = name.toStdString();
+  replaceLabeling(std::move(next), tr("Rename label to %1").arg(name));
+}
+
+void LabelDocument::recolourLabel(int label, const Rgb& colour) {
+  if (label < 0 || label >= m_labels.numLabels()) throw InvalidInput("recolourLabel: no such label");
+  Labeling next = m_labels;
+  next.colours[static_cast<std::size_t>(label)] = colour;
+  replaceLabeling(std::move(next), tr("Recolour label"));
+}
+
+namespace {
+// Removes label id `gone` (its faces become `into`, which is given in pre-removal ids).
+Labeling removeLabel(const Labeling& in, int gone, int into) {
+  Labeling out = in;
+  out.names.erase(out.names.begin() + gone);
+  out.colours.erase(out.colours.begin() + gone);
+  for (int& l : out.faceLabels) {
+    if (l == gone) l = into;
+    if (l > gone) --l;
+  }
+  return out;
+}
+}  // namespace
+
+void LabelDocument::mergeLabels(int from, int into) {
+  if (from < 0 || from >= m_labels.numLabels() || into < 0 || into >= m_labels.numLabels() || from == into)
+    throw InvalidInput("mergeLabels: invalid labels");
+  replaceLabeling(removeLabel(m_labels, from, into), tr("Merge labels"));
+}
+
+void LabelDocument::deleteLabel(int label) {
+  if (label < 0 || label >= m_labels.numLabels()) throw InvalidInput("deleteLabel: no such label");
+  replaceLabeling(removeLabel(m_labels, label, kUnlabelled), tr("Delete label"));
+}
+
+void LabelDocument::saveLabels(const QString& path) {
+  if (!m_mesh) throw InvalidInput("saveLabels: no mesh");
+  writeLabels(toPath(path), *m_mesh, m_labels);
+  m_labelPath = path;
+  m_undo.setClean();
+  m_autosaveCurrent = true;
+  discardRecovery();
+}
+
+void LabelDocument::loadLabels(const QString& path) {
+  if (!m_mesh) throw InvalidInput("loadLabels: no mesh");
+  Labeling labels = readLabels(toPath(path), *m_mesh);
+  replaceLabeling(std::move(labels), tr("Load labels"));
+  m_labelPath = path;
+}
+
+std::vector<fs::path> LabelDocument::exportMesh(const QString& outDir, const ExportOptions& options) {
+  if (!m_mesh) throw InvalidInput("exportMesh: no mesh");
+  return exportSegmentedMesh(*m_mesh, m_labels, toPath(outDir), options);
+}
+
+QString LabelDocument::autosavePath() const {
+  return m_meshPath.isEmpty() ? QString() : m_meshPath + QStringLiteral(".autosave.json");
+}
+
+bool LabelDocument::autosave() {
+  if (!m_mesh || autosavePath().isEmpty() || m_autosaveCurrent || m_undo.isClean()) return false;
+  writeLabels(toPath(autosavePath()), *m_mesh, m_labels);
+  m_autosaveCurrent = true;
+  return true;
+}
+
+bool LabelDocument::hasRecovery() const {
+  const QFileInfo a(autosavePath());
+  if (autosavePath().isEmpty() || !a.exists()) return false;
+  const QFileInfo l(m_labelPath);
+  return m_labelPath.isEmpty() || !l.exists() || a.lastModified() >= l.lastModified();
+}
+
+void LabelDocument::recover() {
+  if (!m_mesh || !hasRecovery()) return;
+  Labeling labels = readLabels(toPath(autosavePath()), *m_mesh);
+  replaceLabeling(std::move(labels), tr("Recover autosave"));
+}
+
+void LabelDocument::discardRecovery() {
+  if (!autosavePath().isEmpty()) QFile::remove(autosavePath());
+}
+
+double LabelDocument::faceArea(int face) const {
+  return m_mesh && face >= 0 && face < m_mesh->numFaces() ? m_mesh->faceAreas()(face) : 0.0;
+}
+
+}  // namespace partscope::app

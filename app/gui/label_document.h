@@ -1,0 +1,107 @@
+#pragma once
+// LabelDocument: the annotation state of one mesh: the immutable mesh, its Labeling, and a
+// QUndoStack of commands that store exactly the changed face ids with their old and new labels
+// (or, for palette edits, the old and new palettes). Saves/loads through core (readLabels /
+// writeLabels), exports through core/mesh/export.h, and keeps an autosave side file.
+// GUI thread only.
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+#include <vector>
+
+#include "mesh/export.h"
+#include "mesh/labels.h"
+#include "mesh/mesh.h"
+
+namespace partscope::app {
+
+class LabelDocument : public QObject {
+  Q_OBJECT
+ public:
+  explicit LabelDocument(QObject* parent = nullptr);
+  ~LabelDocument() override;
+
+  // Replaces the document (clears undo history). labels must fit mesh (validateLabeling).
+  // Throws InvalidInput.
+  void reset(std::shared_ptr<const Mesh> mesh, Labeling labels, const QString& meshPath = {},
+             const QString& labelPath = {});
+  // Reads a mesh file and, when one is found by name (findLabelFile), its labels. A mesh file's
+  // own per-face labels (PLY label property, OBJ groups) are used when no label file exists.
+  // Throws IoError / InvalidInput (the document is unchanged then).
+  void openMesh(const QString& meshPath);
+
+  bool hasMesh() const { return m_mesh != nullptr; }
+  const std::shared_ptr<const Mesh>& mesh() const { return m_mesh; }
+  const Labeling& labeling() const { return m_labels; }
+  const std::vector<int>& faceLabels() const { return m_labels.faceLabels; }
+  QString meshPath() const { return m_meshPath; }
+  QString labelPath() const { return m_labelPath; }
+  QUndoStack* undoStack() { return &m_undo; }
+  bool isModified() const { return !m_undo.isClean(); }
+
+  // --- Edits (each one undoable) ---
+  // Sets label (or kUnlabelled) on faces; only faces whose label changes are recorded. Returns
+  // the number of changed faces (0: nothing pushed). Between beginStroke/endStroke consecutive
+  // paints merge into one undo step (a brush stroke).
+  int paintFaces(const std::vector<int>& faces, int label, const QString& text = QStringLiteral("Paint"));
+  void beginStroke();
+  void endStroke();
+  // Palette: returns the new label id.
+  int addLabel(const QString& name, const Rgb& colour);
+  int addLabel(const QString& name);  // default colour for the next id
+  void renameLabel(int label, const QString& name);
+  void recolourLabel(int label, const Rgb& colour);
+  // Faces of `from` get `into`; `from` is then deleted (ids above it shift down by one).
+  void mergeLabels(int from, int into);
+  // Faces of label become unlabelled; ids above it shift down by one.
+  void deleteLabel(int label);
+  // Replaces the whole labeling (undoable), e.g. an automatic segmentation result.
+  void replaceLabeling(Labeling labels, const QString& text);
+
+  // --- Files ---
+  // Writes labels in the format of the extension (.json .seg .txt .ply) via core writeLabels;
+  // marks the document clean and removes the autosave file. Throws IoError / InvalidInput.
+  void saveLabels(const QString& path);
+  // Reads labels (any core format) as one undoable replacement. Throws IoError.
+  void loadLabels(const QString& path);
+  // exportSegmentedMesh into outDir. Throws IoError.
+  std::vector<std::filesystem::path> exportMesh(const QString& outDir, const ExportOptions& options);
+
+  // Autosave side file: "<mesh path>.autosave.json" (PartScope JSON), written atomically.
+  QString autosavePath() const;
+  // Writes the autosave file when there are unsaved changes. Returns whether it wrote.
+  bool autosave();
+  // An autosave file newer than the last save exists for the current mesh.
+  bool hasRecovery() const;
+  // Loads the autosave file as one undoable replacement (the document becomes modified).
+  void recover();
+  void discardRecovery();
+
+  // Label ids: the first label with this name, or -1.
+  int findLabel(const QString& name) const { return m_labels.findLabel(name.toStdString()); }
+  double faceArea(int face) const;
+
+ signals:
+  void meshReset();                                  // new mesh (and labels)
+  void facesChanged(const std::vector<int>& faces);  // labels of these faces changed
+  void labelingChanged();                            // palette or many faces changed
+  void modifiedChanged(bool modified);
+
+ private:
+  friend class PaintCommand;
+  friend class ReplaceCommand;
+  void applyFaces(const std::vector<int>& faces, const std::vector<int>& labels);
+  void applyLabeling(const Labeling& labels);
+
+  std::shared_ptr<const Mesh> m_mesh;
+  Labeling m_labels;
+  QString m_meshPath;
+  QString m_labelPath;
+  QUndoStack m_undo;
+  int m_strokeId = 0;  // > 0 while a stroke is open
+  int m_nextStroke = 1;
+  bool m_autosaveCurrent = true;  // no edits since the last autosave/save
+};
+
+}  // namespace partscope::app

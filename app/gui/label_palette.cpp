@@ -1,0 +1,120 @@
+#include "label_palette.h"
+
+#include <QColorDialog>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QListWidget>
+#include <QPainter>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include "label_document.h"
+
+namespace partscope::app {
+
+namespace {
+QIcon swatch(const Rgb& c) {
+  QPixmap pm(16, 16);
+  pm.fill(QColor(c[0], c[1], c[2]));
+  QPainter(&pm).drawRect(0, 0, 15, 15);
+  return QIcon(pm);
+}
+}  // namespace
+
+LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent), m_doc(doc) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  m_list = new QListWidget(this);
+  layout->addWidget(m_list);
+  auto* buttons = new QHBoxLayout;
+  auto addButton = [&](const QString& text, const QString& tip, void (LabelPalette::*slot)()) {
+    auto* b = new QToolButton(this);
+    b->setText(text);
+    b->setToolTip(tip);
+    connect(b, &QToolButton::clicked, this, slot);
+    buttons->addWidget(b);
+  };
+  addButton(tr("Add"), tr("Add a label"), &LabelPalette::addLabel);
+  addButton(tr("Rename"), tr("Rename the selected label"), &LabelPalette::renameCurrent);
+  addButton(tr("Colour"), tr("Change the colour of the selected label"), &LabelPalette::recolourCurrent);
+  addButton(tr("Merge"), tr("Merge the selected label into another"), &LabelPalette::mergeCurrent);
+  addButton(tr("Delete"), tr("Delete the selected label (its faces become unlabelled)"), &LabelPalette::deleteCurrent);
+  layout->addLayout(buttons);
+  connect(m_list, &QListWidget::currentRowChanged, this, &LabelPalette::currentLabelChanged);
+  connect(m_list, &QListWidget::itemDoubleClicked, this, &LabelPalette::renameCurrent);
+  connect(doc, &LabelDocument::labelingChanged, this, &LabelPalette::refresh);
+  connect(doc, &LabelDocument::meshReset, this, &LabelPalette::refresh);
+  refresh();
+}
+
+int LabelPalette::currentLabel() const { return m_list->currentRow(); }
+
+void LabelPalette::setCurrentLabel(int label) {
+  if (label >= 0 && label < m_list->count()) m_list->setCurrentRow(label);
+}
+
+void LabelPalette::refresh() {
+  const int row = m_list->currentRow();
+  m_list->blockSignals(true);
+  m_list->clear();
+  const Labeling& l = m_doc->labeling();
+  std::vector<int> counts(static_cast<std::size_t>(l.numLabels()), 0);
+  for (int f : l.faceLabels)
+    if (f >= 0 && f < l.numLabels()) ++counts[static_cast<std::size_t>(f)];
+  for (int i = 0; i < l.numLabels(); ++i) {
+    const QString key = i < 9 ? QString("%1  ").arg(i + 1) : QString("   ");
+    m_list->addItem(new QListWidgetItem(swatch(l.colours[static_cast<std::size_t>(i)]),
+                                        key + QString::fromStdString(l.names[static_cast<std::size_t>(i)]) +
+                                            QString("  (%1)").arg(counts[static_cast<std::size_t>(i)])));
+  }
+  m_list->blockSignals(false);
+  m_list->setCurrentRow(std::clamp(row < 0 ? 0 : row, 0, std::max(0, l.numLabels() - 1)));
+  emit currentLabelChanged(m_list->currentRow());
+}
+
+void LabelPalette::addLabel() {
+  if (!m_doc->hasMesh()) return;
+  bool ok = false;
+  const QString name = QInputDialog::getText(this, tr("Add label"), tr("Name:"), QLineEdit::Normal,
+                                             tr("part%1").arg(m_doc->labeling().numLabels()), &ok);
+  if (ok && !name.isEmpty()) setCurrentLabel(m_doc->addLabel(name));
+}
+
+void LabelPalette::renameCurrent() {
+  const int l = currentLabel();
+  if (l < 0) return;
+  bool ok = false;
+  const QString name =
+      QInputDialog::getText(this, tr("Rename label"), tr("Name:"), QLineEdit::Normal,
+                            QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(l)]), &ok);
+  if (ok && !name.isEmpty()) m_doc->renameLabel(l, name);
+}
+
+void LabelPalette::recolourCurrent() {
+  const int l = currentLabel();
+  if (l < 0) return;
+  const Rgb c = m_doc->labeling().colours[static_cast<std::size_t>(l)];
+  const QColor q = QColorDialog::getColor(QColor(c[0], c[1], c[2]), this, tr("Label colour"));
+  if (q.isValid())
+    m_doc->recolourLabel(l, Rgb{static_cast<std::uint8_t>(q.red()), static_cast<std::uint8_t>(q.green()),
+                                static_cast<std::uint8_t>(q.blue())});
+}
+
+void LabelPalette::mergeCurrent() {
+  const int l = currentLabel();
+  if (l < 0 || m_doc->labeling().numLabels() < 2) return;
+  QStringList names;
+  for (const auto& n : m_doc->labeling().names) names << QString::fromStdString(n);
+  bool ok = false;
+  const QString into = QInputDialog::getItem(this, tr("Merge label"), tr("Merge %1 into:").arg(names[l]), names,
+                                             l == 0 ? 1 : 0, false, &ok);
+  const int target = names.indexOf(into);
+  if (ok && target >= 0 && target != l) m_doc->mergeLabels(l, target);
+}
+
+void LabelPalette::deleteCurrent() {
+  const int l = currentLabel();
+  if (l >= 0) m_doc->deleteLabel(l);
+}
+
+}  // namespace partscope::app

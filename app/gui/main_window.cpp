@@ -1,0 +1,410 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QShortcut>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTableView>
+#include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+
+#include "dataset_model.h"
+#include "job_runner.h"
+#include "label_document.h"
+#include "label_palette.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "mesh_view.h"
+#include "tool_controller.h"
+#include "util/errors.h"
+
+namespace partscope::app {
+
+namespace {
+struct OpenedMesh {
+  std::shared_ptr<const Mesh> mesh;
+  Labeling labels;
+  QString labelPath;
+};
+
+// Reads a mesh and its labels (worker thread) and warms the caches the tools need.
+OpenedMesh readMeshAndLabels(const QString& path, const RunControl& control) {
+  const std::filesystem::path p(path.toStdU16String());
+  control.checkpoint(0, 3, "reading mesh");
+  MeshFile file = readMeshFile(p);
+  OpenedMesh out;
+  out.mesh = std::make_shared<const Mesh>(std::move(file.mesh));
+  control.checkpoint(1, 3, "reading labels");
+  if (const auto lp = findLabelFile(p)) {
+    out.labels = readLabels(*lp, *out.mesh);
+    out.labelPath = QString::fromStdU16String(lp->u16string());
+  } else if (!file.polygonLabels.empty()) {
+    out.labels = labelingFromPolygons(*out.mesh, file.polygonLabels, file.labelNames, p.string());
+  } else {
+    out.labels = Labeling::unlabelled(out.mesh->numFaces());
+  }
+  control.checkpoint(2, 3, "face adjacency");
+  out.mesh->adjacency();
+  out.mesh->faceComponents();
+  control.checkpoint(3, 3, "done");
+  return out;
+}
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setWindowTitle("PartScope");
+  resize(1200, 800);
+  m_doc = new LabelDocument(this);
+  m_view = new widgets::MeshView(this);
+  setCentralWidget(m_view);
+  m_tools = new ToolController(m_view, m_doc, this);
+  m_jobs = new JobRunner(this);
+
+  m_palette = new LabelPalette(m_doc, this);
+  auto* paletteDock = new QDockWidget(tr("Labels"), this);
+  paletteDock->setObjectName("labels");
+  paletteDock->setWidget(m_palette);
+  addDockWidget(Qt::RightDockWidgetArea, paletteDock);
+  connect(m_palette, &LabelPalette::currentLabelChanged, m_tools, &ToolController::setCurrentLabel);
+
+  m_dataset = new DatasetModel(this);
+  m_datasetView = new QTableView(this);
+  m_datasetView->setModel(m_dataset);
+  m_datasetView->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_datasetView->setSelectionMode(QAbstractItemView::SingleSelection);
+  m_datasetView->horizontalHeader()->setStretchLastSection(true);
+  m_datasetView->verticalHeader()->hide();
+  auto* datasetDock = new QDockWidget(tr("Dataset"), this);
+  datasetDock->setObjectName("dataset");
+  datasetDock->setWidget(m_datasetView);
+  addDockWidget(Qt::LeftDockWidgetArea, datasetDock);
+  connect(m_datasetView, &QTableView::activated, this, [this](const QModelIndex& i) {
+    if (maybeSave()) openMeshInBackground(m_dataset->meshPath(i.row()));
+  });
+
+  // Document -> view.
+  connect(m_doc, &LabelDocument::meshReset, this, [this] {
+    m_view->setMesh(m_doc->mesh());
+    m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours);
+    updateTitle();
+  });
+  connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
+    m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
+  });
+  connect(m_doc, &LabelDocument::labelingChanged, this,
+          [this] { m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours); });
+  connect(m_doc, &LabelDocument::modifiedChanged, this, [this] { updateTitle(); });
+  connect(m_tools, &ToolController::picked, this, [this](int face, int label, double area) {
+    if (face < 0) {
+      m_statusText->setText(tr("background"));
+      return;
+    }
+    const QString name = label >= 0 ? QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(label)])
+                                    : tr("unlabelled");
+    m_statusText->setText(tr("face %1   label %2 (%3)   area %4").arg(face).arg(label).arg(name).arg(area, 0, 'g', 6));
+  });
+  connect(m_tools, &ToolController::message, this, [this](const QString& m) { m_statusText->setText(m); });
+
+  // Status bar: message, job progress, cancel.
+  m_statusText = new QLabel(this);
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, 1000);
+  m_progress->setMaximumWidth(200);
+  m_progress->hide();
+  m_cancel = new QToolButton(this);
+  m_cancel->setText(tr("Cancel"));
+  m_cancel->hide();
+  statusBar()->addWidget(m_statusText, 1);
+  statusBar()->addPermanentWidget(m_progress);
+  statusBar()->addPermanentWidget(m_cancel);
+  connect(m_cancel, &QToolButton::clicked, m_jobs, &JobRunner::cancelAll);
+  connect(m_jobs, &JobRunner::busyChanged, this, [this](bool busy) {
+    m_progress->setVisible(busy);
+    m_cancel->setVisible(busy);
+    m_progress->setValue(0);
+  });
+  connect(m_jobs, &JobRunner::progress, this, [this](const QString& kind, double f, const QString& stage) {
+    m_progress->setValue(static_cast<int>(f * 1000));
+    m_progress->setFormat(kind + ": " + stage);
+  });
+  connect(m_jobs, &JobRunner::failed, this,
+          [this](const QString& kind, const QString& msg) { QMessageBox::warning(this, kind, msg); });
+  connect(m_jobs, &JobRunner::cancelled, this, [this](const QString& kind) {
+    m_statusText->setText(tr("%1 cancelled").arg(kind));
+    if (!m_jobs->isBusy()) {
+      m_progress->hide();
+      m_cancel->hide();
+    }
+  });
+
+  m_autosave = new QTimer(this);
+  m_autosave->setInterval(30000);
+  connect(m_autosave, &QTimer::timeout, this, [this] {
+    try {
+      if (m_doc->autosave()) m_statusText->setText(tr("autosaved to %1").arg(m_doc->autosavePath()));
+    } catch (const std::exception& e) {
+      m_statusText->setText(tr("autosave failed: %1").arg(QString::fromUtf8(e.what())));
+    }
+  });
+  m_autosave->start();
+
+  buildActions();
+  updateTitle();
+}
+
+MainWindow::~MainWindow() { m_jobs->cancelAll(); }
+
+void MainWindow::buildActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&Open mesh..."), QKeySequence::Open, this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open mesh"), {}, tr("Meshes (*.off *.obj *.ply *.stl)"));
+    if (!p.isEmpty() && maybeSave()) openMeshInBackground(p);
+  });
+  file->addAction(tr("Open &folder..."), this, [this] {
+    const QString p = QFileDialog::getExistingDirectory(this, tr("Open dataset folder"));
+    if (!p.isEmpty()) openPath(p);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Load labels..."), this, [this] {
+    const QString p =
+        QFileDialog::getOpenFileName(this, tr("Load labels"), {}, tr("Labels (*.json *.seg *.txt *.ply)"));
+    if (p.isEmpty()) return;
+    try {
+      m_doc->loadLabels(p);
+    } catch (const std::exception& e) {
+      showError(tr("Load labels"), e);
+    }
+  });
+  file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
+  file->addAction(tr("Save labels &as..."), QKeySequence::SaveAs, this, [this] { saveLabelsAs(); });
+  file->addAction(tr("&Export segmented mesh..."), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"));
+    if (dir.isEmpty()) return;
+    const QStringList modes{tr("Whole mesh (PLY, colour per label)"), tr("One PLY per label"),
+                            tr("One PLY per segment")};
+    bool ok = false;
+    const QString m = QInputDialog::getItem(this, tr("Export"), tr("Mode:"), modes, 0, false, &ok);
+    if (!ok) return;
+    ExportOptions o;
+    o.mode = static_cast<ExportMode>(modes.indexOf(m));
+    try {
+      const auto files = m_doc->exportMesh(dir, o);
+      m_statusText->setText(tr("exported %1 file(s) to %2").arg(files.size()).arg(dir));
+    } catch (const std::exception& e) {
+      showError(tr("Export"), e);
+    }
+  });
+  file->addAction(tr("Save s&creenshot..."), this, [this] {
+    const QString p = QFileDialog::getSaveFileName(this, tr("Screenshot"), "partscope.png", tr("PNG (*.png)"));
+    if (!p.isEmpty() && !m_view->saveScreenshot(p))
+      QMessageBox::warning(this, tr("Screenshot"), tr("Cannot write %1").arg(p));
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = m_doc->undoStack()->createUndoAction(this);
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = m_doc->undoStack()->createRedoAction(this);
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+  auto toggle = [&](const QString& text, const QKeySequence& key, bool on, auto fn) {
+    QAction* a = viewMenu->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(on);
+    a->setShortcut(key);
+    connect(a, &QAction::toggled, this, fn);
+    return a;
+  };
+  toggle(tr("&Label colours"), QKeySequence("T"), true, [this](bool on) {
+    m_view->setColourMode(on ? widgets::MeshView::ColourMode::Labels : widgets::MeshView::ColourMode::Shading);
+  });
+  toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
+  toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
+  toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
+  viewMenu->addAction(tr("&Reset view"), QKeySequence("R"), m_view, &widgets::MeshView::resetView);
+
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setObjectName("tools");
+  auto* group = new QActionGroup(this);
+  using Tool = ToolController::Tool;
+  const std::pair<Tool, std::pair<QString, QString>> tools[] = {
+      {Tool::Camera, {tr("Camera"), "Esc"}},     {Tool::Brush, {tr("Brush"), "B"}},
+      {Tool::Eraser, {tr("Eraser"), "E"}},       {Tool::Fill, {tr("Fill"), "F"}},
+      {Tool::Component, {tr("Component"), "C"}}, {Tool::Rectangle, {tr("Rectangle"), "X"}},
+      {Tool::Lasso, {tr("Lasso"), "L"}},         {Tool::Pick, {tr("Pick"), "P"}}};
+  for (const auto& [tool, info] : tools) {
+    QAction* a = bar->addAction(info.first);
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(info.second));
+    a->setToolTip(info.first + " (" + info.second + ")");
+    a->setChecked(tool == Tool::Camera);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, tool = tool] { m_tools->setTool(tool); });
+  }
+  bar->addSeparator();
+  bar->addWidget(new QLabel(tr(" radius px "), this));
+  auto* radius = new QSpinBox(this);
+  radius->setRange(1, 200);
+  radius->setValue(static_cast<int>(m_tools->brushRadius()));
+  connect(radius, &QSpinBox::valueChanged, this, [this](int v) { m_tools->setBrushRadius(v); });
+  bar->addWidget(radius);
+  auto* through = new QCheckBox(tr("paint through"), this);
+  connect(through, &QCheckBox::toggled, m_tools, &ToolController::setPaintThrough);
+  bar->addWidget(through);
+  bar->addWidget(new QLabel(tr(" fill angle ° "), this));
+  auto* angle = new QDoubleSpinBox(this);
+  angle->setRange(0.0, 180.0);
+  angle->setValue(m_tools->fillAngleDegrees());
+  connect(angle, &QDoubleSpinBox::valueChanged, m_tools, &ToolController::setFillAngleDegrees);
+  bar->addWidget(angle);
+
+  // Keys 1-9 select labels 1-9 (ids 0-8).
+  for (int k = 1; k <= 9; ++k) {
+    auto* sc = new QShortcut(QKeySequence(QString::number(k)), this);
+    connect(sc, &QShortcut::activated, this, [this, k] { m_palette->setCurrentLabel(k - 1); });
+  }
+}
+
+void MainWindow::openPath(const QString& path) {
+  const QFileInfo info(path);
+  if (info.isDir()) {
+    try {
+      m_dataset->setFolder(path);
+    } catch (const std::exception& e) {
+      showError(tr("Open folder"), e);
+      return;
+    }
+    if (m_dataset->rowCount() > 0) {
+      m_datasetView->selectRow(0);
+      openMeshInBackground(m_dataset->meshPath(0));
+    }
+    return;
+  }
+  if (m_dataset->folder().isEmpty() || m_dataset->rowOfPath(path) < 0) {
+    try {
+      m_dataset->setFolder(info.absolutePath());
+    } catch (...) {
+    }
+  }
+  const int row = m_dataset->rowOfPath(path);
+  if (row >= 0) m_datasetView->selectRow(row);
+  openMeshInBackground(path);
+}
+
+void MainWindow::openMeshInBackground(const QString& path) {
+  m_statusText->setText(tr("opening %1 ...").arg(path));
+  m_jobs->start(
+      tr("open"), [path](const RunControl& c) { return std::any(readMeshAndLabels(path, c)); },
+      [this, path](std::any result) {
+        auto opened = std::any_cast<OpenedMesh>(std::move(result));
+        m_doc->reset(opened.mesh, std::move(opened.labels), path, opened.labelPath);
+        afterOpen();
+      });
+}
+
+void MainWindow::openMeshNow(const QString& path) {
+  m_doc->openMesh(path);
+  afterOpen();
+}
+
+void MainWindow::afterOpen() {
+  const Mesh& m = *m_doc->mesh();
+  m_statusText->setText(tr("%1: %2 faces, %3 vertices, %4 labels")
+                            .arg(QFileInfo(m_doc->meshPath()).fileName())
+                            .arg(m.numFaces())
+                            .arg(m.numVertices())
+                            .arg(m_doc->labeling().numLabels()));
+  if (m_doc->hasRecovery() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) {
+    const auto answer = QMessageBox::question(
+        this, tr("Recover"),
+        tr("Unsaved labels from an earlier session were found (%1). Recover them?").arg(m_doc->autosavePath()));
+    try {
+      if (answer == QMessageBox::Yes)
+        m_doc->recover();
+      else
+        m_doc->discardRecovery();
+    } catch (const std::exception& e) {
+      showError(tr("Recover"), e);
+    }
+  }
+}
+
+bool MainWindow::maybeSave() {
+  if (!m_doc->isModified() || qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) return true;
+  const auto a = QMessageBox::question(this, tr("Unsaved labels"), tr("Save the labels of %1?").arg(m_doc->meshPath()),
+                                       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (a == QMessageBox::Cancel) return false;
+  if (a == QMessageBox::Save) return saveLabels();
+  m_doc->discardRecovery();
+  return true;
+}
+
+bool MainWindow::saveLabels() {
+  if (!m_doc->hasMesh()) return false;
+  // Save in place only to PartScope's own format; other files are inputs we do not overwrite.
+  if (!m_doc->labelPath().endsWith(".json", Qt::CaseInsensitive)) return saveLabelsAs();
+  try {
+    m_doc->saveLabels(m_doc->labelPath());
+    m_statusText->setText(tr("saved %1").arg(m_doc->labelPath()));
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Save labels"), e);
+    return false;
+  }
+}
+
+bool MainWindow::saveLabelsAs() {
+  if (!m_doc->hasMesh()) return false;
+  const QFileInfo mesh(m_doc->meshPath());
+  const QString suggestion = mesh.absolutePath() + "/" + mesh.completeBaseName() + ".json";
+  const QString p = QFileDialog::getSaveFileName(this, tr("Save labels"), suggestion,
+                                                 tr("PartScope JSON (*.json);;Segmentation (*.seg);;PLY (*.ply)"));
+  if (p.isEmpty()) return false;
+  try {
+    m_doc->saveLabels(p);
+    m_statusText->setText(tr("saved %1").arg(p));
+    return true;
+  } catch (const std::exception& e) {
+    showError(tr("Save labels"), e);
+    return false;
+  }
+}
+
+void MainWindow::updateTitle() {
+  const QString name = m_doc->hasMesh() ? QFileInfo(m_doc->meshPath()).fileName() : tr("no mesh");
+  setWindowTitle(QString("%1%2 - PartScope").arg(name, m_doc->isModified() ? "*" : ""));
+}
+
+void MainWindow::showError(const QString& what, const std::exception& e) {
+  QMessageBox::warning(this, what, QString::fromUtf8(e.what()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (maybeSave()) {
+    m_jobs->cancelAll();
+    event->accept();
+  } else {
+    event->ignore();
+  }
+}
+
+}  // namespace partscope::app

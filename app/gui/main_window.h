@@ -1,0 +1,70 @@
+#pragma once
+// MainWindow: the PartScope annotation application: the mesh view, tools, label palette, dataset
+// browser, undo/redo, label files, export, autosave with recovery, and background jobs with
+// progress + cancel in the status bar.
+#include <QMainWindow>
+#include <QString>
+
+class QLabel;
+class QProgressBar;
+class QToolButton;
+class QTableView;
+class QTimer;
+class QActionGroup;
+
+namespace partscope::widgets {
+class MeshView;
+}
+
+namespace partscope::app {
+class LabelDocument;
+class ToolController;
+class LabelPalette;
+class DatasetModel;
+class JobRunner;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Opens a mesh file (in the background) or a folder (dataset browser + its first mesh).
+  void openPath(const QString& path);
+  // Opens a mesh file synchronously (tests, benchmarks). Throws IoError / InvalidInput.
+  void openMeshNow(const QString& path);
+
+  widgets::MeshView* view() const { return m_view; }
+  LabelDocument* document() const { return m_doc; }
+  ToolController* tools() const { return m_tools; }
+  LabelPalette* palette() const { return m_palette; }
+  DatasetModel* dataset() const { return m_dataset; }
+  JobRunner* jobs() const { return m_jobs; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildActions();
+  void openMeshInBackground(const QString& path);
+  void afterOpen();
+  bool maybeSave();
+  bool saveLabels();
+  bool saveLabelsAs();
+  void updateTitle();
+  void showError(const QString& what, const std::exception& e);
+
+  widgets::MeshView* m_view;
+  LabelDocument* m_doc;
+  ToolController* m_tools;
+  LabelPalette* m_palette;
+  DatasetModel* m_dataset;
+  QTableView* m_datasetView;
+  JobRunner* m_jobs;
+  QLabel* m_statusText;
+  QProgressBar* m_progress;
+  QToolButton* m_cancel;
+  QTimer* m_autosave;
+};
+
+}  // namespace partscope::app

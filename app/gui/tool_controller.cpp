@@ -1,0 +1,140 @@
+#include "tool_controller.h"
+
+#include <QMouseEvent>
+#include <cmath>
+
+#include "mesh/selection.h"
+
+namespace partscope::app {
+
+ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObject* parent)
+    : QObject(parent), m_view(view), m_doc(doc) {
+  m_view->installEventFilter(this);
+  m_band = new QRubberBand(QRubberBand::Rectangle, m_view);
+}
+
+void ToolController::setTool(Tool tool) {
+  m_tool = tool;
+  m_view->setCursor(tool == Tool::Camera ? Qt::ArrowCursor : Qt::CrossCursor);
+  emit toolChanged(tool);
+}
+
+ScreenRegion ToolController::diskAt(const QPointF& p) const {
+  const double r = m_view->dpr();
+  ScreenRegion d;
+  d.kind = ScreenRegion::Kind::Disk;
+  d.centre = {p.x() * r, p.y() * r};
+  d.radius = m_radius * r;
+  return d;
+}
+
+int ToolController::brushAt(const QPointF& widgetPos, int label) {
+  if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
+  const ScreenRegion disk = diskAt(widgetPos);
+  // The visible faces come from the cached ID buffer: no re-render per mouse move.
+  const auto faces = m_through ? m_view->facesInRegionThrough(disk) : m_view->visibleFacesInRegion(disk);
+  return m_doc->paintFaces(faces, label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
+}
+
+int ToolController::fillAt(const QPointF& widgetPos, int label) {
+  const int face = m_view->pickFace(widgetPos);
+  if (face < 0 || label >= m_doc->labeling().numLabels()) return 0;
+  AngleFillOptions o;
+  o.maxDihedral = m_fillAngle * M_PI / 180.0;
+  const auto faces = angleBoundedFill(*m_doc->mesh(), face, m_doc->faceLabels(), o);
+  return m_doc->paintFaces(faces, label, tr("Fill"));
+}
+
+int ToolController::componentAt(const QPointF& widgetPos, int label) {
+  const int face = m_view->pickFace(widgetPos);
+  if (face < 0 || label >= m_doc->labeling().numLabels()) return 0;
+  return m_doc->paintFaces(connectedComponentFaces(*m_doc->mesh(), face), label, tr("Fill component"));
+}
+
+int ToolController::regionSelect(const ScreenRegion& region, int label) {
+  if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
+  const auto faces = m_through ? m_view->facesInRegionThrough(region) : m_view->visibleFacesInRegion(region);
+  return m_doc->paintFaces(faces, label, region.kind == ScreenRegion::Kind::Polygon ? tr("Lasso") : tr("Rectangle"));
+}
+
+bool ToolController::eventFilter(QObject* watched, QEvent* e) {
+  if (watched != m_view || m_tool == Tool::Camera || !m_doc->hasMesh()) return false;
+  const auto type = e->type();
+  if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease &&
+      type != QEvent::MouseButtonDblClick)
+    return false;
+  auto* me = static_cast<QMouseEvent*>(e);
+  // Alt+left, middle, right: camera (forwarded to VTK). Moves without a drag are ignored too.
+  if (type != QEvent::MouseMove && (me->button() != Qt::LeftButton || (me->modifiers() & Qt::AltModifier)))
+    return false;
+  if (type == QEvent::MouseMove && !m_dragging) return false;
+  const QPointF p = me->position();
+  const double r = m_view->dpr();
+  try {
+    if (type == QEvent::MouseButtonPress || type == QEvent::MouseButtonDblClick) {
+      m_dragging = true;
+      m_pressPos = p;
+      switch (m_tool) {
+        case Tool::Brush:
+        case Tool::Eraser:
+          m_doc->beginStroke();
+          brushAt(p, paintLabel());
+          break;
+        case Tool::Fill:
+          fillAt(p, m_label);
+          m_dragging = false;
+          break;
+        case Tool::Component:
+          componentAt(p, m_label);
+          m_dragging = false;
+          break;
+        case Tool::Rectangle:
+          m_band->setGeometry(QRect(p.toPoint(), QSize(1, 1)));
+          m_band->show();
+          break;
+        case Tool::Lasso:
+          m_lasso = {{p.x() * r, p.y() * r}};
+          break;
+        case Tool::Pick: {
+          const int f = m_view->pickFace(p);
+          const int l = f >= 0 ? m_doc->faceLabels()[static_cast<std::size_t>(f)] : kUnlabelled;
+          emit picked(f, l, m_doc->faceArea(f));
+          m_dragging = false;
+          break;
+        }
+        case Tool::Camera:
+          break;
+      }
+    } else if (type == QEvent::MouseMove) {
+      if (m_tool == Tool::Brush || m_tool == Tool::Eraser) brushAt(p, paintLabel());
+      if (m_tool == Tool::Rectangle) m_band->setGeometry(QRect(m_pressPos.toPoint(), p.toPoint()).normalized());
+      if (m_tool == Tool::Lasso) m_lasso.emplace_back(p.x() * r, p.y() * r);
+    } else if (type == QEvent::MouseButtonRelease) {
+      m_dragging = false;
+      if (m_tool == Tool::Brush || m_tool == Tool::Eraser) m_doc->endStroke();
+      if (m_tool == Tool::Rectangle) {
+        m_band->hide();
+        ScreenRegion rect;
+        rect.kind = ScreenRegion::Kind::Rectangle;
+        rect.corner0 = {m_pressPos.x() * r, m_pressPos.y() * r};
+        rect.corner1 = {p.x() * r, p.y() * r};
+        regionSelect(rect, m_label);
+      }
+      if (m_tool == Tool::Lasso) {
+        m_lasso.emplace_back(p.x() * r, p.y() * r);
+        ScreenRegion poly;
+        poly.kind = ScreenRegion::Kind::Polygon;
+        poly.polygon = std::move(m_lasso);
+        m_lasso.clear();
+        regionSelect(poly, m_label);
+      }
+    }
+  } catch (const std::exception& ex) {
+    m_dragging = false;
+    m_doc->endStroke();
+    emit message(QString::fromUtf8(ex.what()));
+  }
+  return true;
+}
+
+}  // namespace partscope::app

@@ -1,0 +1,67 @@
+#pragma once
+// ToolController: turns mouse events on a MeshView into document edits. Installed as an event
+// filter on the view: with a tool active, left-button events belong to the tool and never reach
+// VTK's camera (Alt+left, middle, right and the wheel still move the camera).
+// Tools: brush / eraser (screen-pixel radius, visible faces only unless paint-through), angle-
+// bounded fill, connected-component fill, rectangle and lasso (label the faces inside), pick.
+#include <QObject>
+#include <QPointF>
+#include <QRubberBand>
+#include <vector>
+
+#include "label_document.h"
+#include "mesh_view.h"
+
+namespace partscope::app {
+
+class ToolController : public QObject {
+  Q_OBJECT
+ public:
+  enum class Tool { Camera, Brush, Eraser, Fill, Component, Rectangle, Lasso, Pick };
+
+  ToolController(widgets::MeshView* view, LabelDocument* doc, QObject* parent = nullptr);
+
+  void setTool(Tool tool);
+  Tool tool() const { return m_tool; }
+  void setCurrentLabel(int label) { m_label = label; }
+  int currentLabel() const { return m_label; }
+  void setBrushRadius(double logicalPixels) { m_radius = logicalPixels; }  // widget (logical) pixels
+  double brushRadius() const { return m_radius; }
+  void setPaintThrough(bool on) { m_through = on; }  // brush/rect/lasso also reach hidden faces
+  bool paintThrough() const { return m_through; }
+  void setFillAngleDegrees(double deg) { m_fillAngle = deg; }  // dihedral threshold of the fill
+  double fillAngleDegrees() const { return m_fillAngle; }
+
+  // Tool actions at widget positions (what the mouse handlers call; public for scripting/bench).
+  int brushAt(const QPointF& widgetPos, int label);  // returns faces changed
+  int fillAt(const QPointF& widgetPos, int label);
+  int componentAt(const QPointF& widgetPos, int label);
+  int regionSelect(const ScreenRegion& deviceRegion, int label);
+
+ signals:
+  void toolChanged(Tool tool);
+  // Pick tool result: face id (-1 = background), its label, its area.
+  void picked(int face, int label, double area);
+  void message(const QString& text);
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  ScreenRegion diskAt(const QPointF& widgetPos) const;
+  int paintLabel() const { return m_tool == Tool::Eraser ? kUnlabelled : m_label; }
+
+  widgets::MeshView* m_view;
+  LabelDocument* m_doc;
+  Tool m_tool = Tool::Camera;
+  int m_label = 0;
+  double m_radius = 12.0;
+  bool m_through = false;
+  double m_fillAngle = 30.0;
+  bool m_dragging = false;
+  QPointF m_pressPos;
+  std::vector<Eigen::Vector2d> m_lasso;  // device pixels
+  QRubberBand* m_band = nullptr;
+};
+
+}  // namespace partscope::app
