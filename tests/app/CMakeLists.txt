@@ -1,1 +1,12 @@
-
+# Application tests. GUI ones run under xvfb-run -a -s "-screen 0 1280x1024x24".
+foreach(t test_label_document test_dataset_model test_job_runner)
+  partscope_add_test(${t} SOURCES ${t}.cpp LIBS partscope_app_gui LABELS app)
+  target_include_directories(${t} PRIVATE ${CMAKE_SOURCE_DIR}/tests/widgets)
+endforeach()
+partscope_add_test(test_tools SOURCES test_tools.cpp GUI LIBS partscope_app_gui LABELS app)
+target_include_directories(test_tools PRIVATE ${CMAKE_SOURCE_DIR}/tests/widgets)
+foreach(scale 1.25 1.5 2)
+  add_test(NAME test_tools_scale_${scale} COMMAND test_tools)
+  set_tests_properties(test_tools_scale_${scale} PROPERTIES LABELS "app;gui" TIMEOUT 600
+                       ENVIRONMENT "QT_SCALE_FACTOR=${scale}")
+endforeach()

@@ -59,6 +59,55 @@ inline Mesh icosphere(int level) {
   return Mesh(std::move(Vm), std::move(Fm), {}, "icosphere");
 }
 
+// Surface of the cube [-1,1]^3 with each side an n x n grid (2 n^2 triangles per side, welded,
+// outward). Side order: +z, -z, +x, -x, +y, -y; faces of side s are [s*2n^2, (s+1)*2n^2).
+inline Mesh gridBox(int n) {
+  std::map<std::array<int, 3>, int> index;
+  std::vector<Eigen::Vector3d> V;
+  std::vector<std::array<int, 3>> F;
+  auto vid = [&](std::array<int, 3> p) {
+    auto [it, inserted] = index.emplace(p, static_cast<int>(V.size()));
+    if (inserted) V.emplace_back(2.0 * p[0] / n - 1.0, 2.0 * p[1] / n - 1.0, 2.0 * p[2] / n - 1.0);
+    return it->second;
+  };
+  // normal axis, sign, u axis, v axis with u x v = outward normal
+  const int sides[6][4] = {{2, 1, 0, 1}, {2, -1, 1, 0}, {0, 1, 1, 2}, {0, -1, 2, 1}, {1, 1, 2, 0}, {1, -1, 0, 2}};
+  for (const auto& s : sides) {
+    auto at = [&](int i, int j) {
+      std::array<int, 3> p{0, 0, 0};
+      p[s[0]] = s[1] > 0 ? n : 0;
+      p[s[2]] = i;
+      p[s[3]] = j;
+      return vid(p);
+    };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+        F.push_back({a, b, c});
+        F.push_back({a, c, d});
+      }
+  }
+  Mesh::Vertices Vm(static_cast<Eigen::Index>(V.size()), 3);
+  Mesh::Faces Fm(static_cast<Eigen::Index>(F.size()), 3);
+  for (std::size_t i = 0; i < V.size(); ++i) Vm.row(static_cast<Eigen::Index>(i)) = V[i].transpose();
+  for (std::size_t i = 0; i < F.size(); ++i) Fm.row(static_cast<Eigen::Index>(i)) << F[i][0], F[i][1], F[i][2];
+  return Mesh(std::move(Vm), std::move(Fm), {}, "gridbox");
+}
+
+// Two unit spheres centred at x = -1.5 and x = +1.5 (faces of the first come first).
+inline Mesh twoSpheres(int level) {
+  const Mesh s = icosphere(level);
+  Mesh::Vertices V(2 * s.numVertices(), 3);
+  Mesh::Faces F(2 * s.numFaces(), 3);
+  V.topRows(s.numVertices()) = s.vertices();
+  V.bottomRows(s.numVertices()) = s.vertices();
+  V.topRows(s.numVertices()).col(0).array() -= 1.5;
+  V.bottomRows(s.numVertices()).col(0).array() += 1.5;
+  F.topRows(s.numFaces()) = s.faces();
+  F.bottomRows(s.numFaces()) = s.faces().array() + s.numVertices();
+  return Mesh(std::move(V), std::move(F), {}, "twospheres");
+}
+
 // Pixels whose colour is dominated by one channel: channel 0 = red, 1 = green, 2 = blue.
 inline int countDominant(const QImage& img, int channel, int minValue = 60, int maxOther = 40) {
   int n = 0;

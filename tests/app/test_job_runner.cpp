@@ -1,0 +1,111 @@
+// JobRunner: results arrive on the GUI thread, progress is reported, cancel and supersede
+// discard results, worker exceptions become failed(), the destructor waits.
+#include <QThread>
+#include <QtTest>
+#include <atomic>
+
+#include "job_runner.h"
+#include "util/errors.h"
+
+using namespace partscope;
+using partscope::app::JobRunner;
+
+namespace {
+// Counts to n with checkpoints, sleeping a little per step (cancellable).
+std::any countTo(int n, const RunControl& c) {
+  for (int i = 0; i < n; ++i) {
+    c.checkpoint(static_cast<std::size_t>(i), static_cast<std::size_t>(n), "count");
+    QThread::msleep(2);
+  }
+  return std::any(n);
+}
+}  // namespace
+
+class TestJobRunner : public QObject {
+  Q_OBJECT
+ private slots:
+  void deliversResultOnGuiThread() {
+    JobRunner jobs;
+    QSignalSpy finished(&jobs, &JobRunner::finished);
+    QSignalSpy progress(&jobs, &JobRunner::progress);
+    int result = 0;
+    QThread* deliveredOn = nullptr;
+    jobs.start(
+        "count", [](const RunControl& c) { return countTo(60, c); },
+        [&](std::any r) {
+          result = std::any_cast<int>(r);
+          deliveredOn = QThread::currentThread();
+        });
+    QVERIFY(jobs.isRunning("count"));
+    QVERIFY(finished.wait(5000));
+    QCOMPARE(result, 60);
+    QCOMPARE(deliveredOn, QThread::currentThread());
+    QVERIFY(progress.count() >= 1);
+    QVERIFY(!jobs.isBusy());
+  }
+  void cancelDiscardsResult() {
+    JobRunner jobs;
+    QSignalSpy cancelled(&jobs, &JobRunner::cancelled);
+    bool delivered = false;
+    jobs.start(
+        "long", [](const RunControl& c) { return countTo(100000, c); }, [&](std::any) { delivered = true; });
+    QThread::msleep(20);
+    jobs.cancel("long");
+    QVERIFY(cancelled.wait(5000));
+    QVERIFY(!delivered);
+  }
+  void newerJobSupersedesOlder() {
+    JobRunner jobs;
+    QSignalSpy finished(&jobs, &JobRunner::finished);
+    std::vector<int> results;
+    jobs.start(
+        "k", [](const RunControl& c) { return countTo(200, c); },
+        [&](std::any r) { results.push_back(std::any_cast<int>(r)); });
+    jobs.start(
+        "k", [](const RunControl& c) { return countTo(5, c); },
+        [&](std::any r) { results.push_back(std::any_cast<int>(r)); });
+    QVERIFY(finished.wait(5000));
+    jobs.waitForAll();
+    QCoreApplication::processEvents();
+    QCOMPARE(results, std::vector<int>{5});
+  }
+  void exceptionBecomesFailed() {
+    JobRunner jobs;
+    QSignalSpy failed(&jobs, &JobRunner::failed);
+    bool gotError = false;
+    jobs.start(
+        "bad", [](const RunControl&) -> std::any { throw InvalidInput("broken input"); }, {},
+        [&](std::exception_ptr e) {
+          try {
+            std::rethrow_exception(e);
+          } catch (const InvalidInput&) {
+            gotError = true;
+          }
+        });
+    QVERIFY(failed.wait(5000));
+    QCOMPARE(failed.first().at(1).toString(), QString("broken input"));
+    QVERIFY(gotError);
+  }
+  void destructorCancelsAndWaits() {
+    auto done = std::make_shared<std::atomic<int>>(0);
+    {
+      JobRunner jobs;
+      jobs.start("long",
+                 [done](const RunControl& c) {
+                   try {
+                     countTo(100000, c);
+                   } catch (...) {
+                     done->store(1);
+                     throw;
+                   }
+                   return std::any(0);
+                 },
+                 {});
+      QThread::msleep(10);
+    }
+    QCOMPARE(done->load(), 1);  // the worker saw the cancel and finished before ~JobRunner returned
+  }
+};
+
+QTEST_GUILESS_MAIN(TestJobRunner)
+#include "test_job_runner.moc"

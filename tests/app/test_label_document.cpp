@@ -1,0 +1,211 @@
+// LabelDocument: undo restores exactly, strokes merge, palette edits renumber consistently,
+// save + reload is byte-identical, autosave recovers, bad input is rejected.
+#include <QTemporaryDir>
+#include <QtTest>
+#include <fstream>
+#include <sstream>
+
+#include "gui_test_support.h"
+#include "label_document.h"
+#include "mesh/mesh_io.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+using namespace partscope;
+using partscope::app::LabelDocument;
+
+namespace {
+std::string bytes(const QString& path) { return readFileToString(std::filesystem::path(path.toStdString())); }
+}  // namespace
+
+class TestLabelDocument : public QObject {
+  Q_OBJECT
+  QTemporaryDir tmp;
+  QString meshPath;
+  std::shared_ptr<const Mesh> sphere;
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(tmp.isValid());
+    sphere = std::make_shared<const Mesh>(test::icosphere(2));  // 320 faces
+    meshPath = tmp.path() + "/sphere.off";
+    writeMesh(meshPath.toStdString(), *sphere);
+  }
+
+  void paintRecordsOnlyChangesAndUndoRestoresExactly() {
+    LabelDocument doc;
+    doc.openMesh(meshPath);
+    QCOMPARE(doc.labeling().numLabels(), 0);
+    doc.addLabel("a");
+    doc.addLabel("b");
+    QSignalSpy changed(&doc, &LabelDocument::facesChanged);
+    const std::vector<int> start = doc.faceLabels();
+    QCOMPARE(doc.paintFaces({1, 2, 3}, 0), 3);
+    QCOMPARE(changed.count(), 1);
+    QCOMPARE(doc.paintFaces({2, 3, 4}, 0), 1);  // only face 4 changes
+    QCOMPARE(changed.last().at(0).value<std::vector<int>>(), std::vector<int>{4});
+    QCOMPARE(doc.paintFaces({2, 3}, 0), 0);  // nothing changes: nothing pushed
+    const int steps = doc.undoStack()->count();
+    QCOMPARE(doc.paintFaces({4, 5}, 1), 2);
+    const std::vector<int> after = doc.faceLabels();
+    QCOMPARE(after[4], 1);
+    QCOMPARE(after[1], 0);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.faceLabels()[4], 0);
+    QCOMPARE(doc.faceLabels()[5], kUnlabelled);
+    doc.undoStack()->redo();
+    QCOMPARE(doc.faceLabels(), after);
+    while (doc.undoStack()->canUndo()) doc.undoStack()->undo();
+    QCOMPARE(doc.faceLabels(), start);
+    QCOMPARE(doc.labeling().numLabels(), 0);
+    QVERIFY(steps >= 4);
+  }
+
+  void strokeMergesIntoOneStep() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    doc.addLabel("a");
+    doc.addLabel("b");
+    doc.paintFaces({10, 11}, 1);
+    const std::vector<int> before = doc.faceLabels();
+    const int count = doc.undoStack()->count();
+    doc.beginStroke();
+    doc.paintFaces({10, 12, 13}, 0);
+    doc.paintFaces({12, 14}, 1);  // 12 painted twice in one stroke
+    doc.paintFaces({11}, kUnlabelled);
+    doc.endStroke();
+    QCOMPARE(doc.undoStack()->count(), count + 1);
+    QCOMPARE(doc.faceLabels()[12], 1);
+    QCOMPARE(doc.faceLabels()[11], kUnlabelled);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.faceLabels(), before);
+    // A new stroke is a new step.
+    doc.beginStroke();
+    doc.paintFaces({20}, 0);
+    doc.endStroke();
+    doc.paintFaces({21}, 0);
+    QCOMPARE(doc.undoStack()->count(), count + 2);
+  }
+
+  void paletteEdits() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    const int a = doc.addLabel("a"), b = doc.addLabel("b"), c = doc.addLabel("c");
+    QCOMPARE(std::vector<int>({a, b, c}), std::vector<int>({0, 1, 2}));
+    doc.paintFaces({0, 1}, a);
+    doc.paintFaces({2, 3}, b);
+    doc.paintFaces({4, 5}, c);
+    const Labeling before = doc.labeling();
+    doc.renameLabel(b, "body");
+    QCOMPARE(doc.labeling().names[1], std::string("body"));
+    doc.recolourLabel(b, Rgb{1, 2, 3});
+    QCOMPARE(doc.labeling().colours[1], (Rgb{1, 2, 3}));
+    doc.mergeLabels(a, c);  // a's faces -> c; c shifts from id 2 to id 1
+    QCOMPARE(doc.labeling().numLabels(), 2);
+    QCOMPARE(doc.labeling().names[1], std::string("c"));
+    QCOMPARE(doc.faceLabels()[0], 1);
+    QCOMPARE(doc.faceLabels()[4], 1);
+    QCOMPARE(doc.faceLabels()[2], 0);
+    doc.deleteLabel(0);  // body's faces -> unlabelled
+    QCOMPARE(doc.faceLabels()[2], kUnlabelled);
+    QCOMPARE(doc.faceLabels()[0], 0);
+    for (int i = 0; i < 4; ++i) doc.undoStack()->undo();
+    QCOMPARE(doc.labeling().names, before.names);
+    QCOMPARE(doc.labeling().colours, before.colours);
+    QCOMPARE(doc.faceLabels(), before.faceLabels);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.mergeLabels(0, 0));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.deleteLabel(7));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.paintFaces({0}, 9));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.paintFaces({100000}, 0));
+  }
+
+  void saveReloadByteIdentical_data() {
+    QTest::addColumn<QString>("ext");
+    QTest::newRow("json") << "json";
+    QTest::newRow("seg") << "seg";
+    QTest::newRow("ply") << "ply";
+  }
+  void saveReloadByteIdentical() {
+    QFETCH(QString, ext);
+    if (ext == "ply") {
+      try {
+        writeMeshToString(*sphere, MeshFormat::Ply);
+      } catch (const IoError& e) {
+        QSKIP(qPrintable(QString("core PLY writer unavailable: %1").arg(e.what())));
+      }
+    }
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()), meshPath);
+    doc.addLabel("head");
+    doc.addLabel("tail");
+    std::vector<int> half, rest;
+    for (int f = 0; f < sphere->numFaces(); ++f) (sphere->faceCentroids()(f, 1) > 0 ? half : rest).push_back(f);
+    doc.paintFaces(half, 0);
+    doc.paintFaces(std::vector<int>(rest.begin(), rest.begin() + 10), 1);
+    QVERIFY(doc.isModified());
+    const QString a = tmp.path() + "/a." + ext, b = tmp.path() + "/b." + ext;
+    doc.saveLabels(a);
+    QVERIFY(!doc.isModified());
+    LabelDocument other;
+    other.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    other.loadLabels(a);
+    QCOMPARE(other.faceLabels(), doc.faceLabels());
+    other.saveLabels(b);
+    QCOMPARE(bytes(b), bytes(a));
+    // Loading is one undoable step.
+    other.undoStack()->undo();
+    QCOMPARE(other.faceLabels(), std::vector<int>(static_cast<std::size_t>(sphere->numFaces()), kUnlabelled));
+  }
+
+  void loadRejectsBadFiles() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    const QString bad = tmp.path() + "/bad.seg";
+    writeTextFileAtomically(bad.toStdString(), "1\n2\n");  // 2 labels for 320 faces
+    QVERIFY_THROWS_EXCEPTION(IoError, doc.loadLabels(bad));
+    QCOMPARE(doc.undoStack()->count(), 0);
+    QVERIFY_THROWS_EXCEPTION(IoError, doc.openMesh(tmp.path() + "/missing.off"));
+    QVERIFY(doc.hasMesh());  // unchanged
+  }
+
+  void autosaveAndRecover() {
+    LabelDocument doc;
+    doc.openMesh(meshPath);
+    doc.discardRecovery();
+    QVERIFY(!doc.autosave());  // nothing to save
+    doc.addLabel("x");
+    doc.paintFaces({7, 8, 9}, 0);
+    QVERIFY(doc.autosave());
+    QVERIFY(QFileInfo::exists(doc.autosavePath()));
+    QVERIFY(!doc.autosave());  // no new edits
+    const std::vector<int> labels = doc.faceLabels();
+    LabelDocument next;  // a new session
+    next.openMesh(meshPath);
+    QVERIFY(next.hasRecovery());
+    next.recover();
+    QCOMPARE(next.faceLabels(), labels);
+    QCOMPARE(next.labeling().names, std::vector<std::string>{"x"});
+    QVERIFY(next.isModified());
+    next.saveLabels(tmp.path() + "/sphere.json");
+    QVERIFY(!QFileInfo::exists(next.autosavePath()));  // a real save removes the side file
+    LabelDocument third;
+    third.openMesh(meshPath);  // now finds sphere.json by name
+    QCOMPARE(third.faceLabels(), labels);
+    QVERIFY(!third.hasRecovery());
+  }
+
+  void opensRealLabelledMesh() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    LabelDocument doc;
+    doc.openMesh(QString::fromStdString((test::sharedData() / "labeledDb/Octopus/125.off").string()));
+    QVERIFY(doc.labelPath().endsWith("125_labels.txt"));
+    QVERIFY(doc.labeling().numLabels() >= 2);
+    int labelled = 0;
+    for (int l : doc.faceLabels()) labelled += l >= 0;
+    QVERIFY(labelled > doc.mesh()->numFaces() / 2);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestLabelDocument)
+#include "test_label_document.moc"

@@ -1,0 +1,295 @@
+// Tools driven by real mouse/key events on the viewport (under Xvfb, at the process's
+// QT_SCALE_FACTOR): the brush labels faces under it and no back face, paint-through reaches back
+// faces, the fill stops at a sharp edge, component fill, rectangle, pick, undo restores exactly,
+// the camera does not move while painting; a main-window smoke test with screenshots.
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <QDir>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <set>
+
+#include "dataset_model.h"
+#include "gui_test_support.h"
+#include "label_document.h"
+#include "label_palette.h"
+#include "main_window.h"
+#include "mesh/mesh_io.h"
+#include "mesh_view.h"
+#include "test_support.h"
+#include "tool_controller.h"
+
+using namespace partscope;
+using partscope::app::LabelDocument;
+using partscope::app::ToolController;
+using partscope::widgets::MeshView;
+using Tool = ToolController::Tool;
+
+namespace {
+QString shotPath(const QString& name) {
+  const QString d = QString(PARTSCOPE_BIN_DIR) + "/../test-screenshots";
+  QDir().mkpath(d);
+  return d + "/" + name + "_" + QString::number(qApp->devicePixelRatio(), 'f', 2) + ".png";
+}
+bool facesEye(const Mesh& m, int f, const Eigen::Vector3d& eye) {
+  return m.faceNormals().row(f).dot(eye.transpose() - m.faceCentroids().row(f)) > 0;
+}
+}  // namespace
+
+class TestTools : public QObject {
+  Q_OBJECT
+  std::unique_ptr<MeshView> view;
+  std::unique_ptr<LabelDocument> doc;
+  std::unique_ptr<ToolController> tools;
+
+  void load(const Mesh& mesh) {
+    doc->reset(std::make_shared<const Mesh>(mesh), Labeling::unlabelled(mesh.numFaces()));
+    doc->addLabel("a");
+    doc->addLabel("b");
+    tools->setCurrentLabel(0);
+    QTest::qWait(20);
+  }
+  QPoint centre() const { return QPoint(view->width() / 2, view->height() / 2); }
+  int labelled(int label) const {
+    return static_cast<int>(std::count(doc->faceLabels().begin(), doc->faceLabels().end(), label));
+  }
+
+ private slots:
+  void initTestCase() {
+    view = std::make_unique<MeshView>();
+    doc = std::make_unique<LabelDocument>();
+    tools = std::make_unique<ToolController>(view.get(), doc.get());
+    QObject::connect(doc.get(), &LabelDocument::meshReset, view.get(), [this] {
+      view->setMesh(doc->mesh());
+      view->setLabels(doc->faceLabels(), doc->labeling().colours);
+    });
+    QObject::connect(doc.get(), &LabelDocument::facesChanged, view.get(), [this](const std::vector<int>& f) {
+      view->updateFaceLabels(f, doc->faceLabels(), doc->labeling().colours);
+    });
+    QObject::connect(doc.get(), &LabelDocument::labelingChanged, view.get(),
+                     [this] { view->setLabels(doc->faceLabels(), doc->labeling().colours); });
+    view->resize(400, 400);
+    view->show();
+    QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+  }
+
+  void brushLabelsVisibleFacesOnly() {
+    const Mesh sphere = test::icosphere(4);
+    load(sphere);
+    tools->setTool(Tool::Brush);
+    tools->setBrushRadius(25);
+    tools->setPaintThrough(false);
+    const Eigen::Vector3d eye = view->cameraPosition();
+    double camBefore[3];
+    view->renderer()->GetActiveCamera()->GetPosition(camBefore);
+    const std::vector<int> before = doc->faceLabels();
+    const int passes = view->idPassCount();
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, centre());
+    for (int i = 1; i <= 10; ++i) QTest::mouseMove(view.get(), centre() + QPoint(4 * i, 2 * i));
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, centre() + QPoint(40, 20));
+    const int n = labelled(0);
+    QVERIFY2(n > 30, qPrintable(QString("only %1 faces painted").arg(n)));
+    for (int f = 0; f < sphere.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 0) QVERIFY2(facesEye(sphere, f, eye), "brush painted a back face");
+    QVERIFY(view->saveScreenshot(shotPath("tools_brush_stroke")));
+    // The face under the press point is painted; a face far outside the brush is not.
+    QCOMPARE(doc->faceLabels()[view->pickFace(centre())], 0);
+    const int far = view->pickFace(QPointF(view->width() * 0.5, view->height() * 0.7));  // 80 px below the stroke
+    QVERIFY(far >= 0);
+    QCOMPARE(doc->faceLabels()[far], kUnlabelled);
+    // Every painted face lies under the stroke: its projected centroid is within the radius
+    // (plus one face size, ~10 px: a face counts when any of its pixels is under the brush).
+    const double r = tools->brushRadius() + 10.0;
+    for (int f = 0; f < sphere.numFaces(); ++f) {
+      if (doc->faceLabels()[f] != 0) continue;
+      const Eigen::Vector2d p = view->projectToWidget(sphere.faceCentroids().row(f).transpose());
+      const Eigen::Vector2d a(centre().x(), centre().y()), b = a + Eigen::Vector2d(40, 20);
+      const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      QVERIFY2((p - (a + t * (b - a))).norm() <= r, qPrintable(QString("face %1 far from the stroke").arg(f)));
+    }
+    // One ID pass for the whole stroke (none per mouse move), and the camera did not move.
+    QVERIFY(view->idPassCount() <= passes + 1);
+    double camAfter[3];
+    view->renderer()->GetActiveCamera()->GetPosition(camAfter);
+    for (int k = 0; k < 3; ++k) QCOMPARE(camAfter[k], camBefore[k]);
+    // The stroke is one undo step and undo restores exactly.
+    QCOMPARE(doc->undoStack()->count(), 3);  // 2 label additions + the stroke
+    doc->undoStack()->undo();
+    QCOMPARE(doc->faceLabels(), before);
+    QVERIFY(view->saveScreenshot(shotPath("tools_after_undo")));
+    doc->undoStack()->redo();
+    const QImage img = view->screenshot();
+    QVERIFY(test::countDominant(img, 0, 60, 200) > 0 || test::distinctColours(img) > 20);
+    QVERIFY(img.save(shotPath("tools_brush")));
+  }
+
+  void eraserAndPaintThrough() {
+    const Mesh sphere = test::icosphere(4);
+    load(sphere);
+    const Eigen::Vector3d eye = view->cameraPosition();
+    tools->setTool(Tool::Brush);
+    tools->setPaintThrough(true);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, centre());
+    int back = 0, front = 0;
+    for (int f = 0; f < sphere.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 0) (facesEye(sphere, f, eye) ? front : back)++;
+    QVERIFY(front > 10);
+    QVERIFY2(back > front / 2, "paint-through did not reach the back of the sphere");
+    tools->setPaintThrough(false);
+    tools->setTool(Tool::Eraser);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, centre());
+    int frontLeft = 0, backLeft = 0;
+    for (int f = 0; f < sphere.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 0) (facesEye(sphere, f, eye) ? frontLeft : backLeft)++;
+    QVERIFY(frontLeft < front / 4);  // erased at the front ...
+    QCOMPARE(backLeft, back);        // ... the hidden back faces untouched
+  }
+
+  void fillStopsAtSharpEdge() {
+    const int n = 8;
+    const Mesh box = test::gridBox(n);
+    load(box);
+    tools->setTool(Tool::Fill);
+    tools->setFillAngleDegrees(30);
+    view->renderer()->GetActiveCamera()->Elevation(20);
+    view->renderer()->GetActiveCamera()->Azimuth(20);
+    view->renderer()->ResetCameraClippingRange();
+    view->render();
+    // Click the projected centre of the +z side (faces [0, 2n^2)).
+    const Eigen::Vector2d p = view->projectToWidget({0.1, 0.1, 1.0});
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(p.x()), qRound(p.y())));
+    const int side = 2 * n * n;
+    QCOMPARE(labelled(0), side);
+    for (int f = 0; f < side; ++f) QCOMPARE(doc->faceLabels()[f], 0);
+    QVERIFY(view->saveScreenshot(shotPath("tools_fill")));
+    // A second label filled on the same side stops at the first label's faces? It replaces them:
+    // the fill grows through faces of the seed's label only, so it covers exactly the side again.
+    tools->setCurrentLabel(1);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(p.x()), qRound(p.y())));
+    QCOMPARE(labelled(1), side);
+    QCOMPARE(labelled(0), 0);
+    // With a threshold above 90 degrees the fill wraps around the whole box.
+    doc->undoStack()->undo();
+    doc->undoStack()->undo();
+    tools->setCurrentLabel(0);
+    tools->setFillAngleDegrees(95);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(p.x()), qRound(p.y())));
+    QCOMPARE(labelled(0), box.numFaces());
+    view->resetView();
+  }
+
+  void componentAndRectangleAndPick() {
+    const Mesh two = test::twoSpheres(3);
+    load(two);
+    const int half = two.numFaces() / 2;
+    tools->setTool(Tool::Component);
+    // The right sphere (x = +1.5) holds the second half of the faces.
+    const Eigen::Vector2d right = view->projectToWidget({1.5, 0.0, 1.0});
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QCOMPARE(labelled(0), half);
+    for (int f = half; f < two.numFaces(); ++f) QCOMPARE(doc->faceLabels()[f], 0);
+
+    // Rectangle over the left sphere's upper half: only visible faces with y > 0 of the left sphere.
+    tools->setTool(Tool::Rectangle);
+    tools->setCurrentLabel(1);
+    const Eigen::Vector2d a = view->projectToWidget({-2.6, 1.1, 1.0}), b = view->projectToWidget({-0.4, 0.05, 1.0});
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, QPoint(qRound(a.x()), qRound(a.y())));
+    QTest::mouseMove(view.get(), QPoint(qRound((a.x() + b.x()) / 2), qRound((a.y() + b.y()) / 2)));
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, QPoint(qRound(b.x()), qRound(b.y())));
+    const Eigen::Vector3d eye = view->cameraPosition();
+    const int inRect = labelled(1);
+    QVERIFY(inRect > 20);
+    for (int f = 0; f < two.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 1) {
+        QVERIFY(f < half);
+        QVERIFY(two.faceCentroids()(f, 1) > -0.05);
+        QVERIFY(facesEye(two, f, eye));
+      }
+
+    tools->setTool(Tool::Pick);
+    QSignalSpy picked(tools.get(), &ToolController::picked);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QCOMPARE(picked.count(), 1);
+    const int face = picked.first().at(0).toInt();
+    QVERIFY(face >= half);
+    QCOMPARE(picked.first().at(1).toInt(), 0);
+    QCOMPARE(picked.first().at(2).toDouble(), two.faceAreas()(face));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(2, 2));
+    QCOMPARE(picked.last().at(0).toInt(), -1);
+  }
+
+  void lassoSelects() {
+    const Mesh sphere = test::icosphere(3);
+    load(sphere);
+    tools->setTool(Tool::Lasso);
+    const QPoint c = centre();
+    const QPoint pts[] = {c + QPoint(-30, -30), c + QPoint(30, -30), c + QPoint(30, 30), c + QPoint(-30, 30)};
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, pts[0]);
+    for (int i = 1; i < 4; ++i) QTest::mouseMove(view.get(), pts[i]);
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, pts[3]);
+    QVERIFY(labelled(0) > 5);
+    QCOMPARE(doc->faceLabels()[view->pickFace(c)], 0);
+    QCOMPARE(doc->faceLabels()[view->pickFace(c + QPoint(60, 0))], kUnlabelled);
+  }
+
+  void cameraToolRotates() {
+    load(test::icosphere(2));
+    tools->setTool(Tool::Camera);
+    double before[3], after[3];
+    view->renderer()->GetActiveCamera()->GetPosition(before);
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, centre());
+    for (int i = 1; i <= 5; ++i) QTest::mouseMove(view.get(), centre() + QPoint(10 * i, 0));
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, centre() + QPoint(50, 0));
+    view->renderer()->GetActiveCamera()->GetPosition(after);
+    QVERIFY(std::abs(after[0] - before[0]) > 1e-3);
+    QCOMPARE(labelled(0), 0);
+    view->resetView();
+  }
+
+  void mainWindowSmoke() {
+    qputenv("PARTSCOPE_NO_DIALOGS", "1");
+    QTemporaryDir tmp;
+    const Mesh sphere = test::icosphere(3);
+    const QString mesh = tmp.path() + "/ball.off";
+    writeMesh(mesh.toStdString(), sphere);
+    app::MainWindow w;
+    w.resize(900, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));  // window shortcuts need an active window
+    w.openPath(tmp.path());                    // folder: dataset browser + first mesh, opened in the background
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 5000);
+    QCOMPARE(w.dataset()->rowCount(), 1);
+    w.document()->addLabel("one");
+    w.document()->addLabel("two");
+    w.document()->addLabel("three");
+    // Keys 1-9 select labels.
+    w.view()->setFocus();
+    QTest::keyClick(&w, Qt::Key_3);
+    QCOMPARE(w.palette()->currentLabel(), 2);
+    QCOMPARE(w.tools()->currentLabel(), 2);
+    QTest::keyClick(&w, Qt::Key_B);  // brush tool shortcut
+    QCOMPARE(w.tools()->tool(), Tool::Brush);
+    const QPoint c(w.view()->width() / 2, w.view()->height() / 2);
+    QTest::mouseClick(w.view(), Qt::LeftButton, {}, c);
+    QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], 2);
+    QVERIFY(w.windowTitle().contains('*'));
+    QTest::qWait(50);
+    const QImage img = w.view()->screenshot();
+    QVERIFY(test::distinctColours(img) > 20);
+    QVERIFY(img.save(shotPath("main_window")));
+    QTest::keySequence(&w, QKeySequence::Undo);
+    QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], kUnlabelled);
+  }
+
+  void cleanupTestCase() {
+    tools.reset();
+    view.reset();
+    doc.reset();
+  }
+};
+
+PARTSCOPE_GUI_TEST_MAIN(TestTools)
+#include "test_tools.moc"
