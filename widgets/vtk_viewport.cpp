@@ -45,6 +45,9 @@ VtkViewport::VtkViewport(QWidget* parent) : QOpenGLWidget(parent) {
   m_window = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   m_window->SetReadyForRendering(false);
   m_window->SetFrameBlitModeToNoBlit();
+  // VTK defaults to 8x MSAA in its own framebuffers. Under Mesa llvmpipe (CI, remote sessions)
+  // that multiplies fill cost; PARTSCOPE_MSAA=n opts in on real GPUs.
+  m_window->SetMultiSamples(qEnvironmentVariableIntValue("PARTSCOPE_MSAA"));
   m_windowCallback->SetClientData(this);
   m_windowCallback->SetCallback(&VtkViewport::onWindowEvent);
   for (unsigned long e :

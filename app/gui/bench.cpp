@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <sys/resource.h>
+#include <cmath>
 
 #include "label_document.h"
 #include "mesh/mesh_io.h"
@@ -43,9 +45,18 @@ Mesh subdivide(const Mesh& m) {
   return Mesh(std::move(Vm), std::move(F), {}, m.name());
 }
 
+// The subdivision level whose face count is closest to `faces` (in ratio).
 Mesh subdivideTo(Mesh m, int faces) {
-  while (m.numFaces() * 4 <= faces * 1.3) m = subdivide(m);
+  while (std::abs(std::log(4.0 * m.numFaces() / faces)) < std::abs(std::log(1.0 * m.numFaces() / faces)))
+    m = subdivide(m);
   return m;
+}
+
+// Process CPU time (all threads, including Mesa's llvmpipe rasteriser threads), ms.
+double cpuMs() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e3;
 }
 
 double median(std::vector<double> v) {
@@ -60,7 +71,7 @@ void settle() {
 
 }  // namespace
 
-int runGuiBench(const QString& meshPath, int largeFaces) {
+int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
   Mesh base;
   try {
     base = readMesh(std::filesystem::path(meshPath.toStdU16String()));
@@ -68,7 +79,15 @@ int runGuiBench(const QString& meshPath, int largeFaces) {
     std::fprintf(stderr, "partscope --bench: %s\n", e.what());
     return 1;
   }
-  std::printf("input %s: %d faces\n", qPrintable(meshPath), base.numFaces());
+  std::printf("input %s: %d faces; load average at start: %s", qPrintable(meshPath), base.numFaces(),
+              [] {
+                static char buf[128] = "?\n";
+                if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+                  if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0;
+                  std::fclose(f);
+                }
+                return buf;
+              }());
   widgets::MeshView view;
   view.resize(1280, 800);
   view.show();
@@ -78,7 +97,7 @@ int runGuiBench(const QString& meshPath, int largeFaces) {
 
   // --- brush and fill at ~100K faces ---
   {
-    auto mesh = std::make_shared<const Mesh>(subdivideTo(base, 100000));
+    auto mesh = std::make_shared<const Mesh>(subdivideTo(base, brushFaces));
     LabelDocument doc;
     doc.reset(mesh, Labeling::unlabelled(mesh->numFaces()));
     doc.addLabel("a");
@@ -97,11 +116,12 @@ int runGuiBench(const QString& meshPath, int largeFaces) {
     t.start();
     view.pickFace(QPointF(view.width() / 2.0, view.height() / 2.0));
     std::printf("  first ID pass (hardware selector capture): %.1f ms\n", t.nsecsElapsed() / 1e6);
-    std::vector<double> pickMs, relabelMs, redrawMs, totalMs;
+    std::vector<double> pickMs, relabelMs, redrawMs, totalMs, cpuTotal;
     int painted = 0;
     doc.beginStroke();
     for (int i = 0; i < 60; ++i) {
       const QPointF p(view.width() * (0.3 + 0.4 * i / 59.0), view.height() * (0.45 + 0.1 * std::sin(i * 0.3)));
+      const double cpu0 = cpuMs();
       t.restart();
       ScreenRegion disk;
       disk.centre = {p.x() * view.dpr(), p.y() * view.dpr()};
@@ -117,6 +137,7 @@ int runGuiBench(const QString& meshPath, int largeFaces) {
       relabelMs.push_back(b - a);
       redrawMs.push_back(c - b);
       totalMs.push_back(c);
+      cpuTotal.push_back(cpuMs() - cpu0);
     }
     doc.endStroke();
     std::printf(
@@ -124,6 +145,7 @@ int runGuiBench(const QString& meshPath, int largeFaces) {
         "(pick %.2f + relabel %.2f + redraw %.2f), max %.2f ms; ID passes %d\n",
         painted, median(totalMs), median(pickMs), median(relabelMs), median(redrawMs),
         *std::max_element(totalMs.begin(), totalMs.end()), view.idPassCount());
+    std::printf("  brush update CPU time (process, all threads): median %.2f ms\n", median(cpuTotal));
     std::vector<double> fillMs;
     int filled = 0;
     for (int i = 0; i < 5; ++i) {
@@ -160,16 +182,19 @@ int runGuiBench(const QString& meshPath, int largeFaces) {
     const double frameMs = t.nsecsElapsed() / 1e6;
     std::printf("  open-to-first-frame: %.0f ms (read OFF %.0f + build VTK arrays %.0f + first frame %.0f)\n", frameMs,
                 readMs, buildMs - readMs, frameMs - buildMs);
-    std::vector<double> orbit;
+    std::vector<double> orbit, orbitCpu;
     for (int i = 0; i < 30; ++i) {
+      const double cpu0 = cpuMs();
       t.restart();
       view.renderer()->GetActiveCamera()->Azimuth(3.0);
       view.repaint();
       QApplication::processEvents();
       orbit.push_back(t.nsecsElapsed() / 1e6);
+      orbitCpu.push_back(cpuMs() - cpu0);
     }
     std::printf("  orbit frame time (30 frames, 3 deg each): median %.1f ms, max %.1f ms\n", median(orbit),
                 *std::max_element(orbit.begin(), orbit.end()));
+    std::printf("  orbit frame CPU time (process, all threads): median %.1f ms\n", median(orbitCpu));
     t.restart();
     view.pickFace(QPointF(view.width() / 2.0, view.height() / 2.0));
     std::printf("  ID pass after orbit: %.0f ms\n", t.nsecsElapsed() / 1e6);
@@ -177,6 +202,9 @@ int runGuiBench(const QString& meshPath, int largeFaces) {
     const int face = view.pickFace(QPointF(view.width() / 2.0, view.height() / 2.0));
     std::printf("  cached pick: %.3f ms\n", t.nsecsElapsed() / 1e6);
     if (face >= 0) {
+      t.restart();
+      doc.mesh()->adjacency();  // the GUI's open job builds this on a worker; timed apart here
+      std::printf("  face adjacency (once per mesh, on the open job's worker): %.0f ms\n", t.nsecsElapsed() / 1e6);
       t.restart();
       const auto region = angleBoundedFill(*doc.mesh(), face, doc.faceLabels());
       std::printf("  angle-bounded fill at %d faces: %zu faces in %.1f ms\n", big.numFaces(), region.size(),

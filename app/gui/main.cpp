@@ -1,5 +1,5 @@
 // partscope [mesh-or-folder]            the annotation application
-// partscope --bench MESH [--faces N]    GUI benchmark (brush, fill, open-to-first-frame, orbit)
+// partscope --bench MESH [--faces N] [--brush-faces N]  GUI benchmark (brush, fill, open-to-first-frame, orbit)
 // partscope --screenshot OUT.png [MESH] open, render one frame, write it, quit
 #include <QApplication>
 #include <QCommandLineParser>
@@ -36,11 +36,12 @@ int main(int argc, char** argv) {
   parser.addPositionalArgument("path", "mesh file or folder of meshes");
   QCommandLineOption bench("bench", "run the GUI benchmark on MESH and print figures", "MESH");
   QCommandLineOption faces("faces", "benchmark: face count of the large (subdivided) mesh", "N", "1000000");
+  QCommandLineOption brushFaces("brush-faces", "benchmark: face count of the brush/fill mesh", "N", "100000");
   QCommandLineOption shot("screenshot", "render the mesh, write a PNG and quit", "OUT");
-  parser.addOptions({bench, faces, shot});
+  parser.addOptions({bench, faces, brushFaces, shot});
   parser.process(app);
 
-  if (parser.isSet(bench)) return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt());
+  if (parser.isSet(bench)) return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt(), parser.value(brushFaces).toInt());
 
   partscope::app::MainWindow window;
   window.show();
