@@ -169,7 +169,8 @@ struct EmbreeImpl final : RayCaster::Impl {
   // Batches use rtcIntersect1 per ray (the default castBatch). Measured on armadillo (52K faces,
   // 30 SDF rays per face, 2 threads): packets of 16 (rtcIntersect16, coherent context, the rays of
   // a packet sharing an origin) took 1.23 CPU-s against 0.93 CPU-s for single rays, so packets
-  // are not used: Debian's Embree emulates 16-wide packets on AVX2 and the cone spreads too much.
+  // are not used (8-wide rtcIntersect8: 1.3 CPU-s, also slower): the 120-degree cone spreads its
+  // rays too much for packet traversal to share work.
   RayCasterBackend backend() const override { return RayCasterBackend::Embree; }
 };
 

@@ -191,6 +191,10 @@ class TestGeometry : public QObject {
   void uprightBadOptions();
   void upAxisPyramidAndPlate();
   void upAxisRealMeshes();
+
+  // ------------------------------------------------------------------------- meshes with defects
+  void defectMeshes_data();
+  void defectMeshes();
 };
 
 // ------------------------------------------------------------------------------------ ray caster
@@ -457,7 +461,8 @@ void TestGeometry::sdfEmbreeMatchesBruteForce() {
 
 void TestGeometry::sdfDeterministicAcrossThreadCounts() {
   Mesh m = box(3.0, 0.7, 1.3, 8);
-  if (test::haveSharedData() && std::filesystem::exists(realMesh("Cup", "21"))) m = readMesh(realMesh("Cup", "21"));
+  if (test::haveSharedData() && std::filesystem::exists(realMesh("Plier", "201")))
+    m = readMesh(realMesh("Plier", "201"));
   ShapeDiameterResult one, two, again, otherSeed;
   {
     tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
@@ -987,6 +992,60 @@ void TestGeometry::upAxisRealMeshes() {
     ++checked;
   }
   QVERIFY(checked > 0);
+}
+
+// ------------------------------------------------------------------------ meshes with defects
+
+void TestGeometry::defectMeshes_data() {
+  QTest::addColumn<QString>("file");
+  for (const char* f : {"degtri_sliding.off", "elephant-with-holes.off", "blobby_3cc.off", "3torus.off",
+                        "cube_quad.off", "hedra_open.off", "tetra_intersected_by_triangle.off", "mesh_with_border.off",
+                        "quads_to_stitch.off", "fold.off"})
+    QTest::newRow(f) << QString(f);
+}
+
+void TestGeometry::defectMeshes() {
+  // CGAL's demo meshes with real defects (degenerate triangles, holes, several components,
+  // borders, self-intersections): every kernel runs and keeps its documented policy.
+  QFETCH(QString, file);
+  const auto path = test::cgalMeshes() / file.toStdString();
+  if (!std::filesystem::exists(path)) QSKIP("CGAL demo meshes not unpacked into build/cgal-data");
+  const Mesh m = readMesh(path);
+  QVERIFY(m.numFaces() > 0);
+  const auto sdf = computeShapeDiameter(m);
+  std::size_t nan = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    if (std::isnan(sdf.values[f])) {
+      ++nan;
+      QVERIFY(std::isnan(sdf.normalized[f]));
+      continue;
+    }
+    QVERIFY(sdf.values[f] > 0 && sdf.values[f] <= m.boundingDiagonal() * 1.0001);
+    QVERIFY(sdf.normalized[f] >= 0 && sdf.normalized[f] <= 1);
+  }
+  QVERIFY(nan >= sdf.facesWithoutHit && nan <= sdf.facesWithoutHit + sdf.degenerateFaces);
+  // Dual-graph geodesics: finite exactly on face 0's component.
+  const Eigen::VectorXd d = faceGeodesicDistances(m, {0});
+  const auto& comp = m.faceComponents();
+  for (int f = 0; f < m.numFaces(); ++f) {
+    QCOMPARE(bool(std::isfinite(d[f])), comp[f] == comp[0]);
+    QVERIFY(d[f] >= 0);
+  }
+  // Heat method: non-negative, finite on face 0's vertices and wherever Dijkstra on edges is.
+  const HeatGeodesicSolver heat(m);
+  const int v0 = m.faces()(0, 0);
+  const Eigen::VectorXd h = heat.distances({v0}), dv = vertexGeodesicDistances(m, {v0});
+  for (int v = 0; v < m.numVertices(); ++v) {
+    QVERIFY(!std::isnan(h[v]) && h[v] >= 0);
+    if (std::isfinite(dv[v])) QVERIFY(std::isfinite(h[v]));
+  }
+  // Upright features.
+  const UprightResult up = computeUpright(m);
+  QVERIFY(!up.baseFaces.empty());
+  for (int f = 0; f < m.numFaces(); ++f) {
+    QVERIFY(std::isfinite(up.baseDistance[f]) && up.baseDistance[f] >= 0 && up.baseDistance[f] <= 1);
+    QVERIFY(up.height[f] >= 0 && up.height[f] <= 1);
+  }
 }
 
 QTEST_GUILESS_MAIN(TestGeometry)
