@@ -107,15 +107,16 @@ Eigen::VectorXd faceGeodesicDistances(const Mesh& mesh, const std::vector<int>& 
   return dijkstra(m, adj.offsets, adj.neighbours, dualGraphWeights(mesh), sourceFaces, control, "geodesics");
 }
 
-Eigen::VectorXd faceGeodesicDistances(const Mesh& mesh, const std::vector<int>& sourceFaces,
-                                      const std::vector<double>& sourceOffsets, const RunControl& control) {
+Eigen::VectorXd faceGeodesicDistancesWithOffsets(const Mesh& mesh, const std::vector<int>& sourceFaces,
+                                                 const std::vector<double>& sourceOffsets, const RunControl& control) {
   const int m = mesh.numFaces();
   checkSources(sourceFaces, m, "faceGeodesicDistances");
   if (sourceOffsets.size() != sourceFaces.size())
-    throw InvalidInput("faceGeodesicDistances: " + std::to_string(sourceFaces.size()) + " sources but " +
+    throw InvalidInput("faceGeodesicDistancesWithOffsets: " + std::to_string(sourceFaces.size()) + " sources but " +
                        std::to_string(sourceOffsets.size()) + " offsets");
   for (double x : sourceOffsets)
-    if (!(x >= 0.0) || !std::isfinite(x)) throw InvalidInput("faceGeodesicDistances: offsets must be finite and >= 0");
+    if (!(x >= 0.0) || !std::isfinite(x))
+      throw InvalidInput("faceGeodesicDistancesWithOffsets: offsets must be finite and >= 0");
   control.throwIfCancelled();
   if (sourceFaces.empty()) return Eigen::VectorXd::Constant(m, kInf);
   const FaceAdjacency& adj = mesh.adjacency();

@@ -26,11 +26,13 @@ Eigen::VectorXd faceGeodesicDistances(const Mesh& mesh, const std::vector<int>& 
                                       const RunControl& control = {});
 
 // The same with a start distance per source (sourceOffsets[i] >= 0 for sourceFaces[i]): the
-// distance of a face is min_i (offset_i + graph distance to source i). Used to continue a field
+// distance of a face is min_i (offset_i + graph distance to source i). A separate name, because
+// an overload would make the common call faceGeodesicDistances(mesh, sources, {}) ambiguous. Used to continue a field
 // into components that have no source of their own (upright.h). Throws InvalidInput for a size
 // mismatch, a negative or non-finite offset, a source out of range; Cancelled.
-Eigen::VectorXd faceGeodesicDistances(const Mesh& mesh, const std::vector<int>& sourceFaces,
-                                      const std::vector<double>& sourceOffsets, const RunControl& control = {});
+Eigen::VectorXd faceGeodesicDistancesWithOffsets(const Mesh& mesh, const std::vector<int>& sourceFaces,
+                                                 const std::vector<double>& sourceOffsets,
+                                                 const RunControl& control = {});
 
 // Per-entry weights of the dual graph used above, aligned with mesh.adjacency().neighbours:
 // |c_f - m| + |m - c_g| with m the midpoint of the shared edge (|c_f - c_g| if no shared edge

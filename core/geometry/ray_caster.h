@@ -40,7 +40,7 @@ struct RayHit {
 
 class RayCaster {
  public:
-  // Builds the acceleration structure for `mesh` (Embree: ~50 ms for 50K faces). The caster keeps
+  // Builds the acceleration structure for `mesh` (Embree: 0.08 s for armadillo, 52K faces). It keeps
   // its own copy of the geometry, so `mesh` may be destroyed afterwards. Degenerate triangles are
   // kept (they are never hit). Throws SolverError when Embree fails (device or build error).
   // Threading: the constructor may run on any thread.

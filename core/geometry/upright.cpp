@@ -213,7 +213,7 @@ UprightResult computeUpright(const Mesh& mesh, const UprightOptions& options, co
       for (int g : reached) best = std::min(best, dist[g] + (C.row(f) - C.row(g)).norm());
       off.push_back(std::isfinite(best) ? best : 0.0);  // reached is never empty: the base exists
     }
-    const Eigen::VectorXd dc = faceGeodesicDistances(mesh, low, off, control);
+    const Eigen::VectorXd dc = faceGeodesicDistancesWithOffsets(mesh, low, off, control);
     for (int f : members[c]) {
       dist[f] = dc[f];
       reached.push_back(f);

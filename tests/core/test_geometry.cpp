@@ -718,7 +718,7 @@ void TestGeometry::faceGeodesicsBadInput() {
   QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(m, {-1}));
   QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(m, {m.numFaces()}));
   QVERIFY_THROWS_EXCEPTION(InvalidInput, vertexGeodesicDistances(m, {m.numVertices()}));
-  const Eigen::VectorXd none = faceGeodesicDistances(m, {});
+  const Eigen::VectorXd none = faceGeodesicDistances(m, {}, {});  // (sources, control): must compile
   for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isinf(none[f]));
   auto token = std::make_shared<CancelToken>();
   token->cancel();
@@ -913,11 +913,11 @@ void TestGeometry::uprightComponents() {
   QVERIFY(sphereMin > 1.0 + 1.0 - 0.05);  // box height + gap, at least
   QVERIFY(sphereMin < boxTopMax + 1.5);
   // Geodesic offsets overload: offsets add to graph distances.
-  const Eigen::VectorXd d0 = faceGeodesicDistances(b, {0}), d1 = faceGeodesicDistances(b, {0}, {0.25});
+  const Eigen::VectorXd d0 = faceGeodesicDistances(b, {0}), d1 = faceGeodesicDistancesWithOffsets(b, {0}, {0.25});
   for (int f = 0; f < b.numFaces(); ++f)
     QVERIFY((std::isinf(d0[f]) && std::isinf(d1[f])) || std::abs(d1[f] - d0[f] - 0.25) < 1e-12);
-  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(b, {0}, {-1.0}));
-  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistances(b, {0, 1}, {0.0}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistancesWithOffsets(b, {0}, {-1.0}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, faceGeodesicDistancesWithOffsets(b, {0, 1}, {0.0}));
 }
 
 void TestGeometry::uprightBadOptions() {
