@@ -14,7 +14,7 @@
 namespace partscope {
 
 enum class RayCasterBackend {
-  Embree,      // Embree 3 BVH, single-precision traversal (the default: ~100x faster)
+  Embree,      // Embree 3 BVH, single-precision traversal, ~O(log faces) per ray (the default)
   BruteForce,  // every ray against every triangle in double precision; O(rays x faces), for tests
 };
 

@@ -29,7 +29,7 @@ struct ShapeDiameterOptions {
 
 struct ShapeDiameterResult {
   Eigen::VectorXd values;           // per face, mesh units; NaN where no ray hit
-  Eigen::VectorXd normalized;       // per face in [0, 1]: log-normalised as in Shapira 2008 (alpha = 4)
+  Eigen::VectorXd normalized;       // per face in [0, 1]: log-normalised as in Shapira 2008 (alpha = 4); NaN as values
   std::size_t facesWithoutHit = 0;  // non-degenerate faces where no ray hit an inner side (value NaN)
   std::size_t degenerateFaces = 0;  // faces with a zero normal (value = mean of valid neighbours)
 };
