@@ -13,8 +13,10 @@ target_compile_definitions(partscope-bench-read PRIVATE PARTSCOPE_SHARED_DATA="$
                                                         PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-read)
 
+# partscope-bench-labeling: alpha-expansion / swap, 5 labels, vs CGAL's published Boost BK figures.
 add_executable(partscope-bench-labeling bench_labeling.cpp)
 target_link_libraries(partscope-bench-labeling PRIVATE partscope_core)
+target_compile_definitions(partscope-bench-labeling PRIVATE PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-labeling)
 
 # partscope-bench-sdf: shape diameter function speed vs CGAL's published figure.

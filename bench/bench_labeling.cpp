@@ -5,8 +5,8 @@
 // Usage: partscope-bench-labeling [--runs N] [--noise S] [--lambda L] [--no-rebuild] [mesh.off[:4] ...]
 //   ":4" subdivides the mesh 1-to-4 (edge midpoints) before the run, to reach ~100K faces.
 //   Without meshes: man.off (34,986 faces) and mannequin-devil.off:4 (103,552) from the CGAL demo
-//   data unpacked under $PARTSCOPE_CGAL_DATA or /tmp/cgal-data/data/meshes
-//   (tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C /tmp/cgal-data).
+//   data: $PARTSCOPE_CGAL_DATA, else build/cgal-data/data/meshes (unpacked at configure time),
+//   else /tmp/cgal-data/data/meshes (tar xzf /usr/share/doc/libcgal-dev/data.tar.gz -C /tmp/cgal-data).
 //
 // Problem (thesis eqs. 4.9-4.11): unary D(u, l) = -log p(l | u) with p a softmax of
 // -|c_u - m_l|^2 / sigma^2 + N(0, S^2) (S = --noise, default 1: a noisy classifier) over 5 random
@@ -214,8 +214,13 @@ int main(int argc, char** argv) {
       specs.push_back(a);
   }
   if (specs.empty()) {
-    const char* env = std::getenv("PARTSCOPE_CGAL_DATA");
-    const std::filesystem::path dir = env ? env : "/tmp/cgal-data/data/meshes";
+    // $PARTSCOPE_CGAL_DATA, else the build folder's unpacked copy (tests/core/CMakeLists.txt
+    // unpacks it at configure time), else /tmp/cgal-data/data/meshes.
+    std::filesystem::path dir = "/tmp/cgal-data/data/meshes";
+#ifdef PARTSCOPE_CGAL_DATA
+    if (std::filesystem::is_directory(PARTSCOPE_CGAL_DATA)) dir = PARTSCOPE_CGAL_DATA;
+#endif
+    if (const char* env = std::getenv("PARTSCOPE_CGAL_DATA")) dir = env;
     specs = {(dir / "man.off").string(), (dir / "mannequin-devil.off").string() + ":4"};
   }
   std::printf("times: median of %d runs, wall ms / CPU ms; moved = faces not at their unary argmin\n", runs);
