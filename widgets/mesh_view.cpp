@@ -24,6 +24,8 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <QApplication>
+#include <QTimer>
 #include <algorithm>
 #include <cmath>
 
@@ -83,12 +85,27 @@ MeshView::MeshView(QWidget* parent) : VtkViewport(parent) {
   m_boundaryActor->SetVisibility(false);
   renderer()->AddActor(m_boundaryActor);
 
+  m_prefetchTimer = new QTimer(this);
+  m_prefetchTimer->setSingleShot(true);
+  m_prefetchTimer->setInterval(300);
+  connect(m_prefetchTimer, &QTimer::timeout, this, [this] {
+    if (m_prefetch && isVisible() && (QApplication::mouseButtons() == Qt::NoButton)) ensureIdBuffer();
+  });
+  connect(this, &VtkViewport::viewChanged, this, [this] {
+    if (m_prefetch) m_prefetchTimer->start();
+  });
+
   m_selector = vtkSmartPointer<vtkHardwareSelector>::New();
   m_selector->SetRenderer(renderer());
   m_selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
 }
 
 MeshView::~MeshView() = default;
+
+void MeshView::setPrefetchPicking(bool on) {
+  m_prefetch = on;
+  if (on) m_prefetchTimer->start();
+}
 
 void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   m_mesh = std::move(mesh);

@@ -71,6 +71,9 @@ class MeshView : public VtkViewport {
 
   // How many ID passes were rendered (each camera/mesh/size change costs one, lazily).
   int idPassCount() const { return m_idPasses; }
+  // When on, the ID buffer is re-captured 300 ms after the view stops changing, so the first
+  // brush dab after an orbit does not wait for it (the capture costs a few frames).
+  void setPrefetchPicking(bool on);
   // Forgets the ID buffer (mesh geometry or visibility changed).
   void invalidatePicking() { m_idValid = false; }
 
@@ -101,6 +104,8 @@ class MeshView : public VtkViewport {
   bool m_idValid = false;
   int m_idPasses = 0;
   std::uint64_t m_idGeneration = 0;
+  bool m_prefetch = false;
+  class QTimer* m_prefetchTimer = nullptr;
 };
 
 }  // namespace partscope::widgets

@@ -1,5 +1,6 @@
 #include "bench.h"
 
+#include <sys/resource.h>
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
@@ -7,10 +8,9 @@
 #include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
-#include <sys/resource.h>
-#include <cmath>
 
 #include "label_document.h"
 #include "mesh/mesh_io.h"
@@ -79,15 +79,14 @@ int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
     std::fprintf(stderr, "partscope --bench: %s\n", e.what());
     return 1;
   }
-  std::printf("input %s: %d faces; load average at start: %s", qPrintable(meshPath), base.numFaces(),
-              [] {
-                static char buf[128] = "?\n";
-                if (FILE* f = std::fopen("/proc/loadavg", "r")) {
-                  if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0;
-                  std::fclose(f);
-                }
-                return buf;
-              }());
+  std::printf("input %s: %d faces; load average at start: %s", qPrintable(meshPath), base.numFaces(), [] {
+    static char buf[128] = "?\n";
+    if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+      if (!std::fgets(buf, sizeof buf, f)) buf[0] = 0;
+      std::fclose(f);
+    }
+    return buf;
+  }());
   widgets::MeshView view;
   view.resize(1280, 800);
   view.show();
@@ -146,6 +145,19 @@ int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
         painted, median(totalMs), median(pickMs), median(relabelMs), median(redrawMs),
         *std::max_element(totalMs.begin(), totalMs.end()), view.idPassCount());
     std::printf("  brush update CPU time (process, all threads): median %.2f ms\n", median(cpuTotal));
+    {
+      std::vector<double> still, stillCpu;
+      for (int i = 0; i < 20; ++i) {
+        const double cpu0 = cpuMs();
+        t.restart();
+        view.repaint();
+        QApplication::processEvents();
+        still.push_back(t.nsecsElapsed() / 1e6);
+        stillCpu.push_back(cpuMs() - cpu0);
+      }
+      std::printf("  redraw without changes (raster only): median %.2f ms wall, %.2f ms CPU\n", median(still),
+                  median(stillCpu));
+    }
     std::vector<double> fillMs;
     int filled = 0;
     for (int i = 0; i < 5; ++i) {

@@ -41,7 +41,9 @@ int main(int argc, char** argv) {
   parser.addOptions({bench, faces, brushFaces, shot});
   parser.process(app);
 
-  if (parser.isSet(bench)) return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt(), parser.value(brushFaces).toInt());
+  if (parser.isSet(bench))
+    return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt(),
+                                       parser.value(brushFaces).toInt());
 
   partscope::app::MainWindow window;
   window.show();

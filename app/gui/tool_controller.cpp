@@ -16,6 +16,7 @@ ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObj
 void ToolController::setTool(Tool tool) {
   m_tool = tool;
   m_view->setCursor(tool == Tool::Camera ? Qt::ArrowCursor : Qt::CrossCursor);
+  m_view->setPrefetchPicking(tool != Tool::Camera);
   emit toolChanged(tool);
 }
 

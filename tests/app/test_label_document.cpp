@@ -158,6 +158,25 @@ class TestLabelDocument : public QObject {
     QCOMPARE(other.faceLabels(), std::vector<int>(static_cast<std::size_t>(sphere->numFaces()), kUnlabelled));
   }
 
+  void exportPerLabel() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()), meshPath);
+    doc.addLabel("top");
+    doc.addLabel("bottom");
+    std::vector<int> top, bottom;
+    for (int f = 0; f < sphere->numFaces(); ++f) (sphere->faceCentroids()(f, 1) > 0.2 ? top : bottom).push_back(f);
+    doc.paintFaces(top, 0);
+    doc.paintFaces(std::vector<int>(bottom.begin(), bottom.begin() + 40), 1);
+    ExportOptions o;
+    o.mode = ExportMode::PerLabel;
+    o.format = MeshFormat::Off;
+    const auto files = doc.exportMesh(tmp.path() + "/export", o);
+    QCOMPARE(static_cast<int>(files.size()), 3);  // top, bottom, unlabelled
+    int faces = 0;
+    for (const auto& f : files) faces += readMesh(f).numFaces();
+    QCOMPARE(faces, sphere->numFaces());
+  }
+
   void loadRejectsBadFiles() {
     LabelDocument doc;
     doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));

@@ -146,6 +146,15 @@ class TestSelection : public QObject {
     QCOMPARE(static_cast<int>(facesInScreenRegion(m, P, 100, 100, all, true, {5, 5, 10}).size()), 200);
     QVERIFY(facesInScreenRegion(m, P, 100, 100, all, true, {5, 5, -10}).empty());
   }
+  void boundaryEdges() {
+    const Mesh m = cubes(1);
+    std::vector<int> labels(12, 0);
+    labels[0] = labels[1] = 1;  // side 0 (z = 0 square, vertices 0 1 2 3)
+    const auto e = labelBoundaryEdges(m, labels);
+    QCOMPARE(e, (std::vector<std::array<int, 2>>{{0, 1}, {0, 2}, {1, 3}, {2, 3}}));
+    QVERIFY(labelBoundaryEdges(m, std::vector<int>(12, 3)).empty());
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelBoundaryEdges(m, std::vector<int>(3, 0)));
+  }
   void badInput() {
     const Mesh m = cubes(1);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, angleBoundedFill(m, 12, {}));
