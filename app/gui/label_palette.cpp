@@ -1,10 +1,11 @@
 #include "label_palette.h"
 
 #include <QColorDialog>
-#include <QHBoxLayout>
+#include <QGridLayout>
 #include <QInputDialog>
 #include <QListWidget>
 #include <QPainter>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -26,13 +27,14 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   layout->setContentsMargins(2, 2, 2, 2);
   m_list = new QListWidget(this);
   layout->addWidget(m_list);
-  auto* buttons = new QHBoxLayout;
+  auto* buttons = new QGridLayout;  // 3 columns keep the dock narrow
   auto addButton = [&](const QString& text, const QString& tip, void (LabelPalette::*slot)()) {
     auto* b = new QToolButton(this);
     b->setText(text);
     b->setToolTip(tip);
     connect(b, &QToolButton::clicked, this, slot);
-    buttons->addWidget(b);
+    const int i = buttons->count();
+    buttons->addWidget(b, i / 3, i % 3);
   };
   addButton(tr("Add"), tr("Add a label"), &LabelPalette::addLabel);
   addButton(tr("Rename"), tr("Rename the selected label"), &LabelPalette::renameCurrent);
@@ -44,6 +46,14 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   connect(m_list, &QListWidget::itemDoubleClicked, this, &LabelPalette::renameCurrent);
   connect(doc, &LabelDocument::labelingChanged, this, &LabelPalette::refresh);
   connect(doc, &LabelDocument::meshReset, this, &LabelPalette::refresh);
+  // Face counts follow painting, at most every 150 ms (a stroke sends an edit per mouse move).
+  auto* counts = new QTimer(this);
+  counts->setSingleShot(true);
+  counts->setInterval(150);
+  connect(counts, &QTimer::timeout, this, &LabelPalette::refresh);
+  connect(doc, &LabelDocument::facesChanged, counts, [counts] {
+    if (!counts->isActive()) counts->start();
+  });
   refresh();
 }
 

@@ -93,6 +93,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   datasetDock->setObjectName("dataset");
   datasetDock->setWidget(m_datasetView);
   addDockWidget(Qt::LeftDockWidgetArea, datasetDock);
+  resizeDocks({datasetDock, paletteDock}, {230, 230}, Qt::Horizontal);
   connect(m_datasetView, &QTableView::activated, this, [this](const QModelIndex& i) {
     if (maybeSave()) openMeshInBackground(m_dataset->meshPath(i.row()));
   });
@@ -236,6 +237,13 @@ void MainWindow::buildActions() {
   };
   toggle(tr("&Label colours"), QKeySequence("T"), true, [this](bool on) {
     m_view->setColourMode(on ? widgets::MeshView::ColourMode::Labels : widgets::MeshView::ColourMode::Shading);
+  });
+  toggle(tr("Colour by face &area (scalar bar)"), QKeySequence(), false, [this](bool on) {
+    if (on && m_doc->hasMesh()) {
+      const auto& a = m_doc->mesh()->faceAreas();
+      m_view->setFaceScalars(std::vector<double>(a.data(), a.data() + a.size()), tr("face area"));
+    }
+    m_view->setColourMode(on ? widgets::MeshView::ColourMode::Scalar : widgets::MeshView::ColourMode::Labels);
   });
   toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });

@@ -6,6 +6,7 @@
 #include <vtkRenderer.h>
 
 #include <QDir>
+#include <QListWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <set>
@@ -276,10 +277,13 @@ class TestTools : public QObject {
     QTest::mouseClick(w.view(), Qt::LeftButton, {}, c);
     QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], 2);
     QVERIFY(w.windowTitle().contains('*'));
+    QTRY_VERIFY(w.palette()->findChild<QListWidget*>()->item(2)->text().contains(
+        QString("(%1)").arg(std::count(w.document()->faceLabels().begin(), w.document()->faceLabels().end(), 2))));
     QTest::qWait(50);
     const QImage img = w.view()->screenshot();
     QVERIFY(test::distinctColours(img) > 20);
     QVERIFY(img.save(shotPath("main_window")));
+    QVERIFY(w.grab().save(shotPath("main_window_full")));
     QTest::keySequence(&w, QKeySequence::Undo);
     QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], kUnlabelled);
   }
