@@ -1,6 +1,7 @@
 #include "tool_controller.h"
 
 #include <QMouseEvent>
+#include <algorithm>
 #include <cmath>
 
 #include "mesh/selection.h"
@@ -34,6 +35,22 @@ int ToolController::brushAt(const QPointF& widgetPos, int label) {
   const ScreenRegion disk = diskAt(widgetPos);
   // The visible faces come from the cached ID buffer: no re-render per mouse move.
   const auto faces = m_through ? m_view->facesInRegionThrough(disk) : m_view->visibleFacesInRegion(disk);
+  return m_doc->paintFaces(faces, label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
+}
+
+int ToolController::brushAlong(const QPointF& from, const QPointF& to, int label) {
+  if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
+  const QPointF d = to - from;
+  const double len = std::hypot(d.x(), d.y());
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / std::max(1.0, m_radius / 2))));
+  std::vector<int> faces;
+  for (int i = 1; i <= steps; ++i) {
+    const ScreenRegion disk = diskAt(from + d * (static_cast<double>(i) / steps));
+    const auto f = m_through ? m_view->facesInRegionThrough(disk) : m_view->visibleFacesInRegion(disk);
+    faces.insert(faces.end(), f.begin(), f.end());
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
   return m_doc->paintFaces(faces, label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
 }
 
@@ -80,6 +97,7 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
         case Tool::Eraser:
           m_doc->beginStroke();
           brushAt(p, paintLabel());
+          m_lastPos = p;
           break;
         case Tool::Fill:
           fillAt(p, m_label);
@@ -107,7 +125,10 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
           break;
       }
     } else if (type == QEvent::MouseMove) {
-      if (m_tool == Tool::Brush || m_tool == Tool::Eraser) brushAt(p, paintLabel());
+      if (m_tool == Tool::Brush || m_tool == Tool::Eraser) {
+        brushAlong(m_lastPos, p, paintLabel());
+        m_lastPos = p;
+      }
       if (m_tool == Tool::Rectangle) m_band->setGeometry(QRect(m_pressPos.toPoint(), p.toPoint()).normalized());
       if (m_tool == Tool::Lasso) m_lasso.emplace_back(p.x() * r, p.y() * r);
     } else if (type == QEvent::MouseButtonRelease) {

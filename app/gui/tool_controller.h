@@ -34,6 +34,8 @@ class ToolController : public QObject {
 
   // Tool actions at widget positions (what the mouse handlers call; public for scripting/bench).
   int brushAt(const QPointF& widgetPos, int label);  // returns faces changed
+  // Brush along a segment: disks every radius/2 so a fast mouse move leaves no gaps.
+  int brushAlong(const QPointF& from, const QPointF& to, int label);
   int fillAt(const QPointF& widgetPos, int label);
   int componentAt(const QPointF& widgetPos, int label);
   int regionSelect(const ScreenRegion& deviceRegion, int label);
@@ -60,6 +62,7 @@ class ToolController : public QObject {
   double m_fillAngle = 30.0;
   bool m_dragging = false;
   QPointF m_pressPos;
+  QPointF m_lastPos;                     // previous brush position of the stroke
   std::vector<Eigen::Vector2d> m_lasso;  // device pixels
   QRubberBand* m_band = nullptr;
 };

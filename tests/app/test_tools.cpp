@@ -49,6 +49,9 @@ class TestTools : public QObject {
     doc->addLabel("a");
     doc->addLabel("b");
     tools->setCurrentLabel(0);
+    tools->setBrushRadius(25);
+    tools->setPaintThrough(false);
+    tools->setFillAngleDegrees(30);
     QTest::qWait(20);
   }
   QPoint centre() const { return QPoint(view->width() / 2, view->height() / 2); }
@@ -123,6 +126,23 @@ class TestTools : public QObject {
     const QImage img = view->screenshot();
     QVERIFY(test::countDominant(img, 0, 60, 200) > 0 || test::distinctColours(img) > 20);
     QVERIFY(img.save(shotPath("tools_brush")));
+  }
+
+  void fastStrokeLeavesNoGap() {
+    const Mesh sphere = test::icosphere(4);
+    load(sphere);
+    tools->setTool(Tool::Brush);
+    tools->setBrushRadius(8);
+    const QPoint a = centre() - QPoint(60, 0), b = centre() + QPoint(60, 0);
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, a);
+    QTest::mouseMove(view.get(), b);  // one event for 120 px
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, b);
+    for (int x = a.x(); x <= b.x(); x += 6) {
+      const int f = view->pickFace(QPointF(x, centre().y()));
+      QVERIFY(f >= 0);
+      QVERIFY2(doc->faceLabels()[f] == 0, qPrintable(QString("gap at x = %1").arg(x)));
+    }
+    QCOMPARE(doc->faceLabels()[view->pickFace(QPointF(centre().x(), centre().y() + 40))], kUnlabelled);
   }
 
   void eraserAndPaintThrough() {
