@@ -6,6 +6,7 @@
 #include <vtkRenderer.h>
 
 #include <QDir>
+#include <QListWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <set>
@@ -48,6 +49,9 @@ class TestTools : public QObject {
     doc->addLabel("a");
     doc->addLabel("b");
     tools->setCurrentLabel(0);
+    tools->setBrushRadius(25);
+    tools->setPaintThrough(false);
+    tools->setFillAngleDegrees(30);
     QTest::qWait(20);
   }
   QPoint centre() const { return QPoint(view->width() / 2, view->height() / 2); }
@@ -122,6 +126,23 @@ class TestTools : public QObject {
     const QImage img = view->screenshot();
     QVERIFY(test::countDominant(img, 0, 60, 200) > 0 || test::distinctColours(img) > 20);
     QVERIFY(img.save(shotPath("tools_brush")));
+  }
+
+  void fastStrokeLeavesNoGap() {
+    const Mesh sphere = test::icosphere(4);
+    load(sphere);
+    tools->setTool(Tool::Brush);
+    tools->setBrushRadius(8);
+    const QPoint a = centre() - QPoint(60, 0), b = centre() + QPoint(60, 0);
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, a);
+    QTest::mouseMove(view.get(), b);  // one event for 120 px
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, b);
+    for (int x = a.x(); x <= b.x(); x += 6) {
+      const int f = view->pickFace(QPointF(x, centre().y()));
+      QVERIFY(f >= 0);
+      QVERIFY2(doc->faceLabels()[f] == 0, qPrintable(QString("gap at x = %1").arg(x)));
+    }
+    QCOMPARE(doc->faceLabels()[view->pickFace(QPointF(centre().x(), centre().y() + 40))], kUnlabelled);
   }
 
   void eraserAndPaintThrough() {
@@ -276,10 +297,13 @@ class TestTools : public QObject {
     QTest::mouseClick(w.view(), Qt::LeftButton, {}, c);
     QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], 2);
     QVERIFY(w.windowTitle().contains('*'));
+    QTRY_VERIFY(w.palette()->findChild<QListWidget*>()->item(2)->text().contains(
+        QString("(%1)").arg(std::count(w.document()->faceLabels().begin(), w.document()->faceLabels().end(), 2))));
     QTest::qWait(50);
     const QImage img = w.view()->screenshot();
     QVERIFY(test::distinctColours(img) > 20);
     QVERIFY(img.save(shotPath("main_window")));
+    QVERIFY(w.grab().save(shotPath("main_window_full")));
     QTest::keySequence(&w, QKeySequence::Undo);
     QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], kUnlabelled);
   }
