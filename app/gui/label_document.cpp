@@ -1,6 +1,9 @@
 #include "label_document.h"
 
+#include <QCryptographicHash>
+#include <QDir>
 #include <QFileInfo>
+#include <QStandardPaths>
 #include <QUndoCommand>
 #include <filesystem>
 #include <unordered_map>
@@ -223,7 +226,14 @@ std::vector<fs::path> LabelDocument::exportMesh(const QString& outDir, const Exp
 }
 
 QString LabelDocument::autosavePath() const {
-  return m_meshPath.isEmpty() ? QString() : m_meshPath + QStringLiteral(".autosave.json");
+  if (m_meshPath.isEmpty()) return {};
+  const QFileInfo mesh(m_meshPath);
+  if (QFileInfo(mesh.absolutePath()).isWritable()) return m_meshPath + QStringLiteral(".autosave.json");
+  // Read-only dataset folder: keep the side file in the user's data folder, named by path hash.
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/autosave";
+  QDir().mkpath(dir);
+  const QByteArray hash = QCryptographicHash::hash(mesh.absoluteFilePath().toUtf8(), QCryptographicHash::Sha1).toHex();
+  return dir + "/" + mesh.fileName() + "-" + QString::fromLatin1(hash.left(12)) + ".autosave.json";
 }
 
 bool LabelDocument::autosave() {

@@ -68,7 +68,8 @@ class LabelDocument : public QObject {
   // exportSegmentedMesh into outDir. Throws IoError.
   std::vector<std::filesystem::path> exportMesh(const QString& outDir, const ExportOptions& options);
 
-  // Autosave side file: "<mesh path>.autosave.json" (PartScope JSON), written atomically.
+  // Autosave side file: "<mesh path>.autosave.json" (PartScope JSON), written atomically; for a
+  // mesh in a read-only folder, "<app data>/autosave/<mesh file>-<path hash>.autosave.json".
   QString autosavePath() const;
   // Writes the autosave file when there are unsaved changes. Returns whether it wrote.
   bool autosave();

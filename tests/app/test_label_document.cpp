@@ -1,5 +1,6 @@
 // LabelDocument: undo restores exactly, strokes merge, palette edits renumber consistently,
 // save + reload is byte-identical, autosave recovers, bad input is rejected.
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <fstream>
@@ -212,6 +213,27 @@ class TestLabelDocument : public QObject {
     third.openMesh(meshPath);  // now finds sphere.json by name
     QCOMPARE(third.faceLabels(), labels);
     QVERIFY(!third.hasRecovery());
+  }
+
+  void autosaveOfReadOnlyFolderGoesToAppData() {
+    QStandardPaths::setTestModeEnabled(true);
+    QTemporaryDir ro;
+    const QString mesh = ro.path() + "/ro.off";
+    writeMesh(mesh.toStdString(), *sphere);
+    QFile::setPermissions(ro.path(), QFile::ReadOwner | QFile::ExeOwner);
+    if (QFileInfo(ro.path()).isWritable()) {
+      QFile::setPermissions(ro.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+      QSKIP("running as a user who can write read-only folders (root)");
+    }
+    LabelDocument doc;
+    doc.openMesh(mesh);
+    QVERIFY(!doc.autosavePath().startsWith(ro.path()));
+    doc.addLabel("x");
+    doc.paintFaces({1}, 0);
+    QVERIFY(doc.autosave());
+    QVERIFY(QFileInfo::exists(doc.autosavePath()));
+    doc.discardRecovery();
+    QFile::setPermissions(ro.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
   }
 
   void opensRealLabelledMesh() {
