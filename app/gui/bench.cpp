@@ -6,6 +6,8 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QTemporaryDir>
 #include <algorithm>
 #include <cmath>
@@ -91,8 +93,11 @@ int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
   view.resize(1280, 800);
   view.show();
   settle();
-  std::printf("viewport %dx%d device pixels (dpr %.2f), GL renderer via Qt context\n", view.deviceWidth(),
-              view.deviceHeight(), view.dpr());
+  view.makeCurrent();
+  const auto* renderer = reinterpret_cast<const char*>(view.context()->functions()->glGetString(GL_RENDERER));
+  std::printf("viewport %dx%d device pixels (dpr %.2f), OpenGL renderer: %s\n", view.deviceWidth(), view.deviceHeight(),
+              view.dpr(), renderer ? renderer : "?");
+  view.doneCurrent();
 
   // --- brush and fill at ~100K faces ---
   {
@@ -207,6 +212,24 @@ int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
     std::printf("  orbit frame time (30 frames, 3 deg each): median %.1f ms, max %.1f ms\n", median(orbit),
                 *std::max_element(orbit.begin(), orbit.end()));
     std::printf("  orbit frame CPU time (process, all threads): median %.1f ms\n", median(orbitCpu));
+    {
+      // The same orbit without per-face colours (uniform shading): isolates the cell-colour cost.
+      view.setColourMode(widgets::MeshView::ColourMode::Shading);
+      view.repaint();
+      std::vector<double> plain, plainCpu;
+      for (int i = 0; i < 10; ++i) {
+        const double cpu0 = cpuMs();
+        t.restart();
+        view.renderer()->GetActiveCamera()->Azimuth(3.0);
+        view.repaint();
+        QApplication::processEvents();
+        plain.push_back(t.nsecsElapsed() / 1e6);
+        plainCpu.push_back(cpuMs() - cpu0);
+      }
+      std::printf("  orbit frame, uniform shading (no cell colours): median %.1f ms wall, %.1f ms CPU\n", median(plain),
+                  median(plainCpu));
+      view.setColourMode(widgets::MeshView::ColourMode::Labels);
+    }
     t.restart();
     view.pickFace(QPointF(view.width() / 2.0, view.height() / 2.0));
     std::printf("  ID pass after orbit: %.0f ms\n", t.nsecsElapsed() / 1e6);
