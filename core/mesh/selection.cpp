@@ -100,6 +100,31 @@ std::vector<int> geodesicDisk(const Mesh& mesh, int seed, double radius) {
   return out;
 }
 
+std::vector<std::array<int, 2>> labelBoundaryEdges(const Mesh& mesh, std::span<const int> faceLabels) {
+  if (faceLabels.size() != static_cast<std::size_t>(mesh.numFaces()))
+    throw InvalidInput("labelBoundaryEdges: " + std::to_string(faceLabels.size()) + " labels for " +
+                       std::to_string(mesh.numFaces()) + " faces");
+  const FaceAdjacency& adj = mesh.adjacency();
+  const auto& F = mesh.faces();
+  std::vector<std::array<int, 2>> out;
+  for (int f = 0; f < mesh.numFaces(); ++f)
+    for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+      const int g = adj.neighbours[e];
+      if (g <= f || faceLabels[g] == faceLabels[f]) continue;
+      int shared[2], n = 0;
+      for (int a = 0; a < 3 && n < 2; ++a)
+        for (int b = 0; b < 3; ++b)
+          if (F(f, a) == F(g, b)) {
+            shared[n++] = F(f, a);
+            break;
+          }
+      if (n == 2) out.push_back({std::min(shared[0], shared[1]), std::max(shared[0], shared[1])});
+    }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 bool pointInPolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector2d& p) {
   if (poly.size() < 3) return false;
   bool inside = false;

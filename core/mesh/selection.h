@@ -4,6 +4,7 @@
 // All of them are iterative (explicit queues / heaps, no recursion) so a 1M-face region cannot
 // overflow the stack, and all return face ids sorted ascending.
 #include <Eigen/Core>
+#include <array>
 #include <span>
 #include <vector>
 
@@ -60,6 +61,11 @@ struct ScreenRegion {
 std::vector<int> facesInScreenRegion(const Mesh& mesh, const Eigen::Matrix4d& worldToClip, int width, int height,
                                      const ScreenRegion& region, bool frontFacingOnly = false,
                                      const Eigen::Vector3d& eye = Eigen::Vector3d::Zero());
+
+// Edges between faces of different labels, as vertex-id pairs (v0 < v1), each once, sorted; for
+// drawing label boundaries. At a non-manifold edge any differing pair counts.
+// Pre: faceLabels of size numFaces. Throws InvalidInput. Threading: safe on a const mesh.
+std::vector<std::array<int, 2>> labelBoundaryEdges(const Mesh& mesh, std::span<const int> faceLabels);
 
 // Even-odd point-in-polygon test (lasso). Polygon closed implicitly; fewer than 3 points: false.
 bool pointInPolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
