@@ -314,10 +314,12 @@ bool MeshView::ensureIdBuffer() {
 
 int MeshView::pickFace(const QPointF& widgetPos) {
   if (!ensureIdBuffer()) return -1;
-  const QPointF d = toDisplay(widgetPos);
-  const int x = static_cast<int>(std::floor(d.x() + 0.5)), y = static_cast<int>(std::floor(d.y() + 0.5));
-  if (x < 0 || y < 0 || x >= deviceWidth() || y >= deviceHeight()) return -1;
-  unsigned int pos[2] = {static_cast<unsigned int>(x), static_cast<unsigned int>(y)};
+  // The device pixel containing the point (pixel i covers [i, i+1)), then flipped to VTK's y-up rows.
+  const double r = dpr();
+  const int x = static_cast<int>(std::floor(widgetPos.x() * r)),
+            yDown = static_cast<int>(std::floor(widgetPos.y() * r));
+  if (x < 0 || yDown < 0 || x >= deviceWidth() || yDown >= deviceHeight()) return -1;
+  unsigned int pos[2] = {static_cast<unsigned int>(x), static_cast<unsigned int>(deviceHeight() - 1 - yDown)};
   const auto info = m_selector->GetPixelInformation(pos, 0);
   if (!info.Valid || info.Prop != m_actor.Get()) return -1;
   return static_cast<int>(info.AttributeID);
@@ -346,7 +348,7 @@ std::vector<int> MeshView::visibleFacesInRegion(const ScreenRegion& region) {
   std::vector<std::uint8_t> seen(static_cast<std::size_t>(m_mesh->numFaces()), 0);
   for (int y = iy0; y <= iy1; ++y)
     for (int x = ix0; x <= ix1; ++x) {
-      if (!region.contains(Eigen::Vector2d(x, y))) continue;  // pixel (x, y) of a y-down image
+      if (!region.contains(Eigen::Vector2d(x + 0.5, y + 0.5))) continue;  // centre of pixel (x, y), y down
       unsigned int pos[2] = {static_cast<unsigned int>(x), static_cast<unsigned int>(h - 1 - y)};
       const auto info = m_selector->GetPixelInformation(pos, 0);
       if (!info.Valid || info.Prop != m_actor.Get()) continue;

@@ -120,7 +120,7 @@ void VtkViewport::resetView() {
 QPointF VtkViewport::toDisplay(const QPointF& p) const {
   const double r = devicePixelRatioF();
   const double hDevice = std::round(height() * r);
-  return {p.x() * r, hDevice - 1.0 - p.y() * r};
+  return {p.x() * r, hDevice - p.y() * r};
 }
 
 QImage VtkViewport::screenshot() { return grabFramebuffer(); }

@@ -50,7 +50,8 @@ class VtkViewport : public QOpenGLWidget {
   bool cameraInteraction() const { return m_cameraInteraction; }
 
   double dpr() const { return devicePixelRatioF(); }
-  // Widget (logical, y down) -> VTK display coordinates (device pixels, y up, pixel centres).
+  // Widget (logical, y down) -> VTK display coordinates (device pixels, y up, continuous: the
+  // pixel containing the point is (floor(x), floor(y))).
   QPointF toDisplay(const QPointF& widgetPos) const;
   // Increments whenever the active camera changes or the viewport is resized.
   std::uint64_t viewGeneration() const { return m_viewGeneration; }
