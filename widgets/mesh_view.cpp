@@ -380,7 +380,8 @@ Eigen::Vector3d MeshView::cameraPosition() {
 
 std::vector<int> MeshView::facesInRegionThrough(const ScreenRegion& region) {
   if (!m_mesh) return {};
-  renderer()->ResetCameraClippingRange();
+  // No clipping-range reset: x/y of the projection do not depend on near/far, and touching the
+  // camera would invalidate the cached ID buffer.
   return facesInScreenRegion(*m_mesh, worldToClip(), deviceWidth(), deviceHeight(), region);
 }
 

@@ -285,6 +285,11 @@ void MainWindow::buildActions() {
   connect(angle, &QDoubleSpinBox::valueChanged, m_tools, &ToolController::setFillAngleDegrees);
   bar->addWidget(angle);
 
+  // [ and ] shrink / grow the brush.
+  auto* smaller = new QShortcut(QKeySequence("["), this);
+  connect(smaller, &QShortcut::activated, radius, [radius] { radius->setValue(std::max(1, radius->value() * 4 / 5)); });
+  auto* larger = new QShortcut(QKeySequence("]"), this);
+  connect(larger, &QShortcut::activated, radius, [radius] { radius->setValue(radius->value() * 5 / 4 + 1); });
   // Keys 1-9 select labels 1-9 (ids 0-8).
   for (int k = 1; k <= 9; ++k) {
     auto* sc = new QShortcut(QKeySequence(QString::number(k)), this);
