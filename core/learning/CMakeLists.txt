@@ -1,1 +1,3 @@
 # Sources of core/learning are added here with target_sources(partscope_core PRIVATE ...).
+# Co-segmentation learning (coseg helper).
+target_sources(partscope_core PRIVATE mean_shift.cpp diffusion_map.cpp clustering.cpp gaussian_model.cpp)

@@ -1,3 +1,8 @@
 partscope_add_test(test_mesh SOURCES test_mesh.cpp LABELS core)
 partscope_add_test(test_labels SOURCES test_labels.cpp LABELS core io)
 partscope_add_test(test_mesh_io SOURCES test_mesh_io.cpp LABELS core io)
+# Co-segmentation (coseg helper).
+foreach(t test_coseg_learning test_coseg_eval)
+  partscope_add_test(${t} SOURCES ${t}.cpp LABELS core coseg)
+  set_target_properties(${t} PROPERTIES AUTOMOC ON)
+endforeach()

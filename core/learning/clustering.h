@@ -1,0 +1,23 @@
+#pragma once
+// Agglomerative hierarchical clustering with centroid linkage (thesis section 4.4, "Clustering"):
+// start with every point as a cluster and repeatedly merge the pair whose centroids are closest
+// (Euclidean), until numClusters remain.
+#include <Eigen/Core>
+#include <vector>
+
+namespace partscope {
+
+struct AgglomerativeResult {
+  std::vector<int> labels;          // per point, cluster id in [0, numClusters); ids ordered by smallest member index
+  std::vector<int> sizes;           // points per cluster
+  Eigen::MatrixXd centroids;        // numClusters x d
+  std::vector<double> mergeDistances;  // centroid distance of each merge, in merge order
+};
+
+// Pre: points n x d with n >= numClusters >= 1, finite. Ties are broken by the lower pair of
+// cluster ids, so the result is deterministic. O(n^2) memory, O(n^3) worst-case time: meant for
+// the hundreds of segments of a set (200 points: < 10 ms).
+// Throws InvalidInput. Threading: pure.
+AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters);
+
+}  // namespace partscope

@@ -1,0 +1,98 @@
+#include "learning/diffusion_map.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "util/errors.h"
+
+namespace partscope {
+namespace {
+
+void checkDissimilarity(const Eigen::MatrixXd& D) {
+  if (D.rows() != D.cols() || D.rows() < 2) throw InvalidInput("diffusion map: dissimilarity must be square with n >= 2");
+  if (!D.allFinite() || (D.array() < 0.0).any()) throw InvalidInput("diffusion map: dissimilarity must be finite and >= 0");
+  const double scale = std::max(1.0, D.cwiseAbs().maxCoeff());
+  if ((D - D.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) throw InvalidInput("diffusion map: dissimilarity not symmetric");
+}
+
+}  // namespace
+
+Eigen::MatrixXd diffusionAffinity(const Eigen::MatrixXd& D, double sigma) {
+  checkDissimilarity(D);
+  if (!(sigma > 0.0) || !std::isfinite(sigma)) throw InvalidInput("diffusion map: sigma must be > 0");
+  return (-D.array() / (2.0 * sigma * sigma)).exp().matrix();
+}
+
+double chooseDiffusionSigma(const Eigen::MatrixXd& D, int k, double scale) {
+  checkDissimilarity(D);
+  if (k < 1 || !(scale > 0.0)) throw InvalidInput("diffusion map: sigmaNeighbour >= 1 and sigmaScale > 0 required");
+  const Eigen::Index n = D.rows();
+  const int kk = static_cast<int>(std::min<Eigen::Index>(k, n - 1));
+  std::vector<double> kth(n), row;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    row.clear();
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (j != i) row.push_back(D(i, j));
+    std::nth_element(row.begin(), row.begin() + (kk - 1), row.end());
+    kth[i] = row[kk - 1];
+  }
+  std::nth_element(kth.begin(), kth.begin() + n / 2, kth.end());
+  double median = kth[n / 2];
+  if (!(median > 0.0)) {
+    // Duplicates everywhere: fall back to the median of all positive dissimilarities.
+    std::vector<double> all;
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = i + 1; j < n; ++j)
+        if (D(i, j) > 0.0) all.push_back(D(i, j));
+    if (all.empty()) return 1.0;  // all items identical: any sigma gives W = 1
+    std::nth_element(all.begin(), all.begin() + all.size() / 2, all.end());
+    median = all[all.size() / 2];
+  }
+  return std::sqrt(scale * median);
+}
+
+DiffusionMapResult diffusionMap(const Eigen::MatrixXd& D, const DiffusionMapOptions& options, const RunControl& control) {
+  checkDissimilarity(D);
+  const Eigen::Index n = D.rows();
+  if (options.time < 0) throw InvalidInput("diffusion map: time must be >= 0");
+  if (options.dimensions < 1 || options.dimensions >= n)
+    throw InvalidInput("diffusion map: dimensions must be in [1, n-1] (n = " + std::to_string(n) + ")");
+  if (options.sigma < 0.0) throw InvalidInput("diffusion map: sigma must be >= 0");
+  control.throwIfCancelled();
+
+  DiffusionMapResult r;
+  r.sigma = options.sigma > 0.0 ? options.sigma : chooseDiffusionSigma(D, options.sigmaNeighbour, options.sigmaScale);
+  const Eigen::MatrixXd W = diffusionAffinity(D, r.sigma);
+  const Eigen::VectorXd deg = W.rowwise().sum();  // >= 1 (W_ii = 1)
+  const Eigen::VectorXd isd = deg.array().rsqrt();
+  const Eigen::MatrixXd S = isd.asDiagonal() * W * isd.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(S);
+  if (solver.info() != Eigen::Success) throw SolverError("diffusion map: eigen decomposition failed");
+  control.throwIfCancelled();
+
+  // Eigen returns ascending order; we want descending.
+  r.eigenvalues = solver.eigenvalues().reverse();
+  const Eigen::MatrixXd V = solver.eigenvectors().rowwise().reverse();
+  r.stationary = deg / deg.sum();
+  // psi = Deg^-1/2 v, scaled so that sum pi psi^2 = 1: with v unit, sum pi (v/sqrt(deg))^2 = 1/sum(deg).
+  r.eigenvectors = std::sqrt(deg.sum()) * (isd.asDiagonal() * V);
+  // Fix signs deterministically: the entry of largest magnitude is positive.
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index idx;
+    r.eigenvectors.col(k).cwiseAbs().maxCoeff(&idx);
+    if (r.eigenvectors(idx, k) < 0.0) r.eigenvectors.col(k) *= -1.0;
+  }
+  r.numNearUnitEigenvalues = 0;
+  for (Eigen::Index k = 0; k < n; ++k)
+    if (r.eigenvalues[k] > 1.0 - options.disconnectedTolerance) ++r.numNearUnitEigenvalues;
+  r.disconnected = r.numNearUnitEigenvalues > 1;
+
+  r.coordinates.resize(n, options.dimensions);
+  for (int k = 0; k < options.dimensions; ++k)
+    r.coordinates.col(k) = std::pow(r.eigenvalues[k + 1], options.time) * r.eigenvectors.col(k + 1);
+  return r;
+}
+
+}  // namespace partscope

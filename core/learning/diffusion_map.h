@@ -1,0 +1,57 @@
+#pragma once
+// Diffusion maps [Coifman and Lafon 2006; Nadler et al. 2005] of a set of items given their
+// pairwise dissimilarities: thesis eq. 4.4-4.5, used to embed all segments of a set (section 4.4).
+//
+//   W_ij = exp(-D_ij / (2 sigma^2))         (eq. 4.4, the thesis applies the kernel to D, not D^2)
+//   M = Deg^-1 W, eigenpairs (lambda_k, psi_k), lambda_0 = 1 >= lambda_1 >= ...
+//   Psi_t(s) = (lambda_1^t psi_1(s), ..., lambda_m^t psi_m(s))        (eq. 4.5)
+//
+// The spectrum is computed from the symmetric S = Deg^-1/2 W Deg^-1/2 (same eigenvalues; psi =
+// Deg^-1/2 v) with Eigen's SelfAdjointEigenSolver: the segments of a set number in the hundreds,
+// where a dense solver takes milliseconds. psi_k is normalised so that sum_z pi(z) psi_k(z)^2 = 1
+// with pi the stationary distribution; then the Euclidean distance between full embeddings equals
+// the diffusion distance of eq. 4.6 with w(z) = 1 / pi(z).
+//
+// sigma has no universal default (field notes): unless given, sigma^2 = sigmaScale * median over
+// items of the dissimilarity to their k-th nearest neighbour, so that the typical neighbour pair
+// has affinity exp(-1/2) at sigmaScale = 1. The value used is returned.
+// A second eigenvalue ~1 means the affinity graph is (numerically) disconnected: the embedding
+// then separates components rather than clusters; this is reported, not hidden.
+#include <Eigen/Core>
+
+#include "util/run_control.h"
+
+namespace partscope {
+
+struct DiffusionMapOptions {
+  int time = 3;                   // diffusion time t of eq. 4.5 (thesis: 3 for segments); >= 0
+  int dimensions = 3;             // non-trivial eigenvectors kept (thesis: 3); >= 1
+  double sigma = 0.0;             // kernel width of eq. 4.4; 0 = choose from the data
+  int sigmaNeighbour = 1;         // k of the k-th nearest neighbour used when choosing sigma; >= 1
+  double sigmaScale = 1.0;        // sigma^2 = sigmaScale * median k-NN dissimilarity; > 0
+  double disconnectedTolerance = 1e-6;  // lambda_1 > 1 - tolerance => disconnected affinity graph
+};
+
+struct DiffusionMapResult {
+  Eigen::MatrixXd coordinates;    // n x dimensions: Psi_t of each item (eq. 4.5)
+  Eigen::VectorXd eigenvalues;    // all n eigenvalues of M, descending (lambda_0 = 1 first)
+  Eigen::MatrixXd eigenvectors;   // n x n right eigenvectors psi_k of M (columns, same order), pi-normalised
+  Eigen::VectorXd stationary;     // pi(z) = Deg_zz / sum Deg
+  double sigma = 0.0;             // the kernel width used
+  bool disconnected = false;      // lambda_1 within tolerance of 1
+  int numNearUnitEigenvalues = 1; // eigenvalues > 1 - tolerance (= number of components when disconnected)
+};
+
+// Affinity W of eq. 4.4 for a symmetric dissimilarity matrix. Throws InvalidInput.
+Eigen::MatrixXd diffusionAffinity(const Eigen::MatrixXd& dissimilarity, double sigma);
+
+// sigma chosen from the data as described above. Pre: n >= 2. Throws InvalidInput.
+double chooseDiffusionSigma(const Eigen::MatrixXd& dissimilarity, int kthNeighbour, double scale);
+
+// Pre: dissimilarity square (n >= 2), symmetric, finite, >= 0, zero diagonal; dimensions < n.
+// Throws InvalidInput, SolverError (eigen solver failure), Cancelled.
+// Threading: single-threaded; pure.
+DiffusionMapResult diffusionMap(const Eigen::MatrixXd& dissimilarity, const DiffusionMapOptions& options = {},
+                                const RunControl& control = {});
+
+}  // namespace partscope

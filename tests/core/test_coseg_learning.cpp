@@ -1,0 +1,285 @@
+// Co-segmentation learning units with analytic answers: 1-D EMD, mean-shift, diffusion maps
+// (eq. 4.4-4.6), centroid-linkage clustering, Gaussian EM and class posteriors (eq. 4.7-4.8).
+#include <QtTest>
+#include <cmath>
+#include <random>
+
+#include "learning/clustering.h"
+#include "learning/diffusion_map.h"
+#include "learning/emd.h"
+#include "learning/gaussian_model.h"
+#include "learning/mean_shift.h"
+#include "util/errors.h"
+
+using namespace partscope;
+
+namespace {
+// Three tight blobs in 3-D at known centres.
+Eigen::MatrixXd blobs(int perBlob, std::uint64_t seed, std::vector<int>* truth) {
+  const Eigen::Vector3d c[3] = {{0, 0, 0}, {10, 0, 0}, {0, 10, 5}};
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> g(0.0, 0.3);
+  Eigen::MatrixXd X(3 * perBlob, 3);
+  truth->clear();
+  for (int b = 0; b < 3; ++b)
+    for (int i = 0; i < perBlob; ++i) {
+      X.row(b * perBlob + i) = (c[b] + Eigen::Vector3d(g(rng), g(rng), g(rng))).transpose();
+      truth->push_back(b);
+    }
+  return X;
+}
+bool samePartition(const std::vector<int>& a, const std::vector<int>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = i + 1; j < a.size(); ++j)
+      if ((a[i] == a[j]) != (b[i] == b[j])) return false;
+  return true;
+}
+}  // namespace
+
+class TestCosegLearning : public QObject {
+  Q_OBJECT
+private slots:
+  // ---- EMD ----
+  void emdAnalytic() {
+    Eigen::VectorXd a = Eigen::VectorXd::Zero(5), b = Eigen::VectorXd::Zero(5);
+    a[0] = 1.0;
+    b[3] = 2.0;  // mass is normalised
+    QCOMPARE(earthMoversDistance1D(a, b, 0.25), 3 * 0.25);
+    QCOMPARE(earthMoversDistance1D(a, a), 0.0);
+    // Half the mass moves 2 bins, half stays: 1.
+    Eigen::VectorXd c = Eigen::VectorXd::Zero(5);
+    c[0] = 0.5;
+    c[2] = 0.5;
+    QCOMPARE(earthMoversDistance1D(a, c), 1.0);
+    QCOMPARE(earthMoversDistance1D(c, a), 1.0);  // symmetric
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, earthMoversDistance1D(a, Eigen::VectorXd::Zero(4)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, earthMoversDistance1D(a, -a));
+  }
+
+  // ---- mean-shift ----
+  void meanShiftFindsBlobs() {
+    std::vector<int> truth;
+    const Eigen::MatrixXd X = blobs(400, 7, &truth);
+    MeanShiftOptions o;
+    o.bandwidthFraction = 0.15;
+    const MeanShiftResult r = meanShift(X, {}, o);
+    QCOMPARE(r.modes.rows(), Eigen::Index(3));
+    QVERIFY(samePartition(r.labels, truth));
+    // Modes near the blob centres (flat kernel over a symmetric blob: the mean).
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d m = r.modes.row(k).transpose();
+      const double best = std::min({m.norm(), (m - Eigen::Vector3d(10, 0, 0)).norm(), (m - Eigen::Vector3d(0, 10, 5)).norm()});
+      QVERIFY2(best < 0.3, qPrintable(QString::number(best)));
+    }
+    QCOMPARE(r.modeWeight[0] + r.modeWeight[1] + r.modeWeight[2], 1200.0);
+    QVERIFY(r.numBins < 1200);  // binning did reduce the work
+  }
+  void meanShiftWeightsAndDeterminism() {
+    std::vector<int> truth;
+    Eigen::MatrixXd X = blobs(200, 3, &truth);
+    Eigen::VectorXd w = Eigen::VectorXd::Ones(X.rows());
+    w.segment(400, 200).setConstant(5.0);
+    const MeanShiftResult a = meanShift(X, w), b = meanShift(X, w);
+    QCOMPARE(a.labels, b.labels);
+    // Modes ordered by weight: the heavy blob first.
+    QCOMPARE(a.modeWeight[0], 1000.0);
+    QCOMPARE(a.labels[450], 0);
+  }
+  void meanShiftMergesModesWithinTolerance() {
+    // Two blobs 1.0 apart with explicit bandwidth 2: one mode (their union is unimodal at this
+    // bandwidth); with bandwidth 0.3 and no merging they are two.
+    Eigen::MatrixXd X(200, 1);
+    for (int i = 0; i < 100; ++i) {
+      X(i, 0) = 0.0 + 0.001 * i;
+      X(100 + i, 0) = 1.0 + 0.001 * i;
+    }
+    MeanShiftOptions o;
+    o.bandwidth = Eigen::VectorXd::Constant(1, 2.0);
+    QCOMPARE(meanShift(X, {}, o).modes.rows(), Eigen::Index(1));
+    o.bandwidth = Eigen::VectorXd::Constant(1, 0.3);
+    o.mergeTolerance = 0.1;
+    QCOMPARE(meanShift(X, {}, o).modes.rows(), Eigen::Index(2));
+    o.mergeTolerance = 5.0;  // 5 bandwidths = 1.5 > 1.0 apart
+    QCOMPARE(meanShift(X, {}, o).modes.rows(), Eigen::Index(1));
+  }
+  void meanShiftBadInput() {
+    Eigen::MatrixXd X(2, 2);
+    X << 0, 1, 2, std::nan("");
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, meanShift(X));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, meanShift(Eigen::MatrixXd(0, 3)));
+    X(1, 1) = 0;
+    MeanShiftOptions o;
+    o.bandwidthFraction = 0.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, meanShift(X, {}, o));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, meanShift(X, Eigen::VectorXd::Ones(3)));
+  }
+
+  // ---- diffusion maps ----
+  void diffusionMapCompleteGraphSpectrum() {
+    // All dissimilarities equal: W = (1-a) I + a 11^T with a = exp(-D / 2 sigma^2), so M has
+    // eigenvalue 1 once and (1-a) / (1 + (n-1) a) with multiplicity n-1.
+    const int n = 6;
+    Eigen::MatrixXd D = Eigen::MatrixXd::Constant(n, n, 0.8);
+    D.diagonal().setZero();
+    DiffusionMapOptions o;
+    o.sigma = 0.5;
+    const DiffusionMapResult r = diffusionMap(D, o);
+    const double a = std::exp(-0.8 / (2 * 0.25));
+    QVERIFY(std::abs(r.eigenvalues[0] - 1.0) < 1e-12);
+    for (int k = 1; k < n; ++k) QVERIFY(std::abs(r.eigenvalues[k] - (1 - a) / (1 + (n - 1) * a)) < 1e-12);
+    QVERIFY(!r.disconnected);
+    QCOMPARE(r.sigma, 0.5);
+  }
+  void diffusionMapEigenpairsAndDiffusionDistance() {
+    // Random points on a line: check M psi = lambda psi and that the full embedding's Euclidean
+    // distance equals the diffusion distance of eq. 4.6 with w(z) = 1 / pi(z).
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0, 3);
+    const int n = 12;
+    std::vector<double> x(n);
+    for (double& v : x) v = u(rng);
+    Eigen::MatrixXd D(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) D(i, j) = std::abs(x[i] - x[j]);
+    DiffusionMapOptions o;
+    o.time = 3;
+    o.dimensions = n - 1;
+    const DiffusionMapResult r = diffusionMap(D, o);
+    Eigen::MatrixXd W = diffusionAffinity(D, r.sigma);
+    Eigen::MatrixXd M = W.rowwise().sum().cwiseInverse().asDiagonal() * W;
+    for (int k = 0; k < n; ++k)
+      QVERIFY((M * r.eigenvectors.col(k) - r.eigenvalues[k] * r.eigenvectors.col(k)).norm() < 1e-9);
+    QVERIFY((r.eigenvectors.col(0).array() - r.eigenvectors(0, 0)).abs().maxCoeff() < 1e-9);  // psi_0 constant
+    const Eigen::MatrixXd Mt = M * M * M;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double dd = ((Mt.row(i) - Mt.row(j)).array().square() / r.stationary.transpose().array()).sum();
+        const double de = (r.coordinates.row(i) - r.coordinates.row(j)).squaredNorm();
+        QVERIFY2(std::abs(dd - de) < 1e-9 * std::max(1.0, dd), qPrintable(QString("%1 vs %2").arg(dd).arg(de)));
+      }
+    // sigma from the data: sigma^2 = median nearest-neighbour dissimilarity.
+    std::vector<double> nn(n);
+    for (int i = 0; i < n; ++i) {
+      nn[i] = 1e300;
+      for (int j = 0; j < n; ++j)
+        if (j != i) nn[i] = std::min(nn[i], D(i, j));
+    }
+    std::nth_element(nn.begin(), nn.begin() + n / 2, nn.end());
+    QCOMPARE(r.sigma, std::sqrt(nn[n / 2]));
+  }
+  void diffusionMapDetectsDisconnectedGraph() {
+    // Two groups 1e4 apart: affinities underflow to 0 between them.
+    const int n = 8;
+    Eigen::MatrixXd D(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) D(i, j) = (i == j) ? 0.0 : ((i < 4) == (j < 4) ? 1.0 : 1e4);
+    const DiffusionMapResult r = diffusionMap(D);
+    QVERIFY(r.disconnected);
+    QCOMPARE(r.numNearUnitEigenvalues, 2);
+    // Both unit eigenvectors lie in the span of the two group indicators: constant per group.
+    for (int i = 1; i < 4; ++i) {
+      QVERIFY(std::abs(r.coordinates(i, 0) - r.coordinates(0, 0)) < 1e-9);
+      QVERIFY(std::abs(r.coordinates(4 + i, 0) - r.coordinates(4, 0)) < 1e-9);
+    }
+  }
+  void diffusionMapBadInput() {
+    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(3, 3);
+    D(0, 1) = 1.0;  // not symmetric
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, diffusionMap(D));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, diffusionMap(Eigen::MatrixXd::Zero(1, 1)));
+    DiffusionMapOptions o;
+    o.dimensions = 3;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, diffusionMap(Eigen::MatrixXd::Zero(3, 3), o));
+  }
+
+  // ---- clustering ----
+  void centroidLinkageAnalytic() {
+    // 1-D points 0, 1, 5, 6, 20: merges (0,1) d=1, (5,6) d=1, {0,1}-{5,6} centroids 0.5 vs 5.5 d=5,
+    // then {0,1,5,6} (3) vs 20: d=17.
+    Eigen::MatrixXd X(5, 1);
+    X << 0, 1, 5, 6, 20;
+    AgglomerativeResult r = agglomerativeCentroidClustering(X, 1);
+    QCOMPARE(r.mergeDistances, (std::vector<double>{1, 1, 5, 17}));
+    r = agglomerativeCentroidClustering(X, 3);
+    QCOMPARE(r.labels, (std::vector<int>{0, 0, 1, 1, 2}));
+    QCOMPARE(r.sizes, (std::vector<int>{2, 2, 1}));
+    QCOMPARE(r.centroids(1, 0), 5.5);
+    // Centroid (not single) linkage: 0,1,2 chain vs a point at 3.4; centroid of {0,1,2} is 1,
+    // so 3.4 is 2.4 away while its single-link distance would be 1.4.
+    Eigen::MatrixXd Y(5, 1);
+    Y << 0, 1, 2, 3.4, 10;
+    r = agglomerativeCentroidClustering(Y, 2);
+    QCOMPARE(r.labels, (std::vector<int>{0, 0, 0, 0, 1}));
+    std::vector<int> truth;
+    r = agglomerativeCentroidClustering(blobs(30, 2, &truth), 3);
+    QVERIFY(samePartition(r.labels, truth));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 6));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 0));
+  }
+
+  // ---- Gaussian models ----
+  void gaussianLogDensityAnalytic() {
+    Eigen::Vector2d mu(1, 2);
+    Eigen::Matrix2d S;
+    S << 4, 0, 0, 9;
+    const Gaussian g(mu, S);
+    // log N at the mean = -log(2 pi) - 0.5 log(36); one std-dev along x costs 0.5.
+    QVERIFY(std::abs(g.logDensity(mu) - (-std::log(2 * M_PI) - 0.5 * std::log(36.0))) < 1e-12);
+    QVERIFY(std::abs(g.logDensity(mu) - g.logDensity(Eigen::Vector2d(3, 2)) - 0.5) < 1e-12);
+    Eigen::Matrix2d bad;
+    bad << 1, 2, 2, 1;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, Gaussian(mu, bad));
+  }
+  void gaussianWeightedFit() {
+    // Weighted ML: points 0 (w 3) and 4 (w 1): mean 1, variance (3*1 + 1*9)/4 = 3.
+    Eigen::MatrixXd X(2, 1);
+    X << 0, 4;
+    Eigen::VectorXd w(2);
+    w << 3, 1;
+    GaussianFitOptions o;
+    o.regularization = 0.0;
+    const GaussianMixture gm = fitGaussianMixture(X, w, o);
+    QCOMPARE(gm.components.size(), std::size_t(1));
+    QVERIFY(std::abs(gm.components[0].mean()[0] - 1.0) < 1e-12);
+    QVERIFY(std::abs(gm.components[0].covariance()(0, 0) - 3.0) < 1e-9);
+  }
+  void gaussianMixtureEmSeparates() {
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> a(-5.0, 1.0), b(5.0, 0.5);
+    Eigen::MatrixXd X(2000, 1);
+    for (int i = 0; i < 1000; ++i) X(i, 0) = a(rng);
+    for (int i = 1000; i < 2000; ++i) X(i, 0) = b(rng);
+    GaussianFitOptions o;
+    o.components = 2;
+    const GaussianMixture gm = fitGaussianMixture(X, {}, o);
+    std::vector<double> means{gm.components[0].mean()[0], gm.components[1].mean()[0]};
+    std::sort(means.begin(), means.end());
+    QVERIFY(std::abs(means[0] + 5.0) < 0.15);
+    QVERIFY(std::abs(means[1] - 5.0) < 0.1);
+    QVERIFY(std::abs(gm.weights[0] - 0.5) < 0.02);
+  }
+  void classPosteriorsUsePriors() {
+    // Two equal unit Gaussians at -1 and +1: at x = 0 the posterior equals the prior (eq. 4.8).
+    Eigen::MatrixXd A(1, 1), B(1, 1);
+    GaussianMixture ga, gb;
+    ga.weights = gb.weights = {1.0};
+    ga.components = {Gaussian(Eigen::VectorXd::Constant(1, -1.0), Eigen::MatrixXd::Identity(1, 1))};
+    gb.components = {Gaussian(Eigen::VectorXd::Constant(1, 1.0), Eigen::MatrixXd::Identity(1, 1))};
+    Eigen::MatrixXd X(2, 1);
+    X << 0.0, 1.0;
+    const Eigen::MatrixXd lp = classLogPosteriors({ga, gb}, {3.0, 1.0}, X);
+    QVERIFY(std::abs(std::exp(lp(0, 0)) - 0.75) < 1e-12);
+    // At x = 1: likelihood ratio exp(-2) vs 1, prior 3:1 -> p(a) = 3e^-2 / (3e^-2 + 1).
+    const double pa = 3 * std::exp(-2.0) / (3 * std::exp(-2.0) + 1);
+    QVERIFY(std::abs(std::exp(lp(1, 0)) - pa) < 1e-12);
+    // Far away nothing underflows to -inf.
+    Eigen::MatrixXd far(1, 1);
+    far << 1e3;
+    QVERIFY(classLogPosteriors({ga, gb}, {1, 1}, far).allFinite());
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, classLogPosteriors({ga, gb}, {1.0, 0.0}, X));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestCosegLearning)
+#include "test_coseg_learning.moc"
