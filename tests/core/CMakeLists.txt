@@ -7,3 +7,5 @@ foreach(t test_coseg_learning test_coseg_eval)
   partscope_add_test(${t} SOURCES ${t}.cpp LABELS core coseg)
   set_target_properties(${t} PROPERTIES AUTOMOC ON)
 endforeach()
+partscope_add_test(test_geometry SOURCES test_geometry.cpp LIBS TBB::tbb LABELS core geometry)
+set_target_properties(test_geometry PROPERTIES AUTOMOC ON)  # Q_OBJECT test class in the .cpp
