@@ -1,0 +1,338 @@
+#include "descriptors/coseg_descriptors.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <queue>
+#include <sstream>
+
+#include "learning/emd.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+#include "util/hash.h"
+
+namespace partscope {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::uint32_t kCacheVersion = 1;
+constexpr char kCacheMagic[8] = {'P', 'S', 'C', 'O', 'S', 'E', 'G', '1'};
+
+// Fills non-finite entries of a per-face column with the mean of finite neighbours, sweeping until
+// nothing changes; what remains (isolated) gets the median of the finite values (0.5 if none).
+int fillNonFinite(const Mesh& mesh, Eigen::Ref<Eigen::VectorXd> v) {
+  const FaceAdjacency& adj = mesh.adjacency();
+  int filled = 0;
+  std::vector<int> todo;
+  for (int f = 0; f < mesh.numFaces(); ++f)
+    if (!std::isfinite(v[f])) todo.push_back(f);
+  filled = static_cast<int>(todo.size());
+  while (!todo.empty()) {
+    std::vector<int> next;
+    std::vector<std::pair<int, double>> updates;
+    for (int f : todo) {
+      double s = 0.0;
+      int c = 0;
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+        if (std::isfinite(v[adj.neighbours[k]])) {
+          s += v[adj.neighbours[k]];
+          ++c;
+        }
+      if (c) updates.emplace_back(f, s / c);
+      else next.push_back(f);
+    }
+    if (updates.empty()) break;
+    for (auto [f, x] : updates) v[f] = x;  // Jacobi-style: the result does not depend on order
+    todo.swap(next);
+  }
+  if (!todo.empty()) {
+    std::vector<double> finite;
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      if (std::isfinite(v[f])) finite.push_back(v[f]);
+    double med = 0.5;
+    if (!finite.empty()) {
+      std::nth_element(finite.begin(), finite.begin() + finite.size() / 2, finite.end());
+      med = finite[finite.size() / 2];
+    }
+    for (int f : todo) v[f] = med;
+  }
+  return filled;
+}
+}  // namespace
+
+UprightFrame uprightFrame(const Mesh& mesh, const UprightOptions& options) {
+  const int F = mesh.numFaces();
+  if (F == 0) throw InvalidInput("uprightFrame: mesh has no faces");
+  if (!(options.baseFraction > 0.0 && options.baseFraction < 1.0)) throw InvalidInput("uprightFrame: baseFraction in (0, 1)");
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  const auto& C = mesh.faceCentroids();
+  double A = a.sum();
+  Eigen::VectorXd w = A > 0.0 ? Eigen::VectorXd(a / A) : Eigen::VectorXd::Constant(F, 1.0 / F);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int f = 0; f < F; ++f) mean += w[f] * C.row(f).transpose();
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int f = 0; f < F; ++f) {
+    const Eigen::Vector3d d = C.row(f).transpose() - mean;
+    cov += w[f] * d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  Eigen::Vector3d up = es.eigenvectors().col(2);  // largest variance
+  // Sign: the heavier end is the bottom. The area-weighted third moment along the axis is positive
+  // when mass gathers at the low end with a tail towards the top.
+  double m3 = 0.0;
+  for (int f = 0; f < F; ++f) m3 += w[f] * std::pow((C.row(f).transpose() - mean).dot(up), 3);
+  if (m3 < 0.0) up = -up;
+  // Deterministic sign for symmetric shapes: largest component positive when m3 ~ 0.
+  if (std::abs(m3) < 1e-15) {
+    Eigen::Index i;
+    up.cwiseAbs().maxCoeff(&i);
+    if (up[i] < 0) up = -up;
+  }
+  UprightFrame fr;
+  fr.up = up.normalized();
+  fr.method = "fallback: principal axis, heavier end down";
+  double lo = 1e300, hi = -1e300;
+  for (int f = 0; f < F; ++f) {
+    const double t = C.row(f).dot(fr.up);
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
+  }
+  const double cut = lo + options.baseFraction * (hi - lo);
+  for (int f = 0; f < F; ++f)
+    if (C.row(f).dot(fr.up) <= cut) fr.baseFaces.push_back(f);
+  return fr;
+}
+
+Eigen::VectorXd cosegDualGraphDistances(const Mesh& mesh, const std::vector<int>& sources) {
+  const int F = mesh.numFaces();
+  const FaceAdjacency& adj = mesh.adjacency();
+  const auto& C = mesh.faceCentroids();
+  const auto& V = mesh.vertices();
+  const auto& T = mesh.faces();
+  Eigen::VectorXd dist = Eigen::VectorXd::Constant(F, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  for (int s : sources) {
+    if (s < 0 || s >= F) throw InvalidInput("cosegDualGraphDistances: source face out of range");
+    dist[s] = 0.0;
+    pq.emplace(0.0, s);
+  }
+  while (!pq.empty()) {
+    const auto [d, f] = pq.top();
+    pq.pop();
+    if (d > dist[f]) continue;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int g = adj.neighbours[k];
+      // Shared edge midpoint: the two vertices f and g have in common.
+      Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+      int shared = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (T(f, i) == T(g, j)) {
+            mid += V.row(T(f, i)).transpose();
+            ++shared;
+          }
+      double w;
+      if (shared >= 2) {
+        mid /= shared;
+        w = (C.row(f).transpose() - mid).norm() + (mid - C.row(g).transpose()).norm();
+      } else {
+        w = (C.row(f) - C.row(g)).norm();
+      }
+      if (d + w < dist[g]) {
+        dist[g] = d + w;
+        pq.emplace(dist[g], g);
+      }
+    }
+  }
+  return dist;
+}
+
+CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                                 const RunControl& control) {
+  const int F = mesh.numFaces();
+  if (F == 0) throw InvalidInput("coseg descriptors: mesh has no faces");
+  CosegFaceDescriptors out;
+  out.upright = uprightFrame(mesh, options.upright);
+  control.throwIfCancelled();
+  out.values.resize(F, kCosegFaceDescriptors);
+  // 0: geodesic distance from the base, / max over reachable faces.
+  Eigen::VectorXd g = cosegDualGraphDistances(mesh, out.upright.baseFaces);
+  double gmax = 0.0;
+  for (int f = 0; f < F; ++f)
+    if (std::isfinite(g[f])) gmax = std::max(gmax, g[f]);
+  out.values.col(0) = gmax > 0.0 ? Eigen::VectorXd(g / gmax) : Eigen::VectorXd(Eigen::VectorXd::Zero(F));
+  // 1: normal vs up angle / pi; degenerate faces (zero normal) are missing.
+  const auto& N = mesh.faceNormals();
+  for (int f = 0; f < F; ++f) {
+    const Eigen::Vector3d n = N.row(f).transpose();
+    out.values(f, 1) = n.squaredNorm() > 0.5 ? std::acos(std::clamp(n.dot(out.upright.up), -1.0, 1.0)) / kPi
+                                             : std::numeric_limits<double>::quiet_NaN();
+  }
+  control.throwIfCancelled();
+  // 2: SDF, log-normalised.
+  const ShapeDiameterResult sdf = computeShapeDiameter(mesh, options.sdf, control);
+  out.values.col(2) = sdf.normalized;
+  for (int c = 0; c < kCosegFaceDescriptors; ++c) out.filledFaces += fillNonFinite(mesh, out.values.col(c));
+  out.values = out.values.cwiseMax(0.0).cwiseMin(1.0);
+  return out;
+}
+
+Eigen::Vector3d linearPlanarSpherical(const Eigen::MatrixXd& P) {
+  if (P.rows() < 2) return Eigen::Vector3d::Zero();
+  const Eigen::RowVectorXd mean = P.colwise().mean();
+  const Eigen::MatrixXd X = P.rowwise() - mean;
+  const Eigen::Matrix3d cov = (X.transpose() * X) / static_cast<double>(P.rows());
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Eigen::Vector3d ev = es.eigenvalues().cwiseMax(0.0);  // ascending
+  const double l1 = ev[2], l2 = ev[1], l3 = ev[0], s = l1 + l2 + l3;
+  if (!(s > 0.0)) return Eigen::Vector3d::Zero();
+  return Eigen::Vector3d((l1 - l2) / s, 2.0 * (l2 - l3) / s, 3.0 * l3 / s);
+}
+
+CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh& mesh, const Eigen::MatrixXd& D,
+                                                     const std::vector<int>& faces, int bins) {
+  if (faces.empty()) throw InvalidInput("segment descriptor: empty segment");
+  if (bins < 1) throw InvalidInput("segment descriptor: bins must be >= 1");
+  if (D.rows() != mesh.numFaces() || D.cols() != kCosegFaceDescriptors)
+    throw InvalidInput("segment descriptor: face descriptors do not fit the mesh");
+  CosegSegmentDescriptor s;
+  for (auto& h : s.histograms) h = Eigen::VectorXd::Zero(bins);
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  double area = 0.0;
+  std::vector<char> seen(mesh.numVertices(), 0);
+  std::vector<int> verts;
+  for (int f : faces) {
+    if (f < 0 || f >= mesh.numFaces()) throw InvalidInput("segment descriptor: face id out of range");
+    // Zero-area faces still count a little so that a segment of degenerate faces has a histogram.
+    const double w = std::max(a[f], 1e-300);
+    area += a[f];
+    for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+      const int b = std::clamp(static_cast<int>(D(f, d) * bins), 0, bins - 1);
+      s.histograms[d][b] += w;
+    }
+    for (int i = 0; i < 3; ++i) {
+      const int v = mesh.faces()(f, i);
+      if (!seen[v]) {
+        seen[v] = 1;
+        verts.push_back(v);
+      }
+    }
+  }
+  for (auto& h : s.histograms) h /= h.sum();
+  s.areaFraction = mesh.totalArea() > 0.0 ? area / mesh.totalArea() : 0.0;
+  Eigen::MatrixXd P(verts.size(), 3);
+  for (std::size_t i = 0; i < verts.size(); ++i) P.row(i) = mesh.vertices().row(verts[i]);
+  s.geometry = linearPlanarSpherical(P);
+  return s;
+}
+
+double cosegSegmentDissimilarity(const CosegSegmentDescriptor& a, const CosegSegmentDescriptor& b) {
+  double s = 0.0;
+  for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+    const double e = earthMoversDistance1D(a.histograms[d], b.histograms[d], 1.0 / a.histograms[d].size());
+    s += e * e;
+  }
+  s += (a.areaFraction - b.areaFraction) * (a.areaFraction - b.areaFraction);
+  s += (a.geometry - b.geometry).squaredNorm();
+  return std::sqrt(s);
+}
+
+// ---- cache ----
+
+std::filesystem::path CosegDescriptorCache::defaultFolder() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "partscope";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "partscope";
+  return ".partscope-cache";
+}
+
+namespace {
+std::uint64_t cacheKey(const Mesh& mesh, const CosegFaceDescriptorOptions& o) {
+  Hasher h;
+  h.text("coseg-face-descriptors").value(kCacheVersion).value(mesh.contentHash()).value(mesh.numFaces());
+  h.value(o.sdf.coneAngle).value(o.sdf.raysPerFace).value(o.sdf.rejectOutliers).value(o.sdf.seed);
+  h.value(o.upright.baseFraction);
+  return h.digest();
+}
+}  // namespace
+
+std::filesystem::path CosegDescriptorCache::pathFor(const Mesh& mesh, const CosegFaceDescriptorOptions& options) const {
+  char name[64];
+  std::snprintf(name, sizeof name, "coseg-%016llx.bin", static_cast<unsigned long long>(cacheKey(mesh, options)));
+  return m_folder / name;
+}
+
+std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh, const CosegFaceDescriptorOptions& options) const {
+  const auto path = pathFor(mesh, options);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::string data;
+  try {
+    data = readFileToString(path);
+  } catch (const IoError&) {
+    return std::nullopt;
+  }
+  // Layout: magic[8], key u64, F i32, dims i32, up 3 f64, nBase i32, base i32[nBase], values f64[F*dims] (row-major), filled i32.
+  std::size_t pos = 0;
+  auto take = [&](void* dst, std::size_t n) {
+    if (pos + n > data.size()) return false;
+    std::memcpy(dst, data.data() + pos, n);
+    pos += n;
+    return true;
+  };
+  char magic[8];
+  std::uint64_t key = 0;
+  std::int32_t F = 0, dims = 0, nBase = 0, filled = 0;
+  CosegFaceDescriptors d;
+  if (!take(magic, 8) || std::memcmp(magic, kCacheMagic, 8) != 0) return std::nullopt;
+  if (!take(&key, 8) || key != cacheKey(mesh, options)) return std::nullopt;
+  if (!take(&F, 4) || !take(&dims, 4) || F != mesh.numFaces() || dims != kCosegFaceDescriptors) return std::nullopt;
+  if (!take(d.upright.up.data(), 24) || !take(&nBase, 4) || nBase < 0 || nBase > F) return std::nullopt;
+  d.upright.baseFaces.resize(nBase);
+  if (!take(d.upright.baseFaces.data(), 4 * static_cast<std::size_t>(nBase))) return std::nullopt;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> v(F, dims);
+  if (!take(v.data(), 8 * static_cast<std::size_t>(F) * dims) || !take(&filled, 4) || pos != data.size()) return std::nullopt;
+  if (!v.allFinite()) return std::nullopt;
+  d.values = v;
+  d.filledFaces = filled;
+  d.upright.method = "fallback: principal axis, heavier end down";
+  d.fromCache = true;
+  return d;
+}
+
+void CosegDescriptorCache::store(const Mesh& mesh, const CosegFaceDescriptorOptions& options, const CosegFaceDescriptors& d) const {
+  std::error_code ec;
+  std::filesystem::create_directories(m_folder, ec);
+  if (ec) throw IoError(m_folder.string(), "cannot create cache folder: " + ec.message());
+  const std::uint64_t key = cacheKey(mesh, options);
+  const std::int32_t F = mesh.numFaces(), dims = kCosegFaceDescriptors, nBase = static_cast<std::int32_t>(d.upright.baseFaces.size()),
+                     filled = d.filledFaces;
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> v = d.values;
+  writeFileAtomically(
+      pathFor(mesh, options),
+      [&](std::ostream& os) {
+        os.write(kCacheMagic, 8);
+        os.write(reinterpret_cast<const char*>(&key), 8);
+        os.write(reinterpret_cast<const char*>(&F), 4);
+        os.write(reinterpret_cast<const char*>(&dims), 4);
+        os.write(reinterpret_cast<const char*>(d.upright.up.data()), 24);
+        os.write(reinterpret_cast<const char*>(&nBase), 4);
+        os.write(reinterpret_cast<const char*>(d.upright.baseFaces.data()), 4 * static_cast<std::streamsize>(nBase));
+        os.write(reinterpret_cast<const char*>(v.data()), 8 * static_cast<std::streamsize>(F) * dims);
+        os.write(reinterpret_cast<const char*>(&filled), 4);
+      },
+      true);
+}
+
+CosegFaceDescriptors cachedCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                                const CosegDescriptorCache* cache, const RunControl& control) {
+  if (cache)
+    if (auto d = cache->load(mesh, options)) return *d;
+  CosegFaceDescriptors d = computeCosegFaceDescriptors(mesh, options, control);
+  if (cache) cache->store(mesh, options, d);
+  return d;
+}
+
+}  // namespace partscope

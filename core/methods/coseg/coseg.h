@@ -1,0 +1,120 @@
+#pragma once
+// Unsupervised co-segmentation of a set of shapes via descriptor-space spectral clustering
+// (thesis chapter 4, [Sidi et al. 2011]). Stages:
+//  1. face descriptors per shape (section 4.3; cached per mesh content + options);
+//  2. per-object segmentation: mean-shift over faces in descriptor space, split by connectivity,
+//     tiny segments merged (section 4.3);
+//  3. segment descriptors, dissimilarity eq. 4.3, diffusion map eq. 4.4-4.5 of ALL segments of the
+//     set, agglomerative centroid-linkage clustering into L clusters -> initial co-segmentation;
+//  4. one Gaussian per cluster over face descriptors (eq. 4.7) with area priors (eq. 4.8);
+//  5. per shape, alpha-expansion of eq. 4.9 with data term eq. 4.10 and smoothness eq. 4.11 ->
+//     refined co-segmentation.
+//
+// "Diffusion distances with t = 5" for the per-object segmentation (section 4.3) are implemented
+// as a documented approximation: a per-shape spectral embedding of 10K-50K faces is too costly, so
+// the face descriptors are diffused for t = 5 steps of a lazy random walk on the mesh dual graph
+// (transition weights: shared edge length x descriptor affinity), i.e. each face is represented by
+// the expectation of the descriptors under its t-step transition distribution p(t, . | x) of eq.
+// 4.6, and mean-shift runs on those. Euclidean distances between these expectations are the
+// distances between p(t, . | x) projected on the descriptor functions.
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "descriptors/coseg_descriptors.h"
+#include "learning/diffusion_map.h"
+#include "learning/gaussian_model.h"
+#include "mesh/mesh.h"
+#include "util/run_control.h"
+
+namespace partscope {
+
+struct CosegOptions {
+  int numLabels = 4;                      // L: maximum number of part classes; >= 1
+  CosegFaceDescriptorOptions descriptors;  // face descriptors (SDF rays, base detection)
+  std::filesystem::path cacheFolder;      // descriptor cache folder; empty = no cache
+  // Per-object segmentation.
+  int segmentationDiffusionTime = 5;      // t of the per-object diffusion (thesis: 5); >= 0
+  double segmentationAffinity = 0.1;      // descriptor-affinity width of the diffusion walk (descriptor units); > 0
+  double meanShiftBandwidth = 0.12;       // bandwidth as a fraction of each descriptor's range; (0, 1]
+  double minSegmentArea = 0.01;           // segments below this fraction of the shape area are merged; [0, 1)
+  int maxSegmentsPerShape = 30;           // the smallest segments are merged beyond this; >= 1
+  // Segment embedding and clustering.
+  int histogramBins = 16;                 // bins of the segment histograms h_i^d; >= 1
+  DiffusionMapOptions diffusion;          // eq. 4.4-4.5 (t = 3, 3 eigenvectors, sigma from the data)
+  // Statistical model and refinement.
+  GaussianFitOptions gaussian;            // eq. 4.7 (one component, as in the thesis)
+  bool refine = true;                     // run stage 5
+  double dataWeight = 1.0;                // omega_data of eq. 4.10; > 0
+  double smoothnessWeight = 1.0;          // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
+  double minDihedral = 1e-3;              // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
+  double maxDataCost = 30.0;              // cap of -log p(c|f) (keeps costs finite); > 0
+  int maxExpansionCycles = 10;            // alpha-expansion sweeps; >= 1
+  std::uint64_t seed = 1;                 // every random step (SDF rays, EM init)
+  bool parallel = true;                   // per-shape stages in parallel (TBB); results do not depend on it
+};
+
+struct CosegInputShape {
+  std::string name;                       // for reports
+  const Mesh* mesh = nullptr;             // nullptr = failed to load (reported as skipped)
+  std::string loadError;                  // why it is null
+};
+
+struct CosegShapeResult {
+  std::string name;
+  bool used = false;                      // took part in the co-segmentation
+  std::string status;                     // "ok", or why the shape was skipped
+  std::vector<std::string> warnings;      // non-fatal input problems (components, holes, degenerate faces)
+  int numSegments = 0;                    // candidate segments after stage 2
+  std::vector<int> segments;              // per face: candidate segment id (empty when !used)
+  std::vector<int> initialLabels;         // per face: cluster of its segment, in [0, numLabels)
+  std::vector<int> refinedLabels;         // per face after stage 5 (= initial when refine is off)
+  double refinedEnergy = 0.0;             // eq. 4.9 of the refined labeling
+  bool descriptorsFromCache = false;
+  int filledDescriptorFaces = 0;          // faces whose descriptor was filled from neighbours
+};
+
+struct CosegStageTime {
+  std::string stage;
+  double seconds = 0.0;
+};
+
+struct CosegResult {
+  std::vector<CosegShapeResult> shapes;   // same order as the input
+  int numLabels = 0;                      // clusters actually produced (min(L, segments))
+  int numSegments = 0;                    // segments of the whole set
+  std::vector<int> segmentShape;          // per set segment: shape index
+  std::vector<int> segmentCluster;        // per set segment: cluster id
+  std::vector<int> clusterSizes;          // segments per cluster
+  std::vector<double> clusterPriors;      // p(c_i) of eq. 4.8
+  double sigma = 0.0;                     // kernel width of eq. 4.4 chosen/used
+  Eigen::VectorXd eigenvalues;            // leading eigenvalues of M (up to 10)
+  bool disconnectedAffinity = false;      // second eigenvalue ~1
+  Eigen::MatrixXd embedding;              // numSegments x 3 diffusion coordinates
+  std::vector<CosegStageTime> timings;    // per stage, seconds
+  std::vector<std::string> notes;         // set-level remarks (L reduced, disconnected graph)
+};
+
+// Pre: options valid (InvalidInput otherwise). Shapes that cannot be processed are reported in
+// their CosegShapeResult and skipped; InvalidInput only when no shape is usable.
+// Throws InvalidInput, Cancelled. Threading: parallel inside; deterministic for a seed whatever
+// the number of threads.
+CosegResult cosegment(const std::vector<CosegInputShape>& shapes, const CosegOptions& options = {},
+                      const RunControl& control = {});
+
+// Stage 2 alone (exposed for tests and the GUI): candidate segments of one shape from its face
+// descriptors. Returns per-face segment ids 0..k-1 (each an edge-connected set of faces).
+std::vector<int> cosegPerObjectSegmentation(const Mesh& mesh, const Eigen::MatrixXd& faceDescriptors,
+                                            const CosegOptions& options);
+
+// Stage 2 helpers. Relabels so that every segment is edge-connected (components of equal labels).
+std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& labels);
+// Merges segments smaller than minAreaFraction of the mesh area (and beyond maxSegments, the
+// smallest) into the neighbour sharing the longest boundary; ids renumbered 0..k-1 by first face.
+std::vector<int> mergeSmallSegments(const Mesh& mesh, const std::vector<int>& segments, double minAreaFraction,
+                                    int maxSegments);
+
+}  // namespace partscope
