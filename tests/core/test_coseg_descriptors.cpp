@@ -1,0 +1,176 @@
+// Co-segmentation descriptors (thesis 4.3, eq. 4.1-4.3) and their cache.
+#include <QtTest>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include "descriptors/coseg_descriptors.h"
+#include "util/errors.h"
+
+using namespace partscope;
+namespace fs = std::filesystem;
+
+namespace {
+// A closed axis-aligned box [0,sx]x[0,sy]x[0,sz], each face split into n x n quads (outward normals).
+Mesh box(double sx, double sy, double sz, int n) {
+  std::vector<Eigen::Vector3d> V;
+  std::vector<Eigen::Vector3i> F;
+  auto addFace = [&](Eigen::Vector3d o, Eigen::Vector3d u, Eigen::Vector3d v) {
+    const int base = static_cast<int>(V.size());
+    for (int i = 0; i <= n; ++i)
+      for (int j = 0; j <= n; ++j) V.push_back(o + u * (double(i) / n) + v * (double(j) / n));
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const int a = base + i * (n + 1) + j, b = a + (n + 1), c = b + 1, d = a + 1;
+        F.emplace_back(a, b, c);
+        F.emplace_back(a, c, d);
+      }
+  };
+  const Eigen::Vector3d X(sx, 0, 0), Y(0, sy, 0), Z(0, 0, sz), O(0, 0, 0);
+  addFace(O, Y, X);          // z = 0, normal -z
+  addFace(O + Z, X, Y);      // z = sz, +z
+  addFace(O, X, Z);          // y = 0, -y
+  addFace(O + Y, Z, X);      // y = sy, +y
+  addFace(O, Z, Y);          // x = 0, -x
+  addFace(O + X, Y, Z);      // x = sx, +x
+  // Weld duplicated corner/edge vertices so the box is closed.
+  std::vector<int> remap(V.size());
+  std::vector<Eigen::Vector3d> U;
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    int found = -1;
+    for (std::size_t k = 0; k < U.size(); ++k)
+      if ((U[k] - V[i]).norm() < 1e-9) {
+        found = static_cast<int>(k);
+        break;
+      }
+    if (found < 0) {
+      found = static_cast<int>(U.size());
+      U.push_back(V[i]);
+    }
+    remap[i] = found;
+  }
+  Mesh::Vertices MV(U.size(), 3);
+  for (std::size_t i = 0; i < U.size(); ++i) MV.row(i) = U[i].transpose();
+  Mesh::Faces MF(F.size(), 3);
+  for (std::size_t i = 0; i < F.size(); ++i) MF.row(i) << remap[F[i][0]], remap[F[i][1]], remap[F[i][2]];
+  return Mesh(MV, MF, {}, "box");
+}
+}  // namespace
+
+class TestCosegDescriptors : public QObject {
+  Q_OBJECT
+private slots:
+  void linearPlanarSphericalAnalytic() {
+    // Points on a line: gamma = (1, 0, 0); on a square grid: (0, 1, 0); cube corners: (0, 0, 1).
+    Eigen::MatrixXd line(5, 3);
+    for (int i = 0; i < 5; ++i) line.row(i) << i, 2 * i, 0;
+    QVERIFY((linearPlanarSpherical(line) - Eigen::Vector3d(1, 0, 0)).norm() < 1e-12);
+    Eigen::MatrixXd sq(4, 3);
+    sq << 0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0;
+    QVERIFY((linearPlanarSpherical(sq) - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
+    Eigen::MatrixXd cube(8, 3);
+    for (int i = 0; i < 8; ++i) cube.row(i) << (i & 1), (i >> 1 & 1), (i >> 2 & 1);
+    QVERIFY((linearPlanarSpherical(cube) - Eigen::Vector3d(0, 0, 1)).norm() < 1e-12);
+    // The triple always sums to 1 (eq. 4.1-4.2).
+    Eigen::MatrixXd r = Eigen::MatrixXd::Random(20, 3);
+    QVERIFY(std::abs(linearPlanarSpherical(r).sum() - 1.0) < 1e-12);
+  }
+  void uprightAndGeodesicsOnABox() {
+    // A tall box: up is +-z (largest extent); the base is the bottom or top cap.
+    const Mesh m = box(1, 1, 4, 4);
+    const UprightFrame fr = uprightFrame(m);
+    // (Triangle centroids are not symmetric about the centre, so the axis tilts by ~0.002 rad.)
+    QVERIFY(std::abs(std::abs(fr.up.z()) - 1.0) < 1e-4);
+    QVERIFY(!fr.baseFaces.empty());
+    const double endZ = fr.up.z() > 0 ? 0.0 : 4.0;
+    for (int f : fr.baseFaces) QVERIFY(std::abs(m.faceCentroids()(f, 2) - endZ) < 0.13);
+    // Dual-graph distances along a flat side grow with the Euclidean distance and are >= it.
+    const Eigen::VectorXd d = cosegDualGraphDistances(m, {0});
+    QCOMPARE(d[0], 0.0);
+    for (int f = 0; f < m.numFaces(); ++f) {
+      QVERIFY(std::isfinite(d[f]));
+      QVERIFY(d[f] + 1e-12 >= (m.faceCentroids().row(f) - m.faceCentroids().row(0)).norm());
+    }
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegDualGraphDistances(m, {m.numFaces()}));
+  }
+  void faceDescriptorsOnABox() {
+    const Mesh m = box(1, 1, 4, 4);
+    CosegFaceDescriptorOptions o;
+    o.sdf.raysPerFace = 16;
+    const CosegFaceDescriptors d = computeCosegFaceDescriptors(m, o);
+    QCOMPARE(d.values.rows(), Eigen::Index(m.numFaces()));
+    QVERIFY(d.values.allFinite());
+    QVERIFY(d.values.minCoeff() >= 0.0 && d.values.maxCoeff() <= 1.0);
+    QVERIFY(std::abs(d.values.col(0).maxCoeff() - 1.0) < 1e-12);  // normalised geodesic
+    for (int f = 0; f < m.numFaces(); ++f) {
+      // Side faces are perpendicular to up (angle/pi = 0.5), caps parallel (0 or 1).
+      const double nz = std::abs(m.faceNormals()(f, 2));
+      if (nz < 0.5) QVERIFY(std::abs(d.values(f, 1) - 0.5) < 0.01);
+      else QVERIFY(d.values(f, 1) < 0.01 || d.values(f, 1) > 0.99);
+    }
+  }
+  void segmentDescriptorAndDissimilarity() {
+    const Mesh m = box(1, 1, 4, 4);
+    Eigen::MatrixXd D(m.numFaces(), 3);
+    for (int f = 0; f < m.numFaces(); ++f) D.row(f) << m.faceCentroids()(f, 2) / 4.0, 0.25, 0.999;
+    std::vector<int> all(m.numFaces());
+    std::iota(all.begin(), all.end(), 0);
+    const CosegSegmentDescriptor s = computeCosegSegmentDescriptor(m, D, all, 8);
+    QCOMPARE(s.areaFraction, 1.0);
+    for (const auto& h : s.histograms) QVERIFY(std::abs(h.sum() - 1.0) < 1e-12);
+    QVERIFY(std::abs(s.histograms[1][2] - 1.0) < 1e-12);  // 0.25 * 8 = bin 2
+    QVERIFY(std::abs(s.histograms[2][7] - 1.0) < 1e-12);
+    // Same descriptor: 0. A copy with descriptor 1 shifted by two bins: EMD = 2/8, only term.
+    QCOMPARE(cosegSegmentDissimilarity(s, s), 0.0);
+    CosegSegmentDescriptor t = s;
+    t.histograms[1].setZero();
+    t.histograms[1][4] = 1.0;
+    QVERIFY(std::abs(cosegSegmentDissimilarity(s, t) - 0.25) < 1e-12);
+    QCOMPARE(cosegSegmentDissimilarity(s, t), cosegSegmentDissimilarity(t, s));
+    // Area and geometry terms add in quadrature (eq. 4.3).
+    t = s;
+    t.areaFraction = 0.7;
+    t.geometry += Eigen::Vector3d(0.4, 0, 0);
+    QVERIFY(std::abs(cosegSegmentDissimilarity(s, t) - 0.5) < 1e-12);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, computeCosegSegmentDescriptor(m, D, {}, 8));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, computeCosegSegmentDescriptor(m, D, {-1}, 8));
+  }
+  void cacheRoundTripAndCorruption() {
+    QTemporaryDir tmp;
+    QVERIFY(tmp.isValid());
+    const fs::path dir = fs::path(tmp.path().toStdString()) / "cache";
+    CosegDescriptorCache cache(dir);
+    const Mesh m = box(1, 2, 3, 3);
+    CosegFaceDescriptorOptions o;
+    o.sdf.raysPerFace = 8;
+    QVERIFY(!cache.load(m, o));
+    const CosegFaceDescriptors a = cachedCosegFaceDescriptors(m, o, &cache);
+    QVERIFY(!a.fromCache);
+    QVERIFY(fs::is_regular_file(cache.pathFor(m, o)));
+    const CosegFaceDescriptors b = cachedCosegFaceDescriptors(m, o, &cache);
+    QVERIFY(b.fromCache);
+    QCOMPARE(b.values, a.values);
+    QCOMPARE(b.upright.baseFaces, a.upright.baseFaces);
+    // Other options: other file.
+    CosegFaceDescriptorOptions o2 = o;
+    o2.sdf.raysPerFace = 9;
+    QVERIFY(cache.pathFor(m, o2) != cache.pathFor(m, o));
+    QVERIFY(!cache.load(m, o2));
+    // Truncated file: ignored, then overwritten.
+    fs::resize_file(cache.pathFor(m, o), 40);
+    QVERIFY(!cache.load(m, o));
+    QVERIFY(!cachedCosegFaceDescriptors(m, o, &cache).fromCache);
+    QVERIFY(cache.load(m, o).has_value());
+    // No temporary files left behind.
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      ++files;
+      QVERIFY(e.path().extension() == ".bin");
+    }
+    QCOMPARE(files, 1);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestCosegDescriptors)
+#include "test_coseg_descriptors.moc"

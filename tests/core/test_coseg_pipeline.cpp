@@ -1,0 +1,145 @@
+// Co-segmentation pipeline (thesis chapter 4): segmentation helpers on synthetic meshes, bad input,
+// determinism, and an accuracy threshold (eq. 4.12) on a small real subset with a fixed seed.
+#include <QtTest>
+#include <algorithm>
+#include <filesystem>
+
+#include "eval/labeling_accuracy.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "methods/coseg/coseg.h"
+#include "test_support.h"
+#include "util/errors.h"
+
+using namespace partscope;
+namespace fs = std::filesystem;
+
+namespace {
+// Flat n x n grid of unit squares in the xy plane, two triangles each: face 2*(i*n+j) (+1).
+Mesh grid(int n) {
+  Mesh::Vertices V((n + 1) * (n + 1), 3);
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) V.row(i * (n + 1) + j) << j, i, 0;
+  Mesh::Faces F(2 * n * n, 3);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 2, d = a + n + 1;
+      F.row(2 * (i * n + j)) << a, b, c;
+      F.row(2 * (i * n + j) + 1) << a, c, d;
+    }
+  return Mesh(V, F, {}, "grid");
+}
+int cellOf(int face, int n, int* row, int* col) {
+  const int q = face / 2;
+  *row = q / n;
+  *col = q % n;
+  return q;
+}
+}  // namespace
+
+class TestCosegPipeline : public QObject {
+  Q_OBJECT
+private slots:
+  void splitByConnectivitySeparatesPieces() {
+    // Label 0 on the left and right columns, 1 in the middle: label 0 becomes two segments.
+    const int n = 6;
+    const Mesh m = grid(n);
+    std::vector<int> lab(m.numFaces());
+    for (int f = 0; f < m.numFaces(); ++f) {
+      int r, c;
+      cellOf(f, n, &r, &c);
+      lab[f] = (c < 2 || c >= 4) ? 0 : 1;
+    }
+    const std::vector<int> s = splitByConnectivity(m, lab);
+    QCOMPARE(*std::max_element(s.begin(), s.end()), 2);
+    QVERIFY(s[0] != s[2 * 5 + 0]);  // cell (0,0) vs (0,5): different pieces of label 0
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, splitByConnectivity(m, {0, 1}));
+  }
+  void mergeSmallSegmentsUsesLongestBoundary() {
+    // Three vertical bands of widths 1, 4, 5 on a 10 x 10 grid; a single-cell island inside band 2.
+    const int n = 10;
+    const Mesh m = grid(n);
+    std::vector<int> seg(m.numFaces());
+    for (int f = 0; f < m.numFaces(); ++f) {
+      int r, c;
+      cellOf(f, n, &r, &c);
+      seg[f] = c < 1 ? 0 : (c < 5 ? 1 : 2);
+      if (r == 5 && c == 7) seg[f] = 3;
+    }
+    // Band 0 has 10% of the area; threshold 5%: only the island (1%) merges, into band 2.
+    std::vector<int> out = mergeSmallSegments(m, seg, 0.05, 100);
+    QCOMPARE(*std::max_element(out.begin(), out.end()), 2);
+    const int island = 2 * (5 * n + 7);
+    QCOMPARE(out[island], out[2 * (5 * n + 8)]);
+    // Threshold 15%: band 0 merges into band 1 (its only neighbour).
+    out = mergeSmallSegments(m, seg, 0.15, 100);
+    QCOMPARE(*std::max_element(out.begin(), out.end()), 1);
+    QCOMPARE(out[0], out[2 * 2]);
+    // At most 2 segments even with no area threshold: the two smallest go.
+    out = mergeSmallSegments(m, seg, 0.0, 2);
+    QCOMPARE(*std::max_element(out.begin(), out.end()), 1);
+  }
+  void badInputIsReportedNotFatal() {
+    const Mesh empty;
+    const Mesh m = grid(4);
+    std::vector<CosegInputShape> in{{"missing", nullptr, "cannot read x.off"}, {"empty", &empty, ""}, {"flat", &m, ""}};
+    CosegOptions o;
+    o.numLabels = 3;
+    o.descriptors.sdf.raysPerFace = 4;
+    const CosegResult r = cosegment(in, o);
+    QVERIFY(!r.shapes[0].used);
+    QVERIFY(r.shapes[0].status.find("cannot read x.off") != std::string::npos);
+    QVERIFY(!r.shapes[1].used);
+    QVERIFY(r.shapes[2].used);
+    QVERIFY(!r.shapes[2].warnings.empty());  // an open grid: boundary loop warning
+    QCOMPARE(r.shapes[2].refinedLabels.size(), std::size_t(m.numFaces()));
+    QVERIFY(r.numLabels <= 3);
+    // Nothing usable at all: InvalidInput.
+    std::vector<CosegInputShape> none{{"missing", nullptr, "x"}};
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(none, o));
+    o.numLabels = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, o));
+  }
+  void realSubsetAccuracyAndDeterminism() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    // Five cups (L = 2: body, handle), fixed seed, no cache.
+    const fs::path dir = partscope::test::sharedData() / "labeledDb" / "Cup";
+    std::vector<Mesh> meshes;
+    std::vector<Labeling> truth;
+    for (const char* id : {"21", "23", "25", "27", "29"}) {
+      meshes.push_back(readMesh(dir / (std::string(id) + ".off")));
+      truth.push_back(readLabels(dir / (std::string(id) + "_labels.txt"), meshes.back()));
+    }
+    std::vector<CosegInputShape> in;
+    for (std::size_t i = 0; i < meshes.size(); ++i) in.push_back({std::to_string(i), &meshes[i], ""});
+    CosegOptions o;
+    o.numLabels = 2;
+    o.descriptors.sdf.raysPerFace = 16;
+    const CosegResult r = cosegment(in, o);
+    std::vector<LabeledShapeView> vi, vr;
+    // Truth ids differ per file (each file names its own labels): map by name to body = 0, handle = 1.
+    std::vector<std::vector<int>> t(meshes.size());
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      QVERIFY(r.shapes[i].used);
+      for (int l : truth[i].faceLabels) t[i].push_back(l < 0 ? -1 : (truth[i].names[l] == "handle" ? 1 : 0));
+      vi.push_back({&meshes[i].faceAreas(), &r.shapes[i].initialLabels, &t[i]});
+      vr.push_back({&meshes[i].faceAreas(), &r.shapes[i].refinedLabels, &t[i]});
+    }
+    const double initial = setLabelingAccuracy(vi, r.numLabels, 2).mean;
+    const double refined = setLabelingAccuracy(vr, r.numLabels, 2).mean;
+    qInfo("cups: initial %.1f%%, refined %.1f%%", 100 * initial, 100 * refined);
+    QVERIFY2(refined >= 0.80, qPrintable(QString::number(refined)));
+    QVERIFY(refined >= initial - 0.02);
+    // Same result serially (thread-count independence) and on a second run.
+    o.parallel = false;
+    const CosegResult s = cosegment(in, o);
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      QCOMPARE(s.shapes[i].initialLabels, r.shapes[i].initialLabels);
+      QCOMPARE(s.shapes[i].refinedLabels, r.shapes[i].refinedLabels);
+    }
+    QCOMPARE(s.sigma, r.sigma);
+  }
+};
+
+QTEST_APPLESS_MAIN(TestCosegPipeline)
+#include "test_coseg_pipeline.moc"
