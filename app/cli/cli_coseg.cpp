@@ -33,6 +33,14 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.numLabels = static_cast<int>(L);
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   o.refine = !args.flag("initial-only");
+  // Method parameters (defaults are the fixed values used for every class in docs/RESULTS_coseg.md).
+  o.meanShiftBandwidth = args.doubleValue("bandwidth", o.meanShiftBandwidth);
+  o.minSegmentArea = args.doubleValue("min-segment-area", o.minSegmentArea);
+  o.diffusion.sigmaScale = args.doubleValue("sigma-scale", o.diffusion.sigmaScale);
+  o.diffusion.sigmaNeighbour = static_cast<int>(args.intValue("sigma-neighbour", o.diffusion.sigmaNeighbour));
+  o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
+  o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
+  o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
   if (args.flag("no-cache")) o.cacheFolder.clear();
   else o.cacheFolder = args.valueOr("cache", defaultCache.string());
   return o;
@@ -70,6 +78,9 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"min_segment_area", o.minSegmentArea},
                   {"histogram_bins", o.histogramBins},
                   {"diffusion_time", o.diffusion.time},
+                  {"sigma_scale", o.diffusion.sigmaScale},
+                  {"min_cluster_fraction", o.minClusterFraction},
+                  {"sigma_neighbour", o.diffusion.sigmaNeighbour},
                   {"diffusion_dimensions", o.diffusion.dimensions},
                   {"data_weight", o.dataWeight},
                   {"smoothness_weight", o.smoothnessWeight},
@@ -96,7 +107,7 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 }
 
 int runCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache"});
+  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -186,7 +197,7 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 }
 
 int runEvalCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only"});
+  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();

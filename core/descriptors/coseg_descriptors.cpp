@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <queue>
 #include <sstream>
 
+#include "geometry/geodesics.h"
 #include "learning/emd.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -17,7 +17,7 @@
 namespace partscope {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::uint32_t kCacheVersion = 1;
+constexpr std::uint32_t kCacheVersion = 2;  // 2: geometry module SDF + geodesics
 constexpr char kCacheMagic[8] = {'P', 'S', 'C', 'O', 'S', 'E', 'G', '1'};
 
 // Fills non-finite entries of a per-face column with the mean of finite neighbours, sweeping until
@@ -105,51 +105,6 @@ UprightFrame uprightFrame(const Mesh& mesh, const UprightOptions& options) {
   return fr;
 }
 
-Eigen::VectorXd cosegDualGraphDistances(const Mesh& mesh, const std::vector<int>& sources) {
-  const int F = mesh.numFaces();
-  const FaceAdjacency& adj = mesh.adjacency();
-  const auto& C = mesh.faceCentroids();
-  const auto& V = mesh.vertices();
-  const auto& T = mesh.faces();
-  Eigen::VectorXd dist = Eigen::VectorXd::Constant(F, std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-  for (int s : sources) {
-    if (s < 0 || s >= F) throw InvalidInput("cosegDualGraphDistances: source face out of range");
-    dist[s] = 0.0;
-    pq.emplace(0.0, s);
-  }
-  while (!pq.empty()) {
-    const auto [d, f] = pq.top();
-    pq.pop();
-    if (d > dist[f]) continue;
-    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
-      const int g = adj.neighbours[k];
-      // Shared edge midpoint: the two vertices f and g have in common.
-      Eigen::Vector3d mid = Eigen::Vector3d::Zero();
-      int shared = 0;
-      for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-          if (T(f, i) == T(g, j)) {
-            mid += V.row(T(f, i)).transpose();
-            ++shared;
-          }
-      double w;
-      if (shared >= 2) {
-        mid /= shared;
-        w = (C.row(f).transpose() - mid).norm() + (mid - C.row(g).transpose()).norm();
-      } else {
-        w = (C.row(f) - C.row(g)).norm();
-      }
-      if (d + w < dist[g]) {
-        dist[g] = d + w;
-        pq.emplace(dist[g], g);
-      }
-    }
-  }
-  return dist;
-}
-
 CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
                                                  const RunControl& control) {
   const int F = mesh.numFaces();
@@ -159,7 +114,7 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
   control.throwIfCancelled();
   out.values.resize(F, kCosegFaceDescriptors);
   // 0: geodesic distance from the base, / max over reachable faces.
-  Eigen::VectorXd g = cosegDualGraphDistances(mesh, out.upright.baseFaces);
+  Eigen::VectorXd g = faceGeodesicDistances(mesh, out.upright.baseFaces, control);
   double gmax = 0.0;
   for (int f = 0; f < F; ++f)
     if (std::isfinite(g[f])) gmax = std::max(gmax, g[f]);

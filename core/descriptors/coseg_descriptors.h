@@ -46,10 +46,6 @@ struct UprightOptions {
 // Fallback upright frame as described above. Pre: mesh with faces. Throws InvalidInput.
 UprightFrame uprightFrame(const Mesh& mesh, const UprightOptions& options = {});
 
-// Dijkstra distances on the face dual graph (centroid - shared-edge midpoint - centroid) from a set
-// of source faces; +inf where unreachable. Throws InvalidInput (bad source id).
-Eigen::VectorXd cosegDualGraphDistances(const Mesh& mesh, const std::vector<int>& sources);
-
 struct CosegFaceDescriptorOptions {
   ShapeDiameterOptions sdf;  // rays per face, cone, seed of the SDF
   UprightOptions upright;    // base detection

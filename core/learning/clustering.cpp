@@ -1,5 +1,7 @@
 #include "learning/clustering.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <numeric>
 
@@ -7,23 +9,26 @@
 
 namespace partscope {
 
-AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters) {
+AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters, int minClusterSize) {
   const int n = static_cast<int>(points.rows());
   if (numClusters < 1 || n < numClusters)
     throw InvalidInput("agglomerative clustering: need n >= numClusters >= 1 (n = " + std::to_string(n) +
                        ", clusters = " + std::to_string(numClusters) + ")");
+  if (minClusterSize < 1) throw InvalidInput("agglomerative clustering: minClusterSize must be >= 1");
   if (!points.allFinite()) throw InvalidInput("agglomerative clustering: non-finite point");
-  // Cluster state: centroid, size, alive; a cached squared-distance matrix updated after each merge
-  // (centroid linkage is not reducible, so nearest-neighbour chains do not apply).
+  // Full hierarchy down to one cluster (the cut is chosen afterwards when outliers are handled).
+  // Cached squared-distance matrix updated after each merge (centroid linkage is not reducible,
+  // so nearest-neighbour chains do not apply). O(n^3) worst case: fine for hundreds of segments.
   Eigen::MatrixXd centroid = points;
-  std::vector<int> size(n, 1), parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<int> size(n, 1);
   std::vector<char> alive(n, 1);
   Eigen::MatrixXd dist(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) dist(i, j) = (points.row(i) - points.row(j)).squaredNorm();
-  AgglomerativeResult r;
-  for (int remaining = n; remaining > numClusters; --remaining) {
+  std::vector<std::pair<int, int>> merges;  // (survivor, absorbed)
+  std::vector<double> mergeDist;
+  const int stopAt = minClusterSize > 1 ? 1 : numClusters;
+  for (int remaining = n; remaining > stopAt; --remaining) {
     int bi = -1, bj = -1;
     double best = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n; ++i) {
@@ -35,34 +40,98 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
           bj = j;
         }
     }
-    r.mergeDistances.push_back(std::sqrt(best));
+    merges.emplace_back(bi, bj);
+    mergeDist.push_back(std::sqrt(best));
     centroid.row(bi) = (size[bi] * centroid.row(bi) + size[bj] * centroid.row(bj)) / double(size[bi] + size[bj]);
     size[bi] += size[bj];
     alive[bj] = 0;
-    parent[bj] = bi;
     for (int k = 0; k < n; ++k)
       if (alive[k]) dist(bi, k) = dist(k, bi) = (centroid.row(bi) - centroid.row(k)).squaredNorm();
   }
-  // Root of each point, then ids by smallest member index.
-  auto root = [&](int i) {
-    while (parent[i] != i) i = parent[i];
-    return i;
+
+  // Partition with k clusters = the first n - k merges applied.
+  std::vector<int> parent(n);
+  auto partitionAt = [&](int k) {
+    std::iota(parent.begin(), parent.end(), 0);
+    for (int m = 0; m < n - k; ++m) parent[merges[m].second] = merges[m].first;
+    std::vector<int> root(n);
+    for (int i = 0; i < n; ++i) {
+      int r = i;
+      while (parent[r] != r) r = parent[r];
+      root[i] = r;
+    }
+    return root;
   };
+  std::vector<int> root = partitionAt(numClusters);
+  std::vector<int> keep;  // roots of the clusters that survive
+  if (minClusterSize > 1) {
+    // The coarsest cut with at least numClusters large clusters; its numClusters largest survive
+    // and every other cluster joins the surviving one with the nearest centroid.
+    for (int k = numClusters; k <= n; ++k) {
+      root = partitionAt(k);
+      std::vector<int> cnt(n, 0);
+      for (int i = 0; i < n; ++i) ++cnt[root[i]];
+      std::vector<int> large;
+      for (int i = 0; i < n; ++i)
+        if (cnt[i] >= minClusterSize) large.push_back(i);
+      if (static_cast<int>(large.size()) >= numClusters || k == n) {
+        std::stable_sort(large.begin(), large.end(), [&](int a, int b) { return cnt[a] > cnt[b]; });
+        if (static_cast<int>(large.size()) < numClusters) {  // cannot happen for minClusterSize <= n / numClusters
+          large.clear();
+          for (int i = 0; i < n; ++i)
+            if (cnt[i] > 0) large.push_back(i);
+          std::stable_sort(large.begin(), large.end(), [&](int a, int b) { return cnt[a] > cnt[b]; });
+        }
+        large.resize(numClusters);
+        keep = large;
+        break;
+      }
+    }
+    // Centroids of all clusters of this cut, then reassign the small ones.
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, points.cols());
+    std::vector<int> cnt(n, 0);
+    for (int i = 0; i < n; ++i) {
+      c.row(root[i]) += points.row(i);
+      ++cnt[root[i]];
+    }
+    std::vector<char> kept(n, 0);
+    for (int r : keep) kept[r] = 1;
+    std::vector<int> target(n, -1);
+    for (int r = 0; r < n; ++r) {
+      if (!cnt[r]) continue;
+      if (kept[r]) {
+        target[r] = r;
+        continue;
+      }
+      double bd = std::numeric_limits<double>::infinity();
+      for (int k : keep) {
+        const double d = (c.row(r) / cnt[r] - c.row(k) / cnt[k]).squaredNorm();
+        if (d < bd) {
+          bd = d;
+          target[r] = k;
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i) root[i] = target[root[i]];
+  }
+
+  AgglomerativeResult r;
+  r.mergeDistances.assign(mergeDist.begin(), mergeDist.begin() + (n - numClusters));
+  // Ids by smallest member index.
   std::vector<int> idOfRoot(n, -1);
   r.labels.resize(n);
   int next = 0;
   for (int i = 0; i < n; ++i) {
-    const int rt = root(i);
-    if (idOfRoot[rt] < 0) idOfRoot[rt] = next++;
-    r.labels[i] = idOfRoot[rt];
+    if (idOfRoot[root[i]] < 0) idOfRoot[root[i]] = next++;
+    r.labels[i] = idOfRoot[root[i]];
   }
-  r.sizes.assign(numClusters, 0);
-  r.centroids = Eigen::MatrixXd::Zero(numClusters, points.cols());
+  r.sizes.assign(next, 0);
+  r.centroids = Eigen::MatrixXd::Zero(next, points.cols());
   for (int i = 0; i < n; ++i) {
     ++r.sizes[r.labels[i]];
     r.centroids.row(r.labels[i]) += points.row(i);
   }
-  for (int c = 0; c < numClusters; ++c) r.centroids.row(c) /= r.sizes[c];
+  for (int c = 0; c < next; ++c) r.centroids.row(c) /= r.sizes[c];
   return r;
 }
 

@@ -14,10 +14,15 @@ struct AgglomerativeResult {
   std::vector<double> mergeDistances;  // centroid distance of each merge, in merge order
 };
 
-// Pre: points n x d with n >= numClusters >= 1, finite. Ties are broken by the lower pair of
+// minClusterSize > 1 makes the clustering robust to outliers (a diffusion map pushes weakly
+// connected items far out, and centroid linkage would spend clusters on them): merging continues
+// until numClusters clusters have at least minClusterSize points (or numClusters remain in all), and
+// every smaller cluster then joins the large cluster with the nearest centroid. 1 = plain thesis
+// behaviour.
+// Pre: points n x d with n >= numClusters >= 1, finite; minClusterSize >= 1. Ties are broken by the lower pair of
 // cluster ids, so the result is deterministic. O(n^2) memory, O(n^3) worst-case time: meant for
 // the hundreds of segments of a set (200 points: < 10 ms).
 // Throws InvalidInput. Threading: pure.
-AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters);
+AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters, int minClusterSize = 1);
 
 }  // namespace partscope

@@ -103,8 +103,8 @@ MeanShiftResult meanShift(const Eigen::MatrixXd& points, const Eigen::VectorXd& 
       tree.radiusSearch(x.data(), 1.0, found, params);  // squared radius 1 = unit ball
       std::fill(next.begin(), next.end(), 0.0);
       double mass = 0.0;
-      // Sum in index order so that the result does not depend on the tree's visiting order.
-      std::sort(found.begin(), found.end());
+      // No sort needed for determinism: the tree is built deterministically and visits the
+      // same nodes in the same order for the same query.
       for (const auto& [j, dist2] : found) {
         mass += binMass[j];
         for (int d = 0; d < dims; ++d) next[d] += binMass[j] * centroids[j * dims + d];

@@ -76,7 +76,7 @@ private slots:
     Eigen::MatrixXd r = Eigen::MatrixXd::Random(20, 3);
     QVERIFY(std::abs(linearPlanarSpherical(r).sum() - 1.0) < 1e-12);
   }
-  void uprightAndGeodesicsOnABox() {
+  void uprightOnABox() {
     // A tall box: up is +-z (largest extent); the base is the bottom or top cap.
     const Mesh m = box(1, 1, 4, 4);
     const UprightFrame fr = uprightFrame(m);
@@ -85,14 +85,6 @@ private slots:
     QVERIFY(!fr.baseFaces.empty());
     const double endZ = fr.up.z() > 0 ? 0.0 : 4.0;
     for (int f : fr.baseFaces) QVERIFY(std::abs(m.faceCentroids()(f, 2) - endZ) < 0.13);
-    // Dual-graph distances along a flat side grow with the Euclidean distance and are >= it.
-    const Eigen::VectorXd d = cosegDualGraphDistances(m, {0});
-    QCOMPARE(d[0], 0.0);
-    for (int f = 0; f < m.numFaces(); ++f) {
-      QVERIFY(std::isfinite(d[f]));
-      QVERIFY(d[f] + 1e-12 >= (m.faceCentroids().row(f) - m.faceCentroids().row(0)).norm());
-    }
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegDualGraphDistances(m, {m.numFaces()}));
   }
   void faceDescriptorsOnABox() {
     const Mesh m = box(1, 1, 4, 4);

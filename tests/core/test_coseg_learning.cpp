@@ -214,6 +214,16 @@ private slots:
     std::vector<int> truth;
     r = agglomerativeCentroidClustering(blobs(30, 2, &truth), 3);
     QVERIFY(samePartition(r.labels, truth));
+    // Outlier handling: 0..4 and 10..14 (5 each) plus an outlier at 100. Plain: 2 clusters give
+    // {0..14} and {100}; with minClusterSize 2 the outlier joins the nearer group.
+    Eigen::MatrixXd Z(11, 1);
+    Z << 0, 1, 2, 3, 4, 10, 11, 12, 13, 14, 100;
+    r = agglomerativeCentroidClustering(Z, 2);
+    QCOMPARE(r.sizes, (std::vector<int>{10, 1}));
+    r = agglomerativeCentroidClustering(Z, 2, 2);
+    QCOMPARE(r.labels, (std::vector<int>{0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1}));
+    QCOMPARE(r.sizes, (std::vector<int>{5, 6}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(Z, 2, 0));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 6));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 0));
   }

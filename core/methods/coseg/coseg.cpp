@@ -28,6 +28,7 @@ void validate(const CosegOptions& o) {
   if (!(o.minSegmentArea >= 0.0 && o.minSegmentArea < 1.0)) bad("minSegmentArea must be in [0, 1)");
   if (o.maxSegmentsPerShape < 1) bad("maxSegmentsPerShape must be >= 1");
   if (o.histogramBins < 1) bad("histogramBins must be >= 1");
+  if (!(o.minClusterFraction >= 0.0 && o.minClusterFraction < 1.0)) bad("minClusterFraction must be in [0, 1)");
   if (!(o.dataWeight > 0.0) || !(o.smoothnessWeight >= 0.0)) bad("dataWeight > 0 and smoothnessWeight >= 0 required");
   if (!(o.minDihedral > 0.0 && o.minDihedral < kPi)) bad("minDihedral must be in (0, pi)");
   if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
@@ -323,7 +324,8 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
                           " eigenvalues ~1): clusters follow the components");
     res.embedding = emb.coordinates;
     endStage("diffusion map");
-    cluster = agglomerativeCentroidClustering(emb.coordinates, L).labels;
+    const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
+    cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L)).labels;
   } else {
     endStage("diffusion map");
     for (int s = 0; s < n; ++s) cluster[s] = std::min(s, L - 1);

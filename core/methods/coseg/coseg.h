@@ -45,6 +45,7 @@ struct CosegOptions {
   // Segment embedding and clustering.
   int histogramBins = 16;                 // bins of the segment histograms h_i^d; >= 1
   DiffusionMapOptions diffusion;          // eq. 4.4-4.5 (t = 3, 3 eigenvectors, sigma from the data)
+  double minClusterFraction = 0.0;        // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
   // Statistical model and refinement.
   GaussianFitOptions gaussian;            // eq. 4.7 (one component, as in the thesis)
   bool refine = true;                     // run stage 5
