@@ -41,6 +41,11 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
+  const std::string up = args.valueOr("upright", "pca");
+  if (up == "pca") o.descriptors.upright.method = CosegUprightMethod::PrincipalAxis;
+  else if (up == "stability") o.descriptors.upright.method = CosegUprightMethod::Stability;
+  else if (up == "y") o.descriptors.upright.method = CosegUprightMethod::FileY;
+  else throw UsageError("--upright must be pca, stability or y");
   if (args.flag("no-cache")) o.cacheFolder.clear();
   else o.cacheFolder = args.valueOr("cache", defaultCache.string());
   return o;
@@ -85,6 +90,7 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"data_weight", o.dataWeight},
                   {"smoothness_weight", o.smoothnessWeight},
                   {"sdf_rays", o.descriptors.sdf.raysPerFace},
+                  {"upright", static_cast<int>(o.descriptors.upright.method)},
                   {"cache", o.cacheFolder.string()}};
   return j;
 }
@@ -107,7 +113,7 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 }
 
 int runCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction"});
+  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction", "upright"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -197,7 +203,7 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 }
 
 int runEvalCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction"});
+  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction", "upright"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();

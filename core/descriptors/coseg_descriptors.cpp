@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "geometry/geodesics.h"
+#include "geometry/upright.h"
 #include "learning/emd.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -17,7 +18,7 @@
 namespace partscope {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::uint32_t kCacheVersion = 2;  // 2: geometry module SDF + geodesics
+constexpr std::uint32_t kCacheVersion = 3;  // 3: geometry/upright.h base distances
 constexpr char kCacheMagic[8] = {'P', 'S', 'C', 'O', 'S', 'E', 'G', '1'};
 
 // Fills non-finite entries of a per-face column with the mean of finite neighbours, sweeping until
@@ -62,7 +63,7 @@ int fillNonFinite(const Mesh& mesh, Eigen::Ref<Eigen::VectorXd> v) {
 }
 }  // namespace
 
-UprightFrame uprightFrame(const Mesh& mesh, const UprightOptions& options) {
+UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options) {
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("uprightFrame: mesh has no faces");
   if (!(options.baseFraction > 0.0 && options.baseFraction < 1.0)) throw InvalidInput("uprightFrame: baseFraction in (0, 1)");
@@ -110,15 +111,25 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("coseg descriptors: mesh has no faces");
   CosegFaceDescriptors out;
-  out.upright = uprightFrame(mesh, options.upright);
+  Eigen::Vector3d up;
+  switch (options.upright.method) {
+    case CosegUprightMethod::PrincipalAxis: up = uprightFrame(mesh, options.upright).up; break;
+    case CosegUprightMethod::Stability: up = estimateUpAxis(mesh, Eigen::Vector3d::UnitY()); break;
+    case CosegUprightMethod::FileY: up = Eigen::Vector3d::UnitY(); break;
+  }
+  UprightOptions uo;
+  uo.up = up;
+  uo.baseFraction = options.upright.baseFraction;
+  const UprightResult ur = computeUpright(mesh, uo, control);
+  out.upright.up = ur.up;
+  out.upright.baseFaces = ur.baseFaces;
+  out.upright.method = options.upright.method == CosegUprightMethod::PrincipalAxis ? "principal axis, heavier end down"
+                       : options.upright.method == CosegUprightMethod::Stability ? "stability (geometry/upright.h)"
+                                                                                 : "file +y";
   control.throwIfCancelled();
   out.values.resize(F, kCosegFaceDescriptors);
-  // 0: geodesic distance from the base, / max over reachable faces.
-  Eigen::VectorXd g = faceGeodesicDistances(mesh, out.upright.baseFaces, control);
-  double gmax = 0.0;
-  for (int f = 0; f < F; ++f)
-    if (std::isfinite(g[f])) gmax = std::max(gmax, g[f]);
-  out.values.col(0) = gmax > 0.0 ? Eigen::VectorXd(g / gmax) : Eigen::VectorXd(Eigen::VectorXd::Zero(F));
+  // 0: geodesic distance from the base, / its max (continued across components).
+  out.values.col(0) = ur.baseDistance;
   // 1: normal vs up angle / pi; degenerate faces (zero normal) are missing.
   const auto& N = mesh.faceNormals();
   for (int f = 0; f < F; ++f) {
@@ -208,7 +219,7 @@ std::uint64_t cacheKey(const Mesh& mesh, const CosegFaceDescriptorOptions& o) {
   Hasher h;
   h.text("coseg-face-descriptors").value(kCacheVersion).value(mesh.contentHash()).value(mesh.numFaces());
   h.value(o.sdf.coneAngle).value(o.sdf.raysPerFace).value(o.sdf.rejectOutliers).value(o.sdf.seed);
-  h.value(o.upright.baseFraction);
+  h.value(o.upright.baseFraction).value(static_cast<int>(o.upright.method));
   return h.digest();
 }
 }  // namespace
@@ -252,7 +263,7 @@ std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh,
   if (!v.allFinite()) return std::nullopt;
   d.values = v;
   d.filledFaces = filled;
-  d.upright.method = "fallback: principal axis, heavier end down";
+  d.upright.method = "cached";
   d.fromCache = true;
   return d;
 }

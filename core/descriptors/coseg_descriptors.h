@@ -9,11 +9,11 @@
 // fraction a_i, and the linear/planar/spherical triple g_i of eq. 4.1-4.2 (PCA of the segment's
 // vertices). Their dissimilarity is eq. 4.3.
 //
-// Upright orientation. The thesis uses Fu et al. 2008 (a learned upright classifier). Until a
-// shared upright module exists, uprightFrame() below is a documented fallback: up = the principal
-// axis of largest area-weighted variance, signed so that the end carrying more surface area is the
-// bottom (the "base" of most objects is their heavier end); base = faces within baseFraction of
-// the extent from the bottom. Results record which estimate was used.
+// Upright orientation. The thesis uses Fu et al. 2008 (a learned upright classifier). Options:
+// uprightFrame() below (up = the principal axis of largest area-weighted variance, signed so that
+// the end carrying more surface area is the bottom), the stability estimate of geometry/upright.h,
+// or the file's +y. Base = faces within baseFraction of the extent from the bottom; the geodesic
+// distance from the base is geometry/upright.h's (it continues across separate components).
 //
 // The face descriptors are the expensive part (SDF ray casting); a DescriptorCache stores them per
 // mesh content + options so re-running with another L takes seconds.
@@ -39,16 +39,23 @@ struct UprightFrame {
   std::string method;                             // which estimate produced it
 };
 
-struct UprightOptions {
+enum class CosegUprightMethod {
+  PrincipalAxis,  // uprightFrame() below: largest-variance axis, heavier end down
+  Stability,      // geometry/upright.h estimateUpAxis: most statically stable of axis/PCA candidates
+  FileY,          // the file's +y (PSB files do not share one up axis)
+};
+
+struct CosegUprightOptions {
+  CosegUprightMethod method = CosegUprightMethod::PrincipalAxis;  // how up is chosen
   double baseFraction = 0.03;  // base = faces whose centroid is within this fraction of the up extent from the bottom; (0, 1)
 };
 
-// Fallback upright frame as described above. Pre: mesh with faces. Throws InvalidInput.
-UprightFrame uprightFrame(const Mesh& mesh, const UprightOptions& options = {});
+// Principal-axis upright frame as described above. Pre: mesh with faces. Throws InvalidInput.
+UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options = {});
 
 struct CosegFaceDescriptorOptions {
   ShapeDiameterOptions sdf;  // rays per face, cone, seed of the SDF
-  UprightOptions upright;    // base detection
+  CosegUprightOptions upright;  // up direction and base detection
 };
 
 struct CosegFaceDescriptors {

@@ -7,13 +7,17 @@
 #include <cmath>
 #include <map>
 #include <atomic>
+#include <cstring>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "labeling/graph_labeling.h"
 #include "learning/clustering.h"
 #include "learning/mean_shift.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/hash.h"
 
 namespace partscope {
 namespace {
@@ -75,6 +79,61 @@ Eigen::MatrixXd diffuseDescriptors(const Mesh& mesh, const Eigen::MatrixXd& D, i
     X.swap(Y);
   }
   return X;
+}
+
+// Candidate segments are cached next to the descriptors: they depend on the mesh, the descriptor
+// options and the segmentation options, not on L, so re-running with another L skips stage 2.
+std::filesystem::path segmentCachePath(const std::filesystem::path& folder, const Mesh& mesh, const CosegOptions& o,
+                                       const CosegFaceDescriptorOptions& d) {
+  Hasher h;
+  h.text("coseg-segments").value(std::uint32_t{1}).value(mesh.contentHash()).value(mesh.numFaces());
+  h.value(d.sdf.coneAngle).value(d.sdf.raysPerFace).value(d.sdf.rejectOutliers).value(d.sdf.seed).value(d.upright.baseFraction);
+  h.value(static_cast<int>(d.upright.method));
+  h.value(o.segmentationDiffusionTime).value(o.segmentationAffinity).value(o.meanShiftBandwidth).value(o.minSegmentArea);
+  h.value(o.maxSegmentsPerShape);
+  char name[64];
+  std::snprintf(name, sizeof name, "coseg-seg-%016llx.bin", static_cast<unsigned long long>(h.digest()));
+  return folder / name;
+}
+
+std::optional<std::vector<int>> loadSegments(const std::filesystem::path& path, int numFaces) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::string data;
+  try {
+    data = readFileToString(path);
+  } catch (const IoError&) {
+    return std::nullopt;
+  }
+  if (data.size() != 4 * (static_cast<std::size_t>(numFaces) + 1)) return std::nullopt;
+  std::int32_t F;
+  std::memcpy(&F, data.data(), 4);
+  if (F != numFaces) return std::nullopt;
+  std::vector<int> seg(numFaces);
+  std::memcpy(seg.data(), data.data() + 4, 4 * static_cast<std::size_t>(numFaces));
+  // Valid ids 0..k-1, every id used.
+  int k = 0;
+  for (int s : seg) {
+    if (s < 0 || s >= numFaces) return std::nullopt;
+    k = std::max(k, s + 1);
+  }
+  std::vector<char> used(k, 0);
+  for (int s : seg) used[s] = 1;
+  if (std::find(used.begin(), used.end(), 0) != used.end()) return std::nullopt;
+  return seg;
+}
+
+void storeSegments(const std::filesystem::path& path, const std::vector<int>& seg) {
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  const std::int32_t F = static_cast<std::int32_t>(seg.size());
+  writeFileAtomically(
+      path,
+      [&](std::ostream& os) {
+        os.write(reinterpret_cast<const char*>(&F), 4);
+        os.write(reinterpret_cast<const char*>(seg.data()), 4 * static_cast<std::streamsize>(seg.size()));
+      },
+      true);
 }
 
 }  // namespace
@@ -265,7 +324,15 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     CosegShapeResult& sr = res.shapes[i];
     if (!sr.used) return;
     try {
-      sr.segments = cosegPerObjectSegmentation(normalized[i], faceDesc[i], o);
+      std::filesystem::path cachePath;
+      if (cachePtr) {
+        cachePath = segmentCachePath(o.cacheFolder, normalized[i], o, dopt);
+        if (auto seg = loadSegments(cachePath, normalized[i].numFaces())) sr.segments = std::move(*seg);
+      }
+      if (sr.segments.empty()) {
+        sr.segments = cosegPerObjectSegmentation(normalized[i], faceDesc[i], o);
+        if (cachePtr) storeSegments(cachePath, sr.segments);
+      }
       sr.numSegments = sr.segments.empty() ? 0 : *std::max_element(sr.segments.begin(), sr.segments.end()) + 1;
     } catch (const std::exception& e) {
       errors[i] = e.what();

@@ -40,17 +40,20 @@ struct CosegOptions {
   int segmentationDiffusionTime = 5;      // t of the per-object diffusion (thesis: 5); >= 0
   double segmentationAffinity = 0.1;      // descriptor-affinity width of the diffusion walk (descriptor units); > 0
   double meanShiftBandwidth = 0.12;       // bandwidth as a fraction of each descriptor's range; (0, 1]
-  double minSegmentArea = 0.01;           // segments below this fraction of the shape area are merged; [0, 1)
+  double minSegmentArea = 0.03;           // segments below this fraction of the shape area are merged; [0, 1)
   int maxSegmentsPerShape = 30;           // the smallest segments are merged beyond this; >= 1
   // Segment embedding and clustering.
   int histogramBins = 16;                 // bins of the segment histograms h_i^d; >= 1
-  DiffusionMapOptions diffusion;          // eq. 4.4-4.5 (t = 3, 3 eigenvectors, sigma from the data)
-  double minClusterFraction = 0.0;        // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
+  // eq. 4.4-4.5: t = 3, 3 eigenvectors, sigma from the data with sigma^2 = 4 x the median distance to
+  // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became
+  // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS_coseg.md).
+  DiffusionMapOptions diffusion{3, 3, 0.0, 5, 4.0, 1e-6};
+  double minClusterFraction = 0.02;       // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
   // Statistical model and refinement.
   GaussianFitOptions gaussian;            // eq. 4.7 (one component, as in the thesis)
   bool refine = true;                     // run stage 5
   double dataWeight = 1.0;                // omega_data of eq. 4.10; > 0
-  double smoothnessWeight = 1.0;          // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
+  double smoothnessWeight = 3.0;          // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
   double minDihedral = 1e-3;              // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
   double maxDataCost = 30.0;              // cap of -log p(c|f) (keeps costs finite); > 0
   int maxExpansionCycles = 10;            // alpha-expansion sweeps; >= 1
