@@ -102,11 +102,11 @@ private slots:
   }
   void realSubsetAccuracyAndDeterminism() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
-    // Five cups (L = 2: body, handle), fixed seed, no cache.
-    const fs::path dir = partscope::test::sharedData() / "labeledDb" / "Cup";
+    // Five octopuses (L = 2: body, leg), the smallest of the class, fixed seed, no cache.
+    const fs::path dir = partscope::test::sharedData() / "labeledDb" / "Octopus";
     std::vector<Mesh> meshes;
     std::vector<Labeling> truth;
-    for (const char* id : {"21", "23", "25", "27", "29"}) {
+    for (const char* id : {"125", "124", "121", "129", "128"}) {
       meshes.push_back(readMesh(dir / (std::string(id) + ".off")));
       truth.push_back(readLabels(dir / (std::string(id) + "_labels.txt"), meshes.back()));
     }
@@ -117,18 +117,19 @@ private slots:
     o.descriptors.sdf.raysPerFace = 16;
     const CosegResult r = cosegment(in, o);
     std::vector<LabeledShapeView> vi, vr;
-    // Truth ids differ per file (each file names its own labels): map by name to body = 0, handle = 1.
+    // Truth ids differ per file (each file names its own labels): map by name to body = 0, leg = 1.
     std::vector<std::vector<int>> t(meshes.size());
     for (std::size_t i = 0; i < meshes.size(); ++i) {
       QVERIFY(r.shapes[i].used);
-      for (int l : truth[i].faceLabels) t[i].push_back(l < 0 ? -1 : (truth[i].names[l] == "handle" ? 1 : 0));
+      for (int l : truth[i].faceLabels) t[i].push_back(l < 0 ? -1 : (truth[i].names[l] == "leg" ? 1 : 0));
       vi.push_back({&meshes[i].faceAreas(), &r.shapes[i].initialLabels, &t[i]});
       vr.push_back({&meshes[i].faceAreas(), &r.shapes[i].refinedLabels, &t[i]});
     }
     const double initial = setLabelingAccuracy(vi, r.numLabels, 2).mean;
     const double refined = setLabelingAccuracy(vr, r.numLabels, 2).mean;
-    qInfo("cups: initial %.1f%%, refined %.1f%%", 100 * initial, 100 * refined);
-    QVERIFY2(refined >= 0.80, qPrintable(QString::number(refined)));
+    qInfo("octopus subset: initial %.1f%%, refined %.1f%%", 100 * initial, 100 * refined);
+    // Measured 98.4% (initial 92.1%); one label everywhere would score the leg area fraction only.
+    QVERIFY2(refined >= 0.90, qPrintable(QString::number(refined)));
     QVERIFY(refined >= initial - 0.02);
     // Same result serially (thread-count independence) and on a second run.
     o.parallel = false;
