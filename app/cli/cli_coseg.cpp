@@ -1,12 +1,11 @@
 // partscope-cli coseg / eval coseg: unsupervised co-segmentation of a folder of shapes (thesis
 // chapter 4) and its evaluation against ground-truth labels (eq. 4.12, Table 4.1, Figure 4.8).
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -42,12 +41,18 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
   const std::string up = args.valueOr("upright", "pca");
-  if (up == "pca") o.descriptors.upright.method = CosegUprightMethod::PrincipalAxis;
-  else if (up == "stability") o.descriptors.upright.method = CosegUprightMethod::Stability;
-  else if (up == "y") o.descriptors.upright.method = CosegUprightMethod::FileY;
-  else throw UsageError("--upright must be pca, stability or y");
-  if (args.flag("no-cache")) o.cacheFolder.clear();
-  else o.cacheFolder = args.valueOr("cache", defaultCache.string());
+  if (up == "pca")
+    o.descriptors.upright.method = CosegUprightMethod::PrincipalAxis;
+  else if (up == "stability")
+    o.descriptors.upright.method = CosegUprightMethod::Stability;
+  else if (up == "y")
+    o.descriptors.upright.method = CosegUprightMethod::FileY;
+  else
+    throw UsageError("--upright must be pca, stability or y");
+  if (args.flag("no-cache"))
+    o.cacheFolder.clear();
+  else
+    o.cacheFolder = args.valueOr("cache", defaultCache.string());
   return o;
 }
 
@@ -113,7 +118,9 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 }
 
 int runCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction", "upright"});
+  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
+                      "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
+                      "upright"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -153,8 +160,8 @@ int runCoseg(const Args& args) {
   writeTextFileAtomically(outDir / "report.json", report.dump(2) + "\n");
   int used = 0;
   for (const auto& s : r.shapes) used += s.used;
-  std::printf("co-segmented %d of %zu shapes into %d labels (%d segments) in %.2f s; report: %s\n", used, r.shapes.size(),
-              r.numLabels, r.numSegments, since(t0), (outDir / "report.json").string().c_str());
+  std::printf("co-segmented %d of %zu shapes into %d labels (%d segments) in %.2f s; report: %s\n", used,
+              r.shapes.size(), r.numLabels, r.numSegments, since(t0), (outDir / "report.json").string().c_str());
   for (const auto& s : r.shapes)
     if (!s.used) std::printf("  %s: %s\n", s.name.c_str(), s.status.c_str());
   return 0;
@@ -191,11 +198,12 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
   std::ostringstream s;
   s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "'>\n"
     << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << m << "' y='20' font-size='14'>" << title
-    << "</text>\n<line x1='" << m << "' y1='" << H - m << "' x2='" << W - m << "' y2='" << H - m << "' stroke='black'/>\n"
+    << "</text>\n<line x1='" << m << "' y1='" << H - m << "' x2='" << W - m << "' y2='" << H - m
+    << "' stroke='black'/>\n"
     << "<line x1='" << m << "' y1='" << m << "' x2='" << m << "' y2='" << H - m << "' stroke='black'/>\n";
-  for (int y = 0; y <= 100; y += 25)
-    s << "<text x='5' y='" << Y(y) + 4 << "' font-size='10'>" << y << "%</text>\n";
-  for (auto& p : pts) s << "<text x='" << X(p.first) - 4 << "' y='" << H - m + 14 << "' font-size='10'>" << p.first << "</text>\n";
+  for (int y = 0; y <= 100; y += 25) s << "<text x='5' y='" << Y(y) + 4 << "' font-size='10'>" << y << "%</text>\n";
+  for (auto& p : pts)
+    s << "<text x='" << X(p.first) - 4 << "' y='" << H - m + 14 << "' font-size='10'>" << p.first << "</text>\n";
   s << "<polyline fill='none' stroke='steelblue' stroke-width='2' points='";
   for (auto& p : pts) s << X(p.first) << "," << Y(p.second) << " ";
   s << "'/>\n</svg>\n";
@@ -203,7 +211,9 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 }
 
 int runEvalCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only", "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction", "upright"});
+  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only",
+                      "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight",
+                      "smoothness-weight", "min-cluster-fraction", "upright"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -224,14 +234,17 @@ int runEvalCoseg(const Args& args) {
     for (std::size_t k = 2; k <= order.size(); ++k) {
       std::vector<std::size_t> idx(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
       std::vector<CosegInputShape> in;
-      for (std::size_t i : idx) in.push_back({set.shapes[i].name, set.shapes[i].loaded ? &set.shapes[i].mesh : nullptr, set.shapes[i].error});
+      for (std::size_t i : idx)
+        in.push_back({set.shapes[i].name, set.shapes[i].loaded ? &set.shapes[i].mesh : nullptr, set.shapes[i].error});
       const CosegResult r = cosegment(in, o);
       const Evaluated ev = evaluate(set, idx, r);
       csv << k << "," << 100.0 * ev.initial.mean << "," << set.shapes[idx.back()].name << "\n";
       pts.emplace_back(static_cast<int>(k), 100.0 * ev.initial.mean);
     }
-    if (auto file = args.value("csv")) writeTextFileAtomically(*file, csv.str());
-    else std::fputs(csv.str().c_str(), stdout);
+    if (auto file = args.value("csv"))
+      writeTextFileAtomically(*file, csv.str());
+    else
+      std::fputs(csv.str().c_str(), stdout);
     if (auto file = args.value("svg"))
       writeTextFileAtomically(*file, svgPlot(pts, "initial accuracy vs set size: " + dir.filename().string()));
     return 0;
@@ -278,11 +291,13 @@ int runEvalCoseg(const Args& args) {
   return 0;
 }
 
-PARTSCOPE_CLI_COMMAND("coseg", "coseg DIR --labels L --out OUTDIR [--initial-only] [--seed N] [--cache DIR | --no-cache]",
+PARTSCOPE_CLI_COMMAND("coseg",
+                      "coseg DIR --labels L --out OUTDIR [--initial-only] [--seed N] [--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
                       {"initial-only", "no-cache"}, runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
-                      "eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE]] [--seed N] [--initial-only] [--cache DIR | --no-cache]",
+                      "eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE]] [--seed N] "
+                      "[--initial-only] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
 

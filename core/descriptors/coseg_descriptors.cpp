@@ -41,8 +41,10 @@ int fillNonFinite(const Mesh& mesh, Eigen::Ref<Eigen::VectorXd> v) {
           s += v[adj.neighbours[k]];
           ++c;
         }
-      if (c) updates.emplace_back(f, s / c);
-      else next.push_back(f);
+      if (c)
+        updates.emplace_back(f, s / c);
+      else
+        next.push_back(f);
     }
     if (updates.empty()) break;
     for (auto [f, x] : updates) v[f] = x;  // Jacobi-style: the result does not depend on order
@@ -66,7 +68,8 @@ int fillNonFinite(const Mesh& mesh, Eigen::Ref<Eigen::VectorXd> v) {
 UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options) {
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("uprightFrame: mesh has no faces");
-  if (!(options.baseFraction > 0.0 && options.baseFraction < 1.0)) throw InvalidInput("uprightFrame: baseFraction in (0, 1)");
+  if (!(options.baseFraction > 0.0 && options.baseFraction < 1.0))
+    throw InvalidInput("uprightFrame: baseFraction in (0, 1)");
   const Eigen::VectorXd& a = mesh.faceAreas();
   const auto& C = mesh.faceCentroids();
   double A = a.sum();
@@ -113,9 +116,15 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
   CosegFaceDescriptors out;
   Eigen::Vector3d up;
   switch (options.upright.method) {
-    case CosegUprightMethod::PrincipalAxis: up = uprightFrame(mesh, options.upright).up; break;
-    case CosegUprightMethod::Stability: up = estimateUpAxis(mesh, Eigen::Vector3d::UnitY()); break;
-    case CosegUprightMethod::FileY: up = Eigen::Vector3d::UnitY(); break;
+    case CosegUprightMethod::PrincipalAxis:
+      up = uprightFrame(mesh, options.upright).up;
+      break;
+    case CosegUprightMethod::Stability:
+      up = estimateUpAxis(mesh, Eigen::Vector3d::UnitY());
+      break;
+    case CosegUprightMethod::FileY:
+      up = Eigen::Vector3d::UnitY();
+      break;
   }
   UprightOptions uo;
   uo.up = up;
@@ -124,8 +133,8 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
   out.upright.up = ur.up;
   out.upright.baseFaces = ur.baseFaces;
   out.upright.method = options.upright.method == CosegUprightMethod::PrincipalAxis ? "principal axis, heavier end down"
-                       : options.upright.method == CosegUprightMethod::Stability ? "stability (geometry/upright.h)"
-                                                                                 : "file +y";
+                       : options.upright.method == CosegUprightMethod::Stability   ? "stability (geometry/upright.h)"
+                                                                                   : "file +y";
   control.throwIfCancelled();
   out.values.resize(F, kCosegFaceDescriptors);
   // 0: geodesic distance from the base, / its max (continued across components).
@@ -230,7 +239,8 @@ std::filesystem::path CosegDescriptorCache::pathFor(const Mesh& mesh, const Cose
   return m_folder / name;
 }
 
-std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh, const CosegFaceDescriptorOptions& options) const {
+std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh,
+                                                               const CosegFaceDescriptorOptions& options) const {
   const auto path = pathFor(mesh, options);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
@@ -240,7 +250,8 @@ std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh,
   } catch (const IoError&) {
     return std::nullopt;
   }
-  // Layout: magic[8], key u64, F i32, dims i32, up 3 f64, nBase i32, base i32[nBase], values f64[F*dims] (row-major), filled i32.
+  // Layout: magic[8], key u64, F i32, dims i32, up 3 f64, nBase i32, base i32[nBase], values f64[F*dims] (row-major),
+  // filled i32.
   std::size_t pos = 0;
   auto take = [&](void* dst, std::size_t n) {
     if (pos + n > data.size()) return false;
@@ -259,7 +270,8 @@ std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh,
   d.upright.baseFaces.resize(nBase);
   if (!take(d.upright.baseFaces.data(), 4 * static_cast<std::size_t>(nBase))) return std::nullopt;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> v(F, dims);
-  if (!take(v.data(), 8 * static_cast<std::size_t>(F) * dims) || !take(&filled, 4) || pos != data.size()) return std::nullopt;
+  if (!take(v.data(), 8 * static_cast<std::size_t>(F) * dims) || !take(&filled, 4) || pos != data.size())
+    return std::nullopt;
   if (!v.allFinite()) return std::nullopt;
   d.values = v;
   d.filledFaces = filled;
@@ -268,13 +280,14 @@ std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh,
   return d;
 }
 
-void CosegDescriptorCache::store(const Mesh& mesh, const CosegFaceDescriptorOptions& options, const CosegFaceDescriptors& d) const {
+void CosegDescriptorCache::store(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                 const CosegFaceDescriptors& d) const {
   std::error_code ec;
   std::filesystem::create_directories(m_folder, ec);
   if (ec) throw IoError(m_folder.string(), "cannot create cache folder: " + ec.message());
   const std::uint64_t key = cacheKey(mesh, options);
-  const std::int32_t F = mesh.numFaces(), dims = kCosegFaceDescriptors, nBase = static_cast<std::int32_t>(d.upright.baseFaces.size()),
-                     filled = d.filledFaces;
+  const std::int32_t F = mesh.numFaces(), dims = kCosegFaceDescriptors,
+                     nBase = static_cast<std::int32_t>(d.upright.baseFaces.size()), filled = d.filledFaces;
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> v = d.values;
   writeFileAtomically(
       pathFor(mesh, options),

@@ -47,22 +47,24 @@ enum class CosegUprightMethod {
 
 struct CosegUprightOptions {
   CosegUprightMethod method = CosegUprightMethod::PrincipalAxis;  // how up is chosen
-  double baseFraction = 0.03;  // base = faces whose centroid is within this fraction of the up extent from the bottom; (0, 1)
+  double baseFraction =
+      0.03;  // base = faces whose centroid is within this fraction of the up extent from the bottom; (0, 1)
 };
 
 // Principal-axis upright frame as described above. Pre: mesh with faces. Throws InvalidInput.
 UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options = {});
 
 struct CosegFaceDescriptorOptions {
-  ShapeDiameterOptions sdf;  // rays per face, cone, seed of the SDF
+  ShapeDiameterOptions sdf;     // rays per face, cone, seed of the SDF
   CosegUprightOptions upright;  // up direction and base detection
 };
 
 struct CosegFaceDescriptors {
-  Eigen::MatrixXd values;    // numFaces x 3, columns as in the header comment, each in [0, 1], finite
-  UprightFrame upright;      // the frame used
-  int filledFaces = 0;       // faces whose value was missing (no SDF hit, degenerate, unreachable) and filled from neighbours
-  bool fromCache = false;    // loaded from a DescriptorCache
+  Eigen::MatrixXd values;  // numFaces x 3, columns as in the header comment, each in [0, 1], finite
+  UprightFrame upright;    // the frame used
+  int filledFaces =
+      0;  // faces whose value was missing (no SDF hit, degenerate, unreachable) and filled from neighbours
+  bool fromCache = false;  // loaded from a DescriptorCache
 };
 
 // Pre: mesh with faces. Non-finite values (SDF without hit, faces of other components that the
@@ -92,7 +94,7 @@ double cosegSegmentDissimilarity(const CosegSegmentDescriptor& a, const CosegSeg
 // Face-descriptor cache: one file per (mesh content hash, options, format version) in a folder.
 // Writes are atomic; a corrupt or mismatching file is ignored (and overwritten by the next store).
 class CosegDescriptorCache {
-public:
+ public:
   explicit CosegDescriptorCache(std::filesystem::path folder) : m_folder(std::move(folder)) {}
   const std::filesystem::path& folder() const { return m_folder; }
   std::filesystem::path pathFor(const Mesh& mesh, const CosegFaceDescriptorOptions& options) const;
@@ -103,7 +105,7 @@ public:
   // The default folder: $XDG_CACHE_HOME/partscope, else $HOME/.cache/partscope, else ./.partscope-cache.
   static std::filesystem::path defaultFolder();
 
-private:
+ private:
   std::filesystem::path m_folder;
 };
 

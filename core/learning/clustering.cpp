@@ -9,7 +9,8 @@
 
 namespace partscope {
 
-AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters, int minClusterSize) {
+AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters,
+                                                    int minClusterSize) {
   const int n = static_cast<int>(points.rows());
   if (numClusters < 1 || n < numClusters)
     throw InvalidInput("agglomerative clustering: need n >= numClusters >= 1 (n = " + std::to_string(n) +

@@ -8,9 +8,9 @@
 namespace partscope {
 
 struct AgglomerativeResult {
-  std::vector<int> labels;          // per point, cluster id in [0, numClusters); ids ordered by smallest member index
-  std::vector<int> sizes;           // points per cluster
-  Eigen::MatrixXd centroids;        // numClusters x d
+  std::vector<int> labels;    // per point, cluster id in [0, numClusters); ids ordered by smallest member index
+  std::vector<int> sizes;     // points per cluster
+  Eigen::MatrixXd centroids;  // numClusters x d
   std::vector<double> mergeDistances;  // centroid distance of each merge, in merge order
 };
 
@@ -23,6 +23,7 @@ struct AgglomerativeResult {
 // cluster ids, so the result is deterministic. O(n^2) memory, O(n^3) worst-case time: meant for
 // the hundreds of segments of a set (200 points: < 10 ms).
 // Throws InvalidInput. Threading: pure.
-AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters, int minClusterSize = 1);
+AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters,
+                                                    int minClusterSize = 1);
 
 }  // namespace partscope

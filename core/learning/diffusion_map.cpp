@@ -11,10 +11,13 @@ namespace partscope {
 namespace {
 
 void checkDissimilarity(const Eigen::MatrixXd& D) {
-  if (D.rows() != D.cols() || D.rows() < 2) throw InvalidInput("diffusion map: dissimilarity must be square with n >= 2");
-  if (!D.allFinite() || (D.array() < 0.0).any()) throw InvalidInput("diffusion map: dissimilarity must be finite and >= 0");
+  if (D.rows() != D.cols() || D.rows() < 2)
+    throw InvalidInput("diffusion map: dissimilarity must be square with n >= 2");
+  if (!D.allFinite() || (D.array() < 0.0).any())
+    throw InvalidInput("diffusion map: dissimilarity must be finite and >= 0");
   const double scale = std::max(1.0, D.cwiseAbs().maxCoeff());
-  if ((D - D.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) throw InvalidInput("diffusion map: dissimilarity not symmetric");
+  if ((D - D.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+    throw InvalidInput("diffusion map: dissimilarity not symmetric");
 }
 
 }  // namespace
@@ -53,7 +56,8 @@ double chooseDiffusionSigma(const Eigen::MatrixXd& D, int k, double scale) {
   return std::sqrt(scale * median);
 }
 
-DiffusionMapResult diffusionMap(const Eigen::MatrixXd& D, const DiffusionMapOptions& options, const RunControl& control) {
+DiffusionMapResult diffusionMap(const Eigen::MatrixXd& D, const DiffusionMapOptions& options,
+                                const RunControl& control) {
   checkDissimilarity(D);
   const Eigen::Index n = D.rows();
   if (options.time < 0) throw InvalidInput("diffusion map: time must be >= 0");

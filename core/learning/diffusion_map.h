@@ -24,22 +24,22 @@
 namespace partscope {
 
 struct DiffusionMapOptions {
-  int time = 3;                   // diffusion time t of eq. 4.5 (thesis: 3 for segments); >= 0
-  int dimensions = 3;             // non-trivial eigenvectors kept (thesis: 3); >= 1
-  double sigma = 0.0;             // kernel width of eq. 4.4; 0 = choose from the data
-  int sigmaNeighbour = 1;         // k of the k-th nearest neighbour used when choosing sigma; >= 1
-  double sigmaScale = 1.0;        // sigma^2 = sigmaScale * median k-NN dissimilarity; > 0
+  int time = 3;                         // diffusion time t of eq. 4.5 (thesis: 3 for segments); >= 0
+  int dimensions = 3;                   // non-trivial eigenvectors kept (thesis: 3); >= 1
+  double sigma = 0.0;                   // kernel width of eq. 4.4; 0 = choose from the data
+  int sigmaNeighbour = 1;               // k of the k-th nearest neighbour used when choosing sigma; >= 1
+  double sigmaScale = 1.0;              // sigma^2 = sigmaScale * median k-NN dissimilarity; > 0
   double disconnectedTolerance = 1e-6;  // lambda_1 > 1 - tolerance => disconnected affinity graph
 };
 
 struct DiffusionMapResult {
-  Eigen::MatrixXd coordinates;    // n x dimensions: Psi_t of each item (eq. 4.5)
-  Eigen::VectorXd eigenvalues;    // all n eigenvalues of M, descending (lambda_0 = 1 first)
-  Eigen::MatrixXd eigenvectors;   // n x n right eigenvectors psi_k of M (columns, same order), pi-normalised
-  Eigen::VectorXd stationary;     // pi(z) = Deg_zz / sum Deg
-  double sigma = 0.0;             // the kernel width used
-  bool disconnected = false;      // lambda_1 within tolerance of 1
-  int numNearUnitEigenvalues = 1; // eigenvalues > 1 - tolerance (= number of components when disconnected)
+  Eigen::MatrixXd coordinates;     // n x dimensions: Psi_t of each item (eq. 4.5)
+  Eigen::VectorXd eigenvalues;     // all n eigenvalues of M, descending (lambda_0 = 1 first)
+  Eigen::MatrixXd eigenvectors;    // n x n right eigenvectors psi_k of M (columns, same order), pi-normalised
+  Eigen::VectorXd stationary;      // pi(z) = Deg_zz / sum Deg
+  double sigma = 0.0;              // the kernel width used
+  bool disconnected = false;       // lambda_1 within tolerance of 1
+  int numNearUnitEigenvalues = 1;  // eigenvalues > 1 - tolerance (= number of components when disconnected)
 };
 
 // Affinity W of eq. 4.4 for a symmetric dissimilarity matrix. Throws InvalidInput.

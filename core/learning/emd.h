@@ -17,7 +17,8 @@ namespace partscope {
 // Pre: a.size() == b.size() >= 1, entries finite and >= 0. Throws InvalidInput.
 // Threading: pure function.
 inline double earthMoversDistance1D(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double binWidth = 1.0) {
-  if (a.size() != b.size() || a.size() == 0) throw InvalidInput("earthMoversDistance1D: histograms of different or zero size");
+  if (a.size() != b.size() || a.size() == 0)
+    throw InvalidInput("earthMoversDistance1D: histograms of different or zero size");
   if (!(binWidth > 0.0)) throw InvalidInput("earthMoversDistance1D: binWidth must be > 0");
   if ((a.array() < 0.0).any() || (b.array() < 0.0).any() || !a.allFinite() || !b.allFinite())
     throw InvalidInput("earthMoversDistance1D: negative or non-finite bin");

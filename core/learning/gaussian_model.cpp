@@ -19,7 +19,8 @@ double logSumExp(const Eigen::VectorXd& v) {
 }
 }  // namespace
 
-Gaussian::Gaussian(Eigen::VectorXd mean, Eigen::MatrixXd covariance) : m_mean(std::move(mean)), m_cov(std::move(covariance)) {
+Gaussian::Gaussian(Eigen::VectorXd mean, Eigen::MatrixXd covariance)
+    : m_mean(std::move(mean)), m_cov(std::move(covariance)) {
   if (m_cov.rows() != m_mean.size() || m_cov.cols() != m_mean.size() || m_mean.size() == 0)
     throw InvalidInput("Gaussian: mean/covariance sizes differ");
   if (!m_mean.allFinite() || !m_cov.allFinite()) throw InvalidInput("Gaussian: non-finite parameters");
@@ -42,7 +43,8 @@ double GaussianMixture::logDensity(const Eigen::VectorXd& x) const {
   return logSumExp(t);
 }
 
-GaussianMixture fitGaussianMixture(const Eigen::MatrixXd& X, const Eigen::VectorXd& weightsIn, const GaussianFitOptions& o) {
+GaussianMixture fitGaussianMixture(const Eigen::MatrixXd& X, const Eigen::VectorXd& weightsIn,
+                                   const GaussianFitOptions& o) {
   const Eigen::Index n = X.rows(), d = X.cols();
   if (n < 1 || d < 1) throw InvalidInput("fitGaussianMixture: no data");
   if (!X.allFinite()) throw InvalidInput("fitGaussianMixture: non-finite data");
@@ -50,14 +52,16 @@ GaussianMixture fitGaussianMixture(const Eigen::MatrixXd& X, const Eigen::Vector
   if (o.components < 1 || o.maxIterations < 1 || !(o.tolerance > 0.0) || !(o.regularization >= 0.0))
     throw InvalidInput("fitGaussianMixture: invalid options");
   const Eigen::VectorXd w = weightsIn.size() ? weightsIn : Eigen::VectorXd::Ones(n);
-  if ((w.array() < 0.0).any() || !w.allFinite() || !(w.sum() > 0.0)) throw InvalidInput("fitGaussianMixture: bad weights");
+  if ((w.array() < 0.0).any() || !w.allFinite() || !(w.sum() > 0.0))
+    throw InvalidInput("fitGaussianMixture: bad weights");
   const double W = w.sum();
   const int K = o.components;
 
   // Regularisation relative to the overall variance, so that it is scale-free; a floor keeps
   // constant data (variance 0) fittable.
   const Eigen::VectorXd mean0 = (X.transpose() * w) / W;
-  const Eigen::VectorXd var0 = ((X.rowwise() - mean0.transpose()).array().square().colwise() * w.array()).colwise().sum() / W;
+  const Eigen::VectorXd var0 =
+      ((X.rowwise() - mean0.transpose()).array().square().colwise() * w.array()).colwise().sum() / W;
   const double scale = std::max(var0.mean(), 1e-12);
   const double ridge = o.regularization * scale + 1e-12;
 

@@ -14,7 +14,7 @@
 namespace partscope {
 
 class Gaussian {
-public:
+ public:
   Gaussian() = default;
   // Pre: mean d, covariance d x d symmetric positive definite. Throws InvalidInput.
   Gaussian(Eigen::VectorXd mean, Eigen::MatrixXd covariance);
@@ -23,7 +23,7 @@ public:
   // log N(x; mean, covariance), including the normalisation constant C of eq. 4.7.
   double logDensity(const Eigen::VectorXd& x) const;
 
-private:
+ private:
   Eigen::VectorXd m_mean;
   Eigen::MatrixXd m_cov;
   Eigen::LLT<Eigen::MatrixXd> m_llt;
@@ -39,9 +39,9 @@ struct GaussianFitOptions {
 };
 
 struct GaussianMixture {
-  std::vector<double> weights;   // mixing weights, sum 1
+  std::vector<double> weights;  // mixing weights, sum 1
   std::vector<Gaussian> components;
-  double logLikelihood = 0.0;    // weighted mean log-likelihood of the data
+  double logLikelihood = 0.0;  // weighted mean log-likelihood of the data
   int iterations = 0;
   double logDensity(const Eigen::VectorXd& x) const;  // log sum_k w_k N_k(x)
 };

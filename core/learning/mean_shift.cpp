@@ -22,7 +22,8 @@ struct RowCloud {
     return false;
   }
 };
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, RowCloud>, RowCloud, -1, std::size_t>;
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, RowCloud>, RowCloud, -1, std::size_t>;
 
 }  // namespace
 
@@ -37,7 +38,8 @@ MeanShiftResult meanShift(const Eigen::MatrixXd& points, const Eigen::VectorXd& 
     throw InvalidInput("meanShift: negative or non-finite weight");
   if (!(options.bandwidthFraction > 0.0 && options.bandwidthFraction <= 1.0))
     throw InvalidInput("meanShift: bandwidthFraction must be in (0, 1]");
-  if (!(options.binFraction > 0.0 && options.binFraction <= 1.0)) throw InvalidInput("meanShift: binFraction must be in (0, 1]");
+  if (!(options.binFraction > 0.0 && options.binFraction <= 1.0))
+    throw InvalidInput("meanShift: binFraction must be in (0, 1]");
   if (options.maxIterations < 1 || !(options.convergence > 0.0) || !(options.mergeTolerance >= 0.0))
     throw InvalidInput("meanShift: maxIterations >= 1, convergence > 0, mergeTolerance >= 0 required");
   if (options.bandwidth.size() != 0 && (options.bandwidth.size() != dims || (options.bandwidth.array() <= 0.0).any()))
@@ -95,7 +97,8 @@ MeanShiftResult meanShift(const Eigen::MatrixXd& points, const Eigen::VectorXd& 
   nanoflann::SearchParams params(32, 0.0f, false);
   std::vector<double> x(dims), next(dims);
   for (int b = 0; b < numBins; ++b) {
-    if ((b & 255) == 0) control.checkpoint(static_cast<std::size_t>(b), static_cast<std::size_t>(numBins), "mean-shift");
+    if ((b & 255) == 0)
+      control.checkpoint(static_cast<std::size_t>(b), static_cast<std::size_t>(numBins), "mean-shift");
     std::copy(centroids.begin() + b * dims, centroids.begin() + (b + 1) * dims, x.begin());
     int it = 0;
     for (; it < options.maxIterations; ++it) {
@@ -141,7 +144,8 @@ MeanShiftResult meanShift(const Eigen::MatrixXd& points, const Eigen::VectorXd& 
     double best = tol2;
     for (std::size_t m = 0; m < modes.size(); ++m) {
       double d2 = 0.0;
-      for (int d = 0; d < dims; ++d) d2 += (modes[m][d] - modeOfBin[b * dims + d]) * (modes[m][d] - modeOfBin[b * dims + d]);
+      for (int d = 0; d < dims; ++d)
+        d2 += (modes[m][d] - modeOfBin[b * dims + d]) * (modes[m][d] - modeOfBin[b * dims + d]);
       if (d2 <= best) {
         best = d2;
         target = static_cast<int>(m);

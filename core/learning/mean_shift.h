@@ -30,12 +30,12 @@ struct MeanShiftOptions {
 };
 
 struct MeanShiftResult {
-  std::vector<int> labels;     // per point: mode id in [0, numModes)
-  Eigen::MatrixXd modes;       // numModes x dims, input units, ordered by decreasing weight
+  std::vector<int> labels;         // per point: mode id in [0, numModes)
+  Eigen::MatrixXd modes;           // numModes x dims, input units, ordered by decreasing weight
   std::vector<double> modeWeight;  // total weight of the points assigned to each mode
-  Eigen::VectorXd bandwidth;   // the bandwidth used, per dimension
-  int numBins = 0;             // occupied bins (= seeds)
-  int maxIterationsUsed = 0;   // largest number of iterations any seed needed
+  Eigen::VectorXd bandwidth;       // the bandwidth used, per dimension
+  int numBins = 0;                 // occupied bins (= seeds)
+  int maxIterationsUsed = 0;       // largest number of iterations any seed needed
 };
 
 // Clusters the rows of points (n x d). weights: per point, >= 0 (empty = all 1).

@@ -28,12 +28,12 @@ Mesh box(double sx, double sy, double sz, int n) {
       }
   };
   const Eigen::Vector3d X(sx, 0, 0), Y(0, sy, 0), Z(0, 0, sz), O(0, 0, 0);
-  addFace(O, Y, X);          // z = 0, normal -z
-  addFace(O + Z, X, Y);      // z = sz, +z
-  addFace(O, X, Z);          // y = 0, -y
-  addFace(O + Y, Z, X);      // y = sy, +y
-  addFace(O, Z, Y);          // x = 0, -x
-  addFace(O + X, Y, Z);      // x = sx, +x
+  addFace(O, Y, X);      // z = 0, normal -z
+  addFace(O + Z, X, Y);  // z = sz, +z
+  addFace(O, X, Z);      // y = 0, -y
+  addFace(O + Y, Z, X);  // y = sy, +y
+  addFace(O, Z, Y);      // x = 0, -x
+  addFace(O + X, Y, Z);  // x = sx, +x
   // Weld duplicated corner/edge vertices so the box is closed.
   std::vector<int> remap(V.size());
   std::vector<Eigen::Vector3d> U;
@@ -60,7 +60,7 @@ Mesh box(double sx, double sy, double sz, int n) {
 
 class TestCosegDescriptors : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   void linearPlanarSphericalAnalytic() {
     // Points on a line: gamma = (1, 0, 0); on a square grid: (0, 1, 0); cube corners: (0, 0, 1).
     Eigen::MatrixXd line(5, 3);
@@ -98,8 +98,10 @@ private slots:
     for (int f = 0; f < m.numFaces(); ++f) {
       // Side faces are perpendicular to up (angle/pi = 0.5), caps parallel (0 or 1).
       const double nz = std::abs(m.faceNormals()(f, 2));
-      if (nz < 0.5) QVERIFY(std::abs(d.values(f, 1) - 0.5) < 0.01);
-      else QVERIFY(d.values(f, 1) < 0.01 || d.values(f, 1) > 0.99);
+      if (nz < 0.5)
+        QVERIFY(std::abs(d.values(f, 1) - 0.5) < 0.01);
+      else
+        QVERIFY(d.values(f, 1) < 0.01 || d.values(f, 1) > 0.99);
     }
   }
   void segmentDescriptorAndDissimilarity() {

@@ -11,15 +11,14 @@ using namespace partscope;
 
 class TestCosegEval : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   void hungarianMatchesBruteForce_data() {
     QTest::addColumn<int>("rows");
     QTest::addColumn<int>("cols");
     QTest::addColumn<int>("seed");
     for (int r = 1; r <= 6; ++r)
       for (int c = 1; c <= 6; ++c)
-        for (int s = 0; s < 3; ++s)
-          QTest::addRow("%dx%d-%d", r, c, s) << r << c << s;
+        for (int s = 0; s < 3; ++s) QTest::addRow("%dx%d-%d", r, c, s) << r << c << s;
   }
   void hungarianMatchesBruteForce() {
     QFETCH(int, rows);

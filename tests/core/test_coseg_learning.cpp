@@ -39,7 +39,7 @@ bool samePartition(const std::vector<int>& a, const std::vector<int>& b) {
 
 class TestCosegLearning : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   // ---- EMD ----
   void emdAnalytic() {
     Eigen::VectorXd a = Eigen::VectorXd::Zero(5), b = Eigen::VectorXd::Zero(5);
@@ -69,7 +69,8 @@ private slots:
     // Modes near the blob centres (flat kernel over a symmetric blob: the mean).
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d m = r.modes.row(k).transpose();
-      const double best = std::min({m.norm(), (m - Eigen::Vector3d(10, 0, 0)).norm(), (m - Eigen::Vector3d(0, 10, 5)).norm()});
+      const double best =
+          std::min({m.norm(), (m - Eigen::Vector3d(10, 0, 0)).norm(), (m - Eigen::Vector3d(0, 10, 5)).norm()});
       QVERIFY2(best < 0.3, qPrintable(QString::number(best)));
     }
     QCOMPARE(r.modeWeight[0] + r.modeWeight[1] + r.modeWeight[2], 1200.0);

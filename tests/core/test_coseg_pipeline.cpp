@@ -39,7 +39,7 @@ int cellOf(int face, int n, int* row, int* col) {
 
 class TestCosegPipeline : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   void splitByConnectivitySeparatesPieces() {
     // Label 0 on the left and right columns, 1 in the middle: label 0 becomes two segments.
     const int n = 6;

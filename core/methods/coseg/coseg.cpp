@@ -3,11 +3,11 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <map>
-#include <atomic>
 #include <cstring>
+#include <map>
 #include <numeric>
 #include <optional>
 #include <set>
@@ -87,9 +87,16 @@ std::filesystem::path segmentCachePath(const std::filesystem::path& folder, cons
                                        const CosegFaceDescriptorOptions& d) {
   Hasher h;
   h.text("coseg-segments").value(std::uint32_t{1}).value(mesh.contentHash()).value(mesh.numFaces());
-  h.value(d.sdf.coneAngle).value(d.sdf.raysPerFace).value(d.sdf.rejectOutliers).value(d.sdf.seed).value(d.upright.baseFraction);
+  h.value(d.sdf.coneAngle)
+      .value(d.sdf.raysPerFace)
+      .value(d.sdf.rejectOutliers)
+      .value(d.sdf.seed)
+      .value(d.upright.baseFraction);
   h.value(static_cast<int>(d.upright.method));
-  h.value(o.segmentationDiffusionTime).value(o.segmentationAffinity).value(o.meanShiftBandwidth).value(o.minSegmentArea);
+  h.value(o.segmentationDiffusionTime)
+      .value(o.segmentationAffinity)
+      .value(o.meanShiftBandwidth)
+      .value(o.minSegmentArea);
   h.value(o.maxSegmentsPerShape);
   char name[64];
   std::snprintf(name, sizeof name, "coseg-seg-%016llx.bin", static_cast<unsigned long long>(h.digest()));
@@ -271,13 +278,15 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       continue;
     }
     if (m->numComponents() > 1)
-      sr.warnings.push_back(std::to_string(m->numComponents()) + " connected components (geodesic distances do not cross them)");
+      sr.warnings.push_back(std::to_string(m->numComponents()) +
+                            " connected components (the base distance is continued across the gaps)");
     if (!m->boundaryLoops().empty())
       sr.warnings.push_back(std::to_string(m->boundaryLoops().size()) + " boundary loops (holes: SDF rays may escape)");
     int degenerate = 0;
     for (int f = 0; f < m->numFaces(); ++f)
       if (m->faceNormals().row(f).squaredNorm() < 0.5) ++degenerate;
-    if (degenerate) sr.warnings.push_back(std::to_string(degenerate) + " degenerate faces (descriptors filled from neighbours)");
+    if (degenerate)
+      sr.warnings.push_back(std::to_string(degenerate) + " degenerate faces (descriptors filled from neighbours)");
     sr.used = true;
     sr.status = "ok";
   }
@@ -373,8 +382,8 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   // Diffusion map of all segments, then clustering.
   int L = std::min(o.numLabels, n);
   if (L < o.numLabels)
-    res.notes.push_back("only " + std::to_string(n) + " segments in the set: L reduced from " + std::to_string(o.numLabels) +
-                        " to " + std::to_string(L));
+    res.notes.push_back("only " + std::to_string(n) + " segments in the set: L reduced from " +
+                        std::to_string(o.numLabels) + " to " + std::to_string(L));
   std::vector<int> cluster(n, 0);
   if (n >= 3) {
     Eigen::MatrixXd Dm = Eigen::MatrixXd::Zero(n, n);

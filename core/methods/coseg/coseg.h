@@ -33,52 +33,53 @@
 namespace partscope {
 
 struct CosegOptions {
-  int numLabels = 4;                      // L: maximum number of part classes; >= 1
+  int numLabels = 4;                       // L: maximum number of part classes; >= 1
   CosegFaceDescriptorOptions descriptors;  // face descriptors (SDF rays, base detection)
-  std::filesystem::path cacheFolder;      // descriptor cache folder; empty = no cache
+  std::filesystem::path cacheFolder;       // descriptor cache folder; empty = no cache
   // Per-object segmentation.
-  int segmentationDiffusionTime = 5;      // t of the per-object diffusion (thesis: 5); >= 0
-  double segmentationAffinity = 0.1;      // descriptor-affinity width of the diffusion walk (descriptor units); > 0
-  double meanShiftBandwidth = 0.12;       // bandwidth as a fraction of each descriptor's range; (0, 1]
-  double minSegmentArea = 0.03;           // segments below this fraction of the shape area are merged; [0, 1)
-  int maxSegmentsPerShape = 30;           // the smallest segments are merged beyond this; >= 1
+  int segmentationDiffusionTime = 5;  // t of the per-object diffusion (thesis: 5); >= 0
+  double segmentationAffinity = 0.1;  // descriptor-affinity width of the diffusion walk (descriptor units); > 0
+  double meanShiftBandwidth = 0.12;   // bandwidth as a fraction of each descriptor's range; (0, 1]
+  double minSegmentArea = 0.03;       // segments below this fraction of the shape area are merged; [0, 1)
+  int maxSegmentsPerShape = 30;       // the smallest segments are merged beyond this; >= 1
   // Segment embedding and clustering.
-  int histogramBins = 16;                 // bins of the segment histograms h_i^d; >= 1
+  int histogramBins = 16;  // bins of the segment histograms h_i^d; >= 1
   // eq. 4.4-4.5: t = 3, 3 eigenvectors, sigma from the data with sigma^2 = 4 x the median distance to
   // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became
   // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS_coseg.md).
   DiffusionMapOptions diffusion{3, 3, 0.0, 5, 4.0, 1e-6};
-  double minClusterFraction = 0.02;       // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
+  double minClusterFraction =
+      0.02;  // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
   // Statistical model and refinement.
-  GaussianFitOptions gaussian;            // eq. 4.7 (one component, as in the thesis)
-  bool refine = true;                     // run stage 5
-  double dataWeight = 1.0;                // omega_data of eq. 4.10; > 0
-  double smoothnessWeight = 3.0;          // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
-  double minDihedral = 1e-3;              // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
-  double maxDataCost = 30.0;              // cap of -log p(c|f) (keeps costs finite); > 0
-  int maxExpansionCycles = 10;            // alpha-expansion sweeps; >= 1
-  std::uint64_t seed = 1;                 // every random step (SDF rays, EM init)
-  bool parallel = true;                   // per-shape stages in parallel (TBB); results do not depend on it
+  GaussianFitOptions gaussian;    // eq. 4.7 (one component, as in the thesis)
+  bool refine = true;             // run stage 5
+  double dataWeight = 1.0;        // omega_data of eq. 4.10; > 0
+  double smoothnessWeight = 3.0;  // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
+  double minDihedral = 1e-3;      // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
+  double maxDataCost = 30.0;      // cap of -log p(c|f) (keeps costs finite); > 0
+  int maxExpansionCycles = 10;    // alpha-expansion sweeps; >= 1
+  std::uint64_t seed = 1;         // every random step (SDF rays, EM init)
+  bool parallel = true;           // per-shape stages in parallel (TBB); results do not depend on it
 };
 
 struct CosegInputShape {
-  std::string name;                       // for reports
-  const Mesh* mesh = nullptr;             // nullptr = failed to load (reported as skipped)
-  std::string loadError;                  // why it is null
+  std::string name;            // for reports
+  const Mesh* mesh = nullptr;  // nullptr = failed to load (reported as skipped)
+  std::string loadError;       // why it is null
 };
 
 struct CosegShapeResult {
   std::string name;
-  bool used = false;                      // took part in the co-segmentation
-  std::string status;                     // "ok", or why the shape was skipped
-  std::vector<std::string> warnings;      // non-fatal input problems (components, holes, degenerate faces)
-  int numSegments = 0;                    // candidate segments after stage 2
-  std::vector<int> segments;              // per face: candidate segment id (empty when !used)
-  std::vector<int> initialLabels;         // per face: cluster of its segment, in [0, numLabels)
-  std::vector<int> refinedLabels;         // per face after stage 5 (= initial when refine is off)
-  double refinedEnergy = 0.0;             // eq. 4.9 of the refined labeling
+  bool used = false;                  // took part in the co-segmentation
+  std::string status;                 // "ok", or why the shape was skipped
+  std::vector<std::string> warnings;  // non-fatal input problems (components, holes, degenerate faces)
+  int numSegments = 0;                // candidate segments after stage 2
+  std::vector<int> segments;          // per face: candidate segment id (empty when !used)
+  std::vector<int> initialLabels;     // per face: cluster of its segment, in [0, numLabels)
+  std::vector<int> refinedLabels;     // per face after stage 5 (= initial when refine is off)
+  double refinedEnergy = 0.0;         // eq. 4.9 of the refined labeling
   bool descriptorsFromCache = false;
-  int filledDescriptorFaces = 0;          // faces whose descriptor was filled from neighbours
+  int filledDescriptorFaces = 0;  // faces whose descriptor was filled from neighbours
 };
 
 struct CosegStageTime {
@@ -87,19 +88,19 @@ struct CosegStageTime {
 };
 
 struct CosegResult {
-  std::vector<CosegShapeResult> shapes;   // same order as the input
-  int numLabels = 0;                      // clusters actually produced (min(L, segments))
-  int numSegments = 0;                    // segments of the whole set
-  std::vector<int> segmentShape;          // per set segment: shape index
-  std::vector<int> segmentCluster;        // per set segment: cluster id
-  std::vector<int> clusterSizes;          // segments per cluster
-  std::vector<double> clusterPriors;      // p(c_i) of eq. 4.8
-  double sigma = 0.0;                     // kernel width of eq. 4.4 chosen/used
-  Eigen::VectorXd eigenvalues;            // leading eigenvalues of M (up to 10)
-  bool disconnectedAffinity = false;      // second eigenvalue ~1
-  Eigen::MatrixXd embedding;              // numSegments x 3 diffusion coordinates
-  std::vector<CosegStageTime> timings;    // per stage, seconds
-  std::vector<std::string> notes;         // set-level remarks (L reduced, disconnected graph)
+  std::vector<CosegShapeResult> shapes;  // same order as the input
+  int numLabels = 0;                     // clusters actually produced (min(L, segments))
+  int numSegments = 0;                   // segments of the whole set
+  std::vector<int> segmentShape;         // per set segment: shape index
+  std::vector<int> segmentCluster;       // per set segment: cluster id
+  std::vector<int> clusterSizes;         // segments per cluster
+  std::vector<double> clusterPriors;     // p(c_i) of eq. 4.8
+  double sigma = 0.0;                    // kernel width of eq. 4.4 chosen/used
+  Eigen::VectorXd eigenvalues;           // leading eigenvalues of M (up to 10)
+  bool disconnectedAffinity = false;     // second eigenvalue ~1
+  Eigen::MatrixXd embedding;             // numSegments x 3 diffusion coordinates
+  std::vector<CosegStageTime> timings;   // per stage, seconds
+  std::vector<std::string> notes;        // set-level remarks (L reduced, disconnected graph)
 };
 
 // Pre: options valid (InvalidInput otherwise). Shapes that cannot be processed are reported in
