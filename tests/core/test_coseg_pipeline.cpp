@@ -100,6 +100,21 @@ class TestCosegPipeline : public QObject {
     o.numLabels = 0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, o));
   }
+  void cancelAndTooFewSegments() {
+    const Mesh m = grid(4);
+    std::vector<CosegInputShape> in{{"flat", &m, ""}};
+    CosegOptions o;
+    o.numLabels = 50;  // far more than the segments of one small grid
+    o.descriptors.sdf.raysPerFace = 4;
+    const CosegResult r = cosegment(in, o);
+    QVERIFY(r.numLabels < 50);
+    QCOMPARE(r.numLabels, r.numSegments);
+    QVERIFY(!r.notes.empty());  // "L reduced" is reported
+    auto token = std::make_shared<CancelToken>();
+    token->cancel();
+    const RunControl cancelled([](double, std::string_view) {}, token);
+    QVERIFY_THROWS_EXCEPTION(Cancelled, cosegment(in, o, cancelled));
+  }
   void realSubsetAccuracyAndDeterminism() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
     // Five octopuses (L = 2: body, leg), the smallest of the class, fixed seed, no cache.
