@@ -114,7 +114,7 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("coseg descriptors: mesh has no faces");
   CosegFaceDescriptors out;
-  Eigen::Vector3d up;
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // overwritten below; initialised for -Werror
   switch (options.upright.method) {
     case CosegUprightMethod::PrincipalAxis:
       up = uprightFrame(mesh, options.upright).up;
