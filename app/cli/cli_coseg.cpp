@@ -24,15 +24,12 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 CosegOptions optionsFrom(const Args &args, const fs::path &defaultCache) {
   CosegOptions o;
   const long long L = args.intValue("labels", -1);
-  if (L < 1)
-    throw UsageError("--labels L (>= 1) is required");
+  if (L < 1) throw UsageError("--labels L (>= 1) is required");
   o.numLabels = static_cast<int>(L);
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   o.refine = !args.flag("initial-only");
@@ -40,15 +37,11 @@ CosegOptions optionsFrom(const Args &args, const fs::path &defaultCache) {
   // docs/RESULTS_coseg.md).
   o.meanShiftBandwidth = args.doubleValue("bandwidth", o.meanShiftBandwidth);
   o.minSegmentArea = args.doubleValue("min-segment-area", o.minSegmentArea);
-  o.diffusion.sigmaScale =
-      args.doubleValue("sigma-scale", o.diffusion.sigmaScale);
-  o.diffusion.sigmaNeighbour = static_cast<int>(
-      args.intValue("sigma-neighbour", o.diffusion.sigmaNeighbour));
+  o.diffusion.sigmaScale = args.doubleValue("sigma-scale", o.diffusion.sigmaScale);
+  o.diffusion.sigmaNeighbour = static_cast<int>(args.intValue("sigma-neighbour", o.diffusion.sigmaNeighbour));
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
-  o.minClusterFraction =
-      args.doubleValue("min-cluster-fraction", o.minClusterFraction);
-  o.smoothnessWeight =
-      args.doubleValue("smoothness-weight", o.smoothnessWeight);
+  o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
+  o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
   const std::string up = args.valueOr("upright", "pca");
   if (up == "pca")
     o.descriptors.upright.method = CosegUprightMethod::PrincipalAxis;
@@ -74,8 +67,7 @@ CosegOptions optionsFrom(const Args &args, const fs::path &defaultCache) {
 
 std::vector<CosegInputShape> inputsOf(const ShapeSet &set) {
   std::vector<CosegInputShape> in;
-  for (const auto &e : set.shapes)
-    in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
+  for (const auto &e : set.shapes) in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
   return in;
 }
 
@@ -87,8 +79,7 @@ nlohmann::json resultJson(const CosegResult &r, const CosegOptions &o) {
   j["refined"] = o.refine;
   j["segments"] = r.numSegments;
   j["sigma"] = r.sigma;
-  j["eigenvalues"] = std::vector<double>(
-      r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
+  j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
   j["disconnected_affinity"] = r.disconnectedAffinity;
   j["cluster_sizes"] = r.clusterSizes;
   j["cluster_priors"] = r.clusterPriors;
@@ -101,24 +92,21 @@ nlohmann::json resultJson(const CosegResult &r, const CosegOptions &o) {
   }
   t["total"] = total;
   j["timings"] = t;
-  j["options"] = {
-      {"mean_shift_bandwidth", o.meanShiftBandwidth},
-      {"segmentation_diffusion_time", o.segmentationDiffusionTime},
-      {"min_segment_area", o.minSegmentArea},
-      {"histogram_bins", o.histogramBins},
-      {"diffusion_time", o.diffusion.time},
-      {"sigma_scale", o.diffusion.sigmaScale},
-      {"min_cluster_fraction", o.minClusterFraction},
-      {"sigma_neighbour", o.diffusion.sigmaNeighbour},
-      {"diffusion_dimensions", o.diffusion.dimensions},
-      {"data_weight", o.dataWeight},
-      {"smoothness_weight", o.smoothnessWeight},
-      {"sdf_rays", o.descriptors.sdf.raysPerFace},
-      {"upright", static_cast<int>(o.descriptors.upright.method)},
-      {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic
-                          ? "intrinsic"
-                          : "thesis"},
-      {"cache", o.cacheFolder.string()}};
+  j["options"] = {{"mean_shift_bandwidth", o.meanShiftBandwidth},
+                  {"segmentation_diffusion_time", o.segmentationDiffusionTime},
+                  {"min_segment_area", o.minSegmentArea},
+                  {"histogram_bins", o.histogramBins},
+                  {"diffusion_time", o.diffusion.time},
+                  {"sigma_scale", o.diffusion.sigmaScale},
+                  {"min_cluster_fraction", o.minClusterFraction},
+                  {"sigma_neighbour", o.diffusion.sigmaNeighbour},
+                  {"diffusion_dimensions", o.diffusion.dimensions},
+                  {"data_weight", o.dataWeight},
+                  {"smoothness_weight", o.smoothnessWeight},
+                  {"sdf_rays", o.descriptors.sdf.raysPerFace},
+                  {"upright", static_cast<int>(o.descriptors.upright.method)},
+                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic" : "thesis"},
+                  {"cache", o.cacheFolder.string()}};
   return j;
 }
 
@@ -134,36 +122,29 @@ nlohmann::json shapeJson(const CosegShapeResult &s) {
 
 Labeling labelingOf(const std::vector<int> &faceLabels, int L) {
   Labeling l;
-  for (int k = 0; k < L; ++k)
-    l.labelId("part" + std::to_string(k));
+  for (int k = 0; k < L; ++k) l.labelId("part" + std::to_string(k));
   l.faceLabels = faceLabels;
   return l;
 }
 
 int runCoseg(const Args &args) {
-  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache",
-                      "no-cache", "bandwidth", "min-segment-area",
-                      "sigma-scale", "sigma-neighbour", "data-weight",
-                      "smoothness-weight", "min-cluster-fraction", "upright",
-                      "descriptors"});
+  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
+                      "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
+                      "upright", "descriptors"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
-  if (!out)
-    throw UsageError("--out OUTDIR is required");
+  if (!out) throw UsageError("--out OUTDIR is required");
   const fs::path outDir = *out;
   const CosegOptions o = optionsFrom(args, outDir / ".cache");
   const auto t0 = Clock::now();
   ShapeSetOptions so;
   so.loadLabels = false;
   const ShapeSet set = loadShapeSet(dir, so);
-  if (set.shapes.empty())
-    throw InvalidInput("no mesh files in " + dir.string());
+  if (set.shapes.empty()) throw InvalidInput("no mesh files in " + dir.string());
   const CosegResult r = cosegment(inputsOf(set), o);
   std::error_code ec;
   fs::create_directories(outDir, ec);
-  if (ec)
-    throw IoError(outDir.string(),
-                  "cannot create output folder: " + ec.message());
+  if (ec) throw IoError(outDir.string(), "cannot create output folder: " + ec.message());
   nlohmann::json report = resultJson(r, o);
   report["folder"] = dir.string();
   report["shapes"] = nlohmann::json::array();
@@ -173,14 +154,11 @@ int runCoseg(const Args &args) {
     if (s.used) {
       const Mesh &mesh = set.shapes[i].mesh;
       const Labeling lab = labelingOf(s.refinedLabels, r.numLabels);
-      const fs::path seg = outDir / (s.name + ".seg"),
-                     js = outDir / (s.name + ".json");
+      const fs::path seg = outDir / (s.name + ".seg"), js = outDir / (s.name + ".json");
       try {
         writeLabels(seg, mesh, lab);
         writeLabels(js, mesh, lab);
-        if (o.refine)
-          writeLabels(outDir / (s.name + "_initial.seg"), mesh,
-                      labelingOf(s.initialLabels, r.numLabels));
+        if (o.refine) writeLabels(outDir / (s.name + "_initial.seg"), mesh, labelingOf(s.initialLabels, r.numLabels));
         sj["files"] = {seg.filename().string(), js.filename().string()};
       } catch (const std::exception &e) {
         sj["status"] = std::string("labels not written: ") + e.what();
@@ -191,36 +169,30 @@ int runCoseg(const Args &args) {
   report["seconds"] = since(t0);
   writeTextFileAtomically(outDir / "report.json", report.dump(2) + "\n");
   int used = 0;
+  for (const auto &s : r.shapes) used += s.used;
+  std::printf(
+      "co-segmented %d of %zu shapes into %d labels (%d segments) in "
+      "%.2f s; report: %s\n",
+      used, r.shapes.size(), r.numLabels, r.numSegments, since(t0), (outDir / "report.json").string().c_str());
   for (const auto &s : r.shapes)
-    used += s.used;
-  std::printf("co-segmented %d of %zu shapes into %d labels (%d segments) in "
-              "%.2f s; report: %s\n",
-              used, r.shapes.size(), r.numLabels, r.numSegments, since(t0),
-              (outDir / "report.json").string().c_str());
-  for (const auto &s : r.shapes)
-    if (!s.used)
-      std::printf("  %s: %s\n", s.name.c_str(), s.status.c_str());
+    if (!s.used) std::printf("  %s: %s\n", s.name.c_str(), s.status.c_str());
   return 0;
 }
 
 struct Evaluated {
   SetAccuracyResult initial, refined;
-  std::vector<std::size_t> evaluated; // shape indices
+  std::vector<std::size_t> evaluated;  // shape indices
 };
 
-Evaluated evaluate(const ShapeSet &set, const std::vector<std::size_t> &idx,
-                   const CosegResult &r) {
+Evaluated evaluate(const ShapeSet &set, const std::vector<std::size_t> &idx, const CosegResult &r) {
   Evaluated ev;
   std::vector<LabeledShapeView> vi, vr;
   for (std::size_t k = 0; k < idx.size(); ++k) {
     const CosegShapeResult &s = r.shapes[k];
     const ShapeEntry &e = set.shapes[idx[k]];
-    if (!s.used || !e.labels)
-      continue;
-    vi.push_back(
-        {&e.mesh.faceAreas(), &s.initialLabels, &e.labels->faceLabels});
-    vr.push_back(
-        {&e.mesh.faceAreas(), &s.refinedLabels, &e.labels->faceLabels});
+    if (!s.used || !e.labels) continue;
+    vi.push_back({&e.mesh.faceAreas(), &s.initialLabels, &e.labels->faceLabels});
+    vr.push_back({&e.mesh.faceAreas(), &s.refinedLabels, &e.labels->faceLabels});
     ev.evaluated.push_back(k);
   }
   const int T = static_cast<int>(set.vocabulary.size());
@@ -229,52 +201,37 @@ Evaluated evaluate(const ShapeSet &set, const std::vector<std::size_t> &idx,
   return ev;
 }
 
-std::string svgPlot(const std::vector<std::pair<int, double>> &pts,
-                    const std::string &title) {
+std::string svgPlot(const std::vector<std::pair<int, double>> &pts, const std::string &title) {
   const double W = 480, H = 320, m = 40;
   int xmax = 2;
-  for (auto &p : pts)
-    xmax = std::max(xmax, p.first);
-  auto X = [&](double x) {
-    return m + (x - 2) / std::max(1, xmax - 2) * (W - 2 * m);
-  };
+  for (auto &p : pts) xmax = std::max(xmax, p.first);
+  auto X = [&](double x) { return m + (x - 2) / std::max(1, xmax - 2) * (W - 2 * m); };
   auto Y = [&](double y) { return H - m - y / 100.0 * (H - 2 * m); };
   std::ostringstream s;
-  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='"
-    << H << "'>\n"
-    << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << m
-    << "' y='20' font-size='14'>" << title << "</text>\n<line x1='" << m
-    << "' y1='" << H - m << "' x2='" << W - m << "' y2='" << H - m
+  s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "'>\n"
+    << "<rect width='100%' height='100%' fill='white'/>\n<text x='" << m << "' y='20' font-size='14'>" << title
+    << "</text>\n<line x1='" << m << "' y1='" << H - m << "' x2='" << W - m << "' y2='" << H - m
     << "' stroke='black'/>\n"
-    << "<line x1='" << m << "' y1='" << m << "' x2='" << m << "' y2='" << H - m
-    << "' stroke='black'/>\n";
-  for (int y = 0; y <= 100; y += 25)
-    s << "<text x='5' y='" << Y(y) + 4 << "' font-size='10'>" << y
-      << "%</text>\n";
+    << "<line x1='" << m << "' y1='" << m << "' x2='" << m << "' y2='" << H - m << "' stroke='black'/>\n";
+  for (int y = 0; y <= 100; y += 25) s << "<text x='5' y='" << Y(y) + 4 << "' font-size='10'>" << y << "%</text>\n";
   for (auto &p : pts)
-    s << "<text x='" << X(p.first) - 4 << "' y='" << H - m + 14
-      << "' font-size='10'>" << p.first << "</text>\n";
+    s << "<text x='" << X(p.first) - 4 << "' y='" << H - m + 14 << "' font-size='10'>" << p.first << "</text>\n";
   s << "<polyline fill='none' stroke='steelblue' stroke-width='2' points='";
-  for (auto &p : pts)
-    s << X(p.first) << "," << Y(p.second) << " ";
+  for (auto &p : pts) s << X(p.first) << "," << Y(p.second) << " ";
   s << "'/>\n</svg>\n";
   return s.str();
 }
 
 int runEvalCoseg(const Args &args) {
-  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed",
-                      "cache", "no-cache", "initial-only", "bandwidth",
-                      "min-segment-area", "sigma-scale", "sigma-neighbour",
-                      "data-weight", "smoothness-weight",
-                      "min-cluster-fraction", "upright", "descriptors"});
+  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only",
+                      "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight",
+                      "smoothness-weight", "min-cluster-fraction", "upright", "descriptors"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
   const ShapeSet set = loadShapeSet(dir);
-  if (set.shapes.empty())
-    throw InvalidInput("no mesh files in " + dir.string());
-  if (set.vocabulary.empty())
-    throw InvalidInput("no ground-truth labels found in " + dir.string());
+  if (set.shapes.empty()) throw InvalidInput("no mesh files in " + dir.string());
+  if (set.vocabulary.empty()) throw InvalidInput("no ground-truth labels found in " + dir.string());
 
   if (args.flag("set-sizes")) {
     // Initial labeling only (as Figure 4.8), shapes added one at a time in a
@@ -288,17 +245,13 @@ int runEvalCoseg(const Args &args) {
     csv << "set_size,initial_accuracy_percent,added_shape\n";
     std::vector<std::pair<int, double>> pts;
     for (std::size_t k = 2; k <= order.size(); ++k) {
-      std::vector<std::size_t> idx(
-          order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
+      std::vector<std::size_t> idx(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(k));
       std::vector<CosegInputShape> in;
       for (std::size_t i : idx)
-        in.push_back({set.shapes[i].name,
-                      set.shapes[i].loaded ? &set.shapes[i].mesh : nullptr,
-                      set.shapes[i].error});
+        in.push_back({set.shapes[i].name, set.shapes[i].loaded ? &set.shapes[i].mesh : nullptr, set.shapes[i].error});
       const CosegResult r = cosegment(in, o);
       const Evaluated ev = evaluate(set, idx, r);
-      csv << k << "," << 100.0 * ev.initial.mean << ","
-          << set.shapes[idx.back()].name << "\n";
+      csv << k << "," << 100.0 * ev.initial.mean << "," << set.shapes[idx.back()].name << "\n";
       pts.emplace_back(static_cast<int>(k), 100.0 * ev.initial.mean);
     }
     if (auto file = args.value("csv"))
@@ -306,9 +259,7 @@ int runEvalCoseg(const Args &args) {
     else
       std::fputs(csv.str().c_str(), stdout);
     if (auto file = args.value("svg"))
-      writeTextFileAtomically(*file,
-                              svgPlot(pts, "initial accuracy vs set size: " +
-                                               dir.filename().string()));
+      writeTextFileAtomically(*file, svgPlot(pts, "initial accuracy vs set size: " + dir.filename().string()));
     return 0;
   }
 
@@ -339,21 +290,16 @@ int runEvalCoseg(const Args &args) {
     printJson(j.dump(2));
     return 0;
   }
-  std::printf("%s: %zu shapes evaluated, L = %d, %d segments, sigma %.4g\n",
-              dir.string().c_str(), ev.evaluated.size(), r.numLabels,
-              r.numSegments, r.sigma);
+  std::printf("%s: %zu shapes evaluated, L = %d, %d segments, sigma %.4g\n", dir.string().c_str(), ev.evaluated.size(),
+              r.numLabels, r.numSegments, r.sigma);
   std::printf("  %-16s %10s %10s\n", "shape", "initial %", "refined %");
   for (std::size_t e = 0; e < ev.evaluated.size(); ++e)
-    std::printf("  %-16s %10.1f %10.1f\n",
-                r.shapes[ev.evaluated[e]].name.c_str(),
-                100.0 * ev.initial.perShape[e], 100.0 * ev.refined.perShape[e]);
-  std::printf("  %-16s %10.1f %10.1f\n", "mean", 100.0 * ev.initial.mean,
-              100.0 * ev.refined.mean);
+    std::printf("  %-16s %10.1f %10.1f\n", r.shapes[ev.evaluated[e]].name.c_str(), 100.0 * ev.initial.perShape[e],
+                100.0 * ev.refined.perShape[e]);
+  std::printf("  %-16s %10.1f %10.1f\n", "mean", 100.0 * ev.initial.mean, 100.0 * ev.refined.mean);
   for (const auto &s : r.shapes)
-    if (!s.used)
-      std::printf("  skipped %s: %s\n", s.name.c_str(), s.status.c_str());
-  for (const auto &t : r.timings)
-    std::printf("  %-26s %8.2f s\n", t.stage.c_str(), t.seconds);
+    if (!s.used) std::printf("  skipped %s: %s\n", s.name.c_str(), s.status.c_str());
+  for (const auto &t : r.timings) std::printf("  %-26s %8.2f s\n", t.stage.c_str(), t.seconds);
   std::printf("  total %.2f s\n", seconds);
   return 0;
 }
@@ -370,8 +316,7 @@ PARTSCOPE_CLI_COMMAND("eval coseg",
                       "[--initial-only] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling "
                       "accuracy of eq. 4.12 (initial and refined)",
-                      {"json", "set-sizes", "no-cache", "initial-only"},
-                      runEvalCoseg);
+                      {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
 
-} // namespace
-} // namespace partscope::cli
+}  // namespace
+}  // namespace partscope::cli

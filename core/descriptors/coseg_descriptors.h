@@ -39,32 +39,28 @@ namespace partscope {
 constexpr int kCosegFaceDescriptors = 3;
 
 struct UprightFrame {
-  Eigen::Vector3d up = Eigen::Vector3d::UnitY(); // unit
-  std::vector<int>
-      baseFaces;      // faces of the base (non-empty for a mesh with faces)
-  std::string method; // which estimate produced it
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // unit
+  std::vector<int> baseFaces;                     // faces of the base (non-empty for a mesh with faces)
+  std::string method;                             // which estimate produced it
 };
 
 enum class CosegUprightMethod {
-  PrincipalAxis, // uprightFrame() below: largest-variance axis, heavier end
-                 // down
-  Stability,     // geometry/upright.h estimateUpAxis: most statically stable of
-                 // axis/PCA candidates
-  FileY,         // the file's +y (PSB files do not share one up axis)
+  PrincipalAxis,  // uprightFrame() below: largest-variance axis, heavier end
+                  // down
+  Stability,      // geometry/upright.h estimateUpAxis: most statically stable of
+                  // axis/PCA candidates
+  FileY,          // the file's +y (PSB files do not share one up axis)
 };
 
 struct CosegUprightOptions {
-  CosegUprightMethod method =
-      CosegUprightMethod::PrincipalAxis; // how up is chosen
-  double baseFraction =
-      0.03; // base = faces whose centroid is within this fraction of the up
-            // extent from the bottom; (0, 1)
+  CosegUprightMethod method = CosegUprightMethod::PrincipalAxis;  // how up is chosen
+  double baseFraction = 0.03;  // base = faces whose centroid is within this fraction of the up
+                               // extent from the bottom; (0, 1)
 };
 
 // Principal-axis upright frame as described above. Pre: mesh with faces. Throws
 // InvalidInput.
-UprightFrame uprightFrame(const Mesh &mesh,
-                          const CosegUprightOptions &options = {});
+UprightFrame uprightFrame(const Mesh &mesh, const CosegUprightOptions &options = {});
 
 // Which three face descriptors fill the columns (segment descriptors are the
 // same for both).
@@ -86,39 +82,32 @@ UprightFrame uprightFrame(const Mesh &mesh,
 enum class CosegDescriptorSet { Thesis, Intrinsic };
 
 struct CosegFaceDescriptorOptions {
-  CosegDescriptorSet set =
-      CosegDescriptorSet::Thesis; // which face descriptors (see above)
-  ShapeDiameterOptions sdf;       // rays per face, cone, seed of the SDF
-  CosegUprightOptions
-      upright; // up direction and base detection (Thesis set only)
-  int agdSources =
-      64; // farthest-point source faces of the AGD (Intrinsic set only); >= 1
+  CosegDescriptorSet set = CosegDescriptorSet::Thesis;  // which face descriptors (see above)
+  ShapeDiameterOptions sdf;                             // rays per face, cone, seed of the SDF
+  CosegUprightOptions upright;                          // up direction and base detection (Thesis set only)
+  int agdSources = 64;  // farthest-point source faces of the AGD (Intrinsic set only); >= 1
 };
 
 struct CosegFaceDescriptors {
-  Eigen::MatrixXd values; // numFaces x 3, columns as in the header comment,
-                          // each in [0, 1], finite
-  UprightFrame upright;   // the frame used
-  int filledFaces = 0; // faces whose value was missing (no SDF hit, degenerate,
-                       // unreachable) and filled from neighbours
-  bool fromCache = false; // loaded from a DescriptorCache
+  Eigen::MatrixXd values;  // numFaces x 3, columns as in the header comment,
+                           // each in [0, 1], finite
+  UprightFrame upright;    // the frame used
+  int filledFaces = 0;     // faces whose value was missing (no SDF hit, degenerate,
+                           // unreachable) and filled from neighbours
+  bool fromCache = false;  // loaded from a DescriptorCache
 };
 
 // Pre: mesh with faces. Non-finite values (SDF without hit, faces of other
 // components that the base cannot reach) are filled with the mean of their
 // neighbours, else the median of the column. Throws InvalidInput, SolverError,
 // Cancelled. Threading: parallel inside (SDF).
-CosegFaceDescriptors
-computeCosegFaceDescriptors(const Mesh &mesh,
-                            const CosegFaceDescriptorOptions &options = {},
-                            const RunControl &control = {});
+CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh &mesh, const CosegFaceDescriptorOptions &options = {},
+                                                 const RunControl &control = {});
 
 struct CosegSegmentDescriptor {
-  std::array<Eigen::VectorXd, kCosegFaceDescriptors>
-      histograms;            // per face descriptor, area-weighted, sum 1
-  double areaFraction = 0.0; // a_i: segment area / shape area
-  Eigen::Vector3d geometry =
-      Eigen::Vector3d::Zero(); // g_i = (gamma_l, gamma_p, gamma_s), eq. 4.1-4.2
+  std::array<Eigen::VectorXd, kCosegFaceDescriptors> histograms;  // per face descriptor, area-weighted, sum 1
+  double areaFraction = 0.0;                                      // a_i: segment area / shape area
+  Eigen::Vector3d geometry = Eigen::Vector3d::Zero();             // g_i = (gamma_l, gamma_p, gamma_s), eq. 4.1-4.2
 };
 
 // Linear/planar/spherical triple of eq. 4.1-4.2 for a point set (rows). Zeros
@@ -127,44 +116,36 @@ Eigen::Vector3d linearPlanarSpherical(const Eigen::MatrixXd &points);
 
 // Descriptor of the segment made of `faces`. Pre: faces non-empty, ids valid;
 // faceDescriptors numFaces x 3 in [0, 1]; bins >= 1. Throws InvalidInput.
-CosegSegmentDescriptor
-computeCosegSegmentDescriptor(const Mesh &mesh,
-                              const Eigen::MatrixXd &faceDescriptors,
-                              const std::vector<int> &faces, int bins);
+CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh &mesh, const Eigen::MatrixXd &faceDescriptors,
+                                                     const std::vector<int> &faces, int bins);
 
 // eq. 4.3: sqrt(sum_d EMD^2(h_i^d, h_j^d) + |a_i - a_j|^2 + ||g_i - g_j||^2),
 // histogram bins over [0, 1] (EMD in descriptor units).
-double cosegSegmentDissimilarity(const CosegSegmentDescriptor &a,
-                                 const CosegSegmentDescriptor &b);
+double cosegSegmentDissimilarity(const CosegSegmentDescriptor &a, const CosegSegmentDescriptor &b);
 
 // Face-descriptor cache: one file per (mesh content hash, options, format
 // version) in a folder. Writes are atomic; a corrupt or mismatching file is
 // ignored (and overwritten by the next store).
 class CosegDescriptorCache {
-public:
-  explicit CosegDescriptorCache(std::filesystem::path folder)
-      : m_folder(std::move(folder)) {}
+ public:
+  explicit CosegDescriptorCache(std::filesystem::path folder) : m_folder(std::move(folder)) {}
   const std::filesystem::path &folder() const { return m_folder; }
-  std::filesystem::path
-  pathFor(const Mesh &mesh, const CosegFaceDescriptorOptions &options) const;
-  std::optional<CosegFaceDescriptors>
-  load(const Mesh &mesh, const CosegFaceDescriptorOptions &options) const;
+  std::filesystem::path pathFor(const Mesh &mesh, const CosegFaceDescriptorOptions &options) const;
+  std::optional<CosegFaceDescriptors> load(const Mesh &mesh, const CosegFaceDescriptorOptions &options) const;
   // Throws IoError when the folder cannot be created or written.
-  void store(const Mesh &mesh, const CosegFaceDescriptorOptions &options,
-             const CosegFaceDescriptors &d) const;
+  void store(const Mesh &mesh, const CosegFaceDescriptorOptions &options, const CosegFaceDescriptors &d) const;
 
   // The default folder: $XDG_CACHE_HOME/partscope, else $HOME/.cache/partscope,
   // else ./.partscope-cache.
   static std::filesystem::path defaultFolder();
 
-private:
+ private:
   std::filesystem::path m_folder;
 };
 
 // Loads from the cache when present, else computes and stores. cache may be
 // null.
-CosegFaceDescriptors cachedCosegFaceDescriptors(
-    const Mesh &mesh, const CosegFaceDescriptorOptions &options,
-    const CosegDescriptorCache *cache, const RunControl &control = {});
+CosegFaceDescriptors cachedCosegFaceDescriptors(const Mesh &mesh, const CosegFaceDescriptorOptions &options,
+                                                const CosegDescriptorCache *cache, const RunControl &control = {});
 
-} // namespace partscope
+}  // namespace partscope

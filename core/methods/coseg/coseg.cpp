@@ -24,48 +24,32 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 
 void validate(const CosegOptions &o) {
-  auto bad = [](const char *what) {
-    throw InvalidInput(std::string("coseg options: ") + what);
-  };
-  if (o.numLabels < 1)
-    bad("numLabels must be >= 1");
-  if (o.segmentationDiffusionTime < 0)
-    bad("segmentationDiffusionTime must be >= 0");
-  if (!(o.segmentationAffinity > 0.0))
-    bad("segmentationAffinity must be > 0");
-  if (!(o.meanShiftBandwidth > 0.0 && o.meanShiftBandwidth <= 1.0))
-    bad("meanShiftBandwidth must be in (0, 1]");
-  if (!(o.minSegmentArea >= 0.0 && o.minSegmentArea < 1.0))
-    bad("minSegmentArea must be in [0, 1)");
-  if (o.maxSegmentsPerShape < 1)
-    bad("maxSegmentsPerShape must be >= 1");
-  if (o.histogramBins < 1)
-    bad("histogramBins must be >= 1");
-  if (!(o.minClusterFraction >= 0.0 && o.minClusterFraction < 1.0))
-    bad("minClusterFraction must be in [0, 1)");
-  if (!(o.dataWeight > 0.0) || !(o.smoothnessWeight >= 0.0))
-    bad("dataWeight > 0 and smoothnessWeight >= 0 required");
-  if (!(o.minDihedral > 0.0 && o.minDihedral < kPi))
-    bad("minDihedral must be in (0, pi)");
-  if (!(o.maxDataCost > 0.0))
-    bad("maxDataCost must be > 0");
-  if (o.maxExpansionCycles < 1)
-    bad("maxExpansionCycles must be >= 1");
+  auto bad = [](const char *what) { throw InvalidInput(std::string("coseg options: ") + what); };
+  if (o.numLabels < 1) bad("numLabels must be >= 1");
+  if (o.segmentationDiffusionTime < 0) bad("segmentationDiffusionTime must be >= 0");
+  if (!(o.segmentationAffinity > 0.0)) bad("segmentationAffinity must be > 0");
+  if (!(o.meanShiftBandwidth > 0.0 && o.meanShiftBandwidth <= 1.0)) bad("meanShiftBandwidth must be in (0, 1]");
+  if (!(o.minSegmentArea >= 0.0 && o.minSegmentArea < 1.0)) bad("minSegmentArea must be in [0, 1)");
+  if (o.maxSegmentsPerShape < 1) bad("maxSegmentsPerShape must be >= 1");
+  if (o.histogramBins < 1) bad("histogramBins must be >= 1");
+  if (!(o.minClusterFraction >= 0.0 && o.minClusterFraction < 1.0)) bad("minClusterFraction must be in [0, 1)");
+  if (!(o.dataWeight > 0.0) || !(o.smoothnessWeight >= 0.0)) bad("dataWeight > 0 and smoothnessWeight >= 0 required");
+  if (!(o.minDihedral > 0.0 && o.minDihedral < kPi)) bad("minDihedral must be in (0, pi)");
+  if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
+  if (o.maxExpansionCycles < 1) bad("maxExpansionCycles must be >= 1");
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-template <class F> void forEachShape(std::size_t n, bool parallel, F &&f) {
+template <class F>
+void forEachShape(std::size_t n, bool parallel, F &&f) {
   if (parallel) {
     // Grain 1: shapes are few and uneven in size.
-    tbb::parallel_for(std::size_t(0), n, std::size_t(1),
-                      [&](std::size_t i) { f(i); });
+    tbb::parallel_for(std::size_t(0), n, std::size_t(1), [&](std::size_t i) { f(i); });
   } else {
-    for (std::size_t i = 0; i < n; ++i)
-      f(i);
+    for (std::size_t i = 0; i < n; ++i) f(i);
   }
 }
 
@@ -73,16 +57,14 @@ template <class F> void forEachShape(std::size_t n, bool parallel, F &&f) {
 // proportional to edge length * exp(-|d_u - d_v|^2 / (2 h^2)) (the descriptor
 // affinity keeps the walk from crossing part boundaries, where the descriptors
 // jump).
-Eigen::MatrixXd diffuseDescriptors(const Mesh &mesh, const Eigen::MatrixXd &D,
-                                   int t, double h) {
+Eigen::MatrixXd diffuseDescriptors(const Mesh &mesh, const Eigen::MatrixXd &D, int t, double h) {
   const FaceAdjacency &adj = mesh.adjacency();
   const int F = mesh.numFaces();
   std::vector<double> w(adj.neighbours.size());
   for (int u = 0; u < F; ++u)
     for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
       const int v = adj.neighbours[k];
-      w[k] = adj.edgeLength[k] *
-             std::exp(-(D.row(u) - D.row(v)).squaredNorm() / (2.0 * h * h));
+      w[k] = adj.edgeLength[k] * std::exp(-(D.row(u) - D.row(v)).squaredNorm() / (2.0 * h * h));
     }
   Eigen::MatrixXd X = D, Y(D.rows(), D.cols());
   for (int step = 0; step < t; ++step) {
@@ -93,8 +75,7 @@ Eigen::MatrixXd diffuseDescriptors(const Mesh &mesh, const Eigen::MatrixXd &D,
         s += w[k];
         acc += w[k] * X.row(adj.neighbours[k]);
       }
-      Y.row(u) = s > 0.0 ? Eigen::RowVectorXd(0.5 * X.row(u) + 0.5 * acc / s)
-                         : Eigen::RowVectorXd(X.row(u));
+      Y.row(u) = s > 0.0 ? Eigen::RowVectorXd(0.5 * X.row(u) + 0.5 * acc / s) : Eigen::RowVectorXd(X.row(u));
     }
     X.swap(Y);
   }
@@ -104,14 +85,10 @@ Eigen::MatrixXd diffuseDescriptors(const Mesh &mesh, const Eigen::MatrixXd &D,
 // Candidate segments are cached next to the descriptors: they depend on the
 // mesh, the descriptor options and the segmentation options, not on L, so
 // re-running with another L skips stage 2.
-std::filesystem::path segmentCachePath(const std::filesystem::path &folder,
-                                       const Mesh &mesh, const CosegOptions &o,
+std::filesystem::path segmentCachePath(const std::filesystem::path &folder, const Mesh &mesh, const CosegOptions &o,
                                        const CosegFaceDescriptorOptions &d) {
   Hasher h;
-  h.text("coseg-segments")
-      .value(std::uint32_t{1})
-      .value(mesh.contentHash())
-      .value(mesh.numFaces());
+  h.text("coseg-segments").value(std::uint32_t{1}).value(mesh.contentHash()).value(mesh.numFaces());
   h.value(d.sdf.coneAngle)
       .value(d.sdf.raysPerFace)
       .value(d.sdf.rejectOutliers)
@@ -125,48 +102,38 @@ std::filesystem::path segmentCachePath(const std::filesystem::path &folder,
       .value(o.minSegmentArea);
   h.value(o.maxSegmentsPerShape);
   char name[64];
-  std::snprintf(name, sizeof name, "coseg-seg-%016llx.bin",
-                static_cast<unsigned long long>(h.digest()));
+  std::snprintf(name, sizeof name, "coseg-seg-%016llx.bin", static_cast<unsigned long long>(h.digest()));
   return folder / name;
 }
 
-std::optional<std::vector<int>> loadSegments(const std::filesystem::path &path,
-                                             int numFaces) {
+std::optional<std::vector<int>> loadSegments(const std::filesystem::path &path, int numFaces) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return std::nullopt;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
   std::string data;
   try {
     data = readFileToString(path);
   } catch (const IoError &) {
     return std::nullopt;
   }
-  if (data.size() != 4 * (static_cast<std::size_t>(numFaces) + 1))
-    return std::nullopt;
+  if (data.size() != 4 * (static_cast<std::size_t>(numFaces) + 1)) return std::nullopt;
   std::int32_t F;
   std::memcpy(&F, data.data(), 4);
-  if (F != numFaces)
-    return std::nullopt;
+  if (F != numFaces) return std::nullopt;
   std::vector<int> seg(numFaces);
-  std::memcpy(seg.data(), data.data() + 4,
-              4 * static_cast<std::size_t>(numFaces));
+  std::memcpy(seg.data(), data.data() + 4, 4 * static_cast<std::size_t>(numFaces));
   // Valid ids 0..k-1, every id used.
   int k = 0;
   for (int s : seg) {
-    if (s < 0 || s >= numFaces)
-      return std::nullopt;
+    if (s < 0 || s >= numFaces) return std::nullopt;
     k = std::max(k, s + 1);
   }
   std::vector<char> used(k, 0);
-  for (int s : seg)
-    used[s] = 1;
-  if (std::find(used.begin(), used.end(), 0) != used.end())
-    return std::nullopt;
+  for (int s : seg) used[s] = 1;
+  if (std::find(used.begin(), used.end(), 0) != used.end()) return std::nullopt;
   return seg;
 }
 
-void storeSegments(const std::filesystem::path &path,
-                   const std::vector<int> &seg) {
+void storeSegments(const std::filesystem::path &path, const std::vector<int> &seg) {
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
   const std::int32_t F = static_cast<std::int32_t>(seg.size());
@@ -174,29 +141,25 @@ void storeSegments(const std::filesystem::path &path,
       path,
       [&](std::ostream &os) {
         os.write(reinterpret_cast<const char *>(&F), 4);
-        os.write(reinterpret_cast<const char *>(seg.data()),
-                 4 * static_cast<std::streamsize>(seg.size()));
+        os.write(reinterpret_cast<const char *>(seg.data()), 4 * static_cast<std::streamsize>(seg.size()));
       },
       true);
 }
 
-} // namespace
+}  // namespace
 
-std::vector<int> splitByConnectivity(const Mesh &mesh,
-                                     const std::vector<int> &labels) {
+std::vector<int> splitByConnectivity(const Mesh &mesh, const std::vector<int> &labels) {
   const int F = mesh.numFaces();
-  if (static_cast<int>(labels.size()) != F)
-    throw InvalidInput("splitByConnectivity: one label per face required");
+  if (static_cast<int>(labels.size()) != F) throw InvalidInput("splitByConnectivity: one label per face required");
   const FaceAdjacency &adj = mesh.adjacency();
   std::vector<int> out(F, -1), stack;
   int next = 0;
   for (int s = 0; s < F; ++s) {
-    if (out[s] >= 0)
-      continue;
+    if (out[s] >= 0) continue;
     out[s] = next;
     stack.assign(1, s);
-    while (!stack.empty()) { // iterative: no recursion depth limit on large
-                             // segments
+    while (!stack.empty()) {  // iterative: no recursion depth limit on large
+                              // segments
       const int u = stack.back();
       stack.pop_back();
       for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
@@ -212,30 +175,23 @@ std::vector<int> splitByConnectivity(const Mesh &mesh,
   return out;
 }
 
-std::vector<int> mergeSmallSegments(const Mesh &mesh,
-                                    const std::vector<int> &segments,
-                                    double minAreaFraction, int maxSegments) {
+std::vector<int> mergeSmallSegments(const Mesh &mesh, const std::vector<int> &segments, double minAreaFraction,
+                                    int maxSegments) {
   const int F = mesh.numFaces();
-  if (static_cast<int>(segments.size()) != F)
-    throw InvalidInput("mergeSmallSegments: one id per face required");
+  if (static_cast<int>(segments.size()) != F) throw InvalidInput("mergeSmallSegments: one id per face required");
   int n = 0;
   for (int s : segments) {
-    if (s < 0)
-      throw InvalidInput("mergeSmallSegments: negative segment id");
+    if (s < 0) throw InvalidInput("mergeSmallSegments: negative segment id");
     n = std::max(n, s + 1);
   }
   const FaceAdjacency &adj = mesh.adjacency();
   std::vector<double> area(n, 0.0);
-  for (int f = 0; f < F; ++f)
-    area[segments[f]] += mesh.faceAreas()[f];
-  std::vector<std::map<int, double>> border(
-      n); // neighbour segment -> shared boundary length
+  for (int f = 0; f < F; ++f) area[segments[f]] += mesh.faceAreas()[f];
+  std::vector<std::map<int, double>> border(n);  // neighbour segment -> shared boundary length
   for (int u = 0; u < F; ++u)
     for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
       const int a = segments[u], b = segments[adj.neighbours[k]];
-      if (a != b)
-        border[a][b] +=
-            0.5 * adj.edgeLength[k]; // each edge is seen from both sides
+      if (a != b) border[a][b] += 0.5 * adj.edgeLength[k];  // each edge is seen from both sides
     }
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -246,17 +202,14 @@ std::vector<int> mergeSmallSegments(const Mesh &mesh,
   // many) into its longest-boundary neighbour. Isolated segments (no neighbour:
   // other components) stay.
   std::set<std::pair<double, int>> bySize;
-  for (int s = 0; s < n; ++s)
-    bySize.emplace(area[s], s);
+  for (int s = 0; s < n; ++s) bySize.emplace(area[s], s);
   std::set<int> stuck;
   while (!bySize.empty()) {
     auto it = bySize.begin();
     const auto [a, s] = *it;
-    if (!(a < minArea || numAlive > maxSegments))
-      break;
+    if (!(a < minArea || numAlive > maxSegments)) break;
     bySize.erase(it);
-    if (border[s].empty())
-      continue; // cannot merge: leave it
+    if (border[s].empty()) continue;  // cannot merge: leave it
     int target = -1;
     double best = -1.0;
     for (const auto &[t, len] : border[s])
@@ -281,39 +234,31 @@ std::vector<int> mergeSmallSegments(const Mesh &mesh,
     --numAlive;
   }
   auto root = [&](int s) {
-    while (parent[s] != s)
-      s = parent[s];
+    while (parent[s] != s) s = parent[s];
     return s;
   };
   std::vector<int> id(n, -1), out(F);
   int next = 0;
   for (int f = 0; f < F; ++f) {
     const int r = root(segments[f]);
-    if (id[r] < 0)
-      id[r] = next++;
+    if (id[r] < 0) id[r] = next++;
     out[f] = id[r];
   }
   return out;
 }
 
-std::vector<int> cosegPerObjectSegmentation(const Mesh &mesh,
-                                            const Eigen::MatrixXd &D,
-                                            const CosegOptions &o) {
+std::vector<int> cosegPerObjectSegmentation(const Mesh &mesh, const Eigen::MatrixXd &D, const CosegOptions &o) {
   validate(o);
   if (D.rows() != mesh.numFaces() || D.cols() != kCosegFaceDescriptors)
-    throw InvalidInput(
-        "per-object segmentation: descriptors do not fit the mesh");
-  const Eigen::MatrixXd X = diffuseDescriptors(
-      mesh, D, o.segmentationDiffusionTime, o.segmentationAffinity);
+    throw InvalidInput("per-object segmentation: descriptors do not fit the mesh");
+  const Eigen::MatrixXd X = diffuseDescriptors(mesh, D, o.segmentationDiffusionTime, o.segmentationAffinity);
   MeanShiftOptions ms;
   ms.bandwidthFraction = o.meanShiftBandwidth;
   const MeanShiftResult r = meanShift(X, mesh.faceAreas(), ms);
-  return mergeSmallSegments(mesh, splitByConnectivity(mesh, r.labels),
-                            o.minSegmentArea, o.maxSegmentsPerShape);
+  return mergeSmallSegments(mesh, splitByConnectivity(mesh, r.labels), o.minSegmentArea, o.maxSegmentsPerShape);
 }
 
-CosegResult cosegment(const std::vector<CosegInputShape> &input,
-                      const CosegOptions &o, const RunControl &control) {
+CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOptions &o, const RunControl &control) {
   validate(o);
   CosegResult res;
   const std::size_t S = input.size();
@@ -331,9 +276,7 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
     sr.name = input[i].name;
     const Mesh *m = input[i].mesh;
     if (!m) {
-      sr.status = "skipped: " + (input[i].loadError.empty()
-                                     ? std::string("mesh not loaded")
-                                     : input[i].loadError);
+      sr.status = "skipped: " + (input[i].loadError.empty() ? std::string("mesh not loaded") : input[i].loadError);
       continue;
     }
     if (m->numFaces() == 0 || !(m->totalArea() > 0.0)) {
@@ -345,16 +288,12 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
                             " connected components (the base distance is "
                             "continued across the gaps)");
     if (!m->boundaryLoops().empty())
-      sr.warnings.push_back(std::to_string(m->boundaryLoops().size()) +
-                            " boundary loops (holes: SDF rays may escape)");
+      sr.warnings.push_back(std::to_string(m->boundaryLoops().size()) + " boundary loops (holes: SDF rays may escape)");
     int degenerate = 0;
     for (int f = 0; f < m->numFaces(); ++f)
-      if (m->faceNormals().row(f).squaredNorm() < 0.5)
-        ++degenerate;
+      if (m->faceNormals().row(f).squaredNorm() < 0.5) ++degenerate;
     if (degenerate)
-      sr.warnings.push_back(
-          std::to_string(degenerate) +
-          " degenerate faces (descriptors filled from neighbours)");
+      sr.warnings.push_back(std::to_string(degenerate) + " degenerate faces (descriptors filled from neighbours)");
     sr.used = true;
     sr.status = "ok";
   }
@@ -366,24 +305,21 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
   std::vector<Eigen::MatrixXd> faceDesc(S);
   std::vector<std::string> errors(S);
   CosegDescriptorCache cache(o.cacheFolder);
-  const CosegDescriptorCache *cachePtr =
-      o.cacheFolder.empty() ? nullptr : &cache;
+  const CosegDescriptorCache *cachePtr = o.cacheFolder.empty() ? nullptr : &cache;
   CosegFaceDescriptorOptions dopt = o.descriptors;
   dopt.sdf.seed = o.seed;
   std::atomic<std::size_t> done{0};
   const RunControl descControl = control.sub(0.0, 0.7);
   forEachShape(S, o.parallel, [&](std::size_t i) {
     CosegShapeResult &sr = res.shapes[i];
-    if (!sr.used)
-      return;
+    if (!sr.used) return;
     try {
       NormalizeOptions no;
       no.scale = ScaleMode::UnitArea;
       normalized[i] = normalizeMesh(*input[i].mesh, no).mesh;
       // The cache key uses the content of the input mesh (normalisation is
       // deterministic).
-      CosegFaceDescriptors d = cachedCosegFaceDescriptors(
-          normalized[i], dopt, cachePtr, RunControl{});
+      CosegFaceDescriptors d = cachedCosegFaceDescriptors(normalized[i], dopt, cachePtr, RunControl{});
       descControl.throwIfCancelled();
       sr.descriptorsFromCache = d.fromCache;
       sr.filledDescriptorFaces = d.filledFaces;
@@ -404,24 +340,18 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
 
   forEachShape(S, o.parallel, [&](std::size_t i) {
     CosegShapeResult &sr = res.shapes[i];
-    if (!sr.used)
-      return;
+    if (!sr.used) return;
     try {
       std::filesystem::path cachePath;
       if (cachePtr) {
         cachePath = segmentCachePath(o.cacheFolder, normalized[i], o, dopt);
-        if (auto seg = loadSegments(cachePath, normalized[i].numFaces()))
-          sr.segments = std::move(*seg);
+        if (auto seg = loadSegments(cachePath, normalized[i].numFaces())) sr.segments = std::move(*seg);
       }
       if (sr.segments.empty()) {
         sr.segments = cosegPerObjectSegmentation(normalized[i], faceDesc[i], o);
-        if (cachePtr)
-          storeSegments(cachePath, sr.segments);
+        if (cachePtr) storeSegments(cachePath, sr.segments);
       }
-      sr.numSegments =
-          sr.segments.empty()
-              ? 0
-              : *std::max_element(sr.segments.begin(), sr.segments.end()) + 1;
+      sr.numSegments = sr.segments.empty() ? 0 : *std::max_element(sr.segments.begin(), sr.segments.end()) + 1;
     } catch (const std::exception &e) {
       errors[i] = e.what();
     }
@@ -439,83 +369,65 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
   std::vector<std::vector<std::vector<int>>> segFaces(S);
   for (std::size_t i = 0; i < S; ++i) {
     const CosegShapeResult &sr = res.shapes[i];
-    if (!sr.used)
-      continue;
+    if (!sr.used) continue;
     segFaces[i].resize(sr.numSegments);
-    for (int f = 0; f < normalized[i].numFaces(); ++f)
-      segFaces[i][sr.segments[f]].push_back(f);
+    for (int f = 0; f < normalized[i].numFaces(); ++f) segFaces[i][sr.segments[f]].push_back(f);
     for (int s = 0; s < sr.numSegments; ++s) {
-      segDesc.push_back(computeCosegSegmentDescriptor(
-          normalized[i], faceDesc[i], segFaces[i][s], o.histogramBins));
+      segDesc.push_back(computeCosegSegmentDescriptor(normalized[i], faceDesc[i], segFaces[i][s], o.histogramBins));
       res.segmentShape.push_back(static_cast<int>(i));
     }
   }
   const int n = static_cast<int>(segDesc.size());
   res.numSegments = n;
-  if (n == 0)
-    throw InvalidInput("coseg: no usable shape in the set");
+  if (n == 0) throw InvalidInput("coseg: no usable shape in the set");
   int usedShapes = 0;
-  for (const auto &sr : res.shapes)
-    usedShapes += sr.used ? 1 : 0;
+  for (const auto &sr : res.shapes) usedShapes += sr.used ? 1 : 0;
   for (auto &sr : res.shapes)
     if (sr.used && sr.numSegments < o.numLabels)
-      sr.warnings.push_back("fewer candidate segments (" +
-                            std::to_string(sr.numSegments) + ") than labels (" +
+      sr.warnings.push_back("fewer candidate segments (" + std::to_string(sr.numSegments) + ") than labels (" +
                             std::to_string(o.numLabels) + ")");
   endStage("segment descriptors");
 
   // Diffusion map of all segments, then clustering.
   int L = std::min(o.numLabels, n);
   if (L < o.numLabels)
-    res.notes.push_back(
-        "only " + std::to_string(n) + " segments in the set: L reduced from " +
-        std::to_string(o.numLabels) + " to " + std::to_string(L));
+    res.notes.push_back("only " + std::to_string(n) + " segments in the set: L reduced from " +
+                        std::to_string(o.numLabels) + " to " + std::to_string(L));
   std::vector<int> cluster(n, 0);
   if (n >= 3) {
     Eigen::MatrixXd Dm = Eigen::MatrixXd::Zero(n, n);
     for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b)
-        Dm(a, b) = Dm(b, a) = cosegSegmentDissimilarity(segDesc[a], segDesc[b]);
+      for (int b = a + 1; b < n; ++b) Dm(a, b) = Dm(b, a) = cosegSegmentDissimilarity(segDesc[a], segDesc[b]);
     DiffusionMapOptions dm = o.diffusion;
     dm.dimensions = std::min(dm.dimensions, n - 1);
     const DiffusionMapResult emb = diffusionMap(Dm, dm, control);
     res.sigma = emb.sigma;
-    res.eigenvalues = emb.eigenvalues.head(
-        std::min<Eigen::Index>(10, emb.eigenvalues.size()));
+    res.eigenvalues = emb.eigenvalues.head(std::min<Eigen::Index>(10, emb.eigenvalues.size()));
     res.disconnectedAffinity = emb.disconnected;
     if (emb.disconnected)
-      res.notes.push_back("segment affinity graph is disconnected (" +
-                          std::to_string(emb.numNearUnitEigenvalues) +
+      res.notes.push_back("segment affinity graph is disconnected (" + std::to_string(emb.numNearUnitEigenvalues) +
                           " eigenvalues ~1): clusters follow the components");
     res.embedding = emb.coordinates;
     endStage("diffusion map");
-    const int minSize =
-        std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
-    cluster = agglomerativeCentroidClustering(emb.coordinates, L,
-                                              std::min(minSize, n / L))
-                  .labels;
+    const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
+    cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L)).labels;
   } else {
     endStage("diffusion map");
-    for (int s = 0; s < n; ++s)
-      cluster[s] = std::min(s, L - 1);
+    for (int s = 0; s < n; ++s) cluster[s] = std::min(s, L - 1);
   }
   res.numLabels = L;
   res.segmentCluster = cluster;
   res.clusterSizes.assign(L, 0);
-  for (int c : cluster)
-    ++res.clusterSizes[c];
+  for (int c : cluster) ++res.clusterSizes[c];
   {
     int g = 0;
     for (std::size_t i = 0; i < S; ++i) {
       CosegShapeResult &sr = res.shapes[i];
-      if (!sr.used)
-        continue;
+      if (!sr.used) continue;
       std::vector<int> clusterOfSegment(sr.numSegments);
-      for (int s = 0; s < sr.numSegments; ++s)
-        clusterOfSegment[s] = cluster[g++];
+      for (int s = 0; s < sr.numSegments; ++s) clusterOfSegment[s] = cluster[g++];
       sr.initialLabels.resize(sr.segments.size());
-      for (std::size_t f = 0; f < sr.segments.size(); ++f)
-        sr.initialLabels[f] = clusterOfSegment[sr.segments[f]];
+      for (std::size_t f = 0; f < sr.segments.size(); ++f) sr.initialLabels[f] = clusterOfSegment[sr.segments[f]];
       sr.refinedLabels = sr.initialLabels;
     }
   }
@@ -528,15 +440,13 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
   std::vector<GaussianMixture> models(L);
   res.clusterPriors.assign(L, 0.0);
   {
-    std::vector<std::vector<std::pair<int, int>>> members(L); // (shape, face)
+    std::vector<std::vector<std::pair<int, int>>> members(L);  // (shape, face)
     for (std::size_t i = 0; i < S; ++i) {
       const CosegShapeResult &sr = res.shapes[i];
-      if (!sr.used)
-        continue;
+      if (!sr.used) continue;
       for (int f = 0; f < static_cast<int>(sr.initialLabels.size()); ++f) {
         members[sr.initialLabels[f]].emplace_back(static_cast<int>(i), f);
-        res.clusterPriors[sr.initialLabels[f]] +=
-            normalized[i].faceAreas()[f] / normalized[i].totalArea();
+        res.clusterPriors[sr.initialLabels[f]] += normalized[i].faceAreas()[f] / normalized[i].totalArea();
       }
     }
     GaussianFitOptions go = o.gaussian;
@@ -561,36 +471,30 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
     const RunControl refControl = control.sub(0.85, 1.0);
     forEachShape(S, o.parallel, [&](std::size_t i) {
       CosegShapeResult &sr = res.shapes[i];
-      if (!sr.used)
-        return;
+      if (!sr.used) return;
       const Mesh &m = normalized[i];
       const int F = m.numFaces();
       LabelingProblem p;
       p.numNodes = F;
       p.numLabels = L;
-      const Eigen::MatrixXd lp =
-          classLogPosteriors(models, res.clusterPriors, faceDesc[i]);
+      const Eigen::MatrixXd lp = classLogPosteriors(models, res.clusterPriors, faceDesc[i]);
       p.unary = (-o.dataWeight * lp.array().max(-o.maxDataCost)).matrix();
       const FaceAdjacency &adj = m.adjacency();
       double meanLen = 0.0;
-      for (double l : adj.edgeLength)
-        meanLen += l;
+      for (double l : adj.edgeLength) meanLen += l;
       meanLen = adj.edgeLength.empty() ? 1.0 : meanLen / adj.edgeLength.size();
-      if (!(meanLen > 0.0))
-        meanLen = 1.0;
+      if (!(meanLen > 0.0)) meanLen = 1.0;
       for (int u = 0; u < F; ++u)
         for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
           const int v = adj.neighbours[k];
-          if (v <= u)
-            continue;
+          if (v <= u) continue;
           // eq. 4.11 with theta = angle between the normals (0 = flat): cutting
           // a flat region is expensive, cutting along a crease cheap; theta is
           // clamped away from 0 (log guard).
           const double theta = std::clamp(adj.dihedral[k], o.minDihedral, kPi);
           p.edgeU.push_back(u);
           p.edgeV.push_back(v);
-          p.edgeWeight.push_back(o.smoothnessWeight * -std::log(theta / kPi) *
-                                 adj.edgeLength[k] / meanLen);
+          p.edgeWeight.push_back(o.smoothnessWeight * -std::log(theta / kPi) * adj.edgeLength[k] / meanLen);
         }
       GraphLabelingOptions go;
       go.maxCycles = o.maxExpansionCycles;
@@ -605,4 +509,4 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input,
   return res;
 }
 
-} // namespace partscope
+}  // namespace partscope
