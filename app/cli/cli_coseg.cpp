@@ -1,6 +1,5 @@
-// partscope-cli coseg / eval coseg: unsupervised co-segmentation of a folder of
-// shapes (thesis chapter 4) and its evaluation against ground-truth labels
-// (eq. 4.12, Table 4.1, Figure 4.8).
+// partscope-cli coseg / eval coseg: unsupervised co-segmentation of a folder of shapes (thesis
+// chapter 4) and its evaluation against ground-truth labels (eq. 4.12, Table 4.1, Figure 4.8).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -26,15 +25,14 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-CosegOptions optionsFrom(const Args &args, const fs::path &defaultCache) {
+CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   CosegOptions o;
   const long long L = args.intValue("labels", -1);
   if (L < 1) throw UsageError("--labels L (>= 1) is required");
   o.numLabels = static_cast<int>(L);
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   o.refine = !args.flag("initial-only");
-  // Method parameters (defaults are the fixed values used for every class in
-  // docs/RESULTS_coseg.md).
+  // Method parameters (defaults are the fixed values used for every class in docs/RESULTS_coseg.md).
   o.meanShiftBandwidth = args.doubleValue("bandwidth", o.meanShiftBandwidth);
   o.minSegmentArea = args.doubleValue("min-segment-area", o.minSegmentArea);
   o.diffusion.sigmaScale = args.doubleValue("sigma-scale", o.diffusion.sigmaScale);
@@ -65,13 +63,13 @@ CosegOptions optionsFrom(const Args &args, const fs::path &defaultCache) {
   return o;
 }
 
-std::vector<CosegInputShape> inputsOf(const ShapeSet &set) {
+std::vector<CosegInputShape> inputsOf(const ShapeSet& set) {
   std::vector<CosegInputShape> in;
-  for (const auto &e : set.shapes) in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
+  for (const auto& e : set.shapes) in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
   return in;
 }
 
-nlohmann::json resultJson(const CosegResult &r, const CosegOptions &o) {
+nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
   nlohmann::json j;
   j["labels_requested"] = o.numLabels;
   j["labels"] = r.numLabels;
@@ -86,7 +84,7 @@ nlohmann::json resultJson(const CosegResult &r, const CosegOptions &o) {
   j["notes"] = r.notes;
   nlohmann::json t = nlohmann::json::object();
   double total = 0.0;
-  for (const auto &s : r.timings) {
+  for (const auto& s : r.timings) {
     t[s.stage] = s.seconds;
     total += s.seconds;
   }
@@ -110,7 +108,7 @@ nlohmann::json resultJson(const CosegResult &r, const CosegOptions &o) {
   return j;
 }
 
-nlohmann::json shapeJson(const CosegShapeResult &s) {
+nlohmann::json shapeJson(const CosegShapeResult& s) {
   return {{"name", s.name},
           {"status", s.status},
           {"used", s.used},
@@ -120,14 +118,14 @@ nlohmann::json shapeJson(const CosegShapeResult &s) {
           {"descriptors_from_cache", s.descriptorsFromCache}};
 }
 
-Labeling labelingOf(const std::vector<int> &faceLabels, int L) {
+Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
   Labeling l;
   for (int k = 0; k < L; ++k) l.labelId("part" + std::to_string(k));
   l.faceLabels = faceLabels;
   return l;
 }
 
-int runCoseg(const Args &args) {
+int runCoseg(const Args& args) {
   args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
                       "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
                       "upright", "descriptors"});
@@ -149,10 +147,10 @@ int runCoseg(const Args &args) {
   report["folder"] = dir.string();
   report["shapes"] = nlohmann::json::array();
   for (std::size_t i = 0; i < r.shapes.size(); ++i) {
-    const CosegShapeResult &s = r.shapes[i];
+    const CosegShapeResult& s = r.shapes[i];
     nlohmann::json sj = shapeJson(s);
     if (s.used) {
-      const Mesh &mesh = set.shapes[i].mesh;
+      const Mesh& mesh = set.shapes[i].mesh;
       const Labeling lab = labelingOf(s.refinedLabels, r.numLabels);
       const fs::path seg = outDir / (s.name + ".seg"), js = outDir / (s.name + ".json");
       try {
@@ -160,7 +158,7 @@ int runCoseg(const Args &args) {
         writeLabels(js, mesh, lab);
         if (o.refine) writeLabels(outDir / (s.name + "_initial.seg"), mesh, labelingOf(s.initialLabels, r.numLabels));
         sj["files"] = {seg.filename().string(), js.filename().string()};
-      } catch (const std::exception &e) {
+      } catch (const std::exception& e) {
         sj["status"] = std::string("labels not written: ") + e.what();
       }
     }
@@ -169,12 +167,10 @@ int runCoseg(const Args &args) {
   report["seconds"] = since(t0);
   writeTextFileAtomically(outDir / "report.json", report.dump(2) + "\n");
   int used = 0;
-  for (const auto &s : r.shapes) used += s.used;
-  std::printf(
-      "co-segmented %d of %zu shapes into %d labels (%d segments) in "
-      "%.2f s; report: %s\n",
-      used, r.shapes.size(), r.numLabels, r.numSegments, since(t0), (outDir / "report.json").string().c_str());
-  for (const auto &s : r.shapes)
+  for (const auto& s : r.shapes) used += s.used;
+  std::printf("co-segmented %d of %zu shapes into %d labels (%d segments) in %.2f s; report: %s\n", used,
+              r.shapes.size(), r.numLabels, r.numSegments, since(t0), (outDir / "report.json").string().c_str());
+  for (const auto& s : r.shapes)
     if (!s.used) std::printf("  %s: %s\n", s.name.c_str(), s.status.c_str());
   return 0;
 }
@@ -184,12 +180,12 @@ struct Evaluated {
   std::vector<std::size_t> evaluated;  // shape indices
 };
 
-Evaluated evaluate(const ShapeSet &set, const std::vector<std::size_t> &idx, const CosegResult &r) {
+Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
   Evaluated ev;
   std::vector<LabeledShapeView> vi, vr;
   for (std::size_t k = 0; k < idx.size(); ++k) {
-    const CosegShapeResult &s = r.shapes[k];
-    const ShapeEntry &e = set.shapes[idx[k]];
+    const CosegShapeResult& s = r.shapes[k];
+    const ShapeEntry& e = set.shapes[idx[k]];
     if (!s.used || !e.labels) continue;
     vi.push_back({&e.mesh.faceAreas(), &s.initialLabels, &e.labels->faceLabels});
     vr.push_back({&e.mesh.faceAreas(), &s.refinedLabels, &e.labels->faceLabels});
@@ -201,10 +197,10 @@ Evaluated evaluate(const ShapeSet &set, const std::vector<std::size_t> &idx, con
   return ev;
 }
 
-std::string svgPlot(const std::vector<std::pair<int, double>> &pts, const std::string &title) {
+std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::string& title) {
   const double W = 480, H = 320, m = 40;
   int xmax = 2;
-  for (auto &p : pts) xmax = std::max(xmax, p.first);
+  for (auto& p : pts) xmax = std::max(xmax, p.first);
   auto X = [&](double x) { return m + (x - 2) / std::max(1, xmax - 2) * (W - 2 * m); };
   auto Y = [&](double y) { return H - m - y / 100.0 * (H - 2 * m); };
   std::ostringstream s;
@@ -214,15 +210,15 @@ std::string svgPlot(const std::vector<std::pair<int, double>> &pts, const std::s
     << "' stroke='black'/>\n"
     << "<line x1='" << m << "' y1='" << m << "' x2='" << m << "' y2='" << H - m << "' stroke='black'/>\n";
   for (int y = 0; y <= 100; y += 25) s << "<text x='5' y='" << Y(y) + 4 << "' font-size='10'>" << y << "%</text>\n";
-  for (auto &p : pts)
+  for (auto& p : pts)
     s << "<text x='" << X(p.first) - 4 << "' y='" << H - m + 14 << "' font-size='10'>" << p.first << "</text>\n";
   s << "<polyline fill='none' stroke='steelblue' stroke-width='2' points='";
-  for (auto &p : pts) s << X(p.first) << "," << Y(p.second) << " ";
+  for (auto& p : pts) s << X(p.first) << "," << Y(p.second) << " ";
   s << "'/>\n</svg>\n";
   return s.str();
 }
 
-int runEvalCoseg(const Args &args) {
+int runEvalCoseg(const Args& args) {
   args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only",
                       "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight",
                       "smoothness-weight", "min-cluster-fraction", "upright", "descriptors"});
@@ -234,8 +230,7 @@ int runEvalCoseg(const Args &args) {
   if (set.vocabulary.empty()) throw InvalidInput("no ground-truth labels found in " + dir.string());
 
   if (args.flag("set-sizes")) {
-    // Initial labeling only (as Figure 4.8), shapes added one at a time in a
-    // seeded order.
+    // Initial labeling only (as Figure 4.8), shapes added one at a time in a seeded order.
     o.refine = false;
     std::vector<std::size_t> order(set.shapes.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
@@ -297,25 +292,21 @@ int runEvalCoseg(const Args &args) {
     std::printf("  %-16s %10.1f %10.1f\n", r.shapes[ev.evaluated[e]].name.c_str(), 100.0 * ev.initial.perShape[e],
                 100.0 * ev.refined.perShape[e]);
   std::printf("  %-16s %10.1f %10.1f\n", "mean", 100.0 * ev.initial.mean, 100.0 * ev.refined.mean);
-  for (const auto &s : r.shapes)
+  for (const auto& s : r.shapes)
     if (!s.used) std::printf("  skipped %s: %s\n", s.name.c_str(), s.status.c_str());
-  for (const auto &t : r.timings) std::printf("  %-26s %8.2f s\n", t.stage.c_str(), t.seconds);
+  for (const auto& t : r.timings) std::printf("  %-26s %8.2f s\n", t.stage.c_str(), t.seconds);
   std::printf("  total %.2f s\n", seconds);
   return 0;
 }
 
 PARTSCOPE_CLI_COMMAND("coseg",
-                      "coseg DIR --labels L --out OUTDIR [--initial-only] "
-                      "[--seed N] [--cache DIR | --no-cache]",
-                      "Unsupervised co-segmentation of a folder of shapes into "
-                      "L part classes (thesis ch. 4)",
+                      "coseg DIR --labels L --out OUTDIR [--initial-only] [--seed N] [--cache DIR | --no-cache]",
+                      "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
                       {"initial-only", "no-cache"}, runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
-                      "eval coseg DIR --labels L [--json] [--set-sizes [--csv "
-                      "FILE] [--svg FILE]] [--seed N] "
+                      "eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE]] [--seed N] "
                       "[--initial-only] [--cache DIR | --no-cache]",
-                      "Co-segment a labelled folder and report the labeling "
-                      "accuracy of eq. 4.12 (initial and refined)",
+                      "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
 
 }  // namespace

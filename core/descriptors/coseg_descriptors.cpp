@@ -23,11 +23,10 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr std::uint32_t kCacheVersion = 4;  // 3: geometry/upright.h base distances; 4: descriptor set
 constexpr char kCacheMagic[8] = {'P', 'S', 'C', 'O', 'S', 'E', 'G', '1'};
 
-// Fills non-finite entries of a per-face column with the mean of finite
-// neighbours, sweeping until nothing changes; what remains (isolated) gets the
-// median of the finite values (0.5 if none).
-int fillNonFinite(const Mesh &mesh, Eigen::Ref<Eigen::VectorXd> v) {
-  const FaceAdjacency &adj = mesh.adjacency();
+// Fills non-finite entries of a per-face column with the mean of finite neighbours, sweeping until
+// nothing changes; what remains (isolated) gets the median of the finite values (0.5 if none).
+int fillNonFinite(const Mesh& mesh, Eigen::Ref<Eigen::VectorXd> v) {
+  const FaceAdjacency& adj = mesh.adjacency();
   int filled = 0;
   std::vector<int> todo;
   for (int f = 0; f < mesh.numFaces(); ++f)
@@ -68,13 +67,13 @@ int fillNonFinite(const Mesh &mesh, Eigen::Ref<Eigen::VectorXd> v) {
 }
 }  // namespace
 
-UprightFrame uprightFrame(const Mesh &mesh, const CosegUprightOptions &options) {
+UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options) {
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("uprightFrame: mesh has no faces");
   if (!(options.baseFraction > 0.0 && options.baseFraction < 1.0))
     throw InvalidInput("uprightFrame: baseFraction in (0, 1)");
-  const Eigen::VectorXd &a = mesh.faceAreas();
-  const auto &C = mesh.faceCentroids();
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  const auto& C = mesh.faceCentroids();
   double A = a.sum();
   Eigen::VectorXd w = A > 0.0 ? Eigen::VectorXd(a / A) : Eigen::VectorXd::Constant(F, 1.0 / F);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -86,14 +85,12 @@ UprightFrame uprightFrame(const Mesh &mesh, const CosegUprightOptions &options) 
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   Eigen::Vector3d up = es.eigenvectors().col(2);  // largest variance
-  // Sign: the heavier end is the bottom. The area-weighted third moment along
-  // the axis is positive when mass gathers at the low end with a tail towards
-  // the top.
+  // Sign: the heavier end is the bottom. The area-weighted third moment along the axis is positive
+  // when mass gathers at the low end with a tail towards the top.
   double m3 = 0.0;
   for (int f = 0; f < F; ++f) m3 += w[f] * std::pow((C.row(f).transpose() - mean).dot(up), 3);
   if (m3 < 0.0) up = -up;
-  // Deterministic sign for symmetric shapes: largest component positive when m3
-  // ~ 0.
+  // Deterministic sign for symmetric shapes: largest component positive when m3 ~ 0.
   if (std::abs(m3) < 1e-15) {
     Eigen::Index i;
     up.cwiseAbs().maxCoeff(&i);
@@ -115,15 +112,15 @@ UprightFrame uprightFrame(const Mesh &mesh, const CosegUprightOptions &options) 
 }
 
 namespace {
-// Columns 0 and 1 of the Intrinsic set (see the header). Farthest-point
-// sampling on the dual graph: the first source is the face farthest (Euclidean)
-// from the area-weighted centroid (deterministic), each next one the face
-// farthest from all chosen so far (unreachable faces count as infinitely far,
-// so every connected component gets a source).
-void intrinsicColumns(const Mesh &mesh, int numSources, Eigen::Ref<Eigen::MatrixXd> out, const RunControl &control) {
+// Columns 0 and 1 of the Intrinsic set (see the header). Farthest-point sampling on the dual graph:
+// the first source is the face farthest (Euclidean) from the area-weighted centroid (deterministic),
+// each next one the face farthest from all chosen so far (unreachable faces count as infinitely
+// far, so every connected component gets a source). Each source's distance field is kept, so the
+// AGD and the extremity test need no further Dijkstra runs.
+void intrinsicColumns(const Mesh& mesh, int numSources, Eigen::Ref<Eigen::MatrixXd> out, const RunControl& control) {
   const int F = mesh.numFaces();
-  const auto &C = mesh.faceCentroids();
-  const Eigen::VectorXd &a = mesh.faceAreas();
+  const auto& C = mesh.faceCentroids();
+  const Eigen::VectorXd& a = mesh.faceAreas();
   Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
   const double A = a.sum();
   for (int f = 0; f < F; ++f) mean += (A > 0.0 ? a[f] / A : 1.0 / F) * C.row(f);
@@ -136,9 +133,9 @@ void intrinsicColumns(const Mesh &mesh, int numSources, Eigen::Ref<Eigen::Matrix
   std::vector<Eigen::VectorXd> fields;
   fields.push_back(faceGeodesicDistances(mesh, {first}, control));
   Eigen::VectorXd nearest = fields.back();
-  double coverRadius = 0.0;  // distance of the last sample picked to the earlier
-                             // ones (finite part)
+  double coverRadius = 0.0;  // distance of the last sample picked to the earlier ones (finite part)
   while (static_cast<int>(sources.size()) < S) {
+    control.checkpoint(static_cast<int>(sources.size()), S, "average geodesic distance");
     int next = -1;
     double far = -1.0;
     for (int f = 0; f < F; ++f) {
@@ -151,25 +148,24 @@ void intrinsicColumns(const Mesh &mesh, int numSources, Eigen::Ref<Eigen::Matrix
     fields.push_back(faceGeodesicDistances(mesh, {next}, control));
     nearest = nearest.cwiseMin(fields.back());
   }
-  // AGD: mean finite distance to the sources (per component).
+  // AGD: mean finite distance to the sources (so per connected component).
   Eigen::VectorXd agd(F);
   tbb::parallel_for(0, F, [&](int f) {
     double s = 0.0;
     int c = 0;
-    for (const auto &fld : fields)
+    for (const auto& fld : fields)
       if (std::isfinite(fld[f])) s += fld[f], ++c;
     agd[f] = c ? s / c : std::numeric_limits<double>::quiet_NaN();
   });
   double lo = 1e300, hi = -1e300;
-  std::vector<double> sourceAgd;
   for (int f = 0; f < F; ++f)
     if (std::isfinite(agd[f])) lo = std::min(lo, agd[f]), hi = std::max(hi, agd[f]);
+  std::vector<double> sourceAgd;
   for (int s : sources) sourceAgd.push_back(agd[s]);
   std::vector<double> sorted = sourceAgd;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double medianAgd = sorted[sorted.size() / 2];
-  // Extremities: samples whose AGD is maximal among the samples within 2 x
-  // cover radius.
+  // Extremities: samples whose AGD is maximal among the samples within 2 x the covering radius.
   const double radius = 2.0 * coverRadius;
   std::vector<int> extremities;
   for (std::size_t i = 0; i < sources.size(); ++i) {
@@ -184,16 +180,16 @@ void intrinsicColumns(const Mesh &mesh, int numSources, Eigen::Ref<Eigen::Matrix
   double pmax = 0.0;
   for (int f = 0; f < F; ++f)
     if (std::isfinite(prot[f])) pmax = std::max(pmax, prot[f]);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   for (int f = 0; f < F; ++f) {
-    out(f, 0) =
-        std::isfinite(agd[f]) ? (hi > lo ? (agd[f] - lo) / (hi - lo) : 0.5) : std::numeric_limits<double>::quiet_NaN();
-    out(f, 1) = std::isfinite(prot[f]) ? (pmax > 0.0 ? prot[f] / pmax : 0.0) : std::numeric_limits<double>::quiet_NaN();
+    out(f, 0) = std::isfinite(agd[f]) ? (hi > lo ? (agd[f] - lo) / (hi - lo) : 0.5) : kNaN;
+    out(f, 1) = std::isfinite(prot[f]) ? (pmax > 0.0 ? prot[f] / pmax : 0.0) : kNaN;
   }
 }
 }  // namespace
 
-CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh &mesh, const CosegFaceDescriptorOptions &options,
-                                                 const RunControl &control) {
+CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                                 const RunControl& control) {
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("coseg descriptors: mesh has no faces");
   if (options.agdSources < 1) throw InvalidInput("coseg descriptors: agdSources must be >= 1");
@@ -232,11 +228,10 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh &mesh, const CosegFa
                                                                                    : "file +y";
   control.throwIfCancelled();
   out.values.resize(F, kCosegFaceDescriptors);
-  // 0: geodesic distance from the base, / its max (continued across
-  // components).
+  // 0: geodesic distance from the base, / its max (continued across components).
   out.values.col(0) = ur.baseDistance;
   // 1: normal vs up angle / pi; degenerate faces (zero normal) are missing.
-  const auto &N = mesh.faceNormals();
+  const auto& N = mesh.faceNormals();
   for (int f = 0; f < F; ++f) {
     const Eigen::Vector3d n = N.row(f).transpose();
     out.values(f, 1) = n.squaredNorm() > 0.5 ? std::acos(std::clamp(n.dot(out.upright.up), -1.0, 1.0)) / kPi
@@ -251,7 +246,7 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh &mesh, const CosegFa
   return out;
 }
 
-Eigen::Vector3d linearPlanarSpherical(const Eigen::MatrixXd &P) {
+Eigen::Vector3d linearPlanarSpherical(const Eigen::MatrixXd& P) {
   if (P.rows() < 2) return Eigen::Vector3d::Zero();
   const Eigen::RowVectorXd mean = P.colwise().mean();
   const Eigen::MatrixXd X = P.rowwise() - mean;
@@ -263,22 +258,21 @@ Eigen::Vector3d linearPlanarSpherical(const Eigen::MatrixXd &P) {
   return Eigen::Vector3d((l1 - l2) / s, 2.0 * (l2 - l3) / s, 3.0 * l3 / s);
 }
 
-CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh &mesh, const Eigen::MatrixXd &D,
-                                                     const std::vector<int> &faces, int bins) {
+CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh& mesh, const Eigen::MatrixXd& D,
+                                                     const std::vector<int>& faces, int bins) {
   if (faces.empty()) throw InvalidInput("segment descriptor: empty segment");
   if (bins < 1) throw InvalidInput("segment descriptor: bins must be >= 1");
   if (D.rows() != mesh.numFaces() || D.cols() != kCosegFaceDescriptors)
     throw InvalidInput("segment descriptor: face descriptors do not fit the mesh");
   CosegSegmentDescriptor s;
-  for (auto &h : s.histograms) h = Eigen::VectorXd::Zero(bins);
-  const Eigen::VectorXd &a = mesh.faceAreas();
+  for (auto& h : s.histograms) h = Eigen::VectorXd::Zero(bins);
+  const Eigen::VectorXd& a = mesh.faceAreas();
   double area = 0.0;
   std::vector<char> seen(mesh.numVertices(), 0);
   std::vector<int> verts;
   for (int f : faces) {
     if (f < 0 || f >= mesh.numFaces()) throw InvalidInput("segment descriptor: face id out of range");
-    // Zero-area faces still count a little so that a segment of degenerate
-    // faces has a histogram.
+    // Zero-area faces still count a little so that a segment of degenerate faces has a histogram.
     const double w = std::max(a[f], 1e-300);
     area += a[f];
     for (int d = 0; d < kCosegFaceDescriptors; ++d) {
@@ -293,7 +287,7 @@ CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh &mesh, const Eig
       }
     }
   }
-  for (auto &h : s.histograms) h /= h.sum();
+  for (auto& h : s.histograms) h /= h.sum();
   s.areaFraction = mesh.totalArea() > 0.0 ? area / mesh.totalArea() : 0.0;
   Eigen::MatrixXd P(verts.size(), 3);
   for (std::size_t i = 0; i < verts.size(); ++i) P.row(i) = mesh.vertices().row(verts[i]);
@@ -301,7 +295,7 @@ CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh &mesh, const Eig
   return s;
 }
 
-double cosegSegmentDissimilarity(const CosegSegmentDescriptor &a, const CosegSegmentDescriptor &b) {
+double cosegSegmentDissimilarity(const CosegSegmentDescriptor& a, const CosegSegmentDescriptor& b) {
   double s = 0.0;
   for (int d = 0; d < kCosegFaceDescriptors; ++d) {
     const double e = earthMoversDistance1D(a.histograms[d], b.histograms[d], 1.0 / a.histograms[d].size());
@@ -315,13 +309,13 @@ double cosegSegmentDissimilarity(const CosegSegmentDescriptor &a, const CosegSeg
 // ---- cache ----
 
 std::filesystem::path CosegDescriptorCache::defaultFolder() {
-  if (const char *x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "partscope";
-  if (const char *h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "partscope";
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "partscope";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "partscope";
   return ".partscope-cache";
 }
 
 namespace {
-std::uint64_t cacheKey(const Mesh &mesh, const CosegFaceDescriptorOptions &o) {
+std::uint64_t cacheKey(const Mesh& mesh, const CosegFaceDescriptorOptions& o) {
   Hasher h;
   h.text("coseg-face-descriptors").value(kCacheVersion).value(mesh.contentHash()).value(mesh.numFaces());
   h.value(o.sdf.coneAngle).value(o.sdf.raysPerFace).value(o.sdf.rejectOutliers).value(o.sdf.seed);
@@ -331,27 +325,27 @@ std::uint64_t cacheKey(const Mesh &mesh, const CosegFaceDescriptorOptions &o) {
 }
 }  // namespace
 
-std::filesystem::path CosegDescriptorCache::pathFor(const Mesh &mesh, const CosegFaceDescriptorOptions &options) const {
+std::filesystem::path CosegDescriptorCache::pathFor(const Mesh& mesh, const CosegFaceDescriptorOptions& options) const {
   char name[64];
   std::snprintf(name, sizeof name, "coseg-%016llx.bin", static_cast<unsigned long long>(cacheKey(mesh, options)));
   return m_folder / name;
 }
 
-std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh &mesh,
-                                                               const CosegFaceDescriptorOptions &options) const {
+std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh,
+                                                               const CosegFaceDescriptorOptions& options) const {
   const auto path = pathFor(mesh, options);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
   std::string data;
   try {
     data = readFileToString(path);
-  } catch (const IoError &) {
+  } catch (const IoError&) {
     return std::nullopt;
   }
-  // Layout: magic[8], key u64, F i32, dims i32, up 3 f64, nBase i32, base
-  // i32[nBase], values f64[F*dims] (row-major), filled i32.
+  // Layout: magic[8], key u64, F i32, dims i32, up 3 f64, nBase i32, base i32[nBase], values f64[F*dims] (row-major),
+  // filled i32.
   std::size_t pos = 0;
-  auto take = [&](void *dst, std::size_t n) {
+  auto take = [&](void* dst, std::size_t n) {
     if (pos + n > data.size()) return false;
     std::memcpy(dst, data.data() + pos, n);
     pos += n;
@@ -378,8 +372,8 @@ std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh &mesh,
   return d;
 }
 
-void CosegDescriptorCache::store(const Mesh &mesh, const CosegFaceDescriptorOptions &options,
-                                 const CosegFaceDescriptors &d) const {
+void CosegDescriptorCache::store(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                 const CosegFaceDescriptors& d) const {
   std::error_code ec;
   std::filesystem::create_directories(m_folder, ec);
   if (ec) throw IoError(m_folder.string(), "cannot create cache folder: " + ec.message());
@@ -389,22 +383,22 @@ void CosegDescriptorCache::store(const Mesh &mesh, const CosegFaceDescriptorOpti
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> v = d.values;
   writeFileAtomically(
       pathFor(mesh, options),
-      [&](std::ostream &os) {
+      [&](std::ostream& os) {
         os.write(kCacheMagic, 8);
-        os.write(reinterpret_cast<const char *>(&key), 8);
-        os.write(reinterpret_cast<const char *>(&F), 4);
-        os.write(reinterpret_cast<const char *>(&dims), 4);
-        os.write(reinterpret_cast<const char *>(d.upright.up.data()), 24);
-        os.write(reinterpret_cast<const char *>(&nBase), 4);
-        os.write(reinterpret_cast<const char *>(d.upright.baseFaces.data()), 4 * static_cast<std::streamsize>(nBase));
-        os.write(reinterpret_cast<const char *>(v.data()), 8 * static_cast<std::streamsize>(F) * dims);
-        os.write(reinterpret_cast<const char *>(&filled), 4);
+        os.write(reinterpret_cast<const char*>(&key), 8);
+        os.write(reinterpret_cast<const char*>(&F), 4);
+        os.write(reinterpret_cast<const char*>(&dims), 4);
+        os.write(reinterpret_cast<const char*>(d.upright.up.data()), 24);
+        os.write(reinterpret_cast<const char*>(&nBase), 4);
+        os.write(reinterpret_cast<const char*>(d.upright.baseFaces.data()), 4 * static_cast<std::streamsize>(nBase));
+        os.write(reinterpret_cast<const char*>(v.data()), 8 * static_cast<std::streamsize>(F) * dims);
+        os.write(reinterpret_cast<const char*>(&filled), 4);
       },
       true);
 }
 
-CosegFaceDescriptors cachedCosegFaceDescriptors(const Mesh &mesh, const CosegFaceDescriptorOptions &options,
-                                                const CosegDescriptorCache *cache, const RunControl &control) {
+CosegFaceDescriptors cachedCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                                const CosegDescriptorCache* cache, const RunControl& control) {
   if (cache)
     if (auto d = cache->load(mesh, options)) return *d;
   CosegFaceDescriptors d = computeCosegFaceDescriptors(mesh, options, control);

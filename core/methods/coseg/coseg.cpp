@@ -23,8 +23,8 @@ namespace partscope {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-void validate(const CosegOptions &o) {
-  auto bad = [](const char *what) { throw InvalidInput(std::string("coseg options: ") + what); };
+void validate(const CosegOptions& o) {
+  auto bad = [](const char* what) { throw InvalidInput(std::string("coseg options: ") + what); };
   if (o.numLabels < 1) bad("numLabels must be >= 1");
   if (o.segmentationDiffusionTime < 0) bad("segmentationDiffusionTime must be >= 0");
   if (!(o.segmentationAffinity > 0.0)) bad("segmentationAffinity must be > 0");
@@ -44,7 +44,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 template <class F>
-void forEachShape(std::size_t n, bool parallel, F &&f) {
+void forEachShape(std::size_t n, bool parallel, F&& f) {
   if (parallel) {
     // Grain 1: shapes are few and uneven in size.
     tbb::parallel_for(std::size_t(0), n, std::size_t(1), [&](std::size_t i) { f(i); });
@@ -53,12 +53,11 @@ void forEachShape(std::size_t n, bool parallel, F &&f) {
   }
 }
 
-// t steps of a lazy random walk on the dual graph: x <- (x + P x) / 2 with P_uv
-// proportional to edge length * exp(-|d_u - d_v|^2 / (2 h^2)) (the descriptor
-// affinity keeps the walk from crossing part boundaries, where the descriptors
-// jump).
-Eigen::MatrixXd diffuseDescriptors(const Mesh &mesh, const Eigen::MatrixXd &D, int t, double h) {
-  const FaceAdjacency &adj = mesh.adjacency();
+// t steps of a lazy random walk on the dual graph: x <- (x + P x) / 2 with P_uv proportional to
+// edge length * exp(-|d_u - d_v|^2 / (2 h^2)) (the descriptor affinity keeps the walk from
+// crossing part boundaries, where the descriptors jump).
+Eigen::MatrixXd diffuseDescriptors(const Mesh& mesh, const Eigen::MatrixXd& D, int t, double h) {
+  const FaceAdjacency& adj = mesh.adjacency();
   const int F = mesh.numFaces();
   std::vector<double> w(adj.neighbours.size());
   for (int u = 0; u < F; ++u)
@@ -82,11 +81,10 @@ Eigen::MatrixXd diffuseDescriptors(const Mesh &mesh, const Eigen::MatrixXd &D, i
   return X;
 }
 
-// Candidate segments are cached next to the descriptors: they depend on the
-// mesh, the descriptor options and the segmentation options, not on L, so
-// re-running with another L skips stage 2.
-std::filesystem::path segmentCachePath(const std::filesystem::path &folder, const Mesh &mesh, const CosegOptions &o,
-                                       const CosegFaceDescriptorOptions &d) {
+// Candidate segments are cached next to the descriptors: they depend on the mesh, the descriptor
+// options and the segmentation options, not on L, so re-running with another L skips stage 2.
+std::filesystem::path segmentCachePath(const std::filesystem::path& folder, const Mesh& mesh, const CosegOptions& o,
+                                       const CosegFaceDescriptorOptions& d) {
   Hasher h;
   h.text("coseg-segments").value(std::uint32_t{1}).value(mesh.contentHash()).value(mesh.numFaces());
   h.value(d.sdf.coneAngle)
@@ -106,13 +104,13 @@ std::filesystem::path segmentCachePath(const std::filesystem::path &folder, cons
   return folder / name;
 }
 
-std::optional<std::vector<int>> loadSegments(const std::filesystem::path &path, int numFaces) {
+std::optional<std::vector<int>> loadSegments(const std::filesystem::path& path, int numFaces) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
   std::string data;
   try {
     data = readFileToString(path);
-  } catch (const IoError &) {
+  } catch (const IoError&) {
     return std::nullopt;
   }
   if (data.size() != 4 * (static_cast<std::size_t>(numFaces) + 1)) return std::nullopt;
@@ -133,33 +131,32 @@ std::optional<std::vector<int>> loadSegments(const std::filesystem::path &path, 
   return seg;
 }
 
-void storeSegments(const std::filesystem::path &path, const std::vector<int> &seg) {
+void storeSegments(const std::filesystem::path& path, const std::vector<int>& seg) {
   std::error_code ec;
   std::filesystem::create_directories(path.parent_path(), ec);
   const std::int32_t F = static_cast<std::int32_t>(seg.size());
   writeFileAtomically(
       path,
-      [&](std::ostream &os) {
-        os.write(reinterpret_cast<const char *>(&F), 4);
-        os.write(reinterpret_cast<const char *>(seg.data()), 4 * static_cast<std::streamsize>(seg.size()));
+      [&](std::ostream& os) {
+        os.write(reinterpret_cast<const char*>(&F), 4);
+        os.write(reinterpret_cast<const char*>(seg.data()), 4 * static_cast<std::streamsize>(seg.size()));
       },
       true);
 }
 
 }  // namespace
 
-std::vector<int> splitByConnectivity(const Mesh &mesh, const std::vector<int> &labels) {
+std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& labels) {
   const int F = mesh.numFaces();
   if (static_cast<int>(labels.size()) != F) throw InvalidInput("splitByConnectivity: one label per face required");
-  const FaceAdjacency &adj = mesh.adjacency();
+  const FaceAdjacency& adj = mesh.adjacency();
   std::vector<int> out(F, -1), stack;
   int next = 0;
   for (int s = 0; s < F; ++s) {
     if (out[s] >= 0) continue;
     out[s] = next;
     stack.assign(1, s);
-    while (!stack.empty()) {  // iterative: no recursion depth limit on large
-                              // segments
+    while (!stack.empty()) {  // iterative: no recursion depth limit on large segments
       const int u = stack.back();
       stack.pop_back();
       for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
@@ -175,7 +172,7 @@ std::vector<int> splitByConnectivity(const Mesh &mesh, const std::vector<int> &l
   return out;
 }
 
-std::vector<int> mergeSmallSegments(const Mesh &mesh, const std::vector<int> &segments, double minAreaFraction,
+std::vector<int> mergeSmallSegments(const Mesh& mesh, const std::vector<int>& segments, double minAreaFraction,
                                     int maxSegments) {
   const int F = mesh.numFaces();
   if (static_cast<int>(segments.size()) != F) throw InvalidInput("mergeSmallSegments: one id per face required");
@@ -184,7 +181,7 @@ std::vector<int> mergeSmallSegments(const Mesh &mesh, const std::vector<int> &se
     if (s < 0) throw InvalidInput("mergeSmallSegments: negative segment id");
     n = std::max(n, s + 1);
   }
-  const FaceAdjacency &adj = mesh.adjacency();
+  const FaceAdjacency& adj = mesh.adjacency();
   std::vector<double> area(n, 0.0);
   for (int f = 0; f < F; ++f) area[segments[f]] += mesh.faceAreas()[f];
   std::vector<std::map<int, double>> border(n);  // neighbour segment -> shared boundary length
@@ -198,9 +195,8 @@ std::vector<int> mergeSmallSegments(const Mesh &mesh, const std::vector<int> &se
   std::vector<char> alive(n, 1);
   int numAlive = n;
   const double minArea = minAreaFraction * mesh.totalArea();
-  // Repeatedly merge the smallest segment that is too small (or any, while too
-  // many) into its longest-boundary neighbour. Isolated segments (no neighbour:
-  // other components) stay.
+  // Repeatedly merge the smallest segment that is too small (or any, while too many) into its
+  // longest-boundary neighbour. Isolated segments (no neighbour: other components) stay.
   std::set<std::pair<double, int>> bySize;
   for (int s = 0; s < n; ++s) bySize.emplace(area[s], s);
   std::set<int> stuck;
@@ -212,7 +208,7 @@ std::vector<int> mergeSmallSegments(const Mesh &mesh, const std::vector<int> &se
     if (border[s].empty()) continue;  // cannot merge: leave it
     int target = -1;
     double best = -1.0;
-    for (const auto &[t, len] : border[s])
+    for (const auto& [t, len] : border[s])
       if (len > best) {
         best = len;
         target = t;
@@ -221,7 +217,7 @@ std::vector<int> mergeSmallSegments(const Mesh &mesh, const std::vector<int> &se
     bySize.erase({area[target], target});
     area[target] += area[s];
     bySize.emplace(area[target], target);
-    for (const auto &[t, len] : border[s]) {
+    for (const auto& [t, len] : border[s]) {
       border[t].erase(s);
       if (t != target) {
         border[t][target] += len;
@@ -247,7 +243,7 @@ std::vector<int> mergeSmallSegments(const Mesh &mesh, const std::vector<int> &se
   return out;
 }
 
-std::vector<int> cosegPerObjectSegmentation(const Mesh &mesh, const Eigen::MatrixXd &D, const CosegOptions &o) {
+std::vector<int> cosegPerObjectSegmentation(const Mesh& mesh, const Eigen::MatrixXd& D, const CosegOptions& o) {
   validate(o);
   if (D.rows() != mesh.numFaces() || D.cols() != kCosegFaceDescriptors)
     throw InvalidInput("per-object segmentation: descriptors do not fit the mesh");
@@ -258,23 +254,22 @@ std::vector<int> cosegPerObjectSegmentation(const Mesh &mesh, const Eigen::Matri
   return mergeSmallSegments(mesh, splitByConnectivity(mesh, r.labels), o.minSegmentArea, o.maxSegmentsPerShape);
 }
 
-CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOptions &o, const RunControl &control) {
+CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control) {
   validate(o);
   CosegResult res;
   const std::size_t S = input.size();
   res.shapes.resize(S);
   auto stageClock = std::chrono::steady_clock::now();
-  auto endStage = [&](const char *name) {
+  auto endStage = [&](const char* name) {
     res.timings.push_back({name, secondsSince(stageClock)});
     stageClock = std::chrono::steady_clock::now();
   };
 
-  // Input checks: skip what cannot be processed, warn about what the
-  // descriptors tolerate.
+  // Input checks: skip what cannot be processed, warn about what the descriptors tolerate.
   for (std::size_t i = 0; i < S; ++i) {
-    CosegShapeResult &sr = res.shapes[i];
+    CosegShapeResult& sr = res.shapes[i];
     sr.name = input[i].name;
-    const Mesh *m = input[i].mesh;
+    const Mesh* m = input[i].mesh;
     if (!m) {
       sr.status = "skipped: " + (input[i].loadError.empty() ? std::string("mesh not loaded") : input[i].loadError);
       continue;
@@ -285,8 +280,7 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
     }
     if (m->numComponents() > 1)
       sr.warnings.push_back(std::to_string(m->numComponents()) +
-                            " connected components (the base distance is "
-                            "continued across the gaps)");
+                            " connected components (the base distance is continued across the gaps)");
     if (!m->boundaryLoops().empty())
       sr.warnings.push_back(std::to_string(m->boundaryLoops().size()) + " boundary loops (holes: SDF rays may escape)");
     int degenerate = 0;
@@ -298,35 +292,33 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
     sr.status = "ok";
   }
 
-  // Stage 1 + 2 per shape. Meshes are scale-normalised (unit area) first: the
-  // descriptors are scale-free already, but the SDF and PCA see the same units
-  // across the set.
+  // Stage 1 + 2 per shape. Meshes are scale-normalised (unit area) first: the descriptors are
+  // scale-free already, but the SDF and PCA see the same units across the set.
   std::vector<Mesh> normalized(S);
   std::vector<Eigen::MatrixXd> faceDesc(S);
   std::vector<std::string> errors(S);
   CosegDescriptorCache cache(o.cacheFolder);
-  const CosegDescriptorCache *cachePtr = o.cacheFolder.empty() ? nullptr : &cache;
+  const CosegDescriptorCache* cachePtr = o.cacheFolder.empty() ? nullptr : &cache;
   CosegFaceDescriptorOptions dopt = o.descriptors;
   dopt.sdf.seed = o.seed;
   std::atomic<std::size_t> done{0};
   const RunControl descControl = control.sub(0.0, 0.7);
   forEachShape(S, o.parallel, [&](std::size_t i) {
-    CosegShapeResult &sr = res.shapes[i];
+    CosegShapeResult& sr = res.shapes[i];
     if (!sr.used) return;
     try {
       NormalizeOptions no;
       no.scale = ScaleMode::UnitArea;
       normalized[i] = normalizeMesh(*input[i].mesh, no).mesh;
-      // The cache key uses the content of the input mesh (normalisation is
-      // deterministic).
+      // The cache key uses the content of the input mesh (normalisation is deterministic).
       CosegFaceDescriptors d = cachedCosegFaceDescriptors(normalized[i], dopt, cachePtr, RunControl{});
       descControl.throwIfCancelled();
       sr.descriptorsFromCache = d.fromCache;
       sr.filledDescriptorFaces = d.filledFaces;
       faceDesc[i] = std::move(d.values);
-    } catch (const Cancelled &) {
+    } catch (const Cancelled&) {
       throw;
-    } catch (const std::exception &e) {
+    } catch (const std::exception& e) {
       errors[i] = e.what();
     }
     descControl.checkpoint(++done, S, "coseg: face descriptors");
@@ -339,7 +331,7 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
   endStage("face descriptors");
 
   forEachShape(S, o.parallel, [&](std::size_t i) {
-    CosegShapeResult &sr = res.shapes[i];
+    CosegShapeResult& sr = res.shapes[i];
     if (!sr.used) return;
     try {
       std::filesystem::path cachePath;
@@ -352,7 +344,7 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
         if (cachePtr) storeSegments(cachePath, sr.segments);
       }
       sr.numSegments = sr.segments.empty() ? 0 : *std::max_element(sr.segments.begin(), sr.segments.end()) + 1;
-    } catch (const std::exception &e) {
+    } catch (const std::exception& e) {
       errors[i] = e.what();
     }
   });
@@ -368,7 +360,7 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
   std::vector<CosegSegmentDescriptor> segDesc;
   std::vector<std::vector<std::vector<int>>> segFaces(S);
   for (std::size_t i = 0; i < S; ++i) {
-    const CosegShapeResult &sr = res.shapes[i];
+    const CosegShapeResult& sr = res.shapes[i];
     if (!sr.used) continue;
     segFaces[i].resize(sr.numSegments);
     for (int f = 0; f < normalized[i].numFaces(); ++f) segFaces[i][sr.segments[f]].push_back(f);
@@ -381,8 +373,8 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
   res.numSegments = n;
   if (n == 0) throw InvalidInput("coseg: no usable shape in the set");
   int usedShapes = 0;
-  for (const auto &sr : res.shapes) usedShapes += sr.used ? 1 : 0;
-  for (auto &sr : res.shapes)
+  for (const auto& sr : res.shapes) usedShapes += sr.used ? 1 : 0;
+  for (auto& sr : res.shapes)
     if (sr.used && sr.numSegments < o.numLabels)
       sr.warnings.push_back("fewer candidate segments (" + std::to_string(sr.numSegments) + ") than labels (" +
                             std::to_string(o.numLabels) + ")");
@@ -422,7 +414,7 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
   {
     int g = 0;
     for (std::size_t i = 0; i < S; ++i) {
-      CosegShapeResult &sr = res.shapes[i];
+      CosegShapeResult& sr = res.shapes[i];
       if (!sr.used) continue;
       std::vector<int> clusterOfSegment(sr.numSegments);
       for (int s = 0; s < sr.numSegments; ++s) clusterOfSegment[s] = cluster[g++];
@@ -434,15 +426,14 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
   control.checkpoint(80, 100, "coseg: clustering");
   endStage("clustering");
 
-  // Stage 4: Gaussian per cluster over the face descriptors; faces weighted by
-  // area / shape area so each shape counts the same. Prior: summed area
-  // fractions of the cluster's segments.
+  // Stage 4: Gaussian per cluster over the face descriptors; faces weighted by area / shape area
+  // so each shape counts the same. Prior: summed area fractions of the cluster's segments.
   std::vector<GaussianMixture> models(L);
   res.clusterPriors.assign(L, 0.0);
   {
     std::vector<std::vector<std::pair<int, int>>> members(L);  // (shape, face)
     for (std::size_t i = 0; i < S; ++i) {
-      const CosegShapeResult &sr = res.shapes[i];
+      const CosegShapeResult& sr = res.shapes[i];
       if (!sr.used) continue;
       for (int f = 0; f < static_cast<int>(sr.initialLabels.size()); ++f) {
         members[sr.initialLabels[f]].emplace_back(static_cast<int>(i), f);
@@ -470,16 +461,16 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
     std::atomic<std::size_t> refined{0};
     const RunControl refControl = control.sub(0.85, 1.0);
     forEachShape(S, o.parallel, [&](std::size_t i) {
-      CosegShapeResult &sr = res.shapes[i];
+      CosegShapeResult& sr = res.shapes[i];
       if (!sr.used) return;
-      const Mesh &m = normalized[i];
+      const Mesh& m = normalized[i];
       const int F = m.numFaces();
       LabelingProblem p;
       p.numNodes = F;
       p.numLabels = L;
       const Eigen::MatrixXd lp = classLogPosteriors(models, res.clusterPriors, faceDesc[i]);
       p.unary = (-o.dataWeight * lp.array().max(-o.maxDataCost)).matrix();
-      const FaceAdjacency &adj = m.adjacency();
+      const FaceAdjacency& adj = m.adjacency();
       double meanLen = 0.0;
       for (double l : adj.edgeLength) meanLen += l;
       meanLen = adj.edgeLength.empty() ? 1.0 : meanLen / adj.edgeLength.size();
@@ -488,9 +479,8 @@ CosegResult cosegment(const std::vector<CosegInputShape> &input, const CosegOpti
         for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
           const int v = adj.neighbours[k];
           if (v <= u) continue;
-          // eq. 4.11 with theta = angle between the normals (0 = flat): cutting
-          // a flat region is expensive, cutting along a crease cheap; theta is
-          // clamped away from 0 (log guard).
+          // eq. 4.11 with theta = angle between the normals (0 = flat): cutting a flat region is
+          // expensive, cutting along a crease cheap; theta is clamped away from 0 (log guard).
           const double theta = std::clamp(adj.dihedral[k], o.minDihedral, kPi);
           p.edgeU.push_back(u);
           p.edgeV.push_back(v);
