@@ -300,14 +300,17 @@ int runEvalCoseg(const Args& args) {
 }
 
 PARTSCOPE_CLI_COMMAND("coseg",
-                      "coseg DIR --labels L --out OUTDIR [--initial-only] [--seed N] [--cache DIR | --no-cache]",
+                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic] [--initial-only] [--seed N] "
+                      "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
                       {"initial-only", "no-cache"}, runCoseg);
-PARTSCOPE_CLI_COMMAND("eval coseg",
-                      "eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE]] [--seed N] "
-                      "[--initial-only] [--cache DIR | --no-cache]",
-                      "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-                      {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
+PARTSCOPE_CLI_COMMAND(
+    "eval coseg",
+    "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic] [--set-sizes [--csv FILE] [--svg FILE]] "
+    "[--seed N] "
+    "[--initial-only] [--cache DIR | --no-cache]",
+    "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
+    {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
 
 }  // namespace
 }  // namespace partscope::cli

@@ -1,1 +1,4 @@
 
+partscope_add_test(test_cli_coseg SOURCES test_cli_coseg.cpp LABELS cli)
+add_dependencies(test_cli_coseg partscope-cli)
+set_target_properties(test_cli_coseg PROPERTIES AUTOMOC ON)  # Q_OBJECT test class in the .cpp (main sets this in partscope_add_test)

@@ -1,0 +1,114 @@
+// partscope-cli coseg / eval coseg, run as a subprocess on examples/glasses (6 shapes): exit codes,
+// report.json, the .seg files (one label per face, labels in [0, L)), and the eval JSON keys.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QtTest>
+#include <filesystem>
+#include <map>
+
+#include "mesh/mesh_io.h"
+#include "test_support.h"
+
+using namespace partscope;
+
+namespace {
+struct Run {
+  int code = -1;
+  QByteArray out, err;
+};
+Run cli(const QStringList& args) {
+  QProcess p;
+  p.start(QString(PARTSCOPE_BIN_DIR) + "/partscope-cli", args);
+  p.waitForFinished(300000);
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+          p.readAllStandardError()};
+}
+QString glasses() { return QString::fromStdString((test::examples() / "glasses").string()); }
+bool haveGlasses() { return std::filesystem::is_regular_file(test::examples() / "glasses" / "46.off"); }
+}  // namespace
+
+class TestCliCoseg : public QObject {
+  Q_OBJECT
+  QTemporaryDir m_dir;
+
+ private slots:
+  void cosegWritesReportAndSegFiles() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const QString out = m_dir.filePath("out");
+    const Run r = cli({"coseg", glasses(), "--labels", "3", "--out", out, "--cache", m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QFile rep(out + "/report.json");
+    QVERIFY(rep.open(QIODevice::ReadOnly));
+    QJsonParseError perr;
+    const QJsonObject j = QJsonDocument::fromJson(rep.readAll(), &perr).object();
+    QCOMPARE(perr.error, QJsonParseError::NoError);
+    const QJsonArray shapes = j["shapes"].toArray();
+    QCOMPARE(shapes.size(), 6);
+    const int L = j["labels"].toInt();
+    QVERIFY(L >= 1 && L <= 3);
+    std::map<int, int> used;  // label -> faces over the set
+    for (const auto& sv : shapes) {
+      const QJsonObject s = sv.toObject();
+      QVERIFY2(s["used"].toBool(), qPrintable(s["status"].toString()));
+      const std::string name = s["name"].toString().toStdString();
+      const Mesh mesh = readMesh(test::examples() / "glasses" / (name + ".off"));
+      QCOMPARE(s["faces"].toInt(), mesh.numFaces());
+      QFile seg(out + "/" + QString::fromStdString(name) + ".seg");
+      QVERIFY2(seg.open(QIODevice::ReadOnly | QIODevice::Text), qPrintable(seg.fileName()));
+      int lines = 0;
+      while (!seg.atEnd()) {
+        const QByteArray line = seg.readLine().trimmed();
+        if (line.isEmpty()) continue;
+        bool ok = false;
+        const int label = line.toInt(&ok);
+        QVERIFY2(ok && label >= 0 && label < L, line.constData());
+        ++used[label];
+        ++lines;
+      }
+      QCOMPARE(lines, mesh.numFaces());
+      QVERIFY(QFile::exists(out + "/" + QString::fromStdString(name) + "_initial.seg"));
+    }
+    // A co-segmentation that put every face of every shape into one class would be broken.
+    QVERIFY2(used.size() >= 2, "all faces got the same label");
+  }
+
+  void evalJsonHasDocumentedKeys() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    for (const char* set : {"thesis", "intrinsic"}) {
+      const Run r = cli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--descriptors", set, "--cache",
+                         m_dir.filePath("cache")});
+      QVERIFY2(r.code == 0, r.err.constData());
+      QJsonParseError perr;
+      const QJsonObject j = QJsonDocument::fromJson(r.out, &perr).object();
+      QCOMPARE(perr.error, QJsonParseError::NoError);
+      for (const char* key :
+           {"folder", "labels", "labels_requested", "segments", "sigma", "cluster_sizes", "initial_mean",
+            "refined_mean", "matching", "shapes", "truth_labels", "timings", "options", "seconds"})
+        QVERIFY2(j.contains(key), key);
+      QCOMPARE(j["options"].toObject()["descriptors"].toString(), QString(set));
+      QCOMPARE(j["shapes"].toArray().size(), 6);
+      const double init = j["initial_mean"].toDouble(), ref = j["refined_mean"].toDouble();
+      QVERIFY(init >= 0.0 && init <= 100.0 && ref >= 0.0 && ref <= 100.0);
+      QCOMPARE(j["truth_labels"].toArray().size(), 3);
+      for (const auto& sv : j["shapes"].toArray()) {
+        const QJsonObject s = sv.toObject();
+        QVERIFY(s.contains("initial") && s.contains("refined"));
+      }
+    }
+  }
+
+  void badArgumentsExitOne() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    Run r = cli({"coseg", glasses(), "--labels", "3"});  // no --out
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.err.contains("--out"));
+    r = cli({"eval", "coseg", glasses(), "--labels", "3", "--descriptors", "bogus", "--no-cache"});
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.err.contains("--descriptors"));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestCliCoseg)
+#include "test_cli_coseg.moc"
