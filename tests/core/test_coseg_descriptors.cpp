@@ -1,8 +1,10 @@
 // Co-segmentation descriptors (thesis 4.3, eq. 4.1-4.3) and their cache.
+#include <Eigen/Geometry>
 #include <QtTest>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numeric>
 
 #include "descriptors/coseg_descriptors.h"
@@ -56,6 +58,47 @@ Mesh box(double sx, double sy, double sz, int n) {
   for (std::size_t i = 0; i < F.size(); ++i) MF.row(i) << remap[F[i][0]], remap[F[i][1]], remap[F[i][2]];
   return Mesh(MV, MF, {}, "box");
 }
+
+// A closed box [0,sx]x[0,sy]x[0,sz] tessellated with near-square quads of side ~h (two triangles
+// each), so that the triangle density is uniform over the surface.
+Mesh gridBox(double sx, double sy, double sz, double h) {
+  std::vector<Eigen::Vector3d> V;
+  std::vector<Eigen::Vector3i> F;
+  auto addFace = [&](Eigen::Vector3d o, Eigen::Vector3d u, Eigen::Vector3d v) {
+    const int nu = std::max(1, int(std::lround(u.norm() / h))), nv = std::max(1, int(std::lround(v.norm() / h)));
+    const int base = static_cast<int>(V.size());
+    for (int i = 0; i <= nu; ++i)
+      for (int j = 0; j <= nv; ++j) V.push_back(o + u * (double(i) / nu) + v * (double(j) / nv));
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) {
+        const int a = base + i * (nv + 1) + j, b = a + (nv + 1), c = b + 1, d = a + 1;
+        F.emplace_back(a, b, c);
+        F.emplace_back(a, c, d);
+      }
+  };
+  const Eigen::Vector3d X(sx, 0, 0), Y(0, sy, 0), Z(0, 0, sz), O(0, 0, 0);
+  addFace(O, Y, X);
+  addFace(O + Z, X, Y);
+  addFace(O, X, Z);
+  addFace(O + Y, Z, X);
+  addFace(O, Z, Y);
+  addFace(O + X, Y, Z);
+  std::map<std::array<long long, 3>, int> index;  // weld on a fine lattice
+  std::vector<int> remap(V.size());
+  std::vector<Eigen::Vector3d> U;
+  for (std::size_t i = 0; i < V.size(); ++i) {
+    const std::array<long long, 3> key{std::llround(V[i].x() * 1e6), std::llround(V[i].y() * 1e6),
+                                       std::llround(V[i].z() * 1e6)};
+    auto [it, added] = index.emplace(key, static_cast<int>(U.size()));
+    if (added) U.push_back(V[i]);
+    remap[i] = it->second;
+  }
+  Mesh::Vertices MV(U.size(), 3);
+  for (std::size_t i = 0; i < U.size(); ++i) MV.row(i) = U[i].transpose();
+  Mesh::Faces MF(F.size(), 3);
+  for (std::size_t i = 0; i < F.size(); ++i) MF.row(i) << remap[F[i][0]], remap[F[i][1]], remap[F[i][2]];
+  return Mesh(MV, MF, {}, "grid box");
+}
 }  // namespace
 
 class TestCosegDescriptors : public QObject {
@@ -103,6 +146,54 @@ class TestCosegDescriptors : public QObject {
       else
         QVERIFY(d.values(f, 1) < 0.01 || d.values(f, 1) > 0.99);
     }
+  }
+  void intrinsicDescriptorsOnABox() {
+    // A jittered 1 x 1 x 6 box with uniform triangles (the jitter breaks the ties of farthest-point
+    // sampling). AGD is largest at the two caps (~3.5 from a cap centre) and smallest around the
+    // middle (~2); the extremities are at the caps, so the distance to the nearest one is ~0 there
+    // and largest (1 after normalisation) around z = 3.
+    Mesh b = gridBox(1, 1, 6, 0.25);
+    Mesh::Vertices V = b.vertices();
+    std::srand(7);
+    for (Eigen::Index i = 0; i < V.rows(); ++i)
+      for (int k = 0; k < 3; ++k) V(i, k) += 0.02 * (std::rand() / double(RAND_MAX) - 0.5);
+    const Mesh m(V, b.faces(), {}, "jittered box");
+    CosegFaceDescriptorOptions o;
+    o.set = CosegDescriptorSet::Intrinsic;
+    o.sdf.raysPerFace = 16;
+    const CosegFaceDescriptors d = computeCosegFaceDescriptors(m, o);
+    QCOMPARE(d.values.rows(), Eigen::Index(m.numFaces()));
+    QVERIFY(d.values.allFinite());
+    QVERIFY(d.values.minCoeff() >= 0.0 && d.values.maxCoeff() <= 1.0);
+    QVERIFY(std::abs(d.values.col(0).maxCoeff() - 1.0) < 1e-12 && d.values.col(0).minCoeff() < 1e-12);
+    double capAgd = 0, midAgd = 0, capProt = 0, midProt = 0;
+    int caps = 0, mids = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const double z = m.faceCentroids()(f, 2);
+      if (std::abs(m.faceNormals()(f, 2)) > 0.9) {
+        capAgd += d.values(f, 0), capProt += d.values(f, 1), ++caps;
+      } else if (std::abs(z - 3.0) < 0.6) {
+        midAgd += d.values(f, 0), midProt += d.values(f, 1), ++mids;
+      }
+    }
+    QVERIFY(caps > 0 && mids > 0);
+    QVERIFY2(capAgd / caps > 0.75, qPrintable(QString::number(capAgd / caps)));
+    QVERIFY2(midAgd / mids < 0.25, qPrintable(QString::number(midAgd / mids)));
+    QVERIFY2(capProt / caps < 0.2, qPrintable(QString::number(capProt / caps)));
+    QVERIFY2(midProt / mids > 0.7, qPrintable(QString::number(midProt / mids)));
+    // Orientation-free: a rotated copy gives the same AGD and extremity columns.
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+    const Mesh::Vertices VR = (V * R.transpose()).eval();
+    const Mesh mr(VR, b.faces(), {}, "rotated");
+    const CosegFaceDescriptors dr = computeCosegFaceDescriptors(mr, o);
+    QVERIFY((dr.values.leftCols(2) - d.values.leftCols(2)).cwiseAbs().maxCoeff() < 1e-9);
+    // Cache keys differ between the sets.
+    CosegDescriptorCache cache("/nonexistent-folder");
+    CosegFaceDescriptorOptions t = o;
+    t.set = CosegDescriptorSet::Thesis;
+    QVERIFY(cache.pathFor(m, o) != cache.pathFor(m, t));
+    o.agdSources = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, computeCosegFaceDescriptors(m, o));
   }
   void segmentDescriptorAndDissimilarity() {
     const Mesh m = box(1, 1, 4, 4);
