@@ -205,7 +205,7 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
     out.upright.method = "none (intrinsic descriptors)";
     return out;
   }
-  Eigen::Vector3d up = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // overwritten below; initialised for -Werror
   switch (options.upright.method) {
     case CosegUprightMethod::PrincipalAxis:
       up = uprightFrame(mesh, options.upright).up;
