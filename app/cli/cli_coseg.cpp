@@ -49,6 +49,13 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
     o.descriptors.upright.method = CosegUprightMethod::FileY;
   else
     throw UsageError("--upright must be pca, stability or y");
+  const std::string ds = args.valueOr("descriptors", "thesis");
+  if (ds == "thesis")
+    o.descriptors.set = CosegDescriptorSet::Thesis;
+  else if (ds == "intrinsic")
+    o.descriptors.set = CosegDescriptorSet::Intrinsic;
+  else
+    throw UsageError("--descriptors must be thesis or intrinsic");
   if (args.flag("no-cache"))
     o.cacheFolder.clear();
   else
@@ -96,6 +103,7 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"smoothness_weight", o.smoothnessWeight},
                   {"sdf_rays", o.descriptors.sdf.raysPerFace},
                   {"upright", static_cast<int>(o.descriptors.upright.method)},
+                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic" : "thesis"},
                   {"cache", o.cacheFolder.string()}};
   return j;
 }
@@ -120,7 +128,7 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 int runCoseg(const Args& args) {
   args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
                       "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
-                      "upright"});
+                      "upright", "descriptors"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -213,7 +221,7 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 int runEvalCoseg(const Args& args) {
   args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only",
                       "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight",
-                      "smoothness-weight", "min-cluster-fraction", "upright"});
+                      "smoothness-weight", "min-cluster-fraction", "upright", "descriptors"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -292,14 +300,17 @@ int runEvalCoseg(const Args& args) {
 }
 
 PARTSCOPE_CLI_COMMAND("coseg",
-                      "coseg DIR --labels L --out OUTDIR [--initial-only] [--seed N] [--cache DIR | --no-cache]",
+                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic] [--initial-only] [--seed N] "
+                      "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
                       {"initial-only", "no-cache"}, runCoseg);
-PARTSCOPE_CLI_COMMAND("eval coseg",
-                      "eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE]] [--seed N] "
-                      "[--initial-only] [--cache DIR | --no-cache]",
-                      "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-                      {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
+PARTSCOPE_CLI_COMMAND(
+    "eval coseg",
+    "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic] [--set-sizes [--csv FILE] [--svg FILE]] "
+    "[--seed N] "
+    "[--initial-only] [--cache DIR | --no-cache]",
+    "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
+    {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
 
 }  // namespace
 }  // namespace partscope::cli

@@ -1,5 +1,7 @@
 #include "descriptors/coseg_descriptors.h"
 
+#include <tbb/parallel_for.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -18,7 +20,7 @@
 namespace partscope {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::uint32_t kCacheVersion = 3;  // 3: geometry/upright.h base distances
+constexpr std::uint32_t kCacheVersion = 4;  // 3: geometry/upright.h base distances; 4: descriptor set
 constexpr char kCacheMagic[8] = {'P', 'S', 'C', 'O', 'S', 'E', 'G', '1'};
 
 // Fills non-finite entries of a per-face column with the mean of finite neighbours, sweeping until
@@ -109,11 +111,100 @@ UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options) 
   return fr;
 }
 
+namespace {
+// Columns 0 and 1 of the Intrinsic set (see the header). Farthest-point sampling on the dual graph:
+// the first source is the face farthest (Euclidean) from the area-weighted centroid (deterministic),
+// each next one the face farthest from all chosen so far (unreachable faces count as infinitely
+// far, so every connected component gets a source). Each source's distance field is kept, so the
+// AGD and the extremity test need no further Dijkstra runs.
+void intrinsicColumns(const Mesh& mesh, int numSources, Eigen::Ref<Eigen::MatrixXd> out, const RunControl& control) {
+  const int F = mesh.numFaces();
+  const auto& C = mesh.faceCentroids();
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+  const double A = a.sum();
+  for (int f = 0; f < F; ++f) mean += (A > 0.0 ? a[f] / A : 1.0 / F) * C.row(f);
+  int first = 0;
+  double best = -1.0;
+  for (int f = 0; f < F; ++f)
+    if (const double d = (C.row(f) - mean).squaredNorm(); d > best) best = d, first = f;
+  const int S = std::min(numSources, F);
+  std::vector<int> sources{first};
+  std::vector<Eigen::VectorXd> fields;
+  fields.push_back(faceGeodesicDistances(mesh, {first}, control));
+  Eigen::VectorXd nearest = fields.back();
+  double coverRadius = 0.0;  // distance of the last sample picked to the earlier ones (finite part)
+  while (static_cast<int>(sources.size()) < S) {
+    control.checkpoint(static_cast<int>(sources.size()), S, "average geodesic distance");
+    int next = -1;
+    double far = -1.0;
+    for (int f = 0; f < F; ++f) {
+      const double d = std::isfinite(nearest[f]) ? nearest[f] : std::numeric_limits<double>::max();
+      if (d > far) far = d, next = f;
+    }
+    if (next < 0 || far <= 0.0) break;  // fewer distinct faces than sources
+    if (far < std::numeric_limits<double>::max()) coverRadius = far;
+    sources.push_back(next);
+    fields.push_back(faceGeodesicDistances(mesh, {next}, control));
+    nearest = nearest.cwiseMin(fields.back());
+  }
+  // AGD: mean finite distance to the sources (so per connected component).
+  Eigen::VectorXd agd(F);
+  tbb::parallel_for(0, F, [&](int f) {
+    double s = 0.0;
+    int c = 0;
+    for (const auto& fld : fields)
+      if (std::isfinite(fld[f])) s += fld[f], ++c;
+    agd[f] = c ? s / c : std::numeric_limits<double>::quiet_NaN();
+  });
+  double lo = 1e300, hi = -1e300;
+  for (int f = 0; f < F; ++f)
+    if (std::isfinite(agd[f])) lo = std::min(lo, agd[f]), hi = std::max(hi, agd[f]);
+  std::vector<double> sourceAgd;
+  for (int s : sources) sourceAgd.push_back(agd[s]);
+  std::vector<double> sorted = sourceAgd;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double medianAgd = sorted[sorted.size() / 2];
+  // Extremities: samples whose AGD is maximal among the samples within 2 x the covering radius.
+  const double radius = 2.0 * coverRadius;
+  std::vector<int> extremities;
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    if (!(sourceAgd[i] >= medianAgd)) continue;
+    bool isMax = true;
+    for (std::size_t j = 0; j < sources.size() && isMax; ++j)
+      if (j != i && fields[i][sources[j]] <= radius && sourceAgd[j] > sourceAgd[i]) isMax = false;
+    if (isMax) extremities.push_back(static_cast<int>(i));
+  }
+  Eigen::VectorXd prot = Eigen::VectorXd::Constant(F, std::numeric_limits<double>::infinity());
+  for (int i : extremities) prot = prot.cwiseMin(fields[i]);
+  double pmax = 0.0;
+  for (int f = 0; f < F; ++f)
+    if (std::isfinite(prot[f])) pmax = std::max(pmax, prot[f]);
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  for (int f = 0; f < F; ++f) {
+    out(f, 0) = std::isfinite(agd[f]) ? (hi > lo ? (agd[f] - lo) / (hi - lo) : 0.5) : kNaN;
+    out(f, 1) = std::isfinite(prot[f]) ? (pmax > 0.0 ? prot[f] / pmax : 0.0) : kNaN;
+  }
+}
+}  // namespace
+
 CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
                                                  const RunControl& control) {
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("coseg descriptors: mesh has no faces");
+  if (options.agdSources < 1) throw InvalidInput("coseg descriptors: agdSources must be >= 1");
   CosegFaceDescriptors out;
+  if (options.set == CosegDescriptorSet::Intrinsic) {
+    out.values.resize(F, kCosegFaceDescriptors);
+    intrinsicColumns(mesh, options.agdSources, out.values, control);
+    control.throwIfCancelled();
+    const ShapeDiameterResult sdf = computeShapeDiameter(mesh, options.sdf, control);
+    out.values.col(2) = sdf.normalized;
+    for (int c = 0; c < kCosegFaceDescriptors; ++c) out.filledFaces += fillNonFinite(mesh, out.values.col(c));
+    out.values = out.values.cwiseMax(0.0).cwiseMin(1.0);
+    out.upright.method = "none (intrinsic descriptors)";
+    return out;
+  }
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // overwritten below; initialised for -Werror
   switch (options.upright.method) {
     case CosegUprightMethod::PrincipalAxis:
@@ -229,6 +320,7 @@ std::uint64_t cacheKey(const Mesh& mesh, const CosegFaceDescriptorOptions& o) {
   h.text("coseg-face-descriptors").value(kCacheVersion).value(mesh.contentHash()).value(mesh.numFaces());
   h.value(o.sdf.coneAngle).value(o.sdf.raysPerFace).value(o.sdf.rejectOutliers).value(o.sdf.seed);
   h.value(o.upright.baseFraction).value(static_cast<int>(o.upright.method));
+  h.value(static_cast<int>(o.set)).value(o.agdSources);
   return h.digest();
 }
 }  // namespace

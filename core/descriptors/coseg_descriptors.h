@@ -54,9 +54,24 @@ struct CosegUprightOptions {
 // Principal-axis upright frame as described above. Pre: mesh with faces. Throws InvalidInput.
 UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options = {});
 
+// Which three face descriptors fill the columns (segment descriptors are the same for both).
+//   Thesis:    0 = geodesic distance from the base, 1 = normal-vs-up angle, 2 = SDF (section 4.3).
+//   Intrinsic: no orientation needed (the PSB meshes share no up axis):
+//     0 = average geodesic distance (AGD) [Hilaga et al. 2001], mean distance to `agdSources`
+//         farthest-point samples, min/max-normalised per shape;
+//     1 = geodesic distance to the nearest AGD extremity (a sample whose AGD is a local maximum among
+//         the samples within 2x the farthest-point covering radius and at least the median AGD of
+//         the samples; cf. the feature points of Katz, Leifman & Tal 2005), divided by its maximum;
+//     2 = SDF, as in the thesis set.
+//   Distances are dual-graph Dijkstra (geometry/geodesics.h); they stay within a connected
+//   component (farthest-point sampling seeds every component), so AGD is per component.
+enum class CosegDescriptorSet { Thesis, Intrinsic };
+
 struct CosegFaceDescriptorOptions {
-  ShapeDiameterOptions sdf;     // rays per face, cone, seed of the SDF
-  CosegUprightOptions upright;  // up direction and base detection
+  CosegDescriptorSet set = CosegDescriptorSet::Thesis;  // which face descriptors (see above)
+  ShapeDiameterOptions sdf;                             // rays per face, cone, seed of the SDF
+  CosegUprightOptions upright;                          // up direction and base detection (Thesis set only)
+  int agdSources = 64;  // farthest-point source faces of the AGD (Intrinsic set only); >= 1
 };
 
 struct CosegFaceDescriptors {

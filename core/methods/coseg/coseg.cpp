@@ -93,6 +93,7 @@ std::filesystem::path segmentCachePath(const std::filesystem::path& folder, cons
       .value(d.sdf.seed)
       .value(d.upright.baseFraction);
   h.value(static_cast<int>(d.upright.method));
+  h.value(static_cast<int>(d.set)).value(d.agdSources);
   h.value(o.segmentationDiffusionTime)
       .value(o.segmentationAffinity)
       .value(o.meanShiftBandwidth)
