@@ -13,9 +13,12 @@
 #include <unordered_map>
 
 #include "mesh/mesh_io.h"
+#include "mesh/number_format.h"
 #include "mesh/text_scanner.h"
 
 namespace partscope {
+using detail::appendInt;
+using detail::appendNumber;
 
 namespace {
 // Group names the writer uses for faces without a label; read back as -1.
@@ -23,18 +26,6 @@ constexpr std::string_view kUnlabelledGroup = "unlabelled";
 
 bool isKeywordChar(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 
-void appendNumber(std::string& out, double v, int precision) {
-  char buf[64];
-  const auto r = precision >= 17
-                     ? std::to_chars(buf, buf + sizeof buf, v)
-                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
-  out.append(buf, r.ptr);
-}
-void appendInt(std::string& out, long long v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
 // OBJ group names end at whitespace: the writer replaces it so the name reads back whole.
 std::string groupName(std::string name) {
   for (char& c : name)

@@ -16,9 +16,12 @@
 #include <ostream>
 
 #include "mesh/mesh_io.h"
+#include "mesh/number_format.h"
 #include "mesh/text_scanner.h"
 
 namespace partscope {
+using detail::appendInt;
+using detail::appendNumber;
 
 namespace {
 
@@ -630,19 +633,6 @@ void put(std::string& out, T v) {
   out.append(bytes, sizeof(T));
 }
 
-void appendNumber(std::string& out, double v, int precision) {
-  char buf[64];
-  // precision >= 17: shortest representation that reads back to the same double (exact).
-  const auto r = precision >= 17
-                     ? std::to_chars(buf, buf + sizeof buf, v)
-                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
-  out.append(buf, r.ptr);
-}
-void appendInt(std::string& out, long long v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
-}
 
 }  // namespace
 

@@ -15,9 +15,12 @@
 #include <ostream>
 
 #include "mesh/mesh_io.h"
+#include "mesh/number_format.h"
 #include "mesh/text_scanner.h"
 
 namespace partscope {
+using detail::appendInt;
+using detail::appendNumber;
 
 namespace {
 
@@ -255,13 +258,6 @@ PolygonSoup parseAsciiStl(std::string_view data, const std::string& file, double
   return soup;
 }
 
-void appendNumber(std::string& out, double v, int precision) {
-  char buf[64];
-  const auto r = precision >= 17
-                     ? std::to_chars(buf, buf + sizeof buf, v)
-                     : std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, std::max(precision, 1));
-  out.append(buf, r.ptr);
-}
 void putFloat(std::string& out, double v) {
   std::uint32_t u = std::bit_cast<std::uint32_t>(static_cast<float>(v));
   if constexpr (std::endian::native == std::endian::big) u = __builtin_bswap32(u);
