@@ -32,7 +32,7 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.numLabels = static_cast<int>(L);
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   o.refine = !args.flag("initial-only");
-  // Method parameters (defaults are the fixed values used for every class in docs/RESULTS_coseg.md).
+  // Method parameters (defaults are the fixed values used for every class in docs/RESULTS.md (co-segmentation)).
   o.meanShiftBandwidth = args.doubleValue("bandwidth", o.meanShiftBandwidth);
   o.minSegmentArea = args.doubleValue("min-segment-area", o.minSegmentArea);
   o.diffusion.sigmaScale = args.doubleValue("sigma-scale", o.diffusion.sigmaScale);

@@ -46,7 +46,7 @@ struct CosegOptions {
   int histogramBins = 16;  // bins of the segment histograms h_i^d; >= 1
   // eq. 4.4-4.5: t = 3, 3 eigenvectors, sigma from the data with sigma^2 = 4 x the median distance to
   // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became
-  // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS_coseg.md).
+  // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS.md (co-segmentation)).
   DiffusionMapOptions diffusion{3, 3, 0.0, 5, 4.0, 1e-6};
   double minClusterFraction =
       0.02;  // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
