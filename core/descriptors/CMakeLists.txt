@@ -1,1 +1,2 @@
 # Sources of core/descriptors are added here with target_sources(partscope_core PRIVATE ...).
+target_sources(partscope_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/face_descriptors.cpp)

@@ -1,0 +1,429 @@
+// Per-face descriptors of thesis section 3.3. See face_descriptors.h for the block layout.
+#include "descriptors/face_descriptors.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <nanoflann.hpp>
+#include <numeric>
+#include <random>
+
+#include "geometry/geodesics.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+#include "util/hash.h"
+
+namespace partscope {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr char kCacheMagic[8] = {'P', 'S', 'D', 'E', 'S', 'C', '0', '1'};
+constexpr std::uint32_t kCacheVersion = 1;
+
+// nanoflann adaptor over a row-major N x 3 point array.
+struct PointCloud {
+  const double* data = nullptr;
+  std::size_t n = 0;
+  std::size_t kdtree_get_point_count() const { return n; }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return data[3 * i + d]; }
+  template <class B>
+  bool kdtree_get_bbox(B&) const {
+    return false;
+  }
+};
+using KdTree3 = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3,
+                                                    std::uint32_t>;
+
+double meshScale(const Mesh& mesh) {
+  if (mesh.numFaces() == 0 || !(mesh.totalArea() > 0.0))
+    throw InvalidInput("face descriptors: mesh '" + mesh.name() + "' has no faces or zero area");
+  return 1.0 / std::sqrt(mesh.totalArea());
+}
+
+void validate(const FaceDescriptorOptions& o) {
+  auto positive = [](const std::vector<double>& v, const char* what) {
+    if (v.empty()) throw InvalidInput(std::string("face descriptors: ") + what + " must not be empty");
+    for (double r : v)
+      if (!(r > 0.0) || !std::isfinite(r)) throw InvalidInput(std::string("face descriptors: ") + what + " must be > 0");
+  };
+  positive(o.pcaRadii, "pcaRadii");
+  positive(o.curvatureRadii, "curvatureRadii");
+  if (o.sdfRays < 1) throw InvalidInput("face descriptors: sdfRays must be >= 1");
+  if (o.geodesicSamples < 8) throw InvalidInput("face descriptors: geodesicSamples must be >= 8");
+  if (o.gscDistanceBins < 1 || o.gscAngleBins < 1) throw InvalidInput("face descriptors: GSC bins must be >= 1");
+}
+
+template <class Body>
+void parallelFaces(int n, const RunControl& control, const char* stage, Body body) {
+  std::atomic<std::size_t> done{0};
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& r) {
+    control.throwIfCancelled();
+    for (int f = r.begin(); f < r.end(); ++f) body(f);
+    control.checkpoint(done += r.size(), static_cast<std::size_t>(n), stage);
+  });
+}
+
+}  // namespace
+
+const char* descriptorBlockName(DescriptorBlock block) {
+  switch (block) {
+    case DescriptorBlock::Pca: return "pca";
+    case DescriptorBlock::Curvature: return "curvature";
+    case DescriptorBlock::Sdf: return "sdf";
+    case DescriptorBlock::Agd: return "agd";
+    case DescriptorBlock::Gsc: return "gsc";
+  }
+  return "?";
+}
+
+std::uint64_t FaceDescriptorOptions::hash() const {
+  Hasher h;
+  h.text("face-descriptors-v1");
+  h.value(pcaRadii.size());
+  for (double r : pcaRadii) h.value(r);
+  h.value(curvatureRadii.size());
+  for (double r : curvatureRadii) h.value(r);
+  h.value(sdfRays).value(geodesicSamples).value(gscDistanceBins).value(gscAngleBins).value(seed);
+  return h.digest();
+}
+
+void descriptorLayout(const FaceDescriptorOptions& o, std::array<int, kNumDescriptorBlocks>& begin,
+                      std::array<int, kNumDescriptorBlocks>& size) {
+  size = {4 * int(o.pcaRadii.size()), 6 * int(o.curvatureRadii.size()), 3, 3, o.gscDistanceBins * o.gscAngleBins};
+  int c = 0;
+  for (int b = 0; b < kNumDescriptorBlocks; ++b) {
+    begin[b] = c;
+    c += size[b];
+  }
+}
+
+Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& radii, const RunControl& control) {
+  const double s = meshScale(mesh);
+  const int F = mesh.numFaces();
+  Mesh::Vertices pts = mesh.faceCentroids() * s;
+  const Eigen::VectorXd areas = mesh.faceAreas() * (s * s);
+  PointCloud cloud{pts.data(), static_cast<std::size_t>(F)};
+  KdTree3 tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  Eigen::MatrixXd out(F, 4 * int(radii.size()));
+  parallelFaces(F, control, "descriptors: pca", [&](int f) {
+    std::vector<std::pair<std::uint32_t, double>> hits;
+    const double* q = pts.data() + 3 * f;
+    const Eigen::Vector3d nf = mesh.faceNormals().row(f).transpose();
+    for (std::size_t k = 0; k < radii.size(); ++k) {
+      hits.clear();
+      tree.radiusSearch(q, radii[k] * radii[k], hits, nanoflann::SearchParams(32, 0.f, false));
+      double w = 0.0;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const auto& h : hits) {
+        w += areas[h.first];
+        mean += areas[h.first] * pts.row(h.first).transpose();
+      }
+      if (hits.size() < 3 || !(w > 0.0)) {
+        out.block<1, 4>(f, 4 * k) << 0.0, 0.0, 0.0, 1.0;
+        continue;
+      }
+      mean /= w;
+      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+      for (const auto& h : hits) {
+        const Eigen::Vector3d d = pts.row(h.first).transpose() - mean;
+        cov += areas[h.first] * d * d.transpose();
+      }
+      cov /= w;
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+      const Eigen::Vector3d ev = es.eigenvalues().cwiseMax(0.0);  // ascending
+      const double l1 = ev[2], l2 = ev[1], l3 = ev[0];
+      if (!(l1 > 0.0)) {
+        out.block<1, 4>(f, 4 * k) << 0.0, 0.0, 0.0, 1.0;
+        continue;
+      }
+      out.block<1, 4>(f, 4 * k) << l2 / l1, l3 / l1, l3 / (l1 + l2 + l3), std::abs(nf.dot(es.eigenvectors().col(0)));
+    }
+  });
+  return out;
+}
+
+Eigen::MatrixXd computeCurvatureBlock(const Mesh& mesh, const std::vector<double>& radii, const RunControl& control) {
+  const double s = meshScale(mesh);
+  const int F = mesh.numFaces();
+  Mesh::Vertices verts = mesh.vertices() * s;
+  const Mesh::Vertices cents = mesh.faceCentroids() * s;
+  PointCloud cloud{verts.data(), static_cast<std::size_t>(verts.rows())};
+  KdTree3 tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  const std::size_t minPoints = std::min<std::size_t>(12, verts.rows());
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(F, 6 * int(radii.size()));
+  parallelFaces(F, control, "descriptors: curvature", [&](int f) {
+    std::vector<std::pair<std::uint32_t, double>> hits;
+    std::vector<std::uint32_t> knnIdx(minPoints);
+    std::vector<double> knnDist(minPoints);
+    const Eigen::Vector3d c = cents.row(f).transpose();
+    Eigen::Vector3d n = mesh.faceNormals().row(f).transpose();
+    if (n.squaredNorm() < 0.5) n = Eigen::Vector3d::UnitZ();  // degenerate face: any frame
+    // Tangent frame (t1, t2, n).
+    const Eigen::Vector3d a = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+    const Eigen::Vector3d t1 = n.cross(a).normalized();
+    const Eigen::Vector3d t2 = n.cross(t1);
+    for (std::size_t k = 0; k < radii.size(); ++k) {
+      hits.clear();
+      tree.radiusSearch(c.data(), radii[k] * radii[k], hits, nanoflann::SearchParams(32, 0.f, false));
+      double r = radii[k];
+      if (hits.size() < minPoints) {
+        // Too few vertices inside the ball (coarse mesh): use the nearest ones and their radius.
+        const std::size_t got = tree.knnSearch(c.data(), minPoints, knnIdx.data(), knnDist.data());
+        hits.clear();
+        for (std::size_t i = 0; i < got; ++i) hits.emplace_back(knnIdx[i], knnDist[i]);
+        if (got > 0) r = std::max(r, std::sqrt(knnDist[got - 1]));
+      }
+      if (hits.size() < 6) continue;  // too few points for the quadric: flat
+      Eigen::MatrixXd A(hits.size(), 6);
+      Eigen::VectorXd b(hits.size());
+      for (std::size_t i = 0; i < hits.size(); ++i) {
+        const Eigen::Vector3d d = (verts.row(hits[i].first).transpose() - c) / r;  // unit-scale fit
+        const double x = d.dot(t1), y = d.dot(t2);
+        A.row(i) << x * x, x * y, y * y, x, y, 1.0;
+        b[i] = d.dot(n);
+      }
+      // Small ridge keeps ill-posed fits (collinear points) finite; it is negligible otherwise.
+      Eigen::Matrix<double, 6, 6> AtA = A.transpose() * A;
+      AtA.diagonal().array() += 1e-9 * (1.0 + AtA.diagonal().array());
+      const Eigen::Matrix<double, 6, 1> p = AtA.ldlt().solve(A.transpose() * b);
+      // Shape operator of the graph z(x, y) at the origin, in units of 1/r (fit was scaled by r).
+      const double fx = p[3], fy = p[4], fxx = 2 * p[0], fxy = p[1], fyy = 2 * p[2];
+      const double W = std::sqrt(1 + fx * fx + fy * fy);
+      Eigen::Matrix2d I, II;
+      I << 1 + fx * fx, fx * fy, fx * fy, 1 + fy * fy;
+      II << fxx / W, fxy / W, fxy / W, fyy / W;
+      const Eigen::Matrix2d S = I.inverse() * II;
+      // Eigenvalues of a 2x2 matrix that is similar to a symmetric one: real.
+      const double tr = S.trace(), det = S.determinant();
+      const double disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+      // Sign: the normal points outwards, so a convex bump has z'' < 0; report convex as positive.
+      double k1 = -(tr / 2 - disc), k2 = -(tr / 2 + disc);
+      if (k1 < k2) std::swap(k1, k2);
+      if (!std::isfinite(k1) || !std::isfinite(k2)) k1 = k2 = 0.0;
+      // Radius ratio: curvatures scaled by the nominal radius, whatever the fit radius was.
+      const double scale = radii[k] / r;
+      k1 *= scale;
+      k2 *= scale;
+      const double H = 0.5 * (k1 + k2), K = k1 * k2;
+      const double curvedness = std::sqrt(0.5 * (k1 * k1 + k2 * k2));
+      const double shapeIndex = (k1 - k2) > 1e-12 ? (2.0 / kPi) * std::atan((k1 + k2) / (k1 - k2)) : 0.0;
+      out.block<1, 6>(f, 6 * k) << k1, k2, H, K, curvedness, shapeIndex;
+    }
+  });
+  return out;
+}
+
+void computeGeodesicBlocks(const Mesh& mesh, const FaceDescriptorOptions& options, Eigen::MatrixXd& agd,
+                           Eigen::MatrixXd& gsc, const RunControl& control) {
+  const double s = meshScale(mesh);
+  const int F = mesh.numFaces();
+  const int S = std::min(options.geodesicSamples, F);
+  const double inf = std::numeric_limits<double>::infinity();
+  // Farthest-point sampling: the next sample is the face farthest (geodesically) from all chosen
+  // ones; faces of a component without a sample are infinitely far, so every component is sampled.
+  Eigen::MatrixXd D(S, F);
+  Eigen::VectorXd nearest = Eigen::VectorXd::Constant(F, inf);
+  std::vector<int> owner(F, -1);
+  std::mt19937_64 rng(options.seed);
+  int next = static_cast<int>(rng() % static_cast<std::uint64_t>(F));
+  std::vector<int> sampleFace(S);
+  for (int i = 0; i < S; ++i) {
+    control.checkpoint(i, S, "descriptors: geodesics");
+    sampleFace[i] = next;
+    D.row(i) = faceGeodesicDistances(mesh, {next}, {}).transpose() * s;
+    for (int f = 0; f < F; ++f)
+      if (D(i, f) < nearest[f]) {
+        nearest[f] = D(i, f);
+        owner[f] = i;
+      }
+    int best = 0;
+    for (int f = 1; f < F; ++f)
+      if (nearest[f] > nearest[best]) best = f;
+    next = best;
+  }
+  // Voronoi-cell area of each sample (fraction of the total area).
+  Eigen::VectorXd cell = Eigen::VectorXd::Zero(S);
+  for (int f = 0; f < F; ++f)
+    if (owner[f] >= 0) cell[owner[f]] += mesh.faceAreas()[f];
+  cell /= mesh.totalArea();
+  double maxD = 0.0;
+  for (int i = 0; i < S; ++i)
+    for (int f = 0; f < F; ++f)
+      if (std::isfinite(D(i, f))) maxD = std::max(maxD, D(i, f));
+  if (!(maxD > 0.0)) maxD = 1.0;
+
+  Eigen::VectorXd raw(F);
+  for (int f = 0; f < F; ++f) {
+    double sw = 0.0, sd = 0.0;
+    for (int i = 0; i < S; ++i)
+      if (std::isfinite(D(i, f))) {
+        sw += cell[i];
+        sd += cell[i] * D(i, f);
+      }
+    raw[f] = sw > 0.0 ? sd / sw : 0.0;
+  }
+  const double lo = raw.minCoeff(), hi = raw.maxCoeff();
+  agd.resize(F, 3);
+  agd.col(0) = hi > 0 ? Eigen::VectorXd(raw / hi) : Eigen::VectorXd::Zero(F);
+  agd.col(1) = hi > lo ? Eigen::VectorXd((raw.array() - lo) / (hi - lo)) : Eigen::VectorXd::Zero(F);
+  agd.col(2) = raw;
+
+  const int nd = options.gscDistanceBins, na = options.gscAngleBins;
+  std::vector<double> edges(nd);
+  for (int b = 0; b < nd; ++b) edges[b] = maxD / std::pow(2.0, nd - 1 - b);
+  gsc = Eigen::MatrixXd::Zero(F, nd * na);
+  const auto& N = mesh.faceNormals();
+  parallelFaces(F, control, "descriptors: shape contexts", [&](int f) {
+    const Eigen::Vector3d nf = N.row(f).transpose();
+    for (int i = 0; i < S; ++i) {
+      const double d = D(i, f);
+      if (!std::isfinite(d)) continue;
+      const int db = static_cast<int>(std::lower_bound(edges.begin(), edges.end(), d) - edges.begin());
+      const double cosang = std::clamp(nf.dot(N.row(sampleFace[i]).transpose()), -1.0, 1.0);
+      const int ab = std::min(na - 1, static_cast<int>(std::acos(cosang) / kPi * na));
+      gsc(f, std::min(db, nd - 1) * na + ab) += cell[i];
+    }
+  });
+}
+
+namespace {
+
+std::filesystem::path cachePath(const Mesh& mesh, const FaceDescriptorOptions& o, std::uint64_t* key) {
+  Hasher h;
+  h.value(mesh.contentHash()).value(o.hash()).value(kCacheVersion);
+  *key = h.digest();
+  char name[32];
+  std::snprintf(name, sizeof name, "%016llx.psdesc", static_cast<unsigned long long>(*key));
+  return o.cacheDir / name;
+}
+
+bool readCache(const std::filesystem::path& path, std::uint64_t key, int F, FaceDescriptors& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  char magic[8];
+  std::uint32_t version = 0;
+  std::uint64_t fileKey = 0;
+  std::int32_t rows = 0, cols = 0;
+  std::array<std::int32_t, 2 * kNumDescriptorBlocks> layout{};
+  in.read(magic, 8);
+  in.read(reinterpret_cast<char*>(&version), sizeof version);
+  in.read(reinterpret_cast<char*>(&fileKey), sizeof fileKey);
+  in.read(reinterpret_cast<char*>(&rows), sizeof rows);
+  in.read(reinterpret_cast<char*>(&cols), sizeof cols);
+  in.read(reinterpret_cast<char*>(layout.data()), sizeof layout);
+  if (!in || std::memcmp(magic, kCacheMagic, 8) != 0 || version != kCacheVersion || fileKey != key || rows != F)
+    return false;
+  for (int b = 0; b < kNumDescriptorBlocks; ++b)
+    if (layout[b] != out.blockBegin[b] || layout[kNumDescriptorBlocks + b] != out.blockSize[b]) return false;
+  if (cols != out.blockBegin.back() + out.blockSize.back()) return false;
+  Eigen::MatrixXd v(rows, cols);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(sizeof(double) * rows * cols));
+  if (!in || in.peek() != std::char_traits<char>::eof()) return false;
+  if (!v.allFinite()) return false;
+  out.values = std::move(v);
+  out.fromCache = true;
+  return true;
+}
+
+void writeCache(const std::filesystem::path& path, std::uint64_t key, const FaceDescriptors& d) {
+  std::error_code ec;
+  std::filesystem::create_directories(path.parent_path(), ec);
+  writeFileAtomically(
+      path,
+      [&](std::ostream& os) {
+        const std::uint32_t version = kCacheVersion;
+        const std::int32_t rows = static_cast<std::int32_t>(d.values.rows()),
+                           cols = static_cast<std::int32_t>(d.values.cols());
+        std::array<std::int32_t, 2 * kNumDescriptorBlocks> layout{};
+        for (int b = 0; b < kNumDescriptorBlocks; ++b) {
+          layout[b] = d.blockBegin[b];
+          layout[kNumDescriptorBlocks + b] = d.blockSize[b];
+        }
+        os.write(kCacheMagic, 8);
+        os.write(reinterpret_cast<const char*>(&version), sizeof version);
+        os.write(reinterpret_cast<const char*>(&key), sizeof key);
+        os.write(reinterpret_cast<const char*>(&rows), sizeof rows);
+        os.write(reinterpret_cast<const char*>(&cols), sizeof cols);
+        os.write(reinterpret_cast<const char*>(layout.data()), sizeof layout);
+        os.write(reinterpret_cast<const char*>(d.values.data()),
+                 static_cast<std::streamsize>(sizeof(double) * d.values.size()));
+      },
+      true);
+}
+
+}  // namespace
+
+FaceDescriptors computeFaceDescriptors(const Mesh& mesh, const FaceDescriptorOptions& options,
+                                       const RunControl& control) {
+  validate(options);
+  const double s = meshScale(mesh);
+  const int F = mesh.numFaces();
+  FaceDescriptors out;
+  descriptorLayout(options, out.blockBegin, out.blockSize);
+  std::uint64_t key = 0;
+  std::filesystem::path path;
+  if (!options.cacheDir.empty()) {
+    path = cachePath(mesh, options, &key);
+    if (readCache(path, key, F, out)) return out;
+  }
+  out.values.resize(F, out.blockBegin.back() + out.blockSize.back());
+  using Clock = std::chrono::steady_clock;
+  auto timed = [&](DescriptorBlock b, auto fn) {
+    const auto t0 = Clock::now();
+    fn();
+    out.seconds[int(b)] = std::chrono::duration<double>(Clock::now() - t0).count();
+  };
+  // Stage fractions roughly follow the measured cost of each block.
+  timed(DescriptorBlock::Pca, [&] {
+    out.values.middleCols(out.blockBegin[0], out.blockSize[0]) = computePcaBlock(mesh, options.pcaRadii, control.sub(0.0, 0.2));
+  });
+  timed(DescriptorBlock::Curvature, [&] {
+    out.values.middleCols(out.blockBegin[1], out.blockSize[1]) =
+        computeCurvatureBlock(mesh, options.curvatureRadii, control.sub(0.2, 0.4));
+  });
+  timed(DescriptorBlock::Sdf, [&] {
+    ShapeDiameterOptions so;
+    so.raysPerFace = options.sdfRays;
+    so.seed = options.seed;
+    const ShapeDiameterResult sdf = computeShapeDiameter(mesh, so, control.sub(0.4, 0.7));
+    std::vector<double> finite;
+    for (int f = 0; f < F; ++f)
+      if (std::isfinite(sdf.values[f])) finite.push_back(sdf.values[f]);
+    double median = 0.0;
+    if (!finite.empty()) {
+      std::nth_element(finite.begin(), finite.begin() + finite.size() / 2, finite.end());
+      median = finite[finite.size() / 2];
+    }
+    const int c = out.blockBegin[2];
+    for (int f = 0; f < F; ++f) {
+      const double v = (std::isfinite(sdf.values[f]) ? sdf.values[f] : median) * s;
+      const double nv = sdf.normalized.size() == F && std::isfinite(sdf.normalized[f]) ? sdf.normalized[f] : 0.5;
+      out.values(f, c) = v;
+      out.values(f, c + 1) = std::log1p(4.0 * v);
+      out.values(f, c + 2) = nv;
+    }
+  });
+  Eigen::MatrixXd agd, gsc;
+  const auto t0 = Clock::now();
+  computeGeodesicBlocks(mesh, options, agd, gsc, control.sub(0.7, 1.0));
+  const double tg = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.seconds[int(DescriptorBlock::Agd)] = 0.5 * tg;  // the two blocks share their distances
+  out.seconds[int(DescriptorBlock::Gsc)] = 0.5 * tg;
+  out.values.middleCols(out.blockBegin[3], out.blockSize[3]) = agd;
+  out.values.middleCols(out.blockBegin[4], out.blockSize[4]) = gsc;
+  // Any residual non-finite value (degenerate input) becomes 0 so that classifiers stay defined.
+  out.values = out.values.array().isFinite().select(out.values, 0.0);
+  if (!path.empty()) writeCache(path, key, out);
+  return out;
+}
+
+}  // namespace partscope
