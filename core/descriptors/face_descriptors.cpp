@@ -215,7 +215,8 @@ Eigen::MatrixXd computeCurvatureBlock(const Mesh& mesh, const std::vector<double
       k2 *= scale;
       const double H = 0.5 * (k1 + k2), K = k1 * k2;
       const double curvedness = std::sqrt(0.5 * (k1 * k1 + k2 * k2));
-      const double shapeIndex = (k1 - k2) > 1e-12 ? (2.0 / kPi) * std::atan((k1 + k2) / (k1 - k2)) : 0.0;
+      // atan2 keeps umbilics defined: +1 convex sphere, -1 concave, 0 plane.
+      const double shapeIndex = std::abs(k1) + std::abs(k2) < 1e-9 ? 0.0 : (2.0 / kPi) * std::atan2(k1 + k2, k1 - k2);
       out.block<1, 6>(f, 6 * k) << k1, k2, H, K, curvedness, shapeIndex;
     }
   });

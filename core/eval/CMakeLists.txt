@@ -1,1 +1,2 @@
 # Sources of core/eval are added here with target_sources(partscope_core PRIVATE ...).
+target_sources(partscope_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/correspondence_accuracy.cpp)
