@@ -4,16 +4,13 @@
 set(PARTSCOPE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared test data folder")
 set(PARTSCOPE_CGAL_DATA "${CMAKE_BINARY_DIR}/cgal-data/data/meshes" CACHE PATH "Unpacked CGAL demo meshes")
 
+# Builds every test labelled "core" (used by the sanitizer build in test.sh).
+add_custom_target(core-tests)
+
 function(partscope_add_test name)
   cmake_parse_arguments(T "GUI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
-  # A test whose source is not in this checkout yet (another branch adds it) is skipped, not fatal.
-  foreach(src ${T_SOURCES})
-    if(NOT IS_ABSOLUTE ${src} AND NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-      message(STATUS "test ${name}: ${src} not present, skipped")
-      return()
-    endif()
-  endforeach()
   add_executable(${name} ${T_SOURCES})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE partscope_core Qt6::Core Qt6::Test ${T_LIBS})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE
@@ -32,6 +29,9 @@ function(partscope_add_test name)
     list(APPEND labels gui)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
+  if("core" IN_LIST labels)
+    add_dependencies(core-tests ${name})
+  endif()
 endfunction()
 
 add_subdirectory(core)
