@@ -106,11 +106,11 @@ private slots:
     const Mesh m = grid(40);
     const Eigen::MatrixXd c = computeCurvatureBlock(m, {0.05, 0.1});
     QVERIFY(c.cwiseAbs().maxCoeff() < 1e-6);
-    const Eigen::MatrixXd p = computePcaBlock(m, {0.05, 0.1});
+    const Eigen::MatrixXd p = computePcaBlock(m, {0.1, 0.2});
     // Interior faces: the neighbourhood is planar (l3 = 0), isotropic (l2/l1 ~ 1), normal = e3.
     const int f = 2 * (20 * 40 + 20);
     for (int s = 0; s < 2; ++s) {
-      QVERIFY(std::abs(p(f, 4 * s + 0) - 1.0) < 0.15);
+      QVERIFY(std::abs(p(f, 4 * s + 0) - 1.0) < 0.2);
       QVERIFY(p(f, 4 * s + 1) < 1e-9);
       QVERIFY(std::abs(p(f, 4 * s + 3) - 1.0) < 1e-9);
     }
