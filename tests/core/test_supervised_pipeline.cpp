@@ -1,0 +1,241 @@
+// Supervised part correspondence (thesis chapter 3): GentleBoost stumps, eq. 3.5 against brute
+// force, label compatibility, model file round trip and bad files, and an accuracy threshold of
+// the whole pipeline on a small real subset (Glasses, the 7 smallest shapes).
+#include <tbb/global_control.h>
+
+#include <QtTest>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "eval/correspondence_accuracy.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "methods/supervised/supervised.h"
+#include "methods/supervised/supervised_eval.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+using namespace partscope;
+namespace fs = std::filesystem;
+
+namespace {
+
+Mesh strip(int n) {  // n x 1 quads in the plane, 2n triangles, unit squares
+  Mesh::Vertices V(2 * (n + 1), 3);
+  for (int i = 0; i <= n; ++i) {
+    V.row(2 * i) << i, 0, 0;
+    V.row(2 * i + 1) << i, 1, 0;
+  }
+  Mesh::Faces F(2 * n, 3);
+  for (int i = 0; i < n; ++i) {
+    F.row(2 * i) << 2 * i, 2 * i + 2, 2 * i + 1;
+    F.row(2 * i + 1) << 2 * i + 1, 2 * i + 2, 2 * i + 3;
+  }
+  return Mesh(V, F, {}, "strip");
+}
+
+fs::path tempDir(const char* name) {
+  const fs::path d = fs::temp_directory_path() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// A small but complete model by training on a synthetic pair (labels by x coordinate).
+SupervisedModel tinyModel() {
+  static const Mesh a = strip(40), b = strip(30);
+  static Labeling la, lb;
+  la.names = lb.names = {"left", "right"};
+  la.faceLabels.clear();
+  lb.faceLabels.clear();
+  for (int f = 0; f < a.numFaces(); ++f) la.faceLabels.push_back(a.faceCentroids()(f, 0) < 20 ? 0 : 1);
+  for (int f = 0; f < b.numFaces(); ++f) lb.faceLabels.push_back(b.faceCentroids()(f, 0) < 15 ? 0 : 1);
+  SupervisedTrainOptions o;
+  o.descriptors.geodesicSamples = 8;
+  o.labelBoost.rounds = 10;
+  o.pairBoost.rounds = 10;
+  o.pairing.trainingQueryFaces = 20;
+  return trainSupervised({{"a", &a, &la}, {"b", &b, &lb}}, {"left", "right"}, o).model;
+}
+
+}  // namespace
+
+class TestSupervisedPipeline : public QObject {
+  Q_OBJECT
+private slots:
+  void boostSeparatesThreshold() {
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<float> u(0, 1);
+    const int n = 400;
+    Eigen::MatrixXf X(n, 3);
+    std::vector<std::uint8_t> y(n);
+    for (int i = 0; i < n; ++i) {
+      X.row(i) << u(rng), u(rng), u(rng);
+      y[i] = X(i, 1) > 0.3f && X(i, 2) < 0.8f;  // an AND of two thresholds: needs two stumps
+    }
+    const StumpBoostModel m = trainStumpBoost(X, y, std::vector<double>(n, 1.0), {30});
+    int wrong = 0;
+    for (int i = 0; i < n; ++i) wrong += (m.scoreRow(X.row(i)) > 0) != bool(y[i]);
+    QCOMPARE(wrong, 0);
+    std::vector<int> used;
+    for (const Stump& s : m.stumps) used.push_back(s.feature);
+    QVERIFY(std::find(used.begin(), used.end(), 0) == used.end() || m.stumps.size() > 2);  // feature 0 is noise
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const StumpBoostModel m1 = trainStumpBoost(X, y, std::vector<double>(n, 1.0), {30});
+    QCOMPARE(m1.stumps.size(), m.stumps.size());
+    for (std::size_t i = 0; i < m.stumps.size(); ++i) {
+      QCOMPARE(m1.stumps[i].feature, m.stumps[i].feature);
+      QCOMPARE(m1.stumps[i].threshold, m.stumps[i].threshold);
+    }
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, trainStumpBoost(X, y, std::vector<double>(n - 1, 1.0)));
+  }
+
+  void correspondenceAccuracyMatchesBruteForce() {
+    const Mesh a = strip(25), b = strip(17);
+    std::mt19937_64 rng(5);
+    for (int trial = 0; trial < 5; ++trial) {
+      std::vector<int> la(a.numFaces()), ta(a.numFaces()), lb(b.numFaces()), tb(b.numFaces());
+      for (auto* v : {&la, &ta}) for (int& x : *v) x = static_cast<int>(rng() % 3);
+      for (auto* v : {&lb, &tb}) for (int& x : *v) x = static_cast<int>(rng() % 3);
+      const double fast = correspondenceAccuracy(a, la, ta, b, lb, tb);
+      QVERIFY(std::abs(fast - correspondenceAccuracyBruteForce(a, la, ta, b, lb, tb)) < 1e-12);
+      // Perfect result scores 1, and renaming computed labels consistently changes nothing.
+      QVERIFY(std::abs(correspondenceAccuracy(a, ta, ta, b, tb, tb) - 1.0) < 1e-12);
+      std::vector<int> ra = la, rb = lb;
+      for (int& x : ra) x = (x + 1) % 3;
+      for (int& x : rb) x = (x + 1) % 3;
+      QVERIFY(std::abs(correspondenceAccuracy(a, ra, ta, b, rb, tb) - fast) < 1e-12);
+    }
+    // One label for everything: right exactly for the pairs with equal truth.
+    std::vector<int> ta(a.numFaces()), tb(b.numFaces());
+    for (int f = 0; f < a.numFaces(); ++f) ta[f] = f < a.numFaces() / 2 ? 0 : 1;  // unit-area faces: halves
+    for (int f = 0; f < b.numFaces(); ++f) tb[f] = 0;
+    QVERIFY(std::abs(correspondenceAccuracy(a, std::vector<int>(a.numFaces(), 0), ta, b,
+                                            std::vector<int>(b.numFaces(), 0), tb) - 0.5) < 1e-12);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, correspondenceAccuracy(a, {}, ta, b, tb, tb));
+  }
+
+  void compatibility() {
+    const Mesh m = strip(12);
+    Labeling l;
+    l.names = {"a", "b", "c"};
+    for (int f = 0; f < m.numFaces(); ++f) l.faceLabels.push_back(f < 8 ? 0 : (f < 16 ? 1 : 2));
+    const Eigen::MatrixXd L = labelCompatibility({{"s", &m, &l}}, 3);
+    for (int i = 0; i < 3; ++i) QCOMPARE(L(i, i), 0.0);
+    QVERIFY((L - L.transpose()).cwiseAbs().maxCoeff() < 1e-12);
+    // a-b and b-c touch (once each, same length): cost 1; a-c never touch: expensive.
+    QVERIFY(std::abs(L(0, 1) - 1.0) < 1e-9 && std::abs(L(1, 2) - 1.0) < 1e-9);
+    QVERIFY(L(0, 2) > 3.0);
+  }
+
+  void modelFileRoundTripAndBadFiles() {
+    const SupervisedModel m = tinyModel();
+    const fs::path dir = tempDir("partscope_test_model");
+    const fs::path p = dir / "m.json";
+    writeSupervisedModel(p, m);
+    const SupervisedModel r = readSupervisedModel(p);
+    QCOMPARE(r.labels, m.labels);
+    QCOMPARE(r.descriptorDims, m.descriptorDims);
+    QCOMPARE(r.labelClassifiers.size(), m.labelClassifiers.size());
+    QCOMPARE(r.labelClassifiers[0].stumps.size(), m.labelClassifiers[0].stumps.size());
+    QVERIFY((r.compatibility - m.compatibility).norm() == 0.0);
+    QCOMPARE(r.pairClassifier.stumps.size(), m.pairClassifier.stumps.size());
+    // Tampered payload: checksum mismatch.
+    std::string text = readFileToString(p);
+    const auto pos = text.find("\"training_shapes\": 2");
+    QVERIFY(pos != std::string::npos);
+    text.replace(pos, 20, "\"training_shapes\": 3");
+    writeTextFileAtomically(dir / "tampered.json", text);
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "tampered.json"));
+    writeTextFileAtomically(dir / "foreign.json", "{\"format\": \"something-else\", \"version\": 1}");
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "foreign.json"));
+    writeTextFileAtomically(dir / "garbage.json", "not json at all");
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "garbage.json"));
+    std::string newer = readFileToString(p);
+    newer.replace(newer.find("\"version\": 1"), 12, "\"version\": 9");
+    writeTextFileAtomically(dir / "newer.json", newer);
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "newer.json"));
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "missing.json"));
+    fs::remove_all(dir);
+  }
+
+  void badTrainingInput() {
+    const Mesh a = strip(10);
+    Labeling good, shortL;
+    good.faceLabels.assign(a.numFaces(), 0);
+    for (int f = 0; f < a.numFaces() / 2; ++f) good.faceLabels[f] = 1;
+    shortL.faceLabels.assign(a.numFaces() - 1, 0);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, trainSupervised({{"a", &a, &good}}, {"x", "y"}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, trainSupervised({{"a", &a, &good}, {"b", &a, &shortL}}, {"x", "y"}));
+    Labeling outOfRange = good;
+    outOfRange.faceLabels[0] = 5;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, trainSupervised({{"a", &a, &good}, {"b", &a, &outOfRange}}, {"x", "y"}));
+  }
+
+  void jointLabelingInvariants() {
+    const SupervisedModel m = tinyModel();
+    const Mesh a = strip(20), b = strip(24);
+    FaceDescriptorOptions o = m.descriptors;
+    const FaceDescriptors da = computeFaceDescriptors(a, o), db = computeFaceDescriptors(b, o);
+    const Eigen::MatrixXd pa = labelProbabilities(m, da), pb = labelProbabilities(m, db);
+    QVERIFY(((pa.rowwise().sum().array() - 1.0).abs() < 1e-12).all());
+    const std::vector<InterArc> arcs = pairFeatures(m, a, da, b, db, 1);
+    QVERIFY(!arcs.empty());
+    for (const auto& arc : arcs) QVERIFY(arc.eta > 0 && arc.eta < 1 && arc.faceA < a.numFaces() && arc.faceB < b.numFaces());
+    const JointLabelingResult j = jointLabeling(m, a, pa, b, pb, arcs, m.weights);
+    QCOMPARE(int(j.labelsA.size()), a.numFaces());
+    QCOMPARE(int(j.labelsB.size()), b.numFaces());
+    // Deterministic.
+    const JointLabelingResult j2 = jointLabeling(m, a, pa, b, pb, pairFeatures(m, a, da, b, db, 1), m.weights);
+    QVERIFY(j.labelsA == j2.labelsA && j.labelsB == j2.labelsB);
+    // Huge smoothness: one label per (connected) shape.
+    const std::vector<int> s = labelShape(m, a, pa, {100.0, 100.0, 0.0});
+    QVERIFY(std::all_of(s.begin(), s.end(), [&](int l) { return l == s[0]; }));
+    // Wrong descriptor size is rejected.
+    FaceDescriptors bad = da;
+    bad.values.conservativeResize(Eigen::NoChange, bad.values.cols() - 1);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(m, bad));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, jointLabeling(m, a, pa, b, pb, arcs, {-1.0, 0.1, 0.1}));
+  }
+
+  void realSubsetAccuracy() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    // The 7 smallest Glasses (3.1K-5.7K faces) in a folder of their own.
+    const fs::path dir = tempDir("partscope_test_glasses");
+    for (const char* id : {"52", "58", "47", "60", "46", "53", "55"}) {
+      fs::copy_file(test::sharedData() / "labeledDb/Glasses" / (std::string(id) + ".off"), dir / (std::string(id) + ".off"));
+      fs::copy_file(test::sharedData() / "labeledDb/Glasses" / (std::string(id) + "_labels.txt"),
+                    dir / (std::string(id) + "_labels.txt"));
+    }
+    const ShapeSet set = loadShapeSet(dir);
+    QCOMPARE(set.numLoaded(), 7);
+    SupervisedEvalOptions o;
+    o.runs = 1;
+    o.seed = 3;
+    o.gridSearch = false;
+    o.train.descriptors.geodesicSamples = 48;
+    o.train.descriptors.cacheDir = dir / "cache";
+    o.train.maxFacesPerShape = 800;
+    o.train.labelBoost.rounds = 60;
+    o.train.pairBoost.rounds = 40;
+    o.train.pairing.queryFaces = 600;
+    const SupervisedEvalResult r = evaluateSupervised(set, o);
+    QCOMPARE(int(r.runs.size()), 1);
+    QCOMPARE(int(r.runs[0].testShapes.size()), 3);
+    QCOMPARE(int(r.runs[0].pairs.size()), 3);
+    qInfo("Glasses subset: correspondence %.3f (knowledge only %.3f), labeling %.3f (knowledge only %.3f)",
+          r.correspondenceMean, r.knowledgeOnlyCorrespondenceMean, r.labelingMean, r.knowledgeOnlyLabelingMean);
+    QVERIFY2(r.correspondenceMean > 0.80, "joint correspondence accuracy below 80%");
+    QVERIFY2(r.labelingMean > 0.80, "labeling accuracy below 80%");
+    QVERIFY2(r.knowledgeOnlyCorrespondenceMean > 0.80, "knowledge-only correspondence below 80%");
+    // Same seed, same numbers (descriptors now come from the cache).
+    const SupervisedEvalResult r2 = evaluateSupervised(set, o);
+    QCOMPARE(r2.correspondenceMean, r.correspondenceMean);
+    fs::remove_all(dir);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestSupervisedPipeline)
+#include "test_supervised_pipeline.moc"
