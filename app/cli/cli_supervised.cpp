@@ -1,0 +1,395 @@
+// partscope-cli train / label / correspond / eval supervised (thesis chapter 3).
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <queue>
+#include <random>
+
+#include "cli.h"
+#include "eval/correspondence_accuracy.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "methods/supervised/supervised.h"
+#include "methods/supervised/supervised_eval.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace partscope::cli {
+namespace {
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Descriptor cache: --cache DIR, else $PARTSCOPE_CACHE, else $XDG_CACHE_HOME or ~/.cache
+// /partscope/descriptors; --no-cache disables it.
+fs::path cacheDir(const Args& args) {
+  if (args.flag("no-cache")) return {};
+  if (auto c = args.value("cache")) return *c;
+  if (const char* e = std::getenv("PARTSCOPE_CACHE")) return fs::path(e) / "descriptors";
+  if (const char* x = std::getenv("XDG_CACHE_HOME")) return fs::path(x) / "partscope/descriptors";
+  if (const char* h = std::getenv("HOME")) return fs::path(h) / ".cache/partscope/descriptors";
+  return {};
+}
+
+RunControl progress(bool quiet) {
+  if (quiet) return {};
+  return RunControl([](double f, std::string_view stage) {
+    std::fprintf(stderr, "\r%5.1f%% %-40.*s", 100.0 * f, static_cast<int>(stage.size()), stage.data());
+  }, nullptr, std::chrono::milliseconds(500));
+}
+void endProgress(bool quiet) {
+  if (!quiet) std::fprintf(stderr, "\r%60s\r", "");
+}
+
+Labeling modelLabeling(const SupervisedModel& m, std::vector<int> faces) {
+  Labeling l;
+  l.names = m.labels;
+  l.colours = m.colours;
+  l.faceLabels = std::move(faces);
+  return l;
+}
+
+// ------------------------------------------------------------------------------------- train
+int runTrain(const Args& args) {
+  args.rejectUnknown({"out", "seed", "cache", "no-cache", "no-grid-search", "quiet", "rounds", "faces-per-shape"});
+  if (args.positional().empty()) throw UsageError("expected at least one SHAPEDIR");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out MODEL is required");
+  const bool quiet = args.flag("quiet");
+  const std::uint64_t seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
+  // Every folder's shapes, labels remapped by name into one vocabulary.
+  std::vector<std::string> vocab;
+  std::vector<ShapeEntry> shapes;
+  std::vector<Labeling> labels;
+  for (const auto& dir : args.positional()) {
+    ShapeSet set = loadShapeSet(dir);
+    for (ShapeEntry& e : set.shapes) {
+      if (!e.loaded) {
+        std::fprintf(stderr, "skipped %s: %s\n", e.meshPath.string().c_str(), e.error.c_str());
+        continue;
+      }
+      if (!e.labels) {
+        std::fprintf(stderr, "skipped %s: no label file found next to it\n", e.meshPath.string().c_str());
+        continue;
+      }
+      Labeling l = *e.labels;
+      for (int& id : l.faceLabels) {
+        if (id < 0) continue;
+        const std::string& name = set.vocabulary[id];
+        auto it = std::find(vocab.begin(), vocab.end(), name);
+        if (it == vocab.end()) {
+          vocab.push_back(name);
+          it = vocab.end() - 1;
+        }
+        id = static_cast<int>(it - vocab.begin());
+      }
+      labels.push_back(std::move(l));
+      shapes.push_back(std::move(e));
+    }
+  }
+  if (shapes.size() < 2) throw InvalidInput("train: fewer than 2 labelled shapes could be loaded");
+  // Thesis protocol inside the training set: 3/4 learn the classifiers, 1/4 choose the weights.
+  std::vector<int> order(shapes.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::mt19937_64 rng(seed);
+  std::shuffle(order.begin(), order.end(), rng);
+  const bool grid = !args.flag("no-grid-search") && shapes.size() >= 4;
+  const std::size_t nLearn = grid ? std::max<std::size_t>(2, (3 * shapes.size() + 2) / 4) : shapes.size();
+  SupervisedTrainOptions o;
+  o.seed = seed;
+  o.descriptors.cacheDir = cacheDir(args);
+  o.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.labelBoost.rounds));
+  o.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.maxFacesPerShape));
+  const auto t0 = Clock::now();
+  const RunControl rc = progress(quiet);
+  std::vector<FaceDescriptors> desc(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i)
+    desc[i] = computeFaceDescriptors(shapes[i].mesh, o.descriptors,
+                                     rc.sub(0.5 * i / shapes.size(), 0.5 * (i + 1) / shapes.size()));
+  const double tDesc = since(t0);
+  std::vector<TrainingShape> ts;
+  std::vector<FaceDescriptors> tdesc;
+  for (std::size_t k = 0; k < nLearn; ++k) {
+    ts.push_back({shapes[order[k]].name, &shapes[order[k]].mesh, &labels[order[k]]});
+    tdesc.push_back(desc[order[k]]);
+  }
+  SupervisedTrainResult r = trainSupervised(ts, vocab, o, std::move(tdesc), rc.sub(0.5, 0.85));
+  double tGrid = 0;
+  if (grid) {
+    const auto tg = Clock::now();
+    std::vector<Labeling> truths;
+    truths.reserve(shapes.size());
+    std::vector<ValidationShape> vs;
+    for (std::size_t k = nLearn; k < shapes.size(); ++k) {
+      Labeling t = labels[order[k]];
+      for (int& id : t.faceLabels) {
+        if (id < 0) continue;
+        const auto it = std::find(r.model.labels.begin(), r.model.labels.end(), vocab[id]);
+        id = it == r.model.labels.end() ? kUnlabelled : static_cast<int>(it - r.model.labels.begin());
+      }
+      truths.push_back(std::move(t));
+      vs.push_back({&shapes[order[k]].mesh, &truths.back(), desc[order[k]]});
+    }
+    const GridSearchResult g = gridSearchWeights(r.model, vs, {}, rc.sub(0.85, 1.0));
+    r.model.weights = g.best;
+    tGrid = since(tg);
+    endProgress(quiet);
+    std::printf("grid search on %zu shapes: w_theta %.4g, w_l %.4g, w_eta %.4g (labeling %.1f%%, joint %.1f%%, %d evaluations)\n",
+                vs.size(), g.best.theta, g.best.length, g.best.eta, 100 * g.bestLabelingAccuracy,
+                100 * g.bestJointAccuracy, g.evaluations);
+  }
+  endProgress(quiet);
+  writeSupervisedModel(*out, r.model);
+  for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  std::printf("trained on %zu shapes (%zu learn, %zu grid search), %zu labels, %d sampled faces, %d pair samples\n",
+              shapes.size(), nLearn, shapes.size() - nLearn, r.model.labels.size(), r.sampledFaces, r.pairSamples);
+  std::printf("seconds: descriptors %.2f, label classifiers %.2f, pair classifier %.2f, compatibility %.2f, grid search %.2f, total %.2f\n",
+              tDesc, r.seconds.labelClassifiers, r.seconds.pairClassifier, r.seconds.compatibility, tGrid, since(t0));
+  std::printf("model written to %s\n", out->c_str());
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------- label
+void writeProbabilities(const fs::path& path, const SupervisedModel& m, const Eigen::MatrixXd& p) {
+  writeFileAtomically(path, [&](std::ostream& os) {
+    os << "# p(label | descriptors) per face (thesis 3.3); columns:";
+    for (const auto& n : m.labels) os << ' ' << n;
+    os << '\n';
+    char buf[32];
+    for (Eigen::Index f = 0; f < p.rows(); ++f) {
+      for (Eigen::Index l = 0; l < p.cols(); ++l) {
+        std::snprintf(buf, sizeof buf, l ? " %.6g" : "%.6g", p(f, l));
+        os << buf;
+      }
+      os << '\n';
+    }
+  });
+}
+
+// Compares with a ground-truth file by label name; labels the model lacks are reported.
+void reportTruth(const SupervisedModel& m, const Mesh& mesh, const std::vector<int>& labels, const fs::path& truthPath) {
+  const Labeling t = readLabels(truthPath, mesh);
+  std::vector<int> truth(t.faceLabels.size());
+  for (std::size_t f = 0; f < truth.size(); ++f) {
+    const int id = t.faceLabels[f];
+    if (id < 0) {
+      truth[f] = kUnlabelled;
+      continue;
+    }
+    const auto it = std::find(m.labels.begin(), m.labels.end(), t.names[id]);
+    truth[f] = it == m.labels.end() ? kUnlabelled : static_cast<int>(it - m.labels.begin());
+  }
+  for (const auto& n : t.names)
+    if (std::find(m.labels.begin(), m.labels.end(), n) == m.labels.end())
+      std::fprintf(stderr, "warning: ground-truth label '%s' is not in the model's vocabulary; its faces count as wrong\n",
+                   n.c_str());
+  std::printf("labeling accuracy (eq. 4.12) against %s: %.2f%%\n", truthPath.string().c_str(),
+              100.0 * supervisedLabelingAccuracy(mesh, labels, truth));
+}
+
+int runLabel(const Args& args) {
+  args.rejectUnknown({"out", "probabilities", "cache", "no-cache", "truth", "quiet"});
+  const SupervisedModel model = readSupervisedModel(args.positional(0, "MODEL"));
+  const fs::path meshPath = args.positional(1, "MESH");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out LABELS is required");
+  const Mesh mesh = readMesh(meshPath);
+  FaceDescriptorOptions d = model.descriptors;
+  d.cacheDir = cacheDir(args);
+  const auto t0 = Clock::now();
+  const FaceDescriptors desc = computeFaceDescriptors(mesh, d, progress(args.flag("quiet")));
+  const Eigen::MatrixXd p = labelProbabilities(model, desc);
+  const std::vector<int> labels = labelShape(model, mesh, p, model.weights);
+  endProgress(args.flag("quiet"));
+  writeLabels(*out, mesh, modelLabeling(model, labels));
+  if (auto pf = args.value("probabilities")) writeProbabilities(*pf, model, p);
+  std::printf("%s: %d faces labelled in %.2f s (descriptors %s) -> %s\n", meshPath.string().c_str(), mesh.numFaces(),
+              since(t0), desc.fromCache ? "cached" : "computed", out->c_str());
+  if (auto t = args.value("truth")) reportTruth(model, mesh, labels, *t);
+  return 0;
+}
+
+// -------------------------------------------------------------------------------- correspond
+// Connected segments of one label (edge-connected faces with the same label) and their areas.
+std::vector<std::pair<int, double>> segments(const Mesh& mesh, const std::vector<int>& labels) {
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<int> seg(mesh.numFaces(), -1);
+  std::vector<std::pair<int, double>> out;  // (label, area)
+  for (int s = 0; s < mesh.numFaces(); ++s) {
+    if (seg[s] >= 0) continue;
+    const int id = static_cast<int>(out.size());
+    out.push_back({labels[s], 0.0});
+    std::queue<int> q;
+    q.push(s);
+    seg[s] = id;
+    while (!q.empty()) {
+      const int u = q.front();
+      q.pop();
+      out[id].second += mesh.faceAreas()[u];
+      for (int e = adj.offsets[u]; e < adj.offsets[u + 1]; ++e) {
+        const int v = adj.neighbours[e];
+        if (seg[v] < 0 && labels[v] == labels[u]) {
+          seg[v] = id;
+          q.push(v);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+int runCorrespond(const Args& args) {
+  args.rejectUnknown({"out", "no-content", "cache", "no-cache", "json", "quiet", "seed"});
+  const SupervisedModel model = readSupervisedModel(args.positional(0, "MODEL"));
+  const fs::path pa = args.positional(1, "MESH_A"), pb = args.positional(2, "MESH_B");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out OUTDIR is required");
+  const bool content = !args.flag("no-content");
+  if (content && model.pairClassifier.stumps.empty())
+    throw InvalidInput("correspond: the model has no pair classifier; use --no-content");
+  const Mesh a = readMesh(pa), b = readMesh(pb);
+  FaceDescriptorOptions d = model.descriptors;
+  d.cacheDir = cacheDir(args);
+  const bool quiet = args.flag("quiet") || args.flag("json");
+  const RunControl rc = progress(quiet);
+  const auto t0 = Clock::now();
+  const FaceDescriptors da = computeFaceDescriptors(a, d, rc.sub(0, 0.45)), db = computeFaceDescriptors(b, d, rc.sub(0.45, 0.9));
+  const double tDesc = since(t0);
+  const auto t1 = Clock::now();
+  const Eigen::MatrixXd prA = labelProbabilities(model, da), prB = labelProbabilities(model, db);
+  std::vector<InterArc> arcs;
+  if (content) arcs = pairFeatures(model, a, da, b, db, static_cast<std::uint64_t>(args.intValue("seed", 1)));
+  const JointLabelingResult j = jointLabeling(model, a, prA, b, prB, arcs, model.weights, content, rc.sub(0.9, 1.0));
+  const double tJoint = since(t1);
+  endProgress(quiet);
+  fs::create_directories(*out);
+  const fs::path la = fs::path(*out) / (pa.stem().string() + "_labels.json");
+  const fs::path lb = fs::path(*out) / (pb.stem().string() + "_labels.json");
+  writeLabels(la, a, modelLabeling(model, j.labelsA));
+  writeLabels(lb, b, modelLabeling(model, j.labelsB));
+  // Which labels match (present on both), with area fractions and segment counts.
+  const auto sa = segments(a, j.labelsA), sb = segments(b, j.labelsB);
+  nlohmann::json rep;
+  rep["mesh_a"] = pa.string();
+  rep["mesh_b"] = pb.string();
+  rep["labels_a"] = la.string();
+  rep["labels_b"] = lb.string();
+  rep["inter_mesh_arcs"] = j.arcs.size();
+  rep["content"] = content;
+  rep["weights"] = {{"theta", model.weights.theta}, {"length", model.weights.length}, {"eta", model.weights.eta}};
+  rep["seconds"] = {{"descriptors", tDesc}, {"pairing_and_joint_labeling", tJoint}};
+  rep["parts"] = nlohmann::json::array();
+  for (int l = 0; l < static_cast<int>(model.labels.size()); ++l) {
+    double areaA = 0, areaB = 0;
+    int segA = 0, segB = 0;
+    for (const auto& s : sa)
+      if (s.first == l) areaA += s.second, ++segA;
+    for (const auto& s : sb)
+      if (s.first == l) areaB += s.second, ++segB;
+    if (segA == 0 && segB == 0) continue;
+    rep["parts"].push_back({{"label", model.labels[l]},
+                            {"matched", segA > 0 && segB > 0},
+                            {"area_a", areaA / a.totalArea()},
+                            {"area_b", areaB / b.totalArea()},
+                            {"segments_a", segA},
+                            {"segments_b", segB}});
+  }
+  writeTextFileAtomically(fs::path(*out) / "correspondence.json", rep.dump(2) + "\n");
+  if (args.flag("json")) {
+    printJson(rep.dump(2));
+    return 0;
+  }
+  std::printf("%-20s %8s %10s %10s %6s %6s\n", "label", "matched", "area A %", "area B %", "seg A", "seg B");
+  for (const auto& p : rep["parts"])
+    std::printf("%-20s %8s %10.2f %10.2f %6d %6d\n", p["label"].get<std::string>().c_str(),
+                p["matched"].get<bool>() ? "yes" : "no", 100 * p["area_a"].get<double>(), 100 * p["area_b"].get<double>(),
+                p["segments_a"].get<int>(), p["segments_b"].get<int>());
+  std::printf("%zu inter-mesh arcs; descriptors %.2f s, pairing + joint labeling %.2f s; written to %s\n", j.arcs.size(),
+              tDesc, tJoint, out->c_str());
+  return 0;
+}
+
+// ---------------------------------------------------------------------------- eval supervised
+int runEval(const Args& args) {
+  args.rejectUnknown({"runs", "seed", "json", "cache", "no-cache", "fixed-weights", "max-pairs", "quiet", "rounds"});
+  const fs::path dir = args.positional(0, "CLASSDIR");
+  SupervisedEvalOptions o;
+  o.runs = static_cast<int>(args.intValue("runs", 5));
+  o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
+  o.gridSearch = !args.flag("fixed-weights");
+  o.maxTestPairs = static_cast<int>(args.intValue("max-pairs", 0));
+  o.train.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.train.labelBoost.rounds));
+  o.train.descriptors.cacheDir = cacheDir(args);
+  const bool json = args.flag("json");
+  const ShapeSet set = loadShapeSet(dir);
+  for (const auto& e : set.shapes)
+    if (!e.loaded) std::fprintf(stderr, "skipped %s: %s\n", e.meshPath.string().c_str(), e.error.c_str());
+  const SupervisedEvalResult r = evaluateSupervised(set, o, progress(json || args.flag("quiet")));
+  endProgress(json || args.flag("quiet"));
+  if (json) {
+    nlohmann::json j;
+    j["class"] = dir.filename().string().empty() ? dir.parent_path().filename().string() : dir.filename().string();
+    j["correspondence_mean"] = 100 * r.correspondenceMean;
+    j["labeling_mean"] = 100 * r.labelingMean;
+    j["knowledge_only_correspondence_mean"] = 100 * r.knowledgeOnlyCorrespondenceMean;
+    j["knowledge_only_labeling_mean"] = 100 * r.knowledgeOnlyLabelingMean;
+    j["grid_search"] = o.gridSearch;
+    j["seconds"] = r.seconds;
+    j["descriptor_seconds"] = r.descriptorSeconds;
+    j["skipped"] = r.skipped;
+    j["runs"] = nlohmann::json::array();
+    for (const auto& run : r.runs) {
+      nlohmann::json jr;
+      jr["train"] = run.trainShapes;
+      jr["validation"] = run.validationShapes;
+      jr["test"] = run.testShapes;
+      jr["weights"] = {{"theta", run.weights.theta}, {"length", run.weights.length}, {"eta", run.weights.eta}};
+      jr["correspondence_mean"] = 100 * run.correspondenceMean;
+      jr["labeling_mean"] = 100 * run.labelingMean;
+      jr["knowledge_only_correspondence_mean"] = 100 * run.knowledgeOnlyCorrespondenceMean;
+      jr["knowledge_only_labeling_mean"] = 100 * run.knowledgeOnlyLabelingMean;
+      jr["pairs"] = run.pairs.size();
+      jr["warnings"] = run.warnings;
+      jr["seconds"] = {{"train", run.trainSeconds}, {"grid_search", run.gridSeconds}, {"test", run.testSeconds}};
+      j["runs"].push_back(jr);
+    }
+    printJson(j.dump(2));
+    return 0;
+  }
+  for (const auto& s : r.skipped) std::printf("skipped %s\n", s.c_str());
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    const auto& run = r.runs[i];
+    std::printf("run %zu: %zu learn / %zu grid / %zu test, %zu pairs, w = (%.3g, %.3g, %.3g): correspondence %.1f%% "
+                "(knowledge only %.1f%%), labeling %.1f%% (knowledge only %.1f%%) [train %.1f s, grid %.1f s, test %.1f s]\n",
+                i + 1, run.trainShapes.size(), run.validationShapes.size(), run.testShapes.size(), run.pairs.size(),
+                run.weights.theta, run.weights.length, run.weights.eta, 100 * run.correspondenceMean,
+                100 * run.knowledgeOnlyCorrespondenceMean, 100 * run.labelingMean, 100 * run.knowledgeOnlyLabelingMean,
+                run.trainSeconds, run.gridSeconds, run.testSeconds);
+    for (const auto& w : run.warnings) std::printf("  warning: %s\n", w.c_str());
+  }
+  std::printf("mean over %zu runs: correspondence %.1f%% (knowledge only %.1f%%), labeling %.1f%% (knowledge only %.1f%%); %.1f s\n",
+              r.runs.size(), 100 * r.correspondenceMean, 100 * r.knowledgeOnlyCorrespondenceMean, 100 * r.labelingMean,
+              100 * r.knowledgeOnlyLabelingMean, r.seconds);
+  return 0;
+}
+
+}  // namespace
+
+PARTSCOPE_CLI_COMMAND("train", "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search]",
+                      "Learn per-label classifiers, pair classifier and label compatibility from labelled shapes.",
+                      {"no-cache", "no-grid-search", "quiet"}, runTrain);
+PARTSCOPE_CLI_COMMAND("label", "label MODEL MESH --out LABELS [--probabilities FILE] [--truth LABELS]",
+                      "Label one mesh with a trained model (probabilistic labels + graph cut).", {"no-cache", "quiet"},
+                      runLabel);
+PARTSCOPE_CLI_COMMAND("correspond", "correspond MODEL MESH_A MESH_B --out OUTDIR [--no-content] [--json]",
+                      "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
+                      {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
+PARTSCOPE_CLI_COMMAND("eval supervised", "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights]",
+                      "Thesis 3.5 protocol: 60/40 splits, joint labeling of test pairs, eq. 3.5 and 4.12 accuracies.",
+                      {"json", "no-cache", "fixed-weights", "quiet"}, runEval);
+
+}  // namespace partscope::cli
