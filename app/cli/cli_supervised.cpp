@@ -111,6 +111,9 @@ int runTrain(const Args& args) {
     desc[i] = computeFaceDescriptors(shapes[i].mesh, o.descriptors,
                                      rc.sub(0.5 * i / shapes.size(), 0.5 * (i + 1) / shapes.size()));
   const double tDesc = since(t0);
+  std::array<double, kNumDescriptorBlocks> blockSeconds{};
+  for (const auto& d : desc)
+    for (int b = 0; b < kNumDescriptorBlocks; ++b) blockSeconds[b] += d.seconds[b];
   std::vector<TrainingShape> ts;
   std::vector<FaceDescriptors> tdesc;
   for (std::size_t k = 0; k < nLearn; ++k) {
@@ -149,7 +152,9 @@ int runTrain(const Args& args) {
               shapes.size(), nLearn, shapes.size() - nLearn, r.model.labels.size(), r.sampledFaces, r.pairSamples);
   std::printf("seconds: descriptors %.2f, label classifiers %.2f, pair classifier %.2f, compatibility %.2f, grid search %.2f, total %.2f\n",
               tDesc, r.seconds.labelClassifiers, r.seconds.pairClassifier, r.seconds.compatibility, tGrid, since(t0));
-  std::printf("model written to %s\n", out->c_str());
+  std::printf("descriptor blocks (s, summed over shapes; 0 = cached):");
+  for (int b = 0; b < kNumDescriptorBlocks; ++b) std::printf(" %s %.2f", descriptorBlockName(DescriptorBlock(b)), blockSeconds[b]);
+  std::printf("\nmodel written to %s\n", out->c_str());
   return 0;
 }
 

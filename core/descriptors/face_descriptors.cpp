@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <nanoflann.hpp>
+#include <memory>
 #include <numeric>
 #include <random>
 
@@ -85,7 +86,7 @@ const char* descriptorBlockName(DescriptorBlock block) {
 
 std::uint64_t FaceDescriptorOptions::hash() const {
   Hasher h;
-  h.text("face-descriptors-v1");
+  h.text("face-descriptors-v2");  // bump whenever a block changes
   h.value(pcaRadii.size());
   for (double r : pcaRadii) h.value(r);
   h.value(curvatureRadii.size());
@@ -109,9 +110,32 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
   const int F = mesh.numFaces();
   Mesh::Vertices pts = mesh.faceCentroids() * s;
   const Eigen::VectorXd areas = mesh.faceAreas() * (s * s);
-  PointCloud cloud{pts.data(), static_cast<std::size_t>(F)};
-  KdTree3 tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  tree.buildIndex();
+  // Large balls hold thousands of faces; an area-weighted covariance is estimated just as well
+  // from a uniform subset of the faces (each keeps its own area as weight). Per radius the subset
+  // is the prefix of one fixed permutation, sized for ~kTargetPoints faces per ball: the full
+  // version took 3.5 s per 21K-face chair, 70% of all descriptor time (the r = 0.2 ball held
+  // ~2500 faces).
+  constexpr double kTargetPoints = 300.0;
+  std::vector<int> perm(F);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937_64 rng(0x9ca5u);
+  std::shuffle(perm.begin(), perm.end(), rng);
+  Mesh::Vertices shuffled(F, 3);
+  Eigen::VectorXd shuffledArea(F);
+  for (int i = 0; i < F; ++i) {
+    shuffled.row(i) = pts.row(perm[i]);
+    shuffledArea[i] = areas[perm[i]];
+  }
+  std::vector<std::unique_ptr<PointCloud>> clouds;
+  std::vector<std::unique_ptr<KdTree3>> trees;
+  for (double r : radii) {
+    // Unit total area: a ball of radius r covers about pi r^2 of it.
+    const double expected = F * kPi * r * r;
+    const int n = expected <= kTargetPoints ? F : std::max(64, static_cast<int>(F * kTargetPoints / expected));
+    clouds.push_back(std::make_unique<PointCloud>(PointCloud{shuffled.data(), static_cast<std::size_t>(std::min(n, F))}));
+    trees.push_back(std::make_unique<KdTree3>(3, *clouds.back(), nanoflann::KDTreeSingleIndexAdaptorParams(16)));
+    trees.back()->buildIndex();
+  }
   Eigen::MatrixXd out(F, 4 * int(radii.size()));
   parallelFaces(F, control, "descriptors: pca", [&](int f) {
     std::vector<std::pair<std::uint32_t, double>> hits;
@@ -119,12 +143,13 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
     const Eigen::Vector3d nf = mesh.faceNormals().row(f).transpose();
     for (std::size_t k = 0; k < radii.size(); ++k) {
       hits.clear();
-      tree.radiusSearch(q, radii[k] * radii[k], hits, nanoflann::SearchParams(32, 0.f, false));
+      trees[k]->radiusSearch(q, radii[k] * radii[k], hits, nanoflann::SearchParams(32, 0.f, false));
+      std::sort(hits.begin(), hits.end());  // fixed summation order
       double w = 0.0;
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (const auto& h : hits) {
-        w += areas[h.first];
-        mean += areas[h.first] * pts.row(h.first).transpose();
+        w += shuffledArea[h.first];
+        mean += shuffledArea[h.first] * shuffled.row(h.first).transpose();
       }
       if (hits.size() < 3 || !(w > 0.0)) {
         out.block<1, 4>(f, 4 * k) << 0.0, 0.0, 0.0, 1.0;
@@ -133,8 +158,8 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
       mean /= w;
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
       for (const auto& h : hits) {
-        const Eigen::Vector3d d = pts.row(h.first).transpose() - mean;
-        cov += areas[h.first] * d * d.transpose();
+        const Eigen::Vector3d d = shuffled.row(h.first).transpose() - mean;
+        cov += shuffledArea[h.first] * d * d.transpose();
       }
       cov /= w;
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);

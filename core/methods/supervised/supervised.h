@@ -143,8 +143,8 @@ struct ValidationShape {
   FaceDescriptors descriptors;
 };
 struct GridSearchOptions {
-  std::vector<double> thetaGrid{0.0, 0.03, 0.1, 0.3, 1.0};  // level-1 values of w_theta
-  std::vector<double> lengthGrid{0.0, 0.03, 0.1, 0.3, 1.0};  // level-1 values of w_l
+  std::vector<double> thetaGrid{0.0, 0.03, 0.1, 0.3, 1.0, 3.0};  // level-1 values of w_theta
+  std::vector<double> lengthGrid{0.0, 0.03, 0.1, 0.3, 1.0, 3.0};  // level-1 values of w_l
   std::vector<double> etaGrid{0.0, 0.1, 0.3, 1.0, 3.0};      // level-1 values of w_eta
   double refineFactor = 1.7;  // level 2: best value times {1/f, 1, f} (0 refines to {0, smallest})
   int maxPairs = 3;           // validation pairs for the w_eta search; >= 1
