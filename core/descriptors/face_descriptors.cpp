@@ -86,7 +86,7 @@ const char* descriptorBlockName(DescriptorBlock block) {
 
 std::uint64_t FaceDescriptorOptions::hash() const {
   Hasher h;
-  h.text("face-descriptors-v2");  // bump whenever a block changes
+  h.text("face-descriptors-v3");  // bump whenever a block changes
   h.value(pcaRadii.size());
   for (double r : pcaRadii) h.value(r);
   h.value(curvatureRadii.size());
