@@ -1,6 +1,6 @@
 // Supervised part correspondence (thesis chapter 3): GentleBoost stumps, eq. 3.5 against brute
 // force, label compatibility, model file round trip and bad files, and an accuracy threshold of
-// the whole pipeline on a small real subset (Glasses, the 7 smallest shapes).
+// the whole pipeline on a small real subset (Glasses, the 8 smallest shapes).
 #include <tbb/global_control.h>
 
 #include <QtTest>
@@ -172,6 +172,24 @@ private slots:
     Labeling outOfRange = good;
     outOfRange.faceLabels[0] = 5;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, trainSupervised({{"a", &a, &good}, {"b", &a, &outOfRange}}, {"x", "y"}));
+    // A label in one shape only is reported; a vocabulary label in no shape is left out.
+    Labeling third = good;
+    third.faceLabels[0] = 2;
+    SupervisedTrainOptions o;
+    o.descriptors.geodesicSamples = 8;
+    o.labelBoost.rounds = 5;
+    o.trainPairClassifier = false;
+    const SupervisedTrainResult r = trainSupervised({{"a", &a, &good}, {"b", &a, &third}}, {"x", "y", "z", "w"}, o);
+    QCOMPARE(r.model.labels, (std::vector<std::string>{"x", "y", "z"}));
+    bool once = false, absent = false;
+    for (const auto& w : r.warnings) {
+      once |= w.find("'z' occurs in one training shape only") != std::string::npos;
+      absent |= w.find("'w' occurs in no training shape") != std::string::npos;
+    }
+    QVERIFY(once && absent);
+    QVERIFY(r.model.pairClassifier.stumps.empty());
+    FaceDescriptors d = computeFaceDescriptors(a, o.descriptors);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, pairFeatures(r.model, a, d, a, d));
   }
 
   void jointLabelingInvariants() {
@@ -202,24 +220,23 @@ private slots:
 
   void realSubsetAccuracy() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
-    // The 7 smallest Glasses (3.1K-5.7K faces) in a folder of their own.
+    // The 8 smallest Glasses (3.1K-5.7K faces) in a folder of their own: 5 learn, 3 test.
     const fs::path dir = tempDir("partscope_test_glasses");
-    for (const char* id : {"52", "58", "47", "60", "46", "53", "55"}) {
+    for (const char* id : {"52", "58", "47", "60", "46", "53", "55", "51"}) {
       fs::copy_file(test::sharedData() / "labeledDb/Glasses" / (std::string(id) + ".off"), dir / (std::string(id) + ".off"));
       fs::copy_file(test::sharedData() / "labeledDb/Glasses" / (std::string(id) + "_labels.txt"),
                     dir / (std::string(id) + "_labels.txt"));
     }
     const ShapeSet set = loadShapeSet(dir);
-    QCOMPARE(set.numLoaded(), 7);
+    QCOMPARE(set.numLoaded(), 8);
     SupervisedEvalOptions o;
     o.runs = 1;
     o.seed = 3;
     o.gridSearch = false;
-    o.train.descriptors.geodesicSamples = 48;
     o.train.descriptors.cacheDir = dir / "cache";
-    o.train.maxFacesPerShape = 800;
-    o.train.labelBoost.rounds = 60;
-    o.train.pairBoost.rounds = 40;
+    o.train.maxFacesPerShape = 1000;
+    o.train.labelBoost.rounds = 100;
+    o.train.pairBoost.rounds = 50;
     o.train.pairing.queryFaces = 600;
     const SupervisedEvalResult r = evaluateSupervised(set, o);
     QCOMPARE(int(r.runs.size()), 1);
@@ -227,9 +244,10 @@ private slots:
     QCOMPARE(int(r.runs[0].pairs.size()), 3);
     qInfo("Glasses subset: correspondence %.3f (knowledge only %.3f), labeling %.3f (knowledge only %.3f)",
           r.correspondenceMean, r.knowledgeOnlyCorrespondenceMean, r.labelingMean, r.knowledgeOnlyLabelingMean);
-    QVERIFY2(r.correspondenceMean > 0.80, "joint correspondence accuracy below 80%");
-    QVERIFY2(r.labelingMean > 0.80, "labeling accuracy below 80%");
-    QVERIFY2(r.knowledgeOnlyCorrespondenceMean > 0.80, "knowledge-only correspondence below 80%");
+    // Full options on these 8 shapes gave 90.5-94.8% over 4 seeds (eval supervised --runs 4).
+    QVERIFY2(r.correspondenceMean > 0.85, "joint correspondence accuracy below 85%");
+    QVERIFY2(r.labelingMean > 0.85, "labeling accuracy below 85%");
+    QVERIFY2(r.knowledgeOnlyCorrespondenceMean > 0.85, "knowledge-only correspondence below 85%");
     // Same seed, same numbers (descriptors now come from the cache).
     const SupervisedEvalResult r2 = evaluateSupervised(set, o);
     QCOMPARE(r2.correspondenceMean, r.correspondenceMean);

@@ -28,10 +28,12 @@
 
 namespace partscope {
 
+// Defaults: near what the grid search chose on training data (Ant: 1.0, 0.17, 0; Chair
+// training folder: 5.1, 0.06, 1.0), with eta > 0 so the inter-mesh term is active by default.
 struct JointWeights {
-  double theta = 0.1;   // w_theta, dihedral term of eq. 3.3; >= 0
+  double theta = 1.0;   // w_theta, dihedral term of eq. 3.3; >= 0
   double length = 0.1;  // w_l, edge-length term of eq. 3.3; >= 0
-  double eta = 0.5;     // w_eta, inter-mesh term of eq. 3.4; >= 0
+  double eta = 1.0;     // w_eta, inter-mesh term of eq. 3.4; >= 0
 };
 
 struct PairingOptions {
