@@ -37,9 +37,11 @@ fs::path cacheDir(const Args& args) {
 
 RunControl progress(bool quiet) {
   if (quiet) return {};
-  return RunControl([](double f, std::string_view stage) {
-    std::fprintf(stderr, "\r%5.1f%% %-40.*s", 100.0 * f, static_cast<int>(stage.size()), stage.data());
-  }, nullptr, std::chrono::milliseconds(500));
+  return RunControl(
+      [](double f, std::string_view stage) {
+        std::fprintf(stderr, "\r%5.1f%% %-40.*s", 100.0 * f, static_cast<int>(stage.size()), stage.data());
+      },
+      nullptr, std::chrono::milliseconds(500));
 }
 void endProgress(bool quiet) {
   if (!quiet) std::fprintf(stderr, "\r%60s\r", "");
@@ -141,19 +143,24 @@ int runTrain(const Args& args) {
     r.model.weights = g.best;
     tGrid = since(tg);
     endProgress(quiet);
-    std::printf("grid search on %zu shapes: w_theta %.4g, w_l %.4g, w_eta %.4g (labeling %.1f%%, joint %.1f%%, %d evaluations)\n",
-                vs.size(), g.best.theta, g.best.length, g.best.eta, 100 * g.bestLabelingAccuracy,
-                100 * g.bestJointAccuracy, g.evaluations);
+    std::printf(
+        "grid search on %zu shapes: w_theta %.4g, w_l %.4g, w_eta %.4g (labeling %.1f%%, joint %.1f%%, %d "
+        "evaluations)\n",
+        vs.size(), g.best.theta, g.best.length, g.best.eta, 100 * g.bestLabelingAccuracy, 100 * g.bestJointAccuracy,
+        g.evaluations);
   }
   endProgress(quiet);
   writeSupervisedModel(*out, r.model);
   for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   std::printf("trained on %zu shapes (%zu learn, %zu grid search), %zu labels, %d sampled faces, %d pair samples\n",
               shapes.size(), nLearn, shapes.size() - nLearn, r.model.labels.size(), r.sampledFaces, r.pairSamples);
-  std::printf("seconds: descriptors %.2f, label classifiers %.2f, pair classifier %.2f, compatibility %.2f, grid search %.2f, total %.2f\n",
-              tDesc, r.seconds.labelClassifiers, r.seconds.pairClassifier, r.seconds.compatibility, tGrid, since(t0));
+  std::printf(
+      "seconds: descriptors %.2f, label classifiers %.2f, pair classifier %.2f, compatibility %.2f, grid search %.2f, "
+      "total %.2f\n",
+      tDesc, r.seconds.labelClassifiers, r.seconds.pairClassifier, r.seconds.compatibility, tGrid, since(t0));
   std::printf("descriptor blocks (s, summed over shapes; 0 = cached):");
-  for (int b = 0; b < kNumDescriptorBlocks; ++b) std::printf(" %s %.2f", descriptorBlockName(DescriptorBlock(b)), blockSeconds[b]);
+  for (int b = 0; b < kNumDescriptorBlocks; ++b)
+    std::printf(" %s %.2f", descriptorBlockName(DescriptorBlock(b)), blockSeconds[b]);
   std::printf("\nmodel written to %s\n", out->c_str());
   return 0;
 }
@@ -176,7 +183,8 @@ void writeProbabilities(const fs::path& path, const SupervisedModel& m, const Ei
 }
 
 // Compares with a ground-truth file by label name; labels the model lacks are reported.
-void reportTruth(const SupervisedModel& m, const Mesh& mesh, const std::vector<int>& labels, const fs::path& truthPath) {
+void reportTruth(const SupervisedModel& m, const Mesh& mesh, const std::vector<int>& labels,
+                 const fs::path& truthPath) {
   const Labeling t = readLabels(truthPath, mesh);
   std::vector<int> truth(t.faceLabels.size());
   for (std::size_t f = 0; f < truth.size(); ++f) {
@@ -190,7 +198,8 @@ void reportTruth(const SupervisedModel& m, const Mesh& mesh, const std::vector<i
   }
   for (const auto& n : t.names)
     if (std::find(m.labels.begin(), m.labels.end(), n) == m.labels.end())
-      std::fprintf(stderr, "warning: ground-truth label '%s' is not in the model's vocabulary; its faces count as wrong\n",
+      std::fprintf(stderr,
+                   "warning: ground-truth label '%s' is not in the model's vocabulary; its faces count as wrong\n",
                    n.c_str());
   std::printf("labeling accuracy (eq. 4.12) against %s: %.2f%%\n", truthPath.string().c_str(),
               100.0 * supervisedLabelingAccuracy(mesh, labels, truth));
@@ -262,7 +271,8 @@ int runCorrespond(const Args& args) {
   const bool quiet = args.flag("quiet") || args.flag("json");
   const RunControl rc = progress(quiet);
   const auto t0 = Clock::now();
-  const FaceDescriptors da = computeFaceDescriptors(a, d, rc.sub(0, 0.45)), db = computeFaceDescriptors(b, d, rc.sub(0.45, 0.9));
+  const FaceDescriptors da = computeFaceDescriptors(a, d, rc.sub(0, 0.45)),
+                        db = computeFaceDescriptors(b, d, rc.sub(0.45, 0.9));
   const double tDesc = since(t0);
   const auto t1 = Clock::now();
   const Eigen::MatrixXd prA = labelProbabilities(model, da), prB = labelProbabilities(model, db);
@@ -311,10 +321,10 @@ int runCorrespond(const Args& args) {
   std::printf("%-20s %8s %10s %10s %6s %6s\n", "label", "matched", "area A %", "area B %", "seg A", "seg B");
   for (const auto& p : rep["parts"])
     std::printf("%-20s %8s %10.2f %10.2f %6d %6d\n", p["label"].get<std::string>().c_str(),
-                p["matched"].get<bool>() ? "yes" : "no", 100 * p["area_a"].get<double>(), 100 * p["area_b"].get<double>(),
-                p["segments_a"].get<int>(), p["segments_b"].get<int>());
-  std::printf("%zu inter-mesh arcs; descriptors %.2f s, pairing + joint labeling %.2f s; written to %s\n", j.arcs.size(),
-              tDesc, tJoint, out->c_str());
+                p["matched"].get<bool>() ? "yes" : "no", 100 * p["area_a"].get<double>(),
+                100 * p["area_b"].get<double>(), p["segments_a"].get<int>(), p["segments_b"].get<int>());
+  std::printf("%zu inter-mesh arcs; descriptors %.2f s, pairing + joint labeling %.2f s; written to %s\n",
+              j.arcs.size(), tDesc, tJoint, out->c_str());
   return 0;
 }
 
@@ -368,17 +378,20 @@ int runEval(const Args& args) {
   for (const auto& s : r.skipped) std::printf("skipped %s\n", s.c_str());
   for (std::size_t i = 0; i < r.runs.size(); ++i) {
     const auto& run = r.runs[i];
-    std::printf("run %zu: %zu learn / %zu grid / %zu test, %zu pairs, w = (%.3g, %.3g, %.3g): correspondence %.1f%% "
-                "(knowledge only %.1f%%), labeling %.1f%% (knowledge only %.1f%%) [train %.1f s, grid %.1f s, test %.1f s]\n",
-                i + 1, run.trainShapes.size(), run.validationShapes.size(), run.testShapes.size(), run.pairs.size(),
-                run.weights.theta, run.weights.length, run.weights.eta, 100 * run.correspondenceMean,
-                100 * run.knowledgeOnlyCorrespondenceMean, 100 * run.labelingMean, 100 * run.knowledgeOnlyLabelingMean,
-                run.trainSeconds, run.gridSeconds, run.testSeconds);
+    std::printf(
+        "run %zu: %zu learn / %zu grid / %zu test, %zu pairs, w = (%.3g, %.3g, %.3g): correspondence %.1f%% "
+        "(knowledge only %.1f%%), labeling %.1f%% (knowledge only %.1f%%) [train %.1f s, grid %.1f s, test %.1f s]\n",
+        i + 1, run.trainShapes.size(), run.validationShapes.size(), run.testShapes.size(), run.pairs.size(),
+        run.weights.theta, run.weights.length, run.weights.eta, 100 * run.correspondenceMean,
+        100 * run.knowledgeOnlyCorrespondenceMean, 100 * run.labelingMean, 100 * run.knowledgeOnlyLabelingMean,
+        run.trainSeconds, run.gridSeconds, run.testSeconds);
     for (const auto& w : run.warnings) std::printf("  warning: %s\n", w.c_str());
   }
-  std::printf("mean over %zu runs: correspondence %.1f%% (knowledge only %.1f%%), labeling %.1f%% (knowledge only %.1f%%); %.1f s\n",
-              r.runs.size(), 100 * r.correspondenceMean, 100 * r.knowledgeOnlyCorrespondenceMean, 100 * r.labelingMean,
-              100 * r.knowledgeOnlyLabelingMean, r.seconds);
+  std::printf(
+      "mean over %zu runs: correspondence %.1f%% (knowledge only %.1f%%), labeling %.1f%% (knowledge only %.1f%%); "
+      "%.1f s\n",
+      r.runs.size(), 100 * r.correspondenceMean, 100 * r.knowledgeOnlyCorrespondenceMean, 100 * r.labelingMean,
+      100 * r.knowledgeOnlyLabelingMean, r.seconds);
   return 0;
 }
 

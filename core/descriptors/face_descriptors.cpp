@@ -11,8 +11,8 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <nanoflann.hpp>
 #include <memory>
+#include <nanoflann.hpp>
 #include <numeric>
 #include <random>
 
@@ -39,8 +39,8 @@ struct PointCloud {
     return false;
   }
 };
-using KdTree3 = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3,
-                                                    std::uint32_t>;
+using KdTree3 =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3, std::uint32_t>;
 
 double meshScale(const Mesh& mesh) {
   if (mesh.numFaces() == 0 || !(mesh.totalArea() > 0.0))
@@ -52,7 +52,8 @@ void validate(const FaceDescriptorOptions& o) {
   auto positive = [](const std::vector<double>& v, const char* what) {
     if (v.empty()) throw InvalidInput(std::string("face descriptors: ") + what + " must not be empty");
     for (double r : v)
-      if (!(r > 0.0) || !std::isfinite(r)) throw InvalidInput(std::string("face descriptors: ") + what + " must be > 0");
+      if (!(r > 0.0) || !std::isfinite(r))
+        throw InvalidInput(std::string("face descriptors: ") + what + " must be > 0");
   };
   positive(o.pcaRadii, "pcaRadii");
   positive(o.curvatureRadii, "curvatureRadii");
@@ -75,11 +76,16 @@ void parallelFaces(int n, const RunControl& control, const char* stage, Body bod
 
 const char* descriptorBlockName(DescriptorBlock block) {
   switch (block) {
-    case DescriptorBlock::Pca: return "pca";
-    case DescriptorBlock::Curvature: return "curvature";
-    case DescriptorBlock::Sdf: return "sdf";
-    case DescriptorBlock::Agd: return "agd";
-    case DescriptorBlock::Gsc: return "gsc";
+    case DescriptorBlock::Pca:
+      return "pca";
+    case DescriptorBlock::Curvature:
+      return "curvature";
+    case DescriptorBlock::Sdf:
+      return "sdf";
+    case DescriptorBlock::Agd:
+      return "agd";
+    case DescriptorBlock::Gsc:
+      return "gsc";
   }
   return "?";
 }
@@ -132,7 +138,8 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
     // Unit total area: a ball of radius r covers about pi r^2 of it.
     const double expected = F * kPi * r * r;
     const int n = expected <= kTargetPoints ? F : std::max(64, static_cast<int>(F * kTargetPoints / expected));
-    clouds.push_back(std::make_unique<PointCloud>(PointCloud{shuffled.data(), static_cast<std::size_t>(std::min(n, F))}));
+    clouds.push_back(
+        std::make_unique<PointCloud>(PointCloud{shuffled.data(), static_cast<std::size_t>(std::min(n, F))}));
     trees.push_back(std::make_unique<KdTree3>(3, *clouds.back(), nanoflann::KDTreeSingleIndexAdaptorParams(16)));
     trees.back()->buildIndex();
   }
@@ -410,7 +417,8 @@ FaceDescriptors computeFaceDescriptors(const Mesh& mesh, const FaceDescriptorOpt
   };
   // Stage fractions roughly follow the measured cost of each block.
   timed(DescriptorBlock::Pca, [&] {
-    out.values.middleCols(out.blockBegin[0], out.blockSize[0]) = computePcaBlock(mesh, options.pcaRadii, control.sub(0.0, 0.2));
+    out.values.middleCols(out.blockBegin[0], out.blockSize[0]) =
+        computePcaBlock(mesh, options.pcaRadii, control.sub(0.0, 0.2));
   });
   timed(DescriptorBlock::Curvature, [&] {
     out.values.middleCols(out.blockBegin[1], out.blockSize[1]) =

@@ -47,7 +47,7 @@ constexpr int kNumDescriptorBlocks = 5;
 const char* descriptorBlockName(DescriptorBlock block);
 
 struct FaceDescriptorOptions {
-  std::vector<double> pcaRadii{0.02, 0.05, 0.1, 0.2};   // Euclidean, units sqrt(total area); > 0
+  std::vector<double> pcaRadii{0.02, 0.05, 0.1, 0.2};    // Euclidean, units sqrt(total area); > 0
   std::vector<double> curvatureRadii{0.01, 0.03, 0.08};  // Euclidean, units sqrt(total area); > 0
   int sdfRays = 30;                                      // rays per face for the SDF; >= 1
   int geodesicSamples = 96;                              // sample faces for AGD and GSC; >= 8
@@ -60,10 +60,10 @@ struct FaceDescriptorOptions {
 };
 
 struct FaceDescriptors {
-  Eigen::MatrixXd values;                             // numFaces x dims, finite
+  Eigen::MatrixXd values;                              // numFaces x dims, finite
   std::array<int, kNumDescriptorBlocks> blockBegin{};  // first column of each block
   std::array<int, kNumDescriptorBlocks> blockSize{};   // columns of each block
-  bool fromCache = false;                             // loaded rather than computed
+  bool fromCache = false;                              // loaded rather than computed
   std::array<double, kNumDescriptorBlocks> seconds{};  // compute time per block (0 when cached)
 
   int dims() const { return static_cast<int>(values.cols()); }

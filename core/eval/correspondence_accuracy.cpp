@@ -16,7 +16,8 @@ void check(const Mesh& m, const std::vector<int>& l, const std::vector<int>& t, 
   if (static_cast<int>(l.size()) != m.numFaces() || static_cast<int>(t.size()) != m.numFaces())
     throw InvalidInput(std::string("correspondence accuracy: labels of shape ") + which + " do not match its " +
                        std::to_string(m.numFaces()) + " faces");
-  if (!(m.totalArea() > 0.0)) throw InvalidInput(std::string("correspondence accuracy: shape ") + which + " has zero area");
+  if (!(m.totalArea() > 0.0))
+    throw InvalidInput(std::string("correspondence accuracy: shape ") + which + " has zero area");
 }
 
 std::map<std::pair<int, int>, double> areaTable(const Mesh& m, const std::vector<int>& l, const std::vector<int>& t) {

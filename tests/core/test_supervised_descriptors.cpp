@@ -20,8 +20,8 @@ namespace {
 // Icosphere of radius r with outward winding, `levels` subdivisions.
 Mesh icosphere(int levels, double r = 1.0) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3d> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                                    {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                        {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                                        {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
@@ -72,7 +72,7 @@ Mesh grid(int n, double size = 1.0) {
 
 class TestSupervisedDescriptors : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   void layout() {
     FaceDescriptorOptions o;
     std::array<int, kNumDescriptorBlocks> b{}, s{};
@@ -97,7 +97,7 @@ private slots:
         QVERIFY2(std::abs(c(f, 6 * s + 0) / radii[s] - kTrue) < 0.05 * kTrue, "k1 != 1/R");
         QVERIFY2(std::abs(c(f, 6 * s + 1) / radii[s] - kTrue) < 0.05 * kTrue, "k2 != 1/R");
         QVERIFY(std::abs(c(f, 6 * s + 5) - 1.0) < 0.05);  // shape index of a convex umbilic
-        QVERIFY(c(f, 6 * s + 3) > 0.0);                    // positive Gaussian curvature
+        QVERIFY(c(f, 6 * s + 3) > 0.0);                   // positive Gaussian curvature
       }
   }
 
@@ -119,9 +119,9 @@ private slots:
     const Mesh m = icosphere(4);
     const Eigen::MatrixXd p = computePcaBlock(m, {0.02, 0.4});
     for (int f = 0; f < m.numFaces(); f += 131) {
-      QVERIFY(p(f, 1) < 0.05);       // small ball: thin
+      QVERIFY(p(f, 1) < 0.05);         // small ball: thin
       QVERIFY(p(f, 4 + 1) > p(f, 1));  // big ball: the curvature shows as thickness
-      QVERIFY(p(f, 4 + 3) > 0.95);   // normal along the least-variance axis
+      QVERIFY(p(f, 4 + 3) > 0.95);     // normal along the least-variance axis
     }
   }
 
@@ -195,7 +195,8 @@ private slots:
     // Descriptors vary over the shape (not a constant block).
     for (int b = 0; b < kNumDescriptorBlocks; ++b) {
       const auto blk = d.block(DescriptorBlock(b));
-      QVERIFY2((blk.colwise().maxCoeff() - blk.colwise().minCoeff()).maxCoeff() > 1e-3, descriptorBlockName(DescriptorBlock(b)));
+      QVERIFY2((blk.colwise().maxCoeff() - blk.colwise().minCoeff()).maxCoeff() > 1e-3,
+               descriptorBlockName(DescriptorBlock(b)));
     }
   }
 

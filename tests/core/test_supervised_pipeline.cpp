@@ -64,7 +64,7 @@ SupervisedModel tinyModel() {
 
 class TestSupervisedPipeline : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   void boostSeparatesThreshold() {
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<float> u(0, 1);
@@ -97,8 +97,10 @@ private slots:
     std::mt19937_64 rng(5);
     for (int trial = 0; trial < 5; ++trial) {
       std::vector<int> la(a.numFaces()), ta(a.numFaces()), lb(b.numFaces()), tb(b.numFaces());
-      for (auto* v : {&la, &ta}) for (int& x : *v) x = static_cast<int>(rng() % 3);
-      for (auto* v : {&lb, &tb}) for (int& x : *v) x = static_cast<int>(rng() % 3);
+      for (auto* v : {&la, &ta})
+        for (int& x : *v) x = static_cast<int>(rng() % 3);
+      for (auto* v : {&lb, &tb})
+        for (int& x : *v) x = static_cast<int>(rng() % 3);
       const double fast = correspondenceAccuracy(a, la, ta, b, lb, tb);
       QVERIFY(std::abs(fast - correspondenceAccuracyBruteForce(a, la, ta, b, lb, tb)) < 1e-12);
       // Perfect result scores 1, and renaming computed labels consistently changes nothing.
@@ -113,7 +115,8 @@ private slots:
     for (int f = 0; f < a.numFaces(); ++f) ta[f] = f < a.numFaces() / 2 ? 0 : 1;  // unit-area faces: halves
     for (int f = 0; f < b.numFaces(); ++f) tb[f] = 0;
     QVERIFY(std::abs(correspondenceAccuracy(a, std::vector<int>(a.numFaces(), 0), ta, b,
-                                            std::vector<int>(b.numFaces(), 0), tb) - 0.5) < 1e-12);
+                                            std::vector<int>(b.numFaces(), 0), tb) -
+                     0.5) < 1e-12);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, correspondenceAccuracy(a, {}, ta, b, tb, tb));
   }
 
@@ -201,7 +204,8 @@ private slots:
     QVERIFY(((pa.rowwise().sum().array() - 1.0).abs() < 1e-12).all());
     const std::vector<InterArc> arcs = pairFeatures(m, a, da, b, db, 1);
     QVERIFY(!arcs.empty());
-    for (const auto& arc : arcs) QVERIFY(arc.eta > 0 && arc.eta < 1 && arc.faceA < a.numFaces() && arc.faceB < b.numFaces());
+    for (const auto& arc : arcs)
+      QVERIFY(arc.eta > 0 && arc.eta < 1 && arc.faceA < a.numFaces() && arc.faceB < b.numFaces());
     const JointLabelingResult j = jointLabeling(m, a, pa, b, pb, arcs, m.weights);
     QCOMPARE(int(j.labelsA.size()), a.numFaces());
     QCOMPARE(int(j.labelsB.size()), b.numFaces());
@@ -223,7 +227,8 @@ private slots:
     // The 8 smallest Glasses (3.1K-5.7K faces) in a folder of their own: 5 learn, 3 test.
     const fs::path dir = tempDir("partscope_test_glasses");
     for (const char* id : {"52", "58", "47", "60", "46", "53", "55", "51"}) {
-      fs::copy_file(test::sharedData() / "labeledDb/Glasses" / (std::string(id) + ".off"), dir / (std::string(id) + ".off"));
+      fs::copy_file(test::sharedData() / "labeledDb/Glasses" / (std::string(id) + ".off"),
+                    dir / (std::string(id) + ".off"));
       fs::copy_file(test::sharedData() / "labeledDb/Glasses" / (std::string(id) + "_labels.txt"),
                     dir / (std::string(id) + "_labels.txt"));
     }

@@ -86,7 +86,8 @@ StumpBoostModel trainStumpBoost(const Eigen::MatrixXf& X, const std::vector<std:
       if (perFeature[j].gain >= 0.0 && (bj < 0 || perFeature[j].gain > perFeature[bj].gain)) bj = j;
     if (bj < 0) {
       // No feature separates anything (constant features): a constant stump ends training.
-      if (model.stumps.empty()) model.stumps.push_back(Stump{0, std::numeric_limits<double>::infinity(), WY / W, WY / W});
+      if (model.stumps.empty())
+        model.stumps.push_back(Stump{0, std::numeric_limits<double>::infinity(), WY / W, WY / W});
       break;
     }
     const Stump st = perFeature[bj].stump;

@@ -88,7 +88,8 @@ void pairCandidates(const FaceDescriptors& da, const FaceDescriptors& db, const 
   similarity.resize(static_cast<Eigen::Index>(out.size()), kNumDescriptorBlocks);
   tbb::parallel_for(0, static_cast<int>(out.size()), [&](int i) {
     for (int blk = 0; blk < kNumDescriptorBlocks; ++blk) {
-      const double d = (da.block(DescriptorBlock(blk)).row(out[i].a) - db.block(DescriptorBlock(blk)).row(out[i].b)).norm();
+      const double d =
+          (da.block(DescriptorBlock(blk)).row(out[i].a) - db.block(DescriptorBlock(blk)).row(out[i].b)).norm();
       similarity(i, blk) = static_cast<float>(1.0 / (1e-9 + d));
     }
   });
@@ -190,9 +191,8 @@ Eigen::MatrixXd labelCompatibility(const std::vector<TrainingShape>& shapes, int
 }
 
 SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn,
-                                      const std::vector<std::string>& vocabulary,
-                                      const SupervisedTrainOptions& options, std::vector<FaceDescriptors> descriptors,
-                                      const RunControl& control) {
+                                      const std::vector<std::string>& vocabulary, const SupervisedTrainOptions& options,
+                                      std::vector<FaceDescriptors> descriptors, const RunControl& control) {
   if (shapesIn.size() < 2) throw InvalidInput("supervised training needs at least 2 labelled shapes");
   if (options.maxFacesPerShape < 10 || options.minFacesPerLabel < 1)
     throw InvalidInput("supervised training: maxFacesPerShape must be >= 10 and minFacesPerLabel >= 1");
@@ -265,8 +265,7 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
   if (descriptors.empty()) {
     for (std::size_t i = 0; i < shapes.size(); ++i)
       descriptors.push_back(computeFaceDescriptors(
-          *shapes[i].mesh, options.descriptors,
-          control.sub(0.5 * i / shapes.size(), 0.5 * (i + 1) / shapes.size())));
+          *shapes[i].mesh, options.descriptors, control.sub(0.5 * i / shapes.size(), 0.5 * (i + 1) / shapes.size())));
   }
   model.descriptorDims = descriptors[0].dims();
   for (std::size_t i = 0; i < shapes.size(); ++i)
@@ -289,8 +288,8 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
     for (int l = 0; l < K; ++l) {
       const int c = static_cast<int>(byLabel[l].size());
       if (c == 0) continue;
-      const int quota = std::min(c, std::max(std::min(c, options.minFacesPerLabel),
-                                             static_cast<int>(std::lround(double(M) * c / labelled))));
+      const int quota = std::min(
+          c, std::max(std::min(c, options.minFacesPerLabel), static_cast<int>(std::lround(double(M) * c / labelled))));
       for (int i : sampleIndices(c, quota, rng)) {
         sampleShape.push_back(static_cast<int>(s));
         sampleFace.push_back(byLabel[l][i]);
@@ -421,8 +420,7 @@ StumpBoostModel boostFromJson(const nlohmann::json& a, int dims) {
 }
 std::string checksumOf(const nlohmann::json& payload) {
   char buf[20];
-  std::snprintf(buf, sizeof buf, "%016llx",
-                static_cast<unsigned long long>(Hasher().text(payload.dump()).digest()));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(Hasher().text(payload.dump()).digest()));
   return buf;
 }
 }  // namespace
@@ -434,10 +432,14 @@ void writeSupervisedModel(const std::filesystem::path& path, const SupervisedMod
   for (const Rgb& c : m.colours) colours.push_back(colourToHex(c));
   p["colours"] = colours;
   const FaceDescriptorOptions& d = m.descriptors;
-  p["descriptors"] = {{"pca_radii", d.pcaRadii},          {"curvature_radii", d.curvatureRadii},
-                      {"sdf_rays", d.sdfRays},            {"geodesic_samples", d.geodesicSamples},
-                      {"gsc_distance_bins", d.gscDistanceBins}, {"gsc_angle_bins", d.gscAngleBins},
-                      {"seed", d.seed},                   {"dims", m.descriptorDims}};
+  p["descriptors"] = {{"pca_radii", d.pcaRadii},
+                      {"curvature_radii", d.curvatureRadii},
+                      {"sdf_rays", d.sdfRays},
+                      {"geodesic_samples", d.geodesicSamples},
+                      {"gsc_distance_bins", d.gscDistanceBins},
+                      {"gsc_angle_bins", d.gscAngleBins},
+                      {"seed", d.seed},
+                      {"dims", m.descriptorDims}};
   p["label_classifiers"] = nlohmann::json::array();
   for (const auto& c : m.labelClassifiers) p["label_classifiers"].push_back(boostToJson(c));
   p["pair_classifier"] = boostToJson(m.pairClassifier);
@@ -559,7 +561,8 @@ std::vector<InterArc> pairFeatures(const SupervisedModel& model, const Mesh& mes
   Eigen::MatrixXf sim;
   pairCandidates(da, db, queries, model.pairing.k, cands, sim);
   std::vector<double> score(cands.size());
-  tbb::parallel_for(0, static_cast<int>(cands.size()), [&](int i) { score[i] = model.pairClassifier.scoreRow(sim.row(i)); });
+  tbb::parallel_for(0, static_cast<int>(cands.size()),
+                    [&](int i) { score[i] = model.pairClassifier.scoreRow(sim.row(i)); });
   std::vector<int> order(cands.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return score[a] > score[b]; });
@@ -688,8 +691,8 @@ GridSearchResult gridSearchWeights(const SupervisedModel& model, const std::vect
     tbb::parallel_for(0, static_cast<int>(pairs.size()), [&](int i) {
       const auto& A = shapes[pairs[i].first];
       const auto& B = shapes[pairs[i].second];
-      const JointLabelingResult j = jointLabeling(model, *A.mesh, prob[pairs[i].first], *B.mesh,
-                                                  prob[pairs[i].second], arcs[i], w, true, control);
+      const JointLabelingResult j = jointLabeling(model, *A.mesh, prob[pairs[i].first], *B.mesh, prob[pairs[i].second],
+                                                  arcs[i], w, true, control);
       acc[i] = 0.5 * (areaAccuracy(*A.mesh, j.labelsA, A.truth->faceLabels) +
                       areaAccuracy(*B.mesh, j.labelsB, B.truth->faceLabels));
     });

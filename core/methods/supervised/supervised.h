@@ -37,10 +37,10 @@ struct JointWeights {
 };
 
 struct PairingOptions {
-  int k = 10;                 // nearest faces per descriptor block (thesis: 10); >= 1
-  double topFraction = 0.2;   // fraction of candidates kept as inter-mesh arcs (thesis: 20%); (0, 1]
-  int queryFaces = 1500;      // faces of S1 (area-weighted sample, seeded) that seek partners; >= 1
-  int trainingPairs = 8;      // training shape pairs used to learn the true/false classifier; >= 1
+  int k = 10;                    // nearest faces per descriptor block (thesis: 10); >= 1
+  double topFraction = 0.2;      // fraction of candidates kept as inter-mesh arcs (thesis: 20%); (0, 1]
+  int queryFaces = 1500;         // faces of S1 (area-weighted sample, seeded) that seek partners; >= 1
+  int trainingPairs = 8;         // training shape pairs used to learn the true/false classifier; >= 1
   int trainingQueryFaces = 400;  // faces per training pair that seek partners; >= 1
 };
 
@@ -50,14 +50,14 @@ struct SupervisedTrainOptions {
   StumpBoostOptions pairBoost{100};   // true/false assignment classifier
   // Face subsampling: per shape at most this many faces, drawn per label in proportion to the
   // label's face count but at least min(count, minFacesPerLabel) from every label present.
-  int maxFacesPerShape = 1500;        // >= 10
-  int minFacesPerLabel = 60;          // >= 1
+  int maxFacesPerShape = 1500;  // >= 10
+  int minFacesPerLabel = 60;    // >= 1
   // Class balancing: the positives and the negatives of each one-vs-rest classifier carry equal
   // total weight; within each side every shape carries equal weight (face-count independent).
   PairingOptions pairing;
-  JointWeights weights;               // stored in the model; replaced by gridSearch when run
-  bool trainPairClassifier = true;    // false: model without inter-mesh classifier (knowledge only)
-  std::uint64_t seed = 1;             // subsampling and pair selection
+  JointWeights weights;             // stored in the model; replaced by gridSearch when run
+  bool trainPairClassifier = true;  // false: model without inter-mesh classifier (knowledge only)
+  std::uint64_t seed = 1;           // subsampling and pair selection
 };
 
 // One training shape: labels' ids index the vocabulary passed alongside.
@@ -69,13 +69,13 @@ struct TrainingShape {
 
 struct SupervisedModel {
   static constexpr int kFormatVersion = 1;
-  std::vector<std::string> labels;               // vocabulary; label id i = labels[i]
+  std::vector<std::string> labels;  // vocabulary; label id i = labels[i]
   std::vector<Rgb> colours;
-  FaceDescriptorOptions descriptors;             // cacheDir not stored
+  FaceDescriptorOptions descriptors;  // cacheDir not stored
   int descriptorDims = 0;
   std::vector<StumpBoostModel> labelClassifiers;  // one per label (one-vs-rest)
-  StumpBoostModel pairClassifier;                // empty stumps = no inter-mesh arcs possible
-  Eigen::MatrixXd compatibility;                 // L, labels x labels
+  StumpBoostModel pairClassifier;                 // empty stumps = no inter-mesh arcs possible
+  Eigen::MatrixXd compatibility;                  // L, labels x labels
   JointWeights weights;
   PairingOptions pairing;
   int trainingShapes = 0;
@@ -88,8 +88,8 @@ struct SupervisedTrainResult {
   SupervisedModel model;
   std::vector<std::string> warnings;  // e.g. a label present in one training shape only
   TrainStageSeconds seconds;
-  int sampledFaces = 0;               // faces used to train the label classifiers
-  int pairSamples = 0;                // candidate assignments used for the pair classifier
+  int sampledFaces = 0;  // faces used to train the label classifiers
+  int pairSamples = 0;   // candidate assignments used for the pair classifier
 };
 
 // Trains classifiers and the label compatibility from labelled shapes (thesis 3.3, 3.4).
@@ -145,9 +145,9 @@ struct ValidationShape {
   FaceDescriptors descriptors;
 };
 struct GridSearchOptions {
-  std::vector<double> thetaGrid{0.0, 0.03, 0.1, 0.3, 1.0, 3.0};  // level-1 values of w_theta
+  std::vector<double> thetaGrid{0.0, 0.03, 0.1, 0.3, 1.0, 3.0};   // level-1 values of w_theta
   std::vector<double> lengthGrid{0.0, 0.03, 0.1, 0.3, 1.0, 3.0};  // level-1 values of w_l
-  std::vector<double> etaGrid{0.0, 0.1, 0.3, 1.0, 3.0};      // level-1 values of w_eta
+  std::vector<double> etaGrid{0.0, 0.1, 0.3, 1.0, 3.0};           // level-1 values of w_eta
   double refineFactor = 1.7;  // level 2: best value times {1/f, 1, f} (0 refines to {0, smallest})
   int maxPairs = 3;           // validation pairs for the w_eta search; >= 1
 };

@@ -101,7 +101,8 @@ SupervisedEvalResult evaluateSupervised(const ShapeSet& set, const SupervisedEva
         const auto& src = set.shapes[valid[k]].labels->faceLabels;
         truths[k].faceLabels.resize(src.size());
         // Faces whose label the model lacks can never be right: they map to kUnlabelled.
-        for (std::size_t f = 0; f < src.size(); ++f) truths[k].faceLabels[f] = src[f] >= 0 ? classToModel[src[f]] : kUnlabelled;
+        for (std::size_t f = 0; f < src.size(); ++f)
+          truths[k].faceLabels[f] = src[f] >= 0 ? classToModel[src[f]] : kUnlabelled;
         vs.push_back({&set.shapes[valid[k]].mesh, &truths[k], desc[valid[k]]});
       }
       const GridSearchResult g = gridSearchWeights(model, vs, options.grid, rc.sub(0.4, 0.6));
