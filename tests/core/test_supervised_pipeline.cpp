@@ -222,6 +222,48 @@ class TestSupervisedPipeline : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, jointLabeling(m, a, pa, b, pb, arcs, {-1.0, 0.1, 0.1}));
   }
 
+  void deterministicTrainingAndCancel() {
+    const SupervisedModel a = tinyModel(), b = tinyModel();
+    QCOMPARE(a.labelClassifiers.size(), b.labelClassifiers.size());
+    for (std::size_t l = 0; l < a.labelClassifiers.size(); ++l) {
+      QCOMPARE(a.labelClassifiers[l].stumps.size(), b.labelClassifiers[l].stumps.size());
+      for (std::size_t i = 0; i < a.labelClassifiers[l].stumps.size(); ++i) {
+        QCOMPARE(a.labelClassifiers[l].stumps[i].feature, b.labelClassifiers[l].stumps[i].feature);
+        QCOMPARE(a.labelClassifiers[l].stumps[i].threshold, b.labelClassifiers[l].stumps[i].threshold);
+      }
+    }
+    auto token = std::make_shared<CancelToken>();
+    token->cancel();
+    const RunControl cancelled([](double, std::string_view) {}, token);
+    const Mesh m = strip(30);
+    QVERIFY_THROWS_EXCEPTION(Cancelled, computeFaceDescriptors(m, {}, cancelled));
+  }
+
+  void gridSearchPicksFromGrid() {
+    const SupervisedModel m = tinyModel();
+    const Mesh a = strip(40), b = strip(30);
+    Labeling la, lb;
+    for (int f = 0; f < a.numFaces(); ++f) la.faceLabels.push_back(a.faceCentroids()(f, 0) < 20 ? 0 : 1);
+    for (int f = 0; f < b.numFaces(); ++f) lb.faceLabels.push_back(b.faceCentroids()(f, 0) < 15 ? 0 : 1);
+    FaceDescriptorOptions o = m.descriptors;
+    std::vector<ValidationShape> vs{{&a, &la, computeFaceDescriptors(a, o)}, {&b, &lb, computeFaceDescriptors(b, o)}};
+    GridSearchOptions g;
+    g.thetaGrid = {0.0, 1.0};
+    g.lengthGrid = {0.0, 1.0};
+    g.etaGrid = {0.0, 1.0};
+    const GridSearchResult r = gridSearchWeights(m, vs, g);
+    // 4 + 9 single-shape evaluations, 2 + 3 pair evaluations.
+    QCOMPARE(r.evaluations, 18);
+    QVERIFY(r.bestLabelingAccuracy >= 0.0 && r.bestLabelingAccuracy <= 1.0);
+    QVERIFY(r.best.theta >= 0 && r.best.length >= 0 && r.best.eta >= 0);
+    // The best found is at least as good as any level-1 point (here: no smoothing at all).
+    double plain = 0;
+    for (const auto& v : vs)
+      plain += supervisedLabelingAccuracy(
+          *v.mesh, labelShape(m, *v.mesh, labelProbabilities(m, v.descriptors), {0, 0, 0}), v.truth->faceLabels);
+    QVERIFY(r.bestLabelingAccuracy >= plain / 2 - 1e-12);
+  }
+
   void realSubsetAccuracy() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
     // The 8 smallest Glasses (3.1K-5.7K faces) in a folder of their own: 5 learn, 3 test.
