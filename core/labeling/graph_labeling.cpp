@@ -1,15 +1,17 @@
 // Alpha-expansion and alpha-beta swap [Boykov, Veksler, Zabih 2001] on Boost.Graph's
 // boykov_kolmogorov_max_flow.
 //
-// Performance decisions (bench/bench_labeling.cpp has the figures):
-// - CGAL's Boost back-end rebuilds an adjacency_list<listS, ...> with one auxiliary vertex per
-//   edge for every expansion move; that allocation dominated its 1,279 ms on 35K faces. Here the
-//   flow network is a compressed_sparse_row_graph built ONCE per call (all t-links and n-links of
-//   every node and edge); a move only rewrites the capacity array (O(V + E), contiguous).
+// Performance decisions (bench/bench_labeling.cpp; man.off, 34,986 faces, 5 labels, 4 cycles):
+// - CGAL's Boost back-end rebuilds an adjacency_list<listS, ...> for every expansion move. The
+//   same construction rebuilt per move measured 753 ms CPU here; this file builds one
+//   compressed_sparse_row_graph per call (all t-links and n-links of every node and edge) and a
+//   move only rewrites the contiguous capacity array: 84 ms CPU.
+// - The CSR arcs are emitted presorted by source with 32-bit ids: no permutation, no bundled ids,
+//   half the memory traffic (306 ms -> 129 ms wall against the first CSR version).
 // - For a metric V the expansion move is graph-representable without auxiliary nodes
 //   [Kolmogorov & Zabih 2004, "What energy functions can be minimized via graph cuts?"]: every
 //   pairwise term A,B,C,D is split into two unary parts plus one directed n-link B+C-A-D >= 0.
-// - A swap move leaves nodes outside {alpha, beta} with zero capacities: BK never visits them.
+// - A swap move leaves nodes outside {alpha, beta} with zero capacities: BK never grows into them.
 #include "labeling/graph_labeling.h"
 
 #include <algorithm>
@@ -28,59 +30,79 @@ namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// Our own id of each directed arc, kept as a bundled property so that the CSR's reordering of
-// arcs can be mapped back. Arc 2k and 2k+1 are each other's reverse.
-struct ArcSlot {
-  int slot = 0;
-};
-using FlowGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, ArcSlot>;
+// 32-bit vertex and arc ids halve the CSR's footprint (the flow loop is memory bound).
+using FlowGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
+                                                     boost::no_property, std::uint32_t, std::uint32_t>;
 using Vertex = boost::graph_traits<FlowGraph>::vertex_descriptor;
 using Arc = boost::graph_traits<FlowGraph>::edge_descriptor;
 
-// The s-t network of one problem, reused by every move. Slots: node u has s->u = 4u, u->s = 4u+1,
-// u->t = 4u+2, t->u = 4u+3; problem edge k has u->v = 4n+2k, v->u = 4n+2k+1.
+// The s-t network of one problem, reused by every move. Arcs are emitted already sorted by source
+// (node u: u->s, u->t, then its n-links; then s->*, then t->*), so the CSR keeps our order, arc
+// index = position, and no permutation or bundled id is needed.
 class MoveNetwork {
  public:
-  MoveNetwork(int numNodes, const std::vector<int>& edgeU, const std::vector<int>& edgeV)
-      : m_numNodes(numNodes), m_numEdges(static_cast<int>(edgeU.size())) {
-    const int s = numNodes, t = numNodes + 1;
-    const std::size_t numArcs = 4 * static_cast<std::size_t>(numNodes) + 2 * edgeU.size();
-    std::vector<std::pair<int, int>> arcs;
-    std::vector<ArcSlot> slots;
-    arcs.reserve(numArcs);
-    slots.reserve(numArcs);
-    auto add = [&](int a, int b) {
-      slots.push_back({static_cast<int>(arcs.size())});
-      arcs.emplace_back(a, b);
-    };
-    for (int u = 0; u < numNodes; ++u) {
-      add(s, u);
-      add(u, s);
-      add(u, t);
-      add(t, u);
+  MoveNetwork(int numNodes, const std::vector<int>& edgeU, const std::vector<int>& edgeV) : m_numNodes(numNodes) {
+    const std::size_t n = static_cast<std::size_t>(numNodes), m = edgeU.size();
+    const std::size_t numArcs = 4 * n + 2 * m;
+    if (numArcs >= std::numeric_limits<std::uint32_t>::max())
+      throw InvalidInput("graph labeling: graph too large (more than 2^32 arcs)");
+    std::vector<std::uint32_t> start(n + 1, 0);
+    for (std::size_t k = 0; k < m; ++k) {
+      ++start[edgeU[k] + 1];
+      ++start[edgeV[k] + 1];
     }
-    for (int k = 0; k < m_numEdges; ++k) {
-      add(edgeU[k], edgeV[k]);
-      add(edgeV[k], edgeU[k]);
+    start[0] = 0;
+    for (std::size_t u = 0; u < n; ++u) start[u + 1] += start[u] + 2;  // + u->s, u->t
+    const std::uint32_t s = numNodes, t = numNodes + 1;
+    const std::uint32_t sBase = start[n], tBase = sBase + static_cast<std::uint32_t>(n);
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs(numArcs);
+    std::vector<std::uint32_t> partner(numArcs);
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    m_sourceArc.resize(n);
+    m_sinkArc.resize(n);
+    for (std::uint32_t u = 0; u < n; ++u) {
+      const std::uint32_t toS = fill[u]++, toT = fill[u]++;
+      arcs[toS] = {u, s};
+      arcs[toT] = {u, t};
+      arcs[sBase + u] = {s, u};
+      arcs[tBase + u] = {t, u};
+      partner[toS] = sBase + u;
+      partner[sBase + u] = toS;
+      partner[toT] = tBase + u;
+      partner[tBase + u] = toT;
+      m_sourceArc[u] = sBase + u;
+      m_sinkArc[u] = toT;
     }
-    m_graph = FlowGraph(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), slots.begin(),
-                        static_cast<std::size_t>(numNodes) + 2);
-    m_slotToArc.assign(numArcs, 0);
-    std::vector<Arc> arcOfSlot(numArcs);
+    m_forwardArc.resize(m);
+    m_backwardArc.resize(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t u = edgeU[k], v = edgeV[k];
+      const std::uint32_t a = fill[u]++, b = fill[v]++;
+      arcs[a] = {u, v};
+      arcs[b] = {v, u};
+      partner[a] = b;
+      partner[b] = a;
+      m_forwardArc[k] = a;
+      m_backwardArc[k] = b;
+    }
+    m_graph = FlowGraph(boost::edges_are_sorted, arcs.begin(), arcs.end(), static_cast<std::uint32_t>(n + 2));
+    // The arc index must be the position we chose; check once (cheap) instead of trusting it.
+    std::vector<Arc> arcAt(numArcs);
     for (auto [it, end] = boost::edges(m_graph); it != end; ++it) {
-      const int slot = m_graph[*it].slot;
-      m_slotToArc[slot] = static_cast<int>(boost::get(boost::edge_index, m_graph, *it));
-      arcOfSlot[slot] = *it;
+      const std::uint32_t i = boost::get(boost::edge_index, m_graph, *it);
+      if (boost::source(*it, m_graph) != arcs[i].first || boost::target(*it, m_graph) != arcs[i].second)
+        throw SolverError("graph labeling: unexpected CSR arc order");
+      arcAt[i] = *it;
     }
     m_reverse.resize(numArcs);
-    for (std::size_t slot = 0; slot < numArcs; ++slot) m_reverse[m_slotToArc[slot]] = arcOfSlot[slot ^ 1];
+    for (std::size_t i = 0; i < numArcs; ++i) m_reverse[i] = arcAt[partner[i]];
     m_capacity.assign(numArcs, 0.0);
     m_residual.assign(numArcs, 0.0);
-    m_pred.resize(static_cast<std::size_t>(numNodes) + 2);
-    m_color.resize(static_cast<std::size_t>(numNodes) + 2);
-    m_dist.resize(static_cast<std::size_t>(numNodes) + 2);
-    m_cost0.assign(numNodes, 0.0);
-    m_cost1.assign(numNodes, 0.0);
+    m_pred.resize(n + 2);
+    m_color.resize(n + 2);
+    m_dist.resize(n + 2);
+    m_cost0.assign(n, 0.0);
+    m_cost1.assign(n, 0.0);
   }
 
   // A move starts with every capacity zero and accumulates unary (cost of x=0 / x=1) and
@@ -96,8 +118,8 @@ class MoveNetwork {
   }
   // Cut of arc u->v (problem edge k, forward = as stored) is paid when x_u = 0 and x_v = 1.
   void setPairArcs(int k, double forward, double backward) {
-    m_capacity[m_slotToArc[4 * static_cast<std::size_t>(m_numNodes) + 2 * k]] = std::max(0.0, forward);
-    m_capacity[m_slotToArc[4 * static_cast<std::size_t>(m_numNodes) + 2 * k + 1]] = std::max(0.0, backward);
+    m_capacity[m_forwardArc[k]] = std::max(0.0, forward);
+    m_capacity[m_backwardArc[k]] = std::max(0.0, backward);
   }
 
   // Source side = x 0, sink side = x 1. s->u is cut when x_u = 1, so it carries cost1; u->t
@@ -106,8 +128,8 @@ class MoveNetwork {
   void solve(std::vector<std::uint8_t>& x) {
     for (int u = 0; u < m_numNodes; ++u) {
       const double base = std::min(m_cost0[u], m_cost1[u]);
-      m_capacity[m_slotToArc[4 * static_cast<std::size_t>(u)]] = m_cost1[u] - base;
-      m_capacity[m_slotToArc[4 * static_cast<std::size_t>(u) + 2]] = m_cost0[u] - base;
+      m_capacity[m_sourceArc[u]] = m_cost1[u] - base;
+      m_capacity[m_sinkArc[u]] = m_cost0[u] - base;
     }
     const auto arcIndex = boost::get(boost::edge_index, m_graph);
     const auto vertexIndex = boost::get(boost::vertex_index, m_graph);
@@ -126,9 +148,9 @@ class MoveNetwork {
 
  private:
   int m_numNodes;
-  int m_numEdges;
   FlowGraph m_graph;
-  std::vector<int> m_slotToArc;
+  std::vector<std::uint32_t> m_sourceArc, m_sinkArc;       // s->u, u->t per node
+  std::vector<std::uint32_t> m_forwardArc, m_backwardArc;  // u->v, v->u per problem edge
   std::vector<Arc> m_reverse;
   std::vector<double> m_capacity, m_residual;
   std::vector<Arc> m_pred;
@@ -252,8 +274,9 @@ double checkedEnergy(const LabelingProblem& p, const LabelCost& V, const std::ve
 
 // One expansion move: x = 0 keeps l_u, x = 1 takes alpha. Nodes already labelled alpha are fixed
 // (zero capacities, never change).
-void buildExpansion(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha,
+bool buildExpansion(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha,
                     MoveNetwork& net) {
+  if (std::find_if(labels.begin(), labels.end(), [alpha](int l) { return l != alpha; }) == labels.end()) return false;
   net.reset();
   for (int u = 0; u < p.numNodes; ++u)
     if (labels[u] != alpha) net.addUnary(u, p.unary(u, labels[u]), p.unary(u, alpha));
@@ -277,13 +300,15 @@ void buildExpansion(const LabelingProblem& p, const LabelCost& V, const std::vec
       net.setPairArcs(k, B + C - A - D, 0.0);
     }
   }
+  return true;
 }
 
 // One swap move on the nodes labelled alpha or beta: x = 0 -> alpha, x = 1 -> beta.
-void buildSwap(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha, int beta,
+bool buildSwap(const LabelingProblem& p, const LabelCost& V, const std::vector<int>& labels, int alpha, int beta,
                MoveNetwork& net) {
-  net.reset();
   auto active = [&](int l) { return l == alpha || l == beta; };
+  if (std::find_if(labels.begin(), labels.end(), active) == labels.end()) return false;
+  net.reset();
   for (int u = 0; u < p.numNodes; ++u)
     if (active(labels[u])) net.addUnary(u, p.unary(u, alpha), p.unary(u, beta));
   const double vab = V(alpha, beta), vba = V(beta, alpha);
@@ -303,6 +328,7 @@ void buildSwap(const LabelingProblem& p, const LabelCost& V, const std::vector<i
       net.addUnary(v, w * V(lu, alpha), w * V(lu, beta));
     }
   }
+  return true;
 }
 
 template <typename Moves, typename Build, typename Apply>
@@ -321,18 +347,22 @@ GraphLabelingResult runMoves(const LabelingProblem& p, const GraphLabelingOption
   std::vector<int> candidate;
   const std::size_t totalMoves = static_cast<std::size_t>(o.maxCycles) * moves.size();
   std::size_t done = 0;
-  // A move that did not change anything since a label's last (unsuccessful) move cannot succeed
-  // again; tracking the last accepted move lets a cycle stop once every move failed in a row.
+  // A move that failed on the current labeling fails again until another move changes it: once
+  // moves.size() consecutive moves failed, the labeling is a local minimum for every move.
   std::size_t movesSinceChange = 0;
   for (int cycle = 0; cycle < o.maxCycles; ++cycle) {
     const double cycleStart = result.energy;
     for (const auto& move : moves) {
       control.checkpoint(done++, totalMoves, stage);
-      build(result.labels, move, net);
-      net.solve(x);
-      candidate = result.labels;
-      apply(candidate, x, move);
-      const double e = energyUnchecked(p, V, candidate);
+      // build() returns false when the move has no node it could change (e.g. a swap pair with no
+      // node labelled alpha or beta): no flow problem to solve.
+      double e = std::numeric_limits<double>::infinity();
+      if (build(result.labels, move, net)) {
+        net.solve(x);
+        candidate = result.labels;
+        apply(candidate, x, move);
+        e = energyUnchecked(p, V, candidate);
+      }
       // Strictly lower only: with float costs a "free" move can evaluate a hair higher, and
       // accepting it could cycle; this keeps the energy monotone.
       if (std::isfinite(e) && e < result.energy) {
@@ -370,7 +400,7 @@ GraphLabelingResult alphaExpansion(const LabelingProblem& problem, const GraphLa
   const std::vector<int> allowed = validateOptions(problem, options);
   const LabelCost V = labelCostOf(problem);
   auto build = [&](const std::vector<int>& labels, int alpha, MoveNetwork& net) {
-    buildExpansion(problem, V, labels, alpha, net);
+    return buildExpansion(problem, V, labels, alpha, net);
   };
   auto apply = [](std::vector<int>& labels, const std::vector<std::uint8_t>& x, int alpha) {
     for (std::size_t u = 0; u < labels.size(); ++u)
@@ -388,7 +418,7 @@ GraphLabelingResult alphaBetaSwap(const LabelingProblem& problem, const GraphLab
   for (std::size_t i = 0; i < allowed.size(); ++i)
     for (std::size_t j = i + 1; j < allowed.size(); ++j) pairs.emplace_back(allowed[i], allowed[j]);
   auto build = [&](const std::vector<int>& labels, const std::pair<int, int>& ab, MoveNetwork& net) {
-    buildSwap(problem, V, labels, ab.first, ab.second, net);
+    return buildSwap(problem, V, labels, ab.first, ab.second, net);
   };
   auto apply = [](std::vector<int>& labels, const std::vector<std::uint8_t>& x, const std::pair<int, int>& ab) {
     for (std::size_t u = 0; u < labels.size(); ++u)
