@@ -67,13 +67,13 @@ class TestSupervisedPipeline : public QObject {
  private slots:
   void boostSeparatesThreshold() {
     std::mt19937_64 rng(3);
-    std::uniform_real_distribution<float> u(0, 1);
+    std::uniform_real_distribution<double> u(0, 1);
     const int n = 400;
-    Eigen::MatrixXf X(n, 3);
+    Eigen::MatrixXd X(n, 3);
     std::vector<std::uint8_t> y(n);
     for (int i = 0; i < n; ++i) {
       X.row(i) << u(rng), u(rng), u(rng);
-      y[i] = X(i, 1) > 0.3f && X(i, 2) < 0.8f;  // an AND of two thresholds: needs two stumps
+      y[i] = X(i, 1) > 0.3 && X(i, 2) < 0.8;  // an AND of two thresholds: needs two stumps
     }
     const StumpBoostModel m = trainStumpBoost(X, y, std::vector<double>(n, 1.0), {30});
     int wrong = 0;

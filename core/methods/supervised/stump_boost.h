@@ -1,9 +1,9 @@
 #pragma once
-// Binary GentleBoost [Friedman, Hastie, Tibshirani 2000] with regression stumps, as used by the
-// supervised pipeline (thesis 3.3 per-label classifiers, 3.4 true/false assignment classifier).
-// Features are presorted once (re-sorting per round was measured 10x slower elsewhere, see
-// field notes). This is the supervised pipeline's own small learner; core/learning's GentleBoost
-// (labeling branch) had no commits when this was written, and the model file stores these stumps.
+// The supervised pipeline's view of GentleBoost [Friedman, Hastie, Tibshirani 2000] with
+// regression stumps (thesis 3.3 per-label classifiers, 3.4 true/false assignment classifier).
+// Training delegates to core/learning/gentle_boost.h (presorted features, parallel over
+// features); this header keeps the plain stump list that the supervised model file stores, and
+// the per-shape weighting that the one-vs-rest training needs (passed as sample weights).
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
@@ -20,8 +20,8 @@ struct Stump {
 };
 
 struct StumpBoostOptions {
-  int rounds = 150;                 // boosting rounds (stumps); >= 1
-  double minWeightFraction = 1e-6;  // a split side must carry at least this fraction of the weight
+  int rounds = 150;        // boosting rounds (stumps); >= 1
+  double shrinkage = 1.0;  // learning rate per stump; (0, 1]; 1 = Friedman's plain GentleBoost
 };
 
 struct StumpBoostModel {
@@ -31,16 +31,16 @@ struct StumpBoostModel {
   template <class Row>
   double scoreRow(const Row& r) const {
     double s = 0.0;
-    // Compared as float, exactly as in training.
-    for (const Stump& st : stumps) s += double(float(r(st.feature))) <= st.threshold ? st.left : st.right;
+    for (const Stump& st : stumps) s += r(st.feature) <= st.threshold ? st.left : st.right;
     return s;
   }
 };
 
-// Trains on rows of X with labels y (true = positive) and initial weights w (>= 0, any scale).
-// Pre: X.rows() == y.size() == w.size() > 0, X finite. Throws InvalidInput, Cancelled.
-// Threading: parallel over features (TBB); the result is independent of thread count.
-StumpBoostModel trainStumpBoost(const Eigen::MatrixXf& X, const std::vector<std::uint8_t>& y,
+// Trains on rows of X with labels y (true = positive) and weights w (>= 0, any scale; used as
+// given, no further class balancing: the caller balances).
+// Pre: X.rows() == y.size() == w.size() > 0, X finite, both classes present.
+// Throws InvalidInput, Cancelled. Threading: parallel over features; independent of thread count.
+StumpBoostModel trainStumpBoost(const Eigen::MatrixXd& X, const std::vector<std::uint8_t>& y,
                                 const std::vector<double>& w, const StumpBoostOptions& options = {},
                                 const RunControl& control = {});
 

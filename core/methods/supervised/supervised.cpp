@@ -51,7 +51,7 @@ std::vector<int> sampleIndices(int n, int m, std::mt19937_64& rng) {
   return idx;
 }
 
-// Row-major float copy of a descriptor block for kd-trees.
+// Row-major copy of a descriptor block for kd-trees.
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 using BlockTree = nanoflann::KDTreeEigenMatrixAdaptor<RowMatrix, -1, nanoflann::metric_L2_Simple>;
 
@@ -62,7 +62,7 @@ struct Candidate {
 // Thesis 3.4: for each query face of A, the k faces of B with the most similar descriptor, per
 // block; duplicates merged. Similarity vector = 1 / (1e-9 + Euclidean distance) per block.
 void pairCandidates(const FaceDescriptors& da, const FaceDescriptors& db, const std::vector<int>& queries, int k,
-                    std::vector<Candidate>& out, Eigen::MatrixXf& similarity) {
+                    std::vector<Candidate>& out, Eigen::MatrixXd& similarity) {
   std::vector<std::vector<std::uint32_t>> found(queries.size());
   for (int blk = 0; blk < kNumDescriptorBlocks; ++blk) {
     const RowMatrix pts = db.block(DescriptorBlock(blk));
@@ -90,7 +90,7 @@ void pairCandidates(const FaceDescriptors& da, const FaceDescriptors& db, const 
     for (int blk = 0; blk < kNumDescriptorBlocks; ++blk) {
       const double d =
           (da.block(DescriptorBlock(blk)).row(out[i].a) - db.block(DescriptorBlock(blk)).row(out[i].b)).norm();
-      similarity(i, blk) = static_cast<float>(1.0 / (1e-9 + d));
+      similarity(i, blk) = 1.0 / (1e-9 + d);
     }
   });
 }
@@ -298,10 +298,10 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
   }
   const int n = static_cast<int>(sampleFace.size());
   result.sampledFaces = n;
-  Eigen::MatrixXf X(n, model.descriptorDims);
+  Eigen::MatrixXd X(n, model.descriptorDims);
   std::vector<int> y(n);
   for (int i = 0; i < n; ++i) {
-    X.row(i) = descriptors[sampleShape[i]].values.row(sampleFace[i]).cast<float>();
+    X.row(i) = descriptors[sampleShape[i]].values.row(sampleFace[i]);
     y[i] = shapes[sampleShape[i]].labels->faceLabels[sampleFace[i]];
   }
   const int S = static_cast<int>(shapes.size());
@@ -339,7 +339,7 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
     std::mt19937_64 rng(options.seed ^ 0x5bd1e995ull);
     std::shuffle(pairs.begin(), pairs.end(), rng);
     pairs.resize(std::min<std::size_t>(pairs.size(), options.pairing.trainingPairs));
-    std::vector<Eigen::MatrixXf> sims;
+    std::vector<Eigen::MatrixXd> sims;
     std::vector<std::uint8_t> yy;
     for (std::size_t p = 0; p < pairs.size(); ++p) {
       control.checkpoint(p, pairs.size(), "pair classifier: candidates");
@@ -354,7 +354,7 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
           queries.push_back(labelled[i]);
       }
       std::vector<Candidate> cands;
-      Eigen::MatrixXf sim;
+      Eigen::MatrixXd sim;
       pairCandidates(descriptors[a], descriptors[b], queries, options.pairing.k, cands, sim);
       std::vector<int> keep;
       for (std::size_t i = 0; i < cands.size(); ++i) {
@@ -363,13 +363,13 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
         keep.push_back(static_cast<int>(i));
         yy.push_back(la == lb);
       }
-      Eigen::MatrixXf kept(keep.size(), kNumDescriptorBlocks);
+      Eigen::MatrixXd kept(keep.size(), kNumDescriptorBlocks);
       for (std::size_t i = 0; i < keep.size(); ++i) kept.row(i) = sim.row(keep[i]);
       sims.push_back(std::move(kept));
     }
     int total = 0;
     for (const auto& m : sims) total += static_cast<int>(m.rows());
-    Eigen::MatrixXf PX(total, kNumDescriptorBlocks);
+    Eigen::MatrixXd PX(total, kNumDescriptorBlocks);
     int r = 0;
     for (const auto& m : sims) {
       PX.middleRows(r, m.rows()) = m;
@@ -558,7 +558,7 @@ std::vector<InterArc> pairFeatures(const SupervisedModel& model, const Mesh& mes
   const std::vector<int> queries = sampleIndices(meshA.numFaces(), model.pairing.queryFaces, rng);
   control.throwIfCancelled();
   std::vector<Candidate> cands;
-  Eigen::MatrixXf sim;
+  Eigen::MatrixXd sim;
   pairCandidates(da, db, queries, model.pairing.k, cands, sim);
   std::vector<double> score(cands.size());
   tbb::parallel_for(0, static_cast<int>(cands.size()),

@@ -45,9 +45,9 @@ struct PairingOptions {
 };
 
 struct SupervisedTrainOptions {
-  FaceDescriptorOptions descriptors;  // descriptor blocks (and their cache folder)
-  StumpBoostOptions labelBoost;       // per-label one-vs-rest classifiers
-  StumpBoostOptions pairBoost{100};   // true/false assignment classifier
+  FaceDescriptorOptions descriptors;      // descriptor blocks (and their cache folder)
+  StumpBoostOptions labelBoost;           // per-label one-vs-rest classifiers
+  StumpBoostOptions pairBoost{100, 1.0};  // true/false assignment classifier
   // Face subsampling: per shape at most this many faces, drawn per label in proportion to the
   // label's face count but at least min(count, minFacesPerLabel) from every label present.
   int maxFacesPerShape = 1500;  // >= 10
