@@ -39,7 +39,7 @@ struct JointWeights {
 struct PairingOptions {
   int k = 10;                    // nearest faces per descriptor block (thesis: 10); >= 1
   double topFraction = 0.2;      // fraction of candidates kept as inter-mesh arcs (thesis: 20%); (0, 1]
-  int queryFaces = 1500;         // faces of S1 (area-weighted sample, seeded) that seek partners; >= 1
+  int queryFaces = 1500;         // faces of S1 (uniform sample, seeded) that seek partners; >= 1
   int trainingPairs = 8;         // training shape pairs used to learn the true/false classifier; >= 1
   int trainingQueryFaces = 400;  // faces per training pair that seek partners; >= 1
 };
