@@ -282,8 +282,10 @@ int runCorrespond(const Args& args) {
   const double tJoint = since(t1);
   endProgress(quiet);
   fs::create_directories(*out);
-  const fs::path la = fs::path(*out) / (pa.stem().string() + "_labels.json");
-  const fs::path lb = fs::path(*out) / (pb.stem().string() + "_labels.json");
+  // <stem>_labels.json per mesh; two meshes with the same stem get _a / _b so neither is lost.
+  const bool same = pa.stem() == pb.stem();
+  const fs::path la = fs::path(*out) / (pa.stem().string() + (same ? "_a" : "") + "_labels.json");
+  const fs::path lb = fs::path(*out) / (pb.stem().string() + (same ? "_b" : "") + "_labels.json");
   writeLabels(la, a, modelLabeling(model, j.labelsA));
   writeLabels(lb, b, modelLabeling(model, j.labelsB));
   // Which labels match (present on both), with area fractions and segment counts.
