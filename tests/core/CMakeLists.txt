@@ -30,3 +30,5 @@ foreach(t test_coseg_learning test_coseg_eval test_coseg_descriptors test_coseg_
   partscope_add_test(${t} SOURCES ${t}.cpp LABELS core coseg)
   set_target_properties(${t} PROPERTIES AUTOMOC ON)
 endforeach()
+partscope_add_test(test_supervised_descriptors SOURCES test_supervised_descriptors.cpp LIBS TBB::tbb LABELS core supervised)
+partscope_add_test(test_supervised_pipeline SOURCES test_supervised_pipeline.cpp LIBS TBB::tbb LABELS core supervised)
