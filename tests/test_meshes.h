@@ -45,7 +45,8 @@ inline Mesh uvSphere(double r, int stacks = 24, int slices = 48) {
   for (int s = 1; s < stacks; ++s)
     for (int k = 0; k < slices; ++k) {
       const double th = M_PI * s / stacks, ph = 2 * M_PI * k / slices;
-      V.row(1 + (s - 1) * slices + k) << r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph);
+      V.row(1 + (s - 1) * slices + k) << r * std::sin(th) * std::cos(ph), r * std::cos(th),
+          r * std::sin(th) * std::sin(ph);
     }
   std::vector<std::array<int, 3>> tris;
   auto id = [&](int s, int k) { return 1 + (s - 1) * slices + ((k % slices) + slices) % slices; };
@@ -57,7 +58,8 @@ inline Mesh uvSphere(double r, int stacks = 24, int slices = 48) {
     }
   for (int k = 0; k < slices; ++k) tris.push_back({n - 1, id(stacks - 1, k), id(stacks - 1, k + 1)});
   Mesh::Faces F(static_cast<Eigen::Index>(tris.size()), 3);
-  for (std::size_t i = 0; i < tris.size(); ++i) F.row(static_cast<Eigen::Index>(i)) << tris[i][0], tris[i][1], tris[i][2];
+  for (std::size_t i = 0; i < tris.size(); ++i)
+    F.row(static_cast<Eigen::Index>(i)) << tris[i][0], tris[i][1], tris[i][2];
   return Mesh(V, F, {}, "sphere");
 }
 

@@ -59,7 +59,8 @@ long long Args::intValue(const std::string& name, long long fallback) const {
   if (!v) return fallback;
   long long out = 0;
   const auto r = std::from_chars(v->data(), v->data() + v->size(), out);
-  if (r.ec != std::errc() || r.ptr != v->data() + v->size()) throw UsageError("--" + name + " expects an integer, got '" + *v + "'");
+  if (r.ec != std::errc() || r.ptr != v->data() + v->size())
+    throw UsageError("--" + name + " expects an integer, got '" + *v + "'");
   return out;
 }
 

@@ -17,7 +17,7 @@ struct UsageError : std::runtime_error {
 };
 
 class Args {
-public:
+ public:
   // flags: options that take no value (e.g. "json"); every other --name takes one value.
   Args(std::vector<std::string> raw, std::vector<std::string> flags);
   const std::vector<std::string>& positional() const { return m_positional; }
@@ -32,16 +32,16 @@ public:
   // UsageError for any option not in `known` (call after reading all options).
   void rejectUnknown(const std::vector<std::string>& known) const;
 
-private:
+ private:
   std::vector<std::string> m_positional;
   std::multimap<std::string, std::string> m_options;
   std::vector<std::string> m_flags;
 };
 
 struct Command {
-  std::string name;     // "info", or two words for a sub-command: "eval coseg"
-  std::string usage;    // one line: "info MESH [--labels FILE] [--json]"
-  std::string summary;  // one sentence
+  std::string name;                // "info", or two words for a sub-command: "eval coseg"
+  std::string usage;               // one line: "info MESH [--labels FILE] [--json]"
+  std::string summary;             // one sentence
   std::vector<std::string> flags;  // options without a value
   std::function<int(const Args&)> run;
 };
@@ -58,5 +58,7 @@ void printJson(const std::string& json);
 
 #define PARTSCOPE_CLI_CAT2(a, b) a##b
 #define PARTSCOPE_CLI_CAT(a, b) PARTSCOPE_CLI_CAT2(a, b)
-#define PARTSCOPE_CLI_COMMAND(...) \
-  static const ::partscope::cli::Registrar PARTSCOPE_CLI_CAT(kRegistrar, __LINE__){::partscope::cli::Command{__VA_ARGS__}}
+#define PARTSCOPE_CLI_COMMAND(...)                                                   \
+  static const ::partscope::cli::Registrar PARTSCOPE_CLI_CAT(kRegistrar, __LINE__) { \
+    ::partscope::cli::Command { __VA_ARGS__ }                                        \
+  }

@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 
 // Labels for a mesh: the --labels file, else labels the mesh file itself carries (PLY label
 // property, OBJ groups), else a label file found by name next to the mesh, else none.
-std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath, const std::optional<std::string>& labelsArg,
-                                  std::string* source) {
+std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath,
+                                  const std::optional<std::string>& labelsArg, std::string* source) {
   if (labelsArg) {
     *source = *labelsArg;
     return readLabels(*labelsArg, file.mesh);
@@ -69,13 +69,15 @@ int runInfo(const Args& args) {
     printJson(j.dump(2));
     return 0;
   }
-  std::printf("%s (%s)\n%s", path.string().c_str(), std::string(meshFormatName(file.format)).c_str(), formatMeshReport(r).c_str());
+  std::printf("%s (%s)\n%s", path.string().c_str(), std::string(meshFormatName(file.format)).c_str(),
+              formatMeshReport(r).c_str());
   if (labels) {
     const LabelStatistics st = computeLabelStatistics(file.mesh, *labels);
     std::printf("labels from %s:\n", source.c_str());
     std::printf("  %-24s %10s %14s %8s\n", "label", "faces", "area", "area %");
     for (const auto& l : st.labels)
-      std::printf("  %-24s %10d %14.6g %7.2f%%\n", l.name.c_str(), l.faces, l.area, r.totalArea > 0 ? 100.0 * l.area / r.totalArea : 0.0);
+      std::printf("  %-24s %10d %14.6g %7.2f%%\n", l.name.c_str(), l.faces, l.area,
+                  r.totalArea > 0 ? 100.0 * l.area / r.totalArea : 0.0);
     std::printf("  %-24s %10d %14.6g %7.2f%%\n", "(unlabelled)", st.unlabelledFaces, st.unlabelledArea,
                 r.totalArea > 0 ? 100.0 * st.unlabelledArea / r.totalArea : 0.0);
   } else {
@@ -116,16 +118,23 @@ int runExport(const Args& args) {
   const fs::path meshPath = args.positional(0, "MESH"), labelsPath = args.positional(1, "LABELS");
   const auto outDir = args.value("out");
   if (!outDir) throw UsageError("--out DIR is required");
-  if (args.flag("per-label") && args.flag("per-segment")) throw UsageError("choose one of --per-label and --per-segment");
+  if (args.flag("per-label") && args.flag("per-segment"))
+    throw UsageError("choose one of --per-label and --per-segment");
   const Mesh mesh = readMesh(meshPath);
   const Labeling labels = readLabels(labelsPath, mesh);
   ExportOptions o;
-  o.mode = args.flag("per-label") ? ExportMode::PerLabel : args.flag("per-segment") ? ExportMode::PerSegment : ExportMode::Whole;
+  o.mode = args.flag("per-label")     ? ExportMode::PerLabel
+           : args.flag("per-segment") ? ExportMode::PerSegment
+                                      : ExportMode::Whole;
   const std::string fmt = args.valueOr("format", "ply");
-  if (fmt == "ply") o.format = MeshFormat::Ply;
-  else if (fmt == "obj") o.format = MeshFormat::Obj;
-  else if (fmt == "off") o.format = MeshFormat::Off;
-  else throw UsageError("--format must be ply, obj or off");
+  if (fmt == "ply")
+    o.format = MeshFormat::Ply;
+  else if (fmt == "obj")
+    o.format = MeshFormat::Obj;
+  else if (fmt == "off")
+    o.format = MeshFormat::Off;
+  else
+    throw UsageError("--format must be ply, obj or off");
   o.includeUnlabelled = !args.flag("no-unlabelled");
   const auto files = exportSegmentedMesh(mesh, labels, *outDir, o);
   for (const auto& f : files) std::printf("%s\n", f.string().c_str());

@@ -43,7 +43,8 @@ int main(int argc, char** argv) {
     const cli::Args parsed(rest, cmd->flags);
     return cmd->run(parsed);
   } catch (const cli::UsageError& e) {
-    std::fprintf(stderr, "partscope-cli %s: %s\nusage: partscope-cli %s\n", cmd->name.c_str(), e.what(), cmd->usage.c_str());
+    std::fprintf(stderr, "partscope-cli %s: %s\nusage: partscope-cli %s\n", cmd->name.c_str(), e.what(),
+                 cmd->usage.c_str());
     return 1;
   } catch (const IoError& e) {
     std::fprintf(stderr, "partscope-cli %s: error: %s\n", cmd->name.c_str(), e.what());

@@ -20,21 +20,21 @@ struct LabelingProblem {
   int numNodes = 0;
   int numLabels = 0;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> unary;  // numNodes x numLabels
-  std::vector<int> edgeU, edgeV;      // undirected edges, u != v
-  std::vector<double> edgeWeight;     // w_uv >= 0
-  Eigen::MatrixXd labelCost;          // numLabels x numLabels; empty = Potts (1 off the diagonal)
+  std::vector<int> edgeU, edgeV;                                                 // undirected edges, u != v
+  std::vector<double> edgeWeight;                                                // w_uv >= 0
+  Eigen::MatrixXd labelCost;  // numLabels x numLabels; empty = Potts (1 off the diagonal)
 };
 
 struct GraphLabelingOptions {
-  int maxCycles = 20;                  // full sweeps over labels (or label pairs); >= 1
-  double relativeTolerance = 1e-9;     // stop when a cycle improves the energy by less than this fraction
-  std::vector<int> initialLabels;      // empty = argmin of the unary term
-  std::vector<int> allowedLabels;      // empty = all; restricts the moves to these labels
+  int maxCycles = 20;               // full sweeps over labels (or label pairs); >= 1
+  double relativeTolerance = 1e-9;  // stop when a cycle improves the energy by less than this fraction
+  std::vector<int> initialLabels;   // empty = argmin of the unary term
+  std::vector<int> allowedLabels;   // empty = all; restricts the moves to these labels
 };
 
 struct GraphLabelingResult {
-  std::vector<int> labels;             // per node
-  double energy = 0.0;                 // E(labels)
+  std::vector<int> labels;  // per node
+  double energy = 0.0;      // E(labels)
   double initialEnergy = 0.0;
   int cycles = 0;
   std::vector<double> energyPerCycle;

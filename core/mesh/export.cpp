@@ -69,7 +69,9 @@ std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labe
   if (!fs::is_directory(outDir, ec)) throw IoError(outDir.string(), "cannot create output folder");
   const std::string base = safeName(mesh.name().empty() ? std::string("mesh") : mesh.name());
   const std::string ext = "." + std::string(meshFormatName(options.format));
-  auto labelName = [&](int l) { return l < 0 ? std::string("unlabelled") : safeName(labels.names[static_cast<std::size_t>(l)]); };
+  auto labelName = [&](int l) {
+    return l < 0 ? std::string("unlabelled") : safeName(labels.names[static_cast<std::size_t>(l)]);
+  };
   std::vector<fs::path> written;
   if (options.mode == ExportMode::Whole) {
     std::vector<Rgb> colours(labels.faceLabels.size(), Rgb{180, 180, 180});

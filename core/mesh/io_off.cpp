@@ -21,11 +21,16 @@ PolygonSoup parseOff(std::string_view data, const std::string& fileName) {
   if (offAt != std::string_view::npos && offAt <= 4) {
     const std::string_view prefix = word.substr(0, offAt);
     for (char c : prefix) {
-      if (c == 'C') hasColour = true;
-      else if (c == 'N') hasNormal = true;
-      else if (c == 'S' || c == 'T') hasTexture = true;
-      else if (c == '4') s.fail("4D OFF files are not supported");
-      else s.fail("unknown OFF header '" + std::string(word.substr(0, 20)) + "'");
+      if (c == 'C')
+        hasColour = true;
+      else if (c == 'N')
+        hasNormal = true;
+      else if (c == 'S' || c == 'T')
+        hasTexture = true;
+      else if (c == '4')
+        s.fail("4D OFF files are not supported");
+      else
+        s.fail("unknown OFF header '" + std::string(word.substr(0, 20)) + "'");
     }
     if (word.size() > offAt + 3) {
       if (word.substr(offAt + 3, 1) == "n") s.fail("nOFF (n-dimensional) files are not supported");
@@ -59,12 +64,16 @@ PolygonSoup parseOff(std::string_view data, const std::string& fileName) {
     if (!s.skipSpace()) s.fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     const std::int64_t k = s.readInt("polygon size");
     if (k < 3) s.fail("face " + std::to_string(f) + " has " + std::to_string(k) + " corners (at least 3 needed)");
-    if (static_cast<std::uint64_t>(k) > data.size()) s.fail("face " + std::to_string(f) + " claims " + std::to_string(k) + " corners");
+    if (static_cast<std::uint64_t>(k) > data.size())
+      s.fail("face " + std::to_string(f) + " claims " + std::to_string(k) + " corners");
     for (std::int64_t i = 0; i < k; ++i) {
-      if (!s.moreOnLine()) s.fail("face " + std::to_string(f) + " ends after " + std::to_string(i) + " of " + std::to_string(k) + " indices");
+      if (!s.moreOnLine())
+        s.fail("face " + std::to_string(f) + " ends after " + std::to_string(i) + " of " + std::to_string(k) +
+               " indices");
       const std::int64_t idx = s.parseInt(s.rawToken(), "vertex index");
       if (idx < 0 || idx >= nv)
-        s.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(idx) + " (there are " + std::to_string(nv) + ")");
+        s.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(idx) + " (there are " +
+               std::to_string(nv) + ")");
       soup.polygonIndices.push_back(static_cast<std::uint32_t>(idx));
     }
     soup.closePolygon();
@@ -79,9 +88,11 @@ PolygonSoup parseOff(std::string_view data, const std::string& fileName) {
         c[n++] = s.parseDouble(t, "face colour");
       }
       if (n >= 3) {
-        if (soup.polygonColours.size() < static_cast<std::size_t>(f)) soup.polygonColours.resize(static_cast<std::size_t>(f), Rgb{200, 200, 200});
+        if (soup.polygonColours.size() < static_cast<std::size_t>(f))
+          soup.polygonColours.resize(static_cast<std::size_t>(f), Rgb{200, 200, 200});
         Rgb rgb;
-        for (int i = 0; i < 3; ++i) rgb[i] = static_cast<std::uint8_t>(std::clamp(isFloat ? c[i] * 255.0 + 0.5 : c[i], 0.0, 255.0));
+        for (int i = 0; i < 3; ++i)
+          rgb[i] = static_cast<std::uint8_t>(std::clamp(isFloat ? c[i] * 255.0 + 0.5 : c[i], 0.0, 255.0));
         soup.polygonColours.push_back(rgb);
       }
     }

@@ -633,7 +633,6 @@ void put(std::string& out, T v) {
   out.append(bytes, sizeof(T));
 }
 
-
 }  // namespace
 
 PolygonSoup parsePly(std::string_view data, const std::string& fileName) {

@@ -15,11 +15,11 @@ namespace partscope {
 
 namespace {
 // 24 distinct colours (Kelly's + Tableau-like), chosen so neighbours in the list differ strongly.
-constexpr Rgb kPalette[] = {
-    {230, 25, 75},  {60, 180, 75},   {0, 130, 200},   {255, 225, 25},  {245, 130, 48},  {145, 30, 180},
-    {70, 240, 240}, {240, 50, 230},  {210, 245, 60},  {250, 190, 212}, {0, 128, 128},   {220, 190, 255},
-    {170, 110, 40}, {255, 250, 200}, {128, 0, 0},     {170, 255, 195}, {128, 128, 0},   {255, 215, 180},
-    {0, 0, 128},    {128, 128, 128}, {31, 119, 180},  {255, 127, 14},  {44, 160, 44},   {214, 39, 40}};
+constexpr Rgb kPalette[] = {{230, 25, 75},   {60, 180, 75},   {0, 130, 200},   {255, 225, 25},  {245, 130, 48},
+                            {145, 30, 180},  {70, 240, 240},  {240, 50, 230},  {210, 245, 60},  {250, 190, 212},
+                            {0, 128, 128},   {220, 190, 255}, {170, 110, 40},  {255, 250, 200}, {128, 0, 0},
+                            {170, 255, 195}, {128, 128, 0},   {255, 215, 180}, {0, 0, 128},     {128, 128, 128},
+                            {31, 119, 180},  {255, 127, 14},  {44, 160, 44},   {214, 39, 40}};
 }  // namespace
 
 Rgb defaultLabelColour(int id) {
@@ -40,9 +40,12 @@ Rgb colourFromHex(std::string_view hex) {
     unsigned v = 0;
     for (int k = 0; k < 2; ++k) {
       const char ch = static_cast<char>(std::tolower(static_cast<unsigned char>(hex[1 + 2 * i + k])));
-      if (ch >= '0' && ch <= '9') v = v * 16 + static_cast<unsigned>(ch - '0');
-      else if (ch >= 'a' && ch <= 'f') v = v * 16 + static_cast<unsigned>(ch - 'a' + 10);
-      else throw InvalidInput("colour '" + std::string(hex) + "' is not #rrggbb");
+      if (ch >= '0' && ch <= '9')
+        v = v * 16 + static_cast<unsigned>(ch - '0');
+      else if (ch >= 'a' && ch <= 'f')
+        v = v * 16 + static_cast<unsigned>(ch - 'a' + 10);
+      else
+        throw InvalidInput("colour '" + std::string(hex) + "' is not #rrggbb");
     }
     c[i] = static_cast<std::uint8_t>(v);
   }
@@ -71,7 +74,8 @@ Labeling Labeling::unlabelled(int numFaces) {
 
 LabelFormat labelFormatFromPath(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".seg") return LabelFormat::Seg;
   if (ext == ".txt") return LabelFormat::LabelsTxt;
   if (ext == ".json") return LabelFormat::Json;
@@ -99,8 +103,8 @@ Labeling labelingFromPolygons(const Mesh& mesh, const std::vector<int>& polygonL
   const auto m = static_cast<std::size_t>(mesh.numFaces());
   const auto p = static_cast<std::size_t>(mesh.numPolygons());
   if (polygonLabels.size() != p && polygonLabels.size() != m)
-    throw IoError(fileName, "has " + std::to_string(polygonLabels.size()) + " labels but the mesh has " + std::to_string(p) +
-                                " polygons (" + std::to_string(m) + " triangles)");
+    throw IoError(fileName, "has " + std::to_string(polygonLabels.size()) + " labels but the mesh has " +
+                                std::to_string(p) + " polygons (" + std::to_string(m) + " triangles)");
   int maxId = -1;
   for (int l : polygonLabels) {
     if (l < kUnlabelled) throw IoError(fileName, "negative label id " + std::to_string(l));
@@ -143,7 +147,9 @@ Labeling parseLabelsTxt(std::string_view data, const std::string& fileName, cons
     const std::size_t lineNo = s.line();
     const std::size_t lineStart = s.position();
     const std::string_view first = s.rawToken();
-    const bool numeric = std::all_of(first.begin(), first.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+'; });
+    const bool numeric = std::all_of(first.begin(), first.end(), [](char c) {
+      return std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+';
+    });
     if (!numeric) {
       s.setPosition(lineStart);
       std::string name(s.restOfLine());
@@ -159,12 +165,11 @@ Labeling parseLabelsTxt(std::string_view data, const std::string& fileName, cons
     s.setPosition(lineStart);
     while (s.moreOnLine()) {
       const std::int64_t id = s.parseInt(s.rawToken(), "face id");
-      if (id < 1 || id > p)
-        s.fail("face id " + std::to_string(id) + " out of range 1.." + std::to_string(p));
+      if (id < 1 || id > p) s.fail("face id " + std::to_string(id) + " out of range 1.." + std::to_string(p));
       int& slot = polygonLabels[static_cast<std::size_t>(id - 1)];
       if (slot != kUnlabelled && slot != current)
-        s.fail("face " + std::to_string(id) + " is listed under both '" + names[static_cast<std::size_t>(slot)] + "' and '" +
-               names[static_cast<std::size_t>(current)] + "'");
+        s.fail("face " + std::to_string(id) + " is listed under both '" + names[static_cast<std::size_t>(slot)] +
+               "' and '" + names[static_cast<std::size_t>(current)] + "'");
       slot = current;
     }
     (void)lineNo;
@@ -183,23 +188,28 @@ Labeling parseLabelJson(std::string_view data, const std::string& fileName, cons
     if (!j.is_object() || j.value("format", std::string()) != "partscope-labels")
       throw IoError(fileName, "not a PartScope label file (missing \"format\": \"partscope-labels\")");
     const int version = j.at("version").get<int>();
-    if (version != 1) throw IoError(fileName, "label file version " + std::to_string(version) + " is newer than this PartScope (1)");
+    if (version != 1)
+      throw IoError(fileName, "label file version " + std::to_string(version) + " is newer than this PartScope (1)");
     Labeling out;
     for (const auto& l : j.at("labels")) {
       const int id = l.at("id").get<int>();
-      if (id != out.numLabels()) throw IoError(fileName, "label ids must be 0, 1, 2, ... in order; found " + std::to_string(id));
+      if (id != out.numLabels())
+        throw IoError(fileName, "label ids must be 0, 1, 2, ... in order; found " + std::to_string(id));
       out.names.push_back(l.at("name").get<std::string>());
-      out.colours.push_back(l.contains("colour") ? colourFromHex(l.at("colour").get<std::string>()) : defaultLabelColour(id));
+      out.colours.push_back(l.contains("colour") ? colourFromHex(l.at("colour").get<std::string>())
+                                                 : defaultLabelColour(id));
     }
     const auto& faces = j.at("face_labels");
     if (!faces.is_array()) throw IoError(fileName, "\"face_labels\" must be an array");
     if (faces.size() != static_cast<std::size_t>(mesh.numFaces()))
-      throw IoError(fileName, "has " + std::to_string(faces.size()) + " face labels but the mesh has " + std::to_string(mesh.numFaces()) + " faces");
+      throw IoError(fileName, "has " + std::to_string(faces.size()) + " face labels but the mesh has " +
+                                  std::to_string(mesh.numFaces()) + " faces");
     out.faceLabels.reserve(faces.size());
     for (std::size_t f = 0; f < faces.size(); ++f) {
       const int l = faces[f].get<int>();
       if (l < kUnlabelled || l >= out.numLabels())
-        throw IoError(fileName, "face " + std::to_string(f) + " has label id " + std::to_string(l) + " (there are " + std::to_string(out.numLabels()) + " labels)");
+        throw IoError(fileName, "face " + std::to_string(f) + " has label id " + std::to_string(l) + " (there are " +
+                                    std::to_string(out.numLabels()) + " labels)");
       out.faceLabels.push_back(l);
     }
     return out;
@@ -215,16 +225,21 @@ Labeling readLabels(const std::filesystem::path& path, const Mesh& mesh) {
   if (format == LabelFormat::Ply) {
     MeshFile file = readMeshFile(path);
     if (file.mesh.numFaces() != mesh.numFaces())
-      throw IoError(path.string(), "has " + std::to_string(file.mesh.numFaces()) + " faces but the mesh has " + std::to_string(mesh.numFaces()));
+      throw IoError(path.string(), "has " + std::to_string(file.mesh.numFaces()) + " faces but the mesh has " +
+                                       std::to_string(mesh.numFaces()));
     if (file.polygonLabels.empty()) throw IoError(path.string(), "has no per-face 'label' property");
     return labelingFromPolygons(file.mesh, file.polygonLabels, file.labelNames, path.string());
   }
   const std::string data = readFileToString(path);
   switch (format) {
-    case LabelFormat::Seg: return parseSegLabels(data, path.string(), mesh);
-    case LabelFormat::LabelsTxt: return parseLabelsTxt(data, path.string(), mesh);
-    case LabelFormat::Json: return parseLabelJson(data, path.string(), mesh);
-    case LabelFormat::Ply: break;
+    case LabelFormat::Seg:
+      return parseSegLabels(data, path.string(), mesh);
+    case LabelFormat::LabelsTxt:
+      return parseLabelsTxt(data, path.string(), mesh);
+    case LabelFormat::Json:
+      return parseLabelJson(data, path.string(), mesh);
+    case LabelFormat::Ply:
+      break;
   }
   throw IoError(path.string(), "unsupported label format");
 }
@@ -242,7 +257,8 @@ std::string labelsToSeg(const Labeling& labels) {
 std::string labelsToTxt(const Labeling& labels) {
   std::vector<std::vector<int>> faces(static_cast<std::size_t>(labels.numLabels()));
   for (std::size_t f = 0; f < labels.faceLabels.size(); ++f)
-    if (labels.faceLabels[f] >= 0) faces[static_cast<std::size_t>(labels.faceLabels[f])].push_back(static_cast<int>(f) + 1);
+    if (labels.faceLabels[f] >= 0)
+      faces[static_cast<std::size_t>(labels.faceLabels[f])].push_back(static_cast<int>(f) + 1);
   std::string out;
   for (std::size_t l = 0; l < faces.size(); ++l) {
     if (faces[l].empty()) continue;
@@ -264,7 +280,8 @@ std::string labelsToJson(const Labeling& labels, const Mesh& mesh) {
   j["faces"] = mesh.numFaces();
   j["labels"] = nlohmann::json::array();
   for (int i = 0; i < labels.numLabels(); ++i)
-    j["labels"].push_back({{"id", i}, {"name", labels.names[static_cast<std::size_t>(i)]},
+    j["labels"].push_back({{"id", i},
+                           {"name", labels.names[static_cast<std::size_t>(i)]},
                            {"colour", colourToHex(labels.colours[static_cast<std::size_t>(i)])}});
   j["face_labels"] = labels.faceLabels;
   return j.dump() + "\n";
@@ -273,13 +290,18 @@ std::string labelsToJson(const Labeling& labels, const Mesh& mesh) {
 void writeLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels) {
   validateLabeling(labels, mesh);
   switch (labelFormatFromPath(path)) {
-    case LabelFormat::Seg: writeTextFileAtomically(path, labelsToSeg(labels)); return;
+    case LabelFormat::Seg:
+      writeTextFileAtomically(path, labelsToSeg(labels));
+      return;
     case LabelFormat::LabelsTxt:
       if (static_cast<std::size_t>(mesh.numFaces()) != static_cast<std::size_t>(mesh.numPolygons()))
-        throw IoError(path.string(), "_labels.txt lists file faces; this mesh has polygons, write .json or .seg instead");
+        throw IoError(path.string(),
+                      "_labels.txt lists file faces; this mesh has polygons, write .json or .seg instead");
       writeTextFileAtomically(path, labelsToTxt(labels));
       return;
-    case LabelFormat::Json: writeTextFileAtomically(path, labelsToJson(labels, mesh)); return;
+    case LabelFormat::Json:
+      writeTextFileAtomically(path, labelsToJson(labels, mesh));
+      return;
     case LabelFormat::Ply: {
       MeshWriteOptions o;
       o.format = MeshFormat::Ply;
@@ -298,7 +320,8 @@ LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels)
   validateLabeling(labels, mesh);
   LabelStatistics st;
   st.labels.resize(static_cast<std::size_t>(labels.numLabels()));
-  for (int i = 0; i < labels.numLabels(); ++i) st.labels[static_cast<std::size_t>(i)].name = labels.names[static_cast<std::size_t>(i)];
+  for (int i = 0; i < labels.numLabels(); ++i)
+    st.labels[static_cast<std::size_t>(i)].name = labels.names[static_cast<std::size_t>(i)];
   for (int f = 0; f < mesh.numFaces(); ++f) {
     const int l = labels.faceLabels[static_cast<std::size_t>(f)];
     if (l < 0) {

@@ -28,8 +28,11 @@ struct Mesh::Lazy {
 Mesh::Mesh() : m_lazy(std::make_shared<Lazy>()) {}
 
 Mesh::Mesh(Vertices vertices, Faces faces, std::vector<int> faceToPolygon, std::string name)
-    : m_name(std::move(name)), m_vertices(std::move(vertices)), m_faces(std::move(faces)),
-      m_faceToPolygon(std::move(faceToPolygon)), m_lazy(std::make_shared<Lazy>()) {
+    : m_name(std::move(name)),
+      m_vertices(std::move(vertices)),
+      m_faces(std::move(faces)),
+      m_faceToPolygon(std::move(faceToPolygon)),
+      m_lazy(std::make_shared<Lazy>()) {
   const Eigen::Index n = m_vertices.rows();
   const Eigen::Index m = m_faces.rows();
   if (!m_vertices.allFinite()) {
@@ -129,8 +132,9 @@ const FaceAdjacency& Mesh::adjacency() const {
         const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
         edges.push_back({key, f});
       }
-    std::sort(edges.begin(), edges.end(),
-              [](const EdgeRecord& x, const EdgeRecord& y) { return x.key < y.key || (x.key == y.key && x.face < y.face); });
+    std::sort(edges.begin(), edges.end(), [](const EdgeRecord& x, const EdgeRecord& y) {
+      return x.key < y.key || (x.key == y.key && x.face < y.face);
+    });
     // Count entries per face first (CSR), then fill.
     std::vector<int> degree(static_cast<std::size_t>(m) + 1, 0);
     auto forEachPair = [&](auto&& fn) {
@@ -293,8 +297,10 @@ NormalizeResult normalizeMesh(const Mesh& mesh, const NormalizeOptions& options)
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   // Rotation taking the chosen up axis to +y (a proper rotation: cyclic permutation of axes).
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-  if (options.upAxis == 0) R << 0, 0, 1, 1, 0, 0, 0, 1, 0;       // x->y, y->z, z->x
-  else if (options.upAxis == 2) R << 0, 1, 0, 0, 0, 1, 1, 0, 0;  // z->y, x->z, y->x
+  if (options.upAxis == 0)
+    R << 0, 0, 1, 1, 0, 0, 0, 1, 0;  // x->y, y->z, z->x
+  else if (options.upAxis == 2)
+    R << 0, 1, 0, 0, 0, 1, 1, 0, 0;                                     // z->y, x->z, y->x
   if (options.flipUp) R = Eigen::Vector3d(1, -1, -1).asDiagonal() * R;  // rotate 180 degrees about x
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   if (options.center && mesh.totalArea() > 0.0)

@@ -25,16 +25,16 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMeshTraits>;
 // Two faces are neighbours when they share an edge (same two vertex ids); at a non-manifold edge
 // every pair of its faces is connected.
 struct FaceAdjacency {
-  std::vector<int> offsets;         // size numFaces + 1
-  std::vector<int> neighbours;      // face ids
-  std::vector<double> edgeLength;   // length of the shared edge, per entry
-  std::vector<double> dihedral;     // angle between the two face normals, radians in [0, pi]; 0 = flat
+  std::vector<int> offsets;           // size numFaces + 1
+  std::vector<int> neighbours;        // face ids
+  std::vector<double> edgeLength;     // length of the shared edge, per entry
+  std::vector<double> dihedral;       // angle between the two face normals, radians in [0, pi]; 0 = flat
   std::vector<std::uint8_t> concave;  // 1 when the neighbour folds towards the normal side
   int degree(int f) const { return offsets[f + 1] - offsets[f]; }
 };
 
 class Mesh {
-public:
+ public:
   using Vertices = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
   using Faces = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
@@ -58,7 +58,7 @@ public:
   const std::vector<int>& faceToPolygon() const { return m_faceToPolygon; }
 
   const Eigen::VectorXd& faceAreas() const { return m_areas; }
-  const Vertices& faceNormals() const { return m_normals; }   // unit; zero for degenerate faces
+  const Vertices& faceNormals() const { return m_normals; }  // unit; zero for degenerate faces
   const Vertices& faceCentroids() const { return m_centroids; }
   double totalArea() const { return m_totalArea; }
   Eigen::Vector3d boundsMin() const { return m_min; }
@@ -79,7 +79,7 @@ public:
   // Hash of positions and faces (for descriptor caches).
   std::uint64_t contentHash() const { return m_hash; }
 
-private:
+ private:
   struct Lazy;
   std::string m_name;
   Vertices m_vertices;
@@ -99,10 +99,10 @@ private:
 // Normalisation used by the methods: centre, scale and up axis.
 enum class ScaleMode { None, UnitArea, UnitDiagonal };
 struct NormalizeOptions {
-  bool center = true;                      // move the area-weighted centroid to the origin
-  ScaleMode scale = ScaleMode::UnitArea;   // unit total surface area or unit bbox diagonal
-  int upAxis = 1;                          // 0 = x, 1 = y, 2 = z: this axis of the input becomes +y
-  bool flipUp = false;                     // the up axis points along its negative direction
+  bool center = true;                     // move the area-weighted centroid to the origin
+  ScaleMode scale = ScaleMode::UnitArea;  // unit total surface area or unit bbox diagonal
+  int upAxis = 1;                         // 0 = x, 1 = y, 2 = z: this axis of the input becomes +y
+  bool flipUp = false;                    // the up axis points along its negative direction
 };
 struct NormalizeResult {
   Mesh mesh;

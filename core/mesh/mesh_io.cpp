@@ -35,7 +35,8 @@ void checkClaimedCount(std::uint64_t count, std::size_t bytesLeft, std::size_t m
 
 MeshFormat meshFormatFromPath(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".ply") return MeshFormat::Ply;
@@ -45,10 +46,14 @@ MeshFormat meshFormatFromPath(const std::filesystem::path& path) {
 
 std::string_view meshFormatName(MeshFormat format) {
   switch (format) {
-    case MeshFormat::Off: return "off";
-    case MeshFormat::Obj: return "obj";
-    case MeshFormat::Ply: return "ply";
-    case MeshFormat::Stl: return "stl";
+    case MeshFormat::Off:
+      return "off";
+    case MeshFormat::Obj:
+      return "obj";
+    case MeshFormat::Ply:
+      return "ply";
+    case MeshFormat::Stl:
+      return "stl";
   }
   return "?";
 }
@@ -56,10 +61,14 @@ std::string_view meshFormatName(MeshFormat format) {
 PolygonSoup parseMeshBuffer(std::string_view data, MeshFormat format, const std::string& fileName,
                             const MeshReadOptions& options) {
   switch (format) {
-    case MeshFormat::Off: return parseOff(data, fileName);
-    case MeshFormat::Obj: return parseObj(data, fileName);
-    case MeshFormat::Ply: return parsePly(data, fileName);
-    case MeshFormat::Stl: return parseStl(data, fileName, options.stlWeldTolerance);
+    case MeshFormat::Off:
+      return parseOff(data, fileName);
+    case MeshFormat::Obj:
+      return parseObj(data, fileName);
+    case MeshFormat::Ply:
+      return parsePly(data, fileName);
+    case MeshFormat::Stl:
+      return parseStl(data, fileName, options.stlWeldTolerance);
   }
   throw IoError(fileName, "unknown format");
 }
@@ -70,7 +79,7 @@ namespace {
 // memory map). Not mmap: a file truncated by another process while mapped would fault (SIGBUS),
 // and a reader must never crash.
 class FileBytes {
-public:
+ public:
   explicit FileBytes(const std::filesystem::path& path) {
 #if defined(__unix__) || defined(__APPLE__)
     std::error_code ec;
@@ -100,7 +109,7 @@ public:
   }
   std::string_view view() const { return m_ok ? std::string_view(m_buffer.get(), m_size) : std::string_view(m_copy); }
 
-private:
+ private:
   std::unique_ptr<char[]> m_buffer;
   std::size_t m_size = 0;
   bool m_ok = false;
@@ -124,10 +133,11 @@ MeshFile readMeshFile(const std::filesystem::path& path, const MeshReadOptions& 
   }
   // Guard the contract: one triangle per fan piece, in file order.
   std::size_t expected = 0;
-  for (std::size_t p = 0; p < soup.numPolygons(); ++p) expected += soup.polygonOffsets[p + 1] - soup.polygonOffsets[p] - 2;
+  for (std::size_t p = 0; p < soup.numPolygons(); ++p)
+    expected += soup.polygonOffsets[p + 1] - soup.polygonOffsets[p] - 2;
   if (static_cast<std::size_t>(file.mesh.numFaces()) != expected)
-    throw IoError(path.string(), "internal: face count " + std::to_string(file.mesh.numFaces()) + " differs from the file's " +
-                                     std::to_string(expected));
+    throw IoError(path.string(), "internal: face count " + std::to_string(file.mesh.numFaces()) +
+                                     " differs from the file's " + std::to_string(expected));
   file.polygonLabels = std::move(soup.polygonLabels);
   file.labelNames = std::move(soup.labelNames);
   file.polygonColours = std::move(soup.polygonColours);
@@ -142,25 +152,36 @@ Mesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options)
 namespace {
 void writeFormat(std::ostream& out, const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options) {
   switch (format) {
-    case MeshFormat::Off: detail::writeOff(out, mesh, options); return;
-    case MeshFormat::Obj: detail::writeObj(out, mesh, options); return;
-    case MeshFormat::Ply: detail::writePly(out, mesh, options); return;
-    case MeshFormat::Stl: detail::writeStl(out, mesh, options); return;
+    case MeshFormat::Off:
+      detail::writeOff(out, mesh, options);
+      return;
+    case MeshFormat::Obj:
+      detail::writeObj(out, mesh, options);
+      return;
+    case MeshFormat::Ply:
+      detail::writePly(out, mesh, options);
+      return;
+    case MeshFormat::Stl:
+      detail::writeStl(out, mesh, options);
+      return;
   }
 }
 void checkWriteOptions(const Mesh& mesh, const MeshWriteOptions& options, const std::string& where) {
   const auto m = static_cast<std::size_t>(mesh.numFaces());
   if (options.faceLabels && options.faceLabels->size() != m)
-    throw IoError(where, "labels have " + std::to_string(options.faceLabels->size()) + " entries for " + std::to_string(m) + " faces");
+    throw IoError(where, "labels have " + std::to_string(options.faceLabels->size()) + " entries for " +
+                             std::to_string(m) + " faces");
   if (options.faceColours && options.faceColours->size() != m)
-    throw IoError(where, "colours have " + std::to_string(options.faceColours->size()) + " entries for " + std::to_string(m) + " faces");
+    throw IoError(where, "colours have " + std::to_string(options.faceColours->size()) + " entries for " +
+                             std::to_string(m) + " faces");
 }
 }  // namespace
 
 void writeMesh(const std::filesystem::path& path, const Mesh& mesh, const MeshWriteOptions& options) {
   const MeshFormat format = options.format ? *options.format : meshFormatFromPath(path);
   checkWriteOptions(mesh, options, path.string());
-  writeFileAtomically(path, [&](std::ostream& out) { writeFormat(out, mesh, format, options); }, true);
+  writeFileAtomically(
+      path, [&](std::ostream& out) { writeFormat(out, mesh, format, options); }, true);
 }
 
 std::string writeMeshToString(const Mesh& mesh, MeshFormat format, const MeshWriteOptions& options) {

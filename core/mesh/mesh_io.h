@@ -29,10 +29,10 @@ struct MeshReadOptions {
 struct MeshFile {
   Mesh mesh;
   MeshFormat format = MeshFormat::Off;
-  std::vector<int> polygonLabels;        // empty, or per polygon (-1 = none): PLY label, OBJ group
-  std::vector<std::string> labelNames;   // names of label ids, when the file has them (OBJ)
-  std::vector<Rgb> polygonColours;       // empty, or per polygon
-  std::vector<Rgb> vertexColours;        // empty, or per vertex
+  std::vector<int> polygonLabels;       // empty, or per polygon (-1 = none): PLY label, OBJ group
+  std::vector<std::string> labelNames;  // names of label ids, when the file has them (OBJ)
+  std::vector<Rgb> polygonColours;      // empty, or per polygon
+  std::vector<Rgb> vertexColours;       // empty, or per vertex
 };
 
 // Parsers over an in-memory buffer (what the fuzz targets call). fileName is used in errors.
@@ -48,12 +48,12 @@ MeshFile readMeshFile(const std::filesystem::path& path, const MeshReadOptions& 
 Mesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options = {});
 
 struct MeshWriteOptions {
-  std::optional<MeshFormat> format;       // default: from the extension
-  bool binary = true;                     // PLY/STL: binary little endian; false = ASCII
-  const std::vector<int>* faceLabels = nullptr;   // per face; PLY 'label' property, OBJ groups
+  std::optional<MeshFormat> format;                      // default: from the extension
+  bool binary = true;                                    // PLY/STL: binary little endian; false = ASCII
+  const std::vector<int>* faceLabels = nullptr;          // per face; PLY 'label' property, OBJ groups
   const std::vector<std::string>* labelNames = nullptr;  // OBJ group names (label id -> name)
-  const std::vector<Rgb>* faceColours = nullptr;  // per face; PLY red/green/blue, OFF colours
-  int precision = 17;                     // significant digits for text coordinates (17 = exact)
+  const std::vector<Rgb>* faceColours = nullptr;         // per face; PLY red/green/blue, OFF colours
+  int precision = 17;                                    // significant digits for text coordinates (17 = exact)
 };
 
 // Writes triangles (face order kept) atomically. Throws IoError.

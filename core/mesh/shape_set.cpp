@@ -31,7 +31,8 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
   for (const auto& e : fs::directory_iterator(folder, ec)) {
     if (!e.is_regular_file()) continue;
     std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply") {
       // A .ply next to a mesh of the same stem is that mesh's label file, not a shape.
       if (ext == ".ply") {

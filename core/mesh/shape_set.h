@@ -13,23 +13,23 @@
 namespace partscope {
 
 struct ShapeSetOptions {
-  bool loadLabels = true;       // look for and read each mesh's label file
+  bool loadLabels = true;         // look for and read each mesh's label file
   bool remapToVocabulary = true;  // label ids of every shape refer to the merged vocabulary
 };
 
 struct ShapeEntry {
-  std::string name;                               // file stem
+  std::string name;  // file stem
   std::filesystem::path meshPath;
   std::optional<std::filesystem::path> labelPath;  // found by name, if any
-  bool loaded = false;                            // mesh (and labels, if present) read fine
-  std::string error;                              // why not, when !loaded (names the file)
+  bool loaded = false;                             // mesh (and labels, if present) read fine
+  std::string error;                               // why not, when !loaded (names the file)
   Mesh mesh;
-  std::optional<Labeling> labels;                 // ids in the set's vocabulary when remapped
+  std::optional<Labeling> labels;  // ids in the set's vocabulary when remapped
 };
 
 struct ShapeSet {
   std::filesystem::path folder;
-  std::vector<ShapeEntry> shapes;      // sorted by file name
+  std::vector<ShapeEntry> shapes;       // sorted by file name
   std::vector<std::string> vocabulary;  // merged label names, in order of first appearance
   std::vector<Rgb> vocabularyColours;
   int numLoaded() const;

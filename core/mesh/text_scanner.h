@@ -12,7 +12,7 @@
 namespace partscope {
 
 class TextScanner {
-public:
+ public:
   TextScanner(std::string_view data, std::string fileName, char comment = '#')
       : m_data(data), m_file(std::move(fileName)), m_comment(comment) {}
 
@@ -113,7 +113,7 @@ public:
   const std::string& file() const { return m_file; }
   std::string_view data() const { return m_data; }
 
-private:
+ private:
   std::string_view m_data;
   std::string m_file;
   char m_comment;

@@ -92,8 +92,10 @@ MeshReport computeMeshReport(const Mesh& mesh) {
       const int v = F(f, k);
       if (k > 0 && (F(f, 0) == v || (k == 2 && F(f, 1) == v))) continue;  // repeated corner
       const int root = dsu.find(f * 3 + k);
-      if (firstRoot[v] < 0) firstRoot[v] = root;
-      else if (firstRoot[v] != root) nonManifold[v] = 1;
+      if (firstRoot[v] < 0)
+        firstRoot[v] = root;
+      else if (firstRoot[v] != root)
+        nonManifold[v] = 1;
     }
   r.nonManifoldVertices = static_cast<int>(std::count(nonManifold.begin(), nonManifold.end(), 1));
   return r;

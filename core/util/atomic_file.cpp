@@ -21,8 +21,7 @@ fs::path temporaryPathFor(const fs::path& path) {
 }
 }  // namespace
 
-void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write,
-                         bool binary) {
+void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write, bool binary) {
   const fs::path tmp = temporaryPathFor(path);
   try {
     {
@@ -43,8 +42,8 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
 }
 
 void writeTextFileAtomically(const fs::path& path, const std::string& text) {
-  writeFileAtomically(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); },
-                      true);
+  writeFileAtomically(
+      path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); }, true);
 }
 
 std::string readFileToString(const fs::path& path) {

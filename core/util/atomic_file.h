@@ -12,8 +12,8 @@ namespace partscope {
 // Calls write(stream) on a temporary file next to path, then renames it to path.
 // Throws IoError (naming path) when the folder is not writable or the stream fails; rethrows
 // whatever write throws after removing the temporary file.
-void writeFileAtomically(const std::filesystem::path& path,
-                         const std::function<void(std::ostream&)>& write, bool binary = false);
+void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write,
+                         bool binary = false);
 
 // Convenience: writes the bytes of text atomically.
 void writeTextFileAtomically(const std::filesystem::path& path, const std::string& text);

@@ -8,7 +8,7 @@
 namespace partscope {
 
 class Hasher {
-public:
+ public:
   Hasher& bytes(const void* data, std::size_t size);
   Hasher& text(std::string_view s) { return bytes(s.data(), s.size()); }
   template <class T>
@@ -17,7 +17,7 @@ public:
   }
   std::uint64_t digest() const;
 
-private:
+ private:
   std::uint64_t m_state = 1469598103934665603ull;
 };
 

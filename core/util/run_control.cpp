@@ -4,10 +4,11 @@
 
 namespace partscope {
 
-RunControl::RunControl(ProgressFn progress, std::shared_ptr<CancelToken> token,
-                       std::chrono::milliseconds throttle)
-    : m_progress(std::move(progress)), m_token(std::move(token)),
-      m_throttle(std::make_shared<Throttle>()), m_interval(throttle) {}
+RunControl::RunControl(ProgressFn progress, std::shared_ptr<CancelToken> token, std::chrono::milliseconds throttle)
+    : m_progress(std::move(progress)),
+      m_token(std::move(token)),
+      m_throttle(std::make_shared<Throttle>()),
+      m_interval(throttle) {}
 
 void RunControl::throwIfCancelled() const {
   if (cancelled()) throw Cancelled();

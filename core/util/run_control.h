@@ -13,16 +13,16 @@
 namespace partscope {
 
 class CancelToken {
-public:
+ public:
   void cancel() { m_flag.store(true, std::memory_order_relaxed); }
   bool cancelled() const { return m_flag.load(std::memory_order_relaxed); }
 
-private:
+ private:
   std::atomic<bool> m_flag{false};
 };
 
 class RunControl {
-public:
+ public:
   // fraction in [0, 1], stage a short human-readable name ("shape diameter").
   using ProgressFn = std::function<void(double fraction, std::string_view stage)>;
 
@@ -42,7 +42,7 @@ public:
 
   const std::shared_ptr<CancelToken>& token() const { return m_token; }
 
-private:
+ private:
   struct Throttle {
     std::mutex mutex;
     std::chrono::steady_clock::time_point last{};

@@ -20,7 +20,8 @@ Run cli(const QStringList& args) {
   QProcess p;
   p.start(QString(PARTSCOPE_BIN_DIR) + "/partscope-cli", args);
   p.waitForFinished(120000);
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(), p.readAllStandardError()};
+  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
+          p.readAllStandardError()};
 }
 QString example(const char* rel) { return QString::fromStdString((test::examples() / rel).string()); }
 }  // namespace
@@ -30,7 +31,7 @@ class TestCliMesh : public QObject {
   QTemporaryDir m_dir;
   QString tmp(const QString& n) const { return m_dir.filePath(n); }
 
-private slots:
+ private slots:
   void infoJson() {
     const Run r = cli({"info", example("octopus/125.off"), "--json"});
     QCOMPARE(r.code, 0);
@@ -75,8 +76,8 @@ private slots:
 
   void convertKeepsLabels() {
     const QString out = tmp("125.json");
-    const Run r = cli({"convert", example("octopus/125.off"), tmp("125.off"), "--labels", example("octopus/125_labels.txt"),
-                       "--labels-out", out});
+    const Run r = cli({"convert", example("octopus/125.off"), tmp("125.off"), "--labels",
+                       example("octopus/125_labels.txt"), "--labels-out", out});
     QCOMPARE(r.code, 0);
     const Mesh a = readMesh(example("octopus/125.off").toStdString());
     const Mesh b = readMesh(tmp("125.off").toStdString());

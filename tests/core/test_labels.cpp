@@ -20,7 +20,8 @@ namespace {
 Labeling cubeLabels() {
   Labeling l = Labeling::unlabelled(12);
   const int bottom = l.labelId("bottom"), side = l.labelId("side part");
-  for (int f = 0; f < 12; ++f) l.faceLabels[static_cast<std::size_t>(f)] = f < 2 ? bottom : (f < 4 ? kUnlabelled : side);
+  for (int f = 0; f < 12; ++f)
+    l.faceLabels[static_cast<std::size_t>(f)] = f < 2 ? bottom : (f < 4 ? kUnlabelled : side);
   return l;
 }
 void writeFile(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
@@ -31,7 +32,7 @@ class TestLabels : public QObject {
   QTemporaryDir m_dir;
   fs::path tmp(const std::string& name) const { return fs::path(m_dir.path().toStdString()) / name; }
 
-private slots:
+ private slots:
   void roundTripEveryFormat_data() {
     QTest::addColumn<QString>("file");
     QTest::newRow("seg") << "cube.seg";
@@ -54,7 +55,8 @@ private slots:
         continue;
       }
       if (file.endsWith(".json") || file.endsWith(".txt"))
-        QCOMPARE(back.names[static_cast<std::size_t>(back.faceLabels[f])], l.names[static_cast<std::size_t>(l.faceLabels[f])]);
+        QCOMPARE(back.names[static_cast<std::size_t>(back.faceLabels[f])],
+                 l.names[static_cast<std::size_t>(l.faceLabels[f])]);
       else
         QCOMPARE(back.faceLabels[f], l.faceLabels[f]);
     }
@@ -97,25 +99,45 @@ private slots:
     QTest::addColumn<QString>("file");
     QTest::addColumn<QString>("content");
     QTest::addColumn<QString>("mentions");
-    QTest::newRow("seg too few") << "a.seg" << "0\n1\n" << "labels but the mesh has";
+    QTest::newRow("seg too few") << "a.seg"
+                                 << "0\n1\n"
+                                 << "labels but the mesh has";
     QTest::newRow("seg too many") << "b.seg" << QString("0\n").repeated(20) << "more labels";
-    QTest::newRow("seg not a number") << "c.seg" << QString("0\n").repeated(5) + "x\n" << "expected an integer";
-    QTest::newRow("seg huge id") << "d.seg" << QString("0\n").repeated(11) + "99999999999\n" << "out of range";
-    QTest::newRow("txt id out of range") << "e_labels.txt" << "a\n1 13\n" << "out of range";
-    QTest::newRow("txt id zero") << "f_labels.txt" << "a\n0\n" << "out of range";
-    QTest::newRow("txt face twice") << "g_labels.txt" << "a\n1 2\nb\n2\n" << "listed under both";
-    QTest::newRow("txt ids first") << "h_labels.txt" << "1 2\n" << "before the first label";
-    QTest::newRow("json syntax") << "i.json" << "{\"format\": " << "invalid JSON";
-    QTest::newRow("json foreign") << "j.json" << "{\"a\": 1}" << "not a PartScope label file";
+    QTest::newRow("seg not a number") << "c.seg" << QString("0\n").repeated(5) + "x\n"
+                                      << "expected an integer";
+    QTest::newRow("seg huge id") << "d.seg" << QString("0\n").repeated(11) + "99999999999\n"
+                                 << "out of range";
+    QTest::newRow("txt id out of range") << "e_labels.txt"
+                                         << "a\n1 13\n"
+                                         << "out of range";
+    QTest::newRow("txt id zero") << "f_labels.txt"
+                                 << "a\n0\n"
+                                 << "out of range";
+    QTest::newRow("txt face twice") << "g_labels.txt"
+                                    << "a\n1 2\nb\n2\n"
+                                    << "listed under both";
+    QTest::newRow("txt ids first") << "h_labels.txt"
+                                   << "1 2\n"
+                                   << "before the first label";
+    QTest::newRow("json syntax") << "i.json"
+                                 << "{\"format\": "
+                                 << "invalid JSON";
+    QTest::newRow("json foreign") << "j.json"
+                                  << "{\"a\": 1}"
+                                  << "not a PartScope label file";
     QTest::newRow("json count") << "k.json"
                                 << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[],\"face_labels\":[-1]}"
                                 << "face labels but the mesh has";
-    QTest::newRow("json id") << "l.json"
-                             << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[],\"face_labels\":[0,0,0,0,0,0,0,0,0,0,0,0]}"
-                             << "label id";
-    QTest::newRow("json version") << "m.json" << "{\"format\":\"partscope-labels\",\"version\":9,\"labels\":[],\"face_labels\":[]}"
+    QTest::newRow("json id")
+        << "l.json"
+        << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[],\"face_labels\":[0,0,0,0,0,0,0,0,0,0,0,0]}"
+        << "label id";
+    QTest::newRow("json version") << "m.json"
+                                  << "{\"format\":\"partscope-labels\",\"version\":9,\"labels\":[],\"face_labels\":[]}"
                                   << "newer";
-    QTest::newRow("unknown ext") << "n.lbl" << "0" << "unknown label format";
+    QTest::newRow("unknown ext") << "n.lbl"
+                                 << "0"
+                                 << "unknown label format";
   }
   void malformedLabelFiles() {
     QFETCH(QString, file);

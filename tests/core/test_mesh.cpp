@@ -11,7 +11,7 @@ using namespace partscope;
 
 class TestMesh : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   void cubeQuantities() {
     const Mesh m = test::unitCube();
     QCOMPARE(m.numFaces(), 12);
@@ -75,8 +75,8 @@ private slots:
     // one unreferenced vertex, and a bow-tie vertex.
     Mesh::Vertices V(10, 3);
     V << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1,  // 0..4: fan of three on edge 0-1
-        5, 5, 5,                                      // 5: unreferenced
-        2, 0, 0, 3, 1, 0, 3, -1, 0, 4, 0, 0;          // 6..9: bow-tie at 7? (see faces)
+        5, 5, 5,                                        // 5: unreferenced
+        2, 0, 0, 3, 1, 0, 3, -1, 0, 4, 0, 0;            // 6..9: bow-tie at 7? (see faces)
     Mesh::Faces F(7, 3);
     F << 0, 1, 2, 1, 0, 3, 0, 1, 4,  // non-manifold edge (0,1)
         0, 0, 2,                     // degenerate (repeated corner)

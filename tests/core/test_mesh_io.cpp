@@ -12,16 +12,18 @@ using namespace partscope;
 
 class TestMeshIo : public QObject {
   Q_OBJECT
-private slots:
+ private slots:
   void offVariants_data() {
     QTest::addColumn<QString>("text");
     QTest::addColumn<int>("vertices");
     QTest::addColumn<int>("faces");
     QTest::newRow("plain") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" << 3 << 1;
     QTest::newRow("glued counts") << "OFF3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" << 3 << 1;
-    QTest::newRow("comments and blanks") << "# c\n\nOFF # x\n\n# y\n3 1 0\n0 0 0 # v0\n\n1 0 0\n0 1 0\n# f\n3 0 1 2\n" << 3 << 1;
+    QTest::newRow("comments and blanks") << "# c\n\nOFF # x\n\n# y\n3 1 0\n0 0 0 # v0\n\n1 0 0\n0 1 0\n# f\n3 0 1 2\n"
+                                         << 3 << 1;
     QTest::newRow("no edge count") << "OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" << 3 << 1;
-    QTest::newRow("COFF") << "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n" << 3 << 1;
+    QTest::newRow("COFF") << "COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2\n"
+                          << 3 << 1;
     QTest::newRow("NOFF") << "NOFF\n3 1 0\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n3 0 1 2\n" << 3 << 1;
     QTest::newRow("quad + face colour") << "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3 255 0 0\n" << 4 << 2;
     QTest::newRow("crlf + scientific") << "OFF\r\n3 1 0\r\n0 0 0\r\n1e0 0 0\r\n0 1.0E+0 -0\r\n3 0 1 2\r\n" << 3 << 1;
@@ -46,21 +48,36 @@ private slots:
   void offErrors_data() {
     QTest::addColumn<QString>("text");
     QTest::addColumn<QString>("mentions");
-    QTest::newRow("empty") << "" << "empty file";
-    QTest::newRow("no header") << "PLY\n" << "missing OFF header";
-    QTest::newRow("4OFF") << "4OFF\n1 0 0\n" << "4D";
-    QTest::newRow("truncated vertices") << "OFF\n3 1 0\n0 0 0\n1 0 0\n" << "vertices";
-    QTest::newRow("truncated faces") << "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n" << "faces";
-    QTest::newRow("short face line") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n" << "ends after 2 of 3";
-    QTest::newRow("index out of range") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n" << "refers to vertex 3";
-    QTest::newRow("negative index") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n" << "refers to vertex -1";
-    QTest::newRow("nan") << "OFF\n3 1 0\n0 nan 0\n1 0 0\n0 1 0\n3 0 1 2\n" << "vertex y";
-    QTest::newRow("inf") << "OFF\n3 1 0\n0 0 inf\n1 0 0\n0 1 0\n3 0 1 2\n" << "vertex z";
-    QTest::newRow("overflow") << "OFF\n3 1 0\n0 0 1e999\n1 0 0\n0 1 0\n3 0 1 2\n" << "vertex z";
-    QTest::newRow("huge header") << "OFF\n1000000000000 1 0\n0 0 0\n" << "header claims";
-    QTest::newRow("huge polygon") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n99999999999 0 1 2\n" << "claims";
-    QTest::newRow("two corners") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n" << "at least 3";
-    QTest::newRow("bad count") << "OFF\nthree 1 0\n" << "vertex count";
+    QTest::newRow("empty") << ""
+                           << "empty file";
+    QTest::newRow("no header") << "PLY\n"
+                               << "missing OFF header";
+    QTest::newRow("4OFF") << "4OFF\n1 0 0\n"
+                          << "4D";
+    QTest::newRow("truncated vertices") << "OFF\n3 1 0\n0 0 0\n1 0 0\n"
+                                        << "vertices";
+    QTest::newRow("truncated faces") << "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+                                     << "faces";
+    QTest::newRow("short face line") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n"
+                                     << "ends after 2 of 3";
+    QTest::newRow("index out of range") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"
+                                        << "refers to vertex 3";
+    QTest::newRow("negative index") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n"
+                                    << "refers to vertex -1";
+    QTest::newRow("nan") << "OFF\n3 1 0\n0 nan 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+                         << "vertex y";
+    QTest::newRow("inf") << "OFF\n3 1 0\n0 0 inf\n1 0 0\n0 1 0\n3 0 1 2\n"
+                         << "vertex z";
+    QTest::newRow("overflow") << "OFF\n3 1 0\n0 0 1e999\n1 0 0\n0 1 0\n3 0 1 2\n"
+                              << "vertex z";
+    QTest::newRow("huge header") << "OFF\n1000000000000 1 0\n0 0 0\n"
+                                 << "header claims";
+    QTest::newRow("huge polygon") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n99999999999 0 1 2\n"
+                                  << "claims";
+    QTest::newRow("two corners") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n"
+                                 << "at least 3";
+    QTest::newRow("bad count") << "OFF\nthree 1 0\n"
+                               << "vertex count";
   }
   void offErrors() {
     QFETCH(QString, text);
