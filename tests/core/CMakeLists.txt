@@ -25,6 +25,7 @@ partscope_add_test(test_gentle_boost SOURCES test_gentle_boost.cpp LABELS core)
 partscope_add_test(test_geometry SOURCES test_geometry.cpp LIBS TBB::tbb LABELS core geometry)
 set_target_properties(test_geometry PROPERTIES AUTOMOC ON)  # Q_OBJECT test class in the .cpp
 partscope_add_test(test_selection SOURCES test_selection.cpp LABELS core)
+partscope_add_test(test_boundary_smoothing SOURCES test_boundary_smoothing.cpp LABELS core)
 # Co-segmentation (coseg helper).
 foreach(t test_coseg_learning test_coseg_eval test_coseg_descriptors test_coseg_pipeline)
   partscope_add_test(${t} SOURCES ${t}.cpp LABELS core coseg)

@@ -1,0 +1,124 @@
+#include "mesh/boundary_smoothing.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "labeling/graph_labeling.h"
+#include "util/errors.h"
+
+namespace partscope {
+
+BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<int>& faceLabels, int labelA,
+                                            int labelB, const BoundarySmoothingOptions& options,
+                                            const RunControl& control) {
+  const int n = mesh.numFaces();
+  if (static_cast<int>(faceLabels.size()) != n)
+    throw InvalidInput("smoothLabelBoundary: " + std::to_string(faceLabels.size()) + " labels for " +
+                       std::to_string(n) + " faces");
+  if (labelA < 0 || labelB < 0 || labelA == labelB)
+    throw InvalidInput("smoothLabelBoundary: need two different non-negative labels (got " + std::to_string(labelA) +
+                       ", " + std::to_string(labelB) + ")");
+  if (options.bandRings < 1) throw InvalidInput("smoothLabelBoundary: bandRings must be >= 1");
+  if (!(options.changePenalty >= 0) || !std::isfinite(options.changePenalty))
+    throw InvalidInput("smoothLabelBoundary: changePenalty must be finite and >= 0");
+  if (!(options.minDihedral > 0) || !(options.minDihedral <= std::numbers::pi))
+    throw InvalidInput("smoothLabelBoundary: minDihedral must be in (0, pi]");
+
+  BoundarySmoothingResult result;
+  result.labels = faceLabels;
+  const FaceAdjacency& adj = mesh.adjacency();
+  auto isAB = [&](int f) { return faceLabels[f] == labelA || faceLabels[f] == labelB; };
+
+  // Ring 0: A/B faces with a neighbour of the other of the two labels; then BFS over A/B faces.
+  std::vector<int> ring(n, -1), band;
+  for (int f = 0; f < n; ++f) {
+    if (!isAB(f)) continue;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int g = adj.neighbours[k];
+      if (isAB(g) && faceLabels[g] != faceLabels[f]) {
+        ring[f] = 0;
+        band.push_back(f);
+        break;
+      }
+    }
+  }
+  if (band.empty()) return result;
+  for (std::size_t head = 0; head < band.size(); ++head) {
+    const int f = band[head];
+    if (ring[f] >= options.bandRings) continue;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int g = adj.neighbours[k];
+      if (isAB(g) && ring[g] < 0) {
+        ring[g] = ring[f] + 1;
+        band.push_back(g);
+      }
+    }
+  }
+  control.checkpoint(1, 3, "boundary band");
+
+  // Local node ids; node label 0 = A, 1 = B.
+  std::sort(band.begin(), band.end());
+  std::vector<int> local(n, -1);
+  for (int i = 0; i < static_cast<int>(band.size()); ++i) local[band[i]] = i;
+  const int m = static_cast<int>(band.size());
+  result.bandFaces = m;
+
+  const Eigen::VectorXd& area = mesh.faceAreas();
+  const double meanArea = std::max(area.mean(), 1e-300);
+  double meanEdge = 0;
+  for (double l : adj.edgeLength) meanEdge += l;
+  meanEdge = adj.edgeLength.empty() ? 1.0 : meanEdge / static_cast<double>(adj.edgeLength.size());
+
+  LabelingProblem problem;
+  problem.numNodes = m;
+  problem.numLabels = 2;
+  problem.unary.setZero(m, 2);
+  double totalWeight = 0;
+  for (int i = 0; i < m; ++i) {
+    const int f = band[i];
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int g = adj.neighbours[k];
+      if (local[g] <= i) continue;  // each undirected edge once, inside the band only
+      const double theta = std::clamp(adj.dihedral[k], options.minDihedral, std::numbers::pi);
+      const double w = -std::log(theta / std::numbers::pi) * adj.edgeLength[k];
+      problem.edgeU.push_back(i);
+      problem.edgeV.push_back(local[g]);
+      problem.edgeWeight.push_back(w);
+      totalWeight += w;
+    }
+  }
+  // Hard constraint: larger than any possible cut plus all change penalties.
+  const double hard = 10.0 * (totalWeight + options.changePenalty * meanEdge * n) + 1.0;
+  std::vector<int> initial(m);
+  for (int i = 0; i < m; ++i) {
+    const int f = band[i];
+    const int cur = faceLabels[f] == labelA ? 0 : 1;
+    initial[i] = cur;
+    bool border = false;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1] && !border; ++k) {
+      const int g = adj.neighbours[k];
+      border = isAB(g) && local[g] < 0;
+    }
+    problem.unary(i, 1 - cur) = border ? hard : options.changePenalty * area[f] / meanArea * meanEdge;
+  }
+  control.checkpoint(2, 3, "boundary graph cut");
+
+  GraphLabelingOptions gopt;
+  gopt.initialLabels = initial;
+  const GraphLabelingResult cut = alphaBetaSwap(problem, gopt, control);
+  result.energyBefore = cut.initialEnergy;
+  result.energyAfter = cut.energy;
+  for (int i = 0; i < m; ++i) {
+    const int newLabel = cut.labels[i] == 0 ? labelA : labelB;
+    if (newLabel != faceLabels[band[i]]) {
+      result.labels[band[i]] = newLabel;
+      ++result.changedFaces;
+    }
+  }
+  control.checkpoint(3, 3, "boundary graph cut");
+  return result;
+}
+
+}  // namespace partscope

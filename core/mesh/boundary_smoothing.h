@@ -1,0 +1,39 @@
+#pragma once
+// Boundary smoothing for the annotation tools: re-optimises the boundary between two labels with
+// an exact two-label graph cut over a band of faces around their current boundary. The pairwise
+// term is the thesis' eq. 4.11 boundary cost, -log(theta / pi) * edgeLength, so the cut prefers
+// sharp edges (large dihedral theta) and short boundaries; a small area-weighted penalty for
+// changing a face's label keeps the result close to what the annotator painted.
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "util/run_control.h"
+
+namespace partscope {
+
+struct BoundarySmoothingOptions {
+  int bandRings = 3;  // dual-graph rings around the A/B boundary that may change; >= 1
+  double changePenalty =
+      0.05;                   // unary cost of changing a face's label, x face area / mean area x mean edge length; >= 0
+  double minDihedral = 1e-3;  // radians; dihedral angles are clamped to [minDihedral, pi] before the -log; > 0
+};
+
+struct BoundarySmoothingResult {
+  std::vector<int> labels;  // new per-face labels (only faces labelled A or B inside the band may differ)
+  int changedFaces = 0;     // faces whose label differs from the input
+  int bandFaces = 0;        // faces that took part in the cut (including the fixed band border)
+  double energyBefore = 0;  // graph-cut energy of the input labeling on the band
+  double energyAfter = 0;   // energy of the result (<= energyBefore)
+};
+
+// Re-labels the faces labelled labelA or labelB within options.bandRings dual-graph rings of the
+// A/B boundary as A or B by a two-label min cut (alphaBetaSwap with 2 labels is exact). Band
+// faces bordering A/B faces outside the band keep their label (hard unary), so faces outside the
+// band never change. If A and B do not touch, the labels are returned unchanged.
+// Pre: faceLabels.size() == numFaces. Throws InvalidInput (size mismatch, labelA == labelB,
+// negative labels, bad options), Cancelled. Threading: safe from any thread on a const mesh.
+BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<int>& faceLabels, int labelA,
+                                            int labelB, const BoundarySmoothingOptions& options = {},
+                                            const RunControl& control = {});
+
+}  // namespace partscope
