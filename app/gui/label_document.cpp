@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <unordered_map>
 
+#include "mesh/boundary_smoothing.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "util/errors.h"
@@ -144,6 +145,31 @@ int LabelDocument::paintFaces(const std::vector<int>& faces, int label, const QS
   const int n = static_cast<int>(changed.size());
   m_undo.push(new PaintCommand(this, std::move(changed), std::move(oldLabels), std::move(newLabels), m_strokeId, text));
   return n;
+}
+
+int LabelDocument::smoothBoundary(int labelA, int labelB, int bandRings) {
+  if (!m_mesh) return 0;
+  const int n = m_labels.numLabels();
+  if (labelA < 0 || labelA >= n || labelB < 0 || labelB >= n)
+    throw InvalidInput("smoothBoundary: label " + std::to_string(labelA < 0 || labelA >= n ? labelA : labelB) +
+                       " does not exist");
+  BoundarySmoothingOptions options;
+  options.bandRings = bandRings;
+  const BoundarySmoothingResult r = smoothLabelBoundary(*m_mesh, m_labels.faceLabels, labelA, labelB, options);
+  std::vector<int> changed, oldLabels, newLabels;
+  for (int f = 0; f < m_mesh->numFaces(); ++f) {
+    const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
+    if (r.labels[static_cast<std::size_t>(f)] == old) continue;
+    changed.push_back(f);
+    oldLabels.push_back(old);
+    newLabels.push_back(r.labels[static_cast<std::size_t>(f)]);
+  }
+  if (changed.empty()) return 0;
+  const int count = static_cast<int>(changed.size());
+  // stroke 0: never merges with a neighbouring paint command.
+  m_undo.push(new PaintCommand(this, std::move(changed), std::move(oldLabels), std::move(newLabels), 0,
+                               QStringLiteral("Smooth boundary")));
+  return count;
 }
 
 void LabelDocument::beginStroke() { m_strokeId = m_nextStroke++; }

@@ -58,6 +58,10 @@ class LabelDocument : public QObject {
   void deleteLabel(int label);
   // Replaces the whole labeling (undoable), e.g. an automatic segmentation result.
   void replaceLabeling(Labeling labels, const QString& text);
+  // Re-optimises the boundary between labelA and labelB (core smoothLabelBoundary, two-label min
+  // cut over a band of bandRings rings) as ONE undoable step. Returns the number of changed faces
+  // (0: nothing pushed). Throws InvalidInput (labels that do not exist or are equal).
+  int smoothBoundary(int labelA, int labelB, int bandRings = 3);
 
   // --- Files ---
   // Writes labels in the format of the extension (.json .seg .txt .ply) via core writeLabels;

@@ -225,6 +225,54 @@ void MainWindow::buildActions() {
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  // Smooth boundary: between the current label and a second label the user picks (only labels
+  // sharing a boundary with the current one are offered).
+  edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, [this] {
+    if (!m_doc->hasMesh()) return;
+    const int cur = m_tools->currentLabel();
+    const auto& fl = m_doc->faceLabels();
+    const int numLabels = m_doc->labeling().numLabels();
+    if (cur < 0 || cur >= numLabels) {
+      m_statusText->setText(tr("Smooth boundary: pick a label first"));
+      return;
+    }
+    std::vector<bool> touches(static_cast<std::size_t>(numLabels), false);
+    const FaceAdjacency& adj = m_doc->mesh()->adjacency();
+    for (int f = 0; f < m_doc->mesh()->numFaces(); ++f) {
+      if (fl[static_cast<std::size_t>(f)] != cur) continue;
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+        const int l = fl[static_cast<std::size_t>(adj.neighbours[k])];
+        if (l >= 0 && l != cur) touches[static_cast<std::size_t>(l)] = true;
+      }
+    }
+    QStringList names;
+    std::vector<int> ids;
+    for (int l = 0; l < numLabels; ++l)
+      if (touches[static_cast<std::size_t>(l)]) {
+        names << QString("%1: %2").arg(l).arg(
+            QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(l)]));
+        ids.push_back(l);
+      }
+    if (ids.empty()) {
+      m_statusText->setText(tr("Smooth boundary: the current label touches no other label"));
+      return;
+    }
+    int other = ids.front();
+    if (ids.size() > 1) {
+      bool ok = false;
+      const QString choice =
+          QInputDialog::getItem(this, tr("Smooth boundary"), tr("Boundary with label:"), names, 0, false, &ok);
+      if (!ok) return;
+      other = ids[static_cast<std::size_t>(names.indexOf(choice))];
+    }
+    try {
+      const int changed = m_doc->smoothBoundary(cur, other);
+      m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed));
+    } catch (const Error& e) {
+      QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
+    }
+  });
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto toggle = [&](const QString& text, const QKeySequence& key, bool on, auto fn) {

@@ -63,6 +63,39 @@ class TestLabelDocument : public QObject {
     QVERIFY(steps >= 4);
   }
 
+  // Smooth boundary is ONE undo step and undo restores the exact labels.
+  void smoothBoundaryIsOneUndoableStep() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    const int a = doc.addLabel("a"), b = doc.addLabel("b");
+    std::vector<int> fa, fb;
+    for (int f = 0; f < sphere->numFaces(); ++f) {
+      const Eigen::Vector3d c = sphere->faceCentroids().row(f).transpose();
+      // ragged boundary around the equator: a wavy curve the min cut straightens
+      (c.z() > 0.35 * std::sin(6.0 * std::atan2(c.y(), c.x())) ? fa : fb).push_back(f);
+    }
+    doc.paintFaces(fa, a);
+    doc.paintFaces(fb, b);
+    const std::vector<int> before = doc.faceLabels();
+    const int steps = doc.undoStack()->count();
+    const int changed = doc.smoothBoundary(a, b);
+    QVERIFY(changed > 0);
+    QCOMPARE(doc.undoStack()->count(), steps + 1);
+    const std::vector<int> after = doc.faceLabels();
+    int diff = 0;
+    for (std::size_t f = 0; f < after.size(); ++f) {
+      diff += after[f] != before[f];
+      QVERIFY(after[f] == a || after[f] == b);
+    }
+    QCOMPARE(diff, changed);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.faceLabels(), before);
+    doc.undoStack()->redo();
+    QCOMPARE(doc.faceLabels(), after);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.smoothBoundary(a, 5));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.smoothBoundary(a, a));
+  }
+
   void strokeMergesIntoOneStep() {
     LabelDocument doc;
     doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
