@@ -26,6 +26,7 @@
 #include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
+#include "geometry/shape_diameter.h"
 #include "label_palette.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
@@ -103,6 +104,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_view->setMesh(m_doc->mesh());
     m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours);
     updateTitle();
+    if (m_sdfAction && m_sdfAction->isChecked()) startShapeDiameter();
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
@@ -286,13 +288,30 @@ void MainWindow::buildActions() {
   toggle(tr("&Label colours"), QKeySequence("T"), true, [this](bool on) {
     m_view->setColourMode(on ? widgets::MeshView::ColourMode::Labels : widgets::MeshView::ColourMode::Shading);
   });
-  toggle(tr("Colour by face &area (scalar bar)"), QKeySequence(), false, [this](bool on) {
+  // The two scalar colourings exclude each other; turning one off returns to label colours only
+  // when the other is not on.
+  auto* scalarGroup = new QActionGroup(this);
+  scalarGroup->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
+  m_areaAction = toggle(tr("Colour by face &area (scalar bar)"), QKeySequence(), false, [this](bool on) {
     if (on && m_doc->hasMesh()) {
       const auto& a = m_doc->mesh()->faceAreas();
       m_view->setFaceScalars(std::vector<double>(a.data(), a.data() + a.size()), tr("face area"));
     }
-    m_view->setColourMode(on ? widgets::MeshView::ColourMode::Scalar : widgets::MeshView::ColourMode::Labels);
+    if (on)
+      m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
+    else if (!m_sdfAction->isChecked())
+      m_view->setColourMode(widgets::MeshView::ColourMode::Labels);
   });
+  m_sdfAction = toggle(tr("Colour by shape &diameter (SDF)"), QKeySequence(), false, [this](bool on) {
+    if (on) {
+      startShapeDiameter();
+    } else {
+      m_jobs->cancel(QStringLiteral("shape diameter"));
+      if (!m_areaAction->isChecked()) m_view->setColourMode(widgets::MeshView::ColourMode::Labels);
+    }
+  });
+  scalarGroup->addAction(m_areaAction);
+  scalarGroup->addAction(m_sdfAction);
   toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
   toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
@@ -369,6 +388,21 @@ void MainWindow::openPath(const QString& path) {
   const int row = m_dataset->rowOfPath(path);
   if (row >= 0) m_datasetView->selectRow(row);
   openMeshInBackground(path);
+}
+
+void MainWindow::startShapeDiameter() {
+  if (!m_doc->hasMesh()) return;
+  std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  m_jobs->start(
+      QStringLiteral("shape diameter"),
+      [mesh](const RunControl& c) { return std::any(computeShapeDiameter(*mesh, {}, c).normalized); },
+      [this, mesh](std::any result) {
+        if (!m_sdfAction->isChecked() || m_doc->mesh() != mesh) return;  // switched off or another mesh
+        const auto v = std::any_cast<Eigen::VectorXd>(std::move(result));
+        m_view->setFaceScalars(std::vector<double>(v.data(), v.data() + v.size()), tr("shape diameter (normalised)"));
+        m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
+      },
+      [this](std::exception_ptr) { m_sdfAction->setChecked(false); });  // the message box comes from failed()
 }
 
 void MainWindow::openMeshInBackground(const QString& path) {

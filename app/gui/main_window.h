@@ -65,6 +65,11 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QToolButton* m_cancel;
   QTimer* m_autosave;
+  QAction* m_areaAction = nullptr;  // View > Colour by face area
+  QAction* m_sdfAction = nullptr;   // View > Colour by shape diameter
+  // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
+  // normalised values as face scalars when it finishes (if the action is still checked).
+  void startShapeDiameter();
 };
 
 }  // namespace partscope::app

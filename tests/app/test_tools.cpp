@@ -13,6 +13,7 @@
 
 #include "dataset_model.h"
 #include "gui_test_support.h"
+#include "job_runner.h"
 #include "label_document.h"
 #include "label_palette.h"
 #include "main_window.h"
@@ -306,6 +307,56 @@ class TestTools : public QObject {
     QVERIFY(w.grab().save(shotPath("main_window_full")));
     QTest::keySequence(&w, QKeySequence::Undo);
     QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], kUnlabelled);
+  }
+
+  // View > Colour by shape diameter runs in the JobRunner and switches to scalar colours; Edit >
+  // Smooth boundary (S) between the current label and its only neighbour label is one undo step.
+  void mainWindowShapeDiameterAndSmoothBoundary() {
+    qputenv("PARTSCOPE_NO_DIALOGS", "1");
+    QTemporaryDir tmp;
+    const QString mesh = tmp.path() + "/ball.off";
+    writeMesh(mesh.toStdString(), test::icosphere(3));
+    app::MainWindow w;
+    w.resize(900, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    w.openPath(mesh);
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 5000);
+    QAction* sdf = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text().contains("(SDF)")) sdf = a;
+    QVERIFY(sdf);
+    QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Labels);
+    sdf->trigger();
+    QTRY_COMPARE_WITH_TIMEOUT(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar, 10000);
+    QVERIFY(!w.jobs()->isBusy());
+    sdf->trigger();
+    QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Labels);
+
+    // Two labels with a ragged boundary; label 0 current, label 1 its only neighbour: no dialog.
+    LabelDocument* doc = w.document();
+    doc->addLabel("top");
+    doc->addLabel("bottom");
+    std::vector<int> top, bottom;
+    const Mesh& m = *doc->mesh();
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const Eigen::Vector3d c = m.faceCentroids().row(f).transpose();
+      (c.z() > 0.3 * std::sin(6.0 * std::atan2(c.y(), c.x())) ? top : bottom).push_back(f);
+    }
+    doc->paintFaces(top, 0);
+    doc->paintFaces(bottom, 1);
+    w.view()->setFocus();
+    QTest::keyClick(&w, Qt::Key_1);
+    QCOMPARE(w.tools()->currentLabel(), 0);
+    const std::vector<int> before = doc->faceLabels();
+    const int steps = doc->undoStack()->count();
+    QTest::keyClick(&w, Qt::Key_S);
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QVERIFY(doc->faceLabels() != before);
+    QTest::keySequence(&w, QKeySequence::Undo);
+    QCOMPARE(doc->faceLabels(), before);
   }
 
   void cleanupTestCase() {
