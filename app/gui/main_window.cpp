@@ -6,6 +6,11 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QUrl>
+#include <algorithm>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -68,6 +73,7 @@ OpenedMesh readMeshAndLabels(const QString& path, const RunControl& control) {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setAcceptDrops(true);
   setWindowTitle("PartScope");
   resize(1200, 800);
   m_doc = new LabelDocument(this);
@@ -219,6 +225,10 @@ void MainWindow::buildActions() {
   });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  file->addSeparator();
+  file->addAction(tr("&Next shape"), QKeySequence(Qt::Key_PageDown), this, [this] { stepShape(+1); });
+  file->addAction(tr("&Previous shape"), QKeySequence(Qt::Key_PageUp), this, [this] { stepShape(-1); });
 
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = m_doc->undoStack()->createUndoAction(this);
@@ -388,6 +398,53 @@ void MainWindow::openPath(const QString& path) {
   const int row = m_dataset->rowOfPath(path);
   if (row >= 0) m_datasetView->selectRow(row);
   openMeshInBackground(path);
+}
+
+bool MainWindow::stepShape(int delta) {
+  const int rows = m_dataset->rowCount();
+  if (rows == 0) return false;
+  int row = m_doc->hasMesh() ? m_dataset->rowOfPath(m_doc->meshPath()) : -1;
+  if (row < 0) {
+    const QModelIndexList sel = m_datasetView->selectionModel()->selectedRows();
+    row = sel.isEmpty() ? (delta > 0 ? -1 : rows) : sel.first().row();
+  }
+  const int next = std::clamp(row + delta, 0, rows - 1);
+  if (next == row || !maybeSave()) return false;
+  m_datasetView->selectRow(next);
+  openMeshInBackground(m_dataset->meshPath(next));
+  return true;
+}
+
+namespace {
+// A local folder or a file with a mesh extension core can read.
+bool isOpenableUrl(const QUrl& url) {
+  if (!url.isLocalFile()) return false;
+  const QFileInfo info(url.toLocalFile());
+  if (info.isDir()) return true;
+  try {
+    meshFormatFromPath(info.filePath().toStdString());
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls())
+    if (isOpenableUrl(url)) {
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (!isOpenableUrl(url)) continue;
+    event->acceptProposedAction();
+    if (maybeSave()) openPath(url.toLocalFile());  // errors are reported by the open job
+    return;
+  }
 }
 
 void MainWindow::startShapeDiameter() {

@@ -33,6 +33,9 @@ class MainWindow : public QMainWindow {
   void openPath(const QString& path);
   // Opens a mesh file synchronously (tests, benchmarks). Throws IoError / InvalidInput.
   void openMeshNow(const QString& path);
+  // Dataset browser: opens the shape delta rows after the current one (clamped; no-op at the
+  // ends or without a dataset). Returns whether a shape is being opened.
+  bool stepShape(int delta);
 
   widgets::MeshView* view() const { return m_view; }
   LabelDocument* document() const { return m_doc; }
@@ -43,6 +46,9 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  // Drag and drop: a dropped mesh file or folder (first local URL) is opened like File > Open.
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void buildActions();

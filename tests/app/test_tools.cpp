@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QListWidget>
 #include <QTemporaryDir>
+#include <QMimeData>
 #include <QtTest>
 #include <set>
 
@@ -357,6 +358,49 @@ class TestTools : public QObject {
     QVERIFY(doc->faceLabels() != before);
     QTest::keySequence(&w, QKeySequence::Undo);
     QCOMPARE(doc->faceLabels(), before);
+  }
+
+  // PageDown / PageUp step through the dataset browser; a dropped mesh file is opened.
+  void mainWindowNextShapeAndDrop() {
+    qputenv("PARTSCOPE_NO_DIALOGS", "1");
+    QTemporaryDir tmp, other;
+    for (int i = 0; i < 3; ++i)
+      writeMesh((tmp.path() + QString("/s%1.off").arg(i)).toStdString(), test::icosphere(1 + i));
+    const QString dropped = other.path() + "/dropped.off";
+    writeMesh(dropped.toStdString(), test::icosphere(2));
+    app::MainWindow w;
+    w.resize(900, 700);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    w.openPath(tmp.path());
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 5000);
+    QCOMPARE(w.dataset()->rowCount(), 3);
+    auto row = [&] { return w.dataset()->rowOfPath(w.document()->meshPath()); };
+    QCOMPARE(row(), 0);
+    w.view()->setFocus();
+    QTest::keyClick(&w, Qt::Key_PageDown);
+    QTRY_COMPARE_WITH_TIMEOUT(row(), 1, 5000);
+    QTest::keyClick(&w, Qt::Key_PageDown);
+    QTRY_COMPARE_WITH_TIMEOUT(row(), 2, 5000);
+    QVERIFY(!w.stepShape(+1));  // last shape: stays
+    QTest::keyClick(&w, Qt::Key_PageUp);
+    QTRY_COMPARE_WITH_TIMEOUT(row(), 1, 5000);
+    QCOMPARE(w.document()->mesh()->numFaces(), test::icosphere(2).numFaces());
+
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(tmp.path() + "/notes.txt")});
+    QDragEnterEvent rejected(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, {});
+    QApplication::sendEvent(&w, &rejected);
+    QVERIFY(!rejected.isAccepted());
+    mime.setUrls({QUrl::fromLocalFile(dropped)});
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, {});
+    QApplication::sendEvent(&w, &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, {});
+    QApplication::sendEvent(&w, &drop);
+    QTRY_COMPARE_WITH_TIMEOUT(QFileInfo(w.document()->meshPath()).fileName(), QString("dropped.off"), 5000);
   }
 
   void cleanupTestCase() {
