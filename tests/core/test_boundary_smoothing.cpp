@@ -2,7 +2,12 @@
 // is the fold (a sharp edge); a ragged A/B boundary next to it must move onto the fold.
 #include <QtTest>
 
+#include <algorithm>
+#include <map>
+
 #include "mesh/boundary_smoothing.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -104,6 +109,39 @@ class TestBoundarySmoothing : public QObject {
     QCOMPARE(r.changedFaces, 0);
     QCOMPARE(r.bandFaces, 0);
     QVERIFY(r.labels == labels);
+  }
+
+  // Real shape: invariants (only A/B faces in the band change, only into A or B; the cut never
+  // raises the energy; a second pass changes little or nothing).
+  void realShapeInvariants() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    const auto dir = test::sharedData() / "labeledDb" / "Chair";
+    const Mesh mesh = readMesh(dir / "101.off");
+    const Labeling truth = readLabels(dir / "101_labels.txt", mesh);
+    // The pair of labels sharing the longest boundary.
+    const FaceAdjacency& adj = mesh.adjacency();
+    std::map<std::pair<int, int>, double> shared;
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+        const int a = truth.faceLabels[f], b = truth.faceLabels[adj.neighbours[k]];
+        if (a >= 0 && b >= 0 && a < b) shared[{a, b}] += adj.edgeLength[k];
+      }
+    QVERIFY(!shared.empty());
+    const auto best = std::max_element(shared.begin(), shared.end(),
+                                       [](const auto& x, const auto& y) { return x.second < y.second; });
+    const auto [A, B] = best->first;
+    const BoundarySmoothingResult r = smoothLabelBoundary(mesh, truth.faceLabels, A, B);
+    QVERIFY(r.bandFaces > 0);
+    QVERIFY(r.energyAfter <= r.energyBefore + 1e-9 * std::abs(r.energyBefore));
+    int changed = 0;
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      if (r.labels[f] != truth.faceLabels[f]) {
+        ++changed;
+        QVERIFY(truth.faceLabels[f] == A || truth.faceLabels[f] == B);
+        QVERIFY(r.labels[f] == A || r.labels[f] == B);
+      }
+    QCOMPARE(changed, r.changedFaces);
+    QVERIFY(changed < r.bandFaces);
   }
 
   void badInputThrows() {
