@@ -6,6 +6,11 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QUrl>
+#include <algorithm>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -26,6 +31,7 @@
 #include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
+#include "geometry/shape_diameter.h"
 #include "label_palette.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
@@ -67,6 +73,7 @@ OpenedMesh readMeshAndLabels(const QString& path, const RunControl& control) {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setAcceptDrops(true);
   setWindowTitle("PartScope");
   resize(1200, 800);
   m_doc = new LabelDocument(this);
@@ -103,6 +110,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_view->setMesh(m_doc->mesh());
     m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours);
     updateTitle();
+    if (m_sdfAction && m_sdfAction->isChecked()) startShapeDiameter();
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
@@ -218,6 +226,10 @@ void MainWindow::buildActions() {
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
+  file->addSeparator();
+  file->addAction(tr("&Next shape"), QKeySequence(Qt::Key_PageDown), this, [this] { stepShape(+1); });
+  file->addAction(tr("&Previous shape"), QKeySequence(Qt::Key_PageUp), this, [this] { stepShape(-1); });
+
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = m_doc->undoStack()->createUndoAction(this);
   undo->setShortcut(QKeySequence::Undo);
@@ -225,6 +237,54 @@ void MainWindow::buildActions() {
   redo->setShortcut(QKeySequence::Redo);
   edit->addAction(undo);
   edit->addAction(redo);
+  edit->addSeparator();
+  // Smooth boundary: between the current label and a second label the user picks (only labels
+  // sharing a boundary with the current one are offered).
+  edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, [this] {
+    if (!m_doc->hasMesh()) return;
+    const int cur = m_tools->currentLabel();
+    const auto& fl = m_doc->faceLabels();
+    const int numLabels = m_doc->labeling().numLabels();
+    if (cur < 0 || cur >= numLabels) {
+      m_statusText->setText(tr("Smooth boundary: pick a label first"));
+      return;
+    }
+    std::vector<bool> touches(static_cast<std::size_t>(numLabels), false);
+    const FaceAdjacency& adj = m_doc->mesh()->adjacency();
+    for (int f = 0; f < m_doc->mesh()->numFaces(); ++f) {
+      if (fl[static_cast<std::size_t>(f)] != cur) continue;
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+        const int l = fl[static_cast<std::size_t>(adj.neighbours[k])];
+        if (l >= 0 && l != cur) touches[static_cast<std::size_t>(l)] = true;
+      }
+    }
+    QStringList names;
+    std::vector<int> ids;
+    for (int l = 0; l < numLabels; ++l)
+      if (touches[static_cast<std::size_t>(l)]) {
+        names << QString("%1: %2").arg(l).arg(
+            QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(l)]));
+        ids.push_back(l);
+      }
+    if (ids.empty()) {
+      m_statusText->setText(tr("Smooth boundary: the current label touches no other label"));
+      return;
+    }
+    int other = ids.front();
+    if (ids.size() > 1) {
+      bool ok = false;
+      const QString choice =
+          QInputDialog::getItem(this, tr("Smooth boundary"), tr("Boundary with label:"), names, 0, false, &ok);
+      if (!ok) return;
+      other = ids[static_cast<std::size_t>(names.indexOf(choice))];
+    }
+    try {
+      const int changed = m_doc->smoothBoundary(cur, other);
+      m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed));
+    } catch (const Error& e) {
+      QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
+    }
+  });
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto toggle = [&](const QString& text, const QKeySequence& key, bool on, auto fn) {
@@ -238,13 +298,30 @@ void MainWindow::buildActions() {
   toggle(tr("&Label colours"), QKeySequence("T"), true, [this](bool on) {
     m_view->setColourMode(on ? widgets::MeshView::ColourMode::Labels : widgets::MeshView::ColourMode::Shading);
   });
-  toggle(tr("Colour by face &area (scalar bar)"), QKeySequence(), false, [this](bool on) {
+  // The two scalar colourings exclude each other; turning one off returns to label colours only
+  // when the other is not on.
+  auto* scalarGroup = new QActionGroup(this);
+  scalarGroup->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
+  m_areaAction = toggle(tr("Colour by face &area (scalar bar)"), QKeySequence(), false, [this](bool on) {
     if (on && m_doc->hasMesh()) {
       const auto& a = m_doc->mesh()->faceAreas();
       m_view->setFaceScalars(std::vector<double>(a.data(), a.data() + a.size()), tr("face area"));
     }
-    m_view->setColourMode(on ? widgets::MeshView::ColourMode::Scalar : widgets::MeshView::ColourMode::Labels);
+    if (on)
+      m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
+    else if (!m_sdfAction->isChecked())
+      m_view->setColourMode(widgets::MeshView::ColourMode::Labels);
   });
+  m_sdfAction = toggle(tr("Colour by shape &diameter (SDF)"), QKeySequence(), false, [this](bool on) {
+    if (on) {
+      startShapeDiameter();
+    } else {
+      m_jobs->cancel(QStringLiteral("shape diameter"));
+      if (!m_areaAction->isChecked()) m_view->setColourMode(widgets::MeshView::ColourMode::Labels);
+    }
+  });
+  scalarGroup->addAction(m_areaAction);
+  scalarGroup->addAction(m_sdfAction);
   toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
   toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
@@ -321,6 +398,68 @@ void MainWindow::openPath(const QString& path) {
   const int row = m_dataset->rowOfPath(path);
   if (row >= 0) m_datasetView->selectRow(row);
   openMeshInBackground(path);
+}
+
+bool MainWindow::stepShape(int delta) {
+  const int rows = m_dataset->rowCount();
+  if (rows == 0) return false;
+  int row = m_doc->hasMesh() ? m_dataset->rowOfPath(m_doc->meshPath()) : -1;
+  if (row < 0) {
+    const QModelIndexList sel = m_datasetView->selectionModel()->selectedRows();
+    row = sel.isEmpty() ? (delta > 0 ? -1 : rows) : sel.first().row();
+  }
+  const int next = std::clamp(row + delta, 0, rows - 1);
+  if (next == row || !maybeSave()) return false;
+  m_datasetView->selectRow(next);
+  openMeshInBackground(m_dataset->meshPath(next));
+  return true;
+}
+
+namespace {
+// A local folder or a file with a mesh extension core can read.
+bool isOpenableUrl(const QUrl& url) {
+  if (!url.isLocalFile()) return false;
+  const QFileInfo info(url.toLocalFile());
+  if (info.isDir()) return true;
+  try {
+    meshFormatFromPath(info.filePath().toStdString());
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls())
+    if (isOpenableUrl(url)) {
+      event->acceptProposedAction();
+      return;
+    }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    if (!isOpenableUrl(url)) continue;
+    event->acceptProposedAction();
+    if (maybeSave()) openPath(url.toLocalFile());  // errors are reported by the open job
+    return;
+  }
+}
+
+void MainWindow::startShapeDiameter() {
+  if (!m_doc->hasMesh()) return;
+  std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  m_jobs->start(
+      QStringLiteral("shape diameter"),
+      [mesh](const RunControl& c) { return std::any(computeShapeDiameter(*mesh, {}, c).normalized); },
+      [this, mesh](std::any result) {
+        if (!m_sdfAction->isChecked() || m_doc->mesh() != mesh) return;  // switched off or another mesh
+        const auto v = std::any_cast<Eigen::VectorXd>(std::move(result));
+        m_view->setFaceScalars(std::vector<double>(v.data(), v.data() + v.size()), tr("shape diameter (normalised)"));
+        m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
+      },
+      [this](std::exception_ptr) { m_sdfAction->setChecked(false); });  // the message box comes from failed()
 }
 
 void MainWindow::openMeshInBackground(const QString& path) {

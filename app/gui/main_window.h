@@ -33,6 +33,9 @@ class MainWindow : public QMainWindow {
   void openPath(const QString& path);
   // Opens a mesh file synchronously (tests, benchmarks). Throws IoError / InvalidInput.
   void openMeshNow(const QString& path);
+  // Dataset browser: opens the shape delta rows after the current one (clamped; no-op at the
+  // ends or without a dataset). Returns whether a shape is being opened.
+  bool stepShape(int delta);
 
   widgets::MeshView* view() const { return m_view; }
   LabelDocument* document() const { return m_doc; }
@@ -43,6 +46,9 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  // Drag and drop: a dropped mesh file or folder (first local URL) is opened like File > Open.
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
 
  private:
   void buildActions();
@@ -65,6 +71,11 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QToolButton* m_cancel;
   QTimer* m_autosave;
+  QAction* m_areaAction = nullptr;  // View > Colour by face area
+  QAction* m_sdfAction = nullptr;   // View > Colour by shape diameter
+  // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
+  // normalised values as face scalars when it finishes (if the action is still checked).
+  void startShapeDiameter();
 };
 
 }  // namespace partscope::app
