@@ -183,6 +183,8 @@ Labeling parseLabelJson(std::string_view data, const std::string& fileName, cons
     j = nlohmann::json::parse(data.begin(), data.end());
   } catch (const nlohmann::json::parse_error& e) {
     throw IoError(fileName, std::string("invalid JSON: ") + e.what(), -1, static_cast<std::int64_t>(e.byte));
+  } catch (const nlohmann::json::exception& e) {  // e.g. out_of_range: a number that overflows a double
+    throw IoError(fileName, std::string("invalid JSON: ") + e.what());
   }
   try {
     if (!j.is_object() || j.value("format", std::string()) != "partscope-labels")

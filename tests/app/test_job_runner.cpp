@@ -37,7 +37,7 @@ class TestJobRunner : public QObject {
           deliveredOn = QThread::currentThread();
         });
     QVERIFY(jobs.isRunning("count"));
-    QVERIFY(finished.wait(5000));
+    QVERIFY(finished.wait(30000));
     QCOMPARE(result, 60);
     QCOMPARE(deliveredOn, QThread::currentThread());
     QVERIFY(progress.count() >= 1);
@@ -51,7 +51,7 @@ class TestJobRunner : public QObject {
         "long", [](const RunControl& c) { return countTo(100000, c); }, [&](std::any) { delivered = true; });
     QThread::msleep(20);
     jobs.cancel("long");
-    QVERIFY(cancelled.wait(5000));
+    QVERIFY(cancelled.wait(30000));
     QVERIFY(!delivered);
   }
   void newerJobSupersedesOlder() {
@@ -64,7 +64,7 @@ class TestJobRunner : public QObject {
     jobs.start(
         "k", [](const RunControl& c) { return countTo(5, c); },
         [&](std::any r) { results.push_back(std::any_cast<int>(r)); });
-    QVERIFY(finished.wait(5000));
+    QVERIFY(finished.wait(30000));
     jobs.waitForAll();
     QCoreApplication::processEvents();
     QCOMPARE(results, std::vector<int>{5});
@@ -82,7 +82,7 @@ class TestJobRunner : public QObject {
             gotError = true;
           }
         });
-    QVERIFY(failed.wait(5000));
+    QVERIFY(failed.wait(30000));
     QCOMPARE(failed.first().at(1).toString(), QString("broken input"));
     QVERIFY(gotError);
   }

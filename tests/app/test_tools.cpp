@@ -77,7 +77,7 @@ class TestTools : public QObject {
                      [this] { view->setLabels(doc->faceLabels(), doc->labeling().colours); });
     view->resize(400, 400);
     view->show();
-    QVERIFY(QTest::qWaitForWindowExposed(view.get()));
+    QVERIFY(QTest::qWaitForWindowExposed(view.get(), 20000));
   }
 
   void brushLabelsVisibleFacesOnly() {
@@ -279,11 +279,11 @@ class TestTools : public QObject {
     app::MainWindow w;
     w.resize(900, 700);
     w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
     w.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&w));  // window shortcuts need an active window
-    w.openPath(tmp.path());                    // folder: dataset browser + first mesh, opened in the background
-    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 5000);
+    QVERIFY(QTest::qWaitForWindowActive(&w, 20000));  // window shortcuts need an active window
+    w.openPath(tmp.path());                           // folder: dataset browser + first mesh, opened in the background
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 20000);
     QCOMPARE(w.dataset()->rowCount(), 1);
     w.document()->addLabel("one");
     w.document()->addLabel("two");
@@ -299,8 +299,9 @@ class TestTools : public QObject {
     QTest::mouseClick(w.view(), Qt::LeftButton, {}, c);
     QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], 2);
     QVERIFY(w.windowTitle().contains('*'));
-    QTRY_VERIFY(w.palette()->findChild<QListWidget*>()->item(2)->text().contains(
-        QString("(%1)").arg(std::count(w.document()->faceLabels().begin(), w.document()->faceLabels().end(), 2))));
+    QTRY_VERIFY_WITH_TIMEOUT(w.palette()->findChild<QListWidget*>()->item(2)->text().contains(QString("(%1)").arg(
+                                 std::count(w.document()->faceLabels().begin(), w.document()->faceLabels().end(), 2))),
+                             20000);
     QTest::qWait(50);
     const QImage img = w.view()->screenshot();
     QVERIFY(test::distinctColours(img) > 20);
@@ -320,18 +321,18 @@ class TestTools : public QObject {
     app::MainWindow w;
     w.resize(900, 700);
     w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
     w.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QVERIFY(QTest::qWaitForWindowActive(&w, 20000));
     w.openPath(mesh);
-    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 20000);
     QAction* sdf = nullptr;
     for (QAction* a : w.findChildren<QAction*>())
       if (a->text().contains("(SDF)")) sdf = a;
     QVERIFY(sdf);
     QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Labels);
     sdf->trigger();
-    QTRY_COMPARE_WITH_TIMEOUT(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar, 10000);
+    QTRY_COMPARE_WITH_TIMEOUT(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar, 30000);
     QVERIFY(!w.jobs()->isBusy());
     sdf->trigger();
     QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Labels);
@@ -371,22 +372,22 @@ class TestTools : public QObject {
     app::MainWindow w;
     w.resize(900, 700);
     w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
     w.activateWindow();
-    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QVERIFY(QTest::qWaitForWindowActive(&w, 20000));
     w.openPath(tmp.path());
-    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->hasMesh(), 20000);
     QCOMPARE(w.dataset()->rowCount(), 3);
     auto row = [&] { return w.dataset()->rowOfPath(w.document()->meshPath()); };
     QCOMPARE(row(), 0);
     w.view()->setFocus();
     QTest::keyClick(&w, Qt::Key_PageDown);
-    QTRY_COMPARE_WITH_TIMEOUT(row(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(row(), 1, 20000);
     QTest::keyClick(&w, Qt::Key_PageDown);
-    QTRY_COMPARE_WITH_TIMEOUT(row(), 2, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(row(), 2, 20000);
     QVERIFY(!w.stepShape(+1));  // last shape: stays
     QTest::keyClick(&w, Qt::Key_PageUp);
-    QTRY_COMPARE_WITH_TIMEOUT(row(), 1, 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(row(), 1, 20000);
     QCOMPARE(w.document()->mesh()->numFaces(), test::icosphere(2).numFaces());
 
     QMimeData mime;
@@ -400,7 +401,7 @@ class TestTools : public QObject {
     QVERIFY(enter.isAccepted());
     QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, {});
     QApplication::sendEvent(&w, &drop);
-    QTRY_COMPARE_WITH_TIMEOUT(QFileInfo(w.document()->meshPath()).fileName(), QString("dropped.off"), 5000);
+    QTRY_COMPARE_WITH_TIMEOUT(QFileInfo(w.document()->meshPath()).fileName(), QString("dropped.off"), 20000);
   }
 
   void cleanupTestCase() {

@@ -122,6 +122,9 @@ class TestLabels : public QObject {
     QTest::newRow("json syntax") << "i.json"
                                  << "{\"format\": "
                                  << "invalid JSON";
+    QTest::newRow("json number overflow") << "o.json"
+                                          << "{\"format\":\"partscope-labels\",\"version\":6E6666}"
+                                          << "invalid JSON";
     QTest::newRow("json foreign") << "j.json"
                                   << "{\"a\": 1}"
                                   << "not a PartScope label file";
