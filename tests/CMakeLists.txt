@@ -27,6 +27,9 @@ function(partscope_add_test name)
   set(labels ${T_LABELS})
   if(T_GUI)
     list(APPEND labels gui)
+    # GUI tests share one X display under xvfb-run: run them one at a time, or a window of one
+    # test steals activation from another and window shortcuts stop firing.
+    set_tests_properties(${name} PROPERTIES RESOURCE_LOCK x_display)
   endif()
   set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${T_TIMEOUT})
   if("core" IN_LIST labels)

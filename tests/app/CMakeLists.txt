@@ -7,6 +7,6 @@ partscope_add_test(test_tools SOURCES test_tools.cpp GUI LIBS partscope_app_gui 
 target_include_directories(test_tools PRIVATE ${CMAKE_SOURCE_DIR}/tests/widgets)
 foreach(scale 1.25 1.5 2)
   add_test(NAME test_tools_scale_${scale} COMMAND test_tools)
-  set_tests_properties(test_tools_scale_${scale} PROPERTIES LABELS "app;gui" TIMEOUT 600
+  set_tests_properties(test_tools_scale_${scale} PROPERTIES LABELS "app;gui" TIMEOUT 600 RESOURCE_LOCK x_display
                        ENVIRONMENT "QT_SCALE_FACTOR=${scale}")
 endforeach()

@@ -3,6 +3,6 @@ partscope_add_test(test_mesh_view SOURCES test_mesh_view.cpp gui_test_support.h 
 # Picking and rendering at fractional and integer device pixel ratios.
 foreach(scale 1.25 1.5 2)
   add_test(NAME test_mesh_view_scale_${scale} COMMAND test_mesh_view)
-  set_tests_properties(test_mesh_view_scale_${scale} PROPERTIES LABELS "gui" TIMEOUT 600
+  set_tests_properties(test_mesh_view_scale_${scale} PROPERTIES LABELS "gui" TIMEOUT 600 RESOURCE_LOCK x_display
                        ENVIRONMENT "QT_SCALE_FACTOR=${scale}")
 endforeach()
