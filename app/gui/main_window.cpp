@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -20,6 +21,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QSettings>
 #include <QShortcut>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -173,26 +175,116 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_autosave->start();
 
   buildActions();
+  restoreSettings();
   updateTitle();
 }
 
-MainWindow::~MainWindow() { m_jobs->cancelAll(); }
+MainWindow::~MainWindow() {
+  saveSettings();
+  m_jobs->cancelAll();
+}
+
+std::unique_ptr<QSettings> MainWindow::openSettings() {
+  // Explicit names: the same file whatever QCoreApplication's names are (tests, benchmarks).
+  return std::make_unique<QSettings>(QSettings::IniFormat, QSettings::UserScope, QStringLiteral("PartScope"),
+                                     QStringLiteral("PartScope"));
+}
+
+QStringList MainWindow::withRecentFile(QStringList list, const QString& path, int max) {
+  const QString clean = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+  list.removeIf([&](const QString& p) { return QDir::cleanPath(QFileInfo(p).absoluteFilePath()) == clean; });
+  list.prepend(clean);
+  while (list.size() > std::max(0, max)) list.removeLast();
+  return list;
+}
+
+QStringList MainWindow::recentFiles() const { return openSettings()->value("recent/files").toStringList(); }
+
+void MainWindow::addRecentFile(const QString& path) {
+  auto s = openSettings();
+  s->setValue("recent/files", withRecentFile(s->value("recent/files").toStringList(), path));
+  rebuildRecentMenu();
+}
+
+void MainWindow::clearRecentFiles() {
+  openSettings()->remove("recent/files");
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  if (!m_recentMenu) return;
+  m_recentMenu->clear();
+  const QStringList files = recentFiles();
+  for (int i = 0; i < files.size(); ++i) {
+    const QString path = files[i];
+    // "&1" .. "&9", "1&0": keyboard mnemonics in the menu.
+    const QString key = i < 9 ? QString("&%1").arg(i + 1) : QString("1&0");
+    QAction* a = m_recentMenu->addAction(QString("%1  %2").arg(key, QDir::toNativeSeparators(path)));
+    a->setData(path);
+    connect(a, &QAction::triggered, this, [this, path] {
+      if (!QFileInfo::exists(path)) {
+        QMessageBox::warning(this, tr("Open recent"),
+                             tr("%1 no longer exists; it is removed from the list.").arg(path));
+        QStringList files = recentFiles();
+        files.removeAll(path);
+        openSettings()->setValue("recent/files", files);
+        rebuildRecentMenu();
+        return;
+      }
+      if (maybeSave()) openPath(path);
+    });
+  }
+  if (files.isEmpty()) m_recentMenu->addAction(tr("(no recent files)"))->setEnabled(false);
+  m_recentMenu->addSeparator();
+  m_recentMenu->addAction(tr("&Clear recent files"), this, &MainWindow::clearRecentFiles)->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::rememberDirectoryOf(const QString& path) {
+  const QFileInfo info(path);
+  m_lastDir = info.isDir() ? info.absoluteFilePath() : info.absolutePath();
+}
+
+void MainWindow::saveSettings() const {
+  auto s = openSettings();
+  s->setValue("window/geometry", saveGeometry());
+  s->setValue("window/state", saveState());
+  s->setValue("tools/brushRadius", m_radiusBox->value());
+  s->setValue("tools/fillAngleDegrees", m_angleBox->value());
+  s->setValue("tools/paintThrough", m_throughBox->isChecked());
+  s->setValue("paths/lastDirectory", m_lastDir);
+}
+
+void MainWindow::restoreSettings() {
+  auto s = openSettings();
+  if (s->contains("window/geometry")) restoreGeometry(s->value("window/geometry").toByteArray());
+  if (s->contains("window/state")) restoreState(s->value("window/state").toByteArray());
+  // Setting the widgets forwards the values to the ToolController (their change signals).
+  m_radiusBox->setValue(s->value("tools/brushRadius", m_radiusBox->value()).toInt());
+  m_angleBox->setValue(s->value("tools/fillAngleDegrees", m_angleBox->value()).toDouble());
+  m_throughBox->setChecked(s->value("tools/paintThrough", false).toBool());
+  m_lastDir = s->value("paths/lastDirectory").toString();
+  rebuildRecentMenu();
+}
 
 void MainWindow::buildActions() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open mesh..."), QKeySequence::Open, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Open mesh"), {}, tr("Meshes (*.off *.obj *.ply *.stl)"));
+    const QString p =
+        QFileDialog::getOpenFileName(this, tr("Open mesh"), m_lastDir, tr("Meshes (*.off *.obj *.ply *.stl)"));
     if (!p.isEmpty() && maybeSave()) openMeshInBackground(p);
   });
   file->addAction(tr("Open &folder..."), this, [this] {
-    const QString p = QFileDialog::getExistingDirectory(this, tr("Open dataset folder"));
-    if (!p.isEmpty()) openPath(p);
+    const QString p = QFileDialog::getExistingDirectory(this, tr("Open dataset folder"), m_lastDir);
+    if (!p.isEmpty() && maybeSave()) openPath(p);
   });
+  m_recentMenu = file->addMenu(tr("Open &recent"));
+  m_recentMenu->setObjectName("recentMenu");
   file->addSeparator();
   file->addAction(tr("&Load labels..."), this, [this] {
     const QString p =
-        QFileDialog::getOpenFileName(this, tr("Load labels"), {}, tr("Labels (*.json *.seg *.txt *.ply)"));
+        QFileDialog::getOpenFileName(this, tr("Load labels"), m_lastDir, tr("Labels (*.json *.seg *.txt *.ply)"));
     if (p.isEmpty()) return;
+    rememberDirectoryOf(p);
     try {
       m_doc->loadLabels(p);
     } catch (const std::exception& e) {
@@ -202,8 +294,9 @@ void MainWindow::buildActions() {
   file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
   file->addAction(tr("Save labels &as..."), QKeySequence::SaveAs, this, [this] { saveLabelsAs(); });
   file->addAction(tr("&Export segmented mesh..."), this, [this] {
-    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"));
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), m_lastDir);
     if (dir.isEmpty()) return;
+    rememberDirectoryOf(dir);
     const QStringList modes{tr("Whole mesh (PLY, colour per label)"), tr("One PLY per label"),
                             tr("One PLY per segment")};
     bool ok = false;
@@ -219,7 +312,8 @@ void MainWindow::buildActions() {
     }
   });
   file->addAction(tr("Save s&creenshot..."), this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Screenshot"), "partscope.png", tr("PNG (*.png)"));
+    const QString p = QFileDialog::getSaveFileName(this, tr("Screenshot"), QDir(m_lastDir).filePath("partscope.png"),
+                                                   tr("PNG (*.png)"));
     if (!p.isEmpty() && !m_view->saveScreenshot(p))
       QMessageBox::warning(this, tr("Screenshot"), tr("Cannot write %1").arg(p));
   });
@@ -347,16 +441,19 @@ void MainWindow::buildActions() {
   }
   bar->addSeparator();
   bar->addWidget(new QLabel(tr(" radius px "), this));
-  auto* radius = new QSpinBox(this);
+  auto* radius = m_radiusBox = new QSpinBox(this);
+  radius->setObjectName("brushRadius");
   radius->setRange(1, 200);
   radius->setValue(static_cast<int>(m_tools->brushRadius()));
   connect(radius, &QSpinBox::valueChanged, this, [this](int v) { m_tools->setBrushRadius(v); });
   bar->addWidget(radius);
-  auto* through = new QCheckBox(tr("paint through"), this);
+  auto* through = m_throughBox = new QCheckBox(tr("paint through"), this);
+  through->setObjectName("paintThrough");
   connect(through, &QCheckBox::toggled, m_tools, &ToolController::setPaintThrough);
   bar->addWidget(through);
   bar->addWidget(new QLabel(tr(" fill angle ° "), this));
-  auto* angle = new QDoubleSpinBox(this);
+  auto* angle = m_angleBox = new QDoubleSpinBox(this);
+  angle->setObjectName("fillAngle");
   angle->setRange(0.0, 180.0);
   angle->setValue(m_tools->fillAngleDegrees());
   connect(angle, &QDoubleSpinBox::valueChanged, m_tools, &ToolController::setFillAngleDegrees);
@@ -383,6 +480,8 @@ void MainWindow::openPath(const QString& path) {
       showError(tr("Open folder"), e);
       return;
     }
+    addRecentFile(path);
+    rememberDirectoryOf(path);
     if (m_dataset->rowCount() > 0) {
       m_datasetView->selectRow(0);
       openMeshInBackground(m_dataset->meshPath(0));
@@ -480,6 +579,10 @@ void MainWindow::openMeshNow(const QString& path) {
 
 void MainWindow::afterOpen() {
   const Mesh& m = *m_doc->mesh();
+  if (!m_doc->meshPath().isEmpty()) {
+    addRecentFile(m_doc->meshPath());
+    rememberDirectoryOf(m_doc->meshPath());
+  }
   m_statusText->setText(tr("%1: %2 faces, %3 vertices, %4 labels")
                             .arg(QFileInfo(m_doc->meshPath()).fileName())
                             .arg(m.numFaces())
@@ -531,6 +634,7 @@ bool MainWindow::saveLabelsAs() {
   const QString p = QFileDialog::getSaveFileName(this, tr("Save labels"), suggestion,
                                                  tr("PartScope JSON (*.json);;Segmentation (*.seg);;PLY (*.ply)"));
   if (p.isEmpty()) return false;
+  rememberDirectoryOf(p);
   try {
     m_doc->saveLabels(p);
     m_statusText->setText(tr("saved %1").arg(p));
@@ -552,6 +656,7 @@ void MainWindow::showError(const QString& what, const std::exception& e) {
 
 void MainWindow::closeEvent(QCloseEvent* event) {
   if (maybeSave()) {
+    saveSettings();
     m_jobs->cancelAll();
     event->accept();
   } else {

@@ -3,7 +3,10 @@
 // browser, undo/redo, label files, export, autosave with recovery, and background jobs with
 // progress + cancel in the status bar.
 #include <QMainWindow>
+#include <QSettings>
 #include <QString>
+#include <QStringList>
+#include <memory>
 
 class QLabel;
 class QProgressBar;
@@ -11,6 +14,10 @@ class QToolButton;
 class QTableView;
 class QTimer;
 class QActionGroup;
+class QSpinBox;
+class QDoubleSpinBox;
+class QCheckBox;
+class QMenu;
 
 namespace partscope::widgets {
 class MeshView;
@@ -37,6 +44,23 @@ class MainWindow : public QMainWindow {
   // ends or without a dataset). Returns whether a shape is being opened.
   bool stepShape(int delta);
 
+  // --- Settings remembered between runs (QSettings, INI format in the user's config folder:
+  // organisation and application "PartScope"; tests redirect it with QSettings::setPath) ---
+  // Recent files and folders, most recent first, at most kMaxRecentFiles, no duplicates.
+  static constexpr int kMaxRecentFiles = 10;
+  static std::unique_ptr<QSettings> openSettings();
+  // The recent list after opening path: path (made absolute and clean) moves to the front, an
+  // earlier spelling of the same path is removed, the list is cut to max entries.
+  static QStringList withRecentFile(QStringList list, const QString& path, int max = kMaxRecentFiles);
+  QStringList recentFiles() const;
+  void addRecentFile(const QString& path);
+  void clearRecentFiles();
+  // The folder file dialogs start in (the folder of the last file opened or saved).
+  QString lastDirectory() const { return m_lastDir; }
+  // Writes window geometry/state, tool parameters and the last folder (also done on close and
+  // in the destructor).
+  void saveSettings() const;
+
   widgets::MeshView* view() const { return m_view; }
   LabelDocument* document() const { return m_doc; }
   ToolController* tools() const { return m_tools; }
@@ -59,6 +83,9 @@ class MainWindow : public QMainWindow {
   bool saveLabelsAs();
   void updateTitle();
   void showError(const QString& what, const std::exception& e);
+  void restoreSettings();
+  void rememberDirectoryOf(const QString& path);
+  void rebuildRecentMenu();
 
   widgets::MeshView* m_view;
   LabelDocument* m_doc;
@@ -71,8 +98,13 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QToolButton* m_cancel;
   QTimer* m_autosave;
-  QAction* m_areaAction = nullptr;  // View > Colour by face area
-  QAction* m_sdfAction = nullptr;   // View > Colour by shape diameter
+  QSpinBox* m_radiusBox = nullptr;       // brush radius (px)
+  QDoubleSpinBox* m_angleBox = nullptr;  // fill angle threshold (degrees)
+  QCheckBox* m_throughBox = nullptr;     // paint through
+  QMenu* m_recentMenu = nullptr;         // File > Open recent
+  QString m_lastDir;                     // start folder of file dialogs
+  QAction* m_areaAction = nullptr;       // View > Colour by face area
+  QAction* m_sdfAction = nullptr;        // View > Colour by shape diameter
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();

@@ -10,3 +10,6 @@ foreach(scale 1.25 1.5 2)
   set_tests_properties(test_tools_scale_${scale} PROPERTIES LABELS "app;gui" TIMEOUT 600 RESOURCE_LOCK x_display
                        ENVIRONMENT "QT_SCALE_FACTOR=${scale}")
 endforeach()
+# Main window: settings, Help menu, label vocabulary, job cancel; the crash-recovery test runs the real program.
+partscope_add_test(test_main_window SOURCES test_main_window.cpp GUI LIBS partscope_app_gui LABELS app)
+target_include_directories(test_main_window PRIVATE ${CMAKE_SOURCE_DIR}/tests/widgets)

@@ -45,6 +45,7 @@ class TestTools : public QObject {
   std::unique_ptr<MeshView> view;
   std::unique_ptr<LabelDocument> doc;
   std::unique_ptr<ToolController> tools;
+  QTemporaryDir settingsDir;  // main-window tests keep their settings here, not in the user's config
 
   void load(const Mesh& mesh) {
     doc->reset(std::make_shared<const Mesh>(mesh), Labeling::unlabelled(mesh.numFaces()));
@@ -63,6 +64,7 @@ class TestTools : public QObject {
 
  private slots:
   void initTestCase() {
+    test::isolateSettings(settingsDir.path());
     view = std::make_unique<MeshView>();
     doc = std::make_unique<LabelDocument>();
     tools = std::make_unique<ToolController>(view.get(), doc.get());

@@ -2,7 +2,9 @@
 // Shared helpers of the GUI tests: a main() that sets VTK's surface format before QApplication,
 // synthetic meshes with known geometry, and pixel statistics of screenshots.
 #include <QApplication>
+#include <QFile>
 #include <QImage>
+#include <QSettings>
 #include <QtTest>
 #include <cmath>
 #include <map>
@@ -21,6 +23,16 @@
   }
 
 namespace partscope::test {
+
+// Points QSettings (INI and native, user scope) and the XDG config/data folders of this process
+// into dir, so GUI tests never read or write the user's PartScope settings. Call before the first
+// window is created.
+inline void isolateSettings(const QString& dir) {
+  qputenv("XDG_CONFIG_HOME", QFile::encodeName(dir + "/xdg-config"));
+  qputenv("XDG_DATA_HOME", QFile::encodeName(dir + "/xdg-data"));
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, dir);
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir);
+}
 
 // Unit sphere: an icosahedron subdivided `level` times, vertices projected to the sphere;
 // outward normals. 20 * 4^level faces.

@@ -1,0 +1,117 @@
+// MainWindow features beyond the tools (under Xvfb): settings remembered between runs (recent
+// files, tool parameters, window geometry/state, last folder) in an isolated settings folder.
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QMenu>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "gui_test_support.h"
+#include "label_document.h"
+#include "main_window.h"
+#include "mesh/mesh_io.h"
+#include "tool_controller.h"
+
+using namespace partscope;
+using app::MainWindow;
+
+class TestMainWindow : public QObject {
+  Q_OBJECT
+  QTemporaryDir m_settings;  // the only place these tests' settings go
+  QTemporaryDir m_data;
+
+  QString writeBall(const QString& name, int level = 2) {
+    const QString path = m_data.path() + "/" + name;
+    writeMesh(path.toStdString(), test::icosphere(level));
+    return path;
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(m_settings.isValid());
+    // Never the user's config: QSettings files and QStandardPaths both point into a temp folder.
+    test::isolateSettings(m_settings.path());
+    qputenv("PARTSCOPE_NO_DIALOGS", "1");
+    QVERIFY(MainWindow::openSettings()->fileName().startsWith(m_settings.path()));
+  }
+
+  void init() { MainWindow::openSettings()->clear(); }
+
+  // Tool parameters, window geometry, dock layout, recent files and the last folder survive
+  // destroying the window and creating a new one.
+  void settingsRestoredInNewWindow() {
+    const QString mesh = writeBall("ball.off");
+    {
+      MainWindow w;
+      w.resize(910, 655);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+      w.findChild<QSpinBox*>("brushRadius")->setValue(37);
+      w.findChild<QDoubleSpinBox*>("fillAngle")->setValue(47.5);
+      w.findChild<QCheckBox*>("paintThrough")->setChecked(true);
+      QCOMPARE(w.tools()->brushRadius(), 37.0);
+      w.findChild<QDockWidget*>("dataset")->hide();
+      w.openMeshNow(mesh);
+      QCOMPARE(w.recentFiles().value(0), mesh);
+    }
+    MainWindow w;
+    QCOMPARE(w.tools()->brushRadius(), 37.0);
+    QCOMPARE(w.tools()->fillAngleDegrees(), 47.5);
+    QVERIFY(w.tools()->paintThrough());
+    QCOMPARE(w.findChild<QSpinBox*>("brushRadius")->value(), 37);
+    QCOMPARE(w.size(), QSize(910, 655));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(!w.findChild<QDockWidget*>("dataset")->isVisible());
+    QVERIFY(w.findChild<QDockWidget*>("labels")->isVisible());
+    QCOMPARE(w.recentFiles(), QStringList{mesh});
+    QCOMPARE(w.lastDirectory(), QFileInfo(mesh).absolutePath());
+    // The menu lists it.
+    auto* menu = w.findChild<QMenu*>("recentMenu");
+    QVERIFY(menu);
+    QVERIFY(menu->actions().first()->text().contains(QDir::toNativeSeparators(mesh)));
+    QCOMPARE(menu->actions().first()->data().toString(), mesh);
+  }
+
+  // Defaults when nothing is stored.
+  void defaultsWithoutSettings() {
+    MainWindow w;
+    QCOMPARE(w.tools()->brushRadius(), 12.0);
+    QCOMPARE(w.tools()->fillAngleDegrees(), 30.0);
+    QVERIFY(!w.tools()->paintThrough());
+    QVERIFY(w.recentFiles().isEmpty());
+  }
+
+  void recentFilesOrderDedupCap() {
+    QStringList list;
+    for (int i = 0; i < 12; ++i) list = MainWindow::withRecentFile(list, m_data.path() + QString("/m%1.off").arg(i));
+    QCOMPARE(list.size(), MainWindow::kMaxRecentFiles);
+    QCOMPARE(list.first(), m_data.path() + "/m11.off");  // most recent first
+    QCOMPARE(list.last(), m_data.path() + "/m2.off");    // the two oldest fell off
+    // Re-opening moves an entry to the front without duplicating it, also under another spelling.
+    list = MainWindow::withRecentFile(list, m_data.path() + "/sub/../m5.off");
+    QCOMPARE(list.size(), MainWindow::kMaxRecentFiles);
+    QCOMPARE(list.first(), m_data.path() + "/m5.off");
+    QCOMPARE(list.count(m_data.path() + "/m5.off"), 1);
+    QCOMPARE(list.at(1), m_data.path() + "/m11.off");
+
+    // Through the window: opened meshes and folders land in the menu in order.
+    MainWindow w;
+    const QString a = writeBall("a.off", 1), b = writeBall("b.off", 1);
+    w.openMeshNow(a);
+    w.openMeshNow(b);
+    w.openMeshNow(a);
+    QCOMPARE(w.recentFiles(), (QStringList{a, b}));
+    auto* menu = w.findChild<QMenu*>("recentMenu");
+    QCOMPARE(menu->actions().at(0)->data().toString(), a);
+    QCOMPARE(menu->actions().at(1)->data().toString(), b);
+    w.clearRecentFiles();
+    QVERIFY(w.recentFiles().isEmpty());
+    QVERIFY(!menu->actions().first()->isEnabled());  // "(no recent files)"
+  }
+};
+
+PARTSCOPE_GUI_TEST_MAIN(TestMainWindow)
+#include "test_main_window.moc"
