@@ -26,6 +26,7 @@ if(PARTSCOPE_BUILD_GUI)
   set_target_properties(partscope_app_gui PROPERTIES AUTOMOC ON)
   target_include_directories(partscope_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   target_link_libraries(partscope_app_gui PUBLIC partscope_widgets Qt6::Widgets Qt6::Concurrent)
+  target_compile_definitions(partscope_app_gui PRIVATE PARTSCOPE_VERSION="${PROJECT_VERSION}")  # Help > About
   partscope_target_defaults(partscope_app_gui)
 
   add_executable(partscope gui/main.cpp)

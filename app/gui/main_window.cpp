@@ -12,6 +12,8 @@
 #include <QMimeData>
 #include <QUrl>
 #include <algorithm>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -21,11 +23,13 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
+#include <QRegularExpression>
 #include <QSettings>
-#include <QShortcut>
 #include <QSpinBox>
 #include <QStatusBar>
 #include <QTableView>
+#include <QTextBrowser>
+#include <QVBoxLayout>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
@@ -40,6 +44,9 @@
 #include "mesh_view.h"
 #include "tool_controller.h"
 #include "util/errors.h"
+
+#include <OpenMesh/Core/System/config.h>
+#include <vtkVersion.h>
 
 namespace partscope::app {
 
@@ -459,16 +466,134 @@ void MainWindow::buildActions() {
   connect(angle, &QDoubleSpinBox::valueChanged, m_tools, &ToolController::setFillAngleDegrees);
   bar->addWidget(angle);
 
-  // [ and ] shrink / grow the brush.
-  auto* smaller = new QShortcut(QKeySequence("["), this);
-  connect(smaller, &QShortcut::activated, radius, [radius] { radius->setValue(std::max(1, radius->value() * 4 / 5)); });
-  auto* larger = new QShortcut(QKeySequence("]"), this);
-  connect(larger, &QShortcut::activated, radius, [radius] { radius->setValue(radius->value() * 5 / 4 + 1); });
+  // Window-wide keys without a menu entry are QActions of the window too (not QShortcuts), so
+  // Help > Keyboard shortcuts lists them. [ and ] shrink / grow the brush.
+  auto windowKey = [this](const QString& text, const QKeySequence& key) {
+    auto* a = new QAction(text, this);
+    a->setShortcut(key);
+    addAction(a);
+    return a;
+  };
+  connect(windowKey(tr("Brush smaller"), QKeySequence("[")), &QAction::triggered, radius,
+          [radius] { radius->setValue(std::max(1, radius->value() * 4 / 5)); });
+  connect(windowKey(tr("Brush larger"), QKeySequence("]")), &QAction::triggered, radius,
+          [radius] { radius->setValue(radius->value() * 5 / 4 + 1); });
   // Keys 1-9 select labels 1-9 (ids 0-8).
-  for (int k = 1; k <= 9; ++k) {
-    auto* sc = new QShortcut(QKeySequence(QString::number(k)), this);
-    connect(sc, &QShortcut::activated, this, [this, k] { m_palette->setCurrentLabel(k - 1); });
+  for (int k = 1; k <= 9; ++k)
+    connect(windowKey(tr("Choose label %1").arg(k), QKeySequence(QString::number(k))), &QAction::triggered, this,
+            [this, k] { m_palette->setCurrentLabel(k - 1); });
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&Keyboard shortcuts..."), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);
+  help->addAction(tr("&About PartScope..."), this,
+                  [this] { QMessageBox::about(this, tr("About PartScope"), aboutHtml()); });
+}
+
+namespace {
+QString plainActionText(const QAction* a) {
+  QString t = a->text();
+  t.remove(QRegularExpression("&(?!&)"));  // mnemonics; "&&" is a literal '&'
+  if (t.endsWith("...")) t.chop(3);
+  return t;
+}
+// 0: in a menu, 1: on a toolbar, 2: neither (window-wide key).
+int placeRank(const QAction* a) {
+  for (QObject* o : a->associatedObjects())
+    if (qobject_cast<QMenu*>(o)) return 0;
+  for (QObject* o : a->associatedObjects())
+    if (qobject_cast<QToolBar*>(o)) return 1;
+  return 2;
+}
+}  // namespace
+
+QString MainWindow::shortcutsHtml() const {
+  // Group: the menu or toolbar that shows the action ("Window" for keys without a menu entry).
+  QMap<QString, QList<QPair<QString, QString>>> groups;
+  QStringList order;
+  QList<QAction*> actions = findChildren<QAction*>();
+  std::stable_sort(actions.begin(), actions.end(),
+                   [](const QAction* a, const QAction* b) { return placeRank(a) < placeRank(b); });
+  for (const QAction* a : actions) {
+    if (a->shortcuts().isEmpty()) continue;
+    QString group = tr("Window");
+    for (QObject* o : a->associatedObjects()) {
+      if (const auto* m = qobject_cast<QMenu*>(o)) {
+        group = m->title().remove('&');
+        break;
+      }
+      if (const auto* t = qobject_cast<QToolBar*>(o)) group = t->windowTitle();
+    }
+    QStringList keys;
+    for (const QKeySequence& k : a->shortcuts()) keys << k.toString(QKeySequence::NativeText).toHtmlEscaped();
+    if (!groups.contains(group)) order << group;
+    groups[group].append({keys.join(", "), plainActionText(a).toHtmlEscaped()});
   }
+  QString html = "<h3>" + tr("Keyboard shortcuts") + "</h3><table cellspacing=2 cellpadding=2>";
+  for (const QString& g : order) {
+    html += "<tr><td colspan=2><b>" + g.toHtmlEscaped() + "</b></td></tr>";
+    for (const auto& [keys, text] : groups[g])
+      html += "<tr><td><tt>" + keys + "</tt>&nbsp;&nbsp;</td><td>" + text + "</td></tr>";
+  }
+  html += "</table><h3>" + tr("Mouse") + "</h3><table cellspacing=2 cellpadding=2>";
+  const std::pair<QString, QString> mouse[] = {
+      {tr("Left drag"), tr("Camera tool: orbit; other tools: paint, fill, select or pick")},
+      {tr("Alt + left drag"), tr("orbit while a painting tool is active")},
+      {tr("Shift + left drag, middle drag"), tr("pan")},
+      {tr("Ctrl + left drag"), tr("spin around the view direction")},
+      {tr("Right drag, wheel"), tr("zoom")},
+      {tr("Drop a file or folder on the window"), tr("open it")},
+      {tr("Double-click in the dataset list"), tr("open that shape")}};
+  for (const auto& [what, does] : mouse)
+    html += "<tr><td>" + what.toHtmlEscaped() + "&nbsp;&nbsp;</td><td>" + does.toHtmlEscaped() + "</td></tr>";
+  return html + "</table>";
+}
+
+void MainWindow::showShortcuts() {
+  if (!m_shortcutsDialog) {
+    m_shortcutsDialog = new QDialog(this);
+    m_shortcutsDialog->setObjectName("shortcutsDialog");
+    m_shortcutsDialog->setWindowTitle(tr("Keyboard shortcuts - PartScope"));
+    auto* layout = new QVBoxLayout(m_shortcutsDialog);
+    auto* text = new QTextBrowser(m_shortcutsDialog);
+    text->setObjectName("shortcutsText");
+    layout->addWidget(text);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, m_shortcutsDialog);
+    connect(buttons, &QDialogButtonBox::rejected, m_shortcutsDialog, &QDialog::close);
+    layout->addWidget(buttons);
+    m_shortcutsDialog->resize(520, 640);
+  }
+  // Regenerated on every show: actions (and the undo text) change while the program runs.
+  m_shortcutsDialog->findChild<QTextBrowser*>("shortcutsText")->setHtml(shortcutsHtml());
+  m_shortcutsDialog->show();
+  m_shortcutsDialog->raise();
+}
+
+QString MainWindow::aboutHtml() {
+  QString html = "<h3>PartScope " + QStringLiteral(PARTSCOPE_VERSION) + "</h3>";
+  html +=
+      tr("<p>Per-face part labelling of triangle meshes, and the methods of the thesis <i>Matching "
+         "dissimilar shapes</i>.</p>");
+  html += tr("<p>Built with Qt %1 (running %2), VTK %3, Eigen %4.%5.%6, OpenMesh %7.%8.</p>")
+              .arg(QStringLiteral(QT_VERSION_STR), QString::fromLatin1(qVersion()),
+                   QString::fromLatin1(vtkVersion::GetVTKVersion()))
+              .arg(EIGEN_WORLD_VERSION)
+              .arg(EIGEN_MAJOR_VERSION)
+              .arg(EIGEN_MINOR_VERSION)
+              .arg((OM_VERSION & 0xf0000) >> 16)
+              .arg((OM_VERSION & 0x0ff00) >> 8);
+  html += "<p><b>" + tr("Please cite") + "</b></p><ul>";
+  const char* const citations[] = {
+      "O. van Kaick, <i>Matching dissimilar shapes</i>, PhD thesis, Simon Fraser University, 2011.",
+      "O. van Kaick, A. Tagliasacchi, O. Sidi, H. Zhang, D. Cohen-Or, L. Wolf, G. Hamarneh, \"Prior knowledge for "
+      "part correspondence\", Computer Graphics Forum (Eurographics) 2011.",
+      "O. Sidi, O. van Kaick, Y. Kleiman, H. Zhang, D. Cohen-Or, \"Unsupervised co-segmentation of a set of shapes "
+      "via descriptor-space spectral clustering\", ACM Transactions on Graphics (SIGGRAPH Asia) 2011.",
+      "O. van Kaick, H. Zhang, G. Hamarneh, \"Bilateral maps for partial matching\", Computer Graphics Forum 2013.",
+      "L. Shapira, A. Shamir, D. Cohen-Or, \"Consistent mesh partitioning and skeletonisation using the shape "
+      "diameter function\", The Visual Computer 2008.",
+      "Y. Boykov, O. Veksler, R. Zabih, \"Fast approximate energy minimization via graph cuts\", IEEE TPAMI 2001."};
+  for (const char* c : citations) html += "<li>" + QString::fromUtf8(c) + "</li>";
+  return html + "</ul>";
 }
 
 void MainWindow::openPath(const QString& path) {

@@ -18,6 +18,7 @@ class QSpinBox;
 class QDoubleSpinBox;
 class QCheckBox;
 class QMenu;
+class QDialog;
 
 namespace partscope::widgets {
 class MeshView;
@@ -61,6 +62,14 @@ class MainWindow : public QMainWindow {
   // in the destructor).
   void saveSettings() const;
 
+  // --- Help menu ---
+  // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
+  // a shortcut (so it cannot go stale), grouped by menu / toolbar, followed by the mouse bindings.
+  QString shortcutsHtml() const;
+  // Help > About PartScope: version, Qt / VTK / Eigen / OpenMesh versions, citations (HTML).
+  static QString aboutHtml();
+  void showShortcuts();
+
   widgets::MeshView* view() const { return m_view; }
   LabelDocument* document() const { return m_doc; }
   ToolController* tools() const { return m_tools; }
@@ -103,6 +112,7 @@ class MainWindow : public QMainWindow {
   QCheckBox* m_throughBox = nullptr;     // paint through
   QMenu* m_recentMenu = nullptr;         // File > Open recent
   QString m_lastDir;                     // start folder of file dialogs
+  QDialog* m_shortcutsDialog = nullptr;  // Help > Keyboard shortcuts (non-modal, reused)
   QAction* m_areaAction = nullptr;       // View > Colour by face area
   QAction* m_sdfAction = nullptr;        // View > Colour by shape diameter
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its

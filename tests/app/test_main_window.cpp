@@ -1,10 +1,15 @@
 // MainWindow features beyond the tools (under Xvfb): settings remembered between runs (recent
-// files, tool parameters, window geometry/state, last folder) in an isolated settings folder.
+// files, tool parameters, window geometry/state, last folder) in an isolated settings folder;
+// Help > Keyboard shortcuts lists every action that has a shortcut; Help > About.
 #include <QCheckBox>
+#include <QDialog>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QMenu>
+#include <QShortcut>
 #include <QSpinBox>
+#include <QTextBrowser>
+#include <vtkVersion.h>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -110,6 +115,62 @@ class TestMainWindow : public QObject {
     w.clearRecentFiles();
     QVERIFY(w.recentFiles().isEmpty());
     QVERIFY(!menu->actions().first()->isEnabled());  // "(no recent files)"
+  }
+
+  // The shortcuts dialog is generated from the window's actions: every QAction with a shortcut
+  // appears with its key and its text, also one added after the window was built.
+  void shortcutsDialogListsEveryAction() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    // Window-wide keys are actions too; a QShortcut would escape the dialog.
+    QVERIFY(w.findChildren<QShortcut*>().isEmpty());
+    auto* late = new QAction("Late test action", &w);
+    late->setShortcut(QKeySequence("Ctrl+Alt+J"));
+    w.addAction(late);
+    QAction* helpAction = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text().contains("Keyboard shortcuts")) helpAction = a;
+    QVERIFY(helpAction);
+    helpAction->trigger();
+    auto* dialog = w.findChild<QDialog*>("shortcutsDialog");
+    QVERIFY(dialog);
+    QVERIFY(dialog->isVisible());
+    const QString text = dialog->findChild<QTextBrowser*>("shortcutsText")->toPlainText();
+    const QString html = w.shortcutsHtml();
+    int withShortcut = 0;
+    for (QAction* a : w.findChildren<QAction*>()) {
+      if (a->shortcut().isEmpty()) continue;
+      ++withShortcut;
+      QString name = a->text();
+      name.remove('&');
+      if (name.endsWith("...")) name.chop(3);
+      const QString key = a->shortcut().toString(QKeySequence::NativeText);
+      QVERIFY2(text.contains(name), qPrintable("missing action " + name));
+      QVERIFY2(text.contains(key), qPrintable("missing key " + key + " of " + name));
+      // Key and text in one table row.
+      bool sameRow = false;
+      for (const QString& row : html.split("<tr>"))
+        if (row.contains("<tt>" + key.toHtmlEscaped()) && row.contains("<td>" + name.toHtmlEscaped() + "</td>"))
+          sameRow = true;
+      QVERIFY2(sameRow, qPrintable(name + " and " + key + " are not in one row"));
+    }
+    QVERIFY(withShortcut >= 30);  // tools, views, files, labels 1-9, brush size, help
+    QVERIFY(text.contains("Choose label 9"));
+    QVERIFY(text.contains("Late test action"));
+    QVERIFY(text.contains("wheel"));  // mouse bindings
+    const QString shots = QString(PARTSCOPE_BIN_DIR) + "/../test-screenshots";
+    QDir().mkpath(shots);
+    QVERIFY(dialog->grab().save(shots + "/shortcuts_dialog.png"));
+    dialog->close();
+  }
+
+  void aboutNamesVersionsAndCitations() {
+    const QString html = MainWindow::aboutHtml();
+    QVERIFY(html.contains(QString::fromLatin1(qVersion())));
+    QVERIFY(html.contains(QString::fromLatin1(vtkVersion::GetVTKVersion())));
+    QVERIFY(html.contains("Matching dissimilar shapes"));
+    QVERIFY(html.contains("Bilateral maps"));
   }
 };
 
