@@ -181,6 +181,13 @@ void LabelDocument::replaceLabeling(Labeling labels, const QString& text) {
   m_undo.push(new ReplaceCommand(this, m_labels, std::move(labels), text));
 }
 
+VocabularyMergeResult LabelDocument::applyVocabulary(const LabelVocabulary& vocabulary) {
+  if (!m_mesh) return {};
+  VocabularyMergeResult r = mergeVocabulary(m_labels, vocabulary);
+  if (r.added > 0 || r.recoloured > 0) replaceLabeling(r.labels, tr("Load label vocabulary"));
+  return r;
+}
+
 int LabelDocument::addLabel(const QString& name, const Rgb& colour) {
   Labeling next = m_labels;
   next.names.push_back(name.toStdString());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "mesh/export.h"
+#include "mesh/label_vocabulary.h"
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
 
@@ -56,6 +57,10 @@ class LabelDocument : public QObject {
   void mergeLabels(int from, int into);
   // Faces of label become unlabelled; ids above it shift down by one.
   void deleteLabel(int label);
+  // Merges a label vocabulary into the palette (core mergeVocabulary: by name; ids and face
+  // labels unchanged, colours updated, new names appended) as ONE undoable step; nothing is
+  // pushed when the palette does not change. Without a mesh: no-op (empty result).
+  VocabularyMergeResult applyVocabulary(const LabelVocabulary& vocabulary);
   // Replaces the whole labeling (undoable), e.g. an automatic segmentation result.
   void replaceLabeling(Labeling labels, const QString& text);
   // Re-optimises the boundary between labelA and labelB (core smoothLabelBoundary, two-label min

@@ -300,6 +300,23 @@ void MainWindow::buildActions() {
   });
   file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
   file->addAction(tr("Save labels &as..."), QKeySequence::SaveAs, this, [this] { saveLabelsAs(); });
+  file->addSeparator();
+  file->addAction(tr("Load label &vocabulary..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Load label vocabulary"), m_lastDir,
+                                                   tr("Label vocabulary (*.json);;All files (*)"));
+    if (p.isEmpty()) return;
+    rememberDirectoryOf(p);
+    loadVocabulary(p);
+  });
+  file->addAction(tr("Save label voca&bulary..."), this, [this] {
+    const QString p =
+        QFileDialog::getSaveFileName(this, tr("Save label vocabulary"), QDir(m_lastDir).filePath("vocabulary.json"),
+                                     tr("Label vocabulary (*.json)"));
+    if (p.isEmpty()) return;
+    rememberDirectoryOf(p);
+    saveVocabulary(p);
+  });
+  file->addSeparator();
   file->addAction(tr("&Export segmented mesh..."), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), m_lastDir);
     if (dir.isEmpty()) return;
@@ -594,6 +611,49 @@ QString MainWindow::aboutHtml() {
       "Y. Boykov, O. Veksler, R. Zabih, \"Fast approximate energy minimization via graph cuts\", IEEE TPAMI 2001."};
   for (const char* c : citations) html += "<li>" + QString::fromUtf8(c) + "</li>";
   return html + "</ul>";
+}
+
+namespace {
+// The problem alone for an IoError (the dialog names the file already), else what().
+QString problemText(const std::exception& e) {
+  if (const auto* io = dynamic_cast<const IoError*>(&e)) return QString::fromStdString(io->problem());
+  return QString::fromUtf8(e.what());
+}
+}  // namespace
+
+bool MainWindow::loadVocabulary(const QString& path) {
+  if (!m_doc->hasMesh()) {
+    QMessageBox::warning(this, tr("Load label vocabulary"),
+                         tr("Open a mesh first: a vocabulary is merged into the labels of the open mesh."));
+    return false;
+  }
+  try {
+    const LabelVocabulary v = readLabelVocabulary(std::filesystem::path(path.toStdU16String()));
+    const VocabularyMergeResult r = m_doc->applyVocabulary(v);
+    m_statusText->setText(tr("vocabulary %1: %2 label(s) added, %3 recoloured")
+                              .arg(QFileInfo(path).fileName())
+                              .arg(r.added)
+                              .arg(r.recoloured));
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(this, tr("Load label vocabulary"),
+                         tr("Cannot load the label vocabulary\n%1\n\n%2\n\nThe labels were not changed.")
+                             .arg(QDir::toNativeSeparators(path), problemText(e)));
+    return false;
+  }
+}
+
+bool MainWindow::saveVocabulary(const QString& path) {
+  try {
+    writeLabelVocabulary(std::filesystem::path(path.toStdU16String()), vocabularyFromLabeling(m_doc->labeling()));
+    m_statusText->setText(tr("saved vocabulary %1").arg(path));
+    return true;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(
+        this, tr("Save label vocabulary"),
+        tr("Cannot save the label vocabulary\n%1\n\n%2").arg(QDir::toNativeSeparators(path), problemText(e)));
+    return false;
+  }
 }
 
 void MainWindow::openPath(const QString& path) {

@@ -62,6 +62,14 @@ class MainWindow : public QMainWindow {
   // in the destructor).
   void saveSettings() const;
 
+  // --- Label vocabulary (File > Load / Save label vocabulary) ---
+  // Merges the vocabulary file into the current palette (undoable; face labels untouched).
+  // Errors (unreadable, malformed or foreign file, no mesh) are shown in a dialog naming the
+  // file and the problem, and change nothing. Returns whether it was applied.
+  bool loadVocabulary(const QString& path);
+  // Writes the current palette's names and colours atomically. Errors: dialog. Returns success.
+  bool saveVocabulary(const QString& path);
+
   // --- Help menu ---
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
   // a shortcut (so it cannot go stale), grouped by menu / toolbar, followed by the mouse bindings.

@@ -1,11 +1,15 @@
 // MainWindow features beyond the tools (under Xvfb): settings remembered between runs (recent
 // files, tool parameters, window geometry/state, last folder) in an isolated settings folder;
-// Help > Keyboard shortcuts lists every action that has a shortcut; Help > About.
+// Help > Keyboard shortcuts lists every action that has a shortcut; Help > About; label
+// vocabulary load (merge, undo, error dialog) and save.
 #include <QCheckBox>
 #include <QDialog>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QListWidget>
 #include <QMenu>
+#include <QMessageBox>
+#include <fstream>
 #include <QShortcut>
 #include <QSpinBox>
 #include <QTextBrowser>
@@ -16,11 +20,31 @@
 #include "gui_test_support.h"
 #include "label_document.h"
 #include "main_window.h"
+#include "label_palette.h"
+#include "mesh/label_vocabulary.h"
 #include "mesh/mesh_io.h"
 #include "tool_controller.h"
 
 using namespace partscope;
 using app::MainWindow;
+
+namespace {
+// Waits for the next modal QMessageBox (shown by code running after this call), records its
+// text and closes it.
+void closeNextMessageBox(QString* text) {
+  auto* timer = new QTimer;
+  timer->setInterval(20);
+  QObject::connect(timer, &QTimer::timeout, [timer, text] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      *text = box->text();
+      timer->stop();
+      timer->deleteLater();
+      box->close();
+    }
+  });
+  timer->start();
+}
+}  // namespace
 
 class TestMainWindow : public QObject {
   Q_OBJECT
@@ -163,6 +187,86 @@ class TestMainWindow : public QObject {
     QDir().mkpath(shots);
     QVERIFY(dialog->grab().save(shots + "/shortcuts_dialog.png"));
     dialog->close();
+  }
+
+  // Loading merges by name: existing ids keep their faces, colours follow the file, new names are
+  // appended; one undo step; the palette shows the result. Saving writes the palette.
+  void vocabularyLoadMergesAndUndoes() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("vocab.off", 2));
+    app::LabelDocument* doc = w.document();
+    doc->addLabel("body", Rgb{10, 10, 10});
+    doc->addLabel("tail", Rgb{20, 20, 20});
+    std::vector<int> half, rest;
+    for (int f = 0; f < doc->mesh()->numFaces(); ++f) (f % 3 == 0 ? half : rest).push_back(f);
+    doc->paintFaces(half, 0);
+    doc->paintFaces(rest, 1);
+    const std::vector<int> faces = doc->faceLabels();
+    const int steps = doc->undoStack()->count();
+    const QString vocab = m_data.path() + "/birds.vocabulary.json";
+    LabelVocabulary v;
+    v.labels = {{"head", {200, 0, 0}}, {"tail", {0, 200, 0}}, {"wing", {0, 0, 200}}};
+    writeLabelVocabulary(vocab.toStdString(), v);
+    QVERIFY(w.loadVocabulary(vocab));
+    const Labeling& l = doc->labeling();
+    QCOMPARE(l.names, (std::vector<std::string>{"body", "tail", "head", "wing"}));
+    QVERIFY((l.colours[0] == Rgb{10, 10, 10}));
+    QVERIFY((l.colours[1] == Rgb{0, 200, 0}));
+    QVERIFY((l.colours[3] == Rgb{0, 0, 200}));
+    QCOMPARE(doc->faceLabels(), faces);
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QCOMPARE(w.palette()->findChild<QListWidget*>()->count(), 4);
+    QVERIFY(w.palette()->findChild<QListWidget*>()->item(3)->text().contains("wing"));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"body", "tail"}));
+    QVERIFY((doc->labeling().colours[1] == Rgb{20, 20, 20}));
+    QCOMPARE(doc->faceLabels(), faces);
+    doc->undoStack()->redo();
+
+    // Save: the palette as it is now, read back by core.
+    const QString out = m_data.path() + "/saved.vocabulary.json";
+    QVERIFY(w.saveVocabulary(out));
+    const LabelVocabulary back = readLabelVocabulary(out.toStdString());
+    QCOMPARE(back.labels.size(), std::size_t(4));
+    QCOMPARE(back.labels[2].name, std::string("head"));
+    QVERIFY((back.labels[2].colour == Rgb{200, 0, 0}));
+  }
+
+  // A malformed or foreign file: a dialog naming the file and the problem; nothing changes.
+  void vocabularyBadFileShowsErrorAndChangesNothing() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("bad.off", 1));
+    w.document()->addLabel("body");
+    w.document()->paintFaces({0, 1, 2}, 0);
+    const Labeling before = w.document()->labeling();
+    const int steps = w.document()->undoStack()->count();
+    // (Plain string literals: moc 6.4 mis-parses raw strings here and generates nothing.)
+    const std::pair<QString, QString> cases[] = {
+        {"labels.json", "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[],\"face_labels\":[]}"},
+        {"broken.json",
+         "{\"format\":\"partscope-vocabulary\",\"version\":1,\"labels\":[{\"name\":\"a\",\"color\":\"#12\"}]}"},
+        {"truncated.json", "{\"format\":\"partscope-vocabulary\",\"vers"}};
+    const QString problems[] = {"is a PartScope label file", "is not #rrggbb", "invalid JSON"};
+    for (int i = 0; i < 3; ++i) {
+      const QString path = m_data.path() + "/" + cases[i].first;
+      std::ofstream(path.toStdString()) << cases[i].second.toStdString();
+      QString message;
+      closeNextMessageBox(&message);
+      QVERIFY(!w.loadVocabulary(path));
+      QVERIFY2(message.contains(QDir::toNativeSeparators(path)), qPrintable(message));
+      QVERIFY2(message.contains(problems[i]), qPrintable(message));
+      QCOMPARE(w.document()->labeling().names, before.names);
+      QCOMPARE(w.document()->labeling().faceLabels, before.faceLabels);
+      QCOMPARE(w.document()->undoStack()->count(), steps);
+    }
+    QString message;
+    closeNextMessageBox(&message);
+    QVERIFY(!w.loadVocabulary(m_data.path() + "/does-not-exist.json"));
+    QVERIFY(message.contains("does-not-exist.json"));
   }
 
   void aboutNamesVersionsAndCitations() {
