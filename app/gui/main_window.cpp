@@ -120,6 +120,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours);
     updateTitle();
     if (m_sdfAction && m_sdfAction->isChecked()) startShapeDiameter();
+    if (m_areaAction && m_areaAction->isChecked()) showFaceAreas();  // the new mesh's areas
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
@@ -413,30 +414,39 @@ void MainWindow::buildActions() {
     connect(a, &QAction::toggled, this, fn);
     return a;
   };
-  toggle(tr("&Label colours"), QKeySequence("T"), true, [this](bool on) {
-    m_view->setColourMode(on ? widgets::MeshView::ColourMode::Labels : widgets::MeshView::ColourMode::Shading);
+  // T: label colours or the original shading. A scalar colouring that is on is switched off, so
+  // the menu always says what the view shows.
+  m_labelColoursAction = toggle(tr("&Label colours"), QKeySequence("T"), true, [this](bool) {
+    if (m_areaAction->isChecked()) m_areaAction->setChecked(false);
+    if (m_sdfAction->isChecked()) m_sdfAction->setChecked(false);
+    m_view->setColourMode(baseColourMode());
   });
-  // The two scalar colourings exclude each other; turning one off returns to label colours only
-  // when the other is not on.
+  // The two scalar colourings exclude each other; turning one off returns to label colours (or
+  // shading) only when the other is not on. Checking one unchecks the other first (QActionGroup),
+  // so while the SDF is computed the previous view stays on screen.
   auto* scalarGroup = new QActionGroup(this);
   scalarGroup->setExclusionPolicy(QActionGroup::ExclusionPolicy::ExclusiveOptional);
   m_areaAction = toggle(tr("Colour by face &area (scalar bar)"), QKeySequence(), false, [this](bool on) {
-    if (on && m_doc->hasMesh()) {
-      const auto& a = m_doc->mesh()->faceAreas();
-      m_view->setFaceScalars(std::vector<double>(a.data(), a.data() + a.size()), tr("face area"));
+    if (on) {
+      showFaceAreas();
+      m_viewBeforeSdf = ScalarView::Area;
+    } else if (!m_sdfAction->isChecked()) {
+      m_view->setColourMode(baseColourMode());
+      m_viewBeforeSdf = ScalarView::None;
     }
-    if (on)
-      m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
-    else if (!m_sdfAction->isChecked())
-      m_view->setColourMode(widgets::MeshView::ColourMode::Labels);
   });
   m_sdfAction = toggle(tr("Colour by shape &diameter (SDF)"), QKeySequence(), false, [this](bool on) {
     if (on) {
       startShapeDiameter();
     } else {
       m_jobs->cancel(QStringLiteral("shape diameter"));
-      if (!m_areaAction->isChecked()) m_view->setColourMode(widgets::MeshView::ColourMode::Labels);
+      if (!m_areaAction->isChecked()) m_view->setColourMode(baseColourMode());
     }
+  });
+  // A cancelled (or failed) SDF job: untick SDF and show the view from before it was chosen. A
+  // job superseded by a newer SDF job (another mesh opened) leaves the action alone.
+  connect(m_jobs, &JobRunner::cancelled, this, [this](const QString& kind) {
+    if (kind == QLatin1String("shape diameter") && !m_jobs->isRunning(kind)) revertShapeDiameter();
   });
   scalarGroup->addAction(m_areaAction);
   scalarGroup->addAction(m_sdfAction);
@@ -742,8 +752,30 @@ void MainWindow::startShapeDiameter() {
         const auto v = std::any_cast<Eigen::VectorXd>(std::move(result));
         m_view->setFaceScalars(std::vector<double>(v.data(), v.data() + v.size()), tr("shape diameter (normalised)"));
         m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
+        // Shown: a later cancelled re-run (another mesh) falls back to labels, not to stale areas.
+        m_viewBeforeSdf = ScalarView::None;
       },
-      [this](std::exception_ptr) { m_sdfAction->setChecked(false); });  // the message box comes from failed()
+      [this](std::exception_ptr) { revertShapeDiameter(); });  // the message box comes from failed()
+}
+
+void MainWindow::revertShapeDiameter() {
+  if (!m_sdfAction->isChecked()) return;
+  const ScalarView previous = m_viewBeforeSdf;
+  m_sdfAction->setChecked(false);  // back to label colours / shading (area is off while SDF is on)
+  if (previous == ScalarView::Area) m_areaAction->setChecked(true);
+}
+
+widgets::MeshView::ColourMode MainWindow::baseColourMode() const {
+  return !m_labelColoursAction || m_labelColoursAction->isChecked() ? widgets::MeshView::ColourMode::Labels
+                                                                    : widgets::MeshView::ColourMode::Shading;
+}
+
+void MainWindow::showFaceAreas() {
+  if (m_doc->hasMesh()) {
+    const auto& a = m_doc->mesh()->faceAreas();
+    m_view->setFaceScalars(std::vector<double>(a.data(), a.data() + a.size()), tr("face area"));
+  }
+  m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
 }
 
 void MainWindow::openMeshInBackground(const QString& path) {

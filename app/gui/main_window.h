@@ -20,9 +20,7 @@ class QCheckBox;
 class QMenu;
 class QDialog;
 
-namespace partscope::widgets {
-class MeshView;
-}
+#include "mesh_view.h"
 
 namespace partscope::app {
 class LabelDocument;
@@ -115,17 +113,24 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QToolButton* m_cancel;
   QTimer* m_autosave;
-  QSpinBox* m_radiusBox = nullptr;       // brush radius (px)
-  QDoubleSpinBox* m_angleBox = nullptr;  // fill angle threshold (degrees)
-  QCheckBox* m_throughBox = nullptr;     // paint through
-  QMenu* m_recentMenu = nullptr;         // File > Open recent
-  QString m_lastDir;                     // start folder of file dialogs
-  QDialog* m_shortcutsDialog = nullptr;  // Help > Keyboard shortcuts (non-modal, reused)
-  QAction* m_areaAction = nullptr;       // View > Colour by face area
-  QAction* m_sdfAction = nullptr;        // View > Colour by shape diameter
+  QSpinBox* m_radiusBox = nullptr;          // brush radius (px)
+  QDoubleSpinBox* m_angleBox = nullptr;     // fill angle threshold (degrees)
+  QCheckBox* m_throughBox = nullptr;        // paint through
+  QMenu* m_recentMenu = nullptr;            // File > Open recent
+  QString m_lastDir;                        // start folder of file dialogs
+  QDialog* m_shortcutsDialog = nullptr;     // Help > Keyboard shortcuts (non-modal, reused)
+  QAction* m_labelColoursAction = nullptr;  // View > Label colours (T)
+  QAction* m_areaAction = nullptr;          // View > Colour by face area
+  QAction* m_sdfAction = nullptr;           // View > Colour by shape diameter
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();
+  // After a cancelled or failed SDF job: unticks SDF and restores the view before it.
+  void revertShapeDiameter();
+  void showFaceAreas();
+  widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)
+  enum class ScalarView { None, Area };
+  ScalarView m_viewBeforeSdf = ScalarView::None;  // what SDF replaced (restored on cancel)
 };
 
 }  // namespace partscope::app

@@ -1,7 +1,8 @@
 // MainWindow features beyond the tools (under Xvfb): settings remembered between runs (recent
 // files, tool parameters, window geometry/state, last folder) in an isolated settings folder;
 // Help > Keyboard shortcuts lists every action that has a shortcut; Help > About; label
-// vocabulary load (merge, undo, error dialog) and save.
+// vocabulary load (merge, undo, error dialog) and save; a cancelled SDF job restores the view and
+// the View menu and leaves the document unchanged.
 #include <QCheckBox>
 #include <QDialog>
 #include <QDockWidget>
@@ -13,11 +14,13 @@
 #include <QShortcut>
 #include <QSpinBox>
 #include <QTextBrowser>
+#include <QToolButton>
 #include <vtkVersion.h>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "gui_test_support.h"
+#include "job_runner.h"
 #include "label_document.h"
 #include "main_window.h"
 #include "label_palette.h"
@@ -267,6 +270,72 @@ class TestMainWindow : public QObject {
     closeNextMessageBox(&message);
     QVERIFY(!w.loadVocabulary(m_data.path() + "/does-not-exist.json"));
     QVERIFY(message.contains("does-not-exist.json"));
+  }
+
+  QAction* actionNamed(MainWindow& w, const QString& part) {
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text().contains(part)) return a;
+    return nullptr;
+  }
+
+  // Cancel in the status bar while the SDF is computed: SDF is unticked, the previous view (label
+  // colours, or face areas) is back on screen and in the menu, the labels are untouched.
+  void cancelledShapeDiameterRestoresView() {
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("sdf.off", 4));
+    w.document()->addLabel("a");
+    w.document()->paintFaces({0, 5, 9}, 0);
+    const std::vector<int> labels = w.document()->faceLabels();
+    const int steps = w.document()->undoStack()->count();
+    const bool modified = w.document()->isModified();
+    QAction* sdf = actionNamed(w, "(SDF)");
+    QAction* area = actionNamed(w, "face &area");
+    QAction* labelColours = actionNamed(w, "&Label colours");
+    QVERIFY(sdf && area && labelColours);
+    QToolButton* cancel = nullptr;
+    for (QToolButton* b : w.findChildren<QToolButton*>())
+      if (b->text() == "Cancel") cancel = b;
+    QVERIFY(cancel);
+
+    for (const bool areaFirst : {false, true}) {
+      if (areaFirst) {
+        area->trigger();
+        QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar);
+      }
+      sdf->trigger();
+      QVERIFY(sdf->isChecked());
+      QVERIFY(!area->isChecked());  // exclusive
+      QVERIFY(w.jobs()->isRunning("shape diameter"));
+      QVERIFY(cancel->isVisible());
+      QTest::mouseClick(cancel, Qt::LeftButton);  // before the job can finish: the same event-loop turn
+      QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 20000);
+      QTest::qWait(100);  // a late result must not switch the view either
+      QVERIFY2(!sdf->isChecked(), "SDF still ticked after cancel");
+      QCOMPARE(area->isChecked(), areaFirst);
+      QVERIFY(labelColours->isChecked());
+      QCOMPARE(w.view()->colourMode(),
+               areaFirst ? widgets::MeshView::ColourMode::Scalar : widgets::MeshView::ColourMode::Labels);
+      QCOMPARE(w.document()->faceLabels(), labels);
+      QCOMPARE(w.document()->undoStack()->count(), steps);
+      QCOMPARE(w.document()->isModified(), modified);
+      if (areaFirst) area->trigger();  // off again
+      QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Labels);
+    }
+
+    // A job superseded by a newer one (the mesh re-opened while computing) keeps SDF ticked and
+    // the newer job's result is shown.
+    sdf->trigger();
+    w.openMeshNow(w.document()->meshPath());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
+    QVERIFY(sdf->isChecked());
+    QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar);
+    // T (label colours) switches the scalar colouring off in the menu too.
+    labelColours->trigger();
+    QVERIFY(!sdf->isChecked());
+    QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Shading);
   }
 
   void aboutNamesVersionsAndCitations() {
