@@ -1,6 +1,11 @@
 // partscope [mesh-or-folder]            the annotation application
 // partscope --bench MESH [--faces N] [--brush-faces N]  GUI benchmark (brush, fill, open-to-first-frame, orbit)
 // partscope --screenshot OUT.png [MESH] open, render one frame, write it, quit
+// partscope --autosave-seconds N       autosave period (default 30)
+// partscope --recover ask|yes|no       answer to "recover unsaved labels?" (default: ask)
+// Test-only (hidden from --help; used by tests/app/test_crash_recovery): --test-paint FIRST-LAST=NAME
+// paints faces FIRST..LAST with label NAME after the mesh opened; --test-write-labels OUT writes the
+// labels as they are after opening (and recovery) to OUT and quits.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -8,9 +13,12 @@
 #include <QTimer>
 #include <cstdio>
 
+#include <QRegularExpression>
+
 #include "bench.h"
 #include "label_document.h"
 #include "main_window.h"
+#include "mesh/labels.h"
 #include "mesh_view.h"
 
 namespace {
@@ -38,15 +46,66 @@ int main(int argc, char** argv) {
   QCommandLineOption faces("faces", "benchmark: face count of the large (subdivided) mesh", "N", "1000000");
   QCommandLineOption brushFaces("brush-faces", "benchmark: face count of the brush/fill mesh", "N", "100000");
   QCommandLineOption shot("screenshot", "render the mesh, write a PNG and quit", "OUT");
-  parser.addOptions({bench, faces, brushFaces, shot});
+  QCommandLineOption autosave("autosave-seconds", "autosave unsaved labels every N seconds (default 30)", "N", "30");
+  QCommandLineOption recover("recover", "answer to 'recover unsaved labels?': ask, yes or no", "ANSWER", "ask");
+  QCommandLineOption testPaint("test-paint", "test only: paint faces FIRST-LAST with label NAME", "FIRST-LAST=NAME");
+  testPaint.setFlags(QCommandLineOption::HiddenFromHelp);
+  QCommandLineOption testWrite("test-write-labels", "test only: write the labels after opening and quit", "OUT");
+  testWrite.setFlags(QCommandLineOption::HiddenFromHelp);
+  parser.addOptions({bench, faces, brushFaces, shot, autosave, recover, testPaint, testWrite});
   parser.process(app);
+  auto usageError = [](const QString& message) {
+    std::fprintf(stderr, "partscope: %s\n", qPrintable(message));
+    return 2;
+  };
+  bool okSeconds = false;
+  const int autosaveSeconds = parser.value(autosave).toInt(&okSeconds);
+  if (!okSeconds || autosaveSeconds < 1)
+    return usageError("--autosave-seconds needs a whole number of seconds >= 1, not '" + parser.value(autosave) + "'");
+  const QString answer = parser.value(recover).toLower();
+  if (answer != "ask" && answer != "yes" && answer != "no")
+    return usageError("--recover must be ask, yes or no, not '" + parser.value(recover) + "'");
+  const QRegularExpressionMatch paint = QRegularExpression("^(\\d+)-(\\d+)=(.+)$").match(parser.value(testPaint));
+  if (parser.isSet(testPaint) && !paint.hasMatch())
+    return usageError("--test-paint needs FIRST-LAST=NAME, not '" + parser.value(testPaint) + "'");
 
   if (parser.isSet(bench))
     return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt(),
                                        parser.value(brushFaces).toInt());
 
   partscope::app::MainWindow window;
+  window.setAutosaveInterval(autosaveSeconds);
+  using Recovery = partscope::app::MainWindow::RecoveryPolicy;
+  window.setRecoveryPolicy(answer == "yes" ? Recovery::Yes : answer == "no" ? Recovery::No : Recovery::Ask);
   window.show();
+  if (parser.isSet(testPaint) || parser.isSet(testWrite)) {
+    // Once, after the first mesh opened (and the recovery question was answered).
+    QObject::connect(
+        &window, &partscope::app::MainWindow::meshOpened, &window,
+        [&] {
+          partscope::app::LabelDocument* doc = window.document();
+          try {
+            if (paint.hasMatch()) {
+              const QString name = paint.captured(3);
+              int label = doc->findLabel(name);
+              if (label < 0) label = doc->addLabel(name);
+              std::vector<int> faces;
+              for (int f = paint.captured(1).toInt(); f <= paint.captured(2).toInt(); ++f) faces.push_back(f);
+              doc->paintFaces(faces, label, "Test paint");
+              std::printf("painted %zu faces with '%s'\n", faces.size(), qPrintable(name));
+              std::fflush(stdout);
+            }
+            if (parser.isSet(testWrite)) {
+              partscope::writeLabels(parser.value(testWrite).toStdString(), *doc->mesh(), doc->labeling());
+              app.exit(0);
+            }
+          } catch (const std::exception& e) {
+            std::fprintf(stderr, "partscope: %s\n", e.what());
+            app.exit(1);
+          }
+        },
+        Qt::SingleShotConnection);
+  }
   const QString path = parser.positionalArguments().value(0, defaultMesh());
   if (parser.isSet(shot)) {
     try {

@@ -805,20 +805,31 @@ void MainWindow::afterOpen() {
                             .arg(m.numFaces())
                             .arg(m.numVertices())
                             .arg(m_doc->labeling().numLabels()));
-  if (m_doc->hasRecovery() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) {
-    const auto answer = QMessageBox::question(
-        this, tr("Recover"),
-        tr("Unsaved labels from an earlier session were found (%1). Recover them?").arg(m_doc->autosavePath()));
+  // Ask (unless dialogs are off), or the answer given on the command line (--recover yes|no).
+  const bool ask = m_recovery == RecoveryPolicy::Ask;
+  if (m_doc->hasRecovery() && !(ask && qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))) {
+    const bool yes = ask ? QMessageBox::question(this, tr("Recover"),
+                                                 tr("Unsaved labels from an earlier session were found (%1). "
+                                                    "Recover them?")
+                                                     .arg(m_doc->autosavePath())) == QMessageBox::Yes
+                         : m_recovery == RecoveryPolicy::Yes;
     try {
-      if (answer == QMessageBox::Yes)
+      if (yes) {
         m_doc->recover();
-      else
+        m_statusText->setText(tr("recovered unsaved labels from %1").arg(m_doc->autosavePath()));
+      } else {
         m_doc->discardRecovery();
+      }
     } catch (const std::exception& e) {
       showError(tr("Recover"), e);
     }
   }
+  emit meshOpened();
 }
+
+void MainWindow::setAutosaveInterval(int seconds) { m_autosave->setInterval(1000 * std::max(1, seconds)); }
+
+int MainWindow::autosaveIntervalSeconds() const { return m_autosave->interval() / 1000; }
 
 bool MainWindow::maybeSave() {
   if (!m_doc->isModified() || qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) return true;

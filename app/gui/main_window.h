@@ -76,12 +76,26 @@ class MainWindow : public QMainWindow {
   static QString aboutHtml();
   void showShortcuts();
 
+  // --- Autosave and recovery ---
+  // What to do when an opened mesh has an autosave file newer than its labels: ask (a dialog;
+  // skipped when PARTSCOPE_NO_DIALOGS is set), or recover / discard without asking
+  // (partscope --recover yes|no).
+  enum class RecoveryPolicy { Ask, Yes, No };
+  void setRecoveryPolicy(RecoveryPolicy policy) { m_recovery = policy; }
+  // Autosave period (default 30 s; partscope --autosave-seconds N). seconds >= 1 (clamped).
+  void setAutosaveInterval(int seconds);
+  int autosaveIntervalSeconds() const;
+
   widgets::MeshView* view() const { return m_view; }
   LabelDocument* document() const { return m_doc; }
   ToolController* tools() const { return m_tools; }
   LabelPalette* palette() const { return m_palette; }
   DatasetModel* dataset() const { return m_dataset; }
   JobRunner* jobs() const { return m_jobs; }
+
+ signals:
+  // A mesh was opened and shown (after the recovery question), from any path.
+  void meshOpened();
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -130,6 +144,7 @@ class MainWindow : public QMainWindow {
   void showFaceAreas();
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)
   enum class ScalarView { None, Area };
+  RecoveryPolicy m_recovery = RecoveryPolicy::Ask;
   ScalarView m_viewBeforeSdf = ScalarView::None;  // what SDF replaced (restored on cancel)
 };
 

@@ -13,3 +13,6 @@ endforeach()
 # Main window: settings, Help menu, label vocabulary, job cancel; the crash-recovery test runs the real program.
 partscope_add_test(test_main_window SOURCES test_main_window.cpp GUI LIBS partscope_app_gui LABELS app)
 target_include_directories(test_main_window PRIVATE ${CMAKE_SOURCE_DIR}/tests/widgets)
+partscope_add_test(test_crash_recovery SOURCES test_crash_recovery.cpp GUI LABELS app)
+target_compile_definitions(test_crash_recovery PRIVATE PARTSCOPE_GUI_EXE="$<TARGET_FILE:partscope>")
+add_dependencies(test_crash_recovery partscope)
