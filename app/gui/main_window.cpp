@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QCursor>
 #include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -39,6 +40,7 @@
 #include "label_document.h"
 #include "geometry/shape_diameter.h"
 #include "label_palette.h"
+#include "mesh/boundary_smoothing.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "mesh_view.h"
@@ -129,6 +131,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this] { m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours); });
   connect(m_doc, &LabelDocument::modifiedChanged, this, [this] { updateTitle(); });
   connect(m_tools, &ToolController::picked, this, [this](int face, int label, double area) {
+    m_pickedFace = face;
     if (face < 0) {
       m_statusText->setText(tr("background"));
       return;
@@ -357,53 +360,10 @@ void MainWindow::buildActions() {
   edit->addAction(undo);
   edit->addAction(redo);
   edit->addSeparator();
-  // Smooth boundary: between the current label and a second label the user picks (only labels
-  // sharing a boundary with the current one are offered).
-  edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, [this] {
-    if (!m_doc->hasMesh()) return;
-    const int cur = m_tools->currentLabel();
-    const auto& fl = m_doc->faceLabels();
-    const int numLabels = m_doc->labeling().numLabels();
-    if (cur < 0 || cur >= numLabels) {
-      m_statusText->setText(tr("Smooth boundary: pick a label first"));
-      return;
-    }
-    std::vector<bool> touches(static_cast<std::size_t>(numLabels), false);
-    const FaceAdjacency& adj = m_doc->mesh()->adjacency();
-    for (int f = 0; f < m_doc->mesh()->numFaces(); ++f) {
-      if (fl[static_cast<std::size_t>(f)] != cur) continue;
-      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
-        const int l = fl[static_cast<std::size_t>(adj.neighbours[k])];
-        if (l >= 0 && l != cur) touches[static_cast<std::size_t>(l)] = true;
-      }
-    }
-    QStringList names;
-    std::vector<int> ids;
-    for (int l = 0; l < numLabels; ++l)
-      if (touches[static_cast<std::size_t>(l)]) {
-        names << QString("%1: %2").arg(l).arg(
-            QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(l)]));
-        ids.push_back(l);
-      }
-    if (ids.empty()) {
-      m_statusText->setText(tr("Smooth boundary: the current label touches no other label"));
-      return;
-    }
-    int other = ids.front();
-    if (ids.size() > 1) {
-      bool ok = false;
-      const QString choice =
-          QInputDialog::getItem(this, tr("Smooth boundary"), tr("Boundary with label:"), names, 0, false, &ok);
-      if (!ok) return;
-      other = ids[static_cast<std::size_t>(names.indexOf(choice))];
-    }
-    try {
-      const int changed = m_doc->smoothBoundary(cur, other);
-      m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed));
-    } catch (const Error& e) {
-      QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
-    }
-  });
+  // Smooth boundary (S): at the labelled face under the mouse (or the face last picked with the
+  // Pick tool): that face's label and the label sharing the longest boundary with it; otherwise
+  // between the current label and a second label the user picks.
+  edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, &MainWindow::smoothBoundaryCommand);
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto toggle = [&](const QString& text, const QKeySequence& key, bool on, auto fn) {
@@ -663,6 +623,83 @@ bool MainWindow::saveVocabulary(const QString& path) {
         this, tr("Save label vocabulary"),
         tr("Cannot save the label vocabulary\n%1\n\n%2").arg(QDir::toNativeSeparators(path), problemText(e)));
     return false;
+  }
+}
+
+int MainWindow::smoothBoundaryAtFace(int face) {
+  if (!m_doc->hasMesh() || face < 0 || face >= m_doc->mesh()->numFaces()) return -1;
+  const int label = m_doc->faceLabels()[static_cast<std::size_t>(face)];
+  if (label < 0) return -1;
+  const int other = longestBoundaryNeighbour(*m_doc->mesh(), m_doc->faceLabels(), label);
+  const auto name = [this](int l) {
+    return QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(l)]);
+  };
+  if (other < 0) {
+    m_statusText->setText(tr("Smooth boundary: label %1 touches no other label").arg(name(label)));
+    return 0;
+  }
+  try {
+    const int changed = m_doc->smoothBoundary(label, other);
+    m_statusText->setText(tr("Smooth boundary %1 / %2: %3 faces changed").arg(name(label), name(other)).arg(changed));
+    return changed;
+  } catch (const Error& e) {
+    QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
+    return 0;
+  }
+}
+
+void MainWindow::smoothBoundaryCommand() {
+  if (!m_doc->hasMesh()) return;
+  // 1. The face under the mouse, if it is labelled.
+  const QPoint cursor = m_view->mapFromGlobal(QCursor::pos());
+  if (m_view->rect().contains(cursor)) {
+    const int face = m_view->pickFace(cursor);
+    if (face >= 0 && smoothBoundaryAtFace(face) >= 0) return;
+  }
+  // 2. The face last picked with the Pick tool (while that tool is active).
+  if (m_tools->tool() == ToolController::Tool::Pick && smoothBoundaryAtFace(m_pickedFace) >= 0) return;
+  // 3. The current label and a neighbour label chosen by the user.
+  const int cur = m_tools->currentLabel();
+  const auto& fl = m_doc->faceLabels();
+  const int numLabels = m_doc->labeling().numLabels();
+  if (cur < 0 || cur >= numLabels) {
+    m_statusText->setText(tr("Smooth boundary: pick a label first"));
+    return;
+  }
+  std::vector<bool> touches(static_cast<std::size_t>(numLabels), false);
+  const FaceAdjacency& adj = m_doc->mesh()->adjacency();
+  for (int f = 0; f < m_doc->mesh()->numFaces(); ++f) {
+    if (fl[static_cast<std::size_t>(f)] != cur) continue;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int l = fl[static_cast<std::size_t>(adj.neighbours[k])];
+      if (l >= 0 && l != cur) touches[static_cast<std::size_t>(l)] = true;
+    }
+  }
+  QStringList names;
+  std::vector<int> ids;
+  for (int l = 0; l < numLabels; ++l)
+    if (touches[static_cast<std::size_t>(l)]) {
+      names << QString("%1: %2").arg(l).arg(
+          QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(l)]));
+      ids.push_back(l);
+    }
+  if (ids.empty()) {
+    m_statusText->setText(tr("Smooth boundary: the current label touches no other label"));
+    return;
+  }
+  int other = ids.front();
+  if (ids.size() > 1) {
+    bool ok = false;
+    const QString choice =
+        QInputDialog::getItem(this, tr("Smooth boundary"), tr("Boundary with label:"), names, 0, false, &ok);
+    if (!ok) return;
+    other = ids[static_cast<std::size_t>(names.indexOf(choice))];
+  }
+  try {
+    const int changed = m_doc->smoothBoundary(cur, other);
+    m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed));
+  } catch (const Error& e) {
+    QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
   }
 }
 

@@ -68,6 +68,15 @@ class MainWindow : public QMainWindow {
   // Writes the current palette's names and colours atomically. Errors: dialog. Returns success.
   bool saveVocabulary(const QString& path);
 
+  // --- Boundary smoothing (Edit > Smooth boundary, S) ---
+  // Smooths the boundary between the label of `face` and the label sharing the longest boundary
+  // with it (one undo step). Returns the faces changed, or -1 when face is invalid or unlabelled.
+  int smoothBoundaryAtFace(int face);
+  // What S does: at the labelled face under the mouse cursor, else at the face last picked with
+  // the Pick tool (Pick tool active), else between the current label and a neighbour label the
+  // user chooses (no question when there is only one).
+  void smoothBoundaryCommand();
+
   // --- Help menu ---
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
   // a shortcut (so it cannot go stale), grouped by menu / toolbar, followed by the mouse bindings.
@@ -145,6 +154,7 @@ class MainWindow : public QMainWindow {
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)
   enum class ScalarView { None, Area };
   RecoveryPolicy m_recovery = RecoveryPolicy::Ask;
+  int m_pickedFace = -1;                          // last face picked with the Pick tool
   ScalarView m_viewBeforeSdf = ScalarView::None;  // what SDF replaced (restored on cancel)
 };
 

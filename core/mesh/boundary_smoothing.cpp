@@ -10,6 +10,29 @@
 
 namespace partscope {
 
+int longestBoundaryNeighbour(const Mesh& mesh, const std::vector<int>& faceLabels, int label) {
+  const int n = mesh.numFaces();
+  if (static_cast<int>(faceLabels.size()) != n)
+    throw InvalidInput("longestBoundaryNeighbour: " + std::to_string(faceLabels.size()) + " labels for " +
+                       std::to_string(n) + " faces");
+  if (label < 0) return -1;
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<double> length;  // per neighbour label id
+  for (int f = 0; f < n; ++f) {
+    if (faceLabels[static_cast<std::size_t>(f)] != label) continue;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int l = faceLabels[static_cast<std::size_t>(adj.neighbours[static_cast<std::size_t>(k)])];
+      if (l < 0 || l == label) continue;
+      if (static_cast<std::size_t>(l) >= length.size()) length.resize(static_cast<std::size_t>(l) + 1, 0.0);
+      length[static_cast<std::size_t>(l)] += adj.edgeLength[static_cast<std::size_t>(k)];
+    }
+  }
+  int best = -1;
+  for (std::size_t l = 0; l < length.size(); ++l)
+    if (length[l] > 0.0 && (best < 0 || length[l] > length[static_cast<std::size_t>(best)])) best = static_cast<int>(l);
+  return best;
+}
+
 BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<int>& faceLabels, int labelA,
                                             int labelB, const BoundarySmoothingOptions& options,
                                             const RunControl& control) {

@@ -26,6 +26,14 @@ struct BoundarySmoothingResult {
   double energyAfter = 0;   // energy of the result (<= energyBefore)
 };
 
+// The label that shares the longest boundary with `label` (sum of the lengths of the dual-graph
+// edges between a face of `label` and a face of the other label; unlabelled faces do not count),
+// or kUnlabelled (-1) when `label` touches no other label. Ties: the smaller id. Used to pick the
+// second label of smoothLabelBoundary from one clicked face.
+// Pre: faceLabels.size() == numFaces. Throws InvalidInput (size mismatch).
+// Threading: safe from any thread on a const mesh.
+int longestBoundaryNeighbour(const Mesh& mesh, const std::vector<int>& faceLabels, int label);
+
 // Re-labels the faces labelled labelA or labelB within options.bandRings dual-graph rings of the
 // A/B boundary as A or B by a two-label min cut (alphaBetaSwap with 2 labels is exact). Band
 // faces bordering A/B faces outside the band keep their label (hard unary), so faces outside the

@@ -2,7 +2,8 @@
 // files, tool parameters, window geometry/state, last folder) in an isolated settings folder;
 // Help > Keyboard shortcuts lists every action that has a shortcut; Help > About; label
 // vocabulary load (merge, undo, error dialog) and save; a cancelled SDF job restores the view and
-// the View menu and leaves the document unchanged.
+// the View menu and leaves the document unchanged; S smooths at the face under the cursor or the
+// picked face (its label and the longest-boundary neighbour), else at the current label.
 #include <QCheckBox>
 #include <QDialog>
 #include <QDockWidget>
@@ -24,8 +25,10 @@
 #include "label_document.h"
 #include "main_window.h"
 #include "label_palette.h"
+#include "mesh/boundary_smoothing.h"
 #include "mesh/label_vocabulary.h"
 #include "mesh/mesh_io.h"
+#include "mesh_view.h"
 #include "tool_controller.h"
 
 using namespace partscope;
@@ -336,6 +339,75 @@ class TestMainWindow : public QObject {
     labelColours->trigger();
     QVERIFY(!sdf->isChecked());
     QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Shading);
+  }
+
+  // Three labels on a sphere: top / bottom with a ragged boundary, and a patch inside the bottom
+  // (touching only bottom). The current label is the patch, so the old behaviour (current label)
+  // and the face-based one give different results.
+  void smoothBoundaryAtCursorOrPickedFace() {
+    MainWindow w;
+    w.resize(800, 600);
+    w.move(0, 0);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("smooth.off", 3));
+    app::LabelDocument* doc = w.document();
+    doc->addLabel("top");
+    doc->addLabel("bottom");
+    doc->addLabel("patch");
+    const Mesh& m = *doc->mesh();
+    std::vector<int> top, bottom, patch;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const Eigen::Vector3d c = m.faceCentroids().row(f).transpose();
+      if (c.z() > 0.3 * std::sin(6.0 * std::atan2(c.y(), c.x())))
+        top.push_back(f);
+      else
+        (c.z() < -0.6 && c.x() > 0.2 ? patch : bottom).push_back(f);
+    }
+    doc->paintFaces(top, 0);
+    doc->paintFaces(bottom, 1);
+    doc->paintFaces(patch, 2);
+    w.palette()->setCurrentLabel(2);
+    QCOMPARE(w.tools()->currentLabel(), 2);
+    const std::vector<int> before = doc->faceLabels();
+    QCOMPARE(longestBoundaryNeighbour(m, before, 2), 1);
+    QCOMPARE(longestBoundaryNeighbour(m, before, 0), 1);
+    const std::vector<int> expectTop = smoothLabelBoundary(m, before, 0, 1).labels;
+    const std::vector<int> expectPatch = smoothLabelBoundary(m, before, 2, 1).labels;
+    QVERIFY(expectTop != before);
+    QVERIFY(expectTop != expectPatch);
+    auto check = [&](const std::vector<int>& expected, const char* what) {
+      QVERIFY2(doc->faceLabels() == expected, what);
+      doc->undoStack()->undo();
+      QVERIFY2(doc->faceLabels() == before, what);
+    };
+    // A view pixel over a top face (the camera looks at the sphere; its centre is the +z pole
+    // or close to it).
+    QPoint overTop;
+    for (int y = w.view()->height() / 2; y > 0 && overTop.isNull(); y -= 5) {
+      const int f = w.view()->pickFace(QPointF(w.view()->width() / 2, y));
+      if (f >= 0 && before[static_cast<std::size_t>(f)] == 0) overTop = QPoint(w.view()->width() / 2, y);
+    }
+    QVERIFY(!overTop.isNull());
+
+    // Mouse cursor outside the view: the current label (patch) and its only neighbour.
+    QCursor::setPos(w.mapToGlobal(QPoint(w.width() + 50, w.height() + 50)));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.view()->rect().contains(w.view()->mapFromGlobal(QCursor::pos())), 5000);
+    w.smoothBoundaryCommand();
+    check(expectPatch, "current-label smoothing");
+
+    // Pick tool: the picked top face decides, not the current label.
+    w.tools()->setTool(app::ToolController::Tool::Pick);
+    QTest::mouseClick(w.view(), Qt::LeftButton, {}, overTop);
+    w.smoothBoundaryCommand();
+    check(expectTop, "picked-face smoothing");
+    w.tools()->setTool(app::ToolController::Tool::Camera);
+
+    // The face under the mouse cursor decides (camera tool, nothing picked).
+    QCursor::setPos(w.view()->mapToGlobal(overTop));
+    if (w.view()->mapFromGlobal(QCursor::pos()) != overTop) QSKIP("this display cannot move the mouse cursor");
+    w.smoothBoundaryCommand();
+    check(expectTop, "face-under-cursor smoothing");
   }
 
   void aboutNamesVersionsAndCitations() {

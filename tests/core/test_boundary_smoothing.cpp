@@ -144,6 +144,35 @@ class TestBoundarySmoothing : public QObject {
     QVERIFY(changed < r.bandFaces);
   }
 
+  // Longest shared boundary on the unit-cell grid: label 0 = columns 0-3; columns 4-15 are label
+  // 2 in rows 0..split-1 and label 1 above. 0 shares 16 - split unit edges with 1 and split with 2;
+  // 2 shares 12 with 1 (the row boundary), split with 0.
+  void longestBoundaryNeighbourCountsSharedEdgeLength() {
+    const Mesh mesh = foldedGrid();
+    auto labelsFor = [&](int split) {
+      std::vector<int> l(mesh.numFaces());
+      for (int f = 0; f < mesh.numFaces(); ++f) l[f] = cellColumn(f) < 4 ? 0 : (cellRow(f) < split ? 2 : 1);
+      return l;
+    };
+    std::vector<int> labels = labelsFor(3);
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 0), 1);  // 13 > 3
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 2), 1);  // 12 > 3
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 1), 0);  // 13 > 12
+    labels = labelsFor(10);
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 0), 2);  // 10 > 6
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 1), 2);  // 12 > 6
+    labels = labelsFor(8);
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 0), 1);  // 8 == 8: the smaller id
+    // Unlabelled faces are no neighbour: column 3 unlabelled isolates label 0.
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      if (cellColumn(f) == 3) labels[f] = kUnlabelled;
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 0), -1);
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, 5), -1);  // absent label
+    QCOMPARE(longestBoundaryNeighbour(mesh, labels, kUnlabelled), -1);
+    std::vector<int> shortLabels(mesh.numFaces() - 1, 0);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, longestBoundaryNeighbour(mesh, shortLabels, 0));
+  }
+
   void badInputThrows() {
     const Mesh mesh = foldedGrid();
     std::vector<int> labels(mesh.numFaces(), 0);
