@@ -5,6 +5,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QCursor>
 #include <QDir>
 #include <QDockWidget>
@@ -260,6 +261,8 @@ void MainWindow::saveSettings() const {
   s->setValue("window/geometry", saveGeometry());
   s->setValue("window/state", saveState());
   s->setValue("tools/brushRadius", m_radiusBox->value());
+  s->setValue("tools/brushMode", m_brushModeBox->currentIndex() == 1 ? "geodesic" : "pixels");
+  s->setValue("tools/geodesicRadiusPercent", m_geodesicBox->value());
   s->setValue("tools/fillAngleDegrees", m_angleBox->value());
   s->setValue("tools/paintThrough", m_throughBox->isChecked());
   s->setValue("paths/lastDirectory", m_lastDir);
@@ -271,6 +274,8 @@ void MainWindow::restoreSettings() {
   if (s->contains("window/state")) restoreState(s->value("window/state").toByteArray());
   // Setting the widgets forwards the values to the ToolController (their change signals).
   m_radiusBox->setValue(s->value("tools/brushRadius", m_radiusBox->value()).toInt());
+  m_geodesicBox->setValue(s->value("tools/geodesicRadiusPercent", m_geodesicBox->value()).toDouble());
+  m_brushModeBox->setCurrentIndex(s->value("tools/brushMode").toString() == "geodesic" ? 1 : 0);
   m_angleBox->setValue(s->value("tools/fillAngleDegrees", m_angleBox->value()).toDouble());
   m_throughBox->setChecked(s->value("tools/paintThrough", false).toBool());
   m_lastDir = s->value("paths/lastDirectory").toString();
@@ -434,13 +439,37 @@ void MainWindow::buildActions() {
     connect(a, &QAction::triggered, this, [this, tool = tool] { m_tools->setTool(tool); });
   }
   bar->addSeparator();
-  bar->addWidget(new QLabel(tr(" radius px "), this));
+  // Brush radius: screen pixels, or geodesic (on the surface, % of the mesh's bounding-box
+  // diagonal); only the spin box of the chosen mode is shown.
+  auto* mode = m_brushModeBox = new QComboBox(this);
+  mode->setObjectName("brushMode");
+  mode->addItem(tr("brush radius px"));
+  mode->addItem(tr("brush radius geodesic"));
+  mode->setToolTip(tr("Brush radius in screen pixels, or measured on the surface (geodesic)"));
+  bar->addWidget(mode);
   auto* radius = m_radiusBox = new QSpinBox(this);
   radius->setObjectName("brushRadius");
   radius->setRange(1, 200);
   radius->setValue(static_cast<int>(m_tools->brushRadius()));
+  radius->setToolTip(tr("Brush radius in screen pixels ([ and ] change it)"));
   connect(radius, &QSpinBox::valueChanged, this, [this](int v) { m_tools->setBrushRadius(v); });
-  bar->addWidget(radius);
+  QAction* radiusAction = bar->addWidget(radius);
+  auto* geodesic = m_geodesicBox = new QDoubleSpinBox(this);
+  geodesic->setObjectName("geodesicRadius");
+  geodesic->setRange(0.1, 50.0);
+  geodesic->setSingleStep(0.5);
+  geodesic->setSuffix(tr(" % of size"));
+  geodesic->setValue(m_tools->geodesicRadiusPercent());
+  geodesic->setToolTip(tr("Geodesic brush radius, in % of the mesh's bounding-box diagonal ([ and ] change it)"));
+  connect(geodesic, &QDoubleSpinBox::valueChanged, m_tools, &ToolController::setGeodesicRadiusPercent);
+  QAction* geodesicAction = bar->addWidget(geodesic);
+  geodesicAction->setVisible(false);
+  connect(mode, &QComboBox::currentIndexChanged, this, [this, radiusAction, geodesicAction](int i) {
+    const bool geo = i == 1;
+    m_tools->setBrushMode(geo ? ToolController::BrushMode::Geodesic : ToolController::BrushMode::ScreenPixels);
+    radiusAction->setVisible(!geo);
+    geodesicAction->setVisible(geo);
+  });
   auto* through = m_throughBox = new QCheckBox(tr("paint through"), this);
   through->setObjectName("paintThrough");
   connect(through, &QCheckBox::toggled, m_tools, &ToolController::setPaintThrough);
@@ -461,10 +490,18 @@ void MainWindow::buildActions() {
     addAction(a);
     return a;
   };
-  connect(windowKey(tr("Brush smaller"), QKeySequence("[")), &QAction::triggered, radius,
-          [radius] { radius->setValue(std::max(1, radius->value() * 4 / 5)); });
-  connect(windowKey(tr("Brush larger"), QKeySequence("]")), &QAction::triggered, radius,
-          [radius] { radius->setValue(radius->value() * 5 / 4 + 1); });
+  connect(windowKey(tr("Brush smaller"), QKeySequence("[")), &QAction::triggered, this, [this, radius, geodesic] {
+    if (m_brushModeBox->currentIndex() == 1)
+      geodesic->setValue(geodesic->value() * 0.8);
+    else
+      radius->setValue(std::max(1, radius->value() * 4 / 5));
+  });
+  connect(windowKey(tr("Brush larger"), QKeySequence("]")), &QAction::triggered, this, [this, radius, geodesic] {
+    if (m_brushModeBox->currentIndex() == 1)
+      geodesic->setValue(geodesic->value() * 1.25);
+    else
+      radius->setValue(radius->value() * 5 / 4 + 1);
+  });
   // Keys 1-9 select labels 1-9 (ids 0-8).
   for (int k = 1; k <= 9; ++k)
     connect(windowKey(tr("Choose label %1").arg(k), QKeySequence(QString::number(k))), &QAction::triggered, this,

@@ -17,6 +17,7 @@ class QActionGroup;
 class QSpinBox;
 class QDoubleSpinBox;
 class QCheckBox;
+class QComboBox;
 class QMenu;
 class QDialog;
 
@@ -136,6 +137,8 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QToolButton* m_cancel;
   QTimer* m_autosave;
+  QComboBox* m_brushModeBox = nullptr;      // brush radius: pixels / geodesic
+  QDoubleSpinBox* m_geodesicBox = nullptr;  // geodesic brush radius (% of the bbox diagonal)
   QSpinBox* m_radiusBox = nullptr;          // brush radius (px)
   QDoubleSpinBox* m_angleBox = nullptr;     // fill angle threshold (degrees)
   QCheckBox* m_throughBox = nullptr;        // paint through

@@ -30,23 +30,57 @@ ScreenRegion ToolController::diskAt(const QPointF& p) const {
   return d;
 }
 
+double ToolController::geodesicRadius() const {
+  if (!m_doc->hasMesh()) return 0.0;
+  const auto& V = m_doc->mesh()->vertices();
+  if (V.rows() == 0) return 0.0;
+  const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+  return diagonal * m_geodesicPercent / 100.0;
+}
+
+std::vector<int> ToolController::brushFaces(const QPointF& widgetPos) {
+  if (m_brushMode == BrushMode::ScreenPixels) {
+    const ScreenRegion disk = diskAt(widgetPos);
+    // The visible faces come from the cached ID buffer: no re-render per mouse move.
+    return m_through ? m_view->facesInRegionThrough(disk) : m_view->visibleFacesInRegion(disk);
+  }
+  const int seed = m_view->pickFace(widgetPos);
+  if (seed < 0) return {};
+  std::vector<int> faces = geodesicDisk(*m_doc->mesh(), seed, geodesicRadius());
+  if (!m_through) {
+    // A geodesic disk can wrap around a thin part onto hidden faces: keep the visible ones. The
+    // visible set is taken once per stroke from the ID buffer (the camera does not move meanwhile).
+    const int n = m_doc->mesh()->numFaces();
+    if (static_cast<int>(m_visible.size()) != n) {
+      m_visible.assign(static_cast<std::size_t>(n), 0);
+      ScreenRegion all;
+      all.kind = ScreenRegion::Kind::Rectangle;
+      all.corner0 = {0.0, 0.0};
+      all.corner1 = {static_cast<double>(m_view->deviceWidth()), static_cast<double>(m_view->deviceHeight())};
+      for (int f : m_view->visibleFacesInRegion(all)) m_visible[static_cast<std::size_t>(f)] = 1;
+    }
+    std::erase_if(faces, [this](int f) { return !m_visible[static_cast<std::size_t>(f)]; });
+  }
+  return faces;
+}
+
 int ToolController::brushAt(const QPointF& widgetPos, int label) {
   if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
-  const ScreenRegion disk = diskAt(widgetPos);
-  // The visible faces come from the cached ID buffer: no re-render per mouse move.
-  const auto faces = m_through ? m_view->facesInRegionThrough(disk) : m_view->visibleFacesInRegion(disk);
-  return m_doc->paintFaces(faces, label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
+  if (!m_dragging) m_visible.clear();  // a single dab from code: the camera may have moved
+  return m_doc->paintFaces(brushFaces(widgetPos), label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
 }
 
 int ToolController::brushAlong(const QPointF& from, const QPointF& to, int label) {
   if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
+  if (!m_dragging) m_visible.clear();
   const QPointF d = to - from;
   const double len = std::hypot(d.x(), d.y());
-  const int steps = std::max(1, static_cast<int>(std::ceil(len / std::max(1.0, m_radius / 2))));
+  // Dabs every radius/2 pixels (the geodesic footprint's screen size is unknown: every 3 px).
+  const double spacing = m_brushMode == BrushMode::ScreenPixels ? std::max(1.0, m_radius / 2) : 3.0;
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / spacing)));
   std::vector<int> faces;
   for (int i = 1; i <= steps; ++i) {
-    const ScreenRegion disk = diskAt(from + d * (static_cast<double>(i) / steps));
-    const auto f = m_through ? m_view->facesInRegionThrough(disk) : m_view->visibleFacesInRegion(disk);
+    const auto f = brushFaces(from + d * (static_cast<double>(i) / steps));
     faces.insert(faces.end(), f.begin(), f.end());
   }
   std::sort(faces.begin(), faces.end());
@@ -95,6 +129,7 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
       switch (m_tool) {
         case Tool::Brush:
         case Tool::Eraser:
+          m_visible.clear();  // re-read visibility for this stroke (geodesic mode)
           m_doc->beginStroke();
           brushAt(p, paintLabel());
           m_lastPos = p;

@@ -2,8 +2,9 @@
 // ToolController: turns mouse events on a MeshView into document edits. Installed as an event
 // filter on the view: with a tool active, left-button events belong to the tool and never reach
 // VTK's camera (Alt+left, middle, right and the wheel still move the camera).
-// Tools: brush / eraser (screen-pixel radius, visible faces only unless paint-through), angle-
-// bounded fill, connected-component fill, rectangle and lasso (label the faces inside), pick.
+// Tools: brush / eraser (a radius in screen pixels, or a geodesic radius on the surface; visible
+// faces only unless paint-through), angle-bounded fill, connected-component fill, rectangle and lasso (label the faces
+// inside), pick.
 #include <QObject>
 #include <QPointF>
 #include <QRubberBand>
@@ -18,6 +19,10 @@ class ToolController : public QObject {
   Q_OBJECT
  public:
   enum class Tool { Camera, Brush, Eraser, Fill, Component, Rectangle, Lasso, Pick };
+  // Brush footprint: a disk of brushRadius() screen pixels, or the faces within
+  // geodesicRadiusPercent() % of the bounding-box diagonal of the face under the cursor, measured
+  // on the surface (core geodesicDisk).
+  enum class BrushMode { ScreenPixels, Geodesic };
 
   ToolController(widgets::MeshView* view, LabelDocument* doc, QObject* parent = nullptr);
 
@@ -27,6 +32,12 @@ class ToolController : public QObject {
   int currentLabel() const { return m_label; }
   void setBrushRadius(double logicalPixels) { m_radius = logicalPixels; }  // widget (logical) pixels
   double brushRadius() const { return m_radius; }
+  void setBrushMode(BrushMode mode) { m_brushMode = mode; }
+  BrushMode brushMode() const { return m_brushMode; }
+  void setGeodesicRadiusPercent(double percent) { m_geodesicPercent = percent; }  // of the bbox diagonal, > 0
+  double geodesicRadiusPercent() const { return m_geodesicPercent; }
+  // The geodesic brush radius in mesh units for the current mesh (0 without a mesh).
+  double geodesicRadius() const;
   void setPaintThrough(bool on) { m_through = on; }  // brush/rect/lasso also reach hidden faces
   bool paintThrough() const { return m_through; }
   void setFillAngleDegrees(double deg) { m_fillAngle = deg; }  // dihedral threshold of the fill
@@ -51,6 +62,8 @@ class ToolController : public QObject {
 
  private:
   ScreenRegion diskAt(const QPointF& widgetPos) const;
+  // Faces a brush dab at widgetPos covers (either mode; visibility rule applied).
+  std::vector<int> brushFaces(const QPointF& widgetPos);
   int paintLabel() const { return m_tool == Tool::Eraser ? kUnlabelled : m_label; }
 
   widgets::MeshView* m_view;
@@ -58,6 +71,9 @@ class ToolController : public QObject {
   Tool m_tool = Tool::Camera;
   int m_label = 0;
   double m_radius = 12.0;
+  BrushMode m_brushMode = BrushMode::ScreenPixels;
+  double m_geodesicPercent = 3.0;
+  std::vector<char> m_visible;  // geodesic brush: per face, visible at the stroke's start (camera is fixed)
   bool m_through = false;
   double m_fillAngle = 30.0;
   bool m_dragging = false;

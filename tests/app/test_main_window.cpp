@@ -5,6 +5,7 @@
 // the View menu and leaves the document unchanged; S smooths at the face under the cursor or the
 // picked face (its label and the longest-boundary neighbour), else at the current label.
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialog>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -86,6 +87,9 @@ class TestMainWindow : public QObject {
       w.findChild<QSpinBox*>("brushRadius")->setValue(37);
       w.findChild<QDoubleSpinBox*>("fillAngle")->setValue(47.5);
       w.findChild<QCheckBox*>("paintThrough")->setChecked(true);
+      w.findChild<QComboBox*>("brushMode")->setCurrentIndex(1);
+      w.findChild<QDoubleSpinBox*>("geodesicRadius")->setValue(7.5);
+      QCOMPARE(w.tools()->brushMode(), app::ToolController::BrushMode::Geodesic);
       QCOMPARE(w.tools()->brushRadius(), 37.0);
       w.findChild<QDockWidget*>("dataset")->hide();
       w.openMeshNow(mesh);
@@ -95,6 +99,8 @@ class TestMainWindow : public QObject {
     QCOMPARE(w.tools()->brushRadius(), 37.0);
     QCOMPARE(w.tools()->fillAngleDegrees(), 47.5);
     QVERIFY(w.tools()->paintThrough());
+    QCOMPARE(w.tools()->brushMode(), app::ToolController::BrushMode::Geodesic);
+    QCOMPARE(w.tools()->geodesicRadiusPercent(), 7.5);
     QCOMPARE(w.findChild<QSpinBox*>("brushRadius")->value(), 37);
     QCOMPARE(w.size(), QSize(910, 655));
     w.show();
@@ -116,6 +122,7 @@ class TestMainWindow : public QObject {
     QCOMPARE(w.tools()->brushRadius(), 12.0);
     QCOMPARE(w.tools()->fillAngleDegrees(), 30.0);
     QVERIFY(!w.tools()->paintThrough());
+    QCOMPARE(w.tools()->brushMode(), app::ToolController::BrushMode::ScreenPixels);
     QVERIFY(w.recentFiles().isEmpty());
   }
 

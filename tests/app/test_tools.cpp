@@ -19,6 +19,7 @@
 #include "label_palette.h"
 #include "main_window.h"
 #include "mesh/mesh_io.h"
+#include "mesh/selection.h"
 #include "mesh_view.h"
 #include "test_support.h"
 #include "tool_controller.h"
@@ -55,6 +56,7 @@ class TestTools : public QObject {
     tools->setBrushRadius(25);
     tools->setPaintThrough(false);
     tools->setFillAngleDegrees(30);
+    tools->setBrushMode(ToolController::BrushMode::ScreenPixels);
     QTest::qWait(20);
   }
   QPoint centre() const { return QPoint(view->width() / 2, view->height() / 2); }
@@ -169,6 +171,61 @@ class TestTools : public QObject {
       if (doc->faceLabels()[f] == 0) (facesEye(sphere, f, eye) ? frontLeft : backLeft)++;
     QVERIFY(frontLeft < front / 4);  // erased at the front ...
     QCOMPARE(backLeft, back);        // ... the hidden back faces untouched
+  }
+
+  // Geodesic brush: a click paints exactly the surface disk (core geodesicDisk) of the face under
+  // the cursor, whatever the screen scale; on a box it stops at the hidden sides unless paint
+  // through is on.
+  void geodesicBrushPaintsSurfaceDisk() {
+    const Mesh sphere = test::icosphere(4);
+    load(sphere);
+    tools->setTool(Tool::Brush);
+    tools->setBrushMode(ToolController::BrushMode::Geodesic);
+    tools->setGeodesicRadiusPercent(10);
+    const Mesh::Vertices& V = sphere.vertices();
+    const double diagonal = (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm();
+    QVERIFY(std::abs(tools->geodesicRadius() - 0.1 * diagonal) < 1e-12);
+    const int seed = view->pickFace(centre());
+    QVERIFY(seed >= 0);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, centre());
+    std::vector<int> painted;
+    for (int f = 0; f < sphere.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 0) painted.push_back(f);
+    const std::vector<int> disk = geodesicDisk(sphere, seed, tools->geodesicRadius());
+    QVERIFY(disk.size() > 20);
+    QCOMPARE(painted, disk);  // a disk of ~20 degrees around the view centre: all visible
+    // Every painted centroid lies within the radius (geodesic >= Euclidean distance).
+    for (int f : painted)
+      QVERIFY((sphere.faceCentroids().row(f) - sphere.faceCentroids().row(seed)).norm() <= tools->geodesicRadius());
+
+    const int n = 8;
+    const Mesh box = test::gridBox(n);
+    load(box);
+    tools->setTool(Tool::Brush);
+    tools->setBrushMode(ToolController::BrushMode::Geodesic);
+    tools->setGeodesicRadiusPercent(60);  // reaches over the edges of the front side
+    const Eigen::Vector3d eye = view->cameraPosition();
+    const int boxSeed = view->pickFace(centre());
+    QVERIFY(boxSeed >= 0);
+    const std::vector<int> boxDisk = geodesicDisk(box, boxSeed, tools->geodesicRadius());
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, centre());
+    std::vector<int> front;
+    for (int f : boxDisk)
+      if (facesEye(box, f, eye)) front.push_back(f);
+    QVERIFY(front.size() < boxDisk.size());  // the disk wraps onto sides turned away from the camera
+    std::vector<int> visiblePainted;
+    for (int f = 0; f < box.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 0) visiblePainted.push_back(f);
+    QCOMPARE(visiblePainted, front);
+    tools->setPaintThrough(true);
+    tools->setCurrentLabel(1);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, centre());
+    std::vector<int> throughPainted;
+    for (int f = 0; f < box.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 1) throughPainted.push_back(f);
+    QCOMPARE(throughPainted, boxDisk);
+    tools->setPaintThrough(false);
+    tools->setBrushMode(ToolController::BrushMode::ScreenPixels);
   }
 
   void fillStopsAtSharpEdge() {
