@@ -438,14 +438,18 @@ void MainWindow::buildActions() {
     group->addAction(a);
     connect(a, &QAction::triggered, this, [this, tool = tool] { m_tools->setTool(tool); });
   }
-  bar->addSeparator();
+  // Tool parameters on a second toolbar row (one row does not fit an 900 px window).
+  addToolBarBreak();
+  bar = addToolBar(tr("Tool options"));
+  bar->setObjectName("toolOptions");
   // Brush radius: screen pixels, or geodesic (on the surface, % of the mesh's bounding-box
   // diagonal); only the spin box of the chosen mode is shown.
   auto* mode = m_brushModeBox = new QComboBox(this);
   mode->setObjectName("brushMode");
-  mode->addItem(tr("brush radius px"));
-  mode->addItem(tr("brush radius geodesic"));
+  mode->addItem(tr("px"));
+  mode->addItem(tr("geodesic"));
   mode->setToolTip(tr("Brush radius in screen pixels, or measured on the surface (geodesic)"));
+  bar->addWidget(new QLabel(tr(" brush radius "), this));
   bar->addWidget(mode);
   auto* radius = m_radiusBox = new QSpinBox(this);
   radius->setObjectName("brushRadius");
