@@ -139,12 +139,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     }
     const QString name = label >= 0 ? QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(label)])
                                     : tr("unlabelled");
-    m_statusText->setText(tr("face %1   label %2 (%3)   area %4").arg(face).arg(label).arg(name).arg(area, 0, 'g', 6));
+    QString text = tr("face %1   label %2 (%3)   area %4").arg(face).arg(label).arg(name).arg(area, 0, 'g', 6);
+    // Descriptor values computed for this mesh (the SDF once View > SDF has run on it).
+    if (m_sdfMesh && m_sdfMesh == m_doc->mesh() && static_cast<std::size_t>(face) < m_sdf.size()) {
+      const std::size_t f = static_cast<std::size_t>(face);
+      text += tr("   SDF %1 (normalised %2)").arg(m_sdf[f], 0, 'g', 5).arg(m_sdfNormalised[f], 0, 'f', 3);
+    }
+    m_statusText->setText(text);
   });
   connect(m_tools, &ToolController::message, this, [this](const QString& m) { m_statusText->setText(m); });
 
   // Status bar: message, job progress, cancel.
   m_statusText = new QLabel(this);
+  m_statusText->setObjectName("statusText");
   m_progress = new QProgressBar(this);
   m_progress->setRange(0, 1000);
   m_progress->setMaximumWidth(200);
@@ -824,10 +831,14 @@ void MainWindow::startShapeDiameter() {
   std::shared_ptr<const Mesh> mesh = m_doc->mesh();
   m_jobs->start(
       QStringLiteral("shape diameter"),
-      [mesh](const RunControl& c) { return std::any(computeShapeDiameter(*mesh, {}, c).normalized); },
+      [mesh](const RunControl& c) { return std::any(computeShapeDiameter(*mesh, {}, c)); },
       [this, mesh](std::any result) {
         if (!m_sdfAction->isChecked() || m_doc->mesh() != mesh) return;  // switched off or another mesh
-        const auto v = std::any_cast<Eigen::VectorXd>(std::move(result));
+        auto sdf = std::any_cast<ShapeDiameterResult>(std::move(result));
+        m_sdfMesh = mesh;  // the Pick tool shows these values from now on
+        m_sdf.assign(sdf.values.data(), sdf.values.data() + sdf.values.size());
+        m_sdfNormalised.assign(sdf.normalized.data(), sdf.normalized.data() + sdf.normalized.size());
+        const Eigen::VectorXd& v = sdf.normalized;
         m_view->setFaceScalars(std::vector<double>(v.data(), v.data() + v.size()), tr("shape diameter (normalised)"));
         m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
         // Shown: a later cancelled re-run (another mesh) falls back to labels, not to stale areas.

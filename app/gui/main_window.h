@@ -7,6 +7,9 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <vector>
+
+#include "mesh/mesh.h"
 
 class QLabel;
 class QProgressBar;
@@ -157,7 +160,10 @@ class MainWindow : public QMainWindow {
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)
   enum class ScalarView { None, Area };
   RecoveryPolicy m_recovery = RecoveryPolicy::Ask;
-  int m_pickedFace = -1;                          // last face picked with the Pick tool
+  int m_pickedFace = -1;  // last face picked with the Pick tool
+  // The last SDF computed (for the Pick tool's read-out) and the mesh it belongs to.
+  std::shared_ptr<const Mesh> m_sdfMesh;
+  std::vector<double> m_sdf, m_sdfNormalised;     // per face: mesh units / [0, 1]
   ScalarView m_viewBeforeSdf = ScalarView::None;  // what SDF replaced (restored on cancel)
 };
 

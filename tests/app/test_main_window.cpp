@@ -9,6 +9,7 @@
 #include <QDialog>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QMenu>
 #include <QMessageBox>
@@ -21,6 +22,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "geometry/shape_diameter.h"
 #include "gui_test_support.h"
 #include "job_runner.h"
 #include "label_document.h"
@@ -342,6 +344,20 @@ class TestMainWindow : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
     QVERIFY(sdf->isChecked());
     QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar);
+    // The Pick tool reads out the SDF of the picked face (the same numbers core computes).
+    w.tools()->setTool(app::ToolController::Tool::Pick);
+    const QPoint c(w.view()->width() / 2, w.view()->height() / 2);
+    const int face = w.view()->pickFace(c);
+    QVERIFY(face >= 0);
+    QTest::mouseClick(w.view(), Qt::LeftButton, {}, c);
+    const ShapeDiameterResult sdfValues = computeShapeDiameter(*w.document()->mesh());
+    const QString status = w.findChild<QLabel*>("statusText")->text();
+    QVERIFY2(status.contains(QString("face %1 ").arg(face)), qPrintable(status));
+    QVERIFY2(status.contains(QString("SDF %1 (normalised %2)")
+                                 .arg(sdfValues.values(face), 0, 'g', 5)
+                                 .arg(sdfValues.normalized(face), 0, 'f', 3)),
+             qPrintable(status));
+    w.tools()->setTool(app::ToolController::Tool::Camera);
     // T (label colours) switches the scalar colouring off in the menu too.
     labelColours->trigger();
     QVERIFY(!sdf->isChecked());
