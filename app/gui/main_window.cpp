@@ -273,6 +273,8 @@ void MainWindow::saveSettings() const {
   s->setValue("tools/fillAngleDegrees", m_angleBox->value());
   s->setValue("tools/paintThrough", m_throughBox->isChecked());
   s->setValue("paths/lastDirectory", m_lastDir);
+  s->setValue("labels/vocabulary", m_vocabularyPath);
+  s->setValue("labels/vocabularyEveryShape", m_vocabularyEveryShape->isChecked());
 }
 
 void MainWindow::restoreSettings() {
@@ -286,6 +288,18 @@ void MainWindow::restoreSettings() {
   m_angleBox->setValue(s->value("tools/fillAngleDegrees", m_angleBox->value()).toDouble());
   m_throughBox->setChecked(s->value("tools/paintThrough", false).toBool());
   m_lastDir = s->value("paths/lastDirectory").toString();
+  // The dataset vocabulary of the last run, if its file still reads (silently skipped if not).
+  const QString vocabulary = s->value("labels/vocabulary").toString();
+  if (!vocabulary.isEmpty()) {
+    try {
+      m_vocabulary = std::make_shared<const LabelVocabulary>(
+          readLabelVocabulary(std::filesystem::path(vocabulary.toStdU16String())));
+      m_vocabularyPath = vocabulary;
+      m_vocabularyEveryShape->setEnabled(true);
+      m_vocabularyEveryShape->setChecked(s->value("labels/vocabularyEveryShape", false).toBool());
+    } catch (const std::exception&) {
+    }
+  }
   rebuildRecentMenu();
 }
 
@@ -332,6 +346,12 @@ void MainWindow::buildActions() {
     rememberDirectoryOf(p);
     saveVocabulary(p);
   });
+  // Dataset-wide palette: the last loaded vocabulary is merged into every shape opened while this
+  // is on (one undoable step per shape; remembered between runs).
+  m_vocabularyEveryShape = file->addAction(tr("Apply the vocabulary to every opened shape"));
+  m_vocabularyEveryShape->setObjectName("vocabularyEveryShape");
+  m_vocabularyEveryShape->setCheckable(true);
+  m_vocabularyEveryShape->setEnabled(false);  // until a vocabulary is loaded
   file->addSeparator();
   file->addAction(tr("&Export segmented mesh..."), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), m_lastDir);
@@ -640,14 +660,19 @@ QString problemText(const std::exception& e) {
 }  // namespace
 
 bool MainWindow::loadVocabulary(const QString& path) {
-  if (!m_doc->hasMesh()) {
-    QMessageBox::warning(this, tr("Load label vocabulary"),
-                         tr("Open a mesh first: a vocabulary is merged into the labels of the open mesh."));
-    return false;
-  }
   try {
-    const LabelVocabulary v = readLabelVocabulary(std::filesystem::path(path.toStdU16String()));
-    const VocabularyMergeResult r = m_doc->applyVocabulary(v);
+    LabelVocabulary v = readLabelVocabulary(std::filesystem::path(path.toStdU16String()));
+    m_vocabulary = std::make_shared<const LabelVocabulary>(std::move(v));
+    m_vocabularyPath = QFileInfo(path).absoluteFilePath();
+    m_vocabularyEveryShape->setEnabled(true);
+    if (!m_doc->hasMesh()) {
+      // Nothing to merge into yet: the vocabulary is for the shapes opened next.
+      m_vocabularyEveryShape->setChecked(true);
+      m_statusText->setText(
+          tr("vocabulary %1 loaded; it is applied to every shape you open").arg(QFileInfo(path).fileName()));
+      return true;
+    }
+    const VocabularyMergeResult r = m_doc->applyVocabulary(*m_vocabulary);
     m_statusText->setText(tr("vocabulary %1: %2 label(s) added, %3 recoloured")
                               .arg(QFileInfo(path).fileName())
                               .arg(r.added)
@@ -912,6 +937,14 @@ void MainWindow::afterOpen() {
     } catch (const std::exception& e) {
       showError(tr("Recover"), e);
     }
+  }
+  if (m_vocabulary && m_vocabularyEveryShape->isChecked()) {
+    const VocabularyMergeResult r = m_doc->applyVocabulary(*m_vocabulary);
+    if (r.added > 0 || r.recoloured > 0)
+      m_statusText->setText(m_statusText->text() + tr("   (vocabulary %1: %2 label(s) added, %3 recoloured)")
+                                                       .arg(QFileInfo(m_vocabularyPath).fileName())
+                                                       .arg(r.added)
+                                                       .arg(r.recoloured));
   }
   emit meshOpened();
 }

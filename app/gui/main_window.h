@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "mesh/label_vocabulary.h"
 #include "mesh/mesh.h"
 
 class QLabel;
@@ -65,9 +66,11 @@ class MainWindow : public QMainWindow {
   void saveSettings() const;
 
   // --- Label vocabulary (File > Load / Save label vocabulary) ---
-  // Merges the vocabulary file into the current palette (undoable; face labels untouched).
-  // Errors (unreadable, malformed or foreign file, no mesh) are shown in a dialog naming the
-  // file and the problem, and change nothing. Returns whether it was applied.
+  // Merges the vocabulary file into the current palette (undoable; face labels untouched) and
+  // keeps it as the dataset vocabulary: with "Apply the vocabulary to every opened shape" on (set
+  // automatically when no mesh is open) it is merged into each shape opened later. Errors
+  // (unreadable, malformed or foreign file) are shown in a dialog naming the file and the
+  // problem, and change nothing. Returns whether it was loaded.
   bool loadVocabulary(const QString& path);
   // Writes the current palette's names and colours atomically. Errors: dialog. Returns success.
   bool saveVocabulary(const QString& path);
@@ -140,17 +143,20 @@ class MainWindow : public QMainWindow {
   QProgressBar* m_progress;
   QToolButton* m_cancel;
   QTimer* m_autosave;
-  QComboBox* m_brushModeBox = nullptr;      // brush radius: pixels / geodesic
-  QDoubleSpinBox* m_geodesicBox = nullptr;  // geodesic brush radius (% of the bbox diagonal)
-  QSpinBox* m_radiusBox = nullptr;          // brush radius (px)
-  QDoubleSpinBox* m_angleBox = nullptr;     // fill angle threshold (degrees)
-  QCheckBox* m_throughBox = nullptr;        // paint through
-  QMenu* m_recentMenu = nullptr;            // File > Open recent
-  QString m_lastDir;                        // start folder of file dialogs
-  QDialog* m_shortcutsDialog = nullptr;     // Help > Keyboard shortcuts (non-modal, reused)
-  QAction* m_labelColoursAction = nullptr;  // View > Label colours (T)
-  QAction* m_areaAction = nullptr;          // View > Colour by face area
-  QAction* m_sdfAction = nullptr;           // View > Colour by shape diameter
+  QComboBox* m_brushModeBox = nullptr;                  // brush radius: pixels / geodesic
+  QDoubleSpinBox* m_geodesicBox = nullptr;              // geodesic brush radius (% of the bbox diagonal)
+  QSpinBox* m_radiusBox = nullptr;                      // brush radius (px)
+  QDoubleSpinBox* m_angleBox = nullptr;                 // fill angle threshold (degrees)
+  QCheckBox* m_throughBox = nullptr;                    // paint through
+  QMenu* m_recentMenu = nullptr;                        // File > Open recent
+  std::shared_ptr<const LabelVocabulary> m_vocabulary;  // the dataset vocabulary (last loaded)
+  QString m_vocabularyPath;
+  QAction* m_vocabularyEveryShape = nullptr;  // File > Apply the vocabulary to every opened shape
+  QString m_lastDir;                          // start folder of file dialogs
+  QDialog* m_shortcutsDialog = nullptr;       // Help > Keyboard shortcuts (non-modal, reused)
+  QAction* m_labelColoursAction = nullptr;    // View > Label colours (T)
+  QAction* m_areaAction = nullptr;            // View > Colour by face area
+  QAction* m_sdfAction = nullptr;             // View > Colour by shape diameter
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();

@@ -249,6 +249,41 @@ class TestMainWindow : public QObject {
     QVERIFY((back.labels[2].colour == Rgb{200, 0, 0}));
   }
 
+  // "Apply the vocabulary to every opened shape": each shape opened afterwards gets the
+  // vocabulary's names (one undo step, faces untouched), also in the next run of the program.
+  void vocabularyForEveryShape() {
+    const QString vocab = m_data.path() + "/dataset.vocabulary.json";
+    LabelVocabulary v;
+    v.labels = {{"lens", {200, 0, 0}}, {"frame", {0, 200, 0}}};
+    writeLabelVocabulary(vocab.toStdString(), v);
+    const QString a = writeBall("va.off", 1), b = writeBall("vb.off", 1), c = writeBall("vc.off", 1);
+    {
+      MainWindow w;
+      auto* every = w.findChild<QAction*>("vocabularyEveryShape");
+      QVERIFY(every);
+      QVERIFY(!every->isEnabled());
+      QVERIFY(w.loadVocabulary(vocab));  // no mesh yet: kept for the shapes opened next
+      QVERIFY(every->isEnabled());
+      QVERIFY(every->isChecked());
+      w.openMeshNow(a);
+      QCOMPARE(w.document()->labeling().names, (std::vector<std::string>{"lens", "frame"}));
+      QVERIFY((w.document()->labeling().colours[1] == Rgb{0, 200, 0}));
+      QCOMPARE(w.document()->faceLabels(),
+               std::vector<int>(static_cast<std::size_t>(w.document()->mesh()->numFaces()), kUnlabelled));
+      QCOMPARE(w.document()->undoStack()->count(), 1);
+      w.document()->undoStack()->undo();
+      QVERIFY(w.document()->labeling().names.empty());
+      every->setChecked(false);
+      w.openMeshNow(b);
+      QVERIFY(w.document()->labeling().names.empty());  // off: shapes open as they are
+      every->setChecked(true);
+    }
+    MainWindow w;  // the next run
+    QVERIFY(w.findChild<QAction*>("vocabularyEveryShape")->isChecked());
+    w.openMeshNow(c);
+    QCOMPARE(w.document()->labeling().names, (std::vector<std::string>{"lens", "frame"}));
+  }
+
   // A malformed or foreign file: a dialog naming the file and the problem; nothing changes.
   void vocabularyBadFileShowsErrorAndChangesNothing() {
     MainWindow w;
