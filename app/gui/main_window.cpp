@@ -357,19 +357,10 @@ void MainWindow::buildActions() {
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), m_lastDir);
     if (dir.isEmpty()) return;
     rememberDirectoryOf(dir);
-    const QStringList modes{tr("Whole mesh (PLY, colour per label)"), tr("One PLY per label"),
-                            tr("One PLY per segment")};
+    const QStringList modes = exportModes();
     bool ok = false;
     const QString m = QInputDialog::getItem(this, tr("Export"), tr("Mode:"), modes, 0, false, &ok);
-    if (!ok) return;
-    ExportOptions o;
-    o.mode = static_cast<ExportMode>(modes.indexOf(m));
-    try {
-      const auto files = m_doc->exportMesh(dir, o);
-      m_statusText->setText(tr("exported %1 file(s) to %2").arg(files.size()).arg(dir));
-    } catch (const std::exception& e) {
-      showError(tr("Export"), e);
-    }
+    if (ok) exportSegmented(dir, static_cast<int>(modes.indexOf(m)));
   });
   file->addAction(tr("Save s&creenshot..."), this, [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Screenshot"), QDir(m_lastDir).filePath("partscope.png"),
@@ -683,6 +674,26 @@ bool MainWindow::loadVocabulary(const QString& path) {
                          tr("Cannot load the label vocabulary\n%1\n\n%2\n\nThe labels were not changed.")
                              .arg(QDir::toNativeSeparators(path), problemText(e)));
     return false;
+  }
+}
+
+QStringList MainWindow::exportModes() {
+  return {tr("Whole mesh (PLY, colour and label per face)"), tr("Whole mesh (OBJ, one group per label)"),
+          tr("One PLY per label"), tr("One PLY per segment")};
+}
+
+int MainWindow::exportSegmented(const QString& dir, int mode) {
+  if (!m_doc->hasMesh() || mode < 0 || mode >= exportModes().size()) return 0;
+  ExportOptions o;
+  o.mode = mode <= 1 ? ExportMode::Whole : (mode == 2 ? ExportMode::PerLabel : ExportMode::PerSegment);
+  o.format = mode == 1 ? MeshFormat::Obj : MeshFormat::Ply;
+  try {
+    const auto files = m_doc->exportMesh(dir, o);
+    m_statusText->setText(tr("exported %1 file(s) to %2").arg(files.size()).arg(dir));
+    return static_cast<int>(files.size());
+  } catch (const std::exception& e) {
+    showError(tr("Export"), e);
+    return 0;
   }
 }
 

@@ -75,6 +75,14 @@ class MainWindow : public QMainWindow {
   // Writes the current palette's names and colours atomically. Errors: dialog. Returns success.
   bool saveVocabulary(const QString& path);
 
+  // --- File > Export segmented mesh ---
+  // The choices of the export dialog: whole mesh as PLY (colour + label per face) or OBJ (one
+  // group per label), one PLY per label, one PLY per segment (core exportSegmentedMesh).
+  static QStringList exportModes();
+  // Exports with choice `mode` (index into exportModes()) into dir. Returns the number of files
+  // written (0 on error, shown in a dialog).
+  int exportSegmented(const QString& dir, int mode);
+
   // --- Boundary smoothing (Edit > Smooth boundary, S) ---
   // Smooths the boundary between the label of `face` and the label sharing the longest boundary
   // with it (one undo step). Returns the faces changed, or -1 when face is invalid or unlabelled.

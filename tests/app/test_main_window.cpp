@@ -468,6 +468,43 @@ class TestMainWindow : public QObject {
     check(expectTop, "face-under-cursor smoothing");
   }
 
+  // Every export choice of the dialog writes files core can read back with the same labels;
+  // the OBJ choice carries one group per label.
+  void exportChoicesWriteReadableFiles() {
+    MainWindow w;
+    w.openMeshNow(writeBall("export.off", 2));
+    app::LabelDocument* doc = w.document();
+    doc->addLabel("upper");
+    doc->addLabel("lower");
+    std::vector<int> up, low;
+    for (int f = 0; f < doc->mesh()->numFaces(); ++f) (doc->mesh()->faceCentroids()(f, 2) > 0 ? up : low).push_back(f);
+    doc->paintFaces(up, 0);
+    doc->paintFaces(low, 1);
+    QCOMPARE(MainWindow::exportModes().size(), 4);
+    for (int mode = 0; mode < 4; ++mode) {
+      QTemporaryDir out;
+      const int files = w.exportSegmented(out.path(), mode);
+      QVERIFY2(files >= 1, qPrintable(MainWindow::exportModes()[mode]));
+      QCOMPARE(static_cast<int>(QDir(out.path()).entryList(QDir::Files).size()), files);
+      if (mode <= 1) {
+        const QString path = out.path() + (mode == 0 ? "/export.ply" : "/export.obj");
+        QVERIFY2(QFileInfo::exists(path), qPrintable(QDir(out.path()).entryList().join(", ")));
+        const MeshFile back = readMeshFile(path.toStdString());
+        QCOMPARE(back.mesh.numFaces(), doc->mesh()->numFaces());
+        const Labeling l = labelingFromPolygons(back.mesh, back.polygonLabels, back.labelNames, path.toStdString());
+        if (mode == 0) {
+          QCOMPARE(l.faceLabels, doc->faceLabels());  // the PLY label property keeps the ids
+        } else {
+          // OBJ: one group per label, named after it.
+          for (int f = 0; f < doc->mesh()->numFaces(); ++f)
+            QCOMPARE(l.names[static_cast<std::size_t>(l.faceLabels[f])],
+                     doc->labeling().names[static_cast<std::size_t>(doc->faceLabels()[f])]);
+        }
+      }
+      if (mode == 2) QCOMPARE(files, 2);  // upper, lower (no unlabelled faces)
+    }
+  }
+
   void aboutNamesVersionsAndCitations() {
     const QString html = MainWindow::aboutHtml();
     QVERIFY(html.contains(QString::fromLatin1(qVersion())));
