@@ -1,3 +1,4 @@
+target_sources(partscope_core PRIVATE label_vocabulary.cpp)  # palette files of the app (own line: fewer merge conflicts)
 target_sources(partscope_core PRIVATE mesh.cpp mesh_io.cpp io_off.cpp io_obj.cpp io_ply.cpp io_stl.cpp
                                       labels.cpp validation.cpp shape_set.cpp export.cpp selection.cpp
-                                      boundary_smoothing.cpp label_vocabulary.cpp)
+                                      boundary_smoothing.cpp)
