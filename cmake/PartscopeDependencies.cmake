@@ -6,6 +6,7 @@ find_package(Boost 1.74 REQUIRED)                      # Boost.Graph (header-onl
 find_package(TBB REQUIRED)                             # parallel loops
 find_package(embree 3 REQUIRED)                        # ray casting for the SDF
 find_package(nlohmann_json 3 REQUIRED)                 # JSON label files and reports
+find_package(ZLIB REQUIRED)                            # PNG plots of the CLI (core/util/png_plot)
 find_package(Threads REQUIRED)
 
 if(PARTSCOPE_BUILD_TESTS OR PARTSCOPE_BUILD_GUI)

@@ -16,6 +16,7 @@
 #include "mesh/shape_set.h"
 #include "methods/coseg/coseg.h"
 #include "util/atomic_file.h"
+#include "util/png_plot.h"
 #include "util/errors.h"
 
 namespace partscope::cli {
@@ -49,6 +50,14 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
     o.descriptors.upright.method = CosegUprightMethod::FileY;
   else
     throw UsageError("--upright must be pca, stability or y");
+  const std::string orient = args.valueOr("orientation", "per-shape");
+  if (orient == "coaligned")
+    o.coalignSet = true;
+  else if (orient == "per-shape")
+    o.coalignSet = false;
+  else
+    throw UsageError("--orientation must be coaligned or per-shape");
+  o.snapUpToFileAxes = args.flag("snap-up");
   const std::string ds = args.valueOr("descriptors", "thesis");
   if (ds == "thesis")
     o.descriptors.set = CosegDescriptorSet::Thesis;
@@ -82,6 +91,8 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
   j["cluster_sizes"] = r.clusterSizes;
   j["cluster_priors"] = r.clusterPriors;
   j["notes"] = r.notes;
+  j["coalign_reference"] =
+      r.coalignReference >= 0 ? nlohmann::json(r.shapes[r.coalignReference].name) : nlohmann::json();
   nlohmann::json t = nlohmann::json::object();
   double total = 0.0;
   for (const auto& s : r.timings) {
@@ -103,6 +114,8 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"smoothness_weight", o.smoothnessWeight},
                   {"sdf_rays", o.descriptors.sdf.raysPerFace},
                   {"upright", static_cast<int>(o.descriptors.upright.method)},
+                  {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
+                  {"snap_up", o.snapUpToFileAxes},
                   {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic" : "thesis"},
                   {"cache", o.cacheFolder.string()}};
   return j;
@@ -115,7 +128,9 @@ nlohmann::json shapeJson(const CosegShapeResult& s) {
           {"warnings", s.warnings},
           {"segments", s.numSegments},
           {"faces", s.segments.size()},
-          {"descriptors_from_cache", s.descriptorsFromCache}};
+          {"descriptors_from_cache", s.descriptorsFromCache},
+          {"up", {s.up.x(), s.up.y(), s.up.z()}},
+          {"coalign_residual", s.coalignResidual}};
 }
 
 Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
@@ -128,7 +143,7 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 int runCoseg(const Args& args) {
   args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
                       "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
-                      "upright", "descriptors"});
+                      "upright", "descriptors", "orientation", "snap-up"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -219,9 +234,27 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 }
 
 int runEvalCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only",
-                      "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight",
-                      "smoothness-weight", "min-cluster-fraction", "upright", "descriptors"});
+  args.rejectUnknown({"labels",
+                      "json",
+                      "set-sizes",
+                      "csv",
+                      "svg",
+                      "png",
+                      "seed",
+                      "cache",
+                      "no-cache",
+                      "initial-only",
+                      "bandwidth",
+                      "min-segment-area",
+                      "sigma-scale",
+                      "sigma-neighbour",
+                      "data-weight",
+                      "smoothness-weight",
+                      "min-cluster-fraction",
+                      "upright",
+                      "descriptors",
+                      "orientation",
+                      "snap-up"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -255,6 +288,8 @@ int runEvalCoseg(const Args& args) {
       std::fputs(csv.str().c_str(), stdout);
     if (auto file = args.value("svg"))
       writeTextFileAtomically(*file, svgPlot(pts, "initial accuracy vs set size: " + dir.filename().string()));
+    if (auto file = args.value("png"))
+      percentLinePlot(pts, "INITIAL ACCURACY VS SET SIZE: " + dir.filename().string()).writePng(*file);
     return 0;
   }
 
@@ -300,17 +335,18 @@ int runEvalCoseg(const Args& args) {
 }
 
 PARTSCOPE_CLI_COMMAND("coseg",
-                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic] [--initial-only] [--seed N] "
+                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic] [--orientation "
+                      "per-shape|coaligned [--snap-up]] [--initial-only] [--seed N] "
                       "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
-                      {"initial-only", "no-cache"}, runCoseg);
-PARTSCOPE_CLI_COMMAND(
-    "eval coseg",
-    "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic] [--set-sizes [--csv FILE] [--svg FILE]] "
-    "[--seed N] "
-    "[--initial-only] [--cache DIR | --no-cache]",
-    "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-    {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
+                      {"initial-only", "no-cache", "snap-up"}, runCoseg);
+PARTSCOPE_CLI_COMMAND("eval coseg",
+                      "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic] [--orientation "
+                      "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
+                      "[--seed N] "
+                      "[--initial-only] [--cache DIR | --no-cache]",
+                      "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
+                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up"}, runEvalCoseg);
 
 }  // namespace
 }  // namespace partscope::cli

@@ -20,7 +20,8 @@
 namespace partscope {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr std::uint32_t kCacheVersion = 4;  // 3: geometry/upright.h base distances; 4: descriptor set
+constexpr std::uint32_t kCacheVersion = 5;  // 3: geometry/upright.h base distances; 4: descriptor set; 5: given up
+constexpr char kSdfMagic[8] = {'P', 'S', 'C', 'O', 'S', 'D', 'F', '1'};
 constexpr char kCacheMagic[8] = {'P', 'S', 'C', 'O', 'S', 'E', 'G', '1'};
 
 // Fills non-finite entries of a per-face column with the mean of finite neighbours, sweeping until
@@ -188,8 +189,16 @@ void intrinsicColumns(const Mesh& mesh, int numSources, Eigen::Ref<Eigen::Matrix
 }
 }  // namespace
 
-CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
-                                                 const RunControl& control) {
+namespace {
+// The SDF column (log-normalised), computed or taken from `cached` (numFaces values).
+Eigen::VectorXd sdfColumn(const Mesh& mesh, const CosegFaceDescriptorOptions& options, const RunControl& control,
+                          const Eigen::VectorXd* cached) {
+  if (cached) return *cached;
+  return computeShapeDiameter(mesh, options.sdf, control).normalized;
+}
+
+CosegFaceDescriptors computeDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                        const RunControl& control, const Eigen::VectorXd* cachedSdf) {
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("coseg descriptors: mesh has no faces");
   if (options.agdSources < 1) throw InvalidInput("coseg descriptors: agdSources must be >= 1");
@@ -198,8 +207,7 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
     out.values.resize(F, kCosegFaceDescriptors);
     intrinsicColumns(mesh, options.agdSources, out.values, control);
     control.throwIfCancelled();
-    const ShapeDiameterResult sdf = computeShapeDiameter(mesh, options.sdf, control);
-    out.values.col(2) = sdf.normalized;
+    out.values.col(2) = sdfColumn(mesh, options, control, cachedSdf);
     for (int c = 0; c < kCosegFaceDescriptors; ++c) out.filledFaces += fillNonFinite(mesh, out.values.col(c));
     out.values = out.values.cwiseMax(0.0).cwiseMin(1.0);
     out.upright.method = "none (intrinsic descriptors)";
@@ -216,6 +224,11 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
     case CosegUprightMethod::FileY:
       up = Eigen::Vector3d::UnitY();
       break;
+    case CosegUprightMethod::Given:
+      if (!options.upright.up.allFinite() || options.upright.up.norm() < 1e-12)
+        throw InvalidInput("coseg descriptors: the given up vector must be finite and non-zero");
+      up = options.upright.up.normalized();
+      break;
   }
   UprightOptions uo;
   uo.up = up;
@@ -225,6 +238,7 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
   out.upright.baseFaces = ur.baseFaces;
   out.upright.method = options.upright.method == CosegUprightMethod::PrincipalAxis ? "principal axis, heavier end down"
                        : options.upright.method == CosegUprightMethod::Stability   ? "stability (geometry/upright.h)"
+                       : options.upright.method == CosegUprightMethod::Given       ? "given (set-consistent)"
                                                                                    : "file +y";
   control.throwIfCancelled();
   out.values.resize(F, kCosegFaceDescriptors);
@@ -239,11 +253,16 @@ CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFa
   }
   control.throwIfCancelled();
   // 2: SDF, log-normalised.
-  const ShapeDiameterResult sdf = computeShapeDiameter(mesh, options.sdf, control);
-  out.values.col(2) = sdf.normalized;
+  out.values.col(2) = sdfColumn(mesh, options, control, cachedSdf);
   for (int c = 0; c < kCosegFaceDescriptors; ++c) out.filledFaces += fillNonFinite(mesh, out.values.col(c));
   out.values = out.values.cwiseMax(0.0).cwiseMin(1.0);
   return out;
+}
+}  // namespace
+
+CosegFaceDescriptors computeCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
+                                                 const RunControl& control) {
+  return computeDescriptors(mesh, options, control, nullptr);
 }
 
 Eigen::Vector3d linearPlanarSpherical(const Eigen::MatrixXd& P) {
@@ -320,8 +339,66 @@ std::uint64_t cacheKey(const Mesh& mesh, const CosegFaceDescriptorOptions& o) {
   h.text("coseg-face-descriptors").value(kCacheVersion).value(mesh.contentHash()).value(mesh.numFaces());
   h.value(o.sdf.coneAngle).value(o.sdf.raysPerFace).value(o.sdf.rejectOutliers).value(o.sdf.seed);
   h.value(o.upright.baseFraction).value(static_cast<int>(o.upright.method));
+  if (o.upright.method == CosegUprightMethod::Given)
+    h.value(o.upright.up[0]).value(o.upright.up[1]).value(o.upright.up[2]);
   h.value(static_cast<int>(o.set)).value(o.agdSources);
   return h.digest();
+}
+
+std::uint64_t sdfKey(const Mesh& mesh, const CosegFaceDescriptorOptions& o) {
+  Hasher h;
+  h.text("coseg-sdf").value(std::uint32_t{1}).value(mesh.contentHash()).value(mesh.numFaces());
+  h.value(o.sdf.coneAngle).value(o.sdf.raysPerFace).value(o.sdf.rejectOutliers).value(o.sdf.seed);
+  return h.digest();
+}
+
+std::filesystem::path sdfPath(const std::filesystem::path& folder, std::uint64_t key) {
+  char name[64];
+  std::snprintf(name, sizeof name, "coseg-sdf-%016llx.bin", static_cast<unsigned long long>(key));
+  return folder / name;
+}
+
+// Layout: magic[8], key u64, F i32, values f64[F]. nullopt when absent, corrupt or foreign.
+std::optional<Eigen::VectorXd> loadSdf(const std::filesystem::path& folder, const Mesh& mesh,
+                                       const CosegFaceDescriptorOptions& o) {
+  const std::uint64_t key = sdfKey(mesh, o);
+  std::string data;
+  try {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(sdfPath(folder, key), ec)) return std::nullopt;
+    data = readFileToString(sdfPath(folder, key));
+  } catch (const IoError&) {
+    return std::nullopt;
+  }
+  const std::int32_t F = mesh.numFaces();
+  if (data.size() != 8 + 8 + 4 + 8 * static_cast<std::size_t>(F) || std::memcmp(data.data(), kSdfMagic, 8) != 0)
+    return std::nullopt;
+  std::uint64_t k = 0;
+  std::int32_t f = 0;
+  std::memcpy(&k, data.data() + 8, 8);
+  std::memcpy(&f, data.data() + 16, 4);
+  if (k != key || f != F) return std::nullopt;
+  Eigen::VectorXd v(F);
+  std::memcpy(v.data(), data.data() + 20, 8 * static_cast<std::size_t>(F));
+  return v;
+}
+
+void storeSdf(const std::filesystem::path& folder, const Mesh& mesh, const CosegFaceDescriptorOptions& o,
+              const Eigen::VectorXd& v) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw IoError(folder.string(), "cannot create cache folder: " + ec.message());
+  const std::uint64_t key = sdfKey(mesh, o);
+  const std::int32_t F = mesh.numFaces();
+  writeFileAtomically(
+      sdfPath(folder, key),
+      [&](std::ostream& os) {
+        os.write(kSdfMagic, 8);
+        os.write(reinterpret_cast<const char*>(&key), 8);
+        os.write(reinterpret_cast<const char*>(&F), 4);
+        os.write(reinterpret_cast<const char*>(v.data()), 8 * static_cast<std::streamsize>(F));
+      },
+      true);
 }
 }  // namespace
 
@@ -399,10 +476,15 @@ void CosegDescriptorCache::store(const Mesh& mesh, const CosegFaceDescriptorOpti
 
 CosegFaceDescriptors cachedCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
                                                 const CosegDescriptorCache* cache, const RunControl& control) {
-  if (cache)
-    if (auto d = cache->load(mesh, options)) return *d;
-  CosegFaceDescriptors d = computeCosegFaceDescriptors(mesh, options, control);
-  if (cache) cache->store(mesh, options, d);
+  if (!cache) return computeCosegFaceDescriptors(mesh, options, control);
+  if (auto d = cache->load(mesh, options)) return *d;
+  std::optional<Eigen::VectorXd> sdf = loadSdf(cache->folder(), mesh, options);
+  if (!sdf) {
+    sdf = sdfColumn(mesh, options, control, nullptr);
+    storeSdf(cache->folder(), mesh, options, *sdf);
+  }
+  CosegFaceDescriptors d = computeDescriptors(mesh, options, control, &*sdf);
+  cache->store(mesh, options, d);
   return d;
 }
 

@@ -43,12 +43,14 @@ enum class CosegUprightMethod {
   PrincipalAxis,  // uprightFrame() below: largest-variance axis, heavier end down
   Stability,      // geometry/upright.h estimateUpAxis: most statically stable of axis/PCA candidates
   FileY,          // the file's +y (PSB files do not share one up axis)
+  Given,  // CosegUprightOptions::up, chosen by the caller (co-segmentation: set-consistent up, geometry/coalign.h)
 };
 
 struct CosegUprightOptions {
   CosegUprightMethod method = CosegUprightMethod::PrincipalAxis;  // how up is chosen
   double baseFraction =
       0.03;  // base = faces whose centroid is within this fraction of the up extent from the bottom; (0, 1)
+  Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // the up of method Given (normalised on use); non-zero, finite
 };
 
 // Principal-axis upright frame as described above. Pre: mesh with faces. Throws InvalidInput.
@@ -124,7 +126,9 @@ class CosegDescriptorCache {
   std::filesystem::path m_folder;
 };
 
-// Loads from the cache when present, else computes and stores. cache may be null.
+// Loads from the cache when present, else computes and stores. cache may be null. The SDF column is
+// also cached on its own (key: mesh + SDF options), so a new up direction (a set-dependent Given up)
+// recomputes only the cheap orientation columns, not the ray casting.
 CosegFaceDescriptors cachedCosegFaceDescriptors(const Mesh& mesh, const CosegFaceDescriptorOptions& options,
                                                 const CosegDescriptorCache* cache, const RunControl& control = {});
 

@@ -3,4 +3,5 @@ target_sources(partscope_core PRIVATE
   ray_caster.cpp
   shape_diameter.cpp
   geodesics.cpp
-  upright.cpp)
+  upright.cpp
+  coalign.cpp)

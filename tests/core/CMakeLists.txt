@@ -33,3 +33,6 @@ foreach(t test_coseg_learning test_coseg_eval test_coseg_descriptors test_coseg_
 endforeach()
 partscope_add_test(test_supervised_descriptors SOURCES test_supervised_descriptors.cpp LIBS TBB::tbb LABELS core supervised)
 partscope_add_test(test_supervised_pipeline SOURCES test_supervised_pipeline.cpp LIBS TBB::tbb LABELS core supervised)
+
+partscope_add_test(test_png_plot SOURCES test_png_plot.cpp LIBS ZLIB::ZLIB LABELS core)
+set_target_properties(test_png_plot PROPERTIES AUTOMOC ON)

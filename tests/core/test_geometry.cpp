@@ -13,6 +13,7 @@
 #include <random>
 #include <thread>
 
+#include "geometry/coalign.h"
 #include "geometry/geodesics.h"
 #include "geometry/ray_caster.h"
 #include "geometry/shape_diameter.h"
@@ -191,6 +192,12 @@ class TestGeometry : public QObject {
   void uprightBadOptions();
   void upAxisPyramidAndPlate();
   void upAxisRealMeshes();
+
+  // ---------------------------------------------------------------------------- co-alignment
+  void coalignRecoversRotation();
+  void coalignIsDeterministicAndThreadIndependent();
+  void coalignedUpVote();
+  void coalignBadInput();
 
   // ------------------------------------------------------------------------- meshes with defects
   void defectMeshes_data();
@@ -1046,6 +1053,110 @@ void TestGeometry::defectMeshes() {
     QVERIFY(std::isfinite(up.baseDistance[f]) && up.baseDistance[f] >= 0 && up.baseDistance[f] <= 1);
     QVERIFY(up.height[f] >= 0 && up.height[f] <= 1);
   }
+}
+
+// --------------------------------------------------------------------------------- co-alignment
+
+namespace {
+// A box with a bump: no mirror or rotation symmetry, so the alignment has one right answer.
+Mesh bumpyBox() {
+  Mesh bump = box(0.6, 0.6, 0.6, 2);
+  Mesh::Vertices V = bump.vertices();
+  for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) += Eigen::RowVector3d(1.0, 0.2, 0.3);
+  return concat(box(1, 2, 4, 4), Mesh(V, bump.faces()));
+}
+}  // namespace
+
+void TestGeometry::coalignRecoversRotation() {
+  const Mesh a = bumpyBox();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d R2 = Eigen::AngleAxisd(2.5, Eigen::Vector3d(-1, 0.5, 0.2).normalized()).toRotationMatrix();
+  // Rotated, translated and scaled copies (scale and position must not matter).
+  Mesh::Vertices V1 = a.vertices(), V2 = a.vertices();
+  for (Eigen::Index i = 0; i < V1.rows(); ++i) {
+    V1.row(i) = (3.0 * R * V1.row(i).transpose() + Eigen::Vector3d(5, -2, 1)).transpose();
+    V2.row(i) = (0.5 * R2 * V2.row(i).transpose()).transpose();
+  }
+  const Mesh b(V1, a.faces()), c(V2, a.faces());
+  const CoalignResult res = coalignShapes({&a, &b, &c});
+  QCOMPARE(res.rotation.size(), std::size_t(3));
+  // Whatever the reference, R_i maps shape i's directions into the reference frame, so
+  // R_b^T R_a must be R (a's directions into b's) and R_c^T R_a must be R2.
+  const Eigen::Matrix3d ab = res.rotation[1].transpose() * res.rotation[0];
+  const Eigen::Matrix3d ac = res.rotation[2].transpose() * res.rotation[0];
+  QVERIFY2((ab - R).norm() < 0.05, qPrintable(QString::number((ab - R).norm())));
+  QVERIFY2((ac - R2).norm() < 0.05, qPrintable(QString::number((ac - R2).norm())));
+  for (int i = 0; i < 3; ++i) {
+    QVERIFY((res.rotation[i] * res.rotation[i].transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-9);
+    QVERIFY2(res.residual[i] < 0.1,
+             qPrintable(QString::number(res.residual[i])));  // unit RMS radius: sampling noise only
+  }
+  QCOMPARE(res.pairCost(0, 0), 0.0);
+  QCOMPARE(res.pairCost(0, 1), res.pairCost(1, 0));
+  // Set-consistent up: whatever each shape's own guess, a's true up (z) comes back as R z on b.
+  const std::vector<Eigen::Vector3d> ups =
+      coalignedUpVectors(res, {Eigen::Vector3d::UnitZ(), R * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX()});
+  QVERIFY((ups[0] - Eigen::Vector3d::UnitZ()).norm() < 0.05);
+  QVERIFY((ups[1] - R * Eigen::Vector3d::UnitZ()).norm() < 0.05);
+  QVERIFY((ups[2] - R2 * Eigen::Vector3d::UnitZ()).norm() < 0.05);  // outvoted 2:1
+}
+
+void TestGeometry::coalignIsDeterministicAndThreadIndependent() {
+  const Mesh a = bumpyBox();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(1.2, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
+  const Mesh b = transformed(a, R);
+  CoalignOptions par, ser;
+  ser.parallel = false;
+  const CoalignResult x = coalignShapes({&a, &b}, par), y = coalignShapes({&a, &b}, ser);
+  QCOMPARE(x.reference, y.reference);
+  for (int i = 0; i < 2; ++i) QCOMPARE((x.rotation[i] - y.rotation[i]).norm(), 0.0);
+  CoalignOptions other;
+  other.seed = 7;  // another sample pattern: same answer up to sampling noise
+  const CoalignResult z = coalignShapes({&a, &b}, other);
+  QVERIFY((z.rotation[1].transpose() * z.rotation[0] - x.rotation[1].transpose() * x.rotation[0]).norm() < 0.05);
+}
+
+void TestGeometry::coalignedUpVote() {
+  // Identity alignment, 5 shapes: 3 say +y (one a little off), 2 say +x. The mode wins; a mean
+  // would give a diagonal.
+  CoalignResult r;
+  r.rotation.assign(5, Eigen::Matrix3d::Identity());
+  r.residual.assign(5, 0.0);
+  r.pairCost = Eigen::MatrixXd::Zero(5, 5);
+  std::vector<Eigen::Vector3d> own = {Eigen::Vector3d::UnitY(), Eigen::Vector3d(0.1, 1, 0).normalized(),
+                                      Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitX()};
+  std::vector<Eigen::Vector3d> ups = coalignedUpVectors(r, own);
+  for (const auto& u : ups) QVERIFY(u.y() > 0.99);
+  // A shape rotated by Q gets the up back in its own frame.
+  const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  r.rotation[4] = Q;
+  own[4] = Q.transpose() * Eigen::Vector3d::UnitX();
+  ups = coalignedUpVectors(r, own);
+  QVERIFY((ups[4] - Q.transpose() * ups[0]).norm() < 1e-12);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignedUpVectors(r, {Eigen::Vector3d::UnitY()}));
+  QCOMPARE(snapToAxis(Eigen::Vector3d(0.3, -0.9, 0.2)), Eigen::Vector3d(0, -1, 0));
+  QCOMPARE(snapToAxis(Eigen::Vector3d(0.5, 0.5, 0.1)), Eigen::Vector3d(1, 0, 0));  // tie: lowest index
+}
+
+void TestGeometry::coalignBadInput() {
+  const Mesh a = bumpyBox();
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignShapes({}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignShapes({&a, nullptr}));
+  const Mesh empty(Mesh::Vertices(0, 3), Mesh::Faces(0, 3));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignShapes({&a, &empty}));
+  Mesh::Vertices flat(3, 3);
+  flat << 0, 0, 0, 1, 1, 1, 2, 2, 2;  // one zero-area face
+  Mesh::Faces f(1, 3);
+  f << 0, 1, 2;
+  const Mesh degenerate(flat, f);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignShapes({&a, &degenerate}));
+  CoalignOptions bad;
+  bad.samples = 3;
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignShapes({&a}, bad));
+  // One shape: its own frame, identity.
+  const CoalignResult one = coalignShapes({&a});
+  QCOMPARE(one.reference, 0);
+  QCOMPARE((one.rotation[0] - Eigen::Matrix3d::Identity()).norm(), 0.0);
 }
 
 QTEST_GUILESS_MAIN(TestGeometry)

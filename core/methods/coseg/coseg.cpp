@@ -12,6 +12,7 @@
 #include <optional>
 #include <set>
 
+#include "geometry/upright.h"
 #include "labeling/graph_labeling.h"
 #include "learning/clustering.h"
 #include "learning/mean_shift.h"
@@ -93,6 +94,8 @@ std::filesystem::path segmentCachePath(const std::filesystem::path& folder, cons
       .value(d.sdf.seed)
       .value(d.upright.baseFraction);
   h.value(static_cast<int>(d.upright.method));
+  if (d.upright.method == CosegUprightMethod::Given)
+    h.value(d.upright.up[0]).value(d.upright.up[1]).value(d.upright.up[2]);
   h.value(static_cast<int>(d.set)).value(d.agdSources);
   h.value(o.segmentationDiffusionTime)
       .value(o.segmentationAffinity)
@@ -301,17 +304,62 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   const CosegDescriptorCache* cachePtr = o.cacheFolder.empty() ? nullptr : &cache;
   CosegFaceDescriptorOptions dopt = o.descriptors;
   dopt.sdf.seed = o.seed;
+  std::vector<CosegFaceDescriptorOptions> shapeOpt(S, dopt);
   std::atomic<std::size_t> done{0};
   const RunControl descControl = control.sub(0.0, 0.7);
   forEachShape(S, o.parallel, [&](std::size_t i) {
-    CosegShapeResult& sr = res.shapes[i];
-    if (!sr.used) return;
+    if (!res.shapes[i].used) return;
     try {
       NormalizeOptions no;
       no.scale = ScaleMode::UnitArea;
       normalized[i] = normalizeMesh(*input[i].mesh, no).mesh;
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+    }
+  });
+  // Set-consistent up (see CosegOptions::coalignSet). Shapes whose own estimate fails keep theirs.
+  if (o.coalignSet && dopt.set == CosegDescriptorSet::Thesis) {
+    std::vector<const Mesh*> meshes;
+    std::vector<std::size_t> ids;
+    std::vector<Eigen::Vector3d> own;
+    for (std::size_t i = 0; i < S; ++i) {
+      if (!res.shapes[i].used || !errors[i].empty()) continue;
+      try {
+        Eigen::Vector3d u = Eigen::Vector3d::UnitY();
+        if (dopt.upright.method == CosegUprightMethod::PrincipalAxis)
+          u = uprightFrame(normalized[i], dopt.upright).up;
+        else if (dopt.upright.method == CosegUprightMethod::Stability)
+          u = estimateUpAxis(normalized[i]);
+        else if (dopt.upright.method == CosegUprightMethod::Given)
+          u = dopt.upright.up.normalized();
+        own.push_back(o.snapUpToFileAxes ? snapToAxis(u) : u);
+        meshes.push_back(&normalized[i]);
+        ids.push_back(i);
+      } catch (const std::exception&) {
+      }
+    }
+    if (meshes.size() >= 2) {
+      CoalignOptions co = o.coalign;
+      co.seed = o.seed;
+      co.parallel = o.parallel;
+      const CoalignResult al = coalignShapes(meshes, co, control.sub(0.0, 0.05));
+      const std::vector<Eigen::Vector3d> ups = coalignedUpVectors(al, own);
+      for (std::size_t k = 0; k < ids.size(); ++k) {
+        shapeOpt[ids[k]].upright.method = CosegUprightMethod::Given;
+        shapeOpt[ids[k]].upright.up = o.snapUpToFileAxes ? snapToAxis(ups[k]) : ups[k];
+        res.shapes[ids[k]].coalignResidual = al.residual[k];
+      }
+      res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
+    }
+    endStage("co-alignment (incl. scale normalisation)");
+  }
+  forEachShape(S, o.parallel, [&](std::size_t i) {
+    CosegShapeResult& sr = res.shapes[i];
+    if (!sr.used || !errors[i].empty()) return;
+    try {
       // The cache key uses the content of the input mesh (normalisation is deterministic).
-      CosegFaceDescriptors d = cachedCosegFaceDescriptors(normalized[i], dopt, cachePtr, RunControl{});
+      CosegFaceDescriptors d = cachedCosegFaceDescriptors(normalized[i], shapeOpt[i], cachePtr, RunControl{});
+      sr.up = d.upright.up;
       descControl.throwIfCancelled();
       sr.descriptorsFromCache = d.fromCache;
       sr.filledDescriptorFaces = d.filledFaces;
@@ -336,7 +384,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     try {
       std::filesystem::path cachePath;
       if (cachePtr) {
-        cachePath = segmentCachePath(o.cacheFolder, normalized[i], o, dopt);
+        cachePath = segmentCachePath(o.cacheFolder, normalized[i], o, shapeOpt[i]);
         if (auto seg = loadSegments(cachePath, normalized[i].numFaces())) sr.segments = std::move(*seg);
       }
       if (sr.segments.empty()) {
@@ -371,7 +419,11 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   }
   const int n = static_cast<int>(segDesc.size());
   res.numSegments = n;
-  if (n == 0) throw InvalidInput("coseg: no usable shape in the set");
+  if (n == 0) {
+    std::string why;
+    for (const auto& sr : res.shapes) why += " " + sr.name + ": " + sr.status + ";";
+    throw InvalidInput("coseg: no usable shape in the set:" + why);
+  }
   int usedShapes = 0;
   for (const auto& sr : res.shapes) usedShapes += sr.used ? 1 : 0;
   for (auto& sr : res.shapes)

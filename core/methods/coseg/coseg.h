@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "descriptors/coseg_descriptors.h"
+#include "geometry/coalign.h"
 #include "learning/diffusion_map.h"
 #include "learning/gaussian_model.h"
 #include "mesh/mesh.h"
@@ -36,6 +37,16 @@ struct CosegOptions {
   int numLabels = 4;                       // L: maximum number of part classes; >= 1
   CosegFaceDescriptorOptions descriptors;  // face descriptors (SDF rays, base detection)
   std::filesystem::path cacheFolder;       // descriptor cache folder; empty = no cache
+  // Set-consistent orientation (thesis face descriptors only; see geometry/coalign.h). The shapes are
+  // co-aligned to the medoid of the set, each shape's own up estimate (descriptors.upright.method)
+  // is mapped to the reference frame, the set votes one up, and every shape gets it back in its own
+  // frame (as CosegUprightMethod::Given). Off = every shape keeps its own estimate. Off by default:
+  // on the 12 labeledDb classes it raised the initial mean but not the refined mean (docs/RESULTS.md,
+  // "Set-consistent orientation").
+  bool coalignSet = false;
+  CoalignOptions coalign;         // samples, ICP rounds, reflections
+  bool snapUpToFileAxes = false;  // own estimates and final ups snapped to the nearest signed file axis (modelled
+                                  // data is axis-aligned; files disagree only on which axis is up)
   // Per-object segmentation.
   int segmentationDiffusionTime = 5;  // t of the per-object diffusion (thesis: 5); >= 0
   double segmentationAffinity = 0.1;  // descriptor-affinity width of the diffusion walk (descriptor units); > 0
@@ -79,7 +90,9 @@ struct CosegShapeResult {
   std::vector<int> refinedLabels;     // per face after stage 5 (= initial when refine is off)
   double refinedEnergy = 0.0;         // eq. 4.9 of the refined labeling
   bool descriptorsFromCache = false;
-  int filledDescriptorFaces = 0;  // faces whose descriptor was filled from neighbours
+  int filledDescriptorFaces = 0;                 // faces whose descriptor was filled from neighbours
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();  // up used by the thesis descriptors (file coordinates)
+  double coalignResidual = 0.0;                  // Chamfer distance to the reference after co-alignment
 };
 
 struct CosegStageTime {
@@ -101,6 +114,7 @@ struct CosegResult {
   Eigen::MatrixXd embedding;             // numSegments x 3 diffusion coordinates
   std::vector<CosegStageTime> timings;   // per stage, seconds
   std::vector<std::string> notes;        // set-level remarks (L reduced, disconnected graph)
+  int coalignReference = -1;             // index of the co-alignment reference shape (-1 = not co-aligned)
 };
 
 // Pre: options valid (InvalidInput otherwise). Shapes that cannot be processed are reported in
