@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
@@ -58,6 +59,13 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   else
     throw UsageError("--orientation must be coaligned or per-shape");
   o.snapUpToFileAxes = args.flag("snap-up");
+  const std::string cl = args.valueOr("clustering", "linkage");
+  if (cl == "linkage")
+    o.clustering = CosegOptions::Clustering::CentroidLinkage;
+  else if (cl == "kmeans")
+    o.clustering = CosegOptions::Clustering::KMeans;
+  else
+    throw UsageError("--clustering must be linkage or kmeans");
   const std::string ds = args.valueOr("descriptors", "thesis");
   if (ds == "thesis")
     o.descriptors.set = CosegDescriptorSet::Thesis;
@@ -116,6 +124,7 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"upright", static_cast<int>(o.descriptors.upright.method)},
                   {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
                   {"snap_up", o.snapUpToFileAxes},
+                  {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans" : "linkage"},
                   {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic" : "thesis"},
                   {"cache", o.cacheFolder.string()}};
   return j;
@@ -143,7 +152,7 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 int runCoseg(const Args& args) {
   args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
                       "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
-                      "upright", "descriptors", "orientation", "snap-up"});
+                      "upright", "descriptors", "orientation", "snap-up", "clustering"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -193,7 +202,28 @@ int runCoseg(const Args& args) {
 struct Evaluated {
   SetAccuracyResult initial, refined;
   std::vector<std::size_t> evaluated;  // shape indices
+  std::vector<double> segmentOracle;   // per evaluated shape: accuracy if every candidate segment took its
+                                       // area-majority ground-truth label (upper bound of the initial labeling)
+  double segmentOracleMean = 0.0;
 };
+
+// Diagnostic: how much the candidate segments (stage 2) allow. Area of faces whose segment's
+// area-majority ground-truth label is their own, over the labelled area.
+double segmentOracle(const Mesh& mesh, const std::vector<int>& segments, const std::vector<int>& truth) {
+  std::map<std::pair<int, int>, double> area;  // (segment, truth label) -> area
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  double total = 0.0;
+  for (std::size_t f = 0; f < segments.size() && f < truth.size(); ++f) {
+    if (truth[f] < 0) continue;
+    area[{segments[f], truth[f]}] += a[static_cast<Eigen::Index>(f)];
+    total += a[static_cast<Eigen::Index>(f)];
+  }
+  std::map<int, double> best;
+  for (const auto& [key, v] : area) best[key.first] = std::max(best[key.first], v);
+  double good = 0.0;
+  for (const auto& [seg, v] : best) good += v;
+  return total > 0.0 ? good / total : 0.0;
+}
 
 Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
   Evaluated ev;
@@ -205,7 +235,10 @@ Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, con
     vi.push_back({&e.mesh.faceAreas(), &s.initialLabels, &e.labels->faceLabels});
     vr.push_back({&e.mesh.faceAreas(), &s.refinedLabels, &e.labels->faceLabels});
     ev.evaluated.push_back(k);
+    ev.segmentOracle.push_back(segmentOracle(e.mesh, s.segments, e.labels->faceLabels));
+    ev.segmentOracleMean += ev.segmentOracle.back();
   }
+  if (!ev.segmentOracle.empty()) ev.segmentOracleMean /= static_cast<double>(ev.segmentOracle.size());
   const int T = static_cast<int>(set.vocabulary.size());
   ev.initial = setLabelingAccuracy(vi, r.numLabels, T);
   ev.refined = setLabelingAccuracy(vr, r.numLabels, T);
@@ -254,7 +287,8 @@ int runEvalCoseg(const Args& args) {
                       "upright",
                       "descriptors",
                       "orientation",
-                      "snap-up"});
+                      "snap-up",
+                      "clustering"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -304,6 +338,7 @@ int runEvalCoseg(const Args& args) {
     j["truth_labels"] = set.vocabulary;
     j["initial_mean"] = 100.0 * ev.initial.mean;
     j["refined_mean"] = 100.0 * ev.refined.mean;
+    j["segment_oracle_mean"] = 100.0 * ev.segmentOracleMean;
     j["matching"] = ev.refined.foundToTruth;
     j["shapes"] = nlohmann::json::array();
     std::size_t e = 0;
@@ -312,6 +347,7 @@ int runEvalCoseg(const Args& args) {
       if (e < ev.evaluated.size() && ev.evaluated[e] == k) {
         sj["initial"] = 100.0 * ev.initial.perShape[e];
         sj["refined"] = 100.0 * ev.refined.perShape[e];
+        sj["segment_oracle"] = 100.0 * ev.segmentOracle[e];
         ++e;
       }
       j["shapes"].push_back(sj);

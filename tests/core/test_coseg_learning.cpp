@@ -8,6 +8,7 @@
 #include "learning/diffusion_map.h"
 #include "learning/emd.h"
 #include "learning/gaussian_model.h"
+#include "learning/kmeans.h"
 #include "learning/mean_shift.h"
 #include "util/errors.h"
 
@@ -227,6 +228,40 @@ class TestCosegLearning : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(Z, 2, 0));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 6));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 0));
+  }
+
+  void weightedKMeansAnalytic() {
+    // 1-D points 0, 1, 10, 11: k = 2 must find {0,1} and {10,11}, centroids 0.5 and 10.5, inertia 4 x 0.25.
+    Eigen::MatrixXd X(4, 1);
+    X << 0, 1, 10, 11;
+    KMeansResult r = weightedKMeans(X, {}, 2);
+    QCOMPARE(r.labels, (std::vector<int>{0, 0, 1, 1}));
+    QCOMPARE(r.centroids(0, 0), 0.5);
+    QCOMPARE(r.centroids(1, 0), 10.5);
+    QVERIFY(std::abs(r.inertia - 1.0) < 1e-12);
+    // Weights move the centroid: weight 3 on the point 1 gives (0 + 3) / 4 = 0.75.
+    Eigen::VectorXd w(4);
+    w << 1, 3, 1, 1;
+    r = weightedKMeans(X, w, 2);
+    QCOMPARE(r.centroids(0, 0), 0.75);
+    // Blobs: the partition of the generator, whatever the seed; same seed, same answer.
+    std::vector<int> truth;
+    const Eigen::MatrixXd B = blobs(30, 3, &truth);
+    KMeansOptions o;
+    o.seed = 5;
+    const KMeansResult a = weightedKMeans(B, {}, 3, o), b = weightedKMeans(B, {}, 3, o);
+    QVERIFY(samePartition(a.labels, truth));
+    QCOMPARE(a.labels, b.labels);
+    QCOMPARE(a.sizes, (std::vector<int>{30, 30, 30}));
+    // k = n: every point its own cluster (sizes 1).
+    r = weightedKMeans(X, {}, 4);
+    QCOMPARE(r.sizes, (std::vector<int>{1, 1, 1, 1}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, weightedKMeans(X, {}, 5));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, weightedKMeans(X, {}, 0));
+    Eigen::VectorXd bad(4);
+    bad << 1, 0, 1, 1;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, weightedKMeans(X, bad, 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, weightedKMeans(X, Eigen::VectorXd::Ones(3), 2));
   }
 
   // ---- Gaussian models ----

@@ -1,5 +1,6 @@
 // Co-segmentation pipeline (thesis chapter 4): segmentation helpers on synthetic meshes, bad input,
 // determinism, and an accuracy threshold (eq. 4.12) on a small real subset with a fixed seed.
+#include <Eigen/Geometry>
 #include <QtTest>
 #include <algorithm>
 #include <filesystem>
@@ -154,6 +155,45 @@ class TestCosegPipeline : public QObject {
       QCOMPARE(s.shapes[i].refinedLabels, r.shapes[i].refinedLabels);
     }
     QCOMPARE(s.sigma, r.sigma);
+  }
+
+  void coalignedOrientationIsConsistent() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    // Three octopuses plus a rotated copy of the first: with the set co-aligned, the copy must get
+    // the first one's up, rotated (each shape's own principal-axis guess need not agree).
+    const fs::path dir = partscope::test::sharedData() / "labeledDb" / "Octopus";
+    std::vector<Mesh> meshes;
+    for (const char* id : {"125", "124", "121"}) meshes.push_back(readMesh(dir / (std::string(id) + ".off")));
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -1, 0.5).normalized()).toRotationMatrix();
+    Mesh::Vertices V = meshes[0].vertices();
+    for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = (R * V.row(i).transpose()).transpose();
+    meshes.emplace_back(V, meshes[0].faces());
+    std::vector<CosegInputShape> in;
+    for (std::size_t i = 0; i < meshes.size(); ++i) in.push_back({std::to_string(i), &meshes[i], ""});
+    CosegOptions o;
+    o.numLabels = 2;
+    o.descriptors.sdf.raysPerFace = 8;
+    o.coalignSet = true;
+    const CosegResult r = cosegment(in, o);
+    QVERIFY(r.coalignReference >= 0 && r.coalignReference < 4);
+    for (const auto& sh : r.shapes) {
+      QVERIFY(sh.used);
+      QVERIFY(std::abs(sh.up.norm() - 1.0) < 1e-9);
+    }
+    const double err = (r.shapes[3].up - R * r.shapes[0].up).norm();
+    QVERIFY2(err < 0.1, qPrintable(QString::number(err)));
+    QVERIFY(r.shapes[3].coalignResidual < 0.1 || r.coalignReference == 3);
+    // Serial run: same ups and labels.
+    o.parallel = false;
+    const CosegResult s = cosegment(in, o);
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      QCOMPARE(s.shapes[i].up, r.shapes[i].up);
+      QCOMPARE(s.shapes[i].refinedLabels, r.shapes[i].refinedLabels);
+    }
+    // Snapped: every up is a signed coordinate axis.
+    o.snapUpToFileAxes = true;
+    const CosegResult t = cosegment(in, o);
+    for (const auto& sh : t.shapes) QCOMPARE(sh.up.cwiseAbs().maxCoeff(), 1.0);
   }
 };
 

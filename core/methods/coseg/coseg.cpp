@@ -15,6 +15,7 @@
 #include "geometry/upright.h"
 #include "labeling/graph_labeling.h"
 #include "learning/clustering.h"
+#include "learning/kmeans.h"
 #include "learning/mean_shift.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -443,6 +444,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) Dm(a, b) = Dm(b, a) = cosegSegmentDissimilarity(segDesc[a], segDesc[b]);
     DiffusionMapOptions dm = o.diffusion;
+    if (o.clustering == CosegOptions::Clustering::KMeans) dm.dimensions = std::max(dm.dimensions, L);
     dm.dimensions = std::min(dm.dimensions, n - 1);
     const DiffusionMapResult emb = diffusionMap(Dm, dm, control);
     res.sigma = emb.sigma;
@@ -454,7 +456,15 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     res.embedding = emb.coordinates;
     endStage("diffusion map");
     const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
-    cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L)).labels;
+    if (o.clustering == CosegOptions::Clustering::KMeans) {
+      Eigen::VectorXd w(n);
+      for (int a = 0; a < n; ++a) w[a] = std::max(segDesc[a].areaFraction, 1e-9);
+      KMeansOptions ko;
+      ko.seed = o.seed;
+      cluster = weightedKMeans(emb.coordinates, w, L, ko).labels;
+    } else {
+      cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L)).labels;
+    }
   } else {
     endStage("diffusion map");
     for (int s = 0; s < n; ++s) cluster[s] = std::min(s, L - 1);

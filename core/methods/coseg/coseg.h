@@ -59,6 +59,13 @@ struct CosegOptions {
   // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became
   // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS.md (co-segmentation)).
   DiffusionMapOptions diffusion{3, 3, 0.0, 5, 4.0, 1e-6};
+  // Clustering of the embedded segments. CentroidLinkage = thesis section 4.4 (diffusion map with
+  // diffusion.dimensions coordinates, agglomerative centroid linkage). KMeans = standard spectral
+  // clustering practice [Ng, Jordan and Weiss 2002]: max(diffusion.dimensions, L) diffusion
+  // coordinates, weighted k-means++ with restarts, weights = segment area fraction (eq. 4.12 is
+  // area-weighted, so slivers should not claim clusters).
+  enum class Clustering { CentroidLinkage, KMeans };
+  Clustering clustering = Clustering::CentroidLinkage;
   double minClusterFraction =
       0.02;  // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
   // Statistical model and refinement.
