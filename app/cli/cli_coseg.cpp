@@ -71,8 +71,10 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
     o.descriptors.set = CosegDescriptorSet::Thesis;
   else if (ds == "intrinsic")
     o.descriptors.set = CosegDescriptorSet::Intrinsic;
+  else if (ds == "mixed")
+    o.descriptors.set = CosegDescriptorSet::Mixed;
   else
-    throw UsageError("--descriptors must be thesis or intrinsic");
+    throw UsageError("--descriptors must be thesis, intrinsic or mixed");
   if (args.flag("no-cache"))
     o.cacheFolder.clear();
   else
@@ -125,7 +127,9 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
                   {"snap_up", o.snapUpToFileAxes},
                   {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans" : "linkage"},
-                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic" : "thesis"},
+                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
+                                  : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
+                                                                                     : "thesis"},
                   {"cache", o.cacheFolder.string()}};
   return j;
 }
@@ -371,13 +375,13 @@ int runEvalCoseg(const Args& args) {
 }
 
 PARTSCOPE_CLI_COMMAND("coseg",
-                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic] [--orientation "
+                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
                       "per-shape|coaligned [--snap-up]] [--initial-only] [--seed N] "
                       "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
                       {"initial-only", "no-cache", "snap-up"}, runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
-                      "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic] [--orientation "
+                      "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
                       "[--initial-only] [--cache DIR | --no-cache]",

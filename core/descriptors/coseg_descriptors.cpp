@@ -251,6 +251,13 @@ CosegFaceDescriptors computeDescriptors(const Mesh& mesh, const CosegFaceDescrip
     out.values(f, 1) = n.squaredNorm() > 0.5 ? std::acos(std::clamp(n.dot(out.upright.up), -1.0, 1.0)) / kPi
                                              : std::numeric_limits<double>::quiet_NaN();
   }
+  if (options.set == CosegDescriptorSet::Mixed) {
+    // 1: AGD in place of the normal angle (see the header).
+    Eigen::MatrixXd intrinsic(F, 2);
+    intrinsicColumns(mesh, options.agdSources, intrinsic, control);
+    out.values.col(1) = intrinsic.col(0);
+    out.upright.method += "; mixed set (column 1 = AGD)";
+  }
   control.throwIfCancelled();
   // 2: SDF, log-normalised.
   out.values.col(2) = sdfColumn(mesh, options, control, cachedSdf);

@@ -67,7 +67,11 @@ UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options =
 //     2 = SDF, as in the thesis set.
 //   Distances are dual-graph Dijkstra (geometry/geodesics.h); they stay within a connected
 //   component (farthest-point sampling seeds every component), so AGD is per component.
-enum class CosegDescriptorSet { Thesis, Intrinsic };
+//   Mixed:     0 = geodesic distance from the base (thesis), 1 = AGD (intrinsic), 2 = SDF: keeps the
+//              smooth orientation-dependent column and drops the per-face normal angle, the most
+//              orientation-sensitive and noisiest one (chosen a priori, judged on the dev classes,
+//              docs/RESULTS.md).
+enum class CosegDescriptorSet { Thesis, Intrinsic, Mixed };
 
 struct CosegFaceDescriptorOptions {
   CosegDescriptorSet set = CosegDescriptorSet::Thesis;  // which face descriptors (see above)

@@ -187,6 +187,14 @@ class TestCosegDescriptors : public QObject {
     const Mesh mr(VR, b.faces(), {}, "rotated");
     const CosegFaceDescriptors dr = computeCosegFaceDescriptors(mr, o);
     QVERIFY((dr.values.leftCols(2) - d.values.leftCols(2)).cwiseAbs().maxCoeff() < 1e-9);
+    // Mixed set = thesis column 0 (base distance), intrinsic column 0 (AGD), SDF.
+    CosegFaceDescriptorOptions th = o, mx = o;
+    th.set = CosegDescriptorSet::Thesis;
+    mx.set = CosegDescriptorSet::Mixed;
+    const CosegFaceDescriptors dt = computeCosegFaceDescriptors(m, th), dm = computeCosegFaceDescriptors(m, mx);
+    QCOMPARE(dm.values.col(0), dt.values.col(0));
+    QCOMPARE(dm.values.col(1), d.values.col(0));
+    QCOMPARE(dm.values.col(2), dt.values.col(2));
     // Cache keys differ between the sets.
     CosegDescriptorCache cache("/nonexistent-folder");
     CosegFaceDescriptorOptions t = o;
@@ -247,13 +255,28 @@ class TestCosegDescriptors : public QObject {
     QVERIFY(!cache.load(m, o));
     QVERIFY(!cachedCosegFaceDescriptors(m, o, &cache).fromCache);
     QVERIFY(cache.load(m, o).has_value());
-    // No temporary files left behind.
-    int files = 0;
+    // A new up direction (the Given up of a co-aligned set) recomputes the orientation columns but
+    // takes the SDF from its own cache file: same SDF column, different base distances.
+    CosegFaceDescriptorOptions og = o;
+    og.upright.method = CosegUprightMethod::Given;
+    og.upright.up = Eigen::Vector3d(1, 0, 0);
+    QVERIFY(cache.pathFor(m, og) != cache.pathFor(m, o));
+    const CosegFaceDescriptors g = cachedCosegFaceDescriptors(m, og, &cache);
+    QVERIFY(!g.fromCache);
+    QCOMPARE(g.values.col(2), a.values.col(2));
+    QVERIFY((g.values.col(0) - a.values.col(0)).cwiseAbs().maxCoeff() > 0.1);
+    QVERIFY((g.upright.up - Eigen::Vector3d(1, 0, 0)).norm() < 1e-12);
+    og.upright.up = Eigen::Vector3d::Zero();
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, computeCosegFaceDescriptors(m, og));
+    // No temporary files left behind: two descriptor files and one SDF file.
+    int files = 0, sdfFiles = 0;
     for (const auto& e : fs::directory_iterator(dir)) {
       ++files;
+      sdfFiles += e.path().filename().string().rfind("coseg-sdf-", 0) == 0;
       QVERIFY(e.path().extension() == ".bin");
     }
-    QCOMPARE(files, 1);
+    QCOMPARE(files, 3);
+    QCOMPARE(sdfFiles, 1);
   }
 };
 

@@ -319,7 +319,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     }
   });
   // Set-consistent up (see CosegOptions::coalignSet). Shapes whose own estimate fails keep theirs.
-  if (o.coalignSet && dopt.set == CosegDescriptorSet::Thesis) {
+  if (o.coalignSet && dopt.set != CosegDescriptorSet::Intrinsic) {
     std::vector<const Mesh*> meshes;
     std::vector<std::size_t> ids;
     std::vector<Eigen::Vector3d> own;
