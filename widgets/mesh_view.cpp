@@ -1,5 +1,7 @@
 #include "mesh_view.h"
 
+#include "mesh/decimation.h"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -33,7 +35,38 @@ namespace partscope::widgets {
 
 namespace {
 constexpr Rgb kUnlabelledColour{200, 200, 200};
+
+// VTK copy of a core mesh: float points, one triangle cell per face in face order (cell i == face i,
+// so picking returns core face ids). GUI thread; VTK objects never cross threads.
+vtkSmartPointer<vtkPolyData> toPolyData(const Mesh& mesh) {
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  const int nv = mesh.numVertices(), nf = mesh.numFaces();
+  auto coords = vtkSmartPointer<vtkFloatArray>::New();
+  coords->SetNumberOfComponents(3);
+  coords->SetNumberOfTuples(nv);
+  float* p = coords->GetPointer(0);
+  const auto& V = mesh.vertices();
+  for (int v = 0; v < nv; ++v)
+    for (int k = 0; k < 3; ++k) p[3 * v + k] = static_cast<float>(V(v, k));
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(coords);
+  auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
+  offsets->SetNumberOfTuples(nf + 1);
+  auto conn = vtkSmartPointer<vtkIdTypeArray>::New();
+  conn->SetNumberOfTuples(3 * static_cast<vtkIdType>(nf));
+  const auto& F = mesh.faces();
+  for (int f = 0; f < nf; ++f) {
+    offsets->SetValue(f, 3 * static_cast<vtkIdType>(f));
+    for (int k = 0; k < 3; ++k) conn->SetValue(3 * static_cast<vtkIdType>(f) + k, F(f, k));
+  }
+  offsets->SetValue(nf, 3 * static_cast<vtkIdType>(nf));
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->SetData(offsets, conn);
+  poly->SetPoints(points);
+  poly->SetPolys(cells);
+  return poly;
 }
+}  // namespace
 
 MeshView::MeshView(QWidget* parent) : VtkViewport(parent) {
   m_poly = vtkSmartPointer<vtkPolyData>::New();
@@ -95,6 +128,24 @@ MeshView::MeshView(QWidget* parent) : VtkViewport(parent) {
     if (m_prefetch) m_prefetchTimer->start();
   });
 
+  // Interaction proxy: its own mapper/actor (each keeps its GPU buffers), the same property.
+  m_lodColours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  m_lodColours->SetName("label colours (LOD)");
+  m_lodColours->SetNumberOfComponents(3);
+  m_lodMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  m_lodMapper->SetScalarModeToUseCellData();
+  m_lodMapper->SetColorModeToDirectScalars();
+  m_lodActor = vtkSmartPointer<vtkActor>::New();
+  m_lodActor->SetMapper(m_lodMapper);
+  m_lodActor->SetProperty(m_actor->GetProperty());
+  m_lodActor->SetPickable(false);
+  m_lodActor->SetVisibility(false);
+  renderer()->AddActor(m_lodActor);
+  m_lodEndTimer = new QTimer(this);
+  m_lodEndTimer->setSingleShot(true);
+  m_lodEndTimer->setInterval(150);
+  connect(m_lodEndTimer, &QTimer::timeout, this, [this] { setInteracting(false, true); });
+
   m_selector = vtkSmartPointer<vtkHardwareSelector>::New();
   m_selector->SetRenderer(renderer());
   m_selector->SetFieldAssociation(vtkDataObject::FIELD_ASSOCIATION_CELLS);
@@ -109,35 +160,21 @@ void MeshView::setPrefetchPicking(bool on) {
 
 void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   m_mesh = std::move(mesh);
-  m_poly = vtkSmartPointer<vtkPolyData>::New();
   m_haveNormals = false;
-  const int nv = m_mesh ? m_mesh->numVertices() : 0;
   const int nf = m_mesh ? m_mesh->numFaces() : 0;
-  if (m_mesh) {
-    // Copy core arrays into VTK arrays (GUI thread; VTK objects never cross threads).
-    auto coords = vtkSmartPointer<vtkFloatArray>::New();
-    coords->SetNumberOfComponents(3);
-    coords->SetNumberOfTuples(nv);
-    float* p = coords->GetPointer(0);
-    const auto& V = m_mesh->vertices();
-    for (int v = 0; v < nv; ++v)
-      for (int k = 0; k < 3; ++k) p[3 * v + k] = static_cast<float>(V(v, k));
-    auto points = vtkSmartPointer<vtkPoints>::New();
-    points->SetData(coords);
-    auto offsets = vtkSmartPointer<vtkIdTypeArray>::New();
-    offsets->SetNumberOfTuples(nf + 1);
-    auto conn = vtkSmartPointer<vtkIdTypeArray>::New();
-    conn->SetNumberOfTuples(3 * static_cast<vtkIdType>(nf));
-    const auto& F = m_mesh->faces();
-    for (int f = 0; f < nf; ++f) {
-      offsets->SetValue(f, 3 * static_cast<vtkIdType>(f));
-      for (int k = 0; k < 3; ++k) conn->SetValue(3 * static_cast<vtkIdType>(f) + k, F(f, k));
-    }
-    offsets->SetValue(nf, 3 * static_cast<vtkIdType>(nf));
-    auto cells = vtkSmartPointer<vtkCellArray>::New();
-    cells->SetData(offsets, conn);  // cell i == face i: picking returns core face ids
-    m_poly->SetPoints(points);
-    m_poly->SetPolys(cells);
+  m_poly = m_mesh ? toPolyData(*m_mesh) : vtkSmartPointer<vtkPolyData>::New();
+  // Interaction proxy for big meshes (see setLodFaces).
+  setInteracting(false, true);
+  m_lodSource.clear();
+  m_lodPoly = nullptr;
+  m_lodScalars = nullptr;
+  if (m_mesh && m_lodThreshold > 0 && nf > m_lodThreshold) {
+    ClusterDecimation lod = decimateByVertexClustering(*m_mesh, std::max(4, m_lodTarget));
+    m_lodSource = std::move(lod.sourceFace);
+    m_lodPoly = toPolyData(lod.mesh);
+    m_lodColours->SetNumberOfTuples(static_cast<vtkIdType>(m_lodSource.size()));
+    m_lodMapper->SetInputData(m_lodPoly);
+    m_lodColoursStale = true;
   }
   m_labelColours->SetNumberOfTuples(nf);
   m_faceLabels.assign(static_cast<std::size_t>(nf), kUnlabelled);
@@ -166,6 +203,7 @@ void MeshView::setLabels(const std::vector<int>& faceLabels, const std::vector<R
     std::copy(col.begin(), col.end(), c + 3 * f);
   }
   m_labelColours->Modified();
+  m_lodColoursStale = true;
   if (m_showBoundaries) rebuildBoundaries();
   update();
 }
@@ -182,6 +220,7 @@ void MeshView::updateFaceLabels(const std::vector<int>& faces, const std::vector
     std::copy(col.begin(), col.end(), c + 3 * f);
   }
   m_labelColours->Modified();
+  m_lodColoursStale = true;
   if (m_showBoundaries) rebuildBoundaries();
   update();
 }
@@ -201,6 +240,13 @@ void MeshView::setFaceScalars(const std::vector<double>& values, const QString& 
   }
   if (!(lo <= hi)) lo = 0.0, hi = 1.0;
   if (lo == hi) hi = lo + 1.0;
+  if (m_lodPoly) {
+    m_lodScalars = vtkSmartPointer<vtkDoubleArray>::New();
+    m_lodScalars->SetName("face scalar (LOD)");
+    m_lodScalars->SetNumberOfTuples(static_cast<vtkIdType>(m_lodSource.size()));
+    for (std::size_t k = 0; k < m_lodSource.size(); ++k)
+      m_lodScalars->SetValue(static_cast<vtkIdType>(k), values[static_cast<std::size_t>(m_lodSource[k])]);
+  }
   m_lut->SetTableRange(lo, hi);
   m_lut->Build();
   m_scalarBar->SetTitle(title.toUtf8().constData());
@@ -209,24 +255,74 @@ void MeshView::setFaceScalars(const std::vector<double>& values, const QString& 
 }
 
 void MeshView::applyMode() {
-  vtkCellData* cd = m_poly->GetCellData();
-  if (m_mode == ColourMode::Labels) {
-    cd->SetScalars(m_labelColours);
-    m_mapper->ScalarVisibilityOn();
-    m_mapper->SetColorModeToDirectScalars();
-    m_scalarBar->SetVisibility(false);
-  } else if (m_mode == ColourMode::Scalar && m_scalars) {
-    cd->SetScalars(m_scalars);
-    m_mapper->ScalarVisibilityOn();
-    m_mapper->SetColorModeToMapScalars();
-    m_mapper->SetLookupTable(m_lut);
-    m_mapper->UseLookupTableScalarRangeOn();
-    m_scalarBar->SetVisibility(true);
-  } else {
-    m_mapper->ScalarVisibilityOff();
-    m_scalarBar->SetVisibility(false);
+  // The same colouring on the full mesh and on the interaction proxy.
+  struct Target {
+    vtkPolyData* poly;
+    vtkPolyDataMapper* mapper;
+    vtkDataArray* colours;
+    vtkDataArray* scalars;
+  };
+  std::vector<Target> targets = {{m_poly, m_mapper, m_labelColours, m_scalars}};
+  if (m_lodPoly) targets.push_back({m_lodPoly, m_lodMapper, m_lodColours, m_lodScalars});
+  for (const Target& t : targets) {
+    vtkCellData* cd = t.poly->GetCellData();
+    if (m_mode == ColourMode::Labels) {
+      cd->SetScalars(t.colours);
+      t.mapper->ScalarVisibilityOn();
+      t.mapper->SetColorModeToDirectScalars();
+    } else if (m_mode == ColourMode::Scalar && t.scalars) {
+      cd->SetScalars(t.scalars);
+      t.mapper->ScalarVisibilityOn();
+      t.mapper->SetColorModeToMapScalars();
+      t.mapper->SetLookupTable(m_lut);
+      t.mapper->UseLookupTableScalarRangeOn();
+    } else {
+      t.mapper->ScalarVisibilityOff();
+    }
+    t.poly->Modified();
   }
-  m_poly->Modified();
+  m_scalarBar->SetVisibility(m_mode == ColourMode::Scalar && m_scalars);
+}
+
+void MeshView::setLodFaces(int threshold, int target, int gpuThreshold) {
+  m_lodThreshold = std::max(0, threshold);
+  m_lodTarget = std::max(4, target);
+  m_lodGpuThreshold = std::max(0, gpuThreshold);
+}
+
+bool MeshView::lodActive() const { return m_lodActor->GetVisibility(); }
+int MeshView::lodFaceCount() const { return static_cast<int>(m_lodSource.size()); }
+
+void MeshView::refreshLodColours() {
+  if (!m_lodPoly || !m_lodColoursStale) return;
+  const unsigned char* src = m_labelColours->GetPointer(0);
+  unsigned char* dst = m_lodColours->GetPointer(0);
+  for (std::size_t k = 0; k < m_lodSource.size(); ++k)
+    std::copy(src + 3 * m_lodSource[k], src + 3 * m_lodSource[k] + 3, dst + 3 * k);
+  m_lodColours->Modified();
+  m_lodColoursStale = false;
+}
+
+void MeshView::setInteracting(bool on, bool immediate) {
+  if (on) {
+    m_lodEndTimer->stop();
+    if (!m_lodPoly || !m_mesh || lodActive()) return;
+    if (!softwareRenderer() && m_mesh->numFaces() <= m_lodGpuThreshold) return;
+    refreshLodColours();
+    m_actor->SetVisibility(false);
+    m_lodActor->SetVisibility(true);
+    update();
+    return;
+  }
+  if (!immediate) {
+    if (lodActive()) m_lodEndTimer->start();
+    return;
+  }
+  m_lodEndTimer->stop();
+  if (!lodActive()) return;
+  m_lodActor->SetVisibility(false);
+  m_actor->SetVisibility(m_mesh != nullptr);
+  update();
 }
 
 void MeshView::setColourMode(ColourMode mode) {
@@ -290,6 +386,7 @@ int MeshView::deviceHeight() const { return static_cast<int>(std::round(height()
 bool MeshView::ensureIdBuffer() {
   if (!m_mesh || !isReady()) return false;
   if (m_idValid && m_idGeneration == viewGeneration()) return true;
+  setInteracting(false, true);  // ids come from the full mesh, never from the proxy
   const int w = deviceWidth(), h = deviceHeight();
   if (w <= 0 || h <= 0) return false;
   // The selector renders ID passes (actor, cell id low/high 24 bits) into VTK's framebuffers

@@ -77,7 +77,26 @@ class MeshView : public VtkViewport {
   // Forgets the ID buffer (mesh geometry or visibility changed).
   void invalidatePicking() { m_idValid = false; }
 
+  // Level of detail while the camera moves. A mesh with more than `threshold` faces gets a
+  // vertex-clustering proxy of about `target` faces (core/mesh/decimation.h, built in setMesh),
+  // drawn while the camera is dragged or zoomed, with the current label colours or scalars; the
+  // full mesh is drawn again 150 ms after the interaction ends. Picking never uses the proxy.
+  // The proxy is used on software renderers (softwareRenderer()), and on GPUs only above
+  // `gpuThreshold` faces, where even a GPU drops frames. Defaults: 400,000 / 100,000 / 5,000,000
+  // (docs/RESULTS.md, annotation app). threshold 0 = never. Takes effect at the next setMesh.
+  void setLodFaces(int threshold, int target, int gpuThreshold = 5000000);
+  // Starts / ends an interaction as the mouse does (tests and the benchmark drive the camera
+  // directly). immediate = draw the full mesh at once instead of after 150 ms.
+  void setInteracting(bool on, bool immediate = false);
+  bool lodActive() const;    // the proxy is what is drawn now
+  int lodFaceCount() const;  // faces of the proxy, 0 when the mesh has none
+
+ protected:
+  void cameraInteractionStarted() override { setInteracting(true); }
+  void cameraInteractionEnded() override { setInteracting(false); }
+
  private:
+  void refreshLodColours();
   bool ensureIdBuffer();
   void rebuildBoundaries();
   void applyMode();
@@ -106,6 +125,18 @@ class MeshView : public VtkViewport {
   std::uint64_t m_idGeneration = 0;
   bool m_prefetch = false;
   class QTimer* m_prefetchTimer = nullptr;
+  // Interaction LOD.
+  int m_lodThreshold = 400000;
+  int m_lodTarget = 100000;
+  int m_lodGpuThreshold = 5000000;
+  std::vector<int> m_lodSource;  // proxy face -> mesh face
+  vtkSmartPointer<vtkPolyData> m_lodPoly;
+  vtkSmartPointer<vtkPolyDataMapper> m_lodMapper;
+  vtkSmartPointer<vtkActor> m_lodActor;
+  vtkSmartPointer<vtkUnsignedCharArray> m_lodColours;
+  vtkSmartPointer<vtkDoubleArray> m_lodScalars;
+  bool m_lodColoursStale = true;
+  class QTimer* m_lodEndTimer = nullptr;
 };
 
 }  // namespace partscope::widgets

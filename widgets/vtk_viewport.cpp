@@ -70,6 +70,9 @@ VtkViewport::VtkViewport(QWidget* parent) : QOpenGLWidget(parent) {
   m_interactorCallback->SetCallback(&VtkViewport::onInteractorEvent);
   for (unsigned long e : {vtkCommand::RenderEvent, vtkCommand::CreateTimerEvent, vtkCommand::DestroyTimerEvent})
     m_interactor->AddObserver(e, m_interactorCallback);
+  // Camera drags and wheel steps (the style brackets each with Start/EndInteractionEvent).
+  for (unsigned long e : {vtkCommand::StartInteractionEvent, vtkCommand::EndInteractionEvent})
+    style->AddObserver(e, m_interactorCallback);
   m_interactor->Initialize();
 
   m_cameraCallback->SetClientData(this);
@@ -142,6 +145,12 @@ void VtkViewport::initializeGL() {
   m_window->SetOwnContext(false);
   m_window->SetReadyForRendering(true);
   m_window->OpenGLInitContext();
+  if (const auto* r = reinterpret_cast<const char*>(context()->functions()->glGetString(GL_RENDERER))) {
+    m_rendererName = QString::fromLatin1(r);
+    const QString lower = m_rendererName.toLower();
+    m_softwareRenderer = lower.contains("llvmpipe") || lower.contains("softpipe") || lower.contains("swiftshader") ||
+                         lower.contains("software");
+  }
   m_ready = true;
   connect(
       context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { finalizeVtk(); }, Qt::DirectConnection);
@@ -244,6 +253,10 @@ void VtkViewport::onInteractorEvent(vtkObject*, unsigned long eventId, void* cli
   vtkGenericRenderWindowInteractor* iren = self->m_interactor;
   if (eventId == vtkCommand::RenderEvent) {
     self->update();
+  } else if (eventId == vtkCommand::StartInteractionEvent) {
+    self->cameraInteractionStarted();
+  } else if (eventId == vtkCommand::EndInteractionEvent) {
+    self->cameraInteractionEnded();
   } else if (eventId == vtkCommand::CreateTimerEvent) {
     const int platformId = self->m_nextTimerId++;
     const int vtkId = iren->GetTimerEventId();

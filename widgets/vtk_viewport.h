@@ -57,6 +57,10 @@ class VtkViewport : public QOpenGLWidget {
   std::uint64_t viewGeneration() const { return m_viewGeneration; }
   // Whether initializeGL ran (a context exists and VTK is set up).
   bool isReady() const { return m_ready; }
+  // GL_RENDERER of the context, and whether it is a CPU rasteriser (Mesa llvmpipe/softpipe,
+  // SwiftShader): views then trade detail for frame rate while the camera moves.
+  const QString& rendererName() const { return m_rendererName; }
+  bool softwareRenderer() const { return m_softwareRenderer; }
 
   // Requests a repaint (VTK render + blit on the next paintGL).
   void render() { update(); }
@@ -70,6 +74,9 @@ class VtkViewport : public QOpenGLWidget {
   void resizeGL(int w, int h) override;
   void paintGL() override;
   bool event(QEvent* event) override;
+  // Called when a camera drag or wheel step begins / ends (VTK's interactor style events).
+  virtual void cameraInteractionStarted() {}
+  virtual void cameraInteractionEnded() {}
 
  private:
   static void onWindowEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
@@ -89,6 +96,8 @@ class VtkViewport : public QOpenGLWidget {
   std::map<int, QTimer*> m_timers;  // platform timer id -> timer
   int m_nextTimerId = 1;
   bool m_ready = false;
+  bool m_softwareRenderer = false;
+  QString m_rendererName;
   bool m_inPaint = false;
   bool m_cameraInteraction = true;
   double m_wheelAccumulator = 0.0;

@@ -4,6 +4,8 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include "mesh/decimation.h"
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QOpenGLContext>
@@ -98,6 +100,27 @@ int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
   std::printf("viewport %dx%d device pixels (dpr %.2f), OpenGL renderer: %s\n", view.deviceWidth(), view.deviceHeight(),
               view.dpr(), renderer ? renderer : "?");
   view.doneCurrent();
+
+  // --- fixed cost of a frame: one small triangle (clear, compose into the widget, swap) ---
+  {
+    Mesh::Vertices V(3, 3);
+    V << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+    Mesh::Faces F(1, 3);
+    F << 0, 1, 2;
+    view.setMesh(std::make_shared<const Mesh>(V, F));
+    view.repaint();
+    settle();
+    std::vector<double> empty;
+    QElapsedTimer t;
+    for (int i = 0; i < 20; ++i) {
+      t.restart();
+      view.repaint();
+      QApplication::processEvents();
+      empty.push_back(t.nsecsElapsed() / 1e6);
+    }
+    std::printf("\n[fixed cost] frame with one triangle (clear + compose + swap, no mesh work): median %.2f ms\n",
+                median(empty));
+  }
 
   // --- brush and fill at ~100K faces ---
   {
@@ -199,35 +222,45 @@ int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
     const double frameMs = t.nsecsElapsed() / 1e6;
     std::printf("  open-to-first-frame: %.0f ms (read OFF %.0f + build VTK arrays %.0f + first frame %.0f)\n", frameMs,
                 readMs, buildMs - readMs, frameMs - buildMs);
-    std::vector<double> orbit, orbitCpu;
-    for (int i = 0; i < 30; ++i) {
-      const double cpu0 = cpuMs();
-      t.restart();
-      view.renderer()->GetActiveCamera()->Azimuth(3.0);
-      view.repaint();
-      QApplication::processEvents();
-      orbit.push_back(t.nsecsElapsed() / 1e6);
-      orbitCpu.push_back(cpuMs() - cpu0);
-    }
-    std::printf("  orbit frame time (30 frames, 3 deg each): median %.1f ms, max %.1f ms\n", median(orbit),
-                *std::max_element(orbit.begin(), orbit.end()));
-    std::printf("  orbit frame CPU time (process, all threads): median %.1f ms\n", median(orbitCpu));
-    {
-      // The same orbit without per-face colours (uniform shading): isolates the cell-colour cost.
-      view.setColourMode(widgets::MeshView::ColourMode::Shading);
-      view.repaint();
-      std::vector<double> plain, plainCpu;
-      for (int i = 0; i < 10; ++i) {
+    // Orbit: the camera turns 3 degrees per frame, as a drag does.
+    auto orbitFrames = [&](int frames, std::vector<double>& wall, std::vector<double>& cpu) {
+      wall.clear();
+      cpu.clear();
+      for (int i = 0; i < frames; ++i) {
         const double cpu0 = cpuMs();
         t.restart();
         view.renderer()->GetActiveCamera()->Azimuth(3.0);
         view.repaint();
         QApplication::processEvents();
-        plain.push_back(t.nsecsElapsed() / 1e6);
-        plainCpu.push_back(cpuMs() - cpu0);
+        wall.push_back(t.nsecsElapsed() / 1e6);
+        cpu.push_back(cpuMs() - cpu0);
       }
-      std::printf("  orbit frame, uniform shading (no cell colours): median %.1f ms wall, %.1f ms CPU\n", median(plain),
-                  median(plainCpu));
+    };
+    std::vector<double> orbit, orbitCpu;
+    orbitFrames(30, orbit, orbitCpu);
+    std::printf("  orbit frame time, full mesh (30 frames, 3 deg each): median %.1f ms, max %.1f ms\n", median(orbit),
+                *std::max_element(orbit.begin(), orbit.end()));
+    std::printf("  orbit frame CPU time, full mesh (process, all threads): median %.1f ms\n", median(orbitCpu));
+    if (view.lodFaceCount() > 0) {
+      // What a mouse drag draws: the interaction proxy (MeshView::setLodFaces).
+      t.restart();
+      const ClusterDecimation lod = decimateByVertexClustering(*doc.mesh(), 100000);
+      std::printf("  interaction proxy: %d faces, built in %.0f ms (inside 'build VTK arrays' above)\n",
+                  lod.mesh.numFaces(), t.nsecsElapsed() / 1e6);
+      view.setInteracting(true);
+      orbitFrames(30, orbit, orbitCpu);
+      view.setInteracting(false, true);
+      std::printf("  orbit frame time while dragging (proxy, labels): median %.1f ms, max %.1f ms, CPU %.1f ms\n",
+                  median(orbit), *std::max_element(orbit.begin(), orbit.end()), median(orbitCpu));
+    }
+    {
+      // The same orbit without per-face colours (uniform shading): isolates the cell-colour cost.
+      view.setColourMode(widgets::MeshView::ColourMode::Shading);
+      view.repaint();
+      std::vector<double> plain, plainCpu;
+      orbitFrames(10, plain, plainCpu);
+      std::printf("  orbit frame, full mesh, uniform shading (no cell colours): median %.1f ms wall, %.1f ms CPU\n",
+                  median(plain), median(plainCpu));
       view.setColourMode(widgets::MeshView::ColourMode::Labels);
     }
     t.restart();

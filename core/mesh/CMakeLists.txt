@@ -1,3 +1,3 @@
 target_sources(partscope_core PRIVATE mesh.cpp mesh_io.cpp io_off.cpp io_obj.cpp io_ply.cpp io_stl.cpp
                                       labels.cpp validation.cpp shape_set.cpp export.cpp selection.cpp
-                                      boundary_smoothing.cpp)
+                                      boundary_smoothing.cpp decimation.cpp)

@@ -36,3 +36,5 @@ partscope_add_test(test_supervised_pipeline SOURCES test_supervised_pipeline.cpp
 
 partscope_add_test(test_png_plot SOURCES test_png_plot.cpp LIBS ZLIB::ZLIB LABELS core)
 set_target_properties(test_png_plot PROPERTIES AUTOMOC ON)
+partscope_add_test(test_decimation SOURCES test_decimation.cpp LABELS core)
+set_target_properties(test_decimation PROPERTIES AUTOMOC ON)

@@ -155,6 +155,54 @@ class TestMeshView : public QObject {
     QVERIFY(f >= -1 && f < mesh->numFaces());
   }
 
+  void interactionProxyKeepsColoursAndPicking() {
+    // A level-5 icosphere (20,480 faces) with a proxy of ~2,000 faces, used on any renderer.
+    auto big = std::make_shared<const Mesh>(test::icosphere(5));
+    std::vector<int> labels;
+    for (int f = 0; f < big->numFaces(); ++f) labels.push_back(big->faceCentroids()(f, 0) < 0 ? 0 : 1);
+    view->setLodFaces(10000, 2000, 0);
+    view->setMesh(big);
+    view->setLabels(labels, palette);
+    QVERIFY2(view->lodFaceCount() > 2000 / 1.6 && view->lodFaceCount() < 2000 * 1.6,
+             qPrintable(QString::number(view->lodFaceCount())));
+    QVERIFY(!view->lodActive());
+    view->setInteracting(true);
+    QVERIFY(view->lodActive());
+    // The proxy carries the label colours: red left, blue right, as on the full mesh.
+    QImage img = view->screenshot();
+    const QImage left = img.copy(0, 0, img.width() / 2, img.height());
+    const QImage right = img.copy(img.width() / 2, 0, img.width() / 2, img.height());
+    QVERIFY(test::countDominant(left, 0) > 2000 && test::countDominant(right, 2) > 2000);
+    QVERIFY(test::countDominant(left, 2) < test::countDominant(left, 0) / 20 + 1);
+    QVERIFY(img.save(outDir() + "/mesh_view_proxy_" + scaleTag() + ".png"));
+    // Relabelling while the proxy is drawn reaches it at the next interaction.
+    std::vector<int> allRed(labels.size(), 0);
+    view->setLabels(allRed, palette);
+    view->setInteracting(false, true);
+    view->setInteracting(true);
+    img = view->screenshot();
+    QVERIFY(test::countDominant(img, 2) < 50);
+    QVERIFY(test::countDominant(img, 0) > 4000);
+    // Picking never reads the proxy: it switches back to the full mesh and returns a full-mesh id.
+    const int f = view->pickFace(QPointF(view->width() / 2.0, view->height() / 2.0));
+    QVERIFY(!view->lodActive());
+    QVERIFY(f >= 0 && f < big->numFaces());
+    // The end of an interaction returns to the full mesh after a short delay.
+    view->setInteracting(true);
+    QVERIFY(view->lodActive());
+    view->setInteracting(false);
+    QVERIFY(view->lodActive());
+    QTRY_VERIFY_WITH_TIMEOUT(!view->lodActive(), 2000);
+    // Small meshes get no proxy.
+    view->setLodFaces(400000, 100000);
+    view->setMesh(sphere);
+    view->setLabels(halves, palette);
+    QCOMPARE(view->lodFaceCount(), 0);
+    view->setInteracting(true);
+    QVERIFY(!view->lodActive());
+    view->setInteracting(false, true);
+  }
+
   void cleanupTestCase() { view.reset(); }
 };
 
