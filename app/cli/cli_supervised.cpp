@@ -399,16 +399,26 @@ int runEval(const Args& args) {
 
 }  // namespace
 
-PARTSCOPE_CLI_COMMAND("train", "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search]",
+// --rounds: stumps per label classifier (default 150); --faces-per-shape: training faces sampled
+// per shape (default 1500). Lower values train faster at some cost in accuracy.
+PARTSCOPE_CLI_COMMAND("train",
+                      "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search] "
+                      "[--rounds N] [--faces-per-shape N] [--quiet]",
                       "Learn per-label classifiers, pair classifier and label compatibility from labelled shapes.",
                       {"no-cache", "no-grid-search", "quiet"}, runTrain);
-PARTSCOPE_CLI_COMMAND("label", "label MODEL MESH --out LABELS [--probabilities FILE] [--truth LABELS]",
-                      "Label one mesh with a trained model (probabilistic labels + graph cut).", {"no-cache", "quiet"},
-                      runLabel);
-PARTSCOPE_CLI_COMMAND("correspond", "correspond MODEL MESH_A MESH_B --out OUTDIR [--no-content] [--json]",
-                      "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
-                      {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
-PARTSCOPE_CLI_COMMAND("eval supervised", "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights]",
+PARTSCOPE_CLI_COMMAND(
+    "label", "label MODEL MESH --out LABELS [--probabilities FILE] [--truth LABELS] [--cache DIR|--no-cache] [--quiet]",
+    "Label one mesh with a trained model (probabilistic labels + graph cut).", {"no-cache", "quiet"}, runLabel);
+PARTSCOPE_CLI_COMMAND(
+    "correspond",
+    "correspond MODEL MESH_A MESH_B --out OUTDIR [--no-content] [--json] [--seed N] [--cache DIR|--no-cache] "
+    "[--quiet]",
+    "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
+    {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
+// --max-pairs: only the first N test pairs per run (default 0 = all); --rounds as for train.
+PARTSCOPE_CLI_COMMAND("eval supervised",
+                      "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights] "
+                      "[--cache DIR|--no-cache] [--rounds N] [--max-pairs N] [--quiet]",
                       "Thesis 3.5 protocol: 60/40 splits, joint labeling of test pairs, eq. 3.5 and 4.12 accuracies.",
                       {"json", "no-cache", "fixed-weights", "quiet"}, runEval);
 

@@ -3,28 +3,19 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QtTest>
 #include <filesystem>
 #include <map>
 
 #include "mesh/mesh_io.h"
+#include "cli_test_support.h"
 #include "test_support.h"
 
 using namespace partscope;
 
 namespace {
-struct Run {
-  int code = -1;
-  QByteArray out, err;
-};
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(QString(PARTSCOPE_BIN_DIR) + "/partscope-cli", args);
-  p.waitForFinished(300000);
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-          p.readAllStandardError()};
-}
+using test::CliRun;
+using test::runCli;
 QString glasses() { return QString::fromStdString((test::examples() / "glasses").string()); }
 bool haveGlasses() { return std::filesystem::is_regular_file(test::examples() / "glasses" / "46.off"); }
 }  // namespace
@@ -37,7 +28,7 @@ class TestCliCoseg : public QObject {
   void cosegWritesReportAndSegFiles() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     const QString out = m_dir.filePath("out");
-    const Run r = cli({"coseg", glasses(), "--labels", "3", "--out", out, "--cache", m_dir.filePath("cache")});
+    const CliRun r = runCli({"coseg", glasses(), "--labels", "3", "--out", out, "--cache", m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
     QFile rep(out + "/report.json");
     QVERIFY(rep.open(QIODevice::ReadOnly));
@@ -77,8 +68,8 @@ class TestCliCoseg : public QObject {
   void evalJsonHasDocumentedKeys() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     for (const char* set : {"thesis", "intrinsic"}) {
-      const Run r = cli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--descriptors", set, "--cache",
-                         m_dir.filePath("cache")});
+      const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--descriptors", set, "--cache",
+                               m_dir.filePath("cache")});
       QVERIFY2(r.code == 0, r.err.constData());
       QJsonParseError perr;
       const QJsonObject j = QJsonDocument::fromJson(r.out, &perr).object();
@@ -101,10 +92,10 @@ class TestCliCoseg : public QObject {
 
   void badArgumentsExitOne() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
-    Run r = cli({"coseg", glasses(), "--labels", "3"});  // no --out
+    CliRun r = runCli({"coseg", glasses(), "--labels", "3"});  // no --out
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("--out"));
-    r = cli({"eval", "coseg", glasses(), "--labels", "3", "--descriptors", "bogus", "--no-cache"});
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--descriptors", "bogus", "--no-cache"});
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("--descriptors"));
   }

@@ -2,27 +2,18 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QtTest>
 
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "cli_test_support.h"
 #include "test_support.h"
 
 using namespace partscope;
 
 namespace {
-struct Run {
-  int code = -1;
-  QByteArray out, err;
-};
-Run cli(const QStringList& args) {
-  QProcess p;
-  p.start(QString(PARTSCOPE_BIN_DIR) + "/partscope-cli", args);
-  p.waitForFinished(120000);
-  return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, p.readAllStandardOutput(),
-          p.readAllStandardError()};
-}
+using test::CliRun;
+using test::runCli;
 QString example(const char* rel) { return QString::fromStdString((test::examples() / rel).string()); }
 }  // namespace
 
@@ -33,7 +24,7 @@ class TestCliMesh : public QObject {
 
  private slots:
   void infoJson() {
-    const Run r = cli({"info", example("octopus/125.off"), "--json"});
+    const CliRun r = runCli({"info", example("octopus/125.off"), "--json"});
     QCOMPARE(r.code, 0);
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(j["faces"].toInt(), 2682);
@@ -47,7 +38,7 @@ class TestCliMesh : public QObject {
   }
 
   void infoText() {
-    const Run r = cli({"info", example("octopus/125.off")});
+    const CliRun r = runCli({"info", example("octopus/125.off")});
     QCOMPARE(r.code, 0);
     QVERIFY(r.out.contains("faces (triangles):     2682"));
     QVERIFY(r.out.contains("leg"));
@@ -58,26 +49,26 @@ class TestCliMesh : public QObject {
     QVERIFY(f.open(QIODevice::WriteOnly));
     f.write("OFF\n3 1 0\n0 0 0\n1 0 0\n");
     f.close();
-    Run r = cli({"info", tmp("broken.off")});
+    CliRun r = runCli({"info", tmp("broken.off")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("broken.off"), r.err.constData());
-    r = cli({"info"});
+    r = runCli({"info"});
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("usage"));
-    r = cli({"frobnicate"});
+    r = runCli({"frobnicate"});
     QCOMPARE(r.code, 1);
-    r = cli({"info", example("octopus/125.off"), "--bogus", "1"});
+    r = runCli({"info", example("octopus/125.off"), "--bogus", "1"});
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("--bogus"));
-    r = cli({"info", example("octopus/125.off"), "--labels", example("glasses/52_labels.txt")});
+    r = runCli({"info", example("octopus/125.off"), "--labels", example("glasses/52_labels.txt")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("52_labels.txt"), r.err.constData());
   }
 
   void convertKeepsLabels() {
     const QString out = tmp("125.json");
-    const Run r = cli({"convert", example("octopus/125.off"), tmp("125.off"), "--labels",
-                       example("octopus/125_labels.txt"), "--labels-out", out});
+    const CliRun r = runCli({"convert", example("octopus/125.off"), tmp("125.off"), "--labels",
+                             example("octopus/125_labels.txt"), "--labels-out", out});
     QCOMPARE(r.code, 0);
     const Mesh a = readMesh(example("octopus/125.off").toStdString());
     const Mesh b = readMesh(tmp("125.off").toStdString());
@@ -90,15 +81,15 @@ class TestCliMesh : public QObject {
   }
 
   void exportPerLabel() {
-    const Run r = cli({"export", example("octopus/125.off"), example("octopus/125_labels.txt"), "--out", tmp("parts"),
-                       "--per-label", "--format", "off"});
+    const CliRun r = runCli({"export", example("octopus/125.off"), example("octopus/125_labels.txt"), "--out",
+                             tmp("parts"), "--per-label", "--format", "off"});
     QCOMPARE(r.code, 0);
     const QStringList files = QString::fromUtf8(r.out).split('\n', Qt::SkipEmptyParts);
     QCOMPARE(files.size(), 2);
     int faces = 0;
     for (const QString& f : files) faces += readMesh(f.toStdString()).numFaces();
     QCOMPARE(faces, 2682);
-    QCOMPARE(cli({"export", example("octopus/125.off"), example("octopus/125_labels.txt")}).code, 1);  // no --out
+    QCOMPARE(runCli({"export", example("octopus/125.off"), example("octopus/125_labels.txt")}).code, 1);  // no --out
   }
 };
 
