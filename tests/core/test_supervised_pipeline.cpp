@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <QtTest>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -41,6 +42,25 @@ fs::path tempDir(const char* name) {
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
+}
+
+// Every value the two-level grid search can return for one weight (supervised.cpp, refine()): a
+// level-1 value g, g / f or g * f around a positive one, or 0, s / f^2, s / f around 0 (s = the
+// smallest positive level-1 value). Exact equality: the search only multiplies and divides.
+bool reachableFromGrid(double x, const std::vector<double>& grid, double f) {
+  std::vector<double> v = grid;
+  double smallest = 0;
+  for (double g : grid)
+    if (g > 0) {
+      v.push_back(g / f);
+      v.push_back(g * f);
+      if (smallest == 0 || g < smallest) smallest = g;
+    }
+  if (smallest > 0) {
+    v.push_back(smallest / (f * f));
+    v.push_back(smallest / f);
+  }
+  return std::find(v.begin(), v.end(), x) != v.end();
 }
 
 // A small but complete model by training on a synthetic pair (labels by x coordinate).
@@ -256,12 +276,82 @@ class TestSupervisedPipeline : public QObject {
     QCOMPARE(r.evaluations, 18);
     QVERIFY(r.bestLabelingAccuracy >= 0.0 && r.bestLabelingAccuracy <= 1.0);
     QVERIFY(r.best.theta >= 0 && r.best.length >= 0 && r.best.eta >= 0);
+    QVERIFY(reachableFromGrid(r.best.theta, g.thetaGrid, g.refineFactor));
+    QVERIFY(reachableFromGrid(r.best.length, g.lengthGrid, g.refineFactor));
+    QVERIFY(reachableFromGrid(r.best.eta, g.etaGrid, g.refineFactor));
     // The best found is at least as good as any level-1 point (here: no smoothing at all).
     double plain = 0;
     for (const auto& v : vs)
       plain += supervisedLabelingAccuracy(
           *v.mesh, labelShape(m, *v.mesh, labelProbabilities(m, v.descriptors), {0, 0, 0}), v.truth->faceLabels);
     QVERIFY(r.bestLabelingAccuracy >= plain / 2 - 1e-12);
+  }
+
+  void gridSearchEvalWithinGridAndDeterministic() {
+    // The whole protocol with the grid search on examples/glasses (6 shapes, in the repository):
+    // learnFraction 0.5 gives 2 learn + 2 grid-search shapes (so the w_eta stage has a validation
+    // pair) and 2 test shapes per run. Reduced boosting and a small non-default grid keep it fast
+    // and check that the grid options reach the search.
+    const fs::path src = test::examples() / "glasses";
+    if (!fs::is_regular_file(src / "46.off")) QSKIP("examples/glasses not found");
+    const ShapeSet set = loadShapeSet(src);
+    QCOMPARE(set.numLoaded(), 6);
+    const fs::path cache = tempDir("partscope_test_grid_eval");
+    SupervisedEvalOptions o;
+    o.runs = 2;
+    o.seed = 11;
+    o.gridSearch = true;
+    o.learnFraction = 0.5;
+    o.train.descriptors.cacheDir = cache;
+    o.train.maxFacesPerShape = 300;
+    o.train.labelBoost.rounds = 30;
+    o.train.pairBoost.rounds = 20;
+    o.train.pairing.queryFaces = 300;
+    o.train.pairing.trainingQueryFaces = 100;
+    o.grid.thetaGrid = {0.0, 0.3, 3.0};
+    o.grid.lengthGrid = {0.0, 0.3};
+    o.grid.etaGrid = {0.0, 1.0};
+    o.grid.refineFactor = 2.0;
+    const SupervisedEvalResult a = evaluateSupervised(set, o);
+    QCOMPARE(int(a.runs.size()), 2);
+    for (const SupervisedRunResult& run : a.runs) {
+      QCOMPARE(int(run.trainShapes.size()), 2);
+      QCOMPARE(int(run.validationShapes.size()), 2);
+      QCOMPARE(int(run.testShapes.size()), 2);
+      QVERIFY2(reachableFromGrid(run.weights.theta, o.grid.thetaGrid, o.grid.refineFactor),
+               qPrintable(QString("w_theta %1").arg(run.weights.theta)));
+      QVERIFY2(reachableFromGrid(run.weights.length, o.grid.lengthGrid, o.grid.refineFactor),
+               qPrintable(QString("w_l %1").arg(run.weights.length)));
+      QVERIFY2(reachableFromGrid(run.weights.eta, o.grid.etaGrid, o.grid.refineFactor),
+               qPrintable(QString("w_eta %1").arg(run.weights.eta)));
+    }
+    // Same seed: the same splits, weights and accuracies, bit for bit, also on one thread (the
+    // descriptors now come from the cache, so this also checks cached == computed).
+    auto same = [](const SupervisedEvalResult& x, const SupervisedEvalResult& y) {
+      if (x.runs.size() != y.runs.size()) return false;
+      for (std::size_t i = 0; i < x.runs.size(); ++i) {
+        const SupervisedRunResult &p = x.runs[i], &q = y.runs[i];
+        if (p.trainShapes != q.trainShapes || p.validationShapes != q.validationShapes ||
+            p.testShapes != q.testShapes || p.weights.theta != q.weights.theta ||
+            p.weights.length != q.weights.length || p.weights.eta != q.weights.eta ||
+            p.correspondenceMean != q.correspondenceMean ||
+            p.knowledgeOnlyCorrespondenceMean != q.knowledgeOnlyCorrespondenceMean ||
+            p.labelingMean != q.labelingMean || p.knowledgeOnlyLabelingMean != q.knowledgeOnlyLabelingMean)
+          return false;
+      }
+      return x.correspondenceMean == y.correspondenceMean && x.labelingMean == y.labelingMean;
+    };
+    QVERIFY2(same(a, evaluateSupervised(set, o)), "same seed, different result");
+    {
+      const tbb::global_control oneThread(tbb::global_control::max_allowed_parallelism, 1);
+      QVERIFY2(same(a, evaluateSupervised(set, o)), "one thread gives a different result");
+    }
+    // A different seed gives different splits (the seed is not ignored).
+    o.seed = 12;
+    const SupervisedEvalResult c = evaluateSupervised(set, o);
+    QVERIFY(c.runs[0].testShapes != a.runs[0].testShapes || c.runs[1].testShapes != a.runs[1].testShapes ||
+            c.runs[0].trainShapes != a.runs[0].trainShapes);
+    fs::remove_all(cache);
   }
 
   void realSubsetAccuracy() {
