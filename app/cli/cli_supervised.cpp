@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -47,6 +48,36 @@ void endProgress(bool quiet) {
   if (!quiet) std::fprintf(stderr, "\r%60s\r", "");
 }
 
+// --theta-grid / --length-grid / --eta-grid: the level-1 values of the grid search as a comma-
+// separated list of numbers >= 0 (level 2 refines around the best, see GridSearchOptions).
+GridSearchOptions gridOptions(const Args& args) {
+  GridSearchOptions g;
+  const std::pair<const char*, std::vector<double>*> lists[] = {
+      {"theta-grid", &g.thetaGrid}, {"length-grid", &g.lengthGrid}, {"eta-grid", &g.etaGrid}};
+  for (const auto& [name, grid] : lists) {
+    const auto v = args.value(name);
+    if (!v) continue;
+    grid->clear();
+    std::size_t begin = 0;
+    while (begin <= v->size()) {
+      const std::size_t end = std::min(v->find(',', begin), v->size());
+      const std::string item = v->substr(begin, end - begin);
+      std::size_t used = 0;
+      double x = -1;
+      try {
+        x = std::stod(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (item.empty() || used != item.size() || !(x >= 0) || !std::isfinite(x))
+        throw UsageError(std::string("--") + name + " expects comma-separated numbers >= 0, got '" + *v + "'");
+      grid->push_back(x);
+      begin = end + 1;
+    }
+  }
+  return g;
+}
+
 Labeling modelLabeling(const SupervisedModel& m, std::vector<int> faces) {
   Labeling l;
   l.names = m.labels;
@@ -57,7 +88,9 @@ Labeling modelLabeling(const SupervisedModel& m, std::vector<int> faces) {
 
 // ------------------------------------------------------------------------------------- train
 int runTrain(const Args& args) {
-  args.rejectUnknown({"out", "seed", "cache", "no-cache", "no-grid-search", "quiet", "rounds", "faces-per-shape"});
+  args.rejectUnknown({"out", "seed", "cache", "no-cache", "no-grid-search", "quiet", "rounds", "faces-per-shape",
+                      "theta-grid", "length-grid", "eta-grid"});
+  const GridSearchOptions gridOpts = gridOptions(args);
   if (args.positional().empty()) throw UsageError("expected at least one SHAPEDIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out MODEL is required");
@@ -139,7 +172,7 @@ int runTrain(const Args& args) {
       truths.push_back(std::move(t));
       vs.push_back({&shapes[order[k]].mesh, &truths.back(), desc[order[k]]});
     }
-    const GridSearchResult g = gridSearchWeights(r.model, vs, {}, rc.sub(0.85, 1.0));
+    const GridSearchResult g = gridSearchWeights(r.model, vs, gridOpts, rc.sub(0.85, 1.0));
     r.model.weights = g.best;
     tGrid = since(tg);
     endProgress(quiet);
@@ -332,7 +365,8 @@ int runCorrespond(const Args& args) {
 
 // ---------------------------------------------------------------------------- eval supervised
 int runEval(const Args& args) {
-  args.rejectUnknown({"runs", "seed", "json", "cache", "no-cache", "fixed-weights", "max-pairs", "quiet", "rounds"});
+  args.rejectUnknown({"runs", "seed", "json", "cache", "no-cache", "fixed-weights", "max-pairs", "quiet", "rounds",
+                      "theta-grid", "length-grid", "eta-grid"});
   const fs::path dir = args.positional(0, "CLASSDIR");
   SupervisedEvalOptions o;
   o.runs = static_cast<int>(args.intValue("runs", 5));
@@ -341,6 +375,7 @@ int runEval(const Args& args) {
   o.maxTestPairs = static_cast<int>(args.intValue("max-pairs", 0));
   o.train.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.train.labelBoost.rounds));
   o.train.descriptors.cacheDir = cacheDir(args);
+  o.grid = gridOptions(args);
   const bool json = args.flag("json");
   const ShapeSet set = loadShapeSet(dir);
   for (const auto& e : set.shapes)
@@ -400,12 +435,14 @@ int runEval(const Args& args) {
 }  // namespace
 
 // --rounds: stumps per label classifier (default 150); --faces-per-shape: training faces sampled
-// per shape (default 1500). Lower values train faster at some cost in accuracy.
-PARTSCOPE_CLI_COMMAND("train",
-                      "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search] "
-                      "[--rounds N] [--faces-per-shape N] [--quiet]",
-                      "Learn per-label classifiers, pair classifier and label compatibility from labelled shapes.",
-                      {"no-cache", "no-grid-search", "quiet"}, runTrain);
+// per shape (default 1500). Lower values train faster at some cost in accuracy. --theta-grid etc.:
+// level-1 values of the grid search (default 0,0.03,0.1,0.3,1,3; eta 0,0.1,0.3,1,3).
+PARTSCOPE_CLI_COMMAND(
+    "train",
+    "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search] "
+    "[--rounds N] [--faces-per-shape N] [--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] [--quiet]",
+    "Learn per-label classifiers, pair classifier and label compatibility from labelled shapes.",
+    {"no-cache", "no-grid-search", "quiet"}, runTrain);
 PARTSCOPE_CLI_COMMAND(
     "label", "label MODEL MESH --out LABELS [--probabilities FILE] [--truth LABELS] [--cache DIR|--no-cache] [--quiet]",
     "Label one mesh with a trained model (probabilistic labels + graph cut).", {"no-cache", "quiet"}, runLabel);
@@ -415,10 +452,12 @@ PARTSCOPE_CLI_COMMAND(
     "[--quiet]",
     "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
     {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
-// --max-pairs: only the first N test pairs per run (default 0 = all); --rounds as for train.
+// --max-pairs: only the first N test pairs per run (default 0 = all); --rounds and the grids as
+// for train.
 PARTSCOPE_CLI_COMMAND("eval supervised",
                       "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights] "
-                      "[--cache DIR|--no-cache] [--rounds N] [--max-pairs N] [--quiet]",
+                      "[--cache DIR|--no-cache] [--rounds N] [--max-pairs N] [--theta-grid LIST] [--length-grid LIST] "
+                      "[--eta-grid LIST] [--quiet]",
                       "Thesis 3.5 protocol: 60/40 splits, joint labeling of test pairs, eq. 3.5 and 4.12 accuracies.",
                       {"json", "no-cache", "fixed-weights", "quiet"}, runEval);
 

@@ -325,6 +325,41 @@ class TestCliSupervised : public QObject {
     }
   }
 
+  void gridFlagsReachTheSearch() {
+    // --theta-grid 0.5 --length-grid 0: w_theta can only be 0.5 or its level-2 neighbours
+    // 0.5 / 1.7, 0.5 * 1.7; w_l only 0 (a grid without a positive value refines to {0}).
+    const CliRun r = runCli(QStringList{"eval", "supervised", q(glassesDir()), "--runs", "2", "--rounds", "20",
+                                        "--theta-grid", "0.5", "--length-grid", "0", "--json"} +
+                            cache());
+    QVERIFY2(r.code == 0, r.err.constData());
+    QString error;
+    const QJsonObject j = parseJson(r.out, &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QCOMPARE(j["runs"].toArray().size(), 2);
+    const double f = GridSearchOptions{}.refineFactor;
+    for (const auto& rv : j["runs"].toArray()) {
+      const QJsonObject w = rv.toObject()["weights"].toObject();
+      QVERIFY2(inGrid(w["theta"].toDouble(), {0.5 / f, 0.5, 0.5 * f}),
+               qPrintable(QString::number(w["theta"].toDouble())));
+      QCOMPARE(w["length"].toDouble(), 0.0);
+    }
+    // train takes the same flags: with single-value grids of 0 the model gets w_theta = w_l = 0.
+    const QString model = tmp("zero_grid.model");
+    CliRun t = runCli(QStringList{"train", tmp("train"), "--out", model, "--quiet", "--rounds", "10",
+                                  "--faces-per-shape", "200", "--theta-grid", "0", "--length-grid", "0"} +
+                      cache());
+    QVERIFY2(t.code == 0, t.err.constData());
+    const SupervisedModel m = readSupervisedModel(model.toStdString());
+    QCOMPARE(m.weights.theta, 0.0);
+    QCOMPARE(m.weights.length, 0.0);
+    // Malformed lists are usage errors naming the option.
+    for (const char* bad : {"1,x", "-1", "1,,2", ""}) {
+      t = runCli({"eval", "supervised", q(glassesDir()), "--eta-grid", bad, "--no-cache"});
+      QCOMPARE(t.code, 1);
+      QVERIFY2(t.err.contains("--eta-grid"), t.err.constData());
+    }
+  }
+
   void badTrainingLabels() {
     // One mesh whose label file names a face the mesh does not have: reported, skipped, and the
     // model is trained on the other five.
