@@ -176,11 +176,14 @@ int runTrain(const Args& args) {
     r.model.weights = g.best;
     tGrid = since(tg);
     endProgress(quiet);
-    std::printf(
-        "grid search on %zu shapes: w_theta %.4g, w_l %.4g, w_eta %.4g (labeling %.1f%%, joint %.1f%%, %d "
-        "evaluations)\n",
-        vs.size(), g.best.theta, g.best.length, g.best.eta, 100 * g.bestLabelingAccuracy, 100 * g.bestJointAccuracy,
-        g.evaluations);
+    // w_eta is searched on joint labelings of validation pairs only; say so instead of "joint 0%".
+    char joint[96];
+    if (vs.size() >= 2 && !r.model.pairClassifier.stumps.empty())
+      std::snprintf(joint, sizeof joint, "joint %.1f%%", 100 * g.bestJointAccuracy);
+    else
+      std::snprintf(joint, sizeof joint, "w_eta not searched: fewer than 2 grid-search shapes");
+    std::printf("grid search on %zu shapes: w_theta %.4g, w_l %.4g, w_eta %.4g (labeling %.1f%%, %s, %d evaluations)\n",
+                vs.size(), g.best.theta, g.best.length, g.best.eta, 100 * g.bestLabelingAccuracy, joint, g.evaluations);
   }
   endProgress(quiet);
   writeSupervisedModel(*out, r.model);

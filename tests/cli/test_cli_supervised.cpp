@@ -138,6 +138,8 @@ class TestCliSupervised : public QObject {
   void trainWritesModel() {
     QVERIFY(QFileInfo(m_model).size() > 0);
     QVERIFY2(m_trainStdout.contains("trained on 5 shapes (4 learn, 1 grid search)"), qPrintable(m_trainStdout));
+    // One grid-search shape: no validation pair, and the report says w_eta was not searched.
+    QVERIFY2(m_trainStdout.contains("w_eta not searched"), qPrintable(m_trainStdout));
     // The file is a model the library reads back, with the training folder's label vocabulary.
     const SupervisedModel m = readSupervisedModel(m_model.toStdString());
     const ShapeSet set = loadShapeSet(tmp("train").toStdString());
