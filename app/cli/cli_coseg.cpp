@@ -39,6 +39,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.minSegmentArea = args.doubleValue("min-segment-area", o.minSegmentArea);
   o.diffusion.sigmaScale = args.doubleValue("sigma-scale", o.diffusion.sigmaScale);
   o.diffusion.sigmaNeighbour = static_cast<int>(args.intValue("sigma-neighbour", o.diffusion.sigmaNeighbour));
+  o.diffusion.dimensions = static_cast<int>(args.intValue("diffusion-dims", o.diffusion.dimensions));
+  if (o.diffusion.dimensions < 1) throw UsageError("--diffusion-dims must be >= 1");
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
@@ -155,8 +157,8 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 
 int runCoseg(const Args& args) {
   args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
-                      "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
-                      "upright", "descriptors", "orientation", "snap-up", "clustering"});
+                      "sigma-scale", "sigma-neighbour", "diffusion-dims", "data-weight", "smoothness-weight",
+                      "min-cluster-fraction", "upright", "descriptors", "orientation", "snap-up", "clustering"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -285,6 +287,7 @@ int runEvalCoseg(const Args& args) {
                       "min-segment-area",
                       "sigma-scale",
                       "sigma-neighbour",
+                      "diffusion-dims",
                       "data-weight",
                       "smoothness-weight",
                       "min-cluster-fraction",
