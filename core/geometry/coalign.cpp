@@ -87,15 +87,21 @@ struct Shape {
   std::unique_ptr<Tree> localTree, rawTree;
 };
 
+// Nearest sample of the tree to row i of query: its index, and the squared distance in *d2.
+std::size_t nearest(const Tree& tree, const Points& query, Eigen::Index i, double* d2) {
+  std::size_t idx = 0;
+  nanoflann::KNNResultSet<double, std::size_t> rs(1);
+  rs.init(&idx, d2);
+  const double q[3] = {query(i, 0), query(i, 1), query(i, 2)};
+  tree.index->findNeighbors(rs, q, nanoflann::SearchParams());
+  return idx;
+}
+
 double meanNearest(const Tree& tree, const Points& query) {
   double sum = 0.0;
   for (Eigen::Index i = 0; i < query.rows(); ++i) {
-    std::size_t idx = 0;
     double d2 = 0.0;
-    nanoflann::KNNResultSet<double, std::size_t> rs(1);
-    rs.init(&idx, &d2);
-    const double q[3] = {query(i, 0), query(i, 1), query(i, 2)};
-    tree.index->findNeighbors(rs, q, nanoflann::SearchParams());
+    nearest(tree, query, i, &d2);
     sum += std::sqrt(std::max(0.0, d2));
   }
   return sum / static_cast<double>(query.rows());
@@ -186,13 +192,8 @@ CoalignResult coalignShapes(const std::vector<const Mesh*>& meshes, const Coalig
       const Points moved = s.raw * R.transpose();
       Points target(moved.rows(), 3);
       for (Eigen::Index k = 0; k < moved.rows(); ++k) {
-        std::size_t idx = 0;
         double d2 = 0.0;
-        nanoflann::KNNResultSet<double, std::size_t> rs(1);
-        rs.init(&idx, &d2);
-        const double q[3] = {moved(k, 0), moved(k, 1), moved(k, 2)};
-        ref.rawTree->index->findNeighbors(rs, q, nanoflann::SearchParams());
-        target.row(k) = ref.raw.row(static_cast<Eigen::Index>(idx));
+        target.row(k) = ref.raw.row(static_cast<Eigen::Index>(nearest(*ref.rawTree, moved, k, &d2)));
       }
       // Orthogonal Procrustes: min ||raw R^T - target|| over R with det R = det0.
       const Eigen::Matrix3d M = s.raw.transpose() * target;

@@ -21,6 +21,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "methods/supervised/supervised.h"
+#include "grid_search_values.h"
 #include "test_support.h"
 
 using namespace partscope;
@@ -41,24 +42,7 @@ bool haveGlasses() {
 QString q(const fs::path& p) { return QString::fromStdString(p.string()); }
 QString glassesMesh(const char* id) { return q(glassesDir() / (std::string(id) + ".off")); }
 
-// Every value the two-level grid search can return for one weight (supervised.cpp, refine()):
-// a level-1 value g, g / f or g * f around a positive one, or 0, s / f^2, s / f around 0 (s = the
-// smallest positive level-1 value).
-std::vector<double> reachable(const std::vector<double>& grid, double f) {
-  std::vector<double> v = grid;
-  double smallest = 0;
-  for (double g : grid)
-    if (g > 0) {
-      v.push_back(g / f);
-      v.push_back(g * f);
-      if (smallest == 0 || g < smallest) smallest = g;
-    }
-  if (smallest > 0) {
-    v.push_back(smallest / (f * f));
-    v.push_back(smallest / f);
-  }
-  return v;
-}
+using partscope::test::gridSearchReachable;
 bool inGrid(double x, const std::vector<double>& values) {
   return std::any_of(values.begin(), values.end(),
                      [x](double g) { return std::abs(x - g) <= 1e-9 * std::max(1.0, std::abs(g)); });
@@ -67,11 +51,13 @@ bool inGrid(double x, const std::vector<double>& values) {
 // validation shapes leave no pair to search it on.
 QString weightsProblem(double theta, double length, double eta, int validationShapes) {
   const GridSearchOptions g;
-  if (!inGrid(theta, reachable(g.thetaGrid, g.refineFactor))) return QString("w_theta %1 not in grid").arg(theta);
-  if (!inGrid(length, reachable(g.lengthGrid, g.refineFactor))) return QString("w_l %1 not in grid").arg(length);
+  if (!inGrid(theta, gridSearchReachable(g.thetaGrid, g.refineFactor)))
+    return QString("w_theta %1 not in grid").arg(theta);
+  if (!inGrid(length, gridSearchReachable(g.lengthGrid, g.refineFactor)))
+    return QString("w_l %1 not in grid").arg(length);
   if (validationShapes < 2) {
     if (eta != JointWeights{}.eta) return QString("w_eta %1 changed without validation pairs").arg(eta);
-  } else if (!inGrid(eta, reachable(g.etaGrid, g.refineFactor))) {
+  } else if (!inGrid(eta, gridSearchReachable(g.etaGrid, g.refineFactor))) {
     return QString("w_eta %1 not in grid").arg(eta);
   }
   return {};

@@ -7,26 +7,15 @@
 
 #include "mesh/decimation.h"
 #include "mesh/mesh_io.h"
+#include "test_meshes.h"
 #include "test_support.h"
 #include "util/errors.h"
 
 using namespace partscope;
 
 namespace {
-// n x n grid of unit squares (two triangles each) in the xy plane.
-Mesh grid(int n) {
-  Mesh::Vertices V((n + 1) * (n + 1), 3);
-  for (int i = 0; i <= n; ++i)
-    for (int j = 0; j <= n; ++j) V.row(i * (n + 1) + j) << j, i, 0;
-  Mesh::Faces F(2 * n * n, 3);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      const int a = i * (n + 1) + j, b = a + 1, c = a + n + 2, d = a + n + 1;
-      F.row(2 * (i * n + j)) << a, b, c;
-      F.row(2 * (i * n + j) + 1) << a, c, d;
-    }
-  return Mesh(V, F);
-}
+// n x n grid of unit squares in the xy plane (two triangles each).
+Mesh grid(int n) { return partscope::test::planeGrid(n, n); }
 }  // namespace
 
 class TestDecimation : public QObject {

@@ -14,6 +14,7 @@
 #include "mesh/shape_set.h"
 #include "methods/supervised/supervised.h"
 #include "methods/supervised/supervised_eval.h"
+#include "grid_search_values.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -44,22 +45,9 @@ fs::path tempDir(const char* name) {
   return d;
 }
 
-// Every value the two-level grid search can return for one weight (supervised.cpp, refine()): a
-// level-1 value g, g / f or g * f around a positive one, or 0, s / f^2, s / f around 0 (s = the
-// smallest positive level-1 value). Exact equality: the search only multiplies and divides.
+// Exact equality: the search only multiplies and divides.
 bool reachableFromGrid(double x, const std::vector<double>& grid, double f) {
-  std::vector<double> v = grid;
-  double smallest = 0;
-  for (double g : grid)
-    if (g > 0) {
-      v.push_back(g / f);
-      v.push_back(g * f);
-      if (smallest == 0 || g < smallest) smallest = g;
-    }
-  if (smallest > 0) {
-    v.push_back(smallest / (f * f));
-    v.push_back(smallest / f);
-  }
+  const std::vector<double> v = partscope::test::gridSearchReachable(grid, f);
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
