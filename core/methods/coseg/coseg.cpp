@@ -324,7 +324,8 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     std::vector<std::size_t> ids;
     std::vector<Eigen::Vector3d> own;
     for (std::size_t i = 0; i < S; ++i) {
-      if (!res.shapes[i].used || !errors[i].empty()) continue;
+      // A shape without area (all faces degenerate) cannot be sampled: it keeps its own estimate.
+      if (!res.shapes[i].used || !errors[i].empty() || !(normalized[i].faceAreas().sum() > 0.0)) continue;
       try {
         Eigen::Vector3d u = Eigen::Vector3d::UnitY();
         if (dopt.upright.method == CosegUprightMethod::PrincipalAxis)
@@ -343,14 +344,20 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       CoalignOptions co = o.coalign;
       co.seed = o.seed;
       co.parallel = o.parallel;
-      const CoalignResult al = coalignShapes(meshes, co, control.sub(0.0, 0.05));
-      const std::vector<Eigen::Vector3d> ups = coalignedUpVectors(al, own);
-      for (std::size_t k = 0; k < ids.size(); ++k) {
-        shapeOpt[ids[k]].upright.method = CosegUprightMethod::Given;
-        shapeOpt[ids[k]].upright.up = o.snapUpToFileAxes ? snapToAxis(ups[k]) : ups[k];
-        res.shapes[ids[k]].coalignResidual = al.residual[k];
+      try {
+        const CoalignResult al = coalignShapes(meshes, co, control.sub(0.0, 0.05));
+        const std::vector<Eigen::Vector3d> ups = coalignedUpVectors(al, own);
+        for (std::size_t k = 0; k < ids.size(); ++k) {
+          shapeOpt[ids[k]].upright.method = CosegUprightMethod::Given;
+          shapeOpt[ids[k]].upright.up = o.snapUpToFileAxes ? snapToAxis(ups[k]) : ups[k];
+          res.shapes[ids[k]].coalignResidual = al.residual[k];
+        }
+        res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
+      } catch (const InvalidInput& e) {
+        res.notes.push_back(std::string("co-alignment failed, every shape keeps its own up: ") + e.what());
       }
-      res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
+    } else {
+      res.notes.push_back("co-alignment needs two usable shapes: every shape keeps its own up");
     }
     endStage("co-alignment (incl. scale normalisation)");
   }
