@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
@@ -16,6 +17,7 @@
 #include "mesh/shape_set.h"
 #include "methods/coseg/coseg.h"
 #include "util/atomic_file.h"
+#include "util/png_plot.h"
 #include "util/errors.h"
 
 namespace partscope::cli {
@@ -37,6 +39,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.minSegmentArea = args.doubleValue("min-segment-area", o.minSegmentArea);
   o.diffusion.sigmaScale = args.doubleValue("sigma-scale", o.diffusion.sigmaScale);
   o.diffusion.sigmaNeighbour = static_cast<int>(args.intValue("sigma-neighbour", o.diffusion.sigmaNeighbour));
+  o.diffusion.dimensions = static_cast<int>(args.intValue("diffusion-dims", o.diffusion.dimensions));
+  if (o.diffusion.dimensions < 1) throw UsageError("--diffusion-dims must be >= 1");
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
@@ -49,13 +53,30 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
     o.descriptors.upright.method = CosegUprightMethod::FileY;
   else
     throw UsageError("--upright must be pca, stability or y");
+  const std::string orient = args.valueOr("orientation", "per-shape");
+  if (orient == "coaligned")
+    o.coalignSet = true;
+  else if (orient == "per-shape")
+    o.coalignSet = false;
+  else
+    throw UsageError("--orientation must be coaligned or per-shape");
+  o.snapUpToFileAxes = args.flag("snap-up");
+  const std::string cl = args.valueOr("clustering", "linkage");
+  if (cl == "linkage")
+    o.clustering = CosegOptions::Clustering::CentroidLinkage;
+  else if (cl == "kmeans")
+    o.clustering = CosegOptions::Clustering::KMeans;
+  else
+    throw UsageError("--clustering must be linkage or kmeans");
   const std::string ds = args.valueOr("descriptors", "thesis");
   if (ds == "thesis")
     o.descriptors.set = CosegDescriptorSet::Thesis;
   else if (ds == "intrinsic")
     o.descriptors.set = CosegDescriptorSet::Intrinsic;
+  else if (ds == "mixed")
+    o.descriptors.set = CosegDescriptorSet::Mixed;
   else
-    throw UsageError("--descriptors must be thesis or intrinsic");
+    throw UsageError("--descriptors must be thesis, intrinsic or mixed");
   if (args.flag("no-cache"))
     o.cacheFolder.clear();
   else
@@ -82,6 +103,8 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
   j["cluster_sizes"] = r.clusterSizes;
   j["cluster_priors"] = r.clusterPriors;
   j["notes"] = r.notes;
+  j["coalign_reference"] =
+      r.coalignReference >= 0 ? nlohmann::json(r.shapes[r.coalignReference].name) : nlohmann::json();
   nlohmann::json t = nlohmann::json::object();
   double total = 0.0;
   for (const auto& s : r.timings) {
@@ -103,7 +126,12 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"smoothness_weight", o.smoothnessWeight},
                   {"sdf_rays", o.descriptors.sdf.raysPerFace},
                   {"upright", static_cast<int>(o.descriptors.upright.method)},
-                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic" : "thesis"},
+                  {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
+                  {"snap_up", o.snapUpToFileAxes},
+                  {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans" : "linkage"},
+                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
+                                  : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
+                                                                                     : "thesis"},
                   {"cache", o.cacheFolder.string()}};
   return j;
 }
@@ -115,7 +143,9 @@ nlohmann::json shapeJson(const CosegShapeResult& s) {
           {"warnings", s.warnings},
           {"segments", s.numSegments},
           {"faces", s.segments.size()},
-          {"descriptors_from_cache", s.descriptorsFromCache}};
+          {"descriptors_from_cache", s.descriptorsFromCache},
+          {"up", {s.up.x(), s.up.y(), s.up.z()}},
+          {"coalign_residual", s.coalignResidual}};
 }
 
 Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
@@ -127,8 +157,8 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 
 int runCoseg(const Args& args) {
   args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
-                      "sigma-scale", "sigma-neighbour", "data-weight", "smoothness-weight", "min-cluster-fraction",
-                      "upright", "descriptors"});
+                      "sigma-scale", "sigma-neighbour", "diffusion-dims", "data-weight", "smoothness-weight",
+                      "min-cluster-fraction", "upright", "descriptors", "orientation", "snap-up", "clustering"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -178,7 +208,28 @@ int runCoseg(const Args& args) {
 struct Evaluated {
   SetAccuracyResult initial, refined;
   std::vector<std::size_t> evaluated;  // shape indices
+  std::vector<double> segmentOracle;   // per evaluated shape: accuracy if every candidate segment took its
+                                       // area-majority ground-truth label (upper bound of the initial labeling)
+  double segmentOracleMean = 0.0;
 };
+
+// Diagnostic: how much the candidate segments (stage 2) allow. Area of faces whose segment's
+// area-majority ground-truth label is their own, over the labelled area.
+double segmentOracle(const Mesh& mesh, const std::vector<int>& segments, const std::vector<int>& truth) {
+  std::map<std::pair<int, int>, double> area;  // (segment, truth label) -> area
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  double total = 0.0;
+  for (std::size_t f = 0; f < segments.size() && f < truth.size(); ++f) {
+    if (truth[f] < 0) continue;
+    area[{segments[f], truth[f]}] += a[static_cast<Eigen::Index>(f)];
+    total += a[static_cast<Eigen::Index>(f)];
+  }
+  std::map<int, double> best;
+  for (const auto& [key, v] : area) best[key.first] = std::max(best[key.first], v);
+  double good = 0.0;
+  for (const auto& [seg, v] : best) good += v;
+  return total > 0.0 ? good / total : 0.0;
+}
 
 Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
   Evaluated ev;
@@ -190,7 +241,10 @@ Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, con
     vi.push_back({&e.mesh.faceAreas(), &s.initialLabels, &e.labels->faceLabels});
     vr.push_back({&e.mesh.faceAreas(), &s.refinedLabels, &e.labels->faceLabels});
     ev.evaluated.push_back(k);
+    ev.segmentOracle.push_back(segmentOracle(e.mesh, s.segments, e.labels->faceLabels));
+    ev.segmentOracleMean += ev.segmentOracle.back();
   }
+  if (!ev.segmentOracle.empty()) ev.segmentOracleMean /= static_cast<double>(ev.segmentOracle.size());
   const int T = static_cast<int>(set.vocabulary.size());
   ev.initial = setLabelingAccuracy(vi, r.numLabels, T);
   ev.refined = setLabelingAccuracy(vr, r.numLabels, T);
@@ -219,9 +273,29 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 }
 
 int runEvalCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "json", "set-sizes", "csv", "svg", "seed", "cache", "no-cache", "initial-only",
-                      "bandwidth", "min-segment-area", "sigma-scale", "sigma-neighbour", "data-weight",
-                      "smoothness-weight", "min-cluster-fraction", "upright", "descriptors"});
+  args.rejectUnknown({"labels",
+                      "json",
+                      "set-sizes",
+                      "csv",
+                      "svg",
+                      "png",
+                      "seed",
+                      "cache",
+                      "no-cache",
+                      "initial-only",
+                      "bandwidth",
+                      "min-segment-area",
+                      "sigma-scale",
+                      "sigma-neighbour",
+                      "diffusion-dims",
+                      "data-weight",
+                      "smoothness-weight",
+                      "min-cluster-fraction",
+                      "upright",
+                      "descriptors",
+                      "orientation",
+                      "snap-up",
+                      "clustering"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -255,6 +329,8 @@ int runEvalCoseg(const Args& args) {
       std::fputs(csv.str().c_str(), stdout);
     if (auto file = args.value("svg"))
       writeTextFileAtomically(*file, svgPlot(pts, "initial accuracy vs set size: " + dir.filename().string()));
+    if (auto file = args.value("png"))
+      percentLinePlot(pts, "INITIAL ACCURACY VS SET SIZE: " + dir.filename().string()).writePng(*file);
     return 0;
   }
 
@@ -269,6 +345,7 @@ int runEvalCoseg(const Args& args) {
     j["truth_labels"] = set.vocabulary;
     j["initial_mean"] = 100.0 * ev.initial.mean;
     j["refined_mean"] = 100.0 * ev.refined.mean;
+    j["segment_oracle_mean"] = 100.0 * ev.segmentOracleMean;
     j["matching"] = ev.refined.foundToTruth;
     j["shapes"] = nlohmann::json::array();
     std::size_t e = 0;
@@ -277,6 +354,7 @@ int runEvalCoseg(const Args& args) {
       if (e < ev.evaluated.size() && ev.evaluated[e] == k) {
         sj["initial"] = 100.0 * ev.initial.perShape[e];
         sj["refined"] = 100.0 * ev.refined.perShape[e];
+        sj["segment_oracle"] = 100.0 * ev.segmentOracle[e];
         ++e;
       }
       j["shapes"].push_back(sj);
@@ -300,17 +378,18 @@ int runEvalCoseg(const Args& args) {
 }
 
 PARTSCOPE_CLI_COMMAND("coseg",
-                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic] [--initial-only] [--seed N] "
+                      "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
+                      "per-shape|coaligned [--snap-up]] [--initial-only] [--seed N] "
                       "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
-                      {"initial-only", "no-cache"}, runCoseg);
-PARTSCOPE_CLI_COMMAND(
-    "eval coseg",
-    "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic] [--set-sizes [--csv FILE] [--svg FILE]] "
-    "[--seed N] "
-    "[--initial-only] [--cache DIR | --no-cache]",
-    "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-    {"json", "set-sizes", "no-cache", "initial-only"}, runEvalCoseg);
+                      {"initial-only", "no-cache", "snap-up"}, runCoseg);
+PARTSCOPE_CLI_COMMAND("eval coseg",
+                      "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
+                      "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
+                      "[--seed N] "
+                      "[--initial-only] [--cache DIR | --no-cache]",
+                      "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
+                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up"}, runEvalCoseg);
 
 }  // namespace
 }  // namespace partscope::cli
