@@ -39,7 +39,9 @@
 #include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
+#include "descriptors/face_descriptors.h"
 #include "geometry/shape_diameter.h"
+#include "methods/supervised/supervised.h"
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
 #include "mesh/mesh_io.h"
@@ -387,6 +389,11 @@ void MainWindow::buildActions() {
   // Pick tool): that face's label and the label sharing the longest boundary with it; otherwise
   // between the current label and a second label the user picks.
   edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, &MainWindow::smoothBoundaryCommand);
+  edit->addAction(tr("Label with &model..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Label with a trained model"), m_lastDir,
+                                                   tr("PartScope models (*.model);;All files (*)"));
+    if (!p.isEmpty()) labelWithModel(p);
+  });
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto toggle = [&](const QString& text, const QKeySequence& key, bool on, auto fn) {
@@ -860,6 +867,46 @@ void MainWindow::dropEvent(QDropEvent* event) {
     if (maybeSave()) openPath(url.toLocalFile());  // errors are reported by the open job
     return;
   }
+}
+
+void MainWindow::labelWithModel(const QString& modelPath) {
+  if (!m_doc->hasMesh()) {
+    m_statusText->setText(tr("Label with model: open a mesh first"));
+    return;
+  }
+  std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  const std::filesystem::path path(modelPath.toStdU16String());
+  struct Result {
+    SupervisedModel model;
+    std::vector<int> labels;
+  };
+  m_jobs->start(
+      QStringLiteral("label with model"),
+      [mesh, path](const RunControl& c) {
+        auto r = std::make_shared<Result>();
+        r->model = readSupervisedModel(path);  // IoError for a missing, foreign or corrupt file
+        const FaceDescriptors d = computeFaceDescriptors(*mesh, r->model.descriptors, c.sub(0.0, 0.9));
+        const Eigen::MatrixXd p = labelProbabilities(r->model, d);
+        r->labels = labelShape(r->model, *mesh, p, r->model.weights, c.sub(0.9, 1.0));
+        return std::any(std::shared_ptr<const Result>(std::move(r)));
+      },
+      [this, mesh, modelPath](std::any result) {
+        if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
+        const auto r = std::any_cast<std::shared_ptr<const Result>>(std::move(result));
+        Labeling next = m_doc->labeling();
+        std::vector<int> idOf(r->model.labels.size());
+        for (std::size_t l = 0; l < r->model.labels.size(); ++l) {
+          const bool existed = next.findLabel(r->model.labels[l]) >= 0;
+          idOf[l] = next.labelId(r->model.labels[l]);
+          if (!existed && l < r->model.colours.size())
+            next.colours[static_cast<std::size_t>(idOf[l])] = r->model.colours[l];
+        }
+        for (std::size_t f = 0; f < r->labels.size() && f < next.faceLabels.size(); ++f)
+          next.faceLabels[f] = r->labels[f] >= 0 ? idOf[static_cast<std::size_t>(r->labels[f])] : kUnlabelled;
+        m_doc->replaceLabeling(std::move(next), tr("Label with model"));
+        m_statusText->setText(
+            tr("Labelled with %1 (%2 labels)").arg(QFileInfo(modelPath).fileName()).arg(r->model.labels.size()));
+      });
 }
 
 void MainWindow::startShapeDiameter() {

@@ -91,6 +91,12 @@ class MainWindow : public QMainWindow {
   // the Pick tool (Pick tool active), else between the current label and a neighbour label the
   // user chooses (no question when there is only one).
   void smoothBoundaryCommand();
+  // Labels the open mesh with a supervised model (partscope-cli train): descriptors, p(l | D_f)
+  // and the single-shape graph cut of core/methods/supervised run as a job; the result replaces
+  // the labels as ONE undoable step. Model labels map onto the palette by name (same name = same
+  // id; new names are appended with the model's colour). A bad model file is reported in a dialog
+  // and changes nothing.
+  void labelWithModel(const QString& modelPath);
 
   // --- Help menu ---
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has

@@ -30,7 +30,10 @@
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
 #include "mesh/label_vocabulary.h"
+#include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "methods/supervised/supervised.h"
+#include "test_support.h"
 #include "mesh_view.h"
 #include "tool_controller.h"
 
@@ -503,6 +506,84 @@ class TestMainWindow : public QObject {
       }
       if (mode == 2) QCOMPARE(files, 2);  // upper, lower (no unlabelled faces)
     }
+  }
+
+  // Edit > Label with model: a model trained (core, small options) on 5 example glasses labels the
+  // 6th; the result is one undoable step with the model's label names; a bad model file is
+  // reported and changes nothing.
+  void labelWithModelIsOneUndoableStep() {
+    const std::filesystem::path dir = test::examples() / "glasses";
+    std::vector<Mesh> meshes;
+    std::vector<Labeling> labels;
+    for (const char* id : {"46", "47", "52", "53", "58"}) {
+      meshes.push_back(readMesh(dir / (std::string(id) + ".off")));
+      labels.push_back(readLabels(dir / (std::string(id) + "_labels.txt"), meshes.back()));
+    }
+    // One vocabulary by name (each file names its own labels).
+    std::vector<std::string> vocabulary;
+    for (Labeling& l : labels)
+      for (const auto& n : l.names)
+        if (std::find(vocabulary.begin(), vocabulary.end(), n) == vocabulary.end()) vocabulary.push_back(n);
+    for (Labeling& l : labels) {
+      for (int& f : l.faceLabels)
+        if (f >= 0)
+          f = static_cast<int>(std::find(vocabulary.begin(), vocabulary.end(), l.names[f]) - vocabulary.begin());
+      l.names = vocabulary;
+    }
+    std::vector<TrainingShape> shapes;
+    for (std::size_t i = 0; i < meshes.size(); ++i) shapes.push_back({std::to_string(i), &meshes[i], &labels[i]});
+    SupervisedTrainOptions o;
+    o.labelBoost.rounds = 30;
+    o.maxFacesPerShape = 300;
+    o.trainPairClassifier = false;
+    const SupervisedModel model = trainSupervised(shapes, vocabulary, o).model;
+    const QString modelPath = m_data.path() + "/glasses.model";
+    writeSupervisedModel(modelPath.toStdString(), model);
+
+    // The query: glasses 60 without its label file (copied alone), one extra label painted.
+    const QString query = m_data.path() + "/query60.off";
+    QVERIFY(QFile::copy(QString::fromStdString((dir / "60.off").string()), query));
+    const Mesh queryMesh = readMesh(query.toStdString());
+    Labeling truth = readLabels(dir / "60_labels.txt", queryMesh);
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(query);
+    w.document()->addLabel("mine");
+    w.document()->paintFaces({0, 1, 2}, 0);
+    const Labeling before = w.document()->labeling();
+    const int steps = w.document()->undoStack()->count();
+    w.labelWithModel(modelPath);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
+    QCOMPARE(w.document()->undoStack()->count(), steps + 1);
+    const Labeling& after = w.document()->labeling();
+    QCOMPARE(after.names.front(), std::string("mine"));  // the palette is kept, model names appended
+    for (const auto& n : vocabulary) QVERIFY(after.findLabel(n) >= 0);
+    // Accuracy against the ground truth, by name (area-weighted).
+    double good = 0, total = 0;
+    for (int f = 0; f < queryMesh.numFaces(); ++f) {
+      const int t = truth.faceLabels[static_cast<std::size_t>(f)];
+      if (t < 0) continue;
+      const int a = after.faceLabels[static_cast<std::size_t>(f)];
+      total += queryMesh.faceAreas()[f];
+      if (a >= 0 && after.names[static_cast<std::size_t>(a)] == truth.names[static_cast<std::size_t>(t)])
+        good += queryMesh.faceAreas()[f];
+    }
+    QVERIFY2(good / total > 0.8, qPrintable(QString::number(good / total)));
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->labeling().faceLabels, before.faceLabels);
+    QCOMPARE(w.document()->labeling().names, before.names);
+    // A corrupt model: an error naming the file, labels unchanged.
+    const QString bad = m_data.path() + "/bad.model";
+    std::ofstream(bad.toStdString()) << "{\"format\":\"partscope-supervised-model\",\"version\":1,";
+    QString message;
+    closeNextMessageBox(&message);
+    w.labelWithModel(bad);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(!message.isEmpty(), 5000);
+    QVERIFY2(message.contains("bad.model"), qPrintable(message));
+    QCOMPARE(w.document()->labeling().faceLabels, before.faceLabels);
+    QCOMPARE(w.document()->undoStack()->count(), steps + 1);  // the undone step is still there to redo
   }
 
   void aboutNamesVersionsAndCitations() {
