@@ -126,6 +126,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateTitle();
     if (m_sdfAction && m_sdfAction->isChecked()) startShapeDiameter();
     if (m_areaAction && m_areaAction->isChecked()) showFaceAreas();  // the new mesh's areas
+    if (m_dihedralAction && m_dihedralAction->isChecked()) showDihedral();
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
@@ -409,6 +410,7 @@ void MainWindow::buildActions() {
   m_labelColoursAction = toggle(tr("&Label colours"), QKeySequence("T"), true, [this](bool) {
     if (m_areaAction->isChecked()) m_areaAction->setChecked(false);
     if (m_sdfAction->isChecked()) m_sdfAction->setChecked(false);
+    if (m_dihedralAction->isChecked()) m_dihedralAction->setChecked(false);
     m_view->setColourMode(baseColourMode());
   });
   // The two scalar colourings exclude each other; turning one off returns to label colours (or
@@ -420,7 +422,17 @@ void MainWindow::buildActions() {
     if (on) {
       showFaceAreas();
       m_viewBeforeSdf = ScalarView::Area;
-    } else if (!m_sdfAction->isChecked()) {
+    } else if (!m_sdfAction->isChecked() && !(m_dihedralAction && m_dihedralAction->isChecked())) {
+      m_view->setColourMode(baseColourMode());
+      m_viewBeforeSdf = ScalarView::None;
+    }
+  });
+  // Per face, the sharpest of its edges (core faceMaxDihedralDegrees): where the fill stops.
+  m_dihedralAction = toggle(tr("Colour by &dihedral angle (sharpest edge)"), QKeySequence(), false, [this](bool on) {
+    if (on) {
+      showDihedral();
+      m_viewBeforeSdf = ScalarView::Dihedral;
+    } else if (!m_sdfAction->isChecked() && !m_areaAction->isChecked()) {
       m_view->setColourMode(baseColourMode());
       m_viewBeforeSdf = ScalarView::None;
     }
@@ -430,7 +442,7 @@ void MainWindow::buildActions() {
       startShapeDiameter();
     } else {
       m_jobs->cancel(QStringLiteral("shape diameter"));
-      if (!m_areaAction->isChecked()) m_view->setColourMode(baseColourMode());
+      if (!m_areaAction->isChecked() && !m_dihedralAction->isChecked()) m_view->setColourMode(baseColourMode());
     }
   });
   // A cancelled (or failed) SDF job: untick SDF and show the view from before it was chosen. A
@@ -439,6 +451,7 @@ void MainWindow::buildActions() {
     if (kind == QLatin1String("shape diameter") && !m_jobs->isRunning(kind)) revertShapeDiameter();
   });
   scalarGroup->addAction(m_areaAction);
+  scalarGroup->addAction(m_dihedralAction);
   scalarGroup->addAction(m_sdfAction);
   toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
@@ -935,11 +948,17 @@ void MainWindow::revertShapeDiameter() {
   const ScalarView previous = m_viewBeforeSdf;
   m_sdfAction->setChecked(false);  // back to label colours / shading (area is off while SDF is on)
   if (previous == ScalarView::Area) m_areaAction->setChecked(true);
+  if (previous == ScalarView::Dihedral) m_dihedralAction->setChecked(true);
 }
 
 widgets::MeshView::ColourMode MainWindow::baseColourMode() const {
   return !m_labelColoursAction || m_labelColoursAction->isChecked() ? widgets::MeshView::ColourMode::Labels
                                                                     : widgets::MeshView::ColourMode::Shading;
+}
+
+void MainWindow::showDihedral() {
+  if (m_doc->hasMesh()) m_view->setFaceScalars(faceMaxDihedralDegrees(*m_doc->mesh()), tr("dihedral angle (degrees)"));
+  m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
 }
 
 void MainWindow::showFaceAreas() {

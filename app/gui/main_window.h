@@ -171,14 +171,16 @@ class MainWindow : public QMainWindow {
   QAction* m_labelColoursAction = nullptr;    // View > Label colours (T)
   QAction* m_areaAction = nullptr;            // View > Colour by face area
   QAction* m_sdfAction = nullptr;             // View > Colour by shape diameter
+  QAction* m_dihedralAction = nullptr;        // View > Colour by dihedral angle
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();
   // After a cancelled or failed SDF job: unticks SDF and restores the view before it.
   void revertShapeDiameter();
   void showFaceAreas();
+  void showDihedral();
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)
-  enum class ScalarView { None, Area };
+  enum class ScalarView { None, Area, Dihedral };
   RecoveryPolicy m_recovery = RecoveryPolicy::Ask;
   int m_pickedFace = -1;  // last face picked with the Pick tool
   // The last SDF computed (for the Pick tool's read-out) and the mesh it belongs to.

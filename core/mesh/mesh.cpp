@@ -322,4 +322,13 @@ NormalizeResult normalizeMesh(const Mesh& mesh, const NormalizeOptions& options)
   return r;
 }
 
+std::vector<double> faceMaxDihedralDegrees(const Mesh& mesh) {
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<double> out(static_cast<std::size_t>(mesh.numFaces()), 0.0);
+  for (int f = 0; f < mesh.numFaces(); ++f)
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+      out[static_cast<std::size_t>(f)] = std::max(out[static_cast<std::size_t>(f)], adj.dihedral[k] * 180.0 / M_PI);
+  return out;
+}
+
 }  // namespace partscope

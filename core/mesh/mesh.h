@@ -112,4 +112,9 @@ struct NormalizeResult {
 // Throws InvalidInput otherwise.
 NormalizeResult normalizeMesh(const Mesh& mesh, const NormalizeOptions& options = {});
 
+// Per face, the largest dihedral angle (between the normals, degrees in [0, 180]) over the edges it
+// shares with other faces; 0 for a face without neighbours. A per-face view of the sharp edges
+// the angle-bounded fill stops at. Threading: builds the cached adjacency on first use.
+std::vector<double> faceMaxDihedralDegrees(const Mesh& mesh);
+
 }  // namespace partscope

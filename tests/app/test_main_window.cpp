@@ -586,6 +586,37 @@ class TestMainWindow : public QObject {
     QCOMPARE(w.document()->undoStack()->count(), steps + 1);  // the undone step is still there to redo
   }
 
+  // View > Colour by dihedral angle: the scalar shown is core's per-face sharpest edge; it excludes
+  // the other scalar colourings, and T returns to label colours with every scalar unticked.
+  void dihedralColouringIsExclusive() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("dihedral.off", 2));
+    QAction* dihedral = actionNamed(w, "Colour by &dihedral");
+    QAction* area = actionNamed(w, "face &area");
+    QAction* labels = actionNamed(w, "&Label colours");
+    QVERIFY(dihedral && area && labels);
+    dihedral->trigger();
+    QVERIFY(dihedral->isChecked());
+    QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar);
+    const std::vector<double> d = faceMaxDihedralDegrees(*w.document()->mesh());
+    QVERIFY(*std::min_element(d.begin(), d.end()) > 0.0);  // a closed icosphere: no flat face pair
+    area->trigger();
+    QVERIFY(area->isChecked() && !dihedral->isChecked());
+    QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar);
+    dihedral->trigger();
+    QVERIFY(dihedral->isChecked() && !area->isChecked());
+    labels->trigger();
+    QVERIFY(!dihedral->isChecked() && !area->isChecked());
+    QCOMPARE(w.view()->colourMode(),
+             labels->isChecked() ? widgets::MeshView::ColourMode::Labels : widgets::MeshView::ColourMode::Shading);
+    dihedral->trigger();
+    dihedral->trigger();  // off again: back to the base view
+    QVERIFY(!dihedral->isChecked());
+    QVERIFY(w.view()->colourMode() != widgets::MeshView::ColourMode::Scalar);
+  }
+
   void aboutNamesVersionsAndCitations() {
     const QString html = MainWindow::aboutHtml();
     QVERIFY(html.contains(QString::fromLatin1(qVersion())));

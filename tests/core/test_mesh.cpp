@@ -40,6 +40,19 @@ class TestMesh : public QObject {
     QCOMPARE(r.degenerateFaces, 0);
   }
 
+  void faceMaxDihedral() {
+    // Cube: every face has a 90-degree edge (and a flat diagonal inside its square side).
+    for (double d : faceMaxDihedralDegrees(test::unitCube())) QVERIFY(std::abs(d - 90.0) < 1e-9);
+    // Plane: flat everywhere.
+    for (double d : faceMaxDihedralDegrees(test::planeGrid(4))) QVERIFY(std::abs(d) < 1e-9);
+    // One lone triangle: no neighbours, 0.
+    Mesh::Vertices V(3, 3);
+    V << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+    Mesh::Faces F(1, 3);
+    F << 0, 1, 2;
+    QCOMPARE(faceMaxDihedralDegrees(Mesh(V, F)), std::vector<double>{0.0});
+  }
+
   void planeBoundaryAndEdgeLengths() {
     const Mesh m = test::planeGrid(4);
     QCOMPARE(m.numFaces(), 32);
