@@ -14,7 +14,7 @@ endif()
 target_compile_options(partscope_core PRIVATE -fsanitize=fuzzer-no-link)
 
 add_custom_target(partscope-fuzzers)
-foreach(format off obj ply stl labels_txt seg json)
+foreach(format off obj ply stl labels_txt seg json vocabulary)
   add_executable(fuzz_${format} fuzz_${format}.cpp)
   target_link_libraries(fuzz_${format} PRIVATE partscope_core)
   target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)

@@ -17,14 +17,16 @@ trap 'rm -rf "$scratch"' EXIT
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 status=0
-for target in off obj ply stl labels_txt seg json; do
+for target in off obj ply stl labels_txt seg json vocabulary; do
   exe="$bin/fuzz_$target"
   if [[ ! -x "$exe" ]]; then
     echo "missing $exe (build the partscope-fuzzers target)" >&2
     exit 2
   fi
   dict=()
-  [[ -f "$here/$target.dict" ]] && dict=(-dict="$here/$target.dict")
+  dictname=$target
+  [[ $target == vocabulary ]] && dictname=json  # a vocabulary file is JSON
+  [[ -f "$here/$dictname.dict" ]] && dict=(-dict="$here/$dictname.dict")
   mkdir -p "$scratch/$target"
   echo "== fuzz_$target for ${seconds}s"
   if ! "$exe" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 -max_len=65536 \
