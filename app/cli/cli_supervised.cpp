@@ -369,7 +369,7 @@ int runCorrespond(const Args& args) {
 // ---------------------------------------------------------------------------- eval supervised
 int runEval(const Args& args) {
   args.rejectUnknown({"runs", "seed", "json", "cache", "no-cache", "fixed-weights", "max-pairs", "quiet", "rounds",
-                      "theta-grid", "length-grid", "eta-grid"});
+                      "faces-per-shape", "theta-grid", "length-grid", "eta-grid"});
   const fs::path dir = args.positional(0, "CLASSDIR");
   SupervisedEvalOptions o;
   o.runs = static_cast<int>(args.intValue("runs", 5));
@@ -377,6 +377,7 @@ int runEval(const Args& args) {
   o.gridSearch = !args.flag("fixed-weights");
   o.maxTestPairs = static_cast<int>(args.intValue("max-pairs", 0));
   o.train.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.train.labelBoost.rounds));
+  o.train.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.train.maxFacesPerShape));
   o.train.descriptors.cacheDir = cacheDir(args);
   o.grid = gridOptions(args);
   const bool json = args.flag("json");
@@ -393,6 +394,9 @@ int runEval(const Args& args) {
     j["knowledge_only_correspondence_mean"] = 100 * r.knowledgeOnlyCorrespondenceMean;
     j["knowledge_only_labeling_mean"] = 100 * r.knowledgeOnlyLabelingMean;
     j["grid_search"] = o.gridSearch;
+    // The classifier capacity actually used, so that JSON files of different settings can be told apart.
+    j["rounds"] = o.train.labelBoost.rounds;
+    j["faces_per_shape"] = o.train.maxFacesPerShape;
     j["seconds"] = r.seconds;
     j["descriptor_seconds"] = r.descriptorSeconds;
     j["skipped"] = r.skipped;
@@ -455,11 +459,12 @@ PARTSCOPE_CLI_COMMAND(
     "[--quiet]",
     "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
     {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
-// --max-pairs: only the first N test pairs per run (default 0 = all); --rounds and the grids as
-// for train.
+// --max-pairs: only the first N test pairs per run (default 0 = all); --rounds, --faces-per-shape
+// and the grids as for train.
 PARTSCOPE_CLI_COMMAND("eval supervised",
                       "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights] "
-                      "[--cache DIR|--no-cache] [--rounds N] [--max-pairs N] [--theta-grid LIST] [--length-grid LIST] "
+                      "[--cache DIR|--no-cache] [--rounds N] [--faces-per-shape N] [--max-pairs N] [--theta-grid LIST] "
+                      "[--length-grid LIST] "
                       "[--eta-grid LIST] [--quiet]",
                       "Thesis 3.5 protocol: 60/40 splits, joint labeling of test pairs, eq. 3.5 and 4.12 accuracies.",
                       {"json", "no-cache", "fixed-weights", "quiet"}, runEval);
