@@ -344,11 +344,7 @@ namespace {
 std::uint64_t cacheKey(const Mesh& mesh, const CosegFaceDescriptorOptions& o) {
   Hasher h;
   h.text("coseg-face-descriptors").value(kCacheVersion).value(mesh.contentHash()).value(mesh.numFaces());
-  h.value(o.sdf.coneAngle).value(o.sdf.raysPerFace).value(o.sdf.rejectOutliers).value(o.sdf.seed);
-  h.value(o.upright.baseFraction).value(static_cast<int>(o.upright.method));
-  if (o.upright.method == CosegUprightMethod::Given)
-    h.value(o.upright.up[0]).value(o.upright.up[1]).value(o.upright.up[2]);
-  h.value(static_cast<int>(o.set)).value(o.agdSources);
+  h.value(o.hash());
   return h.digest();
 }
 
@@ -369,14 +365,9 @@ std::filesystem::path sdfPath(const std::filesystem::path& folder, std::uint64_t
 std::optional<Eigen::VectorXd> loadSdf(const std::filesystem::path& folder, const Mesh& mesh,
                                        const CosegFaceDescriptorOptions& o) {
   const std::uint64_t key = sdfKey(mesh, o);
-  std::string data;
-  try {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(sdfPath(folder, key), ec)) return std::nullopt;
-    data = readFileToString(sdfPath(folder, key));
-  } catch (const IoError&) {
-    return std::nullopt;
-  }
+  const std::optional<std::string> file = readFileIfPresent(sdfPath(folder, key));
+  if (!file) return std::nullopt;
+  const std::string& data = *file;
   const std::int32_t F = mesh.numFaces();
   if (data.size() != 8 + 8 + 4 + 8 * static_cast<std::size_t>(F) || std::memcmp(data.data(), kSdfMagic, 8) != 0)
     return std::nullopt;
@@ -409,6 +400,15 @@ void storeSdf(const std::filesystem::path& folder, const Mesh& mesh, const Coseg
 }
 }  // namespace
 
+std::uint64_t CosegFaceDescriptorOptions::hash() const {
+  Hasher h;
+  h.value(sdf.coneAngle).value(sdf.raysPerFace).value(sdf.rejectOutliers).value(sdf.seed);
+  h.value(upright.baseFraction).value(static_cast<int>(upright.method));
+  if (upright.method == CosegUprightMethod::Given) h.value(upright.up[0]).value(upright.up[1]).value(upright.up[2]);
+  h.value(static_cast<int>(set)).value(agdSources);
+  return h.digest();
+}
+
 std::filesystem::path CosegDescriptorCache::pathFor(const Mesh& mesh, const CosegFaceDescriptorOptions& options) const {
   char name[64];
   std::snprintf(name, sizeof name, "coseg-%016llx.bin", static_cast<unsigned long long>(cacheKey(mesh, options)));
@@ -417,15 +417,9 @@ std::filesystem::path CosegDescriptorCache::pathFor(const Mesh& mesh, const Cose
 
 std::optional<CosegFaceDescriptors> CosegDescriptorCache::load(const Mesh& mesh,
                                                                const CosegFaceDescriptorOptions& options) const {
-  const auto path = pathFor(mesh, options);
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-  std::string data;
-  try {
-    data = readFileToString(path);
-  } catch (const IoError&) {
-    return std::nullopt;
-  }
+  const std::optional<std::string> file = readFileIfPresent(pathFor(mesh, options));
+  if (!file) return std::nullopt;
+  const std::string& data = *file;
   // Layout: magic[8], key u64, F i32, dims i32, up 3 f64, nBase i32, base i32[nBase], values f64[F*dims] (row-major),
   // filled i32.
   std::size_t pos = 0;

@@ -77,7 +77,9 @@ struct CosegFaceDescriptorOptions {
   CosegDescriptorSet set = CosegDescriptorSet::Thesis;  // which face descriptors (see above)
   ShapeDiameterOptions sdf;                             // rays per face, cone, seed of the SDF
   CosegUprightOptions upright;                          // up direction and base detection (Thesis set only)
-  int agdSources = 64;  // farthest-point source faces of the AGD (Intrinsic set only); >= 1
+  int agdSources = 64;  // farthest-point source faces of the AGD (Intrinsic and Mixed sets); >= 1
+  // Every field that changes the descriptors (cache keys of descriptors and segments).
+  std::uint64_t hash() const;
 };
 
 struct CosegFaceDescriptors {

@@ -156,30 +156,26 @@ class ByteReader {
   // Reads a value of type t (bounds checked) as a double.
   double readDouble(PlyType t, const char* what) {
     need(typeSize(t), what);
-    switch (t) {
-      case PlyType::Int8:
-        return static_cast<std::int8_t>(rawUnsigned<std::uint8_t>());
-      case PlyType::UInt8:
-        return rawUnsigned<std::uint8_t>();
-      case PlyType::Int16:
-        return static_cast<std::int16_t>(rawUnsigned<std::uint16_t>());
-      case PlyType::UInt16:
-        return rawUnsigned<std::uint16_t>();
-      case PlyType::Int32:
-        return static_cast<std::int32_t>(rawUnsigned<std::uint32_t>());
-      case PlyType::UInt32:
-        return rawUnsigned<std::uint32_t>();
-      case PlyType::Float32:
-        return std::bit_cast<float>(rawUnsigned<std::uint32_t>());
-      case PlyType::Float64:
-        return std::bit_cast<double>(rawUnsigned<std::uint64_t>());
-    }
-    return 0.0;
+    if (t == PlyType::Float32) return std::bit_cast<float>(rawUnsigned<std::uint32_t>());
+    if (t == PlyType::Float64) return std::bit_cast<double>(rawUnsigned<std::uint64_t>());
+    return static_cast<double>(rawInteger(t));
   }
   // Reads an integer value; float types must hold an integral value.
   std::int64_t readInt(PlyType t, const char* what) {
     const std::size_t at = m_pos;
-    need(typeSize(t), what);
+    if (t != PlyType::Float32 && t != PlyType::Float64) {
+      need(typeSize(t), what);
+      return rawInteger(t);
+    }
+    const double v = readDouble(t, what);
+    if (!(std::abs(v) < 9.0e15) || v != std::floor(v))
+      fail(std::string(what) + " is not an integer (" + std::to_string(v) + ")", at);
+    return static_cast<std::int64_t>(v);
+  }
+
+ private:
+  // An integer type's value at the cursor (the caller checked the bounds). Pre: t is an integer type.
+  std::int64_t rawInteger(PlyType t) {
     switch (t) {
       case PlyType::Int8:
         return static_cast<std::int8_t>(rawUnsigned<std::uint8_t>());
@@ -194,18 +190,12 @@ class ByteReader {
       case PlyType::UInt32:
         return rawUnsigned<std::uint32_t>();
       case PlyType::Float32:
-      case PlyType::Float64: {
-        const double v = t == PlyType::Float32 ? static_cast<double>(std::bit_cast<float>(rawUnsigned<std::uint32_t>()))
-                                               : std::bit_cast<double>(rawUnsigned<std::uint64_t>());
-        if (!(std::abs(v) < 9.0e15) || v != std::floor(v))
-          fail(std::string(what) + " is not an integer (" + std::to_string(v) + ")", at);
-        return static_cast<std::int64_t>(v);
-      }
+      case PlyType::Float64:
+        break;
     }
     return 0;
   }
 
- private:
   template <typename U>
   static U byteswap(U u) {
     if constexpr (sizeof(U) == 2)

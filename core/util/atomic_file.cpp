@@ -46,6 +46,16 @@ void writeTextFileAtomically(const fs::path& path, const std::string& text) {
       path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); }, true);
 }
 
+std::optional<std::string> readFileIfPresent(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return std::nullopt;
+  try {
+    return readFileToString(path);
+  } catch (const IoError&) {
+    return std::nullopt;
+  }
+}
+
 std::string readFileToString(const fs::path& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw IoError(path.string(), "is a folder, not a file");

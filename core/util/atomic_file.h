@@ -4,6 +4,7 @@
 // leaves the previous file untouched and no half-written file behind.
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -20,5 +21,9 @@ void writeTextFileAtomically(const std::filesystem::path& path, const std::strin
 
 // Reads a whole file into memory. Throws IoError naming the file.
 std::string readFileToString(const std::filesystem::path& path);
+
+// For caches: the file's bytes, or nullopt when it is missing or cannot be read (never throws
+// for those; a cache miss is not an error).
+std::optional<std::string> readFileIfPresent(const std::filesystem::path& path);
 
 }  // namespace partscope

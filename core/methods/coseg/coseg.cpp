@@ -89,15 +89,7 @@ std::filesystem::path segmentCachePath(const std::filesystem::path& folder, cons
                                        const CosegFaceDescriptorOptions& d) {
   Hasher h;
   h.text("coseg-segments").value(std::uint32_t{1}).value(mesh.contentHash()).value(mesh.numFaces());
-  h.value(d.sdf.coneAngle)
-      .value(d.sdf.raysPerFace)
-      .value(d.sdf.rejectOutliers)
-      .value(d.sdf.seed)
-      .value(d.upright.baseFraction);
-  h.value(static_cast<int>(d.upright.method));
-  if (d.upright.method == CosegUprightMethod::Given)
-    h.value(d.upright.up[0]).value(d.upright.up[1]).value(d.upright.up[2]);
-  h.value(static_cast<int>(d.set)).value(d.agdSources);
+  h.value(d.hash());
   h.value(o.segmentationDiffusionTime)
       .value(o.segmentationAffinity)
       .value(o.meanShiftBandwidth)
@@ -109,14 +101,9 @@ std::filesystem::path segmentCachePath(const std::filesystem::path& folder, cons
 }
 
 std::optional<std::vector<int>> loadSegments(const std::filesystem::path& path, int numFaces) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-  std::string data;
-  try {
-    data = readFileToString(path);
-  } catch (const IoError&) {
-    return std::nullopt;
-  }
+  const std::optional<std::string> file = readFileIfPresent(path);
+  if (!file) return std::nullopt;
+  const std::string& data = *file;
   if (data.size() != 4 * (static_cast<std::size_t>(numFaces) + 1)) return std::nullopt;
   std::int32_t F;
   std::memcpy(&F, data.data(), 4);
