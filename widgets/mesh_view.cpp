@@ -27,6 +27,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <QApplication>
+#include <QElapsedTimer>
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
@@ -168,13 +169,17 @@ void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   m_lodSource.clear();
   m_lodPoly = nullptr;
   m_lodScalars = nullptr;
+  m_lodBuildMs = 0.0;
   if (m_mesh && m_lodThreshold > 0 && nf > m_lodThreshold) {
+    QElapsedTimer timer;
+    timer.start();
     ClusterDecimation lod = decimateByVertexClustering(*m_mesh, std::max(4, m_lodTarget));
     m_lodSource = std::move(lod.sourceFace);
     m_lodPoly = toPolyData(lod.mesh);
     m_lodColours->SetNumberOfTuples(static_cast<vtkIdType>(m_lodSource.size()));
     m_lodMapper->SetInputData(m_lodPoly);
     m_lodColoursStale = true;
+    m_lodBuildMs = timer.nsecsElapsed() / 1e6;
   }
   m_labelColours->SetNumberOfTuples(nf);
   m_faceLabels.assign(static_cast<std::size_t>(nf), kUnlabelled);

@@ -88,8 +88,9 @@ class MeshView : public VtkViewport {
   // Starts / ends an interaction as the mouse does (tests and the benchmark drive the camera
   // directly). immediate = draw the full mesh at once instead of after 150 ms.
   void setInteracting(bool on, bool immediate = false);
-  bool lodActive() const;    // the proxy is what is drawn now
-  int lodFaceCount() const;  // faces of the proxy, 0 when the mesh has none
+  bool lodActive() const;                             // the proxy is what is drawn now
+  int lodFaceCount() const;                           // faces of the proxy, 0 when the mesh has none
+  double lodBuildMs() const { return m_lodBuildMs; }  // time setMesh spent building it
 
  protected:
   void cameraInteractionStarted() override { setInteracting(true); }
@@ -136,6 +137,7 @@ class MeshView : public VtkViewport {
   vtkSmartPointer<vtkUnsignedCharArray> m_lodColours;
   vtkSmartPointer<vtkDoubleArray> m_lodScalars;
   bool m_lodColoursStale = true;
+  double m_lodBuildMs = 0.0;
   class QTimer* m_lodEndTimer = nullptr;
 };
 

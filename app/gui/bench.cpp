@@ -4,8 +4,6 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "mesh/decimation.h"
-
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QOpenGLContext>
@@ -243,10 +241,8 @@ int runGuiBench(const QString& meshPath, int largeFaces, int brushFaces) {
     std::printf("  orbit frame CPU time, full mesh (process, all threads): median %.1f ms\n", median(orbitCpu));
     if (view.lodFaceCount() > 0) {
       // What a mouse drag draws: the interaction proxy (MeshView::setLodFaces).
-      t.restart();
-      const ClusterDecimation lod = decimateByVertexClustering(*doc.mesh(), 100000);
       std::printf("  interaction proxy: %d faces, built in %.0f ms (inside 'build VTK arrays' above)\n",
-                  lod.mesh.numFaces(), t.nsecsElapsed() / 1e6);
+                  view.lodFaceCount(), view.lodBuildMs());
       view.setInteracting(true);
       orbitFrames(30, orbit, orbitCpu);
       view.setInteracting(false, true);

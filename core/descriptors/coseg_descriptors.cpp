@@ -68,6 +68,22 @@ int fillNonFinite(const Mesh& mesh, Eigen::Ref<Eigen::VectorXd> v) {
 }
 }  // namespace
 
+Eigen::Vector3d cosegUpEstimate(const Mesh& mesh, const CosegUprightOptions& options) {
+  switch (options.method) {
+    case CosegUprightMethod::PrincipalAxis:
+      return uprightFrame(mesh, options).up;
+    case CosegUprightMethod::Stability:
+      return estimateUpAxis(mesh, Eigen::Vector3d::UnitY());
+    case CosegUprightMethod::FileY:
+      return Eigen::Vector3d::UnitY();
+    case CosegUprightMethod::Given:
+      break;
+  }
+  if (!options.up.allFinite() || options.up.norm() < 1e-12)
+    throw InvalidInput("coseg descriptors: the given up vector must be finite and non-zero");
+  return options.up.normalized();
+}
+
 UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options) {
   const int F = mesh.numFaces();
   if (F == 0) throw InvalidInput("uprightFrame: mesh has no faces");
@@ -213,25 +229,8 @@ CosegFaceDescriptors computeDescriptors(const Mesh& mesh, const CosegFaceDescrip
     out.upright.method = "none (intrinsic descriptors)";
     return out;
   }
-  Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // overwritten below; initialised for -Werror
-  switch (options.upright.method) {
-    case CosegUprightMethod::PrincipalAxis:
-      up = uprightFrame(mesh, options.upright).up;
-      break;
-    case CosegUprightMethod::Stability:
-      up = estimateUpAxis(mesh, Eigen::Vector3d::UnitY());
-      break;
-    case CosegUprightMethod::FileY:
-      up = Eigen::Vector3d::UnitY();
-      break;
-    case CosegUprightMethod::Given:
-      if (!options.upright.up.allFinite() || options.upright.up.norm() < 1e-12)
-        throw InvalidInput("coseg descriptors: the given up vector must be finite and non-zero");
-      up = options.upright.up.normalized();
-      break;
-  }
   UprightOptions uo;
-  uo.up = up;
+  uo.up = cosegUpEstimate(mesh, options.upright);
   uo.baseFraction = options.upright.baseFraction;
   const UprightResult ur = computeUpright(mesh, uo, control);
   out.upright.up = ur.up;

@@ -53,6 +53,10 @@ struct CosegUprightOptions {
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // the up of method Given (normalised on use); non-zero, finite
 };
 
+// The up direction of one shape by options.method (unit). Throws InvalidInput (no faces, a Given
+// up that is zero or not finite).
+Eigen::Vector3d cosegUpEstimate(const Mesh& mesh, const CosegUprightOptions& options);
+
 // Principal-axis upright frame as described above. Pre: mesh with faces. Throws InvalidInput.
 UprightFrame uprightFrame(const Mesh& mesh, const CosegUprightOptions& options = {});
 

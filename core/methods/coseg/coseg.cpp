@@ -12,7 +12,6 @@
 #include <optional>
 #include <set>
 
-#include "geometry/upright.h"
 #include "labeling/graph_labeling.h"
 #include "learning/clustering.h"
 #include "learning/kmeans.h"
@@ -314,13 +313,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       // A shape without area (all faces degenerate) cannot be sampled: it keeps its own estimate.
       if (!res.shapes[i].used || !errors[i].empty() || !(normalized[i].faceAreas().sum() > 0.0)) continue;
       try {
-        Eigen::Vector3d u = Eigen::Vector3d::UnitY();
-        if (dopt.upright.method == CosegUprightMethod::PrincipalAxis)
-          u = uprightFrame(normalized[i], dopt.upright).up;
-        else if (dopt.upright.method == CosegUprightMethod::Stability)
-          u = estimateUpAxis(normalized[i]);
-        else if (dopt.upright.method == CosegUprightMethod::Given)
-          u = dopt.upright.up.normalized();
+        const Eigen::Vector3d u = cosegUpEstimate(normalized[i], dopt.upright);
         own.push_back(o.snapUpToFileAxes ? snapToAxis(u) : u);
         meshes.push_back(&normalized[i]);
         ids.push_back(i);
