@@ -44,6 +44,9 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
+  o.refineRounds = static_cast<int>(args.intValue("refine-rounds", o.refineRounds));
+  o.balanceDissimilarityTerms = args.flag("balance-terms");
+  if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
   const std::string up = args.valueOr("upright", "pca");
   if (up == "pca")
     o.descriptors.upright.method = CosegUprightMethod::PrincipalAxis;
@@ -98,6 +101,7 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
   j["refined"] = o.refine;
   j["segments"] = r.numSegments;
   j["sigma"] = r.sigma;
+  j["dissimilarity_term_medians"] = r.dissimilarityTermMedians;  // EMD of the 3 histograms, area, geometry
   j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
   j["disconnected_affinity"] = r.disconnectedAffinity;
   j["cluster_sizes"] = r.clusterSizes;
@@ -124,6 +128,8 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"diffusion_dimensions", o.diffusion.dimensions},
                   {"data_weight", o.dataWeight},
                   {"smoothness_weight", o.smoothnessWeight},
+                  {"refine_rounds", o.refineRounds},
+                  {"balance_terms", o.balanceDissimilarityTerms},
                   {"sdf_rays", o.descriptors.sdf.raysPerFace},
                   {"upright", static_cast<int>(o.descriptors.upright.method)},
                   {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
@@ -156,9 +162,27 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 }
 
 int runCoseg(const Args& args) {
-  args.rejectUnknown({"labels", "out", "initial-only", "seed", "cache", "no-cache", "bandwidth", "min-segment-area",
-                      "sigma-scale", "sigma-neighbour", "diffusion-dims", "data-weight", "smoothness-weight",
-                      "min-cluster-fraction", "upright", "descriptors", "orientation", "snap-up", "clustering"});
+  args.rejectUnknown({"labels",
+                      "out",
+                      "initial-only",
+                      "seed",
+                      "cache",
+                      "no-cache",
+                      "bandwidth",
+                      "min-segment-area",
+                      "sigma-scale",
+                      "sigma-neighbour",
+                      "diffusion-dims",
+                      "data-weight",
+                      "smoothness-weight",
+                      "min-cluster-fraction",
+                      "upright",
+                      "descriptors",
+                      "orientation",
+                      "snap-up",
+                      "clustering",
+                      "refine-rounds",
+                      "balance-terms"});
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -251,6 +275,42 @@ Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, con
   return ev;
 }
 
+// One row per candidate segment of the set: its shape, area fraction, cluster, area-majority
+// ground-truth label and that label's share of the segment, and its diffusion coordinates. This is
+// what the segment oracle and the clustering see, for finding where a class loses accuracy.
+std::string segmentsCsv(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
+  std::ostringstream csv;
+  csv.precision(12);
+  csv << "shape,segment,area_fraction,cluster,truth,truth_share";
+  for (Eigen::Index d = 0; d < r.embedding.cols(); ++d) csv << ",x" << d;
+  csv << "\n";
+  int g = 0;  // set segment index (segments are numbered shape by shape, in input order)
+  for (std::size_t k = 0; k < r.shapes.size(); ++k) {
+    const CosegShapeResult& s = r.shapes[k];
+    if (!s.used) continue;
+    const ShapeEntry& e = set.shapes[idx[k]];
+    const int T = static_cast<int>(set.vocabulary.size());
+    std::vector<Eigen::VectorXd> truthArea(s.numSegments, Eigen::VectorXd::Zero(T + 1));
+    const double total = e.mesh.totalArea() > 0.0 ? e.mesh.totalArea() : 1.0;
+    for (std::size_t f = 0; f < s.segments.size(); ++f) {
+      const int t = e.labels && e.labels->faceLabels[f] >= 0 ? e.labels->faceLabels[f] : T;  // T = unlabelled
+      truthArea[s.segments[f]][t] += e.mesh.faceAreas()[static_cast<Eigen::Index>(f)];
+    }
+    for (int seg = 0; seg < s.numSegments; ++seg, ++g) {
+      Eigen::Index best = 0;
+      const double area = truthArea[seg].sum();
+      truthArea[seg].maxCoeff(&best);
+      const std::string truth = best < T ? set.vocabulary[static_cast<std::size_t>(best)] : std::string("-");
+      csv << s.name << "," << seg << "," << area / total << "," << r.segmentCluster[static_cast<std::size_t>(g)] << ","
+          << truth << "," << (area > 0.0 ? truthArea[seg][best] / area : 0.0);
+      for (Eigen::Index d = 0; d < r.embedding.cols(); ++d)
+        csv << "," << (g < r.embedding.rows() ? r.embedding(g, d) : 0.0);
+      csv << "\n";
+    }
+  }
+  return csv.str();
+}
+
 std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::string& title) {
   const double W = 480, H = 320, m = 40;
   int xmax = 2;
@@ -295,7 +355,10 @@ int runEvalCoseg(const Args& args) {
                       "descriptors",
                       "orientation",
                       "snap-up",
-                      "clustering"});
+                      "clustering",
+                      "refine-rounds",
+                      "balance-terms",
+                      "segments-csv"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -339,6 +402,7 @@ int runEvalCoseg(const Args& args) {
   const CosegResult r = cosegment(inputsOf(set), o);
   const Evaluated ev = evaluate(set, idx, r);
   const double seconds = since(t0);
+  if (auto file = args.value("segments-csv")) writeTextFileAtomically(*file, segmentsCsv(set, idx, r));
   if (args.flag("json")) {
     nlohmann::json j = resultJson(r, o);
     j["folder"] = dir.string();
@@ -382,14 +446,14 @@ PARTSCOPE_CLI_COMMAND("coseg",
                       "per-shape|coaligned [--snap-up]] [--initial-only] [--seed N] "
                       "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
-                      {"initial-only", "no-cache", "snap-up"}, runCoseg);
+                      {"initial-only", "no-cache", "snap-up", "balance-terms"}, runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
                       "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
-                      "[--initial-only] [--cache DIR | --no-cache]",
+                      "[--initial-only] [--refine-rounds N] [--segments-csv FILE] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up"}, runEvalCoseg);
+                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms"}, runEvalCoseg);
 
 }  // namespace
 }  // namespace partscope::cli

@@ -320,14 +320,19 @@ CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh& mesh, const Eig
   return s;
 }
 
+std::array<double, kCosegDissimilarityTerms> cosegSegmentDissimilarityTerms(const CosegSegmentDescriptor& a,
+                                                                            const CosegSegmentDescriptor& b) {
+  std::array<double, kCosegDissimilarityTerms> t{};
+  for (int d = 0; d < kCosegFaceDescriptors; ++d)
+    t[d] = earthMoversDistance1D(a.histograms[d], b.histograms[d], 1.0 / a.histograms[d].size());
+  t[kCosegFaceDescriptors] = std::abs(a.areaFraction - b.areaFraction);
+  t[kCosegFaceDescriptors + 1] = (a.geometry - b.geometry).norm();
+  return t;
+}
+
 double cosegSegmentDissimilarity(const CosegSegmentDescriptor& a, const CosegSegmentDescriptor& b) {
   double s = 0.0;
-  for (int d = 0; d < kCosegFaceDescriptors; ++d) {
-    const double e = earthMoversDistance1D(a.histograms[d], b.histograms[d], 1.0 / a.histograms[d].size());
-    s += e * e;
-  }
-  s += (a.areaFraction - b.areaFraction) * (a.areaFraction - b.areaFraction);
-  s += (a.geometry - b.geometry).squaredNorm();
+  for (double t : cosegSegmentDissimilarityTerms(a, b)) s += t * t;
   return std::sqrt(s);
 }
 

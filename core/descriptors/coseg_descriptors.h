@@ -118,6 +118,12 @@ CosegSegmentDescriptor computeCosegSegmentDescriptor(const Mesh& mesh, const Eig
 // [0, 1] (EMD in descriptor units).
 double cosegSegmentDissimilarity(const CosegSegmentDescriptor& a, const CosegSegmentDescriptor& b);
 
+// The five terms of eq. 4.3 before squaring and summing: EMD of each face-descriptor histogram,
+// |a_i - a_j| and ||g_i - g_j||. cosegSegmentDissimilarity = the norm of this vector.
+constexpr int kCosegDissimilarityTerms = kCosegFaceDescriptors + 2;
+std::array<double, kCosegDissimilarityTerms> cosegSegmentDissimilarityTerms(const CosegSegmentDescriptor& a,
+                                                                            const CosegSegmentDescriptor& b);
+
 // Face-descriptor cache: one file per (mesh content hash, options, format version) in a folder.
 // Writes are atomic; a corrupt or mismatching file is ignored (and overwritten by the next store).
 class CosegDescriptorCache {

@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QtTest>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -88,6 +89,37 @@ class TestCliCoseg : public QObject {
         QVERIFY(s.contains("initial") && s.contains("refined"));
       }
     }
+  }
+
+  void segmentsCsvListsEverySegment() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const QString csvPath = m_dir.filePath("segments.csv");
+    const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--segments-csv", csvPath,
+                             "--refine-rounds", "2", "--cache", m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["options"].toObject()["refine_rounds"].toInt(), 2);
+    QCOMPARE(j["dissimilarity_term_medians"].toArray().size(), 5);
+    QFile f(csvPath);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    QVERIFY(lines[0].startsWith("shape,segment,area_fraction,cluster,truth,truth_share,x0"));
+    // One row per candidate segment; per shape the area fractions sum to 1; clusters in [0, L).
+    QCOMPARE(lines.size() - 1, j["segments"].toInt());
+    QMap<QByteArray, double> areaPerShape;
+    for (int k = 1; k < lines.size(); ++k) {
+      const QList<QByteArray> c = lines[k].split(',');
+      QVERIFY(c.size() >= 7);
+      areaPerShape[c[0]] += c[2].toDouble();
+      const int cluster = c[3].toInt();
+      QVERIFY(cluster >= 0 && cluster < j["labels"].toInt());
+      QVERIFY(c[5].toDouble() > 0.0 && c[5].toDouble() <= 1.0);
+    }
+    QCOMPARE(areaPerShape.size(), 6);
+    for (double a : areaPerShape) QVERIFY(std::abs(a - 1.0) < 1e-6);
+    const CliRun bad = runCli({"eval", "coseg", glasses(), "--labels", "3", "--refine-rounds", "0", "--no-cache"});
+    QCOMPARE(bad.code, 1);
+    QVERIFY(bad.err.contains("--refine-rounds"));
   }
 
   void badArgumentsExitOne() {

@@ -226,6 +226,10 @@ class TestCosegDescriptors : public QObject {
     t.areaFraction = 0.7;
     t.geometry += Eigen::Vector3d(0.4, 0, 0);
     QVERIFY(std::abs(cosegSegmentDissimilarity(s, t) - 0.5) < 1e-12);
+    const auto terms = cosegSegmentDissimilarityTerms(s, t);  // EMD x 3, area, geometry
+    QCOMPARE(terms[0] + terms[1] + terms[2], 0.0);
+    QVERIFY(std::abs(terms[3] - 0.3) < 1e-12);
+    QVERIFY(std::abs(terms[4] - 0.4) < 1e-12);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, computeCosegSegmentDescriptor(m, D, {}, 8));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, computeCosegSegmentDescriptor(m, D, {-1}, 8));
   }

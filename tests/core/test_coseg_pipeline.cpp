@@ -155,6 +155,37 @@ class TestCosegPipeline : public QObject {
       QCOMPARE(s.shapes[i].refinedLabels, r.shapes[i].refinedLabels);
     }
     QCOMPARE(s.sigma, r.sigma);
+    for (double m : r.dissimilarityTermMedians) QVERIFY(m > 0.0 && m < 2.0);  // EMDs/differences of [0, 1] values
+
+    // The two non-thesis variants (docs/RESULTS.md): refitting the models to the refined labels
+    // (refineRounds), and eq. 4.3 with every term divided by its set median. Both must still
+    // label the easy octopus subset, and stay deterministic across thread counts.
+    for (int variant = 0; variant < 2; ++variant) {
+      CosegOptions v = o;
+      v.parallel = true;
+      if (variant == 0) v.refineRounds = 3;
+      if (variant == 1) v.balanceDissimilarityTerms = true;
+      const CosegResult a = cosegment(in, v);
+      v.parallel = false;
+      const CosegResult b = cosegment(in, v);
+      std::vector<LabeledShapeView> va;
+      for (std::size_t i = 0; i < meshes.size(); ++i) {
+        QCOMPARE(a.shapes[i].refinedLabels, b.shapes[i].refinedLabels);
+        va.push_back({&meshes[i].faceAreas(), &a.shapes[i].refinedLabels, &t[i]});
+      }
+      const double acc = setLabelingAccuracy(va, a.numLabels, 2).mean;
+      qInfo("variant %d: refined %.1f%%", variant, 100 * acc);
+      QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
+      if (variant == 0) {
+        // Rounds only refit stage 4 and rerun stage 5: the initial clustering is untouched.
+        QCOMPARE(a.shapes[0].initialLabels, r.shapes[0].initialLabels);
+      } else {
+        QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);  // medians do not depend on the weights
+      }
+    }
+    CosegOptions bad = o;
+    bad.refineRounds = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
   }
 
   void coalignedOrientationIsConsistent() {

@@ -38,6 +38,7 @@ void validate(const CosegOptions& o) {
   if (!(o.minDihedral > 0.0 && o.minDihedral < kPi)) bad("minDihedral must be in (0, pi)");
   if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
   if (o.maxExpansionCycles < 1) bad("maxExpansionCycles must be >= 1");
+  if (o.refineRounds < 1) bad("refineRounds must be >= 1");
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -427,9 +428,33 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
                         std::to_string(o.numLabels) + " to " + std::to_string(L));
   std::vector<int> cluster(n, 0);
   if (n >= 3) {
-    Eigen::MatrixXd Dm = Eigen::MatrixXd::Zero(n, n);
+    // eq. 4.3 term by term; the medians are reported, and divide the terms when balancing.
+    const std::size_t pairs = static_cast<std::size_t>(n) * (n - 1) / 2;
+    std::array<std::vector<double>, kCosegDissimilarityTerms> terms;
+    for (auto& t : terms) t.reserve(pairs);
     for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) Dm(a, b) = Dm(b, a) = cosegSegmentDissimilarity(segDesc[a], segDesc[b]);
+      for (int b = a + 1; b < n; ++b) {
+        const auto t = cosegSegmentDissimilarityTerms(segDesc[a], segDesc[b]);
+        for (int k = 0; k < kCosegDissimilarityTerms; ++k) terms[k].push_back(t[k]);
+      }
+    std::array<double, kCosegDissimilarityTerms> scale;
+    for (int k = 0; k < kCosegDissimilarityTerms; ++k) {
+      std::vector<double> v = terms[k];
+      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      res.dissimilarityTermMedians[k] = v[v.size() / 2];
+      // A term that is zero for most pairs (e.g. a constant descriptor) keeps weight 1.
+      scale[k] = o.balanceDissimilarityTerms && res.dissimilarityTermMedians[k] > 1e-12
+                     ? 1.0 / res.dissimilarityTermMedians[k]
+                     : 1.0;
+    }
+    Eigen::MatrixXd Dm = Eigen::MatrixXd::Zero(n, n);
+    std::size_t q = 0;
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b, ++q) {
+        double s2 = 0.0;
+        for (int k = 0; k < kCosegDissimilarityTerms; ++k) s2 += (scale[k] * terms[k][q]) * (scale[k] * terms[k][q]);
+        Dm(a, b) = Dm(b, a) = std::sqrt(s2);
+      }
     DiffusionMapOptions dm = o.diffusion;
     if (o.clustering == CosegOptions::Clustering::KMeans) dm.dimensions = std::max(dm.dimensions, L);
     dm.dimensions = std::min(dm.dimensions, n - 1);
@@ -477,21 +502,29 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
 
   // Stage 4: Gaussian per cluster over the face descriptors; faces weighted by area / shape area
   // so each shape counts the same. Prior: summed area fractions of the cluster's segments.
+  // `labelsOf` gives the labeling the models are fitted to (initial, or the previous refinement).
+  // A class with fewer than kMinModelFaces faces keeps its previous model (none: fitted anyway).
   std::vector<GaussianMixture> models(L);
-  res.clusterPriors.assign(L, 0.0);
-  {
+  std::vector<char> haveModel(L, 0);
+  auto fitModels = [&](auto&& labelsOf) {
     std::vector<std::vector<std::pair<int, int>>> members(L);  // (shape, face)
+    std::vector<double> priors(L, 0.0);
     for (std::size_t i = 0; i < S; ++i) {
       const CosegShapeResult& sr = res.shapes[i];
       if (!sr.used) continue;
-      for (int f = 0; f < static_cast<int>(sr.initialLabels.size()); ++f) {
-        members[sr.initialLabels[f]].emplace_back(static_cast<int>(i), f);
-        res.clusterPriors[sr.initialLabels[f]] += normalized[i].faceAreas()[f] / normalized[i].totalArea();
+      const std::vector<int>& labels = labelsOf(sr);
+      for (int f = 0; f < static_cast<int>(labels.size()); ++f) {
+        members[labels[f]].emplace_back(static_cast<int>(i), f);
+        priors[labels[f]] += normalized[i].faceAreas()[f] / normalized[i].totalArea();
       }
     }
+    constexpr std::size_t kMinModelFaces = 10;
     GaussianFitOptions go = o.gaussian;
     go.seed = o.seed;
+    res.clusterPriors.assign(L, 0.0);
     for (int c = 0; c < L; ++c) {
+      res.clusterPriors[c] = std::max(priors[c] / usedShapes, 1e-9);
+      if (haveModel[c] && members[c].size() < kMinModelFaces) continue;
       Eigen::MatrixXd X(members[c].size(), kCosegFaceDescriptors);
       Eigen::VectorXd w(members[c].size());
       for (std::size_t k = 0; k < members[c].size(); ++k) {
@@ -500,15 +533,16 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
         w[k] = normalized[i].faceAreas()[f] / normalized[i].totalArea() + 1e-12;
       }
       models[c] = fitGaussianMixture(X, w, go);
-      res.clusterPriors[c] = std::max(res.clusterPriors[c] / usedShapes, 1e-9);
+      haveModel[c] = 1;
     }
-  }
+  };
+  fitModels([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.initialLabels; });
   endStage("gaussian models");
 
-  // Stage 5: alpha-expansion per shape.
-  if (o.refine && L > 1) {
+  // Stage 5: alpha-expansion per shape, starting from the current refined labels (= initial on
+  // the first round). Rounds after the first refit the models to the previous round's labels.
+  auto refineAll = [&](const RunControl& refControl) {
     std::atomic<std::size_t> refined{0};
-    const RunControl refControl = control.sub(0.85, 1.0);
     forEachShape(S, o.parallel, [&](std::size_t i) {
       CosegShapeResult& sr = res.shapes[i];
       if (!sr.used) return;
@@ -537,12 +571,20 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
         }
       GraphLabelingOptions go;
       go.maxCycles = o.maxExpansionCycles;
-      go.initialLabels = sr.initialLabels;
+      go.initialLabels = sr.refinedLabels;
       const GraphLabelingResult r = alphaExpansion(p, go);
       sr.refinedLabels = r.labels;
       sr.refinedEnergy = r.energy;
       refControl.checkpoint(++refined, S, "coseg: refinement");
     });
+  };
+  if (o.refine && L > 1) {
+    const int rounds = o.refineRounds;
+    for (int round = 0; round < rounds; ++round) {
+      if (round > 0) fitModels([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.refinedLabels; });
+      const double a = 0.85 + 0.15 * round / rounds, b = 0.85 + 0.15 * (round + 1) / rounds;
+      refineAll(control.sub(a, b));
+    }
   }
   endStage("refinement");
   return res;

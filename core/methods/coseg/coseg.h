@@ -18,6 +18,7 @@
 // 4.6, and mean-shift runs on those. Euclidean distances between these expectations are the
 // distances between p(t, . | x) projected on the descriptor functions.
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -59,6 +60,11 @@ struct CosegOptions {
   // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became
   // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS.md (co-segmentation)).
   DiffusionMapOptions diffusion{3, 3, 0.0, 5, 4.0, 1e-6};
+  // eq. 4.3 adds the five terms (three histogram EMDs, area fraction, geometry triple) unweighted,
+  // so the term with the widest spread over the set dominates. true = each term is divided by its
+  // median over all segment pairs of the set first (every term then has median 1), a weight chosen
+  // from the data. false = thesis.
+  bool balanceDissimilarityTerms = false;
   // Clustering of the embedded segments. CentroidLinkage = thesis section 4.4 (diffusion map with
   // diffusion.dimensions coordinates, agglomerative centroid linkage). KMeans = standard spectral
   // clustering practice [Ng, Jordan and Weiss 2002]: max(diffusion.dimensions, L) diffusion
@@ -69,8 +75,13 @@ struct CosegOptions {
   double minClusterFraction =
       0.02;  // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
   // Statistical model and refinement.
-  GaussianFitOptions gaussian;    // eq. 4.7 (one component, as in the thesis)
-  bool refine = true;             // run stage 5
+  GaussianFitOptions gaussian;  // eq. 4.7 (one component, as in the thesis)
+  bool refine = true;           // run stage 5
+  // Rounds of stage 4 + 5. The thesis fits the models once, to the initial clusters (1). Each later
+  // round refits the Gaussians and priors to the previous round's refined labels of the whole set
+  // and runs the alpha-expansion again from them (EM-style alternation, as in GrabCut [Rother et
+  // al. 2004]): faces the refinement moved stop pulling their old class's model. >= 1.
+  int refineRounds = 1;
   double dataWeight = 1.0;        // omega_data of eq. 4.10; > 0
   double smoothnessWeight = 3.0;  // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
   double minDihedral = 1e-3;      // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
@@ -116,12 +127,13 @@ struct CosegResult {
   std::vector<int> clusterSizes;         // segments per cluster
   std::vector<double> clusterPriors;     // p(c_i) of eq. 4.8
   double sigma = 0.0;                    // kernel width of eq. 4.4 chosen/used
-  Eigen::VectorXd eigenvalues;           // leading eigenvalues of M (up to 10)
-  bool disconnectedAffinity = false;     // second eigenvalue ~1
-  Eigen::MatrixXd embedding;             // numSegments x 3 diffusion coordinates
-  std::vector<CosegStageTime> timings;   // per stage, seconds
-  std::vector<std::string> notes;        // set-level remarks (L reduced, disconnected graph)
-  int coalignReference = -1;             // index of the co-alignment reference shape (-1 = not co-aligned)
+  std::array<double, kCosegDissimilarityTerms> dissimilarityTermMedians{};  // median of each eq. 4.3 term over pairs
+  Eigen::VectorXd eigenvalues;                                              // leading eigenvalues of M (up to 10)
+  bool disconnectedAffinity = false;                                        // second eigenvalue ~1
+  Eigen::MatrixXd embedding;                                                // numSegments x 3 diffusion coordinates
+  std::vector<CosegStageTime> timings;                                      // per stage, seconds
+  std::vector<std::string> notes;  // set-level remarks (L reduced, disconnected graph)
+  int coalignReference = -1;       // index of the co-alignment reference shape (-1 = not co-aligned)
 };
 
 // Pre: options valid (InvalidInput otherwise). Shapes that cannot be processed are reported in
