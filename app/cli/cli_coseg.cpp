@@ -41,6 +41,11 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.diffusion.sigmaNeighbour = static_cast<int>(args.intValue("sigma-neighbour", o.diffusion.sigmaNeighbour));
   o.diffusion.dimensions = static_cast<int>(args.intValue("diffusion-dims", o.diffusion.dimensions));
   if (o.diffusion.dimensions < 1) throw UsageError("--diffusion-dims must be >= 1");
+  o.diffusion.time = static_cast<int>(args.intValue("diffusion-time", o.diffusion.time));
+  if (o.diffusion.time < 0) throw UsageError("--diffusion-time must be >= 0");
+  o.diffusion.localScalingNeighbour =
+      static_cast<int>(args.intValue("local-scaling", o.diffusion.localScalingNeighbour));
+  if (o.diffusion.localScalingNeighbour < 0) throw UsageError("--local-scaling K must be >= 0 (0 = global sigma)");
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
@@ -69,8 +74,10 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
     o.clustering = CosegOptions::Clustering::CentroidLinkage;
   else if (cl == "kmeans")
     o.clustering = CosegOptions::Clustering::KMeans;
+  else if (cl == "ward")
+    o.clustering = CosegOptions::Clustering::Ward;
   else
-    throw UsageError("--clustering must be linkage or kmeans");
+    throw UsageError("--clustering must be linkage, kmeans or ward");
   const std::string ds = args.valueOr("descriptors", "thesis");
   if (ds == "thesis")
     o.descriptors.set = CosegDescriptorSet::Thesis;
@@ -126,6 +133,7 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"min_cluster_fraction", o.minClusterFraction},
                   {"sigma_neighbour", o.diffusion.sigmaNeighbour},
                   {"diffusion_dimensions", o.diffusion.dimensions},
+                  {"local_scaling", o.diffusion.localScalingNeighbour},
                   {"data_weight", o.dataWeight},
                   {"smoothness_weight", o.smoothnessWeight},
                   {"refine_rounds", o.refineRounds},
@@ -134,7 +142,9 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"upright", static_cast<int>(o.descriptors.upright.method)},
                   {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
                   {"snap_up", o.snapUpToFileAxes},
-                  {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans" : "linkage"},
+                  {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans"
+                                 : o.clustering == CosegOptions::Clustering::Ward ? "ward"
+                                                                                  : "linkage"},
                   {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
                                   : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
                                                                                      : "thesis"},
@@ -278,10 +288,11 @@ Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, con
 // One row per candidate segment of the set: its shape, area fraction, cluster, area-majority
 // ground-truth label and that label's share of the segment, and its diffusion coordinates. This is
 // what the segment oracle and the clustering see, for finding where a class loses accuracy.
+// `nearest` is the row (0-based, header excluded) of the most similar segment of another shape.
 std::string segmentsCsv(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
   std::ostringstream csv;
   csv.precision(12);
-  csv << "shape,segment,area_fraction,cluster,truth,truth_share";
+  csv << "shape,segment,area_fraction,cluster,truth,truth_share,nearest";
   for (Eigen::Index d = 0; d < r.embedding.cols(); ++d) csv << ",x" << d;
   csv << "\n";
   int g = 0;  // set segment index (segments are numbered shape by shape, in input order)
@@ -302,7 +313,9 @@ std::string segmentsCsv(const ShapeSet& set, const std::vector<std::size_t>& idx
       truthArea[seg].maxCoeff(&best);
       const std::string truth = best < T ? set.vocabulary[static_cast<std::size_t>(best)] : std::string("-");
       csv << s.name << "," << seg << "," << area / total << "," << r.segmentCluster[static_cast<std::size_t>(g)] << ","
-          << truth << "," << (area > 0.0 ? truthArea[seg][best] / area : 0.0);
+          << truth << "," << (area > 0.0 ? truthArea[seg][best] / area : 0.0) << ","
+          << (static_cast<std::size_t>(g) < r.segmentNearest.size() ? r.segmentNearest[static_cast<std::size_t>(g)]
+                                                                    : -1);
       for (Eigen::Index d = 0; d < r.embedding.cols(); ++d)
         csv << "," << (g < r.embedding.rows() ? r.embedding(g, d) : 0.0);
       csv << "\n";
@@ -358,6 +371,8 @@ int runEvalCoseg(const Args& args) {
                       "clustering",
                       "refine-rounds",
                       "balance-terms",
+                      "diffusion-time",
+                      "local-scaling",
                       "segments-csv"});
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());

@@ -136,4 +136,66 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
   return r;
 }
 
+AgglomerativeResult agglomerativeWardClustering(const Eigen::MatrixXd& points, const Eigen::VectorXd& weights,
+                                                int numClusters) {
+  const int n = static_cast<int>(points.rows());
+  if (numClusters < 1 || n < numClusters)
+    throw InvalidInput("Ward clustering: need n >= numClusters >= 1 (n = " + std::to_string(n) +
+                       ", clusters = " + std::to_string(numClusters) + ")");
+  if (weights.size() != n) throw InvalidInput("Ward clustering: one weight per point required");
+  if (!points.allFinite() || !weights.allFinite() || (weights.array() <= 0.0).any())
+    throw InvalidInput("Ward clustering: points must be finite and weights finite and > 0");
+  Eigen::MatrixXd centroid = points;
+  Eigen::VectorXd w = weights;
+  std::vector<char> alive(n, 1);
+  auto cost = [&](int a, int b) {
+    return w[a] * w[b] / (w[a] + w[b]) * (centroid.row(a) - centroid.row(b)).squaredNorm();
+  };
+  Eigen::MatrixXd c(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) c(i, j) = i == j ? 0.0 : cost(i, j);
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  AgglomerativeResult r;
+  for (int remaining = n; remaining > numClusters; --remaining) {
+    int bi = -1, bj = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+      if (!alive[i]) continue;
+      for (int j = i + 1; j < n; ++j)
+        if (alive[j] && c(i, j) < best) {
+          best = c(i, j);
+          bi = i;
+          bj = j;
+        }
+    }
+    r.mergeDistances.push_back(std::sqrt(best));
+    centroid.row(bi) = (w[bi] * centroid.row(bi) + w[bj] * centroid.row(bj)) / (w[bi] + w[bj]);
+    w[bi] += w[bj];
+    alive[bj] = 0;
+    parent[bj] = bi;
+    for (int k = 0; k < n; ++k)
+      if (alive[k] && k != bi) c(bi, k) = c(k, bi) = cost(bi, k);
+  }
+  std::vector<int> idOfRoot(n, -1);
+  r.labels.resize(n);
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    int root = i;
+    while (parent[root] != root) root = parent[root];
+    if (idOfRoot[root] < 0) idOfRoot[root] = next++;
+    r.labels[i] = idOfRoot[root];
+  }
+  r.sizes.assign(next, 0);
+  r.centroids = Eigen::MatrixXd::Zero(next, points.cols());
+  Eigen::VectorXd cw = Eigen::VectorXd::Zero(next);
+  for (int i = 0; i < n; ++i) {
+    ++r.sizes[r.labels[i]];
+    r.centroids.row(r.labels[i]) += weights[i] * points.row(i);
+    cw[r.labels[i]] += weights[i];
+  }
+  for (int k = 0; k < next; ++k) r.centroids.row(k) /= cw[k];
+  return r;
+}
+
 }  // namespace partscope

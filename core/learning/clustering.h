@@ -26,4 +26,14 @@ struct AgglomerativeResult {
 AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters,
                                                     int minClusterSize = 1);
 
+// Agglomerative clustering with Ward's criterion on weighted points [Ward 1963]: repeatedly merge
+// the pair of clusters whose merge increases the weighted within-cluster sum of squares least,
+//   cost(a, b) = w_a w_b / (w_a + w_b) ||c_a - c_b||^2   (c = weighted centroid, w = summed weight),
+// until numClusters remain. With segment areas as weights, a far but tiny group of segments is
+// cheap to merge, so clusters are not spent on slivers (which centroid linkage does).
+// Pre: points n x d finite, weights n > 0 finite, n >= numClusters >= 1. Ties: lower pair of ids.
+// O(n^2) memory, O(n^3) time (hundreds of segments). Throws InvalidInput. Threading: pure.
+AgglomerativeResult agglomerativeWardClustering(const Eigen::MatrixXd& points, const Eigen::VectorXd& weights,
+                                                int numClusters);
+
 }  // namespace partscope

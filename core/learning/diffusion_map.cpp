@@ -28,9 +28,9 @@ Eigen::MatrixXd diffusionAffinity(const Eigen::MatrixXd& D, double sigma) {
   return (-D.array() / (2.0 * sigma * sigma)).exp().matrix();
 }
 
-double chooseDiffusionSigma(const Eigen::MatrixXd& D, int k, double scale) {
-  checkDissimilarity(D);
-  if (k < 1 || !(scale > 0.0)) throw InvalidInput("diffusion map: sigmaNeighbour >= 1 and sigmaScale > 0 required");
+namespace {
+// Per item: dissimilarity to its k-th nearest other item (k clamped to n - 1).
+std::vector<double> kthNeighbourDistances(const Eigen::MatrixXd& D, int k) {
   const Eigen::Index n = D.rows();
   const int kk = static_cast<int>(std::min<Eigen::Index>(k, n - 1));
   std::vector<double> kth(n), row;
@@ -41,6 +41,31 @@ double chooseDiffusionSigma(const Eigen::MatrixXd& D, int k, double scale) {
     std::nth_element(row.begin(), row.begin() + (kk - 1), row.end());
     kth[i] = row[kk - 1];
   }
+  return kth;
+}
+}  // namespace
+
+Eigen::MatrixXd locallyScaledAffinity(const Eigen::MatrixXd& D, int k) {
+  checkDissimilarity(D);
+  if (k < 1) throw InvalidInput("diffusion map: localScalingNeighbour must be >= 1");
+  std::vector<double> s = kthNeighbourDistances(D, k);
+  double minPositive = 0.0;
+  for (double v : s)
+    if (v > 0.0 && (minPositive == 0.0 || v < minPositive)) minPositive = v;
+  if (minPositive == 0.0) minPositive = 1.0;  // all items identical: W = 1 whatever the scale
+  for (double& v : s) v = v > 0.0 ? v : minPositive;
+  const Eigen::Index n = D.rows();
+  Eigen::MatrixXd W(n, n);
+  for (Eigen::Index i = 0; i < n; ++i)
+    for (Eigen::Index j = 0; j < n; ++j) W(i, j) = std::exp(-D(i, j) * D(i, j) / (s[i] * s[j]));
+  return W;
+}
+
+double chooseDiffusionSigma(const Eigen::MatrixXd& D, int k, double scale) {
+  checkDissimilarity(D);
+  if (k < 1 || !(scale > 0.0)) throw InvalidInput("diffusion map: sigmaNeighbour >= 1 and sigmaScale > 0 required");
+  const Eigen::Index n = D.rows();
+  std::vector<double> kth = kthNeighbourDistances(D, k);
   std::nth_element(kth.begin(), kth.begin() + n / 2, kth.end());
   double median = kth[n / 2];
   if (!(median > 0.0)) {
@@ -67,8 +92,15 @@ DiffusionMapResult diffusionMap(const Eigen::MatrixXd& D, const DiffusionMapOpti
   control.throwIfCancelled();
 
   DiffusionMapResult r;
-  r.sigma = options.sigma > 0.0 ? options.sigma : chooseDiffusionSigma(D, options.sigmaNeighbour, options.sigmaScale);
-  const Eigen::MatrixXd W = diffusionAffinity(D, r.sigma);
+  if (options.localScalingNeighbour < 0) throw InvalidInput("diffusion map: localScalingNeighbour must be >= 0");
+  Eigen::MatrixXd W;
+  if (options.localScalingNeighbour > 0) {
+    W = locallyScaledAffinity(D, options.localScalingNeighbour);
+    r.sigma = 0.0;  // no global width
+  } else {
+    r.sigma = options.sigma > 0.0 ? options.sigma : chooseDiffusionSigma(D, options.sigmaNeighbour, options.sigmaScale);
+    W = diffusionAffinity(D, r.sigma);
+  }
   const Eigen::VectorXd deg = W.rowwise().sum();  // >= 1 (W_ii = 1)
   const Eigen::VectorXd isd = deg.array().rsqrt();
   const Eigen::MatrixXd S = isd.asDiagonal() * W * isd.asDiagonal();

@@ -30,6 +30,11 @@ struct DiffusionMapOptions {
   int sigmaNeighbour = 1;               // k of the k-th nearest neighbour used when choosing sigma; >= 1
   double sigmaScale = 1.0;              // sigma^2 = sigmaScale * median k-NN dissimilarity; > 0
   double disconnectedTolerance = 1e-6;  // lambda_1 > 1 - tolerance => disconnected affinity graph
+  // Self-tuning local scaling [Zelnik-Manor and Perona 2004] instead of one global sigma: k > 0
+  // gives W_ij = exp(-D_ij^2 / (s_i s_j)) with s_i = D to item i's k-th nearest neighbour (their
+  // k = 7), so dense and sparse regions of the descriptor space both keep their local neighbours.
+  // 0 = eq. 4.4 with the global sigma above (thesis).
+  int localScalingNeighbour = 0;
 };
 
 struct DiffusionMapResult {
@@ -44,6 +49,9 @@ struct DiffusionMapResult {
 
 // Affinity W of eq. 4.4 for a symmetric dissimilarity matrix. Throws InvalidInput.
 Eigen::MatrixXd diffusionAffinity(const Eigen::MatrixXd& dissimilarity, double sigma);
+// Locally scaled affinity (see DiffusionMapOptions::localScalingNeighbour). W_ii = 1. Items whose
+// k-th neighbour is at distance 0 use the smallest positive scale of the set. Throws InvalidInput.
+Eigen::MatrixXd locallyScaledAffinity(const Eigen::MatrixXd& dissimilarity, int k);
 
 // sigma chosen from the data as described above. Pre: n >= 2. Throws InvalidInput.
 double chooseDiffusionSigma(const Eigen::MatrixXd& dissimilarity, int kthNeighbour, double scale);

@@ -103,13 +103,14 @@ class TestCliCoseg : public QObject {
     QFile f(csvPath);
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
-    QVERIFY(lines[0].startsWith("shape,segment,area_fraction,cluster,truth,truth_share,x0"));
+    QVERIFY(lines[0].startsWith("shape,segment,area_fraction,cluster,truth,truth_share,nearest,x0"));
     // One row per candidate segment; per shape the area fractions sum to 1; clusters in [0, L).
     QCOMPARE(lines.size() - 1, j["segments"].toInt());
     QMap<QByteArray, double> areaPerShape;
     for (int k = 1; k < lines.size(); ++k) {
       const QList<QByteArray> c = lines[k].split(',');
-      QVERIFY(c.size() >= 7);
+      QVERIFY(c.size() >= 8);
+      QVERIFY(c[6].toInt() >= 0 && c[6].toInt() < lines.size() - 1 && c[6].toInt() != k - 1);
       areaPerShape[c[0]] += c[2].toDouble();
       const int cluster = c[3].toInt();
       QVERIFY(cluster >= 0 && cluster < j["labels"].toInt());

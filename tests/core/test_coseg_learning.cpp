@@ -230,6 +230,62 @@ class TestCosegLearning : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 0));
   }
 
+  void wardLinkageAnalytic() {
+    // 1-D points 0, 1, 5, 6, 20, unit weights: costs w_a w_b / (w_a + w_b) d^2 = 0.5, 0.5, then
+    // {0,1} vs {5,6}: 2*2/4 * 5^2 = 25, then {0,1,5,6} (centroid 3) vs 20: 4/5 * 17^2 = 231.2.
+    Eigen::MatrixXd X(5, 1);
+    X << 0, 1, 5, 6, 20;
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(5);
+    AgglomerativeResult r = agglomerativeWardClustering(X, ones, 1);
+    QCOMPARE(r.mergeDistances.size(), std::size_t(4));
+    const double expect[] = {std::sqrt(0.5), std::sqrt(0.5), 5.0, std::sqrt(231.2)};
+    for (int k = 0; k < 4; ++k) QVERIFY(std::abs(r.mergeDistances[k] - expect[k]) < 1e-12);
+    // Weights decide where a far point goes: 0..4 and 10..14 (weight 1 each) and a point at 100.
+    // Weight 1: joining {10..14} costs 5/6 * 88^2 = 6453 > merging the groups (5*5/10 * 10^2 = 250),
+    // so the point keeps its own cluster; weight 0.01: 0.05/5.01 * 88^2 = 77 < 250, it joins.
+    Eigen::MatrixXd Z(11, 1);
+    Z << 0, 1, 2, 3, 4, 10, 11, 12, 13, 14, 100;
+    Eigen::VectorXd w = Eigen::VectorXd::Ones(11);
+    r = agglomerativeWardClustering(Z, w, 2);
+    QCOMPARE(r.sizes, (std::vector<int>{10, 1}));
+    w[10] = 0.01;
+    r = agglomerativeWardClustering(Z, w, 2);
+    QCOMPARE(r.labels, (std::vector<int>{0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1}));
+    QVERIFY(std::abs(r.centroids(1, 0) - (60.0 + 1.0) / 5.01) < 1e-12);  // weighted centroid
+    std::vector<int> truth;
+    const Eigen::MatrixXd B = blobs(30, 2, &truth);
+    r = agglomerativeWardClustering(B, Eigen::VectorXd::Ones(B.rows()), 3);
+    QVERIFY(samePartition(r.labels, truth));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeWardClustering(X, ones, 6));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeWardClustering(X, Eigen::VectorXd::Ones(4), 2));
+    Eigen::VectorXd zero = ones;
+    zero[2] = 0.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeWardClustering(X, zero, 2));
+  }
+
+  void locallyScaledAffinityAnalytic() {
+    // Points 0, 1, 3 with k = 1: s = (1, 1, 2); W_ij = exp(-d^2 / (s_i s_j)).
+    Eigen::MatrixXd D(3, 3);
+    D << 0, 1, 3, 1, 0, 2, 3, 2, 0;
+    const Eigen::MatrixXd W = locallyScaledAffinity(D, 1);
+    QVERIFY(std::abs(W(0, 1) - std::exp(-1.0)) < 1e-15);
+    QVERIFY(std::abs(W(0, 2) - std::exp(-9.0 / 2.0)) < 1e-15);
+    QVERIFY(std::abs(W(1, 2) - std::exp(-4.0 / 2.0)) < 1e-15);
+    QCOMPARE(W(2, 2), 1.0);
+    QCOMPARE(W, Eigen::MatrixXd(W.transpose()));
+    // Through the diffusion map: no global sigma, a valid spectrum.
+    DiffusionMapOptions o;
+    o.dimensions = 1;
+    o.localScalingNeighbour = 1;
+    const DiffusionMapResult r = diffusionMap(D, o);
+    QCOMPARE(r.sigma, 0.0);
+    QVERIFY(std::abs(r.eigenvalues[0] - 1.0) < 1e-12);
+    QVERIFY(r.eigenvalues[1] < 1.0);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, locallyScaledAffinity(D, 0));
+    o.localScalingNeighbour = -1;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, diffusionMap(D, o));
+  }
+
   void weightedKMeansAnalytic() {
     // 1-D points 0, 1, 10, 11: k = 2 must find {0,1} and {10,11}, centroids 0.5 and 10.5, inertia 4 x 0.25.
     Eigen::MatrixXd X(4, 1);

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -455,6 +456,16 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
         for (int k = 0; k < kCosegDissimilarityTerms; ++k) s2 += (scale[k] * terms[k][q]) * (scale[k] * terms[k][q]);
         Dm(a, b) = Dm(b, a) = std::sqrt(s2);
       }
+    // Diagnostic: does a segment's nearest neighbour in another shape carry the same part? (eval)
+    res.segmentNearest.assign(n, -1);
+    for (int a = 0; a < n; ++a) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int b = 0; b < n; ++b)
+        if (res.segmentShape[b] != res.segmentShape[a] && Dm(a, b) < best) {
+          best = Dm(a, b);
+          res.segmentNearest[a] = b;
+        }
+    }
     DiffusionMapOptions dm = o.diffusion;
     if (o.clustering == CosegOptions::Clustering::KMeans) dm.dimensions = std::max(dm.dimensions, L);
     dm.dimensions = std::min(dm.dimensions, n - 1);
@@ -468,12 +479,14 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     res.embedding = emb.coordinates;
     endStage("diffusion map");
     const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
+    Eigen::VectorXd areaWeight(n);
+    for (int a = 0; a < n; ++a) areaWeight[a] = std::max(segDesc[a].areaFraction, 1e-9);
     if (o.clustering == CosegOptions::Clustering::KMeans) {
-      Eigen::VectorXd w(n);
-      for (int a = 0; a < n; ++a) w[a] = std::max(segDesc[a].areaFraction, 1e-9);
       KMeansOptions ko;
       ko.seed = o.seed;
-      cluster = weightedKMeans(emb.coordinates, w, L, ko).labels;
+      cluster = weightedKMeans(emb.coordinates, areaWeight, L, ko).labels;
+    } else if (o.clustering == CosegOptions::Clustering::Ward) {
+      cluster = agglomerativeWardClustering(emb.coordinates, areaWeight, L).labels;
     } else {
       cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L)).labels;
     }

@@ -70,7 +70,10 @@ struct CosegOptions {
   // clustering practice [Ng, Jordan and Weiss 2002]: max(diffusion.dimensions, L) diffusion
   // coordinates, weighted k-means++ with restarts, weights = segment area fraction (eq. 4.12 is
   // area-weighted, so slivers should not claim clusters).
-  enum class Clustering { CentroidLinkage, KMeans };
+  // Ward = area-weighted Ward linkage (learning/clustering.h) on the same embedding, weights = segment
+  // area fractions: the accuracy of eq. 4.12 is area-weighted, and Ward does not spend a cluster on a
+  // far group of slivers.
+  enum class Clustering { CentroidLinkage, KMeans, Ward };
   Clustering clustering = Clustering::CentroidLinkage;
   double minClusterFraction =
       0.02;  // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
@@ -124,6 +127,7 @@ struct CosegResult {
   int numSegments = 0;                   // segments of the whole set
   std::vector<int> segmentShape;         // per set segment: shape index
   std::vector<int> segmentCluster;       // per set segment: cluster id
+  std::vector<int> segmentNearest;       // per set segment: most similar segment (eq. 4.3) of another shape, or -1
   std::vector<int> clusterSizes;         // segments per cluster
   std::vector<double> clusterPriors;     // p(c_i) of eq. 4.8
   double sigma = 0.0;                    // kernel width of eq. 4.4 chosen/used
