@@ -27,6 +27,34 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// The flags optionsFrom reads (both commands accept all of them), plus a command's own.
+std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
+  for (const char* f : {"labels",
+                        "initial-only",
+                        "seed",
+                        "cache",
+                        "no-cache",
+                        "bandwidth",
+                        "min-segment-area",
+                        "sigma-scale",
+                        "sigma-neighbour",
+                        "diffusion-dims",
+                        "diffusion-time",
+                        "local-scaling",
+                        "data-weight",
+                        "smoothness-weight",
+                        "min-cluster-fraction",
+                        "upright",
+                        "descriptors",
+                        "orientation",
+                        "snap-up",
+                        "clustering",
+                        "refine-rounds",
+                        "balance-terms"})
+    own.emplace_back(f);
+  return own;
+}
+
 CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   CosegOptions o;
   const long long L = args.intValue("labels", -1);
@@ -172,27 +200,7 @@ Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
 }
 
 int runCoseg(const Args& args) {
-  args.rejectUnknown({"labels",
-                      "out",
-                      "initial-only",
-                      "seed",
-                      "cache",
-                      "no-cache",
-                      "bandwidth",
-                      "min-segment-area",
-                      "sigma-scale",
-                      "sigma-neighbour",
-                      "diffusion-dims",
-                      "data-weight",
-                      "smoothness-weight",
-                      "min-cluster-fraction",
-                      "upright",
-                      "descriptors",
-                      "orientation",
-                      "snap-up",
-                      "clustering",
-                      "refine-rounds",
-                      "balance-terms"});
+  args.rejectUnknown(withMethodFlags({"out"}));
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -346,34 +354,7 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 }
 
 int runEvalCoseg(const Args& args) {
-  args.rejectUnknown({"labels",
-                      "json",
-                      "set-sizes",
-                      "csv",
-                      "svg",
-                      "png",
-                      "seed",
-                      "cache",
-                      "no-cache",
-                      "initial-only",
-                      "bandwidth",
-                      "min-segment-area",
-                      "sigma-scale",
-                      "sigma-neighbour",
-                      "diffusion-dims",
-                      "data-weight",
-                      "smoothness-weight",
-                      "min-cluster-fraction",
-                      "upright",
-                      "descriptors",
-                      "orientation",
-                      "snap-up",
-                      "clustering",
-                      "refine-rounds",
-                      "balance-terms",
-                      "diffusion-time",
-                      "local-scaling",
-                      "segments-csv"});
+  args.rejectUnknown(withMethodFlags({"json", "set-sizes", "csv", "svg", "png", "segments-csv"}));
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -458,7 +439,7 @@ int runEvalCoseg(const Args& args) {
 
 PARTSCOPE_CLI_COMMAND("coseg",
                       "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
-                      "per-shape|coaligned [--snap-up]] [--initial-only] [--seed N] "
+                      "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward] [--initial-only] [--seed N] "
                       "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
                       {"initial-only", "no-cache", "snap-up", "balance-terms"}, runCoseg);

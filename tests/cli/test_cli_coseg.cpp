@@ -131,6 +131,22 @@ class TestCliCoseg : public QObject {
     r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--descriptors", "bogus", "--no-cache"});
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("--descriptors"));
+    r = runCli({"coseg", glasses(), "--labels", "3", "--out", m_dir.filePath("c"), "--clustering", "bogus"});
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.err.contains("--clustering"));
+    // Every method flag is accepted by both commands (they share one list).
+    const QString variantOut = m_dir.filePath("variants");
+    r = runCli({"coseg", glasses(), "--labels", "3", "--out", variantOut, "--local-scaling", "7", "--clustering",
+                "ward", "--diffusion-time", "0", "--balance-terms", "--refine-rounds", "2", "--cache",
+                m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QFile report(variantOut + "/report.json");
+    QVERIFY(report.open(QIODevice::ReadOnly));
+    const QJsonObject opts = QJsonDocument::fromJson(report.readAll()).object()["options"].toObject();
+    QCOMPARE(opts["clustering"].toString(), QString("ward"));
+    QCOMPARE(opts["local_scaling"].toInt(), 7);
+    QCOMPARE(opts["refine_rounds"].toInt(), 2);
+    QCOMPARE(opts["balance_terms"].toBool(), true);
   }
 };
 
