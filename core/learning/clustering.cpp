@@ -8,6 +8,23 @@
 #include "util/errors.h"
 
 namespace partscope {
+namespace {
+// The pair i < j of live clusters with the smallest cost (ties: lowest i, then j); returns the cost.
+double closestAlivePair(const Eigen::MatrixXd& cost, const std::vector<char>& alive, int* bi, int* bj) {
+  double best = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(cost.rows());
+  for (int i = 0; i < n; ++i) {
+    if (!alive[i]) continue;
+    for (int j = i + 1; j < n; ++j)
+      if (alive[j] && cost(i, j) < best) {
+        best = cost(i, j);
+        *bi = i;
+        *bj = j;
+      }
+  }
+  return best;
+}
+}  // namespace
 
 AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters,
                                                     int minClusterSize) {
@@ -31,16 +48,7 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
   const int stopAt = minClusterSize > 1 ? 1 : numClusters;
   for (int remaining = n; remaining > stopAt; --remaining) {
     int bi = -1, bj = -1;
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) {
-      if (!alive[i]) continue;
-      for (int j = i + 1; j < n; ++j)
-        if (alive[j] && dist(i, j) < best) {
-          best = dist(i, j);
-          bi = i;
-          bj = j;
-        }
-    }
+    const double best = closestAlivePair(dist, alive, &bi, &bj);
     merges.emplace_back(bi, bj);
     mergeDist.push_back(std::sqrt(best));
     centroid.row(bi) = (size[bi] * centroid.row(bi) + size[bj] * centroid.row(bj)) / double(size[bi] + size[bj]);
@@ -159,16 +167,7 @@ AgglomerativeResult agglomerativeWardClustering(const Eigen::MatrixXd& points, c
   AgglomerativeResult r;
   for (int remaining = n; remaining > numClusters; --remaining) {
     int bi = -1, bj = -1;
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) {
-      if (!alive[i]) continue;
-      for (int j = i + 1; j < n; ++j)
-        if (alive[j] && c(i, j) < best) {
-          best = c(i, j);
-          bi = i;
-          bj = j;
-        }
-    }
+    const double best = closestAlivePair(c, alive, &bi, &bj);
     r.mergeDistances.push_back(std::sqrt(best));
     centroid.row(bi) = (w[bi] * centroid.row(bi) + w[bj] * centroid.row(bj)) / (w[bi] + w[bj]);
     w[bi] += w[bj];
