@@ -50,7 +50,8 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "snap-up",
                         "clustering",
                         "refine-rounds",
-                        "balance-terms"})
+                        "balance-terms",
+                        "axis-angle"})
     own.emplace_back(f);
   return own;
 }
@@ -79,6 +80,7 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
   o.refineRounds = static_cast<int>(args.intValue("refine-rounds", o.refineRounds));
   o.balanceDissimilarityTerms = args.flag("balance-terms");
+  o.descriptors.normalAxisAngle = args.flag("axis-angle");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
   const std::string up = args.valueOr("upright", "pca");
   if (up == "pca")
@@ -166,6 +168,7 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
                   {"smoothness_weight", o.smoothnessWeight},
                   {"refine_rounds", o.refineRounds},
                   {"balance_terms", o.balanceDissimilarityTerms},
+                  {"axis_angle", o.descriptors.normalAxisAngle},
                   {"sdf_rays", o.descriptors.sdf.raysPerFace},
                   {"upright", static_cast<int>(o.descriptors.upright.method)},
                   {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
@@ -442,14 +445,15 @@ PARTSCOPE_CLI_COMMAND("coseg",
                       "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward] [--initial-only] [--seed N] "
                       "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
-                      {"initial-only", "no-cache", "snap-up", "balance-terms"}, runCoseg);
+                      {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle"}, runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
                       "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
                       "[--initial-only] [--refine-rounds N] [--segments-csv FILE] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms"}, runEvalCoseg);
+                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle"},
+                      runEvalCoseg);
 
 }  // namespace
 }  // namespace partscope::cli

@@ -247,9 +247,12 @@ CosegFaceDescriptors computeDescriptors(const Mesh& mesh, const CosegFaceDescrip
   const auto& N = mesh.faceNormals();
   for (int f = 0; f < F; ++f) {
     const Eigen::Vector3d n = N.row(f).transpose();
-    out.values(f, 1) = n.squaredNorm() > 0.5 ? std::acos(std::clamp(n.dot(out.upright.up), -1.0, 1.0)) / kPi
-                                             : std::numeric_limits<double>::quiet_NaN();
+    const double theta = std::acos(std::clamp(n.dot(out.upright.up), -1.0, 1.0));
+    out.values(f, 1) = n.squaredNorm() <= 0.5    ? std::numeric_limits<double>::quiet_NaN()
+                       : options.normalAxisAngle ? std::min(theta, kPi - theta) / (0.5 * kPi)
+                                                 : theta / kPi;
   }
+  if (options.normalAxisAngle) out.upright.method += "; column 1 = angle to the up axis";
   if (options.set == CosegDescriptorSet::Mixed) {
     // 1: AGD in place of the normal angle (see the header).
     Eigen::MatrixXd intrinsic(F, 2);
@@ -410,6 +413,7 @@ std::uint64_t CosegFaceDescriptorOptions::hash() const {
   h.value(upright.baseFraction).value(static_cast<int>(upright.method));
   if (upright.method == CosegUprightMethod::Given) h.value(upright.up[0]).value(upright.up[1]).value(upright.up[2]);
   h.value(static_cast<int>(set)).value(agdSources);
+  if (normalAxisAngle) h.text("normal-axis-angle");  // only when on: the default keeps its cache keys
   return h.digest();
 }
 

@@ -82,6 +82,10 @@ struct CosegFaceDescriptorOptions {
   ShapeDiameterOptions sdf;                             // rays per face, cone, seed of the SDF
   CosegUprightOptions upright;                          // up direction and base detection (Thesis set only)
   int agdSources = 64;  // farthest-point source faces of the AGD (Intrinsic and Mixed sets); >= 1
+  // Column 1 of the Thesis set as the angle between the normal and the up AXIS, min(theta, pi - theta)
+  // / (pi / 2), instead of the up vector (theta / pi): the top and bottom of a plate (opposite
+  // normals) get the same value, and a flipped up sign does not change the column. false = thesis.
+  bool normalAxisAngle = false;
   // Every field that changes the descriptors (cache keys of descriptors and segments).
   std::uint64_t hash() const;
 };

@@ -146,6 +146,16 @@ class TestCosegDescriptors : public QObject {
       else
         QVERIFY(d.values(f, 1) < 0.01 || d.values(f, 1) > 0.99);
     }
+    // Angle to the up axis: caps 0 (both, whatever the sign of up), sides 1; other columns unchanged.
+    o.normalAxisAngle = true;
+    QVERIFY(o.hash() != CosegFaceDescriptorOptions{}.hash());
+    const CosegFaceDescriptors a = computeCosegFaceDescriptors(m, o);
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const double nz = std::abs(m.faceNormals()(f, 2));
+      QVERIFY(std::abs(a.values(f, 1) - (nz < 0.5 ? 1.0 : 0.0)) < 0.02);
+    }
+    QCOMPARE(a.values.col(0), d.values.col(0));
+    QCOMPARE(a.values.col(2), d.values.col(2));
   }
   void intrinsicDescriptorsOnABox() {
     // A jittered 1 x 1 x 6 box with uniform triangles (the jitter breaks the ties of farthest-point
