@@ -138,6 +138,7 @@ nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
   j["refined"] = o.refine;
   j["segments"] = r.numSegments;
   j["sigma"] = r.sigma;
+  j["model_log_likelihood"] = r.modelLogLikelihood;
   j["dissimilarity_term_medians"] = r.dissimilarityTermMedians;  // EMD of the 3 histograms, area, geometry
   j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
   j["disconnected_affinity"] = r.disconnectedAffinity;

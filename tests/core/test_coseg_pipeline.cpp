@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <QtTest>
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "eval/labeling_accuracy.h"
@@ -156,6 +157,7 @@ class TestCosegPipeline : public QObject {
     }
     QCOMPARE(s.sigma, r.sigma);
     for (double m : r.dissimilarityTermMedians) QVERIFY(m > 0.0 && m < 2.0);  // EMDs/differences of [0, 1] values
+    QVERIFY(std::isfinite(r.modelLogLikelihood));
 
     // The two non-thesis variants (docs/RESULTS.md): refitting the models to the refined labels
     // (refineRounds), and eq. 4.3 with every term divided by its set median. Both must still

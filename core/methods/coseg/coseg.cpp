@@ -550,6 +550,28 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     }
   };
   fitModels([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.initialLabels; });
+  {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < S; ++i) {
+      if (!res.shapes[i].used) continue;
+      const Mesh& m = normalized[i];
+      double shapeSum = 0.0;
+      for (int f = 0; f < m.numFaces(); ++f) {
+        const Eigen::VectorXd x = faceDesc[i].row(f).transpose();
+        double mx = -std::numeric_limits<double>::infinity();
+        std::vector<double> t(L);
+        for (int c = 0; c < L; ++c) {
+          t[c] = std::log(res.clusterPriors[c]) + models[c].logDensity(x);
+          mx = std::max(mx, t[c]);
+        }
+        double e = 0.0;
+        for (double v : t) e += std::exp(v - mx);
+        shapeSum += m.faceAreas()[f] / m.totalArea() * (mx + std::log(e));
+      }
+      sum += shapeSum;
+    }
+    res.modelLogLikelihood = sum / usedShapes;
+  }
   endStage("gaussian models");
 
   // Stage 5: alpha-expansion per shape, starting from the current refined labels (= initial on

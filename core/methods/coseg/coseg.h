@@ -130,6 +130,9 @@ struct CosegResult {
   std::vector<int> segmentNearest;       // per set segment: most similar segment (eq. 4.3) of another shape, or -1
   std::vector<int> clusterSizes;         // segments per cluster
   std::vector<double> clusterPriors;     // p(c_i) of eq. 4.8
+  // Fit of the class models to the initial clusters: mean over shapes of the area-weighted mean of
+  // log sum_i p(c_i) N(D_f; mu_i, Sigma_i) over the faces (eq. 4.7-4.8). Needs no ground truth.
+  double modelLogLikelihood = 0.0;
   double sigma = 0.0;                    // kernel width of eq. 4.4 chosen/used
   std::array<double, kCosegDissimilarityTerms> dissimilarityTermMedians{};  // median of each eq. 4.3 term over pairs
   Eigen::VectorXd eigenvalues;                                              // leading eigenvalues of M (up to 10)
