@@ -89,7 +89,7 @@ Labeling modelLabeling(const SupervisedModel& m, std::vector<int> faces) {
 // ------------------------------------------------------------------------------------- train
 int runTrain(const Args& args) {
   args.rejectUnknown({"out", "seed", "cache", "no-cache", "no-grid-search", "quiet", "rounds", "faces-per-shape",
-                      "theta-grid", "length-grid", "eta-grid"});
+                      "theta-grid", "length-grid", "eta-grid", "spin-images"});
   const GridSearchOptions gridOpts = gridOptions(args);
   if (args.positional().empty()) throw UsageError("expected at least one SHAPEDIR");
   const auto out = args.value("out");
@@ -139,6 +139,7 @@ int runTrain(const Args& args) {
   o.descriptors.cacheDir = cacheDir(args);
   o.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.labelBoost.rounds));
   o.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.maxFacesPerShape));
+  o.descriptors.spinImages = args.flag("spin-images");
   const auto t0 = Clock::now();
   const RunControl rc = progress(quiet);
   std::vector<FaceDescriptors> desc(shapes.size());
@@ -196,7 +197,7 @@ int runTrain(const Args& args) {
       tDesc, r.seconds.labelClassifiers, r.seconds.pairClassifier, r.seconds.compatibility, tGrid, since(t0));
   std::printf("descriptor blocks (s, summed over shapes; 0 = cached):");
   for (int b = 0; b < kNumDescriptorBlocks; ++b)
-    std::printf(" %s %.2f", descriptorBlockName(DescriptorBlock(b)), blockSeconds[b]);
+    if (desc.front().blockSize[b] > 0) std::printf(" %s %.2f", descriptorBlockName(DescriptorBlock(b)), blockSeconds[b]);
   std::printf("\nmodel written to %s\n", out->c_str());
   return 0;
 }
@@ -369,7 +370,7 @@ int runCorrespond(const Args& args) {
 // ---------------------------------------------------------------------------- eval supervised
 int runEval(const Args& args) {
   args.rejectUnknown({"runs", "seed", "json", "cache", "no-cache", "fixed-weights", "max-pairs", "quiet", "rounds",
-                      "faces-per-shape", "theta-grid", "length-grid", "eta-grid"});
+                      "faces-per-shape", "theta-grid", "length-grid", "eta-grid", "spin-images"});
   const fs::path dir = args.positional(0, "CLASSDIR");
   SupervisedEvalOptions o;
   o.runs = static_cast<int>(args.intValue("runs", 5));
@@ -379,6 +380,7 @@ int runEval(const Args& args) {
   o.train.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.train.labelBoost.rounds));
   o.train.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.train.maxFacesPerShape));
   o.train.descriptors.cacheDir = cacheDir(args);
+  o.train.descriptors.spinImages = args.flag("spin-images");
   o.grid = gridOptions(args);
   const bool json = args.flag("json");
   const ShapeSet set = loadShapeSet(dir);
@@ -397,6 +399,7 @@ int runEval(const Args& args) {
     // The classifier capacity actually used, so that JSON files of different settings can be told apart.
     j["rounds"] = o.train.labelBoost.rounds;
     j["faces_per_shape"] = o.train.maxFacesPerShape;
+    j["spin_images"] = o.train.descriptors.spinImages;
     j["seconds"] = r.seconds;
     j["descriptor_seconds"] = r.descriptorSeconds;
     j["skipped"] = r.skipped;
@@ -444,12 +447,15 @@ int runEval(const Args& args) {
 // --rounds: stumps per label classifier (default 150); --faces-per-shape: training faces sampled
 // per shape (default 1500). Lower values train faster at some cost in accuracy. --theta-grid etc.:
 // level-1 values of the grid search (default 0,0.03,0.1,0.3,1,3; eta 0,0.1,0.3,1,3).
+// --spin-images: add the spin-image descriptor block (FaceDescriptorOptions::spinImages, 25 more
+// columns, off by default); the model records it, so label/correspond use it without the flag.
 PARTSCOPE_CLI_COMMAND(
     "train",
     "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search] "
-    "[--rounds N] [--faces-per-shape N] [--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] [--quiet]",
+    "[--rounds N] [--faces-per-shape N] [--spin-images] [--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] "
+    "[--quiet]",
     "Learn per-label classifiers, pair classifier and label compatibility from labelled shapes.",
-    {"no-cache", "no-grid-search", "quiet"}, runTrain);
+    {"no-cache", "no-grid-search", "quiet", "spin-images"}, runTrain);
 PARTSCOPE_CLI_COMMAND(
     "label", "label MODEL MESH --out LABELS [--probabilities FILE] [--truth LABELS] [--cache DIR|--no-cache] [--quiet]",
     "Label one mesh with a trained model (probabilistic labels + graph cut).", {"no-cache", "quiet"}, runLabel);
@@ -459,14 +465,13 @@ PARTSCOPE_CLI_COMMAND(
     "[--quiet]",
     "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
     {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
-// --max-pairs: only the first N test pairs per run (default 0 = all); --rounds, --faces-per-shape
-// and the grids as for train.
+// --max-pairs: only the first N test pairs per run (default 0 = all); --rounds, --faces-per-shape,
+// --spin-images and the grids as for train.
 PARTSCOPE_CLI_COMMAND("eval supervised",
                       "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights] "
-                      "[--cache DIR|--no-cache] [--rounds N] [--faces-per-shape N] [--max-pairs N] [--theta-grid LIST] "
-                      "[--length-grid LIST] "
-                      "[--eta-grid LIST] [--quiet]",
+                      "[--cache DIR|--no-cache] [--rounds N] [--faces-per-shape N] [--spin-images] [--max-pairs N] "
+                      "[--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] [--quiet]",
                       "Thesis 3.5 protocol: 60/40 splits, joint labeling of test pairs, eq. 3.5 and 4.12 accuracies.",
-                      {"json", "no-cache", "fixed-weights", "quiet"}, runEval);
+                      {"json", "no-cache", "fixed-weights", "quiet", "spin-images"}, runEval);
 
 }  // namespace partscope::cli

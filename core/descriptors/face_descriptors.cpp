@@ -27,6 +27,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr char kCacheMagic[8] = {'P', 'S', 'D', 'E', 'S', 'C', '0', '1'};
 constexpr std::uint32_t kCacheVersion = 1;
+// The cache header records the layout of the first five blocks only (the format predates the Spin
+// block; keeping it keeps every existing cache file valid). The Spin block, when on, is the
+// remainder of the columns, and its size is checked through the column count.
+constexpr int kCachedLayoutBlocks = 5;
 
 // nanoflann adaptor over a row-major N x 3 point array.
 struct PointCloud {
@@ -60,6 +64,11 @@ void validate(const FaceDescriptorOptions& o) {
   if (o.sdfRays < 1) throw InvalidInput("face descriptors: sdfRays must be >= 1");
   if (o.geodesicSamples < 8) throw InvalidInput("face descriptors: geodesicSamples must be >= 8");
   if (o.gscDistanceBins < 1 || o.gscAngleBins < 1) throw InvalidInput("face descriptors: GSC bins must be >= 1");
+  if (o.spinImages) {
+    if (!(o.spinRadius > 0.0) || !std::isfinite(o.spinRadius))
+      throw InvalidInput("face descriptors: spinRadius must be > 0");
+    if (o.spinAlphaBins < 1 || o.spinBetaBins < 1) throw InvalidInput("face descriptors: spin-image bins must be >= 1");
+  }
 }
 
 template <class Body>
@@ -86,6 +95,8 @@ const char* descriptorBlockName(DescriptorBlock block) {
       return "agd";
     case DescriptorBlock::Gsc:
       return "gsc";
+    case DescriptorBlock::Spin:
+      return "spin";
   }
   return "?";
 }
@@ -98,12 +109,19 @@ std::uint64_t FaceDescriptorOptions::hash() const {
   h.value(curvatureRadii.size());
   for (double r : curvatureRadii) h.value(r);
   h.value(sdfRays).value(geodesicSamples).value(gscDistanceBins).value(gscAngleBins).value(seed);
+  // Only when on: the default options hash as before, so existing cache files stay valid.
+  if (spinImages) h.text("spin-v1").value(spinRadius).value(spinAlphaBins).value(spinBetaBins);
   return h.digest();
 }
 
 void descriptorLayout(const FaceDescriptorOptions& o, std::array<int, kNumDescriptorBlocks>& begin,
                       std::array<int, kNumDescriptorBlocks>& size) {
-  size = {4 * int(o.pcaRadii.size()), 6 * int(o.curvatureRadii.size()), 3, 3, o.gscDistanceBins * o.gscAngleBins};
+  size = {4 * int(o.pcaRadii.size()),
+          6 * int(o.curvatureRadii.size()),
+          3,
+          3,
+          o.gscDistanceBins * o.gscAngleBins,
+          o.spinImages ? o.spinAlphaBins * o.spinBetaBins : 0};
   int c = 0;
   for (int b = 0; b < kNumDescriptorBlocks; ++b) {
     begin[b] = c;
@@ -177,6 +195,64 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
         continue;
       }
       out.block<1, 4>(f, 4 * k) << l2 / l1, l3 / l1, l3 / (l1 + l2 + l3), std::abs(nf.dot(es.eigenvectors().col(0)));
+    }
+  });
+  return out;
+}
+
+Eigen::MatrixXd computeSpinImageBlock(const Mesh& mesh, double radius, int alphaBins, int betaBins,
+                                      const RunControl& control) {
+  if (!(radius > 0.0) || !std::isfinite(radius) || alphaBins < 1 || betaBins < 1)
+    throw InvalidInput("spin images: radius must be > 0 and bins >= 1");
+  const double s = meshScale(mesh);
+  const int F = mesh.numFaces();
+  const Mesh::Vertices pts = mesh.faceCentroids() * s;
+  const Eigen::VectorXd areas = mesh.faceAreas() * (s * s);
+  // Subsampling as in the Pca block (see there): a fixed permutation's prefix, sized so that a
+  // ball of area ~pi r^2 (unit total area) holds ~kTargetPoints faces. The permutation depends
+  // only on the face count, so rigid motions of the mesh do not change which faces are used.
+  constexpr double kTargetPoints = 300.0;
+  const double expected = F * kPi * radius * radius;
+  const int n = expected <= kTargetPoints ? F : std::min(F, std::max(64, static_cast<int>(F * kTargetPoints / expected)));
+  std::vector<int> perm(F);
+  std::iota(perm.begin(), perm.end(), 0);
+  if (n < F) {
+    std::mt19937_64 rng(0x5b1aull);
+    std::shuffle(perm.begin(), perm.end(), rng);
+  }
+  Mesh::Vertices sub(n, 3);
+  Eigen::VectorXd subArea(n);
+  for (int i = 0; i < n; ++i) {
+    sub.row(i) = pts.row(perm[i]);
+    subArea[i] = areas[perm[i]];
+  }
+  PointCloud cloud{sub.data(), static_cast<std::size_t>(n)};
+  KdTree3 tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  tree.buildIndex();
+  const int na = alphaBins, nb = betaBins;
+  Eigen::MatrixXd out = Eigen::MatrixXd::Zero(F, na * nb);
+  parallelFaces(F, control, "descriptors: spin images", [&](int f) {
+    std::vector<std::pair<std::uint32_t, double>> hits;
+    const Eigen::Vector3d p = pts.row(f).transpose();
+    Eigen::Vector3d nf = mesh.faceNormals().row(f).transpose();
+    if (nf.squaredNorm() < 0.5) nf.setZero();  // degenerate face: no orientation, beta = 0
+    tree.radiusSearch(p.data(), radius * radius, hits, nanoflann::SearchParams(32, 0.f, false));
+    std::sort(hits.begin(), hits.end());  // fixed summation order
+    Eigen::VectorXd hist = Eigen::VectorXd::Zero(na * nb);
+    double total = 0.0;
+    for (const auto& h : hits) {
+      const Eigen::Vector3d d = sub.row(h.first).transpose() - p;
+      const double beta = nf.dot(d);
+      const double alpha = std::sqrt(std::max(0.0, d.squaredNorm() - beta * beta));
+      const int ai = std::clamp(static_cast<int>(alpha / radius * na), 0, na - 1);
+      const int bi = std::clamp(static_cast<int>(std::floor((beta + radius) / (2.0 * radius) * nb)), 0, nb - 1);
+      hist[ai * nb + bi] += subArea[h.first];
+      total += subArea[h.first];
+    }
+    if (total > 0.0) {
+      out.row(f) = (hist / total).transpose();
+    } else {
+      out(f, nb / 2) = 1.0;  // only the face itself: alpha 0, beta 0
     }
   });
   return out;
@@ -346,7 +422,7 @@ bool readCache(const std::filesystem::path& path, std::uint64_t key, int F, Face
   std::uint32_t version = 0;
   std::uint64_t fileKey = 0;
   std::int32_t rows = 0, cols = 0;
-  std::array<std::int32_t, 2 * kNumDescriptorBlocks> layout{};
+  std::array<std::int32_t, 2 * kCachedLayoutBlocks> layout{};
   in.read(magic, 8);
   in.read(reinterpret_cast<char*>(&version), sizeof version);
   in.read(reinterpret_cast<char*>(&fileKey), sizeof fileKey);
@@ -355,8 +431,8 @@ bool readCache(const std::filesystem::path& path, std::uint64_t key, int F, Face
   in.read(reinterpret_cast<char*>(layout.data()), sizeof layout);
   if (!in || std::memcmp(magic, kCacheMagic, 8) != 0 || version != kCacheVersion || fileKey != key || rows != F)
     return false;
-  for (int b = 0; b < kNumDescriptorBlocks; ++b)
-    if (layout[b] != out.blockBegin[b] || layout[kNumDescriptorBlocks + b] != out.blockSize[b]) return false;
+  for (int b = 0; b < kCachedLayoutBlocks; ++b)
+    if (layout[b] != out.blockBegin[b] || layout[kCachedLayoutBlocks + b] != out.blockSize[b]) return false;
   if (cols != out.blockBegin.back() + out.blockSize.back()) return false;
   Eigen::MatrixXd v(rows, cols);
   in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(sizeof(double) * rows * cols));
@@ -376,10 +452,10 @@ void writeCache(const std::filesystem::path& path, std::uint64_t key, const Face
         const std::uint32_t version = kCacheVersion;
         const std::int32_t rows = static_cast<std::int32_t>(d.values.rows()),
                            cols = static_cast<std::int32_t>(d.values.cols());
-        std::array<std::int32_t, 2 * kNumDescriptorBlocks> layout{};
-        for (int b = 0; b < kNumDescriptorBlocks; ++b) {
+        std::array<std::int32_t, 2 * kCachedLayoutBlocks> layout{};
+        for (int b = 0; b < kCachedLayoutBlocks; ++b) {
           layout[b] = d.blockBegin[b];
-          layout[kNumDescriptorBlocks + b] = d.blockSize[b];
+          layout[kCachedLayoutBlocks + b] = d.blockSize[b];
         }
         os.write(kCacheMagic, 8);
         os.write(reinterpret_cast<const char*>(&version), sizeof version);
@@ -408,8 +484,25 @@ FaceDescriptors computeFaceDescriptors(const Mesh& mesh, const FaceDescriptorOpt
     path = cachePath(mesh, options, &key);
     if (readCache(path, key, F, out)) return out;
   }
-  out.values.resize(F, out.blockBegin.back() + out.blockSize.back());
   using Clock = std::chrono::steady_clock;
+  if (options.spinImages) {
+    // The first five blocks come from (or go to) the cache entry of the default options, so that
+    // turning spin images on recomputes only the Spin block.
+    FaceDescriptorOptions base = options;
+    base.spinImages = false;
+    const FaceDescriptors b = computeFaceDescriptors(mesh, base, control.sub(0.0, 0.85));
+    out.values.resize(F, out.blockBegin.back() + out.blockSize.back());
+    out.values.leftCols(b.dims()) = b.values;
+    out.seconds = b.seconds;
+    const auto t0 = Clock::now();
+    out.values.middleCols(out.blockBegin[5], out.blockSize[5]) = computeSpinImageBlock(
+        mesh, options.spinRadius, options.spinAlphaBins, options.spinBetaBins, control.sub(0.85, 1.0));
+    out.seconds[int(DescriptorBlock::Spin)] = std::chrono::duration<double>(Clock::now() - t0).count();
+    out.values = out.values.array().isFinite().select(out.values, 0.0);
+    if (!path.empty()) writeCache(path, key, out);
+    return out;
+  }
+  out.values.resize(F, out.blockBegin.back() + out.blockSize.back());
   auto timed = [&](DescriptorBlock b, auto fn) {
     const auto t0 = Clock::now();
     fn();

@@ -28,6 +28,27 @@
 //             distance from the face (bin edges at maxDistance * (1/16, 1/8, 1/4, 1/2, 1)), and
 //             by the angle between the face normal and the normal of the sample face
 //             ([0, pi] in equal bins).
+//  Spin       spinAlphaBins x spinBetaBins (5 x 5 = 25), only with spinImages (off by default:
+//             0 columns, and the 70 columns, their hash and their cache files are unchanged).
+//             Spin image (Johnson & Hebert 1999; a Kalogerakis et al. 2010 feature that the
+//             thesis's list in 3.3 does not name): for face f with centroid p and unit normal n, every face
+//             centroid x within spinRadius of p (Euclidean ball) gives alpha = distance from x to
+//             the line (p, n) = sqrt(|x-p|^2 - beta^2) in [0, R] and beta = n.(x - p) in [-R, R];
+//             alpha in spinAlphaBins equal bins over [0, R], beta in spinBetaBins equal bins over
+//             [-R, R] (with an odd count the middle bin is centred on the tangent plane), each
+//             point weighted by its face area, row normalised to sum 1. Row-major: column
+//             a * spinBetaBins + b. Large balls are subsampled like the Pca block (a fixed
+//             permutation prefix sized for ~300 faces per ball, each keeping its own area).
+//             An empty ball (or zero area) puts all mass in (alpha 0, middle beta). A degenerate
+//             face (no normal) has beta = 0 for every neighbour.
+//             Why 5 x 5 at R = 0.2 sqrt(area), fixed a priori (no tuning): 5 x 5 keeps the block
+//             as small as one Gsc row and coarse enough to be filled by ~300 area samples; the
+//             radius equals the largest Pca radius, i.e. the scale of a part (a leg, a wing
+//             root) rather than of the local surface, which the curvature and Pca blocks already
+//             cover; an odd beta count makes flat neighbourhoods land in one bin. Johnson &
+//             Hebert's support angle is not used (our meshes have no clutter to reject).
+//             Cache: the first five blocks are read from / written to the cache entry of the
+//             same options with spinImages off, so switching spin images on reuses them.
 // Geodesic distances come from faceGeodesicDistances (core/geometry/geodesics.h).
 #include <Eigen/Core>
 #include <array>
@@ -42,8 +63,9 @@
 
 namespace partscope {
 
-enum class DescriptorBlock { Pca = 0, Curvature, Sdf, Agd, Gsc };
-constexpr int kNumDescriptorBlocks = 5;
+// Spin is last so that the column layout of the other blocks is the same with or without it.
+enum class DescriptorBlock { Pca = 0, Curvature, Sdf, Agd, Gsc, Spin };
+constexpr int kNumDescriptorBlocks = 6;
 const char* descriptorBlockName(DescriptorBlock block);
 
 struct FaceDescriptorOptions {
@@ -54,15 +76,21 @@ struct FaceDescriptorOptions {
   int gscDistanceBins = 5;                               // >= 1
   int gscAngleBins = 6;                                  // >= 1
   std::uint64_t seed = 1;                                // first sample face and SDF rays
+  bool spinImages = false;                               // append the Spin block (see above)
+  double spinRadius = 0.2;                               // spin-image support, units sqrt(total area); > 0
+  int spinAlphaBins = 5;                                 // radial bins over [0, spinRadius]; >= 1
+  int spinBetaBins = 5;                                  // height bins over [-spinRadius, spinRadius]; >= 1
   std::filesystem::path cacheDir;                        // empty = no disk cache
 
-  std::uint64_t hash() const;  // of every field except cacheDir
+  // Of every field except cacheDir; the spin fields enter only when spinImages is on, so the
+  // default hash (and every existing cache file) is unchanged.
+  std::uint64_t hash() const;
 };
 
 struct FaceDescriptors {
   Eigen::MatrixXd values;                              // numFaces x dims, finite
   std::array<int, kNumDescriptorBlocks> blockBegin{};  // first column of each block
-  std::array<int, kNumDescriptorBlocks> blockSize{};   // columns of each block
+  std::array<int, kNumDescriptorBlocks> blockSize{};   // columns of each block (0 = block off)
   bool fromCache = false;                              // loaded rather than computed
   std::array<double, kNumDescriptorBlocks> seconds{};  // compute time per block (0 when cached)
 
@@ -71,7 +99,8 @@ struct FaceDescriptors {
   auto block(DescriptorBlock b) const { return values.middleCols(blockBegin[int(b)], blockSize[int(b)]); }
 };
 
-// Column layout for the given options (sizes as documented above).
+// Column layout for the given options (sizes as documented above; a block that is off has size 0
+// and begins at the end of the previous one).
 void descriptorLayout(const FaceDescriptorOptions& options, std::array<int, kNumDescriptorBlocks>& begin,
                       std::array<int, kNumDescriptorBlocks>& size);
 
@@ -88,6 +117,11 @@ FaceDescriptors computeFaceDescriptors(const Mesh& mesh, const FaceDescriptorOpt
 // The individual blocks, in mesh units scaled by 1/sqrt(total area) (exposed for tests).
 Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& radii, const RunControl& control = {});
 Eigen::MatrixXd computeCurvatureBlock(const Mesh& mesh, const std::vector<double>& radii,
+                                      const RunControl& control = {});
+// Spin images (block Spin above), F x alphaBins * betaBins, rows sum to 1. Rotation and
+// translation invariant (only distances and the face normal enter), scale invariant (unit area).
+// Pre: radius > 0, bins >= 1 (else InvalidInput). Threading: parallel, deterministic.
+Eigen::MatrixXd computeSpinImageBlock(const Mesh& mesh, double radius, int alphaBins, int betaBins,
                                       const RunControl& control = {});
 // Both geodesic blocks share the sample distances. Outputs agd (F x 3) and gsc (F x bins).
 void computeGeodesicBlocks(const Mesh& mesh, const FaceDescriptorOptions& options, Eigen::MatrixXd& agd,

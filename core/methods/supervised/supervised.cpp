@@ -59,12 +59,25 @@ struct Candidate {
   int a = 0, b = 0;
 };
 
+// The descriptor blocks that have columns (a block switched off, e.g. Spin by default, has none):
+// the feature pairing searches neighbours in each of them and the similarity vector has one
+// entry per active block, so the pair classifier's input grows with the Spin block when it is on
+// and is the same five entries as before when it is off.
+std::vector<int> activeBlocks(const std::array<int, kNumDescriptorBlocks>& size) {
+  std::vector<int> blocks;
+  for (int b = 0; b < kNumDescriptorBlocks; ++b)
+    if (size[b] > 0) blocks.push_back(b);
+  return blocks;
+}
+
 // Thesis 3.4: for each query face of A, the k faces of B with the most similar descriptor, per
-// block; duplicates merged. Similarity vector = 1 / (1e-9 + Euclidean distance) per block.
+// active block; duplicates merged. Similarity vector = 1 / (1e-9 + Euclidean distance) per block.
 void pairCandidates(const FaceDescriptors& da, const FaceDescriptors& db, const std::vector<int>& queries, int k,
                     std::vector<Candidate>& out, Eigen::MatrixXd& similarity) {
+  if (da.blockSize != db.blockSize) throw InvalidInput("supervised: the two shapes have different descriptor layouts");
+  const std::vector<int> blocks = activeBlocks(da.blockSize);
   std::vector<std::vector<std::uint32_t>> found(queries.size());
-  for (int blk = 0; blk < kNumDescriptorBlocks; ++blk) {
+  for (int blk : blocks) {
     const RowMatrix pts = db.block(DescriptorBlock(blk));
     BlockTree tree(static_cast<int>(pts.cols()), std::cref(pts), 16);
     tree.index->buildIndex();
@@ -85,12 +98,12 @@ void pairCandidates(const FaceDescriptors& da, const FaceDescriptors& db, const 
     found[qi].erase(std::unique(found[qi].begin(), found[qi].end()), found[qi].end());
     for (std::uint32_t b : found[qi]) out.push_back({queries[qi], static_cast<int>(b)});
   }
-  similarity.resize(static_cast<Eigen::Index>(out.size()), kNumDescriptorBlocks);
+  similarity.resize(static_cast<Eigen::Index>(out.size()), static_cast<Eigen::Index>(blocks.size()));
   tbb::parallel_for(0, static_cast<int>(out.size()), [&](int i) {
-    for (int blk = 0; blk < kNumDescriptorBlocks; ++blk) {
-      const double d =
-          (da.block(DescriptorBlock(blk)).row(out[i].a) - db.block(DescriptorBlock(blk)).row(out[i].b)).norm();
-      similarity(i, blk) = 1.0 / (1e-9 + d);
+    for (std::size_t c = 0; c < blocks.size(); ++c) {
+      const DescriptorBlock blk = DescriptorBlock(blocks[c]);
+      const double d = (da.block(blk).row(out[i].a) - db.block(blk).row(out[i].b)).norm();
+      similarity(i, static_cast<Eigen::Index>(c)) = 1.0 / (1e-9 + d);
     }
   });
 }
@@ -267,10 +280,17 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
       descriptors.push_back(computeFaceDescriptors(
           *shapes[i].mesh, options.descriptors, control.sub(0.5 * i / shapes.size(), 0.5 * (i + 1) / shapes.size())));
   }
-  model.descriptorDims = descriptors[0].dims();
+  // The model records options.descriptors and recomputes descriptors with them at inference, so
+  // precomputed descriptors must have that layout (e.g. not lack the Spin block when it is on).
+  std::array<int, kNumDescriptorBlocks> wantBegin{}, wantSize{};
+  descriptorLayout(options.descriptors, wantBegin, wantSize);
+  model.descriptorDims = wantBegin.back() + wantSize.back();
   for (std::size_t i = 0; i < shapes.size(); ++i)
-    if (descriptors[i].dims() != model.descriptorDims || descriptors[i].values.rows() != shapes[i].mesh->numFaces())
-      throw InvalidInput("supervised training: descriptors of '" + shapes[i].name + "' do not fit");
+    if (descriptors[i].dims() != model.descriptorDims || descriptors[i].blockSize != wantSize ||
+        descriptors[i].values.rows() != shapes[i].mesh->numFaces())
+      throw InvalidInput("supervised training: descriptors of '" + shapes[i].name +
+                         "' do not fit the descriptor options (" + std::to_string(descriptors[i].dims()) + " vs " +
+                         std::to_string(model.descriptorDims) + " columns)");
   result.seconds.descriptors = since(t0);
 
   // Stage 2: face subsampling + per-label one-vs-rest GentleBoost.
@@ -363,13 +383,14 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
         keep.push_back(static_cast<int>(i));
         yy.push_back(la == lb);
       }
-      Eigen::MatrixXd kept(keep.size(), kNumDescriptorBlocks);
+      Eigen::MatrixXd kept(keep.size(), sim.cols());
       for (std::size_t i = 0; i < keep.size(); ++i) kept.row(i) = sim.row(keep[i]);
       sims.push_back(std::move(kept));
     }
     int total = 0;
     for (const auto& m : sims) total += static_cast<int>(m.rows());
-    Eigen::MatrixXd PX(total, kNumDescriptorBlocks);
+    const auto nPairFeatures = static_cast<Eigen::Index>(activeBlocks(descriptors.front().blockSize).size());
+    Eigen::MatrixXd PX(total, nPairFeatures);
     int r = 0;
     for (const auto& m : sims) {
       PX.middleRows(r, m.rows()) = m;
@@ -440,6 +461,12 @@ void writeSupervisedModel(const std::filesystem::path& path, const SupervisedMod
                       {"gsc_angle_bins", d.gscAngleBins},
                       {"seed", d.seed},
                       {"dims", m.descriptorDims}};
+  // Written only when on, so a default model file is byte-identical to the earlier format and an
+  // older reader, which would ignore the keys, gets version 2 and refuses the file.
+  if (d.spinImages)
+    p["descriptors"]["spin_images"] = {{"radius", d.spinRadius},
+                                       {"alpha_bins", d.spinAlphaBins},
+                                       {"beta_bins", d.spinBetaBins}};
   p["label_classifiers"] = nlohmann::json::array();
   for (const auto& c : m.labelClassifiers) p["label_classifiers"].push_back(boostToJson(c));
   p["pair_classifier"] = boostToJson(m.pairClassifier);
@@ -459,7 +486,7 @@ void writeSupervisedModel(const std::filesystem::path& path, const SupervisedMod
   p["training_shapes"] = m.trainingShapes;
   nlohmann::json j;
   j["format"] = kModelFormat;
-  j["version"] = SupervisedModel::kFormatVersion;
+  j["version"] = d.spinImages ? SupervisedModel::kFormatVersion : 1;
   j["payload"] = p;
   j["checksum"] = checksumOf(p);
   writeTextFileAtomically(path, j.dump(1) + "\n");
@@ -499,15 +526,25 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     m.descriptors.gscDistanceBins = d.at("gsc_distance_bins").get<int>();
     m.descriptors.gscAngleBins = d.at("gsc_angle_bins").get<int>();
     m.descriptors.seed = d.at("seed").get<std::uint64_t>();
+    if (d.contains("spin_images")) {
+      const auto& sp = d.at("spin_images");
+      m.descriptors.spinImages = true;
+      m.descriptors.spinRadius = sp.at("radius").get<double>();
+      m.descriptors.spinAlphaBins = sp.at("alpha_bins").get<int>();
+      m.descriptors.spinBetaBins = sp.at("beta_bins").get<int>();
+      if (!(m.descriptors.spinRadius > 0.0) || m.descriptors.spinAlphaBins < 1 || m.descriptors.spinBetaBins < 1)
+        throw std::runtime_error("spin-image options invalid");
+    }
     m.descriptorDims = d.at("dims").get<int>();
     std::array<int, kNumDescriptorBlocks> b{}, s{};
     descriptorLayout(m.descriptors, b, s);
     if (b.back() + s.back() != m.descriptorDims) throw std::runtime_error("descriptor dims inconsistent");
+    const int pairDims = static_cast<int>(activeBlocks(s).size());
     const int K = static_cast<int>(m.labels.size());
     if (K < 2 || static_cast<int>(m.colours.size()) != K) throw std::runtime_error("label list invalid");
     for (const auto& c : p.at("label_classifiers")) m.labelClassifiers.push_back(boostFromJson(c, m.descriptorDims));
     if (static_cast<int>(m.labelClassifiers.size()) != K) throw std::runtime_error("one classifier per label expected");
-    m.pairClassifier = boostFromJson(p.at("pair_classifier"), kNumDescriptorBlocks);
+    m.pairClassifier = boostFromJson(p.at("pair_classifier"), pairDims);
     const auto& L = p.at("compatibility");
     if (static_cast<int>(L.size()) != K) throw std::runtime_error("compatibility size");
     m.compatibility.resize(K, K);

@@ -68,7 +68,8 @@ struct TrainingShape {
 };
 
 struct SupervisedModel {
-  static constexpr int kFormatVersion = 1;
+  // Version 2 = descriptors with the Spin block (written only then); default models stay version 1.
+  static constexpr int kFormatVersion = 2;
   std::vector<std::string> labels;  // vocabulary; label id i = labels[i]
   std::vector<Rgb> colours;
   FaceDescriptorOptions descriptors;  // cacheDir not stored
@@ -114,8 +115,8 @@ struct InterArc {
   int faceA = 0, faceB = 0;  // face of S1, face of S2
   double eta = 0.0;          // confidence in (0, 1)
 };
-// Feature pairing (3.4): candidates = k most similar faces of S2 per descriptor block for the
-// query faces of S1, scored by the pair classifier, the topFraction most confident kept.
+// Feature pairing (3.4): candidates = k most similar faces of S2 per active descriptor block (every
+// block with columns: the Spin block pairs like the others when it is on) for the query faces of S1, scored by the pair classifier, the topFraction most confident kept.
 // Deterministic for seed. Throws InvalidInput (model without pair classifier, dims).
 std::vector<InterArc> pairFeatures(const SupervisedModel& model, const Mesh& meshA, const FaceDescriptors& da,
                                    const Mesh& meshB, const FaceDescriptors& db, std::uint64_t seed = 1,
