@@ -197,7 +197,8 @@ int runTrain(const Args& args) {
       tDesc, r.seconds.labelClassifiers, r.seconds.pairClassifier, r.seconds.compatibility, tGrid, since(t0));
   std::printf("descriptor blocks (s, summed over shapes; 0 = cached):");
   for (int b = 0; b < kNumDescriptorBlocks; ++b)
-    if (desc.front().blockSize[b] > 0) std::printf(" %s %.2f", descriptorBlockName(DescriptorBlock(b)), blockSeconds[b]);
+    if (desc.front().blockSize[b] > 0)
+      std::printf(" %s %.2f", descriptorBlockName(DescriptorBlock(b)), blockSeconds[b]);
   std::printf("\nmodel written to %s\n", out->c_str());
   return 0;
 }

@@ -213,7 +213,8 @@ Eigen::MatrixXd computeSpinImageBlock(const Mesh& mesh, double radius, int alpha
   // only on the face count, so rigid motions of the mesh do not change which faces are used.
   constexpr double kTargetPoints = 300.0;
   const double expected = F * kPi * radius * radius;
-  const int n = expected <= kTargetPoints ? F : std::min(F, std::max(64, static_cast<int>(F * kTargetPoints / expected)));
+  const int n =
+      expected <= kTargetPoints ? F : std::min(F, std::max(64, static_cast<int>(F * kTargetPoints / expected)));
   std::vector<int> perm(F);
   std::iota(perm.begin(), perm.end(), 0);
   if (n < F) {

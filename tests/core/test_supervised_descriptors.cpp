@@ -3,6 +3,7 @@
 #include <tbb/global_control.h>
 
 #include <QtTest>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -83,6 +84,150 @@ class TestSupervisedDescriptors : public QObject {
     QCOMPARE(s[3], 3);
     QCOMPARE(s[4], 30);
     QCOMPARE(b[4] + s[4], 70);
+    // Spin block off by default: no columns, so the 70-column layout is unchanged.
+    QCOMPARE(s[5], 0);
+    QCOMPARE(b[5], 70);
+    o.spinImages = true;
+    descriptorLayout(o, b, s);
+    QCOMPARE(s[5], 25);
+    QCOMPARE(b[5], 70);
+    QCOMPARE(b[4] + s[4], 70);
+    o.spinAlphaBins = 3;
+    o.spinBetaBins = 4;
+    descriptorLayout(o, b, s);
+    QCOMPARE(s[5], 12);
+    QCOMPARE(b[5] + s[5], 82);
+    QCOMPARE(QString(descriptorBlockName(DescriptorBlock::Spin)), QString("spin"));
+  }
+
+  void spinHashOnlyWhenOn() {
+    // Spin fields do not enter the hash while the block is off (existing cache files stay valid),
+    // and do when it is on.
+    FaceDescriptorOptions a, b;
+    b.spinRadius = 0.37;
+    b.spinAlphaBins = 7;
+    QCOMPARE(a.hash(), b.hash());
+    a.spinImages = b.spinImages = true;
+    QVERIFY(a.hash() != b.hash());
+    FaceDescriptorOptions c;
+    QVERIFY(a.hash() != c.hash());
+    b = a;
+    b.spinBetaBins = 3;
+    QVERIFY(a.hash() != b.hash());
+  }
+
+  void spinPlane() {
+    // Unit square, 1800 faces; a ball of radius 0.2 holds ~226 faces, so nothing is subsampled.
+    // Every neighbour lies in the tangent plane: beta = 0 exactly, all mass in the middle beta bin.
+    // Interior faces (ball inside the square) see a uniform disc, whose area fraction with
+    // alpha in [a, a + 1] R/5 is ((a + 1)^2 - a^2) / 25.
+    const Mesh m = grid(30);
+    const double R = 0.2;
+    const Eigen::MatrixXd sp = computeSpinImageBlock(m, R, 5, 5);
+    QCOMPARE(sp.rows(), Eigen::Index(m.numFaces()));
+    QCOMPARE(sp.cols(), Eigen::Index(25));
+    int interior = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      QVERIFY(std::abs(sp.row(f).sum() - 1.0) < 1e-12);
+      double middle = 0.0;
+      for (int a = 0; a < 5; ++a) middle += sp(f, a * 5 + 2);
+      QVERIFY2(std::abs(middle - 1.0) < 1e-12, "plane: mass outside beta = 0");
+      const double x = m.faceCentroids()(f, 0), y = m.faceCentroids()(f, 1);
+      if (x < R || x > 1 - R || y < R || y > 1 - R) continue;
+      ++interior;
+      for (int a = 0; a < 5; ++a)
+        QVERIFY2(std::abs(sp(f, a * 5 + 2) - (2 * a + 1) / 25.0) < 0.03, "plane: alpha ring fraction");
+    }
+    QVERIFY(interior > 500);
+  }
+
+  void spinSphere() {
+    // Convex polyhedron: every face centroid lies on the inner side of every face plane, so
+    // beta <= 0: the two upper beta bins (beta > R/5) are empty, exactly. On a sphere of radius
+    // rho (unit-area units) beta = -d^2 / (2 rho) for a point at chord distance d, and the cap
+    // of chord <= d has area pi d^2; so the mass with beta < -R/5 (beta bin 1; beta never
+    // reaches -3R/5 since R^2/(2 rho) = 0.35 R) is 1 - (2 rho R/5) / R^2 = 1 - 0.4 rho / R.
+    const Mesh m = icosphere(3, 2.0);  // 1280 faces, ~160 per ball: no subsampling
+    const double R = 0.2;
+    const double rho = 2.0 / std::sqrt(m.totalArea());
+    const double expectLow = 1.0 - 0.4 * rho / R;  // 0.436 for a true sphere
+    const Eigen::MatrixXd sp = computeSpinImageBlock(m, R, 5, 5);
+    for (int f = 0; f < m.numFaces(); ++f) {
+      QVERIFY(std::abs(sp.row(f).sum() - 1.0) < 1e-12);
+      double up = 0.0, low = 0.0, bottom = 0.0;
+      for (int a = 0; a < 5; ++a) {
+        up += sp(f, a * 5 + 3) + sp(f, a * 5 + 4);
+        low += sp(f, a * 5 + 1);
+        bottom += sp(f, a * 5 + 0);
+      }
+      QVERIFY2(up == 0.0, "sphere: mass above the tangent plane");
+      QVERIFY(bottom == 0.0);
+      QVERIFY2(std::abs(low - expectLow) < 0.06,
+               qPrintable(QString("beta bin 1 holds %1, expected %2").arg(low).arg(expectLow)));
+    }
+  }
+
+  void spinRigidAndScaleInvariance() {
+    PARTSCOPE_REQUIRE_SHARED_DATA();
+    const Mesh a = readMesh(test::sharedData() / "labeledDb/Glasses/51.off");
+    // Rotation (about a skew axis), translation and uniform scale.
+    const Eigen::Matrix3d Rm = Eigen::AngleAxisd(1.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()).toRotationMatrix();
+    Mesh::Vertices v = a.vertices();
+    for (int i = 0; i < v.rows(); ++i)
+      v.row(i) = (3.7 * Rm * v.row(i).transpose() + Eigen::Vector3d(5.0, -2.0, 11.0)).transpose();
+    const Mesh b(v, a.faces());
+    const Eigen::MatrixXd sa = computeSpinImageBlock(a, 0.2, 5, 5), sb = computeSpinImageBlock(b, 0.2, 5, 5);
+    QCOMPARE(sa.rows(), Eigen::Index(a.numFaces()));
+    QVERIFY(sa.allFinite());
+    // Rows equal up to rounding; a neighbour lying exactly on the ball or a bin boundary may move
+    // (the rounding of the transformed coordinates differs), so allow a few such rows.
+    int moved = 0;
+    for (int f = 0; f < a.numFaces(); ++f) {
+      QVERIFY(std::abs(sa.row(f).sum() - 1.0) < 1e-9);
+      QVERIFY(sa.row(f).minCoeff() >= 0.0);
+      if ((sa.row(f) - sb.row(f)).cwiseAbs().maxCoeff() > 1e-9) ++moved;
+    }
+    QVERIFY2(moved <= a.numFaces() / 100, qPrintable(QString("%1 rows changed").arg(moved)));
+    // The block is informative: it varies over the shape, and not only in the middle beta bin.
+    QVERIFY((sa.colwise().maxCoeff() - sa.colwise().minCoeff()).maxCoeff() > 0.1);
+    double offPlane = 0.0;
+    for (int c = 0; c < 25; ++c)
+      if (c % 5 != 2) offPlane += sa.col(c).sum();
+    QVERIFY(offPlane > 0.05 * a.numFaces());
+  }
+
+  void spinFullDescriptorsAndCache() {
+    const Mesh m = icosphere(3);
+    FaceDescriptorOptions o;
+    o.geodesicSamples = 24;
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "partscope_test_spin_cache";
+    std::filesystem::remove_all(dir);
+    o.cacheDir = dir;
+    const FaceDescriptors plain = computeFaceDescriptors(m, o);
+    QCOMPARE(plain.dims(), 70);
+    QCOMPARE(plain.blockSize[int(DescriptorBlock::Spin)], 0);
+    o.spinImages = true;
+    const FaceDescriptors a = computeFaceDescriptors(m, o);
+    QVERIFY(!a.fromCache);
+    QCOMPARE(a.dims(), 95);
+    // The first five blocks are exactly the default ones; the Spin block is the last 25 columns.
+    QVERIFY(a.values.leftCols(70) == plain.values);
+    QVERIFY(a.block(DescriptorBlock::Spin) == computeSpinImageBlock(m, o.spinRadius, 5, 5));
+    std::size_t files = 0;
+    for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+    QCOMPARE(files, std::size_t(2));  // default entry + spin entry
+    const FaceDescriptors b = computeFaceDescriptors(m, o);
+    QVERIFY(b.fromCache);
+    QVERIFY(a.values == b.values);
+    QCOMPARE(b.blockSize, a.blockSize);
+    // The default entry is still read as before.
+    FaceDescriptorOptions off = o;
+    off.spinImages = false;
+    QVERIFY(computeFaceDescriptors(m, off).fromCache);
+    // A different spin radius: a new entry.
+    o.spinRadius = 0.1;
+    QVERIFY(!computeFaceDescriptors(m, o).fromCache);
+    std::filesystem::remove_all(dir);
   }
 
   void sphereCurvature() {
@@ -194,6 +339,7 @@ class TestSupervisedDescriptors : public QObject {
     QVERIFY(std::abs(agd.col(0).maxCoeff() - 1.0) < 1e-9);
     // Descriptors vary over the shape (not a constant block).
     for (int b = 0; b < kNumDescriptorBlocks; ++b) {
+      if (d.blockSize[b] == 0) continue;  // Spin: off by default
       const auto blk = d.block(DescriptorBlock(b));
       QVERIFY2((blk.colwise().maxCoeff() - blk.colwise().minCoeff()).maxCoeff() > 1e-3,
                descriptorBlockName(DescriptorBlock(b)));
@@ -212,6 +358,14 @@ class TestSupervisedDescriptors : public QObject {
     o.geodesicSamples = 2;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, computeFaceDescriptors(m, o));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, computeFaceDescriptors(Mesh(), {}));
+    o = {};
+    o.spinImages = true;
+    o.spinRadius = 0.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, computeFaceDescriptors(m, o));
+    o.spinRadius = 0.2;
+    o.spinBetaBins = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, computeFaceDescriptors(m, o));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, computeSpinImageBlock(m, -1.0, 5, 5));
   }
 };
 

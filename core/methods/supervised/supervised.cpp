@@ -464,9 +464,8 @@ void writeSupervisedModel(const std::filesystem::path& path, const SupervisedMod
   // Written only when on, so a default model file is byte-identical to the earlier format and an
   // older reader, which would ignore the keys, gets version 2 and refuses the file.
   if (d.spinImages)
-    p["descriptors"]["spin_images"] = {{"radius", d.spinRadius},
-                                       {"alpha_bins", d.spinAlphaBins},
-                                       {"beta_bins", d.spinBetaBins}};
+    p["descriptors"]["spin_images"] = {
+        {"radius", d.spinRadius}, {"alpha_bins", d.spinAlphaBins}, {"beta_bins", d.spinBetaBins}};
   p["label_classifiers"] = nlohmann::json::array();
   for (const auto& c : m.labelClassifiers) p["label_classifiers"].push_back(boostToJson(c));
   p["pair_classifier"] = boostToJson(m.pairClassifier);

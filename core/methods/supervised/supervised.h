@@ -116,8 +116,9 @@ struct InterArc {
   double eta = 0.0;          // confidence in (0, 1)
 };
 // Feature pairing (3.4): candidates = k most similar faces of S2 per active descriptor block (every
-// block with columns: the Spin block pairs like the others when it is on) for the query faces of S1, scored by the pair classifier, the topFraction most confident kept.
-// Deterministic for seed. Throws InvalidInput (model without pair classifier, dims).
+// block with columns: the Spin block pairs like the others when it is on) for the query faces of S1, scored by the pair
+// classifier, the topFraction most confident kept. Deterministic for seed. Throws InvalidInput (model without pair
+// classifier, dims).
 std::vector<InterArc> pairFeatures(const SupervisedModel& model, const Mesh& meshA, const FaceDescriptors& da,
                                    const Mesh& meshB, const FaceDescriptors& db, std::uint64_t seed = 1,
                                    const RunControl& control = {});
