@@ -167,6 +167,40 @@ class TestSupervisedDescriptors : public QObject {
     }
   }
 
+  void spinTwoLayersSeparatesAlphaFromDistance() {
+    // A small patch 0.1 above the centre face of the unit grid: for that face its neighbours lie
+    // on the axis (alpha < 0.03 < R/5) at height beta = 0.1 (beta bin 3 = [R/5, 3R/5)). The
+    // distance to the axis, not the distance to p, decides the alpha bin: with |x - p| >= 0.1
+    // they would land in alpha bin 2.
+    const Mesh base = grid(30);
+    int centre = 0;
+    const Eigen::RowVector3d mid(0.5, 0.5, 0.0);
+    for (int f = 1; f < base.numFaces(); ++f)
+      if ((base.faceCentroids().row(f) - mid).norm() < (base.faceCentroids().row(centre) - mid).norm()) centre = f;
+    const Eigen::RowVector3d c = base.faceCentroids().row(centre);
+    Mesh::Vertices V(base.vertices().rows() + 9, 3);
+    V.topRows(base.vertices().rows()) = base.vertices();
+    const int o = static_cast<int>(base.vertices().rows());
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) V.row(o + 3 * i + j) << c.x() + 0.02 * (i - 1), c.y() + 0.02 * (j - 1), 0.1;
+    Mesh::Faces F(base.faces().rows() + 8, 3);
+    F.topRows(base.faces().rows()) = base.faces();
+    int k = static_cast<int>(base.faces().rows());
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        const int a = o + 3 * i + j, b = a + 1, cc = a + 3, d = cc + 1;
+        F.row(k++) << a, cc, b;
+        F.row(k++) << b, cc, d;
+      }
+    const Mesh m(V, F, {}, "two layers");
+    const Eigen::MatrixXd sp = computeSpinImageBlock(m, 0.2, 5, 5);
+    double beta3 = 0.0;
+    for (int a = 0; a < 5; ++a) beta3 += sp(centre, a * 5 + 3);
+    QVERIFY2(beta3 > 0.01, "the patch above is not in beta bin 3");
+    QVERIFY2(std::abs(sp(centre, 0 * 5 + 3) - beta3) < 1e-12, "patch on the axis not in alpha bin 0");
+    QVERIFY(std::abs(sp.row(centre).sum() - 1.0) < 1e-12);
+  }
+
   void spinRigidAndScaleInvariance() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
     const Mesh a = readMesh(test::sharedData() / "labeledDb/Glasses/51.off");

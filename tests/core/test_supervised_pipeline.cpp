@@ -6,7 +6,9 @@
 #include <QtTest>
 #include <algorithm>
 #include <filesystem>
+#include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "eval/correspondence_accuracy.h"
@@ -18,6 +20,7 @@
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/hash.h"
 
 using namespace partscope;
 namespace fs = std::filesystem;
@@ -52,7 +55,7 @@ bool reachableFromGrid(double x, const std::vector<double>& grid, double f) {
 }
 
 // A small but complete model by training on a synthetic pair (labels by x coordinate).
-SupervisedModel tinyModel() {
+SupervisedTrainResult tinyTraining(bool spinImages) {
   static const Mesh a = strip(40), b = strip(30);
   static Labeling la, lb;
   la.names = lb.names = {"left", "right"};
@@ -65,8 +68,10 @@ SupervisedModel tinyModel() {
   o.labelBoost.rounds = 10;
   o.pairBoost.rounds = 10;
   o.pairing.trainingQueryFaces = 20;
-  return trainSupervised({{"a", &a, &la}, {"b", &b, &lb}}, {"left", "right"}, o).model;
+  o.descriptors.spinImages = spinImages;
+  return trainSupervised({{"a", &a, &la}, {"b", &b, &lb}}, {"left", "right"}, o);
 }
+SupervisedModel tinyModel() { return tinyTraining(false).model; }
 
 }  // namespace
 
@@ -169,6 +174,73 @@ class TestSupervisedPipeline : public QObject {
     writeTextFileAtomically(dir / "newer.json", newer);
     QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "newer.json"));
     QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "missing.json"));
+    fs::remove_all(dir);
+  }
+
+  void spinImagesModelAndMismatch() {
+    const SupervisedTrainResult plain = tinyTraining(false), spin = tinyTraining(true);
+    QCOMPARE(plain.model.descriptorDims, 70);
+    QCOMPARE(spin.model.descriptorDims, 95);
+    QVERIFY(spin.model.descriptors.spinImages);
+    // The Spin block takes part in the pairing: its k nearest faces join the candidates (same
+    // pairs and query faces, so the candidate set can only grow), and the pair classifier sees a
+    // sixth similarity entry.
+    QVERIFY2(spin.pairSamples > plain.pairSamples, "spin block adds no pairing candidates");
+    for (const Stump& st : spin.model.pairClassifier.stumps) QVERIFY(st.feature >= 0 && st.feature < 6);
+    for (const Stump& st : plain.model.pairClassifier.stumps) QVERIFY(st.feature >= 0 && st.feature < 5);
+    // Model file: the descriptor configuration round-trips; version 2 only with spin images.
+    const fs::path dir = tempDir("partscope_test_spin_model");
+    writeSupervisedModel(dir / "spin.json", spin.model);
+    writeSupervisedModel(dir / "plain.json", plain.model);
+    QVERIFY(readFileToString(dir / "spin.json").find("\"version\": 2") != std::string::npos);
+    QVERIFY(readFileToString(dir / "plain.json").find("\"version\": 1") != std::string::npos);
+    QVERIFY(readFileToString(dir / "plain.json").find("spin") == std::string::npos);
+    const SupervisedModel r = readSupervisedModel(dir / "spin.json");
+    QVERIFY(r.descriptors.spinImages);
+    QCOMPARE(r.descriptors.spinRadius, spin.model.descriptors.spinRadius);
+    QCOMPARE(r.descriptors.spinAlphaBins, spin.model.descriptors.spinAlphaBins);
+    QCOMPARE(r.descriptors.spinBetaBins, spin.model.descriptors.spinBetaBins);
+    QCOMPARE(r.descriptorDims, 95);
+    QCOMPARE(r.descriptors.hash(), spin.model.descriptors.hash());
+    QVERIFY(!readSupervisedModel(dir / "plain.json").descriptors.spinImages);
+    // Inference with the model's own configuration works; descriptors without the Spin block are
+    // refused with a clear error, at labelling and at pairing.
+    const Mesh a = strip(20), b = strip(24);
+    const FaceDescriptors da = computeFaceDescriptors(a, r.descriptors), db = computeFaceDescriptors(b, r.descriptors);
+    QCOMPARE(da.dims(), 95);
+    QVERIFY(((labelProbabilities(r, da).rowwise().sum().array() - 1.0).abs() < 1e-12).all());
+    QVERIFY(!pairFeatures(r, a, da, b, db, 1).empty());
+    const FaceDescriptors d70 = computeFaceDescriptors(a, plain.model.descriptors);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(r, d70));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, pairFeatures(r, a, d70, b, db, 1));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(plain.model, da));
+    // Training with spin options on precomputed descriptors that lack the block: refused.
+    Labeling la;
+    la.faceLabels.assign(a.numFaces(), 0);
+    for (int f = 0; f < a.numFaces() / 2; ++f) la.faceLabels[f] = 1;
+    SupervisedTrainOptions o;
+    o.descriptors = r.descriptors;
+    o.labelBoost.rounds = 3;
+    o.trainPairClassifier = false;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             trainSupervised({{"a", &a, &la}, {"b", &a, &la}}, {"x", "y"}, o, {d70, d70}));
+    // A spin-image model whose spin options disagree with its stored dims (here 4 x 5 bins = 90
+    // columns vs 95), with a valid checksum, is refused as malformed.
+    nlohmann::json j = nlohmann::json::parse(readFileToString(dir / "spin.json"));
+    j["payload"]["descriptors"]["spin_images"]["alpha_bins"] = 4;
+    char sum[20];
+    std::snprintf(sum, sizeof sum, "%016llx",
+                  static_cast<unsigned long long>(Hasher().text(j["payload"].dump()).digest()));
+    j["checksum"] = std::string(sum);
+    writeTextFileAtomically(dir / "inconsistent.json", j.dump(1));
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "inconsistent.json"));
+    // Without the spin_images entry the same file reads as a 70-column model: dims 95 disagree.
+    j["payload"]["descriptors"].erase("spin_images");
+    std::snprintf(sum, sizeof sum, "%016llx",
+                  static_cast<unsigned long long>(Hasher().text(j["payload"].dump()).digest()));
+    j["checksum"] = std::string(sum);
+    writeTextFileAtomically(dir / "dropped.json", j.dump(1));
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "dropped.json"));
     fs::remove_all(dir);
   }
 
