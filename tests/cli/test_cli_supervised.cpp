@@ -348,6 +348,39 @@ class TestCliSupervised : public QObject {
     }
   }
 
+  void spinImagesFlag() {
+    // train --spin-images: the model records the spin-image block (95 descriptor columns), and
+    // label uses it from the model file without any flag; label does not take the flag.
+    const QString model = tmp("spin.model");
+    CliRun t = runCli(QStringList{"train", tmp("train"), "--out", model, "--quiet", "--rounds", "10",
+                                  "--faces-per-shape", "200", "--no-grid-search", "--spin-images"} +
+                      cache());
+    QVERIFY2(t.code == 0, t.err.constData());
+    QVERIFY2(QString::fromUtf8(t.out).contains(" spin "), t.out.constData());  // per-block seconds include spin
+    const SupervisedModel m = readSupervisedModel(model.toStdString());
+    QVERIFY(m.descriptors.spinImages);
+    QCOMPARE(m.descriptorDims, 95);
+    const QString mesh = glassesMesh(kHeldOut);
+    CliRun l = runCli(QStringList{"label", model, mesh, "--out", tmp("spin_labels.txt"), "--quiet"} + cache());
+    QVERIFY2(l.code == 0, l.err.constData());
+    const QString problem = labelFileProblem(tmp("spin_labels.txt"), readMesh(mesh.toStdString()), m.labels);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    l = runCli(QStringList{"label", model, mesh, "--out", tmp("spin_labels2.txt"), "--spin-images"} + cache());
+    QCOMPARE(l.code, 1);
+    QVERIFY2(l.err.contains("spin-images"), l.err.constData());
+    // eval supervised --spin-images says so in its JSON; the default says false.
+    const CliRun e =
+        runCli(QStringList{"eval", "supervised", q(glassesDir()), "--runs", "1", "--rounds", "10", "--faces-per-shape",
+                           "200", "--fixed-weights", "--max-pairs", "1", "--spin-images", "--json"} +
+               cache());
+    QVERIFY2(e.code == 0, e.err.constData());
+    QString error;
+    const QJsonObject j = parseJson(e.out, &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QCOMPARE(j["spin_images"].toBool(), true);
+    QCOMPARE(j["runs"].toArray().size(), 1);
+  }
+
   void badTrainingLabels() {
     // One mesh whose label file names a face the mesh does not have: reported, skipped, and the
     // model is trained on the other five.
