@@ -16,6 +16,7 @@
 #include "mesh/labels.h"
 #include "mesh/shape_set.h"
 #include "methods/coseg/coseg.h"
+#include "methods/coseg/coseg_output.h"
 #include "util/atomic_file.h"
 #include "util/png_plot.h"
 #include "util/errors.h"
@@ -130,79 +131,6 @@ std::vector<CosegInputShape> inputsOf(const ShapeSet& set) {
   return in;
 }
 
-nlohmann::json resultJson(const CosegResult& r, const CosegOptions& o) {
-  nlohmann::json j;
-  j["labels_requested"] = o.numLabels;
-  j["labels"] = r.numLabels;
-  j["seed"] = o.seed;
-  j["refined"] = o.refine;
-  j["segments"] = r.numSegments;
-  j["sigma"] = r.sigma;
-  j["model_log_likelihood"] = r.modelLogLikelihood;
-  j["dissimilarity_term_medians"] = r.dissimilarityTermMedians;  // EMD of the 3 histograms, area, geometry
-  j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
-  j["disconnected_affinity"] = r.disconnectedAffinity;
-  j["cluster_sizes"] = r.clusterSizes;
-  j["cluster_priors"] = r.clusterPriors;
-  j["notes"] = r.notes;
-  j["coalign_reference"] =
-      r.coalignReference >= 0 ? nlohmann::json(r.shapes[r.coalignReference].name) : nlohmann::json();
-  nlohmann::json t = nlohmann::json::object();
-  double total = 0.0;
-  for (const auto& s : r.timings) {
-    t[s.stage] = s.seconds;
-    total += s.seconds;
-  }
-  t["total"] = total;
-  j["timings"] = t;
-  j["options"] = {{"mean_shift_bandwidth", o.meanShiftBandwidth},
-                  {"segmentation_diffusion_time", o.segmentationDiffusionTime},
-                  {"min_segment_area", o.minSegmentArea},
-                  {"histogram_bins", o.histogramBins},
-                  {"diffusion_time", o.diffusion.time},
-                  {"sigma_scale", o.diffusion.sigmaScale},
-                  {"min_cluster_fraction", o.minClusterFraction},
-                  {"sigma_neighbour", o.diffusion.sigmaNeighbour},
-                  {"diffusion_dimensions", o.diffusion.dimensions},
-                  {"local_scaling", o.diffusion.localScalingNeighbour},
-                  {"data_weight", o.dataWeight},
-                  {"smoothness_weight", o.smoothnessWeight},
-                  {"refine_rounds", o.refineRounds},
-                  {"balance_terms", o.balanceDissimilarityTerms},
-                  {"axis_angle", o.descriptors.normalAxisAngle},
-                  {"sdf_rays", o.descriptors.sdf.raysPerFace},
-                  {"upright", static_cast<int>(o.descriptors.upright.method)},
-                  {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
-                  {"snap_up", o.snapUpToFileAxes},
-                  {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans"
-                                 : o.clustering == CosegOptions::Clustering::Ward ? "ward"
-                                                                                  : "linkage"},
-                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
-                                  : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
-                                                                                     : "thesis"},
-                  {"cache", o.cacheFolder.string()}};
-  return j;
-}
-
-nlohmann::json shapeJson(const CosegShapeResult& s) {
-  return {{"name", s.name},
-          {"status", s.status},
-          {"used", s.used},
-          {"warnings", s.warnings},
-          {"segments", s.numSegments},
-          {"faces", s.segments.size()},
-          {"descriptors_from_cache", s.descriptorsFromCache},
-          {"up", {s.up.x(), s.up.y(), s.up.z()}},
-          {"coalign_residual", s.coalignResidual}};
-}
-
-Labeling labelingOf(const std::vector<int>& faceLabels, int L) {
-  Labeling l;
-  for (int k = 0; k < L; ++k) l.labelId("part" + std::to_string(k));
-  l.faceLabels = faceLabels;
-  return l;
-}
-
 int runCoseg(const Args& args) {
   args.rejectUnknown(withMethodFlags({"out"}));
   const fs::path dir = args.positional(0, "DIR");
@@ -216,38 +144,16 @@ int runCoseg(const Args& args) {
   const ShapeSet set = loadShapeSet(dir, so);
   if (set.shapes.empty()) throw InvalidInput("no mesh files in " + dir.string());
   const CosegResult r = cosegment(inputsOf(set), o);
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (ec) throw IoError(outDir.string(), "cannot create output folder: " + ec.message());
-  nlohmann::json report = resultJson(r, o);
-  report["folder"] = dir.string();
-  report["shapes"] = nlohmann::json::array();
-  for (std::size_t i = 0; i < r.shapes.size(); ++i) {
-    const CosegShapeResult& s = r.shapes[i];
-    nlohmann::json sj = shapeJson(s);
-    if (s.used) {
-      const Mesh& mesh = set.shapes[i].mesh;
-      const Labeling lab = labelingOf(s.refinedLabels, r.numLabels);
-      const fs::path seg = outDir / (s.name + ".seg"), js = outDir / (s.name + ".json");
-      try {
-        writeLabels(seg, mesh, lab);
-        writeLabels(js, mesh, lab);
-        if (o.refine) writeLabels(outDir / (s.name + "_initial.seg"), mesh, labelingOf(s.initialLabels, r.numLabels));
-        sj["files"] = {seg.filename().string(), js.filename().string()};
-      } catch (const std::exception& e) {
-        sj["status"] = std::string("labels not written: ") + e.what();
-      }
-    }
-    report["shapes"].push_back(sj);
-  }
-  report["seconds"] = since(t0);
-  writeTextFileAtomically(outDir / "report.json", report.dump(2) + "\n");
+  std::vector<const Mesh*> meshes;
+  for (const auto& e : set.shapes) meshes.push_back(e.loaded ? &e.mesh : nullptr);
+  const CosegOutputResult written =
+      writeCosegOutput(outDir, meshes, r, o, {{"folder", dir.string()}, {"seconds", since(t0)}});
   int used = 0;
   for (const auto& s : r.shapes) used += s.used;
   std::printf("co-segmented %d of %zu shapes into %d labels (%d segments) in %.2f s; report: %s\n", used,
               r.shapes.size(), r.numLabels, r.numSegments, since(t0), (outDir / "report.json").string().c_str());
-  for (const auto& s : r.shapes)
-    if (!s.used) std::printf("  %s: %s\n", s.name.c_str(), s.status.c_str());
+  for (const auto& s : written.shapes)
+    if (s.status != "ok") std::printf("  %s: %s\n", s.name.c_str(), s.status.c_str());
   return 0;
 }
 
@@ -404,7 +310,7 @@ int runEvalCoseg(const Args& args) {
   const double seconds = since(t0);
   if (auto file = args.value("segments-csv")) writeTextFileAtomically(*file, segmentsCsv(set, idx, r));
   if (args.flag("json")) {
-    nlohmann::json j = resultJson(r, o);
+    nlohmann::json j = cosegResultJson(r, o);
     j["folder"] = dir.string();
     j["truth_labels"] = set.vocabulary;
     j["initial_mean"] = 100.0 * ev.initial.mean;
@@ -414,7 +320,7 @@ int runEvalCoseg(const Args& args) {
     j["shapes"] = nlohmann::json::array();
     std::size_t e = 0;
     for (std::size_t k = 0; k < r.shapes.size(); ++k) {
-      nlohmann::json sj = shapeJson(r.shapes[k]);
+      nlohmann::json sj = cosegShapeJson(r.shapes[k]);
       if (e < ev.evaluated.size() && ev.evaluated[e] == k) {
         sj["initial"] = 100.0 * ev.initial.perShape[e];
         sj["refined"] = 100.0 * ev.refined.perShape[e];

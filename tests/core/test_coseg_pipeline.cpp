@@ -10,6 +10,11 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "methods/coseg/coseg.h"
+#include "methods/coseg/coseg_output.h"
+#include "util/atomic_file.h"
+#include <QTemporaryDir>
+#include <nlohmann/json.hpp>
+#include "test_meshes.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -189,6 +194,60 @@ class TestCosegPipeline : public QObject {
     bad.refineRounds = 0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
   }
+  // writeCosegOutput: a used shape gets .seg/.json/_initial.seg, a shape whose labels do not fit
+  // its mesh is reported in report.json and the others are still written, a skipped shape writes
+  // nothing; report.json carries the run-level fields and `extra`; a size mismatch throws.
+  void outputFilesAndReport() {
+    namespace fs = std::filesystem;
+    const Mesh cube = test::unitCube();
+    const int F = cube.numFaces();
+    CosegResult r;
+    r.numLabels = 2;
+    r.numSegments = 3;
+    auto used = [F](const char* name, int faces) {
+      CosegShapeResult s;
+      s.name = name;
+      s.used = true;
+      s.status = "ok";
+      s.initialLabels.assign(static_cast<std::size_t>(F), 0);
+      s.refinedLabels.assign(static_cast<std::size_t>(faces), 0);
+      s.refinedLabels[0] = 1;
+      return s;
+    };
+    const CosegShapeResult a = used("a", F);
+    const CosegShapeResult b = used("b", F - 1);  // does not fit the cube
+    CosegShapeResult c;
+    c.name = "c";
+    c.status = "skipped: cannot read c.off";
+    r.shapes = {a, b, c};
+    CosegOptions o;
+    o.numLabels = 2;
+    QTemporaryDir tmp;
+    const fs::path out = fs::path(tmp.path().toStdString()) / "sub" / "out";
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, writeCosegOutput(out, {&cube}, r, o));
+    QVERIFY(!fs::exists(out));
+    const CosegOutputResult w = writeCosegOutput(out, {&cube, &cube, nullptr}, r, o, {{"folder", "x"}});
+    QCOMPARE(w.written, 1);
+    QCOMPARE(w.shapes[0].files.size(), std::size_t(3));
+    const Labeling back = readLabels(out / "a.seg", cube);
+    QCOMPARE(back.faceLabels, a.refinedLabels);
+    QCOMPARE(readLabels(out / "a_initial.seg", cube).faceLabels, a.initialLabels);
+    QCOMPARE(readLabels(out / "a.json", cube).names, (std::vector<std::string>{"part0", "part1"}));  // .seg has no names
+    QVERIFY(w.shapes[1].status.rfind("labels not written", 0) == 0);
+    QVERIFY(!fs::exists(out / "b.seg") && !fs::exists(out / "c.seg"));
+    const auto report = nlohmann::json::parse(readFileToString(w.report));
+    QCOMPARE(report["folder"].get<std::string>(), std::string("x"));
+    QCOMPARE(report["labels"].get<int>(), 2);
+    QCOMPARE(report["shapes"].size(), std::size_t(3));
+    QCOMPARE(report["shapes"][0]["files"].size(), std::size_t(2));
+    QVERIFY(report["shapes"][1]["status"].get<std::string>().rfind("labels not written", 0) == 0);
+    QCOMPARE(report["shapes"][2]["used"].get<bool>(), false);
+    // No temporary file is left behind.
+    for (const auto& e : fs::directory_iterator(out))
+      QVERIFY2(e.path().extension() != ".tmp" && e.path().filename().string().find(".tmp") == std::string::npos,
+               e.path().string().c_str());
+  }
+
 
   void coalignedOrientationIsConsistent() {
     PARTSCOPE_REQUIRE_SHARED_DATA();

@@ -1,0 +1,131 @@
+#include "methods/coseg/coseg_output.h"
+
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace partscope {
+namespace fs = std::filesystem;
+
+Labeling cosegLabeling(const std::vector<int>& faceLabels, int numLabels) {
+  Labeling l;
+  for (int k = 0; k < numLabels; ++k) l.labelId("part" + std::to_string(k));
+  l.faceLabels = faceLabels;
+  return l;
+}
+
+nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
+  nlohmann::json j;
+  j["labels_requested"] = o.numLabels;
+  j["labels"] = r.numLabels;
+  j["seed"] = o.seed;
+  j["refined"] = o.refine;
+  j["segments"] = r.numSegments;
+  j["sigma"] = r.sigma;
+  j["model_log_likelihood"] = r.modelLogLikelihood;
+  j["dissimilarity_term_medians"] = r.dissimilarityTermMedians;  // EMD of the 3 histograms, area, geometry
+  j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
+  j["disconnected_affinity"] = r.disconnectedAffinity;
+  j["cluster_sizes"] = r.clusterSizes;
+  j["cluster_priors"] = r.clusterPriors;
+  j["notes"] = r.notes;
+  j["coalign_reference"] =
+      r.coalignReference >= 0 ? nlohmann::json(r.shapes[static_cast<std::size_t>(r.coalignReference)].name)
+                              : nlohmann::json();
+  nlohmann::json t = nlohmann::json::object();
+  double total = 0.0;
+  for (const auto& s : r.timings) {
+    t[s.stage] = s.seconds;
+    total += s.seconds;
+  }
+  t["total"] = total;
+  j["timings"] = t;
+  j["options"] = {{"mean_shift_bandwidth", o.meanShiftBandwidth},
+                  {"segmentation_diffusion_time", o.segmentationDiffusionTime},
+                  {"min_segment_area", o.minSegmentArea},
+                  {"histogram_bins", o.histogramBins},
+                  {"diffusion_time", o.diffusion.time},
+                  {"sigma_scale", o.diffusion.sigmaScale},
+                  {"min_cluster_fraction", o.minClusterFraction},
+                  {"sigma_neighbour", o.diffusion.sigmaNeighbour},
+                  {"diffusion_dimensions", o.diffusion.dimensions},
+                  {"local_scaling", o.diffusion.localScalingNeighbour},
+                  {"data_weight", o.dataWeight},
+                  {"smoothness_weight", o.smoothnessWeight},
+                  {"refine_rounds", o.refineRounds},
+                  {"balance_terms", o.balanceDissimilarityTerms},
+                  {"axis_angle", o.descriptors.normalAxisAngle},
+                  {"sdf_rays", o.descriptors.sdf.raysPerFace},
+                  {"upright", static_cast<int>(o.descriptors.upright.method)},
+                  {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
+                  {"snap_up", o.snapUpToFileAxes},
+                  {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans"
+                                 : o.clustering == CosegOptions::Clustering::Ward ? "ward"
+                                                                                  : "linkage"},
+                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
+                                  : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
+                                                                                     : "thesis"},
+                  {"cache", o.cacheFolder.string()}};
+  return j;
+}
+
+nlohmann::json cosegShapeJson(const CosegShapeResult& s) {
+  return {{"name", s.name},
+          {"status", s.status},
+          {"used", s.used},
+          {"warnings", s.warnings},
+          {"segments", s.numSegments},
+          {"faces", s.segments.size()},
+          {"descriptors_from_cache", s.descriptorsFromCache},
+          {"up", {s.up.x(), s.up.y(), s.up.z()}},
+          {"coalign_residual", s.coalignResidual}};
+}
+
+CosegOutputResult writeCosegOutput(const fs::path& outDir, const std::vector<const Mesh*>& meshes,
+                                   const CosegResult& r, const CosegOptions& o, const nlohmann::json& extra) {
+  if (meshes.size() != r.shapes.size())
+    throw InvalidInput("writeCosegOutput: " + std::to_string(meshes.size()) + " meshes for " +
+                       std::to_string(r.shapes.size()) + " shapes");
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec) throw IoError(outDir.string(), "cannot create output folder: " + ec.message());
+  CosegOutputResult out;
+  out.report = outDir / "report.json";
+  nlohmann::json report = cosegResultJson(r, o);
+  if (extra.is_object())
+    for (const auto& [key, value] : extra.items()) report[key] = value;
+  report["shapes"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.shapes.size(); ++i) {
+    const CosegShapeResult& s = r.shapes[i];
+    nlohmann::json sj = cosegShapeJson(s);
+    CosegOutputShape os{s.name, s.used, s.status, {}};
+    if (s.used && !meshes[i]) {
+      os.status = sj["status"] = "labels not written: no mesh given";
+    } else if (s.used) {
+      const Mesh& mesh = *meshes[i];
+      const fs::path seg = outDir / (s.name + ".seg"), js = outDir / (s.name + ".json");
+      try {
+        const Labeling lab = cosegLabeling(s.refinedLabels, r.numLabels);
+        writeLabels(seg, mesh, lab);
+        os.files.push_back(seg);
+        writeLabels(js, mesh, lab);
+        os.files.push_back(js);
+        if (o.refine) {
+          const fs::path initial = outDir / (s.name + "_initial.seg");
+          writeLabels(initial, mesh, cosegLabeling(s.initialLabels, r.numLabels));
+          os.files.push_back(initial);
+        }
+        sj["files"] = {seg.filename().string(), js.filename().string()};
+        ++out.written;
+      } catch (const std::exception& e) {
+        os.status = std::string("labels not written: ") + e.what();
+        sj["status"] = os.status;
+      }
+    }
+    report["shapes"].push_back(sj);
+    out.shapes.push_back(std::move(os));
+  }
+  writeTextFileAtomically(out.report, report.dump(2) + "\n");
+  return out;
+}
+
+}  // namespace partscope

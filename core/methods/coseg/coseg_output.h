@@ -1,0 +1,50 @@
+#pragma once
+// Writing a co-segmentation to a folder, shared by `partscope-cli coseg` and the GUI's
+// Tools > Co-segment dataset: per used shape <name>.seg and <name>.json (refined labels, named
+// part0..part{L-1}), <name>_initial.seg when the refinement ran, and report.json (options,
+// per-stage timing, sigma, eigenvalues, cluster sizes, per-shape status). Every file is written
+// atomically (temporary file, then rename); report.json is written last, so a folder with a
+// report.json holds a complete result. A shape whose files cannot be written is reported in
+// report.json ("labels not written: ...") and the others are still written.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mesh/labels.h"
+#include "mesh/mesh.h"
+#include "methods/coseg/coseg.h"
+
+namespace partscope {
+
+// Per-face cluster ids -> a Labeling with names part0..part{L-1} (the label ids are the clusters).
+Labeling cosegLabeling(const std::vector<int>& faceLabels, int numLabels);
+
+// The run-level part of report.json: labels, seed, segments, sigma, eigenvalues, cluster sizes
+// and priors, notes, timings (per stage and total) and the options.
+nlohmann::json cosegResultJson(const CosegResult& result, const CosegOptions& options);
+// One shape's entry of report.json (status, warnings, segments, faces, up, cache use).
+nlohmann::json cosegShapeJson(const CosegShapeResult& shape);
+
+struct CosegOutputShape {
+  std::string name;
+  bool used = false;                     // took part in the co-segmentation
+  std::string status;                    // "ok", why it was skipped, or why its files were not written
+  std::vector<std::filesystem::path> files;  // written (empty when skipped or failed)
+};
+
+struct CosegOutputResult {
+  std::filesystem::path report;         // outDir / "report.json"
+  std::vector<CosegOutputShape> shapes;  // input order
+  int written = 0;                       // shapes whose label files were written
+};
+
+// meshes[i] is the mesh of result.shapes[i] (nullptr for a shape that was not loaded). `extra`
+// is merged into report.json at the top level (e.g. "folder", "seconds"). Creates outDir.
+// Throws IoError when outDir cannot be created or report.json cannot be written; InvalidInput
+// when meshes and result.shapes differ in size.
+CosegOutputResult writeCosegOutput(const std::filesystem::path& outDir, const std::vector<const Mesh*>& meshes,
+                                   const CosegResult& result, const CosegOptions& options,
+                                   const nlohmann::json& extra = nlohmann::json::object());
+
+}  // namespace partscope
