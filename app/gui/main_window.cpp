@@ -19,6 +19,12 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <chrono>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
@@ -41,9 +47,12 @@
 #include "label_document.h"
 #include "descriptors/face_descriptors.h"
 #include "geometry/shape_diameter.h"
+#include "methods/coseg/coseg.h"
+#include "methods/coseg/coseg_output.h"
 #include "methods/supervised/supervised.h"
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
+#include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "mesh_view.h"
@@ -395,6 +404,7 @@ void MainWindow::buildActions() {
                                                    tr("PartScope models (*.model);;All files (*)"));
     if (!p.isEmpty()) labelWithModel(p);
   });
+  edit->addAction(tr("&Apply co-segmentation result"), this, [this] { applyCosegResult(); });
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto toggle = [&](const QString& text, const QKeySequence& key, bool on, auto fn) {
@@ -548,6 +558,9 @@ void MainWindow::buildActions() {
   for (int k = 1; k <= 9; ++k)
     connect(windowKey(tr("Choose label %1").arg(k), QKeySequence(QString::number(k))), &QAction::triggered, this,
             [this, k] { m_palette->setCurrentLabel(k - 1); });
+
+  QMenu* toolsMenu = menuBar()->addMenu(tr("T&ools"));
+  toolsMenu->addAction(tr("&Co-segment dataset..."), this, &MainWindow::cosegmentDatasetCommand);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Keyboard shortcuts..."), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);
@@ -899,7 +912,7 @@ void MainWindow::labelWithModel(const QString& modelPath) {
         auto r = std::make_shared<Result>();
         r->model = readSupervisedModel(path);  // IoError for a missing, foreign or corrupt file
         const FaceDescriptors d = computeFaceDescriptors(*mesh, r->model.descriptors, c.sub(0.0, 0.9));
-        const Eigen::MatrixXd p = labelProbabilities(r->model, d);
+        const Eigen::MatrixXd p = labelProbabilities(r->model, *mesh, d);
         r->labels = labelShape(r->model, *mesh, p, r->model.weights, c.sub(0.9, 1.0));
         return std::any(std::shared_ptr<const Result>(std::move(r)));
       },
@@ -920,6 +933,134 @@ void MainWindow::labelWithModel(const QString& modelPath) {
         m_statusText->setText(
             tr("Labelled with %1 (%2 labels)").arg(QFileInfo(modelPath).fileName()).arg(r->model.labels.size()));
       });
+}
+
+void MainWindow::startCosegmentation(const CosegRequest& request) {
+  namespace fs = std::filesystem;
+  const fs::path folder(request.folder.toStdU16String()), out(request.outDir.toStdU16String());
+  CosegOptions o;  // the fixed defaults of docs/RESULTS.md; L and the refinement from the dialog
+  o.numLabels = std::max(1, request.labels);
+  o.refine = !request.initialOnly;
+  o.cacheFolder =
+      fs::path((QStandardPaths::writableLocation(QStandardPaths::CacheLocation) + "/coseg").toStdU16String());
+  struct Result {
+    CosegOutputResult written;
+    int numLabels = 0, numSegments = 0;
+    double seconds = 0.0;
+  };
+  m_statusText->setText(tr("co-segmenting %1 ...").arg(request.folder));
+  m_jobs->start(
+      QStringLiteral("co-segment"),
+      [folder, out, o](const RunControl& c) {
+        const auto t0 = std::chrono::steady_clock::now();
+        ShapeSetOptions so;
+        so.loadLabels = false;
+        const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder
+        if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
+        std::vector<CosegInputShape> in;
+        std::vector<const Mesh*> meshes;
+        for (const auto& e : set.shapes) {
+          in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
+          meshes.push_back(e.loaded ? &e.mesh : nullptr);
+        }
+        const CosegResult r = cosegment(in, o, c.sub(0.1, 0.97));
+        c.throwIfCancelled();  // the last point where Cancel leaves nothing behind
+        auto res = std::make_shared<Result>();
+        res->numLabels = r.numLabels;
+        res->numSegments = r.numSegments;
+        res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        res->written = writeCosegOutput(out, meshes, r, o, {{"folder", folder.string()}, {"seconds", res->seconds}});
+        return std::any(std::shared_ptr<const Result>(std::move(res)));
+      },
+      [this, request](std::any result) {
+        const auto r = std::any_cast<std::shared_ptr<const Result>>(std::move(result));
+        m_cosegOut = request.outDir;
+        QStringList problems;
+        for (const auto& s : r->written.shapes)
+          if (s.status != "ok") problems << QString::fromStdString(s.name + ": " + s.status);
+        m_cosegSummary = tr("Co-segmented %1 of %2 shapes into %3 labels (%4 segments) in %5 s; written to %6")
+                             .arg(r->written.written)
+                             .arg(r->written.shapes.size())
+                             .arg(r->numLabels)
+                             .arg(r->numSegments)
+                             .arg(r->seconds, 0, 'f', 1)
+                             .arg(QDir::toNativeSeparators(request.outDir));
+        if (!problems.isEmpty()) m_cosegSummary += tr(". Not labelled: ") + problems.join(QStringLiteral("; "));
+        m_statusText->setText(m_cosegSummary);
+        if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
+          QMessageBox::information(this, tr("Co-segment dataset"),
+                                   m_cosegSummary + tr(".\n\nEdit > Apply co-segmentation result loads the labels "
+                                                       "of the open shape."));
+      });
+}
+
+void MainWindow::cosegmentDatasetCommand() {
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Co-segment dataset"));
+  auto* form = new QFormLayout(&dialog);
+  QString folder = m_dataset->folder();
+  if (folder.isEmpty() && m_doc->hasMesh() && !m_doc->meshPath().isEmpty())
+    folder = QFileInfo(m_doc->meshPath()).absolutePath();
+  if (folder.isEmpty()) folder = m_lastDir;
+  auto* folderEdit = new QLineEdit(folder, &dialog);
+  auto* outEdit = new QLineEdit(folder.isEmpty() ? QString() : folder + "/coseg", &dialog);
+  auto browse = [&dialog](QLineEdit* edit, const QString& title) {
+    auto* row = new QWidget(&dialog);
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(edit, 1);
+    auto* button = new QPushButton(QObject::tr("Browse..."), row);
+    QObject::connect(button, &QPushButton::clicked, &dialog, [&dialog, edit, title] {
+      const QString d = QFileDialog::getExistingDirectory(&dialog, title, edit->text());
+      if (!d.isEmpty()) edit->setText(d);
+    });
+    layout->addWidget(button);
+    return row;
+  };
+  form->addRow(tr("Shapes folder:"), browse(folderEdit, tr("Folder of meshes of one family")));
+  auto* labels = new QSpinBox(&dialog);
+  labels->setRange(1, 64);
+  labels->setValue(m_doc->hasMesh() && m_doc->labeling().numLabels() >= 2 ? m_doc->labeling().numLabels() : 4);
+  labels->setToolTip(tr("L: the maximum number of part classes"));
+  form->addRow(tr("Part classes (L):"), labels);
+  form->addRow(tr("Output folder:"), browse(outEdit, tr("Output folder")));
+  auto* initialOnly = new QCheckBox(tr("Initial labeling only (no graph-cut refinement)"), &dialog);
+  form->addRow(initialOnly);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
+  QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  if (folderEdit->text().isEmpty() || outEdit->text().isEmpty()) {
+    QMessageBox::warning(this, tr("Co-segment dataset"), tr("Choose a shapes folder and an output folder."));
+    return;
+  }
+  startCosegmentation({folderEdit->text(), labels->value(), outEdit->text(), initialOnly->isChecked()});
+}
+
+bool MainWindow::applyCosegResult(const QString& outDir) {
+  if (!m_doc->hasMesh() || m_doc->meshPath().isEmpty()) {
+    m_statusText->setText(tr("Apply co-segmentation result: open a mesh first"));
+    return false;
+  }
+  QString dir = outDir.isEmpty() ? m_cosegOut : outDir;
+  if (dir.isEmpty())
+    dir = QFileDialog::getExistingDirectory(this, tr("Folder of a co-segmentation result"), m_lastDir);
+  if (dir.isEmpty()) return false;
+  const std::filesystem::path meshPath(m_doc->meshPath().toStdU16String());
+  const std::filesystem::path labelPath =
+      std::filesystem::path(dir.toStdU16String()) / (meshPath.stem().string() + ".json");
+  try {
+    if (!std::filesystem::exists(labelPath))
+      throw IoError(labelPath.string(), "no co-segmentation result for this shape in that folder");
+    Labeling labels = readLabels(labelPath, *m_doc->mesh());  // InvalidInput: face count differs
+    m_doc->replaceLabeling(std::move(labels), tr("Apply co-segmentation result"));
+  } catch (const std::exception& e) {
+    showError(tr("Apply co-segmentation result"), e);
+    return false;
+  }
+  m_statusText->setText(tr("Applied %1").arg(QString::fromStdString(labelPath.string())));
+  return true;
 }
 
 void MainWindow::startShapeDiameter() {

@@ -98,6 +98,34 @@ class MainWindow : public QMainWindow {
   // and changes nothing.
   void labelWithModel(const QString& modelPath);
 
+  // --- Tools > Co-segment dataset (thesis chapter 4, core/methods/coseg) ---
+  struct CosegRequest {
+    QString folder;            // the meshes of one family
+    int labels = 4;            // L, the maximum number of part classes
+    QString outDir;            // where the labels and report.json go
+    bool initialOnly = false;  // skip the graph-cut refinement
+  };
+  // Runs the co-segmentation as a job (kind "co-segment", progress and Cancel in the status bar):
+  // loads every mesh of the folder (unreadable ones are skipped and listed), core cosegment with
+  // the default CosegOptions (the descriptor cache lives in the user's cache folder, so a re-run
+  // with another L takes seconds), then writeCosegOutput into outDir: the same files as
+  // `partscope-cli coseg` (<name>.seg, <name>.json, <name>_initial.seg, report.json). Cancelled
+  // before the end: nothing is written. When done: a summary (shapes used, skipped with reasons)
+  // in the status line and a message box; outDir becomes the folder Apply reads from.
+  void startCosegmentation(const CosegRequest& request);
+  // Tools > Co-segment dataset...: the dialog (folder, L, output folder, initial only), defaults
+  // from the dataset browser's folder or the open mesh's folder.
+  void cosegmentDatasetCommand();
+  QString lastCosegFolder() const { return m_cosegOut; }
+  // The summary of the last finished co-segmentation (also shown in the status line).
+  QString lastCosegSummary() const { return m_cosegSummary; }
+  // Edit > Apply co-segmentation result: reads <outDir>/<mesh stem>.json (outDir empty: the last
+  // co-segmentation's folder, else the user is asked) for the open mesh and makes it the labeling
+  // in ONE undoable step (the label file keeps pointing where it did: Save does not write into
+  // the result folder). A missing result or one whose face count differs from the mesh is
+  // reported and changes nothing. Returns whether it applied.
+  bool applyCosegResult(const QString& outDir = {});
+
   // --- Help menu ---
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
   // a shortcut (so it cannot go stale), grouped by menu / toolbar, followed by the mouse bindings.
@@ -167,6 +195,8 @@ class MainWindow : public QMainWindow {
   QString m_vocabularyPath;
   QAction* m_vocabularyEveryShape = nullptr;  // File > Apply the vocabulary to every opened shape
   QString m_lastDir;                          // start folder of file dialogs
+  QString m_cosegOut;                         // output folder of the last finished co-segmentation
+  QString m_cosegSummary;
   QDialog* m_shortcutsDialog = nullptr;       // Help > Keyboard shortcuts (non-modal, reused)
   QAction* m_labelColoursAction = nullptr;    // View > Label colours (T)
   QAction* m_areaAction = nullptr;            // View > Colour by face area

@@ -33,6 +33,9 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "methods/supervised/supervised.h"
+#include "util/atomic_file.h"
+#include <nlohmann/json.hpp>
+#include <set>
 #include "test_support.h"
 #include "mesh_view.h"
 #include "tool_controller.h"
@@ -360,7 +363,10 @@ class TestMainWindow : public QObject {
       QVERIFY(!area->isChecked());  // exclusive
       QVERIFY(w.jobs()->isRunning("shape diameter"));
       QVERIFY(cancel->isVisible());
-      QTest::mouseClick(cancel, Qt::LeftButton);  // before the job can finish: the same event-loop turn
+      // Before the job can deliver: the same event-loop turn. click() emits clicked() without
+      // processing events (QTest::mouseClick may process them, and on an idle machine the SDF of
+      // this ball can finish and be shown first: the test then failed about 1 run in 4).
+      cancel->click();
       QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 20000);
       QTest::qWait(100);  // a late result must not switch the view either
       QVERIFY2(!sdf->isChecked(), "SDF still ticked after cancel");
@@ -584,6 +590,90 @@ class TestMainWindow : public QObject {
     QVERIFY2(message.contains("bad.model"), qPrintable(message));
     QCOMPARE(w.document()->labeling().faceLabels, before.faceLabels);
     QCOMPARE(w.document()->undoStack()->count(), steps + 1);  // the undone step is still there to redo
+  }
+
+  // Tools > Co-segment dataset: the six example glasses plus an unreadable file, L = 3. The job
+  // writes the CLI's files for every readable shape and report.json, and reports the bad file as
+  // skipped. Edit > Apply co-segmentation result makes the open shape's result one undoable step
+  // (Save still points at the shape's own label file); a result with another face count is refused
+  // with a message naming the file. A cancelled run writes nothing.
+  void cosegmentDatasetWritesAppliesAndCancels() {
+    namespace fs = std::filesystem;
+    const fs::path src = test::examples() / "glasses";
+    const fs::path set = fs::path(m_data.path().toStdString()) / "coseg_set";
+    fs::create_directories(set);
+    const std::vector<std::string> ids{"46", "47", "52", "53", "58", "60"};
+    for (const auto& id : ids) fs::copy_file(src / (id + ".off"), set / (id + ".off"));
+    std::ofstream(set / "broken.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n";  // truncated
+    const QString out = QString::fromStdString((fs::path(m_data.path().toStdString()) / "coseg_out").string());
+
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.startCosegmentation({QString::fromStdString(set.string()), 3, out, false});
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
+    QCOMPARE(w.lastCosegFolder(), out);
+    QVERIFY2(w.lastCosegSummary().contains("6 of 7 shapes"), qPrintable(w.lastCosegSummary()));
+    QVERIFY2(w.lastCosegSummary().contains("broken"), qPrintable(w.lastCosegSummary()));
+    const fs::path outDir = out.toStdString();
+    const auto report = nlohmann::json::parse(readFileToString(outDir / "report.json"));
+    QCOMPARE(report["labels"].get<int>(), 3);
+    QCOMPARE(report["shapes"].size(), std::size_t(7));
+    std::set<int> used;
+    for (const auto& sj : report["shapes"]) {
+      const std::string name = sj["name"];
+      if (name == "broken") {
+        QCOMPARE(sj["used"].get<bool>(), false);
+        QVERIFY(!fs::exists(outDir / "broken.seg"));
+        continue;
+      }
+      QCOMPARE(sj["status"].get<std::string>(), std::string("ok"));
+      const Mesh mesh = readMesh(set / (name + ".off"));
+      for (const char* suffix : {".seg", ".json", "_initial.seg"}) {
+        const Labeling l = readLabels(outDir / (name + suffix), mesh);  // throws if the face count differs
+        for (int f : l.faceLabels) {
+          QVERIFY(f >= 0 && f < 3);
+          used.insert(f);
+        }
+      }
+    }
+    QVERIFY(used.size() >= 2);  // a labeling, not one part
+
+    // Apply on shape 60 (its own label file is next to it: Save must keep writing there).
+    const QString mesh60 = QString::fromStdString((set / "60.off").string());
+    fs::copy_file(src / "60_labels.txt", set / "60_labels.txt");
+    w.openMeshNow(mesh60);
+    const QString ownLabels = w.document()->labelPath();
+    const Labeling before = w.document()->labeling();
+    const int steps = w.document()->undoStack()->count();
+    QVERIFY(w.applyCosegResult());
+    QCOMPARE(w.document()->undoStack()->count(), steps + 1);
+    const Labeling expected = readLabels(outDir / "60.json", *w.document()->mesh());
+    QCOMPARE(w.document()->labeling().faceLabels, expected.faceLabels);
+    QCOMPARE(w.document()->labelPath(), ownLabels);
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->labeling().faceLabels, before.faceLabels);
+
+    // A result whose face count differs: refused, named, nothing changes.
+    const fs::path wrong = fs::path(m_data.path().toStdString()) / "coseg_wrong";
+    fs::create_directories(wrong);
+    fs::copy_file(outDir / "46.json", wrong / "60.json");
+    QString message;
+    closeNextMessageBox(&message);
+    QVERIFY(!w.applyCosegResult(QString::fromStdString(wrong.string())));
+    QTRY_VERIFY_WITH_TIMEOUT(!message.isEmpty(), 5000);
+    QVERIFY2(message.contains("60.json"), qPrintable(message));
+    QCOMPARE(w.document()->labeling().faceLabels, before.faceLabels);
+    QCOMPARE(w.document()->undoStack()->count(), steps + 1);
+
+    // Cancel right after the start: no output folder content at all.
+    const QString out2 = QString::fromStdString((fs::path(m_data.path().toStdString()) / "coseg_cancel").string());
+    w.startCosegmentation({QString::fromStdString(set.string()), 2, out2, false});
+    w.jobs()->cancel(QStringLiteral("co-segment"));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
+    QVERIFY(!fs::exists(fs::path(out2.toStdString()) / "report.json"));
+    QVERIFY(!fs::exists(fs::path(out2.toStdString()) / "60.seg"));
+    QCOMPARE(w.lastCosegFolder(), out);  // still the finished run
   }
 
   // View > Colour by dihedral angle: the scalar shown is core's per-face sharpest edge; it excludes
