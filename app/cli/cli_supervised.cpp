@@ -89,7 +89,7 @@ Labeling modelLabeling(const SupervisedModel& m, std::vector<int> faces) {
 // ------------------------------------------------------------------------------------- train
 int runTrain(const Args& args) {
   args.rejectUnknown({"out", "seed", "cache", "no-cache", "no-grid-search", "quiet", "rounds", "faces-per-shape",
-                      "theta-grid", "length-grid", "eta-grid", "spin-images"});
+                      "theta-grid", "length-grid", "eta-grid", "spin-images", "label-context"});
   const GridSearchOptions gridOpts = gridOptions(args);
   if (args.positional().empty()) throw UsageError("expected at least one SHAPEDIR");
   const auto out = args.value("out");
@@ -140,6 +140,7 @@ int runTrain(const Args& args) {
   o.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.labelBoost.rounds));
   o.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.maxFacesPerShape));
   o.descriptors.spinImages = args.flag("spin-images");
+  o.labelContext = args.flag("label-context");
   const auto t0 = Clock::now();
   const RunControl rc = progress(quiet);
   std::vector<FaceDescriptors> desc(shapes.size());
@@ -192,9 +193,10 @@ int runTrain(const Args& args) {
   std::printf("trained on %zu shapes (%zu learn, %zu grid search), %zu labels, %d sampled faces, %d pair samples\n",
               shapes.size(), nLearn, shapes.size() - nLearn, r.model.labels.size(), r.sampledFaces, r.pairSamples);
   std::printf(
-      "seconds: descriptors %.2f, label classifiers %.2f, pair classifier %.2f, compatibility %.2f, grid search %.2f, "
-      "total %.2f\n",
-      tDesc, r.seconds.labelClassifiers, r.seconds.pairClassifier, r.seconds.compatibility, tGrid, since(t0));
+      "seconds: descriptors %.2f, label classifiers %.2f, label context %.2f, pair classifier %.2f, compatibility %.2f, "
+      "grid search %.2f, total %.2f\n",
+      tDesc, r.seconds.labelClassifiers, r.seconds.labelContext, r.seconds.pairClassifier, r.seconds.compatibility,
+      tGrid, since(t0));
   std::printf("descriptor blocks (s, summed over shapes; 0 = cached):");
   for (int b = 0; b < kNumDescriptorBlocks; ++b)
     if (desc.front().blockSize[b] > 0)
@@ -254,7 +256,7 @@ int runLabel(const Args& args) {
   d.cacheDir = cacheDir(args);
   const auto t0 = Clock::now();
   const FaceDescriptors desc = computeFaceDescriptors(mesh, d, progress(args.flag("quiet")));
-  const Eigen::MatrixXd p = labelProbabilities(model, desc);
+  const Eigen::MatrixXd p = labelProbabilities(model, mesh, desc);
   const std::vector<int> labels = labelShape(model, mesh, p, model.weights);
   endProgress(args.flag("quiet"));
   writeLabels(*out, mesh, modelLabeling(model, labels));
@@ -313,7 +315,7 @@ int runCorrespond(const Args& args) {
                         db = computeFaceDescriptors(b, d, rc.sub(0.45, 0.9));
   const double tDesc = since(t0);
   const auto t1 = Clock::now();
-  const Eigen::MatrixXd prA = labelProbabilities(model, da), prB = labelProbabilities(model, db);
+  const Eigen::MatrixXd prA = labelProbabilities(model, a, da), prB = labelProbabilities(model, b, db);
   std::vector<InterArc> arcs;
   if (content) arcs = pairFeatures(model, a, da, b, db, static_cast<std::uint64_t>(args.intValue("seed", 1)));
   const JointLabelingResult j = jointLabeling(model, a, prA, b, prB, arcs, model.weights, content, rc.sub(0.9, 1.0));
@@ -371,7 +373,7 @@ int runCorrespond(const Args& args) {
 // ---------------------------------------------------------------------------- eval supervised
 int runEval(const Args& args) {
   args.rejectUnknown({"runs", "seed", "json", "cache", "no-cache", "fixed-weights", "max-pairs", "quiet", "rounds",
-                      "faces-per-shape", "theta-grid", "length-grid", "eta-grid", "spin-images"});
+                      "faces-per-shape", "theta-grid", "length-grid", "eta-grid", "spin-images", "label-context"});
   const fs::path dir = args.positional(0, "CLASSDIR");
   SupervisedEvalOptions o;
   o.runs = static_cast<int>(args.intValue("runs", 5));
@@ -382,6 +384,7 @@ int runEval(const Args& args) {
   o.train.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.train.maxFacesPerShape));
   o.train.descriptors.cacheDir = cacheDir(args);
   o.train.descriptors.spinImages = args.flag("spin-images");
+  o.train.labelContext = args.flag("label-context");
   o.grid = gridOptions(args);
   const bool json = args.flag("json");
   const ShapeSet set = loadShapeSet(dir);
@@ -401,6 +404,7 @@ int runEval(const Args& args) {
     j["rounds"] = o.train.labelBoost.rounds;
     j["faces_per_shape"] = o.train.maxFacesPerShape;
     j["spin_images"] = o.train.descriptors.spinImages;
+    j["label_context"] = o.train.labelContext;
     j["seconds"] = r.seconds;
     j["descriptor_seconds"] = r.descriptorSeconds;
     j["skipped"] = r.skipped;
@@ -450,13 +454,15 @@ int runEval(const Args& args) {
 // level-1 values of the grid search (default 0,0.03,0.1,0.3,1,3; eta 0,0.1,0.3,1,3).
 // --spin-images: add the spin-image descriptor block (FaceDescriptorOptions::spinImages, 25 more
 // columns, off by default); the model records it, so label/correspond use it without the flag.
+// --label-context: a second classifier stage on the descriptors plus the out-of-fold label
+// probabilities of each face's surroundings (auto-context, label_context.h; off by default).
 PARTSCOPE_CLI_COMMAND(
     "train",
     "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search] "
-    "[--rounds N] [--faces-per-shape N] [--spin-images] [--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] "
+    "[--rounds N] [--faces-per-shape N] [--spin-images] [--label-context] [--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] "
     "[--quiet]",
     "Learn per-label classifiers, pair classifier and label compatibility from labelled shapes.",
-    {"no-cache", "no-grid-search", "quiet", "spin-images"}, runTrain);
+    {"no-cache", "no-grid-search", "quiet", "spin-images", "label-context"}, runTrain);
 PARTSCOPE_CLI_COMMAND(
     "label", "label MODEL MESH --out LABELS [--probabilities FILE] [--truth LABELS] [--cache DIR|--no-cache] [--quiet]",
     "Label one mesh with a trained model (probabilistic labels + graph cut).", {"no-cache", "quiet"}, runLabel);
@@ -467,12 +473,13 @@ PARTSCOPE_CLI_COMMAND(
     "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
     {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
 // --max-pairs: only the first N test pairs per run (default 0 = all); --rounds, --faces-per-shape,
-// --spin-images and the grids as for train.
+// --spin-images, --label-context and the grids as for train.
 PARTSCOPE_CLI_COMMAND("eval supervised",
                       "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights] "
-                      "[--cache DIR|--no-cache] [--rounds N] [--faces-per-shape N] [--spin-images] [--max-pairs N] "
+                      "[--cache DIR|--no-cache] [--rounds N] [--faces-per-shape N] [--spin-images] [--label-context] "
+                      "[--max-pairs N] "
                       "[--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] [--quiet]",
                       "Thesis 3.5 protocol: 60/40 splits, joint labeling of test pairs, eq. 3.5 and 4.12 accuracies.",
-                      {"json", "no-cache", "fixed-weights", "quiet", "spin-images"}, runEval);
+                      {"json", "no-cache", "fixed-weights", "quiet", "spin-images", "label-context"}, runEval);
 
 }  // namespace partscope::cli

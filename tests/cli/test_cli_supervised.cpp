@@ -381,6 +381,36 @@ class TestCliSupervised : public QObject {
     QCOMPARE(j["runs"].toArray().size(), 1);
   }
 
+  void labelContextFlag() {
+    // train --label-context: the model (file version 3) has the second stage and prints its time;
+    // label uses it from the model file; eval supervised --label-context says so in its JSON.
+    const QString model = tmp("context.model");
+    CliRun t = runCli(QStringList{"train", tmp("train"), "--out", model, "--quiet", "--rounds", "10",
+                                  "--faces-per-shape", "200", "--no-grid-search", "--label-context"} +
+                      cache());
+    QVERIFY2(t.code == 0, t.err.constData());
+    QVERIFY2(QString::fromUtf8(t.out).contains("label context "), t.out.constData());
+    const SupervisedModel m = readSupervisedModel(model.toStdString());
+    QVERIFY(m.labelContext);
+    QCOMPARE(m.contextClassifiers.size(), m.labels.size());
+    QVERIFY(test::readWholeFile(model).contains("\"version\": 3"));
+    const QString mesh = glassesMesh(kHeldOut);
+    CliRun l = runCli(QStringList{"label", model, mesh, "--out", tmp("context_labels.txt"), "--quiet"} + cache());
+    QVERIFY2(l.code == 0, l.err.constData());
+    const QString problem = labelFileProblem(tmp("context_labels.txt"), readMesh(mesh.toStdString()), m.labels);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    const CliRun e =
+        runCli(QStringList{"eval", "supervised", q(glassesDir()), "--runs", "1", "--rounds", "10", "--faces-per-shape",
+                           "200", "--fixed-weights", "--max-pairs", "1", "--label-context", "--json"} +
+               cache());
+    QVERIFY2(e.code == 0, e.err.constData());
+    QString error;
+    const QJsonObject j = parseJson(e.out, &error);
+    QVERIFY2(error.isEmpty(), qPrintable(error));
+    QCOMPARE(j["label_context"].toBool(), true);
+    QVERIFY(j["correspondence_mean"].toDouble() > 50.0);
+  }
+
   void badTrainingLabels() {
     // One mesh whose label file names a face the mesh does not have: reported, skipped, and the
     // model is trained on the other five.

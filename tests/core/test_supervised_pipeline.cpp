@@ -12,8 +12,10 @@
 #include <random>
 
 #include "eval/correspondence_accuracy.h"
+#include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
+#include "methods/supervised/label_context.h"
 #include "methods/supervised/supervised.h"
 #include "methods/supervised/supervised_eval.h"
 #include "grid_search_values.h"
@@ -175,6 +177,139 @@ class TestSupervisedPipeline : public QObject {
     QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "newer.json"));
     QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "missing.json"));
     fs::remove_all(dir);
+  }
+
+  // Label context kernels (label_context.h): the iteration rule, diffusion that keeps constants
+  // and row sums, stays inside a connected component and spreads a step symmetrically; the column
+  // layout of labelContextFeatures (radii in any order); bad input.
+  void labelContextKernels() {
+    QCOMPARE(contextDiffusionIterations(0.05, 20000), 85);    // ceil(1.7 * 0.0025 * 20000)
+    QCOMPARE(contextDiffusionIterations(0.15, 20000), 765);   // ceil(1.7 * 0.0225 * 20000)
+    QCOMPARE(contextDiffusionIterations(1.0, 1000000), 3000); // cap
+    QCOMPARE(contextDiffusionIterations(0.01, 1), 1);         // at least one step
+    const Mesh m = strip(40);                                 // 80 faces of equal area
+    const int F = m.numFaces();
+    Eigen::MatrixXd P(F, 2);
+    for (int f = 0; f < F; ++f) P.row(f) << (f < F / 2 ? 1.0 : 0.0), (f < F / 2 ? 0.0 : 1.0);
+    const Eigen::MatrixXd D = diffuseOverFaces(m, P, 30);
+    QVERIFY(((D.rowwise().sum().array() - 1.0).abs() < 1e-12).all());
+    QVERIFY(D(0, 0) > 0.99 && D(F - 1, 1) > 0.99);            // far from the step: unchanged
+    QVERIFY(D(F / 2 - 1, 0) < 0.9 && D(F / 2, 0) > 0.1);      // at the step: mixed
+    for (int f = 0; f < F; ++f) QVERIFY(std::abs(D(f, 0) - D(F - 1 - f, 1)) < 1e-9);  // mirror symmetry
+    for (int f = 1; f < F; ++f) QVERIFY(D(f, 0) <= D(f - 1, 0) + 1e-12 || f % 2 == 1);  // decreasing in x (per quad)
+    const Eigen::MatrixXd ones = Eigen::MatrixXd::Constant(F, 3, 0.25);
+    QVERIFY((diffuseOverFaces(m, ones, 50).array() - 0.25).abs().maxCoeff() < 1e-12);
+    // Two components never exchange mass.
+    Mesh::Vertices V(2 * m.numVertices(), 3);
+    V << m.vertices(), m.vertices().rowwise() + Eigen::RowVector3d(0, 5, 0);
+    Mesh::Faces T(2 * F, 3);
+    T << m.faces(), m.faces().array() + m.numVertices();
+    const Mesh two(V, T);
+    Eigen::MatrixXd Q(2 * F, 2);
+    for (int f = 0; f < 2 * F; ++f) Q.row(f) << (f < F ? 1.0 : 0.0), (f < F ? 0.0 : 1.0);
+    QCOMPARE(diffuseOverFaces(two, Q, 200), Q);
+    // Columns: [P | P at radius 0.15 | P at radius 0.05] for radii {0.15, 0.05}.
+    LabelContextOptions o;
+    o.radii = {0.15, 0.05};
+    const Eigen::MatrixXd C = labelContextFeatures(m, P, o);
+    QCOMPARE(C.cols(), Eigen::Index(6));
+    QCOMPARE(Eigen::MatrixXd(C.leftCols(2)), P);
+    QCOMPARE(Eigen::MatrixXd(C.middleCols(2, 2)), diffuseOverFaces(m, P, contextDiffusionIterations(0.15, F)));
+    QCOMPARE(Eigen::MatrixXd(C.rightCols(2)), diffuseOverFaces(m, P, contextDiffusionIterations(0.05, F)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, diffuseOverFaces(m, Eigen::MatrixXd(F - 1, 2), 1));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelContextFeatures(m, Eigen::MatrixXd(F + 1, 2), {}));
+    o.radii = {0.1, 0.0};
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelContextFeatures(m, P, o));
+  }
+
+  // A label-context model on 5 example glasses: second-stage classifiers over 70 + 3 K columns,
+  // deterministic, labels the 6th glasses well (> 80% of the area, the bar of the GUI test), file
+  // version 3 that round-trips to the same probabilities; the descriptor-only overload refuses it;
+  // a default model stays version 1 without the key; a damaged context section is refused.
+  void labelContextModel() {
+    const fs::path dir = test::examples() / "glasses";
+    if (!fs::is_regular_file(dir / "46.off")) QSKIP("examples/glasses not found");
+    std::vector<Mesh> meshes;
+    std::vector<Labeling> labels;
+    std::vector<std::string> vocabulary;
+    for (const char* id : {"46", "47", "52", "53", "58"}) {
+      meshes.push_back(readMesh(dir / (std::string(id) + ".off")));
+      labels.push_back(readLabels(dir / (std::string(id) + "_labels.txt"), meshes.back()));
+    }
+    for (const Labeling& l : labels)
+      for (const auto& n : l.names)
+        if (std::find(vocabulary.begin(), vocabulary.end(), n) == vocabulary.end()) vocabulary.push_back(n);
+    for (Labeling& l : labels) {
+      for (int& f : l.faceLabels)
+        if (f >= 0) f = static_cast<int>(std::find(vocabulary.begin(), vocabulary.end(), l.names[f]) - vocabulary.begin());
+      l.names = vocabulary;
+    }
+    std::vector<TrainingShape> shapes;
+    for (std::size_t i = 0; i < meshes.size(); ++i) shapes.push_back({std::to_string(i), &meshes[i], &labels[i]});
+    const fs::path cache = tempDir("partscope_test_context_cache");
+    SupervisedTrainOptions o;
+    o.labelBoost.rounds = 30;
+    o.maxFacesPerShape = 300;
+    o.trainPairClassifier = false;
+    o.descriptors.cacheDir = cache;
+    const SupervisedModel plain = trainSupervised(shapes, vocabulary, o).model;
+    o.labelContext = true;
+    const SupervisedTrainResult ctx = trainSupervised(shapes, vocabulary, o);
+    const SupervisedModel& m = ctx.model;
+    const int K = static_cast<int>(m.labels.size());
+    QVERIFY(m.labelContext);
+    QVERIFY(ctx.seconds.labelContext > 0.0);
+    QCOMPARE(int(m.contextClassifiers.size()), K);
+    bool usesContext = false;
+    for (const auto& c : m.contextClassifiers)
+      for (const Stump& st : c.stumps) {
+        QVERIFY(st.feature >= 0 && st.feature < 70 + 3 * K);
+        usesContext = usesContext || st.feature >= 70;
+      }
+    QVERIFY2(usesContext, "no second-stage stump uses a context column");
+    // Stage 1 is the plain model's classifiers, trained on the same faces.
+    for (int l = 0; l < K; ++l) QCOMPARE(m.labelClassifiers[l].stumps.size(), plain.labelClassifiers[l].stumps.size());
+    const SupervisedModel again = trainSupervised(shapes, vocabulary, o).model;
+    for (int l = 0; l < K; ++l)
+      for (std::size_t k = 0; k < m.contextClassifiers[l].stumps.size(); ++k) {
+        QCOMPARE(again.contextClassifiers[l].stumps[k].feature, m.contextClassifiers[l].stumps[k].feature);
+        QCOMPARE(again.contextClassifiers[l].stumps[k].threshold, m.contextClassifiers[l].stumps[k].threshold);
+      }
+    // The 6th glasses.
+    const Mesh q = readMesh(dir / "60.off");
+    Labeling truth = readLabels(dir / "60_labels.txt", q);
+    for (int& f : truth.faceLabels)
+      if (f >= 0) f = static_cast<int>(std::find(m.labels.begin(), m.labels.end(), truth.names[f]) - m.labels.begin());
+    const FaceDescriptors dq = computeFaceDescriptors(q, o.descriptors);
+    const Eigen::MatrixXd P = labelProbabilities(m, q, dq);
+    QCOMPARE(P.cols(), Eigen::Index(K));
+    QVERIFY(((P.rowwise().sum().array() - 1.0).abs() < 1e-12).all());
+    const double acc = supervisedLabelingAccuracy(q, labelShape(m, q, P, m.weights), truth.faceLabels);
+    QVERIFY2(acc > 0.8, qPrintable(QString::number(acc)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(m, dq));
+    QCOMPARE(labelProbabilities(plain, q, dq), labelProbabilities(plain, dq));  // plain: both overloads agree
+    // File.
+    const fs::path out = tempDir("partscope_test_context_model");
+    writeSupervisedModel(out / "ctx.model", m);
+    writeSupervisedModel(out / "plain.model", plain);
+    QVERIFY(readFileToString(out / "ctx.model").find("\"version\": 3") != std::string::npos);
+    QVERIFY(readFileToString(out / "plain.model").find("\"version\": 1") != std::string::npos);
+    QVERIFY(readFileToString(out / "plain.model").find("label_context") == std::string::npos);
+    const SupervisedModel r = readSupervisedModel(out / "ctx.model");
+    QVERIFY(r.labelContext);
+    QCOMPARE(r.context.radii, m.context.radii);
+    QCOMPARE(r.context.folds, m.context.folds);
+    QCOMPARE(labelProbabilities(r, q, dq), P);
+    nlohmann::json j = nlohmann::json::parse(readFileToString(out / "ctx.model"));
+    j["payload"]["label_context"]["classifiers"].erase(0);
+    char buf[20];
+    std::snprintf(buf, sizeof buf, "%016llx",
+                  static_cast<unsigned long long>(Hasher().text(j["payload"].dump()).digest()));
+    j["checksum"] = buf;
+    std::ofstream(out / "bad.model") << j.dump(1);
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(out / "bad.model"));
+    fs::remove_all(out);
+    fs::remove_all(cache);
   }
 
   void spinImagesModelAndMismatch() {

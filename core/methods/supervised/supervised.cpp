@@ -1,6 +1,8 @@
 // Supervised part correspondence via joint labeling (thesis chapter 3).
 #include "methods/supervised/supervised.h"
 
+#include "methods/supervised/label_context.h"
+
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -203,6 +205,50 @@ Eigen::MatrixXd labelCompatibility(const std::vector<TrainingShape>& shapes, int
   return L;
 }
 
+namespace {
+// One-vs-rest GentleBoost over the sampled faces (rows of X, labels y, shape of each row).
+// Balancing: positives and negatives carry 1/2 each; inside each side, every shape alike. A label
+// without positives (or negatives) among the rows gets an empty classifier (score 0): this
+// happens only in the label-context folds, for a label that lives in the left-out shapes only.
+std::vector<StumpBoostModel> trainOneVsRest(const Eigen::MatrixXd& X, const std::vector<int>& y,
+                                            const std::vector<int>& sampleShape, int S, int K,
+                                            const StumpBoostOptions& boost, const RunControl& control) {
+  const int n = static_cast<int>(y.size());
+  std::vector<StumpBoostModel> out(K);
+  for (int l = 0; l < K; ++l) {
+    std::vector<double> posCount(S, 0), negCount(S, 0);
+    for (int i = 0; i < n; ++i) (y[i] == l ? posCount : negCount)[sampleShape[i]] += 1;
+    const double posShapes = std::count_if(posCount.begin(), posCount.end(), [](double c) { return c > 0; });
+    const double negShapes = std::count_if(negCount.begin(), negCount.end(), [](double c) { return c > 0; });
+    if (posShapes == 0 || negShapes == 0) continue;
+    std::vector<std::uint8_t> yy(n);
+    std::vector<double> w(n);
+    for (int i = 0; i < n; ++i) {
+      const bool pos = y[i] == l;
+      yy[i] = pos;
+      w[i] = pos ? 0.5 / (posShapes * posCount[sampleShape[i]]) : 0.5 / (negShapes * negCount[sampleShape[i]]);
+    }
+    out[l] = trainStumpBoost(X, yy, w, boost, control.sub(double(l) / K, double(l + 1) / K));
+  }
+  return out;
+}
+
+// p(l | x) = softmax over 2 F_l(x), per row of X.
+Eigen::MatrixXd softmaxScores(const std::vector<StumpBoostModel>& classifiers, const Eigen::MatrixXd& X) {
+  const int F = static_cast<int>(X.rows()), K = static_cast<int>(classifiers.size());
+  Eigen::MatrixXd P(F, K);
+  tbb::parallel_for(0, F, [&](int f) {
+    Eigen::VectorXd s(K);
+    for (int l = 0; l < K; ++l) s[l] = 2.0 * classifiers[l].scoreRow(X.row(f));
+    const double mx = s.maxCoeff();
+    s = (s.array() - mx).exp();
+    P.row(f) = (s / s.sum()).transpose();
+  });
+  return P;
+}
+
+}  // namespace
+
 SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn,
                                       const std::vector<std::string>& vocabulary, const SupervisedTrainOptions& options,
                                       std::vector<FaceDescriptors> descriptors, const RunControl& control) {
@@ -325,24 +371,55 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
     y[i] = shapes[sampleShape[i]].labels->faceLabels[sampleFace[i]];
   }
   const int S = static_cast<int>(shapes.size());
-  model.labelClassifiers.resize(K);
-  for (int l = 0; l < K; ++l) {
-    // Balancing: positives and negatives carry 1/2 each; inside each side, every shape alike.
-    std::vector<double> posCount(S, 0), negCount(S, 0);
-    for (int i = 0; i < n; ++i) (y[i] == l ? posCount : negCount)[sampleShape[i]] += 1;
-    const double posShapes = std::count_if(posCount.begin(), posCount.end(), [](double c) { return c > 0; });
-    const double negShapes = std::count_if(negCount.begin(), negCount.end(), [](double c) { return c > 0; });
-    std::vector<std::uint8_t> yy(n);
-    std::vector<double> w(n);
-    for (int i = 0; i < n; ++i) {
-      const bool pos = y[i] == l;
-      yy[i] = pos;
-      w[i] = pos ? 0.5 / (posShapes * posCount[sampleShape[i]]) : 0.5 / (negShapes * negCount[sampleShape[i]]);
-    }
-    model.labelClassifiers[l] =
-        trainStumpBoost(X, yy, w, options.labelBoost, control.sub(0.5 + 0.3 * l / K, 0.5 + 0.3 * (l + 1) / K));
-  }
+  const RunControl stage1 = options.labelContext ? control.sub(0.5, 0.6) : control.sub(0.5, 0.8);
+  model.labelClassifiers = trainOneVsRest(X, y, sampleShape, S, K, options.labelBoost, stage1);
   result.seconds.labelClassifiers = since(t0);
+
+  // Stage 2b (optional, label_context.h): out-of-fold stage-1 probabilities on the training
+  // shapes, context columns, and the second-stage classifiers on [descriptors | context].
+  if (options.labelContext) {
+    t0 = Clock::now();
+    const LabelContextOptions& co = options.context;
+    if (co.folds < 2 || co.radii.empty())
+      throw InvalidInput("supervised training: label context needs >= 2 folds and >= 1 radius");
+    for (double r : co.radii)
+      if (!(r > 0.0)) throw InvalidInput("supervised training: label-context radii must be > 0");
+    const int folds = std::min(co.folds, S);
+    std::vector<int> order(S), foldOf(S);
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937_64 rng(options.seed ^ 0xA5C0FFEEull);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int i = 0; i < S; ++i) foldOf[order[i]] = i % folds;
+    std::vector<Eigen::MatrixXd> ctx(S);
+    for (int k = 0; k < folds; ++k) {
+      std::vector<int> rows;
+      for (int i = 0; i < n; ++i)
+        if (foldOf[sampleShape[i]] != k) rows.push_back(i);
+      Eigen::MatrixXd Xk(static_cast<Eigen::Index>(rows.size()), X.cols());
+      std::vector<int> yk(rows.size()), shapeK(rows.size());
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        Xk.row(static_cast<Eigen::Index>(i)) = X.row(rows[i]);
+        yk[i] = y[rows[i]];
+        shapeK[i] = sampleShape[rows[i]];
+      }
+      const std::vector<StumpBoostModel> cls = trainOneVsRest(
+          Xk, yk, shapeK, S, K, options.labelBoost, control.sub(0.6 + 0.15 * k / folds, 0.6 + 0.15 * (k + 1) / folds));
+      for (int sh = 0; sh < S; ++sh)
+        if (foldOf[sh] == k)
+          ctx[sh] = labelContextFeatures(*shapes[sh].mesh, softmaxScores(cls, descriptors[sh].values), co);
+    }
+    const Eigen::Index C = ctx.front().cols();
+    Eigen::MatrixXd X2(n, X.cols() + C);
+    for (int i = 0; i < n; ++i) {
+      X2.row(i).head(X.cols()) = X.row(i);
+      X2.row(i).tail(C) = ctx[sampleShape[i]].row(sampleFace[i]);
+    }
+    model.labelContext = true;
+    model.context = co;
+    model.contextClassifiers = trainOneVsRest(X2, y, sampleShape, S, K, options.labelBoost, control.sub(0.75, 0.8));
+    result.seconds.labelContext = since(t0);
+  }
+
 
   // Stage 3: label compatibility.
   t0 = Clock::now();
@@ -483,9 +560,14 @@ void writeSupervisedModel(const std::filesystem::path& path, const SupervisedMod
                   {"training_pairs", m.pairing.trainingPairs},
                   {"training_query_faces", m.pairing.trainingQueryFaces}};
   p["training_shapes"] = m.trainingShapes;
+  // Written only when on (version 3 then), like the Spin block.
+  if (m.labelContext) {
+    p["label_context"] = {{"radii", m.context.radii}, {"folds", m.context.folds}, {"classifiers", nlohmann::json::array()}};
+    for (const auto& c : m.contextClassifiers) p["label_context"]["classifiers"].push_back(boostToJson(c));
+  }
   nlohmann::json j;
   j["format"] = kModelFormat;
-  j["version"] = d.spinImages ? SupervisedModel::kFormatVersion : 1;
+  j["version"] = m.labelContext ? 3 : d.spinImages ? 2 : 1;
   j["payload"] = p;
   j["checksum"] = checksumOf(p);
   writeTextFileAtomically(path, j.dump(1) + "\n");
@@ -560,6 +642,19 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     m.pairing.trainingPairs = pr.at("training_pairs").get<int>();
     m.pairing.trainingQueryFaces = pr.at("training_query_faces").get<int>();
     m.trainingShapes = p.at("training_shapes").get<int>();
+    if (p.contains("label_context")) {
+      const auto& lc = p.at("label_context");
+      m.labelContext = true;
+      m.context.radii = lc.at("radii").get<std::vector<double>>();
+      m.context.folds = lc.at("folds").get<int>();
+      if (m.context.radii.empty() || m.context.folds < 2) throw std::runtime_error("label-context options invalid");
+      for (double r : m.context.radii)
+        if (!(r > 0.0)) throw std::runtime_error("label-context radius invalid");
+      const int dims2 = m.descriptorDims + K * static_cast<int>(1 + m.context.radii.size());
+      for (const auto& c : lc.at("classifiers")) m.contextClassifiers.push_back(boostFromJson(c, dims2));
+      if (static_cast<int>(m.contextClassifiers.size()) != K)
+        throw std::runtime_error("one label-context classifier per label expected");
+    }
   } catch (const std::exception& e) {
     throw IoError(file, std::string("malformed supervised model: ") + e.what());
   }
@@ -572,16 +667,19 @@ Eigen::MatrixXd labelProbabilities(const SupervisedModel& model, const FaceDescr
   if (d.dims() != model.descriptorDims)
     throw InvalidInput("supervised: descriptors have " + std::to_string(d.dims()) + " dims, the model expects " +
                        std::to_string(model.descriptorDims));
-  const int F = static_cast<int>(d.values.rows()), K = static_cast<int>(model.labels.size());
-  Eigen::MatrixXd P(F, K);
-  tbb::parallel_for(0, F, [&](int f) {
-    Eigen::VectorXd s(K);
-    for (int l = 0; l < K; ++l) s[l] = 2.0 * model.labelClassifiers[l].scoreRow(d.values.row(f));
-    const double mx = s.maxCoeff();
-    s = (s.array() - mx).exp();
-    P.row(f) = (s / s.sum()).transpose();
-  });
-  return P;
+  if (model.labelContext)
+    throw InvalidInput("supervised: the model uses label context; its probabilities need the mesh");
+  return softmaxScores(model.labelClassifiers, d.values);
+}
+
+Eigen::MatrixXd labelProbabilities(const SupervisedModel& model, const Mesh& mesh, const FaceDescriptors& d) {
+  checkDescriptors(model, d, mesh);
+  const Eigen::MatrixXd P1 = softmaxScores(model.labelClassifiers, d.values);
+  if (!model.labelContext) return P1;
+  const Eigen::MatrixXd C = labelContextFeatures(mesh, P1, model.context);
+  Eigen::MatrixXd X2(d.values.rows(), d.values.cols() + C.cols());
+  X2 << d.values, C;
+  return softmaxScores(model.contextClassifiers, X2);
 }
 
 std::vector<InterArc> pairFeatures(const SupervisedModel& model, const Mesh& meshA, const FaceDescriptors& da,
@@ -678,7 +776,7 @@ GridSearchResult gridSearchWeights(const SupervisedModel& model, const std::vect
   std::vector<Eigen::MatrixXd> prob;
   for (const ValidationShape& s : shapes) {
     checkDescriptors(model, s.descriptors, *s.mesh);
-    prob.push_back(labelProbabilities(model, s.descriptors));
+    prob.push_back(labelProbabilities(model, *s.mesh, s.descriptors));
   }
   GridSearchResult r;
   r.best = model.weights;

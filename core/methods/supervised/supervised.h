@@ -23,6 +23,7 @@
 #include "descriptors/face_descriptors.h"
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
+#include "methods/supervised/label_context.h"
 #include "methods/supervised/stump_boost.h"
 #include "util/run_control.h"
 
@@ -57,6 +58,11 @@ struct SupervisedTrainOptions {
   PairingOptions pairing;
   JointWeights weights;             // stored in the model; replaced by gridSearch when run
   bool trainPairClassifier = true;  // false: model without inter-mesh classifier (knowledge only)
+  // Label context (label_context.h, auto-context): a second stage of one-vs-rest classifiers on the
+  // descriptors plus out-of-fold stage-1 label probabilities of each face's surroundings. Off by
+  // default (not adopted: docs/RESULTS.md, "Label context").
+  bool labelContext = false;
+  LabelContextOptions context;
   std::uint64_t seed = 1;           // subsampling and pair selection
 };
 
@@ -68,14 +74,18 @@ struct TrainingShape {
 };
 
 struct SupervisedModel {
-  // Version 2 = descriptors with the Spin block (written only then); default models stay version 1.
-  static constexpr int kFormatVersion = 2;
+  // Version 2 = descriptors with the Spin block, 3 = label context (each written only then);
+  // default models stay version 1.
+  static constexpr int kFormatVersion = 3;
   std::vector<std::string> labels;  // vocabulary; label id i = labels[i]
   std::vector<Rgb> colours;
   FaceDescriptorOptions descriptors;  // cacheDir not stored
   int descriptorDims = 0;
   std::vector<StumpBoostModel> labelClassifiers;  // one per label (one-vs-rest)
   StumpBoostModel pairClassifier;                 // empty stumps = no inter-mesh arcs possible
+  bool labelContext = false;                      // second stage on [descriptors | context columns]
+  LabelContextOptions context;                    // its radii and folds (when labelContext)
+  std::vector<StumpBoostModel> contextClassifiers;  // one per label, over descriptorDims + K (1 + radii) columns
   Eigen::MatrixXd compatibility;                  // L, labels x labels
   JointWeights weights;
   PairingOptions pairing;
@@ -84,6 +94,7 @@ struct SupervisedModel {
 
 struct TrainStageSeconds {
   double descriptors = 0, labelClassifiers = 0, pairClassifier = 0, compatibility = 0;
+  double labelContext = 0;  // folds + context columns + second stage (0 when off)
 };
 struct SupervisedTrainResult {
   SupervisedModel model;
@@ -108,8 +119,12 @@ void writeSupervisedModel(const std::filesystem::path& path, const SupervisedMod
 SupervisedModel readSupervisedModel(const std::filesystem::path& path);
 
 // p(l | D_f) for every face (faces x labels, rows sum to 1): softmax over 2 F_l.
-// Throws InvalidInput when descriptor dims differ from the model's.
+// Throws InvalidInput when descriptor dims differ from the model's, or when the model uses label
+// context (which needs the mesh: use the overload below).
 Eigen::MatrixXd labelProbabilities(const SupervisedModel& model, const FaceDescriptors& descriptors);
+// The same for any model: with label context, the stage-1 probabilities, their context columns on
+// this mesh, then the second stage. Throws InvalidInput (dims, face count).
+Eigen::MatrixXd labelProbabilities(const SupervisedModel& model, const Mesh& mesh, const FaceDescriptors& descriptors);
 
 struct InterArc {
   int faceA = 0, faceB = 0;  // face of S1, face of S2

@@ -120,7 +120,7 @@ SupervisedEvalResult evaluateSupervised(const ShapeSet& set, const SupervisedEva
     for (int k = 0; k < nt; ++k) {
       rc.checkpoint(k, nt, "test shapes");
       const ShapeEntry& e = set.shapes[test[k]];
-      prob[k] = labelProbabilities(model, desc[test[k]]);
+      prob[k] = labelProbabilities(model, e.mesh, desc[test[k]]);
       single[k] = toClass(labelShape(model, e.mesh, prob[k], R.weights, {}));
       R.knowledgeOnlyLabeling[k] = supervisedLabelingAccuracy(e.mesh, single[k], e.labels->faceLabels);
     }
