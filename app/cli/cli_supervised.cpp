@@ -89,7 +89,7 @@ Labeling modelLabeling(const SupervisedModel& m, std::vector<int> faces) {
 // ------------------------------------------------------------------------------------- train
 int runTrain(const Args& args) {
   args.rejectUnknown({"out", "seed", "cache", "no-cache", "no-grid-search", "quiet", "rounds", "faces-per-shape",
-                      "theta-grid", "length-grid", "eta-grid", "spin-images", "label-context"});
+                      "theta-grid", "length-grid", "eta-grid", "spin-images", "no-label-context"});
   const GridSearchOptions gridOpts = gridOptions(args);
   if (args.positional().empty()) throw UsageError("expected at least one SHAPEDIR");
   const auto out = args.value("out");
@@ -140,7 +140,7 @@ int runTrain(const Args& args) {
   o.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.labelBoost.rounds));
   o.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.maxFacesPerShape));
   o.descriptors.spinImages = args.flag("spin-images");
-  o.labelContext = args.flag("label-context");
+  o.labelContext = !args.flag("no-label-context");
   const auto t0 = Clock::now();
   const RunControl rc = progress(quiet);
   std::vector<FaceDescriptors> desc(shapes.size());
@@ -373,7 +373,7 @@ int runCorrespond(const Args& args) {
 // ---------------------------------------------------------------------------- eval supervised
 int runEval(const Args& args) {
   args.rejectUnknown({"runs", "seed", "json", "cache", "no-cache", "fixed-weights", "max-pairs", "quiet", "rounds",
-                      "faces-per-shape", "theta-grid", "length-grid", "eta-grid", "spin-images", "label-context"});
+                      "faces-per-shape", "theta-grid", "length-grid", "eta-grid", "spin-images", "no-label-context"});
   const fs::path dir = args.positional(0, "CLASSDIR");
   SupervisedEvalOptions o;
   o.runs = static_cast<int>(args.intValue("runs", 5));
@@ -384,7 +384,7 @@ int runEval(const Args& args) {
   o.train.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.train.maxFacesPerShape));
   o.train.descriptors.cacheDir = cacheDir(args);
   o.train.descriptors.spinImages = args.flag("spin-images");
-  o.train.labelContext = args.flag("label-context");
+  o.train.labelContext = !args.flag("no-label-context");
   o.grid = gridOptions(args);
   const bool json = args.flag("json");
   const ShapeSet set = loadShapeSet(dir);
@@ -454,15 +454,15 @@ int runEval(const Args& args) {
 // level-1 values of the grid search (default 0,0.03,0.1,0.3,1,3; eta 0,0.1,0.3,1,3).
 // --spin-images: add the spin-image descriptor block (FaceDescriptorOptions::spinImages, 25 more
 // columns, off by default); the model records it, so label/correspond use it without the flag.
-// --label-context: a second classifier stage on the descriptors plus the out-of-fold label
-// probabilities of each face's surroundings (auto-context, label_context.h; off by default).
+// --no-label-context: without the second classifier stage that sees the out-of-fold label
+// probabilities of each face's surroundings (auto-context, label_context.h; on by default).
 PARTSCOPE_CLI_COMMAND(
     "train",
     "train SHAPEDIR... --out MODEL [--seed N] [--cache DIR|--no-cache] [--no-grid-search] "
-    "[--rounds N] [--faces-per-shape N] [--spin-images] [--label-context] [--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] "
+    "[--rounds N] [--faces-per-shape N] [--spin-images] [--no-label-context] [--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] "
     "[--quiet]",
     "Learn per-label classifiers, pair classifier and label compatibility from labelled shapes.",
-    {"no-cache", "no-grid-search", "quiet", "spin-images", "label-context"}, runTrain);
+    {"no-cache", "no-grid-search", "quiet", "spin-images", "no-label-context"}, runTrain);
 PARTSCOPE_CLI_COMMAND(
     "label", "label MODEL MESH --out LABELS [--probabilities FILE] [--truth LABELS] [--cache DIR|--no-cache] [--quiet]",
     "Label one mesh with a trained model (probabilistic labels + graph cut).", {"no-cache", "quiet"}, runLabel);
@@ -473,13 +473,13 @@ PARTSCOPE_CLI_COMMAND(
     "Part correspondence by joint labeling of two meshes (labels for both + matched parts).",
     {"no-content", "no-cache", "json", "quiet"}, runCorrespond);
 // --max-pairs: only the first N test pairs per run (default 0 = all); --rounds, --faces-per-shape,
-// --spin-images, --label-context and the grids as for train.
+// --spin-images, --no-label-context and the grids as for train.
 PARTSCOPE_CLI_COMMAND("eval supervised",
                       "eval supervised CLASSDIR [--runs 5] [--seed N] [--json] [--fixed-weights] "
-                      "[--cache DIR|--no-cache] [--rounds N] [--faces-per-shape N] [--spin-images] [--label-context] "
+                      "[--cache DIR|--no-cache] [--rounds N] [--faces-per-shape N] [--spin-images] [--no-label-context] "
                       "[--max-pairs N] "
                       "[--theta-grid LIST] [--length-grid LIST] [--eta-grid LIST] [--quiet]",
                       "Thesis 3.5 protocol: 60/40 splits, joint labeling of test pairs, eq. 3.5 and 4.12 accuracies.",
-                      {"json", "no-cache", "fixed-weights", "quiet", "spin-images", "label-context"}, runEval);
+                      {"json", "no-cache", "fixed-weights", "quiet", "spin-images", "no-label-context"}, runEval);
 
 }  // namespace partscope::cli

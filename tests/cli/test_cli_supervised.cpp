@@ -382,11 +382,12 @@ class TestCliSupervised : public QObject {
   }
 
   void labelContextFlag() {
-    // train --label-context: the model (file version 3) has the second stage and prints its time;
-    // label uses it from the model file; eval supervised --label-context says so in its JSON.
-    const QString model = tmp("context.model");
+    // train: by default the model (file version 3) has the label-context stage and prints its
+    // time; label uses it from the model file; --no-label-context gives the single-stage model
+    // (version 1). eval supervised says which in its JSON.
+    const QString model = tmp("context.model"), single = tmp("single.model");
     CliRun t = runCli(QStringList{"train", tmp("train"), "--out", model, "--quiet", "--rounds", "10",
-                                  "--faces-per-shape", "200", "--no-grid-search", "--label-context"} +
+                                  "--faces-per-shape", "200", "--no-grid-search"} +
                       cache());
     QVERIFY2(t.code == 0, t.err.constData());
     QVERIFY2(QString::fromUtf8(t.out).contains("label context "), t.out.constData());
@@ -394,21 +395,29 @@ class TestCliSupervised : public QObject {
     QVERIFY(m.labelContext);
     QCOMPARE(m.contextClassifiers.size(), m.labels.size());
     QVERIFY(test::readWholeFile(model).contains("\"version\": 3"));
+    t = runCli(QStringList{"train", tmp("train"), "--out", single, "--quiet", "--rounds", "10", "--faces-per-shape",
+                           "200", "--no-grid-search", "--no-label-context"} +
+               cache());
+    QVERIFY2(t.code == 0, t.err.constData());
+    QVERIFY(!readSupervisedModel(single.toStdString()).labelContext);
+    QVERIFY(test::readWholeFile(single).contains("\"version\": 1"));
     const QString mesh = glassesMesh(kHeldOut);
     CliRun l = runCli(QStringList{"label", model, mesh, "--out", tmp("context_labels.txt"), "--quiet"} + cache());
     QVERIFY2(l.code == 0, l.err.constData());
     const QString problem = labelFileProblem(tmp("context_labels.txt"), readMesh(mesh.toStdString()), m.labels);
     QVERIFY2(problem.isEmpty(), qPrintable(problem));
-    const CliRun e =
-        runCli(QStringList{"eval", "supervised", q(glassesDir()), "--runs", "1", "--rounds", "10", "--faces-per-shape",
-                           "200", "--fixed-weights", "--max-pairs", "1", "--label-context", "--json"} +
-               cache());
-    QVERIFY2(e.code == 0, e.err.constData());
-    QString error;
-    const QJsonObject j = parseJson(e.out, &error);
-    QVERIFY2(error.isEmpty(), qPrintable(error));
-    QCOMPARE(j["label_context"].toBool(), true);
-    QVERIFY(j["correspondence_mean"].toDouble() > 50.0);
+    for (const bool off : {false, true}) {
+      QStringList args{"eval", "supervised", q(glassesDir()), "--runs", "1", "--rounds", "10", "--faces-per-shape",
+                       "200", "--fixed-weights", "--max-pairs", "1", "--json"};
+      if (off) args << "--no-label-context";
+      const CliRun e = runCli(args + cache());
+      QVERIFY2(e.code == 0, e.err.constData());
+      QString error;
+      const QJsonObject j = parseJson(e.out, &error);
+      QVERIFY2(error.isEmpty(), qPrintable(error));
+      QCOMPARE(j["label_context"].toBool(), !off);
+      QVERIFY(j["correspondence_mean"].toDouble() > 50.0);
+    }
   }
 
   void badTrainingLabels() {

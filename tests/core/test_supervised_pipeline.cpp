@@ -71,6 +71,7 @@ SupervisedTrainResult tinyTraining(bool spinImages) {
   o.pairBoost.rounds = 10;
   o.pairing.trainingQueryFaces = 20;
   o.descriptors.spinImages = spinImages;
+  o.labelContext = false;  // the single-stage model (label context has its own tests)
   return trainSupervised({{"a", &a, &la}, {"b", &b, &lb}}, {"left", "right"}, o);
 }
 SupervisedModel tinyModel() { return tinyTraining(false).model; }
@@ -225,7 +226,7 @@ class TestSupervisedPipeline : public QObject {
   // A label-context model on 5 example glasses: second-stage classifiers over 70 + 3 K columns,
   // deterministic, labels the 6th glasses well (> 80% of the area, the bar of the GUI test), file
   // version 3 that round-trips to the same probabilities; the descriptor-only overload refuses it;
-  // a default model stays version 1 without the key; a damaged context section is refused.
+  // a model without it stays version 1 without the key; a damaged context section is refused.
   void labelContextModel() {
     const fs::path dir = test::examples() / "glasses";
     if (!fs::is_regular_file(dir / "46.off")) QSKIP("examples/glasses not found");
@@ -252,6 +253,8 @@ class TestSupervisedPipeline : public QObject {
     o.maxFacesPerShape = 300;
     o.trainPairClassifier = false;
     o.descriptors.cacheDir = cache;
+    QVERIFY(o.labelContext);  // the default
+    o.labelContext = false;
     const SupervisedModel plain = trainSupervised(shapes, vocabulary, o).model;
     o.labelContext = true;
     const SupervisedTrainResult ctx = trainSupervised(shapes, vocabulary, o);
@@ -343,12 +346,12 @@ class TestSupervisedPipeline : public QObject {
     const Mesh a = strip(20), b = strip(24);
     const FaceDescriptors da = computeFaceDescriptors(a, r.descriptors), db = computeFaceDescriptors(b, r.descriptors);
     QCOMPARE(da.dims(), 95);
-    QVERIFY(((labelProbabilities(r, da).rowwise().sum().array() - 1.0).abs() < 1e-12).all());
+    QVERIFY(((labelProbabilities(r, a, da).rowwise().sum().array() - 1.0).abs() < 1e-12).all());
     QVERIFY(!pairFeatures(r, a, da, b, db, 1).empty());
     const FaceDescriptors d70 = computeFaceDescriptors(a, plain.model.descriptors);
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(r, d70));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(r, a, d70));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, pairFeatures(r, a, d70, b, db, 1));
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(plain.model, da));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(plain.model, a, da));
     // Training with spin options on precomputed descriptors that lack the block: refused.
     Labeling la;
     la.faceLabels.assign(a.numFaces(), 0);
@@ -415,7 +418,7 @@ class TestSupervisedPipeline : public QObject {
     const Mesh a = strip(20), b = strip(24);
     FaceDescriptorOptions o = m.descriptors;
     const FaceDescriptors da = computeFaceDescriptors(a, o), db = computeFaceDescriptors(b, o);
-    const Eigen::MatrixXd pa = labelProbabilities(m, da), pb = labelProbabilities(m, db);
+    const Eigen::MatrixXd pa = labelProbabilities(m, a, da), pb = labelProbabilities(m, b, db);
     QVERIFY(((pa.rowwise().sum().array() - 1.0).abs() < 1e-12).all());
     const std::vector<InterArc> arcs = pairFeatures(m, a, da, b, db, 1);
     QVERIFY(!arcs.empty());
@@ -433,7 +436,7 @@ class TestSupervisedPipeline : public QObject {
     // Wrong descriptor size is rejected.
     FaceDescriptors bad = da;
     bad.values.conservativeResize(Eigen::NoChange, bad.values.cols() - 1);
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(m, bad));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, labelProbabilities(m, a, bad));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, jointLabeling(m, a, pa, b, pb, arcs, {-1.0, 0.1, 0.1}));
   }
 
@@ -478,7 +481,7 @@ class TestSupervisedPipeline : public QObject {
     double plain = 0;
     for (const auto& v : vs)
       plain += supervisedLabelingAccuracy(
-          *v.mesh, labelShape(m, *v.mesh, labelProbabilities(m, v.descriptors), {0, 0, 0}), v.truth->faceLabels);
+          *v.mesh, labelShape(m, *v.mesh, labelProbabilities(m, *v.mesh, v.descriptors), {0, 0, 0}), v.truth->faceLabels);
     QVERIFY(r.bestLabelingAccuracy >= plain / 2 - 1e-12);
   }
 

@@ -25,21 +25,28 @@ Eigen::MatrixXd diffuseOverFaces(const Mesh& mesh, const Eigen::MatrixXd& values
   // Weights of the averaging step; a face of zero area (degenerate) still counts with a tiny
   // weight so that an isolated degenerate face keeps its value instead of dividing by zero.
   const double eps = 1e-12 * std::max(mesh.totalArea(), 1e-300) / std::max(F, 1);
-  std::vector<double> norm(static_cast<std::size_t>(F));
+  std::vector<double> weight(static_cast<std::size_t>(F)), norm(static_cast<std::size_t>(F));
+  for (int f = 0; f < F; ++f) weight[static_cast<std::size_t>(f)] = a[f] + eps;
   for (int f = 0; f < F; ++f) {
-    double s = a[f] + eps;
-    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) s += a[adj.neighbours[k]] + eps;
+    double s = weight[static_cast<std::size_t>(f)];
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) s += weight[static_cast<std::size_t>(adj.neighbours[k])];
     norm[static_cast<std::size_t>(f)] = 1.0 / s;
   }
-  Eigen::MatrixXd cur = values, next(values.rows(), values.cols());
+  // Plain loops, no allocation per face (a 30K-face mesh takes ~1000 steps at the larger radius).
+  // The sums run in the same order for every column, so results do not depend on the threads.
+  const Eigen::Index C = values.cols();
+  Eigen::MatrixXd cur = values, next(values.rows(), C);
   for (int it = 0; it < iterations; ++it) {
     tbb::parallel_for(0, F, [&](int f) {
-      Eigen::RowVectorXd s = (a[f] + eps) * cur.row(f);
-      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
-        const int g = adj.neighbours[k];
-        s += (a[g] + eps) * cur.row(g);
+      const double wf = weight[static_cast<std::size_t>(f)], nf = norm[static_cast<std::size_t>(f)];
+      for (Eigen::Index j = 0; j < C; ++j) {
+        double s = wf * cur(f, j);
+        for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+          const int g = adj.neighbours[k];
+          s += weight[static_cast<std::size_t>(g)] * cur(g, j);
+        }
+        next(f, j) = s * nf;
       }
-      next.row(f) = s * norm[static_cast<std::size_t>(f)];
     });
     std::swap(cur, next);
   }

@@ -59,9 +59,10 @@ struct SupervisedTrainOptions {
   JointWeights weights;             // stored in the model; replaced by gridSearch when run
   bool trainPairClassifier = true;  // false: model without inter-mesh classifier (knowledge only)
   // Label context (label_context.h, auto-context): a second stage of one-vs-rest classifiers on the
-  // descriptors plus out-of-fold stage-1 label probabilities of each face's surroundings. Off by
-  // default (not adopted: docs/RESULTS.md, "Label context").
-  bool labelContext = false;
+  // descriptors plus out-of-fold stage-1 label probabilities of each face's surroundings. On by
+  // default since it measured +1.04 points of correspondence accuracy on the development classes
+  // (docs/RESULTS.md, "Label context"); false gives the thesis's single stage.
+  bool labelContext = true;
   LabelContextOptions context;
   std::uint64_t seed = 1;           // subsampling and pair selection
 };
@@ -74,8 +75,8 @@ struct TrainingShape {
 };
 
 struct SupervisedModel {
-  // Version 2 = descriptors with the Spin block, 3 = label context (each written only then);
-  // default models stay version 1.
+  // Version 2 = descriptors with the Spin block, 3 = label context (each written only then, so
+  // a model without label context is still version 1 or 2).
   static constexpr int kFormatVersion = 3;
   std::vector<std::string> labels;  // vocabulary; label id i = labels[i]
   std::vector<Rgb> colours;
