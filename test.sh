@@ -18,7 +18,11 @@ xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failu
 
 if [ "${PARTSCOPE_SKIP_SANITIZERS:-0}" != "1" ]; then
   echo "== core and I/O tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
+  # -O1 -g1 (line tables only) instead of RelWithDebInfo's -O2 -g: ASan's recommended level, and the
+  # build takes 6.7 instead of 14.5 minutes on 2 cores (full debug info of Eigen/Boost-heavy code
+  # dominated it); the reports keep file:line.
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPARTSCOPE_BUILD_GUI=OFF \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
         -DPARTSCOPE_SANITIZE=address,undefined -DPARTSCOPE_BUILD_TESTS=ON >/dev/null
   cmake --build build-asan -j "$jobs" --target core-tests
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -27,6 +31,7 @@ if [ "${PARTSCOPE_SKIP_SANITIZERS:-0}" != "1" ]; then
   if [ -f fuzz/smoke.sh ] && command -v clang++ >/dev/null 2>&1; then
     echo "== fuzz smoke run =="
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
         -DPARTSCOPE_BUILD_GUI=OFF -DPARTSCOPE_BUILD_TESTS=OFF -DPARTSCOPE_BUILD_FUZZERS=ON \
         -DPARTSCOPE_SANITIZE=address,undefined >/dev/null
     cmake --build build-fuzz -j "$jobs"
