@@ -129,6 +129,27 @@ void descriptorLayout(const FaceDescriptorOptions& o, std::array<int, kNumDescri
   }
 }
 
+namespace {
+// The first n points (and areas) of a seeded permutation of all of them (identity order when
+// shuffle is false). The permutation depends only on the count and the seed, so rigid motions
+// of a mesh do not change which faces are picked.
+void seededPrefix(const Mesh::Vertices& pts, const Eigen::VectorXd& areas, int n, std::uint64_t seed, bool shuffle,
+                  Mesh::Vertices& out, Eigen::VectorXd& outAreas) {
+  std::vector<int> perm(static_cast<std::size_t>(pts.rows()));
+  std::iota(perm.begin(), perm.end(), 0);
+  if (shuffle) {
+    std::mt19937_64 rng(seed);
+    std::shuffle(perm.begin(), perm.end(), rng);
+  }
+  out.resize(n, 3);
+  outAreas.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out.row(i) = pts.row(perm[i]);
+    outAreas[i] = areas[perm[i]];
+  }
+}
+}  // namespace
+
 Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& radii, const RunControl& control) {
   const double s = meshScale(mesh);
   const int F = mesh.numFaces();
@@ -140,16 +161,9 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
   // version took 3.5 s per 21K-face chair, 70% of all descriptor time (the r = 0.2 ball held
   // ~2500 faces).
   constexpr double kTargetPoints = 300.0;
-  std::vector<int> perm(F);
-  std::iota(perm.begin(), perm.end(), 0);
-  std::mt19937_64 rng(0x9ca5u);
-  std::shuffle(perm.begin(), perm.end(), rng);
-  Mesh::Vertices shuffled(F, 3);
-  Eigen::VectorXd shuffledArea(F);
-  for (int i = 0; i < F; ++i) {
-    shuffled.row(i) = pts.row(perm[i]);
-    shuffledArea[i] = areas[perm[i]];
-  }
+  Mesh::Vertices shuffled;
+  Eigen::VectorXd shuffledArea;
+  seededPrefix(pts, areas, F, 0x9ca5u, true, shuffled, shuffledArea);
   std::vector<std::unique_ptr<PointCloud>> clouds;
   std::vector<std::unique_ptr<KdTree3>> trees;
   for (double r : radii) {
@@ -215,18 +229,9 @@ Eigen::MatrixXd computeSpinImageBlock(const Mesh& mesh, double radius, int alpha
   const double expected = F * kPi * radius * radius;
   const int n =
       expected <= kTargetPoints ? F : std::min(F, std::max(64, static_cast<int>(F * kTargetPoints / expected)));
-  std::vector<int> perm(F);
-  std::iota(perm.begin(), perm.end(), 0);
-  if (n < F) {
-    std::mt19937_64 rng(0x5b1aull);
-    std::shuffle(perm.begin(), perm.end(), rng);
-  }
-  Mesh::Vertices sub(n, 3);
-  Eigen::VectorXd subArea(n);
-  for (int i = 0; i < n; ++i) {
-    sub.row(i) = pts.row(perm[i]);
-    subArea[i] = areas[perm[i]];
-  }
+  Mesh::Vertices sub;
+  Eigen::VectorXd subArea;
+  seededPrefix(pts, areas, n, 0x5b1aull, n < F, sub, subArea);
   PointCloud cloud{sub.data(), static_cast<std::size_t>(n)};
   KdTree3 tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
