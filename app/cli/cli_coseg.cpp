@@ -125,12 +125,6 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   return o;
 }
 
-std::vector<CosegInputShape> inputsOf(const ShapeSet& set) {
-  std::vector<CosegInputShape> in;
-  for (const auto& e : set.shapes) in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
-  return in;
-}
-
 int runCoseg(const Args& args) {
   args.rejectUnknown(withMethodFlags({"out"}));
   const fs::path dir = args.positional(0, "DIR");
@@ -143,11 +137,9 @@ int runCoseg(const Args& args) {
   so.loadLabels = false;
   const ShapeSet set = loadShapeSet(dir, so);
   if (set.shapes.empty()) throw InvalidInput("no mesh files in " + dir.string());
-  const CosegResult r = cosegment(inputsOf(set), o);
-  std::vector<const Mesh*> meshes;
-  for (const auto& e : set.shapes) meshes.push_back(e.loaded ? &e.mesh : nullptr);
+  const CosegResult r = cosegment(cosegInputs(set), o);
   const CosegOutputResult written =
-      writeCosegOutput(outDir, meshes, r, o, {{"folder", dir.string()}, {"seconds", since(t0)}});
+      writeCosegOutput(outDir, cosegMeshes(set), r, o, {{"folder", dir.string()}, {"seconds", since(t0)}});
   int used = 0;
   for (const auto& s : r.shapes) used += s.used;
   std::printf("co-segmented %d of %zu shapes into %d labels (%d segments) in %.2f s; report: %s\n", used,
@@ -305,7 +297,7 @@ int runEvalCoseg(const Args& args) {
 
   std::vector<std::size_t> idx(set.shapes.size());
   std::iota(idx.begin(), idx.end(), std::size_t(0));
-  const CosegResult r = cosegment(inputsOf(set), o);
+  const CosegResult r = cosegment(cosegInputs(set), o);
   const Evaluated ev = evaluate(set, idx, r);
   const double seconds = since(t0);
   if (auto file = args.value("segments-csv")) writeTextFileAtomically(*file, segmentsCsv(set, idx, r));

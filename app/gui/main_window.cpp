@@ -957,19 +957,13 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
         so.loadLabels = false;
         const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder
         if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
-        std::vector<CosegInputShape> in;
-        std::vector<const Mesh*> meshes;
-        for (const auto& e : set.shapes) {
-          in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
-          meshes.push_back(e.loaded ? &e.mesh : nullptr);
-        }
-        const CosegResult r = cosegment(in, o, c.sub(0.1, 0.97));
+        const CosegResult r = cosegment(cosegInputs(set), o, c.sub(0.1, 0.97));
         c.throwIfCancelled();  // the last point where Cancel leaves nothing behind
         auto res = std::make_shared<Result>();
         res->numLabels = r.numLabels;
         res->numSegments = r.numSegments;
         res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        res->written = writeCosegOutput(out, meshes, r, o, {{"folder", folder.string()}, {"seconds", res->seconds}});
+        res->written = writeCosegOutput(out, cosegMeshes(set), r, o, {{"folder", folder.string()}, {"seconds", res->seconds}});
         return std::any(std::shared_ptr<const Result>(std::move(res)));
       },
       [this, request](std::any result) {

@@ -6,6 +6,18 @@
 namespace partscope {
 namespace fs = std::filesystem;
 
+std::vector<CosegInputShape> cosegInputs(const ShapeSet& set) {
+  std::vector<CosegInputShape> in;
+  for (const auto& e : set.shapes) in.push_back({e.name, e.loaded ? &e.mesh : nullptr, e.error});
+  return in;
+}
+
+std::vector<const Mesh*> cosegMeshes(const ShapeSet& set) {
+  std::vector<const Mesh*> meshes;
+  for (const auto& e : set.shapes) meshes.push_back(e.loaded ? &e.mesh : nullptr);
+  return meshes;
+}
+
 Labeling cosegLabeling(const std::vector<int>& faceLabels, int numLabels) {
   Labeling l;
   for (int k = 0; k < numLabels; ++k) l.labelId("part" + std::to_string(k));

@@ -13,9 +13,15 @@
 
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
+#include "mesh/shape_set.h"
 #include "methods/coseg/coseg.h"
 
 namespace partscope {
+
+// A loaded folder as co-segmentation input (failed meshes reported, not fatal), and the meshes
+// to write its result with (nullptr where a mesh failed to load), in the set's order.
+std::vector<CosegInputShape> cosegInputs(const ShapeSet& set);
+std::vector<const Mesh*> cosegMeshes(const ShapeSet& set);
 
 // Per-face cluster ids -> a Labeling with names part0..part{L-1} (the label ids are the clusters).
 Labeling cosegLabeling(const std::vector<int>& faceLabels, int numLabels);
