@@ -51,6 +51,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "snap-up",
                         "clustering",
                         "refine-rounds",
+                        "data-term",
                         "balance-terms",
                         "axis-angle"})
     own.emplace_back(f);
@@ -83,6 +84,13 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache) {
   o.balanceDissimilarityTerms = args.flag("balance-terms");
   o.descriptors.normalAxisAngle = args.flag("axis-angle");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
+  const std::string dataTerm = args.valueOr("data-term", "gaussian");
+  if (dataTerm == "gaussian")
+    o.dataTerm = CosegOptions::DataTerm::Gaussian;
+  else if (dataTerm == "self-trained")
+    o.dataTerm = CosegOptions::DataTerm::SelfTrained;
+  else
+    throw UsageError("--data-term must be gaussian or self-trained");
   const std::string up = args.valueOr("upright", "pca");
   if (up == "pca")
     o.descriptors.upright.method = CosegUprightMethod::PrincipalAxis;
@@ -341,7 +349,8 @@ int runEvalCoseg(const Args& args) {
 
 PARTSCOPE_CLI_COMMAND("coseg",
                       "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
-                      "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward] [--initial-only] [--seed N] "
+                      "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward] [--data-term gaussian|self-trained] "
+                      "[--initial-only] [--seed N] "
                       "[--cache DIR | --no-cache]",
                       "Unsupervised co-segmentation of a folder of shapes into L part classes (thesis ch. 4)",
                       {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle"}, runCoseg);
@@ -349,7 +358,7 @@ PARTSCOPE_CLI_COMMAND("eval coseg",
                       "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
-                      "[--initial-only] [--refine-rounds N] [--segments-csv FILE] [--cache DIR | --no-cache]",
+                      "[--initial-only] [--refine-rounds N] [--data-term gaussian|self-trained] [--segments-csv FILE] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle"},
                       runEvalCoseg);

@@ -121,6 +121,9 @@ class TestCliCoseg : public QObject {
     const CliRun bad = runCli({"eval", "coseg", glasses(), "--labels", "3", "--refine-rounds", "0", "--no-cache"});
     QCOMPARE(bad.code, 1);
     QVERIFY(bad.err.contains("--refine-rounds"));
+    const CliRun badTerm = runCli({"eval", "coseg", glasses(), "--labels", "3", "--data-term", "svm", "--no-cache"});
+    QCOMPARE(badTerm.code, 1);
+    QVERIFY(badTerm.err.contains("--data-term"));
   }
 
   void badArgumentsExitOne() {

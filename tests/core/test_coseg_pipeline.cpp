@@ -167,11 +167,22 @@ class TestCosegPipeline : public QObject {
     // The two non-thesis variants (docs/RESULTS.md): refitting the models to the refined labels
     // (refineRounds), and eq. 4.3 with every term divided by its set median. Both must still
     // label the easy octopus subset, and stay deterministic across thread counts.
-    for (int variant = 0; variant < 2; ++variant) {
+    // Variant 2: the self-trained data term (4 folds of shapes; cheap descriptor options and a
+    // cache folder, so the serial run reads the 70-column descriptors back).
+    QTemporaryDir selfCache;
+    QVERIFY(selfCache.isValid());
+    for (int variant = 0; variant < 3; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
       if (variant == 1) v.balanceDissimilarityTerms = true;
+      if (variant == 2) {
+        v.dataTerm = CosegOptions::DataTerm::SelfTrained;
+        v.selfTrainDescriptors.sdfRays = 8;
+        v.selfTrainDescriptors.geodesicSamples = 16;
+        v.selfTrainDescriptors.cacheDir = selfCache.path().toStdString();
+        v.selfTrainBoost.rounds = 40;
+      }
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -183,15 +194,33 @@ class TestCosegPipeline : public QObject {
       const double acc = setLabelingAccuracy(va, a.numLabels, 2).mean;
       qInfo("variant %d: refined %.1f%%", variant, 100 * acc);
       QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
-      if (variant == 0) {
-        // Rounds only refit stage 4 and rerun stage 5: the initial clustering is untouched.
-        QCOMPARE(a.shapes[0].initialLabels, r.shapes[0].initialLabels);
-      } else {
+      if (variant == 0 || variant == 2) {
+        // Rounds and the data term change stages 4-5 only: the initial clustering is untouched.
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].initialLabels, r.shapes[i].initialLabels);
+      }
+      if (variant == 2) {
+        // Its own timed stages; no fold fell back to the Gaussians; the labels differ from the
+        // Gaussian refinement on some face (else the term would not be in use).
+        auto hasStage = [&](const char* name) {
+          return std::any_of(a.timings.begin(), a.timings.end(), [&](const CosegStageTime& t) { return t.stage == name; });
+        };
+        QVERIFY(hasStage("self-training descriptors") && hasStage("self-training classifiers"));
+        for (const std::string& n : a.notes) QVERIFY2(n.find("self-trained") == std::string::npos, n.c_str());
+        bool differs = false;
+        for (std::size_t i = 0; i < meshes.size(); ++i) differs |= a.shapes[i].refinedLabels != r.shapes[i].refinedLabels;
+        QVERIFY(differs);
+      } else if (variant == 1) {
         QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);  // medians do not depend on the weights
       }
     }
     CosegOptions bad = o;
     bad.refineRounds = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
+    bad = o;
+    bad.selfTrainFolds = 1;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
+    bad = o;
+    bad.selfTrainFacesPerShape = 5;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
   }
   // writeCosegOutput: a used shape gets .seg/.json/_initial.seg, a shape whose labels do not fit

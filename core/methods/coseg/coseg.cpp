@@ -11,12 +11,14 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <random>
 #include <set>
 
 #include "labeling/graph_labeling.h"
 #include "learning/clustering.h"
 #include "learning/kmeans.h"
 #include "learning/mean_shift.h"
+#include "methods/supervised/supervised.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/hash.h"
@@ -40,6 +42,89 @@ void validate(const CosegOptions& o) {
   if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
   if (o.maxExpansionCycles < 1) bad("maxExpansionCycles must be >= 1");
   if (o.refineRounds < 1) bad("refineRounds must be >= 1");
+  if (o.selfTrainFolds < 2) bad("selfTrainFolds must be >= 2");
+  if (o.selfTrainFacesPerShape < 10) bad("selfTrainFacesPerShape must be >= 10");
+  if (o.selfTrainBoost.rounds < 1 || !(o.selfTrainBoost.shrinkage > 0.0 && o.selfTrainBoost.shrinkage <= 1.0))
+    bad("selfTrainBoost needs rounds >= 1 and shrinkage in (0, 1]");
+}
+
+// Floor of p(c | f) in the self-trained data term (the supervised pipeline's floor, supervised.h).
+constexpr double kSelfTrainMinProbability = 1e-4;
+
+// The self-trained data term (CosegOptions::DataTerm::SelfTrained): per shape, log max(p(c | f),
+// 1e-4) as a faces x L matrix, from classifiers trained on the other folds' shapes and their
+// `labels` (nullptr = shape not used). An empty matrix means "no self-trained term for this shape"
+// (the caller then uses the Gaussians); the reason is added to notes.
+std::vector<Eigen::MatrixXd> selfTrainedLogPosteriors(const std::vector<const Mesh*>& meshes,
+                                                      const std::vector<FaceDescriptors>& desc,
+                                                      const std::vector<const std::vector<int>*>& labels, int L,
+                                                      const CosegOptions& o, std::vector<std::string>& notes,
+                                                      const RunControl& control) {
+  const std::size_t S = meshes.size();
+  std::vector<Eigen::MatrixXd> out(S);
+  std::vector<std::size_t> usable;
+  for (std::size_t i = 0; i < S; ++i)
+    if (labels[i] && meshes[i] && desc[i].values.rows() == meshes[i]->numFaces() && desc[i].values.rows() > 0)
+      usable.push_back(i);
+  if (usable.size() < 2) {
+    notes.push_back("self-trained data term needs 2 shapes with descriptors: Gaussian data term used");
+    return out;
+  }
+  // Seeded fold assignment, with our own Fisher-Yates draws (std::shuffle's use of the engine is
+  // left to the library, so it could differ between standard libraries).
+  std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 0x5E1F7);
+  for (std::size_t k = usable.size(); k > 1; --k) std::swap(usable[k - 1], usable[rng() % k]);
+  const int folds = std::min(o.selfTrainFolds, static_cast<int>(usable.size()));
+  std::vector<std::string> vocabulary(L);
+  for (int c = 0; c < L; ++c) vocabulary[c] = "c" + std::to_string(c);
+  std::vector<Labeling> labelings(S);
+  for (std::size_t i : usable) {
+    labelings[i].names = vocabulary;
+    for (int c = 0; c < L; ++c) labelings[i].colours.push_back(defaultLabelColour(c));
+    labelings[i].faceLabels = *labels[i];
+  }
+  SupervisedTrainOptions to;
+  to.descriptors = o.selfTrainDescriptors;
+  to.labelBoost = o.selfTrainBoost;
+  to.maxFacesPerShape = o.selfTrainFacesPerShape;
+  to.trainPairClassifier = false;
+  to.labelContext = false;
+  to.seed = o.seed;
+  const double logFloor = std::log(kSelfTrainMinProbability);
+  for (int k = 0; k < folds; ++k) {
+    std::vector<TrainingShape> train;
+    std::vector<FaceDescriptors> trainDesc;
+    std::vector<std::size_t> test;
+    for (std::size_t j = 0; j < usable.size(); ++j) {
+      const std::size_t i = usable[j];
+      if (static_cast<int>(j % folds) == k) {
+        test.push_back(i);
+      } else {
+        train.push_back({meshes[i]->name(), meshes[i], &labelings[i]});
+        trainDesc.push_back(desc[i]);
+      }
+    }
+    SupervisedModel model;
+    try {
+      model = trainSupervised(train, vocabulary, to, std::move(trainDesc),
+                              control.sub(double(k) / folds, double(k + 1) / folds))
+                  .model;
+    } catch (const InvalidInput& e) {
+      notes.push_back("self-trained data term, fold " + std::to_string(k + 1) + ": " + e.what() +
+                      ": Gaussian data term for its " + std::to_string(test.size()) + " shapes");
+      continue;
+    }
+    std::vector<int> clusterOf(model.labels.size());
+    for (std::size_t m = 0; m < model.labels.size(); ++m) clusterOf[m] = std::stoi(model.labels[m].substr(1));
+    for (std::size_t i : test) {
+      const Eigen::MatrixXd P = labelProbabilities(model, desc[i]);
+      Eigen::MatrixXd lp = Eigen::MatrixXd::Constant(P.rows(), L, logFloor);
+      for (std::size_t m = 0; m < clusterOf.size(); ++m)
+        lp.col(clusterOf[m]) = P.col(static_cast<Eigen::Index>(m)).array().max(kSelfTrainMinProbability).log();
+      out[i] = std::move(lp);
+    }
+  }
+  return out;
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -574,6 +659,41 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   }
   endStage("gaussian models");
 
+  // Orientation-free supervised descriptors for the self-trained data term (cached per mesh).
+  // They are computed on the input mesh (its faces are the normalised mesh's faces; every block
+  // is scale-free), so the cache is shared with the supervised commands.
+  std::vector<FaceDescriptors> selfDesc;
+  const bool selfTrained = o.dataTerm == CosegOptions::DataTerm::SelfTrained && o.refine && L > 1;
+  if (selfTrained) {
+    FaceDescriptorOptions fo = o.selfTrainDescriptors;
+    if (fo.cacheDir.empty()) fo.cacheDir = o.cacheFolder;
+    fo.seed = o.seed;
+    selfDesc.resize(S);
+    for (std::size_t i = 0; i < S; ++i) {
+      if (!res.shapes[i].used) continue;
+      try {
+        selfDesc[i] = computeFaceDescriptors(*input[i].mesh, fo, control.sub(0.80 + 0.03 * i / S, 0.80 + 0.03 * (i + 1) / S));
+      } catch (const Cancelled&) {
+        throw;
+      } catch (const std::exception& e) {
+        res.shapes[i].warnings.push_back(std::string("self-trained data term: descriptors failed (") + e.what() +
+                                         "): Gaussian data term used");
+      }
+    }
+    endStage("self-training descriptors");
+  }
+  std::vector<Eigen::MatrixXd> selfLogP(S);
+  auto trainSelf = [&](auto&& labelsOf, const RunControl& c) {
+    std::vector<const Mesh*> meshes(S, nullptr);
+    std::vector<const std::vector<int>*> labels(S, nullptr);
+    for (std::size_t i = 0; i < S; ++i)
+      if (res.shapes[i].used) {
+        meshes[i] = input[i].mesh;
+        labels[i] = &labelsOf(res.shapes[i]);
+      }
+    selfLogP = selfTrainedLogPosteriors(meshes, selfDesc, labels, L, o, res.notes, c);
+  };
+
   // Stage 5: alpha-expansion per shape, starting from the current refined labels (= initial on
   // the first round). Rounds after the first refit the models to the previous round's labels.
   auto refineAll = [&](const RunControl& refControl) {
@@ -586,7 +706,8 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       LabelingProblem p;
       p.numNodes = F;
       p.numLabels = L;
-      const Eigen::MatrixXd lp = classLogPosteriors(models, res.clusterPriors, faceDesc[i]);
+      const Eigen::MatrixXd lp = selfLogP[i].rows() == F ? selfLogP[i]
+                                                           : classLogPosteriors(models, res.clusterPriors, faceDesc[i]);
       p.unary = (-o.dataWeight * lp.array().max(-o.maxDataCost)).matrix();
       const FaceAdjacency& adj = m.adjacency();
       double meanLen = 0.0;
@@ -613,15 +734,29 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       refControl.checkpoint(++refined, S, "coseg: refinement");
     });
   };
+  double selfTrainSeconds = 0.0;
   if (o.refine && L > 1) {
     const int rounds = o.refineRounds;
     for (int round = 0; round < rounds; ++round) {
       if (round > 0) fitModels([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.refinedLabels; });
+      // The self-trained term is trained on the labels the round starts from (initial on the first).
+      if (selfTrained) {
+        const auto t0 = std::chrono::steady_clock::now();
+        trainSelf([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.refinedLabels; },
+                  control.sub(0.83 + 0.02 * round / rounds, 0.83 + 0.02 * (round + 1) / rounds));
+        selfTrainSeconds += secondsSince(t0);
+      }
       const double a = 0.85 + 0.15 * round / rounds, b = 0.85 + 0.15 * (round + 1) / rounds;
       refineAll(control.sub(a, b));
     }
   }
-  endStage("refinement");
+  if (selfTrained) {
+    // The classifier training is its own stage; the refinement line is the graph cuts alone.
+    res.timings.push_back({"self-training classifiers", selfTrainSeconds});
+    res.timings.push_back({"refinement", std::max(0.0, secondsSince(stageClock) - selfTrainSeconds)});
+  } else {
+    endStage("refinement");
+  }
   return res;
 }
 

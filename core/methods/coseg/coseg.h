@@ -26,10 +26,12 @@
 #include <vector>
 
 #include "descriptors/coseg_descriptors.h"
+#include "descriptors/face_descriptors.h"
 #include "geometry/coalign.h"
 #include "learning/diffusion_map.h"
 #include "learning/gaussian_model.h"
 #include "mesh/mesh.h"
+#include "methods/supervised/stump_boost.h"
 #include "util/run_control.h"
 
 namespace partscope {
@@ -85,6 +87,19 @@ struct CosegOptions {
   // and runs the alpha-expansion again from them (EM-style alternation, as in GrabCut [Rother et
   // al. 2004]): faces the refinement moved stop pulling their old class's model. >= 1.
   int refineRounds = 1;
+  // Data term of stage 5. Gaussian = thesis eq. 4.10 (the models of stage 4). SelfTrained = a
+  // discriminative data term trained on the set's own initial labels, no ground truth: the shapes
+  // are split into selfTrainFolds folds (seeded), and each shape's p(c | f) comes from one-vs-rest
+  // GentleBoost classifiers (supervised/supervised.h, stage 1 only) trained on the other folds'
+  // shapes, over the orientation-free supervised face descriptors (selfTrainDescriptors, 70
+  // columns); cost -log max(p, 1e-4). A shape is relabelled by what the rest of the set agrees on.
+  // Off by default (pre-registered candidate, docs/RESULTS.md "A self-trained discriminative data term").
+  enum class DataTerm { Gaussian, SelfTrained };
+  DataTerm dataTerm = DataTerm::Gaussian;
+  int selfTrainFolds = 4;                      // >= 2 (fewer shapes: one fold per shape)
+  FaceDescriptorOptions selfTrainDescriptors;  // cacheDir empty = cacheFolder
+  StumpBoostOptions selfTrainBoost;            // per-cluster classifiers (150 stumps)
+  int selfTrainFacesPerShape = 1500;           // training faces per shape (as trainSupervised); >= 10
   double dataWeight = 1.0;        // omega_data of eq. 4.10; > 0
   double smoothnessWeight = 3.0;  // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
   double minDihedral = 1e-3;      // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
@@ -139,7 +154,7 @@ struct CosegResult {
   bool disconnectedAffinity = false;                                        // second eigenvalue ~1
   Eigen::MatrixXd embedding;                                                // numSegments x 3 diffusion coordinates
   std::vector<CosegStageTime> timings;                                      // per stage, seconds
-  std::vector<std::string> notes;  // set-level remarks (L reduced, disconnected graph)
+  std::vector<std::string> notes;  // set-level remarks (L reduced, disconnected graph, self-training fallbacks)
   int coalignReference = -1;       // index of the co-alignment reference shape (-1 = not co-aligned)
 };
 

@@ -64,6 +64,8 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"data_weight", o.dataWeight},
                   {"smoothness_weight", o.smoothnessWeight},
                   {"refine_rounds", o.refineRounds},
+                  {"data_term", o.dataTerm == CosegOptions::DataTerm::SelfTrained ? "self-trained" : "gaussian"},
+                  {"self_train_folds", o.selfTrainFolds},
                   {"balance_terms", o.balanceDissimilarityTerms},
                   {"axis_angle", o.descriptors.normalAxisAngle},
                   {"sdf_rays", o.descriptors.sdf.raysPerFace},
