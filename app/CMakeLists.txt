@@ -5,6 +5,7 @@ add_executable(partscope-cli
   cli/cli_mesh.cpp
   cli/cli_coseg.cpp
   cli/cli_supervised.cpp
+  cli/cli_partial.cpp
 )
 target_include_directories(partscope-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(partscope-cli PRIVATE partscope_core nlohmann_json::nlohmann_json)

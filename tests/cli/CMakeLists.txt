@@ -7,3 +7,7 @@ set_target_properties(test_cli_coseg PROPERTIES AUTOMOC ON)  # Q_OBJECT test cla
 
 partscope_add_test(test_cli_supervised SOURCES test_cli_supervised.cpp LABELS cli)
 add_dependencies(test_cli_supervised partscope-cli)
+
+partscope_add_test(test_cli_partial SOURCES test_cli_partial.cpp LABELS cli)
+add_dependencies(test_cli_partial partscope-cli)
+set_target_properties(test_cli_partial PROPERTIES AUTOMOC ON)

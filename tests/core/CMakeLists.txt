@@ -39,3 +39,6 @@ partscope_add_test(test_png_plot SOURCES test_png_plot.cpp LIBS ZLIB::ZLIB LABEL
 set_target_properties(test_png_plot PROPERTIES AUTOMOC ON)
 partscope_add_test(test_decimation SOURCES test_decimation.cpp LABELS core)
 set_target_properties(test_decimation PROPERTIES AUTOMOC ON)
+# Bilateral maps (thesis chapter 5).
+partscope_add_test(test_partial SOURCES test_partial.cpp LABELS core partial)
+set_target_properties(test_partial PROPERTIES AUTOMOC ON)

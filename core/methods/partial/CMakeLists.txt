@@ -1,1 +1,4 @@
-# Sources of core/methods/partial are added here with target_sources(partscope_core PRIVATE ...).
+# Bilateral maps for partial matching (thesis chapter 5).
+target_sources(partscope_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/bilateral.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/partial_eval.cpp)
