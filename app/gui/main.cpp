@@ -16,6 +16,7 @@
 #include <QRegularExpression>
 
 #include "bench.h"
+#include "job_runner.h"
 #include "label_document.h"
 #include "main_window.h"
 #include "mesh/labels.h"
@@ -46,13 +47,15 @@ int main(int argc, char** argv) {
   QCommandLineOption faces("faces", "benchmark: face count of the large (subdivided) mesh", "N", "1000000");
   QCommandLineOption brushFaces("brush-faces", "benchmark: face count of the brush/fill mesh", "N", "100000");
   QCommandLineOption shot("screenshot", "render the mesh, write a PNG and quit", "OUT");
+  QCommandLineOption bilateral("bilateral", "with --screenshot: colour by the bilateral map from face FROM to face TO",
+                               "FROM,TO");
   QCommandLineOption autosave("autosave-seconds", "autosave unsaved labels every N seconds (default 30)", "N", "30");
   QCommandLineOption recover("recover", "answer to 'recover unsaved labels?': ask, yes or no", "ANSWER", "ask");
   QCommandLineOption testPaint("test-paint", "test only: paint faces FIRST-LAST with label NAME", "FIRST-LAST=NAME");
   testPaint.setFlags(QCommandLineOption::HiddenFromHelp);
   QCommandLineOption testWrite("test-write-labels", "test only: write the labels after opening and quit", "OUT");
   testWrite.setFlags(QCommandLineOption::HiddenFromHelp);
-  parser.addOptions({bench, faces, brushFaces, shot, autosave, recover, testPaint, testWrite});
+  parser.addOptions({bench, faces, brushFaces, shot, bilateral, autosave, recover, testPaint, testWrite});
   parser.process(app);
   auto usageError = [](const QString& message) {
     std::fprintf(stderr, "partscope: %s\n", qPrintable(message));
@@ -68,6 +71,10 @@ int main(int argc, char** argv) {
   const QRegularExpressionMatch paint = QRegularExpression("^(\\d+)-(\\d+)=(.+)$").match(parser.value(testPaint));
   if (parser.isSet(testPaint) && !paint.hasMatch())
     return usageError("--test-paint needs FIRST-LAST=NAME, not '" + parser.value(testPaint) + "'");
+
+  const QRegularExpressionMatch pair = QRegularExpression("^(\\d+),(\\d+)$").match(parser.value(bilateral));
+  if (parser.isSet(bilateral) && (!pair.hasMatch() || !parser.isSet(shot)))
+    return usageError("--bilateral needs FROM,TO (two face ids) and --screenshot, not '" + parser.value(bilateral) + "'");
 
   if (parser.isSet(bench))
     return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt(),
@@ -113,6 +120,14 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       std::fprintf(stderr, "partscope: %s\n", e.what());
       return 1;
+    }
+    if (parser.isSet(bilateral)) {
+      if (!window.showBilateralMap(pair.captured(1).toInt(), pair.captured(2).toInt())) {
+        std::fprintf(stderr, "partscope: --bilateral: face ids out of range or equal\n");
+        return 1;
+      }
+      // The map is a job: wait for it (the event loop runs in the wait).
+      while (window.jobs()->isBusy()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
     }
     QTimer::singleShot(200, &app, [&] {
       const bool ok = window.view()->saveScreenshot(parser.value(shot));

@@ -42,6 +42,8 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include <cmath>
+#include <limits>
 #include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
@@ -49,6 +51,7 @@
 #include "geometry/shape_diameter.h"
 #include "methods/coseg/coseg.h"
 #include "methods/coseg/coseg_output.h"
+#include "methods/partial/bilateral.h"
 #include "methods/supervised/supervised.h"
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
@@ -136,6 +139,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (m_sdfAction && m_sdfAction->isChecked()) startShapeDiameter();
     if (m_areaAction && m_areaAction->isChecked()) showFaceAreas();  // the new mesh's areas
     if (m_dihedralAction && m_dihedralAction->isChecked()) showDihedral();
+    // Picks and the bilateral map belong to the previous mesh.
+    m_pickedFace = m_previousPickedFace = -1;
+    if (m_bilateralAction && m_bilateralAction->isChecked()) m_bilateralAction->setChecked(false);
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
@@ -144,6 +150,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this] { m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours); });
   connect(m_doc, &LabelDocument::modifiedChanged, this, [this] { updateTitle(); });
   connect(m_tools, &ToolController::picked, this, [this](int face, int label, double area) {
+    if (face >= 0 && face != m_pickedFace) m_previousPickedFace = m_pickedFace;
     m_pickedFace = face;
     if (face < 0) {
       m_statusText->setText(tr("background"));
@@ -421,6 +428,7 @@ void MainWindow::buildActions() {
     if (m_areaAction->isChecked()) m_areaAction->setChecked(false);
     if (m_sdfAction->isChecked()) m_sdfAction->setChecked(false);
     if (m_dihedralAction->isChecked()) m_dihedralAction->setChecked(false);
+    if (m_bilateralAction->isChecked()) m_bilateralAction->setChecked(false);
     m_view->setColourMode(baseColourMode());
   });
   // The two scalar colourings exclude each other; turning one off returns to label colours (or
@@ -432,7 +440,8 @@ void MainWindow::buildActions() {
     if (on) {
       showFaceAreas();
       m_viewBeforeSdf = ScalarView::Area;
-    } else if (!m_sdfAction->isChecked() && !(m_dihedralAction && m_dihedralAction->isChecked())) {
+    } else if (!m_sdfAction->isChecked() && !(m_dihedralAction && m_dihedralAction->isChecked()) &&
+               !(m_bilateralAction && m_bilateralAction->isChecked())) {
       m_view->setColourMode(baseColourMode());
       m_viewBeforeSdf = ScalarView::None;
     }
@@ -442,7 +451,8 @@ void MainWindow::buildActions() {
     if (on) {
       showDihedral();
       m_viewBeforeSdf = ScalarView::Dihedral;
-    } else if (!m_sdfAction->isChecked() && !m_areaAction->isChecked()) {
+    } else if (!m_sdfAction->isChecked() && !m_areaAction->isChecked() &&
+               !(m_bilateralAction && m_bilateralAction->isChecked())) {
       m_view->setColourMode(baseColourMode());
       m_viewBeforeSdf = ScalarView::None;
     }
@@ -452,7 +462,8 @@ void MainWindow::buildActions() {
       startShapeDiameter();
     } else {
       m_jobs->cancel(QStringLiteral("shape diameter"));
-      if (!m_areaAction->isChecked() && !m_dihedralAction->isChecked()) m_view->setColourMode(baseColourMode());
+      if (!m_areaAction->isChecked() && !m_dihedralAction->isChecked() && !m_bilateralAction->isChecked())
+        m_view->setColourMode(baseColourMode());
     }
   });
   // A cancelled (or failed) SDF job: untick SDF and show the view from before it was chosen. A
@@ -460,9 +471,24 @@ void MainWindow::buildActions() {
   connect(m_jobs, &JobRunner::cancelled, this, [this](const QString& kind) {
     if (kind == QLatin1String("shape diameter") && !m_jobs->isRunning(kind)) revertShapeDiameter();
   });
+  // The bilateral map from the second-last to the last face picked with the Pick tool.
+  m_bilateralAction =
+      toggle(tr("Colour by &bilateral map (last two picked faces)"), QKeySequence(), false, [this](bool on) {
+        if (on) {
+          startBilateralMap(m_previousPickedFace, m_pickedFace);
+        } else {
+          m_jobs->cancel(QStringLiteral("bilateral map"));
+          if (!m_areaAction->isChecked() && !m_dihedralAction->isChecked() && !m_sdfAction->isChecked())
+            m_view->setColourMode(baseColourMode());
+        }
+      });
+  connect(m_jobs, &JobRunner::cancelled, this, [this](const QString& kind) {
+    if (kind == QLatin1String("bilateral map") && !m_jobs->isRunning(kind)) m_bilateralAction->setChecked(false);
+  });
   scalarGroup->addAction(m_areaAction);
   scalarGroup->addAction(m_dihedralAction);
   scalarGroup->addAction(m_sdfAction);
+  scalarGroup->addAction(m_bilateralAction);
   toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
   toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
@@ -1076,6 +1102,72 @@ void MainWindow::startShapeDiameter() {
         m_viewBeforeSdf = ScalarView::None;
       },
       [this](std::exception_ptr) { revertShapeDiameter(); });  // the message box comes from failed()
+}
+
+bool MainWindow::showBilateralMap(int from, int to) {
+  m_previousPickedFace = from;
+  m_pickedFace = to;
+  if (m_bilateralAction->isChecked())
+    startBilateralMap(from, to);  // already on: recompute for these faces
+  else
+    m_bilateralAction->setChecked(true);
+  return m_bilateralAction->isChecked();
+}
+
+namespace {
+struct BilateralView {
+  std::vector<double> binOfFace;  // 1..bins in the region, NaN elsewhere
+  Eigen::VectorXd histogram;
+  double delta = 0.0;  // d(from, to), units sqrt(area)
+  double regionArea = 0.0;
+  std::size_t regionFaces = 0;
+};
+}  // namespace
+
+void MainWindow::startBilateralMap(int from, int to) {
+  const int F = m_doc->hasMesh() ? m_doc->mesh()->numFaces() : 0;
+  if (from < 0 || to < 0 || from >= F || to >= F || from == to) {
+    m_statusText->setText(tr("Bilateral map: pick two different faces with the Pick tool first"));
+    m_bilateralAction->setChecked(false);
+    return;
+  }
+  std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  m_jobs->start(
+      QStringLiteral("bilateral map"),
+      [mesh, from, to](const RunControl& c) {
+        const BilateralMapOptions o;  // the thesis's b = 20, theta = 0.35
+        const FeatureSet fs = featureSetFromFaces(*mesh, {from, to}, c);
+        BilateralView v;
+        std::vector<int> region;
+        v.histogram = bilateralMap(*mesh, fs, 0, 1, o, &region);
+        v.delta = fs.distances(0, to);
+        v.binOfFace.assign(static_cast<std::size_t>(mesh->numFaces()), std::numeric_limits<double>::quiet_NaN());
+        for (int f : region) {
+          v.binOfFace[static_cast<std::size_t>(f)] =
+              1 + std::min(o.bins - 1, static_cast<int>(std::floor(fs.distances(0, f) / v.delta * o.bins)));
+          v.regionArea += mesh->faceAreas()[f];
+        }
+        v.regionFaces = region.size();
+        return std::any(std::move(v));
+      },
+      [this, mesh, from, to](std::any result) {
+        if (!m_bilateralAction->isChecked() || m_doc->mesh() != mesh) return;
+        auto v = std::any_cast<BilateralView>(std::move(result));
+        m_view->setFaceScalars(v.binOfFace, tr("bilateral map bin (face %1 -> %2)").arg(from).arg(to));
+        m_view->setColourMode(widgets::MeshView::ColourMode::Scalar);
+        QString bins;
+        for (Eigen::Index b = 0; b < v.histogram.size(); ++b) bins += QString(" %1").arg(v.histogram[b], 0, 'f', 3);
+        m_statusText->setText(tr("bilateral map face %1 -> %2: geodesic distance %3 sqrt(area), region %4 faces "
+                                 "(%5% of the area); bins:%6")
+                                  .arg(from)
+                                  .arg(to)
+                                  .arg(v.delta, 0, 'f', 3)
+                                  .arg(v.regionFaces)
+                                  .arg(100.0 * v.regionArea / mesh->totalArea(), 0, 'f', 1)
+                                  .arg(bins));
+        if (v.regionFaces == 0) m_statusText->setText(tr("bilateral map: the two faces are not connected"));
+      },
+      [this](std::exception_ptr) { m_bilateralAction->setChecked(false); });
 }
 
 void MainWindow::revertShapeDiameter() {

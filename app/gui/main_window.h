@@ -97,6 +97,12 @@ class MainWindow : public QMainWindow {
   // id; new names are appended with the model's colour). A bad model file is reported in a dialog
   // and changes nothing.
   void labelWithModel(const QString& modelPath);
+  // View > Colour by bilateral map: the region of interest of the bilateral map (thesis ch. 5,
+  // core/methods/partial/bilateral.h) from face `from` to face `to` of the current mesh, coloured
+  // by bin (1..20, grey outside), computed as a job ("bilateral map"). The menu action uses the
+  // last two faces picked with the Pick tool. Returns false (status message) without a mesh or
+  // with invalid or equal faces.
+  bool showBilateralMap(int from, int to);
 
   // --- Tools > Co-segment dataset (thesis chapter 4, core/methods/coseg) ---
   struct CosegRequest {
@@ -202,6 +208,9 @@ class MainWindow : public QMainWindow {
   QAction* m_areaAction = nullptr;            // View > Colour by face area
   QAction* m_sdfAction = nullptr;             // View > Colour by shape diameter
   QAction* m_dihedralAction = nullptr;        // View > Colour by dihedral angle
+  QAction* m_bilateralAction = nullptr;       // View > Colour by bilateral map of the last two picks
+  int m_previousPickedFace = -1;              // the pick before m_pickedFace (bilateral map source)
+  void startBilateralMap(int from, int to);
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();

@@ -32,6 +32,7 @@
 #include "mesh/label_vocabulary.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "methods/partial/bilateral.h"
 #include "methods/supervised/supervised.h"
 #include "util/atomic_file.h"
 #include <nlohmann/json.hpp>
@@ -333,6 +334,68 @@ class TestMainWindow : public QObject {
 
   // Cancel in the status bar while the SDF is computed: SDF is unticked, the previous view (label
   // colours, or face areas) is back on screen and in the menu, the labels are untouched.
+  // View > Colour by bilateral map: two faces picked with the Pick tool give the region of the
+  // bilateral map between them (the same faces core returns), coloured by bin; equal or missing
+  // picks are refused with a message; T switches it off; a new mesh drops it.
+  void bilateralMapOfTwoPicks() {
+    const std::filesystem::path path = test::examples() / "octopus" / "124.off";
+    if (!std::filesystem::exists(path)) QSKIP("examples/octopus not found");
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(QString::fromStdString(path.string()));
+    QAction* bilateral = actionNamed(w, "&bilateral map");
+    QAction* labelColours = actionNamed(w, "&Label colours");
+    QVERIFY(bilateral && labelColours);
+    QLabel* status = w.findChild<QLabel*>("statusText");
+    // Nothing picked yet: refused, unticked.
+    bilateral->trigger();
+    QVERIFY(!bilateral->isChecked());
+    QVERIFY2(status->text().contains("pick two"), qPrintable(status->text()));
+    // Two clicks with the Pick tool on different faces, then the menu action.
+    w.tools()->setTool(app::ToolController::Tool::Pick);
+    const QPoint c1(w.view()->width() / 2, w.view()->height() / 2);
+    QPoint c2 = c1;
+    int f1 = w.view()->pickFace(c1), f2 = -1;
+    QVERIFY(f1 >= 0);
+    for (int dx = 20; dx < w.view()->width() / 2 && f2 < 0; dx += 10) {
+      c2 = c1 + QPoint(dx, 0);
+      const int f = w.view()->pickFace(c2);
+      if (f >= 0 && f != f1) f2 = f;
+    }
+    QVERIFY(f2 >= 0);
+    QTest::mouseClick(w.view(), Qt::LeftButton, {}, c1);
+    QTest::mouseClick(w.view(), Qt::LeftButton, {}, c2);
+    w.tools()->setTool(app::ToolController::Tool::Camera);
+    bilateral->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 20000);
+    QVERIFY(bilateral->isChecked());
+    QCOMPARE(w.view()->colourMode(), widgets::MeshView::ColourMode::Scalar);
+    const FeatureSet fs = featureSetFromFaces(*w.document()->mesh(), {f1, f2});
+    std::vector<int> region;
+    bilateralMap(*w.document()->mesh(), fs, 0, 1, {}, &region);
+    QVERIFY(!region.empty());
+    QVERIFY2(status->text().contains(QString("bilateral map face %1 -> %2").arg(f1).arg(f2)) &&
+                 status->text().contains(QString("region %1 faces").arg(region.size())),
+             qPrintable(status->text()));
+    // Programmatic: the same faces reversed give the other direction's region.
+    QVERIFY(w.showBilateralMap(f2, f1));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 20000);
+    QVERIFY2(status->text().contains(QString("face %1 -> %2").arg(f2).arg(f1)), qPrintable(status->text()));
+    QVERIFY(!w.showBilateralMap(f1, f1));
+    QVERIFY(!bilateral->isChecked());
+    QVERIFY(w.showBilateralMap(f1, f2));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 20000);
+    labelColours->trigger();  // T: back to shading, the menu unticked
+    QVERIFY(!bilateral->isChecked());
+    QVERIFY(w.showBilateralMap(f1, f2));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 20000);
+    w.openMeshNow(QString::fromStdString(path.string()));
+    QVERIFY(!bilateral->isChecked());
+    QVERIFY(w.view()->colourMode() != widgets::MeshView::ColourMode::Scalar);
+  }
+
   void cancelledShapeDiameterRestoresView() {
     MainWindow w;
     w.resize(800, 600);
