@@ -1,6 +1,7 @@
 #pragma once
 // Synthetic meshes with analytic answers, shared by the core tests.
 #include <cmath>
+#include <string>
 
 #include "mesh/mesh.h"
 
@@ -21,20 +22,24 @@ inline Mesh unitCube() {
 }
 
 // An n x n grid of unit squares in the z = 0 plane, 2 n^2 triangles (open, one boundary loop).
-inline Mesh planeGrid(int n, double size = 1.0) {
-  Mesh::Vertices V((n + 1) * (n + 1), 3);
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << size * i / n, size * j / n, 0.0;
-  Mesh::Faces F(2 * n * n, 3);
+// A flat rectangle [0, lengthX] x [0, lengthY] of nx x ny squares, two triangles each (diagonal
+// from the lower-left corner).
+inline Mesh gridMesh(int nx, int ny, double lengthX, double lengthY, std::string name = "grid") {
+  Mesh::Vertices V((nx + 1) * (ny + 1), 3);
+  for (int j = 0; j <= ny; ++j)
+    for (int i = 0; i <= nx; ++i) V.row(j * (nx + 1) + i) << lengthX * i / nx, lengthY * j / ny, 0.0;
+  Mesh::Faces F(2 * nx * ny, 3);
   int f = 0;
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
       F.row(f++) << a, b, c;
       F.row(f++) << a, c, d;
     }
-  return Mesh(V, F, {}, "plane");
+  return Mesh(V, F, {}, std::move(name));
 }
+
+inline Mesh planeGrid(int n, double size = 1.0) { return gridMesh(n, n, size, size, "plane"); }
 
 // UV sphere of radius r (closed, manifold).
 inline Mesh uvSphere(double r, int stacks = 24, int slices = 48) {

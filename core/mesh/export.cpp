@@ -8,7 +8,7 @@
 namespace partscope {
 namespace fs = std::filesystem;
 
-Mesh extractFaces(const Mesh& mesh, const std::vector<int>& faces, std::string name) {
+Mesh extractFaces(const Mesh& mesh, const std::vector<int>& faces, std::string name, std::vector<int>* vertexMap) {
   std::vector<int> remap(static_cast<std::size_t>(mesh.numVertices()), -1);
   Mesh::Faces F(static_cast<Eigen::Index>(faces.size()), 3);
   int next = 0;
@@ -24,6 +24,7 @@ Mesh extractFaces(const Mesh& mesh, const std::vector<int>& faces, std::string n
     }
   Mesh::Vertices V(next, 3);
   for (int i = 0; i < next; ++i) V.row(i) = mesh.vertices().row(used[static_cast<std::size_t>(i)]);
+  if (vertexMap) *vertexMap = remap;
   return Mesh(std::move(V), std::move(F), {}, std::move(name));
 }
 

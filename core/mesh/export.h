@@ -11,8 +11,11 @@
 
 namespace partscope {
 
-// The sub-mesh of the given faces (in the given order), with unused vertices dropped.
-Mesh extractFaces(const Mesh& mesh, const std::vector<int>& faces, std::string name = {});
+// The sub-mesh of the given faces (in the given order), with unused vertices dropped (renumbered in
+// order of first use). vertexMap, if given, receives for every vertex of mesh its id in the
+// sub-mesh, or -1.
+Mesh extractFaces(const Mesh& mesh, const std::vector<int>& faces, std::string name = {},
+                  std::vector<int>* vertexMap = nullptr);
 
 // Segments: maximal edge-connected sets of faces with the same label (unlabelled faces form
 // segments too, with label kUnlabelled). Returns a segment id per face.

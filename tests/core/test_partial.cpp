@@ -20,21 +20,8 @@ using partscope::test::uvSphere;
 
 namespace {
 
-// A flat strip [0, length] x [0, width] of nx x ny squares, two triangles each.
-Mesh strip(int nx, int ny, double length, double width) {
-  Mesh::Vertices V((nx + 1) * (ny + 1), 3);
-  for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) V.row(j * (nx + 1) + i) << length * i / nx, width * j / ny, 0.0;
-  Mesh::Faces F(2 * nx * ny, 3);
-  int f = 0;
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const int a = j * (nx + 1) + i, b = a + 1, c = a + nx + 2, d = a + nx + 1;
-      F.row(f++) << a, b, c;
-      F.row(f++) << a, c, d;
-    }
-  return Mesh(V, F, {}, "strip");
-}
+// A flat strip [0, length] x [0, width] of nx x ny squares.
+Mesh strip(int nx, int ny, double length, double width) { return partscope::test::gridMesh(nx, ny, length, width, "strip"); }
 
 // The face whose centroid is nearest to (x, y, 0).
 int faceNear(const Mesh& m, double x, double y) {

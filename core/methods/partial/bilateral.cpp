@@ -124,7 +124,16 @@ float l1(const float* a, const float* b, int n) {
   return s;
 }
 
-bool nonZeroRow(const Eigen::MatrixXf& m, Eigen::Index r) { return m.row(r).sum() > 0.0f; }
+// A signature of the descriptors that exist (rows of coincident or unreachable pairs are zero).
+ShapeSignature signatureOfRows(const Eigen::MatrixXf& all) {
+  ShapeSignature s;
+  std::vector<Eigen::Index> rows;
+  for (Eigen::Index r = 0; r < all.rows(); ++r)
+    if (all.row(r).sum() > 0.0f) rows.push_back(r);
+  s.maps.resize(static_cast<Eigen::Index>(rows.size()), all.cols());
+  for (std::size_t k = 0; k < rows.size(); ++k) s.maps.row(static_cast<Eigen::Index>(k)) = all.row(rows[k]);
+  return s;
+}
 
 void checkMatchOptions(const PartialMatchOptions& o) {
   checkMapOptions(o.map);
@@ -146,6 +155,17 @@ double longestFinite(const FeatureSet& fs) {
 }
 
 }  // namespace
+
+int areaWeightedFace(const Mesh& mesh, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double r = std::uniform_real_distribution<double>(0.0, mesh.totalArea())(rng);
+  double acc = 0.0;
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    acc += mesh.faceAreas()[f];
+    if (acc >= r) return f;
+  }
+  return mesh.numFaces() - 1;
+}
 
 FeatureSet featureSetFromFaces(const Mesh& mesh, std::vector<int> faces, const RunControl& control) {
   checkMesh(mesh, "feature points");
@@ -172,18 +192,7 @@ FeatureSet sampleFeaturePoints(const Mesh& mesh, int count, std::uint64_t seed, 
   FeatureSet fs;
   fs.unit = std::sqrt(mesh.totalArea());
   fs.distances.resize(n, F);
-  // First face: area-weighted draw from the seed (our own inverse-CDF draw: portable).
-  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xB11A7);
-  const double r = std::uniform_real_distribution<double>(0.0, mesh.totalArea())(rng);
-  double acc = 0.0;
-  int first = F - 1;
-  for (int f = 0; f < F; ++f) {
-    acc += mesh.faceAreas()[f];
-    if (acc >= r) {
-      first = f;
-      break;
-    }
-  }
+  const int first = areaWeightedFace(mesh, seed * 0x9E3779B97F4A7C15ull + 0xB11A7);
   Eigen::VectorXd nearest = Eigen::VectorXd::Constant(F, kInf);
   int next = first;
   for (int k = 0; k < n; ++k) {
@@ -429,13 +438,7 @@ ShapeSignature bilateralSignature(const Mesh& mesh, int features, const Bilatera
   if (features < 2) throw InvalidInput("bilateral signature: features must be >= 2");
   const FeatureSet fs = sampleFeaturePoints(mesh, features, seed, control.sub(0.0, 0.5));
   const Eigen::MatrixXf all = bilateralMaps(mesh, fs, o, control.sub(0.5, 1.0));
-  ShapeSignature s;
-  std::vector<Eigen::Index> rows;
-  for (Eigen::Index r = 0; r < all.rows(); ++r)
-    if (nonZeroRow(all, r)) rows.push_back(r);
-  s.maps.resize(static_cast<Eigen::Index>(rows.size()), all.cols());
-  for (std::size_t k = 0; k < rows.size(); ++k) s.maps.row(static_cast<Eigen::Index>(k)) = all.row(rows[k]);
-  return s;
+  return signatureOfRows(all);
 }
 
 ShapeSignature geodesicMapSignature(const Mesh& mesh, int features, double extent, int bins, std::uint64_t seed,
@@ -443,13 +446,7 @@ ShapeSignature geodesicMapSignature(const Mesh& mesh, int features, double exten
   if (features < 1) throw InvalidInput("geodesic-map signature: features must be >= 1");
   const FeatureSet fs = sampleFeaturePoints(mesh, features, seed, control);
   const Eigen::MatrixXf all = geodesicMaps(mesh, fs, extent, bins);
-  ShapeSignature s;
-  std::vector<Eigen::Index> rows;
-  for (Eigen::Index r = 0; r < all.rows(); ++r)
-    if (nonZeroRow(all, r)) rows.push_back(r);
-  s.maps.resize(static_cast<Eigen::Index>(rows.size()), all.cols());
-  for (std::size_t k = 0; k < rows.size(); ++k) s.maps.row(static_cast<Eigen::Index>(k)) = all.row(rows[k]);
-  return s;
+  return signatureOfRows(all);
 }
 
 double signatureDistance(const ShapeSignature& a, const ShapeSignature& b) {

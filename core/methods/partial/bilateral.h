@@ -40,6 +40,10 @@ struct FeatureSet {
   double unit = 1.0;          // sqrt(total area) of the mesh (distances were divided by it)
 };
 
+// A face drawn with probability proportional to its area (inverse CDF of one uniform draw from a
+// std::mt19937_64 seeded with `seed`: the same face on every platform). Pre: positive area.
+int areaWeightedFace(const Mesh& mesh, std::uint64_t seed);
+
 // Farthest-point sampling on the dual-graph geodesics: the first face is drawn from the seed
 // (area-weighted), each next one is the face farthest from those chosen (faces of components
 // without a sample count as farthest, so every component gets one as long as count allows).

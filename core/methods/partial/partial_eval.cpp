@@ -5,10 +5,10 @@
 #include <limits>
 #include <numeric>
 #include <queue>
-#include <random>
 #include <string>
 
 #include "geometry/geodesics.h"
+#include "mesh/export.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -18,17 +18,7 @@ PartialCut cutGeodesicBall(const Mesh& mesh, double fraction, std::uint64_t seed
     throw InvalidInput("partial cut: mesh '" + mesh.name() + "' has no faces or zero area");
   if (!(fraction >= 0.0 && fraction < 1.0)) throw InvalidInput("partial cut: fraction must be in [0, 1)");
   const int F = mesh.numFaces(), V = mesh.numVertices();
-  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xC077);
-  const double r = std::uniform_real_distribution<double>(0.0, mesh.totalArea())(rng);
-  int start = F - 1;
-  double acc = 0.0;
-  for (int f = 0; f < F; ++f) {
-    acc += mesh.faceAreas()[f];
-    if (acc >= r) {
-      start = f;
-      break;
-    }
-  }
+  const int start = areaWeightedFace(mesh, seed * 0x9E3779B97F4A7C15ull + 0xC077);
   const Eigen::VectorXd d0 = faceGeodesicDistances(mesh, {start});
   int centre = start;
   for (int f = 0; f < F; ++f)
@@ -49,22 +39,8 @@ PartialCut cutGeodesicBall(const Mesh& mesh, double fraction, std::uint64_t seed
   for (int f = 0; f < F; ++f)
     if (!removed[static_cast<std::size_t>(f)]) cut.keptFaces.push_back(f);
   if (cut.keptFaces.empty()) throw InvalidInput("partial cut: nothing left of mesh '" + mesh.name() + "'");
-  // Vertices renumbered by first use, as extractFaces does.
-  std::vector<int> remap(static_cast<std::size_t>(V), -1);
-  std::vector<int> used;
-  Mesh::Faces FF(static_cast<Eigen::Index>(cut.keptFaces.size()), 3);
-  for (std::size_t i = 0; i < cut.keptFaces.size(); ++i)
-    for (int k = 0; k < 3; ++k) {
-      const int v = mesh.faces()(cut.keptFaces[i], k);
-      if (remap[static_cast<std::size_t>(v)] < 0) {
-        remap[static_cast<std::size_t>(v)] = static_cast<int>(used.size());
-        used.push_back(v);
-      }
-      FF(static_cast<Eigen::Index>(i), k) = remap[static_cast<std::size_t>(v)];
-    }
-  Mesh::Vertices VV(static_cast<Eigen::Index>(used.size()), 3);
-  for (std::size_t i = 0; i < used.size(); ++i) VV.row(static_cast<Eigen::Index>(i)) = mesh.vertices().row(used[i]);
-  cut.mesh = Mesh(std::move(VV), std::move(FF), {}, mesh.name() + " (partial)");
+  std::vector<int> remap;  // original vertex -> cut vertex, -1 for removed ones
+  cut.mesh = extractFaces(mesh, cut.keptFaces, mesh.name() + " (partial)", &remap);
   // Removed vertices: the nearest kept vertex along mesh edges (multi-source Dijkstra that carries
   // its source).
   std::vector<std::vector<std::pair<int, double>>> adj(static_cast<std::size_t>(V));
