@@ -40,6 +40,11 @@ class MeshView : public VtkViewport {
   // Colour per face from faceLabels (size numFaces; -1 = unlabelled grey) and palette (label id ->
   // colour). Pre: sizes fit (faces with an id outside the palette are drawn unlabelled).
   void setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette);
+  // The label id shown on a face (-1: unlabelled or out of range).
+  int faceLabelAt(int face) const {
+    return face >= 0 && static_cast<std::size_t>(face) < m_faceLabels.size() ? m_faceLabels[static_cast<std::size_t>(face)]
+                                                                              : -1;
+  }
   // Recolours only the given faces (the brush fast path); faceLabels is the whole array.
   void updateFaceLabels(const std::vector<int>& faces, const std::vector<int>& faceLabels,
                         const std::vector<Rgb>& palette);

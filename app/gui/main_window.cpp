@@ -587,6 +587,15 @@ void MainWindow::buildActions() {
 
   QMenu* toolsMenu = menuBar()->addMenu(tr("T&ools"));
   toolsMenu->addAction(tr("&Co-segment dataset..."), this, &MainWindow::cosegmentDatasetCommand);
+  toolsMenu->addAction(tr("&Match with another shape (bilateral maps)..."), this, [this] {
+    if (!m_doc->hasMesh()) {
+      m_statusText->setText(tr("Match with another shape: open a mesh first"));
+      return;
+    }
+    const QString p = QFileDialog::getOpenFileName(this, tr("Shape to match with"), m_lastDir,
+                                                   tr("Meshes (*.off *.obj *.ply *.stl);;All files (*)"));
+    if (!p.isEmpty()) matchWithShape(p);
+  });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Keyboard shortcuts..."), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);
@@ -1168,6 +1177,82 @@ void MainWindow::startBilateralMap(int from, int to) {
         if (v.regionFaces == 0) m_statusText->setText(tr("bilateral map: the two faces are not connected"));
       },
       [this](std::exception_ptr) { m_bilateralAction->setChecked(false); });
+}
+
+namespace {
+struct MatchView {
+  std::shared_ptr<const Mesh> other;
+  PartialMatchResult result;
+  std::vector<int> patchesA, patchesB;  // per face: match index or -1
+};
+}  // namespace
+
+bool MainWindow::matchWithShape(const QString& path) {
+  if (!m_doc->hasMesh()) return false;
+  std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  const QString nameA = QFileInfo(m_doc->meshPath()).fileName(), nameB = QFileInfo(path).fileName();
+  m_statusText->setText(tr("matching %1 with %2 ...").arg(nameA, nameB));
+  m_jobs->start(
+      QStringLiteral("partial matching"),
+      [mesh, path](const RunControl& c) {
+        MatchView v;
+        v.other = std::make_shared<const Mesh>(readMesh(std::filesystem::path(path.toStdU16String())));
+        c.throwIfCancelled();
+        v.result = matchPartial(*mesh, *v.other, {}, c);  // the thesis's parameters
+        std::vector<int> fa, fb;
+        for (const PointMatch& m : v.result.matches) {
+          fa.push_back(m.featureA);
+          fb.push_back(m.featureB);
+        }
+        // Patches of 4% of sqrt(area) around each matched point: visible, and disjoint for 50 samples.
+        constexpr double kPatchRadius = 0.04;
+        v.patchesA = featurePatches(*mesh, v.result.featuresA, fa, kPatchRadius);
+        v.patchesB = featurePatches(*v.other, v.result.featuresB, fb, kPatchRadius);
+        // Matching is not one-to-one: points of A that share a point of B share its colour (the
+        // first match of that point, which is also what its patch on B carries).
+        std::vector<int> colourOf(fb.size());
+        for (std::size_t k = 0; k < fb.size(); ++k)
+          colourOf[k] = static_cast<int>(std::find(fb.begin(), fb.end(), fb[k]) - fb.begin());
+        for (int& l : v.patchesA)
+          if (l >= 0) l = colourOf[static_cast<std::size_t>(l)];
+        return std::any(std::move(v));
+      },
+      [this, mesh, nameA, nameB](std::any result) {
+        if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
+        auto v = std::any_cast<MatchView>(std::move(result));
+        std::vector<Rgb> colours;
+        for (std::size_t k = 0; k < v.result.matches.size(); ++k) colours.push_back(defaultLabelColour(static_cast<int>(k)));
+        delete m_matchDialog;
+        m_matchDialog = new QDialog(this);
+        m_matchDialog->setObjectName("correspondenceDialog");
+        m_matchDialog->setWindowTitle(tr("Correspondence: %1 and %2").arg(nameA, nameB));
+        auto* layout = new QVBoxLayout(m_matchDialog);
+        auto* views = new QHBoxLayout;
+        for (int side = 0; side < 2; ++side) {
+          auto* view = new widgets::MeshView(m_matchDialog);
+          view->setObjectName(side == 0 ? "matchViewA" : "matchViewB");
+          view->setMinimumSize(320, 320);
+          view->setMesh(side == 0 ? mesh : v.other);
+          view->setLabels(side == 0 ? v.patchesA : v.patchesB, colours);
+          view->setColourMode(widgets::MeshView::ColourMode::Labels);
+          views->addWidget(view);
+        }
+        layout->addLayout(views);
+        auto* text = new QLabel(
+            tr("%1 matches kept of %2 feature points (bilateral maps, %3 candidates after voting). "
+               "Patches of the same colour are matched points. partscope-cli partial writes them as JSON.")
+                .arg(v.result.matches.size())
+                .arg(v.result.featuresA.faces.size())
+                .arg(v.result.candidates.size()),
+            m_matchDialog);
+        text->setObjectName("matchSummary");
+        text->setWordWrap(true);
+        layout->addWidget(text);
+        m_matchDialog->resize(900, 520);
+        m_matchDialog->show();
+        m_statusText->setText(tr("matched %1 with %2: %3 point pairs").arg(nameA, nameB).arg(v.result.matches.size()));
+      });
+  return true;
 }
 
 void MainWindow::revertShapeDiameter() {

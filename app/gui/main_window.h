@@ -103,6 +103,11 @@ class MainWindow : public QMainWindow {
   // last two faces picked with the Pick tool. Returns false (status message) without a mesh or
   // with invalid or equal faces.
   bool showBilateralMap(int from, int to);
+  // Tools > Match with another shape: point correspondence between the open mesh and the mesh at
+  // path (bilateral maps, thesis ch. 5) as a job ("partial matching"); the result opens in a
+  // window with both shapes side by side, each matched pair of feature points painted as a patch
+  // of the same colour. Returns false when no mesh is open (the job reports its own errors).
+  bool matchWithShape(const QString& path);
 
   // --- Tools > Co-segment dataset (thesis chapter 4, core/methods/coseg) ---
   struct CosegRequest {
@@ -211,6 +216,7 @@ class MainWindow : public QMainWindow {
   QAction* m_bilateralAction = nullptr;       // View > Colour by bilateral map of the last two picks
   int m_previousPickedFace = -1;              // the pick before m_pickedFace (bilateral map source)
   void startBilateralMap(int from, int to);
+  QDialog* m_matchDialog = nullptr;  // the last correspondence window (replaced by the next one)
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();

@@ -396,6 +396,54 @@ class TestMainWindow : public QObject {
     QVERIFY(w.view()->colourMode() != widgets::MeshView::ColourMode::Scalar);
   }
 
+  // Tools > Match with another shape: the window shows both shapes, and each matched pair of
+  // feature points has one colour on both sides; an unreadable file gives an error naming it.
+  void matchWithAnotherShape() {
+    const std::filesystem::path a = test::examples() / "octopus" / "124.off", b = test::examples() / "octopus" / "125.off";
+    if (!std::filesystem::exists(a) || !std::filesystem::exists(b)) QSKIP("examples/octopus not found");
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(!w.matchWithShape(QString::fromStdString(b.string())));  // no mesh open
+    w.openMeshNow(QString::fromStdString(a.string()));
+    QVERIFY(w.matchWithShape(QString::fromStdString(b.string())));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
+    auto* dialog = w.findChild<QDialog*>("correspondenceDialog");
+    QVERIFY(dialog && dialog->isVisible());
+    auto* va = dialog->findChild<widgets::MeshView*>("matchViewA");
+    auto* vb = dialog->findChild<widgets::MeshView*>("matchViewB");
+    QVERIFY(va && vb);
+    QCOMPARE(va->mesh(), w.document()->mesh());
+    const Mesh other = readMesh(b);
+    QCOMPARE(vb->mesh()->numFaces(), other.numFaces());
+    // The window says what core computes for the same pair.
+    const PartialMatchResult r = matchPartial(*w.document()->mesh(), other);
+    QVERIFY(!r.matches.empty());
+    const QString summary = dialog->findChild<QLabel*>("matchSummary")->text();
+    QVERIFY2(summary.startsWith(QString("%1 matches kept of 50").arg(r.matches.size())), qPrintable(summary));
+    // Each side's patches: the k-th matched point of A carries colour k, and so does its point on B.
+    std::vector<int> fb;
+    for (const PointMatch& m : r.matches) fb.push_back(m.featureB);
+    // Matching is not one-to-one (two points of A may vote for one point of B): the colour of a
+    // pair is that of the first match of its point on B, on both sides.
+    const std::vector<int> pb = featurePatches(other, r.featuresB, fb, 0.04);
+    for (std::size_t k = 0; k < r.matches.size(); ++k) {
+      const int kb = pb[static_cast<std::size_t>(r.matches[k].faceB)];
+      QVERIFY(kb >= 0 && kb <= static_cast<int>(k));
+      QCOMPARE(r.matches[static_cast<std::size_t>(kb)].featureB, r.matches[k].featureB);
+      QCOMPARE(va->faceLabelAt(r.matches[k].faceA), kb);
+      QCOMPARE(vb->faceLabelAt(r.matches[k].faceB), kb);
+    }
+    // A second match replaces the window; a missing file gives an error dialog naming it.
+    QString message;
+    closeNextMessageBox(&message);
+    QVERIFY(w.matchWithShape(m_data.path() + "/missing.off"));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && !message.isEmpty(), 20000);
+    QVERIFY2(message.contains("missing.off"), qPrintable(message));
+    QCOMPARE(w.findChildren<QDialog*>("correspondenceDialog").size(), 1);
+  }
+
   void cancelledShapeDiameterRestoresView() {
     MainWindow w;
     w.resize(800, 600);

@@ -133,6 +133,23 @@ class TestPartial : public QObject {
     for (int k = 0; k < 8; ++k) QVERIFY(std::abs(g.row(k).sum() - 1.0f) < 1e-4f);
   }
 
+  void featurePatchesNearest() {
+    const Mesh m = uvSphere(1.0, 16, 32);
+    const FeatureSet fs = sampleFeaturePoints(m, 6, 2);
+    const std::vector<int> patch = featurePatches(m, fs, {4, 1}, 0.2);
+    QCOMPARE(patch[static_cast<std::size_t>(fs.faces[4])], 0);  // position in the list, not the feature id
+    QCOMPARE(patch[static_cast<std::size_t>(fs.faces[1])], 1);
+    int inside = 0, outside = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const double d4 = fs.distances(4, f), d1 = fs.distances(1, f);
+      const int want = std::min(d4, d1) > 0.2 ? -1 : (d4 <= d1 ? 0 : 1);
+      QCOMPARE(patch[static_cast<std::size_t>(f)], want);
+      (want < 0 ? outside : inside)++;
+    }
+    QVERIFY(inside > 2 && outside > inside);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, featurePatches(m, fs, {6}, 0.1));
+  }
+
   void signatureDistanceAnalytic() {
     ShapeSignature a, b;
     a.maps.resize(1, 2);

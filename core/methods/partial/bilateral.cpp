@@ -432,6 +432,26 @@ PartialMatchResult matchPartial(const Mesh& a, FeatureSet fa, const Mesh& b, Fea
   return res;
 }
 
+std::vector<int> featurePatches(const Mesh& mesh, const FeatureSet& fs, const std::vector<int>& features,
+                                double radius) {
+  if (fs.distances.cols() != mesh.numFaces()) throw InvalidInput("feature patches: feature set of another mesh");
+  if (!(radius >= 0.0)) throw InvalidInput("feature patches: radius must be >= 0");
+  for (int k : features)
+    if (k < 0 || k >= fs.distances.rows()) throw InvalidInput("feature patches: feature index out of range");
+  std::vector<int> out(static_cast<std::size_t>(mesh.numFaces()), -1);
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    double best = radius;
+    for (std::size_t k = 0; k < features.size(); ++k) {
+      const double d = fs.distances(features[k], f);
+      if (d <= best && (out[static_cast<std::size_t>(f)] < 0 || d < best)) {
+        best = d;
+        out[static_cast<std::size_t>(f)] = static_cast<int>(k);
+      }
+    }
+  }
+  return out;
+}
+
 ShapeSignature bilateralSignature(const Mesh& mesh, int features, const BilateralMapOptions& o, std::uint64_t seed,
                                   const RunControl& control) {
   checkMapOptions(o);

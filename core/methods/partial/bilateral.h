@@ -104,6 +104,11 @@ PartialMatchResult matchPartial(const Mesh& a, const Mesh& b, const PartialMatch
 PartialMatchResult matchPartial(const Mesh& a, FeatureSet fa, const Mesh& b, FeatureSet fb,
                                 const PartialMatchOptions& options = {}, const RunControl& control = {});
 
+// For display: per face, the index (into `features`) of the nearest of the given feature points
+// within `radius` (units sqrt(total area)), or -1. Ties go to the lower index.
+// Pre: features indices valid for fs. Throws InvalidInput.
+std::vector<int> featurePatches(const Mesh& mesh, const FeatureSet& fs, const std::vector<int>& features, double radius);
+
 // Retrieval (section 5.3.2): a shape's signature is the set of its bilateral maps over all
 // ordered pairs of `features` feature points (thesis: 20 -> 380 maps), and eq. 5.5 compares two
 // signatures: sum over f1 of min_f2 |f1 - f2|_1 plus the same the other way.
