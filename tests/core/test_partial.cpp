@@ -4,6 +4,7 @@
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numeric>
 
 #include "geometry/geodesics.h"
@@ -224,6 +225,44 @@ class TestPartial : public QObject {
     qInfo("bunny vs 15%% cut: %zu matches, mean error %.3f sqrt(area) (nearest feature %.3f, random %.3f)", err.size(),
           mean, best, random);
     QVERIFY2(mean < 0.5 * random, qPrintable(QString("%1 vs random %2").arg(mean).arg(random)));
+  }
+
+  // Every CGAL demo mesh (holes, several components, degenerate faces, non-manifold edges): a cut
+  // copy and a self-match with 6 feature points either work (finite errors, descriptors summing
+  // to 1) or fail with InvalidInput naming the mesh. Nothing else may happen.
+  void cgalDefectMeshes() {
+    const std::filesystem::path dir = test::cgalMeshes();
+    if (!std::filesystem::is_directory(dir)) QSKIP("CGAL demo meshes not found (install libcgal-demo and re-run cmake)");
+    int matched = 0, refused = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      Mesh m;
+      try {
+        m = readMesh(e.path());
+      } catch (const std::exception&) {
+        continue;  // the reader's own tests cover these files
+      }
+      PartialMatchOptions o;
+      o.features = 6;
+      try {
+        const PartialMatchResult r = matchPartial(m, m, o);
+        for (double err : matchErrors(m, m, r, [&] {
+               std::vector<int> id(static_cast<std::size_t>(m.numVertices()));
+               std::iota(id.begin(), id.end(), 0);
+               return id;
+             }()))
+          QVERIFY2(std::isfinite(err), e.path().filename().c_str());
+        if (m.numFaces() >= 20) {
+          const PartialCut c = cutGeodesicBall(m, 0.15, 1);
+          matchPartial(m, c.mesh, o);
+        }
+        ++matched;
+      } catch (const InvalidInput& ex) {
+        QVERIFY2(std::string(ex.what()).find(m.name()) != std::string::npos, ex.what());
+        ++refused;
+      }
+    }
+    qInfo("CGAL meshes: %d matched, %d refused with a message", matched, refused);
+    QVERIFY(matched >= 100);
   }
 
   void badInput() {

@@ -292,7 +292,11 @@ PartialMatchResult matchPartial(const Mesh& a, FeatureSet fa, const Mesh& b, Fea
     throw InvalidInput("partial matching: feature sets do not belong to the meshes");
   PartialMatchResult res;
   const int nA = static_cast<int>(fa.faces.size()), nB = static_cast<int>(fb.faces.size());
-  if (nA < 2 || nB < 2) throw InvalidInput("partial matching: each shape needs at least 2 feature points");
+  if (nA < 2 || nB < 2) {
+    const Mesh& m = nA < 2 ? a : b;
+    throw InvalidInput("partial matching: mesh '" + m.name() + "' has " + std::to_string(m.numFaces()) +
+                       " face(s) as feature points; at least 2 are needed");
+  }
   const bool bilateral = o.descriptor == PartialMatchOptions::Descriptor::Bilateral;
   auto t0 = std::chrono::steady_clock::now();
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> DA, DB;
