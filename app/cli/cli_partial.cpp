@@ -168,6 +168,67 @@ int runPartial(const Args& args) {
   return 0;
 }
 
+// Share of the sorted errors at or below x.
+double shareWithin(const std::vector<double>& sorted, double x) {
+  return sorted.empty() ? 0.0
+                        : static_cast<double>(std::upper_bound(sorted.begin(), sorted.end(), x) - sorted.begin()) /
+                              static_cast<double>(sorted.size());
+}
+
+// --csv FILE: error threshold 0 .. 0.6 (step 0.01) and the percentage of matches within it, one
+// column per curve. --svg FILE: the same as a plot (solid lines: complete, dashed: cut).
+void writeCurves(const Args& args, const std::vector<std::string>& names, const std::vector<std::vector<double>>& curves) {
+  constexpr int kSteps = 60;
+  constexpr double kStep = 0.01;
+  if (const auto csv = args.value("csv")) {
+    std::ostringstream o;
+    o << "error";
+    for (const std::string& n : names) o << ",\"" << n << "\"";
+    o << "\n";
+    for (int k = 0; k <= kSteps; ++k) {
+      o << k * kStep;
+      for (const auto& c : curves) o << "," << 100.0 * shareWithin(c, k * kStep);
+      o << "\n";
+    }
+    writeTextFileAtomically(*csv, o.str());
+  }
+  if (const auto svg = args.value("svg")) {
+    const int W = 760, H = 460, L = 60, R = 250, T = 30, B = 50;
+    auto px = [&](double x) { return L + (W - L - R) * x / (kSteps * kStep); };
+    auto py = [&](double y) { return H - B - (H - T - B) * y / 100.0; };
+    const char* colours[] = {"#e6194b", "#3cb44b", "#4363d8", "#f58231", "#911eb4", "#42d4f4"};
+    std::ostringstream o;
+    o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+      << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+    for (int k = 0; k <= 6; ++k) {
+      const double x = px(k * 0.1);
+      o << "<line x1='" << x << "' y1='" << py(0) << "' x2='" << x << "' y2='" << py(100)
+        << "' stroke='#ddd'/><text x='" << x - 8 << "' y='" << py(0) + 16 << "'>" << k * 0.1 << "</text>\n";
+    }
+    for (int k = 0; k <= 5; ++k) {
+      const double y = py(20.0 * k);
+      o << "<line x1='" << px(0) << "' y1='" << y << "' x2='" << px(kSteps * kStep) << "' y2='" << y
+        << "' stroke='#ddd'/><text x='" << L - 34 << "' y='" << y + 4 << "'>" << 20 * k << "%</text>\n";
+    }
+    o << "<text x='" << L << "' y='" << H - 12 << "'>geodesic error / sqrt(area) (eq. 5.4)</text>\n";
+    o << "<text x='" << L << "' y='18'>share of matches with at most that error</text>\n";
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+      const bool cut = names[c].rfind("cut", 0) == 0;
+      const char* colour = colours[(c % (curves.size() / 2 > 0 ? curves.size() / 2 : 1)) % 6];
+      o << "<polyline fill='none' stroke='" << colour << "' stroke-width='" << (c % 6 == 0 ? 2.5 : 1.5) << "'"
+        << (cut ? " stroke-dasharray='6,4'" : "") << " points='";
+      for (int k = 0; k <= kSteps; ++k) o << px(k * kStep) << "," << py(100.0 * shareWithin(curves[c], k * kStep)) << " ";
+      o << "'/>\n";
+      const double ly = T + 16.0 * static_cast<double>(c);
+      o << "<line x1='" << W - R + 10 << "' y1='" << ly << "' x2='" << W - R + 40 << "' y2='" << ly << "' stroke='"
+        << colour << "' stroke-width='2'" << (cut ? " stroke-dasharray='6,4'" : "") << "/><text x='" << W - R + 46
+        << "' y='" << ly + 4 << "'>" << names[c] << "</text>\n";
+    }
+    o << "</svg>\n";
+    writeTextFileAtomically(*svg, o.str());
+  }
+}
+
 // One benchmark pair: A complete, B complete or with a part cut away, ground truth A -> B.
 struct BenchPair {
   std::string name;
@@ -182,7 +243,7 @@ int runEvalPartial(const Args& args) {
   const double cutFraction = args.doubleValue("cut", 0.15);
   const int features = static_cast<int>(args.intValue("features", 50));
   const std::uint64_t seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
-  args.rejectUnknown({"data", "pairs", "cut", "features", "seed", "json"});
+  args.rejectUnknown({"data", "pairs", "cut", "features", "seed", "json", "csv", "svg"});
   if (maxPairs < 1) throw UsageError("--pairs must be >= 1");
   if (!(cutFraction > 0.0 && cutFraction < 1.0)) throw UsageError("--cut must be in (0, 1)");
   const fs::path camel = data / "camel_gallop";
@@ -239,6 +300,9 @@ int runEvalPartial(const Args& args) {
   nlohmann::json report = {{"data", data.string()},   {"pairs", full.size()}, {"cut_fraction", cutFraction},
                            {"features", features},    {"seed", seed}};
   nlohmann::json sets = nlohmann::json::object();
+  // Figure 5.8 curves: per set and descriptor, the sorted finite errors.
+  std::vector<std::string> curveNames;
+  std::vector<std::vector<double>> curves;
   for (int s = 0; s < 2; ++s) {
     const std::vector<BenchPair>& pairs = s == 0 ? full : partial;
     nlohmann::json setJson = nlohmann::json::object();
@@ -259,6 +323,12 @@ int runEvalPartial(const Args& args) {
         errors.insert(errors.end(), e.begin(), e.end());
       }
       const ErrorSummary sum = summarise(errors);
+      std::vector<double> finite;
+      for (double e : errors)
+        if (std::isfinite(e)) finite.push_back(e);
+      std::sort(finite.begin(), finite.end());
+      curveNames.push_back(std::string(s == 0 ? "complete" : "cut") + ": " + v.name);
+      curves.push_back(std::move(finite));
       nlohmann::json vj = summaryJson(sum);
       vj["seconds"] = since(tv);
       vj["descriptor_seconds"] = descSeconds;
@@ -272,6 +342,7 @@ int runEvalPartial(const Args& args) {
   }
   report["results"] = sets;
   report["seconds"] = since(t0);
+  writeCurves(args, curveNames, curves);
   if (args.flag("json")) printJson(report.dump());
   return 0;
 }
@@ -412,7 +483,7 @@ PARTSCOPE_CLI_COMMAND("partial",
                       "Point correspondence between two (possibly incomplete) shapes with bilateral maps (thesis ch. 5)",
                       {"json"}, runPartial);
 PARTSCOPE_CLI_COMMAND("eval partial",
-                      "eval partial [--data DIR] [--pairs N] [--cut F] [--features N] [--seed N] [--json]",
+                      "eval partial [--data DIR] [--pairs N] [--cut F] [--features N] [--seed N] [--csv FILE] [--svg FILE] [--json]",
                       "Correspondence error (eq. 5.4) of bilateral vs geodesic maps on the camel poses, complete and cut",
                       {"json"}, runEvalPartial);
 PARTSCOPE_CLI_COMMAND("eval retrieval",

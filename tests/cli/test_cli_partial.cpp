@@ -91,7 +91,8 @@ class TestCliPartial : public QObject {
     PARTSCOPE_REQUIRE_SHARED_DATA();
     const CliRun r = runCli({"eval", "partial", "--data",
                              QString::fromStdString((test::sharedData() / "misc" / "tosca-pyfm").string()), "--pairs",
-                             "1", "--features", "15", "--json"});
+                             "1", "--features", "15", "--json", "--csv", m_dir.filePath("curves.csv"), "--svg",
+                             m_dir.filePath("curves.svg")});
     QVERIFY2(r.code == 0, r.err.constData());
     const QJsonObject j = parse(r.out);
     QCOMPARE(j["pairs"].toInt(), 1);
@@ -104,6 +105,21 @@ class TestCliPartial : public QObject {
       const double within = b["fraction_within"].toObject()["0.50"].toDouble();
       QVERIFY(within >= 0.0 && within <= 1.0);
     }
+    // The curves: a header and 61 thresholds, 12 columns of percentages that never decrease.
+    const QList<QByteArray> rows = test::readWholeFile(m_dir.filePath("curves.csv")).trimmed().split('\n');
+    QCOMPARE(rows.size(), 62);
+    QVERIFY(rows[0].startsWith("error,\"complete: bilateral\""));
+    std::vector<double> previous(12, -1.0);
+    for (int k = 1; k < rows.size(); ++k) {
+      const QList<QByteArray> cells = rows[k].split(',');
+      QCOMPARE(cells.size(), 13);
+      for (int c = 0; c < 12; ++c) {
+        const double v = cells[c + 1].toDouble();
+        QVERIFY(v >= previous[static_cast<std::size_t>(c)] && v <= 100.0);
+        previous[static_cast<std::size_t>(c)] = v;
+      }
+    }
+    QVERIFY(test::readWholeFile(m_dir.filePath("curves.svg")).contains("<polyline"));
   }
 
   void evalRetrievalJson() {
