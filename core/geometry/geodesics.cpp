@@ -21,8 +21,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Multi-source Dijkstra on a CSR graph with a binary heap and lazy deletion.
 Eigen::VectorXd dijkstra(int n, const std::vector<int>& offsets, const std::vector<int>& targets,
                          const std::vector<double>& weights, const std::vector<int>& sources, const RunControl& control,
-                         const char* stage, const std::vector<double>* offsets0 = nullptr) {
+                         const char* stage, const std::vector<double>* offsets0 = nullptr,
+                         std::vector<int>* nearest = nullptr) {
   Eigen::VectorXd dist = Eigen::VectorXd::Constant(n, kInf);
+  if (nearest) nearest->assign(static_cast<std::size_t>(n), -1);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
   for (std::size_t i = 0; i < sources.size(); ++i) {
@@ -30,6 +32,7 @@ Eigen::VectorXd dijkstra(int n, const std::vector<int>& offsets, const std::vect
     const double d0 = offsets0 ? (*offsets0)[i] : 0.0;
     if (d0 < dist[s]) {
       dist[s] = d0;
+      if (nearest) (*nearest)[static_cast<std::size_t>(s)] = static_cast<int>(i);
       heap.push({d0, s});
     }
   }
@@ -44,6 +47,7 @@ Eigen::VectorXd dijkstra(int n, const std::vector<int>& offsets, const std::vect
       const double nd = d + weights[e];
       if (nd < dist[w]) {
         dist[w] = nd;
+        if (nearest) (*nearest)[static_cast<std::size_t>(w)] = (*nearest)[static_cast<std::size_t>(v)];
         heap.push({nd, w});
       }
     }
@@ -125,11 +129,14 @@ Eigen::VectorXd faceGeodesicDistancesWithOffsets(const Mesh& mesh, const std::ve
 }
 
 Eigen::VectorXd vertexGeodesicDistances(const Mesh& mesh, const std::vector<int>& sourceVertices,
-                                        const RunControl& control) {
+                                        const RunControl& control, std::vector<int>* nearestSource) {
   const int n = mesh.numVertices();
   checkSources(sourceVertices, n, "vertexGeodesicDistances");
   control.throwIfCancelled();
-  if (sourceVertices.empty()) return Eigen::VectorXd::Constant(n, kInf);
+  if (sourceVertices.empty()) {
+    if (nearestSource) nearestSource->assign(static_cast<std::size_t>(n), -1);
+    return Eigen::VectorXd::Constant(n, kInf);
+  }
   // Unique undirected edges, then CSR in both directions.
   std::vector<std::pair<int, int>> edges;
   edges.reserve(static_cast<std::size_t>(mesh.numFaces()) * 3);
@@ -157,7 +164,7 @@ Eigen::VectorXd vertexGeodesicDistances(const Mesh& mesh, const std::vector<int>
     targets[fill[b]] = a;
     weights[fill[b]++] = l;
   }
-  return dijkstra(n, offsets, targets, weights, sourceVertices, control, "geodesics");
+  return dijkstra(n, offsets, targets, weights, sourceVertices, control, "geodesics", nullptr, nearestSource);
 }
 
 // ------------------------------------------------------------------------------------------------

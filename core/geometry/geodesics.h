@@ -41,9 +41,11 @@ std::vector<double> dualGraphWeights(const Mesh& mesh);
 
 // Distances along mesh edges (Dijkstra on the vertex graph, edge weight = length) from a set of
 // source vertices to every vertex. Vertices unreachable (other components, unused vertices) get
-// +inf. Throws InvalidInput for a source out of range, Cancelled. Threading: as above.
+// +inf. nearestSource, if given, receives per vertex the index (into sourceVertices) of the source
+// it is nearest to, or -1 when unreachable. Throws InvalidInput for a source out of range,
+// Cancelled. Threading: as above.
 Eigen::VectorXd vertexGeodesicDistances(const Mesh& mesh, const std::vector<int>& sourceVertices,
-                                        const RunControl& control = {});
+                                        const RunControl& control = {}, std::vector<int>* nearestSource = nullptr);
 
 struct HeatGeodesicOptions {
   double timeFactor = 1.0;      // t = timeFactor * h^2, h the mean edge length; > 0 (Crane: 1)

@@ -753,6 +753,17 @@ void TestGeometry::vertexGeodesicsGrid() {
     const double exact = (std::sqrt(2.0) * std::min(i, j) + std::abs(i - j)) / n;
     QVERIFY(std::abs(d[v] - exact) < 1e-12);
   }
+  // Two sources at the ends of the bottom row: every vertex of that row (away from the middle) is
+  // nearest to the source on its side; the distances are the minimum of both fields.
+  std::vector<int> nearest;
+  const int right = n;
+  const Eigen::VectorXd two = vertexGeodesicDistances(m, {0, right}, {}, &nearest);
+  const Eigen::VectorXd fromRight = vertexGeodesicDistances(m, {right});
+  QCOMPARE(nearest.size(), static_cast<std::size_t>(m.numVertices()));
+  for (int v = 0; v < m.numVertices(); ++v) {
+    QVERIFY(std::abs(two[v] - std::min(d[v], fromRight[v])) < 1e-12);
+    if (std::abs(d[v] - fromRight[v]) > 1e-9) QCOMPARE(nearest[v], d[v] < fromRight[v] ? 0 : 1);
+  }
 }
 
 void TestGeometry::heatGeodesicsPlane() {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <queue>
 #include <string>
 
 #include "geometry/geodesics.h"
@@ -41,36 +40,15 @@ PartialCut cutGeodesicBall(const Mesh& mesh, double fraction, std::uint64_t seed
   if (cut.keptFaces.empty()) throw InvalidInput("partial cut: nothing left of mesh '" + mesh.name() + "'");
   std::vector<int> remap;  // original vertex -> cut vertex, -1 for removed ones
   cut.mesh = extractFaces(mesh, cut.keptFaces, mesh.name() + " (partial)", &remap);
-  // Removed vertices: the nearest kept vertex along mesh edges (multi-source Dijkstra that carries
-  // its source).
-  std::vector<std::vector<std::pair<int, double>>> adj(static_cast<std::size_t>(V));
-  for (int f = 0; f < F; ++f)
-    for (int k = 0; k < 3; ++k) {
-      const int u = mesh.faces()(f, k), w = mesh.faces()(f, (k + 1) % 3);
-      const double len = (mesh.vertex(u) - mesh.vertex(w)).norm();
-      adj[static_cast<std::size_t>(u)].emplace_back(w, len);
-      adj[static_cast<std::size_t>(w)].emplace_back(u, len);
-    }
-  std::vector<double> dist(static_cast<std::size_t>(V), std::numeric_limits<double>::infinity());
-  cut.vertexMap.assign(static_cast<std::size_t>(V), -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  // Removed vertices: the nearest kept vertex along mesh edges.
+  std::vector<int> kept, nearest;
   for (int v = 0; v < V; ++v)
-    if (remap[static_cast<std::size_t>(v)] >= 0) {
-      dist[static_cast<std::size_t>(v)] = 0.0;
-      cut.vertexMap[static_cast<std::size_t>(v)] = remap[static_cast<std::size_t>(v)];
-      heap.emplace(0.0, v);
-    }
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
-    for (const auto& [w, len] : adj[static_cast<std::size_t>(u)])
-      if (d + len < dist[static_cast<std::size_t>(w)]) {
-        dist[static_cast<std::size_t>(w)] = d + len;
-        cut.vertexMap[static_cast<std::size_t>(w)] = cut.vertexMap[static_cast<std::size_t>(u)];
-        heap.emplace(d + len, w);
-      }
+    if (remap[static_cast<std::size_t>(v)] >= 0) kept.push_back(v);
+  vertexGeodesicDistances(mesh, kept, {}, &nearest);
+  cut.vertexMap.assign(static_cast<std::size_t>(V), -1);
+  for (int v = 0; v < V; ++v) {
+    const int k = nearest[static_cast<std::size_t>(v)];
+    if (k >= 0) cut.vertexMap[static_cast<std::size_t>(v)] = remap[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])];
   }
   return cut;
 }
