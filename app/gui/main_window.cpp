@@ -42,7 +42,6 @@
 #include <QToolBar>
 #include <QToolButton>
 
-#include <cmath>
 #include <limits>
 #include "dataset_model.h"
 #include "job_runner.h"
@@ -1147,14 +1146,13 @@ void MainWindow::startBilateralMap(int from, int to) {
         const BilateralMapOptions o;  // the thesis's b = 20, theta = 0.35
         const FeatureSet fs = featureSetFromFaces(*mesh, {from, to}, c);
         BilateralView v;
-        std::vector<int> region;
-        v.histogram = bilateralMap(*mesh, fs, 0, 1, o, &region);
+        std::vector<int> region, bins;
+        v.histogram = bilateralMap(*mesh, fs, 0, 1, o, &region, &bins);
         v.delta = fs.distances(0, to);
         v.binOfFace.assign(static_cast<std::size_t>(mesh->numFaces()), std::numeric_limits<double>::quiet_NaN());
-        for (int f : region) {
-          v.binOfFace[static_cast<std::size_t>(f)] =
-              1 + std::min(o.bins - 1, static_cast<int>(std::floor(fs.distances(0, f) / v.delta * o.bins)));
-          v.regionArea += mesh->faceAreas()[f];
+        for (std::size_t k = 0; k < region.size(); ++k) {
+          v.binOfFace[static_cast<std::size_t>(region[k])] = 1 + bins[k];  // shown as 1..b
+          v.regionArea += mesh->faceAreas()[region[k]];
         }
         v.regionFaces = region.size();
         return std::any(std::move(v));

@@ -50,8 +50,8 @@ class TestPartial : public QObject {
     const Mesh m = strip(120, 4, 6.0, 0.2);
     const int p = faceNear(m, 1.0, 0.1), q = faceNear(m, 5.0, 0.1);
     const FeatureSet fs = featureSetFromFaces(m, {p, q});
-    std::vector<int> region;
-    const Eigen::VectorXd d = bilateralMap(m, fs, 0, 1, {}, &region);
+    std::vector<int> region, bins;
+    const Eigen::VectorXd d = bilateralMap(m, fs, 0, 1, {}, &region, &bins);
     QCOMPARE(d.size(), 20);
     QVERIFY(std::abs(d.sum() - 1.0) < 1e-5);
     for (int b = 0; b < 20; ++b) QVERIFY2(d[b] > 0.5 / 20 && d[b] < 1.5 / 20, qPrintable(QString::number(d[b])));
@@ -60,6 +60,15 @@ class TestPartial : public QObject {
       const double x = m.faceCentroids()(f, 0);
       QVERIFY2(x > 1.0 - 0.06 && x < 5.0 + 0.06, qPrintable(QString::number(x)));
     }
+    // Each region face's bin is its d(p, x) interval of [0, delta], and the bins' areas are the map.
+    QCOMPARE(bins.size(), region.size());
+    Eigen::VectorXd binArea = Eigen::VectorXd::Zero(20);
+    for (std::size_t k = 0; k < region.size(); ++k) {
+      const double t = fs.distances(0, region[k]) / fs.distances(0, q);
+      QCOMPARE(bins[k], std::min(19, static_cast<int>(std::floor(t * 20))));
+      binArea[bins[k]] += m.faceAreas()[region[k]];
+    }
+    QVERIFY((binArea / binArea.sum() - d).cwiseAbs().maxCoeff() < 1e-6);
     // The area between the points is covered (4 x 0.2 of 6 x 0.2 of the strip).
     double area = 0.0;
     for (int f : region) area += m.faceAreas()[f];

@@ -46,7 +46,8 @@ struct Workspace {
 // The region of interest and its histogram for the ordered pair (i, j); out has options.bins
 // entries. Returns false (out zero) for coincident points or points in different components.
 bool bilateralInto(const Mesh& mesh, const std::vector<double>& weights, const FeatureSet& fs, int i, int j,
-                   const BilateralMapOptions& o, Workspace& ws, float* out, std::vector<int>* region) {
+                   const BilateralMapOptions& o, Workspace& ws, float* out, std::vector<int>* region,
+                   std::vector<int>* regionBins) {
   std::fill(out, out + o.bins, 0.0f);
   const int F = mesh.numFaces();
   const int p = fs.faces[static_cast<std::size_t>(i)], q = fs.faces[static_cast<std::size_t>(j)];
@@ -112,6 +113,7 @@ bool bilateralInto(const Mesh& mesh, const std::vector<double>& weights, const F
     acc[static_cast<std::size_t>(b)] += a;
     total += a;
     if (region) region->push_back(f);
+    if (regionBins) regionBins->push_back(b);
   }
   if (!(total > 0.0)) return false;
   for (int b = 0; b < o.bins; ++b) out[b] = static_cast<float>(acc[static_cast<std::size_t>(b)] / total);
@@ -125,7 +127,7 @@ float l1(const float* a, const float* b, int n) {
 }
 
 // A signature of the descriptors that exist (rows of coincident or unreachable pairs are zero).
-ShapeSignature signatureOfRows(const Eigen::MatrixXf& all) {
+ShapeSignature signatureOfRows(const DescriptorRows& all) {
   ShapeSignature s;
   std::vector<Eigen::Index> rows;
   for (Eigen::Index r = 0; r < all.rows(); ++r)
@@ -214,7 +216,7 @@ FeatureSet sampleFeaturePoints(const Mesh& mesh, int count, std::uint64_t seed, 
 }
 
 Eigen::VectorXd bilateralMap(const Mesh& mesh, const FeatureSet& fs, int i, int j, const BilateralMapOptions& o,
-                             std::vector<int>* regionOut) {
+                             std::vector<int>* regionOut, std::vector<int>* binOut) {
   checkMapOptions(o);
   const int n = static_cast<int>(fs.faces.size());
   if (i < 0 || j < 0 || i >= n || j >= n || fs.distances.cols() != mesh.numFaces())
@@ -223,13 +225,14 @@ Eigen::VectorXd bilateralMap(const Mesh& mesh, const FeatureSet& fs, int i, int 
   Workspace ws;
   std::vector<float> out(static_cast<std::size_t>(o.bins));
   if (regionOut) regionOut->clear();
-  bilateralInto(mesh, w, fs, i, j, o, ws, out.data(), regionOut);
+  if (binOut) binOut->clear();
+  bilateralInto(mesh, w, fs, i, j, o, ws, out.data(), regionOut, binOut);
   Eigen::VectorXd v(o.bins);
   for (int b = 0; b < o.bins; ++b) v[b] = out[static_cast<std::size_t>(b)];
   return v;
 }
 
-Eigen::MatrixXf bilateralMaps(const Mesh& mesh, const FeatureSet& fs, const BilateralMapOptions& o,
+DescriptorRows bilateralMaps(const Mesh& mesh, const FeatureSet& fs, const BilateralMapOptions& o,
                               const RunControl& control) {
   checkMapOptions(o);
   if (fs.distances.cols() != mesh.numFaces() || fs.distances.rows() != static_cast<Eigen::Index>(fs.faces.size()))
@@ -237,25 +240,24 @@ Eigen::MatrixXf bilateralMaps(const Mesh& mesh, const FeatureSet& fs, const Bila
   const int n = static_cast<int>(fs.faces.size());
   const std::vector<double> w = dualGraphWeights(mesh);
   // Row-major storage so that each descriptor is contiguous.
-  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out =
-      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>::Zero(
-          static_cast<Eigen::Index>(n) * n, o.bins);
+  DescriptorRows out = DescriptorRows::Zero(static_cast<Eigen::Index>(n) * n, o.bins);
   tbb::enumerable_thread_specific<Workspace> spaces;
   tbb::parallel_for(0, n, 1, [&](int i) {
     control.throwIfCancelled();
     Workspace& ws = spaces.local();
     for (int j = 0; j < n; ++j)
-      if (i != j) bilateralInto(mesh, w, fs, i, j, o, ws, out.row(static_cast<Eigen::Index>(i) * n + j).data(), nullptr);
+      if (i != j)
+        bilateralInto(mesh, w, fs, i, j, o, ws, out.row(static_cast<Eigen::Index>(i) * n + j).data(), nullptr, nullptr);
   });
   control.throwIfCancelled();
   return out;
 }
 
-Eigen::MatrixXf geodesicMaps(const Mesh& mesh, const FeatureSet& fs, double extent, int bins) {
+DescriptorRows geodesicMaps(const Mesh& mesh, const FeatureSet& fs, double extent, int bins) {
   if (!(extent > 0.0 && extent <= 1.0) || bins < 1) throw InvalidInput("geodesic maps: extent in (0, 1], bins >= 1");
   if (fs.distances.cols() != mesh.numFaces()) throw InvalidInput("geodesic maps: feature set of another mesh");
   const double range = extent * longestFinite(fs);
-  Eigen::MatrixXf out = Eigen::MatrixXf::Zero(fs.distances.rows(), bins);
+  DescriptorRows out = DescriptorRows::Zero(fs.distances.rows(), bins);
   if (!(range > 0.0)) return out;
   for (Eigen::Index k = 0; k < fs.distances.rows(); ++k) {
     double total = 0.0;
@@ -299,7 +301,7 @@ PartialMatchResult matchPartial(const Mesh& a, FeatureSet fa, const Mesh& b, Fea
   }
   const bool bilateral = o.descriptor == PartialMatchOptions::Descriptor::Bilateral;
   auto t0 = std::chrono::steady_clock::now();
-  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> DA, DB;
+  DescriptorRows DA, DB;
   if (bilateral) {
     DA = bilateralMaps(a, fa, o.map, control.sub(0.0, 0.45));
     DB = bilateralMaps(b, fb, o.map, control.sub(0.45, 0.9));
@@ -461,7 +463,7 @@ ShapeSignature bilateralSignature(const Mesh& mesh, int features, const Bilatera
   checkMapOptions(o);
   if (features < 2) throw InvalidInput("bilateral signature: features must be >= 2");
   const FeatureSet fs = sampleFeaturePoints(mesh, features, seed, control.sub(0.0, 0.5));
-  const Eigen::MatrixXf all = bilateralMaps(mesh, fs, o, control.sub(0.5, 1.0));
+  const DescriptorRows all = bilateralMaps(mesh, fs, o, control.sub(0.5, 1.0));
   return signatureOfRows(all);
 }
 
@@ -469,15 +471,15 @@ ShapeSignature geodesicMapSignature(const Mesh& mesh, int features, double exten
                                     const RunControl& control) {
   if (features < 1) throw InvalidInput("geodesic-map signature: features must be >= 1");
   const FeatureSet fs = sampleFeaturePoints(mesh, features, seed, control);
-  const Eigen::MatrixXf all = geodesicMaps(mesh, fs, extent, bins);
+  const DescriptorRows all = geodesicMaps(mesh, fs, extent, bins);
   return signatureOfRows(all);
 }
 
 double signatureDistance(const ShapeSignature& a, const ShapeSignature& b) {
   if (a.maps.rows() == 0 || b.maps.rows() == 0) return kInf;
   if (a.maps.cols() != b.maps.cols()) throw InvalidInput("signature distance: descriptors of different sizes");
-  // Row-major copies: contiguous descriptors for the inner loop.
-  const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> A = a.maps, B = b.maps;
+  const DescriptorRows& A = a.maps;
+  const DescriptorRows& B = b.maps;
   const int bins = static_cast<int>(A.cols());
   std::vector<float> minB(static_cast<std::size_t>(B.rows()), std::numeric_limits<float>::infinity());
   double sumA = 0.0;

@@ -28,6 +28,9 @@
 
 namespace partscope {
 
+// Descriptors, one per row, each row contiguous (the L1 comparisons walk rows).
+using DescriptorRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 struct BilateralMapOptions {
   int bins = 20;        // b (thesis: 20); >= 1
   double width = 0.35;  // theta, region offset relative to the path length (thesis: 0.35); > 0
@@ -56,18 +59,19 @@ FeatureSet featureSetFromFaces(const Mesh& mesh, std::vector<int> faces, const R
 
 // The bilateral map of the ordered pair (faces[i], faces[j]) (b values summing to 1), or all
 // zeros when the points coincide or lie in different components. If regionOut is given, it
-// receives the faces of the region of interest (for display).
+// receives the faces of the region of interest (for display), and binOut the bin (0..b-1) of each.
 Eigen::VectorXd bilateralMap(const Mesh& mesh, const FeatureSet& features, int i, int j,
-                             const BilateralMapOptions& options = {}, std::vector<int>* regionOut = nullptr);
+                             const BilateralMapOptions& options = {}, std::vector<int>* regionOut = nullptr,
+                             std::vector<int>* binOut = nullptr);
 
 // All ordered pairs: row i * n + j holds D_(i,j) (n = features); rows with i == j are zero.
 // Threading: parallel over pairs (TBB); the result does not depend on the thread count.
-Eigen::MatrixXf bilateralMaps(const Mesh& mesh, const FeatureSet& features, const BilateralMapOptions& options = {},
+DescriptorRows bilateralMaps(const Mesh& mesh, const FeatureSet& features, const BilateralMapOptions& options = {},
                               const RunControl& control = {});
 
 // Single-point geodesic maps, one row per feature: bins over [0, extent * L] with L the longest
 // finite feature distance of the shape; area fractions summing to 1. extent in (0, 1].
-Eigen::MatrixXf geodesicMaps(const Mesh& mesh, const FeatureSet& features, double extent, int bins = 20);
+DescriptorRows geodesicMaps(const Mesh& mesh, const FeatureSet& features, double extent, int bins = 20);
 
 // Correspondence between two shapes with the thesis's two-step scheme (section 5.3.1).
 struct PartialMatchOptions {
@@ -113,7 +117,7 @@ std::vector<int> featurePatches(const Mesh& mesh, const FeatureSet& fs, const st
 // ordered pairs of `features` feature points (thesis: 20 -> 380 maps), and eq. 5.5 compares two
 // signatures: sum over f1 of min_f2 |f1 - f2|_1 plus the same the other way.
 struct ShapeSignature {
-  Eigen::MatrixXf maps;  // one descriptor per row (rows of coincident/unreachable pairs dropped)
+  DescriptorRows maps;  // one descriptor per row (rows of coincident/unreachable pairs dropped)
 };
 ShapeSignature bilateralSignature(const Mesh& mesh, int features = 20, const BilateralMapOptions& options = {},
                                   std::uint64_t seed = 1, const RunControl& control = {});
