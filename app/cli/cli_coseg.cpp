@@ -122,8 +122,10 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
     o.clustering = CosegOptions::Clustering::KMeans;
   else if (cl == "ward")
     o.clustering = CosegOptions::Clustering::Ward;
+  else if (cl == "spectral")
+    o.clustering = CosegOptions::Clustering::Spectral;
   else
-    throw UsageError("--clustering must be linkage, kmeans or ward");
+    throw UsageError("--clustering must be linkage, kmeans, ward or spectral");
   const std::string ds = args.valueOr("descriptors", "thesis");
   if (ds == "thesis")
     o.descriptors.set = CosegDescriptorSet::Thesis;
@@ -550,7 +552,7 @@ int runEvalGuided(const Args& args) {
 PARTSCOPE_CLI_COMMAND(
     "coseg",
     "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
-    "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward] [--data-term gaussian|self-trained] "
+    "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral] [--data-term gaussian|self-trained] "
     "[--initial-only] [--merge-opposite-sides] [--guided [--guidance propagate|nearest]] [--seed N] "
     "[--cache DIR | --no-cache]",
     "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes with a "

@@ -61,6 +61,36 @@ Eigen::MatrixXd locallyScaledAffinity(const Eigen::MatrixXd& D, int k) {
   return W;
 }
 
+Eigen::MatrixXd normalizedSpectralEmbedding(const Eigen::MatrixXd& affinity, int k) {
+  const Eigen::Index n = affinity.rows();
+  if (n < 1 || affinity.cols() != n) throw InvalidInput("spectral embedding: affinity must be square and non-empty");
+  if (!affinity.allFinite() || (affinity.array() < 0.0).any())
+    throw InvalidInput("spectral embedding: affinity must be finite and >= 0");
+  if ((affinity - affinity.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, affinity.cwiseAbs().maxCoeff()))
+    throw InvalidInput("spectral embedding: affinity must be symmetric");
+  if (k < 1 || k > n)
+    throw InvalidInput("spectral embedding: k must be in [1, n] (n = " + std::to_string(n) + ")");
+  Eigen::MatrixXd A = affinity;
+  A.diagonal().setZero();
+  const Eigen::VectorXd deg = A.rowwise().sum();
+  Eigen::VectorXd isd(n);
+  for (Eigen::Index i = 0; i < n; ++i) isd[i] = deg[i] > 0.0 ? 1.0 / std::sqrt(deg[i]) : 0.0;  // isolated: row 0
+  const Eigen::MatrixXd N = isd.asDiagonal() * A * isd.asDiagonal();
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(N);
+  if (solver.info() != Eigen::Success) throw SolverError("spectral embedding: eigen decomposition failed");
+  Eigen::MatrixXd X = solver.eigenvectors().rightCols(k).rowwise().reverse();  // descending eigenvalues
+  for (Eigen::Index c = 0; c < k; ++c) {
+    Eigen::Index idx;
+    X.col(c).cwiseAbs().maxCoeff(&idx);
+    if (X(idx, c) < 0.0) X.col(c) *= -1.0;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double len = X.row(i).norm();
+    if (len > 0.0) X.row(i) /= len;
+  }
+  return X;
+}
+
 double chooseDiffusionSigma(const Eigen::MatrixXd& D, int k, double scale) {
   checkDissimilarity(D);
   if (k < 1 || !(scale > 0.0)) throw InvalidInput("diffusion map: sigmaNeighbour >= 1 and sigmaScale > 0 required");

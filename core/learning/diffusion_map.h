@@ -53,6 +53,15 @@ Eigen::MatrixXd diffusionAffinity(const Eigen::MatrixXd& dissimilarity, double s
 // k-th neighbour is at distance 0 use the smallest positive scale of the set. Throws InvalidInput.
 Eigen::MatrixXd locallyScaledAffinity(const Eigen::MatrixXd& dissimilarity, int k);
 
+// Spectral embedding of normalised spectral clustering [Ng, Jordan and Weiss 2002], as used by
+// self-tuning spectral clustering [Zelnik-Manor and Perona 2004]: with A the affinity and its
+// diagonal set to 0 (NJW), N = Deg^-1/2 A Deg^-1/2; the k leading eigenvectors of N (the trivial
+// one included) form an n x k matrix whose rows are scaled to unit length (a zero row stays zero:
+// an item with no affinity to any other). k-means on these rows gives the clusters.
+// Pre: affinity square, symmetric, finite, >= 0; 1 <= k <= n. Signs: each column's entry of largest
+// magnitude is positive (deterministic). Throws InvalidInput, SolverError. Threading: pure.
+Eigen::MatrixXd normalizedSpectralEmbedding(const Eigen::MatrixXd& affinity, int k);
+
 // sigma chosen from the data as described above. Pre: n >= 2. Throws InvalidInput.
 double chooseDiffusionSigma(const Eigen::MatrixXd& dissimilarity, int kthNeighbour, double scale);
 

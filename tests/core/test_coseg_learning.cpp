@@ -286,6 +286,51 @@ class TestCosegLearning : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, diffusionMap(D, o));
   }
 
+  void normalizedSpectralEmbeddingAnalytic() {
+    // NJW's ideal case: an affinity of three disconnected blocks (sizes 3, 2, 4, uneven weights) and
+    // one isolated item. The k = 3 leading eigenvectors of Deg^-1/2 A Deg^-1/2 (eigenvalue 1, three
+    // times) span the blocks' indicators scaled by sqrt(deg), so the unit rows are equal within a
+    // block and orthogonal across blocks, whatever rotation the solver picks in that eigenspace.
+    const std::vector<int> block{0, 0, 0, 1, 1, 2, 2, 2, 2, -1};
+    const Eigen::Index n = static_cast<Eigen::Index>(block.size());
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j)
+        if (block[i] >= 0 && block[i] == block[j]) A(i, j) = 0.5 + 0.1 * static_cast<double>((i + j) % 3);
+    // The diagonal is ignored (NJW sets it to 0): a large one must not change the answer.
+    Eigen::MatrixXd withDiagonal = A;
+    withDiagonal.diagonal().setConstant(7.0);
+    const Eigen::MatrixXd X = normalizedSpectralEmbedding(A, 3);
+    QCOMPARE(X.rows(), n);
+    QCOMPARE(X.cols(), Eigen::Index(3));
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (Eigen::Index j = 0; j < n; ++j) {
+        if (block[i] < 0 || block[j] < 0) continue;
+        const double dot = X.row(i).dot(X.row(j));
+        QVERIFY2(std::abs(dot - (block[i] == block[j] ? 1.0 : 0.0)) < 1e-9, qPrintable(QString::number(dot)));
+      }
+    QCOMPARE(X.row(n - 1).norm(), 0.0);  // the isolated item: a zero row
+    QVERIFY((normalizedSpectralEmbedding(withDiagonal, 3) - X).cwiseAbs().maxCoeff() < 1e-9);
+    // k-means on the rows recovers the blocks (the isolated item joins one of them).
+    Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
+    const KMeansResult km = weightedKMeans(X.topRows(n - 1), w.head(n - 1), 3);
+    QVERIFY(samePartition(km.labels, std::vector<int>(block.begin(), block.end() - 1)));
+    // k = 1 on a connected affinity (the first block): the trivial eigenvector sqrt(deg) / norm alone,
+    // every row becomes +1 (positive entries, unit length).
+    const Eigen::MatrixXd one = normalizedSpectralEmbedding(A.topLeftCorner(3, 3), 1);
+    for (Eigen::Index i = 0; i < 3; ++i) QVERIFY(std::abs(one(i, 0) - 1.0) < 1e-12);
+    // Bad input.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, normalizedSpectralEmbedding(A, 0));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, normalizedSpectralEmbedding(A, static_cast<int>(n) + 1));
+    Eigen::MatrixXd asym = A;
+    asym(0, 1) += 1.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, normalizedSpectralEmbedding(asym, 2));
+    Eigen::MatrixXd negative = A;
+    negative(0, 1) = negative(1, 0) = -1.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, normalizedSpectralEmbedding(negative, 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, normalizedSpectralEmbedding(Eigen::MatrixXd(2, 3), 1));
+  }
+
   void weightedKMeansAnalytic() {
     // 1-D points 0, 1, 10, 11: k = 2 must find {0,1} and {10,11}, centroids 0.5 and 10.5, inertia 4 x 0.25.
     Eigen::MatrixXd X(4, 1);

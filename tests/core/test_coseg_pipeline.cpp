@@ -204,7 +204,8 @@ class TestCosegPipeline : public QObject {
     // cache folder, so the serial run reads the 70-column descriptors back).
     QTemporaryDir selfCache;
     QVERIFY(selfCache.isValid());
-    for (int variant = 0; variant < 3; ++variant) {
+    // Variant 3: self-tuning spectral clustering (candidate SC).
+    for (int variant = 0; variant < 4; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -216,6 +217,7 @@ class TestCosegPipeline : public QObject {
         v.selfTrainDescriptors.cacheDir = selfCache.path().toStdString();
         v.selfTrainBoost.rounds = 40;
       }
+      if (variant == 3) v.clustering = CosegOptions::Clustering::Spectral;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -256,6 +258,9 @@ class TestCosegPipeline : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
     bad = o;
     bad.selfTrainFacesPerShape = 5;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
+    bad = o;
+    bad.spectralScalingNeighbour = 0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
   }
   void guidedByOneLabelledShape() {

@@ -38,6 +38,7 @@ void validate(const CosegOptions& o) {
   if (!(o.minSegmentArea >= 0.0 && o.minSegmentArea < 1.0)) bad("minSegmentArea must be in [0, 1)");
   if (o.maxSegmentsPerShape < 1) bad("maxSegmentsPerShape must be >= 1");
   if (o.histogramBins < 1) bad("histogramBins must be >= 1");
+  if (o.spectralScalingNeighbour < 1) bad("spectralScalingNeighbour must be >= 1");
   if (!(o.minClusterFraction >= 0.0 && o.minClusterFraction < 1.0)) bad("minClusterFraction must be in [0, 1)");
   if (!(o.dataWeight > 0.0) || !(o.smoothnessWeight >= 0.0)) bad("dataWeight > 0 and smoothnessWeight >= 0 required");
   if (!(o.minDihedral > 0.0 && o.minDihedral < kPi)) bad("minDihedral must be in (0, pi)");
@@ -729,6 +730,12 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       cluster = weightedKMeans(emb.coordinates, areaWeight, L, ko).labels;
     } else if (o.clustering == CosegOptions::Clustering::Ward) {
       cluster = agglomerativeWardClustering(emb.coordinates, areaWeight, L).labels;
+    } else if (o.clustering == CosegOptions::Clustering::Spectral) {
+      const int k = std::min(o.spectralScalingNeighbour, n - 1);
+      const Eigen::MatrixXd rows = normalizedSpectralEmbedding(locallyScaledAffinity(Dm, k), L);
+      KMeansOptions ko;
+      ko.seed = o.seed;
+      cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
     } else {
       cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L)).labels;
     }

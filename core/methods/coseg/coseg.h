@@ -82,8 +82,13 @@ struct CosegOptions {
   // Ward = area-weighted Ward linkage (learning/clustering.h) on the same embedding, weights = segment
   // area fractions: the accuracy of eq. 4.12 is area-weighted, and Ward does not spend a cluster on a
   // far group of slivers.
-  enum class Clustering { CentroidLinkage, KMeans, Ward };
+  // Spectral = self-tuning spectral clustering [Zelnik-Manor and Perona 2004] (pre-registered
+  // candidate SC, docs/RESULTS.md "Self-tuning spectral clustering"): locally scaled affinity of the
+  // eq. 4.3 dissimilarities (spectralScalingNeighbour), NJW normalisation, the L leading eigenvectors
+  // with unit rows, area-weighted k-means++; the diffusion map is still computed and reported.
+  enum class Clustering { CentroidLinkage, KMeans, Ward, Spectral };
   Clustering clustering = Clustering::CentroidLinkage;
+  int spectralScalingNeighbour = 7;  // k of the local scales s_i (Spectral only; their k = 7); >= 1
   double minClusterFraction =
       0.02;  // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
   // Statistical model and refinement.

@@ -83,8 +83,9 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
                   {"snap_up", o.snapUpToFileAxes},
                   {"clustering", o.clustering == CosegOptions::Clustering::KMeans ? "kmeans"
-                                 : o.clustering == CosegOptions::Clustering::Ward ? "ward"
-                                                                                  : "linkage"},
+                                 : o.clustering == CosegOptions::Clustering::Ward     ? "ward"
+                                 : o.clustering == CosegOptions::Clustering::Spectral ? "spectral"
+                                                                                      : "linkage"},
                   {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
                                   : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
                                                                                      : "thesis"},
