@@ -300,7 +300,7 @@ std::string svgPlot(const std::vector<std::pair<int, double>>& pts, const std::s
 }
 
 int runEvalCoseg(const Args& args) {
-  args.rejectUnknown(withMethodFlags({"json", "set-sizes", "csv", "svg", "png", "segments-csv"}));
+  args.rejectUnknown(withMethodFlags({"json", "set-sizes", "csv", "svg", "png", "segments-csv", "oracle-stage3"}));
   const fs::path dir = args.positional(0, "DIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder());
   const auto t0 = Clock::now();
@@ -341,7 +341,16 @@ int runEvalCoseg(const Args& args) {
 
   std::vector<std::size_t> idx(set.shapes.size());
   std::iota(idx.begin(), idx.end(), std::size_t(0));
-  const CosegResult r = cosegment(cosegInputs(set), o);
+  // --oracle-stage3 (diagnostic, uses the truth): each segment's cluster is its area-majority
+  // ground-truth label, then stages 4-5 run on every shape (CosegOptions::exampleSegmentsOnly).
+  const bool oracle = args.flag("oracle-stage3");
+  if (oracle) {
+    if (o.numLabels < static_cast<int>(set.vocabulary.size()))
+      throw UsageError("--oracle-stage3 needs --labels >= the " + std::to_string(set.vocabulary.size()) +
+                       " ground-truth labels of " + dir.string());
+    o.exampleSegmentsOnly = true;
+  }
+  const CosegResult r = cosegment(cosegInputs(set, oracle), o);
   const Evaluated ev = evaluate(set, idx, r);
   const double seconds = since(t0);
   if (auto file = args.value("segments-csv")) writeTextFileAtomically(*file, segmentsCsv(set, idx, r));
@@ -563,10 +572,10 @@ PARTSCOPE_CLI_COMMAND("eval coseg",
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
                       "[--initial-only] [--merge-opposite-sides] [--refine-rounds N] [--data-term "
-                      "gaussian|self-trained] [--segments-csv FILE] [--cache DIR | --no-cache]",
+                      "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",
-                       "merge-opposite-sides"},
+                       "merge-opposite-sides", "oracle-stage3"},
                       runEvalCoseg);
 PARTSCOPE_CLI_COMMAND("eval guided",
                       "eval guided CLASSDIR [--examples K] [--runs R] [--guidance propagate|nearest] "

@@ -127,6 +127,30 @@ class TestCliCoseg : public QObject {
     QVERIFY(badTerm.err.contains("--data-term"));
   }
 
+  // --oracle-stage3 (diagnostic): every segment's cluster is its majority ground-truth label, so the
+  // initial labeling IS the segment oracle, per shape; stages 4-5 still run on every shape (the
+  // refined scores move); too few labels is a usage error naming the folder.
+  void oracleStage3StartsFromTheSegmentOracle() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--oracle-stage3", "--cache",
+                             m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QVERIFY(j["options"].toObject()["example_segments_only"].toBool());
+    QVERIFY(std::abs(j["initial_mean"].toDouble() - j["segment_oracle_mean"].toDouble()) < 1e-6);
+    bool refinedMoved = false;
+    for (const auto& sv : j["shapes"].toArray()) {
+      const QJsonObject s = sv.toObject();
+      QVERIFY(std::abs(s["initial"].toDouble() - s["segment_oracle"].toDouble()) < 1e-6);
+      QVERIFY(s["segment_oracle"].toDouble() < 100.0);  // segments mix parts: not the truth itself
+      refinedMoved |= std::abs(s["refined"].toDouble() - s["initial"].toDouble()) > 1e-6;
+    }
+    QVERIFY(refinedMoved);
+    const CliRun few = runCli({"eval", "coseg", glasses(), "--labels", "2", "--oracle-stage3", "--no-cache"});
+    QCOMPARE(few.code, 1);
+    QVERIFY(few.err.contains("--oracle-stage3") && few.err.contains("glasses"));
+  }
+
   // --guided: one labelled glasses shape and two without labels; the two get the example's label
   // names. eval guided: JSON keys, accuracies in range, bad --examples.
   void guidedCosegCarriesTheExampleLabels() {

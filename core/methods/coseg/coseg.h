@@ -125,6 +125,12 @@ struct CosegOptions {
   // Names of the label ids in written output (guided mode: the examples' vocabulary); empty or
   // fewer than numLabels = part0..part{L-1}.
   std::vector<std::string> labelNames;
+  // Diagnostic (eval coseg --oracle-stage3): the example labels decide only their segments'
+  // clusters (area majority), faces take their segment's cluster, and every shape, examples
+  // included, is modelled (stage 4) and refined (stage 5) as usual. With the ground truth as the
+  // examples this is a perfect stage 3 on the stage-2 segments: the initial labeling is the segment
+  // oracle, and the refined one the ceiling of stages 4-5 for these segments. false = guided mode.
+  bool exampleSegmentsOnly = false;
   double dataWeight = 1.0;        // omega_data of eq. 4.10; > 0
   double smoothnessWeight = 3.0;  // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
   double minDihedral = 1e-3;      // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
