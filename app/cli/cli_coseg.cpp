@@ -242,13 +242,14 @@ Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, con
 // One row per candidate segment of the set: its shape, area fraction, cluster, area-majority
 // ground-truth label and that label's share of the segment, and its diffusion coordinates. This is
 // what the segment oracle and the clustering see, for finding where a class loses accuracy.
-// `nearest` is the row (0-based, header excluded) of the most similar segment of another shape.
+// `nearest` is the row (0-based, header excluded) of the most similar segment of another shape;
+// `refined` is the refined label covering most of the segment's area and `refined_share` its share.
 std::string segmentsCsv(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
   std::ostringstream csv;
   csv.precision(12);
   csv << "shape,segment,area_fraction,cluster,truth,truth_share,nearest";
   for (Eigen::Index d = 0; d < r.embedding.cols(); ++d) csv << ",x" << d;
-  csv << "\n";
+  csv << ",refined,refined_share\n";
   int g = 0;  // set segment index (segments are numbered shape by shape, in input order)
   for (std::size_t k = 0; k < r.shapes.size(); ++k) {
     const CosegShapeResult& s = r.shapes[k];
@@ -256,10 +257,13 @@ std::string segmentsCsv(const ShapeSet& set, const std::vector<std::size_t>& idx
     const ShapeEntry& e = set.shapes[idx[k]];
     const int T = static_cast<int>(set.vocabulary.size());
     std::vector<Eigen::VectorXd> truthArea(s.numSegments, Eigen::VectorXd::Zero(T + 1));
+    std::vector<Eigen::VectorXd> refinedArea(s.numSegments, Eigen::VectorXd::Zero(std::max(1, r.numLabels)));
     const double total = e.mesh.totalArea() > 0.0 ? e.mesh.totalArea() : 1.0;
     for (std::size_t f = 0; f < s.segments.size(); ++f) {
       const int t = e.labels && e.labels->faceLabels[f] >= 0 ? e.labels->faceLabels[f] : T;  // T = unlabelled
-      truthArea[s.segments[f]][t] += e.mesh.faceAreas()[static_cast<Eigen::Index>(f)];
+      const double a = e.mesh.faceAreas()[static_cast<Eigen::Index>(f)];
+      truthArea[s.segments[f]][t] += a;
+      refinedArea[s.segments[f]][s.refinedLabels[f]] += a;
     }
     for (int seg = 0; seg < s.numSegments; ++seg, ++g) {
       Eigen::Index best = 0;
@@ -272,7 +276,11 @@ std::string segmentsCsv(const ShapeSet& set, const std::vector<std::size_t>& idx
                                                                     : -1);
       for (Eigen::Index d = 0; d < r.embedding.cols(); ++d)
         csv << "," << (g < r.embedding.rows() ? r.embedding(g, d) : 0.0);
-      csv << "\n";
+      // The refined label covering most of the segment, and its share: does stage 5 move whole
+      // segments or erode them?
+      Eigen::Index ref = 0;
+      refinedArea[seg].maxCoeff(&ref);
+      csv << "," << ref << "," << (area > 0.0 ? refinedArea[seg][ref] / area : 0.0) << "\n";
     }
   }
   return csv.str();

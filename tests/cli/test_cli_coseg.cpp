@@ -105,6 +105,7 @@ class TestCliCoseg : public QObject {
     QVERIFY(f.open(QIODevice::ReadOnly));
     const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
     QVERIFY(lines[0].startsWith("shape,segment,area_fraction,cluster,truth,truth_share,nearest,x0"));
+    QVERIFY(lines[0].endsWith(",refined,refined_share"));
     // One row per candidate segment; per shape the area fractions sum to 1; clusters in [0, L).
     QCOMPARE(lines.size() - 1, j["segments"].toInt());
     QMap<QByteArray, double> areaPerShape;
@@ -116,6 +117,11 @@ class TestCliCoseg : public QObject {
       const int cluster = c[3].toInt();
       QVERIFY(cluster >= 0 && cluster < j["labels"].toInt());
       QVERIFY(c[5].toDouble() > 0.0 && c[5].toDouble() <= 1.0);
+      // Last two columns: the segment's majority refined label and its share (a majority of L labels).
+      const int refined = c[c.size() - 2].toInt();
+      const double share = c[c.size() - 1].toDouble();
+      QVERIFY(refined >= 0 && refined < j["labels"].toInt());
+      QVERIFY(share >= 1.0 / j["labels"].toInt() - 1e-9 && share <= 1.0 + 1e-12);
     }
     QCOMPARE(areaPerShape.size(), 6);
     for (double a : areaPerShape) QVERIFY(std::abs(a - 1.0) < 1e-6);
