@@ -6,18 +6,19 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 start=$(date +%s)
+stage() { echo "== $1 == (at $(( $(date +%s) - start )) s)"; }
 cmake/install-deps.sh
 jobs=$(nproc)
 
-echo "== build (Release) =="
+stage "build (Release)"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPARTSCOPE_BUILD_TESTS=ON -DPARTSCOPE_WERROR=ON >/dev/null
 cmake --build build -j "$jobs"
 
-echo "== tests =="
+stage "tests"
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --test-dir build --output-on-failure -j "$jobs"
 
 if [ "${PARTSCOPE_SKIP_SANITIZERS:-0}" != "1" ]; then
-  echo "== core and I/O tests under AddressSanitizer + UndefinedBehaviorSanitizer =="
+  stage "core and I/O tests under AddressSanitizer + UndefinedBehaviorSanitizer"
   # -O1 -g1 (line tables only) instead of RelWithDebInfo's -O2 -g: ASan's recommended level, and the
   # build takes 6.7 instead of 14.5 minutes on 2 cores (full debug info of Eigen/Boost-heavy code
   # dominated it); the reports keep file:line.
@@ -29,12 +30,12 @@ if [ "${PARTSCOPE_SKIP_SANITIZERS:-0}" != "1" ]; then
     ctest --test-dir build-asan --output-on-failure -L "core" -LE slow -j "$jobs"
 
   if [ -f fuzz/smoke.sh ] && command -v clang++ >/dev/null 2>&1; then
-    echo "== fuzz smoke run =="
+    stage "fuzz smoke run"
     CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
         -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" \
         -DPARTSCOPE_BUILD_GUI=OFF -DPARTSCOPE_BUILD_TESTS=OFF -DPARTSCOPE_BUILD_FUZZERS=ON \
         -DPARTSCOPE_SANITIZE=address,undefined >/dev/null
-    cmake --build build-fuzz -j "$jobs"
+    cmake --build build-fuzz -j "$jobs" --target partscope-fuzzers
     bash fuzz/smoke.sh build-fuzz "${PARTSCOPE_FUZZ_SECONDS:-10}"
   fi
 fi

@@ -1,4 +1,6 @@
-target_sources(partscope_core PRIVATE label_vocabulary.cpp)  # palette files of the app (own line: fewer merge conflicts)
-target_sources(partscope_core PRIVATE mesh.cpp mesh_io.cpp io_off.cpp io_obj.cpp io_ply.cpp io_stl.cpp
+target_sources(partscope_mesh PRIVATE label_vocabulary.cpp)  # palette files of the app (own line: fewer merge conflicts)
+target_sources(partscope_mesh PRIVATE mesh.cpp mesh_io.cpp io_off.cpp io_obj.cpp io_ply.cpp io_stl.cpp
                                       labels.cpp validation.cpp shape_set.cpp export.cpp selection.cpp
-                                      boundary_smoothing.cpp decimation.cpp)
+                                      decimation.cpp)
+# Needs the graph-cut solver of labeling/, so it belongs to the full library.
+target_sources(partscope_core PRIVATE boundary_smoothing.cpp)
