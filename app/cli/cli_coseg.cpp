@@ -149,20 +149,6 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   return o;
 }
 
-// Guided mode: L = the examples' vocabulary size unless --labels asks for more; fewer is an error.
-void setGuidedLabels(CosegOptions& o, const ShapeSet& set, const fs::path& dir) {
-  if (set.vocabulary.empty())
-    throw InvalidInput("--guided needs at least one labelled shape in " + dir.string() +
-                       " (a label file next to its mesh, e.g. <name>.json or <name>.seg)");
-  const int V = static_cast<int>(set.vocabulary.size());
-  if (o.numLabels == 0) o.numLabels = V;
-  if (o.numLabels < V)
-    throw UsageError("--labels " + std::to_string(o.numLabels) + " is fewer than the " + std::to_string(V) +
-                     " labels of the example shapes");
-  o.labelNames = set.vocabulary;
-  for (int k = V; k < o.numLabels; ++k) o.labelNames.push_back("part" + std::to_string(k));
-}
-
 int runCoseg(const Args& args) {
   args.rejectUnknown(withMethodFlags({"out", "guided"}));
   const fs::path dir = args.positional(0, "DIR");
@@ -176,7 +162,7 @@ int runCoseg(const Args& args) {
   so.loadLabels = guided;
   const ShapeSet set = loadShapeSet(dir, so);
   if (set.shapes.empty()) throw InvalidInput("no mesh files in " + dir.string());
-  if (guided) setGuidedLabels(o, set, dir);
+  if (guided) setGuidedLabels(o, set, dir);  // InvalidInput: no labelled shape, or --labels too few
   const CosegResult r = cosegment(cosegInputs(set, guided), o);
   const CosegOutputResult written =
       writeCosegOutput(outDir, cosegMeshes(set), r, o, {{"folder", dir.string()}, {"seconds", since(t0)}});

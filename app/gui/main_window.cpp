@@ -1097,28 +1097,30 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
   namespace fs = std::filesystem;
   const fs::path folder(request.folder.toStdU16String()), out(request.outDir.toStdU16String());
   CosegOptions o;  // the fixed defaults of docs/RESULTS.md; L and the refinement from the dialog
-  o.numLabels = std::max(1, request.labels);
+  o.numLabels = request.guided ? 0 : std::max(1, request.labels);  // guided: L from the examples
   o.refine = !request.initialOnly;
   o.cacheFolder = userCacheFolder("coseg");
   struct Result {
     CosegOutputResult written;
-    int numLabels = 0, numSegments = 0;
+    int numLabels = 0, numSegments = 0, examples = 0;
     double seconds = 0.0;
   };
   m_statusText->setText(tr("co-segmenting %1 ...").arg(request.folder));
   m_jobs->start(
       QStringLiteral("co-segment"),
-      [folder, out, o](const RunControl& c) {
+      [folder, out, o, guided = request.guided](const RunControl& c) mutable {
         const auto t0 = std::chrono::steady_clock::now();
         ShapeSetOptions so;
-        so.loadLabels = false;
+        so.loadLabels = guided;
         const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder
         if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
-        const CosegResult r = cosegment(cosegInputs(set), o, c.sub(0.1, 0.97));
+        if (guided) setGuidedLabels(o, set, folder);  // InvalidInput: no labelled shape in the folder
+        const CosegResult r = cosegment(cosegInputs(set, guided), o, c.sub(0.1, 0.97));
         c.throwIfCancelled();  // the last point where Cancel leaves nothing behind
         auto res = std::make_shared<Result>();
         res->numLabels = r.numLabels;
         res->numSegments = r.numSegments;
+        for (const CosegShapeResult& s : r.shapes) res->examples += s.example;
         res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         res->written =
             writeCosegOutput(out, cosegMeshes(set), r, o, {{"folder", folder.string()}, {"seconds", res->seconds}});
@@ -1130,19 +1132,20 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
         QStringList problems;
         for (const auto& s : r->written.shapes)
           if (s.status != "ok") problems << QString::fromStdString(s.name + ": " + s.status);
-        m_cosegSummary = tr("Co-segmented %1 of %2 shapes into %3 labels (%4 segments) in %5 s; written to %6")
+        m_cosegSummary = tr("Co-segmented %1 of %2 shapes into %3 labels (%4 segments%5) in %6 s; written to %7")
                              .arg(r->written.written)
                              .arg(r->written.shapes.size())
                              .arg(r->numLabels)
                              .arg(r->numSegments)
+                             .arg(r->examples > 0 ? tr(", guided by %1 labelled shapes").arg(r->examples) : QString())
                              .arg(r->seconds, 0, 'f', 1)
                              .arg(QDir::toNativeSeparators(request.outDir));
         if (!problems.isEmpty()) m_cosegSummary += tr(". Not labelled: ") + problems.join(QStringLiteral("; "));
         m_statusText->setText(m_cosegSummary);
         if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
           QMessageBox::information(this, tr("Co-segment dataset"),
-                                   m_cosegSummary + tr(".\n\nEdit > Apply co-segmentation result loads the labels "
-                                                       "of the open shape."));
+                                   m_cosegSummary + tr(".\n\nEdit > Apply result loads the labels of the open "
+                                                       "shape."));
       });
 }
 
@@ -1178,6 +1181,11 @@ void MainWindow::cosegmentDatasetCommand() {
   form->addRow(tr("Output folder:"), browse(outEdit, tr("Output folder")));
   auto* initialOnly = new QCheckBox(tr("Initial labeling only (no graph-cut refinement)"), &dialog);
   form->addRow(initialOnly);
+  auto* guided = new QCheckBox(tr("Guided by the labelled shapes of the folder (L and names from their labels)"), &dialog);
+  guided->setToolTip(tr("Shapes with a label file keep their labels; the others take those labels' names. "
+                        "With labelled shapes, Tools > Train model usually labels the rest better."));
+  QObject::connect(guided, &QCheckBox::toggled, labels, [labels](bool on) { labels->setEnabled(!on); });
+  form->addRow(guided);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
   QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
   QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
@@ -1187,7 +1195,8 @@ void MainWindow::cosegmentDatasetCommand() {
     QMessageBox::warning(this, tr("Co-segment dataset"), tr("Choose a shapes folder and an output folder."));
     return;
   }
-  startCosegmentation({folderEdit->text(), labels->value(), outEdit->text(), initialOnly->isChecked()});
+  startCosegmentation(
+      {folderEdit->text(), labels->value(), outEdit->text(), initialOnly->isChecked(), guided->isChecked()});
 }
 
 bool MainWindow::applyCosegResult(const QString& outDir) {

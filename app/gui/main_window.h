@@ -133,6 +133,10 @@ class MainWindow : public QMainWindow {
     int labels = 4;            // L, the maximum number of part classes
     QString outDir;            // where the labels and report.json go
     bool initialOnly = false;  // skip the graph-cut refinement
+    // Guided (docs/RESULTS.md "Co-segmentation guided by a few labelled shapes"): the shapes of the
+    // folder that have a label file are examples and keep their labels; the others take the
+    // examples' label names. L is then the examples' vocabulary size (labels is ignored).
+    bool guided = false;
   };
   // Runs the co-segmentation as a job (kind "co-segment", progress and Cancel in the status bar):
   // loads every mesh of the folder (unreadable ones are skipped and listed), core cosegment with

@@ -859,6 +859,50 @@ class TestMainWindow : public QObject {
     QCOMPARE(w.lastCosegFolder(), out);  // still the finished run
   }
 
+  // Tools > Co-segment dataset, guided: three glasses, one with its label file. L and the label
+  // names come from that shape, which keeps its labels; the others are labelled with its names.
+  // A folder without any label file is refused with a message naming it, and nothing is written.
+  void guidedCosegmentationKeepsTheExample() {
+    namespace fs = std::filesystem;
+    const fs::path src = test::examples() / "glasses";
+    const fs::path set = fs::path(m_data.path().toStdString()) / "guided_set";
+    fs::create_directories(set);
+    for (const char* id : {"46", "47", "52"}) fs::copy_file(src / (std::string(id) + ".off"), set / (std::string(id) + ".off"));
+    fs::copy_file(src / "46_labels.txt", set / "46_labels.txt");
+    const QString out = QString::fromStdString((fs::path(m_data.path().toStdString()) / "guided_out").string());
+
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.startCosegmentation({QString::fromStdString(set.string()), 7, out, false, true});  // L = 7 is ignored
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
+    QVERIFY2(w.lastCosegSummary().contains("guided by 1 labelled shapes"), qPrintable(w.lastCosegSummary()));
+    const fs::path outDir = out.toStdString();
+    const auto report = nlohmann::json::parse(readFileToString(outDir / "report.json"));
+    QVERIFY(report["guided"].get<bool>());
+    const Mesh m46 = readMesh(set / "46.off");
+    const Labeling truth = readLabels(set / "46_labels.txt", m46);
+    QCOMPARE(report["labels"].get<int>(), truth.numLabels());
+    const Labeling kept = readLabels(outDir / "46.json", m46);
+    QCOMPARE(kept.names, truth.names);
+    QCOMPARE(kept.faceLabels, truth.faceLabels);
+    const Labeling other = readLabels(outDir / "47.json", readMesh(set / "47.off"));
+    QCOMPARE(other.names, truth.names);
+    std::set<int> used(other.faceLabels.begin(), other.faceLabels.end());
+    QVERIFY(used.size() >= 2);
+
+    fs::remove(set / "46_labels.txt");
+    const QString none = QString::fromStdString((fs::path(m_data.path().toStdString()) / "guided_none").string());
+    QString message;
+    closeNextMessageBox(&message);
+    w.startCosegmentation({QString::fromStdString(set.string()), 3, none, false, true});
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!message.isEmpty(), 5000);
+    QVERIFY2(message.contains("labelled shape") && message.contains("guided_set"), qPrintable(message));
+    QVERIFY(!fs::exists(fs::path(none.toStdString()) / "report.json"));
+    QCOMPARE(w.lastCosegFolder(), out);
+  }
+
   // View > Colour by dihedral angle: the scalar shown is core's per-face sharpest edge; it excludes
   // the other scalar colourings, and T returns to label colours with every scalar unticked.
   void dihedralColouringIsExclusive() {

@@ -15,6 +15,19 @@ std::vector<CosegInputShape> cosegInputs(const ShapeSet& set, bool examples) {
   return in;
 }
 
+void setGuidedLabels(CosegOptions& o, const ShapeSet& set, const fs::path& dir) {
+  if (set.vocabulary.empty())
+    throw InvalidInput("guided co-segmentation needs at least one labelled shape in " + dir.string() +
+                       " (a label file next to its mesh, e.g. <name>.json or <name>.seg)");
+  const int V = static_cast<int>(set.vocabulary.size());
+  if (o.numLabels == 0) o.numLabels = V;
+  if (o.numLabels < V)
+    throw InvalidInput("L = " + std::to_string(o.numLabels) + " is fewer than the " + std::to_string(V) +
+                       " labels of the example shapes in " + dir.string());
+  o.labelNames = set.vocabulary;
+  for (int k = V; k < o.numLabels; ++k) o.labelNames.push_back("part" + std::to_string(k));
+}
+
 std::vector<const Mesh*> cosegMeshes(const ShapeSet& set) {
   std::vector<const Mesh*> meshes;
   for (const auto& e : set.shapes) meshes.push_back(e.loaded ? &e.mesh : nullptr);

@@ -24,6 +24,11 @@ namespace partscope {
 // so load the set with remapToVocabulary); the set must outlive the inputs.
 std::vector<CosegInputShape> cosegInputs(const ShapeSet& set, bool examples = false);
 std::vector<const Mesh*> cosegMeshes(const ShapeSet& set);
+// Guided mode on a set loaded with its labels: L = the size of the examples' vocabulary when
+// options.numLabels is 0, more labels are named part<k>, and options.labelNames is set. Throws
+// InvalidInput when no shape of the set is labelled or numLabels is below the vocabulary's size
+// (the message names `folder`).
+void setGuidedLabels(CosegOptions& options, const ShapeSet& set, const std::filesystem::path& folder);
 
 // Per-face cluster ids -> a Labeling with names part0..part{L-1} (the label ids are the clusters),
 // or names[k] when names has at least numLabels entries (guided mode).
