@@ -47,6 +47,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "data-weight",
                         "smoothness-weight",
                         "min-cluster-fraction",
+                        "min-cluster-coverage",
                         "upright",
                         "descriptors",
                         "orientation",
@@ -85,6 +86,7 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   if (o.diffusion.localScalingNeighbour < 0) throw UsageError("--local-scaling K must be >= 0 (0 = global sigma)");
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
+  o.minClusterCoverage = args.doubleValue("min-cluster-coverage", o.minClusterCoverage);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
   o.refineRounds = static_cast<int>(args.intValue("refine-rounds", o.refineRounds));
   o.balanceDissimilarityTerms = args.flag("balance-terms");

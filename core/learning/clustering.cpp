@@ -27,13 +27,18 @@ double closestAlivePair(const Eigen::MatrixXd& cost, const std::vector<char>& al
 }  // namespace
 
 AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters,
-                                                    int minClusterSize) {
+                                                    int minClusterSize, const std::vector<int>& group,
+                                                    int minGroups) {
   const int n = static_cast<int>(points.rows());
   if (numClusters < 1 || n < numClusters)
     throw InvalidInput("agglomerative clustering: need n >= numClusters >= 1 (n = " + std::to_string(n) +
                        ", clusters = " + std::to_string(numClusters) + ")");
   if (minClusterSize < 1) throw InvalidInput("agglomerative clustering: minClusterSize must be >= 1");
   if (!points.allFinite()) throw InvalidInput("agglomerative clustering: non-finite point");
+  if (minGroups < 1) throw InvalidInput("agglomerative clustering: minGroups must be >= 1");
+  if (minGroups > 1 && static_cast<int>(group.size()) != n)
+    throw InvalidInput("agglomerative clustering: minGroups > 1 needs one group id per point");
+  const bool coverage = minGroups > 1;
   // Full hierarchy down to one cluster (the cut is chosen afterwards when outliers are handled).
   // Cached squared-distance matrix updated after each merge (centroid linkage is not reducible,
   // so nearest-neighbour chains do not apply). O(n^3) worst case: fine for hundreds of segments.
@@ -45,7 +50,7 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
     for (int j = 0; j < n; ++j) dist(i, j) = (points.row(i) - points.row(j)).squaredNorm();
   std::vector<std::pair<int, int>> merges;  // (survivor, absorbed)
   std::vector<double> mergeDist;
-  const int stopAt = minClusterSize > 1 ? 1 : numClusters;
+  const int stopAt = minClusterSize > 1 || coverage ? 1 : numClusters;
   for (int remaining = n; remaining > stopAt; --remaining) {
     int bi = -1, bj = -1;
     const double best = closestAlivePair(dist, alive, &bi, &bj);
@@ -73,28 +78,49 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
   };
   std::vector<int> root = partitionAt(numClusters);
   std::vector<int> keep;  // roots of the clusters that survive
-  if (minClusterSize > 1) {
+  if (minClusterSize > 1 || coverage) {
     // The coarsest cut with at least numClusters large clusters; its numClusters largest survive
-    // and every other cluster joins the surviving one with the nearest centroid.
-    for (int k = numClusters; k <= n; ++k) {
+    // and every other cluster joins the surviving one with the nearest centroid. With coverage, a
+    // large cluster also needs points of minGroups groups; when no cut has numClusters such
+    // clusters, the size rule alone decides.
+    std::vector<int> groupsOf(n, 0);
+    auto largeClustersAt = [&](int k, bool useCoverage) {
       root = partitionAt(k);
       std::vector<int> cnt(n, 0);
       for (int i = 0; i < n; ++i) ++cnt[root[i]];
+      if (useCoverage) {
+        std::vector<std::vector<int>> members(n);
+        for (int i = 0; i < n; ++i) members[root[i]].push_back(group[i]);
+        for (int i = 0; i < n; ++i) {
+          std::sort(members[i].begin(), members[i].end());
+          groupsOf[i] = static_cast<int>(std::unique(members[i].begin(), members[i].end()) - members[i].begin());
+        }
+      }
       std::vector<int> large;
       for (int i = 0; i < n; ++i)
-        if (cnt[i] >= minClusterSize) large.push_back(i);
-      if (static_cast<int>(large.size()) >= numClusters || k == n) {
-        std::stable_sort(large.begin(), large.end(), [&](int a, int b) { return cnt[a] > cnt[b]; });
-        if (static_cast<int>(large.size()) < numClusters) {  // cannot happen for minClusterSize <= n / numClusters
-          large.clear();
-          for (int i = 0; i < n; ++i)
-            if (cnt[i] > 0) large.push_back(i);
-          std::stable_sort(large.begin(), large.end(), [&](int a, int b) { return cnt[a] > cnt[b]; });
-        }
+        if (cnt[i] >= minClusterSize && (!useCoverage || groupsOf[i] >= minGroups)) large.push_back(i);
+      return std::make_pair(std::move(cnt), std::move(large));
+    };
+    // The coarsest cut with numClusters large clusters; false when there is none.
+    auto chooseCut = [&](bool useCoverage) {
+      for (int k = numClusters; k <= n; ++k) {
+        auto [cnt, large] = largeClustersAt(k, useCoverage);
+        if (static_cast<int>(large.size()) < numClusters) continue;
+        std::stable_sort(large.begin(), large.end(), [&](int x, int y) { return cnt[x] > cnt[y]; });
         large.resize(numClusters);
         keep = large;
-        break;
+        return true;
       }
+      return false;
+    };
+    if (!(coverage && chooseCut(true)) && !chooseCut(false)) {
+      // Cannot happen for minClusterSize <= n / numClusters: the numClusters largest clusters of the finest cut.
+      const std::vector<int> cnt = largeClustersAt(n, false).first;
+      std::vector<int> all(n);
+      std::iota(all.begin(), all.end(), 0);
+      std::stable_sort(all.begin(), all.end(), [&](int x, int y) { return cnt[x] > cnt[y]; });
+      all.resize(numClusters);
+      keep = all;
     }
     // Centroids of all clusters of this cut, then reassign the small ones.
     Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, points.cols());

@@ -19,12 +19,17 @@ struct AgglomerativeResult {
 // until numClusters clusters have at least minClusterSize points (or numClusters remain in all), and
 // every smaller cluster then joins the large cluster with the nearest centroid. 1 = plain thesis
 // behaviour.
-// Pre: points n x d with n >= numClusters >= 1, finite; minClusterSize >= 1. Ties are broken by the lower pair of
+// Coverage (a part-count prior): with minGroups > 1 and group[i] the group of point i (the shape of
+// a segment), a cluster is large only when it also holds points of at least minGroups groups; when
+// no cut of the hierarchy has numClusters such clusters, the size rule alone decides.
+// Pre: points n x d with n >= numClusters >= 1, finite; minClusterSize >= 1; minGroups >= 1, and
+// group has n entries when minGroups > 1. Ties are broken by the lower pair of
 // cluster ids, so the result is deterministic. O(n^2) memory, O(n^3) worst-case time: meant for
 // the hundreds of segments of a set (200 points: < 10 ms).
 // Throws InvalidInput. Threading: pure.
 AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters,
-                                                    int minClusterSize = 1);
+                                                    int minClusterSize = 1, const std::vector<int>& group = {},
+                                                    int minGroups = 1);
 
 // Agglomerative clustering with Ward's criterion on weighted points [Ward 1963]: repeatedly merge
 // the pair of clusters whose merge increases the weighted within-cluster sum of squares least,

@@ -230,6 +230,28 @@ class TestCosegLearning : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 0));
   }
 
+  void centroidLinkageCoverage() {
+    // 1-D: four shapes (groups 0-3) with one point near 0 and one near 10 each, and a far pair at
+    // 100 from shape 0 alone. Two clusters by plain linkage: the far pair, and everything else.
+    Eigen::MatrixXd X(10, 1);
+    X << 0.0, 0.1, 0.2, 0.3, 10.0, 10.1, 10.2, 10.3, 100.0, 100.1;
+    const std::vector<int> group{0, 1, 2, 3, 0, 1, 2, 3, 0, 0};
+    const AgglomerativeResult plain = agglomerativeCentroidClustering(X, 2);
+    QCOMPARE(plain.labels, (std::vector<int>{0, 0, 0, 0, 0, 0, 0, 0, 1, 1}));
+    // Coverage of 3 shapes: the pair (one shape) is not a part class; the cut with two large clusters
+    // is {near 0}, {near 10}, and the pair joins the nearest of them (10).
+    const AgglomerativeResult cov = agglomerativeCentroidClustering(X, 2, 1, group, 3);
+    QCOMPARE(cov.labels, (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1, 1, 1}));
+    QCOMPARE(cov.sizes, (std::vector<int>{4, 6}));
+    // No cut can have two clusters of 5 shapes (there are 4): the size rule alone decides (here
+    // minClusterSize 1, so the plain partition).
+    QCOMPARE(agglomerativeCentroidClustering(X, 2, 1, group, 5).labels, plain.labels);
+    // minGroups 1 ignores the groups.
+    QCOMPARE(agglomerativeCentroidClustering(X, 2, 1, group, 1).labels, plain.labels);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 2, 1, group, 0));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeCentroidClustering(X, 2, 1, std::vector<int>{0, 1}, 3));
+  }
+
   void wardLinkageAnalytic() {
     // 1-D points 0, 1, 5, 6, 20, unit weights: costs w_a w_b / (w_a + w_b) d^2 = 0.5, 0.5, then
     // {0,1} vs {5,6}: 2*2/4 * 5^2 = 25, then {0,1,5,6} (centroid 3) vs 20: 4/5 * 17^2 = 231.2.

@@ -204,8 +204,8 @@ class TestCosegPipeline : public QObject {
     // cache folder, so the serial run reads the 70-column descriptors back).
     QTemporaryDir selfCache;
     QVERIFY(selfCache.isValid());
-    // Variant 3: self-tuning spectral clustering (candidate SC).
-    for (int variant = 0; variant < 4; ++variant) {
+    // Variant 3: self-tuning spectral clustering (candidate SC). Variant 4: the coverage prior (CV).
+    for (int variant = 0; variant < 5; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -218,6 +218,7 @@ class TestCosegPipeline : public QObject {
         v.selfTrainBoost.rounds = 40;
       }
       if (variant == 3) v.clustering = CosegOptions::Clustering::Spectral;
+      if (variant == 4) v.minClusterCoverage = 0.5;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -261,6 +262,9 @@ class TestCosegPipeline : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
     bad = o;
     bad.spectralScalingNeighbour = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
+    bad = o;
+    bad.minClusterCoverage = 1.5;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
   }
   void guidedByOneLabelledShape() {

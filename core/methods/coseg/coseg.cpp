@@ -39,6 +39,7 @@ void validate(const CosegOptions& o) {
   if (o.maxSegmentsPerShape < 1) bad("maxSegmentsPerShape must be >= 1");
   if (o.histogramBins < 1) bad("histogramBins must be >= 1");
   if (o.spectralScalingNeighbour < 1) bad("spectralScalingNeighbour must be >= 1");
+  if (!(o.minClusterCoverage >= 0.0 && o.minClusterCoverage <= 1.0)) bad("minClusterCoverage must be in [0, 1]");
   if (!(o.minClusterFraction >= 0.0 && o.minClusterFraction < 1.0)) bad("minClusterFraction must be in [0, 1)");
   if (!(o.dataWeight > 0.0) || !(o.smoothnessWeight >= 0.0)) bad("dataWeight > 0 and smoothnessWeight >= 0 required");
   if (!(o.minDihedral > 0.0 && o.minDihedral < kPi)) bad("minDihedral must be in (0, pi)");
@@ -737,7 +738,10 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       ko.seed = o.seed;
       cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
     } else {
-      cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L)).labels;
+      const int minShapes = static_cast<int>(std::ceil(o.minClusterCoverage * usedShapes - 1e-9));
+      cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L), res.segmentShape,
+                                                std::max(1, minShapes))
+                    .labels;
     }
   } else {
     endStage("diffusion map");

@@ -91,6 +91,10 @@ struct CosegOptions {
   int spectralScalingNeighbour = 7;  // k of the local scales s_i (Spectral only; their k = 7); >= 1
   double minClusterFraction =
       0.02;  // clusters need >= this fraction of the set's segments, smaller ones join the nearest (0 = thesis); [0, 1)
+  // Part-count prior (pre-registered candidate CV, docs/RESULTS.md "Every part class in most shapes"):
+  // > 0 = with centroid linkage, a cluster also needs segments of >= ceil(minClusterCoverage x used
+  // shapes) shapes to count as large (learning/clustering.h). 0 = off (default); [0, 1].
+  double minClusterCoverage = 0.0;
   // Statistical model and refinement.
   GaussianFitOptions gaussian;  // eq. 4.7 (one component, as in the thesis)
   bool refine = true;           // run stage 5

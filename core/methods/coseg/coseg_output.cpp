@@ -80,6 +80,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"diffusion_time", o.diffusion.time},
                   {"sigma_scale", o.diffusion.sigmaScale},
                   {"min_cluster_fraction", o.minClusterFraction},
+                  {"min_cluster_coverage", o.minClusterCoverage},
                   {"sigma_neighbour", o.diffusion.sigmaNeighbour},
                   {"diffusion_dimensions", o.diffusion.dimensions},
                   {"local_scaling", o.diffusion.localScalingNeighbour},
