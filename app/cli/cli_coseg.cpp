@@ -48,6 +48,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "smoothness-weight",
                         "min-cluster-fraction",
                         "min-cluster-coverage",
+                        "segment-features",
                         "upright",
                         "descriptors",
                         "orientation",
@@ -137,6 +138,13 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
     o.descriptors.set = CosegDescriptorSet::Mixed;
   else
     throw UsageError("--descriptors must be thesis, intrinsic or mixed");
+  const std::string sf = args.valueOr("segment-features", "thesis");
+  if (sf == "thesis")
+    o.segmentFeatures = CosegOptions::SegmentFeatures::Thesis;
+  else if (sf == "supervised")
+    o.segmentFeatures = CosegOptions::SegmentFeatures::Supervised;
+  else
+    throw UsageError("--segment-features must be thesis or supervised");
   const std::string guidance = args.valueOr("guidance", "propagate");
   if (guidance == "propagate")
     o.guidance = CosegOptions::Guidance::Propagate;

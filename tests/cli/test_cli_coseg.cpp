@@ -96,12 +96,14 @@ class TestCliCoseg : public QObject {
     const QString csvPath = m_dir.filePath("segments.csv");
     const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--segments-csv", csvPath,
                              "--refine-rounds", "2", "--merge-opposite-sides", "--min-cluster-coverage", "0.5",
+                             "--segment-features", "supervised",
                              "--cache", m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(j["options"].toObject()["refine_rounds"].toInt(), 2);
     QVERIFY(j["options"].toObject()["merge_opposite_sides"].toBool());
     QCOMPARE(j["options"].toObject()["min_cluster_coverage"].toDouble(), 0.5);
+    QCOMPARE(j["options"].toObject()["segment_features"].toString(), QString("supervised"));
     QCOMPARE(j["dissimilarity_term_medians"].toArray().size(), 5);
     QFile f(csvPath);
     QVERIFY(f.open(QIODevice::ReadOnly));
@@ -130,6 +132,10 @@ class TestCliCoseg : public QObject {
     const CliRun bad = runCli({"eval", "coseg", glasses(), "--labels", "3", "--refine-rounds", "0", "--no-cache"});
     QCOMPARE(bad.code, 1);
     QVERIFY(bad.err.contains("--refine-rounds"));
+    const CliRun badFeatures =
+        runCli({"eval", "coseg", glasses(), "--labels", "3", "--segment-features", "deep", "--no-cache"});
+    QCOMPARE(badFeatures.code, 1);
+    QVERIFY(badFeatures.err.contains("--segment-features"));
     const CliRun badTerm = runCli({"eval", "coseg", glasses(), "--labels", "3", "--data-term", "svm", "--no-cache"});
     QCOMPARE(badTerm.code, 1);
     QVERIFY(badTerm.err.contains("--data-term"));

@@ -205,7 +205,8 @@ class TestCosegPipeline : public QObject {
     QTemporaryDir selfCache;
     QVERIFY(selfCache.isValid());
     // Variant 3: self-tuning spectral clustering (candidate SC). Variant 4: the coverage prior (CV).
-    for (int variant = 0; variant < 5; ++variant) {
+    // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
+    for (int variant = 0; variant < 6; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -219,6 +220,12 @@ class TestCosegPipeline : public QObject {
       }
       if (variant == 3) v.clustering = CosegOptions::Clustering::Spectral;
       if (variant == 4) v.minClusterCoverage = 0.5;
+      if (variant == 5) {
+        v.segmentFeatures = CosegOptions::SegmentFeatures::Supervised;
+        v.selfTrainDescriptors.sdfRays = 8;
+        v.selfTrainDescriptors.geodesicSamples = 16;
+        v.selfTrainDescriptors.cacheDir = selfCache.path().toStdString();
+      }
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -249,6 +256,14 @@ class TestCosegPipeline : public QObject {
         QVERIFY(differs);
       } else if (variant == 1) {
         QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);  // medians do not depend on the weights
+      } else if (variant == 5) {
+        // The three histogram terms became one (term 0); area and geometry terms are the default's.
+        QVERIFY(a.dissimilarityTermMedians[0] > 0.0);
+        QCOMPARE(a.dissimilarityTermMedians[1], 0.0);
+        QCOMPARE(a.dissimilarityTermMedians[2], 0.0);
+        QCOMPARE(a.dissimilarityTermMedians[3], r.dissimilarityTermMedians[3]);
+        QCOMPARE(a.dissimilarityTermMedians[4], r.dissimilarityTermMedians[4]);
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
       }
     }
     CosegOptions bad = o;

@@ -18,6 +18,7 @@
 #include "geometry/ray_caster.h"
 #include "labeling/graph_labeling.h"
 #include "learning/clustering.h"
+#include "learning/emd.h"
 #include "learning/kmeans.h"
 #include "learning/mean_shift.h"
 #include "methods/supervised/supervised.h"
@@ -56,15 +57,29 @@ void validate(const CosegOptions& o) {
 // eq. 4.3 between all segments of the set (n x n, zero diagonal). Term by term, so that the median of
 // each term over the pairs can be reported (medians, when not null) and, with balance, divide that
 // term (a term that is zero for most pairs, e.g. a constant descriptor, keeps weight 1).
+// rich (CosegOptions::SegmentFeatures::Supervised): per segment, one histogram per column; the
+// face-descriptor terms are then replaced by sqrt((3 / columns) sum_c EMD_c^2) in term 0 (1, 2 = 0).
 Eigen::MatrixXd segmentDissimilarities(const std::vector<CosegSegmentDescriptor>& segDesc, bool balance,
-                                       std::array<double, kCosegDissimilarityTerms>* medians) {
+                                       std::array<double, kCosegDissimilarityTerms>* medians,
+                                       const std::vector<std::vector<Eigen::VectorXd>>* rich = nullptr) {
   const int n = static_cast<int>(segDesc.size());
   const std::size_t pairs = static_cast<std::size_t>(n) * (n - 1) / 2;
   std::array<std::vector<double>, kCosegDissimilarityTerms> terms;
   for (auto& t : terms) t.reserve(pairs);
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
-      const auto t = cosegSegmentDissimilarityTerms(segDesc[a], segDesc[b]);
+      auto t = cosegSegmentDissimilarityTerms(segDesc[a], segDesc[b]);
+      if (rich) {
+        const auto& ha = (*rich)[a];
+        const auto& hb = (*rich)[b];
+        double s2 = 0.0;
+        for (std::size_t c = 0; c < ha.size(); ++c) {
+          const double e = earthMoversDistance1D(ha[c], hb[c], 1.0 / static_cast<double>(ha[c].size()));
+          s2 += e * e;
+        }
+        for (int d = 0; d < kCosegFaceDescriptors; ++d) t[d] = 0.0;
+        t[0] = std::sqrt(kCosegFaceDescriptors * s2 / static_cast<double>(std::max<std::size_t>(1, ha.size())));
+      }
       for (int k = 0; k < kCosegDissimilarityTerms; ++k) terms[k].push_back(t[k]);
     }
   std::array<double, kCosegDissimilarityTerms> scale;
@@ -602,6 +617,29 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   control.checkpoint(75, 100, "coseg: per-object segmentation");
   endStage("per-object segmentation");
 
+  // Orientation-free supervised descriptors (cached per mesh), for the self-trained data term and
+  // the rich segment features. They are computed on the input mesh (its faces are the normalised
+  // mesh's faces; every block is scale-free), so the cache is shared with the supervised commands.
+  // A shape whose descriptors fail keeps an empty matrix and a warning.
+  std::vector<FaceDescriptors> selfDesc;
+  auto computeSelfDescriptors = [&](double from, double to, const char* useName, const char* fallback) {
+    FaceDescriptorOptions fo = o.selfTrainDescriptors;
+    if (fo.cacheDir.empty()) fo.cacheDir = o.cacheFolder;
+    fo.seed = o.seed;
+    selfDesc.resize(S);
+    for (std::size_t i = 0; i < S; ++i) {
+      if (!res.shapes[i].used) continue;
+      try {
+        selfDesc[i] = computeFaceDescriptors(*input[i].mesh, fo,
+                                             control.sub(from + (to - from) * i / S, from + (to - from) * (i + 1) / S));
+      } catch (const Cancelled&) {
+        throw;
+      } catch (const std::exception& e) {
+        res.shapes[i].warnings.push_back(std::string(useName) + ": descriptors failed (" + e.what() + "): " + fallback);
+      }
+    }
+  };
+
   // Stage 3: segment descriptors of the whole set.
   std::vector<CosegSegmentDescriptor> segDesc;
   std::vector<std::vector<std::vector<int>>> segFaces(S);
@@ -622,6 +660,51 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     for (const auto& sr : res.shapes) why += " " + sr.name + ": " + sr.status + ";";
     throw InvalidInput("coseg: no usable shape in the set:" + why);
   }
+  // Rich segment features (SegmentFeatures::Supervised): per segment, one area-weighted histogram
+  // per supervised column, over the column's 1st-99th percentile range among the set's faces. A
+  // shape without descriptors gets uniform histograms (and its warning says why).
+  std::vector<std::vector<Eigen::VectorXd>> richHist;
+  if (o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised) {
+    computeSelfDescriptors(0.75, 0.78, "rich segment features", "uniform histograms used");
+    int cols = 0;
+    for (std::size_t i = 0; i < S; ++i)
+      if (res.shapes[i].used && selfDesc[i].values.rows() == normalized[i].numFaces())
+        cols = std::max(cols, selfDesc[i].dims());
+    std::vector<double> lo(cols, 0.0), hi(cols, 1.0);
+    for (int c = 0; c < cols; ++c) {
+      std::vector<double> v;
+      for (std::size_t i = 0; i < S; ++i)
+        if (res.shapes[i].used && selfDesc[i].values.rows() == normalized[i].numFaces() && selfDesc[i].dims() == cols)
+          for (Eigen::Index f = 0; f < selfDesc[i].values.rows(); ++f) v.push_back(selfDesc[i].values(f, c));
+      if (v.empty()) continue;
+      const std::size_t k1 = v.size() / 100, k99 = std::min(v.size() - 1, v.size() * 99 / 100);
+      std::nth_element(v.begin(), v.begin() + k1, v.end());
+      lo[c] = v[k1];
+      std::nth_element(v.begin(), v.begin() + k99, v.end());
+      hi[c] = v[k99];
+    }
+    const int bins = o.histogramBins;
+    for (std::size_t i = 0; i < S; ++i) {
+      const CosegShapeResult& sr = res.shapes[i];
+      if (!sr.used) continue;
+      const bool have = selfDesc[i].values.rows() == normalized[i].numFaces() && selfDesc[i].dims() == cols;
+      const Eigen::VectorXd& area = normalized[i].faceAreas();
+      for (int s = 0; s < sr.numSegments; ++s) {
+        std::vector<Eigen::VectorXd> h(cols, Eigen::VectorXd::Constant(bins, 1.0));
+        if (have)
+          for (int c = 0; c < cols; ++c) {
+            h[c].setZero();
+            const double width = hi[c] > lo[c] ? hi[c] - lo[c] : 1.0;
+            for (int f : segFaces[i][s]) {
+              const double x = (selfDesc[i].values(f, c) - lo[c]) / width;
+              h[c][std::clamp(static_cast<int>(x * bins), 0, bins - 1)] += std::max(area[f], 1e-300);
+            }
+          }
+        richHist.push_back(std::move(h));
+      }
+    }
+  }
+  const auto* rich = richHist.empty() ? nullptr : &richHist;
   int usedShapes = 0;
   for (const auto& sr : res.shapes) usedShapes += sr.used ? 1 : 0;
   for (auto& sr : res.shapes)
@@ -697,7 +780,8 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     return label;
   };
   if (n >= 3) {
-    Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, o.balanceDissimilarityTerms, &res.dissimilarityTermMedians);
+    Eigen::MatrixXd Dm =
+        segmentDissimilarities(segDesc, o.balanceDissimilarityTerms, &res.dissimilarityTermMedians, rich);
     // Diagnostic: does a segment's nearest neighbour in another shape carry the same part? (eval)
     res.segmentNearest.assign(n, -1);
     for (int a = 0; a < n; ++a) {
@@ -746,7 +830,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   } else {
     endStage("diffusion map");
     if (guided) {
-      cluster = propagate(segmentDissimilarities(segDesc, false, nullptr));
+      cluster = propagate(segmentDissimilarities(segDesc, false, nullptr, rich));
     } else {
       for (int s = 0; s < n; ++s) cluster[s] = std::min(s, L - 1);
     }
@@ -836,28 +920,9 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   }
   endStage("gaussian models");
 
-  // Orientation-free supervised descriptors for the self-trained data term (cached per mesh).
-  // They are computed on the input mesh (its faces are the normalised mesh's faces; every block
-  // is scale-free), so the cache is shared with the supervised commands.
-  std::vector<FaceDescriptors> selfDesc;
   const bool selfTrained = o.dataTerm == CosegOptions::DataTerm::SelfTrained && o.refine && L > 1;
-  if (selfTrained) {
-    FaceDescriptorOptions fo = o.selfTrainDescriptors;
-    if (fo.cacheDir.empty()) fo.cacheDir = o.cacheFolder;
-    fo.seed = o.seed;
-    selfDesc.resize(S);
-    for (std::size_t i = 0; i < S; ++i) {
-      if (!res.shapes[i].used) continue;
-      try {
-        selfDesc[i] =
-            computeFaceDescriptors(*input[i].mesh, fo, control.sub(0.80 + 0.03 * i / S, 0.80 + 0.03 * (i + 1) / S));
-      } catch (const Cancelled&) {
-        throw;
-      } catch (const std::exception& e) {
-        res.shapes[i].warnings.push_back(std::string("self-trained data term: descriptors failed (") + e.what() +
-                                         "): Gaussian data term used");
-      }
-    }
+  if (selfTrained && selfDesc.empty()) {
+    computeSelfDescriptors(0.80, 0.83, "self-trained data term", "Gaussian data term used");
     endStage("self-training descriptors");
   }
   std::vector<Eigen::MatrixXd> selfLogP(S);

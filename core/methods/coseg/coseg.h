@@ -65,6 +65,14 @@ struct CosegOptions {
   double oppositeSideShare = 0.5;  // (0, 1]
   // Segment embedding and clustering.
   int histogramBins = 16;  // bins of the segment histograms h_i^d; >= 1
+  // Face features of the eq. 4.3 histograms. Thesis = the three face descriptors of section 4.3.
+  // Supervised (pre-registered candidate RS, docs/RESULTS.md "Rich segment features and a
+  // self-trained refinement together") = the 70 orientation-free columns of selfTrainDescriptors,
+  // each mapped to [0, 1] by its 1st-99th percentile over the set's faces; the three histogram terms
+  // of eq. 4.3 become sqrt((3 / columns) sum_c EMD_c^2), so together they weigh as much as the
+  // thesis's three. The per-object segments (stage 2) are unchanged.
+  enum class SegmentFeatures { Thesis, Supervised };
+  SegmentFeatures segmentFeatures = SegmentFeatures::Thesis;
   // eq. 4.4-4.5: t = 3, 3 eigenvectors, sigma from the data with sigma^2 = 4 x the median distance to
   // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became
   // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS.md (co-segmentation)).

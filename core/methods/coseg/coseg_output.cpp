@@ -81,6 +81,8 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"sigma_scale", o.diffusion.sigmaScale},
                   {"min_cluster_fraction", o.minClusterFraction},
                   {"min_cluster_coverage", o.minClusterCoverage},
+                  {"segment_features",
+                   o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised ? "supervised" : "thesis"},
                   {"sigma_neighbour", o.diffusion.sigmaNeighbour},
                   {"diffusion_dimensions", o.diffusion.dimensions},
                   {"local_scaling", o.diffusion.localScalingNeighbour},
