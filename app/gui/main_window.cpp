@@ -1181,9 +1181,11 @@ void MainWindow::cosegmentDatasetCommand() {
   form->addRow(tr("Output folder:"), browse(outEdit, tr("Output folder")));
   auto* initialOnly = new QCheckBox(tr("Initial labeling only (no graph-cut refinement)"), &dialog);
   form->addRow(initialOnly);
-  auto* guided = new QCheckBox(tr("Guided by the labelled shapes of the folder (L and names from their labels)"), &dialog);
-  guided->setToolTip(tr("Shapes with a label file keep their labels; the others take those labels' names. "
-                        "With labelled shapes, Tools > Train model usually labels the rest better."));
+  auto* guided =
+      new QCheckBox(tr("Guided by the labelled shapes of the folder (L and names from their labels)"), &dialog);
+  guided->setToolTip(
+      tr("Shapes with a label file keep their labels; the others take those labels' names. "
+         "With labelled shapes, Tools > Train model usually labels the rest better."));
   QObject::connect(guided, &QCheckBox::toggled, labels, [labels](bool on) { labels->setEnabled(!on); });
   form->addRow(guided);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);

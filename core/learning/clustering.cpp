@@ -26,9 +26,8 @@ double closestAlivePair(const Eigen::MatrixXd& cost, const std::vector<char>& al
 }
 }  // namespace
 
-AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters,
-                                                    int minClusterSize, const std::vector<int>& group,
-                                                    int minGroups) {
+AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters, int minClusterSize,
+                                                    const std::vector<int>& group, int minGroups) {
   const int n = static_cast<int>(points.rows());
   if (numClusters < 1 || n < numClusters)
     throw InvalidInput("agglomerative clustering: need n >= numClusters >= 1 (n = " + std::to_string(n) +

@@ -68,8 +68,7 @@ Eigen::MatrixXd normalizedSpectralEmbedding(const Eigen::MatrixXd& affinity, int
     throw InvalidInput("spectral embedding: affinity must be finite and >= 0");
   if ((affinity - affinity.transpose()).cwiseAbs().maxCoeff() > 1e-9 * std::max(1.0, affinity.cwiseAbs().maxCoeff()))
     throw InvalidInput("spectral embedding: affinity must be symmetric");
-  if (k < 1 || k > n)
-    throw InvalidInput("spectral embedding: k must be in [1, n] (n = " + std::to_string(n) + ")");
+  if (k < 1 || k > n) throw InvalidInput("spectral embedding: k must be in [1, n] (n = " + std::to_string(n) + ")");
   Eigen::MatrixXd A = affinity;
   A.diagonal().setZero();
   const Eigen::VectorXd deg = A.rowwise().sum();

@@ -867,7 +867,8 @@ class TestMainWindow : public QObject {
     const fs::path src = test::examples() / "glasses";
     const fs::path set = fs::path(m_data.path().toStdString()) / "guided_set";
     fs::create_directories(set);
-    for (const char* id : {"46", "47", "52"}) fs::copy_file(src / (std::string(id) + ".off"), set / (std::string(id) + ".off"));
+    for (const char* id : {"46", "47", "52"})
+      fs::copy_file(src / (std::string(id) + ".off"), set / (std::string(id) + ".off"));
     fs::copy_file(src / "46_labels.txt", set / "46_labels.txt");
     const QString out = QString::fromStdString((fs::path(m_data.path().toStdString()) / "guided_out").string());
 

@@ -96,8 +96,7 @@ class TestCliCoseg : public QObject {
     const QString csvPath = m_dir.filePath("segments.csv");
     const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--segments-csv", csvPath,
                              "--refine-rounds", "2", "--merge-opposite-sides", "--min-cluster-coverage", "0.5",
-                             "--segment-features", "supervised",
-                             "--cache", m_dir.filePath("cache")});
+                             "--segment-features", "supervised", "--cache", m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(j["options"].toObject()["refine_rounds"].toInt(), 2);
@@ -146,8 +145,8 @@ class TestCliCoseg : public QObject {
   // refined scores move); too few labels is a usage error naming the folder.
   void oracleStage3StartsFromTheSegmentOracle() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
-    const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--oracle-stage3", "--cache",
-                             m_dir.filePath("cache")});
+    const CliRun r = runCli(
+        {"eval", "coseg", glasses(), "--labels", "3", "--json", "--oracle-stage3", "--cache", m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QVERIFY(j["options"].toObject()["example_segments_only"].toBool());

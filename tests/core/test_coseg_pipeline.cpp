@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "eval/labeling_accuracy.h"
 #include "mesh/labels.h"
@@ -266,21 +267,16 @@ class TestCosegPipeline : public QObject {
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
       }
     }
-    CosegOptions bad = o;
-    bad.refineRounds = 0;
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
-    bad = o;
-    bad.selfTrainFolds = 1;
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
-    bad = o;
-    bad.selfTrainFacesPerShape = 5;
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
-    bad = o;
-    bad.spectralScalingNeighbour = 0;
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
-    bad = o;
-    bad.minClusterCoverage = 1.5;
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
+    // Out-of-range options of the variants: InvalidInput before any work.
+    const std::vector<std::function<void(CosegOptions&)>> badOptions{
+        [](CosegOptions& b) { b.refineRounds = 0; }, [](CosegOptions& b) { b.selfTrainFolds = 1; },
+        [](CosegOptions& b) { b.selfTrainFacesPerShape = 5; }, [](CosegOptions& b) { b.spectralScalingNeighbour = 0; },
+        [](CosegOptions& b) { b.minClusterCoverage = 1.5; }};
+    for (const auto& makeBad : badOptions) {
+      CosegOptions bad = o;
+      makeBad(bad);
+      QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, bad));
+    }
   }
   void guidedByOneLabelledShape() {
     PARTSCOPE_REQUIRE_SHARED_DATA();

@@ -848,7 +848,8 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       for (int s = 0; s < sr.numSegments; ++s) clusterOfSegment[s] = cluster[g++];
       sr.initialLabels.resize(sr.segments.size());
       for (std::size_t f = 0; f < sr.segments.size(); ++f) sr.initialLabels[f] = clusterOfSegment[sr.segments[f]];
-      if (sr.example && !o.exampleSegmentsOnly)  // an example keeps its own labels; its unlabelled faces take their segment's
+      if (sr.example &&
+          !o.exampleSegmentsOnly)  // an example keeps its own labels; its unlabelled faces take their segment's
         for (std::size_t f = 0; f < sr.segments.size(); ++f)
           if ((*input[i].exampleLabels)[f] >= 0) sr.initialLabels[f] = (*input[i].exampleLabels)[f];
       sr.refinedLabels = sr.initialLabels;
@@ -962,7 +963,8 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     std::atomic<std::size_t> refined{0};
     forEachShape(S, o.parallel, [&](std::size_t i) {
       CosegShapeResult& sr = res.shapes[i];
-      if (!sr.used || (sr.example && !o.exampleSegmentsOnly)) return;  // guided mode: the examples are the user's labels
+      if (!sr.used || (sr.example && !o.exampleSegmentsOnly))
+        return;  // guided mode: the examples are the user's labels
       const Mesh& m = normalized[i];
       const int F = m.numFaces();
       LabelingProblem p;
