@@ -1104,6 +1104,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
     CosegOutputResult written;
     int numLabels = 0, numSegments = 0, examples = 0;
     double seconds = 0.0;
+    std::vector<std::string> notes;  // set-level remarks of core (L reduced, thinly spread clusters)
   };
   m_statusText->setText(tr("co-segmenting %1 ...").arg(request.folder));
   m_jobs->start(
@@ -1121,6 +1122,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
         res->numLabels = r.numLabels;
         res->numSegments = r.numSegments;
         for (const CosegShapeResult& s : r.shapes) res->examples += s.example;
+        res->notes = r.notes;
         res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         res->written =
             writeCosegOutput(out, cosegMeshes(set), r, o, {{"folder", folder.string()}, {"seconds", res->seconds}});
@@ -1141,6 +1143,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
                              .arg(r->seconds, 0, 'f', 1)
                              .arg(QDir::toNativeSeparators(request.outDir));
         if (!problems.isEmpty()) m_cosegSummary += tr(". Not labelled: ") + problems.join(QStringLiteral("; "));
+        for (const std::string& note : r->notes) m_cosegSummary += QStringLiteral(". ") + QString::fromStdString(note);
         m_statusText->setText(m_cosegSummary);
         if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
           QMessageBox::information(this, tr("Co-segment dataset"),

@@ -802,6 +802,9 @@ class TestMainWindow : public QObject {
     const auto report = nlohmann::json::parse(readFileToString(outDir / "report.json"));
     QCOMPARE(report["labels"].get<int>(), 3);
     QCOMPARE(report["shapes"].size(), std::size_t(7));
+    for (const auto& note : report["notes"])  // core's set-level remarks reach the user
+      QVERIFY2(w.lastCosegSummary().contains(QString::fromStdString(note.get<std::string>())),
+               qPrintable(w.lastCosegSummary()));
     std::set<int> used;
     for (const auto& sj : report["shapes"]) {
       const std::string name = sj["name"];

@@ -76,14 +76,25 @@ class TestCliCoseg : public QObject {
       const QJsonObject j = QJsonDocument::fromJson(r.out, &perr).object();
       QCOMPARE(perr.error, QJsonParseError::NoError);
       for (const char* key :
-           {"folder", "labels", "labels_requested", "segments", "sigma", "cluster_sizes", "initial_mean",
-            "refined_mean", "matching", "shapes", "truth_labels", "timings", "options", "seconds"})
+           {"folder", "labels", "labels_requested", "segments", "sigma", "cluster_sizes", "cluster_shapes",
+            "initial_mean", "refined_mean", "matching", "shapes", "truth_labels", "timings", "options", "seconds"})
         QVERIFY2(j.contains(key), key);
       QCOMPARE(j["options"].toObject()["descriptors"].toString(), QString(set));
       QCOMPARE(j["shapes"].toArray().size(), 6);
       const double init = j["initial_mean"].toDouble(), ref = j["refined_mean"].toDouble();
       QVERIFY(init >= 0.0 && init <= 100.0 && ref >= 0.0 && ref <= 100.0);
       QCOMPARE(j["truth_labels"].toArray().size(), 3);
+      // Per cluster, the shapes that have it: 1..6, and a cluster in fewer than 3 of the 6 is noted.
+      const QJsonArray clusterShapes = j["cluster_shapes"].toArray();
+      QCOMPARE(clusterShapes.size(), j["labels"].toInt());
+      for (int c = 0; c < clusterShapes.size(); ++c) {
+        const int k = clusterShapes[c].toInt();
+        QVERIFY(k >= 1 && k <= 6);
+        bool noted = false;
+        for (const auto& nv : j["notes"].toArray())
+          noted |= nv.toString().startsWith(QString("cluster %1 is in only").arg(c));
+        QCOMPARE(noted, 2 * k < 6);
+      }
       for (const auto& sv : j["shapes"].toArray()) {
         const QJsonObject s = sv.toObject();
         QVERIFY(s.contains("initial") && s.contains("refined"));

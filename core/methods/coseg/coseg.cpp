@@ -840,6 +840,18 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   res.clusterSizes.assign(L, 0);
   for (int c : cluster) ++res.clusterSizes[c];
   {
+    std::vector<std::set<int>> shapesOf(L);
+    for (int s = 0; s < n; ++s) shapesOf[cluster[s]].insert(res.segmentShape[s]);
+    res.clusterShapes.resize(L);
+    for (int c = 0; c < L; ++c) {
+      res.clusterShapes[c] = static_cast<int>(shapesOf[c].size());
+      if (!guided && 2 * res.clusterShapes[c] < usedShapes)
+        res.notes.push_back("cluster " + std::to_string(c) + " is in only " + std::to_string(res.clusterShapes[c]) +
+                            " of the " + std::to_string(usedShapes) +
+                            " shapes (a descriptor mode of a few shapes, or L above the parts the set shares)");
+    }
+  }
+  {
     int g = 0;
     for (std::size_t i = 0; i < S; ++i) {
       CosegShapeResult& sr = res.shapes[i];

@@ -191,6 +191,10 @@ struct CosegResult {
   std::vector<int> segmentCluster;       // per set segment: cluster id
   std::vector<int> segmentNearest;       // per set segment: most similar segment (eq. 4.3) of another shape, or -1
   std::vector<int> clusterSizes;         // segments per cluster
+  // Per cluster: the shapes with at least one of its segments. A part class of a family is in most
+  // of its shapes; a cluster in fewer than half of them is reported in notes (L may exceed the
+  // set's part count, or the cluster is a descriptor mode of a few shapes).
+  std::vector<int> clusterShapes;
   std::vector<double> clusterPriors;     // p(c_i) of eq. 4.8
   // Fit of the class models to the initial clusters: mean over shapes of the area-weighted mean of
   // log sum_i p(c_i) N(D_f; mu_i, Sigma_i) over the faces (eq. 4.7-4.8). Needs no ground truth.

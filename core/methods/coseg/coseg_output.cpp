@@ -55,6 +55,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
   j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
   j["disconnected_affinity"] = r.disconnectedAffinity;
   j["cluster_sizes"] = r.clusterSizes;
+  j["cluster_shapes"] = r.clusterShapes;
   j["cluster_priors"] = r.clusterPriors;
   j["notes"] = r.notes;
   j["guided"] = r.guided;
