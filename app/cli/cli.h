@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace partscope::cli {
@@ -37,6 +38,20 @@ class Args {
   std::multimap<std::string, std::string> m_options;
   std::vector<std::string> m_flags;
 };
+
+// The value of an option with a fixed set of names: `fallback` when absent, else the value paired
+// with its name; any other name is a UsageError "--name must be a, b or c" (names in the given order).
+template <typename T>
+T choice(const Args& args, const std::string& name, const std::string& fallback,
+         const std::vector<std::pair<std::string, T>>& choices) {
+  const std::string given = args.valueOr(name, fallback);
+  for (const auto& [text, value] : choices)
+    if (text == given) return value;
+  std::string names;
+  for (std::size_t k = 0; k < choices.size(); ++k)
+    names += (k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + choices[k].first;
+  throw UsageError("--" + name + " must be " + names);
+}
 
 struct Command {
   std::string name;                // "info", or two words for a sub-command: "eval coseg"

@@ -94,64 +94,29 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.descriptors.normalAxisAngle = args.flag("axis-angle");
   o.mergeOppositeSides = args.flag("merge-opposite-sides");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
-  const std::string dataTerm = args.valueOr("data-term", "gaussian");
-  if (dataTerm == "gaussian")
-    o.dataTerm = CosegOptions::DataTerm::Gaussian;
-  else if (dataTerm == "self-trained")
-    o.dataTerm = CosegOptions::DataTerm::SelfTrained;
-  else
-    throw UsageError("--data-term must be gaussian or self-trained");
-  const std::string up = args.valueOr("upright", "pca");
-  if (up == "pca")
-    o.descriptors.upright.method = CosegUprightMethod::PrincipalAxis;
-  else if (up == "stability")
-    o.descriptors.upright.method = CosegUprightMethod::Stability;
-  else if (up == "y")
-    o.descriptors.upright.method = CosegUprightMethod::FileY;
-  else
-    throw UsageError("--upright must be pca, stability or y");
-  const std::string orient = args.valueOr("orientation", "per-shape");
-  if (orient == "coaligned")
-    o.coalignSet = true;
-  else if (orient == "per-shape")
-    o.coalignSet = false;
-  else
-    throw UsageError("--orientation must be coaligned or per-shape");
+  using C = CosegOptions;
+  o.dataTerm = choice<C::DataTerm>(args, "data-term", "gaussian",
+                                   {{"gaussian", C::DataTerm::Gaussian}, {"self-trained", C::DataTerm::SelfTrained}});
+  o.descriptors.upright.method = choice<CosegUprightMethod>(args, "upright", "pca",
+                                                            {{"pca", CosegUprightMethod::PrincipalAxis},
+                                                             {"stability", CosegUprightMethod::Stability},
+                                                             {"y", CosegUprightMethod::FileY}});
+  o.coalignSet = choice<bool>(args, "orientation", "per-shape", {{"coaligned", true}, {"per-shape", false}});
   o.snapUpToFileAxes = args.flag("snap-up");
-  const std::string cl = args.valueOr("clustering", "linkage");
-  if (cl == "linkage")
-    o.clustering = CosegOptions::Clustering::CentroidLinkage;
-  else if (cl == "kmeans")
-    o.clustering = CosegOptions::Clustering::KMeans;
-  else if (cl == "ward")
-    o.clustering = CosegOptions::Clustering::Ward;
-  else if (cl == "spectral")
-    o.clustering = CosegOptions::Clustering::Spectral;
-  else
-    throw UsageError("--clustering must be linkage, kmeans, ward or spectral");
-  const std::string ds = args.valueOr("descriptors", "thesis");
-  if (ds == "thesis")
-    o.descriptors.set = CosegDescriptorSet::Thesis;
-  else if (ds == "intrinsic")
-    o.descriptors.set = CosegDescriptorSet::Intrinsic;
-  else if (ds == "mixed")
-    o.descriptors.set = CosegDescriptorSet::Mixed;
-  else
-    throw UsageError("--descriptors must be thesis, intrinsic or mixed");
-  const std::string sf = args.valueOr("segment-features", "thesis");
-  if (sf == "thesis")
-    o.segmentFeatures = CosegOptions::SegmentFeatures::Thesis;
-  else if (sf == "supervised")
-    o.segmentFeatures = CosegOptions::SegmentFeatures::Supervised;
-  else
-    throw UsageError("--segment-features must be thesis or supervised");
-  const std::string guidance = args.valueOr("guidance", "propagate");
-  if (guidance == "propagate")
-    o.guidance = CosegOptions::Guidance::Propagate;
-  else if (guidance == "nearest")
-    o.guidance = CosegOptions::Guidance::Nearest;
-  else
-    throw UsageError("--guidance must be propagate or nearest");
+  o.clustering = choice<C::Clustering>(args, "clustering", "linkage",
+                                       {{"linkage", C::Clustering::CentroidLinkage},
+                                        {"kmeans", C::Clustering::KMeans},
+                                        {"ward", C::Clustering::Ward},
+                                        {"spectral", C::Clustering::Spectral}});
+  o.descriptors.set = choice<CosegDescriptorSet>(args, "descriptors", "thesis",
+                                                 {{"thesis", CosegDescriptorSet::Thesis},
+                                                  {"intrinsic", CosegDescriptorSet::Intrinsic},
+                                                  {"mixed", CosegDescriptorSet::Mixed}});
+  o.segmentFeatures = choice<C::SegmentFeatures>(
+      args, "segment-features", "thesis",
+      {{"thesis", C::SegmentFeatures::Thesis}, {"supervised", C::SegmentFeatures::Supervised}});
+  o.guidance = choice<C::Guidance>(args, "guidance", "propagate",
+                                   {{"propagate", C::Guidance::Propagate}, {"nearest", C::Guidance::Nearest}});
   if (args.flag("no-cache"))
     o.cacheFolder.clear();
   else
@@ -437,8 +402,7 @@ int runEvalGuided(const Args& args) {
   const long long runs = args.intValue("runs", 5);
   if (K < 1) throw UsageError("--examples K must be >= 1");
   if (runs < 1) throw UsageError("--runs must be >= 1");
-  const std::string baseline = args.valueOr("baseline", "none");
-  if (baseline != "none" && baseline != "supervised") throw UsageError("--baseline must be none or supervised");
+  const bool withSupervised = choice<bool>(args, "baseline", "none", {{"none", false}, {"supervised", true}});
   const bool json = args.flag("json");
   const auto t0 = Clock::now();
   const ShapeSet set = loadShapeSet(dir);
@@ -450,7 +414,6 @@ int runEvalGuided(const Args& args) {
   if (static_cast<long long>(labelled.size()) <= K)
     throw InvalidInput(dir.string() + ": " + std::to_string(labelled.size()) + " labelled shapes, --examples " +
                        std::to_string(K) + " leaves none to label");
-  const bool withSupervised = baseline == "supervised";
   std::vector<FaceDescriptors> desc(set.shapes.size());
   FaceDescriptorOptions fo;  // the defaults of `train`, cached with the co-segmentation descriptors
   fo.cacheDir = o.cacheFolder;

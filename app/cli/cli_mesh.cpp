@@ -126,15 +126,8 @@ int runExport(const Args& args) {
   o.mode = args.flag("per-label")     ? ExportMode::PerLabel
            : args.flag("per-segment") ? ExportMode::PerSegment
                                       : ExportMode::Whole;
-  const std::string fmt = args.valueOr("format", "ply");
-  if (fmt == "ply")
-    o.format = MeshFormat::Ply;
-  else if (fmt == "obj")
-    o.format = MeshFormat::Obj;
-  else if (fmt == "off")
-    o.format = MeshFormat::Off;
-  else
-    throw UsageError("--format must be ply, obj or off");
+  o.format = choice<MeshFormat>(args, "format", "ply",
+                                {{"ply", MeshFormat::Ply}, {"obj", MeshFormat::Obj}, {"off", MeshFormat::Off}});
   o.includeUnlabelled = !args.flag("no-unlabelled");
   const auto files = exportSegmentedMesh(mesh, labels, *outDir, o);
   for (const auto& f : files) std::printf("%s\n", f.string().c_str());

@@ -59,13 +59,9 @@ std::vector<int> readVertexMap(const fs::path& path, int verticesA, int vertices
 
 PartialMatchOptions matchOptionsFrom(const Args& args) {
   PartialMatchOptions o;
-  const std::string d = args.valueOr("descriptor", "bilateral");
-  if (d == "bilateral")
-    o.descriptor = PartialMatchOptions::Descriptor::Bilateral;
-  else if (d == "geodesic")
-    o.descriptor = PartialMatchOptions::Descriptor::GeodesicMap;
-  else
-    throw UsageError("--descriptor must be bilateral or geodesic");
+  o.descriptor = choice<PartialMatchOptions::Descriptor>(args, "descriptor", "bilateral",
+                                                         {{"bilateral", PartialMatchOptions::Descriptor::Bilateral},
+                                                          {"geodesic", PartialMatchOptions::Descriptor::GeodesicMap}});
   o.geodesicExtent = args.doubleValue("extent", o.geodesicExtent);
   o.features = static_cast<int>(args.intValue("features", o.features));
   o.map.width = args.doubleValue("width", o.map.width);
