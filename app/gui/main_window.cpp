@@ -1020,6 +1020,13 @@ void MainWindow::trainModelFromFolder(const QString& folder, const QString& mode
       });
 }
 
+QString MainWindow::shapesFolder() const {
+  QString folder = m_dataset->folder();
+  if (folder.isEmpty() && m_doc->hasMesh() && !m_doc->meshPath().isEmpty())
+    folder = QFileInfo(m_doc->meshPath()).absolutePath();
+  return folder.isEmpty() ? m_lastDir : folder;
+}
+
 void MainWindow::trainModelCommand() {
   // The training reads the label files, so unsaved paint on the open shape would be missed.
   if (m_doc->isModified() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) {
@@ -1030,11 +1037,8 @@ void MainWindow::trainModelCommand() {
         QMessageBox::Save | QMessageBox::Ignore | QMessageBox::Cancel);
     if (a == QMessageBox::Cancel || (a == QMessageBox::Save && !saveLabels())) return;
   }
-  QString folder = m_dataset->folder();
-  if (folder.isEmpty() && m_doc->hasMesh() && !m_doc->meshPath().isEmpty())
-    folder = QFileInfo(m_doc->meshPath()).absolutePath();
-  folder = QFileDialog::getExistingDirectory(this, tr("Folder of labelled shapes to train on"),
-                                             folder.isEmpty() ? m_lastDir : folder);
+  const QString folder =
+      QFileDialog::getExistingDirectory(this, tr("Folder of labelled shapes to train on"), shapesFolder());
   if (folder.isEmpty()) return;
   const QString model = QFileDialog::getSaveFileName(this, tr("Save the trained model"),
                                                      QDir(folder).filePath(QStringLiteral("partscope.model")),
@@ -1082,11 +1086,7 @@ void MainWindow::labelFolderCommand() {
       QFileDialog::getOpenFileName(this, tr("Model to label with"), m_lastModel.isEmpty() ? m_lastDir : m_lastModel,
                                    tr("PartScope models (*.model);;All files (*)"));
   if (model.isEmpty()) return;
-  QString folder = m_dataset->folder();
-  if (folder.isEmpty() && m_doc->hasMesh() && !m_doc->meshPath().isEmpty())
-    folder = QFileInfo(m_doc->meshPath()).absolutePath();
-  folder =
-      QFileDialog::getExistingDirectory(this, tr("Folder of shapes to label"), folder.isEmpty() ? m_lastDir : folder);
+  const QString folder = QFileDialog::getExistingDirectory(this, tr("Folder of shapes to label"), shapesFolder());
   if (folder.isEmpty()) return;
   const QString out = QFileDialog::getExistingDirectory(this, tr("Output folder for the labels"), folder);
   if (out.isEmpty()) return;
@@ -1156,10 +1156,7 @@ void MainWindow::cosegmentDatasetCommand() {
   QDialog dialog(this);
   dialog.setWindowTitle(tr("Co-segment dataset"));
   auto* form = new QFormLayout(&dialog);
-  QString folder = m_dataset->folder();
-  if (folder.isEmpty() && m_doc->hasMesh() && !m_doc->meshPath().isEmpty())
-    folder = QFileInfo(m_doc->meshPath()).absolutePath();
-  if (folder.isEmpty()) folder = m_lastDir;
+  const QString folder = shapesFolder();
   auto* folderEdit = new QLineEdit(folder, &dialog);
   auto* outEdit = new QLineEdit(folder.isEmpty() ? QString() : folder + "/coseg", &dialog);
   auto browse = [&dialog](QLineEdit* edit, const QString& title) {

@@ -107,6 +107,8 @@ class MainWindow : public QMainWindow {
   // The menu command: offers to save the open shape's labels first (training reads the label files),
   // then asks for the folder (default: the dataset browser's) and where to save the model.
   void trainModelCommand();
+  // The folder a folder command starts in: the dataset browser's, else the open mesh's, else the last one used.
+  QString shapesFolder() const;
   QString lastModelPath() const { return m_lastModel; }
   // Tools > Label folder with model: every mesh of `folder` labelled with the model at modelPath, as
   // a job ("label folder"; core labelFolder, like `partscope-cli label MODEL DIR`), into
