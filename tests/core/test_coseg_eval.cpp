@@ -1,13 +1,19 @@
-// Hungarian assignment (vs brute force) and the set labeling accuracy of thesis eq. 4.12.
+// Hungarian assignment (vs brute force), the set labeling accuracy of thesis eq. 4.12, and the
+// comparison of two labelings of one mesh (eval/label_comparison.h).
 #include <QtTest>
 #include <algorithm>
+#include <functional>
 #include <numeric>
 #include <random>
 
+#include "eval/label_comparison.h"
 #include "eval/labeling_accuracy.h"
+#include "test_meshes.h"
 #include "util/errors.h"
 
 using namespace partscope;
+using partscope::test::planeGrid;
+using partscope::test::uvSphere;
 
 class TestCosegEval : public QObject {
   Q_OBJECT
@@ -102,6 +108,151 @@ class TestCosegEval : public QObject {
     std::vector<int> shortF{0};
     v[0].found = &shortF;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, setLabelingAccuracy(v, 2, 2));
+  }
+  // --- compareLabelings ---
+  // A 4 x 4 grid: 32 triangles of equal area; label k covers the faces [8k, 8k + 8).
+  static Labeling quarters(const std::vector<std::string>& names, const std::vector<int>& idOfQuarter) {
+    Labeling l = Labeling::unlabelled(32);
+    for (const auto& n : names) l.labelId(n);
+    for (int f = 0; f < 32; ++f)
+      l.faceLabels[static_cast<std::size_t>(f)] = idOfQuarter[static_cast<std::size_t>(f / 8)];
+    return l;
+  }
+  void comparisonOfIdenticalAndRenamedLabelings() {
+    const Mesh m = planeGrid(4);
+    const Labeling ref = quarters({"a", "b", "c", "d"}, {0, 1, 2, 3});
+    // Same names, other ids: matched by name.
+    const Labeling byName = quarters({"d", "c", "b", "a"}, {3, 2, 1, 0});
+    LabelComparisonResult r = compareLabelings(m, byName, ref);
+    QCOMPARE(r.matchingUsed, LabelMatching::ByName);
+    QCOMPARE(r.agreement, 1.0);
+    QCOMPARE(r.differingFaces, 0);
+    QVERIFY(r.confusions.empty());
+    QCOMPARE(r.labelToReference, (std::vector<int>{3, 2, 1, 0}));
+    for (const auto& p : r.parts) QCOMPARE(p.iou, 1.0);
+    QVERIFY(std::abs(r.comparedArea - 1.0) < 1e-12);
+    // Cluster names the reference does not have: Auto falls back to the best matching.
+    const Labeling clusters = quarters({"c0", "c1", "c2", "c3"}, {2, 0, 3, 1});
+    r = compareLabelings(m, clusters, ref);
+    QCOMPARE(r.matchingUsed, LabelMatching::Best);
+    QCOMPARE(r.agreement, 1.0);
+    QCOMPARE(r.labelToReference, (std::vector<int>{1, 3, 0, 2}));
+    // Forced by name, nothing matches: every face differs.
+    r = compareLabelings(m, clusters, ref, {LabelMatching::ByName});
+    QCOMPARE(r.agreement, 0.0);
+    QCOMPARE(r.differingFaces, 32);
+    QCOMPARE(r.labelToReference, (std::vector<int>{-1, -1, -1, -1}));
+  }
+  void comparisonCountsChangedFacesAndConfusions() {
+    const Mesh m = planeGrid(4);
+    const Labeling ref = quarters({"a", "b", "c", "d"}, {0, 1, 2, 3});
+    Labeling l = ref;
+    for (int f : {0, 1, 2}) l.faceLabels[static_cast<std::size_t>(f)] = 1;  // 3 faces of "a" painted "b"
+    l.faceLabels[20] = kUnlabelled;                                         // 1 face of "c" unpainted
+    const LabelComparisonResult r = compareLabelings(m, l, ref);
+    const double a = 1.0 / 32;
+    QCOMPARE(r.differingFaces, 4);
+    QVERIFY(std::abs(r.agreement - 28.0 / 32) < 1e-12);
+    for (int f = 0; f < 32; ++f) QCOMPARE(r.differs[static_cast<std::size_t>(f)] != 0, f <= 2 || f == 20);
+    QCOMPARE(r.confusions.size(), std::size_t(2));
+    QCOMPARE(r.confusions[0].label, 1);  // the larger confusion first
+    QCOMPARE(r.confusions[0].referenceLabel, 0);
+    QVERIFY(std::abs(r.confusions[0].area - 3 * a) < 1e-12);
+    QCOMPARE(r.confusions[1].label, -1);
+    QCOMPARE(r.confusions[1].referenceLabel, 2);
+    // IoU: "a" keeps 5 of its 8 faces; "b" covers its 8 plus 3 of "a"; "c" 7 of 8.
+    QVERIFY(std::abs(r.parts[0].iou - 5.0 / 8) < 1e-12);
+    QVERIFY(std::abs(r.parts[1].iou - 8.0 / 11) < 1e-12);
+    QVERIFY(std::abs(r.parts[2].iou - 7.0 / 8) < 1e-12);
+    QCOMPARE(r.parts[3].iou, 1.0);
+    QVERIFY(std::abs(r.parts[0].agreeing - 5 * a) < 1e-12);
+    // The overlap matrix holds every face once, unlabelled in the last row.
+    QVERIFY(std::abs(r.overlap.sum() - 1.0) < 1e-12);
+    QVERIFY(std::abs(r.overlap(4, 2) - a) < 1e-12);
+  }
+  void comparisonIgnoresFacesTheReferenceLeavesUnlabelled() {
+    const Mesh m = planeGrid(4);
+    Labeling ref = quarters({"a", "b"}, {0, 0, 1, 1});
+    for (int f = 0; f < 8; ++f) ref.faceLabels[static_cast<std::size_t>(f)] = kUnlabelled;
+    const Labeling l = quarters({"b", "a"}, {0, 1, 0, 0});  // faces 0-7 "b": the reference has no opinion
+    const LabelComparisonResult r = compareLabelings(m, l, ref);
+    QVERIFY(std::abs(r.comparedArea - 0.75) < 1e-12);
+    QCOMPARE(r.agreement, 1.0);
+    QCOMPARE(r.differingFaces, 0);
+    QVERIFY(std::abs(r.parts[1].iou - 16.0 / 24) < 1e-12);  // "b" also claims the 8 unlabelled faces
+  }
+  // The best matching is the injective map with the most agreeing area (brute force over all maps
+  // of 3 labels into 4 reference labels, and of 4 into 3), on a sphere's unequal face areas.
+  void bestMatchingMatchesBruteForce_data() {
+    QTest::addColumn<int>("numLabels");
+    QTest::addColumn<int>("numReference");
+    QTest::addColumn<int>("seed");
+    for (int s = 0; s < 4; ++s) {
+      QTest::addRow("3-into-4-%d", s) << 3 << 4 << s;
+      QTest::addRow("4-into-3-%d", s) << 4 << 3 << s;
+    }
+  }
+  void bestMatchingMatchesBruteForce() {
+    QFETCH(int, numLabels);
+    QFETCH(int, numReference);
+    QFETCH(int, seed);
+    const Mesh m = uvSphere(1.0, 6, 8);
+    std::mt19937 rng(static_cast<unsigned>(seed));
+    Labeling l = Labeling::unlabelled(m.numFaces()), ref = Labeling::unlabelled(m.numFaces());
+    for (int k = 0; k < numLabels; ++k) l.labelId("x" + std::to_string(k));
+    for (int k = 0; k < numReference; ++k) ref.labelId("r" + std::to_string(k));
+    for (int f = 0; f < m.numFaces(); ++f) {
+      // Correlated but noisy, with some unlabelled faces on both sides.
+      const int base = f * numReference / m.numFaces();
+      ref.faceLabels[static_cast<std::size_t>(f)] = rng() % 10 == 0 ? kUnlabelled : base;
+      l.faceLabels[static_cast<std::size_t>(f)] =
+          rng() % 10 == 0 ? kUnlabelled : static_cast<int>(rng() % 3 == 0 ? rng() % numLabels : base % numLabels);
+    }
+    const LabelComparisonResult r = compareLabelings(m, l, ref, {LabelMatching::Best});
+    double best = 0.0, total = 0.0;
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (ref.faceLabels[static_cast<std::size_t>(f)] >= 0) total += m.faceAreas()[f];
+    std::vector<int> map(static_cast<std::size_t>(numLabels));
+    std::function<void(int, std::vector<char>&)> search = [&](int i, std::vector<char>& used) {
+      if (i == numLabels) {
+        double good = 0.0;
+        for (int f = 0; f < m.numFaces(); ++f) {
+          const int x = l.faceLabels[static_cast<std::size_t>(f)], t = ref.faceLabels[static_cast<std::size_t>(f)];
+          if (t >= 0 && x >= 0 && map[static_cast<std::size_t>(x)] == t) good += m.faceAreas()[f];
+        }
+        best = std::max(best, good / total);
+        return;
+      }
+      for (int j = -1; j < numReference; ++j) {
+        if (j >= 0 && used[static_cast<std::size_t>(j)]) continue;
+        map[static_cast<std::size_t>(i)] = j;
+        if (j >= 0) used[static_cast<std::size_t>(j)] = 1;
+        search(i + 1, used);
+        if (j >= 0) used[static_cast<std::size_t>(j)] = 0;
+      }
+    };
+    std::vector<char> used(static_cast<std::size_t>(numReference), 0);
+    search(0, used);
+    QVERIFY2(std::abs(r.agreement - best) < 1e-12, qPrintable(QString("%1 vs %2").arg(r.agreement).arg(best)));
+    // One-to-one.
+    std::vector<int> seen;
+    for (int j : r.labelToReference)
+      if (j >= 0) seen.push_back(j);
+    std::sort(seen.begin(), seen.end());
+    QVERIFY(std::adjacent_find(seen.begin(), seen.end()) == seen.end());
+  }
+  void comparisonBadInput() {
+    const Mesh m = planeGrid(4);
+    const Labeling ref = quarters({"a", "b", "c", "d"}, {0, 1, 2, 3});
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, compareLabelings(m, Labeling::unlabelled(31), ref));
+    Labeling bad = ref;
+    bad.faceLabels[5] = 4;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, compareLabelings(m, ref, bad));
+    try {
+      compareLabelings(m, ref, bad);
+    } catch (const InvalidInput& e) {
+      QVERIFY2(QString(e.what()).contains("reference"), e.what());
+    }
   }
 };
 
