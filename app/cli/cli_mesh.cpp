@@ -1,9 +1,10 @@
-// partscope-cli info / convert / export.
+// partscope-cli info / convert / export / compare.
 #include <nlohmann/json.hpp>
 #include <cstdio>
 #include <iostream>
 
 #include "cli.h"
+#include "eval/label_comparison.h"
 #include "mesh/export.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
@@ -134,6 +135,87 @@ int runExport(const Args& args) {
   return 0;
 }
 
+std::string labelName(const Labeling& l, int id) {
+  return id < 0 ? "(unlabelled)" : l.names[static_cast<std::size_t>(id)];
+}
+
+int runCompare(const Args& args) {
+  args.rejectUnknown({"match", "json", "differences-out"});
+  const fs::path meshPath = args.positional(0, "MESH"), labelsPath = args.positional(1, "LABELS"),
+                 referencePath = args.positional(2, "REFERENCE");
+  LabelComparisonOptions o;
+  o.matching = choice<LabelMatching>(
+      args, "match", "auto",
+      {{"auto", LabelMatching::Auto}, {"names", LabelMatching::ByName}, {"best", LabelMatching::Best}});
+  const Mesh mesh = readMesh(meshPath);
+  const Labeling labels = readLabels(labelsPath, mesh), reference = readLabels(referencePath, mesh);
+  const LabelComparisonResult r = compareLabelings(mesh, labels, reference, o);
+  if (const auto out = args.value("differences-out")) {
+    // A labeling anyone can open: "agree" / "differ", unlabelled where the reference is.
+    Labeling d = Labeling::unlabelled(mesh.numFaces());
+    const int agree = d.labelId("agree"), differ = d.labelId("differ");
+    d.colours[static_cast<std::size_t>(agree)] = Rgb{200, 200, 200};
+    d.colours[static_cast<std::size_t>(differ)] = Rgb{230, 25, 75};
+    for (std::size_t f = 0; f < d.faceLabels.size(); ++f)
+      if (reference.faceLabels[f] >= 0) d.faceLabels[f] = r.differs[f] ? differ : agree;
+    writeLabels(*out, mesh, d);
+  }
+  const char* matching = r.matchingUsed == LabelMatching::ByName ? "names" : "best";
+  const double total = mesh.totalArea();
+  auto pct = [&](double a) { return r.comparedArea > 0.0 ? 100.0 * a / r.comparedArea : 0.0; };
+  if (args.flag("json")) {
+    nlohmann::json j;
+    j["mesh"] = meshPath.string();
+    j["labels"] = labelsPath.string();
+    j["reference"] = referencePath.string();
+    j["matching"] = matching;
+    j["agreement"] = 100.0 * r.agreement;
+    j["compared_area_fraction"] = total > 0.0 ? r.comparedArea / total : 0.0;
+    j["faces"] = mesh.numFaces();
+    j["differing_faces"] = r.differingFaces;
+    j["mapping"] = nlohmann::json::array();
+    for (int i = 0; i < labels.numLabels(); ++i)
+      j["mapping"].push_back(
+          {{"label", labelName(labels, i)},
+           {"reference", r.labelToReference[static_cast<std::size_t>(i)] < 0
+                             ? nlohmann::json(nullptr)
+                             : nlohmann::json(labelName(reference, r.labelToReference[static_cast<std::size_t>(i)]))}});
+    j["parts"] = nlohmann::json::array();
+    for (const auto& p : r.parts)
+      j["parts"].push_back(
+          {{"name", p.name}, {"area_percent", pct(p.area)}, {"agreeing_percent", pct(p.agreeing)}, {"iou", p.iou}});
+    j["confusions"] = nlohmann::json::array();
+    for (const auto& c : r.confusions)
+      j["confusions"].push_back({{"label", labelName(labels, c.label)},
+                                 {"reference", labelName(reference, c.referenceLabel)},
+                                 {"area_percent", pct(c.area)}});
+    printJson(j.dump(2));
+    return 0;
+  }
+  std::printf(
+      "agreement: %.2f%% of the area the reference labels (eq. 4.12, %s as the reference), labels matched by %s\n",
+      100.0 * r.agreement, referencePath.string().c_str(),
+      r.matchingUsed == LabelMatching::ByName ? "name" : "the best one-to-one matching");
+  std::printf("faces that differ: %d of %d\n", r.differingFaces, mesh.numFaces());
+  std::printf("  %-24s %-24s %8s %11s %6s\n", "reference label", "matched label", "area %", "agreeing %", "IoU");
+  for (std::size_t k = 0; k < r.parts.size(); ++k) {
+    std::string matched;
+    for (int i = 0; i < labels.numLabels(); ++i)
+      if (r.labelToReference[static_cast<std::size_t>(i)] == static_cast<int>(k))
+        matched += (matched.empty() ? "" : ", ") + labelName(labels, i);
+    const auto& p = r.parts[k];
+    std::printf("  %-24s %-24s %7.2f%% %10.2f%% %6.3f\n", p.name.c_str(), matched.empty() ? "-" : matched.c_str(),
+                pct(p.area), pct(p.agreeing), p.iou);
+  }
+  if (!r.confusions.empty()) std::printf("largest confusions (%% of the compared area):\n");
+  for (std::size_t k = 0; k < r.confusions.size() && k < 5; ++k) {
+    const auto& c = r.confusions[k];
+    std::printf("  %s where the reference has %s: %.2f%%\n", labelName(labels, c.label).c_str(),
+                labelName(reference, c.referenceLabel).c_str(), pct(c.area));
+  }
+  return 0;
+}
+
 }  // namespace
 
 PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json]",
@@ -144,5 +226,9 @@ PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out F
 PARTSCOPE_CLI_COMMAND("export", "export MESH LABELS --out DIR [--per-label|--per-segment] [--format ply|obj|off]",
                       "Export a segmented mesh: colour-per-label PLY / OBJ groups, or one file per label or segment.",
                       {"per-label", "per-segment", "no-unlabelled"}, runExport);
+PARTSCOPE_CLI_COMMAND("compare",
+                      "compare MESH LABELS REFERENCE [--match auto|names|best] [--differences-out FILE] [--json]",
+                      "Compare two labelings of one mesh: agreement (eq. 4.12), per-part IoU, confusions.", {"json"},
+                      runCompare);
 
 }  // namespace partscope::cli

@@ -1,4 +1,4 @@
-// partscope-cli info / convert / export, run as a subprocess: exit codes, messages, outputs.
+// partscope-cli info / convert / export / compare, run as a subprocess: exit codes, messages, outputs.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -90,6 +90,73 @@ class TestCliMesh : public QObject {
     for (const QString& f : files) faces += readMesh(f.toStdString()).numFaces();
     QCOMPARE(faces, 2682);
     QCOMPARE(runCli({"export", example("octopus/125.off"), example("octopus/125_labels.txt")}).code, 1);  // no --out
+  }
+  // compare: a copy of the octopus labels with renamed, swapped ids and 200 faces moved to the
+  // other label; the agreement is 1 - their area / the labelled area, found by the best matching.
+  void compareReportsTheChangedArea() {
+    const Mesh mesh = readMesh(example("octopus/125.off").toStdString());
+    const Labeling truth = readLabels(example("octopus/125_labels.txt").toStdString(), mesh);
+    QCOMPARE(truth.numLabels(), 2);
+    Labeling other = Labeling::unlabelled(mesh.numFaces());
+    other.labelId("c0");
+    other.labelId("c1");
+    double moved = 0.0, labelled = 0.0;
+    std::vector<int> changed;
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const int t = truth.faceLabels[static_cast<std::size_t>(f)];
+      if (t < 0) continue;
+      labelled += mesh.faceAreas()[f];
+      int l = 1 - t;  // ids swapped
+      if (f % 13 == 0 && changed.size() < 200) {
+        l = t;  // after the swap: the other part
+        moved += mesh.faceAreas()[f];
+        changed.push_back(f);
+      }
+      other.faceLabels[static_cast<std::size_t>(f)] = l;
+    }
+    writeLabels(tmp("other.json").toStdString(), mesh, other);
+    CliRun r = runCli({"compare", example("octopus/125.off"), tmp("other.json"), example("octopus/125_labels.txt"),
+                       "--json", "--differences-out", tmp("diff.json")});
+    QCOMPARE(r.code, 0);
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["matching"].toString(), QString("best"));
+    QVERIFY2(std::abs(j["agreement"].toDouble() - 100.0 * (1.0 - moved / labelled)) < 1e-9, r.out.constData());
+    QCOMPARE(j["differing_faces"].toInt(), static_cast<int>(changed.size()));
+    const QJsonArray mapping = j["mapping"].toArray();
+    QCOMPARE(mapping[0].toObject()["reference"].toString(), QString::fromStdString(truth.names[1]));
+    QCOMPARE(mapping[1].toObject()["reference"].toString(), QString::fromStdString(truth.names[0]));
+    // The differences file marks exactly the moved faces.
+    const Labeling diff = readLabels(tmp("diff.json").toStdString(), mesh);
+    const int differ = diff.findLabel("differ");
+    QVERIFY(differ >= 0);
+    std::vector<int> marked;
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      if (diff.faceLabels[static_cast<std::size_t>(f)] == differ) marked.push_back(f);
+    QCOMPARE(marked, changed);
+    // By name nothing matches ("c0", "c1" are not octopus parts).
+    r = runCli({"compare", example("octopus/125.off"), tmp("other.json"), example("octopus/125_labels.txt"), "--json",
+                "--match", "names"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["agreement"].toDouble(), 0.0);
+    // Text output names the parts.
+    r = runCli({"compare", example("octopus/125.off"), tmp("other.json"), example("octopus/125_labels.txt")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("agreement: ") && r.out.contains(truth.names[0].c_str()), r.out.constData());
+  }
+  void compareBadInput() {
+    // Labels of another mesh: exit 1 naming the file; a bad --match; a missing reference.
+    CliRun r = runCli(
+        {"compare", example("octopus/125.off"), example("glasses/52_labels.txt"), example("octopus/125_labels.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("52_labels.txt"), r.err.constData());
+    r = runCli({"compare", example("octopus/125.off"), example("octopus/125_labels.txt"),
+                example("octopus/125_labels.txt"), "--match", "fuzzy"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--match must be auto, names or best"), r.err.constData());
+    r = runCli({"compare", example("octopus/125.off"), example("octopus/125_labels.txt"), tmp("missing.seg")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("missing.seg"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("missing.seg")));
   }
 };
 
