@@ -17,6 +17,7 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QWheelEvent>
+#include <memory>
 
 namespace partscope::widgets {
 
@@ -107,6 +108,29 @@ void VtkViewport::watchCamera() {
 void VtkViewport::bumpView() {
   ++m_viewGeneration;
   emit viewChanged();
+}
+
+void VtkViewport::linkCameras(VtkViewport* a, VtkViewport* b) {
+  // The copy modifies the other camera, which emits viewChanged again: the shared flag stops the
+  // echo (vtkCamera's setters also ignore unchanged values).
+  auto copying = std::make_shared<bool>(false);
+  auto follow = [copying](VtkViewport* from, VtkViewport* to) {
+    if (*copying) return;
+    *copying = true;
+    vtkCamera* src = from->renderer()->GetActiveCamera();
+    vtkCamera* dst = to->renderer()->GetActiveCamera();
+    dst->SetPosition(src->GetPosition());
+    dst->SetFocalPoint(src->GetFocalPoint());
+    dst->SetViewUp(src->GetViewUp());
+    dst->SetViewAngle(src->GetViewAngle());
+    dst->SetParallelProjection(src->GetParallelProjection());
+    dst->SetParallelScale(src->GetParallelScale());
+    to->renderer()->ResetCameraClippingRange();
+    to->update();
+    *copying = false;
+  };
+  connect(a, &VtkViewport::viewChanged, b, [a, b, follow] { follow(a, b); });
+  connect(b, &VtkViewport::viewChanged, a, [a, b, follow] { follow(b, a); });
 }
 
 void VtkViewport::resetView() {

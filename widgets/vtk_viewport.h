@@ -65,6 +65,11 @@ class VtkViewport : public QOpenGLWidget {
   // Requests a repaint (VTK render + blit on the next paintGL).
   void render() { update(); }
 
+  // Keeps the cameras of a and b equal from now on: moving either moves the other (for two views
+  // of one mesh side by side). Each keeps its own aspect and clipping range. The link ends when
+  // either is destroyed. GUI thread only.
+  static void linkCameras(VtkViewport* a, VtkViewport* b);
+
  signals:
   void viewChanged();  // camera moved or viewport resized (picking caches are stale)
   void frameRendered();

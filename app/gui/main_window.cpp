@@ -47,6 +47,7 @@
 #include "job_runner.h"
 #include "label_document.h"
 #include "descriptors/face_descriptors.h"
+#include "eval/label_comparison.h"
 #include "geometry/shape_diameter.h"
 #include "methods/coseg/coseg.h"
 #include "methods/coseg/coseg_output.h"
@@ -606,6 +607,19 @@ void MainWindow::buildActions() {
     const QString p = QFileDialog::getOpenFileName(this, tr("Shape to match with"), m_lastDir,
                                                    tr("Meshes (*.off *.obj *.ply *.stl);;All files (*)"));
     if (!p.isEmpty()) matchWithShape(p);
+  });
+  toolsMenu->addAction(tr("Com&pare with labels..."), this, [this] {
+    if (!m_doc->hasMesh()) {
+      m_statusText->setText(tr("Compare with labels: open a mesh first"));
+      return;
+    }
+    // A co-segmentation or labelled-folder result is the usual thing to compare with.
+    const QString dir = !m_cosegOut.isEmpty()          ? m_cosegOut
+                        : !m_doc->meshPath().isEmpty() ? QFileInfo(m_doc->meshPath()).absolutePath()
+                                                       : m_lastDir;
+    const QString p = QFileDialog::getOpenFileName(this, tr("Labels to compare with (the reference)"), dir,
+                                                   tr("Label files (*.json *.seg *.txt *.ply);;All files (*)"));
+    if (!p.isEmpty()) compareWithLabels(p);
   });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -1385,6 +1399,110 @@ bool MainWindow::matchWithShape(const QString& path) {
         m_matchDialog->show();
         m_statusText->setText(tr("matched %1 with %2: %3 point pairs").arg(nameA, nameB).arg(v.result.matches.size()));
       });
+  return true;
+}
+
+bool MainWindow::compareWithLabels(const QString& path) {
+  if (!m_doc->hasMesh()) {
+    m_statusText->setText(tr("Compare with labels: open a mesh first"));
+    return false;
+  }
+  const std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  const Labeling& labels = m_doc->labeling();
+  Labeling reference;
+  LabelComparisonResult r;
+  try {
+    reference = readLabels(std::filesystem::path(path.toStdU16String()), *mesh);  // IoError names the file
+    r = compareLabelings(*mesh, labels, reference);
+  } catch (const std::exception& e) {
+    showError(tr("Compare with labels"), e);
+    return false;
+  }
+  // The reference's labels in the colours of the labels matched to them (their own when unmatched).
+  std::vector<Rgb> referenceColours = reference.colours;
+  for (int i = 0; i < labels.numLabels(); ++i)
+    if (const int j = r.labelToReference[static_cast<std::size_t>(i)]; j >= 0)
+      referenceColours[static_cast<std::size_t>(j)] = labels.colours[static_cast<std::size_t>(i)];
+  // Differences view: 0 agree (light grey), 1 differ (red); faces the reference leaves unlabelled
+  // stay unlabelled (darker grey).
+  std::vector<int> diff(r.differs.size(), kUnlabelled);
+  for (std::size_t f = 0; f < diff.size(); ++f)
+    if (reference.faceLabels[f] >= 0) diff[f] = r.differs[f] ? 1 : 0;
+  const std::vector<Rgb> diffColours{Rgb{215, 215, 215}, Rgb{230, 25, 75}};
+
+  auto name = [](const Labeling& l, int id) {
+    return id < 0 ? tr("(unlabelled)") : QString::fromStdString(l.names[static_cast<std::size_t>(id)]);
+  };
+  const double compared = r.comparedArea;
+  auto pct = [compared](double a) { return compared > 0.0 ? 100.0 * a / compared : 0.0; };
+  const QString meshName = QFileInfo(m_doc->meshPath()).fileName(), fileName = QFileInfo(path).fileName();
+  QString summary =
+      tr("Agreement %1% of the area that %2 labels (eq. 4.12, %2 as the reference; labels matched %3). %4 of %5 "
+         "faces differ.")
+          .arg(100.0 * r.agreement, 0, 'f', 1)
+          .arg(fileName)
+          .arg(r.matchingUsed == LabelMatching::ByName ? tr("by name") : tr("by the best one-to-one matching"))
+          .arg(r.differingFaces)
+          .arg(mesh->numFaces());
+  QStringList parts;
+  for (int j = 0; j < reference.numLabels(); ++j) {
+    QStringList matched;  // the open labeling's labels matched to reference part j
+    for (int i = 0; i < labels.numLabels(); ++i)
+      if (r.labelToReference[static_cast<std::size_t>(i)] == j) matched << name(labels, i);
+    const ReferencePartAgreement& p = r.parts[static_cast<std::size_t>(j)];
+    parts << tr("%1 (%2) %3")
+                 .arg(QString::fromStdString(p.name), matched.isEmpty() ? tr("unmatched") : matched.join(", "))
+                 .arg(p.iou, 0, 'f', 2);
+  }
+  if (!parts.isEmpty()) summary += tr("\nIoU per part: %1.").arg(parts.join(", "));
+  QStringList confusions;
+  for (std::size_t k = 0; k < r.confusions.size() && k < 3; ++k)
+    confusions << tr("%1 where the reference has %2 (%3%)")
+                      .arg(name(labels, r.confusions[k].label), name(reference, r.confusions[k].referenceLabel))
+                      .arg(pct(r.confusions[k].area), 0, 'f', 1);
+  if (!confusions.isEmpty()) summary += tr("\nLargest confusions: %1.").arg(confusions.join("; "));
+
+  delete m_compareDialog;
+  m_compareDialog = new QDialog(this);
+  m_compareDialog->setObjectName("compareDialog");
+  m_compareDialog->setWindowTitle(tr("Compare: %1 and %2").arg(meshName, fileName));
+  auto* layout = new QVBoxLayout(m_compareDialog);
+  auto* views = new QHBoxLayout;
+  widgets::MeshView* sides[2] = {nullptr, nullptr};
+  for (int side = 0; side < 2; ++side) {
+    auto* column = new QVBoxLayout;
+    column->addWidget(new QLabel(side == 0 ? tr("Open labeling (%1)").arg(meshName) : tr("Reference: %1").arg(fileName),
+                                 m_compareDialog));
+    auto* view = new widgets::MeshView(m_compareDialog);
+    view->setObjectName(side == 0 ? "compareViewA" : "compareViewB");
+    view->setMinimumSize(320, 320);
+    view->setMesh(mesh);
+    view->setLabels(side == 0 ? labels.faceLabels : reference.faceLabels,
+                    side == 0 ? labels.colours : referenceColours);
+    view->setColourMode(widgets::MeshView::ColourMode::Labels);
+    column->addWidget(view, 1);
+    views->addLayout(column);
+    sides[side] = view;
+  }
+  widgets::VtkViewport::linkCameras(sides[0], sides[1]);
+  layout->addLayout(views, 1);
+  auto* differences = new QCheckBox(tr("Show differences (red: the two disagree)"), m_compareDialog);
+  differences->setObjectName("compareDifferences");
+  connect(differences, &QCheckBox::toggled, m_compareDialog,
+          [a = sides[0], b = sides[1], diff, diffColours, labels = labels.faceLabels, colours = labels.colours,
+           refLabels = reference.faceLabels, referenceColours](bool on) {
+            a->setLabels(on ? diff : labels, on ? diffColours : colours);
+            b->setLabels(on ? diff : refLabels, on ? diffColours : referenceColours);
+          });
+  layout->addWidget(differences);
+  auto* text = new QLabel(summary, m_compareDialog);
+  text->setObjectName("compareSummary");
+  text->setWordWrap(true);
+  text->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  layout->addWidget(text);
+  m_compareDialog->resize(900, 560);
+  m_compareDialog->show();
+  m_statusText->setText(tr("compared with %1: agreement %2%").arg(fileName).arg(100.0 * r.agreement, 0, 'f', 1));
   return true;
 }
 

@@ -128,6 +128,16 @@ class MainWindow : public QMainWindow {
   // window with both shapes side by side, each matched pair of feature points painted as a patch
   // of the same colour. Returns false when no mesh is open (the job reports its own errors).
   bool matchWithShape(const QString& path);
+  // Tools > Compare with labels: the open mesh's labeling (as it is now, unsaved edits included)
+  // against a label file of the same mesh, such as a co-segmentation or model result, ground truth
+  // or another annotator's work, by core's compareLabelings (eval/label_comparison.h: the file is
+  // the reference; labels matched by name, or by the best one-to-one matching when the names
+  // differ). Opens a window with both side by side and their cameras linked; the file's labels take
+  // the colours of the labels they are matched to. "Show differences" paints the disagreeing faces
+  // red on both sides. The summary gives the agreement (eq. 4.12), the per-part IoU and the largest
+  // confusions. Returns false without a mesh (status message) or when the file cannot be read or
+  // does not fit the mesh (an error dialog naming the file); nothing changes in the document.
+  bool compareWithLabels(const QString& path);
 
   // --- Tools > Co-segment dataset (thesis chapter 4, core/methods/coseg) ---
   struct CosegRequest {
@@ -241,7 +251,8 @@ class MainWindow : public QMainWindow {
   QAction* m_bilateralAction = nullptr;     // View > Colour by bilateral map of the last two picks
   int m_previousPickedFace = -1;            // the pick before m_pickedFace (bilateral map source)
   void startBilateralMap(int from, int to);
-  QDialog* m_matchDialog = nullptr;  // the last correspondence window (replaced by the next one)
+  QDialog* m_matchDialog = nullptr;    // the last correspondence window (replaced by the next one)
+  QDialog* m_compareDialog = nullptr;  // the last comparison window (replaced by the next one)
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();

@@ -3,7 +3,8 @@
 // Help > Keyboard shortcuts lists every action that has a shortcut; Help > About; label
 // vocabulary load (merge, undo, error dialog) and save; a cancelled SDF job restores the view and
 // the View menu and leaves the document unchanged; S smooths at the face under the cursor or the
-// picked face (its label and the longest-boundary neighbour), else at the current label.
+// picked face (its label and the longest-boundary neighbour), else at the current label; Tools >
+// Compare with labels shows two labelings side by side with their differences and agreement.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialog>
@@ -18,6 +19,8 @@
 #include <QSpinBox>
 #include <QTextBrowser>
 #include <QToolButton>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 #include <vtkVersion.h>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -457,6 +460,94 @@ class TestMainWindow : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && !message.isEmpty(), 20000);
     QVERIFY2(message.contains("missing.off"), qPrintable(message));
     QCOMPARE(w.findChildren<QDialog*>("correspondenceDialog").size(), 1);
+  }
+
+  // Tools > Compare with labels: the octopus's ground truth (opened with the mesh) against a copy
+  // with cluster names, swapped ids and every 11th face of the first 2000 moved to the other part.
+  void compareWithLabelsShowsTheDifferences() {
+    const std::filesystem::path meshPath = test::examples() / "octopus" / "125.off";
+    if (!std::filesystem::exists(meshPath)) QSKIP("examples/octopus not found");
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(!w.compareWithLabels(m_data.path() + "/none.json"));  // no mesh open
+    w.openMeshNow(QString::fromStdString(meshPath.string()));
+    const Mesh& mesh = *w.document()->mesh();
+    const Labeling truth = w.document()->labeling();
+    QCOMPARE(truth.numLabels(), 2);
+    Labeling other = Labeling::unlabelled(mesh.numFaces());
+    other.labelId("c0");
+    other.labelId("c1");
+    double moved = 0.0, labelled = 0.0;
+    std::set<int> changed;
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const int t = truth.faceLabels[static_cast<std::size_t>(f)];
+      if (t < 0) continue;
+      labelled += mesh.faceAreas()[f];
+      const bool move = f < 2000 && f % 11 == 0;
+      other.faceLabels[static_cast<std::size_t>(f)] = move ? t : 1 - t;
+      if (move) {
+        moved += mesh.faceAreas()[f];
+        changed.insert(f);
+      }
+    }
+    const QString otherPath = m_data.path() + "/125_other.json";
+    writeLabels(otherPath.toStdString(), mesh, other);
+    const std::vector<int> before = w.document()->faceLabels();
+    const int steps = w.document()->undoStack()->count();
+
+    QVERIFY(w.compareWithLabels(otherPath));
+    auto* dialog = w.findChild<QDialog*>("compareDialog");
+    QVERIFY(dialog && dialog->isVisible());
+    auto* va = dialog->findChild<widgets::MeshView*>("compareViewA");
+    auto* vb = dialog->findChild<widgets::MeshView*>("compareViewB");
+    QVERIFY(va && vb);
+    QCOMPARE(va->mesh(), w.document()->mesh());
+    const QString summary = dialog->findChild<QLabel*>("compareSummary")->text();
+    const QString expected = QString("Agreement %1%").arg(100.0 * (1.0 - moved / labelled), 0, 'f', 1);
+    QVERIFY2(summary.startsWith(expected) && summary.contains("best one-to-one matching"), qPrintable(summary));
+    QVERIFY2(summary.contains(QString("%1 of %2 faces differ").arg(changed.size()).arg(mesh.numFaces())),
+             qPrintable(summary));
+    // Each side shows its own labels; then the differences: exactly the moved faces are red (1).
+    QCOMPARE(va->faceLabelAt(5), truth.faceLabels[5]);
+    QCOMPARE(vb->faceLabelAt(5), other.faceLabels[5]);
+    dialog->findChild<QCheckBox*>("compareDifferences")->setChecked(true);
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const int expectedDiff = changed.count(f) ? 1 : 0;
+      QCOMPARE(va->faceLabelAt(f), expectedDiff);
+      QCOMPARE(vb->faceLabelAt(f), expectedDiff);
+    }
+    // Drawn: red faces on the reference's side (the screenshot goes to build/test-screenshots).
+    const QImage shot = vb->screenshot();
+    QVERIFY(test::countDominant(shot, 0, 100, 90) > 0);
+    const QString shots = QString(PARTSCOPE_BIN_DIR) + "/../test-screenshots";
+    QDir().mkpath(shots);
+    QVERIFY(dialog->grab().save(shots + "/compare_dialog_differences.png"));
+    dialog->findChild<QCheckBox*>("compareDifferences")->setChecked(false);
+    QCOMPARE(vb->faceLabelAt(0), other.faceLabels[0]);
+    QVERIFY(dialog->grab().save(shots + "/compare_dialog.png"));
+    // The cameras are linked: turning one view turns the other.
+    QTest::qWait(50);
+    va->renderer()->GetActiveCamera()->Azimuth(40.0);
+    va->renderer()->GetActiveCamera()->Elevation(15.0);
+    const Eigen::Vector3d pa(va->renderer()->GetActiveCamera()->GetPosition()),
+        pb(vb->renderer()->GetActiveCamera()->GetPosition());
+    QVERIFY2((pa - pb).norm() < 1e-9 * std::max(1.0, pa.norm()),
+             qPrintable(QString("%1 vs %2").arg(pa.norm()).arg((pa - pb).norm())));
+    QCOMPARE(vb->renderer()->GetActiveCamera()->GetViewUp()[1], va->renderer()->GetActiveCamera()->GetViewUp()[1]);
+    // The document is untouched.
+    QCOMPARE(w.document()->faceLabels(), before);
+    QCOMPARE(w.document()->undoStack()->count(), steps);
+    // Labels of another mesh: an error naming the file, the open window stays, nothing changes.
+    QString message;
+    closeNextMessageBox(&message);
+    const QString wrong = QString::fromStdString((test::examples() / "glasses" / "52_labels.txt").string());
+    QVERIFY(!w.compareWithLabels(wrong));
+    QTRY_VERIFY_WITH_TIMEOUT(!message.isEmpty(), 10000);
+    QVERIFY2(message.contains("52_labels.txt"), qPrintable(message));
+    QCOMPARE(w.findChildren<QDialog*>("compareDialog").size(), 1);
+    QCOMPARE(w.document()->faceLabels(), before);
   }
 
   void cancelledShapeDiameterRestoresView() {
