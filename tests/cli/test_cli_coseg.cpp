@@ -1,5 +1,6 @@
 // partscope-cli coseg / eval coseg, run as a subprocess on examples/glasses (6 shapes): exit codes,
-// report.json, the .seg files (one label per face, labels in [0, L)), and the eval JSON keys.
+// report.json, the .seg files (one label per face, labels in [0, L)), and the eval JSON keys;
+// eval labels scores coseg's files exactly as eval coseg scores the run.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -100,6 +101,54 @@ class TestCliCoseg : public QObject {
         QVERIFY(s.contains("initial") && s.contains("refined"));
       }
     }
+  }
+
+  // eval labels reads coseg's label files and gives the refined score eval coseg reports (one
+  // matching for the set); a missing result scores 0; the truth folder itself is refused.
+  void evalLabelsScoresFilesAsEvalCosegDoes() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const QString out = m_dir.filePath("eval-labels"), cache = m_dir.filePath("cache");
+    QCOMPARE(runCli({"coseg", glasses(), "--labels", "3", "--out", out, "--cache", cache}).code, 0);
+    const CliRun ev = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--cache", cache});
+    QVERIFY2(ev.code == 0, ev.err.constData());
+    const QJsonObject e = QJsonDocument::fromJson(ev.out).object();
+    CliRun r = runCli({"eval", "labels", out, glasses(), "--json"});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["matching"].toString(), QString("set"));
+    QCOMPARE(j["evaluated"].toInt(), 6);
+    QVERIFY2(std::abs(j["mean"].toDouble() - e["refined_mean"].toDouble()) < 1e-9,
+             qPrintable(QString("%1 vs %2").arg(j["mean"].toDouble()).arg(e["refined_mean"].toDouble())));
+    const QJsonArray shapes = j["shapes"].toArray(), evShapes = e["shapes"].toArray();
+    for (int k = 0; k < 6; ++k) {
+      QCOMPARE(shapes[k].toObject()["name"].toString(), evShapes[k].toObject()["name"].toString());
+      QVERIFY(std::abs(shapes[k].toObject()["accuracy"].toDouble() - evShapes[k].toObject()["refined"].toDouble()) <
+              1e-9);
+      QVERIFY(shapes[k].toObject()["result"].toString().endsWith(".json"));
+    }
+    // Per-shape matching can only score each shape as high or higher than one matching for all.
+    r = runCli({"eval", "labels", out, glasses(), "--json", "--match", "shape"});
+    QCOMPARE(r.code, 0);
+    const QJsonArray perShape = QJsonDocument::fromJson(r.out).object()["shapes"].toArray();
+    for (int k = 0; k < 6; ++k)
+      QVERIFY(perShape[k].toObject()["accuracy"].toDouble() >= shapes[k].toObject()["accuracy"].toDouble() - 1e-9);
+    // A shape without a result file scores 0 and says why.
+    const QString first = shapes[0].toObject()["name"].toString();
+    QVERIFY(QFile::remove(out + "/" + first + ".json"));
+    QVERIFY(QFile::remove(out + "/" + first + ".seg"));  // else the .seg is read
+    r = runCli({"eval", "labels", out, glasses(), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    const QJsonObject missing = j["shapes"].toArray()[0].toObject();
+    QCOMPARE(missing["accuracy"].toDouble(), 0.0);
+    QVERIFY2(missing["problem"].toString().contains("no result file"), qPrintable(missing["problem"].toString()));
+    // The ground truth is not a result; a bad --match is a usage error.
+    r = runCli({"eval", "labels", glasses(), glasses()});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("same folder"), r.err.constData());
+    r = runCli({"eval", "labels", out, glasses(), "--match", "cluster"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--match must be set, shape or names"), r.err.constData());
   }
 
   void segmentsCsvListsEverySegment() {
