@@ -27,6 +27,7 @@
 
 #include "geometry/shape_diameter.h"
 #include "gui_test_support.h"
+#include "label_test_support.h"
 #include "job_runner.h"
 #include "label_document.h"
 #include "main_window.h"
@@ -476,22 +477,11 @@ class TestMainWindow : public QObject {
     const Mesh& mesh = *w.document()->mesh();
     const Labeling truth = w.document()->labeling();
     QCOMPARE(truth.numLabels(), 2);
-    Labeling other = Labeling::unlabelled(mesh.numFaces());
-    other.labelId("c0");
-    other.labelId("c1");
-    double moved = 0.0, labelled = 0.0;
-    std::set<int> changed;
-    for (int f = 0; f < mesh.numFaces(); ++f) {
-      const int t = truth.faceLabels[static_cast<std::size_t>(f)];
-      if (t < 0) continue;
-      labelled += mesh.faceAreas()[f];
-      const bool move = f < 2000 && f % 11 == 0;
-      other.faceLabels[static_cast<std::size_t>(f)] = move ? t : 1 - t;
-      if (move) {
-        moved += mesh.faceAreas()[f];
-        changed.insert(f);
-      }
-    }
+    const test::RelabelledCopy copy =
+        test::swappedCopyWithMovedFaces(mesh, truth, [](int f, std::size_t) { return f < 2000 && f % 11 == 0; });
+    const Labeling& other = copy.labels;
+    const double moved = copy.movedArea, labelled = copy.labelledArea;
+    const std::set<int> changed(copy.moved.begin(), copy.moved.end());
     const QString otherPath = m_data.path() + "/125_other.json";
     writeLabels(otherPath.toStdString(), mesh, other);
     const std::vector<int> before = w.document()->faceLabels();

@@ -7,6 +7,7 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "cli_test_support.h"
+#include "label_test_support.h"
 #include "test_support.h"
 
 using namespace partscope;
@@ -97,23 +98,11 @@ class TestCliMesh : public QObject {
     const Mesh mesh = readMesh(example("octopus/125.off").toStdString());
     const Labeling truth = readLabels(example("octopus/125_labels.txt").toStdString(), mesh);
     QCOMPARE(truth.numLabels(), 2);
-    Labeling other = Labeling::unlabelled(mesh.numFaces());
-    other.labelId("c0");
-    other.labelId("c1");
-    double moved = 0.0, labelled = 0.0;
-    std::vector<int> changed;
-    for (int f = 0; f < mesh.numFaces(); ++f) {
-      const int t = truth.faceLabels[static_cast<std::size_t>(f)];
-      if (t < 0) continue;
-      labelled += mesh.faceAreas()[f];
-      int l = 1 - t;  // ids swapped
-      if (f % 13 == 0 && changed.size() < 200) {
-        l = t;  // after the swap: the other part
-        moved += mesh.faceAreas()[f];
-        changed.push_back(f);
-      }
-      other.faceLabels[static_cast<std::size_t>(f)] = l;
-    }
+    const test::RelabelledCopy copy = test::swappedCopyWithMovedFaces(
+        mesh, truth, [](int f, std::size_t movedSoFar) { return f % 13 == 0 && movedSoFar < 200; });
+    const Labeling& other = copy.labels;
+    const double moved = copy.movedArea, labelled = copy.labelledArea;
+    const std::vector<int>& changed = copy.moved;
     writeLabels(tmp("other.json").toStdString(), mesh, other);
     CliRun r = runCli({"compare", example("octopus/125.off"), tmp("other.json"), example("octopus/125_labels.txt"),
                        "--json", "--differences-out", tmp("diff.json")});
