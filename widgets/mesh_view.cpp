@@ -1,5 +1,6 @@
 #include "mesh_view.h"
 
+#include "geometry/view_direction.h"
 #include "mesh/decimation.h"
 
 #include <vtkActor.h>
@@ -190,6 +191,9 @@ void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   applyMode();
   rebuildBoundaries();
   m_idValid = false;
+  // The file's front unless that would show the mesh edge-on (core/geometry/view_direction.h).
+  const AxisView home = m_mesh ? homeAxisView(*m_mesh) : AxisView{};
+  setHomeView({home.direction.x(), home.direction.y(), home.direction.z()}, {home.up.x(), home.up.y(), home.up.z()});
   resetView();
 }
 

@@ -133,12 +133,17 @@ void VtkViewport::linkCameras(VtkViewport* a, VtkViewport* b) {
   connect(b, &VtkViewport::viewChanged, a, [a, b, follow] { follow(b, a); });
 }
 
+void VtkViewport::setHomeView(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
+  m_homeDirection = direction;
+  m_homeUp = up;
+}
+
 void VtkViewport::resetView() {
   watchCamera();
   vtkCamera* cam = m_renderer->GetActiveCamera();
-  cam->SetPosition(0, 0, 1);
+  cam->SetPosition(-m_homeDirection[0], -m_homeDirection[1], -m_homeDirection[2]);
   cam->SetFocalPoint(0, 0, 0);
-  cam->SetViewUp(0, 1, 0);
+  cam->SetViewUp(m_homeUp[0], m_homeUp[1], m_homeUp[2]);
   m_renderer->ResetCamera();
   m_renderer->ResetCameraClippingRange();
   update();

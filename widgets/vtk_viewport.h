@@ -10,6 +10,7 @@
 #include <QOpenGLWidget>
 #include <QPointF>
 #include <QString>
+#include <array>
 #include <cstdint>
 #include <map>
 
@@ -37,8 +38,13 @@ class VtkViewport : public QOpenGLWidget {
   vtkGenericRenderWindowInteractor* interactor() const;
   vtkRenderer* renderer() const;
 
-  // Camera to fit the visible props, looking down -z with +y up (resets the clipping range).
+  // Camera to fit the visible props, looking along the home direction (default: down -z with +y
+  // up); resets the clipping range.
   void resetView();
+  // The direction resetView looks along and its view up (unit, perpendicular; not applied until
+  // the next resetView).
+  void setHomeView(const std::array<double, 3>& direction, const std::array<double, 3>& up);
+  const std::array<double, 3>& homeDirection() const { return m_homeDirection; }
   // The last frame as an image of device-pixel size (renders if needed). GUI thread only.
   QImage screenshot();
   // Writes screenshot() as PNG. Returns false when the file cannot be written.
@@ -107,6 +113,8 @@ class VtkViewport : public QOpenGLWidget {
   bool m_cameraInteraction = true;
   double m_wheelAccumulator = 0.0;
   std::uint64_t m_viewGeneration = 0;
+  std::array<double, 3> m_homeDirection{0.0, 0.0, -1.0};
+  std::array<double, 3> m_homeUp{0.0, 1.0, 0.0};
   QSurface* m_surface = nullptr;
 };
 

@@ -4,4 +4,5 @@ target_sources(partscope_core PRIVATE
   shape_diameter.cpp
   geodesics.cpp
   upright.cpp
-  coalign.cpp)
+  coalign.cpp
+  view_direction.cpp)

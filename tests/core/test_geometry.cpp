@@ -18,6 +18,7 @@
 #include "geometry/ray_caster.h"
 #include "geometry/shape_diameter.h"
 #include "geometry/upright.h"
+#include "geometry/view_direction.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_io.h"
 #include "test_support.h"
@@ -198,6 +199,8 @@ class TestGeometry : public QObject {
   void coalignIsDeterministicAndThreadIndependent();
   void coalignedUpVote();
   void coalignBadInput();
+  void homeViewAvoidsEdgeOn_data();
+  void homeViewAvoidsEdgeOn();
 
   // ------------------------------------------------------------------------- meshes with defects
   void defectMeshes_data();
@@ -1168,6 +1171,39 @@ void TestGeometry::coalignBadInput() {
   const CoalignResult one = coalignShapes({&a});
   QCOMPARE(one.reference, 0);
   QCOMPARE((one.rotation[0] - Eigen::Matrix3d::Identity()).norm(), 0.0);
+}
+
+// The home view looks down -z unless the surface seen from there is under 10% of the best side's:
+// a box's projected areas are analytic (two faces of each pair count, both sides).
+void TestGeometry::homeViewAvoidsEdgeOn_data() {
+  QTest::addColumn<double>("sx");
+  QTest::addColumn<double>("sy");
+  QTest::addColumn<double>("sz");
+  QTest::addColumn<int>("axis");
+  QTest::newRow("cube") << 1.0 << 1.0 << 1.0 << 2;
+  QTest::newRow("slab in xy (seen face-on)") << 1.0 << 1.0 << 0.001 << 2;
+  QTest::newRow("slab in xz (edge-on from z)") << 1.0 << 0.001 << 1.0 << 1;
+  QTest::newRow("slab in yz (edge-on from z)") << 0.001 << 1.0 << 1.0 << 0;
+  QTest::newRow("rod along z (end-on)") << 0.01 << 0.01 << 1.0 << 0;
+  QTest::newRow("z view 5% of the y view") << 1.0 << 0.05 << 1.0 << 1;  // P_z = 0.1, P_y = 2
+  QTest::newRow("z view 20% of the y view") << 1.0 << 0.2 << 1.0 << 2;  // P_z = 0.4 >= 0.1 * 2
+}
+
+void TestGeometry::homeViewAvoidsEdgeOn() {
+  QFETCH(double, sx);
+  QFETCH(double, sy);
+  QFETCH(double, sz);
+  QFETCH(int, axis);
+  const AxisView v = homeAxisView(box(sx, sy, sz, 2));
+  QCOMPARE(v.axis, axis);
+  QCOMPARE(std::abs(v.direction[axis]), 1.0);
+  QCOMPARE(v.direction.norm(), 1.0);
+  QCOMPARE(v.up.norm(), 1.0);
+  QCOMPARE(v.direction.dot(v.up), 0.0);
+  // +x stays to the right whenever x is not the view axis (right = direction x up).
+  if (axis != 0) QCOMPARE(v.direction.cross(v.up), Eigen::Vector3d(1, 0, 0));
+  // A mesh without faces keeps the default.
+  QCOMPARE(homeAxisView(Mesh()).axis, 2);
 }
 
 QTEST_GUILESS_MAIN(TestGeometry)

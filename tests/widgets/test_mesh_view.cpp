@@ -203,6 +203,39 @@ class TestMeshView : public QObject {
     view->setInteracting(false, true);
   }
 
+  // A flat patch in the xz plane is seen edge-on from -z (nothing visible): the view looks down -y
+  // instead (core homeAxisView), so the patch fills the view and its faces can be picked.
+  void edgeOnPatchIsShownFaceOn() {
+    const int n = 8;
+    Mesh::Vertices V((n + 1) * (n + 1), 3);
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) V.row(j * (n + 1) + i) << double(i) / n, 0.0, double(j) / n;
+    Mesh::Faces F(2 * n * n, 3);
+    for (int j = 0, f = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+        F.row(f++) << a, c, b;  // normals +y, towards the camera
+        F.row(f++) << a, d, c;
+      }
+    auto patch = std::make_shared<const Mesh>(Mesh(V, F));
+    view->setMesh(patch);
+    double dop[3];
+    view->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    QVERIFY2(std::abs(dop[1] + 1.0) < 1e-9, qPrintable(QString("%1 %2 %3").arg(dop[0]).arg(dop[1]).arg(dop[2])));
+    QCOMPARE(view->homeDirection()[1], -1.0);
+    const int f = view->pickFace(QPointF(view->width() / 2.0, view->height() / 2.0));
+    QVERIFY2(f >= 0 && f < patch->numFaces(), qPrintable(QString::number(f)));
+    // Reset view (R) keeps that direction; a sphere goes back to the file's front (-z).
+    view->renderer()->GetActiveCamera()->Azimuth(60);
+    view->resetView();
+    view->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    QVERIFY(std::abs(dop[1] + 1.0) < 1e-9);
+    view->setMesh(sphere);
+    view->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    QVERIFY(std::abs(dop[2] + 1.0) < 1e-9);
+    view->setLabels(halves, palette);
+  }
+
   void cleanupTestCase() { view.reset(); }
 };
 

@@ -1,0 +1,27 @@
+#include "geometry/view_direction.h"
+
+#include <algorithm>
+
+namespace partscope {
+
+AxisView homeAxisView(const Mesh& mesh) {
+  Eigen::Vector3d seen = Eigen::Vector3d::Zero();
+  const Eigen::VectorXd& areas = mesh.faceAreas();
+  const Mesh::Vertices& normals = mesh.faceNormals();
+  for (Eigen::Index f = 0; f < areas.size(); ++f) seen += areas[f] * normals.row(f).transpose().cwiseAbs();
+  AxisView v;
+  const double side = std::max(seen.x(), seen.y());
+  if (!(side > 0.0) || seen.z() >= kEdgeOnFraction * side) return v;
+  if (seen.x() >= seen.y()) {
+    v.axis = 0;
+    v.direction = {-1.0, 0.0, 0.0};
+    v.up = {0.0, 1.0, 0.0};
+  } else {
+    v.axis = 1;
+    v.direction = {0.0, -1.0, 0.0};
+    v.up = {0.0, 0.0, -1.0};
+  }
+  return v;
+}
+
+}  // namespace partscope

@@ -1,0 +1,26 @@
+#pragma once
+// The direction a viewer first looks at a mesh from ("home view"). By default the file's front:
+// looking down -z with +y up, the convention of most mesh files (and of PSB). A mesh seen from there
+// almost edge-on (a flat patch in the xz plane, a rod along z seen end-on) would show nothing, so
+// then the coordinate axis that sees most of the surface is used instead.
+#include <Eigen/Core>
+
+#include "mesh/mesh.h"
+
+namespace partscope {
+
+struct AxisView {
+  Eigen::Vector3d direction{0.0, 0.0, -1.0};  // view direction (camera -> focal point), unit, along an axis
+  Eigen::Vector3d up{0.0, 1.0, 0.0};          // view up, unit, perpendicular to direction
+  int axis = 2;                               // the axis looked along: 0 x, 1 y, 2 z
+};
+
+// Surface seen along axis k: P_k = sum over faces of area_f |n_f[k]| (the area of the surface
+// projected on the plane perpendicular to k, counting both sides). The z view is kept unless
+// P_z < kEdgeOnFraction * max(P_x, P_y); then the axis with the largest P is looked along from its
+// positive side (x: up +y; y: up -z, so +x stays to the right). A mesh without area keeps z.
+// Threading: pure.
+constexpr double kEdgeOnFraction = 0.1;
+AxisView homeAxisView(const Mesh& mesh);
+
+}  // namespace partscope
