@@ -101,21 +101,28 @@ void LabelDocument::reset(std::shared_ptr<const Mesh> mesh, Labeling labels, con
   emit modifiedChanged(false);
 }
 
-void LabelDocument::openMesh(const QString& meshPath) {
+LabelDocument::LoadedMesh LabelDocument::loadMesh(const QString& meshPath) {
   const fs::path path = toPath(meshPath);
   MeshFile file = readMeshFile(path);
-  auto mesh = std::make_shared<const Mesh>(std::move(file.mesh));
-  Labeling labels;
-  QString labelPath;
+  if (file.mesh.numFaces() == 0)
+    throw IoError(path.string(), "has no faces (" + std::to_string(file.mesh.numVertices()) +
+                                     " vertices; a point cloud?): PartScope labels the faces of a mesh");
+  LoadedMesh out;
+  out.mesh = std::make_shared<const Mesh>(std::move(file.mesh));
   if (const auto lp = findLabelFile(path)) {
-    labels = readLabels(*lp, *mesh);
-    labelPath = QString::fromStdU16String(lp->u16string());
+    out.labels = readLabels(*lp, *out.mesh);
+    out.labelPath = QString::fromStdU16String(lp->u16string());
   } else if (!file.polygonLabels.empty()) {
-    labels = labelingFromPolygons(*mesh, file.polygonLabels, file.labelNames, path.string());
+    out.labels = labelingFromPolygons(*out.mesh, file.polygonLabels, file.labelNames, path.string());
   } else {
-    labels = Labeling::unlabelled(mesh->numFaces());
+    out.labels = Labeling::unlabelled(out.mesh->numFaces());
   }
-  reset(std::move(mesh), std::move(labels), meshPath, labelPath);
+  return out;
+}
+
+void LabelDocument::openMesh(const QString& meshPath) {
+  LoadedMesh loaded = loadMesh(meshPath);
+  reset(std::move(loaded.mesh), std::move(loaded.labels), meshPath, loaded.labelPath);
 }
 
 void LabelDocument::applyFaces(const std::vector<int>& faces, const std::vector<int>& labels) {

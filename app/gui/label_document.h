@@ -27,9 +27,17 @@ class LabelDocument : public QObject {
   // Throws InvalidInput.
   void reset(std::shared_ptr<const Mesh> mesh, Labeling labels, const QString& meshPath = {},
              const QString& labelPath = {});
-  // Reads a mesh file and, when one is found by name (findLabelFile), its labels. A mesh file's
-  // own per-face labels (PLY label property, OBJ groups) are used when no label file exists.
-  // Throws IoError / InvalidInput (the document is unchanged then).
+  // What openMesh reads: the mesh and, when one is found by name (findLabelFile), its labels; a
+  // mesh file's own per-face labels (PLY label property, OBJ groups) when no label file exists.
+  // Throws IoError / InvalidInput, also IoError (naming the file) for a file without faces, such as
+  // a point cloud: there is nothing to label. Threading: any thread (the app reads on a worker).
+  struct LoadedMesh {
+    std::shared_ptr<const Mesh> mesh;
+    Labeling labels;
+    QString labelPath;  // empty when the labels did not come from a label file
+  };
+  static LoadedMesh loadMesh(const QString& meshPath);
+  // loadMesh, then reset. Throws as loadMesh (the document is unchanged then).
   void openMesh(const QString& meshPath);
 
   bool hasMesh() const { return m_mesh != nullptr; }

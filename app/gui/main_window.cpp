@@ -77,32 +77,14 @@ std::filesystem::path userCacheFolder(const char* kind) {
 }  // namespace
 
 namespace {
-struct OpenedMesh {
-  std::shared_ptr<const Mesh> mesh;
-  Labeling labels;
-  QString labelPath;
-};
-
 // Reads a mesh and its labels (worker thread) and warms the caches the tools need.
-OpenedMesh readMeshAndLabels(const QString& path, const RunControl& control) {
-  const std::filesystem::path p(path.toStdU16String());
-  control.checkpoint(0, 3, "reading mesh");
-  MeshFile file = readMeshFile(p);
-  OpenedMesh out;
-  out.mesh = std::make_shared<const Mesh>(std::move(file.mesh));
-  control.checkpoint(1, 3, "reading labels");
-  if (const auto lp = findLabelFile(p)) {
-    out.labels = readLabels(*lp, *out.mesh);
-    out.labelPath = QString::fromStdU16String(lp->u16string());
-  } else if (!file.polygonLabels.empty()) {
-    out.labels = labelingFromPolygons(*out.mesh, file.polygonLabels, file.labelNames, p.string());
-  } else {
-    out.labels = Labeling::unlabelled(out.mesh->numFaces());
-  }
-  control.checkpoint(2, 3, "face adjacency");
+LabelDocument::LoadedMesh readMeshAndLabels(const QString& path, const RunControl& control) {
+  control.checkpoint(0, 2, "reading mesh and labels");
+  LabelDocument::LoadedMesh out = LabelDocument::loadMesh(path);
+  control.checkpoint(1, 2, "face adjacency");
   out.mesh->adjacency();
   out.mesh->faceComponents();
-  control.checkpoint(3, 3, "done");
+  control.checkpoint(2, 2, "done");
   return out;
 }
 }  // namespace
@@ -1537,7 +1519,7 @@ void MainWindow::openMeshInBackground(const QString& path) {
   m_jobs->start(
       tr("open"), [path](const RunControl& c) { return std::any(readMeshAndLabels(path, c)); },
       [this, path](std::any result) {
-        auto opened = std::any_cast<OpenedMesh>(std::move(result));
+        auto opened = std::any_cast<LabelDocument::LoadedMesh>(std::move(result));
         m_doc->reset(opened.mesh, std::move(opened.labels), path, opened.labelPath);
         afterOpen();
       });

@@ -220,6 +220,16 @@ class TestLabelDocument : public QObject {
     QCOMPARE(doc.undoStack()->count(), 0);
     QVERIFY_THROWS_EXCEPTION(IoError, doc.openMesh(tmp.path() + "/missing.off"));
     QVERIFY(doc.hasMesh());  // unchanged
+    // A point cloud (vertices, no faces) has nothing to label: refused, naming the file.
+    const QString cloud = tmp.path() + "/cloud.off";
+    writeTextFileAtomically(cloud.toStdString(), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
+    try {
+      doc.openMesh(cloud);
+      QFAIL("a mesh without faces was opened");
+    } catch (const IoError& e) {
+      QVERIFY2(QString(e.what()).contains("cloud.off") && QString(e.what()).contains("no faces"), e.what());
+    }
+    QCOMPARE(doc.mesh(), sphere);  // unchanged
   }
 
   void autosaveAndRecover() {
