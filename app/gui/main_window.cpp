@@ -403,6 +403,8 @@ void MainWindow::buildActions() {
                                                    tr("PartScope models (*.model);;All files (*)"));
     if (!p.isEmpty()) labelWithModel(p);
   });
+  edit->addAction(tr("Label &like the labelled shapes of the folder"), QKeySequence("Ctrl+L"), this,
+                  [this] { labelLikeFolder(); });
   edit->addAction(tr("&Apply result (co-segmentation or labelled folder)"), this, [this] { applyCosegResult(); });
 
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
@@ -959,20 +961,90 @@ void MainWindow::labelWithModel(const QString& modelPath) {
       [this, mesh, modelPath](std::any result) {
         if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
         const auto r = std::any_cast<std::shared_ptr<const Result>>(std::move(result));
-        Labeling next = m_doc->labeling();
-        std::vector<int> idOf(r->model.labels.size());
-        for (std::size_t l = 0; l < r->model.labels.size(); ++l) {
-          const bool existed = next.findLabel(r->model.labels[l]) >= 0;
-          idOf[l] = next.labelId(r->model.labels[l]);
-          if (!existed && l < r->model.colours.size())
-            next.colours[static_cast<std::size_t>(idOf[l])] = r->model.colours[l];
-        }
-        for (std::size_t f = 0; f < r->labels.size() && f < next.faceLabels.size(); ++f)
-          next.faceLabels[f] = r->labels[f] >= 0 ? idOf[static_cast<std::size_t>(r->labels[f])] : kUnlabelled;
-        m_doc->replaceLabeling(std::move(next), tr("Label with model"));
+        applyModelLabels(r->model, r->labels, tr("Label with model"));
         m_statusText->setText(
             tr("Labelled with %1 (%2 labels)").arg(QFileInfo(modelPath).fileName()).arg(r->model.labels.size()));
       });
+}
+
+void MainWindow::applyModelLabels(const SupervisedModel& model, const std::vector<int>& labels, const QString& text) {
+  Labeling next = m_doc->labeling();
+  std::vector<int> idOf(model.labels.size());
+  for (std::size_t l = 0; l < model.labels.size(); ++l) {
+    const bool existed = next.findLabel(model.labels[l]) >= 0;
+    idOf[l] = next.labelId(model.labels[l]);
+    if (!existed && l < model.colours.size()) next.colours[static_cast<std::size_t>(idOf[l])] = model.colours[l];
+  }
+  for (std::size_t f = 0; f < labels.size() && f < next.faceLabels.size(); ++f)
+    next.faceLabels[f] = labels[f] >= 0 ? idOf[static_cast<std::size_t>(labels[f])] : kUnlabelled;
+  m_doc->replaceLabeling(std::move(next), text);
+}
+
+bool MainWindow::labelLikeFolder() {
+  namespace fs = std::filesystem;
+  if (!m_doc->hasMesh() || m_doc->meshPath().isEmpty()) {
+    m_statusText->setText(tr("Label like the labelled shapes: open a mesh file first"));
+    return false;
+  }
+  const std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  const fs::path meshPath(m_doc->meshPath().toStdU16String());
+  const fs::path folder = meshPath.parent_path();
+  // The training set's state: every label file of the folder's other meshes, with size and time.
+  QString key = QString::fromStdU16String(folder.u16string());
+  try {
+    for (const fs::path& m : listMeshFiles(folder)) {
+      std::error_code ec;
+      if (fs::equivalent(m, meshPath, ec)) continue;
+      if (const auto lp = findLabelFile(m)) {
+        const QFileInfo info(QString::fromStdU16String(lp->u16string()));
+        key += "|" + info.fileName() + ":" + QString::number(info.size()) + ":" +
+               QString::number(info.lastModified().toMSecsSinceEpoch());
+      }
+    }
+  } catch (const std::exception& e) {
+    showError(tr("Label like the labelled shapes"), e);
+    return false;
+  }
+  std::shared_ptr<const SupervisedModel> kept = key == m_likeKey ? m_likeModel : nullptr;
+  FolderTrainingOptions fo;  // the defaults of `partscope-cli train` and Tools > Train model
+  fo.train.descriptors.cacheDir = userCacheFolder("descriptors");
+  fo.exclude = {meshPath};
+  const fs::path cache = fo.train.descriptors.cacheDir;
+  struct Result {
+    std::shared_ptr<const SupervisedModel> model;
+    std::vector<int> labels;
+    int shapes = 0;  // trained on (0: the kept model)
+  };
+  m_statusText->setText(kept ? tr("labelling like the labelled shapes of the folder ...")
+                             : tr("training on the labelled shapes of the folder, then labelling ..."));
+  m_jobs->start(
+      QStringLiteral("label like folder"),
+      [mesh, folder, fo, cache, kept](const RunControl& c) {
+        auto r = std::make_shared<Result>();
+        r->model = kept;
+        if (!r->model) {
+          FolderTrainingResult t = trainFromFolders({folder}, fo, c);
+          r->shapes = t.shapes;
+          r->model = std::make_shared<const SupervisedModel>(std::move(t.trained.model));
+        }
+        r->labels = labelMeshWithModel(*r->model, *mesh, cache, c).labels;
+        return std::any(std::shared_ptr<const Result>(std::move(r)));
+      },
+      [this, mesh, key](std::any result) {
+        if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
+        const auto r = std::any_cast<std::shared_ptr<const Result>>(std::move(result));
+        m_likeReused = r->shapes == 0;
+        m_likeModel = r->model;
+        m_likeKey = key;
+        applyModelLabels(*r->model, r->labels, tr("Label like the labelled shapes"));
+        m_statusText->setText(
+            m_likeReused ? tr("Labelled like the labelled shapes of the folder (the model trained before, %1 labels)")
+                               .arg(r->model->labels.size())
+                         : tr("Labelled like the %1 labelled shape(s) of the folder (%2 labels)")
+                               .arg(r->shapes)
+                               .arg(r->model->labels.size()));
+      });
+  return true;
 }
 
 void MainWindow::trainModelFromFolder(const QString& folder, const QString& modelPath) {

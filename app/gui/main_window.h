@@ -27,6 +27,10 @@ class QDialog;
 
 #include "mesh_view.h"
 
+namespace partscope {
+struct SupervisedModel;
+}
+
 namespace partscope::app {
 class LabelDocument;
 class ToolController;
@@ -97,6 +101,15 @@ class MainWindow : public QMainWindow {
   // id; new names are appended with the model's colour). A bad model file is reported in a dialog
   // and changes nothing.
   void labelWithModel(const QString& modelPath);
+  // Edit > Label like the labelled shapes (Ctrl+L), to carry labels to the next shape: the
+  // supervised model trained, as Tools > Train model does, on the shapes of the open mesh's folder
+  // that have a label file, the open shape left out, then the open mesh labelled with it as ONE
+  // undoable step (as Label with model). One job ("label like folder"). The model is kept and reused
+  // while the folder's label files (names, sizes, times) do not change, so the next shape only pays
+  // for its own descriptors. Errors (no labelled shape in the folder) go to a dialog and change
+  // nothing. Returns false when no mesh file is open.
+  bool labelLikeFolder();
+  bool lastLikeModelReused() const { return m_likeReused; }  // whether the last run reused the kept model
   // Tools > Train model from labelled shapes: the supervised model of thesis chapter 3 trained, as
   // a job ("train model"), on every shape of `folder` that has a label file (core trainFromFolders,
   // the same as `partscope-cli train FOLDER`: labels merged by name, a grid search of the weights
@@ -253,6 +266,13 @@ class MainWindow : public QMainWindow {
   void startBilateralMap(int from, int to);
   QDialog* m_matchDialog = nullptr;    // the last correspondence window (replaced by the next one)
   QDialog* m_compareDialog = nullptr;  // the last comparison window (replaced by the next one)
+  // labelLikeFolder's kept model and the state of the label files it was trained on.
+  std::shared_ptr<const SupervisedModel> m_likeModel;
+  QString m_likeKey;
+  bool m_likeReused = false;
+  // Makes `labels` (ids of model's labels) the document's labeling as one undoable step named
+  // `text`: model labels map onto the palette by name (new names appended with the model's colour).
+  void applyModelLabels(const SupervisedModel& model, const std::vector<int>& labels, const QString& text);
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();

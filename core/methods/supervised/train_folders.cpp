@@ -30,6 +30,13 @@ FolderTrainingResult trainFromFolders(const std::vector<std::filesystem::path>& 
     folderList += (folderList.empty() ? "" : ", ") + dir.string();
     ShapeSet set = loadShapeSet(dir);
     for (ShapeEntry& e : set.shapes) {
+      if (std::any_of(options.exclude.begin(), options.exclude.end(), [&](const std::filesystem::path& x) {
+            std::error_code ec;
+            return std::filesystem::equivalent(x, e.meshPath, ec);
+          })) {
+        out.skipped.push_back(e.meshPath.string() + ": left out");
+        continue;
+      }
       if (!e.loaded) {
         out.skipped.push_back(e.meshPath.string() + ": " + e.error);
         continue;

@@ -22,6 +22,7 @@ struct FolderTrainingOptions {
   SupervisedTrainOptions train;  // seed, descriptors (and their cache folder), boosting, label context
   bool gridSearch = true;        // used only with >= 4 labelled shapes
   GridSearchOptions grid;
+  std::vector<std::filesystem::path> exclude;  // mesh files left out (listed as skipped), e.g. the shape to label
 };
 
 struct FolderTrainingResult {
