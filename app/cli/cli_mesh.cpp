@@ -1,5 +1,6 @@
 // partscope-cli info / convert / export / compare / eval labels.
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -171,7 +172,7 @@ int runCompare(const Args& args) {
     j["reference"] = referencePath.string();
     j["matching"] = matching;
     j["agreement"] = 100.0 * r.agreement;
-    j["compared_area_fraction"] = total > 0.0 ? r.comparedArea / total : 0.0;
+    j["compared_area_fraction"] = total > 0.0 ? std::min(1.0, r.comparedArea / total) : 0.0;  // sums can round above 1
     j["faces"] = mesh.numFaces();
     j["differing_faces"] = r.differingFaces;
     j["mapping"] = nlohmann::json::array();
