@@ -154,52 +154,6 @@ int runCoseg(const Args& args) {
   return 0;
 }
 
-struct Evaluated {
-  SetAccuracyResult initial, refined;
-  std::vector<std::size_t> evaluated;  // shape indices
-  std::vector<double> segmentOracle;   // per evaluated shape: accuracy if every candidate segment took its
-                                       // area-majority ground-truth label (upper bound of the initial labeling)
-  double segmentOracleMean = 0.0;
-};
-
-// Diagnostic: how much the candidate segments (stage 2) allow. Area of faces whose segment's
-// area-majority ground-truth label is their own, over the labelled area.
-double segmentOracle(const Mesh& mesh, const std::vector<int>& segments, const std::vector<int>& truth) {
-  std::map<std::pair<int, int>, double> area;  // (segment, truth label) -> area
-  const Eigen::VectorXd& a = mesh.faceAreas();
-  double total = 0.0;
-  for (std::size_t f = 0; f < segments.size() && f < truth.size(); ++f) {
-    if (truth[f] < 0) continue;
-    area[{segments[f], truth[f]}] += a[static_cast<Eigen::Index>(f)];
-    total += a[static_cast<Eigen::Index>(f)];
-  }
-  std::map<int, double> best;
-  for (const auto& [key, v] : area) best[key.first] = std::max(best[key.first], v);
-  double good = 0.0;
-  for (const auto& [seg, v] : best) good += v;
-  return total > 0.0 ? good / total : 0.0;
-}
-
-Evaluated evaluate(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
-  Evaluated ev;
-  std::vector<LabeledShapeView> vi, vr;
-  for (std::size_t k = 0; k < idx.size(); ++k) {
-    const CosegShapeResult& s = r.shapes[k];
-    const ShapeEntry& e = set.shapes[idx[k]];
-    if (!s.used || !e.labels) continue;
-    vi.push_back({&e.mesh.faceAreas(), &s.initialLabels, &e.labels->faceLabels});
-    vr.push_back({&e.mesh.faceAreas(), &s.refinedLabels, &e.labels->faceLabels});
-    ev.evaluated.push_back(k);
-    ev.segmentOracle.push_back(segmentOracle(e.mesh, s.segments, e.labels->faceLabels));
-    ev.segmentOracleMean += ev.segmentOracle.back();
-  }
-  if (!ev.segmentOracle.empty()) ev.segmentOracleMean /= static_cast<double>(ev.segmentOracle.size());
-  const int T = static_cast<int>(set.vocabulary.size());
-  ev.initial = setLabelingAccuracy(vi, r.numLabels, T);
-  ev.refined = setLabelingAccuracy(vr, r.numLabels, T);
-  return ev;
-}
-
 // One row per candidate segment of the set: its shape, area fraction, cluster, area-majority
 // ground-truth label and that label's share of the segment, and its diffusion coordinates. This is
 // what the segment oracle and the clustering see, for finding where a class loses accuracy.
@@ -293,7 +247,7 @@ int runEvalCoseg(const Args& args) {
       for (std::size_t i : idx)
         in.push_back({set.shapes[i].name, set.shapes[i].loaded ? &set.shapes[i].mesh : nullptr, set.shapes[i].error});
       const CosegResult r = cosegment(in, o);
-      const Evaluated ev = evaluate(set, idx, r);
+      const CosegEvaluation ev = evaluateCoseg(set, idx, r);
       csv << k << "," << 100.0 * ev.initial.mean << "," << set.shapes[idx.back()].name << "\n";
       pts.emplace_back(static_cast<int>(k), 100.0 * ev.initial.mean);
     }
@@ -320,7 +274,7 @@ int runEvalCoseg(const Args& args) {
     o.exampleSegmentsOnly = true;
   }
   const CosegResult r = cosegment(cosegInputs(set, oracle), o);
-  const Evaluated ev = evaluate(set, idx, r);
+  const CosegEvaluation ev = evaluateCoseg(set, idx, r);
   const double seconds = since(t0);
   if (auto file = args.value("segments-csv")) writeTextFileAtomically(*file, segmentsCsv(set, idx, r));
   if (args.flag("json")) {

@@ -1173,6 +1173,10 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
     int numLabels = 0, numSegments = 0, examples = 0;
     double seconds = 0.0;
     std::vector<std::string> notes;  // set-level remarks of core (L reduced, thinly spread clusters)
+    // Against the folder's own label files, when it has any (not in guided mode, whose examples
+    // keep their labels): eq. 4.12 with one matching for the set, as `eval coseg` reports.
+    int scored = 0;
+    double initialAgreement = 0.0, refinedAgreement = 0.0;
   };
   m_statusText->setText(tr("co-segmenting %1 ...").arg(request.folder));
   m_jobs->start(
@@ -1180,7 +1184,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
       [folder, out, o, guided = request.guided](const RunControl& c) mutable {
         const auto t0 = std::chrono::steady_clock::now();
         ShapeSetOptions so;
-        so.loadLabels = guided;
+        so.badLabelsSkipShape = guided;  // unguided, label files are only compared with, never needed
         const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder
         if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
         if (guided) setGuidedLabels(o, set, folder);  // InvalidInput: no labelled shape in the folder
@@ -1191,6 +1195,14 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
         res->numSegments = r.numSegments;
         for (const CosegShapeResult& s : r.shapes) res->examples += s.example;
         res->notes = r.notes;
+        if (!guided) {
+          std::vector<std::size_t> idx(set.shapes.size());
+          for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+          const CosegEvaluation ev = evaluateCoseg(set, idx, r);
+          res->scored = static_cast<int>(ev.evaluated.size());
+          res->initialAgreement = ev.initial.mean;
+          res->refinedAgreement = ev.refined.mean;
+        }
         res->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         res->written =
             writeCosegOutput(out, cosegMeshes(set), r, o, {{"folder", folder.string()}, {"seconds", res->seconds}});
@@ -1211,6 +1223,16 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
                              .arg(r->seconds, 0, 'f', 1)
                              .arg(QDir::toNativeSeparators(request.outDir));
         if (!problems.isEmpty()) m_cosegSummary += tr(". Not labelled: ") + problems.join(QStringLiteral("; "));
+        if (r->scored > 0)
+          m_cosegSummary += request.initialOnly
+                                ? tr(". Against the label files of %1 shapes: %2% (eq. 4.12, one matching for the set)")
+                                      .arg(r->scored)
+                                      .arg(100.0 * r->initialAgreement, 0, 'f', 1)
+                                : tr(". Against the label files of %1 shapes: initial %2%, refined %3% (eq. 4.12, one "
+                                     "matching for the set)")
+                                      .arg(r->scored)
+                                      .arg(100.0 * r->initialAgreement, 0, 'f', 1)
+                                      .arg(100.0 * r->refinedAgreement, 0, 'f', 1);
         for (const std::string& note : r->notes) m_cosegSummary += QStringLiteral(". ") + QString::fromStdString(note);
         m_statusText->setText(m_cosegSummary);
         if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))

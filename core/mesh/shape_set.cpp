@@ -73,8 +73,20 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
       e.mesh = readMesh(files[i]);
       if (options.loadLabels) {
         e.labelPath = findLabelFile(files[i]);
+        std::optional<Labeling> read;
         if (e.labelPath) {
-          Labeling l = readLabels(*e.labelPath, e.mesh);
+          if (options.badLabelsSkipShape) {
+            read = readLabels(*e.labelPath, e.mesh);
+          } else {
+            try {
+              read = readLabels(*e.labelPath, e.mesh);
+            } catch (const Error& err) {
+              e.labelError = err.what();
+            }
+          }
+        }
+        if (read) {
+          Labeling l = std::move(*read);
           if (options.remapToVocabulary) {
             std::vector<int> map(static_cast<std::size_t>(l.numLabels()));
             for (int k = 0; k < l.numLabels(); ++k) {

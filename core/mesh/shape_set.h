@@ -13,8 +13,10 @@
 namespace partscope {
 
 struct ShapeSetOptions {
-  bool loadLabels = true;         // look for and read each mesh's label file
-  bool remapToVocabulary = true;  // label ids of every shape refer to the merged vocabulary
+  bool loadLabels = true;          // look for and read each mesh's label file
+  bool remapToVocabulary = true;   // label ids of every shape refer to the merged vocabulary
+  bool badLabelsSkipShape = true;  // a label file that cannot be read skips its shape; false: the shape
+                                   // is loaded without labels and ShapeEntry::labelError says why
 };
 
 struct ShapeEntry {
@@ -25,6 +27,7 @@ struct ShapeEntry {
   std::string error;                               // why not, when !loaded (names the file)
   Mesh mesh;
   std::optional<Labeling> labels;  // ids in the set's vocabulary when remapped
+  std::string labelError;          // why the label file was not used (badLabelsSkipShape = false only)
 };
 
 struct ShapeSet {

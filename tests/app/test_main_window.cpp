@@ -14,6 +14,7 @@
 #include <QListWidget>
 #include <QMenu>
 #include <QMessageBox>
+#include <QProcess>
 #include <chrono>
 #include <fstream>
 #include <QShortcut>
@@ -950,6 +951,7 @@ class TestMainWindow : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
     QCOMPARE(w.lastCosegFolder(), out);
     QVERIFY2(w.lastCosegSummary().contains("6 of 7 shapes"), qPrintable(w.lastCosegSummary()));
+    QVERIFY2(!w.lastCosegSummary().contains("Against"), qPrintable(w.lastCosegSummary()));  // no label files
     QVERIFY2(w.lastCosegSummary().contains("broken"), qPrintable(w.lastCosegSummary()));
     const fs::path outDir = out.toStdString();
     const auto report = nlohmann::json::parse(readFileToString(outDir / "report.json"));
@@ -1013,6 +1015,29 @@ class TestMainWindow : public QObject {
     QVERIFY(!fs::exists(fs::path(out2.toStdString()) / "report.json"));
     QVERIFY(!fs::exists(fs::path(out2.toStdString()) / "60.seg"));
     QCOMPARE(w.lastCosegFolder(), out);  // still the finished run
+
+    // With label files beside the meshes (one of them broken), the summary compares with them, as
+    // `eval labels` scores the written files; the shape with the broken file is still co-segmented.
+    for (const auto& id : ids)
+      if (!fs::exists(set / (id + "_labels.txt")))
+        fs::copy_file(src / (id + "_labels.txt"), set / (id + "_labels.txt"));
+    std::ofstream(set / "58_labels.txt", std::ios::trunc) << "rim\n1 2 999999\n";  // face id out of range
+    const QString out3 = QString::fromStdString((fs::path(m_data.path().toStdString()) / "coseg_scored").string());
+    w.startCosegmentation({QString::fromStdString(set.string()), 3, out3, false});
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
+    QVERIFY2(w.lastCosegSummary().contains("6 of 7 shapes"), qPrintable(w.lastCosegSummary()));
+    QProcess cli;
+    cli.start(QString(PARTSCOPE_BIN_DIR) + "/partscope-cli",
+              {"eval", "labels", out3, QString::fromStdString(set.string()), "--json"});
+    QVERIFY(cli.waitForFinished(60000));
+    QCOMPARE(cli.exitCode(), 0);
+    const auto scored = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+    QCOMPARE(scored["evaluated"].get<int>(), 5);  // 58's label file is unreadable, broken.off has none
+    const QString against = QString("Against the label files of 5 shapes: initial ");
+    const QString summary = w.lastCosegSummary();
+    QVERIFY2(summary.contains(against) &&
+                 summary.contains(QString(", refined %1%").arg(scored["mean"].get<double>(), 0, 'f', 1)),
+             qPrintable(summary + " / eval labels: " + QString::number(scored["mean"].get<double>())));
   }
 
   // Tools > Co-segment dataset, guided: three glasses, one with its label file. L and the label

@@ -226,6 +226,15 @@ class TestLabels : public QObject {
     QCOMPARE(set.shapes[1].labels->faceLabels[0], 2);
     QCOMPARE(set.shapes[1].labels->numLabels(), 3);
     QCOMPARE(set.shapes[0].labels->numLabels(), 3);
+    // Labels optional: the shape with the broken label file is loaded without labels, and says why.
+    ShapeSetOptions keep;
+    keep.badLabelsSkipShape = false;
+    const ShapeSet kept = loadShapeSet(dir, keep);
+    QCOMPARE(kept.numLoaded(), 3);
+    QVERIFY(kept.shapes[2].loaded && !kept.shapes[2].labels);
+    QVERIFY(QString::fromStdString(kept.shapes[2].labelError).contains("3.seg"));
+    QVERIFY(kept.shapes[0].labelError.empty() && kept.shapes[0].labels);
+    QCOMPARE(kept.vocabulary, set.vocabulary);
   }
 
   void exportModes() {

@@ -1,5 +1,7 @@
 #include "methods/coseg/coseg_output.h"
 
+#include <map>
+
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -32,6 +34,46 @@ std::vector<const Mesh*> cosegMeshes(const ShapeSet& set) {
   std::vector<const Mesh*> meshes;
   for (const auto& e : set.shapes) meshes.push_back(e.loaded ? &e.mesh : nullptr);
   return meshes;
+}
+
+double segmentOracleAccuracy(const Mesh& mesh, const std::vector<int>& segments, const std::vector<int>& truth) {
+  std::map<std::pair<int, int>, double> area;  // (segment, truth label) -> area
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  double total = 0.0;
+  for (std::size_t f = 0; f < segments.size() && f < truth.size(); ++f) {
+    if (truth[f] < 0) continue;
+    area[{segments[f], truth[f]}] += a[static_cast<Eigen::Index>(f)];
+    total += a[static_cast<Eigen::Index>(f)];
+  }
+  std::map<int, double> best;
+  for (const auto& [key, v] : area) best[key.first] = std::max(best[key.first], v);
+  double good = 0.0;
+  for (const auto& [seg, v] : best) good += v;
+  return total > 0.0 ? good / total : 0.0;
+}
+
+CosegEvaluation evaluateCoseg(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& r) {
+  if (idx.size() != r.shapes.size())
+    throw InvalidInput("evaluateCoseg: " + std::to_string(idx.size()) + " set indices for " +
+                       std::to_string(r.shapes.size()) + " co-segmented shapes");
+  CosegEvaluation ev;
+  std::vector<LabeledShapeView> vi, vr;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const CosegShapeResult& s = r.shapes[k];
+    if (idx[k] >= set.shapes.size()) throw InvalidInput("evaluateCoseg: set index out of range");
+    const ShapeEntry& e = set.shapes[idx[k]];
+    if (!s.used || !e.labels) continue;
+    vi.push_back({&e.mesh.faceAreas(), &s.initialLabels, &e.labels->faceLabels});
+    vr.push_back({&e.mesh.faceAreas(), &s.refinedLabels, &e.labels->faceLabels});
+    ev.evaluated.push_back(k);
+    ev.segmentOracle.push_back(segmentOracleAccuracy(e.mesh, s.segments, e.labels->faceLabels));
+    ev.segmentOracleMean += ev.segmentOracle.back();
+  }
+  if (!ev.segmentOracle.empty()) ev.segmentOracleMean /= static_cast<double>(ev.segmentOracle.size());
+  const int T = static_cast<int>(set.vocabulary.size());
+  ev.initial = setLabelingAccuracy(vi, r.numLabels, T);
+  ev.refined = setLabelingAccuracy(vr, r.numLabels, T);
+  return ev;
 }
 
 Labeling cosegLabeling(const std::vector<int>& faceLabels, int numLabels, const std::vector<std::string>& names) {

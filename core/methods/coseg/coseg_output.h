@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "eval/labeling_accuracy.h"
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
 #include "mesh/shape_set.h"
@@ -29,6 +30,25 @@ std::vector<const Mesh*> cosegMeshes(const ShapeSet& set);
 // InvalidInput when no shape of the set is labelled or numLabels is below the vocabulary's size
 // (the message names `folder`).
 void setGuidedLabels(CosegOptions& options, const ShapeSet& set, const std::filesystem::path& folder);
+
+// A co-segmentation scored against the ground truth of its set: thesis eq. 4.12, area-weighted,
+// with ONE best matching of clusters to ground-truth labels for the whole set (Hungarian), for the
+// initial and the refined labeling. What `partscope-cli eval coseg` reports and the app's
+// Co-segment dataset shows when the folder has label files.
+struct CosegEvaluation {
+  SetAccuracyResult initial, refined;  // over the evaluated shapes, in `evaluated` order
+  std::vector<std::size_t> evaluated;  // indices into result.shapes: used shapes that have ground truth
+  std::vector<double> segmentOracle;   // per evaluated shape: the accuracy if every candidate segment took its
+                                       // area-majority ground-truth label (the upper bound of the initial labeling)
+  double segmentOracleMean = 0.0;
+};
+// The segment oracle of one shape: area of the faces whose segment's area-majority ground-truth
+// label is their own, over the labelled area (0 without labelled area).
+double segmentOracleAccuracy(const Mesh& mesh, const std::vector<int>& segments, const std::vector<int>& truth);
+// result.shapes[k] is the co-segmentation of set.shapes[idx[k]]. Pre: the set was loaded with its
+// labels remapped to its vocabulary (the default). Shapes without ground truth are left out; with
+// none at all, the means are 0 and `evaluated` is empty. Throws InvalidInput (sizes). Threading: pure.
+CosegEvaluation evaluateCoseg(const ShapeSet& set, const std::vector<std::size_t>& idx, const CosegResult& result);
 
 // Per-face cluster ids -> a Labeling with names part0..part{L-1} (the label ids are the clusters),
 // or names[k] when names has at least numLabels entries (guided mode).
