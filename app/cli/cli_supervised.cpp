@@ -14,6 +14,7 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
+#include "methods/supervised/correspond.h"
 #include "methods/supervised/supervised.h"
 #include "methods/supervised/supervised_eval.h"
 #include "methods/supervised/train_folders.h"
@@ -213,34 +214,7 @@ int runLabel(const Args& args) {
 }
 
 // -------------------------------------------------------------------------------- correspond
-// Connected segments of one label (edge-connected faces with the same label) and their areas.
-std::vector<std::pair<int, double>> segments(const Mesh& mesh, const std::vector<int>& labels) {
-  const FaceAdjacency& adj = mesh.adjacency();
-  std::vector<int> seg(mesh.numFaces(), -1);
-  std::vector<std::pair<int, double>> out;  // (label, area)
-  for (int s = 0; s < mesh.numFaces(); ++s) {
-    if (seg[s] >= 0) continue;
-    const int id = static_cast<int>(out.size());
-    out.push_back({labels[s], 0.0});
-    std::queue<int> q;
-    q.push(s);
-    seg[s] = id;
-    while (!q.empty()) {
-      const int u = q.front();
-      q.pop();
-      out[id].second += mesh.faceAreas()[u];
-      for (int e = adj.offsets[u]; e < adj.offsets[u + 1]; ++e) {
-        const int v = adj.neighbours[e];
-        if (seg[v] < 0 && labels[v] == labels[u]) {
-          seg[v] = id;
-          q.push(v);
-        }
-      }
-    }
-  }
-  return out;
-}
-
+// Joint labeling of two shapes (core correspondShapes): both label files and correspondence.json.
 int runCorrespond(const Args& args) {
   args.rejectUnknown({"out", "no-content", "cache", "no-cache", "json", "quiet", "seed"});
   const SupervisedModel model = readSupervisedModel(args.positional(0, "MODEL"));
@@ -251,20 +225,15 @@ int runCorrespond(const Args& args) {
   if (content && model.pairClassifier.stumps.empty())
     throw InvalidInput("correspond: the model has no pair classifier; use --no-content");
   const Mesh a = readMesh(pa), b = readMesh(pb);
-  FaceDescriptorOptions d = model.descriptors;
-  d.cacheDir = cacheDir(args);
   const bool quiet = args.flag("quiet") || args.flag("json");
   const RunControl rc = progress(quiet);
-  const auto t0 = Clock::now();
-  const FaceDescriptors da = computeFaceDescriptors(a, d, rc.sub(0, 0.45)),
-                        db = computeFaceDescriptors(b, d, rc.sub(0.45, 0.9));
-  const double tDesc = since(t0);
-  const auto t1 = Clock::now();
-  const Eigen::MatrixXd prA = labelProbabilities(model, a, da), prB = labelProbabilities(model, b, db);
-  std::vector<InterArc> arcs;
-  if (content) arcs = pairFeatures(model, a, da, b, db, static_cast<std::uint64_t>(args.intValue("seed", 1)));
-  const JointLabelingResult j = jointLabeling(model, a, prA, b, prB, arcs, model.weights, content, rc.sub(0.9, 1.0));
-  const double tJoint = since(t1);
+  CorrespondOptions co;
+  co.content = content;
+  co.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
+  co.descriptorCache = cacheDir(args);
+  const CorrespondenceResult cr = correspondShapes(model, a, b, co, rc);
+  const JointLabelingResult& j = cr.joint;
+  const double tDesc = cr.descriptorSeconds, tJoint = cr.jointSeconds;
   endProgress(quiet);
   fs::create_directories(*out);
   // <stem>_labels.json per mesh; two meshes with the same stem get _a / _b so neither is lost.
@@ -273,8 +242,6 @@ int runCorrespond(const Args& args) {
   const fs::path lb = fs::path(*out) / (pb.stem().string() + (same ? "_b" : "") + "_labels.json");
   writeLabels(la, a, modelLabeling(model, j.labelsA));
   writeLabels(lb, b, modelLabeling(model, j.labelsB));
-  // Which labels match (present on both), with area fractions and segment counts.
-  const auto sa = segments(a, j.labelsA), sb = segments(b, j.labelsB);
   nlohmann::json rep;
   rep["mesh_a"] = pa.string();
   rep["mesh_b"] = pb.string();
@@ -284,22 +251,15 @@ int runCorrespond(const Args& args) {
   rep["content"] = content;
   rep["weights"] = {{"theta", model.weights.theta}, {"length", model.weights.length}, {"eta", model.weights.eta}};
   rep["seconds"] = {{"descriptors", tDesc}, {"pairing_and_joint_labeling", tJoint}};
+  // Which labels match (present on both), with area fractions and segment counts.
   rep["parts"] = nlohmann::json::array();
-  for (int l = 0; l < static_cast<int>(model.labels.size()); ++l) {
-    double areaA = 0, areaB = 0;
-    int segA = 0, segB = 0;
-    for (const auto& s : sa)
-      if (s.first == l) areaA += s.second, ++segA;
-    for (const auto& s : sb)
-      if (s.first == l) areaB += s.second, ++segB;
-    if (segA == 0 && segB == 0) continue;
-    rep["parts"].push_back({{"label", model.labels[l]},
-                            {"matched", segA > 0 && segB > 0},
-                            {"area_a", areaA / a.totalArea()},
-                            {"area_b", areaB / b.totalArea()},
-                            {"segments_a", segA},
-                            {"segments_b", segB}});
-  }
+  for (const CorrespondedPart& p : cr.parts)
+    rep["parts"].push_back({{"label", model.labels[static_cast<std::size_t>(p.label)]},
+                            {"matched", p.matched()},
+                            {"area_a", p.areaA},
+                            {"area_b", p.areaB},
+                            {"segments_a", p.segmentsA},
+                            {"segments_b", p.segmentsB}});
   writeTextFileAtomically(fs::path(*out) / "correspondence.json", rep.dump(2) + "\n");
   if (args.flag("json")) {
     printJson(rep.dump(2));

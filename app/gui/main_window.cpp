@@ -52,6 +52,7 @@
 #include "methods/coseg/coseg.h"
 #include "methods/coseg/coseg_output.h"
 #include "methods/partial/bilateral.h"
+#include "methods/supervised/correspond.h"
 #include "methods/supervised/supervised.h"
 #include "methods/supervised/train_folders.h"
 #include "label_palette.h"
@@ -591,6 +592,19 @@ void MainWindow::buildActions() {
     const QString p = QFileDialog::getOpenFileName(this, tr("Shape to match with"), m_lastDir,
                                                    tr("Meshes (*.off *.obj *.ply *.stl);;All files (*)"));
     if (!p.isEmpty()) matchWithShape(p);
+  });
+  toolsMenu->addAction(tr("P&art correspondence with another shape (model)..."), this, [this] {
+    if (!m_doc->hasMesh()) {
+      m_statusText->setText(tr("Part correspondence: open a mesh first"));
+      return;
+    }
+    const QString model =
+        QFileDialog::getOpenFileName(this, tr("Trained model"), m_lastModel.isEmpty() ? m_lastDir : m_lastModel,
+                                     tr("PartScope models (*.model);;All files (*)"));
+    if (model.isEmpty()) return;
+    const QString other = QFileDialog::getOpenFileName(this, tr("Shape to put in correspondence with"), shapesFolder(),
+                                                       tr("Meshes (*.off *.obj *.ply *.stl);;All files (*)"));
+    if (!other.isEmpty()) partCorrespondence(model, other);
   });
   toolsMenu->addAction(tr("Com&pare with labels..."), this, [this] {
     if (!m_doc->hasMesh()) {
@@ -1579,6 +1593,107 @@ bool MainWindow::compareWithLabels(const QString& path) {
   m_compareDialog->resize(900, 560);
   m_compareDialog->show();
   m_statusText->setText(tr("compared with %1: agreement %2%").arg(fileName).arg(100.0 * r.agreement, 0, 'f', 1));
+  return true;
+}
+
+bool MainWindow::partCorrespondence(const QString& modelPath, const QString& otherPath) {
+  if (!m_doc->hasMesh()) {
+    m_statusText->setText(tr("Part correspondence: open a mesh first"));
+    return false;
+  }
+  const std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  const QString nameA = QFileInfo(m_doc->meshPath()).fileName(), nameB = QFileInfo(otherPath).fileName();
+  const std::filesystem::path modelFile(modelPath.toStdU16String()), otherFile(otherPath.toStdU16String());
+  const std::filesystem::path cache = userCacheFolder("descriptors");
+  struct Result {
+    SupervisedModel model;
+    std::shared_ptr<const Mesh> other;
+    CorrespondenceResult corr;
+    bool content = true;
+  };
+  m_statusText->setText(tr("putting %1 and %2 in part correspondence ...").arg(nameA, nameB));
+  m_jobs->start(
+      QStringLiteral("part correspondence"),
+      [mesh, modelFile, otherFile, cache](const RunControl& c) {
+        auto r = std::make_shared<Result>();
+        r->model = readSupervisedModel(modelFile);  // IoError: missing, foreign, corrupt
+        r->other = LabelDocument::loadMesh(QString::fromStdU16String(otherFile.u16string())).mesh;
+        CorrespondOptions o;
+        o.content = !r->model.pairClassifier.stumps.empty();  // one training shape: knowledge only
+        o.descriptorCache = cache;
+        r->content = o.content;
+        r->corr = correspondShapes(r->model, *mesh, *r->other, o, c);
+        return std::any(std::shared_ptr<const Result>(std::move(r)));
+      },
+      [this, mesh, nameA, nameB](std::any result) {
+        if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
+        const auto r = std::any_cast<std::shared_ptr<const Result>>(std::move(result));
+        std::vector<Rgb> colours = r->model.colours;
+        for (std::size_t l = colours.size(); l < r->model.labels.size(); ++l)
+          colours.push_back(defaultLabelColour(static_cast<int>(l)));
+        QStringList parts;
+        int matched = 0;
+        for (const CorrespondedPart& p : r->corr.parts) {
+          matched += p.matched();
+          parts << tr("%1: %2% / %3% of the area, %4 / %5 piece(s)%6")
+                       .arg(QString::fromStdString(r->model.labels[static_cast<std::size_t>(p.label)]))
+                       .arg(100.0 * p.areaA, 0, 'f', 1)
+                       .arg(100.0 * p.areaB, 0, 'f', 1)
+                       .arg(p.segmentsA)
+                       .arg(p.segmentsB)
+                       .arg(p.matched()   ? QString()
+                            : p.segmentsA ? tr(", only on %1").arg(nameA)
+                                          : tr(", only on %1").arg(nameB));
+        }
+        const QString how = r->content
+                                ? tr("%1 inter-mesh arcs from feature pairing").arg(r->corr.joint.arcs.size())
+                                : tr("knowledge only: the model was trained on one shape and has no pair classifier");
+        const QString summary = tr("%1 of %2 parts matched (joint labeling of thesis chapter 3, %3). Per part, %4 / "
+                                   "%5:\n%6")
+                                    .arg(matched)
+                                    .arg(r->corr.parts.size())
+                                    .arg(how)
+                                    .arg(nameA, nameB)
+                                    .arg(parts.join("\n"));
+        delete m_partDialog;
+        m_partDialog = new QDialog(this);
+        m_partDialog->setObjectName("partCorrespondenceDialog");
+        m_partDialog->setWindowTitle(tr("Part correspondence: %1 and %2").arg(nameA, nameB));
+        auto* layout = new QVBoxLayout(m_partDialog);
+        auto* views = new QHBoxLayout;
+        for (int side = 0; side < 2; ++side) {
+          auto* column = new QVBoxLayout;
+          column->addWidget(new QLabel(side == 0 ? nameA : nameB, m_partDialog));
+          auto* view = new widgets::MeshView(m_partDialog);
+          view->setObjectName(side == 0 ? "partViewA" : "partViewB");
+          view->setMinimumSize(320, 320);
+          view->setMesh(side == 0 ? mesh : r->other);
+          view->setLabels(side == 0 ? r->corr.joint.labelsA : r->corr.joint.labelsB, colours);
+          view->setColourMode(widgets::MeshView::ColourMode::Labels);
+          column->addWidget(view, 1);
+          views->addLayout(column);
+        }
+        layout->addLayout(views, 1);
+        auto* text = new QLabel(summary, m_partDialog);
+        text->setObjectName("partSummary");
+        text->setWordWrap(true);
+        text->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        layout->addWidget(text);
+        auto* apply = new QPushButton(tr("Use these labels for the open shape"), m_partDialog);
+        apply->setObjectName("partApply");
+        connect(apply, &QPushButton::clicked, m_partDialog, [this, mesh, r, apply] {
+          if (m_doc->mesh() != mesh) return;
+          applyModelLabels(r->model, r->corr.joint.labelsA, tr("Part correspondence"));
+          apply->setEnabled(false);
+        });
+        layout->addWidget(apply);
+        m_partDialog->resize(900, 600);
+        m_partDialog->show();
+        m_statusText->setText(tr("part correspondence of %1 and %2: %3 of %4 parts matched")
+                                  .arg(nameA, nameB)
+                                  .arg(matched)
+                                  .arg(r->corr.parts.size()));
+      });
   return true;
 }
 

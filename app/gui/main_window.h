@@ -151,6 +151,15 @@ class MainWindow : public QMainWindow {
   // confusions. Returns false without a mesh (status message) or when the file cannot be read or
   // does not fit the mesh (an error dialog naming the file); nothing changes in the document.
   bool compareWithLabels(const QString& path);
+  // Tools > Part correspondence with another shape: the open mesh and the mesh at otherPath put in
+  // part correspondence by the supervised model at modelPath (thesis chapter 3, core
+  // correspondShapes: joint labeling with the inter-mesh arcs of feature pairing; knowledge only,
+  // and said so, for a model trained on one shape) as a job ("part correspondence"). The result
+  // opens in a window with both shapes side by side in the model's label colours; the summary lists
+  // each part with its area and pieces on both shapes, and whether it is matched. "Use these labels
+  // for the open shape" applies the open shape's side as ONE undoable step. Returns false without a
+  // mesh; the job reports its own errors (bad model, unreadable mesh) in a dialog.
+  bool partCorrespondence(const QString& modelPath, const QString& otherPath);
 
   // --- Tools > Co-segment dataset (thesis chapter 4, core/methods/coseg) ---
   struct CosegRequest {
@@ -266,6 +275,7 @@ class MainWindow : public QMainWindow {
   void startBilateralMap(int from, int to);
   QDialog* m_matchDialog = nullptr;    // the last correspondence window (replaced by the next one)
   QDialog* m_compareDialog = nullptr;  // the last comparison window (replaced by the next one)
+  QDialog* m_partDialog = nullptr;     // the last part-correspondence window (replaced by the next one)
   // labelLikeFolder's kept model and the state of the label files it was trained on.
   std::shared_ptr<const SupervisedModel> m_likeModel;
   QString m_likeKey;

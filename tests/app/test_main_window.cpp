@@ -15,6 +15,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
+#include <QPushButton>
 #include <chrono>
 #include <fstream>
 #include <QShortcut>
@@ -39,7 +40,9 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "methods/partial/bilateral.h"
+#include "methods/supervised/correspond.h"
 #include "methods/supervised/supervised.h"
+#include "methods/supervised/train_folders.h"
 #include "util/atomic_file.h"
 #include <nlohmann/json.hpp>
 #include <set>
@@ -609,6 +612,80 @@ class TestMainWindow : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && !message.isEmpty(), 60000);
     QVERIFY2(message.contains("no labelled shape"), qPrintable(message));
     QCOMPARE(w.document()->faceLabels(), labelled);
+  }
+
+  // Tools > Part correspondence: two example glasses put in correspondence by a model trained on
+  // two others; the window shows what core's correspondShapes computes, "Use these labels" is one
+  // undoable step; a model trained on one shape runs knowledge only; a bad model file is named.
+  void partCorrespondenceShowsBothShapes() {
+    namespace fs = std::filesystem;
+    const fs::path src = test::examples() / "glasses";
+    if (!fs::exists(src / "46.off")) QSKIP("examples/glasses not found");
+    const fs::path train = fs::path(m_data.path().toStdString()) / "corr_train";
+    fs::create_directories(train);
+    for (const char* f : {"46.off", "46_labels.txt", "47.off", "47_labels.txt"}) fs::copy_file(src / f, train / f);
+    FolderTrainingOptions fo;
+    fo.train.descriptors.cacheDir = fs::path(m_data.path().toStdString()) / "corr_cache";
+    const SupervisedModel model = trainFromFolders({train}, fo).trained.model;
+    QVERIFY(!model.pairClassifier.stumps.empty());
+    const QString modelPath = m_data.path() + "/corr.model";
+    writeSupervisedModel(modelPath.toStdString(), model);
+
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    const QString other = QString::fromStdString((src / "53.off").string());
+    QVERIFY(!w.partCorrespondence(modelPath, other));  // no mesh
+    w.openMeshNow(QString::fromStdString((src / "52.off").string()));
+    const Labeling truth = w.document()->labeling();  // 52_labels.txt, found by name
+    const int steps = w.document()->undoStack()->count();
+    QVERIFY(w.partCorrespondence(modelPath, other));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
+    auto* dialog = w.findChild<QDialog*>("partCorrespondenceDialog");
+    QVERIFY(dialog && dialog->isVisible());
+    auto* va = dialog->findChild<widgets::MeshView*>("partViewA");
+    auto* vb = dialog->findChild<widgets::MeshView*>("partViewB");
+    QVERIFY(va && vb);
+    const Mesh meshB = readMesh(src / "53.off");
+    CorrespondOptions co;
+    co.descriptorCache = fo.train.descriptors.cacheDir;
+    const CorrespondenceResult expected = correspondShapes(model, *w.document()->mesh(), meshB, co);
+    for (int f = 0; f < w.document()->mesh()->numFaces(); ++f) QCOMPARE(va->faceLabelAt(f), expected.joint.labelsA[f]);
+    for (int f = 0; f < meshB.numFaces(); ++f) QCOMPARE(vb->faceLabelAt(f), expected.joint.labelsB[f]);
+    int matched = 0;
+    for (const CorrespondedPart& p : expected.parts) matched += p.matched();
+    const QString summary = dialog->findChild<QLabel*>("partSummary")->text();
+    QVERIFY2(summary.startsWith(QString("%1 of %2 parts matched").arg(matched).arg(expected.parts.size())) &&
+                 summary.contains("inter-mesh arcs"),
+             qPrintable(summary));
+    QCOMPARE(w.document()->undoStack()->count(), steps);  // nothing applied yet
+    // Apply: the open shape takes its side of the joint labeling, by label name, in one step.
+    dialog->findChild<QPushButton*>("partApply")->click();
+    QCOMPARE(w.document()->undoStack()->count(), steps + 1);
+    const double acc = accuracyByName(*w.document()->mesh(), truth, w.document()->labeling());
+    qInfo("part correspondence: glasses 52 labelled at %.1f%% (model of 46 and 47)", 100.0 * acc);
+    QVERIFY2(acc > 0.7, qPrintable(QString::number(acc)));
+    const QString shots = QString(PARTSCOPE_BIN_DIR) + "/../test-screenshots";
+    QDir().mkpath(shots);
+    QVERIFY(dialog->grab().save(shots + "/part_correspondence_dialog.png"));
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->labeling().faceLabels, truth.faceLabels);
+    // One training shape: no pair classifier, so knowledge only, and the summary says so.
+    fs::remove(train / "47_labels.txt");
+    const QString oneShape = m_data.path() + "/corr1.model";
+    writeSupervisedModel(oneShape.toStdString(), trainFromFolders({train}, fo).trained.model);
+    QVERIFY(w.partCorrespondence(oneShape, other));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
+    dialog = w.findChild<QDialog*>("partCorrespondenceDialog");
+    QVERIFY(dialog->findChild<QLabel*>("partSummary")->text().contains("knowledge only"));
+    QCOMPARE(w.findChildren<QDialog*>("partCorrespondenceDialog").size(), 1);
+    // A file that is not a model: an error dialog naming it.
+    QString message;
+    closeNextMessageBox(&message);
+    QVERIFY(w.partCorrespondence(QString::fromStdString((src / "52_labels.txt").string()), other));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && !message.isEmpty(), 60000);
+    QVERIFY2(message.contains("52_labels.txt"), qPrintable(message));
   }
 
   void cancelledShapeDiameterRestoresView() {
