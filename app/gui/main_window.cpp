@@ -14,6 +14,7 @@
 #include <QMimeData>
 #include <QUrl>
 #include <algorithm>
+#include <array>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -1421,6 +1422,56 @@ struct MatchView {
   PartialMatchResult result;
   std::vector<int> patchesA, patchesB;  // per face: match index or -1
 };
+
+// One side of a window that shows two meshes: caption above the view (none when empty), the
+// view's object name, the mesh and its per-face labels in colours.
+struct ViewSide {
+  QString caption;
+  QString viewName;
+  std::shared_ptr<const Mesh> mesh;
+  const std::vector<int>* labels = nullptr;
+  const std::vector<Rgb>* colours = nullptr;
+};
+struct TwoViewDialog {
+  QDialog* dialog = nullptr;
+  QVBoxLayout* layout = nullptr;
+  widgets::MeshView* views[2] = {nullptr, nullptr};
+};
+// A new non-modal window (objectName, title) with the two sides next to each other in label
+// colours; callers add their controls and summary to `layout` and show it. The correspondence,
+// comparison and part-correspondence windows are built with it.
+TwoViewDialog twoViewDialog(QWidget* parent, const QString& objectName, const QString& title,
+                            const std::array<ViewSide, 2>& sides) {
+  TwoViewDialog d;
+  d.dialog = new QDialog(parent);
+  d.dialog->setObjectName(objectName);
+  d.dialog->setWindowTitle(title);
+  d.layout = new QVBoxLayout(d.dialog);
+  auto* row = new QHBoxLayout;
+  for (int k = 0; k < 2; ++k) {
+    auto* column = new QVBoxLayout;
+    if (!sides[k].caption.isEmpty()) column->addWidget(new QLabel(sides[k].caption, d.dialog));
+    auto* view = new widgets::MeshView(d.dialog);
+    view->setObjectName(sides[k].viewName);
+    view->setMinimumSize(320, 320);
+    view->setMesh(sides[k].mesh);
+    view->setLabels(*sides[k].labels, *sides[k].colours);
+    view->setColourMode(widgets::MeshView::ColourMode::Labels);
+    column->addWidget(view, 1);
+    row->addLayout(column);
+    d.views[k] = view;
+  }
+  d.layout->addLayout(row, 1);
+  return d;
+}
+// The wrapping, selectable summary line under a two-view window's meshes.
+void addSummary(const TwoViewDialog& d, const QString& text, const QString& objectName) {
+  auto* label = new QLabel(text, d.dialog);
+  label->setObjectName(objectName);
+  label->setWordWrap(true);
+  label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  d.layout->addWidget(label);
+}
 }  // namespace
 
 bool MainWindow::matchWithShape(const QString& path) {
@@ -1460,31 +1511,18 @@ bool MainWindow::matchWithShape(const QString& path) {
         for (std::size_t k = 0; k < v.result.matches.size(); ++k)
           colours.push_back(defaultLabelColour(static_cast<int>(k)));
         delete m_matchDialog;
-        m_matchDialog = new QDialog(this);
-        m_matchDialog->setObjectName("correspondenceDialog");
-        m_matchDialog->setWindowTitle(tr("Correspondence: %1 and %2").arg(nameA, nameB));
-        auto* layout = new QVBoxLayout(m_matchDialog);
-        auto* views = new QHBoxLayout;
-        for (int side = 0; side < 2; ++side) {
-          auto* view = new widgets::MeshView(m_matchDialog);
-          view->setObjectName(side == 0 ? "matchViewA" : "matchViewB");
-          view->setMinimumSize(320, 320);
-          view->setMesh(side == 0 ? mesh : v.other);
-          view->setLabels(side == 0 ? v.patchesA : v.patchesB, colours);
-          view->setColourMode(widgets::MeshView::ColourMode::Labels);
-          views->addWidget(view);
-        }
-        layout->addLayout(views);
-        auto* text =
-            new QLabel(tr("%1 matches kept of %2 feature points (bilateral maps, %3 candidates after voting). "
-                          "Patches of the same colour are matched points. partscope-cli partial writes them as JSON.")
-                           .arg(v.result.matches.size())
-                           .arg(v.result.featuresA.faces.size())
-                           .arg(v.result.candidates.size()),
-                       m_matchDialog);
-        text->setObjectName("matchSummary");
-        text->setWordWrap(true);
-        layout->addWidget(text);
+        const TwoViewDialog d =
+            twoViewDialog(this, "correspondenceDialog", tr("Correspondence: %1 and %2").arg(nameA, nameB),
+                          {ViewSide{{}, "matchViewA", mesh, &v.patchesA, &colours},
+                           ViewSide{{}, "matchViewB", v.other, &v.patchesB, &colours}});
+        m_matchDialog = d.dialog;
+        addSummary(d,
+                   tr("%1 matches kept of %2 feature points (bilateral maps, %3 candidates after voting). "
+                      "Patches of the same colour are matched points. partscope-cli partial writes them as JSON.")
+                       .arg(v.result.matches.size())
+                       .arg(v.result.featuresA.faces.size())
+                       .arg(v.result.candidates.size()),
+                   "matchSummary");
         m_matchDialog->resize(900, 520);
         m_matchDialog->show();
         m_statusText->setText(tr("matched %1 with %2: %3 point pairs").arg(nameA, nameB).arg(v.result.matches.size()));
@@ -1553,29 +1591,13 @@ bool MainWindow::compareWithLabels(const QString& path) {
   if (!confusions.isEmpty()) summary += tr("\nLargest confusions: %1.").arg(confusions.join("; "));
 
   delete m_compareDialog;
-  m_compareDialog = new QDialog(this);
-  m_compareDialog->setObjectName("compareDialog");
-  m_compareDialog->setWindowTitle(tr("Compare: %1 and %2").arg(meshName, fileName));
-  auto* layout = new QVBoxLayout(m_compareDialog);
-  auto* views = new QHBoxLayout;
-  widgets::MeshView* sides[2] = {nullptr, nullptr};
-  for (int side = 0; side < 2; ++side) {
-    auto* column = new QVBoxLayout;
-    column->addWidget(new QLabel(side == 0 ? tr("Open labeling (%1)").arg(meshName) : tr("Reference: %1").arg(fileName),
-                                 m_compareDialog));
-    auto* view = new widgets::MeshView(m_compareDialog);
-    view->setObjectName(side == 0 ? "compareViewA" : "compareViewB");
-    view->setMinimumSize(320, 320);
-    view->setMesh(mesh);
-    view->setLabels(side == 0 ? labels.faceLabels : reference.faceLabels,
-                    side == 0 ? labels.colours : referenceColours);
-    view->setColourMode(widgets::MeshView::ColourMode::Labels);
-    column->addWidget(view, 1);
-    views->addLayout(column);
-    sides[side] = view;
-  }
+  const TwoViewDialog d = twoViewDialog(
+      this, "compareDialog", tr("Compare: %1 and %2").arg(meshName, fileName),
+      {ViewSide{tr("Open labeling (%1)").arg(meshName), "compareViewA", mesh, &labels.faceLabels, &labels.colours},
+       ViewSide{tr("Reference: %1").arg(fileName), "compareViewB", mesh, &reference.faceLabels, &referenceColours}});
+  m_compareDialog = d.dialog;
+  widgets::MeshView* const sides[2] = {d.views[0], d.views[1]};
   widgets::VtkViewport::linkCameras(sides[0], sides[1]);
-  layout->addLayout(views, 1);
   auto* differences = new QCheckBox(tr("Show differences (red: the two disagree)"), m_compareDialog);
   differences->setObjectName("compareDifferences");
   connect(differences, &QCheckBox::toggled, m_compareDialog,
@@ -1584,12 +1606,8 @@ bool MainWindow::compareWithLabels(const QString& path) {
             a->setLabels(on ? diff : labels, on ? diffColours : colours);
             b->setLabels(on ? diff : refLabels, on ? diffColours : referenceColours);
           });
-  layout->addWidget(differences);
-  auto* text = new QLabel(summary, m_compareDialog);
-  text->setObjectName("compareSummary");
-  text->setWordWrap(true);
-  text->setTextInteractionFlags(Qt::TextSelectableByMouse);
-  layout->addWidget(text);
+  d.layout->addWidget(differences);
+  addSummary(d, summary, "compareSummary");
   m_compareDialog->resize(900, 560);
   m_compareDialog->show();
   m_statusText->setText(tr("compared with %1: agreement %2%").arg(fileName).arg(100.0 * r.agreement, 0, 'f', 1));
@@ -1656,29 +1674,12 @@ bool MainWindow::partCorrespondence(const QString& modelPath, const QString& oth
                                     .arg(nameA, nameB)
                                     .arg(parts.join("\n"));
         delete m_partDialog;
-        m_partDialog = new QDialog(this);
-        m_partDialog->setObjectName("partCorrespondenceDialog");
-        m_partDialog->setWindowTitle(tr("Part correspondence: %1 and %2").arg(nameA, nameB));
-        auto* layout = new QVBoxLayout(m_partDialog);
-        auto* views = new QHBoxLayout;
-        for (int side = 0; side < 2; ++side) {
-          auto* column = new QVBoxLayout;
-          column->addWidget(new QLabel(side == 0 ? nameA : nameB, m_partDialog));
-          auto* view = new widgets::MeshView(m_partDialog);
-          view->setObjectName(side == 0 ? "partViewA" : "partViewB");
-          view->setMinimumSize(320, 320);
-          view->setMesh(side == 0 ? mesh : r->other);
-          view->setLabels(side == 0 ? r->corr.joint.labelsA : r->corr.joint.labelsB, colours);
-          view->setColourMode(widgets::MeshView::ColourMode::Labels);
-          column->addWidget(view, 1);
-          views->addLayout(column);
-        }
-        layout->addLayout(views, 1);
-        auto* text = new QLabel(summary, m_partDialog);
-        text->setObjectName("partSummary");
-        text->setWordWrap(true);
-        text->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        layout->addWidget(text);
+        const TwoViewDialog d =
+            twoViewDialog(this, "partCorrespondenceDialog", tr("Part correspondence: %1 and %2").arg(nameA, nameB),
+                          {ViewSide{nameA, "partViewA", mesh, &r->corr.joint.labelsA, &colours},
+                           ViewSide{nameB, "partViewB", r->other, &r->corr.joint.labelsB, &colours}});
+        m_partDialog = d.dialog;
+        addSummary(d, summary, "partSummary");
         auto* apply = new QPushButton(tr("Use these labels for the open shape"), m_partDialog);
         apply->setObjectName("partApply");
         connect(apply, &QPushButton::clicked, m_partDialog, [this, mesh, r, apply] {
@@ -1686,7 +1687,7 @@ bool MainWindow::partCorrespondence(const QString& modelPath, const QString& oth
           applyModelLabels(r->model, r->corr.joint.labelsA, tr("Part correspondence"));
           apply->setEnabled(false);
         });
-        layout->addWidget(apply);
+        d.layout->addWidget(apply);
         m_partDialog->resize(900, 600);
         m_partDialog->show();
         m_statusText->setText(tr("part correspondence of %1 and %2: %3 of %4 parts matched")
