@@ -69,10 +69,18 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
     ShapeEntry e;
     e.name = files[i].stem().string();
     e.meshPath = files[i];
+    if (options.loadLabels && options.onlyLabelled) {
+      e.labelPath = findLabelFile(files[i]);
+      if (!e.labelPath) {
+        e.error = "no label file found next to it";
+        set.shapes.push_back(std::move(e));
+        continue;
+      }
+    }
     try {
       e.mesh = readMesh(files[i]);
       if (options.loadLabels) {
-        e.labelPath = findLabelFile(files[i]);
+        if (!options.onlyLabelled) e.labelPath = findLabelFile(files[i]);
         std::optional<Labeling> read;
         if (e.labelPath) {
           if (options.badLabelsSkipShape) {

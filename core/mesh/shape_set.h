@@ -17,6 +17,8 @@ struct ShapeSetOptions {
   bool remapToVocabulary = true;   // label ids of every shape refer to the merged vocabulary
   bool badLabelsSkipShape = true;  // a label file that cannot be read skips its shape; false: the shape
                                    // is loaded without labels and ShapeEntry::labelError says why
+  bool onlyLabelled = false;       // with loadLabels: a mesh without a label file is not read at all
+                                   // (loaded = false, error "no label file found next to it")
 };
 
 struct ShapeEntry {

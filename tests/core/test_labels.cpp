@@ -235,6 +235,14 @@ class TestLabels : public QObject {
     QVERIFY(QString::fromStdString(kept.shapes[2].labelError).contains("3.seg"));
     QVERIFY(kept.shapes[0].labelError.empty() && kept.shapes[0].labels);
     QCOMPARE(kept.vocabulary, set.vocabulary);
+    // Only labelled shapes: a mesh without a label file is not read (10.off's truncation is not seen).
+    ShapeSetOptions labelledOnly;
+    labelledOnly.onlyLabelled = true;
+    const ShapeSet only = loadShapeSet(dir, labelledOnly);
+    QCOMPARE(only.numLoaded(), 2);
+    QCOMPARE(only.shapes[3].error, std::string("no label file found next to it"));
+    QVERIFY(QString::fromStdString(only.shapes[2].error).contains("3.seg"));
+    QCOMPARE(only.vocabulary, set.vocabulary);
   }
 
   void exportModes() {

@@ -28,7 +28,9 @@ FolderTrainingResult trainFromFolders(const std::vector<std::filesystem::path>& 
   std::string folderList;
   for (const auto& dir : folders) {
     folderList += (folderList.empty() ? "" : ", ") + dir.string();
-    ShapeSet set = loadShapeSet(dir);
+    ShapeSetOptions so;
+    so.onlyLabelled = true;  // unlabelled meshes are not training data: do not read them
+    ShapeSet set = loadShapeSet(dir, so);
     for (ShapeEntry& e : set.shapes) {
       if (std::any_of(options.exclude.begin(), options.exclude.end(), [&](const std::filesystem::path& x) {
             std::error_code ec;
@@ -37,12 +39,8 @@ FolderTrainingResult trainFromFolders(const std::vector<std::filesystem::path>& 
         out.skipped.push_back(e.meshPath.string() + ": left out");
         continue;
       }
-      if (!e.loaded) {
+      if (!e.loaded) {  // unreadable, or no label file (onlyLabelled)
         out.skipped.push_back(e.meshPath.string() + ": " + e.error);
-        continue;
-      }
-      if (!e.labels) {
-        out.skipped.push_back(e.meshPath.string() + ": no label file found next to it");
         continue;
       }
       Labeling l = *e.labels;
