@@ -55,6 +55,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "snap-up",
                         "clustering",
                         "refine-rounds",
+                        "bagging",
                         "data-term",
                         "balance-terms",
                         "axis-angle",
@@ -94,6 +95,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.descriptors.normalAxisAngle = args.flag("axis-angle");
   o.mergeOppositeSides = args.flag("merge-opposite-sides");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
+  o.baggingRounds = static_cast<int>(args.intValue("bagging", o.baggingRounds));
+  if (o.baggingRounds < 0) throw UsageError("--bagging N must be >= 0 (0 = off)");
   using C = CosegOptions;
   o.dataTerm = choice<C::DataTerm>(args, "data-term", "gaussian",
                                    {{"gaussian", C::DataTerm::Gaussian}, {"self-trained", C::DataTerm::SelfTrained}});

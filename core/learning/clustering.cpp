@@ -222,4 +222,101 @@ AgglomerativeResult agglomerativeWardClustering(const Eigen::MatrixXd& points, c
   return r;
 }
 
+AgglomerativeResult agglomerativeAverageClustering(const Eigen::MatrixXd& distance, int numClusters,
+                                                   int minClusterSize) {
+  const int n = static_cast<int>(distance.rows());
+  if (distance.cols() != n) throw InvalidInput("average-linkage clustering: the distance matrix must be square");
+  if (numClusters < 1 || n < numClusters)
+    throw InvalidInput("average-linkage clustering: need n >= numClusters >= 1 (n = " + std::to_string(n) +
+                       ", clusters = " + std::to_string(numClusters) + ")");
+  if (minClusterSize < 1) throw InvalidInput("average-linkage clustering: minClusterSize must be >= 1");
+  if (!distance.allFinite() || (distance.array() < 0.0).any() || !distance.isApprox(distance.transpose(), 1e-12))
+    throw InvalidInput("average-linkage clustering: distances must be finite, >= 0 and symmetric");
+  // Lance-Williams update for average linkage: d(a+b, k) = (|a| d(a, k) + |b| d(b, k)) / (|a| + |b|).
+  Eigen::MatrixXd d = distance;
+  std::vector<int> size(n, 1);
+  std::vector<char> alive(n, 1);
+  std::vector<std::pair<int, int>> merges;  // (survivor, absorbed)
+  AgglomerativeResult r;
+  const int stopAt = minClusterSize > 1 ? 1 : numClusters;
+  for (int remaining = n; remaining > stopAt; --remaining) {
+    int bi = -1, bj = -1;
+    const double best = closestAlivePair(d, alive, &bi, &bj);
+    merges.emplace_back(bi, bj);
+    if (remaining > numClusters) r.mergeDistances.push_back(best);
+    for (int k = 0; k < n; ++k)
+      if (alive[k] && k != bi && k != bj)
+        d(bi, k) = d(k, bi) = (size[bi] * d(bi, k) + size[bj] * d(bj, k)) / double(size[bi] + size[bj]);
+    size[bi] += size[bj];
+    alive[bj] = 0;
+  }
+  std::vector<int> parent(n);
+  auto partitionAt = [&](int k) {  // the first n - k merges applied
+    std::iota(parent.begin(), parent.end(), 0);
+    for (int m = 0; m < n - k; ++m) parent[merges[m].second] = merges[m].first;
+    std::vector<int> root(n);
+    for (int i = 0; i < n; ++i) {
+      int x = i;
+      while (parent[x] != x) x = parent[x];
+      root[i] = x;
+    }
+    return root;
+  };
+  std::vector<int> root = partitionAt(numClusters);
+  if (minClusterSize > 1) {
+    std::vector<int> keep;
+    for (int k = numClusters; k <= n && keep.empty(); ++k) {
+      root = partitionAt(k);
+      std::vector<int> cnt(n, 0);
+      for (int i = 0; i < n; ++i) ++cnt[root[i]];
+      std::vector<int> large;
+      for (int i = 0; i < n; ++i)
+        if (cnt[i] >= minClusterSize) large.push_back(i);
+      if (static_cast<int>(large.size()) < numClusters && k < n) continue;
+      if (static_cast<int>(large.size()) < numClusters) {  // no cut qualifies: the largest of the finest cut
+        large.resize(n);
+        std::iota(large.begin(), large.end(), 0);
+      }
+      std::stable_sort(large.begin(), large.end(), [&](int x, int y) { return cnt[x] > cnt[y]; });
+      large.resize(numClusters);
+      keep = large;
+    }
+    // Every other cluster of the cut joins the survivor with the smallest mean distance to it.
+    std::vector<std::vector<int>> members(n);
+    for (int i = 0; i < n; ++i) members[root[i]].push_back(i);
+    std::vector<char> kept(n, 0);
+    for (int k : keep) kept[k] = 1;
+    std::vector<int> target(n, -1);
+    for (int c = 0; c < n; ++c) {
+      if (members[c].empty()) continue;
+      if (kept[c]) {
+        target[c] = c;
+        continue;
+      }
+      double bd = std::numeric_limits<double>::infinity();
+      for (int k : keep) {
+        double sum = 0.0;
+        for (int i : members[c])
+          for (int j : members[k]) sum += distance(i, j);
+        const double mean = sum / double(members[c].size() * members[k].size());
+        if (mean < bd) {
+          bd = mean;
+          target[c] = k;
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i) root[i] = target[root[i]];
+  }
+  std::vector<int> idOfRoot(n, -1);
+  r.labels.resize(n);
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    if (idOfRoot[root[i]] < 0) idOfRoot[root[i]] = next++;
+    r.labels[i] = idOfRoot[root[i]];
+  }
+  r.sizes.assign(next, 0);
+  for (int l : r.labels) ++r.sizes[l];
+  return r;
+}
+
 }  // namespace partscope

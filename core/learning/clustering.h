@@ -41,4 +41,17 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
 AgglomerativeResult agglomerativeWardClustering(const Eigen::MatrixXd& points, const Eigen::VectorXd& weights,
                                                 int numClusters);
 
+// Agglomerative clustering with average linkage on a precomputed distance matrix (UPGMA): the
+// distance between two clusters is the mean distance over their cross pairs, and the closest pair is
+// merged until numClusters remain. This is the final step of evidence accumulation [Fred and Jain
+// 2005], where distance = 1 - co-association. minClusterSize > 1 applies the size rule of
+// agglomerativeCentroidClustering: the coarsest cut of the hierarchy with numClusters clusters of at
+// least minClusterSize points; its numClusters largest survive (ties: the cluster with the smaller
+// member index) and every other cluster joins the survivor with the smallest average distance to it.
+// Centroids are not defined here (the result's centroids matrix is empty).
+// Pre: distance n x n, symmetric, finite, >= 0; n >= numClusters >= 1; minClusterSize >= 1. Ties: lower
+// pair of ids. O(n^2) memory, O(n^3) time (hundreds of segments). Throws InvalidInput. Threading: pure.
+AgglomerativeResult agglomerativeAverageClustering(const Eigen::MatrixXd& distance, int numClusters,
+                                                   int minClusterSize = 1);
+
 }  // namespace partscope

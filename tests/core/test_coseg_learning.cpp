@@ -285,6 +285,50 @@ class TestCosegLearning : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeWardClustering(X, zero, 2));
   }
 
+  void averageLinkageAnalytic() {
+    // 1-D points 0, 1, 5, 6, 20 with |x_i - x_j|: merges at 1, 1, then {0,1} vs {5,6} = mean(5, 6, 4, 5)
+    // = 5 (vs 19.5 and 14.5 to 20), then {0,1,5,6} vs 20 = mean(20, 19, 15, 14) = 17.
+    auto absDist = [](const Eigen::VectorXd& x) {
+      Eigen::MatrixXd d(x.size(), x.size());
+      for (Eigen::Index i = 0; i < x.size(); ++i)
+        for (Eigen::Index j = 0; j < x.size(); ++j) d(i, j) = std::abs(x[i] - x[j]);
+      return d;
+    };
+    Eigen::VectorXd x(5);
+    x << 0, 1, 5, 6, 20;
+    AgglomerativeResult r = agglomerativeAverageClustering(absDist(x), 1);
+    QCOMPARE(r.mergeDistances, (std::vector<double>{1.0, 1.0, 5.0, 17.0}));
+    QCOMPARE(agglomerativeAverageClustering(absDist(x), 3).labels, (std::vector<int>{0, 0, 1, 1, 2}));
+    // Size rule: 0..3, 10..13 and a far point 100. Plainly the far point takes one of two clusters; with
+    // minClusterSize 2 the cut at three clusters has two large ones, and 100 joins {10..13} (mean
+    // distance 88.5 against 98.5).
+    Eigen::VectorXd z(9);
+    z << 0, 1, 2, 3, 10, 11, 12, 13, 100;
+    QCOMPARE(agglomerativeAverageClustering(absDist(z), 2).labels, (std::vector<int>{0, 0, 0, 0, 0, 0, 0, 0, 1}));
+    r = agglomerativeAverageClustering(absDist(z), 2, 2);
+    QCOMPARE(r.labels, (std::vector<int>{0, 0, 0, 0, 1, 1, 1, 1, 1}));
+    QCOMPARE(r.sizes, (std::vector<int>{4, 5}));
+    // A 0/1 distance (a co-association of unanimous bags) gives back its blocks.
+    const std::vector<int> block{0, 1, 0, 2, 1, 2, 0};
+    Eigen::MatrixXd b(7, 7);
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) b(i, j) = block[i] == block[j] ? 0.0 : 1.0;
+    QCOMPARE(agglomerativeAverageClustering(b, 3, 2).labels, block);
+    std::vector<int> truth;
+    const Eigen::MatrixXd B = blobs(30, 2, &truth);
+    Eigen::MatrixXd dB(B.rows(), B.rows());
+    for (Eigen::Index i = 0; i < B.rows(); ++i)
+      for (Eigen::Index j = 0; j < B.rows(); ++j) dB(i, j) = (B.row(i) - B.row(j)).norm();
+    QVERIFY(samePartition(agglomerativeAverageClustering(dB, 3).labels, truth));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeAverageClustering(absDist(x), 6));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeAverageClustering(Eigen::MatrixXd::Zero(3, 2), 1));
+    Eigen::MatrixXd asym = absDist(x);
+    asym(0, 1) = 2.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeAverageClustering(asym, 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeAverageClustering(-absDist(x), 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, agglomerativeAverageClustering(absDist(x), 2, 0));
+  }
+
   void locallyScaledAffinityAnalytic() {
     // Points 0, 1, 3 with k = 1: s = (1, 1, 2); W_ij = exp(-d^2 / (s_i s_j)).
     Eigen::MatrixXd D(3, 3);

@@ -207,7 +207,8 @@ class TestCosegPipeline : public QObject {
     QVERIFY(selfCache.isValid());
     // Variant 3: self-tuning spectral clustering (candidate SC). Variant 4: the coverage prior (CV).
     // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
-    for (int variant = 0; variant < 6; ++variant) {
+    // Variant 6: the consensus over bags of shapes (candidate BG).
+    for (int variant = 0; variant < 7; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -227,6 +228,7 @@ class TestCosegPipeline : public QObject {
         v.selfTrainDescriptors.geodesicSamples = 16;
         v.selfTrainDescriptors.cacheDir = selfCache.path().toStdString();
       }
+      if (variant == 6) v.baggingRounds = 10;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -265,13 +267,33 @@ class TestCosegPipeline : public QObject {
         QCOMPARE(a.dissimilarityTermMedians[3], r.dissimilarityTermMedians[3]);
         QCOMPARE(a.dissimilarityTermMedians[4], r.dissimilarityTermMedians[4]);
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 6) {
+        QVERIFY(
+            std::find(a.notes.begin(), a.notes.end(),
+                      "stage 3: consensus of 10 of 10 bags of the shapes (average linkage on 1 - co-association)") !=
+            a.notes.end());
+        // Bags of every shape are the default's grouping each time: a 0/1 co-association whose average
+        // linkage gives back exactly the default's clusters.
+        v.parallel = true;
+        v.baggingFraction = 1.0;
+        const CosegResult full = cosegment(in, v);
+        for (std::size_t i = 0; i < meshes.size(); ++i)
+          QCOMPARE(full.shapes[i].initialLabels, r.shapes[i].initialLabels);
       }
     }
     // Out-of-range options of the variants: InvalidInput before any work.
     const std::vector<std::function<void(CosegOptions&)>> badOptions{
-        [](CosegOptions& b) { b.refineRounds = 0; }, [](CosegOptions& b) { b.selfTrainFolds = 1; },
-        [](CosegOptions& b) { b.selfTrainFacesPerShape = 5; }, [](CosegOptions& b) { b.spectralScalingNeighbour = 0; },
-        [](CosegOptions& b) { b.minClusterCoverage = 1.5; }};
+        [](CosegOptions& b) { b.refineRounds = 0; },
+        [](CosegOptions& b) { b.selfTrainFolds = 1; },
+        [](CosegOptions& b) { b.selfTrainFacesPerShape = 5; },
+        [](CosegOptions& b) { b.spectralScalingNeighbour = 0; },
+        [](CosegOptions& b) { b.minClusterCoverage = 1.5; },
+        [](CosegOptions& b) { b.baggingRounds = -1; },
+        [](CosegOptions& b) { b.baggingFraction = 0.0; },
+        [](CosegOptions& b) {
+          b.baggingRounds = 5;
+          b.clustering = CosegOptions::Clustering::KMeans;
+        }};
     for (const auto& makeBad : badOptions) {
       CosegOptions bad = o;
       makeBad(bad);

@@ -47,6 +47,10 @@ void validate(const CosegOptions& o) {
   if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
   if (o.maxExpansionCycles < 1) bad("maxExpansionCycles must be >= 1");
   if (o.refineRounds < 1) bad("refineRounds must be >= 1");
+  if (o.baggingRounds < 0) bad("baggingRounds must be >= 0");
+  if (!(o.baggingFraction > 0.0 && o.baggingFraction <= 1.0)) bad("baggingFraction must be in (0, 1]");
+  if (o.baggingRounds > 0 && (o.clustering != CosegOptions::Clustering::CentroidLinkage || o.minClusterCoverage > 0.0))
+    bad("baggingRounds needs centroid linkage without minClusterCoverage");
   if (!(o.oppositeSideShare > 0.0 && o.oppositeSideShare <= 1.0)) bad("oppositeSideShare must be in (0, 1]");
   if (o.selfTrainFolds < 2) bad("selfTrainFolds must be >= 2");
   if (o.selfTrainFacesPerShape < 10) bad("selfTrainFacesPerShape must be >= 10");
@@ -179,6 +183,62 @@ std::vector<Eigen::MatrixXd> selfTrainedLogPosteriors(const std::vector<const Me
     }
   }
   return out;
+}
+
+// Candidate BG (CosegOptions::baggingRounds): evidence accumulation over seeded subsets ("bags") of the
+// shapes. Each bag runs the default stage 3 on its own segments (Dm restricted to them, the diffusion
+// map with sigma chosen from the bag, centroid linkage with the size rule); the co-association of two
+// segments is the share of the bags holding both that put them in one cluster, and the final grouping
+// is average linkage on 1 - co-association with the same size rule. A bag with fewer than
+// max(3, L) segments is skipped. Deterministic for a seed (own Fisher-Yates draws).
+std::vector<int> baggedGrouping(const Eigen::MatrixXd& Dm, const std::vector<int>& segmentShape, int L,
+                                const CosegOptions& o, const RunControl& control, int* bagsUsed) {
+  const int n = static_cast<int>(Dm.rows());
+  std::vector<int> shapes = segmentShape;
+  std::sort(shapes.begin(), shapes.end());
+  shapes.erase(std::unique(shapes.begin(), shapes.end()), shapes.end());
+  const int numShapes = static_cast<int>(shapes.size());
+  const int bagShapes =
+      std::clamp(static_cast<int>(std::ceil(o.baggingFraction * numShapes - 1e-9)), 1, std::max(1, numShapes));
+  const int maxShape = shapes.empty() ? 0 : shapes.back();
+  Eigen::MatrixXd together = Eigen::MatrixXd::Zero(n, n);
+  Eigen::MatrixXd both = Eigen::MatrixXd::Zero(n, n);
+  *bagsUsed = 0;
+  for (int b = 0; b < o.baggingRounds; ++b) {
+    control.throwIfCancelled();
+    std::seed_seq seq{static_cast<std::uint32_t>(o.seed), static_cast<std::uint32_t>(o.seed >> 32),
+                      static_cast<std::uint32_t>(b)};
+    std::mt19937_64 rng(seq);
+    std::vector<int> order = shapes;
+    for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng() % k]);
+    std::vector<char> inBag(maxShape + 1, 0);
+    for (int k = 0; k < bagShapes; ++k) inBag[order[k]] = 1;
+    std::vector<int> idx;
+    for (int a = 0; a < n; ++a)
+      if (inBag[segmentShape[a]]) idx.push_back(a);
+    const int m = static_cast<int>(idx.size());
+    if (m < std::max(3, L)) continue;
+    Eigen::MatrixXd sub(m, m);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) sub(i, j) = Dm(idx[i], idx[j]);
+    DiffusionMapOptions dm = o.diffusion;
+    dm.dimensions = std::min(dm.dimensions, m - 1);
+    const DiffusionMapResult emb = diffusionMap(sub, dm, control);
+    const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * m)));
+    const std::vector<int> lab = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, m / L)).labels;
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < m; ++j) {
+        both(idx[i], idx[j]) += 1.0;
+        if (lab[i] == lab[j]) together(idx[i], idx[j]) += 1.0;
+      }
+    ++*bagsUsed;
+  }
+  Eigen::MatrixXd distance(n, n);
+  for (int a = 0; a < n; ++a)
+    for (int c = 0; c < n; ++c)
+      distance(a, c) = a == c ? 0.0 : 1.0 - (both(a, c) > 0.0 ? together(a, c) / both(a, c) : 0.0);
+  const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
+  return agglomerativeAverageClustering(distance, L, std::min(minSize, n / L)).labels;
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -821,6 +881,11 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       KMeansOptions ko;
       ko.seed = o.seed;
       cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
+    } else if (o.baggingRounds > 0) {
+      int bags = 0;
+      cluster = baggedGrouping(Dm, res.segmentShape, L, o, control, &bags);
+      res.notes.push_back("stage 3: consensus of " + std::to_string(bags) + " of " + std::to_string(o.baggingRounds) +
+                          " bags of the shapes (average linkage on 1 - co-association)");
     } else {
       const int minShapes = static_cast<int>(std::ceil(o.minClusterCoverage * usedShapes - 1e-9));
       cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L), res.segmentShape,

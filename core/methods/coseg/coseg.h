@@ -103,6 +103,15 @@ struct CosegOptions {
   // > 0 = with centroid linkage, a cluster also needs segments of >= ceil(minClusterCoverage x used
   // shapes) shapes to count as large (learning/clustering.h). 0 = off (default); [0, 1].
   double minClusterCoverage = 0.0;
+  // Consensus of the grouping over subsets of the set (pre-registered candidate BG, docs/RESULTS.md
+  // "A consensus of the grouping over subsets of the set"): > 0 = evidence accumulation [Fred and Jain
+  // 2005]. Stage 3 as the default (eq. 4.3 restricted to the bag, diffusion map, centroid linkage with
+  // the size rule) runs on this many seeded bags of ceil(baggingFraction x used shapes) shapes; the
+  // segments are then grouped by average linkage on 1 - co-association (the share of the bags holding
+  // both segments that put them in one cluster), with the same size rule. Centroid linkage only, no
+  // coverage. 0 = off (default); >= 0.
+  int baggingRounds = 0;
+  double baggingFraction = 0.8;  // (0, 1]
   // Statistical model and refinement.
   GaussianFitOptions gaussian;  // eq. 4.7 (one component, as in the thesis)
   bool refine = true;           // run stage 5
@@ -195,7 +204,7 @@ struct CosegResult {
   // of its shapes; a cluster in fewer than half of them is reported in notes (L may exceed the
   // set's part count, or the cluster is a descriptor mode of a few shapes).
   std::vector<int> clusterShapes;
-  std::vector<double> clusterPriors;     // p(c_i) of eq. 4.8
+  std::vector<double> clusterPriors;  // p(c_i) of eq. 4.8
   // Fit of the class models to the initial clusters: mean over shapes of the area-weighted mean of
   // log sum_i p(c_i) N(D_f; mu_i, Sigma_i) over the faces (eq. 4.7-4.8). Needs no ground truth.
   double modelLogLikelihood = 0.0;

@@ -132,6 +132,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"data_weight", o.dataWeight},
       {"smoothness_weight", o.smoothnessWeight},
       {"refine_rounds", o.refineRounds},
+      {"bagging_rounds", o.baggingRounds},
       {"data_term", o.dataTerm == CosegOptions::DataTerm::SelfTrained ? "self-trained" : "gaussian"},
       {"self_train_folds", o.selfTrainFolds},
       {"balance_terms", o.balanceDissimilarityTerms},
