@@ -151,6 +151,21 @@ class TestCliCoseg : public QObject {
     QVERIFY2(r.err.contains("--match must be set, shape or names"), r.err.constData());
   }
 
+  void baggingReachesTheReport() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    CliRun r = runCli(
+        {"eval", "coseg", glasses(), "--labels", "3", "--json", "--bagging", "5", "--cache", m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["options"].toObject()["bagging_rounds"].toInt(), 5);
+    QVERIFY2(j["notes"].toArray().contains(
+                 QString("stage 3: consensus of 5 of 5 bags of the shapes (average linkage on 1 - co-association)")),
+             r.out.constData());
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--bagging", "-1"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--bagging N must be >= 0"), r.err.constData());
+  }
+
   void segmentsCsvListsEverySegment() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     const QString csvPath = m_dir.filePath("segments.csv");
