@@ -24,6 +24,81 @@ double closestAlivePair(const Eigen::MatrixXd& cost, const std::vector<char>& al
   }
   return best;
 }
+
+using Merges = std::vector<std::pair<int, int>>;  // (survivor, absorbed) in merge order; survivor < absorbed
+
+// Root of each point's cluster once the first n - k merges are applied (k clusters). A root is the
+// smallest member index of its cluster (the survivor of a merge is the lower id).
+std::vector<int> rootsAfterMerges(const Merges& merges, int n, int k) {
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int m = 0; m < n - k; ++m) parent[merges[m].second] = merges[m].first;
+  std::vector<int> root(n);
+  for (int i = 0; i < n; ++i) {
+    int r = i;
+    while (parent[r] != r) r = parent[r];
+    root[i] = r;
+  }
+  return root;
+}
+
+// The size rule of agglomerativeCentroidClustering on a full hierarchy: the coarsest cut with
+// numClusters large clusters (>= minClusterSize points and, when minGroups > 1, points of >= minGroups
+// groups); when no cut meets the coverage, the size rule alone decides; when no cut meets that either,
+// the finest cut. Returns the roots of that cut's numClusters largest clusters (ties: the smaller root)
+// and sets *root to the cut.
+std::vector<int> survivorsOfCoarsestCut(const Merges& merges, int n, int numClusters, int minClusterSize,
+                                        const std::vector<int>& group, int minGroups, std::vector<int>* root) {
+  std::vector<int> groupsOf(n, 0);
+  auto largeClustersAt = [&](int k, bool useCoverage) {
+    *root = rootsAfterMerges(merges, n, k);
+    std::vector<int> cnt(n, 0);
+    for (int i = 0; i < n; ++i) ++cnt[(*root)[i]];
+    if (useCoverage) {
+      std::vector<std::vector<int>> members(n);
+      for (int i = 0; i < n; ++i) members[(*root)[i]].push_back(group[i]);
+      for (int i = 0; i < n; ++i) {
+        std::sort(members[i].begin(), members[i].end());
+        groupsOf[i] = static_cast<int>(std::unique(members[i].begin(), members[i].end()) - members[i].begin());
+      }
+    }
+    std::vector<int> large;
+    for (int i = 0; i < n; ++i)
+      if (cnt[i] >= minClusterSize && (!useCoverage || groupsOf[i] >= minGroups)) large.push_back(i);
+    return std::make_pair(std::move(cnt), std::move(large));
+  };
+  auto largest = [&](std::vector<int> roots, const std::vector<int>& cnt) {
+    std::stable_sort(roots.begin(), roots.end(), [&](int x, int y) { return cnt[x] > cnt[y]; });
+    roots.resize(numClusters);
+    return roots;
+  };
+  for (const bool useCoverage : {true, false}) {
+    if (useCoverage && minGroups <= 1) continue;
+    for (int k = numClusters; k <= n; ++k) {
+      auto [cnt, large] = largeClustersAt(k, useCoverage);
+      if (static_cast<int>(large.size()) >= numClusters) return largest(std::move(large), cnt);
+    }
+  }
+  // Cannot happen for minClusterSize <= n / numClusters: the numClusters largest clusters of the finest cut.
+  const std::vector<int> cnt = largeClustersAt(n, false).first;
+  std::vector<int> all(n);
+  std::iota(all.begin(), all.end(), 0);
+  return largest(std::move(all), cnt);
+}
+
+// Labels by smallest member index (and the sizes) from each point's root.
+void labelsFromRoots(const std::vector<int>& root, AgglomerativeResult* r) {
+  const int n = static_cast<int>(root.size());
+  std::vector<int> idOfRoot(n, -1);
+  r->labels.resize(n);
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    if (idOfRoot[root[i]] < 0) idOfRoot[root[i]] = next++;
+    r->labels[i] = idOfRoot[root[i]];
+  }
+  r->sizes.assign(next, 0);
+  for (int l : r->labels) ++r->sizes[l];
+}
 }  // namespace
 
 AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& points, int numClusters, int minClusterSize,
@@ -47,7 +122,7 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
   Eigen::MatrixXd dist(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) dist(i, j) = (points.row(i) - points.row(j)).squaredNorm();
-  std::vector<std::pair<int, int>> merges;  // (survivor, absorbed)
+  Merges merges;
   std::vector<double> mergeDist;
   const int stopAt = minClusterSize > 1 || coverage ? 1 : numClusters;
   for (int remaining = n; remaining > stopAt; --remaining) {
@@ -62,65 +137,12 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
       if (alive[k]) dist(bi, k) = dist(k, bi) = (centroid.row(bi) - centroid.row(k)).squaredNorm();
   }
 
-  // Partition with k clusters = the first n - k merges applied.
-  std::vector<int> parent(n);
-  auto partitionAt = [&](int k) {
-    std::iota(parent.begin(), parent.end(), 0);
-    for (int m = 0; m < n - k; ++m) parent[merges[m].second] = merges[m].first;
-    std::vector<int> root(n);
-    for (int i = 0; i < n; ++i) {
-      int r = i;
-      while (parent[r] != r) r = parent[r];
-      root[i] = r;
-    }
-    return root;
-  };
-  std::vector<int> root = partitionAt(numClusters);
+  std::vector<int> root = rootsAfterMerges(merges, n, numClusters);
   std::vector<int> keep;  // roots of the clusters that survive
   if (minClusterSize > 1 || coverage) {
     // The coarsest cut with at least numClusters large clusters; its numClusters largest survive
-    // and every other cluster joins the surviving one with the nearest centroid. With coverage, a
-    // large cluster also needs points of minGroups groups; when no cut has numClusters such
-    // clusters, the size rule alone decides.
-    std::vector<int> groupsOf(n, 0);
-    auto largeClustersAt = [&](int k, bool useCoverage) {
-      root = partitionAt(k);
-      std::vector<int> cnt(n, 0);
-      for (int i = 0; i < n; ++i) ++cnt[root[i]];
-      if (useCoverage) {
-        std::vector<std::vector<int>> members(n);
-        for (int i = 0; i < n; ++i) members[root[i]].push_back(group[i]);
-        for (int i = 0; i < n; ++i) {
-          std::sort(members[i].begin(), members[i].end());
-          groupsOf[i] = static_cast<int>(std::unique(members[i].begin(), members[i].end()) - members[i].begin());
-        }
-      }
-      std::vector<int> large;
-      for (int i = 0; i < n; ++i)
-        if (cnt[i] >= minClusterSize && (!useCoverage || groupsOf[i] >= minGroups)) large.push_back(i);
-      return std::make_pair(std::move(cnt), std::move(large));
-    };
-    // The coarsest cut with numClusters large clusters; false when there is none.
-    auto chooseCut = [&](bool useCoverage) {
-      for (int k = numClusters; k <= n; ++k) {
-        auto [cnt, large] = largeClustersAt(k, useCoverage);
-        if (static_cast<int>(large.size()) < numClusters) continue;
-        std::stable_sort(large.begin(), large.end(), [&](int x, int y) { return cnt[x] > cnt[y]; });
-        large.resize(numClusters);
-        keep = large;
-        return true;
-      }
-      return false;
-    };
-    if (!(coverage && chooseCut(true)) && !chooseCut(false)) {
-      // Cannot happen for minClusterSize <= n / numClusters: the numClusters largest clusters of the finest cut.
-      const std::vector<int> cnt = largeClustersAt(n, false).first;
-      std::vector<int> all(n);
-      std::iota(all.begin(), all.end(), 0);
-      std::stable_sort(all.begin(), all.end(), [&](int x, int y) { return cnt[x] > cnt[y]; });
-      all.resize(numClusters);
-      keep = all;
-    }
+    // and every other cluster joins the surviving one with the nearest centroid.
+    keep = survivorsOfCoarsestCut(merges, n, numClusters, minClusterSize, group, minGroups, &root);
     // Centroids of all clusters of this cut, then reassign the small ones.
     Eigen::MatrixXd c = Eigen::MatrixXd::Zero(n, points.cols());
     std::vector<int> cnt(n, 0);
@@ -151,20 +173,10 @@ AgglomerativeResult agglomerativeCentroidClustering(const Eigen::MatrixXd& point
 
   AgglomerativeResult r;
   r.mergeDistances.assign(mergeDist.begin(), mergeDist.begin() + (n - numClusters));
-  // Ids by smallest member index.
-  std::vector<int> idOfRoot(n, -1);
-  r.labels.resize(n);
-  int next = 0;
-  for (int i = 0; i < n; ++i) {
-    if (idOfRoot[root[i]] < 0) idOfRoot[root[i]] = next++;
-    r.labels[i] = idOfRoot[root[i]];
-  }
-  r.sizes.assign(next, 0);
+  labelsFromRoots(root, &r);
+  const int next = static_cast<int>(r.sizes.size());
   r.centroids = Eigen::MatrixXd::Zero(next, points.cols());
-  for (int i = 0; i < n; ++i) {
-    ++r.sizes[r.labels[i]];
-    r.centroids.row(r.labels[i]) += points.row(i);
-  }
+  for (int i = 0; i < n; ++i) r.centroids.row(r.labels[i]) += points.row(i);
   for (int c = 0; c < next; ++c) r.centroids.row(c) /= r.sizes[c];
   return r;
 }
@@ -201,20 +213,16 @@ AgglomerativeResult agglomerativeWardClustering(const Eigen::MatrixXd& points, c
     for (int k = 0; k < n; ++k)
       if (alive[k] && k != bi) c(bi, k) = c(k, bi) = cost(bi, k);
   }
-  std::vector<int> idOfRoot(n, -1);
-  r.labels.resize(n);
-  int next = 0;
+  std::vector<int> root(n);
   for (int i = 0; i < n; ++i) {
-    int root = i;
-    while (parent[root] != root) root = parent[root];
-    if (idOfRoot[root] < 0) idOfRoot[root] = next++;
-    r.labels[i] = idOfRoot[root];
+    root[i] = i;
+    while (parent[root[i]] != root[i]) root[i] = parent[root[i]];
   }
-  r.sizes.assign(next, 0);
+  labelsFromRoots(root, &r);
+  const int next = static_cast<int>(r.sizes.size());
   r.centroids = Eigen::MatrixXd::Zero(next, points.cols());
   Eigen::VectorXd cw = Eigen::VectorXd::Zero(next);
   for (int i = 0; i < n; ++i) {
-    ++r.sizes[r.labels[i]];
     r.centroids.row(r.labels[i]) += weights[i] * points.row(i);
     cw[r.labels[i]] += weights[i];
   }
@@ -236,7 +244,7 @@ AgglomerativeResult agglomerativeAverageClustering(const Eigen::MatrixXd& distan
   Eigen::MatrixXd d = distance;
   std::vector<int> size(n, 1);
   std::vector<char> alive(n, 1);
-  std::vector<std::pair<int, int>> merges;  // (survivor, absorbed)
+  Merges merges;
   AgglomerativeResult r;
   const int stopAt = minClusterSize > 1 ? 1 : numClusters;
   for (int remaining = n; remaining > stopAt; --remaining) {
@@ -250,37 +258,9 @@ AgglomerativeResult agglomerativeAverageClustering(const Eigen::MatrixXd& distan
     size[bi] += size[bj];
     alive[bj] = 0;
   }
-  std::vector<int> parent(n);
-  auto partitionAt = [&](int k) {  // the first n - k merges applied
-    std::iota(parent.begin(), parent.end(), 0);
-    for (int m = 0; m < n - k; ++m) parent[merges[m].second] = merges[m].first;
-    std::vector<int> root(n);
-    for (int i = 0; i < n; ++i) {
-      int x = i;
-      while (parent[x] != x) x = parent[x];
-      root[i] = x;
-    }
-    return root;
-  };
-  std::vector<int> root = partitionAt(numClusters);
+  std::vector<int> root = rootsAfterMerges(merges, n, numClusters);
   if (minClusterSize > 1) {
-    std::vector<int> keep;
-    for (int k = numClusters; k <= n && keep.empty(); ++k) {
-      root = partitionAt(k);
-      std::vector<int> cnt(n, 0);
-      for (int i = 0; i < n; ++i) ++cnt[root[i]];
-      std::vector<int> large;
-      for (int i = 0; i < n; ++i)
-        if (cnt[i] >= minClusterSize) large.push_back(i);
-      if (static_cast<int>(large.size()) < numClusters && k < n) continue;
-      if (static_cast<int>(large.size()) < numClusters) {  // no cut qualifies: the largest of the finest cut
-        large.resize(n);
-        std::iota(large.begin(), large.end(), 0);
-      }
-      std::stable_sort(large.begin(), large.end(), [&](int x, int y) { return cnt[x] > cnt[y]; });
-      large.resize(numClusters);
-      keep = large;
-    }
+    const std::vector<int> keep = survivorsOfCoarsestCut(merges, n, numClusters, minClusterSize, {}, 1, &root);
     // Every other cluster of the cut joins the survivor with the smallest mean distance to it.
     std::vector<std::vector<int>> members(n);
     for (int i = 0; i < n; ++i) members[root[i]].push_back(i);
@@ -307,15 +287,7 @@ AgglomerativeResult agglomerativeAverageClustering(const Eigen::MatrixXd& distan
     }
     for (int i = 0; i < n; ++i) root[i] = target[root[i]];
   }
-  std::vector<int> idOfRoot(n, -1);
-  r.labels.resize(n);
-  int next = 0;
-  for (int i = 0; i < n; ++i) {
-    if (idOfRoot[root[i]] < 0) idOfRoot[root[i]] = next++;
-    r.labels[i] = idOfRoot[root[i]];
-  }
-  r.sizes.assign(next, 0);
-  for (int l : r.labels) ++r.sizes[l];
+  labelsFromRoots(root, &r);
   return r;
 }
 
