@@ -26,7 +26,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr char kCacheMagic[8] = {'P', 'S', 'D', 'E', 'S', 'C', '0', '1'};
-constexpr std::uint32_t kCacheVersion = 1;
+constexpr std::uint32_t kCacheVersion = 2;  // 2: the Curvature block subsamples large meshes
 // The cache header records the layout of the first five blocks only (the format predates the Spin
 // block; keeping it keeps every existing cache file valid). The Spin block, when on, is the
 // remainder of the columns, and its size is checked through the column count.
@@ -269,9 +269,29 @@ Eigen::MatrixXd computeCurvatureBlock(const Mesh& mesh, const std::vector<double
   const int F = mesh.numFaces();
   Mesh::Vertices verts = mesh.vertices() * s;
   const Mesh::Vertices cents = mesh.faceCentroids() * s;
-  PointCloud cloud{verts.data(), static_cast<std::size_t>(verts.rows())};
-  KdTree3 tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  tree.buildIndex();
+  const int V = static_cast<int>(verts.rows());
+  // Large meshes: a ball of radius r holds about V pi r^2 vertices (unit total area), 3600 for the
+  // 0.08 ball of a 178K-vertex mesh, which made this block 26 s of 63 for a 356K-face mesh. Above
+  // kTargetPoints expected vertices the fit uses a seeded uniform subset of the vertices sized for
+  // ~kTargetPoints per ball (as the Pca block does); a quadric fit to 1000 points is as well posed.
+  // Below it (every ball of a mesh up to ~50K vertices, so all of ../shared/data/labeledDb) all
+  // vertices are used, exactly as before.
+  constexpr double kTargetPoints = 1000.0;
+  Mesh::Vertices shuffled;
+  Eigen::VectorXd unusedArea;
+  bool anySubsampled = false;
+  for (double r : radii) anySubsampled |= V * kPi * r * r > kTargetPoints;
+  if (anySubsampled) seededPrefix(verts, Eigen::VectorXd::Zero(V), V, 0xc0a7u, true, shuffled, unusedArea);
+  std::vector<std::unique_ptr<PointCloud>> clouds;
+  std::vector<std::unique_ptr<KdTree3>> trees;
+  for (double r : radii) {
+    const double expected = V * kPi * r * r;
+    const bool sub = expected > kTargetPoints;
+    const int n = sub ? std::min(V, std::max(64, static_cast<int>(V * kTargetPoints / expected))) : V;
+    clouds.push_back(std::make_unique<PointCloud>(PointCloud{sub ? shuffled.data() : verts.data(), std::size_t(n)}));
+    trees.push_back(std::make_unique<KdTree3>(3, *clouds.back(), nanoflann::KDTreeSingleIndexAdaptorParams(16)));
+    trees.back()->buildIndex();
+  }
   const std::size_t minPoints = std::min<std::size_t>(12, verts.rows());
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(F, 6 * int(radii.size()));
   parallelFaces(F, control, "descriptors: curvature", [&](int f) {
@@ -286,6 +306,8 @@ Eigen::MatrixXd computeCurvatureBlock(const Mesh& mesh, const std::vector<double
     const Eigen::Vector3d t1 = n.cross(a).normalized();
     const Eigen::Vector3d t2 = n.cross(t1);
     for (std::size_t k = 0; k < radii.size(); ++k) {
+      const KdTree3& tree = *trees[k];
+      const double* pts = clouds[k]->data;
       hits.clear();
       tree.radiusSearch(c.data(), radii[k] * radii[k], hits, nanoflann::SearchParams(32, 0.f, false));
       double r = radii[k];
@@ -300,7 +322,8 @@ Eigen::MatrixXd computeCurvatureBlock(const Mesh& mesh, const std::vector<double
       Eigen::MatrixXd A(hits.size(), 6);
       Eigen::VectorXd b(hits.size());
       for (std::size_t i = 0; i < hits.size(); ++i) {
-        const Eigen::Vector3d d = (verts.row(hits[i].first).transpose() - c) / r;  // unit-scale fit
+        const Eigen::Vector3d d =
+            (Eigen::Map<const Eigen::Vector3d>(pts + 3 * hits[i].first) - c) / r;  // unit-scale fit
         const double x = d.dot(t1), y = d.dot(t2);
         A.row(i) << x * x, x * y, y * y, x, y, 1.0;
         b[i] = d.dot(n);

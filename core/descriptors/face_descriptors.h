@@ -16,7 +16,9 @@
 //             area-weighted normal of the faces in that ball; principal curvatures k1 >= k2 of the
 //             fit at the origin, reported dimensionless (times r): k1 r, k2 r, mean H r,
 //             Gaussian K r^2, curvedness sqrt((k1^2+k2^2)/2) r, shape index
-//             (2/pi) atan2(k1+k2, k1-k2) in [-1, 1] (+1 convex umbilic, 0 plane).
+//             (2/pi) atan2(k1+k2, k1-k2) in [-1, 1] (+1 convex umbilic, 0 plane). A ball expected to
+//             hold over 1000 vertices (meshes above ~50K vertices) is fitted to a seeded uniform
+//             subset of ~1000 of them.
 //  Sdf        3: shape diameter function (computeShapeDiameter, core/geometry): SDF/sqrt(area),
 //             log(1 + 4 SDF/sqrt(area)), and the [0,1] log-normalised value. Faces without a hit
 //             get the mesh's median.

@@ -280,6 +280,34 @@ class TestSupervisedDescriptors : public QObject {
       }
   }
 
+  void largeMeshCurvatureSubsamplesItsBalls() {
+    // icosphere(6): 40,962 vertices, so the r = 0.1 ball holds ~1290 of them, above the 1000 the
+    // block fits to: the fit uses a seeded uniform subset. r = 0.05 (~320) uses all of them. Both
+    // must still give the analytic curvature 1/R, and the subset must not depend on the run.
+    const Mesh m = icosphere(6, 3.0);
+    QVERIFY(m.numVertices() * M_PI * 0.1 * 0.1 > 1000.0);
+    QVERIFY(m.numVertices() * M_PI * 0.05 * 0.05 < 1000.0);
+    const std::vector<double> radii{0.05, 0.1};
+    QElapsedTimer t;
+    t.start();
+    const Eigen::MatrixXd c = computeCurvatureBlock(m, radii);
+    qInfo("curvature block, %d faces: %lld ms", m.numFaces(), static_cast<long long>(t.elapsed()));
+    const double kTrue = 1.0 / (3.0 / std::sqrt(m.totalArea()));
+    for (std::size_t s = 0; s < radii.size(); ++s) {
+      double worst = 0.0;
+      for (int f = 0; f < m.numFaces(); f += 211) {
+        worst = std::max(worst, std::abs(c(f, 6 * s + 0) / radii[s] - kTrue) / kTrue);
+        worst = std::max(worst, std::abs(c(f, 6 * s + 1) / radii[s] - kTrue) / kTrue);
+        QVERIFY(std::abs(c(f, 6 * s + 5) - 1.0) < 0.05);
+      }
+      qInfo("r = %.2f: worst relative curvature error %.4f", radii[s], worst);
+      // The fit's own error (all vertices): 0.8% at r = 0.05, 3.3% at r = 0.1, where a 20-degree cap of the
+      // sphere is no longer a quadric; the subset at r = 0.1 measured 3.33% against 3.31% with all vertices.
+      QVERIFY2(worst < 0.04, qPrintable(QString::number(worst)));
+    }
+    QVERIFY(computeCurvatureBlock(m, {0.1}) == c.rightCols(6));
+  }
+
   void planeFlat() {
     const Mesh m = grid(40);
     const Eigen::MatrixXd c = computeCurvatureBlock(m, {0.05, 0.1});
