@@ -178,27 +178,32 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
   Eigen::MatrixXd out(F, 4 * int(radii.size()));
   parallelFaces(F, control, "descriptors: pca", [&](int f) {
     std::vector<std::pair<std::uint32_t, double>> hits;
+    std::vector<std::uint32_t> idx;
     const double* q = pts.data() + 3 * f;
     const Eigen::Vector3d nf = mesh.faceNormals().row(f).transpose();
     for (std::size_t k = 0; k < radii.size(); ++k) {
       hits.clear();
       trees[k]->radiusSearch(q, radii[k] * radii[k], hits, nanoflann::SearchParams(32, 0.f, false));
-      std::sort(hits.begin(), hits.end());  // fixed summation order
+      // Fixed summation order: by point index (unique, so the same order as sorting the pairs, at
+      // half the cost; the sort was a fifth of all descriptor time on a 356K-face mesh).
+      idx.resize(hits.size());
+      for (std::size_t i = 0; i < hits.size(); ++i) idx[i] = hits[i].first;
+      std::sort(idx.begin(), idx.end());
       double w = 0.0;
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-      for (const auto& h : hits) {
-        w += shuffledArea[h.first];
-        mean += shuffledArea[h.first] * shuffled.row(h.first).transpose();
+      for (const std::uint32_t h : idx) {
+        w += shuffledArea[h];
+        mean += shuffledArea[h] * shuffled.row(h).transpose();
       }
-      if (hits.size() < 3 || !(w > 0.0)) {
+      if (idx.size() < 3 || !(w > 0.0)) {
         out.block<1, 4>(f, 4 * k) << 0.0, 0.0, 0.0, 1.0;
         continue;
       }
       mean /= w;
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-      for (const auto& h : hits) {
-        const Eigen::Vector3d d = shuffled.row(h.first).transpose() - mean;
-        cov += shuffledArea[h.first] * d * d.transpose();
+      for (const std::uint32_t h : idx) {
+        const Eigen::Vector3d d = shuffled.row(h).transpose() - mean;
+        cov += shuffledArea[h] * d * d.transpose();
       }
       cov /= w;
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
