@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 
 #include "util/errors.h"
 
@@ -55,9 +56,14 @@ std::vector<int> labelSegments(const Mesh& mesh, const std::vector<int>& faceLab
 }
 
 namespace {
+// ASCII letters, digits, '-', '_' and '.' stay, and so do the bytes of multi-byte UTF-8 characters
+// (a mesh "é46" or a part "pièce" keeps its name); every other character (path separators, spaces,
+// shell and Windows-reserved characters, control bytes) becomes '_'.
 std::string safeName(std::string s) {
-  for (char& c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) c = '_';
+  for (char& c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (!(u >= 0x80 || std::isalnum(u) || c == '-' || c == '_' || c == '.')) c = '_';
+  }
   return s.empty() ? std::string("label") : s;
 }
 }  // namespace
@@ -104,13 +110,18 @@ std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labe
   }
   MeshWriteOptions w;
   w.format = options.format;
+  // Two labels can map to one file name ("leg 1" and "leg/1", or a part named "unlabelled"): the
+  // later one gets a suffix, so no file of this export overwrites another.
+  std::set<std::string> used;
   for (std::size_t g = 0; g < buckets.size(); ++g) {
     if (buckets[g].empty()) continue;
     const int label = labels.faceLabels[static_cast<std::size_t>(buckets[g].front())];
     if (label < 0 && !options.includeUnlabelled) continue;
-    std::string name = options.mode == ExportMode::PerLabel
-                           ? base + "_" + labelName(label)
-                           : base + "_seg" + std::to_string(g) + "_" + labelName(label);
+    const std::string stem = options.mode == ExportMode::PerLabel
+                                 ? base + "_" + labelName(label)
+                                 : base + "_seg" + std::to_string(g) + "_" + labelName(label);
+    std::string name = stem;
+    for (int k = 2; !used.insert(name).second; ++k) name = stem + "_" + std::to_string(k);
     const fs::path p = outDir / (name + ext);
     writeMesh(p, extractFaces(mesh, buckets[g], name), w);
     written.push_back(p);

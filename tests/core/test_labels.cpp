@@ -245,6 +245,26 @@ class TestLabels : public QObject {
     QCOMPARE(only.vocabulary, set.vocabulary);
   }
 
+  void meshesWithOneNameAreBothSkipped() {
+    // "a.off" and "a.obj" would share a_labels.txt and every <name>.json/.seg output: neither is used,
+    // and each says which file it clashes with. A .ply beside a mesh stays that mesh's label file.
+    const fs::path dir = tmp("same_stem");
+    fs::create_directories(dir);
+    const Mesh cube = test::unitCube();
+    writeMesh(dir / "a.off", cube);
+    writeMesh(dir / "a.obj", cube);
+    writeMesh(dir / "b.off", cube);
+    writeLabels(dir / "a_labels.txt", cube, cubeLabels());
+    const ShapeSet set = loadShapeSet(dir);
+    QCOMPARE(static_cast<int>(set.shapes.size()), 3);
+    QCOMPARE(set.numLoaded(), 1);
+    QVERIFY(set.shapes[2].loaded && set.shapes[2].name == "b");
+    QVERIFY2(QString::fromStdString(set.shapes[0].error).contains("same name (a.off)"), set.shapes[0].error.c_str());
+    QVERIFY2(QString::fromStdString(set.shapes[1].error).contains("same name (a.obj)"), set.shapes[1].error.c_str());
+    const std::vector<fs::path> files = listMeshFiles(dir);
+    QVERIFY(sameStemProblem(files, 2).empty());
+  }
+
   void exportModes() {
     const Mesh cube = test::unitCube();
     const Labeling l = cubeLabels();
@@ -265,6 +285,22 @@ class TestLabels : public QObject {
     QCOMPARE(segments, 3);  // bottom, top (unlabelled), the four sides are connected
     o.includeUnlabelled = false;
     QCOMPARE(static_cast<int>(exportSegmentedMesh(cube, l, out / "nolab", o).size()), 2);
+    // Names: UTF-8 letters stay; "leg 1", "leg/1" and "leg_1" map to one name, and a part named
+    // "unlabelled" to the unlabelled faces' name: each still gets its own file, none overwritten.
+    const Mesh named(cube.vertices(), cube.faces(), {}, "cubé");
+    Labeling n = Labeling::unlabelled(12);
+    const std::vector<std::string> names{"leg 1", "leg/1", "leg_1", "pièce", "unlabelled"};
+    for (int f = 0; f < 10; ++f) n.faceLabels[static_cast<std::size_t>(f)] = n.labelId(names[f / 2]);
+    o.mode = ExportMode::PerLabel;
+    o.includeUnlabelled = true;
+    files = exportSegmentedMesh(named, n, out / "names", o);
+    std::vector<std::string> got;
+    for (const auto& f : files) {
+      got.push_back(f.filename().string());
+      QCOMPARE(readMesh(f).numFaces(), 2);
+    }
+    QCOMPARE(got, (std::vector<std::string>{"cubé_leg_1.off", "cubé_leg_1_2.off", "cubé_leg_1_3.off", "cubé_pièce.off",
+                                            "cubé_unlabelled.off", "cubé_unlabelled_2.off"}));
   }
 
   void realLabelledMesh() {
