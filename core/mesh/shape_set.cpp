@@ -59,6 +59,14 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
   return out;
 }
 
+std::string sameStemProblem(const std::vector<fs::path>& files, std::size_t i) {
+  for (std::size_t j = 0; j < files.size(); ++j)
+    if (j != i && files[j].stem() == files[i].stem())
+      return "another mesh of the folder has the same name (" + files[j].filename().string() +
+             "): the two would share their label file and outputs; rename one";
+  return {};
+}
+
 ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, const RunControl& control) {
   ShapeSet set;
   set.folder = folder;
@@ -69,6 +77,11 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
     ShapeEntry e;
     e.name = files[i].stem().string();
     e.meshPath = files[i];
+    if (std::string clash = sameStemProblem(files, i); !clash.empty()) {
+      e.error = std::move(clash);
+      set.shapes.push_back(std::move(e));
+      continue;
+    }
     if (options.loadLabels && options.onlyLabelled) {
       e.labelPath = findLabelFile(files[i]);
       if (!e.labelPath) {

@@ -47,6 +47,12 @@ std::optional<std::filesystem::path> findLabelFile(const std::filesystem::path& 
 // Meshes (.off .obj .ply .stl) directly in folder. Throws IoError when folder is not a folder.
 std::vector<std::filesystem::path> listMeshFiles(const std::filesystem::path& folder);
 
+// Two meshes of one folder with the same stem ("46.off" and "46.obj") would share their label file
+// and every per-shape output (<stem>.json, <stem>.seg), so one would silently overwrite the other.
+// Which one the label file belongs to is ambiguous, so neither is used: for files[i], the reason it
+// is skipped when another file has its stem (naming that file), or empty. Threading: pure.
+std::string sameStemProblem(const std::vector<std::filesystem::path>& files, std::size_t i);
+
 // Loads every mesh of a folder with its labels. Throws IoError only when the folder itself cannot
 // be read; Cancelled on cancellation.
 ShapeSet loadShapeSet(const std::filesystem::path& folder, const ShapeSetOptions& options = {},

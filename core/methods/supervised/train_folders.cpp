@@ -144,6 +144,11 @@ FolderLabelingResult labelFolder(const SupervisedModel& model, const std::filesy
     FolderLabelingShape s;
     s.meshPath = meshes[i];
     s.name = meshes[i].stem().string();
+    if (const std::string clash = sameStemProblem(meshes, i); !clash.empty()) {
+      s.status = "skipped: " + clash;
+      out.shapes.push_back(std::move(s));
+      continue;
+    }
     try {
       const Mesh mesh = readMesh(meshes[i]);
       s.faces = mesh.numFaces();
