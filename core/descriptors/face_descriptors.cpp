@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -177,18 +178,31 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
   }
   Eigen::MatrixXd out(F, 4 * int(radii.size()));
   parallelFaces(F, control, "descriptors: pca", [&](int f) {
-    std::vector<std::pair<std::uint32_t, double>> hits;
-    std::vector<std::uint32_t> idx;
+    thread_local std::vector<std::pair<std::uint32_t, double>> hits;
+    thread_local std::vector<std::uint32_t> idx;
+    thread_local std::vector<std::uint64_t> bits;
     const double* q = pts.data() + 3 * f;
     const Eigen::Vector3d nf = mesh.faceNormals().row(f).transpose();
     for (std::size_t k = 0; k < radii.size(); ++k) {
       hits.clear();
       trees[k]->radiusSearch(q, radii[k] * radii[k], hits, nanoflann::SearchParams(32, 0.f, false));
-      // Fixed summation order: by point index (unique, so the same order as sorting the pairs, at
-      // half the cost; the sort was a fifth of all descriptor time on a 356K-face mesh).
+      // Fixed summation order: ascending point index (the indices are unique). Sorting was a fifth of
+      // all descriptor time on a 356K-face mesh; when the cloud is small against the hits (the
+      // subsampled large balls), a bitmap of the cloud gives the same order in O(n / 64).
+      const std::size_t n = clouds[k]->n;
       idx.resize(hits.size());
-      for (std::size_t i = 0; i < hits.size(); ++i) idx[i] = hits[i].first;
-      std::sort(idx.begin(), idx.end());
+      if (n / 64 < 2 * hits.size()) {
+        bits.resize(std::max(bits.size(), n / 64 + 1), 0);  // all zero between uses
+        for (const auto& h : hits) bits[h.first >> 6] |= std::uint64_t{1} << (h.first & 63);
+        std::size_t m = 0;
+        for (std::size_t w = 0; w <= n / 64; ++w)
+          for (std::uint64_t b = bits[w]; b; b &= b - 1)
+            idx[m++] = static_cast<std::uint32_t>(64 * w + static_cast<std::size_t>(std::countr_zero(b)));
+        for (std::size_t w = 0; w <= n / 64; ++w) bits[w] = 0;
+      } else {
+        for (std::size_t i = 0; i < hits.size(); ++i) idx[i] = hits[i].first;
+        std::sort(idx.begin(), idx.end());
+      }
       double w = 0.0;
       Eigen::Vector3d mean = Eigen::Vector3d::Zero();
       for (const std::uint32_t h : idx) {
