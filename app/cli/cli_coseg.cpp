@@ -133,6 +133,7 @@ int runCoseg(const Args& args) {
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
   const fs::path outDir = *out;
+  requireOutputOutsideFolder(dir, outDir, "coseg");
   const bool guided = args.flag("guided");
   CosegOptions o = optionsFrom(args, outDir / ".cache", guided);
   const auto t0 = Clock::now();

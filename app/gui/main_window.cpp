@@ -1198,6 +1198,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
       QStringLiteral("co-segment"),
       [folder, out, o, guided = request.guided](const RunControl& c) mutable {
         const auto t0 = std::chrono::steady_clock::now();
+        requireOutputOutsideFolder(folder, out, "co-segment dataset");
         ShapeSetOptions so;
         so.badLabelsSkipShape = guided;  // unguided, label files are only compared with, never needed
         const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder

@@ -59,6 +59,13 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
   return out;
 }
 
+void requireOutputOutsideFolder(const fs::path& folder, const fs::path& out, const std::string& what) {
+  std::error_code ec;
+  if (fs::exists(out, ec) && fs::equivalent(out, folder, ec))
+    throw InvalidInput(what + ": the output folder " + out.string() +
+                       " is the input folder; the label files next to the meshes would be overwritten");
+}
+
 std::string sameStemProblem(const std::vector<fs::path>& files, std::size_t i) {
   for (std::size_t j = 0; j < files.size(); ++j)
     if (j != i && files[j].stem() == files[i].stem())

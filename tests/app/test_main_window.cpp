@@ -1160,6 +1160,14 @@ class TestMainWindow : public QObject {
     QVERIFY2(message.contains("labelled shape") && message.contains("guided_set"), qPrintable(message));
     QVERIFY(!fs::exists(fs::path(none.toStdString()) / "report.json"));
     QCOMPARE(w.lastCosegFolder(), out);
+    // The shapes folder as the output folder: refused before any work, nothing written into it.
+    message.clear();
+    closeNextMessageBox(&message);
+    w.startCosegmentation({QString::fromStdString(set.string()), 3, QString::fromStdString(set.string()), false});
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(!message.isEmpty(), 5000);
+    QVERIFY2(message.contains("is the input folder"), qPrintable(message));
+    QVERIFY(!fs::exists(set / "report.json"));
   }
 
   // View > Colour by dihedral angle: the scalar shown is core's per-face sharpest edge; it excludes

@@ -299,6 +299,16 @@ class TestCliCoseg : public QObject {
     r = runCli({"coseg", glasses(), "--labels", "3", "--out", m_dir.filePath("c"), "--clustering", "bogus"});
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("--clustering"));
+    // --out the shapes folder itself: <name>.json would overwrite or shadow the shapes' label files.
+    const QString copy = m_dir.filePath("in_place");
+    QVERIFY(QDir().mkpath(copy));
+    for (const QString& f : QDir(glasses()).entryList(QDir::Files))
+      QVERIFY(QFile::copy(glasses() + "/" + f, copy + "/" + f));
+    const QStringList before = QDir(copy).entryList(QDir::Files);
+    r = runCli({"coseg", copy, "--labels", "3", "--out", copy + "/.", "--no-cache"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is the input folder"), r.err.constData());
+    QCOMPARE(QDir(copy).entryList(QDir::Files), before);
     // Every method flag is accepted by both commands (they share one list).
     const QString variantOut = m_dir.filePath("variants");
     r = runCli({"coseg", glasses(), "--labels", "3", "--out", variantOut, "--local-scaling", "7", "--clustering",

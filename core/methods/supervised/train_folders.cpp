@@ -130,10 +130,8 @@ FolderLabelingResult labelFolder(const SupervisedModel& model, const std::filesy
                                  const RunControl& control) {
   namespace fs = std::filesystem;
   const auto t0 = Clock::now();
+  requireOutputOutsideFolder(folder, outDir, "label folder");
   std::error_code ec;
-  if (fs::exists(outDir, ec) && fs::equivalent(outDir, folder, ec))
-    throw InvalidInput("label folder: the output folder " + outDir.string() +
-                       " is the input folder; the label files next to the meshes would be overwritten");
   const std::vector<fs::path> meshes = listMeshFiles(folder);  // IoError: not a folder
   fs::create_directories(outDir, ec);
   if (ec) throw IoError(outDir.string(), "cannot create output folder: " + ec.message());
