@@ -132,6 +132,7 @@ int runExport(const Args& args) {
   o.format = choice<MeshFormat>(args, "format", "ply",
                                 {{"ply", MeshFormat::Ply}, {"obj", MeshFormat::Obj}, {"off", MeshFormat::Off}});
   o.includeUnlabelled = !args.flag("no-unlabelled");
+  o.protectedFiles = {meshPath, labelsPath};
   const auto files = exportSegmentedMesh(mesh, labels, *outDir, o);
   for (const auto& f : files) std::printf("%s\n", f.string().c_str());
   return 0;

@@ -262,7 +262,10 @@ void LabelDocument::loadLabels(const QString& path) {
 
 std::vector<fs::path> LabelDocument::exportMesh(const QString& outDir, const ExportOptions& options) {
   if (!m_mesh) throw InvalidInput("exportMesh: no mesh");
-  return exportSegmentedMesh(*m_mesh, m_labels, toPath(outDir), options);
+  ExportOptions o = options;
+  if (!m_meshPath.isEmpty()) o.protectedFiles.push_back(toPath(m_meshPath));
+  if (!m_labelPath.isEmpty()) o.protectedFiles.push_back(toPath(m_labelPath));
+  return exportSegmentedMesh(*m_mesh, m_labels, toPath(outDir), o);
 }
 
 QString LabelDocument::autosavePath() const {

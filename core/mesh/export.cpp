@@ -71,60 +71,75 @@ std::string safeName(std::string s) {
 std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labels, const fs::path& outDir,
                                           const ExportOptions& options) {
   validateLabeling(labels, mesh);
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (!fs::is_directory(outDir, ec)) throw IoError(outDir.string(), "cannot create output folder");
   const std::string base = safeName(mesh.name().empty() ? std::string("mesh") : mesh.name());
   const std::string ext = "." + std::string(meshFormatName(options.format));
   auto labelName = [&](int l) {
     return l < 0 ? std::string("unlabelled") : safeName(labels.names[static_cast<std::size_t>(l)]);
   };
+  // The files to write (Whole: one, with no face list), planned before anything is written.
+  struct Planned {
+    fs::path path;
+    std::string name;
+    std::vector<int> faces;
+  };
+  std::vector<Planned> plan;
+  if (options.mode == ExportMode::Whole) {
+    plan.push_back({outDir / (base + ext), base, {}});
+  } else {
+    std::vector<int> group;  // per face: label (PerLabel) or segment (PerSegment)
+    int groups = 0;
+    if (options.mode == ExportMode::PerLabel) {
+      group = labels.faceLabels;
+      groups = labels.numLabels();
+    } else {
+      group = labelSegments(mesh, labels.faceLabels, &groups);
+    }
+    // Bucket faces by group; unlabelled PerLabel faces go to bucket "groups".
+    std::vector<std::vector<int>> buckets(static_cast<std::size_t>(groups) + 1);
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const int g = group[static_cast<std::size_t>(f)];
+      buckets[g < 0 ? static_cast<std::size_t>(groups) : static_cast<std::size_t>(g)].push_back(f);
+    }
+    // Two labels can map to one file name ("leg 1" and "leg/1", or a part named "unlabelled"): the
+    // later one gets a suffix, so no file of this export overwrites another.
+    std::set<std::string> used;
+    for (std::size_t g = 0; g < buckets.size(); ++g) {
+      if (buckets[g].empty()) continue;
+      const int label = labels.faceLabels[static_cast<std::size_t>(buckets[g].front())];
+      if (label < 0 && !options.includeUnlabelled) continue;
+      const std::string stem = options.mode == ExportMode::PerLabel
+                                   ? base + "_" + labelName(label)
+                                   : base + "_seg" + std::to_string(g) + "_" + labelName(label);
+      std::string name = stem;
+      for (int k = 2; !used.insert(name).second; ++k) name = stem + "_" + std::to_string(k);
+      plan.push_back({outDir / (name + ext), name, std::move(buckets[g])});
+    }
+  }
+  std::error_code ec;
+  for (const Planned& p : plan)
+    for (const fs::path& keep : options.protectedFiles)
+      if (fs::exists(p.path, ec) && fs::equivalent(p.path, keep, ec))
+        throw InvalidInput("export: " + p.path.string() +
+                           " is the file being exported from; choose another output folder or format");
+  fs::create_directories(outDir, ec);
+  if (!fs::is_directory(outDir, ec)) throw IoError(outDir.string(), "cannot create output folder");
   std::vector<fs::path> written;
+  MeshWriteOptions w;
+  w.format = options.format;
   if (options.mode == ExportMode::Whole) {
     std::vector<Rgb> colours(labels.faceLabels.size(), Rgb{180, 180, 180});
     for (std::size_t f = 0; f < colours.size(); ++f)
       if (labels.faceLabels[f] >= 0) colours[f] = labels.colours[static_cast<std::size_t>(labels.faceLabels[f])];
-    MeshWriteOptions w;
-    w.format = options.format;
     w.faceLabels = &labels.faceLabels;
     w.labelNames = &labels.names;
     w.faceColours = &colours;
-    const fs::path p = outDir / (base + ext);
-    writeMesh(p, mesh, w);
-    written.push_back(p);
+    writeMesh(plan.front().path, mesh, w);
+    written.push_back(plan.front().path);
     return written;
   }
-  std::vector<int> group;  // per face: label (PerLabel) or segment (PerSegment)
-  int groups = 0;
-  if (options.mode == ExportMode::PerLabel) {
-    group = labels.faceLabels;
-    groups = labels.numLabels();
-  } else {
-    group = labelSegments(mesh, labels.faceLabels, &groups);
-  }
-  // Bucket faces by group; unlabelled PerLabel faces go to bucket "groups".
-  std::vector<std::vector<int>> buckets(static_cast<std::size_t>(groups) + 1);
-  for (int f = 0; f < mesh.numFaces(); ++f) {
-    const int g = group[static_cast<std::size_t>(f)];
-    buckets[g < 0 ? static_cast<std::size_t>(groups) : static_cast<std::size_t>(g)].push_back(f);
-  }
-  MeshWriteOptions w;
-  w.format = options.format;
-  // Two labels can map to one file name ("leg 1" and "leg/1", or a part named "unlabelled"): the
-  // later one gets a suffix, so no file of this export overwrites another.
-  std::set<std::string> used;
-  for (std::size_t g = 0; g < buckets.size(); ++g) {
-    if (buckets[g].empty()) continue;
-    const int label = labels.faceLabels[static_cast<std::size_t>(buckets[g].front())];
-    if (label < 0 && !options.includeUnlabelled) continue;
-    const std::string stem = options.mode == ExportMode::PerLabel
-                                 ? base + "_" + labelName(label)
-                                 : base + "_seg" + std::to_string(g) + "_" + labelName(label);
-    std::string name = stem;
-    for (int k = 2; !used.insert(name).second; ++k) name = stem + "_" + std::to_string(k);
-    const fs::path p = outDir / (name + ext);
-    writeMesh(p, extractFaces(mesh, buckets[g], name), w);
-    written.push_back(p);
+  for (const Planned& p : plan) {
+    writeMesh(p.path, extractFaces(mesh, p.faces, p.name), w);
+    written.push_back(p.path);
   }
   return written;
 }

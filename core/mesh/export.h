@@ -26,11 +26,15 @@ struct ExportOptions {
   ExportMode mode = ExportMode::Whole;
   MeshFormat format = MeshFormat::Ply;  // Whole: PLY = colour per label + label property, OBJ = groups
   bool includeUnlabelled = true;        // PerLabel/PerSegment: also write the unlabelled faces
+  // Files this export must never replace: the mesh and label files it was read from (exporting a
+  // whole "46.off" as OFF into its own folder would otherwise overwrite the input).
+  std::vector<std::filesystem::path> protectedFiles;
 };
 
 // Writes into outDir (created if missing), each file atomically. Returns the files written.
 // File names: <mesh>.<ext> (Whole), <mesh>_<label>.<ext>, <mesh>_seg<k>_<label>.<ext>.
-// Throws IoError, InvalidInput (labels do not fit the mesh).
+// Throws IoError, InvalidInput (labels do not fit the mesh; an output would replace one of
+// protectedFiles: then nothing is written).
 std::vector<std::filesystem::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labels,
                                                        const std::filesystem::path& outDir,
                                                        const ExportOptions& options = {});

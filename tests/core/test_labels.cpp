@@ -301,6 +301,22 @@ class TestLabels : public QObject {
     }
     QCOMPARE(got, (std::vector<std::string>{"cubé_leg_1.off", "cubé_leg_1_2.off", "cubé_leg_1_3.off", "cubé_pièce.off",
                                             "cubé_unlabelled.off", "cubé_unlabelled_2.off"}));
+    // Exporting a whole "cube.off" as OFF into its own folder would replace the input: refused, the
+    // file untouched. Another format, or a protected file that is not an output, is fine.
+    const fs::path src = out / "src";
+    fs::create_directories(src);
+    const Mesh c(cube.vertices(), cube.faces(), {}, "cube");
+    writeMesh(src / "cube.off", c);
+    writeLabels(src / "cube_labels.txt", c, l);
+    const auto size = fs::file_size(src / "cube.off");
+    ExportOptions whole;
+    whole.format = MeshFormat::Off;
+    whole.protectedFiles = {src / "cube.off", src / "cube_labels.txt"};
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, exportSegmentedMesh(c, l, src, whole));
+    QCOMPARE(fs::file_size(src / "cube.off"), size);
+    QCOMPARE(readMesh(src / "cube.off").numFaces(), 12);
+    whole.format = MeshFormat::Ply;
+    QCOMPARE(exportSegmentedMesh(c, l, src, whole).front(), src / "cube.ply");
   }
 
   void realLabelledMesh() {
