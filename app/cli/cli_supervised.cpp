@@ -201,6 +201,20 @@ int runLabel(const Args& args) {
           "--probabilities and --truth are for one mesh; a folder is scored against the label files in it");
     return runLabelFolder(model, meshPath, *out, args);
   }
+  // Outputs must not replace the inputs (with --out = --truth the labels were scored against
+  // themselves: 100%).
+  auto sameFile = [](const fs::path& a, const fs::path& b) {
+    std::error_code ec;
+    return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+  };
+  const fs::path outPath = *out;
+  const auto truthArg = args.value("truth");
+  const auto probArg = args.value("probabilities");
+  if (sameFile(outPath, meshPath) || (probArg && sameFile(*probArg, meshPath)))
+    throw UsageError("--out and --probabilities must not be the mesh file " + meshPath.string());
+  if (truthArg && (sameFile(outPath, *truthArg) || (probArg && sameFile(*probArg, *truthArg))))
+    throw UsageError("--out and --probabilities must not be the --truth file " + *truthArg +
+                     ": the labels would be scored against themselves");
   const Mesh mesh = readMesh(meshPath);
   const auto t0 = Clock::now();
   const MeshLabeling r = labelMeshWithModel(model, mesh, cacheDir(args), progress(args.flag("quiet")));

@@ -218,6 +218,23 @@ class TestCliSupervised : public QObject {
     QVERIFY2(r.err.contains("same name (47.obj)") && r.err.contains("same name (47.off)"), r.err.constData());
     QVERIFY(!QFile::exists(out2 + "/47.json"));
   }
+  void labelRefusesToReplaceItsInputs() {
+    // --out = --truth would score the labels against themselves (it printed 100%); --out = the mesh
+    // would replace it. Both are usage errors, and the files stay as they were.
+    const QString truth = tmp("own_truth.txt");
+    QVERIFY(QFile::copy(q(glassesDir() / "46_labels.txt"), truth));
+    const QByteArray before = test::readWholeFile(truth);
+    CliRun r = runCli(QStringList{"label", m_model, glassesMesh("46"), "--out", truth, "--truth", truth} + cache());
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("scored against themselves"), r.err.constData());
+    QCOMPARE(test::readWholeFile(truth), before);
+    const QString mesh = tmp("own_mesh.off");
+    QVERIFY(QFile::copy(glassesMesh("46"), mesh));
+    r = runCli(QStringList{"label", m_model, mesh, "--out", mesh} + cache());
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("must not be the mesh file"), r.err.constData());
+    QCOMPARE(readMesh(mesh.toStdString()).numFaces(), readMesh(glassesMesh("46").toStdString()).numFaces());
+  }
   void labelReportsForeignTruthVocabulary() {
     // A ground truth with a label the model does not know: a warning naming it, not a failure.
     const QString truth = tmp("foreign_truth.txt");
