@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <filesystem>
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
@@ -93,6 +94,15 @@ void printJson(const std::string& json) {
   std::fwrite(json.data(), 1, json.size(), stdout);
   std::fputc('\n', stdout);
   std::fflush(stdout);
+}
+
+void rejectOutputOverInputs(const std::string& option, const std::string& output,
+                            const std::vector<std::string>& inputs) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const std::string& in : inputs)
+    if (fs::exists(output, ec) && fs::exists(in, ec) && fs::equivalent(output, in, ec))
+      throw UsageError(option + " " + output + " is an input of this command (" + in + "); it would be replaced");
 }
 
 }  // namespace partscope::cli

@@ -69,6 +69,11 @@ struct Registrar {
 // Writes a JSON document (pretty, 2 spaces) to stdout.
 void printJson(const std::string& json);
 
+// UsageError when the output file of `option` is one of the inputs (the same file, by
+// std::filesystem::equivalent): writing it would replace an input, or score a result against itself.
+void rejectOutputOverInputs(const std::string& option, const std::string& output,
+                            const std::vector<std::string>& inputs);
+
 }  // namespace partscope::cli
 
 #define PARTSCOPE_CLI_CAT2(a, b) a##b

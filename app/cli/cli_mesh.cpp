@@ -150,6 +150,8 @@ int runCompare(const Args& args) {
   o.matching = choice<LabelMatching>(
       args, "match", "auto",
       {{"auto", LabelMatching::Auto}, {"names", LabelMatching::ByName}, {"best", LabelMatching::Best}});
+  if (const auto out = args.value("differences-out"))
+    rejectOutputOverInputs("--differences-out", *out, {meshPath.string(), labelsPath.string(), referencePath.string()});
   const Mesh mesh = readMesh(meshPath);
   const Labeling labels = readLabels(labelsPath, mesh), reference = readLabels(referencePath, mesh);
   const LabelComparisonResult r = compareLabelings(mesh, labels, reference, o);

@@ -203,18 +203,10 @@ int runLabel(const Args& args) {
   }
   // Outputs must not replace the inputs (with --out = --truth the labels were scored against
   // themselves: 100%).
-  auto sameFile = [](const fs::path& a, const fs::path& b) {
-    std::error_code ec;
-    return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
-  };
-  const fs::path outPath = *out;
-  const auto truthArg = args.value("truth");
-  const auto probArg = args.value("probabilities");
-  if (sameFile(outPath, meshPath) || (probArg && sameFile(*probArg, meshPath)))
-    throw UsageError("--out and --probabilities must not be the mesh file " + meshPath.string());
-  if (truthArg && (sameFile(outPath, *truthArg) || (probArg && sameFile(*probArg, *truthArg))))
-    throw UsageError("--out and --probabilities must not be the --truth file " + *truthArg +
-                     ": the labels would be scored against themselves");
+  std::vector<std::string> inputs{meshPath.string(), args.positional(0, "MODEL")};
+  if (const auto t = args.value("truth")) inputs.push_back(*t);
+  rejectOutputOverInputs("--out", *out, inputs);
+  if (const auto p = args.value("probabilities")) rejectOutputOverInputs("--probabilities", *p, inputs);
   const Mesh mesh = readMesh(meshPath);
   const auto t0 = Clock::now();
   const MeshLabeling r = labelMeshWithModel(model, mesh, cacheDir(args), progress(args.flag("quiet")));

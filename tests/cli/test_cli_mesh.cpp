@@ -146,6 +146,15 @@ class TestCliMesh : public QObject {
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("missing.seg"), r.err.constData());
     QVERIFY(!QFile::exists(tmp("missing.seg")));
+    // --differences-out the reference itself: refused before anything is written.
+    const QString ref = tmp("ref_labels.txt");
+    QVERIFY(QFile::copy(example("octopus/125_labels.txt"), ref));
+    const QByteArray before = test::readWholeFile(ref);
+    r = runCli(
+        {"compare", example("octopus/125.off"), example("octopus/125_labels.txt"), ref, "--differences-out", ref});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--differences-out " + ref.toUtf8() + " is an input"), r.err.constData());
+    QCOMPARE(test::readWholeFile(ref), before);
   }
 };
 

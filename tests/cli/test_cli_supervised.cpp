@@ -226,13 +226,13 @@ class TestCliSupervised : public QObject {
     const QByteArray before = test::readWholeFile(truth);
     CliRun r = runCli(QStringList{"label", m_model, glassesMesh("46"), "--out", truth, "--truth", truth} + cache());
     QCOMPARE(r.code, 1);
-    QVERIFY2(r.err.contains("scored against themselves"), r.err.constData());
+    QVERIFY2(r.err.contains("--out " + truth.toUtf8() + " is an input"), r.err.constData());
     QCOMPARE(test::readWholeFile(truth), before);
     const QString mesh = tmp("own_mesh.off");
     QVERIFY(QFile::copy(glassesMesh("46"), mesh));
     r = runCli(QStringList{"label", m_model, mesh, "--out", mesh} + cache());
     QCOMPARE(r.code, 1);
-    QVERIFY2(r.err.contains("must not be the mesh file"), r.err.constData());
+    QVERIFY2(r.err.contains("is an input of this command (" + mesh.toUtf8() + ")"), r.err.constData());
     QCOMPARE(readMesh(mesh.toStdString()).numFaces(), readMesh(glassesMesh("46").toStdString()).numFaces());
   }
   void labelReportsForeignTruthVocabulary() {
