@@ -99,7 +99,17 @@ int runTrain(const Args& args) {
   o.labelContext = !args.flag("no-label-context");
   fo.gridSearch = !args.flag("no-grid-search");
   std::vector<fs::path> folders;
-  for (const auto& dir : args.positional()) folders.emplace_back(dir);
+  std::vector<std::string> inputs;  // the meshes and label files trained on: the model may not replace one
+  for (const auto& dir : args.positional()) {
+    folders.emplace_back(dir);
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;  // trainFromFolders names it
+    for (const fs::path& m : listMeshFiles(dir)) {
+      inputs.push_back(m.string());
+      if (const auto l = findLabelFile(m)) inputs.push_back(l->string());
+    }
+  }
+  rejectOutputOverInputs("--out", *out, inputs);
   const FolderTrainingResult r = trainFromFolders(folders, fo, progress(quiet));
   endProgress(quiet);
   for (const auto& s : r.skipped) std::fprintf(stderr, "skipped %s\n", s.c_str());

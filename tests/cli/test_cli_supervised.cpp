@@ -234,6 +234,13 @@ class TestCliSupervised : public QObject {
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("is an input of this command (" + mesh.toUtf8() + ")"), r.err.constData());
     QCOMPARE(readMesh(mesh.toStdString()).numFaces(), readMesh(glassesMesh("46").toStdString()).numFaces());
+    // train --out onto a label file of the training folder.
+    const QString in = shapeFolder("train_over_labels", {"47", "52"});
+    const QByteArray labels = test::readWholeFile(in + "/47_labels.txt");
+    r = runCli(QStringList{"train", in, "--out", in + "/47_labels.txt", "--no-grid-search", "--quiet"} + cache());
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is an input of this command"), r.err.constData());
+    QCOMPARE(test::readWholeFile(in + "/47_labels.txt"), labels);
   }
   void labelReportsForeignTruthVocabulary() {
     // A ground truth with a label the model does not know: a warning naming it, not a failure.
