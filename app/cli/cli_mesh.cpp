@@ -96,6 +96,15 @@ int runConvert(const Args& args) {
   std::string source;
   std::optional<Labeling> labels;
   if (args.value("labels") || !file.polygonLabels.empty()) labels = labelsFor(file, in, args.value("labels"), &source);
+  // Checked before anything is written: --labels-out needs labels, and may not be an input or OUT.
+  if (const auto lo = args.value("labels-out")) {
+    if (!labels) throw InvalidInput("--labels-out given but " + in.string() + " has no labels (pass --labels FILE)");
+    std::vector<std::string> inputs{in.string()};
+    if (const auto l = args.value("labels")) inputs.push_back(*l);
+    rejectOutputOverInputs("--labels-out", *lo, inputs);
+    if (fs::absolute(*lo).lexically_normal() == fs::absolute(out).lexically_normal())
+      throw UsageError("--labels-out " + *lo + " is OUT itself; the labels would replace the converted mesh");
+  }
   MeshWriteOptions w;
   w.binary = !args.flag("ascii");
   std::vector<Rgb> colours;
@@ -108,10 +117,7 @@ int runConvert(const Args& args) {
     w.faceColours = &colours;
   }
   writeMesh(out, file.mesh, w);
-  if (const auto lo = args.value("labels-out")) {
-    if (!labels) throw InvalidInput("--labels-out given but " + in.string() + " has no labels (pass --labels FILE)");
-    writeLabels(*lo, file.mesh, *labels);
-  }
+  if (const auto lo = args.value("labels-out")) writeLabels(*lo, file.mesh, *labels);
   std::fprintf(stderr, "wrote %s (%d faces)\n", out.string().c_str(), file.mesh.numFaces());
   return 0;
 }

@@ -125,6 +125,9 @@ int runPartial(const Args& args) {
   if (!out) throw UsageError("--out FILE.json is required");
   const PartialMatchOptions o = matchOptionsFrom(args);
   args.rejectUnknown({"out", "descriptor", "extent", "features", "width", "bins", "seed", "truth", "json"});
+  std::vector<std::string> inputs{pa.string(), pb.string()};
+  if (const auto t = args.value("truth")) inputs.push_back(*t);
+  rejectOutputOverInputs("--out", *out, inputs);
   const auto t0 = Clock::now();
   const Mesh a = readMesh(pa), b = readMesh(pb);
   const PartialMatchResult r = matchPartial(a, b, o);

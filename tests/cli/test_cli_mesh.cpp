@@ -79,6 +79,22 @@ class TestCliMesh : public QObject {
     const Labeling lb = readLabels(out.toStdString(), b);
     QCOMPARE(la.faceLabels, lb.faceLabels);
     QCOMPARE(la.names, lb.names);
+    // --labels-out onto OUT, onto an input, or without labels: refused before OUT is written.
+    CliRun bad = runCli({"convert", example("octopus/125.off"), tmp("same.ply"), "--labels",
+                         example("octopus/125_labels.txt"), "--labels-out", tmp("same.ply")});
+    QCOMPARE(bad.code, 1);
+    QVERIFY2(bad.err.contains("is OUT itself"), bad.err.constData());
+    QVERIFY(!QFile::exists(tmp("same.ply")));
+    const QString labelsCopy = tmp("125_copy_labels.txt");
+    QVERIFY(QFile::copy(example("octopus/125_labels.txt"), labelsCopy));
+    bad = runCli(
+        {"convert", example("octopus/125.off"), tmp("other.ply"), "--labels", labelsCopy, "--labels-out", labelsCopy});
+    QCOMPARE(bad.code, 1);
+    QVERIFY2(bad.err.contains("is an input of this command"), bad.err.constData());
+    QVERIFY(!QFile::exists(tmp("other.ply")));
+    bad = runCli({"convert", example("octopus/125.off"), tmp("nolabels.ply"), "--labels-out", tmp("x.json")});
+    QCOMPARE(bad.code, 1);
+    QVERIFY(!QFile::exists(tmp("nolabels.ply")));
   }
 
   void exportPerLabel() {

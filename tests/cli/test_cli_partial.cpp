@@ -55,8 +55,8 @@ class TestCliPartial : public QObject {
     QCOMPARE(j["summary"].toObject()["mean_error"].toDouble(), 0.0);
     // Two different shapes, geodesic-map descriptor: faces in range.
     const Mesh b = readMesh(octopus("125").toStdString());
-    const CliRun g = runCli({"partial", octopus("124"), octopus("125"), "--out", m_dir.filePath("g.json"), "--descriptor",
-                             "geodesic", "--extent", "0.6", "--features", "12"});
+    const CliRun g = runCli({"partial", octopus("124"), octopus("125"), "--out", m_dir.filePath("g.json"),
+                             "--descriptor", "geodesic", "--extent", "0.6", "--features", "12"});
     QVERIFY2(g.code == 0, g.err.constData());
     for (const auto& v : parse(test::readWholeFile(m_dir.filePath("g.json")))["matches"].toArray()) {
       QVERIFY(v.toObject()["face_a"].toInt() < a.numFaces());
@@ -68,7 +68,8 @@ class TestCliPartial : public QObject {
     if (!haveOctopus()) QSKIP("examples/octopus not found");
     QVERIFY(test::writeWholeFile(m_dir.filePath("short.txt"), "0\n1\n2\n"));
     const QString out = m_dir.filePath("bad.json");
-    CliRun r = runCli({"partial", octopus("124"), octopus("125"), "--out", out, "--truth", m_dir.filePath("short.txt")});
+    CliRun r =
+        runCli({"partial", octopus("124"), octopus("125"), "--out", out, "--truth", m_dir.filePath("short.txt")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("short.txt") && r.err.contains("entries"), r.err.constData());
     QVERIFY(!QFile::exists(out));  // nothing written on error
@@ -85,6 +86,12 @@ class TestCliPartial : public QObject {
     r = runCli({"partial", octopus("124"), m_dir.filePath("missing.off"), "--out", out});
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("missing.off"));
+    // --out onto the --truth file: refused, the file untouched.
+    r = runCli({"partial", octopus("124"), octopus("125"), "--out", m_dir.filePath("word.txt"), "--truth",
+                m_dir.filePath("word.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is an input of this command"), r.err.constData());
+    QCOMPARE(test::readWholeFile(m_dir.filePath("word.txt")), QByteArray("0\nseven\n"));
   }
 
   void evalPartialJson() {
