@@ -1,10 +1,11 @@
 #include "cli.h"
 
-#include <filesystem>
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <iostream>
+
+#include "util/atomic_file.h"
 
 namespace partscope::cli {
 
@@ -98,10 +99,8 @@ void printJson(const std::string& json) {
 
 void rejectOutputOverInputs(const std::string& option, const std::string& output,
                             const std::vector<std::string>& inputs) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
   for (const std::string& in : inputs)
-    if (fs::exists(output, ec) && fs::exists(in, ec) && fs::equivalent(output, in, ec))
+    if (sameFile(output, in))
       throw UsageError(option + " " + output + " is an input of this command (" + in + "); it would be replaced");
 }
 

@@ -12,6 +12,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "mesh/validation.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope::cli {
@@ -240,7 +241,7 @@ int runEvalLabels(const Args& args) {
       choice<Mode>(args, "match", "set", {{"set", Mode::Set}, {"shape", Mode::Shape}, {"names", Mode::Names}});
   std::error_code ec;
   if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
-  if (fs::equivalent(resultDir, truthDir, ec))
+  if (sameFile(resultDir, truthDir))
     throw UsageError("RESULTDIR and TRUTHDIR are the same folder: the results would be the ground truth itself");
   const ShapeSet set = loadShapeSet(truthDir);
   if (set.shapes.empty()) throw InvalidInput("no mesh files in " + truthDir.string());

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
-#include <queue>
 #include <random>
 
 #include "cli.h"

@@ -63,6 +63,7 @@
 #include "mesh/shape_set.h"
 #include "mesh_view.h"
 #include "tool_controller.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 #include <OpenMesh/Core/System/config.h>
@@ -1008,8 +1009,7 @@ bool MainWindow::labelLikeFolder() {
   QString key = QString::fromStdU16String(folder.u16string());
   try {
     for (const fs::path& m : listMeshFiles(folder)) {
-      std::error_code ec;
-      if (fs::equivalent(m, meshPath, ec)) continue;
+      if (sameFile(m, meshPath)) continue;
       if (const auto lp = findLabelFile(m)) {
         const QFileInfo info(QString::fromStdU16String(lp->u16string()));
         key += "|" + info.fileName() + ":" + QString::number(info.size()) + ":" +

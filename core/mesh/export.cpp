@@ -4,6 +4,7 @@
 #include <cctype>
 #include <set>
 
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -115,12 +116,12 @@ std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labe
       plan.push_back({outDir / (name + ext), name, std::move(buckets[g])});
     }
   }
-  std::error_code ec;
   for (const Planned& p : plan)
     for (const fs::path& keep : options.protectedFiles)
-      if (fs::exists(p.path, ec) && fs::equivalent(p.path, keep, ec))
+      if (sameFile(p.path, keep))
         throw InvalidInput("export: " + p.path.string() +
                            " is the file being exported from; choose another output folder or format");
+  std::error_code ec;
   fs::create_directories(outDir, ec);
   if (!fs::is_directory(outDir, ec)) throw IoError(outDir.string(), "cannot create output folder");
   std::vector<fs::path> written;

@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "mesh/mesh_io.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -60,8 +61,7 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
 }
 
 void requireOutputOutsideFolder(const fs::path& folder, const fs::path& out, const std::string& what) {
-  std::error_code ec;
-  if (fs::exists(out, ec) && fs::equivalent(out, folder, ec))
+  if (sameFile(out, folder))
     throw InvalidInput(what + ": the output folder " + out.string() +
                        " is the input folder; the label files next to the meshes would be overwritten");
 }

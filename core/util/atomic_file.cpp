@@ -11,6 +11,11 @@
 namespace partscope {
 namespace fs = std::filesystem;
 
+bool sameFile(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  return fs::equivalent(a, b, ec) && !ec;
+}
+
 namespace {
 fs::path temporaryPathFor(const fs::path& path) {
   static std::atomic<unsigned> counter{0};

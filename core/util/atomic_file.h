@@ -26,4 +26,9 @@ std::string readFileToString(const std::filesystem::path& path);
 // for those; a cache miss is not an error).
 std::optional<std::string> readFileIfPresent(const std::filesystem::path& path);
 
+// True when a and b both exist and are the same file or folder (std::filesystem::equivalent);
+// false when either is missing or cannot be inspected. Never throws. The guard of every "an
+// output must not replace an input" check.
+bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b);
+
 }  // namespace partscope

@@ -8,6 +8,7 @@
 #include "eval/correspondence_accuracy.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -32,10 +33,8 @@ FolderTrainingResult trainFromFolders(const std::vector<std::filesystem::path>& 
     so.onlyLabelled = true;  // unlabelled meshes are not training data: do not read them
     ShapeSet set = loadShapeSet(dir, so);
     for (ShapeEntry& e : set.shapes) {
-      if (std::any_of(options.exclude.begin(), options.exclude.end(), [&](const std::filesystem::path& x) {
-            std::error_code ec;
-            return std::filesystem::equivalent(x, e.meshPath, ec);
-          })) {
+      if (std::any_of(options.exclude.begin(), options.exclude.end(),
+                      [&](const std::filesystem::path& x) { return sameFile(x, e.meshPath); })) {
         out.skipped.push_back(e.meshPath.string() + ": left out");
         continue;
       }
