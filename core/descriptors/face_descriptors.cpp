@@ -47,6 +47,30 @@ struct PointCloud {
 using KdTree3 =
     nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3, std::uint32_t>;
 
+// One kd-tree per radius over that radius's cloud (a prefix of one point array), built once per
+// distinct cloud: the radii whose balls are not subsampled all search the full array and share its
+// tree (a tree depends only on its points, so sharing changes no result).
+struct CloudTrees {
+  std::vector<std::unique_ptr<PointCloud>> clouds;    // per radius (stable addresses: a tree keeps one)
+  std::vector<std::shared_ptr<const KdTree3>> trees;  // per radius
+};
+CloudTrees buildCloudTrees(const std::vector<PointCloud>& perRadius) {
+  CloudTrees t;
+  for (std::size_t k = 0; k < perRadius.size(); ++k) {
+    t.clouds.push_back(std::make_unique<PointCloud>(perRadius[k]));
+    std::shared_ptr<const KdTree3> tree;
+    for (std::size_t j = 0; j < k && !tree; ++j)
+      if (perRadius[j].data == perRadius[k].data && perRadius[j].n == perRadius[k].n) tree = t.trees[j];
+    if (!tree) {
+      auto built = std::make_shared<KdTree3>(3, *t.clouds.back(), nanoflann::KDTreeSingleIndexAdaptorParams(16));
+      built->buildIndex();
+      tree = std::move(built);
+    }
+    t.trees.push_back(std::move(tree));
+  }
+  return t;
+}
+
 double meshScale(const Mesh& mesh) {
   if (mesh.numFaces() == 0 || !(mesh.totalArea() > 0.0))
     throw InvalidInput("face descriptors: mesh '" + mesh.name() + "' has no faces or zero area");
@@ -165,17 +189,16 @@ Eigen::MatrixXd computePcaBlock(const Mesh& mesh, const std::vector<double>& rad
   Mesh::Vertices shuffled;
   Eigen::VectorXd shuffledArea;
   seededPrefix(pts, areas, F, 0x9ca5u, true, shuffled, shuffledArea);
-  std::vector<std::unique_ptr<PointCloud>> clouds;
-  std::vector<std::unique_ptr<KdTree3>> trees;
+  std::vector<PointCloud> perRadius;
   for (double r : radii) {
     // Unit total area: a ball of radius r covers about pi r^2 of it.
     const double expected = F * kPi * r * r;
     const int n = expected <= kTargetPoints ? F : std::max(64, static_cast<int>(F * kTargetPoints / expected));
-    clouds.push_back(
-        std::make_unique<PointCloud>(PointCloud{shuffled.data(), static_cast<std::size_t>(std::min(n, F))}));
-    trees.push_back(std::make_unique<KdTree3>(3, *clouds.back(), nanoflann::KDTreeSingleIndexAdaptorParams(16)));
-    trees.back()->buildIndex();
+    perRadius.push_back(PointCloud{shuffled.data(), static_cast<std::size_t>(std::min(n, F))});
   }
+  const CloudTrees ct = buildCloudTrees(perRadius);
+  const auto& clouds = ct.clouds;
+  const auto& trees = ct.trees;
   Eigen::MatrixXd out(F, 4 * int(radii.size()));
   parallelFaces(F, control, "descriptors: pca", [&](int f) {
     thread_local std::vector<std::pair<std::uint32_t, double>> hits;
@@ -301,16 +324,16 @@ Eigen::MatrixXd computeCurvatureBlock(const Mesh& mesh, const std::vector<double
   bool anySubsampled = false;
   for (double r : radii) anySubsampled |= V * kPi * r * r > kTargetPoints;
   if (anySubsampled) seededPrefix(verts, Eigen::VectorXd::Zero(V), V, 0xc0a7u, true, shuffled, unusedArea);
-  std::vector<std::unique_ptr<PointCloud>> clouds;
-  std::vector<std::unique_ptr<KdTree3>> trees;
+  std::vector<PointCloud> perRadius;
   for (double r : radii) {
     const double expected = V * kPi * r * r;
     const bool sub = expected > kTargetPoints;
     const int n = sub ? std::min(V, std::max(64, static_cast<int>(V * kTargetPoints / expected))) : V;
-    clouds.push_back(std::make_unique<PointCloud>(PointCloud{sub ? shuffled.data() : verts.data(), std::size_t(n)}));
-    trees.push_back(std::make_unique<KdTree3>(3, *clouds.back(), nanoflann::KDTreeSingleIndexAdaptorParams(16)));
-    trees.back()->buildIndex();
+    perRadius.push_back(PointCloud{sub ? shuffled.data() : verts.data(), std::size_t(n)});
   }
+  const CloudTrees ct = buildCloudTrees(perRadius);
+  const auto& clouds = ct.clouds;
+  const auto& trees = ct.trees;
   const std::size_t minPoints = std::min<std::size_t>(12, verts.rows());
   Eigen::MatrixXd out = Eigen::MatrixXd::Zero(F, 6 * int(radii.size()));
   parallelFaces(F, control, "descriptors: curvature", [&](int f) {
