@@ -170,12 +170,13 @@ class TestCliCoseg : public QObject {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     const QString csvPath = m_dir.filePath("segments.csv");
     const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--segments-csv", csvPath,
-                             "--refine-rounds", "2", "--merge-opposite-sides", "--min-cluster-coverage", "0.5",
+                             "--refine-rounds", "2", "--merge-opposite-sides", "--segment-context", "--min-cluster-coverage", "0.5",
                              "--segment-features", "supervised", "--cache", m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(j["options"].toObject()["refine_rounds"].toInt(), 2);
     QVERIFY(j["options"].toObject()["merge_opposite_sides"].toBool());
+    QVERIFY(j["options"].toObject()["segment_context"].toBool());
     QCOMPARE(j["options"].toObject()["min_cluster_coverage"].toDouble(), 0.5);
     QCOMPARE(j["options"].toObject()["segment_features"].toString(), QString("supervised"));
     QCOMPARE(j["dissimilarity_term_medians"].toArray().size(), 5);

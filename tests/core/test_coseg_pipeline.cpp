@@ -120,6 +120,51 @@ class TestCosegPipeline : public QObject {
     bad.oppositeSideShare = 1.5;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegPerObjectSegmentation(cube, Eigen::MatrixXd::Zero(12, 3), bad));
   }
+  void segmentContextAveragesTheNeighboursByBoundary() {
+    // 4 x 4 grid: band 0 = column 0, band 1 = columns 1-2, column 3 split into rows 0-1 (segment 2)
+    // and rows 2-3 (segment 3). Segment 1 borders 0 over 4 unit edges and 2 and 3 over 2 each.
+    const int n = 4;
+    const Mesh m = grid(n);
+    std::vector<int> seg(m.numFaces());
+    for (int f = 0; f < m.numFaces(); ++f) {
+      int r, c;
+      cellOf(f, n, &r, &c);
+      seg[f] = c < 1 ? 0 : (c < 3 ? 1 : (r < 2 ? 2 : 3));
+    }
+    const auto borders = segmentBorders(m, seg, 4);
+    QCOMPARE(borders[1].at(0), 4.0);
+    QCOMPARE(borders[1].at(2), 2.0);
+    QCOMPARE(borders[2].at(3), 1.0);
+    QVERIFY(borders[0].count(2) == 0);
+    // Segment s has all its mass in bin s of each of the three 4-bin histograms (descriptor d adds d
+    // to the bin, modulo 4, so the descriptors differ).
+    std::vector<CosegSegmentDescriptor> desc(4);
+    for (int s = 0; s < 4; ++s)
+      for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+        desc[s].histograms[d] = Eigen::VectorXd::Zero(4);
+        desc[s].histograms[d][(s + d) % 4] = 1.0;
+      }
+    const auto ctx = segmentContextHistograms(m, seg, desc);
+    QCOMPARE(static_cast<int>(ctx.size()), 4);
+    for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+      // Segment 1: weights 4, 2, 2 of 8 on segments 0, 2, 3.
+      Eigen::VectorXd want = Eigen::VectorXd::Zero(4);
+      want[(0 + d) % 4] += 0.5;
+      want[(2 + d) % 4] += 0.25;
+      want[(3 + d) % 4] += 0.25;
+      QVERIFY((ctx[1][d] - want).norm() < 1e-12);
+      // Segment 0 touches only segment 1; segment 2 touches 1 (length 2) and 3 (length 1).
+      QVERIFY((ctx[0][d] - desc[1].histograms[d]).norm() < 1e-12);
+      want = (2.0 * desc[1].histograms[d] + desc[3].histograms[d]) / 3.0;
+      QVERIFY((ctx[2][d] - want).norm() < 1e-12);
+    }
+    // One segment, no neighbour: its own histograms.
+    const std::vector<int> one(m.numFaces(), 0);
+    const auto alone = segmentContextHistograms(m, one, {desc[2]});
+    for (int d = 0; d < kCosegFaceDescriptors; ++d) QCOMPARE(alone[0][d], desc[2].histograms[d]);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, segmentContextHistograms(m, seg, {desc[0], desc[1]}));  // id 3 unknown
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, segmentBorders(m, {0, 1}, 2));
+  }
   void badInputIsReportedNotFatal() {
     const Mesh empty;
     const Mesh m = grid(4);
@@ -207,8 +252,8 @@ class TestCosegPipeline : public QObject {
     QVERIFY(selfCache.isValid());
     // Variant 3: self-tuning spectral clustering (candidate SC). Variant 4: the coverage prior (CV).
     // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
-    // Variant 6: the consensus over bags of shapes (candidate BG).
-    for (int variant = 0; variant < 7; ++variant) {
+    // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
+    for (int variant = 0; variant < 8; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -229,6 +274,7 @@ class TestCosegPipeline : public QObject {
         v.selfTrainDescriptors.cacheDir = selfCache.path().toStdString();
       }
       if (variant == 6) v.baggingRounds = 10;
+      if (variant == 7) v.segmentContext = true;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -266,6 +312,12 @@ class TestCosegPipeline : public QObject {
         QCOMPARE(a.dissimilarityTermMedians[2], 0.0);
         QCOMPARE(a.dissimilarityTermMedians[3], r.dissimilarityTermMedians[3]);
         QCOMPARE(a.dissimilarityTermMedians[4], r.dissimilarityTermMedians[4]);
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 7) {
+        // The context adds a term to eq. 4.3 (so sigma, chosen from the dissimilarities, grows); the
+        // segments and the medians of the five eq. 4.3 terms are the default's.
+        QVERIFY2(a.sigma > r.sigma, qPrintable(QString("%1 vs %2").arg(a.sigma).arg(r.sigma)));
+        QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
       } else if (variant == 6) {
         QVERIFY(

@@ -363,6 +363,46 @@ std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& l
   return out;
 }
 
+std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments,
+                                                  int numSegments) {
+  const int F = mesh.numFaces();
+  if (static_cast<int>(segments.size()) != F) throw InvalidInput("segmentBorders: one id per face required");
+  for (int s : segments)
+    if (s < 0 || s >= numSegments) throw InvalidInput("segmentBorders: segment id out of range");
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<std::map<int, double>> border(numSegments);  // neighbour segment -> shared boundary length
+  for (int u = 0; u < F; ++u)
+    for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
+      const int a = segments[u], b = segments[adj.neighbours[k]];
+      if (a != b) border[a][b] += adj.edgeLength[k];  // the edge is seen from b's side too, for border[b][a]
+    }
+  return border;
+}
+
+std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> segmentContextHistograms(
+    const Mesh& mesh, const std::vector<int>& segments, const std::vector<CosegSegmentDescriptor>& desc) {
+  const int n = static_cast<int>(desc.size());
+  const std::vector<std::map<int, double>> border = segmentBorders(mesh, segments, n);
+  std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> out(n);
+  for (int s = 0; s < n; ++s) {
+    double total = 0.0;
+    for (const auto& [t, len] : border[s]) total += len;
+    for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+      if (!(total > 0.0)) {  // no neighbour (a component of its own): its own histograms
+        out[s][d] = desc[s].histograms[d];
+        continue;
+      }
+      out[s][d] = Eigen::VectorXd::Zero(desc[s].histograms[d].size());
+      for (const auto& [t, len] : border[s]) {
+        if (desc[t].histograms[d].size() != out[s][d].size())
+          throw InvalidInput("segmentContextHistograms: histograms of different sizes");
+        out[s][d] += (len / total) * desc[t].histograms[d];
+      }
+    }
+  }
+  return out;
+}
+
 std::vector<int> mergeSmallSegments(const Mesh& mesh, const std::vector<int>& segments, double minAreaFraction,
                                     int maxSegments) {
   const int F = mesh.numFaces();
@@ -372,15 +412,9 @@ std::vector<int> mergeSmallSegments(const Mesh& mesh, const std::vector<int>& se
     if (s < 0) throw InvalidInput("mergeSmallSegments: negative segment id");
     n = std::max(n, s + 1);
   }
-  const FaceAdjacency& adj = mesh.adjacency();
   std::vector<double> area(n, 0.0);
   for (int f = 0; f < F; ++f) area[segments[f]] += mesh.faceAreas()[f];
-  std::vector<std::map<int, double>> border(n);  // neighbour segment -> shared boundary length
-  for (int u = 0; u < F; ++u)
-    for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
-      const int a = segments[u], b = segments[adj.neighbours[k]];
-      if (a != b) border[a][b] += 0.5 * adj.edgeLength[k];  // each edge is seen from both sides
-    }
+  std::vector<std::map<int, double>> border = segmentBorders(mesh, segments, n);
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   std::vector<char> alive(n, 1);
@@ -765,6 +799,33 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     }
   }
   const auto* rich = richHist.empty() ? nullptr : &richHist;
+  // Candidate CTX (CosegOptions::segmentContext): per set segment, the context histograms.
+  std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> context;
+  if (o.segmentContext) {
+    int g = 0;
+    for (std::size_t i = 0; i < S; ++i) {
+      const CosegShapeResult& sr = res.shapes[i];
+      if (!sr.used) continue;
+      const std::vector<CosegSegmentDescriptor> own(segDesc.begin() + g, segDesc.begin() + g + sr.numSegments);
+      for (auto& h : segmentContextHistograms(normalized[i], sr.segments, own)) context.push_back(std::move(h));
+      g += sr.numSegments;
+    }
+  }
+  // eq. 4.3 of every pair of segments, with the context term of CTX when it is on.
+  auto dissimilarities = [&](bool balance, std::array<double, kCosegDissimilarityTerms>* medians) {
+    Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, balance, medians, rich);
+    if (!context.empty())
+      for (int a = 0; a < n; ++a)
+        for (int b = a + 1; b < n; ++b) {
+          double s2 = Dm(a, b) * Dm(a, b);
+          for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+            const double e = earthMoversDistance1D(context[a][d], context[b][d], 1.0 / context[a][d].size());
+            s2 += e * e;
+          }
+          Dm(a, b) = Dm(b, a) = std::sqrt(s2);
+        }
+    return Dm;
+  };
   int usedShapes = 0;
   for (const auto& sr : res.shapes) usedShapes += sr.used ? 1 : 0;
   for (auto& sr : res.shapes)
@@ -840,8 +901,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     return label;
   };
   if (n >= 3) {
-    Eigen::MatrixXd Dm =
-        segmentDissimilarities(segDesc, o.balanceDissimilarityTerms, &res.dissimilarityTermMedians, rich);
+    Eigen::MatrixXd Dm = dissimilarities(o.balanceDissimilarityTerms, &res.dissimilarityTermMedians);
     // Diagnostic: does a segment's nearest neighbour in another shape carry the same part? (eval)
     res.segmentNearest.assign(n, -1);
     for (int a = 0; a < n; ++a) {
@@ -895,7 +955,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   } else {
     endStage("diffusion map");
     if (guided) {
-      cluster = propagate(segmentDissimilarities(segDesc, false, nullptr, rich));
+      cluster = propagate(dissimilarities(false, nullptr));
     } else {
       for (int s = 0; s < n; ++s) cluster[s] = std::min(s, L - 1);
     }

@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,6 +64,12 @@ struct CosegOptions {
   // left alone. false = thesis.
   bool mergeOppositeSides = false;
   double oppositeSideShare = 0.5;  // (0, 1]
+  // What a segment is attached to (pre-registered candidate CTX, docs/RESULTS.md "What a segment is
+  // attached to"): true = eq. 4.3 gains the context of each segment, D'_ij = sqrt(D_ij^2 + sum_d
+  // EMD^2(hc_i^d, hc_j^d)), where hc_s^d is the mean of the histograms h_t^d of the segments t adjacent
+  // to s in its shape, weighted by shared boundary length (segmentContextHistograms). An antenna and a
+  // leg look alike, but one hangs on the head and the other on the torso. false = thesis (default).
+  bool segmentContext = false;
   // Segment embedding and clustering.
   int histogramBins = 16;  // bins of the segment histograms h_i^d; >= 1
   // Face features of the eq. 4.3 histograms. Thesis = the three face descriptors of section 4.3.
@@ -241,6 +248,15 @@ std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& l
 // edge-connected. Pre: segments.size() == numFaces, ids in [0, k); minShare in (0, 1].
 // Throws InvalidInput, SolverError (Embree). Threading: parallel inside; deterministic.
 std::vector<int> mergeOppositeSides(const Mesh& mesh, const std::vector<int>& segments, double minShare = 0.5);
+// Per segment of one shape, the neighbour segments sharing at least one edge with it, with the length
+// of the shared boundary. Pre: segments.size() == numFaces, ids in [0, numSegments). Throws InvalidInput.
+std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments, int numSegments);
+// Context histograms of candidate CTX: for segment s, hc_s^d = sum_t w_st h_t^d / sum_t w_st over its
+// neighbours t (w = shared boundary length, segmentBorders), for each face descriptor d; a segment
+// without neighbours gets its own histograms. Pre: desc[s] is the descriptor of segment s of `segments`
+// (desc.size() == numSegments). Throws InvalidInput.
+std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> segmentContextHistograms(
+    const Mesh& mesh, const std::vector<int>& segments, const std::vector<CosegSegmentDescriptor>& desc);
 // Merges segments smaller than minAreaFraction of the mesh area (and beyond maxSegments, the
 // smallest) into the neighbour sharing the longest boundary; ids renumbered 0..k-1 by first face.
 std::vector<int> mergeSmallSegments(const Mesh& mesh, const std::vector<int>& segments, double minAreaFraction,

@@ -138,6 +138,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"balance_terms", o.balanceDissimilarityTerms},
       {"axis_angle", o.descriptors.normalAxisAngle},
       {"merge_opposite_sides", o.mergeOppositeSides},
+      {"segment_context", o.segmentContext},
       {"example_segments_only", o.exampleSegmentsOnly},
       {"sdf_rays", o.descriptors.sdf.raysPerFace},
       {"upright", static_cast<int>(o.descriptors.upright.method)},
