@@ -489,7 +489,8 @@ PARTSCOPE_CLI_COMMAND(
     "coseg",
     "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
     "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral] [--data-term gaussian|self-trained] "
-    "[--initial-only] [--merge-opposite-sides] [--segment-context] [--guided [--guidance propagate|nearest]] [--seed N] "
+    "[--initial-only] [--merge-opposite-sides] [--segment-context] [--guided [--guidance propagate|nearest]] [--seed "
+    "N] "
     "[--cache DIR | --no-cache]",
     "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes with a "
     "label file are examples, and their labels are carried to the others",

@@ -78,6 +78,12 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
   ShapeSet set;
   set.folder = folder;
   const auto files = listMeshFiles(folder);
+  auto labelFileOf = [&](const fs::path& mesh) {
+    return options.labelsFolder.empty() ? findLabelFile(mesh) : findLabelFile(options.labelsFolder / mesh.filename());
+  };
+  const std::string missingLabels = options.labelsFolder.empty()
+                                        ? "no label file found next to it"
+                                        : "no label file for it in " + options.labelsFolder.string();
   Labeling vocabulary;
   for (std::size_t i = 0; i < files.size(); ++i) {
     control.checkpoint(i, files.size(), "loading shapes");
@@ -90,9 +96,9 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
       continue;
     }
     if (options.loadLabels && options.onlyLabelled) {
-      e.labelPath = findLabelFile(files[i]);
+      e.labelPath = labelFileOf(files[i]);
       if (!e.labelPath) {
-        e.error = "no label file found next to it";
+        e.error = missingLabels;
         set.shapes.push_back(std::move(e));
         continue;
       }
@@ -100,7 +106,7 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
     try {
       e.mesh = readMesh(files[i]);
       if (options.loadLabels) {
-        if (!options.onlyLabelled) e.labelPath = findLabelFile(files[i]);
+        if (!options.onlyLabelled) e.labelPath = labelFileOf(files[i]);
         std::optional<Labeling> read;
         if (e.labelPath) {
           if (options.badLabelsSkipShape) {

@@ -19,6 +19,9 @@ struct ShapeSetOptions {
                                    // is loaded without labels and ShapeEntry::labelError says why
   bool onlyLabelled = false;       // with loadLabels: a mesh without a label file is not read at all
                                    // (loaded = false, error "no label file found next to it")
+  // Empty = each mesh's label file is found beside it. Otherwise it is found by the mesh's name in this
+  // folder (a method's output: coseg, label DIR), as findLabelFile(labelsFolder / mesh file name).
+  std::filesystem::path labelsFolder;
 };
 
 struct ShapeEntry {

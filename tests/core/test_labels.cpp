@@ -245,6 +245,35 @@ class TestLabels : public QObject {
     QCOMPARE(only.vocabulary, set.vocabulary);
   }
 
+  void shapeSetReadsLabelsFromAnotherFolder() {
+    // A method's output folder holds <name>.json per shape: with labelsFolder the labels come from
+    // there by name, never from beside the meshes; a shape without an output file has no labels.
+    const fs::path dir = tmp("set_out_meshes"), out = tmp("set_out_results");
+    fs::create_directories(dir);
+    fs::create_directories(out);
+    const Mesh cube = test::unitCube();
+    writeMesh(dir / "1.off", cube);
+    writeMesh(dir / "2.off", cube);
+    writeLabels(dir / "1_labels.txt", cube, cubeLabels());  // the truth beside the mesh: not read
+    Labeling result = Labeling::unlabelled(12);
+    result.labelId("part0");
+    result.labelId("part1");
+    for (int f = 0; f < 12; ++f) result.faceLabels[f] = f < 4 ? 1 : 0;
+    writeLabels(out / "1.json", cube, result);
+    ShapeSetOptions o;
+    o.labelsFolder = out;
+    const ShapeSet set = loadShapeSet(dir, o);
+    QCOMPARE(set.numLoaded(), 2);
+    QCOMPARE(set.vocabulary, (std::vector<std::string>{"part0", "part1"}));
+    QCOMPARE(*set.shapes[0].labelPath, out / "1.json");
+    QCOMPARE(set.shapes[0].labels->faceLabels, result.faceLabels);
+    QVERIFY(!set.shapes[1].labels && !set.shapes[1].labelPath);
+    o.onlyLabelled = true;
+    const ShapeSet only = loadShapeSet(dir, o);
+    QCOMPARE(only.numLoaded(), 1);
+    QCOMPARE(only.shapes[1].error, "no label file for it in " + out.string());
+  }
+
   void meshesWithOneNameAreBothSkipped() {
     // "a.off" and "a.obj" would share a_labels.txt and every <name>.json/.seg output: neither is used,
     // and each says which file it clashes with. A .ply beside a mesh stays that mesh's label file.

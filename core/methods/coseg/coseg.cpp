@@ -363,8 +363,7 @@ std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& l
   return out;
 }
 
-std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments,
-                                                  int numSegments) {
+std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments, int numSegments) {
   const int F = mesh.numFaces();
   if (static_cast<int>(segments.size()) != F) throw InvalidInput("segmentBorders: one id per face required");
   for (int s : segments)
