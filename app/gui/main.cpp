@@ -1,6 +1,8 @@
 // partscope [mesh-or-folder]            the annotation application
 // partscope --bench MESH [--faces N] [--brush-faces N]  GUI benchmark (brush, fill, open-to-first-frame, orbit)
 // partscope --screenshot OUT.png [MESH] open, render one frame, write it, quit
+// partscope --contact-sheet OUT.png FOLDER [--labels-from DIR] [--columns N] [--tile PX]
+//                                      every shape of FOLDER in its label colours, one PNG grid, quit
 // partscope --autosave-seconds N       autosave period (default 30)
 // partscope --recover ask|yes|no       answer to "recover unsaved labels?" (default: ask)
 // Test-only (hidden from --help; used by tests/app/test_crash_recovery): --test-paint FIRST-LAST=NAME
@@ -21,6 +23,7 @@
 #include "main_window.h"
 #include "mesh/labels.h"
 #include "mesh_view.h"
+#include "set_overview.h"
 
 namespace {
 // The mesh shown when none is given: the first example, else the shared Octopus.
@@ -49,13 +52,24 @@ int main(int argc, char** argv) {
   QCommandLineOption shot("screenshot", "render the mesh, write a PNG and quit", "OUT");
   QCommandLineOption bilateral("bilateral", "with --screenshot: colour by the bilateral map from face FROM to face TO",
                                "FROM,TO");
+  QCommandLineOption sheet("contact-sheet",
+                           "render every shape of the folder given as path in its label colours into one PNG grid "
+                           "(names, legend) and quit",
+                           "OUT.png");
+  QCommandLineOption labelsFrom("labels-from",
+                                "with --contact-sheet: each shape's labels by name from this folder (the output of "
+                                "coseg or label DIR) instead of beside the meshes",
+                                "DIR");
+  QCommandLineOption columns("columns", "with --contact-sheet: shapes a row (default 5)", "N", "5");
+  QCommandLineOption tile("tile", "with --contact-sheet: tile size in pixels (default 240)", "PX", "240");
   QCommandLineOption autosave("autosave-seconds", "autosave unsaved labels every N seconds (default 30)", "N", "30");
   QCommandLineOption recover("recover", "answer to 'recover unsaved labels?': ask, yes or no", "ANSWER", "ask");
   QCommandLineOption testPaint("test-paint", "test only: paint faces FIRST-LAST with label NAME", "FIRST-LAST=NAME");
   testPaint.setFlags(QCommandLineOption::HiddenFromHelp);
   QCommandLineOption testWrite("test-write-labels", "test only: write the labels after opening and quit", "OUT");
   testWrite.setFlags(QCommandLineOption::HiddenFromHelp);
-  parser.addOptions({bench, faces, brushFaces, shot, bilateral, autosave, recover, testPaint, testWrite});
+  parser.addOptions({bench, faces, brushFaces, shot, bilateral, sheet, labelsFrom, columns, tile, autosave, recover,
+                     testPaint, testWrite});
   parser.process(app);
   auto usageError = [](const QString& message) {
     std::fprintf(stderr, "partscope: %s\n", qPrintable(message));
@@ -74,8 +88,20 @@ int main(int argc, char** argv) {
 
   const QRegularExpressionMatch pair = QRegularExpression("^(\\d+),(\\d+)$").match(parser.value(bilateral));
   if (parser.isSet(bilateral) && (!pair.hasMatch() || !parser.isSet(shot)))
-    return usageError("--bilateral needs FROM,TO (two face ids) and --screenshot, not '" + parser.value(bilateral) + "'");
+    return usageError("--bilateral needs FROM,TO (two face ids) and --screenshot, not '" + parser.value(bilateral) +
+                      "'");
 
+  if ((parser.isSet(labelsFrom) || parser.isSet(columns) || parser.isSet(tile)) && !parser.isSet(sheet))
+    return usageError("--labels-from, --columns and --tile go with --contact-sheet");
+  if (parser.isSet(sheet)) {
+    if (parser.positionalArguments().size() != 1)
+      return usageError("--contact-sheet OUT.png needs one folder of shapes");
+    bool okColumns = false, okTile = false;
+    const int nColumns = parser.value(columns).toInt(&okColumns), tilePx = parser.value(tile).toInt(&okTile);
+    if (!okColumns || !okTile) return usageError("--columns and --tile need whole numbers");
+    return partscope::app::runContactSheet(parser.positionalArguments().front(), parser.value(labelsFrom),
+                                           parser.value(sheet), nColumns, tilePx);
+  }
   if (parser.isSet(bench))
     return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt(),
                                        parser.value(brushFaces).toInt());

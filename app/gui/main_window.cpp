@@ -61,6 +61,7 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
+#include "set_overview.h"
 #include "mesh_view.h"
 #include "tool_controller.h"
 #include "util/atomic_file.h"
@@ -490,6 +491,8 @@ void MainWindow::buildActions() {
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
   toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
   viewMenu->addAction(tr("&Reset view"), QKeySequence("R"), m_view, &widgets::MeshView::resetView);
+  viewMenu->addSeparator();
+  viewMenu->addAction(tr("Set &overview..."), QKeySequence("Ctrl+G"), this, &MainWindow::setOverviewCommand);
 
   QToolBar* bar = addToolBar(tr("Tools"));
   bar->setObjectName("tools");
@@ -1305,6 +1308,68 @@ void MainWindow::cosegmentDatasetCommand() {
   }
   startCosegmentation(
       {folderEdit->text(), labels->value(), outEdit->text(), initialOnly->isChecked(), guided->isChecked()});
+}
+
+void MainWindow::setOverviewCommand() {
+  const QString folder = shapesFolder();
+  if (folder.isEmpty() || !QFileInfo(folder).isDir()) {
+    m_statusText->setText(tr("Set overview: open a mesh or a folder of shapes first"));
+    return;
+  }
+  QString labels;
+  if (!m_cosegOut.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) {
+    const QStringList choices{tr("The label files beside the meshes"),
+                              tr("The last result (%1)").arg(QDir::toNativeSeparators(m_cosegOut))};
+    bool ok = false;
+    const QString choice = QInputDialog::getItem(this, tr("Set overview"), tr("Colour the shapes of %1 by").arg(folder),
+                                                 choices, 1, false, &ok);
+    if (!ok) return;
+    if (choice == choices[1]) labels = m_cosegOut;
+  } else if (!m_cosegOut.isEmpty()) {
+    labels = m_cosegOut;
+  }
+  showSetOverview(folder, labels);
+}
+
+void MainWindow::showSetOverview(const QString& folder, const QString& labelsFolder) {
+  namespace fs = std::filesystem;
+  const fs::path dir(folder.toStdU16String());
+  const fs::path labels(labelsFolder.toStdU16String());
+  m_statusText->setText(tr("set overview: loading the shapes of %1 ...").arg(folder));
+  m_jobs->start(
+      QStringLiteral("set overview"),
+      [dir, labels](const RunControl& c) {
+        ShapeSetOptions o;
+        o.badLabelsSkipShape = false;  // an unreadable label file leaves its shape unlabelled, with the reason
+        o.labelsFolder = labels;
+        return std::any(std::make_shared<ShapeSet>(loadShapeSet(dir, o, c)));
+      },
+      [this, folder, labelsFolder](std::any result) {
+        auto set = std::any_cast<std::shared_ptr<ShapeSet>>(std::move(result));
+        if (set->shapes.empty()) {
+          m_statusText->setText(tr("Set overview: no meshes in %1").arg(folder));
+          return;
+        }
+        OverviewSheet sheet;
+        QApplication::setOverrideCursor(Qt::WaitCursor);
+        try {
+          sheet = renderOverview(std::move(*set), 160);
+        } catch (const std::exception& e) {
+          QApplication::restoreOverrideCursor();
+          showError(tr("Set overview"), e);
+          return;
+        }
+        QApplication::restoreOverrideCursor();
+        sheet.labelsSource = labelsFolder.isEmpty() ? tr("label files beside the meshes")
+                                                    : tr("labels from %1").arg(QDir::toNativeSeparators(labelsFolder));
+        auto* dialog = new SetOverviewDialog(std::move(sheet), tr("Set overview: %1").arg(folder), this);
+        connect(dialog, &SetOverviewDialog::openShape, this, [this](const QString& path) {
+          if (maybeSave()) openPath(path);
+        });
+        m_statusText->setText(tr("Set overview of %1 (%2)").arg(folder, dialog->sheet().labelsSource));
+        dialog->show();
+        emit overviewShown(dialog);
+      });
 }
 
 bool MainWindow::applyCosegResult(const QString& outDir) {

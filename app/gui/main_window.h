@@ -196,6 +196,12 @@ class MainWindow : public QMainWindow {
   // --- Help menu ---
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
   // a shortcut (so it cannot go stale), grouped by menu / toolbar, followed by the mouse bindings.
+  // View > Set overview: every shape of folder as a thumbnail in its label colours, labels from
+  // beside the meshes (labelsFolder empty) or by name from a result folder. Loads on a worker, renders
+  // here, then shows the window (and emits overviewShown); double-click on a shape opens it.
+  void showSetOverview(const QString& folder, const QString& labelsFolder = {});
+  void setOverviewCommand();  // the menu command: the shapes folder; asks which labels when a result is known
+
   QString shortcutsHtml() const;
   // Help > About PartScope: version, Qt / VTK / Eigen / OpenMesh versions, citations (HTML).
   static QString aboutHtml();
@@ -221,6 +227,8 @@ class MainWindow : public QMainWindow {
  signals:
   // A mesh was opened and shown (after the recovery question), from any path.
   void meshOpened();
+  // View > Set overview opened its window.
+  void overviewShown(QDialog* overview);
 
  protected:
   void closeEvent(QCloseEvent* event) override;

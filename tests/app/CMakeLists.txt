@@ -16,3 +16,8 @@ target_include_directories(test_main_window PRIVATE ${CMAKE_SOURCE_DIR}/tests/wi
 partscope_add_test(test_crash_recovery SOURCES test_crash_recovery.cpp GUI LABELS app)
 target_compile_definitions(test_crash_recovery PRIVATE PARTSCOPE_GUI_EXE="$<TARGET_FILE:partscope>")
 add_dependencies(test_crash_recovery partscope)
+# View > Set overview and partscope --contact-sheet (the program is run too).
+partscope_add_test(test_set_overview SOURCES test_set_overview.cpp GUI LIBS partscope_app_gui LABELS app)
+target_include_directories(test_set_overview PRIVATE ${CMAKE_SOURCE_DIR}/tests/widgets)
+target_compile_definitions(test_set_overview PRIVATE PARTSCOPE_GUI_EXE="$<TARGET_FILE:partscope>")
+add_dependencies(test_set_overview partscope)

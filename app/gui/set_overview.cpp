@@ -1,0 +1,255 @@
+#include "set_overview.h"
+
+#include <QApplication>
+#include <QDialogButtonBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontMetrics>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPainter>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "mesh_view.h"
+#include "util/errors.h"
+
+namespace partscope::app {
+
+namespace {
+QColor toQColor(const Rgb& c) { return QColor(c[0], c[1], c[2]); }
+
+// A tile with only a note on it (the mesh could not be read).
+QImage noteTile(int size, const QString& note) {
+  QImage img(size, size, QImage::Format_RGB32);
+  img.fill(QColor(235, 235, 235));
+  QPainter p(&img);
+  p.setPen(QColor(150, 30, 30));
+  p.drawText(img.rect().adjusted(6, 6, -6, -6), Qt::AlignCenter | Qt::TextWordWrap, note);
+  return img;
+}
+}  // namespace
+
+OverviewSheet renderOverview(ShapeSet set, int tileSize, const std::function<bool(int, int)>& progress) {
+  if (tileSize < 32 || tileSize > 2048) throw InvalidInput("set overview: the tile size must be 32 to 2048 pixels");
+  OverviewSheet sheet;
+  sheet.vocabulary = set.vocabulary;
+  sheet.colours = set.vocabularyColours;
+  // One view, reused: realised off screen at the tile size, so grabbing it renders one frame each.
+  widgets::MeshView view;
+  view.setAttribute(Qt::WA_DontShowOnScreen);
+  view.resize(tileSize, tileSize);
+  view.show();
+  const int n = static_cast<int>(set.shapes.size());
+  for (int i = 0; i < n; ++i) {
+    if (progress && !progress(i, n)) break;
+    ShapeEntry& e = set.shapes[static_cast<std::size_t>(i)];
+    OverviewTile t;
+    t.name = QString::fromStdString(e.name);
+    t.meshPath = QString::fromStdU16String(e.meshPath.u16string());
+    if (!e.loaded) {
+      t.note = QString::fromStdString(e.error);
+      t.image = noteTile(tileSize, t.note);
+      sheet.tiles.push_back(std::move(t));
+      continue;
+    }
+    auto mesh = std::make_shared<const Mesh>(std::move(e.mesh));
+    view.setMesh(mesh);
+    if (e.labels) {
+      view.setLabels(e.labels->faceLabels, sheet.colours);
+      view.setColourMode(widgets::MeshView::ColourMode::Labels);
+      t.labelled = true;
+    } else {
+      view.setColourMode(widgets::MeshView::ColourMode::Shading);
+      t.note = e.labelError.empty() ? QObject::tr("no labels") : QString::fromStdString(e.labelError);
+    }
+    view.resetView();
+    QImage shot = view.screenshot();
+    if (shot.isNull()) {
+      t.note = QObject::tr("could not be rendered");
+      shot = noteTile(tileSize, t.note);
+    }
+    // Device pixels (HiDPI) back to the tile size.
+    t.image = shot.size() == QSize(tileSize, tileSize)
+                  ? shot.convertToFormat(QImage::Format_RGB32)
+                  : shot.scaled(tileSize, tileSize, Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+                        .convertToFormat(QImage::Format_RGB32);
+    sheet.tiles.push_back(std::move(t));
+  }
+  view.hide();
+  return sheet;
+}
+
+QImage composeContactSheet(const OverviewSheet& sheet, int columns) {
+  const int count = static_cast<int>(sheet.tiles.size());
+  columns = std::max(1, std::min(columns, std::max(1, count)));
+  const int rows = (count + columns - 1) / columns;
+  const int tile = count > 0 ? sheet.tiles.front().image.width() : 128;
+  const QFont font = QApplication::font();
+  const QFontMetrics fm(font);
+  const int gap = 8, captionHeight = 2 * fm.height() + 4;
+  const int cellW = tile + gap, cellH = tile + captionHeight + gap;
+  // Legend: one swatch and name a label, wrapped to the sheet's width.
+  const int width = std::max(columns * cellW + gap, 320);
+  std::vector<QRect> swatches;
+  int x = gap, y = 0, legendRows = sheet.vocabulary.empty() ? 0 : 1;
+  for (const std::string& name : sheet.vocabulary) {
+    const int w = fm.height() + 6 + fm.horizontalAdvance(QString::fromStdString(name)) + 16;
+    if (x + w > width - gap && x > gap) {
+      x = gap;
+      y += fm.height() + 6;
+      ++legendRows;
+    }
+    swatches.emplace_back(x, y, w, fm.height());
+    x += w;
+  }
+  const int legendTop = gap + rows * cellH;
+  const int height = legendTop + legendRows * (fm.height() + 6) + gap;
+  QImage img(width, height, QImage::Format_RGB32);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  p.setFont(font);
+  for (int i = 0; i < count; ++i) {
+    const OverviewTile& t = sheet.tiles[static_cast<std::size_t>(i)];
+    const int cx = gap + (i % columns) * cellW, cy = gap + (i / columns) * cellH;
+    p.drawImage(QRect(cx, cy, tile, tile), t.image);
+    p.setPen(Qt::black);
+    const QRect caption(cx, cy + tile + 2, tile, fm.height());
+    p.drawText(caption, Qt::AlignHCenter | Qt::AlignTop, fm.elidedText(t.name, Qt::ElideMiddle, tile));
+    if (!t.note.isEmpty()) {
+      p.setPen(QColor(150, 30, 30));
+      p.drawText(caption.translated(0, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
+                 fm.elidedText(t.note, Qt::ElideRight, tile));
+    }
+  }
+  p.setPen(Qt::black);
+  for (std::size_t k = 0; k < swatches.size(); ++k) {
+    const QRect r = swatches[k].translated(0, legendTop);
+    const Rgb c = k < sheet.colours.size() ? sheet.colours[k] : defaultLabelColour(static_cast<int>(k));
+    p.fillRect(QRect(r.x(), r.y(), fm.height(), fm.height()), toQColor(c));
+    p.drawText(QRect(r.x() + fm.height() + 6, r.y(), r.width(), r.height()), Qt::AlignLeft | Qt::AlignVCenter,
+               QString::fromStdString(sheet.vocabulary[k]));
+  }
+  return img;
+}
+
+bool savePngAtomically(const QImage& img, const QString& path) {
+  if (img.isNull()) return false;
+  QSaveFile f(path);  // a temporary beside path, renamed on commit
+  if (!f.open(QIODevice::WriteOnly)) return false;
+  if (!img.save(&f, "PNG")) {
+    f.cancelWriting();
+    return false;
+  }
+  return f.commit();
+}
+
+SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, QWidget* parent)
+    : QDialog(parent), m_sheet(std::move(sheet)) {
+  setWindowTitle(title);
+  setAttribute(Qt::WA_DeleteOnClose);
+  auto* layout = new QVBoxLayout(this);
+  int labelled = 0;
+  for (const OverviewTile& t : m_sheet.tiles) labelled += t.labelled ? 1 : 0;
+  auto* summary = new QLabel(tr("%1 shapes, %2 with labels (%3). Double-click a shape to open it.")
+                                 .arg(m_sheet.tiles.size())
+                                 .arg(labelled)
+                                 .arg(m_sheet.labelsSource),
+                             this);
+  summary->setWordWrap(true);
+  layout->addWidget(summary);
+  m_list = new QListWidget(this);
+  m_list->setViewMode(QListView::IconMode);
+  m_list->setResizeMode(QListView::Adjust);
+  m_list->setMovement(QListView::Static);
+  m_list->setUniformItemSizes(true);
+  const int tile = m_sheet.tiles.empty() ? 128 : m_sheet.tiles.front().image.width();
+  m_list->setIconSize(QSize(tile, tile));
+  for (const OverviewTile& t : m_sheet.tiles) {
+    auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(t.image)), t.name, m_list);
+    item->setData(Qt::UserRole, t.meshPath);
+    item->setToolTip(t.note.isEmpty() ? t.meshPath : t.meshPath + "\n" + t.note);
+  }
+  layout->addWidget(m_list, 1);
+  connect(m_list, &QListWidget::itemActivated, this,
+          [this](QListWidgetItem* item) { emit openShape(item->data(Qt::UserRole).toString()); });
+  // Legend: the label colours.
+  if (!m_sheet.vocabulary.empty()) {
+    QString html;
+    for (std::size_t k = 0; k < m_sheet.vocabulary.size(); ++k) {
+      const Rgb c = k < m_sheet.colours.size() ? m_sheet.colours[k] : defaultLabelColour(static_cast<int>(k));
+      html += QString("<span style='background-color:%1'>&nbsp;&nbsp;&nbsp;&nbsp;</span>&nbsp;%2&nbsp;&nbsp; ")
+                  .arg(QString::fromStdString(colourToHex(c)),
+                       QString::fromStdString(m_sheet.vocabulary[k]).toHtmlEscaped());
+    }
+    auto* legend = new QLabel(html, this);
+    legend->setWordWrap(true);
+    layout->addWidget(legend);
+  }
+  auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel(tr("Columns:"), this));
+  m_columns = new QSpinBox(this);
+  m_columns->setRange(1, 50);
+  m_columns->setValue(std::clamp(static_cast<int>(std::ceil(std::sqrt(m_sheet.tiles.size()))), 1, 10));
+  row->addWidget(m_columns);
+  auto* save = new QPushButton(tr("Save contact sheet..."), this);
+  row->addWidget(save);
+  row->addStretch(1);
+  auto* close = new QPushButton(tr("Close"), this);
+  row->addWidget(close);
+  layout->addLayout(row);
+  connect(close, &QPushButton::clicked, this, &QDialog::close);
+  connect(save, &QPushButton::clicked, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save contact sheet"), QString(), tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    if (!saveContactSheet(path, m_columns->value()))
+      QMessageBox::warning(this, tr("Save contact sheet"), tr("Cannot write %1").arg(path));
+  });
+  resize(std::min(1200, 6 * (tile + 24) + 40), std::min(900, 3 * (tile + 40) + 160));
+}
+
+bool SetOverviewDialog::saveContactSheet(const QString& path, int columns) const {
+  return savePngAtomically(composeContactSheet(m_sheet, columns), path);
+}
+
+int runContactSheet(const QString& folder, const QString& labelsFolder, const QString& out, int columns, int tile) {
+  auto fail = [](const QString& message) {
+    std::fprintf(stderr, "partscope: %s\n", qPrintable(message));
+    return 1;
+  };
+  if (!out.endsWith(".png", Qt::CaseInsensitive))
+    return fail("--contact-sheet writes a PNG: the file name must end in .png, not '" + out + "'");
+  if (columns < 1) return fail("--columns must be >= 1");
+  if (tile < 32 || tile > 2048) return fail("--tile must be 32 to 2048 pixels");
+  if (!labelsFolder.isEmpty() && !QFileInfo(labelsFolder).isDir())
+    return fail("--labels-from: " + labelsFolder + " is not a folder");
+  try {
+    ShapeSetOptions o;
+    o.badLabelsSkipShape = false;  // an unreadable label file leaves its shape unlabelled, with the reason
+    if (!labelsFolder.isEmpty()) o.labelsFolder = std::filesystem::path(labelsFolder.toStdU16String());
+    ShapeSet set = loadShapeSet(std::filesystem::path(folder.toStdU16String()), o);
+    if (set.shapes.empty()) return fail(folder + ": no meshes (.off .obj .ply .stl) in this folder");
+    OverviewSheet sheet = renderOverview(std::move(set), tile);
+    if (!savePngAtomically(composeContactSheet(sheet, columns), out)) return fail("cannot write " + out);
+    int labelled = 0;
+    for (const OverviewTile& t : sheet.tiles) {
+      labelled += t.labelled ? 1 : 0;
+      if (!t.note.isEmpty()) std::printf("  %s: %s\n", qPrintable(t.name), qPrintable(t.note));
+    }
+    std::printf("wrote %s (%zu shapes, %d with labels)\n", qPrintable(out), sheet.tiles.size(), labelled);
+    return 0;
+  } catch (const std::exception& e) {
+    return fail(QString::fromUtf8(e.what()));
+  }
+}
+
+}  // namespace partscope::app

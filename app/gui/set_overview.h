@@ -1,0 +1,76 @@
+#pragma once
+// Set overview: every shape of a folder as a thumbnail in the colours of its labels (its own label
+// files, or a method's output folder such as a co-segmentation), to review a whole set at a glance:
+// are the part classes consistent across the shapes, which shape went wrong. A contact sheet is
+// the same as one PNG: a grid of the thumbnails, each with its name, and a legend of the labels.
+// GUI thread only (the thumbnails are rendered with one reused, off-screen MeshView).
+#include <QDialog>
+#include <QImage>
+#include <QString>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mesh/shape_set.h"
+
+class QListWidget;
+class QListWidgetItem;
+class QSpinBox;
+
+namespace partscope::app {
+
+struct OverviewTile {
+  QString name;      // file stem
+  QString meshPath;  // to open it
+  QString note;      // empty, or why it has no labels or no picture (names the file)
+  QImage image;      // tileSize x tileSize; blank with the note drawn in when the mesh could not be read
+  bool labelled = false;
+};
+
+struct OverviewSheet {
+  std::vector<OverviewTile> tiles;      // in the set's order
+  std::vector<std::string> vocabulary;  // label names of the set
+  std::vector<Rgb> colours;             // their colours (the vocabulary's)
+  QString labelsSource;                 // where the labels came from, for titles
+};
+
+// Renders every shape of `set` (moved from) into a tileSize x tileSize thumbnail: label colours of
+// the set's vocabulary (unlabelled faces grey), plain shading for a shape without labels, a blank
+// tile with the reason for a shape that could not be read. progress(i, n) is called before shape
+// i; returning false stops (the tiles so far are returned). Pre: tileSize in [32, 2048]. Throws
+// InvalidInput.
+OverviewSheet renderOverview(ShapeSet set, int tileSize, const std::function<bool(int, int)>& progress = {});
+
+// The contact sheet: `columns` tiles a row, each with its name (and note) under it, then a legend
+// of the label colours. Pre: columns >= 1 (fewer tiles: one row).
+QImage composeContactSheet(const OverviewSheet& sheet, int columns);
+
+// Non-modal window: the thumbnails in a grid with their names; double-click (or Enter) on one asks
+// to open it (openShape), "Save contact sheet..." writes the PNG (atomically).
+class SetOverviewDialog : public QDialog {
+  Q_OBJECT
+ public:
+  SetOverviewDialog(OverviewSheet sheet, const QString& title, QWidget* parent = nullptr);
+  QListWidget* list() const { return m_list; }
+  const OverviewSheet& sheet() const { return m_sheet; }
+  // Writes composeContactSheet(sheet, columns) to path as PNG; false when it cannot be written.
+  bool saveContactSheet(const QString& path, int columns) const;
+
+ signals:
+  void openShape(const QString& meshPath);
+
+ private:
+  OverviewSheet m_sheet;
+  QListWidget* m_list;
+  QSpinBox* m_columns;
+};
+
+// partscope --contact-sheet OUT.png FOLDER [--labels-from DIR] [--columns N] [--tile PX]: loads the
+// folder's shapes (labels beside them, or by name from labelsFolder), writes the sheet, prints what
+// it wrote and each shape's note. Returns the exit status (0, or 1 with the reason on stderr).
+int runContactSheet(const QString& folder, const QString& labelsFolder, const QString& out, int columns, int tile);
+
+// Writes img to path as PNG through a temporary file and a rename (nothing half-written).
+bool savePngAtomically(const QImage& img, const QString& path);
+
+}  // namespace partscope::app

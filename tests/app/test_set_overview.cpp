@@ -1,0 +1,207 @@
+// View > Set overview and `partscope --contact-sheet` (under Xvfb): every shape of a folder as a
+// thumbnail in its label colours (beside the meshes, or by name from a result folder), plain shading
+// without labels, the reason for a mesh that cannot be read; the contact sheet lays the tiles out in
+// a grid; double-click opens a shape; the program writes the PNG or says why not.
+#include <QColor>
+#include <QListWidget>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <filesystem>
+#include <fstream>
+
+#include "job_runner.h"
+#include "label_document.h"
+#include "main_window.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "set_overview.h"
+#include "test_support.h"
+#include "util/errors.h"
+
+using namespace partscope;
+namespace fs = std::filesystem;
+
+namespace {
+// Pixels of img whose hue is within 10 degrees of c's and which are clearly coloured (the shading
+// and the background are near grey).
+int pixelsOfHue(const QImage& img, const Rgb& c) {
+  const int hue = QColor(c[0], c[1], c[2]).hsvHue();
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor p(img.pixel(x, y));
+      if (p.hsvSaturation() < 90 || p.value() < 40) continue;
+      const int d = std::abs(p.hsvHue() - hue);
+      if (std::min(d, 360 - d) <= 10) ++n;
+    }
+  return n;
+}
+// Label hues with at least minPixels pixels in img.
+int huesShown(const QImage& img, const std::vector<Rgb>& colours, int minPixels) {
+  int shown = 0;
+  for (const Rgb& c : colours) shown += pixelsOfHue(img, c) >= minPixels ? 1 : 0;
+  return shown;
+}
+const app::OverviewTile* tileNamed(const app::OverviewSheet& s, const QString& name) {
+  for (const auto& t : s.tiles)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+}  // namespace
+using app::OverviewTile;
+
+class TestSetOverview : public QObject {
+  Q_OBJECT
+  QTemporaryDir m_dir;
+  fs::path m_set;  // 46, 47 with labels; 52 without; broken.off truncated
+
+  QString setPath() const { return QString::fromStdString(m_set.string()); }
+
+ private slots:
+  void initTestCase() {
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+      QSKIP("needs a display: run under xvfb-run");
+    const fs::path src = test::examples() / "glasses";
+    if (!fs::exists(src / "46.off")) QSKIP("examples/glasses not found");
+    QVERIFY(m_dir.isValid());
+    qRegisterMetaType<QDialog*>();
+    qputenv("XDG_CONFIG_HOME", (m_dir.path() + "/config").toUtf8());
+    qputenv("XDG_CACHE_HOME", (m_dir.path() + "/cache").toUtf8());
+    qputenv("PARTSCOPE_NO_DIALOGS", "1");
+    m_set = fs::path(m_dir.path().toStdString()) / "set";
+    fs::create_directories(m_set);
+    for (const char* id : {"46", "47"}) {
+      fs::copy_file(src / (std::string(id) + ".off"), m_set / (std::string(id) + ".off"));
+      fs::copy_file(src / (std::string(id) + "_labels.txt"), m_set / (std::string(id) + "_labels.txt"));
+    }
+    fs::copy_file(src / "52.off", m_set / "52.off");
+    std::ofstream(m_set / "broken.off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n";  // truncated
+  }
+
+  void tilesShowLabelsShadingAndReasons() {
+    ShapeSetOptions o;
+    o.badLabelsSkipShape = false;
+    ShapeSet set = loadShapeSet(m_set, o);
+    const std::vector<Rgb> colours = set.vocabularyColours;
+    QCOMPARE(static_cast<int>(colours.size()), 2);  // 46 and 47 have lenses and a skeleton
+    const app::OverviewSheet sheet = app::renderOverview(std::move(set), 96);
+    QCOMPARE(static_cast<int>(sheet.tiles.size()), 4);
+    for (const OverviewTile& t : sheet.tiles) QCOMPARE(t.image.size(), QSize(96, 96));
+    for (const char* id : {"46", "47"}) {
+      const OverviewTile* t = tileNamed(sheet, id);
+      QVERIFY(t && t->labelled && t->note.isEmpty());
+      QVERIFY2(huesShown(t->image, colours, 30) == 2, id);  // both parts visible in their colours
+    }
+    const OverviewTile* plain = tileNamed(sheet, "52");
+    QVERIFY(plain && !plain->labelled);
+    QCOMPARE(plain->note, QString("no labels"));
+    QCOMPARE(huesShown(plain->image, colours, 5), 0);  // shading only
+    const OverviewTile* broken = tileNamed(sheet, "broken");
+    QVERIFY(broken && !broken->labelled);
+    QVERIFY2(broken->note.contains("broken.off"), qPrintable(broken->note));
+    QVERIFY(broken->meshPath.endsWith("broken.off"));
+
+    // The sheet: two columns of 96-pixel tiles 8 pixels apart, at least 320 wide, tile 0 at (8, 8).
+    const QImage img = app::composeContactSheet(sheet, 2);
+    QCOMPARE(img.width(), 320);
+    QVERIFY(img.height() > 2 * 96 + 16);
+    const QImage& first = sheet.tiles.front().image;
+    for (int k = 0; k < 96; k += 7) QCOMPARE(img.pixel(8 + k, 8 + k), first.pixel(k, k));
+    // Wide enough sheets get every tile in one row.
+    QCOMPARE(app::composeContactSheet(sheet, 10).width(), 4 * (96 + 8) + 8);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, app::renderOverview(loadShapeSet(m_set), 8));
+  }
+
+  void resultFolderColoursOnlyItsShapes() {
+    // A result folder with 52.json only: 52 is labelled from there, 46 and 47 (whose own label files
+    // are beside them) have no labels in this view.
+    const fs::path out = fs::path(m_dir.path().toStdString()) / "result";
+    fs::create_directories(out);
+    const Mesh m52 = readMesh(m_set / "52.off");
+    Labeling l = Labeling::unlabelled(m52.numFaces());
+    l.labelId("part0");
+    l.labelId("part1");
+    for (int f = 0; f < m52.numFaces(); ++f) l.faceLabels[f] = m52.faceCentroids()(f, 0) < 0 ? 0 : 1;
+    writeLabels(out / "52.json", m52, l);
+    ShapeSetOptions o;
+    o.labelsFolder = out;
+    o.badLabelsSkipShape = false;
+    ShapeSet set = loadShapeSet(m_set, o);
+    const std::vector<Rgb> colours = set.vocabularyColours;
+    const app::OverviewSheet sheet = app::renderOverview(std::move(set), 96);
+    QVERIFY(tileNamed(sheet, "52")->labelled);
+    QCOMPARE(huesShown(tileNamed(sheet, "52")->image, colours, 30), 2);
+    QVERIFY(!tileNamed(sheet, "46")->labelled && !tileNamed(sheet, "47")->labelled);
+    QCOMPARE(sheet.vocabulary, (std::vector<std::string>{"part0", "part1"}));
+  }
+
+  void windowOpensTheActivatedShape() {
+    app::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QSignalSpy shown(&w, &app::MainWindow::overviewShown);
+    w.showSetOverview(setPath());
+    QVERIFY(shown.wait(60000));
+    auto* dialog = qobject_cast<app::SetOverviewDialog*>(shown.at(0).at(0).value<QDialog*>());
+    QVERIFY(dialog);
+    QCOMPARE(dialog->list()->count(), 4);
+    QListWidgetItem* item47 = nullptr;
+    for (int i = 0; i < dialog->list()->count(); ++i) {
+      QListWidgetItem* it = dialog->list()->item(i);
+      if (it->text() == "47") item47 = it;
+      if (it->text() == "broken") QVERIFY2(it->toolTip().contains("broken.off"), qPrintable(it->toolTip()));
+    }
+    QVERIFY(item47);
+    emit dialog->list()->itemActivated(item47);
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->meshPath().endsWith("47.off"), 30000);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 30000);
+    // Saved as one PNG, 3 columns of 160-pixel tiles.
+    const QString png = m_dir.path() + "/sheet.png";
+    QVERIFY(dialog->saveContactSheet(png, 3));
+    const QImage img(png);
+    QCOMPARE(img.width(), 3 * (160 + 8) + 8);
+    QVERIFY(!dialog->saveContactSheet(m_dir.path() + "/no/such/folder/sheet.png", 3));
+    dialog->close();
+  }
+
+  void contactSheetProgram() {
+    auto run = [&](const QStringList& args, QByteArray* out = nullptr, QByteArray* err = nullptr) {
+      QProcess p;
+      QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+      env.insert("XDG_CONFIG_HOME", m_dir.path() + "/config");
+      env.insert("XDG_CACHE_HOME", m_dir.path() + "/cache");
+      env.insert("XDG_RUNTIME_DIR", m_dir.path() + "/runtime");
+      env.insert("PARTSCOPE_NO_DIALOGS", "1");
+      p.setProcessEnvironment(env);
+      p.start(QStringLiteral(PARTSCOPE_GUI_EXE), args);
+      if (!p.waitForFinished(120000)) return -1;
+      if (out) *out = p.readAllStandardOutput();
+      if (err) *err = p.readAllStandardError();
+      return p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+    };
+    const QString png = m_dir.path() + "/program.png";
+    QByteArray out, err;
+    QCOMPARE(run({"--contact-sheet", png, setPath(), "--columns", "2", "--tile", "64"}, &out, &err), 0);
+    QVERIFY2(out.contains("(4 shapes, 2 with labels)"), out.constData());
+    QVERIFY2(out.contains("broken: ") && out.contains("52: no labels"), out.constData());
+    QCOMPARE(QImage(png).width(), 320);
+    // Refused before anything is written: not a PNG name, a labels folder that is not there, a
+    // file as the folder, options without --contact-sheet.
+    const QString txt = m_dir.path() + "/sheet.txt";
+    QCOMPARE(run({"--contact-sheet", txt, setPath()}, &out, &err), 1);
+    QVERIFY2(err.contains("must end in .png"), err.constData());
+    QVERIFY(!QFileInfo::exists(txt));
+    QCOMPARE(run({"--contact-sheet", png, setPath(), "--labels-from", m_dir.path() + "/nowhere"}, &out, &err), 1);
+    QVERIFY2(err.contains("nowhere is not a folder"), err.constData());
+    QCOMPARE(run({"--contact-sheet", png, setPath() + "/46.off"}, &out, &err), 1);
+    QVERIFY2(err.contains("is not a folder"), err.constData());
+    QCOMPARE(run({"--columns", "3"}, &out, &err), 2);
+    QVERIFY2(err.contains("go with --contact-sheet"), err.constData());
+  }
+};
+
+QTEST_MAIN(TestSetOverview)
+#include "test_set_overview.moc"
