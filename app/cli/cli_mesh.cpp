@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "eval/label_comparison.h"
+#include "eval/result_folder.h"
 #include "eval/labeling_accuracy.h"
 #include "mesh/export.h"
 #include "mesh/labels.h"
@@ -236,9 +237,9 @@ int runCompare(const Args& args) {
 int runEvalLabels(const Args& args) {
   args.rejectUnknown({"match", "json"});
   const fs::path resultDir = args.positional(0, "RESULTDIR"), truthDir = args.positional(1, "TRUTHDIR");
-  enum class Mode { Set, Shape, Names };
-  const Mode mode =
-      choice<Mode>(args, "match", "set", {{"set", Mode::Set}, {"shape", Mode::Shape}, {"names", Mode::Names}});
+  const ResultMatching mode = choice<ResultMatching>(
+      args, "match", "set",
+      {{"set", ResultMatching::Set}, {"shape", ResultMatching::Shape}, {"names", ResultMatching::Names}});
   std::error_code ec;
   if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
   if (sameFile(resultDir, truthDir))
@@ -246,125 +247,57 @@ int runEvalLabels(const Args& args) {
   const ShapeSet set = loadShapeSet(truthDir);
   if (set.shapes.empty()) throw InvalidInput("no mesh files in " + truthDir.string());
   if (set.vocabulary.empty()) throw InvalidInput("no ground-truth labels found in " + truthDir.string());
-
-  struct Row {
-    std::string name;
-    std::string result;   // the file read, empty when none
-    std::string problem;  // why the shape scores 0 (no result, unreadable result), or why it was skipped
-    bool evaluated = false;
-    double accuracy = 0.0;
-  };
-  std::vector<Row> rows;
-  std::vector<const ShapeEntry*> shapes;
-  std::vector<Labeling> results;  // per evaluated shape, ids in `vocabulary` in set mode
-  Labeling vocabulary;            // the result files' merged label names (set mode)
-  for (const ShapeEntry& e : set.shapes) {
-    Row row{e.name, {}, {}, false, 0.0};
-    if (!e.loaded || !e.labels) {
-      row.problem = !e.loaded ? "skipped: " + e.error : "skipped: no ground-truth label file";
-      rows.push_back(row);
-      continue;
-    }
-    row.evaluated = true;
-    Labeling result = Labeling::unlabelled(e.mesh.numFaces());  // no result: every face wrong
-    if (const auto file = findLabelFile(resultDir / e.meshPath.filename())) {
-      row.result = file->string();
-      try {
-        result = readLabels(*file, e.mesh);
-      } catch (const Error& err) {
-        row.problem = std::string("scored 0: ") + err.what();
-      }
-    } else {
-      row.problem = "scored 0: no result file for this shape in " + resultDir.string();
-    }
-    if (mode == Mode::Set) {
-      for (const std::string& n : result.names) vocabulary.labelId(n);  // in the file's order
-      for (int& l : result.faceLabels)
-        if (l >= 0) l = vocabulary.labelId(result.names[static_cast<std::size_t>(l)]);
-    }
-    rows.push_back(row);
-    shapes.push_back(&e);
-    results.push_back(std::move(result));
-  }
-  if (shapes.empty()) throw InvalidInput("no shape of " + truthDir.string() + " has a mesh and ground truth");
-
-  Labeling truthNames;  // the set's vocabulary as a labeling, for printing and ByName matching
+  const ResultFolderScores scores = scoreResultFolder(set, resultDir, mode);
+  const Labeling& vocabulary = scores.resultVocabulary;
+  Labeling truthNames;  // the set's vocabulary as a labeling, for printing
   for (const auto& n : set.vocabulary) truthNames.labelId(n);
-  std::vector<int> setMapping;
-  std::vector<double> scores;
-  if (mode == Mode::Set) {
-    std::vector<LabeledShapeView> views;
-    for (std::size_t k = 0; k < shapes.size(); ++k)
-      views.push_back({&shapes[k]->mesh.faceAreas(), &results[k].faceLabels, &shapes[k]->labels->faceLabels});
-    const SetAccuracyResult acc =
-        setLabelingAccuracy(views, vocabulary.numLabels(), static_cast<int>(set.vocabulary.size()));
-    scores = acc.perShape;
-    setMapping = acc.foundToTruth;
-  } else {
-    for (std::size_t k = 0; k < shapes.size(); ++k) {
-      Labeling truth = *shapes[k]->labels;  // ids in the set's vocabulary
-      truth.names = set.vocabulary;
-      truth.colours = set.vocabularyColours;
-      const LabelComparisonResult c = compareLabelings(
-          shapes[k]->mesh, results[k], truth, {mode == Mode::Names ? LabelMatching::ByName : LabelMatching::Best});
-      scores.push_back(c.agreement);
-    }
-  }
-  double sum = 0.0;
-  for (std::size_t k = 0, s = 0; k < rows.size(); ++k)
-    if (rows[k].evaluated) {
-      rows[k].accuracy = scores[s++];
-      sum += rows[k].accuracy;
-    }
-  const double mean = sum / static_cast<double>(shapes.size());
-  const char* modeName = mode == Mode::Set ? "set" : mode == Mode::Shape ? "shape" : "names";
+  auto truthOf = [&](int found) {
+    const int t = scores.foundToTruth[static_cast<std::size_t>(found)];
+    return t < 0 ? std::string() : labelName(truthNames, t);
+  };
+  const bool setMode = mode == ResultMatching::Set;
   if (args.flag("json")) {
     nlohmann::json j;
     j["results"] = resultDir.string();
     j["truth"] = truthDir.string();
-    j["matching"] = modeName;
-    j["mean"] = 100.0 * mean;
-    j["evaluated"] = shapes.size();
+    j["matching"] = setMode ? "set" : mode == ResultMatching::Shape ? "shape" : "names";
+    j["mean"] = 100.0 * scores.mean;
+    j["evaluated"] = scores.evaluated;
     j["shapes"] = nlohmann::json::array();
-    for (const Row& r : rows) {
+    for (const ResultShapeScore& r : scores.shapes) {
       nlohmann::json s{{"name", r.name}, {"evaluated", r.evaluated}};
       if (r.evaluated) s["accuracy"] = 100.0 * r.accuracy;
-      s["result"] = r.result.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.result);
+      s["result"] = r.resultFile.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.resultFile);
       if (!r.problem.empty()) s["problem"] = r.problem;
       j["shapes"].push_back(s);
     }
-    if (mode == Mode::Set) {
+    if (setMode) {
       j["mapping"] = nlohmann::json::array();
       for (int i = 0; i < vocabulary.numLabels(); ++i)
-        j["mapping"].push_back(
-            {{"label", labelName(vocabulary, i)},
-             {"truth", setMapping[static_cast<std::size_t>(i)] < 0
-                           ? nlohmann::json(nullptr)
-                           : nlohmann::json(labelName(truthNames, setMapping[static_cast<std::size_t>(i)]))}});
+        j["mapping"].push_back({{"label", labelName(vocabulary, i)},
+                                {"truth", truthOf(i).empty() ? nlohmann::json(nullptr) : nlohmann::json(truthOf(i))}});
     }
     printJson(j.dump(2));
     return 0;
   }
   std::printf("%s against the ground truth of %s (eq. 4.12, area-weighted; %s)\n", resultDir.string().c_str(),
               truthDir.string().c_str(),
-              mode == Mode::Set     ? "one best matching of labels for the whole set"
-              : mode == Mode::Shape ? "the best matching of labels per shape"
-                                    : "labels matched by name");
+              setMode                         ? "one best matching of labels for the whole set"
+              : mode == ResultMatching::Shape ? "the best matching of labels per shape"
+                                              : "labels matched by name");
   std::printf("  %-24s %10s\n", "shape", "accuracy %");
-  for (const Row& r : rows) {
+  for (const ResultShapeScore& r : scores.shapes) {
     if (r.evaluated)
       std::printf("  %-24s %10.2f%s%s\n", r.name.c_str(), 100.0 * r.accuracy, r.problem.empty() ? "" : "  ",
                   r.problem.c_str());
     else
       std::printf("  %-24s %10s  %s\n", r.name.c_str(), "-", r.problem.c_str());
   }
-  std::printf("mean: %.2f%% over %zu shapes\n", 100.0 * mean, shapes.size());
-  if (mode == Mode::Set)
+  std::printf("mean: %.2f%% over %d shapes\n", 100.0 * scores.mean, scores.evaluated);
+  if (setMode)
     for (int i = 0; i < vocabulary.numLabels(); ++i)
       std::printf("  %s -> %s\n", labelName(vocabulary, i).c_str(),
-                  setMapping[static_cast<std::size_t>(i)] < 0
-                      ? "(no truth label)"
-                      : labelName(truthNames, setMapping[static_cast<std::size_t>(i)]).c_str());
+                  truthOf(i).empty() ? "(no truth label)" : truthOf(i).c_str());
   return 0;
 }
 

@@ -8,6 +8,11 @@
 
 #include "eval/label_comparison.h"
 #include "eval/labeling_accuracy.h"
+#include "eval/result_folder.h"
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include <QTemporaryDir>
+#include <filesystem>
 #include "test_meshes.h"
 #include "util/errors.h"
 
@@ -240,6 +245,49 @@ class TestCosegEval : public QObject {
       if (j >= 0) seen.push_back(j);
     std::sort(seen.begin(), seen.end());
     QVERIFY(std::adjacent_find(seen.begin(), seen.end()) == seen.end());
+  }
+  void resultFolderScoredAsASet() {
+    // Cubes 1-4 with truth top (faces 0-5) / bottom (6-11), equal areas; 5 has no truth. Results:
+    // 1 and 3 as the truth under names A/B, 2 the other way round (its file lists B first), 4 none.
+    namespace fs = std::filesystem;
+    QTemporaryDir tmp;
+    const fs::path truthDir = fs::path(tmp.path().toStdString()) / "truth",
+                   out = fs::path(tmp.path().toStdString()) / "out";
+    fs::create_directories(truthDir);
+    fs::create_directories(out);
+    const Mesh cube = test::unitCube();
+    auto halves = [](const std::string& first, const std::string& second, bool swap) {
+      Labeling l = Labeling::unlabelled(12);
+      l.labelId(first);
+      l.labelId(second);
+      for (int f = 0; f < 12; ++f) l.faceLabels[f] = (f < 6) != swap ? 0 : 1;
+      return l;
+    };
+    for (const char* id : {"1", "2", "3", "4", "5"}) writeMesh(truthDir / (std::string(id) + ".off"), cube);
+    for (const char* id : {"1", "2", "3", "4"})
+      writeLabels(truthDir / (std::string(id) + "_labels.txt"), cube, halves("top", "bottom", false));
+    writeLabels(out / "1.json", cube, halves("A", "B", false));
+    writeLabels(out / "2.json", cube, halves("B", "A", false));  // B on the top
+    writeLabels(out / "3.json", cube, halves("A", "B", false));
+    const ShapeSet truth = loadShapeSet(truthDir);
+    const ResultFolderScores s = scoreResultFolder(truth, out, ResultMatching::Set);
+    QCOMPARE(s.evaluated, 4);
+    QCOMPARE(s.resultVocabulary.names, (std::vector<std::string>{"A", "B"}));
+    QCOMPARE(s.foundToTruth, (std::vector<int>{0, 1}));
+    const std::vector<double> want{1.0, 0.0, 1.0, 0.0};
+    for (int k = 0; k < 4; ++k) QCOMPARE(s.shapes[k].accuracy, want[k]);
+    QCOMPARE(s.mean, 0.5);
+    QCOMPARE(s.shapes[1].result.faceLabels[0], 1);  // 2's "B" is id 1 of the merged names
+    QCOMPARE(s.shapes[1].result.names, s.resultVocabulary.names);
+    QVERIFY2(QString::fromStdString(s.shapes[3].problem).contains("no result file"), s.shapes[3].problem.c_str());
+    QVERIFY(s.shapes[3].resultFile.empty());
+    QVERIFY(!s.shapes[4].evaluated);
+    QCOMPARE(s.shapes[4].problem, std::string("skipped: no ground-truth label file"));
+    // Per shape, 2 is cut right; by name, nothing matches "top" or "bottom".
+    QCOMPARE(scoreResultFolder(truth, out, ResultMatching::Shape).mean, 0.75);
+    QCOMPARE(scoreResultFolder(truth, out, ResultMatching::Names).mean, 0.0);
+    QVERIFY_THROWS_EXCEPTION(IoError, scoreResultFolder(truth, out / "1.json", ResultMatching::Set));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, scoreResultFolder(loadShapeSet(out), out, ResultMatching::Set));
   }
   void comparisonBadInput() {
     const Mesh m = planeGrid(4);

@@ -1,0 +1,84 @@
+#include "eval/result_folder.h"
+
+#include "eval/label_comparison.h"
+#include "eval/labeling_accuracy.h"
+#include "util/errors.h"
+
+namespace partscope {
+
+ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesystem::path& resultDir,
+                                     ResultMatching matching) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
+  ResultFolderScores out;
+  std::vector<std::size_t> evaluated;  // indices into truth.shapes / out.shapes
+  for (const ShapeEntry& e : truth.shapes) {
+    ResultShapeScore row;
+    row.name = e.name;
+    if (!e.loaded || !e.labels) {
+      row.problem = !e.loaded ? "skipped: " + e.error : "skipped: no ground-truth label file";
+      out.shapes.push_back(std::move(row));
+      continue;
+    }
+    row.evaluated = true;
+    row.result = Labeling::unlabelled(e.mesh.numFaces());  // no result: every face wrong
+    if (const auto file = findLabelFile(resultDir / e.meshPath.filename())) {
+      row.resultFile = file->string();
+      try {
+        row.result = readLabels(*file, e.mesh);
+      } catch (const Error& err) {
+        row.problem = std::string("scored 0: ") + err.what();
+      }
+    } else {
+      row.problem = "scored 0: no result file for this shape in " + resultDir.string();
+    }
+    if (matching == ResultMatching::Set) {
+      Labeling& r = row.result;
+      for (const std::string& n : r.names) out.resultVocabulary.labelId(n);  // in the file's order
+      for (int& l : r.faceLabels)
+        if (l >= 0) l = out.resultVocabulary.labelId(r.names[static_cast<std::size_t>(l)]);
+    }
+    evaluated.push_back(out.shapes.size());
+    out.shapes.push_back(std::move(row));
+  }
+  if (evaluated.empty()) throw InvalidInput("no shape of " + truth.folder.string() + " has a mesh and ground truth");
+  // Every result of the set refers to the merged vocabulary (names and colours of the first file).
+  if (matching == ResultMatching::Set)
+    for (std::size_t k : evaluated) {
+      out.shapes[k].result.names = out.resultVocabulary.names;
+      out.shapes[k].result.colours = out.resultVocabulary.colours;
+    }
+  std::vector<double> scores;
+  std::size_t t = 0;
+  auto truthOf = [&](std::size_t k) -> const ShapeEntry& { return truth.shapes[k]; };
+  if (matching == ResultMatching::Set) {
+    std::vector<LabeledShapeView> views;
+    for (std::size_t k : evaluated)
+      views.push_back({&truthOf(k).mesh.faceAreas(), &out.shapes[k].result.faceLabels, &truthOf(k).labels->faceLabels});
+    const SetAccuracyResult acc =
+        setLabelingAccuracy(views, out.resultVocabulary.numLabels(), static_cast<int>(truth.vocabulary.size()));
+    scores = acc.perShape;
+    out.foundToTruth = acc.foundToTruth;
+  } else {
+    for (std::size_t k : evaluated) {
+      Labeling reference = *truthOf(k).labels;  // ids in the set's vocabulary
+      reference.names = truth.vocabulary;
+      reference.colours = truth.vocabularyColours;
+      const LabelComparisonResult c =
+          compareLabelings(truthOf(k).mesh, out.shapes[k].result, reference,
+                           {matching == ResultMatching::Names ? LabelMatching::ByName : LabelMatching::Best});
+      scores.push_back(c.agreement);
+    }
+  }
+  double sum = 0.0;
+  for (std::size_t k : evaluated) {
+    out.shapes[k].accuracy = scores[t++];
+    sum += out.shapes[k].accuracy;
+  }
+  out.evaluated = static_cast<int>(evaluated.size());
+  out.mean = sum / static_cast<double>(evaluated.size());
+  return out;
+}
+
+}  // namespace partscope

@@ -1,0 +1,45 @@
+#pragma once
+// Scoring a method's output folder against a labelled set: each shape's result is found by name in
+// the folder (<name>.json, <name>_labels.txt, <name>.seg, as findLabelFile), and scored with eq. 4.12
+// (area-weighted) under one matching of labels for the whole set (the thesis's protocol), one per
+// shape, or by name. Used by `partscope-cli eval labels` and the app's set overview.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mesh/labels.h"
+#include "mesh/shape_set.h"
+
+namespace partscope {
+
+enum class ResultMatching {
+  Set,    // one best one-to-one matching of the results' labels (merged by name) to the truth's, for the set
+  Shape,  // the best matching for each shape on its own
+  Names,  // a result label matches the truth label of the same name
+};
+
+struct ResultShapeScore {
+  std::string name;
+  std::string resultFile;  // the file read; empty when there is none
+  std::string problem;     // why it scores 0 (no or an unreadable result), or why it was not evaluated
+  bool evaluated = false;  // the shape has a mesh and ground truth
+  double accuracy = 0.0;   // eq. 4.12 in [0, 1] when evaluated
+  // The result as read (every face unlabelled when there is none); in Set mode its ids refer to
+  // ResultFolderScores::resultVocabulary. Empty when !evaluated.
+  Labeling result;
+};
+
+struct ResultFolderScores {
+  std::vector<ResultShapeScore> shapes;  // one per shape of the truth set, in its order
+  int evaluated = 0;
+  double mean = 0.0;              // mean accuracy over the evaluated shapes
+  Labeling resultVocabulary;      // Set mode: the result files' label names merged in order of appearance
+  std::vector<int> foundToTruth;  // Set mode: result vocabulary id -> truth vocabulary id, or -1
+};
+
+// truth: loaded with its labels remapped to its vocabulary (loadShapeSet's default). Throws IoError
+// (resultDir is not a folder), InvalidInput (no shape with a mesh and ground truth).
+ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesystem::path& resultDir,
+                                     ResultMatching matching);
+
+}  // namespace partscope
