@@ -14,6 +14,23 @@ int ShapeSet::numLoaded() const {
   return static_cast<int>(std::count_if(shapes.begin(), shapes.end(), [](const ShapeEntry& s) { return s.loaded; }));
 }
 
+namespace {
+// The colour a label new to the vocabulary gets: the file's, unless an earlier label of the vocabulary
+// has it (files without stored colours give every label the default colour of its id in that file,
+// so "engine", id 2 in one file, would share "stabilizer"'s colour, id 2 in the first). Then the
+// first palette colour no label has yet (or the file's, when all are taken). colours.back() is the
+// new label's own slot and does not count.
+Rgb distinctColour(const std::vector<Rgb>& colours, const Rgb& wanted) {
+  const auto earlier = [&](const Rgb& c) {
+    return std::find(colours.begin(), colours.end() - 1, c) != colours.end() - 1;
+  };
+  if (!earlier(wanted)) return wanted;
+  for (int id = 0; id < 24; ++id)
+    if (!earlier(defaultLabelColour(id))) return defaultLabelColour(id);
+  return wanted;
+}
+}  // namespace
+
 std::optional<fs::path> findLabelFile(const fs::path& meshPath) {
   const fs::path dir = meshPath.parent_path();
   const std::string stem = meshPath.stem().string();
@@ -127,7 +144,7 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
               const std::size_t before = vocabulary.names.size();
               map[static_cast<std::size_t>(k)] = vocabulary.labelId(l.names[static_cast<std::size_t>(k)]);
               if (vocabulary.names.size() > before && l.colours.size() > static_cast<std::size_t>(k))
-                vocabulary.colours.back() = l.colours[static_cast<std::size_t>(k)];
+                vocabulary.colours.back() = distinctColour(vocabulary.colours, l.colours[static_cast<std::size_t>(k)]);
             }
             for (int& f : l.faceLabels)
               if (f >= 0) f = map[static_cast<std::size_t>(f)];

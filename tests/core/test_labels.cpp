@@ -245,6 +245,37 @@ class TestLabels : public QObject {
     QCOMPARE(only.vocabulary, set.vocabulary);
   }
 
+  void shapeSetVocabularyColoursAreDistinct() {
+    // Label files without colours give each label the default colour of its id in that file: "c",
+    // id 0 of the second file, would share "a"'s colour. It gets the first colour not in use.
+    const fs::path dir = tmp("set_colours");
+    fs::create_directories(dir);
+    const Mesh cube = test::unitCube();
+    auto two = [](const std::string& x, const std::string& y) {
+      Labeling l = Labeling::unlabelled(12);
+      l.labelId(x);
+      l.labelId(y);
+      for (int f = 0; f < 12; ++f) l.faceLabels[f] = f % 2;
+      return l;
+    };
+    writeMesh(dir / "1.off", cube);
+    writeMesh(dir / "2.off", cube);
+    writeLabels(dir / "1_labels.txt", cube, two("a", "b"));
+    writeLabels(dir / "2_labels.txt", cube, two("c", "b"));
+    const ShapeSet set = loadShapeSet(dir);
+    QCOMPARE(set.vocabulary, (std::vector<std::string>{"a", "b", "c"}));
+    QCOMPARE(set.vocabularyColours[0], defaultLabelColour(0));
+    QCOMPARE(set.vocabularyColours[1], defaultLabelColour(1));
+    QCOMPARE(set.vocabularyColours[2], defaultLabelColour(2));
+    // A colour stored in a file (JSON) is kept when it is free.
+    Labeling coloured = two("d", "a");
+    coloured.colours[0] = {1, 2, 3};
+    writeMesh(dir / "3.off", cube);
+    writeLabels(dir / "3.json", cube, coloured);
+    const ShapeSet withJson = loadShapeSet(dir);
+    QCOMPARE(withJson.vocabularyColours[3], (Rgb{1, 2, 3}));
+  }
+
   void shapeSetReadsLabelsFromAnotherFolder() {
     // A method's output folder holds <name>.json per shape: with labelsFolder the labels come from
     // there by name, never from beside the meshes; a shape without an output file has no labels.
