@@ -1,7 +1,7 @@
 // partscope [mesh-or-folder]            the annotation application
 // partscope --bench MESH [--faces N] [--brush-faces N]  GUI benchmark (brush, fill, open-to-first-frame, orbit)
 // partscope --screenshot OUT.png [MESH] open, render one frame, write it, quit
-// partscope --contact-sheet OUT.png FOLDER [--labels-from DIR] [--columns N] [--tile PX]
+// partscope --contact-sheet OUT.png FOLDER [--labels-from DIR [--match-truth]] [--columns N] [--tile PX]
 //                                      every shape of FOLDER in its label colours, one PNG grid, quit
 // partscope --autosave-seconds N       autosave period (default 30)
 // partscope --recover ask|yes|no       answer to "recover unsaved labels?" (default: ask)
@@ -60,6 +60,9 @@ int main(int argc, char** argv) {
                                 "with --contact-sheet: each shape's labels by name from this folder (the output of "
                                 "coseg or label DIR) instead of beside the meshes",
                                 "DIR");
+  QCommandLineOption matchTruth("match-truth",
+                                "with --labels-from: the result in the colours of the label files beside the meshes "
+                                "(each result label renamed to its matched part), with each shape's agreement");
   QCommandLineOption columns("columns", "with --contact-sheet: shapes a row (default 5)", "N", "5");
   QCommandLineOption tile("tile", "with --contact-sheet: tile size in pixels (default 240)", "PX", "240");
   QCommandLineOption autosave("autosave-seconds", "autosave unsaved labels every N seconds (default 30)", "N", "30");
@@ -68,8 +71,8 @@ int main(int argc, char** argv) {
   testPaint.setFlags(QCommandLineOption::HiddenFromHelp);
   QCommandLineOption testWrite("test-write-labels", "test only: write the labels after opening and quit", "OUT");
   testWrite.setFlags(QCommandLineOption::HiddenFromHelp);
-  parser.addOptions({bench, faces, brushFaces, shot, bilateral, sheet, labelsFrom, columns, tile, autosave, recover,
-                     testPaint, testWrite});
+  parser.addOptions({bench, faces, brushFaces, shot, bilateral, sheet, labelsFrom, matchTruth, columns, tile, autosave,
+                     recover, testPaint, testWrite});
   parser.process(app);
   auto usageError = [](const QString& message) {
     std::fprintf(stderr, "partscope: %s\n", qPrintable(message));
@@ -91,8 +94,9 @@ int main(int argc, char** argv) {
     return usageError("--bilateral needs FROM,TO (two face ids) and --screenshot, not '" + parser.value(bilateral) +
                       "'");
 
-  if ((parser.isSet(labelsFrom) || parser.isSet(columns) || parser.isSet(tile)) && !parser.isSet(sheet))
-    return usageError("--labels-from, --columns and --tile go with --contact-sheet");
+  if ((parser.isSet(labelsFrom) || parser.isSet(matchTruth) || parser.isSet(columns) || parser.isSet(tile)) &&
+      !parser.isSet(sheet))
+    return usageError("--labels-from, --match-truth, --columns and --tile go with --contact-sheet");
   if (parser.isSet(sheet)) {
     if (parser.positionalArguments().size() != 1)
       return usageError("--contact-sheet OUT.png needs one folder of shapes");
@@ -100,7 +104,7 @@ int main(int argc, char** argv) {
     const int nColumns = parser.value(columns).toInt(&okColumns), tilePx = parser.value(tile).toInt(&okTile);
     if (!okColumns || !okTile) return usageError("--columns and --tile need whole numbers");
     return partscope::app::runContactSheet(parser.positionalArguments().front(), parser.value(labelsFrom),
-                                           parser.value(sheet), nColumns, tilePx);
+                                           parser.isSet(matchTruth), parser.value(sheet), nColumns, tilePx);
   }
   if (parser.isSet(bench))
     return partscope::app::runGuiBench(parser.value(bench), parser.value(faces).toInt(),

@@ -1316,52 +1316,48 @@ void MainWindow::setOverviewCommand() {
     m_statusText->setText(tr("Set overview: open a mesh or a folder of shapes first"));
     return;
   }
-  QString labels;
-  if (!m_cosegOut.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) {
-    const QStringList choices{tr("The label files beside the meshes"),
-                              tr("The last result (%1)").arg(QDir::toNativeSeparators(m_cosegOut))};
+  if (m_cosegOut.isEmpty()) {
+    showSetOverview(folder);
+    return;
+  }
+  const QString result = QDir::toNativeSeparators(m_cosegOut);
+  const QStringList choices{tr("The label files beside the meshes"), tr("The last result (%1)").arg(result),
+                            tr("The last result in the colours of the label files beside the meshes, with each "
+                               "shape's agreement")};
+  int pick = 1;
+  if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) {
     bool ok = false;
     const QString choice = QInputDialog::getItem(this, tr("Set overview"), tr("Colour the shapes of %1 by").arg(folder),
                                                  choices, 1, false, &ok);
     if (!ok) return;
-    if (choice == choices[1]) labels = m_cosegOut;
-  } else if (!m_cosegOut.isEmpty()) {
-    labels = m_cosegOut;
+    pick = static_cast<int>(choices.indexOf(choice));
   }
-  showSetOverview(folder, labels);
+  showSetOverview(folder, pick == 0 ? QString() : m_cosegOut, pick == 2);
 }
 
-void MainWindow::showSetOverview(const QString& folder, const QString& labelsFolder) {
-  namespace fs = std::filesystem;
-  const fs::path dir(folder.toStdU16String());
-  const fs::path labels(labelsFolder.toStdU16String());
+void MainWindow::showSetOverview(const QString& folder, const QString& labelsFolder, bool matchTruth) {
   m_statusText->setText(tr("set overview: loading the shapes of %1 ...").arg(folder));
   m_jobs->start(
       QStringLiteral("set overview"),
-      [dir, labels](const RunControl& c) {
-        ShapeSetOptions o;
-        o.badLabelsSkipShape = false;  // an unreadable label file leaves its shape unlabelled, with the reason
-        o.labelsFolder = labels;
-        return std::any(std::make_shared<ShapeSet>(loadShapeSet(dir, o, c)));
+      [folder, labelsFolder, matchTruth](const RunControl& c) {
+        return std::any(std::make_shared<OverviewInput>(loadOverviewInput(folder, labelsFolder, matchTruth, c)));
       },
-      [this, folder, labelsFolder](std::any result) {
-        auto set = std::any_cast<std::shared_ptr<ShapeSet>>(std::move(result));
-        if (set->shapes.empty()) {
+      [this, folder](std::any result) {
+        auto input = std::any_cast<std::shared_ptr<OverviewInput>>(std::move(result));
+        if (input->set.shapes.empty()) {
           m_statusText->setText(tr("Set overview: no meshes in %1").arg(folder));
           return;
         }
         OverviewSheet sheet;
         QApplication::setOverrideCursor(Qt::WaitCursor);
         try {
-          sheet = renderOverview(std::move(*set), 160);
+          sheet = renderOverviewInput(std::move(*input), 160);
         } catch (const std::exception& e) {
           QApplication::restoreOverrideCursor();
           showError(tr("Set overview"), e);
           return;
         }
         QApplication::restoreOverrideCursor();
-        sheet.labelsSource = labelsFolder.isEmpty() ? tr("label files beside the meshes")
-                                                    : tr("labels from %1").arg(QDir::toNativeSeparators(labelsFolder));
         auto* dialog = new SetOverviewDialog(std::move(sheet), tr("Set overview: %1").arg(folder), this);
         connect(dialog, &SetOverviewDialog::openShape, this, [this](const QString& path) {
           if (maybeSave()) openPath(path);

@@ -197,9 +197,11 @@ class MainWindow : public QMainWindow {
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
   // a shortcut (so it cannot go stale), grouped by menu / toolbar, followed by the mouse bindings.
   // View > Set overview: every shape of folder as a thumbnail in its label colours, labels from
-  // beside the meshes (labelsFolder empty) or by name from a result folder. Loads on a worker, renders
-  // here, then shows the window (and emits overviewShown); double-click on a shape opens it.
-  void showSetOverview(const QString& folder, const QString& labelsFolder = {});
+  // beside the meshes (labelsFolder empty) or by name from a result folder; matchTruth: the result in
+  // the colours of the label files beside the meshes, with each shape's agreement (loadOverviewInput).
+  // Loads on a worker, renders here, then shows the window (and emits overviewShown); double-click on
+  // a shape opens it. Errors (no label files to match) go to the job's error dialog.
+  void showSetOverview(const QString& folder, const QString& labelsFolder = {}, bool matchTruth = false);
   void setOverviewCommand();  // the menu command: the shapes folder; asks which labels when a result is known
 
   QString shortcutsHtml() const;

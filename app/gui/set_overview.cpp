@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "eval/result_folder.h"
 #include "mesh_view.h"
 #include "util/errors.h"
 
@@ -37,6 +38,52 @@ QImage noteTile(int size, const QString& note) {
   return img;
 }
 }  // namespace
+
+OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFolder, bool matchTruth,
+                                const RunControl& control) {
+  namespace fs = std::filesystem;
+  const fs::path dir(folder.toStdU16String()), labels(labelsFolder.toStdU16String());
+  ShapeSetOptions o;
+  o.badLabelsSkipShape = false;  // an unreadable label file leaves its shape unlabelled, with the reason
+  OverviewInput in;
+  if (labelsFolder.isEmpty() || !matchTruth) {
+    o.labelsFolder = labels;
+    in.set = loadShapeSet(dir, o, control);
+    in.source = labelsFolder.isEmpty() ? QObject::tr("label files beside the meshes")
+                                       : QObject::tr("labels from %1").arg(labelsFolder);
+    return in;
+  }
+  in.set = loadShapeSet(dir, o, control);
+  if (in.set.vocabulary.empty())
+    throw InvalidInput(folder.toStdString() + ": no label files beside the meshes to match the result to");
+  const ResultFolderScores scores = scoreResultFolder(in.set, labels, ResultMatching::Set);
+  ResultsInTruthLabels shown = resultsInTruthLabels(in.set, scores);
+  in.set.vocabulary = shown.names;
+  in.set.vocabularyColours = shown.colours;
+  for (std::size_t k = 0; k < in.set.shapes.size(); ++k) {
+    ShapeEntry& e = in.set.shapes[k];
+    const ResultShapeScore& r = scores.shapes[k];
+    e.labels = std::move(shown.labels[k]);
+    if (!r.evaluated && e.loaded) e.labelError = r.problem;
+    in.details.push_back(r.evaluated ? QString("%1%").arg(100.0 * r.accuracy, 0, 'f', 1) : QString());
+    in.notes.push_back(r.evaluated ? QString::fromStdString(r.problem) : QString());
+  }
+  in.source = QObject::tr("the result in %1, in the colours of the label files beside the meshes; agreement %2%")
+                  .arg(labelsFolder)
+                  .arg(100.0 * scores.mean, 0, 'f', 1);
+  return in;
+}
+
+OverviewSheet renderOverviewInput(OverviewInput input, int tileSize) {
+  const std::vector<QString> details = std::move(input.details), notes = std::move(input.notes);
+  OverviewSheet sheet = renderOverview(std::move(input.set), tileSize);
+  for (std::size_t k = 0; k < sheet.tiles.size(); ++k) {
+    if (k < details.size()) sheet.tiles[k].detail = details[k];
+    if (k < notes.size() && !notes[k].isEmpty()) sheet.tiles[k].note = notes[k];
+  }
+  sheet.labelsSource = input.source;
+  return sheet;
+}
 
 OverviewSheet renderOverview(ShapeSet set, int tileSize, const std::function<bool(int, int)>& progress) {
   if (tileSize < 32 || tileSize > 2048) throw InvalidInput("set overview: the tile size must be 32 to 2048 pixels");
@@ -124,10 +171,10 @@ QImage composeContactSheet(const OverviewSheet& sheet, int columns) {
     p.setPen(Qt::black);
     const QRect caption(cx, cy + tile + 2, tile, fm.height());
     p.drawText(caption, Qt::AlignHCenter | Qt::AlignTop, fm.elidedText(t.name, Qt::ElideMiddle, tile));
-    if (!t.note.isEmpty()) {
-      p.setPen(QColor(150, 30, 30));
+    if (!t.note.isEmpty() || !t.detail.isEmpty()) {
+      p.setPen(t.note.isEmpty() ? QColor(Qt::black) : QColor(150, 30, 30));
       p.drawText(caption.translated(0, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
-                 fm.elidedText(t.note, Qt::ElideRight, tile));
+                 fm.elidedText(t.note.isEmpty() ? t.detail : t.note, Qt::ElideRight, tile));
     }
   }
   p.setPen(Qt::black);
@@ -221,7 +268,8 @@ bool SetOverviewDialog::saveContactSheet(const QString& path, int columns) const
   return savePngAtomically(composeContactSheet(m_sheet, columns), path);
 }
 
-int runContactSheet(const QString& folder, const QString& labelsFolder, const QString& out, int columns, int tile) {
+int runContactSheet(const QString& folder, const QString& labelsFolder, bool matchTruth, const QString& out,
+                    int columns, int tile) {
   auto fail = [](const QString& message) {
     std::fprintf(stderr, "partscope: %s\n", qPrintable(message));
     return 1;
@@ -232,20 +280,21 @@ int runContactSheet(const QString& folder, const QString& labelsFolder, const QS
   if (tile < 32 || tile > 2048) return fail("--tile must be 32 to 2048 pixels");
   if (!labelsFolder.isEmpty() && !QFileInfo(labelsFolder).isDir())
     return fail("--labels-from: " + labelsFolder + " is not a folder");
+  if (matchTruth && labelsFolder.isEmpty()) return fail("--match-truth goes with --labels-from");
   try {
-    ShapeSetOptions o;
-    o.badLabelsSkipShape = false;  // an unreadable label file leaves its shape unlabelled, with the reason
-    if (!labelsFolder.isEmpty()) o.labelsFolder = std::filesystem::path(labelsFolder.toStdU16String());
-    ShapeSet set = loadShapeSet(std::filesystem::path(folder.toStdU16String()), o);
-    if (set.shapes.empty()) return fail(folder + ": no meshes (.off .obj .ply .stl) in this folder");
-    OverviewSheet sheet = renderOverview(std::move(set), tile);
+    OverviewInput input = loadOverviewInput(folder, labelsFolder, matchTruth);
+    if (input.set.shapes.empty()) return fail(folder + ": no meshes (.off .obj .ply .stl) in this folder");
+    const QString source = input.source;
+    OverviewSheet sheet = renderOverviewInput(std::move(input), tile);
     if (!savePngAtomically(composeContactSheet(sheet, columns), out)) return fail("cannot write " + out);
     int labelled = 0;
     for (const OverviewTile& t : sheet.tiles) {
       labelled += t.labelled ? 1 : 0;
-      if (!t.note.isEmpty()) std::printf("  %s: %s\n", qPrintable(t.name), qPrintable(t.note));
+      if (!t.note.isEmpty() || !t.detail.isEmpty())
+        std::printf("  %s: %s\n", qPrintable(t.name), qPrintable(t.note.isEmpty() ? t.detail : t.note));
     }
-    std::printf("wrote %s (%zu shapes, %d with labels)\n", qPrintable(out), sheet.tiles.size(), labelled);
+    std::printf("wrote %s (%zu shapes, %d with labels; %s)\n", qPrintable(out), sheet.tiles.size(), labelled,
+                qPrintable(source));
     return 0;
   } catch (const std::exception& e) {
     return fail(QString::fromUtf8(e.what()));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mesh/shape_set.h"
+#include "util/run_control.h"
 
 class QListWidget;
 class QListWidgetItem;
@@ -23,6 +24,7 @@ struct OverviewTile {
   QString name;      // file stem
   QString meshPath;  // to open it
   QString note;      // empty, or why it has no labels or no picture (names the file)
+  QString detail;    // shown under the name when there is no note: e.g. the agreement with the truth
   QImage image;      // tileSize x tileSize; blank with the note drawn in when the mesh could not be read
   bool labelled = false;
 };
@@ -33,6 +35,23 @@ struct OverviewSheet {
   std::vector<Rgb> colours;             // their colours (the vocabulary's)
   QString labelsSource;                 // where the labels came from, for titles
 };
+
+// What an overview shows, loaded (worker-safe, no GUI): the shapes of folder with the label files beside
+// them (labelsFolder empty), or with the files of the same names in labelsFolder (a method's result).
+// matchTruth (with labelsFolder): the result in the colours of the label files beside the meshes, each
+// result label renamed to its matched part (eq. 4.12, one matching for the set, as eval labels), and
+// each shape's agreement in details. Throws IoError (not a folder), InvalidInput (matchTruth without
+// label files beside the meshes).
+struct OverviewInput {
+  ShapeSet set;
+  std::vector<QString> details;  // per shape of set (may be empty)
+  std::vector<QString> notes;    // per shape: a problem to show instead (may be empty)
+  QString source;                // where the labels come from, for titles
+};
+OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFolder, bool matchTruth,
+                                const RunControl& control = {});
+// renderOverview of input.set, with its details, notes and source.
+OverviewSheet renderOverviewInput(OverviewInput input, int tileSize);
 
 // Renders every shape of `set` (moved from) into a tileSize x tileSize thumbnail: label colours of
 // the set's vocabulary (unlabelled faces grey), plain shading for a shape without labels, a blank
@@ -65,10 +84,11 @@ class SetOverviewDialog : public QDialog {
   QSpinBox* m_columns;
 };
 
-// partscope --contact-sheet OUT.png FOLDER [--labels-from DIR] [--columns N] [--tile PX]: loads the
+// partscope --contact-sheet OUT.png FOLDER [--labels-from DIR [--match-truth]] [--columns N] [--tile PX]: loads the
 // folder's shapes (labels beside them, or by name from labelsFolder), writes the sheet, prints what
 // it wrote and each shape's note. Returns the exit status (0, or 1 with the reason on stderr).
-int runContactSheet(const QString& folder, const QString& labelsFolder, const QString& out, int columns, int tile);
+int runContactSheet(const QString& folder, const QString& labelsFolder, bool matchTruth, const QString& out,
+                    int columns, int tile);
 
 // Writes img to path as PNG through a temporary file and a rename (nothing half-written).
 bool savePngAtomically(const QImage& img, const QString& path);

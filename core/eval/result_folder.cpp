@@ -12,6 +12,7 @@ ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesyste
   std::error_code ec;
   if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
   ResultFolderScores out;
+  out.matching = matching;
   std::vector<std::size_t> evaluated;  // indices into truth.shapes / out.shapes
   for (const ShapeEntry& e : truth.shapes) {
     ResultShapeScore row;
@@ -78,6 +79,39 @@ ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesyste
   }
   out.evaluated = static_cast<int>(evaluated.size());
   out.mean = sum / static_cast<double>(evaluated.size());
+  return out;
+}
+
+ResultsInTruthLabels resultsInTruthLabels(const ShapeSet& truth, const ResultFolderScores& scores) {
+  if (scores.matching != ResultMatching::Set ||
+      scores.foundToTruth.size() != static_cast<std::size_t>(scores.resultVocabulary.numLabels()) ||
+      scores.shapes.size() != truth.shapes.size())
+    throw InvalidInput("resultsInTruthLabels: scores of a set-mode scoring of this set required");
+  ResultsInTruthLabels out;
+  out.names = truth.vocabulary;
+  out.colours = truth.vocabularyColours;
+  out.colours.resize(out.names.size(), Rgb{128, 128, 128});
+  std::vector<int> map(scores.foundToTruth.size());
+  for (std::size_t k = 0; k < map.size(); ++k) {
+    map[k] = scores.foundToTruth[k];
+    if (map[k] < 0) {
+      map[k] = static_cast<int>(out.names.size());
+      out.names.push_back(scores.resultVocabulary.names[k] + " (unmatched)");
+      out.colours.push_back(defaultLabelColour(map[k]));
+    }
+  }
+  for (const ResultShapeScore& s : scores.shapes) {
+    if (!s.evaluated) {
+      out.labels.emplace_back();
+      continue;
+    }
+    Labeling l = s.result;
+    for (int& f : l.faceLabels)
+      if (f >= 0) f = map[static_cast<std::size_t>(f)];
+    l.names = out.names;
+    l.colours = out.colours;
+    out.labels.push_back(std::move(l));
+  }
   return out;
 }
 

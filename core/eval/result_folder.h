@@ -4,6 +4,7 @@
 // (area-weighted) under one matching of labels for the whole set (the thesis's protocol), one per
 // shape, or by name. Used by `partscope-cli eval labels` and the app's set overview.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,7 @@ struct ResultShapeScore {
 };
 
 struct ResultFolderScores {
+  ResultMatching matching = ResultMatching::Set;
   std::vector<ResultShapeScore> shapes;  // one per shape of the truth set, in its order
   int evaluated = 0;
   double mean = 0.0;              // mean accuracy over the evaluated shapes
@@ -41,5 +43,16 @@ struct ResultFolderScores {
 // (resultDir is not a folder), InvalidInput (no shape with a mesh and ground truth).
 ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesystem::path& resultDir,
                                      ResultMatching matching);
+
+// The results of a Set-mode scoring in the truth's label ids, to show them in the truth's colours: each
+// result label becomes its matched truth label; an unmatched one keeps its name with " (unmatched)"
+// appended, after the truth's labels. labels[k] belongs to scores.shapes[k] (nullopt when it was not
+// evaluated). Pre: scores from scoreResultFolder(truth, ..., ResultMatching::Set). Throws InvalidInput.
+struct ResultsInTruthLabels {
+  std::vector<std::string> names;  // the truth's vocabulary, then the unmatched result labels
+  std::vector<Rgb> colours;        // the truth's colours, then defaultLabelColour of the id
+  std::vector<std::optional<Labeling>> labels;
+};
+ResultsInTruthLabels resultsInTruthLabels(const ShapeSet& truth, const ResultFolderScores& scores);
 
 }  // namespace partscope

@@ -138,6 +138,44 @@ class TestSetOverview : public QObject {
     QCOMPARE(sheet.vocabulary, (std::vector<std::string>{"part0", "part1"}));
   }
 
+  void resultInTheTruthsColoursWithAgreement() {
+    // Results for 46 and 47 that cut as the truth under other names, one for 52 (no truth beside it).
+    const fs::path out = fs::path(m_dir.path().toStdString()) / "renamed";
+    fs::create_directories(out);
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
+      Labeling l = readLabels(m_set / (std::string(id) + "_labels.txt"), m);
+      l.names = {"x", "y"};
+      writeLabels(out / (std::string(id) + ".json"), m, l);
+    }
+    const Mesh m52 = readMesh(m_set / "52.off");
+    Labeling l52 = Labeling::unlabelled(m52.numFaces());
+    l52.labelId("x");
+    std::fill(l52.faceLabels.begin(), l52.faceLabels.end(), 0);
+    writeLabels(out / "52.json", m52, l52);
+    const QString outPath = QString::fromStdString(out.string());
+    app::OverviewInput in = app::loadOverviewInput(setPath(), outPath, true);
+    const std::vector<Rgb> colours = in.set.vocabularyColours;
+    QCOMPARE(in.set.vocabulary, (std::vector<std::string>{"lens", "skeleton"}));
+    const app::OverviewSheet sheet = app::renderOverviewInput(std::move(in), 96);
+    QVERIFY2(sheet.labelsSource.contains("agreement 100.0%"), qPrintable(sheet.labelsSource));
+    for (const char* id : {"46", "47"}) {
+      QCOMPARE(tileNamed(sheet, id)->detail, QString("100.0%"));
+      QCOMPARE(huesShown(tileNamed(sheet, id)->image, colours, 30), 2);
+    }
+    QVERIFY(!tileNamed(sheet, "52")->labelled);
+    QVERIFY2(tileNamed(sheet, "52")->note.contains("no ground-truth"), qPrintable(tileNamed(sheet, "52")->note));
+    // The sheet prints the agreement under the name (no note there).
+    QVERIFY(tileNamed(sheet, "46")->note.isEmpty());
+    // No folder, or nothing to match against (meshes without label files beside them).
+    QVERIFY_THROWS_EXCEPTION(IoError, app::loadOverviewInput(m_dir.path() + "/nothing", outPath, true));
+    const fs::path bare = fs::path(m_dir.path().toStdString()) / "bare";
+    fs::create_directories(bare);
+    fs::copy_file(m_set / "52.off", bare / "52.off");
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             app::loadOverviewInput(QString::fromStdString(bare.string()), outPath, true));
+  }
+
   void windowOpensTheActivatedShape() {
     app::MainWindow w;
     w.show();
@@ -185,7 +223,7 @@ class TestSetOverview : public QObject {
     const QString png = m_dir.path() + "/program.png";
     QByteArray out, err;
     QCOMPARE(run({"--contact-sheet", png, setPath(), "--columns", "2", "--tile", "64"}, &out, &err), 0);
-    QVERIFY2(out.contains("(4 shapes, 2 with labels)"), out.constData());
+    QVERIFY2(out.contains("(4 shapes, 2 with labels; label files beside the meshes)"), out.constData());
     QVERIFY2(out.contains("broken: ") && out.contains("52: no labels"), out.constData());
     QCOMPARE(QImage(png).width(), 320);
     // Refused before anything is written: not a PNG name, a labels folder that is not there, a
@@ -198,6 +236,8 @@ class TestSetOverview : public QObject {
     QVERIFY2(err.contains("nowhere is not a folder"), err.constData());
     QCOMPARE(run({"--contact-sheet", png, setPath() + "/46.off"}, &out, &err), 1);
     QVERIFY2(err.contains("is not a folder"), err.constData());
+    QCOMPARE(run({"--contact-sheet", png, setPath(), "--match-truth"}, &out, &err), 1);
+    QVERIFY2(err.contains("--match-truth goes with --labels-from"), err.constData());
     QCOMPARE(run({"--columns", "3"}, &out, &err), 2);
     QVERIFY2(err.contains("go with --contact-sheet"), err.constData());
   }

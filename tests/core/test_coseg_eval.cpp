@@ -283,11 +283,30 @@ class TestCosegEval : public QObject {
     QVERIFY(s.shapes[3].resultFile.empty());
     QVERIFY(!s.shapes[4].evaluated);
     QCOMPARE(s.shapes[4].problem, std::string("skipped: no ground-truth label file"));
+    // In the truth's ids: A is top (0), B bottom (1); shape 2's top is therefore "bottom".
+    const ResultsInTruthLabels shown = resultsInTruthLabels(truth, s);
+    QCOMPARE(shown.names, truth.vocabulary);
+    QCOMPARE(shown.labels[0]->faceLabels, truth.shapes[0].labels->faceLabels);
+    QCOMPARE(shown.labels[1]->faceLabels[0], 1);
+    QVERIFY(!shown.labels[4]);
     // Per shape, 2 is cut right; by name, nothing matches "top" or "bottom".
     QCOMPARE(scoreResultFolder(truth, out, ResultMatching::Shape).mean, 0.75);
     QCOMPARE(scoreResultFolder(truth, out, ResultMatching::Names).mean, 0.0);
     QVERIFY_THROWS_EXCEPTION(IoError, scoreResultFolder(truth, out / "1.json", ResultMatching::Set));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, scoreResultFolder(loadShapeSet(out), out, ResultMatching::Set));
+    // A third result label that matches no truth label is shown after the truth's, as unmatched.
+    Labeling three = halves("A", "B", false);
+    three.labelId("C");
+    three.faceLabels[11] = 2;
+    writeLabels(out / "4.json", cube, three);
+    const ResultFolderScores s3 = scoreResultFolder(truth, out, ResultMatching::Set);
+    QCOMPARE(s3.foundToTruth, (std::vector<int>{0, 1, -1}));
+    const ResultsInTruthLabels shown3 = resultsInTruthLabels(truth, s3);
+    QCOMPARE(shown3.names, (std::vector<std::string>{"top", "bottom", "C (unmatched)"}));
+    QCOMPARE(shown3.labels[3]->faceLabels[11], 2);
+    QCOMPARE(static_cast<int>(shown3.colours.size()), 3);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             resultsInTruthLabels(truth, scoreResultFolder(truth, out, ResultMatching::Shape)));
   }
   void comparisonBadInput() {
     const Mesh m = planeGrid(4);
