@@ -625,6 +625,20 @@ void put(std::string& out, T v) {
 
 }  // namespace
 
+bool plyHeaderHasFaceLabels(std::string_view data) {
+  const std::string name = "PLY header";
+  try {
+    TextScanner s(data, name, '\0');
+    const PlyHeader h = parseHeader(s, data);
+    for (const PlyElement& e : h.elements)
+      if (e.kind == ElementKind::Face)
+        for (const PlyProperty& p : e.properties)
+          if (p.role == Role::Label) return true;
+  } catch (const Error&) {
+  }
+  return false;
+}
+
 PolygonSoup parsePly(std::string_view data, const std::string& fileName) {
   TextScanner s(data, fileName, '\0');
   const PlyHeader h = parseHeader(s, data);

@@ -40,6 +40,10 @@ PolygonSoup parseOff(std::string_view data, const std::string& fileName);
 PolygonSoup parseObj(std::string_view data, const std::string& fileName);
 PolygonSoup parsePly(std::string_view data, const std::string& fileName);
 PolygonSoup parseStl(std::string_view data, const std::string& fileName, double weldTolerance = 0.0);
+// Whether a PLY header (the start of a file, up to end_header) declares a per-face label property
+// ("label" or "segment"): such a file beside a mesh of the same name is that mesh's label file. A
+// malformed or incomplete header gives false. Threading: pure.
+bool plyHeaderHasFaceLabels(std::string_view data);
 PolygonSoup parseMeshBuffer(std::string_view data, MeshFormat format, const std::string& fileName,
                             const MeshReadOptions& options = {});
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 
 #include "mesh/mesh_io.h"
 #include "util/atomic_file.h"
@@ -15,6 +16,15 @@ int ShapeSet::numLoaded() const {
 }
 
 namespace {
+// The first `bytes` bytes of a file (fewer when it is shorter; empty when it cannot be read).
+std::string readFileStart(const fs::path& path, std::size_t bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string data(bytes, '\0');
+  in.read(data.data(), static_cast<std::streamsize>(bytes));
+  data.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in.gcount())));
+  return data;
+}
+
 // The colour a label new to the vocabulary gets: the file's, unless an earlier label of the vocabulary
 // has it (files without stored colours give every label the default colour of its id in that file,
 // so "engine", id 2 in one file, would share "stabilizer"'s colour, id 2 in the first). Then the
@@ -52,15 +62,16 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     if (ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply") {
-      // A .ply next to a mesh of the same stem is that mesh's label file, not a shape.
+      // A .ply with per-face labels next to a mesh of the same stem is that mesh's label file, not a
+      // shape. A .ply without labels is a mesh: it is listed, and sameStemProblem reports the clash.
       if (ext == ".ply") {
-        bool shadow = false;
+        bool beside = false;
         for (const char* other : {".off", ".obj", ".stl"}) {
           fs::path p = e.path();
           p.replace_extension(other);
-          if (fs::exists(p, ec)) shadow = true;
+          if (fs::exists(p, ec)) beside = true;
         }
-        if (shadow) continue;
+        if (beside && plyHeaderHasFaceLabels(readFileStart(e.path(), 64 * 1024))) continue;
       }
       out.push_back(e.path());
     }

@@ -323,6 +323,26 @@ class TestLabels : public QObject {
     QVERIFY2(QString::fromStdString(set.shapes[1].error).contains("same name (a.obj)"), set.shapes[1].error.c_str());
     const std::vector<fs::path> files = listMeshFiles(dir);
     QVERIFY(sameStemProblem(files, 2).empty());
+    // A .ply with per-face labels beside c.off is c's label file (not listed); a .ply without labels
+    // beside d.off is a second mesh of that name: both are listed, and both say so.
+    writeMesh(dir / "c.off", cube);
+    writeLabels(dir / "c.ply", cube, cubeLabels());
+    writeMesh(dir / "d.off", cube);
+    writeMesh(dir / "d.ply", cube);
+    std::vector<std::string> names;
+    for (const fs::path& f : listMeshFiles(dir)) names.push_back(f.filename().string());
+    QVERIFY(std::find(names.begin(), names.end(), "c.ply") == names.end());
+    QVERIFY(std::find(names.begin(), names.end(), "d.ply") != names.end());
+    const ShapeSet withPly = loadShapeSet(dir);
+    int dSkipped = 0;
+    for (const ShapeEntry& e : withPly.shapes)
+      if (e.name == "d") dSkipped += !e.loaded && e.error.find("same name") != std::string::npos;
+    QCOMPARE(dSkipped, 2);
+    QVERIFY(
+        plyHeaderHasFaceLabels("ply\nformat ascii 1.0\nelement face 1\nproperty list uchar int vertex_indices\n"
+                               "property int label\nend_header\n"));
+    QVERIFY(!plyHeaderHasFaceLabels("ply\nformat ascii 1.0\nelement face 1\nproperty int label"));  // no end_header
+    QVERIFY(!plyHeaderHasFaceLabels("OFF\n"));
   }
 
   void exportModes() {
