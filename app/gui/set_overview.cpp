@@ -34,7 +34,15 @@ QImage noteTile(int size, const QString& note) {
   img.fill(QColor(235, 235, 235));
   QPainter p(&img);
   p.setPen(QColor(150, 30, 30));
-  p.drawText(img.rect().adjusted(6, 6, -6, -6), Qt::AlignCenter | Qt::TextWordWrap, note);
+  // The largest font (down to 5 points) at which the note fits the tile.
+  const QRect box = img.rect().adjusted(4, 4, -4, -4);
+  QFont font = p.font();
+  for (double pt = font.pointSizeF() > 0 ? font.pointSizeF() : 9.0; pt >= 5.0; pt -= 0.5) {
+    font.setPointSizeF(pt);
+    if (QFontMetrics(font).boundingRect(box, Qt::AlignCenter | Qt::TextWordWrap, note).height() <= box.height()) break;
+  }
+  p.setFont(font);
+  p.drawText(box, Qt::AlignCenter | Qt::TextWordWrap, note);
   return img;
 }
 }  // namespace
@@ -132,6 +140,10 @@ OverviewSheet renderOverview(ShapeSet set, int tileSize, const std::function<boo
     sheet.tiles.push_back(std::move(t));
   }
   view.hide();
+  // In a set without any labels, "no labels" under every shape says nothing.
+  if (std::none_of(sheet.tiles.begin(), sheet.tiles.end(), [](const OverviewTile& t) { return t.labelled; }))
+    for (OverviewTile& t : sheet.tiles)
+      if (t.note == QObject::tr("no labels")) t.note.clear();
   return sheet;
 }
 
