@@ -1163,7 +1163,8 @@ void MainWindow::labelFolderWithModel(const QString& modelPath, const QString& f
         m_statusText->setText(text);
         if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
           QMessageBox::information(this, tr("Label folder with model"),
-                                   text + tr(".\n\nEdit > Apply result loads the open shape's labels from there."));
+                                   text + tr(".\n\nEdit > Apply result loads the open shape's labels from there; "
+                                             "View > Set overview (Ctrl+G) shows every shape's."));
       });
 }
 
@@ -1257,7 +1258,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
         if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
           QMessageBox::information(this, tr("Co-segment dataset"),
                                    m_cosegSummary + tr(".\n\nEdit > Apply result loads the labels of the open "
-                                                       "shape."));
+                                                       "shape; View > Set overview (Ctrl+G) shows the whole set."));
       });
 }
 
