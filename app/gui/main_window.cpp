@@ -186,8 +186,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_progress->setValue(static_cast<int>(f * 1000));
     m_progress->setFormat(kind + ": " + stage);
   });
-  connect(m_jobs, &JobRunner::failed, this,
-          [this](const QString& kind, const QString& msg) { QMessageBox::warning(this, kind, msg); });
+  connect(m_jobs, &JobRunner::failed, this, [this](const QString& kind, const QString& msg) {
+    if (kind == tr("open")) m_applyAfterOpen = {};  // the mesh to apply a result to did not open
+    QMessageBox::warning(this, kind, msg);
+  });
   connect(m_jobs, &JobRunner::cancelled, this, [this](const QString& kind) {
     m_statusText->setText(tr("%1 cancelled").arg(kind));
     if (!m_jobs->isBusy()) {
@@ -1343,7 +1345,7 @@ void MainWindow::showSetOverview(const QString& folder, const QString& labelsFol
       [folder, labelsFolder, matchTruth](const RunControl& c) {
         return std::any(std::make_shared<OverviewInput>(loadOverviewInput(folder, labelsFolder, matchTruth, c)));
       },
-      [this, folder](std::any result) {
+      [this, folder, labelsFolder](std::any result) {
         auto input = std::any_cast<std::shared_ptr<OverviewInput>>(std::move(result));
         if (input->set.shapes.empty()) {
           m_statusText->setText(tr("Set overview: no meshes in %1").arg(folder));
@@ -1359,9 +1361,11 @@ void MainWindow::showSetOverview(const QString& folder, const QString& labelsFol
           return;
         }
         QApplication::restoreOverrideCursor();
-        auto* dialog = new SetOverviewDialog(std::move(sheet), tr("Set overview: %1").arg(folder), this);
-        connect(dialog, &SetOverviewDialog::openShape, this, [this](const QString& path) {
-          if (maybeSave()) openPath(path);
+        auto* dialog = new SetOverviewDialog(std::move(sheet), tr("Set overview: %1").arg(folder), labelsFolder, this);
+        connect(dialog, &SetOverviewDialog::openShape, this, [this](const QString& path, const QString& applyFrom) {
+          if (!maybeSave()) return;
+          m_applyAfterOpen = {path, applyFrom};  // afterOpen applies it to this mesh only
+          openPath(path);
         });
         m_statusText->setText(tr("Set overview of %1 (%2)").arg(folder, dialog->sheet().labelsSource));
         dialog->show();
@@ -1841,6 +1845,9 @@ void MainWindow::afterOpen() {
                                                        .arg(r.added)
                                                        .arg(r.recoloured));
   }
+  // Set overview: "open with the result applied" (once, and only to the mesh it was asked for).
+  const auto [applyPath, applyFrom] = std::exchange(m_applyAfterOpen, {});
+  if (!applyFrom.isEmpty() && QFileInfo(applyPath) == QFileInfo(m_doc->meshPath())) applyCosegResult(applyFrom);
   emit meshOpened();
 }
 

@@ -7,6 +7,7 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "mesh/label_vocabulary.h"
@@ -270,10 +271,11 @@ class MainWindow : public QMainWindow {
   QMenu* m_recentMenu = nullptr;                        // File > Open recent
   std::shared_ptr<const LabelVocabulary> m_vocabulary;  // the dataset vocabulary (last loaded)
   QString m_vocabularyPath;
-  QAction* m_vocabularyEveryShape = nullptr;  // File > Apply the vocabulary to every opened shape
-  QString m_lastDir;                          // start folder of file dialogs
-  QString m_cosegOut;                         // output folder of the last finished co-segmentation
-  QString m_lastModel;                        // model file of the last finished training
+  QAction* m_vocabularyEveryShape = nullptr;     // File > Apply the vocabulary to every opened shape
+  QString m_lastDir;                             // start folder of file dialogs
+  QString m_cosegOut;                            // output folder of the last finished co-segmentation
+  std::pair<QString, QString> m_applyAfterOpen;  // set overview: mesh path, result folder to apply once it opens
+  QString m_lastModel;                           // model file of the last finished training
   QString m_cosegSummary;
   QDialog* m_shortcutsDialog = nullptr;     // Help > Keyboard shortcuts (non-modal, reused)
   QAction* m_labelColoursAction = nullptr;  // View > Label colours (T)

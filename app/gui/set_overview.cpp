@@ -1,6 +1,7 @@
 #include "set_overview.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -211,8 +212,9 @@ bool savePngAtomically(const QImage& img, const QString& path) {
   return f.commit();
 }
 
-SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, QWidget* parent)
-    : QDialog(parent), m_sheet(std::move(sheet)) {
+SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, const QString& resultFolder,
+                                     QWidget* parent)
+    : QDialog(parent), m_sheet(std::move(sheet)), m_resultFolder(resultFolder) {
   setWindowTitle(title);
   setAttribute(Qt::WA_DeleteOnClose);
   auto* layout = new QVBoxLayout(this);
@@ -238,8 +240,10 @@ SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, 
     item->setToolTip(t.note.isEmpty() ? t.meshPath : t.meshPath + "\n" + t.note);
   }
   layout->addWidget(m_list, 1);
-  connect(m_list, &QListWidget::itemActivated, this,
-          [this](QListWidgetItem* item) { emit openShape(item->data(Qt::UserRole).toString()); });
+  connect(m_list, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+    const bool apply = m_applyResult && m_applyResult->isChecked();
+    emit openShape(item->data(Qt::UserRole).toString(), apply ? m_resultFolder : QString());
+  });
   // Legend: the label colours.
   if (!m_sheet.vocabulary.empty()) {
     QString html;
@@ -254,6 +258,14 @@ SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, 
     layout->addWidget(legend);
   }
   auto* row = new QHBoxLayout;
+  if (!m_resultFolder.isEmpty()) {
+    m_applyResult = new QCheckBox(tr("Open with the result applied"), this);
+    m_applyResult->setChecked(true);
+    m_applyResult->setToolTip(
+        tr("After opening a shape, load its result as one undoable step (Edit > Apply result), "
+           "to fix it by hand. Save still writes the shape's own label file."));
+    row->addWidget(m_applyResult);
+  }
   row->addWidget(new QLabel(tr("Columns:"), this));
   m_columns = new QSpinBox(this);
   m_columns->setRange(1, 50);

@@ -17,6 +17,7 @@
 class QListWidget;
 class QListWidgetItem;
 class QSpinBox;
+class QCheckBox;
 
 namespace partscope::app {
 
@@ -65,21 +66,28 @@ OverviewSheet renderOverview(ShapeSet set, int tileSize, const std::function<boo
 QImage composeContactSheet(const OverviewSheet& sheet, int columns);
 
 // Non-modal window: the thumbnails in a grid with their names; double-click (or Enter) on one asks
-// to open it (openShape), "Save contact sheet..." writes the PNG (atomically).
+// to open it (openShape), "Save contact sheet..." writes the PNG (atomically). With a resultFolder
+// (the overview shows a method's result), "Open with the result applied" (on by default) asks to
+// apply that shape's result after opening it (Edit > Apply result), to fix it by hand.
 class SetOverviewDialog : public QDialog {
   Q_OBJECT
  public:
-  SetOverviewDialog(OverviewSheet sheet, const QString& title, QWidget* parent = nullptr);
+  SetOverviewDialog(OverviewSheet sheet, const QString& title, const QString& resultFolder = {},
+                    QWidget* parent = nullptr);
   QListWidget* list() const { return m_list; }
+  QCheckBox* applyResultBox() const { return m_applyResult; }  // null without a result folder
   const OverviewSheet& sheet() const { return m_sheet; }
   // Writes composeContactSheet(sheet, columns) to path as PNG; false when it cannot be written.
   bool saveContactSheet(const QString& path, int columns) const;
 
  signals:
-  void openShape(const QString& meshPath);
+  // applyResultFrom: the result folder to apply the shape's result from after opening it, or empty.
+  void openShape(const QString& meshPath, const QString& applyResultFrom);
 
  private:
   OverviewSheet m_sheet;
+  QString m_resultFolder;
+  QCheckBox* m_applyResult = nullptr;
   QListWidget* m_list;
   QSpinBox* m_columns;
 };

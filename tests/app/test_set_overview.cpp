@@ -2,7 +2,9 @@
 // thumbnail in its label colours (beside the meshes, or by name from a result folder), plain shading
 // without labels, the reason for a mesh that cannot be read; the contact sheet lays the tiles out in
 // a grid; double-click opens a shape; the program writes the PNG or says why not.
+#include <QCheckBox>
 #include <QColor>
+#include <QUndoStack>
 #include <QListWidget>
 #include <QProcess>
 #include <QSignalSpy>
@@ -202,7 +204,40 @@ class TestSetOverview : public QObject {
     const QImage img(png);
     QCOMPARE(img.width(), 3 * (160 + 8) + 8);
     QVERIFY(!dialog->saveContactSheet(m_dir.path() + "/no/such/folder/sheet.png", 3));
+    QVERIFY(!dialog->applyResultBox());  // own labels: nothing to apply
     dialog->close();
+
+    // A result folder: double-click opens the shape with its result applied, as one undoable step.
+    const fs::path out = fs::path(m_dir.path().toStdString()) / "apply";
+    fs::create_directories(out);
+    const Mesh m52 = readMesh(m_set / "52.off");
+    Labeling l = Labeling::unlabelled(m52.numFaces());
+    l.labelId("part0");
+    l.labelId("part1");
+    for (int f = 0; f < m52.numFaces(); ++f) l.faceLabels[f] = f % 2;
+    writeLabels(out / "52.json", m52, l);
+    w.showSetOverview(setPath(), QString::fromStdString(out.string()));
+    QVERIFY(shown.wait(60000));
+    auto* withResult = qobject_cast<app::SetOverviewDialog*>(shown.at(1).at(0).value<QDialog*>());
+    QVERIFY(withResult && withResult->applyResultBox() && withResult->applyResultBox()->isChecked());
+    auto itemNamed = [&](const QString& name) {
+      for (int i = 0; i < withResult->list()->count(); ++i)
+        if (withResult->list()->item(i)->text() == name) return withResult->list()->item(i);
+      return static_cast<QListWidgetItem*>(nullptr);
+    };
+    emit withResult->list()->itemActivated(itemNamed("52"));
+    QTRY_VERIFY_WITH_TIMEOUT(
+        w.document()->meshPath().endsWith("52.off") && w.document()->labeling().faceLabels == l.faceLabels, 30000);
+    QVERIFY(w.document()->undoStack()->canUndo());
+    w.document()->undoStack()->undo();
+    QCOMPARE(w.document()->labeling().faceLabels, std::vector<int>(m52.numFaces(), kUnlabelled));  // 52 has none
+    // Unticked: opens as it is (46 with its own labels).
+    withResult->applyResultBox()->setChecked(false);
+    emit withResult->list()->itemActivated(itemNamed("46"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->meshPath().endsWith("46.off") && !w.jobs()->isBusy(), 30000);
+    QVERIFY(!w.document()->undoStack()->canUndo());
+    QCOMPARE(w.document()->labeling().names, (std::vector<std::string>{"lens", "skeleton"}));
+    withResult->close();
   }
 
   void contactSheetProgram() {
