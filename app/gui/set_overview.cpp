@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -74,7 +75,7 @@ OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFold
     const ResultShapeScore& r = scores.shapes[k];
     e.labels = std::move(shown.labels[k]);
     if (!r.evaluated && e.loaded) e.labelError = r.problem;
-    in.details.push_back(r.evaluated ? QString("%1%").arg(100.0 * r.accuracy, 0, 'f', 1) : QString());
+    in.scores.push_back(r.evaluated ? r.accuracy : -1.0);
     in.notes.push_back(r.evaluated ? QString::fromStdString(r.problem) : QString());
   }
   in.source = QObject::tr("the result in %1, in the colours of the label files beside the meshes; agreement %2%")
@@ -84,10 +85,14 @@ OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFold
 }
 
 OverviewSheet renderOverviewInput(OverviewInput input, int tileSize) {
-  const std::vector<QString> details = std::move(input.details), notes = std::move(input.notes);
+  const std::vector<double> scores = std::move(input.scores);
+  const std::vector<QString> notes = std::move(input.notes);
   OverviewSheet sheet = renderOverview(std::move(input.set), tileSize);
   for (std::size_t k = 0; k < sheet.tiles.size(); ++k) {
-    if (k < details.size()) sheet.tiles[k].detail = details[k];
+    if (k < scores.size() && scores[k] >= 0.0) {
+      sheet.tiles[k].score = scores[k];
+      sheet.tiles[k].detail = QString("%1%").arg(100.0 * scores[k], 0, 'f', 1);
+    }
     if (k < notes.size() && !notes[k].isEmpty()) sheet.tiles[k].note = notes[k];
   }
   sheet.labelsSource = input.source;
@@ -234,10 +239,15 @@ SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, 
   m_list->setUniformItemSizes(true);
   const int tile = m_sheet.tiles.empty() ? 128 : m_sheet.tiles.front().image.width();
   m_list->setIconSize(QSize(tile, tile));
-  for (const OverviewTile& t : m_sheet.tiles) {
-    auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(t.image)), t.name, m_list);
+  bool scored = false;
+  for (std::size_t k = 0; k < m_sheet.tiles.size(); ++k) {
+    const OverviewTile& t = m_sheet.tiles[k];
+    auto* item = new QListWidgetItem(QIcon(QPixmap::fromImage(t.image)),
+                                     t.detail.isEmpty() ? t.name : t.name + QStringLiteral("  ") + t.detail, m_list);
     item->setData(Qt::UserRole, t.meshPath);
+    item->setData(Qt::UserRole + 1, static_cast<int>(k));
     item->setToolTip(t.note.isEmpty() ? t.meshPath : t.meshPath + "\n" + t.note);
+    scored = scored || t.score >= 0.0;
   }
   layout->addWidget(m_list, 1);
   connect(m_list, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
@@ -266,6 +276,12 @@ SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, 
            "to fix it by hand. Save still writes the shape's own label file."));
     row->addWidget(m_applyResult);
   }
+  if (scored) {
+    m_order = new QComboBox(this);
+    m_order->addItems({tr("In folder order"), tr("Lowest agreement first")});
+    row->addWidget(m_order);
+    connect(m_order, &QComboBox::currentIndexChanged, this, [this](int i) { setWorstFirst(i == 1); });
+  }
   row->addWidget(new QLabel(tr("Columns:"), this));
   m_columns = new QSpinBox(this);
   m_columns->setRange(1, 50);
@@ -286,6 +302,21 @@ SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, 
       QMessageBox::warning(this, tr("Save contact sheet"), tr("Cannot write %1").arg(path));
   });
   resize(std::min(1200, 6 * (tile + 24) + 40), std::min(900, 3 * (tile + 40) + 160));
+}
+
+void SetOverviewDialog::setWorstFirst(bool on) {
+  std::vector<QListWidgetItem*> items;
+  while (m_list->count() > 0) items.push_back(m_list->takeItem(0));
+  const auto index = [](const QListWidgetItem* it) { return it->data(Qt::UserRole + 1).toInt(); };
+  std::stable_sort(items.begin(), items.end(), [&](const QListWidgetItem* a, const QListWidgetItem* b) {
+    if (!on) return index(a) < index(b);
+    const double sa = m_sheet.tiles[static_cast<std::size_t>(index(a))].score;
+    const double sb = m_sheet.tiles[static_cast<std::size_t>(index(b))].score;
+    if ((sa >= 0.0) != (sb >= 0.0)) return sa >= 0.0;  // shapes without a score last
+    return sa < sb;
+  });
+  for (QListWidgetItem* it : items) m_list->addItem(it);
+  if (m_order && m_order->currentIndex() != (on ? 1 : 0)) m_order->setCurrentIndex(on ? 1 : 0);
 }
 
 bool SetOverviewDialog::saveContactSheet(const QString& path, int columns) const {

@@ -18,15 +18,17 @@ class QListWidget;
 class QListWidgetItem;
 class QSpinBox;
 class QCheckBox;
+class QComboBox;
 
 namespace partscope::app {
 
 struct OverviewTile {
-  QString name;      // file stem
-  QString meshPath;  // to open it
-  QString note;      // empty, or why it has no labels or no picture (names the file)
-  QString detail;    // shown under the name when there is no note: e.g. the agreement with the truth
-  QImage image;      // tileSize x tileSize; blank with the note drawn in when the mesh could not be read
+  QString name;         // file stem
+  QString meshPath;     // to open it
+  QString note;         // empty, or why it has no labels or no picture (names the file)
+  QString detail;       // shown under the name when there is no note: e.g. the agreement with the truth
+  double score = -1.0;  // the agreement with the truth in [0, 1] (matchTruth), or -1
+  QImage image;         // tileSize x tileSize; blank with the note drawn in when the mesh could not be read
   bool labelled = false;
 };
 
@@ -45,13 +47,13 @@ struct OverviewSheet {
 // label files beside the meshes).
 struct OverviewInput {
   ShapeSet set;
-  std::vector<QString> details;  // per shape of set (may be empty)
-  std::vector<QString> notes;    // per shape: a problem to show instead (may be empty)
-  QString source;                // where the labels come from, for titles
+  std::vector<double> scores;  // per shape of set: agreement in [0, 1], or -1 (may be empty)
+  std::vector<QString> notes;  // per shape: a problem to show instead (may be empty)
+  QString source;              // where the labels come from, for titles
 };
 OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFolder, bool matchTruth,
                                 const RunControl& control = {});
-// renderOverview of input.set, with its details, notes and source.
+// renderOverview of input.set, with its scores (as details "62.3%"), notes and source.
 OverviewSheet renderOverviewInput(OverviewInput input, int tileSize);
 
 // Renders every shape of `set` (moved from) into a tileSize x tileSize thumbnail: label colours of
@@ -76,6 +78,10 @@ class SetOverviewDialog : public QDialog {
                     QWidget* parent = nullptr);
   QListWidget* list() const { return m_list; }
   QCheckBox* applyResultBox() const { return m_applyResult; }  // null without a result folder
+  // Order of the thumbnails: the folder's, or the lowest agreement first (shapes without a score last).
+  // The order box exists only when some shape has a score.
+  QComboBox* orderBox() const { return m_order; }
+  void setWorstFirst(bool on);
   const OverviewSheet& sheet() const { return m_sheet; }
   // Writes composeContactSheet(sheet, columns) to path as PNG; false when it cannot be written.
   bool saveContactSheet(const QString& path, int columns) const;
@@ -88,6 +94,7 @@ class SetOverviewDialog : public QDialog {
   OverviewSheet m_sheet;
   QString m_resultFolder;
   QCheckBox* m_applyResult = nullptr;
+  QComboBox* m_order = nullptr;
   QListWidget* m_list;
   QSpinBox* m_columns;
 };

@@ -4,6 +4,7 @@
 // a grid; double-click opens a shape; the program writes the PNG or says why not.
 #include <QCheckBox>
 #include <QColor>
+#include <QComboBox>
 #include <QUndoStack>
 #include <QListWidget>
 #include <QProcess>
@@ -238,6 +239,32 @@ class TestSetOverview : public QObject {
     QVERIFY(!w.document()->undoStack()->canUndo());
     QCOMPARE(w.document()->labeling().names, (std::vector<std::string>{"lens", "skeleton"}));
     withResult->close();
+
+    // Matched to the truth: each shape's agreement, and the lowest first on request. 47's result has
+    // every fourth face wrong; 46's is the truth renamed; 52 and broken have no score.
+    const fs::path scored = fs::path(m_dir.path().toStdString()) / "scored";
+    fs::create_directories(scored);
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
+      Labeling r = readLabels(m_set / (std::string(id) + "_labels.txt"), m);
+      r.names = {"x", "y"};
+      if (std::string(id) == "47")
+        for (int f = 0; f < m.numFaces(); f += 4) r.faceLabels[f] = 1 - r.faceLabels[f];
+      writeLabels(scored / (std::string(id) + ".json"), m, r);
+    }
+    w.showSetOverview(setPath(), QString::fromStdString(scored.string()), true);
+    QVERIFY(shown.wait(60000));
+    auto* ranked = qobject_cast<app::SetOverviewDialog*>(shown.at(2).at(0).value<QDialog*>());
+    QVERIFY(ranked && ranked->orderBox());
+    QVERIFY2(ranked->list()->item(0)->text().startsWith("46  100.0%"), qPrintable(ranked->list()->item(0)->text()));
+    ranked->orderBox()->setCurrentIndex(1);
+    QVERIFY2(ranked->list()->item(0)->text().startsWith("47  "), qPrintable(ranked->list()->item(0)->text()));
+    QVERIFY(ranked->list()->item(1)->text().startsWith("46  "));
+    QCOMPARE(ranked->list()->count(), 4);  // 52 and broken, without a score, come last
+    ranked->setWorstFirst(false);
+    QVERIFY(ranked->list()->item(0)->text().startsWith("46  "));
+    QCOMPARE(ranked->orderBox()->currentIndex(), 0);
+    ranked->close();
   }
 
   void contactSheetProgram() {
