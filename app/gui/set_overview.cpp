@@ -23,6 +23,7 @@
 
 #include "eval/result_folder.h"
 #include "mesh_view.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope::app {
@@ -63,6 +64,9 @@ OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFold
                                        : QObject::tr("labels from %1").arg(labelsFolder);
     return in;
   }
+  if (sameFile(dir, labels))
+    throw InvalidInput(labelsFolder.toStdString() +
+                       ": the result folder is the shapes folder, whose label files are the truth itself");
   in.set = loadShapeSet(dir, o, control);
   if (in.set.vocabulary.empty())
     throw InvalidInput(folder.toStdString() + ": no label files beside the meshes to match the result to");

@@ -170,6 +170,8 @@ class TestSetOverview : public QObject {
     QVERIFY2(tileNamed(sheet, "52")->note.contains("no ground-truth"), qPrintable(tileNamed(sheet, "52")->note));
     // The sheet prints the agreement under the name (no note there).
     QVERIFY(tileNamed(sheet, "46")->note.isEmpty());
+    // The shapes folder as its own result would score the truth against itself.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, app::loadOverviewInput(setPath(), setPath(), true));
     // No folder, or nothing to match against (meshes without label files beside them).
     QVERIFY_THROWS_EXCEPTION(IoError, app::loadOverviewInput(m_dir.path() + "/nothing", outPath, true));
     const fs::path bare = fs::path(m_dir.path().toStdString()) / "bare";
