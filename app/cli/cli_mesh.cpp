@@ -39,9 +39,106 @@ std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath
   return std::nullopt;
 }
 
+// info DIR: a dataset check. Per mesh of the folder: faces, components, holes, non-manifold and
+// degenerate elements, its label file (found by name) and the share of its area left unlabelled,
+// or why it cannot be used; then the label vocabulary with the number of shapes that have each label.
+int runInfoFolder(const Args& args, const fs::path& dir) {
+  if (args.value("labels")) throw UsageError("--labels goes with one mesh, not a folder");
+  ShapeSetOptions o;
+  o.badLabelsSkipShape = false;  // report the mesh and say why its labels cannot be used
+  const ShapeSet set = loadShapeSet(dir, o);
+  if (set.shapes.empty()) throw InvalidInput(dir.string() + ": no meshes (.off .obj .ply .stl) in this folder");
+  struct Row {
+    const ShapeEntry* e;
+    MeshReport r;
+    double unlabelledShare = 0.0;  // of the area, when labelled
+  };
+  std::vector<Row> rows;
+  std::vector<int> shapesWith(set.vocabulary.size(), 0);
+  int readable = 0, labelled = 0, problems = 0;
+  for (const ShapeEntry& e : set.shapes) {
+    Row row{&e, {}, 0.0};
+    if (e.loaded) {
+      ++readable;
+      row.r = computeMeshReport(e.mesh);
+      if (e.labels) {
+        ++labelled;
+        const LabelStatistics st = computeLabelStatistics(e.mesh, *e.labels);
+        row.unlabelledShare = row.r.totalArea > 0 ? st.unlabelledArea / row.r.totalArea : 0.0;
+        for (std::size_t k = 0; k < st.labels.size() && k < shapesWith.size(); ++k)
+          shapesWith[k] += st.labels[k].faces > 0 ? 1 : 0;
+      }
+    }
+    problems += !e.loaded || !e.labelError.empty() ? 1 : 0;
+    rows.push_back(row);
+  }
+  if (args.flag("json")) {
+    nlohmann::json j;
+    j["folder"] = dir.string();
+    j["meshes"] = set.shapes.size();
+    j["readable"] = readable;
+    j["labelled"] = labelled;
+    j["shapes"] = nlohmann::json::array();
+    for (const Row& row : rows) {
+      const ShapeEntry& e = *row.e;
+      nlohmann::json sj{{"name", e.name}, {"file", e.meshPath.string()}, {"readable", e.loaded}};
+      if (!e.loaded) sj["error"] = e.error;
+      if (e.loaded) {
+        sj["faces"] = row.r.faces;
+        sj["components"] = row.r.components;
+        sj["boundary_loops"] = row.r.boundaryLoops;
+        sj["non_manifold_edges"] = row.r.nonManifoldEdges;
+        sj["non_manifold_vertices"] = row.r.nonManifoldVertices;
+        sj["degenerate_faces"] = row.r.degenerateFaces;
+        sj["duplicate_faces"] = row.r.duplicateFaces;
+      }
+      sj["labels_file"] = e.labelPath ? nlohmann::json(e.labelPath->string()) : nlohmann::json(nullptr);
+      if (!e.labelError.empty()) sj["labels_error"] = e.labelError;
+      if (e.labels) sj["unlabelled_area_percent"] = 100.0 * row.unlabelledShare;
+      j["shapes"].push_back(sj);
+    }
+    j["vocabulary"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < set.vocabulary.size(); ++k)
+      j["vocabulary"].push_back({{"name", set.vocabulary[k]}, {"shapes", shapesWith[k]}});
+    printJson(j.dump(2));
+    return 0;
+  }
+  std::printf("%s: %zu meshes, %d readable, %d with labels\n", dir.string().c_str(), set.shapes.size(), readable,
+              labelled);
+  std::printf("  %-20s %9s %6s %10s %8s %6s  %s\n", "shape", "faces", "comps", "boundaries", "non-man", "degen",
+              "labels (unlabelled area)");
+  for (const Row& row : rows) {
+    const ShapeEntry& e = *row.e;
+    if (!e.loaded) {
+      std::printf("  %-20s %s\n", e.name.c_str(), e.error.c_str());
+      continue;
+    }
+    std::string labels = "none";
+    if (e.labels) {
+      char share[32];
+      std::snprintf(share, sizeof share, " (%.1f%%)", 100.0 * row.unlabelledShare);
+      labels = e.labelPath->filename().string() + share;
+    } else if (!e.labelError.empty()) {
+      labels = "unusable: " + e.labelError;
+    }
+    std::printf("  %-20s %9d %6d %10d %8d %6d  %s\n", e.name.c_str(), row.r.faces, row.r.components,
+                row.r.boundaryLoops, row.r.nonManifoldEdges + row.r.nonManifoldVertices, row.r.degenerateFaces,
+                labels.c_str());
+  }
+  if (!set.vocabulary.empty()) {
+    std::printf("labels (shapes that have each):\n");
+    for (std::size_t k = 0; k < set.vocabulary.size(); ++k)
+      std::printf("  %-24s %d of %d\n", set.vocabulary[k].c_str(), shapesWith[k], labelled);
+  }
+  if (problems > 0) std::printf("%d shapes cannot be read or have unusable labels (see above)\n", problems);
+  return 0;
+}
+
 int runInfo(const Args& args) {
   args.rejectUnknown({"labels", "json"});
   const fs::path path = args.positional(0, "MESH");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return runInfoFolder(args, path);
   const MeshFile file = readMeshFile(path);
   const MeshReport r = computeMeshReport(file.mesh);
   std::string source;
@@ -303,8 +400,10 @@ int runEvalLabels(const Args& args) {
 
 }  // namespace
 
-PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json]",
-                      "Validation report and label statistics (faces and area per label).", {"json"}, runInfo);
+PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json] | info DIR [--json]",
+                      "Validation report and label statistics (faces and area per label); for a folder, one line "
+                      "per mesh and the labels' vocabulary (a dataset check).",
+                      {"json"}, runInfo);
 PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out FILE] [--ascii]",
                       "Convert between OFF/OBJ/PLY/STL keeping face order; labels travel as PLY 'label' / OBJ groups.",
                       {"ascii"}, runConvert);

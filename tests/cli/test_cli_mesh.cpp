@@ -45,6 +45,55 @@ class TestCliMesh : public QObject {
     QVERIFY(r.out.contains("leg"));
   }
 
+  void infoFolderChecksADataset() {
+    // Two labelled glasses, one without labels, one with an unusable label file, one truncated mesh.
+    QDir().mkpath(tmp("dataset"));
+    for (const char* f : {"46.off", "46_labels.txt", "52.off", "52_labels.txt", "47.off", "53.off"})
+      QVERIFY(QFile::copy(example((std::string("glasses/") + f).c_str()), tmp("dataset/") + f));
+    QFile bad(tmp("dataset/53.seg"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("0\n");  // one label for thousands of faces
+    bad.close();
+    QFile broken(tmp("dataset/broken.off"));
+    QVERIFY(broken.open(QIODevice::WriteOnly));
+    broken.write("OFF\n3 1 0\n0 0 0\n1 0 0\n");
+    broken.close();
+    CliRun r = runCli({"info", tmp("dataset")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("5 meshes, 4 readable, 2 with labels"), r.out.constData());
+    QVERIFY2(r.out.contains("46_labels.txt (0.0%)"), r.out.constData());
+    QVERIFY2(r.out.contains("unusable: ") && r.out.contains("53.seg"), r.out.constData());
+    QVERIFY2(r.out.contains("broken.off"), r.out.constData());
+    QVERIFY2(r.out.contains("middle                   1 of 2"), r.out.constData());  // only 52 has a bridge
+    QVERIFY2(r.out.contains("2 shapes cannot be read or have unusable labels"), r.out.constData());
+    r = runCli({"info", tmp("dataset"), "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["meshes"].toInt(), 5);
+    QCOMPARE(j["labelled"].toInt(), 2);
+    int unreadable = 0, faces46 = 0;
+    for (const auto& v : j["shapes"].toArray()) {
+      const QJsonObject s = v.toObject();
+      unreadable += s["readable"].toBool() ? 0 : 1;
+      if (s["name"].toString() == "46") {
+        faces46 = s["faces"].toInt();
+        QCOMPARE(s["unlabelled_area_percent"].toDouble(), 0.0);
+      }
+      if (s["name"].toString() == "53") QVERIFY(s["labels_error"].toString().contains("53.seg"));
+      if (s["name"].toString() == "47") QVERIFY(s["labels_file"].isNull());
+    }
+    QCOMPARE(unreadable, 1);
+    QCOMPARE(faces46, 4784);
+    QCOMPARE(j["vocabulary"].toArray().size(), 3);
+    r = runCli({"info", tmp("dataset"), "--labels", example("glasses/52_labels.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--labels goes with one mesh"), r.err.constData());
+    QDir().mkpath(tmp("empty"));
+    r = runCli({"info", tmp("empty")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("no meshes"), r.err.constData());
+  }
+
   void badInputExitsOneNamingFile() {
     QFile f(tmp("broken.off"));
     QVERIFY(f.open(QIODevice::WriteOnly));
