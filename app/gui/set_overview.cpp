@@ -3,7 +3,6 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontMetrics>
@@ -78,7 +77,7 @@ OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFold
     ShapeEntry& e = in.set.shapes[k];
     const ResultShapeScore& r = scores.shapes[k];
     e.labels = std::move(shown.labels[k]);
-    if (!r.evaluated && e.loaded) e.labelError = r.problem;
+    if (!r.evaluated && e.loaded && e.labelError.empty()) e.labelError = r.problem;  // keep why the truth is unusable
     in.scores.push_back(r.evaluated ? r.accuracy : -1.0);
     in.notes.push_back(r.evaluated ? QString::fromStdString(r.problem) : QString());
   }
