@@ -1,5 +1,8 @@
 // partscope-cli train / label / correspond / eval supervised (thesis chapter 3).
 #include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <memory>
 
 #include <chrono>
 #include <cmath>
@@ -37,16 +40,32 @@ fs::path cacheDir(const Args& args) {
   return {};
 }
 
+// Progress on stderr: one line rewritten in place on a terminal; in a log (a pipe or a file) one line
+// per new stage or per 10% more, so a log does not fill with carriage returns.
 RunControl progress(bool quiet) {
   if (quiet) return {};
+  if (isatty(fileno(stderr)))
+    return RunControl(
+        [](double f, std::string_view stage) {
+          std::fprintf(stderr, "\r%5.1f%% %-40.*s", 100.0 * f, static_cast<int>(stage.size()), stage.data());
+        },
+        nullptr, std::chrono::milliseconds(500));
+  struct Last {
+    std::string stage;
+    double fraction = -1.0;
+  };
+  auto last = std::make_shared<Last>();
   return RunControl(
-      [](double f, std::string_view stage) {
-        std::fprintf(stderr, "\r%5.1f%% %-40.*s", 100.0 * f, static_cast<int>(stage.size()), stage.data());
+      [last](double f, std::string_view stage) {
+        if (stage == last->stage && f < last->fraction + 0.1) return;
+        last->stage = std::string(stage);
+        last->fraction = f;
+        std::fprintf(stderr, "%5.1f%% %.*s\n", 100.0 * f, static_cast<int>(stage.size()), stage.data());
       },
       nullptr, std::chrono::milliseconds(500));
 }
 void endProgress(bool quiet) {
-  if (!quiet) std::fprintf(stderr, "\r%60s\r", "");
+  if (!quiet && isatty(fileno(stderr))) std::fprintf(stderr, "\r%60s\r", "");
 }
 
 // --theta-grid / --length-grid / --eta-grid: the level-1 values of the grid search as a comma-
