@@ -197,6 +197,8 @@ class TestCliSupervised : public QObject {
     QVERIFY2(r.err.contains("broken.off"), r.err.constData());
     QVERIFY2(r.err.contains("not scored") && r.err.contains("58.json"), r.err.constData());
     QVERIFY2(r.out.contains("over the 2 with a label file"), r.out.constData());
+    // stderr is a pipe here: progress comes as whole lines, without carriage returns.
+    QVERIFY2(!r.err.contains(char(13)) && r.err.contains("% alpha-beta swap\n"), r.err.constData());
     for (const char* id : {"47", "52", "58"}) {
       const Mesh mesh = readMesh(glassesMesh(id).toStdString());
       const Labeling l = readLabels((out + "/" + id + ".json").toStdString(), mesh);
