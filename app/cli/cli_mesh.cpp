@@ -398,8 +398,69 @@ int runEvalLabels(const Args& args) {
   return 0;
 }
 
+// rename-labels: gives a result's anonymous labels (a co-segmentation's part0, part1, ...) names,
+// in every label file of the result folder at once. The meshes are read to check each file fits its
+// shape; each file keeps its own labels (and ids, unless two names merge); written atomically to OUT.
+int runRenameLabels(const Args& args) {
+  args.rejectUnknown({"map", "out"});
+  const fs::path shapesDir = args.positional(0, "SHAPESDIR"), resultDir = args.positional(1, "RESULTDIR");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out OUTDIR is required (the renamed label files go there)");
+  std::vector<std::pair<std::string, std::string>> renames;
+  for (const std::string& m : args.values("map")) {
+    const auto eq = m.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == m.size())
+      throw UsageError("--map needs OLD=NEW (two label names), not '" + m + "'");
+    renames.emplace_back(m.substr(0, eq), m.substr(eq + 1));
+  }
+  if (renames.empty()) throw UsageError("at least one --map OLD=NEW is required");
+  const fs::path outDir(*out);
+  std::error_code ec;
+  if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
+  if (sameFile(outDir, resultDir))
+    throw UsageError("--out is RESULTDIR: write the renamed files to another folder (the originals stay as they are)");
+  requireOutputOutsideFolder(shapesDir, outDir, "rename-labels");
+  ShapeSetOptions o;
+  o.labelsFolder = resultDir;
+  o.onlyLabelled = true;
+  o.remapToVocabulary = false;  // each file keeps its own labels
+  const ShapeSet set = loadShapeSet(shapesDir, o);
+  std::vector<std::string> used;
+  int written = 0, problems = 0;
+  fs::create_directories(outDir, ec);
+  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
+  for (const ShapeEntry& e : set.shapes) {
+    if (!e.loaded) {
+      if (e.labelPath || e.error.find("no label file") == std::string::npos) {
+        std::fprintf(stderr, "%s: skipped: %s\n", e.name.c_str(), e.error.c_str());
+        ++problems;
+      }
+      continue;
+    }
+    const Labeling renamed = renameLabels(*e.labels, renames);
+    for (const std::string& n : e.labels->names) used.push_back(n);
+    const fs::path target = outDir / (e.name + ".json");
+    writeLabels(target, e.mesh, renamed);
+    ++written;
+    std::printf("%s -> %s\n", e.labelPath->string().c_str(), target.string().c_str());
+  }
+  for (const auto& [from, to] : renames)
+    if (std::find(used.begin(), used.end(), from) == used.end())
+      std::fprintf(stderr, "warning: no result file has a label '%s'\n", from.c_str());
+  std::printf("renamed the labels of %d result files into %s%s\n", written, outDir.string().c_str(),
+              problems > 0 ? " (some skipped, see above)" : "");
+  if (written == 0)
+    throw InvalidInput("no result file of " + resultDir.string() + " fits a mesh of " + shapesDir.string());
+  return 0;
+}
+
 }  // namespace
 
+PARTSCOPE_CLI_COMMAND("rename-labels",
+                      "rename-labels SHAPESDIR RESULTDIR --map OLD=NEW [--map OLD=NEW ...] --out OUTDIR",
+                      "Name a result's labels (e.g. a co-segmentation's part0, part1) in every label file at once; "
+                      "labels given one name merge.",
+                      {}, runRenameLabels);
 PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json] | info DIR [--json]",
                       "Validation report and label statistics (faces and area per label); for a folder, one line "
                       "per mesh and the labels' vocabulary (a dataset check).",

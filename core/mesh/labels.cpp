@@ -66,6 +66,30 @@ int Labeling::labelId(std::string_view name) {
   return static_cast<int>(names.size()) - 1;
 }
 
+Labeling renameLabels(const Labeling& labels, const std::vector<std::pair<std::string, std::string>>& renames) {
+  std::vector<std::string> newName = labels.names;
+  std::vector<std::string> seen;
+  for (const auto& [from, to] : renames) {
+    if (std::find(seen.begin(), seen.end(), from) != seen.end())
+      throw InvalidInput("label '" + from + "' is renamed twice");
+    if (to.empty()) throw InvalidInput("label '" + from + "' cannot be renamed to an empty name");
+    seen.push_back(from);
+    for (std::size_t i = 0; i < labels.names.size(); ++i)
+      if (labels.names[i] == from) newName[i] = to;
+  }
+  Labeling out;
+  std::vector<int> map(labels.names.size(), kUnlabelled);
+  for (std::size_t i = 0; i < labels.names.size(); ++i) {
+    const int before = out.numLabels();
+    map[i] = out.labelId(newName[i]);
+    if (out.numLabels() > before && i < labels.colours.size()) out.colours.back() = labels.colours[i];
+  }
+  out.faceLabels = labels.faceLabels;
+  for (int& f : out.faceLabels)
+    if (f >= 0 && static_cast<std::size_t>(f) < map.size()) f = map[static_cast<std::size_t>(f)];
+  return out;
+}
+
 Labeling Labeling::unlabelled(int numFaces) {
   Labeling l;
   l.faceLabels.assign(static_cast<std::size_t>(std::max(numFaces, 0)), kUnlabelled);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -60,6 +61,12 @@ std::string labelsToJson(const Labeling& labels, const Mesh& mesh);
 // Writes atomically in the format of the extension (.ply writes the mesh with a label property).
 // Throws IoError, InvalidInput (labels that do not fit the mesh).
 void writeLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels);
+
+// Renames labels (old name -> new name, each old name at most once). Labels that get one name merge
+// into one label (the first of them keeps its id and colour; the faces of the others move to it); ids
+// are renumbered in order of first appearance. Names not in the map stay. Pre: a valid labeling.
+// Throws InvalidInput (an old name listed twice, an empty new name).
+Labeling renameLabels(const Labeling& labels, const std::vector<std::pair<std::string, std::string>>& renames);
 
 // Checks labels against a mesh: one entry per face, ids in [-1, numLabels). Throws InvalidInput.
 void validateLabeling(const Labeling& labels, const Mesh& mesh);

@@ -6,6 +6,7 @@
 
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "util/atomic_file.h"
 #include "cli_test_support.h"
 #include "label_test_support.h"
 #include "test_support.h"
@@ -92,6 +93,48 @@ class TestCliMesh : public QObject {
     r = runCli({"info", tmp("empty")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("no meshes"), r.err.constData());
+  }
+
+  void renameLabelsNamesAResult() {
+    // A "result" for two glasses with anonymous names, one corrupt result file, a mesh without one.
+    QDir().mkpath(tmp("rn_shapes"));
+    QDir().mkpath(tmp("rn_result"));
+    for (const char* id : {"46", "47", "52"})
+      QVERIFY(QFile::copy(example((std::string("glasses/") + id + ".off").c_str()), tmp("rn_shapes/") + id + ".off"));
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh((tmp("rn_shapes/") + id + ".off").toStdString());
+      Labeling l = readLabels(test::examples() / "glasses" / (std::string(id) + "_labels.txt"), m);
+      l.names = {"part0", "part1"};
+      writeLabels((tmp("rn_result/") + id + ".json").toStdString(), m, l);
+    }
+    QVERIFY(test::writeWholeFile(tmp("rn_result/52.json"), "{\"format\": "));
+    CliRun r = runCli({"rename-labels", tmp("rn_shapes"), tmp("rn_result"), "--map", "part0=lens", "--map",
+                       "part1=skeleton", "--map", "part7=x", "--out", tmp("rn_out")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.out.contains("renamed the labels of 2 result files"), r.out.constData());
+    QVERIFY2(r.err.contains("52") && r.err.contains("skipped"), r.err.constData());
+    QVERIFY2(r.err.contains("no result file has a label 'part7'"), r.err.constData());
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh((tmp("rn_shapes/") + id + ".off").toStdString());
+      const Labeling got = readLabels((tmp("rn_out/") + id + ".json").toStdString(), m);
+      const Labeling truth = readLabels(test::examples() / "glasses" / (std::string(id) + "_labels.txt"), m);
+      QCOMPARE(got.names, truth.names);  // lens, skeleton: the truth's own names again
+      QCOMPARE(got.faceLabels, truth.faceLabels);
+    }
+    // The originals are untouched; the output may not be the result folder or the shapes folder.
+    QVERIFY(readFileToString((tmp("rn_result/46.json")).toStdString()).find("part0") != std::string::npos);
+    r = runCli({"rename-labels", tmp("rn_shapes"), tmp("rn_result"), "--map", "part0=a", "--out", tmp("rn_result")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--out is RESULTDIR"), r.err.constData());
+    r = runCli({"rename-labels", tmp("rn_shapes"), tmp("rn_result"), "--map", "part0=a", "--out", tmp("rn_shapes")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is the input folder"), r.err.constData());
+    r = runCli({"rename-labels", tmp("rn_shapes"), tmp("rn_result"), "--map", "part0", "--out", tmp("rn_x")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--map needs OLD=NEW"), r.err.constData());
+    r = runCli({"rename-labels", tmp("rn_shapes"), tmp("rn_result"), "--out", tmp("rn_x")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("at least one --map"), r.err.constData());
   }
 
   void badInputExitsOneNamingFile() {

@@ -245,6 +245,28 @@ class TestLabels : public QObject {
     QCOMPARE(only.vocabulary, set.vocabulary);
   }
 
+  void renameLabelsRenamesAndMerges() {
+    Labeling l = Labeling::unlabelled(6);
+    l.labelId("part0");
+    l.labelId("part1");
+    l.labelId("part2");
+    l.colours[2] = {9, 9, 9};
+    l.faceLabels = {0, 1, 2, 2, -1, 1};
+    // part1 -> leg; part0 and part2 both -> seat: they merge into id 0 with part0's colour.
+    const Labeling r = renameLabels(l, {{"part1", "leg"}, {"part0", "seat"}, {"part2", "seat"}, {"nothere", "x"}});
+    QCOMPARE(r.names, (std::vector<std::string>{"seat", "leg"}));
+    QCOMPARE(r.faceLabels, (std::vector<int>{0, 1, 0, 0, -1, 1}));
+    QCOMPARE(r.colours[0], l.colours[0]);
+    QCOMPARE(r.colours[1], l.colours[1]);
+    // A name not in the map stays; the ids follow the first appearance.
+    const Labeling keep = renameLabels(l, {{"part2", "back"}});
+    QCOMPARE(keep.names, (std::vector<std::string>{"part0", "part1", "back"}));
+    QCOMPARE(keep.faceLabels, l.faceLabels);
+    QCOMPARE(keep.colours[2], (Rgb{9, 9, 9}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, renameLabels(l, {{"part0", "a"}, {"part0", "b"}}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, renameLabels(l, {{"part0", ""}}));
+  }
+
   void shapeSetVocabularyColoursAreDistinct() {
     // Label files without colours give each label the default colour of its id in that file: "c",
     // id 0 of the second file, would share "a"'s colour. It gets the first colour not in use.
