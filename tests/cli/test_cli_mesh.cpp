@@ -51,14 +51,8 @@ class TestCliMesh : public QObject {
     QDir().mkpath(tmp("dataset"));
     for (const char* f : {"46.off", "46_labels.txt", "52.off", "52_labels.txt", "47.off", "53.off"})
       QVERIFY(QFile::copy(example((std::string("glasses/") + f).c_str()), tmp("dataset/") + f));
-    QFile bad(tmp("dataset/53.seg"));
-    QVERIFY(bad.open(QIODevice::WriteOnly));
-    bad.write("0\n");  // one label for thousands of faces
-    bad.close();
-    QFile broken(tmp("dataset/broken.off"));
-    QVERIFY(broken.open(QIODevice::WriteOnly));
-    broken.write("OFF\n3 1 0\n0 0 0\n1 0 0\n");
-    broken.close();
+    QVERIFY(test::writeWholeFile(tmp("dataset/53.seg"), "0\n"));  // one label for thousands of faces
+    QVERIFY(test::writeWholeFile(tmp("dataset/broken.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n"));
     CliRun r = runCli({"info", tmp("dataset")});
     QCOMPARE(r.code, 0);
     QVERIFY2(r.out.contains("5 meshes, 4 readable, 2 with labels"), r.out.constData());
