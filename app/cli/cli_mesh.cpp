@@ -431,7 +431,9 @@ int runRenameLabels(const Args& args) {
   if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
   for (const ShapeEntry& e : set.shapes) {
     if (!e.loaded) {
-      if (e.labelPath || e.error.find("no label file") == std::string::npos) {
+      // A mesh without a result file is simply not part of the result; one whose result is there but
+      // unusable (a corrupt file, a mesh that does not read, a name clash) is reported.
+      if (e.labelPath || findLabelFile(resultDir / e.meshPath.filename())) {
         std::fprintf(stderr, "%s: skipped: %s\n", e.name.c_str(), e.error.c_str());
         ++problems;
       }
