@@ -12,6 +12,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "job_runner.h"
@@ -62,6 +63,30 @@ class TestSetOverview : public QObject {
   fs::path m_set;  // 46, 47 with labels; 52 without; broken.off truncated
 
   QString setPath() const { return QString::fromStdString(m_set.string()); }
+  fs::path newFolder(const char* name) const {
+    const fs::path p = fs::path(m_dir.path().toStdString()) / name;
+    fs::create_directories(p);
+    return p;
+  }
+  // folder/<id>.json for the set's mesh <id>: labels `names`, face f gets labelOf(mesh, f).
+  Labeling writeResult(const fs::path& folder, const std::string& id, const std::vector<std::string>& names,
+                       const std::function<int(const Mesh&, int)>& labelOf) const {
+    const Mesh m = readMesh(m_set / (id + ".off"));
+    Labeling l = Labeling::unlabelled(m.numFaces());
+    for (const std::string& n : names) l.labelId(n);
+    for (int f = 0; f < m.numFaces(); ++f) l.faceLabels[f] = labelOf(m, f);
+    writeLabels(folder / (id + ".json"), m, l);
+    return l;
+  }
+  // folder/<id>.json: the truth beside the mesh under the names x, y, every flipEvery-th face swapped.
+  void writeRenamedTruth(const fs::path& folder, const std::string& id, int flipEvery = 0) const {
+    const Mesh m = readMesh(m_set / (id + ".off"));
+    Labeling l = readLabels(m_set / (id + "_labels.txt"), m);
+    l.names = {"x", "y"};
+    if (flipEvery > 0)
+      for (int f = 0; f < m.numFaces(); f += flipEvery) l.faceLabels[f] = 1 - l.faceLabels[f];
+    writeLabels(folder / (id + ".json"), m, l);
+  }
 
  private slots:
   void initTestCase() {
@@ -121,14 +146,9 @@ class TestSetOverview : public QObject {
   void resultFolderColoursOnlyItsShapes() {
     // A result folder with 52.json only: 52 is labelled from there, 46 and 47 (whose own label files
     // are beside them) have no labels in this view.
-    const fs::path out = fs::path(m_dir.path().toStdString()) / "result";
-    fs::create_directories(out);
-    const Mesh m52 = readMesh(m_set / "52.off");
-    Labeling l = Labeling::unlabelled(m52.numFaces());
-    l.labelId("part0");
-    l.labelId("part1");
-    for (int f = 0; f < m52.numFaces(); ++f) l.faceLabels[f] = m52.faceCentroids()(f, 0) < 0 ? 0 : 1;
-    writeLabels(out / "52.json", m52, l);
+    const fs::path out = newFolder("result");
+    writeResult(out, "52", {"part0", "part1"},
+                [](const Mesh& m, int f) { return m.faceCentroids()(f, 0) < 0 ? 0 : 1; });
     ShapeSetOptions o;
     o.labelsFolder = out;
     o.badLabelsSkipShape = false;
@@ -143,19 +163,9 @@ class TestSetOverview : public QObject {
 
   void resultInTheTruthsColoursWithAgreement() {
     // Results for 46 and 47 that cut as the truth under other names, one for 52 (no truth beside it).
-    const fs::path out = fs::path(m_dir.path().toStdString()) / "renamed";
-    fs::create_directories(out);
-    for (const char* id : {"46", "47"}) {
-      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
-      Labeling l = readLabels(m_set / (std::string(id) + "_labels.txt"), m);
-      l.names = {"x", "y"};
-      writeLabels(out / (std::string(id) + ".json"), m, l);
-    }
-    const Mesh m52 = readMesh(m_set / "52.off");
-    Labeling l52 = Labeling::unlabelled(m52.numFaces());
-    l52.labelId("x");
-    std::fill(l52.faceLabels.begin(), l52.faceLabels.end(), 0);
-    writeLabels(out / "52.json", m52, l52);
+    const fs::path out = newFolder("renamed");
+    for (const char* id : {"46", "47"}) writeRenamedTruth(out, id);
+    writeResult(out, "52", {"x"}, [](const Mesh&, int) { return 0; });
     const QString outPath = QString::fromStdString(out.string());
     app::OverviewInput in = app::loadOverviewInput(setPath(), outPath, true);
     const std::vector<Rgb> colours = in.set.vocabularyColours;
@@ -211,14 +221,9 @@ class TestSetOverview : public QObject {
     dialog->close();
 
     // A result folder: double-click opens the shape with its result applied, as one undoable step.
-    const fs::path out = fs::path(m_dir.path().toStdString()) / "apply";
-    fs::create_directories(out);
+    const fs::path out = newFolder("apply");
+    const Labeling l = writeResult(out, "52", {"part0", "part1"}, [](const Mesh&, int f) { return f % 2; });
     const Mesh m52 = readMesh(m_set / "52.off");
-    Labeling l = Labeling::unlabelled(m52.numFaces());
-    l.labelId("part0");
-    l.labelId("part1");
-    for (int f = 0; f < m52.numFaces(); ++f) l.faceLabels[f] = f % 2;
-    writeLabels(out / "52.json", m52, l);
     w.showSetOverview(setPath(), QString::fromStdString(out.string()));
     QVERIFY(shown.wait(60000));
     auto* withResult = qobject_cast<app::SetOverviewDialog*>(shown.at(1).at(0).value<QDialog*>());
@@ -244,16 +249,9 @@ class TestSetOverview : public QObject {
 
     // Matched to the truth: each shape's agreement, and the lowest first on request. 47's result has
     // every fourth face wrong; 46's is the truth renamed; 52 and broken have no score.
-    const fs::path scored = fs::path(m_dir.path().toStdString()) / "scored";
-    fs::create_directories(scored);
-    for (const char* id : {"46", "47"}) {
-      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
-      Labeling r = readLabels(m_set / (std::string(id) + "_labels.txt"), m);
-      r.names = {"x", "y"};
-      if (std::string(id) == "47")
-        for (int f = 0; f < m.numFaces(); f += 4) r.faceLabels[f] = 1 - r.faceLabels[f];
-      writeLabels(scored / (std::string(id) + ".json"), m, r);
-    }
+    const fs::path scored = newFolder("scored");
+    writeRenamedTruth(scored, "46");
+    writeRenamedTruth(scored, "47", 4);
     w.showSetOverview(setPath(), QString::fromStdString(scored.string()), true);
     QVERIFY(shown.wait(60000));
     auto* ranked = qobject_cast<app::SetOverviewDialog*>(shown.at(2).at(0).value<QDialog*>());
