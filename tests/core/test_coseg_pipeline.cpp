@@ -43,6 +43,16 @@ int cellOf(int face, int n, int* row, int* col) {
   *col = q % n;
   return q;
 }
+// One id per face of grid(n): idOf(row, col) of the face's cell.
+std::vector<int> gridFaceIds(int n, const std::function<int(int, int)>& idOf) {
+  std::vector<int> ids(2 * n * n);
+  for (int f = 0; f < 2 * n * n; ++f) {
+    int r, c;
+    cellOf(f, n, &r, &c);
+    ids[f] = idOf(r, c);
+  }
+  return ids;
+}
 }  // namespace
 
 class TestCosegPipeline : public QObject {
@@ -52,12 +62,7 @@ class TestCosegPipeline : public QObject {
     // Label 0 on the left and right columns, 1 in the middle: label 0 becomes two segments.
     const int n = 6;
     const Mesh m = grid(n);
-    std::vector<int> lab(m.numFaces());
-    for (int f = 0; f < m.numFaces(); ++f) {
-      int r, c;
-      cellOf(f, n, &r, &c);
-      lab[f] = (c < 2 || c >= 4) ? 0 : 1;
-    }
+    const std::vector<int> lab = gridFaceIds(n, [](int, int c) { return (c < 2 || c >= 4) ? 0 : 1; });
     const std::vector<int> s = splitByConnectivity(m, lab);
     QCOMPARE(*std::max_element(s.begin(), s.end()), 2);
     QVERIFY(s[0] != s[2 * 5 + 0]);  // cell (0,0) vs (0,5): different pieces of label 0
@@ -67,13 +72,8 @@ class TestCosegPipeline : public QObject {
     // Three vertical bands of widths 1, 4, 5 on a 10 x 10 grid; a single-cell island inside band 2.
     const int n = 10;
     const Mesh m = grid(n);
-    std::vector<int> seg(m.numFaces());
-    for (int f = 0; f < m.numFaces(); ++f) {
-      int r, c;
-      cellOf(f, n, &r, &c);
-      seg[f] = c < 1 ? 0 : (c < 5 ? 1 : 2);
-      if (r == 5 && c == 7) seg[f] = 3;
-    }
+    const std::vector<int> seg =
+        gridFaceIds(n, [](int r, int c) { return (r == 5 && c == 7) ? 3 : (c < 1 ? 0 : (c < 5 ? 1 : 2)); });
     // Band 0 has 10% of the area; threshold 5%: only the island (1%) merges, into band 2.
     std::vector<int> out = mergeSmallSegments(m, seg, 0.05, 100);
     QCOMPARE(*std::max_element(out.begin(), out.end()), 2);
@@ -125,12 +125,7 @@ class TestCosegPipeline : public QObject {
     // and rows 2-3 (segment 3). Segment 1 borders 0 over 4 unit edges and 2 and 3 over 2 each.
     const int n = 4;
     const Mesh m = grid(n);
-    std::vector<int> seg(m.numFaces());
-    for (int f = 0; f < m.numFaces(); ++f) {
-      int r, c;
-      cellOf(f, n, &r, &c);
-      seg[f] = c < 1 ? 0 : (c < 3 ? 1 : (r < 2 ? 2 : 3));
-    }
+    const std::vector<int> seg = gridFaceIds(n, [](int r, int c) { return c < 1 ? 0 : (c < 3 ? 1 : (r < 2 ? 2 : 3)); });
     const auto borders = segmentBorders(m, seg, 4);
     QCOMPARE(borders[1].at(0), 4.0);
     QCOMPARE(borders[1].at(2), 2.0);
