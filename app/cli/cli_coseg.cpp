@@ -112,7 +112,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
                                        {{"linkage", C::Clustering::CentroidLinkage},
                                         {"kmeans", C::Clustering::KMeans},
                                         {"ward", C::Clustering::Ward},
-                                        {"spectral", C::Clustering::Spectral}});
+                                        {"spectral", C::Clustering::Spectral},
+                                        {"matches", C::Clustering::Matches}});
   o.descriptors.set = choice<CosegDescriptorSet>(args, "descriptors", "thesis",
                                                  {{"thesis", CosegDescriptorSet::Thesis},
                                                   {"intrinsic", CosegDescriptorSet::Intrinsic},
@@ -488,7 +489,8 @@ int runEvalGuided(const Args& args) {
 PARTSCOPE_CLI_COMMAND(
     "coseg",
     "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
-    "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral] [--data-term gaussian|self-trained] "
+    "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral|matches] [--data-term "
+    "gaussian|self-trained] "
     "[--initial-only] [--merge-opposite-sides] [--segment-context] [--guided [--guidance propagate|nearest]] [--seed "
     "N] "
     "[--cache DIR | --no-cache]",

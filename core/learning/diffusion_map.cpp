@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "util/errors.h"
@@ -88,6 +89,24 @@ Eigen::MatrixXd normalizedSpectralEmbedding(const Eigen::MatrixXd& affinity, int
     if (len > 0.0) X.row(i) /= len;
   }
   return X;
+}
+
+Eigen::MatrixXd crossGroupMatchGraph(const Eigen::MatrixXd& D, const std::vector<int>& group) {
+  checkDissimilarity(D);
+  const Eigen::Index n = D.rows();
+  if (static_cast<Eigen::Index>(group.size()) != n) throw InvalidInput("match graph: one group id per item");
+  std::map<int, std::vector<Eigen::Index>> members;  // group id -> items, ascending
+  for (Eigen::Index i = 0; i < n; ++i) members[group[i]].push_back(i);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (const auto& [g, items] : members) {
+      if (g == group[a]) continue;
+      Eigen::Index best = items.front();
+      for (Eigen::Index b : items)
+        if (D(a, b) < D(a, best)) best = b;  // strict: ties keep the lower index
+      A(a, best) = A(best, a) = 1.0;
+    }
+  return A;
 }
 
 double chooseDiffusionSigma(const Eigen::MatrixXd& D, int k, double scale) {

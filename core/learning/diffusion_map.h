@@ -62,6 +62,15 @@ Eigen::MatrixXd locallyScaledAffinity(const Eigen::MatrixXd& dissimilarity, int 
 // magnitude is positive (deterministic). Throws InvalidInput, SolverError. Threading: pure.
 Eigen::MatrixXd normalizedSpectralEmbedding(const Eigen::MatrixXd& affinity, int k);
 
+// Cross-shape match graph (pre-registered candidate SY, docs/RESULTS.md "Matches between shapes
+// instead of one global affinity"), the input of permutation synchronisation [Pachauri, Kondor and
+// Singh 2013]: item a of group S is matched to its most similar item of every other group T (ties:
+// the lower index); A_ab = 1 when b is a's match or a is b's match, else 0. No edge inside a group,
+// A_aa = 0. Two items of one group end up together only when they match the same items elsewhere.
+// Pre: dissimilarity square, symmetric, finite, >= 0; one group id per item. Throws InvalidInput.
+// Threading: pure.
+Eigen::MatrixXd crossGroupMatchGraph(const Eigen::MatrixXd& dissimilarity, const std::vector<int>& group);
+
 // sigma chosen from the data as described above. Pre: n >= 2. Throws InvalidInput.
 double chooseDiffusionSigma(const Eigen::MatrixXd& dissimilarity, int kthNeighbour, double scale);
 

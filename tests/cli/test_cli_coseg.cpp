@@ -169,9 +169,26 @@ class TestCliCoseg : public QObject {
   void segmentsCsvListsEverySegment() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     const QString csvPath = m_dir.filePath("segments.csv");
-    const CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--segments-csv", csvPath,
-                             "--refine-rounds", "2", "--merge-opposite-sides", "--segment-context", "--min-cluster-coverage", "0.5",
-                             "--segment-features", "supervised", "--cache", m_dir.filePath("cache")});
+    const CliRun r = runCli({"eval",
+                             "coseg",
+                             glasses(),
+                             "--labels",
+                             "3",
+                             "--json",
+                             "--segments-csv",
+                             csvPath,
+                             "--refine-rounds",
+                             "2",
+                             "--merge-opposite-sides",
+                             "--segment-context",
+                             "--min-cluster-coverage",
+                             "0.5",
+                             "--segment-features",
+                             "supervised",
+                             "--clustering",
+                             "matches",
+                             "--cache",
+                             m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(j["options"].toObject()["refine_rounds"].toInt(), 2);
@@ -179,6 +196,7 @@ class TestCliCoseg : public QObject {
     QVERIFY(j["options"].toObject()["segment_context"].toBool());
     QCOMPARE(j["options"].toObject()["min_cluster_coverage"].toDouble(), 0.5);
     QCOMPARE(j["options"].toObject()["segment_features"].toString(), QString("supervised"));
+    QCOMPARE(j["options"].toObject()["clustering"].toString(), QString("matches"));
     QCOMPARE(j["dissimilarity_term_medians"].toArray().size(), 5);
     QFile f(csvPath);
     QVERIFY(f.open(QIODevice::ReadOnly));

@@ -29,6 +29,13 @@ Eigen::MatrixXd blobs(int perBlob, std::uint64_t seed, std::vector<int>* truth) 
     }
   return X;
 }
+// |x_i - x_j| of points on a line.
+Eigen::MatrixXd absDist(const Eigen::VectorXd& x) {
+  Eigen::MatrixXd d(x.size(), x.size());
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    for (Eigen::Index j = 0; j < x.size(); ++j) d(i, j) = std::abs(x[i] - x[j]);
+  return d;
+}
 bool samePartition(const std::vector<int>& a, const std::vector<int>& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -288,12 +295,6 @@ class TestCosegLearning : public QObject {
   void averageLinkageAnalytic() {
     // 1-D points 0, 1, 5, 6, 20 with |x_i - x_j|: merges at 1, 1, then {0,1} vs {5,6} = mean(5, 6, 4, 5)
     // = 5 (vs 19.5 and 14.5 to 20), then {0,1,5,6} vs 20 = mean(20, 19, 15, 14) = 17.
-    auto absDist = [](const Eigen::VectorXd& x) {
-      Eigen::MatrixXd d(x.size(), x.size());
-      for (Eigen::Index i = 0; i < x.size(); ++i)
-        for (Eigen::Index j = 0; j < x.size(); ++j) d(i, j) = std::abs(x[i] - x[j]);
-      return d;
-    };
     Eigen::VectorXd x(5);
     x << 0, 1, 5, 6, 20;
     AgglomerativeResult r = agglomerativeAverageClustering(absDist(x), 1);
@@ -395,6 +396,39 @@ class TestCosegLearning : public QObject {
     negative(0, 1) = negative(1, 0) = -1.0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, normalizedSpectralEmbedding(negative, 2));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, normalizedSpectralEmbedding(Eigen::MatrixXd(2, 3), 1));
+  }
+
+  void crossGroupMatchGraphAnalytic() {
+    // Items on a line in three groups: 0:(g0, 0) 1:(g0, 10) 2:(g1, 1) 3:(g1, 11) 4:(g2, 0.5)
+    // 5:(g2, 10.5) 6:(g2, 20). Each item's nearest item of each other group, by hand:
+    // 0->2,4  1->3,5  2->0,4  3->1,5  4->0,2  5->1,3  6->1,3 (the outlier of g2 hangs on the far triple).
+    Eigen::VectorXd x(7);
+    x << 0, 10, 1, 11, 0.5, 10.5, 20;
+    const std::vector<int> g{0, 0, 1, 1, 2, 2, 2};
+    const Eigen::MatrixXd D = absDist(x);
+    const Eigen::MatrixXd A = crossGroupMatchGraph(D, g);
+    Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(7, 7);
+    for (auto [a, b] : std::vector<std::pair<int, int>>{{0, 2}, {0, 4}, {1, 3}, {1, 5}, {2, 4}, {3, 5}, {1, 6}, {3, 6}})
+      expected(a, b) = expected(b, a) = 1.0;
+    QCOMPARE(A, expected);  // no edge inside a group (0-1, 4-5-6), even where items are close
+    // The spectral rounding of candidate SY on it gives back the two components.
+    const Eigen::MatrixXd X = normalizedSpectralEmbedding(A, 2);
+    QVERIFY(samePartition(weightedKMeans(X, Eigen::VectorXd::Ones(7), 2).labels, {0, 1, 0, 1, 0, 1, 1}));
+    // Ties go to the lower index, and a link needs a match in one direction only: groups {0, 1} and
+    // {2, 3}; 0 is equally far from 2 and 3 (-> 2), 1 equally far from 2 and 3 (-> 2), and 2 and 3
+    // both match 1. So 0-3 is not an edge.
+    Eigen::MatrixXd T(4, 4);
+    T << 0, 9, 1, 1, 9, 0, 0.5, 0.5, 1, 0.5, 0, 9, 1, 0.5, 9, 0;
+    Eigen::MatrixXd tie = Eigen::MatrixXd::Zero(4, 4);
+    for (auto [a, b] : std::vector<std::pair<int, int>>{{0, 2}, {1, 2}, {1, 3}}) tie(a, b) = tie(b, a) = 1.0;
+    QCOMPARE(crossGroupMatchGraph(T, {0, 0, 1, 1}), tie);
+    // One group only: no edges at all.
+    QCOMPARE(crossGroupMatchGraph(T, {5, 5, 5, 5}), Eigen::MatrixXd(Eigen::MatrixXd::Zero(4, 4)));
+    // Bad input.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, crossGroupMatchGraph(T, {0, 1}));
+    Eigen::MatrixXd asym = T;
+    asym(0, 1) = 3.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, crossGroupMatchGraph(asym, {0, 0, 1, 1}));
   }
 
   void weightedKMeansAnalytic() {

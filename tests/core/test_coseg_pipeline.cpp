@@ -248,7 +248,8 @@ class TestCosegPipeline : public QObject {
     // Variant 3: self-tuning spectral clustering (candidate SC). Variant 4: the coverage prior (CV).
     // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
     // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
-    for (int variant = 0; variant < 8; ++variant) {
+    // Variant 8: the cross-shape match graph (SY).
+    for (int variant = 0; variant < 9; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -270,6 +271,7 @@ class TestCosegPipeline : public QObject {
       }
       if (variant == 6) v.baggingRounds = 10;
       if (variant == 7) v.segmentContext = true;
+      if (variant == 8) v.clustering = CosegOptions::Clustering::Matches;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);

@@ -940,6 +940,11 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       KMeansOptions ko;
       ko.seed = o.seed;
       cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
+    } else if (o.clustering == CosegOptions::Clustering::Matches) {
+      const Eigen::MatrixXd rows = normalizedSpectralEmbedding(crossGroupMatchGraph(Dm, res.segmentShape), L);
+      KMeansOptions ko;
+      ko.seed = o.seed;
+      cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
     } else if (o.baggingRounds > 0) {
       int bags = 0;
       cluster = baggedGrouping(Dm, res.segmentShape, L, o, control, &bags);

@@ -101,7 +101,12 @@ struct CosegOptions {
   // candidate SC, docs/RESULTS.md "Self-tuning spectral clustering"): locally scaled affinity of the
   // eq. 4.3 dissimilarities (spectralScalingNeighbour), NJW normalisation, the L leading eigenvectors
   // with unit rows, area-weighted k-means++; the diffusion map is still computed and reported.
-  enum class Clustering { CentroidLinkage, KMeans, Ward, Spectral };
+  // Matches = the same rounding as Spectral on the cross-shape match graph instead of an affinity of
+  // all pairs (pre-registered candidate SY, docs/RESULTS.md "Matches between shapes instead of one
+  // global affinity"; learning/diffusion_map.h crossGroupMatchGraph): each segment is linked to its
+  // most similar segment (eq. 4.3) of every other shape, so two segments of one shape share a cluster
+  // only when they match the same segments elsewhere. No sigma.
+  enum class Clustering { CentroidLinkage, KMeans, Ward, Spectral, Matches };
   Clustering clustering = Clustering::CentroidLinkage;
   int spectralScalingNeighbour = 7;  // k of the local scales s_i (Spectral only; their k = 7); >= 1
   double minClusterFraction =

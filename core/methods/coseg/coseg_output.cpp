@@ -147,6 +147,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"clustering", o.clustering == CosegOptions::Clustering::KMeans     ? "kmeans"
                      : o.clustering == CosegOptions::Clustering::Ward     ? "ward"
                      : o.clustering == CosegOptions::Clustering::Spectral ? "spectral"
+                     : o.clustering == CosegOptions::Clustering::Matches  ? "matches"
                                                                           : "linkage"},
       {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
                       : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
