@@ -61,6 +61,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "axis-angle",
                         "merge-opposite-sides",
                         "segment-context",
+                        "synchronize-labels",
                         "guidance"})
     own.emplace_back(f);
   return own;
@@ -96,6 +97,7 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.descriptors.normalAxisAngle = args.flag("axis-angle");
   o.mergeOppositeSides = args.flag("merge-opposite-sides");
   o.segmentContext = args.flag("segment-context");
+  o.synchronizeLabels = args.flag("synchronize-labels");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
   o.baggingRounds = static_cast<int>(args.intValue("bagging", o.baggingRounds));
   if (o.baggingRounds < 0) throw UsageError("--bagging N must be >= 0 (0 = off)");
@@ -491,23 +493,25 @@ PARTSCOPE_CLI_COMMAND(
     "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
     "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral|matches] [--data-term "
     "gaussian|self-trained] "
-    "[--initial-only] [--merge-opposite-sides] [--segment-context] [--guided [--guidance propagate|nearest]] [--seed "
+    "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] [--guided [--guidance "
+    "propagate|nearest]] [--seed "
     "N] "
     "[--cache DIR | --no-cache]",
     "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes with a "
     "label file are examples, and their labels are carried to the others",
     {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides", "segment-context",
-     "guided"},
+     "synchronize-labels", "guided"},
     runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
                       "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
-                      "[--initial-only] [--merge-opposite-sides] [--segment-context] [--refine-rounds N] [--data-term "
+                      "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] "
+                      "[--refine-rounds N] [--data-term "
                       "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",
-                       "merge-opposite-sides", "segment-context", "oracle-stage3"},
+                       "merge-opposite-sides", "segment-context", "synchronize-labels", "oracle-stage3"},
                       runEvalCoseg);
 PARTSCOPE_CLI_COMMAND("eval guided",
                       "eval guided CLASSDIR [--examples K] [--runs R] [--guidance propagate|nearest] "
@@ -515,7 +519,7 @@ PARTSCOPE_CLI_COMMAND("eval guided",
                       "Co-segmentation guided by K labelled shapes of a labelled folder: eq. 4.12 on the others, "
                       "optionally against the supervised method trained on the same K shapes",
                       {"json", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",
-                       "merge-opposite-sides", "segment-context"},
+                       "merge-opposite-sides", "segment-context", "synchronize-labels"},
                       runEvalGuided);
 
 }  // namespace

@@ -91,21 +91,29 @@ Eigen::MatrixXd normalizedSpectralEmbedding(const Eigen::MatrixXd& affinity, int
   return X;
 }
 
-Eigen::MatrixXd crossGroupMatchGraph(const Eigen::MatrixXd& D, const std::vector<int>& group) {
+std::vector<std::vector<int>> crossGroupMatches(const Eigen::MatrixXd& D, const std::vector<int>& group) {
   checkDissimilarity(D);
   const Eigen::Index n = D.rows();
   if (static_cast<Eigen::Index>(group.size()) != n) throw InvalidInput("match graph: one group id per item");
-  std::map<int, std::vector<Eigen::Index>> members;  // group id -> items, ascending
-  for (Eigen::Index i = 0; i < n; ++i) members[group[i]].push_back(i);
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index a = 0; a < n; ++a)
+  std::map<int, std::vector<int>> members;  // group id -> items, ascending
+  for (int i = 0; i < static_cast<int>(n); ++i) members[group[i]].push_back(i);
+  std::vector<std::vector<int>> matches(n);
+  for (int a = 0; a < static_cast<int>(n); ++a)
     for (const auto& [g, items] : members) {
       if (g == group[a]) continue;
-      Eigen::Index best = items.front();
-      for (Eigen::Index b : items)
+      int best = items.front();
+      for (int b : items)
         if (D(a, b) < D(a, best)) best = b;  // strict: ties keep the lower index
-      A(a, best) = A(best, a) = 1.0;
+      matches[a].push_back(best);
     }
+  return matches;
+}
+
+Eigen::MatrixXd crossGroupMatchGraph(const Eigen::MatrixXd& D, const std::vector<int>& group) {
+  const std::vector<std::vector<int>> matches = crossGroupMatches(D, group);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(D.rows(), D.rows());
+  for (std::size_t a = 0; a < matches.size(); ++a)
+    for (int b : matches[a]) A(static_cast<Eigen::Index>(a), b) = A(b, static_cast<Eigen::Index>(a)) = 1.0;
   return A;
 }
 

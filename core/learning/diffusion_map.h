@@ -70,6 +70,9 @@ Eigen::MatrixXd normalizedSpectralEmbedding(const Eigen::MatrixXd& affinity, int
 // Pre: dissimilarity square, symmetric, finite, >= 0; one group id per item. Throws InvalidInput.
 // Threading: pure.
 Eigen::MatrixXd crossGroupMatchGraph(const Eigen::MatrixXd& dissimilarity, const std::vector<int>& group);
+// The directed matches behind that graph: per item, its most similar item of every other group (ties:
+// the lower index), listed in ascending order of the other groups' ids. Same preconditions.
+std::vector<std::vector<int>> crossGroupMatches(const Eigen::MatrixXd& dissimilarity, const std::vector<int>& group);
 
 // sigma chosen from the data as described above. Pre: n >= 2. Throws InvalidInput.
 double chooseDiffusionSigma(const Eigen::MatrixXd& dissimilarity, int kthNeighbour, double scale);

@@ -187,6 +187,7 @@ class TestCliCoseg : public QObject {
                              "supervised",
                              "--clustering",
                              "matches",
+                             "--synchronize-labels",
                              "--cache",
                              m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
@@ -197,6 +198,10 @@ class TestCliCoseg : public QObject {
     QCOMPARE(j["options"].toObject()["min_cluster_coverage"].toDouble(), 0.5);
     QCOMPARE(j["options"].toObject()["segment_features"].toString(), QString("supervised"));
     QCOMPARE(j["options"].toObject()["clustering"].toString(), QString("matches"));
+    QVERIFY(j["options"].toObject()["synchronize_labels"].toBool());
+    const QJsonObject sync = j["label_sync"].toObject();
+    QVERIFY(sync["sweeps"].toInt() >= 1);
+    QVERIFY(sync["agreement_after"].toDouble() >= sync["agreement_before"].toDouble());
     QCOMPARE(j["dissimilarity_term_medians"].toArray().size(), 5);
     QFile f(csvPath);
     QVERIFY(f.open(QIODevice::ReadOnly));

@@ -9,6 +9,7 @@
 #include "learning/emd.h"
 #include "learning/gaussian_model.h"
 #include "learning/kmeans.h"
+#include "learning/label_sync.h"
 #include "learning/mean_shift.h"
 #include "util/errors.h"
 
@@ -429,6 +430,104 @@ class TestCosegLearning : public QObject {
     Eigen::MatrixXd asym = T;
     asym(0, 1) = 3.0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, crossGroupMatchGraph(asym, {0, 0, 1, 1}));
+  }
+
+  void labelSyncRestoresPermutedLabels() {
+    // Three shapes with parts A and B; shape 1 has its two labels swapped. Every item matches the same
+    // part in the other shapes. By hand: J at the identity = 4 of 12 matches agree. Sweep 1: shape 0
+    // ties (2 agree either way, kept), shape 1 swaps (4 agree), shape 2 keeps; sweep 2 changes nothing.
+    const std::vector<int> labels{0, 1, 1, 0, 0, 1}, group{0, 0, 1, 1, 2, 2};
+    const std::vector<std::vector<int>> matches{{2, 4}, {3, 5}, {0, 4}, {1, 5}, {0, 2}, {1, 3}};
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(6);
+    LabelSyncResult r = synchronizeGroupLabels(labels, group, matches, ones, 2);
+    QCOMPARE(r.labels, (std::vector<int>{0, 1, 0, 1, 0, 1}));
+    QCOMPARE(r.permutation, (std::vector<std::vector<int>>{{0, 1}, {1, 0}, {0, 1}}));
+    QCOMPARE(r.groups, (std::vector<int>{0, 1, 2}));
+    QVERIFY(std::abs(r.agreementBefore - 4.0 / 12.0) < 1e-12);
+    QCOMPARE(r.agreementAfter, 1.0);
+    QCOMPARE(r.sweeps, 2);
+    QVERIFY(r.converged);
+    // One sweep already fixes the labels but cannot know it has converged.
+    r = synchronizeGroupLabels(labels, group, matches, ones, 2, 1);
+    QCOMPARE(r.labels, (std::vector<int>{0, 1, 0, 1, 0, 1}));
+    QCOMPARE(r.sweeps, 1);
+    QVERIFY(!r.converged);
+    // Group ids need not be 0..G-1, and the weights decide: with shape 1's item 2 heavy, shape 0 takes
+    // the swap in the first sweep (its matches into shape 1 weigh more than those into shape 2).
+    Eigen::VectorXd heavy = ones;
+    heavy[2] = 5.0;
+    r = synchronizeGroupLabels(labels, {7, 7, 3, 3, 9, 9}, matches, heavy, 2);
+    QCOMPARE(r.groups, (std::vector<int>{3, 7, 9}));
+    QCOMPARE(r.agreementAfter, 1.0);
+    QVERIFY(r.labels[0] == r.labels[2] && r.labels[0] == r.labels[4] && r.labels[0] != r.labels[1]);
+  }
+
+  void labelSyncReachesAPerGroupOptimum() {
+    // Random labels, matches and weights: J never decreases, each group's permutation is a permutation,
+    // the labels are the permuted ones, the run is deterministic, and at the end no group can raise J by
+    // another permutation (checked by brute force over all 3! of them).
+    std::mt19937_64 rng(11);
+    const int G = 6, perGroup = 5, L = 3;
+    std::vector<int> labels, group;
+    for (int g = 0; g < G; ++g)
+      for (int i = 0; i < perGroup; ++i) {
+        group.push_back(g);
+        labels.push_back(static_cast<int>(rng() % L));
+      }
+    const int n = G * perGroup;
+    std::vector<std::vector<int>> matches(n);
+    Eigen::VectorXd w(n);
+    for (int a = 0; a < n; ++a) {
+      w[a] = 0.1 + static_cast<double>(rng() % 100) / 100.0;
+      for (int g = 0; g < G; ++g)
+        if (g != group[a]) matches[a].push_back(g * perGroup + static_cast<int>(rng() % perGroup));
+    }
+    const LabelSyncResult r = synchronizeGroupLabels(labels, group, matches, w, L);
+    QVERIFY(r.converged);
+    QVERIFY(r.agreementAfter >= r.agreementBefore);
+    QVERIFY(r.agreementAfter > r.agreementBefore);  // random labels: some permutation helps
+    const LabelSyncResult again = synchronizeGroupLabels(labels, group, matches, w, L);
+    QCOMPARE(again.labels, r.labels);
+    for (int g = 0; g < G; ++g) {
+      std::vector<int> p = r.permutation[g];
+      std::sort(p.begin(), p.end());
+      QCOMPARE(p, (std::vector<int>{0, 1, 2}));
+    }
+    for (int a = 0; a < n; ++a) QCOMPARE(r.labels[a], r.permutation[group[a]][labels[a]]);
+    auto J = [&](const std::vector<std::vector<int>>& perm) {
+      double j = 0.0, total = 0.0;
+      for (int a = 0; a < n; ++a)
+        for (int b : matches[a]) {
+          total += w[a];
+          if (perm[group[a]][labels[a]] == perm[group[b]][labels[b]]) j += w[a];
+        }
+      return j / total;
+    };
+    QVERIFY(std::abs(J(r.permutation) - r.agreementAfter) < 1e-12);
+    for (int g = 0; g < G; ++g) {
+      std::vector<int> p{0, 1, 2};
+      do {
+        std::vector<std::vector<int>> other = r.permutation;
+        other[g] = p;
+        QVERIFY2(J(other) <= r.agreementAfter + 1e-12, qPrintable(QString("group %1").arg(g)));
+      } while (std::next_permutation(p.begin(), p.end()));
+    }
+    // Bad input.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, synchronizeGroupLabels({0, 1}, {0}, {{}, {}}, Eigen::VectorXd::Ones(2), 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             synchronizeGroupLabels({0, 2}, {0, 1}, {{1}, {0}}, Eigen::VectorXd::Ones(2), 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             synchronizeGroupLabels({0, 1}, {0, 0}, {{1}, {0}}, Eigen::VectorXd::Ones(2), 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             synchronizeGroupLabels({0, 1}, {0, 1}, {{5}, {0}}, Eigen::VectorXd::Ones(2), 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             synchronizeGroupLabels({0, 1}, {0, 1}, {{1}, {0}}, Eigen::VectorXd::Constant(2, -1.0), 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             synchronizeGroupLabels({0, 0}, {0, 1}, {{1}, {0}}, Eigen::VectorXd::Ones(2), 0));
+    // The directed matches behind crossGroupMatchGraph: per item, one per other group, ascending group id.
+    Eigen::VectorXd x(4);
+    x << 0, 10, 1, 9;
+    QCOMPARE(crossGroupMatches(absDist(x), {0, 0, 1, 1}), (std::vector<std::vector<int>>{{2}, {3}, {0}, {1}}));
   }
 
   void weightedKMeansAnalytic() {

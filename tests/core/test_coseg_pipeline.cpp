@@ -248,8 +248,8 @@ class TestCosegPipeline : public QObject {
     // Variant 3: self-tuning spectral clustering (candidate SC). Variant 4: the coverage prior (CV).
     // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
     // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
-    // Variant 8: the cross-shape match graph (SY).
-    for (int variant = 0; variant < 9; ++variant) {
+    // Variant 8: the cross-shape match graph (SY). Variant 9: label synchronisation after stage 3 (DS).
+    for (int variant = 0; variant < 10; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -272,6 +272,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 6) v.baggingRounds = 10;
       if (variant == 7) v.segmentContext = true;
       if (variant == 8) v.clustering = CosegOptions::Clustering::Matches;
+      if (variant == 9) v.synchronizeLabels = true;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -316,6 +317,12 @@ class TestCosegPipeline : public QObject {
         QVERIFY2(a.sigma > r.sigma, qPrintable(QString("%1 vs %2").arg(a.sigma).arg(r.sigma)));
         QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 9) {
+        // The permutations only raise the agreement along the matches; the default leaves it unreported.
+        QVERIFY(a.syncSweeps >= 1);
+        QVERIFY(a.syncAgreementAfter >= a.syncAgreementBefore && a.syncAgreementAfter <= 1.0);
+        QCOMPARE(r.syncSweeps, 0);
+        QCOMPARE(a.segmentCluster.size(), r.segmentCluster.size());
       } else if (variant == 6) {
         QVERIFY(
             std::find(a.notes.begin(), a.notes.end(),

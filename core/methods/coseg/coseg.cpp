@@ -20,6 +20,7 @@
 #include "learning/clustering.h"
 #include "learning/emd.h"
 #include "learning/kmeans.h"
+#include "learning/label_sync.h"
 #include "learning/mean_shift.h"
 #include "methods/supervised/supervised.h"
 #include "util/atomic_file.h"
@@ -955,6 +956,17 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
       cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L), res.segmentShape,
                                                 std::max(1, minShapes))
                     .labels;
+    }
+    if (!guided && o.synchronizeLabels) {
+      const LabelSyncResult sync =
+          synchronizeGroupLabels(cluster, res.segmentShape, crossGroupMatches(Dm, res.segmentShape), areaWeight, L);
+      cluster = sync.labels;
+      res.syncAgreementBefore = sync.agreementBefore;
+      res.syncAgreementAfter = sync.agreementAfter;
+      res.syncSweeps = sync.sweeps;
+      if (!sync.converged)
+        res.notes.push_back("label synchronisation stopped after " + std::to_string(sync.sweeps) +
+                            " sweeps without converging");
     }
   } else {
     endStage("diffusion map");

@@ -70,6 +70,12 @@ struct CosegOptions {
   // to s in its shape, weighted by shared boundary length (segmentContextHistograms). An antenna and a
   // leg look alike, but one hangs on the head and the other on the torso. false = thesis (default).
   bool segmentContext = false;
+  // Labels that agree across shapes along the matches (pre-registered candidates DS and SYS,
+  // docs/RESULTS.md "Labels that agree across shapes along the matches"): true = after stage 3, one
+  // permutation of the L cluster ids per shape, chosen so that each segment and its most similar
+  // segment (eq. 4.3) of every other shape carry the same id (learning/label_sync.h, area-weighted,
+  // coordinate ascent with the Hungarian method). Unsupervised runs only. false = thesis (default).
+  bool synchronizeLabels = false;
   // Segment embedding and clustering.
   int histogramBins = 16;  // bins of the segment histograms h_i^d; >= 1
   // Face features of the eq. 4.3 histograms. Thesis = the three face descriptors of section 4.3.
@@ -228,7 +234,12 @@ struct CosegResult {
   std::vector<CosegStageTime> timings;                                      // per stage, seconds
   std::vector<std::string> notes;  // set-level remarks (L reduced, disconnected graph, self-training fallbacks)
   int coalignReference = -1;       // index of the co-alignment reference shape (-1 = not co-aligned)
-  bool guided = false;             // stage 3 was label propagation from example shapes
+  // CosegOptions::synchronizeLabels: the area-weighted share of cross-shape matches whose two segments
+  // carry one cluster id, before and after the per-shape permutations, and the sweeps run (0 = off).
+  double syncAgreementBefore = 0.0;
+  double syncAgreementAfter = 0.0;
+  int syncSweeps = 0;
+  bool guided = false;  // stage 3 was label propagation from example shapes
 };
 
 // Pre: options valid (InvalidInput otherwise). Shapes that cannot be processed are reported in

@@ -94,6 +94,10 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
   j["sigma"] = r.sigma;
   j["model_log_likelihood"] = r.modelLogLikelihood;
   j["dissimilarity_term_medians"] = r.dissimilarityTermMedians;  // EMD of the 3 histograms, area, geometry
+  if (o.synchronizeLabels)
+    j["label_sync"] = {{"agreement_before", r.syncAgreementBefore},
+                       {"agreement_after", r.syncAgreementAfter},
+                       {"sweeps", r.syncSweeps}};
   j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
   j["disconnected_affinity"] = r.disconnectedAffinity;
   j["cluster_sizes"] = r.clusterSizes;
@@ -139,6 +143,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"axis_angle", o.descriptors.normalAxisAngle},
       {"merge_opposite_sides", o.mergeOppositeSides},
       {"segment_context", o.segmentContext},
+      {"synchronize_labels", o.synchronizeLabels},
       {"example_segments_only", o.exampleSegmentsOnly},
       {"sdf_rays", o.descriptors.sdf.raysPerFace},
       {"upright", static_cast<int>(o.descriptors.upright.method)},
