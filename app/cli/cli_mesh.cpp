@@ -419,36 +419,13 @@ int runRenameLabels(const Args& args) {
   if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
   if (sameFile(outDir, resultDir))
     throw UsageError("--out is RESULTDIR: write the renamed files to another folder (the originals stay as they are)");
-  requireOutputOutsideFolder(shapesDir, outDir, "rename-labels");
-  ShapeSetOptions o;
-  o.labelsFolder = resultDir;
-  o.onlyLabelled = true;
-  o.remapToVocabulary = false;  // each file keeps its own labels
-  const ShapeSet set = loadShapeSet(shapesDir, o);
-  std::vector<std::string> used;
-  int written = 0, problems = 0;
-  fs::create_directories(outDir, ec);
-  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
-  for (const ShapeEntry& e : set.shapes) {
-    if (!e.loaded) {
-      // A mesh without a result file is simply not part of the result; one whose result is there but
-      // unusable (a corrupt file, a mesh that does not read, a name clash) is reported.
-      if (e.labelPath || findLabelFile(resultDir / e.meshPath.filename())) {
-        std::fprintf(stderr, "%s: skipped: %s\n", e.name.c_str(), e.error.c_str());
-        ++problems;
-      }
-      continue;
-    }
-    const Labeling renamed = renameLabels(*e.labels, renames);
-    for (const std::string& n : e.labels->names) used.push_back(n);
-    const fs::path target = outDir / (e.name + ".json");
-    writeLabels(target, e.mesh, renamed);
-    ++written;
-    std::printf("%s -> %s\n", e.labelPath->string().c_str(), target.string().c_str());
-  }
-  for (const auto& [from, to] : renames)
-    if (std::find(used.begin(), used.end(), from) == used.end())
-      std::fprintf(stderr, "warning: no result file has a label '%s'\n", from.c_str());
+  const RenameResultFolderReport report = renameResultFolder(shapesDir, resultDir, renames, outDir);
+  for (const auto& [name, why] : report.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+  for (const RenamedResultFile& f : report.written)
+    std::printf("%s -> %s\n", f.from.string().c_str(), f.to.string().c_str());
+  for (const std::string& from : report.unusedNames)
+    std::fprintf(stderr, "warning: no result file has a label '%s'\n", from.c_str());
+  const int written = static_cast<int>(report.written.size()), problems = static_cast<int>(report.skipped.size());
   std::printf("renamed the labels of %d result files into %s%s\n", written, outDir.string().c_str(),
               problems > 0 ? " (some skipped, see above)" : "");
   if (written == 0)

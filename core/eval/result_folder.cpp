@@ -1,7 +1,10 @@
 #include "eval/result_folder.h"
 
+#include <algorithm>
+
 #include "eval/label_comparison.h"
 #include "eval/labeling_accuracy.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -113,6 +116,46 @@ ResultsInTruthLabels resultsInTruthLabels(const ShapeSet& truth, const ResultFol
     out.labels.push_back(std::move(l));
   }
   return out;
+}
+
+RenameResultFolderReport renameResultFolder(const std::filesystem::path& shapesDir,
+                                            const std::filesystem::path& resultDir,
+                                            const std::vector<std::pair<std::string, std::string>>& renames,
+                                            const std::filesystem::path& outDir, const RunControl& control) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
+  if (sameFile(outDir, resultDir))
+    throw InvalidInput("the output folder is the result folder " + resultDir.string() +
+                       ": write the renamed files to another folder (the originals stay as they are)");
+  requireOutputOutsideFolder(shapesDir, outDir, "rename-labels");
+  ShapeSetOptions o;
+  o.labelsFolder = resultDir;
+  o.onlyLabelled = true;
+  o.remapToVocabulary = false;  // each file keeps its own labels
+  const ShapeSet set = loadShapeSet(shapesDir, o, control.sub(0.0, 0.8));
+  fs::create_directories(outDir, ec);
+  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
+  RenameResultFolderReport report;
+  std::vector<std::string> used;
+  const RunControl writing = control.sub(0.8, 1.0);
+  for (std::size_t i = 0; i < set.shapes.size(); ++i) {
+    const ShapeEntry& e = set.shapes[i];
+    writing.checkpoint(i, set.shapes.size(), "writing renamed labels");
+    if (!e.loaded) {
+      // A mesh without a result file is simply not part of the result; one whose result is there but
+      // unusable is reported.
+      if (e.labelPath || findLabelFile(resultDir / e.meshPath.filename())) report.skipped.emplace_back(e.name, e.error);
+      continue;
+    }
+    for (const std::string& n : e.labels->names) used.push_back(n);
+    const fs::path target = outDir / (e.name + ".json");
+    writeLabels(target, e.mesh, renameLabels(*e.labels, renames));
+    report.written.push_back({*e.labelPath, target});
+  }
+  for (const auto& [from, to] : renames)
+    if (std::find(used.begin(), used.end(), from) == used.end()) report.unusedNames.push_back(from);
+  return report;
 }
 
 }  // namespace partscope

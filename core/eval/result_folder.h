@@ -10,6 +10,7 @@
 
 #include "mesh/labels.h"
 #include "mesh/shape_set.h"
+#include "util/run_control.h"
 
 namespace partscope {
 
@@ -54,5 +55,26 @@ struct ResultsInTruthLabels {
   std::vector<std::optional<Labeling>> labels;
 };
 ResultsInTruthLabels resultsInTruthLabels(const ShapeSet& truth, const ResultFolderScores& scores);
+
+// Naming a result's labels in every file at once (`partscope-cli rename-labels`, the set overview's
+// "Name the parts"): each result file found by name in resultDir for a mesh of shapesDir is checked
+// against its mesh, keeps its own labels (and ids, unless two labels get one name and merge:
+// renameLabels), and is written atomically as outDir/<name>.json. A mesh without a result file is not
+// part of the result; one whose result is there but unusable (corrupt, a mesh that does not read, a
+// name clash) is listed in skipped with the reason. Nothing is written over the results or beside the
+// meshes. Throws InvalidInput (outDir is resultDir or shapesDir), IoError (resultDir is not a folder,
+// outDir cannot be created or written), Cancelled.
+struct RenamedResultFile {
+  std::filesystem::path from, to;
+};
+struct RenameResultFolderReport {
+  std::vector<RenamedResultFile> written;                    // in the shapes' order
+  std::vector<std::pair<std::string, std::string>> skipped;  // shape name, why
+  std::vector<std::string> unusedNames;                      // OLD names that no result file has
+};
+RenameResultFolderReport renameResultFolder(const std::filesystem::path& shapesDir,
+                                            const std::filesystem::path& resultDir,
+                                            const std::vector<std::pair<std::string, std::string>>& renames,
+                                            const std::filesystem::path& outDir, const RunControl& control = {});
 
 }  // namespace partscope

@@ -308,6 +308,52 @@ class TestCosegEval : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput,
                              resultsInTruthLabels(truth, scoreResultFolder(truth, out, ResultMatching::Shape)));
   }
+  void resultFolderRenamed() {
+    // Cubes 1-4: results 1 and 2 with labels A/B (2 lists B first), 3 corrupt, 4 without a result.
+    // Renaming A -> top and Z -> nothing: 1 and 2 are written with A renamed in their own ids, 3 is
+    // skipped with its reason, 4 is not part of the result, Z is reported as unused.
+    namespace fs = std::filesystem;
+    QTemporaryDir tmp;
+    const fs::path root(tmp.path().toStdString());
+    const fs::path shapes = root / "shapes", res = root / "res", out = root / "named";
+    fs::create_directories(shapes);
+    fs::create_directories(res);
+    const Mesh cube = test::unitCube();
+    for (const char* id : {"1", "2", "3", "4"}) writeMesh(shapes / (std::string(id) + ".off"), cube);
+    auto halves = [](const std::string& first, const std::string& second) {
+      Labeling l = Labeling::unlabelled(12);
+      l.labelId(first);
+      l.labelId(second);
+      for (int f = 0; f < 12; ++f) l.faceLabels[f] = f < 6 ? 0 : 1;
+      return l;
+    };
+    writeLabels(res / "1.json", cube, halves("A", "B"));
+    writeLabels(res / "2.json", cube, halves("B", "A"));
+    {
+      std::FILE* f = std::fopen((res / "3.json").string().c_str(), "w");
+      QVERIFY(f);
+      std::fputs("{not json", f);
+      std::fclose(f);
+    }
+    const RenameResultFolderReport r = renameResultFolder(shapes, res, {{"A", "top"}, {"Z", "none"}}, out);
+    QCOMPARE(static_cast<int>(r.written.size()), 2);
+    QCOMPARE(r.written[0].from, res / "1.json");
+    QCOMPARE(r.written[1].to, out / "2.json");
+    QCOMPARE(static_cast<int>(r.skipped.size()), 1);
+    QCOMPARE(r.skipped[0].first, std::string("3"));
+    QVERIFY2(QString::fromStdString(r.skipped[0].second).contains("3.json"), r.skipped[0].second.c_str());
+    QCOMPARE(r.unusedNames, (std::vector<std::string>{"Z"}));
+    const Labeling one = readLabels(out / "1.json", cube), two = readLabels(out / "2.json", cube);
+    QCOMPARE(one.names, (std::vector<std::string>{"top", "B"}));
+    QCOMPARE(two.names, (std::vector<std::string>{"B", "top"}));  // its own ids kept
+    QCOMPARE(two.faceLabels, halves("B", "A").faceLabels);
+    QVERIFY(!fs::exists(out / "3.json") && !fs::exists(out / "4.json"));
+    // Never over the results or beside the meshes; a result folder that is not one.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, renameResultFolder(shapes, res, {{"A", "top"}}, res));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, renameResultFolder(shapes, res, {{"A", "top"}}, shapes));
+    QVERIFY_THROWS_EXCEPTION(IoError, renameResultFolder(shapes, res / "1.json", {{"A", "top"}}, out));
+    QCOMPARE(readLabels(res / "1.json", cube).names, (std::vector<std::string>{"A", "B"}));  // untouched
+  }
   void comparisonBadInput() {
     const Mesh m = planeGrid(4);
     const Labeling ref = quarters({"a", "b", "c", "d"}, {0, 1, 2, 3});
