@@ -49,6 +49,7 @@
 #include "label_document.h"
 #include "descriptors/face_descriptors.h"
 #include "eval/label_comparison.h"
+#include "eval/result_folder.h"
 #include "geometry/shape_diameter.h"
 #include "methods/coseg/coseg.h"
 #include "methods/coseg/coseg_output.h"
@@ -1345,7 +1346,7 @@ void MainWindow::showSetOverview(const QString& folder, const QString& labelsFol
       [folder, labelsFolder, matchTruth](const RunControl& c) {
         return std::any(std::make_shared<OverviewInput>(loadOverviewInput(folder, labelsFolder, matchTruth, c)));
       },
-      [this, folder, labelsFolder](std::any result) {
+      [this, folder, labelsFolder, matchTruth](std::any result) {
         auto input = std::any_cast<std::shared_ptr<OverviewInput>>(std::move(result));
         if (input->set.shapes.empty()) {
           m_statusText->setText(tr("Set overview: no meshes in %1").arg(folder));
@@ -1367,9 +1368,60 @@ void MainWindow::showSetOverview(const QString& folder, const QString& labelsFol
           m_applyAfterOpen = {path, applyFrom};  // afterOpen applies it to this mesh only
           openPath(path);
         });
+        if (!labelsFolder.isEmpty() && !matchTruth) {
+          dialog->enableNaming(folder);
+          connect(dialog, &SetOverviewDialog::namePartsRequested, this, &MainWindow::nameResultParts);
+        }
         m_statusText->setText(tr("Set overview of %1 (%2)").arg(folder, dialog->sheet().labelsSource));
         dialog->show();
         emit overviewShown(dialog);
+      });
+}
+
+void MainWindow::nameResultParts(const QString& shapesFolder, const QString& resultFolder,
+                                 const std::vector<std::pair<std::string, std::string>>& renames,
+                                 const QString& outFolder) {
+  struct Outcome {
+    RenameResultFolderReport report;
+    QString error;
+  };
+  m_statusText->setText(tr("naming the parts of %1 ...").arg(QDir::toNativeSeparators(resultFolder)));
+  m_jobs->start(
+      QStringLiteral("name parts"),
+      [shapesFolder, resultFolder, renames, outFolder](const RunControl& c) {
+        auto o = std::make_shared<Outcome>();
+        try {
+          o->report = renameResultFolder(shapesFolder.toStdString(), resultFolder.toStdString(), renames,
+                                         outFolder.toStdString(), c);
+          if (o->report.written.empty())
+            o->error = tr("No result file of %1 fits a mesh of %2.")
+                           .arg(QDir::toNativeSeparators(resultFolder), QDir::toNativeSeparators(shapesFolder));
+        } catch (const Cancelled&) {
+          throw;
+        } catch (const std::exception& e) {
+          o->error = QString::fromUtf8(e.what());
+        }
+        return std::any(std::shared_ptr<const Outcome>(o));
+      },
+      [this, shapesFolder, outFolder](std::any result) {
+        const auto o = std::any_cast<std::shared_ptr<const Outcome>>(std::move(result));
+        if (!o->error.isEmpty()) {
+          m_statusText->setText(tr("Name the parts: %1").arg(o->error));
+          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
+            QMessageBox::warning(this, tr("Name the parts"), o->error);
+          return;
+        }
+        m_cosegOut = outFolder;  // Edit > Apply result and the overview read the named files now
+        QString text = tr("Named the labels of %1 result files into %2")
+                           .arg(o->report.written.size())
+                           .arg(QDir::toNativeSeparators(outFolder));
+        QStringList skipped;
+        for (const auto& [name, why] : o->report.skipped) skipped << QString::fromStdString(name + ": " + why);
+        if (!skipped.isEmpty()) text += tr(". Skipped: ") + skipped.join(QStringLiteral("; "));
+        for (const std::string& n : o->report.unusedNames)
+          text += tr(". No result file has a label '%1'").arg(QString::fromStdString(n));
+        m_statusText->setText(text);
+        showSetOverview(shapesFolder, outFolder);
       });
 }
 

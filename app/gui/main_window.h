@@ -7,6 +7,7 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -185,6 +186,11 @@ class MainWindow : public QMainWindow {
   // from the dataset browser's folder or the open mesh's folder.
   void cosegmentDatasetCommand();
   QString lastCosegFolder() const { return m_cosegOut; }
+  // The set overview's "Name the parts": writes the result's label files with the new names to
+  // outFolder on a worker (renameResultFolder), makes it the last result, and shows its overview.
+  // A problem is shown in the status bar (and a message box unless PARTSCOPE_NO_DIALOGS).
+  void nameResultParts(const QString& shapesFolder, const QString& resultFolder,
+                       const std::vector<std::pair<std::string, std::string>>& renames, const QString& outFolder);
   // The summary of the last finished co-segmentation (also shown in the status line).
   QString lastCosegSummary() const { return m_cosegSummary; }
   // Edit > Apply co-segmentation result: reads <outDir>/<mesh stem>.json (outDir empty: the last

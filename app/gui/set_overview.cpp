@@ -6,6 +6,10 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontMetrics>
+#include <QFormLayout>
+#include <QDialogButtonBox>
+#include <QLineEdit>
+#include <QDir>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -271,6 +275,7 @@ SetOverviewDialog::SetOverviewDialog(OverviewSheet sheet, const QString& title, 
     layout->addWidget(legend);
   }
   auto* row = new QHBoxLayout;
+  m_buttons = row;
   if (!m_resultFolder.isEmpty()) {
     m_applyResult = new QCheckBox(tr("Open with the result applied"), this);
     m_applyResult->setChecked(true);
@@ -321,6 +326,91 @@ void SetOverviewDialog::setWorstFirst(bool on) {
   for (QListWidgetItem* it : items) m_list->addItem(it);
   if (m_order && m_order->currentIndex() != (on ? 1 : 0)) m_order->setCurrentIndex(on ? 1 : 0);
 }
+
+void SetOverviewDialog::enableNaming(const QString& shapesFolder) {
+  if (m_resultFolder.isEmpty() || m_nameButton) return;
+  m_shapesFolder = shapesFolder;
+  m_nameButton = new QPushButton(tr("Name the parts..."), this);
+  m_nameButton->setToolTip(
+      tr("Give the result's labels names (part0 = seat, ...) in every shape's label file at "
+         "once, written to a new folder; labels given one name merge."));
+  m_buttons->insertWidget(m_applyResult ? 1 : 0, m_nameButton);
+  connect(m_nameButton, &QPushButton::clicked, this, [this] {
+    PartNamingDialog d(m_sheet.vocabulary, m_sheet.colours, m_resultFolder, this);
+    if (d.exec() != QDialog::Accepted) return;
+    const QString why = requestNaming(d.renames(), d.outputFolder());
+    if (!why.isEmpty()) QMessageBox::warning(this, tr("Name the parts"), why);
+  });
+}
+
+QString SetOverviewDialog::requestNaming(const std::vector<std::pair<std::string, std::string>>& renames,
+                                         const QString& outFolder) {
+  if (renames.empty()) return tr("No label has a new name.");
+  if (outFolder.trimmed().isEmpty()) return tr("Choose an output folder for the renamed label files.");
+  const std::filesystem::path out = outFolder.toStdString();
+  if (sameFile(out, m_resultFolder.toStdString()))
+    return tr("The output folder is the result folder %1: choose another one (the results stay as they are).")
+        .arg(QDir::toNativeSeparators(m_resultFolder));
+  if (sameFile(out, m_shapesFolder.toStdString()))
+    return tr("The output folder is the folder of the meshes %1: the renamed files would replace or shadow the "
+              "shapes' own label files. Choose another one.")
+        .arg(QDir::toNativeSeparators(m_shapesFolder));
+  emit namePartsRequested(m_shapesFolder, m_resultFolder, renames, outFolder);
+  return {};
+}
+
+PartNamingDialog::PartNamingDialog(const std::vector<std::string>& names, const std::vector<Rgb>& colours,
+                                   const QString& resultFolder, QWidget* parent)
+    : QDialog(parent), m_names(names) {
+  setWindowTitle(tr("Name the parts"));
+  auto* layout = new QVBoxLayout(this);
+  auto* intro = new QLabel(tr("A name for each label of %1 (empty = keep it). Labels given one name merge.")
+                               .arg(QDir::toNativeSeparators(resultFolder)),
+                           this);
+  intro->setWordWrap(true);
+  layout->addWidget(intro);
+  auto* form = new QFormLayout;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const Rgb c = k < colours.size() ? colours[k] : defaultLabelColour(static_cast<int>(k));
+    auto* swatch =
+        new QLabel(QString("<span style='background-color:%1'>&nbsp;&nbsp;&nbsp;&nbsp;</span>&nbsp;%2")
+                       .arg(QString::fromStdString(colourToHex(c)), QString::fromStdString(names[k]).toHtmlEscaped()),
+                   this);
+    auto* edit = new QLineEdit(this);
+    edit->setPlaceholderText(QString::fromStdString(names[k]));
+    form->addRow(swatch, edit);
+    m_edits.push_back(edit);
+  }
+  layout->addLayout(form);
+  auto* outRow = new QHBoxLayout;
+  outRow->addWidget(new QLabel(tr("Output folder:"), this));
+  const QString base = QDir::cleanPath(resultFolder);
+  m_output = new QLineEdit(base.isEmpty() ? QString() : base + QStringLiteral("_named"), this);
+  m_output->setMinimumWidth(360);
+  outRow->addWidget(m_output, 1);
+  auto* browse = new QPushButton(tr("Browse..."), this);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Output folder"), m_output->text());
+    if (!dir.isEmpty()) m_output->setText(dir);
+  });
+  outRow->addWidget(browse);
+  layout->addLayout(outRow);
+  auto* box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  connect(box, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(box, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  layout->addWidget(box);
+}
+
+std::vector<std::pair<std::string, std::string>> PartNamingDialog::renames() const {
+  std::vector<std::pair<std::string, std::string>> r;
+  for (std::size_t k = 0; k < m_names.size(); ++k) {
+    const std::string name = m_edits[k]->text().trimmed().toStdString();
+    if (!name.empty() && name != m_names[k]) r.emplace_back(m_names[k], name);
+  }
+  return r;
+}
+
+QString PartNamingDialog::outputFolder() const { return m_output->text().trimmed(); }
 
 bool SetOverviewDialog::saveContactSheet(const QString& path, int columns) const {
   return savePngAtomically(composeContactSheet(m_sheet, columns), path);

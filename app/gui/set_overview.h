@@ -16,9 +16,12 @@
 
 class QListWidget;
 class QListWidgetItem;
+class QPushButton;
 class QSpinBox;
 class QCheckBox;
 class QComboBox;
+class QLineEdit;
+class QHBoxLayout;
 
 namespace partscope::app {
 
@@ -85,10 +88,22 @@ class SetOverviewDialog : public QDialog {
   const OverviewSheet& sheet() const { return m_sheet; }
   // Writes composeContactSheet(sheet, columns) to path as PNG; false when it cannot be written.
   bool saveContactSheet(const QString& path, int columns) const;
+  // For a result shown in its own labels (not matched to the truth): adds "Name the parts...", which
+  // asks a name for each label of the legend and an output folder (PartNamingDialog), then calls
+  // requestNaming. shapesFolder = the folder of the meshes.
+  void enableNaming(const QString& shapesFolder);
+  QPushButton* nameButton() const { return m_nameButton; }  // null until enableNaming
+  // Checks the request (some label gets a new name; the output folder is given and is neither the result
+  // folder nor the shapes folder) and emits namePartsRequested; otherwise returns the reason and emits
+  // nothing.
+  QString requestNaming(const std::vector<std::pair<std::string, std::string>>& renames, const QString& outFolder);
 
  signals:
   // applyResultFrom: the result folder to apply the shape's result from after opening it, or empty.
   void openShape(const QString& meshPath, const QString& applyResultFrom);
+  // Write the result's label files with these names to outFolder (renameResultFolder), then show them.
+  void namePartsRequested(const QString& shapesFolder, const QString& resultFolder,
+                          const std::vector<std::pair<std::string, std::string>>& renames, const QString& outFolder);
 
  private:
   OverviewSheet m_sheet;
@@ -97,6 +112,28 @@ class SetOverviewDialog : public QDialog {
   QComboBox* m_order = nullptr;
   QListWidget* m_list;
   QSpinBox* m_columns;
+  QHBoxLayout* m_buttons = nullptr;
+  QPushButton* m_nameButton = nullptr;
+  QString m_shapesFolder;
+};
+
+// "Name the parts": one line per label of a result (its colour, its current name, a new name) and the
+// output folder for the renamed label files (default: <result folder>_named beside it).
+class PartNamingDialog : public QDialog {
+  Q_OBJECT
+ public:
+  PartNamingDialog(const std::vector<std::string>& names, const std::vector<Rgb>& colours, const QString& resultFolder,
+                   QWidget* parent = nullptr);
+  QLineEdit* nameEdit(int k) const { return m_edits.at(static_cast<std::size_t>(k)); }
+  QLineEdit* outputEdit() const { return m_output; }
+  // OLD -> NEW for every label whose edited name (trimmed) is not empty and differs from its name.
+  std::vector<std::pair<std::string, std::string>> renames() const;
+  QString outputFolder() const;
+
+ private:
+  std::vector<std::string> m_names;
+  std::vector<QLineEdit*> m_edits;
+  QLineEdit* m_output;
 };
 
 // partscope --contact-sheet OUT.png FOLDER [--labels-from DIR [--match-truth]] [--columns N] [--tile PX]: loads the

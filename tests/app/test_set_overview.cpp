@@ -6,7 +6,9 @@
 #include <QColor>
 #include <QComboBox>
 #include <QUndoStack>
+#include <QLineEdit>
 #include <QListWidget>
+#include <QPushButton>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -265,6 +267,69 @@ class TestSetOverview : public QObject {
     QVERIFY(ranked->list()->item(0)->text().startsWith("46  "));
     QCOMPARE(ranked->orderBox()->currentIndex(), 0);
     ranked->close();
+  }
+
+  void namingThePartsWritesANamedResult() {
+    // A result with anonymous labels for 46 and 47 (the truth's cut under part0 / part1).
+    const fs::path res = newFolder("anonymous");
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
+      Labeling l = readLabels(m_set / (std::string(id) + "_labels.txt"), m);
+      l.names = {"part0", "part1"};
+      writeLabels(res / (std::string(id) + ".json"), m, l);
+    }
+    const QString resPath = QString::fromStdString(res.string());
+    app::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QSignalSpy shown(&w, &app::MainWindow::overviewShown);
+    w.showSetOverview(setPath(), resPath);
+    QVERIFY(shown.wait(60000));
+    auto* dialog = qobject_cast<app::SetOverviewDialog*>(shown.at(0).at(0).value<QDialog*>());
+    QVERIFY(dialog && dialog->nameButton());
+    QCOMPARE(dialog->sheet().vocabulary, (std::vector<std::string>{"part0", "part1"}));
+    // The naming dialog: only labels given a new name are renamed; the output defaults beside the result.
+    app::PartNamingDialog naming(dialog->sheet().vocabulary, dialog->sheet().colours, resPath);
+    naming.nameEdit(0)->setText("  glass ");
+    naming.nameEdit(1)->setText("part1");  // unchanged: not a rename
+    const std::vector<std::pair<std::string, std::string>> renames{{"part0", "glass"}};
+    QCOMPARE(naming.renames(), renames);
+    QCOMPARE(naming.outputFolder(), resPath + "_named");
+    // Requests that would lose or shadow files are refused with the reason, and nothing is asked for.
+    QSignalSpy requested(dialog, &app::SetOverviewDialog::namePartsRequested);
+    QVERIFY(dialog->requestNaming({}, resPath + "_named").contains("No label"));
+    QVERIFY(dialog->requestNaming(renames, "").contains("output folder"));
+    QVERIFY(dialog->requestNaming(renames, resPath).contains("is the result folder"));
+    QVERIFY(dialog->requestNaming(renames, setPath()).contains("folder of the meshes"));
+    QCOMPARE(requested.count(), 0);
+    // A good request: the named files are written, become the last result, and their overview opens.
+    const QString out = resPath + "_named";
+    QVERIFY(dialog->requestNaming(renames, out).isEmpty());
+    QCOMPARE(requested.count(), 1);
+    QVERIFY(shown.wait(60000));
+    auto* named = qobject_cast<app::SetOverviewDialog*>(shown.at(1).at(0).value<QDialog*>());
+    QVERIFY(named);
+    QCOMPARE(named->sheet().vocabulary, (std::vector<std::string>{"glass", "part1"}));
+    QCOMPARE(w.lastCosegFolder(), out);
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
+      const Labeling l = readLabels(fs::path(out.toStdString()) / (std::string(id) + ".json"), m);
+      QCOMPARE(l.names, (std::vector<std::string>{"glass", "part1"}));
+      QCOMPARE(l.faceLabels, readLabels(m_set / (std::string(id) + "_labels.txt"), m).faceLabels);
+      // The result folder itself is untouched.
+      QCOMPARE(readLabels(res / (std::string(id) + ".json"), m).names, (std::vector<std::string>{"part0", "part1"}));
+    }
+    QVERIFY(named->nameButton());
+    // In the truth's colours the legend shows the truth's names: nothing to name there.
+    w.showSetOverview(setPath(), resPath, true);
+    QVERIFY(shown.wait(60000));
+    auto* matched = qobject_cast<app::SetOverviewDialog*>(shown.at(2).at(0).value<QDialog*>());
+    QVERIFY(matched && !matched->nameButton());
+    // Own labels only: no result, nothing to name.
+    w.showSetOverview(setPath());
+    QVERIFY(shown.wait(60000));
+    QVERIFY(!qobject_cast<app::SetOverviewDialog*>(shown.at(3).at(0).value<QDialog*>())->nameButton());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 30000);
   }
 
   void contactSheetProgram() {
