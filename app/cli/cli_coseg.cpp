@@ -69,9 +69,11 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
 
 // labelsOptional: guided runs take L from the examples' vocabulary when --labels is absent
 // (numLabels is then left at 0 for the caller to set).
-CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool labelsOptional = false) {
+// givenLabels > 0: L is that (a sweep over several L), and --labels is not read.
+CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool labelsOptional = false,
+                         int givenLabels = 0) {
   CosegOptions o;
-  const long long L = args.intValue("labels", labelsOptional ? 0 : -1);
+  const long long L = givenLabels > 0 ? givenLabels : args.intValue("labels", labelsOptional ? 0 : -1);
   if (L < 1 && !(labelsOptional && L == 0 && !args.value("labels"))) throw UsageError("--labels L (>= 1) is required");
   o.numLabels = static_cast<int>(L);
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
@@ -132,6 +134,63 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   return o;
 }
 
+// coseg DIR --labels A-B: the method once per L in [A, B], into OUTDIR/L<L>/ each, with a table to choose L by
+// (no ground truth needed): the clusters made, their sizes, how many are in fewer than half of the shapes (a
+// sign that L is above the parts the set shares), the models' fit (eq. 4.7-4.8) and the time. The descriptors
+// and segments are computed once (the cache); OUTDIR/sweep.json holds the table.
+int runCosegSweep(const Args& args, const fs::path& dir, const fs::path& outDir, const std::string& range) {
+  const auto dash = range.find('-');
+  int from = 0, to = 0;
+  try {
+    std::size_t a = 0, b = 0;
+    from = std::stoi(range.substr(0, dash), &a);
+    to = std::stoi(range.substr(dash + 1), &b);
+    if (a != dash || b != range.size() - dash - 1) from = 0;
+  } catch (const std::exception&) {
+    from = 0;
+  }
+  if (from < 1 || to < from || to - from > 15)
+    throw UsageError("--labels A-B needs 1 <= A <= B <= A + 15 (e.g. 2-6), not '" + range + "'");
+  if (args.flag("guided")) throw UsageError("--guided takes its L from the examples: give one --labels L, not a range");
+  const auto t0 = Clock::now();
+  ShapeSetOptions so;
+  so.loadLabels = false;
+  const ShapeSet set = loadShapeSet(dir, so);
+  if (set.shapes.empty()) throw InvalidInput("no mesh files in " + dir.string());
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("%4s %8s %9s %11s %15s %8s  %s\n", "L", "clusters", "segments", "in < half", "log-likelihood", "seconds",
+              "cluster sizes (segments)");
+  for (int L = from; L <= to; ++L) {
+    const auto t1 = Clock::now();
+    const CosegOptions o = optionsFrom(args, outDir / ".cache", false, L);
+    const CosegResult r = cosegment(cosegInputs(set, false), o);
+    const fs::path sub = outDir / ("L" + std::to_string(L));
+    writeCosegOutput(sub, cosegMeshes(set), r, o, {{"folder", dir.string()}, {"seconds", since(t1)}});
+    int used = 0, rare = 0;
+    for (const auto& s : r.shapes) used += s.used;
+    for (int c : r.clusterShapes) rare += 2 * c < used ? 1 : 0;
+    std::string sizes;
+    for (int c : r.clusterSizes) sizes += (sizes.empty() ? "" : " ") + std::to_string(c);
+    const double seconds = since(t1);
+    std::printf("%4d %8d %9d %11d %15.4f %8.2f  %s\n", L, r.numLabels, r.numSegments, rare, r.modelLogLikelihood,
+                seconds, sizes.c_str());
+    rows.push_back({{"labels_requested", L},
+                    {"labels", r.numLabels},
+                    {"segments", r.numSegments},
+                    {"clusters_in_fewer_than_half_the_shapes", rare},
+                    {"model_log_likelihood", r.modelLogLikelihood},
+                    {"cluster_sizes", r.clusterSizes},
+                    {"cluster_shapes", r.clusterShapes},
+                    {"seconds", seconds},
+                    {"folder", sub.string()}});
+  }
+  const nlohmann::json sweep{{"folder", dir.string()}, {"runs", rows}, {"seconds", since(t0)}};
+  writeTextFileAtomically(outDir / "sweep.json", sweep.dump(2) + "\n");
+  std::printf("co-segmented %s with L = %d..%d in %.2f s: one folder per L in %s (table: %s)\n", dir.string().c_str(),
+              from, to, since(t0), outDir.string().c_str(), (outDir / "sweep.json").string().c_str());
+  return 0;
+}
+
 int runCoseg(const Args& args) {
   args.rejectUnknown(withMethodFlags({"out", "guided"}));
   const fs::path dir = args.positional(0, "DIR");
@@ -139,6 +198,8 @@ int runCoseg(const Args& args) {
   if (!out) throw UsageError("--out OUTDIR is required");
   const fs::path outDir = *out;
   requireOutputOutsideFolder(dir, outDir, "coseg");
+  if (const auto labels = args.value("labels"); labels && labels->find('-', 1) != std::string::npos)
+    return runCosegSweep(args, dir, outDir, *labels);
   const bool guided = args.flag("guided");
   CosegOptions o = optionsFrom(args, outDir / ".cache", guided);
   const auto t0 = Clock::now();
@@ -490,7 +551,7 @@ int runEvalGuided(const Args& args) {
 
 PARTSCOPE_CLI_COMMAND(
     "coseg",
-    "coseg DIR --labels L --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
+    "coseg DIR --labels L|A-B --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
     "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral|matches] [--data-term "
     "gaussian|self-trained] "
     "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] [--guided [--guidance "

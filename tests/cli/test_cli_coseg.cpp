@@ -67,6 +67,49 @@ class TestCliCoseg : public QObject {
     QVERIFY2(used.size() >= 2, "all faces got the same label");
   }
 
+  void labelRangeRunsEveryL() {
+    // --labels 2-3: one folder per L, each the same as a run with that single L; a table on stdout and in
+    // sweep.json to choose L by.
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const QString sweep = m_dir.filePath("sweep"), single = m_dir.filePath("single3"), cache = m_dir.filePath("cache");
+    CliRun r = runCli({"coseg", glasses(), "--labels", "2-3", "--out", sweep, "--cache", cache});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.out.contains("log-likelihood") && r.out.contains("L = 2..3"), r.out.constData());
+    r = runCli({"coseg", glasses(), "--labels", "3", "--out", single, "--cache", cache});
+    QVERIFY2(r.code == 0, r.err.constData());
+    auto readAll = [](const QString& path) {
+      QFile f(path);
+      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    for (const char* id : {"46", "47", "52", "53", "58", "60"}) {
+      const QByteArray a = readAll(sweep + "/L3/" + id + ".seg");
+      QVERIFY2(!a.isEmpty(), id);
+      QCOMPARE(a, readAll(single + "/" + id + ".seg"));
+      QVERIFY(!readAll(sweep + "/L2/" + id + ".seg").isEmpty());
+    }
+    const QJsonObject j = QJsonDocument::fromJson(readAll(sweep + "/sweep.json")).object();
+    const QJsonArray runs = j["runs"].toArray();
+    QCOMPARE(runs.size(), 2);
+    for (int k = 0; k < 2; ++k) {
+      const QJsonObject run = runs[k].toObject();
+      QCOMPARE(run["labels_requested"].toInt(), 2 + k);
+      const QJsonObject rep = QJsonDocument::fromJson(readAll(sweep + QString("/L%1/report.json").arg(2 + k))).object();
+      QCOMPARE(run["labels"].toInt(), rep["labels"].toInt());
+      QCOMPARE(run["cluster_sizes"].toArray(), rep["cluster_sizes"].toArray());
+      QVERIFY(run.contains("model_log_likelihood") && run.contains("clusters_in_fewer_than_half_the_shapes"));
+    }
+    // Bad ranges and a guided range: exit 1 with the reason, nothing written.
+    for (const QString& bad : {QString("3-2"), QString("2-x"), QString("0-3"), QString("1-30")}) {
+      r = runCli({"coseg", glasses(), "--labels", bad, "--out", m_dir.filePath("badsweep"), "--cache", cache});
+      QCOMPARE(r.code, 1);
+      QVERIFY2(r.err.contains("--labels A-B needs"), r.err.constData());
+    }
+    r = runCli({"coseg", glasses(), "--labels", "2-3", "--guided", "--out", m_dir.filePath("badsweep")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("not a range"), r.err.constData());
+    QVERIFY(!QFileInfo::exists(m_dir.filePath("badsweep")));
+  }
+
   void evalJsonHasDocumentedKeys() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     for (const char* set : {"thesis", "intrinsic"}) {
