@@ -157,37 +157,18 @@ int runCosegSweep(const Args& args, const fs::path& dir, const fs::path& outDir,
   so.loadLabels = false;
   const ShapeSet set = loadShapeSet(dir, so);
   if (set.shapes.empty()) throw InvalidInput("no mesh files in " + dir.string());
-  nlohmann::json rows = nlohmann::json::array();
   std::printf("%4s %8s %9s %11s %15s %8s  %s\n", "L", "clusters", "segments", "in < half", "log-likelihood", "seconds",
               "cluster sizes (segments)");
-  for (int L = from; L <= to; ++L) {
-    const auto t1 = Clock::now();
-    const CosegOptions o = optionsFrom(args, outDir / ".cache", false, L);
-    const CosegResult r = cosegment(cosegInputs(set, false), o);
-    const fs::path sub = outDir / ("L" + std::to_string(L));
-    writeCosegOutput(sub, cosegMeshes(set), r, o, {{"folder", dir.string()}, {"seconds", since(t1)}});
-    int used = 0, rare = 0;
-    for (const auto& s : r.shapes) used += s.used;
-    for (int c : r.clusterShapes) rare += 2 * c < used ? 1 : 0;
-    std::string sizes;
-    for (int c : r.clusterSizes) sizes += (sizes.empty() ? "" : " ") + std::to_string(c);
-    const double seconds = since(t1);
-    std::printf("%4d %8d %9d %11d %15.4f %8.2f  %s\n", L, r.numLabels, r.numSegments, rare, r.modelLogLikelihood,
-                seconds, sizes.c_str());
-    rows.push_back({{"labels_requested", L},
-                    {"labels", r.numLabels},
-                    {"segments", r.numSegments},
-                    {"clusters_in_fewer_than_half_the_shapes", rare},
-                    {"model_log_likelihood", r.modelLogLikelihood},
-                    {"cluster_sizes", r.clusterSizes},
-                    {"cluster_shapes", r.clusterShapes},
-                    {"seconds", seconds},
-                    {"folder", sub.string()}});
-  }
-  const nlohmann::json sweep{{"folder", dir.string()}, {"runs", rows}, {"seconds", since(t0)}};
-  writeTextFileAtomically(outDir / "sweep.json", sweep.dump(2) + "\n");
+  const CosegSweepResult sweep = cosegmentLabelRange(
+      set, optionsFrom(args, outDir / ".cache", false, from), from, to, outDir, {{"folder", dir.string()}}, {},
+      [](const CosegSweepRun& run) {
+        std::string sizes;
+        for (int c : run.clusterSizes) sizes += (sizes.empty() ? "" : " ") + std::to_string(c);
+        std::printf("%4d %8d %9d %11d %15.4f %8.2f  %s\n", run.labelsRequested, run.labels, run.segments,
+                    run.rareClusters, run.modelLogLikelihood, run.seconds, sizes.c_str());
+      });
   std::printf("co-segmented %s with L = %d..%d in %.2f s: one folder per L in %s (table: %s)\n", dir.string().c_str(),
-              from, to, since(t0), outDir.string().c_str(), (outDir / "sweep.json").string().c_str());
+              from, to, since(t0), outDir.string().c_str(), sweep.table.string().c_str());
   return 0;
 }
 

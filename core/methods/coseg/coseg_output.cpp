@@ -1,5 +1,6 @@
 #include "methods/coseg/coseg_output.h"
 
+#include <chrono>
 #include <map>
 
 #include "util/atomic_file.h"
@@ -219,6 +220,74 @@ CosegOutputResult writeCosegOutput(const fs::path& outDir, const std::vector<con
     out.shapes.push_back(std::move(os));
   }
   writeTextFileAtomically(out.report, report.dump(2) + "\n");
+  return out;
+}
+
+CosegSweepResult cosegmentLabelRange(const ShapeSet& set, CosegOptions o, int from, int to,
+                                     const std::filesystem::path& outDir, const nlohmann::json& extra,
+                                     const RunControl& control,
+                                     const std::function<void(const CosegSweepRun&)>& onRun) {
+  if (from < 1 || to < from || to - from > 15)
+    throw InvalidInput("a range of L needs 1 <= first <= last <= first + 15 (got " + std::to_string(from) + "-" +
+                       std::to_string(to) + ")");
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const std::vector<CosegInputShape> inputs = cosegInputs(set, false);
+  const std::vector<const Mesh*> meshes = cosegMeshes(set);
+  std::vector<std::size_t> idx(set.shapes.size());
+  for (std::size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+  CosegSweepResult out;
+  nlohmann::json rows = nlohmann::json::array();
+  const int n = to - from + 1;
+  for (int L = from; L <= to; ++L) {
+    const auto t1 = Clock::now();
+    o.numLabels = L;
+    const RunControl part = control.sub(static_cast<double>(L - from) / n, static_cast<double>(L - from + 1) / n);
+    const CosegResult r = cosegment(inputs, o, part);
+    part.throwIfCancelled();
+    CosegSweepRun run;
+    run.labelsRequested = L;
+    run.labels = r.numLabels;
+    run.segments = r.numSegments;
+    for (const CosegShapeResult& s : r.shapes) run.usedShapes += s.used ? 1 : 0;
+    for (int c : r.clusterShapes) run.rareClusters += 2 * c < run.usedShapes ? 1 : 0;
+    run.modelLogLikelihood = r.modelLogLikelihood;
+    run.clusterSizes = r.clusterSizes;
+    run.clusterShapes = r.clusterShapes;
+    run.folder = outDir / ("L" + std::to_string(L));
+    const CosegEvaluation ev = evaluateCoseg(set, idx, r);
+    run.scored = static_cast<int>(ev.evaluated.size());
+    if (run.scored > 0) {
+      run.initialAgreement = ev.initial.mean;
+      run.refinedAgreement = ev.refined.mean;
+    }
+    nlohmann::json more = extra;
+    more["seconds"] = std::chrono::duration<double>(Clock::now() - t1).count();
+    writeCosegOutput(run.folder, meshes, r, o, more);
+    run.seconds = std::chrono::duration<double>(Clock::now() - t1).count();
+    nlohmann::json row{{"labels_requested", run.labelsRequested},
+                       {"labels", run.labels},
+                       {"segments", run.segments},
+                       {"clusters_in_fewer_than_half_the_shapes", run.rareClusters},
+                       {"model_log_likelihood", run.modelLogLikelihood},
+                       {"cluster_sizes", run.clusterSizes},
+                       {"cluster_shapes", run.clusterShapes},
+                       {"seconds", run.seconds},
+                       {"folder", run.folder.string()}};
+    if (run.scored > 0) {
+      row["scored_shapes"] = run.scored;
+      row["initial_agreement"] = 100.0 * run.initialAgreement;
+      row["refined_agreement"] = 100.0 * run.refinedAgreement;
+    }
+    rows.push_back(std::move(row));
+    out.runs.push_back(run);
+    if (onRun) onRun(out.runs.back());
+  }
+  nlohmann::json table = extra;
+  table["runs"] = rows;
+  table["seconds"] = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.table = outDir / "sweep.json";
+  writeTextFileAtomically(out.table, table.dump(2) + "\n");
   return out;
 }
 

@@ -7,6 +7,7 @@
 // report.json holds a complete result. A shape whose files cannot be written is reported in
 // report.json ("labels not written: ...") and the others are still written.
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -80,5 +81,38 @@ struct CosegOutputResult {
 CosegOutputResult writeCosegOutput(const std::filesystem::path& outDir, const std::vector<const Mesh*>& meshes,
                                    const CosegResult& result, const CosegOptions& options,
                                    const nlohmann::json& extra = nlohmann::json::object());
+
+// Every L of a range at once (`partscope-cli coseg --labels A-B`, the app's "Try every L up to"), to
+// choose L by. One run of cosegment per L in [from, to], each written with writeCosegOutput to
+// outDir/L<L>; the descriptors and segments do not depend on L, so with a cache folder only the first
+// run computes them. A table that needs no ground truth comes back per run, and is written last to
+// outDir/sweep.json (atomically): the clusters made, their sizes and the shapes each is in, how many
+// are in fewer than half of the used shapes (L above the parts the set shares), the models' fit
+// (CosegResult::modelLogLikelihood), the time. When the set has ground truth (loaded with its
+// labels), each run is also scored as evaluateCoseg does. onRun is called after each run.
+struct CosegSweepRun {
+  int labelsRequested = 0;
+  int labels = 0;    // clusters made
+  int segments = 0;  // candidate segments of the set
+  int usedShapes = 0;
+  int rareClusters = 0;  // clusters in fewer than half of the used shapes
+  double modelLogLikelihood = 0.0;
+  std::vector<int> clusterSizes, clusterShapes;
+  double seconds = 0.0;
+  std::filesystem::path folder;                           // outDir / "L<L>"
+  int scored = 0;                                         // shapes with ground truth (0: no agreement below)
+  double initialAgreement = 0.0, refinedAgreement = 0.0;  // eq. 4.12, one matching for the set, in [0, 1]
+};
+struct CosegSweepResult {
+  std::vector<CosegSweepRun> runs;
+  std::filesystem::path table;  // outDir / "sweep.json"
+};
+// options.numLabels is replaced by each L. Pre: 1 <= from <= to <= from + 15 (InvalidInput otherwise);
+// not guided. Throws as cosegment and writeCosegOutput; Cancelled.
+CosegSweepResult cosegmentLabelRange(const ShapeSet& set, CosegOptions options, int from, int to,
+                                     const std::filesystem::path& outDir,
+                                     const nlohmann::json& extra = nlohmann::json::object(),
+                                     const RunControl& control = {},
+                                     const std::function<void(const CosegSweepRun&)>& onRun = {});
 
 }  // namespace partscope
