@@ -24,7 +24,8 @@ if(PARTSCOPE_BUILD_GUI)
     gui/job_runner.h gui/job_runner.cpp
     gui/main_window.h gui/main_window.cpp
     gui/bench.h gui/bench.cpp
-    gui/set_overview.h gui/set_overview.cpp)
+    gui/set_overview.h gui/set_overview.cpp
+    gui/coseg_sweep_dialog.h gui/coseg_sweep_dialog.cpp)
   set_target_properties(partscope_app_gui PROPERTIES AUTOMOC ON)
   target_include_directories(partscope_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   target_link_libraries(partscope_app_gui PUBLIC partscope_widgets Qt6::Widgets Qt6::Concurrent)

@@ -63,6 +63,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "set_overview.h"
+#include "coseg_sweep_dialog.h"
 #include "mesh_view.h"
 #include "tool_controller.h"
 #include "util/atomic_file.h"
@@ -1190,6 +1191,41 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
   o.numLabels = request.guided ? 0 : std::max(1, request.labels);  // guided: L from the examples
   o.refine = !request.initialOnly;
   o.cacheFolder = userCacheFolder("coseg");
+  if (!request.guided && request.labelsTo > o.numLabels) {
+    m_statusText->setText(
+        tr("co-segmenting %1 for L = %2..%3 ...").arg(request.folder).arg(o.numLabels).arg(request.labelsTo));
+    m_jobs->start(
+        QStringLiteral("co-segment"),
+        [folder, out, o, to = request.labelsTo](const RunControl& c) {
+          requireOutputOutsideFolder(folder, out, "co-segment dataset");
+          ShapeSetOptions so;
+          so.badLabelsSkipShape = false;  // label files are only compared with, never needed
+          const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder
+          if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
+          auto sweep = std::make_shared<CosegSweepResult>(
+              cosegmentLabelRange(set, o, o.numLabels, to, out, {{"folder", folder.string()}}, c.sub(0.1, 1.0)));
+          return std::any(std::shared_ptr<const CosegSweepResult>(std::move(sweep)));
+        },
+        [this, request](std::any result) {
+          const auto sweep = std::any_cast<std::shared_ptr<const CosegSweepResult>>(std::move(result));
+          if (!sweep->runs.empty()) m_cosegOut = QString::fromStdString(sweep->runs.front().folder.string());
+          m_cosegSummary = tr("Co-segmented %1 for L = %2..%3 into %4 (one folder per L; table: %5)")
+                               .arg(QDir::toNativeSeparators(request.folder))
+                               .arg(request.labels)
+                               .arg(request.labelsTo)
+                               .arg(QDir::toNativeSeparators(request.outDir))
+                               .arg(QString::fromStdString(sweep->table.filename().string()));
+          m_statusText->setText(m_cosegSummary);
+          auto* dialog = new CosegSweepDialog(*sweep, request.folder, this);
+          connect(dialog, &CosegSweepDialog::showOverview, this, [this](const QString& shapes, const QString& result) {
+            m_cosegOut = result;  // Edit > Apply result and Set overview read this L's files now
+            showSetOverview(shapes, result);
+          });
+          dialog->show();
+          emit sweepShown(dialog);
+        });
+    return;
+  }
   struct Result {
     CosegOutputResult written;
     int numLabels = 0, numSegments = 0, examples = 0;
@@ -1290,7 +1326,23 @@ void MainWindow::cosegmentDatasetCommand() {
   labels->setRange(1, 64);
   labels->setValue(m_doc->hasMesh() && m_doc->labeling().numLabels() >= 2 ? m_doc->labeling().numLabels() : 4);
   labels->setToolTip(tr("L: the maximum number of part classes"));
-  form->addRow(tr("Part classes (L):"), labels);
+  auto* labelsRow = new QWidget(&dialog);
+  auto* labelsLayout = new QHBoxLayout(labelsRow);
+  labelsLayout->setContentsMargins(0, 0, 0, 0);
+  labelsLayout->addWidget(labels);
+  auto* range = new QCheckBox(tr("try every L up to"), labelsRow);
+  range->setToolTip(
+      tr("One result per L (each in its own folder L<L>), and a table to choose L by; the "
+         "descriptors are computed once"));
+  auto* labelsTo = new QSpinBox(labelsRow);
+  labelsTo->setRange(1, 64);
+  labelsTo->setValue(labels->value() + 2);
+  labelsTo->setEnabled(false);
+  QObject::connect(range, &QCheckBox::toggled, labelsTo, &QSpinBox::setEnabled);
+  labelsLayout->addWidget(range);
+  labelsLayout->addWidget(labelsTo);
+  labelsLayout->addStretch(1);
+  form->addRow(tr("Part classes (L):"), labelsRow);
   form->addRow(tr("Output folder:"), browse(outEdit, tr("Output folder")));
   auto* initialOnly = new QCheckBox(tr("Initial labeling only (no graph-cut refinement)"), &dialog);
   form->addRow(initialOnly);
@@ -1299,7 +1351,11 @@ void MainWindow::cosegmentDatasetCommand() {
   guided->setToolTip(
       tr("Shapes with a label file keep their labels; the others take those labels' names. "
          "With labelled shapes, Tools > Train model usually labels the rest better."));
-  QObject::connect(guided, &QCheckBox::toggled, labels, [labels](bool on) { labels->setEnabled(!on); });
+  QObject::connect(guided, &QCheckBox::toggled, labels, [labels, range, labelsTo](bool on) {
+    labels->setEnabled(!on);
+    range->setEnabled(!on);
+    labelsTo->setEnabled(!on && range->isChecked());
+  });
   form->addRow(guided);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
   QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
@@ -1310,8 +1366,17 @@ void MainWindow::cosegmentDatasetCommand() {
     QMessageBox::warning(this, tr("Co-segment dataset"), tr("Choose a shapes folder and an output folder."));
     return;
   }
-  startCosegmentation(
-      {folderEdit->text(), labels->value(), outEdit->text(), initialOnly->isChecked(), guided->isChecked()});
+  if (range->isChecked() && !guided->isChecked() &&
+      (labelsTo->value() <= labels->value() || labelsTo->value() > labels->value() + 15)) {
+    QMessageBox::warning(this, tr("Co-segment dataset"),
+                         tr("Every L up to %1: choose a last L above %2 and at most %3.")
+                             .arg(labelsTo->value())
+                             .arg(labels->value())
+                             .arg(labels->value() + 15));
+    return;
+  }
+  startCosegmentation({folderEdit->text(), labels->value(), outEdit->text(), initialOnly->isChecked(),
+                       guided->isChecked(), range->isChecked() ? labelsTo->value() : 0});
 }
 
 void MainWindow::setOverviewCommand() {

@@ -173,6 +173,10 @@ class MainWindow : public QMainWindow {
     // folder that have a label file are examples and keep their labels; the others take the
     // examples' label names. L is then the examples' vocabulary size (labels is ignored).
     bool guided = false;
+    // > labels (unguided): every L from labels to labelsTo (core cosegmentLabelRange), each into
+    // outDir/L<L>, then a table to choose L by (CosegSweepDialog, sweepShown); the first L's folder
+    // becomes the last result until another is chosen.
+    int labelsTo = 0;
   };
   // Runs the co-segmentation as a job (kind "co-segment", progress and Cancel in the status bar):
   // loads every mesh of the folder (unreadable ones are skipped and listed), core cosegment with
@@ -238,6 +242,8 @@ class MainWindow : public QMainWindow {
   void meshOpened();
   // View > Set overview opened its window.
   void overviewShown(QDialog* overview);
+  // A co-segmentation over a range of L finished and shows its table (CosegSweepDialog).
+  void sweepShown(QDialog* sweep);
 
  protected:
   void closeEvent(QCloseEvent* event) override;

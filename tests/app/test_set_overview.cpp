@@ -11,6 +11,7 @@
 #include <QPushButton>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <filesystem>
@@ -24,6 +25,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "set_overview.h"
+#include "coseg_sweep_dialog.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -329,6 +331,43 @@ class TestSetOverview : public QObject {
     w.showSetOverview(setPath());
     QVERIFY(shown.wait(60000));
     QVERIFY(!qobject_cast<app::SetOverviewDialog*>(shown.at(3).at(0).value<QDialog*>())->nameButton());
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 30000);
+  }
+
+  void cosegOverARangeOfL() {
+    // Tools > Co-segment dataset with "try every L up to": L = 2..3 on the set (46 and 47 labelled, 52
+    // without labels, broken.off unreadable): one folder per L with the CLI's files, the table with the
+    // agreement of the two labelled shapes, and "Show overview" on a row opens that L's result.
+    app::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QSignalSpy swept(&w, &app::MainWindow::sweepShown);
+    QSignalSpy shown(&w, &app::MainWindow::overviewShown);
+    const QString out = m_dir.path() + "/sweep";
+    w.startCosegmentation({setPath(), 2, out, false, false, 3});
+    QVERIFY(swept.wait(120000));
+    auto* dialog = qobject_cast<app::CosegSweepDialog*>(swept.at(0).at(0).value<QDialog*>());
+    QVERIFY(dialog);
+    QCOMPARE(dialog->table()->rowCount(), 2);
+    QCOMPARE(dialog->table()->item(1, 0)->text(), QString("3"));
+    QCOMPARE(static_cast<int>(dialog->sweep().runs.size()), 2);
+    for (const auto& run : dialog->sweep().runs) {
+      QCOMPARE(run.scored, 2);  // 46 and 47 have label files
+      QVERIFY(run.refinedAgreement > 0.0 && run.refinedAgreement <= 1.0);
+      QVERIFY(fs::exists(run.folder / "report.json") && fs::exists(run.folder / "46.json"));
+      QVERIFY(!fs::exists(run.folder / "broken.json"));
+    }
+    QVERIFY2(dialog->table()->item(0, 4)->text().contains("(2 shapes)"),
+             qPrintable(dialog->table()->item(0, 4)->text()));
+    QVERIFY(fs::exists(fs::path(out.toStdString()) / "sweep.json"));
+    QCOMPARE(w.lastCosegFolder(), out + "/L2");
+    dialog->table()->selectRow(1);
+    dialog->overviewButton()->click();
+    QVERIFY(shown.wait(60000));
+    QCOMPARE(w.lastCosegFolder(), out + "/L3");
+    auto* overview = qobject_cast<app::SetOverviewDialog*>(shown.at(0).at(0).value<QDialog*>());
+    QVERIFY2(overview && overview->sheet().labelsSource.contains("L3"), qPrintable(overview->sheet().labelsSource));
+    QCOMPARE(overview->sheet().vocabulary, (std::vector<std::string>{"part0", "part1", "part2"}));
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 30000);
   }
 
