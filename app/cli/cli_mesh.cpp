@@ -223,13 +223,11 @@ int runConvert(const Args& args) {
 
 int runExport(const Args& args) {
   args.rejectUnknown({"out", "per-label", "per-segment", "format", "no-unlabelled"});
-  const fs::path meshPath = args.positional(0, "MESH"), labelsPath = args.positional(1, "LABELS");
+  const fs::path meshPath = args.positional(0, "MESH");
   const auto outDir = args.value("out");
   if (!outDir) throw UsageError("--out DIR is required");
   if (args.flag("per-label") && args.flag("per-segment"))
     throw UsageError("choose one of --per-label and --per-segment");
-  const Mesh mesh = readMesh(meshPath);
-  const Labeling labels = readLabels(labelsPath, mesh);
   ExportOptions o;
   o.mode = args.flag("per-label")     ? ExportMode::PerLabel
            : args.flag("per-segment") ? ExportMode::PerSegment
@@ -237,6 +235,29 @@ int runExport(const Args& args) {
   o.format = choice<MeshFormat>(args, "format", "ply",
                                 {{"ply", MeshFormat::Ply}, {"obj", MeshFormat::Obj}, {"off", MeshFormat::Off}});
   o.includeUnlabelled = !args.flag("no-unlabelled");
+  std::error_code ec;
+  if (fs::is_directory(meshPath, ec)) {
+    // export DIR [RESULTDIR]: every labelled mesh of the folder, labels beside the meshes or by name
+    // from a result folder.
+    if (args.positional().size() > 2) throw UsageError("export DIR takes at most one more folder (RESULTDIR)");
+    const fs::path labelsDir = args.positional().size() > 1 ? fs::path(args.positional()[1]) : fs::path();
+    const FolderExportReport r = exportSegmentedFolder(meshPath, labelsDir, *outDir, o);
+    std::size_t files = 0;
+    for (const auto& s : r.exported) {
+      for (const auto& f : s.files) std::printf("%s\n", f.string().c_str());
+      files += s.files.size();
+    }
+    for (const auto& [name, why] : r.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+    std::printf("exported %zu shapes (%zu files) into %s%s\n", r.exported.size(), files, outDir->c_str(),
+                r.skipped.empty() ? "" : " (some skipped, see above)");
+    if (r.exported.empty())
+      throw InvalidInput("no mesh of " + meshPath.string() + " has a usable label file" +
+                         (labelsDir.empty() ? std::string() : " in " + labelsDir.string()));
+    return 0;
+  }
+  const fs::path labelsPath = args.positional(1, "LABELS");
+  const Mesh mesh = readMesh(meshPath);
+  const Labeling labels = readLabels(labelsPath, mesh);
   o.protectedFiles = {meshPath, labelsPath};
   const auto files = exportSegmentedMesh(mesh, labels, *outDir, o);
   for (const auto& f : files) std::printf("%s\n", f.string().c_str());
@@ -447,9 +468,13 @@ PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json] | info DIR [--
 PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out FILE] [--ascii]",
                       "Convert between OFF/OBJ/PLY/STL keeping face order; labels travel as PLY 'label' / OBJ groups.",
                       {"ascii"}, runConvert);
-PARTSCOPE_CLI_COMMAND("export", "export MESH LABELS --out DIR [--per-label|--per-segment] [--format ply|obj|off]",
-                      "Export a segmented mesh: colour-per-label PLY / OBJ groups, or one file per label or segment.",
-                      {"per-label", "per-segment", "no-unlabelled"}, runExport);
+PARTSCOPE_CLI_COMMAND(
+    "export",
+    "export MESH LABELS | DIR [RESULTDIR] --out OUTDIR [--per-label|--per-segment] [--format "
+    "ply|obj|off] [--no-unlabelled]",
+    "Export a segmented mesh, or every labelled mesh of a folder (labels beside the meshes or by name "
+    "from RESULTDIR): colour-per-label PLY / OBJ groups, or one file per label or segment.",
+    {"per-label", "per-segment", "no-unlabelled"}, runExport);
 PARTSCOPE_CLI_COMMAND("compare",
                       "compare MESH LABELS REFERENCE [--match auto|names|best] [--differences-out FILE] [--json]",
                       "Compare two labelings of one mesh: agreement (eq. 4.12), per-part IoU, confusions.", {"json"},

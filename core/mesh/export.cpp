@@ -4,6 +4,7 @@
 #include <cctype>
 #include <set>
 
+#include "mesh/shape_set.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -143,6 +144,43 @@ std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labe
     written.push_back(p.path);
   }
   return written;
+}
+
+FolderExportReport exportSegmentedFolder(const fs::path& shapesDir, const fs::path& labelsDir, const fs::path& outDir,
+                                         const ExportOptions& options, const RunControl& control) {
+  std::error_code ec;
+  if (!labelsDir.empty() && !fs::is_directory(labelsDir, ec)) throw IoError(labelsDir.string(), "is not a folder");
+  requireOutputOutsideFolder(shapesDir, outDir, "export");
+  if (!labelsDir.empty() && sameFile(outDir, labelsDir))
+    throw InvalidInput("export: the output folder is the labels folder " + labelsDir.string() +
+                       ": choose another one (the label files stay as they are)");
+  ShapeSetOptions so;
+  so.labelsFolder = labelsDir;
+  so.onlyLabelled = true;
+  so.remapToVocabulary = false;  // each file keeps its own labels
+  const ShapeSet set = loadShapeSet(shapesDir, so, control.sub(0.0, 0.5));
+  FolderExportReport report;
+  const RunControl writing = control.sub(0.5, 1.0);
+  for (std::size_t i = 0; i < set.shapes.size(); ++i) {
+    const ShapeEntry& e = set.shapes[i];
+    writing.checkpoint(i, set.shapes.size(), "exporting");
+    if (!e.loaded) {
+      // No label file: not part of what is exported. A label file that is there but unusable (or a
+      // mesh that does not read) is reported.
+      const fs::path where = labelsDir.empty() ? e.meshPath : labelsDir / e.meshPath.filename();
+      if (e.labelPath || findLabelFile(where)) report.skipped.emplace_back(e.name, e.error);
+      continue;
+    }
+    ExportOptions o = options;
+    o.protectedFiles.push_back(e.meshPath);
+    o.protectedFiles.push_back(*e.labelPath);
+    try {
+      report.exported.push_back({e.name, exportSegmentedMesh(e.mesh, *e.labels, outDir, o)});
+    } catch (const InvalidInput& ex) {
+      report.skipped.emplace_back(e.name, ex.what());
+    }
+  }
+  return report;
 }
 
 }  // namespace partscope

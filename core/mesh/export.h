@@ -8,6 +8,7 @@
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
 #include "mesh/mesh_io.h"
+#include "util/run_control.h"
 
 namespace partscope {
 
@@ -38,5 +39,24 @@ struct ExportOptions {
 std::vector<std::filesystem::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labels,
                                                        const std::filesystem::path& outDir,
                                                        const ExportOptions& options = {});
+
+// A whole folder at once (`partscope-cli export DIR [RESULTDIR] --out OUTDIR`): every mesh of shapesDir
+// with its label file, found beside it (labelsDir empty) or by the mesh's name in labelsDir (a method's
+// result), exported as exportSegmentedMesh does into outDir (file names start with the mesh's name, so
+// the shapes share one folder). Each file keeps its own labels. A mesh without a label file is left out;
+// one whose mesh or label file cannot be used is listed with the reason, and the others are still
+// exported. options.protectedFiles gains each shape's mesh and label file. Throws InvalidInput (outDir is
+// shapesDir or labelsDir), IoError (a folder that is not one, outDir cannot be written), Cancelled.
+struct FolderExportShape {
+  std::string name;
+  std::vector<std::filesystem::path> files;  // written
+};
+struct FolderExportReport {
+  std::vector<FolderExportShape> exported;                   // in the folder's order
+  std::vector<std::pair<std::string, std::string>> skipped;  // shape name, why
+};
+FolderExportReport exportSegmentedFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
+                                         const std::filesystem::path& outDir, const ExportOptions& options = {},
+                                         const RunControl& control = {});
 
 }  // namespace partscope

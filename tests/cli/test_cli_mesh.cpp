@@ -194,6 +194,19 @@ class TestCliMesh : public QObject {
     QCOMPARE(faces, 2682);
     QCOMPARE(runCli({"export", example("octopus/125.off"), example("octopus/125_labels.txt")}).code, 1);  // no --out
   }
+  void exportFolder() {
+    // export DIR: both example octopuses in one run, one PLY each; unknown extra folders are refused.
+    const CliRun r = runCli({"export", example("octopus"), "--out", tmp("octo_parts")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY2(r.out.contains("exported 2 shapes (2 files)"), r.out.constData());
+    QCOMPARE(readMesh(tmp("octo_parts/125.ply").toStdString()).numFaces(), 2682);
+    QVERIFY(QFile::exists(tmp("octo_parts/124.ply")));
+    // A folder with no label file for any mesh: exit 1, saying so.
+    const CliRun none = runCli({"export", example("octopus"), tmp("octo_parts"), "--out", tmp("octo_none")});
+    QCOMPARE(none.code, 1);
+    QVERIFY2(none.err.contains("has a usable label file"), none.err.constData());
+    QCOMPARE(runCli({"export", example("octopus"), tmp("a"), tmp("b"), "--out", tmp("c")}).code, 1);
+  }
   // compare: a copy of the octopus labels with renamed, swapped ids and 200 faces moved to the
   // other label; the agreement is 1 - their area / the labelled area, found by the best matching.
   void compareReportsTheChangedArea() {

@@ -421,6 +421,46 @@ class TestLabels : public QObject {
     QCOMPARE(exportSegmentedMesh(c, l, src, whole).front(), src / "cube.ply");
   }
 
+  void exportFolder() {
+    // Cubes a, b, c, d: a and b labelled beside them, c with a corrupt label file, d without one. A result
+    // folder holds b and c. Beside the meshes: a and b exported, c skipped with its reason, d left out.
+    const fs::path shapes = tmp("exf_shapes"), res = tmp("exf_res");
+    fs::create_directories(shapes);
+    fs::create_directories(res);
+    const Labeling l = cubeLabels();
+    for (const char* id : {"a", "b", "c", "d"}) {
+      const Mesh m(test::unitCube().vertices(), test::unitCube().faces(), {}, id);
+      writeMesh(shapes / (std::string(id) + ".off"), m);
+    }
+    const Mesh cube = test::unitCube();
+    writeLabels(shapes / "a_labels.txt", cube, l);
+    writeLabels(shapes / "b_labels.txt", cube, l);
+    writeFile(shapes / "c_labels.txt", "bottom\n1 2 99999\n");
+    writeLabels(res / "b.json", cube, l);
+    writeFile(res / "c.json", "{");
+    ExportOptions o;
+    o.mode = ExportMode::PerLabel;
+    FolderExportReport r = exportSegmentedFolder(shapes, {}, tmp("exf_out"), o);
+    QCOMPARE(static_cast<int>(r.exported.size()), 2);
+    QCOMPARE(r.exported[0].name, std::string("a"));
+    QCOMPARE(static_cast<int>(r.exported[1].files.size()), 3);  // bottom, side part, unlabelled
+    QVERIFY(r.exported[1].files[0].filename().string().rfind("b_", 0) == 0);
+    QCOMPARE(static_cast<int>(r.skipped.size()), 1);
+    QCOMPARE(r.skipped[0].first, std::string("c"));
+    QVERIFY2(QString::fromStdString(r.skipped[0].second).contains("c_labels.txt"), r.skipped[0].second.c_str());
+    // From a result folder: b exported, c's corrupt result named, a and d (no result) left out.
+    r = exportSegmentedFolder(shapes, res, tmp("exf_out2"), o);
+    QCOMPARE(static_cast<int>(r.exported.size()), 1);
+    QCOMPARE(r.exported[0].name, std::string("b"));
+    QCOMPARE(static_cast<int>(r.skipped.size()), 1);
+    QVERIFY2(QString::fromStdString(r.skipped[0].second).contains("c.json"), r.skipped[0].second.c_str());
+    // Never into the shapes or the labels folder; a labels folder that is not one.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, exportSegmentedFolder(shapes, {}, shapes, o));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, exportSegmentedFolder(shapes, res, res, o));
+    QVERIFY_THROWS_EXCEPTION(IoError, exportSegmentedFolder(shapes, res / "b.json", tmp("exf_out3"), o));
+    QVERIFY(!fs::exists(tmp("exf_out3")));
+  }
+
   void realLabelledMesh() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
     const fs::path mesh = test::sharedData() / "labeledDb/Octopus/125.off";
