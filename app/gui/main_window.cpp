@@ -59,6 +59,7 @@
 #include "methods/supervised/train_folders.h"
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
+#include "mesh/export.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
@@ -379,6 +380,29 @@ void MainWindow::buildActions() {
     bool ok = false;
     const QString m = QInputDialog::getItem(this, tr("Export"), tr("Mode:"), modes, 0, false, &ok);
     if (ok) exportSegmented(dir, static_cast<int>(modes.indexOf(m)));
+  });
+  file->addAction(tr("Export segmented &set..."), this, [this] {
+    const QString shapes = shapesFolder();
+    if (shapes.isEmpty() || !QFileInfo(shapes).isDir()) {
+      m_statusText->setText(tr("Export segmented set: open a mesh or a folder of shapes first"));
+      return;
+    }
+    QString labels;
+    if (!m_cosegOut.isEmpty()) {
+      const QStringList sources{tr("The label files beside the meshes"),
+                                tr("The last result (%1)").arg(QDir::toNativeSeparators(m_cosegOut))};
+      bool ok = false;
+      const QString s = QInputDialog::getItem(this, tr("Export segmented set"),
+                                              tr("Labels of the shapes of %1").arg(shapes), sources, 1, false, &ok);
+      if (!ok) return;
+      if (s == sources[1]) labels = m_cosegOut;
+    }
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), m_lastDir);
+    if (dir.isEmpty()) return;
+    const QStringList modes = exportModes();
+    bool ok = false;
+    const QString m = QInputDialog::getItem(this, tr("Export"), tr("Mode:"), modes, 0, false, &ok);
+    if (ok) exportSegmentedSet(shapes, labels, dir, static_cast<int>(modes.indexOf(m)));
   });
   file->addAction(tr("Save s&creenshot..."), this, [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Screenshot"), QDir(m_lastDir).filePath("partscope.png"),
@@ -795,6 +819,53 @@ int MainWindow::exportSegmented(const QString& dir, int mode) {
     showError(tr("Export"), e);
     return 0;
   }
+}
+
+void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& labelsFolder, const QString& outDir,
+                                    int mode) {
+  if (mode < 0 || mode >= exportModes().size()) return;
+  ExportOptions o;
+  o.mode = mode <= 1 ? ExportMode::Whole : (mode == 2 ? ExportMode::PerLabel : ExportMode::PerSegment);
+  o.format = mode == 1 ? MeshFormat::Obj : MeshFormat::Ply;
+  struct Outcome {
+    FolderExportReport report;
+    QString error;
+  };
+  m_statusText->setText(tr("exporting the shapes of %1 ...").arg(QDir::toNativeSeparators(shapesFolder)));
+  m_jobs->start(
+      QStringLiteral("export set"),
+      [shapesFolder, labelsFolder, outDir, o](const RunControl& c) {
+        auto r = std::make_shared<Outcome>();
+        try {
+          r->report =
+              exportSegmentedFolder(shapesFolder.toStdString(), labelsFolder.toStdString(), outDir.toStdString(), o, c);
+        } catch (const Cancelled&) {
+          throw;
+        } catch (const std::exception& e) {
+          r->error = QString::fromUtf8(e.what());
+        }
+        return std::any(std::shared_ptr<const Outcome>(r));
+      },
+      [this, outDir](std::any result) {
+        const auto r = std::any_cast<std::shared_ptr<const Outcome>>(std::move(result));
+        if (!r->error.isEmpty()) {
+          m_exportSummary = tr("Export segmented set: %1").arg(r->error);
+        } else {
+          std::size_t files = 0;
+          for (const auto& s : r->report.exported) files += s.files.size();
+          m_exportSummary = tr("Exported %1 shapes (%2 files) into %3")
+                                .arg(r->report.exported.size())
+                                .arg(files)
+                                .arg(QDir::toNativeSeparators(outDir));
+          QStringList skipped;
+          for (const auto& [name, why] : r->report.skipped) skipped << QString::fromStdString(name + ": " + why);
+          if (!skipped.isEmpty()) m_exportSummary += tr(". Skipped: ") + skipped.join(QStringLiteral("; "));
+          if (r->report.exported.empty()) m_exportSummary += tr(". No mesh has a usable label file");
+        }
+        m_statusText->setText(m_exportSummary);
+        if (!r->error.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
+          QMessageBox::warning(this, tr("Export segmented set"), r->error);
+      });
 }
 
 bool MainWindow::saveVocabulary(const QString& path) {

@@ -85,6 +85,12 @@ class MainWindow : public QMainWindow {
   // The choices of the export dialog: whole mesh as PLY (colour + label per face) or OBJ (one
   // group per label), one PLY per label, one PLY per segment (core exportSegmentedMesh).
   static QStringList exportModes();
+  // File > Export segmented set: every labelled mesh of shapesFolder, with its labels beside it
+  // (labelsFolder empty) or by name from a result folder, exported with choice `mode` into outDir on a
+  // worker (core exportSegmentedFolder). The outcome (shapes, files, skipped ones with the reason) is
+  // the status line and lastExportSummary().
+  void exportSegmentedSet(const QString& shapesFolder, const QString& labelsFolder, const QString& outDir, int mode);
+  QString lastExportSummary() const { return m_exportSummary; }
   // Exports with choice `mode` (index into exportModes()) into dir. Returns the number of files
   // written (0 on error, shown in a dialog).
   int exportSegmented(const QString& dir, int mode);
@@ -289,6 +295,7 @@ class MainWindow : public QMainWindow {
   std::pair<QString, QString> m_applyAfterOpen;  // set overview: mesh path, result folder to apply once it opens
   QString m_lastModel;                           // model file of the last finished training
   QString m_cosegSummary;
+  QString m_exportSummary;
   QDialog* m_shortcutsDialog = nullptr;     // Help > Keyboard shortcuts (non-modal, reused)
   QAction* m_labelColoursAction = nullptr;  // View > Label colours (T)
   QAction* m_areaAction = nullptr;          // View > Colour by face area

@@ -371,6 +371,27 @@ class TestSetOverview : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 30000);
   }
 
+  void exportingTheWholeSet() {
+    // File > Export segmented set: 46 and 47 from their own label files (52 has none, broken does not
+    // read and has none: both left out); then from a result folder with 52 only.
+    app::MainWindow w;
+    const QString own = m_dir.path() + "/export_own", fromResult = m_dir.path() + "/export_result";
+    w.exportSegmentedSet(setPath(), {}, own, 2);  // one file per label
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && !w.lastExportSummary().isEmpty(), 30000);
+    QVERIFY2(w.lastExportSummary().startsWith("Exported 2 shapes (4 files)"), qPrintable(w.lastExportSummary()));
+    QVERIFY(QFile::exists(own + "/46_lens.ply") && QFile::exists(own + "/47_skeleton.ply"));
+    const fs::path res = newFolder("export_src");
+    writeResult(res, "52", {"left", "right"}, [](const Mesh& m, int f) { return m.faceCentroids()(f, 0) < 0 ? 0 : 1; });
+    w.exportSegmentedSet(setPath(), QString::fromStdString(res.string()), fromResult, 0);  // whole, PLY
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastExportSummary().contains("export_result"), 30000);
+    QVERIFY2(w.lastExportSummary().startsWith("Exported 1 shapes (1 files)"), qPrintable(w.lastExportSummary()));
+    QCOMPARE(readMesh(fs::path(fromResult.toStdString()) / "52.ply").numFaces(), readMesh(m_set / "52.off").numFaces());
+    // Into the shapes folder: refused, with the reason.
+    w.exportSegmentedSet(setPath(), {}, setPath(), 2);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastExportSummary().contains("input folder"), 30000);
+    QVERIFY(!QFile::exists(setPath() + "/46_lens.ply"));
+  }
+
   void contactSheetProgram() {
     auto run = [&](const QStringList& args, QByteArray* out = nullptr, QByteArray* err = nullptr) {
       QProcess p;
