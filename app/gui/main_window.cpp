@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <functional>
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -93,6 +94,43 @@ LabelDocument::LoadedMesh readMeshAndLabels(const QString& path, const RunContro
   out.mesh->faceComponents();
   control.checkpoint(2, 2, "done");
   return out;
+}
+
+// A job whose errors are part of its result: {report, error} instead of a failed job (the runner's
+// failure signal opens a modal message box; the folder commands below report in the status line).
+template <typename Report>
+struct Reported {
+  Report report;
+  QString error;  // empty = the work succeeded
+};
+template <typename Report>
+std::any reportedWork(const std::function<Report()>& work) {
+  auto r = std::make_shared<Reported<Report>>();
+  try {
+    r->report = work();
+  } catch (const Cancelled&) {
+    throw;
+  } catch (const std::exception& e) {
+    r->error = QString::fromUtf8(e.what());
+  }
+  return std::any(std::shared_ptr<const Reported<Report>>(std::move(r)));
+}
+template <typename Report>
+std::shared_ptr<const Reported<Report>> reportedResult(std::any result) {
+  return std::any_cast<std::shared_ptr<const Reported<Report>>>(std::move(result));
+}
+// ". Skipped: a: why; b: why", or empty.
+QString skippedText(const std::vector<std::pair<std::string, std::string>>& skipped) {
+  QStringList parts;
+  for (const auto& [name, why] : skipped) parts << QString::fromStdString(name + ": " + why);
+  return parts.isEmpty() ? QString() : QObject::tr(". Skipped: ") + parts.join(QStringLiteral("; "));
+}
+// The export choice `mode` (an index into MainWindow::exportModes()) as options.
+ExportOptions exportOptionsFor(int mode) {
+  ExportOptions o;
+  o.mode = mode <= 1 ? ExportMode::Whole : (mode == 2 ? ExportMode::PerLabel : ExportMode::PerSegment);
+  o.format = mode == 1 ? MeshFormat::Obj : MeshFormat::Ply;
+  return o;
 }
 }  // namespace
 
@@ -808,11 +846,8 @@ QStringList MainWindow::exportModes() {
 
 int MainWindow::exportSegmented(const QString& dir, int mode) {
   if (!m_doc->hasMesh() || mode < 0 || mode >= exportModes().size()) return 0;
-  ExportOptions o;
-  o.mode = mode <= 1 ? ExportMode::Whole : (mode == 2 ? ExportMode::PerLabel : ExportMode::PerSegment);
-  o.format = mode == 1 ? MeshFormat::Obj : MeshFormat::Ply;
   try {
-    const auto files = m_doc->exportMesh(dir, o);
+    const auto files = m_doc->exportMesh(dir, exportOptionsFor(mode));
     m_statusText->setText(tr("exported %1 file(s) to %2").arg(files.size()).arg(dir));
     return static_cast<int>(files.size());
   } catch (const std::exception& e) {
@@ -824,30 +859,18 @@ int MainWindow::exportSegmented(const QString& dir, int mode) {
 void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& labelsFolder, const QString& outDir,
                                     int mode) {
   if (mode < 0 || mode >= exportModes().size()) return;
-  ExportOptions o;
-  o.mode = mode <= 1 ? ExportMode::Whole : (mode == 2 ? ExportMode::PerLabel : ExportMode::PerSegment);
-  o.format = mode == 1 ? MeshFormat::Obj : MeshFormat::Ply;
-  struct Outcome {
-    FolderExportReport report;
-    QString error;
-  };
+  const ExportOptions o = exportOptionsFor(mode);
   m_statusText->setText(tr("exporting the shapes of %1 ...").arg(QDir::toNativeSeparators(shapesFolder)));
   m_jobs->start(
       QStringLiteral("export set"),
       [shapesFolder, labelsFolder, outDir, o](const RunControl& c) {
-        auto r = std::make_shared<Outcome>();
-        try {
-          r->report =
-              exportSegmentedFolder(shapesFolder.toStdString(), labelsFolder.toStdString(), outDir.toStdString(), o, c);
-        } catch (const Cancelled&) {
-          throw;
-        } catch (const std::exception& e) {
-          r->error = QString::fromUtf8(e.what());
-        }
-        return std::any(std::shared_ptr<const Outcome>(r));
+        return reportedWork<FolderExportReport>([&] {
+          return exportSegmentedFolder(shapesFolder.toStdString(), labelsFolder.toStdString(), outDir.toStdString(), o,
+                                       c);
+        });
       },
       [this, outDir](std::any result) {
-        const auto r = std::any_cast<std::shared_ptr<const Outcome>>(std::move(result));
+        const auto r = reportedResult<FolderExportReport>(std::move(result));
         if (!r->error.isEmpty()) {
           m_exportSummary = tr("Export segmented set: %1").arg(r->error);
         } else {
@@ -856,10 +879,8 @@ void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& 
           m_exportSummary = tr("Exported %1 shapes (%2 files) into %3")
                                 .arg(r->report.exported.size())
                                 .arg(files)
-                                .arg(QDir::toNativeSeparators(outDir));
-          QStringList skipped;
-          for (const auto& [name, why] : r->report.skipped) skipped << QString::fromStdString(name + ": " + why);
-          if (!skipped.isEmpty()) m_exportSummary += tr(". Skipped: ") + skipped.join(QStringLiteral("; "));
+                                .arg(QDir::toNativeSeparators(outDir)) +
+                            skippedText(r->report.skipped);
           if (r->report.exported.empty()) m_exportSummary += tr(". No mesh has a usable label file");
         }
         m_statusText->setText(m_exportSummary);
@@ -1517,30 +1538,22 @@ void MainWindow::showSetOverview(const QString& folder, const QString& labelsFol
 void MainWindow::nameResultParts(const QString& shapesFolder, const QString& resultFolder,
                                  const std::vector<std::pair<std::string, std::string>>& renames,
                                  const QString& outFolder) {
-  struct Outcome {
-    RenameResultFolderReport report;
-    QString error;
-  };
   m_statusText->setText(tr("naming the parts of %1 ...").arg(QDir::toNativeSeparators(resultFolder)));
   m_jobs->start(
       QStringLiteral("name parts"),
       [shapesFolder, resultFolder, renames, outFolder](const RunControl& c) {
-        auto o = std::make_shared<Outcome>();
-        try {
-          o->report = renameResultFolder(shapesFolder.toStdString(), resultFolder.toStdString(), renames,
-                                         outFolder.toStdString(), c);
-          if (o->report.written.empty())
-            o->error = tr("No result file of %1 fits a mesh of %2.")
-                           .arg(QDir::toNativeSeparators(resultFolder), QDir::toNativeSeparators(shapesFolder));
-        } catch (const Cancelled&) {
-          throw;
-        } catch (const std::exception& e) {
-          o->error = QString::fromUtf8(e.what());
-        }
-        return std::any(std::shared_ptr<const Outcome>(o));
+        return reportedWork<RenameResultFolderReport>([&] {
+          RenameResultFolderReport report = renameResultFolder(shapesFolder.toStdString(), resultFolder.toStdString(),
+                                                               renames, outFolder.toStdString(), c);
+          if (report.written.empty())
+            throw InvalidInput(tr("No result file of %1 fits a mesh of %2.")
+                                   .arg(QDir::toNativeSeparators(resultFolder), QDir::toNativeSeparators(shapesFolder))
+                                   .toStdString());
+          return report;
+        });
       },
       [this, shapesFolder, outFolder](std::any result) {
-        const auto o = std::any_cast<std::shared_ptr<const Outcome>>(std::move(result));
+        const auto o = reportedResult<RenameResultFolderReport>(std::move(result));
         if (!o->error.isEmpty()) {
           m_statusText->setText(tr("Name the parts: %1").arg(o->error));
           if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
@@ -1550,10 +1563,8 @@ void MainWindow::nameResultParts(const QString& shapesFolder, const QString& res
         m_cosegOut = outFolder;  // Edit > Apply result and the overview read the named files now
         QString text = tr("Named the labels of %1 result files into %2")
                            .arg(o->report.written.size())
-                           .arg(QDir::toNativeSeparators(outFolder));
-        QStringList skipped;
-        for (const auto& [name, why] : o->report.skipped) skipped << QString::fromStdString(name + ": " + why);
-        if (!skipped.isEmpty()) text += tr(". Skipped: ") + skipped.join(QStringLiteral("; "));
+                           .arg(QDir::toNativeSeparators(outFolder)) +
+                       skippedText(o->report.skipped);
         for (const std::string& n : o->report.unusedNames)
           text += tr(". No result file has a label '%1'").arg(QString::fromStdString(n));
         m_statusText->setText(text);
