@@ -369,6 +369,14 @@ class TestSetOverview : public QObject {
     QVERIFY2(overview && overview->sheet().labelsSource.contains("L3"), qPrintable(overview->sheet().labelsSource));
     QCOMPARE(overview->sheet().vocabulary, (std::vector<std::string>{"part0", "part1", "part2"}));
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 30000);
+    // Cancelled right after the start: no table, no sweep.json, the last result stays the chosen one.
+    const QString cancelled = m_dir.path() + "/sweep_cancelled";
+    w.startCosegmentation({setPath(), 2, cancelled, false, false, 4});
+    w.jobs()->cancel(QStringLiteral("co-segment"));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 60000);
+    QCOMPARE(swept.count(), 1);
+    QVERIFY(!fs::exists(fs::path(cancelled.toStdString()) / "sweep.json"));
+    QCOMPARE(w.lastCosegFolder(), out + "/L3");
   }
 
   void exportingTheWholeSet() {

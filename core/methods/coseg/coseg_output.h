@@ -108,7 +108,8 @@ struct CosegSweepResult {
   std::filesystem::path table;  // outDir / "sweep.json"
 };
 // options.numLabels is replaced by each L. Pre: 1 <= from <= to <= from + 15 (InvalidInput otherwise);
-// not guided. Throws as cosegment and writeCosegOutput; Cancelled.
+// not guided. Throws as cosegment and writeCosegOutput; Cancelled (the folders of the L already done stay,
+// each complete with its report.json; the L being computed and sweep.json are not written).
 CosegSweepResult cosegmentLabelRange(const ShapeSet& set, CosegOptions options, int from, int to,
                                      const std::filesystem::path& outDir,
                                      const nlohmann::json& extra = nlohmann::json::object(),
