@@ -129,25 +129,16 @@ RenameResultFolderReport renameResultFolder(const std::filesystem::path& shapesD
     throw InvalidInput("the output folder is the result folder " + resultDir.string() +
                        ": write the renamed files to another folder (the originals stay as they are)");
   requireOutputOutsideFolder(shapesDir, outDir, "rename-labels");
-  ShapeSetOptions o;
-  o.labelsFolder = resultDir;
-  o.onlyLabelled = true;
-  o.remapToVocabulary = false;  // each file keeps its own labels
-  const ShapeSet set = loadShapeSet(shapesDir, o, control.sub(0.0, 0.8));
+  const LabelledShapes in = loadLabelledShapes(shapesDir, resultDir, control.sub(0.0, 0.8));
   fs::create_directories(outDir, ec);
   if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
   RenameResultFolderReport report;
+  report.skipped = in.unusable;
   std::vector<std::string> used;
   const RunControl writing = control.sub(0.8, 1.0);
-  for (std::size_t i = 0; i < set.shapes.size(); ++i) {
-    const ShapeEntry& e = set.shapes[i];
-    writing.checkpoint(i, set.shapes.size(), "writing renamed labels");
-    if (!e.loaded) {
-      // A mesh without a result file is simply not part of the result; one whose result is there but
-      // unusable is reported.
-      if (e.labelPath || findLabelFile(resultDir / e.meshPath.filename())) report.skipped.emplace_back(e.name, e.error);
-      continue;
-    }
+  for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
+    const ShapeEntry& e = in.set.shapes[i];
+    writing.checkpoint(i, in.set.shapes.size(), "writing renamed labels");
     for (const std::string& n : e.labels->names) used.push_back(n);
     const fs::path target = outDir / (e.name + ".json");
     writeLabels(target, e.mesh, renameLabels(*e.labels, renames));

@@ -154,23 +154,13 @@ FolderExportReport exportSegmentedFolder(const fs::path& shapesDir, const fs::pa
   if (!labelsDir.empty() && sameFile(outDir, labelsDir))
     throw InvalidInput("export: the output folder is the labels folder " + labelsDir.string() +
                        ": choose another one (the label files stay as they are)");
-  ShapeSetOptions so;
-  so.labelsFolder = labelsDir;
-  so.onlyLabelled = true;
-  so.remapToVocabulary = false;  // each file keeps its own labels
-  const ShapeSet set = loadShapeSet(shapesDir, so, control.sub(0.0, 0.5));
+  const LabelledShapes in = loadLabelledShapes(shapesDir, labelsDir, control.sub(0.0, 0.5));
   FolderExportReport report;
+  report.skipped = in.unusable;
   const RunControl writing = control.sub(0.5, 1.0);
-  for (std::size_t i = 0; i < set.shapes.size(); ++i) {
-    const ShapeEntry& e = set.shapes[i];
-    writing.checkpoint(i, set.shapes.size(), "exporting");
-    if (!e.loaded) {
-      // No label file: not part of what is exported. A label file that is there but unusable (or a
-      // mesh that does not read) is reported.
-      const fs::path where = labelsDir.empty() ? e.meshPath : labelsDir / e.meshPath.filename();
-      if (e.labelPath || findLabelFile(where)) report.skipped.emplace_back(e.name, e.error);
-      continue;
-    }
+  for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
+    const ShapeEntry& e = in.set.shapes[i];
+    writing.checkpoint(i, in.set.shapes.size(), "exporting");
     ExportOptions o = options;
     o.protectedFiles.push_back(e.meshPath);
     o.protectedFiles.push_back(*e.labelPath);

@@ -187,4 +187,25 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
   return set;
 }
 
+LabelledShapes loadLabelledShapes(const fs::path& folder, const fs::path& labelsFolder, const RunControl& control) {
+  ShapeSetOptions o;
+  o.labelsFolder = labelsFolder;
+  o.onlyLabelled = true;
+  o.remapToVocabulary = false;  // each file keeps its own labels
+  LabelledShapes out;
+  out.set = loadShapeSet(folder, o, control);
+  std::vector<ShapeEntry> loaded;
+  for (ShapeEntry& e : out.set.shapes) {
+    if (e.loaded) {
+      loaded.push_back(std::move(e));
+      continue;
+    }
+    // A name clash is reported before the label file is looked for, so look for it here.
+    const fs::path where = labelsFolder.empty() ? e.meshPath : labelsFolder / e.meshPath.filename();
+    if (e.labelPath || findLabelFile(where)) out.unusable.emplace_back(e.name, e.error);
+  }
+  out.set.shapes = std::move(loaded);
+  return out;
+}
+
 }  // namespace partscope

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/labels.h"
@@ -66,5 +67,18 @@ std::string sameStemProblem(const std::vector<std::filesystem::path>& files, std
 // be read; Cancelled on cancellation.
 ShapeSet loadShapeSet(const std::filesystem::path& folder, const ShapeSetOptions& options = {},
                       const RunControl& control = {});
+
+// For tools that rewrite or export label files (rename-labels, export DIR): the meshes of folder that
+// have a label file, beside them (labelsFolder empty) or by name in labelsFolder, each with its own labels
+// (ids not remapped to a vocabulary). set.shapes holds only those that loaded. A mesh without a label
+// file is in neither list: it is not part of what the tool works on. One whose label file is there but
+// cannot be used (corrupt, a mesh that does not read, a name clash) is in unusable with the reason.
+// Throws IoError (folder is not a folder), Cancelled.
+struct LabelledShapes {
+  ShapeSet set;
+  std::vector<std::pair<std::string, std::string>> unusable;  // shape name, why
+};
+LabelledShapes loadLabelledShapes(const std::filesystem::path& folder, const std::filesystem::path& labelsFolder,
+                                  const RunControl& control = {});
 
 }  // namespace partscope
