@@ -436,8 +436,7 @@ int runRenameLabels(const Args& args) {
   }
   if (renames.empty()) throw UsageError("at least one --map OLD=NEW is required");
   const fs::path outDir(*out);
-  std::error_code ec;
-  if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
+  // Said as a usage error (with the usage text) before core refuses it as bad input.
   if (sameFile(outDir, resultDir))
     throw UsageError("--out is RESULTDIR: write the renamed files to another folder (the originals stay as they are)");
   const RenameResultFolderReport report = renameResultFolder(shapesDir, resultDir, renames, outDir);

@@ -125,6 +125,18 @@ QString skippedText(const std::vector<std::pair<std::string, std::string>>& skip
   for (const auto& [name, why] : skipped) parts << QString::fromStdString(name + ": " + why);
   return parts.isEmpty() ? QString() : QObject::tr(". Skipped: ") + parts.join(QStringLiteral("; "));
 }
+// The shapes of a Co-segment dataset run (worker thread), never written into their own folder. Label
+// files are needed only as guided examples; otherwise they are only compared with, so an unreadable one
+// does not keep its shape out. Throws InvalidInput (out is the folder, no meshes), IoError (not a folder).
+ShapeSet loadCosegFolder(const std::filesystem::path& folder, const std::filesystem::path& out, bool guided,
+                         const RunControl& control) {
+  requireOutputOutsideFolder(folder, out, "co-segment dataset");
+  ShapeSetOptions so;
+  so.badLabelsSkipShape = guided;
+  ShapeSet set = loadShapeSet(folder, so, control);
+  if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
+  return set;
+}
 // The export choice `mode` (an index into MainWindow::exportModes()) as options.
 ExportOptions exportOptionsFor(int mode) {
   ExportOptions o;
@@ -1289,11 +1301,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
     m_jobs->start(
         QStringLiteral("co-segment"),
         [folder, out, o, to = request.labelsTo](const RunControl& c) {
-          requireOutputOutsideFolder(folder, out, "co-segment dataset");
-          ShapeSetOptions so;
-          so.badLabelsSkipShape = false;  // label files are only compared with, never needed
-          const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder
-          if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
+          const ShapeSet set = loadCosegFolder(folder, out, false, c.sub(0.0, 0.1));
           auto sweep = std::make_shared<CosegSweepResult>(
               cosegmentLabelRange(set, o, o.numLabels, to, out, {{"folder", folder.string()}}, c.sub(0.1, 1.0)));
           return std::any(std::shared_ptr<const CosegSweepResult>(std::move(sweep)));
@@ -1333,11 +1341,7 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
       QStringLiteral("co-segment"),
       [folder, out, o, guided = request.guided](const RunControl& c) mutable {
         const auto t0 = std::chrono::steady_clock::now();
-        requireOutputOutsideFolder(folder, out, "co-segment dataset");
-        ShapeSetOptions so;
-        so.badLabelsSkipShape = guided;  // unguided, label files are only compared with, never needed
-        const ShapeSet set = loadShapeSet(folder, so, c.sub(0.0, 0.1));  // IoError: not a folder
-        if (set.shapes.empty()) throw InvalidInput("no mesh files in " + folder.string());
+        const ShapeSet set = loadCosegFolder(folder, out, guided, c.sub(0.0, 0.1));
         if (guided) setGuidedLabels(o, set, folder);  // InvalidInput: no labelled shape in the folder
         const CosegResult r = cosegment(cosegInputs(set, guided), o, c.sub(0.1, 0.97));
         c.throwIfCancelled();  // the last point where Cancel leaves nothing behind

@@ -55,13 +55,13 @@ std::vector<std::filesystem::path> listMeshFiles(const std::filesystem::path& fo
 // and every per-shape output (<stem>.json, <stem>.seg), so one would silently overwrite the other.
 // Which one the label file belongs to is ambiguous, so neither is used: for files[i], the reason it
 // is skipped when another file has its stem (naming that file), or empty. Threading: pure.
+std::string sameStemProblem(const std::vector<std::filesystem::path>& files, std::size_t i);
+
 // Throws InvalidInput (naming `what` and the folder) when out is the folder itself: per-shape outputs
 // (<stem>.json, <stem>.seg) would land beside the meshes, where they would overwrite or shadow the
 // shapes' own label files. A folder that does not exist yet is never the same.
 void requireOutputOutsideFolder(const std::filesystem::path& folder, const std::filesystem::path& out,
                                 const std::string& what);
-
-std::string sameStemProblem(const std::vector<std::filesystem::path>& files, std::size_t i);
 
 // Loads every mesh of a folder with its labels. Throws IoError only when the folder itself cannot
 // be read; Cancelled on cancellation.
