@@ -1,7 +1,6 @@
 #include "learning/label_sync.h"
 
 #include <algorithm>
-#include <cmath>
 #include <map>
 #include <string>
 
