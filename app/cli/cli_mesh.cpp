@@ -42,6 +42,9 @@ std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath
 // info DIR: a dataset check. Per mesh of the folder: faces, components, holes, non-manifold and
 // degenerate elements, its label file (found by name) and the share of its area left unlabelled,
 // or why it cannot be used; then the label vocabulary with the number of shapes that have each label.
+// What a readable mesh with nothing to work on gets instead of its label column: every method skips it.
+constexpr const char* kNoUsableFaces = "unusable: no faces or zero area (every method skips it)";
+
 int runInfoFolder(const Args& args, const fs::path& dir) {
   if (args.value("labels")) throw UsageError("--labels goes with one mesh, not a folder");
   ShapeSetOptions o;
@@ -69,7 +72,8 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
           shapesWith[k] += st.labels[k].faces > 0 ? 1 : 0;
       }
     }
-    problems += !e.loaded || !e.labelError.empty() ? 1 : 0;
+    const bool empty = e.loaded && !(row.r.faces > 0 && row.r.totalArea > 0);
+    problems += !e.loaded || empty || !e.labelError.empty() ? 1 : 0;
     rows.push_back(row);
   }
   if (args.flag("json")) {
@@ -91,6 +95,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
         sj["non_manifold_vertices"] = row.r.nonManifoldVertices;
         sj["degenerate_faces"] = row.r.degenerateFaces;
         sj["duplicate_faces"] = row.r.duplicateFaces;
+        if (!(row.r.faces > 0 && row.r.totalArea > 0)) sj["error"] = kNoUsableFaces;
       }
       sj["labels_file"] = e.labelPath ? nlohmann::json(e.labelPath->string()) : nlohmann::json(nullptr);
       if (!e.labelError.empty()) sj["labels_error"] = e.labelError;
@@ -121,6 +126,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
     } else if (!e.labelError.empty()) {
       labels = "unusable: " + e.labelError;
     }
+    if (!(row.r.faces > 0 && row.r.totalArea > 0)) labels = kNoUsableFaces;
     std::printf("  %-20s %9d %6d %10d %8d %6d  %s\n", e.name.c_str(), row.r.faces, row.r.components,
                 row.r.boundaryLoops, row.r.nonManifoldEdges + row.r.nonManifoldVertices, row.r.degenerateFaces,
                 labels.c_str());
@@ -130,7 +136,8 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
     for (std::size_t k = 0; k < set.vocabulary.size(); ++k)
       std::printf("  %-24s %d of %d\n", set.vocabulary[k].c_str(), shapesWith[k], labelled);
   }
-  if (problems > 0) std::printf("%d shapes cannot be read or have unusable labels (see above)\n", problems);
+  if (problems > 0)
+    std::printf("%d shapes cannot be read, have no faces or have unusable labels (see above)\n", problems);
   return 0;
 }
 

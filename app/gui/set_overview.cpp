@@ -123,8 +123,8 @@ OverviewSheet renderOverview(ShapeSet set, int tileSize, const std::function<boo
     OverviewTile t;
     t.name = QString::fromStdString(e.name);
     t.meshPath = QString::fromStdU16String(e.meshPath.u16string());
-    if (!e.loaded) {
-      t.note = QString::fromStdString(e.error);
+    if (!e.loaded || e.mesh.numFaces() == 0) {
+      t.note = e.loaded ? QObject::tr("the mesh has no faces") : QString::fromStdString(e.error);
       t.image = noteTile(tileSize, t.note);
       sheet.tiles.push_back(std::move(t));
       continue;

@@ -145,6 +145,19 @@ class TestSetOverview : public QObject {
     // Wide enough sheets get every tile in one row.
     QCOMPARE(app::composeContactSheet(sheet, 10).width(), 4 * (96 + 8) + 8);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, app::renderOverview(loadShapeSet(m_set), 8));
+
+    // A mesh that reads but has no face gets a tile that says so, not an empty picture.
+    const fs::path withEmpty = fs::path(m_dir.path().toStdString()) / "with_empty";
+    fs::create_directories(withEmpty);
+    fs::copy_file(m_set / "52.off", withEmpty / "52.off");
+    std::ofstream(withEmpty / "nofaces.off") << "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n";
+    const app::OverviewSheet two = app::renderOverview(loadShapeSet(withEmpty), 96);
+    QCOMPARE(static_cast<int>(two.tiles.size()), 2);
+    const OverviewTile* none = tileNamed(two, "nofaces");
+    QVERIFY(none && !none->labelled);
+    QCOMPARE(none->note, QString("the mesh has no faces"));
+    QCOMPARE(none->image.size(), QSize(96, 96));
+    QVERIFY(tileNamed(two, "52")->note.isEmpty());  // no shape has labels, so no "no labels" either
   }
 
   void resultFolderColoursOnlyItsShapes() {

@@ -47,24 +47,30 @@ class TestCliMesh : public QObject {
   }
 
   void infoFolderChecksADataset() {
-    // Two labelled glasses, one without labels, one with an unusable label file, one truncated mesh.
+    // Two labelled glasses, one without labels, one with an unusable label file, one truncated mesh, and
+    // one that reads but has no face (every method skips it, so the check says so).
     QDir().mkpath(tmp("dataset"));
     for (const char* f : {"46.off", "46_labels.txt", "52.off", "52_labels.txt", "47.off", "53.off"})
       QVERIFY(QFile::copy(example((std::string("glasses/") + f).c_str()), tmp("dataset/") + f));
     QVERIFY(test::writeWholeFile(tmp("dataset/53.seg"), "0\n"));  // one label for thousands of faces
     QVERIFY(test::writeWholeFile(tmp("dataset/broken.off"), "OFF\n3 1 0\n0 0 0\n1 0 0\n"));
+    QVERIFY(test::writeWholeFile(tmp("dataset/nofaces.off"), "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"));
     CliRun r = runCli({"info", tmp("dataset")});
     QCOMPARE(r.code, 0);
-    QVERIFY2(r.out.contains("5 meshes, 4 readable, 2 with labels"), r.out.constData());
+    QVERIFY2(r.out.contains("6 meshes, 5 readable, 2 with labels"), r.out.constData());
     QVERIFY2(r.out.contains("46_labels.txt (0.0%)"), r.out.constData());
     QVERIFY2(r.out.contains("unusable: ") && r.out.contains("53.seg"), r.out.constData());
     QVERIFY2(r.out.contains("broken.off"), r.out.constData());
     QVERIFY2(r.out.contains("middle                   1 of 2"), r.out.constData());  // only 52 has a bridge
-    QVERIFY2(r.out.contains("2 shapes cannot be read or have unusable labels"), r.out.constData());
+    const QByteArray noFacesRow = r.out.mid(
+        r.out.indexOf("  nofaces "), r.out.indexOf('\n', r.out.indexOf("  nofaces ")) - r.out.indexOf("  nofaces "));
+    QVERIFY2(noFacesRow.simplified().startsWith("nofaces 0 0 0 0 0 unusable: no faces or zero area"),
+             noFacesRow.constData());
+    QVERIFY2(r.out.contains("3 shapes cannot be read, have no faces or have unusable labels"), r.out.constData());
     r = runCli({"info", tmp("dataset"), "--json"});
     QCOMPARE(r.code, 0);
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
-    QCOMPARE(j["meshes"].toInt(), 5);
+    QCOMPARE(j["meshes"].toInt(), 6);
     QCOMPARE(j["labelled"].toInt(), 2);
     int unreadable = 0, faces46 = 0;
     for (const auto& v : j["shapes"].toArray()) {
@@ -76,6 +82,11 @@ class TestCliMesh : public QObject {
       }
       if (s["name"].toString() == "53") QVERIFY(s["labels_error"].toString().contains("53.seg"));
       if (s["name"].toString() == "47") QVERIFY(s["labels_file"].isNull());
+      if (s["name"].toString() == "nofaces") {
+        QVERIFY(s["readable"].toBool());
+        QVERIFY2(s["error"].toString().contains("no faces"), qPrintable(s["error"].toString()));
+      }
+      if (s["name"].toString() == "46") QVERIFY(!s.contains("error"));
     }
     QCOMPARE(unreadable, 1);
     QCOMPARE(faces46, 4784);

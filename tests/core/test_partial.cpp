@@ -302,6 +302,19 @@ class TestPartial : public QObject {
     QCOMPARE(bilateralMap(two, apart, 0, 1).sum(), 0.0);
     const PartialMatchResult r = matchPartial(two, apart, two, apart, PartialMatchOptions{});
     QVERIFY(r.matches.size() <= 2);
+    // One triangle gives one feature point: the error says how many it gives and how many faces it has.
+    Mesh::Vertices V1(3, 3);
+    V1 << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+    Mesh::Faces F1(1, 3);
+    F1 << 0, 1, 2;
+    const Mesh one(V1, F1, {}, "one");
+    try {
+      matchPartial(one, m, PartialMatchOptions{});
+      QFAIL("a one-face mesh was matched");
+    } catch (const InvalidInput& e) {
+      QVERIFY2(std::string(e.what()).find("'one' gives 1 feature point(s) (it has 1 face(s))") != std::string::npos,
+               e.what());
+    }
   }
 };
 

@@ -172,15 +172,15 @@ int areaWeightedFace(const Mesh& mesh, std::uint64_t seed) {
 FeatureSet featureSetFromFaces(const Mesh& mesh, std::vector<int> faces, const RunControl& control) {
   checkMesh(mesh, "feature points");
   for (int f : faces)
-    if (f < 0 || f >= mesh.numFaces()) throw InvalidInput("feature points: face " + std::to_string(f) + " out of range");
+    if (f < 0 || f >= mesh.numFaces())
+      throw InvalidInput("feature points: face " + std::to_string(f) + " out of range");
   FeatureSet fs;
   fs.unit = std::sqrt(mesh.totalArea());
   fs.faces = std::move(faces);
   fs.distances.resize(static_cast<Eigen::Index>(fs.faces.size()), mesh.numFaces());
   tbb::parallel_for(std::size_t(0), fs.faces.size(), std::size_t(1), [&](std::size_t k) {
     control.throwIfCancelled();
-    fs.distances.row(static_cast<Eigen::Index>(k)) =
-        faceGeodesicDistances(mesh, {fs.faces[k]}).transpose() / fs.unit;
+    fs.distances.row(static_cast<Eigen::Index>(k)) = faceGeodesicDistances(mesh, {fs.faces[k]}).transpose() / fs.unit;
   });
   control.throwIfCancelled();
   return fs;
@@ -233,7 +233,7 @@ Eigen::VectorXd bilateralMap(const Mesh& mesh, const FeatureSet& fs, int i, int 
 }
 
 DescriptorRows bilateralMaps(const Mesh& mesh, const FeatureSet& fs, const BilateralMapOptions& o,
-                              const RunControl& control) {
+                             const RunControl& control) {
   checkMapOptions(o);
   if (fs.distances.cols() != mesh.numFaces() || fs.distances.rows() != static_cast<Eigen::Index>(fs.faces.size()))
     throw InvalidInput("bilateral maps: feature set of another mesh");
@@ -275,8 +275,7 @@ DescriptorRows geodesicMaps(const Mesh& mesh, const FeatureSet& fs, double exten
   return out;
 }
 
-PartialMatchResult matchPartial(const Mesh& a, const Mesh& b, const PartialMatchOptions& o,
-                                const RunControl& control) {
+PartialMatchResult matchPartial(const Mesh& a, const Mesh& b, const PartialMatchOptions& o, const RunControl& control) {
   checkMatchOptions(o);
   checkMesh(a, "partial matching");
   checkMesh(b, "partial matching");
@@ -296,8 +295,9 @@ PartialMatchResult matchPartial(const Mesh& a, FeatureSet fa, const Mesh& b, Fea
   const int nA = static_cast<int>(fa.faces.size()), nB = static_cast<int>(fb.faces.size());
   if (nA < 2 || nB < 2) {
     const Mesh& m = nA < 2 ? a : b;
-    throw InvalidInput("partial matching: mesh '" + m.name() + "' has " + std::to_string(m.numFaces()) +
-                       " face(s) as feature points; at least 2 are needed");
+    throw InvalidInput("partial matching: mesh '" + m.name() + "' gives " + std::to_string(nA < 2 ? nA : nB) +
+                       " feature point(s) (it has " + std::to_string(m.numFaces()) +
+                       " face(s)); at least 2 are needed");
   }
   const bool bilateral = o.descriptor == PartialMatchOptions::Descriptor::Bilateral;
   auto t0 = std::chrono::steady_clock::now();
