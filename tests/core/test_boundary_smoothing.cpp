@@ -8,6 +8,7 @@
 #include "mesh/boundary_smoothing.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "mesh/selection.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -171,6 +172,74 @@ class TestBoundarySmoothing : public QObject {
     QCOMPARE(longestBoundaryNeighbour(mesh, labels, kUnlabelled), -1);
     std::vector<int> shortLabels(mesh.numFaces() - 1, 0);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, longestBoundaryNeighbour(mesh, shortLabels, 0));
+  }
+
+  // Every editing kernel of the app's tools on every CGAL demo mesh (holes, several components,
+  // degenerate and non-manifold elements, polygons): from three seed faces, the fill, the
+  // component, the geodesic brush, the label boundary and the boundary smoothing of a two-label
+  // split either keep their contracts or refuse with InvalidInput. Nothing else may happen.
+  void editingKernelsOnCgalDefectMeshes() {
+    const std::filesystem::path dir = test::cgalMeshes();
+    if (!std::filesystem::is_directory(dir))
+      QSKIP("CGAL demo meshes not found (install libcgal-demo and re-run cmake)");
+    int meshes = 0, refused = 0, smoothed = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      Mesh mesh;
+      try {
+        mesh = readMesh(e.path());
+      } catch (const std::exception&) {
+        continue;  // the reader's own tests cover these files
+      }
+      const QByteArray name = e.path().filename().string().c_str();
+      const int n = mesh.numFaces();
+      if (n == 0) {
+        QVERIFY_THROWS_EXCEPTION(InvalidInput, angleBoundedFill(mesh, 0, {}));
+        QVERIFY_THROWS_EXCEPTION(InvalidInput, geodesicDisk(mesh, 0, 1.0));
+        ++refused;
+        continue;
+      }
+      ++meshes;
+      // Two labels split at the median x of the face centroids.
+      std::vector<double> xs(mesh.faceCentroids().col(0).data(), mesh.faceCentroids().col(0).data() + n);
+      std::nth_element(xs.begin(), xs.begin() + n / 2, xs.end());
+      const double median = xs[static_cast<std::size_t>(n / 2)];
+      std::vector<int> labels(static_cast<std::size_t>(n));
+      for (int f = 0; f < n; ++f) labels[static_cast<std::size_t>(f)] = mesh.faceCentroids()(f, 0) < median ? 0 : 1;
+      const double radius = 0.1 * mesh.boundingDiagonal();
+      auto valid = [&](const std::vector<int>& faces, int seed) {
+        return std::is_sorted(faces.begin(), faces.end()) &&
+               std::adjacent_find(faces.begin(), faces.end()) == faces.end() && !faces.empty() && faces.front() >= 0 &&
+               faces.back() < n && std::binary_search(faces.begin(), faces.end(), seed);
+      };
+      for (int seed : {0, n / 2, n - 1}) {
+        const std::vector<int> fill = angleBoundedFill(mesh, seed, labels);
+        const std::vector<int> component = connectedComponentFaces(mesh, seed);
+        const std::vector<int> segment = connectedComponentFaces(mesh, seed, labels, true);
+        const std::vector<int> disk = geodesicDisk(mesh, seed, radius);
+        QVERIFY2(valid(fill, seed) && valid(component, seed) && valid(segment, seed) && valid(disk, seed), name);
+        for (int f : fill)
+          QVERIFY2(labels[static_cast<std::size_t>(f)] == labels[static_cast<std::size_t>(seed)], name);
+        // A fill through one label stays in that label's segment, and a brush stays in its component.
+        QVERIFY2(std::includes(segment.begin(), segment.end(), fill.begin(), fill.end()), name);
+        QVERIFY2(std::includes(component.begin(), component.end(), disk.begin(), disk.end()), name);
+      }
+      for (const auto& edge : labelBoundaryEdges(mesh, labels))
+        QVERIFY2(0 <= edge[0] && edge[0] < edge[1] && edge[1] < mesh.numVertices(), name);
+      try {
+        const BoundarySmoothingResult r = smoothLabelBoundary(mesh, labels, 0, 1);
+        QVERIFY2(std::isfinite(r.energyBefore) && std::isfinite(r.energyAfter), name);
+        QVERIFY2(r.energyAfter <= r.energyBefore + 1e-9 * std::abs(r.energyBefore), name);
+        QCOMPARE(static_cast<int>(r.labels.size()), n);
+        for (int l : r.labels) QVERIFY2(l == 0 || l == 1, name);
+        ++smoothed;
+      } catch (const InvalidInput& ex) {
+        QVERIFY2(std::string(ex.what()).find(mesh.name()) != std::string::npos, ex.what());
+        ++refused;
+      }
+    }
+    qInfo("CGAL meshes: %d edited, %d boundaries smoothed, %d refused with a message", meshes, smoothed, refused);
+    QVERIFY(meshes >= 100);
+    QVERIFY(smoothed >= 100);
   }
 
   void badInputThrows() {
