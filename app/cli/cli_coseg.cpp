@@ -55,6 +55,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "snap-up",
                         "clustering",
                         "refine-rounds",
+                        "ensemble",
                         "bagging",
                         "data-term",
                         "balance-terms",
@@ -101,6 +102,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.segmentContext = args.flag("segment-context");
   o.synchronizeLabels = args.flag("synchronize-labels");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
+  o.ensembleRuns = static_cast<int>(args.intValue("ensemble", o.ensembleRuns));
+  if (o.ensembleRuns < 1) throw UsageError("--ensemble N must be >= 1 (1 = one run)");
   o.baggingRounds = static_cast<int>(args.intValue("bagging", o.baggingRounds));
   if (o.baggingRounds < 0) throw UsageError("--bagging N must be >= 0 (0 = off)");
   using C = CosegOptions;
@@ -549,7 +552,7 @@ PARTSCOPE_CLI_COMMAND("eval coseg",
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
                       "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] "
-                      "[--refine-rounds N] [--data-term "
+                      "[--refine-rounds N] [--ensemble N] [--data-term "
                       "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",

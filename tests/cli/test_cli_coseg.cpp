@@ -209,6 +209,22 @@ class TestCliCoseg : public QObject {
     QVERIFY2(r.err.contains("--bagging N must be >= 0"), r.err.constData());
   }
 
+  void ensembleReachesTheReport() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    CliRun r = runCli(
+        {"eval", "coseg", glasses(), "--labels", "3", "--json", "--ensemble", "3", "--cache", m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["options"].toObject()["ensemble_runs"].toInt(), 3);
+    const QJsonArray agreement = j["ensemble_agreement"].toArray();
+    QCOMPARE(agreement.size(), 2);  // the runs with seeds 2 and 3 against seed 1's
+    for (const auto& a : agreement) QVERIFY(a.toDouble() > 0.0 && a.toDouble() <= 1.0 + 1e-12);
+    QVERIFY(j["timings"].toObject().contains("ensemble: runs with seeds 2..3 and the vote"));
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--ensemble", "0"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--ensemble N must be >= 1"), r.err.constData());
+  }
+
   void segmentsCsvListsEverySegment() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     const QString csvPath = m_dir.filePath("segments.csv");

@@ -196,6 +196,46 @@ class TestCosegPipeline : public QObject {
     const RunControl cancelled([](double, std::string_view) {}, token);
     QVERIFY_THROWS_EXCEPTION(Cancelled, cosegment(in, o, cancelled));
   }
+  // The ensemble's alignment and vote by hand (candidate ER3).
+  void ensembleAlignmentAndVoteAnalytic() {
+    // Shape 1: areas 1, 1, 2; shape 2: four faces of area 1. Each shape's weights sum to 1, so
+    // O(run 2 -> ref 0) = 0.25 + 0.25, O(0 -> 1) = 0.25, O(1 -> 2) = 0.5 + 0.5, O(0 -> 0) = 0.25.
+    // Best: 1 -> 2, 2 -> 0, 0 -> 1 (total 1.75; 0 -> 0 instead would give 1.25), agreement 1.75 / 2.
+    const std::vector<int> run1{2, 0, 1}, ref1{0, 1, 2}, run2{1, 1, 2, 0}, ref2{2, 2, 0, 0};
+    Eigen::VectorXd a1(3), a2(4);
+    a1 << 1, 1, 2;
+    a2 << 1, 1, 1, 1;
+    const LabelIdMap m = alignLabelIds({&run1, &run2}, {&ref1, &ref2}, {&a1, &a2}, 3);
+    QCOMPARE(m.toReference, (std::vector<int>{1, 2, 0}));
+    QCOMPARE(m.agreement, 0.875);
+    // A run that is the reference with its ids permuted agrees everywhere.
+    const std::vector<int> permuted{1, 2, 0};  // ref1 under 0 -> 1, 1 -> 2, 2 -> 0
+    const LabelIdMap same = alignLabelIds({&permuted}, {&ref1}, {&a1}, 3);
+    QCOMPARE(same.toReference, (std::vector<int>{2, 0, 1}));
+    QCOMPARE(same.agreement, 1.0);
+
+    // Vote of three runs, identity maps: two agree -> theirs (face 0), all differ -> the reference's (1),
+    // the reference outvoted (2), unlabelled in the reference but labelled by two others (3).
+    const std::vector<int> r0{0, 1, 0, -1}, r1{1, 2, 2, 2}, r2{1, 0, 2, 2};
+    const std::vector<int> id{0, 1, 2};
+    QCOMPARE(voteLabels({&r0, &r1, &r2}, {{}, id, id}, 3), (std::vector<int>{1, 1, 2, 2}));
+    // The same runs with run 1 in other ids: its map brings them back, so the vote is the same.
+    const std::vector<int> r1Other{2, 0, 0, 0};  // ids 1 -> 2, 2 -> 0 of r1 written under the map below
+    QCOMPARE(voteLabels({&r0, &r1Other, &r2}, {{}, {2, 0, 1}, id}, 3), (std::vector<int>{1, 1, 2, 2}));
+    // Five runs, 2 : 2 between two labels the reference does not give: the smaller id.
+    const std::vector<int> v0{0}, v1{1}, v2{1}, v3{2}, v4{2};
+    QCOMPARE(voteLabels({&v0, &v1, &v2, &v3, &v4}, {{}, id, id, id, id}, 3), (std::vector<int>{1}));
+    // A face nobody labels stays the reference's (-1).
+    const std::vector<int> none{-1};
+    QCOMPARE(voteLabels({&none, &none}, {{}, id}, 3), (std::vector<int>{-1}));
+    // Bad input.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, voteLabels({&r0, &v1}, {{}, id}, 3));  // face counts differ
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, voteLabels({&r0, &r1}, {{}}, 3));      // a map missing
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, voteLabels({&r0, &r1}, {{}, {0, 1}}, 3));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, alignLabelIds({&run1}, {&ref2}, {&a1}, 3));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, alignLabelIds({&run1}, {&ref1}, {&a1, &a2}, 3));
+  }
+
   void realSubsetAccuracyAndDeterminism() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
     // Five octopuses (L = 2: body, leg), the smallest of the class, fixed seed, no cache.
@@ -249,7 +289,8 @@ class TestCosegPipeline : public QObject {
     // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
     // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
     // Variant 8: the cross-shape match graph (SY). Variant 9: label synchronisation after stage 3 (DS).
-    for (int variant = 0; variant < 10; ++variant) {
+    // Variant 10: the ensemble over three seeds (ER3).
+    for (int variant = 0; variant < 11; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -273,6 +314,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 7) v.segmentContext = true;
       if (variant == 8) v.clustering = CosegOptions::Clustering::Matches;
       if (variant == 9) v.synchronizeLabels = true;
+      if (variant == 10) v.ensembleRuns = 3;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -323,6 +365,44 @@ class TestCosegPipeline : public QObject {
         QVERIFY(a.syncAgreementAfter >= a.syncAgreementBefore && a.syncAgreementAfter <= 1.0);
         QCOMPARE(r.syncSweeps, 0);
         QCOMPARE(a.segmentCluster.size(), r.segmentCluster.size());
+      } else if (variant == 10) {
+        // The vote recomputed here from the three single runs (seeds 1, 2, 3): each other run's ids
+        // mapped to run 1's by the largest overlap (area / shape area, refined labels), then per face
+        // the label two runs agree on, else run 1's. Run 1 is r (same options, one run).
+        std::vector<CosegResult> runs{r};
+        for (std::uint64_t seed : {2u, 3u}) {
+          CosegOptions single = o;
+          single.seed = seed;
+          runs.push_back(cosegment(in, single));
+        }
+        QCOMPARE(static_cast<int>(a.ensembleAgreement.size()), 2);
+        bool anyDisagreement = false;
+        std::vector<std::vector<int>> map(3);
+        for (int k = 1; k < 3; ++k) {
+          QCOMPARE(runs[k].numLabels, r.numLabels);
+          Eigen::MatrixXd overlap = Eigen::MatrixXd::Zero(r.numLabels, r.numLabels);
+          for (std::size_t i = 0; i < meshes.size(); ++i)
+            for (int f = 0; f < meshes[i].numFaces(); ++f)
+              overlap(runs[k].shapes[i].refinedLabels[f], r.shapes[i].refinedLabels[f]) +=
+                  meshes[i].faceAreas()[f] / meshes[i].totalArea();
+          map[k] = hungarianMaximize(overlap).rowToColumn;
+          const double agreement = hungarianMaximize(overlap).total / static_cast<double>(meshes.size());
+          QVERIFY2(std::abs(a.ensembleAgreement[k - 1] - agreement) < 1e-9, qPrintable(QString::number(agreement)));
+          QVERIFY(agreement > 0.5 && agreement <= 1.0 + 1e-12);
+          anyDisagreement |= agreement < 1.0 - 1e-9;
+        }
+        QVERIFY2(anyDisagreement, "the three seeds gave the same labels: the vote would not be tested");
+        for (std::size_t i = 0; i < meshes.size(); ++i)
+          for (int f = 0; f < meshes[i].numFaces(); ++f) {
+            const auto vote = [&](auto member) {
+              const int l0 = (runs[0].shapes[i].*member)[f], l1 = map[1][(runs[1].shapes[i].*member)[f]],
+                        l2 = map[2][(runs[2].shapes[i].*member)[f]];
+              return l1 == l2 ? l1 : l0;  // two agree (l0 == l1 or l0 == l2 gives l0 too), else run 1's
+            };
+            QCOMPARE(a.shapes[i].refinedLabels[f], vote(&CosegShapeResult::refinedLabels));
+            QCOMPARE(a.shapes[i].initialLabels[f], vote(&CosegShapeResult::initialLabels));
+          }
+        QCOMPARE(a.shapes[0].segments, r.shapes[0].segments);  // the reference run's segments
       } else if (variant == 6) {
         QVERIFY(
             std::find(a.notes.begin(), a.notes.end(),
@@ -346,6 +426,7 @@ class TestCosegPipeline : public QObject {
         [](CosegOptions& b) { b.minClusterCoverage = 1.5; },
         [](CosegOptions& b) { b.baggingRounds = -1; },
         [](CosegOptions& b) { b.baggingFraction = 0.0; },
+        [](CosegOptions& b) { b.ensembleRuns = 0; },
         [](CosegOptions& b) {
           b.baggingRounds = 5;
           b.clustering = CosegOptions::Clustering::KMeans;

@@ -15,6 +15,7 @@
 #include <random>
 #include <set>
 
+#include "eval/labeling_accuracy.h"
 #include "geometry/ray_caster.h"
 #include "labeling/graph_labeling.h"
 #include "learning/clustering.h"
@@ -48,6 +49,7 @@ void validate(const CosegOptions& o) {
   if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
   if (o.maxExpansionCycles < 1) bad("maxExpansionCycles must be >= 1");
   if (o.refineRounds < 1) bad("refineRounds must be >= 1");
+  if (o.ensembleRuns < 1) bad("ensembleRuns must be >= 1");
   if (o.baggingRounds < 0) bad("baggingRounds must be >= 0");
   if (!(o.baggingFraction > 0.0 && o.baggingFraction <= 1.0)) bad("baggingFraction must be in (0, 1]");
   if (o.baggingRounds > 0 && (o.clustering != CosegOptions::Clustering::CentroidLinkage || o.minClusterCoverage > 0.0))
@@ -544,8 +546,9 @@ std::vector<int> cosegPerObjectSegmentation(const Mesh& mesh, const Eigen::Matri
   return mergeSmallSegments(mesh, splitByConnectivity(mesh, r.labels), o.minSegmentArea, o.maxSegmentsPerShape);
 }
 
-CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control) {
-  validate(o);
+namespace {
+// One run of the pipeline (stages 1-5) for one seed; cosegment adds the ensemble over seeds.
+CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control) {
   CosegResult res;
   const std::size_t S = input.size();
   res.shapes.resize(S);
@@ -1173,6 +1176,116 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   } else {
     endStage("refinement");
   }
+  return res;
+}
+
+}  // namespace
+
+LabelIdMap alignLabelIds(const std::vector<const std::vector<int>*>& run,
+                         const std::vector<const std::vector<int>*>& reference,
+                         const std::vector<const Eigen::VectorXd*>& faceAreas, int numLabels) {
+  const std::size_t S = run.size();
+  if (reference.size() != S || faceAreas.size() != S || numLabels < 1)
+    throw InvalidInput("alignLabelIds: one labeling of the run, one of the reference and the face areas per shape");
+  Eigen::MatrixXd overlap =
+      Eigen::MatrixXd::Zero(numLabels, numLabels);  // rows: the run's ids, columns: the reference's
+  for (std::size_t i = 0; i < S; ++i) {
+    const std::vector<int>&a = *run[i], &b = *reference[i];
+    const Eigen::VectorXd& w = *faceAreas[i];
+    if (a.size() != b.size() || static_cast<Eigen::Index>(a.size()) != w.size())
+      throw InvalidInput("alignLabelIds: labelings and face areas of shape " + std::to_string(i) + " differ in size");
+    const double total = w.sum();
+    if (!(total > 0.0)) continue;
+    for (std::size_t f = 0; f < a.size(); ++f)
+      if (a[f] >= 0 && a[f] < numLabels && b[f] >= 0 && b[f] < numLabels)
+        overlap(a[f], b[f]) += w[static_cast<Eigen::Index>(f)] / total;
+  }
+  const AssignmentResult best = hungarianMaximize(overlap);
+  return {best.rowToColumn, S > 0 ? best.total / static_cast<double>(S) : 0.0};
+}
+
+std::vector<int> voteLabels(const std::vector<const std::vector<int>*>& runs, const std::vector<std::vector<int>>& maps,
+                            int numLabels) {
+  if (runs.empty() || maps.size() != runs.size() || numLabels < 1)
+    throw InvalidInput("voteLabels: at least the reference run, and one id map per run");
+  const std::vector<int>& ref = *runs.front();
+  for (std::size_t r = 1; r < runs.size(); ++r)
+    if (runs[r]->size() != ref.size() || static_cast<int>(maps[r].size()) != numLabels)
+      throw InvalidInput("voteLabels: run " + std::to_string(r) + " has another number of faces or no full id map");
+  std::vector<int> out(ref.size());
+  std::vector<int> count(static_cast<std::size_t>(numLabels));
+  for (std::size_t f = 0; f < ref.size(); ++f) {
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      const int l = (*runs[r])[f];
+      if (l < 0 || l >= numLabels) continue;
+      const int mapped = r == 0 ? l : maps[r][static_cast<std::size_t>(l)];
+      if (mapped >= 0 && mapped < numLabels) ++count[static_cast<std::size_t>(mapped)];
+    }
+    const int most = *std::max_element(count.begin(), count.end());
+    int label = ref[f];
+    if (most > 0 && (label < 0 || label >= numLabels || count[static_cast<std::size_t>(label)] < most))
+      label = static_cast<int>(std::find(count.begin(), count.end(), most) - count.begin());
+    out[f] = label;
+  }
+  return out;
+}
+
+CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control) {
+  validate(o);
+  if (o.ensembleRuns <= 1) return cosegmentOnce(input, o, control);
+  const int K = o.ensembleRuns;
+  const auto t0 = std::chrono::steady_clock::now();
+  CosegOptions one = o;
+  one.ensembleRuns = 1;
+  CosegResult res = cosegmentOnce(input, one, control.sub(0.0, 1.0 / K));
+  const double referenceSeconds = secondsSince(t0);
+  const int L = res.numLabels;
+  const std::size_t S = res.shapes.size();
+  std::vector<CosegResult> runs;
+  std::vector<std::vector<int>> maps(1);  // per voting run: its cluster id -> the reference's (run 0: unused)
+  std::vector<const std::vector<int>*> reference;
+  std::vector<const Eigen::VectorXd*> areas;
+  for (std::size_t i = 0; i < S; ++i)
+    if (res.shapes[i].used) {
+      reference.push_back(&res.shapes[i].refinedLabels);
+      areas.push_back(&input[i].mesh->faceAreas());
+    }
+  for (int k = 1; k < K; ++k) {
+    one.seed = o.seed + static_cast<std::uint64_t>(k);
+    CosegResult r = cosegmentOnce(input, one, control.sub(static_cast<double>(k) / K, static_cast<double>(k + 1) / K));
+    bool votes = r.numLabels == L && L > 0;
+    for (std::size_t i = 0; i < S && votes; ++i) votes = r.shapes[i].used == res.shapes[i].used;
+    if (!votes) {
+      res.notes.push_back("ensemble: the run with seed " + std::to_string(one.seed) + " gave " +
+                          std::to_string(r.numLabels) + " clusters (or used other shapes) and did not vote");
+      res.ensembleAgreement.push_back(-1.0);
+      continue;
+    }
+    std::vector<const std::vector<int>*> labels;
+    for (std::size_t i = 0; i < S; ++i)
+      if (res.shapes[i].used) labels.push_back(&r.shapes[i].refinedLabels);
+    LabelIdMap m = alignLabelIds(labels, reference, areas, L);
+    res.ensembleAgreement.push_back(m.agreement);
+    maps.push_back(std::move(m.toReference));
+    runs.push_back(std::move(r));
+  }
+  for (std::size_t i = 0; i < S; ++i) {
+    CosegShapeResult& sr = res.shapes[i];
+    if (!sr.used) continue;
+    std::vector<const std::vector<int>*> initial{&sr.initialLabels}, refined{&sr.refinedLabels};
+    for (const CosegResult& r : runs) {
+      initial.push_back(&r.shapes[i].initialLabels);
+      refined.push_back(&r.shapes[i].refinedLabels);
+    }
+    std::vector<int> newInitial = voteLabels(initial, maps, L);
+    std::vector<int> newRefined = voteLabels(refined, maps, L);
+    sr.initialLabels = std::move(newInitial);
+    sr.refinedLabels = std::move(newRefined);
+  }
+  res.timings.push_back({"ensemble: runs with seeds " + std::to_string(o.seed + 1) + ".." +
+                             std::to_string(o.seed + static_cast<std::uint64_t>(K - 1)) + " and the vote",
+                         std::max(0.0, secondsSince(t0) - referenceSeconds)});
   return res;
 }
 

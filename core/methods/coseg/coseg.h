@@ -170,6 +170,16 @@ struct CosegOptions {
   // examples this is a perfect stage 3 on the stage-2 segments: the initial labeling is the segment
   // oracle, and the refined one the ceiling of stages 4-5 for these segments. false = guided mode.
   bool exampleSegmentsOnly = false;
+  // Ensemble over seeds (pre-registered candidate ER3, docs/RESULTS.md "An ensemble over seeds"):
+  // > 1 = the whole pipeline (stages 1-5) runs this many times, with seeds seed, seed + 1, ...; run
+  // `seed` is the reference. Each other run's cluster ids are mapped to the reference's by the
+  // Hungarian method on their overlap (area(f) / area(shape of f) summed over the set's faces, on the
+  // refined labels; the same map serves the initial ones), and every face takes the label most runs
+  // give it (ties: the reference's label when it is among the most given, else the smallest id), for
+  // the initial and the refined labels separately, with no smoothing after. A run with another number
+  // of clusters does not vote (a note). Everything else in the result (segments, clusters, sigma,
+  // refinedEnergy, ...) is the reference run's. 1 = off (default); >= 1.
+  int ensembleRuns = 1;
   double dataWeight = 1.0;        // omega_data of eq. 4.10; > 0
   double smoothnessWeight = 3.0;  // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
   double minDihedral = 1e-3;      // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
@@ -239,6 +249,10 @@ struct CosegResult {
   double syncAgreementBefore = 0.0;
   double syncAgreementAfter = 0.0;
   int syncSweeps = 0;
+  // CosegOptions::ensembleRuns > 1: per other run (seed + 1, ...), the area-weighted share of the set's
+  // faces (each shape weighing the same) whose aligned refined label equals the reference's; -1 for a run
+  // that did not vote.
+  std::vector<double> ensembleAgreement;
   bool guided = false;  // stage 3 was label propagation from example shapes
 };
 
@@ -248,6 +262,26 @@ struct CosegResult {
 // the number of threads.
 CosegResult cosegment(const std::vector<CosegInputShape>& shapes, const CosegOptions& options = {},
                       const RunControl& control = {});
+
+// The two steps of the ensemble over seeds (CosegOptions::ensembleRuns), exposed for tests.
+// alignLabelIds: maps one run's label ids to a reference run's. Per shape i, faces weigh
+// faceAreas[i] / its sum (every shape weighs the same); O_ab = the weight of the faces with run label a
+// and reference label b; the map maximises the total O (Hungarian method). agreement = that total /
+// the number of shapes (1 = the runs agree everywhere up to the ids). Ids outside [0, numLabels) count
+// nowhere. Pre: one labeling of each and the areas per shape, sizes agree. Throws InvalidInput. Pure.
+struct LabelIdMap {
+  std::vector<int> toReference;  // per run id: the reference id (-1 = none)
+  double agreement = 0.0;
+};
+LabelIdMap alignLabelIds(const std::vector<const std::vector<int>*>& run,
+                         const std::vector<const std::vector<int>*>& reference,
+                         const std::vector<const Eigen::VectorXd*>& faceAreas, int numLabels);
+// voteLabels: per face, the label most runs give; runs[0] is the reference (its own ids), runs[r] is
+// mapped by maps[r] (numLabels entries; maps[0] is not read). Ties: the reference's label when it is
+// among the most given, else the smallest id; a face no run labels keeps the reference's label.
+// Pre: maps.size() == runs.size(), same face count. Throws InvalidInput. Pure.
+std::vector<int> voteLabels(const std::vector<const std::vector<int>*>& runs, const std::vector<std::vector<int>>& maps,
+                            int numLabels);
 
 // Stage 2 alone (exposed for tests and the GUI): candidate segments of one shape from its face
 // descriptors. Returns per-face segment ids 0..k-1 (each an edge-connected set of faces).

@@ -99,6 +99,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
     j["label_sync"] = {{"agreement_before", r.syncAgreementBefore},
                        {"agreement_after", r.syncAgreementAfter},
                        {"sweeps", r.syncSweeps}};
+  if (o.ensembleRuns > 1) j["ensemble_agreement"] = r.ensembleAgreement;
   j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
   j["disconnected_affinity"] = r.disconnectedAffinity;
   j["cluster_sizes"] = r.clusterSizes;
@@ -137,6 +138,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"data_weight", o.dataWeight},
       {"smoothness_weight", o.smoothnessWeight},
       {"refine_rounds", o.refineRounds},
+      {"ensemble_runs", o.ensembleRuns},
       {"bagging_rounds", o.baggingRounds},
       {"data_term", o.dataTerm == CosegOptions::DataTerm::SelfTrained ? "self-trained" : "gaussian"},
       {"self_train_folds", o.selfTrainFolds},
