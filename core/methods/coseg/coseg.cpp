@@ -1270,7 +1270,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     maps.push_back(std::move(m.toReference));
     runs.push_back(std::move(r));
   }
-  for (std::size_t i = 0; i < S; ++i) {
+  for (std::size_t i = 0; i < S && !runs.empty(); ++i) {  // no run voted: the reference's labels stand
     CosegShapeResult& sr = res.shapes[i];
     if (!sr.used) continue;
     std::vector<const std::vector<int>*> initial{&sr.initialLabels}, refined{&sr.refinedLabels};
