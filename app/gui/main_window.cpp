@@ -1294,6 +1294,8 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
   CosegOptions o;  // the fixed defaults of docs/RESULTS.md; L and the refinement from the dialog
   o.numLabels = request.guided ? 0 : std::max(1, request.labels);  // guided: L from the examples
   o.refine = !request.initialOnly;
+  o.seed = request.seed;
+  o.ensembleRuns = std::max(1, request.runs);
   o.cacheFolder = userCacheFolder("coseg");
   if (!request.guided && request.labelsTo > o.numLabels) {
     m_statusText->setText(
@@ -1369,12 +1371,15 @@ void MainWindow::startCosegmentation(const CosegRequest& request) {
         QStringList problems;
         for (const auto& s : r->written.shapes)
           if (s.status != "ok") problems << QString::fromStdString(s.name + ": " + s.status);
+        QString how = r->examples > 0 ? tr(", guided by %1 labelled shapes").arg(r->examples) : QString();
+        if (request.seed != 1) how += tr(", seed %1").arg(request.seed);
+        if (request.runs > 1) how += tr(", voted over %1 seeds").arg(request.runs);
         m_cosegSummary = tr("Co-segmented %1 of %2 shapes into %3 labels (%4 segments%5) in %6 s; written to %7")
                              .arg(r->written.written)
                              .arg(r->written.shapes.size())
                              .arg(r->numLabels)
                              .arg(r->numSegments)
-                             .arg(r->examples > 0 ? tr(", guided by %1 labelled shapes").arg(r->examples) : QString())
+                             .arg(how)
                              .arg(r->seconds, 0, 'f', 1)
                              .arg(QDir::toNativeSeparators(request.outDir));
         if (!problems.isEmpty()) m_cosegSummary += tr(". Not labelled: ") + problems.join(QStringLiteral("; "));
@@ -1453,6 +1458,27 @@ void MainWindow::cosegmentDatasetCommand() {
     labelsTo->setEnabled(!on && range->isChecked());
   });
   form->addRow(guided);
+  auto* seed = new QSpinBox(&dialog);
+  seed->setRange(1, 999999);
+  seed->setValue(1);
+  seed->setToolTip(
+      tr("The directions of the shape-diameter rays. The result depends on them: if a part came out wrong, "
+         "another seed is another draw"));
+  auto* runs = new QSpinBox(&dialog);
+  runs->setRange(1, 9);
+  runs->setValue(1);
+  runs->setToolTip(
+      tr("Co-segment with this many seeds (seed, seed + 1, ...) and give every face the label most runs "
+         "agree on: steadier on most sets, at this many times the cost"));
+  auto* seedRow = new QWidget(&dialog);
+  auto* seedLayout = new QHBoxLayout(seedRow);
+  seedLayout->setContentsMargins(0, 0, 0, 0);
+  seedLayout->addWidget(seed);
+  seedLayout->addWidget(new QLabel(tr("vote over"), seedRow));
+  seedLayout->addWidget(runs);
+  seedLayout->addWidget(new QLabel(tr("runs"), seedRow));
+  seedLayout->addStretch(1);
+  form->addRow(tr("Seed:"), seedRow);
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dialog);
   QObject::connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
   QObject::connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
@@ -1472,7 +1498,8 @@ void MainWindow::cosegmentDatasetCommand() {
     return;
   }
   startCosegmentation({folderEdit->text(), labels->value(), outEdit->text(), initialOnly->isChecked(),
-                       guided->isChecked(), range->isChecked() ? labelsTo->value() : 0});
+                       guided->isChecked(), range->isChecked() ? labelsTo->value() : 0,
+                       static_cast<std::uint64_t>(seed->value()), runs->value()});
 }
 
 void MainWindow::setOverviewCommand() {

@@ -183,6 +183,11 @@ class MainWindow : public QMainWindow {
     // outDir/L<L>, then a table to choose L by (CosegSweepDialog, sweepShown); the first L's folder
     // becomes the last result until another is chosen.
     int labelsTo = 0;
+    // The result depends on the seed of the SDF rays (docs/RESULTS.md "How much the table depends on
+    // the seed"): another seed is another draw, and runs > 1 votes per face over that many seeds
+    // (CosegOptions::ensembleRuns), which narrows the spread on most classes at runs times the cost.
+    std::uint64_t seed = 1;
+    int runs = 1;
   };
   // Runs the co-segmentation as a job (kind "co-segment", progress and Cancel in the status bar):
   // loads every mesh of the folder (unreadable ones are skipped and listed), core cosegment with

@@ -1117,6 +1117,28 @@ class TestMainWindow : public QObject {
              qPrintable(summary + " / eval labels: " + QString::number(scored["mean"].get<double>())));
   }
 
+  // Tools > Co-segment dataset with another seed and a vote over two runs: both reach core (report.json)
+  // and the summary says so.
+  void cosegmentDatasetSeedAndVote() {
+    namespace fs = std::filesystem;
+    const fs::path src = test::examples() / "glasses";
+    const fs::path set = fs::path(m_data.path().toStdString()) / "coseg_seed_set";
+    fs::create_directories(set);
+    for (const char* id : {"46", "47", "52", "53"})
+      fs::copy_file(src / (std::string(id) + ".off"), set / (std::string(id) + ".off"));
+    const QString out = QString::fromStdString((fs::path(m_data.path().toStdString()) / "coseg_seed_out").string());
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.startCosegmentation({QString::fromStdString(set.string()), 3, out, false, false, 0, 2, 2});
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
+    QVERIFY2(w.lastCosegSummary().contains("seed 2, voted over 2 seeds"), qPrintable(w.lastCosegSummary()));
+    const auto report = nlohmann::json::parse(readFileToString(fs::path(out.toStdString()) / "report.json"));
+    QCOMPARE(report["seed"].get<int>(), 2);
+    QCOMPARE(report["options"]["ensemble_runs"].get<int>(), 2);
+    QCOMPARE(report["ensemble_agreement"].size(), std::size_t(1));
+  }
+
   // Tools > Co-segment dataset, guided: three glasses, one with its label file. L and the label
   // names come from that shape, which keeps its labels; the others are labelled with its names.
   // A folder without any label file is refused with a message naming it, and nothing is written.
