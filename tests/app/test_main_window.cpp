@@ -15,6 +15,8 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
+#include <QDialogButtonBox>
+#include <QLineEdit>
 #include <QPushButton>
 #include <chrono>
 #include <fstream>
@@ -1130,7 +1132,37 @@ class TestMainWindow : public QObject {
     MainWindow w;
     w.show();
     QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
-    w.startCosegmentation({QString::fromStdString(set.string()), 3, out, false, false, 0, 2, 2});
+    // Through the dialog of Tools > Co-segment dataset: the folder and output fields, L = 3, the seed
+    // and the vote spin boxes (found by their tooltips), then OK.
+    bool filled = false;
+    QTimer::singleShot(50, &w, [&] {
+      auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+      if (!dialog) return;
+      QList<QLineEdit*> edits;  // the folder fields, in order (not the spin boxes' own line edits)
+      for (QLineEdit* e : dialog->findChildren<QLineEdit*>())
+        if (!qobject_cast<QAbstractSpinBox*>(e->parentWidget())) edits << e;
+      const QList<QSpinBox*> spins = dialog->findChildren<QSpinBox*>();
+      QSpinBox *labels = nullptr, *seed = nullptr, *runs = nullptr;
+      for (QSpinBox* b : spins) {
+        if (b->toolTip().startsWith("L:")) labels = b;
+        if (b->toolTip().contains("shape-diameter rays")) seed = b;
+        if (b->toolTip().contains("label most runs")) runs = b;
+      }
+      if (edits.size() < 2 || !labels || !seed || !runs) {
+        dialog->reject();  // fail on QVERIFY(filled) below instead of waiting on the dialog
+        return;
+      }
+      edits[0]->setText(QString::fromStdString(set.string()));
+      edits[1]->setText(out);
+      labels->setValue(3);
+      seed->setValue(2);
+      runs->setValue(2);
+      dialog->grab().save(QString(PARTSCOPE_BIN_DIR) + "/../test-screenshots/coseg_dialog.png");
+      filled = true;
+      dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    w.cosegmentDatasetCommand();
+    QVERIFY(filled);
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
     QVERIFY2(w.lastCosegSummary().contains("seed 2, voted over 2 seeds"), qPrintable(w.lastCosegSummary()));
     const auto report = nlohmann::json::parse(readFileToString(fs::path(out.toStdString()) / "report.json"));
