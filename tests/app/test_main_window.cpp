@@ -1135,9 +1135,12 @@ class TestMainWindow : public QObject {
     // Through the dialog of Tools > Co-segment dataset: the folder and output fields, L = 3, the seed
     // and the vote spin boxes (found by their tooltips), then OK.
     bool filled = false;
-    QTimer::singleShot(50, &w, [&] {
+    QTimer poll;  // until the dialog is up
+    poll.setInterval(20);
+    QObject::connect(&poll, &QTimer::timeout, &w, [&] {
       auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
       if (!dialog) return;
+      poll.stop();
       QList<QLineEdit*> edits;  // the folder fields, in order (not the spin boxes' own line edits)
       for (QLineEdit* e : dialog->findChildren<QLineEdit*>())
         if (!qobject_cast<QAbstractSpinBox*>(e->parentWidget())) edits << e;
@@ -1161,6 +1164,7 @@ class TestMainWindow : public QObject {
       filled = true;
       dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
     });
+    poll.start();
     w.cosegmentDatasetCommand();
     QVERIFY(filled);
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
