@@ -56,6 +56,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "clustering",
                         "refine-rounds",
                         "ensemble",
+                        "ensemble-mode",
                         "bagging",
                         "data-term",
                         "balance-terms",
@@ -104,6 +105,9 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
   o.ensembleRuns = static_cast<int>(args.intValue("ensemble", o.ensembleRuns));
   if (o.ensembleRuns < 1) throw UsageError("--ensemble N must be >= 1 (1 = one run)");
+  o.ensembleMode = choice<CosegOptions::EnsembleMode>(
+      args, "ensemble-mode", "vote",
+      {{"vote", CosegOptions::EnsembleMode::Vote}, {"medoid", CosegOptions::EnsembleMode::Medoid}});
   o.baggingRounds = static_cast<int>(args.intValue("bagging", o.baggingRounds));
   if (o.baggingRounds < 0) throw UsageError("--bagging N must be >= 0 (0 = off)");
   using C = CosegOptions;
@@ -552,7 +556,7 @@ PARTSCOPE_CLI_COMMAND("eval coseg",
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
                       "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] "
-                      "[--refine-rounds N] [--ensemble N] [--data-term "
+                      "[--refine-rounds N] [--ensemble N [--ensemble-mode vote|medoid]] [--data-term "
                       "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",

@@ -220,6 +220,17 @@ class TestCliCoseg : public QObject {
     QCOMPARE(agreement.size(), 2);  // the runs with seeds 2 and 3 against seed 1's
     for (const auto& a : agreement) QVERIFY(a.toDouble() > 0.0 && a.toDouble() <= 1.0 + 1e-12);
     QVERIFY(j["timings"].toObject().contains("ensemble: runs with seeds 2..3 and the vote"));
+    QCOMPARE(j["ensemble_seed"].toInt(), 1);  // the vote is written over the reference run
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--ensemble", "3", "--ensemble-mode", "medoid",
+                "--cache", m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject m = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(m["options"].toObject()["ensemble_mode"].toString(), QString("medoid"));
+    QCOMPARE(m["ensemble_agreement"].toArray().size(), 3);
+    QVERIFY(m["ensemble_seed"].toInt() >= 1 && m["ensemble_seed"].toInt() <= 3);
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--ensemble", "3", "--ensemble-mode", "mean"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--ensemble-mode"), r.err.constData());
     r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--ensemble", "0"});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("--ensemble N must be >= 1"), r.err.constData());

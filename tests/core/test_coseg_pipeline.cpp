@@ -228,6 +228,19 @@ class TestCosegPipeline : public QObject {
     // A face nobody labels stays the reference's (-1).
     const std::vector<int> none{-1};
     QCOMPARE(voteLabels({&none, &none}, {{}, id}, 3), (std::vector<int>{-1}));
+    // Medoid: run 0 is the outlier (half its area agrees with either other run), runs 1 and 2 are one
+    // labeling in permuted ids: 1 and 2 tie at 0.5 + 1, so the lower index wins.
+    const std::vector<int> m0{0, 1, 0, 1}, m1{0, 0, 1, 1}, m2{1, 1, 0, 0};
+    Eigen::VectorXd a4(4);
+    a4 << 1, 1, 1, 1;
+    std::vector<double> mean;
+    QCOMPARE(medoidLabeling({{&m0}, {&m1}, {&m2}}, {&a4}, 2, &mean), std::size_t(1));
+    QCOMPARE(mean, (std::vector<double>{0.5, 0.75, 0.75}));
+    QCOMPARE(medoidLabeling({{&m1}, {&m0}, {&m2}}, {&a4}, 2), std::size_t(0));
+    QCOMPARE(medoidLabeling({{&m0}, {&m2}, {&m1}}, {&a4}, 2), std::size_t(1));
+    QCOMPARE(medoidLabeling({{&m0}}, {&a4}, 2, &mean), std::size_t(0));
+    QCOMPARE(mean, (std::vector<double>{1.0}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, medoidLabeling({}, {&a4}, 2));
     // Bad input.
     QVERIFY_THROWS_EXCEPTION(InvalidInput, voteLabels({&r0, &v1}, {{}, id}, 3));  // face counts differ
     QVERIFY_THROWS_EXCEPTION(InvalidInput, voteLabels({&r0, &r1}, {{}}, 3));      // a map missing
@@ -289,8 +302,8 @@ class TestCosegPipeline : public QObject {
     // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
     // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
     // Variant 8: the cross-shape match graph (SY). Variant 9: label synchronisation after stage 3 (DS).
-    // Variant 10: the ensemble over three seeds (ER3).
-    for (int variant = 0; variant < 11; ++variant) {
+    // Variant 10: the ensemble over three seeds (ER3). Variant 11: its medoid mode (EM3).
+    for (int variant = 0; variant < 12; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -314,7 +327,8 @@ class TestCosegPipeline : public QObject {
       if (variant == 7) v.segmentContext = true;
       if (variant == 8) v.clustering = CosegOptions::Clustering::Matches;
       if (variant == 9) v.synchronizeLabels = true;
-      if (variant == 10) v.ensembleRuns = 3;
+      if (variant == 10 || variant == 11) v.ensembleRuns = 3;
+      if (variant == 11) v.ensembleMode = CosegOptions::EnsembleMode::Medoid;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -365,6 +379,38 @@ class TestCosegPipeline : public QObject {
         QVERIFY(a.syncAgreementAfter >= a.syncAgreementBefore && a.syncAgreementAfter <= 1.0);
         QCOMPARE(r.syncSweeps, 0);
         QCOMPARE(a.segmentCluster.size(), r.segmentCluster.size());
+      } else if (variant == 11) {
+        // The medoid recomputed here: the single run (seeds 1, 2, 3) with the largest sum of agreements
+        // with the other two (ties: the lower seed) is returned whole, labels and segments.
+        std::vector<CosegResult> runs{r};
+        for (std::uint64_t seed : {2u, 3u}) {
+          CosegOptions single = o;
+          single.seed = seed;
+          runs.push_back(cosegment(in, single));
+        }
+        std::vector<const Eigen::VectorXd*> areas;
+        for (const Mesh& m : meshes) areas.push_back(&m.faceAreas());
+        auto refinedOf = [&](const CosegResult& x) {
+          std::vector<const std::vector<int>*> l;
+          for (const CosegShapeResult& sr : x.shapes) l.push_back(&sr.refinedLabels);
+          return l;
+        };
+        std::vector<double> sum(3, 0.0);
+        for (int p = 0; p < 3; ++p)
+          for (int q = 0; q < 3; ++q)
+            if (p != q) sum[p] += alignLabelIds(refinedOf(runs[p]), refinedOf(runs[q]), areas, r.numLabels).agreement;
+        const int best = static_cast<int>(std::max_element(sum.begin(), sum.end()) - sum.begin());
+        QCOMPARE(a.ensembleSeed, static_cast<std::uint64_t>(best + 1));
+        QCOMPARE(static_cast<int>(a.ensembleAgreement.size()), 3);
+        for (int p = 0; p < 3; ++p) QVERIFY(std::abs(a.ensembleAgreement[p] - sum[p] / 2) < 1e-9);
+        for (std::size_t i = 0; i < meshes.size(); ++i) {
+          QCOMPARE(a.shapes[i].refinedLabels, runs[best].shapes[i].refinedLabels);
+          QCOMPARE(a.shapes[i].initialLabels, runs[best].shapes[i].initialLabels);
+          QCOMPARE(a.shapes[i].segments, runs[best].shapes[i].segments);
+        }
+        QCOMPARE(a.sigma, runs[best].sigma);
+        QVERIFY(std::any_of(a.notes.begin(), a.notes.end(),
+                            [](const std::string& n) { return n.find("(medoid)") != std::string::npos; }));
       } else if (variant == 10) {
         // The vote recomputed here from the three single runs (seeds 1, 2, 3): each other run's ids
         // mapped to run 1's by the largest overlap (area / shape area, refined labels), then per face

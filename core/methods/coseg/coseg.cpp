@@ -1231,6 +1231,28 @@ std::vector<int> voteLabels(const std::vector<const std::vector<int>*>& runs, co
   return out;
 }
 
+std::size_t medoidLabeling(const std::vector<std::vector<const std::vector<int>*>>& runs,
+                           const std::vector<const Eigen::VectorXd*>& faceAreas, int numLabels,
+                           std::vector<double>* meanAgreement) {
+  const std::size_t K = runs.size();
+  if (K == 0) throw InvalidInput("medoidLabeling: no run");
+  std::vector<double> sum(K, 0.0);
+  for (std::size_t a = 0; a < K; ++a)
+    for (std::size_t b = a + 1; b < K; ++b) {
+      const double g = alignLabelIds(runs[a], runs[b], faceAreas, numLabels).agreement;
+      sum[a] += g;
+      sum[b] += g;
+    }
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < K; ++k)
+    if (sum[k] > sum[best]) best = k;
+  if (meanAgreement) {
+    meanAgreement->clear();
+    for (double x : sum) meanAgreement->push_back(K > 1 ? x / static_cast<double>(K - 1) : 1.0);
+  }
+  return best;
+}
+
 CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control) {
   validate(o);
   if (o.ensembleRuns <= 1) return cosegmentOnce(input, o, control);
@@ -1238,54 +1260,96 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
   const auto t0 = std::chrono::steady_clock::now();
   CosegOptions one = o;
   one.ensembleRuns = 1;
-  CosegResult res = cosegmentOnce(input, one, control.sub(0.0, 1.0 / K));
-  const double referenceSeconds = secondsSince(t0);
-  const int L = res.numLabels;
-  const std::size_t S = res.shapes.size();
-  std::vector<CosegResult> runs;
-  std::vector<std::vector<int>> maps(1);  // per voting run: its cluster id -> the reference's (run 0: unused)
-  std::vector<const std::vector<int>*> reference;
+  std::vector<CosegResult> all;  // all[k]: the run with seed o.seed + k; all[0] is the reference
+  std::vector<double> runSeconds;
+  for (int k = 0; k < K; ++k) {
+    const auto tk = std::chrono::steady_clock::now();
+    one.seed = o.seed + static_cast<std::uint64_t>(k);
+    all.push_back(cosegmentOnce(input, one, control.sub(static_cast<double>(k) / K, static_cast<double>(k + 1) / K)));
+    runSeconds.push_back(secondsSince(tk));
+  }
+  const int L = all[0].numLabels;
+  const std::size_t S = all[0].shapes.size();
+  std::vector<std::string> notes;
+  // A run votes when it has the reference's clusters count and used shapes.
+  std::vector<char> votes(static_cast<std::size_t>(K), 1);
+  for (int k = 1; k < K; ++k) {
+    const CosegResult& r = all[static_cast<std::size_t>(k)];
+    bool ok = r.numLabels == L && L > 0;
+    for (std::size_t i = 0; i < S && ok; ++i) ok = r.shapes[i].used == all[0].shapes[i].used;
+    votes[static_cast<std::size_t>(k)] = ok;
+    if (!ok)
+      notes.push_back("ensemble: the run with seed " + std::to_string(o.seed + static_cast<std::uint64_t>(k)) +
+                      " gave " + std::to_string(r.numLabels) + " clusters (or used other shapes) and did not vote");
+  }
   std::vector<const Eigen::VectorXd*> areas;
   for (std::size_t i = 0; i < S; ++i)
-    if (res.shapes[i].used) {
-      reference.push_back(&res.shapes[i].refinedLabels);
-      areas.push_back(&input[i].mesh->faceAreas());
-    }
-  for (int k = 1; k < K; ++k) {
-    one.seed = o.seed + static_cast<std::uint64_t>(k);
-    CosegResult r = cosegmentOnce(input, one, control.sub(static_cast<double>(k) / K, static_cast<double>(k + 1) / K));
-    bool votes = r.numLabels == L && L > 0;
-    for (std::size_t i = 0; i < S && votes; ++i) votes = r.shapes[i].used == res.shapes[i].used;
-    if (!votes) {
-      res.notes.push_back("ensemble: the run with seed " + std::to_string(one.seed) + " gave " +
-                          std::to_string(r.numLabels) + " clusters (or used other shapes) and did not vote");
-      res.ensembleAgreement.push_back(-1.0);
-      continue;
-    }
+    if (all[0].shapes[i].used) areas.push_back(&input[i].mesh->faceAreas());
+  auto refinedOf = [&](int k) {
     std::vector<const std::vector<int>*> labels;
     for (std::size_t i = 0; i < S; ++i)
-      if (res.shapes[i].used) labels.push_back(&r.shapes[i].refinedLabels);
-    LabelIdMap m = alignLabelIds(labels, reference, areas, L);
-    res.ensembleAgreement.push_back(m.agreement);
-    maps.push_back(std::move(m.toReference));
-    runs.push_back(std::move(r));
-  }
-  for (std::size_t i = 0; i < S && !runs.empty(); ++i) {  // no run voted: the reference's labels stand
-    CosegShapeResult& sr = res.shapes[i];
-    if (!sr.used) continue;
-    std::vector<const std::vector<int>*> initial{&sr.initialLabels}, refined{&sr.refinedLabels};
-    for (const CosegResult& r : runs) {
-      initial.push_back(&r.shapes[i].initialLabels);
-      refined.push_back(&r.shapes[i].refinedLabels);
+      if (all[0].shapes[i].used) labels.push_back(&all[static_cast<std::size_t>(k)].shapes[i].refinedLabels);
+    return labels;
+  };
+
+  std::size_t chosen = 0;
+  std::vector<double> agreement;
+  if (o.ensembleMode == CosegOptions::EnsembleMode::Medoid) {
+    // The voting runs' medoid is returned whole.
+    std::vector<int> voting;
+    std::vector<std::vector<const std::vector<int>*>> labelings;
+    for (int k = 0; k < K; ++k)
+      if (votes[static_cast<std::size_t>(k)]) {
+        voting.push_back(k);
+        labelings.push_back(refinedOf(k));
+      }
+    std::vector<double> mean;
+    chosen = static_cast<std::size_t>(voting[medoidLabeling(labelings, areas, L, &mean)]);
+    agreement.assign(static_cast<std::size_t>(K), -1.0);
+    for (std::size_t v = 0; v < voting.size(); ++v) agreement[static_cast<std::size_t>(voting[v])] = mean[v];
+    notes.push_back("ensemble: the run with seed " + std::to_string(o.seed + chosen) + " of seeds " +
+                    std::to_string(o.seed) + ".." + std::to_string(o.seed + static_cast<std::uint64_t>(K - 1)) +
+                    " agrees best with the others (medoid)");
+  } else {
+    CosegResult& res = all[0];
+    std::vector<std::vector<int>> maps(1);  // per voting run: its cluster id -> the reference's (run 0: unused)
+    std::vector<std::size_t> voters;
+    const std::vector<const std::vector<int>*> reference = refinedOf(0);
+    for (int k = 1; k < K; ++k) {
+      if (!votes[static_cast<std::size_t>(k)]) {
+        agreement.push_back(-1.0);
+        continue;
+      }
+      LabelIdMap m = alignLabelIds(refinedOf(k), reference, areas, L);
+      agreement.push_back(m.agreement);
+      maps.push_back(std::move(m.toReference));
+      voters.push_back(static_cast<std::size_t>(k));
     }
-    std::vector<int> newInitial = voteLabels(initial, maps, L);
-    std::vector<int> newRefined = voteLabels(refined, maps, L);
-    sr.initialLabels = std::move(newInitial);
-    sr.refinedLabels = std::move(newRefined);
+    // Vote into copies first: the alignment above read the reference's labels in place.
+    for (std::size_t i = 0; i < S && !voters.empty(); ++i) {  // no run voted: the reference's labels stand
+      CosegShapeResult& sr = res.shapes[i];
+      if (!sr.used) continue;
+      std::vector<const std::vector<int>*> initial{&sr.initialLabels}, refined{&sr.refinedLabels};
+      for (std::size_t k : voters) {
+        initial.push_back(&all[k].shapes[i].initialLabels);
+        refined.push_back(&all[k].shapes[i].refinedLabels);
+      }
+      std::vector<int> newInitial = voteLabels(initial, maps, L);
+      std::vector<int> newRefined = voteLabels(refined, maps, L);
+      sr.initialLabels = std::move(newInitial);
+      sr.refinedLabels = std::move(newRefined);
+    }
   }
-  res.timings.push_back({"ensemble: runs with seeds " + std::to_string(o.seed + 1) + ".." +
-                             std::to_string(o.seed + static_cast<std::uint64_t>(K - 1)) + " and the vote",
-                         std::max(0.0, secondsSince(t0) - referenceSeconds)});
+  CosegResult res = std::move(all[chosen]);
+  res.ensembleAgreement = std::move(agreement);
+  res.ensembleSeed = o.seed + chosen;
+  res.notes.insert(res.notes.end(), notes.begin(), notes.end());
+  const double others = std::max(0.0, secondsSince(t0) - runSeconds[chosen]);
+  res.timings.push_back({o.ensembleMode == CosegOptions::EnsembleMode::Medoid
+                             ? "ensemble: the other runs and the medoid"
+                             : "ensemble: runs with seeds " + std::to_string(o.seed + 1) + ".." +
+                                   std::to_string(o.seed + static_cast<std::uint64_t>(K - 1)) + " and the vote",
+                         others});
   return res;
 }
 

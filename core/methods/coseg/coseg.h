@@ -179,7 +179,13 @@ struct CosegOptions {
   // the initial and the refined labels separately, with no smoothing after. A run with another number
   // of clusters does not vote (a note). Everything else in the result (segments, clusters, sigma,
   // refinedEnergy, ...) is the reference run's. 1 = off (default); >= 1.
+  // Medoid (pre-registered candidate EM3, docs/RESULTS.md "The medoid of runs over seeds"): instead of
+  // a vote, the whole result of the one run that agrees best with the others is returned (the largest
+  // sum over the other runs of alignLabelIds' agreement on the refined labels; ties: the lower seed), so
+  // labels, segments and clusters stay one coherent run.
+  enum class EnsembleMode { Vote, Medoid };
   int ensembleRuns = 1;
+  EnsembleMode ensembleMode = EnsembleMode::Vote;
   double dataWeight = 1.0;        // omega_data of eq. 4.10; > 0
   double smoothnessWeight = 3.0;  // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
   double minDihedral = 1e-3;      // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
@@ -251,9 +257,11 @@ struct CosegResult {
   int syncSweeps = 0;
   // CosegOptions::ensembleRuns > 1: per other run (seed + 1, ...), the area-weighted share of the set's
   // faces (each shape weighing the same) whose aligned refined label equals the reference's; -1 for a run
-  // that did not vote.
+  // that did not vote. Medoid mode: per run (seed, seed + 1, ...), its mean agreement with the other
+  // voting runs (-1: did not vote), and the seed of the run returned.
   std::vector<double> ensembleAgreement;
-  bool guided = false;  // stage 3 was label propagation from example shapes
+  std::uint64_t ensembleSeed = 0;  // 0 = no ensemble
+  bool guided = false;             // stage 3 was label propagation from example shapes
 };
 
 // Pre: options valid (InvalidInput otherwise). Shapes that cannot be processed are reported in
@@ -282,6 +290,13 @@ LabelIdMap alignLabelIds(const std::vector<const std::vector<int>*>& run,
 // Pre: maps.size() == runs.size(), same face count. Throws InvalidInput. Pure.
 std::vector<int> voteLabels(const std::vector<const std::vector<int>*>& runs, const std::vector<std::vector<int>>& maps,
                             int numLabels);
+
+// medoidLabeling: of runs (each one labeling per shape, in the same ids space or not), the index of the
+// one with the largest sum of alignLabelIds agreements with the others; ties: the lower index. With
+// meanAgreement, each run's mean agreement with the others (1 for a single run). Throws InvalidInput.
+std::size_t medoidLabeling(const std::vector<std::vector<const std::vector<int>*>>& runs,
+                           const std::vector<const Eigen::VectorXd*>& faceAreas, int numLabels,
+                           std::vector<double>* meanAgreement = nullptr);
 
 // Stage 2 alone (exposed for tests and the GUI): candidate segments of one shape from its face
 // descriptors. Returns per-face segment ids 0..k-1 (each an edge-connected set of faces).

@@ -99,7 +99,10 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
     j["label_sync"] = {{"agreement_before", r.syncAgreementBefore},
                        {"agreement_after", r.syncAgreementAfter},
                        {"sweeps", r.syncSweeps}};
-  if (o.ensembleRuns > 1) j["ensemble_agreement"] = r.ensembleAgreement;
+  if (o.ensembleRuns > 1) {
+    j["ensemble_agreement"] = r.ensembleAgreement;
+    j["ensemble_seed"] = r.ensembleSeed;  // the run returned (the reference when voting)
+  }
   j["eigenvalues"] = std::vector<double>(r.eigenvalues.data(), r.eigenvalues.data() + r.eigenvalues.size());
   j["disconnected_affinity"] = r.disconnectedAffinity;
   j["cluster_sizes"] = r.clusterSizes;
@@ -139,6 +142,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"smoothness_weight", o.smoothnessWeight},
       {"refine_rounds", o.refineRounds},
       {"ensemble_runs", o.ensembleRuns},
+      {"ensemble_mode", o.ensembleMode == CosegOptions::EnsembleMode::Medoid ? "medoid" : "vote"},
       {"bagging_rounds", o.baggingRounds},
       {"data_term", o.dataTerm == CosegOptions::DataTerm::SelfTrained ? "self-trained" : "gaussian"},
       {"self_train_folds", o.selfTrainFolds},
