@@ -84,6 +84,45 @@ void Args::rejectUnknown(const std::vector<std::string>& known) const {
     if (std::find(known.begin(), known.end(), k) == known.end()) throw UsageError("unknown option --" + k);
 }
 
+int displayWidth(const std::string& utf8) {
+  int width = 0;
+  for (std::size_t i = 0; i < utf8.size();) {
+    const auto c = static_cast<unsigned char>(utf8[i]);
+    const int len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || i + static_cast<std::size_t>(len) > utf8.size()) {  // invalid or cut: one column a byte
+      ++width;
+      ++i;
+      continue;
+    }
+    char32_t cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
+    bool valid = true;
+    for (int k = 1; k < len; ++k) {
+      const auto t = static_cast<unsigned char>(utf8[i + static_cast<std::size_t>(k)]);
+      valid = valid && (t >> 6) == 0x2;
+      cp = (cp << 6) | (t & 0x3F);
+    }
+    if (!valid) {
+      ++width;
+      ++i;
+      continue;
+    }
+    i += static_cast<std::size_t>(len);
+    const bool combining = (cp >= 0x0300 && cp <= 0x036F) || (cp >= 0x1AB0 && cp <= 0x1AFF) ||
+                           (cp >= 0x20D0 && cp <= 0x20FF) || (cp >= 0xFE20 && cp <= 0xFE2F);
+    const bool wide =
+        (cp >= 0x1100 && cp <= 0x115F) || (cp >= 0x2E80 && cp <= 0xA4CF) || (cp >= 0xAC00 && cp <= 0xD7A3) ||
+        (cp >= 0xF900 && cp <= 0xFAFF) || (cp >= 0xFE30 && cp <= 0xFE4F) || (cp >= 0xFF00 && cp <= 0xFF60) ||
+        (cp >= 0xFFE0 && cp <= 0xFFE6) || (cp >= 0x1F300 && cp <= 0x1F64F) || (cp >= 0x20000 && cp <= 0x3FFFD);
+    width += combining ? 0 : wide ? 2 : 1;
+  }
+  return width;
+}
+
+std::string padRight(const std::string& text, int width) {
+  const int w = displayWidth(text);
+  return w >= width ? text : text + std::string(static_cast<std::size_t>(width - w), ' ');
+}
+
 std::map<std::string, Command>& registry() {
   static std::map<std::string, Command> commands;
   return commands;

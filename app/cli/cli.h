@@ -53,6 +53,13 @@ T choice(const Args& args, const std::string& name, const std::string& fallback,
   throw UsageError("--" + name + " must be " + names);
 }
 
+// Terminal columns of UTF-8 text: 2 for East Asian wide characters, 0 for combining marks and
+// continuation bytes, 1 otherwise (invalid bytes count 1 each).
+int displayWidth(const std::string& utf8);
+// text followed by spaces up to `width` display columns (nothing added when it is wider): a table cell
+// that lines up for names such as "brille_ü" or "眼镜", where printf's %-20s counts bytes.
+std::string padRight(const std::string& text, int width);
+
 struct Command {
   std::string name;                // "info", or two words for a sub-command: "eval coseg"
   std::string usage;               // one line: "info MESH [--labels FILE] [--json]"

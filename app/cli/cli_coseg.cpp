@@ -363,8 +363,8 @@ int runEvalCoseg(const Args& args) {
               r.numLabels, r.numSegments, r.sigma);
   std::printf("  %-16s %10s %10s\n", "shape", "initial %", "refined %");
   for (std::size_t e = 0; e < ev.evaluated.size(); ++e)
-    std::printf("  %-16s %10.1f %10.1f\n", r.shapes[ev.evaluated[e]].name.c_str(), 100.0 * ev.initial.perShape[e],
-                100.0 * ev.refined.perShape[e]);
+    std::printf("  %s %10.1f %10.1f\n", padRight(r.shapes[ev.evaluated[e]].name, 16).c_str(),
+                100.0 * ev.initial.perShape[e], 100.0 * ev.refined.perShape[e]);
   std::printf("  %-16s %10.1f %10.1f\n", "mean", 100.0 * ev.initial.mean, 100.0 * ev.refined.mean);
   for (const auto& s : r.shapes)
     if (!s.used) std::printf("  skipped %s: %s\n", s.name.c_str(), s.status.c_str());

@@ -115,7 +115,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
   for (const Row& row : rows) {
     const ShapeEntry& e = *row.e;
     if (!e.loaded) {
-      std::printf("  %-20s %s\n", e.name.c_str(), e.error.c_str());
+      std::printf("  %s %s\n", padRight(e.name, 20).c_str(), e.error.c_str());
       continue;
     }
     std::string labels = "none";
@@ -127,14 +127,14 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
       labels = "unusable: " + e.labelError;
     }
     if (!(row.r.faces > 0 && row.r.totalArea > 0)) labels = kNoUsableFaces;
-    std::printf("  %-20s %9d %6d %10d %8d %6d  %s\n", e.name.c_str(), row.r.faces, row.r.components,
+    std::printf("  %s %9d %6d %10d %8d %6d  %s\n", padRight(e.name, 20).c_str(), row.r.faces, row.r.components,
                 row.r.boundaryLoops, row.r.nonManifoldEdges + row.r.nonManifoldVertices, row.r.degenerateFaces,
                 labels.c_str());
   }
   if (!set.vocabulary.empty()) {
     std::printf("labels (shapes that have each):\n");
     for (std::size_t k = 0; k < set.vocabulary.size(); ++k)
-      std::printf("  %-24s %d of %d\n", set.vocabulary[k].c_str(), shapesWith[k], labelled);
+      std::printf("  %s %d of %d\n", padRight(set.vocabulary[k], 24).c_str(), shapesWith[k], labelled);
   }
   if (problems > 0)
     std::printf("%d shapes cannot be read, have no faces or have unusable labels (see above)\n", problems);
@@ -185,7 +185,7 @@ int runInfo(const Args& args) {
     std::printf("labels from %s:\n", source.c_str());
     std::printf("  %-24s %10s %14s %8s\n", "label", "faces", "area", "area %");
     for (const auto& l : st.labels)
-      std::printf("  %-24s %10d %14.6g %7.2f%%\n", l.name.c_str(), l.faces, l.area,
+      std::printf("  %s %10d %14.6g %7.2f%%\n", padRight(l.name, 24).c_str(), l.faces, l.area,
                   r.totalArea > 0 ? 100.0 * l.area / r.totalArea : 0.0);
     std::printf("  %-24s %10d %14.6g %7.2f%%\n", "(unlabelled)", st.unlabelledFaces, st.unlabelledArea,
                 r.totalArea > 0 ? 100.0 * st.unlabelledArea / r.totalArea : 0.0);
@@ -342,8 +342,8 @@ int runCompare(const Args& args) {
       if (r.labelToReference[static_cast<std::size_t>(i)] == static_cast<int>(k))
         matched += (matched.empty() ? "" : ", ") + labelName(labels, i);
     const auto& p = r.parts[k];
-    std::printf("  %-24s %-24s %7.2f%% %10.2f%% %6.3f\n", p.name.c_str(), matched.empty() ? "-" : matched.c_str(),
-                pct(p.area), pct(p.agreeing), p.iou);
+    std::printf("  %s %s %7.2f%% %10.2f%% %6.3f\n", padRight(p.name, 24).c_str(),
+                padRight(matched.empty() ? "-" : matched, 24).c_str(), pct(p.area), pct(p.agreeing), p.iou);
   }
   if (!r.confusions.empty()) std::printf("largest confusions (%% of the compared area):\n");
   for (std::size_t k = 0; k < r.confusions.size() && k < 5; ++k) {
@@ -413,10 +413,10 @@ int runEvalLabels(const Args& args) {
   std::printf("  %-24s %10s\n", "shape", "accuracy %");
   for (const ResultShapeScore& r : scores.shapes) {
     if (r.evaluated)
-      std::printf("  %-24s %10.2f%s%s\n", r.name.c_str(), 100.0 * r.accuracy, r.problem.empty() ? "" : "  ",
+      std::printf("  %s %10.2f%s%s\n", padRight(r.name, 24).c_str(), 100.0 * r.accuracy, r.problem.empty() ? "" : "  ",
                   r.problem.c_str());
     else
-      std::printf("  %-24s %10s  %s\n", r.name.c_str(), "-", r.problem.c_str());
+      std::printf("  %s %10s  %s\n", padRight(r.name, 24).c_str(), "-", r.problem.c_str());
   }
   std::printf("mean: %.2f%% over %d shapes\n", 100.0 * scores.mean, scores.evaluated);
   if (setMode)

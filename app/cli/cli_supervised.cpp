@@ -301,7 +301,7 @@ int runCorrespond(const Args& args) {
   }
   std::printf("%-20s %8s %10s %10s %6s %6s\n", "label", "matched", "area A %", "area B %", "seg A", "seg B");
   for (const auto& p : rep["parts"])
-    std::printf("%-20s %8s %10.2f %10.2f %6d %6d\n", p["label"].get<std::string>().c_str(),
+    std::printf("%s %8s %10.2f %10.2f %6d %6d\n", padRight(p["label"].get<std::string>(), 20).c_str(),
                 p["matched"].get<bool>() ? "yes" : "no", 100 * p["area_a"].get<double>(),
                 100 * p["area_b"].get<double>(), p["segments_a"].get<int>(), p["segments_b"].get<int>());
   std::printf("%zu inter-mesh arcs; descriptors %.2f s, pairing + joint labeling %.2f s; written to %s\n",

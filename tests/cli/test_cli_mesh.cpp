@@ -100,6 +100,22 @@ class TestCliMesh : public QObject {
     QVERIFY2(r.err.contains("no meshes"), r.err.constData());
   }
 
+  // Names with non-ASCII characters line up in the tables: printf's %-20s counts bytes, the CLI pads
+  // by display columns (ü is one column in two bytes, each of 眼镜 two columns in three bytes).
+  void tablesLineUpForNonAsciiNames() {
+    QDir().mkpath(tmp("utf8"));
+    QVERIFY(QFile::copy(example("glasses/47.off"), tmp("utf8/47.off")));
+    QVERIFY(QFile::copy(example("glasses/47.off"), tmp("utf8/brille_ü.off")));
+    QVERIFY(QFile::copy(example("glasses/47.off"), tmp("utf8/眼镜.off")));
+    const CliRun r = runCli({"info", tmp("utf8")});
+    QCOMPARE(r.code, 0);
+    const QString out = QString::fromUtf8(r.out);
+    const QString faces = QStringLiteral("     4052");  // %9d
+    QVERIFY2(out.contains(QStringLiteral("  47") + QString(18 + 1, ' ') + faces), r.out.constData());
+    QVERIFY2(out.contains(QStringLiteral("  brille_ü") + QString(12 + 1, ' ') + faces), r.out.constData());
+    QVERIFY2(out.contains(QStringLiteral("  眼镜") + QString(16 + 1, ' ') + faces), r.out.constData());
+  }
+
   void renameLabelsNamesAResult() {
     // A "result" for two glasses with anonymous names, one corrupt result file, a mesh without one.
     QDir().mkpath(tmp("rn_shapes"));
