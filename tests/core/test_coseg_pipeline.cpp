@@ -303,6 +303,19 @@ class TestCosegPipeline : public QObject {
     // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
     // Variant 8: the cross-shape match graph (SY). Variant 9: label synchronisation after stage 3 (DS).
     // Variant 10: the ensemble over three seeds (ER3). Variant 11: its medoid mode (EM3).
+    // Both are checked against the single runs with seeds 1 (r), 2 and 3, computed once.
+    std::vector<CosegResult> seedRuns;
+    auto singleRuns = [&]() -> const std::vector<CosegResult>& {
+      if (seedRuns.empty()) {
+        seedRuns.push_back(r);
+        for (std::uint64_t seed : {2u, 3u}) {
+          CosegOptions single = o;
+          single.seed = seed;
+          seedRuns.push_back(cosegment(in, single));
+        }
+      }
+      return seedRuns;
+    };
     for (int variant = 0; variant < 12; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
@@ -382,12 +395,7 @@ class TestCosegPipeline : public QObject {
       } else if (variant == 11) {
         // The medoid recomputed here: the single run (seeds 1, 2, 3) with the largest sum of agreements
         // with the other two (ties: the lower seed) is returned whole, labels and segments.
-        std::vector<CosegResult> runs{r};
-        for (std::uint64_t seed : {2u, 3u}) {
-          CosegOptions single = o;
-          single.seed = seed;
-          runs.push_back(cosegment(in, single));
-        }
+        const std::vector<CosegResult>& runs = singleRuns();
         std::vector<const Eigen::VectorXd*> areas;
         for (const Mesh& m : meshes) areas.push_back(&m.faceAreas());
         auto refinedOf = [&](const CosegResult& x) {
@@ -415,12 +423,7 @@ class TestCosegPipeline : public QObject {
         // The vote recomputed here from the three single runs (seeds 1, 2, 3): each other run's ids
         // mapped to run 1's by the largest overlap (area / shape area, refined labels), then per face
         // the label two runs agree on, else run 1's. Run 1 is r (same options, one run).
-        std::vector<CosegResult> runs{r};
-        for (std::uint64_t seed : {2u, 3u}) {
-          CosegOptions single = o;
-          single.seed = seed;
-          runs.push_back(cosegment(in, single));
-        }
+        const std::vector<CosegResult>& runs = singleRuns();
         QCOMPARE(static_cast<int>(a.ensembleAgreement.size()), 2);
         bool anyDisagreement = false;
         std::vector<std::vector<int>> map(3);
