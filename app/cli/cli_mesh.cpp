@@ -55,15 +55,17 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
     const ShapeEntry* e;
     MeshReport r;
     double unlabelledShare = 0.0;  // of the area, when labelled
+    bool noSurface = false;        // readable, but no faces or zero area: every method skips it
   };
   std::vector<Row> rows;
   std::vector<int> shapesWith(set.vocabulary.size(), 0);
   int readable = 0, labelled = 0, problems = 0;
   for (const ShapeEntry& e : set.shapes) {
-    Row row{&e, {}, 0.0};
+    Row row{&e, {}, 0.0, false};
     if (e.loaded) {
       ++readable;
       row.r = computeMeshReport(e.mesh);
+      row.noSurface = !(row.r.faces > 0 && row.r.totalArea > 0);
       if (e.labels) {
         ++labelled;
         const LabelStatistics st = computeLabelStatistics(e.mesh, *e.labels);
@@ -72,8 +74,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
           shapesWith[k] += st.labels[k].faces > 0 ? 1 : 0;
       }
     }
-    const bool empty = e.loaded && !(row.r.faces > 0 && row.r.totalArea > 0);
-    problems += !e.loaded || empty || !e.labelError.empty() ? 1 : 0;
+    problems += !e.loaded || row.noSurface || !e.labelError.empty() ? 1 : 0;
     rows.push_back(row);
   }
   if (args.flag("json")) {
@@ -95,7 +96,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
         sj["non_manifold_vertices"] = row.r.nonManifoldVertices;
         sj["degenerate_faces"] = row.r.degenerateFaces;
         sj["duplicate_faces"] = row.r.duplicateFaces;
-        if (!(row.r.faces > 0 && row.r.totalArea > 0)) sj["error"] = kNoUsableFaces;
+        if (row.noSurface) sj["error"] = kNoUsableFaces;
       }
       sj["labels_file"] = e.labelPath ? nlohmann::json(e.labelPath->string()) : nlohmann::json(nullptr);
       if (!e.labelError.empty()) sj["labels_error"] = e.labelError;
@@ -126,7 +127,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
     } else if (!e.labelError.empty()) {
       labels = "unusable: " + e.labelError;
     }
-    if (!(row.r.faces > 0 && row.r.totalArea > 0)) labels = kNoUsableFaces;
+    if (row.noSurface) labels = kNoUsableFaces;
     std::printf("  %s %9d %6d %10d %8d %6d  %s\n", padRight(e.name, 20).c_str(), row.r.faces, row.r.components,
                 row.r.boundaryLoops, row.r.nonManifoldEdges + row.r.nonManifoldVertices, row.r.degenerateFaces,
                 labels.c_str());

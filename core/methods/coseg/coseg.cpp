@@ -1311,7 +1311,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
                     std::to_string(o.seed) + ".." + std::to_string(o.seed + static_cast<std::uint64_t>(K - 1)) +
                     " agrees best with the others (medoid)");
   } else {
-    CosegResult& res = all[0];
+    CosegResult& ref = all[0];              // voted into in place
     std::vector<std::vector<int>> maps(1);  // per voting run: its cluster id -> the reference's (run 0: unused)
     std::vector<std::size_t> voters;
     const std::vector<const std::vector<int>*> reference = refinedOf(0);
@@ -1327,7 +1327,7 @@ CosegResult cosegment(const std::vector<CosegInputShape>& input, const CosegOpti
     }
     // Vote into copies first: the alignment above read the reference's labels in place.
     for (std::size_t i = 0; i < S && !voters.empty(); ++i) {  // no run voted: the reference's labels stand
-      CosegShapeResult& sr = res.shapes[i];
+      CosegShapeResult& sr = ref.shapes[i];
       if (!sr.used) continue;
       std::vector<const std::vector<int>*> initial{&sr.initialLabels}, refined{&sr.refinedLabels};
       for (std::size_t k : voters) {
