@@ -123,7 +123,7 @@ OverviewSheet renderOverview(ShapeSet set, int tileSize, const std::function<boo
     OverviewTile t;
     t.name = QString::fromStdString(e.name);
     t.meshPath = QString::fromStdU16String(e.meshPath.u16string());
-    if (!e.loaded || !(e.mesh.numFaces() > 0 && e.mesh.totalArea() > 0.0)) {  // as info: nothing to draw
+    if (!e.loaded || !e.mesh.hasSurface()) {  // as info: nothing to draw
       t.note = !e.loaded                ? QString::fromStdString(e.error)
                : e.mesh.numFaces() == 0 ? QObject::tr("the mesh has no faces")
                                         : QObject::tr("the mesh has zero area");

@@ -72,8 +72,7 @@ CloudTrees buildCloudTrees(const std::vector<PointCloud>& perRadius) {
 }
 
 double meshScale(const Mesh& mesh) {
-  if (mesh.numFaces() == 0 || !(mesh.totalArea() > 0.0))
-    throw InvalidInput("face descriptors: mesh '" + mesh.name() + "' has no faces or zero area");
+  if (!mesh.hasSurface()) throw InvalidInput("face descriptors: mesh '" + mesh.name() + "' has no faces or zero area");
   return 1.0 / std::sqrt(mesh.totalArea());
 }
 

@@ -74,8 +74,7 @@ void checkUp(const Eigen::Vector3d& up) {
 Eigen::Vector3d estimateUpAxis(const Mesh& mesh, const Eigen::Vector3d& prior,
                                std::vector<UpAxisCandidate>* candidatesOut) {
   checkUp(prior);
-  if (mesh.numFaces() < 1 || !(mesh.totalArea() > 0.0))
-    throw InvalidInput("estimateUpAxis: the mesh needs faces with positive area");
+  if (!mesh.hasSurface()) throw InvalidInput("estimateUpAxis: the mesh needs faces with positive area");
   // Area-weighted surface centroid and covariance (triangle centroids as samples: enough for the
   // axes of a shape, and robust to uneven tessellation, unlike vertex PCA).
   const auto& C = mesh.faceCentroids();

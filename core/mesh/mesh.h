@@ -61,6 +61,8 @@ class Mesh {
   const Vertices& faceNormals() const { return m_normals; }  // unit; zero for degenerate faces
   const Vertices& faceCentroids() const { return m_centroids; }
   double totalArea() const { return m_totalArea; }
+  // At least one face and a positive total area: what every pipeline needs to work on.
+  bool hasSurface() const { return numFaces() > 0 && m_totalArea > 0.0; }
   Eigen::Vector3d boundsMin() const { return m_min; }
   Eigen::Vector3d boundsMax() const { return m_max; }
   double boundingDiagonal() const { return (m_max - m_min).norm(); }

@@ -117,6 +117,19 @@ class TestMesh : public QObject {
     }
   }
 
+  void hasSurfaceNeedsFacesAndArea() {
+    QVERIFY(test::unitCube().hasSurface());
+    QVERIFY(!Mesh().hasSurface());  // no vertices, no faces
+    Mesh::Vertices V(3, 3);
+    V << 0, 0, 0, 1, 0, 0, 2, 0, 0;                     // collinear
+    QVERIFY(!Mesh(V, Mesh::Faces(0, 3)).hasSurface());  // vertices only (a point cloud)
+    Mesh::Faces F(1, 3);
+    F << 0, 1, 2;
+    QVERIFY(!Mesh(V, F).hasSurface());  // one face of zero area
+    V.row(2) << 0, 1, 0;
+    QVERIFY(Mesh(V, F).hasSurface());
+  }
+
   void bowTieVertexIsNonManifold() {
     Mesh::Vertices V(5, 3);
     V << 0, 0, 0, 1, 1, 0, -1, 1, 0, 1, -1, 0, -1, -1, 0;

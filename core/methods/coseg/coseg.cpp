@@ -567,7 +567,7 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
       sr.status = "skipped: " + (input[i].loadError.empty() ? std::string("mesh not loaded") : input[i].loadError);
       continue;
     }
-    if (m->numFaces() == 0 || !(m->totalArea() > 0.0)) {
+    if (!m->hasSurface()) {
       sr.status = "skipped: mesh has no faces or zero area";
       continue;
     }

@@ -28,7 +28,7 @@ double secondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 void checkMesh(const Mesh& mesh, const char* what) {
-  if (mesh.numFaces() == 0 || !(mesh.totalArea() > 0.0))
+  if (!mesh.hasSurface())
     throw InvalidInput(std::string(what) + ": mesh '" + mesh.name() + "' has no faces or zero area");
 }
 

@@ -13,8 +13,7 @@
 namespace partscope {
 
 PartialCut cutGeodesicBall(const Mesh& mesh, double fraction, std::uint64_t seed) {
-  if (mesh.numFaces() == 0 || !(mesh.totalArea() > 0.0))
-    throw InvalidInput("partial cut: mesh '" + mesh.name() + "' has no faces or zero area");
+  if (!mesh.hasSurface()) throw InvalidInput("partial cut: mesh '" + mesh.name() + "' has no faces or zero area");
   if (!(fraction >= 0.0 && fraction < 1.0)) throw InvalidInput("partial cut: fraction must be in [0, 1)");
   const int F = mesh.numFaces(), V = mesh.numVertices();
   const int start = areaWeightedFace(mesh, seed * 0x9E3779B97F4A7C15ull + 0xC077);
@@ -48,7 +47,8 @@ PartialCut cutGeodesicBall(const Mesh& mesh, double fraction, std::uint64_t seed
   cut.vertexMap.assign(static_cast<std::size_t>(V), -1);
   for (int v = 0; v < V; ++v) {
     const int k = nearest[static_cast<std::size_t>(v)];
-    if (k >= 0) cut.vertexMap[static_cast<std::size_t>(v)] = remap[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])];
+    if (k >= 0)
+      cut.vertexMap[static_cast<std::size_t>(v)] = remap[static_cast<std::size_t>(kept[static_cast<std::size_t>(k)])];
   }
   return cut;
 }
