@@ -55,6 +55,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "snap-up",
                         "clustering",
                         "refine-rounds",
+                        "gaussian-components",
                         "ensemble",
                         "ensemble-mode",
                         "bagging",
@@ -103,6 +104,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.segmentContext = args.flag("segment-context");
   o.synchronizeLabels = args.flag("synchronize-labels");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
+  o.gaussian.components = static_cast<int>(args.intValue("gaussian-components", o.gaussian.components));
+  if (o.gaussian.components < 1) throw UsageError("--gaussian-components K must be >= 1 (1 = the thesis)");
   o.ensembleRuns = static_cast<int>(args.intValue("ensemble", o.ensembleRuns));
   if (o.ensembleRuns < 1) throw UsageError("--ensemble N must be >= 1 (1 = one run)");
   o.ensembleMode = choice<CosegOptions::EnsembleMode>(
@@ -556,7 +559,8 @@ PARTSCOPE_CLI_COMMAND("eval coseg",
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
                       "[--seed N] "
                       "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] "
-                      "[--refine-rounds N] [--ensemble N [--ensemble-mode vote|medoid]] [--data-term "
+                      "[--refine-rounds N] [--gaussian-components K] [--ensemble N [--ensemble-mode vote|medoid]] "
+                      "[--data-term "
                       "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",

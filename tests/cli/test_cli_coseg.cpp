@@ -249,6 +249,8 @@ class TestCliCoseg : public QObject {
                              csvPath,
                              "--refine-rounds",
                              "2",
+                             "--gaussian-components",
+                             "3",
                              "--merge-opposite-sides",
                              "--segment-context",
                              "--min-cluster-coverage",
@@ -263,6 +265,7 @@ class TestCliCoseg : public QObject {
     QVERIFY2(r.code == 0, r.err.constData());
     const QJsonObject j = QJsonDocument::fromJson(r.out).object();
     QCOMPARE(j["options"].toObject()["refine_rounds"].toInt(), 2);
+    QCOMPARE(j["options"].toObject()["gaussian_components"].toInt(), 3);
     QVERIFY(j["options"].toObject()["merge_opposite_sides"].toBool());
     QVERIFY(j["options"].toObject()["segment_context"].toBool());
     QCOMPARE(j["options"].toObject()["min_cluster_coverage"].toDouble(), 0.5);
@@ -300,6 +303,10 @@ class TestCliCoseg : public QObject {
     const CliRun bad = runCli({"eval", "coseg", glasses(), "--labels", "3", "--refine-rounds", "0", "--no-cache"});
     QCOMPARE(bad.code, 1);
     QVERIFY(bad.err.contains("--refine-rounds"));
+    const CliRun badComponents =
+        runCli({"eval", "coseg", glasses(), "--labels", "3", "--gaussian-components", "0", "--no-cache"});
+    QCOMPARE(badComponents.code, 1);
+    QVERIFY(badComponents.err.contains("--gaussian-components"));
     const CliRun badFeatures =
         runCli({"eval", "coseg", glasses(), "--labels", "3", "--segment-features", "deep", "--no-cache"});
     QCOMPARE(badFeatures.code, 1);

@@ -303,6 +303,7 @@ class TestCosegPipeline : public QObject {
     // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
     // Variant 8: the cross-shape match graph (SY). Variant 9: label synchronisation after stage 3 (DS).
     // Variant 10: the ensemble over three seeds (ER3). Variant 11: its medoid mode (EM3).
+    // Variant 12: three Gaussian components per cluster in stage 4 (GM3).
     // Both are checked against the single runs with seeds 1 (r), 2 and 3, computed once.
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
@@ -316,7 +317,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 12; ++variant) {
+    for (int variant = 0; variant < 13; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -342,6 +343,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 9) v.synchronizeLabels = true;
       if (variant == 10 || variant == 11) v.ensembleRuns = 3;
       if (variant == 11) v.ensembleMode = CosegOptions::EnsembleMode::Medoid;
+      if (variant == 12) v.gaussian.components = 3;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -353,8 +355,8 @@ class TestCosegPipeline : public QObject {
       const double acc = setLabelingAccuracy(va, a.numLabels, 2).mean;
       qInfo("variant %d: refined %.1f%%", variant, 100 * acc);
       QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
-      if (variant == 0 || variant == 2) {
-        // Rounds and the data term change stages 4-5 only: the initial clustering is untouched.
+      if (variant == 0 || variant == 2 || variant == 12) {
+        // Rounds, the data term and the mixtures change stages 4-5 only: the initial clustering is untouched.
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].initialLabels, r.shapes[i].initialLabels);
       }
       if (variant == 2) {
@@ -372,6 +374,10 @@ class TestCosegPipeline : public QObject {
         QVERIFY(differs);
       } else if (variant == 1) {
         QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);  // medians do not depend on the weights
+      } else if (variant == 12) {
+        // Three components per cluster fit the same initial clusters better than one Gaussian.
+        QVERIFY2(a.modelLogLikelihood > r.modelLogLikelihood + 1e-6,
+                 qPrintable(QString("%1 vs %2").arg(a.modelLogLikelihood).arg(r.modelLogLikelihood)));
       } else if (variant == 5) {
         // The three histogram terms became one (term 0); area and geometry terms are the default's.
         QVERIFY(a.dissimilarityTermMedians[0] > 0.0);

@@ -49,6 +49,7 @@ void validate(const CosegOptions& o) {
   if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
   if (o.maxExpansionCycles < 1) bad("maxExpansionCycles must be >= 1");
   if (o.refineRounds < 1) bad("refineRounds must be >= 1");
+  if (o.gaussian.components < 1) bad("gaussian.components must be >= 1");
   if (o.ensembleRuns < 1) bad("ensembleRuns must be >= 1");
   if (o.baggingRounds < 0) bad("baggingRounds must be >= 0");
   if (!(o.baggingFraction > 0.0 && o.baggingFraction <= 1.0)) bad("baggingFraction must be in (0, 1]");

@@ -131,8 +131,12 @@ struct CosegOptions {
   int baggingRounds = 0;
   double baggingFraction = 0.8;  // (0, 1]
   // Statistical model and refinement.
-  GaussianFitOptions gaussian;  // eq. 4.7 (one component, as in the thesis)
-  bool refine = true;           // run stage 5
+  // eq. 4.7: one Gaussian per cluster, as in the thesis (components = 1). components = K > 1 = a
+  // mixture of K Gaussians per cluster fitted by EM (pre-registered candidate GM3, docs/RESULTS.md
+  // "Parts with several modes"): a part whose faces form several descriptor groups (the top and the
+  // bottom of a seat, legs of different heights) is then modelled by one component each.
+  GaussianFitOptions gaussian;
+  bool refine = true;  // run stage 5
   // Rounds of stage 4 + 5. The thesis fits the models once, to the initial clusters (1). Each later
   // round refits the Gaussians and priors to the previous round's refined labels of the whole set
   // and runs the alpha-expansion again from them (EM-style alternation, as in GrabCut [Rother et
