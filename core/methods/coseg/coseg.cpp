@@ -548,17 +548,87 @@ std::vector<int> cosegPerObjectSegmentation(const Mesh& mesh, const Eigen::Matri
 }
 
 namespace {
-// One run of the pipeline (stages 1-5) for one seed; cosegment adds the ensemble over seeds.
-CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control) {
-  CosegResult res;
-  const std::size_t S = input.size();
-  res.shapes.resize(S);
-  auto stageClock = std::chrono::steady_clock::now();
-  auto endStage = [&](const char* name) {
+// The working state of one run of the pipeline (stages 1-5) over the set, with each stage a member
+// function that run() calls in order. A plain record, not a class with invariants: each field is
+// what one stage computes for the later ones, named as in the thesis where it has a name there.
+struct CosegRun {
+  CosegRun(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control)
+      : input(input),
+        o(o),
+        control(control),
+        S(input.size()),
+        stageClock(std::chrono::steady_clock::now()),
+        normalized(S),
+        faceDesc(S),
+        errors(S),
+        cache(o.cacheFolder),
+        cachePtr(o.cacheFolder.empty() ? nullptr : &cache) {
+    res.shapes.resize(S);
+  }
+  CosegRun(const CosegRun&) = delete;  // cachePtr points into the object
+  CosegRun& operator=(const CosegRun&) = delete;
+
+  CosegResult run() {
+    checkInput();
+    faceDescriptorStage();
+    segmentationStage();
+    segmentDescriptorStage();
+    clusteringStage();
+    modelStage();
+    refinementStage();
+    return std::move(res);
+  }
+
+  void endStage(const char* name) {
     res.timings.push_back({name, secondsSince(stageClock)});
     stageClock = std::chrono::steady_clock::now();
-  };
+  }
+  void checkInput();              // skip what cannot be processed, warn about what the descriptors tolerate
+  void faceDescriptorStage();     // stage 1, after the scale normalisation and the optional co-alignment
+  void segmentationStage();       // stage 2
+  void segmentDescriptorStage();  // stage 3: the segment descriptors of the whole set
+  void clusteringStage();         // stage 3: eq. 4.3-4.6 and the clustering, or the guided propagation
+  void modelStage();              // stage 4
+  void refinementStage();         // stage 5
+  void computeSelfDescriptors(double from, double to, const char* useName, const char* fallback);
+  Eigen::MatrixXd dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const;
+  std::vector<int> propagate(const Eigen::MatrixXd& Dm) const;
+  void fitModels(std::vector<int> CosegShapeResult::*labelsOf);
+  Eigen::MatrixXd modelLogPosteriors(const Eigen::MatrixXd& X) const;
+  void trainSelf(std::vector<int> CosegShapeResult::*labelsOf, const RunControl& c);
+  void refineAll(const RunControl& refControl);
 
+  const std::vector<CosegInputShape>& input;
+  const CosegOptions& o;
+  const RunControl& control;
+  const std::size_t S;
+  CosegResult res;
+  std::chrono::steady_clock::time_point stageClock;
+  bool guided = false;  // some shape carries example labels
+  // Stages 1-2, per shape.
+  std::vector<Mesh> normalized;  // unit area
+  std::vector<Eigen::MatrixXd> faceDesc;
+  std::vector<std::string> errors;
+  CosegDescriptorCache cache;
+  const CosegDescriptorCache* cachePtr;  // null: no cache folder
+  std::vector<CosegFaceDescriptorOptions> shapeOpt;
+  std::vector<FaceDescriptors> selfDesc;  // the supervised descriptors, when a variant needs them
+  // Stage 3, per segment of the set.
+  std::vector<CosegSegmentDescriptor> segDesc;
+  std::vector<std::vector<std::vector<int>>> segFaces;                      // [shape][segment] -> faces
+  std::vector<std::vector<Eigen::VectorXd>> richHist;                       // SegmentFeatures::Supervised
+  std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> context;  // segmentContext
+  int n = 0;                                                                // segments of the set
+  int usedShapes = 0;
+  int L = 0;                      // clusters
+  std::vector<int> exampleLabel;  // guided mode, per segment (-1 = none)
+  // Stages 4-5.
+  std::vector<GaussianMixture> models;
+  std::vector<char> haveModel;
+  std::vector<Eigen::MatrixXd> selfLogP;
+};
+
+void CosegRun::checkInput() {
   // Input checks: skip what cannot be processed, warn about what the descriptors tolerate.
   for (std::size_t i = 0; i < S; ++i) {
     CosegShapeResult& sr = res.shapes[i];
@@ -599,20 +669,17 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
       sr.example = fits && any;
     }
   }
-  const bool guided = std::any_of(res.shapes.begin(), res.shapes.end(),
-                                  [](const CosegShapeResult& sr) { return sr.used && sr.example; });
+  guided = std::any_of(res.shapes.begin(), res.shapes.end(),
+                       [](const CosegShapeResult& sr) { return sr.used && sr.example; });
   res.guided = guided;
+}
 
-  // Stage 1 + 2 per shape. Meshes are scale-normalised (unit area) first: the descriptors are
+void CosegRun::faceDescriptorStage() {
+  // Stage 1 per shape. Meshes are scale-normalised (unit area) first: the descriptors are
   // scale-free already, but the SDF and PCA see the same units across the set.
-  std::vector<Mesh> normalized(S);
-  std::vector<Eigen::MatrixXd> faceDesc(S);
-  std::vector<std::string> errors(S);
-  CosegDescriptorCache cache(o.cacheFolder);
-  const CosegDescriptorCache* cachePtr = o.cacheFolder.empty() ? nullptr : &cache;
   CosegFaceDescriptorOptions dopt = o.descriptors;
   dopt.sdf.seed = o.seed;
-  std::vector<CosegFaceDescriptorOptions> shapeOpt(S, dopt);
+  shapeOpt.assign(S, dopt);
   std::atomic<std::size_t> done{0};
   const RunControl descControl = control.sub(0.0, 0.7);
   forEachShape(S, o.parallel, [&](std::size_t i) {
@@ -686,7 +753,9 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
       res.shapes[i].status = "skipped: descriptors failed: " + errors[i];
     }
   endStage("face descriptors");
+}
 
+void CosegRun::segmentationStage() {
   forEachShape(S, o.parallel, [&](std::size_t i) {
     CosegShapeResult& sr = res.shapes[i];
     if (!sr.used) return;
@@ -714,33 +783,33 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
     }
   control.checkpoint(75, 100, "coseg: per-object segmentation");
   endStage("per-object segmentation");
+}
 
-  // Orientation-free supervised descriptors (cached per mesh), for the self-trained data term and
-  // the rich segment features. They are computed on the input mesh (its faces are the normalised
-  // mesh's faces; every block is scale-free), so the cache is shared with the supervised commands.
-  // A shape whose descriptors fail keeps an empty matrix and a warning.
-  std::vector<FaceDescriptors> selfDesc;
-  auto computeSelfDescriptors = [&](double from, double to, const char* useName, const char* fallback) {
-    FaceDescriptorOptions fo = o.selfTrainDescriptors;
-    if (fo.cacheDir.empty()) fo.cacheDir = o.cacheFolder;
-    fo.seed = o.seed;
-    selfDesc.resize(S);
-    for (std::size_t i = 0; i < S; ++i) {
-      if (!res.shapes[i].used) continue;
-      try {
-        selfDesc[i] = computeFaceDescriptors(*input[i].mesh, fo,
-                                             control.sub(from + (to - from) * i / S, from + (to - from) * (i + 1) / S));
-      } catch (const Cancelled&) {
-        throw;
-      } catch (const std::exception& e) {
-        res.shapes[i].warnings.push_back(std::string(useName) + ": descriptors failed (" + e.what() + "): " + fallback);
-      }
+// Orientation-free supervised descriptors (cached per mesh), for the self-trained data term and
+// the rich segment features. They are computed on the input mesh (its faces are the normalised
+// mesh's faces; every block is scale-free), so the cache is shared with the supervised commands.
+// A shape whose descriptors fail keeps an empty matrix and a warning.
+void CosegRun::computeSelfDescriptors(double from, double to, const char* useName, const char* fallback) {
+  FaceDescriptorOptions fo = o.selfTrainDescriptors;
+  if (fo.cacheDir.empty()) fo.cacheDir = o.cacheFolder;
+  fo.seed = o.seed;
+  selfDesc.resize(S);
+  for (std::size_t i = 0; i < S; ++i) {
+    if (!res.shapes[i].used) continue;
+    try {
+      selfDesc[i] = computeFaceDescriptors(*input[i].mesh, fo,
+                                           control.sub(from + (to - from) * i / S, from + (to - from) * (i + 1) / S));
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      res.shapes[i].warnings.push_back(std::string(useName) + ": descriptors failed (" + e.what() + "): " + fallback);
     }
-  };
+  }
+}
 
+void CosegRun::segmentDescriptorStage() {
   // Stage 3: segment descriptors of the whole set.
-  std::vector<CosegSegmentDescriptor> segDesc;
-  std::vector<std::vector<std::vector<int>>> segFaces(S);
+  segFaces.assign(S, {});
   for (std::size_t i = 0; i < S; ++i) {
     const CosegShapeResult& sr = res.shapes[i];
     if (!sr.used) continue;
@@ -751,7 +820,7 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
       res.segmentShape.push_back(static_cast<int>(i));
     }
   }
-  const int n = static_cast<int>(segDesc.size());
+  n = static_cast<int>(segDesc.size());
   res.numSegments = n;
   if (n == 0) {
     std::string why;
@@ -761,7 +830,6 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
   // Rich segment features (SegmentFeatures::Supervised): per segment, one area-weighted histogram
   // per supervised column, over the column's 1st-99th percentile range among the set's faces. A
   // shape without descriptors gets uniform histograms (and its warning says why).
-  std::vector<std::vector<Eigen::VectorXd>> richHist;
   if (o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised) {
     computeSelfDescriptors(0.75, 0.78, "rich segment features", "uniform histograms used");
     int cols = 0;
@@ -802,9 +870,7 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
       }
     }
   }
-  const auto* rich = richHist.empty() ? nullptr : &richHist;
   // Candidate CTX (CosegOptions::segmentContext): per set segment, the context histograms.
-  std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> context;
   if (o.segmentContext) {
     int g = 0;
     for (std::size_t i = 0; i < S; ++i) {
@@ -815,38 +881,41 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
       g += sr.numSegments;
     }
   }
-  // eq. 4.3 of every pair of segments, with the context term of CTX when it is on.
-  auto dissimilarities = [&](bool balance, std::array<double, kCosegDissimilarityTerms>* medians) {
-    Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, balance, medians, rich);
-    if (!context.empty())
-      for (int a = 0; a < n; ++a)
-        for (int b = a + 1; b < n; ++b) {
-          double s2 = Dm(a, b) * Dm(a, b);
-          for (int d = 0; d < kCosegFaceDescriptors; ++d) {
-            const double e = earthMoversDistance1D(context[a][d], context[b][d], 1.0 / context[a][d].size());
-            s2 += e * e;
-          }
-          Dm(a, b) = Dm(b, a) = std::sqrt(s2);
-        }
-    return Dm;
-  };
-  int usedShapes = 0;
+  usedShapes = 0;
   for (const auto& sr : res.shapes) usedShapes += sr.used ? 1 : 0;
   for (auto& sr : res.shapes)
     if (sr.used && sr.numSegments < o.numLabels)
       sr.warnings.push_back("fewer candidate segments (" + std::to_string(sr.numSegments) + ") than labels (" +
                             std::to_string(o.numLabels) + ")");
   endStage("segment descriptors");
+}
 
+// eq. 4.3 of every pair of segments, with the context term of CTX when it is on.
+Eigen::MatrixXd CosegRun::dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const {
+  Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, balance, medians, richHist.empty() ? nullptr : &richHist);
+  if (!context.empty())
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b) {
+        double s2 = Dm(a, b) * Dm(a, b);
+        for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+          const double e = earthMoversDistance1D(context[a][d], context[b][d], 1.0 / context[a][d].size());
+          s2 += e * e;
+        }
+        Dm(a, b) = Dm(b, a) = std::sqrt(s2);
+      }
+  return Dm;
+}
+
+void CosegRun::clusteringStage() {
   // Diffusion map of all segments, then clustering.
   // Guided: the label ids are the examples', so L is never reduced.
-  int L = guided ? o.numLabels : std::min(o.numLabels, n);
+  L = guided ? o.numLabels : std::min(o.numLabels, n);
   if (L < o.numLabels)
     res.notes.push_back("only " + std::to_string(n) + " segments in the set: L reduced from " +
                         std::to_string(o.numLabels) + " to " + std::to_string(L));
   std::vector<int> cluster(n, 0);
   // Guided mode: each example segment's area-majority example label (-1 = none of its faces labelled).
-  std::vector<int> exampleLabel(n, -1);
+  exampleLabel.assign(n, -1);
   if (guided) {
     int g = 0;
     for (std::size_t i = 0; i < S; ++i) {
@@ -865,45 +934,6 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
       g += sr.numSegments;
     }
   }
-  // Spreads exampleLabel to every segment over the cross-shape entries of Dm (see CosegOptions::Guidance).
-  auto propagate = [&](const Eigen::MatrixXd& Dm) {
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    std::vector<int> label = exampleLabel;
-    std::vector<double> best(n, kInf);
-    std::vector<int> from(n, -1);
-    auto relax = [&](int b) {  // b labelled: offer its label to the unlabelled segments of other shapes
-      for (int a = 0; a < n; ++a)
-        if (label[a] < 0 && res.segmentShape[a] != res.segmentShape[b] && Dm(a, b) < best[a]) {
-          best[a] = Dm(a, b);
-          from[a] = b;
-        }
-    };
-    for (int b = 0; b < n; ++b)
-      if (label[b] >= 0) relax(b);
-    if (o.guidance == CosegOptions::Guidance::Nearest) {
-      for (int a = 0; a < n; ++a)
-        if (label[a] < 0 && from[a] >= 0) label[a] = label[from[a]];
-    } else {
-      for (;;) {  // Prim's order; ties go to the lower segment index
-        int next = -1;
-        for (int a = 0; a < n; ++a)
-          if (label[a] < 0 && from[a] >= 0 && (next < 0 || best[a] < best[next])) next = a;
-        if (next < 0) break;
-        label[next] = label[from[next]];
-        relax(next);
-      }
-    }
-    // Left over: unlabelled segments of an example shape when no other shape has a label. They take
-    // the label of their most similar labelled segment, of any shape.
-    for (int a = 0; a < n; ++a)
-      if (label[a] < 0) {
-        int b = -1;
-        for (int c = 0; c < n; ++c)
-          if (exampleLabel[c] >= 0 && (b < 0 || Dm(a, c) < Dm(a, b))) b = c;
-        label[a] = b >= 0 ? exampleLabel[b] : 0;
-      }
-    return label;
-  };
   if (n >= 3) {
     Eigen::MatrixXd Dm = dissimilarities(o.balanceDissimilarityTerms, &res.dissimilarityTermMedians);
     // Diagnostic: does a segment's nearest neighbour in another shape carry the same part? (eval)
@@ -1014,45 +1044,54 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
   }
   control.checkpoint(80, 100, "coseg: clustering");
   endStage("clustering");
+}
 
+// Spreads exampleLabel to every segment over the cross-shape entries of Dm (see CosegOptions::Guidance).
+std::vector<int> CosegRun::propagate(const Eigen::MatrixXd& Dm) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<int> label = exampleLabel;
+  std::vector<double> best(n, kInf);
+  std::vector<int> from(n, -1);
+  auto relax = [&](int b) {  // b labelled: offer its label to the unlabelled segments of other shapes
+    for (int a = 0; a < n; ++a)
+      if (label[a] < 0 && res.segmentShape[a] != res.segmentShape[b] && Dm(a, b) < best[a]) {
+        best[a] = Dm(a, b);
+        from[a] = b;
+      }
+  };
+  for (int b = 0; b < n; ++b)
+    if (label[b] >= 0) relax(b);
+  if (o.guidance == CosegOptions::Guidance::Nearest) {
+    for (int a = 0; a < n; ++a)
+      if (label[a] < 0 && from[a] >= 0) label[a] = label[from[a]];
+  } else {
+    for (;;) {  // Prim's order; ties go to the lower segment index
+      int next = -1;
+      for (int a = 0; a < n; ++a)
+        if (label[a] < 0 && from[a] >= 0 && (next < 0 || best[a] < best[next])) next = a;
+      if (next < 0) break;
+      label[next] = label[from[next]];
+      relax(next);
+    }
+  }
+  // Left over: unlabelled segments of an example shape when no other shape has a label. They take
+  // the label of their most similar labelled segment, of any shape.
+  for (int a = 0; a < n; ++a)
+    if (label[a] < 0) {
+      int b = -1;
+      for (int c = 0; c < n; ++c)
+        if (exampleLabel[c] >= 0 && (b < 0 || Dm(a, c) < Dm(a, b))) b = c;
+      label[a] = b >= 0 ? exampleLabel[b] : 0;
+    }
+  return label;
+}
+
+void CosegRun::modelStage() {
   // Stage 4: Gaussian per cluster over the face descriptors; faces weighted by area / shape area
   // so each shape counts the same. Prior: summed area fractions of the cluster's segments.
-  // `labelsOf` gives the labeling the models are fitted to (initial, or the previous refinement).
-  // A class with fewer than kMinModelFaces faces keeps its previous model (none: fitted anyway).
-  std::vector<GaussianMixture> models(L);
-  std::vector<char> haveModel(L, 0);
-  auto fitModels = [&](auto&& labelsOf) {
-    std::vector<std::vector<std::pair<int, int>>> members(L);  // (shape, face)
-    std::vector<double> priors(L, 0.0);
-    for (std::size_t i = 0; i < S; ++i) {
-      const CosegShapeResult& sr = res.shapes[i];
-      if (!sr.used) continue;
-      const std::vector<int>& labels = labelsOf(sr);
-      for (int f = 0; f < static_cast<int>(labels.size()); ++f) {
-        members[labels[f]].emplace_back(static_cast<int>(i), f);
-        priors[labels[f]] += normalized[i].faceAreas()[f] / normalized[i].totalArea();
-      }
-    }
-    constexpr std::size_t kMinModelFaces = 10;
-    GaussianFitOptions go = o.gaussian;
-    go.seed = o.seed;
-    res.clusterPriors.assign(L, 0.0);
-    for (int c = 0; c < L; ++c) {
-      res.clusterPriors[c] = std::max(priors[c] / usedShapes, 1e-9);
-      if (haveModel[c] && members[c].size() < kMinModelFaces) continue;
-      if (members[c].empty()) continue;  // guided mode: a label no shape has; it gets no model
-      Eigen::MatrixXd X(members[c].size(), kCosegFaceDescriptors);
-      Eigen::VectorXd w(members[c].size());
-      for (std::size_t k = 0; k < members[c].size(); ++k) {
-        const auto [i, f] = members[c][k];
-        X.row(k) = faceDesc[i].row(f);
-        w[k] = normalized[i].faceAreas()[f] / normalized[i].totalArea() + 1e-12;
-      }
-      models[c] = fitGaussianMixture(X, w, go);
-      haveModel[c] = 1;
-    }
-  };
-  fitModels([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.initialLabels; });
+  models.assign(L, {});
+  haveModel.assign(L, 0);
+  fitModels(&CosegShapeResult::initialLabels);
   {
     double sum = 0.0;
     for (std::size_t i = 0; i < S; ++i) {
@@ -1077,92 +1116,130 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
     res.modelLogLikelihood = sum / usedShapes;
   }
   endStage("gaussian models");
+}
 
+// The models and priors of stage 4 fitted to the labeling `labelsOf` of every used shape (initial,
+// or the previous refinement). A class with fewer than kMinModelFaces faces keeps its previous model
+// (none: fitted anyway).
+void CosegRun::fitModels(std::vector<int> CosegShapeResult::*labelsOf) {
+  std::vector<std::vector<std::pair<int, int>>> members(L);  // (shape, face)
+  std::vector<double> priors(L, 0.0);
+  for (std::size_t i = 0; i < S; ++i) {
+    const CosegShapeResult& sr = res.shapes[i];
+    if (!sr.used) continue;
+    const std::vector<int>& labels = sr.*labelsOf;
+    for (int f = 0; f < static_cast<int>(labels.size()); ++f) {
+      members[labels[f]].emplace_back(static_cast<int>(i), f);
+      priors[labels[f]] += normalized[i].faceAreas()[f] / normalized[i].totalArea();
+    }
+  }
+  constexpr std::size_t kMinModelFaces = 10;
+  GaussianFitOptions go = o.gaussian;
+  go.seed = o.seed;
+  res.clusterPriors.assign(L, 0.0);
+  for (int c = 0; c < L; ++c) {
+    res.clusterPriors[c] = std::max(priors[c] / usedShapes, 1e-9);
+    if (haveModel[c] && members[c].size() < kMinModelFaces) continue;
+    if (members[c].empty()) continue;  // guided mode: a label no shape has; it gets no model
+    Eigen::MatrixXd X(members[c].size(), kCosegFaceDescriptors);
+    Eigen::VectorXd w(members[c].size());
+    for (std::size_t k = 0; k < members[c].size(); ++k) {
+      const auto [i, f] = members[c][k];
+      X.row(k) = faceDesc[i].row(f);
+      w[k] = normalized[i].faceAreas()[f] / normalized[i].totalArea() + 1e-12;
+    }
+    models[c] = fitGaussianMixture(X, w, go);
+    haveModel[c] = 1;
+  }
+}
+
+// log p(c | f) of eq. 4.8 over the classes that have a model; a class without one (guided mode:
+// no shape has that label) gets -inf, i.e. the capped data cost.
+Eigen::MatrixXd CosegRun::modelLogPosteriors(const Eigen::MatrixXd& X) const {
+  std::vector<int> present;
+  for (int c = 0; c < L; ++c)
+    if (haveModel[c]) present.push_back(c);
+  if (static_cast<int>(present.size()) == L) return classLogPosteriors(models, res.clusterPriors, X);
+  std::vector<GaussianMixture> pm;
+  std::vector<double> pp;
+  for (int c : present) {
+    pm.push_back(models[c]);
+    pp.push_back(res.clusterPriors[c]);
+  }
+  Eigen::MatrixXd out = Eigen::MatrixXd::Constant(X.rows(), L, -std::numeric_limits<double>::infinity());
+  if (present.empty()) return out;
+  const Eigen::MatrixXd lp = classLogPosteriors(pm, pp, X);
+  for (std::size_t k = 0; k < present.size(); ++k) out.col(present[k]) = lp.col(static_cast<Eigen::Index>(k));
+  return out;
+}
+
+void CosegRun::trainSelf(std::vector<int> CosegShapeResult::*labelsOf, const RunControl& c) {
+  std::vector<const Mesh*> meshes(S, nullptr);
+  std::vector<const std::vector<int>*> labels(S, nullptr);
+  for (std::size_t i = 0; i < S; ++i)
+    if (res.shapes[i].used) {
+      meshes[i] = input[i].mesh;
+      labels[i] = &(res.shapes[i].*labelsOf);
+    }
+  selfLogP = selfTrainedLogPosteriors(meshes, selfDesc, labels, L, o, res.notes, c);
+}
+
+void CosegRun::refineAll(const RunControl& refControl) {
+  std::atomic<std::size_t> refined{0};
+  forEachShape(S, o.parallel, [&](std::size_t i) {
+    CosegShapeResult& sr = res.shapes[i];
+    if (!sr.used || (sr.example && !o.exampleSegmentsOnly)) return;  // guided mode: the examples are the user's labels
+    const Mesh& m = normalized[i];
+    const int F = m.numFaces();
+    LabelingProblem p;
+    p.numNodes = F;
+    p.numLabels = L;
+    const Eigen::MatrixXd lp = selfLogP[i].rows() == F ? selfLogP[i] : modelLogPosteriors(faceDesc[i]);
+    p.unary = (-o.dataWeight * lp.array().max(-o.maxDataCost)).matrix();
+    const FaceAdjacency& adj = m.adjacency();
+    double meanLen = 0.0;
+    for (double l : adj.edgeLength) meanLen += l;
+    meanLen = adj.edgeLength.empty() ? 1.0 : meanLen / adj.edgeLength.size();
+    if (!(meanLen > 0.0)) meanLen = 1.0;
+    for (int u = 0; u < F; ++u)
+      for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
+        const int v = adj.neighbours[k];
+        if (v <= u) continue;
+        // eq. 4.11 with theta = angle between the normals (0 = flat): cutting a flat region is
+        // expensive, cutting along a crease cheap; theta is clamped away from 0 (log guard).
+        const double theta = std::clamp(adj.dihedral[k], o.minDihedral, kPi);
+        p.edgeU.push_back(u);
+        p.edgeV.push_back(v);
+        p.edgeWeight.push_back(o.smoothnessWeight * -std::log(theta / kPi) * adj.edgeLength[k] / meanLen);
+      }
+    GraphLabelingOptions go;
+    go.maxCycles = o.maxExpansionCycles;
+    go.initialLabels = sr.refinedLabels;
+    const GraphLabelingResult r = alphaExpansion(p, go);
+    sr.refinedLabels = r.labels;
+    sr.refinedEnergy = r.energy;
+    refControl.checkpoint(++refined, S, "coseg: refinement");
+  });
+}
+
+void CosegRun::refinementStage() {
   const bool selfTrained = o.dataTerm == CosegOptions::DataTerm::SelfTrained && o.refine && L > 1;
   if (selfTrained && selfDesc.empty()) {
     computeSelfDescriptors(0.80, 0.83, "self-trained data term", "Gaussian data term used");
     endStage("self-training descriptors");
   }
-  std::vector<Eigen::MatrixXd> selfLogP(S);
-  // log p(c | f) of eq. 4.8 over the classes that have a model; a class without one (guided mode:
-  // no shape has that label) gets -inf, i.e. the capped data cost.
-  auto modelLogPosteriors = [&](const Eigen::MatrixXd& X) -> Eigen::MatrixXd {
-    std::vector<int> present;
-    for (int c = 0; c < L; ++c)
-      if (haveModel[c]) present.push_back(c);
-    if (static_cast<int>(present.size()) == L) return classLogPosteriors(models, res.clusterPriors, X);
-    std::vector<GaussianMixture> pm;
-    std::vector<double> pp;
-    for (int c : present) {
-      pm.push_back(models[c]);
-      pp.push_back(res.clusterPriors[c]);
-    }
-    Eigen::MatrixXd out = Eigen::MatrixXd::Constant(X.rows(), L, -std::numeric_limits<double>::infinity());
-    if (present.empty()) return out;
-    const Eigen::MatrixXd lp = classLogPosteriors(pm, pp, X);
-    for (std::size_t k = 0; k < present.size(); ++k) out.col(present[k]) = lp.col(static_cast<Eigen::Index>(k));
-    return out;
-  };
-  auto trainSelf = [&](auto&& labelsOf, const RunControl& c) {
-    std::vector<const Mesh*> meshes(S, nullptr);
-    std::vector<const std::vector<int>*> labels(S, nullptr);
-    for (std::size_t i = 0; i < S; ++i)
-      if (res.shapes[i].used) {
-        meshes[i] = input[i].mesh;
-        labels[i] = &labelsOf(res.shapes[i]);
-      }
-    selfLogP = selfTrainedLogPosteriors(meshes, selfDesc, labels, L, o, res.notes, c);
-  };
-
+  selfLogP.assign(S, {});
   // Stage 5: alpha-expansion per shape, starting from the current refined labels (= initial on
   // the first round). Rounds after the first refit the models to the previous round's labels.
-  auto refineAll = [&](const RunControl& refControl) {
-    std::atomic<std::size_t> refined{0};
-    forEachShape(S, o.parallel, [&](std::size_t i) {
-      CosegShapeResult& sr = res.shapes[i];
-      if (!sr.used || (sr.example && !o.exampleSegmentsOnly))
-        return;  // guided mode: the examples are the user's labels
-      const Mesh& m = normalized[i];
-      const int F = m.numFaces();
-      LabelingProblem p;
-      p.numNodes = F;
-      p.numLabels = L;
-      const Eigen::MatrixXd lp = selfLogP[i].rows() == F ? selfLogP[i] : modelLogPosteriors(faceDesc[i]);
-      p.unary = (-o.dataWeight * lp.array().max(-o.maxDataCost)).matrix();
-      const FaceAdjacency& adj = m.adjacency();
-      double meanLen = 0.0;
-      for (double l : adj.edgeLength) meanLen += l;
-      meanLen = adj.edgeLength.empty() ? 1.0 : meanLen / adj.edgeLength.size();
-      if (!(meanLen > 0.0)) meanLen = 1.0;
-      for (int u = 0; u < F; ++u)
-        for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
-          const int v = adj.neighbours[k];
-          if (v <= u) continue;
-          // eq. 4.11 with theta = angle between the normals (0 = flat): cutting a flat region is
-          // expensive, cutting along a crease cheap; theta is clamped away from 0 (log guard).
-          const double theta = std::clamp(adj.dihedral[k], o.minDihedral, kPi);
-          p.edgeU.push_back(u);
-          p.edgeV.push_back(v);
-          p.edgeWeight.push_back(o.smoothnessWeight * -std::log(theta / kPi) * adj.edgeLength[k] / meanLen);
-        }
-      GraphLabelingOptions go;
-      go.maxCycles = o.maxExpansionCycles;
-      go.initialLabels = sr.refinedLabels;
-      const GraphLabelingResult r = alphaExpansion(p, go);
-      sr.refinedLabels = r.labels;
-      sr.refinedEnergy = r.energy;
-      refControl.checkpoint(++refined, S, "coseg: refinement");
-    });
-  };
   double selfTrainSeconds = 0.0;
   if (o.refine && L > 1) {
     const int rounds = o.refineRounds;
     for (int round = 0; round < rounds; ++round) {
-      if (round > 0) fitModels([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.refinedLabels; });
+      if (round > 0) fitModels(&CosegShapeResult::refinedLabels);
       // The self-trained term is trained on the labels the round starts from (initial on the first).
       if (selfTrained) {
         const auto t0 = std::chrono::steady_clock::now();
-        trainSelf([](const CosegShapeResult& sr) -> const std::vector<int>& { return sr.refinedLabels; },
+        trainSelf(&CosegShapeResult::refinedLabels,
                   control.sub(0.83 + 0.02 * round / rounds, 0.83 + 0.02 * (round + 1) / rounds));
         selfTrainSeconds += secondsSince(t0);
       }
@@ -1177,7 +1254,11 @@ CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const Coseg
   } else {
     endStage("refinement");
   }
-  return res;
+}
+
+// One run of the pipeline (stages 1-5) for one seed; cosegment adds the ensemble over seeds.
+CosegResult cosegmentOnce(const std::vector<CosegInputShape>& input, const CosegOptions& o, const RunControl& control) {
+  return CosegRun(input, o, control).run();
 }
 
 }  // namespace
