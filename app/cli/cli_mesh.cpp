@@ -65,7 +65,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
     if (e.loaded) {
       ++readable;
       row.r = computeMeshReport(e.mesh);
-      row.noSurface = !(row.r.faces > 0 && row.r.totalArea > 0);
+      row.noSurface = !e.mesh.hasSurface();
       if (e.labels) {
         ++labelled;
         const LabelStatistics st = computeLabelStatistics(e.mesh, *e.labels);

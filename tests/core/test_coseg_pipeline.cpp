@@ -302,9 +302,9 @@ class TestCosegPipeline : public QObject {
     // Variant 5: the 70 supervised columns for the eq. 4.3 histograms (candidate RS, stage 3 only).
     // Variant 6: the consensus over bags of shapes (candidate BG). Variant 7: the segment context (CTX).
     // Variant 8: the cross-shape match graph (SY). Variant 9: label synchronisation after stage 3 (DS).
-    // Variant 10: the ensemble over three seeds (ER3). Variant 11: its medoid mode (EM3).
+    // Variant 10: the ensemble over three seeds (ER3). Variant 11: its medoid mode (EM3). Both are
+    // checked against the single runs with seeds 1 (r), 2 and 3, computed once.
     // Variant 12: three Gaussian components per cluster in stage 4 (GM3).
-    // Both are checked against the single runs with seeds 1 (r), 2 and 3, computed once.
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
