@@ -212,6 +212,37 @@ CoalignResult coalignShapes(const std::vector<const Mesh*>& meshes, const Coalig
   return res;
 }
 
+std::vector<Eigen::MatrixXd> coalignedFacePositions(const std::vector<const Mesh*>& meshes,
+                                                    const CoalignResult& alignment) {
+  if (meshes.size() != alignment.rotation.size())
+    throw InvalidInput("coalignedFacePositions: " + std::to_string(meshes.size()) + " meshes for " +
+                       std::to_string(alignment.rotation.size()) + " aligned shapes");
+  std::vector<Eigen::MatrixXd> out(meshes.size());
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    if (!meshes[i]) throw InvalidInput("coalignedFacePositions: null mesh");
+    const Mesh& m = *meshes[i];
+    const Eigen::VectorXd& area = m.faceAreas();
+    const auto& C = m.faceCentroids();
+    double A = 0.0;
+    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const double a = std::max(0.0, area[f]);
+      A += a;
+      mean += a * C.row(f);
+    }
+    if (!(A > 0.0) || !std::isfinite(A)) throw InvalidInput("coalignedFacePositions: mesh has no positive area");
+    mean /= A;
+    double ms = 0.0;
+    for (int f = 0; f < m.numFaces(); ++f) ms += std::max(0.0, area[f]) * (C.row(f) - mean).squaredNorm();
+    const double r = std::sqrt(ms / A);
+    if (!(r > 0.0)) throw InvalidInput("coalignedFacePositions: mesh has no extent");
+    const Eigen::Matrix3d& R = alignment.rotation[i];
+    out[i].resize(m.numFaces(), 3);
+    for (int f = 0; f < m.numFaces(); ++f) out[i].row(f) = (R * (C.row(f) - mean).transpose() / r).transpose();
+  }
+  return out;
+}
+
 std::vector<Eigen::Vector3d> coalignedUpVectors(const CoalignResult& a, const std::vector<Eigen::Vector3d>& ownUp) {
   if (ownUp.size() != a.rotation.size())
     throw InvalidInput("coalignedUpVectors: " + std::to_string(ownUp.size()) + " up vectors for " +

@@ -62,6 +62,15 @@ CoalignResult coalignShapes(const std::vector<const Mesh*>& meshes, const Coalig
 std::vector<Eigen::Vector3d> coalignedUpVectors(const CoalignResult& alignment,
                                                 const std::vector<Eigen::Vector3d>& ownUp);
 
+// Face positions in the co-aligned frame: p_f = R_i (c_f - m_i) / r_i, where c_f is the centroid of
+// face f of shape i, m_i the area-weighted mean of the shape's face centroids and r_i their
+// area-weighted RMS distance from m_i, so every shape is centred and of unit RMS radius, as the
+// alignment's samples are. One F_i x 3 matrix per mesh, in the order of alignment.rotation; a face
+// of zero area still gets its position. Pre: meshes.size() == alignment.rotation.size(), each mesh
+// with positive area. Throws InvalidInput (size mismatch, null mesh, no area).
+std::vector<Eigen::MatrixXd> coalignedFacePositions(const std::vector<const Mesh*>& meshes,
+                                                    const CoalignResult& alignment);
+
 // The signed coordinate axis nearest to v (largest |component|; ties: lowest index). Modelled data
 // such as the PSB is axis-aligned even where files disagree on WHICH axis is up.
 Eigen::Vector3d snapToAxis(const Eigen::Vector3d& v);

@@ -260,6 +260,7 @@ class TestCliCoseg : public QObject {
                              "--clustering",
                              "matches",
                              "--synchronize-labels",
+                             "--position-features",
                              "--cache",
                              m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
@@ -272,6 +273,7 @@ class TestCliCoseg : public QObject {
     QCOMPARE(j["options"].toObject()["segment_features"].toString(), QString("supervised"));
     QCOMPARE(j["options"].toObject()["clustering"].toString(), QString("matches"));
     QVERIFY(j["options"].toObject()["synchronize_labels"].toBool());
+    QVERIFY(j["options"].toObject()["position_features"].toBool());
     const QJsonObject sync = j["label_sync"].toObject();
     QVERIFY(sync["sweeps"].toInt() >= 1);
     QVERIFY(sync["agreement_after"].toDouble() >= sync["agreement_before"].toDouble());

@@ -305,6 +305,7 @@ class TestCosegPipeline : public QObject {
     // Variant 10: the ensemble over three seeds (ER3). Variant 11: its medoid mode (EM3). Both are
     // checked against the single runs with seeds 1 (r), 2 and 3, computed once.
     // Variant 12: three Gaussian components per cluster in stage 4 (GM3).
+    // Variant 13: the co-aligned face positions in stages 3-5 (POS).
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
@@ -317,7 +318,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 13; ++variant) {
+    for (int variant = 0; variant < 14; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -344,6 +345,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 10 || variant == 11) v.ensembleRuns = 3;
       if (variant == 11) v.ensembleMode = CosegOptions::EnsembleMode::Medoid;
       if (variant == 12) v.gaussian.components = 3;
+      if (variant == 13) v.positionFeatures = true;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -386,6 +388,16 @@ class TestCosegPipeline : public QObject {
         QCOMPARE(a.dissimilarityTermMedians[3], r.dissimilarityTermMedians[3]);
         QCOMPARE(a.dissimilarityTermMedians[4], r.dissimilarityTermMedians[4]);
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 13) {
+        // The positions add three terms to eq. 4.3 (sigma grows) and three columns to the Gaussians;
+        // the segments of stage 2 and the medians of the five thesis terms are the default's.
+        QVERIFY2(a.sigma > r.sigma, qPrintable(QString("%1 vs %2").arg(a.sigma).arg(r.sigma)));
+        QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+        QVERIFY(a.coalignReference >= 0 && r.coalignReference < 0);
+        QVERIFY(std::any_of(a.timings.begin(), a.timings.end(),
+                            [](const CosegStageTime& t) { return t.stage == "position features (co-alignment)"; }));
+        QVERIFY(a.modelLogLikelihood != r.modelLogLikelihood);  // six columns, not three
       } else if (variant == 7) {
         // The context adds a term to eq. 4.3 (so sigma, chosen from the dissimilarities, grows); the
         // segments and the medians of the five eq. 4.3 terms are the default's.

@@ -198,6 +198,7 @@ class TestGeometry : public QObject {
   void coalignRecoversRotation();
   void coalignIsDeterministicAndThreadIndependent();
   void coalignedUpVote();
+  void coalignedFacePositionsAgree();
   void coalignBadInput();
   void homeViewAvoidsEdgeOn_data();
   void homeViewAvoidsEdgeOn();
@@ -1128,6 +1129,38 @@ void TestGeometry::coalignIsDeterministicAndThreadIndependent() {
   other.seed = 7;  // another sample pattern: same answer up to sampling noise
   const CoalignResult z = coalignShapes({&a, &b}, other);
   QVERIFY((z.rotation[1].transpose() * z.rotation[0] - x.rotation[1].transpose() * x.rotation[0]).norm() < 0.05);
+}
+
+void TestGeometry::coalignedFacePositionsAgree() {
+  // A rotated, translated and scaled copy: after the alignment every face sits where the original's
+  // does (up to the alignment's sampling noise), and each shape is centred with unit RMS radius.
+  const Mesh a = bumpyBox();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.9, Eigen::Vector3d(2, -1, 1).normalized()).toRotationMatrix();
+  Mesh::Vertices V = a.vertices();
+  for (Eigen::Index i = 0; i < V.rows(); ++i)
+    V.row(i) = (2.5 * R * V.row(i).transpose() + Eigen::Vector3d(-3, 4, 2)).transpose();
+  const Mesh b(V, a.faces());
+  const CoalignResult al = coalignShapes({&a, &b});
+  const std::vector<Eigen::MatrixXd> p = coalignedFacePositions({&a, &b}, al);
+  QCOMPARE(p.size(), std::size_t(2));
+  QCOMPARE(p[0].rows(), Eigen::Index(a.numFaces()));
+  QCOMPARE(p[0].cols(), Eigen::Index(3));
+  double worst = 0.0;
+  for (int f = 0; f < a.numFaces(); ++f) worst = std::max(worst, (p[0].row(f) - p[1].row(f)).norm());
+  QVERIFY2(worst < 0.05, qPrintable(QString::number(worst)));
+  for (int i = 0; i < 2; ++i) {
+    const Mesh& m = i == 0 ? a : b;
+    const Eigen::VectorXd w = m.faceAreas() / m.faceAreas().sum();
+    const Eigen::RowVector3d mean = w.transpose() * p[i];
+    QVERIFY2(mean.norm() < 1e-9, qPrintable(QString::number(mean.norm())));
+    QVERIFY(std::abs(w.dot(p[i].rowwise().squaredNorm()) - 1.0) < 1e-9);
+  }
+  // Bad input: one mesh for two rotations; a mesh without area.
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignedFacePositions({&a}, al));
+  Mesh::Vertices flat = a.vertices();
+  flat.setZero();
+  const Mesh z(flat, a.faces());
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, coalignedFacePositions({&a, &z}, al));
 }
 
 void TestGeometry::coalignedUpVote() {

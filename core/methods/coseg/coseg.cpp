@@ -571,6 +571,7 @@ struct CosegRun {
   CosegResult run() {
     checkInput();
     faceDescriptorStage();
+    positionStage();
     segmentationStage();
     segmentDescriptorStage();
     clusteringStage();
@@ -585,6 +586,7 @@ struct CosegRun {
   }
   void checkInput();              // skip what cannot be processed, warn about what the descriptors tolerate
   void faceDescriptorStage();     // stage 1, after the scale normalisation and the optional co-alignment
+  void positionStage();           // stage 1: the co-aligned face positions (positionFeatures)
   void segmentationStage();       // stage 2
   void segmentDescriptorStage();  // stage 3: the segment descriptors of the whole set
   void clusteringStage();         // stage 3: eq. 4.3-4.6 and the clustering, or the guided propagation
@@ -613,11 +615,16 @@ struct CosegRun {
   const CosegDescriptorCache* cachePtr;  // null: no cache folder
   std::vector<CosegFaceDescriptorOptions> shapeOpt;
   std::vector<FaceDescriptors> selfDesc;  // the supervised descriptors, when a variant needs them
+  // positionFeatures: per shape, [face descriptors | co-aligned position] (F x 6), the features of
+  // stages 4-5; empty when off or when the co-alignment failed (then faceDesc is used).
+  std::vector<Eigen::MatrixXd> modelDesc;
+  const Eigen::MatrixXd& modelFeatures(std::size_t i) const { return modelDesc.empty() ? faceDesc[i] : modelDesc[i]; }
   // Stage 3, per segment of the set.
   std::vector<CosegSegmentDescriptor> segDesc;
   std::vector<std::vector<std::vector<int>>> segFaces;                      // [shape][segment] -> faces
   std::vector<std::vector<Eigen::VectorXd>> richHist;                       // SegmentFeatures::Supervised
   std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> context;  // segmentContext
+  std::vector<std::array<Eigen::VectorXd, 3>> positionHist;                 // positionFeatures
   int n = 0;                                                                // segments of the set
   int usedShapes = 0;
   int L = 0;                      // clusters
@@ -755,6 +762,41 @@ void CosegRun::faceDescriptorStage() {
   endStage("face descriptors");
 }
 
+void CosegRun::positionStage() {
+  if (!o.positionFeatures) return;
+  std::vector<const Mesh*> meshes;
+  std::vector<std::size_t> ids;
+  for (std::size_t i = 0; i < S; ++i)
+    if (res.shapes[i].used) {
+      meshes.push_back(&normalized[i]);
+      ids.push_back(i);
+    }
+  if (meshes.size() < 2) {
+    res.notes.push_back("position features need two usable shapes: the thesis features are used");
+    return;
+  }
+  CoalignOptions co = o.coalign;
+  co.seed = o.seed;
+  co.parallel = o.parallel;
+  try {
+    const CoalignResult al = coalignShapes(meshes, co, control.sub(0.70, 0.72));
+    const std::vector<Eigen::MatrixXd> pos = coalignedFacePositions(meshes, al);
+    modelDesc.assign(S, {});
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      const std::size_t i = ids[k];
+      modelDesc[i].resize(faceDesc[i].rows(), faceDesc[i].cols() + 3);
+      modelDesc[i] << faceDesc[i], pos[k];
+      res.shapes[i].coalignResidual = al.residual[k];
+    }
+    res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
+  } catch (const InvalidInput& e) {
+    modelDesc.clear();
+    res.notes.push_back(std::string("co-alignment for the position features failed, the thesis features are used: ") +
+                        e.what());
+  }
+  endStage("position features (co-alignment)");
+}
+
 void CosegRun::segmentationStage() {
   forEachShape(S, o.parallel, [&](std::size_t i) {
     CosegShapeResult& sr = res.shapes[i];
@@ -881,6 +923,42 @@ void CosegRun::segmentDescriptorStage() {
       g += sr.numSegments;
     }
   }
+  // Candidate POS (CosegOptions::positionFeatures): per set segment, the histograms of its faces'
+  // co-aligned coordinates, each over the coordinate's 1st-99th percentile among the set's faces.
+  if (!modelDesc.empty()) {
+    std::array<double, 3> lo{}, hi{};
+    for (int k = 0; k < 3; ++k) {
+      std::vector<double> v;
+      for (std::size_t i = 0; i < S; ++i)
+        if (res.shapes[i].used) {
+          const Eigen::MatrixXd& X = modelDesc[i];
+          for (Eigen::Index f = 0; f < X.rows(); ++f) v.push_back(X(f, kCosegFaceDescriptors + k));
+        }
+      const std::size_t k1 = v.size() / 100, k99 = std::min(v.size() - 1, v.size() * 99 / 100);
+      std::nth_element(v.begin(), v.begin() + k1, v.end());
+      lo[k] = v[k1];
+      std::nth_element(v.begin(), v.begin() + k99, v.end());
+      hi[k] = v[k99];
+    }
+    const int bins = o.histogramBins;
+    for (std::size_t i = 0; i < S; ++i) {
+      const CosegShapeResult& sr = res.shapes[i];
+      if (!sr.used) continue;
+      const Eigen::VectorXd& area = normalized[i].faceAreas();
+      for (int s = 0; s < sr.numSegments; ++s) {
+        std::array<Eigen::VectorXd, 3> h;
+        for (int k = 0; k < 3; ++k) {
+          h[k] = Eigen::VectorXd::Zero(bins);
+          const double width = hi[k] > lo[k] ? hi[k] - lo[k] : 1.0;
+          for (int f : segFaces[i][s]) {
+            const double x = (modelDesc[i](f, kCosegFaceDescriptors + k) - lo[k]) / width;
+            h[k][std::clamp(static_cast<int>(x * bins), 0, bins - 1)] += std::max(area[f], 1e-300);
+          }
+        }
+        positionHist.push_back(std::move(h));
+      }
+    }
+  }
   usedShapes = 0;
   for (const auto& sr : res.shapes) usedShapes += sr.used ? 1 : 0;
   for (auto& sr : res.shapes)
@@ -893,16 +971,21 @@ void CosegRun::segmentDescriptorStage() {
 // eq. 4.3 of every pair of segments, with the context term of CTX when it is on.
 Eigen::MatrixXd CosegRun::dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const {
   Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, balance, medians, richHist.empty() ? nullptr : &richHist);
-  if (!context.empty())
+  // Extra EMD terms (context of CTX, positions of POS): D' = sqrt(D^2 + sum of EMD^2).
+  auto addTerms = [&](const auto& hist) {
+    if (hist.empty()) return;
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) {
         double s2 = Dm(a, b) * Dm(a, b);
-        for (int d = 0; d < kCosegFaceDescriptors; ++d) {
-          const double e = earthMoversDistance1D(context[a][d], context[b][d], 1.0 / context[a][d].size());
+        for (std::size_t d = 0; d < hist[a].size(); ++d) {
+          const double e = earthMoversDistance1D(hist[a][d], hist[b][d], 1.0 / hist[a][d].size());
           s2 += e * e;
         }
         Dm(a, b) = Dm(b, a) = std::sqrt(s2);
       }
+  };
+  addTerms(context);
+  addTerms(positionHist);
   return Dm;
 }
 
@@ -1099,7 +1182,7 @@ void CosegRun::modelStage() {
       const Mesh& m = normalized[i];
       double shapeSum = 0.0;
       for (int f = 0; f < m.numFaces(); ++f) {
-        const Eigen::VectorXd x = faceDesc[i].row(f).transpose();
+        const Eigen::VectorXd x = modelFeatures(i).row(f).transpose();
         double mx = -std::numeric_limits<double>::infinity();
         std::vector<double> t(L);
         for (int c = 0; c < L; ++c) {
@@ -1141,11 +1224,11 @@ void CosegRun::fitModels(std::vector<int> CosegShapeResult::*labelsOf) {
     res.clusterPriors[c] = std::max(priors[c] / usedShapes, 1e-9);
     if (haveModel[c] && members[c].size() < kMinModelFaces) continue;
     if (members[c].empty()) continue;  // guided mode: a label no shape has; it gets no model
-    Eigen::MatrixXd X(members[c].size(), kCosegFaceDescriptors);
+    Eigen::MatrixXd X(members[c].size(), modelFeatures(static_cast<std::size_t>(members[c].front().first)).cols());
     Eigen::VectorXd w(members[c].size());
     for (std::size_t k = 0; k < members[c].size(); ++k) {
       const auto [i, f] = members[c][k];
-      X.row(k) = faceDesc[i].row(f);
+      X.row(k) = modelFeatures(static_cast<std::size_t>(i)).row(f);
       w[k] = normalized[i].faceAreas()[f] / normalized[i].totalArea() + 1e-12;
     }
     models[c] = fitGaussianMixture(X, w, go);
@@ -1194,7 +1277,7 @@ void CosegRun::refineAll(const RunControl& refControl) {
     LabelingProblem p;
     p.numNodes = F;
     p.numLabels = L;
-    const Eigen::MatrixXd lp = selfLogP[i].rows() == F ? selfLogP[i] : modelLogPosteriors(faceDesc[i]);
+    const Eigen::MatrixXd lp = selfLogP[i].rows() == F ? selfLogP[i] : modelLogPosteriors(modelFeatures(i));
     p.unary = (-o.dataWeight * lp.array().max(-o.maxDataCost)).matrix();
     const FaceAdjacency& adj = m.adjacency();
     double meanLen = 0.0;

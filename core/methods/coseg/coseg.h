@@ -76,6 +76,17 @@ struct CosegOptions {
   // segment (eq. 4.3) of every other shape carry the same id (learning/label_sync.h, area-weighted,
   // coordinate ascent with the Hungarian method). Unsupervised runs only. false = thesis (default).
   bool synchronizeLabels = false;
+  // Where a face is on its shape (pre-registered candidate POS, docs/RESULTS.md "Where a part is on
+  // the shape"): true = the set is rigidly co-aligned (geometry/coalign.h, its own seeded run, the
+  // coalign options) and each face gets its position in the reference frame (coalignedFacePositions:
+  // centred, unit RMS radius). Stage 3: eq. 4.3 gains one EMD term per coordinate, D'_ij =
+  // sqrt(D_ij^2 + sum_k EMD^2(hp_i^k, hp_j^k)), hp = area-weighted histograms of the coordinate over
+  // its 1st-99th percentile among the set's faces (histogramBins bins). Stages 4-5: the Gaussians
+  // are over the three face descriptors and the three coordinates. Parts that look alike but sit in
+  // different places (the fingers of a hand by their order, a plier's jaws and handles at its two
+  // ends) differ then. The per-object segments (stage 2) and the up of each shape are unchanged.
+  // false = thesis (default).
+  bool positionFeatures = false;
   // Segment embedding and clustering.
   int histogramBins = 16;  // bins of the segment histograms h_i^d; >= 1
   // Face features of the eq. 4.3 histograms. Thesis = the three face descriptors of section 4.3.

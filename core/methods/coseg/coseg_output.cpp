@@ -152,6 +152,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"merge_opposite_sides", o.mergeOppositeSides},
       {"segment_context", o.segmentContext},
       {"synchronize_labels", o.synchronizeLabels},
+      {"position_features", o.positionFeatures},
       {"example_segments_only", o.exampleSegmentsOnly},
       {"sdf_rays", o.descriptors.sdf.raysPerFace},
       {"upright", static_cast<int>(o.descriptors.upright.method)},
