@@ -312,6 +312,17 @@ void MainWindow::restoreSettings() {
 }
 
 void MainWindow::buildActions() {
+  buildFileMenu();
+  buildEditMenu();
+  buildViewMenu();
+  buildToolBar();
+  buildToolsMenu();
+  buildHelpMenu();
+}
+
+// File menu: open (mesh, folder, recent), labels, vocabulary, export (mesh, set), screenshot, quit,
+// next/previous shape.
+void MainWindow::buildFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open mesh..."), QKeySequence::Open, this, [this] {
     const QString p =
@@ -405,7 +416,10 @@ void MainWindow::buildActions() {
   file->addSeparator();
   file->addAction(tr("&Next shape"), QKeySequence(Qt::Key_PageDown), this, [this] { stepShape(+1); });
   file->addAction(tr("&Previous shape"), QKeySequence(Qt::Key_PageUp), this, [this] { stepShape(-1); });
+}
 
+// Edit menu: undo/redo, boundary smoothing, labelling with a model or like the folder, applying a result.
+void MainWindow::buildEditMenu() {
   QMenu* edit = menuBar()->addMenu(tr("&Edit"));
   QAction* undo = m_doc->undoStack()->createUndoAction(this);
   undo->setShortcut(QKeySequence::Undo);
@@ -427,7 +441,10 @@ void MainWindow::buildActions() {
   edit->addAction(tr("Label &like the labelled shapes of the folder"), QKeySequence("Ctrl+L"), this,
                   [this] { labelLikeFolder(); });
   edit->addAction(tr("&Apply result (co-segmentation or labelled folder)"), this, [this] { applyCosegResult(); });
+}
 
+// View menu: colourings (labels, shading, scalars), wireframe, boundaries, reset, set overview.
+void MainWindow::buildViewMenu() {
   QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
   auto toggle = [&](const QString& text, const QKeySequence& key, bool on, auto fn) {
     QAction* a = viewMenu->addAction(text);
@@ -510,7 +527,11 @@ void MainWindow::buildActions() {
   viewMenu->addAction(tr("&Reset view"), QKeySequence("R"), m_view, &widgets::MeshView::resetView);
   viewMenu->addSeparator();
   viewMenu->addAction(tr("Set &overview..."), QKeySequence("Ctrl+G"), this, &MainWindow::setOverviewCommand);
+}
 
+// Tool bar: the painting tools and their options (brush radius, paint through, fill angle); the
+// brush-size and label keys.
+void MainWindow::buildToolBar() {
   QToolBar* bar = addToolBar(tr("Tools"));
   bar->setObjectName("tools");
   auto* group = new QActionGroup(this);
@@ -601,7 +622,10 @@ void MainWindow::buildActions() {
   for (int k = 1; k <= 9; ++k)
     connect(windowKey(tr("Choose label %1").arg(k), QKeySequence(QString::number(k))), &QAction::triggered, this,
             [this, k] { m_palette->setCurrentLabel(k - 1); });
+}
 
+// Tools menu: the pipelines and the two-shape windows.
+void MainWindow::buildToolsMenu() {
   QMenu* toolsMenu = menuBar()->addMenu(tr("T&ools"));
   toolsMenu->addAction(tr("&Co-segment dataset..."), this, &MainWindow::cosegmentDatasetCommand);
   toolsMenu->addAction(tr("&Train model from labelled shapes..."), this, &MainWindow::trainModelCommand);
@@ -641,7 +665,10 @@ void MainWindow::buildActions() {
                                                    tr("Label files (*.json *.seg *.txt *.ply);;All files (*)"));
     if (!p.isEmpty()) compareWithLabels(p);
   });
+}
 
+// Help menu.
+void MainWindow::buildHelpMenu() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&Keyboard shortcuts..."), QKeySequence::HelpContents, this, &MainWindow::showShortcuts);
   help->addAction(tr("&About PartScope..."), this,

@@ -264,6 +264,12 @@ class MainWindow : public QMainWindow {
 
  private:
   void buildActions();
+  void buildFileMenu();
+  void buildEditMenu();
+  void buildViewMenu();
+  void buildToolBar();
+  void buildToolsMenu();
+  void buildHelpMenu();
   void openMeshInBackground(const QString& path);
   void afterOpen();
   bool maybeSave();
