@@ -14,6 +14,8 @@
 #include <optional>
 #include <random>
 #include <set>
+#include <tuple>
+#include <utility>
 
 #include "eval/labeling_accuracy.h"
 #include "geometry/ray_caster.h"
@@ -243,6 +245,30 @@ std::vector<int> baggedGrouping(const Eigen::MatrixXd& Dm, const std::vector<int
       distance(a, c) = a == c ? 0.0 : 1.0 - (both(a, c) > 0.0 ? together(a, c) / both(a, c) : 0.0);
   const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
   return agglomerativeAverageClustering(distance, L, std::min(minSize, n / L)).labels;
+}
+
+// The 1st and 99th percentiles of v (reordered), the range of the set-wide segment histograms.
+// Pre: v not empty.
+std::pair<double, double> percentileRange(std::vector<double>& v) {
+  const std::size_t k1 = v.size() / 100, k99 = std::min(v.size() - 1, v.size() * 99 / 100);
+  std::nth_element(v.begin(), v.begin() + k1, v.end());
+  const double lo = v[k1];
+  std::nth_element(v.begin(), v.begin() + k99, v.end());
+  return {lo, v[k99]};
+}
+
+// Area-weighted histogram of value(f) over `faces`, `bins` bins over [lo, hi] (values outside go to
+// the end bins; a face of zero area still counts a little, so no histogram of a segment is empty).
+template <typename Value>
+Eigen::VectorXd areaHistogram(const std::vector<int>& faces, const Eigen::VectorXd& area, double lo, double hi,
+                              int bins, Value value) {
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(bins);
+  const double width = hi > lo ? hi - lo : 1.0;
+  for (int f : faces) {
+    const double x = (value(f) - lo) / width;
+    h[std::clamp(static_cast<int>(x * bins), 0, bins - 1)] += std::max(area[f], 1e-300);
+  }
+  return h;
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t0) {
@@ -884,12 +910,7 @@ void CosegRun::segmentDescriptorStage() {
       for (std::size_t i = 0; i < S; ++i)
         if (res.shapes[i].used && selfDesc[i].values.rows() == normalized[i].numFaces() && selfDesc[i].dims() == cols)
           for (Eigen::Index f = 0; f < selfDesc[i].values.rows(); ++f) v.push_back(selfDesc[i].values(f, c));
-      if (v.empty()) continue;
-      const std::size_t k1 = v.size() / 100, k99 = std::min(v.size() - 1, v.size() * 99 / 100);
-      std::nth_element(v.begin(), v.begin() + k1, v.end());
-      lo[c] = v[k1];
-      std::nth_element(v.begin(), v.begin() + k99, v.end());
-      hi[c] = v[k99];
+      if (!v.empty()) std::tie(lo[c], hi[c]) = percentileRange(v);
     }
     const int bins = o.histogramBins;
     for (std::size_t i = 0; i < S; ++i) {
@@ -900,14 +921,9 @@ void CosegRun::segmentDescriptorStage() {
       for (int s = 0; s < sr.numSegments; ++s) {
         std::vector<Eigen::VectorXd> h(cols, Eigen::VectorXd::Constant(bins, 1.0));
         if (have)
-          for (int c = 0; c < cols; ++c) {
-            h[c].setZero();
-            const double width = hi[c] > lo[c] ? hi[c] - lo[c] : 1.0;
-            for (int f : segFaces[i][s]) {
-              const double x = (selfDesc[i].values(f, c) - lo[c]) / width;
-              h[c][std::clamp(static_cast<int>(x * bins), 0, bins - 1)] += std::max(area[f], 1e-300);
-            }
-          }
+          for (int c = 0; c < cols; ++c)
+            h[c] = areaHistogram(segFaces[i][s], area, lo[c], hi[c], bins,
+                                 [&](int f) { return selfDesc[i].values(f, c); });
         richHist.push_back(std::move(h));
       }
     }
@@ -934,11 +950,7 @@ void CosegRun::segmentDescriptorStage() {
           const Eigen::MatrixXd& X = modelDesc[i];
           for (Eigen::Index f = 0; f < X.rows(); ++f) v.push_back(X(f, kCosegFaceDescriptors + k));
         }
-      const std::size_t k1 = v.size() / 100, k99 = std::min(v.size() - 1, v.size() * 99 / 100);
-      std::nth_element(v.begin(), v.begin() + k1, v.end());
-      lo[k] = v[k1];
-      std::nth_element(v.begin(), v.begin() + k99, v.end());
-      hi[k] = v[k99];
+      std::tie(lo[k], hi[k]) = percentileRange(v);
     }
     const int bins = o.histogramBins;
     for (std::size_t i = 0; i < S; ++i) {
@@ -947,14 +959,9 @@ void CosegRun::segmentDescriptorStage() {
       const Eigen::VectorXd& area = normalized[i].faceAreas();
       for (int s = 0; s < sr.numSegments; ++s) {
         std::array<Eigen::VectorXd, 3> h;
-        for (int k = 0; k < 3; ++k) {
-          h[k] = Eigen::VectorXd::Zero(bins);
-          const double width = hi[k] > lo[k] ? hi[k] - lo[k] : 1.0;
-          for (int f : segFaces[i][s]) {
-            const double x = (modelDesc[i](f, kCosegFaceDescriptors + k) - lo[k]) / width;
-            h[k][std::clamp(static_cast<int>(x * bins), 0, bins - 1)] += std::max(area[f], 1e-300);
-          }
-        }
+        for (int k = 0; k < 3; ++k)
+          h[k] = areaHistogram(segFaces[i][s], area, lo[k], hi[k], bins,
+                               [&](int f) { return modelDesc[i](f, kCosegFaceDescriptors + k); });
         positionHist.push_back(std::move(h));
       }
     }
