@@ -619,6 +619,8 @@ struct CosegRun {
   void modelStage();              // stage 4
   void refinementStage();         // stage 5
   void computeSelfDescriptors(double from, double to, const char* useName, const char* fallback);
+  CoalignResult coalign(const std::vector<const Mesh*>& meshes, const std::vector<std::size_t>& ids,
+                        const RunControl& c);
   Eigen::MatrixXd dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const;
   std::vector<int> propagate(const Eigen::MatrixXd& Dm) const;
   void fitModels(std::vector<int> CosegShapeResult::*labelsOf);
@@ -742,18 +744,13 @@ void CosegRun::faceDescriptorStage() {
       }
     }
     if (meshes.size() >= 2) {
-      CoalignOptions co = o.coalign;
-      co.seed = o.seed;
-      co.parallel = o.parallel;
       try {
-        const CoalignResult al = coalignShapes(meshes, co, control.sub(0.0, 0.05));
+        const CoalignResult al = coalign(meshes, ids, control.sub(0.0, 0.05));
         const std::vector<Eigen::Vector3d> ups = coalignedUpVectors(al, own);
         for (std::size_t k = 0; k < ids.size(); ++k) {
           shapeOpt[ids[k]].upright.method = CosegUprightMethod::Given;
           shapeOpt[ids[k]].upright.up = o.snapUpToFileAxes ? snapToAxis(ups[k]) : ups[k];
-          res.shapes[ids[k]].coalignResidual = al.residual[k];
         }
-        res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
       } catch (const InvalidInput& e) {
         res.notes.push_back(std::string("co-alignment failed, every shape keeps its own up: ") + e.what());
       }
@@ -788,6 +785,19 @@ void CosegRun::faceDescriptorStage() {
   endStage("face descriptors");
 }
 
+// coalignShapes with the run's seed and threading over `meshes` (the shapes ids of the set); each
+// shape's residual and the reference are recorded in the result. Throws what coalignShapes throws.
+CoalignResult CosegRun::coalign(const std::vector<const Mesh*>& meshes, const std::vector<std::size_t>& ids,
+                                const RunControl& c) {
+  CoalignOptions co = o.coalign;
+  co.seed = o.seed;
+  co.parallel = o.parallel;
+  CoalignResult al = coalignShapes(meshes, co, c);
+  for (std::size_t k = 0; k < ids.size(); ++k) res.shapes[ids[k]].coalignResidual = al.residual[k];
+  res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
+  return al;
+}
+
 void CosegRun::positionStage() {
   if (!o.positionFeatures) return;
   std::vector<const Mesh*> meshes;
@@ -801,20 +811,15 @@ void CosegRun::positionStage() {
     res.notes.push_back("position features need two usable shapes: the thesis features are used");
     return;
   }
-  CoalignOptions co = o.coalign;
-  co.seed = o.seed;
-  co.parallel = o.parallel;
   try {
-    const CoalignResult al = coalignShapes(meshes, co, control.sub(0.70, 0.72));
+    const CoalignResult al = coalign(meshes, ids, control.sub(0.70, 0.72));
     const std::vector<Eigen::MatrixXd> pos = coalignedFacePositions(meshes, al);
     modelDesc.assign(S, {});
     for (std::size_t k = 0; k < ids.size(); ++k) {
       const std::size_t i = ids[k];
       modelDesc[i].resize(faceDesc[i].rows(), faceDesc[i].cols() + 3);
       modelDesc[i] << faceDesc[i], pos[k];
-      res.shapes[i].coalignResidual = al.residual[k];
     }
-    res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
   } catch (const InvalidInput& e) {
     modelDesc.clear();
     res.notes.push_back(std::string("co-alignment for the position features failed, the thesis features are used: ") +
