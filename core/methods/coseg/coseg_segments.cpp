@@ -1,0 +1,216 @@
+// Stage 2 helpers of the co-segmentation (declared in coseg.h): segments made edge-connected, the
+// borders between segments, the context histograms of candidate CTX, small segments merged into
+// their neighbours, and the two sides of thin parts merged (candidate OS). The pipeline: coseg.cpp.
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <numeric>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "geometry/ray_caster.h"
+#include "methods/coseg/coseg.h"
+#include "util/errors.h"
+
+namespace partscope {
+
+std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& labels) {
+  const int F = mesh.numFaces();
+  if (static_cast<int>(labels.size()) != F) throw InvalidInput("splitByConnectivity: one label per face required");
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<int> out(F, -1), stack;
+  int next = 0;
+  for (int s = 0; s < F; ++s) {
+    if (out[s] >= 0) continue;
+    out[s] = next;
+    stack.assign(1, s);
+    while (!stack.empty()) {  // iterative: no recursion depth limit on large segments
+      const int u = stack.back();
+      stack.pop_back();
+      for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
+        const int v = adj.neighbours[k];
+        if (out[v] < 0 && labels[v] == labels[u]) {
+          out[v] = next;
+          stack.push_back(v);
+        }
+      }
+    }
+    ++next;
+  }
+  return out;
+}
+
+std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments, int numSegments) {
+  const int F = mesh.numFaces();
+  if (static_cast<int>(segments.size()) != F) throw InvalidInput("segmentBorders: one id per face required");
+  for (int s : segments)
+    if (s < 0 || s >= numSegments) throw InvalidInput("segmentBorders: segment id out of range");
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<std::map<int, double>> border(numSegments);  // neighbour segment -> shared boundary length
+  for (int u = 0; u < F; ++u)
+    for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
+      const int a = segments[u], b = segments[adj.neighbours[k]];
+      if (a != b) border[a][b] += adj.edgeLength[k];  // the edge is seen from b's side too, for border[b][a]
+    }
+  return border;
+}
+
+std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> segmentContextHistograms(
+    const Mesh& mesh, const std::vector<int>& segments, const std::vector<CosegSegmentDescriptor>& desc) {
+  const int n = static_cast<int>(desc.size());
+  const std::vector<std::map<int, double>> border = segmentBorders(mesh, segments, n);
+  std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> out(n);
+  for (int s = 0; s < n; ++s) {
+    double total = 0.0;
+    for (const auto& [t, len] : border[s]) total += len;
+    for (int d = 0; d < kCosegFaceDescriptors; ++d) {
+      if (!(total > 0.0)) {  // no neighbour (a component of its own): its own histograms
+        out[s][d] = desc[s].histograms[d];
+        continue;
+      }
+      out[s][d] = Eigen::VectorXd::Zero(desc[s].histograms[d].size());
+      for (const auto& [t, len] : border[s]) {
+        if (desc[t].histograms[d].size() != out[s][d].size())
+          throw InvalidInput("segmentContextHistograms: histograms of different sizes");
+        out[s][d] += (len / total) * desc[t].histograms[d];
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<int> mergeSmallSegments(const Mesh& mesh, const std::vector<int>& segments, double minAreaFraction,
+                                    int maxSegments) {
+  const int F = mesh.numFaces();
+  if (static_cast<int>(segments.size()) != F) throw InvalidInput("mergeSmallSegments: one id per face required");
+  int n = 0;
+  for (int s : segments) {
+    if (s < 0) throw InvalidInput("mergeSmallSegments: negative segment id");
+    n = std::max(n, s + 1);
+  }
+  std::vector<double> area(n, 0.0);
+  for (int f = 0; f < F; ++f) area[segments[f]] += mesh.faceAreas()[f];
+  std::vector<std::map<int, double>> border = segmentBorders(mesh, segments, n);
+  std::vector<int> parent(n);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<char> alive(n, 1);
+  int numAlive = n;
+  const double minArea = minAreaFraction * mesh.totalArea();
+  // Repeatedly merge the smallest segment that is too small (or any, while too many) into its
+  // longest-boundary neighbour. Isolated segments (no neighbour: other components) stay.
+  std::set<std::pair<double, int>> bySize;
+  for (int s = 0; s < n; ++s) bySize.emplace(area[s], s);
+  std::set<int> stuck;
+  while (!bySize.empty()) {
+    auto it = bySize.begin();
+    const auto [a, s] = *it;
+    if (!(a < minArea || numAlive > maxSegments)) break;
+    bySize.erase(it);
+    if (border[s].empty()) continue;  // cannot merge: leave it
+    int target = -1;
+    double best = -1.0;
+    for (const auto& [t, len] : border[s])
+      if (len > best) {
+        best = len;
+        target = t;
+      }
+    // Merge s into target.
+    bySize.erase({area[target], target});
+    area[target] += area[s];
+    bySize.emplace(area[target], target);
+    for (const auto& [t, len] : border[s]) {
+      border[t].erase(s);
+      if (t != target) {
+        border[t][target] += len;
+        border[target][t] += len;
+      }
+    }
+    border[s].clear();
+    parent[s] = target;
+    alive[s] = 0;
+    --numAlive;
+  }
+  auto root = [&](int s) {
+    while (parent[s] != s) s = parent[s];
+    return s;
+  };
+  std::vector<int> id(n, -1), out(F);
+  int next = 0;
+  for (int f = 0; f < F; ++f) {
+    const int r = root(segments[f]);
+    if (id[r] < 0) id[r] = next++;
+    out[f] = id[r];
+  }
+  return out;
+}
+
+std::vector<int> mergeOppositeSides(const Mesh& mesh, const std::vector<int>& segments, double minShare) {
+  const int m = mesh.numFaces();
+  if (static_cast<int>(segments.size()) != m) throw InvalidInput("mergeOppositeSides: one segment id per face needed");
+  if (!(minShare > 0.0 && minShare <= 1.0)) throw InvalidInput("mergeOppositeSides: minShare must be in (0, 1]");
+  if (m == 0) return {};
+  int k = 0;
+  for (int s : segments) {
+    if (s < 0) throw InvalidInput("mergeOppositeSides: negative segment id");
+    k = std::max(k, s + 1);
+  }
+  const auto& normals = mesh.faceNormals();
+  const auto& centroids = mesh.faceCentroids();
+  const RayCaster caster(mesh);
+  std::vector<int> target(static_cast<std::size_t>(m), -1);  // segment the face's inward ray ends on
+  tbb::parallel_for(tbb::blocked_range<int>(0, m, 256), [&](const tbb::blocked_range<int>& range) {
+    for (int f = range.begin(); f != range.end(); ++f) {
+      const Eigen::Vector3d n = normals.row(f).transpose();
+      if (n.squaredNorm() < 0.5) continue;  // degenerate face: no direction
+      Ray r;
+      r.origin = centroids.row(f).transpose();
+      r.direction = -n;
+      r.ignoreFace = f;
+      const RayHit h = caster.closestHit(r);
+      if (!h.hit() || !(h.distance > 0.0)) continue;
+      if (normals.row(h.face).dot(r.direction) <= 0.0) continue;  // outer side: through a hole or a fold
+      target[static_cast<std::size_t>(f)] = segments[static_cast<std::size_t>(h.face)];
+    }
+  });
+  std::vector<double> area(static_cast<std::size_t>(k), 0.0);
+  std::map<std::pair<int, int>, double> seen;  // (from, to) -> area of from's faces whose ray ends on to
+  for (int f = 0; f < m; ++f) {
+    const int a = segments[static_cast<std::size_t>(f)];
+    const double w = mesh.faceAreas()[f];
+    area[static_cast<std::size_t>(a)] += w;
+    const int b = target[static_cast<std::size_t>(f)];
+    if (b >= 0 && b != a) seen[{a, b}] += w;
+  }
+  std::vector<int> parent(static_cast<std::size_t>(k));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x)
+      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    return x;
+  };
+  for (const auto& [ab, w] : seen) {
+    const auto [a, b] = ab;
+    if (a > b) continue;  // each unordered pair once, from its (a < b) entry
+    const auto back = seen.find({b, a});
+    if (back == seen.end()) continue;
+    if (w >= minShare * area[static_cast<std::size_t>(a)] &&
+        back->second >= minShare * area[static_cast<std::size_t>(b)]) {
+      const int ra = find(a), rb = find(b);
+      if (ra != rb) parent[static_cast<std::size_t>(std::max(ra, rb))] = std::min(ra, rb);
+    }
+  }
+  std::vector<int> id(static_cast<std::size_t>(k), -1), out(static_cast<std::size_t>(m));
+  int next = 0;
+  for (int f = 0; f < m; ++f) {
+    const int r = find(segments[static_cast<std::size_t>(f)]);
+    if (id[static_cast<std::size_t>(r)] < 0) id[static_cast<std::size_t>(r)] = next++;
+    out[static_cast<std::size_t>(f)] = id[static_cast<std::size_t>(r)];
+  }
+  return out;
+}
+
+}  // namespace partscope
