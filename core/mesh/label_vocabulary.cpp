@@ -5,6 +5,7 @@
 
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_number.h"
 
 namespace partscope {
 
@@ -37,9 +38,10 @@ LabelVocabulary parseLabelVocabulary(std::string_view data, const std::string& f
                                 ? "is a PartScope label file, not a label vocabulary"
                                 : "not a PartScope label vocabulary (missing \"format\": \"partscope-vocabulary\")");
   }
-  if (!j.contains("version") || !j["version"].is_number_integer())
-    throw IoError(fileName, "\"version\" must be an integer");
-  const auto version = j["version"].get<std::int64_t>();
+  int version = 0;
+  if (!j.contains("version") || !j["version"].is_number_integer() || !jsonToInt(j["version"], version))
+    throw IoError(fileName, "\"version\" must be an integer" +
+                                (j.contains("version") ? " (found " + jsonShown(j["version"]) + ")" : std::string()));
   if (version > kVersion)
     throw IoError(fileName, "vocabulary version " + std::to_string(version) + " is newer than this PartScope (1)");
   if (version < 1) throw IoError(fileName, "invalid vocabulary version " + std::to_string(version));

@@ -10,6 +10,7 @@
 #include "mesh/text_scanner.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_number.h"
 
 namespace partscope {
 
@@ -213,12 +214,12 @@ Labeling parseLabelJson(std::string_view data, const std::string& fileName, cons
   try {
     if (!j.is_object() || j.value("format", std::string()) != "partscope-labels")
       throw IoError(fileName, "not a PartScope label file (missing \"format\": \"partscope-labels\")");
-    const int version = j.at("version").get<int>();
+    const int version = jsonInt(j.at("version"), "\"version\"");
     if (version != 1)
       throw IoError(fileName, "label file version " + std::to_string(version) + " is newer than this PartScope (1)");
     Labeling out;
     for (const auto& l : j.at("labels")) {
-      const int id = l.at("id").get<int>();
+      const int id = jsonInt(l.at("id"), "a label \"id\"");
       if (id != out.numLabels())
         throw IoError(fileName, "label ids must be 0, 1, 2, ... in order; found " + std::to_string(id));
       out.names.push_back(l.at("name").get<std::string>());
@@ -232,9 +233,9 @@ Labeling parseLabelJson(std::string_view data, const std::string& fileName, cons
                                   std::to_string(mesh.numFaces()) + " faces");
     out.faceLabels.reserve(faces.size());
     for (std::size_t f = 0; f < faces.size(); ++f) {
-      const int l = faces[f].get<int>();
-      if (l < kUnlabelled || l >= out.numLabels())
-        throw IoError(fileName, "face " + std::to_string(f) + " has label id " + std::to_string(l) + " (there are " +
+      int l = 0;
+      if (!jsonToInt(faces[f], l) || l < kUnlabelled || l >= out.numLabels())
+        throw IoError(fileName, "face " + std::to_string(f) + " has label id " + jsonShown(faces[f]) + " (there are " +
                                     std::to_string(out.numLabels()) + " labels)");
       out.faceLabels.push_back(l);
     }

@@ -100,6 +100,10 @@ class TestLabelVocabulary : public QObject {
                            << "newer";
     QTest::newRow("version string") << R"({"format":"partscope-vocabulary","version":"1","labels":[]})"
                                     << "version";
+    // 2^64 - 1 read as int64 used to wrap to -1 ("invalid vocabulary version -1").
+    QTest::newRow("version beyond int")
+        << R"({"format":"partscope-vocabulary","version":18446744073709551615,"labels":[]})"
+        << "must be an integer (found 18446744073709551615)";
     QTest::newRow("no labels") << R"({"format":"partscope-vocabulary","version":1})"
                                << "\"labels\" must be an array";
     QTest::newRow("labels object") << R"({"format":"partscope-vocabulary","version":1,"labels":{}})"

@@ -132,6 +132,31 @@ class TestLabels : public QObject {
     QTest::newRow("json number overflow") << "o.json"
                                           << "{\"format\":\"partscope-labels\",\"version\":6E6666}"
                                           << "invalid JSON";
+    // Numbers that nlohmann's get<int>() would cast: a double beyond int's range (undefined behaviour;
+    // found by the fuzzer), an integer that wraps to 1 or 0, a fraction that truncates.
+    QTest::newRow("json version too large a double")
+        << "u.json"
+        << "{\"format\":\"partscope-labels\",\"version\":6.7e35,\"labels\":[],\"face_labels\":[]}"
+        << "\"version\" must be a whole number";
+    QTest::newRow("json version wraps")
+        << "v.json"
+        << "{\"format\":\"partscope-labels\",\"version\":4294967297,\"labels\":[],\"face_labels\":[]}"
+        << "(found 4294967297)";
+    QTest::newRow("json face label wraps")
+        << "w.json"
+        << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[{\"id\":0,\"name\":\"a\"}],"
+           "\"face_labels\":[0,0,0,0,0,0,0,0,0,0,0,4294967296]}"
+        << "face 11 has label id 4294967296";
+    QTest::newRow("json face label fraction")
+        << "x.json"
+        << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[{\"id\":0,\"name\":\"a\"},{\"id\":1,"
+           "\"name\":\"b\"}],\"face_labels\":[0,0,0,0,0,0,0,0,0,0,0,0.5]}"
+        << "face 11 has label id 0.5";
+    QTest::newRow("json label id a string")
+        << "y.json"
+        << "{\"format\":\"partscope-labels\",\"version\":1,\"labels\":[{\"id\":\"0\",\"name\":\"a\"}],"
+           "\"face_labels\":[]}"
+        << "a label \"id\" must be a whole number";
     QTest::newRow("json foreign") << "j.json"
                                   << "{\"a\": 1}"
                                   << "not a PartScope label file";
@@ -181,6 +206,20 @@ class TestLabels : public QObject {
       QVERIFY2(msg.contains(file), qPrintable(msg));
       QVERIFY2(msg.contains(mentions), qPrintable(msg));
     }
+  }
+
+  void jsonWholeNumbersWrittenAsFloats() {
+    // Some writers emit 1.0 for 1: read as the whole number it is (a fraction is refused above).
+    const fs::path p = tmp("floats.json");
+    writeFile(p,
+              "{\"format\":\"partscope-labels\",\"version\":1.0,\"labels\":[{\"id\":0.0,\"name\":\"a\"},"
+              "{\"id\":1,\"name\":\"b\"}],\"face_labels\":[1.0,0,0,0,0,0,0,0,0,0,-1.0,1]}");
+    const Labeling l = readLabels(p, test::unitCube());
+    QCOMPARE(l.numLabels(), 2);
+    QCOMPARE(l.faceLabels[0], 1);
+    QCOMPARE(l.faceLabels[1], 0);
+    QCOMPARE(l.faceLabels[10], kUnlabelled);
+    QCOMPARE(l.faceLabels[11], 1);
   }
 
   void statistics() {

@@ -380,6 +380,23 @@ class TestSupervisedPipeline : public QObject {
     j["checksum"] = std::string(sum);
     writeTextFileAtomically(dir / "dropped.json", j.dump(1));
     QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "dropped.json"));
+    // Numbers that do not fit an int, with a valid checksum: refused, naming the field (get<int>()
+    // would cast 1e300, undefined behaviour, and wrap 4294967300 to 4).
+    for (const auto& [key, value] :
+         std::vector<std::pair<std::string, nlohmann::json>>{{"sdf_rays", 1e300}, {"dims", 4294967300ull}}) {
+      nlohmann::json k = nlohmann::json::parse(readFileToString(dir / "spin.json"));
+      k["payload"]["descriptors"][key] = value;
+      std::snprintf(sum, sizeof sum, "%016llx",
+                    static_cast<unsigned long long>(Hasher().text(k["payload"].dump()).digest()));
+      k["checksum"] = std::string(sum);
+      writeTextFileAtomically(dir / "wide.json", k.dump(1));
+      try {
+        readSupervisedModel(dir / "wide.json");
+        QFAIL("no error");
+      } catch (const IoError& e) {
+        QVERIFY2(std::string(e.what()).find(key + " must be a whole number") != std::string::npos, e.what());
+      }
+    }
     fs::remove_all(dir);
   }
 

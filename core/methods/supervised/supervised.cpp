@@ -19,6 +19,7 @@
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/hash.h"
+#include "util/json_number.h"
 
 namespace partscope {
 namespace {
@@ -512,7 +513,7 @@ StumpBoostModel boostFromJson(const nlohmann::json& a, int dims) {
   StumpBoostModel m;
   for (const auto& s : a) {
     Stump st;
-    st.feature = s.at(0).get<int>();
+    st.feature = jsonInt(s.at(0), "stump feature");
     st.threshold = s.at(1).is_null() ? std::numeric_limits<double>::infinity() : s.at(1).get<double>();
     st.left = s.at(2).get<double>();
     st.right = s.at(3).get<double>();
@@ -593,8 +594,8 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     throw IoError(file, "not a PartScope supervised model (format tag missing)");
   if (!j.contains("version") || !j["version"].is_number_integer())
     throw IoError(file, "supervised model without a version");
-  if (j["version"].get<int>() > SupervisedModel::kFormatVersion || j["version"].get<int>() < 1)
-    throw IoError(file, "supervised model version " + std::to_string(j["version"].get<int>()) +
+  if (int version = 0; !jsonToInt(j["version"], version) || version > SupervisedModel::kFormatVersion || version < 1)
+    throw IoError(file, "supervised model version " + jsonShown(j["version"]) +
                             " is not supported (this build reads version " +
                             std::to_string(SupervisedModel::kFormatVersion) + ")");
   if (!j.contains("payload") || !j.contains("checksum") || !j["checksum"].is_string())
@@ -609,21 +610,21 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     const auto& d = p.at("descriptors");
     m.descriptors.pcaRadii = d.at("pca_radii").get<std::vector<double>>();
     m.descriptors.curvatureRadii = d.at("curvature_radii").get<std::vector<double>>();
-    m.descriptors.sdfRays = d.at("sdf_rays").get<int>();
-    m.descriptors.geodesicSamples = d.at("geodesic_samples").get<int>();
-    m.descriptors.gscDistanceBins = d.at("gsc_distance_bins").get<int>();
-    m.descriptors.gscAngleBins = d.at("gsc_angle_bins").get<int>();
-    m.descriptors.seed = d.at("seed").get<std::uint64_t>();
+    m.descriptors.sdfRays = jsonInt(d.at("sdf_rays"), "sdf_rays");
+    m.descriptors.geodesicSamples = jsonInt(d.at("geodesic_samples"), "geodesic_samples");
+    m.descriptors.gscDistanceBins = jsonInt(d.at("gsc_distance_bins"), "gsc_distance_bins");
+    m.descriptors.gscAngleBins = jsonInt(d.at("gsc_angle_bins"), "gsc_angle_bins");
+    m.descriptors.seed = jsonUint64(d.at("seed"), "seed");
     if (d.contains("spin_images")) {
       const auto& sp = d.at("spin_images");
       m.descriptors.spinImages = true;
       m.descriptors.spinRadius = sp.at("radius").get<double>();
-      m.descriptors.spinAlphaBins = sp.at("alpha_bins").get<int>();
-      m.descriptors.spinBetaBins = sp.at("beta_bins").get<int>();
+      m.descriptors.spinAlphaBins = jsonInt(sp.at("alpha_bins"), "alpha_bins");
+      m.descriptors.spinBetaBins = jsonInt(sp.at("beta_bins"), "beta_bins");
       if (!(m.descriptors.spinRadius > 0.0) || m.descriptors.spinAlphaBins < 1 || m.descriptors.spinBetaBins < 1)
         throw std::runtime_error("spin-image options invalid");
     }
-    m.descriptorDims = d.at("dims").get<int>();
+    m.descriptorDims = jsonInt(d.at("dims"), "dims");
     std::array<int, kNumDescriptorBlocks> b{}, s{};
     descriptorLayout(m.descriptors, b, s);
     if (b.back() + s.back() != m.descriptorDims) throw std::runtime_error("descriptor dims inconsistent");
@@ -643,17 +644,17 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     const auto& w = p.at("weights");
     m.weights = {w.at("theta").get<double>(), w.at("length").get<double>(), w.at("eta").get<double>()};
     const auto& pr = p.at("pairing");
-    m.pairing.k = pr.at("k").get<int>();
+    m.pairing.k = jsonInt(pr.at("k"), "k");
     m.pairing.topFraction = pr.at("top_fraction").get<double>();
-    m.pairing.queryFaces = pr.at("query_faces").get<int>();
-    m.pairing.trainingPairs = pr.at("training_pairs").get<int>();
-    m.pairing.trainingQueryFaces = pr.at("training_query_faces").get<int>();
-    m.trainingShapes = p.at("training_shapes").get<int>();
+    m.pairing.queryFaces = jsonInt(pr.at("query_faces"), "query_faces");
+    m.pairing.trainingPairs = jsonInt(pr.at("training_pairs"), "training_pairs");
+    m.pairing.trainingQueryFaces = jsonInt(pr.at("training_query_faces"), "training_query_faces");
+    m.trainingShapes = jsonInt(p.at("training_shapes"), "training_shapes");
     if (p.contains("label_context")) {
       const auto& lc = p.at("label_context");
       m.labelContext = true;
       m.context.radii = lc.at("radii").get<std::vector<double>>();
-      m.context.folds = lc.at("folds").get<int>();
+      m.context.folds = jsonInt(lc.at("folds"), "folds");
       if (m.context.radii.empty() || m.context.folds < 2) throw std::runtime_error("label-context options invalid");
       for (double r : m.context.radii)
         if (!(r > 0.0)) throw std::runtime_error("label-context radius invalid");
