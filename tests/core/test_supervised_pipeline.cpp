@@ -397,6 +397,22 @@ class TestSupervisedPipeline : public QObject {
         QVERIFY2(std::string(e.what()).find(key + " must be a whole number") != std::string::npos, e.what());
       }
     }
+    // Bin counts whose product overflows an int (65536 x 65536) are refused before the layout is computed.
+    {
+      nlohmann::json k = nlohmann::json::parse(readFileToString(dir / "spin.json"));
+      k["payload"]["descriptors"]["gsc_distance_bins"] = 65536;
+      k["payload"]["descriptors"]["gsc_angle_bins"] = 65536;
+      std::snprintf(sum, sizeof sum, "%016llx",
+                    static_cast<unsigned long long>(Hasher().text(k["payload"].dump()).digest()));
+      k["checksum"] = std::string(sum);
+      writeTextFileAtomically(dir / "bins.json", k.dump(1));
+      try {
+        readSupervisedModel(dir / "bins.json");
+        QFAIL("no error");
+      } catch (const IoError& e) {
+        QVERIFY2(std::string(e.what()).find("bin counts must be in [1, 4096]") != std::string::npos, e.what());
+      }
+    }
     fs::remove_all(dir);
   }
 

@@ -624,6 +624,12 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
       if (!(m.descriptors.spinRadius > 0.0) || m.descriptors.spinAlphaBins < 1 || m.descriptors.spinBetaBins < 1)
         throw std::runtime_error("spin-image options invalid");
     }
+    // descriptorLayout multiplies the bin counts: bounded first, so the product cannot overflow an int.
+    constexpr int kMaxBins = 4096;
+    for (const int bins : {m.descriptors.gscDistanceBins, m.descriptors.gscAngleBins, m.descriptors.spinAlphaBins,
+                           m.descriptors.spinBetaBins})
+      if (bins < 1 || bins > kMaxBins)
+        throw std::runtime_error("descriptor bin counts must be in [1, " + std::to_string(kMaxBins) + "]");
     m.descriptorDims = jsonInt(d.at("dims"), "dims");
     std::array<int, kNumDescriptorBlocks> b{}, s{};
     descriptorLayout(m.descriptors, b, s);
