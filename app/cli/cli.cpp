@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <limits>
 #include <cstdio>
 #include <iostream>
 
@@ -64,6 +65,14 @@ long long Args::intValue(const std::string& name, long long fallback) const {
   if (r.ec != std::errc() || r.ptr != v->data() + v->size())
     throw UsageError("--" + name + " expects an integer, got '" + *v + "'");
   return out;
+}
+
+int Args::int32Value(const std::string& name, int fallback) const {
+  const long long v = intValue(name, fallback);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw UsageError("--" + name + " expects an integer between " + std::to_string(std::numeric_limits<int>::min()) +
+                     " and " + std::to_string(std::numeric_limits<int>::max()) + ", got '" + *value(name) + "'");
+  return static_cast<int>(v);
 }
 
 double Args::doubleValue(const std::string& name, double fallback) const {

@@ -29,6 +29,8 @@ class Args {
   std::vector<std::string> values(const std::string& name) const;  // repeated options
   std::string valueOr(const std::string& name, const std::string& fallback) const;
   long long intValue(const std::string& name, long long fallback) const;
+  // intValue that must fit an int (UsageError otherwise: 4294967298 must not become 2).
+  int int32Value(const std::string& name, int fallback) const;
   double doubleValue(const std::string& name, double fallback) const;
   // UsageError for any option not in `known` (call after reading all options).
   void rejectUnknown(const std::vector<std::string>& known) const;

@@ -77,28 +77,27 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
 CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool labelsOptional = false,
                          int givenLabels = 0) {
   CosegOptions o;
-  const long long L = givenLabels > 0 ? givenLabels : args.intValue("labels", labelsOptional ? 0 : -1);
+  const int L = givenLabels > 0 ? givenLabels : args.int32Value("labels", labelsOptional ? 0 : -1);
   if (L < 1 && !(labelsOptional && L == 0 && !args.value("labels"))) throw UsageError("--labels L (>= 1) is required");
-  o.numLabels = static_cast<int>(L);
+  o.numLabels = L;
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   o.refine = !args.flag("initial-only");
   // Method parameters (defaults are the fixed values used for every class in docs/RESULTS.md (co-segmentation)).
   o.meanShiftBandwidth = args.doubleValue("bandwidth", o.meanShiftBandwidth);
   o.minSegmentArea = args.doubleValue("min-segment-area", o.minSegmentArea);
   o.diffusion.sigmaScale = args.doubleValue("sigma-scale", o.diffusion.sigmaScale);
-  o.diffusion.sigmaNeighbour = static_cast<int>(args.intValue("sigma-neighbour", o.diffusion.sigmaNeighbour));
-  o.diffusion.dimensions = static_cast<int>(args.intValue("diffusion-dims", o.diffusion.dimensions));
+  o.diffusion.sigmaNeighbour = args.int32Value("sigma-neighbour", o.diffusion.sigmaNeighbour);
+  o.diffusion.dimensions = args.int32Value("diffusion-dims", o.diffusion.dimensions);
   if (o.diffusion.dimensions < 1) throw UsageError("--diffusion-dims must be >= 1");
-  o.diffusion.time = static_cast<int>(args.intValue("diffusion-time", o.diffusion.time));
+  o.diffusion.time = args.int32Value("diffusion-time", o.diffusion.time);
   if (o.diffusion.time < 0) throw UsageError("--diffusion-time must be >= 0");
-  o.diffusion.localScalingNeighbour =
-      static_cast<int>(args.intValue("local-scaling", o.diffusion.localScalingNeighbour));
+  o.diffusion.localScalingNeighbour = args.int32Value("local-scaling", o.diffusion.localScalingNeighbour);
   if (o.diffusion.localScalingNeighbour < 0) throw UsageError("--local-scaling K must be >= 0 (0 = global sigma)");
   o.dataWeight = args.doubleValue("data-weight", o.dataWeight);
   o.minClusterFraction = args.doubleValue("min-cluster-fraction", o.minClusterFraction);
   o.minClusterCoverage = args.doubleValue("min-cluster-coverage", o.minClusterCoverage);
   o.smoothnessWeight = args.doubleValue("smoothness-weight", o.smoothnessWeight);
-  o.refineRounds = static_cast<int>(args.intValue("refine-rounds", o.refineRounds));
+  o.refineRounds = args.int32Value("refine-rounds", o.refineRounds);
   o.balanceDissimilarityTerms = args.flag("balance-terms");
   o.descriptors.normalAxisAngle = args.flag("axis-angle");
   o.mergeOppositeSides = args.flag("merge-opposite-sides");
@@ -106,14 +105,14 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.synchronizeLabels = args.flag("synchronize-labels");
   o.positionFeatures = args.flag("position-features");
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
-  o.gaussian.components = static_cast<int>(args.intValue("gaussian-components", o.gaussian.components));
+  o.gaussian.components = args.int32Value("gaussian-components", o.gaussian.components);
   if (o.gaussian.components < 1) throw UsageError("--gaussian-components K must be >= 1 (1 = the thesis)");
-  o.ensembleRuns = static_cast<int>(args.intValue("ensemble", o.ensembleRuns));
+  o.ensembleRuns = args.int32Value("ensemble", o.ensembleRuns);
   if (o.ensembleRuns < 1) throw UsageError("--ensemble N must be >= 1 (1 = one run)");
   o.ensembleMode = choice<CosegOptions::EnsembleMode>(
       args, "ensemble-mode", "vote",
       {{"vote", CosegOptions::EnsembleMode::Vote}, {"medoid", CosegOptions::EnsembleMode::Medoid}});
-  o.baggingRounds = static_cast<int>(args.intValue("bagging", o.baggingRounds));
+  o.baggingRounds = args.int32Value("bagging", o.baggingRounds);
   if (o.baggingRounds < 0) throw UsageError("--bagging N must be >= 0 (0 = off)");
   using C = CosegOptions;
   o.dataTerm = choice<C::DataTerm>(args, "data-term", "gaussian",
@@ -415,8 +414,8 @@ int runEvalGuided(const Args& args) {
   args.rejectUnknown(withMethodFlags({"json", "examples", "runs", "baseline"}));
   const fs::path dir = args.positional(0, "CLASSDIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder(), true);
-  const long long K = args.intValue("examples", 1);
-  const long long runs = args.intValue("runs", 5);
+  const int K = args.int32Value("examples", 1);
+  const int runs = args.int32Value("runs", 5);
   if (K < 1) throw UsageError("--examples K must be >= 1");
   if (runs < 1) throw UsageError("--runs must be >= 1");
   const bool withSupervised = choice<bool>(args, "baseline", "none", {{"none", false}, {"supervised", true}});
@@ -533,8 +532,8 @@ int runEvalGuided(const Args& args) {
     printJson(j.dump(2));
     return 0;
   }
-  std::printf("%s, %lld labelled shape(s), %lld runs: guided initial %.1f%%, refined %.1f%%", dir.string().c_str(), K,
-              runs, 100.0 * sum.initial / R, 100.0 * sum.refined / R);
+  std::printf("%s, %d labelled shape(s), %d runs: guided initial %.1f%%, refined %.1f%%", dir.string().c_str(), K, runs,
+              100.0 * sum.initial / R, 100.0 * sum.refined / R);
   if (supervisedRuns > 0)
     std::printf(", supervised (same examples) %.1f%% over %d runs", 100.0 * sum.supervised / supervisedRuns,
                 supervisedRuns);

@@ -40,7 +40,8 @@ std::vector<int> readVertexMap(const fs::path& path, int verticesA, int vertices
     ++lineNo;
     std::istringstream ss(line);
     long long v = 0;
-    if (!(ss >> v)) {
+    std::string rest;
+    if (!(ss >> v) || (ss >> rest)) {  // one whole number per line ("3 4" and "1.5" are not vertex ids)
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       throw IoError(path.string(), "not a vertex id: '" + line + "'", lineNo);
     }
@@ -63,9 +64,9 @@ PartialMatchOptions matchOptionsFrom(const Args& args) {
                                                          {{"bilateral", PartialMatchOptions::Descriptor::Bilateral},
                                                           {"geodesic", PartialMatchOptions::Descriptor::GeodesicMap}});
   o.geodesicExtent = args.doubleValue("extent", o.geodesicExtent);
-  o.features = static_cast<int>(args.intValue("features", o.features));
+  o.features = args.int32Value("features", o.features);
   o.map.width = args.doubleValue("width", o.map.width);
-  o.map.bins = static_cast<int>(args.intValue("bins", o.map.bins));
+  o.map.bins = args.int32Value("bins", o.map.bins);
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   if (o.features < 3) throw UsageError("--features must be >= 3");
   if (!(o.geodesicExtent > 0.0 && o.geodesicExtent <= 1.0)) throw UsageError("--extent must be in (0, 1]");
@@ -242,9 +243,9 @@ struct BenchPair {
 
 int runEvalPartial(const Args& args) {
   const fs::path data = args.valueOr("data", "../shared/data/misc/tosca-pyfm");
-  const int maxPairs = static_cast<int>(args.intValue("pairs", 30));
+  const int maxPairs = args.int32Value("pairs", 30);
   const double cutFraction = args.doubleValue("cut", 0.15);
-  const int features = static_cast<int>(args.intValue("features", 50));
+  const int features = args.int32Value("features", 50);
   const std::uint64_t seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   args.rejectUnknown({"data", "pairs", "cut", "features", "seed", "json", "csv", "svg"});
   if (maxPairs < 1) throw UsageError("--pairs must be >= 1");
@@ -357,9 +358,9 @@ int runEvalPartial(const Args& args) {
 // the other complete shapes, once complete and once with a part cut away.
 int runEvalRetrieval(const Args& args) {
   const fs::path root = args.positional(0, "DIR");
-  const int features = static_cast<int>(args.intValue("features", 20));
+  const int features = args.int32Value("features", 20);
   const double cutFraction = args.doubleValue("cut", 0.15);
-  const int perClass = static_cast<int>(args.intValue("per-class", 1000000));
+  const int perClass = args.int32Value("per-class", 1000000);
   const std::uint64_t seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   args.rejectUnknown({"features", "cut", "per-class", "seed", "json"});
   if (features < 2) throw UsageError("--features must be >= 2");

@@ -111,8 +111,8 @@ int runTrain(const Args& args) {
   SupervisedTrainOptions& o = fo.train;
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   o.descriptors.cacheDir = cacheDir(args);
-  o.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.labelBoost.rounds));
-  o.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.maxFacesPerShape));
+  o.labelBoost.rounds = args.int32Value("rounds", o.labelBoost.rounds);
+  o.maxFacesPerShape = args.int32Value("faces-per-shape", o.maxFacesPerShape);
   o.descriptors.spinImages = args.flag("spin-images");
   o.labelContext = !args.flag("no-label-context");
   fo.gridSearch = !args.flag("no-grid-search");
@@ -315,12 +315,12 @@ int runEval(const Args& args) {
                       "faces-per-shape", "theta-grid", "length-grid", "eta-grid", "spin-images", "no-label-context"});
   const fs::path dir = args.positional(0, "CLASSDIR");
   SupervisedEvalOptions o;
-  o.runs = static_cast<int>(args.intValue("runs", 5));
+  o.runs = args.int32Value("runs", 5);
   o.seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
   o.gridSearch = !args.flag("fixed-weights");
-  o.maxTestPairs = static_cast<int>(args.intValue("max-pairs", 0));
-  o.train.labelBoost.rounds = static_cast<int>(args.intValue("rounds", o.train.labelBoost.rounds));
-  o.train.maxFacesPerShape = static_cast<int>(args.intValue("faces-per-shape", o.train.maxFacesPerShape));
+  o.maxTestPairs = args.int32Value("max-pairs", 0);
+  o.train.labelBoost.rounds = args.int32Value("rounds", o.train.labelBoost.rounds);
+  o.train.maxFacesPerShape = args.int32Value("faces-per-shape", o.train.maxFacesPerShape);
   o.train.descriptors.cacheDir = cacheDir(args);
   o.train.descriptors.spinImages = args.flag("spin-images");
   o.train.labelContext = !args.flag("no-label-context");

@@ -309,6 +309,10 @@ class TestCliCoseg : public QObject {
         runCli({"eval", "coseg", glasses(), "--labels", "3", "--gaussian-components", "0", "--no-cache"});
     QCOMPARE(badComponents.code, 1);
     QVERIFY(badComponents.err.contains("--gaussian-components"));
+    // An integer beyond int is refused, not wrapped (4294967298 would have become L = 2).
+    const CliRun wide = runCli({"eval", "coseg", glasses(), "--labels", "4294967298", "--no-cache"});
+    QCOMPARE(wide.code, 1);
+    QVERIFY2(wide.err.contains("--labels expects an integer between"), wide.err.constData());
     const CliRun badFeatures =
         runCli({"eval", "coseg", glasses(), "--labels", "3", "--segment-features", "deep", "--no-cache"});
     QCOMPARE(badFeatures.code, 1);

@@ -77,6 +77,14 @@ class TestCliPartial : public QObject {
     r = runCli({"partial", octopus("124"), octopus("125"), "--out", out, "--truth", m_dir.filePath("word.txt")});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("word.txt") && r.err.contains("seven"), r.err.constData());
+    // A fraction is not a vertex id (it used to read as its whole part).
+    QVERIFY(test::writeWholeFile(m_dir.filePath("fraction.txt"), "0\n1.5\n"));
+    r = runCli({"partial", octopus("124"), octopus("125"), "--out", out, "--truth", m_dir.filePath("fraction.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("fraction.txt") && r.err.contains("not a vertex id: '1.5'"), r.err.constData());
+    r = runCli({"partial", octopus("124"), octopus("125"), "--out", out, "--features", "99999999999"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--features expects an integer between"), r.err.constData());
     r = runCli({"partial", octopus("124"), octopus("125")});
     QCOMPARE(r.code, 1);
     QVERIFY(r.err.contains("--out"));
