@@ -363,56 +363,47 @@ class TestSupervisedPipeline : public QObject {
     o.trainPairClassifier = false;
     QVERIFY_THROWS_EXCEPTION(InvalidInput,
                              trainSupervised({{"a", &a, &la}, {"b", &a, &la}}, {"x", "y"}, o, {d70, d70}));
+    // Edited models with a valid checksum: `resealed` writes j with the checksum of its payload, and
+    // `refusedWith` reads a file that must be refused with `what` in the message.
+    auto resealed = [&](nlohmann::json j, const char* name) {
+      char sum[20];
+      std::snprintf(sum, sizeof sum, "%016llx",
+                    static_cast<unsigned long long>(Hasher().text(j["payload"].dump()).digest()));
+      j["checksum"] = std::string(sum);
+      writeTextFileAtomically(dir / name, j.dump(1));
+      return dir / name;
+    };
+    auto refusedWith = [](const fs::path& p, const std::string& what) {
+      try {
+        readSupervisedModel(p);
+        return false;
+      } catch (const IoError& e) {
+        if (std::string(e.what()).find(what) != std::string::npos) return true;
+        qWarning("%s", e.what());
+        return false;
+      }
+    };
     // A spin-image model whose spin options disagree with its stored dims (here 4 x 5 bins = 90
-    // columns vs 95), with a valid checksum, is refused as malformed.
+    // columns vs 95) is refused as malformed.
     nlohmann::json j = nlohmann::json::parse(readFileToString(dir / "spin.json"));
     j["payload"]["descriptors"]["spin_images"]["alpha_bins"] = 4;
-    char sum[20];
-    std::snprintf(sum, sizeof sum, "%016llx",
-                  static_cast<unsigned long long>(Hasher().text(j["payload"].dump()).digest()));
-    j["checksum"] = std::string(sum);
-    writeTextFileAtomically(dir / "inconsistent.json", j.dump(1));
-    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "inconsistent.json"));
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(resealed(j, "inconsistent.json")));
     // Without the spin_images entry the same file reads as a 70-column model: dims 95 disagree.
     j["payload"]["descriptors"].erase("spin_images");
-    std::snprintf(sum, sizeof sum, "%016llx",
-                  static_cast<unsigned long long>(Hasher().text(j["payload"].dump()).digest()));
-    j["checksum"] = std::string(sum);
-    writeTextFileAtomically(dir / "dropped.json", j.dump(1));
-    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(dir / "dropped.json"));
-    // Numbers that do not fit an int, with a valid checksum: refused, naming the field (get<int>()
-    // would cast 1e300, undefined behaviour, and wrap 4294967300 to 4).
+    QVERIFY_THROWS_EXCEPTION(IoError, readSupervisedModel(resealed(j, "dropped.json")));
+    // Numbers that do not fit an int: refused, naming the field (get<int>() would cast 1e300,
+    // undefined behaviour, and wrap 4294967300 to 4).
     for (const auto& [key, value] :
          std::vector<std::pair<std::string, nlohmann::json>>{{"sdf_rays", 1e300}, {"dims", 4294967300ull}}) {
       nlohmann::json k = nlohmann::json::parse(readFileToString(dir / "spin.json"));
       k["payload"]["descriptors"][key] = value;
-      std::snprintf(sum, sizeof sum, "%016llx",
-                    static_cast<unsigned long long>(Hasher().text(k["payload"].dump()).digest()));
-      k["checksum"] = std::string(sum);
-      writeTextFileAtomically(dir / "wide.json", k.dump(1));
-      try {
-        readSupervisedModel(dir / "wide.json");
-        QFAIL("no error");
-      } catch (const IoError& e) {
-        QVERIFY2(std::string(e.what()).find(key + " must be a whole number") != std::string::npos, e.what());
-      }
+      QVERIFY2(refusedWith(resealed(k, "wide.json"), key + " must be a whole number"), key.c_str());
     }
     // Bin counts whose product overflows an int (65536 x 65536) are refused before the layout is computed.
-    {
-      nlohmann::json k = nlohmann::json::parse(readFileToString(dir / "spin.json"));
-      k["payload"]["descriptors"]["gsc_distance_bins"] = 65536;
-      k["payload"]["descriptors"]["gsc_angle_bins"] = 65536;
-      std::snprintf(sum, sizeof sum, "%016llx",
-                    static_cast<unsigned long long>(Hasher().text(k["payload"].dump()).digest()));
-      k["checksum"] = std::string(sum);
-      writeTextFileAtomically(dir / "bins.json", k.dump(1));
-      try {
-        readSupervisedModel(dir / "bins.json");
-        QFAIL("no error");
-      } catch (const IoError& e) {
-        QVERIFY2(std::string(e.what()).find("bin counts must be in [1, 4096]") != std::string::npos, e.what());
-      }
-    }
+    nlohmann::json k = nlohmann::json::parse(readFileToString(dir / "spin.json"));
+    k["payload"]["descriptors"]["gsc_distance_bins"] = 65536;
+    k["payload"]["descriptors"]["gsc_angle_bins"] = 65536;
+    QVERIFY(refusedWith(resealed(k, "bins.json"), "bin counts must be in [1, 4096]"));
     fs::remove_all(dir);
   }
 
