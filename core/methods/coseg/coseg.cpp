@@ -421,8 +421,8 @@ struct CosegRun {
   void modelStage();              // stage 4
   void refinementStage();         // stage 5
   void computeSelfDescriptors(double from, double to, const char* useName, const char* fallback);
-  CoalignResult coalign(const std::vector<const Mesh*>& meshes, const std::vector<std::size_t>& ids,
-                        const RunControl& c);
+  const CoalignResult& coalign(const std::vector<const Mesh*>& meshes, const std::vector<std::size_t>& ids,
+                               const RunControl& c);
   Eigen::MatrixXd dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const;
   std::vector<int> propagate(const Eigen::MatrixXd& Dm) const;
   void fitModels(std::vector<int> CosegShapeResult::*labelsOf);
@@ -444,7 +444,9 @@ struct CosegRun {
   CosegDescriptorCache cache;
   const CosegDescriptorCache* cachePtr;  // null: no cache folder
   std::vector<CosegFaceDescriptorOptions> shapeOpt;
-  std::vector<FaceDescriptors> selfDesc;  // the supervised descriptors, when a variant needs them
+  std::vector<FaceDescriptors> selfDesc;   // the supervised descriptors, when a variant needs them
+  std::optional<CoalignResult> alignment;  // coalign(): the last alignment, of the shapes alignedIds
+  std::vector<std::size_t> alignedIds;
   // positionFeatures: per shape, [face descriptors | co-aligned position] (F x 6), the features of
   // stages 4-5; empty when off or when the co-alignment failed (then faceDesc is used).
   std::vector<Eigen::MatrixXd> modelDesc;
@@ -547,7 +549,7 @@ void CosegRun::faceDescriptorStage() {
     }
     if (meshes.size() >= 2) {
       try {
-        const CoalignResult al = coalign(meshes, ids, control.sub(0.0, 0.05));
+        const CoalignResult& al = coalign(meshes, ids, control.sub(0.0, 0.05));
         const std::vector<Eigen::Vector3d> ups = coalignedUpVectors(al, own);
         for (std::size_t k = 0; k < ids.size(); ++k) {
           shapeOpt[ids[k]].upright.method = CosegUprightMethod::Given;
@@ -588,16 +590,20 @@ void CosegRun::faceDescriptorStage() {
 }
 
 // coalignShapes with the run's seed and threading over `meshes` (the shapes ids of the set); each
-// shape's residual and the reference are recorded in the result. Throws what coalignShapes throws.
-CoalignResult CosegRun::coalign(const std::vector<const Mesh*>& meshes, const std::vector<std::size_t>& ids,
-                                const RunControl& c) {
+// shape's residual and the reference are recorded in the result. Computed once per set of shapes:
+// with both the set-consistent up and the position features on, the second call gets the first's
+// alignment (the same shapes, seed and options give the same result). Throws what coalignShapes throws.
+const CoalignResult& CosegRun::coalign(const std::vector<const Mesh*>& meshes, const std::vector<std::size_t>& ids,
+                                       const RunControl& c) {
+  if (alignment && alignedIds == ids) return *alignment;
   CoalignOptions co = o.coalign;
   co.seed = o.seed;
   co.parallel = o.parallel;
-  CoalignResult al = coalignShapes(meshes, co, c);
-  for (std::size_t k = 0; k < ids.size(); ++k) res.shapes[ids[k]].coalignResidual = al.residual[k];
-  res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(al.reference)]);
-  return al;
+  alignment = coalignShapes(meshes, co, c);
+  alignedIds = ids;
+  for (std::size_t k = 0; k < ids.size(); ++k) res.shapes[ids[k]].coalignResidual = alignment->residual[k];
+  res.coalignReference = static_cast<int>(ids[static_cast<std::size_t>(alignment->reference)]);
+  return *alignment;
 }
 
 void CosegRun::positionStage() {
@@ -614,7 +620,7 @@ void CosegRun::positionStage() {
     return;
   }
   try {
-    const CoalignResult al = coalign(meshes, ids, control.sub(0.70, 0.72));
+    const CoalignResult& al = coalign(meshes, ids, control.sub(0.70, 0.72));
     const std::vector<Eigen::MatrixXd> pos = coalignedFacePositions(meshes, al);
     modelDesc.assign(S, {});
     for (std::size_t k = 0; k < ids.size(); ++k) {
