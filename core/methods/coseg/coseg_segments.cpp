@@ -13,35 +13,16 @@
 #include <vector>
 
 #include "geometry/ray_caster.h"
+#include "mesh/export.h"
 #include "methods/coseg/coseg.h"
 #include "util/errors.h"
 
 namespace partscope {
 
 std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& labels) {
-  const int F = mesh.numFaces();
-  if (static_cast<int>(labels.size()) != F) throw InvalidInput("splitByConnectivity: one label per face required");
-  const FaceAdjacency& adj = mesh.adjacency();
-  std::vector<int> out(F, -1), stack;
-  int next = 0;
-  for (int s = 0; s < F; ++s) {
-    if (out[s] >= 0) continue;
-    out[s] = next;
-    stack.assign(1, s);
-    while (!stack.empty()) {  // iterative: no recursion depth limit on large segments
-      const int u = stack.back();
-      stack.pop_back();
-      for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
-        const int v = adj.neighbours[k];
-        if (out[v] < 0 && labels[v] == labels[u]) {
-          out[v] = next;
-          stack.push_back(v);
-        }
-      }
-    }
-    ++next;
-  }
-  return out;
+  if (static_cast<int>(labels.size()) != mesh.numFaces())
+    throw InvalidInput("splitByConnectivity: one label per face required");
+  return labelSegments(mesh, labels);  // the same flood fill; ids numbered by first face
 }
 
 std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments, int numSegments) {
