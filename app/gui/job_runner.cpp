@@ -1,6 +1,7 @@
 #include "job_runner.h"
 
 #include <QPointer>
+#include <QStringList>
 #include <QtConcurrent/QtConcurrent>
 
 #include "util/errors.h"
@@ -10,12 +11,19 @@ namespace partscope::app {
 JobRunner::JobRunner(QObject* parent) : QObject(parent) {}
 
 JobRunner::~JobRunner() {
-  cancelAll();
+  // Silently: no signal reaches an owner that is being destroyed.
+  for (auto& j : m_jobs) j.token->cancel();
+  m_jobs.clear();
   waitForAll();  // workers may read data owned by our owner: join them before it goes away
 }
 
 int JobRunner::start(const QString& kind, Work work, Done onDone, Failed onError) {
-  cancel(kind);
+  // Supersede a running job of this kind: it is told to stop and its result, whenever it comes, is
+  // reported as cancelled (the new job is then running, which the receivers can tell).
+  if (auto it = m_jobs.find(kind); it != m_jobs.end()) {
+    it->token->cancel();
+    m_jobs.erase(it);
+  }
   m_all.erase(std::remove_if(m_all.begin(), m_all.end(), [](const QFuture<void>& f) { return f.isFinished(); }),
               m_all.end());
   const int gen = ++m_generation;
@@ -52,6 +60,7 @@ int JobRunner::start(const QString& kind, Work work, Done onDone, Failed onError
     QMetaObject::invokeMethod(
         this,
         [this, kind, gen, result = std::move(result), error, wasCancelled, onDone, onError]() mutable {
+          if (m_reported.remove(gen)) return;  // cancel() reported it when it was asked
           const bool current = m_jobs.value(kind).generation == gen;
           if (current) m_jobs.remove(kind);
           if (!current || wasCancelled) {
@@ -85,13 +94,24 @@ void JobRunner::cancel(const QString& kind) {
   auto it = m_jobs.find(kind);
   if (it == m_jobs.end()) return;
   it->token->cancel();
-  // Superseded: its result is ignored when it arrives (generation no longer current).
+  // Reported now, not when the worker reaches its next checkpoint (seconds later on a loaded
+  // machine): the window reverts at once, and the worker's late result is dropped unseen.
+  m_reported.insert(it->generation);
   m_jobs.erase(it);
+  emit cancelled(kind);
+  if (!isBusy()) emit busyChanged(false);
 }
 
 void JobRunner::cancelAll() {
-  for (auto& j : m_jobs) j.token->cancel();
+  QStringList kinds;
+  for (auto it = m_jobs.begin(); it != m_jobs.end(); ++it) {
+    it->token->cancel();
+    m_reported.insert(it->generation);
+    kinds.append(it.key());
+  }
   m_jobs.clear();
+  for (const QString& kind : kinds) emit cancelled(kind);
+  if (!kinds.isEmpty() && !isBusy()) emit busyChanged(false);
 }
 
 bool JobRunner::isRunning(const QString& kind) const { return m_jobs.contains(kind); }

@@ -1,11 +1,12 @@
 #pragma once
 // JobRunner: runs core computations on the global thread pool (QtConcurrent) with progress and
 // cancellation through RunControl. A newer job of the same kind supersedes the older one (its
-// result is discarded: generation counter). Results and worker exceptions (std::exception_ptr)
-// come back to the GUI thread by queued call. The destructor cancels every job and waits.
+// result is discarded: generation counter); cancel() reports at once. Results and worker exceptions
+// (std::exception_ptr) come back to the GUI thread by queued call. The destructor cancels every job and waits.
 #include <QFuture>
 #include <QHash>
 #include <QObject>
+#include <QSet>
 #include <QString>
 #include <any>
 #include <exception>
@@ -26,9 +27,13 @@ class JobRunner : public QObject {
   explicit JobRunner(QObject* parent = nullptr);
   ~JobRunner() override;
 
-  // Starts work as a job of `kind`, cancelling a running job of the same kind. Returns the
-  // job's generation number.
+  // Starts work as a job of `kind`, superseding a running job of the same kind (that job's
+  // cancelled() comes when its worker returns, while the new one is running). Returns the job's
+  // generation number.
   int start(const QString& kind, Work work, Done onDone, Failed onError = {});
+  // Cancels the job of `kind` (or every job): cancelled() and, if nothing runs any more,
+  // busyChanged(false) are emitted before these return; the worker stops at its next checkpoint
+  // and its result is dropped without a signal.
   void cancel(const QString& kind);
   void cancelAll();
   bool isRunning(const QString& kind) const;
@@ -51,6 +56,7 @@ class JobRunner : public QObject {
     QFuture<void> future;
   };
   QHash<QString, Job> m_jobs;
+  QSet<int> m_reported;        // generations cancel() has reported: their delivery is dropped silently
   QList<QFuture<void>> m_all;  // every future ever started and not yet reaped
   int m_generation = 0;
 };

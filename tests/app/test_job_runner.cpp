@@ -46,17 +46,52 @@ class TestJobRunner : public QObject {
   void cancelDiscardsResult() {
     JobRunner jobs;
     QSignalSpy cancelled(&jobs, &JobRunner::cancelled);
+    QSignalSpy busy(&jobs, &JobRunner::busyChanged);
     bool delivered = false;
     jobs.start(
         "long", [](const RunControl& c) { return countTo(100000, c); }, [&](std::any) { delivered = true; });
     QThread::msleep(20);
+    QCOMPARE(busy.count(), 1);
     jobs.cancel("long");
-    QVERIFY(cancelled.wait(30000));
+    // Reported before cancel() returns, whatever the worker is doing (a loaded machine may take
+    // seconds to reach the next checkpoint); the worker's own return adds no second report.
+    QCOMPARE(cancelled.count(), 1);
+    QCOMPARE(cancelled.first().at(0).toString(), QString("long"));
+    QVERIFY(!jobs.isBusy());
+    QCOMPARE(busy.count(), 2);
+    QCOMPARE(busy.last().at(0).toBool(), false);
+    jobs.waitForAll();
+    QCoreApplication::processEvents();
+    QCOMPARE(cancelled.count(), 1);
+    QCOMPARE(busy.count(), 2);
     QVERIFY(!delivered);
+    jobs.cancel("long");  // nothing left to cancel: no signal
+    QCOMPARE(cancelled.count(), 1);
+  }
+  void cancelAllReportsEveryJob() {
+    JobRunner jobs;
+    QSignalSpy cancelled(&jobs, &JobRunner::cancelled);
+    QSignalSpy busy(&jobs, &JobRunner::busyChanged);
+    int delivered = 0;
+    for (const char* kind : {"a", "b"})
+      jobs.start(
+          kind, [](const RunControl& c) { return countTo(100000, c); }, [&](std::any) { ++delivered; });
+    jobs.cancelAll();
+    QCOMPARE(cancelled.count(), 2);
+    QStringList kinds{cancelled.at(0).at(0).toString(), cancelled.at(1).at(0).toString()};
+    kinds.sort();
+    QCOMPARE(kinds, (QStringList{"a", "b"}));
+    QCOMPARE(busy.count(), 2);  // busy once, idle once
+    QCOMPARE(busy.last().at(0).toBool(), false);
+    jobs.waitForAll();
+    QCoreApplication::processEvents();
+    QCOMPARE(cancelled.count(), 2);
+    QCOMPARE(delivered, 0);
   }
   void newerJobSupersedesOlder() {
     JobRunner jobs;
     QSignalSpy finished(&jobs, &JobRunner::finished);
+    QSignalSpy cancelled(&jobs, &JobRunner::cancelled);
     std::vector<int> results;
     jobs.start(
         "k", [](const RunControl& c) { return countTo(200, c); },
@@ -68,6 +103,7 @@ class TestJobRunner : public QObject {
     jobs.waitForAll();
     QCoreApplication::processEvents();
     QCOMPARE(results, std::vector<int>{5});
+    QCOMPARE(cancelled.count(), 1);  // the superseded job, reported when its worker returned
   }
   void exceptionBecomesFailed() {
     JobRunner jobs;
