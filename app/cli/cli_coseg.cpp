@@ -65,6 +65,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "merge-opposite-sides",
                         "segment-context",
                         "position-features",
+                        "refine-segments",
                         "synchronize-labels",
                         "guidance"})
     own.emplace_back(f);
@@ -104,6 +105,7 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.segmentContext = args.flag("segment-context");
   o.synchronizeLabels = args.flag("synchronize-labels");
   o.positionFeatures = args.flag("position-features");
+  if (args.flag("refine-segments")) o.refineUnit = CosegOptions::RefineUnit::Segments;
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
   o.gaussian.components = args.int32Value("gaussian-components", o.gaussian.components);
   if (o.gaussian.components < 1) throw UsageError("--gaussian-components K must be >= 1 (1 = the thesis)");
@@ -547,35 +549,37 @@ PARTSCOPE_CLI_COMMAND(
     "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral|matches] [--data-term "
     "gaussian|self-trained] "
     "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] [--position-features] "
-    "[--guided [--guidance "
+    "[--refine-segments] [--guided [--guidance "
     "propagate|nearest]] [--seed "
     "N] "
     "[--cache DIR | --no-cache]",
     "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes with a "
     "label file are examples, and their labels are carried to the others",
     {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides", "segment-context",
-     "synchronize-labels", "position-features", "guided"},
+     "synchronize-labels", "position-features", "refine-segments", "guided"},
     runCoseg);
-PARTSCOPE_CLI_COMMAND(
-    "eval coseg",
-    "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
-    "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
-    "[--seed N] "
-    "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] "
-    "[--position-features] [--refine-rounds N] [--gaussian-components K] [--ensemble N [--ensemble-mode vote|medoid]] "
-    "[--data-term "
-    "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
-    "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-    {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides",
-     "segment-context", "synchronize-labels", "position-features", "oracle-stage3"},
-    runEvalCoseg);
+PARTSCOPE_CLI_COMMAND("eval coseg",
+                      "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
+                      "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
+                      "[--seed N] "
+                      "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] "
+                      "[--position-features] [--refine-segments] [--refine-rounds N] [--gaussian-components K] "
+                      "[--ensemble N [--ensemble-mode vote|medoid]] "
+                      "[--data-term "
+                      "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
+                      "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
+                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",
+                       "merge-opposite-sides", "segment-context", "synchronize-labels", "position-features",
+                       "refine-segments", "oracle-stage3"},
+                      runEvalCoseg);
 PARTSCOPE_CLI_COMMAND("eval guided",
                       "eval guided CLASSDIR [--examples K] [--runs R] [--guidance propagate|nearest] "
                       "[--baseline none|supervised] [--json] [--seed N] [--cache DIR | --no-cache]",
                       "Co-segmentation guided by K labelled shapes of a labelled folder: eq. 4.12 on the others, "
                       "optionally against the supervised method trained on the same K shapes",
                       {"json", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",
-                       "merge-opposite-sides", "segment-context", "synchronize-labels", "position-features"},
+                       "merge-opposite-sides", "segment-context", "synchronize-labels", "position-features",
+                       "refine-segments"},
                       runEvalGuided);
 
 }  // namespace

@@ -409,6 +409,40 @@ GraphLabelingResult alphaExpansion(const LabelingProblem& problem, const GraphLa
   return runMoves(problem, options, control, allowed, allowed, build, apply, "alpha-expansion");
 }
 
+LabelingProblem contractLabelingProblem(const LabelingProblem& problem, const std::vector<int>& group, int numGroups) {
+  validateProblem(problem);
+  if (numGroups < 0) throw InvalidInput("contractLabelingProblem: numGroups must be >= 0");
+  if (group.size() != static_cast<std::size_t>(problem.numNodes))
+    throw InvalidInput("contractLabelingProblem: group must have numNodes entries");
+  for (int g : group)
+    if (g < 0 || g >= numGroups) throw InvalidInput("contractLabelingProblem: group id out of range");
+  LabelingProblem out;
+  out.numNodes = numGroups;
+  out.numLabels = problem.numLabels;
+  out.labelCost = problem.labelCost;
+  out.unary = RowMatrix::Zero(numGroups, problem.numLabels);
+  for (int u = 0; u < problem.numNodes; ++u) out.unary.row(group[u]) += problem.unary.row(u);
+  // (smaller group, larger group) -> summed weight, summed in input order (stable sort).
+  std::vector<std::pair<std::uint64_t, double>> between;
+  for (std::size_t k = 0; k < problem.edgeU.size(); ++k) {
+    int a = group[problem.edgeU[k]], b = group[problem.edgeV[k]];
+    if (a == b) continue;
+    if (a > b) std::swap(a, b);
+    between.emplace_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b), problem.edgeWeight[k]);
+  }
+  std::stable_sort(between.begin(), between.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (std::size_t k = 0; k < between.size();) {
+    double w = 0.0;
+    std::size_t e = k;
+    for (; e < between.size() && between[e].first == between[k].first; ++e) w += between[e].second;
+    out.edgeU.push_back(static_cast<int>(between[k].first >> 32));
+    out.edgeV.push_back(static_cast<int>(between[k].first & 0xffffffffu));
+    out.edgeWeight.push_back(w);
+    k = e;
+  }
+  return out;
+}
+
 GraphLabelingResult alphaBetaSwap(const LabelingProblem& problem, const GraphLabelingOptions& options,
                                   const RunControl& control) {
   validateProblem(problem);

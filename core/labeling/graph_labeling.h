@@ -50,4 +50,13 @@ GraphLabelingResult alphaExpansion(const LabelingProblem& problem, const GraphLa
 GraphLabelingResult alphaBetaSwap(const LabelingProblem& problem, const GraphLabelingOptions& options = {},
                                   const RunControl& control = {});
 
+// Contracts a problem over groups of nodes that must share one label: node g of the result is
+// group g, its unary the sum of its members' unaries, and an edge between two groups carries the
+// summed weights of the edges between their members (edges inside a group vanish: they cost nothing
+// while the group has one label). For every labeling l of the groups, E_contracted(l) equals the
+// energy of l expanded to the nodes, so minimising the contracted problem minimises E over the
+// labelings that are constant on every group. group: per node, in [0, numGroups); a group without a
+// node gets zero unaries and no edge. Edges come out sorted by (u, v), u < v. Throws InvalidInput.
+LabelingProblem contractLabelingProblem(const LabelingProblem& problem, const std::vector<int>& group, int numGroups);
+
 }  // namespace partscope

@@ -261,6 +261,7 @@ class TestCliCoseg : public QObject {
                              "matches",
                              "--synchronize-labels",
                              "--position-features",
+                             "--refine-segments",
                              "--cache",
                              m_dir.filePath("cache")});
     QVERIFY2(r.code == 0, r.err.constData());
@@ -274,6 +275,7 @@ class TestCliCoseg : public QObject {
     QCOMPARE(j["options"].toObject()["clustering"].toString(), QString("matches"));
     QVERIFY(j["options"].toObject()["synchronize_labels"].toBool());
     QVERIFY(j["options"].toObject()["position_features"].toBool());
+    QCOMPARE(j["options"].toObject()["refine_unit"].toString(), QString("segments"));
     const QJsonObject sync = j["label_sync"].toObject();
     QVERIFY(sync["sweeps"].toInt() >= 1);
     QVERIFY(sync["agreement_after"].toDouble() >= sync["agreement_before"].toDouble());

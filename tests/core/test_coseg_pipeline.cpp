@@ -306,6 +306,7 @@ class TestCosegPipeline : public QObject {
     // checked against the single runs with seeds 1 (r), 2 and 3, computed once.
     // Variant 12: three Gaussian components per cluster in stage 4 (GM3).
     // Variant 13: the co-aligned face positions in stages 3-5 (POS).
+    // Variant 14: stage 5 over whole stage-2 segments (SEG).
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
@@ -318,7 +319,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 14; ++variant) {
+    for (int variant = 0; variant < 15; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -346,6 +347,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 11) v.ensembleMode = CosegOptions::EnsembleMode::Medoid;
       if (variant == 12) v.gaussian.components = 3;
       if (variant == 13) v.positionFeatures = true;
+      if (variant == 14) v.refineUnit = CosegOptions::RefineUnit::Segments;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -357,7 +359,7 @@ class TestCosegPipeline : public QObject {
       const double acc = setLabelingAccuracy(va, a.numLabels, 2).mean;
       qInfo("variant %d: refined %.1f%%", variant, 100 * acc);
       QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
-      if (variant == 0 || variant == 2 || variant == 12) {
+      if (variant == 0 || variant == 2 || variant == 12 || variant == 14) {
         // Rounds, the data term and the mixtures change stages 4-5 only: the initial clustering is untouched.
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].initialLabels, r.shapes[i].initialLabels);
       }
@@ -388,6 +390,22 @@ class TestCosegPipeline : public QObject {
         QCOMPARE(a.dissimilarityTermMedians[3], r.dissimilarityTermMedians[3]);
         QCOMPARE(a.dissimilarityTermMedians[4], r.dissimilarityTermMedians[4]);
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 14) {
+        // Every segment ends with one label, and whole segments moved: the refined labels differ from
+        // the initial ones on some shape, and from the face-wise refinement.
+        bool moved = false, differs = false;
+        for (std::size_t i = 0; i < meshes.size(); ++i) {
+          const std::vector<int>& seg = a.shapes[i].segments;
+          std::vector<int> labelOf(static_cast<std::size_t>(a.shapes[i].numSegments), -1);
+          for (std::size_t f = 0; f < seg.size(); ++f) {
+            int& l = labelOf[static_cast<std::size_t>(seg[f])];
+            if (l < 0) l = a.shapes[i].refinedLabels[f];
+            QCOMPARE(a.shapes[i].refinedLabels[f], l);
+          }
+          moved |= a.shapes[i].refinedLabels != a.shapes[i].initialLabels;
+          differs |= a.shapes[i].refinedLabels != r.shapes[i].refinedLabels;
+        }
+        QVERIFY(moved && differs);
       } else if (variant == 13) {
         // The positions add three terms to eq. 4.3 (sigma grows) and three columns to the Gaussians;
         // the segments of stage 2 and the medians of the five thesis terms are the default's.

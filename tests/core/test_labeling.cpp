@@ -258,6 +258,63 @@ class TestLabeling : public QObject {
     }
   }
 
+  // Contraction over groups of nodes: the energy of every group labeling is the energy of its
+  // expansion, and expansion on the contracted problem reaches the brute-force minimum over the
+  // group-constant labelings for two labels (where expansion is exact).
+  void contractionKeepsTheEnergy() {
+    std::mt19937_64 rng(4242);
+    for (int trial = 0; trial < 40; ++trial) {
+      const int numLabels = 2 + trial % 3;
+      const LabelingProblem p = randomProblem(rng, numLabels, trial % 2 ? CostKind::Metric : CostKind::Potts);
+      const int G = 1 + static_cast<int>(rng() % static_cast<unsigned>(p.numNodes));
+      std::vector<int> group(p.numNodes);
+      for (int u = 0; u < p.numNodes; ++u) group[u] = u < G ? u : static_cast<int>(rng() % G);  // every group used
+      const LabelingProblem q = contractLabelingProblem(p, group, G);
+      QCOMPARE(q.numNodes, G);
+      QCOMPARE(q.numLabels, numLabels);
+      for (std::size_t k = 0; k < q.edgeU.size(); ++k) {
+        QVERIFY(q.edgeU[k] < q.edgeV[k]);
+        if (k > 0) QVERIFY(std::make_pair(q.edgeU[k - 1], q.edgeV[k - 1]) < std::make_pair(q.edgeU[k], q.edgeV[k]));
+      }
+      // Every labeling of the groups (at most 4^8).
+      std::vector<int> l(G, 0);
+      double bestContracted = std::numeric_limits<double>::infinity();
+      while (true) {
+        std::vector<int> expanded(p.numNodes);
+        for (int u = 0; u < p.numNodes; ++u) expanded[u] = l[group[u]];
+        const double e = labelingEnergy(p, expanded), ec = labelingEnergy(q, l);
+        QVERIFY2(std::abs(e - ec) <= tolerance(e), qPrintable(QString("trial %1: %2 vs %3").arg(trial).arg(e).arg(ec)));
+        bestContracted = std::min(bestContracted, ec);
+        int k = 0;
+        while (k < G && ++l[k] == numLabels) l[k++] = 0;
+        if (k == G) break;
+      }
+      if (numLabels == 2) {
+        const GraphLabelingResult r = alphaExpansion(q, untilConverged());
+        QVERIFY2(std::abs(r.energy - bestContracted) <= tolerance(bestContracted),
+                 qPrintable(QString("trial %1: %2 vs optimum %3").arg(trial).arg(r.energy).arg(bestContracted)));
+      }
+    }
+    // One group per node is the problem itself (edges reordered); one group for all is the unary sum.
+    const LabelingProblem p = tinyProblem();
+    std::vector<int> identity(p.numNodes);
+    for (int u = 0; u < p.numNodes; ++u) identity[u] = u;
+    const LabelingProblem same = contractLabelingProblem(p, identity, p.numNodes);
+    QCOMPARE(same.unary, p.unary);
+    QCOMPARE(same.edgeU.size(), p.edgeU.size());
+    const LabelingProblem one = contractLabelingProblem(p, std::vector<int>(p.numNodes, 0), 1);
+    QCOMPARE(one.unary.rows(), 1);
+    QVERIFY(one.edgeU.empty());
+    for (int c = 0; c < p.numLabels; ++c) QCOMPARE(one.unary(0, c), p.unary.col(c).sum());
+    // Bad input.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, contractLabelingProblem(p, std::vector<int>(p.numNodes + 1, 0), 1));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, contractLabelingProblem(p, std::vector<int>(p.numNodes, 1), 1));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, contractLabelingProblem(p, std::vector<int>(p.numNodes, -1), 2));
+    LabelingProblem bad = p;
+    bad.edgeWeight[0] = -1.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, contractLabelingProblem(bad, identity, p.numNodes));
+  }
+
   void deterministic() {
     std::mt19937_64 rng(7);
     for (int trial = 0; trial < 20; ++trial) {

@@ -1117,10 +1117,28 @@ void CosegRun::refineAll(const RunControl& refControl) {
       }
     GraphLabelingOptions go;
     go.maxCycles = o.maxExpansionCycles;
-    go.initialLabels = sr.refinedLabels;
-    const GraphLabelingResult r = alphaExpansion(p, go);
-    sr.refinedLabels = r.labels;
-    sr.refinedEnergy = r.energy;
+    if (o.refineUnit == CosegOptions::RefineUnit::Segments && static_cast<int>(sr.segments.size()) == F) {
+      // Whole segments: the contracted energy of a segment labeling is eq. 4.9 of its expansion.
+      const int G = F > 0 ? *std::max_element(sr.segments.begin(), sr.segments.end()) + 1 : 0;
+      const LabelingProblem q = contractLabelingProblem(p, sr.segments, G);
+      Eigen::MatrixXi votes = Eigen::MatrixXi::Zero(G, L);
+      for (int f = 0; f < F; ++f) ++votes(sr.segments[f], sr.refinedLabels[f]);
+      go.initialLabels.resize(G);
+      for (int g = 0; g < G; ++g) {
+        int best = 0;  // ties: the smallest id
+        for (int c = 1; c < L; ++c)
+          if (votes(g, c) > votes(g, best)) best = c;
+        go.initialLabels[g] = best;
+      }
+      const GraphLabelingResult r = alphaExpansion(q, go);
+      for (int f = 0; f < F; ++f) sr.refinedLabels[f] = r.labels[sr.segments[f]];
+      sr.refinedEnergy = r.energy;
+    } else {
+      go.initialLabels = sr.refinedLabels;
+      const GraphLabelingResult r = alphaExpansion(p, go);
+      sr.refinedLabels = r.labels;
+      sr.refinedEnergy = r.energy;
+    }
     refControl.checkpoint(++refined, S, "coseg: refinement");
   });
 }

@@ -153,6 +153,14 @@ struct CosegOptions {
   // and runs the alpha-expansion again from them (EM-style alternation, as in GrabCut [Rother et
   // al. 2004]): faces the refinement moved stop pulling their old class's model. >= 1.
   int refineRounds = 1;
+  // What stage 5 labels. Faces = thesis eq. 4.9 over the faces. Segments = the same energy over the
+  // labelings constant on every stage-2 segment (contractLabelingProblem: a segment's data cost is
+  // the sum of its faces', the smoothness between two segments the sum over their shared edges), so
+  // the refinement reassigns whole segments and keeps stage 2's boundaries; a segment starts from the
+  // label most of its faces carry. Pre-registered candidate SEG (docs/RESULTS.md "Refining whole
+  // segments"); off by default.
+  enum class RefineUnit { Faces, Segments };
+  RefineUnit refineUnit = RefineUnit::Faces;
   // Data term of stage 5. Gaussian = thesis eq. 4.10 (the models of stage 4). SelfTrained = a
   // discriminative data term trained on the set's own initial labels, no ground truth: the shapes
   // are split into selfTrainFolds folds (seeded), and each shape's p(c | f) comes from one-vs-rest

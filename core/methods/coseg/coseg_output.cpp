@@ -141,6 +141,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
       {"data_weight", o.dataWeight},
       {"smoothness_weight", o.smoothnessWeight},
       {"refine_rounds", o.refineRounds},
+      {"refine_unit", o.refineUnit == CosegOptions::RefineUnit::Segments ? "segments" : "faces"},
       {"gaussian_components", o.gaussian.components},
       {"ensemble_runs", o.ensembleRuns},
       {"ensemble_mode", o.ensembleMode == CosegOptions::EnsembleMode::Medoid ? "medoid" : "vote"},
