@@ -1122,7 +1122,8 @@ void CosegRun::refineAll(const RunControl& refControl) {
       const int G = F > 0 ? *std::max_element(sr.segments.begin(), sr.segments.end()) + 1 : 0;
       const LabelingProblem q = contractLabelingProblem(p, sr.segments, G);
       Eigen::MatrixXi votes = Eigen::MatrixXi::Zero(G, L);
-      for (int f = 0; f < F; ++f) ++votes(sr.segments[f], sr.refinedLabels[f]);
+      for (int f = 0; f < F; ++f)
+        if (const int l = sr.refinedLabels[f]; l >= 0 && l < L) ++votes(sr.segments[f], l);
       go.initialLabels.resize(G);
       for (int g = 0; g < G; ++g) {
         int best = 0;  // ties: the smallest id
