@@ -4,6 +4,7 @@
 #include <tbb/global_control.h>
 
 #include <QtTest>
+#include <functional>
 #include <algorithm>
 #include <filesystem>
 #include <cstdio>
@@ -404,6 +405,38 @@ class TestSupervisedPipeline : public QObject {
     k["payload"]["descriptors"]["gsc_distance_bins"] = 65536;
     k["payload"]["descriptors"]["gsc_angle_bins"] = 65536;
     QVERIFY(refusedWith(resealed(k, "bins.json"), "bin counts must be in [1, 4096]"));
+    // Values outside the documented ranges, which used to pass the reader and fail (a negative
+    // top_fraction: a negative double cast to size_t, undefined behaviour) only when the model was used.
+    using Edit = std::function<void(nlohmann::json&)>;
+    const std::vector<std::pair<Edit, std::string>> outOfRange = {
+        {[](nlohmann::json& p) { p["pairing"]["top_fraction"] = -1.0; }, "pairing options out of range"},
+        {[](nlohmann::json& p) { p["pairing"]["top_fraction"] = 1e300; }, "pairing options out of range"},
+        {[](nlohmann::json& p) { p["pairing"]["k"] = 0; }, "pairing options out of range"},
+        {[](nlohmann::json& p) { p["pairing"]["query_faces"] = -5; }, "pairing options out of range"},
+        {[](nlohmann::json& p) { p["descriptors"]["pca_radii"] = nlohmann::json::array(); }, "radii must not be empty"},
+        {[](nlohmann::json& p) { p["descriptors"]["curvature_radii"][0] = -0.01; }, "radii must be finite and > 0"},
+        {[](nlohmann::json& p) { p["descriptors"]["sdf_rays"] = 0; }, "sdf_rays must be >= 1"},
+        {[](nlohmann::json& p) { p["descriptors"]["geodesic_samples"] = 4; }, "geodesic_samples >= 8"},
+        {[](nlohmann::json& p) { p["labels"][1] = p["labels"][0]; }, "label names must be distinct"},
+        {[](nlohmann::json& p) { p["compatibility"][0][1] = 7.5; }, "compatibility must be symmetric"},
+        {[](nlohmann::json& p) { p["compatibility"][0][0] = 1.0; }, "compatibility must be symmetric"},
+        {[](nlohmann::json& p) {
+           p["compatibility"][0][1] = -1.0;
+           p["compatibility"][1][0] = -1.0;
+         },
+         "compatibility must be symmetric"},
+        {[](nlohmann::json& p) { p["weights"]["theta"] = -1.0; }, "weights must be finite and >= 0"},
+        {[](nlohmann::json& p) { p["training_shapes"] = 0; }, "training_shapes must be >= 1"},
+    };
+    for (const auto& [edit, what] : outOfRange) {
+      nlohmann::json e = nlohmann::json::parse(readFileToString(dir / "spin.json"));
+      edit(e["payload"]);
+      QVERIFY2(refusedWith(resealed(e, "range.json"), what), what.c_str());
+    }
+    // The unedited file, resealed the same way, still reads (the edits alone are refused).
+    QCOMPARE(readSupervisedModel(resealed(nlohmann::json::parse(readFileToString(dir / "spin.json")), "same.json"))
+                 .labels.size(),
+             readSupervisedModel(dir / "spin.json").labels.size());
     fs::remove_all(dir);
   }
 

@@ -117,6 +117,12 @@ void checkDescriptors(const SupervisedModel& model, const FaceDescriptors& d, co
                        std::to_string(d.dims()) + " vs " + std::to_string(model.descriptorDims) + " dims)");
 }
 
+// The ranges PairingOptions documents; training and the model reader both hold a model to them.
+bool pairingInRange(const PairingOptions& o) {
+  return o.k >= 1 && o.topFraction > 0 && o.topFraction <= 1 && o.queryFaces >= 1 && o.trainingPairs >= 1 &&
+         o.trainingQueryFaces >= 1;
+}
+
 void validateWeights(const JointWeights& w) {
   if (!(w.theta >= 0) || !(w.length >= 0) || !(w.eta >= 0) || !std::isfinite(w.theta + w.length + w.eta))
     throw InvalidInput("supervised: joint labeling weights must be finite and >= 0");
@@ -256,9 +262,7 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
   if (shapesIn.empty()) throw InvalidInput("supervised training needs at least 1 labelled shape");
   if (options.maxFacesPerShape < 10 || options.minFacesPerLabel < 1)
     throw InvalidInput("supervised training: maxFacesPerShape must be >= 10 and minFacesPerLabel >= 1");
-  if (options.pairing.k < 1 || !(options.pairing.topFraction > 0 && options.pairing.topFraction <= 1) ||
-      options.pairing.queryFaces < 1 || options.pairing.trainingPairs < 1 || options.pairing.trainingQueryFaces < 1)
-    throw InvalidInput("supervised training: pairing options out of range");
+  if (!pairingInRange(options.pairing)) throw InvalidInput("supervised training: pairing options out of range");
   validateWeights(options.weights);
   if (!descriptors.empty() && descriptors.size() != shapesIn.size())
     throw InvalidInput("supervised training: one descriptor set per shape expected");
@@ -630,6 +634,14 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
                            m.descriptors.spinBetaBins})
       if (bins < 1 || bins > kMaxBins)
         throw std::runtime_error("descriptor bin counts must be in [1, " + std::to_string(kMaxBins) + "]");
+    // The ranges of FaceDescriptorOptions: a model outside them would fail (or worse) only when used.
+    for (const auto* radii : {&m.descriptors.pcaRadii, &m.descriptors.curvatureRadii}) {
+      if (radii->empty()) throw std::runtime_error("descriptor radii must not be empty");
+      for (double r : *radii)
+        if (!(r > 0.0) || !std::isfinite(r)) throw std::runtime_error("descriptor radii must be finite and > 0");
+    }
+    if (m.descriptors.sdfRays < 1 || m.descriptors.geodesicSamples < 8)
+      throw std::runtime_error("sdf_rays must be >= 1 and geodesic_samples >= 8");
     m.descriptorDims = jsonInt(d.at("dims"), "dims");
     std::array<int, kNumDescriptorBlocks> b{}, s{};
     descriptorLayout(m.descriptors, b, s);
@@ -637,6 +649,8 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     const int pairDims = static_cast<int>(activeBlocks(s).size());
     const int K = static_cast<int>(m.labels.size());
     if (K < 2 || static_cast<int>(m.colours.size()) != K) throw std::runtime_error("label list invalid");
+    if (std::set<std::string>(m.labels.begin(), m.labels.end()).size() != m.labels.size())
+      throw std::runtime_error("label names must be distinct");  // labels are matched to palettes by name
     for (const auto& c : p.at("label_classifiers")) m.labelClassifiers.push_back(boostFromJson(c, m.descriptorDims));
     if (static_cast<int>(m.labelClassifiers.size()) != K) throw std::runtime_error("one classifier per label expected");
     m.pairClassifier = boostFromJson(p.at("pair_classifier"), pairDims);
@@ -647,6 +661,13 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
       if (static_cast<int>(L[a].size()) != K) throw std::runtime_error("compatibility size");
       for (int c = 0; c < K; ++c) m.compatibility(a, c) = L[a][c].get<double>();
     }
+    // The label cost of the joint labeling (eq. 3.4): zero on the diagonal, >= 0, symmetric (as
+    // labelCompatibility writes it and graph labeling requires).
+    for (int a = 0; a < K; ++a)
+      for (int c = 0; c < K; ++c)
+        if (!(m.compatibility(a, c) >= 0.0) || !std::isfinite(m.compatibility(a, c)) ||
+            (a == c && m.compatibility(a, c) != 0.0) || m.compatibility(a, c) != m.compatibility(c, a))
+          throw std::runtime_error("compatibility must be symmetric, finite, >= 0 and 0 on the diagonal");
     const auto& w = p.at("weights");
     m.weights = {w.at("theta").get<double>(), w.at("length").get<double>(), w.at("eta").get<double>()};
     const auto& pr = p.at("pairing");
@@ -655,7 +676,12 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     m.pairing.queryFaces = jsonInt(pr.at("query_faces"), "query_faces");
     m.pairing.trainingPairs = jsonInt(pr.at("training_pairs"), "training_pairs");
     m.pairing.trainingQueryFaces = jsonInt(pr.at("training_query_faces"), "training_query_faces");
+    if (!pairingInRange(m.pairing)) throw std::runtime_error("pairing options out of range");
+    if (!(m.weights.theta >= 0) || !(m.weights.length >= 0) || !(m.weights.eta >= 0) ||
+        !std::isfinite(m.weights.theta + m.weights.length + m.weights.eta))
+      throw std::runtime_error("weights must be finite and >= 0");
     m.trainingShapes = jsonInt(p.at("training_shapes"), "training_shapes");
+    if (m.trainingShapes < 1) throw std::runtime_error("training_shapes must be >= 1");
     if (p.contains("label_context")) {
       const auto& lc = p.at("label_context");
       m.labelContext = true;
