@@ -459,6 +459,13 @@ class TestSupervisedPipeline : public QObject {
     QVERIFY(std::any_of(r1.warnings.begin(), r1.warnings.end(),
                         [](const std::string& w) { return w.find("one training shape") != std::string::npos; }));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, trainSupervised({{"a", &a, &good}, {"b", &a, &shortL}}, {"x", "y"}));
+    // Two labels of one name: the model file could not be read back (names must be distinct there).
+    try {
+      trainSupervised({{"a", &a, &good}, {"b", &a, &good}}, {"x", "x"});
+      QFAIL("two labels named x were accepted");
+    } catch (const InvalidInput& e) {
+      QVERIFY2(std::string(e.what()).find("distinct") != std::string::npos, e.what());
+    }
     Labeling outOfRange = good;
     outOfRange.faceLabels[0] = 5;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, trainSupervised({{"a", &a, &good}, {"b", &a, &outOfRange}}, {"x", "y"}));

@@ -266,6 +266,8 @@ SupervisedTrainResult trainSupervised(const std::vector<TrainingShape>& shapesIn
   validateWeights(options.weights);
   if (!descriptors.empty() && descriptors.size() != shapesIn.size())
     throw InvalidInput("supervised training: one descriptor set per shape expected");
+  if (std::set<std::string>(vocabulary.begin(), vocabulary.end()).size() != vocabulary.size())
+    throw InvalidInput("supervised training: the label names must be distinct (labels are matched by name)");
   const int V = static_cast<int>(vocabulary.size());
   SupervisedTrainResult result;
   // Which labels occur, and in how many shapes.
