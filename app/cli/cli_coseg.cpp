@@ -72,6 +72,14 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
   return own;
 }
 
+// The value-less options among those (every co-segmentation command takes them), plus a command's own.
+std::vector<std::string> withMethodSwitches(std::vector<std::string> own) {
+  for (const char* f : {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides",
+                        "segment-context", "synchronize-labels", "position-features", "refine-segments"})
+    own.emplace_back(f);
+  return own;
+}
+
 // labelsOptional: guided runs take L from the examples' vocabulary when --labels is absent
 // (numLabels is then left at 0 for the caller to set).
 // givenLabels > 0: L is that (a sweep over several L), and --labels is not read.
@@ -555,9 +563,7 @@ PARTSCOPE_CLI_COMMAND(
     "[--cache DIR | --no-cache]",
     "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes with a "
     "label file are examples, and their labels are carried to the others",
-    {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides", "segment-context",
-     "synchronize-labels", "position-features", "refine-segments", "guided"},
-    runCoseg);
+    withMethodSwitches({"guided"}), runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
                       "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
                       "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
@@ -568,19 +574,13 @@ PARTSCOPE_CLI_COMMAND("eval coseg",
                       "[--data-term "
                       "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
-                      {"json", "set-sizes", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",
-                       "merge-opposite-sides", "segment-context", "synchronize-labels", "position-features",
-                       "refine-segments", "oracle-stage3"},
-                      runEvalCoseg);
+                      withMethodSwitches({"json", "set-sizes", "oracle-stage3"}), runEvalCoseg);
 PARTSCOPE_CLI_COMMAND("eval guided",
                       "eval guided CLASSDIR [--examples K] [--runs R] [--guidance propagate|nearest] "
                       "[--baseline none|supervised] [--json] [--seed N] [--cache DIR | --no-cache]",
                       "Co-segmentation guided by K labelled shapes of a labelled folder: eq. 4.12 on the others, "
                       "optionally against the supervised method trained on the same K shapes",
-                      {"json", "no-cache", "initial-only", "snap-up", "balance-terms", "axis-angle",
-                       "merge-opposite-sides", "segment-context", "synchronize-labels", "position-features",
-                       "refine-segments"},
-                      runEvalGuided);
+                      withMethodSwitches({"json"}), runEvalGuided);
 
 }  // namespace
 }  // namespace partscope::cli
