@@ -1119,7 +1119,7 @@ void CosegRun::refineAll(const RunControl& refControl) {
     go.maxCycles = o.maxExpansionCycles;
     if (o.refineUnit == CosegOptions::RefineUnit::Segments && static_cast<int>(sr.segments.size()) == F) {
       // Whole segments: the contracted energy of a segment labeling is eq. 4.9 of its expansion.
-      const int G = F > 0 ? *std::max_element(sr.segments.begin(), sr.segments.end()) + 1 : 0;
+      const int G = sr.numSegments;  // segment ids are in [0, numSegments) (contractLabelingProblem checks)
       const LabelingProblem q = contractLabelingProblem(p, sr.segments, G);
       Eigen::MatrixXi votes = Eigen::MatrixXi::Zero(G, L);
       for (int f = 0; f < F; ++f)

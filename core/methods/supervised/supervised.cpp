@@ -679,9 +679,7 @@ SupervisedModel readSupervisedModel(const std::filesystem::path& path) {
     m.pairing.trainingPairs = jsonInt(pr.at("training_pairs"), "training_pairs");
     m.pairing.trainingQueryFaces = jsonInt(pr.at("training_query_faces"), "training_query_faces");
     if (!pairingInRange(m.pairing)) throw std::runtime_error("pairing options out of range");
-    if (!(m.weights.theta >= 0) || !(m.weights.length >= 0) || !(m.weights.eta >= 0) ||
-        !std::isfinite(m.weights.theta + m.weights.length + m.weights.eta))
-      throw std::runtime_error("weights must be finite and >= 0");
+    validateWeights(m.weights);  // "joint labeling weights must be finite and >= 0"
     m.trainingShapes = jsonInt(p.at("training_shapes"), "training_shapes");
     if (m.trainingShapes < 1) throw std::runtime_error("training_shapes must be >= 1");
     if (p.contains("label_context")) {
