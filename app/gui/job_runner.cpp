@@ -103,15 +103,9 @@ void JobRunner::cancel(const QString& kind) {
 }
 
 void JobRunner::cancelAll() {
-  QStringList kinds;
-  for (auto it = m_jobs.begin(); it != m_jobs.end(); ++it) {
-    it->token->cancel();
-    m_reported.insert(it->generation);
-    kinds.append(it.key());
-  }
-  m_jobs.clear();
-  for (const QString& kind : kinds) emit cancelled(kind);
-  if (!kinds.isEmpty() && !isBusy()) emit busyChanged(false);
+  // cancel() reports each; busyChanged(false) comes once, after the last.
+  const QStringList kinds = m_jobs.keys();
+  for (const QString& kind : kinds) cancel(kind);
 }
 
 bool JobRunner::isRunning(const QString& kind) const { return m_jobs.contains(kind); }
