@@ -143,9 +143,10 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
                                                  {{"thesis", CosegDescriptorSet::Thesis},
                                                   {"intrinsic", CosegDescriptorSet::Intrinsic},
                                                   {"mixed", CosegDescriptorSet::Mixed}});
-  o.segmentFeatures = choice<C::SegmentFeatures>(
-      args, "segment-features", "thesis",
-      {{"thesis", C::SegmentFeatures::Thesis}, {"supervised", C::SegmentFeatures::Supervised}});
+  o.segmentFeatures = choice<C::SegmentFeatures>(args, "segment-features", "thesis",
+                                                 {{"thesis", C::SegmentFeatures::Thesis},
+                                                  {"supervised", C::SegmentFeatures::Supervised},
+                                                  {"both", C::SegmentFeatures::Both}});
   o.guidance = choice<C::Guidance>(args, "guidance", "propagate",
                                    {{"propagate", C::Guidance::Propagate}, {"nearest", C::Guidance::Nearest}});
   if (args.flag("no-cache"))

@@ -324,6 +324,21 @@ class TestCliCoseg : public QObject {
     QVERIFY(badTerm.err.contains("--data-term"));
   }
 
+  // --segment-features both (candidate RSB) reaches the options and keeps the thesis's five eq. 4.3
+  // terms (supervised replaces the three histogram terms by one: two medians are then 0).
+  void segmentFeaturesBothKeepsTheThesisTerms() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const QString cache = m_dir.filePath("cache");
+    const CliRun both =
+        runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--segment-features", "both", "--cache", cache});
+    QVERIFY2(both.code == 0, both.err.constData());
+    const QJsonObject j = QJsonDocument::fromJson(both.out).object();
+    QCOMPARE(j["options"].toObject()["segment_features"].toString(), QString("both"));
+    const QJsonArray medians = j["dissimilarity_term_medians"].toArray();
+    QCOMPARE(medians.size(), 5);
+    for (const QJsonValue& m : medians) QVERIFY2(m.toDouble() > 0.0, both.out.constData());
+  }
+
   // --oracle-stage3 (diagnostic): every segment's cluster is its majority ground-truth label, so the
   // initial labeling IS the segment oracle, per shape; stages 4-5 still run on every shape (the
   // refined scores move); too few labels is a usage error naming the folder.

@@ -307,6 +307,7 @@ class TestCosegPipeline : public QObject {
     // Variant 12: three Gaussian components per cluster in stage 4 (GM3).
     // Variant 13: the co-aligned face positions in stages 3-5 (POS).
     // Variant 14: stage 5 over whole stage-2 segments (SEG).
+    // Variant 15: the 70 supervised columns beside the thesis's histograms in eq. 4.3 (RSB).
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
@@ -319,7 +320,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 15; ++variant) {
+    for (int variant = 0; variant < 16; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -333,8 +334,9 @@ class TestCosegPipeline : public QObject {
       }
       if (variant == 3) v.clustering = CosegOptions::Clustering::Spectral;
       if (variant == 4) v.minClusterCoverage = 0.5;
-      if (variant == 5) {
-        v.segmentFeatures = CosegOptions::SegmentFeatures::Supervised;
+      if (variant == 5 || variant == 15) {
+        v.segmentFeatures =
+            variant == 5 ? CosegOptions::SegmentFeatures::Supervised : CosegOptions::SegmentFeatures::Both;
         v.selfTrainDescriptors.sdfRays = 8;
         v.selfTrainDescriptors.geodesicSamples = 16;
         v.selfTrainDescriptors.cacheDir = selfCache.path().toStdString();
@@ -389,6 +391,12 @@ class TestCosegPipeline : public QObject {
         QCOMPARE(a.dissimilarityTermMedians[2], 0.0);
         QCOMPARE(a.dissimilarityTermMedians[3], r.dissimilarityTermMedians[3]);
         QCOMPARE(a.dissimilarityTermMedians[4], r.dissimilarityTermMedians[4]);
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 15) {
+        // The thesis's five terms are kept (their medians are the default's) and the rich block adds
+        // to them (sigma, chosen from the dissimilarities, grows); the segments are the default's.
+        QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);
+        QVERIFY2(a.sigma > r.sigma, qPrintable(QString("%1 vs %2").arg(a.sigma).arg(r.sigma)));
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
       } else if (variant == 14) {
         // Every segment ends with one label, and whole segments moved: the refined labels differ from

@@ -711,7 +711,7 @@ void CosegRun::segmentDescriptorStage() {
   // Rich segment features (SegmentFeatures::Supervised): per segment, one area-weighted histogram
   // per supervised column, over the column's 1st-99th percentile range among the set's faces. A
   // shape without descriptors gets uniform histograms (and its warning says why).
-  if (o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised) {
+  if (o.segmentFeatures != CosegOptions::SegmentFeatures::Thesis) {
     computeSelfDescriptors(0.75, 0.78, "rich segment features", "uniform histograms used");
     int cols = 0;
     for (std::size_t i = 0; i < S; ++i)
@@ -790,22 +790,27 @@ void CosegRun::segmentDescriptorStage() {
 
 // eq. 4.3 of every pair of segments, with the context term of CTX when it is on.
 Eigen::MatrixXd CosegRun::dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const {
-  Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, balance, medians, richHist.empty() ? nullptr : &richHist);
-  // Extra EMD terms (context of CTX, positions of POS): D' = sqrt(D^2 + sum of EMD^2).
-  auto addTerms = [&](const auto& hist) {
+  const bool replace = o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised && !richHist.empty();
+  Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, balance, medians, replace ? &richHist : nullptr);
+  // Extra EMD terms (context of CTX, positions of POS, the rich block of RSB):
+  // D' = sqrt(D^2 + weight x sum of EMD^2).
+  auto addTerms = [&](const auto& hist, double weight) {
     if (hist.empty()) return;
     for (int a = 0; a < n; ++a)
       for (int b = a + 1; b < n; ++b) {
         double s2 = Dm(a, b) * Dm(a, b);
         for (std::size_t d = 0; d < hist[a].size(); ++d) {
           const double e = earthMoversDistance1D(hist[a][d], hist[b][d], 1.0 / hist[a][d].size());
-          s2 += e * e;
+          s2 += weight * e * e;  // weight 1: the same sums as before RSB, bit for bit
         }
         Dm(a, b) = Dm(b, a) = std::sqrt(s2);
       }
   };
-  addTerms(context);
-  addTerms(positionHist);
+  addTerms(context, 1.0);
+  addTerms(positionHist, 1.0);
+  // RSB: the 70 columns together weigh as much as the thesis's three histogram terms.
+  if (o.segmentFeatures == CosegOptions::SegmentFeatures::Both && !richHist.empty())
+    addTerms(richHist, kCosegFaceDescriptors / static_cast<double>(richHist.front().size()));
   return Dm;
 }
 

@@ -95,7 +95,10 @@ struct CosegOptions {
   // each mapped to [0, 1] by its 1st-99th percentile over the set's faces; the three histogram terms
   // of eq. 4.3 become sqrt((3 / columns) sum_c EMD_c^2), so together they weigh as much as the
   // thesis's three. The per-object segments (stage 2) are unchanged.
-  enum class SegmentFeatures { Thesis, Supervised };
+  // Both (pre-registered candidate RSB, docs/RESULTS.md "Rich segment features beside the thesis's"):
+  // the thesis's three histogram terms stay, and the 70 columns add one more, sqrt((3 / columns)
+  // sum_c EMD_c^2), so eq. 4.3 keeps the up-dependent descriptors and gains the orientation-free ones.
+  enum class SegmentFeatures { Thesis, Supervised, Both };
   SegmentFeatures segmentFeatures = SegmentFeatures::Thesis;
   // eq. 4.4-4.5: t = 3, 3 eigenvectors, sigma from the data with sigma^2 = 4 x the median distance to
   // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became

@@ -125,49 +125,51 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
   }
   t["total"] = total;
   j["timings"] = t;
-  j["options"] = {
-      {"mean_shift_bandwidth", o.meanShiftBandwidth},
-      {"segmentation_diffusion_time", o.segmentationDiffusionTime},
-      {"min_segment_area", o.minSegmentArea},
-      {"histogram_bins", o.histogramBins},
-      {"diffusion_time", o.diffusion.time},
-      {"sigma_scale", o.diffusion.sigmaScale},
-      {"min_cluster_fraction", o.minClusterFraction},
-      {"min_cluster_coverage", o.minClusterCoverage},
-      {"segment_features", o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised ? "supervised" : "thesis"},
-      {"sigma_neighbour", o.diffusion.sigmaNeighbour},
-      {"diffusion_dimensions", o.diffusion.dimensions},
-      {"local_scaling", o.diffusion.localScalingNeighbour},
-      {"data_weight", o.dataWeight},
-      {"smoothness_weight", o.smoothnessWeight},
-      {"refine_rounds", o.refineRounds},
-      {"refine_unit", o.refineUnit == CosegOptions::RefineUnit::Segments ? "segments" : "faces"},
-      {"gaussian_components", o.gaussian.components},
-      {"ensemble_runs", o.ensembleRuns},
-      {"ensemble_mode", o.ensembleMode == CosegOptions::EnsembleMode::Medoid ? "medoid" : "vote"},
-      {"bagging_rounds", o.baggingRounds},
-      {"data_term", o.dataTerm == CosegOptions::DataTerm::SelfTrained ? "self-trained" : "gaussian"},
-      {"self_train_folds", o.selfTrainFolds},
-      {"balance_terms", o.balanceDissimilarityTerms},
-      {"axis_angle", o.descriptors.normalAxisAngle},
-      {"merge_opposite_sides", o.mergeOppositeSides},
-      {"segment_context", o.segmentContext},
-      {"synchronize_labels", o.synchronizeLabels},
-      {"position_features", o.positionFeatures},
-      {"example_segments_only", o.exampleSegmentsOnly},
-      {"sdf_rays", o.descriptors.sdf.raysPerFace},
-      {"upright", static_cast<int>(o.descriptors.upright.method)},
-      {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
-      {"snap_up", o.snapUpToFileAxes},
-      {"clustering", o.clustering == CosegOptions::Clustering::KMeans     ? "kmeans"
-                     : o.clustering == CosegOptions::Clustering::Ward     ? "ward"
-                     : o.clustering == CosegOptions::Clustering::Spectral ? "spectral"
-                     : o.clustering == CosegOptions::Clustering::Matches  ? "matches"
-                                                                          : "linkage"},
-      {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
-                      : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
-                                                                         : "thesis"},
-      {"cache", o.cacheFolder.string()}};
+  const char* features = o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised ? "supervised"
+                         : o.segmentFeatures == CosegOptions::SegmentFeatures::Both     ? "both"
+                                                                                        : "thesis";
+  j["options"] = {{"mean_shift_bandwidth", o.meanShiftBandwidth},
+                  {"segmentation_diffusion_time", o.segmentationDiffusionTime},
+                  {"min_segment_area", o.minSegmentArea},
+                  {"histogram_bins", o.histogramBins},
+                  {"diffusion_time", o.diffusion.time},
+                  {"sigma_scale", o.diffusion.sigmaScale},
+                  {"min_cluster_fraction", o.minClusterFraction},
+                  {"min_cluster_coverage", o.minClusterCoverage},
+                  {"segment_features", features},
+                  {"sigma_neighbour", o.diffusion.sigmaNeighbour},
+                  {"diffusion_dimensions", o.diffusion.dimensions},
+                  {"local_scaling", o.diffusion.localScalingNeighbour},
+                  {"data_weight", o.dataWeight},
+                  {"smoothness_weight", o.smoothnessWeight},
+                  {"refine_rounds", o.refineRounds},
+                  {"refine_unit", o.refineUnit == CosegOptions::RefineUnit::Segments ? "segments" : "faces"},
+                  {"gaussian_components", o.gaussian.components},
+                  {"ensemble_runs", o.ensembleRuns},
+                  {"ensemble_mode", o.ensembleMode == CosegOptions::EnsembleMode::Medoid ? "medoid" : "vote"},
+                  {"bagging_rounds", o.baggingRounds},
+                  {"data_term", o.dataTerm == CosegOptions::DataTerm::SelfTrained ? "self-trained" : "gaussian"},
+                  {"self_train_folds", o.selfTrainFolds},
+                  {"balance_terms", o.balanceDissimilarityTerms},
+                  {"axis_angle", o.descriptors.normalAxisAngle},
+                  {"merge_opposite_sides", o.mergeOppositeSides},
+                  {"segment_context", o.segmentContext},
+                  {"synchronize_labels", o.synchronizeLabels},
+                  {"position_features", o.positionFeatures},
+                  {"example_segments_only", o.exampleSegmentsOnly},
+                  {"sdf_rays", o.descriptors.sdf.raysPerFace},
+                  {"upright", static_cast<int>(o.descriptors.upright.method)},
+                  {"orientation", o.coalignSet ? "coaligned" : "per-shape"},
+                  {"snap_up", o.snapUpToFileAxes},
+                  {"clustering", o.clustering == CosegOptions::Clustering::KMeans     ? "kmeans"
+                                 : o.clustering == CosegOptions::Clustering::Ward     ? "ward"
+                                 : o.clustering == CosegOptions::Clustering::Spectral ? "spectral"
+                                 : o.clustering == CosegOptions::Clustering::Matches  ? "matches"
+                                                                                      : "linkage"},
+                  {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
+                                  : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
+                                                                                     : "thesis"},
+                  {"cache", o.cacheFolder.string()}};
   return j;
 }
 
