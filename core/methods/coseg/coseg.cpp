@@ -708,7 +708,7 @@ void CosegRun::segmentDescriptorStage() {
     for (const auto& sr : res.shapes) why += " " + sr.name + ": " + sr.status + ";";
     throw InvalidInput("coseg: no usable shape in the set:" + why);
   }
-  // Rich segment features (SegmentFeatures::Supervised): per segment, one area-weighted histogram
+  // Rich segment features (SegmentFeatures::Supervised or Both): per segment, one area-weighted histogram
   // per supervised column, over the column's 1st-99th percentile range among the set's faces. A
   // shape without descriptors gets uniform histograms (and its warning says why).
   if (o.segmentFeatures != CosegOptions::SegmentFeatures::Thesis) {
@@ -788,7 +788,7 @@ void CosegRun::segmentDescriptorStage() {
   endStage("segment descriptors");
 }
 
-// eq. 4.3 of every pair of segments, with the context term of CTX when it is on.
+// eq. 4.3 of every pair of segments, with the extra terms of CTX, POS and RSB when they are on.
 Eigen::MatrixXd CosegRun::dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const {
   const bool replace = o.segmentFeatures == CosegOptions::SegmentFeatures::Supervised && !richHist.empty();
   Eigen::MatrixXd Dm = segmentDissimilarities(segDesc, balance, medians, replace ? &richHist : nullptr);
