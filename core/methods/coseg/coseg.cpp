@@ -61,6 +61,17 @@ void validate(const CosegOptions& o) {
     bad("selfTrainBoost needs rounds >= 1 and shrinkage in (0, 1]");
 }
 
+// s2 + weight x sum_d EMD^2(a_d, b_d) over two segments' histogram lists (bins over [0, 1], EMD in
+// descriptor units), summed term by term in order.
+template <class Histograms>
+double addSquaredEmds(double s2, const Histograms& a, const Histograms& b, double weight) {
+  for (std::size_t d = 0; d < a.size(); ++d) {
+    const double e = earthMoversDistance1D(a[d], b[d], 1.0 / static_cast<double>(a[d].size()));
+    s2 += weight * e * e;  // weight 1: e * e exactly
+  }
+  return s2;
+}
+
 // eq. 4.3 between all segments of the set (n x n, zero diagonal). Term by term, so that the median of
 // each term over the pairs can be reported (medians, when not null) and, with balance, divide that
 // term (a term that is zero for most pairs, e.g. a constant descriptor, keeps weight 1).
@@ -77,15 +88,10 @@ Eigen::MatrixXd segmentDissimilarities(const std::vector<CosegSegmentDescriptor>
     for (int b = a + 1; b < n; ++b) {
       auto t = cosegSegmentDissimilarityTerms(segDesc[a], segDesc[b]);
       if (rich) {
-        const auto& ha = (*rich)[a];
-        const auto& hb = (*rich)[b];
-        double s2 = 0.0;
-        for (std::size_t c = 0; c < ha.size(); ++c) {
-          const double e = earthMoversDistance1D(ha[c], hb[c], 1.0 / static_cast<double>(ha[c].size()));
-          s2 += e * e;
-        }
+        const std::size_t cols = (*rich)[a].size();
+        const double s2 = addSquaredEmds(0.0, (*rich)[a], (*rich)[b], 1.0);
         for (int d = 0; d < kCosegFaceDescriptors; ++d) t[d] = 0.0;
-        t[0] = std::sqrt(kCosegFaceDescriptors * s2 / static_cast<double>(std::max<std::size_t>(1, ha.size())));
+        t[0] = std::sqrt(kCosegFaceDescriptors * s2 / static_cast<double>(std::max<std::size_t>(1, cols)));
       }
       for (int k = 0; k < kCosegDissimilarityTerms; ++k) terms[k].push_back(t[k]);
     }
@@ -797,20 +803,14 @@ Eigen::MatrixXd CosegRun::dissimilarities(bool balance, std::array<double, kCose
   auto addTerms = [&](const auto& hist, double weight) {
     if (hist.empty()) return;
     for (int a = 0; a < n; ++a)
-      for (int b = a + 1; b < n; ++b) {
-        double s2 = Dm(a, b) * Dm(a, b);
-        for (std::size_t d = 0; d < hist[a].size(); ++d) {
-          const double e = earthMoversDistance1D(hist[a][d], hist[b][d], 1.0 / hist[a][d].size());
-          s2 += weight * e * e;  // weight 1: the same sums as before RSB, bit for bit
-        }
-        Dm(a, b) = Dm(b, a) = std::sqrt(s2);
-      }
+      for (int b = a + 1; b < n; ++b)
+        Dm(a, b) = Dm(b, a) = std::sqrt(addSquaredEmds(Dm(a, b) * Dm(a, b), hist[a], hist[b], weight));
   };
   addTerms(context, 1.0);
   addTerms(positionHist, 1.0);
   // RSB: the 70 columns together weigh as much as the thesis's three histogram terms.
   if (o.segmentFeatures == CosegOptions::SegmentFeatures::Both && !richHist.empty())
-    addTerms(richHist, kCosegFaceDescriptors / static_cast<double>(richHist.front().size()));
+    addTerms(richHist, kCosegFaceDescriptors / static_cast<double>(std::max<std::size_t>(1, richHist.front().size())));
   return Dm;
 }
 
