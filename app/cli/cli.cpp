@@ -88,9 +88,52 @@ double Args::doubleValue(const std::string& name, double fallback) const {
   }
 }
 
+namespace {
+// Levenshtein distance between two option names (short strings; O(|a| |b|)).
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+}  // namespace
+
+// The message names the options the command takes (in the order given, each once), and the nearest of them
+// when one is within two edits or begins with what was typed (--segment-feature, --label): a typo is then one
+// look away from its fix instead of a trip to the README.
 void Args::rejectUnknown(const std::vector<std::string>& known) const {
-  for (const auto& [k, v] : m_options)
-    if (std::find(known.begin(), known.end(), k) == known.end()) throw UsageError("unknown option --" + k);
+  for (const auto& [k, v] : m_options) {
+    if (std::find(known.begin(), known.end(), k) != known.end()) continue;
+    std::string nearest;
+    std::size_t best = 3;  // more than two edits: no suggestion
+    std::vector<std::string> listed;
+    for (const std::string& option : known) {
+      if (std::find(listed.begin(), listed.end(), option) != listed.end()) continue;
+      listed.push_back(option);
+      const std::size_t d = option.rfind(k, 0) == 0 ? 1 : editDistance(k, option);
+      if (d < best) {
+        best = d;
+        nearest = option;
+      }
+    }
+    std::string message = "unknown option --" + k;
+    if (!nearest.empty()) message += " (did you mean --" + nearest + "?)";
+    if (listed.empty()) {
+      message += "; this command takes no options";
+    } else {
+      message += "; the options are";
+      for (std::size_t i = 0; i < listed.size(); ++i) message += (i ? ", --" : " --") + listed[i];
+    }
+    throw UsageError(message);
+  }
 }
 
 int displayWidth(const std::string& utf8) {

@@ -30,7 +30,8 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// The flags optionsFrom reads (both commands accept all of them), plus a command's own.
+// The flags optionsFrom reads (every co-segmentation command accepts them), plus a command's own; --guidance,
+// which only a guided run uses, is among the own flags of the commands that make one.
 std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
   for (const char* f : {"labels",
                         "initial-only",
@@ -66,8 +67,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "segment-context",
                         "position-features",
                         "refine-segments",
-                        "synchronize-labels",
-                        "guidance"})
+                        "synchronize-labels"})
     own.emplace_back(f);
   return own;
 }
@@ -195,7 +195,9 @@ int runCosegSweep(const Args& args, const fs::path& dir, const fs::path& outDir,
 }
 
 int runCoseg(const Args& args) {
-  args.rejectUnknown(withMethodFlags({"out", "guided"}));
+  args.rejectUnknown(withMethodFlags({"out", "guided", "guidance"}));
+  if (!args.flag("guided") && args.value("guidance"))
+    throw UsageError("--guidance chooses how a --guided run carries the labels; this run is not --guided");
   const fs::path dir = args.positional(0, "DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out OUTDIR is required");
@@ -422,7 +424,7 @@ SupervisedModel trainOnExamples(const ShapeSet& set, const std::vector<std::size
 }
 
 int runEvalGuided(const Args& args) {
-  args.rejectUnknown(withMethodFlags({"json", "examples", "runs", "baseline"}));
+  args.rejectUnknown(withMethodFlags({"json", "examples", "runs", "baseline", "guidance"}));
   const fs::path dir = args.positional(0, "CLASSDIR");
   CosegOptions o = optionsFrom(args, CosegDescriptorCache::defaultFolder(), true);
   const int K = args.int32Value("examples", 1);
@@ -552,33 +554,34 @@ int runEvalGuided(const Args& args) {
   return 0;
 }
 
-PARTSCOPE_CLI_COMMAND(
-    "coseg",
-    "coseg DIR --labels L|A-B --out OUTDIR [--descriptors thesis|intrinsic|mixed] [--orientation "
-    "per-shape|coaligned [--snap-up]] [--clustering linkage|kmeans|ward|spectral|matches] [--data-term "
-    "gaussian|self-trained] "
-    "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] [--position-features] "
-    "[--refine-segments] [--guided [--guidance "
-    "propagate|nearest]] [--seed "
-    "N] "
-    "[--cache DIR | --no-cache]",
-    "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes with a "
-    "label file are examples, and their labels are carried to the others",
-    withMethodSwitches({"guided"}), runCoseg);
+// The options of the method, in the order of its stages, as every co-segmentation command's usage line names them
+// (test_cli_mesh checks that a usage line names every option its command takes).
+constexpr const char* kMethodUsage =
+    "[--seed N] [--initial-only] [--cache DIR | --no-cache] [--descriptors thesis|intrinsic|mixed] "
+    "[--upright pca|stability|y] [--axis-angle] [--orientation per-shape|coaligned [--snap-up]] [--bandwidth F] "
+    "[--min-segment-area F] [--segment-features thesis|supervised|both] [--balance-terms] [--merge-opposite-sides] "
+    "[--segment-context] [--position-features] [--sigma-scale F] [--sigma-neighbour K] [--local-scaling K] "
+    "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches] "
+    "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] "
+    "[--data-term gaussian|self-trained] [--gaussian-components K] [--data-weight W] [--smoothness-weight W] "
+    "[--refine-rounds N] [--refine-segments] [--ensemble N [--ensemble-mode vote|medoid]] [--bagging N]";
+
+PARTSCOPE_CLI_COMMAND("coseg",
+                      std::string("coseg DIR --labels L|A-B --out OUTDIR [--guided [--guidance propagate|nearest]] ") +
+                          kMethodUsage,
+                      "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes "
+                      "with a label file are examples, and their labels are carried to the others",
+                      withMethodSwitches({"guided"}), runCoseg);
 PARTSCOPE_CLI_COMMAND("eval coseg",
-                      "eval coseg DIR --labels L [--json] [--descriptors thesis|intrinsic|mixed] [--orientation "
-                      "per-shape|coaligned [--snap-up]] [--set-sizes [--csv FILE] [--svg FILE] [--png FILE]] "
-                      "[--seed N] "
-                      "[--initial-only] [--merge-opposite-sides] [--segment-context] [--synchronize-labels] "
-                      "[--position-features] [--refine-segments] [--refine-rounds N] [--gaussian-components K] "
-                      "[--ensemble N [--ensemble-mode vote|medoid]] "
-                      "[--data-term "
-                      "gaussian|self-trained] [--segments-csv FILE] [--oracle-stage3] [--cache DIR | --no-cache]",
+                      std::string("eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE] "
+                                  "[--png FILE]] [--segments-csv FILE] [--oracle-stage3] ") +
+                          kMethodUsage,
                       "Co-segment a labelled folder and report the labeling accuracy of eq. 4.12 (initial and refined)",
                       withMethodSwitches({"json", "set-sizes", "oracle-stage3"}), runEvalCoseg);
 PARTSCOPE_CLI_COMMAND("eval guided",
-                      "eval guided CLASSDIR [--examples K] [--runs R] [--guidance propagate|nearest] "
-                      "[--baseline none|supervised] [--json] [--seed N] [--cache DIR | --no-cache]",
+                      std::string("eval guided CLASSDIR [--examples K] [--runs R] [--guidance propagate|nearest] "
+                                  "[--baseline none|supervised] [--json] [--labels L] ") +
+                          kMethodUsage,
                       "Co-segmentation guided by K labelled shapes of a labelled folder: eq. 4.12 on the others, "
                       "optionally against the supervised method trained on the same K shapes",
                       withMethodSwitches({"json"}), runEvalGuided);

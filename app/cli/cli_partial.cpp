@@ -121,11 +121,11 @@ nlohmann::json matchJson(const PartialMatchResult& r, const std::vector<double>*
 }
 
 int runPartial(const Args& args) {
+  args.rejectUnknown({"out", "descriptor", "extent", "features", "width", "bins", "seed", "truth", "json"});
   const fs::path pa = args.positional(0, "MESH_A"), pb = args.positional(1, "MESH_B");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE.json is required");
   const PartialMatchOptions o = matchOptionsFrom(args);
-  args.rejectUnknown({"out", "descriptor", "extent", "features", "width", "bins", "seed", "truth", "json"});
   std::vector<std::string> inputs{pa.string(), pb.string()};
   if (const auto t = args.value("truth")) inputs.push_back(*t);
   rejectOutputOverInputs("--out", *out, inputs);
@@ -242,12 +242,12 @@ struct BenchPair {
 };
 
 int runEvalPartial(const Args& args) {
+  args.rejectUnknown({"data", "pairs", "cut", "features", "seed", "json", "csv", "svg"});
   const fs::path data = args.valueOr("data", "../shared/data/misc/tosca-pyfm");
   const int maxPairs = args.int32Value("pairs", 30);
   const double cutFraction = args.doubleValue("cut", 0.15);
   const int features = args.int32Value("features", 50);
   const std::uint64_t seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
-  args.rejectUnknown({"data", "pairs", "cut", "features", "seed", "json", "csv", "svg"});
   if (maxPairs < 1) throw UsageError("--pairs must be >= 1");
   if (!(cutFraction > 0.0 && cutFraction < 1.0)) throw UsageError("--cut must be in (0, 1)");
   const fs::path camel = data / "camel_gallop";
@@ -357,12 +357,12 @@ int runEvalPartial(const Args& args) {
 // Retrieval over a folder of class folders (e.g. labeledDb): every shape is a query against all
 // the other complete shapes, once complete and once with a part cut away.
 int runEvalRetrieval(const Args& args) {
+  args.rejectUnknown({"features", "cut", "per-class", "seed", "json"});
   const fs::path root = args.positional(0, "DIR");
   const int features = args.int32Value("features", 20);
   const double cutFraction = args.doubleValue("cut", 0.15);
   const int perClass = args.int32Value("per-class", 1000000);
   const std::uint64_t seed = static_cast<std::uint64_t>(args.intValue("seed", 1));
-  args.rejectUnknown({"features", "cut", "per-class", "seed", "json"});
   if (features < 2) throw UsageError("--features must be >= 2");
   if (!(cutFraction > 0.0 && cutFraction < 1.0)) throw UsageError("--cut must be in (0, 1)");
   if (perClass < 2) throw UsageError("--per-class must be >= 2");

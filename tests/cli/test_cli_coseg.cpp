@@ -433,6 +433,17 @@ class TestCliCoseg : public QObject {
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("is the input folder"), r.err.constData());
     QCOMPARE(QDir(copy).entryList(QDir::Files), before);
+    // --guidance only means something to a guided run: elsewhere it is refused, not ignored.
+    r = runCli({"coseg", glasses(), "--labels", "3", "--out", m_dir.filePath("g"), "--guidance", "nearest"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("this run is not --guided"), r.err.constData());
+    QVERIFY(!QFileInfo::exists(m_dir.filePath("g")));
+    r = runCli({"coseg", glasses(), "--labels", "2-3", "--out", m_dir.filePath("g"), "--guidance", "nearest"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("this run is not --guided"), r.err.constData());
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--guidance", "nearest"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("unknown option --guidance"), r.err.constData());
     // Every method flag is accepted by both commands (they share one list).
     const QString variantOut = m_dir.filePath("variants");
     r = runCli({"coseg", glasses(), "--labels", "3", "--out", variantOut, "--local-scaling", "7", "--clustering",

@@ -2,6 +2,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QtTest>
 
 #include "mesh/labels.h"
@@ -297,6 +298,57 @@ class TestCliMesh : public QObject {
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("--differences-out " + ref.toUtf8() + " is an input"), r.err.constData());
     QCOMPARE(test::readWholeFile(ref), before);
+  }
+
+  void unknownOptionSuggestsTheNearest() {
+    CliRun r = runCli({"eval", "coseg", "somewhere", "--labels", "3", "--segment-feature", "both"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("unknown option --segment-feature (did you mean --segment-features?)"), r.err.constData());
+    QVERIFY2(r.err.contains("the options are --json, --set-sizes"), r.err.constData());
+    r = runCli({"info", example("octopus/125.off"), "--jsno=1"});  // a swap is two edits
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("unknown option --jsno (did you mean --json?); the options are --labels, --json"),
+             r.err.constData());
+    r = runCli({"info", example("octopus/125.off"), "--frobnicate=1"});  // nothing near: no suggestion
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("unknown option --frobnicate; the options are --labels, --json"), r.err.constData());
+  }
+
+  void everyOptionIsInTheUsage() {
+    // The usage line a command prints (`--help`, and after a usage error) names every option the command
+    // takes: the options come from the command's own list (the unknown-option message), so an option added to
+    // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
+    const QStringList commands = {"compare",        "convert",         "correspond",    "coseg",
+                                  "eval coseg",     "eval guided",     "eval labels",   "eval partial",
+                                  "eval retrieval", "eval supervised", "export",        "info",
+                                  "label",          "partial",         "rename-labels", "train"};
+    const CliRun help = runCli({"--help"});
+    QCOMPARE(help.code, 0);
+    int listed = 0;
+    for (const QByteArray& line : help.out.split('\n'))
+      if (line.startsWith("  ")) ++listed;
+    QCOMPARE(listed, static_cast<int>(commands.size()));  // a new command joins the list above
+    const QRegularExpression optionName("--([a-z0-9-]+)");
+    for (const QString& command : commands) {
+      QStringList args = command.split(' ');
+      const CliRun usage = runCli(args + QStringList{"--help"});
+      QCOMPARE(usage.code, 0);
+      const QString usageLine = QString::fromUtf8(usage.out.split('\n').value(0));
+      QVERIFY2(usageLine.startsWith("usage: partscope-cli " + command), qPrintable(usageLine));
+      const CliRun r = runCli(args + QStringList{"--zz-no-such-option=1"});
+      QCOMPARE(r.code, 1);
+      const QString err = QString::fromUtf8(r.err);
+      const qsizetype from = err.indexOf("the options are ");
+      QVERIFY2(from >= 0, qPrintable(command + ": " + err));
+      const QString options = err.mid(from, err.indexOf('\n', from) - from);
+      int checked = 0;
+      for (auto m = optionName.globalMatch(options); m.hasNext(); ++checked) {
+        const QString name = m.next().captured(1);
+        const QRegularExpression inUsage("--" + QRegularExpression::escape(name) + "(?![a-z0-9-])");
+        QVERIFY2(usageLine.contains(inUsage), qPrintable(command + ": --" + name + " is not in the usage line"));
+      }
+      QVERIFY2(checked > 0, qPrintable(command + ": " + options));
+    }
   }
 };
 
