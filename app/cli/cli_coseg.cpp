@@ -138,7 +138,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
                                         {"kmeans", C::Clustering::KMeans},
                                         {"ward", C::Clustering::Ward},
                                         {"spectral", C::Clustering::Spectral},
-                                        {"matches", C::Clustering::Matches}});
+                                        {"matches", C::Clustering::Matches},
+                                        {"subspace", C::Clustering::Subspace}});
   o.descriptors.set = choice<CosegDescriptorSet>(args, "descriptors", "thesis",
                                                  {{"thesis", CosegDescriptorSet::Thesis},
                                                   {"intrinsic", CosegDescriptorSet::Intrinsic},
@@ -561,7 +562,7 @@ constexpr const char* kMethodUsage =
     "[--upright pca|stability|y] [--axis-angle] [--orientation per-shape|coaligned [--snap-up]] [--bandwidth F] "
     "[--min-segment-area F] [--segment-features thesis|supervised|both] [--balance-terms] [--merge-opposite-sides] "
     "[--segment-context] [--position-features] [--sigma-scale F] [--sigma-neighbour K] [--local-scaling K] "
-    "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches] "
+    "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches|subspace] "
     "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] "
     "[--data-term gaussian|self-trained] [--gaussian-components K] [--data-weight W] [--smoothness-weight W] "
     "[--refine-rounds N] [--refine-segments] [--ensemble N [--ensemble-mode vote|medoid]] [--bagging N]";

@@ -457,6 +457,16 @@ class TestCliCoseg : public QObject {
     QCOMPARE(opts["local_scaling"].toInt(), 7);
     QCOMPARE(opts["refine_rounds"].toInt(), 2);
     QCOMPARE(opts["balance_terms"].toBool(), true);
+    // --clustering subspace (candidate LRR) reaches the report, with the rank it used (L).
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--json", "--clustering", "subspace", "--cache",
+                m_dir.filePath("cache")});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject sub = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(sub["options"].toObject()["clustering"].toString(), QString("subspace"));
+    bool noted = false;
+    for (const auto& note : sub["notes"].toArray())
+      noted = noted || note.toString().startsWith("stage 3 (subspace): rank 3 of ");
+    QVERIFY2(noted, r.out.constData());
   }
 };
 

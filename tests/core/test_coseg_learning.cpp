@@ -11,6 +11,7 @@
 #include "learning/kmeans.h"
 #include "learning/label_sync.h"
 #include "learning/mean_shift.h"
+#include "learning/subspace_affinity.h"
 #include "util/errors.h"
 
 using namespace partscope;
@@ -395,6 +396,80 @@ class TestCosegLearning : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, locallyScaledAffinity(D, 0));
     o.localScalingNeighbour = -1;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, diffusionMap(D, o));
+  }
+
+  void subspaceAffinityAnalytic() {
+    // Three independent 2-D subspaces of R^40, 20 points each (columns). Noise-free, the shape interaction
+    // matrix V_r V_r^T (r = 6, the rank of the data) is block diagonal [Costeira and Kanade 1998], so the
+    // affinity across subspaces is zero to rounding and NJW + k-means recovers the subspaces.
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> g(0.0, 1.0);
+    const int d = 40, per = 20, groups = 3;
+    Eigen::MatrixXd X(d, groups * per);
+    std::vector<int> truth;
+    for (int s = 0; s < groups; ++s) {
+      Eigen::MatrixXd basis(d, 2);
+      for (int i = 0; i < d; ++i)
+        for (int k = 0; k < 2; ++k) basis(i, k) = g(rng);
+      for (int p = 0; p < per; ++p) {
+        X.col(s * per + p) = basis * Eigen::Vector2d(g(rng), g(rng));
+        truth.push_back(s);
+      }
+    }
+    const Eigen::Index n = X.cols();
+    SubspaceAffinityOptions o;
+    o.rank = 10;  // capped by the numerical rank
+    SubspaceAffinityResult r = subspaceAffinity(X, o);
+    QCOMPARE(r.rank, 6);
+    QCOMPARE(r.singularValues.size(), Eigen::Index(d));
+    double across = 0.0, withinMax = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      QCOMPARE(r.affinity(i, i), 0.0);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        QCOMPARE(r.affinity(i, j), r.affinity(j, i));
+        QVERIFY(r.affinity(i, j) >= 0.0 && r.affinity(i, j) <= 1.0);
+        if (i == j) continue;
+        if (truth[i] != truth[j])
+          across = std::max(across, r.affinity(i, j));
+        else
+          withinMax = std::max(withinMax, r.affinity(i, j));
+      }
+    }
+    QVERIFY2(across < 1e-20, qPrintable(QString::number(across)));
+    QVERIFY(withinMax > 0.1);
+    const Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
+    QVERIFY(samePartition(weightedKMeans(normalizedSpectralEmbedding(r.affinity, 3), w, 3).labels, truth));
+    // With noise (sd 0.01 per entry against signal entries of sd ~1.4) and r = 6 the subspaces are still
+    // recovered; the affinity is the same whatever signs the solver gives the singular vectors (-X).
+    Eigen::MatrixXd noisy = X;
+    std::normal_distribution<double> small(0.0, 0.01);
+    for (Eigen::Index i = 0; i < noisy.size(); ++i) noisy.data()[i] += small(rng);
+    o.rank = 6;
+    r = subspaceAffinity(noisy, o);
+    QCOMPARE(r.rank, 6);
+    QVERIFY(samePartition(weightedKMeans(normalizedSpectralEmbedding(r.affinity, 3), w, 3).labels, truth));
+    QVERIFY((subspaceAffinity(-noisy, o).affinity - r.affinity).cwiseAbs().maxCoeff() < 1e-9);
+    // Rank 1: every item on the leading direction, so every affinity is 1 (collinear rows).
+    o.rank = 1;
+    r = subspaceAffinity(noisy, o);
+    QCOMPARE(r.rank, 1);
+    QVERIFY((r.affinity.array() + Eigen::MatrixXd::Identity(n, n).array() - 1.0).abs().maxCoeff() < 1e-9);
+    // Two items on one line through the origin (opposite signs) have affinity 1; the exponent is even.
+    Eigen::MatrixXd line(2, 3);
+    line << 1.0, -2.0, 0.0, 1.0, -2.0, 1.0;
+    o.rank = 2;
+    QVERIFY(std::abs(subspaceAffinity(line, o).affinity(0, 1) - 1.0) < 1e-12);
+    // Bad input.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, subspaceAffinity(Eigen::MatrixXd::Ones(3, 1)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, subspaceAffinity(Eigen::MatrixXd::Zero(3, 4)));
+    Eigen::MatrixXd bad = X;
+    bad(0, 0) = std::numeric_limits<double>::quiet_NaN();
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, subspaceAffinity(bad));
+    o.exponent = 3;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, subspaceAffinity(X, o));
+    o.exponent = 4;
+    o.rank = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, subspaceAffinity(X, o));
   }
 
   void normalizedSpectralEmbeddingAnalytic() {

@@ -308,6 +308,7 @@ class TestCosegPipeline : public QObject {
     // Variant 13: the co-aligned face positions in stages 3-5 (POS).
     // Variant 14: stage 5 over whole stage-2 segments (SEG).
     // Variant 15: the 70 supervised columns beside the thesis's histograms in eq. 4.3 (RSB).
+    // Variant 16: subspace clustering of the segment feature vectors (LRR).
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
@@ -320,7 +321,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 16; ++variant) {
+    for (int variant = 0; variant < 17; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -350,6 +351,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 12) v.gaussian.components = 3;
       if (variant == 13) v.positionFeatures = true;
       if (variant == 14) v.refineUnit = CosegOptions::RefineUnit::Segments;
+      if (variant == 16) v.clustering = CosegOptions::Clustering::Subspace;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -430,6 +432,17 @@ class TestCosegPipeline : public QObject {
         QVERIFY2(a.sigma > r.sigma, qPrintable(QString("%1 vs %2").arg(a.sigma).arg(r.sigma)));
         QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 16) {
+        // Stages 1-2 and the dissimilarities (so sigma and the diffusion map) are the default's; only the
+        // grouping changes, and the note gives the rank (L) and the share of the energy it keeps.
+        QCOMPARE(a.sigma, r.sigma);
+        QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+        const auto note = std::find_if(a.notes.begin(), a.notes.end(), [](const std::string& s) {
+          return s.rfind("stage 3 (subspace): rank 2 of ", 0) == 0;
+        });
+        QVERIFY(note != a.notes.end());
+        qInfo("%s", note->c_str());
       } else if (variant == 9) {
         // The permutations only raise the agreement along the matches; the default leaves it unreported.
         QVERIFY(a.syncSweeps >= 1);

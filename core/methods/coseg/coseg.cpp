@@ -20,6 +20,7 @@
 #include "learning/clustering.h"
 #include "learning/emd.h"
 #include "learning/kmeans.h"
+#include "learning/subspace_affinity.h"
 #include "learning/label_sync.h"
 #include "learning/mean_shift.h"
 #include "methods/supervised/supervised.h"
@@ -814,6 +815,32 @@ Eigen::MatrixXd CosegRun::dissimilarities(bool balance, std::array<double, kCose
   return Dm;
 }
 
+// Candidate LRR's segment feature vectors, one column per segment (CosegOptions::Clustering::Subspace):
+// per face descriptor the cumulative histogram / sqrt(bins), then a_i, then g_i. The 1-D EMD of eq. 4.3 is
+// the mean absolute difference of two cumulative histograms; these columns differ by its root-mean-square
+// counterpart, so the scales of the five terms stay eq. 4.3's.
+Eigen::MatrixXd segmentFeatureColumns(const std::vector<CosegSegmentDescriptor>& segDesc) {
+  Eigen::Index rows = 4;
+  for (const Eigen::VectorXd& h : segDesc.front().histograms) rows += h.size();
+  Eigen::MatrixXd X(rows, static_cast<Eigen::Index>(segDesc.size()));
+  for (std::size_t s = 0; s < segDesc.size(); ++s) {
+    const CosegSegmentDescriptor& sd = segDesc[s];
+    Eigen::Index r = 0;
+    for (const Eigen::VectorXd& h : sd.histograms) {
+      const double mass = h.sum();
+      const double scale = 1.0 / std::sqrt(static_cast<double>(h.size()));
+      double cumulative = 0.0;
+      for (Eigen::Index k = 0; k < h.size(); ++k) {
+        cumulative += mass > 0.0 ? h[k] / mass : 0.0;
+        X(r++, static_cast<Eigen::Index>(s)) = cumulative * scale;
+      }
+    }
+    X(r++, static_cast<Eigen::Index>(s)) = sd.areaFraction;
+    for (int k = 0; k < 3; ++k) X(r++, static_cast<Eigen::Index>(s)) = sd.geometry[k];
+  }
+  return X;
+}
+
 void CosegRun::clusteringStage() {
   // Diffusion map of all segments, then clustering.
   // Guided: the label ids are the examples', so L is never reduced.
@@ -880,6 +907,21 @@ void CosegRun::clusteringStage() {
     } else if (o.clustering == CosegOptions::Clustering::Spectral) {
       const int k = std::min(o.spectralScalingNeighbour, n - 1);
       const Eigen::MatrixXd rows = normalizedSpectralEmbedding(locallyScaledAffinity(Dm, k), L);
+      KMeansOptions ko;
+      ko.seed = o.seed;
+      cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
+    } else if (o.clustering == CosegOptions::Clustering::Subspace) {
+      // Rank L: each part class one 1-D subspace, the direction of its mean feature vector (the vectors are
+      // not centred). Chosen on the pipeline test's five-octopus subset (docs/RESULTS.md, "Segments in
+      // linear subspaces"), where Gavish and Donoho's threshold for the rank kept 18 of 52 values.
+      SubspaceAffinityOptions so;
+      so.rank = L;
+      const SubspaceAffinityResult sub = subspaceAffinity(segmentFeatureColumns(segDesc), so);
+      const double energy = sub.singularValues.squaredNorm();
+      res.notes.push_back(
+          "stage 3 (subspace): rank " + std::to_string(sub.rank) + " of " + std::to_string(sub.singularValues.size()) +
+          ", " + std::to_string(100.0 * sub.singularValues.head(sub.rank).squaredNorm() / energy) + "% of the energy");
+      const Eigen::MatrixXd rows = normalizedSpectralEmbedding(sub.affinity, L);
       KMeansOptions ko;
       ko.seed = o.seed;
       cluster = weightedKMeans(rows, areaWeight, L, ko).labels;

@@ -126,7 +126,14 @@ struct CosegOptions {
   // global affinity"; learning/diffusion_map.h crossGroupMatchGraph): each segment is linked to its
   // most similar segment (eq. 4.3) of every other shape, so two segments of one shape share a cluster
   // only when they match the same segments elsewhere. No sigma.
-  enum class Clustering { CentroidLinkage, KMeans, Ward, Spectral, Matches };
+  // Subspace = low-rank-representation subspace clustering of the segment feature vectors (pre-registered
+  // candidate LRR, docs/RESULTS.md "Segments in linear subspaces"; learning/subspace_affinity.h), as Hu et
+  // al. 2012 co-segment shapes: each segment's vector holds, per face descriptor, its cumulative histogram
+  // divided by sqrt(bins) (so that the distance of two vectors is the root-mean-square counterpart of the
+  // EMD of eq. 4.3), then a_i and g_i; the affinity of the shape interaction matrix of their best rank-L
+  // approximation, then the same rounding as Spectral (NJW, L eigenvectors, unit rows, area-weighted
+  // k-means++). No sigma; the diffusion map is still computed and reported.
+  enum class Clustering { CentroidLinkage, KMeans, Ward, Spectral, Matches, Subspace };
   Clustering clustering = Clustering::CentroidLinkage;
   int spectralScalingNeighbour = 7;  // k of the local scales s_i (Spectral only; their k = 7); >= 1
   double minClusterFraction =

@@ -165,6 +165,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                                  : o.clustering == CosegOptions::Clustering::Ward     ? "ward"
                                  : o.clustering == CosegOptions::Clustering::Spectral ? "spectral"
                                  : o.clustering == CosegOptions::Clustering::Matches  ? "matches"
+                                 : o.clustering == CosegOptions::Clustering::Subspace ? "subspace"
                                                                                       : "linkage"},
                   {"descriptors", o.descriptors.set == CosegDescriptorSet::Intrinsic ? "intrinsic"
                                   : o.descriptors.set == CosegDescriptorSet::Mixed   ? "mixed"
