@@ -1,9 +1,11 @@
 #pragma once
 // Affinity between items from the linear subspaces their feature vectors lie in: low-rank
 // representation (LRR) subspace clustering [Liu et al. 2013, "Robust recovery of subspace structures by
-// low-rank representation", TPAMI], which Hu et al. 2012 ("Co-segmentation of 3D shapes via subspace
-// clustering", SGP) apply to the segments of a set of shapes. Offered for stage 3 of the co-segmentation
-// beside the thesis's diffusion map (pre-registered candidate LRR, docs/RESULTS.md).
+// low-rank representation", TPAMI], in its closed form for noise-free data. Hu, Fan and Liu 2012
+// ("Co-segmentation of 3D shapes via subspace clustering", SGP) co-segment shapes by subspace clustering
+// (a sparse representation over several feature spaces); this is the simplest relative of that idea, for
+// stage 3 of the co-segmentation beside the thesis's diffusion map (pre-registered candidate LRR,
+// docs/RESULTS.md "Segments in linear subspaces").
 //
 // The items are the columns of X (d x n). With X_r its best rank-r approximation (the r largest singular
 // values), the LRR of X_r, min ||Z||_* s.t. X_r = X_r Z, has the closed form Z = V_r V_r^T (the shape

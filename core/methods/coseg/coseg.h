@@ -127,10 +127,10 @@ struct CosegOptions {
   // most similar segment (eq. 4.3) of every other shape, so two segments of one shape share a cluster
   // only when they match the same segments elsewhere. No sigma.
   // Subspace = low-rank-representation subspace clustering of the segment feature vectors (pre-registered
-  // candidate LRR, docs/RESULTS.md "Segments in linear subspaces"; learning/subspace_affinity.h), as Hu et
-  // al. 2012 co-segment shapes: each segment's vector holds, per face descriptor, its cumulative histogram
-  // divided by sqrt(bins) (so that the distance of two vectors is the root-mean-square counterpart of the
-  // EMD of eq. 4.3), then a_i and g_i; the affinity of the shape interaction matrix of their best rank-L
+  // candidate LRR, docs/RESULTS.md "Segments in linear subspaces"; learning/subspace_affinity.h; Hu, Fan
+  // and Liu 2012 co-segment shapes by subspace clustering): each segment's vector holds, per face descriptor, its
+  // cumulative histogram divided by sqrt(bins) (so that the distance of two vectors is the root-mean-square counterpart
+  // of the EMD of eq. 4.3), then a_i and g_i; the affinity of the shape interaction matrix of their best rank-L
   // approximation, then the same rounding as Spectral (NJW, L eigenvectors, unit rows, area-weighted
   // k-means++). No sigma; the diffusion map is still computed and reported.
   enum class Clustering { CentroidLinkage, KMeans, Ward, Spectral, Matches, Subspace };
