@@ -136,6 +136,35 @@ void Args::rejectUnknown(const std::vector<std::string>& known) const {
   }
 }
 
+std::string wrapUsage(const std::string& usage, std::size_t width, std::size_t indent) {
+  // Split into the pieces between spaces at bracket depth 0.
+  std::vector<std::string> pieces;
+  std::string piece;
+  int depth = 0;
+  for (char c : usage) {
+    if (c == ' ' && depth == 0) {
+      if (!piece.empty()) pieces.push_back(piece);
+      piece.clear();
+      continue;
+    }
+    if (c == '[') ++depth;
+    if (c == ']' && depth > 0) --depth;
+    piece += c;
+  }
+  if (!piece.empty()) pieces.push_back(piece);
+  std::string out, line;
+  for (const std::string& p : pieces) {
+    if (!line.empty() && line.size() + 1 + p.size() > width) {
+      out += line + "\n";
+      line = std::string(indent, ' ');
+    } else if (!line.empty() && line.find_first_not_of(' ') != std::string::npos) {
+      line += ' ';
+    }
+    line += p;
+  }
+  return out + line;
+}
+
 int displayWidth(const std::string& utf8) {
   int width = 0;
   for (std::size_t i = 0; i < utf8.size();) {

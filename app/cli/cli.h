@@ -75,6 +75,11 @@ struct Registrar {
   explicit Registrar(Command c);
 };
 
+// A usage line broken into lines of at most `width` columns where it can be: only at the spaces outside
+// brackets, so "[--guided [--guidance propagate|nearest]]" stays whole (a longer group gets a line of its
+// own). The lines after the first are indented by `indent` spaces. No trailing newline.
+std::string wrapUsage(const std::string& usage, std::size_t width, std::size_t indent);
+
 // Writes a JSON document (pretty, 2 spaces) to stdout.
 void printJson(const std::string& json);
 

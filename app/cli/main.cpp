@@ -7,10 +7,18 @@
 
 using namespace partscope;
 
+// One line per command (its name and what it does); `partscope-cli COMMAND --help` gives its options.
 static void printUsage(std::FILE* out) {
   std::fprintf(out, "usage: partscope-cli COMMAND [ARGS...]\n\ncommands:\n");
-  for (const auto& [name, c] : cli::registry()) std::fprintf(out, "  %-60s %s\n", c.usage.c_str(), c.summary.c_str());
-  std::fprintf(out, "\nExit status: 0 success, 1 bad input or usage, 2 internal error.\n");
+  for (const auto& [name, c] : cli::registry()) std::fprintf(out, "  %-16s %s\n", name.c_str(), c.summary.c_str());
+  std::fprintf(out,
+               "\n`partscope-cli COMMAND --help` lists the arguments and options of a command.\n"
+               "Exit status: 0 success, 1 bad input or usage, 2 internal error.\n");
+}
+
+// "usage: partscope-cli <the command's usage>", wrapped at 100 columns.
+static std::string commandUsage(const cli::Command& c) {
+  return cli::wrapUsage("usage: partscope-cli " + c.usage, 100, 8);
 }
 
 int main(int argc, char** argv) {
@@ -36,15 +44,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> rest(args.begin() + static_cast<std::ptrdiff_t>(used), args.end());
   for (const auto& a : rest)
     if (a == "--help" || a == "-h") {
-      std::printf("usage: partscope-cli %s\n%s\n", cmd->usage.c_str(), cmd->summary.c_str());
+      std::printf("%s\n\n%s\n", commandUsage(*cmd).c_str(), cmd->summary.c_str());
       return 0;
     }
   try {
     const cli::Args parsed(rest, cmd->flags);
     return cmd->run(parsed);
   } catch (const cli::UsageError& e) {
-    std::fprintf(stderr, "partscope-cli %s: %s\nusage: partscope-cli %s\n", cmd->name.c_str(), e.what(),
-                 cmd->usage.c_str());
+    std::fprintf(stderr, "partscope-cli %s: %s\n%s\n", cmd->name.c_str(), e.what(), commandUsage(*cmd).c_str());
     return 1;
   } catch (const IoError& e) {
     std::fprintf(stderr, "partscope-cli %s: error: %s\n", cmd->name.c_str(), e.what());

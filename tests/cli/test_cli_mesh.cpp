@@ -324,16 +324,26 @@ class TestCliMesh : public QObject {
                                   "label",          "partial",         "rename-labels", "train"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
-    int listed = 0;
+    int listed = 0;  // one line per command: its name, then what it does
     for (const QByteArray& line : help.out.split('\n'))
-      if (line.startsWith("  ")) ++listed;
+      if (line.startsWith("  ")) {
+        ++listed;
+        const QString text = QString::fromUtf8(line.mid(2));
+        QVERIFY2(
+            std::any_of(commands.begin(), commands.end(), [&](const QString& c) { return text.startsWith(c + ' '); }),
+            line.constData());
+      }
     QCOMPARE(listed, static_cast<int>(commands.size()));  // a new command joins the list above
     const QRegularExpression optionName("--([a-z0-9-]+)");
     for (const QString& command : commands) {
       QStringList args = command.split(' ');
       const CliRun usage = runCli(args + QStringList{"--help"});
       QCOMPARE(usage.code, 0);
-      const QString usageLine = QString::fromUtf8(usage.out.split('\n').value(0));
+      // The usage is the block before the first blank line, wrapped at 100 columns outside brackets.
+      const QString block = QString::fromUtf8(usage.out).section("\n\n", 0, 0);
+      for (const QString& line : block.split('\n'))
+        QVERIFY2(line.size() <= 100 || !line.trimmed().contains(' '), qPrintable(command + ": " + line));
+      const QString usageLine = block.split('\n').replaceInStrings(QRegularExpression("^ +"), "").join(' ');
       QVERIFY2(usageLine.startsWith("usage: partscope-cli " + command), qPrintable(usageLine));
       const CliRun r = runCli(args + QStringList{"--zz-no-such-option=1"});
       QCOMPARE(r.code, 1);
