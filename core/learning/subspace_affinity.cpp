@@ -34,8 +34,8 @@ SubspaceAffinityResult subspaceAffinity(const Eigen::MatrixXd& X, const Subspace
     const double len = u.row(i).norm();
     if (len > 0.0) u.row(i) /= len;
   }
-  // u u^T does not depend on the signs or the rotation the solver picks for V_r within a repeated
-  // singular value, so the affinity is deterministic.
+  // u u^T does not depend on the signs the solver gives the singular vectors, nor on the basis it picks for
+  // a repeated singular value when all its copies are among the r kept.
   r.affinity = u * u.transpose();
   for (Eigen::Index i = 0; i < n; ++i)
     for (Eigen::Index j = 0; j < n; ++j) {
