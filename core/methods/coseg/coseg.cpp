@@ -896,20 +896,24 @@ void CosegRun::clusteringStage() {
     const int minSize = std::max(1, static_cast<int>(std::floor(o.minClusterFraction * n)));
     Eigen::VectorXd areaWeight(n);
     for (int a = 0; a < n; ++a) areaWeight[a] = std::max(segDesc[a].areaFraction, 1e-9);
+    // Area-weighted k-means++ with the run's seed: the rounding of KMeans (on the diffusion coordinates) and of
+    // Spectral, Subspace and Matches (on the NJW rows of their affinity).
+    auto kMeansClusters = [&](const Eigen::MatrixXd& points) {
+      KMeansOptions ko;
+      ko.seed = o.seed;
+      return weightedKMeans(points, areaWeight, L, ko).labels;
+    };
+    auto spectralClusters = [&](const Eigen::MatrixXd& affinity) {
+      return kMeansClusters(normalizedSpectralEmbedding(affinity, L));
+    };
     if (guided) {
       cluster = propagate(Dm);
     } else if (o.clustering == CosegOptions::Clustering::KMeans) {
-      KMeansOptions ko;
-      ko.seed = o.seed;
-      cluster = weightedKMeans(emb.coordinates, areaWeight, L, ko).labels;
+      cluster = kMeansClusters(emb.coordinates);
     } else if (o.clustering == CosegOptions::Clustering::Ward) {
       cluster = agglomerativeWardClustering(emb.coordinates, areaWeight, L).labels;
     } else if (o.clustering == CosegOptions::Clustering::Spectral) {
-      const int k = std::min(o.spectralScalingNeighbour, n - 1);
-      const Eigen::MatrixXd rows = normalizedSpectralEmbedding(locallyScaledAffinity(Dm, k), L);
-      KMeansOptions ko;
-      ko.seed = o.seed;
-      cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
+      cluster = spectralClusters(locallyScaledAffinity(Dm, std::min(o.spectralScalingNeighbour, n - 1)));
     } else if (o.clustering == CosegOptions::Clustering::Subspace) {
       // Rank L: each part class one 1-D subspace, the direction of its mean feature vector (the vectors are
       // not centred). Chosen on the pipeline test's five-octopus subset (docs/RESULTS.md, "Segments in
@@ -921,15 +925,9 @@ void CosegRun::clusteringStage() {
       res.notes.push_back(
           "stage 3 (subspace): rank " + std::to_string(sub.rank) + " of " + std::to_string(sub.singularValues.size()) +
           ", " + std::to_string(100.0 * sub.singularValues.head(sub.rank).squaredNorm() / energy) + "% of the energy");
-      const Eigen::MatrixXd rows = normalizedSpectralEmbedding(sub.affinity, L);
-      KMeansOptions ko;
-      ko.seed = o.seed;
-      cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
+      cluster = spectralClusters(sub.affinity);
     } else if (o.clustering == CosegOptions::Clustering::Matches) {
-      const Eigen::MatrixXd rows = normalizedSpectralEmbedding(crossGroupMatchGraph(Dm, res.segmentShape), L);
-      KMeansOptions ko;
-      ko.seed = o.seed;
-      cluster = weightedKMeans(rows, areaWeight, L, ko).labels;
+      cluster = spectralClusters(crossGroupMatchGraph(Dm, res.segmentShape));
     } else if (o.baggingRounds > 0) {
       int bags = 0;
       cluster = baggedGrouping(Dm, res.segmentShape, L, o, control, &bags);
