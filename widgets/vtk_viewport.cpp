@@ -138,12 +138,14 @@ void VtkViewport::setHomeView(const std::array<double, 3>& direction, const std:
   m_homeUp = up;
 }
 
-void VtkViewport::resetView() {
+void VtkViewport::resetView() { lookAlong(m_homeDirection, m_homeUp); }
+
+void VtkViewport::lookAlong(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
   watchCamera();
   vtkCamera* cam = m_renderer->GetActiveCamera();
-  cam->SetPosition(-m_homeDirection[0], -m_homeDirection[1], -m_homeDirection[2]);
+  cam->SetPosition(-direction[0], -direction[1], -direction[2]);
   cam->SetFocalPoint(0, 0, 0);
-  cam->SetViewUp(m_homeUp[0], m_homeUp[1], m_homeUp[2]);
+  cam->SetViewUp(up[0], up[1], up[2]);
   m_renderer->ResetCamera();
   m_renderer->ResetCameraClippingRange();
   update();

@@ -41,6 +41,9 @@ class VtkViewport : public QOpenGLWidget {
   // Camera to fit the visible props, looking along the home direction (default: down -z with +y
   // up); resets the clipping range.
   void resetView();
+  // Camera to fit the visible props, looking along direction with view up up (unit, perpendicular),
+  // e.g. the six sides of View > Look from (core/geometry/view_direction.h). The home view is kept.
+  void lookAlong(const std::array<double, 3>& direction, const std::array<double, 3>& up);
   // The direction resetView looks along and its view up (unit, perpendicular; not applied until
   // the next resetView).
   void setHomeView(const std::array<double, 3>& direction, const std::array<double, 3>& up);

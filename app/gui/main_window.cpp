@@ -36,6 +36,7 @@
 #include <QToolButton>
 
 #include "dataset_model.h"
+#include "geometry/view_direction.h"
 #include "job_runner.h"
 #include "label_document.h"
 #include "main_window_internal.h"
@@ -525,6 +526,23 @@ void MainWindow::buildViewMenu() {
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
   toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
   viewMenu->addAction(tr("&Reset view"), QKeySequence("R"), m_view, &widgets::MeshView::resetView);
+  // The six sides of the file's axes (core axisView), Ctrl+1 ... Ctrl+6 (1-9 choose labels); the
+  // view is fitted as by Reset view, which still returns to the home view.
+  QMenu* lookFrom = viewMenu->addMenu(tr("Look &from"));
+  const std::pair<AxisSide, std::pair<QString, const char*>> sides[] = {
+      {AxisSide::Front, {tr("&Front"), "lookFromFront"}}, {AxisSide::Back, {tr("&Back"), "lookFromBack"}},
+      {AxisSide::Right, {tr("&Right"), "lookFromRight"}}, {AxisSide::Left, {tr("&Left"), "lookFromLeft"}},
+      {AxisSide::Top, {tr("&Top"), "lookFromTop"}},       {AxisSide::Bottom, {tr("B&ottom"), "lookFromBottom"}}};
+  int key = 1;
+  for (const auto& [side, info] : sides) {
+    QAction* a = lookFrom->addAction(info.first);
+    a->setObjectName(info.second);
+    a->setShortcut(QKeySequence(QStringLiteral("Ctrl+%1").arg(key++)));
+    const AxisView v = axisView(side);
+    connect(a, &QAction::triggered, m_view, [this, v] {
+      m_view->lookAlong({v.direction.x(), v.direction.y(), v.direction.z()}, {v.up.x(), v.up.y(), v.up.z()});
+    });
+  }
   viewMenu->addSeparator();
   viewMenu->addAction(tr("Set &overview..."), QKeySequence("Ctrl+G"), this, &MainWindow::setOverviewCommand);
 }

@@ -9,17 +9,37 @@ AxisView homeAxisView(const Mesh& mesh) {
   const Eigen::VectorXd& areas = mesh.faceAreas();
   const Mesh::Vertices& normals = mesh.faceNormals();
   for (Eigen::Index f = 0; f < areas.size(); ++f) seen += areas[f] * normals.row(f).transpose().cwiseAbs();
-  AxisView v;
   const double side = std::max(seen.x(), seen.y());
-  if (!(side > 0.0) || seen.z() >= kEdgeOnFraction * side) return v;
-  if (seen.x() >= seen.y()) {
-    v.axis = 0;
-    v.direction = {-1.0, 0.0, 0.0};
-    v.up = {0.0, 1.0, 0.0};
-  } else {
-    v.axis = 1;
-    v.direction = {0.0, -1.0, 0.0};
-    v.up = {0.0, 0.0, -1.0};
+  if (!(side > 0.0) || seen.z() >= kEdgeOnFraction * side) return axisView(AxisSide::Front);
+  return axisView(seen.x() >= seen.y() ? AxisSide::Right : AxisSide::Top);
+}
+
+AxisView axisView(AxisSide side) {
+  AxisView v;  // Front
+  switch (side) {
+    case AxisSide::Front:
+      break;
+    case AxisSide::Back:
+      v.direction = {0.0, 0.0, 1.0};
+      break;
+    case AxisSide::Right:
+      v.axis = 0;
+      v.direction = {-1.0, 0.0, 0.0};
+      break;
+    case AxisSide::Left:
+      v.axis = 0;
+      v.direction = {1.0, 0.0, 0.0};
+      break;
+    case AxisSide::Top:
+      v.axis = 1;
+      v.direction = {0.0, -1.0, 0.0};
+      v.up = {0.0, 0.0, -1.0};
+      break;
+    case AxisSide::Bottom:
+      v.axis = 1;
+      v.direction = {0.0, 1.0, 0.0};
+      v.up = {0.0, 0.0, 1.0};
+      break;
   }
   return v;
 }

@@ -23,4 +23,11 @@ struct AxisView {
 constexpr double kEdgeOnFraction = 0.1;
 AxisView homeAxisView(const Mesh& mesh);
 
+// The six views along the file's axes, as a CAD tool names them (View > Look from). Front is the
+// file's front, homeAxisView's default (down -z, +y up); Back looks down +z; Right looks down -x (the
+// camera on +x) and Left down +x, both with +y up; Top looks down -y with -z up and Bottom down +y
+// with +z up, so +x stays to the right in both, as in homeAxisView's y view.
+enum class AxisSide { Front, Back, Right, Left, Top, Bottom };
+AxisView axisView(AxisSide side);
+
 }  // namespace partscope

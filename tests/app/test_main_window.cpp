@@ -31,6 +31,7 @@
 #include <QtTest>
 
 #include "geometry/shape_diameter.h"
+#include "geometry/view_direction.h"
 #include "gui_test_support.h"
 #include "label_test_support.h"
 #include "job_runner.h"
@@ -1230,6 +1231,44 @@ class TestMainWindow : public QObject {
 
   // View > Colour by dihedral angle: the scalar shown is core's per-face sharpest edge; it excludes
   // the other scalar colourings, and T returns to label colours with every scalar unticked.
+  // View > Look from: each of the six sides puts the camera on that side of the file's axes with the
+  // mesh fitted (the face under the centre faces the camera: on a sphere, the pole of that side),
+  // with Ctrl+1 ... Ctrl+6; Reset view (R) still returns to the home view.
+  void lookFromTheSixSides() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("sides.off", 3));
+    const Mesh& mesh = *w.document()->mesh();
+    const std::pair<const char*, Eigen::Vector3d> sides[] = {
+        {"lookFromFront", {0, 0, 1}}, {"lookFromBack", {0, 0, -1}}, {"lookFromRight", {1, 0, 0}},
+        {"lookFromLeft", {-1, 0, 0}}, {"lookFromTop", {0, 1, 0}},   {"lookFromBottom", {0, -1, 0}}};
+    int key = 1;
+    for (const auto& [name, camera] : sides) {
+      auto* a = w.findChild<QAction*>(name);
+      QVERIFY2(a, name);
+      QCOMPARE(a->shortcut(), QKeySequence(QString("Ctrl+%1").arg(key++)));
+      w.view()->renderer()->GetActiveCamera()->Azimuth(40);  // from somewhere else
+      a->trigger();
+      double dop[3], up[3];
+      vtkCamera* cam = w.view()->renderer()->GetActiveCamera();
+      cam->GetDirectionOfProjection(dop);
+      cam->GetViewUp(up);
+      const AxisView expected = axisView(static_cast<AxisSide>(key - 2));
+      QVERIFY2((Eigen::Vector3d(dop[0], dop[1], dop[2]) + camera).norm() < 1e-9, name);
+      QVERIFY2((Eigen::Vector3d(up[0], up[1], up[2]) - expected.up).norm() < 1e-9, name);
+      const int f = w.view()->pickFace(QPointF(w.view()->width() / 2.0, w.view()->height() / 2.0));
+      QVERIFY2(f >= 0 && f < mesh.numFaces(), name);
+      QVERIFY2(mesh.faceNormals().row(f).dot(camera) > 0.95, name);
+    }
+    QAction* reset = actionNamed(w, "&Reset view");
+    QVERIFY(reset);
+    reset->trigger();
+    double dop[3];
+    w.view()->renderer()->GetActiveCamera()->GetDirectionOfProjection(dop);
+    QVERIFY(std::abs(dop[2] + 1.0) < 1e-9);  // the sphere's home view: the file's front
+  }
+
   void dihedralColouringIsExclusive() {
     MainWindow w;
     w.show();

@@ -168,6 +168,8 @@ class TestGeometry : public QObject {
   void coalignBadInput();
   void homeViewAvoidsEdgeOn_data();
   void homeViewAvoidsEdgeOn();
+  void axisViewsAreTheSixSides_data();
+  void axisViewsAreTheSixSides();
 
   // ------------------------------------------------------------------------- meshes with defects
   void defectMeshes_data();
@@ -1203,6 +1205,45 @@ void TestGeometry::homeViewAvoidsEdgeOn() {
   if (axis != 0) QCOMPARE(v.direction.cross(v.up), Eigen::Vector3d(1, 0, 0));
   // A mesh without faces keeps the default.
   QCOMPARE(homeAxisView(Mesh()).axis, 2);
+}
+
+// View > Look from: each side's camera stands on the named side of the file's axes (position =
+// -direction), with the screen's right (direction x up) as a CAD tool shows it.
+void TestGeometry::axisViewsAreTheSixSides_data() {
+  QTest::addColumn<int>("side");
+  QTest::addColumn<Eigen::Vector3d>("camera");
+  QTest::addColumn<Eigen::Vector3d>("right");
+  QTest::addColumn<Eigen::Vector3d>("up");
+  QTest::newRow("front") << int(AxisSide::Front) << Eigen::Vector3d(0, 0, 1) << Eigen::Vector3d(1, 0, 0)
+                         << Eigen::Vector3d(0, 1, 0);
+  QTest::newRow("back") << int(AxisSide::Back) << Eigen::Vector3d(0, 0, -1) << Eigen::Vector3d(-1, 0, 0)
+                        << Eigen::Vector3d(0, 1, 0);
+  QTest::newRow("right") << int(AxisSide::Right) << Eigen::Vector3d(1, 0, 0) << Eigen::Vector3d(0, 0, -1)
+                         << Eigen::Vector3d(0, 1, 0);
+  QTest::newRow("left") << int(AxisSide::Left) << Eigen::Vector3d(-1, 0, 0) << Eigen::Vector3d(0, 0, 1)
+                        << Eigen::Vector3d(0, 1, 0);
+  QTest::newRow("top") << int(AxisSide::Top) << Eigen::Vector3d(0, 1, 0) << Eigen::Vector3d(1, 0, 0)
+                       << Eigen::Vector3d(0, 0, -1);
+  QTest::newRow("bottom") << int(AxisSide::Bottom) << Eigen::Vector3d(0, -1, 0) << Eigen::Vector3d(1, 0, 0)
+                          << Eigen::Vector3d(0, 0, 1);
+}
+
+void TestGeometry::axisViewsAreTheSixSides() {
+  QFETCH(int, side);
+  QFETCH(Eigen::Vector3d, camera);
+  QFETCH(Eigen::Vector3d, right);
+  QFETCH(Eigen::Vector3d, up);
+  const AxisView v = axisView(static_cast<AxisSide>(side));
+  QCOMPARE(-v.direction, camera);
+  QCOMPARE(v.up, up);
+  QCOMPARE(v.direction.cross(v.up), right);
+  QCOMPARE(std::abs(v.direction[v.axis]), 1.0);
+  // Front is the home view of a mesh seen well from the file's front (a cube), and the edge-on
+  // fallbacks are the Right and Top views.
+  const AxisView home = homeAxisView(box(1, 1, 1, 2));
+  if (side == int(AxisSide::Front)) QVERIFY(home.direction == v.direction && home.up == v.up && home.axis == v.axis);
+  const AxisView fromTop = homeAxisView(box(1, 0.001, 1, 2));
+  if (side == int(AxisSide::Top)) QVERIFY(fromTop.direction == v.direction && fromTop.up == v.up);
 }
 
 QTEST_GUILESS_MAIN(TestGeometry)
