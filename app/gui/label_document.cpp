@@ -94,6 +94,8 @@ void LabelDocument::reset(std::shared_ptr<const Mesh> mesh, Labeling labels, con
   m_labels = std::move(labels);
   m_meshPath = meshPath;
   m_labelPath = labelPath;
+  m_locked.assign(static_cast<std::size_t>(m_labels.numLabels()), 0);
+  m_lockedLeftAlone = 0;
   m_strokeId = 0;
   m_autosaveCurrent = true;
   m_undo.setClean();
@@ -131,8 +133,27 @@ void LabelDocument::applyFaces(const std::vector<int>& faces, const std::vector<
 }
 
 void LabelDocument::applyLabeling(const Labeling& labels) {
+  bool locksMoved = false;
+  if (labels.numLabels() != m_labels.numLabels()) {
+    // Ids shifted or labels came or went: a label stays locked when a locked label had its name.
+    std::vector<char> locked(static_cast<std::size_t>(labels.numLabels()), 0);
+    for (std::size_t i = 0; i < locked.size(); ++i)
+      for (std::size_t j = 0; j < m_locked.size() && j < m_labels.names.size(); ++j)
+        if (m_locked[j] && m_labels.names[j] == labels.names[i]) locked[i] = 1;
+    locksMoved = locked != m_locked;
+    m_locked = std::move(locked);
+  }
   m_labels = labels;
   emit labelingChanged();
+  if (locksMoved) emit locksChanged();
+}
+
+void LabelDocument::setLabelLocked(int label, bool locked) {
+  if (label < 0 || label >= m_labels.numLabels()) return;
+  m_locked.resize(static_cast<std::size_t>(m_labels.numLabels()), 0);
+  if (static_cast<bool>(m_locked[static_cast<std::size_t>(label)]) == locked) return;
+  m_locked[static_cast<std::size_t>(label)] = locked ? 1 : 0;
+  emit locksChanged();
 }
 
 int LabelDocument::paintFaces(const std::vector<int>& faces, int label, const QString& text) {
@@ -140,10 +161,15 @@ int LabelDocument::paintFaces(const std::vector<int>& faces, int label, const QS
   if (label < kUnlabelled || label >= m_labels.numLabels())
     throw InvalidInput("paintFaces: label " + std::to_string(label) + " does not exist");
   std::vector<int> changed, oldLabels;
+  m_lockedLeftAlone = 0;
   for (int f : faces) {
     if (f < 0 || f >= m_mesh->numFaces()) throw InvalidInput("paintFaces: face " + std::to_string(f) + " out of range");
     const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
     if (old == label) continue;
+    if (isLabelLocked(old)) {
+      ++m_lockedLeftAlone;
+      continue;
+    }
     changed.push_back(f);
     oldLabels.push_back(old);
   }
@@ -164,9 +190,14 @@ int LabelDocument::smoothBoundary(int labelA, int labelB, int bandRings) {
   options.bandRings = bandRings;
   const BoundarySmoothingResult r = smoothLabelBoundary(*m_mesh, m_labels.faceLabels, labelA, labelB, options);
   std::vector<int> changed, oldLabels, newLabels;
+  m_lockedLeftAlone = 0;
   for (int f = 0; f < m_mesh->numFaces(); ++f) {
     const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
     if (r.labels[static_cast<std::size_t>(f)] == old) continue;
+    if (isLabelLocked(old)) {
+      ++m_lockedLeftAlone;
+      continue;
+    }
     changed.push_back(f);
     oldLabels.push_back(old);
     newLabels.push_back(r.labels[static_cast<std::size_t>(f)]);

@@ -96,6 +96,19 @@ class LabelDocument : public QObject {
   void recover();
   void discardRecovery();
 
+  // --- Locked labels (a view state: neither saved nor undone) ---
+  // The face-wise edits (paintFaces, smoothBoundary) leave the faces of a locked label as they are;
+  // painting with a locked label still adds faces to it. Whole-labeling replacements (load, apply a
+  // result, label with a model, palette edits) are not held back. Locks follow their labels through
+  // palette edits and their undo: by id while the number of labels stays the same (rename, recolour),
+  // by name when it changes (add, merge, delete). reset() clears them.
+  void setLabelLocked(int label, bool locked);  // no-op for an id that does not exist
+  bool isLabelLocked(int label) const {
+    return label >= 0 && static_cast<std::size_t>(label) < m_locked.size() && m_locked[static_cast<std::size_t>(label)];
+  }
+  // Faces the last paintFaces / smoothBoundary left as they were because their label is locked.
+  int lockedFacesLeftAlone() const { return m_lockedLeftAlone; }
+
   // Label ids: the first label with this name, or -1.
   int findLabel(const QString& name) const { return m_labels.findLabel(name.toStdString()); }
   double faceArea(int face) const;
@@ -105,6 +118,7 @@ class LabelDocument : public QObject {
   void facesChanged(const std::vector<int>& faces);  // labels of these faces changed
   void labelingChanged();                            // palette or many faces changed
   void modifiedChanged(bool modified);
+  void locksChanged();
 
  private:
   friend class PaintCommand;
@@ -120,6 +134,8 @@ class LabelDocument : public QObject {
   int m_strokeId = 0;  // > 0 while a stroke is open
   int m_nextStroke = 1;
   bool m_autosaveCurrent = true;  // no edits since the last autosave/save
+  std::vector<char> m_locked;     // per label id
+  int m_lockedLeftAlone = 0;
 };
 
 }  // namespace partscope::app

@@ -41,11 +41,21 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   addButton(tr("Colour"), tr("Change the colour of the selected label"), &LabelPalette::recolourCurrent);
   addButton(tr("Merge"), tr("Merge the selected label into another"), &LabelPalette::mergeCurrent);
   addButton(tr("Delete"), tr("Delete the selected label (its faces become unlabelled)"), &LabelPalette::deleteCurrent);
+  addButton(tr("Lock"),
+            tr("Lock the selected label: painting, erasing, fills and Smooth boundary leave its faces alone "
+               "(painting with it still adds faces)"),
+            &LabelPalette::toggleLockCurrent);
+  m_lockButton = qobject_cast<QToolButton*>(buttons->itemAt(buttons->count() - 1)->widget());
+  m_lockButton->setObjectName("lockLabel");
+  m_lockButton->setCheckable(true);
   layout->addLayout(buttons);
   connect(m_list, &QListWidget::currentRowChanged, this, &LabelPalette::currentLabelChanged);
   connect(m_list, &QListWidget::itemDoubleClicked, this, &LabelPalette::renameCurrent);
   connect(doc, &LabelDocument::labelingChanged, this, &LabelPalette::refresh);
   connect(doc, &LabelDocument::meshReset, this, &LabelPalette::refresh);
+  connect(doc, &LabelDocument::locksChanged, this, &LabelPalette::refresh);
+  connect(m_list, &QListWidget::currentRowChanged, this,
+          [this](int row) { m_lockButton->setChecked(m_doc->isLabelLocked(row)); });
   // Face counts follow painting, at most every 150 ms (a stroke sends an edit per mouse move).
   auto* counts = new QTimer(this);
   counts->setSingleShot(true);
@@ -75,10 +85,12 @@ void LabelPalette::refresh() {
     const QString key = i < 9 ? QString("%1  ").arg(i + 1) : QString("   ");
     m_list->addItem(new QListWidgetItem(swatch(l.colours[static_cast<std::size_t>(i)]),
                                         key + QString::fromStdString(l.names[static_cast<std::size_t>(i)]) +
-                                            QString("  (%1)").arg(counts[static_cast<std::size_t>(i)])));
+                                            QString("  (%1)").arg(counts[static_cast<std::size_t>(i)]) +
+                                            (m_doc->isLabelLocked(i) ? tr("  locked") : QString())));
   }
   m_list->blockSignals(false);
   m_list->setCurrentRow(std::clamp(row < 0 ? 0 : row, 0, std::max(0, l.numLabels() - 1)));
+  m_lockButton->setChecked(m_doc->isLabelLocked(m_list->currentRow()));
   emit currentLabelChanged(m_list->currentRow());
 }
 
@@ -120,6 +132,12 @@ void LabelPalette::mergeCurrent() {
                                              l == 0 ? 1 : 0, false, &ok);
   const int target = names.indexOf(into);
   if (ok && target >= 0 && target != l) m_doc->mergeLabels(l, target);
+}
+
+void LabelPalette::toggleLockCurrent() {
+  const int l = currentLabel();
+  if (l >= 0) m_doc->setLabelLocked(l, !m_doc->isLabelLocked(l));
+  m_lockButton->setChecked(m_doc->isLabelLocked(l));
 }
 
 void LabelPalette::deleteCurrent() {

@@ -1,9 +1,10 @@
 #pragma once
 // LabelPalette: the label list of a LabelDocument (colour swatch, name, face count) with add,
-// rename, recolour, merge and delete; the selected row is the current painting label.
+// rename, recolour, merge, delete and lock; the selected row is the current painting label.
 #include <QWidget>
 
 class QListWidget;
+class QToolButton;
 
 namespace partscope::app {
 class LabelDocument;
@@ -25,10 +26,14 @@ class LabelPalette : public QWidget {
   void recolourCurrent();
   void mergeCurrent();
   void deleteCurrent();
+  // Locks / unlocks the selected label (LabelDocument::setLabelLocked: the painting tools and
+  // Smooth boundary leave its faces alone); a locked label's row says "locked".
+  void toggleLockCurrent();
 
  private:
   LabelDocument* m_doc;
   QListWidget* m_list;
+  QToolButton* m_lockButton = nullptr;
 };
 
 }  // namespace partscope::app

@@ -912,12 +912,18 @@ int MainWindow::smoothBoundaryAtFace(int face) {
   }
   try {
     const int changed = m_doc->smoothBoundary(label, other);
-    m_statusText->setText(tr("Smooth boundary %1 / %2: %3 faces changed").arg(name(label), name(other)).arg(changed));
+    m_statusText->setText(tr("Smooth boundary %1 / %2: %3 faces changed").arg(name(label), name(other)).arg(changed) +
+                          lockedNote());
     return changed;
   } catch (const Error& e) {
     QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
     return 0;
   }
+}
+
+QString MainWindow::lockedNote() const {
+  const int n = m_doc->lockedFacesLeftAlone();
+  return n > 0 ? tr(" (%1 faces of locked labels left as they were)").arg(n) : QString();
 }
 
 void MainWindow::smoothBoundaryCommand() {
@@ -969,7 +975,7 @@ void MainWindow::smoothBoundaryCommand() {
   }
   try {
     const int changed = m_doc->smoothBoundary(cur, other);
-    m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed));
+    m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed) + lockedNote());
   } catch (const Error& e) {
     QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
   }

@@ -64,10 +64,17 @@ std::vector<int> ToolController::brushFaces(const QPointF& widgetPos) {
   return faces;
 }
 
+int ToolController::paint(const std::vector<int>& faces, int label, const QString& text) {
+  const int changed = m_doc->paintFaces(faces, label, text);
+  if (const int kept = m_doc->lockedFacesLeftAlone(); kept > 0)
+    emit message(tr("%1: %2 faces of locked labels left as they were").arg(text).arg(kept));
+  return changed;
+}
+
 int ToolController::brushAt(const QPointF& widgetPos, int label) {
   if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
   if (!m_dragging) m_visible.clear();  // a single dab from code: the camera may have moved
-  return m_doc->paintFaces(brushFaces(widgetPos), label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
+  return paint(brushFaces(widgetPos), label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
 }
 
 int ToolController::brushAlong(const QPointF& from, const QPointF& to, int label) {
@@ -85,7 +92,7 @@ int ToolController::brushAlong(const QPointF& from, const QPointF& to, int label
   }
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
-  return m_doc->paintFaces(faces, label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
+  return paint(faces, label, label == kUnlabelled ? tr("Erase") : tr("Brush"));
 }
 
 int ToolController::fillAt(const QPointF& widgetPos, int label) {
@@ -94,19 +101,19 @@ int ToolController::fillAt(const QPointF& widgetPos, int label) {
   AngleFillOptions o;
   o.maxDihedral = m_fillAngle * M_PI / 180.0;
   const auto faces = angleBoundedFill(*m_doc->mesh(), face, m_doc->faceLabels(), o);
-  return m_doc->paintFaces(faces, label, tr("Fill"));
+  return paint(faces, label, tr("Fill"));
 }
 
 int ToolController::componentAt(const QPointF& widgetPos, int label) {
   const int face = m_view->pickFace(widgetPos);
   if (face < 0 || label >= m_doc->labeling().numLabels()) return 0;
-  return m_doc->paintFaces(connectedComponentFaces(*m_doc->mesh(), face), label, tr("Fill component"));
+  return paint(connectedComponentFaces(*m_doc->mesh(), face), label, tr("Fill component"));
 }
 
 int ToolController::regionSelect(const ScreenRegion& region, int label) {
   if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
   const auto faces = m_through ? m_view->facesInRegionThrough(region) : m_view->visibleFacesInRegion(region);
-  return m_doc->paintFaces(faces, label, region.kind == ScreenRegion::Kind::Polygon ? tr("Lasso") : tr("Rectangle"));
+  return paint(faces, label, region.kind == ScreenRegion::Kind::Polygon ? tr("Lasso") : tr("Rectangle"));
 }
 
 bool ToolController::eventFilter(QObject* watched, QEvent* e) {

@@ -96,6 +96,79 @@ class TestLabelDocument : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.smoothBoundary(a, a));
   }
 
+  // Locked labels: painting and erasing skip their faces (and count them), painting with a locked
+  // label still adds faces, Smooth boundary changes only the unlocked side; locks follow their
+  // labels by id through a rename and by name when ids shift (delete, its undo); reset clears them.
+  void lockedLabelsKeepTheirFaces() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    const int a = doc.addLabel("a"), b = doc.addLabel("b"), c = doc.addLabel("c");
+    QCOMPARE(doc.paintFaces({0, 1, 2}, a), 3);
+    QCOMPARE(doc.paintFaces({3, 4}, b), 2);
+    QSignalSpy locks(&doc, &LabelDocument::locksChanged);
+    doc.setLabelLocked(a, true);
+    QCOMPARE(locks.count(), 1);
+    doc.setLabelLocked(a, true);  // unchanged: no signal
+    QCOMPARE(locks.count(), 1);
+    doc.setLabelLocked(7, true);  // no such label: nothing
+    QVERIFY(doc.isLabelLocked(a) && !doc.isLabelLocked(b) && !doc.isLabelLocked(7) && !doc.isLabelLocked(-1));
+    QCOMPARE(doc.paintFaces({0, 1, 3, 5}, c), 2);  // 3 and 5 change; 0 and 1 are a's
+    QCOMPARE(doc.lockedFacesLeftAlone(), 2);
+    QCOMPARE(doc.faceLabels()[0], a);
+    QCOMPARE(doc.faceLabels()[3], c);
+    QCOMPARE(doc.paintFaces({2}, kUnlabelled), 0);  // the eraser too
+    QCOMPARE(doc.lockedFacesLeftAlone(), 1);
+    QCOMPARE(doc.faceLabels()[2], a);
+    QCOMPARE(doc.paintFaces({6, 7}, a), 2);  // painting with the locked label adds faces
+    QCOMPARE(doc.lockedFacesLeftAlone(), 0);
+    // Rename keeps ids: the lock stays on a (now "a2").
+    doc.renameLabel(a, "a2");
+    QVERIFY(doc.isLabelLocked(a));
+    // Deleting b shifts c down to id 1; locking c first: both locks follow by name.
+    doc.setLabelLocked(c, true);
+    doc.deleteLabel(b);
+    QCOMPARE(doc.labeling().numLabels(), 2);
+    QVERIFY(doc.isLabelLocked(0) && doc.isLabelLocked(1));
+    doc.undoStack()->undo();  // b is back at id 1, unlocked; c at id 2, locked
+    QVERIFY(doc.isLabelLocked(a) && !doc.isLabelLocked(b) && doc.isLabelLocked(c));
+    // Smooth boundary between a ragged a / b boundary with a locked: no face of a changes.
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    QVERIFY(!doc.isLabelLocked(0));
+    const int sa = doc.addLabel("a"), sb = doc.addLabel("b");
+    std::vector<int> fa, fb;
+    for (int f = 0; f < sphere->numFaces(); ++f) {
+      const Eigen::Vector3d p = sphere->faceCentroids().row(f).transpose();
+      (p.z() > 0.35 * std::sin(6.0 * std::atan2(p.y(), p.x())) ? fa : fb).push_back(f);
+    }
+    doc.paintFaces(fa, sa);
+    doc.paintFaces(fb, sb);
+    const std::vector<int> before = doc.faceLabels();
+    doc.smoothBoundary(sa, sb);  // unlocked
+    const std::vector<int> free = doc.faceLabels();
+    doc.undoStack()->undo();
+    int aToB = 0, bToA = 0;
+    for (std::size_t f = 0; f < before.size(); ++f) {
+      aToB += before[f] == sa && free[f] == sb;
+      bToA += before[f] == sb && free[f] == sa;
+    }
+    QVERIFY(aToB + bToA > 0);
+    QVERIFY(aToB == 0 || bToA == 0);  // on this boundary the cut moves faces one way (90 faces b -> a)
+    // Locking the side that gains faces changes nothing; locking the side that loses keeps all of it.
+    doc.setLabelLocked(aToB > 0 ? sb : sa, true);
+    QCOMPARE(doc.smoothBoundary(sa, sb), aToB + bToA);
+    QCOMPARE(doc.lockedFacesLeftAlone(), 0);
+    QCOMPARE(doc.faceLabels(), free);
+    doc.undoStack()->undo();
+    doc.setLabelLocked(sa, false);
+    doc.setLabelLocked(sb, false);
+    const int loser = aToB >= bToA ? sa : sb;
+    doc.setLabelLocked(loser, true);
+    const int moved = doc.smoothBoundary(sa, sb);
+    QCOMPARE(moved, loser == sa ? bToA : aToB);
+    QCOMPARE(doc.lockedFacesLeftAlone(), loser == sa ? aToB : bToA);
+    for (std::size_t f = 0; f < before.size(); ++f) QCOMPARE(doc.faceLabels()[f], before[f] == loser ? loser : free[f]);
+  }
+
   void strokeMergesIntoOneStep() {
     LabelDocument doc;
     doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));

@@ -1269,6 +1269,40 @@ class TestMainWindow : public QObject {
     QVERIFY(std::abs(dop[2] + 1.0) < 1e-9);  // the sphere's home view: the file's front
   }
 
+  // The palette's Lock button locks the selected label (its row says so), follows the selection,
+  // and unlocks on a second click.
+  void paletteLocksTheSelectedLabel() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("lock.off", 2));
+    app::LabelDocument* doc = w.document();
+    doc->addLabel("seat");
+    doc->addLabel("leg");
+    auto* lock = w.findChild<QToolButton*>("lockLabel");
+    QVERIFY(lock && lock->isCheckable());
+    app::LabelPalette* palette = w.palette();
+    QVERIFY(palette);
+    auto* list = palette->findChild<QListWidget*>();
+    QVERIFY(list);
+    palette->setCurrentLabel(1);
+    QVERIFY(!lock->isChecked());
+    lock->click();
+    QVERIFY(doc->isLabelLocked(1) && !doc->isLabelLocked(0));
+    QVERIFY(lock->isChecked());
+    QVERIFY(list->item(1)->text().contains("locked"));
+    QVERIFY(!list->item(0)->text().contains("locked"));
+    palette->setCurrentLabel(0);
+    QVERIFY(!lock->isChecked());  // the button shows the selected label's state
+    palette->setCurrentLabel(1);
+    QVERIFY(lock->isChecked());
+    QCOMPARE(doc->paintFaces({0, 1}, 1), 2);
+    QCOMPARE(doc->paintFaces({0, 1}, 0), 0);
+    lock->click();
+    QVERIFY(!doc->isLabelLocked(1) && !lock->isChecked());
+    QVERIFY(!list->item(1)->text().contains("locked"));
+  }
+
   void dihedralColouringIsExclusive() {
     MainWindow w;
     w.show();

@@ -301,6 +301,42 @@ class TestTools : public QObject {
     QCOMPARE(picked.last().at(0).toInt(), -1);
   }
 
+  // A locked label keeps its faces under every tool: a rectangle over both spheres with the other
+  // label takes the free sphere's visible faces and none of the locked one's, the eraser leaves it
+  // too, and the tools say how many faces they left.
+  void lockedLabelSurvivesTheTools() {
+    const Mesh two = test::twoSpheres(3);
+    load(two);
+    const int half = two.numFaces() / 2;
+    tools->setTool(Tool::Component);
+    const Eigen::Vector2d right = view->projectToWidget({1.5, 0.0, 1.0});
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QCOMPARE(labelled(0), half);
+    doc->setLabelLocked(0, true);
+    QSignalSpy messages(tools.get(), &ToolController::message);
+    tools->setTool(Tool::Rectangle);
+    tools->setCurrentLabel(1);
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, QPoint(1, 1));
+    QTest::mouseMove(view.get(), centre());
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, QPoint(view->width() - 2, view->height() - 2));
+    QCOMPARE(labelled(0), half);  // the locked sphere is whole
+    for (int f = half; f < two.numFaces(); ++f) QCOMPARE(doc->faceLabels()[f], 0);
+    QVERIFY(labelled(1) > 20);  // the free sphere's visible side
+    for (int f = 0; f < two.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 1) QVERIFY(f < half);
+    QVERIFY(doc->lockedFacesLeftAlone() > 20);
+    QVERIFY(!messages.isEmpty());
+    QVERIFY2(messages.last().at(0).toString().contains(
+                 QString("%1 faces of locked labels").arg(doc->lockedFacesLeftAlone())),
+             qPrintable(messages.last().at(0).toString()));
+    tools->setTool(Tool::Eraser);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QCOMPARE(labelled(0), half);
+    doc->setLabelLocked(0, false);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QVERIFY(labelled(0) < half);  // unlocked, the eraser works again
+  }
+
   void lassoSelects() {
     const Mesh sphere = test::icosphere(3);
     load(sphere);
