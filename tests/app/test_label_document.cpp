@@ -26,6 +26,18 @@ class TestLabelDocument : public QObject {
   QString meshPath;
   std::shared_ptr<const Mesh> sphere;
 
+  // The sphere's two halves in labels a and b, split by a ragged boundary around the equator (a
+  // wavy curve the min cut of Smooth boundary straightens).
+  void paintRaggedHalves(LabelDocument& doc, int a, int b) {
+    std::vector<int> fa, fb;
+    for (int f = 0; f < sphere->numFaces(); ++f) {
+      const Eigen::Vector3d c = sphere->faceCentroids().row(f).transpose();
+      (c.z() > 0.35 * std::sin(6.0 * std::atan2(c.y(), c.x())) ? fa : fb).push_back(f);
+    }
+    doc.paintFaces(fa, a);
+    doc.paintFaces(fb, b);
+  }
+
  private slots:
   void initTestCase() {
     QVERIFY(tmp.isValid());
@@ -68,14 +80,7 @@ class TestLabelDocument : public QObject {
     LabelDocument doc;
     doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
     const int a = doc.addLabel("a"), b = doc.addLabel("b");
-    std::vector<int> fa, fb;
-    for (int f = 0; f < sphere->numFaces(); ++f) {
-      const Eigen::Vector3d c = sphere->faceCentroids().row(f).transpose();
-      // ragged boundary around the equator: a wavy curve the min cut straightens
-      (c.z() > 0.35 * std::sin(6.0 * std::atan2(c.y(), c.x())) ? fa : fb).push_back(f);
-    }
-    doc.paintFaces(fa, a);
-    doc.paintFaces(fb, b);
+    paintRaggedHalves(doc, a, b);
     const std::vector<int> before = doc.faceLabels();
     const int steps = doc.undoStack()->count();
     const int changed = doc.smoothBoundary(a, b);
@@ -135,13 +140,7 @@ class TestLabelDocument : public QObject {
     doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
     QVERIFY(!doc.isLabelLocked(0));
     const int sa = doc.addLabel("a"), sb = doc.addLabel("b");
-    std::vector<int> fa, fb;
-    for (int f = 0; f < sphere->numFaces(); ++f) {
-      const Eigen::Vector3d p = sphere->faceCentroids().row(f).transpose();
-      (p.z() > 0.35 * std::sin(6.0 * std::atan2(p.y(), p.x())) ? fa : fb).push_back(f);
-    }
-    doc.paintFaces(fa, sa);
-    doc.paintFaces(fb, sb);
+    paintRaggedHalves(doc, sa, sb);
     const std::vector<int> before = doc.faceLabels();
     doc.smoothBoundary(sa, sb);  // unlocked
     const std::vector<int> free = doc.faceLabels();

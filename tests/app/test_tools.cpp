@@ -59,6 +59,16 @@ class TestTools : public QObject {
     tools->setBrushMode(ToolController::BrushMode::ScreenPixels);
     QTest::qWait(20);
   }
+  // Loads two (test::twoSpheres) and fills the right sphere (x = +1.5, the second half of the
+  // faces) with label 0 by the Component tool; returns where it clicked.
+  QPoint loadTwoSpheresAndFillTheRightOne(const Mesh& two) {
+    load(two);
+    tools->setTool(ToolController::Tool::Component);
+    const Eigen::Vector2d p = view->projectToWidget({1.5, 0.0, 1.0});
+    const QPoint right(qRound(p.x()), qRound(p.y()));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, right);
+    return right;
+  }
   QPoint centre() const { return QPoint(view->width() / 2, view->height() / 2); }
   int labelled(int label) const {
     return static_cast<int>(std::count(doc->faceLabels().begin(), doc->faceLabels().end(), label));
@@ -263,12 +273,8 @@ class TestTools : public QObject {
 
   void componentAndRectangleAndPick() {
     const Mesh two = test::twoSpheres(3);
-    load(two);
     const int half = two.numFaces() / 2;
-    tools->setTool(Tool::Component);
-    // The right sphere (x = +1.5) holds the second half of the faces.
-    const Eigen::Vector2d right = view->projectToWidget({1.5, 0.0, 1.0});
-    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    const QPoint right = loadTwoSpheresAndFillTheRightOne(two);
     QCOMPARE(labelled(0), half);
     for (int f = half; f < two.numFaces(); ++f) QCOMPARE(doc->faceLabels()[f], 0);
 
@@ -291,7 +297,7 @@ class TestTools : public QObject {
 
     tools->setTool(Tool::Pick);
     QSignalSpy picked(tools.get(), &ToolController::picked);
-    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, right);
     QCOMPARE(picked.count(), 1);
     const int face = picked.first().at(0).toInt();
     QVERIFY(face >= half);
@@ -306,11 +312,8 @@ class TestTools : public QObject {
   // too, and the tools say how many faces they left.
   void lockedLabelSurvivesTheTools() {
     const Mesh two = test::twoSpheres(3);
-    load(two);
     const int half = two.numFaces() / 2;
-    tools->setTool(Tool::Component);
-    const Eigen::Vector2d right = view->projectToWidget({1.5, 0.0, 1.0});
-    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    const QPoint right = loadTwoSpheresAndFillTheRightOne(two);
     QCOMPARE(labelled(0), half);
     doc->setLabelLocked(0, true);
     QSignalSpy messages(tools.get(), &ToolController::message);
@@ -330,10 +333,10 @@ class TestTools : public QObject {
                  QString("%1 faces of locked labels").arg(doc->lockedFacesLeftAlone())),
              qPrintable(messages.last().at(0).toString()));
     tools->setTool(Tool::Eraser);
-    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, right);
     QCOMPARE(labelled(0), half);
     doc->setLabelLocked(0, false);
-    QTest::mouseClick(view.get(), Qt::LeftButton, {}, QPoint(qRound(right.x()), qRound(right.y())));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, right);
     QVERIFY(labelled(0) < half);  // unlocked, the eraser works again
   }
 
