@@ -165,6 +165,9 @@ void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   m_haveNormals = false;
   const int nf = m_mesh ? m_mesh->numFaces() : 0;
   m_poly = m_mesh ? toPolyData(*m_mesh) : vtkSmartPointer<vtkPolyData>::New();
+  m_hiddenLabels.clear();
+  m_faceHidden.assign(static_cast<std::size_t>(nf), 0);
+  m_hiddenCount = 0;
   // Interaction proxy for big meshes (see setLodFaces).
   setInteracting(false, true);
   m_lodSource.clear();
@@ -213,6 +216,7 @@ void MeshView::setLabels(const std::vector<int>& faceLabels, const std::vector<R
   }
   m_labelColours->Modified();
   m_lodColoursStale = true;
+  refreshHidden(nullptr);
   if (m_showBoundaries) rebuildBoundaries();
   update();
 }
@@ -230,8 +234,49 @@ void MeshView::updateFaceLabels(const std::vector<int>& faces, const std::vector
   }
   m_labelColours->Modified();
   m_lodColoursStale = true;
+  refreshHidden(&faces);
   if (m_showBoundaries) rebuildBoundaries();
   update();
+}
+
+void MeshView::setHiddenLabels(const std::vector<char>& hidden) {
+  m_hiddenLabels = hidden;
+  refreshHidden(nullptr);
+  update();
+}
+
+void MeshView::refreshHidden(const std::vector<int>* faces) {
+  if (!m_mesh) return;
+  const int nf = m_mesh->numFaces();
+  if (m_faceHidden.size() != static_cast<std::size_t>(nf)) m_faceHidden.assign(static_cast<std::size_t>(nf), 0);
+  if (m_hiddenCount == 0 && std::none_of(m_hiddenLabels.begin(), m_hiddenLabels.end(), [](char h) { return h; }))
+    return;  // nothing hidden before or after: the common case costs nothing
+  vtkCellArray* cells = m_poly->GetPolys();
+  bool changed = false;
+  auto visit = [&](int f) {
+    if (f < 0 || f >= nf) return;
+    const int l = m_faceLabels[static_cast<std::size_t>(f)];
+    const char hide =
+        l >= 0 && static_cast<std::size_t>(l) < m_hiddenLabels.size() && m_hiddenLabels[static_cast<std::size_t>(l)];
+    char& was = m_faceHidden[static_cast<std::size_t>(f)];
+    if (hide == was) return;
+    was = hide;
+    m_hiddenCount += hide ? 1 : -1;
+    // A hidden face's triangle collapses to its first corner: no fragment, so never drawn or picked.
+    const auto& F = m_mesh->faces();
+    const vtkIdType ids[3] = {F(f, 0), hide ? F(f, 0) : F(f, 1), hide ? F(f, 0) : F(f, 2)};
+    cells->ReplaceCellAtId(f, 3, ids);
+    changed = true;
+  };
+  if (faces)
+    for (int f : *faces) visit(f);
+  else
+    for (int f = 0; f < nf; ++f) visit(f);
+  if (!changed) return;
+  cells->Modified();
+  m_poly->Modified();
+  m_idValid = false;
+  if (m_hiddenCount > 0) setInteracting(false, true);
 }
 
 void MeshView::setFaceScalars(const std::vector<double>& values, const QString& title) {
@@ -315,7 +360,7 @@ void MeshView::refreshLodColours() {
 void MeshView::setInteracting(bool on, bool immediate) {
   if (on) {
     m_lodEndTimer->stop();
-    if (!m_lodPoly || !m_mesh || lodActive()) return;
+    if (!m_lodPoly || !m_mesh || lodActive() || m_hiddenCount > 0) return;
     if (!softwareRenderer() && m_mesh->numFaces() <= m_lodGpuThreshold) return;
     refreshLodColours();
     m_actor->SetVisibility(false);
@@ -351,8 +396,10 @@ void MeshView::setFlatShading(bool on) {
   if (!on && !m_haveNormals && m_mesh) {
     // Vertex normals for Gouraud shading. No splitting, no reordering: points and cells keep
     // their ids, so the ID pass still returns core face ids.
+    // From the whole mesh, hidden faces included, so showing them again needs no new normals.
     vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputData(m_poly);
+    const vtkSmartPointer<vtkPolyData> whole = m_hiddenCount > 0 ? toPolyData(*m_mesh) : m_poly;
+    normals->SetInputData(whole);
     normals->SplittingOff();
     normals->ConsistencyOff();
     normals->AutoOrientNormalsOff();
@@ -488,7 +535,9 @@ std::vector<int> MeshView::facesInRegionThrough(const ScreenRegion& region) {
   if (!m_mesh) return {};
   // No clipping-range reset: x/y of the projection do not depend on near/far, and touching the
   // camera would invalidate the cached ID buffer.
-  return facesInScreenRegion(*m_mesh, worldToClip(), deviceWidth(), deviceHeight(), region);
+  std::vector<int> faces = facesInScreenRegion(*m_mesh, worldToClip(), deviceWidth(), deviceHeight(), region);
+  if (m_hiddenCount > 0) std::erase_if(faces, [this](int f) { return faceHidden(f); });
+  return faces;
 }
 
 Eigen::Vector2d MeshView::projectToWidget(const Eigen::Vector3d& world) {

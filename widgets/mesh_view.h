@@ -42,14 +42,26 @@ class MeshView : public VtkViewport {
   void setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette);
   // The label id shown on a face (-1: unlabelled or out of range).
   int faceLabelAt(int face) const {
-    return face >= 0 && static_cast<std::size_t>(face) < m_faceLabels.size() ? m_faceLabels[static_cast<std::size_t>(face)]
-                                                                              : -1;
+    return face >= 0 && static_cast<std::size_t>(face) < m_faceLabels.size()
+               ? m_faceLabels[static_cast<std::size_t>(face)]
+               : -1;
   }
   // Recolours only the given faces (the brush fast path); faceLabels is the whole array.
   void updateFaceLabels(const std::vector<int>& faces, const std::vector<int>& faceLabels,
                         const std::vector<Rgb>& palette);
   // Per-face scalar (size numFaces; NaN drawn grey) shown in ColourMode::Scalar with a colour bar.
   void setFaceScalars(const std::vector<double>& values, const QString& title);
+
+  // Faces whose label id l has hidden[l] != 0 are neither drawn nor picked (their triangles are
+  // collapsed to a point in the VTK copy, so cell i is still face i) and the paint-through region
+  // leaves them out; the faces follow their labels through setLabels / updateFaceLabels. Empty = all
+  // shown. The interaction proxy is not used while faces are hidden. setMesh shows all again.
+  void setHiddenLabels(const std::vector<char>& hidden);
+  bool faceHidden(int face) const {
+    return face >= 0 && static_cast<std::size_t>(face) < m_faceHidden.size() &&
+           m_faceHidden[static_cast<std::size_t>(face)];
+  }
+  int hiddenFaceCount() const { return m_hiddenCount; }
 
   void setColourMode(ColourMode mode);
   ColourMode colourMode() const { return m_mode; }
@@ -103,6 +115,8 @@ class MeshView : public VtkViewport {
 
  private:
   void refreshLodColours();
+  // Re-evaluates whether the given faces (all when null) are hidden and rewrites their cells.
+  void refreshHidden(const std::vector<int>* faces);
   bool ensureIdBuffer();
   void rebuildBoundaries();
   void applyMode();
@@ -111,6 +125,9 @@ class MeshView : public VtkViewport {
   std::shared_ptr<const Mesh> m_mesh;
   std::vector<int> m_faceLabels;
   std::vector<Rgb> m_palette;
+  std::vector<char> m_hiddenLabels;  // per label id
+  std::vector<char> m_faceHidden;    // per face
+  int m_hiddenCount = 0;
   vtkSmartPointer<vtkPolyData> m_poly;
   vtkSmartPointer<vtkPolyDataMapper> m_mapper;
   vtkSmartPointer<vtkActor> m_actor;

@@ -94,8 +94,9 @@ void LabelDocument::reset(std::shared_ptr<const Mesh> mesh, Labeling labels, con
   m_labels = std::move(labels);
   m_meshPath = meshPath;
   m_labelPath = labelPath;
-  m_locked.assign(static_cast<std::size_t>(m_labels.numLabels()), 0);
-  m_lockedLeftAlone = 0;
+  m_states.assign(static_cast<std::size_t>(m_labels.numLabels()), 0);
+  m_goneStates.clear();
+  m_leftAlone = 0;
   m_strokeId = 0;
   m_autosaveCurrent = true;
   m_undo.setClean();
@@ -133,41 +134,72 @@ void LabelDocument::applyFaces(const std::vector<int>& faces, const std::vector<
 }
 
 void LabelDocument::applyLabeling(const Labeling& labels) {
-  bool locksMoved = false;
+  bool statesMoved = false;
   if (labels.numLabels() != m_labels.numLabels()) {
-    // Ids shifted or labels came or went: a label stays locked when a locked label had its name.
-    std::vector<char> locked(static_cast<std::size_t>(labels.numLabels()), 0);
-    for (std::size_t i = 0; i < locked.size(); ++i)
-      for (std::size_t j = 0; j < m_locked.size() && j < m_labels.names.size(); ++j)
-        if (m_locked[j] && m_labels.names[j] == labels.names[i]) locked[i] = 1;
-    locksMoved = locked != m_locked;
-    m_locked = std::move(locked);
+    // Ids shifted or labels came or went: a label takes the states of the old labels of its name, or
+    // of a label of its name that went earlier (a deleted label brought back by undo).
+    std::vector<unsigned char> states(static_cast<std::size_t>(labels.numLabels()), 0);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      bool found = false;
+      for (std::size_t j = 0; j < m_states.size() && j < m_labels.names.size(); ++j)
+        if (m_labels.names[j] == labels.names[i]) {
+          states[i] |= m_states[j];
+          found = true;
+        }
+      if (const auto it = m_goneStates.find(labels.names[i]); !found && it != m_goneStates.end())
+        states[i] = it->second;
+    }
+    for (std::size_t j = 0; j < m_states.size() && j < m_labels.names.size(); ++j)
+      if (std::find(labels.names.begin(), labels.names.end(), m_labels.names[j]) == labels.names.end())
+        m_goneStates[m_labels.names[j]] = m_states[j];
+    statesMoved = states != m_states;
+    m_states = std::move(states);
   }
   m_labels = labels;
   emit labelingChanged();
-  if (locksMoved) emit locksChanged();
+  if (statesMoved) emit labelStatesChanged();
 }
 
-void LabelDocument::setLabelLocked(int label, bool locked) {
+void LabelDocument::setLabelState(int label, unsigned char bit, bool on) {
   if (label < 0 || label >= m_labels.numLabels()) return;
-  m_locked.resize(static_cast<std::size_t>(m_labels.numLabels()), 0);
-  if (static_cast<bool>(m_locked[static_cast<std::size_t>(label)]) == locked) return;
-  m_locked[static_cast<std::size_t>(label)] = locked ? 1 : 0;
-  emit locksChanged();
+  m_states.resize(static_cast<std::size_t>(m_labels.numLabels()), 0);
+  unsigned char& s = m_states[static_cast<std::size_t>(label)];
+  const unsigned char next = on ? (s | bit) : (s & ~bit);
+  if (next == s) return;
+  s = next;
+  emit labelStatesChanged();
+}
+
+void LabelDocument::showAllLabels() {
+  bool changed = false;
+  for (unsigned char& s : m_states) {
+    changed |= (s & kHidden) != 0;
+    s &= ~kHidden;
+  }
+  if (changed) emit labelStatesChanged();
+}
+
+std::vector<char> LabelDocument::hiddenLabels() const {
+  std::vector<char> out(static_cast<std::size_t>(m_labels.numLabels()), 0);
+  for (std::size_t i = 0; i < out.size() && i < m_states.size(); ++i) out[i] = (m_states[i] & kHidden) ? 1 : 0;
+  return out;
 }
 
 int LabelDocument::paintFaces(const std::vector<int>& faces, int label, const QString& text) {
   if (!m_mesh) return 0;
   if (label < kUnlabelled || label >= m_labels.numLabels())
     throw InvalidInput("paintFaces: label " + std::to_string(label) + " does not exist");
+  if (isLabelHidden(label))
+    throw InvalidInput("label " + m_labels.names[static_cast<std::size_t>(label)] +
+                       " is hidden: show it to paint with it");
   std::vector<int> changed, oldLabels;
-  m_lockedLeftAlone = 0;
+  m_leftAlone = 0;
   for (int f : faces) {
     if (f < 0 || f >= m_mesh->numFaces()) throw InvalidInput("paintFaces: face " + std::to_string(f) + " out of range");
     const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
     if (old == label) continue;
-    if (isLabelLocked(old)) {
-      ++m_lockedLeftAlone;
+    if (labelState(old) != 0) {
+      ++m_leftAlone;
       continue;
     }
     changed.push_back(f);
@@ -190,12 +222,12 @@ int LabelDocument::smoothBoundary(int labelA, int labelB, int bandRings) {
   options.bandRings = bandRings;
   const BoundarySmoothingResult r = smoothLabelBoundary(*m_mesh, m_labels.faceLabels, labelA, labelB, options);
   std::vector<int> changed, oldLabels, newLabels;
-  m_lockedLeftAlone = 0;
+  m_leftAlone = 0;
   for (int f = 0; f < m_mesh->numFaces(); ++f) {
     const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
     if (r.labels[static_cast<std::size_t>(f)] == old) continue;
-    if (isLabelLocked(old)) {
-      ++m_lockedLeftAlone;
+    if (labelState(old) != 0) {
+      ++m_leftAlone;
       continue;
     }
     changed.push_back(f);

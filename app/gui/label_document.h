@@ -7,7 +7,9 @@
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
+#include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "mesh/export.h"
@@ -96,18 +98,25 @@ class LabelDocument : public QObject {
   void recover();
   void discardRecovery();
 
-  // --- Locked labels (a view state: neither saved nor undone) ---
-  // The face-wise edits (paintFaces, smoothBoundary) leave the faces of a locked label as they are;
-  // painting with a locked label still adds faces to it. Whole-labeling replacements (load, apply a
-  // result, label with a model, palette edits) are not held back. Locks follow their labels through
-  // palette edits and their undo: by id while the number of labels stays the same (rename, recolour),
-  // by name when it changes (add, merge, delete). reset() clears them.
-  void setLabelLocked(int label, bool locked);  // no-op for an id that does not exist
-  bool isLabelLocked(int label) const {
-    return label >= 0 && static_cast<std::size_t>(label) < m_locked.size() && m_locked[static_cast<std::size_t>(label)];
-  }
-  // Faces the last paintFaces / smoothBoundary left as they were because their label is locked.
-  int lockedFacesLeftAlone() const { return m_lockedLeftAlone; }
+  // --- Locked and hidden labels (view states: neither saved nor undone) ---
+  // The face-wise edits (paintFaces, smoothBoundary) leave the faces of a locked or hidden label as
+  // they are; painting with a locked label still adds faces to it, painting with a hidden one is
+  // refused (the faces would vanish as they are painted). The view does not draw or pick the faces
+  // of hidden labels (MeshView::setHiddenLabels). Whole-labeling replacements (load, apply a result,
+  // label with a model, palette edits) are not held back. Both states follow their labels through
+  // palette edits and their undo: by id while the number of labels stays the same (rename,
+  // recolour), by name when it changes (add, merge, delete; undoing a delete brings the state back).
+  // reset() clears them.
+  void setLabelLocked(int label, bool locked) { setLabelState(label, kLocked, locked); }
+  bool isLabelLocked(int label) const { return labelState(label) & kLocked; }
+  void setLabelHidden(int label, bool hidden) { setLabelState(label, kHidden, hidden); }
+  bool isLabelHidden(int label) const { return labelState(label) & kHidden; }
+  void showAllLabels();
+  // Per label id, 1 where the label is hidden (what MeshView::setHiddenLabels takes).
+  std::vector<char> hiddenLabels() const;
+  // Faces the last paintFaces / smoothBoundary left as they were because their label is locked or
+  // hidden.
+  int facesLeftAlone() const { return m_leftAlone; }
 
   // Label ids: the first label with this name, or -1.
   int findLabel(const QString& name) const { return m_labels.findLabel(name.toStdString()); }
@@ -118,7 +127,7 @@ class LabelDocument : public QObject {
   void facesChanged(const std::vector<int>& faces);  // labels of these faces changed
   void labelingChanged();                            // palette or many faces changed
   void modifiedChanged(bool modified);
-  void locksChanged();
+  void labelStatesChanged();  // a label was locked, unlocked, hidden or shown
 
  private:
   friend class PaintCommand;
@@ -134,8 +143,15 @@ class LabelDocument : public QObject {
   int m_strokeId = 0;  // > 0 while a stroke is open
   int m_nextStroke = 1;
   bool m_autosaveCurrent = true;  // no edits since the last autosave/save
-  std::vector<char> m_locked;     // per label id
-  int m_lockedLeftAlone = 0;
+  static constexpr unsigned char kLocked = 1, kHidden = 2;
+  void setLabelState(int label, unsigned char bit, bool on);  // no-op for an id that does not exist
+  unsigned char labelState(int label) const {
+    return label >= 0 && static_cast<std::size_t>(label) < m_states.size() ? m_states[static_cast<std::size_t>(label)]
+                                                                           : 0;
+  }
+  std::vector<unsigned char> m_states;                // per label id: kLocked | kHidden
+  std::map<std::string, unsigned char> m_goneStates;  // states of labels that went, by name
+  int m_leftAlone = 0;
 };
 
 }  // namespace partscope::app

@@ -27,14 +27,14 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   layout->setContentsMargins(2, 2, 2, 2);
   m_list = new QListWidget(this);
   layout->addWidget(m_list);
-  auto* buttons = new QGridLayout;  // 3 columns keep the dock narrow
+  auto* buttons = new QGridLayout;  // 4 columns keep the dock narrow
   auto addButton = [&](const QString& text, const QString& tip, void (LabelPalette::*slot)()) {
     auto* b = new QToolButton(this);
     b->setText(text);
     b->setToolTip(tip);
     connect(b, &QToolButton::clicked, this, slot);
     const int i = buttons->count();
-    buttons->addWidget(b, i / 3, i % 3);
+    buttons->addWidget(b, i / 4, i % 4);
   };
   addButton(tr("Add"), tr("Add a label"), &LabelPalette::addLabel);
   addButton(tr("Rename"), tr("Rename the selected label"), &LabelPalette::renameCurrent);
@@ -48,14 +48,20 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   m_lockButton = qobject_cast<QToolButton*>(buttons->itemAt(buttons->count() - 1)->widget());
   m_lockButton->setObjectName("lockLabel");
   m_lockButton->setCheckable(true);
+  addButton(tr("Hide"),
+            tr("Hide the selected label (H): its faces are neither drawn nor painted, so the faces behind them "
+               "can be reached; View > Show all labels (Alt+H) shows them again"),
+            &LabelPalette::toggleHideCurrent);
+  m_hideButton = qobject_cast<QToolButton*>(buttons->itemAt(buttons->count() - 1)->widget());
+  m_hideButton->setObjectName("hideLabel");
+  m_hideButton->setCheckable(true);
   layout->addLayout(buttons);
   connect(m_list, &QListWidget::currentRowChanged, this, &LabelPalette::currentLabelChanged);
   connect(m_list, &QListWidget::itemDoubleClicked, this, &LabelPalette::renameCurrent);
   connect(doc, &LabelDocument::labelingChanged, this, &LabelPalette::refresh);
   connect(doc, &LabelDocument::meshReset, this, &LabelPalette::refresh);
-  connect(doc, &LabelDocument::locksChanged, this, &LabelPalette::refresh);
-  connect(m_list, &QListWidget::currentRowChanged, this,
-          [this](int row) { m_lockButton->setChecked(m_doc->isLabelLocked(row)); });
+  connect(doc, &LabelDocument::labelStatesChanged, this, &LabelPalette::refresh);
+  connect(m_list, &QListWidget::currentRowChanged, this, &LabelPalette::showStateButtons);
   // Face counts follow painting, at most every 150 ms (a stroke sends an edit per mouse move).
   auto* counts = new QTimer(this);
   counts->setSingleShot(true);
@@ -86,11 +92,12 @@ void LabelPalette::refresh() {
     m_list->addItem(new QListWidgetItem(swatch(l.colours[static_cast<std::size_t>(i)]),
                                         key + QString::fromStdString(l.names[static_cast<std::size_t>(i)]) +
                                             QString("  (%1)").arg(counts[static_cast<std::size_t>(i)]) +
-                                            (m_doc->isLabelLocked(i) ? tr("  locked") : QString())));
+                                            (m_doc->isLabelLocked(i) ? tr("  locked") : QString()) +
+                                            (m_doc->isLabelHidden(i) ? tr("  hidden") : QString())));
   }
   m_list->blockSignals(false);
   m_list->setCurrentRow(std::clamp(row < 0 ? 0 : row, 0, std::max(0, l.numLabels() - 1)));
-  m_lockButton->setChecked(m_doc->isLabelLocked(m_list->currentRow()));
+  showStateButtons(m_list->currentRow());
   emit currentLabelChanged(m_list->currentRow());
 }
 
@@ -134,10 +141,21 @@ void LabelPalette::mergeCurrent() {
   if (ok && target >= 0 && target != l) m_doc->mergeLabels(l, target);
 }
 
+void LabelPalette::showStateButtons(int label) {
+  m_lockButton->setChecked(m_doc->isLabelLocked(label));
+  m_hideButton->setChecked(m_doc->isLabelHidden(label));
+}
+
 void LabelPalette::toggleLockCurrent() {
   const int l = currentLabel();
   if (l >= 0) m_doc->setLabelLocked(l, !m_doc->isLabelLocked(l));
-  m_lockButton->setChecked(m_doc->isLabelLocked(l));
+  showStateButtons(l);
+}
+
+void LabelPalette::toggleHideCurrent() {
+  const int l = currentLabel();
+  if (l >= 0) m_doc->setLabelHidden(l, !m_doc->isLabelHidden(l));
+  showStateButtons(l);
 }
 
 void LabelPalette::deleteCurrent() {

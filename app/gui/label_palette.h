@@ -1,6 +1,6 @@
 #pragma once
 // LabelPalette: the label list of a LabelDocument (colour swatch, name, face count) with add,
-// rename, recolour, merge, delete and lock; the selected row is the current painting label.
+// rename, recolour, merge, delete, lock and hide; the selected row is the current painting label.
 #include <QWidget>
 
 class QListWidget;
@@ -29,11 +29,17 @@ class LabelPalette : public QWidget {
   // Locks / unlocks the selected label (LabelDocument::setLabelLocked: the painting tools and
   // Smooth boundary leave its faces alone); a locked label's row says "locked".
   void toggleLockCurrent();
+  // Hides / shows the selected label (LabelDocument::setLabelHidden: the view neither draws nor picks
+  // its faces, and no tool changes them); a hidden label's row says "hidden".
+  void toggleHideCurrent();
 
  private:
+  void showStateButtons(int label);  // Lock and Hide show the label's states
+
   LabelDocument* m_doc;
   QListWidget* m_list;
   QToolButton* m_lockButton = nullptr;
+  QToolButton* m_hideButton = nullptr;
 };
 
 }  // namespace partscope::app

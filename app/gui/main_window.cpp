@@ -134,8 +134,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
   });
-  connect(m_doc, &LabelDocument::labelingChanged, this,
-          [this] { m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours); });
+  // Hidden labels first: after a palette edit the ids they refer to are the new ones.
+  connect(m_doc, &LabelDocument::labelingChanged, this, [this] {
+    m_view->setHiddenLabels(m_doc->hiddenLabels());
+    m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours);
+  });
+  connect(m_doc, &LabelDocument::labelStatesChanged, this, [this] { m_view->setHiddenLabels(m_doc->hiddenLabels()); });
   connect(m_doc, &LabelDocument::modifiedChanged, this, [this] { updateTitle(); });
   connect(m_tools, &ToolController::picked, this, [this](int face, int label, double area) {
     if (face >= 0 && face != m_pickedFace) m_previousPickedFace = m_pickedFace;
@@ -525,6 +529,10 @@ void MainWindow::buildViewMenu() {
   toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
   toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
+  // H hides the selected label (the palette's Hide), Alt+H shows every label again.
+  viewMenu->addAction(tr("&Hide or show the selected label"), QKeySequence("H"), m_palette,
+                      &LabelPalette::toggleHideCurrent);
+  viewMenu->addAction(tr("Show all labe&ls"), QKeySequence("Alt+H"), m_doc, &LabelDocument::showAllLabels);
   viewMenu->addAction(tr("&Reset view"), QKeySequence("R"), m_view, &widgets::MeshView::resetView);
   // The six sides of the file's axes (core axisView), Ctrl+1 ... Ctrl+6 (1-9 choose labels); the
   // view is fitted as by Reset view, which still returns to the home view.
@@ -922,8 +930,8 @@ int MainWindow::smoothBoundaryAtFace(int face) {
 }
 
 QString MainWindow::lockedNote() const {
-  const int n = m_doc->lockedFacesLeftAlone();
-  return n > 0 ? tr(" (%1 faces of locked labels left as they were)").arg(n) : QString();
+  const int n = m_doc->facesLeftAlone();
+  return n > 0 ? tr(" (%1 faces of locked or hidden labels left as they were)").arg(n) : QString();
 }
 
 void MainWindow::smoothBoundaryCommand() {

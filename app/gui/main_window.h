@@ -103,7 +103,8 @@ class MainWindow : public QMainWindow {
   // the Pick tool (Pick tool active), else between the current label and a neighbour label the
   // user chooses (no question when there is only one).
   void smoothBoundaryCommand();
-  // " (N faces of locked labels left as they were)" after a face-wise edit that left some, else empty.
+  // " (N faces of locked or hidden labels left as they were)" after a face-wise edit that left some, else
+  // empty.
   QString lockedNote() const;
   // Labels the open mesh with a supervised model (partscope-cli train): descriptors, p(l | D_f)
   // and the single-shape graph cut of core/methods/supervised run as a job; the result replaces

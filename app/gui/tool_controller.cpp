@@ -66,8 +66,8 @@ std::vector<int> ToolController::brushFaces(const QPointF& widgetPos) {
 
 int ToolController::paint(const std::vector<int>& faces, int label, const QString& text) {
   const int changed = m_doc->paintFaces(faces, label, text);
-  if (const int kept = m_doc->lockedFacesLeftAlone(); kept > 0)
-    emit message(tr("%1: %2 faces of locked labels left as they were").arg(text).arg(kept));
+  if (const int kept = m_doc->facesLeftAlone(); kept > 0)
+    emit message(tr("%1: %2 faces of locked or hidden labels left as they were").arg(text).arg(kept));
   return changed;
 }
 

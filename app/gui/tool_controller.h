@@ -65,7 +65,7 @@ class ToolController : public QObject {
   // Faces a brush dab at widgetPos covers (either mode; visibility rule applied).
   std::vector<int> brushFaces(const QPointF& widgetPos);
   int paintLabel() const { return m_tool == Tool::Eraser ? kUnlabelled : m_label; }
-  // m_doc->paintFaces, with a message when faces of locked labels were left as they were.
+  // m_doc->paintFaces, with a message when faces of locked or hidden labels were left as they were.
   int paint(const std::vector<int>& faces, int label, const QString& text);
 
   widgets::MeshView* m_view;

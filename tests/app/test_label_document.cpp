@@ -110,7 +110,7 @@ class TestLabelDocument : public QObject {
     const int a = doc.addLabel("a"), b = doc.addLabel("b"), c = doc.addLabel("c");
     QCOMPARE(doc.paintFaces({0, 1, 2}, a), 3);
     QCOMPARE(doc.paintFaces({3, 4}, b), 2);
-    QSignalSpy locks(&doc, &LabelDocument::locksChanged);
+    QSignalSpy locks(&doc, &LabelDocument::labelStatesChanged);
     doc.setLabelLocked(a, true);
     QCOMPARE(locks.count(), 1);
     doc.setLabelLocked(a, true);  // unchanged: no signal
@@ -118,14 +118,14 @@ class TestLabelDocument : public QObject {
     doc.setLabelLocked(7, true);  // no such label: nothing
     QVERIFY(doc.isLabelLocked(a) && !doc.isLabelLocked(b) && !doc.isLabelLocked(7) && !doc.isLabelLocked(-1));
     QCOMPARE(doc.paintFaces({0, 1, 3, 5}, c), 2);  // 3 and 5 change; 0 and 1 are a's
-    QCOMPARE(doc.lockedFacesLeftAlone(), 2);
+    QCOMPARE(doc.facesLeftAlone(), 2);
     QCOMPARE(doc.faceLabels()[0], a);
     QCOMPARE(doc.faceLabels()[3], c);
     QCOMPARE(doc.paintFaces({2}, kUnlabelled), 0);  // the eraser too
-    QCOMPARE(doc.lockedFacesLeftAlone(), 1);
+    QCOMPARE(doc.facesLeftAlone(), 1);
     QCOMPARE(doc.faceLabels()[2], a);
     QCOMPARE(doc.paintFaces({6, 7}, a), 2);  // painting with the locked label adds faces
-    QCOMPARE(doc.lockedFacesLeftAlone(), 0);
+    QCOMPARE(doc.facesLeftAlone(), 0);
     // Rename keeps ids: the lock stays on a (now "a2").
     doc.renameLabel(a, "a2");
     QVERIFY(doc.isLabelLocked(a));
@@ -155,7 +155,7 @@ class TestLabelDocument : public QObject {
     // Locking the side that gains faces changes nothing; locking the side that loses keeps all of it.
     doc.setLabelLocked(aToB > 0 ? sb : sa, true);
     QCOMPARE(doc.smoothBoundary(sa, sb), aToB + bToA);
-    QCOMPARE(doc.lockedFacesLeftAlone(), 0);
+    QCOMPARE(doc.facesLeftAlone(), 0);
     QCOMPARE(doc.faceLabels(), free);
     doc.undoStack()->undo();
     doc.setLabelLocked(sa, false);
@@ -164,8 +164,44 @@ class TestLabelDocument : public QObject {
     doc.setLabelLocked(loser, true);
     const int moved = doc.smoothBoundary(sa, sb);
     QCOMPARE(moved, loser == sa ? bToA : aToB);
-    QCOMPARE(doc.lockedFacesLeftAlone(), loser == sa ? aToB : bToA);
+    QCOMPARE(doc.facesLeftAlone(), loser == sa ? aToB : bToA);
     for (std::size_t f = 0; f < before.size(); ++f) QCOMPARE(doc.faceLabels()[f], before[f] == loser ? loser : free[f]);
+  }
+
+  // Hidden labels: their faces are left alone like a locked label's, painting with one is refused
+  // (naming it), the state follows the label by name when ids shift, and Show all labels clears
+  // every hidden state but no lock.
+  void hiddenLabelsAreLeftAloneAndCannotBePainted() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    const int a = doc.addLabel("a"), b = doc.addLabel("b"), c = doc.addLabel("c");
+    doc.paintFaces({0, 1}, a);
+    doc.paintFaces({2}, c);
+    QSignalSpy states(&doc, &LabelDocument::labelStatesChanged);
+    doc.setLabelHidden(a, true);
+    doc.setLabelLocked(b, true);
+    QCOMPARE(states.count(), 2);
+    QCOMPARE(doc.hiddenLabels(), (std::vector<char>{1, 0, 0}));
+    QVERIFY(doc.isLabelHidden(a) && !doc.isLabelLocked(a) && doc.isLabelLocked(b) && !doc.isLabelHidden(b));
+    QCOMPARE(doc.paintFaces({0, 1, 2, 3}, c), 1);  // face 3; 0 and 1 are hidden, 2 is c already
+    QCOMPARE(doc.facesLeftAlone(), 2);
+    try {
+      doc.paintFaces({4}, a);
+      QFAIL("painting with a hidden label was accepted");
+    } catch (const InvalidInput& e) {
+      QVERIFY2(QString(e.what()).contains("a is hidden"), e.what());
+    }
+    QCOMPARE(doc.faceLabels()[4], kUnlabelled);
+    doc.deleteLabel(b);  // a keeps id 0, c moves to 1
+    QCOMPARE(doc.hiddenLabels(), (std::vector<char>{1, 0}));
+    doc.undoStack()->undo();
+    QVERIFY(doc.isLabelHidden(a) && doc.isLabelLocked(b) && !doc.isLabelHidden(c));
+    doc.showAllLabels();
+    QVERIFY(!doc.isLabelHidden(a) && doc.isLabelLocked(b));
+    QCOMPARE(doc.hiddenLabels(), (std::vector<char>{0, 0, 0}));
+    const int before = states.count();
+    doc.showAllLabels();  // nothing hidden: no signal
+    QCOMPARE(states.count(), before);
   }
 
   void strokeMergesIntoOneStep() {

@@ -48,6 +48,7 @@
 #include "methods/supervised/train_folders.h"
 #include "util/atomic_file.h"
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <set>
 #include "test_support.h"
 #include "mesh_view.h"
@@ -1301,6 +1302,54 @@ class TestMainWindow : public QObject {
     lock->click();
     QVERIFY(!doc->isLabelLocked(1) && !lock->isChecked());
     QVERIFY(!list->item(1)->text().contains("locked"));
+  }
+
+  // View > Hide or show the selected label (H, the palette's Hide) hides the label's faces in the view
+  // (the brush then reaches the faces behind them), the row says "hidden", painting with a hidden label
+  // is refused in the status bar, and Show all labels (Alt+H) shows it again.
+  void hideTheSelectedLabel() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    const QString path = m_data.path() + "/nested.off";
+    writeMesh(path.toStdString(), test::nestedSpheres(3));
+    w.openMeshNow(path);
+    app::LabelDocument* doc = w.document();
+    const int outer = doc->mesh()->numFaces() / 2;
+    const int shell = doc->addLabel("shell"), core = doc->addLabel("core");
+    std::vector<int> outerFaces(static_cast<std::size_t>(outer));
+    std::iota(outerFaces.begin(), outerFaces.end(), 0);
+    doc->paintFaces(outerFaces, shell);
+    QAction* hide = actionNamed(w, "&Hide or show the selected label");
+    QAction* showAll = actionNamed(w, "Show all labe&ls");
+    QVERIFY(hide && showAll);
+    QCOMPARE(hide->shortcut(), QKeySequence("H"));
+    QCOMPARE(showAll->shortcut(), QKeySequence("Alt+H"));
+    w.palette()->setCurrentLabel(shell);
+    hide->trigger();
+    QVERIFY(doc->isLabelHidden(shell));
+    QVERIFY(w.findChild<QToolButton*>("hideLabel")->isChecked());
+    QVERIFY(w.palette()->findChild<QListWidget*>()->item(shell)->text().contains("hidden"));
+    QCOMPARE(w.view()->hiddenFaceCount(), outer);
+    // The brush at the centre now paints the inner sphere.
+    w.palette()->setCurrentLabel(core);
+    w.tools()->setTool(app::ToolController::Tool::Brush);
+    const QPointF centre(w.view()->width() / 2.0, w.view()->height() / 2.0);
+    const int painted = w.tools()->brushAt(centre, core);
+    QVERIFY(painted > 0);
+    QCOMPARE(static_cast<int>(std::count(doc->faceLabels().begin() + outer, doc->faceLabels().end(), core)), painted);
+    for (int f = 0; f < outer; ++f) QCOMPARE(doc->faceLabels()[static_cast<std::size_t>(f)], shell);
+    // Painting with the hidden label: refused, with its name, nothing changes.
+    w.palette()->setCurrentLabel(shell);
+    const std::vector<int> before = doc->faceLabels();
+    QTest::mouseClick(w.view(), Qt::LeftButton, {}, centre.toPoint());
+    QCOMPARE(doc->faceLabels(), before);
+    const QString status = w.findChild<QLabel*>("statusText")->text();
+    QVERIFY2(status.contains("shell is hidden"), qPrintable(status));
+    showAll->trigger();
+    QVERIFY(!doc->isLabelHidden(shell));
+    QCOMPARE(w.view()->hiddenFaceCount(), 0);
+    QVERIFY(!w.palette()->findChild<QListWidget*>()->item(shell)->text().contains("hidden"));
   }
 
   void dihedralColouringIsExclusive() {

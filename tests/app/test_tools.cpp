@@ -327,10 +327,10 @@ class TestTools : public QObject {
     QVERIFY(labelled(1) > 20);  // the free sphere's visible side
     for (int f = 0; f < two.numFaces(); ++f)
       if (doc->faceLabels()[f] == 1) QVERIFY(f < half);
-    QVERIFY(doc->lockedFacesLeftAlone() > 20);
+    QVERIFY(doc->facesLeftAlone() > 20);
     QVERIFY(!messages.isEmpty());
     QVERIFY2(messages.last().at(0).toString().contains(
-                 QString("%1 faces of locked labels").arg(doc->lockedFacesLeftAlone())),
+                 QString("%1 faces of locked or hidden labels").arg(doc->facesLeftAlone())),
              qPrintable(messages.last().at(0).toString()));
     tools->setTool(Tool::Eraser);
     QTest::mouseClick(view.get(), Qt::LeftButton, {}, right);

@@ -70,19 +70,26 @@ inline Mesh gridBox(int n) {
   return Mesh(std::move(Vm), std::move(Fm), {}, "gridbox");
 }
 
+// Two icospheres in one mesh (radius r0 at c0, then radius r1 at c1; the faces of the first come first).
+inline Mesh spherePair(int level, double r0, const Eigen::Vector3d& c0, double r1, const Eigen::Vector3d& c1,
+                       const std::string& name) {
+  const Mesh a = icosphere(level, r0, c0), b = icosphere(level, r1, c1);
+  Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
+  Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
+  V.topRows(a.numVertices()) = a.vertices();
+  V.bottomRows(b.numVertices()) = b.vertices();
+  F.topRows(a.numFaces()) = a.faces();
+  F.bottomRows(b.numFaces()) = b.faces().array() + a.numVertices();
+  return Mesh(std::move(V), std::move(F), {}, name);
+}
+
 // Two unit spheres centred at x = -1.5 and x = +1.5 (faces of the first come first).
 inline Mesh twoSpheres(int level) {
-  const Mesh s = icosphere(level);
-  Mesh::Vertices V(2 * s.numVertices(), 3);
-  Mesh::Faces F(2 * s.numFaces(), 3);
-  V.topRows(s.numVertices()) = s.vertices();
-  V.bottomRows(s.numVertices()) = s.vertices();
-  V.topRows(s.numVertices()).col(0).array() -= 1.5;
-  V.bottomRows(s.numVertices()).col(0).array() += 1.5;
-  F.topRows(s.numFaces()) = s.faces();
-  F.bottomRows(s.numFaces()) = s.faces().array() + s.numVertices();
-  return Mesh(std::move(V), std::move(F), {}, "twospheres");
+  return spherePair(level, 1.0, {-1.5, 0.0, 0.0}, 1.0, {1.5, 0.0, 0.0}, "twospheres");
 }
+
+// A unit sphere (faces first) around a sphere of radius 0.5, both centred at the origin.
+inline Mesh nestedSpheres(int level) { return spherePair(level, 1.0, {0, 0, 0}, 0.5, {0, 0, 0}, "nested"); }
 
 // Pixels whose colour is dominated by one channel: channel 0 = red, 1 = green, 2 = blue.
 inline int countDominant(const QImage& img, int channel, int minValue = 60, int maxOther = 40) {

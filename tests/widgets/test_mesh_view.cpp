@@ -236,6 +236,52 @@ class TestMeshView : public QObject {
     view->setLabels(halves, palette);
   }
 
+  // Hidden labels: with the outer sphere's label hidden, the centre pixel shows and picks the inner
+  // sphere, the visible and paint-through regions leave the outer faces out, and the faces follow
+  // their labels (relabelling a face into the hidden label hides it). Showing all brings them back.
+  void hiddenLabelsRevealWhatIsBehind() {
+    auto nested = std::make_shared<const Mesh>(test::nestedSpheres(3));
+    const int outer = nested->numFaces() / 2;
+    std::vector<int> labels(static_cast<std::size_t>(nested->numFaces()), 1);
+    std::fill(labels.begin(), labels.begin() + outer, 0);
+    view->setMesh(nested);
+    view->setLabels(labels, palette);
+    const QPointF centre(view->width() / 2.0, view->height() / 2.0);
+    const int before = view->pickFace(centre);
+    QVERIFY2(before >= 0 && before < outer, qPrintable(QString::number(before)));
+    const QImage shownImg = view->screenshot();
+    QVERIFY(test::countDominant(shownImg, 0) > 2000);  // red: the outer sphere covers the view
+    view->setHiddenLabels({1, 0});
+    QCOMPARE(view->hiddenFaceCount(), outer);
+    QVERIFY(view->faceHidden(0) && !view->faceHidden(outer));
+    const int behind = view->pickFace(centre);
+    QVERIFY2(behind >= outer, qPrintable(QString::number(behind)));
+    const QImage hiddenImg = view->screenshot();
+    QCOMPARE(test::countDominant(hiddenImg, 0), 0);     // no red pixel left
+    QVERIFY(test::countDominant(hiddenImg, 2) > 1000);  // the blue inner sphere
+    ScreenRegion all;
+    all.kind = ScreenRegion::Kind::Rectangle;
+    all.corner0 = {0, 0};
+    all.corner1 = {double(view->deviceWidth()), double(view->deviceHeight())};
+    for (int f : view->visibleFacesInRegion(all)) QVERIFY(f >= outer);
+    const auto through = view->facesInRegionThrough(all);
+    QCOMPARE(static_cast<int>(through.size()), nested->numFaces() - outer);
+    // A face relabelled into the hidden label disappears; one relabelled out of it comes back.
+    labels[static_cast<std::size_t>(outer)] = 0;
+    labels[0] = 1;
+    view->updateFaceLabels({0, outer}, labels, palette);
+    QVERIFY(view->faceHidden(outer) && !view->faceHidden(0));
+    QCOMPARE(view->hiddenFaceCount(), outer);
+    view->setHiddenLabels({});
+    QCOMPARE(view->hiddenFaceCount(), 0);
+    const int again = view->pickFace(centre);
+    QVERIFY(again >= 0 && again < outer);
+    QVERIFY(test::countDominant(view->screenshot(), 0) > 2000);
+    QVERIFY(hiddenImg.save(outDir() + "/mesh_view_hidden_" + scaleTag() + ".png"));
+    view->setMesh(sphere);
+    view->setLabels(halves, palette);
+  }
+
   void cleanupTestCase() { view.reset(); }
 };
 
