@@ -34,6 +34,7 @@
 #include "geometry/view_direction.h"
 #include "gui_test_support.h"
 #include "label_test_support.h"
+#include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
 #include "main_window.h"
@@ -1350,6 +1351,38 @@ class TestMainWindow : public QObject {
     QVERIFY(!doc->isLabelHidden(shell));
     QCOMPARE(w.view()->hiddenFaceCount(), 0);
     QVERIFY(!w.palette()->findChild<QListWidget*>()->item(shell)->text().contains("hidden"));
+  }
+
+  // A folder and a mesh with non-ASCII names (a pitfall of Qt + VTK labelers): the dataset browser
+  // lists the mesh with its label file, and the labels saved beside it are found again by name on
+  // reopening.
+  void nonAsciiPathsOpenSaveAndReopen() {
+    const QString folder = m_data.path() + QStringLiteral("/ñandú 眼镜");
+    QVERIFY(QDir().mkpath(folder));
+    const QString mesh = folder + QStringLiteral("/brille_ü.off");
+    writeMesh(std::filesystem::path(mesh.toStdU16String()), test::icosphere(2));
+    {
+      MainWindow w;
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+      w.openMeshNow(mesh);
+      QVERIFY(w.document()->hasMesh());
+      const int l = w.document()->addLabel(QStringLiteral("pièce"));
+      QCOMPARE(w.document()->paintFaces({0, 1, 2}, l), 3);
+      w.document()->saveLabels(folder + QStringLiteral("/brille_ü.json"));
+    }
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.dataset()->setFolder(folder);
+    QCOMPARE(w.dataset()->rowCount(), 1);
+    QCOMPARE(w.dataset()->meshPath(0), mesh);
+    QVERIFY(!w.dataset()->data(w.dataset()->index(0, app::DatasetModel::LabelsColumn)).toString().contains("none"));
+    w.openMeshNow(mesh);
+    QCOMPARE(w.document()->labeling().numLabels(), 1);
+    QCOMPARE(QString::fromStdString(w.document()->labeling().names[0]), QStringLiteral("pièce"));
+    QCOMPARE(w.document()->faceLabels()[1], 0);
+    QVERIFY(w.document()->labelPath().endsWith(QStringLiteral("brille_ü.json")));
   }
 
   void dihedralColouringIsExclusive() {
