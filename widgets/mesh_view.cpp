@@ -32,6 +32,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace partscope::widgets {
 
@@ -242,6 +243,7 @@ void MeshView::updateFaceLabels(const std::vector<int>& faces, const std::vector
 void MeshView::setHiddenLabels(const std::vector<char>& hidden) {
   m_hiddenLabels = hidden;
   refreshHidden(nullptr);
+  if (m_showBoundaries) rebuildBoundaries();
   update();
 }
 
@@ -425,7 +427,15 @@ void MeshView::setShowBoundaries(bool on) {
 void MeshView::rebuildBoundaries() {
   m_boundaryActor->SetVisibility(m_showBoundaries && m_mesh != nullptr);
   if (!m_showBoundaries || !m_mesh) return;
-  const auto edges = labelBoundaryEdges(*m_mesh, m_faceLabels);
+  // Hidden faces count as one label of their own: no line between two of them floats in the air,
+  // while the edge where a hidden part meets a shown one stays drawn.
+  std::vector<int> shown;
+  if (m_hiddenCount > 0) {
+    shown = m_faceLabels;
+    for (std::size_t f = 0; f < shown.size(); ++f)
+      if (m_faceHidden[f]) shown[f] = std::numeric_limits<int>::min();
+  }
+  const auto edges = labelBoundaryEdges(*m_mesh, m_hiddenCount > 0 ? shown : m_faceLabels);
   auto lines = vtkSmartPointer<vtkCellArray>::New();
   for (const auto& e : edges) {
     const vtkIdType ids[2] = {e[0], e[1]};
@@ -434,6 +444,12 @@ void MeshView::rebuildBoundaries() {
   m_boundaryPoly->SetPoints(m_poly->GetPoints());
   m_boundaryPoly->SetLines(lines);
   m_boundaryPoly->Modified();
+}
+
+int MeshView::boundaryEdgeCount() const {
+  return m_showBoundaries && m_boundaryPoly->GetLines()
+             ? static_cast<int>(m_boundaryPoly->GetLines()->GetNumberOfCells())
+             : 0;
 }
 
 int MeshView::deviceWidth() const { return static_cast<int>(std::round(width() * devicePixelRatioF())); }

@@ -55,7 +55,8 @@ class MeshView : public VtkViewport {
   // Faces whose label id l has hidden[l] != 0 are neither drawn nor picked (their triangles are
   // collapsed to a point in the VTK copy, so cell i is still face i) and the paint-through region
   // leaves them out; the faces follow their labels through setLabels / updateFaceLabels. Empty = all
-  // shown. The interaction proxy is not used while faces are hidden. setMesh shows all again.
+  // shown. Label boundaries are not drawn between two hidden faces. The interaction proxy is not
+  // used while faces are hidden. setMesh shows all again.
   void setHiddenLabels(const std::vector<char>& hidden);
   bool faceHidden(int face) const {
     return face >= 0 && static_cast<std::size_t>(face) < m_faceHidden.size() &&
@@ -71,6 +72,8 @@ class MeshView : public VtkViewport {
   bool flatShading() const { return m_flat; }
   void setShowBoundaries(bool on);
   bool showBoundaries() const { return m_showBoundaries; }
+  // Label-boundary edges drawn now (0 while boundaries are off).
+  int boundaryEdgeCount() const;
 
   // Face under a widget position (logical pixels), or -1 (background). Visible faces only.
   int pickFace(const QPointF& widgetPos);

@@ -282,6 +282,32 @@ class TestMeshView : public QObject {
     view->setLabels(halves, palette);
   }
 
+  // Boundaries with hidden labels: the line between two hidden labels goes, the lines where a hidden
+  // label meets a shown one stay (as if the hidden labels were one).
+  void boundariesBetweenHiddenLabelsAreNotDrawn() {
+    std::vector<int> three(static_cast<std::size_t>(sphere->numFaces()));
+    std::vector<int> merged(three.size());
+    for (int f = 0; f < sphere->numFaces(); ++f) {
+      const double x = sphere->faceCentroids()(f, 0), y = sphere->faceCentroids()(f, 1);
+      three[static_cast<std::size_t>(f)] = x >= 0 ? 1 : (y < 0 ? 0 : 2);
+      merged[static_cast<std::size_t>(f)] = x >= 0 ? 1 : 0;
+    }
+    const std::vector<Rgb> colours{{255, 0, 0}, {0, 0, 255}, {0, 255, 0}};
+    view->setLabels(three, colours);
+    view->setShowBoundaries(true);
+    const int all = view->boundaryEdgeCount();
+    QCOMPARE(all, static_cast<int>(labelBoundaryEdges(*sphere, three).size()));
+    view->setHiddenLabels({1, 0, 1});
+    const int expected = static_cast<int>(labelBoundaryEdges(*sphere, merged).size());
+    QVERIFY(expected > 0 && expected < all);
+    QCOMPARE(view->boundaryEdgeCount(), expected);
+    view->setHiddenLabels({});
+    QCOMPARE(view->boundaryEdgeCount(), all);
+    view->setShowBoundaries(false);
+    QCOMPARE(view->boundaryEdgeCount(), 0);
+    view->setLabels(halves, palette);
+  }
+
   void cleanupTestCase() { view.reset(); }
 };
 
