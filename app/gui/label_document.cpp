@@ -179,6 +179,18 @@ void LabelDocument::showAllLabels() {
   if (changed) emit labelStatesChanged();
 }
 
+void LabelDocument::showOnlyLabel(int label) {
+  if (label < 0 || label >= m_labels.numLabels()) return;
+  m_states.resize(static_cast<std::size_t>(m_labels.numLabels()), 0);
+  bool changed = false;
+  for (std::size_t i = 0; i < m_states.size(); ++i) {
+    const unsigned char next = static_cast<int>(i) == label ? (m_states[i] & ~kHidden) : (m_states[i] | kHidden);
+    changed |= next != m_states[i];
+    m_states[i] = next;
+  }
+  if (changed) emit labelStatesChanged();
+}
+
 std::vector<char> LabelDocument::hiddenLabels() const {
   std::vector<char> out(static_cast<std::size_t>(m_labels.numLabels()), 0);
   for (std::size_t i = 0; i < out.size() && i < m_states.size(); ++i) out[i] = (m_states[i] & kHidden) ? 1 : 0;

@@ -112,6 +112,8 @@ class LabelDocument : public QObject {
   void setLabelHidden(int label, bool hidden) { setLabelState(label, kHidden, hidden); }
   bool isLabelHidden(int label) const { return labelState(label) & kHidden; }
   void showAllLabels();
+  // Hides every label but `label` and shows `label` (no-op for an id that does not exist).
+  void showOnlyLabel(int label);
   // Per label id, 1 where the label is hidden (what MeshView::setHiddenLabels takes).
   std::vector<char> hiddenLabels() const;
   // Faces the last paintFaces / smoothBoundary left as they were because their label is locked or

@@ -529,9 +529,12 @@ void MainWindow::buildViewMenu() {
   toggle(tr("&Wireframe"), QKeySequence("W"), false, [this](bool on) { m_view->setWireframe(on); });
   toggle(tr("&Flat shading"), QKeySequence(), true, [this](bool on) { m_view->setFlatShading(on); });
   toggle(tr("Label &boundaries"), QKeySequence("K"), false, [this](bool on) { m_view->setShowBoundaries(on); });
-  // H hides the selected label (the palette's Hide), Alt+H shows every label again.
+  // H hides the selected label (the palette's Hide), Shift+H hides all the others, Alt+H shows every
+  // label again.
   viewMenu->addAction(tr("&Hide or show the selected label"), QKeySequence("H"), m_palette,
                       &LabelPalette::toggleHideCurrent);
+  viewMenu->addAction(tr("Show &only the selected label"), QKeySequence("Shift+H"), this,
+                      [this] { m_doc->showOnlyLabel(m_palette->currentLabel()); });
   viewMenu->addAction(tr("Show all labe&ls"), QKeySequence("Alt+H"), m_doc, &LabelDocument::showAllLabels);
   viewMenu->addAction(tr("&Reset view"), QKeySequence("R"), m_view, &widgets::MeshView::resetView);
   // The six sides of the file's axes (core axisView), Ctrl+1 ... Ctrl+6 (1-9 choose labels); the

@@ -169,8 +169,8 @@ class TestLabelDocument : public QObject {
   }
 
   // Hidden labels: their faces are left alone like a locked label's, painting with one is refused
-  // (naming it), the state follows the label by name when ids shift, and Show all labels clears
-  // every hidden state but no lock.
+  // (naming it), the state follows the label by name when ids shift, Show all labels clears every
+  // hidden state but no lock, and Show only hides all labels but one.
   void hiddenLabelsAreLeftAloneAndCannotBePainted() {
     LabelDocument doc;
     doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
@@ -202,6 +202,11 @@ class TestLabelDocument : public QObject {
     const int before = states.count();
     doc.showAllLabels();  // nothing hidden: no signal
     QCOMPARE(states.count(), before);
+    doc.showOnlyLabel(c);  // every other label hidden, locks untouched
+    QCOMPARE(doc.hiddenLabels(), (std::vector<char>{1, 1, 0}));
+    QVERIFY(doc.isLabelLocked(b));
+    doc.showOnlyLabel(9);  // no such label: nothing
+    QCOMPARE(doc.hiddenLabels(), (std::vector<char>{1, 1, 0}));
   }
 
   void strokeMergesIntoOneStep() {

@@ -1349,6 +1349,14 @@ class TestMainWindow : public QObject {
     QVERIFY2(status.contains("shell is hidden"), qPrintable(status));
     showAll->trigger();
     QVERIFY(!doc->isLabelHidden(shell));
+    QAction* only = actionNamed(w, "Show &only the selected label");
+    QVERIFY(only);
+    QCOMPARE(only->shortcut(), QKeySequence("Shift+H"));
+    w.palette()->setCurrentLabel(core);
+    only->trigger();
+    QVERIFY(doc->isLabelHidden(shell) && !doc->isLabelHidden(core));
+    QCOMPARE(w.view()->hiddenFaceCount(), outer);
+    showAll->trigger();
     QCOMPARE(w.view()->hiddenFaceCount(), 0);
     QVERIFY(!w.palette()->findChild<QListWidget*>()->item(shell)->text().contains("hidden"));
   }
