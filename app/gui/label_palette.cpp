@@ -50,7 +50,8 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   m_lockButton->setCheckable(true);
   addButton(tr("Hide"),
             tr("Hide the selected label (H): its faces are neither drawn nor painted, so the faces behind them "
-               "can be reached; View > Show all labels (Alt+H) shows them again"),
+               "can be reached; Shift+H shows only the selected label, View > Show all labels (Alt+H) shows "
+               "them again"),
             &LabelPalette::toggleHideCurrent);
   m_hideButton = qobject_cast<QToolButton*>(buttons->itemAt(buttons->count() - 1)->widget());
   m_hideButton->setObjectName("hideLabel");
