@@ -88,6 +88,9 @@ VtkViewport::~VtkViewport() {
     finalizeVtk();
     doneCurrent();
   }
+  // ~QOpenGLWidget destroys the context after this destructor: its aboutToBeDestroyed must not call
+  // into the VtkViewport that no longer exists (UBSan's vptr check).
+  disconnect(m_contextConnection);
   if (m_watchedCamera) m_watchedCamera->RemoveObserver(m_cameraCallback);
   m_window->RemoveObserver(m_windowCallback);
   m_interactor->RemoveObserver(m_interactorCallback);
@@ -183,7 +186,8 @@ void VtkViewport::initializeGL() {
                          lower.contains("software");
   }
   m_ready = true;
-  connect(
+  disconnect(m_contextConnection);  // a context replaced by a new one (reparenting) says nothing more
+  m_contextConnection = connect(
       context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] { finalizeVtk(); }, Qt::DirectConnection);
 }
 

@@ -119,6 +119,7 @@ class VtkViewport : public QOpenGLWidget {
   std::array<double, 3> m_homeDirection{0.0, 0.0, -1.0};
   std::array<double, 3> m_homeUp{0.0, 1.0, 0.0};
   QSurface* m_surface = nullptr;
+  QMetaObject::Connection m_contextConnection;  // context aboutToBeDestroyed -> finalizeVtk
 };
 
 }  // namespace partscope::widgets

@@ -81,7 +81,11 @@ LabelDocument::LabelDocument(QObject* parent) : QObject(parent) {
 }
 
 LabelDocument::~LabelDocument() {
-  // Commands reference this document; clear them before members go away.
+  // Commands reference this document; clear them before members go away. Silently: clearing the
+  // stack changes its clean state, and whoever listens (the main window's title) may itself be half
+  // destroyed by now (a child document dies in ~QWidget, after ~MainWindow; UBSan's vptr check).
+  blockSignals(true);
+  m_undo.blockSignals(true);
   m_undo.clear();
 }
 

@@ -214,6 +214,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   saveSettings();
   m_jobs->cancelAll();
+  // ~QWidget deletes the children in creation order: the document before the view, whose destructor
+  // still delivers events to the tool controller's filter, which reads the document (ASan: use after
+  // free). The filter comes off first.
+  m_view->removeEventFilter(m_tools);
 }
 
 std::unique_ptr<QSettings> MainWindow::openSettings() {
