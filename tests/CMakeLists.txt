@@ -4,8 +4,10 @@
 set(PARTSCOPE_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "The shared test data folder")
 set(PARTSCOPE_CGAL_DATA "${CMAKE_BINARY_DIR}/cgal-data/data/meshes" CACHE PATH "Unpacked CGAL demo meshes")
 
-# Builds every test labelled "core" (used by the sanitizer build in test.sh).
+# Builds every test labelled "core", and every app and view test with the programs they run (the
+# sanitizer builds of .ci/sanitizers.sh).
 add_custom_target(core-tests)
+add_custom_target(gui-tests)
 
 function(partscope_add_test name)
   cmake_parse_arguments(T "GUI" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -35,6 +37,9 @@ function(partscope_add_test name)
   if("core" IN_LIST labels)
     add_dependencies(core-tests ${name})
   endif()
+  if("app" IN_LIST labels OR "gui" IN_LIST labels)
+    add_dependencies(gui-tests ${name})
+  endif()
 endfunction()
 
 add_subdirectory(core)
@@ -42,4 +47,5 @@ add_subdirectory(cli)
 if(PARTSCOPE_BUILD_GUI)
   add_subdirectory(widgets)
   add_subdirectory(app)
+  add_dependencies(gui-tests partscope partscope-cli)  # the window's tests run both programs
 endif()
