@@ -35,25 +35,26 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
     connect(b, &QToolButton::clicked, this, slot);
     const int i = buttons->count();
     buttons->addWidget(b, i / 4, i % 4);
+    return b;
   };
   addButton(tr("Add"), tr("Add a label"), &LabelPalette::addLabel);
   addButton(tr("Rename"), tr("Rename the selected label"), &LabelPalette::renameCurrent);
   addButton(tr("Colour"), tr("Change the colour of the selected label"), &LabelPalette::recolourCurrent);
   addButton(tr("Merge"), tr("Merge the selected label into another"), &LabelPalette::mergeCurrent);
   addButton(tr("Delete"), tr("Delete the selected label (its faces become unlabelled)"), &LabelPalette::deleteCurrent);
-  addButton(tr("Lock"),
-            tr("Lock the selected label: painting, erasing, fills and Smooth boundary leave its faces alone "
-               "(painting with it still adds faces)"),
-            &LabelPalette::toggleLockCurrent);
-  m_lockButton = qobject_cast<QToolButton*>(buttons->itemAt(buttons->count() - 1)->widget());
+  m_lockButton =
+      addButton(tr("Lock"),
+                tr("Lock the selected label: painting, erasing, fills and Smooth boundary leave its faces alone "
+                   "(painting with it still adds faces)"),
+                &LabelPalette::toggleLockCurrent);
   m_lockButton->setObjectName("lockLabel");
   m_lockButton->setCheckable(true);
-  addButton(tr("Hide"),
-            tr("Hide the selected label (H): its faces are neither drawn nor painted, so the faces behind them "
-               "can be reached; Shift+H shows only the selected label, View > Show all labels (Alt+H) shows "
-               "them again"),
-            &LabelPalette::toggleHideCurrent);
-  m_hideButton = qobject_cast<QToolButton*>(buttons->itemAt(buttons->count() - 1)->widget());
+  m_hideButton =
+      addButton(tr("Hide"),
+                tr("Hide the selected label (H): its faces are neither drawn nor painted, so the faces behind them "
+                   "can be reached; Shift+H shows only the selected label, View > Show all labels (Alt+H) shows "
+                   "them again"),
+                &LabelPalette::toggleHideCurrent);
   m_hideButton->setObjectName("hideLabel");
   m_hideButton->setCheckable(true);
   layout->addLayout(buttons);
