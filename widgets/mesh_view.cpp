@@ -206,6 +206,12 @@ Rgb MeshView::colourFor(int label, const std::vector<Rgb>& palette) const {
   return palette[static_cast<std::size_t>(label)];
 }
 
+void MeshView::setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette,
+                         const std::vector<char>& hiddenLabels) {
+  m_hiddenLabels = hiddenLabels;
+  setLabels(faceLabels, palette);
+}
+
 void MeshView::setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette) {
   if (!m_mesh || faceLabels.size() != static_cast<std::size_t>(m_mesh->numFaces())) return;
   m_faceLabels = faceLabels;
@@ -242,17 +248,17 @@ void MeshView::updateFaceLabels(const std::vector<int>& faces, const std::vector
 
 void MeshView::setHiddenLabels(const std::vector<char>& hidden) {
   m_hiddenLabels = hidden;
-  refreshHidden(nullptr);
+  if (!refreshHidden(nullptr)) return;  // the same faces hidden as before
   if (m_showBoundaries) rebuildBoundaries();
   update();
 }
 
-void MeshView::refreshHidden(const std::vector<int>* faces) {
-  if (!m_mesh) return;
+bool MeshView::refreshHidden(const std::vector<int>* faces) {
+  if (!m_mesh) return false;
   const int nf = m_mesh->numFaces();
   if (m_faceHidden.size() != static_cast<std::size_t>(nf)) m_faceHidden.assign(static_cast<std::size_t>(nf), 0);
   if (m_hiddenCount == 0 && std::none_of(m_hiddenLabels.begin(), m_hiddenLabels.end(), [](char h) { return h; }))
-    return;  // nothing hidden before or after: the common case costs nothing
+    return false;  // nothing hidden before or after: the common case costs nothing
   vtkCellArray* cells = m_poly->GetPolys();
   bool changed = false;
   auto visit = [&](int f) {
@@ -274,11 +280,12 @@ void MeshView::refreshHidden(const std::vector<int>* faces) {
     for (int f : *faces) visit(f);
   else
     for (int f = 0; f < nf; ++f) visit(f);
-  if (!changed) return;
+  if (!changed) return false;
   cells->Modified();
   m_poly->Modified();
   m_idValid = false;
   if (m_hiddenCount > 0) setInteracting(false, true);
+  return true;
 }
 
 void MeshView::setFaceScalars(const std::vector<double>& values, const QString& title) {

@@ -40,6 +40,9 @@ class MeshView : public VtkViewport {
   // Colour per face from faceLabels (size numFaces; -1 = unlabelled grey) and palette (label id ->
   // colour). Pre: sizes fit (faces with an id outside the palette are drawn unlabelled).
   void setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette);
+  // The same and setHiddenLabels(hiddenLabels) in one pass (ids that changed with the labels).
+  void setLabels(const std::vector<int>& faceLabels, const std::vector<Rgb>& palette,
+                 const std::vector<char>& hiddenLabels);
   // The label id shown on a face (-1: unlabelled or out of range).
   int faceLabelAt(int face) const {
     return face >= 0 && static_cast<std::size_t>(face) < m_faceLabels.size()
@@ -118,8 +121,9 @@ class MeshView : public VtkViewport {
 
  private:
   void refreshLodColours();
-  // Re-evaluates whether the given faces (all when null) are hidden and rewrites their cells.
-  void refreshHidden(const std::vector<int>* faces);
+  // Re-evaluates whether the given faces (all when null) are hidden and rewrites their cells;
+  // returns whether any face changed.
+  bool refreshHidden(const std::vector<int>* faces);
   bool ensureIdBuffer();
   void rebuildBoundaries();
   void applyMode();

@@ -134,11 +134,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
   });
-  // Hidden labels first: after a palette edit the ids they refer to are the new ones.
-  connect(m_doc, &LabelDocument::labelingChanged, this, [this] {
-    m_view->setHiddenLabels(m_doc->hiddenLabels());
-    m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours);
-  });
+  // With the hidden labels: after a palette edit the ids they refer to are the new ones.
+  connect(m_doc, &LabelDocument::labelingChanged, this,
+          [this] { m_view->setLabels(m_doc->faceLabels(), m_doc->labeling().colours, m_doc->hiddenLabels()); });
   connect(m_doc, &LabelDocument::labelStatesChanged, this, [this] { m_view->setHiddenLabels(m_doc->hiddenLabels()); });
   connect(m_doc, &LabelDocument::modifiedChanged, this, [this] { updateTitle(); });
   connect(m_tools, &ToolController::picked, this, [this](int face, int label, double area) {
@@ -214,10 +212,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   saveSettings();
   m_jobs->cancelAll();
-  // ~QWidget deletes the children in creation order: the document before the view, whose destructor
-  // still delivers events to the tool controller's filter, which reads the document (ASan: use after
-  // free). The filter comes off first.
-  m_view->removeEventFilter(m_tools);
 }
 
 std::unique_ptr<QSettings> MainWindow::openSettings() {
