@@ -1,6 +1,7 @@
 #include "tool_controller.h"
 
 #include <QMouseEvent>
+#include <QPointer>
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +12,13 @@ namespace partscope::app {
 ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObject* parent)
     : QObject(parent), m_view(view), m_doc(doc) {
   m_view->installEventFilter(this);
+  // The filter reads the document: it comes off when the document goes. A window deletes its
+  // children in creation order, the document before the view, whose destructor still delivers
+  // events here (ASan: use after free).
+  const QPointer<widgets::MeshView> guard(view);
+  connect(doc, &QObject::destroyed, this, [this, guard] {
+    if (guard) guard->removeEventFilter(this);
+  });
   m_band = new QRubberBand(QRubberBand::Rectangle, m_view);
 }
 
