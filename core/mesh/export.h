@@ -2,6 +2,7 @@
 // Export of a segmented mesh: the whole mesh coloured by label (PLY) or grouped by label (OBJ),
 // or one mesh file per label or per connected segment (faces of one label, edge-connected).
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,10 @@ Mesh extractFaces(const Mesh& mesh, const std::vector<int>& faces, std::string n
 // Segments: maximal edge-connected sets of faces with the same label (unlabelled faces form
 // segments too, with label kUnlabelled). Returns a segment id per face.
 std::vector<int> labelSegments(const Mesh& mesh, const std::vector<int>& faceLabels, int* numSegments = nullptr);
+// Per segment, the neighbour segments sharing at least one edge with it, with the length of the
+// shared boundary (the co-segmentation's segments, the pieces of removeSmallPieces). Pre:
+// segments.size() == numFaces, ids in [0, numSegments). Throws InvalidInput.
+std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments, int numSegments);
 
 enum class ExportMode { Whole, PerLabel, PerSegment };
 struct ExportOptions {

@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "eval/labeling_accuracy.h"
+#include "mesh/export.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "methods/coseg/coseg.h"

@@ -357,9 +357,6 @@ std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& l
 // edge-connected. Pre: segments.size() == numFaces, ids in [0, k); minShare in (0, 1].
 // Throws InvalidInput, SolverError (Embree). Threading: parallel inside; deterministic.
 std::vector<int> mergeOppositeSides(const Mesh& mesh, const std::vector<int>& segments, double minShare = 0.5);
-// Per segment of one shape, the neighbour segments sharing at least one edge with it, with the length
-// of the shared boundary. Pre: segments.size() == numFaces, ids in [0, numSegments). Throws InvalidInput.
-std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments, int numSegments);
 // Context histograms of candidate CTX: for segment s, hc_s^d = sum_t w_st h_t^d / sum_t w_st over its
 // neighbours t (w = shared boundary length, segmentBorders), for each face descriptor d; a segment
 // without neighbours gets its own histograms. Pre: desc[s] is the descriptor of segment s of `segments`

@@ -25,21 +25,6 @@ std::vector<int> splitByConnectivity(const Mesh& mesh, const std::vector<int>& l
   return labelSegments(mesh, labels);  // the same flood fill; ids numbered by first face
 }
 
-std::vector<std::map<int, double>> segmentBorders(const Mesh& mesh, const std::vector<int>& segments, int numSegments) {
-  const int F = mesh.numFaces();
-  if (static_cast<int>(segments.size()) != F) throw InvalidInput("segmentBorders: one id per face required");
-  for (int s : segments)
-    if (s < 0 || s >= numSegments) throw InvalidInput("segmentBorders: segment id out of range");
-  const FaceAdjacency& adj = mesh.adjacency();
-  std::vector<std::map<int, double>> border(numSegments);  // neighbour segment -> shared boundary length
-  for (int u = 0; u < F; ++u)
-    for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
-      const int a = segments[u], b = segments[adj.neighbours[k]];
-      if (a != b) border[a][b] += adj.edgeLength[k];  // the edge is seen from b's side too, for border[b][a]
-    }
-  return border;
-}
-
 std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> segmentContextHistograms(
     const Mesh& mesh, const std::vector<int>& segments, const std::vector<CosegSegmentDescriptor>& desc) {
   const int n = static_cast<int>(desc.size());
