@@ -1,0 +1,154 @@
+#include "mesh/label_cleanup.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "mesh/export.h"
+#include "mesh/labels.h"
+#include "util/errors.h"
+
+namespace partscope {
+
+namespace {
+
+// The pieces of a labeling as a graph that shrinks while small pieces join their neighbours: a
+// union-find over the pieces of labelSegments, with the label, area and borders of every root.
+struct PieceGraph {
+  std::vector<int> parent;
+  std::vector<int> label;
+  std::vector<double> area;
+  std::vector<std::map<int, double>> border;  // root -> neighbouring root -> shared boundary length
+
+  int find(int p) {
+    while (parent[p] != p) {
+      parent[p] = parent[parent[p]];
+      p = parent[p];
+    }
+    return p;
+  }
+  // Piece s (a root) becomes part of root t: its area and borders move to t.
+  void join(int t, int s) {
+    parent[s] = t;
+    area[t] += area[s];
+    for (const auto& [u, length] : border[s]) {
+      if (u == t) continue;
+      border[u].erase(s);
+      border[u][t] += length;
+      border[t][u] += length;
+    }
+    border[t].erase(s);
+    border[s].clear();
+  }
+};
+
+}  // namespace
+
+SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels,
+                                   const SmallPieceOptions& options, const RunControl& control) {
+  const int F = mesh.numFaces();
+  if (static_cast<int>(faceLabels.size()) != F)
+    throw InvalidInput("removeSmallPieces: " + std::to_string(faceLabels.size()) + " labels for " + std::to_string(F) +
+                       " faces");
+  for (int l : faceLabels)
+    if (l < kUnlabelled) throw InvalidInput("removeSmallPieces: label id " + std::to_string(l) + " (ids are >= -1)");
+  if (!(options.maxAreaFraction >= 0.0 && options.maxAreaFraction < 1.0))
+    throw InvalidInput("removeSmallPieces: the area share must be in [0, 1), got " +
+                       std::to_string(options.maxAreaFraction));
+  const auto listed = [](const std::vector<int>& list, int l) {
+    return std::find(list.begin(), list.end(), l) != list.end();
+  };
+
+  SmallPieceResult r;
+  r.labels = faceLabels;
+  int n = 0;
+  const std::vector<int> seg = labelSegments(mesh, faceLabels, &n);
+  r.piecesBefore = n;
+  PieceGraph g;
+  g.parent.resize(static_cast<std::size_t>(n));
+  std::iota(g.parent.begin(), g.parent.end(), 0);
+  g.label.assign(static_cast<std::size_t>(n), kUnlabelled);
+  g.area.assign(static_cast<std::size_t>(n), 0.0);
+  for (int f = 0; f < F; ++f) {
+    g.label[seg[f]] = faceLabels[f];
+    g.area[seg[f]] += mesh.faceAreas()[f];
+  }
+  g.border = segmentBorders(mesh, seg, n);
+
+  const double minArea = options.maxAreaFraction * mesh.totalArea();
+  const auto mayChange = [&](int p) {
+    return g.label[p] == kUnlabelled ? options.fillHoles : !listed(options.keepLabels, g.label[p]);
+  };
+  const auto mayTake = [&](int l) { return l != kUnlabelled && !listed(options.noTargetLabels, l); };
+  // Small pieces that may change, smallest first (ties: the lower piece id, so the order is fixed).
+  std::set<std::pair<double, int>> queue;
+  for (int p = 0; p < n; ++p)
+    if (g.area[p] < minArea && mayChange(p)) queue.emplace(g.area[p], p);
+
+  control.checkpoint(0, static_cast<std::size_t>(n), "small pieces");
+  std::vector<int> waiting;  // small pieces with no neighbour to join yet (one may fill in later)
+  int joins = 0, joinsBeforeWaiting = 0;
+  for (;;) {
+    if (queue.empty()) {
+      // A waiting piece can gain a labelled neighbour only when a neighbour changed since it waited.
+      if (waiting.empty() || joins == joinsBeforeWaiting) break;
+      for (int p : waiting)
+        if (g.parent[p] == p && g.area[p] < minArea) queue.emplace(g.area[p], p);
+      waiting.clear();
+      joinsBeforeWaiting = joins;
+      continue;
+    }
+    const int s = queue.begin()->second;
+    queue.erase(queue.begin());
+    if ((joins & 255) == 0)
+      control.checkpoint(static_cast<std::size_t>(joins), static_cast<std::size_t>(n), "small pieces");
+    int t = -1;
+    double best = -1.0;
+    for (const auto& [u, length] : g.border[s]) {
+      if (!mayTake(g.label[u])) continue;
+      if (length > best || (length == best && g.label[u] < g.label[t])) {
+        best = length;
+        t = u;
+      }
+    }
+    if (t < 0) {
+      waiting.push_back(s);
+      continue;
+    }
+    // s takes t's label; the neighbours of s with that label are now connected to t through s.
+    const auto requeue = [&](int p, double oldArea) {
+      if (queue.erase({oldArea, p}) > 0 && g.area[p] < minArea) queue.emplace(g.area[p], p);
+    };
+    const double oldArea = g.area[t];
+    std::vector<int> sameLabel;
+    for (const auto& [u, length] : g.border[s])
+      if (u != t && g.label[u] == g.label[t]) sameLabel.push_back(u);
+    g.join(t, s);
+    ++joins;
+    ++r.piecesRemoved;
+    for (int u : sameLabel) {
+      queue.erase({g.area[u], u});
+      g.join(t, u);
+    }
+    requeue(t, oldArea);
+  }
+
+  for (int f = 0; f < F; ++f) {
+    const int l = g.label[g.find(seg[f])];
+    if (l == faceLabels[f]) continue;
+    r.labels[f] = l;
+    ++r.changedFaces;
+    r.changedArea += mesh.faceAreas()[f];
+  }
+  for (int p = 0; p < n; ++p)
+    if (g.parent[p] == p) {
+      ++r.piecesAfter;
+      if (g.area[p] < minArea) ++r.smallPiecesLeft;
+    }
+  return r;
+}
+
+}  // namespace partscope

@@ -1,0 +1,51 @@
+#pragma once
+// Removing small pieces of a labeling: the specks that an automatic result or a hasty brush leaves
+// (a few faces of one label inside another part, a hole of unlabelled faces in a painted part). A
+// piece is a maximal edge-connected set of faces with one label (labelSegments). Each piece smaller
+// than a share of the mesh's area takes the label of the labelled neighbour piece it shares the
+// longest boundary with, smallest pieces first, so a speck inside a part joins that part and a
+// speck on the boundary of two parts joins the one it borders most. This is the clean-up annotators
+// do by hand after an automatic segmentation (the field's "fixing boundaries" request); the
+// co-segmentation's stage 2 does the same to its candidate segments (mergeSmallSegments).
+#include <vector>
+
+#include "mesh/mesh.h"
+#include "util/run_control.h"
+
+namespace partscope {
+
+struct SmallPieceOptions {
+  // Pieces below this share of the mesh's total area are small; [0, 1). 0.1%, from the 240 ground-truth
+  // labelings of ../shared/data/labeledDb (docs/RESULTS.md "Removing small pieces"): at 0.1% one of them
+  // loses pieces of a real part (Human/16: two bits of a hand, 17 faces), at 0.5% three do (a hand and
+  // two fin pieces of 0.2-0.4% of the area), while specks of one to a few faces on a mesh of 10K faces
+  // or more are all below it.
+  double maxAreaFraction = 0.001;
+  bool fillHoles = true;            // small pieces of unlabelled faces take a neighbour's label too
+  std::vector<int> keepLabels;      // pieces of these labels never change (the app's locked and hidden labels)
+  std::vector<int> noTargetLabels;  // no piece takes one of these labels (the app's hidden labels)
+};
+
+struct SmallPieceResult {
+  std::vector<int> labels;   // per face: the new label (only faces of removed pieces differ from the input)
+  int piecesBefore = 0;      // pieces of the input, unlabelled ones included
+  int piecesAfter = 0;       // pieces of the result
+  int piecesRemoved = 0;     // small pieces that took a neighbour's label
+  int changedFaces = 0;      // faces whose label differs from the input
+  double changedArea = 0.0;  // their area, mesh units squared
+  int smallPiecesLeft = 0;   // small pieces of the result: of a kept label, unlabelled with fillHoles off, or
+                             // with no labelled neighbour they may join (a component of their own, a speck
+                             // inside an unlabelled region)
+};
+
+// Reassigns every small piece to the label of its longest-boundary labelled neighbour (boundary length
+// summed over the shared edges; ties: the smaller label id), repeatedly, smallest piece first, until no
+// small piece can change. A piece that grows past the threshold by absorbing others is no longer small.
+// Unlabelled faces are never produced: a piece only takes a label from a labelled neighbour, so a
+// labelled speck inside a large unlabelled region stays. Deterministic.
+// Pre: faceLabels.size() == numFaces, ids >= kUnlabelled (-1). Throws InvalidInput (size, ids, options),
+// Cancelled. Threading: safe from any thread on a const mesh.
+SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels,
+                                   const SmallPieceOptions& options = {}, const RunControl& control = {});
+
+}  // namespace partscope

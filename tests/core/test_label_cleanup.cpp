@@ -1,0 +1,218 @@
+// Tests of core/mesh/label_cleanup: a 10 x 10 grid of unit cells (two triangles each, every edge of
+// length 1) whose answers are known by construction, the example glasses for invariants on real
+// labels, and bad input.
+#include <QtTest>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "mesh/export.h"
+#include "mesh/label_cleanup.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "test_meshes.h"
+#include "test_support.h"
+#include "util/errors.h"
+
+using namespace partscope;
+
+namespace {
+
+constexpr int kN = 10;
+// Cell (column i, row j) of test::planeGrid(kN, kN): faces 2c and 2c+1, c = j * kN + i.
+void setCell(std::vector<int>& labels, int i, int j, int label) {
+  labels[static_cast<std::size_t>(2 * (j * kN + i))] = label;
+  labels[static_cast<std::size_t>(2 * (j * kN + i) + 1)] = label;
+}
+int cellLabel(const std::vector<int>& labels, int i, int j) {
+  return labels[static_cast<std::size_t>(2 * (j * kN + i))];
+}
+// Columns 0-4 labelled `left`, 5-9 `right`.
+std::vector<int> halves(int left, int right) {
+  std::vector<int> labels(2 * kN * kN);
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) setCell(labels, i, j, i < kN / 2 ? left : right);
+  return labels;
+}
+SmallPieceOptions share(double fraction) {
+  SmallPieceOptions o;
+  o.maxAreaFraction = fraction;
+  return o;
+}
+
+}  // namespace
+
+class TestLabelCleanup : public QObject {
+  Q_OBJECT
+ private slots:
+  // A speck of the other label, a speck of a third label and a hole, each one cell (1% of the area),
+  // inside the two halves: all three take the label around them.
+  void specksAndHolesJoinThePartAroundThem() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    std::vector<int> labels = halves(0, 1);
+    setCell(labels, 2, 2, 1);            // the right half's label inside the left half
+    setCell(labels, 1, 7, 2);            // a third label
+    setCell(labels, 7, 5, kUnlabelled);  // a hole in the right half
+    const SmallPieceResult r = removeSmallPieces(mesh, labels, share(0.02));
+    QCOMPARE(r.labels, halves(0, 1));
+    QCOMPARE(r.piecesBefore, 5);
+    QCOMPARE(r.piecesAfter, 2);
+    QCOMPARE(r.piecesRemoved, 3);
+    QCOMPARE(r.changedFaces, 6);
+    QCOMPARE(r.changedArea, 3.0);
+    QCOMPARE(r.smallPiecesLeft, 0);
+    // At or below the specks' share nothing is small: pieces below the share change, not at it.
+    const SmallPieceResult none = removeSmallPieces(mesh, labels, share(0.01));
+    QCOMPARE(none.labels, labels);
+    QCOMPARE(none.changedFaces, 0);
+    QCOMPARE(removeSmallPieces(mesh, labels, share(0.0)).labels, labels);
+  }
+
+  // On the boundary a speck joins the side it shares the longest boundary with; on a tie, the
+  // smaller label id.
+  void boundarySpecksJoinTheLongestBorder() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    {
+      std::vector<int> labels = halves(3, 1);
+      setCell(labels, 5, 4, 2);  // two cells of column 5 (right side): 2 edges on the left, 4 on the right
+      setCell(labels, 5, 5, 2);
+      const SmallPieceResult r = removeSmallPieces(mesh, labels, share(0.05));
+      QCOMPARE(cellLabel(r.labels, 5, 4), 1);
+      QCOMPARE(cellLabel(r.labels, 5, 5), 1);
+    }
+    {
+      std::vector<int> labels = halves(3, 1);
+      setCell(labels, 4, 6, 2);  // one cell of column 4: 3 edges on the left, 1 on the right
+      QCOMPARE(cellLabel(removeSmallPieces(mesh, labels, share(0.05)).labels, 4, 6), 3);
+    }
+    {
+      std::vector<int> labels = halves(3, 1);
+      setCell(labels, 4, 5, 2);  // across the boundary: 3 edges on each side, so label 1 (< 3)
+      setCell(labels, 5, 5, 2);
+      const SmallPieceResult r = removeSmallPieces(mesh, labels, share(0.05));
+      QCOMPARE(cellLabel(r.labels, 4, 5), 1);
+      QCOMPARE(cellLabel(r.labels, 5, 5), 1);
+      QCOMPARE(r.changedFaces, 4);
+    }
+  }
+
+  // A labelled speck inside a small hole: it waits (its only neighbour is unlabelled), the hole
+  // fills from the part around it, then the speck joins that part.
+  void aSpeckInsideAHoleJoinsOnceTheHoleFills() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    std::vector<int> labels(2 * kN * kN, 0);
+    for (int j = 3; j <= 5; ++j)
+      for (int i = 3; i <= 5; ++i) setCell(labels, i, j, kUnlabelled);
+    setCell(labels, 4, 4, 2);
+    const SmallPieceResult r = removeSmallPieces(mesh, labels, share(0.10));
+    QCOMPARE(r.labels, std::vector<int>(2 * kN * kN, 0));
+    QCOMPARE(r.piecesRemoved, 2);
+    // With fillHoles off the hole stays, and so does the speck it holds.
+    SmallPieceOptions o = share(0.10);
+    o.fillHoles = false;
+    const SmallPieceResult kept = removeSmallPieces(mesh, labels, o);
+    QCOMPARE(kept.labels, labels);
+    QCOMPARE(kept.smallPiecesLeft, 2);
+  }
+
+  // Labels are never taken away: a speck inside a large unlabelled region stays.
+  void aSpeckInUnlabelledSurroundingsStays() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    std::vector<int> labels(2 * kN * kN, kUnlabelled);
+    setCell(labels, 4, 4, 2);
+    const SmallPieceResult r = removeSmallPieces(mesh, labels, share(0.05));
+    QCOMPARE(r.labels, labels);
+    QCOMPARE(r.smallPiecesLeft, 1);
+    QCOMPARE(r.piecesAfter, 2);
+  }
+
+  // Kept labels do not change; labels listed as no target are not taken (the app's locked and
+  // hidden labels).
+  void keptLabelsStayAndNoTargetLabelsAreNotTaken() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    std::vector<int> labels = halves(0, 1);
+    setCell(labels, 2, 2, 1);  // speck of 1 in the left half
+    setCell(labels, 7, 7, 0);  // speck of 0 in the right half
+    SmallPieceOptions keep = share(0.02);
+    keep.keepLabels = {1};
+    const SmallPieceResult r = removeSmallPieces(mesh, labels, keep);
+    QCOMPARE(cellLabel(r.labels, 2, 2), 1);  // kept
+    QCOMPARE(cellLabel(r.labels, 7, 7), 1);  // joins the kept label's half: painting with it adds faces
+    QCOMPARE(r.smallPiecesLeft, 1);
+    SmallPieceOptions noTarget = share(0.02);
+    noTarget.noTargetLabels = {1};
+    const SmallPieceResult q = removeSmallPieces(mesh, labels, noTarget);
+    QCOMPARE(cellLabel(q.labels, 2, 2), 0);
+    QCOMPARE(cellLabel(q.labels, 7, 7), 0);  // its only neighbour is label 1
+    QCOMPARE(q.smallPiecesLeft, 1);
+  }
+
+  // The example glasses' labels with single-face specks of another label placed inside their parts
+  // (away from boundaries and from each other): one pass gives the labels back exactly, a second pass
+  // changes nothing, and every small piece left has no labelled neighbour.
+  void specksOnRealLabelsGoBackExactly() {
+    const std::filesystem::path dir = test::examples() / "glasses";
+    for (const char* name : {"46", "47", "52", "53", "58", "60"}) {
+      const Mesh mesh = readMesh(dir / (std::string(name) + ".off"));
+      const Labeling truth = readLabels(dir / (std::string(name) + "_labels.txt"), mesh);
+      const FaceAdjacency& adj = mesh.adjacency();
+      std::vector<int> specked = truth.faceLabels;
+      std::vector<char> near(static_cast<std::size_t>(mesh.numFaces()), 0);
+      int specks = 0;
+      for (int f = 0; f < mesh.numFaces() && specks < 20; f += 5) {
+        const int l = truth.faceLabels[f];
+        bool inside = l >= 0 && adj.degree(f) == 3 && !near[f];
+        for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+          inside = inside && truth.faceLabels[adj.neighbours[k]] == l && !near[adj.neighbours[k]];
+        if (!inside) continue;
+        specked[f] = (l + 1) % truth.numLabels();
+        near[f] = 1;
+        for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) near[adj.neighbours[k]] = 1;
+        ++specks;
+      }
+      QCOMPARE(specks, 20);
+      const SmallPieceOptions o = share(0.01);
+      const SmallPieceResult r = removeSmallPieces(mesh, specked, o);
+      QCOMPARE(r.labels, truth.faceLabels);
+      QCOMPARE(r.piecesRemoved, specks);
+      QCOMPARE(r.changedFaces, specks);
+      const SmallPieceResult again = removeSmallPieces(mesh, r.labels, o);
+      QCOMPARE(again.changedFaces, 0);
+      QCOMPARE(again.piecesBefore, r.piecesAfter);
+      int n = 0;
+      const std::vector<int> after = labelSegments(mesh, r.labels, &n);
+      QCOMPARE(n, r.piecesAfter);
+      const auto border = segmentBorders(mesh, after, n);
+      std::vector<double> area(static_cast<std::size_t>(n), 0.0);
+      std::vector<int> labelOf(static_cast<std::size_t>(n));
+      for (int f = 0; f < mesh.numFaces(); ++f) {
+        area[after[f]] += mesh.faceAreas()[f];
+        labelOf[after[f]] = r.labels[f];
+      }
+      for (int p = 0; p < n; ++p) {
+        if (area[p] >= 0.01 * mesh.totalArea()) continue;
+        for (const auto& [q, length] : border[p]) QCOMPARE(labelOf[q], kUnlabelled);
+      }
+    }
+  }
+
+  void badInput() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    const std::vector<int> labels = halves(0, 1);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, removeSmallPieces(mesh, std::vector<int>(7, 0)));
+    std::vector<int> bad = labels;
+    bad[3] = -2;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, removeSmallPieces(mesh, bad));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, removeSmallPieces(mesh, labels, share(1.0)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, removeSmallPieces(mesh, labels, share(-0.1)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, removeSmallPieces(mesh, labels, share(std::nan(""))));
+    auto token = std::make_shared<CancelToken>();
+    token->cancel();
+    std::vector<int> specked = labels;
+    setCell(specked, 2, 2, 1);
+    QVERIFY_THROWS_EXCEPTION(Cancelled, removeSmallPieces(mesh, specked, share(0.02), RunControl({}, token)));
+  }
+};
+
+QTEST_APPLESS_MAIN(TestLabelCleanup)
+#include "test_label_cleanup.moc"
