@@ -1,4 +1,4 @@
-// partscope-cli info / convert / export / compare / eval labels.
+// partscope-cli info / convert / export / compare / clean-labels / rename-labels / eval labels.
 #include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -9,6 +9,7 @@
 #include "eval/result_folder.h"
 #include "eval/labeling_accuracy.h"
 #include "mesh/export.h"
+#include "mesh/label_cleanup.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
@@ -427,6 +428,58 @@ int runEvalLabels(const Args& args) {
   return 0;
 }
 
+// clean-labels: the small pieces of a labeling (specks of one label inside another part, small
+// unlabelled holes) take the label of the part around them (removeSmallPieces), written atomically
+// to a new label file; the inputs are never replaced.
+int runCleanLabels(const Args& args) {
+  args.rejectUnknown({"out", "max-area", "keep-holes", "keep", "json"});
+  const fs::path meshPath = args.positional(0, "MESH"), labelsPath = args.positional(1, "LABELS");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required (the cleaned labels go there; LABELS stays as it is)");
+  rejectOutputOverInputs("--out", *out, {meshPath.string(), labelsPath.string()});
+  const double percent = args.doubleValue("max-area", 0.1);  // SmallPieceOptions' default
+  if (!(percent >= 0.0 && percent < 100.0))
+    throw UsageError("--max-area P is a percentage of the mesh's area in [0, 100), not " +
+                     args.valueOr("max-area", ""));
+  const Mesh mesh = readMesh(meshPath);
+  const Labeling labels = readLabels(labelsPath, mesh);
+  SmallPieceOptions o;
+  o.maxAreaFraction = percent / 100.0;
+  o.fillHoles = !args.flag("keep-holes");
+  for (const std::string& name : args.values("keep")) {
+    const int id = labels.findLabel(name);
+    if (id < 0) throw InvalidInput(labelsPath.string() + ": --keep " + name + ": no label of that name");
+    o.keepLabels.push_back(id);
+  }
+  const SmallPieceResult r = removeSmallPieces(mesh, labels.faceLabels, o);
+  Labeling cleaned = labels;
+  cleaned.faceLabels = r.labels;
+  writeLabels(*out, mesh, cleaned);
+  const double areaPercent = mesh.totalArea() > 0.0 ? 100.0 * r.changedArea / mesh.totalArea() : 0.0;
+  if (args.flag("json")) {
+    nlohmann::json j{{"mesh", meshPath.string()},
+                     {"labels", labelsPath.string()},
+                     {"out", *out},
+                     {"max_area_percent", percent},
+                     {"fill_holes", o.fillHoles},
+                     {"pieces_before", r.piecesBefore},
+                     {"pieces_after", r.piecesAfter},
+                     {"pieces_removed", r.piecesRemoved},
+                     {"changed_faces", r.changedFaces},
+                     {"changed_area_percent", areaPercent},
+                     {"small_pieces_left", r.smallPiecesLeft}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf(
+      "%s: %d pieces; %d smaller than %g%% of the area took the label around them (%d faces, %.3f%% of the "
+      "area); %d small pieces left (kept, unlabelled with --keep-holes, or without a labelled neighbour); "
+      "%d pieces now\nwrote %s\n",
+      meshPath.string().c_str(), r.piecesBefore, r.piecesRemoved, percent, r.changedFaces, areaPercent,
+      r.smallPiecesLeft, r.piecesAfter, out->c_str());
+  return 0;
+}
+
 // rename-labels: gives a result's anonymous labels (a co-segmentation's part0, part1, ...) names,
 // in every label file of the result folder at once. The meshes are read to check each file fits its
 // shape; each file keeps its own labels (and ids, unless two names merge); written atomically to OUT.
@@ -463,6 +516,13 @@ int runRenameLabels(const Args& args) {
 
 }  // namespace
 
+PARTSCOPE_CLI_COMMAND("clean-labels",
+                      "clean-labels MESH LABELS --out FILE [--max-area PERCENT] [--keep-holes] [--keep LABEL ...] "
+                      "[--json]",
+                      "Remove small pieces of a labeling: pieces under PERCENT of the area (default 0.1) take the "
+                      "label they share the longest boundary with; small unlabelled holes fill unless --keep-holes; "
+                      "--keep leaves a label's pieces as they are.",
+                      {"keep-holes", "json"}, runCleanLabels);
 PARTSCOPE_CLI_COMMAND("rename-labels",
                       "rename-labels SHAPESDIR RESULTDIR --map OLD=NEW [--map OLD=NEW ...] --out OUTDIR",
                       "Name a result's labels (e.g. a co-segmentation's part0, part1) in every label file at once; "

@@ -275,6 +275,64 @@ class TestCliMesh : public QObject {
     QCOMPARE(r.code, 0);
     QVERIFY2(r.out.contains("agreement: ") && r.out.contains(truth.names[0].c_str()), r.out.constData());
   }
+  // clean-labels: single-face specks of the other label, placed inside the octopus's parts, go back to
+  // the ground truth exactly; --keep leaves one label's specks; bad options and an output over an
+  // input exit 1 naming the problem, with nothing written.
+  void cleanLabelsRemovesSpecks() {
+    const Mesh mesh = readMesh(example("octopus/125.off").toStdString());
+    const Labeling truth = readLabels(example("octopus/125_labels.txt").toStdString(), mesh);
+    Labeling specked = truth;
+    const FaceAdjacency& adj = mesh.adjacency();
+    std::vector<char> near(static_cast<std::size_t>(mesh.numFaces()), 0);  // a speck or next to one
+    int specks = 0, specksOfZero = 0;
+    for (int f = 0; f < mesh.numFaces() && specks < 40; f += 7) {
+      const int l = truth.faceLabels[f];
+      bool inside = l >= 0 && adj.degree(f) == 3 && !near[f];
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+        inside = inside && truth.faceLabels[adj.neighbours[k]] == l && !near[adj.neighbours[k]];
+      if (!inside) continue;
+      specked.faceLabels[f] = 1 - l;
+      specksOfZero += l == 1;
+      near[f] = 1;
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) near[adj.neighbours[k]] = 1;
+      ++specks;
+    }
+    QCOMPARE(specks, 40);
+    QVERIFY(specksOfZero > 0 && specksOfZero < specks);
+    writeLabels(tmp("specked.json").toStdString(), mesh, specked);
+    CliRun r = runCli({"clean-labels", example("octopus/125.off"), tmp("specked.json"), "--out", tmp("cleaned.json"),
+                       "--max-area", "1", "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["pieces_removed"].toInt(), specks);
+    QCOMPARE(j["changed_faces"].toInt(), specks);
+    QCOMPARE(j["small_pieces_left"].toInt(), 0);
+    QCOMPARE(readLabels(tmp("cleaned.json").toStdString(), mesh).faceLabels, truth.faceLabels);
+    // --keep the label the zero-specks carry: they stay.
+    r = runCli({"clean-labels", example("octopus/125.off"), tmp("specked.json"), "--out", tmp("kept.json"),
+                "--max-area", "1", "--keep", QString::fromStdString(truth.names[0])});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains(QByteArray::number(specks - specksOfZero) + " smaller than 1%"), r.out.constData());
+    const Labeling kept = readLabels(tmp("kept.json").toStdString(), mesh);
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      if (specked.faceLabels[f] == 0) QCOMPARE(kept.faceLabels[f], 0);
+    // Bad input.
+    r = runCli({"clean-labels", example("octopus/125.off"), tmp("specked.json"), "--out", tmp("specked.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is an input of this command"), r.err.constData());
+    r = runCli(
+        {"clean-labels", example("octopus/125.off"), tmp("specked.json"), "--out", tmp("x.json"), "--max-area", "150"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--max-area"), r.err.constData());
+    r = runCli(
+        {"clean-labels", example("octopus/125.off"), tmp("specked.json"), "--out", tmp("x.json"), "--keep", "wing"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("specked.json") && r.err.contains("wing"), r.err.constData());
+    r = runCli({"clean-labels", example("octopus/125.off"), example("glasses/52_labels.txt"), "--out", tmp("x.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("52_labels.txt"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("x.json")));
+  }
   void compareBadInput() {
     // Labels of another mesh: exit 1 naming the file; a bad --match; a missing reference.
     CliRun r = runCli(
@@ -318,10 +376,10 @@ class TestCliMesh : public QObject {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
-    const QStringList commands = {"compare",        "convert",         "correspond",    "coseg",
-                                  "eval coseg",     "eval guided",     "eval labels",   "eval partial",
-                                  "eval retrieval", "eval supervised", "export",        "info",
-                                  "label",          "partial",         "rename-labels", "train"};
+    const QStringList commands = {"clean-labels",    "compare",     "convert",     "correspond",   "coseg",
+                                  "eval coseg",      "eval guided", "eval labels", "eval partial", "eval retrieval",
+                                  "eval supervised", "export",      "info",        "label",        "partial",
+                                  "rename-labels",   "train"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
