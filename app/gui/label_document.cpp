@@ -237,25 +237,47 @@ int LabelDocument::smoothBoundary(int labelA, int labelB, int bandRings) {
   BoundarySmoothingOptions options;
   options.bandRings = bandRings;
   const BoundarySmoothingResult r = smoothLabelBoundary(*m_mesh, m_labels.faceLabels, labelA, labelB, options);
+  return pushLabelChanges(r.labels, QStringLiteral("Smooth boundary"));
+}
+
+int LabelDocument::pushLabelChanges(const std::vector<int>& labels, const QString& text) {
   std::vector<int> changed, oldLabels, newLabels;
   m_leftAlone = 0;
   for (int f = 0; f < m_mesh->numFaces(); ++f) {
     const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
-    if (r.labels[static_cast<std::size_t>(f)] == old) continue;
+    if (labels[static_cast<std::size_t>(f)] == old) continue;
     if (labelState(old) != 0) {
       ++m_leftAlone;
       continue;
     }
     changed.push_back(f);
     oldLabels.push_back(old);
-    newLabels.push_back(r.labels[static_cast<std::size_t>(f)]);
+    newLabels.push_back(labels[static_cast<std::size_t>(f)]);
   }
   if (changed.empty()) return 0;
   const int count = static_cast<int>(changed.size());
   // stroke 0: never merges with a neighbouring paint command.
-  m_undo.push(new PaintCommand(this, std::move(changed), std::move(oldLabels), std::move(newLabels), 0,
-                               QStringLiteral("Smooth boundary")));
+  m_undo.push(new PaintCommand(this, std::move(changed), std::move(oldLabels), std::move(newLabels), 0, text));
   return count;
+}
+
+SmallPieceResult LabelDocument::previewSmallPieces(double maxAreaFraction, bool fillHoles) const {
+  if (!m_mesh) return {};
+  SmallPieceOptions o;
+  o.maxAreaFraction = maxAreaFraction;
+  o.fillHoles = fillHoles;
+  for (int l = 0; l < m_labels.numLabels(); ++l) {
+    if (labelState(l) != 0) o.keepLabels.push_back(l);
+    if (labelState(l) & kHidden) o.noTargetLabels.push_back(l);
+  }
+  return partscope::removeSmallPieces(*m_mesh, m_labels.faceLabels, o);
+}
+
+SmallPieceResult LabelDocument::removeSmallPieces(double maxAreaFraction, bool fillHoles) {
+  SmallPieceResult r = previewSmallPieces(maxAreaFraction, fillHoles);
+  m_leftAlone = 0;
+  if (r.changedFaces > 0) pushLabelChanges(r.labels, tr("Remove small pieces"));  // the core kept locked labels
+  return r;
 }
 
 void LabelDocument::beginStroke() { m_strokeId = m_nextStroke++; }

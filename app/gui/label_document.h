@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mesh/export.h"
+#include "mesh/label_cleanup.h"
 #include "mesh/label_vocabulary.h"
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
@@ -77,6 +78,14 @@ class LabelDocument : public QObject {
   // cut over a band of bandRings rings) as ONE undoable step. Returns the number of changed faces
   // (0: nothing pushed). Throws InvalidInput (labels that do not exist or are equal).
   int smoothBoundary(int labelA, int labelB, int bandRings = 3);
+  // Edit > Remove small pieces: every piece (edge-connected faces of one label) under maxAreaFraction
+  // of the mesh's area takes the label it shares the longest boundary with, and small unlabelled
+  // holes fill when fillHoles (core removeSmallPieces), as ONE undoable step; the pieces of locked and
+  // hidden labels stay, and no piece takes a hidden label. Returns the core result (nothing is pushed
+  // when no face changes). previewSmallPieces computes the same without changing anything (the
+  // dialog's count). Without a mesh: an empty result. Throws InvalidInput (a share outside [0, 1)).
+  SmallPieceResult previewSmallPieces(double maxAreaFraction, bool fillHoles) const;
+  SmallPieceResult removeSmallPieces(double maxAreaFraction, bool fillHoles);
 
   // --- Files ---
   // Writes labels in the format of the extension (.json .seg .txt .ply) via core writeLabels;
@@ -136,6 +145,10 @@ class LabelDocument : public QObject {
   friend class ReplaceCommand;
   void applyFaces(const std::vector<int>& faces, const std::vector<int>& labels);
   void applyLabeling(const Labeling& labels);
+  // Pushes the faces whose label differs in `labels` (one per face) as one paint command that never
+  // merges with another; faces of a locked or hidden label are left (counted in m_leftAlone). Returns
+  // the number of faces pushed.
+  int pushLabelChanges(const std::vector<int>& labels, const QString& text);
 
   std::shared_ptr<const Mesh> m_mesh;
   Labeling m_labels;

@@ -47,6 +47,7 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "set_overview.h"
+#include "small_pieces_dialog.h"
 #include "coseg_sweep_dialog.h"
 #include "mesh_view.h"
 #include "tool_controller.h"
@@ -435,6 +436,8 @@ void MainWindow::buildEditMenu() {
   // Pick tool): that face's label and the label sharing the longest boundary with it; otherwise
   // between the current label and a second label the user picks.
   edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, &MainWindow::smoothBoundaryCommand);
+  // Remove small pieces (Shift+S): the specks an automatic result or a brush leaves join the part around them.
+  edit->addAction(tr("Remove small &pieces..."), QKeySequence("Shift+S"), this, &MainWindow::removeSmallPiecesCommand);
   edit->addAction(tr("Label with &model..."), this, [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Label with a trained model"),
                                                    m_lastModel.isEmpty() ? m_lastDir : m_lastModel,
@@ -987,6 +990,31 @@ void MainWindow::smoothBoundaryCommand() {
     m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed) + lockedNote());
   } catch (const Error& e) {
     QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::removeSmallPiecesCommand() {
+  if (!m_doc->hasMesh()) return;
+  const auto s = openSettings();
+  SmallPiecesDialog dialog([this](double share, bool fill) { return m_doc->previewSmallPieces(share, fill); },
+                           m_doc->mesh()->totalArea(),
+                           s->value("tools/smallPiecePercent", 100.0 * SmallPieceOptions{}.maxAreaFraction).toDouble(),
+                           s->value("tools/smallPieceFillHoles", true).toBool(), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  s->setValue("tools/smallPiecePercent", dialog.percent());
+  s->setValue("tools/smallPieceFillHoles", dialog.fillHoles());
+  removeSmallPiecesNow(dialog.percent(), dialog.fillHoles());
+}
+
+int MainWindow::removeSmallPiecesNow(double percent, bool fillHoles) {
+  if (!m_doc->hasMesh()) return 0;
+  try {
+    const SmallPieceResult r = m_doc->removeSmallPieces(percent / 100.0, fillHoles);
+    m_statusText->setText(SmallPiecesDialog::describe(r, m_doc->mesh()->totalArea(), true));
+    return r.changedFaces;
+  } catch (const Error& e) {
+    QMessageBox::warning(this, tr("Remove small pieces"), QString::fromStdString(e.what()));
+    return 0;
   }
 }
 

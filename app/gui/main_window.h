@@ -103,6 +103,12 @@ class MainWindow : public QMainWindow {
   // the Pick tool (Pick tool active), else between the current label and a neighbour label the
   // user chooses (no question when there is only one).
   void smoothBoundaryCommand();
+  // Edit > Remove small pieces...: a dialog with the share of the surface (remembered between runs),
+  // whether small unlabelled holes fill, and a live count of the change; OK applies it as one undo step
+  // (LabelDocument::removeSmallPieces) and says in the status bar what changed.
+  void removeSmallPiecesCommand();
+  // The same without the dialog; returns the faces changed.
+  int removeSmallPiecesNow(double percent, bool fillHoles);
   // " (N faces of locked or hidden labels left as they were)" after a face-wise edit that left some, else
   // empty.
   QString lockedNote() const;

@@ -209,6 +209,64 @@ class TestLabelDocument : public QObject {
     QCOMPARE(doc.hiddenLabels(), (std::vector<char>{1, 1, 0}));
   }
 
+  // Remove small pieces: a speck of b and a hole inside a, a speck of c inside b (one face each, 0.3% of
+  // the area) go back to the label around them as one undo step; the preview changes nothing; a locked
+  // label keeps its speck and a hidden label is not taken.
+  void smallPiecesJoinThePartAroundThemAsOneStep() {
+    LabelDocument doc;
+    doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));
+    const int a = doc.addLabel("a"), b = doc.addLabel("b"), c = doc.addLabel("c");
+    std::vector<int> top, bottom;
+    for (int f = 0; f < sphere->numFaces(); ++f) (sphere->faceCentroids()(f, 2) > 0.0 ? top : bottom).push_back(f);
+    doc.paintFaces(top, a);
+    doc.paintFaces(bottom, b);
+    const std::vector<int> clean = doc.faceLabels();
+    // Faces whose three neighbours are all in their half and more than one ring from the equator.
+    const FaceAdjacency& adj = sphere->adjacency();
+    const auto deepIn = [&](int f) { return std::abs(sphere->faceCentroids()(f, 2)) > 0.5 && adj.degree(f) == 3; };
+    std::vector<int> specks;
+    for (int f = 0; f < sphere->numFaces() && specks.size() < 3; ++f) {
+      if (!deepIn(f)) continue;
+      bool apart = true;  // not next to another speck
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+        for (int s : specks) apart = apart && adj.neighbours[k] != s;
+      for (int s : specks) apart = apart && s != f;
+      if (apart && (specks.size() < 2 ? clean[f] == a : clean[f] == b)) specks.push_back(f);
+    }
+    QCOMPARE(specks.size(), std::size_t(3));
+    doc.paintFaces({specks[0]}, b);
+    doc.paintFaces({specks[1]}, kUnlabelled);
+    doc.paintFaces({specks[2]}, c);
+    const std::vector<int> specked = doc.faceLabels();
+    const int steps = doc.undoStack()->count();
+    const SmallPieceResult preview = doc.previewSmallPieces(0.02, true);
+    QCOMPARE(doc.faceLabels(), specked);
+    QCOMPARE(doc.undoStack()->count(), steps);
+    QCOMPARE(preview.changedFaces, 3);
+    QCOMPARE(preview.piecesRemoved, 3);
+    const SmallPieceResult r = doc.removeSmallPieces(0.02, true);
+    QCOMPARE(r.changedFaces, 3);
+    QCOMPARE(doc.faceLabels(), clean);
+    QCOMPARE(doc.undoStack()->count(), steps + 1);
+    QCOMPARE(doc.undoStack()->undoText(), QString("Remove small pieces"));
+    doc.undoStack()->undo();
+    QCOMPARE(doc.faceLabels(), specked);
+    // Without filling holes the unlabelled face stays.
+    QCOMPARE(doc.removeSmallPieces(0.02, false).changedFaces, 2);
+    QCOMPARE(doc.faceLabels()[specks[1]], kUnlabelled);
+    doc.undoStack()->undo();
+    // c locked: its speck stays; b hidden: the speck of b stays and the hole inside a still fills.
+    doc.setLabelLocked(c, true);
+    doc.setLabelHidden(b, true);
+    const SmallPieceResult held = doc.removeSmallPieces(0.02, true);
+    QCOMPARE(held.changedFaces, 1);
+    QCOMPARE(doc.faceLabels()[specks[0]], b);
+    QCOMPARE(doc.faceLabels()[specks[1]], a);
+    QCOMPARE(doc.faceLabels()[specks[2]], c);
+    QCOMPARE(held.smallPiecesLeft, 2);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.previewSmallPieces(1.5, true));
+  }
+
   void strokeMergesIntoOneStep() {
     LabelDocument doc;
     doc.reset(sphere, Labeling::unlabelled(sphere->numFaces()));

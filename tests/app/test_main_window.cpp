@@ -38,6 +38,7 @@
 #include "job_runner.h"
 #include "label_document.h"
 #include "main_window.h"
+#include "small_pieces_dialog.h"
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
 #include "mesh/label_vocabulary.h"
@@ -1303,6 +1304,103 @@ class TestMainWindow : public QObject {
     lock->click();
     QVERIFY(!doc->isLabelLocked(1) && !lock->isChecked());
     QVERIFY(!list->item(1)->text().contains("locked"));
+  }
+
+  // Edit > Remove small pieces (Shift+S): the dialog counts what OK would change, follows its share and
+  // its hole option, and OK returns two specks and a hole to the part around them as one undo step,
+  // said in the status bar; the share is remembered for the next time.
+  void removeSmallPiecesThroughTheDialog() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("specks.off", 2));
+    app::LabelDocument* doc = w.document();
+    const Mesh& mesh = *doc->mesh();
+    const int top = doc->addLabel("top"), bottom = doc->addLabel("bottom");
+    std::vector<int> up, down;
+    for (int f = 0; f < mesh.numFaces(); ++f) (mesh.faceCentroids()(f, 2) > 0.0 ? up : down).push_back(f);
+    doc->paintFaces(up, top);
+    doc->paintFaces(down, bottom);
+    const std::vector<int> clean = doc->faceLabels();
+    // The two faces nearest the poles (deep inside their halves) and one more near the top pole.
+    std::vector<int> byHeight(static_cast<std::size_t>(mesh.numFaces()));
+    std::iota(byHeight.begin(), byHeight.end(), 0);
+    std::sort(byHeight.begin(), byHeight.end(),
+              [&](int f, int g) { return mesh.faceCentroids()(f, 2) > mesh.faceCentroids()(g, 2); });
+    const int northSpeck = byHeight.front(), southSpeck = byHeight.back();
+    int hole = -1;  // a face near the top, not next to northSpeck
+    const FaceAdjacency& adj = mesh.adjacency();
+    for (int f : byHeight) {
+      bool nextTo = f == northSpeck;
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) nextTo = nextTo || adj.neighbours[k] == northSpeck;
+      if (!nextTo) {
+        hole = f;
+        break;
+      }
+    }
+    doc->paintFaces({northSpeck}, bottom);
+    doc->paintFaces({southSpeck}, top);
+    doc->paintFaces({hole}, kUnlabelled);
+    const std::vector<int> specked = doc->faceLabels();
+    QAction* action = actionNamed(w, "Remove small &pieces");
+    QVERIFY(action);
+    QCOMPARE(action->shortcut(), QKeySequence("Shift+S"));
+    QString defaultPreview, firstPreview, holesKeptPreview, tinyPreview;
+    bool done = false;
+    QTimer poll;  // until the dialog is up
+    poll.setInterval(20);
+    const auto fill = QObject::connect(&poll, &QTimer::timeout, &w, [&] {
+      auto* dialog = qobject_cast<app::SmallPiecesDialog*>(QApplication::activeModalWidget());
+      if (!dialog) return;
+      poll.stop();
+      QCOMPARE(dialog->shareBox()->value(), 0.1);  // the default: under one face of this ball (0.3%)
+      QVERIFY(dialog->fillHolesBox()->isChecked());
+      defaultPreview = dialog->previewText();
+      dialog->shareBox()->setValue(2.0);
+      dialog->updatePreview();
+      firstPreview = dialog->previewText();
+      dialog->fillHolesBox()->setChecked(false);
+      dialog->updatePreview();
+      holesKeptPreview = dialog->previewText();
+      dialog->shareBox()->setValue(0.01);  // below one face's share (1/320 of the ball)
+      dialog->updatePreview();
+      tinyPreview = dialog->previewText();
+      dialog->shareBox()->setValue(2.0);
+      dialog->fillHolesBox()->setChecked(true);
+      QCOMPARE(doc->faceLabels(), specked);  // previews change nothing
+      dialog->updatePreview();
+      dialog->grab().save(QString(PARTSCOPE_BIN_DIR) + "/../test-screenshots/small_pieces_dialog.png");
+      done = true;
+      dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+    });
+    poll.start();
+    action->trigger();
+    QVERIFY(done);
+    QVERIFY2(defaultPreview.startsWith("No piece would change"), qPrintable(defaultPreview));
+    QVERIFY2(firstPreview.startsWith("3 pieces would take the label around them (3 faces"), qPrintable(firstPreview));
+    QVERIFY2(holesKeptPreview.startsWith("2 pieces would take"), qPrintable(holesKeptPreview));
+    QVERIFY2(holesKeptPreview.contains("1 small piece stays"), qPrintable(holesKeptPreview));
+    QVERIFY2(tinyPreview.startsWith("No piece would change"), qPrintable(tinyPreview));
+    QCOMPARE(doc->faceLabels(), clean);
+    const QString status = w.findChild<QLabel*>("statusText")->text();
+    QVERIFY2(status.startsWith("Remove small pieces: 3 pieces took the label around them (3 faces, 0."),
+             qPrintable(status));
+    QVERIFY(status.contains("% of the area"));
+    QVERIFY(status.contains("2 pieces now"));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->faceLabels(), specked);
+    QCOMPARE(MainWindow::openSettings()->value("tools/smallPiecePercent").toDouble(), 2.0);
+    // Cancel changes nothing.
+    QObject::disconnect(fill);
+    QObject::connect(&poll, &QTimer::timeout, &w, [&] {
+      if (auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget())) {
+        poll.stop();
+        dialog->reject();
+      }
+    });
+    poll.start();
+    action->trigger();
+    QCOMPARE(doc->faceLabels(), specked);
   }
 
   // View > Hide or show the selected label (H, the palette's Hide) hides the label's faces in the view
