@@ -24,3 +24,9 @@ add_executable(partscope-bench-sdf bench_sdf.cpp)
 target_link_libraries(partscope-bench-sdf PRIVATE partscope_core TBB::tbb)
 target_compile_definitions(partscope-bench-sdf PRIVATE PARTSCOPE_CGAL_DATA="${CMAKE_BINARY_DIR}/cgal-data/data/meshes")
 partscope_target_defaults(partscope-bench-sdf)
+
+# partscope-bench-cleanup: removing small pieces of a labeling (the app's Remove small pieces, clean-labels).
+add_executable(partscope-bench-cleanup bench_cleanup.cpp)
+target_link_libraries(partscope-bench-cleanup PRIVATE partscope_core)
+target_compile_definitions(partscope-bench-cleanup PRIVATE PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
+partscope_target_defaults(partscope-bench-cleanup)

@@ -33,36 +33,13 @@
 #include <string>
 #include <vector>
 
+#include "bench_support.h"
 #include "labeling/graph_labeling.h"
 #include "mesh/mesh_io.h"
 
 using namespace partscope;
 
 namespace {
-
-Mesh subdivide(const Mesh& mesh) {
-  std::map<std::pair<int, int>, int> midpoint;
-  std::vector<Eigen::Vector3d> points;
-  for (int v = 0; v < mesh.numVertices(); ++v) points.push_back(mesh.vertex(v));
-  auto mid = [&](int a, int b) {
-    const auto key = std::minmax(a, b);
-    auto [it, inserted] = midpoint.try_emplace({key.first, key.second}, static_cast<int>(points.size()));
-    if (inserted) points.push_back(0.5 * (mesh.vertex(a) + mesh.vertex(b)));
-    return it->second;
-  };
-  Mesh::Faces faces(4 * mesh.numFaces(), 3);
-  for (int f = 0; f < mesh.numFaces(); ++f) {
-    const int a = mesh.faces()(f, 0), b = mesh.faces()(f, 1), c = mesh.faces()(f, 2);
-    const int ab = mid(a, b), bc = mid(b, c), ca = mid(c, a);
-    faces.row(4 * f) << a, ab, ca;
-    faces.row(4 * f + 1) << ab, b, bc;
-    faces.row(4 * f + 2) << ca, bc, c;
-    faces.row(4 * f + 3) << ab, bc, ca;
-  }
-  Mesh::Vertices vertices(points.size(), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) vertices.row(i) = points[i].transpose();
-  return Mesh(std::move(vertices), std::move(faces), {}, mesh.name() + "/4");
-}
 
 LabelingProblem makeProblem(const Mesh& mesh, int numLabels, std::uint64_t seed, double noise, double lambda) {
   LabelingProblem p;
@@ -238,7 +215,7 @@ int main(int argc, char** argv) {
       continue;
     }
     Mesh mesh = readMesh(path);
-    if (sub) mesh = subdivide(mesh);
+    if (sub) mesh = bench::subdivideMidpoints(mesh);
     const LabelingProblem p = makeProblem(mesh, 5, 42, noise, lambda);
     GraphLabelingResult exp, swp;
     const Timing expMs = medianMs(runs, [&] { exp = alphaExpansion(p); });
