@@ -430,53 +430,136 @@ int runEvalLabels(const Args& args) {
 
 // clean-labels: the small pieces of a labeling (specks of one label inside another part, small
 // unlabelled holes) take the label of the part around them (removeSmallPieces), written atomically
-// to a new label file; the inputs are never replaced.
+// to a new label file, or for a folder to OUTDIR/<name>.json; the inputs are never replaced.
+struct CleanedLabels {
+  Labeling labels;
+  SmallPieceResult result;
+  double areaPercent = 0.0;  // of the changed faces
+};
+
+// keep: label names whose pieces stay; a name the labeling lacks is an error when requireKeep (one file:
+// a typo), and is passed over otherwise (a folder: not every shape has every part).
+CleanedLabels cleanLabels(const Mesh& mesh, const Labeling& labels, const std::string& labelsName, double percent,
+                          bool fillHoles, const std::vector<std::string>& keep, bool requireKeep) {
+  SmallPieceOptions o;
+  o.maxAreaFraction = percent / 100.0;
+  o.fillHoles = fillHoles;
+  for (const std::string& name : keep) {
+    const int id = labels.findLabel(name);
+    if (id >= 0)
+      o.keepLabels.push_back(id);
+    else if (requireKeep)
+      throw InvalidInput(labelsName + ": --keep " + name + ": no label of that name");
+  }
+  CleanedLabels c{labels, removeSmallPieces(mesh, labels.faceLabels, o), 0.0};
+  c.labels.faceLabels = c.result.labels;
+  c.areaPercent = mesh.totalArea() > 0.0 ? 100.0 * c.result.changedArea / mesh.totalArea() : 0.0;
+  return c;
+}
+
+nlohmann::json cleanedJson(const CleanedLabels& c) {
+  const SmallPieceResult& r = c.result;
+  return {{"pieces_before", r.piecesBefore},       {"pieces_after", r.piecesAfter},
+          {"pieces_removed", r.piecesRemoved},     {"changed_faces", r.changedFaces},
+          {"changed_area_percent", c.areaPercent}, {"small_pieces_left", r.smallPiecesLeft}};
+}
+
+void printCleaned(const std::string& name, const CleanedLabels& c, double percent) {
+  const SmallPieceResult& r = c.result;
+  std::printf(
+      "%s: %d pieces; %d smaller than %g%% of the area took the label around them (%d faces, %.3f%% of the "
+      "area); %d small pieces left (kept, unlabelled with --keep-holes, or without a labelled neighbour); "
+      "%d pieces now\n",
+      name.c_str(), r.piecesBefore, r.piecesRemoved, percent, r.changedFaces, c.areaPercent, r.smallPiecesLeft,
+      r.piecesAfter);
+}
+
+int runCleanLabelsFolder(const Args& args, const fs::path& shapesDir, double percent, const std::string& out) {
+  const fs::path resultDir = args.positional().size() > 1 ? fs::path(args.positional(1, "RESULTDIR")) : fs::path();
+  const fs::path outDir(out);
+  if (!resultDir.empty() && sameFile(outDir, resultDir))
+    throw UsageError("--out is RESULTDIR: write the cleaned files to another folder (the originals stay as they are)");
+  requireOutputOutsideFolder(shapesDir, outDir, "clean-labels");
+  const LabelledShapes in = loadLabelledShapes(shapesDir, resultDir);
+  for (const auto& [name, why] : in.unusable) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+  if (in.set.shapes.empty())
+    throw InvalidInput("no mesh of " + shapesDir.string() + " has a usable label file" +
+                       (resultDir.empty() ? std::string(" beside it") : " in " + resultDir.string()));
+  std::error_code ec;
+  fs::create_directories(outDir, ec);
+  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
+  nlohmann::json shapes = nlohmann::json::array();
+  int changedShapes = 0, removed = 0;
+  std::vector<std::string> keptSomewhere;
+  for (const ShapeEntry& e : in.set.shapes) {
+    const CleanedLabels c = cleanLabels(e.mesh, *e.labels, e.labelPath->string(), percent, !args.flag("keep-holes"),
+                                        args.values("keep"), false);
+    for (const std::string& name : args.values("keep"))
+      if (e.labels->findLabel(name) >= 0) keptSomewhere.push_back(name);
+    const fs::path target = outDir / (e.name + ".json");
+    writeLabels(target, e.mesh, c.labels);
+    changedShapes += c.result.changedFaces > 0;
+    removed += c.result.piecesRemoved;
+    if (args.flag("json")) {
+      nlohmann::json j = cleanedJson(c);
+      j["name"] = e.name;
+      j["labels"] = e.labelPath->string();
+      j["out"] = target.string();
+      shapes.push_back(j);
+    } else {
+      printCleaned(e.name, c, percent);
+    }
+  }
+  for (const std::string& name : args.values("keep"))
+    if (std::find(keptSomewhere.begin(), keptSomewhere.end(), name) == keptSomewhere.end())
+      std::fprintf(stderr, "warning: no label file has a label '%s' (--keep)\n", name.c_str());
+  if (args.flag("json")) {
+    nlohmann::json j{
+        {"folder", shapesDir.string()},           {"out", outDir.string()}, {"max_area_percent", percent},
+        {"fill_holes", !args.flag("keep-holes")}, {"shapes", shapes},       {"skipped", nlohmann::json::array()}};
+    for (const auto& [name, why] : in.unusable) j["skipped"].push_back({{"name", name}, {"why", why}});
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("cleaned %zu label files into %s: %d pieces removed, %d files changed%s\n", in.set.shapes.size(),
+                outDir.string().c_str(), removed, changedShapes,
+                in.unusable.empty() ? "" : " (some skipped, see above)");
+  }
+  return 0;
+}
+
 int runCleanLabels(const Args& args) {
   args.rejectUnknown({"out", "max-area", "keep-holes", "keep", "json"});
-  const fs::path meshPath = args.positional(0, "MESH"), labelsPath = args.positional(1, "LABELS");
+  const fs::path first = args.positional(0, "MESH or DIR");
   const auto out = args.value("out");
-  if (!out) throw UsageError("--out FILE is required (the cleaned labels go there; LABELS stays as it is)");
-  rejectOutputOverInputs("--out", *out, {meshPath.string(), labelsPath.string()});
   const double percent = args.doubleValue("max-area", 0.1);  // SmallPieceOptions' default
   if (!(percent >= 0.0 && percent < 100.0))
     throw UsageError("--max-area P is a percentage of the mesh's area in [0, 100), not " +
                      args.valueOr("max-area", ""));
-  const Mesh mesh = readMesh(meshPath);
-  const Labeling labels = readLabels(labelsPath, mesh);
-  SmallPieceOptions o;
-  o.maxAreaFraction = percent / 100.0;
-  o.fillHoles = !args.flag("keep-holes");
-  for (const std::string& name : args.values("keep")) {
-    const int id = labels.findLabel(name);
-    if (id < 0) throw InvalidInput(labelsPath.string() + ": --keep " + name + ": no label of that name");
-    o.keepLabels.push_back(id);
+  std::error_code ec;
+  if (fs::is_directory(first, ec)) {
+    if (!out) throw UsageError("--out OUTDIR is required (the cleaned label files go there)");
+    return runCleanLabelsFolder(args, first, percent, *out);
   }
-  const SmallPieceResult r = removeSmallPieces(mesh, labels.faceLabels, o);
-  Labeling cleaned = labels;
-  cleaned.faceLabels = r.labels;
-  writeLabels(*out, mesh, cleaned);
-  const double areaPercent = mesh.totalArea() > 0.0 ? 100.0 * r.changedArea / mesh.totalArea() : 0.0;
+  const fs::path labelsPath = args.positional(1, "LABELS");
+  if (!out) throw UsageError("--out FILE is required (the cleaned labels go there; LABELS stays as it is)");
+  rejectOutputOverInputs("--out", *out, {first.string(), labelsPath.string()});
+  const Mesh mesh = readMesh(first);
+  const Labeling labels = readLabels(labelsPath, mesh);
+  const CleanedLabels c =
+      cleanLabels(mesh, labels, labelsPath.string(), percent, !args.flag("keep-holes"), args.values("keep"), true);
+  writeLabels(*out, mesh, c.labels);
   if (args.flag("json")) {
-    nlohmann::json j{{"mesh", meshPath.string()},
-                     {"labels", labelsPath.string()},
-                     {"out", *out},
-                     {"max_area_percent", percent},
-                     {"fill_holes", o.fillHoles},
-                     {"pieces_before", r.piecesBefore},
-                     {"pieces_after", r.piecesAfter},
-                     {"pieces_removed", r.piecesRemoved},
-                     {"changed_faces", r.changedFaces},
-                     {"changed_area_percent", areaPercent},
-                     {"small_pieces_left", r.smallPiecesLeft}};
+    nlohmann::json j = cleanedJson(c);
+    j["mesh"] = first.string();
+    j["labels"] = labelsPath.string();
+    j["out"] = *out;
+    j["max_area_percent"] = percent;
+    j["fill_holes"] = !args.flag("keep-holes");
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
-  std::printf(
-      "%s: %d pieces; %d smaller than %g%% of the area took the label around them (%d faces, %.3f%% of the "
-      "area); %d small pieces left (kept, unlabelled with --keep-holes, or without a labelled neighbour); "
-      "%d pieces now\nwrote %s\n",
-      meshPath.string().c_str(), r.piecesBefore, r.piecesRemoved, percent, r.changedFaces, areaPercent,
-      r.smallPiecesLeft, r.piecesAfter, out->c_str());
+  printCleaned(first.string(), c, percent);
+  std::printf("wrote %s\n", out->c_str());
   return 0;
 }
 
@@ -517,8 +600,8 @@ int runRenameLabels(const Args& args) {
 }  // namespace
 
 PARTSCOPE_CLI_COMMAND("clean-labels",
-                      "clean-labels MESH LABELS --out FILE [--max-area PERCENT] [--keep-holes] [--keep LABEL ...] "
-                      "[--json]",
+                      "clean-labels MESH LABELS --out FILE | DIR [RESULTDIR] --out OUTDIR [--max-area PERCENT] "
+                      "[--keep-holes] [--keep LABEL ...] [--json]",
                       "Remove small pieces of a labeling: pieces under PERCENT of the area (default 0.1) take the "
                       "label they share the longest boundary with; small unlabelled holes fill unless --keep-holes; "
                       "--keep leaves a label's pieces as they are.",

@@ -332,6 +332,29 @@ class TestCliMesh : public QObject {
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("52_labels.txt"), r.err.constData());
     QVERIFY(!QFile::exists(tmp("x.json")));
+    // A folder: the specked result of 125 by name in a result folder; its other meshes have no result
+    // there and are not part of the run. The outputs may not go over the results or beside the meshes.
+    QVERIFY(QDir().mkpath(tmp("cl_result")));
+    writeLabels(tmp("cl_result/125.json").toStdString(), mesh, specked);
+    r = runCli(
+        {"clean-labels", example("octopus"), tmp("cl_result"), "--out", tmp("cl_out"), "--max-area", "1", "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonArray shapes = QJsonDocument::fromJson(r.out).object()["shapes"].toArray();
+    QCOMPARE(shapes.size(), 1);
+    QCOMPARE(shapes[0].toObject()["name"].toString(), QString("125"));
+    QCOMPARE(shapes[0].toObject()["pieces_removed"].toInt(), specks);
+    QCOMPARE(readLabels(tmp("cl_out/125.json").toStdString(), mesh).faceLabels, truth.faceLabels);
+    r = runCli({"clean-labels", example("octopus"), tmp("cl_result"), "--out", tmp("cl_result")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--out is RESULTDIR"), r.err.constData());
+    r = runCli({"clean-labels", example("octopus"), "--out", example("octopus")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is the input folder"), r.err.constData());
+    // The label files beside the meshes: each example written, none changed (ground truth has no specks).
+    r = runCli({"clean-labels", example("octopus"), "--out", tmp("cl_beside")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("pieces removed, 0 files changed"), r.out.constData());
+    QVERIFY(QFile::exists(tmp("cl_beside/125.json")));
   }
   void compareBadInput() {
     // Labels of another mesh: exit 1 naming the file; a bad --match; a missing reference.
