@@ -1,6 +1,7 @@
 #pragma once
 // Shared by the tests of label comparison (CLI `compare`, the app's Compare with labels): a copy of
-// a two-label ground truth as another method would write it, with the areas a comparison must report.
+// a two-label ground truth as another method would write it, with the areas a comparison must report;
+// and by the tests of removing small pieces (core, CLI): where single-face specks can go.
 #include <cstddef>
 #include <vector>
 
@@ -36,6 +37,26 @@ RelabelledCopy swappedCopyWithMovedFaces(const Mesh& mesh, const Labeling& truth
     }
   }
   return c;
+}
+
+// Faces deep inside their parts, where a single-face speck of another label is a piece of its own that
+// must go back to its part: labelled faces with three neighbours of their own label, none of them a
+// chosen face or next to one; every step-th face in order, at most count of them.
+inline std::vector<int> speckSites(const Mesh& mesh, const std::vector<int>& labels, int count, int step) {
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::vector<char> near(static_cast<std::size_t>(mesh.numFaces()), 0);  // a chosen face or next to one
+  std::vector<int> sites;
+  for (int f = 0; f < mesh.numFaces() && static_cast<int>(sites.size()) < count; f += step) {
+    const int l = labels[static_cast<std::size_t>(f)];
+    bool inside = l >= 0 && adj.degree(f) == 3 && !near[f];
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+      inside = inside && labels[adj.neighbours[k]] == l && !near[adj.neighbours[k]];
+    if (!inside) continue;
+    sites.push_back(f);
+    near[f] = 1;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) near[adj.neighbours[k]] = 1;
+  }
+  return sites;
 }
 
 }  // namespace partscope::test

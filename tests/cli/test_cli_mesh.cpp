@@ -282,20 +282,12 @@ class TestCliMesh : public QObject {
     const Mesh mesh = readMesh(example("octopus/125.off").toStdString());
     const Labeling truth = readLabels(example("octopus/125_labels.txt").toStdString(), mesh);
     Labeling specked = truth;
-    const FaceAdjacency& adj = mesh.adjacency();
-    std::vector<char> near(static_cast<std::size_t>(mesh.numFaces()), 0);  // a speck or next to one
-    int specks = 0, specksOfZero = 0;
-    for (int f = 0; f < mesh.numFaces() && specks < 40; f += 7) {
-      const int l = truth.faceLabels[f];
-      bool inside = l >= 0 && adj.degree(f) == 3 && !near[f];
-      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
-        inside = inside && truth.faceLabels[adj.neighbours[k]] == l && !near[adj.neighbours[k]];
-      if (!inside) continue;
-      specked.faceLabels[f] = 1 - l;
-      specksOfZero += l == 1;
-      near[f] = 1;
-      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) near[adj.neighbours[k]] = 1;
-      ++specks;
+    const std::vector<int> sites = test::speckSites(mesh, truth.faceLabels, 40, 7);
+    const int specks = static_cast<int>(sites.size());
+    int specksOfZero = 0;
+    for (int f : sites) {
+      specked.faceLabels[f] = 1 - truth.faceLabels[f];
+      specksOfZero += truth.faceLabels[f] == 1;
     }
     QCOMPARE(specks, 40);
     QVERIFY(specksOfZero > 0 && specksOfZero < specks);

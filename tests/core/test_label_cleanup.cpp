@@ -9,6 +9,7 @@
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
 #include "mesh/labels.h"
+#include "label_test_support.h"
 #include "mesh/mesh_io.h"
 #include "test_meshes.h"
 #include "test_support.h"
@@ -155,21 +156,10 @@ class TestLabelCleanup : public QObject {
     for (const char* name : {"46", "47", "52", "53", "58", "60"}) {
       const Mesh mesh = readMesh(dir / (std::string(name) + ".off"));
       const Labeling truth = readLabels(dir / (std::string(name) + "_labels.txt"), mesh);
-      const FaceAdjacency& adj = mesh.adjacency();
       std::vector<int> specked = truth.faceLabels;
-      std::vector<char> near(static_cast<std::size_t>(mesh.numFaces()), 0);
-      int specks = 0;
-      for (int f = 0; f < mesh.numFaces() && specks < 20; f += 5) {
-        const int l = truth.faceLabels[f];
-        bool inside = l >= 0 && adj.degree(f) == 3 && !near[f];
-        for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
-          inside = inside && truth.faceLabels[adj.neighbours[k]] == l && !near[adj.neighbours[k]];
-        if (!inside) continue;
-        specked[f] = (l + 1) % truth.numLabels();
-        near[f] = 1;
-        for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) near[adj.neighbours[k]] = 1;
-        ++specks;
-      }
+      const std::vector<int> sites = test::speckSites(mesh, truth.faceLabels, 20, 5);
+      const int specks = static_cast<int>(sites.size());
+      for (int f : sites) specked[f] = (truth.faceLabels[f] + 1) % truth.numLabels();
       QCOMPARE(specks, 20);
       const SmallPieceOptions o = share(0.01);
       const SmallPieceResult r = removeSmallPieces(mesh, specked, o);
