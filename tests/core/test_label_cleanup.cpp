@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
+#include <random>
 
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
@@ -184,6 +186,66 @@ class TestLabelCleanup : public QObject {
         for (const auto& [q, length] : border[p]) QCOMPARE(labelOf[q], kUnlabelled);
       }
     }
+  }
+
+  // The CGAL demo's meshes with real defects (several components, boundaries, non-manifold edges,
+  // degenerate faces): five parts by nearest seeded centroid, 1% of the faces specked with another part
+  // and 0.2% unlabelled. Every run ends; no labelled face becomes unlabelled; only faces of the input's
+  // small pieces change; a second pass changes nothing.
+  void cgalDefectMeshes() {
+    const std::filesystem::path dir = test::cgalMeshes();
+    if (!std::filesystem::is_directory(dir))
+      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
+                           .arg(QString::fromStdString(dir.string()))));
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.is_regular_file()) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    int cleaned = 0, changedMeshes = 0;
+    for (const auto& path : files) {
+      Mesh mesh;
+      try {
+        mesh = readMesh(path);
+      } catch (const Error&) {
+        continue;  // not a mesh, or one the readers reject (test_datasets checks those)
+      }
+      const int F = mesh.numFaces();
+      if (F == 0 || F > 300000) continue;  // the bench covers large meshes
+      std::mt19937 rng(3);
+      std::uniform_int_distribution<int> anyFace(0, F - 1);
+      std::vector<int> centres;
+      for (int l = 0; l < 5; ++l) centres.push_back(anyFace(rng));
+      std::vector<int> labels(static_cast<std::size_t>(F));
+      for (int f = 0; f < F; ++f) {
+        double best = std::numeric_limits<double>::infinity();
+        for (int l = 0; l < 5; ++l) {
+          const double d = (mesh.faceCentroids().row(f) - mesh.faceCentroids().row(centres[l])).squaredNorm();
+          if (d < best) {
+            best = d;
+            labels[f] = l;
+          }
+        }
+      }
+      for (int i = 0; i < F / 100; ++i) labels[anyFace(rng)] = static_cast<int>(rng() % 5);
+      for (int i = 0; i < F / 500; ++i) labels[anyFace(rng)] = kUnlabelled;
+      const std::string name = path.filename().string();
+      const SmallPieceResult r = removeSmallPieces(mesh, labels);
+      QCOMPARE(r.labels.size(), labels.size());
+      int n = 0;
+      const std::vector<int> seg = labelSegments(mesh, labels, &n);
+      std::vector<double> area(static_cast<std::size_t>(n), 0.0);
+      for (int f = 0; f < F; ++f) area[seg[f]] += mesh.faceAreas()[f];
+      for (int f = 0; f < F; ++f) {
+        if (r.labels[f] == labels[f]) continue;
+        QVERIFY2(r.labels[f] >= 0 && r.labels[f] < 5, name.c_str());
+        QVERIFY2(area[seg[f]] < 0.001 * mesh.totalArea(), name.c_str());
+      }
+      QVERIFY2(removeSmallPieces(mesh, r.labels).changedFaces == 0, name.c_str());
+      ++cleaned;
+      changedMeshes += r.changedFaces > 0;
+    }
+    qInfo("%d CGAL meshes cleaned, %d of them changed", cleaned, changedMeshes);
+    QVERIFY(cleaned >= 100);
   }
 
   void badInput() {
