@@ -32,6 +32,7 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
     auto* b = new QToolButton(this);
     b->setText(text);
     b->setToolTip(tip);
+    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);  // fill the cell: no gaps in the rows
     connect(b, &QToolButton::clicked, this, slot);
     const int i = buttons->count();
     buttons->addWidget(b, i / 4, i % 4);
