@@ -4,6 +4,7 @@
 // almost edge-on (a flat patch in the xz plane, a rod along z seen end-on) would show nothing, so
 // then the coordinate axis that sees most of the surface is used instead.
 #include <Eigen/Core>
+#include <vector>
 
 #include "mesh/mesh.h"
 
@@ -29,5 +30,18 @@ AxisView homeAxisView(const Mesh& mesh);
 // with +z up, so +x stays to the right in both, as in homeAxisView's y view.
 enum class AxisSide { Front, Back, Right, Left, Top, Bottom };
 AxisView axisView(AxisSide side);
+
+// A close view of some faces from the side they face (View > Go to the next small piece): looking
+// against their area-weighted mean normal; view up the file axis most perpendicular to that (y, then z,
+// then x on a tie), made perpendicular; the box to fit is centred on their area-weighted centroid and
+// holds them, at least minExtent x the mesh's bounding diagonal wide on each axis, so their
+// surroundings show too. Faces whose normals cancel (or have no area) are looked at along the front
+// view. Pre: faces are ids of the mesh, not empty. Throws InvalidInput. Threading: pure.
+struct FacesView {
+  Eigen::Vector3d direction{0.0, 0.0, -1.0};  // camera -> focal point, unit
+  Eigen::Vector3d up{0.0, 1.0, 0.0};          // unit, perpendicular to direction
+  Eigen::Vector3d boxMin, boxMax;             // what the camera fits
+};
+FacesView facesView(const Mesh& mesh, const std::vector<int>& faces, double minExtent = 0.05);
 
 }  // namespace partscope

@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <thread>
 
@@ -170,6 +171,7 @@ class TestGeometry : public QObject {
   void homeViewAvoidsEdgeOn();
   void axisViewsAreTheSixSides_data();
   void axisViewsAreTheSixSides();
+  void facesViewLooksAtTheFacesFromOutside();
 
   // ------------------------------------------------------------------------- meshes with defects
   void defectMeshes_data();
@@ -1244,6 +1246,39 @@ void TestGeometry::axisViewsAreTheSixSides() {
   if (side == int(AxisSide::Front)) QVERIFY(home.direction == v.direction && home.up == v.up && home.axis == v.axis);
   const AxisView fromTop = homeAxisView(box(1, 0.001, 1, 2));
   if (side == int(AxisSide::Top)) QVERIFY(fromTop.direction == v.direction && fromTop.up == v.up);
+}
+
+// A box's top faces are seen from above (looking down -y, up the z axis), one face of the x = 2 wall
+// from +x with +y up; the box holds the faces and is at least minExtent x the diagonal wide; the whole
+// closed box (normals cancel) is seen from the front; bad input.
+void TestGeometry::facesViewLooksAtTheFacesFromOutside() {
+  const Mesh m = box(2.0, 1.0, 3.0, 2);
+  std::vector<int> top, wall;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    if (std::abs(m.faceCentroids()(f, 1) - 1.0) < 1e-12) top.push_back(f);
+    if (std::abs(m.faceCentroids()(f, 0) - 2.0) < 1e-12 && wall.empty()) wall.push_back(f);
+  }
+  QVERIFY(!top.empty() && wall.size() == 1);
+  const FacesView t = facesView(m, top);
+  QVERIFY((t.direction - Eigen::Vector3d(0, -1, 0)).norm() < 1e-12);
+  QVERIFY((t.up - Eigen::Vector3d(0, 0, 1)).norm() < 1e-12);
+  QVERIFY(std::abs(t.boxMin.y() - (1.0 - 0.025 * m.boundingDiagonal())) < 1e-12);  // a flat patch, grown
+  QVERIFY(std::abs(t.boxMin.x()) < 1e-12 && std::abs(t.boxMax.z() - 3.0) < 1e-12);
+  const FacesView w = facesView(m, wall, 0.2);
+  QVERIFY((w.direction - Eigen::Vector3d(-1, 0, 0)).norm() < 1e-12);
+  QVERIFY((w.up - Eigen::Vector3d(0, 1, 0)).norm() < 1e-12);
+  QVERIFY(((w.boxMax - w.boxMin).array() >= 0.2 * m.boundingDiagonal() - 1e-12).all());
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d p = m.vertex(m.faces()(wall[0], k));
+    QVERIFY((p.array() >= w.boxMin.array() - 1e-12).all() && (p.array() <= w.boxMax.array() + 1e-12).all());
+  }
+  std::vector<int> all(static_cast<std::size_t>(m.numFaces()));
+  std::iota(all.begin(), all.end(), 0);
+  const FacesView a = facesView(m, all);
+  QCOMPARE(a.direction, Eigen::Vector3d(0, 0, -1));
+  QVERIFY((a.boxMin - m.boundsMin()).norm() < 1e-12 && (a.boxMax - m.boundsMax()).norm() < 1e-12);
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, facesView(m, {}));
+  QVERIFY_THROWS_EXCEPTION(InvalidInput, facesView(m, {m.numFaces()}));
 }
 
 QTEST_GUILESS_MAIN(TestGeometry)
