@@ -45,19 +45,46 @@ struct PieceGraph {
   }
 };
 
+void checkInput(const char* what, const Mesh& mesh, const std::vector<int>& faceLabels, double maxAreaFraction) {
+  const int F = mesh.numFaces();
+  if (static_cast<int>(faceLabels.size()) != F)
+    throw InvalidInput(std::string(what) + ": " + std::to_string(faceLabels.size()) + " labels for " +
+                       std::to_string(F) + " faces");
+  for (int l : faceLabels)
+    if (l < kUnlabelled) throw InvalidInput(std::string(what) + ": label id " + std::to_string(l) + " (ids are >= -1)");
+  if (!(maxAreaFraction >= 0.0 && maxAreaFraction < 1.0))
+    throw InvalidInput(std::string(what) + ": the area share must be in [0, 1), got " +
+                       std::to_string(maxAreaFraction));
+}
+
 }  // namespace
+
+std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels, double maxAreaFraction,
+                                        const std::vector<int>& skipLabels) {
+  checkInput("findSmallPieces", mesh, faceLabels, maxAreaFraction);
+  int n = 0;
+  const std::vector<int> seg = labelSegments(mesh, faceLabels, &n);
+  std::vector<LabelPiece> pieces(static_cast<std::size_t>(n));
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    LabelPiece& p = pieces[seg[f]];
+    p.label = faceLabels[f];
+    p.area += mesh.faceAreas()[f];
+    p.faces.push_back(f);
+  }
+  const double minArea = maxAreaFraction * mesh.totalArea();
+  std::erase_if(pieces, [&](const LabelPiece& p) {
+    return !(p.area < minArea) || std::find(skipLabels.begin(), skipLabels.end(), p.label) != skipLabels.end();
+  });
+  // labelSegments numbers the pieces by their first face, so a stable sort keeps equal areas in that order.
+  std::stable_sort(pieces.begin(), pieces.end(),
+                   [](const LabelPiece& a, const LabelPiece& b) { return a.area < b.area; });
+  return pieces;
+}
 
 SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels,
                                    const SmallPieceOptions& options, const RunControl& control) {
   const int F = mesh.numFaces();
-  if (static_cast<int>(faceLabels.size()) != F)
-    throw InvalidInput("removeSmallPieces: " + std::to_string(faceLabels.size()) + " labels for " + std::to_string(F) +
-                       " faces");
-  for (int l : faceLabels)
-    if (l < kUnlabelled) throw InvalidInput("removeSmallPieces: label id " + std::to_string(l) + " (ids are >= -1)");
-  if (!(options.maxAreaFraction >= 0.0 && options.maxAreaFraction < 1.0))
-    throw InvalidInput("removeSmallPieces: the area share must be in [0, 1), got " +
-                       std::to_string(options.maxAreaFraction));
+  checkInput("removeSmallPieces", mesh, faceLabels, options.maxAreaFraction);
   const auto listed = [](const std::vector<int>& list, int l) {
     return std::find(list.begin(), list.end(), l) != list.end();
   };

@@ -9,6 +9,7 @@
 // co-segmentation's stage 2 does the same to its candidate segments (mergeSmallSegments).
 #include <vector>
 
+#include "mesh/labels.h"
 #include "mesh/mesh.h"
 #include "util/run_control.h"
 
@@ -37,6 +38,17 @@ struct SmallPieceResult {
                              // with no labelled neighbour they may join (a component of their own, a speck
                              // inside an unlabelled region)
 };
+
+// The pieces under maxAreaFraction of the mesh's area (View > Go to the next small piece): smallest first,
+// ties by their first face. Pieces of a label in skipLabels are left out (the app's hidden labels).
+// Pre: as removeSmallPieces. Throws InvalidInput. Threading: safe from any thread on a const mesh.
+struct LabelPiece {
+  int label = kUnlabelled;
+  double area = 0.0;       // mesh units squared
+  std::vector<int> faces;  // ascending
+};
+std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels, double maxAreaFraction,
+                                        const std::vector<int>& skipLabels = {});
 
 // Reassigns every small piece to the label of its longest-boundary labelled neighbour (boundary length
 // summed over the shared edges; ties: the smaller label id), repeatedly, smallest piece first, until no

@@ -248,6 +248,31 @@ class TestLabelCleanup : public QObject {
     QVERIFY(cleaned >= 100);
   }
 
+  // The small pieces to step through: smallest first (ties by first face), each with its label, area and
+  // faces; hidden labels left out; nothing at a share no piece is below.
+  void smallPiecesAreFoundSmallestFirst() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    std::vector<int> labels = halves(0, 1);
+    setCell(labels, 7, 5, kUnlabelled);  // one cell, a hole
+    setCell(labels, 2, 2, 1);            // two cells
+    setCell(labels, 2, 3, 1);
+    setCell(labels, 1, 7, 2);  // one cell (faces 142-143, after the hole's 114-115)
+    const std::vector<LabelPiece> p = findSmallPieces(mesh, labels, 0.05);
+    QCOMPARE(p.size(), std::size_t(3));
+    QCOMPARE(p[0].area, 1.0);
+    QCOMPARE(p[1].area, 1.0);
+    QCOMPARE(p[2].area, 2.0);
+    QCOMPARE(p[0].label, kUnlabelled);  // faces 114-115 come before 142-143
+    QCOMPARE(p[0].faces, (std::vector<int>{114, 115}));
+    QCOMPARE(p[1].label, 2);
+    QCOMPARE(p[2].label, 1);
+    QCOMPARE(p[2].faces.size(), std::size_t(4));
+    QCOMPARE(findSmallPieces(mesh, labels, 0.05, {1, kUnlabelled}).size(), std::size_t(1));
+    QVERIFY(findSmallPieces(mesh, labels, 0.01).empty());
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, findSmallPieces(mesh, labels, 1.0));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, findSmallPieces(mesh, std::vector<int>(3, 0), 0.05));
+  }
+
   void badInput() {
     const Mesh mesh = test::planeGrid(kN, kN);
     const std::vector<int> labels = halves(0, 1);
