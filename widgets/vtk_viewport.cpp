@@ -154,6 +154,19 @@ void VtkViewport::lookAlong(const std::array<double, 3>& direction, const std::a
   update();
 }
 
+void VtkViewport::lookAt(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
+                         const std::array<double, 3>& direction, const std::array<double, 3>& up) {
+  watchCamera();
+  vtkCamera* cam = m_renderer->GetActiveCamera();
+  cam->SetPosition(-direction[0], -direction[1], -direction[2]);
+  cam->SetFocalPoint(0, 0, 0);
+  cam->SetViewUp(up[0], up[1], up[2]);
+  double bounds[6] = {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]};
+  m_renderer->ResetCamera(bounds);
+  m_renderer->ResetCameraClippingRange();
+  update();
+}
+
 QPointF VtkViewport::toDisplay(const QPointF& p) const {
   const double r = devicePixelRatioF();
   const double hDevice = std::round(height() * r);

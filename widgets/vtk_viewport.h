@@ -44,6 +44,10 @@ class VtkViewport : public QOpenGLWidget {
   // Camera to fit the visible props, looking along direction with view up up (unit, perpendicular),
   // e.g. the six sides of View > Look from (core/geometry/view_direction.h). The home view is kept.
   void lookAlong(const std::array<double, 3>& direction, const std::array<double, 3>& up);
+  // The same, fitted to the box [lo, hi] instead of the visible props (a close view of some faces:
+  // core facesView); the clipping range still covers every visible prop.
+  void lookAt(const std::array<double, 3>& lo, const std::array<double, 3>& hi, const std::array<double, 3>& direction,
+              const std::array<double, 3>& up);
   // The direction resetView looks along and its view up (unit, perpendicular; not applied until
   // the next resetView).
   void setHomeView(const std::array<double, 3>& direction, const std::array<double, 3>& up);
