@@ -44,6 +44,7 @@
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
 #include "mesh/export.h"
+#include "mesh/label_cleanup.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "set_overview.h"
@@ -129,7 +130,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (m_areaAction && m_areaAction->isChecked()) showFaceAreas();  // the new mesh's areas
     if (m_dihedralAction && m_dihedralAction->isChecked()) showDihedral();
     // Picks and the bilateral map belong to the previous mesh.
-    m_pickedFace = m_previousPickedFace = -1;
+    m_pickedFace = m_previousPickedFace = m_smallPiece = -1;
     if (m_bilateralAction && m_bilateralAction->isChecked()) m_bilateralAction->setChecked(false);
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
@@ -555,6 +556,10 @@ void MainWindow::buildViewMenu() {
       m_view->lookAlong({v.direction.x(), v.direction.y(), v.direction.z()}, {v.up.x(), v.up.y(), v.up.z()});
     });
   }
+  // Specks are sub-pixel on a large mesh: step through them (Edit > Remove small pieces removes them).
+  viewMenu->addAction(tr("Go to the &next small piece"), QKeySequence("N"), this, [this] { goToSmallPiece(+1); });
+  viewMenu->addAction(tr("Go to the pre&vious small piece"), QKeySequence("Shift+N"), this,
+                      [this] { goToSmallPiece(-1); });
   viewMenu->addSeparator();
   viewMenu->addAction(tr("Set &overview..."), QKeySequence("Ctrl+G"), this, &MainWindow::setOverviewCommand);
 }
@@ -1016,6 +1021,47 @@ int MainWindow::removeSmallPiecesNow(double percent, bool fillHoles) {
     QMessageBox::warning(this, tr("Remove small pieces"), QString::fromStdString(e.what()));
     return 0;
   }
+}
+
+int MainWindow::goToSmallPiece(int step) {
+  if (!m_doc->hasMesh()) return -1;
+  const double percent =
+      openSettings()->value("tools/smallPiecePercent", 100.0 * SmallPieceOptions{}.maxAreaFraction).toDouble();
+  std::vector<int> hidden;
+  const std::vector<char> isHidden = m_doc->hiddenLabels();
+  for (std::size_t l = 0; l < isHidden.size(); ++l)
+    if (isHidden[l]) hidden.push_back(static_cast<int>(l));
+  std::vector<LabelPiece> pieces;
+  try {
+    pieces = findSmallPieces(*m_doc->mesh(), m_doc->faceLabels(), percent / 100.0, hidden);
+  } catch (const Error& e) {  // a remembered share outside [0, 100)
+    m_statusText->setText(QString::fromStdString(e.what()));
+    return -1;
+  }
+  const QString share = QString::number(percent, 'g', 3);
+  if (pieces.empty()) {
+    m_smallPiece = -1;
+    m_statusText->setText(tr("No piece under %1% of the surface").arg(share));
+    return -1;
+  }
+  const int n = static_cast<int>(pieces.size());
+  m_smallPiece = m_smallPiece < 0 ? (step > 0 ? 0 : n - 1) : ((m_smallPiece + step) % n + n) % n;
+  const LabelPiece& p = pieces[static_cast<std::size_t>(m_smallPiece)];
+  const FacesView v = facesView(*m_doc->mesh(), p.faces);
+  m_view->lookAt({v.boxMin.x(), v.boxMin.y(), v.boxMin.z()}, {v.boxMax.x(), v.boxMax.y(), v.boxMax.z()},
+                 {v.direction.x(), v.direction.y(), v.direction.z()}, {v.up.x(), v.up.y(), v.up.z()});
+  const QString label = p.label < 0
+                            ? tr("unlabelled")
+                            : QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(p.label)]);
+  const QString faces = p.faces.size() == 1 ? tr("1 face") : tr("%1 faces").arg(p.faces.size());
+  m_statusText->setText(tr("Small piece %1 of %2: %3, %4, %5% of the surface (under %6%; N / Shift+N: next / "
+                           "previous, Shift+S removes them)")
+                            .arg(m_smallPiece + 1)
+                            .arg(n)
+                            .arg(label, faces)
+                            .arg(100.0 * p.area / m_doc->mesh()->totalArea(), 0, 'f', 3)
+                            .arg(share));
+  return m_smallPiece;
 }
 
 void MainWindow::openPath(const QString& path) {

@@ -109,6 +109,11 @@ class MainWindow : public QMainWindow {
   void removeSmallPiecesCommand();
   // The same without the dialog; returns the faces changed.
   int removeSmallPiecesNow(double percent, bool fillHoles);
+  // View > Go to the next / previous small piece (N, Shift+N): the camera looks at the next piece under
+  // the remembered share of Remove small pieces (core findSmallPieces: smallest first; hidden labels'
+  // pieces left out) from the side it faces (core facesView), and the status bar names it. Returns the
+  // piece's index (0-based) in that list, or -1 when there is none.
+  int goToSmallPiece(int step);
   // " (N faces of locked or hidden labels left as they were)" after a face-wise edit that left some, else
   // empty.
   QString lockedNote() const;
@@ -345,6 +350,7 @@ class MainWindow : public QMainWindow {
   enum class ScalarView { None, Area, Dihedral };
   RecoveryPolicy m_recovery = RecoveryPolicy::Ask;
   int m_pickedFace = -1;  // last face picked with the Pick tool
+  int m_smallPiece = -1;  // the piece goToSmallPiece showed last, in its list
   // The last SDF computed (for the Pick tool's read-out) and the mesh it belongs to.
   std::shared_ptr<const Mesh> m_sdfMesh;
   std::vector<double> m_sdf, m_sdfNormalised;     // per face: mesh units / [0, 1]

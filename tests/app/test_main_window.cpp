@@ -1403,6 +1403,65 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->faceLabels(), specked);
   }
 
+  // View > Go to the next small piece (N, Shift+N): the camera looks at each speck from the side it
+  // faces (the face under the view's centre is the speck), in turn and round again; hidden labels'
+  // specks are left out; after Remove small pieces there is none to go to.
+  void goToTheSmallPieces() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("goto.off", 3));
+    app::LabelDocument* doc = w.document();
+    const Mesh& mesh = *doc->mesh();
+    const int east = doc->addLabel("east"), west = doc->addLabel("west");
+    std::vector<int> e, wFaces;
+    for (int f = 0; f < mesh.numFaces(); ++f) (mesh.faceCentroids()(f, 0) > 0.0 ? e : wFaces).push_back(f);
+    doc->paintFaces(e, east);
+    doc->paintFaces(wFaces, west);
+    // One face near each pole of y: both deep inside their half, on opposite sides of the ball.
+    std::vector<int> byY(static_cast<std::size_t>(mesh.numFaces()));
+    std::iota(byY.begin(), byY.end(), 0);
+    std::sort(byY.begin(), byY.end(), [&](int f, int g) {
+      const auto key = [&](int h) { return mesh.faceCentroids()(h, 1) - std::abs(mesh.faceCentroids()(h, 0)); };
+      return key(f) > key(g);
+    });
+    const int a = *std::find_if(byY.begin(), byY.end(), [&](int f) { return mesh.faceCentroids()(f, 0) > 0.3; });
+    const int b = *std::find_if(byY.rbegin(), byY.rend(), [&](int f) { return mesh.faceCentroids()(f, 0) < -0.3; });
+    doc->paintFaces({a}, west);  // a speck of west in the east half
+    doc->paintFaces({b}, east);
+    MainWindow::openSettings()->setValue("tools/smallPiecePercent", 1.0);
+    QAction* next = actionNamed(w, "Go to the &next small piece");
+    QAction* previous = actionNamed(w, "Go to the pre&vious small piece");
+    QVERIFY(next && previous);
+    QCOMPARE(next->shortcut(), QKeySequence("N"));
+    QCOMPARE(previous->shortcut(), QKeySequence("Shift+N"));
+    QLabel* status = w.findChild<QLabel*>("statusText");
+    const auto centreFace = [&] {
+      return w.view()->pickFace(QPointF(w.view()->width() / 2.0, w.view()->height() / 2.0));
+    };
+    const int first = std::min(a, b), second = std::max(a, b);  // equal areas: in face order
+    next->trigger();
+    QVERIFY2(status->text().startsWith("Small piece 1 of 2: "), qPrintable(status->text()));
+    QVERIFY2(status->text().contains(", 1 face, "), qPrintable(status->text()));
+    QCOMPARE(centreFace(), first);
+    next->trigger();
+    QVERIFY(status->text().startsWith("Small piece 2 of 2: "));
+    QCOMPARE(centreFace(), second);
+    next->trigger();
+    QCOMPARE(centreFace(), first);
+    previous->trigger();
+    QCOMPARE(centreFace(), second);
+    // Hiding east leaves the speck of east (b) out.
+    doc->setLabelHidden(east, true);
+    next->trigger();
+    QVERIFY2(status->text().startsWith("Small piece 1 of 1: west"), qPrintable(status->text()));
+    QCOMPARE(centreFace(), a);
+    doc->showAllLabels();
+    QVERIFY(w.removeSmallPiecesNow(1.0, true) == 2);
+    next->trigger();
+    QVERIFY2(status->text().startsWith("No piece under 1% of the surface"), qPrintable(status->text()));
+  }
+
   // View > Hide or show the selected label (H, the palette's Hide) hides the label's faces in the view
   // (the brush then reaches the faces behind them), the row says "hidden", painting with a hidden label
   // is refused in the status bar, and Show all labels (Alt+H) shows it again.
