@@ -43,6 +43,13 @@ std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath
 // info DIR: a dataset check. Per mesh of the folder: faces, components, holes, non-manifold and
 // degenerate elements, its label file (found by name) and the share of its area left unlabelled,
 // or why it cannot be used; then the label vocabulary with the number of shapes that have each label.
+// Pieces under this share of the area (SmallPieceOptions' default, in percent) are counted by info, so a
+// dataset check shows the labelings clean-labels would change.
+const double kSmallPiecePercent = 100.0 * SmallPieceOptions{}.maxAreaFraction;
+int smallPieceCount(const Mesh& mesh, const Labeling& labels) {
+  return static_cast<int>(findSmallPieces(mesh, labels.faceLabels, kSmallPiecePercent / 100.0).size());
+}
+
 // What a readable mesh with nothing to work on gets instead of its label column: every method skips it.
 constexpr const char* kNoUsableFaces = "unusable: no faces or zero area (every method skips it)";
 
@@ -56,13 +63,14 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
     const ShapeEntry* e;
     MeshReport r;
     double unlabelledShare = 0.0;  // of the area, when labelled
+    int smallPieces = 0;           // pieces under kSmallPiecePercent of the area, when labelled
     bool noSurface = false;        // readable, but no faces or zero area: every method skips it
   };
   std::vector<Row> rows;
   std::vector<int> shapesWith(set.vocabulary.size(), 0);
   int readable = 0, labelled = 0, problems = 0;
   for (const ShapeEntry& e : set.shapes) {
-    Row row{&e, {}, 0.0, false};
+    Row row{&e, {}, 0.0, 0, false};
     if (e.loaded) {
       ++readable;
       row.r = computeMeshReport(e.mesh);
@@ -71,6 +79,7 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
         ++labelled;
         const LabelStatistics st = computeLabelStatistics(e.mesh, *e.labels);
         row.unlabelledShare = row.r.totalArea > 0 ? st.unlabelledArea / row.r.totalArea : 0.0;
+        row.smallPieces = smallPieceCount(e.mesh, *e.labels);
         for (std::size_t k = 0; k < st.labels.size() && k < shapesWith.size(); ++k)
           shapesWith[k] += st.labels[k].faces > 0 ? 1 : 0;
       }
@@ -101,7 +110,10 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
       }
       sj["labels_file"] = e.labelPath ? nlohmann::json(e.labelPath->string()) : nlohmann::json(nullptr);
       if (!e.labelError.empty()) sj["labels_error"] = e.labelError;
-      if (e.labels) sj["unlabelled_area_percent"] = 100.0 * row.unlabelledShare;
+      if (e.labels) {
+        sj["unlabelled_area_percent"] = 100.0 * row.unlabelledShare;
+        sj["small_pieces"] = row.smallPieces;
+      }
       j["shapes"].push_back(sj);
     }
     j["vocabulary"] = nlohmann::json::array();
@@ -125,6 +137,8 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
       char share[32];
       std::snprintf(share, sizeof share, " (%.1f%%)", 100.0 * row.unlabelledShare);
       labels = e.labelPath->filename().string() + share;
+      if (row.smallPieces > 0)
+        labels += ", " + std::to_string(row.smallPieces) + (row.smallPieces == 1 ? " small piece" : " small pieces");
     } else if (!e.labelError.empty()) {
       labels = "unusable: " + e.labelError;
     }
@@ -140,6 +154,11 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
   }
   if (problems > 0)
     std::printf("%d shapes cannot be read, have no faces or have unusable labels (see above)\n", problems);
+  int specked = 0;
+  for (const Row& row : rows) specked += row.smallPieces > 0;
+  if (specked > 0)
+    std::printf("%d %s pieces under %g%% of the area (clean-labels DIR --out OUTDIR removes them)\n", specked,
+                specked == 1 ? "labeling has" : "labelings have", kSmallPiecePercent);
   return 0;
 }
 
@@ -173,9 +192,13 @@ int runInfo(const Args& args) {
       const LabelStatistics st = computeLabelStatistics(file.mesh, *labels);
       j["labels_file"] = source;
       j["labels"] = nlohmann::json::array();
-      for (const auto& l : st.labels) j["labels"].push_back({{"name", l.name}, {"faces", l.faces}, {"area", l.area}});
+      for (const auto& l : st.labels)
+        j["labels"].push_back({{"name", l.name}, {"faces", l.faces}, {"area", l.area}, {"pieces", l.pieces}});
       j["unlabelled_faces"] = st.unlabelledFaces;
       j["unlabelled_area"] = st.unlabelledArea;
+      j["unlabelled_pieces"] = st.unlabelledPieces;
+      j["small_pieces"] = smallPieceCount(file.mesh, *labels);
+      j["small_piece_percent"] = kSmallPiecePercent;
     }
     printJson(j.dump(2));
     return 0;
@@ -185,12 +208,16 @@ int runInfo(const Args& args) {
   if (labels) {
     const LabelStatistics st = computeLabelStatistics(file.mesh, *labels);
     std::printf("labels from %s:\n", source.c_str());
-    std::printf("  %-24s %10s %14s %8s\n", "label", "faces", "area", "area %");
+    std::printf("  %-24s %10s %14s %8s %7s\n", "label", "faces", "area", "area %", "pieces");
     for (const auto& l : st.labels)
-      std::printf("  %s %10d %14.6g %7.2f%%\n", padRight(l.name, 24).c_str(), l.faces, l.area,
-                  r.totalArea > 0 ? 100.0 * l.area / r.totalArea : 0.0);
-    std::printf("  %-24s %10d %14.6g %7.2f%%\n", "(unlabelled)", st.unlabelledFaces, st.unlabelledArea,
-                r.totalArea > 0 ? 100.0 * st.unlabelledArea / r.totalArea : 0.0);
+      std::printf("  %s %10d %14.6g %7.2f%% %7d\n", padRight(l.name, 24).c_str(), l.faces, l.area,
+                  r.totalArea > 0 ? 100.0 * l.area / r.totalArea : 0.0, l.pieces);
+    std::printf("  %-24s %10d %14.6g %7.2f%% %7d\n", "(unlabelled)", st.unlabelledFaces, st.unlabelledArea,
+                r.totalArea > 0 ? 100.0 * st.unlabelledArea / r.totalArea : 0.0, st.unlabelledPieces);
+    const int small = smallPieceCount(file.mesh, *labels);
+    if (small > 0)
+      std::printf("small pieces (under %g%% of the area): %d; clean-labels gives them the label around them\n",
+                  kSmallPiecePercent, small);
   } else {
     std::printf("labels: none found\n");
   }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "mesh/export.h"
 #include "mesh/mesh_io.h"
 #include "mesh/text_scanner.h"
 #include "util/atomic_file.h"
@@ -358,6 +359,15 @@ LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels)
       ++st.labels[static_cast<std::size_t>(l)].faces;
       st.labels[static_cast<std::size_t>(l)].area += mesh.faceAreas()[f];
     }
+  }
+  int n = 0;
+  const std::vector<int> seg = labelSegments(mesh, labels.faceLabels, &n);
+  std::vector<char> counted(static_cast<std::size_t>(n), 0);
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    if (counted[seg[f]]) continue;
+    counted[seg[f]] = 1;
+    const int l = labels.faceLabels[static_cast<std::size_t>(f)];
+    ++(l < 0 ? st.unlabelledPieces : st.labels[static_cast<std::size_t>(l)].pieces);
   }
   return st;
 }

@@ -75,11 +75,13 @@ struct LabelStat {
   std::string name;
   int faces = 0;
   double area = 0.0;
+  int pieces = 0;  // edge-connected pieces of the label's faces (labelSegments)
 };
 struct LabelStatistics {
   std::vector<LabelStat> labels;  // per label id
   int unlabelledFaces = 0;
   double unlabelledArea = 0.0;
+  int unlabelledPieces = 0;
 };
 LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels);
 

@@ -40,6 +40,39 @@ class TestCliMesh : public QObject {
     QCOMPARE(faces, 2682);
   }
 
+  // info counts each label's pieces and the pieces under 0.1% of the area (what clean-labels would
+  // change), for one mesh and in a dataset check: the octopus's ground truth (body 1 piece, legs 3) with
+  // 12 single-face specks inside its parts.
+  void infoCountsPieces() {
+    const Mesh mesh = readMesh(example("octopus/125.off").toStdString());
+    const Labeling truth = readLabels(example("octopus/125_labels.txt").toStdString(), mesh);
+    Labeling specked = truth;
+    int small = 0;
+    for (int f : test::speckSites(mesh, truth.faceLabels, 12, 11)) {
+      specked.faceLabels[f] = 1 - truth.faceLabels[f];
+      small += mesh.faceAreas()[f] < 0.001 * mesh.totalArea();
+    }
+    QVERIFY(small > 0);
+    QDir().mkpath(tmp("pieces"));
+    for (const char* f : {"124.off", "124_labels.txt", "125.off"})
+      QVERIFY(QFile::copy(example((std::string("octopus/") + f).c_str()), tmp("pieces/") + f));
+    writeLabels(tmp("pieces/125.json").toStdString(), mesh, specked);
+    CliRun r = runCli({"info", tmp("pieces/125.off"), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    int pieces = j["unlabelled_pieces"].toInt();
+    for (const auto& l : j["labels"].toArray()) pieces += l.toObject()["pieces"].toInt();
+    QCOMPARE(pieces, 4 + 12);
+    QCOMPARE(j["small_pieces"].toInt(), small);
+    r = runCli({"info", example("octopus/125.off"), "--json"});
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["small_pieces"].toInt(), 0);
+    r = runCli({"info", tmp("pieces")});
+    QCOMPARE(r.code, 0);
+    const QByteArray row = QByteArray::number(small) + (small == 1 ? " small piece" : " small pieces");
+    QVERIFY2(r.out.contains("125.json (0.0%), " + row), r.out.constData());
+    QVERIFY2(r.out.contains("1 labeling has pieces under 0.1% of the area"), r.out.constData());
+  }
+
   void infoText() {
     const CliRun r = runCli({"info", example("octopus/125.off")});
     QCOMPARE(r.code, 0);

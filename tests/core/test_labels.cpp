@@ -228,6 +228,16 @@ class TestLabels : public QObject {
     QVERIFY(std::abs(st.labels[0].area - 1.0) < 1e-12);
     QCOMPARE(st.labels[1].faces, 8);
     QCOMPARE(st.unlabelledFaces, 2);
+    // The bottom (z = 0), the unlabelled top (z = 1) and the ring of four sides are one piece each;
+    // given the bottom's label, the top is a second piece of it (the two share no edge).
+    QCOMPARE(st.labels[0].pieces, 1);
+    QCOMPARE(st.labels[1].pieces, 1);
+    QCOMPARE(st.unlabelledPieces, 1);
+    Labeling both = cubeLabels();
+    both.faceLabels[2] = both.faceLabels[3] = 0;
+    const LabelStatistics two = computeLabelStatistics(test::unitCube(), both);
+    QCOMPARE(two.labels[0].pieces, 2);
+    QCOMPARE(two.unlabelledPieces, 0);
   }
 
   void writeRejectsMismatchAndKeepsOldFile() {
