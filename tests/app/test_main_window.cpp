@@ -96,6 +96,15 @@ class TestMainWindow : public QObject {
   QTemporaryDir m_settings;  // the only place these tests' settings go
   QTemporaryDir m_data;
 
+  // The faces with a centroid above 0 along axis take label positive, the others negative.
+  static void paintHalves(app::LabelDocument* doc, int axis, int positive, int negative) {
+    const Mesh& mesh = *doc->mesh();
+    std::vector<int> above, below;
+    for (int f = 0; f < mesh.numFaces(); ++f) (mesh.faceCentroids()(f, axis) > 0.0 ? above : below).push_back(f);
+    doc->paintFaces(above, positive);
+    doc->paintFaces(below, negative);
+  }
+
   QString writeBall(const QString& name, int level = 2) {
     const QString path = m_data.path() + "/" + name;
     writeMesh(path.toStdString(), test::icosphere(level));
@@ -1317,10 +1326,7 @@ class TestMainWindow : public QObject {
     app::LabelDocument* doc = w.document();
     const Mesh& mesh = *doc->mesh();
     const int top = doc->addLabel("top"), bottom = doc->addLabel("bottom");
-    std::vector<int> up, down;
-    for (int f = 0; f < mesh.numFaces(); ++f) (mesh.faceCentroids()(f, 2) > 0.0 ? up : down).push_back(f);
-    doc->paintFaces(up, top);
-    doc->paintFaces(down, bottom);
+    paintHalves(doc, 2, top, bottom);
     const std::vector<int> clean = doc->faceLabels();
     // The two faces nearest the poles (deep inside their halves) and one more near the top pole.
     std::vector<int> byHeight(static_cast<std::size_t>(mesh.numFaces()));
@@ -1414,10 +1420,7 @@ class TestMainWindow : public QObject {
     app::LabelDocument* doc = w.document();
     const Mesh& mesh = *doc->mesh();
     const int east = doc->addLabel("east"), west = doc->addLabel("west");
-    std::vector<int> e, wFaces;
-    for (int f = 0; f < mesh.numFaces(); ++f) (mesh.faceCentroids()(f, 0) > 0.0 ? e : wFaces).push_back(f);
-    doc->paintFaces(e, east);
-    doc->paintFaces(wFaces, west);
+    paintHalves(doc, 0, east, west);
     // One face near each pole of y: both deep inside their half, on opposite sides of the ball.
     std::vector<int> byY(static_cast<std::size_t>(mesh.numFaces()));
     std::iota(byY.begin(), byY.end(), 0);
