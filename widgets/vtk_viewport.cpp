@@ -144,25 +144,25 @@ void VtkViewport::setHomeView(const std::array<double, 3>& direction, const std:
 void VtkViewport::resetView() { lookAlong(m_homeDirection, m_homeUp); }
 
 void VtkViewport::lookAlong(const std::array<double, 3>& direction, const std::array<double, 3>& up) {
-  watchCamera();
-  vtkCamera* cam = m_renderer->GetActiveCamera();
-  cam->SetPosition(-direction[0], -direction[1], -direction[2]);
-  cam->SetFocalPoint(0, 0, 0);
-  cam->SetViewUp(up[0], up[1], up[2]);
-  m_renderer->ResetCamera();
-  m_renderer->ResetCameraClippingRange();
-  update();
+  aimCamera(direction, up, nullptr);
 }
 
 void VtkViewport::lookAt(const std::array<double, 3>& lo, const std::array<double, 3>& hi,
                          const std::array<double, 3>& direction, const std::array<double, 3>& up) {
+  double bounds[6] = {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]};
+  aimCamera(direction, up, bounds);
+}
+
+void VtkViewport::aimCamera(const std::array<double, 3>& direction, const std::array<double, 3>& up, double* bounds) {
   watchCamera();
   vtkCamera* cam = m_renderer->GetActiveCamera();
   cam->SetPosition(-direction[0], -direction[1], -direction[2]);
   cam->SetFocalPoint(0, 0, 0);
   cam->SetViewUp(up[0], up[1], up[2]);
-  double bounds[6] = {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]};
-  m_renderer->ResetCamera(bounds);
+  if (bounds)
+    m_renderer->ResetCamera(bounds);
+  else
+    m_renderer->ResetCamera();  // the visible props (and VTK's own check for an empty scene)
   m_renderer->ResetCameraClippingRange();
   update();
 }

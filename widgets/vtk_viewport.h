@@ -100,6 +100,9 @@ class VtkViewport : public QOpenGLWidget {
   static void onWindowEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
   static void onInteractorEvent(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
   static void onCameraModified(vtkObject* caller, unsigned long eventId, void* clientData, void* callData);
+  // lookAlong / lookAt: the camera along direction with view up, fitted to bounds (xmin, xmax, ymin, ...)
+  // or, when null, to the visible props.
+  void aimCamera(const std::array<double, 3>& direction, const std::array<double, 3>& up, double* bounds);
   void watchCamera();
   void finalizeVtk();
   void bumpView();
