@@ -275,9 +275,16 @@ SmallPieceResult LabelDocument::previewSmallPieces(double maxAreaFraction, bool 
 
 SmallPieceResult LabelDocument::removeSmallPieces(double maxAreaFraction, bool fillHoles) {
   SmallPieceResult r = previewSmallPieces(maxAreaFraction, fillHoles);
-  m_leftAlone = 0;
-  if (r.changedFaces > 0) pushLabelChanges(r.labels, tr("Remove small pieces"));  // the core kept locked labels
+  if (m_mesh) pushLabelChanges(r.labels, tr("Remove small pieces"));  // the core kept locked labels
   return r;
+}
+
+std::vector<LabelPiece> LabelDocument::smallPieces(double maxAreaFraction) const {
+  if (!m_mesh) return {};
+  std::vector<int> hidden;
+  for (int l = 0; l < m_labels.numLabels(); ++l)
+    if (labelState(l) & kHidden) hidden.push_back(l);
+  return findSmallPieces(*m_mesh, m_labels.faceLabels, maxAreaFraction, hidden);
 }
 
 void LabelDocument::beginStroke() { m_strokeId = m_nextStroke++; }

@@ -86,6 +86,9 @@ class LabelDocument : public QObject {
   // dialog's count). Without a mesh: an empty result. Throws InvalidInput (a share outside [0, 1)).
   SmallPieceResult previewSmallPieces(double maxAreaFraction, bool fillHoles) const;
   SmallPieceResult removeSmallPieces(double maxAreaFraction, bool fillHoles);
+  // The pieces under maxAreaFraction of the area, smallest first, hidden labels' pieces left out (core
+  // findSmallPieces; View > Go to the next small piece). Without a mesh: none. Throws InvalidInput.
+  std::vector<LabelPiece> smallPieces(double maxAreaFraction) const;
 
   // --- Files ---
   // Writes labels in the format of the extension (.json .seg .txt .ply) via core writeLabels;

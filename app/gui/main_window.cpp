@@ -1002,8 +1002,7 @@ void MainWindow::removeSmallPiecesCommand() {
   if (!m_doc->hasMesh()) return;
   const auto s = openSettings();
   SmallPiecesDialog dialog([this](double share, bool fill) { return m_doc->previewSmallPieces(share, fill); },
-                           m_doc->mesh()->totalArea(),
-                           s->value("tools/smallPiecePercent", 100.0 * SmallPieceOptions{}.maxAreaFraction).toDouble(),
+                           m_doc->mesh()->totalArea(), smallPiecePercent(),
                            s->value("tools/smallPieceFillHoles", true).toBool(), this);
   if (dialog.exec() != QDialog::Accepted) return;
   s->setValue("tools/smallPiecePercent", dialog.percent());
@@ -1023,17 +1022,16 @@ int MainWindow::removeSmallPiecesNow(double percent, bool fillHoles) {
   }
 }
 
+double MainWindow::smallPiecePercent() {
+  return openSettings()->value("tools/smallPiecePercent", 100.0 * SmallPieceOptions{}.maxAreaFraction).toDouble();
+}
+
 int MainWindow::goToSmallPiece(int step) {
   if (!m_doc->hasMesh()) return -1;
-  const double percent =
-      openSettings()->value("tools/smallPiecePercent", 100.0 * SmallPieceOptions{}.maxAreaFraction).toDouble();
-  std::vector<int> hidden;
-  const std::vector<char> isHidden = m_doc->hiddenLabels();
-  for (std::size_t l = 0; l < isHidden.size(); ++l)
-    if (isHidden[l]) hidden.push_back(static_cast<int>(l));
+  const double percent = smallPiecePercent();
   std::vector<LabelPiece> pieces;
   try {
-    pieces = findSmallPieces(*m_doc->mesh(), m_doc->faceLabels(), percent / 100.0, hidden);
+    pieces = m_doc->smallPieces(percent / 100.0);
   } catch (const Error& e) {  // a remembered share outside [0, 100)
     m_statusText->setText(QString::fromStdString(e.what()));
     return -1;

@@ -114,6 +114,8 @@ class MainWindow : public QMainWindow {
   // pieces left out) from the side it faces (core facesView), and the status bar names it. Returns the
   // piece's index (0-based) in that list, or -1 when there is none.
   int goToSmallPiece(int step);
+  // The share of Remove small pieces in percent, as last chosen (default: SmallPieceOptions').
+  static double smallPiecePercent();
   // " (N faces of locked or hidden labels left as they were)" after a face-wise edit that left some, else
   // empty.
   QString lockedNote() const;
