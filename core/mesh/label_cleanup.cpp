@@ -146,10 +146,7 @@ SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& fac
       continue;
     }
     // s takes t's label; the neighbours of s with that label are now connected to t through s.
-    const auto requeue = [&](int p, double oldArea) {
-      if (queue.erase({oldArea, p}) > 0 && g.area[p] < minArea) queue.emplace(g.area[p], p);
-    };
-    const double oldArea = g.area[t];
+    const bool tQueued = queue.erase({g.area[t], t}) > 0;  // its key changes with its area
     std::vector<int> sameLabel;
     for (const auto& [u, length] : g.border[s])
       if (u != t && g.label[u] == g.label[t]) sameLabel.push_back(u);
@@ -160,7 +157,7 @@ SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& fac
       queue.erase({g.area[u], u});
       g.join(t, u);
     }
-    requeue(t, oldArea);
+    if (tQueued && g.area[t] < minArea) queue.emplace(g.area[t], t);
   }
 
   for (int f = 0; f < F; ++f) {
