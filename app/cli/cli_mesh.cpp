@@ -464,19 +464,16 @@ struct CleanedLabels {
   double areaPercent = 0.0;  // of the changed faces
 };
 
-// keep: label names whose pieces stay; a name the labeling lacks is an error when requireKeep (one file:
-// a typo), and is passed over otherwise (a folder: not every shape has every part).
+// keep: label names whose pieces stay; one the labeling lacks is an error (a typo).
 CleanedLabels cleanLabels(const Mesh& mesh, const Labeling& labels, const std::string& labelsName, double percent,
-                          bool fillHoles, const std::vector<std::string>& keep, bool requireKeep) {
+                          bool fillHoles, const std::vector<std::string>& keep) {
   SmallPieceOptions o;
   o.maxAreaFraction = percent / 100.0;
   o.fillHoles = fillHoles;
   for (const std::string& name : keep) {
     const int id = labels.findLabel(name);
-    if (id >= 0)
-      o.keepLabels.push_back(id);
-    else if (requireKeep)
-      throw InvalidInput(labelsName + ": --keep " + name + ": no label of that name");
+    if (id < 0) throw InvalidInput(labelsName + ": --keep " + name + ": no label of that name");
+    o.keepLabels.push_back(id);
   }
   CleanedLabels c{labels, removeSmallPieces(mesh, labels.faceLabels, o), 0.0};
   c.labels.faceLabels = c.result.labels;
@@ -484,20 +481,18 @@ CleanedLabels cleanLabels(const Mesh& mesh, const Labeling& labels, const std::s
   return c;
 }
 
-nlohmann::json cleanedJson(const CleanedLabels& c) {
-  const SmallPieceResult& r = c.result;
-  return {{"pieces_before", r.piecesBefore},       {"pieces_after", r.piecesAfter},
-          {"pieces_removed", r.piecesRemoved},     {"changed_faces", r.changedFaces},
-          {"changed_area_percent", c.areaPercent}, {"small_pieces_left", r.smallPiecesLeft}};
+nlohmann::json cleanedJson(const SmallPieceResult& r, double areaPercent) {
+  return {{"pieces_before", r.piecesBefore},     {"pieces_after", r.piecesAfter},
+          {"pieces_removed", r.piecesRemoved},   {"changed_faces", r.changedFaces},
+          {"changed_area_percent", areaPercent}, {"small_pieces_left", r.smallPiecesLeft}};
 }
 
-void printCleaned(const std::string& name, const CleanedLabels& c, double percent) {
-  const SmallPieceResult& r = c.result;
+void printCleaned(const std::string& name, const SmallPieceResult& r, double areaPercent, double percent) {
   std::printf(
       "%s: %d pieces; %d smaller than %g%% of the area took the label around them (%d faces, %.3f%% of the "
       "area); %d small pieces left (kept, unlabelled with --keep-holes, or without a labelled neighbour); "
       "%d pieces now\n",
-      name.c_str(), r.piecesBefore, r.piecesRemoved, percent, r.changedFaces, c.areaPercent, r.smallPiecesLeft,
+      name.c_str(), r.piecesBefore, r.piecesRemoved, percent, r.changedFaces, areaPercent, r.smallPiecesLeft,
       r.piecesAfter);
 }
 
@@ -506,50 +501,39 @@ int runCleanLabelsFolder(const Args& args, const fs::path& shapesDir, double per
   const fs::path outDir(out);
   if (!resultDir.empty() && sameFile(outDir, resultDir))
     throw UsageError("--out is RESULTDIR: write the cleaned files to another folder (the originals stay as they are)");
-  requireOutputOutsideFolder(shapesDir, outDir, "clean-labels");
-  const LabelledShapes in = loadLabelledShapes(shapesDir, resultDir);
-  for (const auto& [name, why] : in.unusable) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
-  if (in.set.shapes.empty())
+  FolderCleanupOptions o;
+  o.pieces.maxAreaFraction = percent / 100.0;
+  o.pieces.fillHoles = !args.flag("keep-holes");
+  o.keepNames = args.values("keep");
+  const FolderCleanupReport report = cleanLabelledFolder(shapesDir, resultDir, outDir, o);
+  for (const auto& [name, why] : report.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+  if (report.cleaned.empty())
     throw InvalidInput("no mesh of " + shapesDir.string() + " has a usable label file" +
                        (resultDir.empty() ? std::string(" beside it") : " in " + resultDir.string()));
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
   nlohmann::json shapes = nlohmann::json::array();
-  int changedShapes = 0, removed = 0;
-  std::vector<std::string> keptSomewhere;
-  for (const ShapeEntry& e : in.set.shapes) {
-    const CleanedLabels c = cleanLabels(e.mesh, *e.labels, e.labelPath->string(), percent, !args.flag("keep-holes"),
-                                        args.values("keep"), false);
-    for (const std::string& name : args.values("keep"))
-      if (e.labels->findLabel(name) >= 0) keptSomewhere.push_back(name);
-    const fs::path target = outDir / (e.name + ".json");
-    writeLabels(target, e.mesh, c.labels);
-    changedShapes += c.result.changedFaces > 0;
-    removed += c.result.piecesRemoved;
+  for (const CleanedShape& c : report.cleaned) {
     if (args.flag("json")) {
-      nlohmann::json j = cleanedJson(c);
-      j["name"] = e.name;
-      j["labels"] = e.labelPath->string();
-      j["out"] = target.string();
+      nlohmann::json j = cleanedJson(c.result, 100.0 * c.changedAreaFraction);
+      j["name"] = c.name;
+      j["labels"] = c.labels.string();
+      j["out"] = c.out.string();
       shapes.push_back(j);
     } else {
-      printCleaned(e.name, c, percent);
+      printCleaned(c.name, c.result, 100.0 * c.changedAreaFraction, percent);
     }
   }
-  for (const std::string& name : args.values("keep"))
-    if (std::find(keptSomewhere.begin(), keptSomewhere.end(), name) == keptSomewhere.end())
-      std::fprintf(stderr, "warning: no label file has a label '%s' (--keep)\n", name.c_str());
+  for (const std::string& name : report.unusedKeepNames)
+    std::fprintf(stderr, "warning: no label file has a label '%s' (--keep)\n", name.c_str());
   if (args.flag("json")) {
     nlohmann::json j{
         {"folder", shapesDir.string()},           {"out", outDir.string()}, {"max_area_percent", percent},
         {"fill_holes", !args.flag("keep-holes")}, {"shapes", shapes},       {"skipped", nlohmann::json::array()}};
-    for (const auto& [name, why] : in.unusable) j["skipped"].push_back({{"name", name}, {"why", why}});
+    for (const auto& [name, why] : report.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
     std::printf("%s\n", j.dump(2).c_str());
   } else {
-    std::printf("cleaned %zu label files into %s: %d pieces removed, %d files changed%s\n", in.set.shapes.size(),
-                outDir.string().c_str(), removed, changedShapes,
-                in.unusable.empty() ? "" : " (some skipped, see above)");
+    std::printf("cleaned %zu label files into %s: %d pieces removed, %d files changed%s\n", report.cleaned.size(),
+                outDir.string().c_str(), report.piecesRemoved(), report.changedShapes(),
+                report.skipped.empty() ? "" : " (some skipped, see above)");
   }
   return 0;
 }
@@ -573,10 +557,10 @@ int runCleanLabels(const Args& args) {
   const Mesh mesh = readMesh(first);
   const Labeling labels = readLabels(labelsPath, mesh);
   const CleanedLabels c =
-      cleanLabels(mesh, labels, labelsPath.string(), percent, !args.flag("keep-holes"), args.values("keep"), true);
+      cleanLabels(mesh, labels, labelsPath.string(), percent, !args.flag("keep-holes"), args.values("keep"));
   writeLabels(*out, mesh, c.labels);
   if (args.flag("json")) {
-    nlohmann::json j = cleanedJson(c);
+    nlohmann::json j = cleanedJson(c.result, c.areaPercent);
     j["mesh"] = first.string();
     j["labels"] = labelsPath.string();
     j["out"] = *out;
@@ -585,7 +569,7 @@ int runCleanLabels(const Args& args) {
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
-  printCleaned(first.string(), c, percent);
+  printCleaned(first.string(), c.result, c.areaPercent, percent);
   std::printf("wrote %s\n", out->c_str());
   return 0;
 }

@@ -9,6 +9,8 @@
 
 #include "mesh/export.h"
 #include "mesh/labels.h"
+#include "mesh/shape_set.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -173,6 +175,62 @@ SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& fac
       if (g.area[p] < minArea) ++r.smallPiecesLeft;
     }
   return r;
+}
+
+int FolderCleanupReport::piecesRemoved() const {
+  int n = 0;
+  for (const CleanedShape& c : cleaned) n += c.result.piecesRemoved;
+  return n;
+}
+
+int FolderCleanupReport::changedShapes() const {
+  return static_cast<int>(
+      std::count_if(cleaned.begin(), cleaned.end(), [](const CleanedShape& c) { return c.result.changedFaces > 0; }));
+}
+
+FolderCleanupReport cleanLabelledFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
+                                        const std::filesystem::path& outDir, const FolderCleanupOptions& options,
+                                        const RunControl& control) {
+  std::error_code ec;
+  if (!labelsDir.empty() && !std::filesystem::is_directory(labelsDir, ec))
+    throw IoError(labelsDir.string(), "is not a folder");
+  requireOutputOutsideFolder(shapesDir, outDir, "clean-labels");
+  if (!labelsDir.empty() && sameFile(outDir, labelsDir))
+    throw InvalidInput("clean-labels: the output folder is the labels folder " + labelsDir.string() +
+                       ": choose another one (the label files stay as they are)");
+  const LabelledShapes in = loadLabelledShapes(shapesDir, labelsDir, control.sub(0.0, 0.5));
+  FolderCleanupReport report;
+  report.skipped = in.unusable;
+  if (in.set.shapes.empty()) return report;
+  std::filesystem::create_directories(outDir, ec);
+  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
+  std::vector<bool> keptSomewhere(options.keepNames.size(), false);
+  const RunControl cleaning = control.sub(0.5, 1.0);
+  for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
+    const ShapeEntry& e = in.set.shapes[i];
+    cleaning.checkpoint(i, in.set.shapes.size(), "removing small pieces");
+    SmallPieceOptions o = options.pieces;
+    o.keepLabels.clear();
+    o.noTargetLabels.clear();
+    for (std::size_t k = 0; k < options.keepNames.size(); ++k) {
+      const int id = e.labels->findLabel(options.keepNames[k]);
+      if (id < 0) continue;
+      o.keepLabels.push_back(id);
+      keptSomewhere[k] = true;
+    }
+    CleanedShape c{e.name, *e.labelPath, outDir / (e.name + ".json"),
+                   removeSmallPieces(e.mesh, e.labels->faceLabels, o), 0.0};
+    Labeling cleaned = *e.labels;
+    cleaned.faceLabels = std::move(c.result.labels);
+    c.result.labels.clear();
+    writeLabels(c.out, e.mesh, cleaned);
+    const double total = e.mesh.totalArea();
+    c.changedAreaFraction = total > 0.0 ? c.result.changedArea / total : 0.0;
+    report.cleaned.push_back(std::move(c));
+  }
+  for (std::size_t k = 0; k < options.keepNames.size(); ++k)
+    if (!keptSomewhere[k]) report.unusedKeepNames.push_back(options.keepNames[k]);
+  return report;
 }
 
 }  // namespace partscope

@@ -7,6 +7,9 @@
 // speck on the boundary of two parts joins the one it borders most. This is the clean-up annotators
 // do by hand after an automatic segmentation (the field's "fixing boundaries" request); the
 // co-segmentation's stage 2 does the same to its candidate segments (mergeSmallSegments).
+#include <filesystem>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/labels.h"
@@ -59,5 +62,33 @@ std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>
 // Cancelled. Threading: safe from any thread on a const mesh.
 SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels,
                                    const SmallPieceOptions& options = {}, const RunControl& control = {});
+
+// Cleaning every labeling of a folder at once (`partscope-cli clean-labels DIR [RESULTDIR]`, the app's
+// Tools > Remove small pieces in every shape): the meshes of shapesDir that have a label file, beside them
+// (labelsDir empty) or by name in labelsDir (loadLabelledShapes), each cleaned with removeSmallPieces and
+// written atomically as outDir/<name>.json. A mesh without a label file is not part of the run; one whose
+// label file cannot be used is in skipped with the reason. Nothing is written beside the meshes or over
+// labelsDir. Throws InvalidInput (outDir is shapesDir or labelsDir), IoError (a folder that is not one, a
+// file that cannot be written), Cancelled.
+struct FolderCleanupOptions {
+  SmallPieceOptions pieces;            // its keepLabels and noTargetLabels are not used: ids differ per file
+  std::vector<std::string> keepNames;  // labels whose pieces stay, by name (not every shape has every part)
+};
+struct CleanedShape {
+  std::string name;
+  std::filesystem::path labels, out;  // the file read and the file written
+  SmallPieceResult result;            // without its labels (they are in out)
+  double changedAreaFraction = 0.0;   // of the mesh's area
+};
+struct FolderCleanupReport {
+  std::vector<CleanedShape> cleaned;                         // in the shapes' order
+  std::vector<std::pair<std::string, std::string>> skipped;  // shape name, why
+  std::vector<std::string> unusedKeepNames;                  // keepNames that no label file has
+  int piecesRemoved() const;
+  int changedShapes() const;  // shapes with at least one changed face
+};
+FolderCleanupReport cleanLabelledFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
+                                        const std::filesystem::path& outDir, const FolderCleanupOptions& options = {},
+                                        const RunControl& control = {});
 
 }  // namespace partscope

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 
@@ -288,6 +289,79 @@ class TestLabelCleanup : public QObject {
     std::vector<int> specked = labels;
     setCell(specked, 2, 2, 1);
     QVERIFY_THROWS_EXCEPTION(Cancelled, removeSmallPieces(mesh, specked, share(0.02), RunControl({}, token)));
+  }
+
+  // A folder at once (clean-labels DIR, the app's Tools > Remove small pieces in every shape): the grid's
+  // labelings beside the meshes or in a result folder, each written cleaned to the output folder; kept
+  // labels by name, a corrupt label file skipped with its name, a mesh without labels left out, and
+  // nothing written beside the meshes or over the results.
+  void aFolderIsCleanedIntoAnotherFolder() {
+    QTemporaryDir tmp;
+    QVERIFY(tmp.isValid());
+    const std::filesystem::path root(tmp.path().toStdString()), shapes = root / "shapes", results = root / "results";
+    std::filesystem::create_directories(shapes);
+    std::filesystem::create_directories(results);
+    const Mesh mesh = test::planeGrid(kN, kN);
+    for (const char* name : {"a", "b", "c", "d"}) writeMesh(shapes / (std::string(name) + ".off"), mesh);
+    Labeling clean;
+    clean.labelId("left");
+    clean.labelId("right");
+    clean.faceLabels = halves(0, 1);
+    Labeling specked = clean;
+    setCell(specked.faceLabels, 2, 2, 1);  // a speck of right in the left half
+    setCell(specked.faceLabels, 7, 7, 0);  // a speck of left in the right half
+    writeLabels(shapes / "a.json", mesh, specked);
+    writeLabels(shapes / "b.json", mesh, clean);
+    std::ofstream(shapes / "d.json", std::ios::binary) << "{ not json";  // c has no label file at all
+    FolderCleanupOptions o;
+    o.pieces = share(0.02);
+    o.keepNames = {"right", "wing"};
+    const FolderCleanupReport r = cleanLabelledFolder(shapes, {}, root / "out", o);
+    QCOMPARE(r.cleaned.size(), std::size_t(2));
+    QCOMPARE(r.cleaned[0].name, std::string("a"));
+    QCOMPARE(r.cleaned[1].name, std::string("b"));
+    QCOMPARE(r.cleaned[0].labels, shapes / "a.json");
+    QCOMPARE(r.cleaned[0].out, root / "out" / "a.json");
+    QCOMPARE(r.cleaned[0].result.piecesRemoved, 1);  // the speck of right is kept
+    QCOMPARE(r.cleaned[0].result.smallPiecesLeft, 1);
+    QCOMPARE(r.cleaned[0].changedAreaFraction, 0.01);
+    QCOMPARE(r.cleaned[1].result.changedFaces, 0);
+    QCOMPARE(r.piecesRemoved(), 1);
+    QCOMPARE(r.changedShapes(), 1);
+    QCOMPARE(r.skipped.size(), std::size_t(1));
+    QCOMPARE(r.skipped[0].first, std::string("d"));
+    QVERIFY2(r.skipped[0].second.find("d.json") != std::string::npos, r.skipped[0].second.c_str());
+    QCOMPARE(r.unusedKeepNames, std::vector<std::string>{"wing"});
+    std::vector<int> expected = specked.faceLabels;
+    setCell(expected, 7, 7, 1);
+    const Labeling a = readLabels(root / "out" / "a.json", mesh);
+    QCOMPARE(a.faceLabels, expected);
+    QCOMPARE(a.names, clean.names);
+    QCOMPARE(readLabels(root / "out" / "b.json", mesh).faceLabels, clean.faceLabels);
+    QVERIFY(!std::filesystem::exists(root / "out" / "c.json"));
+    QVERIFY(!std::filesystem::exists(root / "out" / "d.json"));
+    QCOMPARE(readLabels(shapes / "a.json", mesh).faceLabels, specked.faceLabels);  // the input stays
+    // From a result folder, by name: only the shapes with a result there; with nothing kept, both specks go.
+    writeLabels(results / "b.json", mesh, specked);
+    const FolderCleanupReport fromResults = cleanLabelledFolder(shapes, results, root / "out2", {o.pieces, {}});
+    QCOMPARE(fromResults.cleaned.size(), std::size_t(1));
+    QCOMPARE(fromResults.cleaned[0].name, std::string("b"));
+    QCOMPARE(fromResults.cleaned[0].result.piecesRemoved, 2);
+    QCOMPARE(readLabels(root / "out2" / "b.json", mesh).faceLabels, clean.faceLabels);
+    // No usable label file: nothing cleaned, no folder made.
+    std::filesystem::create_directories(root / "empty");
+    const FolderCleanupReport none = cleanLabelledFolder(shapes, root / "empty", root / "out3", o);
+    QVERIFY(none.cleaned.empty());
+    QVERIFY(!std::filesystem::exists(root / "out3"));
+    // Bad input: the output over the meshes or the results, a labels folder that is not one, cancel.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cleanLabelledFolder(shapes, {}, shapes, o));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cleanLabelledFolder(shapes, results, results, o));
+    QVERIFY_THROWS_EXCEPTION(IoError, cleanLabelledFolder(shapes, shapes / "a.json", root / "out4", o));
+    QCOMPARE(readLabels(results / "b.json", mesh).faceLabels, specked.faceLabels);
+    auto token = std::make_shared<CancelToken>();
+    token->cancel();
+    QVERIFY_THROWS_EXCEPTION(Cancelled, cleanLabelledFolder(shapes, {}, root / "out5", o, RunControl({}, token)));
+    QVERIFY(!std::filesystem::exists(root / "out5" / "a.json"));
   }
 };
 
