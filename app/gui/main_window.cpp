@@ -665,6 +665,8 @@ void MainWindow::buildToolsMenu() {
   toolsMenu->addAction(tr("&Co-segment dataset..."), this, &MainWindow::cosegmentDatasetCommand);
   toolsMenu->addAction(tr("&Train model from labelled shapes..."), this, &MainWindow::trainModelCommand);
   toolsMenu->addAction(tr("&Label folder with model..."), this, &MainWindow::labelFolderCommand);
+  toolsMenu->addAction(tr("Remove small pieces in &every shape..."), this,
+                       &MainWindow::removeSmallPiecesInFolderCommand);
   toolsMenu->addAction(tr("&Match with another shape (bilateral maps)..."), this, [this] {
     if (!m_doc->hasMesh()) {
       m_statusText->setText(tr("Match with another shape: open a mesh first"));
@@ -1024,6 +1026,69 @@ int MainWindow::removeSmallPiecesNow(double percent, bool fillHoles) {
 
 double MainWindow::smallPiecePercent() {
   return openSettings()->value("tools/smallPiecePercent", 100.0 * SmallPieceOptions{}.maxAreaFraction).toDouble();
+}
+
+void MainWindow::removeSmallPiecesInFolderCommand() {
+  const QString shapes = shapesFolder();
+  if (shapes.isEmpty() || !QFileInfo(shapes).isDir()) {
+    m_statusText->setText(tr("Remove small pieces in every shape: open a mesh or a folder of shapes first"));
+    return;
+  }
+  const auto s = openSettings();
+  FolderSmallPiecesDialog dialog(shapes, m_cosegOut, smallPiecePercent(),
+                                 s->value("tools/smallPieceFillHoles", true).toBool(), this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  s->setValue("tools/smallPiecePercent", dialog.percent());
+  s->setValue("tools/smallPieceFillHoles", dialog.fillHoles());
+  removeSmallPiecesInFolder(shapes, dialog.labelsFolder(), dialog.outputFolder(), dialog.percent(), dialog.fillHoles());
+}
+
+void MainWindow::removeSmallPiecesInFolder(const QString& shapesFolder, const QString& labelsFolder,
+                                           const QString& outFolder, double percent, bool fillHoles) {
+  m_statusText->setText(
+      tr("removing small pieces in the shapes of %1 ...").arg(QDir::toNativeSeparators(shapesFolder)));
+  FolderCleanupOptions o;
+  o.pieces.maxAreaFraction = percent / 100.0;
+  o.pieces.fillHoles = fillHoles;
+  m_jobs->start(
+      QStringLiteral("remove small pieces"),
+      [shapesFolder, labelsFolder, outFolder, o](const RunControl& c) {
+        return reportedWork<FolderCleanupReport>([&] {
+          FolderCleanupReport report = cleanLabelledFolder(std::filesystem::path(shapesFolder.toStdU16String()),
+                                                           std::filesystem::path(labelsFolder.toStdU16String()),
+                                                           std::filesystem::path(outFolder.toStdU16String()), o, c);
+          if (report.cleaned.empty())
+            throw InvalidInput(tr("No mesh of %1 has a usable label file %2")
+                                   .arg(QDir::toNativeSeparators(shapesFolder),
+                                        labelsFolder.isEmpty()
+                                            ? tr("beside it")
+                                            : tr("in %1").arg(QDir::toNativeSeparators(labelsFolder)))
+                                   .toStdString() +
+                               skippedText(report.skipped).toStdString());
+          return report;
+        });
+      },
+      [this, shapesFolder, outFolder, percent](std::any result) {
+        const auto r = reportedResult<FolderCleanupReport>(std::move(result));
+        if (!r->error.isEmpty()) {
+          m_cleanupSummary = tr("Remove small pieces in every shape: %1").arg(r->error);
+          m_statusText->setText(m_cleanupSummary);
+          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
+            QMessageBox::warning(this, tr("Remove small pieces in every shape"), r->error);
+          return;
+        }
+        const FolderCleanupReport& report = r->report;
+        m_cosegOut = outFolder;  // Edit > Apply result and the overview read the cleaned files now
+        m_cleanupSummary = tr("Removed %1 small pieces (under %2% of the surface) in %3 of %4 shapes into %5")
+                               .arg(report.piecesRemoved())
+                               .arg(percent, 0, 'g', 3)
+                               .arg(report.changedShapes())
+                               .arg(report.cleaned.size())
+                               .arg(QDir::toNativeSeparators(outFolder)) +
+                           skippedText(report.skipped);
+        m_statusText->setText(m_cleanupSummary);
+        showSetOverview(shapesFolder, outFolder);
+      });
 }
 
 int MainWindow::goToSmallPiece(int step) {

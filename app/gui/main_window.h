@@ -116,6 +116,17 @@ class MainWindow : public QMainWindow {
   int goToSmallPiece(int step);
   // The share of Remove small pieces in percent, as last chosen (default: SmallPieceOptions').
   static double smallPiecePercent();
+  // Tools > Remove small pieces in every shape...: the folder dialog (the labels beside the meshes of the
+  // open folder or the last result, the remembered share and holes, a new output folder), then
+  // removeSmallPiecesInFolder.
+  void removeSmallPiecesInFolderCommand();
+  // Every labelled shape of shapesFolder (labels beside the meshes, or by name in labelsFolder) cleaned
+  // into outFolder on a worker (core cleanLabelledFolder); outFolder becomes the last result and its set
+  // overview opens. The outcome is the status line and lastCleanupSummary(); a problem is also shown in a
+  // message box unless PARTSCOPE_NO_DIALOGS.
+  void removeSmallPiecesInFolder(const QString& shapesFolder, const QString& labelsFolder, const QString& outFolder,
+                                 double percent, bool fillHoles);
+  QString lastCleanupSummary() const { return m_cleanupSummary; }
   // " (N faces of locked or hidden labels left as they were)" after a face-wise edit that left some, else
   // empty.
   QString lockedNote() const;
@@ -318,6 +329,7 @@ class MainWindow : public QMainWindow {
   QString m_vocabularyPath;
   QAction* m_vocabularyEveryShape = nullptr;     // File > Apply the vocabulary to every opened shape
   QString m_lastDir;                             // start folder of file dialogs
+  QString m_cleanupSummary;                      // outcome of the last Remove small pieces in every shape
   QString m_cosegOut;                            // output folder of the last finished co-segmentation
   std::pair<QString, QString> m_applyAfterOpen;  // set overview: mesh path, result folder to apply once it opens
   QString m_lastModel;                           // model file of the last finished training

@@ -1,17 +1,39 @@
 #include "small_pieces_dialog.h"
 
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope::app {
+
+namespace {
+
+// The share spin box of both dialogs: a percentage of the surface (of each shape's, for a folder).
+void setUpShareBox(QDoubleSpinBox* box, double percent) {
+  box->setRange(0.01, 20.0);
+  box->setDecimals(2);
+  box->setSingleStep(0.1);
+  box->setSuffix(QObject::tr(" % of the surface"));
+  box->setValue(percent);
+  box->setToolTip(
+      QObject::tr("A piece (faces of one label joined by edges) smaller than this takes the label it shares "
+                  "the longest boundary with"));
+}
+
+}  // namespace
 
 SmallPiecesDialog::SmallPiecesDialog(Preview preview, double meshArea, double percent, bool fillHoles, QWidget* parent)
     : QDialog(parent),
@@ -26,14 +48,7 @@ SmallPiecesDialog::SmallPiecesDialog(Preview preview, double meshArea, double pe
   m_share->setObjectName("smallPiecesShare");
   m_fillHoles->setObjectName("smallPiecesFillHoles");
   m_summary->setObjectName("smallPiecesPreview");
-  m_share->setRange(0.01, 20.0);
-  m_share->setDecimals(2);
-  m_share->setSingleStep(0.1);
-  m_share->setSuffix(tr(" % of the surface"));
-  m_share->setValue(percent);
-  m_share->setToolTip(
-      tr("A piece (faces of one label joined by edges) smaller than this takes the label it shares "
-         "the longest boundary with"));
+  setUpShareBox(m_share, percent);
   m_fillHoles->setChecked(fillHoles);
   m_fillHoles->setToolTip(tr("Small pieces of unlabelled faces take the label around them too"));
   m_summary->setWordWrap(true);
@@ -95,6 +110,100 @@ QString SmallPiecesDialog::describe(const SmallPieceResult& r, double meshArea, 
     text += tr("; %1 (locked, hidden, unlabelled, or without a labelled neighbour)")
                 .arg(count(r.smallPiecesLeft, "small piece stays", "small pieces stay"));
   return text;
+}
+
+FolderSmallPiecesDialog::FolderSmallPiecesDialog(const QString& shapesFolder, const QString& resultFolder,
+                                                 double percent, bool fillHoles, QWidget* parent)
+    : QDialog(parent),
+      m_shapesFolder(shapesFolder),
+      m_resultFolder(resultFolder),
+      m_source(new QComboBox(this)),
+      m_share(new QDoubleSpinBox(this)),
+      m_fillHoles(new QCheckBox(tr("Fill small unlabelled holes"), this)),
+      m_output(new QLineEdit(this)),
+      m_problem(new QLabel(this)) {
+  setWindowTitle(tr("Remove small pieces in every shape"));
+  setObjectName("folderSmallPiecesDialog");
+  m_source->addItem(tr("The label files beside the meshes"));
+  if (!resultFolder.isEmpty()) {
+    m_source->addItem(tr("The last result (%1)").arg(QDir::toNativeSeparators(resultFolder)));
+    m_source->setCurrentIndex(1);
+  }
+  setUpShareBox(m_share, percent);
+  m_fillHoles->setChecked(fillHoles);
+  m_suggested = defaultOutput();
+  m_output->setText(m_suggested);
+  m_output->setMinimumWidth(380);
+  // A new source brings its own default output, unless the user typed one.
+  connect(m_source, &QComboBox::currentIndexChanged, this, [this] {
+    if (m_output->text() == m_suggested) m_output->setText(defaultOutput());
+    m_suggested = defaultOutput();
+  });
+  auto* browse = new QPushButton(tr("Browse..."), this);
+  connect(browse, &QPushButton::clicked, this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Folder for the cleaned label files"),
+                                                          QFileInfo(m_output->text()).absolutePath());
+    if (!dir.isEmpty()) m_output->setText(dir);
+  });
+  auto* outputRow = new QHBoxLayout;
+  outputRow->addWidget(m_output, 1);
+  outputRow->addWidget(browse);
+  auto* form = new QFormLayout;
+  form->addRow(tr("Labels:"), m_source);
+  form->addRow(tr("Pieces smaller than:"), m_share);
+  form->addRow(QString(), m_fillHoles);
+  form->addRow(tr("Write into:"), outputRow);
+  m_problem->setWordWrap(true);
+  m_problem->setStyleSheet("color: #b00020");
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+  connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
+  auto* intro = new QLabel(tr("Every shape of %1 with a label file: each piece smaller than the share of its "
+                              "shape's surface takes the label around it. The cleaned files go to a new "
+                              "folder (<name>.json) and become the last result; the labels read stay as they "
+                              "are.")
+                               .arg(QDir::toNativeSeparators(shapesFolder)),
+                           this);
+  intro->setWordWrap(true);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(intro);
+  layout->addLayout(form);
+  layout->addWidget(m_problem);
+  layout->addWidget(buttons);
+}
+
+QString FolderSmallPiecesDialog::labelsFolder() const {
+  return m_source->currentIndex() == 1 ? m_resultFolder : QString();
+}
+QString FolderSmallPiecesDialog::outputFolder() const { return m_output->text().trimmed(); }
+double FolderSmallPiecesDialog::percent() const { return m_share->value(); }
+bool FolderSmallPiecesDialog::fillHoles() const { return m_fillHoles->isChecked(); }
+QString FolderSmallPiecesDialog::problemText() const { return m_problem->text(); }
+
+QString FolderSmallPiecesDialog::defaultOutput() const {
+  QString from = labelsFolder().isEmpty() ? m_shapesFolder : labelsFolder();
+  while (from.size() > 1 && (from.endsWith('/') || from.endsWith('\\'))) from.chop(1);
+  return from + "_clean";
+}
+
+QString FolderSmallPiecesDialog::folderProblem(const QString& shapesFolder, const QString& labelsFolder,
+                                               const QString& outFolder) {
+  if (outFolder.trimmed().isEmpty()) return tr("Choose a folder for the cleaned label files.");
+  const std::filesystem::path out(outFolder.trimmed().toStdU16String());
+  if (sameFile(out, std::filesystem::path(shapesFolder.toStdU16String())))
+    return tr("The output folder is the folder of the meshes %1: the cleaned files would replace or shadow the "
+              "shapes' own label files. Choose another one.")
+        .arg(QDir::toNativeSeparators(shapesFolder));
+  if (!labelsFolder.isEmpty() && sameFile(out, std::filesystem::path(labelsFolder.toStdU16String())))
+    return tr("The output folder is the result folder %1: choose another one (the results stay as they are).")
+        .arg(QDir::toNativeSeparators(labelsFolder));
+  return {};
+}
+
+void FolderSmallPiecesDialog::accept() {
+  const QString problem = folderProblem(m_shapesFolder, labelsFolder(), outputFolder());
+  m_problem->setText(problem);
+  if (problem.isEmpty()) QDialog::accept();
 }
 
 }  // namespace partscope::app

@@ -8,9 +8,11 @@
 
 #include "mesh/label_cleanup.h"
 
+class QComboBox;
 class QDoubleSpinBox;
 class QCheckBox;
 class QLabel;
+class QLineEdit;
 class QTimer;
 
 namespace partscope::app {
@@ -38,6 +40,42 @@ class SmallPiecesDialog : public QDialog {
   QCheckBox* m_fillHoles;
   QLabel* m_summary;
   QTimer* m_delay;
+};
+
+// Tools > Remove small pieces in every shape: the same clean-up for every labelled shape of a folder
+// (core cleanLabelledFolder, as `partscope-cli clean-labels DIR [RESULTDIR]`): which labels (the files
+// beside the meshes or the last result), the share and the holes, and a new folder for the cleaned files
+// (by default beside the labels' folder, "<folder>_clean"). OK refuses an output folder that would
+// replace or shadow files, and says why.
+class FolderSmallPiecesDialog : public QDialog {
+  Q_OBJECT
+ public:
+  // resultFolder: the last result, offered (and chosen) when not empty.
+  FolderSmallPiecesDialog(const QString& shapesFolder, const QString& resultFolder, double percent, bool fillHoles,
+                          QWidget* parent = nullptr);
+  QString labelsFolder() const;  // empty: the label files beside the meshes
+  QString outputFolder() const;
+  double percent() const;
+  bool fillHoles() const;
+  QComboBox* sourceBox() const { return m_source; }
+  QLineEdit* outputBox() const { return m_output; }
+  QDoubleSpinBox* shareBox() const { return m_share; }
+  QString problemText() const;
+  // Why these folders cannot be used (empty when they can): no output folder, or one that is the
+  // folder of the meshes or of the labels.
+  static QString folderProblem(const QString& shapesFolder, const QString& labelsFolder, const QString& outFolder);
+  void accept() override;
+
+ private:
+  QString defaultOutput() const;
+
+  QString m_shapesFolder, m_resultFolder;
+  QComboBox* m_source;
+  QDoubleSpinBox* m_share;
+  QCheckBox* m_fillHoles;
+  QLineEdit* m_output;
+  QLabel* m_problem;
+  QString m_suggested;  // the default output last filled in; replaced when the source changes
 };
 
 }  // namespace partscope::app

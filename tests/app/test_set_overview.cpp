@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QColor>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QUndoStack>
 #include <QLineEdit>
 #include <QListWidget>
@@ -25,6 +26,8 @@
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "set_overview.h"
+#include "small_pieces_dialog.h"
+#include "label_test_support.h"
 #include "coseg_sweep_dialog.h"
 #include "test_support.h"
 #include "util/errors.h"
@@ -345,6 +348,92 @@ class TestSetOverview : public QObject {
     QVERIFY(shown.wait(60000));
     QVERIFY(!qobject_cast<app::SetOverviewDialog*>(shown.at(3).at(0).value<QDialog*>())->nameButton());
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 30000);
+  }
+
+  // Tools > Remove small pieces in every shape: the dialog's sources and default output folders, its
+  // refusal of folders that would lose files, then a result with specks cleaned into a new folder that
+  // becomes the last result and opens in the overview; through the menu, a second pass changes nothing.
+  void removingSmallPiecesInEveryShape() {
+    const fs::path res = newFolder("specked");
+    std::vector<int> truth46;
+    int specks = 0;
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
+      Labeling l = readLabels(m_set / (std::string(id) + "_labels.txt"), m);
+      if (std::string(id) == "46") {
+        truth46 = l.faceLabels;
+        for (int f : test::speckSites(m, l.faceLabels, 12, 5)) {
+          l.faceLabels[f] = (l.faceLabels[f] + 1) % l.numLabels();
+          ++specks;
+        }
+      }
+      writeLabels(res / (std::string(id) + ".json"), m, l);
+    }
+    QCOMPARE(specks, 12);
+    const QString resPath = QString::fromStdString(res.string());
+    {
+      app::FolderSmallPiecesDialog d(setPath(), resPath, 0.1, true);
+      QCOMPARE(d.labelsFolder(), resPath);  // the last result first
+      QCOMPARE(d.outputFolder(), resPath + "_clean");
+      d.sourceBox()->setCurrentIndex(0);
+      QVERIFY(d.labelsFolder().isEmpty());
+      QCOMPARE(d.outputFolder(), setPath() + "_clean");
+      d.outputBox()->setText(setPath());
+      d.accept();
+      QVERIFY2(d.problemText().contains("folder of the meshes"), qPrintable(d.problemText()));
+      QCOMPARE(d.result(), int(QDialog::Rejected));
+      d.sourceBox()->setCurrentIndex(1);
+      QCOMPARE(d.outputFolder(), setPath());  // typed by the user: kept
+      d.outputBox()->setText(resPath + "/");
+      d.accept();
+      QVERIFY2(d.problemText().contains("is the result folder"), qPrintable(d.problemText()));
+      d.outputBox()->setText(resPath + "_elsewhere");
+      d.accept();
+      QVERIFY(d.problemText().isEmpty());
+      QCOMPARE(d.result(), int(QDialog::Accepted));
+    }
+    app::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QSignalSpy shown(&w, &app::MainWindow::overviewShown);
+    const QString out = resPath + "_clean";
+    w.removeSmallPiecesInFolder(setPath(), resPath, out, 1.0, true);
+    QVERIFY(shown.wait(60000));
+    QVERIFY2(w.lastCleanupSummary().startsWith("Removed 12 small pieces (under 1% of the surface) in 1 of 2 shapes"),
+             qPrintable(w.lastCleanupSummary()));
+    // 52 and broken.off have no result there: not part of the run, not skipped.
+    QVERIFY2(!w.lastCleanupSummary().contains("Skipped"), qPrintable(w.lastCleanupSummary()));
+    QCOMPARE(w.lastCosegFolder(), out);
+    auto* overview = qobject_cast<app::SetOverviewDialog*>(shown.at(0).at(0).value<QDialog*>());
+    QVERIFY(overview);
+    QVERIFY(tileNamed(overview->sheet(), "46") && tileNamed(overview->sheet(), "46")->labelled);
+    const Mesh m46 = readMesh(m_set / "46.off");
+    QCOMPARE(readLabels(fs::path(out.toStdString()) / "46.json", m46).faceLabels, truth46);
+    QVERIFY(readLabels(res / "46.json", m46).faceLabels != truth46);  // the result read stays as it was
+    // The output over the result: refused by core, nothing becomes the last result.
+    w.removeSmallPiecesInFolder(setPath(), resPath, resPath, 1.0, true);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastCleanupSummary().contains("labels folder"), 30000);
+    QCOMPARE(w.lastCosegFolder(), out);
+    // Through the menu with the open shape's folder: the dialog offers the last result (the cleaned one).
+    w.openMeshNow(QString::fromStdString((m_set / "46.off").string()));
+    QAction* action = nullptr;
+    for (QAction* a : w.findChildren<QAction*>())
+      if (a->text().contains("Remove small pieces in &every shape")) action = a;
+    QVERIFY(action);
+    QString offered;
+    QTimer::singleShot(0, &w, [&] {
+      QTRY_VERIFY(qobject_cast<app::FolderSmallPiecesDialog*>(QApplication::activeModalWidget()));
+      auto* d = qobject_cast<app::FolderSmallPiecesDialog*>(QApplication::activeModalWidget());
+      offered = d->labelsFolder();
+      d->shareBox()->setValue(1.0);
+      d->accept();
+    });
+    action->trigger();
+    QCOMPARE(offered, out);
+    QVERIFY(shown.wait(60000));
+    QVERIFY2(w.lastCleanupSummary().startsWith("Removed 0 small pieces (under 1% of the surface) in 0 of 2 shapes"),
+             qPrintable(w.lastCleanupSummary()));
+    QCOMPARE(w.lastCosegFolder(), out + "_clean");
   }
 
   void cosegOverARangeOfL() {
