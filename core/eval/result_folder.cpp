@@ -4,7 +4,6 @@
 
 #include "eval/label_comparison.h"
 #include "eval/labeling_accuracy.h"
-#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -123,12 +122,9 @@ RenameResultFolderReport renameResultFolder(const std::filesystem::path& shapesD
                                             const std::vector<std::pair<std::string, std::string>>& renames,
                                             const std::filesystem::path& outDir, const RunControl& control) {
   namespace fs = std::filesystem;
+  if (resultDir.empty()) throw InvalidInput("rename-labels: no result folder given");
+  requireOutputOutsideInputs(shapesDir, resultDir, outDir, "rename-labels");
   std::error_code ec;
-  if (!fs::is_directory(resultDir, ec)) throw IoError(resultDir.string(), "is not a folder");
-  if (sameFile(outDir, resultDir))
-    throw InvalidInput("the output folder is the result folder " + resultDir.string() +
-                       ": write the renamed files to another folder (the originals stay as they are)");
-  requireOutputOutsideFolder(shapesDir, outDir, "rename-labels");
   const LabelledShapes in = loadLabelledShapes(shapesDir, resultDir, control.sub(0.0, 0.8));
   fs::create_directories(outDir, ec);
   if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());

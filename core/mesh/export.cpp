@@ -163,12 +163,7 @@ std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labe
 
 FolderExportReport exportSegmentedFolder(const fs::path& shapesDir, const fs::path& labelsDir, const fs::path& outDir,
                                          const ExportOptions& options, const RunControl& control) {
-  std::error_code ec;
-  if (!labelsDir.empty() && !fs::is_directory(labelsDir, ec)) throw IoError(labelsDir.string(), "is not a folder");
-  requireOutputOutsideFolder(shapesDir, outDir, "export");
-  if (!labelsDir.empty() && sameFile(outDir, labelsDir))
-    throw InvalidInput("export: the output folder is the labels folder " + labelsDir.string() +
-                       ": choose another one (the label files stay as they are)");
+  requireOutputOutsideInputs(shapesDir, labelsDir, outDir, "export");
   const LabelledShapes in = loadLabelledShapes(shapesDir, labelsDir, control.sub(0.0, 0.5));
   FolderExportReport report;
   report.skipped = in.unusable;

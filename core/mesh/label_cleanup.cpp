@@ -10,7 +10,6 @@
 #include "mesh/export.h"
 #include "mesh/labels.h"
 #include "mesh/shape_set.h"
-#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -191,17 +190,12 @@ int FolderCleanupReport::changedShapes() const {
 FolderCleanupReport cleanLabelledFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
                                         const std::filesystem::path& outDir, const FolderCleanupOptions& options,
                                         const RunControl& control) {
-  std::error_code ec;
-  if (!labelsDir.empty() && !std::filesystem::is_directory(labelsDir, ec))
-    throw IoError(labelsDir.string(), "is not a folder");
-  requireOutputOutsideFolder(shapesDir, outDir, "clean-labels");
-  if (!labelsDir.empty() && sameFile(outDir, labelsDir))
-    throw InvalidInput("clean-labels: the output folder is the labels folder " + labelsDir.string() +
-                       ": choose another one (the label files stay as they are)");
+  requireOutputOutsideInputs(shapesDir, labelsDir, outDir, "clean-labels");
   const LabelledShapes in = loadLabelledShapes(shapesDir, labelsDir, control.sub(0.0, 0.5));
   FolderCleanupReport report;
   report.skipped = in.unusable;
   if (in.set.shapes.empty()) return report;
+  std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
   if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
   std::vector<bool> keptSomewhere(options.keepNames.size(), false);

@@ -94,6 +94,17 @@ void requireOutputOutsideFolder(const fs::path& folder, const fs::path& out, con
                        " is the input folder; the label files next to the meshes would be overwritten");
 }
 
+void requireOutputOutsideInputs(const fs::path& folder, const fs::path& labelsFolder, const fs::path& out,
+                                const std::string& what) {
+  std::error_code ec;
+  if (!labelsFolder.empty() && !fs::is_directory(labelsFolder, ec))
+    throw IoError(labelsFolder.string(), "is not a folder");
+  requireOutputOutsideFolder(folder, out, what);
+  if (!labelsFolder.empty() && sameFile(out, labelsFolder))
+    throw InvalidInput(what + ": the output folder is the labels folder " + labelsFolder.string() +
+                       ": choose another one (the label files stay as they are)");
+}
+
 std::string sameStemProblem(const std::vector<fs::path>& files, std::size_t i) {
   for (std::size_t j = 0; j < files.size(); ++j)
     if (j != i && files[j].stem() == files[i].stem())

@@ -62,6 +62,11 @@ std::string sameStemProblem(const std::vector<std::filesystem::path>& files, std
 // shapes' own label files. A folder that does not exist yet is never the same.
 void requireOutputOutsideFolder(const std::filesystem::path& folder, const std::filesystem::path& out,
                                 const std::string& what);
+// The same for tools that read a folder's labels beside the meshes or, when labelsFolder is not empty, by
+// name in labelsFolder (export, clean-labels, rename-labels): also throws IoError when labelsFolder is not a
+// folder and InvalidInput when out is labelsFolder, whose files would be replaced.
+void requireOutputOutsideInputs(const std::filesystem::path& folder, const std::filesystem::path& labelsFolder,
+                                const std::filesystem::path& out, const std::string& what);
 
 // Loads every mesh of a folder with its labels. Throws IoError only when the folder itself cannot
 // be read; Cancelled on cancellation.
