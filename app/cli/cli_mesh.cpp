@@ -10,6 +10,7 @@
 #include "eval/labeling_accuracy.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
+#include "mesh/vertex_labels.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
@@ -254,6 +255,38 @@ int runConvert(const Args& args) {
   writeMesh(out, file.mesh, w);
   if (const auto lo = args.value("labels-out")) writeLabels(*lo, file.mesh, *labels);
   std::fprintf(stderr, "wrote %s (%d faces)\n", out.string().c_str(), file.mesh.numFaces());
+  return 0;
+}
+
+// vertex-labels: per-vertex label files (vertex_labels.h) to a face label file, or (--to-vertices) a face
+// label file to per-vertex labels; written atomically, never over an input.
+int runVertexLabels(const Args& args) {
+  args.rejectUnknown({"out", "to-vertices", "json"});
+  const fs::path meshPath = args.positional(0, "MESH"), in = args.positional(1, "LABELS");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required");
+  rejectOutputOverInputs("--out", *out, {meshPath.string(), in.string()});
+  const Mesh mesh = readMesh(meshPath);
+  const bool toVertices = args.flag("to-vertices");
+  const Labeling labels = toVertices ? readLabels(in, mesh) : readVertexLabels(in, mesh);
+  if (toVertices)
+    writeVertexLabels(*out, mesh, labels);
+  else
+    writeLabels(*out, mesh, labels);
+  int labelled = 0;
+  for (int l : labels.faceLabels) labelled += l >= 0;
+  if (args.flag("json")) {
+    nlohmann::json j{{"mesh", meshPath.string()},      {"in", in.string()},        {"out", *out},
+                     {"vertices", mesh.numVertices()}, {"faces", mesh.numFaces()}, {"labelled_faces", labelled},
+                     {"labels", labels.names}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s: %d vertices, %d faces (%d labelled); wrote %s labels to %s\n", meshPath.string().c_str(),
+              mesh.numVertices(), mesh.numFaces(), labelled, toVertices ? "per-vertex" : "per-face", out->c_str());
+  if (toVertices && fs::path(*out).extension() != ".json")  // plain ids: say which label each id is
+    for (int i = 0; i < labels.numLabels(); ++i)
+      std::printf("  %d = %s\n", i, labels.names[static_cast<std::size_t>(i)].c_str());
   return 0;
 }
 
@@ -629,6 +662,12 @@ PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json] | info DIR [--
 PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out FILE] [--ascii]",
                       "Convert between OFF/OBJ/PLY/STL keeping face order; labels travel as PLY 'label' / OBJ groups.",
                       {"ascii"}, runConvert);
+PARTSCOPE_CLI_COMMAND("vertex-labels", "vertex-labels MESH LABELS --out FILE [--to-vertices] [--json]",
+                      "Per-vertex labels (one id per vertex per line, -1 unlabelled, or PartScope JSON with "
+                      "\"vertex_labels\") to a face label file: a face takes the label of most of its corners. "
+                      "--to-vertices: a face label file to per-vertex labels (each vertex the label with the most "
+                      "area around it).",
+                      {"to-vertices", "json"}, runVertexLabels);
 PARTSCOPE_CLI_COMMAND(
     "export",
     "export MESH LABELS | DIR [RESULTDIR] --out OUTDIR [--per-label|--per-segment] [--format "

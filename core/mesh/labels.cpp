@@ -9,6 +9,7 @@
 #include "mesh/export.h"
 #include "mesh/mesh_io.h"
 #include "mesh/text_scanner.h"
+#include "mesh/vertex_labels.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/json_number.h"
@@ -124,13 +125,40 @@ void validateLabeling(const Labeling& labels, const Mesh& mesh) {
   }
 }
 
+namespace {
+
+const char* const kVertexLabelHint =
+    "; it has one label per vertex of the mesh: read it as vertex labels (partscope-cli vertex-labels, File > "
+    "Load vertex labels)";
+
+// For the error of a file that is a plain list of integer ids, one per vertex of the mesh: the hint above.
+std::string vertexLabelHint(std::string_view data, const Mesh& mesh) {
+  std::size_t count = 0;
+  bool inToken = false;
+  for (char c : data) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      inToken = false;
+      continue;
+    }
+    if (!std::isdigit(static_cast<unsigned char>(c)) && c != '-') return {};
+    if (!inToken) ++count;
+    inToken = true;
+  }
+  return count == static_cast<std::size_t>(mesh.numVertices()) ? kVertexLabelHint : "";
+}
+
+}  // namespace
+
 Labeling labelingFromPolygons(const Mesh& mesh, const std::vector<int>& polygonLabels,
                               const std::vector<std::string>& names, const std::string& fileName) {
   const auto m = static_cast<std::size_t>(mesh.numFaces());
   const auto p = static_cast<std::size_t>(mesh.numPolygons());
-  if (polygonLabels.size() != p && polygonLabels.size() != m)
+  if (polygonLabels.size() != p && polygonLabels.size() != m) {
+    const std::string hint =
+        polygonLabels.size() == static_cast<std::size_t>(mesh.numVertices()) ? kVertexLabelHint : "";
     throw IoError(fileName, "has " + std::to_string(polygonLabels.size()) + " labels but the mesh has " +
-                                std::to_string(p) + " polygons (" + std::to_string(m) + " triangles)");
+                                std::to_string(p) + " polygons (" + std::to_string(m) + " triangles)" + hint);
+  }
   int maxId = -1;
   for (int l : polygonLabels) {
     if (l < kUnlabelled) throw IoError(fileName, "negative label id " + std::to_string(l));
@@ -187,7 +215,7 @@ Labeling parseLabelsTxt(std::string_view data, const std::string& fileName, cons
       }
       continue;
     }
-    if (current < 0) s.fail("face ids before the first label name");
+    if (current < 0) s.fail("face ids before the first label name" + vertexLabelHint(data, mesh));
     s.setPosition(lineStart);
     while (s.moreOnLine()) {
       const std::int64_t id = s.parseInt(s.rawToken(), "face id");
@@ -227,19 +255,26 @@ Labeling parseLabelJson(std::string_view data, const std::string& fileName, cons
       out.colours.push_back(l.contains("colour") ? colourFromHex(l.at("colour").get<std::string>())
                                                  : defaultLabelColour(id));
     }
-    const auto& faces = j.at("face_labels");
-    if (!faces.is_array()) throw IoError(fileName, "\"face_labels\" must be an array");
-    if (faces.size() != static_cast<std::size_t>(mesh.numFaces()))
-      throw IoError(fileName, "has " + std::to_string(faces.size()) + " face labels but the mesh has " +
-                                  std::to_string(mesh.numFaces()) + " faces");
-    out.faceLabels.reserve(faces.size());
-    for (std::size_t f = 0; f < faces.size(); ++f) {
+    // Labels per face, or per vertex (vertex_labels.h: the file says which it holds).
+    const bool perVertex = !j.contains("face_labels") && j.contains("vertex_labels");
+    const char* key = perVertex ? "vertex_labels" : "face_labels";
+    const char* element = perVertex ? "vertex" : "face";
+    const std::size_t count = static_cast<std::size_t>(perVertex ? mesh.numVertices() : mesh.numFaces());
+    const auto& ids = j.at(key);
+    if (!ids.is_array()) throw IoError(fileName, std::string("\"") + key + "\" must be an array");
+    if (ids.size() != count)
+      throw IoError(fileName, "has " + std::to_string(ids.size()) + " " + element + " labels but the mesh has " +
+                                  std::to_string(count) + (perVertex ? " vertices" : " faces"));
+    std::vector<int> values;
+    values.reserve(ids.size());
+    for (std::size_t i = 0; i < ids.size(); ++i) {
       int l = 0;
-      if (!jsonToInt(faces[f], l) || l < kUnlabelled || l >= out.numLabels())
-        throw IoError(fileName, "face " + std::to_string(f) + " has label id " + jsonShown(faces[f]) + " (there are " +
-                                    std::to_string(out.numLabels()) + " labels)");
-      out.faceLabels.push_back(l);
+      if (!jsonToInt(ids[i], l) || l < kUnlabelled || l >= out.numLabels())
+        throw IoError(fileName, std::string(element) + " " + std::to_string(i) + " has label id " + jsonShown(ids[i]) +
+                                    " (there are " + std::to_string(out.numLabels()) + " labels)");
+      values.push_back(l);
     }
+    out.faceLabels = perVertex ? faceLabelsFromVertexLabels(mesh, values) : std::move(values);
     return out;
   } catch (const nlohmann::json::exception& e) {
     throw IoError(fileName, std::string("malformed label file: ") + e.what());
@@ -301,17 +336,23 @@ std::string labelsToTxt(const Labeling& labels) {
 }
 
 std::string labelsToJson(const Labeling& labels, const Mesh& mesh) {
+  return labelsToJson(labels, mesh, "face_labels", labels.faceLabels);
+}
+
+std::string labelsToJson(const Labeling& labels, const Mesh& mesh, const std::string& key,
+                         const std::vector<int>& ids) {
   nlohmann::json j;
   j["format"] = "partscope-labels";
   j["version"] = 1;
   j["mesh"] = mesh.name();
   j["faces"] = mesh.numFaces();
+  if (key == "vertex_labels") j["vertices"] = mesh.numVertices();
   j["labels"] = nlohmann::json::array();
   for (int i = 0; i < labels.numLabels(); ++i)
     j["labels"].push_back({{"id", i},
                            {"name", labels.names[static_cast<std::size_t>(i)]},
                            {"colour", colourToHex(labels.colours[static_cast<std::size_t>(i)])}});
-  j["face_labels"] = labels.faceLabels;
+  j[key] = ids;
   return j.dump() + "\n";
 }
 

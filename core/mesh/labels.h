@@ -58,6 +58,8 @@ Labeling labelingFromPolygons(const Mesh& mesh, const std::vector<int>& polygonL
 std::string labelsToSeg(const Labeling& labels);
 std::string labelsToTxt(const Labeling& labels);
 std::string labelsToJson(const Labeling& labels, const Mesh& mesh);
+// The same with other per-element ids under key ("vertex_labels": writeVertexLabels).
+std::string labelsToJson(const Labeling& labels, const Mesh& mesh, const std::string& key, const std::vector<int>& ids);
 // Writes atomically in the format of the extension (.ply writes the mesh with a label property).
 // Throws IoError, InvalidInput (labels that do not fit the mesh).
 void writeLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels);

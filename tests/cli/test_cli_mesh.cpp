@@ -381,6 +381,46 @@ class TestCliMesh : public QObject {
     QVERIFY2(r.out.contains("pieces removed, 0 files changed"), r.out.constData());
     QVERIFY(QFile::exists(tmp("cl_beside/125.json")));
   }
+  // vertex-labels: the ground truth to per-vertex ids and back (only faces at part boundaries may move),
+  // the JSON form keeping the names, and bad input.
+  void vertexLabelsBothWays() {
+    const QString mesh = example("octopus/125.off"), truth = example("octopus/125_labels.txt");
+    CliRun r = runCli({"vertex-labels", mesh, truth, "--to-vertices", "--out", tmp("125_vertices.txt")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("wrote per-vertex labels") && r.out.contains("0 = "), r.out.constData());
+    const Mesh m = readMesh(mesh.toStdString());
+    QCOMPARE(test::readWholeFile(tmp("125_vertices.txt")).count('\n'), m.numVertices());
+    r = runCli({"vertex-labels", mesh, tmp("125_vertices.txt"), "--out", tmp("125_back.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["vertices"].toInt(), m.numVertices());
+    QCOMPARE(j["labelled_faces"].toInt(), m.numFaces());
+    r = runCli({"compare", mesh, tmp("125_back.json"), truth, "--json"});
+    QCOMPARE(r.code, 0);
+    const double agreement = QJsonDocument::fromJson(r.out).object()["agreement"].toDouble();
+    QVERIFY2(agreement > 98.0 && agreement < 100.0, qPrintable(QString::number(agreement)));
+    // JSON keeps the names; read back as a face labeling by readLabels itself.
+    r = runCli({"vertex-labels", mesh, truth, "--to-vertices", "--out", tmp("125_vertices.json")});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(readLabels(tmp("125_vertices.json").toStdString(), m).names, readLabels(truth.toStdString(), m).names);
+    // Bad input: the ids read as face labels say they are per vertex; a face file read as vertex labels,
+    // an output over an input, no --out.
+    r = runCli({"info", mesh, "--labels", tmp("125_vertices.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("one label per vertex") && r.err.contains("vertex-labels"), r.err.constData());
+    writeLabels(tmp("125.seg").toStdString(), m, readLabels(truth.toStdString(), m));
+    r = runCli({"vertex-labels", mesh, tmp("125.seg"), "--out", tmp("x.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("vertices"), r.err.constData());
+    r = runCli({"vertex-labels", mesh, tmp("125_vertices.txt"), "--out", tmp("125_vertices.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is an input of this command"), r.err.constData());
+    r = runCli({"vertex-labels", mesh, tmp("125_vertices.txt")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--out"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("x.json")));
+  }
+
   void compareBadInput() {
     // Labels of another mesh: exit 1 naming the file; a bad --match; a missing reference.
     CliRun r = runCli(
@@ -424,10 +464,10 @@ class TestCliMesh : public QObject {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
-    const QStringList commands = {"clean-labels",    "compare",     "convert",     "correspond",   "coseg",
-                                  "eval coseg",      "eval guided", "eval labels", "eval partial", "eval retrieval",
-                                  "eval supervised", "export",      "info",        "label",        "partial",
-                                  "rename-labels",   "train"};
+    const QStringList commands = {"clean-labels",    "compare",     "convert",      "correspond",   "coseg",
+                                  "eval coseg",      "eval guided", "eval labels",  "eval partial", "eval retrieval",
+                                  "eval supervised", "export",      "info",         "label",        "partial",
+                                  "rename-labels",   "train",       "vertex-labels"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
