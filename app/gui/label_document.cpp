@@ -11,6 +11,7 @@
 #include "mesh/boundary_smoothing.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
+#include "mesh/vertex_labels.h"
 #include "util/errors.h"
 
 namespace partscope::app {
@@ -366,6 +367,16 @@ void LabelDocument::loadLabels(const QString& path) {
   Labeling labels = readLabels(toPath(path), *m_mesh);
   replaceLabeling(std::move(labels), tr("Load labels"));
   m_labelPath = path;
+}
+
+void LabelDocument::loadVertexLabels(const QString& path) {
+  if (!m_mesh) throw InvalidInput("loadVertexLabels: no mesh");
+  replaceLabeling(readVertexLabels(toPath(path), *m_mesh), tr("Load vertex labels"));
+}
+
+void LabelDocument::exportVertexLabels(const QString& path) const {
+  if (!m_mesh) throw InvalidInput("exportVertexLabels: no mesh");
+  writeVertexLabels(toPath(path), *m_mesh, m_labels);
 }
 
 std::vector<fs::path> LabelDocument::exportMesh(const QString& outDir, const ExportOptions& options) {

@@ -96,6 +96,12 @@ class LabelDocument : public QObject {
   void saveLabels(const QString& path);
   // Reads labels (any core format) as one undoable replacement. Throws IoError.
   void loadLabels(const QString& path);
+  // Reads per-vertex labels (core readVertexLabels: a face takes the label of most of its corners) as one
+  // undoable replacement. The label file Save writes stays what it was: a vertex file is not overwritten
+  // with face labels. Throws IoError.
+  void loadVertexLabels(const QString& path);
+  // Writes the labels per vertex (core writeVertexLabels); an export: the document stays as it is.
+  void exportVertexLabels(const QString& path) const;
   // exportSegmentedMesh into outDir. Throws IoError.
   std::vector<std::filesystem::path> exportMesh(const QString& outDir, const ExportOptions& options);
 

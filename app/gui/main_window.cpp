@@ -352,6 +352,11 @@ void MainWindow::buildFileMenu() {
       showError(tr("Load labels"), e);
     }
   });
+  file->addAction(tr("Load ver&tex labels..."), this, [this] {
+    const QString p = QFileDialog::getOpenFileName(this, tr("Load per-vertex labels"), m_lastDir,
+                                                   tr("Vertex labels (*.txt *.seg *.labels *.json);;All files (*)"));
+    if (!p.isEmpty()) loadVertexLabels(p);
+  });
   file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
   file->addAction(tr("Save labels &as..."), QKeySequence::SaveAs, this, [this] { saveLabelsAs(); });
   file->addSeparator();
@@ -385,6 +390,14 @@ void MainWindow::buildFileMenu() {
     bool ok = false;
     const QString m = QInputDialog::getItem(this, tr("Export"), tr("Mode:"), modes, 0, false, &ok);
     if (ok) exportSegmented(dir, static_cast<int>(modes.indexOf(m)));
+  });
+  file->addAction(tr("Export verte&x labels..."), this, [this] {
+    if (!m_doc->hasMesh()) return;
+    const QString p = QFileDialog::getSaveFileName(
+        this, tr("Export per-vertex labels"),
+        QDir(m_lastDir).filePath(QFileInfo(m_doc->meshPath()).completeBaseName() + "_vertex_labels.json"),
+        tr("PartScope JSON, names kept (*.json);;One id per vertex per line (*.txt *.seg)"));
+    if (!p.isEmpty()) exportVertexLabels(p);
   });
   file->addAction(tr("Export segmented &set..."), this, [this] {
     const QString shapes = shapesFolder();
@@ -902,6 +915,37 @@ void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& 
         if (!r->error.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
           QMessageBox::warning(this, tr("Export segmented set"), r->error);
       });
+}
+
+bool MainWindow::loadVertexLabels(const QString& path) {
+  if (!m_doc->hasMesh()) return false;
+  rememberDirectoryOf(path);
+  try {
+    m_doc->loadVertexLabels(path);
+  } catch (const std::exception& e) {
+    m_statusText->setText(tr("Load vertex labels: %1").arg(QString::fromUtf8(e.what())));
+    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Load vertex labels"), e);
+    return false;
+  }
+  m_statusText->setText(tr("Loaded per-vertex labels from %1: each face took the label of most of its corners "
+                           "(one undo step; Save writes the shape's own label file)")
+                            .arg(QDir::toNativeSeparators(path)));
+  return true;
+}
+
+bool MainWindow::exportVertexLabels(const QString& path) {
+  if (!m_doc->hasMesh()) return false;
+  rememberDirectoryOf(path);
+  try {
+    m_doc->exportVertexLabels(path);
+  } catch (const std::exception& e) {
+    m_statusText->setText(tr("Export vertex labels: %1").arg(QString::fromUtf8(e.what())));
+    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Export vertex labels"), e);
+    return false;
+  }
+  m_statusText->setText(tr("Wrote the labels per vertex to %1 (each vertex: the label with the most area around it)")
+                            .arg(QDir::toNativeSeparators(path)));
+  return true;
 }
 
 bool MainWindow::saveVocabulary(const QString& path) {

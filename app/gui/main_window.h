@@ -85,6 +85,11 @@ class MainWindow : public QMainWindow {
   // The choices of the export dialog: whole mesh as PLY (colour + label per face) or OBJ (one
   // group per label), one PLY per label, one PLY per segment (core exportSegmentedMesh).
   static QStringList exportModes();
+  // File > Load vertex labels / Export vertex labels: per-vertex label files (core vertex_labels.h; the load
+  // is one undo step and leaves the file Save writes as it was). A problem is shown in a dialog; returns
+  // whether it worked.
+  bool loadVertexLabels(const QString& path);
+  bool exportVertexLabels(const QString& path);
   // File > Export segmented set: every labelled mesh of shapesFolder, with its labels beside it
   // (labelsFolder empty) or by name from a result folder, exported with choice `mode` into outDir on a
   // worker (core exportSegmentedFolder). The outcome (shapes, files, skipped ones with the reason) is

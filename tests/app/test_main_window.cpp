@@ -34,6 +34,7 @@
 #include "geometry/view_direction.h"
 #include "gui_test_support.h"
 #include "label_test_support.h"
+#include "mesh/vertex_labels.h"
 #include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
@@ -1318,6 +1319,48 @@ class TestMainWindow : public QObject {
   // Edit > Remove small pieces (Shift+S): the dialog counts what OK would change, follows its share and
   // its hole option, and OK returns two specks and a hole to the part around them as one undo step,
   // said in the status bar; the share is remembered for the next time.
+  // File > Export vertex labels and Load vertex labels: out per vertex and back as one undo step (faces
+  // take the label of most of their corners, as core computes it); Save keeps writing the shape's own
+  // label file; a face label file loaded as vertex labels is refused with its name and the counts.
+  void vertexLabelsOutAndIn() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    const QString mesh = writeBall("vertices.off", 2);
+    w.openMeshNow(mesh);
+    app::LabelDocument* doc = w.document();
+    const int top = doc->addLabel("top"), bottom = doc->addLabel("bottom");
+    paintHalves(doc, 0, top, bottom);
+    const QString own = m_data.path() + "/vertices_labels.json";
+    doc->saveLabels(own);
+    const std::vector<int> painted = doc->faceLabels();
+    const QString exported = m_data.path() + "/vertices_vertex_labels.json";
+    QVERIFY(w.exportVertexLabels(exported));
+    QVERIFY2(w.findChild<QLabel*>("statusText")->text().contains("per vertex"),
+             qPrintable(w.findChild<QLabel*>("statusText")->text()));
+    QVERIFY(doc->undoStack()->isClean());  // an export: nothing to save
+    paintHalves(doc, 2, top, bottom);      // other halves, so loading changes faces
+    const int steps = doc->undoStack()->count();
+    QVERIFY(w.loadVertexLabels(exported));
+    const std::vector<int> expected =
+        faceLabelsFromVertexLabels(*doc->mesh(), vertexLabelsFromFaceLabels(*doc->mesh(), painted));
+    QCOMPARE(doc->faceLabels(), expected);
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"top", "bottom"}));
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QCOMPARE(doc->labelPath(), own);  // Save still writes the shape's own file, not the vertex file
+    doc->undoStack()->undo();
+    QVERIFY(doc->faceLabels() != expected);
+    // A face label file is not vertex labels.
+    const QString faces = m_data.path() + "/vertices_faces.seg";
+    doc->saveLabels(faces);
+    const std::vector<int> before = doc->faceLabels();
+    QVERIFY(!w.loadVertexLabels(faces));
+    QVERIFY2(w.findChild<QLabel*>("statusText")->text().contains("vertices_faces.seg") &&
+                 w.findChild<QLabel*>("statusText")->text().contains("vertices"),
+             qPrintable(w.findChild<QLabel*>("statusText")->text()));
+    QCOMPARE(doc->faceLabels(), before);
+  }
+
   void removeSmallPiecesThroughTheDialog() {
     MainWindow w;
     w.show();
