@@ -17,7 +17,7 @@ trap 'rm -rf "$scratch"' EXIT
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 status=0
-for target in off obj ply stl labels_txt seg json vocabulary; do
+for target in off obj ply stl labels_txt seg json vocabulary vertex; do
   exe="$bin/fuzz_$target"
   if [[ ! -x "$exe" ]]; then
     echo "missing $exe (build the partscope-fuzzers target)" >&2

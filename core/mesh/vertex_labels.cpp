@@ -120,8 +120,11 @@ std::vector<int> vertexLabelsFromFaceLabels(const Mesh& mesh, const std::vector<
 
 Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh) {
   if (path.extension() == ".json") return readLabels(path, mesh);
-  const std::string data = readFileToString(path);
-  TextScanner s(data, path.string());
+  return parseVertexLabels(readFileToString(path), path.string(), mesh);
+}
+
+Labeling parseVertexLabels(std::string_view data, const std::string& fileName, const Mesh& mesh) {
+  TextScanner s(data, fileName);
   std::vector<int> values;
   values.reserve(static_cast<std::size_t>(mesh.numVertices()));
   while (s.skipSpace()) {
@@ -132,8 +135,8 @@ Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh) {
     values.push_back(static_cast<int>(v));
   }
   if (values.size() != static_cast<std::size_t>(mesh.numVertices()))
-    throw IoError(path.string(), "has " + std::to_string(values.size()) + " labels but the mesh has " +
-                                     std::to_string(mesh.numVertices()) + " vertices");
+    throw IoError(fileName, "has " + std::to_string(values.size()) + " labels but the mesh has " +
+                                std::to_string(mesh.numVertices()) + " vertices");
   Labeling out;
   const int maxId = values.empty() ? -1 : *std::max_element(values.begin(), values.end());
   for (int i = 0; i <= maxId; ++i) {

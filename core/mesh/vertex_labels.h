@@ -8,6 +8,8 @@
 //    per vertex, so readLabels never guesses: it reads per face, and its error names the vertex count
 //    when the file's count matches it.
 #include <filesystem>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "mesh/labels.h"
@@ -33,6 +35,8 @@ std::vector<int> vertexLabelsFromFaceLabels(const Mesh& mesh, const std::vector<
 // "face_labels" instead (it is read as readLabels reads it). Throws IoError naming the file
 // (a count that is not the mesh's vertex count, ids out of range, malformed numbers or JSON).
 Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh);
+// The plain form from a buffer (fileName for the errors); readVertexLabels reads a non-JSON file with it.
+Labeling parseVertexLabels(std::string_view data, const std::string& fileName, const Mesh& mesh);
 // Writes labels per vertex (vertexLabelsFromFaceLabels) atomically: .json as PartScope JSON with
 // "vertex_labels", any other extension as one id per line. Throws IoError, InvalidInput.
 void writeVertexLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels);
