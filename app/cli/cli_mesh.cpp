@@ -663,8 +663,9 @@ PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out F
                       "Convert between OFF/OBJ/PLY/STL keeping face order; labels travel as PLY 'label' / OBJ groups.",
                       {"ascii"}, runConvert);
 PARTSCOPE_CLI_COMMAND("vertex-labels", "vertex-labels MESH LABELS --out FILE [--to-vertices] [--json]",
-                      "Per-vertex labels (one id per vertex per line, -1 unlabelled, or PartScope JSON with "
-                      "\"vertex_labels\") to a face label file: a face takes the label of most of its corners. "
+                      "Per-vertex labels (one id per vertex per line, -1 unlabelled; PartScope JSON with "
+                      "\"vertex_labels\"; or {\"name\": [vertex ids], ...}) to a face label file: a face takes the "
+                      "label of most of its corners. "
                       "--to-vertices: a face label file to per-vertex labels (each vertex the label with the most "
                       "area around it).",
                       {"to-vertices", "json"}, runVertexLabels);

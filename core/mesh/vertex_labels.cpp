@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "mesh/text_scanner.h"
+#include "util/json_number.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -46,6 +47,41 @@ std::array<double, 3> cornerShares(const Eigen::Vector3d& p0, const Eigen::Vecto
     shares[i] = ((p[i] - p[j]).squaredNorm() * cotAt(k) + (p[i] - p[k]).squaredNorm() * cotAt(j)) / 8.0;
   }
   return shares;
+}
+
+// A JSON object: a PartScope label file (it has "format"), or label names with their vertex ids.
+Labeling parseVertexGroups(std::string_view data, const std::string& fileName, const Mesh& mesh) {
+  nlohmann::ordered_json j;  // the labels in the file's order
+  try {
+    j = nlohmann::ordered_json::parse(data.begin(), data.end());
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(fileName, std::string("invalid JSON: ") + e.what());
+  }
+  if (j.contains("format")) return parseLabelJson(data, fileName, mesh);
+  const auto n = static_cast<std::size_t>(mesh.numVertices());
+  std::vector<int> vertexLabels(n, kUnlabelled);
+  Labeling out;
+  for (const auto& [name, ids] : j.items()) {
+    if (!ids.is_array())
+      throw IoError(fileName, "neither a PartScope label file nor label names with lists of vertex ids: \"" + name +
+                                  "\" is not a list");
+    const int label = out.numLabels();
+    out.names.push_back(name);
+    out.colours.push_back(defaultLabelColour(label));
+    for (const auto& id : ids) {
+      int v = -1;
+      if (!jsonToInt(id, v) || v < 0 || static_cast<std::size_t>(v) >= n)
+        throw IoError(fileName, "\"" + name + "\" lists vertex " + jsonShown(id) + " (the mesh has " +
+                                    std::to_string(n) + " vertices, numbered from 0)");
+      int& slot = vertexLabels[static_cast<std::size_t>(v)];
+      if (slot != kUnlabelled && slot != label)
+        throw IoError(fileName, "vertex " + std::to_string(v) + " is listed under \"" +
+                                    out.names[static_cast<std::size_t>(slot)] + "\" and \"" + name + "\"");
+      slot = label;
+    }
+  }
+  out.faceLabels = faceLabelsFromVertexLabels(mesh, vertexLabels);
+  return out;
 }
 
 }  // namespace
@@ -119,11 +155,12 @@ std::vector<int> vertexLabelsFromFaceLabels(const Mesh& mesh, const std::vector<
 }
 
 Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh) {
-  if (path.extension() == ".json") return readLabels(path, mesh);
   return parseVertexLabels(readFileToString(path), path.string(), mesh);
 }
 
 Labeling parseVertexLabels(std::string_view data, const std::string& fileName, const Mesh& mesh) {
+  const auto start = data.find_first_not_of(" \t\r\n");
+  if (start != std::string_view::npos && data[start] == '{') return parseVertexGroups(data, fileName, mesh);
   TextScanner s(data, fileName);
   std::vector<int> values;
   values.reserve(static_cast<std::size_t>(mesh.numVertices()));

@@ -3,7 +3,9 @@
 // store them, to and from PartScope's per-face labels. Files of vertex labels:
 //  - PartScope JSON with "vertex_labels" in place of "face_labels" (names and colours kept); readLabels
 //    reads such a file too, since it says what it holds;
-//  - any other extension: whitespace-separated integer ids, one per vertex in the mesh file's order,
+//  - a JSON object of label names with their vertex ids, {"head": [0, 5, ...], "torso": [...]}, as the SMPL
+//    body-part segmentation gives them (0-based; a vertex in no list is unlabelled, in two an error);
+//  - otherwise: whitespace-separated integer ids, one per vertex in the mesh file's order,
 //    -1 = unlabelled (the .seg layout, per vertex). A plain file does not say whether it is per face or
 //    per vertex, so readLabels never guesses: it reads per face, and its error names the vertex count
 //    when the file's count matches it.
@@ -30,9 +32,10 @@ std::vector<int> faceLabelsFromVertexLabels(const Mesh& mesh, const std::vector<
 // faceLabels.size() == numFaces. Throws InvalidInput.
 std::vector<int> vertexLabelsFromFaceLabels(const Mesh& mesh, const std::vector<int>& faceLabels);
 
-// Reads a file of vertex labels (see above) and returns the per-face labeling of faceLabelsFromVertexLabels.
-// A plain file's labels are named by their ids ("0", "1", ...), as for .seg; a .json file may hold
-// "face_labels" instead (it is read as readLabels reads it). Throws IoError naming the file
+// Reads a file of vertex labels (any of the forms above, told apart by its content: a JSON object starts with
+// '{') and returns the per-face labeling of faceLabelsFromVertexLabels. A plain file's labels are named by
+// their ids ("0", "1", ...), as for .seg; a PartScope JSON file may hold "face_labels" instead (read as
+// readLabels reads it). Throws IoError naming the file
 // (a count that is not the mesh's vertex count, ids out of range, malformed numbers or JSON).
 Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh);
 // The plain form from a buffer (fileName for the errors); readVertexLabels reads a non-JSON file with it.

@@ -143,6 +143,45 @@ class TestVertexLabels : public QObject {
       QCOMPARE(l.names, truth.names);
       QCOMPARE(l.colours, truth.colours);
     }
+    // Label names with their vertex lists (the SMPL body-part form), in the file's order: the last label of
+    // the truth first, so the names come in the file's order, not sorted.
+    const std::vector<int> perVertex = vertexLabelsFromFaceLabels(mesh, truth.faceLabels);
+    std::string groups = "{";
+    std::vector<int> order;
+    for (int l = truth.numLabels() - 1; l >= 0; --l) order.push_back(l);
+    std::vector<std::string> orderedNames;
+    for (int l : order) {
+      std::string list;
+      for (std::size_t v = 0; v < perVertex.size(); ++v)
+        if (perVertex[v] == l) list += (list.empty() ? "" : ",") + std::to_string(v);
+      if (list.empty()) continue;  // a label no vertex has is not in such a file
+      groups += (groups.size() > 1 ? ", \"" : "\"") + truth.names[static_cast<std::size_t>(l)] + "\": [" + list + "]";
+      orderedNames.push_back(truth.names[static_cast<std::size_t>(l)]);
+    }
+    groups += "}";
+    std::ofstream(root / "groups.json") << groups;
+    const Labeling fromGroups = readVertexLabels(root / "groups.json", mesh);
+    QCOMPARE(fromGroups.names, orderedNames);
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const int e = expected[static_cast<std::size_t>(f)];
+      QCOMPARE(fromGroups.names[static_cast<std::size_t>(fromGroups.faceLabels[f])],
+               truth.names[static_cast<std::size_t>(e)]);
+    }
+    const auto refused = [&](const std::string& json, const std::string& says) {
+      std::ofstream(root / "bad_groups.json") << json;
+      try {
+        readVertexLabels(root / "bad_groups.json", mesh);
+        QFAIL(("read " + json).c_str());
+      } catch (const IoError& e) {
+        QVERIFY2(std::string(e.what()).find(says) != std::string::npos, e.what());
+        QVERIFY2(std::string(e.what()).find("bad_groups.json") != std::string::npos, e.what());
+      }
+    };
+    refused(R"({"a": [0, 1], "b": [1, 2]})", R"(vertex 1 is listed under "a" and "b")");
+    refused(R"({"a": [0, )" + std::to_string(mesh.numVertices()) + "]}", "numbered from 0");
+    refused(R"({"a": [0, -1]})", "lists vertex -1");
+    refused(R"({"a": 3})", "is not a list");
+    refused(R"({"a": [0, 1)", "invalid JSON");
     // A face label file read as vertex labels, and vertex ids read as face labels: the errors name the
     // file and the counts; the second says the file has one label per vertex.
     writeLabels(root / "46.seg", mesh, truth);
