@@ -664,7 +664,8 @@ PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out F
                       {"ascii"}, runConvert);
 PARTSCOPE_CLI_COMMAND("vertex-labels", "vertex-labels MESH LABELS --out FILE [--to-vertices] [--json]",
                       "Per-vertex labels (one id per vertex per line, -1 unlabelled; PartScope JSON with "
-                      "\"vertex_labels\"; or {\"name\": [vertex ids], ...}) to a face label file: a face takes the "
+                      "\"vertex_labels\"; {\"name\": [vertex ids], ...}; a PLY with a vertex 'label') to a face label "
+                      "file: a face takes the "
                       "label of most of its corners. "
                       "--to-vertices: a face label file to per-vertex labels (each vertex the label with the most "
                       "area around it).",

@@ -353,8 +353,9 @@ void MainWindow::buildFileMenu() {
     }
   });
   file->addAction(tr("Load ver&tex labels..."), this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Load per-vertex labels"), m_lastDir,
-                                                   tr("Vertex labels (*.txt *.seg *.labels *.json);;All files (*)"));
+    const QString p =
+        QFileDialog::getOpenFileName(this, tr("Load per-vertex labels"), m_lastDir,
+                                     tr("Vertex labels (*.txt *.seg *.labels *.json *.ply);;All files (*)"));
     if (!p.isEmpty()) loadVertexLabels(p);
   });
   file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
@@ -396,7 +397,8 @@ void MainWindow::buildFileMenu() {
     const QString p = QFileDialog::getSaveFileName(
         this, tr("Export per-vertex labels"),
         QDir(m_lastDir).filePath(QFileInfo(m_doc->meshPath()).completeBaseName() + "_vertex_labels.json"),
-        tr("PartScope JSON, names kept (*.json);;One id per vertex per line (*.txt *.seg)"));
+        tr("PartScope JSON, names kept (*.json);;One id per vertex per line (*.txt *.seg);;PLY with a vertex label "
+           "(*.ply)"));
     if (!p.isEmpty()) exportVertexLabels(p);
   });
   file->addAction(tr("Export segmented &set..."), this, [this] {

@@ -4,7 +4,7 @@
 // are common, Open4D#22), accepts both `vertex_indices` and `vertex_index`, every scalar type of
 // the PLY spec under both spellings (uchar/uint8, ...), and skips unknown properties and elements
 // (edge, material, ...) in ASCII and binary bodies alike. Per-face `label` (alias `segment`) and
-// red/green/blue, and per-vertex red/green/blue are kept. Element counts are checked against the
+// red/green/blue, and per-vertex red/green/blue and an integer `label` are kept. Element counts are checked against the
 // bytes that follow before anything is reserved; every value read is bounds checked, so a
 // malformed file is an IoError naming the line (header, ASCII body) or byte offset (binary body).
 #include <algorithm>
@@ -215,7 +215,7 @@ class ByteReader {
 struct SoupBuilder {
   PolygonSoup soup;
   std::uint64_t numVertices = 0;
-  bool hasFaceLabels = false, hasFaceColours = false, hasVertexColours = false;
+  bool hasFaceLabels = false, hasFaceColours = false, hasVertexColours = false, hasVertexLabels = false;
 };
 
 // Token on the current header line, or empty when the line has no more.
@@ -305,6 +305,8 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
           p.role = Role::Green;
         else if (n == "blue" || n == "diffuse_blue")
           p.role = Role::Blue;
+        else if (n == "label" && !isFloatType(p.type))
+          p.role = Role::Label;  // per-vertex labels (ScanNet's labels.ply, point annotation tools)
       } else if (e.kind == ElementKind::Face) {
         if (p.isList && (n == "vertex_indices" || n == "vertex_index")) {
           p.role = Role::Indices;
@@ -362,6 +364,7 @@ void prepare(const PlyHeader& h, std::string_view data, const std::string& file,
     y = y || p.role == Role::Y;
     z = z || p.role == Role::Z;
     vColours += p.role == Role::Red || p.role == Role::Green || p.role == Role::Blue;
+    b.hasVertexLabels = b.hasVertexLabels || p.role == Role::Label;
   }
   if (!x || !y || !z)
     throw IoError(file, "vertex element lacks an x, y or z property", static_cast<std::int64_t>(vertex->line));
@@ -386,6 +389,7 @@ void prepare(const PlyHeader& h, std::string_view data, const std::string& file,
   if (b.hasFaceLabels) b.soup.polygonLabels.reserve(nf);
   if (b.hasFaceColours) b.soup.polygonColours.reserve(nf);
   if (b.hasVertexColours) b.soup.vertexColours.resize(nv, Rgb{0, 0, 0});
+  if (b.hasVertexLabels) b.soup.vertexLabels.resize(nv, -1);
 }
 
 std::string faceWhere(std::uint64_t f) { return "face " + std::to_string(f); }
@@ -422,6 +426,15 @@ void parseBinaryBody(const PlyHeader& h, std::string_view data, const std::strin
               if (b.hasVertexColours)
                 soup.vertexColours[v][static_cast<int>(p.role) - static_cast<int>(Role::Red)] =
                     colourByte(c, isFloatType(p.type));
+              break;
+            }
+            case Role::Label: {
+              const std::size_t at = r.position();
+              const std::int64_t l = r.readInt(p.type, "a vertex label");
+              if (l < -1 || l > std::numeric_limits<int>::max())
+                r.fail("vertex " + std::to_string(v) + " has label " + std::to_string(l) + " (labels are -1 or more)",
+                       at);
+              soup.vertexLabels[v] = static_cast<int>(l);
               break;
             }
             default:
@@ -585,6 +598,13 @@ void parseAsciiBody(const PlyHeader& h, TextScanner& s, SoupBuilder& b) {
                     colourByte(c, isFloatType(p.type));
               continue;
             }
+            case Role::Label: {
+              const std::int64_t l = r.readInt(p.type, "a vertex label");
+              if (l < -1 || l > std::numeric_limits<int>::max())
+                r.fail("vertex " + std::to_string(i) + " has label " + std::to_string(l) + " (labels are -1 or more)");
+              soup.vertexLabels[i] = static_cast<int>(l);
+              continue;
+            }
             default:
               break;
           }
@@ -658,12 +678,15 @@ void writePly(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& optio
   const auto m = static_cast<std::size_t>(mesh.numFaces());
   const bool labels = options.faceLabels && options.faceLabels->size() == m;
   const bool colours = options.faceColours && options.faceColours->size() == m;
+  const bool vertexLabels =
+      options.vertexLabels && options.vertexLabels->size() == static_cast<std::size_t>(mesh.numVertices());
   std::string text = "ply\nformat ";
   text += options.binary ? "binary_little_endian 1.0\n" : "ascii 1.0\n";
   text += "comment written by PartScope\n";
   text += "element vertex " + std::to_string(mesh.numVertices()) + "\n";
   // Doubles so that a round trip is exact (PartScope's meshes are double precision).
   text += "property double x\nproperty double y\nproperty double z\n";
+  if (vertexLabels) text += "property int label\n";
   text += "element face " + std::to_string(m) + "\n";
   text += "property list uchar int vertex_indices\n";
   if (labels) text += "property int label\n";
@@ -681,13 +704,16 @@ void writePly(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& optio
     }
   };
   for (int v = 0; v < mesh.numVertices(); ++v) {
+    const auto label = [&] { return static_cast<std::int32_t>((*options.vertexLabels)[static_cast<std::size_t>(v)]); };
     if (options.binary) {
       for (int k = 0; k < 3; ++k) put(buf, V(v, k));
+      if (vertexLabels) put(buf, label());
     } else {
       for (int k = 0; k < 3; ++k) {
         if (k) buf += ' ';
         appendNumber(buf, V(v, k), options.precision);
       }
+      if (vertexLabels) buf += ' ' + std::to_string(label());
       buf += '\n';
     }
     flush(false);

@@ -100,9 +100,7 @@ Labeling Labeling::unlabelled(int numFaces) {
 }
 
 LabelFormat labelFormatFromPath(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowerExtension(path);
   if (ext == ".seg") return LabelFormat::Seg;
   if (ext == ".txt") return LabelFormat::LabelsTxt;
   if (ext == ".json") return LabelFormat::Json;

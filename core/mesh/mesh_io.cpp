@@ -33,10 +33,15 @@ void checkClaimedCount(std::uint64_t count, std::size_t bytesLeft, std::size_t m
 }
 }  // namespace detail
 
-MeshFormat meshFormatFromPath(const std::filesystem::path& path) {
+std::string lowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+MeshFormat meshFormatFromPath(const std::filesystem::path& path) {
+  const std::string ext = lowerExtension(path);
   if (ext == ".off") return MeshFormat::Off;
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".ply") return MeshFormat::Ply;
@@ -142,6 +147,7 @@ MeshFile readMeshFile(const std::filesystem::path& path, const MeshReadOptions& 
   file.labelNames = std::move(soup.labelNames);
   file.polygonColours = std::move(soup.polygonColours);
   file.vertexColours = std::move(soup.vertexColours);
+  file.vertexLabels = std::move(soup.vertexLabels);
   return file;
 }
 

@@ -19,6 +19,8 @@ enum class MeshFormat { Off, Obj, Ply, Stl };
 
 // Format from the file extension (case-insensitive). Throws IoError for an unknown extension.
 MeshFormat meshFormatFromPath(const std::filesystem::path& path);
+// The extension of path in lower case (".ply"), empty when it has none.
+std::string lowerExtension(const std::filesystem::path& path);
 std::string_view meshFormatName(MeshFormat format);
 
 struct MeshReadOptions {
@@ -33,6 +35,7 @@ struct MeshFile {
   std::vector<std::string> labelNames;  // names of label ids, when the file has them (OBJ)
   std::vector<Rgb> polygonColours;      // empty, or per polygon
   std::vector<Rgb> vertexColours;       // empty, or per vertex
+  std::vector<int> vertexLabels;        // empty, or per vertex (-1 = none): a PLY vertex 'label' property
 };
 
 // Parsers over an in-memory buffer (what the fuzz targets call). fileName is used in errors.
@@ -57,6 +60,7 @@ struct MeshWriteOptions {
   const std::vector<int>* faceLabels = nullptr;          // per face; PLY 'label' property, OBJ groups
   const std::vector<std::string>* labelNames = nullptr;  // OBJ group names (label id -> name)
   const std::vector<Rgb>* faceColours = nullptr;         // per face; PLY red/green/blue, OFF colours
+  const std::vector<int>* vertexLabels = nullptr;        // per vertex; PLY vertex 'label' property
   int precision = 17;                                    // significant digits for text coordinates (17 = exact)
 };
 

@@ -18,6 +18,7 @@ struct PolygonSoup {
   std::vector<std::string> labelNames;           // names of label ids (OBJ groups), may be empty
   std::vector<Rgb> polygonColours;               // empty, or one colour per polygon
   std::vector<Rgb> vertexColours;                // empty, or one colour per vertex
+  std::vector<int> vertexLabels;                 // empty, or one label id per vertex (-1 = none): PLY label
 
   std::size_t numVertices() const { return positions.size() / 3; }
   std::size_t numPolygons() const { return polygonOffsets.size() - 1; }

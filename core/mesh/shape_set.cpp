@@ -58,9 +58,7 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(folder, ec)) {
     if (!e.is_regular_file()) continue;
-    std::string ext = e.path().extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lowerExtension(e.path());
     if (ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply") {
       // A .ply with per-face labels next to a mesh of the same stem is that mesh's label file, not a
       // shape. A .ply without labels is a mesh: it is listed, and sameStemProblem reports the clash.

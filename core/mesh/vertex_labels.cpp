@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <utility>
 
 #include <Eigen/Geometry>
 
+#include "mesh/mesh_io.h"
 #include "mesh/text_scanner.h"
 #include "util/json_number.h"
 #include "util/atomic_file.h"
@@ -47,6 +49,18 @@ std::array<double, 3> cornerShares(const Eigen::Vector3d& p0, const Eigen::Vecto
     shares[i] = ((p[i] - p[j]).squaredNorm() * cotAt(k) + (p[i] - p[k]).squaredNorm() * cotAt(j)) / 8.0;
   }
   return shares;
+}
+
+// Labels named by their ids ("0", "1", ...), as for .seg, with the faces' labels from the vertices'.
+Labeling labelingFromVertexIds(const std::vector<int>& values, const Mesh& mesh) {
+  Labeling out;
+  const int maxId = values.empty() ? -1 : *std::max_element(values.begin(), values.end());
+  for (int i = 0; i <= maxId; ++i) {
+    out.names.push_back(std::to_string(i));
+    out.colours.push_back(defaultLabelColour(i));
+  }
+  out.faceLabels = faceLabelsFromVertexLabels(mesh, values);
+  return out;
 }
 
 // A JSON object: a PartScope label file (it has "format"), or label names with their vertex ids.
@@ -155,6 +169,15 @@ std::vector<int> vertexLabelsFromFaceLabels(const Mesh& mesh, const std::vector<
 }
 
 Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh) {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".ply") {
+    const MeshFile file = readMeshFile(path);
+    if (file.mesh.numVertices() != mesh.numVertices())
+      throw IoError(path.string(), "has " + std::to_string(file.mesh.numVertices()) + " vertices but the mesh has " +
+                                       std::to_string(mesh.numVertices()));
+    if (file.vertexLabels.empty()) throw IoError(path.string(), "has no per-vertex integer 'label' property");
+    return labelingFromVertexIds(file.vertexLabels, mesh);
+  }
   return parseVertexLabels(readFileToString(path), path.string(), mesh);
 }
 
@@ -174,21 +197,22 @@ Labeling parseVertexLabels(std::string_view data, const std::string& fileName, c
   if (values.size() != static_cast<std::size_t>(mesh.numVertices()))
     throw IoError(fileName, "has " + std::to_string(values.size()) + " labels but the mesh has " +
                                 std::to_string(mesh.numVertices()) + " vertices");
-  Labeling out;
-  const int maxId = values.empty() ? -1 : *std::max_element(values.begin(), values.end());
-  for (int i = 0; i <= maxId; ++i) {
-    out.names.push_back(std::to_string(i));
-    out.colours.push_back(defaultLabelColour(i));
-  }
-  out.faceLabels = faceLabelsFromVertexLabels(mesh, values);
-  return out;
+  return labelingFromVertexIds(values, mesh);
 }
 
 void writeVertexLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels) {
   validateLabeling(labels, mesh);
   const std::vector<int> v = vertexLabelsFromFaceLabels(mesh, labels.faceLabels);
-  if (path.extension() == ".json") {
+  const std::string ext = lowerExtension(path);
+  if (ext == ".json") {
     writeTextFileAtomically(path, labelsToJson(labels, mesh, "vertex_labels", v));
+    return;
+  }
+  if (ext == ".ply") {  // the mesh with a per-vertex 'label' property
+    MeshWriteOptions o;
+    o.format = MeshFormat::Ply;
+    o.vertexLabels = &v;
+    writeMesh(path, mesh, o);
     return;
   }
   std::string text;

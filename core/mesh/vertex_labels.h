@@ -5,6 +5,7 @@
 //    reads such a file too, since it says what it holds;
 //  - a JSON object of label names with their vertex ids, {"head": [0, 5, ...], "torso": [...]}, as the SMPL
 //    body-part segmentation gives them (0-based; a vertex in no list is unlabelled, in two an error);
+//  - a PLY file (the mesh) with an integer per-vertex 'label' property, as ScanNet's labels.ply;
 //  - otherwise: whitespace-separated integer ids, one per vertex in the mesh file's order,
 //    -1 = unlabelled (the .seg layout, per vertex). A plain file does not say whether it is per face or
 //    per vertex, so readLabels never guesses: it reads per face, and its error names the vertex count
@@ -41,7 +42,8 @@ Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh);
 // The plain form from a buffer (fileName for the errors); readVertexLabels reads a non-JSON file with it.
 Labeling parseVertexLabels(std::string_view data, const std::string& fileName, const Mesh& mesh);
 // Writes labels per vertex (vertexLabelsFromFaceLabels) atomically: .json as PartScope JSON with
-// "vertex_labels", any other extension as one id per line. Throws IoError, InvalidInput.
+// "vertex_labels", .ply as the mesh with a per-vertex 'label' property, any other extension as one id per line. Throws
+// IoError, InvalidInput.
 void writeVertexLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels);
 
 }  // namespace partscope

@@ -143,6 +143,31 @@ class TestVertexLabels : public QObject {
       QCOMPARE(l.names, truth.names);
       QCOMPARE(l.colours, truth.colours);
     }
+    // PLY: the mesh with a per-vertex 'label' property (binary as written; ASCII ushort labels by hand, as
+    // ScanNet's labels.ply has them); a float 'label' is not a label, and the file is still a mesh.
+    writeVertexLabels(root / "46_vertices.ply", mesh, truth);
+    QCOMPARE(readVertexLabels(root / "46_vertices.ply", mesh).faceLabels, expected);
+    QCOMPARE(readMesh(root / "46_vertices.ply").numFaces(), mesh.numFaces());
+    const Mesh square = test::planeGrid(1);  // 4 vertices, 2 faces
+    std::ofstream(root / "square.ply") << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                                          "property float y\nproperty float z\nproperty ushort label\n"
+                                          "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                                          "0 0 0 3\n1 0 0 3\n1 1 0 5\n0 1 0 5\n3 0 1 2\n3 0 2 3\n";
+    const Labeling sq = readVertexLabels(root / "square.ply", square);
+    QCOMPARE(sq.faceLabels, (std::vector<int>{3, 5}));  // corners 3 3 5 and 3 5 5
+    QCOMPARE(sq.names.size(), std::size_t(6));
+    std::ofstream(root / "float.ply") << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                                         "property float y\nproperty float z\nproperty float label\n"
+                                         "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                                         "0 0 0 0.5\n1 0 0 3\n1 1 0 5\n0 1 0 5\n3 0 1 2\n3 0 2 3\n";
+    QCOMPARE(readMesh(root / "float.ply").numVertices(), 4);
+    try {
+      readVertexLabels(root / "float.ply", square);
+      QFAIL("read a float property as labels");
+    } catch (const IoError& e) {
+      QVERIFY2(std::string(e.what()).find("no per-vertex integer 'label'") != std::string::npos, e.what());
+    }
+    QVERIFY_THROWS_EXCEPTION(IoError, readVertexLabels(root / "46_vertices.ply", square));  // 2394 vertices, not 4
     // Label names with their vertex lists (the SMPL body-part form), in the file's order: the last label of
     // the truth first, so the names come in the file's order, not sorted.
     const std::vector<int> perVertex = vertexLabelsFromFaceLabels(mesh, truth.faceLabels);
