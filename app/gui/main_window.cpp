@@ -919,34 +919,25 @@ void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& 
       });
 }
 
-bool MainWindow::loadVertexLabels(const QString& path) {
+bool MainWindow::vertexLabelFile(const QString& path, bool load) {
   if (!m_doc->hasMesh()) return false;
   rememberDirectoryOf(path);
+  const QString what = load ? tr("Load vertex labels") : tr("Export vertex labels");
   try {
-    m_doc->loadVertexLabels(path);
+    if (load)
+      m_doc->loadVertexLabels(path);
+    else
+      m_doc->exportVertexLabels(path);
   } catch (const std::exception& e) {
-    m_statusText->setText(tr("Load vertex labels: %1").arg(QString::fromUtf8(e.what())));
-    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Load vertex labels"), e);
+    m_statusText->setText(tr("%1: %2").arg(what, QString::fromUtf8(e.what())));
+    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(what, e);
     return false;
   }
-  m_statusText->setText(tr("Loaded per-vertex labels from %1: each face took the label of most of its corners "
-                           "(one undo step; Save writes the shape's own label file)")
-                            .arg(QDir::toNativeSeparators(path)));
-  return true;
-}
-
-bool MainWindow::exportVertexLabels(const QString& path) {
-  if (!m_doc->hasMesh()) return false;
-  rememberDirectoryOf(path);
-  try {
-    m_doc->exportVertexLabels(path);
-  } catch (const std::exception& e) {
-    m_statusText->setText(tr("Export vertex labels: %1").arg(QString::fromUtf8(e.what())));
-    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Export vertex labels"), e);
-    return false;
-  }
-  m_statusText->setText(tr("Wrote the labels per vertex to %1 (each vertex: the label with the most area around it)")
-                            .arg(QDir::toNativeSeparators(path)));
+  m_statusText->setText(
+      (load ? tr("Loaded per-vertex labels from %1: each face took the label of most of its corners (one undo step; "
+                 "Save writes the shape's own label file)")
+            : tr("Wrote the labels per vertex to %1 (each vertex: the label with the most area around it)"))
+          .arg(QDir::toNativeSeparators(path)));
   return true;
 }
 

@@ -88,8 +88,8 @@ class MainWindow : public QMainWindow {
   // File > Load vertex labels / Export vertex labels: per-vertex label files (core vertex_labels.h; the load
   // is one undo step and leaves the file Save writes as it was). A problem is shown in a dialog; returns
   // whether it worked.
-  bool loadVertexLabels(const QString& path);
-  bool exportVertexLabels(const QString& path);
+  bool loadVertexLabels(const QString& path) { return vertexLabelFile(path, true); }
+  bool exportVertexLabels(const QString& path) { return vertexLabelFile(path, false); }
   // File > Export segmented set: every labelled mesh of shapesFolder, with its labels beside it
   // (labelsFolder empty) or by name from a result folder, exported with choice `mode` into outDir on a
   // worker (core exportSegmentedFolder). The outcome (shapes, files, skipped ones with the reason) is
@@ -309,6 +309,7 @@ class MainWindow : public QMainWindow {
   bool saveLabelsAs();
   void updateTitle();
   void showError(const QString& what, const std::exception& e);
+  bool vertexLabelFile(const QString& path, bool load);  // loadVertexLabels, exportVertexLabels
   void restoreSettings();
   void rememberDirectoryOf(const QString& path);
   void rebuildRecentMenu();
