@@ -348,6 +348,13 @@ void LabelDocument::mergeLabels(int from, int into) {
   replaceLabeling(removeLabel(m_labels, from, into), tr("Merge labels"));
 }
 
+LabelSplit LabelDocument::splitLabel(int label, double minAreaFraction) {
+  if (!m_mesh) throw InvalidInput("splitLabel: no mesh");
+  LabelSplit s = splitLabelIntoPieces(*m_mesh, m_labels, label, minAreaFraction);
+  if (!s.newLabels.empty()) replaceLabeling(s.labels, tr("Split label"));
+  return s;
+}
+
 void LabelDocument::deleteLabel(int label) {
   if (label < 0 || label >= m_labels.numLabels()) throw InvalidInput("deleteLabel: no such label");
   replaceLabeling(removeLabel(m_labels, label, kUnlabelled), tr("Delete label"));

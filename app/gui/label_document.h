@@ -66,6 +66,9 @@ class LabelDocument : public QObject {
   void recolourLabel(int label, const Rgb& colour);
   // Faces of `from` get `into`; `from` is then deleted (ids above it shift down by one).
   void mergeLabels(int from, int into);
+  // The label's pieces under a share of the surface stay, every other piece but the largest becomes a new
+  // label (core splitLabelIntoPieces), as one undo step when anything changes. Throws InvalidInput.
+  LabelSplit splitLabel(int label, double minAreaFraction);
   // Faces of label become unlabelled; ids above it shift down by one.
   void deleteLabel(int label);
   // Merges a label vocabulary into the palette (core mergeVocabulary: by name; ids and face

@@ -43,6 +43,11 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   addButton(tr("Colour"), tr("Change the colour of the selected label"), &LabelPalette::recolourCurrent);
   addButton(tr("Merge"), tr("Merge the selected label into another"), &LabelPalette::mergeCurrent);
   addButton(tr("Delete"), tr("Delete the selected label (its faces become unlabelled)"), &LabelPalette::deleteCurrent);
+  addButton(tr("Split"),
+            tr("Give each piece of the selected label (faces joined by edges) a label of its own: the largest "
+               "keeps the label, the others become \"<name> 2\", \"<name> 3\", ...; pieces under the share "
+               "of Remove small pieces stay"),
+            &LabelPalette::splitCurrent);
   m_lockButton =
       addButton(tr("Lock"),
                 tr("Lock the selected label: painting, erasing, fills and Smooth boundary leave its faces alone "
@@ -142,6 +147,11 @@ void LabelPalette::mergeCurrent() {
                                              l == 0 ? 1 : 0, false, &ok);
   const int target = names.indexOf(into);
   if (ok && target >= 0 && target != l) m_doc->mergeLabels(l, target);
+}
+
+void LabelPalette::splitCurrent() {
+  const int l = currentLabel();
+  if (l >= 0) emit splitRequested(l);
 }
 
 void LabelPalette::showStateButtons(int label) {

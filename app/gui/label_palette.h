@@ -1,6 +1,6 @@
 #pragma once
 // LabelPalette: the label list of a LabelDocument (colour swatch, name, face count) with add,
-// rename, recolour, merge, delete, lock and hide; the selected row is the current painting label.
+// rename, recolour, merge, split, delete, lock and hide; the selected row is the current painting label.
 #include <QWidget>
 
 class QListWidget;
@@ -18,6 +18,9 @@ class LabelPalette : public QWidget {
 
  signals:
   void currentLabelChanged(int label);
+  // Split: the window splits the label into its pieces (MainWindow::splitLabel), with the share under which
+  // a piece is small.
+  void splitRequested(int label);
 
  public slots:
   void refresh();
@@ -26,6 +29,7 @@ class LabelPalette : public QWidget {
   void recolourCurrent();
   void mergeCurrent();
   void deleteCurrent();
+  void splitCurrent();
   // Locks / unlocks the selected label (LabelDocument::setLabelLocked: the painting tools and
   // Smooth boundary leave its faces alone); a locked label's row says "locked".
   void toggleLockCurrent();

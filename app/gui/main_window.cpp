@@ -104,6 +104,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   paletteDock->setWidget(m_palette);
   addDockWidget(Qt::RightDockWidgetArea, paletteDock);
   connect(m_palette, &LabelPalette::currentLabelChanged, m_tools, &ToolController::setCurrentLabel);
+  connect(m_palette, &LabelPalette::splitRequested, this, &MainWindow::splitLabel);
 
   m_dataset = new DatasetModel(this);
   m_datasetView = new QTableView(this);
@@ -1063,6 +1064,40 @@ int MainWindow::removeSmallPiecesNow(double percent, bool fillHoles) {
 
 double MainWindow::smallPiecePercent() {
   return openSettings()->value("tools/smallPiecePercent", 100.0 * SmallPieceOptions{}.maxAreaFraction).toDouble();
+}
+
+int MainWindow::splitLabel(int label) {
+  if (!m_doc->hasMesh() || label < 0 || label >= m_doc->labeling().numLabels()) return 0;
+  const double percent = smallPiecePercent();
+  const QString name = QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(label)]);
+  LabelSplit s;
+  try {
+    s = m_doc->splitLabel(label, percent / 100.0);
+  } catch (const Error& e) {  // a remembered share outside [0, 100)
+    m_statusText->setText(tr("Split %1: %2").arg(name, QString::fromStdString(e.what())));
+    return 0;
+  }
+  const QString share = QString::number(percent, 'g', 3);
+  const QString kept = s.smallPiecesKept == 0
+                           ? QString()
+                           : tr("; %1 under %2% of the surface stayed %3")
+                                 .arg(s.smallPiecesKept == 1 ? tr("1 piece") : tr("%1 pieces").arg(s.smallPiecesKept))
+                                 .arg(share, name);
+  if (s.newLabels.empty()) {
+    m_statusText->setText(
+        s.smallPiecesKept == 0
+            ? tr("Split %1: nothing to split, it is one piece").arg(name)
+            : tr("Split %1: nothing to split, its other pieces are under %2% of the surface").arg(name, share));
+    return 0;
+  }
+  QStringList names{name};
+  for (int id : s.newLabels) names << QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(id)]);
+  m_statusText->setText(tr("Split %1 into %2 labels by its pieces: %3 (one undo step)")
+                            .arg(name)
+                            .arg(names.size())
+                            .arg(names.join(", ")) +
+                        kept);
+  return static_cast<int>(s.newLabels.size());
 }
 
 void MainWindow::removeSmallPiecesInFolderCommand() {

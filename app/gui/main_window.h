@@ -121,6 +121,10 @@ class MainWindow : public QMainWindow {
   int goToSmallPiece(int step);
   // The share of Remove small pieces in percent, as last chosen (default: SmallPieceOptions').
   static double smallPiecePercent();
+  // The palette's Split: the label's pieces of at least the share of Remove small pieces become labels of
+  // their own (LabelDocument::splitLabel, one undo step); the status bar names them. Returns the number of
+  // new labels.
+  int splitLabel(int label);
   // Tools > Remove small pieces in every shape...: the folder dialog (the labels beside the meshes of the
   // open folder or the last result, the remembered share and holes, a new output folder), then
   // removeSmallPiecesInFolder.

@@ -58,11 +58,8 @@ void checkInput(const char* what, const Mesh& mesh, const std::vector<int>& face
                        std::to_string(maxAreaFraction));
 }
 
-}  // namespace
-
-std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels, double maxAreaFraction,
-                                        const std::vector<int>& skipLabels) {
-  checkInput("findSmallPieces", mesh, faceLabels, maxAreaFraction);
+// Every piece of a labeling, numbered by its first face (labelSegments).
+std::vector<LabelPiece> labelPieces(const Mesh& mesh, const std::vector<int>& faceLabels) {
   int n = 0;
   const std::vector<int> seg = labelSegments(mesh, faceLabels, &n);
   std::vector<LabelPiece> pieces(static_cast<std::size_t>(n));
@@ -72,6 +69,15 @@ std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>
     p.area += mesh.faceAreas()[f];
     p.faces.push_back(f);
   }
+  return pieces;
+}
+
+}  // namespace
+
+std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels, double maxAreaFraction,
+                                        const std::vector<int>& skipLabels) {
+  checkInput("findSmallPieces", mesh, faceLabels, maxAreaFraction);
+  std::vector<LabelPiece> pieces = labelPieces(mesh, faceLabels);
   const double minArea = maxAreaFraction * mesh.totalArea();
   std::erase_if(pieces, [&](const LabelPiece& p) {
     return !(p.area < minArea) || std::find(skipLabels.begin(), skipLabels.end(), p.label) != skipLabels.end();
@@ -173,6 +179,32 @@ SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& fac
       ++r.piecesAfter;
       if (g.area[p] < minArea) ++r.smallPiecesLeft;
     }
+  return r;
+}
+
+LabelSplit splitLabelIntoPieces(const Mesh& mesh, const Labeling& labels, int label, double minAreaFraction) {
+  checkInput("splitLabelIntoPieces", mesh, labels.faceLabels, minAreaFraction);
+  if (label < 0 || label >= labels.numLabels())
+    throw InvalidInput("splitLabelIntoPieces: no label " + std::to_string(label));
+  std::vector<LabelPiece> pieces = labelPieces(mesh, labels.faceLabels);
+  std::erase_if(pieces, [label](const LabelPiece& p) { return p.label != label; });
+  std::stable_sort(pieces.begin(), pieces.end(),
+                   [](const LabelPiece& a, const LabelPiece& b) { return a.area > b.area; });
+  LabelSplit r;
+  r.labels = labels;
+  const double minArea = minAreaFraction * mesh.totalArea();
+  const std::string& name = labels.names[static_cast<std::size_t>(label)];
+  int suffix = 2;
+  for (std::size_t k = 1; k < pieces.size(); ++k) {  // the largest piece keeps the label
+    if (pieces[k].area < minArea) {
+      ++r.smallPiecesKept;
+      continue;
+    }
+    while (r.labels.findLabel(name + " " + std::to_string(suffix)) >= 0) ++suffix;
+    const int id = r.labels.labelId(name + " " + std::to_string(suffix));
+    for (int f : pieces[k].faces) r.labels.faceLabels[static_cast<std::size_t>(f)] = id;
+    r.newLabels.push_back(id);
+  }
   return r;
 }
 

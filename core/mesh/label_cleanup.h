@@ -63,6 +63,18 @@ std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>
 SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels,
                                    const SmallPieceOptions& options = {}, const RunControl& control = {});
 
+// Splitting a label into its pieces (the palette's Split): a part painted in one go that the dataset
+// names piece by piece (four legs, the fingers). The largest piece keeps the label; every other piece of
+// at least minAreaFraction of the mesh's area becomes a new label "<name> 2", "<name> 3", ... (the next
+// numbers no label has), in decreasing area (ties: the first face); smaller pieces keep the label, so
+// specks do not become labels. Pre: as removeSmallPieces, label a label of labels. Throws InvalidInput.
+struct LabelSplit {
+  Labeling labels;             // the labeling with the new labels appended
+  std::vector<int> newLabels;  // their ids, in decreasing area of their pieces
+  int smallPiecesKept = 0;     // pieces under the share that kept the label
+};
+LabelSplit splitLabelIntoPieces(const Mesh& mesh, const Labeling& labels, int label, double minAreaFraction);
+
 // Cleaning every labeling of a folder at once (`partscope-cli clean-labels DIR [RESULTDIR]`, the app's
 // Tools > Remove small pieces in every shape): the meshes of shapesDir that have a label file, beside them
 // (labelsDir empty) or by name in labelsDir (loadLabelledShapes), each cleaned with removeSmallPieces and

@@ -1361,6 +1361,49 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->faceLabels(), before);
   }
 
+  // The palette's Split: a label painted on both poles of a ball becomes two labels, one undo step; a
+  // one-piece label has nothing to split.
+  void splitALabelIntoItsPieces() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("split.off", 2));
+    app::LabelDocument* doc = w.document();
+    const Mesh& mesh = *doc->mesh();
+    const int ground = doc->addLabel("ground"), caps = doc->addLabel("caps");
+    std::vector<int> poles, middle;
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      (std::abs(mesh.faceCentroids()(f, 2)) > 0.6 ? poles : middle).push_back(f);
+    doc->paintFaces(poles, caps);
+    doc->paintFaces(middle, ground);
+    const std::vector<int> before = doc->faceLabels();
+    auto* palette = w.findChild<app::LabelPalette*>();
+    QVERIFY(palette);
+    QToolButton* split = nullptr;
+    for (QToolButton* b : palette->findChildren<QToolButton*>())
+      if (b->text() == "Split") split = b;
+    QVERIFY(split);
+    palette->setCurrentLabel(caps);
+    split->click();
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"ground", "caps", "caps 2"}));
+    int top = 0, bottom = 0;
+    for (int f : poles) {
+      const int l = doc->faceLabels()[f];
+      QVERIFY(l == caps || l == 2);
+      (mesh.faceCentroids()(f, 2) > 0.0 ? top : bottom) += l == caps ? 1 : 0;
+    }
+    QVERIFY((top == 0) != (bottom == 0));  // one cap kept the label, the other is caps 2
+    const QString status = w.findChild<QLabel*>("statusText")->text();
+    QVERIFY2(status.contains("Split caps into 2 labels by its pieces: caps, caps 2"), qPrintable(status));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->faceLabels(), before);
+    QCOMPARE(doc->labeling().numLabels(), 2);
+    palette->setCurrentLabel(ground);
+    QCOMPARE(w.splitLabel(ground), 0);
+    QVERIFY2(w.findChild<QLabel*>("statusText")->text().contains("it is one piece"),
+             qPrintable(w.findChild<QLabel*>("statusText")->text()));
+  }
+
   void removeSmallPiecesThroughTheDialog() {
     MainWindow w;
     w.show();

@@ -291,6 +291,52 @@ class TestLabelCleanup : public QObject {
     QVERIFY_THROWS_EXCEPTION(Cancelled, removeSmallPieces(mesh, specked, share(0.02), RunControl({}, token)));
   }
 
+  // Split: the largest piece keeps the label, the next pieces by area become "<name> 2", ... (numbers no
+  // label has), pieces under the share stay; equal areas go by their first face.
+  void splittingALabelIntoItsPieces() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    Labeling l;
+    l.labelId("ground");
+    l.labelId("legs");
+    l.faceLabels.assign(2 * kN * kN, 0);
+    for (int j = 6; j <= 8; ++j)
+      for (int i = 6; i <= 8; ++i) setCell(l.faceLabels, i, j, 1);  // 9 cells
+    for (int j = 0; j <= 1; ++j)
+      for (int i = 0; i <= 1; ++i) setCell(l.faceLabels, i, j, 1);  // 4 cells
+    setCell(l.faceLabels, 4, 4, 1);                                 // 1 cell
+    const LabelSplit s = splitLabelIntoPieces(mesh, l, 1, 0.02);
+    QCOMPARE(s.labels.names, (std::vector<std::string>{"ground", "legs", "legs 2"}));
+    QCOMPARE(s.newLabels, std::vector<int>{2});
+    QCOMPARE(s.smallPiecesKept, 1);
+    QCOMPARE(cellLabel(s.labels.faceLabels, 7, 7), 1);
+    QCOMPARE(cellLabel(s.labels.faceLabels, 0, 0), 2);
+    QCOMPARE(cellLabel(s.labels.faceLabels, 4, 4), 1);
+    QCOMPARE(cellLabel(s.labels.faceLabels, 3, 3), 0);
+    // With share 0 every piece splits; a name that exists is skipped.
+    Labeling taken = l;
+    taken.labelId("legs 2");
+    const LabelSplit all = splitLabelIntoPieces(mesh, taken, 1, 0.0);
+    QCOMPARE(all.labels.names, (std::vector<std::string>{"ground", "legs", "legs 2", "legs 3", "legs 4"}));
+    QCOMPARE(all.newLabels, (std::vector<int>{3, 4}));
+    QCOMPARE(cellLabel(all.labels.faceLabels, 0, 0), 3);  // 4 cells before 1
+    QCOMPARE(cellLabel(all.labels.faceLabels, 4, 4), 4);
+    // Two equal pieces: the one with the first face keeps the label.
+    Labeling two;
+    two.labelId("a");
+    two.labelId("b");
+    two.faceLabels.assign(2 * kN * kN, 0);
+    setCell(two.faceLabels, 1, 1, 1);
+    setCell(two.faceLabels, 8, 8, 1);
+    const LabelSplit tie = splitLabelIntoPieces(mesh, two, 1, 0.0);
+    QCOMPARE(cellLabel(tie.labels.faceLabels, 1, 1), 1);
+    QCOMPARE(cellLabel(tie.labels.faceLabels, 8, 8), 2);
+    // One piece, or none: nothing changes.
+    QCOMPARE(splitLabelIntoPieces(mesh, tie.labels, 2, 0.0).labels.faceLabels, tie.labels.faceLabels);
+    QVERIFY(splitLabelIntoPieces(mesh, tie.labels, 2, 0.0).newLabels.empty());
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, splitLabelIntoPieces(mesh, l, 2, 0.0));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, splitLabelIntoPieces(mesh, l, 1, 1.0));
+  }
+
   // A folder at once (clean-labels DIR, the app's Tools > Remove small pieces in every shape): the grid's
   // labelings beside the meshes or in a result folder, each written cleaned to the output folder; kept
   // labels by name, a corrupt label file skipped with its name, a mesh without labels left out, and
