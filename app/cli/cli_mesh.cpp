@@ -607,6 +607,93 @@ int runCleanLabels(const Args& args) {
   return 0;
 }
 
+// split-label: each piece of a label (at least --min-area of the surface) a label of its own, for one label file
+// or every labelled shape of a folder (splitLabelIntoPieces, splitLabelInFolder).
+PieceOrder pieceOrder(const Args& args) {
+  const std::string o = args.valueOr("order", "area");
+  if (o == "area") return PieceOrder::Area;
+  if (o == "x") return PieceOrder::X;
+  if (o == "y") return PieceOrder::Y;
+  if (o == "z") return PieceOrder::Z;
+  throw UsageError("--order must be area, x, y or z, not '" + o + "'");
+}
+
+nlohmann::json splitJson(const Labeling& labels, const LabelSplit& s) {
+  nlohmann::json names = nlohmann::json::array();
+  for (int id : s.newLabels) names.push_back(labels.names[static_cast<std::size_t>(id)]);
+  return {{"new_labels", names}, {"small_pieces_kept", s.smallPiecesKept}};
+}
+
+int runSplitLabel(const Args& args) {
+  args.rejectUnknown({"label", "out", "min-area", "order", "json"});
+  const fs::path first = args.positional(0, "MESH or DIR");
+  const auto out = args.value("out");
+  const auto name = args.value("label");
+  if (!name) throw UsageError("--label NAME is required (the label to split)");
+  if (!out) throw UsageError("--out is required (FILE for one label file, OUTDIR for a folder)");
+  const double percent = args.doubleValue("min-area", 0.1);  // the small-piece share
+  if (!(percent >= 0.0 && percent < 100.0))
+    throw UsageError("--min-area P is a percentage of the mesh's area in [0, 100), not " +
+                     args.valueOr("min-area", ""));
+  const PieceOrder order = pieceOrder(args);
+  std::error_code ec;
+  if (fs::is_directory(first, ec)) {
+    const fs::path resultDir = args.positional().size() > 1 ? fs::path(args.positional(1, "RESULTDIR")) : fs::path();
+    if (!resultDir.empty() && sameFile(*out, resultDir))
+      throw UsageError("--out is RESULTDIR: write the split files to another folder (the originals stay as they are)");
+    const FolderSplitReport r = splitLabelInFolder(first, resultDir, *out, *name, percent / 100.0, order);
+    for (const auto& [shape, why] : r.skipped) std::fprintf(stderr, "%s: skipped: %s\n", shape.c_str(), why.c_str());
+    if (r.shapes.empty())
+      throw InvalidInput("no mesh of " + first.string() + " has a usable label file" +
+                         (resultDir.empty() ? std::string(" beside it") : " in " + resultDir.string()));
+    int with = 0;
+    nlohmann::json shapes = nlohmann::json::array();
+    for (const SplitShape& s : r.shapes) {
+      with += s.hasLabel;
+      if (args.flag("json")) {
+        nlohmann::json j{{"name", s.name}, {"out", s.out.string()}, {"has_label", s.hasLabel}};
+        j["new_labels"] = static_cast<int>(s.split.newLabels.size());
+        j["small_pieces_kept"] = s.split.smallPiecesKept;
+        shapes.push_back(j);
+      } else if (!s.hasLabel) {
+        std::printf("%s: no label %s, written as it is\n", s.name.c_str(), name->c_str());
+      } else {
+        std::printf("%s: %s in %zu labels; %d pieces under %g%% kept the label\n", s.name.c_str(), name->c_str(),
+                    s.split.newLabels.size() + 1, s.split.smallPiecesKept, percent);
+      }
+    }
+    if (args.flag("json")) {
+      std::printf("%s\n",
+                  nlohmann::json{{"folder", first.string()}, {"out", *out}, {"shapes", shapes}}.dump(2).c_str());
+    } else {
+      std::printf("split %s in %d of %zu label files into %s%s\n", name->c_str(), with, r.shapes.size(), out->c_str(),
+                  r.skipped.empty() ? "" : " (some skipped, see above)");
+    }
+    if (with == 0) std::fprintf(stderr, "warning: no label file has a label '%s'\n", name->c_str());
+    return 0;
+  }
+  const fs::path labelsPath = args.positional(1, "LABELS");
+  rejectOutputOverInputs("--out", *out, {first.string(), labelsPath.string()});
+  const Mesh mesh = readMesh(first);
+  const Labeling labels = readLabels(labelsPath, mesh);
+  const int label = labels.findLabel(*name);
+  if (label < 0) throw InvalidInput(labelsPath.string() + ": --label " + *name + ": no label of that name");
+  const LabelSplit s = splitLabelIntoPieces(mesh, labels, label, percent / 100.0, order);
+  writeLabels(*out, mesh, s.labels);
+  if (args.flag("json")) {
+    nlohmann::json j = splitJson(s.labels, s);
+    j["mesh"] = first.string();
+    j["out"] = *out;
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::string names = *name;
+  for (int id : s.newLabels) names += ", " + s.labels.names[static_cast<std::size_t>(id)];
+  std::printf("%s: %s -> %s (%d pieces under %g%% kept %s); wrote %s\n", first.string().c_str(), name->c_str(),
+              names.c_str(), s.smallPiecesKept, percent, name->c_str(), out->c_str());
+  return 0;
+}
+
 // rename-labels: gives a result's anonymous labels (a co-segmentation's part0, part1, ...) names,
 // in every label file of the result folder at once. The meshes are read to check each file fits its
 // shape; each file keeps its own labels (and ids, unless two names merge); written atomically to OUT.
@@ -650,6 +737,13 @@ PARTSCOPE_CLI_COMMAND("clean-labels",
                       "label they share the longest boundary with; small unlabelled holes fill unless --keep-holes; "
                       "--keep leaves a label's pieces as they are.",
                       {"keep-holes", "json"}, runCleanLabels);
+PARTSCOPE_CLI_COMMAND("split-label",
+                      "split-label MESH LABELS --label NAME --out FILE | DIR [RESULTDIR] --label NAME --out OUTDIR "
+                      "[--min-area PERCENT] [--order area|x|y|z] [--json]",
+                      "Give each piece of a label (faces joined by edges, at least PERCENT of the area, default 0.1) "
+                      "a label of its own: the first in the order (largest, or lowest along an axis) keeps the "
+                      "name, the others become \"NAME 2\", \"NAME 3\", ...",
+                      {"json"}, runSplitLabel);
 PARTSCOPE_CLI_COMMAND("rename-labels",
                       "rename-labels SHAPESDIR RESULTDIR --map OLD=NEW [--map OLD=NEW ...] --out OUTDIR",
                       "Name a result's labels (e.g. a co-segmentation's part0, part1) in every label file at once; "

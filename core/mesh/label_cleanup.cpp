@@ -182,27 +182,38 @@ SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& fac
   return r;
 }
 
-LabelSplit splitLabelIntoPieces(const Mesh& mesh, const Labeling& labels, int label, double minAreaFraction) {
+LabelSplit splitLabelIntoPieces(const Mesh& mesh, const Labeling& labels, int label, double minAreaFraction,
+                                PieceOrder order) {
   checkInput("splitLabelIntoPieces", mesh, labels.faceLabels, minAreaFraction);
   if (label < 0 || label >= labels.numLabels())
     throw InvalidInput("splitLabelIntoPieces: no label " + std::to_string(label));
   std::vector<LabelPiece> pieces = labelPieces(mesh, labels.faceLabels);
   std::erase_if(pieces, [label](const LabelPiece& p) { return p.label != label; });
-  std::stable_sort(pieces.begin(), pieces.end(),
-                   [](const LabelPiece& a, const LabelPiece& b) { return a.area > b.area; });
   LabelSplit r;
   r.labels = labels;
   const double minArea = minAreaFraction * mesh.totalArea();
+  r.smallPiecesKept =
+      static_cast<int>(std::erase_if(pieces, [minArea](const LabelPiece& p) { return p.area < minArea; }));
+  // The sort key of each piece: its area (largest first) or its area centroid along the axis.
+  std::vector<std::pair<double, std::size_t>> keys;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    double key = -pieces[k].area;
+    if (order != PieceOrder::Area) {
+      const int axis = order == PieceOrder::X ? 0 : order == PieceOrder::Y ? 1 : 2;
+      double sum = 0.0;
+      for (int f : pieces[k].faces) sum += mesh.faceAreas()[f] * mesh.faceCentroids()(f, axis);
+      key = pieces[k].area > 0.0 ? sum / pieces[k].area : mesh.faceCentroids()(pieces[k].faces.front(), axis);
+    }
+    keys.emplace_back(key, k);
+  }
+  std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   const std::string& name = labels.names[static_cast<std::size_t>(label)];
   int suffix = 2;
-  for (std::size_t k = 1; k < pieces.size(); ++k) {  // the largest piece keeps the label
-    if (pieces[k].area < minArea) {
-      ++r.smallPiecesKept;
-      continue;
-    }
+  for (std::size_t i = 1; i < keys.size(); ++i) {  // the first piece keeps the label
+    const LabelPiece& piece = pieces[keys[i].second];
     while (r.labels.findLabel(name + " " + std::to_string(suffix)) >= 0) ++suffix;
     const int id = r.labels.labelId(name + " " + std::to_string(suffix));
-    for (int f : pieces[k].faces) r.labels.faceLabels[static_cast<std::size_t>(f)] = id;
+    for (int f : piece.faces) r.labels.faceLabels[static_cast<std::size_t>(f)] = id;
     r.newLabels.push_back(id);
   }
   return r;
@@ -222,40 +233,56 @@ int FolderCleanupReport::changedShapes() const {
 FolderCleanupReport cleanLabelledFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
                                         const std::filesystem::path& outDir, const FolderCleanupOptions& options,
                                         const RunControl& control) {
-  requireOutputOutsideInputs(shapesDir, labelsDir, outDir, "clean-labels");
-  const LabelledShapes in = loadLabelledShapes(shapesDir, labelsDir, control.sub(0.0, 0.5));
   FolderCleanupReport report;
-  report.skipped = in.unusable;
-  if (in.set.shapes.empty()) return report;
-  std::error_code ec;
-  std::filesystem::create_directories(outDir, ec);
-  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
   std::vector<bool> keptSomewhere(options.keepNames.size(), false);
-  const RunControl cleaning = control.sub(0.5, 1.0);
-  for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
-    const ShapeEntry& e = in.set.shapes[i];
-    cleaning.checkpoint(i, in.set.shapes.size(), "removing small pieces");
-    SmallPieceOptions o = options.pieces;
-    o.keepLabels.clear();
-    o.noTargetLabels.clear();
-    for (std::size_t k = 0; k < options.keepNames.size(); ++k) {
-      const int id = e.labels->findLabel(options.keepNames[k]);
-      if (id < 0) continue;
-      o.keepLabels.push_back(id);
-      keptSomewhere[k] = true;
-    }
-    CleanedShape c{e.name, *e.labelPath, outDir / (e.name + ".json"),
-                   removeSmallPieces(e.mesh, e.labels->faceLabels, o), 0.0};
-    Labeling cleaned = *e.labels;
-    cleaned.faceLabels = std::move(c.result.labels);
-    c.result.labels.clear();
-    writeLabels(c.out, e.mesh, cleaned);
-    const double total = e.mesh.totalArea();
-    c.changedAreaFraction = total > 0.0 ? c.result.changedArea / total : 0.0;
-    report.cleaned.push_back(std::move(c));
-  }
+  report.skipped = rewriteLabelledFolder(
+      shapesDir, labelsDir, outDir, "clean-labels", "removing small pieces",
+      [&](const ShapeEntry& e) {
+        SmallPieceOptions o = options.pieces;
+        o.keepLabels.clear();
+        o.noTargetLabels.clear();
+        for (std::size_t k = 0; k < options.keepNames.size(); ++k) {
+          const int id = e.labels->findLabel(options.keepNames[k]);
+          if (id < 0) continue;
+          o.keepLabels.push_back(id);
+          keptSomewhere[k] = true;
+        }
+        CleanedShape c{e.name, *e.labelPath, outDir / (e.name + ".json"),
+                       removeSmallPieces(e.mesh, e.labels->faceLabels, o), 0.0};
+        Labeling cleaned = *e.labels;
+        cleaned.faceLabels = std::move(c.result.labels);
+        c.result.labels.clear();
+        const double total = e.mesh.totalArea();
+        c.changedAreaFraction = total > 0.0 ? c.result.changedArea / total : 0.0;
+        report.cleaned.push_back(std::move(c));
+        return cleaned;
+      },
+      control);
   for (std::size_t k = 0; k < options.keepNames.size(); ++k)
-    if (!keptSomewhere[k]) report.unusedKeepNames.push_back(options.keepNames[k]);
+    if (!keptSomewhere[k] && !report.cleaned.empty()) report.unusedKeepNames.push_back(options.keepNames[k]);
+  return report;
+}
+
+FolderSplitReport splitLabelInFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
+                                     const std::filesystem::path& outDir, const std::string& labelName,
+                                     double minAreaFraction, PieceOrder order, const RunControl& control) {
+  FolderSplitReport report;
+  report.skipped = rewriteLabelledFolder(
+      shapesDir, labelsDir, outDir, "split-label", "splitting " + labelName,
+      [&](const ShapeEntry& e) {
+        SplitShape s{e.name, outDir / (e.name + ".json"), false, {}};
+        const int label = e.labels->findLabel(labelName);
+        Labeling out = *e.labels;
+        if (label >= 0) {
+          s.hasLabel = true;
+          s.split = splitLabelIntoPieces(e.mesh, *e.labels, label, minAreaFraction, order);
+          out = std::move(s.split.labels);
+          s.split.labels = {};
+        }
+        report.shapes.push_back(std::move(s));
+        return out;
+      },
+      control);
   return report;
 }
 

@@ -63,17 +63,38 @@ std::vector<LabelPiece> findSmallPieces(const Mesh& mesh, const std::vector<int>
 SmallPieceResult removeSmallPieces(const Mesh& mesh, const std::vector<int>& faceLabels,
                                    const SmallPieceOptions& options = {}, const RunControl& control = {});
 
-// Splitting a label into its pieces (the palette's Split): a part painted in one go that the dataset
-// names piece by piece (four legs, the fingers). The largest piece keeps the label; every other piece of
-// at least minAreaFraction of the mesh's area becomes a new label "<name> 2", "<name> 3", ... (the next
-// numbers no label has), in decreasing area (ties: the first face); smaller pieces keep the label, so
-// specks do not become labels. Pre: as removeSmallPieces, label a label of labels. Throws InvalidInput.
+// Splitting a label into its pieces (the palette's Split, `partscope-cli split-label`): a part painted in one
+// go that the dataset names piece by piece (four legs, the fingers). The pieces of at least minAreaFraction of
+// the mesh's area are put in order: by decreasing area (ties: the first face), or by the position of their
+// area centroid along an axis (ascending, so a set of upright shapes gets its legs numbered the same way). The
+// first keeps the label; each next one becomes a new label "<name> 2", "<name> 3", ... (the next numbers no
+// label has); smaller pieces keep the label, so specks do not become labels.
+// Pre: as removeSmallPieces, label a label of labels. Throws InvalidInput.
+enum class PieceOrder { Area, X, Y, Z };
 struct LabelSplit {
   Labeling labels;             // the labeling with the new labels appended
-  std::vector<int> newLabels;  // their ids, in decreasing area of their pieces
+  std::vector<int> newLabels;  // their ids, in the order of their pieces
   int smallPiecesKept = 0;     // pieces under the share that kept the label
 };
-LabelSplit splitLabelIntoPieces(const Mesh& mesh, const Labeling& labels, int label, double minAreaFraction);
+LabelSplit splitLabelIntoPieces(const Mesh& mesh, const Labeling& labels, int label, double minAreaFraction,
+                                PieceOrder order = PieceOrder::Area);
+// The same for the label named labelName in every labelled shape of a folder (`partscope-cli split-label DIR`),
+// written as outDir/<name>.json (rewriteLabelledFolder: labels beside the meshes or by name in labelsDir;
+// never beside the meshes or over labelsDir). A shape without that label is written as it is.
+struct SplitShape {
+  std::string name;
+  std::filesystem::path out;
+  bool hasLabel = false;
+  LabelSplit split;  // without its labels (they are in out)
+};
+struct FolderSplitReport {
+  std::vector<SplitShape> shapes;                            // in the shapes' order
+  std::vector<std::pair<std::string, std::string>> skipped;  // shape name, why
+};
+FolderSplitReport splitLabelInFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
+                                     const std::filesystem::path& outDir, const std::string& labelName,
+                                     double minAreaFraction, PieceOrder order = PieceOrder::Area,
+                                     const RunControl& control = {});
 
 // Cleaning every labeling of a folder at once (`partscope-cli clean-labels DIR [RESULTDIR]`, the app's
 // Tools > Remove small pieces in every shape): the meshes of shapesDir that have a label file, beside them

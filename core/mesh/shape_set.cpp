@@ -103,6 +103,24 @@ void requireOutputOutsideInputs(const fs::path& folder, const fs::path& labelsFo
                        ": choose another one (the label files stay as they are)");
 }
 
+std::vector<std::pair<std::string, std::string>> rewriteLabelledFolder(
+    const fs::path& folder, const fs::path& labelsFolder, const fs::path& out, const std::string& what,
+    const std::string& stage, const std::function<Labeling(const ShapeEntry&)>& rewrite, const RunControl& control) {
+  requireOutputOutsideInputs(folder, labelsFolder, out, what);
+  const LabelledShapes in = loadLabelledShapes(folder, labelsFolder, control.sub(0.0, 0.5));
+  if (in.set.shapes.empty()) return in.unusable;
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec) throw IoError(out.string(), "cannot create folder: " + ec.message());
+  const RunControl writing = control.sub(0.5, 1.0);
+  for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
+    const ShapeEntry& e = in.set.shapes[i];
+    writing.checkpoint(i, in.set.shapes.size(), stage);
+    writeLabels(out / (e.name + ".json"), e.mesh, rewrite(e));
+  }
+  return in.unusable;
+}
+
 std::string sameStemProblem(const std::vector<fs::path>& files, std::size_t i) {
   for (std::size_t j = 0; j < files.size(); ++j)
     if (j != i && files[j].stem() == files[i].stem())

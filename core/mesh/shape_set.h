@@ -2,6 +2,7 @@
 // ShapeSet: a folder of meshes with their label files, found by name, a merged label vocabulary,
 // and per-shape load status. A broken file is reported and skipped, never fatal.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -85,5 +86,15 @@ struct LabelledShapes {
 };
 LabelledShapes loadLabelledShapes(const std::filesystem::path& folder, const std::filesystem::path& labelsFolder,
                                   const RunControl& control = {});
+
+// For tools that rewrite every labelled shape of a folder into another (clean-labels DIR, split-label DIR):
+// checks the folders (requireOutputOutsideInputs, naming `what`), loads the shapes (loadLabelledShapes), and
+// writes rewrite(shape) atomically as out/<name>.json for each, in order, reporting `stage` as progress. out is
+// created only when there is a shape to write. Returns the unusable shapes (name, why). Throws as those
+// functions, IoError (out cannot be created or written), Cancelled.
+std::vector<std::pair<std::string, std::string>> rewriteLabelledFolder(
+    const std::filesystem::path& folder, const std::filesystem::path& labelsFolder, const std::filesystem::path& out,
+    const std::string& what, const std::string& stage, const std::function<Labeling(const ShapeEntry&)>& rewrite,
+    const RunControl& control = {});
 
 }  // namespace partscope

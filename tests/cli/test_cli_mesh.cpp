@@ -421,6 +421,51 @@ class TestCliMesh : public QObject {
     QVERIFY(!QFile::exists(tmp("x.json")));
   }
 
+  // split-label: the octopus's three pieces of leg become leg, leg 2, leg 3 (the same faces as leg before);
+  // the order decides the names, not the faces; the folder mode; bad input.
+  void splitLabelGivesEachPieceALabel() {
+    const QString mesh = example("octopus/125.off"), truth = example("octopus/125_labels.txt");
+    const Mesh m = readMesh(mesh.toStdString());
+    const Labeling t = readLabels(truth.toStdString(), m);
+    const int leg = t.findLabel("leg");
+    QVERIFY(leg >= 0);
+    CliRun r = runCli({"split-label", mesh, truth, "--label", "leg", "--out", tmp("split.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["new_labels"].toArray().size(), 2);
+    const Labeling s = readLabels(tmp("split.json").toStdString(), m);
+    QCOMPARE(s.numLabels(), t.numLabels() + 2);
+    QCOMPARE(s.names.back(), std::string("leg 3"));
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const std::string& name = s.names[static_cast<std::size_t>(s.faceLabels[f])];
+      QCOMPARE(name.rfind("leg", 0) == 0, t.faceLabels[f] == leg);
+    }
+    r = runCli({"split-label", mesh, truth, "--label", "leg", "--out", tmp("split_z.json"), "--order", "z"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("leg -> leg, leg 2, leg 3"), r.out.constData());
+    // The folder: both octopuses, their files in OUTDIR.
+    r = runCli({"split-label", example("octopus"), "--label", "leg", "--out", tmp("split_dir")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("split leg in 2 of 2 label files"), r.out.constData());
+    QCOMPARE(readLabels(tmp("split_dir/125.json").toStdString(), m).faceLabels, s.faceLabels);
+    // Bad input.
+    r = runCli({"split-label", mesh, truth, "--out", tmp("x.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--label NAME is required"), r.err.constData());
+    r = runCli({"split-label", mesh, truth, "--label", "wing", "--out", tmp("x.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("125_labels.txt") && r.err.contains("wing"), r.err.constData());
+    r = runCli({"split-label", mesh, truth, "--label", "leg", "--out", tmp("x.json"), "--order", "w"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--order must be area, x, y or z"), r.err.constData());
+    r = runCli({"split-label", mesh, truth, "--label", "leg", "--out", truth});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is an input of this command"), r.err.constData());
+    r = runCli({"split-label", example("octopus"), "--label", "leg", "--out", example("octopus")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is the input folder"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("x.json")));
+  }
+
   void compareBadInput() {
     // Labels of another mesh: exit 1 naming the file; a bad --match; a missing reference.
     CliRun r = runCli(
@@ -464,10 +509,10 @@ class TestCliMesh : public QObject {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
-    const QStringList commands = {"clean-labels",    "compare",     "convert",      "correspond",   "coseg",
-                                  "eval coseg",      "eval guided", "eval labels",  "eval partial", "eval retrieval",
-                                  "eval supervised", "export",      "info",         "label",        "partial",
-                                  "rename-labels",   "train",       "vertex-labels"};
+    const QStringList commands = {"clean-labels",    "compare",     "convert",     "correspond",   "coseg",
+                                  "eval coseg",      "eval guided", "eval labels", "eval partial", "eval retrieval",
+                                  "eval supervised", "export",      "info",        "label",        "partial",
+                                  "rename-labels",   "split-label", "train",       "vertex-labels"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does

@@ -330,6 +330,18 @@ class TestLabelCleanup : public QObject {
     const LabelSplit tie = splitLabelIntoPieces(mesh, two, 1, 0.0);
     QCOMPARE(cellLabel(tie.labels.faceLabels, 1, 1), 1);
     QCOMPARE(cellLabel(tie.labels.faceLabels, 8, 8), 2);
+    // Along an axis: the pieces in the order of their centroids, whatever their areas (9 cells at x 6-8,
+    // 4 cells at x 0-1, one cell at x 4).
+    const LabelSplit byX = splitLabelIntoPieces(mesh, l, 1, 0.0, PieceOrder::X);
+    QCOMPARE(cellLabel(byX.labels.faceLabels, 0, 0), 1);
+    QCOMPARE(cellLabel(byX.labels.faceLabels, 4, 4), 2);
+    QCOMPARE(cellLabel(byX.labels.faceLabels, 7, 7), 3);
+    QCOMPARE(byX.labels.names[3], std::string("legs 3"));
+    // Along y: the 4 cells (rows 0-1) first, then the cell of row 4, then the 9 cells of rows 6-8.
+    const LabelSplit byY = splitLabelIntoPieces(mesh, l, 1, 0.0, PieceOrder::Y);
+    QCOMPARE(cellLabel(byY.labels.faceLabels, 1, 1), 1);
+    QCOMPARE(cellLabel(byY.labels.faceLabels, 4, 4), 2);
+    QCOMPARE(cellLabel(byY.labels.faceLabels, 8, 8), 3);
     // One piece, or none: nothing changes.
     QCOMPARE(splitLabelIntoPieces(mesh, tie.labels, 2, 0.0).labels.faceLabels, tie.labels.faceLabels);
     QVERIFY(splitLabelIntoPieces(mesh, tie.labels, 2, 0.0).newLabels.empty());
