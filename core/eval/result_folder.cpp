@@ -121,25 +121,18 @@ RenameResultFolderReport renameResultFolder(const std::filesystem::path& shapesD
                                             const std::filesystem::path& resultDir,
                                             const std::vector<std::pair<std::string, std::string>>& renames,
                                             const std::filesystem::path& outDir, const RunControl& control) {
-  namespace fs = std::filesystem;
   if (resultDir.empty()) throw InvalidInput("rename-labels: no result folder given");
-  requireOutputOutsideInputs(shapesDir, resultDir, outDir, "rename-labels");
-  std::error_code ec;
-  const LabelledShapes in = loadLabelledShapes(shapesDir, resultDir, control.sub(0.0, 0.8));
-  fs::create_directories(outDir, ec);
-  if (ec) throw IoError(outDir.string(), "cannot create folder: " + ec.message());
   RenameResultFolderReport report;
-  report.skipped = in.unusable;
   std::vector<std::string> used;
-  const RunControl writing = control.sub(0.8, 1.0);
-  for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
-    const ShapeEntry& e = in.set.shapes[i];
-    writing.checkpoint(i, in.set.shapes.size(), "writing renamed labels");
-    for (const std::string& n : e.labels->names) used.push_back(n);
-    const fs::path target = outDir / (e.name + ".json");
-    writeLabels(target, e.mesh, renameLabels(*e.labels, renames));
-    report.written.push_back({*e.labelPath, target});
-  }
+  report.skipped = rewriteLabelledFolder(
+      shapesDir, resultDir, outDir, "rename-labels", "writing renamed labels",
+      [&](const ShapeEntry& e) {
+        for (const std::string& n : e.labels->names) used.push_back(n);
+        Labeling renamed = renameLabels(*e.labels, renames);
+        report.written.push_back({*e.labelPath, outDir / (e.name + ".json")});
+        return renamed;
+      },
+      control);
   for (const auto& [from, to] : renames)
     if (std::find(used.begin(), used.end(), from) == used.end()) report.unusedNames.push_back(from);
   return report;
