@@ -51,10 +51,12 @@ std::array<double, 3> cornerShares(const Eigen::Vector3d& p0, const Eigen::Vecto
   return shares;
 }
 
-// Labels named by their ids ("0", "1", ...), as for .seg, with the faces' labels from the vertices'.
-Labeling labelingFromVertexIds(const std::vector<int>& values, const Mesh& mesh) {
+// Labels named by their ids ("0", "1", ...), as for .seg, with the faces' labels from the vertices'. Ids over
+// a million are refused as .seg's are (a name is made for every id up to the largest).
+Labeling labelingFromVertexIds(const std::vector<int>& values, const Mesh& mesh, const std::string& fileName) {
   Labeling out;
   const int maxId = values.empty() ? -1 : *std::max_element(values.begin(), values.end());
+  if (maxId > 1000000) throw IoError(fileName, "label id " + std::to_string(maxId) + " is implausibly large");
   for (int i = 0; i <= maxId; ++i) {
     out.names.push_back(std::to_string(i));
     out.colours.push_back(defaultLabelColour(i));
@@ -176,7 +178,7 @@ Labeling readVertexLabels(const std::filesystem::path& path, const Mesh& mesh) {
       throw IoError(path.string(), "has " + std::to_string(file.mesh.numVertices()) + " vertices but the mesh has " +
                                        std::to_string(mesh.numVertices()));
     if (file.vertexLabels.empty()) throw IoError(path.string(), "has no per-vertex integer 'label' property");
-    return labelingFromVertexIds(file.vertexLabels, mesh);
+    return labelingFromVertexIds(file.vertexLabels, mesh, path.string());
   }
   return parseVertexLabels(readFileToString(path), path.string(), mesh);
 }
@@ -197,7 +199,7 @@ Labeling parseVertexLabels(std::string_view data, const std::string& fileName, c
   if (values.size() != static_cast<std::size_t>(mesh.numVertices()))
     throw IoError(fileName, "has " + std::to_string(values.size()) + " labels but the mesh has " +
                                 std::to_string(mesh.numVertices()) + " vertices");
-  return labelingFromVertexIds(values, mesh);
+  return labelingFromVertexIds(values, mesh, fileName);
 }
 
 void writeVertexLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels) {

@@ -161,6 +161,16 @@ class TestVertexLabels : public QObject {
                                          "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
                                          "0 0 0 0.5\n1 0 0 3\n1 1 0 5\n0 1 0 5\n3 0 1 2\n3 0 2 3\n";
     QCOMPARE(readMesh(root / "float.ply").numVertices(), 4);
+    std::ofstream(root / "huge.ply") << "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\n"
+                                        "property float y\nproperty float z\nproperty int label\n"
+                                        "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                                        "0 0 0 0\n1 0 0 2000000000\n1 1 0 5\n0 1 0 5\n3 0 1 2\n3 0 2 3\n";
+    try {  // not two billion label names
+      readVertexLabels(root / "huge.ply", square);
+      QFAIL("read a label id of two billion");
+    } catch (const IoError& e) {
+      QVERIFY2(std::string(e.what()).find("implausibly large") != std::string::npos, e.what());
+    }
     try {
       readVertexLabels(root / "float.ply", square);
       QFAIL("read a float property as labels");
