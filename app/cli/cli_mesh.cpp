@@ -258,6 +258,17 @@ int runConvert(const Args& args) {
   return 0;
 }
 
+// The shapes a folder command passed over, one line each on stderr.
+void printSkipped(const std::vector<std::pair<std::string, std::string>>& skipped) {
+  for (const auto& [name, why] : skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+}
+
+// The error of a folder command that found no labelled shape to work on.
+InvalidInput noUsableLabelFiles(const fs::path& folder, const fs::path& labelsDir) {
+  return InvalidInput("no mesh of " + folder.string() + " has a usable label file" +
+                      (labelsDir.empty() ? std::string(" beside it") : " in " + labelsDir.string()));
+}
+
 // vertex-labels: per-vertex label files (vertex_labels.h) to a face label file, or (--to-vertices) a face
 // label file to per-vertex labels; written atomically, never over an input.
 int runVertexLabels(const Args& args) {
@@ -316,12 +327,10 @@ int runExport(const Args& args) {
       for (const auto& f : s.files) std::printf("%s\n", f.string().c_str());
       files += s.files.size();
     }
-    for (const auto& [name, why] : r.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+    printSkipped(r.skipped);
     std::printf("exported %zu shapes (%zu files) into %s%s\n", r.exported.size(), files, outDir->c_str(),
                 r.skipped.empty() ? "" : " (some skipped, see above)");
-    if (r.exported.empty())
-      throw InvalidInput("no mesh of " + meshPath.string() + " has a usable label file" +
-                         (labelsDir.empty() ? std::string() : " in " + labelsDir.string()));
+    if (r.exported.empty()) throw noUsableLabelFiles(meshPath, labelsDir);
     return 0;
   }
   const fs::path labelsPath = args.positional(1, "LABELS");
@@ -539,10 +548,8 @@ int runCleanLabelsFolder(const Args& args, const fs::path& shapesDir, double per
   o.pieces.fillHoles = !args.flag("keep-holes");
   o.keepNames = args.values("keep");
   const FolderCleanupReport report = cleanLabelledFolder(shapesDir, resultDir, outDir, o);
-  for (const auto& [name, why] : report.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
-  if (report.cleaned.empty())
-    throw InvalidInput("no mesh of " + shapesDir.string() + " has a usable label file" +
-                       (resultDir.empty() ? std::string(" beside it") : " in " + resultDir.string()));
+  printSkipped(report.skipped);
+  if (report.cleaned.empty()) throw noUsableLabelFiles(shapesDir, resultDir);
   nlohmann::json shapes = nlohmann::json::array();
   for (const CleanedShape& c : report.cleaned) {
     if (args.flag("json")) {
@@ -642,10 +649,8 @@ int runSplitLabel(const Args& args) {
     if (!resultDir.empty() && sameFile(*out, resultDir))
       throw UsageError("--out is RESULTDIR: write the split files to another folder (the originals stay as they are)");
     const FolderSplitReport r = splitLabelInFolder(first, resultDir, *out, *name, percent / 100.0, order);
-    for (const auto& [shape, why] : r.skipped) std::fprintf(stderr, "%s: skipped: %s\n", shape.c_str(), why.c_str());
-    if (r.shapes.empty())
-      throw InvalidInput("no mesh of " + first.string() + " has a usable label file" +
-                         (resultDir.empty() ? std::string(" beside it") : " in " + resultDir.string()));
+    printSkipped(r.skipped);
+    if (r.shapes.empty()) throw noUsableLabelFiles(first, resultDir);
     int with = 0;
     nlohmann::json shapes = nlohmann::json::array();
     for (const SplitShape& s : r.shapes) {
@@ -715,7 +720,7 @@ int runRenameLabels(const Args& args) {
   if (sameFile(outDir, resultDir))
     throw UsageError("--out is RESULTDIR: write the renamed files to another folder (the originals stay as they are)");
   const RenameResultFolderReport report = renameResultFolder(shapesDir, resultDir, renames, outDir);
-  for (const auto& [name, why] : report.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+  printSkipped(report.skipped);
   for (const RenamedResultFile& f : report.written)
     std::printf("%s -> %s\n", f.from.string().c_str(), f.to.string().c_str());
   for (const std::string& from : report.unusedNames)
