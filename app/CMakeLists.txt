@@ -27,7 +27,8 @@ if(PARTSCOPE_BUILD_GUI)
     gui/bench.h gui/bench.cpp
     gui/set_overview.h gui/set_overview.cpp
     gui/coseg_sweep_dialog.h gui/coseg_sweep_dialog.cpp
-    gui/small_pieces_dialog.h gui/small_pieces_dialog.cpp)
+    gui/small_pieces_dialog.h gui/small_pieces_dialog.cpp
+    gui/output_folder.h gui/output_folder.cpp)
   set_target_properties(partscope_app_gui PROPERTIES AUTOMOC ON)
   target_include_directories(partscope_app_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
   target_link_libraries(partscope_app_gui PUBLIC partscope_widgets Qt6::Widgets Qt6::Concurrent)

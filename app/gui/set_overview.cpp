@@ -26,6 +26,7 @@
 
 #include "eval/result_folder.h"
 #include "mesh_view.h"
+#include "output_folder.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -348,15 +349,8 @@ void SetOverviewDialog::enableNaming(const QString& shapesFolder) {
 QString SetOverviewDialog::requestNaming(const std::vector<std::pair<std::string, std::string>>& renames,
                                          const QString& outFolder) {
   if (renames.empty()) return tr("No label has a new name.");
-  if (outFolder.trimmed().isEmpty()) return tr("Choose an output folder for the renamed label files.");
-  const std::filesystem::path out = outFolder.toStdString();
-  if (sameFile(out, m_resultFolder.toStdString()))
-    return tr("The output folder is the result folder %1: choose another one (the results stay as they are).")
-        .arg(QDir::toNativeSeparators(m_resultFolder));
-  if (sameFile(out, m_shapesFolder.toStdString()))
-    return tr("The output folder is the folder of the meshes %1: the renamed files would replace or shadow the "
-              "shapes' own label files. Choose another one.")
-        .arg(QDir::toNativeSeparators(m_shapesFolder));
+  const QString problem = outputFolderProblem(m_shapesFolder, m_resultFolder, outFolder, tr("renamed"));
+  if (!problem.isEmpty()) return problem;
   emit namePartsRequested(m_shapesFolder, m_resultFolder, renames, outFolder);
   return {};
 }

@@ -14,7 +14,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
-#include "util/atomic_file.h"
+#include "output_folder.h"
 #include "util/errors.h"
 
 namespace partscope::app {
@@ -186,22 +186,8 @@ QString FolderSmallPiecesDialog::defaultOutput() const {
   return from + "_clean";
 }
 
-QString FolderSmallPiecesDialog::folderProblem(const QString& shapesFolder, const QString& labelsFolder,
-                                               const QString& outFolder) {
-  if (outFolder.trimmed().isEmpty()) return tr("Choose a folder for the cleaned label files.");
-  const std::filesystem::path out(outFolder.trimmed().toStdU16String());
-  if (sameFile(out, std::filesystem::path(shapesFolder.toStdU16String())))
-    return tr("The output folder is the folder of the meshes %1: the cleaned files would replace or shadow the "
-              "shapes' own label files. Choose another one.")
-        .arg(QDir::toNativeSeparators(shapesFolder));
-  if (!labelsFolder.isEmpty() && sameFile(out, std::filesystem::path(labelsFolder.toStdU16String())))
-    return tr("The output folder is the result folder %1: choose another one (the results stay as they are).")
-        .arg(QDir::toNativeSeparators(labelsFolder));
-  return {};
-}
-
 void FolderSmallPiecesDialog::accept() {
-  const QString problem = folderProblem(m_shapesFolder, labelsFolder(), outputFolder());
+  const QString problem = outputFolderProblem(m_shapesFolder, labelsFolder(), outputFolder(), tr("cleaned"));
   m_problem->setText(problem);
   if (problem.isEmpty()) QDialog::accept();
 }

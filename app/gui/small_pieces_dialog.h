@@ -60,10 +60,7 @@ class FolderSmallPiecesDialog : public QDialog {
   QComboBox* sourceBox() const { return m_source; }
   QLineEdit* outputBox() const { return m_output; }
   QDoubleSpinBox* shareBox() const { return m_share; }
-  QString problemText() const;
-  // Why these folders cannot be used (empty when they can): no output folder, or one that is the
-  // folder of the meshes or of the labels.
-  static QString folderProblem(const QString& shapesFolder, const QString& labelsFolder, const QString& outFolder);
+  QString problemText() const;  // why OK did not accept the output folder (outputFolderProblem)
   void accept() override;
 
  private:
