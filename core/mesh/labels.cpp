@@ -238,6 +238,10 @@ Labeling parseLabelJson(std::string_view data, const std::string& fileName, cons
   } catch (const nlohmann::json::exception& e) {  // e.g. out_of_range: a number that overflows a double
     throw IoError(fileName, std::string("invalid JSON: ") + e.what());
   }
+  return labelingFromJson(j, fileName, mesh);
+}
+
+Labeling labelingFromJson(const nlohmann::json& j, const std::string& fileName, const Mesh& mesh) {
   try {
     if (!j.is_object() || j.value("format", std::string()) != "partscope-labels")
       throw IoError(fileName, "not a PartScope label file (missing \"format\": \"partscope-labels\")");
@@ -333,24 +337,35 @@ std::string labelsToTxt(const Labeling& labels) {
   return out;
 }
 
-std::string labelsToJson(const Labeling& labels, const Mesh& mesh) {
-  return labelsToJson(labels, mesh, "face_labels", labels.faceLabels);
-}
+namespace {
 
-std::string labelsToJson(const Labeling& labels, const Mesh& mesh, const std::string& key,
-                         const std::vector<int>& ids) {
+// The fields of a PartScope label file but its per-face (or per-vertex) ids.
+nlohmann::json labelFileJson(const Labeling& labels, const Mesh& mesh) {
   nlohmann::json j;
   j["format"] = "partscope-labels";
   j["version"] = 1;
   j["mesh"] = mesh.name();
   j["faces"] = mesh.numFaces();
-  if (key == "vertex_labels") j["vertices"] = mesh.numVertices();
   j["labels"] = nlohmann::json::array();
   for (int i = 0; i < labels.numLabels(); ++i)
     j["labels"].push_back({{"id", i},
                            {"name", labels.names[static_cast<std::size_t>(i)]},
                            {"colour", colourToHex(labels.colours[static_cast<std::size_t>(i)])}});
-  j[key] = ids;
+  return j;
+}
+
+}  // namespace
+
+std::string labelsToJson(const Labeling& labels, const Mesh& mesh) {
+  nlohmann::json j = labelFileJson(labels, mesh);
+  j["face_labels"] = labels.faceLabels;
+  return j.dump() + "\n";
+}
+
+std::string vertexLabelsToJson(const Labeling& labels, const Mesh& mesh, const std::vector<int>& vertexLabels) {
+  nlohmann::json j = labelFileJson(labels, mesh);
+  j["vertices"] = mesh.numVertices();
+  j["vertex_labels"] = vertexLabels;
   return j.dump() + "\n";
 }
 

@@ -8,6 +8,7 @@
 // Face ids in files refer to the file's polygons; they are mapped to triangles with
 // Mesh::faceToPolygon, so labels given per polygon follow the fan triangulation.
 #include <filesystem>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -46,6 +47,8 @@ LabelFormat labelFormatFromPath(const std::filesystem::path& path);
 Labeling parseSegLabels(std::string_view data, const std::string& fileName, const Mesh& mesh);
 Labeling parseLabelsTxt(std::string_view data, const std::string& fileName, const Mesh& mesh);
 Labeling parseLabelJson(std::string_view data, const std::string& fileName, const Mesh& mesh);
+// What parseLabelJson makes of the parsed file (readVertexLabels has parsed it already).
+Labeling labelingFromJson(const nlohmann::json& j, const std::string& fileName, const Mesh& mesh);
 
 // Reads labels in any format (chosen by extension). A .ply label file is a mesh file whose face
 // count must match and whose per-face 'label' property is used.
@@ -58,8 +61,8 @@ Labeling labelingFromPolygons(const Mesh& mesh, const std::vector<int>& polygonL
 std::string labelsToSeg(const Labeling& labels);
 std::string labelsToTxt(const Labeling& labels);
 std::string labelsToJson(const Labeling& labels, const Mesh& mesh);
-// The same with other per-element ids under key ("vertex_labels": writeVertexLabels).
-std::string labelsToJson(const Labeling& labels, const Mesh& mesh, const std::string& key, const std::vector<int>& ids);
+// The same with the labels' names and colours and one id per vertex under "vertex_labels" (writeVertexLabels).
+std::string vertexLabelsToJson(const Labeling& labels, const Mesh& mesh, const std::vector<int>& vertexLabels);
 // Writes atomically in the format of the extension (.ply writes the mesh with a label property).
 // Throws IoError, InvalidInput (labels that do not fit the mesh).
 void writeLabels(const std::filesystem::path& path, const Mesh& mesh, const Labeling& labels);

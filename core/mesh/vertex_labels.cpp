@@ -73,7 +73,7 @@ Labeling parseVertexGroups(std::string_view data, const std::string& fileName, c
   } catch (const nlohmann::json::exception& e) {
     throw IoError(fileName, std::string("invalid JSON: ") + e.what());
   }
-  if (j.contains("format")) return parseLabelJson(data, fileName, mesh);
+  if (j.contains("format")) return labelingFromJson(nlohmann::json(j), fileName, mesh);
   const auto n = static_cast<std::size_t>(mesh.numVertices());
   std::vector<int> vertexLabels(n, kUnlabelled);
   Labeling out;
@@ -207,7 +207,7 @@ void writeVertexLabels(const std::filesystem::path& path, const Mesh& mesh, cons
   const std::vector<int> v = vertexLabelsFromFaceLabels(mesh, labels.faceLabels);
   const std::string ext = lowerExtension(path);
   if (ext == ".json") {
-    writeTextFileAtomically(path, labelsToJson(labels, mesh, "vertex_labels", v));
+    writeTextFileAtomically(path, vertexLabelsToJson(labels, mesh, v));
     return;
   }
   if (ext == ".ply") {  // the mesh with a per-vertex 'label' property
