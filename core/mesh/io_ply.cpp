@@ -119,6 +119,12 @@ std::uint8_t colourByte(double v, bool isFloat) {
   return static_cast<std::uint8_t>(c);
 }
 
+// A face or vertex label fits an int and is -1 (none) or more; otherwise why not, naming where it is.
+bool labelInRange(std::int64_t l) { return l >= -1 && l <= std::numeric_limits<int>::max(); }
+std::string labelProblem(const std::string& where, std::int64_t l) {
+  return where + " has label " + std::to_string(l) + " (labels are -1 or more)";
+}
+
 // Bounds-checked reads from a binary body; errors name the byte offset.
 class ByteReader {
  public:
@@ -130,6 +136,13 @@ class ByteReader {
   }
   std::size_t position() const { return m_pos; }
   std::size_t left() const { return m_data.size() - m_pos; }
+  // A label of a face or vertex (`what` for a value that is no integer, `where` for one out of range).
+  int readLabel(PlyType t, const char* what, const std::string& where) {
+    const std::size_t at = m_pos;
+    const std::int64_t l = readInt(t, what);
+    if (!labelInRange(l)) fail(labelProblem(where, l), at);
+    return static_cast<int>(l);
+  }
 
   void need(std::size_t n, const char* what) const {
     if (m_data.size() - m_pos < n)
@@ -429,12 +442,7 @@ void parseBinaryBody(const PlyHeader& h, std::string_view data, const std::strin
               break;
             }
             case Role::Label: {
-              const std::size_t at = r.position();
-              const std::int64_t l = r.readInt(p.type, "a vertex label");
-              if (l < -1 || l > std::numeric_limits<int>::max())
-                r.fail("vertex " + std::to_string(v) + " has label " + std::to_string(l) + " (labels are -1 or more)",
-                       at);
-              soup.vertexLabels[v] = static_cast<int>(l);
+              soup.vertexLabels[v] = r.readLabel(p.type, "a vertex label", "vertex " + std::to_string(v));
               break;
             }
             default:
@@ -471,10 +479,7 @@ void parseBinaryBody(const PlyHeader& h, std::string_view data, const std::strin
           }
           switch (p.role) {
             case Role::Label: {
-              const std::int64_t l = r.readInt(p.type, "a face label");
-              if (l < -1 || l > std::numeric_limits<int>::max())
-                r.fail(faceWhere(f) + " has label " + std::to_string(l) + " (labels are -1 or more)", at);
-              soup.polygonLabels.push_back(static_cast<int>(l));
+              soup.polygonLabels.push_back(r.readLabel(p.type, "a face label", faceWhere(f)));
               break;
             }
             case Role::Red:
@@ -534,6 +539,11 @@ class AsciiBody {
     return m_s.parseDouble(tok, what);
   }
   std::int64_t readInt(PlyType t, const char* what) { return intValue(next(what), t, what); }
+  int readLabel(PlyType t, const char* what, const std::string& where) {  // as ByteReader's
+    const std::int64_t l = readInt(t, what);
+    if (!labelInRange(l)) fail(labelProblem(where, l));
+    return static_cast<int>(l);
+  }
   [[noreturn]] void fail(const std::string& problem) const { m_s.fail(problem); }
 
  private:
@@ -599,10 +609,7 @@ void parseAsciiBody(const PlyHeader& h, TextScanner& s, SoupBuilder& b) {
               continue;
             }
             case Role::Label: {
-              const std::int64_t l = r.readInt(p.type, "a vertex label");
-              if (l < -1 || l > std::numeric_limits<int>::max())
-                r.fail("vertex " + std::to_string(i) + " has label " + std::to_string(l) + " (labels are -1 or more)");
-              soup.vertexLabels[i] = static_cast<int>(l);
+              soup.vertexLabels[i] = r.readLabel(p.type, "a vertex label", "vertex " + std::to_string(i));
               continue;
             }
             default:
@@ -611,10 +618,7 @@ void parseAsciiBody(const PlyHeader& h, TextScanner& s, SoupBuilder& b) {
         } else if (e.kind == ElementKind::Face) {
           switch (p.role) {
             case Role::Label: {
-              const std::int64_t l = r.readInt(p.type, "a face label");
-              if (l < -1 || l > std::numeric_limits<int>::max())
-                r.fail(faceWhere(i) + " has label " + std::to_string(l) + " (labels are -1 or more)");
-              soup.polygonLabels.push_back(static_cast<int>(l));
+              soup.polygonLabels.push_back(r.readLabel(p.type, "a face label", faceWhere(i)));
               continue;
             }
             case Role::Red:
