@@ -263,6 +263,14 @@ void printSkipped(const std::vector<std::pair<std::string, std::string>>& skippe
   for (const auto& [name, why] : skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
 }
 
+// Said as a usage error (with the usage text) before core refuses it as bad input: --out may not be RESULTDIR,
+// whose files the written ones would replace.
+void rejectOutIsResultDir(const fs::path& out, const fs::path& resultDir, const char* files) {
+  if (!resultDir.empty() && sameFile(out, resultDir))
+    throw UsageError(std::string("--out is RESULTDIR: write the ") + files +
+                     " files to another folder (the originals stay as they are)");
+}
+
 // The error of a folder command that found no labelled shape to work on.
 InvalidInput noUsableLabelFiles(const fs::path& folder, const fs::path& labelsDir) {
   return InvalidInput("no mesh of " + folder.string() + " has a usable label file" +
@@ -541,8 +549,7 @@ void printCleaned(const std::string& name, const SmallPieceResult& r, double are
 int runCleanLabelsFolder(const Args& args, const fs::path& shapesDir, double percent, const std::string& out) {
   const fs::path resultDir = args.positional().size() > 1 ? fs::path(args.positional(1, "RESULTDIR")) : fs::path();
   const fs::path outDir(out);
-  if (!resultDir.empty() && sameFile(outDir, resultDir))
-    throw UsageError("--out is RESULTDIR: write the cleaned files to another folder (the originals stay as they are)");
+  rejectOutIsResultDir(outDir, resultDir, "cleaned");
   FolderCleanupOptions o;
   o.pieces.maxAreaFraction = percent / 100.0;
   o.pieces.fillHoles = !args.flag("keep-holes");
@@ -646,8 +653,7 @@ int runSplitLabel(const Args& args) {
   std::error_code ec;
   if (fs::is_directory(first, ec)) {
     const fs::path resultDir = args.positional().size() > 1 ? fs::path(args.positional(1, "RESULTDIR")) : fs::path();
-    if (!resultDir.empty() && sameFile(*out, resultDir))
-      throw UsageError("--out is RESULTDIR: write the split files to another folder (the originals stay as they are)");
+    rejectOutIsResultDir(*out, resultDir, "split");
     const FolderSplitReport r = splitLabelInFolder(first, resultDir, *out, *name, percent / 100.0, order);
     printSkipped(r.skipped);
     if (r.shapes.empty()) throw noUsableLabelFiles(first, resultDir);
@@ -716,9 +722,7 @@ int runRenameLabels(const Args& args) {
   }
   if (renames.empty()) throw UsageError("at least one --map OLD=NEW is required");
   const fs::path outDir(*out);
-  // Said as a usage error (with the usage text) before core refuses it as bad input.
-  if (sameFile(outDir, resultDir))
-    throw UsageError("--out is RESULTDIR: write the renamed files to another folder (the originals stay as they are)");
+  rejectOutIsResultDir(outDir, resultDir, "renamed");
   const RenameResultFolderReport report = renameResultFolder(shapesDir, resultDir, renames, outDir);
   printSkipped(report.skipped);
   for (const RenamedResultFile& f : report.written)
