@@ -238,6 +238,7 @@ struct PlyHeader {
   PlyFormat format = PlyFormat::Ascii;
   std::vector<PlyElement> elements;
   std::size_t bodyStart = 0;
+  std::vector<std::string> comments;  // the text of each comment line, in order
 };
 
 PlyHeader parseHeader(TextScanner& s, std::string_view data) {
@@ -255,6 +256,7 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
       continue;
     }
     if (kw == "comment" || kw == "obj_info") {
+      if (kw == "comment" && s.moreOnLine()) h.comments.emplace_back(s.restOfLine());
       s.skipLine();
       continue;
     }
@@ -353,7 +355,9 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
 }
 
 // Checks the header's elements (required properties, counts that fit the file) and reserves.
-void prepare(const PlyHeader& h, std::string_view data, const std::string& file, SoupBuilder& b) {
+// pointsOnly: a point cloud (no face element) is read as its vertices.
+void prepare(const PlyHeader& h, std::string_view data, const std::string& file, SoupBuilder& b,
+             bool pointsOnly = false) {
   const PlyElement* vertex = nullptr;
   const PlyElement* face = nullptr;
   const std::size_t left = data.size() - h.bodyStart;
@@ -369,7 +373,7 @@ void prepare(const PlyHeader& h, std::string_view data, const std::string& file,
     if (e.kind == ElementKind::Face) face = &e;
   }
   if (!vertex) throw IoError(file, "PLY file has no vertex element");
-  if (!face) throw IoError(file, "PLY file has no face element (a point cloud is not a mesh)");
+  if (!face && !pointsOnly) throw IoError(file, "PLY file has no face element (a point cloud is not a mesh)");
   bool x = false, y = false, z = false;
   int vColours = 0, fColours = 0;
   for (const PlyProperty& p : vertex->properties) {
@@ -382,20 +386,23 @@ void prepare(const PlyHeader& h, std::string_view data, const std::string& file,
   if (!x || !y || !z)
     throw IoError(file, "vertex element lacks an x, y or z property", static_cast<std::int64_t>(vertex->line));
   bool indices = false;
-  for (const PlyProperty& p : face->properties) {
-    indices = indices || p.role == Role::Indices;
-    b.hasFaceLabels = b.hasFaceLabels || p.role == Role::Label;
-    fColours += p.role == Role::Red || p.role == Role::Green || p.role == Role::Blue;
-  }
-  if (!indices) throw IoError(file, "face element has no vertex_indices list", static_cast<std::int64_t>(face->line));
+  if (face)
+    for (const PlyProperty& p : face->properties) {
+      indices = indices || p.role == Role::Indices;
+      b.hasFaceLabels = b.hasFaceLabels || p.role == Role::Label;
+      fColours += p.role == Role::Red || p.role == Role::Green || p.role == Role::Blue;
+    }
+  if (face && !indices)
+    throw IoError(file, "face element has no vertex_indices list", static_cast<std::int64_t>(face->line));
+  const std::uint64_t faceCount = face ? face->count : 0;
   if (vertex->count > std::numeric_limits<std::uint32_t>::max() ||
-      face->count > std::numeric_limits<std::uint32_t>::max() / 4)
+      faceCount > std::numeric_limits<std::uint32_t>::max() / 4)
     throw IoError(file, "too many elements for PartScope's 32-bit indices");
   b.hasVertexColours = vColours == 3;
   b.hasFaceColours = fColours == 3;
   b.numVertices = vertex->count;
   const auto nv = static_cast<std::size_t>(vertex->count);
-  const auto nf = static_cast<std::size_t>(face->count);
+  const auto nf = static_cast<std::size_t>(faceCount);
   b.soup.positions.resize(nv * 3);
   b.soup.polygonOffsets.reserve(nf + 1);
   b.soup.polygonIndices.reserve(nf * 3);
@@ -663,16 +670,28 @@ bool plyHeaderHasFaceLabels(std::string_view data) {
   return false;
 }
 
-PolygonSoup parsePly(std::string_view data, const std::string& fileName) {
+namespace {
+PolygonSoup parsePlyBody(std::string_view data, const std::string& fileName, bool pointsOnly,
+                         std::vector<std::string>* comments) {
   TextScanner s(data, fileName, '\0');
   const PlyHeader h = parseHeader(s, data);
   SoupBuilder b;
-  prepare(h, data, fileName, b);
+  prepare(h, data, fileName, b, pointsOnly);
   if (h.format == PlyFormat::Ascii)
     parseAsciiBody(h, s, b);
   else
     parseBinaryBody(h, data, fileName, b);
+  if (comments) *comments = h.comments;
   return std::move(b.soup);
+}
+}  // namespace
+
+PolygonSoup parsePly(std::string_view data, const std::string& fileName) {
+  return parsePlyBody(data, fileName, false, nullptr);
+}
+
+PolygonSoup parsePlyPoints(std::string_view data, const std::string& fileName, std::vector<std::string>* comments) {
+  return parsePlyBody(data, fileName, true, comments);
 }
 
 namespace detail {

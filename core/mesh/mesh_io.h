@@ -42,6 +42,10 @@ struct MeshFile {
 PolygonSoup parseOff(std::string_view data, const std::string& fileName);
 PolygonSoup parseObj(std::string_view data, const std::string& fileName);
 PolygonSoup parsePly(std::string_view data, const std::string& fileName);
+// A PLY point cloud: the vertex element (positions, an integer vertex 'label') of a file with or without faces,
+// and, when comments is not null, the text of the header's comment lines. Throws IoError as parsePly.
+PolygonSoup parsePlyPoints(std::string_view data, const std::string& fileName,
+                           std::vector<std::string>* comments = nullptr);
 PolygonSoup parseStl(std::string_view data, const std::string& fileName, double weldTolerance = 0.0);
 // Whether a PLY header (the start of a file, up to end_header) declares a per-face label property
 // ("label" or "segment"): such a file beside a mesh of the same name is that mesh's label file. A
