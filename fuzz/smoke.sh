@@ -17,7 +17,7 @@ trap 'rm -rf "$scratch"' EXIT
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 status=0
-for target in off obj ply stl labels_txt seg json vocabulary vertex; do
+for target in off obj ply stl labels_txt seg json vocabulary vertex points; do
   exe="$bin/fuzz_$target"
   if [[ ! -x "$exe" ]]; then
     echo "missing $exe (build the partscope-fuzzers target)" >&2
@@ -26,6 +26,7 @@ for target in off obj ply stl labels_txt seg json vocabulary vertex; do
   dict=()
   dictname=$target
   [[ $target == vocabulary ]] && dictname=json  # a vocabulary file is JSON
+  [[ $target == points ]] && dictname=ply        # a points file is often a PLY
   [[ -f "$here/$dictname.dict" ]] && dict=(-dict="$here/$dictname.dict")
   mkdir -p "$scratch/$target"
   echo "== fuzz_$target for ${seconds}s"

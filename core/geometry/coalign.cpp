@@ -11,9 +11,9 @@
 #include <limits>
 #include <memory>
 #include <nanoflann.hpp>
-#include <random>
 #include <string>
 
+#include "mesh/point_labels.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -43,23 +43,11 @@ std::vector<Eigen::Matrix3d> cubeGroup(bool withReflections) {
 Points surfaceSamples(const Mesh& mesh, int n, std::uint64_t seed) {
   const Eigen::VectorXd& area = mesh.faceAreas();
   const int F = mesh.numFaces();
-  std::vector<double> cdf(F);
+  std::vector<double> weights(static_cast<std::size_t>(F));
   double acc = 0.0;
-  for (int f = 0; f < F; ++f) cdf[f] = (acc += std::max(0.0, area[f]));
+  for (int f = 0; f < F; ++f) acc += (weights[static_cast<std::size_t>(f)] = std::max(0.0, area[f]));
   if (!(acc > 0.0) || !std::isfinite(acc)) throw InvalidInput("coalignShapes: mesh has no positive area");
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  Points P(n, 3);
-  const auto& V = mesh.vertices();
-  const auto& T = mesh.faces();
-  for (int i = 0; i < n; ++i) {
-    const double t = U(rng) * acc;
-    const int f = std::min<int>(F - 1, static_cast<int>(std::upper_bound(cdf.begin(), cdf.end(), t) - cdf.begin()));
-    double a = U(rng), b = U(rng);
-    if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
-    const Eigen::RowVector3d p0 = V.row(T(f, 0)), p1 = V.row(T(f, 1)), p2 = V.row(T(f, 2));
-    P.row(i) = p0 + a * (p1 - p0) + b * (p2 - p0);
-  }
+  Points P = sampleSurface(mesh, weights, n, seed).points;
   // Centre on the area-weighted centroid of the surface (not of the samples: fewer random effects).
   Eigen::RowVector3d c = Eigen::RowVector3d::Zero();
   const auto& C = mesh.faceCentroids();

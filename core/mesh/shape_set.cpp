@@ -106,6 +106,14 @@ void requireOutputOutsideInputs(const fs::path& folder, const fs::path& labelsFo
 std::vector<std::pair<std::string, std::string>> rewriteLabelledFolder(
     const fs::path& folder, const fs::path& labelsFolder, const fs::path& out, const std::string& what,
     const std::string& stage, const std::function<Labeling(const ShapeEntry&)>& rewrite, const RunControl& control) {
+  return writeLabelledFolder(
+      folder, labelsFolder, out, what, stage,
+      [&](const ShapeEntry& e) { writeLabels(out / (e.name + ".json"), e.mesh, rewrite(e)); }, control);
+}
+
+std::vector<std::pair<std::string, std::string>> writeLabelledFolder(
+    const fs::path& folder, const fs::path& labelsFolder, const fs::path& out, const std::string& what,
+    const std::string& stage, const std::function<void(const ShapeEntry&)>& write, const RunControl& control) {
   requireOutputOutsideInputs(folder, labelsFolder, out, what);
   const LabelledShapes in = loadLabelledShapes(folder, labelsFolder, control.sub(0.0, 0.5));
   if (in.set.shapes.empty()) return in.unusable;
@@ -116,7 +124,7 @@ std::vector<std::pair<std::string, std::string>> rewriteLabelledFolder(
   for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
     const ShapeEntry& e = in.set.shapes[i];
     writing.checkpoint(i, in.set.shapes.size(), stage);
-    writeLabels(out / (e.name + ".json"), e.mesh, rewrite(e));
+    write(e);
   }
   return in.unusable;
 }

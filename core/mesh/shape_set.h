@@ -96,5 +96,11 @@ std::vector<std::pair<std::string, std::string>> rewriteLabelledFolder(
     const std::filesystem::path& folder, const std::filesystem::path& labelsFolder, const std::filesystem::path& out,
     const std::string& what, const std::string& stage, const std::function<Labeling(const ShapeEntry&)>& rewrite,
     const RunControl& control = {});
+// The same loop for any output: write(shape) for each labelled shape, in order, after out is created
+// (samplePointsInFolder writes points there). rewriteLabelledFolder is this with writeLabels.
+std::vector<std::pair<std::string, std::string>> writeLabelledFolder(
+    const std::filesystem::path& folder, const std::filesystem::path& labelsFolder, const std::filesystem::path& out,
+    const std::string& what, const std::string& stage, const std::function<void(const ShapeEntry&)>& write,
+    const RunControl& control = {});
 
 }  // namespace partscope
