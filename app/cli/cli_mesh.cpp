@@ -10,6 +10,7 @@
 #include "eval/labeling_accuracy.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
+#include "mesh/point_labels.h"
 #include "mesh/vertex_labels.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
@@ -306,6 +307,125 @@ int runVertexLabels(const Args& args) {
   if (toVertices && fs::path(*out).extension() != ".json")  // plain ids: say which label each id is
     for (int i = 0; i < labels.numLabels(); ++i)
       std::printf("  %d = %s\n", i, labels.names[static_cast<std::size_t>(i)].c_str());
+  return 0;
+}
+
+// point-labels: labelled points (point_labels.h: a PLY with a vertex 'label', ShapeNet part's text forms) to a face
+// label file, or (--to-points) a face label file to points sampled by area; for one mesh or every mesh of a folder.
+// Written atomically, never over an input.
+int runPointLabels(const Args& args) {
+  args.rejectUnknown(
+      {"out", "to-points", "count", "seed", "labelled-only", "format", "neighbours", "max-spacings", "json"});
+  const bool toPoints = args.flag("to-points");
+  const fs::path meshPath = args.positional(0, "MESH");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out is required");
+  std::error_code ec;
+  const bool folder = fs::is_directory(meshPath, ec);
+  PointSampleOptions sample;
+  PointTransferOptions transfer;
+  if (toPoints) {
+    if (args.value("neighbours") || args.value("max-spacings"))
+      throw UsageError("--neighbours and --max-spacings are for points to faces, not --to-points");
+    sample.count = args.int32Value("count", sample.count);
+    sample.seed = static_cast<std::uint64_t>(args.intValue("seed", static_cast<long long>(sample.seed)));
+    sample.labelledOnly = args.flag("labelled-only");
+    if (args.value("format") && !folder) throw UsageError("--format is for a folder; a file's extension says it");
+  } else {
+    if (args.value("count") || args.value("seed") || args.flag("labelled-only") || args.value("format"))
+      throw UsageError("--count, --seed, --labelled-only and --format are for --to-points");
+    transfer.neighbours = args.int32Value("neighbours", transfer.neighbours);
+    transfer.maxSpacings = args.doubleValue("max-spacings", transfer.maxSpacings);
+    if (transfer.neighbours < 1) throw UsageError("--neighbours K must be at least 1");
+    if (!(transfer.maxSpacings > 0.0)) throw UsageError("--max-spacings S must be positive");
+  }
+  if (folder) {
+    // point-labels DIR [RESULTDIR] --to-points --out OUTDIR | DIR POINTSDIR --out OUTDIR
+    if (args.positional().size() > 2) throw UsageError("point-labels DIR takes at most one more folder");
+    const fs::path second = args.positional().size() > 1 ? fs::path(args.positional()[1]) : fs::path();
+    if (!toPoints && second.empty()) throw UsageError("point-labels DIR needs POINTSDIR, the folder of the points");
+    if (!second.empty() && !fs::is_directory(second, ec))
+      throw UsageError(second.string() + " is not a folder (point-labels DIR takes folders)");
+    if (toPoints) rejectOutIsResultDir(*out, second, "point");
+    const PointFolderReport r =
+        toPoints ? samplePointsInFolder(
+                       meshPath, second, *out,
+                       choice<std::string>(args, "format", "ply", {{"ply", ".ply"}, {"txt", ".txt"}, {"pts", ".pts"}}),
+                       sample)
+                 : labelFolderFromPoints(meshPath, second, *out, transfer);
+    for (const auto& shape : r.written) {
+      std::printf("%s:", shape.name.c_str());
+      for (const auto& f : shape.files) std::printf(" %s", f.string().c_str());
+      if (shape.transfer.farFaces > 0)
+        std::printf(" (%d faces, %.1f%% of the area, far from every point: unlabelled)", shape.transfer.farFaces,
+                    100.0 * shape.transfer.farAreaShare);
+      std::printf("\n");
+    }
+    printSkipped(r.skipped);
+    if (r.written.empty()) {
+      if (toPoints) throw noUsableLabelFiles(meshPath, second);
+      throw InvalidInput("no mesh of " + meshPath.string() + " has usable points in " + second.string());
+    }
+    std::printf("%s %zu shapes into %s%s\n", toPoints ? "sampled" : "labelled", r.written.size(), out->c_str(),
+                r.skipped.empty() ? "" : " (some skipped, see above)");
+    return 0;
+  }
+  const fs::path in = args.positional(1, toPoints ? "LABELS" : "POINTS");
+  if (args.positional().size() > (toPoints ? 2u : 3u))
+    throw UsageError(toPoints ? "point-labels --to-points takes MESH and LABELS"
+                              : "point-labels takes MESH, POINTS and at most one label file");
+  const fs::path pointLabels = args.positional().size() > 2 ? fs::path(args.positional()[2]) : fs::path();
+  rejectOutputOverInputs("--out", *out, {meshPath.string(), in.string(), pointLabels.string()});
+  const Mesh mesh = readMesh(meshPath);
+  nlohmann::json j{{"mesh", meshPath.string()}, {"in", in.string()}, {"faces", mesh.numFaces()}};
+  if (toPoints) {
+    if (fs::path(*out).extension() == ".pts") {  // the .seg written beside it may not be an input either
+      fs::path seg = *out;
+      seg.replace_extension(".seg");
+      rejectOutputOverInputs("--out's .seg", seg.string(), {meshPath.string(), in.string()});
+    }
+    const LabelledPoints points = samplePoints(mesh, readLabels(in, mesh), sample);
+    const std::vector<fs::path> files = writeLabelledPoints(*out, points);
+    int labelled = 0;
+    for (int l : points.labels) labelled += l >= 0;
+    std::vector<std::string> written;
+    for (const auto& f : files) written.push_back(f.string());
+    if (args.flag("json")) {
+      j.update(
+          {{"out", written}, {"points", points.numPoints()}, {"labelled_points", labelled}, {"labels", points.names}});
+      std::printf("%s\n", j.dump(2).c_str());
+      return 0;
+    }
+    std::printf("%s: %d points (%d labelled) sampled by area from %d faces; wrote", meshPath.string().c_str(),
+                points.numPoints(), labelled, mesh.numFaces());
+    for (const auto& f : written) std::printf(" %s", f.c_str());
+    std::printf("\n");
+    if (fs::path(*out).extension() != ".ply")  // ids only: say which label each id is
+      for (int i = 0; i < static_cast<int>(points.names.size()); ++i)
+        std::printf("  %d = %s\n", i, points.names[static_cast<std::size_t>(i)].c_str());
+    return 0;
+  }
+  PointTransferReport report;
+  const Labeling labels = readPointLabels(in, pointLabels, mesh, transfer, &report);
+  writeLabels(*out, mesh, labels);
+  int labelled = 0;
+  for (int l : labels.faceLabels) labelled += l >= 0;
+  if (args.flag("json")) {
+    j.update({{"out", *out},
+              {"labelled_faces", labelled},
+              {"far_faces", report.farFaces},
+              {"far_area_share", report.farAreaShare},
+              {"median_distance_spacings", report.medianDistance},
+              {"labels", labels.names}});
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s: %d faces (%d labelled) from the points of %s; wrote %s\n", meshPath.string().c_str(),
+              mesh.numFaces(), labelled, in.string().c_str(), out->c_str());
+  if (report.farFaces > 0)
+    std::printf(
+        "  %d faces (%.1f%% of the area) are more than %g point spacings from every point and stay unlabelled\n",
+        report.farFaces, 100.0 * report.farAreaShare, transfer.maxSpacings);
   return 0;
 }
 
@@ -773,6 +893,20 @@ PARTSCOPE_CLI_COMMAND("vertex-labels", "vertex-labels MESH LABELS --out FILE [--
                       "--to-vertices: a face label file to per-vertex labels (each vertex the label with the most "
                       "area around it).",
                       {"to-vertices", "json"}, runVertexLabels);
+PARTSCOPE_CLI_COMMAND(
+    "point-labels",
+    "point-labels MESH POINTS [POINT_LABELS] --out LABELS [--neighbours K] [--max-spacings S] [--json] "
+    "| MESH LABELS --to-points --out POINTS [--count N] [--seed N] [--labelled-only] [--json] "
+    "| DIR POINTSDIR --out OUTDIR [...] | DIR [RESULTDIR] --to-points --out OUTDIR [--format ply|txt|pts] "
+    "[...]",
+    "Labelled points (a PLY with a vertex 'label'; text lines x y z [nx ny nz] label; ShapeNet part's "
+    ".pts with its .seg as POINT_LABELS) to a face label file: each face the label most of the K "
+    "points nearest its centroid have (default 5); faces farther than S point spacings (default 4) "
+    "from every point stay unlabelled. --to-points: N points (default 2048) sampled by area, each "
+    "with its face's label and normal, to .ply (names kept), .txt (x y z nx ny nz label) or .pts "
+    "(+ .seg). For a folder: every mesh from its points found by name in POINTSDIR (NAME.ply, .txt, "
+    ".pts, .xyz or points/NAME.pts), or every labelled mesh to OUTDIR/NAME.ply (--format).",
+    {"to-points", "labelled-only", "json"}, runPointLabels);
 PARTSCOPE_CLI_COMMAND(
     "export",
     "export MESH LABELS | DIR [RESULTDIR] --out OUTDIR [--per-label|--per-segment] [--format "

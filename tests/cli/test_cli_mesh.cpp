@@ -421,6 +421,93 @@ class TestCliMesh : public QObject {
     QVERIFY(!QFile::exists(tmp("x.json")));
   }
 
+  // point-labels: faces -> points (PLY with names, ShapeNet part's .pts + .seg, text) -> faces on the octopus's
+  // truth; points in another frame, bad options, an output over an input.
+  void pointLabelsBothWays() {
+    const QString mesh = example("octopus/125.off"), truth = example("octopus/125_labels.txt");
+    const Mesh m = readMesh(mesh.toStdString());
+    CliRun r = runCli(
+        {"point-labels", mesh, truth, "--to-points", "--count", "5000", "--out", tmp("125_points.ply"), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["points"].toInt(), 5000);
+    QCOMPARE(j["labelled_points"].toInt(), 5000);
+    r = runCli({"point-labels", mesh, tmp("125_points.ply"), "--out", tmp("125_from_points.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["far_faces"].toInt(), 0);
+    QCOMPARE(j["labelled_faces"].toInt(), m.numFaces());
+    const double median = j["median_distance_spacings"].toDouble();
+    QVERIFY2(median > 0.3 && median < 0.7, qPrintable(QString::number(median)));  // 0.47 for uniform points
+    r = runCli({"compare", mesh, tmp("125_from_points.json"), truth, "--match", "names", "--json"});
+    QCOMPARE(r.code, 0);
+    const double agreement = QJsonDocument::fromJson(r.out).object()["agreement"].toDouble();
+    QVERIFY2(agreement > 97.0 && agreement < 100.0, qPrintable(QString::number(agreement)));
+    // ShapeNet part's pair: ids only, the id -> name list printed.
+    r = runCli({"point-labels", mesh, truth, "--to-points", "--out", tmp("125.pts"), "--seed", "3"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("2048 points") && r.out.contains("125.seg") && r.out.contains("0 = "), r.out.constData());
+    QCOMPARE(test::readWholeFile(tmp("125.pts")).count('\n'), 2048);
+    r = runCli(
+        {"point-labels", mesh, tmp("125.pts"), tmp("125.seg"), "--out", tmp("125_from_pts.seg"), "--neighbours", "1"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("from the points of"), r.out.constData());
+    // Bad input: points moved away (another frame), a .pts without its labels, options of the other direction,
+    // an output over an input, no --out.
+    QByteArray far;  // the points 1000 units along x, with a label column
+    for (const QByteArray& line : test::readWholeFile(tmp("125.pts")).split('\n')) {
+      const QList<QByteArray> v = line.split(' ');
+      if (v.size() == 3) far += QByteArray::number(v[0].toDouble() + 1000.0) + " " + v[1] + " " + v[2] + " 0\n";
+    }
+    QFile f(tmp("far.txt"));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(far);
+    f.close();
+    r = runCli({"point-labels", mesh, tmp("far.txt"), "--out", tmp("far.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("far.txt") && r.err.contains("do not lie on the mesh"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("far.json")));
+    r = runCli({"point-labels", mesh, tmp("125.pts"), "--out", tmp("125_from_pts.json")});  // finds 125.seg
+    QCOMPARE(r.code, 0);
+    QCOMPARE(readLabels(tmp("125_from_pts.json").toStdString(), m).numLabels(), 2);
+    QVERIFY(QFile::copy(tmp("125.pts"), tmp("alone.pts")));
+    r = runCli({"point-labels", mesh, tmp("alone.pts"), "--out", tmp("x.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("no label column"), r.err.constData());
+    r = runCli({"point-labels", mesh, tmp("125_points.ply"), "--out", tmp("x.json"), "--count", "10"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--to-points"), r.err.constData());
+    r = runCli({"point-labels", mesh, truth, "--to-points", "--out", tmp("x.ply"), "--neighbours", "3"});
+    QCOMPARE(r.code, 1);
+    r = runCli({"point-labels", mesh, tmp("125_points.ply"), "--out", tmp("x.json"), "--neighbours", "0"});
+    QCOMPARE(r.code, 1);
+    r = runCli({"point-labels", mesh, tmp("125_points.ply"), "--out", tmp("125_points.ply")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is an input of this command"), r.err.constData());
+    r = runCli({"point-labels", mesh, tmp("125_points.ply")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--out"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("x.json")) && !QFile::exists(tmp("x.ply")));
+    // Folders: both octopuses to points (.txt) and back; a folder without POINTSDIR, a format that is none.
+    r = runCli({"point-labels", example("octopus"), "--to-points", "--format", "txt", "--out", tmp("oct_points")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("sampled 2 shapes"), r.out.constData());
+    QVERIFY(QFile::exists(tmp("oct_points/125.txt")));
+    r = runCli({"point-labels", example("octopus"), tmp("oct_points"), "--out", tmp("oct_labels")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("labelled 2 shapes"), r.out.constData());
+    QCOMPARE(readLabels(tmp("oct_labels/125.json").toStdString(), m).numLabels(), 2);  // ids: "0", "1"
+    r = runCli({"point-labels", example("octopus"), "--out", tmp("oct_none")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("POINTSDIR"), r.err.constData());
+    r = runCli({"point-labels", example("octopus"), "--to-points", "--format", "xyz", "--out", tmp("oct_xyz")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--format must be ply, txt or pts"), r.err.constData());
+    r = runCli({"point-labels", example("octopus"), tmp("empty_points_dir"), "--out", tmp("oct_none")});
+    QCOMPARE(r.code, 1);
+    QVERIFY(!QFileInfo::exists(tmp("oct_none")) && !QFileInfo::exists(tmp("oct_xyz")));
+  }
+
   // split-label: the octopus's three pieces of leg become leg, leg 2, leg 3 (the same faces as leg before);
   // the order decides the names, not the faces; the folder mode; bad input.
   void splitLabelGivesEachPieceALabel() {
@@ -509,10 +596,10 @@ class TestCliMesh : public QObject {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
-    const QStringList commands = {"clean-labels",    "compare",     "convert",     "correspond",   "coseg",
-                                  "eval coseg",      "eval guided", "eval labels", "eval partial", "eval retrieval",
-                                  "eval supervised", "export",      "info",        "label",        "partial",
-                                  "rename-labels",   "split-label", "train",       "vertex-labels"};
+    const QStringList commands = {"clean-labels",    "compare",       "convert",     "correspond",   "coseg",
+                                  "eval coseg",      "eval guided",   "eval labels", "eval partial", "eval retrieval",
+                                  "eval supervised", "export",        "info",        "label",        "partial",
+                                  "point-labels",    "rename-labels", "split-label", "train",        "vertex-labels"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
