@@ -386,6 +386,22 @@ void LabelDocument::exportVertexLabels(const QString& path) const {
   writeVertexLabels(toPath(path), *m_mesh, m_labels);
 }
 
+PointTransferReport LabelDocument::loadPointLabels(const QString& path, const QString& labelsPath) {
+  if (!m_mesh) throw InvalidInput("loadPointLabels: no mesh");
+  PointTransferReport report;
+  replaceLabeling(
+      readPointLabels(toPath(path), labelsPath.isEmpty() ? fs::path() : toPath(labelsPath), *m_mesh, {}, &report),
+      tr("Load point labels"));
+  return report;
+}
+
+std::vector<fs::path> LabelDocument::exportLabelledPoints(const QString& path, int count) const {
+  if (!m_mesh) throw InvalidInput("exportLabelledPoints: no mesh");
+  PointSampleOptions o;
+  o.count = count;
+  return writeLabelledPoints(toPath(path), samplePoints(*m_mesh, m_labels, o));
+}
+
 std::vector<fs::path> LabelDocument::exportMesh(const QString& outDir, const ExportOptions& options) {
   if (!m_mesh) throw InvalidInput("exportMesh: no mesh");
   ExportOptions o = options;

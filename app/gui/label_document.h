@@ -17,6 +17,7 @@
 #include "mesh/label_vocabulary.h"
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
+#include "mesh/point_labels.h"
 
 namespace partscope::app {
 
@@ -105,6 +106,13 @@ class LabelDocument : public QObject {
   void loadVertexLabels(const QString& path);
   // Writes the labels per vertex (core writeVertexLabels); an export: the document stays as it is.
   void exportVertexLabels(const QString& path) const;
+  // Reads labelled points (core readLabelledPoints; labelsPath for a file of points without labels) and gives
+  // each face the label of the points nearest it (core faceLabelsFromPoints), as one undoable replacement; the
+  // file Save writes stays what it was. Throws IoError, InvalidInput (points that do not lie on the mesh).
+  PointTransferReport loadPointLabels(const QString& path, const QString& labelsPath = {});
+  // Samples `count` points by area with their faces' labels (core samplePoints, seed 1) and writes them (core
+  // writeLabelledPoints); an export. Returns the files written.
+  std::vector<std::filesystem::path> exportLabelledPoints(const QString& path, int count) const;
   // exportSegmentedMesh into outDir. Throws IoError.
   std::vector<std::filesystem::path> exportMesh(const QString& outDir, const ExportOptions& options);
 

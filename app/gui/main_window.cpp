@@ -359,6 +359,22 @@ void MainWindow::buildFileMenu() {
                                      tr("Vertex labels (*.txt *.seg *.labels *.json *.ply);;All files (*)"));
     if (!p.isEmpty()) loadVertexLabels(p);
   });
+  file->addAction(tr("Load &point labels..."), this, [this] {
+    if (!m_doc->hasMesh()) return;
+    const QString p = QFileDialog::getOpenFileName(this, tr("Load labelled points"), m_lastDir,
+                                                   tr("Labelled points (*.ply *.txt *.pts *.xyz);;All files (*)"));
+    if (p.isEmpty()) return;
+    QString labels;
+    if (QFileInfo(p).suffix().toLower() == "pts") {  // ShapeNet part: the labels are in a .seg file
+      labels = QString::fromStdU16String(pointLabelFileFor(std::filesystem::path(p.toStdU16String())).u16string());
+      if (labels.isEmpty())
+        labels =
+            QFileDialog::getOpenFileName(this, tr("Labels of %1 (one id per point)").arg(QFileInfo(p).fileName()),
+                                         QFileInfo(p).absolutePath(), tr("Point labels (*.seg *.txt);;All files (*)"));
+      if (labels.isEmpty()) return;
+    }
+    loadPointLabels(p, labels);
+  });
   file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
   file->addAction(tr("Save labels &as..."), QKeySequence::SaveAs, this, [this] { saveLabelsAs(); });
   file->addSeparator();
@@ -401,6 +417,19 @@ void MainWindow::buildFileMenu() {
         tr("PartScope JSON, names kept (*.json);;One id per vertex per line (*.txt *.seg);;PLY with a vertex label "
            "(*.ply)"));
     if (!p.isEmpty()) exportVertexLabels(p);
+  });
+  file->addAction(tr("Export labelled p&oints..."), this, [this] {
+    if (!m_doc->hasMesh()) return;
+    bool ok = false;
+    const int count = QInputDialog::getInt(this, tr("Export labelled points"), tr("Points, spread by area:"),
+                                           PointSampleOptions{}.count, 1, 10000000, 1024, &ok);
+    if (!ok) return;
+    const QString p = QFileDialog::getSaveFileName(
+        this, tr("Export labelled points"),
+        QDir(m_lastDir).filePath(QFileInfo(m_doc->meshPath()).completeBaseName() + "_points.ply"),
+        tr("PLY with a label per point, names kept (*.ply);;Text: x y z nx ny nz label (*.txt);;ShapeNet part: .pts "
+           "with a .seg beside it (*.pts)"));
+    if (!p.isEmpty()) exportLabelledPoints(p, count);
   });
   file->addAction(tr("Export segmented &set..."), this, [this] {
     const QString shapes = shapesFolder();
@@ -940,6 +969,46 @@ bool MainWindow::vertexLabelFile(const QString& path, bool load) {
             : tr("Wrote the labels per vertex to %1 (each vertex: the label with the most area around it)"))
           .arg(QDir::toNativeSeparators(path)));
   return true;
+}
+
+bool MainWindow::loadPointLabels(const QString& path, const QString& labelsPath) {
+  if (!m_doc->hasMesh()) return false;
+  rememberDirectoryOf(path);
+  PointTransferReport report;
+  try {
+    report = m_doc->loadPointLabels(path, labelsPath);
+  } catch (const std::exception& e) {
+    m_statusText->setText(tr("Load point labels: %1").arg(QString::fromUtf8(e.what())));
+    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Load point labels"), e);
+    return false;
+  }
+  QString text = tr("Loaded labels from the points of %1: each face took the label of most of the %2 points nearest "
+                    "it (one undo step; Save writes the shape's own label file)")
+                     .arg(QDir::toNativeSeparators(path))
+                     .arg(PointTransferOptions{}.neighbours);
+  if (report.farFaces > 0)
+    text += tr(". %1 faces (%2% of the area) have no point near them and stay unlabelled")
+                .arg(report.farFaces)
+                .arg(100.0 * report.farAreaShare, 0, 'f', 1);
+  m_statusText->setText(text);
+  return true;
+}
+
+bool MainWindow::exportLabelledPoints(const QString& path, int count) {
+  if (!m_doc->hasMesh()) return false;
+  rememberDirectoryOf(path);
+  try {
+    const std::vector<std::filesystem::path> files = m_doc->exportLabelledPoints(path, count);
+    QStringList names;
+    for (const auto& f : files) names << QDir::toNativeSeparators(QString::fromStdU16String(f.u16string()));
+    m_statusText->setText(
+        tr("Wrote %1 points, spread by area with their faces' labels, to %2").arg(count).arg(names.join(tr(" and "))));
+    return true;
+  } catch (const std::exception& e) {
+    m_statusText->setText(tr("Export labelled points: %1").arg(QString::fromUtf8(e.what())));
+    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Export labelled points"), e);
+    return false;
+  }
 }
 
 bool MainWindow::saveVocabulary(const QString& path) {

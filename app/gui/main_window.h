@@ -13,6 +13,7 @@
 
 #include "mesh/label_vocabulary.h"
 #include "mesh/mesh.h"
+#include "mesh/point_labels.h"
 
 class QLabel;
 class QProgressBar;
@@ -90,6 +91,12 @@ class MainWindow : public QMainWindow {
   // whether it worked.
   bool loadVertexLabels(const QString& path) { return vertexLabelFile(path, true); }
   bool exportVertexLabels(const QString& path) { return vertexLabelFile(path, false); }
+  // File > Load point labels / Export labelled points: labelled point clouds (core point_labels.h). The load
+  // gives each face the label of the points nearest it, as one undo step (labelsPath: the .seg of a .pts file;
+  // the menu finds it as ShapeNet part lays it out, or asks); the export samples `count` points by area. A
+  // problem is shown in a dialog; returns whether it worked.
+  bool loadPointLabels(const QString& path, const QString& labelsPath = {});
+  bool exportLabelledPoints(const QString& path, int count = PointSampleOptions{}.count);
   // File > Export segmented set: every labelled mesh of shapesFolder, with its labels beside it
   // (labelsFolder empty) or by name from a result folder, exported with choice `mode` into outDir on a
   // worker (core exportSegmentedFolder). The outcome (shapes, files, skipped ones with the reason) is

@@ -34,6 +34,7 @@
 #include "geometry/view_direction.h"
 #include "gui_test_support.h"
 #include "label_test_support.h"
+#include "mesh/point_labels.h"
 #include "mesh/vertex_labels.h"
 #include "dataset_model.h"
 #include "job_runner.h"
@@ -1358,6 +1359,59 @@ class TestMainWindow : public QObject {
     QVERIFY2(w.findChild<QLabel*>("statusText")->text().contains("vertices_faces.seg") &&
                  w.findChild<QLabel*>("statusText")->text().contains("vertices"),
              qPrintable(w.findChild<QLabel*>("statusText")->text()));
+    QCOMPARE(doc->faceLabels(), before);
+  }
+
+  // File > Export labelled points and Load point labels: painted halves of a ball out as points and back, one
+  // undo step, the names kept (PLY) or ids (ShapeNet part's .pts + .seg); points elsewhere are refused.
+  void pointLabelsOutAndIn() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    const QString mesh = writeBall("points.off", 3);
+    w.openMeshNow(mesh);
+    app::LabelDocument* doc = w.document();
+    const int top = doc->addLabel("top"), bottom = doc->addLabel("bottom");
+    paintHalves(doc, 0, top, bottom);
+    const QString own = m_data.path() + "/points_labels.json";
+    doc->saveLabels(own);
+    const std::vector<int> painted = doc->faceLabels();
+    const QString exported = m_data.path() + "/points_points.ply";
+    QVERIFY(w.exportLabelledPoints(exported, 20000));
+    const auto status = [&] { return w.findChild<QLabel*>("statusText")->text(); };
+    QVERIFY2(status().contains("20000 points"), qPrintable(status()));
+    QVERIFY(doc->undoStack()->isClean());  // an export: nothing to save
+    paintHalves(doc, 2, top, bottom);      // other halves, so loading changes faces
+    const int steps = doc->undoStack()->count();
+    QVERIFY(w.loadPointLabels(exported));
+    QVERIFY2(status().contains("points nearest"), qPrintable(status()));
+    double agree = 0.0;
+    const Mesh& m = *doc->mesh();
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (doc->faceLabels()[static_cast<std::size_t>(f)] == painted[static_cast<std::size_t>(f)])
+        agree += m.faceAreas()[f];
+    QVERIFY2(agree / m.totalArea() > 0.97, qPrintable(QString::number(agree / m.totalArea())));
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"top", "bottom"}));
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QCOMPARE(doc->labelPath(), own);  // Save still writes the shape's own file
+    doc->undoStack()->undo();
+    QVERIFY(doc->faceLabels() != painted);
+    // ShapeNet part's pair: the .seg is written beside the .pts and read with it; the labels are ids.
+    const QString pts = m_data.path() + "/points.pts";
+    QVERIFY(w.exportLabelledPoints(pts, 5000));
+    QVERIFY2(status().contains("points.seg"), qPrintable(status()));
+    QCOMPARE(QString::fromStdU16String(pointLabelFileFor(std::filesystem::path(pts.toStdU16String())).u16string()),
+             m_data.path() + "/points.seg");
+    QVERIFY(w.loadPointLabels(pts, m_data.path() + "/points.seg"));
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"0", "1"}));
+    // Points 1000 units away: refused, the labels stay.
+    const std::vector<int> before = doc->faceLabels();
+    QFile far(m_data.path() + "/far.txt");
+    QVERIFY(far.open(QIODevice::WriteOnly));
+    far.write("1000 0 0 0\n1001 0 0 1\n1000 1 0 0\n");
+    far.close();
+    QVERIFY(!w.loadPointLabels(far.fileName()));
+    QVERIFY2(status().contains("far.txt") && status().contains("do not lie on the mesh"), qPrintable(status()));
     QCOMPARE(doc->faceLabels(), before);
   }
 
