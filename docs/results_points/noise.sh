@@ -4,15 +4,9 @@
 # annotation noise), each face from its 5 nearest points and from the nearest one. One line per shape:
 #   class id  agree(k5) agree(k1)
 set -e
-out=${OUT:-/tmp/pt}
-cli=build/bin/partscope-cli
-agree() { $cli compare $1 $2 $3 --match names --json 2>/dev/null | python3 -c "import json,sys; print(json.load(sys.stdin)['agreement'])"; }
-for d in ../shared/data/labeledDb/*/; do
-  c=$(basename $d)
-  for m in $d*.off; do
-    id=$(basename $m .off)
-    truth=$d${id}_labels.txt
-    python3 - $out/${c}_${id}_2048.ply $out/${c}_${id}_noisy.ply $id <<'PY'
+source docs/results_points/common.sh
+shape() {  # CLASS ID MESH TRUTH
+  python3 - $out/$1_$2_2048.ply $out/$1_$2_noisy.ply $2 <<'PY'
 import random, sys
 src, dst, seed = sys.argv[1], sys.argv[2], int(sys.argv[3])
 lines = open(src).read().split('\n')
@@ -29,11 +23,11 @@ for l in lines[end + 1:]:
     out.append(' '.join(v))
 open(dst, 'w').write('\n'.join(out) + '\n')
 PY
-    line="$c $id"
-    for k in 5 1; do
-      $cli point-labels $m $out/${c}_${id}_noisy.ply --neighbours $k --out $out/${c}_${id}_noisy_$k.json > /dev/null
-      line="$line $(agree $m $out/${c}_${id}_noisy_$k.json $truth)"
-    done
-    echo "$line"
+  local line="$1 $2"
+  for k in 5 1; do
+    $cli point-labels $3 $out/$1_$2_noisy.ply --neighbours $k --out $out/$1_$2_noisy_$k.json > /dev/null
+    line="$line $(agree $3 $out/$1_$2_noisy_$k.json $4)"
   done
-done > docs/results_points/noise.txt
+  echo "$line"
+}
+for_each_shape shape > docs/results_points/noise.txt

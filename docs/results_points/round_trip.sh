@@ -4,23 +4,17 @@
 # the nearest one: agreement (eq. 4.12, names matched) per shape. One line per shape:
 #   class id  agree(2048,k5) agree(2048,k1) agree(10000,k5) agree(10000,k1)  median-distance(2048)
 set -e
-out=${OUT:-/tmp/pt}; rm -rf $out; mkdir -p $out
-cli=build/bin/partscope-cli
-agree() { $cli compare $1 $2 $3 --match names --json 2>/dev/null | python3 -c "import json,sys; print(json.load(sys.stdin)['agreement'])"; }
-for d in ../shared/data/labeledDb/*/; do
-  c=$(basename $d)
-  for m in $d*.off; do
-    id=$(basename $m .off)
-    truth=$d${id}_labels.txt
-    line="$c $id"
-    for n in 2048 10000; do
-      $cli point-labels $m $truth --to-points --count $n --out $out/${c}_${id}_$n.ply > /dev/null
-      for k in 5 1; do
-        $cli point-labels $m $out/${c}_${id}_$n.ply --neighbours $k --out $out/${c}_${id}_${n}_$k.json --json > $out/${c}_${id}_${n}_$k.report
-        line="$line $(agree $m $out/${c}_${id}_${n}_$k.json $truth)"
-      done
+source docs/results_points/common.sh
+rm -rf $out; mkdir -p $out
+shape() {  # CLASS ID MESH TRUTH
+  local line="$1 $2"
+  for n in 2048 10000; do
+    $cli point-labels $3 $4 --to-points --count $n --out $out/$1_$2_$n.ply > /dev/null
+    for k in 5 1; do
+      $cli point-labels $3 $out/$1_$2_$n.ply --neighbours $k --out $out/$1_$2_${n}_$k.json --json > $out/$1_$2_${n}_$k.report
+      line="$line $(agree $3 $out/$1_$2_${n}_$k.json $4)"
     done
-    line="$line $(python3 -c "import json; print(json.load(open('$out/${c}_${id}_2048_5.report'))['median_distance_spacings'])")"
-    echo "$line"
   done
-done > docs/results_points/round_trip.txt
+  echo "$line $(python3 -c "import json; print(json.load(open('$out/$1_$2_2048_5.report'))['median_distance_spacings'])")"
+}
+for_each_shape shape > docs/results_points/round_trip.txt
