@@ -375,15 +375,12 @@ int runPointLabels(const Args& args) {
     throw UsageError(toPoints ? "point-labels --to-points takes MESH and LABELS"
                               : "point-labels takes MESH, POINTS and at most one label file");
   const fs::path pointLabels = args.positional().size() > 2 ? fs::path(args.positional()[2]) : fs::path();
-  rejectOutputOverInputs("--out", *out, {meshPath.string(), in.string(), pointLabels.string()});
+  const std::vector<fs::path> outputs = toPoints ? labelledPointsFiles(*out) : std::vector<fs::path>{*out};
+  for (const fs::path& o : outputs)  // a .pts's .seg may not be an input either
+    rejectOutputOverInputs("--out", o.string(), {meshPath.string(), in.string(), pointLabels.string()});
   const Mesh mesh = readMesh(meshPath);
   nlohmann::json j{{"mesh", meshPath.string()}, {"in", in.string()}, {"faces", mesh.numFaces()}};
   if (toPoints) {
-    if (fs::path(*out).extension() == ".pts") {  // the .seg written beside it may not be an input either
-      fs::path seg = *out;
-      seg.replace_extension(".seg");
-      rejectOutputOverInputs("--out's .seg", seg.string(), {meshPath.string(), in.string()});
-    }
     const LabelledPoints points = samplePoints(mesh, readLabels(in, mesh), sample);
     const std::vector<fs::path> files = writeLabelledPoints(*out, points);
     int labelled = 0;
@@ -400,7 +397,7 @@ int runPointLabels(const Args& args) {
                 points.numPoints(), labelled, mesh.numFaces());
     for (const auto& f : written) std::printf(" %s", f.c_str());
     std::printf("\n");
-    if (fs::path(*out).extension() != ".ply")  // ids only: say which label each id is
+    if (lowerExtension(*out) != ".ply")  // ids only: say which label each id is
       for (int i = 0; i < static_cast<int>(points.names.size()); ++i)
         std::printf("  %d = %s\n", i, points.names[static_cast<std::size_t>(i)].c_str());
     return 0;

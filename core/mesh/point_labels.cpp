@@ -107,6 +107,13 @@ std::map<int, std::string> namesFromComments(const std::vector<std::string>& com
   return names;
 }
 
+// ShapeNet part's label file of a .pts: <stem>.seg in the same folder.
+std::filesystem::path segBeside(const std::filesystem::path& points) {
+  std::filesystem::path seg = points;
+  seg.replace_extension(".seg");
+  return seg;
+}
+
 void checkPoints(const LabelledPoints& points) {
   const auto n = static_cast<std::size_t>(points.numPoints());
   if (points.labels.size() != n)
@@ -319,11 +326,10 @@ Labeling readPointLabels(const std::filesystem::path& path, const std::filesyste
 }
 
 std::filesystem::path pointLabelFileFor(const std::filesystem::path& points) {
-  std::filesystem::path name = points.filename();
-  name.replace_extension(".seg");
-  const std::filesystem::path dir = points.parent_path();
+  const std::filesystem::path beside = segBeside(points);
   std::error_code ec;
-  for (const std::filesystem::path& candidate : {dir / name, dir.parent_path() / "points_label" / name})
+  for (const std::filesystem::path& candidate :
+       {beside, points.parent_path().parent_path() / "points_label" / beside.filename()})
     if (candidate != points && std::filesystem::is_regular_file(candidate, ec)) return candidate;
   return {};
 }
@@ -335,6 +341,11 @@ LabelledPoints readLabelledPoints(const std::filesystem::path& path, const std::
   if (!labelsPath.empty() && labelText.find_first_not_of(" \t\r\n") == std::string::npos)
     throw IoError(labelsPath.string(), "is empty");
   return parseLabelledPoints(readFileToString(path), path.string(), labelText, labelsPath.string());
+}
+
+std::vector<std::filesystem::path> labelledPointsFiles(const std::filesystem::path& path) {
+  if (lowerExtension(path) == ".pts") return {path, segBeside(path)};
+  return {path};
 }
 
 std::vector<std::filesystem::path> writeLabelledPoints(const std::filesystem::path& path,
@@ -365,8 +376,7 @@ std::vector<std::filesystem::path> writeLabelledPoints(const std::filesystem::pa
       appendInt(seg, points.labels[i]);
       seg += '\n';
     }
-    std::filesystem::path segPath = path;
-    segPath.replace_extension(".seg");
+    const std::filesystem::path segPath = segBeside(path);
     writeTextFileAtomically(segPath, seg);
     writeTextFileAtomically(path, text);
     return {path, segPath};

@@ -92,6 +92,9 @@ LabelledPoints parseLabelledPoints(std::string_view data, const std::string& fil
 // with the labels in <stem>.seg beside it, any other extension as text lines x y z nx ny nz label (normals when
 // the points have them). Returns the files written. Throws IoError, InvalidInput (sizes that do not agree).
 std::vector<std::filesystem::path> writeLabelledPoints(const std::filesystem::path& path, const LabelledPoints& points);
+// The files writeLabelledPoints writes for path: path, and for a .pts the <stem>.seg beside it (so a caller can
+// check that none of them is an input). Threading: pure.
+std::vector<std::filesystem::path> labelledPointsFiles(const std::filesystem::path& path);
 
 // --- Folders ---
 struct PointFolderReport {

@@ -309,6 +309,8 @@ class TestPointLabels : public QObject {
     const auto written = writeLabelledPoints(root / "p.pts", p);
     QCOMPARE(written.size(), std::size_t(2));
     QCOMPARE(written[1], root / "p.seg");
+    QCOMPARE(labelledPointsFiles(root / "p.pts"), written);
+    QCOMPARE(labelledPointsFiles(root / "p.PLY"), std::vector<std::filesystem::path>{root / "p.PLY"});
     same(readLabelledPoints(root / "p.pts", root / "p.seg"), false, false);
     same(readLabelledPoints(root / "p.pts"), false, false);  // p.seg beside it is found
     // ShapeNet part's layout: points/<id>.pts and points_label/<id>.seg; a .seg beside the .pts comes first.
