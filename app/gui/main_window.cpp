@@ -432,27 +432,33 @@ void MainWindow::buildFileMenu() {
     if (!p.isEmpty()) exportLabelledPoints(p, count);
   });
   file->addAction(tr("Export segmented &set..."), this, [this] {
-    const QString shapes = shapesFolder();
-    if (shapes.isEmpty() || !QFileInfo(shapes).isDir()) {
-      m_statusText->setText(tr("Export segmented set: open a mesh or a folder of shapes first"));
-      return;
-    }
-    QString labels;
-    if (!m_cosegOut.isEmpty()) {
-      const QStringList sources{tr("The label files beside the meshes"),
-                                tr("The last result (%1)").arg(QDir::toNativeSeparators(m_cosegOut))};
-      bool ok = false;
-      const QString s = QInputDialog::getItem(this, tr("Export segmented set"),
-                                              tr("Labels of the shapes of %1").arg(shapes), sources, 1, false, &ok);
-      if (!ok) return;
-      if (s == sources[1]) labels = m_cosegOut;
-    }
+    QString shapes, labels;
+    if (!chooseSetAndLabels(tr("Export segmented set"), &shapes, &labels)) return;
     const QString dir = QFileDialog::getExistingDirectory(this, tr("Export into folder"), m_lastDir);
     if (dir.isEmpty()) return;
     const QStringList modes = exportModes();
     bool ok = false;
     const QString m = QInputDialog::getItem(this, tr("Export"), tr("Mode:"), modes, 0, false, &ok);
     if (ok) exportSegmentedSet(shapes, labels, dir, static_cast<int>(modes.indexOf(m)));
+  });
+  file->addAction(tr("Export labelle&d points of the set..."), this, [this] {
+    QString shapes, labels;
+    if (!chooseSetAndLabels(tr("Export labelled points of the set"), &shapes, &labels)) return;
+    bool ok = false;
+    const int count =
+        QInputDialog::getInt(this, tr("Export labelled points of the set"), tr("Points per shape, spread by area:"),
+                             PointSampleOptions{}.count, 1, 10000000, 1024, &ok);
+    if (!ok) return;
+    const QStringList formats{tr("PLY with a label per point, names kept (.ply)"),
+                              tr("Text: x y z nx ny nz label (.txt)"),
+                              tr("ShapeNet part: .pts with a .seg beside it (.pts)")};
+    const QString f =
+        QInputDialog::getItem(this, tr("Export labelled points of the set"), tr("Format:"), formats, 0, false, &ok);
+    if (!ok) return;
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the points into folder"), m_lastDir);
+    if (dir.isEmpty()) return;
+    static const char* const extensions[] = {"ply", "txt", "pts"};
+    exportLabelledPointsOfSet(shapes, labels, dir, count, extensions[std::max<qsizetype>(0, formats.indexOf(f))]);
   });
   file->addAction(tr("Save s&creenshot..."), this, [this] {
     const QString p = QFileDialog::getSaveFileName(this, tr("Screenshot"), QDir(m_lastDir).filePath("partscope.png"),
@@ -712,6 +718,20 @@ void MainWindow::buildToolsMenu() {
   toolsMenu->addAction(tr("&Label folder with model..."), this, &MainWindow::labelFolderCommand);
   toolsMenu->addAction(tr("Remove small pieces in &every shape..."), this,
                        &MainWindow::removeSmallPiecesInFolderCommand);
+  toolsMenu->addAction(tr("Label every shape from its p&oints..."), this, [this] {
+    const QString shapes = shapesFolder();
+    if (shapes.isEmpty() || !QFileInfo(shapes).isDir()) {
+      m_statusText->setText(tr("Label every shape from its points: open a mesh or a folder of shapes first"));
+      return;
+    }
+    const QString points = QFileDialog::getExistingDirectory(
+        this, tr("Folder of the point clouds (NAME.ply, .txt, .pts, or points/NAME.pts)"), m_lastDir);
+    if (points.isEmpty()) return;
+    const QString out = QFileDialog::getExistingDirectory(this, tr("Output folder for the labels"), points);
+    if (out.isEmpty()) return;
+    rememberDirectoryOf(points);
+    labelSetFromPoints(shapes, points, out);
+  });
   toolsMenu->addAction(tr("&Match with another shape (bilateral maps)..."), this, [this] {
     if (!m_doc->hasMesh()) {
       m_statusText->setText(tr("Match with another shape: open a mesh first"));
@@ -946,6 +966,106 @@ void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& 
         m_statusText->setText(m_exportSummary);
         if (!r->error.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
           QMessageBox::warning(this, tr("Export segmented set"), r->error);
+      });
+}
+
+bool MainWindow::chooseSetAndLabels(const QString& what, QString* shapes, QString* labels) {
+  *shapes = shapesFolder();
+  labels->clear();
+  if (shapes->isEmpty() || !QFileInfo(*shapes).isDir()) {
+    m_statusText->setText(tr("%1: open a mesh or a folder of shapes first").arg(what));
+    return false;
+  }
+  if (m_cosegOut.isEmpty()) return true;
+  const QStringList sources{tr("The label files beside the meshes"),
+                            tr("The last result (%1)").arg(QDir::toNativeSeparators(m_cosegOut))};
+  bool ok = false;
+  const QString s =
+      QInputDialog::getItem(this, what, tr("Labels of the shapes of %1").arg(*shapes), sources, 1, false, &ok);
+  if (!ok) return false;
+  if (s == sources[1]) *labels = m_cosegOut;
+  return true;
+}
+
+void MainWindow::exportLabelledPointsOfSet(const QString& shapesFolder, const QString& labelsFolder,
+                                           const QString& outDir, int count, const QString& format) {
+  namespace fs = std::filesystem;
+  const fs::path shapes(shapesFolder.toStdU16String()), labels(labelsFolder.toStdU16String()),
+      out(outDir.toStdU16String());
+  const std::string extension = "." + format.toStdString();
+  PointSampleOptions o;
+  o.count = count;
+  m_statusText->setText(
+      tr("sampling labelled points of the shapes of %1 ...").arg(QDir::toNativeSeparators(shapesFolder)));
+  m_jobs->start(
+      QStringLiteral("export points"),
+      [shapes, labels, out, extension, o](const RunControl& c) {
+        return reportedWork<PointFolderReport>(
+            [&] { return samplePointsInFolder(shapes, labels, out, extension, o, c); });
+      },
+      [this, outDir, count](std::any result) {
+        const auto r = reportedResult<PointFolderReport>(std::move(result));
+        if (!r->error.isEmpty()) {
+          m_exportSummary = tr("Export labelled points of the set: %1").arg(r->error);
+        } else {
+          std::size_t files = 0;
+          for (const auto& s : r->report.written) files += s.files.size();
+          m_exportSummary = tr("Sampled %1 shapes (%2 points each, %3 files) into %4")
+                                .arg(r->report.written.size())
+                                .arg(count)
+                                .arg(files)
+                                .arg(QDir::toNativeSeparators(outDir)) +
+                            skippedText(r->report.skipped);
+          if (r->report.written.empty()) m_exportSummary += tr(". No mesh has a usable label file");
+        }
+        m_statusText->setText(m_exportSummary);
+        if (!r->error.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
+          QMessageBox::warning(this, tr("Export labelled points of the set"), r->error);
+      });
+}
+
+void MainWindow::labelSetFromPoints(const QString& shapesFolder, const QString& pointsFolder,
+                                    const QString& outFolder) {
+  namespace fs = std::filesystem;
+  const fs::path shapes(shapesFolder.toStdU16String()), points(pointsFolder.toStdU16String()),
+      out(outFolder.toStdU16String());
+  m_statusText->setText(
+      tr("labelling the shapes of %1 from their points ...").arg(QDir::toNativeSeparators(shapesFolder)));
+  m_jobs->start(
+      QStringLiteral("labels from points"),
+      [shapes, points, out, shapesFolder, pointsFolder](const RunControl& c) {
+        return reportedWork<PointFolderReport>([&] {
+          PointFolderReport report = labelFolderFromPoints(shapes, points, out, {}, c);
+          if (report.written.empty())
+            throw InvalidInput(tr("No mesh of %1 has usable points in %2")
+                                   .arg(QDir::toNativeSeparators(shapesFolder), QDir::toNativeSeparators(pointsFolder))
+                                   .toStdString() +
+                               skippedText(report.skipped).toStdString());
+          return report;
+        });
+      },
+      [this, shapesFolder, outFolder](std::any result) {
+        const auto r = reportedResult<PointFolderReport>(std::move(result));
+        if (!r->error.isEmpty()) {
+          m_pointsSummary = tr("Label every shape from its points: %1").arg(r->error);
+          m_statusText->setText(m_pointsSummary);
+          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
+            QMessageBox::warning(this, tr("Label every shape from its points"), r->error);
+          return;
+        }
+        const PointFolderReport& report = r->report;
+        int farShapes = 0;
+        for (const auto& s : report.written) farShapes += s.transfer.farFaces > 0 ? 1 : 0;
+        m_cosegOut = outFolder;  // Edit > Apply result and the overview read these files now
+        m_pointsSummary = tr("Labelled %1 of %2 shapes from their points into %3")
+                              .arg(report.written.size())
+                              .arg(report.written.size() + report.skipped.size())
+                              .arg(QDir::toNativeSeparators(outFolder));
+        if (farShapes > 0)
+          m_pointsSummary += tr(" (%1 with faces far from every point, left unlabelled)").arg(farShapes);
+        m_pointsSummary += skippedText(report.skipped);
+        m_statusText->setText(m_pointsSummary);
+        showSetOverview(shapesFolder, outFolder);
       });
 }
 

@@ -103,6 +103,12 @@ class MainWindow : public QMainWindow {
   // the status line and lastExportSummary().
   void exportSegmentedSet(const QString& shapesFolder, const QString& labelsFolder, const QString& outDir, int mode);
   QString lastExportSummary() const { return m_exportSummary; }
+  // File > Export labelled points of the set: every labelled mesh of shapesFolder (labels beside it, or by name
+  // from a result folder) sampled into outDir/<name>.<format> (format "ply", "txt" or "pts" with its .seg),
+  // `count` points spread by area each, on a worker (core samplePointsInFolder): a point-cloud training set. The
+  // outcome is the status line and lastExportSummary().
+  void exportLabelledPointsOfSet(const QString& shapesFolder, const QString& labelsFolder, const QString& outDir,
+                                 int count, const QString& format);
   // Exports with choice `mode` (index into exportModes()) into dir. Returns the number of files
   // written (0 on error, shown in a dialog).
   int exportSegmented(const QString& dir, int mode);
@@ -143,6 +149,14 @@ class MainWindow : public QMainWindow {
   void removeSmallPiecesInFolder(const QString& shapesFolder, const QString& labelsFolder, const QString& outFolder,
                                  double percent, bool fillHoles);
   QString lastCleanupSummary() const { return m_cleanupSummary; }
+  // Tools > Label every shape from its points...: every mesh of shapesFolder labelled from its point cloud in
+  // pointsFolder, found by name (NAME.ply, .txt, .pts, .xyz or points/NAME.pts, as ShapeNet part lays it out),
+  // into outFolder/<name>.json on a worker (core labelFolderFromPoints); outFolder becomes the last result and
+  // its set overview opens. The outcome (shapes, faces left unlabelled far from every point, skipped ones with
+  // the reason) is the status line and lastPointsSummary(); a problem is also shown in a message box unless
+  // PARTSCOPE_NO_DIALOGS.
+  void labelSetFromPoints(const QString& shapesFolder, const QString& pointsFolder, const QString& outFolder);
+  QString lastPointsSummary() const { return m_pointsSummary; }
   // " (N faces of locked or hidden labels left as they were)" after a face-wise edit that left some, else
   // empty.
   QString lockedNote() const;
@@ -321,6 +335,10 @@ class MainWindow : public QMainWindow {
   void updateTitle();
   void showError(const QString& what, const std::exception& e);
   bool vertexLabelFile(const QString& path, bool load);  // loadVertexLabels, exportVertexLabels
+  // The folder of the open shape for a whole-set command `what` (empty, with the reason in the status line,
+  // when no folder is open), and where its labels come from: *labels empty = beside the meshes, else the last
+  // result, as the user chose when there is one. False when there is no folder or the user cancelled.
+  bool chooseSetAndLabels(const QString& what, QString* shapes, QString* labels);
   void restoreSettings();
   void rememberDirectoryOf(const QString& path);
   void rebuildRecentMenu();
@@ -347,6 +365,7 @@ class MainWindow : public QMainWindow {
   QAction* m_vocabularyEveryShape = nullptr;     // File > Apply the vocabulary to every opened shape
   QString m_lastDir;                             // start folder of file dialogs
   QString m_cleanupSummary;                      // outcome of the last Remove small pieces in every shape
+  QString m_pointsSummary;                       // outcome of the last Label every shape from its points
   QString m_cosegOut;                            // output folder of the last finished co-segmentation
   std::pair<QString, QString> m_applyAfterOpen;  // set overview: mesh path, result folder to apply once it opens
   QString m_lastModel;                           // model file of the last finished training

@@ -24,6 +24,7 @@
 #include "main_window.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "mesh/point_labels.h"
 #include "mesh/shape_set.h"
 #include "set_overview.h"
 #include "small_pieces_dialog.h"
@@ -500,6 +501,62 @@ class TestSetOverview : public QObject {
     w.exportSegmentedSet(setPath(), {}, setPath(), 2);
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastExportSummary().contains("input folder"), 30000);
     QVERIFY(!QFile::exists(setPath() + "/46_lens.ply"));
+  }
+
+  void pointCloudsOfTheWholeSet() {
+    // File > Export labelled points of the set: 46 and 47 have labels (52 none, broken does not read). Tools >
+    // Label every shape from its points then labels 46 and 47 back from them; 52 has no points.
+    app::MainWindow w;
+    const QString pts = m_dir.path() + "/set_points", back = m_dir.path() + "/set_from_points";
+    w.exportLabelledPointsOfSet(setPath(), {}, pts, 3000, "ply");
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastExportSummary().contains("set_points"), 30000);
+    QVERIFY2(w.lastExportSummary().startsWith("Sampled 2 shapes (3000 points each, 2 files)"),
+             qPrintable(w.lastExportSummary()));
+    const fs::path ptsDir(pts.toStdString());
+    QCOMPARE(readLabelledPoints(ptsDir / "46.ply").numPoints(), 3000);
+    QVERIFY(!fs::exists(ptsDir / "52.ply"));
+    QSignalSpy shown(&w, &app::MainWindow::overviewShown);
+    w.labelSetFromPoints(setPath(), pts, back);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && !w.lastPointsSummary().isEmpty(), 30000);
+    QVERIFY2(w.lastPointsSummary().startsWith("Labelled 2 of 4 shapes from their points"),
+             qPrintable(w.lastPointsSummary()));
+    QVERIFY2(w.lastPointsSummary().contains("52: ") && w.lastPointsSummary().contains("broken: "),
+             qPrintable(w.lastPointsSummary()));
+    QCOMPARE(w.lastCosegFolder(), back);
+    QTRY_COMPARE_WITH_TIMEOUT(shown.count(), 1, 30000);  // the overview of the labels read back
+    for (const char* id : {"46", "47"}) {
+      const Mesh m = readMesh(m_set / (std::string(id) + ".off"));
+      const Labeling truth = readLabels(m_set / (std::string(id) + "_labels.txt"), m);
+      const Labeling got = readLabels(fs::path(back.toStdString()) / (std::string(id) + ".json"), m);
+      QCOMPARE(got.names, truth.names);  // the PLY's comments carry the names
+      double agree = 0, total = 0;
+      for (int f = 0; f < m.numFaces(); ++f) {
+        total += m.faceAreas()[f];
+        if (got.faceLabels[f] == truth.faceLabels[f]) agree += m.faceAreas()[f];
+      }
+      QVERIFY2(agree / total > 0.95, qPrintable(QString("%1: %2").arg(id).arg(agree / total)));
+    }
+    // ShapeNet part's form, .pts with a .seg beside it, is found by name too.
+    const QString ptsForm = m_dir.path() + "/set_points_pts";
+    w.exportLabelledPointsOfSet(setPath(), {}, ptsForm, 500, "pts");
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastExportSummary().contains("set_points_pts"), 30000);
+    QVERIFY2(w.lastExportSummary().startsWith("Sampled 2 shapes (500 points each, 4 files)"),
+             qPrintable(w.lastExportSummary()));
+    QVERIFY(QFile::exists(ptsForm + "/46.pts") && QFile::exists(ptsForm + "/46.seg"));
+    // Into the shapes folder, or from a folder without points: refused with the reason, nothing written.
+    w.labelSetFromPoints(setPath(), pts, setPath());
+    QTRY_VERIFY_WITH_TIMEOUT(
+        !w.jobs()->isBusy() && w.lastPointsSummary().startsWith("Label every shape from its points: "), 30000);
+    QVERIFY(!QFile::exists(setPath() + "/46.json"));
+    const QString none = m_dir.path() + "/from_nothing";
+    w.labelSetFromPoints(setPath(), QString::fromStdString(newFolder("no_points").string()), none);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastPointsSummary().contains("no_points"), 30000);
+    QVERIFY2(w.lastPointsSummary().contains("No mesh of"), qPrintable(w.lastPointsSummary()));
+    QVERIFY(!QFile::exists(none));
+    QCOMPARE(w.lastCosegFolder(), back);  // a failed run leaves the last result as it was
+    w.exportLabelledPointsOfSet(setPath(), {}, setPath(), 100, "ply");
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastExportSummary().startsWith("Export labelled points"), 30000);
+    QVERIFY(!QFile::exists(setPath() + "/46.ply"));
   }
 
   void contactSheetProgram() {
