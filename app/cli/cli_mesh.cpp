@@ -10,6 +10,7 @@
 #include "eval/labeling_accuracy.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
+#include "mesh/part_import.h"
 #include "mesh/point_labels.h"
 #include "mesh/vertex_labels.h"
 #include "mesh/labels.h"
@@ -854,6 +855,89 @@ int runRenameLabels(const Args& args) {
   return 0;
 }
 
+// import-partnet: a PartNet shape folder (part_import.h: result_after_merging.json or result.json over objs/*.obj)
+// to one labelled mesh, or every shape folder of a PartNet data folder to a labelled folder. Written atomically.
+int runImportPartNet(const Args& args) {
+  args.rejectUnknown({"out", "level", "no-weld", "hierarchy", "labels-out", "category", "format", "json"});
+  const fs::path in = args.positional(0, "DIR");
+  if (args.positional().size() > 1) throw UsageError("import-partnet takes one folder");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out is required");
+  PartNetOptions o;
+  o.level = args.int32Value("level", o.level);
+  if (o.level < 0) throw UsageError("--level must be 0 (the finest parts) or more");
+  o.merge.weld = !args.flag("no-weld");
+  std::error_code ec;
+  if (!fs::is_directory(in, ec)) throw IoError(in.string(), "is not a folder");
+  if (isPartNetShapeFolder(in) || args.value("hierarchy")) {
+    if (args.value("category") || args.value("format"))
+      throw UsageError(
+          "--category and --format are for a folder of PartNet shapes; --out's extension gives the "
+          "format of one shape");
+    o.hierarchy = args.valueOr("hierarchy", "");
+    meshFormatFromPath(*out);  // an unknown extension fails before any work
+    const fs::path labelsOut =
+        args.value("labels-out") ? fs::path(*args.value("labels-out")) : fs::path(*out).replace_extension(".json");
+    if (sameFile(labelsOut, *out) || fs::path(labelsOut).lexically_normal() == fs::path(*out).lexically_normal())
+      throw UsageError("--labels-out is the mesh itself: give the labels another file");
+    // Nothing of the PartNet folder (its trees, meta.json, the pieces) or the tree given may be overwritten.
+    const fs::path shapeDir = fs::weakly_canonical(in);
+    for (const fs::path& w : {fs::path(*out), labelsOut}) {
+      const char* option = w == labelsOut ? "--labels-out" : "--out";
+      rejectOutputOverInputs(option, w.string(), {o.hierarchy.string()});
+      const fs::path rel = fs::weakly_canonical(w).lexically_relative(shapeDir);
+      if (fs::exists(w, ec) && !rel.empty() && *rel.begin() != "..")
+        throw UsageError(std::string(option) + " " + w.string() + " is a file of the PartNet folder " + in.string() +
+                         ": write the shape elsewhere");
+    }
+    const PartNetShape shape = importPartNetShape(in, o);
+    writeMesh(*out, shape.parts.mesh);
+    writeLabels(labelsOut, shape.parts.mesh, shape.parts.labels);
+    const Mesh& m = shape.parts.mesh;
+    if (args.flag("json")) {
+      nlohmann::json j{{"folder", in.string()},
+                       {"hierarchy", shape.hierarchyFile.string()},
+                       {"category", shape.category},
+                       {"mesh", *out},
+                       {"labels_file", labelsOut.string()},
+                       {"vertices", m.numVertices()},
+                       {"faces", m.numFaces()},
+                       {"pieces", shape.parts.firstFace.size()},
+                       {"welded_vertices", shape.parts.weldedVertices},
+                       {"labels", shape.parts.labels.names},
+                       {"unused_objs", shape.unusedObjs}};
+      std::printf("%s\n", j.dump(2).c_str());
+      return 0;
+    }
+    std::printf("%s (%s): %zu pieces, %d vertices (%d welded), %d faces, %d labels at level %d; wrote %s and %s\n",
+                in.string().c_str(), shape.category.empty() ? "no category" : shape.category.c_str(),
+                shape.parts.firstFace.size(), m.numVertices(), shape.parts.weldedVertices, m.numFaces(),
+                shape.parts.labels.numLabels(), o.level, out->c_str(), labelsOut.string().c_str());
+    for (const std::string& n : shape.parts.labels.names) std::printf("  %s\n", n.c_str());
+    if (!shape.unusedObjs.empty())
+      std::printf("  (%zu piece%s in objs/ that no part lists left out, e.g. %s)\n", shape.unusedObjs.size(),
+                  shape.unusedObjs.size() == 1 ? "" : "s", shape.unusedObjs.front().c_str());
+    return 0;
+  }
+  if (args.value("labels-out"))
+    throw UsageError("--labels-out is for one shape; a folder's labels go beside the meshes");
+  const std::string extension =
+      choice<std::string>(args, "format", "ply", {{"ply", ".ply"}, {"off", ".off"}, {"obj", ".obj"}});
+  const PartNetFolderReport r = importPartNetFolder(in, *out, extension, args.valueOr("category", ""), o);
+  for (const auto& s : r.written)
+    std::printf("%s: %d faces, %zu labels; wrote %s\n", s.name.c_str(), s.faces, s.labelNames.size(),
+                s.mesh.string().c_str());
+  printSkipped(r.skipped);
+  if (r.otherCategory > 0) std::printf("%d shapes of other categories left out\n", r.otherCategory);
+  if (r.written.empty())
+    throw InvalidInput("no PartNet shape of " + in.string() +
+                       (args.value("category") ? " in category " + *args.value("category") : std::string()) +
+                       " could be imported");
+  std::printf("imported %zu shapes into %s%s\n", r.written.size(), out->c_str(),
+              r.skipped.empty() ? "" : " (some skipped, see above)");
+  return 0;
+}
+
 }  // namespace
 
 PARTSCOPE_CLI_COMMAND("clean-labels",
@@ -904,6 +988,16 @@ PARTSCOPE_CLI_COMMAND(
     "(+ .seg). For a folder: every mesh from its points found by name in POINTSDIR (NAME.ply, .txt, "
     ".pts, .xyz or points/NAME.pts), or every labelled mesh to OUTDIR/NAME.ply (--format).",
     {"to-points", "labelled-only", "json"}, runPointLabels);
+PARTSCOPE_CLI_COMMAND(
+    "import-partnet",
+    "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--no-weld] [--hierarchy FILE] [--json] "
+    "| DATADIR --out OUTDIR [--category NAME] [--format ply|off|obj] [--level N] [--no-weld]",
+    "A PartNet shape folder (its part tree result_after_merging.json, else result.json, over the pieces "
+    "in objs/) as one mesh with a label per part: the names below the root down to depth N (default 1; "
+    "0 = every leaf's whole path), joined by '/'. Pieces are welded where they touch unless --no-weld. "
+    "The labels go to MESH's stem .json unless --labels-out. For a folder of shape folders: OUTDIR/<id>.ply "
+    "with OUTDIR/<id>.json each (--category keeps one meta.json model_cat).",
+    {"no-weld", "json"}, runImportPartNet);
 PARTSCOPE_CLI_COMMAND(
     "export",
     "export MESH LABELS | DIR [RESULTDIR] --out OUTDIR [--per-label|--per-segment] [--format "

@@ -2,6 +2,7 @@ target_sources(partscope_mesh PRIVATE label_vocabulary.cpp)  # palette files of 
 target_sources(partscope_mesh PRIVATE label_cleanup.cpp)  # small pieces of a labeling (app, CLI)
 target_sources(partscope_mesh PRIVATE vertex_labels.cpp)  # per-vertex label files (app, CLI)
 target_sources(partscope_mesh PRIVATE point_labels.cpp)  # labelled point clouds (app, CLI)
+target_sources(partscope_mesh PRIVATE part_import.cpp)  # shapes annotated as part meshes: PartNet (app, CLI)
 target_sources(partscope_mesh PRIVATE mesh.cpp mesh_io.cpp io_off.cpp io_obj.cpp io_ply.cpp io_stl.cpp
                                       labels.cpp validation.cpp shape_set.cpp export.cpp selection.cpp
                                       decimation.cpp)

@@ -592,6 +592,79 @@ class TestCliMesh : public QObject {
     QVERIFY2(r.err.contains("unknown option --frobnicate; the options are --labels, --json"), r.err.constData());
   }
 
+  void importPartNetShapes() {
+    // The example glasses cut into one OBJ per label (export --per-label), laid out as a PartNet shape folder
+    // (objs/ and a part tree), imported back: the same faces, vertices (welded), areas and labels.
+    const QString mesh = example("glasses/46.off"), truth = example("glasses/46_labels.txt");
+    const QString shape = tmp("partnet/data/4601"), pieces = tmp("partnet/pieces");
+    QVERIFY(QDir().mkpath(shape + "/objs"));
+    CliRun r = runCli({"export", mesh, truth, "--out", pieces, "--per-label", "--format", "obj"});
+    QCOMPARE(r.code, 0);
+    QVERIFY(QFile::copy(pieces + "/46_lens.obj", shape + "/objs/new-0.obj"));
+    QVERIFY(QFile::copy(pieces + "/46_skeleton.obj", shape + "/objs/original-1.obj"));
+    QFile tree(shape + "/result_after_merging.json");
+    QVERIFY(tree.open(QIODevice::WriteOnly));
+    tree.write(R"([{"name": "glasses", "id": 0, "children": [{"name": "frame", "id": 1, "children": [
+        {"name": "lens", "id": 2, "objs": ["new-0"]}, {"name": "skeleton", "id": 3, "objs": ["original-1"]}]}]}])");
+    tree.close();
+    r = runCli({"import-partnet", shape, "--out", tmp("partnet/4601.ply"), "--level", "2", "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["labels"].toArray().size(), 2);
+    QCOMPARE(j["labels"].toArray()[0].toString(), QString("frame/lens"));
+    QCOMPARE(j["pieces"].toInt(), 2);
+    QCOMPARE(j["category"].toString(), QString());
+    auto info = [&](const QString& m, const QString& l) {
+      const CliRun i = runCli({"info", m, "--labels", l, "--json"});
+      return QJsonDocument::fromJson(i.out).object();
+    };
+    const QJsonObject before = info(mesh, truth), after = info(tmp("partnet/4601.ply"), tmp("partnet/4601.json"));
+    QCOMPARE(after["faces"].toInt(), before["faces"].toInt());
+    QCOMPARE(after["vertices"].toInt(), before["vertices"].toInt());  // the cut vertices welded back
+    auto vertices = [&](const QString& m) {
+      return QJsonDocument::fromJson(runCli({"info", m, "--json"}).out).object()["vertices"].toInt();
+    };
+    const int cut = vertices(pieces + "/46_lens.obj") + vertices(pieces + "/46_skeleton.obj");
+    QVERIFY(cut > before["vertices"].toInt());  // the boundary's vertices are in both pieces
+    QCOMPARE(j["welded_vertices"].toInt(), cut - before["vertices"].toInt());
+    QCOMPARE(after["components"].toInt(), before["components"].toInt());
+    for (int k = 0; k < 2; ++k) {
+      const QJsonObject a = after["labels"].toArray()[k].toObject(), b = before["labels"].toArray()[k].toObject();
+      QCOMPARE(a["name"].toString(), "frame/" + b["name"].toString());
+      QCOMPARE(a["faces"].toInt(), b["faces"].toInt());
+      QVERIFY(std::abs(a["area"].toDouble() - b["area"].toDouble()) < 1e-12);
+    }
+    // Level 1: one label; --no-weld: the pieces stay apart.
+    r = runCli({"import-partnet", shape, "--out", tmp("partnet/4601_l1.off"), "--no-weld"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("1 labels at level 1") && r.out.contains("(0 welded)"), r.out.constData());
+    // A data folder: every shape folder to OUTDIR/<id>.ply + .json; the category filter counts the others.
+    r = runCli({"import-partnet", tmp("partnet/data"), "--out", tmp("partnet/all"), "--format", "off"});
+    QCOMPARE(r.code, 0);
+    QVERIFY(QFile::exists(tmp("partnet/all/4601.off")) && QFile::exists(tmp("partnet/all/4601.json")));
+    r = runCli({"import-partnet", tmp("partnet/data"), "--out", tmp("partnet/chairs"), "--category", "Chair"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("in category Chair"), r.err.constData());
+    QVERIFY(!QDir(tmp("partnet/chairs")).exists());
+    // Bad input: a missing piece (named), an option of the other form, an output over the tree, no --out.
+    QVERIFY(QFile::remove(shape + "/objs/original-1.obj"));
+    r = runCli({"import-partnet", shape, "--out", tmp("partnet/broken.ply")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("original-1.obj") && r.err.contains("missing"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("partnet/broken.ply")));
+    r = runCli({"import-partnet", shape, "--out", tmp("partnet/x.ply"), "--category", "Chair"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--category and --format are for a folder") && r.err.contains("usage:"), r.err.constData());
+    r = runCli(
+        {"import-partnet", shape, "--out", tmp("partnet/x.ply"), "--labels-out", shape + "/result_after_merging.json"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("is a file of the PartNet folder"), r.err.constData());
+    QVERIFY(QFile(shape + "/result_after_merging.json").size() > 0);
+    r = runCli({"import-partnet", shape});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--out is required"), r.err.constData());
+  }
+
   void everyOptionIsInTheUsage() {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
@@ -599,7 +672,8 @@ class TestCliMesh : public QObject {
     const QStringList commands = {"clean-labels",    "compare",       "convert",     "correspond",   "coseg",
                                   "eval coseg",      "eval guided",   "eval labels", "eval partial", "eval retrieval",
                                   "eval supervised", "export",        "info",        "label",        "partial",
-                                  "point-labels",    "rename-labels", "split-label", "train",        "vertex-labels"};
+                                  "point-labels",    "rename-labels", "split-label", "train",        "vertex-labels",
+                                  "import-partnet"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does

@@ -32,6 +32,8 @@ partscope_add_test(test_vertex_labels SOURCES test_vertex_labels.cpp LABELS core
 set_target_properties(test_vertex_labels PROPERTIES AUTOMOC ON)
 partscope_add_test(test_point_labels SOURCES test_point_labels.cpp LABELS core io)
 set_target_properties(test_point_labels PROPERTIES AUTOMOC ON)
+partscope_add_test(test_part_import SOURCES test_part_import.cpp LABELS core io)
+set_target_properties(test_part_import PROPERTIES AUTOMOC ON)
 partscope_add_test(test_label_vocabulary SOURCES test_label_vocabulary.cpp LABELS core io)
 # Co-segmentation (coseg helper).
 foreach(t test_coseg_learning test_coseg_eval test_coseg_descriptors test_coseg_pipeline)
