@@ -80,6 +80,8 @@ PartNetNode parseNode(const nlohmann::json& j, const std::string& fileName, cons
   if (name == j.end() || !name->is_string() || name->get<std::string>().empty())
     throw InvalidInput(fileName + ": " + at + " has no \"name\"");
   n.name = name->get<std::string>();
+  if (n.name.find('/') != std::string::npos)  // '/' joins the names of a path (partNetPartFiles)
+    throw InvalidInput(fileName + ": the name '" + n.name + "' of " + at + " holds a '/'");
   const auto text = j.find("text");
   if (text != j.end() && text->is_string()) n.text = text->get<std::string>();
   const auto objs = j.find("objs");

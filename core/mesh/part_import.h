@@ -51,8 +51,8 @@ struct PartNetNode {
   std::vector<PartNetNode> children;
 };
 // Parses a result.json / result_after_merging.json: a list whose first entry is the root. Throws InvalidInput
-// naming fileName: not JSON, not a list, a node without a name, objs or children that are not lists, a tree
-// deeper than 200. Threading: pure.
+// naming fileName: not JSON, not a list, a node without a name or with a '/' in it, objs or children that are not
+// lists, a tree deeper than 200. Threading: pure.
 PartNetNode parsePartNetHierarchy(std::string_view data, const std::string& fileName);
 // One part file per piece of every leaf: objsFolder/<stem>.obj, labelled by the names on the path below the
 // root down to depth `level` (1 = the root's children, 2 = their children, ...; a leaf above that depth keeps

@@ -50,7 +50,6 @@ fs::path writeChair(const fs::path& dir, const std::string& tree = {}) {
   return dir;
 }
 
-
 // Runs f and checks it throws E whose message holds every one of `parts`.
 template <typename E>
 bool throwsWith(const std::function<void()>& f, const std::vector<std::string>& parts, std::string* got) {
@@ -155,6 +154,7 @@ class TestPartImport : public QObject {
         {R"([{"name": "r", "children": {}}])", "\"children\" of part 'r' is not a list"},
         {R"([{"name": "r", "children": [{"text": "x"}]}])", "child 0 of part 'r' has no \"name\""},
         {R"([{"name": "r", "children": [7]}])", "child 0 of part 'r' is not an object"},
+        {R"([{"name": "r", "children": [{"name": "a/b"}]}])", "the name 'a/b' of child 0 of part 'r' holds a '/'"},
     };
     for (const auto& [json, what] : cases)
       QVERIFY2(throwsWith<InvalidInput>([&] { parsePartNetHierarchy(json, "tree.json"); }, {"tree.json", what}, &got),
