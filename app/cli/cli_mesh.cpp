@@ -877,18 +877,13 @@ int runImportPartNet(const Args& args) {
     o.hierarchy = args.valueOr("hierarchy", "");
     meshFormatFromPath(*out);  // an unknown extension fails before any work
     const fs::path labelsOut =
-        args.value("labels-out") ? fs::path(*args.value("labels-out")) : fs::path(*out).replace_extension(".json");
+        args.value("labels-out") ? fs::path(*args.value("labels-out")) : importedLabelsPath(*out);
     if (sameFile(labelsOut, *out) || fs::path(labelsOut).lexically_normal() == fs::path(*out).lexically_normal())
       throw UsageError("--labels-out is the mesh itself: give the labels another file");
     // Nothing of the PartNet folder (its trees, meta.json, the pieces) or the tree given may be overwritten.
-    const fs::path shapeDir = fs::weakly_canonical(in);
     for (const fs::path& w : {fs::path(*out), labelsOut}) {
-      const char* option = w == labelsOut ? "--labels-out" : "--out";
-      rejectOutputOverInputs(option, w.string(), {o.hierarchy.string()});
-      const fs::path rel = fs::weakly_canonical(w).lexically_relative(shapeDir);
-      if (fs::exists(w, ec) && !rel.empty() && *rel.begin() != "..")
-        throw UsageError(std::string(option) + " " + w.string() + " is a file of the PartNet folder " + in.string() +
-                         ": write the shape elsewhere");
+      rejectOutputOverInputs(w == labelsOut ? "--labels-out" : "--out", w.string(), {o.hierarchy.string()});
+      requireOutsidePartNetShape(in, w);
     }
     const PartNetShape shape = importPartNetShape(in, o);
     writeMesh(*out, shape.parts.mesh);

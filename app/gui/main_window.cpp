@@ -21,6 +21,7 @@
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -47,6 +48,7 @@
 #include "mesh/label_cleanup.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "mesh/part_import.h"
 #include "set_overview.h"
 #include "small_pieces_dialog.h"
 #include "coseg_sweep_dialog.h"
@@ -341,6 +343,29 @@ void MainWindow::buildFileMenu() {
   });
   m_recentMenu = file->addMenu(tr("Open &recent"));
   m_recentMenu->setObjectName("recentMenu");
+  file->addAction(tr("&Import PartNet..."), this, [this] {
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("A PartNet shape folder (with result.json and objs/), or a folder of them"), m_lastDir);
+    if (folder.isEmpty() || !maybeSave()) return;
+    bool ok = false;
+    const int level = QInputDialog::getInt(
+        this, tr("Import PartNet"), tr("Label depth (1 = the parts below the whole shape, 0 = the finest parts):"), 1,
+        0, 50, 1, &ok);
+    if (!ok) return;
+    if (isPartNetShapeFolder(std::filesystem::path(folder.toStdU16String()))) {
+      const QString out = QFileDialog::getSaveFileName(this, tr("Save the imported shape as"),
+                                                       QDir(m_lastDir).filePath(QFileInfo(folder).fileName() + ".ply"),
+                                                       tr("Meshes (*.ply *.off *.obj)"));
+      if (!out.isEmpty()) importPartNet(folder, out, level);
+      return;
+    }
+    const QString category =
+        QInputDialog::getText(this, tr("Import PartNet"), tr("Category (meta.json's model_cat; empty = every shape):"),
+                              QLineEdit::Normal, QString(), &ok);
+    if (!ok) return;
+    const QString out = QFileDialog::getExistingDirectory(this, tr("Folder for the imported shapes"), m_lastDir);
+    if (!out.isEmpty()) importPartNet(folder, out, level, category.trimmed());
+  });
   file->addSeparator();
   file->addAction(tr("&Load labels..."), this, [this] {
     const QString p =
@@ -966,6 +991,64 @@ void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& 
         m_statusText->setText(m_exportSummary);
         if (!r->error.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
           QMessageBox::warning(this, tr("Export segmented set"), r->error);
+      });
+}
+
+void MainWindow::importPartNet(const QString& folder, const QString& out, int level, const QString& category) {
+  namespace fs = std::filesystem;
+  const fs::path in(folder.toStdU16String()), target(out.toStdU16String());
+  const bool one = isPartNetShapeFolder(in);
+  PartNetOptions o;
+  o.level = level;
+  m_statusText->setText(tr("importing PartNet from %1 ...").arg(QDir::toNativeSeparators(folder)));
+  m_jobs->start(
+      QStringLiteral("import PartNet"),
+      [in, target, one, o, category](const RunControl& c) {
+        return reportedWork<QString>([&] {
+          if (one) {
+            meshFormatFromPath(target);  // an unknown extension fails before any work
+            const fs::path labels = importedLabelsPath(target);
+            for (const fs::path& f : {target, labels}) requireOutsidePartNetShape(in, f);
+            const PartNetShape shape = importPartNetShape(in, o, c);
+            writeMesh(target, shape.parts.mesh);
+            writeLabels(labels, shape.parts.mesh, shape.parts.labels);
+            QString text = tr("Imported %1 (%2 pieces, %3 faces, %4 labels at depth %5) as %6")
+                               .arg(QString::fromStdString(in.filename().string()))
+                               .arg(shape.parts.firstFace.size())
+                               .arg(shape.parts.mesh.numFaces())
+                               .arg(shape.parts.labels.numLabels())
+                               .arg(o.level)
+                               .arg(QDir::toNativeSeparators(QString::fromStdU16String(target.u16string())));
+            if (!shape.unusedObjs.empty())
+              text += tr("; %1 pieces of objs/ that no part lists were left out").arg(shape.unusedObjs.size());
+            return text;
+          }
+          const PartNetFolderReport r = importPartNetFolder(in, target, ".ply", category.toStdString(), o, c);
+          if (r.written.empty())
+            throw InvalidInput(tr("No PartNet shape of %1%2 could be imported")
+                                   .arg(QDir::toNativeSeparators(QString::fromStdU16String(in.u16string())),
+                                        category.isEmpty() ? QString() : tr(" in category %1").arg(category))
+                                   .toStdString() +
+                               skippedText(r.skipped).toStdString());
+          QString text = tr("Imported %1 PartNet shapes into %2")
+                             .arg(r.written.size())
+                             .arg(QDir::toNativeSeparators(QString::fromStdU16String(target.u16string())));
+          if (r.otherCategory > 0) text += tr(" (%1 of other categories left out)").arg(r.otherCategory);
+          return text + skippedText(r.skipped);
+        });
+      },
+      [this, out](std::any result) {
+        const auto r = reportedResult<QString>(std::move(result));
+        if (!r->error.isEmpty()) {
+          m_importSummary = tr("Import PartNet: %1").arg(r->error);
+          m_statusText->setText(m_importSummary);
+          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
+            QMessageBox::warning(this, tr("Import PartNet"), r->error);
+          return;
+        }
+        m_importSummary = r->report;
+        openPath(out);  // the shape, or the folder of shapes as the dataset
+        m_statusText->setText(m_importSummary);
       });
 }
 

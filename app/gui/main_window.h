@@ -82,6 +82,14 @@ class MainWindow : public QMainWindow {
   // Writes the current palette's names and colours atomically. Errors: dialog. Returns success.
   bool saveVocabulary(const QString& path);
 
+  // File > Import PartNet...: `folder` is one PartNet shape folder (result_after_merging.json or result.json over
+  // objs/*.obj; core importPartNetShape with labels down to depth `level`) that becomes the mesh file `out`, its
+  // labels in <stem>.json beside it, and opens. Otherwise it is a PartNet data folder: every shape folder in it
+  // (of `category` when it is not empty) goes to out/<id>.ply with out/<id>.json (core importPartNetFolder), and
+  // out opens as the dataset. Never over a file of the PartNet folder. On a worker; the outcome is the status line
+  // and lastImportSummary(), a problem also a message box unless PARTSCOPE_NO_DIALOGS.
+  void importPartNet(const QString& folder, const QString& out, int level = 1, const QString& category = {});
+  QString lastImportSummary() const { return m_importSummary; }
   // --- File > Export segmented mesh ---
   // The choices of the export dialog: whole mesh as PLY (colour + label per face) or OBJ (one
   // group per label), one PLY per label, one PLY per segment (core exportSegmentedMesh).
@@ -366,6 +374,7 @@ class MainWindow : public QMainWindow {
   QString m_lastDir;                             // start folder of file dialogs
   QString m_cleanupSummary;                      // outcome of the last Remove small pieces in every shape
   QString m_pointsSummary;                       // outcome of the last Label every shape from its points
+  QString m_importSummary;                       // outcome of the last Import PartNet
   QString m_cosegOut;                            // output folder of the last finished co-segmentation
   std::pair<QString, QString> m_applyAfterOpen;  // set overview: mesh path, result folder to apply once it opens
   QString m_lastModel;                           // model file of the last finished training

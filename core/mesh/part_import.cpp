@@ -167,6 +167,17 @@ std::vector<PartFile> partNetPartFiles(const PartNetNode& root, const fs::path& 
 
 bool isPartNetShapeFolder(const fs::path& folder) { return !hierarchyFileOf(folder).empty(); }
 
+void requireOutsidePartNetShape(const fs::path& folder, const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return;
+  const fs::path rel = fs::weakly_canonical(file, ec).lexically_relative(fs::weakly_canonical(folder, ec));
+  if (!rel.empty() && *rel.begin() != "..")
+    throw InvalidInput(file.string() + " is a file of the PartNet folder " + folder.string() +
+                       ": write the imported shape elsewhere");
+}
+
+fs::path importedLabelsPath(const fs::path& mesh) { return fs::path(mesh).replace_extension(".json"); }
+
 std::string partNetCategory(const fs::path& folder) {
   try {
     const std::optional<std::string> data = readFileIfPresent(folder / "meta.json");

@@ -1364,6 +1364,61 @@ class TestMainWindow : public QObject {
 
   // File > Export labelled points and Load point labels: painted halves of a ball out as points and back, one
   // undo step, the names kept (PLY) or ids (ShapeNet part's .pts + .seg); points elsewhere are refused.
+  void importPartNetShapes() {
+    // File > Import PartNet: a shape folder (two pieces, a part tree) becomes a mesh with labels that opens; a
+    // folder of shape folders becomes a dataset; an output over the tree is refused and nothing opens.
+    const QString data = m_data.path() + "/partnet", shape = data + "/77";
+    QVERIFY(QDir().mkpath(shape + "/objs"));
+    auto write = [](const QString& path, const QByteArray& text) {
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(text);
+    };
+    write(shape + "/objs/original-1.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    write(shape + "/objs/new-2.obj", "v 1 0 0\nv 2 0 0\nv 1 1 0\nf 1 2 3\n");
+    write(shape + "/result.json", R"([{"name": "mug", "children": [{"name": "body", "children": [
+        {"name": "side", "objs": ["original-1"]}, {"name": "handle", "objs": ["new-2"]}]}]}])");
+    write(shape + "/meta.json", R"({"model_cat": "Mug"})");
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    const QString out = m_data.path() + "/imported/77.ply";
+    QVERIFY(QDir().mkpath(m_data.path() + "/imported"));
+    w.importPartNet(shape, out, 2);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.document()->meshPath() == out, 20000);
+    QVERIFY2(w.lastImportSummary().startsWith("Imported 77 (2 pieces, 3 faces, 2 labels at depth 2)"),
+             qPrintable(w.lastImportSummary()));
+    QCOMPARE(w.document()->labeling().names, (std::vector<std::string>{"body/side", "body/handle"}));
+    QCOMPARE(w.document()->faceLabels(), (std::vector<int>{0, 0, 1}));
+    QCOMPARE(w.document()->mesh()->numVertices(), 5);  // the shared corners welded
+    QCOMPARE(w.document()->labelPath(), m_data.path() + "/imported/77.json");
+    // The data folder: one shape of category Mug; none of category Chair (nothing opens, the reason is given).
+    const QString set = m_data.path() + "/imported_set";
+    w.importPartNet(data, set, 1, "mug");
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.dataset()->folder() == set, 20000);
+    QVERIFY2(w.lastImportSummary().startsWith("Imported 1 PartNet shapes"), qPrintable(w.lastImportSummary()));
+    QCOMPARE(w.dataset()->rowCount(), 1);
+    QTRY_VERIFY_WITH_TIMEOUT(w.document()->meshPath() == set + "/77.ply", 20000);
+    QCOMPARE(w.document()->labeling().names, (std::vector<std::string>{"body"}));
+    w.importPartNet(data, m_data.path() + "/chairs", 1, "Chair");
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastImportSummary().contains("category Chair"), 20000);
+    QVERIFY2(w.lastImportSummary().startsWith("Import PartNet: No PartNet shape"), qPrintable(w.lastImportSummary()));
+    QVERIFY(!QDir(m_data.path() + "/chairs").exists());
+    // Over the part tree: refused, the tree kept.
+    const auto contents = [](const QString& path) {
+      QFile f(path);
+      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    };
+    const QByteArray tree = contents(shape + "/result.json");
+    QVERIFY(!tree.isEmpty());
+    w.importPartNet(shape, shape + "/result.obj", 1);  // result.json would take the labels
+    QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.lastImportSummary().startsWith("Import PartNet:"), 20000);
+    QVERIFY2(w.lastImportSummary().contains("is a file of the PartNet folder"), qPrintable(w.lastImportSummary()));
+    QCOMPARE(contents(shape + "/result.json"), tree);
+    QVERIFY(!QFile::exists(shape + "/result.obj"));
+    QCOMPARE(w.document()->meshPath(), set + "/77.ply");
+  }
+
   void pointLabelsOutAndIn() {
     MainWindow w;
     w.show();
