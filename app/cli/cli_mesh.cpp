@@ -858,7 +858,7 @@ int runRenameLabels(const Args& args) {
 // import-partnet: a PartNet shape folder (part_import.h: result_after_merging.json or result.json over objs/*.obj)
 // to one labelled mesh, or every shape folder of a PartNet data folder to a labelled folder. Written atomically.
 int runImportPartNet(const Args& args) {
-  args.rejectUnknown({"out", "level", "no-weld", "hierarchy", "labels-out", "category", "format", "json"});
+  args.rejectUnknown({"out", "level", "instances", "no-weld", "hierarchy", "labels-out", "category", "format", "json"});
   const fs::path in = args.positional(0, "DIR");
   if (args.positional().size() > 1) throw UsageError("import-partnet takes one folder");
   const auto out = args.value("out");
@@ -867,6 +867,7 @@ int runImportPartNet(const Args& args) {
   o.level = args.int32Value("level", o.level);
   if (o.level < 0) throw UsageError("--level must be 0 (the finest parts) or more");
   o.merge.weld = !args.flag("no-weld");
+  o.instances = args.flag("instances");
   std::error_code ec;
   if (!fs::is_directory(in, ec)) throw IoError(in.string(), "is not a folder");
   if (isPartNetShapeFolder(in) || args.value("hierarchy")) {
@@ -985,14 +986,16 @@ PARTSCOPE_CLI_COMMAND(
     {"to-points", "labelled-only", "json"}, runPointLabels);
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",
-    "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--no-weld] [--hierarchy FILE] [--json] "
-    "| DATADIR --out OUTDIR [--category NAME] [--format ply|off|obj] [--level N] [--no-weld]",
+    "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--instances] [--no-weld] [--hierarchy "
+    "FILE] [--json] | DATADIR --out OUTDIR [--category NAME] [--format ply|off|obj] [--level N] [--instances] "
+    "[--no-weld]",
     "A PartNet shape folder (its part tree result_after_merging.json, else result.json, over the pieces "
     "in objs/) as one mesh with a label per part: the names below the root down to depth N (default 1; "
-    "0 = every leaf's whole path), joined by '/'. Pieces are welded where they touch unless --no-weld. "
+    "0 = every leaf's whole path), joined by '/'; --instances gives each part at that depth a label of its "
+    "own (NAME, NAME 2, ...). Pieces are welded where they touch unless --no-weld. "
     "The labels go to MESH's stem .json unless --labels-out. For a folder of shape folders: OUTDIR/<id>.ply "
     "with OUTDIR/<id>.json each (--category keeps one meta.json model_cat).",
-    {"no-weld", "json"}, runImportPartNet);
+    {"instances", "no-weld", "json"}, runImportPartNet);
 PARTSCOPE_CLI_COMMAND(
     "export",
     "export MESH LABELS | DIR [RESULTDIR] --out OUTDIR [--per-label|--per-segment] [--format "

@@ -977,20 +977,18 @@ void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& 
       [this, outDir](std::any result) {
         const auto r = reportedResult<FolderExportReport>(std::move(result));
         if (!r->error.isEmpty()) {
-          m_exportSummary = tr("Export segmented set: %1").arg(r->error);
-        } else {
-          std::size_t files = 0;
-          for (const auto& s : r->report.exported) files += s.files.size();
-          m_exportSummary = tr("Exported %1 shapes (%2 files) into %3")
-                                .arg(r->report.exported.size())
-                                .arg(files)
-                                .arg(QDir::toNativeSeparators(outDir)) +
-                            skippedText(r->report.skipped);
-          if (r->report.exported.empty()) m_exportSummary += tr(". No mesh has a usable label file");
+          m_exportSummary = reportJobError(tr("Export segmented set"), r->error);
+          return;
         }
+        std::size_t files = 0;
+        for (const auto& s : r->report.exported) files += s.files.size();
+        m_exportSummary = tr("Exported %1 shapes (%2 files) into %3")
+                              .arg(r->report.exported.size())
+                              .arg(files)
+                              .arg(QDir::toNativeSeparators(outDir)) +
+                          skippedText(r->report.skipped);
+        if (r->report.exported.empty()) m_exportSummary += tr(". No mesh has a usable label file");
         m_statusText->setText(m_exportSummary);
-        if (!r->error.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
-          QMessageBox::warning(this, tr("Export segmented set"), r->error);
       });
 }
 
@@ -1040,16 +1038,20 @@ void MainWindow::importPartNet(const QString& folder, const QString& out, int le
       [this, out](std::any result) {
         const auto r = reportedResult<QString>(std::move(result));
         if (!r->error.isEmpty()) {
-          m_importSummary = tr("Import PartNet: %1").arg(r->error);
-          m_statusText->setText(m_importSummary);
-          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
-            QMessageBox::warning(this, tr("Import PartNet"), r->error);
+          m_importSummary = reportJobError(tr("Import PartNet"), r->error);
           return;
         }
         m_importSummary = r->report;
         openPath(out);  // the shape, or the folder of shapes as the dataset
         m_statusText->setText(m_importSummary);
       });
+}
+
+QString MainWindow::reportJobError(const QString& what, const QString& error) {
+  const QString line = tr("%1: %2").arg(what, error);
+  m_statusText->setText(line);
+  if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) QMessageBox::warning(this, what, error);
+  return line;
 }
 
 bool MainWindow::chooseSetAndLabels(const QString& what, QString* shapes, QString* labels) {
@@ -1089,21 +1091,19 @@ void MainWindow::exportLabelledPointsOfSet(const QString& shapesFolder, const QS
       [this, outDir, count](std::any result) {
         const auto r = reportedResult<PointFolderReport>(std::move(result));
         if (!r->error.isEmpty()) {
-          m_exportSummary = tr("Export labelled points of the set: %1").arg(r->error);
-        } else {
-          std::size_t files = 0;
-          for (const auto& s : r->report.written) files += s.files.size();
-          m_exportSummary = tr("Sampled %1 shapes (%2 points each, %3 files) into %4")
-                                .arg(r->report.written.size())
-                                .arg(count)
-                                .arg(files)
-                                .arg(QDir::toNativeSeparators(outDir)) +
-                            skippedText(r->report.skipped);
-          if (r->report.written.empty()) m_exportSummary += tr(". No mesh has a usable label file");
+          m_exportSummary = reportJobError(tr("Export labelled points of the set"), r->error);
+          return;
         }
+        std::size_t files = 0;
+        for (const auto& s : r->report.written) files += s.files.size();
+        m_exportSummary = tr("Sampled %1 shapes (%2 points each, %3 files) into %4")
+                              .arg(r->report.written.size())
+                              .arg(count)
+                              .arg(files)
+                              .arg(QDir::toNativeSeparators(outDir)) +
+                          skippedText(r->report.skipped);
+        if (r->report.written.empty()) m_exportSummary += tr(". No mesh has a usable label file");
         m_statusText->setText(m_exportSummary);
-        if (!r->error.isEmpty() && !qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
-          QMessageBox::warning(this, tr("Export labelled points of the set"), r->error);
       });
 }
 
@@ -1130,10 +1130,7 @@ void MainWindow::labelSetFromPoints(const QString& shapesFolder, const QString& 
       [this, shapesFolder, outFolder](std::any result) {
         const auto r = reportedResult<PointFolderReport>(std::move(result));
         if (!r->error.isEmpty()) {
-          m_pointsSummary = tr("Label every shape from its points: %1").arg(r->error);
-          m_statusText->setText(m_pointsSummary);
-          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
-            QMessageBox::warning(this, tr("Label every shape from its points"), r->error);
+          m_pointsSummary = reportJobError(tr("Label every shape from its points"), r->error);
           return;
         }
         const PointFolderReport& report = r->report;
@@ -1415,10 +1412,7 @@ void MainWindow::removeSmallPiecesInFolder(const QString& shapesFolder, const QS
       [this, shapesFolder, outFolder, percent](std::any result) {
         const auto r = reportedResult<FolderCleanupReport>(std::move(result));
         if (!r->error.isEmpty()) {
-          m_cleanupSummary = tr("Remove small pieces in every shape: %1").arg(r->error);
-          m_statusText->setText(m_cleanupSummary);
-          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
-            QMessageBox::warning(this, tr("Remove small pieces in every shape"), r->error);
+          m_cleanupSummary = reportJobError(tr("Remove small pieces in every shape"), r->error);
           return;
         }
         const FolderCleanupReport& report = r->report;

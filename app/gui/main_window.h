@@ -347,6 +347,9 @@ class MainWindow : public QMainWindow {
   // when no folder is open), and where its labels come from: *labels empty = beside the meshes, else the last
   // result, as the user chose when there is one. False when there is no folder or the user cancelled.
   bool chooseSetAndLabels(const QString& what, QString* shapes, QString* labels);
+  // How a folder command's job that failed ends: "WHAT: error" in the status line (returned) and, unless
+  // PARTSCOPE_NO_DIALOGS, the error in a message box titled `what`.
+  QString reportJobError(const QString& what, const QString& error);
   void restoreSettings();
   void rememberDirectoryOf(const QString& path);
   void rebuildRecentMenu();

@@ -581,9 +581,7 @@ void MainWindow::nameResultParts(const QString& shapesFolder, const QString& res
       [this, shapesFolder, outFolder](std::any result) {
         const auto o = reportedResult<RenameResultFolderReport>(std::move(result));
         if (!o->error.isEmpty()) {
-          m_statusText->setText(tr("Name the parts: %1").arg(o->error));
-          if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS"))
-            QMessageBox::warning(this, tr("Name the parts"), o->error);
+          reportJobError(tr("Name the parts"), o->error);
           return;
         }
         m_cosegOut = outFolder;  // Edit > Apply result and the overview read the named files now

@@ -103,30 +103,42 @@ PartNetNode parseNode(const nlohmann::json& j, const std::string& fileName, cons
   return n;
 }
 
-void collectLeaves(const PartNetNode& node, const std::vector<std::string>& path, int level, const fs::path& objsFolder,
-                   std::vector<PartFile>& out, std::map<std::string, std::string>& owner) {
-  if (!node.children.empty()) {
-    std::vector<std::string> below = path;
-    below.push_back(node.name);
-    for (const PartNetNode& c : node.children) collectLeaves(c, below, level, objsFolder, out, owner);
-    return;
+struct LeafWalk {
+  int level = 1;
+  bool instances = false;
+  fs::path objsFolder;
+  std::vector<PartFile> out;
+  std::map<std::string, std::string> owner;                            // piece -> the leaf that lists it
+  std::map<std::string, std::vector<const PartNetNode*>> instancesOf;  // label -> its part nodes, in tree order
+};
+
+void collectLeaves(const PartNetNode& node, std::vector<const PartNetNode*>& path, LeafWalk& w) {
+  path.push_back(&node);
+  for (const PartNetNode& c : node.children) collectLeaves(c, path, w);
+  if (node.children.empty()) {
+    // The label: the names below the root (path[0]; a root without children is one part) down to `level`.
+    const std::size_t first = path.size() > 1 ? 1 : 0;
+    const std::size_t last =
+        w.level > 0 ? std::min(path.size(), first + static_cast<std::size_t>(w.level)) : path.size();
+    std::string label;
+    for (std::size_t i = first; i < last; ++i) label += (label.empty() ? "" : "/") + path[i]->name;
+    if (w.instances) {  // the part node at that depth is one instance: "leg", "leg 2", ... (as split-label names)
+      std::vector<const PartNetNode*>& seen = w.instancesOf[label];
+      const auto at = std::find(seen.begin(), seen.end(), path[last - 1]);
+      const std::size_t k = static_cast<std::size_t>(at - seen.begin());
+      if (at == seen.end()) seen.push_back(path[last - 1]);
+      if (k > 0) label += " " + std::to_string(k + 1);
+    }
+    std::string leafName;  // the whole path, root included, for messages
+    for (const PartNetNode* n : path) leafName += (leafName.empty() ? "" : "/") + n->name;
+    for (const std::string& obj : node.objs) {
+      const auto [it, added] = w.owner.try_emplace(obj, leafName);
+      if (!added)
+        throw InvalidInput("piece " + obj + " is listed by two parts: '" + it->second + "' and '" + leafName + "'");
+      w.out.push_back({w.objsFolder / (obj + ".obj"), label});
+    }
   }
-  // A leaf: its label is the path below the root (path[0] is the root) down to `level`.
-  std::vector<std::string> names(path.begin() + (path.empty() ? 0 : 1), path.end());
-  names.push_back(node.name);
-  if (path.empty()) names = {node.name};  // the root is a leaf: the whole shape is one part
-  if (level > 0 && static_cast<int>(names.size()) > level) names.resize(static_cast<std::size_t>(level));
-  std::string label;
-  for (const std::string& n : names) label += (label.empty() ? "" : "/") + n;
-  std::string leafName;  // the whole path, root included, for messages
-  for (const std::string& n : path) leafName += n + "/";
-  leafName += node.name;
-  for (const std::string& obj : node.objs) {
-    const auto [it, added] = owner.try_emplace(obj, leafName);
-    if (!added)
-      throw InvalidInput("piece " + obj + " is listed by two parts: '" + it->second + "' and '" + leafName + "'");
-    out.push_back({objsFolder / (obj + ".obj"), label});
-  }
+  path.pop_back();
 }
 
 fs::path hierarchyFileOf(const fs::path& folder) {
@@ -156,13 +168,16 @@ PartNetNode parsePartNetHierarchy(std::string_view data, const std::string& file
   return parseNode(j[0], fileName, "the root", 0);
 }
 
-std::vector<PartFile> partNetPartFiles(const PartNetNode& root, const fs::path& objsFolder, int level) {
+std::vector<PartFile> partNetPartFiles(const PartNetNode& root, const fs::path& objsFolder, int level, bool instances) {
   if (level < 0)
     throw InvalidInput("the part level must be 0 (the finest parts) or more, not " + std::to_string(level));
-  std::vector<PartFile> out;
-  std::map<std::string, std::string> owner;
-  collectLeaves(root, {}, level, objsFolder, out, owner);
-  return out;
+  LeafWalk w;
+  w.level = level;
+  w.instances = instances;
+  w.objsFolder = objsFolder;
+  std::vector<const PartNetNode*> path;
+  collectLeaves(root, path, w);
+  return std::move(w.out);
 }
 
 bool isPartNetShapeFolder(const fs::path& folder) { return !hierarchyFileOf(folder).empty(); }
@@ -200,7 +215,7 @@ PartNetShape importPartNetShape(const fs::path& folder, const PartNetOptions& op
   const fs::path objs = fs::is_directory(folder / "objs", ec) || !fs::is_directory(folder / "obj", ec)
                             ? folder / "objs"
                             : folder / "obj";  // the release calls it objs/; some copies obj/
-  const std::vector<PartFile> parts = partNetPartFiles(root, objs, options.level);
+  const std::vector<PartFile> parts = partNetPartFiles(root, objs, options.level, options.instances);
   if (parts.empty()) throw InvalidInput(shape.hierarchyFile.string() + ": no part lists a piece (\"objs\")");
   for (const PartFile& p : parts)
     if (!fs::is_regular_file(p.path, ec))

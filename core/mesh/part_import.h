@@ -57,11 +57,15 @@ PartNetNode parsePartNetHierarchy(std::string_view data, const std::string& file
 // One part file per piece of every leaf: objsFolder/<stem>.obj, labelled by the names on the path below the
 // root down to depth `level` (1 = the root's children, 2 = their children, ...; a leaf above that depth keeps
 // its own path), joined by '/': "chair_base/regular_leg_base". Level 0 = the whole path to the leaf (the finest
-// parts). Throws InvalidInput for a negative level and for a piece that two leaves list (naming both).
-std::vector<PartFile> partNetPartFiles(const PartNetNode& root, const std::filesystem::path& objsFolder, int level);
+// parts). With `instances`, every part node at that depth is a label of its own: the first of a name keeps it, the
+// next ones are "NAME 2", "NAME 3", ... in the tree's order (PartNet's instance segmentation). Throws InvalidInput
+// for a negative level and for a piece that two leaves list (naming both).
+std::vector<PartFile> partNetPartFiles(const PartNetNode& root, const std::filesystem::path& objsFolder, int level,
+                                       bool instances = false);
 
 struct PartNetOptions {
-  int level = 1;  // as partNetPartFiles
+  int level = 1;           // as partNetPartFiles
+  bool instances = false;  // as partNetPartFiles
   PartMergeOptions merge;
   // Empty: <folder>/result_after_merging.json when it exists, else <folder>/result.json.
   std::filesystem::path hierarchy;

@@ -634,6 +634,18 @@ class TestCliMesh : public QObject {
       QCOMPARE(a["faces"].toInt(), b["faces"].toInt());
       QVERIFY(std::abs(a["area"].toDouble() - b["area"].toDouble()) < 1e-12);
     }
+    // Instances: the two pieces are two parts of one name at depth 1 in this tree.
+    QFile second(shape + "/result.json");
+    QVERIFY(second.open(QIODevice::WriteOnly));
+    second.write(R"([{"name": "glasses", "children": [{"name": "half", "objs": ["new-0"]},
+        {"name": "half", "objs": ["original-1"]}]}])");
+    second.close();
+    r = runCli({"import-partnet", shape, "--hierarchy", shape + "/result.json", "--instances", "--out",
+                tmp("partnet/4601_halves.ply"), "--json"});
+    QCOMPARE(r.code, 0);
+    const QJsonArray halves = QJsonDocument::fromJson(r.out).object()["labels"].toArray();
+    QCOMPARE(halves.size(), 2);
+    QCOMPARE(halves[1].toString(), QString("half 2"));
     // Level 1: one label; --no-weld: the pieces stay apart.
     r = runCli({"import-partnet", shape, "--out", tmp("partnet/4601_l1.off"), "--no-weld"});
     QCOMPARE(r.code, 0);

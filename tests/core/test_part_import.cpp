@@ -133,6 +133,22 @@ class TestPartImport : public QObject {
     // A root without children is one part.
     QCOMPARE(partNetPartFiles(parsePartNetHierarchy(R"([{"name": "cup", "objs": ["a"]}])", "t"), "o", 1)[0].label,
              std::string("cup"));
+    // Instances: each part node at the depth is a label of its own, numbered as split-label numbers pieces.
+    const PartNetNode two = parsePartNetHierarchy(R"([{"name": "chair", "children": [{"name": "back", "objs": ["p1"]},
+        {"name": "base", "children": [{"name": "leg", "objs": ["p2"]}, {"name": "leg", "objs": ["p3"]},
+                                      {"name": "bar", "objs": ["p4"]}]},
+        {"name": "base", "children": [{"name": "leg", "objs": ["p5"]}]}]}])",
+                                                  "t.json");
+    auto instances = [&](int level, bool each) {
+      std::vector<std::string> out;
+      for (const PartFile& p : partNetPartFiles(two, "objs", level, each)) out.push_back(p.label);
+      return out;
+    };
+    QCOMPARE(instances(0, true),
+             (std::vector<std::string>{"back", "base/leg", "base/leg 2", "base/bar", "base/leg 3"}));
+    QCOMPARE(instances(1, true), (std::vector<std::string>{"back", "base", "base", "base", "base 2"}));
+    QCOMPARE(instances(1, false), (std::vector<std::string>{"back", "base", "base", "base", "base"}));
+    QCOMPARE(instances(0, false), (std::vector<std::string>{"back", "base/leg", "base/leg", "base/bar", "base/leg"}));
     std::string got;
     QVERIFY2(throwsWith<InvalidInput>([&] { partNetPartFiles(root, "objs", -1); }, {"level", "-1"}, &got), got.c_str());
     const PartNetNode twice = parsePartNetHierarchy(
