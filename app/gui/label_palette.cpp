@@ -3,6 +3,7 @@
 #include <QColorDialog>
 #include <QGridLayout>
 #include <QInputDialog>
+#include <QLabel>
 #include <QListWidget>
 #include <QPainter>
 #include <QTimer>
@@ -10,6 +11,8 @@
 #include <QVBoxLayout>
 
 #include "label_document.h"
+#include "mesh/labels.h"
+#include "mesh/mesh.h"
 
 namespace partscope::app {
 
@@ -27,6 +30,10 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
   layout->setContentsMargins(2, 2, 2, 2);
   m_list = new QListWidget(this);
   layout->addWidget(m_list);
+  m_coverage = new QLabel(this);
+  m_coverage->setObjectName("labelCoverage");
+  m_coverage->setWordWrap(true);
+  layout->addWidget(m_coverage);
   auto* buttons = new QGridLayout;  // 4 columns keep the dock narrow
   auto addButton = [&](const QString& text, const QString& tip, void (LabelPalette::*slot)()) {
     auto* b = new QToolButton(this);
@@ -83,6 +90,8 @@ LabelPalette::LabelPalette(LabelDocument* doc, QWidget* parent) : QWidget(parent
 
 int LabelPalette::currentLabel() const { return m_list->currentRow(); }
 
+QString LabelPalette::coverageText() const { return m_coverage->text(); }
+
 void LabelPalette::setCurrentLabel(int label) {
   if (label >= 0 && label < m_list->count()) m_list->setCurrentRow(label);
 }
@@ -92,18 +101,39 @@ void LabelPalette::refresh() {
   m_list->blockSignals(true);
   m_list->clear();
   const Labeling& l = m_doc->labeling();
-  std::vector<int> counts(static_cast<std::size_t>(l.numLabels()), 0);
-  for (int f : l.faceLabels)
-    if (f >= 0 && f < l.numLabels()) ++counts[static_cast<std::size_t>(f)];
+  // Faces and area per label; the last entry is the unlabelled faces.
+  const std::size_t n = static_cast<std::size_t>(l.numLabels());
+  std::vector<int> counts(n + 1, 0);
+  std::vector<double> areas(n + 1, 0.0);
+  const Mesh* mesh = m_doc->hasMesh() ? m_doc->mesh().get() : nullptr;
+  const bool areasKnown = mesh && mesh->numFaces() == static_cast<int>(l.faceLabels.size()) && mesh->totalArea() > 0;
+  for (std::size_t f = 0; f < l.faceLabels.size(); ++f) {
+    const int id = l.faceLabels[f];
+    const std::size_t k = id >= 0 && id < l.numLabels() ? static_cast<std::size_t>(id) : n;
+    ++counts[k];
+    if (areasKnown) areas[k] += mesh->faceAreas()[static_cast<Eigen::Index>(f)];
+  }
+  const auto share = [&](std::size_t k) {
+    return areasKnown ? QString::number(100.0 * areas[k] / mesh->totalArea(), 'f', 1) + "%" : QString();
+  };
   for (int i = 0; i < l.numLabels(); ++i) {
+    const std::size_t k = static_cast<std::size_t>(i);
     const QString key = i < 9 ? QString("%1  ").arg(i + 1) : QString("   ");
-    m_list->addItem(new QListWidgetItem(swatch(l.colours[static_cast<std::size_t>(i)]),
-                                        key + QString::fromStdString(l.names[static_cast<std::size_t>(i)]) +
-                                            QString("  (%1)").arg(counts[static_cast<std::size_t>(i)]) +
-                                            (m_doc->isLabelLocked(i) ? tr("  locked") : QString()) +
-                                            (m_doc->isLabelHidden(i) ? tr("  hidden") : QString())));
+    m_list->addItem(new QListWidgetItem(
+        swatch(l.colours[k]),
+        key + QString::fromStdString(l.names[k]) +
+            (areasKnown ? QString("  (%1, %2)").arg(counts[k]).arg(share(k)) : QString("  (%1)").arg(counts[k])) +
+            (m_doc->isLabelLocked(i) ? tr("  locked") : QString()) +
+            (m_doc->isLabelHidden(i) ? tr("  hidden") : QString())));
   }
   m_list->blockSignals(false);
+  if (!mesh)
+    m_coverage->clear();
+  else if (counts[n] == 0)
+    m_coverage->setText(tr("Every face has a label"));
+  else
+    m_coverage->setText(
+        tr("Unlabelled: %1 faces%2").arg(counts[n]).arg(areasKnown ? tr(", %1 of the surface").arg(share(n)) : ""));
   m_list->setCurrentRow(std::clamp(row < 0 ? 0 : row, 0, std::max(0, l.numLabels() - 1)));
   showStateButtons(m_list->currentRow());
   emit currentLabelChanged(m_list->currentRow());

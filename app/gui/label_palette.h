@@ -1,8 +1,10 @@
 #pragma once
-// LabelPalette: the label list of a LabelDocument (colour swatch, name, face count) with add,
-// rename, recolour, merge, split, delete, lock and hide; the selected row is the current painting label.
+// LabelPalette: the label list of a LabelDocument (colour swatch, name, faces and share of the surface) with add,
+// rename, recolour, merge, split, delete, lock and hide, and a line under it saying how much of the surface has no
+// label yet; the selected row is the current painting label.
 #include <QWidget>
 
+class QLabel;
 class QListWidget;
 class QToolButton;
 
@@ -15,6 +17,8 @@ class LabelPalette : public QWidget {
   LabelPalette(LabelDocument* doc, QWidget* parent = nullptr);
   int currentLabel() const;
   void setCurrentLabel(int label);  // no-op when out of range
+  // The line under the list: "Unlabelled: N faces, P% of the surface", or that every face has a label.
+  QString coverageText() const;
 
  signals:
   void currentLabelChanged(int label);
@@ -44,6 +48,7 @@ class LabelPalette : public QWidget {
   QListWidget* m_list;
   QToolButton* m_lockButton = nullptr;
   QToolButton* m_hideButton = nullptr;
+  QLabel* m_coverage = nullptr;
 };
 
 }  // namespace partscope::app

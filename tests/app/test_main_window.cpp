@@ -1364,6 +1364,42 @@ class TestMainWindow : public QObject {
 
   // File > Export labelled points and Load point labels: painted halves of a ball out as points and back, one
   // undo step, the names kept (PLY) or ids (ShapeNet part's .pts + .seg); points elsewhere are refused.
+  void paletteShowsSharesAndWhatIsLeft() {
+    // Each row gives its faces and share of the surface; the line under the list what has no label yet.
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(writeBall("coverage.off", 2));
+    app::LabelDocument* doc = w.document();
+    app::LabelPalette* palette = w.palette();
+    QCOMPARE(palette->coverageText(),
+             QString("Unlabelled: %1 faces, 100.0% of the surface").arg(doc->mesh()->numFaces()));
+    const int top = doc->addLabel("top");
+    const Mesh& m = *doc->mesh();
+    std::vector<int> above;
+    double area = 0.0;
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (m.faceCentroids()(f, 1) > 0.0) {
+        above.push_back(f);
+        area += m.faceAreas()[f];
+      }
+    doc->paintFaces(above, top);
+    const QString share = QString::number(100.0 * area / m.totalArea(), 'f', 1);
+    const QString rest = QString::number(100.0 - 100.0 * area / m.totalArea(), 'f', 1);
+    QTRY_COMPARE_WITH_TIMEOUT(palette->coverageText(),
+                              QString("Unlabelled: %1 faces, %2% of the surface")
+                                  .arg(m.numFaces() - static_cast<int>(above.size()))
+                                  .arg(rest),
+                              5000);
+    const QString row = palette->findChild<QListWidget*>()->item(top)->text();
+    QVERIFY2(row.endsWith(QString("top  (%1, %2%)").arg(above.size()).arg(share)), qPrintable(row));
+    std::vector<int> all(static_cast<std::size_t>(m.numFaces()));
+    std::iota(all.begin(), all.end(), 0);
+    doc->paintFaces(all, top);
+    QTRY_COMPARE_WITH_TIMEOUT(palette->coverageText(), QString("Every face has a label"), 5000);
+    QVERIFY(palette->findChild<QListWidget*>()->item(top)->text().endsWith("100.0%)"));
+  }
+
   void importPartNetShapes() {
     // File > Import PartNet: a shape folder (two pieces, a part tree) becomes a mesh with labels that opens; a
     // folder of shape folders becomes a dataset; an output over the tree is refused and nothing opens.

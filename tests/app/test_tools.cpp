@@ -397,7 +397,7 @@ class TestTools : public QObject {
     QTest::mouseClick(w.view(), Qt::LeftButton, {}, c);
     QCOMPARE(w.document()->faceLabels()[w.view()->pickFace(c)], 2);
     QVERIFY(w.windowTitle().contains('*'));
-    QTRY_VERIFY_WITH_TIMEOUT(w.palette()->findChild<QListWidget*>()->item(2)->text().contains(QString("(%1)").arg(
+    QTRY_VERIFY_WITH_TIMEOUT(w.palette()->findChild<QListWidget*>()->item(2)->text().contains(QString("(%1, ").arg(
                                  std::count(w.document()->faceLabels().begin(), w.document()->faceLabels().end(), 2))),
                              20000);
     QTest::qWait(50);
