@@ -876,19 +876,9 @@ int runImportPartNet(const Args& args) {
           "--category and --format are for a folder of PartNet shapes; --out's extension gives the "
           "format of one shape");
     o.hierarchy = args.valueOr("hierarchy", "");
-    meshFormatFromPath(*out);  // an unknown extension fails before any work
     const fs::path labelsOut =
         args.value("labels-out") ? fs::path(*args.value("labels-out")) : importedLabelsPath(*out);
-    if (sameFile(labelsOut, *out) || fs::path(labelsOut).lexically_normal() == fs::path(*out).lexically_normal())
-      throw UsageError("--labels-out is the mesh itself: give the labels another file");
-    // Nothing of the PartNet folder (its trees, meta.json, the pieces) or the tree given may be overwritten.
-    for (const fs::path& w : {fs::path(*out), labelsOut}) {
-      rejectOutputOverInputs(w == labelsOut ? "--labels-out" : "--out", w.string(), {o.hierarchy.string()});
-      requireOutsidePartNetShape(in, w);
-    }
-    const PartNetShape shape = importPartNetShape(in, o);
-    writeMesh(*out, shape.parts.mesh);
-    writeLabels(labelsOut, shape.parts.mesh, shape.parts.labels);
+    const PartNetShape shape = importPartNetShapeAs(in, *out, labelsOut, o);  // never over what it reads
     const Mesh& m = shape.parts.mesh;
     if (args.flag("json")) {
       nlohmann::json j{{"folder", in.string()},

@@ -1004,12 +1004,7 @@ void MainWindow::importPartNet(const QString& folder, const QString& out, int le
       [in, target, one, o, category](const RunControl& c) {
         return reportedWork<QString>([&] {
           if (one) {
-            meshFormatFromPath(target);  // an unknown extension fails before any work
-            const fs::path labels = importedLabelsPath(target);
-            for (const fs::path& f : {target, labels}) requireOutsidePartNetShape(in, f);
-            const PartNetShape shape = importPartNetShape(in, o, c);
-            writeMesh(target, shape.parts.mesh);
-            writeLabels(labels, shape.parts.mesh, shape.parts.labels);
+            const PartNetShape shape = importPartNetShapeAs(in, target, {}, o, c);  // labels: <stem>.json
             QString text = tr("Imported %1 (%2 pieces, %3 faces, %4 labels at depth %5) as %6")
                                .arg(QString::fromStdString(in.filename().string()))
                                .arg(shape.parts.firstFace.size())

@@ -148,6 +148,22 @@ fs::path hierarchyFileOf(const fs::path& folder) {
   return {};
 }
 
+// Throws InvalidInput when `file` already exists inside the PartNet shape folder `folder`. A new file there is fine.
+void requireOutsidePartNetShape(const fs::path& folder, const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return;
+  const fs::path rel = fs::weakly_canonical(file, ec).lexically_relative(fs::weakly_canonical(folder, ec));
+  if (!rel.empty() && *rel.begin() != "..")
+    throw InvalidInput(file.string() + " is a file of the PartNet folder " + folder.string() +
+                       ": write the imported shape elsewhere");
+}
+
+// The mesh and its labels, each written atomically.
+void writeImportedShape(const PartNetShape& shape, const fs::path& mesh, const fs::path& labels) {
+  writeMesh(mesh, shape.parts.mesh);
+  writeLabels(labels, shape.parts.mesh, shape.parts.labels);
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
@@ -181,15 +197,6 @@ std::vector<PartFile> partNetPartFiles(const PartNetNode& root, const fs::path& 
 }
 
 bool isPartNetShapeFolder(const fs::path& folder) { return !hierarchyFileOf(folder).empty(); }
-
-void requireOutsidePartNetShape(const fs::path& folder, const fs::path& file) {
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return;
-  const fs::path rel = fs::weakly_canonical(file, ec).lexically_relative(fs::weakly_canonical(folder, ec));
-  if (!rel.empty() && *rel.begin() != "..")
-    throw InvalidInput(file.string() + " is a file of the PartNet folder " + folder.string() +
-                       ": write the imported shape elsewhere");
-}
 
 fs::path importedLabelsPath(const fs::path& mesh) { return fs::path(mesh).replace_extension(".json"); }
 
@@ -237,6 +244,22 @@ PartNetShape importPartNetShape(const fs::path& folder, const PartNetOptions& op
   return shape;
 }
 
+PartNetShape importPartNetShapeAs(const fs::path& folder, const fs::path& mesh, const fs::path& labels,
+                                  const PartNetOptions& options, const RunControl& control) {
+  meshFormatFromPath(mesh);  // an unknown extension fails before any work
+  const fs::path labelsPath = labels.empty() ? importedLabelsPath(mesh) : labels;
+  if (sameFile(labelsPath, mesh) || labelsPath.lexically_normal() == mesh.lexically_normal())
+    throw InvalidInput("the labels file " + labelsPath.string() + " is the mesh itself: give the labels another file");
+  for (const fs::path& out : {mesh, labelsPath}) {
+    if (!options.hierarchy.empty() && sameFile(out, options.hierarchy))
+      throw InvalidInput(out.string() + " is the part tree read: write the imported shape elsewhere");
+    requireOutsidePartNetShape(folder, out);
+  }
+  PartNetShape shape = importPartNetShape(folder, options, control);
+  writeImportedShape(shape, mesh, labelsPath);
+  return shape;
+}
+
 PartNetFolderReport importPartNetFolder(const fs::path& dataFolder, const fs::path& out, const std::string& extension,
                                         const std::string& category, const PartNetOptions& options,
                                         const RunControl& control) {
@@ -279,12 +302,11 @@ PartNetFolderReport importPartNetFolder(const fs::path& dataFolder, const fs::pa
     }
     PartNetFolderReport::Shape s{name,
                                  out / (name + extension),
-                                 out / (name + ".json"),
+                                 importedLabelsPath(out / (name + extension)),
                                  shape.parts.mesh.numFaces(),
                                  shape.parts.labels.names,
                                  shape.unusedObjs.size()};
-    writeMesh(s.mesh, shape.parts.mesh);
-    writeLabels(s.labels, shape.parts.mesh, shape.parts.labels);
+    writeImportedShape(shape, s.mesh, s.labels);
     report.written.push_back(std::move(s));
   }
   return report;

@@ -83,11 +83,15 @@ bool isPartNetShapeFolder(const std::filesystem::path& folder);
 // partNetPartFiles; a tree without pieces), Cancelled.
 PartNetShape importPartNetShape(const std::filesystem::path& folder, const PartNetOptions& options = {},
                                 const RunControl& control = {});
-// Throws InvalidInput when `file` already exists inside the PartNet shape folder `folder` (its trees, meta.json,
-// the pieces): an import never overwrites the data it reads. A new file there is fine.
-void requireOutsidePartNetShape(const std::filesystem::path& folder, const std::filesystem::path& file);
 // The labels file an imported mesh gets by default: <mesh stem>.json beside it, which findLabelFile finds.
 std::filesystem::path importedLabelsPath(const std::filesystem::path& mesh);
+// importPartNetShape written as the mesh file `mesh` with its labels in `labels` (empty: importedLabelsPath),
+// each atomically. Checked before any work: mesh's extension, labels not the mesh, and neither an existing file
+// of the PartNet folder (its trees, meta.json, the pieces) nor options.hierarchy: an import never overwrites the
+// data it reads. Throws as importPartNetShape, IoError (an unknown extension, a write), InvalidInput (an output).
+PartNetShape importPartNetShapeAs(const std::filesystem::path& folder, const std::filesystem::path& mesh,
+                                  const std::filesystem::path& labels = {}, const PartNetOptions& options = {},
+                                  const RunControl& control = {});
 // meta.json's model_cat in folder, or empty (no meta.json, or it has none). Throws nothing.
 std::string partNetCategory(const std::filesystem::path& folder);
 
