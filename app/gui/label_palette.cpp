@@ -101,39 +101,35 @@ void LabelPalette::refresh() {
   m_list->blockSignals(true);
   m_list->clear();
   const Labeling& l = m_doc->labeling();
-  // Faces and area per label; the last entry is the unlabelled faces.
-  const std::size_t n = static_cast<std::size_t>(l.numLabels());
-  std::vector<int> counts(n + 1, 0);
-  std::vector<double> areas(n + 1, 0.0);
+  // Faces and area per label and unlabelled (core; without the pieces, which this list does not show).
   const Mesh* mesh = m_doc->hasMesh() ? m_doc->mesh().get() : nullptr;
-  const bool areasKnown = mesh && mesh->numFaces() == static_cast<int>(l.faceLabels.size()) && mesh->totalArea() > 0;
-  for (std::size_t f = 0; f < l.faceLabels.size(); ++f) {
-    const int id = l.faceLabels[f];
-    const std::size_t k = id >= 0 && id < l.numLabels() ? static_cast<std::size_t>(id) : n;
-    ++counts[k];
-    if (areasKnown) areas[k] += mesh->faceAreas()[static_cast<Eigen::Index>(f)];
-  }
-  const auto share = [&](std::size_t k) {
-    return areasKnown ? QString::number(100.0 * areas[k] / mesh->totalArea(), 'f', 1) + "%" : QString();
-  };
+  LabelStatistics st;
+  if (mesh && mesh->numFaces() == static_cast<int>(l.faceLabels.size()))
+    st = computeLabelStatistics(*mesh, l, false);
+  else
+    st.labels.resize(static_cast<std::size_t>(l.numLabels()));  // no mesh: no faces
+  const bool areasKnown = mesh && mesh->totalArea() > 0;
+  const auto share = [&](double area) { return QString::number(100.0 * area / mesh->totalArea(), 'f', 1) + "%"; };
   for (int i = 0; i < l.numLabels(); ++i) {
     const std::size_t k = static_cast<std::size_t>(i);
+    const LabelStat& s = st.labels[k];
     const QString key = i < 9 ? QString("%1  ").arg(i + 1) : QString("   ");
     m_list->addItem(new QListWidgetItem(
         swatch(l.colours[k]),
         key + QString::fromStdString(l.names[k]) +
-            (areasKnown ? QString("  (%1, %2)").arg(counts[k]).arg(share(k)) : QString("  (%1)").arg(counts[k])) +
+            (areasKnown ? QString("  (%1, %2)").arg(s.faces).arg(share(s.area)) : QString("  (%1)").arg(s.faces)) +
             (m_doc->isLabelLocked(i) ? tr("  locked") : QString()) +
             (m_doc->isLabelHidden(i) ? tr("  hidden") : QString())));
   }
   m_list->blockSignals(false);
   if (!mesh)
     m_coverage->clear();
-  else if (counts[n] == 0)
+  else if (st.unlabelledFaces == 0)
     m_coverage->setText(tr("Every face has a label"));
   else
-    m_coverage->setText(
-        tr("Unlabelled: %1 faces%2").arg(counts[n]).arg(areasKnown ? tr(", %1 of the surface").arg(share(n)) : ""));
+    m_coverage->setText(tr("Unlabelled: %1 faces%2")
+                            .arg(st.unlabelledFaces)
+                            .arg(areasKnown ? tr(", %1 of the surface").arg(share(st.unlabelledArea)) : ""));
   m_list->setCurrentRow(std::clamp(row < 0 ? 0 : row, 0, std::max(0, l.numLabels() - 1)));
   showStateButtons(m_list->currentRow());
   emit currentLabelChanged(m_list->currentRow());

@@ -398,7 +398,7 @@ void writeLabels(const std::filesystem::path& path, const Mesh& mesh, const Labe
   }
 }
 
-LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels) {
+LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels, bool countPieces) {
   validateLabeling(labels, mesh);
   LabelStatistics st;
   st.labels.resize(static_cast<std::size_t>(labels.numLabels()));
@@ -414,6 +414,7 @@ LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels)
       st.labels[static_cast<std::size_t>(l)].area += mesh.faceAreas()[f];
     }
   }
+  if (!countPieces) return st;
   int n = 0;
   const std::vector<int> seg = labelSegments(mesh, labels.faceLabels, &n);
   std::vector<char> counted(static_cast<std::size_t>(n), 0);

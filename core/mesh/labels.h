@@ -88,6 +88,8 @@ struct LabelStatistics {
   double unlabelledArea = 0.0;
   int unlabelledPieces = 0;
 };
-LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels);
+// Faces and area per label and of the unlabelled faces; with countPieces, also the edge-connected pieces (a pass
+// over the dual graph; the app's label list does without). Throws InvalidInput (validateLabeling).
+LabelStatistics computeLabelStatistics(const Mesh& mesh, const Labeling& labels, bool countPieces = true);
 
 }  // namespace partscope
