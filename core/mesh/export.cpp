@@ -137,9 +137,7 @@ std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labe
       if (sameFile(p.path, keep))
         throw InvalidInput("export: " + p.path.string() +
                            " is the file being exported from; choose another output folder or format");
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (!fs::is_directory(outDir, ec)) throw IoError(outDir.string(), "cannot create output folder");
+  createOutputFolder(outDir);
   std::vector<fs::path> written;
   MeshWriteOptions w;
   w.format = options.format;

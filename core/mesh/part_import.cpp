@@ -296,8 +296,7 @@ PartNetFolderReport importPartNetFolder(const fs::path& dataFolder, const fs::pa
       continue;
     }
     if (!created) {
-      fs::create_directories(out, ec);
-      if (ec) throw IoError(out.string(), "cannot create folder: " + ec.message());
+      createOutputFolder(out);
       created = true;
     }
     PartNetFolderReport::Shape s{name,

@@ -468,9 +468,7 @@ PointFolderReport labelFolderFromPoints(const std::filesystem::path& folder, con
       continue;
     }
     if (!created) {
-      std::error_code ec;
-      std::filesystem::create_directories(out, ec);
-      if (ec) throw IoError(out.string(), "cannot create folder: " + ec.message());
+      createOutputFolder(out);
       created = true;
     }
     writeLabels(shape.files[0], e.mesh, labels);

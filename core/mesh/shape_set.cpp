@@ -117,9 +117,7 @@ std::vector<std::pair<std::string, std::string>> writeLabelledFolder(
   requireOutputOutsideInputs(folder, labelsFolder, out, what);
   const LabelledShapes in = loadLabelledShapes(folder, labelsFolder, control.sub(0.0, 0.5));
   if (in.set.shapes.empty()) return in.unusable;
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec) throw IoError(out.string(), "cannot create folder: " + ec.message());
+  createOutputFolder(out);
   const RunControl writing = control.sub(0.5, 1.0);
   for (std::size_t i = 0; i < in.set.shapes.size(); ++i) {
     const ShapeEntry& e = in.set.shapes[i];

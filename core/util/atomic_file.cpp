@@ -16,6 +16,13 @@ bool sameFile(const fs::path& a, const fs::path& b) {
   return fs::equivalent(a, b, ec) && !ec;
 }
 
+void createOutputFolder(const fs::path& folder) {
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec || !fs::is_directory(folder, ec))
+    throw IoError(folder.string(), "cannot create output folder" + (ec ? ": " + ec.message() : std::string()));
+}
+
 namespace {
 fs::path temporaryPathFor(const fs::path& path) {
   static std::atomic<unsigned> counter{0};

@@ -31,4 +31,7 @@ std::optional<std::string> readFileIfPresent(const std::filesystem::path& path);
 // output must not replace an input" check.
 bool sameFile(const std::filesystem::path& a, const std::filesystem::path& b);
 
+// Creates an output folder and its parents (nothing to do when it is there). Throws IoError naming it.
+void createOutputFolder(const std::filesystem::path& folder);
+
 }  // namespace partscope

@@ -193,9 +193,7 @@ CosegOutputResult writeCosegOutput(const fs::path& outDir, const std::vector<con
   if (meshes.size() != r.shapes.size())
     throw InvalidInput("writeCosegOutput: " + std::to_string(meshes.size()) + " meshes for " +
                        std::to_string(r.shapes.size()) + " shapes");
-  std::error_code ec;
-  fs::create_directories(outDir, ec);
-  if (ec) throw IoError(outDir.string(), "cannot create output folder: " + ec.message());
+  createOutputFolder(outDir);
   CosegOutputResult out;
   out.report = outDir / "report.json";
   nlohmann::json report = cosegResultJson(r, o);

@@ -130,10 +130,8 @@ FolderLabelingResult labelFolder(const SupervisedModel& model, const std::filesy
   namespace fs = std::filesystem;
   const auto t0 = Clock::now();
   requireOutputOutsideFolder(folder, outDir, "label folder");
-  std::error_code ec;
   const std::vector<fs::path> meshes = listMeshFiles(folder);  // IoError: not a folder
-  fs::create_directories(outDir, ec);
-  if (ec) throw IoError(outDir.string(), "cannot create output folder: " + ec.message());
+  createOutputFolder(outDir);
   FolderLabelingResult out;
   double sum = 0.0;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
