@@ -6,6 +6,7 @@ find_package(Boost 1.74 REQUIRED)                      # Boost.Graph (header-onl
 find_package(TBB REQUIRED)                             # parallel loops
 find_package(embree 3 REQUIRED)                        # ray casting for the SDF
 find_package(nlohmann_json 3 REQUIRED)                 # JSON label files and reports
+find_package(TinyGLTF REQUIRED)                        # glTF 2.0 meshes (.gltf, .glb): read, write, export
 find_package(ZLIB REQUIRED)                            # PNG plots of the CLI (core/util/png_plot)
 find_package(Threads REQUIRED)
 
@@ -23,5 +24,5 @@ if(PARTSCOPE_BUILD_GUI)
   # Never GUISupportQt/RenderingQt: Debian builds them against Qt5.
   find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor RenderingCore
                RenderingOpenGL2 RenderingUI RenderingAnnotation InteractionStyle RenderingFreeType
-               IOImage FiltersCore)
+               IOImage IOGeometry FiltersCore)
 endif()

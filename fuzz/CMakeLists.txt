@@ -16,7 +16,7 @@ endif()
 target_compile_options(partscope_mesh PRIVATE -fsanitize=fuzzer-no-link)
 
 add_custom_target(partscope-fuzzers)
-foreach(format off obj ply stl labels_txt seg json vocabulary vertex points partnet)
+foreach(format off obj ply stl gltf labels_txt seg json vocabulary vertex points partnet)
   add_executable(fuzz_${format} fuzz_${format}.cpp)
   target_link_libraries(fuzz_${format} PRIVATE partscope_mesh)
   target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)

@@ -17,7 +17,7 @@ trap 'rm -rf "$scratch"' EXIT
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 status=0
-for target in off obj ply stl labels_txt seg json vocabulary vertex points partnet; do
+for target in off obj ply stl gltf labels_txt seg json vocabulary vertex points partnet; do
   exe="$bin/fuzz_$target"
   if [[ ! -x "$exe" ]]; then
     echo "missing $exe (build the partscope-fuzzers target)" >&2
@@ -25,7 +25,7 @@ for target in off obj ply stl labels_txt seg json vocabulary vertex points partn
   fi
   dict=()
   dictname=$target
-  [[ $target == vocabulary || $target == partnet ]] && dictname=json  # vocabularies and part trees are JSON
+  [[ $target == vocabulary || $target == partnet || $target == gltf ]] && dictname=json  # vocabularies, part trees, glTF are JSON
   [[ $target == points ]] && dictname=ply        # a points file is often a PLY
   [[ -f "$here/$dictname.dict" ]] && dict=(-dict="$here/$dictname.dict")
   mkdir -p "$scratch/$target"

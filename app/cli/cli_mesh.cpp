@@ -61,7 +61,8 @@ int runInfoFolder(const Args& args, const fs::path& dir) {
   ShapeSetOptions o;
   o.badLabelsSkipShape = false;  // report the mesh and say why its labels cannot be used
   const ShapeSet set = loadShapeSet(dir, o);
-  if (set.shapes.empty()) throw InvalidInput(dir.string() + ": no meshes (.off .obj .ply .stl) in this folder");
+  if (set.shapes.empty())
+    throw InvalidInput(dir.string() + ": no meshes (.off .obj .ply .stl .gltf .glb) in this folder");
   struct Row {
     const ShapeEntry* e;
     MeshReport r;
@@ -439,7 +440,11 @@ int runExport(const Args& args) {
            : args.flag("per-segment") ? ExportMode::PerSegment
                                       : ExportMode::Whole;
   o.format = choice<MeshFormat>(args, "format", "ply",
-                                {{"ply", MeshFormat::Ply}, {"obj", MeshFormat::Obj}, {"off", MeshFormat::Off}});
+                                {{"ply", MeshFormat::Ply},
+                                 {"obj", MeshFormat::Obj},
+                                 {"off", MeshFormat::Off},
+                                 {"glb", MeshFormat::Glb},
+                                 {"gltf", MeshFormat::Gltf}});
   o.includeUnlabelled = !args.flag("no-unlabelled");
   std::error_code ec;
   if (fs::is_directory(meshPath, ec)) {
@@ -949,9 +954,11 @@ PARTSCOPE_CLI_COMMAND("info", "info MESH [--labels FILE] [--json] | info DIR [--
                       "Validation report and label statistics (faces and area per label); for a folder, one line "
                       "per mesh and the labels' vocabulary (a dataset check).",
                       {"json"}, runInfo);
-PARTSCOPE_CLI_COMMAND("convert", "convert IN OUT [--labels FILE] [--labels-out FILE] [--ascii]",
-                      "Convert between OFF/OBJ/PLY/STL keeping face order; labels travel as PLY 'label' / OBJ groups.",
-                      {"ascii"}, runConvert);
+PARTSCOPE_CLI_COMMAND(
+    "convert", "convert IN OUT [--labels FILE] [--labels-out FILE] [--ascii]",
+    "Convert between OFF/OBJ/PLY/STL/glTF (.gltf, .glb) keeping face order; labels travel as PLY 'label' / "
+    "OBJ groups / glTF materials (one primitive per label, named and coloured).",
+    {"ascii"}, runConvert);
 PARTSCOPE_CLI_COMMAND("vertex-labels", "vertex-labels MESH LABELS --out FILE [--to-vertices] [--json]",
                       "Per-vertex labels (one id per vertex per line, -1 unlabelled; PartScope JSON with "
                       "\"vertex_labels\"; {\"name\": [vertex ids], ...}; a PLY with a vertex 'label') to a face label "
@@ -989,9 +996,10 @@ PARTSCOPE_CLI_COMMAND(
 PARTSCOPE_CLI_COMMAND(
     "export",
     "export MESH LABELS | DIR [RESULTDIR] --out OUTDIR [--per-label|--per-segment] [--format "
-    "ply|obj|off] [--no-unlabelled]",
+    "ply|obj|off|glb|gltf] [--no-unlabelled]",
     "Export a segmented mesh, or every labelled mesh of a folder (labels beside the meshes or by name "
-    "from RESULTDIR): colour-per-label PLY / OBJ groups, or one file per label or segment.",
+    "from RESULTDIR): colour-per-label PLY / OBJ groups / glTF with one named, coloured part per label "
+    "(Blender, three.js, model viewers), or one file per label or segment.",
     {"per-label", "per-segment", "no-unlabelled"}, runExport);
 PARTSCOPE_CLI_COMMAND("compare",
                       "compare MESH LABELS REFERENCE [--match auto|names|best] [--differences-out FILE] [--json]",

@@ -84,8 +84,8 @@ LabelDocument::LoadedMesh readMeshAndLabels(const QString& path, const RunContro
 // The export choice `mode` (an index into MainWindow::exportModes()) as options.
 ExportOptions exportOptionsFor(int mode) {
   ExportOptions o;
-  o.mode = mode <= 1 ? ExportMode::Whole : (mode == 2 ? ExportMode::PerLabel : ExportMode::PerSegment);
-  o.format = mode == 1 ? MeshFormat::Obj : MeshFormat::Ply;
+  o.mode = mode <= 1 || mode == 4 ? ExportMode::Whole : (mode == 2 ? ExportMode::PerLabel : ExportMode::PerSegment);
+  o.format = mode == 1 ? MeshFormat::Obj : mode == 4 ? MeshFormat::Glb : MeshFormat::Ply;
   return o;
 }
 }  // namespace
@@ -333,8 +333,8 @@ void MainWindow::buildActions() {
 void MainWindow::buildFileMenu() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->addAction(tr("&Open mesh..."), QKeySequence::Open, this, [this] {
-    const QString p =
-        QFileDialog::getOpenFileName(this, tr("Open mesh"), m_lastDir, tr("Meshes (*.off *.obj *.ply *.stl)"));
+    const QString p = QFileDialog::getOpenFileName(this, tr("Open mesh"), m_lastDir,
+                                                   tr("Meshes (*.off *.obj *.ply *.stl *.gltf *.glb)"));
     if (!p.isEmpty() && maybeSave()) openMeshInBackground(p);
   });
   file->addAction(tr("Open &folder..."), this, [this] {
@@ -763,7 +763,7 @@ void MainWindow::buildToolsMenu() {
       return;
     }
     const QString p = QFileDialog::getOpenFileName(this, tr("Shape to match with"), m_lastDir,
-                                                   tr("Meshes (*.off *.obj *.ply *.stl);;All files (*)"));
+                                                   tr("Meshes (*.off *.obj *.ply *.stl *.gltf *.glb);;All files (*)"));
     if (!p.isEmpty()) matchWithShape(p);
   });
   toolsMenu->addAction(tr("P&art correspondence with another shape (model)..."), this, [this] {
@@ -775,8 +775,9 @@ void MainWindow::buildToolsMenu() {
         QFileDialog::getOpenFileName(this, tr("Trained model"), m_lastModel.isEmpty() ? m_lastDir : m_lastModel,
                                      tr("PartScope models (*.model);;All files (*)"));
     if (model.isEmpty()) return;
-    const QString other = QFileDialog::getOpenFileName(this, tr("Shape to put in correspondence with"), shapesFolder(),
-                                                       tr("Meshes (*.off *.obj *.ply *.stl);;All files (*)"));
+    const QString other =
+        QFileDialog::getOpenFileName(this, tr("Shape to put in correspondence with"), shapesFolder(),
+                                     tr("Meshes (*.off *.obj *.ply *.stl *.gltf *.glb);;All files (*)"));
     if (!other.isEmpty()) partCorrespondence(model, other);
   });
   toolsMenu->addAction(tr("Com&pare with labels..."), this, [this] {
@@ -946,7 +947,8 @@ bool MainWindow::loadVocabulary(const QString& path) {
 
 QStringList MainWindow::exportModes() {
   return {tr("Whole mesh (PLY, colour and label per face)"), tr("Whole mesh (OBJ, one group per label)"),
-          tr("One PLY per label"), tr("One PLY per segment")};
+          tr("One PLY per label"), tr("One PLY per segment"),
+          tr("Whole mesh (glTF .glb, one named and coloured part per label)")};
 }
 
 int MainWindow::exportSegmented(const QString& dir, int mode) {

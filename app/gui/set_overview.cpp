@@ -427,7 +427,7 @@ int runContactSheet(const QString& folder, const QString& labelsFolder, bool mat
   if (matchTruth && labelsFolder.isEmpty()) return fail("--match-truth goes with --labels-from");
   try {
     OverviewInput input = loadOverviewInput(folder, labelsFolder, matchTruth);
-    if (input.set.shapes.empty()) return fail(folder + ": no meshes (.off .obj .ply .stl) in this folder");
+    if (input.set.shapes.empty()) return fail(folder + ": no meshes (.off .obj .ply .stl .gltf .glb) in this folder");
     const QString source = input.source;
     OverviewSheet sheet = renderOverviewInput(std::move(input), tile);
     if (!savePngAtomically(composeContactSheet(sheet, columns), out)) return fail("cannot write " + out);

@@ -23,6 +23,7 @@ void writeOff(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& optio
 void writeObj(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& options);
 void writePly(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& options);
 void writeStl(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& options);
+void writeGltf(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& options, bool binary);
 
 void checkClaimedCount(std::uint64_t count, std::size_t bytesLeft, std::size_t minBytesPerElement,
                        std::string_view what, const std::string& fileName) {
@@ -46,7 +47,9 @@ MeshFormat meshFormatFromPath(const std::filesystem::path& path) {
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".ply") return MeshFormat::Ply;
   if (ext == ".stl") return MeshFormat::Stl;
-  throw IoError(path.string(), "unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)");
+  if (ext == ".gltf") return MeshFormat::Gltf;
+  if (ext == ".glb") return MeshFormat::Glb;
+  throw IoError(path.string(), "unknown mesh format '" + ext + "' (expected .off, .obj, .ply, .stl, .gltf or .glb)");
 }
 
 std::string_view meshFormatName(MeshFormat format) {
@@ -59,6 +62,10 @@ std::string_view meshFormatName(MeshFormat format) {
       return "ply";
     case MeshFormat::Stl:
       return "stl";
+    case MeshFormat::Gltf:
+      return "gltf";
+    case MeshFormat::Glb:
+      return "glb";
   }
   return "?";
 }
@@ -74,6 +81,9 @@ PolygonSoup parseMeshBuffer(std::string_view data, MeshFormat format, const std:
       return parsePly(data, fileName);
     case MeshFormat::Stl:
       return parseStl(data, fileName, options.stlWeldTolerance);
+    case MeshFormat::Gltf:
+    case MeshFormat::Glb:
+      return parseGltf(data, fileName, nullptr);
   }
   throw IoError(fileName, "unknown format");
 }
@@ -127,7 +137,12 @@ MeshFile readMeshFile(const std::filesystem::path& path, const MeshReadOptions& 
   PolygonSoup soup;
   {
     const FileBytes bytes(path);
-    soup = parseMeshBuffer(bytes.view(), format, path.string(), options);
+    if (format == MeshFormat::Gltf || format == MeshFormat::Glb) {
+      const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
+      soup = parseGltf(bytes.view(), path.string(), &folder);  // may read a .bin beside it
+    } else {
+      soup = parseMeshBuffer(bytes.view(), format, path.string(), options);
+    }
   }
   MeshFile file;
   file.format = format;
@@ -169,6 +184,10 @@ void writeFormat(std::ostream& out, const Mesh& mesh, MeshFormat format, const M
       return;
     case MeshFormat::Stl:
       detail::writeStl(out, mesh, options);
+      return;
+    case MeshFormat::Gltf:
+    case MeshFormat::Glb:
+      detail::writeGltf(out, mesh, options, format == MeshFormat::Glb);
       return;
   }
 }

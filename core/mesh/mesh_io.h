@@ -1,9 +1,9 @@
 #pragma once
 // Mesh readers and writers: OFF, OBJ, PLY (ASCII, binary little/big endian), STL (ASCII,
-// binary). Readers keep the file's polygon order exactly; polygons are fan-triangulated with a
-// map back (Mesh::faceToPolygon). Per-face data the file carries (PLY label/colour properties, OBJ
-// groups) is kept. Every malformed input is an IoError naming the file and line/byte; counts in a
-// header are checked against the file size before anything is allocated.
+// binary), glTF 2.0 (.gltf, .glb; io_gltf.cpp says what is read and written). Readers keep the file's polygon order
+// exactly; polygons are fan-triangulated with a map back (Mesh::faceToPolygon). Per-face data the file carries (PLY
+// label/colour properties, OBJ groups) is kept. Every malformed input is an IoError naming the file and line/byte;
+// counts in a header are checked against the file size before anything is allocated.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -15,7 +15,7 @@
 
 namespace partscope {
 
-enum class MeshFormat { Off, Obj, Ply, Stl };
+enum class MeshFormat { Off, Obj, Ply, Stl, Gltf, Glb };  // Gltf: JSON with the buffer embedded; Glb: binary
 
 // Format from the file extension (case-insensitive). Throws IoError for an unknown extension.
 MeshFormat meshFormatFromPath(const std::filesystem::path& path);
@@ -31,8 +31,8 @@ struct MeshReadOptions {
 struct MeshFile {
   Mesh mesh;
   MeshFormat format = MeshFormat::Off;
-  std::vector<int> polygonLabels;       // empty, or per polygon (-1 = none): PLY label, OBJ group
-  std::vector<std::string> labelNames;  // names of label ids, when the file has them (OBJ)
+  std::vector<int> polygonLabels;       // empty, or per polygon (-1 = none): PLY label, OBJ group, glTF material
+  std::vector<std::string> labelNames;  // names of label ids, when the file has them (OBJ, glTF)
   std::vector<Rgb> polygonColours;      // empty, or per polygon
   std::vector<Rgb> vertexColours;       // empty, or per vertex
   std::vector<int> vertexLabels;        // empty, or per vertex (-1 = none): a PLY vertex 'label' property
@@ -47,6 +47,9 @@ PolygonSoup parsePly(std::string_view data, const std::string& fileName);
 PolygonSoup parsePlyPoints(std::string_view data, const std::string& fileName,
                            std::vector<std::string>* comments = nullptr);
 PolygonSoup parseStl(std::string_view data, const std::string& fileName, double weldTolerance = 0.0);
+// glTF 2.0, JSON or binary (told apart by the "glTF" magic). External files (a .gltf's .bin) are read from
+// inside baseDir only; with baseDir null (an in-memory buffer) a file that needs one is an IoError.
+PolygonSoup parseGltf(std::string_view data, const std::string& fileName, const std::filesystem::path* baseDir);
 // Whether a PLY header (the start of a file, up to end_header) declares a per-face label property
 // ("label" or "segment"): such a file beside a mesh of the same name is that mesh's label file. A
 // malformed or incomplete header gives false. Threading: pure.
@@ -61,9 +64,9 @@ Mesh readMesh(const std::filesystem::path& path, const MeshReadOptions& options 
 struct MeshWriteOptions {
   std::optional<MeshFormat> format;                      // default: from the extension
   bool binary = true;                                    // PLY/STL: binary little endian; false = ASCII
-  const std::vector<int>* faceLabels = nullptr;          // per face; PLY 'label' property, OBJ groups
-  const std::vector<std::string>* labelNames = nullptr;  // OBJ group names (label id -> name)
-  const std::vector<Rgb>* faceColours = nullptr;         // per face; PLY red/green/blue, OFF colours
+  const std::vector<int>* faceLabels = nullptr;          // per face; PLY 'label' property, OBJ groups, glTF materials
+  const std::vector<std::string>* labelNames = nullptr;  // OBJ group and glTF material names (label id -> name)
+  const std::vector<Rgb>* faceColours = nullptr;         // per face; PLY red/green/blue, OFF colours, glTF (per label)
   const std::vector<int>* vertexLabels = nullptr;        // per vertex; PLY vertex 'label' property
   int precision = 17;                                    // significant digits for text coordinates (17 = exact)
 };

@@ -59,12 +59,12 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
   for (const auto& e : fs::directory_iterator(folder, ec)) {
     if (!e.is_regular_file()) continue;
     const std::string ext = lowerExtension(e.path());
-    if (ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply") {
+    if (ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".gltf" || ext == ".glb") {
       // A .ply with per-face labels next to a mesh of the same stem is that mesh's label file, not a
       // shape. A .ply without labels is a mesh: it is listed, and sameStemProblem reports the clash.
       if (ext == ".ply") {
         bool beside = false;
-        for (const char* other : {".off", ".obj", ".stl"}) {
+        for (const char* other : {".off", ".obj", ".stl", ".gltf", ".glb"}) {
           fs::path p = e.path();
           p.replace_extension(other);
           if (fs::exists(p, ec)) beside = true;

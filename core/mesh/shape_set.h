@@ -49,7 +49,7 @@ struct ShapeSet {
 // (the first that exists), in the mesh's folder.
 std::optional<std::filesystem::path> findLabelFile(const std::filesystem::path& meshPath);
 
-// Meshes (.off .obj .ply .stl) directly in folder. Throws IoError when folder is not a folder.
+// Meshes (.off .obj .ply .stl .gltf .glb) directly in folder. Throws IoError when folder is not a folder.
 std::vector<std::filesystem::path> listMeshFiles(const std::filesystem::path& folder);
 
 // Two meshes of one folder with the same stem ("46.off" and "46.obj") would share their label file

@@ -861,20 +861,21 @@ class TestMainWindow : public QObject {
     for (int f = 0; f < doc->mesh()->numFaces(); ++f) (doc->mesh()->faceCentroids()(f, 2) > 0 ? up : low).push_back(f);
     doc->paintFaces(up, 0);
     doc->paintFaces(low, 1);
-    QCOMPARE(MainWindow::exportModes().size(), 4);
-    for (int mode = 0; mode < 4; ++mode) {
+    QCOMPARE(MainWindow::exportModes().size(), 5);
+    for (int mode = 0; mode < 5; ++mode) {
       QTemporaryDir out;
       const int files = w.exportSegmented(out.path(), mode);
       QVERIFY2(files >= 1, qPrintable(MainWindow::exportModes()[mode]));
       QCOMPARE(static_cast<int>(QDir(out.path()).entryList(QDir::Files).size()), files);
-      if (mode <= 1) {
-        const QString path = out.path() + (mode == 0 ? "/export.ply" : "/export.obj");
+      if (mode <= 1 || mode == 4) {
+        const QString path = out.path() + (mode == 0 ? "/export.ply" : mode == 1 ? "/export.obj" : "/export.glb");
         QVERIFY2(QFileInfo::exists(path), qPrintable(QDir(out.path()).entryList().join(", ")));
         const MeshFile back = readMeshFile(path.toStdString());
         QCOMPARE(back.mesh.numFaces(), doc->mesh()->numFaces());
         const Labeling l = labelingFromPolygons(back.mesh, back.polygonLabels, back.labelNames, path.toStdString());
-        if (mode == 0) {
-          QCOMPARE(l.faceLabels, doc->faceLabels());  // the PLY label property keeps the ids
+        if (mode == 0 || mode == 4) {
+          QCOMPARE(l.faceLabels, doc->faceLabels());  // the PLY label property, the glTF materials keep the ids
+          if (mode == 4) QCOMPARE(l.names, doc->labeling().names);
         } else {
           // OBJ: one group per label, named after it.
           for (int f = 0; f < doc->mesh()->numFaces(); ++f)

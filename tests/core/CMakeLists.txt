@@ -50,3 +50,5 @@ set_target_properties(test_decimation PROPERTIES AUTOMOC ON)
 # Bilateral maps (thesis chapter 5).
 partscope_add_test(test_partial SOURCES test_partial.cpp LABELS core partial)
 set_target_properties(test_partial PROPERTIES AUTOMOC ON)
+partscope_add_test(test_gltf SOURCES test_gltf.cpp LABELS core io)
+set_target_properties(test_gltf PROPERTIES AUTOMOC ON)

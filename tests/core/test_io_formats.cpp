@@ -178,6 +178,8 @@ class TestIoFormats : public QObject {
     QTest::newRow("ply-binary") << MeshFormat::Ply << true << true << true;
     QTest::newRow("stl-ascii") << MeshFormat::Stl << false << true << false;
     QTest::newRow("stl-binary") << MeshFormat::Stl << true << false << false;  // float32 on disk
+    QTest::newRow("gltf") << MeshFormat::Gltf << false << false << true;       // float32, labels as materials
+    QTest::newRow("glb") << MeshFormat::Glb << true << false << true;
   }
   void roundTripSynthetic() {
     QFETCH(MeshFormat, format);
@@ -212,6 +214,7 @@ class TestIoFormats : public QObject {
         QCOMPARE(soup.labelNames[0], std::string("body"));
         QCOMPARE(soup.labelNames[1], std::string("wing_one"));  // whitespace cannot be in a group name
       }
+      if (format == MeshFormat::Gltf || format == MeshFormat::Glb) QCOMPARE(soup.labelNames, names);  // kept as is
     } else {
       QVERIFY(soup.polygonLabels.empty());
     }
@@ -243,6 +246,8 @@ class TestIoFormats : public QObject {
     QTest::newRow("ply-binary") << "x.ply" << true << true;
     QTest::newRow("stl-ascii") << "x.stl" << false << false;
     QTest::newRow("stl-binary") << "x.stl" << true << false;
+    QTest::newRow("gltf") << "x.gltf" << false << true;
+    QTest::newRow("glb") << "x.glb" << true << true;
   }
   void roundTripLabelledDb() {
     PARTSCOPE_REQUIRE_SHARED_DATA();
@@ -261,13 +266,14 @@ class TestIoFormats : public QObject {
     o.labelNames = &labels.names;
     writeMesh(out, mesh, o);
     const MeshFile back = readMeshFile(out);
-    // labeledDb coordinates have 6 decimals: binary STL's float32 keeps them to ~1e-7.
-    compareCorners(mesh, back.mesh, binary && file.endsWith(".stl") ? 1e-6 : 0.0);
+    // labeledDb coordinates have 6 decimals: the float32 of binary STL and glTF keeps them to ~1e-7.
+    const bool float32 = (binary && file.endsWith(".stl")) || file.endsWith(".gltf") || file.endsWith(".glb");
+    compareCorners(mesh, back.mesh, float32 ? 1e-6 : 0.0);
     if (!file.endsWith(".stl")) QCOMPARE(back.mesh.numVertices(), mesh.numVertices());
     if (keepsLabels) {
       const Labeling l2 = labelingFromPolygons(back.mesh, back.polygonLabels, back.labelNames, out.string());
       QCOMPARE(l2.faceLabels, labels.faceLabels);
-      if (file.endsWith(".obj")) QCOMPARE(l2.names, labels.names);
+      if (file.endsWith(".obj") || file.endsWith(".gltf") || file.endsWith(".glb")) QCOMPARE(l2.names, labels.names);
     }
   }
 
@@ -676,7 +682,7 @@ class TestIoFormats : public QObject {
     const fs::path corpus = test::testData().parent_path().parent_path() / "fuzz" / "corpus";
     if (!fs::is_directory(corpus)) QSKIP("fuzz/corpus not found");
     int files = 0;
-    for (const char* format : {"off", "obj", "ply", "stl"}) {
+    for (const char* format : {"off", "obj", "ply", "stl", "gltf"}) {
       for (const auto& e : fs::directory_iterator(corpus / format)) {
         const std::string data = slurp(e.path());
         const MeshFormat f = meshFormatFromPath(fs::path(std::string("x.") + format));

@@ -6,3 +6,5 @@ foreach(scale 1.25 1.5 2)
   set_tests_properties(test_mesh_view_scale_${scale} PROPERTIES LABELS "gui" TIMEOUT 600 RESOURCE_LOCK x_display
                        ENVIRONMENT "QT_SCALE_FACTOR=${scale}")
 endforeach()
+# The glTF files PartScope writes, read back by VTK's own glTF reader (an independent implementation).
+partscope_add_test(test_gltf_vtk SOURCES test_gltf_vtk.cpp LABELS gui io LIBS VTK::IOGeometry VTK::CommonDataModel)
