@@ -3,7 +3,7 @@
 // Reading: the triangles of the default scene (else scene 0; a file without scenes: every mesh once),
 // each node's transform (matrix, or translation * rotation * scale, composed down the tree) applied
 // to its positions. Primitives in mode TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN become triangles
-// in the file's order (primitives in order, nodes depth-first); points and lines are skipped.
+// in the file's order (primitives in order, nodes depth-first); points and lines add vertices only.
 // Primitives of one node that share a POSITION accessor share vertices (so parts written as one
 // primitive per label stay joined). Labels: a primitive's material name is its label (ids in the
 // order of the materials array, equal names one label); primitives without a named material are
@@ -235,8 +235,7 @@ class SoupBuilder {
   }
 
   PolygonSoup finish() {
-    if (m_soup.numPolygons() == 0)
-      throw IoError(m_file, "glTF: the scene has no triangles (only points or lines, or no meshes)");
+    if (m_soup.numVertices() == 0) throw IoError(m_file, "glTF: the scene has no mesh with positions");
     restoreFaceOrder();
     // A file without a labelled triangle has no labels (not a labeling with every face unlabelled).
     if (std::none_of(m_soup.polygonLabels.begin(), m_soup.polygonLabels.end(), [](int l) { return l >= 0; })) {
@@ -272,8 +271,10 @@ class SoupBuilder {
       const tinygltf::Primitive& prim = mesh.primitives[p];
       const std::string what = "mesh " + std::to_string(meshIndex) + " primitive " + std::to_string(p);
       const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-      if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP && mode != TINYGLTF_MODE_TRIANGLE_FAN)
-        continue;  // points and lines carry no faces
+      // Points and lines carry no faces; their positions are still vertices (a point cloud reads as
+      // vertices without faces, as a PLY without faces does).
+      const bool faces =
+          mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN;
       const auto pos = prim.attributes.find("POSITION");
       if (pos == prim.attributes.end()) throw IoError(m_file, "glTF: " + what + " has no POSITION");
       const int posIndex = pos->second;
@@ -299,6 +300,7 @@ class SoupBuilder {
           m_soup.addVertex(v.x(), v.y(), v.z());
         }
       }
+      if (!faces) continue;
       const std::uint32_t base = slot->second;
       std::vector<std::uint32_t> idx;
       if (prim.indices >= 0) {
@@ -544,6 +546,12 @@ void writeGltf(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& opti
     tinygltf::Value::Object extras;
     extras["partscope_face_order"] = tinygltf::Value(addIndexAccessor(model, order, 0));
     shape.extras = tinygltf::Value(extras);
+  }
+  if (mesh.numFaces() == 0) {  // vertices only: a point cloud, so the positions are part of the scene
+    tinygltf::Primitive p;
+    p.attributes["POSITION"] = 0;
+    p.mode = TINYGLTF_MODE_POINTS;
+    shape.primitives.push_back(p);
   }
   model.meshes.push_back(shape);
   tinygltf::Node node;

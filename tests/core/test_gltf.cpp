@@ -167,6 +167,13 @@ class TestGltf : public QObject {
     const PolygonSoup noScene = parseGltf(glb(flat, sceneBinary()), "flat.glb", nullptr);
     QCOMPARE(noScene.numPolygons(), std::size_t{9});
     QVERIFY(near(position(noScene, 6), {1, 0, 0}));
+    // Points only: the positions as vertices without faces (a point cloud), as from a PLY without faces.
+    json points = sceneJson();
+    points["meshes"][0]["primitives"] = json::array({{{"attributes", {{"POSITION", 0}}}, {"mode", 0}}});
+    points["meshes"][1]["primitives"] = points["meshes"][0]["primitives"];
+    const PolygonSoup cloud = parseGltf(glb(points, sceneBinary()), "points.glb", nullptr);
+    QCOMPARE(cloud.numPolygons(), std::size_t{0});
+    QCOMPARE(cloud.numVertices(), std::size_t{10});
     // No named material anywhere: no labels at all.
     json plain = sceneJson();
     plain["materials"] = json::array({json::object(), json::object(), json::object(), json::object()});
@@ -239,8 +246,8 @@ class TestGltf : public QObject {
                                     << "node 5 does not exist";
     QTest::newRow("a missing material") << "material"
                                         << "material that does not exist";
-    QTest::newRow("points only") << "points"
-                                 << "has no triangles";
+    QTest::newRow("no mesh") << "nomesh"
+                             << "has no mesh with positions";
     QTest::newRow("an infinite transform") << "infinite"
                                            << "not finite";
     QTest::newRow("a face order of the wrong size") << "ordersize"
@@ -272,10 +279,7 @@ class TestGltf : public QObject {
     if (change == "missingnode") doc["nodes"][1]["children"] = {5};
     if (change == "indicesmissing") doc["meshes"][1]["primitives"][0]["indices"] = 9;
     if (change == "material") doc["meshes"][1]["primitives"][0]["material"] = 9;
-    if (change == "points") {
-      doc["meshes"][0]["primitives"] = json::array({{{"attributes", {{"POSITION", 0}}}, {"mode", 0}}});
-      doc["meshes"][1]["primitives"] = doc["meshes"][0]["primitives"];
-    }
+    if (change == "nomesh") doc["nodes"] = json::array({json::object(), json::object()});
     if (change == "infinite") {
       doc["nodes"][1]["scale"] = {1e308, 1e308, 1e308};
       doc["nodes"][1]["translation"] = {1e308, 0, 0};
@@ -342,6 +346,11 @@ class TestGltf : public QObject {
     QVERIFY(!plainDoc["meshes"][0].contains("extras"));
     QVERIFY(plainDoc["buffers"][0]["uri"].get<std::string>().rfind("data:", 0) == 0);  // one file
     QVERIFY(parseGltf(plain, "plain.gltf", nullptr).polygonLabels.empty());
+    // Vertices without faces (a point cloud read from a PLY) are written as points and read back.
+    const Mesh cloud(mesh.vertices(), Mesh::Faces(0, 3), {}, "cloud");
+    const PolygonSoup points = parseGltf(writeMeshToString(cloud, MeshFormat::Glb, {}), "cloud.glb", nullptr);
+    QCOMPARE(points.numVertices(), static_cast<std::size_t>(mesh.numVertices()));
+    QCOMPARE(points.numPolygons(), std::size_t{0});
   }
 
   // Every prefix of a .glb parses or throws IoError; none but the whole file parses.
