@@ -875,7 +875,14 @@ class TestMainWindow : public QObject {
         const Labeling l = labelingFromPolygons(back.mesh, back.polygonLabels, back.labelNames, path.toStdString());
         if (mode == 0 || mode == 4) {
           QCOMPARE(l.faceLabels, doc->faceLabels());  // the PLY label property, the glTF materials keep the ids
-          if (mode == 4) QCOMPARE(l.names, doc->labeling().names);
+          if (mode == 4) {
+            QCOMPARE(l.names, doc->labeling().names);
+            // The app opens the glTF with its labels (no label file beside it).
+            MainWindow other;
+            other.openMeshNow(path);
+            QCOMPARE(other.document()->faceLabels(), doc->faceLabels());
+            QCOMPARE(other.document()->labeling().names, doc->labeling().names);
+          }
         } else {
           // OBJ: one group per label, named after it.
           for (int f = 0; f < doc->mesh()->numFaces(); ++f)
