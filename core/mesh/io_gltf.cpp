@@ -4,6 +4,8 @@
 // each node's transform (matrix, or translation * rotation * scale, composed down the tree) applied
 // to its positions. Primitives in mode TRIANGLES, TRIANGLE_STRIP or TRIANGLE_FAN become triangles
 // in the file's order (primitives in order, nodes depth-first); points and lines add vertices only.
+// Positions are floats, or bytes or shorts as KHR_mesh_quantization allows (what gltfpack writes);
+// compressed geometry (Draco, meshopt) is refused by name.
 // Primitives of one node that share a POSITION accessor share vertices (so parts written as one
 // primitive per label stay joined). Labels: a primitive's material name is its label (ids in the
 // order of the materials array, equal names one label); primitives without a named material are
@@ -29,6 +31,9 @@
 #include <ostream>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -181,6 +186,71 @@ std::vector<std::uint32_t> readIndices(const tinygltf::Model& model, int index, 
   return out;
 }
 
+// POSITION components: float, or the integer types KHR_mesh_quantization allows (gltfpack writes
+// unsigned shorts and moves the dequantization into the node's transform), normalized or not.
+std::size_t positionComponentSize(int componentType) {
+  switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return 4;
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return 1;
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return 2;
+    default:
+      return 0;
+  }
+}
+double positionComponent(const unsigned char* p, int componentType, bool normalized) {
+  switch (componentType) {
+    case TINYGLTF_COMPONENT_TYPE_FLOAT: {
+      float x;
+      std::memcpy(&x, p, 4);
+      return x;
+    }
+    case TINYGLTF_COMPONENT_TYPE_BYTE: {
+      const auto x = static_cast<std::int8_t>(p[0]);
+      return normalized ? std::max(x / 127.0, -1.0) : x;
+    }
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return normalized ? p[0] / 255.0 : p[0];
+    case TINYGLTF_COMPONENT_TYPE_SHORT: {
+      std::int16_t x;
+      std::memcpy(&x, p, 2);
+      return normalized ? std::max(x / 32767.0, -1.0) : x;
+    }
+    default: {  // unsigned short
+      std::uint16_t x;
+      std::memcpy(&x, p, 2);
+      return normalized ? x / 65535.0 : x;
+    }
+  }
+}
+
+// Compressed geometry (Draco, meshopt) is not decoded: said by name before tinygltf reports a
+// buffer that does not add up. Reads only the top-level "extensionsRequired" of the JSON.
+void refuseCompressedGeometry(std::string_view data, const std::string& fileName) {
+  std::string_view text = data;
+  if (data.size() >= 20 && std::memcmp(data.data(), "glTF", 4) == 0) {
+    std::uint32_t length;
+    std::memcpy(&length, data.data() + 12, 4);
+    if (length > data.size() - 20) return;  // tinygltf says what is wrong with the container
+    text = data.substr(20, length);
+  }
+  if (text.find("extensionsRequired") == std::string_view::npos) return;  // the usual case: no second parse
+  const nlohmann::json doc = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+  if (!doc.is_object() || !doc.contains("extensionsRequired") || !doc["extensionsRequired"].is_array()) return;
+  for (const auto& e : doc["extensionsRequired"]) {
+    if (!e.is_string()) continue;
+    const std::string name = e.get<std::string>();
+    if (name == "KHR_draco_mesh_compression" || name == "EXT_meshopt_compression" || name == "KHR_meshopt_compression")
+      throw IoError(fileName, "glTF: the geometry is compressed (" + name +
+                                  "), which PartScope does not decode; write the file without compression "
+                                  "(gltfpack without -c, or Blender's glTF export with compression off)");
+  }
+}
+
 Eigen::Affine3d nodeTransform(const tinygltf::Node& node, const std::string& fileName, int index) {
   Eigen::Affine3d t = Eigen::Affine3d::Identity();
   if (node.matrix.size() == 16) {
@@ -281,18 +351,22 @@ class SoupBuilder {
       if (posIndex < 0 || static_cast<std::size_t>(posIndex) >= m_model.accessors.size())
         throw IoError(m_file, "glTF: " + what + " has a POSITION accessor that does not exist");
       const tinygltf::Accessor& pa = m_model.accessors[static_cast<std::size_t>(posIndex)];
-      if (pa.type != TINYGLTF_TYPE_VEC3 || pa.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-        throw IoError(m_file,
-                      "glTF: " + what + " has positions that are not float triples (quantized positions are not read)");
-      const AccessorView positions = viewAccessor(m_model, posIndex, 12, what + " POSITION", m_file);
+      const std::size_t componentSize = positionComponentSize(pa.componentType);
+      if (pa.type != TINYGLTF_TYPE_VEC3 || componentSize == 0)
+        throw IoError(
+            m_file,
+            "glTF: " + what + " has positions that are not triples of floats, bytes or shorts (KHR_mesh_quantization)");
+      const AccessorView positions = viewAccessor(m_model, posIndex, 3 * componentSize, what + " POSITION", m_file);
       auto [slot, added] = firstVertex.emplace(posIndex, static_cast<std::uint32_t>(m_soup.numVertices()));
       if (added) {
         if (m_soup.numVertices() + positions.count > std::numeric_limits<std::uint32_t>::max())
           throw IoError(m_file, "glTF: more than 2^32 vertices");
         for (std::size_t k = 0; k < positions.count; ++k) {
-          float xyz[3];
-          std::memcpy(xyz, positions.data + k * positions.stride, 12);
-          const Eigen::Vector3d v = t * Eigen::Vector3d(xyz[0], xyz[1], xyz[2]);
+          const unsigned char* e = positions.data + k * positions.stride;
+          const Eigen::Vector3d v =
+              t * Eigen::Vector3d(positionComponent(e, pa.componentType, pa.normalized),
+                                  positionComponent(e + componentSize, pa.componentType, pa.normalized),
+                                  positionComponent(e + 2 * componentSize, pa.componentType, pa.normalized));
           if (!v.allFinite())
             throw IoError(m_file,
                           "glTF: " + what + " vertex " + std::to_string(k) + " is not finite" +
@@ -425,6 +499,7 @@ int addIndexAccessor(tinygltf::Model& model, const std::vector<std::uint32_t>& v
 }  // namespace
 
 PolygonSoup parseGltf(std::string_view data, const std::string& fileName, const fs::path* baseDir) {
+  refuseCompressedGeometry(data, fileName);
   tinygltf::TinyGLTF loader;
   FileAccess access;
   access.baseDir = baseDir;
@@ -511,7 +586,9 @@ void writeGltf(std::ostream& out, const Mesh& mesh, const MeshWriteOptions& opti
   if (labels) {
     for (int l = 0; l < numLabels; ++l) {
       const auto& g = groups[static_cast<std::size_t>(l)];
-      Rgb colour{180, 180, 180};
+      // Without colours, the default palette's: distinct materials, which tools that merge equal
+      // materials (gltfpack does, names aside) keep apart.
+      Rgb colour = defaultLabelColour(l);
       if (options.faceColours && !g.empty()) colour = (*options.faceColours)[g.front()];
       std::string name = options.labelNames && static_cast<std::size_t>(l) < options.labelNames->size()
                              ? (*options.labelNames)[static_cast<std::size_t>(l)]

@@ -6,13 +6,16 @@ primitive per label). Per shape, the .glb is compared with the original (partsco
 components, label names, faces per label and area per label (glTF stores float32 positions, so areas may differ in
 the 7th digit). Then the .glb is converted back (partscope-cli convert X.glb X.off --labels-out X.json) and its labels
 are compared face by face with the ground truth on the original mesh (partscope-cli compare --match names): 100%
-agreement means every face came back in its place with its label. Prints one line per class and the totals; writes
+agreement means every face came back in its place with its label. Last, when gltfpack is installed, the .glb is
+optimised by another tool (gltfpack: triangles reordered, vertices split per part, positions quantized to 14 bits)
+and read back: the same label names and faces per label, and the largest relative change of a label's area. Prints one line per class and the totals; writes
 nothing outside a temporary folder.
 
 Run from the repository root: python3 docs/results_gltf/round_trip.py
 """
 import json
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -32,7 +35,9 @@ def cli(*args):
 def main():
     if not os.path.isdir(DATA):
         sys.exit(f"{DATA} not found")
-    shapes = same = agree = 0
+    shapes = same = agree = packed_same = 0
+    worst_packed = 0.0
+    gltfpack = shutil.which("gltfpack")
     worst_area = 0.0
     export_seconds = 0.0
     faces_total = 0
@@ -73,6 +78,19 @@ def main():
                 c = json.loads(cli("compare", mesh, labels, truth, "--match", "names", "--json"))
                 if c["differing_faces"] == 0 and abs(c["agreement"] - 100.0) < 1e-9:
                     cls_agree += 1
+                if gltfpack:
+                    packed = os.path.join(out, name + "_packed.glb")
+                    r = subprocess.run([gltfpack, "-i", glb, "-o", packed], capture_output=True, text=True)
+                    if r.returncode != 0:
+                        sys.exit(f"gltfpack {glb}: {r.stderr}")
+                    p = json.loads(cli("info", packed, "--json"))
+                    lp = {l["name"]: l for l in p["labels"]}
+                    pok = p["faces"] == a["faces"] and lp.keys() == la.keys()
+                    for n in la:
+                        if n in lp:
+                            pok = pok and lp[n]["faces"] == la[n]["faces"]
+                            worst_packed = max(worst_packed, abs(lp[n]["area"] - la[n]["area"]) / la[n]["area"])
+                    packed_same += pok
                 cls_same += ok
                 faces_total += a["faces"]
             shapes += len(names)
@@ -82,6 +100,9 @@ def main():
                   f"areas; {cls_agree:3d} with every face's label back in its place")
     print(f"total {shapes} shapes ({faces_total} faces): {same} same, {agree} with 100% agreement after "
           f"glb -> off; largest relative area change of a label {worst_area:.2e}")
+    if gltfpack:
+        print(f"after gltfpack: {packed_same} of {shapes} with the same label names and faces per label; largest "
+              f"relative area change of a label {worst_packed:.2e}")
     print(f"export --format glb of the 12 folders: {export_seconds:.1f} s, process starts included; "
           f".glb files {bytes_glb / 1e6:.1f} MB against {bytes_off / 1e6:.1f} MB of OFF")
 

@@ -3,6 +3,8 @@
 // material names), external buffers beside a .gltf and the paths it refuses, one error per broken
 // part of a file, every prefix of a .glb, and the writer's face order and materials. The writer's
 // round trips through every format are in test_io_formats.
+#include <QProcess>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
@@ -182,6 +184,105 @@ class TestGltf : public QObject {
     QVERIFY(unlabelled.labelNames.empty());
   }
 
+  // Positions as integers (KHR_mesh_quantization): unsigned shorts that the node scales back, as gltfpack
+  // writes them, and normalized signed bytes (127 is 1, -128 is clamped to -1).
+  void quantizedPositions() {
+    auto scene = [](int componentType, bool normalized, int stride, const std::string& positions, json node) {
+      const std::size_t viewLength = positions.size();
+      std::string bin = positions;
+      for (std::uint8_t i : {0, 1, 2, 0, 2, 3}) put(bin, i);
+      json doc = {{"asset", {{"version", "2.0"}}},
+                  {"extensionsUsed", {"KHR_mesh_quantization"}},
+                  {"extensionsRequired", {"KHR_mesh_quantization"}},
+                  {"scene", 0},
+                  {"scenes", {{{"nodes", {0}}}}},
+                  {"nodes", {node}},
+                  {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}}}, {"indices", 1}}}}}}},
+                  {"accessors",
+                   {{{"bufferView", 0},
+                     {"componentType", componentType},
+                     {"normalized", normalized},
+                     {"count", 5},
+                     {"type", "VEC3"}},
+                    {{"bufferView", 1}, {"componentType", 5121}, {"count", 6}, {"type", "SCALAR"}}}},
+                  {"bufferViews",
+                   {{{"buffer", 0}, {"byteOffset", 0}, {"byteLength", viewLength}, {"byteStride", stride}},
+                    {{"buffer", 0}, {"byteOffset", viewLength}, {"byteLength", 6}}}},
+                  {"buffers", {{{"byteLength", bin.size()}}}}};
+      return parseGltf(glb(doc, bin), "quantized.glb", nullptr);
+    };
+    std::string shorts;
+    for (const auto& v : {std::array<int, 3>{0, 0, 0}, {1000, 0, 0}, {1000, 1000, 0}, {0, 1000, 0}, {500, 500, 1000}}) {
+      for (int x : v) put<std::uint16_t>(shorts, static_cast<std::uint16_t>(x));
+      put<std::uint16_t>(shorts, 0);  // each element padded to 8 bytes, as the extension asks
+    }
+    const PolygonSoup a = scene(5123, false, 8, shorts, {{"mesh", 0}, {"scale", {0.001, 0.001, 0.001}}});
+    QCOMPARE(a.numPolygons(), std::size_t{2});
+    QVERIFY((position(a, 1) - Eigen::Vector3d(1, 0, 0)).norm() < 1e-9);
+    QVERIFY((position(a, 4) - Eigen::Vector3d(0.5, 0.5, 1)).norm() < 1e-9);
+    std::string bytes;
+    for (const auto& v : {std::array<int, 3>{0, 0, 0}, {127, 0, 0}, {127, 127, 0}, {0, 127, 0}, {-128, 64, 127}}) {
+      for (int x : v) put<std::int8_t>(bytes, static_cast<std::int8_t>(x));
+      put<std::int8_t>(bytes, 0);
+    }
+    const PolygonSoup b = scene(5120, true, 4, bytes, {{"mesh", 0}});
+    QVERIFY((position(b, 2) - Eigen::Vector3d(1, 1, 0)).norm() < 1e-9);
+    QVERIFY((position(b, 4) - Eigen::Vector3d(-1, 64 / 127.0, 1)).norm() < 1e-9);
+    // Integer types the extension does not allow for positions are refused by name.
+    const QString ints = ioErrorOf([&] { scene(5125, false, 12, std::string(60, '\0'), {{"mesh", 0}}); });
+    QVERIFY2(ints.contains("quantized.glb") && ints.contains("not triples of floats, bytes or shorts"),
+             qPrintable(ints));
+  }
+
+  // A file another tool wrote: gltfpack (Debian's, in cmake/debian-packages.txt) optimises PartScope's .glb of
+  // the example glasses 46: it reorders the triangles, splits the vertices per part and quantizes the
+  // positions to 14 bits. The parts still come back by their material names with their faces; gltfpack -c
+  // (meshopt compression) is refused by name.
+  void readsWhatGltfpackWrites() {
+    const QString gltfpack = QStandardPaths::findExecutable("gltfpack");
+    if (gltfpack.isEmpty()) QSKIP("gltfpack is not installed (apt-get install gltfpack; ./test.sh installs it)");
+    const fs::path meshPath = fs::path(PARTSCOPE_EXAMPLES) / "glasses" / "46.off";
+    const MeshFile in = readMeshFile(meshPath);
+    const Labeling labels = readLabels(fs::path(PARTSCOPE_EXAMPLES) / "glasses" / "46_labels.txt", in.mesh);
+    QTemporaryDir tmp;
+    const fs::path ours = fs::path(tmp.path().toStdString()) / "46.glb";
+    MeshWriteOptions o;
+    o.faceLabels = &labels.faceLabels;
+    o.labelNames = &labels.names;
+    writeMesh(ours, in.mesh, o);
+    auto pack = [&](const QString& out, const QStringList& extra) {
+      QProcess p;
+      p.start(gltfpack, QStringList{"-i", QString::fromStdString(ours.string()), "-o", out} + extra);
+      QVERIFY(p.waitForFinished(60000));
+      QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+    };
+    const QString packed = tmp.filePath("packed.glb");
+    pack(packed, {});
+    if (QTest::currentTestFailed()) return;
+    const MeshFile back = readMeshFile(packed.toStdString());
+    QCOMPARE(back.mesh.numFaces(), in.mesh.numFaces());
+    const Labeling l = labelingFromPolygons(back.mesh, back.polygonLabels, back.labelNames, "packed.glb");
+    QCOMPARE(l.names, labels.names);
+    std::vector<int> before(labels.names.size()), after(labels.names.size());
+    std::vector<double> areaBefore(labels.names.size()), areaAfter(labels.names.size());
+    for (int f = 0; f < in.mesh.numFaces(); ++f) {
+      const auto a = static_cast<std::size_t>(labels.faceLabels[static_cast<std::size_t>(f)]);
+      const auto b = static_cast<std::size_t>(l.faceLabels[static_cast<std::size_t>(f)]);
+      ++before[a], ++after[b];
+      areaBefore[a] += in.mesh.faceAreas()[f];
+      areaAfter[b] += back.mesh.faceAreas()[f];
+    }
+    QCOMPARE(after, before);
+    for (std::size_t k = 0; k < before.size(); ++k)  // 14-bit positions: areas to about 1e-4
+      QVERIFY2(std::abs(areaAfter[k] - areaBefore[k]) < 1e-3 * areaBefore[k],
+               qPrintable(QString("%1: %2 vs %3").arg(k).arg(areaAfter[k]).arg(areaBefore[k])));
+    const QString compressed = tmp.filePath("compressed.glb");
+    pack(compressed, {"-c"});
+    if (QTest::currentTestFailed()) return;
+    const QString what = ioErrorOf([&] { readMeshFile(compressed.toStdString()); });
+    QVERIFY2(what.contains("compressed.glb") && what.contains("EXT_meshopt_compression"), qPrintable(what));
+  }
+
   // A .gltf whose buffer is a file beside it: read from disk, the same scene; never from above its
   // folder, and never for an in-memory buffer.
   void externalBuffers() {
@@ -237,7 +338,7 @@ class TestGltf : public QObject {
     QTest::newRow("no positions") << "noposition"
                                   << "has no POSITION";
     QTest::newRow("integer positions") << "intposition"
-                                       << "not float triples";
+                                       << "not triples of floats, bytes or shorts";
     QTest::newRow("corners not in threes") << "corners"
                                            << "not a multiple of 3";
     QTest::newRow("a cycle of nodes") << "cycle"
@@ -258,6 +359,8 @@ class TestGltf : public QObject {
                                                     << "partscope_face_order (accessor 9) does not exist";
     QTest::newRow("indices that are not there") << "indicesmissing"
                                                 << "indices accessor out of bounds";  // tinygltf checks these
+    QTest::newRow("compressed geometry") << "draco"
+                                         << "compressed (KHR_draco_mesh_compression), which PartScope does not decode";
     QTest::newRow("not JSON") << "notjson"
                               << "glTF";
   }
@@ -279,6 +382,7 @@ class TestGltf : public QObject {
     if (change == "missingnode") doc["nodes"][1]["children"] = {5};
     if (change == "indicesmissing") doc["meshes"][1]["primitives"][0]["indices"] = 9;
     if (change == "material") doc["meshes"][1]["primitives"][0]["material"] = 9;
+    if (change == "draco") doc["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_draco_mesh_compression"};
     if (change == "nomesh") doc["nodes"] = json::array({json::object(), json::object()});
     if (change == "infinite") {
       doc["nodes"][1]["scale"] = {1e308, 1e308, 1e308};
