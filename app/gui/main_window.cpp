@@ -352,11 +352,16 @@ void MainWindow::buildFileMenu() {
         this, tr("Import PartNet"), tr("Label depth (1 = the parts below the whole shape, 0 = the finest parts):"), 1,
         0, 50, 1, &ok);
     if (!ok) return;
+    const QStringList naming = {tr("One label per part name (leg)"), tr("A label per part (leg, leg 2, ...)")};
+    const QString named =
+        QInputDialog::getItem(this, tr("Import PartNet"), tr("Parts with the same name:"), naming, 0, false, &ok);
+    if (!ok) return;
+    const bool instances = named == naming[1];
     if (isPartNetShapeFolder(std::filesystem::path(folder.toStdU16String()))) {
       const QString out = QFileDialog::getSaveFileName(this, tr("Save the imported shape as"),
                                                        QDir(m_lastDir).filePath(QFileInfo(folder).fileName() + ".ply"),
-                                                       tr("Meshes (*.ply *.off *.obj)"));
-      if (!out.isEmpty()) importPartNet(folder, out, level);
+                                                       tr("Meshes (*.ply *.off *.obj *.glb *.gltf)"));
+      if (!out.isEmpty()) importPartNet(folder, out, level, {}, instances);
       return;
     }
     const QString category =
@@ -364,7 +369,7 @@ void MainWindow::buildFileMenu() {
                               QLineEdit::Normal, QString(), &ok);
     if (!ok) return;
     const QString out = QFileDialog::getExistingDirectory(this, tr("Folder for the imported shapes"), m_lastDir);
-    if (!out.isEmpty()) importPartNet(folder, out, level, category.trimmed());
+    if (!out.isEmpty()) importPartNet(folder, out, level, category.trimmed(), instances);
   });
   file->addSeparator();
   file->addAction(tr("&Load labels..."), this, [this] {
@@ -994,12 +999,14 @@ void MainWindow::exportSegmentedSet(const QString& shapesFolder, const QString& 
       });
 }
 
-void MainWindow::importPartNet(const QString& folder, const QString& out, int level, const QString& category) {
+void MainWindow::importPartNet(const QString& folder, const QString& out, int level, const QString& category,
+                               bool instances) {
   namespace fs = std::filesystem;
   const fs::path in(folder.toStdU16String()), target(out.toStdU16String());
   const bool one = isPartNetShapeFolder(in);
   PartNetOptions o;
   o.level = level;
+  o.instances = instances;
   m_statusText->setText(tr("importing PartNet from %1 ...").arg(QDir::toNativeSeparators(folder)));
   m_jobs->start(
       QStringLiteral("import PartNet"),

@@ -88,7 +88,9 @@ class MainWindow : public QMainWindow {
   // (of `category` when it is not empty) goes to out/<id>.ply with out/<id>.json (core importPartNetFolder), and
   // out opens as the dataset. Never over a file of the PartNet folder. On a worker; the outcome is the status line
   // and lastImportSummary(), a problem also a message box unless PARTSCOPE_NO_DIALOGS.
-  void importPartNet(const QString& folder, const QString& out, int level = 1, const QString& category = {});
+  // `instances`: a label per part node at that depth (leg, leg 2, ...) instead of one per name (core --instances).
+  void importPartNet(const QString& folder, const QString& out, int level = 1, const QString& category = {},
+                     bool instances = false);
   QString lastImportSummary() const { return m_importSummary; }
   // --- File > Export segmented mesh ---
   // The choices of the export dialog: whole mesh as PLY (colour + label per face) or OBJ (one

@@ -1436,6 +1436,23 @@ class TestMainWindow : public QObject {
     QCOMPARE(w.document()->faceLabels(), (std::vector<int>{0, 0, 1}));
     QCOMPARE(w.document()->mesh()->numVertices(), 5);  // the shared corners welded
     QCOMPARE(w.document()->labelPath(), m_data.path() + "/imported/77.json");
+    // Two parts of one name: one label, or with instances a label each.
+    const QString stool = m_data.path() + "/stool";
+    QVERIFY(QDir().mkpath(stool + "/objs"));
+    write(stool + "/objs/a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    write(stool + "/objs/b.obj", "v 5 0 0\nv 6 0 0\nv 5 1 0\nf 1 2 3\n");
+    write(stool + "/result.json", R"([{"name": "stool", "children": [{"name": "leg", "objs": ["a"]},
+        {"name": "leg", "objs": ["b"]}]}])");
+    for (const bool instances : {false, true}) {
+      const QString mesh = m_data.path() + (instances ? "/imported/stool_each.glb" : "/imported/stool.glb");
+      w.importPartNet(stool, mesh, 1, {}, instances);
+      QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy() && w.document()->meshPath() == mesh, 20000);
+      const std::vector<std::string> names =
+          instances ? std::vector<std::string>{"leg", "leg 2"} : std::vector<std::string>{"leg"};
+      const std::vector<int> labels = instances ? std::vector<int>{0, 1} : std::vector<int>{0, 0};
+      QCOMPARE(w.document()->labeling().names, names);
+      QCOMPARE(w.document()->faceLabels(), labels);
+    }
     // The data folder: one shape of category Mug; none of category Chair (nothing opens, the reason is given).
     const QString set = m_data.path() + "/imported_set";
     w.importPartNet(data, set, 1, "mug");
