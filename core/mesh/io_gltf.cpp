@@ -43,8 +43,10 @@ namespace partscope {
 namespace {
 namespace fs = std::filesystem;
 
-// More triangles than this after instancing is refused (a small file whose nodes repeat a mesh).
-constexpr std::size_t kMaxTriangles = std::size_t{1} << 28;
+// More triangles (or vertices) than this after instancing is refused: a small file whose nodes or
+// primitives repeat one large accessor would otherwise expand to gigabytes. 2^25 = 33.5M triangles,
+// ~30 times the largest mesh the app is measured on (1.2M faces).
+constexpr std::size_t kMaxTriangles = std::size_t{1} << 25;
 
 bool isImage(const fs::path& path) {
   const std::string ext = lowerExtension(path);
@@ -292,16 +294,17 @@ class SoupBuilder {
     }
   }
 
+  // Counts first (from the accessors' counts, nothing read), so that a scene too large is refused
+  // before anything is allocated for it; then reads.
   void addScene() {
-    const auto& m = m_model;
-    if (m.scenes.empty()) {
-      for (std::size_t i = 0; i < m.meshes.size(); ++i) addMesh(static_cast<int>(i), Eigen::Affine3d::Identity(), -1);
-      return;
-    }
-    const int scene =
-        m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0;
-    std::vector<char> seen(m.nodes.size(), 0);
-    for (int root : m.scenes[static_cast<std::size_t>(scene)].nodes) addNode(root, Eigen::Affine3d::Identity(), seen);
+    std::uint64_t triangles = 0, vertices = 0;
+    forEachInstance([&](int mesh, const Eigen::Affine3d&, int) { countMesh(mesh, triangles, vertices); });
+    if (triangles > kMaxTriangles || vertices > kMaxTriangles)
+      throw IoError(m_file, "glTF: the scene has more than " + std::to_string(kMaxTriangles) + " " +
+                                (triangles > kMaxTriangles ? "triangles" : "vertices") +
+                                " once every node's mesh is placed (" + std::to_string(triangles) + " triangles, " +
+                                std::to_string(vertices) + " vertices)");
+    forEachInstance([&](int mesh, const Eigen::Affine3d& t, int node) { addMesh(mesh, t, node); });
   }
 
   PolygonSoup finish() {
@@ -316,18 +319,60 @@ class SoupBuilder {
   }
 
  private:
-  void addNode(int index, const Eigen::Affine3d& parent, std::vector<char>& seen) {
-    if (index < 0 || static_cast<std::size_t>(index) >= m_model.nodes.size())
-      throw IoError(m_file, "glTF: node " + std::to_string(index) + " does not exist");
-    if (seen[static_cast<std::size_t>(index)])
-      throw IoError(m_file, "glTF: node " + std::to_string(index) + " is reached twice (the nodes must form a tree)");
-    seen[static_cast<std::size_t>(index)] = 1;
-    const tinygltf::Node& node = m_model.nodes[static_cast<std::size_t>(index)];
-    const Eigen::Affine3d t = parent * nodeTransform(node, m_file, index);
-    if (!t.matrix().allFinite())
-      throw IoError(m_file, "glTF: node " + std::to_string(index) + " has a transform that is not finite");
-    if (node.mesh >= 0) addMesh(node.mesh, t, index);
-    for (int child : node.children) addNode(child, t, seen);
+  // Every mesh the scene places, with its node's world transform, nodes depth-first in the file's
+  // order. An explicit stack, not recursion: a chain of a million nodes must not overflow the stack.
+  template <typename Visit>
+  void forEachInstance(Visit&& visit) const {
+    const auto& m = m_model;
+    if (m.scenes.empty()) {
+      for (std::size_t i = 0; i < m.meshes.size(); ++i) visit(static_cast<int>(i), Eigen::Affine3d::Identity(), -1);
+      return;
+    }
+    const int scene =
+        m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) < m.scenes.size() ? m.defaultScene : 0;
+    const std::vector<int>& roots = m.scenes[static_cast<std::size_t>(scene)].nodes;
+    std::vector<char> seen(m.nodes.size(), 0);
+    std::vector<std::pair<int, Eigen::Affine3d>> stack;
+    for (auto r = roots.rbegin(); r != roots.rend(); ++r) stack.emplace_back(*r, Eigen::Affine3d::Identity());
+    while (!stack.empty()) {
+      const auto [index, parent] = stack.back();
+      stack.pop_back();
+      if (index < 0 || static_cast<std::size_t>(index) >= m.nodes.size())
+        throw IoError(m_file, "glTF: node " + std::to_string(index) + " does not exist");
+      if (seen[static_cast<std::size_t>(index)])
+        throw IoError(m_file, "glTF: node " + std::to_string(index) + " is reached twice (the nodes must form a tree)");
+      seen[static_cast<std::size_t>(index)] = 1;
+      const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(index)];
+      const Eigen::Affine3d t = parent * nodeTransform(node, m_file, index);
+      if (!t.matrix().allFinite())
+        throw IoError(m_file, "glTF: node " + std::to_string(index) + " has a transform that is not finite");
+      if (node.mesh >= 0) visit(node.mesh, t, index);
+      for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) stack.emplace_back(*c, t);
+    }
+  }
+
+  // What addMesh will add, from the accessors' counts (entries it will refuse count as nothing).
+  void countMesh(int meshIndex, std::uint64_t& triangles, std::uint64_t& vertices) const {
+    if (meshIndex < 0 || static_cast<std::size_t>(meshIndex) >= m_model.meshes.size()) return;
+    auto count = [&](int accessor) -> std::uint64_t {
+      return accessor >= 0 && static_cast<std::size_t>(accessor) < m_model.accessors.size()
+                 ? m_model.accessors[static_cast<std::size_t>(accessor)].count
+                 : 0;
+    };
+    std::vector<int> positions;
+    for (const tinygltf::Primitive& prim : m_model.meshes[static_cast<std::size_t>(meshIndex)].primitives) {
+      const auto pos = prim.attributes.find("POSITION");
+      if (pos == prim.attributes.end()) continue;
+      if (std::find(positions.begin(), positions.end(), pos->second) == positions.end()) {
+        positions.push_back(pos->second);
+        vertices += count(pos->second);
+      }
+      const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+      const std::uint64_t corners = prim.indices >= 0 ? count(prim.indices) : count(pos->second);
+      if (mode == TINYGLTF_MODE_TRIANGLES) triangles += corners / 3;
+      if ((mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) && corners >= 3)
+        triangles += corners - 2;
+    }
   }
 
   void addMesh(int meshIndex, const Eigen::Affine3d& t, int nodeIndex) {
@@ -359,8 +404,8 @@ class SoupBuilder {
       const AccessorView positions = viewAccessor(m_model, posIndex, 3 * componentSize, what + " POSITION", m_file);
       auto [slot, added] = firstVertex.emplace(posIndex, static_cast<std::uint32_t>(m_soup.numVertices()));
       if (added) {
-        if (m_soup.numVertices() + positions.count > std::numeric_limits<std::uint32_t>::max())
-          throw IoError(m_file, "glTF: more than 2^32 vertices");
+        if (m_soup.numVertices() + positions.count > kMaxTriangles)
+          throw IoError(m_file, "glTF: the scene has more than " + std::to_string(kMaxTriangles) + " vertices");
         for (std::size_t k = 0; k < positions.count; ++k) {
           const unsigned char* e = positions.data + k * positions.stride;
           const Eigen::Vector3d v =

@@ -184,6 +184,24 @@ class TestGltf : public QObject {
     QVERIFY(unlabelled.labelNames.empty());
   }
 
+  // A chain of 100,000 nodes, each moving by (1, 0, 0), the last placing mesh 1: read without running out of
+  // stack (the walk keeps its own), the mesh 100,000 along x.
+  void aDeepChainOfNodes() {
+    json doc = sceneJson();
+    const int n = 100000;
+    json nodes = json::array();
+    for (int k = 0; k < n; ++k) {
+      json node = {{"translation", {1, 0, 0}}};
+      if (k + 1 < n) node["children"] = {k + 1};
+      nodes.push_back(node);
+    }
+    nodes[n - 1]["mesh"] = 1;
+    doc["nodes"] = nodes;
+    const PolygonSoup soup = parseGltf(glb(doc, sceneBinary()), "chain.glb", nullptr);
+    QCOMPARE(soup.numPolygons(), std::size_t{2});
+    QVERIFY((position(soup, 1) - Eigen::Vector3d(n + 1, 0, 0)).norm() < 1e-6);
+  }
+
   // Positions as integers (KHR_mesh_quantization): unsigned shorts that the node scales back, as gltfpack
   // writes them, and normalized signed bytes (127 is 1, -128 is clamped to -1).
   void quantizedPositions() {
@@ -359,6 +377,8 @@ class TestGltf : public QObject {
                                                     << "partscope_face_order (accessor 9) does not exist";
     QTest::newRow("indices that are not there") << "indicesmissing"
                                                 << "indices accessor out of bounds";  // tinygltf checks these
+    QTest::newRow("a small file that expands") << "expand"
+                                               << "more than 33554432 triangles once every node's mesh is placed";
     QTest::newRow("compressed geometry") << "draco"
                                          << "compressed (KHR_draco_mesh_compression), which PartScope does not decode";
     QTest::newRow("not JSON") << "notjson"
@@ -382,6 +402,16 @@ class TestGltf : public QObject {
     if (change == "missingnode") doc["nodes"][1]["children"] = {5};
     if (change == "indicesmissing") doc["meshes"][1]["primitives"][0]["indices"] = 9;
     if (change == "material") doc["meshes"][1]["primitives"][0]["material"] = 9;
+    if (change == "expand") {  // a strip of 60,000 corners placed by 600 nodes: 36 million triangles in 70 KB
+      bin.resize(76);
+      for (int k = 0; k < 60000; ++k) bin += static_cast<char>(k % 5);
+      doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 76}, {"byteLength", 60000}});
+      doc["accessors"].push_back({{"bufferView", 3}, {"componentType", 5121}, {"count", 60000}, {"type", "SCALAR"}});
+      doc["buffers"][0]["byteLength"] = 76 + 60000;
+      doc["meshes"][1]["primitives"] = {{{"attributes", {{"POSITION", 0}}}, {"indices", 3}, {"mode", 5}}};
+      for (int k = 0; k < 600; ++k) doc["nodes"].push_back({{"mesh", 1}});
+      for (int k = 0; k < 600; ++k) doc["nodes"][0]["children"].push_back(2 + k);
+    }
     if (change == "draco") doc["extensionsRequired"] = {"KHR_mesh_quantization", "KHR_draco_mesh_compression"};
     if (change == "nomesh") doc["nodes"] = json::array({json::object(), json::object()});
     if (change == "infinite") {
