@@ -11,11 +11,14 @@
 // order of the materials array, equal names one label); primitives without a named material are
 // unlabelled; a file without named materials has no labels. Images are never decoded, and external
 // files (a .gltf's .bin) are read only from the file's own folder: never above it, never for an
-// in-memory buffer. Every accessor is checked against its buffer before it is read.
+// in-memory buffer. Every accessor is checked against its buffer before it is read, and a scene is
+// counted from its accessors first: more than kMaxTriangles triangles or vertices once placed is
+// refused before anything is allocated. The node tree is walked with a stack of its own.
 //
 // Writing: one mesh, one node, one primitive per label (in id order, then the unlabelled faces),
 // sharing one float32 POSITION accessor; a material per label name (in id order, also for labels
-// with no faces) with the label's colour as its base colour, matte and double-sided. glTF stores
+// with no faces) with the label's colour as its base colour (the palette's when no colours are
+// given, so that tools merging equal materials keep the labels apart), matte and double-sided. glTF stores
 // positions as float32, so coordinates round to about 7 significant digits (like binary STL).
 // Grouping by label reorders the triangles; the original order is kept in the mesh's extras
 // ("partscope_face_order": an accessor of uint32 face ids) and restored by this reader, so label

@@ -1,8 +1,10 @@
 // glTF 2.0 files (core/mesh/io_gltf.cpp): what the reader takes from a scene written by hand
 // (node transforms down a tree, the three triangle modes, index types, shared positions, labels from
-// material names), external buffers beside a .gltf and the paths it refuses, one error per broken
-// part of a file, every prefix of a .glb, and the writer's face order and materials. The writer's
-// round trips through every format are in test_io_formats.
+// material names), a chain of 100,000 nodes, quantized positions, what gltfpack writes, external
+// buffers beside a .gltf and the paths it refuses, one error per broken part of a file (a small file
+// that would expand to millions of triangles among them), every prefix of a .glb, and the writer's
+// face order and materials. The writer's round trips through every format are in test_io_formats;
+// VTK's reader reads what it writes in tests/widgets/test_gltf_vtk.
 #include <QProcess>
 #include <QStandardPaths>
 #include <QTemporaryDir>
