@@ -913,7 +913,7 @@ int runImportPartNet(const Args& args) {
   if (args.value("labels-out"))
     throw UsageError("--labels-out is for one shape; a folder's labels go beside the meshes");
   const std::string extension =
-      choice<std::string>(args, "format", "ply", {{"ply", ".ply"}, {"off", ".off"}, {"obj", ".obj"}});
+      choice<std::string>(args, "format", "ply", {{"ply", ".ply"}, {"off", ".off"}, {"obj", ".obj"}, {"glb", ".glb"}});
   const PartNetFolderReport r = importPartNetFolder(in, *out, extension, args.valueOr("category", ""), o);
   for (const auto& s : r.written)
     std::printf("%s: %d faces, %zu labels; wrote %s\n", s.name.c_str(), s.faces, s.labelNames.size(),
@@ -984,7 +984,7 @@ PARTSCOPE_CLI_COMMAND(
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",
     "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--instances] [--no-weld] [--hierarchy "
-    "FILE] [--json] | DATADIR --out OUTDIR [--category NAME] [--format ply|off|obj] [--level N] [--instances] "
+    "FILE] [--json] | DATADIR --out OUTDIR [--category NAME] [--format ply|off|obj|glb] [--level N] [--instances] "
     "[--no-weld]",
     "A PartNet shape folder (its part tree result_after_merging.json, else result.json, over the pieces "
     "in objs/) as one mesh with a label per part: the names below the root down to depth N (default 1; "

@@ -263,8 +263,8 @@ PartNetShape importPartNetShapeAs(const fs::path& folder, const fs::path& mesh, 
 PartNetFolderReport importPartNetFolder(const fs::path& dataFolder, const fs::path& out, const std::string& extension,
                                         const std::string& category, const PartNetOptions& options,
                                         const RunControl& control) {
-  if (extension != ".ply" && extension != ".off" && extension != ".obj")
-    throw InvalidInput("import the meshes as .ply, .off or .obj, not '" + extension + "'");
+  if (extension != ".ply" && extension != ".off" && extension != ".obj" && extension != ".glb")
+    throw InvalidInput("import the meshes as .ply, .off, .obj or .glb, not '" + extension + "'");
   std::error_code ec;
   if (!fs::is_directory(dataFolder, ec)) throw IoError(dataFolder.string(), "is not a folder");
   if (sameFile(out, dataFolder))

@@ -108,7 +108,7 @@ struct PartNetFolderReport {
   int otherCategory = 0;                                     // shape folders of another category, left out
 };
 // Every PartNet shape folder directly in dataFolder (isPartNetShapeFolder), of `category` when it is not empty
-// (meta.json's model_cat, case-insensitive), imported into out/<name><extension> (.ply, .off or .obj) with its
+// (meta.json's model_cat, case-insensitive), imported into out/<name><extension> (.ply, .off, .obj or .glb) with its
 // labels in out/<name>.json: a labelled folder every other command reads. A shape that cannot be imported is
 // skipped with the reason. Each file is written atomically. Throws InvalidInput (out is dataFolder, another
 // extension), IoError (a folder that cannot be read or written), Cancelled.

@@ -654,6 +654,12 @@ class TestCliMesh : public QObject {
     r = runCli({"import-partnet", tmp("partnet/data"), "--out", tmp("partnet/all"), "--format", "off"});
     QCOMPARE(r.code, 0);
     QVERIFY(QFile::exists(tmp("partnet/all/4601.off")) && QFile::exists(tmp("partnet/all/4601.json")));
+    r = runCli({"import-partnet", tmp("partnet/data"), "--out", tmp("partnet/all_glb"), "--format", "glb"});
+    QCOMPARE(r.code, 0);
+    r = runCli({"info", tmp("partnet/all_glb/4601.glb")});  // the mesh, with the labels of the .json beside it
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("(glb)") && r.out.contains("labels from") && r.out.contains("4601.json"),
+             r.out.constData());
     r = runCli({"import-partnet", tmp("partnet/data"), "--out", tmp("partnet/chairs"), "--category", "Chair"});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("in category Chair"), r.err.constData());
