@@ -250,9 +250,7 @@ int runConvert(const Args& args) {
   if (labels) {
     w.faceLabels = &labels->faceLabels;
     w.labelNames = &labels->names;
-    colours.assign(labels->faceLabels.size(), Rgb{180, 180, 180});
-    for (std::size_t f = 0; f < colours.size(); ++f)
-      if (labels->faceLabels[f] >= 0) colours[f] = labels->colours[static_cast<std::size_t>(labels->faceLabels[f])];
+    colours = faceColours(*labels);
     w.faceColours = &colours;
   }
   writeMesh(out, file.mesh, w);

@@ -142,9 +142,7 @@ std::vector<fs::path> exportSegmentedMesh(const Mesh& mesh, const Labeling& labe
   MeshWriteOptions w;
   w.format = options.format;
   if (options.mode == ExportMode::Whole) {
-    std::vector<Rgb> colours(labels.faceLabels.size(), Rgb{180, 180, 180});
-    for (std::size_t f = 0; f < colours.size(); ++f)
-      if (labels.faceLabels[f] >= 0) colours[f] = labels.colours[static_cast<std::size_t>(labels.faceLabels[f])];
+    const std::vector<Rgb> colours = faceColours(labels);
     w.faceLabels = &labels.faceLabels;
     w.labelNames = &labels.names;
     w.faceColours = &colours;

@@ -30,6 +30,13 @@ Rgb defaultLabelColour(int id) {
   return kPalette[((id % n) + n) % n];
 }
 
+std::vector<Rgb> faceColours(const Labeling& labels) {
+  std::vector<Rgb> colours(labels.faceLabels.size(), Rgb{180, 180, 180});
+  for (std::size_t f = 0; f < colours.size(); ++f)
+    if (labels.faceLabels[f] >= 0) colours[f] = labels.colours[static_cast<std::size_t>(labels.faceLabels[f])];
+  return colours;
+}
+
 std::string colourToHex(const Rgb& c) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
@@ -388,9 +395,7 @@ void writeLabels(const std::filesystem::path& path, const Mesh& mesh, const Labe
       MeshWriteOptions o;
       o.format = MeshFormat::Ply;
       o.faceLabels = &labels.faceLabels;
-      std::vector<Rgb> colours(labels.faceLabels.size(), Rgb{180, 180, 180});
-      for (std::size_t f = 0; f < colours.size(); ++f)
-        if (labels.faceLabels[f] >= 0) colours[f] = labels.colours[static_cast<std::size_t>(labels.faceLabels[f])];
+      const std::vector<Rgb> colours = faceColours(labels);
       o.faceColours = &colours;
       writeMesh(path, mesh, o);
       return;

@@ -35,6 +35,8 @@ struct Labeling {
 
 // A fixed palette of distinct colours; label id i always gets colour i (cycling after 24).
 Rgb defaultLabelColour(int id);
+// Per face, its label's colour (unlabelled faces grey, 180 180 180): what the writers store per face.
+std::vector<Rgb> faceColours(const Labeling& labels);
 std::string colourToHex(const Rgb& c);
 Rgb colourFromHex(std::string_view hex);  // "#rrggbb"; throws InvalidInput
 
