@@ -83,7 +83,7 @@ PolygonSoup parseMeshBuffer(std::string_view data, MeshFormat format, const std:
       return parseStl(data, fileName, options.stlWeldTolerance);
     case MeshFormat::Gltf:
     case MeshFormat::Glb:
-      return parseGltf(data, fileName, nullptr);
+      return parseGltf(data, fileName, options.externalFilesFolder.empty() ? nullptr : &options.externalFilesFolder);
   }
   throw IoError(fileName, "unknown format");
 }
@@ -137,12 +137,9 @@ MeshFile readMeshFile(const std::filesystem::path& path, const MeshReadOptions& 
   PolygonSoup soup;
   {
     const FileBytes bytes(path);
-    if (format == MeshFormat::Gltf || format == MeshFormat::Glb) {
-      const std::filesystem::path folder = std::filesystem::absolute(path).parent_path();
-      soup = parseGltf(bytes.view(), path.string(), &folder);  // may read a .bin beside it
-    } else {
-      soup = parseMeshBuffer(bytes.view(), format, path.string(), options);
-    }
+    MeshReadOptions o = options;
+    if (o.externalFilesFolder.empty()) o.externalFilesFolder = std::filesystem::absolute(path).parent_path();
+    soup = parseMeshBuffer(bytes.view(), format, path.string(), o);
   }
   MeshFile file;
   file.format = format;

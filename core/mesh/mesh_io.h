@@ -25,6 +25,9 @@ std::string_view meshFormatName(MeshFormat format);
 
 struct MeshReadOptions {
   double stlWeldTolerance = 0.0;  // STL: vertices closer than this (mesh units) are merged; 0 = exact
+  // glTF: the folder external files (a .gltf's .bin) are read from, never above it; empty = none may be read.
+  // readMeshFile sets it to the file's own folder.
+  std::filesystem::path externalFilesFolder;
 };
 
 // What a mesh file holds besides geometry, per polygon (map to faces with faceToPolygon).
