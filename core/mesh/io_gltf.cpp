@@ -354,7 +354,8 @@ class SoupBuilder {
     }
   }
 
-  // What addMesh will add, from the accessors' counts (entries it will refuse count as nothing).
+  // What addMesh will add, from the accessors' counts (entries it will refuse count as nothing): the
+  // same vertices (one copy per POSITION accessor per instance) and the same triangles per mode.
   void countMesh(int meshIndex, std::uint64_t& triangles, std::uint64_t& vertices) const {
     if (meshIndex < 0 || static_cast<std::size_t>(meshIndex) >= m_model.meshes.size()) return;
     auto count = [&](int accessor) -> std::uint64_t {
@@ -406,9 +407,7 @@ class SoupBuilder {
             "glTF: " + what + " has positions that are not triples of floats, bytes or shorts (KHR_mesh_quantization)");
       const AccessorView positions = viewAccessor(m_model, posIndex, 3 * componentSize, what + " POSITION", m_file);
       auto [slot, added] = firstVertex.emplace(posIndex, static_cast<std::uint32_t>(m_soup.numVertices()));
-      if (added) {
-        if (m_soup.numVertices() + positions.count > kMaxTriangles)
-          throw IoError(m_file, "glTF: the scene has more than " + std::to_string(kMaxTriangles) + " vertices");
+      if (added) {  // addScene's count keeps the total under kMaxTriangles, so ids fit 32 bits
         for (std::size_t k = 0; k < positions.count; ++k) {
           const unsigned char* e = positions.data + k * positions.stride;
           const Eigen::Vector3d v =
@@ -450,8 +449,6 @@ class SoupBuilder {
       } else {
         triangles = idx.size() >= 3 ? idx.size() - 2 : 0;
       }
-      if (m_soup.numPolygons() + triangles > kMaxTriangles)
-        throw IoError(m_file, "glTF: the scene has more than " + std::to_string(kMaxTriangles) + " triangles");
       for (std::size_t k = 0; k < triangles; ++k) {
         std::uint32_t a, b, c;
         if (mode == TINYGLTF_MODE_TRIANGLES) {
