@@ -30,3 +30,10 @@ add_executable(partscope-bench-cleanup bench_cleanup.cpp)
 target_link_libraries(partscope-bench-cleanup PRIVATE partscope_core)
 target_compile_definitions(partscope-bench-cleanup PRIVATE PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-cleanup)
+
+# partscope-bench-transfer: labels carried to another tessellation and back (transfer-labels) on labeledDb.
+add_executable(partscope-bench-transfer bench_transfer.cpp)
+target_link_libraries(partscope-bench-transfer PRIVATE partscope_core)
+target_compile_definitions(partscope-bench-transfer PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
+                                                            PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
+partscope_target_defaults(partscope-bench-transfer)

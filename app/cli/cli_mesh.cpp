@@ -1,4 +1,4 @@
-// partscope-cli info / convert / export / compare / clean-labels / rename-labels / eval labels.
+// partscope-cli info / convert / export / compare / clean-labels / rename-labels / transfer-labels / eval labels.
 #include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cstdio>
@@ -8,6 +8,7 @@
 #include "eval/label_comparison.h"
 #include "eval/result_folder.h"
 #include "eval/labeling_accuracy.h"
+#include "geometry/label_transfer.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
 #include "mesh/part_import.h"
@@ -423,6 +424,90 @@ int runPointLabels(const Args& args) {
     std::printf(
         "  %d faces (%.1f%% of the area) are more than %g point spacings from every point and stay unlabelled\n",
         report.farFaces, 100.0 * report.farAreaShare, transfer.maxSpacings);
+  return 0;
+}
+
+// transfer-labels: the labels of one mesh carried to another mesh of the same object (remeshed, decimated,
+// repaired: label_transfer.h), or every labelled mesh of a folder to the meshes of the same name in another.
+// Written atomically, never over an input.
+int runTransferLabels(const Args& args) {
+  args.rejectUnknown({"out", "labels", "samples", "max-distance", "align", "json"});
+  const fs::path sourcePath = args.positional(0, "SOURCE"), targetPath = args.positional(1, "TARGET");
+  if (args.positional().size() > 2) throw UsageError("transfer-labels takes SOURCE and TARGET");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out is required");
+  LabelTransferOptions o;
+  o.samplesPerSide = args.int32Value("samples", o.samplesPerSide);
+  if (o.samplesPerSide < 1 || o.samplesPerSide > 16) throw UsageError("--samples K must be in 1..16");
+  o.maxDistance = args.doubleValue("max-distance", 100.0 * o.maxDistance) / 100.0;
+  if (!(o.maxDistance > 0.0 && o.maxDistance <= 1.0)) throw UsageError("--max-distance PERCENT must be in (0, 100]");
+  o.alignment = choice<TransferAlignment>(
+      args, "align", "none", {{"none", TransferAlignment::None}, {"bbox", TransferAlignment::BoundingBox}});
+  std::error_code ec;
+  if (fs::is_directory(sourcePath, ec)) {
+    if (args.value("labels")) throw UsageError("--labels is for one mesh; a folder's labels are beside its meshes");
+    if (!fs::is_directory(targetPath, ec))
+      throw UsageError(targetPath.string() + " is not a folder (transfer-labels DIR takes two folders)");
+    const LabelTransferFolderReport r = transferLabelsInFolder(sourcePath, targetPath, *out, o);
+    for (const auto& shape : r.written) {
+      std::printf("%s: %s", shape.name.c_str(), shape.out.string().c_str());
+      if (shape.transfer.farFaces > 0)
+        std::printf(" (%d faces, %.1f%% of the area, far from the source: unlabelled)", shape.transfer.farFaces,
+                    100.0 * shape.transfer.farAreaShare);
+      std::printf("\n");
+    }
+    printSkipped(r.skipped);
+    if (r.written.empty())
+      throw InvalidInput("no labelled mesh of " + sourcePath.string() + " has a mesh of its name in " +
+                         targetPath.string());
+    std::printf("carried the labels of %zu shapes to %s%s\n", r.written.size(), out->c_str(),
+                r.skipped.empty() ? "" : " (some skipped, see above)");
+    return 0;
+  }
+  rejectOutputOverInputs("--out", *out, {sourcePath.string(), targetPath.string(), args.valueOr("labels", "")});
+  const MeshFile source = readMeshFile(sourcePath);
+  std::string labelSource;
+  const auto labels = labelsFor(source, sourcePath, args.value("labels"), &labelSource);
+  if (!labels)
+    throw InvalidInput(sourcePath.string() + " has no labels: give --labels FILE, or put its label file beside it");
+  const Mesh target = readMesh(targetPath);
+  LabelTransferReport report;
+  Labeling result;
+  try {
+    result = transferLabels(source.mesh, *labels, target, o, &report);
+  } catch (const InvalidInput& e) {  // the meshes' problem: say which meshes
+    throw InvalidInput(sourcePath.string() + " -> " + targetPath.string() + ": " + e.what());
+  }
+  writeLabels(*out, target, result);
+  int labelled = 0;
+  for (int l : result.faceLabels) labelled += l >= 0;
+  if (args.flag("json")) {
+    nlohmann::json j{{"source", sourcePath.string()},
+                     {"labels", labelSource},
+                     {"target", targetPath.string()},
+                     {"out", *out},
+                     {"faces", target.numFaces()},
+                     {"labelled_faces", labelled},
+                     {"far_faces", report.farFaces},
+                     {"far_area_share", report.farAreaShare},
+                     {"mixed_faces", report.mixedFaces},
+                     {"median_distance", report.medianDistance},
+                     {"largest_distance", report.largestDistance},
+                     {"label_names", result.names}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s: %d faces (%d labelled) from the labels of %s (%s); wrote %s\n", targetPath.string().c_str(),
+              target.numFaces(), labelled, sourcePath.string().c_str(), labelSource.c_str(), out->c_str());
+  std::printf(
+      "  %d faces lie across a boundary of the source's labels; distance to the source: median %.3g%%, "
+      "largest %.3g%% of its diagonal\n",
+      report.mixedFaces, 100.0 * report.medianDistance, 100.0 * report.largestDistance);
+  if (report.farFaces > 0)
+    std::printf(
+        "  %d faces (%.1f%% of the area) are farther than %g%% of the diagonal from the source and stay "
+        "unlabelled\n",
+        report.farFaces, 100.0 * report.farAreaShare, 100.0 * o.maxDistance);
   return 0;
 }
 
@@ -979,6 +1064,16 @@ PARTSCOPE_CLI_COMMAND(
     "(+ .seg). For a folder: every mesh from its points found by name in POINTSDIR (NAME.ply, .txt, "
     ".pts, .xyz or points/NAME.pts), or every labelled mesh to OUTDIR/NAME.ply (--format).",
     {"to-points", "labelled-only", "json"}, runPointLabels);
+PARTSCOPE_CLI_COMMAND(
+    "transfer-labels",
+    "transfer-labels SOURCE TARGET --out LABELS [--labels FILE] [--samples K] [--max-distance PERCENT] "
+    "[--align none|bbox] [--json] | SOURCEDIR TARGETDIR --out OUTDIR [...]",
+    "Carry the labels of a mesh to another mesh of the same object (remeshed, decimated, subdivided, "
+    "repaired): each target face is cut into K x K triangles (default 3) whose centres take the label of the "
+    "closest point of the source, and the face the label with the most area; faces farther than PERCENT of "
+    "the diagonal (default 2) stay unlabelled. --align bbox matches the bounding boxes first (a copy "
+    "normalised to a unit box). For folders: every labelled mesh to the mesh of its name, OUTDIR/NAME.json.",
+    {"json"}, runTransferLabels);
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",
     "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--instances] [--no-weld] [--hierarchy "

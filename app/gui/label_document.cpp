@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 #include <QUndoCommand>
+#include <algorithm>
 #include <filesystem>
 #include <unordered_map>
 
@@ -392,6 +393,22 @@ PointTransferReport LabelDocument::loadPointLabels(const QString& path, const QS
   replaceLabeling(
       readPointLabels(toPath(path), labelsPath.isEmpty() ? fs::path() : toPath(labelsPath), *m_mesh, {}, &report),
       tr("Load point labels"));
+  return report;
+}
+
+LabelTransferReport LabelDocument::loadLabelsFromMesh(const QString& meshPath) {
+  if (!m_mesh) throw InvalidInput("loadLabelsFromMesh: no mesh");
+  const LoadedMesh source = loadMesh(meshPath);
+  if (std::none_of(source.labels.faceLabels.begin(), source.labels.faceLabels.end(),
+                   [](int l) { return l != kUnlabelled; }))
+    throw InvalidInput(toPath(meshPath).string() + " has no labels (no label file beside it, none in the file)");
+  LabelTransferReport report;
+  try {
+    Labeling labels = transferLabels(*source.mesh, source.labels, *m_mesh, {}, &report);
+    replaceLabeling(std::move(labels), tr("Labels from %1").arg(QFileInfo(meshPath).fileName()));
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(toPath(meshPath).string() + ": " + e.what());
+  }
   return report;
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/label_transfer.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
 #include "mesh/label_vocabulary.h"
@@ -110,6 +111,11 @@ class LabelDocument : public QObject {
   // each face the label of the points nearest it (core faceLabelsFromPoints), as one undoable replacement; the
   // file Save writes stays what it was. Throws IoError, InvalidInput (points that do not lie on the mesh).
   PointTransferReport loadPointLabels(const QString& path, const QString& labelsPath = {});
+  // Carries the labels of another mesh of the same object (a finer or coarser copy, remeshed or repaired; its
+  // labels found as when it is opened) to this one (core transferLabels, default options), as one undoable
+  // replacement; the file Save writes stays what it was. Throws IoError (the mesh or its labels), InvalidInput
+  // (a mesh without labels, meshes that do not overlap).
+  LabelTransferReport loadLabelsFromMesh(const QString& meshPath);
   // Samples `count` points by area with their faces' labels (core samplePoints, seed 1) and writes them (core
   // writeLabelledPoints); an export. Returns the files written.
   std::vector<std::filesystem::path> exportLabelledPoints(const QString& path, int count) const;

@@ -405,6 +405,13 @@ void MainWindow::buildFileMenu() {
     }
     loadPointLabels(p, labels);
   });
+  file->addAction(tr("Load labels from a&nother mesh..."), this, [this] {
+    if (!m_doc->hasMesh()) return;
+    const QString p =
+        QFileDialog::getOpenFileName(this, tr("Labelled mesh of the same object (its labels beside it or in the file)"),
+                                     m_lastDir, tr("Meshes (*.off *.obj *.ply *.stl *.gltf *.glb);;All files (*)"));
+    if (!p.isEmpty()) loadLabelsFromMesh(p);
+  });
   file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
   file->addAction(tr("Save labels &as..."), QKeySequence::SaveAs, this, [this] { saveLabelsAs(); });
   file->addSeparator();
@@ -1192,6 +1199,29 @@ bool MainWindow::loadPointLabels(const QString& path, const QString& labelsPath)
                      .arg(PointTransferOptions{}.neighbours);
   if (report.farFaces > 0)
     text += tr(". %1 faces (%2% of the area) have no point near them and stay unlabelled")
+                .arg(report.farFaces)
+                .arg(100.0 * report.farAreaShare, 0, 'f', 1);
+  m_statusText->setText(text);
+  return true;
+}
+
+bool MainWindow::loadLabelsFromMesh(const QString& meshPath) {
+  if (!m_doc->hasMesh()) return false;
+  rememberDirectoryOf(meshPath);
+  LabelTransferReport report;
+  try {
+    report = m_doc->loadLabelsFromMesh(meshPath);
+  } catch (const std::exception& e) {
+    m_statusText->setText(tr("Load labels from another mesh: %1").arg(QString::fromUtf8(e.what())));
+    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Load labels from another mesh"), e);
+    return false;
+  }
+  QString text = tr("Loaded the labels of %1: each face took the label of the nearest points of that mesh (one undo "
+                    "step; Save writes the shape's own label file). %2 faces lie across one of its boundaries")
+                     .arg(QDir::toNativeSeparators(meshPath))
+                     .arg(report.mixedFaces);
+  if (report.farFaces > 0)
+    text += tr("; %1 faces (%2% of the area) are far from it and stay unlabelled")
                 .arg(report.farFaces)
                 .arg(100.0 * report.farAreaShare, 0, 'f', 1);
   m_statusText->setText(text);

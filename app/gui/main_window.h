@@ -106,6 +106,11 @@ class MainWindow : public QMainWindow {
   // the menu finds it as ShapeNet part lays it out, or asks); the export samples `count` points by area. A
   // problem is shown in a dialog; returns whether it worked.
   bool loadPointLabels(const QString& path, const QString& labelsPath = {});
+  // File > Load labels from another mesh: the labels of another mesh of the same object (a finer or coarser
+  // copy, remeshed or repaired) carried to this one by closest points (LabelDocument::loadLabelsFromMesh), one
+  // undo step; the status bar says how many faces lie across a boundary and how many stay unlabelled. False
+  // (and the reason in the status bar) when the mesh or its labels cannot be used.
+  bool loadLabelsFromMesh(const QString& meshPath);
   bool exportLabelledPoints(const QString& path, int count = PointSampleOptions{}.count);
   // File > Export segmented set: every labelled mesh of shapesFolder, with its labels beside it
   // (labelsFolder empty) or by name from a result folder, exported with choice `mode` into outDir on a

@@ -1,5 +1,8 @@
 # Sources of core/geometry are added here with target_sources(partscope_core PRIVATE ...).
 target_sources(partscope_core PRIVATE
+  embree_scene.cpp
+  closest_point.cpp
+  label_transfer.cpp
   ray_caster.cpp
   shape_diameter.cpp
   geodesics.cpp

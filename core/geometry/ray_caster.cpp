@@ -1,18 +1,12 @@
 #include "geometry/ray_caster.h"
 
-#include <embree3/rtcore.h>
-
 #include <Eigen/Geometry>
 #include <algorithm>
-#if defined(__SSE__) || defined(__x86_64__)
-#include <xmmintrin.h>
-#define PARTSCOPE_HAVE_MXCSR 1
-#endif
 #include <cmath>
-#include <mutex>
 #include <string>
 #include <vector>
 
+#include "geometry/embree_scene.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -30,20 +24,6 @@ struct RayCaster::Impl {
 
 namespace {
 
-// Embree asks applications to run traversal with flush-to-zero and denormals-are-zero set (its
-// kernels slow down badly on denormals). The mode is per thread and would leak into the caller's
-// arithmetic on TBB workers, so it is set for the duration of one query batch and restored.
-class DenormalsOff {
- public:
-#ifdef PARTSCOPE_HAVE_MXCSR
-  DenormalsOff() : m_saved(_mm_getcsr()) { _mm_setcsr(m_saved | 0x8040u); }  // FTZ (bit 15) | DAZ (bit 6)
-  ~DenormalsOff() { _mm_setcsr(m_saved); }
-
- private:
-  unsigned int m_saved;
-#endif
-};
-
 bool usable(const Ray& ray) {
   return ray.origin.allFinite() && ray.direction.allFinite() && ray.direction.squaredNorm() > 0.0 &&
          std::isfinite(ray.tMin) && !(ray.tMax < ray.tMin);
@@ -52,76 +32,19 @@ bool usable(const Ray& ray) {
 // ---------------------------------------------------------------------------------------------
 // Embree back-end.
 
-// One Embree device per process: creating a device costs a few milliseconds and starts Embree's
-// task system, so every caster shares it (devices are thread-safe). Never released: it lives as
-// long as the process, like Embree's own internal singletons.
-RTCDevice sharedDevice() {
-  static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice(nullptr);
-    return d;
-  }();
-  if (!device) throw SolverError("Embree: rtcNewDevice failed (CPU without SSE2?)");
-  return device;
-}
-
-void checkDevice(RTCDevice device, const char* what) {
-  const RTCError err = rtcGetDeviceError(device);
-  if (err != RTC_ERROR_NONE)
-    throw SolverError(std::string("Embree: ") + what + " failed (error " + std::to_string(static_cast<int>(err)) + ")");
-}
-
 struct EmbreeImpl final : RayCaster::Impl {
-  RTCScene scene = nullptr;
   float skip = 0.0f;  // how far past the ignored face a re-cast starts (see cast())
+  // ROBUST: watertight traversal, so a ray through a shared edge or vertex hits one of the faces instead of
+  // slipping between them (which would turn an SDF ray into a bogus long one). Costs ~10% against
+  // RTC_SCENE_FLAG_NONE on the SDF benchmark (within run-to-run noise).
+  embree::TriangleScene scene;
 
-  explicit EmbreeImpl(const Mesh& mesh) {
-    RTCDevice device = sharedDevice();
+  // A few float ulps of the largest coordinate: enough to step past the ignored face's plane wherever it is in
+  // the scene, far below any feature size the SDF resolves.
+  explicit EmbreeImpl(const Mesh& mesh) : scene(mesh, RTC_SCENE_FLAG_ROBUST) {
     faces = mesh.numFaces();
-    // A few float ulps of the largest coordinate: enough to step past the ignored face's plane
-    // wherever it is in the scene, far below any feature size the SDF resolves.
     const double extent = std::max(mesh.boundsMax().cwiseAbs().maxCoeff(), mesh.boundsMin().cwiseAbs().maxCoeff());
     skip = static_cast<float>(1e-6 * (extent + mesh.boundingDiagonal()));
-    scene = rtcNewScene(device);
-    if (!scene) checkDevice(device, "rtcNewScene");
-    // ROBUST: watertight traversal, so a ray through a shared edge or vertex hits one of the faces
-    // instead of slipping between them (which would turn an SDF ray into a bogus long one).
-    // Costs ~10% against RTC_SCENE_FLAG_NONE on the SDF benchmark (within run-to-run noise).
-    rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_HIGH);
-    if (faces > 0) {
-      RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      const auto nv = static_cast<std::size_t>(mesh.numVertices());
-      // rtcSetNewGeometryBuffer pads and aligns the buffer as Embree's SIMD loads require.
-      auto* vb = static_cast<float*>(
-          rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), nv));
-      auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                3 * sizeof(unsigned), static_cast<std::size_t>(faces)));
-      if (!vb || !ib) {
-        rtcReleaseGeometry(geom);
-        rtcReleaseScene(scene);
-        checkDevice(device, "rtcSetNewGeometryBuffer");
-        throw SolverError("Embree: could not allocate geometry buffers");
-      }
-      const auto& V = mesh.vertices();
-      for (std::size_t v = 0; v < nv; ++v)
-        for (int k = 0; k < 3; ++k) vb[3 * v + k] = static_cast<float>(V(static_cast<Eigen::Index>(v), k));
-      const auto& F = mesh.faces();
-      for (int f = 0; f < faces; ++f)
-        for (int k = 0; k < 3; ++k) ib[3 * f + k] = static_cast<unsigned>(F(f, k));
-      rtcCommitGeometry(geom);
-      rtcAttachGeometry(scene, geom);
-      rtcReleaseGeometry(geom);
-    }
-    rtcCommitScene(scene);
-    const RTCError err = rtcGetDeviceError(device);
-    if (err != RTC_ERROR_NONE) {
-      rtcReleaseScene(scene);
-      scene = nullptr;
-      throw SolverError("Embree: scene build failed (error " + std::to_string(static_cast<int>(err)) + ")");
-    }
-  }
-  ~EmbreeImpl() override {
-    if (scene) rtcReleaseScene(scene);
   }
 
   RayHit castOnce(const Ray& ray, float tnear) const {
@@ -143,7 +66,7 @@ struct EmbreeImpl final : RayCaster::Impl {
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(scene, &context, &rh);
+    rtcIntersect1(scene.get(), &context, &rh);
     RayHit out;
     if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
       out.face = static_cast<int>(rh.hit.primID);
@@ -247,7 +170,7 @@ void RayCaster::closestHits(std::span<const Ray> rays, std::span<RayHit> hits) c
   if (rays.size() != hits.size())
     throw InvalidInput("RayCaster::closestHits: " + std::to_string(rays.size()) + " rays but " +
                        std::to_string(hits.size()) + " hit slots");
-  const DenormalsOff guard;
+  const embree::DenormalsOff guard;
   // Unusable rays are answered as misses here so back-ends never see them.
   if (std::all_of(rays.begin(), rays.end(), usable)) {
     m_impl->castBatch(rays, hits);
@@ -257,7 +180,7 @@ void RayCaster::closestHits(std::span<const Ray> rays, std::span<RayHit> hits) c
 }
 
 RayHit RayCaster::closestHit(const Ray& ray) const {
-  const DenormalsOff guard;
+  const embree::DenormalsOff guard;
   return usable(ray) ? m_impl->cast(ray) : RayHit{};
 }
 

@@ -1531,6 +1531,59 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->faceLabels(), before);
   }
 
+  // File > Load labels from another mesh: a coarser ball labelled top / bottom gives its labels to a finer ball
+  // (another tessellation of the same sphere) as one undo step; Save still writes the finer ball's own file. A
+  // mesh without labels and a mesh elsewhere in space are refused with the reason, the labels as they were.
+  void labelsFromAnotherMesh() {
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    const QString coarse = writeBall("transfer_coarse.off", 2);
+    w.openMeshNow(coarse);
+    app::LabelDocument* doc = w.document();
+    const int top = doc->addLabel("top"), bottom = doc->addLabel("bottom");
+    paintHalves(doc, 1, top, bottom);
+    doc->saveLabels(m_data.path() + "/transfer_coarse.json");
+    const QString fine = writeBall("transfer_fine.off", 4);
+    w.openMeshNow(fine);
+    const int other = doc->addLabel("other");
+    paintHalves(doc, 0, other, other);
+    const QString own = m_data.path() + "/transfer_fine.json";
+    doc->saveLabels(own);
+    const int steps = doc->undoStack()->count();
+    const auto status = [&] { return w.findChild<QLabel*>("statusText")->text(); };
+    QVERIFY(w.loadLabelsFromMesh(coarse));
+    QVERIFY2(status().contains("transfer_coarse.off") && status().contains("lie across"), qPrintable(status()));
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"top", "bottom"}));
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QCOMPARE(doc->labelPath(), own);
+    // Faces well away from the equator (farther than a coarse face's size) have the side they are on.
+    const Mesh& m = *doc->mesh();
+    int checked = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const double y = m.faceCentroids()(f, 1);
+      if (std::abs(y) < 0.2) continue;
+      QCOMPARE(doc->faceLabels()[static_cast<std::size_t>(f)], y > 0.0 ? 0 : 1);
+      ++checked;
+    }
+    QVERIFY(checked > m.numFaces() / 2);
+    doc->undoStack()->undo();
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"other"}));
+    // No labels: refused, named.
+    const QString bare = writeBall("transfer_bare.off", 3);
+    QVERIFY(!w.loadLabelsFromMesh(bare));
+    QVERIFY2(status().contains("transfer_bare.off") && status().contains("has no labels"), qPrintable(status()));
+    // A labelled mesh 1000 units away: the meshes do not overlap.
+    const QString far = m_data.path() + "/transfer_far.off";
+    writeMesh(far.toStdString(), test::icosphere(2, 1.0, Eigen::Vector3d(1000, 0, 0)));
+    QFile::copy(m_data.path() + "/transfer_coarse.json", m_data.path() + "/transfer_far.json");
+    QVERIFY(!w.loadLabelsFromMesh(far));
+    QVERIFY2(status().contains("transfer_far.off") && status().contains("do not overlap"), qPrintable(status()));
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"other"}));
+    QCOMPARE(doc->undoStack()->index(), steps);  // nothing pushed by the refusals
+    QCOMPARE(doc->undoStack()->count(), steps + 1);
+  }
+
   // The palette's Split: a label painted on both poles of a ball becomes two labels, one undo step; a
   // one-piece label has nothing to split.
   void splitALabelIntoItsPieces() {

@@ -5,6 +5,7 @@
 #include <QRegularExpression>
 #include <QtTest>
 
+#include "mesh/decimation.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "util/atomic_file.h"
@@ -423,6 +424,84 @@ class TestCliMesh : public QObject {
 
   // point-labels: faces -> points (PLY with names, ShapeNet part's .pts + .seg, text) -> faces on the octopus's
   // truth; points in another frame, bad options, an output over an input.
+  // transfer-labels: the example's labels to a decimated copy (another tessellation) and back keep almost all
+  // of the area; labels embedded in a PLY; a moved and scaled copy refused, then carried with --align bbox; the
+  // folder form; bad input refused with the reason and nothing written.
+  void transferLabelsBetweenMeshes() {
+    const QString mesh = example("glasses/46.off"), truth = example("glasses/46_labels.txt");
+    const Mesh m = readMesh(mesh.toStdString());
+    const Mesh coarse = decimateByVertexClustering(m, m.numFaces() / 4).mesh;
+    writeMesh(tmp("46_coarse.off").toStdString(), coarse);
+    CliRun r = runCli({"transfer-labels", mesh, tmp("46_coarse.off"), "--out", tmp("46_coarse.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["faces"].toInt(), coarse.numFaces());
+    QCOMPARE(j["far_faces"].toInt(), 0);
+    QVERIFY(j["mixed_faces"].toInt() > 0);  // the coarse faces that straddle a lens's rim
+    QVERIFY2(j["labels"].toString().endsWith("46_labels.txt"), qPrintable(j["labels"].toString()));
+    QCOMPARE(j["label_names"].toArray().size(), 2);
+    r = runCli({"transfer-labels", tmp("46_coarse.off"), mesh, "--labels", tmp("46_coarse.json"), "--out",
+                tmp("46_back.json"), "--samples", "1"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("lie across a boundary") && r.out.contains("46_back.json"), r.out.constData());
+    r = runCli({"compare", mesh, tmp("46_back.json"), truth, "--match", "names", "--json"});
+    QCOMPARE(r.code, 0);
+    const double agreement = QJsonDocument::fromJson(r.out).object()["agreement"].toDouble();
+    QVERIFY2(agreement > 97.0 && agreement < 100.0, qPrintable(QString::number(agreement)));
+    // Labels embedded in the source (a PLY 'label' property) are found without --labels.
+    QCOMPARE(runCli({"convert", mesh, tmp("46_labelled.ply"), "--labels", truth}).code, 0);
+    r = runCli({"transfer-labels", tmp("46_labelled.ply"), mesh, "--out", tmp("46_same.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(QJsonDocument::fromJson(r.out).object()["labels"].toString().contains("embedded"), r.out.constData());
+    QCOMPARE(readLabels(tmp("46_same.json").toStdString(), m).faceLabels,
+             readLabels(truth.toStdString(), m).faceLabels);
+    // A copy scaled to a hundredth and moved: refused as not overlapping; --align bbox carries it.
+    Mesh::Vertices V = m.vertices() * 0.01;
+    V.col(0).array() += 50.0;
+    writeMesh(tmp("46_small.off").toStdString(), Mesh(V, m.faces()));
+    r = runCli({"transfer-labels", mesh, tmp("46_small.off"), "--out", tmp("46_small.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("46_small.off") && r.err.contains("do not overlap") && r.err.contains("bounding boxes"),
+             r.err.constData());
+    QVERIFY(!QFile::exists(tmp("46_small.json")));
+    r = runCli({"transfer-labels", mesh, tmp("46_small.off"), "--out", tmp("46_small.json"), "--align", "bbox"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(readLabels(tmp("46_small.json").toStdString(), m).faceLabels,
+             readLabels(truth.toStdString(), m).faceLabels);
+    // Folders: the examples' glasses to a folder with coarse copies of two of them.
+    QVERIFY(QDir().mkpath(tmp("coarse")));
+    writeMesh(tmp("coarse/46.off").toStdString(), coarse);
+    const Mesh m47 = readMesh(example("glasses/47.off").toStdString());
+    writeMesh(tmp("coarse/47.ply").toStdString(), decimateByVertexClustering(m47, m47.numFaces() / 4).mesh);
+    r = runCli({"transfer-labels", example("glasses"), tmp("coarse"), "--out", tmp("coarse_labels")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("carried the labels of 2 shapes"), r.out.constData());
+    QVERIFY2(r.err.contains("52: skipped: no mesh named 52"), r.err.constData());
+    QCOMPARE(readLabels(tmp("coarse_labels/46.json").toStdString(), coarse).faceLabels,
+             readLabels(tmp("46_coarse.json").toStdString(), coarse).faceLabels);
+    QVERIFY(QFile::exists(tmp("coarse_labels/47.json")));
+    // Bad input.
+    writeMesh(tmp("bare.off").toStdString(), coarse);  // no labels beside it or in it
+    r = runCli({"transfer-labels", tmp("bare.off"), mesh, "--out", tmp("x.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("bare.off has no labels"), r.err.constData());
+    r = runCli({"transfer-labels", mesh, tmp("46_coarse.off"), "--out", tmp("46_coarse.off")});
+    QCOMPARE(r.code, 1);
+    QCOMPARE(readMesh(tmp("46_coarse.off").toStdString()).numFaces(), coarse.numFaces());
+    for (const QStringList& bad :
+         {QStringList{"--samples", "0"}, QStringList{"--max-distance", "0"}, QStringList{"--align", "pca"}}) {
+      r = runCli(QStringList{"transfer-labels", mesh, tmp("46_coarse.off"), "--out", tmp("x.json")} + bad);
+      QCOMPARE(r.code, 1);
+      QVERIFY2(r.err.contains(bad[0].toUtf8()), r.err.constData());
+    }
+    QVERIFY(!QFile::exists(tmp("x.json")));
+    r = runCli({"transfer-labels", example("glasses"), tmp("coarse"), "--out", example("glasses")});
+    QCOMPARE(r.code, 1);
+    r = runCli({"transfer-labels", mesh, tmp("46_coarse.off")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--out"), r.err.constData());
+  }
+
   void pointLabelsBothWays() {
     const QString mesh = example("octopus/125.off"), truth = example("octopus/125_labels.txt");
     const Mesh m = readMesh(mesh.toStdString());
@@ -687,11 +766,11 @@ class TestCliMesh : public QObject {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
-    const QStringList commands = {"clean-labels",    "compare",       "convert",     "correspond",   "coseg",
-                                  "eval coseg",      "eval guided",   "eval labels", "eval partial", "eval retrieval",
-                                  "eval supervised", "export",        "info",        "label",        "partial",
-                                  "point-labels",    "rename-labels", "split-label", "train",        "vertex-labels",
-                                  "import-partnet"};
+    const QStringList commands = {"clean-labels",    "compare",        "convert",     "correspond",   "coseg",
+                                  "eval coseg",      "eval guided",    "eval labels", "eval partial", "eval retrieval",
+                                  "eval supervised", "export",         "info",        "label",        "partial",
+                                  "point-labels",    "rename-labels",  "split-label", "train",        "vertex-labels",
+                                  "import-partnet",  "transfer-labels"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
