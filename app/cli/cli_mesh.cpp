@@ -475,8 +475,10 @@ int runTransferLabels(const Args& args) {
   Labeling result;
   try {
     result = transferLabels(source.mesh, *labels, target, o, &report);
-  } catch (const InvalidInput& e) {  // the meshes' problem: say which meshes
-    throw InvalidInput(sourcePath.string() + " -> " + targetPath.string() + ": " + e.what());
+  } catch (const InvalidInput& e) {  // the meshes' problem: say which meshes, and the option that may help
+    const bool apart = std::string(e.what()).find("do not overlap") != std::string::npos;
+    throw InvalidInput(sourcePath.string() + " -> " + targetPath.string() + ": " + e.what() +
+                       (apart && o.alignment == TransferAlignment::None ? " with --align bbox" : ""));
   }
   writeLabels(*out, target, result);
   int labelled = 0;

@@ -461,7 +461,7 @@ class TestCliMesh : public QObject {
     writeMesh(tmp("46_small.off").toStdString(), Mesh(V, m.faces()));
     r = runCli({"transfer-labels", mesh, tmp("46_small.off"), "--out", tmp("46_small.json")});
     QCOMPARE(r.code, 1);
-    QVERIFY2(r.err.contains("46_small.off") && r.err.contains("do not overlap") && r.err.contains("bounding boxes"),
+    QVERIFY2(r.err.contains("46_small.off") && r.err.contains("do not overlap") && r.err.contains("--align bbox"),
              r.err.constData());
     QVERIFY(!QFile::exists(tmp("46_small.json")));
     r = runCli({"transfer-labels", mesh, tmp("46_small.off"), "--out", tmp("46_small.json"), "--align", "bbox"});
