@@ -7,9 +7,12 @@
 //   original (transferLabels with 1, 3 = the default and 6 points per side), then go back to the original, and
 //   "kept" is the share of the original's labelled area that ends with its own label. The same round trip
 //   through 2048 labelled points (samplePoints, faceLabelsFromPoints: the point-labels command) is the baseline.
+//   The same coarse copy, turned by a random rotation, scaled by 0.1-10 and moved, with --align rigid both ways.
 //   --big MESH: the time to carry 5 parts (faces nearest 5 seeded centroids) from MESH to MESH subdivided twice
 //   (16 x the faces), the largest case a user meets (default: bunny00.off of the CGAL demo data).
+#include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +29,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/point_labels.h"
 #include "mesh/shape_set.h"
+#include "util/errors.h"
 
 using namespace partscope;
 namespace fs = std::filesystem;
@@ -90,7 +94,9 @@ int main(int argc, char** argv) {
 
   const int sides[] = {1, 3, 6};
   std::map<int, Tally> direct;
-  Tally points;
+  Tally points, rigid;
+  int rigidRefused = 0, rigidWorse = 0;  // shapes where the turned copy keeps over 1 point less than the unturned
+  std::string rigidWorst;
   double largestDistance = 0.0, medianSum = 0.0;
   long long facesBefore = 0, facesAfter = 0, farFaces = 0;
   int farShapes = 0;
@@ -109,6 +115,7 @@ int main(int argc, char** argv) {
       facesBefore += e.mesh.numFaces();
       facesAfter += coarse.mesh.numFaces();
       ++shapes;
+      double unturned = 0.0;
       for (int k : sides) {
         LabelTransferOptions o;
         o.samplesPerSide = k;
@@ -122,10 +129,37 @@ int main(int argc, char** argv) {
         direct[k].add(v, s);
         classDirect[k].add(v, s);
         if (k == LabelTransferOptions{}.samplesPerSide) {
+          unturned = v;
           largestDistance = std::max(largestDistance, there.largestDistance);
           medianSum += there.medianDistance;
           farFaces += there.farFaces + backReport.farFaces;
           farShapes += there.farFaces + backReport.farFaces > 0;
+        }
+      }
+      {  // The coarse copy turned by a random rotation (seeded by the shape's place in the run), scaled and moved:
+         // --align rigid there, and back.
+        std::mt19937_64 rng(1000 + static_cast<std::uint64_t>(shapes));
+        std::normal_distribution<double> g;
+        const Eigen::Quaterniond q = Eigen::Quaterniond(g(rng), g(rng), g(rng), g(rng)).normalized();
+        const double scale = std::exp(std::uniform_real_distribution<double>(std::log(0.1), std::log(10.0))(rng));
+        const Eigen::Vector3d shift(g(rng), g(rng), g(rng));
+        Mesh::Vertices V = coarse.mesh.vertices();
+        for (int v = 0; v < V.rows(); ++v) V.row(v) = (scale * (q * V.row(v).transpose()) + shift).transpose();
+        const Mesh turned(V, coarse.mesh.faces());
+        LabelTransferOptions o;
+        o.alignment = TransferAlignment::Rigid;
+        const auto t0 = std::chrono::steady_clock::now();
+        double v = 0.0;
+        try {
+          const Labeling onTurned = transferLabels(e.mesh, *e.labels, turned, o);
+          v = kept(e.mesh, transferLabels(turned, onTurned, e.mesh, o), *e.labels);
+        } catch (const InvalidInput&) {  // refused as not overlapping: nothing kept
+          ++rigidRefused;
+        }
+        rigid.add(v, seconds(t0));
+        if (v < unturned - 0.01) {
+          ++rigidWorse;
+          rigidWorst += " " + dir.filename().string() + "/" + e.name;
         }
       }
       const auto t0 = std::chrono::steady_clock::now();
@@ -151,6 +185,11 @@ int main(int argc, char** argv) {
       "through 2048 points:            kept %.2f%% of the area on average (worst shape %.2f%%), "
       "%.2f s for all round trips\n",
       100.0 * points.mean(), 100.0 * points.worst, points.seconds);
+  std::printf(
+      "the coarse copy turned, scaled and moved at random, --align rigid both ways: kept %.2f%% on average "
+      "(worst shape %.2f%%); %d shapes keep over 1 point less than unturned (%d refused as not overlapping):%s; "
+      "%.2f s\n",
+      100.0 * rigid.mean(), 100.0 * rigid.worst, rigidWorse, rigidRefused, rigidWorst.c_str(), rigid.seconds);
   std::printf(
       "distance of the decimated meshes to the originals (k = 3): median %.3f%%, largest %.3f%% of the "
       "diagonal\n",

@@ -441,8 +441,10 @@ int runTransferLabels(const Args& args) {
   if (o.samplesPerSide < 1 || o.samplesPerSide > 16) throw UsageError("--samples K must be in 1..16");
   o.maxDistance = args.doubleValue("max-distance", 100.0 * o.maxDistance) / 100.0;
   if (!(o.maxDistance > 0.0 && o.maxDistance <= 1.0)) throw UsageError("--max-distance PERCENT must be in (0, 100]");
-  o.alignment = choice<TransferAlignment>(
-      args, "align", "none", {{"none", TransferAlignment::None}, {"bbox", TransferAlignment::BoundingBox}});
+  o.alignment = choice<TransferAlignment>(args, "align", "none",
+                                          {{"none", TransferAlignment::None},
+                                           {"bbox", TransferAlignment::BoundingBox},
+                                           {"rigid", TransferAlignment::Rigid}});
   std::error_code ec;
   if (fs::is_directory(sourcePath, ec)) {
     if (args.value("labels")) throw UsageError("--labels is for one mesh; a folder's labels are beside its meshes");
@@ -477,8 +479,13 @@ int runTransferLabels(const Args& args) {
     result = transferLabels(source.mesh, *labels, target, o, &report);
   } catch (const InvalidInput& e) {  // the meshes' problem: say which meshes, and the option that may help
     const bool apart = std::string(e.what()).find("do not overlap") != std::string::npos;
-    throw InvalidInput(sourcePath.string() + " -> " + targetPath.string() + ": " + e.what() +
-                       (apart && o.alignment == TransferAlignment::None ? " with --align bbox" : ""));
+    const char* hint =
+        !apart ? ""
+        : o.alignment == TransferAlignment::None
+            ? "; try --align bbox (another position and scale) or --align rigid (another orientation too)"
+        : o.alignment == TransferAlignment::BoundingBox ? "; try --align rigid (another orientation)"
+                                                        : "";
+    throw InvalidInput(sourcePath.string() + " -> " + targetPath.string() + ": " + e.what() + hint);
   }
   writeLabels(*out, target, result);
   int labelled = 0;
@@ -1069,12 +1076,13 @@ PARTSCOPE_CLI_COMMAND(
 PARTSCOPE_CLI_COMMAND(
     "transfer-labels",
     "transfer-labels SOURCE TARGET --out LABELS [--labels FILE] [--samples K] [--max-distance PERCENT] "
-    "[--align none|bbox] [--json] | SOURCEDIR TARGETDIR --out OUTDIR [...]",
+    "[--align none|bbox|rigid] [--json] | SOURCEDIR TARGETDIR --out OUTDIR [...]",
     "Carry the labels of a mesh to another mesh of the same object (remeshed, decimated, subdivided, "
     "repaired): each target face is cut into K x K triangles (default 3) whose centres take the label of the "
     "closest point of the source, and the face the label with the most area; faces farther than PERCENT of "
     "the diagonal (default 2) stay unlabelled. --align bbox matches the bounding boxes first (a copy "
-    "normalised to a unit box). For folders: every labelled mesh to the mesh of its name, OUTDIR/NAME.json.",
+    "normalised to a unit box); --align rigid also finds a rotation (co-alignment, then ICP). For folders: every "
+    "labelled mesh to the mesh of its name, OUTDIR/NAME.json.",
     {"json"}, runTransferLabels);
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",

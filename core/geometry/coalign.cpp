@@ -23,8 +23,9 @@ namespace {
 using Points = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 using Tree = nanoflann::KDTreeEigenMatrixAdaptor<Points, 3, nanoflann::metric_L2_Simple>;
 
-// The 48 signed permutation matrices (24 proper rotations first).
-std::vector<Eigen::Matrix3d> cubeGroup(bool withReflections) {
+}  // namespace
+
+std::vector<Eigen::Matrix3d> cubeSymmetries(bool withReflections) {
   std::vector<Eigen::Matrix3d> proper, improper;
   std::array<int, 3> perm{0, 1, 2};
   do {
@@ -37,6 +38,8 @@ std::vector<Eigen::Matrix3d> cubeGroup(bool withReflections) {
   if (withReflections) proper.insert(proper.end(), improper.begin(), improper.end());
   return proper;
 }
+
+namespace {
 
 // Area-weighted surface samples of a mesh (seeded), centred on the area-weighted centroid and scaled
 // to unit RMS radius. The seed is mixed with the shape index so shapes do not share sample patterns.
@@ -58,8 +61,9 @@ Points surfaceSamples(const Mesh& mesh, int n, std::uint64_t seed) {
   return P;
 }
 
-// Right-handed principal axes of a centred point set, columns by decreasing variance.
-Eigen::Matrix3d principalAxes(const Points& P) {
+}  // namespace
+
+Eigen::Matrix3d principalAxes(const Mesh::Vertices& P) {
   const Eigen::Matrix3d cov = P.transpose() * P / static_cast<double>(P.rows());
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
   Eigen::Matrix3d E;
@@ -67,6 +71,8 @@ Eigen::Matrix3d principalAxes(const Points& P) {
   if (E.determinant() < 0) E.col(2) = -E.col(2);
   return E;
 }
+
+namespace {
 
 struct Shape {
   Points local;  // samples in the principal frame
@@ -136,7 +142,7 @@ CoalignResult coalignShapes(const std::vector<const Mesh*>& meshes, const Coalig
   if (o.samples < 16 || o.medoidSamples < 16 || o.icpIterations < 0)
     throw InvalidInput("coalignShapes: samples and medoidSamples must be >= 16, icpIterations >= 0");
   const int S = static_cast<int>(meshes.size());
-  const std::vector<Eigen::Matrix3d> group = cubeGroup(o.allowReflections);
+  const std::vector<Eigen::Matrix3d> group = cubeSymmetries(o.allowReflections);
 
   CoalignResult res;
   res.pairCost = Eigen::MatrixXd::Zero(S, S);
@@ -200,6 +206,25 @@ CoalignResult coalignShapes(const std::vector<const Mesh*>& meshes, const Coalig
   return res;
 }
 
+ShapeNormalisation shapeNormalisation(const Mesh& m) {
+  const Eigen::VectorXd& area = m.faceAreas();
+  const auto& C = m.faceCentroids();
+  double A = 0.0;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const double a = std::max(0.0, area[f]);
+    A += a;
+    mean += a * C.row(f).transpose();
+  }
+  if (!(A > 0.0) || !std::isfinite(A)) throw InvalidInput("shape normalisation: mesh has no positive area");
+  mean /= A;
+  double ms = 0.0;
+  for (int f = 0; f < m.numFaces(); ++f) ms += std::max(0.0, area[f]) * (C.row(f).transpose() - mean).squaredNorm();
+  const double r = std::sqrt(ms / A);
+  if (!(r > 0.0)) throw InvalidInput("shape normalisation: mesh has no extent");
+  return {mean, r};
+}
+
 std::vector<Eigen::MatrixXd> coalignedFacePositions(const std::vector<const Mesh*>& meshes,
                                                     const CoalignResult& alignment) {
   if (meshes.size() != alignment.rotation.size())
@@ -209,21 +234,10 @@ std::vector<Eigen::MatrixXd> coalignedFacePositions(const std::vector<const Mesh
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     if (!meshes[i]) throw InvalidInput("coalignedFacePositions: null mesh");
     const Mesh& m = *meshes[i];
-    const Eigen::VectorXd& area = m.faceAreas();
+    const ShapeNormalisation n = shapeNormalisation(m);
+    const Eigen::RowVector3d mean = n.centre.transpose();
+    const double r = n.radius;
     const auto& C = m.faceCentroids();
-    double A = 0.0;
-    Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
-    for (int f = 0; f < m.numFaces(); ++f) {
-      const double a = std::max(0.0, area[f]);
-      A += a;
-      mean += a * C.row(f);
-    }
-    if (!(A > 0.0) || !std::isfinite(A)) throw InvalidInput("coalignedFacePositions: mesh has no positive area");
-    mean /= A;
-    double ms = 0.0;
-    for (int f = 0; f < m.numFaces(); ++f) ms += std::max(0.0, area[f]) * (C.row(f) - mean).squaredNorm();
-    const double r = std::sqrt(ms / A);
-    if (!(r > 0.0)) throw InvalidInput("coalignedFacePositions: mesh has no extent");
     const Eigen::Matrix3d& R = alignment.rotation[i];
     out[i].resize(m.numFaces(), 3);
     for (int f = 0; f < m.numFaces(); ++f) out[i].row(f) = (R * (C.row(f) - mean).transpose() / r).transpose();

@@ -71,6 +71,21 @@ std::vector<Eigen::Vector3d> coalignedUpVectors(const CoalignResult& alignment,
 std::vector<Eigen::MatrixXd> coalignedFacePositions(const std::vector<const Mesh*>& meshes,
                                                     const CoalignResult& alignment);
 
+// The 48 signed permutation matrices: the 24 rotations of the cube first, then (withReflections) its 24
+// reflections. The candidates left once two shapes' principal axes are matched. Threading: pure.
+std::vector<Eigen::Matrix3d> cubeSymmetries(bool withReflections);
+// Right-handed principal axes of a centred point set (one point per row), columns by decreasing variance.
+// Threading: pure.
+Eigen::Matrix3d principalAxes(const Mesh::Vertices& points);
+
+// The frame coalignedFacePositions normalises a mesh by: the area-weighted mean of its face centroids and their
+// area-weighted RMS distance from it. Throws InvalidInput (no positive area, no extent). Threading: pure.
+struct ShapeNormalisation {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 1.0;  // > 0
+};
+ShapeNormalisation shapeNormalisation(const Mesh& mesh);
+
 // The signed coordinate axis nearest to v (largest |component|; ties: lowest index). Modelled data
 // such as the PSB is axis-aligned even where files disagree on WHICH axis is up.
 Eigen::Vector3d snapToAxis(const Eigen::Vector3d& v);

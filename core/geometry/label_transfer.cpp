@@ -2,13 +2,17 @@
 
 #include <tbb/parallel_for.h>
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <string>
 
 #include "geometry/closest_point.h"
+#include "geometry/coalign.h"
 #include "mesh/mesh_io.h"
+#include "mesh/point_labels.h"
 #include "mesh/shape_set.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -36,12 +40,121 @@ std::vector<Eigen::Vector3d> subTriangleCentres(int k) {
   return out;
 }
 
+// The map p -> linear * p + offset that takes target points into the source's frame.
+struct Placement {
+  Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d operator()(const Eigen::Vector3d& p) const { return linear * p + offset; }
+};
+
+// Point-to-point ICP of `samples` (target points) against the source's surface, from `place`, for at most
+// `iterations` rounds: rotation and translation, the scale kept (a copy is the same size once both RMS radii
+// match, and a free scale lets ICP shrink the target onto a part). Samples farther than `reach` from the source
+// are left out of a round (trimmed ICP). Returns the mean distance of the samples after the last round, a miss
+// counting as `reach`.
+double icp(const Mesh::Vertices& samples, const ClosestPointFinder& finder, double reach, int iterations,
+           double tolerance, Placement& place) {
+  const int n = static_cast<int>(samples.rows());
+  std::vector<Eigen::Vector3d> x(static_cast<std::size_t>(n)), y(x.size());
+  std::vector<char> hit(x.size());
+  const auto match = [&] {
+    tbb::parallel_for(0, n, [&](int i) {
+      const auto k = static_cast<std::size_t>(i);
+      x[k] = place(samples.row(i).transpose());
+      const SurfacePoint q = finder.closest(x[k], reach);
+      hit[k] = q.found();
+      y[k] = q.found() ? q.point : x[k];
+    });
+    double sum = 0.0;
+    for (std::size_t k = 0; k < x.size(); ++k) sum += hit[k] ? (y[k] - x[k]).norm() : reach;
+    return sum / std::max(1, n);
+  };
+  double mean = match();
+  for (int it = 0; it < iterations; ++it) {
+    Eigen::Vector3d mx = Eigen::Vector3d::Zero(), my = Eigen::Vector3d::Zero();
+    int used = 0;
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (hit[k]) mx += x[k], my += y[k], ++used;
+    if (used < 3) break;
+    mx /= used;
+    my /= used;
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (hit[k]) M += (x[k] - mx) * (y[k] - my).transpose();
+    // Orthogonal Procrustes with det +1: x - mx -> Q (x - mx) + my.
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+    if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1.0;
+    const Eigen::Matrix3d Q = svd.matrixV() * D * svd.matrixU().transpose();
+    const Eigen::Vector3d shift = my - Q * mx;
+    place.linear = Q * place.linear;
+    place.offset = Q * place.offset + shift;
+    const double before = mean;
+    mean = match();
+    if (before - mean < tolerance) break;
+  }
+  return mean;
+}
+
+// Rigid alignment (TransferAlignment::Rigid). Both meshes are centred on their area-weighted centroids and scaled
+// to the same RMS radius (shapeNormalisation); their principal axes are matched up to the 24 rotations of the cube
+// (the axes' order and signs are not fixed by the shapes), and each of those 24 starts is refined by a short ICP
+// on few samples. The start that ends nearest the source is refined by a longer ICP on more samples. Principal
+// axes alone are not enough: for two tessellations of one shape, the axes of two similar variances can differ by
+// tens of degrees, which no cube rotation reaches and a single ICP from the nearest one need not recover.
+Placement rigidPlacement(const Mesh& source, const Mesh& target, const ClosestPointFinder& finder,
+                         const RunControl& control) {
+  const ShapeNormalisation ns = shapeNormalisation(source), nt = shapeNormalisation(target);
+  const auto areaSamples = [](const Mesh& m, std::uint64_t seed) {
+    std::vector<double> w(static_cast<std::size_t>(m.numFaces()));
+    for (int f = 0; f < m.numFaces(); ++f) w[static_cast<std::size_t>(f)] = std::max(0.0, m.faceAreas()[f]);
+    return sampleSurface(m, w, 2000, seed).points;
+  };
+  const Mesh::Vertices samples = areaSamples(target, 1), sourceSamples = areaSamples(source, 2);
+  const Eigen::Matrix3d Et = principalAxes(samples.rowwise() - nt.centre.transpose()),
+                        Es = principalAxes(sourceSamples.rowwise() - ns.centre.transpose());
+  const double scale = ns.radius / nt.radius;
+  const double diagonal = source.boundingDiagonal();
+  // A start is judged both ways (a symmetric Chamfer distance): target points to the source's surface and source
+  // points to the target's. One way alone lets a coarse copy whose thin parts collapsed sit inside the source in
+  // the wrong orientation.
+  const ClosestPointFinder targetFinder(target);
+  const Mesh::Vertices few = samples.topRows(500), fewSource = sourceSamples.topRows(500);
+  const auto backward = [&](const Placement& place) {
+    const Eigen::Matrix3d inverse = place.linear.inverse();
+    std::vector<double> d(static_cast<std::size_t>(fewSource.rows()));
+    tbb::parallel_for(0, static_cast<int>(fewSource.rows()), [&](int i) {
+      const Eigen::Vector3d p = inverse * (fewSource.row(i).transpose() - place.offset);
+      const SurfacePoint q = targetFinder.closest(p, 0.25 * diagonal / scale);
+      d[static_cast<std::size_t>(i)] = q.found() ? scale * q.distance : 0.25 * diagonal;
+    });
+    double sum = 0.0;
+    for (double v : d) sum += v;
+    return sum / static_cast<double>(d.size());
+  };
+  Placement best;
+  double bestScore = std::numeric_limits<double>::infinity();
+  for (const Eigen::Matrix3d& G : cubeSymmetries(false)) {
+    control.throwIfCancelled();
+    // Target principal frame -> G -> source principal frame.
+    Placement start;
+    start.linear = scale * Es * G * Et.transpose();
+    start.offset = ns.centre - start.linear * nt.centre;
+    const double forward = icp(few, finder, 0.25 * diagonal, 25, 1e-6 * diagonal, start);
+    const double score = forward + backward(start);
+    if (score < bestScore) bestScore = score, best = start;
+  }
+  icp(samples, finder, 0.05 * diagonal, 50, 1e-9 * diagonal, best);
+  return best;
+}
+
 void checkOptions(const LabelTransferOptions& o) {
   if (o.samplesPerSide < 1 || o.samplesPerSide > 16)
     throw InvalidInput("label transfer: samples per side must be in [1, 16], not " + std::to_string(o.samplesPerSide));
   if (!(o.maxDistance > 0.0 && o.maxDistance <= 1.0))
     throw InvalidInput("label transfer: the largest distance must be in (0, 1] of the diagonal");
-  if (o.alignment != TransferAlignment::None && o.alignment != TransferAlignment::BoundingBox)
+  if (o.alignment != TransferAlignment::None && o.alignment != TransferAlignment::BoundingBox &&
+      o.alignment != TransferAlignment::Rigid)
     throw InvalidInput("label transfer: unknown alignment");
 }
 
@@ -61,18 +174,20 @@ Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const 
 
   const double diagonal = source.boundingDiagonal();
   const double maxDistance = options.maxDistance * diagonal;
-  // Target points are mapped into the source's frame: p -> centre_s + scale * (p - centre_t).
-  Eigen::Vector3d centreT = Eigen::Vector3d::Zero(), centreS = Eigen::Vector3d::Zero();
-  double scale = 1.0;
-  if (options.alignment == TransferAlignment::BoundingBox) {
-    centreT = 0.5 * (target.boundsMin() + target.boundsMax());
-    centreS = 0.5 * (source.boundsMin() + source.boundsMax());
-    if (!(target.boundingDiagonal() > 0.0)) throw InvalidInput("label transfer: the target mesh has no extent");
-    scale = diagonal / target.boundingDiagonal();
-  }
-
   control.checkpoint(0, 1, "closest points");
   const ClosestPointFinder finder(source);
+  // Target points are mapped into the source's frame by `place`.
+  Placement place;
+  if (options.alignment == TransferAlignment::BoundingBox) {
+    if (!(target.boundingDiagonal() > 0.0)) throw InvalidInput("label transfer: the target mesh has no extent");
+    const double scale = diagonal / target.boundingDiagonal();
+    place.linear = scale * Eigen::Matrix3d::Identity();
+    place.offset =
+        0.5 * (source.boundsMin() + source.boundsMax()) - scale * 0.5 * (target.boundsMin() + target.boundsMax());
+  } else if (options.alignment == TransferAlignment::Rigid) {
+    place = rigidPlacement(source, target, finder, control);
+  }
+
   const std::vector<Eigen::Vector3d> centres = subTriangleCentres(options.samplesPerSide);
   const int n = target.numFaces();
   const int numLabels = sourceLabels.numLabels();
@@ -99,7 +214,7 @@ Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const 
       int voters = 0, labelsSeen = 0;
       for (int s = 0; s < samples; ++s) {
         const Eigen::Vector3d& w = centres[static_cast<std::size_t>(s)];
-        const Eigen::Vector3d p = centreS + scale * (w[0] * a + w[1] * b + w[2] * c - centreT);
+        const Eigen::Vector3d p = place(w[0] * a + w[1] * b + w[2] * c);
         const SurfacePoint q = finder.closest(p, maxDistance);
         float& d =
             distances[static_cast<std::size_t>(f) * static_cast<std::size_t>(samples) + static_cast<std::size_t>(s)];
@@ -149,7 +264,7 @@ Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const 
     throw InvalidInput(
         "the meshes do not overlap: " + std::to_string(static_cast<int>(std::lround(100.0 * r.farAreaShare))) +
         "% of the target's area is farther than " + std::to_string(options.maxDistance * 100.0).substr(0, 4) +
-        "% of the source's diagonal from the source (another frame or scale? align the bounding boxes)");
+        "% of the source's diagonal from the source (are they in another frame, scale or orientation?)");
   std::vector<float> voting;
   voting.reserve(distances.size());
   for (float d : distances)

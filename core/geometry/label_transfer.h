@@ -20,6 +20,12 @@ enum class TransferAlignment {
   None,         // the meshes share one frame (the default: a copy made by a tool keeps the frame)
   BoundingBox,  // the target is moved and scaled uniformly so its bounding box's centre and diagonal are the
                 // source's: a copy normalised to a unit box or centred at the origin, as datasets often store them
+  Rigid,        // a rotation as well: both meshes centred and scaled to one RMS radius, their principal axes
+                // matched up to the 24 rotations of the cube, each start refined by ICP against the source's
+                // surface (closest points; rotation and translation, no mirror images) and the best kept. For a
+                // copy in another orientation (datasets that turned their models by 90 degrees). A shape that
+                // looks alike after a turn (a symmetric one) can be turned onto its twin: labels that differ
+                // only by side (left and right legs) may then swap.
 };
 
 struct LabelTransferOptions {

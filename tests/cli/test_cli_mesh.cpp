@@ -468,6 +468,22 @@ class TestCliMesh : public QObject {
     QCOMPARE(r.code, 0);
     QCOMPARE(readLabels(tmp("46_small.json").toStdString(), m).faceLabels,
              readLabels(truth.toStdString(), m).faceLabels);
+    // Turned a quarter about z as well: bbox is not enough (refused, naming --align rigid); rigid carries it.
+    Mesh::Vertices T(V.rows(), 3);
+    T.col(0) = -V.col(1);
+    T.col(1) = V.col(0);
+    T.col(2) = V.col(2);
+    writeMesh(tmp("46_turned.off").toStdString(), Mesh(T, m.faces()));
+    r = runCli({"transfer-labels", mesh, tmp("46_turned.off"), "--out", tmp("46_turned.json"), "--align", "bbox"});
+    if (r.code == 1)
+      QVERIFY2(r.err.contains("--align rigid"), r.err.constData());
+    else  // accepted: then not the truth
+      QVERIFY(readLabels(tmp("46_turned.json").toStdString(), m).faceLabels !=
+              readLabels(truth.toStdString(), m).faceLabels);
+    r = runCli({"transfer-labels", mesh, tmp("46_turned.off"), "--out", tmp("46_turned.json"), "--align", "rigid"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(readLabels(tmp("46_turned.json").toStdString(), m).faceLabels,
+             readLabels(truth.toStdString(), m).faceLabels);
     // Folders: the examples' glasses to a folder with coarse copies of two of them.
     QVERIFY(QDir().mkpath(tmp("coarse")));
     writeMesh(tmp("coarse/46.off").toStdString(), coarse);

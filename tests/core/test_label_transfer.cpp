@@ -75,6 +75,7 @@ class TestLabelTransfer : public QObject {
   void subdividedCopyKeepsEveryLabel();
   void otherGridGetsEachLabelsArea();
   void boundingBoxAlignment();
+  void rigidAlignment();
   void partTheSourceLacksStaysUnlabelled();
   void unlabelledFacesAndAllNames();
   void sameForAnyThreadCount();
@@ -238,13 +239,66 @@ void TestLabelTransfer::boundingBoxAlignment() {
     QFAIL("a copy in another frame was accepted");
   } catch (const InvalidInput& e) {
     QVERIFY2(message(e).find("do not overlap") != std::string::npos, e.what());
-    QVERIFY2(message(e).find("align the bounding boxes") != std::string::npos, e.what());
+    QVERIFY2(message(e).find("another frame, scale or orientation") != std::string::npos, e.what());
   }
   o.alignment = TransferAlignment::BoundingBox;
   LabelTransferReport report;
   const Labeling out = transferLabels(sphere, labels, moved, o, &report);
   QCOMPARE(out.faceLabels, labels.faceLabels);
   QVERIFY(report.largestDistance < 1e-6);
+}
+
+void TestLabelTransfer::rigidAlignment() {
+  // The example glasses turned about skew axes, scaled and moved: the rigid alignment finds the turn and every face
+  // its label, both ways. Turned 37 degrees, three times larger: bounding boxes do not match any more (the
+  // rotation changes the box).
+  const Mesh glasses = readMesh(examples() / "glasses" / "46.off");
+  const Labeling labels = readLabels(examples() / "glasses" / "46_labels.txt", glasses);
+  for (const double degrees : {150.0, 90.0}) {  // a turn far from any principal axis, and a quarter turn
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d(1, -1, 2).normalized()).matrix();
+    Mesh::Vertices V = glasses.vertices();
+    for (int v = 0; v < V.rows(); ++v)
+      V.row(v) = (0.2 * R * V.row(v).transpose() + Eigen::Vector3d(-7, 0, 1)).transpose();
+    const Mesh turned(V, glasses.faces());
+    LabelTransferOptions rigid;
+    rigid.alignment = TransferAlignment::Rigid;
+    QCOMPARE(transferLabels(glasses, labels, turned, rigid).faceLabels, labels.faceLabels);
+    QCOMPARE(transferLabels(turned, labels, glasses, rigid).faceLabels, labels.faceLabels);  // and the other way
+  }
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(37.0 * M_PI / 180.0, Eigen::Vector3d(1, 2, 3).normalized()).matrix();
+  Mesh::Vertices V = glasses.vertices();
+  for (int v = 0; v < V.rows(); ++v)
+    V.row(v) = (3.0 * R * V.row(v).transpose() + Eigen::Vector3d(4, -2, 9)).transpose();
+  const Mesh turned(V, glasses.faces());
+  LabelTransferOptions o;
+  o.alignment = TransferAlignment::BoundingBox;
+  LabelTransferReport bbox;
+  double kept = 0.0;
+  try {
+    kept = agreement(turned, transferLabels(glasses, labels, turned, o, &bbox), labels);
+  } catch (const InvalidInput&) {  // refused as not overlapping: as good as a wrong answer here
+  }
+  QVERIFY2(kept < 0.99, qPrintable(QString::number(kept)));
+  o.alignment = TransferAlignment::Rigid;
+  LabelTransferReport rigid;
+  const Labeling out = transferLabels(glasses, labels, turned, o, &rigid);
+  QCOMPARE(out.faceLabels, labels.faceLabels);
+  QVERIFY2(rigid.largestDistance < 1e-4, qPrintable(QString::number(rigid.largestDistance)));
+  // A mirror image is not a rigid copy: the alignment never reflects (the left lens would take the right's
+  // place), so a mirrored copy is refused or far from exact, never silently flipped into place.
+  Mesh::Vertices M = glasses.vertices();
+  M.col(0) = -M.col(0);
+  Mesh::Faces F = glasses.faces();
+  F.col(1).swap(F.col(2));
+  const Mesh mirrored(M, F);
+  LabelTransferReport mirror;
+  try {
+    transferLabels(glasses, labels, mirrored, o, &mirror);
+    QVERIFY2(mirror.largestDistance > 10.0 * rigid.largestDistance,
+             qPrintable(QString::number(mirror.largestDistance)));
+  } catch (const InvalidInput&) {
+  }
 }
 
 void TestLabelTransfer::partTheSourceLacksStaysUnlabelled() {
