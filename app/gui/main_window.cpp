@@ -1209,16 +1209,23 @@ bool MainWindow::loadLabelsFromMesh(const QString& meshPath) {
   if (!m_doc->hasMesh()) return false;
   rememberDirectoryOf(meshPath);
   LabelTransferReport report;
+  TransferAlignment used = TransferAlignment::None;
   try {
-    report = m_doc->loadLabelsFromMesh(meshPath);
+    report = m_doc->loadLabelsFromMesh(meshPath, &used);
   } catch (const std::exception& e) {
     m_statusText->setText(tr("Load labels from another mesh: %1").arg(QString::fromUtf8(e.what())));
     if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Load labels from another mesh"), e);
     return false;
   }
-  QString text = tr("Loaded the labels of %1: each face took the label of the nearest points of that mesh (one undo "
-                    "step; Save writes the shape's own label file). %2 faces lie across one of its boundaries")
+  const QString how =
+      used == TransferAlignment::BoundingBox ? tr(" after matching the bounding boxes")
+      : used == TransferAlignment::Rigid
+          ? tr(" after turning that mesh into place (principal axes and ICP; a symmetric shape may turn wrongly)")
+          : QString();
+  QString text = tr("Loaded the labels of %1%2: each face took the label of the nearest points of that mesh (one undo "
+                    "step; Save writes the shape's own label file). %3 faces lie across one of its boundaries")
                      .arg(QDir::toNativeSeparators(meshPath))
+                     .arg(how)
                      .arg(report.mixedFaces);
   if (report.farFaces > 0)
     text += tr("; %1 faces (%2% of the area) are far from it and stay unlabelled")

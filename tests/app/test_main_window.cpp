@@ -1573,15 +1573,33 @@ class TestMainWindow : public QObject {
     const QString bare = writeBall("transfer_bare.off", 3);
     QVERIFY(!w.loadLabelsFromMesh(bare));
     QVERIFY2(status().contains("transfer_bare.off") && status().contains("has no labels"), qPrintable(status()));
-    // A labelled mesh 1000 units away: the meshes do not overlap.
-    const QString far = m_data.path() + "/transfer_far.off";
-    writeMesh(far.toStdString(), test::icosphere(2, 1.0, Eigen::Vector3d(1000, 0, 0)));
-    QFile::copy(m_data.path() + "/transfer_coarse.json", m_data.path() + "/transfer_far.json");
-    QVERIFY(!w.loadLabelsFromMesh(far));
-    QVERIFY2(status().contains("transfer_far.off") && status().contains("do not overlap"), qPrintable(status()));
     QCOMPARE(doc->labeling().names, (std::vector<std::string>{"other"}));
-    QCOMPARE(doc->undoStack()->index(), steps);  // nothing pushed by the refusals
-    QCOMPARE(doc->undoStack()->count(), steps + 1);
+    QCOMPARE(doc->undoStack()->index(), steps);  // nothing pushed by the refusal
+    // The coarse ball 1000 units away and ten times smaller: carried after matching the bounding boxes.
+    const QString far = m_data.path() + "/transfer_far.off";
+    writeMesh(far.toStdString(), test::icosphere(2, 0.1, Eigen::Vector3d(1000, 0, 0)));
+    QVERIFY(QFile::copy(m_data.path() + "/transfer_coarse.json", m_data.path() + "/transfer_far.json"));
+    QVERIFY(w.loadLabelsFromMesh(far));
+    QVERIFY2(status().contains("transfer_far.off") && status().contains("bounding boxes"), qPrintable(status()));
+    QCOMPARE(doc->labeling().names, (std::vector<std::string>{"top", "bottom"}));
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (std::abs(m.faceCentroids()(f, 1)) > 0.2)
+        QCOMPARE(doc->faceLabels()[static_cast<std::size_t>(f)], m.faceCentroids()(f, 1) > 0.0 ? 0 : 1);
+    doc->undoStack()->undo();
+    // A turned copy needs the rotation: the example glasses turned a quarter about z and moved (the bounding box
+    // turns with them): every face gets its own label back.
+    const std::filesystem::path glasses = test::examples() / "glasses" / "46.off";
+    const Mesh original = readMesh(glasses);
+    Mesh::Vertices V(original.numVertices(), 3);
+    V.col(0) = -original.vertices().col(1) + Eigen::VectorXd::Constant(original.numVertices(), 300.0);
+    V.col(1) = original.vertices().col(0);
+    V.col(2) = original.vertices().col(2);
+    const QString turned = m_data.path() + "/transfer_turned.off";
+    writeMesh(turned.toStdString(), Mesh(V, original.faces()));
+    w.openMeshNow(turned);
+    QVERIFY(w.loadLabelsFromMesh(QString::fromStdString(glasses.string())));
+    QVERIFY2(status().contains("turning that mesh into place"), qPrintable(status()));
+    QCOMPARE(doc->faceLabels(), readLabels(test::examples() / "glasses" / "46_labels.txt", original).faceLabels);
   }
 
   // The palette's Split: a label painted on both poles of a ball becomes two labels, one undo step; a
