@@ -1170,8 +1170,7 @@ bool MainWindow::vertexLabelFile(const QString& path, bool load) {
     else
       m_doc->exportVertexLabels(path);
   } catch (const std::exception& e) {
-    m_statusText->setText(tr("%1: %2").arg(what, QString::fromUtf8(e.what())));
-    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(what, e);
+    reportFailure(what, e);
     return false;
   }
   m_statusText->setText(
@@ -1182,6 +1181,11 @@ bool MainWindow::vertexLabelFile(const QString& path, bool load) {
   return true;
 }
 
+void MainWindow::reportFailure(const QString& what, const std::exception& e) {
+  m_statusText->setText(tr("%1: %2").arg(what, QString::fromUtf8(e.what())));
+  if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(what, e);
+}
+
 bool MainWindow::loadPointLabels(const QString& path, const QString& labelsPath) {
   if (!m_doc->hasMesh()) return false;
   rememberDirectoryOf(path);
@@ -1189,8 +1193,7 @@ bool MainWindow::loadPointLabels(const QString& path, const QString& labelsPath)
   try {
     report = m_doc->loadPointLabels(path, labelsPath);
   } catch (const std::exception& e) {
-    m_statusText->setText(tr("Load point labels: %1").arg(QString::fromUtf8(e.what())));
-    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Load point labels"), e);
+    reportFailure(tr("Load point labels"), e);
     return false;
   }
   QString text = tr("Loaded labels from the points of %1: each face took the label of most of the %2 points nearest "
@@ -1213,8 +1216,7 @@ bool MainWindow::loadLabelsFromMesh(const QString& meshPath) {
   try {
     report = m_doc->loadLabelsFromMesh(meshPath, &used);
   } catch (const std::exception& e) {
-    m_statusText->setText(tr("Load labels from another mesh: %1").arg(QString::fromUtf8(e.what())));
-    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Load labels from another mesh"), e);
+    reportFailure(tr("Load labels from another mesh"), e);
     return false;
   }
   const QString how =
@@ -1246,8 +1248,7 @@ bool MainWindow::exportLabelledPoints(const QString& path, int count) {
         tr("Wrote %1 points, spread by area with their faces' labels, to %2").arg(count).arg(names.join(tr(" and "))));
     return true;
   } catch (const std::exception& e) {
-    m_statusText->setText(tr("Export labelled points: %1").arg(QString::fromUtf8(e.what())));
-    if (!qEnvironmentVariableIsSet("PARTSCOPE_NO_DIALOGS")) showError(tr("Export labelled points"), e);
+    reportFailure(tr("Export labelled points"), e);
     return false;
   }
 }

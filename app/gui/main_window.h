@@ -349,6 +349,9 @@ class MainWindow : public QMainWindow {
   bool saveLabelsAs();
   void updateTitle();
   void showError(const QString& what, const std::exception& e);
+  // The failure of a file action in the status bar ("<what>: <reason>"), and in a dialog unless
+  // PARTSCOPE_NO_DIALOGS is set (tests read the status bar).
+  void reportFailure(const QString& what, const std::exception& e);
   bool vertexLabelFile(const QString& path, bool load);  // loadVertexLabels, exportVertexLabels
   // The folder of the open shape for a whole-set command `what` (empty, with the reason in the status line,
   // when no folder is open), and where its labels come from: *labels empty = beside the meshes, else the last

@@ -25,8 +25,8 @@ struct SurfacePoint {
 
 class ClosestPointFinder {
  public:
-  // Builds the acceleration structure (Embree: about 0.1 s for 100K faces) over a copy of the geometry, so `mesh`
-  // may be destroyed afterwards. Degenerate faces (zero area) are points or segments and are found as such.
+  // Builds the acceleration structure over a copy of the geometry (Embree keeps float vertices, this class doubles), so
+  // `mesh` may be destroyed afterwards. Degenerate faces (zero area) are points or segments and are found as such.
   // Throws SolverError when Embree fails. Threading: the constructor may run on any thread.
   explicit ClosestPointFinder(const Mesh& mesh, ClosestPointBackend backend = ClosestPointBackend::Embree);
   ~ClosestPointFinder();
