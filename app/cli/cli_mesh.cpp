@@ -430,6 +430,10 @@ int runPointLabels(const Args& args) {
 // transfer-labels: the labels of one mesh carried to another mesh of the same object (remeshed, decimated,
 // repaired: label_transfer.h), or every labelled mesh of a folder to the meshes of the same name in another.
 // Written atomically, never over an input.
+const char* alignmentName(TransferAlignment a) {
+  return a == TransferAlignment::BoundingBox ? "bbox" : a == TransferAlignment::Rigid ? "rigid" : "none";
+}
+
 int runTransferLabels(const Args& args) {
   args.rejectUnknown({"out", "labels", "samples", "max-distance", "align", "json"});
   const fs::path sourcePath = args.positional(0, "SOURCE"), targetPath = args.positional(1, "TARGET");
@@ -444,7 +448,8 @@ int runTransferLabels(const Args& args) {
   o.alignment = choice<TransferAlignment>(args, "align", "none",
                                           {{"none", TransferAlignment::None},
                                            {"bbox", TransferAlignment::BoundingBox},
-                                           {"rigid", TransferAlignment::Rigid}});
+                                           {"rigid", TransferAlignment::Rigid},
+                                           {"auto", TransferAlignment::Automatic}});
   std::error_code ec;
   if (fs::is_directory(sourcePath, ec)) {
     if (args.value("labels")) throw UsageError("--labels is for one mesh; a folder's labels are beside its meshes");
@@ -500,6 +505,7 @@ int runTransferLabels(const Args& args) {
                      {"far_faces", report.farFaces},
                      {"far_area_share", report.farAreaShare},
                      {"mixed_faces", report.mixedFaces},
+                     {"alignment", alignmentName(report.alignment)},
                      {"median_distance", report.medianDistance},
                      {"largest_distance", report.largestDistance},
                      {"label_names", result.names}};
@@ -512,6 +518,7 @@ int runTransferLabels(const Args& args) {
       "  %d faces lie across a boundary of the source's labels; distance to the source: median %.3g%%, "
       "largest %.3g%% of its diagonal\n",
       report.mixedFaces, 100.0 * report.medianDistance, 100.0 * report.largestDistance);
+  if (report.alignment != TransferAlignment::None) std::printf("  aligned: %s\n", alignmentName(report.alignment));
   if (report.farFaces > 0)
     std::printf(
         "  %d faces (%.1f%% of the area) are farther than %g%% of the diagonal from the source and stay "
@@ -1076,12 +1083,13 @@ PARTSCOPE_CLI_COMMAND(
 PARTSCOPE_CLI_COMMAND(
     "transfer-labels",
     "transfer-labels SOURCE TARGET --out LABELS [--labels FILE] [--samples K] [--max-distance PERCENT] "
-    "[--align none|bbox|rigid] [--json] | SOURCEDIR TARGETDIR --out OUTDIR [...]",
+    "[--align none|bbox|rigid|auto] [--json] | SOURCEDIR TARGETDIR --out OUTDIR [...]",
     "Carry the labels of a mesh to another mesh of the same object (remeshed, decimated, subdivided, "
     "repaired): each target face is cut into K x K triangles (default 3) whose centres take the label of the "
     "closest point of the source, and the face the label with the most area; faces farther than PERCENT of "
     "the diagonal (default 2) stay unlabelled. --align bbox matches the bounding boxes first (a copy "
-    "normalised to a unit box); --align rigid also finds a rotation (co-alignment, then ICP). For folders: every "
+    "normalised to a unit box); --align rigid also finds a rotation (principal axes, then ICP); --align auto "
+    "tries them in turn, as the app does. For folders: every "
     "labelled mesh to the mesh of its name, OUTDIR/NAME.json.",
     {"json"}, runTransferLabels);
 PARTSCOPE_CLI_COMMAND(

@@ -7,7 +7,6 @@
 #include <QUndoCommand>
 #include <algorithm>
 #include <filesystem>
-#include <optional>
 #include <unordered_map>
 
 #include "mesh/boundary_smoothing.h"
@@ -397,37 +396,22 @@ PointTransferReport LabelDocument::loadPointLabels(const QString& path, const QS
   return report;
 }
 
-LabelTransferReport LabelDocument::loadLabelsFromMesh(const QString& meshPath, TransferAlignment* used) {
+LabelTransferReport LabelDocument::loadLabelsFromMesh(const QString& meshPath) {
   if (!m_mesh) throw InvalidInput("loadLabelsFromMesh: no mesh");
   const LoadedMesh source = loadMesh(meshPath);
   if (std::none_of(source.labels.faceLabels.begin(), source.labels.faceLabels.end(),
                    [](int l) { return l != kUnlabelled; }))
     throw InvalidInput(toPath(meshPath).string() + " has no labels (no label file beside it, none in the file)");
-  std::optional<Labeling> best;
-  LabelTransferReport bestReport;
-  TransferAlignment bestAlignment = TransferAlignment::None;
-  std::string refusal;
-  for (const TransferAlignment alignment :
-       {TransferAlignment::None, TransferAlignment::BoundingBox, TransferAlignment::Rigid}) {
-    LabelTransferOptions options;
-    options.alignment = alignment;
-    LabelTransferReport report;
-    try {
-      Labeling labels = transferLabels(*source.mesh, source.labels, *m_mesh, options, &report);
-      if (!best || report.farAreaShare < bestReport.farAreaShare) {
-        best = std::move(labels);
-        bestReport = report;
-        bestAlignment = alignment;
-      }
-    } catch (const InvalidInput& e) {  // these meshes do not overlap this way: try the next
-      refusal = e.what();
-    }
-    if (best && bestReport.farFaces == 0) break;
+  LabelTransferOptions options;
+  options.alignment = TransferAlignment::Automatic;
+  LabelTransferReport report;
+  try {
+    Labeling labels = transferLabels(*source.mesh, source.labels, *m_mesh, options, &report);
+    replaceLabeling(std::move(labels), tr("Labels from %1").arg(QFileInfo(meshPath).fileName()));
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(toPath(meshPath).string() + ": " + e.what());
   }
-  if (!best) throw InvalidInput(toPath(meshPath).string() + ": " + refusal);
-  replaceLabeling(std::move(*best), tr("Labels from %1").arg(QFileInfo(meshPath).fileName()));
-  if (used) *used = bestAlignment;
-  return bestReport;
+  return report;
 }
 
 std::vector<fs::path> LabelDocument::exportLabelledPoints(const QString& path, int count) const {

@@ -112,13 +112,11 @@ class LabelDocument : public QObject {
   // file Save writes stays what it was. Throws IoError, InvalidInput (points that do not lie on the mesh).
   PointTransferReport loadPointLabels(const QString& path, const QString& labelsPath = {});
   // Carries the labels of another mesh of the same object (a finer or coarser copy, remeshed or repaired; its
-  // labels found as when it is opened) to this one (core transferLabels, default options), as one undoable
-  // replacement; the file Save writes stays what it was. The meshes are taken as they are first; when some faces
-  // are far from the other mesh, with the bounding boxes matched, then with a rotation found as well
-  // (TransferAlignment), and the first result with every face near the other mesh, else the one with the least
-  // far area, is kept (*used says which). Throws IoError (the mesh or its labels), InvalidInput (a mesh without
-  // labels, meshes that do not overlap however aligned).
-  LabelTransferReport loadLabelsFromMesh(const QString& meshPath, TransferAlignment* used = nullptr);
+  // labels found as when it is opened) to this one (core transferLabels with TransferAlignment::Automatic: as they
+  // are, else with the bounding boxes matched, else turned into place; the report says which), as one undoable
+  // replacement; the file Save writes stays what it was. Throws IoError (the mesh or its labels), InvalidInput (a
+  // mesh without labels, meshes that do not overlap however aligned).
+  LabelTransferReport loadLabelsFromMesh(const QString& meshPath);
   // Samples `count` points by area with their faces' labels (core samplePoints, seed 1) and writes them (core
   // writeLabelledPoints); an export. Returns the files written.
   std::vector<std::filesystem::path> exportLabelledPoints(const QString& path, int count) const;

@@ -1212,16 +1212,15 @@ bool MainWindow::loadLabelsFromMesh(const QString& meshPath) {
   if (!m_doc->hasMesh()) return false;
   rememberDirectoryOf(meshPath);
   LabelTransferReport report;
-  TransferAlignment used = TransferAlignment::None;
   try {
-    report = m_doc->loadLabelsFromMesh(meshPath, &used);
+    report = m_doc->loadLabelsFromMesh(meshPath);
   } catch (const std::exception& e) {
     reportFailure(tr("Load labels from another mesh"), e);
     return false;
   }
   const QString how =
-      used == TransferAlignment::BoundingBox ? tr(" after matching the bounding boxes")
-      : used == TransferAlignment::Rigid
+      report.alignment == TransferAlignment::BoundingBox ? tr(" after matching the bounding boxes")
+      : report.alignment == TransferAlignment::Rigid
           ? tr(" after turning that mesh into place (principal axes and ICP; a symmetric shape may turn wrongly)")
           : QString();
   QString text = tr("Loaded the labels of %1%2: each face took the label of the nearest points of that mesh (one undo "

@@ -154,40 +154,32 @@ void checkOptions(const LabelTransferOptions& o) {
   if (!(o.maxDistance > 0.0 && o.maxDistance <= 1.0))
     throw InvalidInput("label transfer: the largest distance must be in (0, 1] of the diagonal");
   if (o.alignment != TransferAlignment::None && o.alignment != TransferAlignment::BoundingBox &&
-      o.alignment != TransferAlignment::Rigid)
+      o.alignment != TransferAlignment::Rigid && o.alignment != TransferAlignment::Automatic)
     throw InvalidInput("label transfer: unknown alignment");
 }
 
-}  // namespace
-
-Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const Mesh& target,
-                        const LabelTransferOptions& options, LabelTransferReport* report, const RunControl& control) {
-  checkOptions(options);
-  if (!source.hasSurface()) throw InvalidInput("label transfer: the source mesh has no surface");
-  if (!target.hasSurface()) throw InvalidInput("label transfer: the target mesh has no surface");
-  if (sourceLabels.faceLabels.size() != static_cast<std::size_t>(source.numFaces()))
-    throw InvalidInput("label transfer: " + std::to_string(sourceLabels.faceLabels.size()) +
-                       " labels for a source of " + std::to_string(source.numFaces()) + " faces");
-  for (int l : sourceLabels.faceLabels)
-    if (l != kUnlabelled && (l < 0 || l >= sourceLabels.numLabels()))
-      throw InvalidInput("label transfer: label id " + std::to_string(l) + " out of range");
-
-  const double diagonal = source.boundingDiagonal();
-  const double maxDistance = options.maxDistance * diagonal;
-  control.checkpoint(0, 1, "closest points");
-  const ClosestPointFinder finder(source);
-  // Target points are mapped into the source's frame by `place`.
+// Where target points go in the source's frame for one alignment (not Automatic).
+Placement placementFor(TransferAlignment alignment, const Mesh& source, const Mesh& target,
+                       const ClosestPointFinder& finder, const RunControl& control) {
   Placement place;
-  if (options.alignment == TransferAlignment::BoundingBox) {
+  if (alignment == TransferAlignment::BoundingBox) {
     if (!(target.boundingDiagonal() > 0.0)) throw InvalidInput("label transfer: the target mesh has no extent");
-    const double scale = diagonal / target.boundingDiagonal();
+    const double scale = source.boundingDiagonal() / target.boundingDiagonal();
     place.linear = scale * Eigen::Matrix3d::Identity();
     place.offset =
         0.5 * (source.boundsMin() + source.boundsMax()) - scale * 0.5 * (target.boundsMin() + target.boundsMax());
-  } else if (options.alignment == TransferAlignment::Rigid) {
+  } else if (alignment == TransferAlignment::Rigid) {
     place = rigidPlacement(source, target, finder, control);
   }
+  return place;
+}
 
+// The vote of transferLabels for target points placed by `place`, with its report (alignment not set).
+Labeling vote(const Mesh& source, const Labeling& sourceLabels, const Mesh& target, const ClosestPointFinder& finder,
+              const Placement& place, const LabelTransferOptions& options, LabelTransferReport& r,
+              const RunControl& control) {
+  const double diagonal = source.boundingDiagonal();
+  const double maxDistance = options.maxDistance * diagonal;
   const std::vector<Eigen::Vector3d> centres = subTriangleCentres(options.samplesPerSide);
   const int n = target.numFaces();
   const int numLabels = sourceLabels.numLabels();
@@ -250,7 +242,7 @@ Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const 
   });
   if (cancelled) throw Cancelled();
 
-  LabelTransferReport r;
+  r = {};
   double farArea = 0.0;
   for (int f = 0; f < n; ++f) {
     if (far[static_cast<std::size_t>(f)]) {
@@ -260,11 +252,6 @@ Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const 
     r.mixedFaces += mixed[static_cast<std::size_t>(f)];
   }
   r.farAreaShare = farArea / target.totalArea();
-  if (r.farAreaShare > 0.5)
-    throw InvalidInput(
-        "the meshes do not overlap: " + std::to_string(static_cast<int>(std::lround(100.0 * r.farAreaShare))) +
-        "% of the target's area is farther than " + std::to_string(options.maxDistance * 100.0).substr(0, 4) +
-        "% of the source's diagonal from the source (are they in another frame, scale or orientation?)");
   std::vector<float> voting;
   voting.reserve(distances.size());
   for (float d : distances)
@@ -275,8 +262,50 @@ Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const 
     r.medianDistance = *mid;
     r.largestDistance = *std::max_element(voting.begin(), voting.end());
   }
-  if (report) *report = r;
   return out;
+}
+
+}  // namespace
+
+Labeling transferLabels(const Mesh& source, const Labeling& sourceLabels, const Mesh& target,
+                        const LabelTransferOptions& options, LabelTransferReport* report, const RunControl& control) {
+  checkOptions(options);
+  if (!source.hasSurface()) throw InvalidInput("label transfer: the source mesh has no surface");
+  if (!target.hasSurface()) throw InvalidInput("label transfer: the target mesh has no surface");
+  if (sourceLabels.faceLabels.size() != static_cast<std::size_t>(source.numFaces()))
+    throw InvalidInput("label transfer: " + std::to_string(sourceLabels.faceLabels.size()) +
+                       " labels for a source of " + std::to_string(source.numFaces()) + " faces");
+  for (int l : sourceLabels.faceLabels)
+    if (l != kUnlabelled && (l < 0 || l >= sourceLabels.numLabels()))
+      throw InvalidInput("label transfer: label id " + std::to_string(l) + " out of range");
+
+  control.checkpoint(0, 1, "closest points");
+  const ClosestPointFinder finder(source);  // one for every alignment tried
+  const std::vector<TransferAlignment> tries =
+      options.alignment == TransferAlignment::Automatic
+          ? std::vector<TransferAlignment>{TransferAlignment::None, TransferAlignment::BoundingBox,
+                                           TransferAlignment::Rigid}
+          : std::vector<TransferAlignment>{options.alignment};
+  Labeling best;
+  LabelTransferReport bestReport;
+  for (const TransferAlignment alignment : tries) {
+    LabelTransferReport r;
+    Labeling labels = vote(source, sourceLabels, target, finder,
+                           placementFor(alignment, source, target, finder, control), options, r, control);
+    r.alignment = alignment;
+    if (alignment == tries.front() || r.farAreaShare < bestReport.farAreaShare) {
+      best = std::move(labels);
+      bestReport = r;
+    }
+    if (bestReport.farFaces == 0) break;
+  }
+  if (bestReport.farAreaShare > 0.5)
+    throw InvalidInput(
+        "the meshes do not overlap: " + std::to_string(static_cast<int>(std::lround(100.0 * bestReport.farAreaShare))) +
+        "% of the target's area is farther than " + std::to_string(options.maxDistance * 100.0).substr(0, 4) +
+        "% of the source's diagonal from the source (are they in another frame, scale or orientation?)");
+  if (report) *report = bestReport;
+  return best;
 }
 
 LabelTransferFolderReport transferLabelsInFolder(const std::filesystem::path& sourceFolder,

@@ -26,6 +26,9 @@ enum class TransferAlignment {
                 // copy in another orientation (datasets that turned their models by 90 degrees). A shape that
                 // looks alike after a turn (a symmetric one) can be turned onto its twin: labels that differ
                 // only by side (left and right legs) may then swap.
+  Automatic,    // None; when some target faces are far from the source, BoundingBox, then Rigid: the first result
+                // with every face near the source, else the one with the least far area (the app's choice; the
+                // report says which was used)
 };
 
 struct LabelTransferOptions {
@@ -48,6 +51,7 @@ struct LabelTransferReport {
   int mixedFaces = 0;            // faces whose points landed on more than one label (boundary faces)
   double medianDistance = 0.0;   // median point-to-source distance, in shares of the source's diagonal
   double largestDistance = 0.0;  // the largest distance of a voting point, likewise
+  TransferAlignment alignment = TransferAlignment::None;  // the alignment used (never Automatic)
 };
 
 // The target's labeling (the source's label names and colours, every one of them, used or not). Ties between

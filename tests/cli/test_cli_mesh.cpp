@@ -484,6 +484,13 @@ class TestCliMesh : public QObject {
     QCOMPARE(r.code, 0);
     QCOMPARE(readLabels(tmp("46_turned.json").toStdString(), m).faceLabels,
              readLabels(truth.toStdString(), m).faceLabels);
+    // --align auto finds that it needs the rotation, and says so.
+    r = runCli(
+        {"transfer-labels", mesh, tmp("46_turned.off"), "--out", tmp("46_auto.json"), "--align", "auto", "--json"});
+    QCOMPARE(r.code, 0);
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["alignment"].toString(), QString("rigid"));
+    QCOMPARE(readLabels(tmp("46_auto.json").toStdString(), m).faceLabels,
+             readLabels(truth.toStdString(), m).faceLabels);
     // Folders: the examples' glasses to a folder with coarse copies of two of them.
     QVERIFY(QDir().mkpath(tmp("coarse")));
     writeMesh(tmp("coarse/46.off").toStdString(), coarse);

@@ -246,6 +246,13 @@ void TestLabelTransfer::boundingBoxAlignment() {
   const Labeling out = transferLabels(sphere, labels, moved, o, &report);
   QCOMPARE(out.faceLabels, labels.faceLabels);
   QVERIFY(report.largestDistance < 1e-6);
+  QCOMPARE(report.alignment, TransferAlignment::BoundingBox);
+  // Automatic: as it is for the sphere itself, the bounding boxes for the moved copy.
+  o.alignment = TransferAlignment::Automatic;
+  QCOMPARE(transferLabels(sphere, labels, sphere, o, &report).faceLabels, labels.faceLabels);
+  QCOMPARE(report.alignment, TransferAlignment::None);
+  QCOMPARE(transferLabels(sphere, labels, moved, o, &report).faceLabels, labels.faceLabels);
+  QCOMPARE(report.alignment, TransferAlignment::BoundingBox);
 }
 
 void TestLabelTransfer::rigidAlignment() {
