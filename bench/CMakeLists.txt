@@ -37,3 +37,10 @@ target_link_libraries(partscope-bench-transfer PRIVATE partscope_core)
 target_compile_definitions(partscope-bench-transfer PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
                                                             PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-transfer)
+
+# partscope-bench-mirror: half of each labeledDb shape's labels mirrored from the other half (mirror-labels).
+add_executable(partscope-bench-mirror bench_mirror.cpp)
+target_link_libraries(partscope-bench-mirror PRIVATE partscope_core)
+target_compile_definitions(partscope-bench-mirror PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
+                                                          PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
+partscope_target_defaults(partscope-bench-mirror)

@@ -3,6 +3,7 @@ target_sources(partscope_core PRIVATE
   embree_scene.cpp
   closest_point.cpp
   label_transfer.cpp
+  mirror.cpp
   ray_caster.cpp
   shape_diameter.cpp
   geodesics.cpp

@@ -52,6 +52,8 @@ partscope_add_test(test_partial SOURCES test_partial.cpp LABELS core partial)
 set_target_properties(test_partial PROPERTIES AUTOMOC ON)
 partscope_add_test(test_gltf SOURCES test_gltf.cpp LABELS core io)
 set_target_properties(test_gltf PROPERTIES AUTOMOC ON)
+partscope_add_test(test_mirror SOURCES test_mirror.cpp LIBS TBB::tbb LABELS core geometry)
+set_target_properties(test_mirror PROPERTIES AUTOMOC ON)
 partscope_add_test(test_label_transfer SOURCES test_label_transfer.cpp LIBS TBB::tbb LABELS core geometry)
 set_target_properties(test_label_transfer PROPERTIES AUTOMOC ON)
 target_include_directories(test_label_transfer PRIVATE ${CMAKE_SOURCE_DIR}/bench)  # subdivideMidpoints

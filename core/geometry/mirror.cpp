@@ -1,0 +1,367 @@
+#include "geometry/mirror.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+#include "geometry/closest_point.h"
+#include "geometry/coalign.h"
+#include "mesh/point_labels.h"
+#include "util/errors.h"
+
+namespace partscope {
+
+namespace {
+
+// Reflected samples matched to the surface: per sample, the closest point of the surface to its mirror image
+// within `reach` (hit), for the fit and the scores.
+struct Matches {
+  std::vector<Eigen::Vector3d> y;
+  std::vector<char> hit;
+  std::vector<double> distance;  // to the match; reach for a miss
+};
+
+Matches matchReflections(const Mesh::Vertices& samples, const ClosestPointFinder& finder, const MirrorPlane& plane,
+                         double reach) {
+  const int n = static_cast<int>(samples.rows());
+  Matches m;
+  m.y.resize(static_cast<std::size_t>(n));
+  m.hit.resize(m.y.size());
+  m.distance.resize(m.y.size());
+  tbb::parallel_for(0, n, [&](int i) {
+    const auto k = static_cast<std::size_t>(i);
+    const SurfacePoint q = finder.closest(plane.reflect(samples.row(i).transpose()), reach);
+    m.hit[k] = q.found();
+    m.y[k] = q.point;
+    m.distance[k] = q.found() ? q.distance : reach;
+  });
+  return m;
+}
+
+double meanOf(const std::vector<double>& v) {
+  double sum = 0.0;  // in index order: the same for any thread count
+  for (double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
+
+// The refinement of MirrorPlaneOptions::refine: ICP for a mirror image. The map x -> Q x + t starts as the
+// reflection about the plane; each round matches every sample's image to the closest point of the surface and
+// refits Q (orthogonal with determinant -1: a reflection, possibly turned) and t to the matches by orthogonal
+// Procrustes. At the end the map is projected onto the nearest pure reflection: the normal is the eigenvector of
+// (Q + Q^T) / 2 with the smallest eigenvalue (-1 for a reflection), the offset the mean of n . (x + Q x + t) / 2
+// (the midpoint of a point and its mirror image lies on the plane). Fitting a pure reflection in every round
+// instead (normal along the principal direction of the sample-to-match vectors) drifted away from the plane from
+// a start 20 degrees off in the unit test; the free map follows the matches as rigid ICP does. Stops when the map
+// moves less than `tolerance` (mesh units, at the diagonal's scale) or after `iterations` rounds.
+MirrorPlane refinePlane(const Mesh::Vertices& samples, const ClosestPointFinder& finder, const MirrorPlane& start,
+                        double reach, int iterations, double tolerance, double diagonal) {
+  const int n = static_cast<int>(samples.rows());
+  Eigen::Matrix3d Q = Eigen::Matrix3d::Identity() - 2.0 * start.normal * start.normal.transpose();
+  Eigen::Vector3d t = 2.0 * start.offset * start.normal;
+  std::vector<Eigen::Vector3d> y(static_cast<std::size_t>(n));
+  std::vector<char> hit(y.size());
+  for (int it = 0; it < iterations; ++it) {
+    tbb::parallel_for(0, n, [&](int i) {
+      const SurfacePoint q = finder.closest(Q * samples.row(i).transpose() + t, reach);
+      hit[static_cast<std::size_t>(i)] = q.found();
+      y[static_cast<std::size_t>(i)] = q.point;
+    });
+    Eigen::Vector3d mx = Eigen::Vector3d::Zero(), my = Eigen::Vector3d::Zero();
+    int used = 0;
+    for (int i = 0; i < n; ++i)
+      if (hit[static_cast<std::size_t>(i)])
+        mx += samples.row(i).transpose(), my += y[static_cast<std::size_t>(i)], ++used;
+    if (used < 10) break;
+    mx /= used;
+    my /= used;
+    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < n; ++i)
+      if (hit[static_cast<std::size_t>(i)])
+        M += (samples.row(i).transpose() - mx) * (y[static_cast<std::size_t>(i)] - my).transpose();
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+    D(2, 2) = -(svd.matrixV() * svd.matrixU().transpose()).determinant();  // determinant -1
+    const Eigen::Matrix3d Qn = svd.matrixV() * D * svd.matrixU().transpose();
+    const Eigen::Vector3d tn = my - Qn * mx;
+    const double moved = (Qn - Q).norm() * diagonal + (tn - t).norm();
+    Q = Qn;
+    t = tn;
+    if (moved < tolerance) break;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (Q + Q.transpose()));
+  MirrorPlane plane;
+  plane.normal = es.eigenvectors().col(0).normalized();
+  if (plane.normal.dot(start.normal) < 0.0) plane.normal = -plane.normal;
+  double d = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d x = samples.row(i).transpose();
+    d += plane.normal.dot(0.5 * (x + Q * x + t));
+  }
+  plane.offset = n > 0 ? d / n : start.offset;
+  return plane;
+}
+
+double checkedDiagonal(const Mesh& mesh, const char* what) {
+  if (mesh.numFaces() == 0) throw InvalidInput(std::string(what) + ": the mesh has no faces");
+  const double diagonal = mesh.boundingDiagonal();
+  if (!(diagonal > 0.0) || !std::isfinite(diagonal)) throw InvalidInput(std::string(what) + ": the mesh has no extent");
+  return diagonal;
+}
+
+void checkPlane(const MirrorPlane& plane, const char* what) {
+  if (!(std::abs(plane.normal.norm() - 1.0) < 1e-6) || !std::isfinite(plane.offset))
+    throw InvalidInput(std::string(what) + ": the plane's normal must be a unit vector");
+}
+
+// options.samples points by area (sampleSurface). Throws InvalidInput (a count out of range, no area).
+Mesh::Vertices surfaceSamples(const Mesh& mesh, const MirrorPlaneOptions& options) {
+  if (options.samples < 100 || options.samples > 100000)
+    throw InvalidInput("mirror plane: the sample count must be in [100, 100000], not " +
+                       std::to_string(options.samples));
+  std::vector<double> weights(static_cast<std::size_t>(mesh.numFaces()));
+  for (int f = 0; f < mesh.numFaces(); ++f) weights[static_cast<std::size_t>(f)] = std::max(0.0, mesh.faceAreas()[f]);
+  return sampleSurface(mesh, weights, options.samples, options.seed).points;
+}
+
+// MirrorPlaneResult's scores of `plane` on the samples (reach 5% of the diagonal, matched within 1%).
+MirrorPlaneResult scored(const Mesh::Vertices& samples, const ClosestPointFinder& finder, const MirrorPlane& plane,
+                         double diagonal) {
+  MirrorPlaneResult result;
+  result.plane = plane;
+  const Matches m = matchReflections(samples, finder, plane, 0.05 * diagonal);
+  result.meanDistance = meanOf(m.distance) / diagonal;
+  int near = 0;
+  for (double d : m.distance) near += d <= 0.01 * diagonal;
+  result.matchedShare = static_cast<double>(near) / static_cast<double>(std::max<Eigen::Index>(1, samples.rows()));
+  return result;
+}
+
+bool isLower(char c) { return std::islower(static_cast<unsigned char>(c)) != 0; }
+bool isUpper(char c) { return std::isupper(static_cast<unsigned char>(c)) != 0; }
+bool isLetter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
+bool isSeparator(char c) { return c == '.' || c == '_' || c == '-' || c == ' '; }
+char swapSideLetter(char c) {
+  switch (c) {
+    case 'l':
+      return 'r';
+    case 'r':
+      return 'l';
+    case 'L':
+      return 'R';
+    case 'R':
+      return 'L';
+    default:
+      return 0;
+  }
+}
+
+}  // namespace
+
+MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& options, const RunControl& control) {
+  const double diagonal = checkedDiagonal(mesh, "mirror plane");
+  const ShapeNormalisation frame = shapeNormalisation(mesh);  // throws InvalidInput without area
+  const Mesh::Vertices samples = surfaceSamples(mesh, options);
+  const ClosestPointFinder finder(mesh);
+  control.throwIfCancelled();
+
+  // Starting normals. Automatic: the coordinate axes (modelled data is mostly symmetric about a coordinate plane,
+  // though not always through the file's origin), the principal axes, and the six directions halfway between two
+  // principal axes (where two variances are close, the principal axes of that pair are arbitrary).
+  std::vector<Eigen::Vector3d> normals;
+  const auto add = [&](const Eigen::Vector3d& v) {
+    const Eigen::Vector3d n = v.normalized();
+    for (const Eigen::Vector3d& m : normals)
+      if (std::abs(n.dot(m)) > std::cos(1e-3)) return;  // the same plane
+    normals.push_back(n);
+  };
+  switch (options.start) {
+    case MirrorPlaneStart::X:
+      add(Eigen::Vector3d::UnitX());
+      break;
+    case MirrorPlaneStart::Y:
+      add(Eigen::Vector3d::UnitY());
+      break;
+    case MirrorPlaneStart::Z:
+      add(Eigen::Vector3d::UnitZ());
+      break;
+    case MirrorPlaneStart::Automatic: {
+      for (int k = 0; k < 3; ++k) add(Eigen::Vector3d::Unit(k));
+      const Eigen::Matrix3d E = principalAxes(samples.rowwise() - frame.centre.transpose());
+      for (int k = 0; k < 3; ++k) add(E.col(k));
+      for (int a = 0; a < 3; ++a)
+        for (int b = a + 1; b < 3; ++b) {
+          add(E.col(a) + E.col(b));
+          add(E.col(a) - E.col(b));
+        }
+      break;
+    }
+    default:
+      throw InvalidInput("mirror plane: unknown start");
+  }
+
+  // Each start refined briefly on a few samples and scored; the best refined on all of them.
+  const double reach = 0.05 * diagonal;
+  const Mesh::Vertices few = samples.topRows(std::min<Eigen::Index>(500, samples.rows()));
+  MirrorPlane best;
+  double bestScore = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < normals.size(); ++k) {
+    control.checkpoint(k, normals.size() + 1, "mirror plane");
+    MirrorPlane plane{normals[k], normals[k].dot(frame.centre)};
+    if (options.refine) plane = refinePlane(few, finder, plane, 0.1 * diagonal, 20, 1e-5 * diagonal, diagonal);
+    const double score = meanOf(matchReflections(few, finder, plane, reach).distance);
+    if (score < bestScore) bestScore = score, best = plane;
+  }
+  control.throwIfCancelled();
+  if (options.refine) {
+    best = refinePlane(samples, finder, best, reach, 30, 1e-8 * diagonal, diagonal);
+    best = refinePlane(samples, finder, best, 0.02 * diagonal, 30, 1e-9 * diagonal, diagonal);
+  }
+  // One sign for a plane however it was found: the normal's largest component positive.
+  Eigen::Index largest = 0;
+  best.normal.cwiseAbs().maxCoeff(&largest);
+  if (best.normal[largest] < 0.0) best.normal = -best.normal, best.offset = -best.offset;
+
+  control.checkpoint(1, 1, "mirror plane");
+  return scored(samples, finder, best, diagonal);
+}
+
+MirrorPlaneResult evaluateMirrorPlane(const Mesh& mesh, const MirrorPlane& plane, const MirrorPlaneOptions& options) {
+  const double diagonal = checkedDiagonal(mesh, "mirror plane");
+  checkPlane(plane, "mirror plane");
+  const Mesh::Vertices samples = surfaceSamples(mesh, options);
+  return scored(samples, ClosestPointFinder(mesh), plane, diagonal);
+}
+
+std::vector<int> mirrorFaceMap(const Mesh& mesh, const MirrorPlane& plane, double maxDistance,
+                               const RunControl& control) {
+  const double diagonal = checkedDiagonal(mesh, "mirror faces");
+  if (!(maxDistance > 0.0 && maxDistance <= 1.0))
+    throw InvalidInput("mirror faces: the largest distance must be in (0, 1] of the diagonal");
+  checkPlane(plane, "mirror faces");
+  const ClosestPointFinder finder(mesh);
+  const int n = mesh.numFaces();
+  std::vector<int> out(static_cast<std::size_t>(n), -1);
+  std::atomic<bool> cancelled{false};
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 1024), [&](const tbb::blocked_range<int>& range) {
+    if (cancelled.load(std::memory_order_relaxed) || control.cancelled()) {
+      cancelled = true;
+      return;
+    }
+    for (int f = range.begin(); f != range.end(); ++f) {
+      const SurfacePoint q =
+          finder.closest(plane.reflect(mesh.faceCentroids().row(f).transpose()), maxDistance * diagonal);
+      out[static_cast<std::size_t>(f)] = q.face;
+    }
+  });
+  control.throwIfCancelled();
+  return out;
+}
+
+std::string mirroredLabelName(const std::string& name) {
+  static const std::pair<std::string, std::string> kWords[] = {{"left", "right"}, {"right", "left"}};
+  const std::size_t n = name.size();
+  std::string out;
+  bool swapped = false;
+  for (std::size_t i = 0; i < n;) {
+    bool matched = false;
+    for (const auto& [from, to] : kWords) {
+      const std::size_t len = from.size();
+      if (i + len > n) continue;
+      bool same = true;
+      for (std::size_t k = 0; k < len && same; ++k)
+        same = std::tolower(static_cast<unsigned char>(name[i + k])) == from[k];
+      if (!same) continue;
+      const bool starts = i == 0 || !isLetter(name[i - 1]) || (isUpper(name[i]) && isLower(name[i - 1]));
+      const bool ends = i + len == n || !isLower(name[i + len]);
+      if (!starts || !ends) continue;
+      bool allUpper = true;
+      for (std::size_t k = 0; k < len; ++k) allUpper = allUpper && isUpper(name[i + k]);
+      std::string word = to;
+      if (allUpper)
+        for (char& c : word) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      else if (isUpper(name[i]))
+        word[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(word[0])));
+      out += word;
+      i += len;
+      matched = swapped = true;
+      break;
+    }
+    if (!matched) out += name[i++];
+  }
+  if (swapped) return out;
+  // One-letter sides, set off by a separator at the start or the end.
+  out = name;
+  if (n >= 2 && swapSideLetter(name[0]) && isSeparator(name[1])) out[0] = swapSideLetter(name[0]);
+  if (n >= 2 && swapSideLetter(name[n - 1]) && isSeparator(name[n - 2])) out[n - 1] = swapSideLetter(name[n - 1]);
+  return out;
+}
+
+int mirroredLabel(Labeling& labels, int label) {
+  if (label < 0 || label >= labels.numLabels()) return label;
+  const std::string name = labels.names[static_cast<std::size_t>(label)];
+  const std::string other = mirroredLabelName(name);
+  return other == name ? label : labels.labelId(other);
+}
+
+Labeling mirrorLabels(const Mesh& mesh, const Labeling& labels, const MirrorLabelOptions& options,
+                      MirrorLabelReport* report, const RunControl& control) {
+  checkedDiagonal(mesh, "mirror labels");
+  validateLabeling(labels, mesh);
+  if (options.from != MirrorSource::Automatic && options.from != MirrorSource::Positive &&
+      options.from != MirrorSource::Negative)
+    throw InvalidInput("mirror labels: unknown side");
+  const std::vector<int> mirror = mirrorFaceMap(mesh, options.plane, options.maxDistance, control);
+  const int n = mesh.numFaces();
+  const Eigen::VectorXd& area = mesh.faceAreas();
+  std::vector<double> side(static_cast<std::size_t>(n));
+  double positive = 0.0, negative = 0.0;  // labelled area on each side
+  for (int f = 0; f < n; ++f) {
+    const double s = options.plane.side(mesh.faceCentroids().row(f).transpose());
+    side[static_cast<std::size_t>(f)] = s;
+    if (labels.faceLabels[static_cast<std::size_t>(f)] == kUnlabelled) continue;
+    (s > 0.0 ? positive : s < 0.0 ? negative : positive) += std::max(0.0, area[f]);
+  }
+  const int from = options.from == MirrorSource::Positive   ? 1
+                   : options.from == MirrorSource::Negative ? -1
+                   : negative > positive                    ? -1
+                                                            : 1;
+  Labeling out = labels;
+  std::vector<int> partner(static_cast<std::size_t>(labels.numLabels()), -2);  // -2: not asked yet
+  MirrorLabelReport r;
+  r.fromSide = from;
+  double otherArea = 0.0, unmatchedArea = 0.0;
+  for (int f = 0; f < n; ++f) {
+    if (from * side[static_cast<std::size_t>(f)] >= 0.0) continue;  // the copied side, or on the plane
+    otherArea += std::max(0.0, area[f]);
+    const int m = mirror[static_cast<std::size_t>(f)];
+    if (m < 0) {
+      ++r.unmatchedFaces;
+      unmatchedArea += std::max(0.0, area[f]);
+      continue;
+    }
+    if (from * side[static_cast<std::size_t>(m)] < 0.0) continue;  // its mirror image is on this side too
+    const int source = labels.faceLabels[static_cast<std::size_t>(m)];
+    if (source == kUnlabelled) continue;
+    int& p = partner[static_cast<std::size_t>(source)];
+    if (p == -2) {
+      p = options.swapSideNames ? mirroredLabel(out, source) : source;
+      if (p != source)
+        r.swaps.emplace_back(labels.names[static_cast<std::size_t>(source)], out.names[static_cast<std::size_t>(p)]);
+    }
+    int& label = out.faceLabels[static_cast<std::size_t>(f)];
+    if (label != p) label = p, ++r.changedFaces;
+  }
+  r.unmatchedAreaShare = otherArea > 0.0 ? unmatchedArea / otherArea : 0.0;
+  std::sort(r.swaps.begin(), r.swaps.end());
+  if (report) *report = r;
+  return out;
+}
+
+}  // namespace partscope
