@@ -1,6 +1,8 @@
-// partscope-cli info / convert / export / compare / clean-labels / rename-labels / transfer-labels / eval labels.
+// partscope-cli info / convert / export / compare / clean-labels / rename-labels / transfer-labels / symmetry /
+// mirror-labels / eval labels.
 #include <nlohmann/json.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -9,6 +11,7 @@
 #include "eval/result_folder.h"
 #include "eval/labeling_accuracy.h"
 #include "geometry/label_transfer.h"
+#include "geometry/mirror.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
 #include "mesh/part_import.h"
@@ -524,6 +527,135 @@ int runTransferLabels(const Args& args) {
         "  %d faces (%.1f%% of the area) are farther than %g%% of the diagonal from the source and stay "
         "unlabelled\n",
         report.farFaces, 100.0 * report.farAreaShare, 100.0 * o.maxDistance);
+  return 0;
+}
+
+// symmetry / mirror-labels: the plane a shape is symmetric about (geometry/mirror.h), and a labelling copied from
+// one side of it to the other with left and right names swapped.
+// --plane auto (default) | x | y | z (that coordinate plane through the area centroid, refined unless
+// --no-refine) | NX,NY,NZ,D (exactly that plane: NX x + NY y + NZ z = D, the normal normalised).
+MirrorPlaneResult mirrorPlaneFor(const Mesh& mesh, const Args& args) {
+  const std::string given = args.valueOr("plane", "auto");
+  MirrorPlaneOptions o;
+  o.refine = !args.flag("no-refine");
+  if (given == "auto" || given == "x" || given == "y" || given == "z") {
+    o.start = given == "x"   ? MirrorPlaneStart::X
+              : given == "y" ? MirrorPlaneStart::Y
+              : given == "z" ? MirrorPlaneStart::Z
+                             : MirrorPlaneStart::Automatic;
+    return findMirrorPlane(mesh, o);
+  }
+  double v[4];
+  char tail = 0;
+  if (std::sscanf(given.c_str(), "%lf,%lf,%lf,%lf%c", &v[0], &v[1], &v[2], &v[3], &tail) != 4)
+    throw UsageError("--plane must be auto, x, y, z or NX,NY,NZ,D (the plane NX x + NY y + NZ z = D), not " + given);
+  const Eigen::Vector3d n(v[0], v[1], v[2]);
+  if (!(n.norm() > 0.0) || !n.allFinite() || !std::isfinite(v[3]))
+    throw UsageError("--plane NX,NY,NZ,D needs a normal that is not zero, not " + given);
+  if (args.flag("no-refine"))
+    throw UsageError("--no-refine is for --plane auto, x, y or z; a given plane is used as it is");
+  return evaluateMirrorPlane(mesh, MirrorPlane{n.normalized(), v[3] / n.norm()});
+}
+
+nlohmann::json planeJson(const MirrorPlaneResult& r) {
+  return {{"normal", {r.plane.normal.x(), r.plane.normal.y(), r.plane.normal.z()}},
+          {"offset", r.plane.offset},
+          {"mean_distance", r.meanDistance},
+          {"matched_share", r.matchedShare}};
+}
+
+void printPlane(const MirrorPlaneResult& r) {
+  std::printf(
+      "plane %.6g x + %.6g y + %.6g z = %.6g; %.1f%% of the surface mirrors onto the surface (within 1%% of the "
+      "diagonal), mean distance %.3g%% of the diagonal\n",
+      r.plane.normal.x(), r.plane.normal.y(), r.plane.normal.z(), r.plane.offset, 100.0 * r.matchedShare,
+      100.0 * r.meanDistance);
+}
+
+int runSymmetry(const Args& args) {
+  args.rejectUnknown({"plane", "no-refine", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  if (args.positional().size() > 1) throw UsageError("symmetry takes one MESH");
+  const Mesh mesh = readMesh(path);
+  MirrorPlaneResult r;
+  try {
+    r = mirrorPlaneFor(mesh, args);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(path.string() + ": " + e.what());
+  }
+  if (args.flag("json")) {
+    nlohmann::json j = planeJson(r);
+    j["mesh"] = path.string();
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s: ", path.string().c_str());
+  printPlane(r);
+  return 0;
+}
+
+int runMirrorLabels(const Args& args) {
+  args.rejectUnknown({"out", "plane", "no-refine", "from", "keep-names", "max-distance", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  if (args.positional().size() > 2) throw UsageError("mirror-labels takes MESH and LABELS");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out is required");
+  const std::optional<std::string> labelsArg =
+      args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
+  rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});
+  MirrorLabelOptions o;
+  o.from = choice<MirrorSource>(
+      args, "from", "auto",
+      {{"auto", MirrorSource::Automatic}, {"positive", MirrorSource::Positive}, {"negative", MirrorSource::Negative}});
+  o.swapSideNames = !args.flag("keep-names");
+  o.maxDistance = args.doubleValue("max-distance", 100.0 * o.maxDistance) / 100.0;
+  if (!(o.maxDistance > 0.0 && o.maxDistance <= 1.0)) throw UsageError("--max-distance PERCENT must be in (0, 100]");
+  const MeshFile file = readMeshFile(path);
+  std::string labelSource;
+  const auto labels = labelsFor(file, path, labelsArg, &labelSource);
+  if (!labels) throw InvalidInput(path.string() + " has no labels: give LABELS, or put its label file beside it");
+  MirrorPlaneResult plane;
+  MirrorLabelReport report;
+  Labeling result;
+  try {
+    plane = mirrorPlaneFor(file.mesh, args);
+    o.plane = plane.plane;
+    result = mirrorLabels(file.mesh, *labels, o, &report);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(path.string() + ": " + e.what());
+  }
+  writeLabels(*out, file.mesh, result);
+  if (args.flag("json")) {
+    nlohmann::json swaps = nlohmann::json::array();
+    for (const auto& [a, b] : report.swaps) swaps.push_back({a, b});
+    nlohmann::json j{{"mesh", path.string()},
+                     {"labels", labelSource},
+                     {"out", *out},
+                     {"plane", planeJson(plane)},
+                     {"from", report.fromSide > 0 ? "positive" : "negative"},
+                     {"changed_faces", report.changedFaces},
+                     {"unmatched_faces", report.unmatchedFaces},
+                     {"unmatched_area_share", report.unmatchedAreaShare},
+                     {"swapped_names", swaps},
+                     {"label_names", result.names}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s: ", path.string().c_str());
+  printPlane(plane);
+  std::printf("  copied the %s side (labels of %s) to the other: %d faces changed; wrote %s\n",
+              report.fromSide > 0 ? "positive" : "negative", labelSource.c_str(), report.changedFaces, out->c_str());
+  for (const auto& [a, b] : report.swaps) std::printf("  %s -> %s on the other side\n", a.c_str(), b.c_str());
+  if (report.unmatchedFaces > 0)
+    std::printf(
+        "  %d faces (%.1f%% of the other side's area) have no mirror image within %g%% of the diagonal and "
+        "keep their labels\n",
+        report.unmatchedFaces, 100.0 * report.unmatchedAreaShare, 100.0 * o.maxDistance);
+  if (plane.matchedShare < 0.8)
+    std::printf(
+        "  the shape is far from symmetric about this plane (%.0f%% of it has a mirror image): check the "
+        "result, or give --plane\n",
+        100.0 * plane.matchedShare);
   return 0;
 }
 
@@ -1092,6 +1224,21 @@ PARTSCOPE_CLI_COMMAND(
     "tries them in turn, as the app does. For folders: every "
     "labelled mesh to the mesh of its name, OUTDIR/NAME.json.",
     {"json"}, runTransferLabels);
+PARTSCOPE_CLI_COMMAND("symmetry", "symmetry MESH [--plane auto|x|y|z|NX,NY,NZ,D] [--no-refine] [--json]",
+                      "The plane the shape is mirror-symmetric about (the coordinate and principal planes through "
+                      "the centroid, refined by a reflective ICP; x|y|z: from that coordinate plane; NX,NY,NZ,D: "
+                      "the plane NX x + NY y + NZ z = D as it is) and how much of the surface has a mirror image.",
+                      {"no-refine", "json"}, runSymmetry);
+PARTSCOPE_CLI_COMMAND(
+    "mirror-labels",
+    "mirror-labels MESH [LABELS] --out FILE [--plane auto|x|y|z|NX,NY,NZ,D] [--no-refine] "
+    "[--from auto|positive|negative] [--keep-names] [--max-distance PERCENT] [--json]",
+    "Copy the labels of one side of the plane of symmetry (as `symmetry` finds it) to the other: each face of "
+    "the other side takes the label of the face its mirror image lands on, with left and right swapped in the "
+    "names (left_arm -> right_arm, arm.L -> arm.R) unless --keep-names. --from auto copies the side with more "
+    "labelled area. Faces whose mirror image is farther than PERCENT of the diagonal (default 2) from the "
+    "surface, or lands on an unlabelled face, keep their labels. LABELS: else in the file, else found by name.",
+    {"no-refine", "keep-names", "json"}, runMirrorLabels);
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",
     "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--instances] [--no-weld] [--hierarchy "

@@ -424,6 +424,90 @@ class TestCliMesh : public QObject {
 
   // point-labels: faces -> points (PLY with names, ShapeNet part's .pts + .seg, text) -> faces on the octopus's
   // truth; points in another frame, bad options, an output over an input.
+  // symmetry and mirror-labels: the example glasses 47 are symmetric about a plane across x; its labels erased on
+  // one side come back from the other (lens.L becoming lens.R there); a given plane is used as it is; bad input is
+  // refused with the reason and nothing written.
+  void mirrorLabelsOfTheExample() {
+    const QString mesh = example("glasses/47.off"), truthPath = example("glasses/47_labels.txt");
+    const Mesh m = readMesh(mesh.toStdString());
+    const Labeling truth = readLabels(truthPath.toStdString(), m);
+    CliRun r = runCli({"symmetry", mesh, "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    const QJsonArray normal = j["normal"].toArray();
+    QCOMPARE(normal.size(), 3);
+    const Eigen::Vector3d n(normal[0].toDouble(), normal[1].toDouble(), normal[2].toDouble());
+    const double offset = j["offset"].toDouble();
+    QVERIFY2(n.x() > 0.99, r.out.constData());
+    QVERIFY2(j["matched_share"].toDouble() > 0.95, r.out.constData());
+    // The truth's negative side erased, its lens called lens.L.
+    Labeling erased = truth;
+    const int lens = erased.findLabel("lens");
+    QVERIFY(lens >= 0);
+    erased.names[static_cast<std::size_t>(lens)] = "lens.L";
+    int negative = 0;
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (n.dot(m.faceCentroids().row(f).transpose()) < offset) {
+        erased.faceLabels[static_cast<std::size_t>(f)] = kUnlabelled;
+        ++negative;
+      }
+    QVERIFY(negative > m.numFaces() / 3);
+    writeLabels(tmp("47_half.json").toStdString(), m, erased);
+    r = runCli({"mirror-labels", mesh, tmp("47_half.json"), "--out", tmp("47_mirrored.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["from"].toString(), QString("positive"));
+    QVERIFY(j["changed_faces"].toInt() > negative * 9 / 10);
+    QCOMPARE(j["swapped_names"].toArray().size(), 1);
+    QCOMPARE(j["swapped_names"].toArray()[0].toArray()[1].toString(), QString("lens.R"));
+    QVERIFY(j["label_names"].toArray().contains(QJsonValue("lens.R")));
+    const Labeling mirrored = readLabels(tmp("47_mirrored.json").toStdString(), m);
+    double same = 0.0, total = 0.0;  // the restored side against the truth, lens.L and lens.R as lens
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const int t = truth.faceLabels[static_cast<std::size_t>(f)];
+      if (erased.faceLabels[static_cast<std::size_t>(f)] != kUnlabelled || t == kUnlabelled) continue;
+      const int got = mirrored.faceLabels[static_cast<std::size_t>(f)];
+      std::string name = got >= 0 ? mirrored.names[static_cast<std::size_t>(got)] : "";
+      if (name == "lens.R" || name == "lens.L") name = "lens";
+      total += m.faceAreas()[f];
+      if (name == truth.names[static_cast<std::size_t>(t)]) same += m.faceAreas()[f];
+    }
+    QVERIFY2(same / total > 0.95, qPrintable(QString::number(same / total)));
+    // The copied side is untouched.
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (erased.faceLabels[static_cast<std::size_t>(f)] != kUnlabelled)
+        QCOMPARE(mirrored.names[static_cast<std::size_t>(mirrored.faceLabels[static_cast<std::size_t>(f)])],
+                 erased.names[static_cast<std::size_t>(erased.faceLabels[static_cast<std::size_t>(f)])]);
+    // --keep-names: the same lens.L on both sides; the text report names the plane and the file.
+    r = runCli({"mirror-labels", mesh, tmp("47_half.json"), "--out", tmp("47_kept.json"), "--keep-names"});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("plane") && r.out.contains("47_kept.json") && !r.out.contains("lens.R"), r.out.constData());
+    QCOMPARE(readLabels(tmp("47_kept.json").toStdString(), m).numLabels(), erased.numLabels());
+    // A plane given is used as it is: x = 0 exactly, scored far worse than the shape's own for this file.
+    r = runCli({"symmetry", mesh, "--plane", "2,0,0,0", "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["normal"].toArray()[0].toDouble(), 1.0);
+    QCOMPARE(j["offset"].toDouble(), 0.0);
+    // Bad input: the reason, exit 1, nothing written.
+    for (const QStringList& bad : {QStringList{"--plane", "0,0,0,1"}, QStringList{"--plane", "x,y"},
+                                   QStringList{"--plane", "1,0,0,0", "--no-refine"}, QStringList{"--from", "left"},
+                                   QStringList{"--max-distance", "0"}}) {
+      r = runCli(QStringList{"mirror-labels", mesh, tmp("47_half.json"), "--out", tmp("bad.json")} + bad);
+      QCOMPARE(r.code, 1);
+      QVERIFY2(r.err.contains("--"), r.err.constData());
+      QVERIFY(!QFile::exists(tmp("bad.json")));
+    }
+    r = runCli({"mirror-labels", mesh, tmp("47_half.json"), "--out", tmp("47_half.json")});
+    QCOMPARE(r.code, 1);
+    QCOMPARE(readLabels(tmp("47_half.json").toStdString(), m).faceLabels, erased.faceLabels);
+    QVERIFY(QFile::copy(mesh, tmp("bare.off")));
+    r = runCli({"mirror-labels", tmp("bare.off"), "--out", tmp("bad.json")});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("bare.off") && r.err.contains("no labels"), r.err.constData());
+    QVERIFY(!QFile::exists(tmp("bad.json")));
+  }
+
   // transfer-labels: the example's labels to a decimated copy (another tessellation) and back keep almost all
   // of the area; labels embedded in a PLY; a moved and scaled copy refused, then carried with --align bbox; the
   // folder form; bad input refused with the reason and nothing written.
@@ -789,11 +873,11 @@ class TestCliMesh : public QObject {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
-    const QStringList commands = {"clean-labels",    "compare",        "convert",     "correspond",   "coseg",
-                                  "eval coseg",      "eval guided",    "eval labels", "eval partial", "eval retrieval",
-                                  "eval supervised", "export",         "info",        "label",        "partial",
-                                  "point-labels",    "rename-labels",  "split-label", "train",        "vertex-labels",
-                                  "import-partnet",  "transfer-labels"};
+    const QStringList commands = {"clean-labels",    "compare",         "convert",     "correspond",   "coseg",
+                                  "eval coseg",      "eval guided",     "eval labels", "eval partial", "eval retrieval",
+                                  "eval supervised", "export",          "info",        "label",        "partial",
+                                  "point-labels",    "rename-labels",   "split-label", "train",        "vertex-labels",
+                                  "import-partnet",  "transfer-labels", "symmetry",    "mirror-labels"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
