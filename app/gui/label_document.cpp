@@ -204,30 +204,67 @@ std::vector<char> LabelDocument::hiddenLabels() const {
 }
 
 int LabelDocument::paintFaces(const std::vector<int>& faces, int label, const QString& text) {
+  return paintFaces(faces, label, {}, -2, text);
+}
+
+int LabelDocument::paintFaces(const std::vector<int>& faces, int label, const std::vector<int>& mirrorFaces,
+                              int mirrorLabel, const QString& text) {
   if (!m_mesh) return 0;
-  if (label < kUnlabelled || label >= m_labels.numLabels())
-    throw InvalidInput("paintFaces: label " + std::to_string(label) + " does not exist");
-  if (isLabelHidden(label))
-    throw InvalidInput("label " + m_labels.names[static_cast<std::size_t>(label)] +
-                       " is hidden: show it to paint with it");
-  std::vector<int> changed, oldLabels;
+  const auto check = [&](int l) {
+    if (l < kUnlabelled || l >= m_labels.numLabels())
+      throw InvalidInput("paintFaces: label " + std::to_string(l) + " does not exist");
+    if (isLabelHidden(l))
+      throw InvalidInput("label " + m_labels.names[static_cast<std::size_t>(l)] +
+                         " is hidden: show it to paint with it");
+  };
+  check(label);
+  if (mirrorLabel != -2) check(mirrorLabel);
+  std::vector<int> changed, oldLabels, newLabels;
+  std::unordered_map<int, std::size_t> seen;  // a face listed twice is changed once, by its first listing
   m_leftAlone = 0;
-  for (int f : faces) {
-    if (f < 0 || f >= m_mesh->numFaces()) throw InvalidInput("paintFaces: face " + std::to_string(f) + " out of range");
-    const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
-    if (old == label) continue;
-    if (labelState(old) != 0) {
-      ++m_leftAlone;
-      continue;
+  const auto visit = [&](const std::vector<int>& list, int l) {
+    for (int f : list) {
+      if (f < 0 || f >= m_mesh->numFaces())
+        throw InvalidInput("paintFaces: face " + std::to_string(f) + " out of range");
+      if (!seen.emplace(f, changed.size()).second) continue;
+      const int old = m_labels.faceLabels[static_cast<std::size_t>(f)];
+      if (old == l) continue;
+      if (labelState(old) != 0) {
+        ++m_leftAlone;
+        continue;
+      }
+      changed.push_back(f);
+      oldLabels.push_back(old);
+      newLabels.push_back(l);
     }
-    changed.push_back(f);
-    oldLabels.push_back(old);
-  }
+  };
+  visit(faces, label);
+  if (mirrorLabel != -2) visit(mirrorFaces, mirrorLabel);
   if (changed.empty()) return 0;
-  std::vector<int> newLabels(changed.size(), label);
   const int n = static_cast<int>(changed.size());
   m_undo.push(new PaintCommand(this, std::move(changed), std::move(oldLabels), std::move(newLabels), m_strokeId, text));
   return n;
+}
+
+MirrorLabelReport LabelDocument::mirrorLabels(const MirrorPlane& plane) {
+  if (!m_mesh) return {};
+  MirrorLabelReport report;
+  Labeling mirrored = partscope::mirrorLabels(*m_mesh, m_labels, MirrorLabelOptions{plane}, &report);
+  // No face takes a hidden label (it would vanish as it is labelled); labels added for the other side are not
+  // hidden.
+  for (std::size_t f = 0; f < mirrored.faceLabels.size(); ++f) {
+    const int l = mirrored.faceLabels[f];
+    if (l != m_labels.faceLabels[f] && l < m_labels.numLabels() && isLabelHidden(l))
+      mirrored.faceLabels[f] = m_labels.faceLabels[f];
+  }
+  const bool added = mirrored.numLabels() > m_labels.numLabels();
+  if (added) m_undo.beginMacro(tr("Mirror labels"));
+  for (int l = m_labels.numLabels(); l < mirrored.numLabels(); ++l)
+    addLabel(QString::fromStdString(mirrored.names[static_cast<std::size_t>(l)]),
+             mirrored.colours[static_cast<std::size_t>(l)]);
+  report.changedFaces = pushLabelChanges(mirrored.faceLabels, tr("Mirror labels"));
+  if (added) m_undo.endMacro();
+  return report;
 }
 
 int LabelDocument::smoothBoundary(int labelA, int labelB, int bandRings) {

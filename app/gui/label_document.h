@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "geometry/label_transfer.h"
+#include "geometry/mirror.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
 #include "mesh/label_vocabulary.h"
@@ -59,6 +60,10 @@ class LabelDocument : public QObject {
   // the number of changed faces (0: nothing pushed). Between beginStroke/endStroke consecutive
   // paints merge into one undo step (a brush stroke).
   int paintFaces(const std::vector<int>& faces, int label, const QString& text = QStringLiteral("Paint"));
+  // The same, and mirrorFaces with mirrorLabel (mirror painting: the faces' mirror images, with the label of the
+  // other side) in the same undo step; a face in both lists takes `label`. mirrorLabel -2 = none.
+  int paintFaces(const std::vector<int>& faces, int label, const std::vector<int>& mirrorFaces, int mirrorLabel,
+                 const QString& text);
   void beginStroke();
   void endStroke();
   // Palette: returns the new label id.
@@ -94,6 +99,13 @@ class LabelDocument : public QObject {
   // The pieces under maxAreaFraction of the area, smallest first, hidden labels' pieces left out (core
   // findSmallPieces; View > Go to the next small piece). Without a mesh: none. Throws InvalidInput.
   std::vector<LabelPiece> smallPieces(double maxAreaFraction) const;
+
+  // Edit > Mirror labels to the other side: each face on the side of `plane` with less labelled area takes the
+  // label of the face its mirror image lands on (core mirrorLabels, left and right swapped in the names; labels
+  // the other side needs are added), as ONE undoable step; faces of locked or hidden labels stay, and no face
+  // takes a hidden label. Returns the core report (changedFaces: the faces changed here). Without a mesh: an
+  // empty report. Throws InvalidInput.
+  MirrorLabelReport mirrorLabels(const MirrorPlane& plane);
 
   // --- Files ---
   // Writes labels in the format of the extension (.json .seg .txt .ply) via core writeLabels;

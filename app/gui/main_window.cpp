@@ -135,6 +135,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     // Picks and the bilateral map belong to the previous mesh.
     m_pickedFace = m_previousPickedFace = m_smallPiece = -1;
     if (m_bilateralAction && m_bilateralAction->isChecked()) m_bilateralAction->setChecked(false);
+    // The mirror plane belongs to the previous mesh; painting that stays ticked gets the new mesh's.
+    m_mirrorMesh.reset();
+    m_mirrorMap.clear();
+    if (m_mirrorPaintAction && m_mirrorPaintAction->isChecked()) setMirrorPainting(true);
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
     m_view->updateFaceLabels(faces, m_doc->faceLabels(), m_doc->labeling().colours);
@@ -527,6 +531,18 @@ void MainWindow::buildEditMenu() {
   edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, &MainWindow::smoothBoundaryCommand);
   // Remove small pieces (Shift+S): the specks an automatic result or a brush leaves join the part around them.
   edit->addAction(tr("Remove small &pieces..."), QKeySequence("Shift+S"), this, &MainWindow::removeSmallPiecesCommand);
+  // Mirror painting (M): every edit also labels the mirror images of what it labels, about the shape's own plane of
+  // symmetry; Shift+M copies the labels of the more labelled side to the other (main_window_mirror.cpp).
+  m_mirrorPaintAction = edit->addAction(tr("Mirror pain&ting"));
+  m_mirrorPaintAction->setObjectName("mirrorPainting");
+  m_mirrorPaintAction->setCheckable(true);
+  m_mirrorPaintAction->setShortcut(QKeySequence("M"));
+  connect(m_mirrorPaintAction, &QAction::toggled, this, [this](bool on) { setMirrorPainting(on); });
+  edit->addAction(tr("Mi&rror labels to the other side"), QKeySequence("Shift+M"), this,
+                  &MainWindow::mirrorLabelsCommand);
+  connect(m_jobs, &JobRunner::cancelled, this, [this](const QString& kind) {
+    if (kind == QLatin1String("mirror") && !m_jobs->isRunning(kind)) m_mirrorPaintAction->setChecked(false);
+  });
   edit->addAction(tr("Label with &model..."), this, [this] {
     const QString p = QFileDialog::getOpenFileName(this, tr("Label with a trained model"),
                                                    m_lastModel.isEmpty() ? m_lastDir : m_lastModel,

@@ -6,11 +6,13 @@
 #include <QSettings>
 #include <QString>
 #include <QStringList>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "geometry/mirror.h"
 #include "mesh/label_vocabulary.h"
 #include "mesh/mesh.h"
 #include "mesh/point_labels.h"
@@ -287,6 +289,22 @@ class MainWindow : public QMainWindow {
   // reported and changes nothing. Returns whether it applied.
   bool applyCosegResult(const QString& outDir = {});
 
+  // --- Mirror (Edit > Mirror painting, Edit > Mirror labels to the other side) ---
+  // The open mesh's plane of symmetry (core findMirrorPlane) and the face each face's mirror image lands on (core
+  // mirrorFaceMap) are computed once per mesh, as a job (kind "mirror": progress and Cancel in the status bar;
+  // 0.15 s for a labeledDb shape, about 5 s at 1.2M faces, docs/RESULTS.md "Mirror symmetry").
+  // setMirrorPainting(true): once they are known, the brush, eraser, fills, rectangle and lasso also label the mirror
+  // images of what they label, with the other side's label (ToolController::setMirrorFaces), and the status bar
+  // gives the plane and how much of the surface mirrors onto it. Ticks or unticks the action; another mesh gets its
+  // own plane while it stays ticked; a cancelled or failed job unticks it.
+  void setMirrorPainting(bool on);
+  bool mirrorPainting() const;
+  // Edit > Mirror labels to the other side: once the plane is known, LabelDocument::mirrorLabels (the side with
+  // less labelled area takes its mirror image's labels, one undo step); the status bar says what changed.
+  void mirrorLabelsCommand();
+  // The open mesh's plane, when computed (else nullptr).
+  const MirrorPlaneResult* mirrorPlane() const;
+
   // --- Help menu ---
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
   // a shortcut (so it cannot go stale), grouped by menu / toolbar, followed by the mouse bindings.
@@ -411,6 +429,14 @@ class MainWindow : public QMainWindow {
   // Makes `labels` (ids of model's labels) the document's labeling as one undoable step named
   // `text`: model labels map onto the palette by name (new names appended with the model's colour).
   void applyModelLabels(const SupervisedModel& model, const std::vector<int>& labels, const QString& text);
+  QAction* m_mirrorPaintAction = nullptr;  // Edit > Mirror painting
+  // The mirror plane and face map of m_mirrorMesh (MirrorPlane section); computed by withMirror.
+  std::shared_ptr<const Mesh> m_mirrorMesh;
+  MirrorPlaneResult m_mirrorPlane;
+  std::vector<int> m_mirrorMap;
+  // Runs `then` on the GUI thread once the open mesh's plane and map are known (at once when they are).
+  void withMirror(std::function<void()> then);
+  QString mirrorPlaneText() const;  // "plane ..., 85% of the surface mirrors onto it"
   // Computes the SDF of the current mesh in the JobRunner (kind "shape diameter") and shows its
   // normalised values as face scalars when it finishes (if the action is still checked).
   void startShapeDiameter();

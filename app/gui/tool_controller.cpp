@@ -20,6 +20,8 @@ ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObj
     if (guard) guard->removeEventFilter(this);
   });
   m_band = new QRubberBand(QRubberBand::Rectangle, m_view);
+  // A mirror map belongs to one mesh: another mesh turns mirror painting off until a map for it is set.
+  connect(doc, &LabelDocument::meshReset, this, [this] { m_mirror.clear(); });
 }
 
 void ToolController::setTool(Tool tool) {
@@ -72,8 +74,35 @@ std::vector<int> ToolController::brushFaces(const QPointF& widgetPos) {
   return faces;
 }
 
+void ToolController::setMirrorFaces(std::vector<int> mirrorOfFace) {
+  const bool fits = m_doc->hasMesh() && static_cast<int>(mirrorOfFace.size()) == m_doc->mesh()->numFaces();
+  m_mirror = fits ? std::move(mirrorOfFace) : std::vector<int>{};
+}
+
+int ToolController::mirrorLabelFor(int label) {
+  if (!mirroring()) return -2;
+  if (label == kUnlabelled) return kUnlabelled;
+  Labeling names;  // the palette's names only: mirroredLabel appends the other side's name when absent
+  names.names = m_doc->labeling().names;
+  names.colours = m_doc->labeling().colours;
+  const int other = mirroredLabel(names, label);
+  if (other >= m_doc->labeling().numLabels())
+    return m_doc->addLabel(QString::fromStdString(names.names[static_cast<std::size_t>(other)]));
+  return m_doc->isLabelHidden(other) ? -2 : other;
+}
+
 int ToolController::paint(const std::vector<int>& faces, int label, const QString& text) {
-  const int changed = m_doc->paintFaces(faces, label, text);
+  int changed = 0;
+  if (const int other = mirrorLabelFor(label); other != -2) {
+    std::vector<int> mirrored;
+    mirrored.reserve(faces.size());
+    for (int f : faces)
+      if (f >= 0 && static_cast<std::size_t>(f) < m_mirror.size() && m_mirror[static_cast<std::size_t>(f)] >= 0)
+        mirrored.push_back(m_mirror[static_cast<std::size_t>(f)]);
+    changed = m_doc->paintFaces(faces, label, mirrored, other, text);
+  } else {
+    changed = m_doc->paintFaces(faces, label, text);
+  }
   if (const int kept = m_doc->facesLeftAlone(); kept > 0)
     emit message(tr("%1: %2 faces of locked or hidden labels left as they were").arg(text).arg(kept));
   return changed;
@@ -144,7 +173,8 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
       switch (m_tool) {
         case Tool::Brush:
         case Tool::Eraser:
-          m_visible.clear();  // re-read visibility for this stroke (geodesic mode)
+          m_visible.clear();             // re-read visibility for this stroke (geodesic mode)
+          mirrorLabelFor(paintLabel());  // a label the other side needs is added before the stroke, not inside it
           m_doc->beginStroke();
           brushAt(p, paintLabel());
           m_lastPos = p;

@@ -43,6 +43,14 @@ class ToolController : public QObject {
   void setFillAngleDegrees(double deg) { m_fillAngle = deg; }  // dihedral threshold of the fill
   double fillAngleDegrees() const { return m_fillAngle; }
 
+  // Mirror painting: per face, the face its mirror image lands on (core mirrorFaceMap; -1 = none), or empty = off.
+  // While on, every brush, eraser, fill, rectangle and lasso edit also gives the mirror faces of the faces it
+  // labels the label of the other side (core mirroredLabel: left_arm -> right_arm, the same label for a name
+  // without a side; added to the palette when absent), in the same undo step. A map of another size is refused
+  // (off), and a new mesh (LabelDocument::meshReset) turns it off.
+  void setMirrorFaces(std::vector<int> mirrorOfFace);
+  bool mirroring() const { return !m_mirror.empty(); }
+
   // Tool actions at widget positions (what the mouse handlers call; public for scripting/bench).
   int brushAt(const QPointF& widgetPos, int label);  // returns faces changed
   // Brush along a segment: disks every radius/2 so a fast mouse move leaves no gaps.
@@ -67,6 +75,9 @@ class ToolController : public QObject {
   int paintLabel() const { return m_tool == Tool::Eraser ? kUnlabelled : m_label; }
   // m_doc->paintFaces, with a message when faces of locked or hidden labels were left as they were.
   int paint(const std::vector<int>& faces, int label, const QString& text);
+  // The label the mirror faces of a `label` edit get (kUnlabelled for the eraser), added when absent; -2 when not
+  // mirroring or when that label is hidden.
+  int mirrorLabelFor(int label);
 
   widgets::MeshView* m_view;
   LabelDocument* m_doc;
@@ -78,6 +89,7 @@ class ToolController : public QObject {
   std::vector<char> m_visible;  // geodesic brush: per face, visible at the stroke's start (camera is fixed)
   bool m_through = false;
   double m_fillAngle = 30.0;
+  std::vector<int> m_mirror;  // per face its mirror face (-1 none); empty: mirror painting off
   bool m_dragging = false;
   QPointF m_pressPos;
   QPointF m_lastPos;                     // previous brush position of the stroke

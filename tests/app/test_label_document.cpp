@@ -75,6 +75,71 @@ class TestLabelDocument : public QObject {
     QVERIFY(steps >= 4);
   }
 
+  // Mirror painting's paint: both lists in one undo step, a face in both takes the first label, locked faces stay,
+  // a hidden label is refused. Mirror labels: the other side from its mirror images (left -> right added), locked
+  // faces and faces that would take a hidden label stay, one undo step with the added label.
+  void mirrorPaintAndMirrorLabels() {
+    LabelDocument doc;
+    doc.openMesh(meshPath);
+    const int a = doc.addLabel("a"), b = doc.addLabel("b"), keep = doc.addLabel("keep");
+    doc.paintFaces({5}, keep);
+    doc.setLabelLocked(keep, true);
+    const int steps = doc.undoStack()->index();
+    QCOMPARE(doc.paintFaces({1, 2, 3}, a, {3, 4, 5}, b, "Paint"), 4);
+    QCOMPARE(doc.facesLeftAlone(), 1);
+    QCOMPARE(doc.faceLabels()[3], a);
+    QCOMPARE(doc.faceLabels()[4], b);
+    QCOMPARE(doc.faceLabels()[5], keep);
+    QCOMPARE(doc.undoStack()->index(), steps + 1);
+    doc.undoStack()->undo();
+    for (int f : {1, 2, 3, 4}) QCOMPARE(doc.faceLabels()[static_cast<std::size_t>(f)], kUnlabelled);
+    doc.setLabelHidden(b, true);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.paintFaces({1}, a, {2}, b, "Paint"));
+    doc.setLabelHidden(b, false);
+    doc.setLabelLocked(keep, false);
+    doc.paintFaces({5}, kUnlabelled);
+
+    // The icosphere is symmetric about x = 0: the positive side labelled left_leg (z > 0) and b (z <= 0).
+    doc.renameLabel(a, "left_leg");
+    std::vector<int> upper, lower, lockedThere;
+    for (int f = 0; f < sphere->numFaces(); ++f) {
+      const Eigen::Vector3d c = sphere->faceCentroids().row(f).transpose();
+      if (c.x() > 1e-9) (c.z() > 0.0 ? upper : lower).push_back(f);
+      if (c.x() < -0.3 && c.z() > 0.3) lockedThere.push_back(f);
+    }
+    doc.paintFaces(upper, a);
+    doc.paintFaces(lower, b);
+    doc.paintFaces(lockedThere, keep);
+    doc.setLabelLocked(keep, true);
+    doc.setLabelHidden(b, true);  // the faces that would take b stay as they are
+    const Labeling before = doc.labeling();
+    const int index = doc.undoStack()->index();
+    const MirrorLabelReport r = doc.mirrorLabels(MirrorPlane{});
+    QCOMPARE(r.fromSide, 1);
+    QCOMPARE(doc.undoStack()->index(), index + 1);
+    const int right = doc.findLabel("right_leg");
+    QCOMPARE(right, 3);
+    const std::vector<int> map = mirrorFaceMap(*sphere, MirrorPlane{});
+    int changed = 0;
+    for (int f = 0; f < sphere->numFaces(); ++f) {
+      const int was = before.faceLabels[static_cast<std::size_t>(f)],
+                now = doc.faceLabels()[static_cast<std::size_t>(f)];
+      if (sphere->faceCentroids()(f, 0) >= -1e-9 || was == keep) {
+        QCOMPARE(now, was);
+        continue;
+      }
+      const int source = before.faceLabels[static_cast<std::size_t>(map[static_cast<std::size_t>(f)])];
+      QCOMPARE(now, source == a ? right : was);  // b is hidden: those faces stay
+      changed += now != was;
+    }
+    QVERIFY(changed > 20);
+    QCOMPARE(r.changedFaces, changed);
+    QVERIFY(doc.facesLeftAlone() > 0);  // the locked faces
+    doc.undoStack()->undo();
+    QCOMPARE(doc.labeling().names, before.names);
+    QCOMPARE(doc.faceLabels(), before.faceLabels);
+  }
+
   // Smooth boundary is ONE undo step and undo restores the exact labels.
   void smoothBoundaryIsOneUndoableStep() {
     LabelDocument doc;

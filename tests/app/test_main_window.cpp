@@ -1534,6 +1534,108 @@ class TestMainWindow : public QObject {
   // File > Load labels from another mesh: a coarser ball labelled top / bottom gives its labels to a finer ball
   // (another tessellation of the same sphere) as one undo step; Save still writes the finer ball's own file. A
   // mesh without labels and a mesh elsewhere in space are refused with the reason, the labels as they were.
+  // Edit > Mirror painting (M) and Edit > Mirror labels to the other side (Shift+M) on the example glasses 47, which
+  // are symmetric about a plane across x: a rectangle over the right half of the front view labels the left half
+  // too, with the other side's label name, in one undo step (and nothing of the left half without mirroring);
+  // labels erased on one side come back from the other as one undo step.
+  void mirrorPaintingAndMirrorLabels() {
+    const std::filesystem::path path = test::examples() / "glasses" / "47.off";
+    if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(QString::fromStdString(path.string()));
+    app::LabelDocument* doc = w.document();
+    const Labeling truth = doc->labeling();
+    QVERIFY(truth.findLabel("lens") >= 0);
+    QAction* painting = actionNamed(w, "Mirror pain&ting");
+    QAction* mirror = actionNamed(w, "Mi&rror labels to the other side");
+    QVERIFY(painting && mirror);
+    QCOMPARE(painting->shortcut(), QKeySequence("M"));
+    QCOMPARE(mirror->shortcut(), QKeySequence("Shift+M"));
+    actionNamed(w, "&Front")->trigger();
+    const auto status = [&] { return w.findChild<QLabel*>("statusText")->text(); };
+
+    // A clean slate and a label with a side.
+    doc->replaceLabeling(Labeling::unlabelled(doc->mesh()->numFaces()), "clear");
+    const int left = doc->addLabel("left_arm");
+    w.palette()->setCurrentLabel(left);
+    w.tools()->setTool(app::ToolController::Tool::Rectangle);
+    const auto rectangleOverTheRightHalf = [&] {
+      const QPoint a(qRound(w.view()->width() * 0.55), qRound(w.view()->height() * 0.05)),
+          b(qRound(w.view()->width() * 0.98), qRound(w.view()->height() * 0.95));
+      QTest::mousePress(w.view(), Qt::LeftButton, {}, a);
+      QTest::mouseMove(w.view(), (a + b) / 2);
+      QTest::mouseRelease(w.view(), Qt::LeftButton, {}, b);
+    };
+    const Mesh& m = *doc->mesh();
+    // Without mirroring: one side only. The side of each face is read from the plane found below.
+    rectangleOverTheRightHalf();
+    const std::vector<int> plain = doc->faceLabels();
+    QVERIFY(std::count(plain.begin(), plain.end(), left) > 50);
+    doc->undoStack()->undo();
+
+    w.setMirrorPainting(true);
+    QTRY_VERIFY_WITH_TIMEOUT(w.mirrorPainting(), 20000);
+    QVERIFY2(status().contains("Mirror painting about the plane"), qPrintable(status()));
+    const MirrorPlaneResult* plane = w.mirrorPlane();
+    QVERIFY(plane && plane->plane.normal.x() > 0.99 && plane->matchedShare > 0.95);
+    const auto side = [&](int f) { return plane->plane.side(m.faceCentroids().row(f).transpose()); };
+    int plainOther = 0, plainSide = 0;  // the rectangle without mirroring: faces on its own side and the other
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (plain[static_cast<std::size_t>(f)] == left) (side(f) > 0.0 ? plainSide : plainOther)++;
+    QVERIFY2(plainOther < plainSide / 20, qPrintable(QString("%1 %2").arg(plainSide).arg(plainOther)));
+    const int steps = doc->undoStack()->index();
+    rectangleOverTheRightHalf();
+    const int right = doc->findLabel("right_arm");
+    QVERIFY(right >= 0);
+    int leftHere = 0, rightThere = 0, rightHere = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const int l = doc->faceLabels()[static_cast<std::size_t>(f)];
+      if (l == left && side(f) > 0.0) ++leftHere;
+      if (l == right) (side(f) < 0.0 ? rightThere : rightHere)++;
+    }
+    QVERIFY2(leftHere > 50 && rightThere > leftHere / 2 && rightHere < rightThere / 20,
+             qPrintable(QString("%1 %2 %3").arg(leftHere).arg(rightThere).arg(rightHere)));
+    QCOMPARE(doc->undoStack()->index(), steps + 2);  // right_arm added, then one paint with both sides
+    doc->undoStack()->undo();
+    QCOMPARE(std::count(doc->faceLabels().begin(), doc->faceLabels().end(), kUnlabelled), m.numFaces());
+    doc->undoStack()->undo();
+    QCOMPARE(doc->findLabel("right_arm"), -1);
+    // Off again: the rectangle labels one side only.
+    painting->trigger();
+    QVERIFY(!w.mirrorPainting());
+    rectangleOverTheRightHalf();
+    QCOMPARE(doc->faceLabels(), plain);
+
+    // Mirror labels: the truth with its negative side erased and its lens called lens.L.
+    Labeling erased = truth;
+    erased.names[static_cast<std::size_t>(erased.findLabel("lens"))] = "lens.L";
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (side(f) < 0.0) erased.faceLabels[static_cast<std::size_t>(f)] = kUnlabelled;
+    doc->replaceLabeling(erased, "half");
+    const int before = doc->undoStack()->index();
+    mirror->trigger();
+    QVERIFY2(status().contains("Mirrored the labels of the positive side") && status().contains("lens.L became lens.R"),
+             qPrintable(status()));
+    QCOMPARE(doc->undoStack()->index(), before + 1);
+    double same = 0.0, total = 0.0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const int t = truth.faceLabels[static_cast<std::size_t>(f)];
+      if (side(f) >= 0.0 || t == kUnlabelled) continue;
+      const int got = doc->faceLabels()[static_cast<std::size_t>(f)];
+      std::string name = got >= 0 ? doc->labeling().names[static_cast<std::size_t>(got)] : "";
+      if (name == "lens.R") name = "lens";
+      total += m.faceAreas()[f];
+      if (name == truth.names[static_cast<std::size_t>(t)]) same += m.faceAreas()[f];
+    }
+    QVERIFY2(same / total > 0.95, qPrintable(QString::number(same / total)));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->labeling().names, erased.names);
+    QCOMPARE(doc->faceLabels(), erased.faceLabels);
+  }
+
   void labelsFromAnotherMesh() {
     MainWindow w;
     w.show();
