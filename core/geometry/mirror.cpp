@@ -166,7 +166,16 @@ char swapSideLetter(char c) {
 
 MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& options, const RunControl& control) {
   const double diagonal = checkedDiagonal(mesh, "mirror plane");
-  const ShapeNormalisation frame = shapeNormalisation(mesh);  // throws InvalidInput without area
+  // The area-weighted centroid (not shapeNormalisation, which also needs a spread: a single triangle has a plane).
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    const double a = std::max(0.0, mesh.faceAreas()[f]);
+    centre += a * mesh.faceCentroids().row(f).transpose();
+    area += a;
+  }
+  if (!(area > 0.0) || !std::isfinite(area)) throw InvalidInput("mirror plane: the mesh has no area");
+  centre /= area;
   const Mesh::Vertices samples = surfaceSamples(mesh, options);
   const ClosestPointFinder finder(mesh);
   control.throwIfCancelled();
@@ -193,7 +202,7 @@ MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& op
       break;
     case MirrorPlaneStart::Automatic: {
       for (int k = 0; k < 3; ++k) add(Eigen::Vector3d::Unit(k));
-      const Eigen::Matrix3d E = principalAxes(samples.rowwise() - frame.centre.transpose());
+      const Eigen::Matrix3d E = principalAxes(samples.rowwise() - centre.transpose());
       for (int k = 0; k < 3; ++k) add(E.col(k));
       for (int a = 0; a < 3; ++a)
         for (int b = a + 1; b < 3; ++b) {
@@ -213,7 +222,7 @@ MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& op
   double bestScore = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < normals.size(); ++k) {
     control.checkpoint(k, normals.size() + 1, "mirror plane");
-    MirrorPlane plane{normals[k], normals[k].dot(frame.centre)};
+    MirrorPlane plane{normals[k], normals[k].dot(centre)};
     if (options.refine) plane = refinePlane(few, finder, plane, 0.1 * diagonal, 20, 1e-5 * diagonal, diagonal);
     const double score = meanOf(matchReflections(few, finder, plane, reach).distance);
     if (score < bestScore) bestScore = score, best = plane;
