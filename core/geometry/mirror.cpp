@@ -215,30 +215,43 @@ MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& op
       throw InvalidInput("mirror plane: unknown start");
   }
 
-  // Each start refined briefly on a few samples and scored; the best refined on all of them.
-  const double reach = 0.05 * diagonal;
+  // Each start refined briefly on a few samples and scored; the best refined on all of them. A plane is better when
+  // more of the surface mirrors onto the surface (MirrorPlaneResult::matchedShare: the area mirror painting and
+  // mirrorLabels can use), and at equal shares when its mean distance is smaller. A refinement is kept only when it
+  // is better than where it started: ICP minimises the squared distances of the matches within its reach, which on
+  // a shape that is only partly symmetric (the example glasses 46, one temple folded) can turn the plane away from
+  // the part that is symmetric (from the x plane, 60.4% mirroring, to 32.0%).
+  const auto better = [](const MirrorPlaneResult& a, const MirrorPlaneResult& b) {
+    return a.matchedShare > b.matchedShare || (a.matchedShare == b.matchedShare && a.meanDistance < b.meanDistance);
+  };
   const Mesh::Vertices few = samples.topRows(std::min<Eigen::Index>(500, samples.rows()));
-  MirrorPlane best;
-  double bestScore = std::numeric_limits<double>::infinity();
+  MirrorPlaneResult best;
+  best.matchedShare = -1.0;
   for (std::size_t k = 0; k < normals.size(); ++k) {
     control.checkpoint(k, normals.size() + 1, "mirror plane");
-    MirrorPlane plane{normals[k], normals[k].dot(centre)};
-    if (options.refine) plane = refinePlane(few, finder, plane, 0.1 * diagonal, 20, 1e-5 * diagonal, diagonal);
-    const double score = meanOf(matchReflections(few, finder, plane, reach).distance);
-    if (score < bestScore) bestScore = score, best = plane;
+    const MirrorPlane start{normals[k], normals[k].dot(centre)};
+    MirrorPlaneResult candidate = scored(few, finder, start, diagonal);
+    if (options.refine) {
+      const MirrorPlaneResult refined =
+          scored(few, finder, refinePlane(few, finder, start, 0.1 * diagonal, 20, 1e-5 * diagonal, diagonal), diagonal);
+      if (better(refined, candidate)) candidate = refined;
+    }
+    if (better(candidate, best)) best = candidate;
   }
   control.throwIfCancelled();
+  best = scored(samples, finder, best.plane, diagonal);
   if (options.refine) {
-    best = refinePlane(samples, finder, best, reach, 30, 1e-8 * diagonal, diagonal);
-    best = refinePlane(samples, finder, best, 0.02 * diagonal, 30, 1e-9 * diagonal, diagonal);
+    MirrorPlane plane = refinePlane(samples, finder, best.plane, 0.05 * diagonal, 30, 1e-8 * diagonal, diagonal);
+    plane = refinePlane(samples, finder, plane, 0.02 * diagonal, 30, 1e-9 * diagonal, diagonal);
+    const MirrorPlaneResult refined = scored(samples, finder, plane, diagonal);
+    if (better(refined, best)) best = refined;
   }
-  // One sign for a plane however it was found: the normal's largest component positive.
+  // One sign for a plane however it was found: the normal's largest component positive (the scores do not change).
   Eigen::Index largest = 0;
-  best.normal.cwiseAbs().maxCoeff(&largest);
-  if (best.normal[largest] < 0.0) best.normal = -best.normal, best.offset = -best.offset;
-
+  best.plane.normal.cwiseAbs().maxCoeff(&largest);
+  if (best.plane.normal[largest] < 0.0) best.plane.normal = -best.plane.normal, best.plane.offset = -best.plane.offset;
   control.checkpoint(1, 1, "mirror plane");
-  return scored(samples, finder, best, diagonal);
+  return best;
 }
 
 MirrorPlaneResult evaluateMirrorPlane(const Mesh& mesh, const MirrorPlane& plane, const MirrorPlaneOptions& options) {

@@ -8,10 +8,13 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <filesystem>
 
 #include "geometry/mirror.h"
 #include "mesh/labels.h"
+#include "mesh/mesh_io.h"
 #include "test_meshes.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 using namespace partscope;
@@ -151,6 +154,28 @@ class TestMirror : public QObject {
     QVERIFY2(start.meanDistance > 5.0 * refined.meanDistance,
              qPrintable(QString("%1 %2").arg(start.meanDistance).arg(refined.meanDistance)));
     QVERIFY(start.matchedShare < 0.9);
+  }
+
+  // A shape that is only partly symmetric: the example glasses 46 have one temple folded. ICP from the x plane turns
+  // away from the symmetric frame (to 32% mirroring in a first version); a refinement is kept only when more of the
+  // surface mirrors onto it, so the result is never below its start.
+  void refinementNeverWorseThanItsStart() {
+    const std::filesystem::path path = test::examples() / "glasses" / "46.off";
+    if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
+    const Mesh m = readMesh(path);
+    for (MirrorPlaneStart start : {MirrorPlaneStart::X, MirrorPlaneStart::Y, MirrorPlaneStart::Z}) {
+      MirrorPlaneOptions o;
+      o.start = start;
+      o.refine = false;
+      const MirrorPlaneResult unrefined = findMirrorPlane(m, o);
+      o.refine = true;
+      const MirrorPlaneResult refined = findMirrorPlane(m, o);
+      QVERIFY2(refined.matchedShare >= unrefined.matchedShare,
+               qPrintable(QString("%1 %2").arg(refined.matchedShare).arg(unrefined.matchedShare)));
+    }
+    MirrorPlaneOptions x;
+    x.start = MirrorPlaneStart::X;
+    QVERIFY(findMirrorPlane(m, x).matchedShare > 0.55);  // the frame and the straight temple
   }
 
   // A shape without a plane of symmetry is not reported as symmetric.
