@@ -3,6 +3,8 @@
 #include "geometry/view_direction.h"
 #include "mesh/decimation.h"
 
+#include <Eigen/Geometry>
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -33,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace partscope::widgets {
 
@@ -121,6 +124,19 @@ MeshView::MeshView(QWidget* parent) : VtkViewport(parent) {
   m_boundaryActor->SetVisibility(false);
   renderer()->AddActor(m_boundaryActor);
 
+  m_planeActor = vtkSmartPointer<vtkActor>::New();
+  auto planeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  planeMapper->SetInputData(vtkSmartPointer<vtkPolyData>::New());
+  m_planeActor->SetMapper(planeMapper);
+  m_planeActor->GetProperty()->SetColor(0.25, 0.55, 0.95);
+  m_planeActor->GetProperty()->SetOpacity(0.22);
+  m_planeActor->GetProperty()->EdgeVisibilityOn();
+  m_planeActor->GetProperty()->SetEdgeColor(0.1, 0.3, 0.75);
+  m_planeActor->GetProperty()->LightingOff();
+  m_planeActor->SetPickable(false);
+  m_planeActor->SetVisibility(false);
+  renderer()->AddActor(m_planeActor);
+
   m_prefetchTimer = new QTimer(this);
   m_prefetchTimer->setSingleShot(true);
   m_prefetchTimer->setInterval(300);
@@ -191,6 +207,7 @@ void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   for (int f = 0; f < nf; ++f) m_labelColours->SetTypedTuple(f, kUnlabelledColour.data());
   m_scalars = nullptr;
   m_mapper->SetInputData(m_poly);
+  m_planeActor->SetVisibility(false);  // a mirror plane belongs to the previous mesh
   m_actor->SetVisibility(m_mesh != nullptr);
   applyMode();
   rebuildBoundaries();
@@ -425,6 +442,58 @@ void MeshView::setFlatShading(bool on) {
   update();
 }
 
+void MeshView::setMirrorPlane(const Eigen::Vector3d& normal, double offset) {
+  if (!m_mesh) return;
+  // The plane's section of the bounding box, grown by 5% of its diagonal so the rim shows around the mesh: where
+  // the box's 12 edges cross the plane, in order around the plane's normal. Within the box, it neither changes what
+  // Reset view frames nor gets clipped by the depth range.
+  const double margin = 0.05 * m_mesh->boundingDiagonal();
+  const Eigen::Vector3d lo = m_mesh->boundsMin().array() - margin, hi = m_mesh->boundsMax().array() + margin;
+  const auto corner = [&](int i) {
+    return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  };
+  std::vector<Eigen::Vector3d> section;
+  for (int i = 0; i < 8; ++i)
+    for (int bit : {1, 2, 4}) {
+      if (i & bit) continue;  // each edge once: from the corner without the bit to the one with it
+      const Eigen::Vector3d p = corner(i), q = corner(i | bit);
+      const double sp = normal.dot(p) - offset, sq = normal.dot(q) - offset;
+      if ((sp < 0.0) == (sq < 0.0) || sp == sq) continue;
+      section.push_back(p + (sp / (sp - sq)) * (q - p));
+    }
+  if (section.size() < 3) {  // the plane misses the box
+    clearMirrorPlane();
+    return;
+  }
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : section) c += p;
+  c /= static_cast<double>(section.size());
+  const Eigen::Vector3d helper = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = normal.cross(helper).normalized(), v = normal.cross(u);
+  std::sort(section.begin(), section.end(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::atan2((a - c).dot(v), (a - c).dot(u)) < std::atan2((b - c).dot(v), (b - c).dot(u));
+  });
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  std::vector<vtkIdType> ids;
+  for (const auto& p : section) ids.push_back(points->InsertNextPoint(p.x(), p.y(), p.z()));
+  auto polygon = vtkSmartPointer<vtkCellArray>::New();
+  polygon->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(polygon);
+  vtkPolyDataMapper::SafeDownCast(m_planeActor->GetMapper())->SetInputData(poly);
+  m_planeActor->SetVisibility(true);
+  update();
+}
+
+void MeshView::clearMirrorPlane() {
+  if (!m_planeActor->GetVisibility()) return;
+  m_planeActor->SetVisibility(false);
+  update();
+}
+
+bool MeshView::mirrorPlaneShown() const { return m_planeActor->GetVisibility(); }
+
 void MeshView::setShowBoundaries(bool on) {
   m_showBoundaries = on;
   rebuildBoundaries();
@@ -474,11 +543,13 @@ bool MeshView::ensureIdBuffer() {
   vtkOpenGLState* st = renderWindow()->GetState();
   st->Reset();  // Qt may have changed bindings behind VTK's cache
   st->Push();
-  const bool boundaries = m_boundaryActor->GetVisibility();
+  const bool boundaries = m_boundaryActor->GetVisibility(), plane = m_planeActor->GetVisibility();
   m_boundaryActor->SetVisibility(false);
+  m_planeActor->SetVisibility(false);
   m_selector->SetArea(0, 0, static_cast<unsigned int>(w - 1), static_cast<unsigned int>(h - 1));
   const bool ok = m_selector->CaptureBuffers();
   m_boundaryActor->SetVisibility(boundaries);
+  m_planeActor->SetVisibility(plane);
   st->Pop();
   doneCurrent();
   m_idValid = ok;

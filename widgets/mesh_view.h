@@ -73,6 +73,12 @@ class MeshView : public VtkViewport {
   bool wireframe() const { return m_wireframe; }
   void setFlatShading(bool on);
   bool flatShading() const { return m_flat; }
+  // The plane normal . x = offset (a mirror plane: Edit > Mirror painting) drawn translucent, as its section of the
+  // mesh's bounding box (grown by 5% of the diagonal); never picked, and left out of the id pass. setMesh removes it,
+  // and so does a plane that misses the box. Pre: normal is a unit vector.
+  void setMirrorPlane(const Eigen::Vector3d& normal, double offset);
+  void clearMirrorPlane();
+  bool mirrorPlaneShown() const;
   void setShowBoundaries(bool on);
   bool showBoundaries() const { return m_showBoundaries; }
   // Label-boundary edges drawn now (0 while boundaries are off).
@@ -144,6 +150,7 @@ class MeshView : public VtkViewport {
   vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
   vtkSmartPointer<vtkPolyData> m_boundaryPoly;
   vtkSmartPointer<vtkActor> m_boundaryActor;
+  vtkSmartPointer<vtkActor> m_planeActor;  // setMirrorPlane
   vtkSmartPointer<vtkHardwareSelector> m_selector;
   ColourMode m_mode = ColourMode::Labels;
   bool m_wireframe = false;

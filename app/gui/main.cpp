@@ -1,6 +1,6 @@
 // partscope [mesh-or-folder]            the annotation application
 // partscope --bench MESH [--faces N] [--brush-faces N]  GUI benchmark (brush, fill, open-to-first-frame, orbit)
-// partscope --screenshot OUT.png [MESH] open, render one frame, write it, quit
+// partscope --screenshot OUT.png [MESH] [--bilateral FROM,TO] [--mirror-plane]  open, render one frame, write it, quit
 // partscope --contact-sheet OUT.png FOLDER [--labels-from DIR [--match-truth]] [--columns N] [--tile PX]
 //                                      every shape of FOLDER in its label colours, one PNG grid, quit
 // partscope --autosave-seconds N       autosave period (default 30)
@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   QCommandLineOption faces("faces", "benchmark: face count of the large (subdivided) mesh", "N", "1000000");
   QCommandLineOption brushFaces("brush-faces", "benchmark: face count of the brush/fill mesh", "N", "100000");
   QCommandLineOption shot("screenshot", "render the mesh, write a PNG and quit", "OUT");
+  QCommandLineOption mirrorPlane("mirror-plane",
+                                 "with --screenshot: draw the mesh's mirror plane (Edit > Mirror painting's plane)");
   QCommandLineOption bilateral("bilateral", "with --screenshot: colour by the bilateral map from face FROM to face TO",
                                "FROM,TO");
   QCommandLineOption sheet("contact-sheet",
@@ -71,8 +73,8 @@ int main(int argc, char** argv) {
   testPaint.setFlags(QCommandLineOption::HiddenFromHelp);
   QCommandLineOption testWrite("test-write-labels", "test only: write the labels after opening and quit", "OUT");
   testWrite.setFlags(QCommandLineOption::HiddenFromHelp);
-  parser.addOptions({bench, faces, brushFaces, shot, bilateral, sheet, labelsFrom, matchTruth, columns, tile, autosave,
-                     recover, testPaint, testWrite});
+  parser.addOptions({bench, faces, brushFaces, shot, bilateral, mirrorPlane, sheet, labelsFrom, matchTruth, columns,
+                     tile, autosave, recover, testPaint, testWrite});
   parser.process(app);
   auto usageError = [](const QString& message) {
     std::fprintf(stderr, "partscope: %s\n", qPrintable(message));
@@ -158,6 +160,15 @@ int main(int argc, char** argv) {
       }
       // The map is a job: wait for it (the event loop runs in the wait).
       while (window.jobs()->isBusy()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+    }
+    if (parser.isSet(mirrorPlane)) {
+      window.setMirrorPainting(true);
+      while (window.jobs()->isBusy()) QCoreApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
+      QCoreApplication::processEvents();  // the job's result is delivered by a queued call
+      if (!window.mirrorPainting()) {
+        std::fprintf(stderr, "partscope: --mirror-plane: no plane for %s\n", qPrintable(path));
+        return 1;
+      }
     }
     QTimer::singleShot(200, &app, [&] {
       const bool ok = window.view()->saveScreenshot(parser.value(shot));

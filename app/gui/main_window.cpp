@@ -138,6 +138,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     // The mirror plane belongs to the previous mesh; painting that stays ticked gets the new mesh's.
     m_mirrorMesh.reset();
     m_mirrorMap.clear();
+    if (m_mirrorStart == MirrorPlaneStart::Given) {  // the picked faces were the previous mesh's
+      m_mirrorStart = MirrorPlaneStart::Automatic;
+      for (int k = 0; k < m_mirrorStartActions.size(); ++k) m_mirrorStartActions[k]->setChecked(k == 0);
+    }
     if (m_mirrorPaintAction && m_mirrorPaintAction->isChecked()) setMirrorPainting(true);
   });
   connect(m_doc, &LabelDocument::facesChanged, this, [this](const std::vector<int>& faces) {
@@ -540,6 +544,22 @@ void MainWindow::buildEditMenu() {
   connect(m_mirrorPaintAction, &QAction::toggled, this, [this](bool on) { setMirrorPainting(on); });
   edit->addAction(tr("Mi&rror labels to the other side"), QKeySequence("Shift+M"), this,
                   &MainWindow::mirrorLabelsCommand);
+  QMenu* planeMenu = edit->addMenu(tr("Mirror p&lane"));
+  auto* planeGroup = new QActionGroup(this);
+  const std::pair<MirrorPlaneStart, QString> planeStarts[] = {
+      {MirrorPlaneStart::Automatic, tr("Found &automatically")},
+      {MirrorPlaneStart::X, tr("From the plane across &x")},
+      {MirrorPlaneStart::Y, tr("From the plane across &y")},
+      {MirrorPlaneStart::Z, tr("From the plane across &z")},
+      {MirrorPlaneStart::Given, tr("Between the last two &picked faces")}};
+  for (const auto& [start, text] : planeStarts) {
+    QAction* a = planeMenu->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(start == MirrorPlaneStart::Automatic);
+    planeGroup->addAction(a);
+    m_mirrorStartActions.push_back(a);
+    connect(a, &QAction::triggered, this, [this, start = start] { setMirrorPlaneStart(start); });
+  }
   connect(m_jobs, &JobRunner::cancelled, this, [this](const QString& kind) {
     if (kind == QLatin1String("mirror") && !m_jobs->isRunning(kind)) m_mirrorPaintAction->setChecked(false);
   });

@@ -304,6 +304,13 @@ class MainWindow : public QMainWindow {
   void mirrorLabelsCommand();
   // The open mesh's plane, when computed (else nullptr).
   const MirrorPlaneResult* mirrorPlane() const;
+  // Edit > Mirror plane: how the plane is found: automatically (default), from the coordinate plane across x, y or z
+  // through the centroid, or from the plane between the last two faces picked with the Pick tool (one on each side:
+  // core bisectingPlane), each refined as core findMirrorPlane refines. Drops the plane computed so far; mirror
+  // painting that is on gets the new plane. Returns false, with a status message and nothing changed, for Given
+  // without two picked faces. Another mesh goes back from Given to Automatic.
+  bool setMirrorPlaneStart(MirrorPlaneStart start);
+  MirrorPlaneStart mirrorPlaneStart() const { return m_mirrorStart; }
 
   // --- Help menu ---
   // Help > Keyboard shortcuts: an HTML table generated from every QAction of the window that has
@@ -429,7 +436,10 @@ class MainWindow : public QMainWindow {
   // Makes `labels` (ids of model's labels) the document's labeling as one undoable step named
   // `text`: model labels map onto the palette by name (new names appended with the model's colour).
   void applyModelLabels(const SupervisedModel& model, const std::vector<int>& labels, const QString& text);
-  QAction* m_mirrorPaintAction = nullptr;  // Edit > Mirror painting
+  QAction* m_mirrorPaintAction = nullptr;                        // Edit > Mirror painting
+  MirrorPlaneStart m_mirrorStart = MirrorPlaneStart::Automatic;  // Edit > Mirror plane
+  MirrorPlane m_mirrorGiven;                                     // its start for Given (two picked faces)
+  QList<QAction*> m_mirrorStartActions;                          // the Mirror plane menu, in enum order
   // The mirror plane and face map of m_mirrorMesh (MirrorPlane section); computed by withMirror.
   std::shared_ptr<const Mesh> m_mirrorMesh;
   MirrorPlaneResult m_mirrorPlane;

@@ -30,9 +30,12 @@ void MainWindow::withMirror(std::function<void()> then) {
   }
   m_jobs->start(
       QStringLiteral("mirror"),
-      [mesh](const RunControl& c) {
+      [mesh, start = m_mirrorStart, given = m_mirrorGiven](const RunControl& c) {
+        MirrorPlaneOptions o;
+        o.start = start;
+        o.given = given;
         MirrorJobResult r;
-        r.plane = findMirrorPlane(*mesh, {}, c.sub(0.0, 0.5));
+        r.plane = findMirrorPlane(*mesh, o, c.sub(0.0, 0.5));
         r.map = mirrorFaceMap(*mesh, r.plane.plane, MirrorLabelOptions{}.maxDistance, c.sub(0.5, 1.0));
         return std::any(std::move(r));
       },
@@ -43,7 +46,10 @@ void MainWindow::withMirror(std::function<void()> then) {
         m_mirrorPlane = r.plane;
         m_mirrorMap = std::move(r.map);
         // Painting ticked while this job superseded the one it started: it is on from now as well.
-        if (m_mirrorPaintAction->isChecked()) m_tools->setMirrorFaces(m_mirrorMap);
+        if (m_mirrorPaintAction->isChecked()) {
+          m_tools->setMirrorFaces(m_mirrorMap);
+          m_view->setMirrorPlane(m_mirrorPlane.plane.normal, m_mirrorPlane.plane.offset);
+        }
         then();
       },
       [this](std::exception_ptr) { m_mirrorPaintAction->setChecked(false); });  // the message box: failed()
@@ -77,6 +83,7 @@ void MainWindow::setMirrorPainting(bool on) {
   if (!on) {
     m_jobs->cancel(QStringLiteral("mirror"));
     m_tools->setMirrorFaces({});
+    m_view->clearMirrorPlane();
     m_statusText->setText(tr("Mirror painting off"));
     return;
   }
@@ -88,10 +95,35 @@ void MainWindow::setMirrorPainting(bool on) {
   withMirror([this] {
     if (!m_mirrorPaintAction->isChecked()) return;
     m_tools->setMirrorFaces(m_mirrorMap);
-    m_statusText->setText(tr("Mirror painting about %1: what you label on one side is labelled on the other "
-                             "(left and right swapped in the label names)")
-                              .arg(mirrorPlaneText()));
+    m_view->setMirrorPlane(m_mirrorPlane.plane.normal, m_mirrorPlane.plane.offset);
+    m_statusText->setText(
+        tr("Mirror painting about %1 (drawn in blue): what you label on one side is labelled on the other "
+           "(left and right swapped in the label names)")
+            .arg(mirrorPlaneText()));
   });
+}
+
+bool MainWindow::setMirrorPlaneStart(MirrorPlaneStart start) {
+  if (start == MirrorPlaneStart::Given) {
+    const int n = m_doc->hasMesh() ? m_doc->mesh()->numFaces() : 0;
+    if (m_pickedFace < 0 || m_previousPickedFace < 0 || m_pickedFace >= n || m_previousPickedFace >= n ||
+        m_pickedFace == m_previousPickedFace) {
+      m_statusText->setText(tr("Mirror plane: pick two faces with the Pick tool first, one on each side"));
+      for (int k = 0; k < m_mirrorStartActions.size(); ++k)
+        m_mirrorStartActions[k]->setChecked(k == static_cast<int>(m_mirrorStart));
+      return false;
+    }
+    const Mesh& m = *m_doc->mesh();
+    m_mirrorGiven = bisectingPlane(m.faceCentroids().row(m_previousPickedFace).transpose(),
+                                   m.faceCentroids().row(m_pickedFace).transpose());
+  }
+  m_mirrorStart = start;
+  for (int k = 0; k < m_mirrorStartActions.size(); ++k)
+    m_mirrorStartActions[k]->setChecked(k == static_cast<int>(start));
+  m_mirrorMesh.reset();  // computed again, from the new start, when next needed
+  m_mirrorMap.clear();
+  if (m_mirrorPaintAction->isChecked()) setMirrorPainting(true);
+  return true;
 }
 
 void MainWindow::mirrorLabelsCommand() {

@@ -183,14 +183,18 @@ MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& op
   // Starting normals. Automatic: the coordinate axes (modelled data is mostly symmetric about a coordinate plane,
   // though not always through the file's origin), the principal axes, and the six directions halfway between two
   // principal axes (where two variances are close, the principal axes of that pair are arbitrary).
-  std::vector<Eigen::Vector3d> normals;
+  std::vector<MirrorPlane> starts;  // through the centroid, but for Given
   const auto add = [&](const Eigen::Vector3d& v) {
     const Eigen::Vector3d n = v.normalized();
-    for (const Eigen::Vector3d& m : normals)
-      if (std::abs(n.dot(m)) > std::cos(1e-3)) return;  // the same plane
-    normals.push_back(n);
+    for (const MirrorPlane& m : starts)
+      if (std::abs(n.dot(m.normal)) > std::cos(1e-3)) return;  // the same plane
+    starts.push_back(MirrorPlane{n, n.dot(centre)});
   };
   switch (options.start) {
+    case MirrorPlaneStart::Given:
+      checkPlane(options.given, "mirror plane");
+      starts.push_back(options.given);
+      break;
     case MirrorPlaneStart::X:
       add(Eigen::Vector3d::UnitX());
       break;
@@ -227,9 +231,9 @@ MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& op
   const Mesh::Vertices few = samples.topRows(std::min<Eigen::Index>(500, samples.rows()));
   MirrorPlaneResult best;
   best.matchedShare = -1.0;
-  for (std::size_t k = 0; k < normals.size(); ++k) {
-    control.checkpoint(k, normals.size() + 1, "mirror plane");
-    const MirrorPlane start{normals[k], normals[k].dot(centre)};
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    control.checkpoint(k, starts.size() + 1, "mirror plane");
+    const MirrorPlane& start = starts[k];
     MirrorPlaneResult candidate = scored(few, finder, start, diagonal);
     if (options.refine) {
       const MirrorPlaneResult refined =
@@ -259,6 +263,14 @@ MirrorPlaneResult evaluateMirrorPlane(const Mesh& mesh, const MirrorPlane& plane
   checkPlane(plane, "mirror plane");
   const Mesh::Vertices samples = surfaceSamples(mesh, options);
   return scored(samples, ClosestPointFinder(mesh), plane, diagonal);
+}
+
+MirrorPlane bisectingPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  if (!(d.norm() > 0.0) || !d.allFinite())
+    throw InvalidInput("mirror plane: the two points must differ (pick two faces, one on each side)");
+  const Eigen::Vector3d n = d.normalized();
+  return MirrorPlane{n, n.dot(0.5 * (a + b))};
 }
 
 std::vector<int> mirrorFaceMap(const Mesh& mesh, const MirrorPlane& plane, double maxDistance,

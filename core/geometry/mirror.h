@@ -29,6 +29,7 @@ enum class MirrorPlaneStart {
   X,          // the plane through the area centroid across the x axis (then refined unless refine is off)
   Y,
   Z,
+  Given,  // MirrorPlaneOptions::given (set by hand, e.g. the bisector of two points a user picked), then refined
 };
 
 struct MirrorPlaneOptions {
@@ -39,6 +40,7 @@ struct MirrorPlaneOptions {
   bool refine = true;
   int samples = 2000;      // surface samples by area, [100, 100000]
   std::uint64_t seed = 1;  // of the samples
+  MirrorPlane given;       // the start for MirrorPlaneStart::Given (a unit normal)
 };
 
 struct MirrorPlaneResult {
@@ -54,6 +56,10 @@ struct MirrorPlaneResult {
 // Throws InvalidInput (a mesh without surface, options out of range), Cancelled. Threading: parallel inside (TBB).
 MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& options = {},
                                   const RunControl& control = {});
+
+// The plane across which a and b are each other's mirror images (their perpendicular bisector): a start for
+// MirrorPlaneStart::Given from two points a user picked, one on each side. Throws InvalidInput (a == b).
+MirrorPlane bisectingPlane(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
 
 // The scores of MirrorPlaneResult for a given plane (a plane typed in, or a coordinate plane), on the samples of
 // `options` (start and refine are not used). Throws InvalidInput as findMirrorPlane, and for a normal that is not

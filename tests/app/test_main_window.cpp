@@ -1579,6 +1579,7 @@ class TestMainWindow : public QObject {
     w.setMirrorPainting(true);
     QTRY_VERIFY_WITH_TIMEOUT(w.mirrorPainting(), 20000);
     QVERIFY2(status().contains("Mirror painting about the plane"), qPrintable(status()));
+    QVERIFY(w.view()->mirrorPlaneShown());
     const MirrorPlaneResult* plane = w.mirrorPlane();
     QVERIFY(plane && plane->plane.normal.x() > 0.99 && plane->matchedShare > 0.95);
     const auto side = [&](int f) { return plane->plane.side(m.faceCentroids().row(f).transpose()); };
@@ -1606,6 +1607,7 @@ class TestMainWindow : public QObject {
     // Off again: the rectangle labels one side only.
     painting->trigger();
     QVERIFY(!w.mirrorPainting());
+    QVERIFY(!w.view()->mirrorPlaneShown());
     rectangleOverTheRightHalf();
     QCOMPARE(doc->faceLabels(), plain);
 
@@ -1634,6 +1636,31 @@ class TestMainWindow : public QObject {
     doc->undoStack()->undo();
     QCOMPARE(doc->labeling().names, erased.names);
     QCOMPARE(doc->faceLabels(), erased.faceLabels);
+
+    // Edit > Mirror plane > Between the last two picked faces: refused before two picks, then the bisector of the
+    // faces farthest out on each side, refined onto the plane.
+    QVERIFY(!w.setMirrorPlaneStart(MirrorPlaneStart::Given));
+    QVERIFY2(status().contains("pick two faces"), qPrintable(status()));
+    QCOMPARE(w.mirrorPlaneStart(), MirrorPlaneStart::Automatic);
+    int lowest = 0, highest = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      if (m.faceCentroids()(f, 0) < m.faceCentroids()(lowest, 0)) lowest = f;
+      if (m.faceCentroids()(f, 0) > m.faceCentroids()(highest, 0)) highest = f;
+    }
+    emit w.tools()->picked(lowest, kUnlabelled, 0.0);
+    emit w.tools()->picked(highest, kUnlabelled, 0.0);
+    QVERIFY(w.setMirrorPlaneStart(MirrorPlaneStart::Given));
+    QVERIFY(actionNamed(w, "Between the last two &picked faces")->isChecked());
+    QVERIFY(w.mirrorPlane() == nullptr);  // computed again from the new start
+    w.setMirrorPainting(true);
+    QTRY_VERIFY_WITH_TIMEOUT(w.mirrorPainting(), 20000);
+    QVERIFY(w.mirrorPlane()->plane.normal.x() > 0.99 && w.mirrorPlane()->matchedShare > 0.95);
+    // Another mesh: back to Automatic, painting stays on with that mesh's plane.
+    w.openMeshNow(QString::fromStdString((test::examples() / "glasses" / "58.off").string()));
+    QCOMPARE(w.mirrorPlaneStart(), MirrorPlaneStart::Automatic);
+    QVERIFY(actionNamed(w, "Found &automatically")->isChecked());
+    QTRY_VERIFY_WITH_TIMEOUT(w.mirrorPainting() && w.mirrorPlane() != nullptr, 20000);
+    QVERIFY(w.view()->mirrorPlaneShown());
   }
 
   void labelsFromAnotherMesh() {

@@ -178,6 +178,29 @@ class TestMirror : public QObject {
     QVERIFY(findMirrorPlane(m, x).matchedShare > 0.55);  // the frame and the straight temple
   }
 
+  // Two points picked one on each side give a start near the plane (their bisector), which the refinement pulls in.
+  void planeFromTwoPickedPoints() {
+    const Eigen::Matrix3d R = turn();
+    const Eigen::Vector3d t(0.4, -1.3, 2.2);
+    const Mesh m = moved(bentSphere(4), R, t);
+    const MirrorPlane b =
+        bisectingPlane(t + R * Eigen::Vector3d(0.9, 0.2, 0.1), t + R * Eigen::Vector3d(-0.8, 0.25, 0.1));
+    const Eigen::Vector3d n = R * Eigen::Vector3d::UnitX();
+    QVERIFY(degreesBetween(b.normal, n) > 1.0);                                   // the picks are not exact twins
+    QVERIFY(std::abs(b.side(t + R * Eigen::Vector3d(0.05, 0.225, 0.1))) < 1e-9);  // the midpoint is on it
+    MirrorPlaneOptions o;
+    o.start = MirrorPlaneStart::Given;
+    o.given = b;
+    const MirrorPlaneResult r = findMirrorPlane(m, o);
+    QVERIFY2(degreesBetween(r.plane.normal, n) < 0.2, qPrintable(QString::number(degreesBetween(r.plane.normal, n))));
+    QVERIFY(r.matchedShare > 0.99);
+    o.refine = false;
+    QVERIFY(degreesBetween(findMirrorPlane(m, o).plane.normal, b.normal) < 1e-9);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, bisectingPlane(t, t));
+    o.given.normal = Eigen::Vector3d(0, 0, 0);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, findMirrorPlane(m, o));
+  }
+
   // A shape without a plane of symmetry is not reported as symmetric.
   void asymmetricShapeScoresWorse() {
     const MirrorPlaneResult symmetric = findMirrorPlane(bentSphere(4));
