@@ -31,10 +31,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 // The mean over both sides of the share of one side's labelled area restored from the other.
 double restored(const Mesh& m, const Labeling& truth, const MirrorPlane& plane) {
   double sum = 0.0;
@@ -65,18 +61,6 @@ double restored(const Mesh& m, const Labeling& truth, const MirrorPlane& plane) 
   return sides > 0 ? sum / sides : 0.0;
 }
 
-struct Tally {
-  double sum = 0.0, worst = 1.0;
-  int n = 0, above95 = 0;
-  void add(double v) {
-    sum += v;
-    worst = std::min(worst, v);
-    above95 += v >= 0.95;
-    ++n;
-  }
-  double mean() const { return n > 0 ? sum / n : 0.0; }
-};
-
 // The best (by evaluateMirrorPlane's score) of the three coordinate planes through the origin.
 MirrorPlane bestOriginPlane(const Mesh& m) {
   MirrorPlane best;
@@ -105,16 +89,13 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (!fs::is_directory(data)) {
+  const std::vector<fs::path> classes = bench::classFolders(data);
+  if (classes.empty()) {
     std::fprintf(stderr, "no labelled data at %s\n", data.string().c_str());
     return 1;
   }
-  std::vector<fs::path> classes;
-  for (const auto& e : fs::directory_iterator(data))
-    if (e.is_directory()) classes.push_back(e.path());
-  std::sort(classes.begin(), classes.end());
 
-  Tally origin, centroid, refined, matched;
+  bench::Tally origin, centroid, refined, matched;
   double planeSeconds = 0.0, mirrorSeconds = 0.0;
   int shapes = 0;
   std::printf("%-10s %6s %12s %12s %12s %9s %9s\n", "class", "shapes", "origin %", "centroid %", "refined %", "matched",
@@ -123,7 +104,7 @@ int main(int argc, char** argv) {
     ShapeSetOptions so;
     so.remapToVocabulary = false;
     const ShapeSet set = loadShapeSet(dir, so);
-    Tally cOrigin, cCentroid, cRefined, cMatched;
+    bench::Tally cOrigin, cCentroid, cRefined, cMatched;
     for (const ShapeEntry& e : set.shapes) {
       if (!e.loaded || !e.labels) continue;
       ++shapes;
@@ -134,26 +115,23 @@ int main(int argc, char** argv) {
       cCentroid.add(restored(m, *e.labels, findMirrorPlane(m, unrefined).plane));
       const auto t0 = std::chrono::steady_clock::now();
       const MirrorPlaneResult r = findMirrorPlane(m);
-      planeSeconds += seconds(t0);
+      planeSeconds += bench::secondsSince(t0);
       const auto t1 = std::chrono::steady_clock::now();
       const double v = restored(m, *e.labels, r.plane);
-      mirrorSeconds += seconds(t1) / 2.0;  // two mirrorLabels calls (and the scoring)
+      mirrorSeconds += bench::secondsSince(t1) / 2.0;  // two mirrorLabels calls (and the scoring)
       cRefined.add(v);
       cMatched.add(r.matchedShare);
     }
     std::printf("%-10s %6d %12.2f %12.2f %12.2f %9.3f %6d/%-2d\n", dir.filename().string().c_str(), cRefined.n,
                 100.0 * cOrigin.mean(), 100.0 * cCentroid.mean(), 100.0 * cRefined.mean(), cMatched.mean(),
-                cRefined.above95, cRefined.n);
-    for (auto [all, c] :
-         {std::pair{&origin, &cOrigin}, {&centroid, &cCentroid}, {&refined, &cRefined}, {&matched, &cMatched}}) {
-      all->sum += c->sum;
-      all->n += c->n;
-      all->above95 += c->above95;
-      all->worst = std::min(all->worst, c->worst);
-    }
+                cRefined.atLeast95, cRefined.n);
+    origin.add(cOrigin);
+    centroid.add(cCentroid);
+    refined.add(cRefined);
+    matched.add(cMatched);
   }
   std::printf("%-10s %6d %12.2f %12.2f %12.2f %9.3f %6d/%-2d\n", "all", shapes, 100.0 * origin.mean(),
-              100.0 * centroid.mean(), 100.0 * refined.mean(), matched.mean(), refined.above95, refined.n);
+              100.0 * centroid.mean(), 100.0 * refined.mean(), matched.mean(), refined.atLeast95, refined.n);
   std::printf("worst shape: origin %.2f%%, centroid %.2f%%, refined %.2f%%\n", 100.0 * origin.worst,
               100.0 * centroid.worst, 100.0 * refined.worst);
   std::printf("time per shape: plane %.3f s, mirrorLabels %.3f s (mean over %d shapes)\n", planeSeconds / shapes,
@@ -163,10 +141,10 @@ int main(int argc, char** argv) {
     const Mesh fine = bench::subdivideMidpoints(bench::subdivideMidpoints(readMesh(big)));
     const auto t0 = std::chrono::steady_clock::now();
     const MirrorPlaneResult r = findMirrorPlane(fine);
-    const double tPlane = seconds(t0);
+    const double tPlane = bench::secondsSince(t0);
     const auto t1 = std::chrono::steady_clock::now();
     const std::vector<int> map = mirrorFaceMap(fine, r.plane);
-    const double tMap = seconds(t1);
+    const double tMap = bench::secondsSince(t1);
     int found = 0;
     for (int g : map) found += g >= 0;
     std::printf(

@@ -1,14 +1,56 @@
 #pragma once
 // Shared by the benchmarks: the midpoint subdivision that turns a real mesh into a larger one with
-// the same shape (partscope-bench-read, -labeling, -cleanup).
+// the same shape (partscope-bench-read, -labeling, -cleanup), the class folders of a labelled dataset, and a
+// running mean of per-shape scores (partscope-bench-transfer, -mirror).
 #include <algorithm>
+#include <chrono>
 #include <cstdint>
+#include <filesystem>
 #include <unordered_map>
 #include <vector>
 
 #include "mesh/mesh.h"
 
 namespace partscope::bench {
+
+// Wall-clock seconds since `since`.
+inline double secondsSince(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// Per-shape scores in [0, 1] (and, when given, the seconds each took): their mean, the worst, how many reach 0.95.
+struct Tally {
+  double sum = 0.0, worst = 1.0, seconds = 0.0;
+  int n = 0, atLeast95 = 0;
+  void add(double v, double s = 0.0) {
+    sum += v;
+    worst = std::min(worst, v);
+    seconds += s;
+    atLeast95 += v >= 0.95;
+    ++n;
+  }
+  // Another tally's scores as well (a class's into the whole set's).
+  void add(const Tally& o) {
+    sum += o.sum;
+    worst = std::min(worst, o.worst);
+    seconds += o.seconds;
+    atLeast95 += o.atLeast95;
+    n += o.n;
+  }
+  double mean() const { return n > 0 ? sum / n : 0.0; }
+};
+
+// The sub-folders of a dataset folder such as labeledDb (one per class), sorted by name; empty when `data` is not a
+// folder.
+inline std::vector<std::filesystem::path> classFolders(const std::filesystem::path& data) {
+  std::vector<std::filesystem::path> classes;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(data, ec)) return classes;
+  for (const auto& e : std::filesystem::directory_iterator(data, ec))
+    if (e.is_directory()) classes.push_back(e.path());
+  std::sort(classes.begin(), classes.end());
+  return classes;
+}
 
 // Midpoint subdivision: each edge gets one new vertex, each triangle becomes 4 (face order:
 // the 4 children of face i are faces 4i..4i+3).

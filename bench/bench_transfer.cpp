@@ -36,10 +36,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double seconds(std::chrono::steady_clock::time_point since) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
 // Share of the labelled area of `truth` whose face has the same label id in `labels` (same names, same ids).
 double kept(const Mesh& m, const Labeling& labels, const Labeling& truth) {
   double same = 0.0, total = 0.0;
@@ -51,18 +47,6 @@ double kept(const Mesh& m, const Labeling& labels, const Labeling& truth) {
   }
   return total > 0.0 ? same / total : 1.0;
 }
-
-struct Tally {
-  double sum = 0.0, worst = 1.0, seconds = 0.0;
-  int n = 0;
-  void add(double v, double s) {
-    sum += v;
-    worst = std::min(worst, v);
-    seconds += s;
-    ++n;
-  }
-  double mean() const { return n ? sum / n : 0.0; }
-};
 
 }  // namespace
 
@@ -83,18 +67,15 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (!fs::is_directory(data)) {
+  const std::vector<fs::path> classes = bench::classFolders(data);
+  if (classes.empty()) {
     std::fprintf(stderr, "no labelled data at %s\n", data.string().c_str());
     return 1;
   }
-  std::vector<fs::path> classes;
-  for (const auto& e : fs::directory_iterator(data))
-    if (e.is_directory()) classes.push_back(e.path());
-  std::sort(classes.begin(), classes.end());
 
   const int sides[] = {1, 3, 6};
-  std::map<int, Tally> direct;
-  Tally points, rigid;
+  std::map<int, bench::Tally> direct;
+  bench::Tally points, rigid;
   int rigidRefused = 0, rigidWorse = 0;  // shapes where the turned copy keeps over 1 point less than the unturned
   std::string rigidWorst;
   double largestDistance = 0.0, medianSum = 0.0;
@@ -106,8 +87,8 @@ int main(int argc, char** argv) {
     ShapeSetOptions so;
     so.remapToVocabulary = false;
     const ShapeSet set = loadShapeSet(dir, so);
-    std::map<int, Tally> classDirect;
-    Tally classPoints;
+    std::map<int, bench::Tally> classDirect;
+    bench::Tally classPoints;
     for (const ShapeEntry& e : set.shapes) {
       if (!e.loaded || !e.labels) continue;
       const ClusterDecimation coarse =
@@ -124,7 +105,7 @@ int main(int argc, char** argv) {
         const Labeling onCoarse = transferLabels(e.mesh, *e.labels, coarse.mesh, o, &there);
         LabelTransferReport backReport;
         const Labeling back = transferLabels(coarse.mesh, onCoarse, e.mesh, o, &backReport);
-        const double s = seconds(t0);
+        const double s = bench::secondsSince(t0);
         const double v = kept(e.mesh, back, *e.labels);
         direct[k].add(v, s);
         classDirect[k].add(v, s);
@@ -156,7 +137,7 @@ int main(int argc, char** argv) {
         } catch (const InvalidInput&) {  // refused as not overlapping: nothing kept
           ++rigidRefused;
         }
-        rigid.add(v, seconds(t0));
+        rigid.add(v, bench::secondsSince(t0));
         if (v < unturned - 0.01) {
           ++rigidWorse;
           rigidWorst += " " + dir.filename().string() + "/" + e.name;
@@ -165,7 +146,7 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       const Labeling onCoarse = faceLabelsFromPoints(coarse.mesh, samplePoints(e.mesh, *e.labels));
       const Labeling back = faceLabelsFromPoints(e.mesh, samplePoints(coarse.mesh, onCoarse));
-      const double s = seconds(t0);
+      const double s = bench::secondsSince(t0);
       const double v = kept(e.mesh, back, *e.labels);
       points.add(v, s);
       classPoints.add(v, s);
@@ -219,7 +200,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     LabelTransferReport r;
     const Labeling out = transferLabels(source, labels, target, {}, &r);
-    const double s = seconds(t0);
+    const double s = bench::secondsSince(t0);
     int same = 0;  // child 16 f + j of the twice-subdivided mesh lies on face f
     for (int f = 0; f < target.numFaces(); ++f) same += out.faceLabels[f] == labels.faceLabels[f / 16];
     std::printf(

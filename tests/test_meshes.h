@@ -49,6 +49,13 @@ inline Mesh icosphere(int levels, double r = 1.0, const Eigen::Vector3d& centre 
   return Mesh(std::move(V), std::move(F), {}, "icosphere");
 }
 
+// m with every vertex p moved to R p + t (a rigid motion for a rotation R; R = s I scales); faces and name kept.
+inline Mesh movedMesh(const Mesh& m, const Eigen::Matrix3d& R, const Eigen::Vector3d& t = Eigen::Vector3d::Zero()) {
+  Mesh::Vertices V = m.vertices();
+  for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = (R * V.row(i).transpose() + t).transpose();
+  return Mesh(std::move(V), m.faces(), {}, m.name());
+}
+
 // Unit cube [0,1]^3, 12 outward-oriented triangles, 8 vertices.
 inline Mesh unitCube() {
   Mesh::Vertices V(8, 3);

@@ -1531,13 +1531,11 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->faceLabels(), before);
   }
 
-  // File > Load labels from another mesh: a coarser ball labelled top / bottom gives its labels to a finer ball
-  // (another tessellation of the same sphere) as one undo step; Save still writes the finer ball's own file. A
-  // mesh without labels and a mesh elsewhere in space are refused with the reason, the labels as they were.
   // Edit > Mirror painting (M) and Edit > Mirror labels to the other side (Shift+M) on the example glasses 47, which
   // are symmetric about a plane across x: a rectangle over the right half of the front view labels the left half
   // too, with the other side's label name, in one undo step (and nothing of the left half without mirroring);
-  // labels erased on one side come back from the other as one undo step.
+  // labels erased on one side come back from the other as one undo step; the plane is drawn while painting;
+  // Edit > Mirror plane > Between the last two picked faces, and back to Automatic on another mesh.
   void mirrorPaintingAndMirrorLabels() {
     const std::filesystem::path path = test::examples() / "glasses" / "47.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
@@ -1663,6 +1661,9 @@ class TestMainWindow : public QObject {
     QVERIFY(w.view()->mirrorPlaneShown());
   }
 
+  // File > Load labels from another mesh: a coarser ball labelled top / bottom gives its labels to a finer ball
+  // (another tessellation of the same sphere) as one undo step; Save still writes the finer ball's own file. A
+  // mesh without labels and a mesh elsewhere in space are refused with the reason, the labels as they were.
   void labelsFromAnotherMesh() {
     MainWindow w;
     w.show();

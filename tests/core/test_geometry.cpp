@@ -837,11 +837,6 @@ void TestGeometry::heatVsDijkstraRealMesh() {
 // ------------------------------------------------------------------------------------- upright
 
 namespace {
-Mesh transformed(const Mesh& m, const Eigen::Matrix3d& R, const Eigen::Vector3d& t = Eigen::Vector3d::Zero()) {
-  Mesh::Vertices V = m.vertices();
-  for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = (R * V.row(i).transpose() + t).transpose();
-  return Mesh(V, m.faces());
-}
 // Square pyramid: base [-1, 1]^2 at z = 0, apex (0, 0, 1.5); outward normals.
 Mesh pyramid() {
   Mesh::Vertices V(5, 3);
@@ -942,7 +937,7 @@ void TestGeometry::upAxisPyramidAndPlate() {
   QCOMPARE(int(cands.size()), 12);
   // Rotated arbitrarily, the (PCA) estimate follows the rotation.
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  up = estimateUpAxis(transformed(p, R, {3, -1, 2}));
+  up = estimateUpAxis(test::movedMesh(p, R, {3, -1, 2}));
   QVERIFY2(up.dot(R * Eigen::Vector3d::UnitZ()) > 0.999,
            qPrintable(QString::number(up.dot(R * Eigen::Vector3d::UnitZ()))));
   // A plate is equally stable on both faces: the prior's sign wins.
@@ -951,13 +946,13 @@ void TestGeometry::upAxisPyramidAndPlate() {
   QVERIFY((estimateUpAxis(plate, -Eigen::Vector3d::UnitY()) + Eigen::Vector3d::UnitY()).norm() < 1e-9);
   // ... and a plate lying on its side is put flat, whatever the prior.
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  up = estimateUpAxis(transformed(plate, Rz));
+  up = estimateUpAxis(test::movedMesh(plate, Rz));
   QVERIFY(std::abs(up.x()) > 0.999);
   // computeUpright with estimateUp uses it.
   UprightOptions o;
   o.estimateUp = true;
-  QVERIFY((computeUpright(transformed(p, R)).up - Eigen::Vector3d::UnitY()).norm() < 1e-12);
-  QVERIFY(computeUpright(transformed(p, R), o).up.dot(R * Eigen::Vector3d::UnitZ()) > 0.999);
+  QVERIFY((computeUpright(test::movedMesh(p, R)).up - Eigen::Vector3d::UnitY()).norm() < 1e-12);
+  QVERIFY(computeUpright(test::movedMesh(p, R), o).up.dot(R * Eigen::Vector3d::UnitZ()) > 0.999);
 }
 
 void TestGeometry::upAxisRealMeshes() {
@@ -979,7 +974,7 @@ void TestGeometry::upAxisRealMeshes() {
     const Eigen::Vector3d up = estimateUpAxis(m, Eigen::Vector3d::UnitY(), &cands);
     QVERIFY(std::abs(up.norm() - 1.0) < 1e-12);
     QVERIFY(std::any_of(cands.begin(), cands.end(), [&](const auto& c) { return (c.up - up).norm() < 1e-12; }));
-    const Eigen::Vector3d rotated = estimateUpAxis(transformed(m, R), R * Eigen::Vector3d::UnitY());
+    const Eigen::Vector3d rotated = estimateUpAxis(test::movedMesh(m, R), R * Eigen::Vector3d::UnitY());
     QVERIFY2((rotated - R * up).norm() < 1e-6, cls);
     ++checked;
   }
@@ -1089,7 +1084,7 @@ void TestGeometry::coalignRecoversRotation() {
 void TestGeometry::coalignIsDeterministicAndThreadIndependent() {
   const Mesh a = bumpyBox();
   const Eigen::Matrix3d R = Eigen::AngleAxisd(1.2, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
-  const Mesh b = transformed(a, R);
+  const Mesh b = test::movedMesh(a, R);
   CoalignOptions par, ser;
   ser.parallel = false;
   const CoalignResult x = coalignShapes({&a, &b}, par), y = coalignShapes({&a, &b}, ser);

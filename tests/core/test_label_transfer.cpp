@@ -38,10 +38,9 @@ Labeling halves(const Mesh& m, double split) {
   return l;
 }
 
+// m scaled by `scale` about the origin, then shifted.
 Mesh transformed(const Mesh& m, double scale, const Eigen::Vector3d& shift) {
-  Mesh::Vertices V = m.vertices();
-  for (int v = 0; v < V.rows(); ++v) V.row(v) = (scale * V.row(v).transpose() + shift).transpose();
-  return Mesh(V, m.faces(), {}, m.name());
+  return movedMesh(m, scale * Eigen::Matrix3d::Identity(), shift);
 }
 
 // Area of `labels` equal to `reference` on one mesh, as a share of the area both label.

@@ -37,12 +37,6 @@ Mesh bentSphere(int levels, double skew = 0.0) {
   return Mesh(V, s.faces(), {}, "bent");
 }
 
-Mesh moved(const Mesh& m, const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
-  Mesh::Vertices V = m.vertices();
-  for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) = (R * V.row(i).transpose() + t).transpose();
-  return Mesh(V, m.faces(), {}, m.name());
-}
-
 double degreesBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::acos(std::min(1.0, std::abs(a.normalized().dot(b.normalized())))) * 180.0 / M_PI;
 }
@@ -120,7 +114,7 @@ class TestMirror : public QObject {
   void planeOfATurnedShape() {
     const Eigen::Matrix3d R = turn();
     const Eigen::Vector3d t(0.4, -1.3, 2.2);
-    const Mesh m = moved(bentSphere(4), R, t);
+    const Mesh m = movedMesh(bentSphere(4), R, t);
     const MirrorPlaneResult r = findMirrorPlane(m);
     const Eigen::Vector3d n = R * Eigen::Vector3d::UnitX();
     QVERIFY2(degreesBetween(r.plane.normal, n) < 0.2, qPrintable(QString::number(degreesBetween(r.plane.normal, n))));
@@ -140,7 +134,7 @@ class TestMirror : public QObject {
   // A start 20 degrees off and shifted is pulled onto the plane by the refinement; without it, it stays off.
   void refinementPullsATiltedStartIn() {
     const Eigen::Matrix3d tilt = Eigen::AngleAxisd(20.0 * M_PI / 180.0, Eigen::Vector3d(0, 1, 1).normalized()).matrix();
-    const Mesh m = moved(bentSphere(4), tilt, Eigen::Vector3d(0.3, 0, 0));
+    const Mesh m = movedMesh(bentSphere(4), tilt, Eigen::Vector3d(0.3, 0, 0));
     MirrorPlaneOptions o;
     o.start = MirrorPlaneStart::X;  // through the centroid, across x: 20 degrees from the plane
     const MirrorPlaneResult refined = findMirrorPlane(m, o);
@@ -182,7 +176,7 @@ class TestMirror : public QObject {
   void planeFromTwoPickedPoints() {
     const Eigen::Matrix3d R = turn();
     const Eigen::Vector3d t(0.4, -1.3, 2.2);
-    const Mesh m = moved(bentSphere(4), R, t);
+    const Mesh m = movedMesh(bentSphere(4), R, t);
     const MirrorPlane b =
         bisectingPlane(t + R * Eigen::Vector3d(0.9, 0.2, 0.1), t + R * Eigen::Vector3d(-0.8, 0.25, 0.1));
     const Eigen::Vector3d n = R * Eigen::Vector3d::UnitX();
@@ -329,7 +323,7 @@ class TestMirror : public QObject {
   }
 
   void sameForAnyThreadCount() {
-    const Mesh m = moved(bentSphere(4), turn(), Eigen::Vector3d(1, 2, 3));
+    const Mesh m = movedMesh(bentSphere(4), turn(), Eigen::Vector3d(1, 2, 3));
     MirrorPlaneResult one, two;
     {
       tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
