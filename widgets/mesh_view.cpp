@@ -1,5 +1,6 @@
 #include "mesh_view.h"
 
+#include "geometry/mirror.h"
 #include "geometry/view_direction.h"
 #include "mesh/decimation.h"
 
@@ -449,30 +450,11 @@ void MeshView::setMirrorPlane(const Eigen::Vector3d& normal, double offset) {
   // Reset view frames nor gets clipped by the depth range.
   const double margin = 0.05 * m_mesh->boundingDiagonal();
   const Eigen::Vector3d lo = m_mesh->boundsMin().array() - margin, hi = m_mesh->boundsMax().array() + margin;
-  const auto corner = [&](int i) {
-    return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-  };
-  std::vector<Eigen::Vector3d> section;
-  for (int i = 0; i < 8; ++i)
-    for (int bit : {1, 2, 4}) {
-      if (i & bit) continue;  // each edge once: from the corner without the bit to the one with it
-      const Eigen::Vector3d p = corner(i), q = corner(i | bit);
-      const double sp = normal.dot(p) - offset, sq = normal.dot(q) - offset;
-      if ((sp < 0.0) == (sq < 0.0) || sp == sq) continue;
-      section.push_back(p + (sp / (sp - sq)) * (q - p));
-    }
-  if (section.size() < 3) {  // the plane misses the box
+  const std::vector<Eigen::Vector3d> section = planeBoxSection(MirrorPlane{normal, offset}, lo, hi);
+  if (section.empty()) {  // the plane misses the box
     clearMirrorPlane();
     return;
   }
-  Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (const auto& p : section) c += p;
-  c /= static_cast<double>(section.size());
-  const Eigen::Vector3d helper = std::abs(normal.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d u = normal.cross(helper).normalized(), v = normal.cross(u);
-  std::sort(section.begin(), section.end(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
-    return std::atan2((a - c).dot(v), (a - c).dot(u)) < std::atan2((b - c).dot(v), (b - c).dot(u));
-  });
   auto points = vtkSmartPointer<vtkPoints>::New();
   std::vector<vtkIdType> ids;
   for (const auto& p : section) ids.push_back(points->InsertNextPoint(p.x(), p.y(), p.z()));

@@ -81,14 +81,13 @@ void ToolController::setMirrorFaces(std::vector<int> mirrorOfFace) {
 
 int ToolController::mirrorLabelFor(int label) {
   if (!mirroring()) return -2;
-  if (label == kUnlabelled) return kUnlabelled;
-  Labeling names;  // the palette's names only: mirroredLabel appends the other side's name when absent
-  names.names = m_doc->labeling().names;
-  names.colours = m_doc->labeling().colours;
-  const int other = mirroredLabel(names, label);
-  if (other >= m_doc->labeling().numLabels())
-    return m_doc->addLabel(QString::fromStdString(names.names[static_cast<std::size_t>(other)]));
-  return m_doc->isLabelHidden(other) ? -2 : other;
+  if (label < 0 || label >= m_doc->labeling().numLabels()) return label;  // kUnlabelled: the eraser
+  const std::string& name = m_doc->labeling().names[static_cast<std::size_t>(label)];
+  const QString other = QString::fromStdString(mirroredLabelName(name));
+  if (other.toStdString() == name) return label;
+  const int id = m_doc->findLabel(other);
+  if (id < 0) return m_doc->addLabel(other);
+  return m_doc->isLabelHidden(id) ? -2 : id;
 }
 
 int ToolController::paint(const std::vector<int>& faces, int label, const QString& text) {

@@ -190,12 +190,7 @@ CoalignResult coalignShapes(const std::vector<const Mesh*>& meshes, const Coalig
         target.row(k) = ref.raw.row(static_cast<Eigen::Index>(nearest(*ref.rawTree, moved, k, &d2)));
       }
       // Orthogonal Procrustes: min ||raw R^T - target|| over R with det R = det0.
-      const Eigen::Matrix3d M = s.raw.transpose() * target;
-      Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-      if ((svd.matrixU() * svd.matrixV().transpose()).determinant() * det0 < 0) D(2, 2) = -1.0;
-      const Eigen::Matrix3d Rt = svd.matrixU() * D * svd.matrixV().transpose();  // = R^T
-      R = Rt.transpose();
+      R = orthogonalProcrustes(s.raw.transpose() * target, det0);
     }
     const Points moved = s.raw * R.transpose();
     Points back = ref.raw * R;  // reference samples in shape i's frame
@@ -206,7 +201,7 @@ CoalignResult coalignShapes(const std::vector<const Mesh*>& meshes, const Coalig
   return res;
 }
 
-ShapeNormalisation shapeNormalisation(const Mesh& m) {
+Eigen::Vector3d areaCentroid(const Mesh& m, const char* what, double* totalArea) {
   const Eigen::VectorXd& area = m.faceAreas();
   const auto& C = m.faceCentroids();
   double A = 0.0;
@@ -216,8 +211,40 @@ ShapeNormalisation shapeNormalisation(const Mesh& m) {
     A += a;
     mean += a * C.row(f).transpose();
   }
-  if (!(A > 0.0) || !std::isfinite(A)) throw InvalidInput("shape normalisation: mesh has no positive area");
-  mean /= A;
+  if (!(A > 0.0) || !std::isfinite(A)) throw InvalidInput(std::string(what) + ": mesh has no positive area");
+  if (totalArea) *totalArea = A;
+  return mean / A;
+}
+
+Eigen::Matrix3d orthogonalProcrustes(const Eigen::Matrix3d& M, double determinant) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() * determinant < 0) D(2, 2) = -1.0;
+  return svd.matrixV() * D * svd.matrixU().transpose();
+}
+
+OrthogonalFit fitOrthogonal(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& y,
+                            const std::vector<char>& use, double determinant) {
+  OrthogonalFit fit;
+  Eigen::Vector3d mx = Eigen::Vector3d::Zero(), my = Eigen::Vector3d::Zero();
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (use[k]) mx += x[k], my += y[k], ++fit.used;
+  if (fit.used < 3) return fit;
+  mx /= fit.used;
+  my /= fit.used;
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (use[k]) M += (x[k] - mx) * (y[k] - my).transpose();
+  fit.rotation = orthogonalProcrustes(M, determinant);
+  fit.shift = my - fit.rotation * mx;
+  return fit;
+}
+
+ShapeNormalisation shapeNormalisation(const Mesh& m) {
+  const Eigen::VectorXd& area = m.faceAreas();
+  const auto& C = m.faceCentroids();
+  double A = 0.0;
+  const Eigen::Vector3d mean = areaCentroid(m, "shape normalisation", &A);
   double ms = 0.0;
   for (int f = 0; f < m.numFaces(); ++f) ms += std::max(0.0, area[f]) * (C.row(f).transpose() - mean).squaredNorm();
   const double r = std::sqrt(ms / A);

@@ -78,6 +78,24 @@ std::vector<Eigen::Matrix3d> cubeSymmetries(bool withReflections);
 // Threading: pure.
 Eigen::Matrix3d principalAxes(const Mesh::Vertices& points);
 
+// The area-weighted mean of the mesh's face centroids (faces of negative area count 0); *totalArea, when given,
+// gets the area. Throws InvalidInput naming `what` (no positive area). Threading: pure.
+Eigen::Vector3d areaCentroid(const Mesh& mesh, const char* what, double* totalArea = nullptr);
+
+// The orthogonal matrix Q with det Q = determinant (+1: a rotation, -1: a reflection, possibly turned) nearest to
+// the cross-covariance M = sum (x - mean x)(y - mean y)^T, i.e. minimising sum |Q (x - mean x) - (y - mean y)|^2
+// (orthogonal Procrustes by SVD). Threading: pure.
+Eigen::Matrix3d orthogonalProcrustes(const Eigen::Matrix3d& M, double determinant);
+// The fit of orthogonalProcrustes to the pairs (x[k], y[k]) with use[k] != 0: y ~ rotation x + shift. `used` is the
+// number of pairs; with fewer than 3 the fit is the identity. Sums in index order (the same for any thread count).
+struct OrthogonalFit {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  int used = 0;
+};
+OrthogonalFit fitOrthogonal(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& y,
+                            const std::vector<char>& use, double determinant);
+
 // The frame coalignedFacePositions normalises a mesh by: the area-weighted mean of its face centroids and their
 // area-weighted RMS distance from it. Throws InvalidInput (no positive area, no extent). Threading: pure.
 struct ShapeNormalisation {

@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -71,24 +70,10 @@ double icp(const Mesh::Vertices& samples, const ClosestPointFinder& finder, doub
   };
   double mean = match();
   for (int it = 0; it < iterations; ++it) {
-    Eigen::Vector3d mx = Eigen::Vector3d::Zero(), my = Eigen::Vector3d::Zero();
-    int used = 0;
-    for (std::size_t k = 0; k < x.size(); ++k)
-      if (hit[k]) mx += x[k], my += y[k], ++used;
-    if (used < 3) break;
-    mx /= used;
-    my /= used;
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    for (std::size_t k = 0; k < x.size(); ++k)
-      if (hit[k]) M += (x[k] - mx) * (y[k] - my).transpose();
-    // Orthogonal Procrustes with det +1: x - mx -> Q (x - mx) + my.
-    Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) D(2, 2) = -1.0;
-    const Eigen::Matrix3d Q = svd.matrixV() * D * svd.matrixU().transpose();
-    const Eigen::Vector3d shift = my - Q * mx;
-    place.linear = Q * place.linear;
-    place.offset = Q * place.offset + shift;
+    const OrthogonalFit fit = fitOrthogonal(x, y, hit, 1.0);  // a rotation: x -> Q x + shift
+    if (fit.used < 3) break;
+    place.linear = fit.rotation * place.linear;
+    place.offset = fit.rotation * place.offset + fit.shift;
     const double before = mean;
     mean = match();
     if (before - mean < tolerance) break;
@@ -105,12 +90,8 @@ double icp(const Mesh::Vertices& samples, const ClosestPointFinder& finder, doub
 Placement rigidPlacement(const Mesh& source, const Mesh& target, const ClosestPointFinder& finder,
                          const RunControl& control) {
   const ShapeNormalisation ns = shapeNormalisation(source), nt = shapeNormalisation(target);
-  const auto areaSamples = [](const Mesh& m, std::uint64_t seed) {
-    std::vector<double> w(static_cast<std::size_t>(m.numFaces()));
-    for (int f = 0; f < m.numFaces(); ++f) w[static_cast<std::size_t>(f)] = std::max(0.0, m.faceAreas()[f]);
-    return sampleSurface(m, w, 2000, seed).points;
-  };
-  const Mesh::Vertices samples = areaSamples(target, 1), sourceSamples = areaSamples(source, 2);
+  const Mesh::Vertices samples = sampleSurfaceByArea(target, 2000, 1).points,
+                       sourceSamples = sampleSurfaceByArea(source, 2000, 2).points;
   const Eigen::Matrix3d Et = principalAxes(samples.rowwise() - nt.centre.transpose()),
                         Es = principalAxes(sourceSamples.rowwise() - ns.centre.transpose());
   const double scale = ns.radius / nt.radius;

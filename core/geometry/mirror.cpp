@@ -4,7 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <atomic>
 #include <cctype>
@@ -20,29 +20,15 @@ namespace partscope {
 
 namespace {
 
-// Reflected samples matched to the surface: per sample, the closest point of the surface to its mirror image
-// within `reach` (hit), for the fit and the scores.
-struct Matches {
-  std::vector<Eigen::Vector3d> y;
-  std::vector<char> hit;
-  std::vector<double> distance;  // to the match; reach for a miss
-};
-
-Matches matchReflections(const Mesh::Vertices& samples, const ClosestPointFinder& finder, const MirrorPlane& plane,
-                         double reach) {
-  const int n = static_cast<int>(samples.rows());
-  Matches m;
-  m.y.resize(static_cast<std::size_t>(n));
-  m.hit.resize(m.y.size());
-  m.distance.resize(m.y.size());
-  tbb::parallel_for(0, n, [&](int i) {
-    const auto k = static_cast<std::size_t>(i);
+// Per sample, the distance from its mirror image to the surface, `reach` when nothing is that near.
+std::vector<double> reflectedDistances(const Mesh::Vertices& samples, const ClosestPointFinder& finder,
+                                       const MirrorPlane& plane, double reach) {
+  std::vector<double> distance(static_cast<std::size_t>(samples.rows()));
+  tbb::parallel_for(0, static_cast<int>(samples.rows()), [&](int i) {
     const SurfacePoint q = finder.closest(plane.reflect(samples.row(i).transpose()), reach);
-    m.hit[k] = q.found();
-    m.y[k] = q.point;
-    m.distance[k] = q.found() ? q.distance : reach;
+    distance[static_cast<std::size_t>(i)] = q.found() ? q.distance : reach;
   });
-  return m;
+  return distance;
 }
 
 double meanOf(const std::vector<double>& v) {
@@ -65,34 +51,21 @@ MirrorPlane refinePlane(const Mesh::Vertices& samples, const ClosestPointFinder&
   const int n = static_cast<int>(samples.rows());
   Eigen::Matrix3d Q = Eigen::Matrix3d::Identity() - 2.0 * start.normal * start.normal.transpose();
   Eigen::Vector3d t = 2.0 * start.offset * start.normal;
-  std::vector<Eigen::Vector3d> y(static_cast<std::size_t>(n));
-  std::vector<char> hit(y.size());
+  std::vector<Eigen::Vector3d> x(static_cast<std::size_t>(n)), y(x.size());
+  for (int i = 0; i < n; ++i) x[static_cast<std::size_t>(i)] = samples.row(i).transpose();
+  std::vector<char> hit(x.size());
   for (int it = 0; it < iterations; ++it) {
     tbb::parallel_for(0, n, [&](int i) {
-      const SurfacePoint q = finder.closest(Q * samples.row(i).transpose() + t, reach);
-      hit[static_cast<std::size_t>(i)] = q.found();
-      y[static_cast<std::size_t>(i)] = q.point;
+      const auto k = static_cast<std::size_t>(i);
+      const SurfacePoint q = finder.closest(Q * x[k] + t, reach);
+      hit[k] = q.found();
+      y[k] = q.point;
     });
-    Eigen::Vector3d mx = Eigen::Vector3d::Zero(), my = Eigen::Vector3d::Zero();
-    int used = 0;
-    for (int i = 0; i < n; ++i)
-      if (hit[static_cast<std::size_t>(i)])
-        mx += samples.row(i).transpose(), my += y[static_cast<std::size_t>(i)], ++used;
-    if (used < 10) break;
-    mx /= used;
-    my /= used;
-    Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
-    for (int i = 0; i < n; ++i)
-      if (hit[static_cast<std::size_t>(i)])
-        M += (samples.row(i).transpose() - mx) * (y[static_cast<std::size_t>(i)] - my).transpose();
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d D = Eigen::Matrix3d::Identity();
-    D(2, 2) = -(svd.matrixV() * svd.matrixU().transpose()).determinant();  // determinant -1
-    const Eigen::Matrix3d Qn = svd.matrixV() * D * svd.matrixU().transpose();
-    const Eigen::Vector3d tn = my - Qn * mx;
-    const double moved = (Qn - Q).norm() * diagonal + (tn - t).norm();
-    Q = Qn;
-    t = tn;
+    const OrthogonalFit fit = fitOrthogonal(x, y, hit, -1.0);  // a reflection, possibly turned
+    if (fit.used < 10) break;
+    const double moved = (fit.rotation - Q).norm() * diagonal + (fit.shift - t).norm();
+    Q = fit.rotation;
+    t = fit.shift;
     if (moved < tolerance) break;
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(0.5 * (Q + Q.transpose()));
@@ -100,10 +73,7 @@ MirrorPlane refinePlane(const Mesh::Vertices& samples, const ClosestPointFinder&
   plane.normal = es.eigenvectors().col(0).normalized();
   if (plane.normal.dot(start.normal) < 0.0) plane.normal = -plane.normal;
   double d = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d x = samples.row(i).transpose();
-    d += plane.normal.dot(0.5 * (x + Q * x + t));
-  }
+  for (const Eigen::Vector3d& p : x) d += plane.normal.dot(0.5 * (p + Q * p + t));
   plane.offset = n > 0 ? d / n : start.offset;
   return plane;
 }
@@ -125,9 +95,7 @@ Mesh::Vertices surfaceSamples(const Mesh& mesh, const MirrorPlaneOptions& option
   if (options.samples < 100 || options.samples > 100000)
     throw InvalidInput("mirror plane: the sample count must be in [100, 100000], not " +
                        std::to_string(options.samples));
-  std::vector<double> weights(static_cast<std::size_t>(mesh.numFaces()));
-  for (int f = 0; f < mesh.numFaces(); ++f) weights[static_cast<std::size_t>(f)] = std::max(0.0, mesh.faceAreas()[f]);
-  return sampleSurface(mesh, weights, options.samples, options.seed).points;
+  return sampleSurfaceByArea(mesh, options.samples, options.seed).points;
 }
 
 // MirrorPlaneResult's scores of `plane` on the samples (reach 5% of the diagonal, matched within 1%).
@@ -135,10 +103,10 @@ MirrorPlaneResult scored(const Mesh::Vertices& samples, const ClosestPointFinder
                          double diagonal) {
   MirrorPlaneResult result;
   result.plane = plane;
-  const Matches m = matchReflections(samples, finder, plane, 0.05 * diagonal);
-  result.meanDistance = meanOf(m.distance) / diagonal;
+  const std::vector<double> distance = reflectedDistances(samples, finder, plane, 0.05 * diagonal);
+  result.meanDistance = meanOf(distance) / diagonal;
   int near = 0;
-  for (double d : m.distance) near += d <= 0.01 * diagonal;
+  for (double d : distance) near += d <= 0.01 * diagonal;
   result.matchedShare = static_cast<double>(near) / static_cast<double>(std::max<Eigen::Index>(1, samples.rows()));
   return result;
 }
@@ -166,16 +134,8 @@ char swapSideLetter(char c) {
 
 MirrorPlaneResult findMirrorPlane(const Mesh& mesh, const MirrorPlaneOptions& options, const RunControl& control) {
   const double diagonal = checkedDiagonal(mesh, "mirror plane");
-  // The area-weighted centroid (not shapeNormalisation, which also needs a spread: a single triangle has a plane).
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double area = 0.0;
-  for (int f = 0; f < mesh.numFaces(); ++f) {
-    const double a = std::max(0.0, mesh.faceAreas()[f]);
-    centre += a * mesh.faceCentroids().row(f).transpose();
-    area += a;
-  }
-  if (!(area > 0.0) || !std::isfinite(area)) throw InvalidInput("mirror plane: the mesh has no area");
-  centre /= area;
+  // Not shapeNormalisation's centre, which also needs a spread: a single triangle has a plane.
+  const Eigen::Vector3d centre = areaCentroid(mesh, "mirror plane");
   const Mesh::Vertices samples = surfaceSamples(mesh, options);
   const ClosestPointFinder finder(mesh);
   control.throwIfCancelled();
@@ -296,6 +256,33 @@ std::vector<int> mirrorFaceMap(const Mesh& mesh, const MirrorPlane& plane, doubl
   });
   control.throwIfCancelled();
   return out;
+}
+
+std::vector<Eigen::Vector3d> planeBoxSection(const MirrorPlane& plane, const Eigen::Vector3d& lo,
+                                             const Eigen::Vector3d& hi) {
+  const auto corner = [&](int i) {
+    return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  };
+  std::vector<Eigen::Vector3d> section;
+  for (int i = 0; i < 8; ++i)
+    for (int bit : {1, 2, 4}) {
+      if (i & bit) continue;  // each edge once: from the corner without the bit to the one with it
+      const Eigen::Vector3d p = corner(i), q = corner(i | bit);
+      const double sp = plane.side(p), sq = plane.side(q);
+      if ((sp < 0.0) == (sq < 0.0) || sp == sq) continue;
+      section.push_back(p + (sp / (sp - sq)) * (q - p));
+    }
+  if (section.size() < 3) return {};
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (const auto& p : section) c += p;
+  c /= static_cast<double>(section.size());
+  const Eigen::Vector3d& n = plane.normal;
+  const Eigen::Vector3d helper = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d u = n.cross(helper).normalized(), v = n.cross(u);
+  std::sort(section.begin(), section.end(), [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return std::atan2((a - c).dot(v), (a - c).dot(u)) < std::atan2((b - c).dot(v), (b - c).dot(u));
+  });
+  return section;
 }
 
 std::string mirroredLabelName(const std::string& name) {

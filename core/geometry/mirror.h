@@ -74,6 +74,12 @@ MirrorPlaneResult evaluateMirrorPlane(const Mesh& mesh, const MirrorPlane& plane
 std::vector<int> mirrorFaceMap(const Mesh& mesh, const MirrorPlane& plane, double maxDistance = 0.02,
                                const RunControl& control = {});
 
+// The polygon where the plane crosses the axis-aligned box [lo, hi] (where it crosses the box's 12 edges), its
+// corners in order around the plane's normal; empty when the plane misses the box or only touches it. What the
+// view draws of a mirror plane. Threading: pure.
+std::vector<Eigen::Vector3d> planeBoxSection(const MirrorPlane& plane, const Eigen::Vector3d& lo,
+                                             const Eigen::Vector3d& hi);
+
 // The name of the same part on the other side: "left" and "right" swapped, in the case they are written, where they
 // begin a word (at the start, after a character that is not a letter, or as a capitalised word after a lower-case
 // letter) and end one (at the end, before a character that is not a lower-case letter): left_arm <-> right_arm,

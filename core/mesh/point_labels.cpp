@@ -153,6 +153,12 @@ LabelledPoints plyLabelledPoints(std::string_view data, const std::string& fileN
 
 }  // namespace
 
+SurfaceSamples sampleSurfaceByArea(const Mesh& mesh, int n, std::uint64_t seed) {
+  std::vector<double> weights(static_cast<std::size_t>(mesh.numFaces()));
+  for (int f = 0; f < mesh.numFaces(); ++f) weights[static_cast<std::size_t>(f)] = std::max(0.0, mesh.faceAreas()[f]);
+  return sampleSurface(mesh, weights, n, seed);
+}
+
 SurfaceSamples sampleSurface(const Mesh& mesh, const std::vector<double>& weights, int n, std::uint64_t seed) {
   const int F = mesh.numFaces();
   if (weights.size() != static_cast<std::size_t>(F)) throw InvalidInput("sampleSurface: one weight per face needed");

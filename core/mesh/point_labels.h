@@ -40,6 +40,8 @@ struct SurfaceSamples {
   std::vector<int> faces;
 };
 SurfaceSamples sampleSurface(const Mesh& mesh, const std::vector<double>& weights, int n, std::uint64_t seed);
+// sampleSurface with each face's area as its weight (negative areas count 0): n points uniformly over the surface.
+SurfaceSamples sampleSurfaceByArea(const Mesh& mesh, int n, std::uint64_t seed);
 
 struct PointSampleOptions {
   int count = 2048;  // the count PointNet and ShapeNet part's benchmark use

@@ -322,6 +322,22 @@ class TestMirror : public QObject {
     for (int f = 0; f < m.numFaces(); ++f) QCOMPARE(out.faceLabels[static_cast<std::size_t>(f)], 0);
   }
 
+  // The polygon the view draws: a square across the unit cube's middle, a hexagon across its diagonal, nothing off it.
+  void sectionOfABox() {
+    const Eigen::Vector3d lo(0, 0, 0), hi(1, 1, 1);
+    const std::vector<Eigen::Vector3d> square = planeBoxSection(MirrorPlane{Eigen::Vector3d::UnitX(), 0.5}, lo, hi);
+    QCOMPARE(square.size(), std::size_t(4));
+    double perimeter = 0.0;
+    for (std::size_t k = 0; k < square.size(); ++k) {
+      QVERIFY(std::abs(square[k].x() - 0.5) < 1e-12);
+      perimeter += (square[(k + 1) % square.size()] - square[k]).norm();  // in order: the sides, not the diagonals
+    }
+    QVERIFY(std::abs(perimeter - 4.0) < 1e-12);
+    const Eigen::Vector3d n = Eigen::Vector3d(1, 1, 1).normalized();
+    QCOMPARE(planeBoxSection(MirrorPlane{n, n.dot(Eigen::Vector3d(0.5, 0.5, 0.5))}, lo, hi).size(), std::size_t(6));
+    QVERIFY(planeBoxSection(MirrorPlane{Eigen::Vector3d::UnitX(), 2.0}, lo, hi).empty());
+  }
+
   void sameForAnyThreadCount() {
     const Mesh m = movedMesh(bentSphere(4), turn(), Eigen::Vector3d(1, 2, 3));
     MirrorPlaneResult one, two;
