@@ -1,5 +1,6 @@
 target_sources(partscope_mesh PRIVATE label_vocabulary.cpp)  # palette files of the app (own line: fewer merge conflicts)
 target_sources(partscope_mesh PRIVATE label_cleanup.cpp)  # small pieces of a labeling (app, CLI)
+target_sources(partscope_mesh PRIVATE label_growth.cpp)  # grow / shrink a label, fill unlabelled faces (app, CLI)
 target_sources(partscope_mesh PRIVATE vertex_labels.cpp)  # per-vertex label files (app, CLI)
 target_sources(partscope_mesh PRIVATE point_labels.cpp)  # labelled point clouds (app, CLI)
 target_sources(partscope_mesh PRIVATE part_import.cpp)  # shapes annotated as part meshes: PartNet (app, CLI)

@@ -1,0 +1,138 @@
+#include "mesh/label_growth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <string>
+#include <tuple>
+
+#include "mesh/labels.h"
+#include "util/errors.h"
+
+namespace partscope {
+namespace {
+
+void checkInput(const Mesh& mesh, const std::vector<int>& faceLabels, const LabelGrowthOptions& options,
+                const char* what) {
+  const std::string name(what);
+  if (faceLabels.size() != static_cast<std::size_t>(mesh.numFaces()))
+    throw InvalidInput(name + ": " + std::to_string(faceLabels.size()) + " labels for " +
+                       std::to_string(mesh.numFaces()) + " faces");
+  for (int l : faceLabels)
+    if (l < kUnlabelled) throw InvalidInput(name + ": label id " + std::to_string(l) + " is not valid");
+  if (options.rings < -1) throw InvalidInput(name + ": rings must be -1 (no limit) or >= 0");
+  if (!(options.distance >= 0.0) || !std::isfinite(options.distance))
+    throw InvalidInput(name + ": the distance must be finite and >= 0");
+}
+
+bool contains(const std::vector<int>& ids, int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
+
+// The shared kernel: labels flow from the faces with source[f] into the faces with target[f] (never the same
+// face), nearest first, within the margin of options. The queue orders by (distance, label with unlabelled last,
+// face), so the result does not depend on the order faces are visited in.
+LabelGrowthResult propagate(const Mesh& mesh, const std::vector<int>& faceLabels, const std::vector<char>& source,
+                            const std::vector<char>& target, const LabelGrowthOptions& options,
+                            const RunControl& control) {
+  control.throwIfCancelled();
+  const int n = mesh.numFaces();
+  const FaceAdjacency& adj = mesh.adjacency();
+  const auto& C = mesh.faceCentroids();
+  const bool byDistance = options.distance > 0.0;
+  const double limit = byDistance          ? options.distance
+                       : options.rings < 0 ? std::numeric_limits<double>::infinity()
+                                           : static_cast<double>(options.rings);
+  // The label's rank in the tie order: unlabelled after every label.
+  auto rank = [](int label) { return label == kUnlabelled ? std::numeric_limits<int>::max() : label; };
+  using Item = std::tuple<double, int, int, int>;  // distance, rank, face, label
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  std::vector<double> best(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<int> bestRank(static_cast<std::size_t>(n), std::numeric_limits<int>::max());
+  auto offer = [&](int g, double d, int label) {
+    if (d > limit) return;
+    const std::size_t gi = static_cast<std::size_t>(g);
+    if (d < best[gi] || (d == best[gi] && rank(label) < bestRank[gi])) {
+      best[gi] = d;
+      bestRank[gi] = rank(label);
+      heap.push({d, rank(label), g, label});
+    }
+  };
+  for (int f = 0; f < n; ++f) {
+    if (!source[static_cast<std::size_t>(f)]) continue;
+    for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+      const int g = adj.neighbours[e];
+      if (!target[static_cast<std::size_t>(g)]) continue;
+      offer(g, byDistance ? 0.5 * (C.row(f) - C.row(g)).norm() : 1.0, faceLabels[static_cast<std::size_t>(f)]);
+    }
+  }
+  LabelGrowthResult r;
+  r.labels = faceLabels;
+  std::vector<char> done(static_cast<std::size_t>(n), 0);
+  std::size_t popped = 0;
+  while (!heap.empty()) {
+    const auto [d, rk, f, label] = heap.top();
+    heap.pop();
+    const std::size_t fi = static_cast<std::size_t>(f);
+    if (done[fi] || d > best[fi] || rk > bestRank[fi]) continue;
+    done[fi] = 1;
+    if ((++popped & 4095) == 0) control.throwIfCancelled();
+    if (r.labels[fi] != label) {
+      r.labels[fi] = label;
+      ++r.changedFaces;
+      r.changedArea += mesh.faceAreas()[f];
+    }
+    for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+      const int g = adj.neighbours[e];
+      if (!target[static_cast<std::size_t>(g)] || done[static_cast<std::size_t>(g)]) continue;
+      offer(g, d + (byDistance ? (C.row(f) - C.row(g)).norm() : 1.0), label);
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+LabelGrowthResult growLabel(const Mesh& mesh, const std::vector<int>& faceLabels, int label,
+                            const LabelGrowthOptions& options, const RunControl& control) {
+  checkInput(mesh, faceLabels, options, "growLabel");
+  if (label < 0) throw InvalidInput("growLabel: label id " + std::to_string(label) + " is not a label");
+  const std::size_t n = faceLabels.size();
+  std::vector<char> source(n, 0), target(n, 0);
+  if (!contains(options.noSourceLabels, label))
+    for (std::size_t f = 0; f < n; ++f) {
+      const int l = faceLabels[f];
+      source[f] = l == label;
+      target[f] = l != label && !contains(options.keepLabels, l) && (!options.unlabelledOnly || l == kUnlabelled);
+    }
+  return propagate(mesh, faceLabels, source, target, options, control);
+}
+
+LabelGrowthResult shrinkLabel(const Mesh& mesh, const std::vector<int>& faceLabels, int label,
+                              const LabelGrowthOptions& options, const RunControl& control) {
+  checkInput(mesh, faceLabels, options, "shrinkLabel");
+  if (label < 0) throw InvalidInput("shrinkLabel: label id " + std::to_string(label) + " is not a label");
+  const std::size_t n = faceLabels.size();
+  std::vector<char> source(n, 0), target(n, 0);
+  if (!contains(options.keepLabels, label))
+    for (std::size_t f = 0; f < n; ++f) {
+      const int l = faceLabels[f];
+      target[f] = l == label;
+      source[f] = l != label && !contains(options.noSourceLabels, l);
+    }
+  return propagate(mesh, faceLabels, source, target, options, control);
+}
+
+LabelGrowthResult fillUnlabelled(const Mesh& mesh, const std::vector<int>& faceLabels,
+                                 const LabelGrowthOptions& options, const RunControl& control) {
+  checkInput(mesh, faceLabels, options, "fillUnlabelled");
+  const std::size_t n = faceLabels.size();
+  std::vector<char> source(n, 0), target(n, 0);
+  for (std::size_t f = 0; f < n; ++f) {
+    const int l = faceLabels[f];
+    target[f] = l == kUnlabelled;
+    source[f] = l != kUnlabelled && !contains(options.noSourceLabels, l);
+  }
+  return propagate(mesh, faceLabels, source, target, options, control);
+}
+
+}  // namespace partscope
