@@ -1,5 +1,5 @@
 // partscope-cli info / convert / export / compare / clean-labels / rename-labels / transfer-labels / symmetry /
-// mirror-labels / eval labels.
+// mirror-labels / grow-label / eval labels.
 #include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cmath>
@@ -14,6 +14,7 @@
 #include "geometry/mirror.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
+#include "mesh/label_growth.h"
 #include "mesh/part_import.h"
 #include "mesh/point_labels.h"
 #include "mesh/vertex_labels.h"
@@ -29,9 +30,12 @@ namespace {
 namespace fs = std::filesystem;
 
 // Labels for a mesh: the --labels file, else labels the mesh file itself carries (PLY label
-// property, OBJ groups), else a label file found by name next to the mesh, else none.
+// property, OBJ groups), else a label file found by name next to the mesh, else none. A command that writes
+// labels gives its output (outOption, output): a label file found by name that is the output is refused, as the
+// inputs named on the command line are (rejectOutputOverInputs), so it is never replaced.
 std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath,
-                                  const std::optional<std::string>& labelsArg, std::string* source) {
+                                  const std::optional<std::string>& labelsArg, std::string* source,
+                                  const char* outOption = nullptr, const std::string& output = {}) {
   if (labelsArg) {
     *source = *labelsArg;
     return readLabels(*labelsArg, file.mesh);
@@ -42,6 +46,7 @@ std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath
   }
   if (auto found = findLabelFile(meshPath)) {
     *source = found->string();
+    if (outOption) rejectOutputOverInputs(outOption, output, {*source});
     return readLabels(*found, file.mesh);
   }
   return std::nullopt;
@@ -477,7 +482,7 @@ int runTransferLabels(const Args& args) {
   rejectOutputOverInputs("--out", *out, {sourcePath.string(), targetPath.string(), args.valueOr("labels", "")});
   const MeshFile source = readMeshFile(sourcePath);
   std::string labelSource;
-  const auto labels = labelsFor(source, sourcePath, args.value("labels"), &labelSource);
+  const auto labels = labelsFor(source, sourcePath, args.value("labels"), &labelSource, "--out", *out);
   if (!labels)
     throw InvalidInput(sourcePath.string() + " has no labels: give --labels FILE, or put its label file beside it");
   const Mesh target = readMesh(targetPath);
@@ -612,7 +617,7 @@ int runMirrorLabels(const Args& args) {
   if (!(o.maxDistance > 0.0 && o.maxDistance <= 1.0)) throw UsageError("--max-distance PERCENT must be in (0, 100]");
   const MeshFile file = readMeshFile(path);
   std::string labelSource;
-  const auto labels = labelsFor(file, path, labelsArg, &labelSource);
+  const auto labels = labelsFor(file, path, labelsArg, &labelSource, "--out", *out);
   if (!labels) throw InvalidInput(path.string() + " has no labels: give LABELS, or put its label file beside it");
   MirrorPlaneResult plane;
   MirrorLabelReport report;
@@ -1059,6 +1064,91 @@ int runSplitLabel(const Args& args) {
   return 0;
 }
 
+// grow-label: a label grown or shrunk by a margin, or the unlabelled faces filled from their nearest labels
+// (mesh/label_growth.h), for one label file.
+int runGrowLabel(const Args& args) {
+  args.rejectUnknown(
+      {"out", "label", "shrink", "unlabelled-only", "fill-unlabelled", "rings", "distance", "keep", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  if (args.positional().size() > 2) throw UsageError("grow-label takes MESH and LABELS");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required (the labels go there; LABELS stays as it is)");
+  const auto name = args.value("label");
+  const bool fill = args.flag("fill-unlabelled");
+  if (fill == name.has_value()) throw UsageError("give --label NAME (grow or --shrink it) or --fill-unlabelled");
+  if (fill && (args.flag("shrink") || args.flag("unlabelled-only")))
+    throw UsageError("--shrink and --unlabelled-only go with --label, not --fill-unlabelled");
+  if (args.flag("shrink") && args.flag("unlabelled-only"))
+    throw UsageError("--unlabelled-only is for growing, not with --shrink");
+  if (args.value("rings") && args.value("distance")) throw UsageError("give --rings or --distance, not both");
+  LabelGrowthOptions o;
+  o.rings = args.int32Value("rings", fill ? -1 : 1);
+  if (o.rings < 0 && args.value("rings")) throw UsageError("--rings N must be >= 0");
+  const double percent = args.doubleValue("distance", 0.0);
+  if (!(percent >= 0.0 && percent <= 100.0))
+    throw UsageError("--distance PERCENT (of the bounding-box diagonal) must be in [0, 100]");
+  o.unlabelledOnly = args.flag("unlabelled-only");
+  const std::optional<std::string> labelsArg =
+      args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
+  rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});
+  const MeshFile file = readMeshFile(path);
+  std::string labelSource;
+  const auto labels = labelsFor(file, path, labelsArg, &labelSource, "--out", *out);
+  if (!labels) throw InvalidInput(path.string() + " has no labels: give LABELS, or put its label file beside it");
+  o.distance = percent / 100.0 * file.mesh.boundingDiagonal();
+  if (percent > 0.0 && !(o.distance > 0.0)) throw InvalidInput(path.string() + ": a mesh without extent");
+  for (const std::string& keep : args.values("keep")) {
+    const int id = labels->findLabel(keep);
+    if (id < 0) throw InvalidInput(labelSource + ": --keep " + keep + ": no label of that name");
+    o.keepLabels.push_back(id);
+  }
+  int label = -1;
+  if (name) {
+    label = labels->findLabel(*name);
+    if (label < 0) throw InvalidInput(labelSource + ": --label " + *name + ": no label of that name");
+  }
+  LabelGrowthResult r;
+  try {
+    r = fill                  ? fillUnlabelled(file.mesh, labels->faceLabels, o)
+        : args.flag("shrink") ? shrinkLabel(file.mesh, labels->faceLabels, label, o)
+                              : growLabel(file.mesh, labels->faceLabels, label, o);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(path.string() + ": " + e.what());
+  }
+  Labeling result = *labels;
+  result.faceLabels = r.labels;
+  writeLabels(*out, file.mesh, result);
+  const int unlabelled = static_cast<int>(std::count(r.labels.begin(), r.labels.end(), kUnlabelled));
+  const double areaPercent = file.mesh.totalArea() > 0.0 ? 100.0 * r.changedArea / file.mesh.totalArea() : 0.0;
+  const std::string action = fill ? "fill-unlabelled" : args.flag("shrink") ? "shrink" : "grow";
+  char margin[64];
+  if (percent > 0.0)
+    std::snprintf(margin, sizeof margin, "%g%% of the diagonal", percent);
+  else if (o.rings < 0)
+    std::snprintf(margin, sizeof margin, "no limit");
+  else
+    std::snprintf(margin, sizeof margin, "%d ring%s", o.rings, o.rings == 1 ? "" : "s");
+  if (args.flag("json")) {
+    nlohmann::json j{{"mesh", path.string()},
+                     {"labels", labelSource},
+                     {"out", *out},
+                     {"action", action},
+                     {"label", name ? nlohmann::json(*name) : nlohmann::json()},
+                     {"rings", percent > 0.0 ? nlohmann::json() : nlohmann::json(o.rings)},
+                     {"distance_percent", percent > 0.0 ? nlohmann::json(percent) : nlohmann::json()},
+                     {"changed_faces", r.changedFaces},
+                     {"changed_area_percent", areaPercent},
+                     {"unlabelled_faces", unlabelled}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  const std::string what = fill ? std::string("filled the unlabelled faces from their nearest labels")
+                                : (args.flag("shrink") ? "shrank " : "grew ") + *name;
+  std::printf("%s: %s (margin %s): %d faces changed (%.3f%% of the area), %d unlabelled faces left; wrote %s\n",
+              path.string().c_str(), what.c_str(), margin, r.changedFaces, areaPercent, unlabelled, out->c_str());
+  return 0;
+}
+
 // rename-labels: gives a result's anonymous labels (a co-segmentation's part0, part1, ...) names,
 // in every label file of the result folder at once. The meshes are read to check each file fits its
 // shape; each file keeps its own labels (and ids, unless two names merge); written atomically to OUT.
@@ -1239,6 +1329,16 @@ PARTSCOPE_CLI_COMMAND(
     "labelled area. Faces whose mirror image is farther than PERCENT of the diagonal (default 2) from the "
     "surface, or lands on an unlabelled face, keep their labels. LABELS: else in the file, else found by name.",
     {"no-refine", "keep-names", "json"}, runMirrorLabels);
+PARTSCOPE_CLI_COMMAND(
+    "grow-label",
+    "grow-label MESH [LABELS] --out FILE (--label NAME [--shrink] [--unlabelled-only] | --fill-unlabelled) "
+    "[--rings N | --distance PERCENT] [--keep NAME ...] [--json]",
+    "Grow a label by a margin (the faces within N rings of its boundary, default 1, or within PERCENT of the "
+    "diagonal of it, take it; --unlabelled-only: only unlabelled faces), or --shrink it (its faces within the "
+    "margin take the label of the nearest face outside it), or --fill-unlabelled: every unlabelled face the "
+    "labels reach (within the margin when given) takes the nearest label. Labels of --keep never change and stop "
+    "the growth. LABELS: else in the file, else found by name.",
+    {"shrink", "unlabelled-only", "fill-unlabelled", "json"}, runGrowLabel);
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",
     "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--instances] [--no-weld] [--hierarchy "

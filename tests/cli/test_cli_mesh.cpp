@@ -508,6 +508,94 @@ class TestCliMesh : public QObject {
     QVERIFY(!QFile::exists(tmp("bad.json")));
   }
 
+  // grow-label: the example's lens grown by two rings and shrunk back by two changes only faces at its boundary;
+  // --fill-unlabelled gives a hole the labels around it; --keep holds a label; the label file found beside the mesh
+  // is never the output (nor for mirror-labels); bad input exits 1 with nothing written.
+  void growAndShrinkALabel() {
+    const QString mesh = example("glasses/46.off");
+    const Mesh m = readMesh(mesh.toStdString());
+    const Labeling truth = readLabels(example("glasses/46_labels.txt").toStdString(), m);
+    const int lens = truth.findLabel("lens");
+    QVERIFY(lens >= 0);
+    CliRun r = runCli({"grow-label", mesh, "--label", "lens", "--rings", "2", "--out", tmp("grown.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["action"].toString(), QString("grow"));
+    QCOMPARE(j["rings"].toInt(), 2);
+    const Labeling grown = readLabels(tmp("grown.json").toStdString(), m);
+    int changed = 0;
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (grown.faceLabels[static_cast<std::size_t>(f)] != truth.faceLabels[static_cast<std::size_t>(f)]) {
+        ++changed;
+        QCOMPARE(grown.faceLabels[static_cast<std::size_t>(f)], lens);
+        bool nearLens = false;  // within two rings of the lens: a neighbour, or a neighbour's neighbour
+        const FaceAdjacency& adj = m.adjacency();
+        for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+          const int g = adj.neighbours[e];
+          nearLens |= truth.faceLabels[static_cast<std::size_t>(g)] == lens;
+          for (int k = adj.offsets[g]; k < adj.offsets[g + 1]; ++k)
+            nearLens |= truth.faceLabels[static_cast<std::size_t>(adj.neighbours[k])] == lens;
+        }
+        QVERIFY(nearLens);
+      }
+    QCOMPARE(j["changed_faces"].toInt(), changed);
+    QVERIFY(changed > 0);
+    r = runCli({"grow-label", mesh, tmp("grown.json"), "--label", "lens", "--shrink", "--rings", "2", "--out",
+                tmp("back.json")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("shrank lens") && r.out.contains("2 rings"), r.out.constData());
+    int differ = 0;
+    const Labeling back = readLabels(tmp("back.json").toStdString(), m);
+    for (int f = 0; f < m.numFaces(); ++f)
+      differ += back.faceLabels[static_cast<std::size_t>(f)] != truth.faceLabels[static_cast<std::size_t>(f)];
+    QVERIFY2(differ < changed / 2, qPrintable(QString("%1 of %2").arg(differ).arg(changed)));
+    // A hole fills from the labels around it; --keep lens: a grown label does not take the lens.
+    Labeling holed = truth;
+    for (int f = 0; f < m.numFaces(); f += 3) holed.faceLabels[static_cast<std::size_t>(f)] = kUnlabelled;
+    writeLabels(tmp("holed.json").toStdString(), m, holed);
+    r = runCli({"grow-label", mesh, tmp("holed.json"), "--fill-unlabelled", "--out", tmp("filled.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["unlabelled_faces"].toInt(), 0);
+    const Labeling filled = readLabels(tmp("filled.json").toStdString(), m);
+    int same = 0;
+    for (int f = 0; f < m.numFaces(); f += 3)
+      same += filled.faceLabels[static_cast<std::size_t>(f)] == truth.faceLabels[static_cast<std::size_t>(f)];
+    QVERIFY2(same > (m.numFaces() / 3) * 9 / 10, qPrintable(QString::number(same)));
+    const std::string other = truth.names[static_cast<std::size_t>(lens == 0 ? 1 : 0)];
+    r = runCli({"grow-label", mesh, "--label", QString::fromStdString(other), "--rings", "4", "--keep", "lens", "--out",
+                tmp("kept.json")});
+    QCOMPARE(r.code, 0);
+    const Labeling kept = readLabels(tmp("kept.json").toStdString(), m);
+    for (int f = 0; f < m.numFaces(); ++f)
+      if (truth.faceLabels[static_cast<std::size_t>(f)] == lens)
+        QCOMPARE(kept.faceLabels[static_cast<std::size_t>(f)], lens);
+    // The label file found beside the mesh is an input: refused as the output, and left as it is.
+    QVERIFY(QFile::copy(mesh, tmp("46.off")));
+    QVERIFY(QFile::copy(example("glasses/46_labels.txt"), tmp("46_labels.txt")));
+    QFile::setPermissions(tmp("46_labels.txt"), QFile::ReadOwner | QFile::WriteOwner);
+    for (const QStringList& command :
+         {QStringList{"grow-label", tmp("46.off"), "--label", "lens"}, QStringList{"mirror-labels", tmp("46.off")}}) {
+      r = runCli(command + QStringList{"--out", tmp("46_labels.txt")});
+      QCOMPARE(r.code, 1);
+      QVERIFY2(r.err.contains("it would be replaced"), r.err.constData());
+      QCOMPARE(readLabels(tmp("46_labels.txt").toStdString(), m).faceLabels, truth.faceLabels);
+    }
+    // Bad input: the reason, exit 1, nothing written.
+    for (const QStringList& bad :
+         {QStringList{"--label", "nose"}, QStringList{"--label", "lens", "--rings", "-3"},
+          QStringList{"--label", "lens", "--distance", "-1"},
+          QStringList{"--label", "lens", "--rings", "1", "--distance", "1"},
+          QStringList{"--fill-unlabelled", "--shrink"}, QStringList{"--label", "lens", "--fill-unlabelled"},
+          QStringList{"--label", "lens", "--shrink", "--unlabelled-only"},
+          QStringList{"--label", "lens", "--keep", "nose"}, QStringList{}}) {
+      r = runCli(QStringList{"grow-label", mesh, "--out", tmp("bad.json")} + bad);
+      QCOMPARE(r.code, 1);
+      QVERIFY2(!r.err.isEmpty(), qPrintable(bad.join(' ')));
+      QVERIFY(!QFile::exists(tmp("bad.json")));
+    }
+  }
+
   // transfer-labels: the example's labels to a decimated copy (another tessellation) and back keep almost all
   // of the area; labels embedded in a PLY; a moved and scaled copy refused, then carried with --align bbox; the
   // folder form; bad input refused with the reason and nothing written.
@@ -873,11 +961,12 @@ class TestCliMesh : public QObject {
     // The usage line a command prints (`--help`, and after a usage error) names every option the command
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
-    const QStringList commands = {"clean-labels",    "compare",         "convert",     "correspond",   "coseg",
-                                  "eval coseg",      "eval guided",     "eval labels", "eval partial", "eval retrieval",
-                                  "eval supervised", "export",          "info",        "label",        "partial",
-                                  "point-labels",    "rename-labels",   "split-label", "train",        "vertex-labels",
-                                  "import-partnet",  "transfer-labels", "symmetry",    "mirror-labels"};
+    const QStringList commands = {
+        "clean-labels",    "compare",         "convert",     "correspond",    "coseg",
+        "eval coseg",      "eval guided",     "eval labels", "eval partial",  "eval retrieval",
+        "eval supervised", "export",          "info",        "label",         "partial",
+        "point-labels",    "rename-labels",   "split-label", "train",         "vertex-labels",
+        "import-partnet",  "transfer-labels", "symmetry",    "mirror-labels", "grow-label"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
