@@ -267,6 +267,40 @@ MirrorLabelReport LabelDocument::mirrorLabels(const MirrorPlane& plane) {
   return report;
 }
 
+LabelGrowthOptions LabelDocument::growthOptions(int rings) const {
+  LabelGrowthOptions o;
+  o.rings = rings;
+  for (int l = 0; l < m_labels.numLabels(); ++l) {
+    if (labelState(l) != 0) o.keepLabels.push_back(l);
+    if (labelState(l) & kHidden) o.noSourceLabels.push_back(l);
+  }
+  return o;
+}
+
+int LabelDocument::growLabel(int label, int rings) {
+  if (!m_mesh) return 0;
+  if (label < 0 || label >= m_labels.numLabels())
+    throw InvalidInput("growLabel: label " + std::to_string(label) + " does not exist");
+  if (isLabelHidden(label))
+    throw InvalidInput("label " + m_labels.names[static_cast<std::size_t>(label)] + " is hidden: show it to grow it");
+  const LabelGrowthResult r = partscope::growLabel(*m_mesh, m_labels.faceLabels, label, growthOptions(rings));
+  return pushLabelChanges(r.labels, tr("Grow label"));
+}
+
+int LabelDocument::shrinkLabel(int label, int rings) {
+  if (!m_mesh) return 0;
+  if (label < 0 || label >= m_labels.numLabels())
+    throw InvalidInput("shrinkLabel: label " + std::to_string(label) + " does not exist");
+  const LabelGrowthResult r = partscope::shrinkLabel(*m_mesh, m_labels.faceLabels, label, growthOptions(rings));
+  return pushLabelChanges(r.labels, tr("Shrink label"));
+}
+
+int LabelDocument::fillUnlabelled() {
+  if (!m_mesh) return 0;
+  const LabelGrowthResult r = partscope::fillUnlabelled(*m_mesh, m_labels.faceLabels, growthOptions(-1));
+  return pushLabelChanges(r.labels, tr("Label the unlabelled faces"));
+}
+
 int LabelDocument::smoothBoundary(int labelA, int labelB, int bandRings) {
   if (!m_mesh) return 0;
   const int n = m_labels.numLabels();

@@ -16,6 +16,7 @@
 #include "geometry/mirror.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
+#include "mesh/label_growth.h"
 #include "mesh/label_vocabulary.h"
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
@@ -106,6 +107,16 @@ class LabelDocument : public QObject {
   // takes a hidden label. Returns the core report (changedFaces: the faces changed here). Without a mesh: an
   // empty report. Throws InvalidInput.
   MirrorLabelReport mirrorLabels(const MirrorPlane& plane);
+  // Edit > Grow label (G) / Shrink label (Shift+G): the faces within `rings` rings of `label`'s boundary take it,
+  // or those of its own faces take the label of the nearest face outside it (core growLabel / shrinkLabel), as ONE
+  // undoable step. Locked and hidden labels keep their faces and stop the growth; no face takes a hidden label, so a
+  // boundary with one does not move. Returns the faces changed (0: nothing pushed). Without a mesh: 0. Throws
+  // InvalidInput (a label that does not exist; growing a hidden label, whose faces would vanish as they grow).
+  int growLabel(int label, int rings);
+  int shrinkLabel(int label, int rings);
+  // Edit > Label the unlabelled faces (U): every unlabelled face the visible labels reach takes the nearest one
+  // (core fillUnlabelled), as ONE undoable step. Returns the faces changed.
+  int fillUnlabelled();
 
   // --- Files ---
   // Writes labels in the format of the extension (.json .seg .txt .ply) via core writeLabels;
@@ -188,6 +199,8 @@ class LabelDocument : public QObject {
   // merges with another; faces of a locked or hidden label are left (counted in m_leftAlone). Returns
   // the number of faces pushed.
   int pushLabelChanges(const std::vector<int>& labels, const QString& text);
+  // Grow, shrink and fill: locked and hidden labels kept, hidden ones given to no face; rings -1 = no limit.
+  LabelGrowthOptions growthOptions(int rings) const;
 
   std::shared_ptr<const Mesh> m_mesh;
   Labeling m_labels;

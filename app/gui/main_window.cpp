@@ -535,6 +535,11 @@ void MainWindow::buildEditMenu() {
   edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, &MainWindow::smoothBoundaryCommand);
   // Remove small pieces (Shift+S): the specks an automatic result or a brush leaves join the part around them.
   edit->addAction(tr("Remove small &pieces..."), QKeySequence("Shift+S"), this, &MainWindow::removeSmallPiecesCommand);
+  // Grow / shrink label (G, Shift+G): the current label by one ring of faces; U: unlabelled faces take the nearest
+  // label.
+  edit->addAction(tr("&Grow label"), QKeySequence("G"), this, [this] { growCurrentLabel(false); });
+  edit->addAction(tr("Shrin&k label"), QKeySequence("Shift+G"), this, [this] { growCurrentLabel(true); });
+  edit->addAction(tr("Label the &unlabelled faces"), QKeySequence("U"), this, [this] { fillUnlabelledFaces(); });
   // Mirror painting (M): every edit also labels the mirror images of what it labels, about the shape's own plane of
   // symmetry; Shift+M copies the labels of the more labelled side to the other (main_window_mirror.cpp).
   m_mirrorPaintAction = edit->addAction(tr("Mirror pain&ting"));
@@ -1406,6 +1411,47 @@ int MainWindow::removeSmallPiecesNow(double percent, bool fillHoles) {
     QMessageBox::warning(this, tr("Remove small pieces"), QString::fromStdString(e.what()));
     return 0;
   }
+}
+
+int MainWindow::growCurrentLabel(bool shrink) {
+  if (!m_doc->hasMesh()) return 0;
+  const int label = m_tools->currentLabel();
+  const QString what = shrink ? tr("Shrink label") : tr("Grow label");
+  if (label < 0 || label >= m_doc->labeling().numLabels()) {
+    m_statusText->setText(tr("%1: pick a label first").arg(what));
+    return 0;
+  }
+  const QString name = QString::fromStdString(m_doc->labeling().names[static_cast<std::size_t>(label)]);
+  try {
+    const int changed = shrink ? m_doc->shrinkLabel(label, 1) : m_doc->growLabel(label, 1);
+    if (changed > 0)
+      m_statusText->setText((shrink ? tr("Shrank %1 by one ring: %2 faces (one undo step)")
+                                    : tr("Grew %1 by one ring: %2 faces (one undo step)"))
+                                .arg(name)
+                                .arg(changed));
+    else if (shrink && m_doc->isLabelLocked(label))
+      m_statusText->setText(tr("Shrink label: %1 is locked").arg(name));
+    else
+      m_statusText->setText(
+          shrink ? tr("Shrink label: %1 has no boundary with a visible label or unlabelled faces").arg(name)
+                 : tr("Grow label: no face next to %1 can take it (none, or locked or hidden)").arg(name));
+    return changed;
+  } catch (const Error& e) {
+    m_statusText->setText(what + ": " + QString::fromStdString(e.what()));
+    return 0;
+  }
+}
+
+int MainWindow::fillUnlabelledFaces() {
+  if (!m_doc->hasMesh()) return 0;
+  const int changed = m_doc->fillUnlabelled();
+  const auto& fl = m_doc->faceLabels();
+  const auto left = std::count(fl.begin(), fl.end(), kUnlabelled);
+  QString text = changed > 0 ? tr("Labelled %1 unlabelled faces from their nearest labels (one undo step)").arg(changed)
+                             : tr("Label the unlabelled faces: nothing to do");
+  if (left > 0) text += tr("; %1 faces stay unlabelled (no visible label reaches them)").arg(left);
+  m_statusText->setText(text);
+  return changed;
 }
 
 double MainWindow::smallPiecePercent() {

@@ -144,6 +144,12 @@ class MainWindow : public QMainWindow {
   void removeSmallPiecesCommand();
   // The same without the dialog; returns the faces changed.
   int removeSmallPiecesNow(double percent, bool fillHoles);
+  // Edit > Grow label (G) / Shrink label (Shift+G): the current label grows or shrinks by one ring of faces
+  // (LabelDocument::growLabel / shrinkLabel, one undo step each, so a few presses move a boundary a few faces); the
+  // status bar says how many faces changed, or why none did. Returns the faces changed.
+  int growCurrentLabel(bool shrink);
+  // Edit > Label the unlabelled faces (U): LabelDocument::fillUnlabelled, with the count in the status bar.
+  int fillUnlabelledFaces();
   // View > Go to the next / previous small piece (N, Shift+N): the camera looks at the next piece under
   // the remembered share of Remove small pieces (core findSmallPieces: smallest first; hidden labels'
   // pieces left out) from the side it faces (core facesView), and the status bar names it. Returns the

@@ -75,6 +75,51 @@ class TestLabelDocument : public QObject {
     QVERIFY(steps >= 4);
   }
 
+  // Grow and shrink: one ring each, one undo step each, exactly the core's result; locked faces stay and a hidden
+  // label neither grows nor gives faces; filling the unlabelled faces labels the whole (connected) sphere.
+  void growShrinkAndFillUnlabelled() {
+    LabelDocument doc;
+    doc.openMesh(meshPath);
+    const int a = doc.addLabel("a"), b = doc.addLabel("b");
+    doc.paintFaces({0}, a);
+    const std::vector<int> one = doc.faceLabels();
+    const int steps = doc.undoStack()->index();
+    QCOMPARE(doc.growLabel(a, 1), 3);  // a triangle's three neighbours
+    QCOMPARE(doc.undoStack()->index(), steps + 1);
+    QCOMPARE(doc.faceLabels(), partscope::growLabel(*sphere, one, a, {}).labels);
+    const std::vector<int> four = doc.faceLabels();
+    QCOMPARE(doc.shrinkLabel(a, 1), 3);  // back to the first face: its neighbours border unlabelled faces
+    QCOMPARE(doc.faceLabels(), one);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.faceLabels(), four);
+    // b locked around face 0's ring: a grows only where b is not.
+    const FaceAdjacency& adj = sphere->adjacency();
+    std::vector<int> ring2;
+    for (int f = 0; f < sphere->numFaces(); ++f)
+      if (four[static_cast<std::size_t>(f)] == kUnlabelled)
+        for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e)
+          if (four[static_cast<std::size_t>(adj.neighbours[e])] == a) {
+            ring2.push_back(f);
+            break;
+          }
+    QVERIFY(ring2.size() >= 3);
+    doc.paintFaces({ring2.front()}, b);
+    doc.setLabelLocked(b, true);
+    QCOMPARE(doc.growLabel(a, 1), static_cast<int>(ring2.size()) - 1);
+    QCOMPARE(doc.faceLabels()[static_cast<std::size_t>(ring2.front())], b);
+    QCOMPARE(doc.shrinkLabel(b, 1), 0);  // locked
+    doc.setLabelLocked(b, false);
+    doc.setLabelHidden(b, true);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.growLabel(b, 1));
+    const std::vector<int> before = doc.faceLabels();
+    const int changed = doc.fillUnlabelled();  // b hidden: its face stays, nothing takes b
+    QCOMPARE(changed, static_cast<int>(std::count(before.begin(), before.end(), kUnlabelled)));
+    QCOMPARE(std::count(doc.faceLabels().begin(), doc.faceLabels().end(), b), std::ptrdiff_t(1));
+    QCOMPARE(std::count(doc.faceLabels().begin(), doc.faceLabels().end(), kUnlabelled), std::ptrdiff_t(0));
+    QCOMPARE(doc.fillUnlabelled(), 0);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.shrinkLabel(7, 1));
+  }
+
   // Mirror painting's paint: both lists in one undo step, a face in both takes the first label, locked faces stay,
   // a hidden label is refused. Mirror labels: the other side from its mirror images (left -> right added), locked
   // faces and faces that would take a hidden label stay, one undo step with the added label.

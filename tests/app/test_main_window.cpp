@@ -1531,6 +1531,58 @@ class TestMainWindow : public QObject {
     QCOMPARE(doc->faceLabels(), before);
   }
 
+  // Edit > Grow label (G), Shrink label (Shift+G), Label the unlabelled faces (U) on the example's current label,
+  // each one undo step, with what changed in the status bar.
+  void growShrinkAndFillFromTheMenu() {
+    const std::filesystem::path path = test::examples() / "glasses" / "46.off";
+    if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(QString::fromStdString(path.string()));
+    app::LabelDocument* doc = w.document();
+    const Labeling truth = doc->labeling();
+    const int lens = truth.findLabel("lens");
+    QVERIFY(lens >= 0);
+    QAction* grow = actionNamed(w, "&Grow label");
+    QAction* shrink = actionNamed(w, "Shrin&k label");
+    QAction* fill = actionNamed(w, "Label the &unlabelled faces");
+    QVERIFY(grow && shrink && fill);
+    QCOMPARE(grow->shortcut(), QKeySequence("G"));
+    QCOMPARE(shrink->shortcut(), QKeySequence("Shift+G"));
+    QCOMPARE(fill->shortcut(), QKeySequence("U"));
+    const auto status = [&] { return w.findChild<QLabel*>("statusText")->text(); };
+    w.palette()->setCurrentLabel(lens);
+    const int steps = doc->undoStack()->index();
+    grow->trigger();
+    QCOMPARE(doc->undoStack()->index(), steps + 1);
+    const LabelGrowthResult expected = growLabel(*doc->mesh(), truth.faceLabels, lens, {});
+    QCOMPARE(doc->faceLabels(), expected.labels);
+    QVERIFY2(status().contains(QString("Grew lens by one ring: %1 faces").arg(expected.changedFaces)),
+             qPrintable(status()));
+    shrink->trigger();
+    QCOMPARE(doc->faceLabels(), shrinkLabel(*doc->mesh(), expected.labels, lens, {}).labels);
+    QVERIFY2(status().startsWith("Shrank lens"), qPrintable(status()));
+    doc->undoStack()->undo();
+    doc->undoStack()->undo();
+    QCOMPARE(doc->faceLabels(), truth.faceLabels);
+    // Holes, then U.
+    std::vector<int> holed = truth.faceLabels;
+    for (std::size_t f = 0; f < holed.size(); f += 4) holed[f] = kUnlabelled;
+    Labeling withHoles = truth;
+    withHoles.faceLabels = holed;
+    doc->replaceLabeling(withHoles, "holes");
+    fill->trigger();
+    QCOMPARE(std::count(doc->faceLabels().begin(), doc->faceLabels().end(), kUnlabelled), std::ptrdiff_t(0));
+    QVERIFY2(status().startsWith("Labelled"), qPrintable(status()));
+    fill->trigger();
+    QVERIFY2(status().contains("nothing to do"), qPrintable(status()));
+    w.tools()->setCurrentLabel(-1);
+    grow->trigger();
+    QVERIFY2(status().contains("pick a label first"), qPrintable(status()));
+  }
+
   // Edit > Mirror painting (M) and Edit > Mirror labels to the other side (Shift+M) on the example glasses 47, which
   // are symmetric about a plane across x: a rectangle over the right half of the front view labels the left half
   // too, with the other side's label name, in one undo step (and nothing of the left half without mirroring);
