@@ -44,3 +44,10 @@ target_link_libraries(partscope-bench-mirror PRIVATE partscope_core)
 target_compile_definitions(partscope-bench-mirror PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
                                                           PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-mirror)
+
+# partscope-bench-growth: unlabelled faces filled from the nearest labels (grow-label --fill-unlabelled) on labeledDb.
+add_executable(partscope-bench-growth bench_growth.cpp)
+target_link_libraries(partscope-bench-growth PRIVATE partscope_core)
+target_compile_definitions(partscope-bench-growth PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
+                                                          PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
+partscope_target_defaults(partscope-bench-growth)
