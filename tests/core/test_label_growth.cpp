@@ -262,6 +262,74 @@ class TestLabelGrowth : public QObject {
     for (int f = a.numFaces(); f < two.numFaces(); ++f) QCOMPARE(r.labels[f], kUnlabelled);
   }
 
+  // The CGAL demo's meshes with real defects (several components, boundaries, non-manifold edges, degenerate faces):
+  // five parts by nearest seeded centroid, 10% of the faces unlabelled. The fill equals the breadth-first search per
+  // label; growing part 0 by two rings takes exactly the faces within two rings of it (a breadth-first search through
+  // the other faces); shrinking changes only its faces.
+  void cgalDefectMeshes() {
+    const std::filesystem::path dir = test::cgalMeshes();
+    if (!std::filesystem::is_directory(dir))
+      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
+                           .arg(QString::fromStdString(dir.string()))));
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+      if (e.is_regular_file()) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    int checked = 0;
+    for (const auto& path : files) {
+      Mesh mesh;
+      try {
+        mesh = readMesh(path);
+      } catch (const Error&) {
+        continue;  // not a mesh, or one the readers reject (test_datasets checks those)
+      }
+      const int F = mesh.numFaces();
+      if (F == 0 || F > 300000) continue;  // the bench covers large meshes
+      const std::string name = path.filename().string();
+      std::mt19937 rng(3);
+      std::uniform_int_distribution<int> anyFace(0, F - 1);
+      std::vector<int> centres;
+      for (int l = 0; l < 5; ++l) centres.push_back(anyFace(rng));
+      std::vector<int> labels(static_cast<std::size_t>(F));
+      for (int f = 0; f < F; ++f) {
+        double best = std::numeric_limits<double>::infinity();
+        for (int l = 0; l < 5; ++l) {
+          const double d = (mesh.faceCentroids().row(f) - mesh.faceCentroids().row(centres[l])).squaredNorm();
+          if (d < best) {
+            best = d;
+            labels[f] = l;
+          }
+        }
+      }
+      for (int i = 0; i < F / 10; ++i) labels[anyFace(rng)] = kUnlabelled;
+      QVERIFY2(fillUnlabelled(mesh, labels, rings(-1)).labels == nearestLabelByBfs(mesh, labels, 5), name.c_str());
+      const FaceAdjacency& adj = mesh.adjacency();
+      std::vector<int> ring(static_cast<std::size_t>(F), -1);
+      std::deque<int> queue;
+      for (int f = 0; f < F; ++f)
+        if (labels[f] == 0) ring[f] = 0, queue.push_back(f);
+      while (!queue.empty()) {
+        const int f = queue.front();
+        queue.pop_front();
+        for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+          const int g = adj.neighbours[e];
+          if (ring[g] >= 0) continue;
+          ring[g] = ring[f] + 1;
+          queue.push_back(g);
+        }
+      }
+      const LabelGrowthResult grown = growLabel(mesh, labels, 0, rings(2));
+      for (int f = 0; f < F; ++f)
+        QVERIFY2(grown.labels[f] == (ring[f] >= 0 && ring[f] <= 2 ? 0 : labels[f]), name.c_str());
+      const LabelGrowthResult shrunk = shrinkLabel(mesh, labels, 0, rings(2));
+      for (int f = 0; f < F; ++f)
+        if (shrunk.labels[f] != labels[f]) QVERIFY2(labels[f] == 0 && shrunk.labels[f] != 0, name.c_str());
+      ++checked;
+    }
+    qInfo("%d CGAL meshes checked", checked);
+    QVERIFY(checked >= 100);
+  }
+
   void badInputAndCancel() {
     const Mesh mesh = test::planeGrid(kN, kN);
     const std::vector<int> labels = columns(5, 0, 1);
