@@ -1,9 +1,18 @@
 #pragma once
 // Shared by the tests of label comparison (CLI `compare`, the app's Compare with labels): a copy of
 // a two-label ground truth as another method would write it, with the areas a comparison must report;
-// and by the tests of removing small pieces (core, CLI): where single-face specks can go.
+// and by the tests of removing small pieces (core, CLI): where single-face specks can go; and by the core tests
+// that run over the CGAL demo meshes: each readable mesh of a folder, and parts of it by nearest seeded centroid.
+#include <algorithm>
 #include <cstddef>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <string>
 #include <vector>
+
+#include "mesh/mesh_io.h"
+#include "util/errors.h"
 
 #include "mesh/labels.h"
 #include "mesh/mesh.h"
@@ -57,6 +66,51 @@ inline std::vector<int> speckSites(const Mesh& mesh, const std::vector<int>& lab
     for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) near[adj.neighbours[k]] = 1;
   }
   return sites;
+}
+
+// Calls fn(name, mesh) for each file of dir (sorted by name) that reads as a mesh with 1 to maxFaces faces; the
+// others are left out (test_datasets checks what the readers reject). Returns how many meshes fn saw.
+template <typename Fn>
+int forEachReadableMesh(const std::filesystem::path& dir, int maxFaces, Fn fn) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_regular_file()) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  int seen = 0;
+  for (const auto& path : files) {
+    Mesh mesh;
+    try {
+      mesh = readMesh(path);
+    } catch (const Error&) {
+      continue;
+    }
+    if (mesh.numFaces() == 0 || mesh.numFaces() > maxFaces) continue;
+    fn(path.filename().string(), mesh);
+    ++seen;
+  }
+  return seen;
+}
+
+// Each face the part (0 .. parts - 1) of the nearest of `parts` face centroids drawn from rng (uniformly over the
+// faces, in order): a labelling with straight boundaries on any mesh. Pre: mesh has faces.
+template <typename Rng>
+std::vector<int> nearestCentroidParts(const Mesh& mesh, int parts, Rng& rng) {
+  const int F = mesh.numFaces();
+  std::uniform_int_distribution<int> anyFace(0, F - 1);
+  std::vector<int> centres;
+  for (int l = 0; l < parts; ++l) centres.push_back(anyFace(rng));
+  std::vector<int> labels(static_cast<std::size_t>(F));
+  for (int f = 0; f < F; ++f) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int l = 0; l < parts; ++l) {
+      const double d = (mesh.faceCentroids().row(f) - mesh.faceCentroids().row(centres[l])).squaredNorm();
+      if (d < best) {
+        best = d;
+        labels[static_cast<std::size_t>(f)] = l;
+      }
+    }
+  }
+  return labels;
 }
 
 }  // namespace partscope::test

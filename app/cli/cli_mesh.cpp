@@ -1066,13 +1066,53 @@ int runSplitLabel(const Args& args) {
 
 // grow-label: a label grown or shrunk by a margin, or the unlabelled faces filled from their nearest labels
 // (mesh/label_growth.h), for one label file.
+int runGrowLabelFolder(const Args& args, const fs::path& shapesDir, const FolderGrowthOptions& o,
+                       const std::string& out) {
+  const fs::path resultDir = args.positional().size() > 1 ? fs::path(args.positional(1, "RESULTDIR")) : fs::path();
+  rejectOutIsResultDir(out, resultDir, "edited");
+  const FolderGrowthReport report = growLabelsInFolder(shapesDir, resultDir, out, o);
+  printSkipped(report.skipped);
+  if (report.shapes.empty()) throw noUsableLabelFiles(shapesDir, resultDir);
+  int with = 0, changed = 0;
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const GrownShape& g : report.shapes) {
+    with += g.hasLabel;
+    changed += g.changedFaces > 0;
+    if (args.flag("json")) {
+      shapes.push_back({{"name", g.name},
+                        {"out", g.out.string()},
+                        {"has_label", g.hasLabel},
+                        {"changed_faces", g.changedFaces},
+                        {"changed_area_percent", 100.0 * g.changedAreaFraction},
+                        {"unlabelled_faces", g.unlabelledFaces}});
+    } else if (!g.hasLabel) {
+      std::printf("%s: no label %s, written as it is\n", g.name.c_str(), o.label.c_str());
+    } else {
+      std::printf("%s: %d faces changed (%.3f%% of the area), %d unlabelled faces left\n", g.name.c_str(),
+                  g.changedFaces, 100.0 * g.changedAreaFraction, g.unlabelledFaces);
+    }
+  }
+  if (args.flag("json")) {
+    nlohmann::json j{
+        {"folder", shapesDir.string()}, {"out", out}, {"shapes", shapes}, {"skipped", nlohmann::json::array()}};
+    for (const auto& [name, why] : report.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("edited %zu label files into %s: %d changed%s\n", report.shapes.size(), out.c_str(), changed,
+                report.skipped.empty() ? "" : " (some skipped, see above)");
+  }
+  if (o.action != GrowthAction::FillUnlabelled && with == 0)
+    std::fprintf(stderr, "warning: no label file has a label '%s'\n", o.label.c_str());
+  return 0;
+}
+
 int runGrowLabel(const Args& args) {
   args.rejectUnknown(
       {"out", "label", "shrink", "unlabelled-only", "fill-unlabelled", "rings", "distance", "keep", "json"});
-  const fs::path path = args.positional(0, "MESH");
-  if (args.positional().size() > 2) throw UsageError("grow-label takes MESH and LABELS");
+  const fs::path path = args.positional(0, "MESH or DIR");
+  if (args.positional().size() > 2) throw UsageError("grow-label takes MESH and LABELS, or DIR and RESULTDIR");
   const auto out = args.value("out");
-  if (!out) throw UsageError("--out FILE is required (the labels go there; LABELS stays as it is)");
+  if (!out) throw UsageError("--out is required (FILE for one label file, OUTDIR for a folder; the input stays)");
   const auto name = args.value("label");
   const bool fill = args.flag("fill-unlabelled");
   if (fill == name.has_value()) throw UsageError("give --label NAME (grow or --shrink it) or --fill-unlabelled");
@@ -1088,6 +1128,17 @@ int runGrowLabel(const Args& args) {
   if (!(percent >= 0.0 && percent <= 100.0))
     throw UsageError("--distance PERCENT (of the bounding-box diagonal) must be in [0, 100]");
   o.unlabelledOnly = args.flag("unlabelled-only");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    FolderGrowthOptions fo;
+    fo.action = fill ? GrowthAction::FillUnlabelled : args.flag("shrink") ? GrowthAction::Shrink : GrowthAction::Grow;
+    fo.label = name.value_or("");
+    fo.rings = o.rings;
+    fo.distanceFraction = percent / 100.0;
+    fo.unlabelledOnly = o.unlabelledOnly;
+    fo.keepNames = args.values("keep");
+    return runGrowLabelFolder(args, path, fo, *out);
+  }
   const std::optional<std::string> labelsArg =
       args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
   rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});
@@ -1332,12 +1383,15 @@ PARTSCOPE_CLI_COMMAND(
 PARTSCOPE_CLI_COMMAND(
     "grow-label",
     "grow-label MESH [LABELS] --out FILE (--label NAME [--shrink] [--unlabelled-only] | --fill-unlabelled) "
-    "[--rings N | --distance PERCENT] [--keep NAME ...] [--json]",
+    "[--rings N | --distance PERCENT] [--keep NAME ...] [--json] | DIR [RESULTDIR] --out OUTDIR [...]",
     "Grow a label by a margin (the faces within N rings of its boundary, default 1, or within PERCENT of the "
     "diagonal of it, take it; --unlabelled-only: only unlabelled faces), or --shrink it (its faces within the "
     "margin take the label of the nearest face outside it), or --fill-unlabelled: every unlabelled face the "
     "labels reach (within the margin when given) takes the nearest label. Labels of --keep never change and stop "
-    "the growth. LABELS: else in the file, else found by name.",
+    "the growth. LABELS: else in the file, else found by name. For a folder: every labelled mesh (labels beside it, or "
+    "by "
+    "name from RESULTDIR) to OUTDIR/NAME.json; a shape without the label is written as it is; a distance is a share "
+    "of each mesh's diagonal.",
     {"shrink", "unlabelled-only", "fill-unlabelled", "json"}, runGrowLabel);
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "mesh/labels.h"
+#include "mesh/shape_set.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -133,6 +134,45 @@ LabelGrowthResult fillUnlabelled(const Mesh& mesh, const std::vector<int>& faceL
     source[f] = l != kUnlabelled && !contains(options.noSourceLabels, l);
   }
   return propagate(mesh, faceLabels, source, target, options, control);
+}
+
+FolderGrowthReport growLabelsInFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
+                                      const std::filesystem::path& outDir, const FolderGrowthOptions& options,
+                                      const RunControl& control) {
+  if (options.action != GrowthAction::FillUnlabelled && options.label.empty())
+    throw InvalidInput("growLabelsInFolder: the label to grow or shrink has no name");
+  if (!(options.distanceFraction >= 0.0 && options.distanceFraction <= 1.0))
+    throw InvalidInput("growLabelsInFolder: the distance must be a share of the diagonal in [0, 1]");
+  if (options.rings < -1) throw InvalidInput("growLabelsInFolder: rings must be -1 (no limit) or >= 0");
+  FolderGrowthReport report;
+  report.skipped = rewriteLabelledFolder(
+      shapesDir, labelsDir, outDir, "grow-label", "editing the labels",
+      [&](const ShapeEntry& e) {
+        GrownShape s{e.name, outDir / (e.name + ".json")};
+        LabelGrowthOptions o;
+        o.rings = options.rings;
+        o.distance = options.distanceFraction * e.mesh.boundingDiagonal();
+        o.unlabelledOnly = options.unlabelledOnly;
+        for (const std::string& name : options.keepNames)
+          if (const int id = e.labels->findLabel(name); id >= 0) o.keepLabels.push_back(id);
+        Labeling out = *e.labels;
+        const int label = options.action == GrowthAction::FillUnlabelled ? -1 : e.labels->findLabel(options.label);
+        s.hasLabel = options.action == GrowthAction::FillUnlabelled || label >= 0;
+        if (s.hasLabel) {
+          const LabelGrowthResult r =
+              options.action == GrowthAction::FillUnlabelled ? fillUnlabelled(e.mesh, out.faceLabels, o, control)
+              : options.action == GrowthAction::Shrink       ? shrinkLabel(e.mesh, out.faceLabels, label, o, control)
+                                                             : growLabel(e.mesh, out.faceLabels, label, o, control);
+          out.faceLabels = r.labels;
+          s.changedFaces = r.changedFaces;
+          s.changedAreaFraction = e.mesh.totalArea() > 0.0 ? r.changedArea / e.mesh.totalArea() : 0.0;
+        }
+        s.unlabelledFaces = static_cast<int>(std::count(out.faceLabels.begin(), out.faceLabels.end(), kUnlabelled));
+        report.shapes.push_back(std::move(s));
+        return out;
+      },
+      control);
+  return report;
 }
 
 }  // namespace partscope

@@ -9,6 +9,9 @@
 // counted in rings (edge steps from the boundary: the faces next to it are ring 1) or as a distance from the
 // boundary to a face's centroid along the dual graph (centroid to centroid, the first step counted half, since the
 // boundary lies between the two centroids). Ties: the smaller label id, unlabelled last, then the smaller face id.
+#include <filesystem>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "mesh/mesh.h"
@@ -50,5 +53,35 @@ LabelGrowthResult shrinkLabel(const Mesh& mesh, const std::vector<int>& faceLabe
 // component with no labelled face stays unlabelled. Pre, throws, threading: as growLabel.
 LabelGrowthResult fillUnlabelled(const Mesh& mesh, const std::vector<int>& faceLabels,
                                  const LabelGrowthOptions& options = {}, const RunControl& control = {});
+
+// The same edit for every labelled shape of a folder (`partscope-cli grow-label DIR [RESULTDIR]`): each shape's
+// labels, beside the meshes or by name in labelsDir, edited and written atomically as outDir/<name>.json
+// (rewriteLabelledFolder: never beside the meshes or over labelsDir). The label and the kept labels go by name, since
+// not every shape has every part: a shape without the label is written as it is. A distance is a share of each
+// mesh's bounding-box diagonal. Throws InvalidInput (options; outDir is shapesDir or labelsDir), IoError, Cancelled.
+enum class GrowthAction { Grow, Shrink, FillUnlabelled };
+struct FolderGrowthOptions {
+  GrowthAction action = GrowthAction::FillUnlabelled;
+  std::string label;                   // Grow, Shrink: the label's name
+  int rings = -1;                      // as LabelGrowthOptions::rings (-1: no limit)
+  double distanceFraction = 0.0;       // > 0: the margin as this share of each mesh's diagonal, in (0, 1]
+  bool unlabelledOnly = false;         // Grow: as LabelGrowthOptions
+  std::vector<std::string> keepNames;  // labels whose faces never change, by name
+};
+struct GrownShape {
+  std::string name;
+  std::filesystem::path out;  // the file written
+  bool hasLabel = true;       // Grow, Shrink: the shape has the label (else written as it is)
+  int changedFaces = 0;
+  double changedAreaFraction = 0.0;  // of the mesh's area
+  int unlabelledFaces = 0;           // left in the result
+};
+struct FolderGrowthReport {
+  std::vector<GrownShape> shapes;                            // in the shapes' order
+  std::vector<std::pair<std::string, std::string>> skipped;  // shape name, why
+};
+FolderGrowthReport growLabelsInFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
+                                      const std::filesystem::path& outDir, const FolderGrowthOptions& options,
+                                      const RunControl& control = {});
 
 }  // namespace partscope

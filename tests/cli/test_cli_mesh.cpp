@@ -581,6 +581,21 @@ class TestCliMesh : public QObject {
       QVERIFY2(r.err.contains("it would be replaced"), r.err.constData());
       QCOMPARE(readLabels(tmp("46_labels.txt").toStdString(), m).faceLabels, truth.faceLabels);
     }
+    // A folder: the example glasses with holes in a result folder, filled into another folder by name.
+    const QString shapes = tmp("shapes"), results = tmp("holed_results");
+    QVERIFY(QDir().mkpath(shapes) && QDir().mkpath(results));
+    QVERIFY(QFile::copy(mesh, shapes + "/46.off"));
+    QVERIFY(QFile::copy(example("glasses/47.off"), shapes + "/47.off"));
+    writeLabels((results + "/46.json").toStdString(), m, holed);
+    r = runCli({"grow-label", shapes, results, "--fill-unlabelled", "--out", tmp("filled_set"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["shapes"].toArray().size(), 1);  // 47 has no result
+    QCOMPARE(j["shapes"].toArray()[0].toObject()["unlabelled_faces"].toInt(), 0);
+    QCOMPARE(readLabels(tmp("filled_set/46.json").toStdString(), m).faceLabels, filled.faceLabels);
+    r = runCli({"grow-label", shapes, results, "--fill-unlabelled", "--out", results});
+    QCOMPARE(r.code, 1);
+    QCOMPARE(readLabels((results + "/46.json").toStdString(), m).faceLabels, holed.faceLabels);
     // Bad input: the reason, exit 1, nothing written.
     for (const QStringList& bad :
          {QStringList{"--label", "nose"}, QStringList{"--label", "lens", "--rings", "-3"},

@@ -198,38 +198,14 @@ class TestLabelCleanup : public QObject {
     if (!std::filesystem::is_directory(dir))
       QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
                            .arg(QString::fromStdString(dir.string()))));
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.is_regular_file()) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
     int cleaned = 0, changedMeshes = 0;
-    for (const auto& path : files) {
-      Mesh mesh;
-      try {
-        mesh = readMesh(path);
-      } catch (const Error&) {
-        continue;  // not a mesh, or one the readers reject (test_datasets checks those)
-      }
+    const int seen = test::forEachReadableMesh(dir, 300000, [&](const std::string& name, const Mesh& mesh) {
       const int F = mesh.numFaces();
-      if (F == 0 || F > 300000) continue;  // the bench covers large meshes
       std::mt19937 rng(3);
       std::uniform_int_distribution<int> anyFace(0, F - 1);
-      std::vector<int> centres;
-      for (int l = 0; l < 5; ++l) centres.push_back(anyFace(rng));
-      std::vector<int> labels(static_cast<std::size_t>(F));
-      for (int f = 0; f < F; ++f) {
-        double best = std::numeric_limits<double>::infinity();
-        for (int l = 0; l < 5; ++l) {
-          const double d = (mesh.faceCentroids().row(f) - mesh.faceCentroids().row(centres[l])).squaredNorm();
-          if (d < best) {
-            best = d;
-            labels[f] = l;
-          }
-        }
-      }
+      std::vector<int> labels = test::nearestCentroidParts(mesh, 5, rng);
       for (int i = 0; i < F / 100; ++i) labels[anyFace(rng)] = static_cast<int>(rng() % 5);
       for (int i = 0; i < F / 500; ++i) labels[anyFace(rng)] = kUnlabelled;
-      const std::string name = path.filename().string();
       const SmallPieceResult r = removeSmallPieces(mesh, labels);
       QCOMPARE(r.labels.size(), labels.size());
       int n = 0;
@@ -244,7 +220,8 @@ class TestLabelCleanup : public QObject {
       QVERIFY2(removeSmallPieces(mesh, r.labels).changedFaces == 0, name.c_str());
       ++cleaned;
       changedMeshes += r.changedFaces > 0;
-    }
+    });  // the bench covers meshes over 300K faces
+    QCOMPARE(cleaned, seen);
     qInfo("%d CGAL meshes cleaned, %d of them changed", cleaned, changedMeshes);
     QVERIFY(cleaned >= 100);
   }

@@ -8,11 +8,13 @@
 #include <cmath>
 #include <deque>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <random>
 
 #include "mesh/label_growth.h"
 #include "mesh/labels.h"
+#include "label_test_support.h"
 #include "mesh/mesh_io.h"
 #include "test_meshes.h"
 #include "test_support.h"
@@ -271,36 +273,12 @@ class TestLabelGrowth : public QObject {
     if (!std::filesystem::is_directory(dir))
       QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
                            .arg(QString::fromStdString(dir.string()))));
-    std::vector<std::filesystem::path> files;
-    for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.is_regular_file()) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    int checked = 0;
-    for (const auto& path : files) {
-      Mesh mesh;
-      try {
-        mesh = readMesh(path);
-      } catch (const Error&) {
-        continue;  // not a mesh, or one the readers reject (test_datasets checks those)
-      }
+    int passed = 0;
+    const int checked = test::forEachReadableMesh(dir, 300000, [&](const std::string& name, const Mesh& mesh) {
       const int F = mesh.numFaces();
-      if (F == 0 || F > 300000) continue;  // the bench covers large meshes
-      const std::string name = path.filename().string();
       std::mt19937 rng(3);
       std::uniform_int_distribution<int> anyFace(0, F - 1);
-      std::vector<int> centres;
-      for (int l = 0; l < 5; ++l) centres.push_back(anyFace(rng));
-      std::vector<int> labels(static_cast<std::size_t>(F));
-      for (int f = 0; f < F; ++f) {
-        double best = std::numeric_limits<double>::infinity();
-        for (int l = 0; l < 5; ++l) {
-          const double d = (mesh.faceCentroids().row(f) - mesh.faceCentroids().row(centres[l])).squaredNorm();
-          if (d < best) {
-            best = d;
-            labels[f] = l;
-          }
-        }
-      }
+      std::vector<int> labels = test::nearestCentroidParts(mesh, 5, rng);
       for (int i = 0; i < F / 10; ++i) labels[anyFace(rng)] = kUnlabelled;
       QVERIFY2(fillUnlabelled(mesh, labels, rings(-1)).labels == nearestLabelByBfs(mesh, labels, 5), name.c_str());
       const FaceAdjacency& adj = mesh.adjacency();
@@ -324,10 +302,86 @@ class TestLabelGrowth : public QObject {
       const LabelGrowthResult shrunk = shrinkLabel(mesh, labels, 0, rings(2));
       for (int f = 0; f < F; ++f)
         if (shrunk.labels[f] != labels[f]) QVERIFY2(labels[f] == 0 && shrunk.labels[f] != 0, name.c_str());
-      ++checked;
-    }
+      ++passed;
+    });  // the bench covers meshes over 300K faces
+    QCOMPARE(passed, checked);
     qInfo("%d CGAL meshes checked", checked);
     QVERIFY(checked >= 100);
+  }
+
+  // A folder: each labelled grid's labels edited into another folder by name; a shape without the label written as it
+  // is, a broken label file skipped with its reason, a mesh without one left out; the distance a share of each
+  // mesh's diagonal; the output never over the inputs.
+  void aFolderIsEditedIntoAnotherFolder() {
+    QTemporaryDir tmp;
+    QVERIFY(tmp.isValid());
+    const std::filesystem::path root(tmp.path().toStdString()), shapes = root / "shapes";
+    std::filesystem::create_directories(shapes);
+    const Mesh mesh = test::planeGrid(kN, kN), big = test::planeGrid(kN, 3.0 * kN);
+    writeMesh(shapes / "a.off", mesh);
+    writeMesh(shapes / "b.off", big);
+    writeMesh(shapes / "c.off", mesh);
+    writeMesh(shapes / "d.off", mesh);
+    Labeling two;
+    two.labelId("left");
+    two.labelId("right");
+    two.faceLabels = columns(5, 0, 1);
+    Labeling other;  // b: no label "left", ids the other way round
+    other.labelId("right");
+    other.labelId("top");
+    other.faceLabels = columns(5, 1, 0);
+    writeLabels(shapes / "a.json", mesh, two);
+    writeLabels(shapes / "b.json", big, other);
+    std::ofstream(shapes / "d.json", std::ios::binary) << "{ not json";  // c has no label file at all
+    FolderGrowthOptions o;
+    o.action = GrowthAction::Grow;
+    o.label = "left";
+    o.distanceFraction = 1.0 / std::hypot(10.0, 10.0);  // one cell of a
+    const FolderGrowthReport r = growLabelsInFolder(shapes, {}, root / "out", o);
+    QCOMPARE(r.shapes.size(), std::size_t(2));
+    QCOMPARE(r.shapes[0].name, std::string("a"));
+    QVERIFY(r.shapes[0].hasLabel);
+    QCOMPARE(r.shapes[0].changedFaces, 2 * kN);
+    QCOMPARE(r.shapes[0].changedAreaFraction, 0.1);
+    QCOMPARE(readLabels(root / "out" / "a.json", mesh).faceLabels, columns(6, 0, 1));
+    QVERIFY(!r.shapes[1].hasLabel);
+    QCOMPARE(readLabels(root / "out" / "b.json", big).faceLabels, other.faceLabels);
+    QCOMPARE(r.skipped.size(), std::size_t(1));
+    QCOMPARE(r.skipped[0].first, std::string("d"));
+    QVERIFY(!std::filesystem::exists(root / "out" / "c.json"));
+    // Shrinking "right" by one cell's share of each diagonal: one column in both, whatever its id; --keep by name.
+    o.action = GrowthAction::Shrink;
+    o.label = "right";
+    const FolderGrowthReport s = growLabelsInFolder(shapes, {}, root / "out2", o);
+    QCOMPARE(readLabels(root / "out2" / "a.json", mesh).faceLabels, columns(6, 0, 1));
+    QCOMPARE(readLabels(root / "out2" / "b.json", big).faceLabels, columns(6, 1, 0));
+    QCOMPARE(s.shapes[1].changedFaces, 2 * kN);
+    o.keepNames = {"right", "wing"};
+    QCOMPARE(growLabelsInFolder(shapes, {}, root / "out3", o).shapes[0].changedFaces, 0);
+    // Filling from a result folder, by name.
+    const std::filesystem::path results = root / "results";
+    std::filesystem::create_directories(results);
+    Labeling holed = two;
+    for (int j = 0; j < kN; ++j) setCell(holed.faceLabels, 5, j, kUnlabelled);
+    writeLabels(results / "a.json", mesh, holed);
+    FolderGrowthOptions fill;
+    const FolderGrowthReport f = growLabelsInFolder(shapes, results, root / "out4", fill);
+    QCOMPARE(f.shapes.size(), std::size_t(1));
+    QCOMPARE(f.shapes[0].changedFaces, 2 * kN);
+    QCOMPARE(f.shapes[0].unlabelledFaces, 0);
+    QCOMPARE(readLabels(root / "out4" / "a.json", mesh).faceLabels,
+             fillUnlabelled(mesh, holed.faceLabels, rings(-1)).labels);
+    QCOMPARE(readLabels(shapes / "a.json", mesh).faceLabels, two.faceLabels);  // the inputs stay
+    // Bad input: the output over the meshes or the results, options.
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, growLabelsInFolder(shapes, {}, shapes, fill));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, growLabelsInFolder(shapes, results, results, fill));
+    FolderGrowthOptions bad;
+    bad.action = GrowthAction::Grow;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, growLabelsInFolder(shapes, {}, root / "out5", bad));
+    bad.label = "left";
+    bad.distanceFraction = 2.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, growLabelsInFolder(shapes, {}, root / "out5", bad));
+    QVERIFY(!std::filesystem::exists(root / "out5"));
   }
 
   void badInputAndCancel() {
