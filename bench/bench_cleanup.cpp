@@ -67,19 +67,7 @@ int main(int argc, char** argv) {
     const int F = mesh.numFaces();
     std::mt19937_64 rng(7);
     std::uniform_int_distribution<int> anyFace(0, F - 1);
-    std::vector<Eigen::Vector3d> centres;
-    for (int l = 0; l < 5; ++l) centres.push_back(mesh.faceCentroids().row(anyFace(rng)).transpose());
-    std::vector<int> truth(static_cast<std::size_t>(F));
-    for (int f = 0; f < F; ++f) {
-      double best = 1e300;
-      for (int l = 0; l < 5; ++l) {
-        const double d = (mesh.faceCentroids().row(f).transpose() - centres[l]).squaredNorm();
-        if (d < best) {
-          best = d;
-          truth[f] = l;
-        }
-      }
-    }
+    const std::vector<int> truth = bench::nearestCentroidParts(mesh, 5, rng);
     std::vector<int> specked = truth;
     std::uniform_int_distribution<int> shift(1, 4);
     const int numSpecks = static_cast<int>(speckShare * F);

@@ -144,9 +144,7 @@ int main(int argc, char** argv) {
                 "small pcs", "fill ms");
     bench::Tally fill, space, pieces, erasedAll;
     for (const fs::path& dir : classes) {
-      ShapeSetOptions so;
-      so.remapToVocabulary = false;
-      const ShapeSet set = loadShapeSet(dir, so);
+      const ShapeSet set = bench::loadLabelledClass(dir);
       bench::Tally cFill, cSpace, cPieces, cErased;
       for (const ShapeEntry& e : set.shapes) {
         if (!e.loaded || !e.labels) continue;
@@ -189,17 +187,7 @@ int main(int argc, char** argv) {
     const Mesh fine = bench::subdivideMidpoints(bench::subdivideMidpoints(readMesh(big)));
     const int F = fine.numFaces();
     std::mt19937_64 rng(7);
-    std::uniform_int_distribution<int> anyFace(0, F - 1);
-    std::vector<Eigen::Vector3d> centres;
-    for (int l = 0; l < 5; ++l) centres.push_back(fine.faceCentroids().row(anyFace(rng)).transpose());
-    std::vector<int> parts(static_cast<std::size_t>(F));
-    for (int f = 0; f < F; ++f) {
-      double best = 1e300;
-      for (int l = 0; l < 5; ++l) {
-        const double d = (fine.faceCentroids().row(f).transpose() - centres[l]).squaredNorm();
-        if (d < best) best = d, parts[f] = l;
-      }
-    }
+    const std::vector<int> parts = bench::nearestCentroidParts(fine, 5, rng);
     fine.adjacency();  // built once, as the app has it when the mesh is open
     LabelGrowthResult r;
     const double grow = medianMs([&] { r = growLabel(fine, parts, 0, {}); });

@@ -101,9 +101,7 @@ int main(int argc, char** argv) {
   std::printf("%-10s %6s %12s %12s %12s %9s %9s\n", "class", "shapes", "origin %", "centroid %", "refined %", "matched",
               ">=95%");
   for (const fs::path& dir : classes) {
-    ShapeSetOptions so;
-    so.remapToVocabulary = false;
-    const ShapeSet set = loadShapeSet(dir, so);
+    const ShapeSet set = bench::loadLabelledClass(dir);
     bench::Tally cOrigin, cCentroid, cRefined, cMatched;
     for (const ShapeEntry& e : set.shapes) {
       if (!e.loaded || !e.labels) continue;

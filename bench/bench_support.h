@@ -6,10 +6,13 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
+#include <random>
 #include <unordered_map>
 #include <vector>
 
 #include "mesh/mesh.h"
+#include "mesh/shape_set.h"
 
 namespace partscope::bench {
 
@@ -50,6 +53,36 @@ inline std::vector<std::filesystem::path> classFolders(const std::filesystem::pa
     if (e.is_directory()) classes.push_back(e.path());
   std::sort(classes.begin(), classes.end());
   return classes;
+}
+
+// A class folder of a labelled dataset as it is: every shape with its own label file, names not mapped to a shared
+// vocabulary (each benchmark scores a shape against its own truth).
+inline ShapeSet loadLabelledClass(const std::filesystem::path& dir) {
+  ShapeSetOptions options;
+  options.remapToVocabulary = false;
+  return loadShapeSet(dir, options);
+}
+
+// Each face the part (0 .. parts - 1) of the nearest of `parts` face centroids drawn from rng (uniformly over the
+// faces, in order): a labelling with straight boundaries on any mesh (partscope-bench-cleanup, -growth).
+template <typename Rng>
+std::vector<int> nearestCentroidParts(const Mesh& mesh, int parts, Rng& rng) {
+  const int F = mesh.numFaces();
+  std::uniform_int_distribution<int> anyFace(0, F - 1);
+  std::vector<Eigen::Vector3d> centres;
+  for (int l = 0; l < parts; ++l) centres.push_back(mesh.faceCentroids().row(anyFace(rng)).transpose());
+  std::vector<int> labels(static_cast<std::size_t>(F));
+  for (int f = 0; f < F; ++f) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int l = 0; l < parts; ++l) {
+      const double d = (mesh.faceCentroids().row(f).transpose() - centres[static_cast<std::size_t>(l)]).squaredNorm();
+      if (d < best) {
+        best = d;
+        labels[static_cast<std::size_t>(f)] = l;
+      }
+    }
+  }
+  return labels;
 }
 
 // Midpoint subdivision: each edge gets one new vertex, each triangle becomes 4 (face order:

@@ -84,9 +84,7 @@ int main(int argc, char** argv) {
   int shapes = 0;
   std::printf("%-10s %6s %10s %10s %10s %10s\n", "class", "shapes", "k=1 %", "k=3 %", "k=6 %", "points %");
   for (const fs::path& dir : classes) {
-    ShapeSetOptions so;
-    so.remapToVocabulary = false;
-    const ShapeSet set = loadShapeSet(dir, so);
+    const ShapeSet set = bench::loadLabelledClass(dir);
     std::map<int, bench::Tally> classDirect;
     bench::Tally classPoints;
     for (const ShapeEntry& e : set.shapes) {
