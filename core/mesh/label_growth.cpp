@@ -29,14 +29,19 @@ void checkInput(const Mesh& mesh, const std::vector<int>& faceLabels, const Labe
 
 bool contains(const std::vector<int>& ids, int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
 
-// The shared kernel: labels flow from the faces with source[f] into the faces with target[f] (never the same
-// face), nearest first, within the margin of options. The queue orders by (distance, label with unlabelled last,
+// The shared kernel: labels flow from the faces whose label isSource into the faces whose label isTarget (never
+// both), nearest first, within the margin of options. The queue orders by (distance, label with unlabelled last,
 // face), so the result does not depend on the order faces are visited in.
-LabelGrowthResult propagate(const Mesh& mesh, const std::vector<int>& faceLabels, const std::vector<char>& source,
-                            const std::vector<char>& target, const LabelGrowthOptions& options,
-                            const RunControl& control) {
+template <typename IsSource, typename IsTarget>
+LabelGrowthResult propagate(const Mesh& mesh, const std::vector<int>& faceLabels, IsSource isSource, IsTarget isTarget,
+                            const LabelGrowthOptions& options, const RunControl& control) {
   control.throwIfCancelled();
   const int n = mesh.numFaces();
+  std::vector<char> source(static_cast<std::size_t>(n)), target(static_cast<std::size_t>(n));
+  for (std::size_t f = 0; f < source.size(); ++f) {
+    source[f] = isSource(faceLabels[f]);
+    target[f] = isTarget(faceLabels[f]);
+  }
   const FaceAdjacency& adj = mesh.adjacency();
   const auto& C = mesh.faceCentroids();
   const bool byDistance = options.distance > 0.0;
@@ -97,43 +102,31 @@ LabelGrowthResult growLabel(const Mesh& mesh, const std::vector<int>& faceLabels
                             const LabelGrowthOptions& options, const RunControl& control) {
   checkInput(mesh, faceLabels, options, "growLabel");
   if (label < 0) throw InvalidInput("growLabel: label id " + std::to_string(label) + " is not a label");
-  const std::size_t n = faceLabels.size();
-  std::vector<char> source(n, 0), target(n, 0);
-  if (!contains(options.noSourceLabels, label))
-    for (std::size_t f = 0; f < n; ++f) {
-      const int l = faceLabels[f];
-      source[f] = l == label;
-      target[f] = l != label && !contains(options.keepLabels, l) && (!options.unlabelledOnly || l == kUnlabelled);
-    }
-  return propagate(mesh, faceLabels, source, target, options, control);
+  const bool grows = !contains(options.noSourceLabels, label);
+  return propagate(
+      mesh, faceLabels, [&](int l) { return grows && l == label; },
+      [&](int l) {
+        return grows && l != label && !contains(options.keepLabels, l) && (!options.unlabelledOnly || l == kUnlabelled);
+      },
+      options, control);
 }
 
 LabelGrowthResult shrinkLabel(const Mesh& mesh, const std::vector<int>& faceLabels, int label,
                               const LabelGrowthOptions& options, const RunControl& control) {
   checkInput(mesh, faceLabels, options, "shrinkLabel");
   if (label < 0) throw InvalidInput("shrinkLabel: label id " + std::to_string(label) + " is not a label");
-  const std::size_t n = faceLabels.size();
-  std::vector<char> source(n, 0), target(n, 0);
-  if (!contains(options.keepLabels, label))
-    for (std::size_t f = 0; f < n; ++f) {
-      const int l = faceLabels[f];
-      target[f] = l == label;
-      source[f] = l != label && !contains(options.noSourceLabels, l);
-    }
-  return propagate(mesh, faceLabels, source, target, options, control);
+  const bool shrinks = !contains(options.keepLabels, label);
+  return propagate(
+      mesh, faceLabels, [&](int l) { return shrinks && l != label && !contains(options.noSourceLabels, l); },
+      [&](int l) { return shrinks && l == label; }, options, control);
 }
 
 LabelGrowthResult fillUnlabelled(const Mesh& mesh, const std::vector<int>& faceLabels,
                                  const LabelGrowthOptions& options, const RunControl& control) {
   checkInput(mesh, faceLabels, options, "fillUnlabelled");
-  const std::size_t n = faceLabels.size();
-  std::vector<char> source(n, 0), target(n, 0);
-  for (std::size_t f = 0; f < n; ++f) {
-    const int l = faceLabels[f];
-    target[f] = l == kUnlabelled;
-    source[f] = l != kUnlabelled && !contains(options.noSourceLabels, l);
-  }
-  return propagate(mesh, faceLabels, source, target, options, control);
+  return propagate(
+      mesh, faceLabels, [&](int l) { return l != kUnlabelled && !contains(options.noSourceLabels, l); },
+      [](int l) { return l == kUnlabelled; }, options, control);
 }
 
 FolderGrowthReport growLabelsInFolder(const std::filesystem::path& shapesDir, const std::filesystem::path& labelsDir,
