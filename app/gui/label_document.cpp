@@ -270,11 +270,16 @@ MirrorLabelReport LabelDocument::mirrorLabels(const MirrorPlane& plane) {
 LabelGrowthOptions LabelDocument::growthOptions(int rings) const {
   LabelGrowthOptions o;
   o.rings = rings;
-  for (int l = 0; l < m_labels.numLabels(); ++l) {
-    if (labelState(l) != 0) o.keepLabels.push_back(l);
-    if (labelState(l) & kHidden) o.noSourceLabels.push_back(l);
-  }
+  o.keepLabels = labelsWithState(kLocked | kHidden);
+  o.noSourceLabels = labelsWithState(kHidden);
   return o;
+}
+
+std::vector<int> LabelDocument::labelsWithState(unsigned char bits) const {
+  std::vector<int> out;
+  for (int l = 0; l < m_labels.numLabels(); ++l)
+    if (labelState(l) & bits) out.push_back(l);
+  return out;
 }
 
 int LabelDocument::growLabel(int label, int rings) {
@@ -339,10 +344,8 @@ SmallPieceResult LabelDocument::previewSmallPieces(double maxAreaFraction, bool 
   SmallPieceOptions o;
   o.maxAreaFraction = maxAreaFraction;
   o.fillHoles = fillHoles;
-  for (int l = 0; l < m_labels.numLabels(); ++l) {
-    if (labelState(l) != 0) o.keepLabels.push_back(l);
-    if (labelState(l) & kHidden) o.noTargetLabels.push_back(l);
-  }
+  o.keepLabels = labelsWithState(kLocked | kHidden);
+  o.noTargetLabels = labelsWithState(kHidden);
   return partscope::removeSmallPieces(*m_mesh, m_labels.faceLabels, o);
 }
 
@@ -354,10 +357,7 @@ SmallPieceResult LabelDocument::removeSmallPieces(double maxAreaFraction, bool f
 
 std::vector<LabelPiece> LabelDocument::smallPieces(double maxAreaFraction) const {
   if (!m_mesh) return {};
-  std::vector<int> hidden;
-  for (int l = 0; l < m_labels.numLabels(); ++l)
-    if (labelState(l) & kHidden) hidden.push_back(l);
-  return findSmallPieces(*m_mesh, m_labels.faceLabels, maxAreaFraction, hidden);
+  return findSmallPieces(*m_mesh, m_labels.faceLabels, maxAreaFraction, labelsWithState(kHidden));
 }
 
 void LabelDocument::beginStroke() { m_strokeId = m_nextStroke++; }

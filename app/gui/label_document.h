@@ -201,6 +201,8 @@ class LabelDocument : public QObject {
   int pushLabelChanges(const std::vector<int>& labels, const QString& text);
   // Grow, shrink and fill: locked and hidden labels kept, hidden ones given to no face; rings -1 = no limit.
   LabelGrowthOptions growthOptions(int rings) const;
+  // The label ids whose lock / hide state has any of `bits` (kLocked, kHidden), ascending.
+  std::vector<int> labelsWithState(unsigned char bits) const;
 
   std::shared_ptr<const Mesh> m_mesh;
   Labeling m_labels;
