@@ -83,10 +83,10 @@ int ToolController::mirrorLabelFor(int label) {
   if (!mirroring()) return -2;
   if (label < 0 || label >= m_doc->labeling().numLabels()) return label;  // kUnlabelled: the eraser
   const std::string& name = m_doc->labeling().names[static_cast<std::size_t>(label)];
-  const QString other = QString::fromStdString(mirroredLabelName(name));
-  if (other.toStdString() == name) return label;
-  const int id = m_doc->findLabel(other);
-  if (id < 0) return m_doc->addLabel(other);
+  const std::string other = mirroredLabelName(name);
+  if (other == name) return label;
+  const int id = m_doc->findLabel(QString::fromStdString(other));
+  if (id < 0) return m_doc->addLabel(QString::fromStdString(other));
   return m_doc->isLabelHidden(id) ? -2 : id;
 }
 
