@@ -90,6 +90,12 @@ inline Mesh gridMesh(int nx, int ny, double lengthX, double lengthY, std::string
 
 inline Mesh planeGrid(int n, double size = 1.0) { return gridMesh(n, n, size, size, "plane"); }
 
+// Labels cell (column i, row j) of gridMesh(n, ...): its faces 2c (lower right) and 2c + 1 (upper left), c = j n + i.
+inline void setGridCell(std::vector<int>& faceLabels, int n, int i, int j, int label) {
+  faceLabels[static_cast<std::size_t>(2 * (j * n + i))] = label;
+  faceLabels[static_cast<std::size_t>(2 * (j * n + i) + 1)] = label;
+}
+
 // UV sphere of radius r (closed, manifold).
 inline Mesh uvSphere(double r, int stacks = 24, int slices = 48) {
   const int n = 2 + (stacks - 1) * slices;

@@ -24,10 +24,7 @@ namespace {
 
 constexpr int kN = 10;
 // Cell (column i, row j) of test::planeGrid(kN, kN): faces 2c and 2c+1, c = j * kN + i.
-void setCell(std::vector<int>& labels, int i, int j, int label) {
-  labels[static_cast<std::size_t>(2 * (j * kN + i))] = label;
-  labels[static_cast<std::size_t>(2 * (j * kN + i) + 1)] = label;
-}
+void setCell(std::vector<int>& labels, int i, int j, int label) { test::setGridCell(labels, kN, i, j, label); }
 int cellLabel(const std::vector<int>& labels, int i, int j) {
   return labels[static_cast<std::size_t>(2 * (j * kN + i))];
 }

@@ -26,10 +26,7 @@ namespace {
 
 constexpr int kN = 10;
 // Cell (column i, row j) of test::planeGrid(kN, kN): faces 2c (lower right) and 2c+1 (upper left), c = j kN + i.
-void setCell(std::vector<int>& labels, int i, int j, int label) {
-  labels[static_cast<std::size_t>(2 * (j * kN + i))] = label;
-  labels[static_cast<std::size_t>(2 * (j * kN + i) + 1)] = label;
-}
+void setCell(std::vector<int>& labels, int i, int j, int label) { test::setGridCell(labels, kN, i, j, label); }
 // Columns [0, split) labelled `left`, the others `right`.
 std::vector<int> columns(int split, int left, int right) {
   std::vector<int> labels(2 * kN * kN);
