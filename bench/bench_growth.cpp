@@ -116,34 +116,23 @@ double medianMs(const std::function<void()>& run, int runs = 3) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fs::path data = fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb";
-  fs::path big = fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off";
+  bench::DatasetBenchArgs args{
+      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
   std::vector<int> ringsList;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--data")
-      data = argv[i + 1];
-    else if (a == "--big")
-      big = argv[i + 1];
-    else if (a == "--rings")
-      ringsList.push_back(std::max(1, std::atoi(argv[i + 1])));
-    else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 1;
-    }
-  }
+  const bool ok = bench::parseDatasetBenchArgs(argc, argv, args, [&](const std::string& name, const char* value) {
+    if (name != "--rings") return false;
+    ringsList.push_back(std::max(1, std::atoi(value)));
+    return true;
+  });
+  if (!ok) return 1;
   if (ringsList.empty()) ringsList = {3, 8};
-  const std::vector<fs::path> classes = bench::classFolders(data);
-  if (classes.empty()) {
-    std::fprintf(stderr, "no labelled data at %s\n", data.string().c_str());
-    return 1;
-  }
+  const fs::path& big = args.big;
   for (int rings : ringsList) {
     std::printf("band of %d rings around every part boundary erased; restored share of the erased area (%%)\n", rings);
     std::printf("%-10s %6s %9s %12s %12s %12s %10s\n", "class", "shapes", "erased %", "fill (ours)", "nearest xyz",
                 "small pcs", "fill ms");
     bench::Tally fill, space, pieces, erasedAll;
-    for (const fs::path& dir : classes) {
+    for (const fs::path& dir : args.classes) {
       const ShapeSet set = bench::loadLabelledClass(dir);
       bench::Tally cFill, cSpace, cPieces, cErased;
       for (const ShapeEntry& e : set.shapes) {

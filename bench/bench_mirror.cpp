@@ -76,31 +76,17 @@ MirrorPlane bestOriginPlane(const Mesh& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fs::path data = fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb";
-  fs::path big = fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--data")
-      data = argv[i + 1];
-    else if (a == "--big")
-      big = argv[i + 1];
-    else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 1;
-    }
-  }
-  const std::vector<fs::path> classes = bench::classFolders(data);
-  if (classes.empty()) {
-    std::fprintf(stderr, "no labelled data at %s\n", data.string().c_str());
-    return 1;
-  }
+  bench::DatasetBenchArgs args{
+      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
+  if (!bench::parseDatasetBenchArgs(argc, argv, args)) return 1;
+  const fs::path& big = args.big;
 
   bench::Tally origin, centroid, refined, matched;
   double planeSeconds = 0.0, mirrorSeconds = 0.0;
   int shapes = 0;
   std::printf("%-10s %6s %12s %12s %12s %9s %9s\n", "class", "shapes", "origin %", "centroid %", "refined %", "matched",
               ">=95%");
-  for (const fs::path& dir : classes) {
+  for (const fs::path& dir : args.classes) {
     const ShapeSet set = bench::loadLabelledClass(dir);
     bench::Tally cOrigin, cCentroid, cRefined, cMatched;
     for (const ShapeEntry& e : set.shapes) {

@@ -5,9 +5,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <random>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -53,6 +56,36 @@ inline std::vector<std::filesystem::path> classFolders(const std::filesystem::pa
     if (e.is_directory()) classes.push_back(e.path());
   std::sort(classes.begin(), classes.end());
   return classes;
+}
+
+// The command line of the benchmarks over a labelled dataset (partscope-bench-growth, -mirror, -transfer): "--data
+// DIR" (the dataset: class folders of labelled shapes), "--big MESH" (the large mesh timed at the end) and the
+// benchmark's own "--NAME VALUE" options, given to `other`, which returns false for a name it does not take. Sets
+// classes to the class folders of data. Prints the problem and returns false for an unknown option or a dataset
+// without class folders.
+struct DatasetBenchArgs {
+  std::filesystem::path data, big;
+  std::vector<std::filesystem::path> classes;
+};
+inline bool parseDatasetBenchArgs(int argc, char** argv, DatasetBenchArgs& args,
+                                  const std::function<bool(const std::string&, const char*)>& other = {}) {
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--data") {
+      args.data = argv[i + 1];
+    } else if (a == "--big") {
+      args.big = argv[i + 1];
+    } else if (!other || !other(a, argv[i + 1])) {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return false;
+    }
+  }
+  args.classes = classFolders(args.data);
+  if (args.classes.empty()) {
+    std::fprintf(stderr, "no labelled data at %s\n", args.data.string().c_str());
+    return false;
+  }
+  return true;
 }
 
 // A class folder of a labelled dataset as it is: every shape with its own label file, names not mapped to a shared

@@ -51,27 +51,16 @@ double kept(const Mesh& m, const Labeling& labels, const Labeling& truth) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  fs::path data = fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb";
+  bench::DatasetBenchArgs args{
+      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
   double ratio = 0.25;
-  fs::path big = fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--data")
-      data = argv[i + 1];
-    else if (a == "--ratio")
-      ratio = std::atof(argv[i + 1]);
-    else if (a == "--big")
-      big = argv[i + 1];
-    else {
-      std::fprintf(stderr, "unknown option %s\n", a.c_str());
-      return 1;
-    }
-  }
-  const std::vector<fs::path> classes = bench::classFolders(data);
-  if (classes.empty()) {
-    std::fprintf(stderr, "no labelled data at %s\n", data.string().c_str());
-    return 1;
-  }
+  const bool ok = bench::parseDatasetBenchArgs(argc, argv, args, [&](const std::string& name, const char* value) {
+    if (name != "--ratio") return false;
+    ratio = std::atof(value);
+    return true;
+  });
+  if (!ok) return 1;
+  const fs::path& big = args.big;
 
   const int sides[] = {1, 3, 6};
   std::map<int, bench::Tally> direct;
@@ -83,7 +72,7 @@ int main(int argc, char** argv) {
   int farShapes = 0;
   int shapes = 0;
   std::printf("%-10s %6s %10s %10s %10s %10s\n", "class", "shapes", "k=1 %", "k=3 %", "k=6 %", "points %");
-  for (const fs::path& dir : classes) {
+  for (const fs::path& dir : args.classes) {
     const ShapeSet set = bench::loadLabelledClass(dir);
     std::map<int, bench::Tally> classDirect;
     bench::Tally classPoints;
