@@ -59,3 +59,5 @@ set_target_properties(test_mirror PROPERTIES AUTOMOC ON)
 partscope_add_test(test_label_transfer SOURCES test_label_transfer.cpp LIBS TBB::tbb LABELS core geometry)
 set_target_properties(test_label_transfer PROPERTIES AUTOMOC ON)
 target_include_directories(test_label_transfer PRIVATE ${CMAKE_SOURCE_DIR}/bench)  # subdivideMidpoints
+partscope_add_test(test_label_consensus SOURCES test_label_consensus.cpp LABELS core)
+set_target_properties(test_label_consensus PROPERTIES AUTOMOC ON)

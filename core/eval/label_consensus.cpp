@@ -1,0 +1,452 @@
+#include "eval/label_consensus.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <limits>
+
+#include "eval/labeling_accuracy.h"
+#include "mesh/label_growth.h"
+#include "mesh/shape_set.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace partscope {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The names a label gets when its file has none (.seg: "0", "1", ...) or a co-segmentation gives it ("part0").
+bool isPlaceholderName(const std::string& name) {
+  std::string_view digits(name);
+  if (digits.starts_with("part")) digits.remove_prefix(4);
+  if (digits.starts_with('-')) digits.remove_prefix(1);
+  return !digits.empty() &&
+         std::all_of(digits.begin(), digits.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+}
+
+std::string shapeName(const std::vector<ConsensusInput>& shapes, std::size_t i) {
+  const std::string& n = shapes[i].mesh ? shapes[i].mesh->name() : std::string();
+  return "shape " + std::to_string(i) + (n.empty() ? std::string() : " (" + n + ")");
+}
+
+// Everything the vote needs, in each source's label ids merged by name over the set.
+struct Sources {
+  int count = 0;
+  std::vector<std::vector<std::string>> names;  // per source
+  std::vector<std::vector<Rgb>> colours;
+  std::vector<std::vector<std::vector<int>>> faces;  // [shape][source]: per face its source label (empty: none)
+  std::vector<std::vector<double>> usedArea;         // [source][label]: area weight over the set (> 0 = used)
+};
+
+Sources gatherSources(const std::vector<ConsensusInput>& shapes, const std::vector<Eigen::VectorXd>& weights) {
+  Sources s;
+  s.count = static_cast<int>(shapes.front().labelings.size());
+  s.names.resize(static_cast<std::size_t>(s.count));
+  s.colours.resize(static_cast<std::size_t>(s.count));
+  s.usedArea.resize(static_cast<std::size_t>(s.count));
+  s.faces.resize(shapes.size());
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    s.faces[i].resize(static_cast<std::size_t>(s.count));
+    for (int src = 0; src < s.count; ++src) {
+      const Labeling* l = shapes[i].labelings[static_cast<std::size_t>(src)];
+      if (!l) continue;
+      auto& names = s.names[static_cast<std::size_t>(src)];
+      std::vector<int> toSource(static_cast<std::size_t>(l->numLabels()));
+      for (int k = 0; k < l->numLabels(); ++k) {
+        const std::string& name = l->names[static_cast<std::size_t>(k)];
+        auto it = std::find(names.begin(), names.end(), name);
+        if (it == names.end()) {
+          names.push_back(name);
+          s.colours[static_cast<std::size_t>(src)].push_back(l->colours[static_cast<std::size_t>(k)]);
+          s.usedArea[static_cast<std::size_t>(src)].push_back(0.0);
+          it = names.end() - 1;
+        }
+        toSource[static_cast<std::size_t>(k)] = static_cast<int>(it - names.begin());
+      }
+      std::vector<int>& out = s.faces[i][static_cast<std::size_t>(src)];
+      out.resize(l->faceLabels.size());
+      for (std::size_t f = 0; f < out.size(); ++f) {
+        const int k = l->faceLabels[f];
+        out[f] = k < 0 ? kUnlabelled : toSource[static_cast<std::size_t>(k)];
+        if (out[f] >= 0)
+          s.usedArea[static_cast<std::size_t>(src)][static_cast<std::size_t>(out[f])] +=
+              weights[i][static_cast<Eigen::Index>(f)];
+      }
+    }
+  }
+  return s;
+}
+
+bool namesCarryMeaning(const Sources& s) {
+  const auto& first = s.names.front();
+  if (std::all_of(first.begin(), first.end(), isPlaceholderName)) return false;
+  for (int src = 1; src < s.count; ++src)
+    for (std::size_t k = 0; k < s.names[static_cast<std::size_t>(src)].size(); ++k)
+      if (s.usedArea[static_cast<std::size_t>(src)][k] > 0.0 &&
+          std::find(first.begin(), first.end(), s.names[static_cast<std::size_t>(src)][k]) == first.end())
+        return false;
+  return true;
+}
+
+// The one-to-one matching of a source's labels (rows) to consensus labels (columns) that maximises the matched
+// overlap; a pair without common area stays unmatched.
+std::vector<int> bestMatch(const Eigen::MatrixXd& overlap) {
+  std::vector<int> map(static_cast<std::size_t>(overlap.rows()), -1);
+  if (overlap.rows() == 0 || overlap.cols() == 0) return map;
+  const AssignmentResult a = hungarianMaximize(overlap);
+  for (Eigen::Index r = 0; r < overlap.rows(); ++r) {
+    const int c = a.rowToColumn[static_cast<std::size_t>(r)];
+    if (c >= 0 && overlap(r, c) > 0.0) map[static_cast<std::size_t>(r)] = c;
+  }
+  return map;
+}
+
+std::string uniqueName(const std::vector<std::string>& names, const std::string& wanted) {
+  std::string name = wanted;
+  for (int k = 2; std::find(names.begin(), names.end(), name) != names.end(); ++k)
+    name = wanted + " " + std::to_string(k);
+  return name;
+}
+
+}  // namespace
+
+LabelConsensusResult computeLabelConsensus(const std::vector<ConsensusInput>& shapes,
+                                           const LabelConsensusOptions& options, const RunControl& control) {
+  if (shapes.empty()) throw InvalidInput("label consensus: no shape");
+  const std::size_t numSources = shapes.front().labelings.size();
+  if (numSources < 2) throw InvalidInput("label consensus: at least two labelings are needed");
+  if (options.minVotes < 0 || options.minVotes > static_cast<int>(numSources))
+    throw InvalidInput("label consensus: the votes a label needs must be 0 (a majority) or 1 to " +
+                       std::to_string(numSources) + " (the labelings given)");
+  std::vector<Eigen::VectorXd> weights(shapes.size());  // per face: area / shape area
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const ConsensusInput& in = shapes[i];
+    if (!in.mesh) throw InvalidInput("label consensus: " + shapeName(shapes, i) + " has no mesh");
+    if (in.labelings.size() != numSources)
+      throw InvalidInput("label consensus: " + shapeName(shapes, i) + " has " + std::to_string(in.labelings.size()) +
+                         " labelings, the first shape " + std::to_string(numSources));
+    for (std::size_t s = 0; s < numSources; ++s) {
+      if (!in.labelings[s]) continue;
+      try {
+        validateLabeling(*in.labelings[s], *in.mesh);
+      } catch (const InvalidInput& e) {
+        throw InvalidInput("label consensus: " + shapeName(shapes, i) + ", labeling " + std::to_string(s + 1) + ": " +
+                           e.what());
+      }
+    }
+    const double total = in.mesh->faceAreas().sum();
+    weights[i] =
+        total > 0.0 ? Eigen::VectorXd(in.mesh->faceAreas() / total) : Eigen::VectorXd::Zero(in.mesh->numFaces());
+  }
+  const Sources src = gatherSources(shapes, weights);
+  const int S = src.count;
+
+  LabelConsensusResult r;
+  r.matchingUsed = options.matching;
+  if (r.matchingUsed == LabelMatching::Auto)
+    r.matchingUsed = namesCarryMeaning(src) ? LabelMatching::ByName : LabelMatching::Best;
+  r.sourceLabels = src.names;
+  r.sourceToConsensus.resize(static_cast<std::size_t>(S));
+
+  // The vote per shape and face (-1 none) for the matching, with the shape's votes and disputed faces.
+  std::vector<std::vector<int>> vote(shapes.size());
+  auto runVote = [&](const RunControl& progress) {
+    const int K = static_cast<int>(r.names.size());
+    for (std::size_t i = 0; i < shapes.size(); ++i) {
+      progress.checkpoint(i, shapes.size(), "consensus");
+      const int nf = shapes[i].mesh->numFaces();
+      int present = 0;
+      for (int s = 0; s < S; ++s) present += shapes[i].labelings[static_cast<std::size_t>(s)] != nullptr;
+      const int need = options.minVotes > 0 ? options.minVotes : present / 2 + 1;
+      vote[i].assign(static_cast<std::size_t>(nf), kUnlabelled);
+      ConsensusShape& out = r.shapes[i];
+      out.sources = present;
+      out.votes.assign(static_cast<std::size_t>(nf), 0);
+      out.disputed.assign(static_cast<std::size_t>(nf), 0);
+      std::vector<int> count(static_cast<std::size_t>(K + 1)), first(static_cast<std::size_t>(K + 1));
+      for (int f = 0; f < nf; ++f) {
+        std::fill(count.begin(), count.end(), 0);
+        std::fill(first.begin(), first.end(), S);
+        for (int s = 0; s < S; ++s) {
+          const auto& labels = src.faces[i][static_cast<std::size_t>(s)];
+          if (labels.empty()) continue;
+          const int l = labels[static_cast<std::size_t>(f)];
+          const int c = l < 0 ? -1 : r.sourceToConsensus[static_cast<std::size_t>(s)][static_cast<std::size_t>(l)];
+          const std::size_t slot = c < 0 ? static_cast<std::size_t>(K) : static_cast<std::size_t>(c);
+          ++count[slot];
+          first[slot] = std::min(first[slot], s);
+        }
+        std::size_t best = 0;
+        for (std::size_t c = 1; c < count.size(); ++c)
+          if (count[c] > count[best] || (count[c] == count[best] && first[c] < first[best])) best = c;
+        const bool agreed = count[best] >= need && present > 0;
+        if (agreed && best < static_cast<std::size_t>(K)) vote[i][static_cast<std::size_t>(f)] = static_cast<int>(best);
+        out.votes[static_cast<std::size_t>(f)] = count[best];
+        const double w = weights[i][f];
+        if (!agreed && present > 0) {
+          out.disputed[static_cast<std::size_t>(f)] = 1;
+          ++out.disputedFaces;
+          out.disputedArea += w;
+        }
+        if (present > 0 && count[best] == present) out.unanimousArea += w;
+      }
+    }
+  };
+
+  if (r.matchingUsed == LabelMatching::ByName) {
+    for (int s = 0; s < S; ++s)
+      for (std::size_t k = 0; k < src.names[static_cast<std::size_t>(s)].size(); ++k) {
+        const std::string& name = src.names[static_cast<std::size_t>(s)][k];
+        auto it = std::find(r.names.begin(), r.names.end(), name);
+        if (it == r.names.end()) {
+          r.names.push_back(name);
+          r.colours.push_back(src.colours[static_cast<std::size_t>(s)][k]);
+          it = r.names.end() - 1;
+        }
+        r.sourceToConsensus[static_cast<std::size_t>(s)].push_back(static_cast<int>(it - r.names.begin()));
+      }
+  } else {
+    // Each source against the first source's labels and the labels earlier sources added. A consensus
+    // label is defined by the faces of one source's label, so the overlap of source s's label a with consensus
+    // label k is the weight of the faces where s gives a and k's source gives k's label.
+    std::vector<std::pair<int, int>> definedBy;  // per consensus label: (source, its label)
+    for (std::size_t k = 0; k < src.names.front().size(); ++k) {
+      r.names.push_back(src.names.front()[k]);
+      r.colours.push_back(src.colours.front()[k]);
+      definedBy.emplace_back(0, static_cast<int>(k));
+      r.sourceToConsensus.front().push_back(static_cast<int>(k));
+    }
+    for (int s = 1; s < S; ++s) {
+      const auto& names = src.names[static_cast<std::size_t>(s)];
+      std::vector<std::vector<int>> consensusOf(static_cast<std::size_t>(S));  // [source][label] -> consensus id
+      for (std::size_t k = 0; k < definedBy.size(); ++k) {
+        auto& v = consensusOf[static_cast<std::size_t>(definedBy[k].first)];
+        v.resize(src.names[static_cast<std::size_t>(definedBy[k].first)].size(), -1);
+        v[static_cast<std::size_t>(definedBy[k].second)] = static_cast<int>(k);
+      }
+      Eigen::MatrixXd overlap =
+          Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(names.size()), static_cast<Eigen::Index>(definedBy.size()));
+      for (std::size_t i = 0; i < shapes.size(); ++i) {
+        const auto& mine = src.faces[i][static_cast<std::size_t>(s)];
+        if (mine.empty()) continue;
+        for (int d = 0; d < s; ++d) {
+          const auto& theirs = src.faces[i][static_cast<std::size_t>(d)];
+          const auto& ids = consensusOf[static_cast<std::size_t>(d)];
+          if (theirs.empty() || ids.empty()) continue;
+          for (std::size_t f = 0; f < mine.size(); ++f) {
+            const int a = mine[f], b = theirs[f];
+            if (a < 0 || b < 0 || ids[static_cast<std::size_t>(b)] < 0) continue;
+            overlap(a, ids[static_cast<std::size_t>(b)]) += weights[i][static_cast<Eigen::Index>(f)];
+          }
+        }
+      }
+      std::vector<int> map = bestMatch(overlap);
+      for (std::size_t a = 0; a < names.size(); ++a) {
+        if (map[a] >= 0 || !(src.usedArea[static_cast<std::size_t>(s)][a] > 0.0)) continue;
+        map[a] = static_cast<int>(r.names.size());
+        r.names.push_back(uniqueName(r.names, names[a]));
+        r.colours.push_back(defaultLabelColour(static_cast<int>(r.names.size()) - 1));
+        definedBy.emplace_back(s, static_cast<int>(a));
+      }
+      r.sourceToConsensus[static_cast<std::size_t>(s)] = std::move(map);
+    }
+  }
+
+  r.shapes.assign(shapes.size(), ConsensusShape{});
+  runVote(control.sub(0.5, 1.0));
+
+  // Keep the labels some face has; the ids shift down in order.
+  std::vector<char> used(r.names.size(), 0);
+  for (const auto& v : vote)
+    for (int l : v)
+      if (l >= 0) used[static_cast<std::size_t>(l)] = 1;
+  std::vector<int> renumber(r.names.size(), -1);
+  std::vector<std::string> names;
+  std::vector<Rgb> colours;
+  for (std::size_t k = 0; k < r.names.size(); ++k)
+    if (used[k]) {
+      renumber[k] = static_cast<int>(names.size());
+      names.push_back(r.names[k]);
+      colours.push_back(r.colours[k]);
+    }
+  r.names = std::move(names);
+  r.colours = std::move(colours);
+  for (auto& map : r.sourceToConsensus)
+    for (int& c : map)
+      if (c >= 0) c = renumber[static_cast<std::size_t>(c)];
+  const int K = static_cast<int>(r.names.size());
+
+  // Agreement, kappa (categories: the K labels and none), and the labelings.
+  std::vector<double> sumAgreement(static_cast<std::size_t>(S), 0.0);
+  std::vector<int> shapesOf(static_cast<std::size_t>(S), 0);
+  std::vector<double> setShare(static_cast<std::size_t>(K + 1), 0.0);
+  double setObserved = 0.0;
+  int kappaShapes = 0;
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    ConsensusShape& out = r.shapes[i];
+    const int nf = shapes[i].mesh->numFaces();
+    for (int& l : vote[i])
+      if (l >= 0) l = renumber[static_cast<std::size_t>(l)];
+    double labelledArea = 0.0;
+    std::vector<double> agreeing(static_cast<std::size_t>(S), 0.0);
+    std::vector<double> share(static_cast<std::size_t>(K + 1), 0.0);
+    double observed = 0.0, weight = 0.0;
+    std::vector<int> count(static_cast<std::size_t>(K + 1));
+    const int n = out.sources;
+    for (int f = 0; f < nf; ++f) {
+      const double w = weights[i][f];
+      const int c = vote[i][static_cast<std::size_t>(f)];
+      if (c >= 0) labelledArea += w;
+      std::fill(count.begin(), count.end(), 0);
+      for (int s = 0; s < S; ++s) {
+        const auto& labels = src.faces[i][static_cast<std::size_t>(s)];
+        if (labels.empty()) continue;
+        const int l = labels[static_cast<std::size_t>(f)];
+        const int m = l < 0 ? -1 : r.sourceToConsensus[static_cast<std::size_t>(s)][static_cast<std::size_t>(l)];
+        if (c >= 0 && m == c) agreeing[static_cast<std::size_t>(s)] += w;
+        ++count[m < 0 ? static_cast<std::size_t>(K) : static_cast<std::size_t>(m)];
+      }
+      if (n < 2) continue;
+      double pairs = 0.0;
+      for (std::size_t j = 0; j < count.size(); ++j) {
+        pairs += static_cast<double>(count[j]) * (count[j] - 1);
+        share[j] += w * count[j] / n;
+      }
+      observed += w * pairs / (static_cast<double>(n) * (n - 1));
+      weight += w;
+    }
+    out.sourceAgreement.assign(static_cast<std::size_t>(S), -1.0);
+    for (int s = 0; s < S; ++s) {
+      if (src.faces[i][static_cast<std::size_t>(s)].empty()) continue;
+      const double a = labelledArea > 0.0 ? agreeing[static_cast<std::size_t>(s)] / labelledArea : 0.0;
+      out.sourceAgreement[static_cast<std::size_t>(s)] = a;
+      sumAgreement[static_cast<std::size_t>(s)] += a;
+      ++shapesOf[static_cast<std::size_t>(s)];
+    }
+    out.kappa = kNaN;
+    if (weight > 0.0) {
+      double expected = 0.0;
+      for (std::size_t j = 0; j < share.size(); ++j) expected += (share[j] / weight) * (share[j] / weight);
+      if (expected < 1.0 - 1e-12) out.kappa = (observed / weight - expected) / (1.0 - expected);
+      for (std::size_t j = 0; j < share.size(); ++j) setShare[j] += share[j] / weight;
+      setObserved += observed / weight;
+      ++kappaShapes;
+    }
+
+    out.labels.names = r.names;
+    out.labels.colours = r.colours;
+    out.labels.faceLabels = vote[i];
+    if (options.fillDisputed && out.disputedFaces > 0) {
+      // Disputed faces are the only targets: faces the vote leaves unlabelled take a label (K) that gives nothing.
+      std::vector<int> seeds = vote[i];
+      for (int f = 0; f < nf; ++f)
+        if (seeds[static_cast<std::size_t>(f)] < 0 && !out.disputed[static_cast<std::size_t>(f)])
+          seeds[static_cast<std::size_t>(f)] = K;
+      LabelGrowthOptions fill;
+      fill.rings = -1;
+      fill.noSourceLabels = {K};
+      std::vector<int> filled = fillUnlabelled(*shapes[i].mesh, seeds, fill).labels;
+      for (int f = 0; f < nf; ++f) {
+        int& l = filled[static_cast<std::size_t>(f)];
+        if (l == K) l = kUnlabelled;
+        if (out.disputed[static_cast<std::size_t>(f)] && l >= 0) ++out.filledFaces;
+      }
+      out.labels.faceLabels = std::move(filled);
+    }
+  }
+  r.sourceAgreement.assign(static_cast<std::size_t>(S), 0.0);
+  for (int s = 0; s < S; ++s)
+    if (shapesOf[static_cast<std::size_t>(s)] > 0)
+      r.sourceAgreement[static_cast<std::size_t>(s)] =
+          sumAgreement[static_cast<std::size_t>(s)] / shapesOf[static_cast<std::size_t>(s)];
+  r.kappa = kNaN;
+  if (kappaShapes > 0) {
+    double expected = 0.0;
+    for (double p : setShare) expected += (p / kappaShapes) * (p / kappaShapes);
+    if (expected < 1.0 - 1e-12) r.kappa = (setObserved / kappaShapes - expected) / (1.0 - expected);
+  }
+  control.checkpoint(1, 1, "consensus");
+  return r;
+}
+
+FolderConsensusReport consensusOfFolders(const fs::path& shapesDir, const std::vector<fs::path>& sourceDirs,
+                                         const fs::path& outDir, const LabelConsensusOptions& options,
+                                         const RunControl& control) {
+  const std::string what = "consensus-labels";
+  if (sourceDirs.size() < 2) throw InvalidInput(what + ": at least two folders of labelings are needed");
+  for (const fs::path& dir : sourceDirs) requireOutputOutsideInputs(shapesDir, dir, outDir, what);
+  ShapeSetOptions load;
+  load.loadLabels = false;
+  const ShapeSet set = loadShapeSet(shapesDir, load, control.sub(0.0, 0.3));
+
+  FolderConsensusReport report;
+  std::vector<std::vector<Labeling>> labelings;  // per usable shape, its sources' labelings
+  std::vector<std::vector<char>> present;
+  std::vector<std::size_t> entries;
+  for (std::size_t i = 0; i < set.shapes.size(); ++i) {
+    const ShapeEntry& e = set.shapes[i];
+    control.checkpoint(i, set.shapes.size(), "reading labelings");
+    if (!e.loaded) {
+      report.skipped.emplace_back(e.name, e.error);
+      continue;
+    }
+    std::vector<Labeling> mine(sourceDirs.size());
+    std::vector<char> has(sourceDirs.size(), 0);
+    int count = 0;
+    for (std::size_t s = 0; s < sourceDirs.size(); ++s) {
+      const auto file = sameFile(sourceDirs[s], shapesDir) ? findLabelFile(e.meshPath)
+                                                           : findLabelFile(sourceDirs[s] / e.meshPath.filename());
+      if (!file) continue;
+      try {
+        mine[s] = readLabels(*file, e.mesh);
+        has[s] = 1;
+        ++count;
+      } catch (const Error& err) {
+        report.problems.emplace_back(e.name, file->string() + ": " + err.what());
+      }
+    }
+    if (count < 2) {
+      report.skipped.emplace_back(
+          e.name, count == 0 ? "no labeling in any of the folders"
+                             : "a labeling in only one of the " + std::to_string(sourceDirs.size()) + " folders");
+      continue;
+    }
+    labelings.push_back(std::move(mine));
+    present.push_back(std::move(has));
+    entries.push_back(i);
+  }
+  if (entries.empty()) throw InvalidInput(what + ": no mesh of " + shapesDir.string() + " has two labelings");
+  std::vector<ConsensusInput> input(entries.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    input[k].mesh = &set.shapes[entries[k]].mesh;
+    for (std::size_t s = 0; s < sourceDirs.size(); ++s)
+      input[k].labelings.push_back(present[k][s] ? &labelings[k][s] : nullptr);
+  }
+  const LabelConsensusResult c = computeLabelConsensus(input, options, control.sub(0.3, 0.9));
+  createOutputFolder(outDir);
+  const RunControl writing = control.sub(0.9, 1.0);
+  report.matchingUsed = c.matchingUsed;
+  report.names = c.names;
+  report.sourceAgreement = c.sourceAgreement;
+  report.kappa = c.kappa;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    writing.checkpoint(k, entries.size(), "writing");
+    const ShapeEntry& e = set.shapes[entries[k]];
+    const ConsensusShape& sh = c.shapes[k];
+    ConsensusShapeReport line;
+    line.name = e.name;
+    line.out = outDir / (e.name + ".json");
+    writeLabels(line.out, e.mesh, sh.labels);
+    line.sources = sh.sources;
+    line.disputedArea = sh.disputedArea;
+    line.unanimousArea = sh.unanimousArea;
+    line.kappa = sh.kappa;
+    line.sourceAgreement = sh.sourceAgreement;
+    report.shapes.push_back(std::move(line));
+  }
+  return report;
+}
+
+}  // namespace partscope
