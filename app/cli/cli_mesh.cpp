@@ -1,5 +1,5 @@
 // partscope-cli info / convert / export / compare / clean-labels / rename-labels / transfer-labels / symmetry /
-// mirror-labels / grow-label / eval labels.
+// mirror-labels / grow-label / consensus-labels / eval labels.
 #include <nlohmann/json.hpp>
 #include <algorithm>
 #include <cmath>
@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "eval/label_comparison.h"
+#include "eval/label_consensus.h"
 #include "eval/result_folder.h"
 #include "eval/labeling_accuracy.h"
 #include "geometry/label_transfer.h"
@@ -1301,6 +1302,153 @@ int runImportPartNet(const Args& args) {
   return 0;
 }
 
+// consensus-labels: the per-face majority of several labelings of one mesh, or of the label files of several
+// folders for the meshes of one (eval/label_consensus.h), with their agreement.
+LabelConsensusOptions consensusOptions(const Args& args) {
+  LabelConsensusOptions o;
+  o.matching = choice<LabelMatching>(
+      args, "match", "auto",
+      {{"auto", LabelMatching::Auto}, {"names", LabelMatching::ByName}, {"best", LabelMatching::Best}});
+  o.minVotes = args.int32Value("min-votes", 0);
+  if (o.minVotes < 0 || (args.value("min-votes") && o.minVotes == 0))
+    throw UsageError("--min-votes K must be >= 1 (without it: a strict majority)");
+  o.fillDisputed = args.flag("fill-disputed");
+  return o;
+}
+
+const char* matchingName(LabelMatching m) { return m == LabelMatching::ByName ? "names" : "best"; }
+nlohmann::json kappaJson(double kappa) { return std::isnan(kappa) ? nlohmann::json() : nlohmann::json(kappa); }
+std::string kappaText(double kappa) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", kappa);
+  return std::isnan(kappa) ? std::string("undefined (one category)") : std::string(text);
+}
+
+int runConsensusFolder(const Args& args, const fs::path& shapesDir, const std::string& out) {
+  if (args.value("disputed-out")) throw UsageError("--disputed-out goes with one mesh, not a folder");
+  std::vector<fs::path> sources;
+  for (std::size_t k = 1; k < args.positional().size(); ++k) sources.emplace_back(args.positional()[k]);
+  if (sources.size() < 2) throw UsageError("consensus-labels DIR takes two or more folders of label files");
+  for (const fs::path& s : sources) rejectOutIsResultDir(out, s, "consensus");
+  const FolderConsensusReport r = consensusOfFolders(shapesDir, sources, out, consensusOptions(args));
+  printSkipped(r.skipped);
+  for (const auto& [name, why] : r.problems) std::fprintf(stderr, "%s: not used: %s\n", name.c_str(), why.c_str());
+  if (args.flag("json")) {
+    nlohmann::json j{{"folder", shapesDir.string()},
+                     {"out", out},
+                     {"matching", matchingName(r.matchingUsed)},
+                     {"labels", r.names},
+                     {"kappa", kappaJson(r.kappa)}};
+    j["sources"] = nlohmann::json::array();
+    for (std::size_t s = 0; s < sources.size(); ++s)
+      j["sources"].push_back({{"folder", sources[s].string()}, {"agreement", 100.0 * r.sourceAgreement[s]}});
+    j["shapes"] = nlohmann::json::array();
+    for (const ConsensusShapeReport& sh : r.shapes) {
+      nlohmann::json agreement = nlohmann::json::array();
+      for (double a : sh.sourceAgreement) agreement.push_back(a < 0.0 ? nlohmann::json() : nlohmann::json(100.0 * a));
+      j["shapes"].push_back({{"name", sh.name},
+                             {"out", sh.out.string()},
+                             {"labelings", sh.sources},
+                             {"disputed_area_percent", 100.0 * sh.disputedArea},
+                             {"unanimous_area_percent", 100.0 * sh.unanimousArea},
+                             {"kappa", kappaJson(sh.kappa)},
+                             {"agreement", agreement}});
+    }
+    j["skipped"] = nlohmann::json::array();
+    for (const auto& [name, why] : r.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
+    j["not_used"] = nlohmann::json::array();
+    for (const auto& [name, why] : r.problems) j["not_used"].push_back({{"name", name}, {"why", why}});
+    printJson(j.dump(2));
+    return 0;
+  }
+  for (const ConsensusShapeReport& sh : r.shapes)
+    std::printf("%s: %d labelings, %.2f%% of the area unanimous, %.2f%% disputed, kappa %s\n", sh.name.c_str(),
+                sh.sources, 100.0 * sh.unanimousArea, 100.0 * sh.disputedArea, kappaText(sh.kappa).c_str());
+  std::printf("agreement with the consensus (eq. 4.12, mean over the shapes each labels):\n");
+  for (std::size_t s = 0; s < sources.size(); ++s)
+    std::printf("  %s: %.2f%%\n", sources[s].string().c_str(), 100.0 * r.sourceAgreement[s]);
+  std::printf("wrote %zu label files to %s (labels matched by %s; Fleiss' kappa over the set %s)\n", r.shapes.size(),
+              out.c_str(), r.matchingUsed == LabelMatching::ByName ? "name" : "overlap", kappaText(r.kappa).c_str());
+  return 0;
+}
+
+int runConsensusLabels(const Args& args) {
+  args.rejectUnknown({"out", "match", "min-votes", "fill-disputed", "disputed-out", "json"});
+  const fs::path first = args.positional(0, "MESH or DIR");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out is required (FILE for one mesh, OUTDIR for a folder; the inputs stay)");
+  std::error_code ec;
+  if (fs::is_directory(first, ec)) return runConsensusFolder(args, first, *out);
+  std::vector<std::string> files(args.positional().begin() + 1, args.positional().end());
+  if (files.size() < 2) throw UsageError("consensus-labels MESH takes two or more label files");
+  std::vector<std::string> inputs = files;
+  inputs.push_back(first.string());
+  rejectOutputOverInputs("--out", *out, inputs);
+  const auto disputedOut = args.value("disputed-out");
+  if (disputedOut) {
+    rejectOutputOverInputs("--disputed-out", *disputedOut, inputs);
+    if (sameFile(*disputedOut, *out)) throw UsageError("--disputed-out and --out are the same file");
+  }
+  const LabelConsensusOptions o = consensusOptions(args);
+  const Mesh mesh = readMesh(first);
+  std::vector<Labeling> labelings;
+  for (const std::string& f : files) labelings.push_back(readLabels(f, mesh));
+  ConsensusInput in{&mesh, {}};
+  for (const Labeling& l : labelings) in.labelings.push_back(&l);
+  const LabelConsensusResult r = computeLabelConsensus({in}, o);
+  const ConsensusShape& sh = r.shapes[0];
+  writeLabels(*out, mesh, sh.labels);
+  if (disputedOut) {
+    // A labeling anyone can open: "agreed" / "disputed", unlabelled where the vote leaves a face unlabelled.
+    Labeling d = Labeling::unlabelled(mesh.numFaces());
+    const int agreed = d.labelId("agreed"), disputed = d.labelId("disputed");
+    d.colours[static_cast<std::size_t>(agreed)] = Rgb{200, 200, 200};
+    d.colours[static_cast<std::size_t>(disputed)] = Rgb{230, 25, 75};
+    for (std::size_t f = 0; f < d.faceLabels.size(); ++f)
+      if (sh.disputed[f])
+        d.faceLabels[f] = disputed;
+      else if (sh.labels.faceLabels[f] >= 0)
+        d.faceLabels[f] = agreed;
+    writeLabels(*disputedOut, mesh, d);
+  }
+  const int unlabelled =
+      static_cast<int>(std::count(sh.labels.faceLabels.begin(), sh.labels.faceLabels.end(), kUnlabelled));
+  if (args.flag("json")) {
+    nlohmann::json j{{"mesh", first.string()},
+                     {"out", *out},
+                     {"matching", matchingName(r.matchingUsed)},
+                     {"labels", r.names},
+                     {"disputed_faces", sh.disputedFaces},
+                     {"filled_faces", sh.filledFaces},
+                     {"unlabelled_faces", unlabelled},
+                     {"disputed_area_percent", 100.0 * sh.disputedArea},
+                     {"unanimous_area_percent", 100.0 * sh.unanimousArea},
+                     {"kappa", kappaJson(sh.kappa)}};
+    j["sources"] = nlohmann::json::array();
+    for (std::size_t s = 0; s < files.size(); ++s) {
+      nlohmann::json map = nlohmann::json::object();
+      for (std::size_t k = 0; k < r.sourceLabels[s].size(); ++k) {
+        const int c = r.sourceToConsensus[s][k];
+        map[r.sourceLabels[s][k]] = c < 0 ? nlohmann::json() : nlohmann::json(r.names[static_cast<std::size_t>(c)]);
+      }
+      j["sources"].push_back({{"file", files[s]}, {"agreement", 100.0 * sh.sourceAgreement[s]}, {"labels", map}});
+    }
+    printJson(j.dump(2));
+    return 0;
+  }
+  std::printf(
+      "%s: %zu labelings, labels matched by %s; %.2f%% of the area unanimous, %.2f%% disputed (%d faces%s); "
+      "Fleiss' kappa %s\n",
+      first.string().c_str(), files.size(), r.matchingUsed == LabelMatching::ByName ? "name" : "overlap",
+      100.0 * sh.unanimousArea, 100.0 * sh.disputedArea, sh.disputedFaces,
+      o.fillDisputed ? (", " + std::to_string(sh.filledFaces) + " filled").c_str() : "", kappaText(sh.kappa).c_str());
+  std::printf("agreement with the consensus (eq. 4.12):\n");
+  for (std::size_t s = 0; s < files.size(); ++s)
+    std::printf("  %s: %.2f%%\n", files[s].c_str(), 100.0 * sh.sourceAgreement[s]);
+  std::printf("wrote %s (%d unlabelled faces)\n", out->c_str(), unlabelled);
+  return 0;
+}
+
 }  // namespace
 
 PARTSCOPE_CLI_COMMAND("clean-labels",
@@ -1393,6 +1541,18 @@ PARTSCOPE_CLI_COMMAND(
     "name from RESULTDIR) to OUTDIR/NAME.json; a shape without the label is written as it is; a distance is a share "
     "of each mesh's diagonal.",
     {"shrink", "unlabelled-only", "fill-unlabelled", "json"}, runGrowLabel);
+PARTSCOPE_CLI_COMMAND(
+    "consensus-labels",
+    "consensus-labels MESH LABELS LABELS [LABELS ...] --out FILE [--match auto|names|best] [--min-votes K] "
+    "[--fill-disputed] [--disputed-out FILE] [--json] | DIR SOURCEDIR SOURCEDIR [SOURCEDIR ...] --out OUTDIR [...]",
+    "The consensus of several labelings of one mesh (annotators, methods, runs): each face takes the label most "
+    "of them give, when at least K do (default: a strict majority); a face where none does is disputed and "
+    "stays unlabelled, or with --fill-disputed takes the nearest agreed label along the surface. Labels are "
+    "matched by name, or by overlap with the first labeling (--match best; auto: by name unless the names are "
+    "placeholders such as 0, 1 or part0 or differ). Prints each labeling's agreement with the consensus (eq. "
+    "4.12) and Fleiss' kappa. For a folder: each mesh's label files found by name in every SOURCEDIR (DIR itself "
+    "for the files beside the meshes), matched over the whole set, to OUTDIR/NAME.json.",
+    {"fill-disputed", "json"}, runConsensusLabels);
 PARTSCOPE_CLI_COMMAND(
     "import-partnet",
     "import-partnet SHAPEDIR --out MESH [--labels-out FILE] [--level N] [--instances] [--no-weld] [--hierarchy "

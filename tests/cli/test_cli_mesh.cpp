@@ -611,6 +611,94 @@ class TestCliMesh : public QObject {
     }
   }
 
+  // consensus-labels: the truth with a label grown and shrunk by two rings votes back the truth (the edits move
+  // the boundary apart); three labelings that differ on a band give disputed faces, written as such and filled
+  // with --fill-disputed; the folder form; bad input refused with the reason and nothing written.
+  void consensusOfLabelings() {
+    const QString mesh = example("glasses/46.off"), truthFile = example("glasses/46_labels.txt");
+    const Mesh m = readMesh(mesh.toStdString());
+    const Labeling truth = readLabels(truthFile.toStdString(), m);
+    CliRun r = runCli({"grow-label", mesh, truthFile, "--label", "lens", "--rings", "2", "--out", tmp("c_grown.json")});
+    QCOMPARE(r.code, 0);
+    r = runCli(
+        {"grow-label", mesh, truthFile, "--label", "lens", "--shrink", "--rings", "2", "--out", tmp("c_shrunk.json")});
+    QCOMPARE(r.code, 0);
+    r = runCli({"consensus-labels", mesh, tmp("c_grown.json"), truthFile, tmp("c_shrunk.json"), "--out",
+                tmp("c_vote.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["matching"].toString(), QString("names"));
+    QCOMPARE(j["disputed_faces"].toInt(), 0);
+    const QJsonArray sources = j["sources"].toArray();
+    QCOMPARE(sources.size(), 3);
+    QCOMPARE(sources[1].toObject()["agreement"].toDouble(), 100.0);
+    QVERIFY(sources[0].toObject()["agreement"].toDouble() < 100.0);
+    QVERIFY(j["kappa"].toDouble() > 0.5 && j["kappa"].toDouble() < 1.0);
+    const Labeling vote = readLabels(tmp("c_vote.json").toStdString(), m);
+    for (int f = 0; f < m.numFaces(); ++f)
+      QCOMPARE(vote.names[static_cast<std::size_t>(vote.faceLabels[static_cast<std::size_t>(f)])],
+               truth.names[static_cast<std::size_t>(truth.faceLabels[static_cast<std::size_t>(f)])]);
+    // Grown, truth, shrunk with two of them needed in full: where the edits moved the boundary, one against two
+    // is still a majority, so nothing is disputed; with --min-votes 3 those faces are.
+    r = runCli({"consensus-labels", mesh, tmp("c_grown.json"), truthFile, tmp("c_shrunk.json"), "--min-votes", "3",
+                "--out", tmp("c_all.json"), "--disputed-out", tmp("c_disputed.json")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("disputed") && r.out.contains("kappa"), r.out.constData());
+    const Labeling grown = readLabels(tmp("c_grown.json").toStdString(), m),
+                   shrunk = readLabels(tmp("c_shrunk.json").toStdString(), m),
+                   all = readLabels(tmp("c_all.json").toStdString(), m),
+                   disputed = readLabels(tmp("c_disputed.json").toStdString(), m);
+    int moved = 0;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const std::size_t i = static_cast<std::size_t>(f);
+      const bool same = grown.faceLabels[i] == truth.faceLabels[i] && shrunk.faceLabels[i] == truth.faceLabels[i];
+      moved += !same;
+      QCOMPARE(all.faceLabels[i] == kUnlabelled, !same);
+      QCOMPARE(disputed.names[static_cast<std::size_t>(disputed.faceLabels[i])],
+               std::string(same ? "agreed" : "disputed"));
+    }
+    QVERIFY(moved > 0);
+    r = runCli({"consensus-labels", mesh, tmp("c_grown.json"), truthFile, tmp("c_shrunk.json"), "--min-votes", "3",
+                "--fill-disputed", "--out", tmp("c_filled.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["filled_faces"].toInt(), moved);
+    QCOMPARE(j["unlabelled_faces"].toInt(), 0);
+    // A folder: the truth beside the meshes, the grown and shrunk labels in two result folders.
+    const QString shapes = tmp("c_shapes"), g = tmp("c_g"), sh = tmp("c_s");
+    QVERIFY(QDir().mkpath(shapes) && QDir().mkpath(g) && QDir().mkpath(sh));
+    QVERIFY(QFile::copy(mesh, shapes + "/46.off") && QFile::copy(truthFile, shapes + "/46_labels.txt"));
+    QVERIFY(QFile::copy(example("glasses/47.off"), shapes + "/47.off"));
+    QVERIFY(QFile::copy(tmp("c_grown.json"), g + "/46.json") && QFile::copy(tmp("c_shrunk.json"), sh + "/46.json"));
+    r = runCli({"consensus-labels", shapes, shapes, g, sh, "--out", tmp("c_out"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["shapes"].toArray().size(), 1);
+    QCOMPARE(j["skipped"].toArray().size(), 1);  // 47: no labeling in any folder
+    QCOMPARE(readLabels(tmp("c_out/46.json").toStdString(), m).faceLabels, vote.faceLabels);
+    r = runCli({"consensus-labels", shapes, shapes, g, sh, "--out", g});
+    QCOMPARE(r.code, 1);
+    QCOMPARE(readLabels((g + "/46.json").toStdString(), m).faceLabels, grown.faceLabels);
+    // Bad input: the reason, exit 1, nothing written.
+    {
+      QFile shortFile(tmp("c_short.seg"));  // two faces' labels for a mesh of thousands
+      QVERIFY(shortFile.open(QIODevice::WriteOnly));
+      shortFile.write("0\n1\n");
+    }
+    for (const QStringList& bad :
+         {QStringList{mesh, truthFile}, QStringList{mesh, truthFile, tmp("nowhere.json")},
+          QStringList{mesh, truthFile, tmp("c_short.seg")}, QStringList{mesh, truthFile, truthFile, "--min-votes", "0"},
+          QStringList{mesh, truthFile, truthFile, "--min-votes", "3"},
+          QStringList{mesh, truthFile, truthFile, "--match", "colour"}, QStringList{shapes, g}}) {
+      r = runCli(QStringList{"consensus-labels"} + bad + QStringList{"--out", tmp("c_bad.json")});
+      QCOMPARE(r.code, 1);
+      QVERIFY2(!r.err.isEmpty(), qPrintable(bad.join(' ')));
+      QVERIFY(!QFile::exists(tmp("c_bad.json")));
+    }
+    r = runCli({"consensus-labels", mesh, truthFile, tmp("c_grown.json"), "--out", truthFile});
+    QCOMPARE(r.code, 1);
+  }
+
   // transfer-labels: the example's labels to a decimated copy (another tessellation) and back keep almost all
   // of the area; labels embedded in a PLY; a moved and scaled copy refused, then carried with --align bbox; the
   // folder form; bad input refused with the reason and nothing written.
@@ -977,11 +1065,11 @@ class TestCliMesh : public QObject {
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
     const QStringList commands = {
-        "clean-labels",    "compare",         "convert",     "correspond",    "coseg",
-        "eval coseg",      "eval guided",     "eval labels", "eval partial",  "eval retrieval",
-        "eval supervised", "export",          "info",        "label",         "partial",
-        "point-labels",    "rename-labels",   "split-label", "train",         "vertex-labels",
-        "import-partnet",  "transfer-labels", "symmetry",    "mirror-labels", "grow-label"};
+        "clean-labels", "compare",         "convert",        "correspond",      "coseg",           "eval coseg",
+        "eval guided",  "eval labels",     "eval partial",   "eval retrieval",  "eval supervised", "export",
+        "info",         "label",           "partial",        "point-labels",    "rename-labels",   "split-label",
+        "train",        "vertex-labels",   "import-partnet", "transfer-labels", "symmetry",        "mirror-labels",
+        "grow-label",   "consensus-labels"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
