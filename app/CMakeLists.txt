@@ -24,6 +24,7 @@ if(PARTSCOPE_BUILD_GUI)
     gui/job_runner.h gui/job_runner.cpp
     gui/main_window.h gui/main_window.cpp gui/main_window_pipelines.cpp gui/main_window_inspect.cpp
     gui/main_window_mirror.cpp
+    gui/consensus_dialog.h gui/consensus_dialog.cpp
     gui/main_window_internal.h
     gui/bench.h gui/bench.cpp
     gui/set_overview.h gui/set_overview.cpp

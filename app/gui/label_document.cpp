@@ -485,6 +485,22 @@ LabelTransferReport LabelDocument::loadLabelsFromMesh(const QString& meshPath) {
   return report;
 }
 
+LabelConsensusResult LabelDocument::loadConsensus(const QStringList& files, bool includeOpen,
+                                                  const LabelConsensusOptions& options) {
+  if (!m_mesh) throw InvalidInput("loadConsensus: no mesh");
+  std::vector<Labeling> labelings;
+  if (includeOpen) labelings.push_back(m_labels);
+  for (const QString& f : files) labelings.push_back(readLabels(toPath(f), *m_mesh));
+  if (labelings.size() < 2)
+    throw InvalidInput("a consensus needs two or more labelings (the open labels count when included)");
+  ConsensusInput in{m_mesh.get(), {}};
+  for (const Labeling& l : labelings) in.labelings.push_back(&l);
+  LabelConsensusResult r = computeLabelConsensus({in}, options);
+  replaceLabeling(r.shapes.front().labels,
+                  tr("Consensus of %n labelings", nullptr, static_cast<int>(labelings.size())));
+  return r;
+}
+
 std::vector<fs::path> LabelDocument::exportLabelledPoints(const QString& path, int count) const {
   if (!m_mesh) throw InvalidInput("exportLabelledPoints: no mesh");
   PointSampleOptions o;

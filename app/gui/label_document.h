@@ -6,12 +6,14 @@
 // GUI thread only.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QUndoStack>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "eval/label_consensus.h"
 #include "geometry/label_transfer.h"
 #include "geometry/mirror.h"
 #include "mesh/export.h"
@@ -140,6 +142,11 @@ class LabelDocument : public QObject {
   // replacement; the file Save writes stays what it was. Throws IoError (the mesh or its labels), InvalidInput (a
   // mesh without labels, meshes that do not overlap however aligned).
   LabelTransferReport loadLabelsFromMesh(const QString& meshPath);
+  // The consensus of label files of this mesh (core computeLabelConsensus: per face the label most of them give),
+  // with the open labels as the first labeling when includeOpen (their names and colours lead), as one undoable
+  // replacement; the file Save writes stays what it was. Throws IoError (a file), InvalidInput (fewer than two
+  // labelings, a file that does not fit the mesh; the message names it).
+  LabelConsensusResult loadConsensus(const QStringList& files, bool includeOpen, const LabelConsensusOptions& options);
   // Samples `count` points by area with their faces' labels (core samplePoints, seed 1) and writes them (core
   // writeLabelledPoints); an export. Returns the files written.
   std::vector<std::filesystem::path> exportLabelledPoints(const QString& path, int count) const;

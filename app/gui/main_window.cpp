@@ -36,6 +36,7 @@
 #include <QToolBar>
 #include <QToolButton>
 
+#include "consensus_dialog.h"
 #include "dataset_model.h"
 #include "geometry/view_direction.h"
 #include "job_runner.h"
@@ -419,6 +420,13 @@ void MainWindow::buildFileMenu() {
         QFileDialog::getOpenFileName(this, tr("Labelled mesh of the same object (its labels beside it or in the file)"),
                                      m_lastDir, tr("Meshes (*.off *.obj *.ply *.stl *.gltf *.glb);;All files (*)"));
     if (!p.isEmpty()) loadLabelsFromMesh(p);
+  });
+  file->addAction(tr("Load the &consensus of label files..."), this, [this] {
+    if (!m_doc->hasMesh()) return;
+    const std::vector<int>& labels = m_doc->faceLabels();
+    const bool labelled = std::any_of(labels.begin(), labels.end(), [](int l) { return l != kUnlabelled; });
+    ConsensusDialog dialog(QFileInfo(m_doc->meshPath()).fileName(), labelled, m_lastDir, this);
+    if (dialog.exec() == QDialog::Accepted) loadConsensus(dialog.files(), dialog.includeOpen(), dialog.options());
   });
   file->addAction(tr("&Save labels"), QKeySequence::Save, this, [this] { saveLabels(); });
   file->addAction(tr("Save labels &as..."), QKeySequence::SaveAs, this, [this] { saveLabelsAs(); });
@@ -1274,6 +1282,39 @@ bool MainWindow::loadLabelsFromMesh(const QString& meshPath) {
                 .arg(report.farFaces)
                 .arg(100.0 * report.farAreaShare, 0, 'f', 1);
   m_statusText->setText(text);
+  return true;
+}
+
+bool MainWindow::loadConsensus(const QStringList& files, bool includeOpen, const LabelConsensusOptions& options) {
+  if (!m_doc->hasMesh()) return false;
+  if (!files.isEmpty()) rememberDirectoryOf(files.front());
+  LabelConsensusResult r;
+  try {
+    r = m_doc->loadConsensus(files, includeOpen, options);
+  } catch (const std::exception& e) {
+    reportFailure(tr("Load the consensus of label files"), e);
+    return false;
+  }
+  const ConsensusShape& s = r.shapes.front();
+  QStringList agreement;
+  for (std::size_t k = 0; k < s.sourceAgreement.size(); ++k) {
+    const bool open = includeOpen && k == 0;
+    const QString name =
+        open ? tr("the open labels") : QFileInfo(files[static_cast<int>(k) - (includeOpen ? 1 : 0)]).fileName();
+    agreement << tr("%1 %2%").arg(name).arg(100.0 * s.sourceAgreement[k], 0, 'f', 1);
+  }
+  const QString disputed = s.disputedFaces == 0 ? tr("no face disputed")
+                           : options.fillDisputed
+                               ? tr("%n disputed faces took the nearest agreed label", nullptr, s.disputedFaces)
+                               : tr("%n disputed faces (%1% of the area) left unlabelled", nullptr, s.disputedFaces)
+                                     .arg(100.0 * s.disputedArea, 0, 'f', 1);
+  const QString kappa = std::isnan(s.kappa) ? tr("undefined") : QString::number(s.kappa, 'f', 3);
+  m_statusText->setText(tr("Consensus of %1 labelings (labels matched by %2; one undo step): %3% of the area "
+                           "unanimous, %4; Fleiss' kappa %5; agreement with it: %6")
+                            .arg(s.sources)
+                            .arg(r.matchingUsed == LabelMatching::ByName ? tr("name") : tr("overlap"))
+                            .arg(100.0 * s.unanimousArea, 0, 'f', 1)
+                            .arg(disputed, kappa, agreement.join(tr(", "))));
   return true;
 }
 

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "eval/label_consensus.h"
 #include "geometry/mirror.h"
 #include "mesh/label_vocabulary.h"
 #include "mesh/mesh.h"
@@ -113,6 +114,11 @@ class MainWindow : public QMainWindow {
   // undo step; the status bar says how many faces lie across a boundary and how many stay unlabelled. False
   // (and the reason in the status bar) when the mesh or its labels cannot be used.
   bool loadLabelsFromMesh(const QString& meshPath);
+  // File > Load the consensus of label files: per face the label most of the files (and the open labels first,
+  // when includeOpen) give it (LabelDocument::loadConsensus), one undo step; the status bar says how much of the
+  // area is unanimous, how many faces are disputed, Fleiss' kappa and each labeling's agreement with the result.
+  // False (and the reason in the status bar) when a file cannot be used.
+  bool loadConsensus(const QStringList& files, bool includeOpen, const LabelConsensusOptions& options = {});
   bool exportLabelledPoints(const QString& path, int count = PointSampleOptions{}.count);
   // File > Export segmented set: every labelled mesh of shapesFolder, with its labels beside it
   // (labelsFolder empty) or by name from a result folder, exported with choice `mode` into outDir on a

@@ -75,6 +75,53 @@ class TestLabelDocument : public QObject {
     QVERIFY(steps >= 4);
   }
 
+  // The consensus of label files: the open labels vote first; the result is the core's and one undo step; fewer
+  // than two labelings and a file that does not fit are refused with nothing changed.
+  void consensusOfLabelFiles() {
+    LabelDocument doc;
+    doc.openMesh(meshPath);
+    const int a = doc.addLabel("a"), b = doc.addLabel("b");
+    std::vector<int> up, down;
+    for (int f = 0; f < sphere->numFaces(); ++f) (sphere->faceCentroids()(f, 1) > 0.0 ? up : down).push_back(f);
+    doc.paintFaces(up, a);
+    doc.paintFaces(down, b);
+    const Labeling open = doc.labeling();
+    // Two files: one all a, one as the open labels but with face 0 and its neighbours swapped.
+    Labeling allA = open, swapped = open;
+    std::fill(allA.faceLabels.begin(), allA.faceLabels.end(), a);
+    for (int f : {0, 1, 2})
+      swapped.faceLabels[static_cast<std::size_t>(f)] = 1 - open.faceLabels[static_cast<std::size_t>(f)];
+    const QString fa = tmp.path() + "/all_a.json", fs = tmp.path() + "/swapped.seg";
+    writeLabels(fa.toStdString(), *sphere, allA);
+    writeLabels(fs.toStdString(), *sphere, swapped);
+    const int steps = doc.undoStack()->index();
+    LabelConsensusResult r = doc.loadConsensus({fa, fs}, true, {});
+    QCOMPARE(doc.undoStack()->index(), steps + 1);
+    const Labeling swappedRead = readLabels(fs.toStdString(), *sphere);  // the .seg names its labels "0" and "1"
+    ConsensusInput in{sphere.get(), {&open, &allA, &swappedRead}};
+    const Labeling expected = computeLabelConsensus({in}).shapes[0].labels;
+    QCOMPARE(r.matchingUsed, LabelMatching::Best);  // the .seg file's labels are "0" and "1"
+    QCOMPARE(doc.faceLabels(), expected.faceLabels);
+    QCOMPARE(doc.labeling().names, expected.names);
+    QCOMPARE(r.shapes[0].sources, 3);
+    doc.undoStack()->undo();
+    QCOMPARE(doc.faceLabels(), open.faceLabels);
+    // Without the open labels: two files, a face counts only where both agree.
+    r = doc.loadConsensus({fa, fa}, false, {});
+    QCOMPARE(r.shapes[0].unanimousArea, 1.0);
+    QCOMPARE(std::count(doc.faceLabels().begin(), doc.faceLabels().end(), 0), std::ptrdiff_t(sphere->numFaces()));
+    doc.undoStack()->undo();
+    const int before = doc.undoStack()->index();
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, doc.loadConsensus({fa}, false, {}));
+    QFile bad(tmp.path() + "/short.seg");
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("0\n1\n");
+    bad.close();
+    QVERIFY_THROWS_EXCEPTION(IoError, doc.loadConsensus({fa, bad.fileName()}, true, {}));
+    QCOMPARE(doc.undoStack()->index(), before);
+    QCOMPARE(doc.faceLabels(), open.faceLabels);
+  }
+
   // Grow and shrink: one ring each, one undo step each, exactly the core's result; locked faces stay and a hidden
   // label neither grows nor gives faces; filling the unlabelled faces labels the whole (connected) sphere.
   void growShrinkAndFillUnlabelled() {

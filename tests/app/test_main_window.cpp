@@ -36,6 +36,7 @@
 #include "label_test_support.h"
 #include "mesh/point_labels.h"
 #include "mesh/vertex_labels.h"
+#include "consensus_dialog.h"
 #include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
@@ -1581,6 +1582,77 @@ class TestMainWindow : public QObject {
     w.tools()->setCurrentLabel(-1);
     grow->trigger();
     QVERIFY2(status().contains("pick a label first"), qPrintable(status()));
+  }
+
+  // File > Load the consensus of label files: the dialog counts the labelings and allows OK from two on; the
+  // example's truth with its lens grown and shrunk by two rings votes the truth back, one undo step, with the
+  // agreement of each in the status bar; a file that does not fit is refused and named.
+  void consensusOfLabelFilesFromTheMenu() {
+    const std::filesystem::path path = test::examples() / "glasses" / "46.off";
+    if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(QString::fromStdString(path.string()));
+    app::LabelDocument* doc = w.document();
+    const Labeling truth = doc->labeling();
+    QVERIFY(actionNamed(w, "Load the &consensus of label files..."));
+    LabelGrowthOptions two;
+    two.rings = 2;
+    Labeling grown = truth, shrunk = truth;
+    grown.faceLabels = growLabel(*doc->mesh(), truth.faceLabels, truth.findLabel("lens"), two).labels;
+    shrunk.faceLabels = shrinkLabel(*doc->mesh(), truth.faceLabels, truth.findLabel("lens"), two).labels;
+    const QString g = m_data.path() + "/46_grown.json", s = m_data.path() + "/46_shrunk.json";
+    writeLabels(g.toStdString(), *doc->mesh(), grown);
+    writeLabels(s.toStdString(), *doc->mesh(), shrunk);
+
+    app::ConsensusDialog dialog("46.off", true, m_data.path());
+    auto* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+    auto* summary = dialog.findChild<QLabel*>("consensusSummary");
+    QVERIFY(!ok->isEnabled());  // the open labels alone
+    dialog.addFiles({g});
+    QVERIFY(ok->isEnabled());
+    dialog.findChild<QCheckBox*>("consensusIncludeOpen")->setChecked(false);
+    QVERIFY(!ok->isEnabled());
+    dialog.addFiles({s, g});  // g only once
+    QCOMPARE(dialog.files(), (QStringList{g, s}));
+    QVERIFY(ok->isEnabled());
+    dialog.findChild<QCheckBox*>("consensusIncludeOpen")->setChecked(true);
+    QVERIFY2(summary->text().contains("3 labelings vote; a majority is 2"), qPrintable(summary->text()));
+    QCOMPARE(dialog.options().minVotes, 0);
+    QVERIFY(!dialog.options().fillDisputed);
+
+    const auto status = [&] { return w.findChild<QLabel*>("statusText")->text(); };
+    const int steps = doc->undoStack()->index();
+    QVERIFY(w.loadConsensus(dialog.files(), dialog.includeOpen(), dialog.options()));
+    QCOMPARE(doc->undoStack()->index(), steps + 1);
+    QCOMPARE(doc->faceLabels(), truth.faceLabels);
+    QVERIFY2(status().contains("Consensus of 3 labelings (labels matched by name") &&
+                 status().contains("no face disputed") && status().contains("the open labels 100.0%") &&
+                 status().contains("46_grown.json"),
+             qPrintable(status()));
+    // All three needed: the faces the edits moved are disputed, then filled.
+    LabelConsensusOptions all;
+    all.minVotes = 3;
+    QVERIFY(w.loadConsensus({g, s}, true, all));
+    QVERIFY2(status().contains("disputed faces") && status().contains("left unlabelled"), qPrintable(status()));
+    QVERIFY(std::count(doc->faceLabels().begin(), doc->faceLabels().end(), kUnlabelled) > 0);
+    doc->undoStack()->undo();
+    all.fillDisputed = true;
+    QVERIFY(w.loadConsensus({g, s}, true, all));
+    QVERIFY2(status().contains("took the nearest agreed label"), qPrintable(status()));
+    QCOMPARE(std::count(doc->faceLabels().begin(), doc->faceLabels().end(), kUnlabelled), std::ptrdiff_t(0));
+    doc->undoStack()->undo();
+    // A label file of another mesh (two faces' labels): refused, named, nothing pushed.
+    const int before = doc->undoStack()->index();
+    const QString other = m_data.path() + "/46_other.seg";
+    {
+      std::ofstream(other.toStdString()) << "0\n1\n";
+    }
+    QVERIFY(!w.loadConsensus({g, other}, true));
+    QVERIFY2(status().contains("46_other.seg"), qPrintable(status()));
+    QCOMPARE(doc->undoStack()->index(), before);
   }
 
   // Edit > Mirror painting (M) and Edit > Mirror labels to the other side (Shift+M) on the example glasses 47, which
