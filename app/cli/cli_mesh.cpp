@@ -1549,7 +1549,8 @@ PARTSCOPE_CLI_COMMAND(
     "of them give, when at least K do (default: a strict majority); a face where none does is disputed and "
     "stays unlabelled, or with --fill-disputed takes the nearest agreed label along the surface. Labels are "
     "matched by name, or by overlap with the first labeling (--match best; auto: by name unless the names are "
-    "placeholders such as 0, 1 or part0 or differ). Prints each labeling's agreement with the consensus (eq. "
+    "placeholders such as 0, 1 or part0, or another labeling's are mostly other names). Prints each labeling's "
+    "agreement with the consensus (eq. "
     "4.12) and Fleiss' kappa. For a folder: each mesh's label files found by name in every SOURCEDIR (DIR itself "
     "for the files beside the meshes), matched over the whole set, to OUTDIR/NAME.json.",
     {"fill-disputed", "json"}, runConsensusLabels);

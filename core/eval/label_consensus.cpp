@@ -79,14 +79,21 @@ Sources gatherSources(const std::vector<ConsensusInput>& shapes, const std::vect
   return s;
 }
 
+// Names are matched as they are unless they are the placeholders of unnamed labels, or another labeling puts most of
+// its labelled area under names the first does not have (another vocabulary). A labeling that only adds a part or
+// leaves one out (an annotator who never used "engine") still goes by name.
 bool namesCarryMeaning(const Sources& s) {
   const auto& first = s.names.front();
   if (std::all_of(first.begin(), first.end(), isPlaceholderName)) return false;
-  for (int src = 1; src < s.count; ++src)
-    for (std::size_t k = 0; k < s.names[static_cast<std::size_t>(src)].size(); ++k)
-      if (s.usedArea[static_cast<std::size_t>(src)][k] > 0.0 &&
-          std::find(first.begin(), first.end(), s.names[static_cast<std::size_t>(src)][k]) == first.end())
-        return false;
+  for (int src = 1; src < s.count; ++src) {
+    double shared = 0.0, total = 0.0;
+    for (std::size_t k = 0; k < s.names[static_cast<std::size_t>(src)].size(); ++k) {
+      const double a = s.usedArea[static_cast<std::size_t>(src)][k];
+      total += a;
+      if (std::find(first.begin(), first.end(), s.names[static_cast<std::size_t>(src)][k]) != first.end()) shared += a;
+    }
+    if (shared < 0.5 * total) return false;
+  }
   return true;
 }
 
@@ -101,6 +108,23 @@ std::vector<int> bestMatch(const Eigen::MatrixXd& overlap) {
     if (c >= 0 && overlap(r, c) > 0.0) map[static_cast<std::size_t>(r)] = c;
   }
   return map;
+}
+
+// The weight of the faces where source a gives label x (rows) and source b label y (columns), over the shapes both
+// label; shared: how many shapes that is.
+Eigen::MatrixXd sourceOverlap(const Sources& src, const std::vector<Eigen::VectorXd>& weights, int a, int b,
+                              int* shared = nullptr) {
+  Eigen::MatrixXd o = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(src.names[static_cast<std::size_t>(a)].size()),
+                                            static_cast<Eigen::Index>(src.names[static_cast<std::size_t>(b)].size()));
+  if (shared) *shared = 0;
+  for (std::size_t i = 0; i < src.faces.size(); ++i) {
+    const auto &x = src.faces[i][static_cast<std::size_t>(a)], &y = src.faces[i][static_cast<std::size_t>(b)];
+    if (x.empty() || y.empty()) continue;
+    if (shared) ++*shared;
+    for (std::size_t f = 0; f < x.size(); ++f)
+      if (x[f] >= 0 && y[f] >= 0) o(x[f], y[f]) += weights[i][static_cast<Eigen::Index>(f)];
+  }
+  return o;
 }
 
 std::string uniqueName(const std::vector<std::string>& names, const std::string& wanted) {
@@ -208,39 +232,43 @@ LabelConsensusResult computeLabelConsensus(const std::vector<ConsensusInput>& sh
         r.sourceToConsensus[static_cast<std::size_t>(s)].push_back(static_cast<int>(it - r.names.begin()));
       }
   } else {
-    // Each source against the first source's labels and the labels earlier sources added. A consensus
-    // label is defined by the faces of one source's label, so the overlap of source s's label a with consensus
-    // label k is the weight of the faces where s gives a and k's source gives k's label.
-    std::vector<std::pair<int, int>> definedBy;  // per consensus label: (source, its label)
-    for (std::size_t k = 0; k < src.names.front().size(); ++k) {
-      r.names.push_back(src.names.front()[k]);
-      r.colours.push_back(src.colours.front()[k]);
-      definedBy.emplace_back(0, static_cast<int>(k));
-      r.sourceToConsensus.front().push_back(static_cast<int>(k));
-    }
-    for (int s = 1; s < S; ++s) {
-      const auto& names = src.names[static_cast<std::size_t>(s)];
-      std::vector<std::vector<int>> consensusOf(static_cast<std::size_t>(S));  // [source][label] -> consensus id
-      for (std::size_t k = 0; k < definedBy.size(); ++k) {
-        auto& v = consensusOf[static_cast<std::size_t>(definedBy[k].first)];
-        v.resize(src.names[static_cast<std::size_t>(definedBy[k].first)].size(), -1);
-        v[static_cast<std::size_t>(definedBy[k].second)] = static_cast<int>(k);
+    // The reference is the labeling that agrees best with the others (the largest sum of its best-matching
+    // agreements with each; ties: the earlier one), so one poor labeling given first does not decide how the others
+    // are matched; the first labeling's names are given back after the vote (below).
+    std::vector<double> agreement(static_cast<std::size_t>(S), 0.0);
+    for (int a = 0; a < S; ++a)
+      for (int b = a + 1; b < S; ++b) {
+        int shared = 0;
+        const Eigen::MatrixXd o = sourceOverlap(src, weights, a, b, &shared);
+        if (shared == 0 || o.size() == 0) continue;
+        const double g = hungarianMaximize(o).total / shared;
+        agreement[static_cast<std::size_t>(a)] += g;
+        agreement[static_cast<std::size_t>(b)] += g;
       }
+    const int reference = static_cast<int>(std::max_element(agreement.begin(), agreement.end()) - agreement.begin());
+    std::vector<int> order = {reference};
+    for (int s = 0; s < S; ++s)
+      if (s != reference) order.push_back(s);
+    // Each source against the reference's labels and the labels earlier sources added. A consensus label is defined
+    // by the faces of one source's label, so the overlap of source s's label a with consensus label k is the weight
+    // of the faces where s gives a and k's source gives k's label.
+    std::vector<std::pair<int, int>> definedBy;  // per consensus label: (source, its label)
+    for (std::size_t k = 0; k < src.names[static_cast<std::size_t>(reference)].size(); ++k) {
+      r.names.push_back(src.names[static_cast<std::size_t>(reference)][k]);
+      r.colours.push_back(src.colours[static_cast<std::size_t>(reference)][k]);
+      definedBy.emplace_back(reference, static_cast<int>(k));
+      r.sourceToConsensus[static_cast<std::size_t>(reference)].push_back(static_cast<int>(k));
+    }
+    for (std::size_t p = 1; p < order.size(); ++p) {
+      const int s = order[p];
+      const auto& names = src.names[static_cast<std::size_t>(s)];
       Eigen::MatrixXd overlap =
           Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(names.size()), static_cast<Eigen::Index>(definedBy.size()));
-      for (std::size_t i = 0; i < shapes.size(); ++i) {
-        const auto& mine = src.faces[i][static_cast<std::size_t>(s)];
-        if (mine.empty()) continue;
-        for (int d = 0; d < s; ++d) {
-          const auto& theirs = src.faces[i][static_cast<std::size_t>(d)];
-          const auto& ids = consensusOf[static_cast<std::size_t>(d)];
-          if (theirs.empty() || ids.empty()) continue;
-          for (std::size_t f = 0; f < mine.size(); ++f) {
-            const int a = mine[f], b = theirs[f];
-            if (a < 0 || b < 0 || ids[static_cast<std::size_t>(b)] < 0) continue;
-            overlap(a, ids[static_cast<std::size_t>(b)]) += weights[i][static_cast<Eigen::Index>(f)];
-          }
-        }
+      for (std::size_t q = 0; q < p; ++q) {
+        const int d = order[q];
+        const Eigen::MatrixXd o = sourceOverlap(src, weights, s, d);
+        for (std::size_t k = 0; k < definedBy.size(); ++k)
+          if (definedBy[k].first == d) overlap.col(static_cast<Eigen::Index>(k)) += o.col(definedBy[k].second);
       }
       std::vector<int> map = bestMatch(overlap);
       for (std::size_t a = 0; a < names.size(); ++a) {
@@ -277,6 +305,24 @@ LabelConsensusResult computeLabelConsensus(const std::vector<ConsensusInput>& sh
     for (int& c : map)
       if (c >= 0) c = renumber[static_cast<std::size_t>(c)];
   const int K = static_cast<int>(r.names.size());
+  if (r.matchingUsed == LabelMatching::Best) {
+    // The first labeling's names and colours for the labels matched to it (the reference's, or the adding
+    // labeling's, for the others, made unique).
+    std::vector<char> fromFirst(r.names.size(), 0);
+    const std::vector<int>& first = r.sourceToConsensus.front();
+    for (std::size_t a = 0; a < first.size(); ++a)
+      if (first[a] >= 0) {
+        r.names[static_cast<std::size_t>(first[a])] = src.names.front()[a];
+        r.colours[static_cast<std::size_t>(first[a])] = src.colours.front()[a];
+        fromFirst[static_cast<std::size_t>(first[a])] = 1;
+      }
+    for (std::size_t k = 0; k < r.names.size(); ++k) {
+      if (fromFirst[k]) continue;
+      std::vector<std::string> others = r.names;
+      others.erase(others.begin() + static_cast<std::ptrdiff_t>(k));
+      r.names[k] = uniqueName(others, r.names[k]);
+    }
+  }
 
   // Agreement, kappa (categories: the K labels and none), and the labelings.
   std::vector<double> sumAgreement(static_cast<std::size_t>(S), 0.0);

@@ -7,11 +7,12 @@
 //
 // Labels are matched across the labelings by name (annotators with one vocabulary) or, for labelings whose ids
 // and names are arbitrary (co-segmentation clusters, .seg files), by the best one-to-one matching of each labeling
-// to the first one over the whole set (Hungarian method on the overlap, each face weighing area / shape area so
-// every shape counts the same), in the order the labelings are given. A label of another labeling that matches
-// nothing of the first (it has more parts) becomes a consensus label of its own, which later labelings can match,
-// so a part the first labeling lacks is not lost. Put the labeling trusted most first: its names and colours are
-// the consensus's.
+// to a reference over the whole set (Hungarian method on the overlap, each face weighing area / shape area so every
+// shape counts the same). The reference is the labeling that agrees best with the others, so one poor labeling
+// does not decide how the rest are matched; the others follow in their order. A label that matches nothing of the
+// reference (its labeling has more parts) becomes a consensus label of its own, which later labelings can match,
+// so a part the reference lacks is not lost. The consensus labels take the names and colours of the first
+// labeling's labels they are matched to.
 //
 // Voting: each labeling of the shape gives the face its (matched) label or none (unlabelled, or a label the
 // matching left out); the face takes what most give when at least minVotes do (a strict majority by default), so
@@ -40,8 +41,9 @@ struct ConsensusInput {
 };
 
 struct LabelConsensusOptions {
-  // Auto: ByName when every label name any source uses is in the first source's labels and those names are not
-  // the placeholders of unnamed labels ("0", "1", ... of a .seg file, "part0", ... of a co-segmentation), else Best.
+  // Auto: ByName unless the first source's names are the placeholders of unnamed labels ("0", "1", ... of a .seg
+  // file, "part0", ... of a co-segmentation) or another source puts most of its labelled area (area / shape area,
+  // over the set) under names the first does not have; then Best.
   LabelMatching matching = LabelMatching::Auto;
   int minVotes = 0;           // a face takes the most given label when at least this many give it; 0 = a strict
                               // majority of the shape's labelings (floor(n / 2) + 1); >= 0

@@ -202,6 +202,15 @@ class TestLabelConsensus : public QObject {
           computeLabelConsensus({input(mesh, {&a, &b, &c})}, matching(LabelMatching::ByName));
       QVERIFY(byName.shapes[0].disputedFaces > mesh.numFaces() / 2);
     }
+    // A labeling that adds a part the first never used still goes by name; one with mostly other names does not.
+    Labeling extra = columns(5, {"left", "right", "extra"});
+    setColumn(extra, 9, 2);
+    const Labeling plain = columns(5);
+    QCOMPARE(computeLabelConsensus({input(mesh, {&plain, &extra})}).matchingUsed, LabelMatching::ByName);
+    Labeling mostlyOther = columns(5, {"left", "up", "down"});
+    for (int i = 5; i < kN; ++i) setColumn(mostlyOther, i, 1);
+    for (int i = 0; i < 4; ++i) setColumn(mostlyOther, i, 2);
+    QCOMPARE(computeLabelConsensus({input(mesh, {&plain, &mostlyOther})}).matchingUsed, LabelMatching::Best);
     // Named labels the first labeling has are matched by name, even where the overlap would say otherwise.
     const Labeling a = columns(5), swapped = columns(5, {"left", "right"}, 1, 0);
     const LabelConsensusResult r = computeLabelConsensus({input(mesh, {&a, &swapped, &swapped})});
