@@ -267,6 +267,30 @@ class TestLabelConsensus : public QObject {
     }
   }
 
+  // Matched by overlap, the reference is the labeling that agrees best with the others, not the first: a noisy
+  // first labeling is matched to the second (whose ids the consensus keeps, map identity), and still names the
+  // labels it is matched to.
+  void theReferenceAgreesBestWithTheOthers() {
+    const Mesh mesh = test::planeGrid(kN, kN);
+    const std::vector<std::string> ids = {"0", "1", "2"};
+    Labeling noisy = columns(3, {"a", "b", "c"}, 1, 2), clean = columns(3, ids, 0, 1), same = columns(3, ids, 2, 0);
+    setColumn(clean, 9, 2);
+    setColumn(same, 9, 1);
+    setColumn(noisy, 9, 0);
+    std::mt19937 rng(5);
+    for (int& l : noisy.faceLabels)
+      if (std::uniform_real_distribution<double>(0, 1)(rng) < 0.4) l = std::uniform_int_distribution<int>(0, 2)(rng);
+    const LabelConsensusResult r = computeLabelConsensus({input(mesh, {&noisy, &clean, &same})});
+    QCOMPARE(r.matchingUsed, LabelMatching::Best);  // the others' names are not the first's
+    QCOMPARE(r.sourceToConsensus[1], (std::vector<int>{0, 1, 2}));
+    QCOMPARE(r.sourceToConsensus[2], (std::vector<int>{1, 2, 0}));
+    QCOMPARE(r.sourceToConsensus[0], (std::vector<int>{2, 0, 1}));
+    QCOMPARE(r.names, (std::vector<std::string>{"b", "c", "a"}));
+    QCOMPARE(r.shapes[0].labels.faceLabels, clean.faceLabels);
+    QCOMPARE(r.sourceAgreement[1], 1.0);
+    QVERIFY(r.sourceAgreement[0] < 0.9);
+  }
+
   // A source without a labeling of a shape does not vote there: the majority is of the others.
   void aMissingLabelingDoesNotVote() {
     const Mesh mesh = test::planeGrid(kN, kN);
