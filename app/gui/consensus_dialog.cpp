@@ -23,7 +23,7 @@ ConsensusDialog::ConsensusDialog(const QString& meshName, bool openLabelled, con
   auto* layout = new QVBoxLayout(this);
   auto* intro = new QLabel(tr("Each face takes the label most of the labelings give it (annotators, methods, runs). "
                               "Labels are matched by name, or by overlap when the names are ids such as 0, 1 or "
-                              "part0. A face where no label gets enough votes is disputed."),
+                              "part0 or mostly differ. A face where no label gets enough votes is disputed."),
                            this);
   intro->setWordWrap(true);
   layout->addWidget(intro);
