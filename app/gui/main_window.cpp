@@ -804,6 +804,7 @@ void MainWindow::buildToolsMenu() {
   toolsMenu->addAction(tr("&Label folder with model..."), this, &MainWindow::labelFolderCommand);
   toolsMenu->addAction(tr("Remove small pieces in &every shape..."), this,
                        &MainWindow::removeSmallPiecesInFolderCommand);
+  toolsMenu->addAction(tr("Consensus of label &folders..."), this, &MainWindow::consensusOfFoldersCommand);
   toolsMenu->addAction(tr("Label every shape from its p&oints..."), this, [this] {
     const QString shapes = shapesFolder();
     if (shapes.isEmpty() || !QFileInfo(shapes).isDir()) {
@@ -1589,6 +1590,64 @@ void MainWindow::removeSmallPiecesInFolder(const QString& shapesFolder, const QS
                                .arg(QDir::toNativeSeparators(outFolder)) +
                            skippedText(report.skipped);
         m_statusText->setText(m_cleanupSummary);
+        showSetOverview(shapesFolder, outFolder);
+      });
+}
+
+void MainWindow::consensusOfFoldersCommand() {
+  const QString shapes = shapesFolder();
+  if (shapes.isEmpty() || !QFileInfo(shapes).isDir()) {
+    m_statusText->setText(tr("Consensus of label folders: open a mesh or a folder of shapes first"));
+    return;
+  }
+  ConsensusDialog dialog(shapes, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  QStringList sources = dialog.files();
+  if (dialog.includeOpen()) sources.prepend(shapes);
+  consensusOfFolders(shapes, sources, dialog.outputFolder(), dialog.options());
+}
+
+void MainWindow::consensusOfFolders(const QString& shapesFolder, const QStringList& sourceFolders,
+                                    const QString& outFolder, const LabelConsensusOptions& options) {
+  m_statusText->setText(tr("voting over the label folders of %1 ...").arg(QDir::toNativeSeparators(shapesFolder)));
+  m_jobs->start(
+      QStringLiteral("consensus"),
+      [shapesFolder, sourceFolders, outFolder, options](const RunControl& c) {
+        return reportedWork<FolderConsensusReport>([&] {
+          std::vector<std::filesystem::path> sources;
+          for (const QString& f : sourceFolders) sources.emplace_back(f.toStdU16String());
+          return partscope::consensusOfFolders(std::filesystem::path(shapesFolder.toStdU16String()), sources,
+                                               std::filesystem::path(outFolder.toStdU16String()), options, c);
+        });
+      },
+      [this, shapesFolder, sourceFolders, outFolder](std::any result) {
+        const auto r = reportedResult<FolderConsensusReport>(std::move(result));
+        if (!r->error.isEmpty()) {
+          m_consensusSummary = reportJobError(tr("Consensus of label folders"), r->error);
+          return;
+        }
+        const FolderConsensusReport& report = r->report;
+        double disputed = 0.0;
+        for (const ConsensusShapeReport& s : report.shapes) disputed += s.disputedArea;
+        QStringList agreement;
+        for (int k = 0; k < sourceFolders.size(); ++k)
+          agreement << tr("%1 %2%")
+                           .arg(sourceFolders[k] == shapesFolder ? tr("the files beside the meshes")
+                                                                 : QDir::toNativeSeparators(sourceFolders[k]))
+                           .arg(100.0 * report.sourceAgreement[static_cast<std::size_t>(k)], 0, 'f', 1);
+        m_cosegOut = outFolder;  // Edit > Apply result and the overview read the consensus now
+        m_consensusSummary =
+            tr("Consensus of %1 folders for %2 shapes into %3 (labels matched by %4): %5% of the area disputed on "
+               "average, Fleiss' kappa %6; agreement with it: %7")
+                .arg(sourceFolders.size())
+                .arg(report.shapes.size())
+                .arg(QDir::toNativeSeparators(outFolder))
+                .arg(report.matchingUsed == LabelMatching::ByName ? tr("name") : tr("overlap"))
+                .arg(100.0 * disputed / std::max<std::size_t>(1, report.shapes.size()), 0, 'f', 1)
+                .arg(std::isnan(report.kappa) ? tr("undefined") : QString::number(report.kappa, 'f', 3))
+                .arg(agreement.join(tr(", "))) +
+            skippedText(report.skipped);
+        m_statusText->setText(m_consensusSummary);
         showSetOverview(shapesFolder, outFolder);
       });
 }

@@ -178,6 +178,18 @@ class MainWindow : public QMainWindow {
   void removeSmallPiecesInFolder(const QString& shapesFolder, const QString& labelsFolder, const QString& outFolder,
                                  double percent, bool fillHoles);
   QString lastCleanupSummary() const { return m_cleanupSummary; }
+  // Tools > Consensus of label folders...: the folder dialog (folders of label files for the meshes of the open
+  // folder, the label files beside the meshes first when ticked, votes, fill, a new output folder), then
+  // consensusOfFolders.
+  void consensusOfFoldersCommand();
+  // The consensus of the label files found by name in sourceFolders (shapesFolder itself = the files beside the
+  // meshes) for every mesh of shapesFolder, into outFolder on a worker (core consensusOfFolders); outFolder becomes
+  // the last result and its set overview opens. The outcome (shapes, disputed area, kappa, each folder's agreement,
+  // skipped shapes) is the status line and lastConsensusSummary(); a problem is also shown in a message box unless
+  // PARTSCOPE_NO_DIALOGS.
+  void consensusOfFolders(const QString& shapesFolder, const QStringList& sourceFolders, const QString& outFolder,
+                          const LabelConsensusOptions& options = {});
+  QString lastConsensusSummary() const { return m_consensusSummary; }
   // Tools > Label every shape from its points...: every mesh of shapesFolder labelled from its point cloud in
   // pointsFolder, found by name (NAME.ply, .txt, .pts, .xyz or points/NAME.pts, as ShapeNet part lays it out),
   // into outFolder/<name>.json on a worker (core labelFolderFromPoints); outFolder becomes the last result and
@@ -422,6 +434,7 @@ class MainWindow : public QMainWindow {
   QString m_vocabularyPath;
   QAction* m_vocabularyEveryShape = nullptr;     // File > Apply the vocabulary to every opened shape
   QString m_lastDir;                             // start folder of file dialogs
+  QString m_consensusSummary;                    // outcome of the last Consensus of label folders
   QString m_cleanupSummary;                      // outcome of the last Remove small pieces in every shape
   QString m_pointsSummary;                       // outcome of the last Label every shape from its points
   QString m_importSummary;                       // outcome of the last Import PartNet

@@ -5,6 +5,7 @@
 #include <QCheckBox>
 #include <QColor>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDoubleSpinBox>
 #include <QUndoStack>
 #include <QLineEdit>
@@ -30,6 +31,8 @@
 #include "small_pieces_dialog.h"
 #include "label_test_support.h"
 #include "coseg_sweep_dialog.h"
+#include "consensus_dialog.h"
+#include "mesh/label_growth.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -435,6 +438,69 @@ class TestSetOverview : public QObject {
     QVERIFY2(w.lastCleanupSummary().startsWith("Removed 0 small pieces (under 1% of the surface) in 0 of 2 shapes"),
              qPrintable(w.lastCleanupSummary()));
     QCOMPARE(w.lastCosegFolder(), out + "_clean");
+  }
+
+  // Tools > Consensus of label folders: the truth beside the meshes and two folders where 46's labels are grown and
+  // shrunk by two rings (47 has them in one folder only): the consensus gives 46 its truth back, into a new folder
+  // that becomes the last result and opens in the overview; the dialog refuses an output over an input.
+  void consensusOfLabelFolders() {
+    const fs::path grown = newFolder("grown"), shrunk = newFolder("shrunk");
+    const Mesh m46 = readMesh(m_set / "46.off"), m47 = readMesh(m_set / "47.off");
+    const Labeling truth46 = readLabels(m_set / "46_labels.txt", m46);
+    LabelGrowthOptions two;
+    two.rings = 2;
+    Labeling g = truth46, sh = truth46;
+    g.faceLabels = growLabel(m46, truth46.faceLabels, 0, two).labels;
+    sh.faceLabels = shrinkLabel(m46, truth46.faceLabels, 0, two).labels;
+    writeLabels(grown / "46.json", m46, g);
+    writeLabels(shrunk / "46.json", m46, sh);
+    writeLabels(grown / "47.json", m47, readLabels(m_set / "47_labels.txt", m47));
+    const QString gp = QString::fromStdString(grown.string()), sp = QString::fromStdString(shrunk.string());
+    {
+      app::ConsensusDialog d(setPath());
+      auto* ok = d.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+      QVERIFY(d.includeOpen());
+      QVERIFY(!ok->isEnabled());
+      d.addFiles({gp, sp});
+      QVERIFY(ok->isEnabled());
+      QCOMPARE(d.outputFolder(), setPath() + "_consensus");
+      d.outputBox()->setText(gp);
+      d.accept();
+      QVERIFY2(d.problemText().contains("is the result folder"), qPrintable(d.problemText()));
+      QCOMPARE(d.result(), int(QDialog::Rejected));
+      d.outputBox()->setText(setPath());
+      d.accept();
+      QVERIFY2(d.problemText().contains("folder of the meshes"), qPrintable(d.problemText()));
+      d.outputBox()->setText(setPath() + "_consensus");
+      d.accept();
+      QVERIFY(d.problemText().isEmpty());
+      QCOMPARE(d.result(), int(QDialog::Accepted));
+    }
+    app::MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QSignalSpy shown(&w, &app::MainWindow::overviewShown);
+    const QString out = setPath() + "_consensus";
+    w.consensusOfFolders(setPath(), {setPath(), gp, sp}, out);
+    QVERIFY(shown.wait(60000));
+    const QString summary = w.lastConsensusSummary();
+    QVERIFY2(summary.startsWith("Consensus of 3 folders for 2 shapes") && summary.contains("matched by name") &&
+                 summary.contains("the files beside the meshes 100.0%"),
+             qPrintable(summary));
+    QVERIFY2(summary.contains("52") && summary.contains("broken"), qPrintable(summary));  // skipped, with reasons
+    QCOMPARE(w.lastCosegFolder(), out);
+    const Labeling back = readLabels(fs::path(out.toStdString()) / "46.json", m46);
+    for (int f = 0; f < m46.numFaces(); ++f)
+      QCOMPARE(back.names[static_cast<std::size_t>(back.faceLabels[f])],
+               truth46.names[static_cast<std::size_t>(truth46.faceLabels[f])]);
+    auto* overview = qobject_cast<app::SetOverviewDialog*>(shown.at(0).at(0).value<QDialog*>());
+    QVERIFY(overview && tileNamed(overview->sheet(), "46") && tileNamed(overview->sheet(), "46")->labelled);
+    QCOMPARE(readLabels(grown / "46.json", m46).faceLabels, g.faceLabels);  // the inputs stay
+    // One folder only: refused by core, nothing becomes the last result.
+    w.consensusOfFolders(setPath(), {gp}, out + "2");
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastConsensusSummary().contains("at least two"), 30000);
+    QCOMPARE(w.lastCosegFolder(), out);
+    QVERIFY(!fs::exists(fs::path((out + "2").toStdString())));
   }
 
   void cosegOverARangeOfL() {
