@@ -174,51 +174,6 @@ LabelConsensusResult computeLabelConsensus(const std::vector<ConsensusInput>& sh
   r.sourceLabels = src.names;
   r.sourceToConsensus.resize(static_cast<std::size_t>(S));
 
-  // The vote per shape and face (-1 none) for the matching, with the shape's votes and disputed faces.
-  std::vector<std::vector<int>> vote(shapes.size());
-  auto runVote = [&](const RunControl& progress) {
-    const int K = static_cast<int>(r.names.size());
-    for (std::size_t i = 0; i < shapes.size(); ++i) {
-      progress.checkpoint(i, shapes.size(), "consensus");
-      const int nf = shapes[i].mesh->numFaces();
-      int present = 0;
-      for (int s = 0; s < S; ++s) present += shapes[i].labelings[static_cast<std::size_t>(s)] != nullptr;
-      const int need = options.minVotes > 0 ? options.minVotes : present / 2 + 1;
-      vote[i].assign(static_cast<std::size_t>(nf), kUnlabelled);
-      ConsensusShape& out = r.shapes[i];
-      out.sources = present;
-      out.votes.assign(static_cast<std::size_t>(nf), 0);
-      out.disputed.assign(static_cast<std::size_t>(nf), 0);
-      std::vector<int> count(static_cast<std::size_t>(K + 1)), first(static_cast<std::size_t>(K + 1));
-      for (int f = 0; f < nf; ++f) {
-        std::fill(count.begin(), count.end(), 0);
-        std::fill(first.begin(), first.end(), S);
-        for (int s = 0; s < S; ++s) {
-          const auto& labels = src.faces[i][static_cast<std::size_t>(s)];
-          if (labels.empty()) continue;
-          const int l = labels[static_cast<std::size_t>(f)];
-          const int c = l < 0 ? -1 : r.sourceToConsensus[static_cast<std::size_t>(s)][static_cast<std::size_t>(l)];
-          const std::size_t slot = c < 0 ? static_cast<std::size_t>(K) : static_cast<std::size_t>(c);
-          ++count[slot];
-          first[slot] = std::min(first[slot], s);
-        }
-        std::size_t best = 0;
-        for (std::size_t c = 1; c < count.size(); ++c)
-          if (count[c] > count[best] || (count[c] == count[best] && first[c] < first[best])) best = c;
-        const bool agreed = count[best] >= need && present > 0;
-        if (agreed && best < static_cast<std::size_t>(K)) vote[i][static_cast<std::size_t>(f)] = static_cast<int>(best);
-        out.votes[static_cast<std::size_t>(f)] = count[best];
-        const double w = weights[i][f];
-        if (!agreed && present > 0) {
-          out.disputed[static_cast<std::size_t>(f)] = 1;
-          ++out.disputedFaces;
-          out.disputedArea += w;
-        }
-        if (present > 0 && count[best] == present) out.unanimousArea += w;
-      }
-    }
-  };
-
   if (r.matchingUsed == LabelMatching::ByName) {
     for (int s = 0; s < S; ++s)
       for (std::size_t k = 0; k < src.names[static_cast<std::size_t>(s)].size(); ++k) {
@@ -283,7 +238,50 @@ LabelConsensusResult computeLabelConsensus(const std::vector<ConsensusInput>& sh
   }
 
   r.shapes.assign(shapes.size(), ConsensusShape{});
-  runVote(control.sub(0.5, 1.0));
+  // The vote per shape and face (-1 none) for the matching, with the shape's votes and disputed faces.
+  std::vector<std::vector<int>> vote(shapes.size());
+  const RunControl progress = control.sub(0.5, 1.0);
+  const int candidates = static_cast<int>(r.names.size());  // "none" is slot `candidates`
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    progress.checkpoint(i, shapes.size(), "consensus");
+    const int nf = shapes[i].mesh->numFaces();
+    int present = 0;
+    for (int s = 0; s < S; ++s) present += shapes[i].labelings[static_cast<std::size_t>(s)] != nullptr;
+    const int need = options.minVotes > 0 ? options.minVotes : present / 2 + 1;
+    vote[i].assign(static_cast<std::size_t>(nf), kUnlabelled);
+    ConsensusShape& out = r.shapes[i];
+    out.sources = present;
+    out.votes.assign(static_cast<std::size_t>(nf), 0);
+    out.disputed.assign(static_cast<std::size_t>(nf), 0);
+    std::vector<int> count(static_cast<std::size_t>(candidates + 1)), first(static_cast<std::size_t>(candidates + 1));
+    for (int f = 0; f < nf; ++f) {
+      std::fill(count.begin(), count.end(), 0);
+      std::fill(first.begin(), first.end(), S);
+      for (int s = 0; s < S; ++s) {
+        const auto& labels = src.faces[i][static_cast<std::size_t>(s)];
+        if (labels.empty()) continue;
+        const int l = labels[static_cast<std::size_t>(f)];
+        const int c = l < 0 ? -1 : r.sourceToConsensus[static_cast<std::size_t>(s)][static_cast<std::size_t>(l)];
+        const std::size_t slot = c < 0 ? static_cast<std::size_t>(candidates) : static_cast<std::size_t>(c);
+        ++count[slot];
+        first[slot] = std::min(first[slot], s);
+      }
+      std::size_t best = 0;
+      for (std::size_t c = 1; c < count.size(); ++c)
+        if (count[c] > count[best] || (count[c] == count[best] && first[c] < first[best])) best = c;
+      const bool agreed = count[best] >= need && present > 0;
+      if (agreed && best < static_cast<std::size_t>(candidates))
+        vote[i][static_cast<std::size_t>(f)] = static_cast<int>(best);
+      out.votes[static_cast<std::size_t>(f)] = count[best];
+      const double w = weights[i][f];
+      if (!agreed && present > 0) {
+        out.disputed[static_cast<std::size_t>(f)] = 1;
+        ++out.disputedFaces;
+        out.disputedArea += w;
+      }
+      if (present > 0 && count[best] == present) out.unanimousArea += w;
+    }
+  }
 
   // Keep the labels some face has; the ids shift down in order.
   std::vector<char> used(r.names.size(), 0);
