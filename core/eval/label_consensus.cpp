@@ -110,21 +110,18 @@ std::vector<int> bestMatch(const Eigen::MatrixXd& overlap) {
   return map;
 }
 
-// The weight of the faces where source a gives label x (rows) and source b label y (columns), over the shapes both
-// label; shared: how many shapes that is.
-Eigen::MatrixXd sourceOverlap(const Sources& src, const std::vector<Eigen::VectorXd>& weights, int a, int b,
+// The overlap of source a's labels (rows) with source b's (columns) over the shapes both label (setLabelOverlap: each
+// shape weighing the same); shared: how many shapes that is.
+Eigen::MatrixXd sourceOverlap(const Sources& src, const std::vector<ConsensusInput>& shapes, int a, int b,
                               int* shared = nullptr) {
-  Eigen::MatrixXd o = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(src.names[static_cast<std::size_t>(a)].size()),
-                                            static_cast<Eigen::Index>(src.names[static_cast<std::size_t>(b)].size()));
-  if (shared) *shared = 0;
+  std::vector<LabeledShapeView> views;
   for (std::size_t i = 0; i < src.faces.size(); ++i) {
     const auto &x = src.faces[i][static_cast<std::size_t>(a)], &y = src.faces[i][static_cast<std::size_t>(b)];
-    if (x.empty() || y.empty()) continue;
-    if (shared) ++*shared;
-    for (std::size_t f = 0; f < x.size(); ++f)
-      if (x[f] >= 0 && y[f] >= 0) o(x[f], y[f]) += weights[i][static_cast<Eigen::Index>(f)];
+    if (!x.empty() && !y.empty()) views.push_back({&shapes[i].mesh->faceAreas(), &x, &y});
   }
-  return o;
+  if (shared) *shared = static_cast<int>(views.size());
+  return setLabelOverlap(views, static_cast<int>(src.names[static_cast<std::size_t>(a)].size()),
+                         static_cast<int>(src.names[static_cast<std::size_t>(b)].size()));
 }
 
 std::string uniqueName(const std::vector<std::string>& names, const std::string& wanted) {
@@ -194,7 +191,7 @@ LabelConsensusResult computeLabelConsensus(const std::vector<ConsensusInput>& sh
     for (int a = 0; a < S; ++a)
       for (int b = a + 1; b < S; ++b) {
         int shared = 0;
-        const Eigen::MatrixXd o = sourceOverlap(src, weights, a, b, &shared);
+        const Eigen::MatrixXd o = sourceOverlap(src, shapes, a, b, &shared);
         if (shared == 0 || o.size() == 0) continue;
         const double g = hungarianMaximize(o).total / shared;
         agreement[static_cast<std::size_t>(a)] += g;
@@ -221,7 +218,7 @@ LabelConsensusResult computeLabelConsensus(const std::vector<ConsensusInput>& sh
           Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(names.size()), static_cast<Eigen::Index>(definedBy.size()));
       for (std::size_t q = 0; q < p; ++q) {
         const int d = order[q];
-        const Eigen::MatrixXd o = sourceOverlap(src, weights, s, d);
+        const Eigen::MatrixXd o = sourceOverlap(src, shapes, s, d);
         for (std::size_t k = 0; k < definedBy.size(); ++k)
           if (definedBy[k].first == d) overlap.col(static_cast<Eigen::Index>(k)) += o.col(definedBy[k].second);
       }

@@ -87,6 +87,25 @@ double labelingAccuracy(const Eigen::VectorXd& areas, const std::vector<int>& fo
   return total > 0.0 ? good / total : 0.0;
 }
 
+Eigen::MatrixXd setLabelOverlap(const std::vector<LabeledShapeView>& shapes, int numRows, int numCols) {
+  if (numRows < 0 || numCols < 0) throw InvalidInput("setLabelOverlap: negative label count");
+  Eigen::MatrixXd overlap = Eigen::MatrixXd::Zero(numRows, numCols);
+  for (std::size_t i = 0; i < shapes.size(); ++i) {
+    const LabeledShapeView& sh = shapes[i];
+    if (!sh.faceAreas || !sh.found || !sh.truth) throw InvalidInput("setLabelOverlap: null shape view");
+    const std::vector<int>&a = *sh.found, &b = *sh.truth;
+    const Eigen::VectorXd& w = *sh.faceAreas;
+    if (a.size() != b.size() || static_cast<Eigen::Index>(a.size()) != w.size())
+      throw InvalidInput("setLabelOverlap: labelings and face areas of shape " + std::to_string(i) + " differ in size");
+    const double total = w.sum();
+    if (!(total > 0.0)) continue;
+    for (std::size_t f = 0; f < a.size(); ++f)
+      if (a[f] >= 0 && a[f] < numRows && b[f] >= 0 && b[f] < numCols)
+        overlap(a[f], b[f]) += w[static_cast<Eigen::Index>(f)] / total;
+  }
+  return overlap;
+}
+
 SetAccuracyResult setLabelingAccuracy(const std::vector<LabeledShapeView>& shapes, int numFound, int numTruth) {
   if (numFound < 0 || numTruth < 0) throw InvalidInput("setLabelingAccuracy: negative label count");
   // score(l, t) = sum over shapes of area(found l and truth t) / labelled area of the shape: the

@@ -33,6 +33,14 @@ struct SetAccuracyResult {
   double mean = 0.0;              // mean of perShape
 };
 
+// The overlap of two labelings of each shape of a set, every shape weighing the same: O(a, b) = the sum over the
+// shapes of the area of the faces with label a in `found` and b in `truth`, divided by the shape's whole area (so the
+// best matching's total / the number of shapes is the area share on which two runs agree). Ids outside [0, numRows)
+// / [0, numCols) count nowhere; a shape without area adds nothing. Used to match the labels of two runs, two
+// annotators or two methods (coseg's ensemble, the consensus of labelings). Pre: sizes agree per shape. Throws
+// InvalidInput. Pure.
+Eigen::MatrixXd setLabelOverlap(const std::vector<LabeledShapeView>& shapes, int numRows, int numCols);
+
 // Pre: sizes agree per shape, ids in range. Throws InvalidInput.
 SetAccuracyResult setLabelingAccuracy(const std::vector<LabeledShapeView>& shapes, int numFound, int numTruth);
 

@@ -105,6 +105,23 @@ class TestCosegEval : public QObject {
     QCOMPARE(r.foundToTruth, (std::vector<int>{-1, 1, 0}));
     QCOMPARE(r.perShape[0], 6.0 / 8.0);
   }
+  // The set overlap: each shape's faces weigh area / the shape's area, ids out of range and unlabelled count
+  // nowhere, a shape without area adds nothing.
+  void setOverlapWeighsEveryShapeTheSame() {
+    Eigen::VectorXd small(3), big(2), none = Eigen::VectorXd::Zero(1);
+    small << 1.0, 2.0, 5.0;
+    big << 30.0, 10.0;
+    std::vector<int> a1{0, 1, 1}, b1{1, 1, -1}, a2{0, 7}, b2{0, 0}, a3{0}, b3{1};
+    const Eigen::MatrixXd o = setLabelOverlap({{&small, &a1, &b1}, {&big, &a2, &b2}, {&none, &a3, &b3}}, 2, 2);
+    QCOMPARE(o.rows(), Eigen::Index(2));
+    QCOMPARE(o(0, 0), 30.0 / 40.0);
+    QCOMPARE(o(0, 1), 1.0 / 8.0);
+    QCOMPARE(o(1, 1), 2.0 / 8.0);  // face 2 of the first shape is unlabelled in b, face 1 of the second is id 7
+    QCOMPARE(o(1, 0), 0.0);
+    std::vector<int> shortA{0};
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, setLabelOverlap({{&small, &shortA, &b1}}, 2, 2));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, setLabelOverlap({{&small, &a1, &b1}}, -1, 2));
+  }
   void badInput() {
     Eigen::VectorXd areas = Eigen::VectorXd::Ones(2);
     std::vector<int> t{0, 1}, f{0, 5};

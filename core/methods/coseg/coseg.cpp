@@ -1301,20 +1301,13 @@ LabelIdMap alignLabelIds(const std::vector<const std::vector<int>*>& run,
   const std::size_t S = run.size();
   if (reference.size() != S || faceAreas.size() != S || numLabels < 1)
     throw InvalidInput("alignLabelIds: one labeling of the run, one of the reference and the face areas per shape");
-  Eigen::MatrixXd overlap =
-      Eigen::MatrixXd::Zero(numLabels, numLabels);  // rows: the run's ids, columns: the reference's
+  std::vector<LabeledShapeView> views;  // found: the run's ids (rows), truth: the reference's (columns)
   for (std::size_t i = 0; i < S; ++i) {
-    const std::vector<int>&a = *run[i], &b = *reference[i];
-    const Eigen::VectorXd& w = *faceAreas[i];
-    if (a.size() != b.size() || static_cast<Eigen::Index>(a.size()) != w.size())
+    if (run[i]->size() != reference[i]->size() || static_cast<Eigen::Index>(run[i]->size()) != faceAreas[i]->size())
       throw InvalidInput("alignLabelIds: labelings and face areas of shape " + std::to_string(i) + " differ in size");
-    const double total = w.sum();
-    if (!(total > 0.0)) continue;
-    for (std::size_t f = 0; f < a.size(); ++f)
-      if (a[f] >= 0 && a[f] < numLabels && b[f] >= 0 && b[f] < numLabels)
-        overlap(a[f], b[f]) += w[static_cast<Eigen::Index>(f)] / total;
+    views.push_back({faceAreas[i], run[i], reference[i]});
   }
-  const AssignmentResult best = hungarianMaximize(overlap);
+  const AssignmentResult best = hungarianMaximize(setLabelOverlap(views, numLabels, numLabels));
   return {best.rowToColumn, S > 0 ? best.total / static_cast<double>(S) : 0.0};
 }
 
