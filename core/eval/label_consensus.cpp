@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "eval/labeling_accuracy.h"
 #include "mesh/label_growth.h"
@@ -423,8 +424,7 @@ FolderConsensusReport consensusOfFolders(const fs::path& shapesDir, const std::v
   const ShapeSet set = loadShapeSet(shapesDir, load, control.sub(0.0, 0.3));
 
   FolderConsensusReport report;
-  std::vector<std::vector<Labeling>> labelings;  // per usable shape, its sources' labelings
-  std::vector<std::vector<char>> present;
+  std::vector<std::vector<std::optional<Labeling>>> labelings;  // per usable shape, per source (none: no usable file)
   std::vector<std::size_t> entries;
   for (std::size_t i = 0; i < set.shapes.size(); ++i) {
     const ShapeEntry& e = set.shapes[i];
@@ -433,8 +433,7 @@ FolderConsensusReport consensusOfFolders(const fs::path& shapesDir, const std::v
       report.skipped.emplace_back(e.name, e.error);
       continue;
     }
-    std::vector<Labeling> mine(sourceDirs.size());
-    std::vector<char> has(sourceDirs.size(), 0);
+    std::vector<std::optional<Labeling>> mine(sourceDirs.size());
     int count = 0;
     for (std::size_t s = 0; s < sourceDirs.size(); ++s) {
       const auto file = sameFile(sourceDirs[s], shapesDir) ? findLabelFile(e.meshPath)
@@ -442,7 +441,6 @@ FolderConsensusReport consensusOfFolders(const fs::path& shapesDir, const std::v
       if (!file) continue;
       try {
         mine[s] = readLabels(*file, e.mesh);
-        has[s] = 1;
         ++count;
       } catch (const Error& err) {
         report.problems.emplace_back(e.name, file->string() + ": " + err.what());
@@ -455,15 +453,13 @@ FolderConsensusReport consensusOfFolders(const fs::path& shapesDir, const std::v
       continue;
     }
     labelings.push_back(std::move(mine));
-    present.push_back(std::move(has));
     entries.push_back(i);
   }
   if (entries.empty()) throw InvalidInput(what + ": no mesh of " + shapesDir.string() + " has two labelings");
   std::vector<ConsensusInput> input(entries.size());
   for (std::size_t k = 0; k < entries.size(); ++k) {
     input[k].mesh = &set.shapes[entries[k]].mesh;
-    for (std::size_t s = 0; s < sourceDirs.size(); ++s)
-      input[k].labelings.push_back(present[k][s] ? &labelings[k][s] : nullptr);
+    for (const std::optional<Labeling>& l : labelings[k]) input[k].labelings.push_back(l ? &*l : nullptr);
   }
   const LabelConsensusResult c = computeLabelConsensus(input, options, control.sub(0.3, 0.9));
   createOutputFolder(outDir);
