@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 
 #include "cli.h"
@@ -710,6 +711,19 @@ int runExport(const Args& args) {
   return 0;
 }
 
+// A label file anyone can open that marks faces: mark(f) = 0 gives the face `good` (grey), 1 `bad` (red), -1
+// leaves it unlabelled (compare --differences-out, consensus-labels --disputed-out). Written atomically.
+void writeMarkedFaces(const std::string& path, const Mesh& mesh, const char* good, const char* bad,
+                      const std::function<int(std::size_t)>& mark) {
+  Labeling d = Labeling::unlabelled(mesh.numFaces());
+  const int ids[2] = {d.labelId(good), d.labelId(bad)};
+  d.colours[static_cast<std::size_t>(ids[0])] = Rgb{200, 200, 200};
+  d.colours[static_cast<std::size_t>(ids[1])] = Rgb{230, 25, 75};
+  for (std::size_t f = 0; f < d.faceLabels.size(); ++f)
+    if (const int m = mark(f); m >= 0) d.faceLabels[f] = ids[m];
+  writeLabels(path, mesh, d);
+}
+
 std::string labelName(const Labeling& l, int id) {
   return id < 0 ? "(unlabelled)" : l.names[static_cast<std::size_t>(id)];
 }
@@ -728,14 +742,10 @@ int runCompare(const Args& args) {
   const Labeling labels = readLabels(labelsPath, mesh), reference = readLabels(referencePath, mesh);
   const LabelComparisonResult r = compareLabelings(mesh, labels, reference, o);
   if (const auto out = args.value("differences-out")) {
-    // A labeling anyone can open: "agree" / "differ", unlabelled where the reference is.
-    Labeling d = Labeling::unlabelled(mesh.numFaces());
-    const int agree = d.labelId("agree"), differ = d.labelId("differ");
-    d.colours[static_cast<std::size_t>(agree)] = Rgb{200, 200, 200};
-    d.colours[static_cast<std::size_t>(differ)] = Rgb{230, 25, 75};
-    for (std::size_t f = 0; f < d.faceLabels.size(); ++f)
-      if (reference.faceLabels[f] >= 0) d.faceLabels[f] = r.differs[f] ? differ : agree;
-    writeLabels(*out, mesh, d);
+    // Unlabelled where the reference is.
+    writeMarkedFaces(*out, mesh, "agree", "differ", [&](std::size_t f) {
+      return reference.faceLabels[f] < 0 ? -1 : r.differs[f] ? 1 : 0;
+    });
   }
   const char* matching = r.matchingUsed == LabelMatching::ByName ? "names" : "best";
   const double total = mesh.totalArea();
@@ -1399,17 +1409,10 @@ int runConsensusLabels(const Args& args) {
   const ConsensusShape& sh = r.shapes[0];
   writeLabels(*out, mesh, sh.labels);
   if (disputedOut) {
-    // A labeling anyone can open: "agreed" / "disputed", unlabelled where the vote leaves a face unlabelled.
-    Labeling d = Labeling::unlabelled(mesh.numFaces());
-    const int agreed = d.labelId("agreed"), disputed = d.labelId("disputed");
-    d.colours[static_cast<std::size_t>(agreed)] = Rgb{200, 200, 200};
-    d.colours[static_cast<std::size_t>(disputed)] = Rgb{230, 25, 75};
-    for (std::size_t f = 0; f < d.faceLabels.size(); ++f)
-      if (sh.disputed[f])
-        d.faceLabels[f] = disputed;
-      else if (sh.labels.faceLabels[f] >= 0)
-        d.faceLabels[f] = agreed;
-    writeLabels(*disputedOut, mesh, d);
+    // Unlabelled where the vote leaves a face unlabelled.
+    writeMarkedFaces(*disputedOut, mesh, "agreed", "disputed", [&](std::size_t f) {
+      return sh.disputed[f] ? 1 : sh.labels.faceLabels[f] >= 0 ? 0 : -1;
+    });
   }
   const int unlabelled =
       static_cast<int>(std::count(sh.labels.faceLabels.begin(), sh.labels.faceLabels.end(), kUnlabelled));
