@@ -61,3 +61,5 @@ set_target_properties(test_label_transfer PROPERTIES AUTOMOC ON)
 target_include_directories(test_label_transfer PRIVATE ${CMAKE_SOURCE_DIR}/bench)  # subdivideMidpoints
 partscope_add_test(test_label_consensus SOURCES test_label_consensus.cpp LABELS core)
 set_target_properties(test_label_consensus PROPERTIES AUTOMOC ON)
+partscope_add_test(test_segmentation_metrics SOURCES test_segmentation_metrics.cpp LABELS core)
+set_target_properties(test_segmentation_metrics PROPERTIES AUTOMOC ON)

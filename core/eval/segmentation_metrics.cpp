@@ -1,0 +1,213 @@
+#include "eval/segmentation_metrics.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+
+#include "geometry/geodesics.h"
+#include "mesh/export.h"
+#include "mesh/labels.h"
+#include "util/errors.h"
+
+namespace partscope {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+void checkIds(const Mesh& mesh, const std::vector<int>& ids, const char* which) {
+  if (static_cast<int>(ids.size()) != mesh.numFaces())
+    throw InvalidInput(std::string("compareSegmentations: ") + which + " has " + std::to_string(ids.size()) +
+                       " entries for " + std::to_string(mesh.numFaces()) + " faces");
+  for (int l : ids)
+    if (l < kUnlabelled)
+      throw InvalidInput(std::string("compareSegmentations: ") + which + " has the id " + std::to_string(l) +
+                         " (ids are >= -1)");
+}
+
+// Segment ids 0..n-1 per face, in order of first appearance (deterministic).
+std::vector<int> compactIds(const std::vector<int>& ids, int* count) {
+  std::map<int, int> index;
+  std::vector<int> out(ids.size());
+  for (std::size_t f = 0; f < ids.size(); ++f)
+    out[f] = index.emplace(ids[f], static_cast<int>(index.size())).first->second;
+  *count = static_cast<int>(index.size());
+  return out;
+}
+
+// The mesh edges, as sorted vertex pairs with their length, between adjacent compared faces that `ids` puts in
+// different segments. Sorted and unique (a non-manifold edge joins several pairs of faces).
+struct CutEdge {
+  int a = 0, b = 0;  // vertex ids, a < b
+  double length = 0.0;
+  bool operator<(const CutEdge& o) const { return std::pair(a, b) < std::pair(o.a, o.b); }
+  bool operator==(const CutEdge& o) const { return a == o.a && b == o.b; }
+};
+
+std::vector<CutEdge> cutEdges(const Mesh& mesh, const std::vector<int>& ids, const std::vector<char>& compared) {
+  const FaceAdjacency& adj = mesh.adjacency();
+  const Mesh::Faces& F = mesh.faces();
+  std::vector<CutEdge> cut;
+  for (int f = 0; f < mesh.numFaces(); ++f) {
+    if (!compared[static_cast<std::size_t>(f)]) continue;
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int g = adj.neighbours[k];
+      if (g <= f || !compared[static_cast<std::size_t>(g)] ||
+          ids[static_cast<std::size_t>(f)] == ids[static_cast<std::size_t>(g)])
+        continue;
+      int shared[2], n = 0;  // the two vertices the faces share
+      for (int i = 0; i < 3 && n < 2; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (F(f, i) == F(g, j)) {
+            shared[n++] = F(f, i);
+            break;
+          }
+      if (n < 2) continue;  // adjacency without a shared vertex pair cannot happen; skip defensively
+      cut.push_back({std::min(shared[0], shared[1]), std::max(shared[0], shared[1]), adj.edgeLength[k]});
+    }
+  }
+  std::sort(cut.begin(), cut.end());
+  cut.erase(std::unique(cut.begin(), cut.end()), cut.end());
+  return cut;
+}
+
+// DCD(from => to): the length-weighted mean distance of from's cut to to's cut; adds the length it cannot
+// measure to *unreachable. NaN when nothing is measured.
+double directionalCutDistance(const Mesh& mesh, const std::vector<CutEdge>& from, const std::vector<CutEdge>& to,
+                              double* unreachable, const RunControl& control) {
+  std::vector<int> sources;
+  sources.reserve(2 * to.size());
+  for (const CutEdge& e : to) {
+    sources.push_back(e.a);
+    sources.push_back(e.b);
+  }
+  std::sort(sources.begin(), sources.end());
+  sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+  const Eigen::VectorXd d = vertexGeodesicDistances(mesh, sources, control);
+  double sum = 0.0, length = 0.0;
+  for (const CutEdge& e : from) {
+    // The edge joins its two ends, so they are both reachable or neither is.
+    const double da = d[e.a], db = d[e.b];
+    if (!std::isfinite(da) || !std::isfinite(db)) {
+      *unreachable += e.length;
+      continue;
+    }
+    sum += 0.5 * (da + db) * e.length;  // the distance interpolated linearly along the edge
+    length += e.length;
+  }
+  return length > 0.0 ? sum / length : kNaN;
+}
+
+double averageRadius(const Mesh& mesh) {
+  const Eigen::VectorXd& a = mesh.faceAreas();
+  const double total = a.sum();
+  if (!(total > 0.0)) return 0.0;
+  const Eigen::RowVector3d centroid = (a.transpose() * mesh.faceCentroids()) / total;
+  double sum = 0.0;
+  for (int f = 0; f < mesh.numFaces(); ++f) sum += a[f] * (mesh.faceCentroids().row(f) - centroid).norm();
+  return sum / total;
+}
+
+}  // namespace
+
+SegmentationMetrics compareSegmentations(const Mesh& mesh, const std::vector<int>& segments,
+                                         const std::vector<int>& reference, const SegmentationMetricsOptions& options,
+                                         const RunControl& control) {
+  checkIds(mesh, segments, "the segmentation");
+  checkIds(mesh, reference, "the reference");
+  control.throwIfCancelled();
+  const std::size_t nf = segments.size();
+  std::vector<char> compared(nf);
+  for (std::size_t f = 0; f < nf; ++f) compared[f] = reference[f] >= 0;
+  // Segment ids: labels as they are (-1 included, as one segment), or the pieces of each label.
+  const bool pieces = options.unit == SegmentUnit::Pieces;
+  int ns = 0, nr = 0;
+  const std::vector<int> s = compactIds(pieces ? labelSegments(mesh, segments) : segments, &ns);
+  const std::vector<int> r = compactIds(pieces ? labelSegments(mesh, reference) : reference, &nr);
+
+  // The overlap of the regions on the compared faces.
+  const Eigen::VectorXd& area = mesh.faceAreas();
+  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(ns, nr);
+  for (std::size_t f = 0; f < nf; ++f)
+    if (compared[f]) n(s[f], r[f]) += area[static_cast<Eigen::Index>(f)];
+  const Eigen::VectorXd sArea = n.rowwise().sum(), rArea = n.colwise().sum().transpose();
+  SegmentationMetrics m;
+  m.comparedArea = sArea.sum();
+  m.segments = static_cast<int>((sArea.array() > 0.0).count());
+  m.referenceSegments = static_cast<int>((rArea.array() > 0.0).count());
+  const double A = m.comparedArea;
+  if (A > 0.0) {
+    m.hammingMissing = (rArea - n.colwise().maxCoeff().transpose()).sum() / A;
+    m.hammingFalseAlarm = (sArea - n.rowwise().maxCoeff()).sum() / A;
+    m.hammingDistance = 0.5 * (m.hammingMissing + m.hammingFalseAlarm);
+    // P(two random points are together in exactly one of the two) = (sum s_i^2 + sum r_j^2 - 2 sum n_ij^2) / A^2.
+    m.randIndexError =
+        std::clamp((sArea.squaredNorm() + rArea.squaredNorm() - 2.0 * n.squaredNorm()) / (A * A), 0.0, 1.0);
+    // E(S, R, p) = |S(p) \ R(p)| / |S(p)| at a point p of cell (i, j) is (s_i - n_ij) / s_i.
+    double sToR = 0.0, rToS = 0.0, local = 0.0;
+    for (int i = 0; i < ns; ++i)
+      for (int j = 0; j < nr; ++j) {
+        const double nij = n(i, j);
+        if (nij <= 0.0) continue;
+        const double e1 = (sArea[i] - nij) / sArea[i], e2 = (rArea[j] - nij) / rArea[j];
+        sToR += nij * e1;
+        rToS += nij * e2;
+        local += nij * std::min(e1, e2);
+      }
+    m.globalConsistencyError = std::min(sToR, rToS) / A;
+    m.localConsistencyError = local / A;
+  }
+
+  m.cutDiscrepancy = m.cutDistanceToReference = m.cutDistanceFromReference = kNaN;
+  if (options.cutDiscrepancy) {
+    const std::vector<CutEdge> cutS = cutEdges(mesh, s, compared), cutR = cutEdges(mesh, r, compared);
+    for (const CutEdge& e : cutS) m.cutLength += e.length;
+    for (const CutEdge& e : cutR) m.referenceCutLength += e.length;
+    const double radius = averageRadius(mesh);
+    if (cutS.empty() && cutR.empty()) {
+      m.cutDiscrepancy = m.cutDistanceToReference = m.cutDistanceFromReference = 0.0;
+    } else if (!cutS.empty() && !cutR.empty() && radius > 0.0) {
+      m.cutDistanceToReference = directionalCutDistance(mesh, cutS, cutR, &m.unreachableCutLength, control) / radius;
+      control.throwIfCancelled();
+      m.cutDistanceFromReference = directionalCutDistance(mesh, cutR, cutS, &m.unreachableCutLength, control) / radius;
+      m.cutDiscrepancy = m.cutDistanceToReference + m.cutDistanceFromReference;  // NaN if either is
+    }
+  }
+  return m;
+}
+
+double meanPartIou(const Eigen::VectorXd& faceAreas, const std::vector<int>& labels, const std::vector<int>& reference,
+                   int numParts) {
+  if (numParts < 1) throw InvalidInput("meanPartIou: the vocabulary has no part");
+  if (labels.size() != reference.size() || static_cast<Eigen::Index>(labels.size()) != faceAreas.size())
+    throw InvalidInput("meanPartIou: " + std::to_string(labels.size()) + " labels, " +
+                       std::to_string(reference.size()) + " reference labels and " + std::to_string(faceAreas.size()) +
+                       " face areas");
+  std::vector<double> both(static_cast<std::size_t>(numParts)), either(static_cast<std::size_t>(numParts));
+  for (std::size_t f = 0; f < labels.size(); ++f) {
+    const int t = reference[f];
+    if (t < 0) continue;
+    if (t >= numParts)
+      throw InvalidInput("meanPartIou: reference id " + std::to_string(t) + " outside the " + std::to_string(numParts) +
+                         " parts");
+    const int l = labels[f];
+    const double a = faceAreas[static_cast<Eigen::Index>(f)];
+    either[static_cast<std::size_t>(t)] += a;
+    if (l == t)
+      both[static_cast<std::size_t>(t)] += a;
+    else if (l >= 0 && l < numParts)
+      either[static_cast<std::size_t>(l)] += a;
+  }
+  double sum = 0.0;
+  for (int k = 0; k < numParts; ++k)
+    sum += either[static_cast<std::size_t>(k)] > 0.0
+               ? both[static_cast<std::size_t>(k)] / either[static_cast<std::size_t>(k)]
+               : 1.0;
+  return sum / numParts;
+}
+
+}  // namespace partscope
