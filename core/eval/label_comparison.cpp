@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "eval/labeling_accuracy.h"
+#include "eval/segmentation_metrics.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -89,6 +90,12 @@ LabelComparisonResult compareLabelings(const Mesh& mesh, const Labeling& labels,
         unionArea += r.overlap.row(i).sum() - r.overlap(i, j);
       }
     p.iou = unionArea > 0.0 ? p.agreeing / unionArea : 0.0;
+  }
+  if (nr > 0) {
+    std::vector<int> mapped(labels.faceLabels.size(), -1);
+    for (std::size_t f = 0; f < mapped.size(); ++f)
+      if (const int l = labels.faceLabels[f]; l >= 0) mapped[f] = r.labelToReference[static_cast<std::size_t>(l)];
+    r.meanIou = meanPartIou(area, mapped, reference.faceLabels, nr);
   }
 
   for (int i = 0; i <= nl; ++i)

@@ -49,6 +49,9 @@ struct LabelComparisonResult {
   std::vector<char> differs;  // per face: 1 where the two disagree (0 on faces the reference leaves unlabelled)
   int differingFaces = 0;     // faces with differs = 1
   std::vector<ReferencePartAgreement> parts;  // per reference label
+  // The mean of the parts' IoU, a part that neither labeling has counting 1 (meanPartIou, as the ShapeNet part
+  // benchmark averages per shape); 0 when the reference has no label.
+  double meanIou = 0.0;
   std::vector<LabelConfusion> confusions;     // disagreeing pairs with area > 0, largest area first
 };
 

@@ -4,6 +4,7 @@
 
 #include "eval/label_comparison.h"
 #include "eval/labeling_accuracy.h"
+#include "eval/segmentation_metrics.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -52,8 +53,9 @@ ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesyste
       out.shapes[k].result.names = out.resultVocabulary.names;
       out.shapes[k].result.colours = out.resultVocabulary.colours;
     }
-  std::vector<double> scores;
+  std::vector<double> scores, ious;
   std::size_t t = 0;
+  const int numParts = static_cast<int>(truth.vocabulary.size());
   auto truthOf = [&](std::size_t k) -> const ShapeEntry& { return truth.shapes[k]; };
   if (matching == ResultMatching::Set) {
     std::vector<LabeledShapeView> views;
@@ -63,6 +65,14 @@ ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesyste
         setLabelingAccuracy(views, out.resultVocabulary.numLabels(), static_cast<int>(truth.vocabulary.size()));
     scores = acc.perShape;
     out.foundToTruth = acc.foundToTruth;
+    for (std::size_t k : evaluated) {
+      std::vector<int> mapped = out.shapes[k].result.faceLabels;
+      for (int& l : mapped)
+        if (l >= 0) l = out.foundToTruth[static_cast<std::size_t>(l)];
+      ious.push_back(numParts == 0 ? 0.0
+                                   : meanPartIou(truthOf(k).mesh.faceAreas(), mapped, truthOf(k).labels->faceLabels,
+                                                 numParts));
+    }
   } else {
     for (std::size_t k : evaluated) {
       Labeling reference = *truthOf(k).labels;  // ids in the set's vocabulary
@@ -72,15 +82,19 @@ ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesyste
           compareLabelings(truthOf(k).mesh, out.shapes[k].result, reference,
                            {matching == ResultMatching::Names ? LabelMatching::ByName : LabelMatching::Best});
       scores.push_back(c.agreement);
+      ious.push_back(c.meanIou);
     }
   }
-  double sum = 0.0;
+  double sum = 0.0, iouSum = 0.0;
   for (std::size_t k : evaluated) {
+    out.shapes[k].meanIou = ious[t];
     out.shapes[k].accuracy = scores[t++];
     sum += out.shapes[k].accuracy;
+    iouSum += out.shapes[k].meanIou;
   }
   out.evaluated = static_cast<int>(evaluated.size());
   out.mean = sum / static_cast<double>(evaluated.size());
+  out.meanIou = iouSum / static_cast<double>(evaluated.size());
   return out;
 }
 

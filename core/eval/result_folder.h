@@ -26,6 +26,7 @@ struct ResultShapeScore {
   std::string problem;     // why it scores 0 (no or an unreadable result), or why it was not evaluated
   bool evaluated = false;  // the shape has a mesh and ground truth
   double accuracy = 0.0;   // eq. 4.12 in [0, 1] when evaluated
+  double meanIou = 0.0;    // the mean part IoU under the same matching, over the set's vocabulary (meanPartIou)
   // The result as read (every face unlabelled when there is none); in Set mode its ids refer to
   // ResultFolderScores::resultVocabulary. Empty when !evaluated.
   Labeling result;
@@ -36,6 +37,7 @@ struct ResultFolderScores {
   std::vector<ResultShapeScore> shapes;  // one per shape of the truth set, in its order
   int evaluated = 0;
   double mean = 0.0;              // mean accuracy over the evaluated shapes
+  double meanIou = 0.0;           // mean of the shapes' mean IoU (the "instance mIoU" of ShapeNet part)
   Labeling resultVocabulary;      // Set mode: the result files' label names merged in order of appearance
   std::vector<int> foundToTruth;  // Set mode: result vocabulary id -> truth vocabulary id, or -1
 };

@@ -190,16 +190,15 @@ double meanPartIou(const Eigen::VectorXd& faceAreas, const std::vector<int>& lab
   std::vector<double> both(static_cast<std::size_t>(numParts)), either(static_cast<std::size_t>(numParts));
   for (std::size_t f = 0; f < labels.size(); ++f) {
     const int t = reference[f];
-    if (t < 0) continue;
     if (t >= numParts)
       throw InvalidInput("meanPartIou: reference id " + std::to_string(t) + " outside the " + std::to_string(numParts) +
                          " parts");
     const int l = labels[f];
     const double a = faceAreas[static_cast<Eigen::Index>(f)];
-    either[static_cast<std::size_t>(t)] += a;
-    if (l == t)
+    if (t >= 0) either[static_cast<std::size_t>(t)] += a;
+    if (l == t && t >= 0)
       both[static_cast<std::size_t>(t)] += a;
-    else if (l >= 0 && l < numParts)
+    else if (l >= 0 && l < numParts)  // a face the reference leaves unlabelled too, claimed by part l
       either[static_cast<std::size_t>(l)] += a;
   }
   double sum = 0.0;

@@ -187,6 +187,7 @@ class TestCosegEval : public QObject {
     QVERIFY(std::abs(r.parts[1].iou - 8.0 / 11) < 1e-12);
     QVERIFY(std::abs(r.parts[2].iou - 7.0 / 8) < 1e-12);
     QCOMPARE(r.parts[3].iou, 1.0);
+    QVERIFY(std::abs(r.meanIou - (5.0 / 8 + 8.0 / 11 + 7.0 / 8 + 1.0) / 4) < 1e-12);  // the parts' mean
     QVERIFY(std::abs(r.parts[0].agreeing - 5 * a) < 1e-12);
     // The overlap matrix holds every face once, unlabelled in the last row.
     QVERIFY(std::abs(r.overlap.sum() - 1.0) < 1e-12);
@@ -202,6 +203,7 @@ class TestCosegEval : public QObject {
     QCOMPARE(r.agreement, 1.0);
     QCOMPARE(r.differingFaces, 0);
     QVERIFY(std::abs(r.parts[1].iou - 16.0 / 24) < 1e-12);  // "b" also claims the 8 unlabelled faces
+    QVERIFY(std::abs(r.meanIou - (1.0 + 16.0 / 24) / 2) < 1e-12);
   }
   // The best matching is the injective map with the most agreeing area (brute force over all maps
   // of 3 labels into 4 reference labels, and of 4 into 3), on a sphere's unequal face areas.
@@ -294,6 +296,8 @@ class TestCosegEval : public QObject {
     const std::vector<double> want{1.0, 0.0, 1.0, 0.0};
     for (int k = 0; k < 4; ++k) QCOMPARE(s.shapes[k].accuracy, want[k]);
     QCOMPARE(s.mean, 0.5);
+    for (int k = 0; k < 4; ++k) QCOMPARE(s.shapes[k].meanIou, want[k]);  // both parts right, or both wrong
+    QCOMPARE(s.meanIou, 0.5);
     QCOMPARE(s.shapes[1].result.faceLabels[0], 1);  // 2's "B" is id 1 of the merged names
     QCOMPARE(s.shapes[1].result.names, s.resultVocabulary.names);
     QVERIFY2(QString::fromStdString(s.shapes[3].problem).contains("no result file"), s.shapes[3].problem.c_str());
@@ -308,6 +312,7 @@ class TestCosegEval : public QObject {
     QVERIFY(!shown.labels[4]);
     // Per shape, 2 is cut right; by name, nothing matches "top" or "bottom".
     QCOMPARE(scoreResultFolder(truth, out, ResultMatching::Shape).mean, 0.75);
+    QCOMPARE(scoreResultFolder(truth, out, ResultMatching::Shape).meanIou, 0.75);
     QCOMPARE(scoreResultFolder(truth, out, ResultMatching::Names).mean, 0.0);
     QVERIFY_THROWS_EXCEPTION(IoError, scoreResultFolder(truth, out / "1.json", ResultMatching::Set));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, scoreResultFolder(loadShapeSet(out), out, ResultMatching::Set));
@@ -318,6 +323,7 @@ class TestCosegEval : public QObject {
     writeLabels(out / "4.json", cube, three);
     const ResultFolderScores s3 = scoreResultFolder(truth, out, ResultMatching::Set);
     QCOMPARE(s3.foundToTruth, (std::vector<int>{0, 1, -1}));
+    QVERIFY(std::abs(s3.shapes[3].meanIou - (1.0 + 5.0 / 6) / 2) < 1e-12);  // "C" takes a face of "bottom"
     const ResultsInTruthLabels shown3 = resultsInTruthLabels(truth, s3);
     QCOMPARE(shown3.names, (std::vector<std::string>{"top", "bottom", "C (unmatched)"}));
     QCOMPARE(shown3.labels[3]->faceLabels[11], 2);

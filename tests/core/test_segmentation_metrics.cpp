@@ -269,10 +269,12 @@ class TestSegmentationMetrics : public QObject {
     // Unmatched (-1, or an id past the vocabulary) is in no part: part 1's faces labelled 5 lower part 1 only.
     const std::vector<int> unmatched = byColumn(kN, [](int i) { return i < 5 ? 0 : 5; });
     QVERIFY(std::abs(meanPartIou(a, unmatched, halves, 2) - 0.5) < 1e-12);
-    // Faces the reference leaves unlabelled count nowhere.
+    // A face the reference leaves unlabelled is in no reference part; one a label claims widens its union:
+    // column 9 unlabelled, claimed by part 0, gives part 0 50/60; left unlabelled, both IoUs are 1.
     const std::vector<int> r9 = byColumn(kN, [](int i) { return i == 9 ? kUnlabelled : i < 5 ? 0 : 1; });
     const std::vector<int> s9 = byColumn(kN, [](int i) { return i < 5 || i == 9 ? 0 : 1; });
-    QCOMPARE(meanPartIou(a, s9, r9, 2), 1.0);
+    QVERIFY(std::abs(meanPartIou(a, s9, r9, 2) - 0.5 * (50.0 / 60 + 1.0)) < 1e-12);
+    QCOMPARE(meanPartIou(a, r9, r9, 2), 1.0);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, halves, halves, 0));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, std::vector<int>(3, 0), halves, 2));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, halves, std::vector<int>(halves.size(), 4), 2));
