@@ -12,6 +12,7 @@
 #include "eval/label_consensus.h"
 #include "eval/result_folder.h"
 #include "eval/labeling_accuracy.h"
+#include "eval/segmentation_metrics.h"
 #include "geometry/label_transfer.h"
 #include "geometry/mirror.h"
 #include "mesh/export.h"
@@ -724,12 +725,74 @@ void writeMarkedFaces(const std::string& path, const Mesh& mesh, const char* goo
   writeLabels(path, mesh, d);
 }
 
+// A measure that can be undefined (NaN) as JSON null.
+nlohmann::json numberOrNull(double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); }
+
+// The segmentation benchmark's measures (compareSegmentations): --segments labels|pieces.
+SegmentationMetricsOptions segmentationOptions(const Args& args) {
+  SegmentationMetricsOptions o;
+  o.unit = choice<SegmentUnit>(args, "segments", "labels",
+                               {{"labels", SegmentUnit::Labels}, {"pieces", SegmentUnit::Pieces}});
+  return o;
+}
+const char* unitName(SegmentUnit u) { return u == SegmentUnit::Labels ? "labels" : "pieces"; }
+
+nlohmann::json segmentationJson(const SegmentationMetrics& m) {
+  return {{"cut_discrepancy", numberOrNull(m.cutDiscrepancy)},
+          {"cut_distance_to_reference", numberOrNull(m.cutDistanceToReference)},
+          {"cut_distance_from_reference", numberOrNull(m.cutDistanceFromReference)},
+          {"hamming_distance", m.hammingDistance},
+          {"hamming_missing", m.hammingMissing},
+          {"hamming_false_alarm", m.hammingFalseAlarm},
+          {"rand_index_error", m.randIndexError},
+          {"global_consistency_error", m.globalConsistencyError},
+          {"local_consistency_error", m.localConsistencyError},
+          {"segments", m.segments},
+          {"reference_segments", m.referenceSegments}};
+}
+
+std::string measureText(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", x);
+  return std::isnan(x) ? std::string("undefined") : std::string(text);
+}
+
+// Means over shapes; the cut discrepancy over the shapes where it is defined.
+struct SegmentationMeans {
+  SegmentationMetrics sum;
+  int shapes = 0, withCut = 0;
+  void add(const SegmentationMetrics& m) {
+    ++shapes;
+    sum.hammingDistance += m.hammingDistance;
+    sum.hammingMissing += m.hammingMissing;
+    sum.hammingFalseAlarm += m.hammingFalseAlarm;
+    sum.randIndexError += m.randIndexError;
+    sum.globalConsistencyError += m.globalConsistencyError;
+    sum.localConsistencyError += m.localConsistencyError;
+    if (std::isnan(m.cutDiscrepancy)) return;
+    ++withCut;
+    sum.cutDiscrepancy += m.cutDiscrepancy;
+    sum.cutDistanceToReference += m.cutDistanceToReference;
+    sum.cutDistanceFromReference += m.cutDistanceFromReference;
+  }
+  SegmentationMetrics mean() const {
+    SegmentationMetrics m = sum;
+    const double n = std::max(shapes, 1), c = withCut;
+    for (double* x : {&m.hammingDistance, &m.hammingMissing, &m.hammingFalseAlarm, &m.randIndexError,
+                      &m.globalConsistencyError, &m.localConsistencyError})
+      *x /= n;
+    for (double* x : {&m.cutDiscrepancy, &m.cutDistanceToReference, &m.cutDistanceFromReference})
+      *x = withCut > 0 ? *x / c : std::nan("");
+    return m;
+  }
+};
+
 std::string labelName(const Labeling& l, int id) {
   return id < 0 ? "(unlabelled)" : l.names[static_cast<std::size_t>(id)];
 }
 
 int runCompare(const Args& args) {
-  args.rejectUnknown({"match", "json", "differences-out"});
+  args.rejectUnknown({"match", "json", "differences-out", "segments"});
   const fs::path meshPath = args.positional(0, "MESH"), labelsPath = args.positional(1, "LABELS"),
                  referencePath = args.positional(2, "REFERENCE");
   LabelComparisonOptions o;
@@ -741,6 +804,8 @@ int runCompare(const Args& args) {
   const Mesh mesh = readMesh(meshPath);
   const Labeling labels = readLabels(labelsPath, mesh), reference = readLabels(referencePath, mesh);
   const LabelComparisonResult r = compareLabelings(mesh, labels, reference, o);
+  const SegmentationMetricsOptions so = segmentationOptions(args);
+  const SegmentationMetrics seg = compareSegmentations(mesh, labels.faceLabels, reference.faceLabels, so);
   if (const auto out = args.value("differences-out")) {
     // Unlabelled where the reference is.
     writeMarkedFaces(*out, mesh, "agree", "differ", [&](std::size_t f) {
@@ -760,6 +825,9 @@ int runCompare(const Args& args) {
     j["compared_area_fraction"] = total > 0.0 ? std::min(1.0, r.comparedArea / total) : 0.0;  // sums can round above 1
     j["faces"] = mesh.numFaces();
     j["differing_faces"] = r.differingFaces;
+    j["mean_iou"] = r.meanIou;
+    j["segmentation"] = segmentationJson(seg);
+    j["segmentation"]["segments_from"] = unitName(so.unit);
     j["mapping"] = nlohmann::json::array();
     for (int i = 0; i < labels.numLabels(); ++i)
       j["mapping"].push_back(
@@ -784,6 +852,20 @@ int runCompare(const Args& args) {
       100.0 * r.agreement, referencePath.string().c_str(),
       r.matchingUsed == LabelMatching::ByName ? "name" : "the best one-to-one matching");
   std::printf("faces that differ: %d of %d\n", r.differingFaces, mesh.numFaces());
+  std::printf("mean IoU: %.4f over the reference's %d labels (a label neither has counts 1)\n", r.meanIou,
+              reference.numLabels());
+  std::printf(
+      "segmentation benchmark measures (Chen et al. 2009; area-weighted; segments are %s; 0 = the same partition, "
+      "lower is better):\n"
+      "  cut discrepancy %s (mean distance of the cut to the reference's %s, of the reference's to it %s; in mean "
+      "radii)\n"
+      "  Hamming distance %.4f (missing rate %.4f, false alarm rate %.4f)\n"
+      "  Rand index error %.4f, global consistency error %.4f, local consistency error %.4f\n"
+      "  %d segments, the reference %d\n",
+      so.unit == SegmentUnit::Labels ? "labels" : "the connected pieces of each label",
+      measureText(seg.cutDiscrepancy).c_str(), measureText(seg.cutDistanceToReference).c_str(),
+      measureText(seg.cutDistanceFromReference).c_str(), seg.hammingDistance, seg.hammingMissing, seg.hammingFalseAlarm,
+      seg.randIndexError, seg.globalConsistencyError, seg.localConsistencyError, seg.segments, seg.referenceSegments);
   std::printf("  %-24s %-24s %8s %11s %6s\n", "reference label", "matched label", "area %", "agreeing %", "IoU");
   for (std::size_t k = 0; k < r.parts.size(); ++k) {
     std::string matched;
@@ -809,8 +891,9 @@ int runCompare(const Args& args) {
 // computed for the whole set (eq. 4.12 as `eval coseg` scores it); "shape" matches per shape (how
 // well each shape is cut, whatever its label ids); "names" takes the names as they are.
 int runEvalLabels(const Args& args) {
-  args.rejectUnknown({"match", "json"});
+  args.rejectUnknown({"match", "json", "segments"});
   const fs::path resultDir = args.positional(0, "RESULTDIR"), truthDir = args.positional(1, "TRUTHDIR");
+  const SegmentationMetricsOptions so = segmentationOptions(args);
   const ResultMatching mode = choice<ResultMatching>(
       args, "match", "set",
       {{"set", ResultMatching::Set}, {"shape", ResultMatching::Shape}, {"names", ResultMatching::Names}});
@@ -822,6 +905,16 @@ int runEvalLabels(const Args& args) {
   if (set.shapes.empty()) throw InvalidInput("no mesh files in " + truthDir.string());
   if (set.vocabulary.empty()) throw InvalidInput("no ground-truth labels found in " + truthDir.string());
   const ResultFolderScores scores = scoreResultFolder(set, resultDir, mode);
+  // The benchmark's measures per evaluated shape (no matching: the result's labels as segments).
+  std::vector<SegmentationMetrics> seg(scores.shapes.size());
+  SegmentationMeans segMeans;
+  for (std::size_t k = 0; k < scores.shapes.size(); ++k)
+    if (scores.shapes[k].evaluated) {
+      seg[k] = compareSegmentations(set.shapes[k].mesh, scores.shapes[k].result.faceLabels,
+                                    set.shapes[k].labels->faceLabels, so);
+      segMeans.add(seg[k]);
+    }
+  const SegmentationMetrics segMean = segMeans.mean();
   const Labeling& vocabulary = scores.resultVocabulary;
   Labeling truthNames;  // the set's vocabulary as a labeling, for printing
   for (const auto& n : set.vocabulary) truthNames.labelId(n);
@@ -836,11 +929,20 @@ int runEvalLabels(const Args& args) {
     j["truth"] = truthDir.string();
     j["matching"] = setMode ? "set" : mode == ResultMatching::Shape ? "shape" : "names";
     j["mean"] = 100.0 * scores.mean;
+    j["mean_iou"] = 100.0 * scores.meanIou;
+    j["segmentation_means"] = segmentationJson(segMean);
+    j["segmentation_means"]["segments_from"] = unitName(so.unit);
+    j["segmentation_means"]["shapes_with_cut_discrepancy"] = segMeans.withCut;
     j["evaluated"] = scores.evaluated;
     j["shapes"] = nlohmann::json::array();
-    for (const ResultShapeScore& r : scores.shapes) {
+    for (std::size_t k = 0; k < scores.shapes.size(); ++k) {
+      const ResultShapeScore& r = scores.shapes[k];
       nlohmann::json s{{"name", r.name}, {"evaluated", r.evaluated}};
-      if (r.evaluated) s["accuracy"] = 100.0 * r.accuracy;
+      if (r.evaluated) {
+        s["accuracy"] = 100.0 * r.accuracy;
+        s["iou"] = 100.0 * r.meanIou;
+        s["segmentation"] = segmentationJson(seg[k]);
+      }
       s["result"] = r.resultFile.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.resultFile);
       if (!r.problem.empty()) s["problem"] = r.problem;
       j["shapes"].push_back(s);
@@ -859,15 +961,27 @@ int runEvalLabels(const Args& args) {
               setMode                         ? "one best matching of labels for the whole set"
               : mode == ResultMatching::Shape ? "the best matching of labels per shape"
                                               : "labels matched by name");
-  std::printf("  %-24s %10s\n", "shape", "accuracy %");
-  for (const ResultShapeScore& r : scores.shapes) {
-    if (r.evaluated)
-      std::printf("  %s %10.2f%s%s\n", padRight(r.name, 24).c_str(), 100.0 * r.accuracy, r.problem.empty() ? "" : "  ",
-                  r.problem.c_str());
-    else
+  // The benchmark's measures: cut discrepancy, Hamming distance, Rand index error, global consistency error.
+  std::printf("  %-24s %10s %7s %7s %7s %7s %7s\n", "shape", "accuracy %", "mIoU %", "CD", "HD", "RI", "GCE");
+  auto row = [](const std::string& name, double accuracy, double iou, const SegmentationMetrics& m) {
+    const std::string cd = std::isnan(m.cutDiscrepancy) ? "-" : measureText(m.cutDiscrepancy);
+    std::printf("  %s %10.2f %7.2f %7s %7.4f %7.4f %7.4f", padRight(name, 24).c_str(), 100.0 * accuracy, 100.0 * iou,
+                cd.c_str(), m.hammingDistance, m.randIndexError, m.globalConsistencyError);
+  };
+  for (std::size_t k = 0; k < scores.shapes.size(); ++k) {
+    const ResultShapeScore& r = scores.shapes[k];
+    if (r.evaluated) {
+      row(r.name, r.accuracy, r.meanIou, seg[k]);
+      std::printf("%s%s\n", r.problem.empty() ? "" : "  ", r.problem.c_str());
+    } else {
       std::printf("  %s %10s  %s\n", padRight(r.name, 24).c_str(), "-", r.problem.c_str());
+    }
   }
-  std::printf("mean: %.2f%% over %d shapes\n", 100.0 * scores.mean, scores.evaluated);
+  row("mean", scores.mean, scores.meanIou, segMean);
+  std::printf(
+      "\nmean: %.2f%% over %d shapes, mean IoU %.2f%%; CD over the %d shapes where it is defined (segments: %s; "
+      "Chen et al. 2009, lower is better)\n",
+      100.0 * scores.mean, scores.evaluated, 100.0 * scores.meanIou, segMeans.withCut, unitName(so.unit));
   if (setMode)
     for (int i = 0; i < vocabulary.numLabels(); ++i)
       std::printf("  %s -> %s\n", labelName(vocabulary, i).c_str(),
@@ -1327,7 +1441,6 @@ LabelConsensusOptions consensusOptions(const Args& args) {
 }
 
 const char* matchingName(LabelMatching m) { return m == LabelMatching::ByName ? "names" : "best"; }
-nlohmann::json kappaJson(double kappa) { return std::isnan(kappa) ? nlohmann::json() : nlohmann::json(kappa); }
 std::string kappaText(double kappa) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", kappa);
@@ -1348,7 +1461,7 @@ int runConsensusFolder(const Args& args, const fs::path& shapesDir, const std::s
                      {"out", out},
                      {"matching", matchingName(r.matchingUsed)},
                      {"labels", r.names},
-                     {"kappa", kappaJson(r.kappa)}};
+                     {"kappa", numberOrNull(r.kappa)}};
     j["sources"] = nlohmann::json::array();
     for (std::size_t s = 0; s < sources.size(); ++s)
       j["sources"].push_back({{"folder", sources[s].string()}, {"agreement", 100.0 * r.sourceAgreement[s]}});
@@ -1361,7 +1474,7 @@ int runConsensusFolder(const Args& args, const fs::path& shapesDir, const std::s
                              {"labelings", sh.sources},
                              {"disputed_area_percent", 100.0 * sh.disputedArea},
                              {"unanimous_area_percent", 100.0 * sh.unanimousArea},
-                             {"kappa", kappaJson(sh.kappa)},
+                             {"kappa", numberOrNull(sh.kappa)},
                              {"agreement", agreement}});
     }
     j["skipped"] = nlohmann::json::array();
@@ -1426,7 +1539,7 @@ int runConsensusLabels(const Args& args) {
                      {"unlabelled_faces", unlabelled},
                      {"disputed_area_percent", 100.0 * sh.disputedArea},
                      {"unanimous_area_percent", 100.0 * sh.unanimousArea},
-                     {"kappa", kappaJson(sh.kappa)}};
+                     {"kappa", numberOrNull(sh.kappa)}};
     j["sources"] = nlohmann::json::array();
     for (std::size_t s = 0; s < files.size(); ++s) {
       nlohmann::json map = nlohmann::json::object();
@@ -1578,12 +1691,15 @@ PARTSCOPE_CLI_COMMAND(
     "(Blender, three.js, model viewers), or one file per label or segment.",
     {"per-label", "per-segment", "no-unlabelled"}, runExport);
 PARTSCOPE_CLI_COMMAND("compare",
-                      "compare MESH LABELS REFERENCE [--match auto|names|best] [--differences-out FILE] [--json]",
-                      "Compare two labelings of one mesh: agreement (eq. 4.12), per-part IoU, confusions.", {"json"},
-                      runCompare);
+                      "compare MESH LABELS REFERENCE [--match auto|names|best] [--segments labels|pieces] "
+                      "[--differences-out FILE] [--json]",
+                      "Compare two labelings of one mesh: agreement (eq. 4.12), per-part and mean IoU, confusions, "
+                      "and the segmentation benchmark's measures (cut discrepancy, Hamming, Rand index, GCE/LCE).",
+                      {"json"}, runCompare);
 PARTSCOPE_CLI_COMMAND(
-    "eval labels", "eval labels RESULTDIR TRUTHDIR [--match set|shape|names] [--json]",
-    "Score any method's label files against a folder's ground truth (eq. 4.12, one matching per set).", {"json"},
-    runEvalLabels);
+    "eval labels", "eval labels RESULTDIR TRUTHDIR [--match set|shape|names] [--segments labels|pieces] [--json]",
+    "Score any method's label files against a folder's ground truth (eq. 4.12, one matching per set; mean IoU; "
+    "the segmentation benchmark's measures).",
+    {"json"}, runEvalLabels);
 
 }  // namespace partscope::cli

@@ -175,6 +175,24 @@ class TestCliCoseg : public QObject {
     const QJsonArray perShape = QJsonDocument::fromJson(r.out).object()["shapes"].toArray();
     for (int k = 0; k < 6; ++k)
       QVERIFY(perShape[k].toObject()["accuracy"].toDouble() >= shapes[k].toObject()["accuracy"].toDouble() - 1e-9);
+    // The benchmark's measures per shape are compare's on that shape (they match no labels). (The mean IoU is not:
+    // eval labels averages over the set's vocabulary, compare over the shape's own labels.)
+    const QString name = perShape[1].toObject()["name"].toString();
+    const CliRun c = runCli({"compare", glasses() + "/" + name + ".off", out + "/" + name + ".json",
+                             glasses() + "/" + name + "_labels.txt", "--json", "--match", "best"});
+    QVERIFY2(c.code == 0, c.err.constData());
+    const QJsonObject cj = QJsonDocument::fromJson(c.out).object();
+    QVERIFY(perShape[1].toObject()["iou"].toDouble() > 0.0);
+    QCOMPARE(perShape[1].toObject()["segmentation"].toObject(), [&] {
+      QJsonObject o = cj["segmentation"].toObject();
+      o.remove("segments_from");
+      return o;
+    }());
+    const QJsonObject means = j["segmentation_means"].toObject();
+    double ri = 0.0;
+    for (const auto& sv : shapes) ri += sv.toObject()["segmentation"].toObject()["rand_index_error"].toDouble();
+    QVERIFY(std::abs(means["rand_index_error"].toDouble() - ri / 6) < 1e-12);
+    QVERIFY(j["mean_iou"].toDouble() > 0.0 && j["mean_iou"].toDouble() <= 100.0);
     // A shape without a result file scores 0 and says why.
     const QString first = shapes[0].toObject()["name"].toString();
     QVERIFY(QFile::remove(out + "/" + first + ".json"));

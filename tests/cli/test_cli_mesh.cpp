@@ -5,6 +5,7 @@
 #include <QRegularExpression>
 #include <QtTest>
 
+#include "eval/segmentation_metrics.h"
 #include "mesh/decimation.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
@@ -308,6 +309,53 @@ class TestCliMesh : public QObject {
     r = runCli({"compare", example("octopus/125.off"), tmp("other.json"), example("octopus/125_labels.txt")});
     QCOMPARE(r.code, 0);
     QVERIFY2(r.out.contains("agreement: ") && r.out.contains(truth.names[0].c_str()), r.out.constData());
+  }
+  // compare reports the mean IoU and the segmentation benchmark's measures: all 0 (IoU 1) for the same partition
+  // under other ids, and for a copy with moved faces the values the core computes, by label and by piece.
+  void compareReportsSegmentationMeasures() {
+    const Mesh mesh = readMesh(example("octopus/125.off").toStdString());
+    const Labeling truth = readLabels(example("octopus/125_labels.txt").toStdString(), mesh);
+    const test::RelabelledCopy same =
+        test::swappedCopyWithMovedFaces(mesh, truth, [](int, std::size_t) { return false; });
+    writeLabels(tmp("same.json").toStdString(), mesh, same.labels);
+    CliRun r =
+        runCli({"compare", example("octopus/125.off"), tmp("same.json"), example("octopus/125_labels.txt"), "--json"});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["mean_iou"].toDouble(), 1.0);
+    QJsonObject s = j["segmentation"].toObject();
+    for (const char* key : {"cut_discrepancy", "hamming_distance", "rand_index_error", "global_consistency_error",
+                            "local_consistency_error"})
+      QVERIFY2(s[key].isDouble() && s[key].toDouble() == 0.0, key);
+    QCOMPARE(s["segments_from"].toString(), QString("labels"));
+    // Moved faces: the CLI prints what compareSegmentations gives.
+    const test::RelabelledCopy moved = test::swappedCopyWithMovedFaces(
+        mesh, truth, [](int f, std::size_t movedSoFar) { return f % 13 == 0 && movedSoFar < 200; });
+    writeLabels(tmp("moved.json").toStdString(), mesh, moved.labels);
+    for (const SegmentUnit unit : {SegmentUnit::Labels, SegmentUnit::Pieces}) {
+      const bool pieces = unit == SegmentUnit::Pieces;
+      r = runCli({"compare", example("octopus/125.off"), tmp("moved.json"), example("octopus/125_labels.txt"), "--json",
+                  "--segments", pieces ? "pieces" : "labels"});
+      QVERIFY2(r.code == 0, r.err.constData());
+      s = QJsonDocument::fromJson(r.out).object()["segmentation"].toObject();
+      SegmentationMetricsOptions o;
+      o.unit = unit;
+      const SegmentationMetrics m = compareSegmentations(mesh, moved.labels.faceLabels, truth.faceLabels, o);
+      QVERIFY(m.randIndexError > 0.0 && m.cutDiscrepancy > 0.0);
+      QVERIFY(std::abs(s["rand_index_error"].toDouble() - m.randIndexError) < 1e-12);
+      QVERIFY(std::abs(s["cut_discrepancy"].toDouble() - m.cutDiscrepancy) < 1e-12);
+      QVERIFY(std::abs(s["hamming_missing"].toDouble() - m.hammingMissing) < 1e-12);
+      QVERIFY(std::abs(s["global_consistency_error"].toDouble() - m.globalConsistencyError) < 1e-12);
+      QCOMPARE(s["segments"].toInt(), m.segments);
+      QCOMPARE(s["segments_from"].toString(), QString(pieces ? "pieces" : "labels"));
+      if (pieces) QVERIFY(m.segments > 2);  // the moved faces are specks of their own
+    }
+    r = runCli({"compare", example("octopus/125.off"), tmp("moved.json"), example("octopus/125_labels.txt")});
+    QVERIFY2(r.out.contains("mean IoU: ") && r.out.contains("Rand index error"), r.out.constData());
+    r = runCli({"compare", example("octopus/125.off"), tmp("moved.json"), example("octopus/125_labels.txt"),
+                "--segments", "faces"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--segments must be labels or pieces"), r.err.constData());
   }
   // clean-labels: single-face specks of the other label, placed inside the octopus's parts, go back to
   // the ground truth exactly; --keep leaves one label's specks; bad options and an output over an
