@@ -4,6 +4,7 @@
 #include <QCheckBox>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <QDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -17,6 +18,7 @@
 #include "label_document.h"
 #include "main_window_internal.h"
 #include "eval/label_comparison.h"
+#include "eval/segmentation_metrics.h"
 #include "geometry/shape_diameter.h"
 #include "methods/coseg/coseg_output.h"
 #include "methods/partial/bilateral.h"
@@ -247,9 +249,11 @@ bool MainWindow::compareWithLabels(const QString& path) {
   const Labeling& labels = m_doc->labeling();
   Labeling reference;
   LabelComparisonResult r;
+  SegmentationMetrics seg;
   try {
     reference = readLabels(std::filesystem::path(path.toStdU16String()), *mesh);  // IoError names the file
     r = compareLabelings(*mesh, labels, reference);
+    seg = compareSegmentations(*mesh, labels.faceLabels, reference.faceLabels);
   } catch (const std::exception& e) {
     showError(tr("Compare with labels"), e);
     return false;
@@ -290,7 +294,13 @@ bool MainWindow::compareWithLabels(const QString& path) {
                  .arg(QString::fromStdString(p.name), matched.isEmpty() ? tr("unmatched") : matched.join(", "))
                  .arg(p.iou, 0, 'f', 2);
   }
-  if (!parts.isEmpty()) summary += tr("\nIoU per part: %1.").arg(parts.join(", "));
+  if (!parts.isEmpty())
+    summary += tr("\nIoU per part: %1; mean IoU %2.").arg(parts.join(", ")).arg(r.meanIou, 0, 'f', 2);
+  auto measure = [](double x) { return std::isnan(x) ? tr("undefined") : QString::number(x, 'f', 3); };
+  summary += tr("\nSegmentation benchmark (Chen et al. 2009; 0 = the same partition, lower is better): cut "
+                "discrepancy %1, Hamming distance %2, Rand index error %3, consistency error %4 global, %5 local.")
+                 .arg(measure(seg.cutDiscrepancy), measure(seg.hammingDistance), measure(seg.randIndexError),
+                      measure(seg.globalConsistencyError), measure(seg.localConsistencyError));
   QStringList confusions;
   for (std::size_t k = 0; k < r.confusions.size() && k < 3; ++k)
     confusions << tr("%1 where the reference has %2 (%3%)")

@@ -30,6 +30,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "eval/label_comparison.h"
+#include "eval/segmentation_metrics.h"
 #include "geometry/shape_diameter.h"
 #include "geometry/view_direction.h"
 #include "gui_test_support.h"
@@ -521,6 +523,14 @@ class TestMainWindow : public QObject {
     const QString expected = QString("Agreement %1%").arg(100.0 * (1.0 - moved / labelled), 0, 'f', 1);
     QVERIFY2(summary.startsWith(expected) && summary.contains("best one-to-one matching"), qPrintable(summary));
     QVERIFY2(summary.contains(QString("%1 of %2 faces differ").arg(changed.size()).arg(mesh.numFaces())),
+             qPrintable(summary));
+    // The mean IoU and the benchmark's measures, as the core gives them.
+    const LabelComparisonResult cmp = compareLabelings(mesh, truth, other);
+    const SegmentationMetrics seg = compareSegmentations(mesh, truth.faceLabels, other.faceLabels);
+    QVERIFY(seg.randIndexError > 0.0);
+    QVERIFY2(summary.contains(QString("mean IoU %1.").arg(cmp.meanIou, 0, 'f', 2)), qPrintable(summary));
+    QVERIFY2(summary.contains(QString("Rand index error %1,").arg(seg.randIndexError, 0, 'f', 3)) &&
+                 summary.contains(QString("cut discrepancy %1,").arg(seg.cutDiscrepancy, 0, 'f', 3)),
              qPrintable(summary));
     // Each side shows its own labels; then the differences: exactly the moved faces are red (1).
     QCOMPARE(va->faceLabelAt(5), truth.faceLabels[5]);
@@ -1647,9 +1657,7 @@ class TestMainWindow : public QObject {
     // A label file of another mesh (two faces' labels): refused, named, nothing pushed.
     const int before = doc->undoStack()->index();
     const QString other = m_data.path() + "/46_other.seg";
-    {
-      std::ofstream(other.toStdString()) << "0\n1\n";
-    }
+    { std::ofstream(other.toStdString()) << "0\n1\n"; }
     QVERIFY(!w.loadConsensus({g, other}, true));
     QVERIFY2(status().contains("46_other.seg"), qPrintable(status()));
     QCOMPARE(doc->undoStack()->index(), before);
