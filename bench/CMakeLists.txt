@@ -51,3 +51,10 @@ target_link_libraries(partscope-bench-growth PRIVATE partscope_core)
 target_compile_definitions(partscope-bench-growth PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
                                                           PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-growth)
+
+# partscope-bench-segmetrics: the segmentation benchmark's measures for reference segmentations of labeledDb.
+add_executable(partscope-bench-segmetrics bench_segmetrics.cpp)
+target_link_libraries(partscope-bench-segmetrics PRIVATE partscope_core)
+target_compile_definitions(partscope-bench-segmetrics PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
+                                                              PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
+partscope_target_defaults(partscope-bench-segmetrics)

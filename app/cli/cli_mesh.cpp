@@ -979,8 +979,9 @@ int runEvalLabels(const Args& args) {
   }
   row("mean", scores.mean, scores.meanIou, segMean);
   std::printf(
-      "\nmean: %.2f%% over %d shapes, mean IoU %.2f%%; CD over the %d shapes where it is defined (segments: %s; "
-      "Chen et al. 2009, lower is better)\n",
+      "\nmean: %.2f%% over %d shapes, mean IoU %.2f%%\n"
+      "CD cut discrepancy (over the %d shapes where it is defined), HD Hamming distance, RI Rand index error, GCE "
+      "global consistency error: Chen et al. 2009, segments = %s, lower is better\n",
       100.0 * scores.mean, scores.evaluated, 100.0 * scores.meanIou, segMeans.withCut, unitName(so.unit));
   if (setMode)
     for (int i = 0; i < vocabulary.numLabels(); ++i)
