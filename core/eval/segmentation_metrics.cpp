@@ -1,6 +1,7 @@
 #include "eval/segmentation_metrics.h"
 
 #include <Eigen/Core>
+#include <tbb/parallel_invoke.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -171,9 +172,14 @@ SegmentationMetrics compareSegmentations(const Mesh& mesh, const std::vector<int
     if (cutS.empty() && cutR.empty()) {
       m.cutDiscrepancy = m.cutDistanceToReference = m.cutDistanceFromReference = 0.0;
     } else if (!cutS.empty() && !cutR.empty() && radius > 0.0) {
-      m.cutDistanceToReference = directionalCutDistance(mesh, cutS, cutR, &m.unreachableCutLength, control) / radius;
-      control.throwIfCancelled();
-      m.cutDistanceFromReference = directionalCutDistance(mesh, cutR, cutS, &m.unreachableCutLength, control) / radius;
+      // The two directions at once (two independent Dijkstra runs; the result does not depend on the threads).
+      double unreachableS = 0.0, unreachableR = 0.0;
+      tbb::parallel_invoke(
+          [&] { m.cutDistanceToReference = directionalCutDistance(mesh, cutS, cutR, &unreachableS, control) / radius; },
+          [&] {
+            m.cutDistanceFromReference = directionalCutDistance(mesh, cutR, cutS, &unreachableR, control) / radius;
+          });
+      m.unreachableCutLength = unreachableS + unreachableR;
       m.cutDiscrepancy = m.cutDistanceToReference + m.cutDistanceFromReference;  // NaN if either is
     }
   }
