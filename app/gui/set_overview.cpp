@@ -86,9 +86,11 @@ OverviewInput loadOverviewInput(const QString& folder, const QString& labelsFold
     in.scores.push_back(r.evaluated ? r.accuracy : -1.0);
     in.notes.push_back(r.evaluated ? QString::fromStdString(r.problem) : QString());
   }
-  in.source = QObject::tr("the result in %1, in the colours of the label files beside the meshes; agreement %2%")
-                  .arg(labelsFolder)
-                  .arg(100.0 * scores.mean, 0, 'f', 1);
+  in.source =
+      QObject::tr("the result in %1, in the colours of the label files beside the meshes; agreement %2%, mean IoU %3%")
+          .arg(labelsFolder)
+          .arg(100.0 * scores.mean, 0, 'f', 1)
+          .arg(100.0 * scores.meanIou, 0, 'f', 1);
   return in;
 }
 

@@ -195,7 +195,7 @@ class TestSetOverview : public QObject {
     const std::vector<Rgb> colours = in.set.vocabularyColours;
     QCOMPARE(in.set.vocabulary, (std::vector<std::string>{"lens", "skeleton"}));
     const app::OverviewSheet sheet = app::renderOverviewInput(std::move(in), 96);
-    QVERIFY2(sheet.labelsSource.contains("agreement 100.0%"), qPrintable(sheet.labelsSource));
+    QVERIFY2(sheet.labelsSource.contains("agreement 100.0%, mean IoU 100.0%"), qPrintable(sheet.labelsSource));
     for (const char* id : {"46", "47"}) {
       QCOMPARE(tileNamed(sheet, id)->detail, QString("100.0%"));
       QCOMPARE(huesShown(tileNamed(sheet, id)->image, colours, 30), 2);
