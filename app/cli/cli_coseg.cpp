@@ -363,6 +363,8 @@ int runEvalCoseg(const Args& args) {
     j["initial_mean"] = 100.0 * ev.initial.mean;
     j["refined_mean"] = 100.0 * ev.refined.mean;
     j["segment_oracle_mean"] = 100.0 * ev.segmentOracleMean;
+    j["initial_mean_iou"] = 100.0 * ev.initialIouMean;
+    j["refined_mean_iou"] = 100.0 * ev.refinedIouMean;
     j["matching"] = ev.refined.foundToTruth;
     j["shapes"] = nlohmann::json::array();
     std::size_t e = 0;
@@ -372,6 +374,10 @@ int runEvalCoseg(const Args& args) {
         sj["initial"] = 100.0 * ev.initial.perShape[e];
         sj["refined"] = 100.0 * ev.refined.perShape[e];
         sj["segment_oracle"] = 100.0 * ev.segmentOracle[e];
+        if (e < ev.refinedIou.size()) {
+          sj["initial_iou"] = 100.0 * ev.initialIou[e];
+          sj["refined_iou"] = 100.0 * ev.refinedIou[e];
+        }
         ++e;
       }
       j["shapes"].push_back(sj);
@@ -382,11 +388,14 @@ int runEvalCoseg(const Args& args) {
   }
   std::printf("%s: %zu shapes evaluated, L = %d, %d segments, sigma %.4g\n", dir.string().c_str(), ev.evaluated.size(),
               r.numLabels, r.numSegments, r.sigma);
-  std::printf("  %-16s %10s %10s\n", "shape", "initial %", "refined %");
+  const bool iou = ev.refinedIou.size() == ev.evaluated.size();  // the set has a vocabulary
+  std::printf("  %-16s %10s %10s %14s %14s\n", "shape", "initial %", "refined %", "initial mIoU %", "refined mIoU %");
   for (std::size_t e = 0; e < ev.evaluated.size(); ++e)
-    std::printf("  %s %10.1f %10.1f\n", padRight(r.shapes[ev.evaluated[e]].name, 16).c_str(),
-                100.0 * ev.initial.perShape[e], 100.0 * ev.refined.perShape[e]);
-  std::printf("  %-16s %10.1f %10.1f\n", "mean", 100.0 * ev.initial.mean, 100.0 * ev.refined.mean);
+    std::printf("  %s %10.1f %10.1f %14.1f %14.1f\n", padRight(r.shapes[ev.evaluated[e]].name, 16).c_str(),
+                100.0 * ev.initial.perShape[e], 100.0 * ev.refined.perShape[e], iou ? 100.0 * ev.initialIou[e] : 0.0,
+                iou ? 100.0 * ev.refinedIou[e] : 0.0);
+  std::printf("  %-16s %10.1f %10.1f %14.1f %14.1f\n", "mean", 100.0 * ev.initial.mean, 100.0 * ev.refined.mean,
+              100.0 * ev.initialIouMean, 100.0 * ev.refinedIouMean);
   for (const auto& s : r.shapes)
     if (!s.used) std::printf("  skipped %s: %s\n", s.name.c_str(), s.status.c_str());
   for (const auto& t : r.timings) std::printf("  %-26s %8.2f s\n", t.stage.c_str(), t.seconds);

@@ -193,6 +193,8 @@ class TestCliCoseg : public QObject {
     for (const auto& sv : shapes) ri += sv.toObject()["segmentation"].toObject()["rand_index_error"].toDouble();
     QVERIFY(std::abs(means["rand_index_error"].toDouble() - ri / 6) < 1e-12);
     QVERIFY(j["mean_iou"].toDouble() > 0.0 && j["mean_iou"].toDouble() <= 100.0);
+    QVERIFY2(std::abs(j["mean_iou"].toDouble() - e["refined_mean_iou"].toDouble()) < 1e-9,  // the same set matching
+             qPrintable(QString("%1 vs %2").arg(j["mean_iou"].toDouble()).arg(e["refined_mean_iou"].toDouble())));
     // A shape without a result file scores 0 and says why.
     const QString first = shapes[0].toObject()["name"].toString();
     QVERIFY(QFile::remove(out + "/" + first + ".json"));

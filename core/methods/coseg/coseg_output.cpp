@@ -3,6 +3,7 @@
 #include <chrono>
 #include <map>
 
+#include "eval/segmentation_metrics.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -74,6 +75,19 @@ CosegEvaluation evaluateCoseg(const ShapeSet& set, const std::vector<std::size_t
   const int T = static_cast<int>(set.vocabulary.size());
   ev.initial = setLabelingAccuracy(vi, r.numLabels, T);
   ev.refined = setLabelingAccuracy(vr, r.numLabels, T);
+  if (T == 0) return ev;
+  auto iou = [T](const LabeledShapeView& v, const std::vector<int>& foundToTruth) {
+    std::vector<int> mapped = *v.found;
+    for (int& l : mapped)
+      if (l >= 0) l = foundToTruth[static_cast<std::size_t>(l)];
+    return meanPartIou(*v.faceAreas, mapped, *v.truth, T);
+  };
+  for (std::size_t k = 0; k < vi.size(); ++k) {
+    ev.initialIou.push_back(iou(vi[k], ev.initial.foundToTruth));
+    ev.refinedIou.push_back(iou(vr[k], ev.refined.foundToTruth));
+    ev.initialIouMean += ev.initialIou.back() / static_cast<double>(vi.size());
+    ev.refinedIouMean += ev.refinedIou.back() / static_cast<double>(vi.size());
+  }
   return ev;
 }
 

@@ -42,6 +42,10 @@ struct CosegEvaluation {
   std::vector<double> segmentOracle;   // per evaluated shape: the accuracy if every candidate segment took its
                                        // area-majority ground-truth label (the upper bound of the initial labeling)
   double segmentOracleMean = 0.0;
+  // Per evaluated shape: the mean part IoU under the same set matching (meanPartIou over the set's vocabulary, as
+  // eval labels gives it), and their means.
+  std::vector<double> initialIou, refinedIou;
+  double initialIouMean = 0.0, refinedIouMean = 0.0;
 };
 // The segment oracle of one shape: area of the faces whose segment's area-majority ground-truth
 // label is their own, over the labelled area (0 without labelled area).
