@@ -102,17 +102,6 @@ double restoredShare(const Mesh& m, const std::vector<int>& truth, const std::ve
   return total > 0.0 ? same / total : 1.0;
 }
 
-double medianMs(const std::function<void()>& run, int runs = 3) {
-  std::vector<double> ms;
-  for (int i = 0; i < runs; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    run();
-    ms.push_back(1000.0 * bench::secondsSince(t0));
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -179,9 +168,9 @@ int main(int argc, char** argv) {
     const std::vector<int> parts = bench::nearestCentroidParts(fine, 5, rng);
     fine.adjacency();  // built once, as the app has it when the mesh is open
     LabelGrowthResult r;
-    const double grow = medianMs([&] { r = growLabel(fine, parts, 0, {}); });
+    const double grow = bench::medianMs([&] { r = growLabel(fine, parts, 0, {}); });
     const int grown = r.changedFaces;
-    const double shrink = medianMs([&] { r = shrinkLabel(fine, parts, 0, {}); });
+    const double shrink = bench::medianMs([&] { r = shrinkLabel(fine, parts, 0, {}); });
     const int shrunk = r.changedFaces;
     const std::vector<char> band = boundaryBand(fine, parts, 3);
     std::vector<int> erased = parts;
@@ -190,7 +179,7 @@ int main(int argc, char** argv) {
       if (band[f]) erased[f] = kUnlabelled, ++holes;
     LabelGrowthOptions all;
     all.rings = -1;
-    const double fillMs = medianMs([&] { r = fillUnlabelled(fine, erased, all); });
+    const double fillMs = bench::medianMs([&] { r = fillUnlabelled(fine, erased, all); });
     std::printf(
         "%s subdivided twice (%d faces, 5 parts), median of 3: grow one ring %.1f ms (%d faces), shrink one ring "
         "%.1f ms (%d faces), fill a 3-ring band %.1f ms (%d faces)\n",

@@ -34,43 +34,18 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Means of the measures over shapes; the cut discrepancy over the shapes where it is defined.
-struct Means {
-  double cd = 0, hd = 0, ri = 0, gce = 0, lce = 0, seconds = 0;
-  int n = 0, withCut = 0;
-  void add(const SegmentationMetrics& m, double s) {
-    hd += m.hammingDistance;
-    ri += m.randIndexError;
-    gce += m.globalConsistencyError;
-    lce += m.localConsistencyError;
-    seconds += s;
-    ++n;
-    if (!std::isnan(m.cutDiscrepancy)) cd += m.cutDiscrepancy, ++withCut;
-  }
-  void add(const Means& o) {
-    cd += o.cd, hd += o.hd, ri += o.ri, gce += o.gce, lce += o.lce, seconds += o.seconds;
-    n += o.n, withCut += o.withCut;
-  }
-  void print(const char* what) const {
-    const double k = std::max(n, 1);
-    char cdText[32] = "-";  // with the number of shapes it is defined on when that is not all
-    if (withCut > 0 && withCut == n)
-      std::snprintf(cdText, sizeof cdText, "%.3f", cd / withCut);
-    else if (withCut > 0)
-      std::snprintf(cdText, sizeof cdText, "%.3f(%d)", cd / withCut, withCut);
-    std::printf(" | %s %s %.3f %.3f %.3f %.3f", what, cdText, hd / k, ri / k, gce / k, lce / k);
-  }
-};
-
-double medianMs(const std::function<void()>& run) {
-  std::vector<double> ms;
-  for (int r = 0; r < 3; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    run();
-    ms.push_back(1000.0 * bench::secondsSince(t0));
-  }
-  std::sort(ms.begin(), ms.end());
-  return ms[1];
+// " | what CD HD RI GCE LCE", the means of a class's or the whole set's comparisons; CD over the shapes where it is
+// defined, with their number when that is not all.
+void printMeans(const char* what, const std::vector<SegmentationMetrics>& all) {
+  int withCut = 0;
+  const SegmentationMetrics m = meanSegmentationMetrics(all, &withCut);
+  char cd[32] = "-";
+  if (withCut > 0 && withCut == static_cast<int>(all.size()))
+    std::snprintf(cd, sizeof cd, "%.3f", m.cutDiscrepancy);
+  else if (withCut > 0)
+    std::snprintf(cd, sizeof cd, "%.3f(%d)", m.cutDiscrepancy, withCut);
+  std::printf(" | %s %s %.3f %.3f %.3f %.3f", what, cd, m.hammingDistance, m.randIndexError, m.globalConsistencyError,
+              m.localConsistencyError);
 }
 
 }  // namespace
@@ -89,11 +64,14 @@ int main(int argc, char** argv) {
       "means per class against each shape's own truth (segments = labels): CD HD RI GCE LCE; CD over the "
       "shapes where it is defined\n");
   std::printf("%-10s %6s | one (CD HD RI GCE LCE) | faces | random | pieces | ms per shape\n", "class", "shapes");
-  Means all[4];
+  const char* names[4] = {"one", "faces", "random", "pieces"};
+  std::vector<SegmentationMetrics> all[4];
+  double randomSeconds = 0.0;  // the time of the "random" comparisons
   std::mt19937_64 rng(seed);
   for (const fs::path& dir : args.classes) {
     const ShapeSet set = bench::loadLabelledClass(dir);
-    Means c[4];
+    std::vector<SegmentationMetrics> c[4];
+    double classSeconds = 0.0;
     for (const ShapeEntry& e : set.shapes) {
       if (!e.loaded || !e.labels) continue;
       const Mesh& m = e.mesh;
@@ -107,22 +85,21 @@ int main(int argc, char** argv) {
                                               labelSegments(m, truth)};
       for (int k = 0; k < 4; ++k) {
         const auto t0 = std::chrono::steady_clock::now();
-        const SegmentationMetrics r = compareSegmentations(m, candidates[k], truth);
-        c[k].add(r, bench::secondsSince(t0));
+        c[k].push_back(compareSegmentations(m, candidates[k], truth));
+        if (k == 2) classSeconds += bench::secondsSince(t0);
       }
     }
-    std::printf("%-10s %6d", dir.filename().string().c_str(), c[0].n);
-    const char* names[4] = {"one", "faces", "random", "pieces"};
+    std::printf("%-10s %6zu", dir.filename().string().c_str(), c[0].size());
     for (int k = 0; k < 4; ++k) {
-      c[k].print(names[k]);
-      all[k].add(c[k]);
+      printMeans(names[k], c[k]);
+      all[k].insert(all[k].end(), c[k].begin(), c[k].end());
     }
-    std::printf(" | %.1f\n", 1000.0 * c[2].seconds / std::max(1, c[2].n));
+    std::printf(" | %.1f\n", 1000.0 * classSeconds / static_cast<double>(std::max<std::size_t>(c[2].size(), 1)));
+    randomSeconds += classSeconds;
   }
-  std::printf("%-10s %6d", "all", all[0].n);
-  const char* names[4] = {"one", "faces", "random", "pieces"};
-  for (int k = 0; k < 4; ++k) all[k].print(names[k]);
-  std::printf(" | %.1f\n", 1000.0 * all[2].seconds / std::max(1, all[2].n));
+  std::printf("%-10s %6zu", "all", all[0].size());
+  for (int k = 0; k < 4; ++k) printMeans(names[k], all[k]);
+  std::printf(" | %.1f\n", 1000.0 * randomSeconds / static_cast<double>(std::max<std::size_t>(all[2].size(), 1)));
 
   if (fs::exists(args.big)) {
     const Mesh fine = bench::subdivideMidpoints(bench::subdivideMidpoints(readMesh(args.big)));
@@ -130,10 +107,10 @@ int main(int argc, char** argv) {
     const std::vector<int> a = bench::nearestCentroidParts(fine, 5, r), b = bench::nearestCentroidParts(fine, 6, r);
     fine.adjacency();  // built once, as the app has it when the mesh is open
     SegmentationMetrics m;
-    const double ms = medianMs([&] { m = compareSegmentations(fine, a, b); });
+    const double ms = bench::medianMs([&] { m = compareSegmentations(fine, a, b); });
     SegmentationMetricsOptions regionsOnly;
     regionsOnly.cutDiscrepancy = false;
-    const double msRegions = medianMs([&] { m = compareSegmentations(fine, a, b, regionsOnly); });
+    const double msRegions = bench::medianMs([&] { m = compareSegmentations(fine, a, b, regionsOnly); });
     std::printf(
         "%s subdivided twice (%d faces, 5 parts against 6), median of 3: every measure %.1f ms, without the "
         "cut discrepancy %.1f ms\n",

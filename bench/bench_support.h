@@ -24,6 +24,18 @@ inline double secondsSince(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// The median wall time of `runs` calls of run, in milliseconds.
+inline double medianMs(const std::function<void()>& run, int runs = 3) {
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    run();
+    ms.push_back(1000.0 * secondsSince(t0));
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
 // Per-shape scores in [0, 1] (and, when given, the seconds each took): their mean, the worst, how many reach 0.95.
 struct Tally {
   double sum = 0.0, worst = 1.0, seconds = 0.0;

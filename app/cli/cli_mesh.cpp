@@ -757,36 +757,6 @@ std::string measureText(double x) {
   return std::isnan(x) ? std::string("undefined") : std::string(text);
 }
 
-// Means over shapes; the cut discrepancy over the shapes where it is defined.
-struct SegmentationMeans {
-  SegmentationMetrics sum;
-  int shapes = 0, withCut = 0;
-  void add(const SegmentationMetrics& m) {
-    ++shapes;
-    sum.hammingDistance += m.hammingDistance;
-    sum.hammingMissing += m.hammingMissing;
-    sum.hammingFalseAlarm += m.hammingFalseAlarm;
-    sum.randIndexError += m.randIndexError;
-    sum.globalConsistencyError += m.globalConsistencyError;
-    sum.localConsistencyError += m.localConsistencyError;
-    if (std::isnan(m.cutDiscrepancy)) return;
-    ++withCut;
-    sum.cutDiscrepancy += m.cutDiscrepancy;
-    sum.cutDistanceToReference += m.cutDistanceToReference;
-    sum.cutDistanceFromReference += m.cutDistanceFromReference;
-  }
-  SegmentationMetrics mean() const {
-    SegmentationMetrics m = sum;
-    const double n = std::max(shapes, 1), c = withCut;
-    for (double* x : {&m.hammingDistance, &m.hammingMissing, &m.hammingFalseAlarm, &m.randIndexError,
-                      &m.globalConsistencyError, &m.localConsistencyError})
-      *x /= n;
-    for (double* x : {&m.cutDiscrepancy, &m.cutDistanceToReference, &m.cutDistanceFromReference})
-      *x = withCut > 0 ? *x / c : std::nan("");
-    return m;
-  }
-};
-
 std::string labelName(const Labeling& l, int id) {
   return id < 0 ? "(unlabelled)" : l.names[static_cast<std::size_t>(id)];
 }
@@ -906,15 +876,15 @@ int runEvalLabels(const Args& args) {
   if (set.vocabulary.empty()) throw InvalidInput("no ground-truth labels found in " + truthDir.string());
   const ResultFolderScores scores = scoreResultFolder(set, resultDir, mode);
   // The benchmark's measures per evaluated shape (no matching: the result's labels as segments).
-  std::vector<SegmentationMetrics> seg(scores.shapes.size());
-  SegmentationMeans segMeans;
+  std::vector<SegmentationMetrics> seg(scores.shapes.size()), evaluatedSeg;
   for (std::size_t k = 0; k < scores.shapes.size(); ++k)
     if (scores.shapes[k].evaluated) {
       seg[k] = compareSegmentations(set.shapes[k].mesh, scores.shapes[k].result.faceLabels,
                                     set.shapes[k].labels->faceLabels, so);
-      segMeans.add(seg[k]);
+      evaluatedSeg.push_back(seg[k]);
     }
-  const SegmentationMetrics segMean = segMeans.mean();
+  int withCut = 0;  // shapes where the cut discrepancy is defined
+  const SegmentationMetrics segMean = meanSegmentationMetrics(evaluatedSeg, &withCut);
   const Labeling& vocabulary = scores.resultVocabulary;
   Labeling truthNames;  // the set's vocabulary as a labeling, for printing
   for (const auto& n : set.vocabulary) truthNames.labelId(n);
@@ -932,7 +902,7 @@ int runEvalLabels(const Args& args) {
     j["mean_iou"] = 100.0 * scores.meanIou;
     j["segmentation_means"] = segmentationJson(segMean);
     j["segmentation_means"]["segments_from"] = unitName(so.unit);
-    j["segmentation_means"]["shapes_with_cut_discrepancy"] = segMeans.withCut;
+    j["segmentation_means"]["shapes_with_cut_discrepancy"] = withCut;
     j["evaluated"] = scores.evaluated;
     j["shapes"] = nlohmann::json::array();
     for (std::size_t k = 0; k < scores.shapes.size(); ++k) {
@@ -982,7 +952,7 @@ int runEvalLabels(const Args& args) {
       "\nmean: %.2f%% over %d shapes, mean IoU %.2f%%\n"
       "CD cut discrepancy (over the %d shapes where it is defined), HD Hamming distance, RI Rand index error, GCE "
       "global consistency error: Chen et al. 2009, segments = %s, lower is better\n",
-      100.0 * scores.mean, scores.evaluated, 100.0 * scores.meanIou, segMeans.withCut, unitName(so.unit));
+      100.0 * scores.mean, scores.evaluated, 100.0 * scores.meanIou, withCut, unitName(so.unit));
   if (setMode)
     for (int i = 0; i < vocabulary.numLabels(); ++i)
       std::printf("  %s -> %s\n", labelName(vocabulary, i).c_str(),

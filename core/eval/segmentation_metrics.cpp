@@ -20,6 +20,17 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// The fields meanSegmentationMetrics averages over every comparison, and over those with a cut discrepancy.
+constexpr double SegmentationMetrics::*kAveragedEverywhere[] = {
+    &SegmentationMetrics::comparedArea,          &SegmentationMetrics::hammingMissing,
+    &SegmentationMetrics::hammingFalseAlarm,     &SegmentationMetrics::hammingDistance,
+    &SegmentationMetrics::randIndexError,        &SegmentationMetrics::globalConsistencyError,
+    &SegmentationMetrics::localConsistencyError, &SegmentationMetrics::cutLength,
+    &SegmentationMetrics::referenceCutLength,    &SegmentationMetrics::unreachableCutLength};
+constexpr double SegmentationMetrics::*kAveragedWhereCut[] = {&SegmentationMetrics::cutDiscrepancy,
+                                                              &SegmentationMetrics::cutDistanceToReference,
+                                                              &SegmentationMetrics::cutDistanceFromReference};
+
 void checkIds(const Mesh& mesh, const std::vector<int>& ids, const char* which) {
   if (static_cast<int>(ids.size()) != mesh.numFaces())
     throw InvalidInput(std::string("compareSegmentations: ") + which + " has " + std::to_string(ids.size()) +
@@ -184,6 +195,27 @@ SegmentationMetrics compareSegmentations(const Mesh& mesh, const std::vector<int
     }
   }
   return m;
+}
+
+SegmentationMetrics meanSegmentationMetrics(const std::vector<SegmentationMetrics>& metrics, int* withCut) {
+  SegmentationMetrics mean;
+  double segments = 0.0, referenceSegments = 0.0;
+  int cut = 0;
+  for (const SegmentationMetrics& m : metrics) {
+    segments += m.segments;
+    referenceSegments += m.referenceSegments;
+    for (auto field : kAveragedEverywhere) mean.*field += m.*field;
+    if (std::isnan(m.cutDiscrepancy)) continue;
+    ++cut;
+    for (auto field : kAveragedWhereCut) mean.*field += m.*field;
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(metrics.size(), 1));
+  mean.segments = static_cast<int>(std::lround(segments / n));
+  mean.referenceSegments = static_cast<int>(std::lround(referenceSegments / n));
+  for (auto field : kAveragedEverywhere) mean.*field /= n;
+  for (auto field : kAveragedWhereCut) mean.*field = cut > 0 ? mean.*field / cut : kNaN;
+  if (withCut) *withCut = cut;
+  return mean;
 }
 
 double meanPartIou(const Eigen::VectorXd& faceAreas, const std::vector<int>& labels, const std::vector<int>& reference,

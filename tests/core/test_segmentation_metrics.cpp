@@ -296,6 +296,26 @@ class TestSegmentationMetrics : public QObject {
     QVERIFY(std::isfinite(m.cutDiscrepancy));
   }
 
+  void meansOverShapes() {
+    // The cut discrepancy's mean is over the comparisons where it is defined; the others over all.
+    const Mesh mesh = test::planeGrid(kN, kN);
+    const SegmentationMetrics a = compareSegmentations(mesh, split(5), split(6));
+    const SegmentationMetrics one = compareSegmentations(mesh, std::vector<int>(2 * kN * kN, 0), split(5));
+    QVERIFY(std::isnan(one.cutDiscrepancy));
+    int withCut = -1;
+    const SegmentationMetrics m = meanSegmentationMetrics({a, one}, &withCut);
+    QCOMPARE(withCut, 1);
+    QCOMPARE(m.cutDiscrepancy, a.cutDiscrepancy);
+    QCOMPARE(m.cutDistanceToReference, a.cutDistanceToReference);
+    QVERIFY(std::abs(m.randIndexError - 0.5 * (a.randIndexError + one.randIndexError)) < 1e-15);
+    QVERIFY(std::abs(m.hammingFalseAlarm - 0.5 * (a.hammingFalseAlarm + one.hammingFalseAlarm)) < 1e-15);
+    QVERIFY(std::abs(m.localConsistencyError - 0.5 * a.localConsistencyError) < 1e-15);
+    QCOMPARE(m.comparedArea, 100.0);
+    QVERIFY(std::isnan(meanSegmentationMetrics({one}, &withCut).cutDiscrepancy));
+    QCOMPARE(withCut, 0);
+    QCOMPARE(meanSegmentationMetrics({}).randIndexError, 0.0);
+  }
+
   void badInputAndCancel() {
     const Mesh mesh = test::planeGrid(kN, kN);
     const std::vector<int> ok = split(5);
