@@ -2,15 +2,17 @@
 // (two columns splits, a refinement, segments by label and by piece, faces the reference leaves out), the cut
 // discrepancy against the analytic mean radius of a square, the same answers on a finer grid (area-weighted), the
 // region measures against their definitions summed over pairs of faces of an irregular mesh, the mean IoU, cuts
-// in another component, bad input and cancellation.
+// in another component, the CGAL demo meshes with real defects, bad input and cancellation.
 #include <QtTest>
 
 #include <cmath>
 #include <random>
 
 #include "eval/segmentation_metrics.h"
+#include "label_test_support.h"
 #include "mesh/labels.h"
 #include "test_meshes.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 using namespace partscope;
@@ -314,6 +316,52 @@ class TestSegmentationMetrics : public QObject {
     QVERIFY(std::isnan(meanSegmentationMetrics({one}, &withCut).cutDiscrepancy));
     QCOMPARE(withCut, 0);
     QCOMPARE(meanSegmentationMetrics({}).randIndexError, 0.0);
+  }
+
+  // The CGAL demo's meshes with real defects (several components, boundaries, non-manifold edges, degenerate faces):
+  // 5 parts against 6 by nearest seeded centroid, 10% of the reference unlabelled. Every measure is in range (CD
+  // finite or undefined), LCE <= GCE, swapping the two swaps the Hamming rates and CD's directions and keeps the
+  // rest, and a partition against itself under other ids scores 0.
+  void cgalDefectMeshes() {
+    const std::filesystem::path dir = test::cgalMeshes();
+    if (!std::filesystem::is_directory(dir))
+      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
+                           .arg(QString::fromStdString(dir.string()))));
+    int passed = 0;
+    const int checked = test::forEachReadableMesh(dir, 300000, [&](const std::string& name, const Mesh& mesh) {
+      std::mt19937 rng(5);
+      const std::vector<int> s = test::nearestCentroidParts(mesh, 5, rng);
+      std::vector<int> r = test::nearestCentroidParts(mesh, 6, rng);
+      for (std::size_t f = 0; f < r.size(); f += 10) r[f] = kUnlabelled;
+      const SegmentationMetrics a = compareSegmentations(mesh, s, r);
+      const char* what = name.c_str();
+      for (double x : {a.hammingDistance, a.hammingMissing, a.hammingFalseAlarm, a.randIndexError,
+                       a.globalConsistencyError, a.localConsistencyError})
+        QVERIFY2(x >= 0.0 && x <= 1.0, what);
+      QVERIFY2(a.localConsistencyError <= a.globalConsistencyError + 1e-12, what);
+      QVERIFY2(std::isnan(a.cutDiscrepancy) || (std::isfinite(a.cutDiscrepancy) && a.cutDiscrepancy >= 0.0), what);
+      // Swapping the two also swaps which faces are left out (the reference's unlabelled ones), so the symmetry is
+      // checked with those faces unlabelled in both.
+      std::vector<int> s2 = s;
+      for (std::size_t f = 0; f < s2.size(); ++f)
+        if (r[f] < 0) s2[f] = kUnlabelled;
+      const SegmentationMetrics c = compareSegmentations(mesh, s2, r), d = compareSegmentations(mesh, r, s2);
+      QVERIFY2(std::abs(c.randIndexError - d.randIndexError) < 1e-12, what);
+      QVERIFY2(std::abs(c.hammingMissing - d.hammingFalseAlarm) < 1e-12, what);
+      QVERIFY2(std::abs(c.globalConsistencyError - d.globalConsistencyError) < 1e-12, what);
+      QVERIFY2(std::isnan(c.cutDiscrepancy) ? std::isnan(d.cutDiscrepancy)
+                                            : std::abs(c.cutDistanceToReference - d.cutDistanceFromReference) < 1e-9,
+               what);
+      std::vector<int> renamed = s;
+      for (int& l : renamed) l = 10 - l;
+      const SegmentationMetrics same = compareSegmentations(mesh, renamed, s);
+      QVERIFY2(same.randIndexError == 0.0 && same.hammingDistance == 0.0 && same.globalConsistencyError == 0.0 &&
+                   (same.cutDiscrepancy == 0.0 || std::isnan(same.cutDiscrepancy)),
+               what);
+      ++passed;
+    });
+    QCOMPARE(passed, checked);
+    QVERIFY(checked > 100);
   }
 
   void badInputAndCancel() {
