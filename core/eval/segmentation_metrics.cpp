@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <string>
 #include <utility>
 
@@ -141,35 +142,63 @@ SegmentationMetrics compareSegmentations(const Mesh& mesh, const std::vector<int
   const std::vector<int> s = compactIds(pieces ? labelSegments(mesh, segments) : segments, &ns);
   const std::vector<int> r = compactIds(pieces ? labelSegments(mesh, reference) : reference, &nr);
 
-  // The overlap of the regions on the compared faces.
+  // The overlap of the regions on the compared faces, as its nonzero cells (i, j, area): at most one per face, so
+  // two segmentations into many pieces (every face its own segment) cost O(faces), not segments x segments.
   const Eigen::VectorXd& area = mesh.faceAreas();
-  Eigen::MatrixXd n = Eigen::MatrixXd::Zero(ns, nr);
+  struct Cell {
+    int i = 0, j = 0;
+    double area = 0.0;
+  };
+  std::vector<Cell> cells;
+  cells.reserve(nf);
   for (std::size_t f = 0; f < nf; ++f)
-    if (compared[f]) n(s[f], r[f]) += area[static_cast<Eigen::Index>(f)];
-  const Eigen::VectorXd sArea = n.rowwise().sum(), rArea = n.colwise().sum().transpose();
+    if (compared[f]) cells.push_back({s[f], r[f], area[static_cast<Eigen::Index>(f)]});
+  std::sort(cells.begin(), cells.end(),
+            [](const Cell& a, const Cell& b) { return std::pair(a.i, a.j) < std::pair(b.i, b.j); });
+  std::size_t used = 0;  // merge the faces of one cell (in face order within it: deterministic sums)
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    if (used > 0 && cells[used - 1].i == cells[k].i && cells[used - 1].j == cells[k].j)
+      cells[used - 1].area += cells[k].area;
+    else
+      cells[used++] = cells[k];
+  }
+  cells.resize(used);
+  std::vector<double> sArea(static_cast<std::size_t>(ns)), rArea(static_cast<std::size_t>(nr)),
+      sMax(static_cast<std::size_t>(ns)), rMax(static_cast<std::size_t>(nr));
+  double cellSquares = 0.0;
+  for (const Cell& c : cells) {
+    sArea[static_cast<std::size_t>(c.i)] += c.area;
+    rArea[static_cast<std::size_t>(c.j)] += c.area;
+    sMax[static_cast<std::size_t>(c.i)] = std::max(sMax[static_cast<std::size_t>(c.i)], c.area);
+    rMax[static_cast<std::size_t>(c.j)] = std::max(rMax[static_cast<std::size_t>(c.j)], c.area);
+    cellSquares += c.area * c.area;
+  }
+  auto sum = [](const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); };
+  auto squares = [](const std::vector<double>& v) { return std::inner_product(v.begin(), v.end(), v.begin(), 0.0); };
+  auto positive = [](const std::vector<double>& v) {
+    return static_cast<int>(std::count_if(v.begin(), v.end(), [](double x) { return x > 0.0; }));
+  };
   SegmentationMetrics m;
-  m.comparedArea = sArea.sum();
-  m.segments = static_cast<int>((sArea.array() > 0.0).count());
-  m.referenceSegments = static_cast<int>((rArea.array() > 0.0).count());
+  m.comparedArea = sum(sArea);
+  m.segments = positive(sArea);
+  m.referenceSegments = positive(rArea);
   const double A = m.comparedArea;
   if (A > 0.0) {
-    m.hammingMissing = (rArea - n.colwise().maxCoeff().transpose()).sum() / A;
-    m.hammingFalseAlarm = (sArea - n.rowwise().maxCoeff()).sum() / A;
+    m.hammingMissing = (sum(rArea) - sum(rMax)) / A;
+    m.hammingFalseAlarm = (A - sum(sMax)) / A;
     m.hammingDistance = 0.5 * (m.hammingMissing + m.hammingFalseAlarm);
     // P(two random points are together in exactly one of the two) = (sum s_i^2 + sum r_j^2 - 2 sum n_ij^2) / A^2.
-    m.randIndexError =
-        std::clamp((sArea.squaredNorm() + rArea.squaredNorm() - 2.0 * n.squaredNorm()) / (A * A), 0.0, 1.0);
+    m.randIndexError = std::clamp((squares(sArea) + squares(rArea) - 2.0 * cellSquares) / (A * A), 0.0, 1.0);
     // E(S, R, p) = |S(p) \ R(p)| / |S(p)| at a point p of cell (i, j) is (s_i - n_ij) / s_i.
     double sToR = 0.0, rToS = 0.0, local = 0.0;
-    for (int i = 0; i < ns; ++i)
-      for (int j = 0; j < nr; ++j) {
-        const double nij = n(i, j);
-        if (nij <= 0.0) continue;
-        const double e1 = (sArea[i] - nij) / sArea[i], e2 = (rArea[j] - nij) / rArea[j];
-        sToR += nij * e1;
-        rToS += nij * e2;
-        local += nij * std::min(e1, e2);
-      }
+    for (const Cell& c : cells) {
+      if (c.area <= 0.0) continue;
+      const double si = sArea[static_cast<std::size_t>(c.i)], rj = rArea[static_cast<std::size_t>(c.j)];
+      const double e1 = (si - c.area) / si, e2 = (rj - c.area) / rj;
+      sToR += c.area * e1;
+      rToS += c.area * e2;
+      local += c.area * std::min(e1, e2);
+    }
     m.globalConsistencyError = std::min(sToR, rToS) / A;
     m.localConsistencyError = local / A;
   }
@@ -236,7 +265,7 @@ double meanPartIou(const Eigen::VectorXd& faceAreas, const std::vector<int>& lab
     if (t >= 0) either[static_cast<std::size_t>(t)] += a;
     if (l == t && t >= 0)
       both[static_cast<std::size_t>(t)] += a;
-    else if (l >= 0 && l < numParts)  // a face the reference leaves unlabelled too, claimed by part l
+    else if (l >= 0 && l < numParts)  // a face of another part, or one the reference leaves unlabelled, claimed by l
       either[static_cast<std::size_t>(l)] += a;
   }
   double sum = 0.0;

@@ -298,6 +298,26 @@ class TestSegmentationMetrics : public QObject {
     QVERIFY(std::isfinite(m.cutDiscrepancy));
   }
 
+  void manySegments() {
+    // Every face its own segment on both sides (80,000 faces, other ids): a dense overlap of segments x segments
+    // would need 51 GB; the sparse one gives the same partition, 0 everywhere. Against one segment per column pair:
+    // each face of a 2 x 200 cell block is 1/800 of it, so GCE is 0 (a refinement) and Rf = 0.
+    const int n = 200;
+    const Mesh mesh = test::planeGrid(n, n);
+    std::vector<int> a(static_cast<std::size_t>(mesh.numFaces())), b(a.size());
+    for (std::size_t f = 0; f < a.size(); ++f) a[f] = static_cast<int>(f), b[f] = static_cast<int>(3 * a.size() - f);
+    const SegmentationMetrics same = compareSegmentations(mesh, a, b);
+    QCOMPARE(same.segments, mesh.numFaces());
+    QCOMPARE(same.randIndexError, 0.0);
+    QCOMPARE(same.hammingDistance, 0.0);
+    QCOMPARE(same.cutDiscrepancy, 0.0);
+    const SegmentationMetrics blocks = compareSegmentations(mesh, a, byColumn(n, [](int i) { return i / 2; }));
+    QCOMPARE(blocks.referenceSegments, n / 2);
+    QVERIFY(blocks.globalConsistencyError < 1e-12);
+    QCOMPARE(blocks.hammingFalseAlarm, 0.0);
+    QVERIFY(std::abs(blocks.hammingMissing - (1.0 - 1.0 / 800)) < 1e-9);
+  }
+
   void meansOverShapes() {
     // The cut discrepancy's mean is over the comparisons where it is defined; the others over all.
     const Mesh mesh = test::planeGrid(kN, kN);
