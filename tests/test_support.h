@@ -24,3 +24,13 @@ inline bool haveSharedData() { return std::filesystem::is_directory(sharedData()
       QSKIP(qPrintable(QString("shared data not found at %1 (clone with ../shared beside the repo)") \
                            .arg(QString::fromStdString(partscope::test::sharedData().string()))));   \
   } while (0)
+
+// Skips the current test function when the CGAL demo meshes (Debian's libcgal-demo, unpacked by
+// tests/core/CMakeLists.txt) are absent.
+#define PARTSCOPE_REQUIRE_CGAL_MESHES()                                                                            \
+  do {                                                                                                             \
+    if (!std::filesystem::is_directory(partscope::test::cgalMeshes()))                                             \
+      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run "       \
+                               "cmake (tests/core/CMakeLists.txt unpacks /usr/share/doc/libcgal-dev/data.tar.gz)") \
+                           .arg(QString::fromStdString(partscope::test::cgalMeshes().string()))));                 \
+  } while (0)

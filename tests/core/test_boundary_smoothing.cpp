@@ -179,9 +179,8 @@ class TestBoundarySmoothing : public QObject {
   // component, the geodesic brush, the label boundary and the boundary smoothing of a two-label
   // split either keep their contracts or refuse with InvalidInput. Nothing else may happen.
   void editingKernelsOnCgalDefectMeshes() {
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
     const std::filesystem::path dir = test::cgalMeshes();
-    if (!std::filesystem::is_directory(dir))
-      QSKIP("CGAL demo meshes not found (install libcgal-demo and re-run cmake)");
     int meshes = 0, refused = 0, smoothed = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
       Mesh mesh;

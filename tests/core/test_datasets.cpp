@@ -88,11 +88,8 @@ class TestDatasets : public QObject {
 
  private slots:
   void cgalDemoMeshes() {
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
     const fs::path dir = test::cgalMeshes();
-    if (!fs::is_directory(dir))
-      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake "
-                               "(tests/core/CMakeLists.txt unpacks /usr/share/doc/libcgal-dev/data.tar.gz)")
-                           .arg(QString::fromStdString(dir.string()))));
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file()) files.push_back(e.path());

@@ -191,10 +191,8 @@ class TestLabelCleanup : public QObject {
   // and 0.2% unlabelled. Every run ends; no labelled face becomes unlabelled; only faces of the input's
   // small pieces change; a second pass changes nothing.
   void cgalDefectMeshes() {
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
     const std::filesystem::path dir = test::cgalMeshes();
-    if (!std::filesystem::is_directory(dir))
-      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
-                           .arg(QString::fromStdString(dir.string()))));
     int cleaned = 0, changedMeshes = 0;
     const int seen = test::forEachReadableMesh(dir, 300000, [&](const std::string& name, const Mesh& mesh) {
       const int F = mesh.numFaces();

@@ -266,10 +266,8 @@ class TestLabelGrowth : public QObject {
   // label; growing part 0 by two rings takes exactly the faces within two rings of it (a breadth-first search through
   // the other faces); shrinking changes only its faces.
   void cgalDefectMeshes() {
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
     const std::filesystem::path dir = test::cgalMeshes();
-    if (!std::filesystem::is_directory(dir))
-      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
-                           .arg(QString::fromStdString(dir.string()))));
     int passed = 0;
     const int checked = test::forEachReadableMesh(dir, 300000, [&](const std::string& name, const Mesh& mesh) {
       const int F = mesh.numFaces();

@@ -22,7 +22,9 @@ using partscope::test::uvSphere;
 namespace {
 
 // A flat strip [0, length] x [0, width] of nx x ny squares.
-Mesh strip(int nx, int ny, double length, double width) { return partscope::test::gridMesh(nx, ny, length, width, "strip"); }
+Mesh strip(int nx, int ny, double length, double width) {
+  return partscope::test::gridMesh(nx, ny, length, width, "strip");
+}
 
 // The face whose centroid is nearest to (x, y, 0).
 int faceNear(const Mesh& m, double x, double y) {
@@ -240,8 +242,8 @@ class TestPartial : public QObject {
   // copy and a self-match with 6 feature points either work (finite errors, descriptors summing
   // to 1) or fail with InvalidInput naming the mesh. Nothing else may happen.
   void cgalDefectMeshes() {
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
     const std::filesystem::path dir = test::cgalMeshes();
-    if (!std::filesystem::is_directory(dir)) QSKIP("CGAL demo meshes not found (install libcgal-demo and re-run cmake)");
     int matched = 0, refused = 0;
     for (const auto& e : std::filesystem::directory_iterator(dir)) {
       Mesh m;

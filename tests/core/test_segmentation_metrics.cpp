@@ -343,10 +343,8 @@ class TestSegmentationMetrics : public QObject {
   // finite or undefined), LCE <= GCE, swapping the two swaps the Hamming rates and CD's directions and keeps the
   // rest, and a partition against itself under other ids scores 0.
   void cgalDefectMeshes() {
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
     const std::filesystem::path dir = test::cgalMeshes();
-    if (!std::filesystem::is_directory(dir))
-      QSKIP(qPrintable(QString("CGAL demo meshes not found at %1: install Debian's libcgal-demo and re-run cmake")
-                           .arg(QString::fromStdString(dir.string()))));
     int passed = 0;
     const int checked = test::forEachReadableMesh(dir, 300000, [&](const std::string& name, const Mesh& mesh) {
       std::mt19937 rng(5);
