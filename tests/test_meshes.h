@@ -96,6 +96,15 @@ inline void setGridCell(std::vector<int>& faceLabels, int n, int i, int j, int l
   faceLabels[static_cast<std::size_t>(2 * (j * n + i) + 1)] = label;
 }
 
+// Per face of gridMesh(n, n, ...): labelOfColumn(i) for the cell's column i (every row alike).
+template <class F>
+std::vector<int> gridColumnLabels(int n, F labelOfColumn) {
+  std::vector<int> labels(static_cast<std::size_t>(2 * n * n));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) setGridCell(labels, n, i, j, labelOfColumn(i));
+  return labels;
+}
+
 // UV sphere of radius r (closed, manifold).
 inline Mesh uvSphere(double r, int stacks = 24, int slices = 48) {
   const int n = 2 + (stacks - 1) * slices;

@@ -30,10 +30,7 @@ int cellLabel(const std::vector<int>& labels, int i, int j) {
 }
 // Columns 0-4 labelled `left`, 5-9 `right`.
 std::vector<int> halves(int left, int right) {
-  std::vector<int> labels(2 * kN * kN);
-  for (int j = 0; j < kN; ++j)
-    for (int i = 0; i < kN; ++i) setCell(labels, i, j, i < kN / 2 ? left : right);
-  return labels;
+  return test::gridColumnLabels(kN, [=](int i) { return i < kN / 2 ? left : right; });
 }
 SmallPieceOptions share(double fraction) {
   SmallPieceOptions o;

@@ -28,9 +28,7 @@ constexpr int kN = 10;
 Labeling columns(int split, std::vector<std::string> names = {"left", "right"}, int left = 0, int right = 1) {
   Labeling l;
   for (const auto& n : names) l.labelId(n);
-  l.faceLabels.resize(2 * kN * kN);
-  for (int j = 0; j < kN; ++j)
-    for (int i = 0; i < kN; ++i) test::setGridCell(l.faceLabels, kN, i, j, i < split ? left : right);
+  l.faceLabels = test::gridColumnLabels(kN, [=](int i) { return i < split ? left : right; });
   return l;
 }
 void setColumn(Labeling& l, int i, int label) {

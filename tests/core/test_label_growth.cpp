@@ -29,10 +29,7 @@ constexpr int kN = 10;
 void setCell(std::vector<int>& labels, int i, int j, int label) { test::setGridCell(labels, kN, i, j, label); }
 // Columns [0, split) labelled `left`, the others `right`.
 std::vector<int> columns(int split, int left, int right) {
-  std::vector<int> labels(2 * kN * kN);
-  for (int j = 0; j < kN; ++j)
-    for (int i = 0; i < kN; ++i) setCell(labels, i, j, i < split ? left : right);
-  return labels;
+  return test::gridColumnLabels(kN, [=](int i) { return i < split ? left : right; });
 }
 LabelGrowthOptions rings(int n) {
   LabelGrowthOptions o;

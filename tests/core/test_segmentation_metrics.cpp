@@ -19,17 +19,9 @@ using namespace partscope;
 
 namespace {
 
-constexpr int kN = 10;
-// Per face of planeGrid(n, n): the label of its column i (cells of size 1; a 10 x 10 grid has area 100).
-template <class F>
-std::vector<int> byColumn(int n, F labelOfColumn) {
-  std::vector<int> l(static_cast<std::size_t>(2 * n * n));
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) test::setGridCell(l, n, i, j, labelOfColumn(i));
-  return l;
-}
+constexpr int kN = 10;  // planeGrid(kN, kN): cells of size 1, area 100
 std::vector<int> split(int at, int n = kN, double scale = 1.0) {
-  return byColumn(n, [=](int i) { return i < at * scale ? 0 : 1; });
+  return test::gridColumnLabels(n, [=](int i) { return i < at * scale ? 0 : 1; });
 }
 // The mean distance of a square of side a from its centre: a (sqrt(2) + asinh(1)) / 6.
 double squareRadius(double a) { return a * (std::sqrt(2.0) + std::asinh(1.0)) / 6.0; }
@@ -41,8 +33,8 @@ class TestSegmentationMetrics : public QObject {
  private slots:
   void samePartitionIsZeroWhateverTheIds() {
     const Mesh mesh = test::planeGrid(kN, kN);
-    const std::vector<int> a = byColumn(kN, [](int i) { return i / 4; });
-    const std::vector<int> b = byColumn(kN, [](int i) { return 7 - i / 4; });  // other ids, same regions
+    const std::vector<int> a = test::gridColumnLabels(kN, [](int i) { return i / 4; });
+    const std::vector<int> b = test::gridColumnLabels(kN, [](int i) { return 7 - i / 4; });  // other ids, same regions
     const SegmentationMetrics m = compareSegmentations(mesh, a, b);
     QCOMPARE(m.segments, 3);
     QCOMPARE(m.referenceSegments, 3);
@@ -81,7 +73,7 @@ class TestSegmentationMetrics : public QObject {
   void cutDiscrepancyHasTwoDirections() {
     // S cuts at x = 5 and x = 8, R at x = 5 only: S's points are 0 or 3 from R's cut (mean 1.5), R's are on S's.
     const Mesh mesh = test::planeGrid(kN, kN);
-    const std::vector<int> s = byColumn(kN, [](int i) { return i < 5 ? 0 : i < 8 ? 1 : 2; });
+    const std::vector<int> s = test::gridColumnLabels(kN, [](int i) { return i < 5 ? 0 : i < 8 ? 1 : 2; });
     const SegmentationMetrics m = compareSegmentations(mesh, s, split(5));
     const double r = squareRadius(10.0);
     QVERIFY2(std::abs(m.cutDistanceToReference * r - 1.5) < 0.015,
@@ -145,8 +137,8 @@ class TestSegmentationMetrics : public QObject {
   void segmentsByLabelOrByPiece() {
     // S: "a" at columns 0-1 and 8-9 (two pieces), "b" between; R the same with the right piece named "c".
     const Mesh mesh = test::planeGrid(kN, kN);
-    const std::vector<int> s = byColumn(kN, [](int i) { return i < 2 || i >= 8 ? 0 : 1; });
-    const std::vector<int> r = byColumn(kN, [](int i) { return i < 2 ? 0 : i >= 8 ? 2 : 1; });
+    const std::vector<int> s = test::gridColumnLabels(kN, [](int i) { return i < 2 || i >= 8 ? 0 : 1; });
+    const std::vector<int> r = test::gridColumnLabels(kN, [](int i) { return i < 2 ? 0 : i >= 8 ? 2 : 1; });
     const SegmentationMetrics byLabel = compareSegmentations(mesh, s, r);
     QCOMPARE(byLabel.segments, 2);
     QCOMPARE(byLabel.referenceSegments, 3);
@@ -166,8 +158,8 @@ class TestSegmentationMetrics : public QObject {
   void unlabelledFaces() {
     const Mesh mesh = test::planeGrid(kN, kN);
     // Faces the reference leaves unlabelled are left out: column 9 is compared nowhere, so S may put it anywhere.
-    const std::vector<int> r = byColumn(kN, [](int i) { return i == 9 ? kUnlabelled : i < 5 ? 0 : 1; });
-    const std::vector<int> s = byColumn(kN, [](int i) { return i == 9 ? 0 : i < 5 ? 0 : 1; });
+    const std::vector<int> r = test::gridColumnLabels(kN, [](int i) { return i == 9 ? kUnlabelled : i < 5 ? 0 : 1; });
+    const std::vector<int> s = test::gridColumnLabels(kN, [](int i) { return i == 9 ? 0 : i < 5 ? 0 : 1; });
     const SegmentationMetrics m = compareSegmentations(mesh, s, r);
     QCOMPARE(m.comparedArea, 90.0);
     QCOMPARE(m.randIndexError, 0.0);
@@ -175,8 +167,8 @@ class TestSegmentationMetrics : public QObject {
     QCOMPARE(m.cutDiscrepancy, 0.0);  // the edges at x = 9 join a face that is not compared: no cut
     QCOMPARE(m.cutLength, 10.0);
     // Faces S leaves unlabelled are a segment of their own: column 0 unlabelled is a cut at x = 1.
-    const std::vector<int> u = byColumn(kN, [](int i) { return i == 0 ? kUnlabelled : i < 5 ? 0 : 1; });
-    const std::vector<int> cut = byColumn(kN, [](int i) { return i == 0 ? 2 : i < 5 ? 0 : 1; });
+    const std::vector<int> u = test::gridColumnLabels(kN, [](int i) { return i == 0 ? kUnlabelled : i < 5 ? 0 : 1; });
+    const std::vector<int> cut = test::gridColumnLabels(kN, [](int i) { return i == 0 ? 2 : i < 5 ? 0 : 1; });
     const SegmentationMetrics a = compareSegmentations(mesh, u, split(5)),
                               b = compareSegmentations(mesh, cut, split(5));
     QVERIFY(a.randIndexError > 0.0);
@@ -269,12 +261,12 @@ class TestSegmentationMetrics : public QObject {
     // Split at 6 against 5: part 0 50/60, part 1 40/50.
     QVERIFY(std::abs(meanPartIou(a, split(6), halves, 2) - 0.5 * (50.0 / 60 + 40.0 / 50)) < 1e-12);
     // Unmatched (-1, or an id past the vocabulary) is in no part: part 1's faces labelled 5 lower part 1 only.
-    const std::vector<int> unmatched = byColumn(kN, [](int i) { return i < 5 ? 0 : 5; });
+    const std::vector<int> unmatched = test::gridColumnLabels(kN, [](int i) { return i < 5 ? 0 : 5; });
     QVERIFY(std::abs(meanPartIou(a, unmatched, halves, 2) - 0.5) < 1e-12);
     // A face the reference leaves unlabelled is in no reference part; one a label claims widens its union:
     // column 9 unlabelled, claimed by part 0, gives part 0 50/60; left unlabelled, both IoUs are 1.
-    const std::vector<int> r9 = byColumn(kN, [](int i) { return i == 9 ? kUnlabelled : i < 5 ? 0 : 1; });
-    const std::vector<int> s9 = byColumn(kN, [](int i) { return i < 5 || i == 9 ? 0 : 1; });
+    const std::vector<int> r9 = test::gridColumnLabels(kN, [](int i) { return i == 9 ? kUnlabelled : i < 5 ? 0 : 1; });
+    const std::vector<int> s9 = test::gridColumnLabels(kN, [](int i) { return i < 5 || i == 9 ? 0 : 1; });
     QVERIFY(std::abs(meanPartIou(a, s9, r9, 2) - 0.5 * (50.0 / 60 + 1.0)) < 1e-12);
     QCOMPARE(meanPartIou(a, r9, r9, 2), 1.0);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, halves, halves, 0));
@@ -311,7 +303,8 @@ class TestSegmentationMetrics : public QObject {
     QCOMPARE(same.randIndexError, 0.0);
     QCOMPARE(same.hammingDistance, 0.0);
     QCOMPARE(same.cutDiscrepancy, 0.0);
-    const SegmentationMetrics blocks = compareSegmentations(mesh, a, byColumn(n, [](int i) { return i / 2; }));
+    const SegmentationMetrics blocks =
+        compareSegmentations(mesh, a, test::gridColumnLabels(n, [](int i) { return i / 2; }));
     QCOMPARE(blocks.referenceSegments, n / 2);
     QVERIFY(blocks.globalConsistencyError < 1e-12);
     QCOMPARE(blocks.hammingFalseAlarm, 0.0);
