@@ -91,12 +91,7 @@ LabelComparisonResult compareLabelings(const Mesh& mesh, const Labeling& labels,
       }
     p.iou = unionArea > 0.0 ? p.agreeing / unionArea : 0.0;
   }
-  if (nr > 0) {
-    std::vector<int> mapped(labels.faceLabels.size(), -1);
-    for (std::size_t f = 0; f < mapped.size(); ++f)
-      if (const int l = labels.faceLabels[f]; l >= 0) mapped[f] = r.labelToReference[static_cast<std::size_t>(l)];
-    r.meanIou = meanPartIou(area, mapped, reference.faceLabels, nr);
-  }
+  if (nr > 0) r.meanIou = meanPartIou(area, labels.faceLabels, reference.faceLabels, nr, r.labelToReference);
 
   for (int i = 0; i <= nl; ++i)
     for (int j = 0; j < nr; ++j) {

@@ -65,14 +65,8 @@ ResultFolderScores scoreResultFolder(const ShapeSet& truth, const std::filesyste
         setLabelingAccuracy(views, out.resultVocabulary.numLabels(), static_cast<int>(truth.vocabulary.size()));
     scores = acc.perShape;
     out.foundToTruth = acc.foundToTruth;
-    for (std::size_t k : evaluated) {
-      std::vector<int> mapped = out.shapes[k].result.faceLabels;
-      for (int& l : mapped)
-        if (l >= 0) l = out.foundToTruth[static_cast<std::size_t>(l)];
-      ious.push_back(numParts == 0 ? 0.0
-                                   : meanPartIou(truthOf(k).mesh.faceAreas(), mapped, truthOf(k).labels->faceLabels,
-                                                 numParts));
-    }
+    for (const LabeledShapeView& v : views)
+      ious.push_back(numParts == 0 ? 0.0 : meanPartIou(*v.faceAreas, *v.found, *v.truth, numParts, out.foundToTruth));
   } else {
     for (std::size_t k : evaluated) {
       Labeling reference = *truthOf(k).labels;  // ids in the set's vocabulary

@@ -248,7 +248,7 @@ SegmentationMetrics meanSegmentationMetrics(const std::vector<SegmentationMetric
 }
 
 double meanPartIou(const Eigen::VectorXd& faceAreas, const std::vector<int>& labels, const std::vector<int>& reference,
-                   int numParts) {
+                   int numParts, const std::vector<int>& labelToPart) {
   if (numParts < 1) throw InvalidInput("meanPartIou: the vocabulary has no part");
   if (labels.size() != reference.size() || static_cast<Eigen::Index>(labels.size()) != faceAreas.size())
     throw InvalidInput("meanPartIou: " + std::to_string(labels.size()) + " labels, " +
@@ -260,7 +260,13 @@ double meanPartIou(const Eigen::VectorXd& faceAreas, const std::vector<int>& lab
     if (t >= numParts)
       throw InvalidInput("meanPartIou: reference id " + std::to_string(t) + " outside the " + std::to_string(numParts) +
                          " parts");
-    const int l = labels[f];
+    int l = labels[f];
+    if (l >= 0 && !labelToPart.empty()) {
+      if (l >= static_cast<int>(labelToPart.size()))
+        throw InvalidInput("meanPartIou: label id " + std::to_string(l) + " outside the mapping of " +
+                           std::to_string(labelToPart.size()) + " labels");
+      l = labelToPart[static_cast<std::size_t>(l)];
+    }
     const double a = faceAreas[static_cast<Eigen::Index>(f)];
     if (t >= 0) either[static_cast<std::size_t>(t)] += a;
     if (l == t && t >= 0)

@@ -81,14 +81,15 @@ SegmentationMetrics compareSegmentations(const Mesh& mesh, const std::vector<int
 // areas and lengths are means too. Empty: every field 0 and the cut discrepancy NaN. Pure.
 SegmentationMetrics meanSegmentationMetrics(const std::vector<SegmentationMetrics>& metrics, int* withCut = nullptr);
 
-// The mean IoU of a labeling against a reference in the reference's label ids (labels already matched:
-// compareLabelings's labelToReference, or a set's matching), as the ShapeNet part benchmark computes it per
+// The mean IoU of a labeling against a reference in the reference's label ids, with each label l of `labels` taken
+// as the part labelToPart[l] (-1 = none: compareLabelings's labelToReference, or a set's matching, as
+// labelingAccuracy takes it; empty: the ids are the parts'), as the ShapeNet part benchmark computes it per
 // shape [Qi et al. 2017]: IoU(k) = |label k in both| / |label k in either| (area-weighted), averaged over the
 // numParts parts of the vocabulary; a part neither gives IoU 1. Faces of `labels` with -1 or an id >= numParts
 // (an unmatched label) are in no part. A face the reference leaves unlabelled is in no reference part, but a
 // label that claims it widens that label's union (as compare's per-part IoU counts it). Pre: sizes agree, numParts
-// >= 1. Throws InvalidInput. Pure.
+// >= 1, every label id below labelToPart's size when it is given. Throws InvalidInput. Pure.
 double meanPartIou(const Eigen::VectorXd& faceAreas, const std::vector<int>& labels, const std::vector<int>& reference,
-                   int numParts);
+                   int numParts, const std::vector<int>& labelToPart = {});
 
 }  // namespace partscope

@@ -269,6 +269,12 @@ class TestSegmentationMetrics : public QObject {
     const std::vector<int> s9 = test::gridColumnLabels(kN, [](int i) { return i < 5 || i == 9 ? 0 : 1; });
     QVERIFY(std::abs(meanPartIou(a, s9, r9, 2) - 0.5 * (50.0 / 60 + 1.0)) < 1e-12);
     QCOMPARE(meanPartIou(a, r9, r9, 2), 1.0);
+    // Through a mapping of label ids to parts: the halves under swapped ids, mapped back, score 1; an id the
+    // mapping lacks is refused.
+    const std::vector<int> swapped = test::gridColumnLabels(kN, [](int i) { return i < 5 ? 1 : 0; });
+    QCOMPARE(meanPartIou(a, swapped, halves, 2, {1, 0}), 1.0);
+    QCOMPARE(meanPartIou(a, swapped, halves, 2, {-1, 0}), 0.5 * (0.0 + 1.0));  // label 0 (the right half) unmatched
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, swapped, halves, 2, {1}));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, halves, halves, 0));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, std::vector<int>(3, 0), halves, 2));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, meanPartIou(a, halves, std::vector<int>(halves.size(), 4), 2));

@@ -76,15 +76,9 @@ CosegEvaluation evaluateCoseg(const ShapeSet& set, const std::vector<std::size_t
   ev.initial = setLabelingAccuracy(vi, r.numLabels, T);
   ev.refined = setLabelingAccuracy(vr, r.numLabels, T);
   if (T == 0) return ev;
-  auto iou = [T](const LabeledShapeView& v, const std::vector<int>& foundToTruth) {
-    std::vector<int> mapped = *v.found;
-    for (int& l : mapped)
-      if (l >= 0) l = foundToTruth[static_cast<std::size_t>(l)];
-    return meanPartIou(*v.faceAreas, mapped, *v.truth, T);
-  };
   for (std::size_t k = 0; k < vi.size(); ++k) {
-    ev.initialIou.push_back(iou(vi[k], ev.initial.foundToTruth));
-    ev.refinedIou.push_back(iou(vr[k], ev.refined.foundToTruth));
+    ev.initialIou.push_back(meanPartIou(*vi[k].faceAreas, *vi[k].found, *vi[k].truth, T, ev.initial.foundToTruth));
+    ev.refinedIou.push_back(meanPartIou(*vr[k].faceAreas, *vr[k].found, *vr[k].truth, T, ev.refined.foundToTruth));
     ev.initialIouMean += ev.initialIou.back() / static_cast<double>(vi.size());
     ev.refinedIouMean += ev.refinedIou.back() / static_cast<double>(vi.size());
   }
