@@ -58,3 +58,10 @@ target_link_libraries(partscope-bench-segmetrics PRIVATE partscope_core)
 target_compile_definitions(partscope-bench-segmetrics PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
                                                               PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
 partscope_target_defaults(partscope-bench-segmetrics)
+
+# partscope-bench-cutpath: cutting a part out along a path through a few clicks, on the ground truth of labeledDb.
+add_executable(partscope-bench-cutpath bench_cutpath.cpp)
+target_link_libraries(partscope-bench-cutpath PRIVATE partscope_core)
+target_compile_definitions(partscope-bench-cutpath PRIVATE PARTSCOPE_SHARED_DATA="${PARTSCOPE_SHARED_DATA}"
+                                                           PARTSCOPE_CGAL_DATA="${PARTSCOPE_CGAL_DATA}")
+partscope_target_defaults(partscope-bench-cutpath)

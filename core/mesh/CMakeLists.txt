@@ -9,5 +9,6 @@ target_link_libraries(partscope_mesh PRIVATE TinyGLTF::TinyGLTF)
 target_sources(partscope_mesh PRIVATE mesh.cpp mesh_io.cpp io_off.cpp io_obj.cpp io_ply.cpp io_stl.cpp
                                       labels.cpp validation.cpp shape_set.cpp export.cpp selection.cpp
                                       decimation.cpp)
+target_sources(partscope_mesh PRIVATE cut_path.cpp)  # cutting a part along a path drawn on the surface (app, CLI)
 # Needs the graph-cut solver of labeling/, so it belongs to the full library.
 target_sources(partscope_core PRIVATE boundary_smoothing.cpp)

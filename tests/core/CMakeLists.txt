@@ -30,6 +30,8 @@ partscope_add_test(test_label_cleanup SOURCES test_label_cleanup.cpp LABELS core
 set_target_properties(test_label_cleanup PROPERTIES AUTOMOC ON)
 partscope_add_test(test_label_growth SOURCES test_label_growth.cpp LABELS core)
 set_target_properties(test_label_growth PROPERTIES AUTOMOC ON)
+partscope_add_test(test_cut_path SOURCES test_cut_path.cpp LABELS core)
+set_target_properties(test_cut_path PROPERTIES AUTOMOC ON)
 partscope_add_test(test_vertex_labels SOURCES test_vertex_labels.cpp LABELS core io)
 set_target_properties(test_vertex_labels PROPERTIES AUTOMOC ON)
 partscope_add_test(test_point_labels SOURCES test_point_labels.cpp LABELS core io)
