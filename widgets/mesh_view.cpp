@@ -34,6 +34,7 @@
 #include <QElapsedTimer>
 #include <QTimer>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -41,6 +42,24 @@
 namespace partscope::widgets {
 
 namespace {
+
+// An actor for lines over the mesh's faces (label boundaries, the cut path): unlit, not pickable, hidden until
+// used, drawn slightly in front so it does not z-fight with the faces it runs along.
+vtkSmartPointer<vtkActor> lineActor(vtkPolyData* poly, const std::array<double, 3>& colour, double width) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(poly);
+  mapper->ScalarVisibilityOff();
+  mapper->SetResolveCoincidentTopologyToPolygonOffset();
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(0, -4);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->LightingOff();
+  actor->SetPickable(false);
+  actor->SetVisibility(false);
+  return actor;
+}
 constexpr Rgb kUnlabelledColour{200, 200, 200};
 
 // VTK copy of a core mesh: float points, one triangle cell per face in face order (cell i == face i,
@@ -110,20 +129,12 @@ MeshView::MeshView(QWidget* parent) : VtkViewport(parent) {
   renderer()->AddActor2D(m_scalarBar);
 
   m_boundaryPoly = vtkSmartPointer<vtkPolyData>::New();
-  auto boundaryMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  boundaryMapper->SetInputData(m_boundaryPoly);
-  boundaryMapper->ScalarVisibilityOff();
-  // Lines drawn slightly in front so they are not z-fighting with the faces they border.
-  boundaryMapper->SetResolveCoincidentTopologyToPolygonOffset();
-  boundaryMapper->SetRelativeCoincidentTopologyLineOffsetParameters(0, -4);
-  m_boundaryActor = vtkSmartPointer<vtkActor>::New();
-  m_boundaryActor->SetMapper(boundaryMapper);
-  m_boundaryActor->GetProperty()->SetColor(0.05, 0.05, 0.05);
-  m_boundaryActor->GetProperty()->SetLineWidth(2.0);
-  m_boundaryActor->GetProperty()->LightingOff();
-  m_boundaryActor->SetPickable(false);
-  m_boundaryActor->SetVisibility(false);
+  m_boundaryActor = lineActor(m_boundaryPoly, {0.05, 0.05, 0.05}, 2.0);
   renderer()->AddActor(m_boundaryActor);
+  m_cutPathPoly = vtkSmartPointer<vtkPolyData>::New();
+  m_cutPathActor = lineActor(m_cutPathPoly, {1.0, 0.45, 0.0}, 4.0);
+  m_cutPathActor->GetProperty()->SetPointSize(10.0);
+  renderer()->AddActor(m_cutPathActor);
 
   m_planeActor = vtkSmartPointer<vtkActor>::New();
   auto planeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -208,7 +219,9 @@ void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   for (int f = 0; f < nf; ++f) m_labelColours->SetTypedTuple(f, kUnlabelledColour.data());
   m_scalars = nullptr;
   m_mapper->SetInputData(m_poly);
-  m_planeActor->SetVisibility(false);  // a mirror plane belongs to the previous mesh
+  m_planeActor->SetVisibility(false);  // a mirror plane and a cut path belong to the previous mesh
+  m_cutPathActor->SetVisibility(false);
+  m_cutPathVertices = 0;
   m_actor->SetVisibility(m_mesh != nullptr);
   applyMode();
   rebuildBoundaries();
@@ -504,6 +517,25 @@ void MeshView::rebuildBoundaries() {
   m_boundaryPoly->Modified();
 }
 
+void MeshView::setCutPath(const std::vector<int>& vertices) {
+  auto line = vtkSmartPointer<vtkCellArray>::New();
+  std::vector<vtkIdType> ids;
+  const int nv = m_mesh ? m_mesh->numVertices() : 0;
+  for (int v : vertices)
+    if (v >= 0 && v < nv) ids.push_back(v);
+  m_cutPathVertices = static_cast<int>(ids.size());
+  // The path as one polyline, and its first point (where a click closes the loop) as a dot.
+  auto first = vtkSmartPointer<vtkCellArray>::New();
+  if (ids.size() >= 2) line->InsertNextCell(static_cast<vtkIdType>(ids.size()), ids.data());
+  if (!ids.empty()) first->InsertNextCell(1, ids.data());
+  m_cutPathPoly->SetPoints(m_poly->GetPoints());
+  m_cutPathPoly->SetLines(line);
+  m_cutPathPoly->SetVerts(first);
+  m_cutPathPoly->Modified();
+  m_cutPathActor->SetVisibility(!ids.empty());
+  update();
+}
+
 int MeshView::boundaryEdgeCount() const {
   return m_showBoundaries && m_boundaryPoly->GetLines()
              ? static_cast<int>(m_boundaryPoly->GetLines()->GetNumberOfCells())
@@ -525,13 +557,16 @@ bool MeshView::ensureIdBuffer() {
   vtkOpenGLState* st = renderWindow()->GetState();
   st->Reset();  // Qt may have changed bindings behind VTK's cache
   st->Push();
-  const bool boundaries = m_boundaryActor->GetVisibility(), plane = m_planeActor->GetVisibility();
+  const bool boundaries = m_boundaryActor->GetVisibility(), plane = m_planeActor->GetVisibility(),
+             path = m_cutPathActor->GetVisibility();
   m_boundaryActor->SetVisibility(false);
   m_planeActor->SetVisibility(false);
+  m_cutPathActor->SetVisibility(false);
   m_selector->SetArea(0, 0, static_cast<unsigned int>(w - 1), static_cast<unsigned int>(h - 1));
   const bool ok = m_selector->CaptureBuffers();
   m_boundaryActor->SetVisibility(boundaries);
   m_planeActor->SetVisibility(plane);
+  m_cutPathActor->SetVisibility(path);
   st->Pop();
   doneCurrent();
   m_idValid = ok;

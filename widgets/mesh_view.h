@@ -79,6 +79,12 @@ class MeshView : public VtkViewport {
   void setMirrorPlane(const Eigen::Vector3d& normal, double offset);
   void clearMirrorPlane();
   bool mirrorPlaneShown() const;
+  // A path along mesh edges (vertex ids in order: the Cut tool's path) drawn as a thick line in front of the faces,
+  // never picked and left out of the id pass; an empty list (or clearCutPath) removes it, and so does setMesh. Ids
+  // outside the mesh are left out.
+  void setCutPath(const std::vector<int>& vertices);
+  void clearCutPath() { setCutPath({}); }
+  int cutPathVertexCount() const { return m_cutPathVertices; }
   void setShowBoundaries(bool on);
   bool showBoundaries() const { return m_showBoundaries; }
   // Label-boundary edges drawn now (0 while boundaries are off).
@@ -150,7 +156,10 @@ class MeshView : public VtkViewport {
   vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
   vtkSmartPointer<vtkPolyData> m_boundaryPoly;
   vtkSmartPointer<vtkActor> m_boundaryActor;
-  vtkSmartPointer<vtkActor> m_planeActor;  // setMirrorPlane
+  vtkSmartPointer<vtkActor> m_planeActor;      // setMirrorPlane
+  vtkSmartPointer<vtkPolyData> m_cutPathPoly;  // setCutPath
+  vtkSmartPointer<vtkActor> m_cutPathActor;
+  int m_cutPathVertices = 0;
   vtkSmartPointer<vtkHardwareSelector> m_selector;
   ColourMode m_mode = ColourMode::Labels;
   bool m_wireframe = false;

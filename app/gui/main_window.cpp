@@ -708,11 +708,15 @@ void MainWindow::buildToolBar() {
   bar->setObjectName("tools");
   auto* group = new QActionGroup(this);
   using Tool = ToolController::Tool;
-  const std::pair<Tool, std::pair<QString, QString>> tools[] = {
-      {Tool::Camera, {tr("Camera"), "Esc"}},     {Tool::Brush, {tr("Brush"), "B"}},
-      {Tool::Eraser, {tr("Eraser"), "E"}},       {Tool::Fill, {tr("Fill"), "F"}},
-      {Tool::Component, {tr("Component"), "C"}}, {Tool::Rectangle, {tr("Rectangle"), "X"}},
-      {Tool::Lasso, {tr("Lasso"), "L"}},         {Tool::Pick, {tr("Pick"), "P"}}};
+  const std::pair<Tool, std::pair<QString, QString>> tools[] = {{Tool::Camera, {tr("Camera"), "Esc"}},
+                                                                {Tool::Brush, {tr("Brush"), "B"}},
+                                                                {Tool::Eraser, {tr("Eraser"), "E"}},
+                                                                {Tool::Fill, {tr("Fill"), "F"}},
+                                                                {Tool::Component, {tr("Component"), "C"}},
+                                                                {Tool::Rectangle, {tr("Rectangle"), "X"}},
+                                                                {Tool::Lasso, {tr("Lasso"), "L"}},
+                                                                {Tool::Cut, {tr("Cut"), "D"}},
+                                                                {Tool::Pick, {tr("Pick"), "P"}}};
   for (const auto& [tool, info] : tools) {
     QAction* a = bar->addAction(info.first);
     a->setCheckable(true);

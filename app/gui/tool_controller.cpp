@@ -1,9 +1,11 @@
 #include "tool_controller.h"
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 #include <QPointer>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "mesh/selection.h"
 
@@ -21,14 +23,20 @@ ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObj
   });
   m_band = new QRubberBand(QRubberBand::Rectangle, m_view);
   // A mirror map belongs to one mesh: another mesh turns mirror painting off until a map for it is set.
-  connect(doc, &LabelDocument::meshReset, this, [this] { m_mirror.clear(); });
+  connect(doc, &LabelDocument::meshReset, this, [this] {
+    m_mirror.clear();
+    resetCut();
+  });
 }
 
 void ToolController::setTool(Tool tool) {
+  if (tool != m_tool) resetCut();
   m_tool = tool;
   m_view->setCursor(tool == Tool::Camera ? Qt::ArrowCursor : Qt::CrossCursor);
   m_view->setPrefetchPicking(tool != Tool::Camera);
   emit toolChanged(tool);
+  if (tool == Tool::Cut)
+    emit message(tr("Cut: click points along where the part should end; the path follows the creases between them"));
 }
 
 ScreenRegion ToolController::diskAt(const QPointF& p) const {
@@ -152,9 +160,116 @@ int ToolController::regionSelect(const ScreenRegion& region, int label) {
   return paint(faces, label, region.kind == ScreenRegion::Kind::Polygon ? tr("Lasso") : tr("Rectangle"));
 }
 
+std::vector<int> ToolController::cutPath() const {
+  std::vector<int> path;
+  if (m_cutClicks.empty()) return path;
+  path.push_back(m_cutClicks.front());
+  for (const auto& leg : m_cutLegs) path.insert(path.end(), leg.begin(), leg.end());
+  return path;
+}
+
+void ToolController::showCut() { m_view->setCutPath(cutPath()); }
+
+void ToolController::resetCut() {
+  m_cutClicks.clear();
+  m_cutLegs.clear();
+  m_cutEnded = m_cutClosed = false;
+  m_view->clearCutPath();
+}
+
+bool ToolController::addCutPoint(int v) {
+  if (!m_cutGraph || m_cutMesh != m_doc->mesh()) {
+    m_cutMesh = m_doc->mesh();
+    m_cutGraph = std::make_unique<CutGraph>(*m_cutMesh);  // a fraction of a second at 1M faces, once per mesh
+  }
+  if (m_cutClicks.empty()) {
+    m_cutClicks.push_back(v);
+    return true;
+  }
+  std::vector<int> leg = m_cutGraph->path(m_cutClicks.back(), v);
+  if (leg.empty()) return false;
+  leg.erase(leg.begin());
+  m_cutLegs.push_back(std::move(leg));
+  if (v == m_cutClicks.front()) {
+    m_cutClosed = m_cutEnded = true;
+  } else {
+    m_cutClicks.push_back(v);
+  }
+  return true;
+}
+
+int ToolController::cutClickAt(const QPointF& widgetPos, int label) {
+  if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
+  const int face = m_view->pickFace(widgetPos);
+  if (face < 0) return 0;
+  if (m_cutEnded) {
+    const std::vector<int> faces = facesInsideCut(*m_doc->mesh(), cutPath(), face, m_doc->faceLabels());
+    resetCut();
+    return paint(faces, label, tr("Cut"));
+  }
+  // The corner of the face nearest the click on the screen; the first point when the click is within 10 px of it.
+  const Mesh& mesh = *m_doc->mesh();
+  const Eigen::Vector2d click(widgetPos.x(), widgetPos.y());
+  int v = mesh.faces()(face, 0);
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    const int c = mesh.faces()(face, k);
+    const double d = (m_view->projectToWidget(mesh.vertex(c)) - click).norm();
+    if (d < best) best = d, v = c;
+  }
+  if (m_cutClicks.size() >= 3 && (m_view->projectToWidget(mesh.vertex(m_cutClicks.front())) - click).norm() <= 10.0)
+    v = m_cutClicks.front();
+  if (!m_cutClicks.empty() && v == m_cutClicks.back()) return 0;  // the same point again
+  if (!m_cutClicks.empty() && v == m_cutClicks.front() && m_cutClicks.size() < 3) {
+    emit message(tr("Cut: a loop needs three points before it closes"));
+    return 0;
+  }
+  if (!addCutPoint(v)) {
+    emit message(tr("Cut: that point is on another piece of the mesh"));
+    return 0;
+  }
+  showCut();
+  emit message(m_cutClosed ? tr("Cut: the loop is closed; click the side to label")
+                           : tr("Cut: %1 points; click the first point to close the loop, Enter to end an open path, "
+                                "Backspace to take the last point back")
+                                 .arg(m_cutClicks.size()));
+  return 0;
+}
+
+void ToolController::endCut() {
+  if (m_cutEnded || m_cutClicks.size() < 2) return;
+  m_cutEnded = true;
+  emit message(tr("Cut: the path is ended; click the side to label (faces of the clicked face's label only)"));
+}
+
+void ToolController::undoCutPoint() {
+  if (m_cutClicks.empty()) return;
+  if (m_cutClosed) {
+    m_cutLegs.pop_back();  // the closing leg
+    m_cutClosed = false;
+  } else {
+    m_cutClicks.pop_back();
+    if (!m_cutLegs.empty()) m_cutLegs.pop_back();
+  }
+  m_cutEnded = false;
+  showCut();
+}
+
 bool ToolController::eventFilter(QObject* watched, QEvent* e) {
   if (watched != m_view || m_tool == Tool::Camera || !m_doc->hasMesh()) return false;
   const auto type = e->type();
+  if (type == QEvent::KeyPress && m_tool == Tool::Cut) {
+    const int key = static_cast<QKeyEvent*>(e)->key();
+    if (key == Qt::Key_Return || key == Qt::Key_Enter) {
+      endCut();
+      return true;
+    }
+    if (key == Qt::Key_Backspace) {
+      undoCutPoint();
+      return true;
+    }
+    return false;
+  }
   if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease &&
       type != QEvent::MouseButtonDblClick)
     return false;
@@ -192,6 +307,10 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
           break;
         case Tool::Lasso:
           m_lasso = {{p.x() * r, p.y() * r}};
+          break;
+        case Tool::Cut:
+          cutClickAt(p, m_label);
+          m_dragging = false;
           break;
         case Tool::Pick: {
           const int f = m_view->pickFace(p);

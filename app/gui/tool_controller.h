@@ -4,13 +4,15 @@
 // VTK's camera (Alt+left, middle, right and the wheel still move the camera).
 // Tools: brush / eraser (a radius in screen pixels, or a geodesic radius on the surface; visible
 // faces only unless paint-through), angle-bounded fill, connected-component fill, rectangle and lasso (label the faces
-// inside), pick.
+// inside), cut along a path, pick.
 #include <QObject>
 #include <QPointF>
 #include <QRubberBand>
+#include <memory>
 #include <vector>
 
 #include "label_document.h"
+#include "mesh/cut_path.h"
 #include "mesh_view.h"
 
 namespace partscope::app {
@@ -18,7 +20,7 @@ namespace partscope::app {
 class ToolController : public QObject {
   Q_OBJECT
  public:
-  enum class Tool { Camera, Brush, Eraser, Fill, Component, Rectangle, Lasso, Pick };
+  enum class Tool { Camera, Brush, Eraser, Fill, Component, Rectangle, Lasso, Cut, Pick };
   // Brush footprint: a disk of brushRadius() screen pixels, or the faces within
   // geodesicRadiusPercent() % of the bounding-box diagonal of the face under the cursor, measured
   // on the surface (core geodesicDisk).
@@ -59,6 +61,22 @@ class ToolController : public QObject {
   int componentAt(const QPointF& widgetPos, int label);
   int regionSelect(const ScreenRegion& deviceRegion, int label);
 
+  // Cut tool (core/mesh/cut_path.h): each click adds a point, the corner of the face under the mouse nearest the
+  // click, and the path runs to it along the edges, preferring concave creases. A click on the first point again
+  // (within 10 pixels) closes the loop; Enter (endCut) ends an open path; Backspace (undoCutPoint) takes the last
+  // point back. Once the path is ended, a click on a face gives the faces on its side of the path, of the clicked
+  // face's label, the current label as one undo step (facesInsideCut), and the next click starts a new path. Returns
+  // the faces changed (0 while points are being added). Another tool or another mesh drops the path.
+  int cutClickAt(const QPointF& widgetPos, int label);
+  void endCut();
+  void undoCutPoint();
+  void resetCut();
+  int cutPointCount() const { return static_cast<int>(m_cutClicks.size()); }
+  bool cutEnded() const { return m_cutEnded; }
+  bool cutClosed() const { return m_cutClosed; }
+  // The path so far, vertex ids in order (closed: the last is the first).
+  std::vector<int> cutPath() const;
+
  signals:
   void toolChanged(Tool tool);
   // Pick tool result: face id (-1 = background), its label, its area.
@@ -78,6 +96,9 @@ class ToolController : public QObject {
   // The label the mirror faces of a `label` edit get (kUnlabelled for the eraser), added when absent; -2 when not
   // mirroring or when that label is hidden.
   int mirrorLabelFor(int label);
+  // Adds the leg to vertex v (closing the loop when v is the first point); false when v cannot be reached.
+  bool addCutPoint(int v);
+  void showCut();
 
   widgets::MeshView* m_view;
   LabelDocument* m_doc;
@@ -95,6 +116,14 @@ class ToolController : public QObject {
   QPointF m_lastPos;                     // previous brush position of the stroke
   std::vector<Eigen::Vector2d> m_lasso;  // device pixels
   QRubberBand* m_band = nullptr;
+  // Cut tool: the graph of the mesh it was built for (on the first click), the clicked vertices, and per click after
+  // the first the leg to it (its vertices after the previous point); a closing leg is the last one.
+  std::shared_ptr<const Mesh> m_cutMesh;
+  std::unique_ptr<CutGraph> m_cutGraph;
+  std::vector<int> m_cutClicks;
+  std::vector<std::vector<int>> m_cutLegs;
+  bool m_cutEnded = false;
+  bool m_cutClosed = false;
 };
 
 }  // namespace partscope::app

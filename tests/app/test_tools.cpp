@@ -1,7 +1,7 @@
 // Tools driven by real mouse/key events on the viewport (under Xvfb, at the process's
 // QT_SCALE_FACTOR): the brush labels faces under it and no back face, paint-through reaches back
-// faces, the fill stops at a sharp edge, component fill, rectangle, pick, undo restores exactly,
-// the camera does not move while painting; a main-window smoke test with screenshots.
+// faces, the fill stops at a sharp edge, component fill, rectangle, cut along clicked points, pick, undo restores
+// exactly, the camera does not move while painting; a main-window smoke test with screenshots.
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
@@ -352,6 +352,59 @@ class TestTools : public QObject {
     QVERIFY(labelled(0) > 5);
     QCOMPARE(doc->faceLabels()[view->pickFace(c)], 0);
     QCOMPARE(doc->faceLabels()[view->pickFace(c + QPoint(60, 0))], kUnlabelled);
+  }
+
+  void cutToolCutsAlongClickedPoints() {
+    const Mesh grid = test::planeGrid(8, 8.0);  // unit cells in z = 0, facing the camera
+    load(grid);
+    tools->setTool(Tool::Cut);
+    auto at = [this](double x, double y) {
+      const Eigen::Vector2d p = view->projectToWidget({x, y, 0.0});
+      return QPoint(qRound(p.x()), qRound(p.y()));
+    };
+    auto cellOf = [&](int f) { return grid.faceCentroids().row(f); };
+    // A closed loop around the square [2, 6] x [2, 6]: four clicks a little inside its corners (the nearest corner of
+    // the face under each is the square's corner), then one near the first point.
+    const double corners[4][2] = {{2.1, 2.1}, {5.9, 2.1}, {5.9, 5.9}, {2.1, 5.9}};
+    for (const auto& c : corners) QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(c[0], c[1]));
+    QCOMPARE(tools->cutPointCount(), 4);
+    QVERIFY(!tools->cutEnded());
+    QTest::keyClick(view.get(), Qt::Key_Backspace);  // the last point back, then clicked again
+    QCOMPARE(tools->cutPointCount(), 3);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(2.1, 5.9));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(2.05, 2.05));  // within 10 px of the first point
+    QVERIFY(tools->cutClosed());
+    QCOMPARE(view->cutPathVertexCount(), 17);  // 16 unit edges around the square, back to the start
+    QCOMPARE(labelled(0), 0);
+    QVERIFY(view->saveScreenshot(shotPath("tools_cut_loop")));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(4.5, 3.5));  // inside: the side to label
+    QCOMPARE(labelled(0), 32);
+    for (int f = 0; f < grid.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 0) QVERIFY(cellOf(f).x() > 2 && cellOf(f).x() < 6 && cellOf(f).y() > 2);
+    QCOMPARE(view->cutPathVertexCount(), 0);  // the next click starts a new path
+    doc->undoStack()->undo();
+    QCOMPARE(labelled(0), 0);  // one undo step
+    // An open path across a label: the top half labelled b, a cut from the bottom edge at x = 3 up to b, Enter, then
+    // a click on the left: only the unlabelled faces left of the cut take label a.
+    std::vector<int> top;
+    for (int f = 0; f < grid.numFaces(); ++f)
+      if (cellOf(f).y() > 4) top.push_back(f);
+    doc->paintFaces(top, 1);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(3.05, 0.1));
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(3.05, 3.9));
+    QCOMPARE(tools->cutPointCount(), 2);
+    QTest::keyClick(view.get(), Qt::Key_Return);
+    QVERIFY(tools->cutEnded() && !tools->cutClosed());
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(1.5, 1.5));
+    QCOMPARE(labelled(0), 24);  // columns 0-2 of rows 0-3
+    QCOMPARE(labelled(1), 64);  // b untouched
+    // Another tool drops a path that is being drawn.
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(5.1, 1.1));
+    QCOMPARE(tools->cutPointCount(), 1);
+    QCOMPARE(view->cutPathVertexCount(), 1);
+    tools->setTool(Tool::Brush);
+    QCOMPARE(tools->cutPointCount(), 0);
+    QCOMPARE(view->cutPathVertexCount(), 0);
   }
 
   void cameraToolRotates() {
