@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <limits>
 
 #include "cli.h"
 #include "eval/label_comparison.h"
@@ -17,6 +18,7 @@
 #include "geometry/mirror.h"
 #include "mesh/export.h"
 #include "mesh/label_cleanup.h"
+#include "mesh/cut_path.h"
 #include "mesh/label_growth.h"
 #include "mesh/part_import.h"
 #include "mesh/point_labels.h"
@@ -1296,6 +1298,101 @@ int runGrowLabel(const Args& args) {
   return 0;
 }
 
+// cut-label: the faces on one side of a path through given vertices take a label (mesh/cut_path.h: the app's Cut
+// tool), for one label file; without labels the mesh starts unlabelled.
+std::vector<int> vertexList(const std::string& text, const char* option) {
+  std::vector<int> out;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, end - begin);
+    std::size_t used = 0;
+    long long v = -1;
+    try {
+      v = std::stoll(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size() || v < 0 || v > std::numeric_limits<int>::max())
+      throw UsageError(std::string("--") + option + " takes vertex ids separated by commas (0-based), not '" + item +
+                       "'");
+    out.push_back(static_cast<int>(v));
+    begin = end + 1;
+  }
+  return out;
+}
+
+int runCutLabel(const Args& args) {
+  args.rejectUnknown({"out", "through", "closed", "at", "label", "concavity", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  if (args.positional().size() > 2) throw UsageError("cut-label takes MESH and, optionally, LABELS");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required (the input stays)");
+  const auto through = args.value("through");
+  if (!through) throw UsageError("--through V,V,... is required: the vertices the path runs through, in order");
+  const auto name = args.value("label");
+  if (!name || name->empty()) throw UsageError("--label NAME is required: the label the faces take");
+  if (!args.value("at")) throw UsageError("--at FACE is required: a face on the side of the path to label");
+  const int at = args.int32Value("at", -1);
+  CutPathOptions co;
+  co.concavity = args.doubleValue("concavity", co.concavity);
+  if (!(co.concavity >= 0.0) || !std::isfinite(co.concavity)) throw UsageError("--concavity A must be >= 0");
+  const std::vector<int> points = vertexList(*through, "through");
+  const std::optional<std::string> labelsArg =
+      args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
+  rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});
+  const MeshFile file = readMeshFile(path);
+  std::string labelSource;
+  const auto found = labelsFor(file, path, labelsArg, &labelSource, "--out", *out);
+  Labeling labels = found ? *found : Labeling::unlabelled(file.mesh.numFaces());
+  if (!found) labelSource = "(none: the mesh starts unlabelled)";
+  std::vector<int> pathVertices, faces;
+  try {
+    const CutGraph graph(file.mesh, co);
+    pathVertices = cutPathThrough(graph, points, args.flag("closed"));
+    faces = facesInsideCut(file.mesh, pathVertices, at, labels.faceLabels);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(path.string() + ": " + e.what());
+  }
+  const int label = labels.labelId(*name);
+  int changed = 0;
+  double area = 0.0, length = 0.0;
+  for (int f : faces)
+    if (labels.faceLabels[static_cast<std::size_t>(f)] != label) {
+      labels.faceLabels[static_cast<std::size_t>(f)] = label;
+      ++changed;
+      area += file.mesh.faceAreas()[f];
+    }
+  for (std::size_t i = 1; i < pathVertices.size(); ++i)
+    length += (file.mesh.vertex(pathVertices[i]) - file.mesh.vertex(pathVertices[i - 1])).norm();
+  writeLabels(*out, file.mesh, labels);
+  const double areaPercent = file.mesh.totalArea() > 0.0 ? 100.0 * area / file.mesh.totalArea() : 0.0;
+  const bool all = faces.size() == labels.faceLabels.size();
+  if (args.flag("json")) {
+    nlohmann::json j{{"mesh", path.string()},
+                     {"labels", labelSource},
+                     {"out", *out},
+                     {"label", *name},
+                     {"closed", args.flag("closed")},
+                     {"path_vertices", pathVertices},
+                     {"path_length", length},
+                     {"region_faces", faces.size()},
+                     {"changed_faces", changed},
+                     {"changed_area_percent", areaPercent},
+                     {"separates", !all}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf(
+      "%s: a %s path of %zu vertices (length %.4g) through %zu points; %zu faces on the side of face %d, "
+      "%d of them newly %s (%.3f%% of the area); wrote %s\n",
+      path.string().c_str(), args.flag("closed") ? "closed" : "open", pathVertices.size(), length, points.size(),
+      faces.size(), at, changed, name->c_str(), areaPercent, out->c_str());
+  if (all)
+    std::fprintf(stderr, "warning: the path does not separate face %d from any face: every face took the label\n", at);
+  return 0;
+}
+
 // rename-labels: gives a result's anonymous labels (a co-segmentation's part0, part1, ...) names,
 // in every label file of the result folder at once. The meshes are read to check each file fits its
 // shape; each file keeps its own labels (and ids, unless two names merge); written atomically to OUT.
@@ -1628,6 +1725,15 @@ PARTSCOPE_CLI_COMMAND(
     "name from RESULTDIR) to OUTDIR/NAME.json; a shape without the label is written as it is; a distance is a share "
     "of each mesh's diagonal.",
     {"shrink", "unlabelled-only", "fill-unlabelled", "json"}, runGrowLabel);
+PARTSCOPE_CLI_COMMAND(
+    "cut-label",
+    "cut-label MESH [LABELS] --out FILE --through V,V,... [--closed] --at FACE --label NAME [--concavity A] [--json]",
+    "Cut along a path, as the app's Cut tool does: the path runs along the edges through the given vertices "
+    "(0-based, in order; --closed adds the way back to the first), each leg the cheapest where an edge costs its "
+    "length, less on concave creases (--concavity, default 2; 0: the shortest path). The faces reached from face "
+    "FACE without crossing the path, through faces of FACE's label only, take the label NAME (added when new). "
+    "LABELS: else in the file, else found by name, else the mesh starts unlabelled.",
+    {"closed", "json"}, runCutLabel);
 PARTSCOPE_CLI_COMMAND(
     "consensus-labels",
     "consensus-labels MESH LABELS LABELS [LABELS ...] --out FILE [--match auto|names|best] [--min-votes K] "

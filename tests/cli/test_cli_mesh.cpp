@@ -12,6 +12,7 @@
 #include "util/atomic_file.h"
 #include "cli_test_support.h"
 #include "label_test_support.h"
+#include "test_meshes.h"
 #include "test_support.h"
 
 using namespace partscope;
@@ -659,6 +660,70 @@ class TestCliMesh : public QObject {
     }
   }
 
+  // cut-label: on a grid of unit cells, a closed path around a square labels the 32 faces inside it on a mesh
+  // without labels; an open path across a label splits it; a path that separates nothing is said; bad input exits 1
+  // with nothing written.
+  void cutALabelAlongAPath() {
+    const Mesh grid = test::planeGrid(8, 8.0);
+    const QString mesh = tmp("cutgrid.off");
+    writeMesh(mesh.toStdString(), grid);
+    auto vertex = [](int i, int j) { return QString::number(j * 9 + i); };
+    const QString square = QStringList{vertex(2, 2), vertex(6, 2), vertex(6, 6), vertex(2, 6)}.join(',');
+    const QString inside = QString::number(2 * (3 * 8 + 3));  // a face of cell (3, 3)
+    CliRun r = runCli({"cut-label", mesh, "--through", square, "--closed", "--at", inside, "--label", "plate", "--out",
+                       tmp("cut.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["region_faces"].toInt(), 32);
+    QCOMPARE(j["changed_faces"].toInt(), 32);
+    QCOMPARE(j["path_vertices"].toArray().size(), 17);
+    QCOMPARE(j["path_length"].toDouble(), 16.0);
+    QVERIFY(j["separates"].toBool());
+    const Labeling cut = readLabels(tmp("cut.json").toStdString(), grid);
+    QCOMPARE(cut.names, std::vector<std::string>{"plate"});
+    for (int f = 0; f < grid.numFaces(); ++f) {
+      const auto c = grid.faceCentroids().row(f);
+      const bool in = c.x() > 2 && c.x() < 6 && c.y() > 2 && c.y() < 6;
+      QCOMPARE(cut.faceLabels[static_cast<std::size_t>(f)], in ? 0 : kUnlabelled);
+    }
+    // Open, across the plate from its bottom boundary to its top at x = 4: the plate's faces left of it, and only
+    // those, take the new label.
+    r = runCli({"cut-label", mesh, tmp("cut.json"), "--through", vertex(4, 2) + "," + vertex(4, 6), "--at", inside,
+                "--label", "left", "--out", tmp("cut2.json")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("open path of 5 vertices") && r.err.isEmpty(), r.out.constData());
+    const Labeling cut2 = readLabels(tmp("cut2.json").toStdString(), grid);
+    const int left = cut2.findLabel("left");
+    QCOMPARE(left, 1);
+    for (int f = 0; f < grid.numFaces(); ++f) {
+      const auto c = grid.faceCentroids().row(f);
+      const bool leftHalf = cut.faceLabels[static_cast<std::size_t>(f)] == 0 && c.x() < 4;
+      QCOMPARE(cut2.faceLabels[static_cast<std::size_t>(f)],
+               leftHalf ? left : cut.faceLabels[static_cast<std::size_t>(f)]);
+    }
+    // The same open path on the unlabelled mesh separates nothing: every face, and a warning.
+    r = runCli({"cut-label", mesh, "--through", vertex(3, 0) + "," + vertex(3, 2), "--at", "0", "--label", "all",
+                "--out", tmp("cut3.json")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.err.contains("does not separate"), r.err.constData());
+    // Bad input: the reason, exit 1, nothing written.
+    for (const QStringList& bad :
+         {QStringList{"--through", square, "--at", inside}, QStringList{"--through", square, "--label", "a"},
+          QStringList{"--at", inside, "--label", "a"}, QStringList{"--through", "1,x,3", "--at", "0", "--label", "a"},
+          QStringList{"--through", "1,-2", "--at", "0", "--label", "a"},
+          QStringList{"--through", "1,2,9999", "--at", "0", "--label", "a"},
+          QStringList{"--through", "1,2", "--closed", "--at", "0", "--label", "a"},
+          QStringList{"--through", square, "--at", "999", "--label", "a"},
+          QStringList{"--through", square, "--at", "0", "--label", "a", "--concavity", "-1"}}) {
+      r = runCli(QStringList{"cut-label", mesh, "--out", tmp("badcut.json")} + bad);
+      QCOMPARE(r.code, 1);
+      QVERIFY2(!r.err.isEmpty(), qPrintable(bad.join(' ')));
+      QVERIFY(!QFile::exists(tmp("badcut.json")));
+    }
+    r = runCli({"cut-label", mesh, "--through", square, "--at", "0", "--label", "a", "--out", mesh});
+    QCOMPARE(r.code, 1);
+  }
+
   // consensus-labels: the truth with a label grown and shrunk by two rings votes back the truth (the edits move
   // the boundary apart); three labelings that differ on a band give disputed faces, written as such and filled
   // with --fill-disputed; the folder form; bad input refused with the reason and nothing written.
@@ -1113,11 +1178,12 @@ class TestCliMesh : public QObject {
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
     const QStringList commands = {
-        "clean-labels", "compare",         "convert",        "correspond",      "coseg",           "eval coseg",
-        "eval guided",  "eval labels",     "eval partial",   "eval retrieval",  "eval supervised", "export",
-        "info",         "label",           "partial",        "point-labels",    "rename-labels",   "split-label",
-        "train",        "vertex-labels",   "import-partnet", "transfer-labels", "symmetry",        "mirror-labels",
-        "grow-label",   "consensus-labels"};
+        "clean-labels",     "compare",         "convert",     "correspond",    "coseg",
+        "eval coseg",       "eval guided",     "eval labels", "eval partial",  "eval retrieval",
+        "eval supervised",  "export",          "info",        "label",         "partial",
+        "point-labels",     "rename-labels",   "split-label", "train",         "vertex-labels",
+        "import-partnet",   "transfer-labels", "symmetry",    "mirror-labels", "grow-label",
+        "consensus-labels", "cut-label"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
