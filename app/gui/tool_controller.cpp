@@ -26,6 +26,8 @@ ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObj
   connect(doc, &LabelDocument::meshReset, this, [this] {
     m_mirror.clear();
     resetCut();
+    m_cutGraph.reset();  // and the previous mesh with it
+    m_cutMesh.reset();
   });
 }
 
