@@ -195,8 +195,7 @@ double iou(const Mesh& m, const Unit& u, const std::vector<int>& region) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::DatasetBenchArgs args{
-      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
+  bench::DatasetBenchArgs args;
   std::vector<double> weights;
   std::vector<int> clickCounts;
   double jitterPercent = 1.0;

@@ -105,8 +105,7 @@ double restoredShare(const Mesh& m, const std::vector<int>& truth, const std::ve
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::DatasetBenchArgs args{
-      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
+  bench::DatasetBenchArgs args;
   std::vector<int> ringsList;
   const bool ok = bench::parseDatasetBenchArgs(argc, argv, args, [&](const std::string& name, const char* value) {
     if (name != "--rings") return false;

@@ -76,8 +76,7 @@ MirrorPlane bestOriginPlane(const Mesh& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::DatasetBenchArgs args{
-      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
+  bench::DatasetBenchArgs args;
   if (!bench::parseDatasetBenchArgs(argc, argv, args)) return 1;
   const fs::path& big = args.big;
 

@@ -51,8 +51,7 @@ void printMeans(const char* what, const std::vector<SegmentationMetrics>& all) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::DatasetBenchArgs args{
-      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
+  bench::DatasetBenchArgs args;
   unsigned seed = 7;
   const bool ok = bench::parseDatasetBenchArgs(argc, argv, args, [&](const std::string& name, const char* value) {
     if (name != "--seed") return false;

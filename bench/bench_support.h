@@ -74,9 +74,11 @@ inline std::vector<std::filesystem::path> classFolders(const std::filesystem::pa
 // DIR" (the dataset: class folders of labelled shapes), "--big MESH" (the large mesh timed at the end) and the
 // benchmark's own "--NAME VALUE" options, given to `other`, which returns false for a name it does not take. Sets
 // classes to the class folders of data. Prints the problem and returns false for an unknown option or a dataset
-// without class folders.
+// without class folders. The defaults: ../shared/data/labeledDb and the CGAL demo data's bunny00.off (the folders
+// partscope_add_bench in bench/CMakeLists.txt gives every benchmark).
 struct DatasetBenchArgs {
-  std::filesystem::path data, big;
+  std::filesystem::path data = std::filesystem::path(PARTSCOPE_SHARED_DATA) / "labeledDb";
+  std::filesystem::path big = std::filesystem::path(PARTSCOPE_CGAL_DATA) / "bunny00.off";
   std::vector<std::filesystem::path> classes;
 };
 inline bool parseDatasetBenchArgs(int argc, char** argv, DatasetBenchArgs& args,

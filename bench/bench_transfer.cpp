@@ -51,8 +51,7 @@ double kept(const Mesh& m, const Labeling& labels, const Labeling& truth) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bench::DatasetBenchArgs args{
-      fs::path(PARTSCOPE_SHARED_DATA) / "labeledDb", fs::path(PARTSCOPE_CGAL_DATA) / "bunny00.off", {}};
+  bench::DatasetBenchArgs args;
   double ratio = 0.25;
   const bool ok = bench::parseDatasetBenchArgs(argc, argv, args, [&](const std::string& name, const char* value) {
     if (name != "--ratio") return false;
