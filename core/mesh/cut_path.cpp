@@ -35,20 +35,19 @@ CutGraph::CutGraph(const Mesh& mesh, const CutPathOptions& options) {
   if (!(options.concavity >= 0.0) || !std::isfinite(options.concavity))
     throw InvalidInput("cut path: the concavity weight must be finite and >= 0");
   const auto& F = mesh.faces();
-  const auto& N = mesh.faceNormals();
   const int nv = mesh.numVertices();
-  // Every face edge once per face: (key, face, opposite corner), grouped by key.
+  const FaceAdjacency& adj = mesh.adjacency();  // the mesh's one definition of a crease: dihedral and concave
+  // Every face edge once per face, grouped by key.
   struct Side {
     std::uint64_t key;
     int face;
-    int opposite;
   };
   std::vector<Side> sides;
   sides.reserve(static_cast<std::size_t>(F.rows()) * 3);
   for (int f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
-      if (a != b) sides.push_back({edgeKey(a, b), f, F(f, (k + 2) % 3)});
+      if (a != b) sides.push_back({edgeKey(a, b), f});
     }
   std::sort(sides.begin(), sides.end(),
             [](const Side& x, const Side& y) { return x.key != y.key ? x.key < y.key : x.face < y.face; });
@@ -61,18 +60,16 @@ CutGraph::CutGraph(const Mesh& mesh, const CutPathOptions& options) {
     std::size_t j = i + 1;
     while (j < sides.size() && sides[j].key == sides[i].key) ++j;
     const int a = static_cast<int>(sides[i].key >> 32), b = static_cast<int>(sides[i].key & 0xffffffffu);
-    const Eigen::Vector3d pa = mesh.vertex(a);
     double factor = 1.0;
-    if (j - i == 2) {  // a manifold interior edge: its crease decides
-      const Eigen::Vector3d nf = N.row(sides[i].face).transpose(), ng = N.row(sides[i + 1].face).transpose();
-      if (nf.squaredNorm() > 0.0 && ng.squaredNorm() > 0.0) {
-        const double theta = std::acos(std::clamp(nf.dot(ng), -1.0, 1.0));
-        const Eigen::Vector3d d = mesh.vertex(sides[i + 1].opposite) - pa;
-        // Concave: the other face folds towards this face's normal side (as FaceAdjacency::concave).
-        if (nf.dot(d) > 1e-12 * d.norm()) factor = std::exp(-options.concavity * theta / kPi);
-      }
+    if (j - i == 2) {  // a manifold interior edge: the crease between its two faces decides
+      const int f = sides[i].face, g = sides[i + 1].face;
+      for (int slot = adj.offsets[f]; slot < adj.offsets[f + 1]; ++slot)
+        if (adj.neighbours[slot] == g) {
+          if (adj.concave[slot]) factor = std::exp(-options.concavity * adj.dihedral[slot] / kPi);
+          break;
+        }
     }
-    edges.push_back({a, b, (mesh.vertex(b) - pa).norm() * factor});
+    edges.push_back({a, b, (mesh.vertex(b) - mesh.vertex(a)).norm() * factor});
     i = j;
   }
   m_offsets.assign(static_cast<std::size_t>(nv) + 1, 0);
