@@ -61,28 +61,26 @@ std::vector<Unit> singleLoopPieces(const Mesh& m, const std::vector<int>& labels
   std::map<std::pair<int, int>, int> facesOfEdge;
   for (int f = 0; f < nf; ++f)
     for (int k = 0; k < 3; ++k) ++facesOfEdge[std::minmax(F(f, k), F(f, (k + 1) % 3))];
-  std::vector<int> piece(static_cast<std::size_t>(nf), -1);
+  std::vector<char> visited(static_cast<std::size_t>(nf), 0);
   std::vector<Unit> units;
   for (int s = 0; s < nf; ++s) {
-    if (piece[s] >= 0 || labels[s] == kUnlabelled) continue;
-    const int id = static_cast<int>(units.size());
+    if (visited[s] || labels[s] == kUnlabelled) continue;
     Unit u;
     u.inPiece.assign(static_cast<std::size_t>(nf), 0);
     std::vector<int> faces = {s}, stack = {s};
-    piece[s] = id;
+    visited[s] = 1;
     while (!stack.empty()) {
       const int f = stack.back();
       stack.pop_back();
       for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
         const int g = adj.neighbours[e];
-        if (piece[g] < 0 && labels[g] == labels[s]) {
-          piece[g] = id;
+        if (!visited[g] && labels[g] == labels[s]) {
+          visited[g] = 1;
           faces.push_back(g);
           stack.push_back(g);
         }
       }
     }
-    units.push_back({});  // keeps ids in step with pieces; filled below when the piece qualifies
     for (int f : faces) {
       u.inPiece[f] = 1;
       u.area += m.faceAreas()[f];
@@ -144,9 +142,8 @@ std::vector<Unit> singleLoopPieces(const Mesh& m, const std::vector<int>& labels
     }
     u.loop = std::move(loop);
     u.seed = seed;
-    units.back() = std::move(u);
+    units.push_back(std::move(u));
   }
-  std::erase_if(units, [](const Unit& u) { return u.seed < 0; });
   return units;
 }
 
