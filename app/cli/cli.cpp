@@ -89,6 +89,51 @@ double Args::doubleValue(const std::string& name, double fallback) const {
 }
 
 namespace {
+// The items of a comma-separated list, empty ones kept ("1,,2" has three).
+std::vector<std::string> commaItems(const std::string& text) {
+  std::vector<std::string> items;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t end = std::min(text.find(',', begin), text.size());
+    items.push_back(text.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return items;
+}
+}  // namespace
+
+std::vector<double> Args::doubleList(const std::string& name) const {
+  std::vector<double> out;
+  const auto v = value(name);
+  if (!v) return out;
+  for (const std::string& item : commaItems(*v)) {
+    std::size_t used = 0;
+    try {
+      out.push_back(std::stod(item, &used));
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (item.empty() || used != item.size())
+      throw UsageError("--" + name + " expects comma-separated numbers, got '" + *v + "'");
+  }
+  return out;
+}
+
+std::vector<long long> Args::intList(const std::string& name) const {
+  std::vector<long long> out;
+  const auto v = value(name);
+  if (!v) return out;
+  for (const std::string& item : commaItems(*v)) {
+    long long x = 0;
+    const auto r = std::from_chars(item.data(), item.data() + item.size(), x);
+    if (item.empty() || r.ec != std::errc() || r.ptr != item.data() + item.size())
+      throw UsageError("--" + name + " expects comma-separated integers, got '" + *v + "'");
+    out.push_back(x);
+  }
+  return out;
+}
+
+namespace {
 // Levenshtein distance between two option names (short strings; O(|a| |b|)).
 std::size_t editDistance(const std::string& a, const std::string& b) {
   std::vector<std::size_t> row(b.size() + 1);

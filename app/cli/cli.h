@@ -32,6 +32,10 @@ class Args {
   // intValue that must fit an int (UsageError otherwise: 4294967298 must not become 2).
   int int32Value(const std::string& name, int fallback) const;
   double doubleValue(const std::string& name, double fallback) const;
+  // --name as comma-separated numbers ("0.1,0.5,2") or integers ("3,17,4"); empty when absent. UsageError naming the
+  // option for an empty or malformed item; ranges are the caller's to check.
+  std::vector<double> doubleList(const std::string& name) const;
+  std::vector<long long> intList(const std::string& name) const;
   // UsageError for any option not in `known` (call after reading all options).
   void rejectUnknown(const std::vector<std::string>& known) const;
 

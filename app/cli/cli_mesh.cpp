@@ -1300,28 +1300,6 @@ int runGrowLabel(const Args& args) {
 
 // cut-label: the faces on one side of a path through given vertices take a label (mesh/cut_path.h: the app's Cut
 // tool), for one label file; without labels the mesh starts unlabelled.
-std::vector<int> vertexList(const std::string& text, const char* option) {
-  std::vector<int> out;
-  std::size_t begin = 0;
-  while (begin <= text.size()) {
-    const std::size_t end = std::min(text.find(',', begin), text.size());
-    const std::string item = text.substr(begin, end - begin);
-    std::size_t used = 0;
-    long long v = -1;
-    try {
-      v = std::stoll(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (item.empty() || used != item.size() || v < 0 || v > std::numeric_limits<int>::max())
-      throw UsageError(std::string("--") + option + " takes vertex ids separated by commas (0-based), not '" + item +
-                       "'");
-    out.push_back(static_cast<int>(v));
-    begin = end + 1;
-  }
-  return out;
-}
-
 int runCutLabel(const Args& args) {
   args.rejectUnknown({"out", "through", "closed", "at", "label", "concavity", "json"});
   const fs::path path = args.positional(0, "MESH");
@@ -1337,7 +1315,12 @@ int runCutLabel(const Args& args) {
   CutPathOptions co;
   co.concavity = args.doubleValue("concavity", co.concavity);
   if (!(co.concavity >= 0.0) || !std::isfinite(co.concavity)) throw UsageError("--concavity A must be >= 0");
-  const std::vector<int> points = vertexList(*through, "through");
+  std::vector<int> points;
+  for (long long v : args.intList("through")) {
+    if (v < 0 || v > std::numeric_limits<int>::max())
+      throw UsageError("--through takes vertex ids separated by commas (0-based), not " + std::to_string(v));
+    points.push_back(static_cast<int>(v));
+  }
   const std::optional<std::string> labelsArg =
       args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
   rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});

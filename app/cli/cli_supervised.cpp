@@ -75,25 +75,12 @@ GridSearchOptions gridOptions(const Args& args) {
   const std::pair<const char*, std::vector<double>*> lists[] = {
       {"theta-grid", &g.thetaGrid}, {"length-grid", &g.lengthGrid}, {"eta-grid", &g.etaGrid}};
   for (const auto& [name, grid] : lists) {
-    const auto v = args.value(name);
-    if (!v) continue;
-    grid->clear();
-    std::size_t begin = 0;
-    while (begin <= v->size()) {
-      const std::size_t end = std::min(v->find(',', begin), v->size());
-      const std::string item = v->substr(begin, end - begin);
-      std::size_t used = 0;
-      double x = -1;
-      try {
-        x = std::stod(item, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (item.empty() || used != item.size() || !(x >= 0) || !std::isfinite(x))
-        throw UsageError(std::string("--") + name + " expects comma-separated numbers >= 0, got '" + *v + "'");
-      grid->push_back(x);
-      begin = end + 1;
-    }
+    if (!args.value(name)) continue;
+    *grid = args.doubleList(name);
+    for (double x : *grid)
+      if (!(x >= 0) || !std::isfinite(x))
+        throw UsageError(std::string("--") + name + " expects comma-separated numbers >= 0, got '" + *args.value(name) +
+                         "'");
   }
   return g;
 }
