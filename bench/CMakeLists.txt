@@ -42,3 +42,6 @@ partscope_add_bench(partscope-bench-segmetrics bench_segmetrics.cpp)
 
 # partscope-bench-cutpath: cutting a part out along a path through a few clicks, on the ground truth of labeledDb.
 partscope_add_bench(partscope-bench-cutpath bench_cutpath.cpp)
+
+# partscope-bench-segments: whole segments labelled with one click (the Segments tool, `segments`) on labeledDb.
+partscope_add_bench(partscope-bench-segments bench_segments.cpp)

@@ -1,0 +1,234 @@
+// partscope-bench-segments: labelling whole segments with one click (core/methods/coseg/shape_segments.h: the app's
+// Segments tool, `partscope-cli segments`) on the ground truth of the 240 labelled meshes of ../shared/data/labeledDb.
+//
+// Usage: partscope-bench-segments [--data DIR]
+//   Each shape is segmented alone (no set). Per shape and segmentation:
+//   - clicks: its number of segments (one click each labels the whole shape);
+//   - ceiling: the area-weighted accuracy when every segment gets its majority ground-truth label (the segment oracle
+//     of the co-segmentation tables; faces without a truth label are left out);
+//   - clicks to 90%: the fewest segment clicks that make 90% of the area correct from an unlabelled start (segments
+//     taken by the area of their majority label, largest first, which is optimal), for the shapes whose ceiling
+//     reaches 90%, with the share that does.
+//   Compared: the angle-bounded fill (the F tool at its default 30 degrees, labels not used: one click per region the
+//   sharp edges enclose) and the mean-shift segments over the grid bandwidth {0.06, 0.09, 0.12} x smallest segment
+//   {1%, 3%} of the area, at most 50 segments, beside the co-segmentation's own setting (0.12, 3%, at most 30), the
+//   reference. The face descriptors are computed once per shape (defaults of CosegFaceDescriptorOptions).
+//   Rule (pre-registered in docs/RESULTS.md, "Labelling whole segments with one click"): the default is the setting
+//   with the highest mean ceiling over the dev-half classes (Ant, Chair, Cup, Hand, Octopus, Plier; class means
+//   averaged) among those whose dev mean clicks are at most 1.5 x the reference's; ties go to fewer clicks. Every
+//   setting is also reported on the held-out half.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bench_support.h"
+#include "descriptors/coseg_descriptors.h"
+#include "mesh/selection.h"
+#include "mesh/shape_set.h"
+#include "methods/coseg/coseg_output.h"
+#include "methods/coseg/shape_segments.h"
+
+using namespace partscope;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::set<std::string> kDevClasses = {"Ant", "Chair", "Cup", "Hand", "Octopus", "Plier"};
+
+struct Setting {
+  std::string name;
+  bool fill = false;
+  ShapeSegmentOptions options;
+};
+
+// What one segmentation gives on one shape.
+struct ShapeScore {
+  int clicks = 0;
+  double ceiling = 0.0;
+  int clicksTo90 = -1;  // -1: the ceiling stays under 90%
+};
+
+ShapeScore score(const Mesh& m, const std::vector<int>& segments, const std::vector<int>& truth) {
+  ShapeScore s;
+  s.clicks = segments.empty() ? 0 : *std::max_element(segments.begin(), segments.end()) + 1;
+  s.ceiling = segmentOracleAccuracy(m, segments, truth);
+  std::map<std::pair<int, int>, double> area;  // (segment, truth label) -> area
+  double total = 0.0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    if (truth[static_cast<std::size_t>(f)] < 0) continue;
+    area[{segments[static_cast<std::size_t>(f)], truth[static_cast<std::size_t>(f)]}] += m.faceAreas()[f];
+    total += m.faceAreas()[f];
+  }
+  std::map<int, double> best;
+  for (const auto& [key, v] : area) best[key.first] = std::max(best[key.first], v);
+  std::vector<double> gains;
+  for (const auto& [seg, v] : best) gains.push_back(v);
+  std::sort(gains.rbegin(), gains.rend());
+  double acc = 0.0;
+  for (std::size_t k = 0; k < gains.size(); ++k) {
+    acc += gains[k];
+    if (acc >= 0.9 * total) {
+      s.clicksTo90 = static_cast<int>(k) + 1;
+      break;
+    }
+  }
+  return s;
+}
+
+// The regions the angle-bounded fill encloses (sharp edges at its default threshold), as segment ids.
+std::vector<int> fillRegions(const Mesh& m) {
+  std::vector<int> seg(static_cast<std::size_t>(m.numFaces()), -1);
+  int next = 0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    if (seg[static_cast<std::size_t>(f)] >= 0) continue;
+    for (int g : angleBoundedFill(m, f, {})) seg[static_cast<std::size_t>(g)] = next;
+    ++next;
+  }
+  return seg;
+}
+
+struct ClassScore {
+  double clicks = 0.0, ceiling = 0.0, clicksTo90 = 0.0;
+  int shapes = 0, reached = 0;
+  void add(const ShapeScore& s) {
+    clicks += s.clicks;
+    ceiling += s.ceiling;
+    ++shapes;
+    if (s.clicksTo90 > 0) {
+      clicksTo90 += s.clicksTo90;
+      ++reached;
+    }
+  }
+  double meanClicks() const { return shapes ? clicks / shapes : 0.0; }
+  double meanCeiling() const { return shapes ? 100.0 * ceiling / shapes : 0.0; }
+  double meanClicksTo90() const { return reached ? clicksTo90 / reached : 0.0; }
+  double reachedShare() const { return shapes ? 100.0 * reached / shapes : 0.0; }
+};
+
+struct HalfScore {
+  double clicks = 0.0, ceiling = 0.0, clicksTo90 = 0.0, reached = 0.0;
+  int classes = 0;
+};
+
+HalfScore half(const std::vector<ClassScore>& perClass, const std::vector<std::string>& names, bool dev) {
+  HalfScore h;
+  for (std::size_t c = 0; c < perClass.size(); ++c) {
+    if ((kDevClasses.count(names[c]) > 0) != dev || perClass[c].shapes == 0) continue;
+    h.clicks += perClass[c].meanClicks();
+    h.ceiling += perClass[c].meanCeiling();
+    h.clicksTo90 += perClass[c].meanClicksTo90();
+    h.reached += perClass[c].reachedShare();
+    ++h.classes;
+  }
+  if (h.classes > 0) {
+    h.clicks /= h.classes;
+    h.ceiling /= h.classes;
+    h.clicksTo90 /= h.classes;
+    h.reached /= h.classes;
+  }
+  return h;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bench::DatasetBenchArgs args;
+  if (!bench::parseDatasetBenchArgs(argc, argv, args)) return 1;
+
+  std::vector<Setting> settings;
+  settings.push_back({"fill 30 deg", true, {}});
+  {
+    Setting ref{"coseg (0.12, 3%, <= 30)", false, {}};
+    ref.options.bandwidth = 0.12;
+    ref.options.minSegmentArea = 0.03;
+    ref.options.maxSegments = 30;
+    settings.push_back(ref);
+  }
+  const int reference = 1;
+  for (double bw : {0.06, 0.09, 0.12})
+    for (double minArea : {0.01, 0.03}) {
+      char name[64];
+      std::snprintf(name, sizeof name, "%.2f, %.0f%%, <= 50", bw, 100.0 * minArea);
+      Setting s{name, false, {}};
+      s.options.bandwidth = bw;
+      s.options.minSegmentArea = minArea;
+      s.options.maxSegments = 50;
+      settings.push_back(s);
+    }
+  const std::size_t ns = settings.size();
+
+  std::vector<std::string> classNames;
+  std::vector<std::vector<ClassScore>> perClass(ns);  // [setting][class]
+  double descriptorSeconds = 0.0, segmentSeconds = 0.0;
+  int shapes = 0;
+  for (const fs::path& dir : args.classes) {
+    classNames.push_back(dir.filename().string());
+    for (auto& c : perClass) c.emplace_back();
+    const ShapeSet set = bench::loadLabelledClass(dir);
+    for (const ShapeEntry& e : set.shapes) {
+      if (!e.loaded || !e.labels) continue;
+      const std::vector<int>& truth = e.labels->faceLabels;
+      const auto t0 = std::chrono::steady_clock::now();
+      NormalizeOptions no;
+      no.scale = ScaleMode::UnitArea;
+      const Mesh normalized = normalizeMesh(e.mesh, no).mesh;
+      const CosegFaceDescriptors d = computeCosegFaceDescriptors(normalized);
+      descriptorSeconds += bench::secondsSince(t0);
+      ++shapes;
+      for (std::size_t s = 0; s < ns; ++s) {
+        const auto t1 = std::chrono::steady_clock::now();
+        const std::vector<int> seg =
+            settings[s].fill ? fillRegions(e.mesh) : segmentsFromDescriptors(normalized, d.values, settings[s].options);
+        if (static_cast<int>(s) == reference) segmentSeconds += bench::secondsSince(t1);
+        perClass[s].back().add(score(e.mesh, seg, truth));
+      }
+    }
+  }
+
+  std::printf("partscope-bench-segments: %d shapes in %zu classes of %s\n", shapes, classNames.size(),
+              args.data.string().c_str());
+  std::printf("time per shape: face descriptors %.3f s, the mean-shift segments (reference setting) %.3f s\n\n",
+              descriptorSeconds / std::max(1, shapes), segmentSeconds / std::max(1, shapes));
+  std::printf("%-26s | %-44s | %-44s\n", "setting", "dev half: clicks, ceiling %, to 90% (reached %)",
+              "held-out half: clicks, ceiling %, to 90% (reached %)");
+  std::vector<HalfScore> dev(ns), held(ns);
+  for (std::size_t s = 0; s < ns; ++s) {
+    dev[s] = half(perClass[s], classNames, true);
+    held[s] = half(perClass[s], classNames, false);
+    std::printf("%-26s | %8.1f %8.2f %8.1f (%5.1f)               | %8.1f %8.2f %8.1f (%5.1f)\n", settings[s].name.c_str(),
+                dev[s].clicks, dev[s].ceiling, dev[s].clicksTo90, dev[s].reached, held[s].clicks, held[s].ceiling,
+                held[s].clicksTo90, held[s].reached);
+  }
+  // The pre-registered rule, over the mean-shift settings of the grid (not the fill, not the reference row itself
+  // unless it is in the grid).
+  int chosen = -1;
+  for (std::size_t s = 2; s < ns; ++s) {
+    if (dev[s].clicks > 1.5 * dev[reference].clicks) continue;
+    if (chosen < 0 || dev[s].ceiling > dev[chosen].ceiling ||
+        (dev[s].ceiling == dev[chosen].ceiling && dev[s].clicks < dev[chosen].clicks))
+      chosen = static_cast<int>(s);
+  }
+  if (chosen < 0) {
+    std::printf("\nno setting of the grid is within 1.5 x the reference's dev clicks (%.1f)\n", dev[reference].clicks);
+    return 0;
+  }
+  std::printf("\nrule: highest dev ceiling with dev clicks <= 1.5 x %.1f = %.1f -> %s\n", dev[reference].clicks,
+              1.5 * dev[reference].clicks, settings[static_cast<std::size_t>(chosen)].name.c_str());
+  std::printf("\nper class (chosen setting | reference | fill): clicks, ceiling %%, clicks to 90%% (reached %%)\n");
+  for (std::size_t c = 0; c < classNames.size(); ++c) {
+    std::printf("%-10s %-8s", classNames[c].c_str(), kDevClasses.count(classNames[c]) ? "dev" : "held-out");
+    for (int s : {chosen, reference, 0}) {
+      const ClassScore& k = perClass[static_cast<std::size_t>(s)][c];
+      std::printf(" | %6.1f %6.2f %5.1f (%5.1f)", k.meanClicks(), k.meanCeiling(), k.meanClicksTo90(),
+                  k.reachedShare());
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
