@@ -8,7 +8,7 @@
 //     of the co-segmentation tables; faces without a truth label are left out);
 //   - clicks to 90%: the fewest segment clicks that make 90% of the area correct from an unlabelled start (segments
 //     taken by the area of their majority label, largest first, which is optimal), for the shapes whose ceiling
-//     reaches 90%, with the share that does.
+//     reaches 90%, with the share that does (a half's mean: over its classes with a shape that reaches 90%).
 //   Compared: the angle-bounded fill (the F tool at its default 30 degrees, labels not used: one click per region the
 //   sharp edges enclose) and the mean-shift segments over the grid bandwidth {0.06, 0.09, 0.12} x smallest segment
 //   {1%, 3%} of the area, at most 50 segments, beside the co-segmentation's own setting (0.12, 3%, at most 30), the
@@ -113,7 +113,7 @@ struct ClassScore {
 
 struct HalfScore {
   double clicks = 0.0, ceiling = 0.0, clicksTo90 = 0.0, reached = 0.0;
-  int classes = 0;
+  int classes = 0, reachingClasses = 0;  // clicks to 90% is averaged over the classes with a shape that reaches it
 };
 
 HalfScore half(const std::vector<ClassScore>& perClass, const std::vector<std::string>& names, bool dev) {
@@ -122,16 +122,19 @@ HalfScore half(const std::vector<ClassScore>& perClass, const std::vector<std::s
     if ((kDevClasses.count(names[c]) > 0) != dev || perClass[c].shapes == 0) continue;
     h.clicks += perClass[c].meanClicks();
     h.ceiling += perClass[c].meanCeiling();
-    h.clicksTo90 += perClass[c].meanClicksTo90();
+    if (perClass[c].reached > 0) {
+      h.clicksTo90 += perClass[c].meanClicksTo90();
+      ++h.reachingClasses;
+    }
     h.reached += perClass[c].reachedShare();
     ++h.classes;
   }
   if (h.classes > 0) {
     h.clicks /= h.classes;
     h.ceiling /= h.classes;
-    h.clicksTo90 /= h.classes;
     h.reached /= h.classes;
   }
+  if (h.reachingClasses > 0) h.clicksTo90 /= h.reachingClasses;
   return h;
 }
 
@@ -201,9 +204,9 @@ int main(int argc, char** argv) {
   for (std::size_t s = 0; s < ns; ++s) {
     dev[s] = half(perClass[s], classNames, true);
     held[s] = half(perClass[s], classNames, false);
-    std::printf("%-26s | %8.1f %8.2f %8.1f (%5.1f)               | %8.1f %8.2f %8.1f (%5.1f)\n", settings[s].name.c_str(),
-                dev[s].clicks, dev[s].ceiling, dev[s].clicksTo90, dev[s].reached, held[s].clicks, held[s].ceiling,
-                held[s].clicksTo90, held[s].reached);
+    std::printf("%-26s | %8.1f %8.2f %8.1f (%5.1f)               | %8.1f %8.2f %8.1f (%5.1f)\n",
+                settings[s].name.c_str(), dev[s].clicks, dev[s].ceiling, dev[s].clicksTo90, dev[s].reached,
+                held[s].clicks, held[s].ceiling, held[s].clicksTo90, held[s].reached);
   }
   // The pre-registered rule, over the mean-shift settings of the grid (not the fill, not the reference row itself
   // unless it is in the grid).
@@ -225,8 +228,11 @@ int main(int argc, char** argv) {
     std::printf("%-10s %-8s", classNames[c].c_str(), kDevClasses.count(classNames[c]) ? "dev" : "held-out");
     for (int s : {chosen, reference, 0}) {
       const ClassScore& k = perClass[static_cast<std::size_t>(s)][c];
-      std::printf(" | %6.1f %6.2f %5.1f (%5.1f)", k.meanClicks(), k.meanCeiling(), k.meanClicksTo90(),
-                  k.reachedShare());
+      if (k.reached > 0)
+        std::printf(" | %6.1f %6.2f %5.1f (%5.1f)", k.meanClicks(), k.meanCeiling(), k.meanClicksTo90(),
+                    k.reachedShare());
+      else
+        std::printf(" | %6.1f %6.2f     - (  0.0)", k.meanClicks(), k.meanCeiling());
     }
     std::printf("\n");
   }

@@ -65,3 +65,5 @@ partscope_add_test(test_label_consensus SOURCES test_label_consensus.cpp LABELS 
 set_target_properties(test_label_consensus PROPERTIES AUTOMOC ON)
 partscope_add_test(test_segmentation_metrics SOURCES test_segmentation_metrics.cpp LABELS core)
 set_target_properties(test_segmentation_metrics PROPERTIES AUTOMOC ON)
+partscope_add_test(test_shape_segments SOURCES test_shape_segments.cpp LABELS core)
+set_target_properties(test_shape_segments PROPERTIES AUTOMOC ON)

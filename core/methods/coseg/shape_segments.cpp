@@ -49,6 +49,7 @@ ShapeSegments segmentShape(const Mesh& mesh, const ShapeSegmentOptions& options,
   out.count = out.segments.empty() ? 0 : *std::max_element(out.segments.begin(), out.segments.end()) + 1;
   out.up = d.upright.up;
   out.filledFaces = d.filledFaces;
+  out.descriptors = d.values;
   control.checkpoint(100, 100, "segments");
   return out;
 }

@@ -7,9 +7,11 @@
 // sharing the longest border (cosegPerObjectSegmentation).
 //
 // The defaults are finer than the co-segmentation's own (bandwidth 0.12, smallest segment 3%, at most 30): for
-// clicking, a segment that straddles two parts costs brush work, a segment more costs one click. They were chosen by
-// the rule pre-registered in docs/RESULTS.md ("Labelling whole segments with one click") on the dev half of the
-// labeledDb classes.
+// clicking, a segment that straddles two parts costs brush work, a segment more costs one click. The bandwidth 0.06
+// (with 3% and at most 50) was chosen by the rule pre-registered in docs/RESULTS.md ("Labelling whole segments with
+// one click") on the dev half of the labeledDb classes: 14.7 segments per shape whose majority labels are 94.0%
+// correct, against 10.3 and 91.4% for the co-segmentation's setting; 13.9 and 91.5% against 9.3 and 90.5% on the
+// held-out half.
 #include <vector>
 
 #include "descriptors/coseg_descriptors.h"
@@ -20,11 +22,12 @@ namespace partscope {
 
 struct ShapeSegmentOptions {
   CosegFaceDescriptorOptions descriptors;  // face descriptors (SDF rays and seed, up and base)
-  double bandwidth = 0.12;                 // mean-shift bandwidth, a fraction of each descriptor's range; (0, 1]
+  double bandwidth = 0.06;                 // mean-shift bandwidth, a fraction of each descriptor's range; (0, 1]
   double minSegmentArea = 0.03;            // segments below this fraction of the area are merged; [0, 1)
-  int maxSegments = 30;                    // the smallest segments are merged beyond this; >= 1
-  int diffusionTime = 5;                   // t of the descriptor diffusion (thesis: 5); >= 0
-  double affinity = 0.1;                   // descriptor-affinity width of the diffusion walk; > 0
+  int maxSegments =
+      50;  // the smallest segments are merged beyond this (a mesh of more pieces keeps one per piece); >= 1
+  int diffusionTime = 5;  // t of the descriptor diffusion (thesis: 5); >= 0
+  double affinity = 0.1;  // descriptor-affinity width of the diffusion walk; > 0
 };
 
 struct ShapeSegments {
@@ -32,6 +35,7 @@ struct ShapeSegments {
   int count = 0;
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // the up the descriptors used (unit)
   int filledFaces = 0;  // faces whose descriptor was missing (no SDF hit, unreachable) and filled from neighbours
+  Eigen::MatrixXd descriptors;  // the face descriptors (numFaces x 3), for segmentsFromDescriptors at another setting
 };
 
 // Pre: a mesh with faces of positive total area. Deterministic for the options (the SDF seed is theirs); does not

@@ -1,0 +1,195 @@
+// Tests of core/methods/coseg/shape_segments (the Segments tool, `partscope-cli segments`): the contracts of one
+// shape's candidate segments (ids, connectivity, the smallest segment, the most segments, determinism, the
+// descriptors kept for another setting) on the bundled example meshes, with their ground truths for how well the
+// segments fit the parts; two separate pieces; the CGAL demo meshes with real defects; bad input and cancelling.
+#include <QtTest>
+
+#include <algorithm>
+#include <memory>
+#include <set>
+
+#include "label_test_support.h"
+#include "mesh/labels.h"
+#include "mesh/mesh_io.h"
+#include "mesh/selection.h"
+#include "methods/coseg/coseg_output.h"
+#include "methods/coseg/shape_segments.h"
+#include "test_meshes.h"
+#include "test_support.h"
+#include "util/errors.h"
+
+using namespace partscope;
+
+namespace {
+
+// The contracts every segmentation must keep; returns an empty string or what broke.
+std::string contractBroken(const Mesh& m, const ShapeSegments& r, const ShapeSegmentOptions& o) {
+  if (static_cast<int>(r.segments.size()) != m.numFaces()) return "one id per face";
+  // At most maxSegments, unless the mesh has more pieces than that (a piece has no neighbour to merge into).
+  int pieces = 0;
+  std::vector<char> reached(static_cast<std::size_t>(m.numFaces()), 0);
+  for (int f = 0; f < m.numFaces(); ++f)
+    if (!reached[static_cast<std::size_t>(f)]) {
+      ++pieces;
+      for (int g : connectedComponentFaces(m, f)) reached[static_cast<std::size_t>(g)] = 1;
+    }
+  if (r.count < 1 || r.count > std::max(o.maxSegments, pieces))
+    return "count " + std::to_string(r.count) + " of " + std::to_string(pieces) + " pieces";
+  std::vector<double> area(static_cast<std::size_t>(r.count), 0.0);
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int s = r.segments[static_cast<std::size_t>(f)];
+    if (s < 0 || s >= r.count) return "id out of range at face " + std::to_string(f);
+    area[static_cast<std::size_t>(s)] += m.faceAreas()[f];
+  }
+  std::vector<char> seen(static_cast<std::size_t>(r.count), 0);
+  const double total = m.faceAreas().sum();
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int s = r.segments[static_cast<std::size_t>(f)];
+    if (seen[static_cast<std::size_t>(s)]) continue;
+    seen[static_cast<std::size_t>(s)] = 1;
+    // Edge-connected: the faces reached from the first face of the segment through its own faces are all of it.
+    const auto size = static_cast<std::size_t>(std::count(r.segments.begin(), r.segments.end(), s));
+    if (connectedComponentFaces(m, f, r.segments, true).size() != size)
+      return "segment " + std::to_string(s) + " is not edge-connected";
+    // At least the smallest segment, unless it is a whole piece of the mesh (nothing to merge it into).
+    if (r.count > 1 && area[static_cast<std::size_t>(s)] < o.minSegmentArea * total * (1 - 1e-9) &&
+        connectedComponentFaces(m, f).size() != size)
+      return "segment " + std::to_string(s) + " is under the smallest segment";
+  }
+  if (std::find(seen.begin(), seen.end(), 0) != seen.end()) return "an id without faces";
+  if (r.descriptors.rows() != m.numFaces() || r.descriptors.cols() != 3) return "the descriptors are not kept";
+  return {};
+}
+
+Mesh unitArea(const Mesh& m) {
+  NormalizeOptions no;
+  no.scale = ScaleMode::UnitArea;
+  return normalizeMesh(m, no).mesh;
+}
+
+}  // namespace
+
+class TestShapeSegments : public QObject {
+  Q_OBJECT
+ private slots:
+  void exampleShapesSplitAlongTheirParts() {
+    // The bundled labelled shapes: the contracts hold, a second run gives the same segments, the steps after the
+    // descriptors give them again from the kept descriptors, and the segments' majority labels agree with the truth
+    // on most of the area (the ceiling of bench-segments: 94.0% on the dev half of labeledDb).
+    int shapes = 0;
+    for (const char* cls : {"glasses", "octopus"}) {
+      for (const auto& e : std::filesystem::directory_iterator(test::examples() / cls)) {
+        if (e.path().extension() != ".off") continue;
+        const Mesh m = readMesh(e.path());
+        const Labeling truth = readLabels(e.path().parent_path() / (e.path().stem().string() + "_labels.txt"), m);
+        const ShapeSegmentOptions o;
+        const ShapeSegments r = segmentShape(m, o);
+        QVERIFY2(contractBroken(m, r, o).empty(), (e.path().string() + ": " + contractBroken(m, r, o)).c_str());
+        QVERIFY2(r.count >= static_cast<int>(truth.names.size()), e.path().string().c_str());
+        QCOMPARE(segmentShape(m, o).segments, r.segments);
+        QCOMPARE(segmentsFromDescriptors(unitArea(m), r.descriptors, o), r.segments);
+        const double ceiling = segmentOracleAccuracy(m, r.segments, truth.faceLabels);
+        QVERIFY2(ceiling > 0.9, (e.path().string() + ": " + std::to_string(ceiling)).c_str());
+        // A coarser setting from the same descriptors: fewer segments, and the contracts still hold.
+        ShapeSegmentOptions coarse = o;
+        coarse.bandwidth = 0.12;
+        coarse.minSegmentArea = 0.1;
+        ShapeSegments c = r;
+        c.segments = segmentsFromDescriptors(unitArea(m), r.descriptors, coarse);
+        c.count = *std::max_element(c.segments.begin(), c.segments.end()) + 1;
+        QVERIFY2(contractBroken(m, c, coarse).empty(), contractBroken(m, c, coarse).c_str());
+        QVERIFY(c.count < r.count && c.count <= 10);
+        ++shapes;
+      }
+    }
+    QCOMPARE(shapes, 8);
+  }
+
+  void theMostSegmentsAndSeparatePieces() {
+    const Mesh m = readMesh(test::examples() / "octopus" / "124.off");
+    ShapeSegmentOptions one;
+    one.maxSegments = 1;
+    const ShapeSegments r = segmentShape(m, one);
+    QCOMPARE(r.count, 1);  // a connected shape merged into a single segment
+    QVERIFY(contractBroken(m, r, one).empty());
+    // Two spheres apart: no segment has faces of both.
+    Mesh a = test::icosphere(3, 1.0), b = test::icosphere(3, 0.5, {4.0, 0.0, 0.0});
+    Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
+    V << a.vertices(), b.vertices();
+    Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
+    F << a.faces(), (b.faces().array() + a.numVertices()).matrix();
+    const Mesh two(std::move(V), std::move(F), {}, "two spheres");
+    const ShapeSegments s = segmentShape(two, {});
+    QVERIFY2(contractBroken(two, s, {}).empty(), contractBroken(two, s, {}).c_str());  // the small one: 20%
+    std::set<int> first, second;
+    for (int f = 0; f < two.numFaces(); ++f) (f < a.numFaces() ? first : second).insert(s.segments[f]);
+    for (int id : first) QVERIFY(!second.count(id));
+  }
+
+  void cgalMeshesWithDefects() {
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
+    // Holes, several pieces, degenerate and duplicate faces: the contracts hold or the mesh is refused by name.
+    int segmented = 0, refused = 0;
+    const int seen = test::forEachReadableMesh(test::cgalMeshes(), 20000, [&](const std::string& name, const Mesh& m) {
+      ShapeSegmentOptions o;
+      o.descriptors.sdf.raysPerFace = 8;  // the contracts do not need the default 30 rays
+      ShapeSegments r;
+      try {
+        r = segmentShape(m, o);
+      } catch (const InvalidInput& e) {
+        ++refused;
+        QVERIFY2(std::string(e.what()).find("segments") != std::string::npos || !(m.faceAreas().sum() > 0),
+                 (name + ": " + e.what()).c_str());
+        return;
+      }
+      const std::string broken = contractBroken(m, r, o);
+      if (!broken.empty()) QFAIL((name + ": " + broken).c_str());
+      ++segmented;
+    });
+    QVERIFY(seen >= 100);
+    QVERIFY2(segmented >= seen - 5, (std::to_string(segmented) + " of " + std::to_string(seen)).c_str());
+    qInfo("%d CGAL meshes segmented, %d refused", segmented, refused);
+  }
+
+  void badInputAndCancelling() {
+    const Mesh cube = test::unitCube();
+    auto refuses = [&](const Mesh& m, const ShapeSegmentOptions& o) {
+      try {
+        segmentShape(m, o);
+      } catch (const InvalidInput&) {
+        return true;
+      }
+      return false;
+    };
+    QVERIFY(refuses(Mesh(), {}));
+    Mesh::Vertices flat = Mesh::Vertices::Zero(cube.numVertices(), 3);  // every face degenerate: no area
+    QVERIFY(refuses(Mesh(flat, cube.faces(), {}, "collapsed"), {}));
+    for (double bw : {0.0, -0.1, 1.5}) {
+      ShapeSegmentOptions o;
+      o.bandwidth = bw;
+      QVERIFY(refuses(cube, o));
+    }
+    for (double a : {-0.01, 1.0}) {
+      ShapeSegmentOptions o;
+      o.minSegmentArea = a;
+      QVERIFY(refuses(cube, o));
+    }
+    ShapeSegmentOptions o;
+    o.maxSegments = 0;
+    QVERIFY(refuses(cube, o));
+    o = {};
+    o.affinity = 0.0;
+    QVERIFY(refuses(cube, o));
+    o = {};
+    o.diffusionTime = -1;
+    QVERIFY(refuses(cube, o));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, segmentsFromDescriptors(cube, Eigen::MatrixXd::Zero(3, 3), {}));
+    auto token = std::make_shared<CancelToken>();
+    token->cancel();
+    const RunControl cancelled([](double, std::string_view) {}, token);
+    QVERIFY_THROWS_EXCEPTION(Cancelled, segmentShape(test::icosphere(3), {}, cancelled));
+  }
+};
+
+QTEST_GUILESS_MAIN(TestShapeSegments)
+#include "test_shape_segments.moc"
