@@ -135,6 +135,10 @@ MeshView::MeshView(QWidget* parent) : VtkViewport(parent) {
   m_cutPathActor = lineActor(m_cutPathPoly, {1.0, 0.45, 0.0}, 4.0);
   m_cutPathActor->GetProperty()->SetPointSize(10.0);
   renderer()->AddActor(m_cutPathActor);
+  m_segmentBorderPoly = vtkSmartPointer<vtkPolyData>::New();
+  m_segmentBorderActor = lineActor(m_segmentBorderPoly, {0.1, 0.45, 1.0}, 1.5);
+  m_segmentBorderActor->SetVisibility(false);
+  renderer()->AddActor(m_segmentBorderActor);
 
   m_planeActor = vtkSmartPointer<vtkActor>::New();
   auto planeMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
@@ -222,6 +226,8 @@ void MeshView::setMesh(std::shared_ptr<const Mesh> mesh) {
   m_planeActor->SetVisibility(false);  // a mirror plane and a cut path belong to the previous mesh
   m_cutPathActor->SetVisibility(false);
   m_cutPathVertices = 0;
+  m_segmentBorderActor->SetVisibility(false);
+  m_segmentBorderEdges = 0;
   m_actor->SetVisibility(m_mesh != nullptr);
   applyMode();
   rebuildBoundaries();
@@ -536,6 +542,21 @@ void MeshView::setCutPath(const std::vector<int>& vertices) {
   update();
 }
 
+void MeshView::setSegmentBorders(const std::vector<int>& segmentOfFace) {
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  if (m_mesh && static_cast<int>(segmentOfFace.size()) == m_mesh->numFaces())
+    for (const auto& e : labelBoundaryEdges(*m_mesh, segmentOfFace)) {
+      const vtkIdType ids[2] = {e[0], e[1]};
+      lines->InsertNextCell(2, ids);
+    }
+  m_segmentBorderEdges = static_cast<int>(lines->GetNumberOfCells());
+  m_segmentBorderPoly->SetPoints(m_poly->GetPoints());
+  m_segmentBorderPoly->SetLines(lines);
+  m_segmentBorderPoly->Modified();
+  m_segmentBorderActor->SetVisibility(m_segmentBorderEdges > 0);
+  update();
+}
+
 int MeshView::boundaryEdgeCount() const {
   return m_showBoundaries && m_boundaryPoly->GetLines()
              ? static_cast<int>(m_boundaryPoly->GetLines()->GetNumberOfCells())
@@ -558,15 +579,17 @@ bool MeshView::ensureIdBuffer() {
   st->Reset();  // Qt may have changed bindings behind VTK's cache
   st->Push();
   const bool boundaries = m_boundaryActor->GetVisibility(), plane = m_planeActor->GetVisibility(),
-             path = m_cutPathActor->GetVisibility();
+             path = m_cutPathActor->GetVisibility(), segments = m_segmentBorderActor->GetVisibility();
   m_boundaryActor->SetVisibility(false);
   m_planeActor->SetVisibility(false);
   m_cutPathActor->SetVisibility(false);
+  m_segmentBorderActor->SetVisibility(false);
   m_selector->SetArea(0, 0, static_cast<unsigned int>(w - 1), static_cast<unsigned int>(h - 1));
   const bool ok = m_selector->CaptureBuffers();
   m_boundaryActor->SetVisibility(boundaries);
   m_planeActor->SetVisibility(plane);
   m_cutPathActor->SetVisibility(path);
+  m_segmentBorderActor->SetVisibility(segments);
   st->Pop();
   doneCurrent();
   m_idValid = ok;

@@ -85,6 +85,11 @@ class MeshView : public VtkViewport {
   void setCutPath(const std::vector<int>& vertices);
   void clearCutPath() { setCutPath({}); }
   int cutPathVertexCount() const { return m_cutPathVertices; }
+  // The borders between candidate segments (per face a segment id: the Segments tool's segments) drawn as thin blue
+  // lines, never picked and left out of the id pass; an empty list (or one of another size) removes them, and so
+  // does setMesh.
+  void setSegmentBorders(const std::vector<int>& segmentOfFace);
+  int segmentBorderEdgeCount() const { return m_segmentBorderEdges; }
   void setShowBoundaries(bool on);
   bool showBoundaries() const { return m_showBoundaries; }
   // Label-boundary edges drawn now (0 while boundaries are off).
@@ -160,6 +165,9 @@ class MeshView : public VtkViewport {
   vtkSmartPointer<vtkPolyData> m_cutPathPoly;  // setCutPath
   vtkSmartPointer<vtkActor> m_cutPathActor;
   int m_cutPathVertices = 0;
+  vtkSmartPointer<vtkPolyData> m_segmentBorderPoly;  // setSegmentBorders
+  vtkSmartPointer<vtkActor> m_segmentBorderActor;
+  int m_segmentBorderEdges = 0;
   vtkSmartPointer<vtkHardwareSelector> m_selector;
   ColourMode m_mode = ColourMode::Labels;
   bool m_wireframe = false;

@@ -43,6 +43,7 @@
 #include "label_document.h"
 #include "main_window_internal.h"
 #include "methods/coseg/coseg_output.h"
+#include "methods/coseg/shape_segments.h"
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
 #include "mesh/export.h"
@@ -171,6 +172,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     m_statusText->setText(text);
   });
   connect(m_tools, &ToolController::message, this, [this](const QString& m) { m_statusText->setText(m); });
+  connect(m_tools, &ToolController::segmentsWanted, this, &MainWindow::startSegments);
 
   // Status bar: message, job progress, cancel.
   m_statusText = new QLabel(this);
@@ -708,15 +710,12 @@ void MainWindow::buildToolBar() {
   bar->setObjectName("tools");
   auto* group = new QActionGroup(this);
   using Tool = ToolController::Tool;
-  const std::pair<Tool, std::pair<QString, QString>> tools[] = {{Tool::Camera, {tr("Camera"), "Esc"}},
-                                                                {Tool::Brush, {tr("Brush"), "B"}},
-                                                                {Tool::Eraser, {tr("Eraser"), "E"}},
-                                                                {Tool::Fill, {tr("Fill"), "F"}},
-                                                                {Tool::Component, {tr("Component"), "C"}},
-                                                                {Tool::Rectangle, {tr("Rectangle"), "X"}},
-                                                                {Tool::Lasso, {tr("Lasso"), "L"}},
-                                                                {Tool::Cut, {tr("Cut"), "D"}},
-                                                                {Tool::Pick, {tr("Pick"), "P"}}};
+  const std::pair<Tool, std::pair<QString, QString>> tools[] = {
+      {Tool::Camera, {tr("Camera"), "Esc"}},     {Tool::Brush, {tr("Brush"), "B"}},
+      {Tool::Eraser, {tr("Eraser"), "E"}},       {Tool::Fill, {tr("Fill"), "F"}},
+      {Tool::Component, {tr("Component"), "C"}}, {Tool::Rectangle, {tr("Rectangle"), "X"}},
+      {Tool::Lasso, {tr("Lasso"), "L"}},         {Tool::Cut, {tr("Cut"), "D"}},
+      {Tool::Segment, {tr("Segments"), "A"}},    {Tool::Pick, {tr("Pick"), "P"}}};
   for (const auto& [tool, info] : tools) {
     QAction* a = bar->addAction(info.first);
     a->setCheckable(true);
@@ -773,6 +772,22 @@ void MainWindow::buildToolBar() {
   angle->setValue(m_tools->fillAngleDegrees());
   connect(angle, &QDoubleSpinBox::valueChanged, m_tools, &ToolController::setFillAngleDegrees);
   bar->addWidget(angle);
+  // The Segments tool's smallest segment: another value finds the segments again (at once while the tool is on).
+  bar->addWidget(new QLabel(tr(" segments ≥ "), this));
+  auto* segmentArea = m_segmentAreaBox = new QDoubleSpinBox(this);
+  segmentArea->setObjectName("segmentArea");
+  segmentArea->setRange(0.0, 50.0);
+  segmentArea->setSingleStep(0.5);
+  segmentArea->setSuffix(tr(" % of area"));
+  segmentArea->setValue(100.0 * ShapeSegmentOptions{}.minSegmentArea);
+  segmentArea->setToolTip(
+      tr("Segments tool (A): segments smaller than this share of the surface are merged into a "
+         "neighbour"));
+  connect(segmentArea, &QDoubleSpinBox::valueChanged, this, [this] {
+    m_tools->setSegments({});
+    if (m_tools->tool() == ToolController::Tool::Segment) startSegments();
+  });
+  bar->addWidget(segmentArea);
 
   // Window-wide keys without a menu entry are QActions of the window too (not QShortcuts), so
   // Help > Keyboard shortcuts lists them. [ and ] shrink / grow the brush.

@@ -428,6 +428,7 @@ class MainWindow : public QMainWindow {
   QDoubleSpinBox* m_geodesicBox = nullptr;              // geodesic brush radius (% of the bbox diagonal)
   QSpinBox* m_radiusBox = nullptr;                      // brush radius (px)
   QDoubleSpinBox* m_angleBox = nullptr;                 // fill angle threshold (degrees)
+  QDoubleSpinBox* m_segmentAreaBox = nullptr;           // Segments tool: smallest segment (% of the area)
   QCheckBox* m_throughBox = nullptr;                    // paint through
   QMenu* m_recentMenu = nullptr;                        // File > Open recent
   std::shared_ptr<const LabelVocabulary> m_vocabulary;  // the dataset vocabulary (last loaded)
@@ -477,6 +478,12 @@ class MainWindow : public QMainWindow {
   void startShapeDiameter();
   // After a cancelled or failed SDF job: unticks SDF and restores the view before it.
   void revertShapeDiameter();
+  // Segments tool: computes the open mesh's candidate segments in the JobRunner (kind "segments", core
+  // segmentShape at the tool options' smallest segment) and gives them to the tool when they are done (if the mesh is
+  // still open). The face descriptors are kept for the mesh, so another smallest segment only runs the mean-shift.
+  void startSegments();
+  std::shared_ptr<const Mesh> m_segmentsMesh;  // the mesh m_segmentDescriptors belong to
+  Eigen::MatrixXd m_segmentDescriptors;
   void showFaceAreas();
   void showDihedral();
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <QDialog>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QPushButton>
@@ -21,6 +22,7 @@
 #include "eval/segmentation_metrics.h"
 #include "geometry/shape_diameter.h"
 #include "methods/coseg/coseg_output.h"
+#include "methods/coseg/shape_segments.h"
 #include "methods/partial/bilateral.h"
 #include "methods/supervised/correspond.h"
 #include "methods/supervised/supervised.h"
@@ -59,6 +61,37 @@ void MainWindow::startShapeDiameter() {
         m_viewBeforeSdf = ScalarView::None;
       },
       [this](std::exception_ptr) { revertShapeDiameter(); });  // the message box comes from failed()
+}
+
+void MainWindow::startSegments() {
+  if (!m_doc->hasMesh()) return;
+  std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  ShapeSegmentOptions options;
+  options.minSegmentArea = m_segmentAreaBox->value() / 100.0;
+  const Eigen::MatrixXd known = m_segmentsMesh == mesh ? m_segmentDescriptors : Eigen::MatrixXd();
+  m_statusText->setText(tr("Segments: finding the segments of this mesh..."));
+  m_jobs->start(
+      QStringLiteral("segments"),
+      [mesh, options, known](const RunControl& c) {
+        if (known.rows() != mesh->numFaces()) return std::any(segmentShape(*mesh, options, c));
+        ShapeSegments r;  // the descriptors are known: only the steps after them
+        NormalizeOptions no;
+        no.scale = ScaleMode::UnitArea;
+        r.segments = segmentsFromDescriptors(normalizeMesh(*mesh, no).mesh, known, options);
+        r.count = r.segments.empty() ? 0 : *std::max_element(r.segments.begin(), r.segments.end()) + 1;
+        r.descriptors = known;
+        return std::any(std::move(r));
+      },
+      [this, mesh](std::any result) {
+        if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
+        auto r = std::any_cast<ShapeSegments>(std::move(result));
+        m_segmentsMesh = mesh;
+        m_segmentDescriptors = std::move(r.descriptors);
+        m_tools->setSegments(std::move(r.segments));
+        m_statusText->setText(tr("Segments: %1 segments; a click labels a whole segment, a drag every segment it "
+                                 "passes")
+                                  .arg(r.count));
+      });
 }
 
 bool MainWindow::showBilateralMap(int from, int to) {

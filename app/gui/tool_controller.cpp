@@ -28,17 +28,22 @@ ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObj
     resetCut();
     m_cutGraph.reset();  // and the previous mesh with it
     m_cutMesh.reset();
+    setSegments({});
   });
 }
 
 void ToolController::setTool(Tool tool) {
   if (tool != m_tool) resetCut();
+  // The segment borders are drawn while the Segments tool is on (the segments are kept for its next use).
+  if (tool != m_tool && (tool == Tool::Segment || m_tool == Tool::Segment))
+    m_view->setSegmentBorders(tool == Tool::Segment ? m_segmentOfFace : std::vector<int>{});
   m_tool = tool;
   m_view->setCursor(tool == Tool::Camera ? Qt::ArrowCursor : Qt::CrossCursor);
   m_view->setPrefetchPicking(tool != Tool::Camera);
   emit toolChanged(tool);
   if (tool == Tool::Cut)
     emit message(tr("Cut: click points along where the part should end; the path follows the creases between them"));
+  if (tool == Tool::Segment && !hasSegments() && m_doc->hasMesh()) emit segmentsWanted();
 }
 
 ScreenRegion ToolController::diskAt(const QPointF& p) const {
@@ -160,6 +165,38 @@ int ToolController::regionSelect(const ScreenRegion& region, int label) {
   if (!m_doc->hasMesh() || label >= m_doc->labeling().numLabels()) return 0;
   const auto faces = m_through ? m_view->facesInRegionThrough(region) : m_view->visibleFacesInRegion(region);
   return paint(faces, label, region.kind == ScreenRegion::Kind::Polygon ? tr("Lasso") : tr("Rectangle"));
+}
+
+void ToolController::setSegments(std::vector<int> segmentOfFace) {
+  m_segmentFaces.clear();
+  m_lastSegment = -1;
+  m_segmentOfFace.clear();
+  const int nf = m_doc->hasMesh() ? m_doc->mesh()->numFaces() : 0;
+  if (static_cast<int>(segmentOfFace.size()) != nf || nf == 0) {
+    m_view->setSegmentBorders({});
+    return;
+  }
+  for (int f = 0; f < nf; ++f) {
+    const int s = segmentOfFace[static_cast<std::size_t>(f)];
+    if (s < 0) continue;  // a face outside every segment is not labelled by a click
+    if (s >= static_cast<int>(m_segmentFaces.size())) m_segmentFaces.resize(static_cast<std::size_t>(s) + 1);
+    m_segmentFaces[static_cast<std::size_t>(s)].push_back(f);
+  }
+  m_segmentOfFace = std::move(segmentOfFace);
+  if (m_tool == Tool::Segment) m_view->setSegmentBorders(m_segmentOfFace);
+}
+
+int ToolController::segmentAt(const QPointF& widgetPos, int label) {
+  if (!hasSegments()) {
+    emit message(tr("Segments: the segments of this mesh are not computed yet"));
+    return 0;
+  }
+  const int face = m_view->pickFace(widgetPos);
+  if (face < 0 || label >= m_doc->labeling().numLabels()) return 0;
+  const int s = m_segmentOfFace[static_cast<std::size_t>(face)];
+  if (s < 0 || (m_dragging && s == m_lastSegment)) return 0;
+  m_lastSegment = s;
+  return paint(m_segmentFaces[static_cast<std::size_t>(s)], label, tr("Segment"));
 }
 
 std::vector<int> ToolController::cutPath() const {
@@ -314,6 +351,12 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
           cutClickAt(p, m_label);
           m_dragging = false;
           break;
+        case Tool::Segment:
+          mirrorLabelFor(m_label);  // as the brush: a label the other side needs is added before the stroke
+          m_doc->beginStroke();
+          m_lastSegment = -1;
+          segmentAt(p, m_label);
+          break;
         case Tool::Pick: {
           const int f = m_view->pickFace(p);
           const int l = f >= 0 ? m_doc->faceLabels()[static_cast<std::size_t>(f)] : kUnlabelled;
@@ -329,11 +372,12 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
         brushAlong(m_lastPos, p, paintLabel());
         m_lastPos = p;
       }
+      if (m_tool == Tool::Segment) segmentAt(p, m_label);
       if (m_tool == Tool::Rectangle) m_band->setGeometry(QRect(m_pressPos.toPoint(), p.toPoint()).normalized());
       if (m_tool == Tool::Lasso) m_lasso.emplace_back(p.x() * r, p.y() * r);
     } else if (type == QEvent::MouseButtonRelease) {
       m_dragging = false;
-      if (m_tool == Tool::Brush || m_tool == Tool::Eraser) m_doc->endStroke();
+      if (m_tool == Tool::Brush || m_tool == Tool::Eraser || m_tool == Tool::Segment) m_doc->endStroke();
       if (m_tool == Tool::Rectangle) {
         m_band->hide();
         ScreenRegion rect;

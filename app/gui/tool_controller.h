@@ -4,7 +4,7 @@
 // VTK's camera (Alt+left, middle, right and the wheel still move the camera).
 // Tools: brush / eraser (a radius in screen pixels, or a geodesic radius on the surface; visible
 // faces only unless paint-through), angle-bounded fill, connected-component fill, rectangle and lasso (label the faces
-// inside), cut along a path, pick.
+// inside), cut along a path, whole segments, pick.
 #include <QObject>
 #include <QPointF>
 #include <QRubberBand>
@@ -20,7 +20,7 @@ namespace partscope::app {
 class ToolController : public QObject {
   Q_OBJECT
  public:
-  enum class Tool { Camera, Brush, Eraser, Fill, Component, Rectangle, Lasso, Cut, Pick };
+  enum class Tool { Camera, Brush, Eraser, Fill, Component, Rectangle, Lasso, Cut, Segment, Pick };
   // Brush footprint: a disk of brushRadius() screen pixels, or the faces within
   // geodesicRadiusPercent() % of the bounding-box diagonal of the face under the cursor, measured
   // on the surface (core geodesicDisk).
@@ -77,11 +77,24 @@ class ToolController : public QObject {
   // The path so far, vertex ids in order (closed: the last is the first).
   std::vector<int> cutPath() const;
 
+  // Segments tool: per face of the open mesh its candidate segment (core segmentShape, computed by the window when
+  // the tool is chosen: segmentsWanted), or empty. A click gives the whole segment under the mouse the current label;
+  // a drag, every segment it passes, as one undo step (locked and hidden labels kept, as by every tool). Their borders
+  // are drawn while the tool is on. Segments of another size are refused (cleared); a new mesh clears them.
+  void setSegments(std::vector<int> segmentOfFace);
+  bool hasSegments() const { return !m_segmentOfFace.empty(); }
+  int segmentCount() const { return static_cast<int>(m_segmentFaces.size()); }
+  const std::vector<int>& segmentOfFace() const { return m_segmentOfFace; }
+  // Returns the faces changed (0 without segments, on the background or on the segment the drag labelled last).
+  int segmentAt(const QPointF& widgetPos, int label);
+
  signals:
   void toolChanged(Tool tool);
   // Pick tool result: face id (-1 = background), its label, its area.
   void picked(int face, int label, double area);
   void message(const QString& text);
+  // The Segments tool was chosen and the open mesh has no segments yet.
+  void segmentsWanted();
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;
@@ -124,6 +137,10 @@ class ToolController : public QObject {
   std::vector<std::vector<int>> m_cutLegs;
   bool m_cutEnded = false;
   bool m_cutClosed = false;
+  // Segments tool: per face its segment, per segment its faces (ascending), the segment a drag labelled last.
+  std::vector<int> m_segmentOfFace;
+  std::vector<std::vector<int>> m_segmentFaces;
+  int m_lastSegment = -1;
 };
 
 }  // namespace partscope::app

@@ -46,6 +46,7 @@
 #include "small_pieces_dialog.h"
 #include "label_palette.h"
 #include "mesh/boundary_smoothing.h"
+#include "methods/coseg/shape_segments.h"
 #include "mesh/label_vocabulary.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
@@ -1592,6 +1593,40 @@ class TestMainWindow : public QObject {
     w.tools()->setCurrentLabel(-1);
     grow->trigger();
     QVERIFY2(status().contains("pick a label first"), qPrintable(status()));
+  }
+
+  // The Segments tool (A): choosing it computes the open mesh's segments in the background (those of core
+  // segmentShape), a click labels one whole; another smallest segment in the tool options finds them again (from the
+  // kept descriptors: the same as core from scratch).
+  void segmentsToolFromTheToolBar() {
+    const std::filesystem::path path = test::examples() / "glasses" / "46.off";
+    if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
+    MainWindow w;
+    w.resize(800, 600);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    w.openMeshNow(QString::fromStdString(path.string()));
+    QAction* segments = actionNamed(w, "Segments");
+    QVERIFY(segments);
+    QCOMPARE(segments->shortcut(), QKeySequence("A"));
+    segments->trigger();
+    QCOMPARE(w.tools()->tool(), app::ToolController::Tool::Segment);
+    QTRY_VERIFY_WITH_TIMEOUT(w.tools()->hasSegments(), 30000);
+    const Mesh& mesh = *w.document()->mesh();
+    QCOMPARE(w.tools()->segmentOfFace(), segmentShape(mesh).segments);
+    const auto status = [&] { return w.findChild<QLabel*>("statusText")->text(); };
+    QVERIFY2(status().contains(QString("%1 segments").arg(w.tools()->segmentCount())), qPrintable(status()));
+    QVERIFY(w.view()->segmentBorderEdgeCount() > 0);
+    auto* area = w.findChild<QDoubleSpinBox*>("segmentArea");
+    QVERIFY(area);
+    QCOMPARE(area->value(), 3.0);
+    const int before = w.tools()->segmentCount();
+    area->setValue(10.0);
+    QTRY_VERIFY_WITH_TIMEOUT(w.tools()->hasSegments(), 30000);
+    ShapeSegmentOptions coarse;
+    coarse.minSegmentArea = 0.1;
+    QCOMPARE(w.tools()->segmentOfFace(), segmentShape(mesh, coarse).segments);
+    QVERIFY(w.tools()->segmentCount() < before);
   }
 
   // File > Load the consensus of label files: the dialog counts the labelings and allows OK from two on; the

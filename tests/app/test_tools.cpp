@@ -407,6 +407,60 @@ class TestTools : public QObject {
     QCOMPARE(view->cutPathVertexCount(), 0);
   }
 
+  void segmentToolLabelsWholeSegments() {
+    const Mesh grid = test::planeGrid(8, 8.0);  // unit cells in z = 0, facing the camera
+    load(grid);
+    auto at = [this](double x, double y) {
+      const Eigen::Vector2d p = view->projectToWidget({x, y, 0.0});
+      return QPoint(qRound(p.x()), qRound(p.y()));
+    };
+    // Four segments: the quarters of the square (by the cell centres).
+    std::vector<int> quarters(static_cast<std::size_t>(grid.numFaces()));
+    for (int f = 0; f < grid.numFaces(); ++f) {
+      const Eigen::Vector3d c = grid.faceCentroids().row(f).transpose();
+      quarters[static_cast<std::size_t>(f)] = (c.x() > 4 ? 1 : 0) + (c.y() > 4 ? 2 : 0);
+    }
+    QSignalSpy wanted(tools.get(), &ToolController::segmentsWanted);
+    tools->setTool(Tool::Segment);
+    QCOMPARE(wanted.count(), 1);  // the window computes them on this signal
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(1.5, 1.5));
+    QCOMPARE(labelled(0), 0);                    // no segments yet: nothing happens
+    tools->setSegments(std::vector<int>(5, 0));  // not one per face: refused
+    QVERIFY(!tools->hasSegments());
+    tools->setSegments(quarters);
+    QCOMPARE(tools->segmentCount(), 4);
+    QCOMPARE(view->segmentBorderEdgeCount(), 16);  // the cross through the square: 2 x 8 unit edges
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(1.5, 1.5));
+    QCOMPARE(labelled(0), 32);  // the lower-left quarter, whole
+    for (int f = 0; f < grid.numFaces(); ++f)
+      if (doc->faceLabels()[f] == 0) QCOMPARE(quarters[static_cast<std::size_t>(f)], 0);
+    QVERIFY(view->saveScreenshot(shotPath("tools_segments")));
+    // A drag from the lower right through the upper right quarter: both, one undo step.
+    tools->setCurrentLabel(1);
+    QTest::mousePress(view.get(), Qt::LeftButton, {}, at(6.5, 1.5));
+    for (int i = 1; i <= 5; ++i) QTest::mouseMove(view.get(), at(6.5, 1.5 + i));
+    QTest::mouseRelease(view.get(), Qt::LeftButton, {}, at(6.5, 6.5));
+    QCOMPARE(labelled(1), 64);
+    doc->undoStack()->undo();
+    QCOMPARE(labelled(1), 0);
+    QCOMPARE(labelled(0), 32);
+    // A locked label keeps its faces.
+    doc->setLabelLocked(0, true);
+    QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(1.5, 1.5));
+    QCOMPARE(labelled(0), 32);
+    doc->setLabelLocked(0, false);
+    // The borders are drawn while the tool is on; the segments stay for its next use; a new mesh drops them.
+    tools->setTool(Tool::Brush);
+    QCOMPARE(view->segmentBorderEdgeCount(), 0);
+    tools->setTool(Tool::Segment);
+    QCOMPARE(wanted.count(), 1);
+    QCOMPARE(view->segmentBorderEdgeCount(), 16);
+    load(test::planeGrid(4, 4.0));
+    QVERIFY(!tools->hasSegments());
+    QCOMPARE(view->segmentBorderEdgeCount(), 0);
+    tools->setTool(Tool::Brush);
+  }
+
   void cameraToolRotates() {
     load(test::icosphere(2));
     tools->setTool(Tool::Camera);
