@@ -15,9 +15,11 @@
 #include "cli.h"
 #include "eval/labeling_accuracy.h"
 #include "mesh/labels.h"
+#include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "methods/coseg/coseg.h"
 #include "methods/coseg/coseg_output.h"
+#include "methods/coseg/shape_segments.h"
 #include "methods/supervised/supervised.h"
 #include "util/atomic_file.h"
 #include "util/png_plot.h"
@@ -567,6 +569,69 @@ int runEvalGuided(const Args& args) {
   return 0;
 }
 
+// segments: one shape's candidate segments (methods/coseg/shape_segments.h: the app's Segments tool) as a label file,
+// one label per segment, for labelling whole segments elsewhere or as a starting point.
+int runSegments(const Args& args) {
+  args.rejectUnknown({"out", "bandwidth", "min-area", "max-segments", "upright", "seed", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  if (args.positional().size() > 1) throw UsageError("segments takes one MESH");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required: the label file of the segments");
+  ShapeSegmentOptions so;
+  so.bandwidth = args.doubleValue("bandwidth", so.bandwidth);
+  if (!(so.bandwidth > 0.0 && so.bandwidth <= 1.0)) throw UsageError("--bandwidth F must be in (0, 1]");
+  const double minArea = args.doubleValue("min-area", 100.0 * so.minSegmentArea);
+  if (!(minArea >= 0.0 && minArea < 100.0)) throw UsageError("--min-area PERCENT must be in [0, 100)");
+  so.minSegmentArea = minArea / 100.0;
+  so.maxSegments = args.int32Value("max-segments", so.maxSegments);
+  if (so.maxSegments < 1) throw UsageError("--max-segments N must be >= 1");
+  so.descriptors.upright.method = choice<CosegUprightMethod>(args, "upright", "pca",
+                                                             {{"pca", CosegUprightMethod::PrincipalAxis},
+                                                              {"stability", CosegUprightMethod::Stability},
+                                                              {"y", CosegUprightMethod::FileY}});
+  const long long seed = args.intValue("seed", 1);
+  if (seed < 0) throw UsageError("--seed N must be >= 0");
+  so.descriptors.sdf.seed = static_cast<std::uint64_t>(seed);
+  rejectOutputOverInputs("--out", *out, {path.string()});
+  const MeshFile file = readMeshFile(path);
+  const auto t0 = Clock::now();
+  ShapeSegments r;
+  try {
+    r = segmentShape(file.mesh, so);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(path.string() + ": " + e.what());
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::vector<std::string> names;
+  std::vector<double> area(static_cast<std::size_t>(r.count), 0.0);
+  for (int k = 0; k < r.count; ++k) names.push_back("segment " + std::to_string(k + 1));
+  for (int f = 0; f < file.mesh.numFaces(); ++f)
+    area[static_cast<std::size_t>(r.segments[static_cast<std::size_t>(f)])] += file.mesh.faceAreas()[f];
+  writeLabels(*out, file.mesh, cosegLabeling(r.segments, r.count, names));
+  const double total = file.mesh.totalArea();
+  if (args.flag("json")) {
+    std::vector<double> percent;
+    for (double a : area) percent.push_back(total > 0.0 ? 100.0 * a / total : 0.0);
+    const nlohmann::json j{{"mesh", path.string()},
+                           {"out", *out},
+                           {"segments", r.count},
+                           {"area_percent", percent},
+                           {"up", {r.up.x(), r.up.y(), r.up.z()}},
+                           {"filled_faces", r.filledFaces},
+                           {"seconds", seconds}};
+    printJson(j.dump(2));
+    return 0;
+  }
+  std::printf("%s: %d segments (up %.3f %.3f %.3f) in %.2f s; wrote %s\n", path.string().c_str(), r.count, r.up.x(),
+              r.up.y(), r.up.z(), seconds, out->c_str());
+  if (r.filledFaces > 0)
+    std::fprintf(stderr,
+                 "warning: %d faces had no descriptor value (no SDF hit, unreachable) and took their "
+                 "neighbours'\n",
+                 r.filledFaces);
+  return 0;
+}
+
 // The options of the method, in the order of its stages, as every co-segmentation command's usage line names them
 // (test_cli_mesh checks that a usage line names every option its command takes).
 constexpr const char* kMethodUsage =
@@ -586,6 +651,14 @@ PARTSCOPE_CLI_COMMAND("coseg",
                       "Co-segmentation of a folder of shapes into L part classes (thesis ch. 4); --guided: the shapes "
                       "with a label file are examples, and their labels are carried to the others",
                       withMethodSwitches({"guided"}), runCoseg);
+PARTSCOPE_CLI_COMMAND(
+    "segments",
+    "segments MESH --out FILE [--bandwidth F] [--min-area PERCENT] [--max-segments N] [--upright pca|stability|y] "
+    "[--seed N] [--json]",
+    "Candidate segments of one shape, as the app's Segments tool finds them (the per-object segmentation of the "
+    "co-segmentation, stages 1-2, on this shape alone: mean-shift over the diffused face descriptors, segments split "
+    "by connectivity, those under PERCENT of the area merged), written as a label file with one label per segment",
+    {"json"}, runSegments);
 PARTSCOPE_CLI_COMMAND("eval coseg",
                       std::string("eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE] "
                                   "[--png FILE]] [--segments-csv FILE] [--oracle-stage3] ") +

@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <map>
 
+#include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "methods/coseg/shape_segments.h"
 #include "cli_test_support.h"
 #include "test_support.h"
 
@@ -447,6 +449,52 @@ class TestCliCoseg : public QObject {
     const CliRun all = runCli({"eval", "guided", glasses(), "--examples", "6", "--no-cache"});
     QCOMPARE(all.code, 1);
     QVERIFY(all.err.contains("leaves none"));
+  }
+
+  // segments: one shape's candidate segments as a label file (one label per segment, the same segments as core
+  // segmentShape, the app's Segments tool); --json lists their areas; bad input is named and nothing is written.
+  void segmentsOfOneShape() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const QString mesh = glasses() + "/46.off", out = m_dir.filePath("46_segments.json");
+    CliRun r = runCli({"segments", mesh, "--out", out, "--json"});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    const Mesh m = readMesh(mesh.toStdString());
+    const ShapeSegments expected = segmentShape(m);
+    QCOMPARE(j["segments"].toInt(), expected.count);
+    QCOMPARE(j["area_percent"].toArray().size(), static_cast<qsizetype>(expected.count));
+    double sum = 0.0;
+    for (const auto v : j["area_percent"].toArray()) {
+      QVERIFY(v.toDouble() >= 3.0 - 1e-9);  // the smallest segment, 3% by default
+      sum += v.toDouble();
+    }
+    QVERIFY(std::abs(sum - 100.0) < 1e-6);
+    const Labeling written = readLabels(out.toStdString(), m);
+    QCOMPARE(written.faceLabels, expected.segments);
+    QCOMPARE(QString::fromStdString(written.names.front()), QString("segment 1"));
+    // A coarser setting: fewer segments, each at least 10%.
+    r = runCli({"segments", mesh, "--out", out, "--min-area", "10", "--bandwidth", "0.12", "--json"});
+    QVERIFY2(r.code == 0, r.err.constData());
+    QVERIFY(QJsonDocument::fromJson(r.out).object()["segments"].toInt() < expected.count);
+    // Bad input: named, exit 1, nothing written.
+    const QString none = m_dir.filePath("none.json");
+    r = runCli({"segments", mesh, "--out", none, "--bandwidth", "0"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--bandwidth"), r.err.constData());
+    r = runCli({"segments", mesh, "--out", none, "--min-area", "100"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--min-area"), r.err.constData());
+    r = runCli({"segments", mesh});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--out"), r.err.constData());
+    r = runCli({"segments", mesh, "--out", mesh});
+    QCOMPARE(r.code, 1);
+    const QString broken = m_dir.filePath("broken.off");
+    QVERIFY(test::writeWholeFile(broken, "OFF\n3 1 0\n0 0 0\n1 0 0\n"));
+    r = runCli({"segments", broken, "--out", none});
+    QVERIFY(r.code != 0);
+    QVERIFY2(r.err.contains("broken.off"), r.err.constData());
+    QVERIFY(!QFileInfo::exists(none));
   }
 
   void badArgumentsExitOne() {

@@ -1183,7 +1183,7 @@ class TestCliMesh : public QObject {
         "eval supervised",  "export",          "info",        "label",         "partial",
         "point-labels",     "rename-labels",   "split-label", "train",         "vertex-labels",
         "import-partnet",   "transfer-labels", "symmetry",    "mirror-labels", "grow-label",
-        "consensus-labels", "cut-label"};
+        "consensus-labels", "cut-label",       "segments"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
