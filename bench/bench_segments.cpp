@@ -1,7 +1,7 @@
 // partscope-bench-segments: labelling whole segments with one click (core/methods/coseg/shape_segments.h: the app's
 // Segments tool, `partscope-cli segments`) on the ground truth of the 240 labelled meshes of ../shared/data/labeledDb.
 //
-// Usage: partscope-bench-segments [--data DIR]
+// Usage: partscope-bench-segments [--data DIR] [--big MESH]
 //   Each shape is segmented alone (no set). Per shape and segmentation:
 //   - clicks: its number of segments (one click each labels the whole shape);
 //   - ceiling: the area-weighted accuracy when every segment gets its majority ground-truth label (the segment oracle
@@ -17,6 +17,8 @@
 //   with the highest mean ceiling over the dev-half classes (Ant, Chair, Cup, Hand, Octopus, Plier; class means
 //   averaged) among those whose dev mean clicks are at most 1.5 x the reference's; ties go to fewer clicks. Every
 //   setting is also reported on the held-out half.
+//   Also the time of segmentShape (default options) on MESH subdivided once and twice (default bunny00.off of the CGAL
+//   demo data), by stage: what the app's Segments tool costs on a large mesh.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -29,6 +31,7 @@
 
 #include "bench_support.h"
 #include "descriptors/coseg_descriptors.h"
+#include "mesh/mesh_io.h"
 #include "mesh/selection.h"
 #include "mesh/shape_set.h"
 #include "methods/coseg/coseg_output.h"
@@ -216,6 +219,26 @@ int main(int argc, char** argv) {
     if (chosen < 0 || dev[s].ceiling > dev[chosen].ceiling ||
         (dev[s].ceiling == dev[chosen].ceiling && dev[s].clicks < dev[chosen].clicks))
       chosen = static_cast<int>(s);
+  }
+  if (fs::exists(args.big)) {
+    Mesh fine = readMesh(args.big);
+    for (int level = 1; level <= 2; ++level) {
+      fine = bench::subdivideMidpoints(fine);
+      std::string stages;
+      double last = 0.0;
+      const auto t0 = std::chrono::steady_clock::now();
+      const RunControl control(
+          [&](double fraction, std::string_view stage) {
+            const double t = bench::secondsSince(t0);
+            if (fraction >= 0.8 && last < 0.8) stages = " (descriptors " + std::to_string(t).substr(0, 5) + " s)";
+            last = fraction;
+          },
+          nullptr, std::chrono::milliseconds(0));  // every report: the 80% mark must not be throttled away
+      const ShapeSegments r = segmentShape(fine, {}, control);
+      std::printf("segmentShape on %s subdivided %d x: %d faces, %d segments in %.2f s%s\n",
+                  args.big.filename().string().c_str(), level, fine.numFaces(), r.count, bench::secondsSince(t0),
+                  stages.c_str());
+    }
   }
   if (chosen < 0) {
     std::printf("\nno setting of the grid is within 1.5 x the reference's dev clicks (%.1f)\n", dev[reference].clicks);
