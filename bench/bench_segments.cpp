@@ -12,13 +12,15 @@
 //   Compared: the angle-bounded fill (the F tool at its default 30 degrees, labels not used: one click per region the
 //   sharp edges enclose) and the mean-shift segments over the grid bandwidth {0.06, 0.09, 0.12} x smallest segment
 //   {1%, 3%} of the area, at most 50 segments, beside the co-segmentation's own setting (0.12, 3%, at most 30), the
-//   reference. The face descriptors are computed once per shape (defaults of CosegFaceDescriptorOptions).
+//   reference. The face descriptors are computed once per shape (segmentShape with the default options), every
+//   setting from them (resegmentShape).
 //   Rule (pre-registered in docs/RESULTS.md, "Labelling whole segments with one click"): the default is the setting
 //   with the highest mean ceiling over the dev-half classes (Ant, Chair, Cup, Hand, Octopus, Plier; class means
 //   averaged) among those whose dev mean clicks are at most 1.5 x the reference's; ties go to fewer clicks. Every
 //   setting is also reported on the held-out half.
 //   Also the time of segmentShape (default options) on MESH subdivided once and twice (default bunny00.off of the CGAL
-//   demo data), by stage: what the app's Segments tool costs on a large mesh.
+//   demo data), by stage, and of resegmentShape at the smallest segment 1%: what the app's Segments tool costs on a
+//   large mesh, the first time and after another smallest segment in its options.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -171,7 +173,7 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> classNames;
   std::vector<std::vector<ClassScore>> perClass(ns);  // [setting][class]
-  double descriptorSeconds = 0.0, segmentSeconds = 0.0;
+  double firstSeconds = 0.0, otherSeconds = 0.0;
   int shapes = 0;
   for (const fs::path& dir : args.classes) {
     classNames.push_back(dir.filename().string());
@@ -181,17 +183,14 @@ int main(int argc, char** argv) {
       if (!e.loaded || !e.labels) continue;
       const std::vector<int>& truth = e.labels->faceLabels;
       const auto t0 = std::chrono::steady_clock::now();
-      NormalizeOptions no;
-      no.scale = ScaleMode::UnitArea;
-      const Mesh normalized = normalizeMesh(e.mesh, no).mesh;
-      const CosegFaceDescriptors d = computeCosegFaceDescriptors(normalized);
-      descriptorSeconds += bench::secondsSince(t0);
+      const ShapeSegments first = segmentShape(e.mesh);  // the descriptors (and the default setting's segments)
+      firstSeconds += bench::secondsSince(t0);
       ++shapes;
       for (std::size_t s = 0; s < ns; ++s) {
         const auto t1 = std::chrono::steady_clock::now();
         const std::vector<int> seg =
-            settings[s].fill ? fillRegions(e.mesh) : segmentsFromDescriptors(normalized, d.values, settings[s].options);
-        if (static_cast<int>(s) == reference) segmentSeconds += bench::secondsSince(t1);
+            settings[s].fill ? fillRegions(e.mesh) : resegmentShape(e.mesh, first, settings[s].options).segments;
+        if (static_cast<int>(s) == reference) otherSeconds += bench::secondsSince(t1);
         perClass[s].back().add(score(e.mesh, seg, truth));
       }
     }
@@ -199,8 +198,10 @@ int main(int argc, char** argv) {
 
   std::printf("partscope-bench-segments: %d shapes in %zu classes of %s\n", shapes, classNames.size(),
               args.data.string().c_str());
-  std::printf("time per shape: face descriptors %.3f s, the mean-shift segments (reference setting) %.3f s\n\n",
-              descriptorSeconds / std::max(1, shapes), segmentSeconds / std::max(1, shapes));
+  std::printf(
+      "time per shape: segmentShape (the descriptors and the default segments) %.3f s, another setting from "
+      "its descriptors (resegmentShape, the reference setting) %.3f s\n\n",
+      firstSeconds / std::max(1, shapes), otherSeconds / std::max(1, shapes));
   std::printf("%-26s | %-44s | %-44s\n", "setting", "dev half: clicks, ceiling %, to 90% (reached %)",
               "held-out half: clicks, ceiling %, to 90% (reached %)");
   std::vector<HalfScore> dev(ns), held(ns);
@@ -235,9 +236,16 @@ int main(int argc, char** argv) {
           },
           nullptr, std::chrono::milliseconds(0));  // every report: the 80% mark must not be throttled away
       const ShapeSegments r = segmentShape(fine, {}, control);
-      std::printf("segmentShape on %s subdivided %d x: %d faces, %d segments in %.2f s%s\n",
-                  args.big.filename().string().c_str(), level, fine.numFaces(), r.count, bench::secondsSince(t0),
-                  stages.c_str());
+      const double seconds = bench::secondsSince(t0);
+      ShapeSegmentOptions smaller;
+      smaller.minSegmentArea = 0.01;
+      const auto t1 = std::chrono::steady_clock::now();
+      const ShapeSegments again = resegmentShape(fine, r, smaller);
+      std::printf(
+          "segmentShape on %s subdivided %d x: %d faces, %d segments in %.2f s%s; at the smallest segment 1%% "
+          "from its descriptors (resegmentShape) %d segments in %.2f s\n",
+          args.big.filename().string().c_str(), level, fine.numFaces(), r.count, seconds, stages.c_str(), again.count,
+          bench::secondsSince(t1));
     }
   }
   if (chosen < 0) {

@@ -569,14 +569,8 @@ int runEvalGuided(const Args& args) {
   return 0;
 }
 
-// segments: one shape's candidate segments (methods/coseg/shape_segments.h: the app's Segments tool) as a label file,
-// one label per segment, for labelling whole segments elsewhere or as a starting point.
-int runSegments(const Args& args) {
-  args.rejectUnknown({"out", "bandwidth", "min-area", "max-segments", "upright", "seed", "json"});
-  const fs::path path = args.positional(0, "MESH");
-  if (args.positional().size() > 1) throw UsageError("segments takes one MESH");
-  const auto out = args.value("out");
-  if (!out) throw UsageError("--out FILE is required: the label file of the segments");
+// The options of `segments`, checked with their names.
+ShapeSegmentOptions segmentOptionsFrom(const Args& args) {
   ShapeSegmentOptions so;
   so.bandwidth = args.doubleValue("bandwidth", so.bandwidth);
   if (!(so.bandwidth > 0.0 && so.bandwidth <= 1.0)) throw UsageError("--bandwidth F must be in (0, 1]");
@@ -592,6 +586,54 @@ int runSegments(const Args& args) {
   const long long seed = args.intValue("seed", 1);
   if (seed < 0) throw UsageError("--seed N must be >= 0");
   so.descriptors.sdf.seed = static_cast<std::uint64_t>(seed);
+  return so;
+}
+
+// segments DIR --out OUTDIR: every mesh of the folder (segmentFolder), skipped ones named on stderr.
+int runSegmentsFolder(const Args& args, const fs::path& dir, const fs::path& outDir) {
+  const ShapeSegmentOptions so = segmentOptionsFrom(args);
+  const auto t0 = Clock::now();
+  const FolderSegmentsReport report = segmentFolder(dir, outDir, so);
+  for (const auto& [name, why] : report.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+  if (report.written.empty()) throw InvalidInput(dir.string() + ": no mesh could be segmented (see above)");
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (args.flag("json")) {
+    nlohmann::json shapes = nlohmann::json::array(), skipped = nlohmann::json::array();
+    for (const auto& w : report.written)
+      shapes.push_back({{"name", w.name},
+                        {"out", w.out.string()},
+                        {"faces", w.faces},
+                        {"segments", w.segments},
+                        {"seconds", w.seconds}});
+    for (const auto& [name, why] : report.skipped) skipped.push_back({{"name", name}, {"why", why}});
+    printJson(nlohmann::json{
+        {"folder", dir.string()},
+        {"out", outDir.string()},
+        {"shapes", shapes},
+        {"skipped", skipped},
+        {"seconds",
+         seconds}}.dump(2));
+    return 0;
+  }
+  for (const auto& w : report.written)
+    std::printf("%s: %d faces, %d segments in %.2f s -> %s\n", w.name.c_str(), w.faces, w.segments, w.seconds,
+                w.out.string().c_str());
+  std::printf("segmented %zu meshes into %s in %.1f s%s\n", report.written.size(), outDir.string().c_str(), seconds,
+              report.skipped.empty() ? "" : " (some skipped, see above)");
+  return 0;
+}
+
+// segments: one shape's candidate segments (methods/coseg/shape_segments.h: the app's Segments tool) as a label file,
+// one label per segment, for labelling whole segments elsewhere or as a starting point; or every mesh of a folder.
+int runSegments(const Args& args) {
+  args.rejectUnknown({"out", "bandwidth", "min-area", "max-segments", "upright", "seed", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  if (args.positional().size() > 1) throw UsageError("segments takes one MESH or one DIR");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE (or OUTDIR for a folder) is required: where the segments go");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return runSegmentsFolder(args, path, *out);
+  const ShapeSegmentOptions so = segmentOptionsFrom(args);
   rejectOutputOverInputs("--out", *out, {path.string()});
   const MeshFile file = readMeshFile(path);
   const auto t0 = Clock::now();
@@ -602,12 +644,10 @@ int runSegments(const Args& args) {
     throw InvalidInput(path.string() + ": " + e.what());
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  std::vector<std::string> names;
   std::vector<double> area(static_cast<std::size_t>(r.count), 0.0);
-  for (int k = 0; k < r.count; ++k) names.push_back("segment " + std::to_string(k + 1));
   for (int f = 0; f < file.mesh.numFaces(); ++f)
     area[static_cast<std::size_t>(r.segments[static_cast<std::size_t>(f)])] += file.mesh.faceAreas()[f];
-  writeLabels(*out, file.mesh, cosegLabeling(r.segments, r.count, names));
+  writeLabels(*out, file.mesh, segmentLabeling(r));
   const double total = file.mesh.totalArea();
   if (args.flag("json")) {
     std::vector<double> percent;
@@ -654,10 +694,11 @@ PARTSCOPE_CLI_COMMAND("coseg",
 PARTSCOPE_CLI_COMMAND(
     "segments",
     "segments MESH --out FILE [--bandwidth F] [--min-area PERCENT] [--max-segments N] [--upright pca|stability|y] "
-    "[--seed N] [--json]",
+    "[--seed N] [--json] | DIR --out OUTDIR [...]",
     "Candidate segments of one shape, as the app's Segments tool finds them (the per-object segmentation of the "
     "co-segmentation, stages 1-2, on this shape alone: mean-shift over the diffused face descriptors, segments split "
-    "by connectivity, those under PERCENT of the area merged), written as a label file with one label per segment",
+    "by connectivity, those under PERCENT of the area merged), written as a label file with one label per segment; "
+    "for a folder, every mesh to OUTDIR/NAME.json (a mesh that fails is named and skipped)",
     {"json"}, runSegments);
 PARTSCOPE_CLI_COMMAND("eval coseg",
                       std::string("eval coseg DIR --labels L [--json] [--set-sizes [--csv FILE] [--svg FILE] "

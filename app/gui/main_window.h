@@ -17,6 +17,7 @@
 #include "mesh/label_vocabulary.h"
 #include "mesh/mesh.h"
 #include "mesh/point_labels.h"
+#include "methods/coseg/shape_segments.h"
 
 class QLabel;
 class QProgressBar;
@@ -482,8 +483,8 @@ class MainWindow : public QMainWindow {
   // segmentShape at the tool options' smallest segment) and gives them to the tool when they are done (if the mesh is
   // still open). The face descriptors are kept for the mesh, so another smallest segment only runs the mean-shift.
   void startSegments();
-  std::shared_ptr<const Mesh> m_segmentsMesh;  // the mesh m_segmentDescriptors belong to
-  Eigen::MatrixXd m_segmentDescriptors;
+  std::shared_ptr<const Mesh> m_segmentsMesh;  // the mesh m_segments belongs to
+  ShapeSegments m_segments;                    // its last segments, with their descriptors (resegmentShape)
   void showFaceAreas();
   void showDihedral();
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)

@@ -68,29 +68,23 @@ void MainWindow::startSegments() {
   std::shared_ptr<const Mesh> mesh = m_doc->mesh();
   ShapeSegmentOptions options;
   options.minSegmentArea = m_segmentAreaBox->value() / 100.0;
-  const Eigen::MatrixXd known = m_segmentsMesh == mesh ? m_segmentDescriptors : Eigen::MatrixXd();
+  const ShapeSegments previous = m_segmentsMesh == mesh ? m_segments : ShapeSegments{};
   m_statusText->setText(tr("Segments: finding the segments of this mesh..."));
   m_jobs->start(
       QStringLiteral("segments"),
-      [mesh, options, known](const RunControl& c) {
-        if (known.rows() != mesh->numFaces()) return std::any(segmentShape(*mesh, options, c));
-        ShapeSegments r;  // the descriptors are known: only the steps after them
-        NormalizeOptions no;
-        no.scale = ScaleMode::UnitArea;
-        r.segments = segmentsFromDescriptors(normalizeMesh(*mesh, no).mesh, known, options);
-        r.count = r.segments.empty() ? 0 : *std::max_element(r.segments.begin(), r.segments.end()) + 1;
-        r.descriptors = known;
-        return std::any(std::move(r));
+      [mesh, options, previous](const RunControl& c) {
+        if (previous.descriptors.rows() == mesh->numFaces())
+          return std::any(resegmentShape(*mesh, previous, options));  // only the steps after the descriptors
+        return std::any(segmentShape(*mesh, options, c));
       },
       [this, mesh](std::any result) {
         if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
-        auto r = std::any_cast<ShapeSegments>(std::move(result));
+        m_segments = std::any_cast<ShapeSegments>(std::move(result));
         m_segmentsMesh = mesh;
-        m_segmentDescriptors = std::move(r.descriptors);
-        m_tools->setSegments(std::move(r.segments));
+        m_tools->setSegments(m_segments.segments);
         m_statusText->setText(tr("Segments: %1 segments; a click labels a whole segment, a drag every segment it "
                                  "passes")
-                                  .arg(r.count));
+                                  .arg(m_segments.count));
       });
 }
 

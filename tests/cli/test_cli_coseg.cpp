@@ -495,6 +495,16 @@ class TestCliCoseg : public QObject {
     QVERIFY(r.code != 0);
     QVERIFY2(r.err.contains("broken.off"), r.err.constData());
     QVERIFY(!QFileInfo::exists(none));
+    // A folder: every mesh to OUTDIR/NAME.json, the same segments as one by one.
+    const QString outDir = m_dir.filePath("glasses_segments");
+    r = runCli({"segments", glasses(), "--out", outDir, "--json"});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const QJsonArray shapes = QJsonDocument::fromJson(r.out).object()["shapes"].toArray();
+    QCOMPARE(shapes.size(), 6);
+    QCOMPARE(readLabels((outDir + "/46.json").toStdString(), m).faceLabels, expected.segments);
+    r = runCli({"segments", glasses(), "--out", glasses()});  // beside the meshes: would shadow their label files
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("the segments"), r.err.constData());
   }
 
   void badArgumentsExitOne() {

@@ -5,6 +5,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <fstream>
 #include <memory>
 #include <set>
 
@@ -61,12 +62,6 @@ std::string contractBroken(const Mesh& m, const ShapeSegments& r, const ShapeSeg
   return {};
 }
 
-Mesh unitArea(const Mesh& m) {
-  NormalizeOptions no;
-  no.scale = ScaleMode::UnitArea;
-  return normalizeMesh(m, no).mesh;
-}
-
 }  // namespace
 
 class TestShapeSegments : public QObject {
@@ -87,16 +82,15 @@ class TestShapeSegments : public QObject {
         QVERIFY2(contractBroken(m, r, o).empty(), (e.path().string() + ": " + contractBroken(m, r, o)).c_str());
         QVERIFY2(r.count >= static_cast<int>(truth.names.size()), e.path().string().c_str());
         QCOMPARE(segmentShape(m, o).segments, r.segments);
-        QCOMPARE(segmentsFromDescriptors(unitArea(m), r.descriptors, o), r.segments);
+        QCOMPARE(resegmentShape(m, r, o).segments, r.segments);
         const double ceiling = segmentOracleAccuracy(m, r.segments, truth.faceLabels);
         QVERIFY2(ceiling > 0.9, (e.path().string() + ": " + std::to_string(ceiling)).c_str());
         // A coarser setting from the same descriptors: fewer segments, and the contracts still hold.
         ShapeSegmentOptions coarse = o;
         coarse.bandwidth = 0.12;
         coarse.minSegmentArea = 0.1;
-        ShapeSegments c = r;
-        c.segments = segmentsFromDescriptors(unitArea(m), r.descriptors, coarse);
-        c.count = *std::max_element(c.segments.begin(), c.segments.end()) + 1;
+        const ShapeSegments c = resegmentShape(m, r, coarse);
+        QCOMPARE(c.segments, segmentShape(m, coarse).segments);
         QVERIFY2(contractBroken(m, c, coarse).empty(), contractBroken(m, c, coarse).c_str());
         QVERIFY(c.count < r.count && c.count <= 10);
         ++shapes;
@@ -151,6 +145,42 @@ class TestShapeSegments : public QObject {
     qInfo("%d CGAL meshes segmented, %d refused", segmented, refused);
   }
 
+  void everyMeshOfAFolder() {
+    // Two example meshes, one that does not read, and two files of one stem: the two are written (equal to
+    // segmentShape, as labels named segment 1, ...), the others skipped with the reason; the folder itself as the
+    // output is refused before anything is written.
+    QTemporaryDir tmp;
+    const std::filesystem::path in = std::filesystem::path(tmp.path().toStdString()) / "in",
+                                out = std::filesystem::path(tmp.path().toStdString()) / "out";
+    std::filesystem::create_directories(in);
+    for (const char* name : {"46.off", "47.off"})
+      std::filesystem::copy_file(test::examples() / "glasses" / name, in / name);
+    { std::ofstream(in / "broken.off") << "OFF\n3 1 0\n0 0 0\n"; }
+    std::filesystem::copy_file(test::examples() / "glasses" / "52.off", in / "twin.off");
+    std::filesystem::copy_file(test::examples() / "glasses" / "52.off", in / "twin.obj");
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, segmentFolder(in, in, {}));
+    const FolderSegmentsReport r = segmentFolder(in, out, {});
+    QCOMPARE(static_cast<int>(r.written.size()), 2);
+    for (const auto& w : r.written) {
+      const Mesh m = readMesh(in / (w.name + ".off"));
+      const ShapeSegments expected = segmentShape(m);
+      const Labeling written = readLabels(w.out, m);
+      QCOMPARE(written.faceLabels, expected.segments);
+      QCOMPARE(w.segments, expected.count);
+      QCOMPARE(written.names.back(), "segment " + std::to_string(expected.count));
+    }
+    QCOMPARE(static_cast<int>(r.skipped.size()), 3);  // broken.off, twin.obj, twin.off
+    QCOMPARE(r.skipped[0].first, std::string("broken.off"));
+    for (const auto& [name, why] : r.skipped) QVERIFY2(!why.empty(), name.c_str());
+    QVERIFY(!std::filesystem::exists(out / "broken.json") && !std::filesystem::exists(out / "twin.json"));
+    // Nothing to write: no output folder.
+    const std::filesystem::path none = std::filesystem::path(tmp.path().toStdString()) / "none";
+    std::filesystem::remove(in / "46.off");
+    std::filesystem::remove(in / "47.off");
+    QCOMPARE(static_cast<int>(segmentFolder(in, none, {}).written.size()), 0);
+    QVERIFY(!std::filesystem::exists(none));
+  }
+
   void badInputAndCancelling() {
     const Mesh cube = test::unitCube();
     auto refuses = [&](const Mesh& m, const ShapeSegmentOptions& o) {
@@ -183,7 +213,9 @@ class TestShapeSegments : public QObject {
     o = {};
     o.diffusionTime = -1;
     QVERIFY(refuses(cube, o));
-    QVERIFY_THROWS_EXCEPTION(InvalidInput, segmentsFromDescriptors(cube, Eigen::MatrixXd::Zero(3, 3), {}));
+    ShapeSegments wrong;
+    wrong.descriptors = Eigen::MatrixXd::Zero(3, 3);  // not one row per face of the cube
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, resegmentShape(cube, wrong, {}));
     auto token = std::make_shared<CancelToken>();
     token->cancel();
     const RunControl cancelled([](double, std::string_view) {}, token);

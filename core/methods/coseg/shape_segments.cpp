@@ -2,9 +2,13 @@
 #include "methods/coseg/shape_segments.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
+#include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
 #include "methods/coseg/coseg.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -28,30 +32,90 @@ CosegOptions segmentationOptions(const ShapeSegmentOptions& options) {
   o.segmentationAffinity = options.affinity;
   return o;
 }
-}  // namespace
 
-std::vector<int> segmentsFromDescriptors(const Mesh& normalized, const Eigen::MatrixXd& descriptors,
-                                         const ShapeSegmentOptions& options) {
-  return cosegPerObjectSegmentation(normalized, descriptors, segmentationOptions(options));
-}
-
-ShapeSegments segmentShape(const Mesh& mesh, const ShapeSegmentOptions& options, const RunControl& control) {
+Mesh unitAreaCopy(const Mesh& mesh) {
   if (mesh.numFaces() == 0) throw InvalidInput("segments: the mesh has no faces");
   if (!(mesh.faceAreas().sum() > 0.0)) throw InvalidInput("segments: the mesh has no area (every face is degenerate)");
-  const CosegOptions o = segmentationOptions(options);
   NormalizeOptions no;
   no.scale = ScaleMode::UnitArea;
-  const Mesh normalized = normalizeMesh(mesh, no).mesh;
+  return normalizeMesh(mesh, no).mesh;
+}
+
+int segmentCount(const std::vector<int>& segments) {
+  return segments.empty() ? 0 : *std::max_element(segments.begin(), segments.end()) + 1;
+}
+}  // namespace
+
+ShapeSegments segmentShape(const Mesh& mesh, const ShapeSegmentOptions& options, const RunControl& control) {
+  const CosegOptions o = segmentationOptions(options);
+  const Mesh normalized = unitAreaCopy(mesh);
   const CosegFaceDescriptors d = computeCosegFaceDescriptors(normalized, options.descriptors, control.sub(0.0, 0.8));
   control.checkpoint(80, 100, "segments: mean-shift");
   ShapeSegments out;
   out.segments = cosegPerObjectSegmentation(normalized, d.values, o);
-  out.count = out.segments.empty() ? 0 : *std::max_element(out.segments.begin(), out.segments.end()) + 1;
+  out.count = segmentCount(out.segments);
   out.up = d.upright.up;
   out.filledFaces = d.filledFaces;
   out.descriptors = d.values;
   control.checkpoint(100, 100, "segments");
   return out;
+}
+
+ShapeSegments resegmentShape(const Mesh& mesh, const ShapeSegments& previous, const ShapeSegmentOptions& options) {
+  const CosegOptions o = segmentationOptions(options);
+  ShapeSegments out = previous;
+  out.segments = cosegPerObjectSegmentation(unitAreaCopy(mesh), previous.descriptors, o);
+  out.count = segmentCount(out.segments);
+  return out;
+}
+
+Labeling segmentLabeling(const ShapeSegments& segments) {
+  Labeling l;
+  for (int k = 0; k < segments.count; ++k) l.labelId("segment " + std::to_string(k + 1));
+  l.faceLabels = segments.segments;
+  return l;
+}
+
+FolderSegmentsReport segmentFolder(const std::filesystem::path& folder, const std::filesystem::path& out,
+                                   const ShapeSegmentOptions& options, const RunControl& control) {
+  segmentationOptions(options);  // bad options end the run before any mesh is read
+  requireOutputOutsideFolder(folder, out, "the segments");
+  const std::vector<std::filesystem::path> files = listMeshFiles(folder);
+  FolderSegmentsReport report;
+  bool created = false;
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    control.checkpoint(i, files.size(), "segments of every shape");
+    const std::string file = files[i].filename().string();
+    if (const std::string clash = sameStemProblem(files, i); !clash.empty()) {
+      report.skipped.emplace_back(file, clash);
+      continue;
+    }
+    FolderSegmentsReport::Shape shape{files[i].stem().string(), out / (files[i].stem().string() + ".json")};
+    Mesh mesh;
+    ShapeSegments segments;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {  // a problem of this shape skips it; one of the output (below) ends the run
+      mesh = readMesh(files[i]);
+      segments = segmentShape(
+          mesh, options, control.sub(static_cast<double>(i) / files.size(), static_cast<double>(i + 1) / files.size()));
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      report.skipped.emplace_back(file, e.what());
+      continue;
+    }
+    if (!created) {
+      createOutputFolder(out);  // IoError naming the folder
+      created = true;
+    }
+    writeLabels(shape.out, mesh, segmentLabeling(segments));
+    shape.faces = mesh.numFaces();
+    shape.segments = segments.count;
+    shape.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.written.push_back(std::move(shape));
+  }
+  control.checkpoint(files.size(), files.size(), "segments of every shape");
+  return report;
 }
 
 }  // namespace partscope

@@ -12,9 +12,13 @@
 // one click") on the dev half of the labeledDb classes: 14.7 segments per shape whose majority labels are 94.0%
 // correct, against 10.3 and 91.4% for the co-segmentation's setting; 13.9 and 91.5% against 9.3 and 90.5% on the
 // held-out half.
+#include <filesystem>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "descriptors/coseg_descriptors.h"
+#include "mesh/labels.h"
 #include "mesh/mesh.h"
 #include "util/run_control.h"
 
@@ -35,7 +39,7 @@ struct ShapeSegments {
   int count = 0;
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();  // the up the descriptors used (unit)
   int filledFaces = 0;  // faces whose descriptor was missing (no SDF hit, unreachable) and filled from neighbours
-  Eigen::MatrixXd descriptors;  // the face descriptors (numFaces x 3), for segmentsFromDescriptors at another setting
+  Eigen::MatrixXd descriptors;  // the face descriptors (numFaces x 3), for resegmentShape at another setting
 };
 
 // Pre: a mesh with faces of positive total area. Deterministic for the options (the SDF seed is theirs); does not
@@ -43,10 +47,30 @@ struct ShapeSegments {
 // Cancelled. Progress: the descriptors take the first 80%.
 ShapeSegments segmentShape(const Mesh& mesh, const ShapeSegmentOptions& options = {}, const RunControl& control = {});
 
-// The steps after the descriptors alone, for a sweep over granularities without computing the descriptors again:
-// `normalized` is the mesh scaled to unit area and `descriptors` its CosegFaceDescriptors::values (numFaces x 3).
-// Returns per-face segment ids in [0, k). Throws InvalidInput (options, descriptors that do not fit).
-std::vector<int> segmentsFromDescriptors(const Mesh& normalized, const Eigen::MatrixXd& descriptors,
-                                         const ShapeSegmentOptions& options);
+// The same shape at another setting from the descriptors of an earlier run (`previous`, of this mesh): only the steps
+// after the descriptors run (a fraction of the time), and the result equals segmentShape(mesh, options) when the
+// descriptor options are the same. Throws InvalidInput (options, descriptors that do not fit the mesh).
+ShapeSegments resegmentShape(const Mesh& mesh, const ShapeSegments& previous, const ShapeSegmentOptions& options);
+
+// The segments as a labeling: one label per segment, named "segment 1", "segment 2", ... in id order.
+Labeling segmentLabeling(const ShapeSegments& segments);
+
+// Every mesh of a folder segmented alone, written atomically as out/<stem>.json (segmentLabeling), in file-name
+// order. A mesh that does not read, has no surface, shares its stem with another file or fails is skipped with the
+// reason; out is created only when there is a shape to write. Throws IoError (folder is not a folder, out cannot be
+// written), InvalidInput (out is the folder itself: the files would shadow the shapes' label files), Cancelled.
+struct FolderSegmentsReport {
+  struct Shape {
+    std::string name;  // the mesh's stem
+    std::filesystem::path out;
+    int faces = 0;
+    int segments = 0;
+    double seconds = 0.0;
+  };
+  std::vector<Shape> written;
+  std::vector<std::pair<std::string, std::string>> skipped;  // file name, why
+};
+FolderSegmentsReport segmentFolder(const std::filesystem::path& folder, const std::filesystem::path& out,
+                                   const ShapeSegmentOptions& options = {}, const RunControl& control = {});
 
 }  // namespace partscope
