@@ -1596,8 +1596,8 @@ class TestMainWindow : public QObject {
   }
 
   // The Segments tool (A): choosing it computes the open mesh's segments in the background (those of core
-  // segmentShape), a click labels one whole; another smallest segment in the tool options finds them again (from the
-  // kept descriptors: the same as core from scratch).
+  // segmentShape) and draws their borders; another smallest segment in the tool options finds them again (from the
+  // kept descriptors: the same as core from scratch). Clicking and dragging: test_tools.
   void segmentsToolFromTheToolBar() {
     const std::filesystem::path path = test::examples() / "glasses" / "46.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
