@@ -29,6 +29,7 @@ ToolController::ToolController(widgets::MeshView* view, LabelDocument* doc, QObj
     m_cutGraph.reset();  // and the previous mesh with it
     m_cutMesh.reset();
     setSegments({});
+    if (m_tool == Tool::Segment && m_doc->hasMesh()) emit segmentsWanted();  // the next shape, with the tool on
   });
 }
 

@@ -93,7 +93,7 @@ class ToolController : public QObject {
   // Pick tool result: face id (-1 = background), its label, its area.
   void picked(int face, int label, double area);
   void message(const QString& text);
-  // The Segments tool was chosen and the open mesh has no segments yet.
+  // The Segments tool was chosen and the open mesh has no segments yet, or another mesh was opened with the tool on.
   void segmentsWanted();
 
  protected:

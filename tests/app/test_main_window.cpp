@@ -1627,6 +1627,11 @@ class TestMainWindow : public QObject {
     coarse.minSegmentArea = 0.1;
     QCOMPARE(w.tools()->segmentOfFace(), segmentShape(mesh, coarse).segments);
     QVERIFY(w.tools()->segmentCount() < before);
+    // The next shape with the tool on: its segments come by themselves.
+    const std::filesystem::path next = test::examples() / "glasses" / "47.off";
+    w.openMeshNow(QString::fromStdString(next.string()));
+    QTRY_VERIFY_WITH_TIMEOUT(w.tools()->hasSegments() && w.document()->mesh()->numFaces() == 4052, 30000);
+    QCOMPARE(w.tools()->segmentOfFace(), segmentShape(*w.document()->mesh(), coarse).segments);
   }
 
   // File > Load the consensus of label files: the dialog counts the labelings and allows OK from two on; the

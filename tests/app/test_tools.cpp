@@ -458,7 +458,10 @@ class TestTools : public QObject {
     load(test::planeGrid(4, 4.0));
     QVERIFY(!tools->hasSegments());
     QCOMPARE(view->segmentBorderEdgeCount(), 0);
+    QCOMPARE(wanted.count(), 2);  // the tool is on: the new mesh's segments are asked for
     tools->setTool(Tool::Brush);
+    load(test::planeGrid(4, 4.0));
+    QCOMPARE(wanted.count(), 2);  // not with another tool
   }
 
   void cameraToolRotates() {
