@@ -262,6 +262,10 @@ void printJson(const std::string& json) {
   std::fflush(stdout);
 }
 
+void printSkipped(const std::vector<std::pair<std::string, std::string>>& skipped) {
+  for (const auto& [name, why] : skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+}
+
 void rejectOutputOverInputs(const std::string& option, const std::string& output,
                             const std::vector<std::string>& inputs) {
   for (const std::string& in : inputs)

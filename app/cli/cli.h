@@ -86,6 +86,8 @@ std::string wrapUsage(const std::string& usage, std::size_t width, std::size_t i
 
 // Writes a JSON document (pretty, 2 spaces) to stdout.
 void printJson(const std::string& json);
+// The shapes a folder command passed over (name, why), one line each on stderr.
+void printSkipped(const std::vector<std::pair<std::string, std::string>>& skipped);
 
 // UsageError when the output file of `option` is one of the inputs (the same file, by
 // std::filesystem::equivalent): writing it would replace an input, or score a result against itself.

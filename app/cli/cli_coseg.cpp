@@ -594,7 +594,7 @@ int runSegmentsFolder(const Args& args, const fs::path& dir, const fs::path& out
   const ShapeSegmentOptions so = segmentOptionsFrom(args);
   const auto t0 = Clock::now();
   const FolderSegmentsReport report = segmentFolder(dir, outDir, so);
-  for (const auto& [name, why] : report.skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
+  printSkipped(report.skipped);
   if (report.written.empty()) throw InvalidInput(dir.string() + ": no mesh could be segmented (see above)");
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (args.flag("json")) {

@@ -273,11 +273,6 @@ int runConvert(const Args& args) {
   return 0;
 }
 
-// The shapes a folder command passed over, one line each on stderr.
-void printSkipped(const std::vector<std::pair<std::string, std::string>>& skipped) {
-  for (const auto& [name, why] : skipped) std::fprintf(stderr, "%s: skipped: %s\n", name.c_str(), why.c_str());
-}
-
 // Said as a usage error (with the usage text) before core refuses it as bad input: --out may not be RESULTDIR,
 // whose files the written ones would replace.
 void rejectOutIsResultDir(const fs::path& out, const fs::path& resultDir, const char* files) {
