@@ -134,8 +134,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (m_sdfAction && m_sdfAction->isChecked()) startShapeDiameter();
     if (m_areaAction && m_areaAction->isChecked()) showFaceAreas();  // the new mesh's areas
     if (m_dihedralAction && m_dihedralAction->isChecked()) showDihedral();
-    // Picks and the bilateral map belong to the previous mesh.
+    // Picks, the bilateral map and the Segments tool's descriptors belong to the previous mesh (which they would
+    // keep alive).
     m_pickedFace = m_previousPickedFace = m_smallPiece = -1;
+    if (m_segmentsMesh != m_doc->mesh()) {
+      m_segmentsMesh.reset();
+      m_segments = {};
+    }
     if (m_bilateralAction && m_bilateralAction->isChecked()) m_bilateralAction->setChecked(false);
     // The mirror plane belongs to the previous mesh; painting that stays ticked gets the new mesh's.
     m_mirrorMesh.reset();

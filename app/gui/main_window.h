@@ -484,7 +484,7 @@ class MainWindow : public QMainWindow {
   // still open). The face descriptors are kept for the mesh, so another smallest segment only runs the mean-shift.
   void startSegments();
   std::shared_ptr<const Mesh> m_segmentsMesh;  // the mesh m_segments belongs to
-  ShapeSegments m_segments;                    // its last segments, with their descriptors (resegmentShape)
+  ShapeSegments m_segments;  // its last run: the descriptors and count (resegmentShape); the segments go to the tool
   void showFaceAreas();
   void showDihedral();
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include <limits>
+#include <utility>
 #include "dataset_model.h"
 #include "job_runner.h"
 #include "label_document.h"
@@ -81,7 +82,7 @@ void MainWindow::startSegments() {
         if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
         m_segments = std::any_cast<ShapeSegments>(std::move(result));
         m_segmentsMesh = mesh;
-        m_tools->setSegments(m_segments.segments);
+        m_tools->setSegments(std::exchange(m_segments.segments, {}));  // the tool holds them; the descriptors stay here
         m_statusText->setText(tr("Segments: %1 segments; a click labels a whole segment, a drag every segment it "
                                  "passes")
                                   .arg(m_segments.count));
