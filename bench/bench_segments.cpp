@@ -1,7 +1,7 @@
 // partscope-bench-segments: labelling whole segments with one click (core/methods/coseg/shape_segments.h: the app's
 // Segments tool, `partscope-cli segments`) on the ground truth of the 240 labelled meshes of ../shared/data/labeledDb.
 //
-// Usage: partscope-bench-segments [--data DIR] [--big MESH]
+// Usage: partscope-bench-segments [--data DIR] [--big MESH]  (and --part split: below)
 //   Each shape is segmented alone (no set). Per shape and segmentation:
 //   - clicks: its number of segments (one click each labels the whole shape);
 //   - ceiling: the area-weighted accuracy when every segment gets its majority ground-truth label (the segment oracle
@@ -21,6 +21,17 @@
 //   Also the time of segmentShape (default options) on MESH subdivided once and twice (default bunny00.off of the CGAL
 //   demo data), by stage, and of resegmentShape at the smallest segment 1%: what the app's Segments tool costs on a
 //   large mesh, the first time and after another smallest segment in its options.
+//
+// partscope-bench-segments --part split [--data DIR] [--big MESH]: splitting the segments that straddle parts
+//   (splitSegment, the Segments tool's Shift+click). A simulated annotator starts from the default segments (0.06,
+//   3%, at most 50) and splits, once, every segment whose majority ground-truth label covers under 90% of its labelled
+//   area (one click each), then clicks every segment: clicks = splits + segments after them, ceiling as above. Rows:
+//   no split; the split grid bandwidth {0.06, 0.12, 0.25} (of the segment's own descriptor range) x smallest piece
+//   {10%, 25%} of the segment (at most 8 pieces); and the uniformly finer segments the tool option gives (0.06, 1%, at
+//   most 50), without splits. Rule (pre-registered in docs/RESULTS.md, "Splitting a segment that straddles two
+//   parts"): the split default is the split setting with the highest dev ceiling among those whose dev clicks are at
+//   most the uniformly finer setting's; ties go to fewer clicks. Also the time of splitting the largest segment of
+//   MESH subdivided twice.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -143,11 +154,160 @@ HalfScore half(const std::vector<ClassScore>& perClass, const std::vector<std::s
   return h;
 }
 
+// The share of a segment's labelled area its majority truth label covers, per segment (1 for a segment without
+// labelled faces).
+std::vector<double> majorityShares(const Mesh& m, const std::vector<int>& segments, int count,
+                                   const std::vector<int>& truth) {
+  std::vector<std::map<int, double>> byLabel(static_cast<std::size_t>(count));
+  for (int f = 0; f < m.numFaces(); ++f)
+    if (truth[static_cast<std::size_t>(f)] >= 0)
+      byLabel[static_cast<std::size_t>(segments[static_cast<std::size_t>(f)])][truth[static_cast<std::size_t>(f)]] +=
+          m.faceAreas()[f];
+  std::vector<double> share(static_cast<std::size_t>(count), 1.0);
+  for (int s = 0; s < count; ++s) {
+    double total = 0.0, best = 0.0;
+    for (const auto& [label, a] : byLabel[static_cast<std::size_t>(s)]) {
+      total += a;
+      best = std::max(best, a);
+    }
+    if (total > 0.0) share[static_cast<std::size_t>(s)] = best / total;
+  }
+  return share;
+}
+
+int splitPart(const bench::DatasetBenchArgs& args) {
+  struct SplitRow {
+    std::string name;
+    bool split = false;
+    SegmentSplitOptions splitOptions;
+    ShapeSegmentOptions base;
+  };
+  std::vector<SplitRow> rows;
+  rows.push_back({"no split (0.06, 3%, <= 50)", false, {}, {}});
+  for (double bw : {0.06, 0.12, 0.25})
+    for (double piece : {0.10, 0.25}) {
+      char name[64];
+      std::snprintf(name, sizeof name, "split %.2f, pieces >= %.0f%%", bw, 100.0 * piece);
+      SplitRow r{name, true, {}, {}};
+      r.splitOptions.bandwidth = bw;
+      r.splitOptions.minPieceArea = piece;
+      r.splitOptions.maxPieces = 8;
+      rows.push_back(r);
+    }
+  const int finer = static_cast<int>(rows.size());
+  {
+    SplitRow r{"uniformly finer (0.06, 1%, <= 50)", false, {}, {}};
+    r.base.minSegmentArea = 0.01;
+    rows.push_back(r);
+  }
+  const std::size_t nr = rows.size();
+  std::vector<std::string> classNames;
+  std::vector<std::vector<ClassScore>> perClass(nr);
+  std::vector<double> splitsPerRow(nr, 0.0), splitSeconds(nr, 0.0);
+  int shapes = 0;
+  for (const fs::path& dir : args.classes) {
+    classNames.push_back(dir.filename().string());
+    for (auto& c : perClass) c.emplace_back();
+    const ShapeSet set = bench::loadLabelledClass(dir);
+    for (const ShapeEntry& e : set.shapes) {
+      if (!e.loaded || !e.labels) continue;
+      const std::vector<int>& truth = e.labels->faceLabels;
+      const ShapeSegments first = segmentShape(e.mesh);
+      ++shapes;
+      for (std::size_t r = 0; r < nr; ++r) {
+        ShapeSegments seg = rows[r].split ? first : resegmentShape(e.mesh, first, rows[r].base);
+        int splits = 0;
+        if (rows[r].split) {
+          const std::vector<double> share = majorityShares(e.mesh, first.segments, first.count, truth);
+          const auto t0 = std::chrono::steady_clock::now();
+          for (int s = 0; s < first.count; ++s)
+            if (share[static_cast<std::size_t>(s)] < 0.9) {
+              seg = splitSegment(e.mesh, seg, s, rows[r].splitOptions);
+              ++splits;
+            }
+          splitSeconds[r] += bench::secondsSince(t0);
+        }
+        ShapeScore sc = score(e.mesh, seg.segments, truth);
+        sc.clicks += splits;
+        if (sc.clicksTo90 > 0) sc.clicksTo90 += splits;
+        splitsPerRow[r] += splits;
+        perClass[r].back().add(sc);
+      }
+    }
+  }
+  std::printf("partscope-bench-segments --part split: %d shapes in %zu classes of %s\n\n", shapes, classNames.size(),
+              args.data.string().c_str());
+  std::printf("%-34s | %-10s | %-44s | %-44s\n", "setting", "splits", "dev half: clicks, ceiling %, to 90% (reached %)",
+              "held-out half: clicks, ceiling %, to 90% (reached %)");
+  std::vector<HalfScore> dev(nr), held(nr);
+  for (std::size_t r = 0; r < nr; ++r) {
+    dev[r] = half(perClass[r], classNames, true);
+    held[r] = half(perClass[r], classNames, false);
+    std::printf("%-34s | %4.2f/shape | %8.1f %8.2f %8.1f (%5.1f)               | %8.1f %8.2f %8.1f (%5.1f)\n",
+                rows[r].name.c_str(), splitsPerRow[r] / std::max(1, shapes), dev[r].clicks, dev[r].ceiling,
+                dev[r].clicksTo90, dev[r].reached, held[r].clicks, held[r].ceiling, held[r].clicksTo90,
+                held[r].reached);
+  }
+  int chosen = -1;
+  for (std::size_t r = 1; r < nr; ++r) {
+    if (!rows[r].split || dev[r].clicks > dev[finer].clicks) continue;
+    if (chosen < 0 || dev[r].ceiling > dev[chosen].ceiling ||
+        (dev[r].ceiling == dev[chosen].ceiling && dev[r].clicks < dev[chosen].clicks))
+      chosen = static_cast<int>(r);
+  }
+  if (chosen < 0) {
+    std::printf("\nno split setting is within the uniformly finer setting's dev clicks (%.1f)\n", dev[finer].clicks);
+  } else {
+    std::printf(
+        "\nrule: highest dev ceiling with dev clicks <= %.1f (uniformly finer) -> %s (%.3f s of splits per "
+        "shape)\n",
+        dev[finer].clicks, rows[static_cast<std::size_t>(chosen)].name.c_str(),
+        splitSeconds[static_cast<std::size_t>(chosen)] / std::max(1, shapes));
+    std::printf("\nper class (chosen split | no split | uniformly finer): clicks, ceiling %%\n");
+    for (std::size_t c = 0; c < classNames.size(); ++c) {
+      std::printf("%-10s %-8s", classNames[c].c_str(), kDevClasses.count(classNames[c]) ? "dev" : "held-out");
+      for (int r : {chosen, 0, finer}) {
+        const ClassScore& k = perClass[static_cast<std::size_t>(r)][c];
+        std::printf(" | %6.1f %6.2f", k.meanClicks(), k.meanCeiling());
+      }
+      std::printf("\n");
+    }
+  }
+  if (fs::exists(args.big)) {
+    const Mesh fine = bench::subdivideMidpoints(bench::subdivideMidpoints(readMesh(args.big)));
+    const ShapeSegments r = segmentShape(fine);
+    std::vector<int> size(static_cast<std::size_t>(r.count), 0);
+    for (int s : r.segments) ++size[static_cast<std::size_t>(s)];
+    const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+    const SegmentSplitOptions o =
+        chosen < 0 ? SegmentSplitOptions{} : rows[static_cast<std::size_t>(chosen)].splitOptions;
+    const auto t0 = std::chrono::steady_clock::now();
+    const ShapeSegments split = splitSegment(fine, r, largest, o);
+    std::printf(
+        "\nsplitSegment on %s subdivided 2 x (%d faces): its largest segment (%d faces) into %d pieces in "
+        "%.2f s\n",
+        args.big.filename().string().c_str(), fine.numFaces(), size[static_cast<std::size_t>(largest)],
+        split.count - r.count + 1, bench::secondsSince(t0));
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bench::DatasetBenchArgs args;
-  if (!bench::parseDatasetBenchArgs(argc, argv, args)) return 1;
+  std::string part;
+  if (!bench::parseDatasetBenchArgs(argc, argv, args, [&](const std::string& a, const char* v) {
+        if (a != "--part") return false;
+        part = v;
+        return true;
+      }))
+    return 1;
+  if (part == "split") return splitPart(args);
+  if (!part.empty()) {
+    std::fprintf(stderr, "unknown part %s (split, or none for the segmentation grid)\n", part.c_str());
+    return 1;
+  }
 
   std::vector<Setting> settings;
   settings.push_back({"fill 30 deg", true, {}});

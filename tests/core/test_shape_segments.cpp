@@ -1,11 +1,13 @@
 // Tests of core/methods/coseg/shape_segments (the Segments tool, `partscope-cli segments`): the contracts of one
 // shape's candidate segments (ids, connectivity, the smallest segment, the most segments, determinism, the
 // descriptors kept for another setting) on the bundled example meshes, with their ground truths for how well the
-// segments fit the parts; two separate pieces; the CGAL demo meshes with real defects; bad input and cancelling.
+// segments fit the parts; splitting one segment (analytic, and on the example shapes); two separate pieces; the CGAL
+// demo meshes with real defects; bad input and cancelling.
 #include <QtTest>
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 
@@ -181,6 +183,88 @@ class TestShapeSegments : public QObject {
     QVERIFY(!std::filesystem::exists(none));
   }
 
+  void splittingOneSegment() {
+    // Analytic: a 20 x 20 grid in three segments (columns 0-4, 5-14, 15-19) whose first descriptor steps from 0 to 1
+    // at column 8. The middle segment splits there: its larger piece (columns 8-14) keeps id 1, the other (5-7) is
+    // new segment 3; the uniform segments do not split, and nothing else moves.
+    const int n = 20;
+    const Mesh grid = test::planeGrid(n);
+    ShapeSegments three;
+    three.segments = test::gridColumnLabels(n, [](int i) { return i < 5 ? 0 : i < 15 ? 1 : 2; });
+    three.count = 3;
+    three.descriptors = Eigen::MatrixXd::Constant(grid.numFaces(), 3, 0.5);
+    const std::vector<int> column = test::gridColumnLabels(n, [](int i) { return i; });
+    for (int f = 0; f < grid.numFaces(); ++f) three.descriptors(f, 0) = column[static_cast<std::size_t>(f)] < 8 ? 0 : 1;
+    const ShapeSegments split = splitSegment(grid, three, 1);
+    QCOMPARE(split.count, 4);
+    QCOMPARE(split.segments, test::gridColumnLabels(n, [](int i) { return i < 5 ? 0 : i < 8 ? 3 : i < 15 ? 1 : 2; }));
+    QCOMPARE(split.descriptors, three.descriptors);
+    for (int uniform : {0, 2}) {
+      const ShapeSegments same = splitSegment(grid, three, uniform);
+      QCOMPARE(same.count, 3);
+      QCOMPARE(same.segments, three.segments);
+    }
+    // The bundled shapes at a coarse setting: every segment whose majority label covers under 95% of it is split.
+    // Each split keeps the contracts (only that segment's faces change, the largest piece keeps its id, new ids
+    // follow the count, every piece edge-connected and at least the smallest piece), is deterministic, and over the
+    // eight shapes the segments' majority labels fit the truth better than before.
+    double before = 0.0, after = 0.0;
+    int splits = 0;
+    for (const char* cls : {"glasses", "octopus"}) {
+      for (const auto& e : std::filesystem::directory_iterator(test::examples() / cls)) {
+        if (e.path().extension() != ".off") continue;
+        const Mesh m = readMesh(e.path());
+        const Labeling truth = readLabels(e.path().parent_path() / (e.path().stem().string() + "_labels.txt"), m);
+        ShapeSegmentOptions coarse;
+        coarse.bandwidth = 0.12;
+        coarse.minSegmentArea = 0.1;
+        ShapeSegments r = segmentShape(m, coarse);
+        before += segmentOracleAccuracy(m, r.segments, truth.faceLabels);
+        for (int s = 0, count = r.count; s < count; ++s) {
+          std::map<int, double> byLabel;
+          double area = 0.0;
+          for (int f = 0; f < m.numFaces(); ++f)
+            if (r.segments[static_cast<std::size_t>(f)] == s) {
+              byLabel[truth.faceLabels[static_cast<std::size_t>(f)]] += m.faceAreas()[f];
+              area += m.faceAreas()[f];
+            }
+          double majority = 0.0;
+          for (const auto& [label, a] : byLabel) majority = std::max(majority, a);
+          if (majority >= 0.95 * area) continue;
+          const SegmentSplitOptions o;
+          const ShapeSegments next = splitSegment(m, r, s, o);
+          QCOMPARE(splitSegment(m, r, s, o).segments, next.segments);
+          std::map<int, double> pieceArea;
+          for (int f = 0; f < m.numFaces(); ++f) {
+            const int was = r.segments[static_cast<std::size_t>(f)], now = next.segments[static_cast<std::size_t>(f)];
+            if (was != s) {
+              QCOMPARE(now, was);
+              continue;
+            }
+            QVERIFY(now == s || (now >= r.count && now < next.count));
+            pieceArea[now] += m.faceAreas()[f];
+          }
+          QCOMPARE(static_cast<int>(pieceArea.size()), next.count - r.count + 1);
+          for (const auto& [id, a] : pieceArea) {
+            QVERIFY(a >= o.minPieceArea * area * (1 - 1e-9));
+            QVERIFY(a <= pieceArea[s]);
+            const int first =
+                static_cast<int>(std::find(next.segments.begin(), next.segments.end(), id) - next.segments.begin());
+            const auto size = static_cast<std::size_t>(std::count(next.segments.begin(), next.segments.end(), id));
+            QCOMPARE(connectedComponentFaces(m, first, next.segments, true).size(), size);
+          }
+          if (next.count > r.count) ++splits;
+          r = next;
+        }
+        after += segmentOracleAccuracy(m, r.segments, truth.faceLabels);
+      }
+    }
+    qInfo("%d splits: majority labels %.2f%% -> %.2f%% right over the 8 example shapes", splits, 100 * before / 8,
+          100 * after / 8);
+    QVERIFY(splits >= 3);
+    QVERIFY(after > before + 0.01 * 8);
+  }
+
   void badInputAndCancelling() {
     const Mesh cube = test::unitCube();
     auto refuses = [&](const Mesh& m, const ShapeSegmentOptions& o) {
@@ -216,10 +300,27 @@ class TestShapeSegments : public QObject {
     ShapeSegments wrong;
     wrong.descriptors = Eigen::MatrixXd::Zero(3, 3);  // not one row per face of the cube
     QVERIFY_THROWS_EXCEPTION(InvalidInput, resegmentShape(cube, wrong, {}));
+    // Splitting: a segment that does not exist, segments or descriptors of another mesh, options out of range.
+    const ShapeSegments cubeSegments = segmentShape(cube, {});
+    for (int s : {-1, cubeSegments.count}) QVERIFY_THROWS_EXCEPTION(InvalidInput, splitSegment(cube, cubeSegments, s));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, splitSegment(cube, wrong, 0));
+    ShapeSegments shortIds = cubeSegments;
+    shortIds.segments.pop_back();
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, splitSegment(cube, shortIds, 0));
+    for (int k = 0; k < 5; ++k) {
+      SegmentSplitOptions bad;
+      if (k == 0) bad.bandwidth = 0.0;
+      if (k == 1) bad.minPieceArea = 1.0;
+      if (k == 2) bad.maxPieces = 0;
+      if (k == 3) bad.diffusionTime = -1;
+      if (k == 4) bad.affinity = -1.0;
+      QVERIFY_THROWS_EXCEPTION(InvalidInput, splitSegment(cube, cubeSegments, 0, bad));
+    }
     auto token = std::make_shared<CancelToken>();
     token->cancel();
     const RunControl cancelled([](double, std::string_view) {}, token);
     QVERIFY_THROWS_EXCEPTION(Cancelled, segmentShape(test::icosphere(3), {}, cancelled));
+    QVERIFY_THROWS_EXCEPTION(Cancelled, splitSegment(cube, cubeSegments, 0, {}, cancelled));
   }
 };
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "mesh/export.h"
 #include "mesh/mesh_io.h"
 #include "mesh/shape_set.h"
 #include "methods/coseg/coseg.h"
@@ -66,6 +67,62 @@ ShapeSegments resegmentShape(const Mesh& mesh, const ShapeSegments& previous, co
   ShapeSegments out = previous;
   out.segments = cosegPerObjectSegmentation(unitAreaCopy(mesh), previous.descriptors, o);
   out.count = segmentCount(out.segments);
+  return out;
+}
+
+ShapeSegments splitSegment(const Mesh& mesh, const ShapeSegments& current, int segment,
+                           const SegmentSplitOptions& options, const RunControl& control) {
+  if (!(options.bandwidth > 0.0 && options.bandwidth <= 1.0))
+    throw InvalidInput("split segment: the bandwidth must be in (0, 1]");
+  if (!(options.minPieceArea >= 0.0 && options.minPieceArea < 1.0))
+    throw InvalidInput("split segment: the smallest piece must be a fraction in [0, 1) of the segment");
+  if (options.maxPieces < 1) throw InvalidInput("split segment: at most N pieces needs N >= 1");
+  if (options.diffusionTime < 0) throw InvalidInput("split segment: the diffusion time must be >= 0");
+  if (!(options.affinity > 0.0 && std::isfinite(options.affinity)))
+    throw InvalidInput("split segment: the affinity width must be > 0");
+  const int nf = mesh.numFaces();
+  if (static_cast<int>(current.segments.size()) != nf || current.descriptors.rows() != nf ||
+      current.descriptors.cols() != kCosegFaceDescriptors)
+    throw InvalidInput("split segment: the segments or their descriptors do not fit the mesh");
+  if (segment < 0 || segment >= current.count)
+    throw InvalidInput("split segment: there is no segment " + std::to_string(segment) + " (the mesh has " +
+                       std::to_string(current.count) + ")");
+  std::vector<int> faces;
+  for (int f = 0; f < nf; ++f)
+    if (current.segments[static_cast<std::size_t>(f)] == segment) faces.push_back(f);
+  control.checkpoint(0, 100, "split segment");
+  ShapeSegments out = current;
+  double segmentArea = 0.0;
+  for (int f : faces) segmentArea += mesh.faceAreas()[f];
+  if (faces.size() < 2 || !(segmentArea > 0.0)) return out;  // nothing to split (or only degenerate faces)
+  // The segment alone, at unit area like the whole shape (the diffusion and the merge see its own geometry).
+  const Mesh part = unitAreaCopy(extractFaces(mesh, faces));
+  Eigen::MatrixXd d(static_cast<Eigen::Index>(faces.size()), kCosegFaceDescriptors);
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    d.row(static_cast<Eigen::Index>(i)) = current.descriptors.row(faces[i]);
+  CosegOptions o;
+  o.meanShiftBandwidth = options.bandwidth;
+  o.minSegmentArea = options.minPieceArea;
+  o.maxSegmentsPerShape = options.maxPieces;
+  o.segmentationDiffusionTime = options.diffusionTime;
+  o.segmentationAffinity = options.affinity;
+  const std::vector<int> pieces = cosegPerObjectSegmentation(part, d, o);
+  control.checkpoint(90, 100, "split segment");
+  const int k = segmentCount(pieces);
+  if (k < 2) return out;
+  std::vector<double> area(static_cast<std::size_t>(k), 0.0);
+  for (std::size_t i = 0; i < faces.size(); ++i) area[static_cast<std::size_t>(pieces[i])] += part.faceAreas()[i];
+  const int largest = static_cast<int>(std::max_element(area.begin(), area.end()) - area.begin());
+  std::vector<int> id(static_cast<std::size_t>(k), -1);  // pieces are numbered by first face: new ids in that order
+  id[static_cast<std::size_t>(largest)] = segment;
+  int next = current.count;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    int& p = id[static_cast<std::size_t>(pieces[i])];
+    if (p < 0) p = next++;
+    out.segments[static_cast<std::size_t>(faces[i])] = p;
+  }
+  out.count = next;
+  control.checkpoint(100, 100, "split segment");
   return out;
 }
 

@@ -52,6 +52,27 @@ ShapeSegments segmentShape(const Mesh& mesh, const ShapeSegmentOptions& options 
 // descriptor options are the same. Throws InvalidInput (options, descriptors that do not fit the mesh).
 ShapeSegments resegmentShape(const Mesh& mesh, const ShapeSegments& previous, const ShapeSegmentOptions& options);
 
+// A finer split of one segment, for a segment that straddles two parts (the Segments tool's Shift+click): the
+// segment's faces alone are segmented again as segmentShape segments a shape, from the kept descriptors, with the
+// bandwidth a fraction of the segment's own descriptor range (so the split is finer than the whole shape's segments
+// wherever the segment varies little) and pieces under minPieceArea of the segment's area merged.
+struct SegmentSplitOptions {
+  double bandwidth = 0.12;     // mean-shift bandwidth, a fraction of the segment's descriptor range; (0, 1]
+  double minPieceArea = 0.10;  // pieces below this fraction of the segment's area are merged; [0, 1)
+  int maxPieces = 8;           // at most this many pieces (the smallest merged beyond it); >= 1
+  int diffusionTime = 5;       // t of the descriptor diffusion over the segment; >= 0
+  double affinity = 0.1;       // descriptor-affinity width of the diffusion walk; > 0
+};
+
+// Splits segment `segment` of `current` (segmentShape or resegmentShape of this mesh, with its descriptors). The
+// largest piece keeps the segment's id, the others get the ids current.count, current.count + 1, ... in order of
+// their first face; every other segment keeps its faces and id. A segment that does not split (uniform descriptors,
+// or pieces all too small) comes back as it was (count unchanged). Deterministic; the cost is that of the segment's
+// faces, not the mesh's. Throws InvalidInput (segment out of range, segments or descriptors that do not fit the
+// mesh, options out of range), Cancelled.
+ShapeSegments splitSegment(const Mesh& mesh, const ShapeSegments& current, int segment,
+                           const SegmentSplitOptions& options = {}, const RunControl& control = {});
+
 // The segments as a labeling: one label per segment, named "segment 1", "segment 2", ... in id order.
 Labeling segmentLabeling(const ShapeSegments& segments);
 
