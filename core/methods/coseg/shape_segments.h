@@ -55,9 +55,12 @@ ShapeSegments resegmentShape(const Mesh& mesh, const ShapeSegments& previous, co
 // A finer split of one segment, for a segment that straddles two parts (the Segments tool's Shift+click): the
 // segment's faces alone are segmented again as segmentShape segments a shape, from the kept descriptors, with the
 // bandwidth a fraction of the segment's own descriptor range (so the split is finer than the whole shape's segments
-// wherever the segment varies little) and pieces under minPieceArea of the segment's area merged.
+// wherever the segment varies little) and pieces under minPieceArea of the segment's area merged. The defaults were
+// chosen by the rule pre-registered in docs/RESULTS.md ("Splitting a segment that straddles two parts") on the dev half
+// of labeledDb: splitting each segment whose majority label covers under 90% of it gives 96.96% at 22.9 clicks per
+// shape (the uniform smallest segment 1%: 96.21% at 35.4); held-out 95.55% at 29.3 (94.80% at 30.8).
 struct SegmentSplitOptions {
-  double bandwidth = 0.12;     // mean-shift bandwidth, a fraction of the segment's descriptor range; (0, 1]
+  double bandwidth = 0.06;     // mean-shift bandwidth, a fraction of the segment's descriptor range; (0, 1]
   double minPieceArea = 0.10;  // pieces below this fraction of the segment's area are merged; [0, 1)
   int maxPieces = 8;           // at most this many pieces (the smallest merged beyond it); >= 1
   int diffusionTime = 5;       // t of the descriptor diffusion over the segment; >= 0
