@@ -178,6 +178,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
   connect(m_tools, &ToolController::message, this, [this](const QString& m) { m_statusText->setText(m); });
   connect(m_tools, &ToolController::segmentsWanted, this, &MainWindow::startSegments);
+  connect(m_tools, &ToolController::segmentSplitWanted, this, &MainWindow::startSegmentSplit);
 
   // Status bar: message, job progress, cancel.
   m_statusText = new QLabel(this);
@@ -940,6 +941,7 @@ QString MainWindow::shortcutsHtml() const {
       {tr("Alt + left drag"), tr("orbit while a painting tool is active")},
       {tr("Shift + left drag, middle drag"), tr("pan")},
       {tr("Ctrl + left drag"), tr("spin around the view direction")},
+      {tr("Shift + click, Segments tool"), tr("split the segment under the mouse into finer pieces")},
       {tr("Right drag, wheel"), tr("zoom")},
       {tr("Drop a file or folder on the window"), tr("open it")},
       {tr("Double-click in the dataset list"), tr("open that shape")}};

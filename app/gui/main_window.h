@@ -483,6 +483,9 @@ class MainWindow : public QMainWindow {
   // segmentShape at the tool options' smallest segment) and gives them to the tool when they are done (if the mesh is
   // still open). The face descriptors are kept for the mesh, so another smallest segment only runs the mean-shift.
   void startSegments();
+  // Segments tool, Shift+click: splits the segment in the JobRunner (kind "split segment", core splitSegment with the
+  // kept descriptors) and gives the tool the new segments; the status bar says into how many pieces.
+  void startSegmentSplit(int segment);
   std::shared_ptr<const Mesh> m_segmentsMesh;  // the mesh m_segments belongs to
   ShapeSegments m_segments;  // its last run: the descriptors and count (resegmentShape); the segments go to the tool
   void showFaceAreas();

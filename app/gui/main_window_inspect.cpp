@@ -84,8 +84,35 @@ void MainWindow::startSegments() {
         m_segmentsMesh = mesh;
         m_tools->setSegments(std::exchange(m_segments.segments, {}));  // the tool holds them; the descriptors stay here
         m_statusText->setText(tr("Segments: %1 segments; a click labels a whole segment, a drag every segment it "
-                                 "passes")
+                                 "passes, Shift+click splits one")
                                   .arg(m_segments.count));
+      });
+}
+
+void MainWindow::startSegmentSplit(int segment) {
+  if (!m_doc->hasMesh() || m_segmentsMesh != m_doc->mesh() || !m_tools->hasSegments()) return;
+  std::shared_ptr<const Mesh> mesh = m_doc->mesh();
+  ShapeSegments current;  // the tool's segments with the descriptors they came from
+  current.segments = m_tools->segmentOfFace();
+  current.count = m_tools->segmentCount();
+  current.descriptors = m_segments.descriptors;
+  m_statusText->setText(tr("Segments: splitting segment %1...").arg(segment + 1));
+  m_jobs->start(
+      QStringLiteral("split segment"),
+      [mesh, current = std::move(current), segment](const RunControl& c) {
+        return std::any(splitSegment(*mesh, current, segment, {}, c));
+      },
+      [this, mesh, segment](std::any result) {
+        if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
+        ShapeSegments split = std::any_cast<ShapeSegments>(std::move(result));
+        const int pieces = split.count - m_segments.count + 1;
+        m_segments.count = split.count;
+        m_tools->setSegments(std::move(split.segments));
+        m_statusText->setText(pieces > 1 ? tr("Segments: segment %1 split into %2 pieces (%3 segments)")
+                                               .arg(segment + 1)
+                                               .arg(pieces)
+                                               .arg(m_segments.count)
+                                         : tr("Segments: segment %1 does not split further").arg(segment + 1));
       });
 }
 

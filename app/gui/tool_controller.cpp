@@ -200,6 +200,18 @@ int ToolController::segmentAt(const QPointF& widgetPos, int label) {
   return paint(m_segmentFaces[static_cast<std::size_t>(s)], label, tr("Segment"));
 }
 
+int ToolController::splitSegmentAt(const QPointF& widgetPos) {
+  if (!hasSegments()) {
+    emit message(tr("Segments: the segments of this mesh are not computed yet"));
+    return -1;
+  }
+  const int face = m_view->pickFace(widgetPos);
+  if (face < 0) return -1;
+  const int s = m_segmentOfFace[static_cast<std::size_t>(face)];
+  if (s >= 0) emit segmentSplitWanted(s);
+  return s;
+}
+
 std::vector<int> ToolController::cutPath() const {
   std::vector<int> path;
   if (m_cutClicks.empty()) return path;
@@ -353,6 +365,11 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
           m_dragging = false;
           break;
         case Tool::Segment:
+          if (me->modifiers() & Qt::ShiftModifier) {  // Shift+click: split the segment (the window computes it)
+            splitSegmentAt(p);
+            m_dragging = false;
+            break;
+          }
           mirrorLabelFor(m_label);  // as the brush: a label the other side needs is added before the stroke
           m_doc->beginStroke();
           m_lastSegment = -1;

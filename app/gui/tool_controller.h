@@ -79,14 +79,19 @@ class ToolController : public QObject {
 
   // Segments tool: per face of the open mesh its candidate segment (core segmentShape, computed by the window when
   // the tool is chosen: segmentsWanted), or empty. A click gives the whole segment under the mouse the current label;
-  // a drag, every segment it passes, as one undo step (locked and hidden labels kept, as by every tool). Their borders
-  // are drawn while the tool is on. Segments of another size are refused (cleared); a new mesh clears them.
+  // a drag, every segment it passes, as one undo step (locked and hidden labels kept, as by every tool); Shift+click
+  // splits a segment (splitSegmentAt). Their borders are drawn while the tool is on. Segments of another size are
+  // refused (cleared); a new mesh clears them.
   void setSegments(std::vector<int> segmentOfFace);
   bool hasSegments() const { return !m_segmentOfFace.empty(); }
   int segmentCount() const { return static_cast<int>(m_segmentFaces.size()); }
   const std::vector<int>& segmentOfFace() const { return m_segmentOfFace; }
   // Returns the faces changed (0 without segments, on the background or on the segment the drag labelled last).
   int segmentAt(const QPointF& widgetPos, int label);
+  // Shift+click with the Segments tool: asks for the segment under the mouse to be split into finer pieces
+  // (segmentSplitWanted; the window computes them and gives the tool the new segments). Labels nothing. Returns the
+  // segment, or -1 (no segments, the background).
+  int splitSegmentAt(const QPointF& widgetPos);
 
  signals:
   void toolChanged(Tool tool);
@@ -95,6 +100,8 @@ class ToolController : public QObject {
   void message(const QString& text);
   // The Segments tool was chosen and the open mesh has no segments yet, or another mesh was opened with the tool on.
   void segmentsWanted();
+  // Shift+click on a segment with the Segments tool: split it (core splitSegment), then setSegments.
+  void segmentSplitWanted(int segment);
 
  protected:
   bool eventFilter(QObject* watched, QEvent* event) override;

@@ -1597,7 +1597,8 @@ class TestMainWindow : public QObject {
 
   // The Segments tool (A): choosing it computes the open mesh's segments in the background (those of core
   // segmentShape) and draws their borders; another smallest segment in the tool options finds them again (from the
-  // kept descriptors: the same as core from scratch). Clicking and dragging: test_tools.
+  // kept descriptors: the same as core from scratch); a segment split (Shift+click) is core's split. Clicking and
+  // dragging: test_tools.
   void segmentsToolFromTheToolBar() {
     const std::filesystem::path path = test::examples() / "glasses" / "46.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
@@ -1627,6 +1628,18 @@ class TestMainWindow : public QObject {
     coarse.minSegmentArea = 0.1;
     QCOMPARE(w.tools()->segmentOfFace(), segmentShape(mesh, coarse).segments);
     QVERIFY(w.tools()->segmentCount() < before);
+    // Shift+click on a segment (the tool's signal: test_tools) splits it in the background, as core splits it from the
+    // kept descriptors.
+    ShapeSegments current = segmentShape(mesh, coarse);
+    int splittable = -1;
+    ShapeSegments expected;
+    for (int s = 0; s < current.count && splittable < 0; ++s)
+      if ((expected = splitSegment(mesh, current, s)).count > current.count) splittable = s;
+    QVERIFY(splittable >= 0);
+    emit w.tools()->segmentSplitWanted(splittable);
+    QTRY_COMPARE_WITH_TIMEOUT(w.tools()->segmentCount(), expected.count, 30000);
+    QCOMPARE(w.tools()->segmentOfFace(), expected.segments);
+    QVERIFY2(status().contains("split into"), qPrintable(status()));
     // The next shape with the tool on: its segments come by themselves.
     const std::filesystem::path next = test::examples() / "glasses" / "47.off";
     w.openMeshNow(QString::fromStdString(next.string()));

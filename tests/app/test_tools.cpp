@@ -449,6 +449,16 @@ class TestTools : public QObject {
     QTest::mouseClick(view.get(), Qt::LeftButton, {}, at(1.5, 1.5));
     QCOMPARE(labelled(0), 32);
     doc->setLabelLocked(0, false);
+    // Shift+click asks for the segment under the mouse to be split, and labels nothing; the background asks nothing.
+    QSignalSpy split(tools.get(), &ToolController::segmentSplitWanted);
+    const int undoSteps = doc->undoStack()->count();
+    QTest::mouseClick(view.get(), Qt::LeftButton, Qt::ShiftModifier, at(6.5, 6.5));
+    QCOMPARE(split.count(), 1);
+    QCOMPARE(split.at(0).at(0).toInt(), 3);  // the upper-right quarter
+    QCOMPARE(labelled(1), 0);
+    QCOMPARE(doc->undoStack()->count(), undoSteps);
+    QTest::mouseClick(view.get(), Qt::LeftButton, Qt::ShiftModifier, at(-20.0, -20.0));
+    QCOMPARE(split.count(), 1);
     // The borders are drawn while the tool is on; the segments stay for its next use; a new mesh drops them.
     tools->setTool(Tool::Brush);
     QCOMPARE(view->segmentBorderEdgeCount(), 0);
