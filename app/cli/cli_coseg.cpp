@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -626,13 +627,17 @@ int runSegmentsFolder(const Args& args, const fs::path& dir, const fs::path& out
 // segments: one shape's candidate segments (methods/coseg/shape_segments.h: the app's Segments tool) as a label file,
 // one label per segment, for labelling whole segments elsewhere or as a starting point; or every mesh of a folder.
 int runSegments(const Args& args) {
-  args.rejectUnknown({"out", "bandwidth", "min-area", "max-segments", "upright", "seed", "json"});
+  args.rejectUnknown({"out", "bandwidth", "min-area", "max-segments", "upright", "seed", "split", "json"});
   const fs::path path = args.positional(0, "MESH");
   if (args.positional().size() > 1) throw UsageError("segments takes one MESH or one DIR");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out FILE (or OUTDIR for a folder) is required: where the segments go");
   std::error_code ec;
-  if (fs::is_directory(path, ec)) return runSegmentsFolder(args, path, *out);
+  const std::vector<std::string> splits = args.values("split");
+  if (fs::is_directory(path, ec)) {
+    if (!splits.empty()) throw UsageError("--split N splits a segment of one MESH, not of a folder's meshes");
+    return runSegmentsFolder(args, path, *out);
+  }
   const ShapeSegmentOptions so = segmentOptionsFrom(args);
   rejectOutputOverInputs("--out", *out, {path.string()});
   const MeshFile file = readMeshFile(path);
@@ -642,6 +647,16 @@ int runSegments(const Args& args) {
     r = segmentShape(file.mesh, so);
   } catch (const InvalidInput& e) {
     throw InvalidInput(path.string() + ": " + e.what());
+  }
+  // --split N, in the order given: segment N (1-based, as the label "segment N") into finer pieces, as the Segments
+  // tool's Shift+click; a later N counts the pieces of earlier splits.
+  for (const std::string& text : splits) {
+    char* end = nullptr;
+    const long n = std::strtol(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || n < 1 || n > r.count)
+      throw UsageError("--split " + text + ": no such segment (" + path.string() + " has segments 1-" +
+                       std::to_string(r.count) + ")");
+    r = splitSegment(file.mesh, r, static_cast<int>(n) - 1);
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   std::vector<double> area(static_cast<std::size_t>(r.count), 0.0);
@@ -694,10 +709,11 @@ PARTSCOPE_CLI_COMMAND("coseg",
 PARTSCOPE_CLI_COMMAND(
     "segments",
     "segments MESH --out FILE [--bandwidth F] [--min-area PERCENT] [--max-segments N] [--upright pca|stability|y] "
-    "[--seed N] [--json] | DIR --out OUTDIR [...]",
+    "[--seed N] [--split N ...] [--json] | DIR --out OUTDIR [...]",
     "Candidate segments of one shape, as the app's Segments tool finds them (the per-object segmentation of the "
     "co-segmentation, stages 1-2, on this shape alone: mean-shift over the diffused face descriptors, segments split "
     "by connectivity, those under PERCENT of the area merged), written as a label file with one label per segment; "
+    "--split N splits segment N into finer pieces, as the tool's Shift+click (repeatable, in order); "
     "for a folder, every mesh to OUTDIR/NAME.json (a mesh that fails is named and skipped)",
     {"json"}, runSegments);
 PARTSCOPE_CLI_COMMAND("eval coseg",

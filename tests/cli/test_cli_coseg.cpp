@@ -476,8 +476,22 @@ class TestCliCoseg : public QObject {
     r = runCli({"segments", mesh, "--out", out, "--min-area", "10", "--bandwidth", "0.12", "--json"});
     QVERIFY2(r.code == 0, r.err.constData());
     QVERIFY(QJsonDocument::fromJson(r.out).object()["segments"].toInt() < expected.count);
+    // --split N, twice: core's splitSegment of segment N, in order (the second numbers count the first's pieces).
+    r = runCli({"segments", mesh, "--out", out, "--split", "1", "--split", "2", "--json"});
+    QVERIFY2(r.code == 0, r.err.constData());
+    const ShapeSegments split = splitSegment(m, splitSegment(m, expected, 0), 1);
+    QCOMPARE(readLabels(out.toStdString(), m).faceLabels, split.segments);
+    QCOMPARE(QJsonDocument::fromJson(r.out).object()["segments"].toInt(), split.count);
     // Bad input: named, exit 1, nothing written.
     const QString none = m_dir.filePath("none.json");
+    for (const char* n : {"0", "99", "one"}) {
+      r = runCli({"segments", mesh, "--out", none, "--split", n});
+      QCOMPARE(r.code, 1);
+      QVERIFY2(r.err.contains("--split") && r.err.contains("46.off"), r.err.constData());
+    }
+    r = runCli({"segments", glasses(), "--out", m_dir.filePath("split_folder"), "--split", "1"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--split"), r.err.constData());
     r = runCli({"segments", mesh, "--out", none, "--bandwidth", "0"});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("--bandwidth"), r.err.constData());
