@@ -80,6 +80,14 @@ double accuracyByName(const Mesh& mesh, const Labeling& truth, const Labeling& g
   return total > 0 ? good / total : 0.0;
 }
 
+// Shows a window (at `size`, unless it is invalid: the size it has) and waits until it is on screen, as every test
+// here needs before the GL view can pick or render.
+[[nodiscard]] bool showExposed(QWidget& w, QSize size = {800, 600}) {
+  if (size.isValid()) w.resize(size);
+  w.show();
+  return QTest::qWaitForWindowExposed(&w, 20000);
+}
+
 // Waits for the next modal QMessageBox (shown by code running after this call), records its
 // text and closes it.
 void closeNextMessageBox(QString* text) {
@@ -134,9 +142,7 @@ class TestMainWindow : public QObject {
     const QString mesh = writeBall("ball.off");
     {
       MainWindow w;
-      w.resize(910, 655);
-      w.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+      QVERIFY(showExposed(w, {910, 655}));
       w.findChild<QSpinBox*>("brushRadius")->setValue(37);
       w.findChild<QDoubleSpinBox*>("fillAngle")->setValue(47.5);
       w.findChild<QCheckBox*>("paintThrough")->setChecked(true);
@@ -156,8 +162,7 @@ class TestMainWindow : public QObject {
     QCOMPARE(w.tools()->geodesicRadiusPercent(), 7.5);
     QCOMPARE(w.findChild<QSpinBox*>("brushRadius")->value(), 37);
     QCOMPARE(w.size(), QSize(910, 655));
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     QVERIFY(!w.findChild<QDockWidget*>("dataset")->isVisible());
     QVERIFY(w.findChild<QDockWidget*>("labels")->isVisible());
     QCOMPARE(w.recentFiles(), QStringList{mesh});
@@ -211,8 +216,7 @@ class TestMainWindow : public QObject {
   // appears with its key and its text, also one added after the window was built.
   void shortcutsDialogListsEveryAction() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     // Window-wide keys are actions too; a QShortcut would escape the dialog.
     QVERIFY(w.findChildren<QShortcut*>().isEmpty());
     auto* late = new QAction("Late test action", &w);
@@ -259,8 +263,7 @@ class TestMainWindow : public QObject {
   // appended; one undo step; the palette shows the result. Saving writes the palette.
   void vocabularyLoadMergesAndUndoes() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("vocab.off", 2));
     app::LabelDocument* doc = w.document();
     doc->addLabel("body", Rgb{10, 10, 10});
@@ -338,8 +341,7 @@ class TestMainWindow : public QObject {
   // A malformed or foreign file: a dialog naming the file and the problem; nothing changes.
   void vocabularyBadFileShowsErrorAndChangesNothing() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("bad.off", 1));
     w.document()->addLabel("body");
     w.document()->paintFaces({0, 1, 2}, 0);
@@ -385,9 +387,7 @@ class TestMainWindow : public QObject {
     const std::filesystem::path path = test::examples() / "octopus" / "124.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/octopus not found");
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     w.openMeshNow(QString::fromStdString(path.string()));
     QAction* bilateral = actionNamed(w, "&bilateral map");
     QAction* labelColours = actionNamed(w, "&Label colours");
@@ -447,9 +447,7 @@ class TestMainWindow : public QObject {
                                 b = test::examples() / "octopus" / "125.off";
     if (!std::filesystem::exists(a) || !std::filesystem::exists(b)) QSKIP("examples/octopus not found");
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     QVERIFY(!w.matchWithShape(QString::fromStdString(b.string())));  // no mesh open
     w.openMeshNow(QString::fromStdString(a.string()));
     QVERIFY(w.matchWithShape(QString::fromStdString(b.string())));
@@ -495,9 +493,7 @@ class TestMainWindow : public QObject {
     const std::filesystem::path meshPath = test::examples() / "octopus" / "125.off";
     if (!std::filesystem::exists(meshPath)) QSKIP("examples/octopus not found");
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     QVERIFY(!w.compareWithLabels(m_data.path() + "/none.json"));  // no mesh open
     w.openMeshNow(QString::fromStdString(meshPath.string()));
     const Mesh& mesh = *w.document()->mesh();
@@ -592,9 +588,7 @@ class TestMainWindow : public QObject {
         qputenv("XDG_CACHE_HOME", cacheBefore);
     });
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     QVERIFY(!w.labelLikeFolder());  // no mesh
     w.openMeshNow(QString::fromStdString((dir / "125.off").string()));
     QCOMPARE(w.document()->labeling().numLabels(), 0);
@@ -661,9 +655,7 @@ class TestMainWindow : public QObject {
     writeSupervisedModel(modelPath.toStdString(), model);
 
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     const QString other = QString::fromStdString((src / "53.off").string());
     QVERIFY(!w.partCorrespondence(modelPath, other));  // no mesh
     w.openMeshNow(QString::fromStdString((src / "52.off").string()));
@@ -719,9 +711,7 @@ class TestMainWindow : public QObject {
 
   void cancelledShapeDiameterRestoresView() {
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     w.openMeshNow(writeBall("sdf.off", 4));
     w.document()->addLabel("a");
     w.document()->paintFaces({0, 5, 9}, 0);
@@ -799,8 +789,7 @@ class TestMainWindow : public QObject {
     MainWindow w;
     w.resize(800, 600);
     w.move(0, 0);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("smooth.off", 3));
     app::LabelDocument* doc = w.document();
     doc->addLabel("top");
@@ -944,8 +933,7 @@ class TestMainWindow : public QObject {
     const Mesh queryMesh = readMesh(query.toStdString());
     Labeling truth = readLabels(dir / "60_labels.txt", queryMesh);
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(query);
     w.document()->addLabel("mine");
     w.document()->paintFaces({0, 1, 2}, 0);
@@ -989,8 +977,7 @@ class TestMainWindow : public QObject {
     for (const char* f : {"46.off", "46_labels.txt", "47.off", "47_labels.txt", "52.off"})
       fs::copy_file(src / f, dir / f);
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(QString::fromStdString((dir / "52.off").string()));
     const QString model = QString::fromStdString((dir / "glasses.model").string());
     w.trainModelFromFolder(QString::fromStdString(dir.string()), model);
@@ -1059,8 +1046,7 @@ class TestMainWindow : public QObject {
     const QString out = QString::fromStdString((fs::path(m_data.path().toStdString()) / "coseg_out").string());
 
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.startCosegmentation({QString::fromStdString(set.string()), 3, out, false});
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
     QCOMPARE(w.lastCosegFolder(), out);
@@ -1165,8 +1151,7 @@ class TestMainWindow : public QObject {
       fs::copy_file(src / (std::string(id) + ".off"), set / (std::string(id) + ".off"));
     const QString out = QString::fromStdString((fs::path(m_data.path().toStdString()) / "coseg_seed_out").string());
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     // Through the dialog of Tools > Co-segment dataset: the folder and output fields, L = 3, the seed
     // and the vote spin boxes (found by their tooltips), then OK.
     bool filled = false;
@@ -1224,8 +1209,7 @@ class TestMainWindow : public QObject {
     const QString out = QString::fromStdString((fs::path(m_data.path().toStdString()) / "guided_out").string());
 
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.startCosegmentation({QString::fromStdString(set.string()), 7, out, false, true});  // L = 7 is ignored
     QTRY_VERIFY_WITH_TIMEOUT(!w.jobs()->isBusy(), 180000);
     QVERIFY2(w.lastCosegSummary().contains("guided by 1 labelled shapes"), qPrintable(w.lastCosegSummary()));
@@ -1270,8 +1254,7 @@ class TestMainWindow : public QObject {
   // with Ctrl+1 ... Ctrl+6; Reset view (R) still returns to the home view.
   void lookFromTheSixSides() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("sides.off", 3));
     const Mesh& mesh = *w.document()->mesh();
     const std::pair<const char*, Eigen::Vector3d> sides[] = {
@@ -1307,8 +1290,7 @@ class TestMainWindow : public QObject {
   // and unlocks on a second click.
   void paletteLocksTheSelectedLabel() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("lock.off", 2));
     app::LabelDocument* doc = w.document();
     doc->addLabel("seat");
@@ -1345,8 +1327,7 @@ class TestMainWindow : public QObject {
   // label file; a face label file loaded as vertex labels is refused with its name and the counts.
   void vertexLabelsOutAndIn() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     const QString mesh = writeBall("vertices.off", 2);
     w.openMeshNow(mesh);
     app::LabelDocument* doc = w.document();
@@ -1387,8 +1368,7 @@ class TestMainWindow : public QObject {
   void paletteShowsSharesAndWhatIsLeft() {
     // Each row gives its faces and share of the surface; the line under the list what has no label yet.
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("coverage.off", 2));
     app::LabelDocument* doc = w.document();
     app::LabelPalette* palette = w.palette();
@@ -1436,8 +1416,7 @@ class TestMainWindow : public QObject {
         {"name": "side", "objs": ["original-1"]}, {"name": "handle", "objs": ["new-2"]}]}]}])");
     write(shape + "/meta.json", R"({"model_cat": "Mug"})");
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     const QString out = m_data.path() + "/imported/77.ply";
     QVERIFY(QDir().mkpath(m_data.path() + "/imported"));
     w.importPartNet(shape, out, 2);
@@ -1494,8 +1473,7 @@ class TestMainWindow : public QObject {
 
   void pointLabelsOutAndIn() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     const QString mesh = writeBall("points.off", 3);
     w.openMeshNow(mesh);
     app::LabelDocument* doc = w.document();
@@ -1549,9 +1527,7 @@ class TestMainWindow : public QObject {
     const std::filesystem::path path = test::examples() / "glasses" / "46.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     w.openMeshNow(QString::fromStdString(path.string()));
     app::LabelDocument* doc = w.document();
     const Labeling truth = doc->labeling();
@@ -1603,9 +1579,7 @@ class TestMainWindow : public QObject {
     const std::filesystem::path path = test::examples() / "glasses" / "46.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     w.openMeshNow(QString::fromStdString(path.string()));
     QAction* segments = actionNamed(w, "Segments");
     QVERIFY(segments);
@@ -1654,9 +1628,7 @@ class TestMainWindow : public QObject {
     const std::filesystem::path path = test::examples() / "glasses" / "46.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     w.openMeshNow(QString::fromStdString(path.string()));
     app::LabelDocument* doc = w.document();
     const Labeling truth = doc->labeling();
@@ -1725,9 +1697,7 @@ class TestMainWindow : public QObject {
     const std::filesystem::path path = test::examples() / "glasses" / "47.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
     MainWindow w;
-    w.resize(800, 600);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w));
     w.openMeshNow(QString::fromStdString(path.string()));
     app::LabelDocument* doc = w.document();
     const Labeling truth = doc->labeling();
@@ -1851,8 +1821,7 @@ class TestMainWindow : public QObject {
   // mesh without labels and a mesh elsewhere in space are refused with the reason, the labels as they were.
   void labelsFromAnotherMesh() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     const QString coarse = writeBall("transfer_coarse.off", 2);
     w.openMeshNow(coarse);
     app::LabelDocument* doc = w.document();
@@ -1921,8 +1890,7 @@ class TestMainWindow : public QObject {
   // one-piece label has nothing to split.
   void splitALabelIntoItsPieces() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("split.off", 2));
     app::LabelDocument* doc = w.document();
     const Mesh& mesh = *doc->mesh();
@@ -1962,8 +1930,7 @@ class TestMainWindow : public QObject {
 
   void removeSmallPiecesThroughTheDialog() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("specks.off", 2));
     app::LabelDocument* doc = w.document();
     const Mesh& mesh = *doc->mesh();
@@ -2056,8 +2023,7 @@ class TestMainWindow : public QObject {
   // specks are left out; after Remove small pieces there is none to go to.
   void goToTheSmallPieces() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("goto.off", 3));
     app::LabelDocument* doc = w.document();
     const Mesh& mesh = *doc->mesh();
@@ -2112,8 +2078,7 @@ class TestMainWindow : public QObject {
   // is refused in the status bar, and Show all labels (Alt+H) shows it again.
   void hideTheSelectedLabel() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     const QString path = m_data.path() + "/nested.off";
     writeMesh(path.toStdString(), test::nestedSpheres(3));
     w.openMeshNow(path);
@@ -2173,8 +2138,7 @@ class TestMainWindow : public QObject {
     writeMesh(std::filesystem::path(mesh.toStdU16String()), test::icosphere(2));
     {
       MainWindow w;
-      w.show();
-      QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+      QVERIFY(showExposed(w, QSize()));
       w.openMeshNow(mesh);
       QVERIFY(w.document()->hasMesh());
       const int l = w.document()->addLabel(QStringLiteral("pièce"));
@@ -2182,8 +2146,7 @@ class TestMainWindow : public QObject {
       w.document()->saveLabels(folder + QStringLiteral("/brille_ü.json"));
     }
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.dataset()->setFolder(folder);
     QCOMPARE(w.dataset()->rowCount(), 1);
     QCOMPARE(w.dataset()->meshPath(0), mesh);
@@ -2197,8 +2160,7 @@ class TestMainWindow : public QObject {
 
   void dihedralColouringIsExclusive() {
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w, 20000));
+    QVERIFY(showExposed(w, QSize()));
     w.openMeshNow(writeBall("dihedral.off", 2));
     QAction* dihedral = actionNamed(w, "Colour by &dihedral");
     QAction* area = actionNamed(w, "face &area");
