@@ -91,21 +91,25 @@ void MainWindow::startSegments() {
 
 void MainWindow::startSegmentSplit(int segment) {
   if (!m_doc->hasMesh() || m_segmentsMesh != m_doc->mesh() || !m_tools->hasSegments()) return;
+  // One split at a time: a second would start from the segments before the first and undo it.
+  if (m_jobs->isRunning(QStringLiteral("split segment")) || m_jobs->isRunning(QStringLiteral("segments"))) {
+    m_statusText->setText(tr("Segments: still computing the segments; Shift+click again when they are done"));
+    return;
+  }
   std::shared_ptr<const Mesh> mesh = m_doc->mesh();
-  ShapeSegments current;  // the tool's segments with the descriptors they came from
-  current.segments = m_tools->segmentOfFace();
-  current.count = m_tools->segmentCount();
-  current.descriptors = m_segments.descriptors;
+  auto current = std::make_shared<ShapeSegments>();  // the tool's segments with the descriptors they came from
+  current->segments = m_tools->segmentOfFace();
+  current->count = m_tools->segmentCount();
+  current->descriptors = m_segments.descriptors;
   m_statusText->setText(tr("Segments: splitting segment %1...").arg(segment + 1));
   m_jobs->start(
       QStringLiteral("split segment"),
-      [mesh, current = std::move(current), segment](const RunControl& c) {
-        return std::any(splitSegment(*mesh, current, segment, {}, c));
-      },
-      [this, mesh, segment](std::any result) {
-        if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
+      [mesh, current, segment](const RunControl& c) { return std::any(splitSegment(*mesh, *current, segment, {}, c)); },
+      [this, mesh, current, segment](std::any result) {
+        // Another mesh, or other segments (another smallest segment) meanwhile: the split is of segments gone.
+        if (m_doc->mesh() != mesh || m_tools->segmentOfFace() != current->segments) return;
         ShapeSegments split = std::any_cast<ShapeSegments>(std::move(result));
-        const int pieces = split.count - m_segments.count + 1;
+        const int pieces = split.count - current->count + 1;
         m_segments.count = split.count;
         m_tools->setSegments(std::move(split.segments));
         m_statusText->setText(pieces > 1 ? tr("Segments: segment %1 split into %2 pieces (%3 segments)")

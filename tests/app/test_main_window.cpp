@@ -1611,6 +1611,9 @@ class TestMainWindow : public QObject {
       if ((expected = splitSegment(mesh, current, s)).count > current.count) splittable = s;
     QVERIFY(splittable >= 0);
     emit w.tools()->segmentSplitWanted(splittable);
+    // A second Shift+click before the first split is done is refused (it would start from the segments before it).
+    emit w.tools()->segmentSplitWanted(splittable == 0 ? 1 : 0);
+    QVERIFY2(status().contains("still computing"), qPrintable(status()));
     QTRY_COMPARE_WITH_TIMEOUT(w.tools()->segmentCount(), expected.count, 30000);
     QCOMPARE(w.tools()->segmentOfFace(), expected.segments);
     QVERIFY2(status().contains("split into"), qPrintable(status()));
