@@ -15,23 +15,34 @@
 namespace partscope {
 
 namespace {
-CosegOptions segmentationOptions(const ShapeSegmentOptions& options) {
-  // Checked here, with the option's name, before the descriptors take their time.
-  if (!(options.bandwidth > 0.0 && options.bandwidth <= 1.0))
-    throw InvalidInput("segments: the bandwidth must be in (0, 1]");
-  if (!(options.minSegmentArea >= 0.0 && options.minSegmentArea < 1.0))
-    throw InvalidInput("segments: the smallest segment must be a fraction in [0, 1) of the area");
-  if (options.maxSegments < 1) throw InvalidInput("segments: at most N segments needs N >= 1");
-  if (options.diffusionTime < 0) throw InvalidInput("segments: the diffusion time must be >= 0");
-  if (!(options.affinity > 0.0 && std::isfinite(options.affinity)))
-    throw InvalidInput("segments: the affinity width must be > 0");
+// The per-object segmentation's options from a setting of segmentShape or splitSegment, checked with their names
+// (`what` starts the message; a piece of `whole` is a segment of the area or a piece of the segment).
+struct PerObjectSetting {
+  double bandwidth, minArea;
+  int maxCount, diffusionTime;
+  double affinity;
+};
+CosegOptions checkedOptions(const PerObjectSetting& s, const std::string& what, const std::string& piece,
+                            const std::string& whole) {
+  if (!(s.bandwidth > 0.0 && s.bandwidth <= 1.0)) throw InvalidInput(what + ": the bandwidth must be in (0, 1]");
+  if (!(s.minArea >= 0.0 && s.minArea < 1.0))
+    throw InvalidInput(what + ": the smallest " + piece + " must be a fraction in [0, 1) of the " + whole);
+  if (s.maxCount < 1) throw InvalidInput(what + ": at most N " + piece + "s needs N >= 1");
+  if (s.diffusionTime < 0) throw InvalidInput(what + ": the diffusion time must be >= 0");
+  if (!(s.affinity > 0.0 && std::isfinite(s.affinity))) throw InvalidInput(what + ": the affinity width must be > 0");
   CosegOptions o;
-  o.meanShiftBandwidth = options.bandwidth;
-  o.minSegmentArea = options.minSegmentArea;
-  o.maxSegmentsPerShape = options.maxSegments;
-  o.segmentationDiffusionTime = options.diffusionTime;
-  o.segmentationAffinity = options.affinity;
+  o.meanShiftBandwidth = s.bandwidth;
+  o.minSegmentArea = s.minArea;
+  o.maxSegmentsPerShape = s.maxCount;
+  o.segmentationDiffusionTime = s.diffusionTime;
+  o.segmentationAffinity = s.affinity;
   return o;
+}
+
+CosegOptions segmentationOptions(const ShapeSegmentOptions& o) {
+  // Checked here, with the option's name, before the descriptors take their time.
+  return checkedOptions({o.bandwidth, o.minSegmentArea, o.maxSegments, o.diffusionTime, o.affinity}, "segments",
+                        "segment", "area");
 }
 
 Mesh unitAreaCopy(const Mesh& mesh) {
@@ -72,14 +83,9 @@ ShapeSegments resegmentShape(const Mesh& mesh, const ShapeSegments& previous, co
 
 ShapeSegments splitSegment(const Mesh& mesh, const ShapeSegments& current, int segment,
                            const SegmentSplitOptions& options, const RunControl& control) {
-  if (!(options.bandwidth > 0.0 && options.bandwidth <= 1.0))
-    throw InvalidInput("split segment: the bandwidth must be in (0, 1]");
-  if (!(options.minPieceArea >= 0.0 && options.minPieceArea < 1.0))
-    throw InvalidInput("split segment: the smallest piece must be a fraction in [0, 1) of the segment");
-  if (options.maxPieces < 1) throw InvalidInput("split segment: at most N pieces needs N >= 1");
-  if (options.diffusionTime < 0) throw InvalidInput("split segment: the diffusion time must be >= 0");
-  if (!(options.affinity > 0.0 && std::isfinite(options.affinity)))
-    throw InvalidInput("split segment: the affinity width must be > 0");
+  const CosegOptions o = checkedOptions(
+      {options.bandwidth, options.minPieceArea, options.maxPieces, options.diffusionTime, options.affinity},
+      "split segment", "piece", "segment");
   const int nf = mesh.numFaces();
   if (static_cast<int>(current.segments.size()) != nf || current.descriptors.rows() != nf ||
       current.descriptors.cols() != kCosegFaceDescriptors)
@@ -100,12 +106,6 @@ ShapeSegments splitSegment(const Mesh& mesh, const ShapeSegments& current, int s
   Eigen::MatrixXd d(static_cast<Eigen::Index>(faces.size()), kCosegFaceDescriptors);
   for (std::size_t i = 0; i < faces.size(); ++i)
     d.row(static_cast<Eigen::Index>(i)) = current.descriptors.row(faces[i]);
-  CosegOptions o;
-  o.meanShiftBandwidth = options.bandwidth;
-  o.minSegmentArea = options.minPieceArea;
-  o.maxSegmentsPerShape = options.maxPieces;
-  o.segmentationDiffusionTime = options.diffusionTime;
-  o.segmentationAffinity = options.affinity;
   const std::vector<int> pieces = cosegPerObjectSegmentation(part, d, o);
   control.checkpoint(90, 100, "split segment");
   const int k = segmentCount(pieces);
