@@ -64,6 +64,21 @@ std::string contractBroken(const Mesh& m, const ShapeSegments& r, const ShapeSeg
   return {};
 }
 
+// Calls fn(path, mesh, truth) for every bundled example shape (glasses and octopus) with its ground truth; returns how
+// many there were.
+template <class F>
+int forEachExample(F fn) {
+  int shapes = 0;
+  for (const char* cls : {"glasses", "octopus"})
+    for (const auto& e : std::filesystem::directory_iterator(test::examples() / cls)) {
+      if (e.path().extension() != ".off") continue;
+      const Mesh m = readMesh(e.path());
+      fn(e.path(), m, readLabels(e.path().parent_path() / (e.path().stem().string() + "_labels.txt"), m));
+      ++shapes;
+    }
+  return shapes;
+}
+
 }  // namespace
 
 class TestShapeSegments : public QObject {
@@ -73,31 +88,24 @@ class TestShapeSegments : public QObject {
     // The bundled labelled shapes: the contracts hold, a second run gives the same segments, the steps after the
     // descriptors give them again from the kept descriptors, and the segments' majority labels agree with the truth
     // on most of the area (the ceiling of bench-segments: 94.0% on the dev half of labeledDb).
-    int shapes = 0;
-    for (const char* cls : {"glasses", "octopus"}) {
-      for (const auto& e : std::filesystem::directory_iterator(test::examples() / cls)) {
-        if (e.path().extension() != ".off") continue;
-        const Mesh m = readMesh(e.path());
-        const Labeling truth = readLabels(e.path().parent_path() / (e.path().stem().string() + "_labels.txt"), m);
-        const ShapeSegmentOptions o;
-        const ShapeSegments r = segmentShape(m, o);
-        QVERIFY2(contractBroken(m, r, o).empty(), (e.path().string() + ": " + contractBroken(m, r, o)).c_str());
-        QVERIFY2(r.count >= static_cast<int>(truth.names.size()), e.path().string().c_str());
-        QCOMPARE(segmentShape(m, o).segments, r.segments);
-        QCOMPARE(resegmentShape(m, r, o).segments, r.segments);
-        const double ceiling = segmentOracleAccuracy(m, r.segments, truth.faceLabels);
-        QVERIFY2(ceiling > 0.9, (e.path().string() + ": " + std::to_string(ceiling)).c_str());
-        // A coarser setting from the same descriptors: fewer segments, and the contracts still hold.
-        ShapeSegmentOptions coarse = o;
-        coarse.bandwidth = 0.12;
-        coarse.minSegmentArea = 0.1;
-        const ShapeSegments c = resegmentShape(m, r, coarse);
-        QCOMPARE(c.segments, segmentShape(m, coarse).segments);
-        QVERIFY2(contractBroken(m, c, coarse).empty(), contractBroken(m, c, coarse).c_str());
-        QVERIFY(c.count < r.count && c.count <= 10);
-        ++shapes;
-      }
-    }
+    const int shapes = forEachExample([](const std::filesystem::path& path, const Mesh& m, const Labeling& truth) {
+      const ShapeSegmentOptions o;
+      const ShapeSegments r = segmentShape(m, o);
+      QVERIFY2(contractBroken(m, r, o).empty(), (path.string() + ": " + contractBroken(m, r, o)).c_str());
+      QVERIFY2(r.count >= static_cast<int>(truth.names.size()), path.string().c_str());
+      QCOMPARE(segmentShape(m, o).segments, r.segments);
+      QCOMPARE(resegmentShape(m, r, o).segments, r.segments);
+      const double ceiling = segmentOracleAccuracy(m, r.segments, truth.faceLabels);
+      QVERIFY2(ceiling > 0.9, (path.string() + ": " + std::to_string(ceiling)).c_str());
+      // A coarser setting from the same descriptors: fewer segments, and the contracts still hold.
+      ShapeSegmentOptions coarse = o;
+      coarse.bandwidth = 0.12;
+      coarse.minSegmentArea = 0.1;
+      const ShapeSegments c = resegmentShape(m, r, coarse);
+      QCOMPARE(c.segments, segmentShape(m, coarse).segments);
+      QVERIFY2(contractBroken(m, c, coarse).empty(), contractBroken(m, c, coarse).c_str());
+      QVERIFY(c.count < r.count && c.count <= 10);
+    });
     QCOMPARE(shapes, 8);
   }
 
@@ -210,55 +218,51 @@ class TestShapeSegments : public QObject {
     // eight shapes the segments' majority labels fit the truth better than before.
     double before = 0.0, after = 0.0;
     int splits = 0;
-    for (const char* cls : {"glasses", "octopus"}) {
-      for (const auto& e : std::filesystem::directory_iterator(test::examples() / cls)) {
-        if (e.path().extension() != ".off") continue;
-        const Mesh m = readMesh(e.path());
-        const Labeling truth = readLabels(e.path().parent_path() / (e.path().stem().string() + "_labels.txt"), m);
-        ShapeSegmentOptions coarse;
-        coarse.bandwidth = 0.12;
-        coarse.minSegmentArea = 0.1;
-        ShapeSegments r = segmentShape(m, coarse);
-        before += segmentOracleAccuracy(m, r.segments, truth.faceLabels);
-        for (int s = 0, count = r.count; s < count; ++s) {
-          std::map<int, double> byLabel;
-          double area = 0.0;
-          for (int f = 0; f < m.numFaces(); ++f)
-            if (r.segments[static_cast<std::size_t>(f)] == s) {
-              byLabel[truth.faceLabels[static_cast<std::size_t>(f)]] += m.faceAreas()[f];
-              area += m.faceAreas()[f];
-            }
-          double majority = 0.0;
-          for (const auto& [label, a] : byLabel) majority = std::max(majority, a);
-          if (majority >= 0.95 * area) continue;
-          const SegmentSplitOptions o;
-          const ShapeSegments next = splitSegment(m, r, s, o);
-          QCOMPARE(splitSegment(m, r, s, o).segments, next.segments);
-          std::map<int, double> pieceArea;
-          for (int f = 0; f < m.numFaces(); ++f) {
-            const int was = r.segments[static_cast<std::size_t>(f)], now = next.segments[static_cast<std::size_t>(f)];
-            if (was != s) {
-              QCOMPARE(now, was);
-              continue;
-            }
-            QVERIFY(now == s || (now >= r.count && now < next.count));
-            pieceArea[now] += m.faceAreas()[f];
+    const int shapes = forEachExample([&](const std::filesystem::path&, const Mesh& m, const Labeling& truth) {
+      ShapeSegmentOptions coarse;
+      coarse.bandwidth = 0.12;
+      coarse.minSegmentArea = 0.1;
+      ShapeSegments r = segmentShape(m, coarse);
+      before += segmentOracleAccuracy(m, r.segments, truth.faceLabels);
+      for (int s = 0, count = r.count; s < count; ++s) {
+        std::map<int, double> byLabel;
+        double area = 0.0;
+        for (int f = 0; f < m.numFaces(); ++f)
+          if (r.segments[static_cast<std::size_t>(f)] == s) {
+            byLabel[truth.faceLabels[static_cast<std::size_t>(f)]] += m.faceAreas()[f];
+            area += m.faceAreas()[f];
           }
-          QCOMPARE(static_cast<int>(pieceArea.size()), next.count - r.count + 1);
-          for (const auto& [id, a] : pieceArea) {
-            QVERIFY(a >= o.minPieceArea * area * (1 - 1e-9));
-            QVERIFY(a <= pieceArea[s]);
-            const int first =
-                static_cast<int>(std::find(next.segments.begin(), next.segments.end(), id) - next.segments.begin());
-            const auto size = static_cast<std::size_t>(std::count(next.segments.begin(), next.segments.end(), id));
-            QCOMPARE(connectedComponentFaces(m, first, next.segments, true).size(), size);
+        double majority = 0.0;
+        for (const auto& [label, a] : byLabel) majority = std::max(majority, a);
+        if (majority >= 0.95 * area) continue;
+        const SegmentSplitOptions o;
+        const ShapeSegments next = splitSegment(m, r, s, o);
+        QCOMPARE(splitSegment(m, r, s, o).segments, next.segments);
+        std::map<int, double> pieceArea;
+        for (int f = 0; f < m.numFaces(); ++f) {
+          const int was = r.segments[static_cast<std::size_t>(f)], now = next.segments[static_cast<std::size_t>(f)];
+          if (was != s) {
+            QCOMPARE(now, was);
+            continue;
           }
-          if (next.count > r.count) ++splits;
-          r = next;
+          QVERIFY(now == s || (now >= r.count && now < next.count));
+          pieceArea[now] += m.faceAreas()[f];
         }
-        after += segmentOracleAccuracy(m, r.segments, truth.faceLabels);
+        QCOMPARE(static_cast<int>(pieceArea.size()), next.count - r.count + 1);
+        for (const auto& [id, a] : pieceArea) {
+          QVERIFY(a >= o.minPieceArea * area * (1 - 1e-9));
+          QVERIFY(a <= pieceArea[s]);
+          const int first =
+              static_cast<int>(std::find(next.segments.begin(), next.segments.end(), id) - next.segments.begin());
+          const auto size = static_cast<std::size_t>(std::count(next.segments.begin(), next.segments.end(), id));
+          QCOMPARE(connectedComponentFaces(m, first, next.segments, true).size(), size);
+        }
+        if (next.count > r.count) ++splits;
+        r = next;
       }
-    }
+      after += segmentOracleAccuracy(m, r.segments, truth.faceLabels);
+    });
+    QCOMPARE(shapes, 8);
     qInfo("%d splits: majority labels %.2f%% -> %.2f%% right over the 8 example shapes", splits, 100 * before / 8,
           100 * after / 8);
     QVERIFY(splits >= 3);
