@@ -70,21 +70,33 @@ struct ShapeScore {
   int clicksTo90 = -1;  // -1: the ceiling stays under 90%
 };
 
+// Per segment, the area of each ground-truth label on it (faces without a truth label left out).
+std::vector<std::map<int, double>> truthAreas(const Mesh& m, const std::vector<int>& segments,
+                                              const std::vector<int>& truth) {
+  const int count = segments.empty() ? 0 : *std::max_element(segments.begin(), segments.end()) + 1;
+  std::vector<std::map<int, double>> area(static_cast<std::size_t>(count));
+  for (int f = 0; f < m.numFaces(); ++f)
+    if (truth[static_cast<std::size_t>(f)] >= 0)
+      area[static_cast<std::size_t>(segments[static_cast<std::size_t>(f)])][truth[static_cast<std::size_t>(f)]] +=
+          m.faceAreas()[f];
+  return area;
+}
+
 ShapeScore score(const Mesh& m, const std::vector<int>& segments, const std::vector<int>& truth) {
   ShapeScore s;
   s.clicks = segments.empty() ? 0 : *std::max_element(segments.begin(), segments.end()) + 1;
   s.ceiling = segmentOracleAccuracy(m, segments, truth);
-  std::map<std::pair<int, int>, double> area;  // (segment, truth label) -> area
   double total = 0.0;
-  for (int f = 0; f < m.numFaces(); ++f) {
-    if (truth[static_cast<std::size_t>(f)] < 0) continue;
-    area[{segments[static_cast<std::size_t>(f)], truth[static_cast<std::size_t>(f)]}] += m.faceAreas()[f];
-    total += m.faceAreas()[f];
+  std::vector<double> gains;  // per segment, the area its majority label makes right
+  for (const std::map<int, double>& byLabel : truthAreas(m, segments, truth)) {
+    if (byLabel.empty()) continue;
+    double best = 0.0;
+    for (const auto& [label, a] : byLabel) {
+      total += a;
+      best = std::max(best, a);
+    }
+    gains.push_back(best);
   }
-  std::map<int, double> best;
-  for (const auto& [key, v] : area) best[key.first] = std::max(best[key.first], v);
-  std::vector<double> gains;
-  for (const auto& [seg, v] : best) gains.push_back(v);
   std::sort(gains.rbegin(), gains.rend());
   double acc = 0.0;
   for (std::size_t k = 0; k < gains.size(); ++k) {
@@ -156,23 +168,34 @@ HalfScore half(const std::vector<ClassScore>& perClass, const std::vector<std::s
 
 // The share of a segment's labelled area its majority truth label covers, per segment (1 for a segment without
 // labelled faces).
-std::vector<double> majorityShares(const Mesh& m, const std::vector<int>& segments, int count,
-                                   const std::vector<int>& truth) {
-  std::vector<std::map<int, double>> byLabel(static_cast<std::size_t>(count));
-  for (int f = 0; f < m.numFaces(); ++f)
-    if (truth[static_cast<std::size_t>(f)] >= 0)
-      byLabel[static_cast<std::size_t>(segments[static_cast<std::size_t>(f)])][truth[static_cast<std::size_t>(f)]] +=
-          m.faceAreas()[f];
-  std::vector<double> share(static_cast<std::size_t>(count), 1.0);
-  for (int s = 0; s < count; ++s) {
+std::vector<double> majorityShares(const Mesh& m, const std::vector<int>& segments, const std::vector<int>& truth) {
+  std::vector<double> share;
+  for (const std::map<int, double>& byLabel : truthAreas(m, segments, truth)) {
     double total = 0.0, best = 0.0;
-    for (const auto& [label, a] : byLabel[static_cast<std::size_t>(s)]) {
+    for (const auto& [label, a] : byLabel) {
       total += a;
       best = std::max(best, a);
     }
-    if (total > 0.0) share[static_cast<std::size_t>(s)] = best / total;
+    share.push_back(total > 0.0 ? best / total : 1.0);
   }
   return share;
+}
+
+// Every loaded shape with a ground truth of every class folder, in order: onClass(name) before a class's shapes,
+// onShape(entry, truth) for each. Returns the shapes seen.
+template <class OnClass, class OnShape>
+int forEachLabelledShape(const bench::DatasetBenchArgs& args, OnClass onClass, OnShape onShape) {
+  int shapes = 0;
+  for (const fs::path& dir : args.classes) {
+    onClass(dir.filename().string());
+    const ShapeSet set = bench::loadLabelledClass(dir);
+    for (const ShapeEntry& e : set.shapes) {
+      if (!e.loaded || !e.labels) continue;
+      onShape(e, e.labels->faceLabels);
+      ++shapes;
+    }
+  }
+  return shapes;
 }
 
 int splitPart(const bench::DatasetBenchArgs& args) {
@@ -204,37 +227,32 @@ int splitPart(const bench::DatasetBenchArgs& args) {
   std::vector<std::string> classNames;
   std::vector<std::vector<ClassScore>> perClass(nr);
   std::vector<double> splitsPerRow(nr, 0.0), splitSeconds(nr, 0.0);
-  int shapes = 0;
-  for (const fs::path& dir : args.classes) {
-    classNames.push_back(dir.filename().string());
+  const auto newClass = [&](const std::string& name) {
+    classNames.push_back(name);
     for (auto& c : perClass) c.emplace_back();
-    const ShapeSet set = bench::loadLabelledClass(dir);
-    for (const ShapeEntry& e : set.shapes) {
-      if (!e.loaded || !e.labels) continue;
-      const std::vector<int>& truth = e.labels->faceLabels;
-      const ShapeSegments first = segmentShape(e.mesh);
-      ++shapes;
-      for (std::size_t r = 0; r < nr; ++r) {
-        ShapeSegments seg = rows[r].split ? first : resegmentShape(e.mesh, first, rows[r].base);
-        int splits = 0;
-        if (rows[r].split) {
-          const std::vector<double> share = majorityShares(e.mesh, first.segments, first.count, truth);
-          const auto t0 = std::chrono::steady_clock::now();
-          for (int s = 0; s < first.count; ++s)
-            if (share[static_cast<std::size_t>(s)] < 0.9) {
-              seg = splitSegment(e.mesh, seg, s, rows[r].splitOptions);
-              ++splits;
-            }
-          splitSeconds[r] += bench::secondsSince(t0);
-        }
-        ShapeScore sc = score(e.mesh, seg.segments, truth);
-        sc.clicks += splits;
-        if (sc.clicksTo90 > 0) sc.clicksTo90 += splits;
-        splitsPerRow[r] += splits;
-        perClass[r].back().add(sc);
+  };
+  const int shapes = forEachLabelledShape(args, newClass, [&](const ShapeEntry& e, const std::vector<int>& truth) {
+    const ShapeSegments first = segmentShape(e.mesh);
+    for (std::size_t r = 0; r < nr; ++r) {
+      ShapeSegments seg = rows[r].split ? first : resegmentShape(e.mesh, first, rows[r].base);
+      int splits = 0;
+      if (rows[r].split) {
+        const std::vector<double> share = majorityShares(e.mesh, first.segments, truth);
+        const auto t0 = std::chrono::steady_clock::now();
+        for (int s = 0; s < first.count; ++s)
+          if (share[static_cast<std::size_t>(s)] < 0.9) {
+            seg = splitSegment(e.mesh, seg, s, rows[r].splitOptions);
+            ++splits;
+          }
+        splitSeconds[r] += bench::secondsSince(t0);
       }
+      ShapeScore sc = score(e.mesh, seg.segments, truth);
+      sc.clicks += splits;
+      if (sc.clicksTo90 > 0) sc.clicksTo90 += splits;
+      splitsPerRow[r] += splits;
+      perClass[r].back().add(sc);
     }
-  }
+  });
   std::printf("partscope-bench-segments --part split: %d shapes in %zu classes of %s\n\n", shapes, classNames.size(),
               args.data.string().c_str());
   std::printf("%-34s | %-10s | %-44s | %-44s\n", "setting", "splits", "dev half: clicks, ceiling %, to 90% (reached %)",
@@ -334,27 +352,22 @@ int main(int argc, char** argv) {
   std::vector<std::string> classNames;
   std::vector<std::vector<ClassScore>> perClass(ns);  // [setting][class]
   double firstSeconds = 0.0, otherSeconds = 0.0;
-  int shapes = 0;
-  for (const fs::path& dir : args.classes) {
-    classNames.push_back(dir.filename().string());
+  const auto newClass = [&](const std::string& name) {
+    classNames.push_back(name);
     for (auto& c : perClass) c.emplace_back();
-    const ShapeSet set = bench::loadLabelledClass(dir);
-    for (const ShapeEntry& e : set.shapes) {
-      if (!e.loaded || !e.labels) continue;
-      const std::vector<int>& truth = e.labels->faceLabels;
-      const auto t0 = std::chrono::steady_clock::now();
-      const ShapeSegments first = segmentShape(e.mesh);  // the descriptors (and the default setting's segments)
-      firstSeconds += bench::secondsSince(t0);
-      ++shapes;
-      for (std::size_t s = 0; s < ns; ++s) {
-        const auto t1 = std::chrono::steady_clock::now();
-        const std::vector<int> seg =
-            settings[s].fill ? fillRegions(e.mesh) : resegmentShape(e.mesh, first, settings[s].options).segments;
-        if (static_cast<int>(s) == reference) otherSeconds += bench::secondsSince(t1);
-        perClass[s].back().add(score(e.mesh, seg, truth));
-      }
+  };
+  const int shapes = forEachLabelledShape(args, newClass, [&](const ShapeEntry& e, const std::vector<int>& truth) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const ShapeSegments first = segmentShape(e.mesh);  // the descriptors (and the default setting's segments)
+    firstSeconds += bench::secondsSince(t0);
+    for (std::size_t s = 0; s < ns; ++s) {
+      const auto t1 = std::chrono::steady_clock::now();
+      const std::vector<int> seg =
+          settings[s].fill ? fillRegions(e.mesh) : resegmentShape(e.mesh, first, settings[s].options).segments;
+      if (static_cast<int>(s) == reference) otherSeconds += bench::secondsSince(t1);
+      perClass[s].back().add(score(e.mesh, seg, truth));
     }
-  }
+  });
 
   std::printf("partscope-bench-segments: %d shapes in %zu classes of %s\n", shapes, classNames.size(),
               args.data.string().c_str());
