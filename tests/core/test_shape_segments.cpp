@@ -64,6 +64,37 @@ std::string contractBroken(const Mesh& m, const ShapeSegments& r, const ShapeSeg
   return {};
 }
 
+// The contracts of splitSegment(m, before, s, o) = after; returns an empty string or what broke: only segment s's
+// faces change, into s and new ids from before.count on; the largest piece keeps s; every piece is edge-connected and
+// at least the smallest piece of the segment (unless the segment did not split).
+std::string splitBroken(const Mesh& m, const ShapeSegments& before, const ShapeSegments& after, int s,
+                        const SegmentSplitOptions& o) {
+  if (after.segments.size() != before.segments.size()) return "one id per face";
+  std::map<int, double> pieceArea;
+  double area = 0.0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const int was = before.segments[static_cast<std::size_t>(f)], now = after.segments[static_cast<std::size_t>(f)];
+    if (was != s) {
+      if (now != was) return "face " + std::to_string(f) + " of another segment changed";
+      continue;
+    }
+    if (!(now == s || (now >= before.count && now < after.count))) return "a piece id out of range";
+    pieceArea[now] += m.faceAreas()[f];
+    area += m.faceAreas()[f];
+  }
+  if (static_cast<int>(pieceArea.size()) != after.count - before.count + 1) return "ids without faces";
+  for (const auto& [id, a] : pieceArea) {
+    if (pieceArea.size() > 1 && a < o.minPieceArea * area * (1 - 1e-9)) return "a piece under the smallest piece";
+    if (a > pieceArea[s]) return "a piece larger than the one that kept the id";
+    const int first =
+        static_cast<int>(std::find(after.segments.begin(), after.segments.end(), id) - after.segments.begin());
+    const auto size = static_cast<std::size_t>(std::count(after.segments.begin(), after.segments.end(), id));
+    if (connectedComponentFaces(m, first, after.segments, true).size() != size)
+      return "piece " + std::to_string(id) + " is not edge-connected";
+  }
+  return {};
+}
+
 // Calls fn(path, mesh, truth) for every bundled example shape (glasses and octopus) with its ground truth; returns how
 // many there were.
 template <class F>
@@ -133,7 +164,7 @@ class TestShapeSegments : public QObject {
   void cgalMeshesWithDefects() {
     PARTSCOPE_REQUIRE_CGAL_MESHES();
     // Holes, several pieces, degenerate and duplicate faces: the contracts hold or the mesh is refused by name.
-    int segmented = 0, refused = 0;
+    int segmented = 0, refused = 0, splits = 0;
     const int seen = test::forEachReadableMesh(test::cgalMeshes(), 20000, [&](const std::string& name, const Mesh& m) {
       ShapeSegmentOptions o;
       o.descriptors.sdf.raysPerFace = 8;  // the contracts do not need the default 30 rays
@@ -148,11 +179,20 @@ class TestShapeSegments : public QObject {
       }
       const std::string broken = contractBroken(m, r, o);
       if (!broken.empty()) QFAIL((name + ": " + broken).c_str());
+      // The largest segment split: the split's contracts hold on these meshes too.
+      std::vector<double> area(static_cast<std::size_t>(r.count), 0.0);
+      for (int f = 0; f < m.numFaces(); ++f) area[static_cast<std::size_t>(r.segments[f])] += m.faceAreas()[f];
+      const int largest = static_cast<int>(std::max_element(area.begin(), area.end()) - area.begin());
+      const ShapeSegments split = splitSegment(m, r, largest);
+      const std::string splitProblem = splitBroken(m, r, split, largest, {});
+      if (!splitProblem.empty()) QFAIL((name + ": split: " + splitProblem).c_str());
+      splits += split.count > r.count;
       ++segmented;
     });
     QVERIFY(seen >= 100);
     QVERIFY2(segmented >= seen - 5, (std::to_string(segmented) + " of " + std::to_string(seen)).c_str());
-    qInfo("%d CGAL meshes segmented, %d refused", segmented, refused);
+    qInfo("%d CGAL meshes segmented, %d refused; the largest segment split in %d", segmented, refused, splits);
+    QVERIFY(splits >= segmented / 2);
   }
 
   void everyMeshOfAFolder() {
@@ -238,25 +278,7 @@ class TestShapeSegments : public QObject {
         const SegmentSplitOptions o;
         const ShapeSegments next = splitSegment(m, r, s, o);
         QCOMPARE(splitSegment(m, r, s, o).segments, next.segments);
-        std::map<int, double> pieceArea;
-        for (int f = 0; f < m.numFaces(); ++f) {
-          const int was = r.segments[static_cast<std::size_t>(f)], now = next.segments[static_cast<std::size_t>(f)];
-          if (was != s) {
-            QCOMPARE(now, was);
-            continue;
-          }
-          QVERIFY(now == s || (now >= r.count && now < next.count));
-          pieceArea[now] += m.faceAreas()[f];
-        }
-        QCOMPARE(static_cast<int>(pieceArea.size()), next.count - r.count + 1);
-        for (const auto& [id, a] : pieceArea) {
-          QVERIFY(a >= o.minPieceArea * area * (1 - 1e-9));
-          QVERIFY(a <= pieceArea[s]);
-          const int first =
-              static_cast<int>(std::find(next.segments.begin(), next.segments.end(), id) - next.segments.begin());
-          const auto size = static_cast<std::size_t>(std::count(next.segments.begin(), next.segments.end(), id));
-          QCOMPARE(connectedComponentFaces(m, first, next.segments, true).size(), size);
-        }
+        QVERIFY2(splitBroken(m, r, next, s, o).empty(), splitBroken(m, r, next, s, o).c_str());
         if (next.count > r.count) ++splits;
         r = next;
       }
