@@ -487,7 +487,8 @@ class MainWindow : public QMainWindow {
   // kept descriptors) and gives the tool the new segments; the status bar says into how many pieces.
   void startSegmentSplit(int segment);
   std::shared_ptr<const Mesh> m_segmentsMesh;  // the mesh m_segments belongs to
-  ShapeSegments m_segments;  // its last run: the descriptors and count (resegmentShape); the segments go to the tool
+  ShapeSegments m_segments;  // its last run, for its descriptors (resegmentShape, splitSegment); the segments and their
+                             // count are the tool's
   void showFaceAreas();
   void showDihedral();
   widgets::MeshView::ColourMode baseColourMode() const;  // label colours or shading (T)

@@ -85,7 +85,7 @@ void MainWindow::startSegments() {
         m_tools->setSegments(std::exchange(m_segments.segments, {}));  // the tool holds them; the descriptors stay here
         m_statusText->setText(tr("Segments: %1 segments; a click labels a whole segment, a drag every segment it "
                                  "passes, Shift+click splits one")
-                                  .arg(m_segments.count));
+                                  .arg(m_tools->segmentCount()));
       });
 }
 
@@ -110,12 +110,11 @@ void MainWindow::startSegmentSplit(int segment) {
         if (m_doc->mesh() != mesh || m_tools->segmentOfFace() != current->segments) return;
         ShapeSegments split = std::any_cast<ShapeSegments>(std::move(result));
         const int pieces = split.count - current->count + 1;
-        m_segments.count = split.count;
         m_tools->setSegments(std::move(split.segments));
         m_statusText->setText(pieces > 1 ? tr("Segments: segment %1 split into %2 pieces (%3 segments)")
                                                .arg(segment + 1)
                                                .arg(pieces)
-                                               .arg(m_segments.count)
+                                               .arg(m_tools->segmentCount())
                                          : tr("Segments: segment %1 does not split further").arg(segment + 1));
       });
 }
