@@ -166,6 +166,14 @@ HalfScore half(const std::vector<ClassScore>& perClass, const std::vector<std::s
   return h;
 }
 
+// A table row's figures for the two halves: clicks, ceiling %, clicks to 90% (reached %).
+std::string halfColumns(const HalfScore& dev, const HalfScore& held) {
+  char row[160];
+  std::snprintf(row, sizeof row, "%8.1f %8.2f %8.1f (%5.1f)               | %8.1f %8.2f %8.1f (%5.1f)", dev.clicks,
+                dev.ceiling, dev.clicksTo90, dev.reached, held.clicks, held.ceiling, held.clicksTo90, held.reached);
+  return row;
+}
+
 // The share of a segment's labelled area its majority truth label covers, per segment (1 for a segment without
 // labelled faces).
 std::vector<double> majorityShares(const Mesh& m, const std::vector<int>& segments, const std::vector<int>& truth) {
@@ -261,10 +269,8 @@ int splitPart(const bench::DatasetBenchArgs& args) {
   for (std::size_t r = 0; r < nr; ++r) {
     dev[r] = half(perClass[r], classNames, true);
     held[r] = half(perClass[r], classNames, false);
-    std::printf("%-34s | %4.2f/shape | %8.1f %8.2f %8.1f (%5.1f)               | %8.1f %8.2f %8.1f (%5.1f)\n",
-                rows[r].name.c_str(), splitsPerRow[r] / std::max(1, shapes), dev[r].clicks, dev[r].ceiling,
-                dev[r].clicksTo90, dev[r].reached, held[r].clicks, held[r].ceiling, held[r].clicksTo90,
-                held[r].reached);
+    std::printf("%-34s | %4.2f/shape | %s\n", rows[r].name.c_str(), splitsPerRow[r] / std::max(1, shapes),
+                halfColumns(dev[r], held[r]).c_str());
   }
   int chosen = -1;
   for (std::size_t r = 1; r < nr; ++r) {
@@ -381,9 +387,7 @@ int main(int argc, char** argv) {
   for (std::size_t s = 0; s < ns; ++s) {
     dev[s] = half(perClass[s], classNames, true);
     held[s] = half(perClass[s], classNames, false);
-    std::printf("%-26s | %8.1f %8.2f %8.1f (%5.1f)               | %8.1f %8.2f %8.1f (%5.1f)\n",
-                settings[s].name.c_str(), dev[s].clicks, dev[s].ceiling, dev[s].clicksTo90, dev[s].reached,
-                held[s].clicks, held[s].ceiling, held[s].clicksTo90, held[s].reached);
+    std::printf("%-26s | %s\n", settings[s].name.c_str(), halfColumns(dev[s], held[s]).c_str());
   }
   // The pre-registered rule, over the mean-shift settings of the grid (not the fill, not the reference row itself
   // unless it is in the grid).
