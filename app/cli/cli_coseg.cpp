@@ -64,6 +64,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "ensemble",
                         "ensemble-mode",
                         "bagging",
+                        "overcluster",
                         "data-term",
                         "balance-terms",
                         "axis-angle",
@@ -123,6 +124,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   if (o.gaussian.components < 1) throw UsageError("--gaussian-components K must be >= 1 (1 = the thesis)");
   o.richModelDimensions = args.int32Value("rich-model-dims", o.richModelDimensions);
   if (o.richModelDimensions < 0) throw UsageError("--rich-model-dims K must be >= 0 (0 = the thesis)");
+  o.overclusterFactor = args.int32Value("overcluster", o.overclusterFactor);
+  if (o.overclusterFactor < 1) throw UsageError("--overcluster F must be >= 1 (1 = the thesis)");
   o.ensembleRuns = args.int32Value("ensemble", o.ensembleRuns);
   if (o.ensembleRuns < 1) throw UsageError("--ensemble N must be >= 1 (1 = one run)");
   o.ensembleMode = choice<CosegOptions::EnsembleMode>(
@@ -698,7 +701,8 @@ constexpr const char* kMethodUsage =
     "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] "
     "[--data-term gaussian|self-trained] [--gaussian-components K] [--rich-model-dims K] [--data-weight W] "
     "[--smoothness-weight W] "
-    "[--refine-rounds N] [--refine-segments] [--ensemble N [--ensemble-mode vote|medoid]] [--bagging N]";
+    "[--refine-rounds N] [--refine-segments] [--ensemble N [--ensemble-mode vote|medoid]] [--bagging N] [--overcluster "
+    "F]";
 
 PARTSCOPE_CLI_COMMAND("coseg",
                       std::string("coseg DIR --labels L|A-B --out OUTDIR [--guided [--guidance propagate|nearest]] ") +

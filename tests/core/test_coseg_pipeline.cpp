@@ -121,6 +121,59 @@ class TestCosegPipeline : public QObject {
     bad.oppositeSideShare = 1.5;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegPerObjectSegmentation(cube, Eigen::MatrixXd::Zero(12, 3), bad));
   }
+  void mergeClustersAcrossSmoothBordersKeepsTheCreases() {
+    // A 6 x 6 grid of [0, 3] x [0, 1] in three column bands (clusters 0, 1, 2), folded up along x = 1 (a valley:
+    // concave seen from the +z normals) and down along x = 2 (a ridge: convex), both by the same angle. The
+    // valley is a part boundary, the ridge is not: 3 -> 2 merges clusters 1 and 2, although the pair (0, 1) has
+    // the lower ids and the same dihedral angle.
+    Mesh g = partscope::test::gridMesh(6, 6, 3.0, 1.0);
+    Mesh::Vertices V = g.vertices();
+    for (Eigen::Index v = 0; v < V.rows(); ++v) {
+      const double x = V(v, 0);
+      V(v, 2) = x <= 1.0 ? 1.0 - x : (x <= 2.0 ? 0.0 : 2.0 - x);  // up to the left of x = 1, down right of x = 2
+    }
+    const Mesh folded(V, g.faces(), {}, "folded");
+    const std::vector<int> bands = partscope::test::gridColumnLabels(6, [](int i) { return i / 2; });
+    const Eigen::MatrixXd centroids = Eigen::MatrixXd::Zero(3, 2);
+    const Eigen::VectorXd weights = Eigen::VectorXd::Ones(3);
+    QCOMPARE(mergeClustersAcrossSmoothBorders({&folded}, {&bands}, 3, 2, centroids, weights),
+             (std::vector<int>{0, 1, 1}));
+    QCOMPARE(mergeClustersAcrossSmoothBorders({&folded}, {&bands}, 3, 3, centroids, weights),
+             (std::vector<int>{0, 1, 2}));
+    QCOMPARE(mergeClustersAcrossSmoothBorders({&folded}, {&bands}, 3, 1, centroids, weights),
+             (std::vector<int>{0, 0, 0}));
+    // Flat: both borders equally smooth, the lower pair of ids merges first.
+    const Mesh flat = partscope::test::gridMesh(6, 6, 3.0, 1.0);
+    QCOMPARE(mergeClustersAcrossSmoothBorders({&flat}, {&bands}, 3, 2, centroids, weights),
+             (std::vector<int>{0, 0, 1}));
+    // Clusters that never meet (one per shape) merge by their centroids: 0 and 2 are nearest.
+    const std::vector<int> zero(flat.numFaces(), 0), one(flat.numFaces(), 1), two(flat.numFaces(), 2);
+    Eigen::MatrixXd apart(3, 2);
+    apart << 0.0, 0.0, 10.0, 0.0, 1.0, 0.0;
+    QCOMPARE(mergeClustersAcrossSmoothBorders({&flat, &flat, &flat}, {&zero, &one, &two}, 3, 2, apart, weights),
+             (std::vector<int>{0, 1, 0}));
+    // A border under the share of the smaller cluster's border does not count. Flat grid, left half cluster 0,
+    // right half 1, with the corner cell (3, 0) cluster 2: its border is one cell edge with 0 and two with 1, and
+    // 0 and 1 share five edges of the six of 0's border. At share 0.1 every pair may merge and the tie goes to
+    // (0, 1); at share 1 none may (no cluster meets only one other), and the nearest centroids (1, 2) merge.
+    std::vector<int> corner = partscope::test::gridColumnLabels(6, [](int i) { return i < 3 ? 0 : 1; });
+    partscope::test::setGridCell(corner, 6, 3, 0, 2);
+    Eigen::MatrixXd near(3, 2);
+    near << 0.0, 0.0, 5.0, 0.0, 5.5, 0.0;
+    const Mesh square = partscope::test::planeGrid(6);
+    QCOMPARE(mergeClustersAcrossSmoothBorders({&square}, {&corner}, 3, 2, near, weights, 0.1),
+             (std::vector<int>{0, 0, 1}));
+    QCOMPARE(mergeClustersAcrossSmoothBorders({&square}, {&corner}, 3, 2, near, weights, 1.0),
+             (std::vector<int>{0, 1, 1}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, mergeClustersAcrossSmoothBorders({&square}, {&corner}, 3, 0, near, weights));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             mergeClustersAcrossSmoothBorders({&square}, {&corner}, 3, 2, near, weights, 0.0));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, mergeClustersAcrossSmoothBorders({&square}, {&bands}, 3, 2,
+                                                                            Eigen::MatrixXd::Zero(2, 2), weights));
+    const std::vector<int> shortLabels(5, 0);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput,
+                             mergeClustersAcrossSmoothBorders({&square}, {&shortLabels}, 3, 2, near, weights));
+  }
   void segmentContextAveragesTheNeighboursByBoundary() {
     // 4 x 4 grid: band 0 = column 0, band 1 = columns 1-2, column 3 split into rows 0-1 (segment 2)
     // and rows 2-3 (segment 3). Segment 1 borders 0 over 4 unit edges and 2 and 3 over 2 each.
@@ -311,6 +364,7 @@ class TestCosegPipeline : public QObject {
     // Variant 15: the 70 supervised columns beside the thesis's histograms in eq. 4.3 (RSB).
     // Variant 16: subspace clustering of the segment feature vectors (LRR).
     // Variant 17: class models over the face descriptors and 3 principal components of the 70 columns (RG).
+    // Variant 18: twice L clusters merged across borders that are not creases (CM).
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
@@ -323,7 +377,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 18; ++variant) {
+    for (int variant = 0; variant < 19; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -355,6 +409,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 13) v.positionFeatures = true;
       if (variant == 14) v.refineUnit = CosegOptions::RefineUnit::Segments;
       if (variant == 16) v.clustering = CosegOptions::Clustering::Subspace;
+      if (variant == 18) v.overclusterFactor = 2;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -365,7 +420,10 @@ class TestCosegPipeline : public QObject {
       }
       const double acc = setLabelingAccuracy(va, a.numLabels, 2).mean;
       qInfo("variant %d: refined %.1f%%", variant, 100 * acc);
-      QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
+      // CM (18) is the exception: on these five octopuses it merges the bodies with legs (56.4% measured before its
+      // dev look, docs/RESULTS.md "Merging clusters across borders that are not creases"); it is checked for its
+      // determinism and its note only.
+      if (variant != 18) QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
       if (variant == 0 || variant == 2 || variant == 12 || variant == 14 || variant == 17) {
         // Rounds, the data term, the mixtures and the rich models change stages 4-5 only: the initial clustering
         // is untouched.
@@ -525,6 +583,11 @@ class TestCosegPipeline : public QObject {
             QCOMPARE(a.shapes[i].initialLabels[f], vote(&CosegShapeResult::initialLabels));
           }
         QCOMPARE(a.shapes[0].segments, r.shapes[0].segments);  // the reference run's segments
+      } else if (variant == 18) {
+        QVERIFY(std::find(a.notes.begin(), a.notes.end(),
+                          "stage 3: 4 clusters merged to 2 across borders that are not creases") != a.notes.end());
+        QCOMPARE(a.numLabels, 2);
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
       } else if (variant == 6) {
         QVERIFY(
             std::find(a.notes.begin(), a.notes.end(),
@@ -551,6 +614,12 @@ class TestCosegPipeline : public QObject {
         [](CosegOptions& b) { b.ensembleRuns = 0; },
         [](CosegOptions& b) { b.richModelDimensions = -1; },
         [](CosegOptions& b) { b.richModelDimensions = 71; },  // the supervised descriptors have 70 columns
+        [](CosegOptions& b) { b.overclusterFactor = 0; },
+        [](CosegOptions& b) { b.overclusterBorderShare = 0.0; },
+        [](CosegOptions& b) {
+          b.overclusterFactor = 2;
+          b.clustering = CosegOptions::Clustering::Ward;
+        },
         [](CosegOptions& b) {
           b.baggingRounds = 5;
           b.clustering = CosegOptions::Clustering::KMeans;

@@ -69,6 +69,11 @@ void validate(const CosegOptions& o) {
   if (!(o.baggingFraction > 0.0 && o.baggingFraction <= 1.0)) bad("baggingFraction must be in (0, 1]");
   if (o.baggingRounds > 0 && (o.clustering != CosegOptions::Clustering::CentroidLinkage || o.minClusterCoverage > 0.0))
     bad("baggingRounds needs centroid linkage without minClusterCoverage");
+  if (o.overclusterFactor < 1) bad("overclusterFactor must be >= 1");
+  if (!(o.overclusterBorderShare > 0.0 && o.overclusterBorderShare <= 1.0))
+    bad("overclusterBorderShare must be in (0, 1]");
+  if (o.overclusterFactor > 1 && (o.clustering != CosegOptions::Clustering::CentroidLinkage || o.baggingRounds > 0))
+    bad("overclusterFactor needs centroid linkage without bagging");
   if (!(o.oppositeSideShare > 0.0 && o.oppositeSideShare <= 1.0)) bad("oppositeSideShare must be in (0, 1]");
   if (o.selfTrainFolds < 2) bad("selfTrainFolds must be >= 2");
   if (o.selfTrainFacesPerShape < 10) bad("selfTrainFacesPerShape must be >= 10");
@@ -448,6 +453,7 @@ struct CosegRun {
                                const RunControl& c);
   Eigen::MatrixXd dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const;
   std::vector<int> propagate(const Eigen::MatrixXd& Dm) const;
+  std::vector<int> mergeOverclusters(const std::vector<int>& cluster, int K, const Eigen::MatrixXd& coordinates);
   void fitModels(std::vector<int> CosegShapeResult::*labelsOf);
   Eigen::MatrixXd modelLogPosteriors(const Eigen::MatrixXd& X) const;
   void trainSelf(std::vector<int> CosegShapeResult::*labelsOf, const RunControl& c);
@@ -490,6 +496,39 @@ struct CosegRun {
   std::vector<char> haveModel;
   std::vector<Eigen::MatrixXd> selfLogP;
 };
+
+// Candidate CM: the K clusters of the set's segments merged down to L where they meet without a crease.
+std::vector<int> CosegRun::mergeOverclusters(const std::vector<int>& cluster, int K,
+                                             const Eigen::MatrixXd& coordinates) {
+  std::vector<std::vector<int>> faceCluster(S);
+  std::vector<const Mesh*> meshes(S, nullptr);
+  std::vector<const std::vector<int>*> labels(S, nullptr);
+  int g = 0;
+  for (std::size_t i = 0; i < S; ++i) {
+    const CosegShapeResult& sr = res.shapes[i];
+    if (!sr.used) continue;
+    faceCluster[i].resize(sr.segments.size());
+    for (std::size_t f = 0; f < sr.segments.size(); ++f) faceCluster[i][f] = cluster[g + sr.segments[f]];
+    g += sr.numSegments;
+    meshes[i] = &normalized[i];
+    labels[i] = &faceCluster[i];
+  }
+  Eigen::MatrixXd centroids = Eigen::MatrixXd::Zero(K, coordinates.cols());
+  Eigen::VectorXd counts = Eigen::VectorXd::Zero(K);
+  for (int s = 0; s < n; ++s) {
+    centroids.row(cluster[s]) += coordinates.row(s);
+    counts[cluster[s]] += 1.0;
+  }
+  for (int c = 0; c < K; ++c)
+    if (counts[c] > 0.0) centroids.row(c) /= counts[c];
+  const std::vector<int> map =
+      mergeClustersAcrossSmoothBorders(meshes, labels, K, L, centroids, counts.cwiseMax(1.0), o.overclusterBorderShare);
+  std::vector<int> merged(cluster.size());
+  for (std::size_t s = 0; s < cluster.size(); ++s) merged[s] = map[cluster[s]];
+  res.notes.push_back("stage 3: " + std::to_string(K) + " clusters merged to " + std::to_string(L) +
+                      " across borders that are not creases");
+  return merged;
+}
 
 void CosegRun::checkInput() {
   // Input checks: skip what cannot be processed, warn about what the descriptors tolerate.
@@ -952,9 +991,11 @@ void CosegRun::clusteringStage() {
                           " bags of the shapes (average linkage on 1 - co-association)");
     } else {
       const int minShapes = static_cast<int>(std::ceil(o.minClusterCoverage * usedShapes - 1e-9));
-      cluster = agglomerativeCentroidClustering(emb.coordinates, L, std::min(minSize, n / L), res.segmentShape,
+      const int K = o.overclusterFactor > 1 ? std::min(n, o.overclusterFactor * L) : L;
+      cluster = agglomerativeCentroidClustering(emb.coordinates, K, std::min(minSize, n / K), res.segmentShape,
                                                 std::max(1, minShapes))
                     .labels;
+      if (K > L) cluster = mergeOverclusters(cluster, K, emb.coordinates);
     }
     if (!guided && o.synchronizeLabels) {
       const LabelSyncResult sync =

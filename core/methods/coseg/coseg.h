@@ -162,6 +162,14 @@ struct CosegOptions {
   // coverage. 0 = off (default); >= 0.
   int baggingRounds = 0;
   double baggingFraction = 0.8;  // (0, 1]
+  // Merging clusters across borders that are not creases (pre-registered candidate CM, docs/RESULTS.md "Merging
+  // clusters across borders that are not creases"): > 1 = centroid linkage cuts the hierarchy into
+  // K = min(overclusterFactor x L, segments) clusters (minimum size capped at segments / K), then the K clusters are
+  // merged down to L where they meet on the shapes without a concave crease (mergeClustersAcrossSmoothBorders): the
+  // pieces of one large part meet along smooth or convex borders, distinct parts along concave creases (the minima
+  // rule). Centroid linkage only, no bagging. 1 = off (default); >= 1.
+  int overclusterFactor = 1;
+  double overclusterBorderShare = 0.1;  // a pair may merge when it shares this share of the smaller border; (0, 1]
   // Statistical model and refinement.
   // eq. 4.7: one Gaussian per cluster, as in the thesis (components = 1). components = K > 1 = a
   // mixture of K Gaussians per cluster fitted by EM (pre-registered candidate GM3, docs/RESULTS.md
@@ -363,6 +371,19 @@ std::vector<int> mergeOppositeSides(const Mesh& mesh, const std::vector<int>& se
 // (desc.size() == numSegments). Throws InvalidInput.
 std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> segmentContextHistograms(
     const Mesh& mesh, const std::vector<int>& segments, const std::vector<CosegSegmentDescriptor>& desc);
+// The merge of candidate CM (CosegOptions::overclusterFactor). faceClusters[i]: per face of meshes[i], a cluster id
+// in [0, numClusters) (other ids count nowhere); a null mesh or labeling is skipped. Over the shapes, per pair of
+// clusters a != b: B_ab = the length of the edges between a face of a and one of b, C_ab = the sum over them of
+// length x theta / pi where the edge is concave (FaceAdjacency), 0 where it is flat or convex; P_a = sum_b B_ab. A pair
+// may merge when B_ab >= borderShare x min(P_a, P_b); the one with the smallest C_ab / B_ab merges (ties: the lower
+// pair of ids), the sums add up, until target clusters remain. When no pair may merge, the pair with the nearest
+// centroids merges (centroids: rows of `centroids`, numClusters x d, averaged with `weights`, numClusters > 0).
+// Returns per old id its new id in [0, target), numbered by the smallest old id of each. Pre: 1 <= target <=
+// numClusters, sizes agree, borderShare in (0, 1]. Throws InvalidInput. Threading: pure.
+std::vector<int> mergeClustersAcrossSmoothBorders(const std::vector<const Mesh*>& meshes,
+                                                  const std::vector<const std::vector<int>*>& faceClusters,
+                                                  int numClusters, int target, const Eigen::MatrixXd& centroids,
+                                                  const Eigen::VectorXd& weights, double borderShare = 0.1);
 // Merges segments smaller than minAreaFraction of the mesh area (and beyond maxSegments, the
 // smallest) into the neighbour sharing the longest boundary; ids renumbered 0..k-1 by first face.
 std::vector<int> mergeSmallSegments(const Mesh& mesh, const std::vector<int>& segments, double minAreaFraction,

@@ -156,6 +156,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"ensemble_runs", o.ensembleRuns},
                   {"ensemble_mode", o.ensembleMode == CosegOptions::EnsembleMode::Medoid ? "medoid" : "vote"},
                   {"bagging_rounds", o.baggingRounds},
+                  {"overcluster_factor", o.overclusterFactor},
                   {"data_term", o.dataTerm == CosegOptions::DataTerm::SelfTrained ? "self-trained" : "gaussian"},
                   {"self_train_folds", o.selfTrainFolds},
                   {"balance_terms", o.balanceDissimilarityTerms},

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <map>
+#include <numbers>
 #include <numeric>
 #include <set>
 #include <utility>
@@ -45,6 +47,102 @@ std::vector<std::array<Eigen::VectorXd, kCosegFaceDescriptors>> segmentContextHi
         out[s][d] += (len / total) * desc[t].histograms[d];
       }
     }
+  }
+  return out;
+}
+
+std::vector<int> mergeClustersAcrossSmoothBorders(const std::vector<const Mesh*>& meshes,
+                                                  const std::vector<const std::vector<int>*>& faceClusters,
+                                                  int numClusters, int target, const Eigen::MatrixXd& centroids,
+                                                  const Eigen::VectorXd& weights, double borderShare) {
+  const int K = numClusters;
+  if (!(target >= 1 && target <= K))
+    throw InvalidInput("mergeClustersAcrossSmoothBorders: need 1 <= target <= clusters");
+  if (meshes.size() != faceClusters.size() || centroids.rows() != K || weights.size() != K)
+    throw InvalidInput(
+        "mergeClustersAcrossSmoothBorders: one labeling per mesh and one centroid and weight per cluster");
+  if (!(borderShare > 0.0 && borderShare <= 1.0))
+    throw InvalidInput("mergeClustersAcrossSmoothBorders: borderShare must be in (0, 1]");
+  if (!(weights.array() > 0.0).all() || !centroids.allFinite())
+    throw InvalidInput("mergeClustersAcrossSmoothBorders: weights > 0 and finite centroids required");
+  Eigen::MatrixXd B = Eigen::MatrixXd::Zero(K, K), C = Eigen::MatrixXd::Zero(K, K);
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    if (!meshes[i] || !faceClusters[i]) continue;
+    const Mesh& m = *meshes[i];
+    const std::vector<int>& lab = *faceClusters[i];
+    if (static_cast<int>(lab.size()) != m.numFaces())
+      throw InvalidInput("mergeClustersAcrossSmoothBorders: one cluster id per face required");
+    const FaceAdjacency& adj = m.adjacency();
+    for (int u = 0; u < m.numFaces(); ++u)
+      for (int k = adj.offsets[u]; k < adj.offsets[u + 1]; ++k) {
+        const int v = adj.neighbours[k];
+        if (v <= u) continue;
+        const int a = lab[u], b = lab[v];
+        if (a == b || a < 0 || b < 0 || a >= K || b >= K) continue;
+        const double len = adj.edgeLength[k];
+        const double crease = adj.concave[k] ? len * adj.dihedral[k] / std::numbers::pi : 0.0;
+        B(a, b) += len;
+        B(b, a) += len;
+        C(a, b) += crease;
+        C(b, a) += crease;
+      }
+  }
+  Eigen::MatrixXd centre = centroids;
+  Eigen::VectorXd weight = weights;
+  std::vector<int> owner(K);  // old id -> the cluster it is in now (an old id)
+  std::iota(owner.begin(), owner.end(), 0);
+  std::vector<char> alive(K, 1);
+  for (int remaining = K; remaining > target; --remaining) {
+    Eigen::VectorXd perimeter = B.rowwise().sum();
+    int ba = -1, bb = -1;
+    double best = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < K; ++a)
+      for (int b = a + 1; b < K; ++b) {
+        if (!alive[a] || !alive[b] || !(B(a, b) > 0.0)) continue;
+        if (B(a, b) < borderShare * std::min(perimeter[a], perimeter[b])) continue;
+        const double concavity = C(a, b) / B(a, b);
+        if (concavity < best) {
+          best = concavity;
+          ba = a;
+          bb = b;
+        }
+      }
+    if (ba < 0) {  // no pair may merge: the nearest centroids
+      for (int a = 0; a < K; ++a)
+        for (int b = a + 1; b < K; ++b) {
+          if (!alive[a] || !alive[b]) continue;
+          const double d = (centre.row(a) - centre.row(b)).squaredNorm();
+          if (d < best) {
+            best = d;
+            ba = a;
+            bb = b;
+          }
+        }
+    }
+    // bb joins ba (ba < bb keeps the smaller id as the survivor).
+    centre.row(ba) = (weight[ba] * centre.row(ba) + weight[bb] * centre.row(bb)) / (weight[ba] + weight[bb]);
+    weight[ba] += weight[bb];
+    for (int c = 0; c < K; ++c) {
+      if (c == ba || c == bb) continue;
+      B(ba, c) += B(bb, c);
+      B(c, ba) = B(ba, c);
+      C(ba, c) += C(bb, c);
+      C(c, ba) = C(ba, c);
+    }
+    B.row(bb).setZero();
+    B.col(bb).setZero();
+    C.row(bb).setZero();
+    C.col(bb).setZero();
+    B(ba, ba) = C(ba, ba) = 0.0;
+    alive[bb] = 0;
+    for (int& w : owner)
+      if (w == bb) w = ba;
+  }
+  std::vector<int> id(K, -1), out(K);
+  int next = 0;
+  for (int c = 0; c < K; ++c) {  // survivors are the smallest old id of their group, so ids follow it
+    if (id[owner[c]] < 0) id[owner[c]] = next++;
+    out[c] = id[owner[c]];
   }
   return out;
 }
