@@ -1,7 +1,7 @@
 // partscope-bench-segments: labelling whole segments with one click (core/methods/coseg/shape_segments.h: the app's
 // Segments tool, `partscope-cli segments`) on the ground truth of the 240 labelled meshes of ../shared/data/labeledDb.
 //
-// Usage: partscope-bench-segments [--data DIR] [--big MESH]  (and --part split: below)
+// Usage: partscope-bench-segments [--data DIR] [--big MESH]  (and --part split, --part similar: below)
 //   Each shape is segmented alone (no set). Per shape and segmentation:
 //   - clicks: its number of segments (one click each labels the whole shape);
 //   - ceiling: the area-weighted accuracy when every segment gets its majority ground-truth label (the segment oracle
@@ -32,6 +32,17 @@
 //   parts"): the split default is the split setting with the highest dev ceiling among those whose dev clicks are at
 //   most the uniformly finer setting's; ties go to fewer clicks. Also the time of splitting the largest segment of
 //   MESH subdivided twice.
+//
+// partscope-bench-segments --part similar [--data DIR] [--big MESH]: Ctrl+click, a segment and the unlabelled segments
+//   like it (similarSegments). A simulated annotator on the default segments (no splits): while a segment with
+//   labelled truth area lacks its majority truth label, it takes the one whose majority label covers the most area;
+//   unlabelled, it Ctrl+clicks it (it and the unlabelled segments like it take the label), labelled, it clicks it
+//   alone. Clicks to the ceiling (every segment right) and to 90% of the labelled area (shapes whose ceiling reaches
+//   90%). Rows: plain clicks only, the threshold grid {0.05, 0.10, 0.15, 0.20, 0.30, 0.40} of eq. 4.3, and (outside the
+//   rule, added after the first run) every unlabelled segment taken as like, the baseline a threshold must beat. Rule
+//   (pre-registered in docs/RESULTS.md, "Labelling a segment and the segments like it"): the default threshold has the
+//   fewest dev clicks to the ceiling; ties go to the smaller threshold. Also the time of similarSegments on MESH
+//   subdivided twice.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -316,6 +327,165 @@ int splitPart(const bench::DatasetBenchArgs& args) {
   return 0;
 }
 
+// The simulated annotator of --part similar on one shape: clicks to every segment right and to 90% of the labelled
+// area (-1: not reached). similar empty = plain clicks only.
+struct SimilarClicks {
+  int toCeiling = 0, to90 = -1;
+};
+SimilarClicks annotateWithSimilar(const std::vector<std::map<int, double>>& areas,
+                                  const std::vector<std::vector<int>>& similar) {
+  const std::size_t n = areas.size();
+  std::vector<int> majority(n, -1), label(n, -1);
+  std::vector<double> gain(n, 0.0);
+  double total = 0.0;
+  for (std::size_t s = 0; s < n; ++s)
+    for (const auto& [l, a] : areas[s]) {
+      total += a;
+      if (a > gain[s]) {
+        gain[s] = a;
+        majority[s] = l;
+      }
+    }
+  auto rightArea = [&] {
+    double r = 0.0;
+    for (std::size_t s = 0; s < n; ++s)
+      if (label[s] >= 0)
+        if (auto it = areas[s].find(label[s]); it != areas[s].end()) r += it->second;
+    return r;
+  };
+  SimilarClicks c;
+  for (;;) {
+    int next = -1;  // the wrong segment whose majority label covers the most area (ties: the lower id)
+    for (std::size_t s = 0; s < n; ++s)
+      if (majority[s] >= 0 && label[s] != majority[s] && (next < 0 || gain[s] > gain[static_cast<std::size_t>(next)]))
+        next = static_cast<int>(s);
+    if (next < 0) break;
+    const bool wasUnlabelled = label[static_cast<std::size_t>(next)] < 0;
+    label[static_cast<std::size_t>(next)] = majority[static_cast<std::size_t>(next)];
+    if (wasUnlabelled && !similar.empty())
+      for (int t : similar[static_cast<std::size_t>(next)])
+        if (label[static_cast<std::size_t>(t)] < 0)
+          label[static_cast<std::size_t>(t)] = label[static_cast<std::size_t>(next)];
+    ++c.toCeiling;
+    if (c.to90 < 0 && rightArea() >= 0.9 * total) c.to90 = c.toCeiling;
+  }
+  return c;
+}
+
+int similarPart(const bench::DatasetBenchArgs& args) {
+  // The grid, then one row outside the rule: every unlabelled segment is "like" (a Ctrl+click labels all of them), the
+  // baseline that any threshold must beat for the likeness to matter.
+  const std::vector<double> thresholds{0.05, 0.10, 0.15, 0.20, 0.30, 0.40, 1e9};
+  const std::size_t grid = thresholds.size() - 1;
+  const std::size_t nr = thresholds.size() + 1;  // row 0: plain clicks
+  std::vector<std::string> classNames;
+  // Per row and class: summed clicks to the ceiling, summed clicks to 90% over the shapes reaching it, shapes,
+  // reaching shapes; and the shares of similar segments per segment.
+  struct Sum {
+    double ceilingClicks = 0.0, to90 = 0.0;
+    int shapes = 0, reached = 0;
+  };
+  std::vector<std::vector<Sum>> sums(nr);
+  std::vector<double> likePerSegment(nr, 0.0);
+  double segmentsSeen = 0.0, seconds = 0.0;
+  const int shapes = forEachLabelledShape(
+      args,
+      [&](const std::string& name) {
+        classNames.push_back(name);
+        for (auto& r : sums) r.emplace_back();
+      },
+      [&](const ShapeEntry& e, const std::vector<int>& truth) {
+        const ShapeSegments seg = segmentShape(e.mesh);
+        const std::vector<std::map<int, double>> areas = truthAreas(e.mesh, seg.segments, truth);
+        segmentsSeen += seg.count;
+        for (std::size_t r = 0; r < nr; ++r) {
+          std::vector<std::vector<int>> like;
+          if (r > 0) {
+            SimilarSegmentOptions o;
+            o.maxDissimilarity = thresholds[r - 1];
+            const auto t0 = std::chrono::steady_clock::now();
+            like = similarSegments(e.mesh, seg, o);
+            seconds += bench::secondsSince(t0);
+            for (const auto& v : like) likePerSegment[r] += static_cast<double>(v.size());
+          }
+          const SimilarClicks c = annotateWithSimilar(areas, like);
+          Sum& k = sums[r].back();
+          k.ceilingClicks += c.toCeiling;
+          ++k.shapes;
+          if (c.to90 > 0) {
+            k.to90 += c.to90;
+            ++k.reached;
+          }
+        }
+      });
+  std::printf("partscope-bench-segments --part similar: %d shapes in %zu classes of %s (%.1f segments per shape)\n\n",
+              shapes, classNames.size(), args.data.string().c_str(), segmentsSeen / std::max(1, shapes));
+  std::printf("%-28s | %-14s | %-31s | %-31s\n", "clicks", "like/segment", "dev: to ceiling, to 90%",
+              "held-out: to ceiling, to 90%");
+  auto halfMeans = [&](std::size_t r, bool dev) {  // class means averaged
+    double ceil = 0.0, to90 = 0.0;
+    int classes = 0, reaching = 0;
+    for (std::size_t c = 0; c < classNames.size(); ++c) {
+      const Sum& k = sums[r][c];
+      if ((kDevClasses.count(classNames[c]) > 0) != dev || k.shapes == 0) continue;
+      ceil += k.ceilingClicks / k.shapes;
+      ++classes;
+      if (k.reached > 0) {
+        to90 += k.to90 / k.reached;
+        ++reaching;
+      }
+    }
+    return std::pair{classes ? ceil / classes : 0.0, reaching ? to90 / reaching : 0.0};
+  };
+  int chosen = -1;
+  double chosenClicks = 0.0;
+  for (std::size_t r = 0; r < nr; ++r) {
+    char name[64];
+    if (r == 0)
+      std::snprintf(name, sizeof name, "plain clicks only");
+    else if (r > grid)
+      std::snprintf(name, sizeof name, "Ctrl+click, every segment");
+    else
+      std::snprintf(name, sizeof name, "Ctrl+click, eq. 4.3 <= %.2f", thresholds[r - 1]);
+    const auto [devCeil, dev90] = halfMeans(r, true);
+    const auto [heldCeil, held90] = halfMeans(r, false);
+    std::printf("%-28s | %14.2f | %14.1f %14.1f | %14.1f %14.1f\n", name,
+                likePerSegment[r] / std::max(1.0, segmentsSeen), devCeil, dev90, heldCeil, held90);
+    if (r > 0 && r <= grid && (chosen < 0 || devCeil < chosenClicks)) {
+      chosen = static_cast<int>(r);
+      chosenClicks = devCeil;
+    }
+  }
+  std::printf("\nrule: fewest dev clicks to the ceiling -> %.2f (similarSegments: %.4f s per shape over the grid)\n",
+              thresholds[static_cast<std::size_t>(chosen) - 1], seconds / std::max(1, shapes) / (nr - 1));
+  std::printf("\nper class (plain | chosen): clicks to the ceiling, to 90%%\n");
+  for (std::size_t c = 0; c < classNames.size(); ++c) {
+    std::printf("%-10s %-8s", classNames[c].c_str(), kDevClasses.count(classNames[c]) ? "dev" : "held-out");
+    for (std::size_t r : {std::size_t{0}, static_cast<std::size_t>(chosen)}) {
+      const Sum& k = sums[r][c];
+      std::printf(" | %6.1f ", k.shapes ? k.ceilingClicks / k.shapes : 0.0);
+      if (k.reached > 0)
+        std::printf("%6.1f", k.to90 / k.reached);
+      else
+        std::printf("     -");  // no shape of the class reaches 90%
+    }
+    std::printf("\n");
+  }
+  if (fs::exists(args.big)) {
+    const Mesh fine = bench::subdivideMidpoints(bench::subdivideMidpoints(readMesh(args.big)));
+    const ShapeSegments r = segmentShape(fine);
+    SimilarSegmentOptions o;
+    o.maxDissimilarity = thresholds[static_cast<std::size_t>(chosen) - 1];
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<std::vector<int>> like = similarSegments(fine, r, o);
+    std::size_t pairs = 0;
+    for (const auto& v : like) pairs += v.size();
+    std::printf("\nsimilarSegments on %s subdivided 2 x (%d faces, %d segments): %.2f s, %zu similar pairs\n",
+                args.big.filename().string().c_str(), fine.numFaces(), r.count, bench::secondsSince(t0), pairs / 2);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -328,8 +498,9 @@ int main(int argc, char** argv) {
       }))
     return 1;
   if (part == "split") return splitPart(args);
+  if (part == "similar") return similarPart(args);
   if (!part.empty()) {
-    std::fprintf(stderr, "unknown part %s (split, or none for the segmentation grid)\n", part.c_str());
+    std::fprintf(stderr, "unknown part %s (split, similar, or none for the segmentation grid)\n", part.c_str());
     return 1;
   }
 

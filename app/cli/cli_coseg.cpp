@@ -1,6 +1,7 @@
 // partscope-cli coseg / eval coseg: unsupervised co-segmentation of a folder of shapes (thesis
 // chapter 4) and its evaluation against ground-truth labels (eq. 4.12, Table 4.1, Figure 4.8).
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -630,7 +631,8 @@ int runSegmentsFolder(const Args& args, const fs::path& dir, const fs::path& out
 // segments: one shape's candidate segments (methods/coseg/shape_segments.h: the app's Segments tool) as a label file,
 // one label per segment, for labelling whole segments elsewhere or as a starting point; or every mesh of a folder.
 int runSegments(const Args& args) {
-  args.rejectUnknown({"out", "bandwidth", "min-area", "max-segments", "upright", "seed", "split", "json"});
+  args.rejectUnknown(
+      {"out", "bandwidth", "min-area", "max-segments", "upright", "seed", "split", "like-threshold", "json"});
   const fs::path path = args.positional(0, "MESH");
   if (args.positional().size() > 1) throw UsageError("segments takes one MESH or one DIR");
   const auto out = args.value("out");
@@ -642,6 +644,10 @@ int runSegments(const Args& args) {
     return runSegmentsFolder(args, path, *out);
   }
   const ShapeSegmentOptions so = segmentOptionsFrom(args);
+  SimilarSegmentOptions like;
+  like.maxDissimilarity = args.doubleValue("like-threshold", like.maxDissimilarity);
+  if (!(like.maxDissimilarity >= 0.0 && std::isfinite(like.maxDissimilarity)))
+    throw UsageError("--like-threshold F must be >= 0");
   rejectOutputOverInputs("--out", *out, {path.string()});
   const MeshFile file = readMeshFile(path);
   const auto t0 = Clock::now();
@@ -661,6 +667,7 @@ int runSegments(const Args& args) {
                        std::to_string(r.count) + ")");
     r = splitSegment(file.mesh, r, static_cast<int>(n) - 1);
   }
+  const std::vector<std::vector<int>> similar = similarSegments(file.mesh, r, like);
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   std::vector<double> area(static_cast<std::size_t>(r.count), 0.0);
   for (int f = 0; f < file.mesh.numFaces(); ++f)
@@ -670,18 +677,27 @@ int runSegments(const Args& args) {
   if (args.flag("json")) {
     std::vector<double> percent;
     for (double a : area) percent.push_back(total > 0.0 ? 100.0 * a / total : 0.0);
+    nlohmann::json likeJson = nlohmann::json::array();  // 1-based, as the labels "segment N"
+    for (const std::vector<int>& v : similar) {
+      nlohmann::json ids = nlohmann::json::array();
+      for (int t : v) ids.push_back(t + 1);
+      likeJson.push_back(ids);
+    }
     const nlohmann::json j{{"mesh", path.string()},
                            {"out", *out},
                            {"segments", r.count},
                            {"area_percent", percent},
+                           {"like_threshold", like.maxDissimilarity},
+                           {"like", likeJson},
                            {"up", {r.up.x(), r.up.y(), r.up.z()}},
                            {"filled_faces", r.filledFaces},
                            {"seconds", seconds}};
     printJson(j.dump(2));
     return 0;
   }
-  std::printf("%s: %d segments (up %.3f %.3f %.3f) in %.2f s; wrote %s\n", path.string().c_str(), r.count, r.up.x(),
-              r.up.y(), r.up.z(), seconds, out->c_str());
+  const auto withLikes = std::count_if(similar.begin(), similar.end(), [](const auto& v) { return !v.empty(); });
+  std::printf("%s: %d segments (up %.3f %.3f %.3f), %td with segments like them, in %.2f s; wrote %s\n",
+              path.string().c_str(), r.count, r.up.x(), r.up.y(), r.up.z(), withLikes, seconds, out->c_str());
   if (r.filledFaces > 0)
     std::fprintf(stderr,
                  "warning: %d faces had no descriptor value (no SDF hit, unreachable) and took their "
@@ -713,11 +729,12 @@ PARTSCOPE_CLI_COMMAND("coseg",
 PARTSCOPE_CLI_COMMAND(
     "segments",
     "segments MESH --out FILE [--bandwidth F] [--min-area PERCENT] [--max-segments N] [--upright pca|stability|y] "
-    "[--seed N] [--split N ...] [--json] | DIR --out OUTDIR [...]",
+    "[--seed N] [--split N ...] [--like-threshold F] [--json] | DIR --out OUTDIR [...]",
     "Candidate segments of one shape, as the app's Segments tool finds them (the per-object segmentation of the "
     "co-segmentation, stages 1-2, on this shape alone: mean-shift over the diffused face descriptors, segments split "
     "by connectivity, those under PERCENT of the area merged), written as a label file with one label per segment; "
-    "--split N splits segment N into finer pieces, as the tool's Shift+click (repeatable, in order); "
+    "--split N splits segment N into finer pieces, as the tool's Shift+click (repeatable, in order); --json also "
+    "lists per segment the segments like it (eq. 4.3 <= F), those the tool's Ctrl+click labels with it; "
     "for a folder, every mesh to OUTDIR/NAME.json (a mesh that fails is named and skipped)",
     {"json"}, runSegments);
 PARTSCOPE_CLI_COMMAND("eval coseg",

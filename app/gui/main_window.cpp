@@ -942,6 +942,8 @@ QString MainWindow::shortcutsHtml() const {
       {tr("Shift + left drag, middle drag"), tr("pan")},
       {tr("Ctrl + left drag"), tr("spin around the view direction")},
       {tr("Shift + click, Segments tool"), tr("split the segment under the mouse into finer pieces")},
+      {tr("Ctrl + click, Segments tool"),
+       tr("label the segment under the mouse and the unlabelled faces of the segments like it")},
       {tr("Right drag, wheel"), tr("zoom")},
       {tr("Drop a file or folder on the window"), tr("open it")},
       {tr("Double-click in the dataset list"), tr("open that shape")}};

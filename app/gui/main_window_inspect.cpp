@@ -64,6 +64,18 @@ void MainWindow::startShapeDiameter() {
       [this](std::exception_ptr) { revertShapeDiameter(); });  // the message box comes from failed()
 }
 
+namespace {
+// What the segment jobs give the tool: the segments, and per segment the segments like it (Ctrl+click).
+struct SegmentsAndLikes {
+  ShapeSegments segments;
+  std::vector<std::vector<int>> similar;
+};
+SegmentsAndLikes withLikes(const Mesh& mesh, ShapeSegments segments, const RunControl& c) {
+  std::vector<std::vector<int>> similar = similarSegments(mesh, segments, {}, c);
+  return {std::move(segments), std::move(similar)};
+}
+}  // namespace
+
 void MainWindow::startSegments() {
   if (!m_doc->hasMesh()) return;
   std::shared_ptr<const Mesh> mesh = m_doc->mesh();
@@ -74,17 +86,20 @@ void MainWindow::startSegments() {
   m_jobs->start(
       QStringLiteral("segments"),
       [mesh, options, previous](const RunControl& c) {
-        if (previous.descriptors.rows() == mesh->numFaces())
-          return std::any(resegmentShape(*mesh, previous, options));  // only the steps after the descriptors
-        return std::any(segmentShape(*mesh, options, c));
+        if (previous.descriptors.rows() == mesh->numFaces())  // only the steps after the descriptors
+          return std::any(withLikes(*mesh, resegmentShape(*mesh, previous, options), c));
+        return std::any(withLikes(*mesh, segmentShape(*mesh, options, c.sub(0.0, 0.95)), c.sub(0.95, 1.0)));
       },
       [this, mesh](std::any result) {
         if (m_doc->mesh() != mesh) return;  // another mesh was opened meanwhile
-        m_segments = std::any_cast<ShapeSegments>(std::move(result));
+        SegmentsAndLikes r = std::any_cast<SegmentsAndLikes>(std::move(result));
+        m_segments = std::move(r.segments);
         m_segmentsMesh = mesh;
-        m_tools->setSegments(std::exchange(m_segments.segments, {}));  // the tool holds them; the descriptors stay here
+        // The tool holds the segments; the descriptors stay here.
+        m_tools->setSegments(std::exchange(m_segments.segments, {}), std::move(r.similar));
         m_statusText->setText(tr("Segments: %1 segments; a click labels a whole segment, a drag every segment it "
-                                 "passes, Shift+click splits one")
+                                 "passes, Ctrl+click a segment and the unlabelled ones like it, Shift+click splits "
+                                 "one")
                                   .arg(m_tools->segmentCount()));
       });
 }
@@ -104,13 +119,15 @@ void MainWindow::startSegmentSplit(int segment) {
   m_statusText->setText(tr("Segments: splitting segment %1...").arg(segment + 1));
   m_jobs->start(
       QStringLiteral("split segment"),
-      [mesh, current, segment](const RunControl& c) { return std::any(splitSegment(*mesh, *current, segment, {}, c)); },
+      [mesh, current, segment](const RunControl& c) {
+        return std::any(withLikes(*mesh, splitSegment(*mesh, *current, segment, {}, c.sub(0.0, 0.9)), c.sub(0.9, 1.0)));
+      },
       [this, mesh, current, segment](std::any result) {
         // Another mesh, or other segments (another smallest segment) meanwhile: the split is of segments gone.
         if (m_doc->mesh() != mesh || m_tools->segmentOfFace() != current->segments) return;
-        ShapeSegments split = std::any_cast<ShapeSegments>(std::move(result));
-        const int pieces = split.count - current->count + 1;
-        m_tools->setSegments(std::move(split.segments));
+        SegmentsAndLikes split = std::any_cast<SegmentsAndLikes>(std::move(result));
+        const int pieces = split.segments.count - current->count + 1;
+        m_tools->setSegments(std::move(split.segments.segments), std::move(split.similar));
         m_statusText->setText(pieces > 1 ? tr("Segments: segment %1 split into %2 pieces (%3 segments)")
                                                .arg(segment + 1)
                                                .arg(pieces)

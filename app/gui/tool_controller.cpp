@@ -168,8 +168,9 @@ int ToolController::regionSelect(const ScreenRegion& region, int label) {
   return paint(faces, label, region.kind == ScreenRegion::Kind::Polygon ? tr("Lasso") : tr("Rectangle"));
 }
 
-void ToolController::setSegments(std::vector<int> segmentOfFace) {
+void ToolController::setSegments(std::vector<int> segmentOfFace, std::vector<std::vector<int>> similar) {
   m_segmentFaces.clear();
+  m_similarSegments.clear();
   m_lastSegment = -1;
   m_segmentOfFace.clear();
   const int nf = m_doc->hasMesh() ? m_doc->mesh()->numFaces() : 0;
@@ -184,6 +185,7 @@ void ToolController::setSegments(std::vector<int> segmentOfFace) {
     m_segmentFaces[static_cast<std::size_t>(s)].push_back(f);
   }
   m_segmentOfFace = std::move(segmentOfFace);
+  if (similar.size() == m_segmentFaces.size()) m_similarSegments = std::move(similar);
   if (m_tool == Tool::Segment) m_view->setSegmentBorders(m_segmentOfFace);
 }
 
@@ -198,6 +200,33 @@ int ToolController::segmentAt(const QPointF& widgetPos, int label) {
   if (s < 0 || (m_dragging && s == m_lastSegment)) return 0;
   m_lastSegment = s;
   return paint(m_segmentFaces[static_cast<std::size_t>(s)], label, tr("Segment"));
+}
+
+int ToolController::similarSegmentsAt(const QPointF& widgetPos, int label) {
+  if (!hasSegments()) {
+    emit message(tr("Segments: the segments of this mesh are not computed yet"));
+    return 0;
+  }
+  const int face = m_view->pickFace(widgetPos);
+  if (face < 0 || label >= m_doc->labeling().numLabels()) return 0;
+  const int s = m_segmentOfFace[static_cast<std::size_t>(face)];
+  if (s < 0) return 0;
+  std::vector<int> faces = m_segmentFaces[static_cast<std::size_t>(s)];
+  int like = 0;
+  if (!m_similarSegments.empty()) {
+    const std::vector<int>& labels = m_doc->faceLabels();
+    for (int t : m_similarSegments[static_cast<std::size_t>(s)]) {
+      const std::size_t before = faces.size();
+      for (int f : m_segmentFaces[static_cast<std::size_t>(t)])
+        if (labels[static_cast<std::size_t>(f)] == kUnlabelled) faces.push_back(f);
+      like += faces.size() > before ? 1 : 0;
+    }
+  }
+  const int changed = paint(faces, label, tr("Segment and the segments like it"));
+  emit message(m_similarSegments.empty()
+                   ? tr("Segments: the segments like this one are not known yet; segment %1 alone").arg(s + 1)
+                   : tr("Segments: segment %1 and %2 unlabelled segments like it").arg(s + 1).arg(like));
+  return changed;
 }
 
 int ToolController::splitSegmentAt(const QPointF& widgetPos) {
@@ -372,6 +401,11 @@ bool ToolController::eventFilter(QObject* watched, QEvent* e) {
           }
           mirrorLabelFor(m_label);  // as the brush: a label the other side needs is added before the stroke
           m_doc->beginStroke();
+          if (me->modifiers() & Qt::ControlModifier) {  // Ctrl+click: the segment and the unlabelled ones like it
+            similarSegmentsAt(p, m_label);
+            m_dragging = false;
+            break;
+          }
           m_lastSegment = -1;
           segmentAt(p, m_label);
           break;

@@ -80,9 +80,11 @@ class ToolController : public QObject {
   // Segments tool: per face of the open mesh its candidate segment (core segmentShape, computed by the window when
   // the tool is chosen: segmentsWanted), or empty. A click gives the whole segment under the mouse the current label;
   // a drag, every segment it passes, as one undo step (locked and hidden labels kept, as by every tool); Shift+click
-  // splits a segment (splitSegmentAt). Their borders are drawn while the tool is on. Segments of another size are
-  // refused (cleared); a new mesh clears them.
-  void setSegments(std::vector<int> segmentOfFace);
+  // splits a segment (splitSegmentAt); Ctrl+click labels a segment and the segments like it (similarSegmentsAt).
+  // Their borders are drawn while the tool is on. Segments of another size are refused (cleared); a new mesh clears
+  // them. similar: per segment, the segments like it (core similarSegments), or empty (Ctrl+click then labels the
+  // segment alone); a list of another length is dropped.
+  void setSegments(std::vector<int> segmentOfFace, std::vector<std::vector<int>> similar = {});
   bool hasSegments() const { return !m_segmentOfFace.empty(); }
   int segmentCount() const { return static_cast<int>(m_segmentFaces.size()); }
   const std::vector<int>& segmentOfFace() const { return m_segmentOfFace; }
@@ -92,6 +94,11 @@ class ToolController : public QObject {
   // (segmentSplitWanted; the window computes them and gives the tool the new segments). Labels nothing. Returns the
   // segment, or -1 (no segments, the background).
   int splitSegmentAt(const QPointF& widgetPos);
+  // Ctrl+click with the Segments tool: the segment under the mouse takes the label, and so do the unlabelled faces of
+  // the segments like it (faces with a label keep it), as one undo step. Returns the faces changed.
+  int similarSegmentsAt(const QPointF& widgetPos, int label);
+  bool hasSimilarSegments() const { return !m_similarSegments.empty(); }
+  const std::vector<std::vector<int>>& similarSegmentLists() const { return m_similarSegments; }
 
  signals:
   void toolChanged(Tool tool);
@@ -147,6 +154,7 @@ class ToolController : public QObject {
   // Segments tool: per face its segment, per segment its faces (ascending), the segment a drag labelled last.
   std::vector<int> m_segmentOfFace;
   std::vector<std::vector<int>> m_segmentFaces;
+  std::vector<std::vector<int>> m_similarSegments;  // per segment, the segments like it (empty: not known)
   int m_lastSegment = -1;
 };
 

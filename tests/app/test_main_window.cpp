@@ -1573,8 +1573,8 @@ class TestMainWindow : public QObject {
 
   // The Segments tool (A): choosing it computes the open mesh's segments in the background (those of core
   // segmentShape) and draws their borders; another smallest segment in the tool options finds them again (from the
-  // kept descriptors: the same as core from scratch); a segment split (Shift+click) is core's split. Clicking and
-  // dragging: test_tools.
+  // kept descriptors: the same as core from scratch); a segment split (Shift+click) is core's split; the segments like
+  // each segment (Ctrl+click) are core's, for the segments the tool has. Clicking and dragging: test_tools.
   void segmentsToolFromTheToolBar() {
     const std::filesystem::path path = test::examples() / "glasses" / "46.off";
     if (!std::filesystem::exists(path)) QSKIP("examples/glasses not found");
@@ -1589,6 +1589,7 @@ class TestMainWindow : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(w.tools()->hasSegments(), 30000);
     const Mesh& mesh = *w.document()->mesh();
     QCOMPARE(w.tools()->segmentOfFace(), segmentShape(mesh).segments);
+    QCOMPARE(w.tools()->similarSegmentLists(), similarSegments(mesh, segmentShape(mesh)));  // for Ctrl+click
     const auto status = [&] { return w.findChild<QLabel*>("statusText")->text(); };
     QVERIFY2(status().contains(QString("%1 segments").arg(w.tools()->segmentCount())), qPrintable(status()));
     QVERIFY(w.view()->segmentBorderEdgeCount() > 0);
@@ -1616,6 +1617,7 @@ class TestMainWindow : public QObject {
     QVERIFY2(status().contains("still computing"), qPrintable(status()));
     QTRY_COMPARE_WITH_TIMEOUT(w.tools()->segmentCount(), expected.count, 30000);
     QCOMPARE(w.tools()->segmentOfFace(), expected.segments);
+    QCOMPARE(w.tools()->similarSegmentLists(), similarSegments(mesh, expected));  // the split's, not the old ones
     QVERIFY2(status().contains("split into"), qPrintable(status()));
     // The next shape with the tool on: its segments come by themselves.
     const std::filesystem::path next = test::examples() / "glasses" / "47.off";

@@ -459,6 +459,41 @@ class TestTools : public QObject {
     QCOMPARE(doc->undoStack()->count(), undoSteps);
     QTest::mouseClick(view.get(), Qt::LeftButton, Qt::ShiftModifier, at(-20.0, -20.0));
     QCOMPARE(split.count(), 1);
+    // Ctrl+click: the segment and the unlabelled faces of the segments like it, as one undo step. Quarters 1 and 3
+    // are like 0; quarter 3 half labelled with b keeps that half. A like-list of another length is dropped (the
+    // segment alone then).
+    {
+      std::vector<int> upperRight;
+      for (int f = 0; f < grid.numFaces(); ++f)
+        if (quarters[static_cast<std::size_t>(f)] == 3 && grid.faceCentroids()(f, 0) > 6.0) upperRight.push_back(f);
+      doc->undoStack()->undo();  // the lower-left quarter of label a goes
+      QCOMPARE(labelled(0), 0);
+      doc->paintFaces(upperRight, 1);
+      tools->setSegments(quarters, {{1}});
+      QVERIFY(!tools->hasSimilarSegments());
+      tools->setCurrentLabel(0);
+      QTest::mouseClick(view.get(), Qt::LeftButton, Qt::ControlModifier, at(1.5, 1.5));
+      QCOMPARE(labelled(0), 32);  // quarter 0 alone
+      doc->undoStack()->undo();
+      tools->setSegments(quarters, {{1, 3}, {0}, {}, {0}});
+      QVERIFY(tools->hasSimilarSegments());
+      const int steps = doc->undoStack()->index();
+      QTest::mouseClick(view.get(), Qt::LeftButton, Qt::ControlModifier, at(1.5, 1.5));
+      QCOMPARE(labelled(0), 32 + 32 + 16);  // quarters 0 and 1, and the unlabelled half of 3
+      QCOMPARE(labelled(1), 16);            // b keeps its half
+      for (int f = 0; f < grid.numFaces(); ++f)
+        if (doc->faceLabels()[f] == 0) QVERIFY(quarters[static_cast<std::size_t>(f)] != 2);
+      QCOMPARE(doc->undoStack()->index(), steps + 1);
+      doc->undoStack()->undo();
+      QCOMPARE(labelled(0), 0);
+      QCOMPARE(labelled(1), 16);
+      // Ctrl+click on a segment like nothing labels it alone.
+      QTest::mouseClick(view.get(), Qt::LeftButton, Qt::ControlModifier, at(1.5, 6.5));
+      QCOMPARE(labelled(0), 32);
+      doc->undoStack()->undo();
+      doc->undoStack()->undo();  // b's half
+      QCOMPARE(labelled(1), 0);
+    }
     // The borders are drawn while the tool is on; the segments stay for its next use; a new mesh drops them.
     tools->setTool(Tool::Brush);
     QCOMPARE(view->segmentBorderEdgeCount(), 0);

@@ -472,6 +472,25 @@ class TestCliCoseg : public QObject {
     const Labeling written = readLabels(out.toStdString(), m);
     QCOMPARE(written.faceLabels, expected.segments);
     QCOMPARE(QString::fromStdString(written.names.front()), QString("segment 1"));
+    // The segments like each one: core's similarSegments at the default threshold, 1-based; a larger threshold
+    // finds at least as many.
+    const std::vector<std::vector<int>> like = similarSegments(m, expected);
+    QCOMPARE(j["like"].toArray().size(), static_cast<qsizetype>(expected.count));
+    QCOMPARE(j["like_threshold"].toDouble(), SimilarSegmentOptions{}.maxDissimilarity);
+    std::size_t pairs = 0;
+    for (int s = 0; s < expected.count; ++s) {
+      const QJsonArray ids = j["like"].toArray()[s].toArray();
+      QCOMPARE(ids.size(), static_cast<qsizetype>(like[static_cast<std::size_t>(s)].size()));
+      for (qsizetype k = 0; k < ids.size(); ++k)
+        QCOMPARE(ids[k].toInt(), like[static_cast<std::size_t>(s)][static_cast<std::size_t>(k)] + 1);
+      pairs += like[static_cast<std::size_t>(s)].size();
+    }
+    r = runCli({"segments", mesh, "--out", out, "--like-threshold", "10", "--json"});
+    QVERIFY2(r.code == 0, r.err.constData());
+    std::size_t widerPairs = 0;
+    for (const auto v : QJsonDocument::fromJson(r.out).object()["like"].toArray()) widerPairs += v.toArray().size();
+    QCOMPARE(widerPairs, static_cast<std::size_t>(expected.count * (expected.count - 1)));  // eq. 4.3 is under 10
+    QVERIFY(widerPairs >= pairs);
     // A coarser setting: fewer segments, each at least 10%.
     r = runCli({"segments", mesh, "--out", out, "--min-area", "10", "--bandwidth", "0.12", "--json"});
     QVERIFY2(r.code == 0, r.err.constData());
@@ -492,6 +511,9 @@ class TestCliCoseg : public QObject {
     r = runCli({"segments", glasses(), "--out", m_dir.filePath("split_folder"), "--split", "1"});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("--split"), r.err.constData());
+    r = runCli({"segments", mesh, "--out", none, "--like-threshold", "-1"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--like-threshold"), r.err.constData());
     r = runCli({"segments", mesh, "--out", none, "--bandwidth", "0"});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("--bandwidth"), r.err.constData());

@@ -291,6 +291,69 @@ class TestShapeSegments : public QObject {
     QVERIFY(after > before + 0.01 * 8);
   }
 
+  void segmentsLikeEachOther() {
+    // Analytic: a 16 x 16 grid in four column bands of equal shape and area, bands 0 and 2 with every descriptor 0.2,
+    // bands 1 and 3 with 0.8. Equal descriptors give eq. 4.3 = 0; the two kinds differ by an EMD of 9/16 (bins 3 and
+    // 12 of 16) in each descriptor, eq. 4.3 = sqrt(3) x 9/16 = 0.974.
+    const int n = 16;
+    const Mesh grid = test::planeGrid(n);
+    ShapeSegments bands;
+    bands.segments = test::gridColumnLabels(n, [](int i) { return i / 4; });
+    bands.count = 4;
+    bands.descriptors.resize(grid.numFaces(), 3);
+    for (int f = 0; f < grid.numFaces(); ++f)
+      bands.descriptors.row(f).setConstant(bands.segments[static_cast<std::size_t>(f)] % 2 == 0 ? 0.2 : 0.8);
+    SimilarSegmentOptions o;
+    o.maxDissimilarity = 0.0;
+    QCOMPARE(similarSegments(grid, bands, o), (std::vector<std::vector<int>>{{2}, {3}, {0}, {1}}));
+    o.maxDissimilarity = 0.97;
+    QCOMPARE(similarSegments(grid, bands, o), (std::vector<std::vector<int>>{{2}, {3}, {0}, {1}}));
+    o.maxDissimilarity = 0.98;
+    QCOMPARE(similarSegments(grid, bands, o),
+             (std::vector<std::vector<int>>{{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}}));
+    // A band of half the width is not like the others of its kind at 0.1: its share of the area differs by 1/8 and
+    // its linear/planar/spherical triple too.
+    ShapeSegments uneven = bands;
+    uneven.segments = test::gridColumnLabels(n, [](int i) { return i < 2 ? 0 : i < 6 ? 1 : i < 10 ? 2 : 3; });
+    for (int f = 0; f < grid.numFaces(); ++f)
+      uneven.descriptors.row(f).setConstant(uneven.segments[static_cast<std::size_t>(f)] % 2 == 0 ? 0.2 : 0.8);
+    o.maxDissimilarity = 0.1;
+    QCOMPARE(similarSegments(grid, uneven, o)[0], std::vector<int>{});
+    // The bundled shapes: symmetric lists without the segment itself, deterministic; some segments have likes.
+    int withLikes = 0, segments = 0;
+    forEachExample([&](const std::filesystem::path&, const Mesh& m, const Labeling&) {
+      const ShapeSegments r = segmentShape(m);
+      const std::vector<std::vector<int>> like = similarSegments(m, r);
+      QCOMPARE(static_cast<int>(like.size()), r.count);
+      QCOMPARE(similarSegments(m, r), like);
+      for (int a = 0; a < r.count; ++a) {
+        const std::vector<int>& v = like[static_cast<std::size_t>(a)];
+        QVERIFY(std::is_sorted(v.begin(), v.end()));
+        QVERIFY(std::find(v.begin(), v.end(), a) == v.end());
+        for (int b : v) {
+          const std::vector<int>& back = like[static_cast<std::size_t>(b)];
+          QVERIFY(std::find(back.begin(), back.end(), a) != back.end());
+        }
+        withLikes += v.empty() ? 0 : 1;
+        ++segments;
+      }
+    });
+    qInfo("%d of %d segments of the 8 example shapes have segments like them", withLikes, segments);
+    QVERIFY(withLikes > 0);
+    // Bad input.
+    o.maxDissimilarity = -1.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, similarSegments(grid, bands, o));
+    o.maxDissimilarity = 0.1;
+    o.bins = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, similarSegments(grid, bands, o));
+    ShapeSegments wrong = bands;
+    wrong.descriptors = Eigen::MatrixXd::Zero(3, 3);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, similarSegments(grid, wrong, {}));
+    wrong = bands;
+    wrong.count = 2;  // ids 2 and 3 out of range
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, similarSegments(grid, wrong, {}));
+  }
+
   void badInputAndCancelling() {
     const Mesh cube = test::unitCube();
     auto refuses = [&](const Mesh& m, const ShapeSegmentOptions& o) {

@@ -126,6 +126,46 @@ ShapeSegments splitSegment(const Mesh& mesh, const ShapeSegments& current, int s
   return out;
 }
 
+std::vector<std::vector<int>> similarSegments(const Mesh& mesh, const ShapeSegments& segments,
+                                              const SimilarSegmentOptions& options, const RunControl& control) {
+  if (!(options.maxDissimilarity >= 0.0 && std::isfinite(options.maxDissimilarity)))
+    throw InvalidInput("similar segments: the threshold must be >= 0 and finite");
+  if (options.bins < 1) throw InvalidInput("similar segments: at least one histogram bin is needed");
+  const int nf = mesh.numFaces();
+  if (static_cast<int>(segments.segments.size()) != nf || segments.descriptors.rows() != nf ||
+      segments.descriptors.cols() != kCosegFaceDescriptors)
+    throw InvalidInput("similar segments: the segments or their descriptors do not fit the mesh");
+  std::vector<std::vector<int>> faces(static_cast<std::size_t>(std::max(0, segments.count)));
+  for (int f = 0; f < nf; ++f) {
+    const int s = segments.segments[static_cast<std::size_t>(f)];
+    if (s < 0 || s >= segments.count)
+      throw InvalidInput("similar segments: face " + std::to_string(f) + " has no segment of the " +
+                         std::to_string(segments.count));
+    faces[static_cast<std::size_t>(s)].push_back(f);
+  }
+  const int n = segments.count;
+  std::vector<CosegSegmentDescriptor> desc(static_cast<std::size_t>(n));
+  std::vector<char> present(static_cast<std::size_t>(n), 0);
+  for (int s = 0; s < n; ++s) {
+    control.checkpoint(s, n, "similar segments");
+    if (faces[static_cast<std::size_t>(s)].empty()) continue;  // an id without faces is like nothing
+    desc[static_cast<std::size_t>(s)] =
+        computeCosegSegmentDescriptor(mesh, segments.descriptors, faces[static_cast<std::size_t>(s)], options.bins);
+    present[static_cast<std::size_t>(s)] = 1;
+  }
+  std::vector<std::vector<int>> similar(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (present[static_cast<std::size_t>(a)] && present[static_cast<std::size_t>(b)] &&
+          cosegSegmentDissimilarity(desc[static_cast<std::size_t>(a)], desc[static_cast<std::size_t>(b)]) <=
+              options.maxDissimilarity) {
+        similar[static_cast<std::size_t>(a)].push_back(b);
+        similar[static_cast<std::size_t>(b)].push_back(a);
+      }
+  for (auto& v : similar) std::sort(v.begin(), v.end());
+  return similar;
+}
+
 Labeling segmentLabeling(const ShapeSegments& segments) {
   Labeling l;
   for (int k = 0; k < segments.count; ++k) l.labelId("segment " + std::to_string(k + 1));

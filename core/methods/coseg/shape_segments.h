@@ -76,6 +76,24 @@ struct SegmentSplitOptions {
 ShapeSegments splitSegment(const Mesh& mesh, const ShapeSegments& current, int segment,
                            const SegmentSplitOptions& options = {}, const RunControl& control = {});
 
+// The segments like each segment, for labelling a repeated part with one click (the Segments tool's Ctrl+click gives
+// a segment the label and the unlabelled faces of the segments like it): per segment, the other segments whose eq. 4.3
+// dissimilarity to it is at most maxDissimilarity, in ascending id order. The segment descriptors are the
+// co-segmentation's (computeCosegSegmentDescriptor from the kept face descriptors: a histogram of each descriptor,
+// the share of the shape's area, the linear/planar/spherical triple). The default threshold 0.40 was chosen by the rule
+// pre-registered in docs/RESULTS.md ("Labelling a segment and the segments like it") on the dev half of labeledDb (the
+// largest of the grid {0.05, ..., 0.40}): a simulated annotator labels every segment with 8.3 clicks per dev shape
+// instead of 14.7; held-out 7.7 instead of 13.9 (8.1 when every unlabelled segment is taken as like).
+struct SimilarSegmentOptions {
+  double maxDissimilarity = 0.40;  // eq. 4.3 threshold; >= 0 and finite
+  int bins = 16;                  // histogram bins per face descriptor (the co-segmentation's 16); >= 1
+};
+// Deterministic. Throws InvalidInput (segments or descriptors that do not fit the mesh, options out of range),
+// Cancelled. Cost: one pass over the faces, then the pairs of segments.
+std::vector<std::vector<int>> similarSegments(const Mesh& mesh, const ShapeSegments& segments,
+                                              const SimilarSegmentOptions& options = {},
+                                              const RunControl& control = {});
+
 // The segments as a labeling: one label per segment, named "segment 1", "segment 2", ... in id order.
 Labeling segmentLabeling(const ShapeSegments& segments);
 
