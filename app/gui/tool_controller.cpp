@@ -189,28 +189,25 @@ void ToolController::setSegments(std::vector<int> segmentOfFace, std::vector<std
   if (m_tool == Tool::Segment) m_view->setSegmentBorders(m_segmentOfFace);
 }
 
-int ToolController::segmentAt(const QPointF& widgetPos, int label) {
+int ToolController::segmentUnder(const QPointF& widgetPos) {
   if (!hasSegments()) {
     emit message(tr("Segments: the segments of this mesh are not computed yet"));
-    return 0;
+    return -1;
   }
   const int face = m_view->pickFace(widgetPos);
-  if (face < 0 || label >= m_doc->labeling().numLabels()) return 0;
-  const int s = m_segmentOfFace[static_cast<std::size_t>(face)];
-  if (s < 0 || (m_dragging && s == m_lastSegment)) return 0;
+  return face < 0 ? -1 : m_segmentOfFace[static_cast<std::size_t>(face)];
+}
+
+int ToolController::segmentAt(const QPointF& widgetPos, int label) {
+  const int s = segmentUnder(widgetPos);
+  if (s < 0 || label >= m_doc->labeling().numLabels() || (m_dragging && s == m_lastSegment)) return 0;
   m_lastSegment = s;
   return paint(m_segmentFaces[static_cast<std::size_t>(s)], label, tr("Segment"));
 }
 
 int ToolController::similarSegmentsAt(const QPointF& widgetPos, int label) {
-  if (!hasSegments()) {
-    emit message(tr("Segments: the segments of this mesh are not computed yet"));
-    return 0;
-  }
-  const int face = m_view->pickFace(widgetPos);
-  if (face < 0 || label >= m_doc->labeling().numLabels()) return 0;
-  const int s = m_segmentOfFace[static_cast<std::size_t>(face)];
-  if (s < 0) return 0;
+  const int s = segmentUnder(widgetPos);
+  if (s < 0 || label >= m_doc->labeling().numLabels()) return 0;
   std::vector<int> faces = m_segmentFaces[static_cast<std::size_t>(s)];
   int like = 0;
   if (!m_similarSegments.empty()) {
@@ -230,13 +227,7 @@ int ToolController::similarSegmentsAt(const QPointF& widgetPos, int label) {
 }
 
 int ToolController::splitSegmentAt(const QPointF& widgetPos) {
-  if (!hasSegments()) {
-    emit message(tr("Segments: the segments of this mesh are not computed yet"));
-    return -1;
-  }
-  const int face = m_view->pickFace(widgetPos);
-  if (face < 0) return -1;
-  const int s = m_segmentOfFace[static_cast<std::size_t>(face)];
+  const int s = segmentUnder(widgetPos);
   if (s >= 0) emit segmentSplitWanted(s);
   return s;
 }

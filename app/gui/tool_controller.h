@@ -120,6 +120,8 @@ class ToolController : public QObject {
   int paintLabel() const { return m_tool == Tool::Eraser ? kUnlabelled : m_label; }
   // m_doc->paintFaces, with a message when faces of locked or hidden labels were left as they were.
   int paint(const std::vector<int>& faces, int label, const QString& text);
+  // The Segments tool's segment under the mouse, or -1 (the background; none computed yet, with a message).
+  int segmentUnder(const QPointF& widgetPos);
   // The label the mirror faces of a `label` edit get (kUnlabelled for the eraser), added when absent; -2 when not
   // mirroring or when that label is hidden.
   int mirrorLabelFor(int label);
