@@ -379,13 +379,9 @@ int similarPart(const bench::DatasetBenchArgs& args) {
   const std::size_t grid = thresholds.size() - 1;
   const std::size_t nr = thresholds.size() + 1;  // row 0: plain clicks
   std::vector<std::string> classNames;
-  // Per row and class: summed clicks to the ceiling, summed clicks to 90% over the shapes reaching it, shapes,
-  // reaching shapes; and the shares of similar segments per segment.
-  struct Sum {
-    double ceilingClicks = 0.0, to90 = 0.0;
-    int shapes = 0, reached = 0;
-  };
-  std::vector<std::vector<Sum>> sums(nr);
+  // Per row and class, as the other parts score (clicks = clicks to the ceiling; the ceiling is not used here); and the
+  // similar segments per segment.
+  std::vector<std::vector<ClassScore>> sums(nr);
   std::vector<double> likePerSegment(nr, 0.0);
   double segmentsSeen = 0.0, seconds = 0.0;
   const int shapes = forEachLabelledShape(
@@ -409,34 +405,13 @@ int similarPart(const bench::DatasetBenchArgs& args) {
             for (const auto& v : like) likePerSegment[r] += static_cast<double>(v.size());
           }
           const SimilarClicks c = annotateWithSimilar(areas, like);
-          Sum& k = sums[r].back();
-          k.ceilingClicks += c.toCeiling;
-          ++k.shapes;
-          if (c.to90 > 0) {
-            k.to90 += c.to90;
-            ++k.reached;
-          }
+          sums[r].back().add({c.toCeiling, 0.0, c.to90});
         }
       });
   std::printf("partscope-bench-segments --part similar: %d shapes in %zu classes of %s (%.1f segments per shape)\n\n",
               shapes, classNames.size(), args.data.string().c_str(), segmentsSeen / std::max(1, shapes));
   std::printf("%-28s | %-14s | %-31s | %-31s\n", "clicks", "like/segment", "dev: to ceiling, to 90%",
               "held-out: to ceiling, to 90%");
-  auto halfMeans = [&](std::size_t r, bool dev) {  // class means averaged
-    double ceil = 0.0, to90 = 0.0;
-    int classes = 0, reaching = 0;
-    for (std::size_t c = 0; c < classNames.size(); ++c) {
-      const Sum& k = sums[r][c];
-      if ((kDevClasses.count(classNames[c]) > 0) != dev || k.shapes == 0) continue;
-      ceil += k.ceilingClicks / k.shapes;
-      ++classes;
-      if (k.reached > 0) {
-        to90 += k.to90 / k.reached;
-        ++reaching;
-      }
-    }
-    return std::pair{classes ? ceil / classes : 0.0, reaching ? to90 / reaching : 0.0};
-  };
   int chosen = -1;
   double chosenClicks = 0.0;
   for (std::size_t r = 0; r < nr; ++r) {
@@ -447,13 +422,13 @@ int similarPart(const bench::DatasetBenchArgs& args) {
       std::snprintf(name, sizeof name, "Ctrl+click, every segment");
     else
       std::snprintf(name, sizeof name, "Ctrl+click, eq. 4.3 <= %.2f", thresholds[r - 1]);
-    const auto [devCeil, dev90] = halfMeans(r, true);
-    const auto [heldCeil, held90] = halfMeans(r, false);
+    const HalfScore dev = half(sums[r], classNames, true), held = half(sums[r], classNames, false);
     std::printf("%-28s | %14.2f | %14.1f %14.1f | %14.1f %14.1f\n", name,
-                likePerSegment[r] / std::max(1.0, segmentsSeen), devCeil, dev90, heldCeil, held90);
-    if (r > 0 && r <= grid && (chosen < 0 || devCeil < chosenClicks)) {
+                likePerSegment[r] / std::max(1.0, segmentsSeen), dev.clicks, dev.clicksTo90, held.clicks,
+                held.clicksTo90);
+    if (r > 0 && r <= grid && (chosen < 0 || dev.clicks < chosenClicks)) {
       chosen = static_cast<int>(r);
-      chosenClicks = devCeil;
+      chosenClicks = dev.clicks;
     }
   }
   std::printf("\nrule: fewest dev clicks to the ceiling -> %.2f (similarSegments: %.4f s per shape over the grid)\n",
@@ -462,10 +437,10 @@ int similarPart(const bench::DatasetBenchArgs& args) {
   for (std::size_t c = 0; c < classNames.size(); ++c) {
     std::printf("%-10s %-8s", classNames[c].c_str(), kDevClasses.count(classNames[c]) ? "dev" : "held-out");
     for (std::size_t r : {std::size_t{0}, static_cast<std::size_t>(chosen)}) {
-      const Sum& k = sums[r][c];
-      std::printf(" | %6.1f ", k.shapes ? k.ceilingClicks / k.shapes : 0.0);
+      const ClassScore& k = sums[r][c];
+      std::printf(" | %6.1f ", k.meanClicks());
       if (k.reached > 0)
-        std::printf("%6.1f", k.to90 / k.reached);
+        std::printf("%6.1f", k.meanClicksTo90());
       else
         std::printf("     -");  // no shape of the class reaches 90%
     }
