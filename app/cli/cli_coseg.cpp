@@ -66,6 +66,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "ensemble-mode",
                         "bagging",
                         "overcluster",
+                        "convex-scale",
                         "data-term",
                         "balance-terms",
                         "axis-angle",
@@ -127,6 +128,9 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   if (o.richModelDimensions < 0) throw UsageError("--rich-model-dims K must be >= 0 (0 = the thesis)");
   o.overclusterFactor = args.int32Value("overcluster", o.overclusterFactor);
   if (o.overclusterFactor < 1) throw UsageError("--overcluster F must be >= 1 (1 = the thesis)");
+  o.convexAngleScale = args.doubleValue("convex-scale", o.convexAngleScale);
+  if (!(o.convexAngleScale > 0.0 && o.convexAngleScale <= 1.0))
+    throw UsageError("--convex-scale F must be in (0, 1] (1 = the thesis)");
   o.ensembleRuns = args.int32Value("ensemble", o.ensembleRuns);
   if (o.ensembleRuns < 1) throw UsageError("--ensemble N must be >= 1 (1 = one run)");
   o.ensembleMode = choice<CosegOptions::EnsembleMode>(
@@ -716,7 +720,7 @@ constexpr const char* kMethodUsage =
     "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches|subspace] "
     "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] "
     "[--data-term gaussian|self-trained] [--gaussian-components K] [--rich-model-dims K] [--data-weight W] "
-    "[--smoothness-weight W] "
+    "[--smoothness-weight W] [--convex-scale F] "
     "[--refine-rounds N] [--refine-segments] [--ensemble N [--ensemble-mode vote|medoid]] [--bagging N] [--overcluster "
     "F]";
 

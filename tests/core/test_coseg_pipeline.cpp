@@ -377,7 +377,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 19; ++variant) {
+    for (int variant = 0; variant < 20; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -410,6 +410,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 14) v.refineUnit = CosegOptions::RefineUnit::Segments;
       if (variant == 16) v.clustering = CosegOptions::Clustering::Subspace;
       if (variant == 18) v.overclusterFactor = 2;
+      if (variant == 19) v.convexAngleScale = 0.2;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -424,8 +425,8 @@ class TestCosegPipeline : public QObject {
       // dev look, docs/RESULTS.md "Merging clusters across borders that are not creases"); it is checked for its
       // determinism and its note only.
       if (variant != 18) QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
-      if (variant == 0 || variant == 2 || variant == 12 || variant == 14 || variant == 17) {
-        // Rounds, the data term, the mixtures and the rich models change stages 4-5 only: the initial clustering
+      if (variant == 0 || variant == 2 || variant == 12 || variant == 14 || variant == 17 || variant == 19) {
+        // Rounds, the data term, the mixtures, the rich models and CX change stages 4-5 only: the initial clustering
         // is untouched.
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].initialLabels, r.shapes[i].initialLabels);
       }
@@ -438,6 +439,12 @@ class TestCosegPipeline : public QObject {
         };
         QVERIFY(hasStage("self-training descriptors") && hasStage("self-training classifiers"));
         for (const std::string& n : a.notes) QVERIFY2(n.find("self-trained") == std::string::npos, n.c_str());
+        bool differs = false;
+        for (std::size_t i = 0; i < meshes.size(); ++i)
+          differs |= a.shapes[i].refinedLabels != r.shapes[i].refinedLabels;
+        QVERIFY(differs);
+      } else if (variant == 19) {
+        // CX changes eq. 4.11 only: the labels differ from the thesis's refinement on some face.
         bool differs = false;
         for (std::size_t i = 0; i < meshes.size(); ++i)
           differs |= a.shapes[i].refinedLabels != r.shapes[i].refinedLabels;
@@ -616,6 +623,8 @@ class TestCosegPipeline : public QObject {
         [](CosegOptions& b) { b.richModelDimensions = 71; },  // the supervised descriptors have 70 columns
         [](CosegOptions& b) { b.overclusterFactor = 0; },
         [](CosegOptions& b) { b.overclusterBorderShare = 0.0; },
+        [](CosegOptions& b) { b.convexAngleScale = 0.0; },
+        [](CosegOptions& b) { b.convexAngleScale = 1.5; },
         [](CosegOptions& b) {
           b.overclusterFactor = 2;
           b.clustering = CosegOptions::Clustering::Ward;

@@ -48,6 +48,7 @@ void validate(const CosegOptions& o) {
   if (!(o.minClusterFraction >= 0.0 && o.minClusterFraction < 1.0)) bad("minClusterFraction must be in [0, 1)");
   if (!(o.dataWeight > 0.0) || !(o.smoothnessWeight >= 0.0)) bad("dataWeight > 0 and smoothnessWeight >= 0 required");
   if (!(o.minDihedral > 0.0 && o.minDihedral < kPi)) bad("minDihedral must be in (0, pi)");
+  if (!(o.convexAngleScale > 0.0 && o.convexAngleScale <= 1.0)) bad("convexAngleScale must be in (0, 1]");
   if (!(o.maxDataCost > 0.0)) bad("maxDataCost must be > 0");
   if (o.maxExpansionCycles < 1) bad("maxExpansionCycles must be >= 1");
   if (o.refineRounds < 1) bad("refineRounds must be >= 1");
@@ -1260,8 +1261,10 @@ void CosegRun::refineAll(const RunControl& refControl) {
         const int v = adj.neighbours[k];
         if (v <= u) continue;
         // eq. 4.11 with theta = angle between the normals (0 = flat): cutting a flat region is
-        // expensive, cutting along a crease cheap; theta is clamped away from 0 (log guard).
-        const double theta = std::clamp(adj.dihedral[k], o.minDihedral, kPi);
+        // expensive, cutting along a crease cheap; theta is clamped away from 0 (log guard). Candidate CX
+        // counts a convex edge's angle at convexAngleScale (1 = the thesis).
+        const double angle = adj.concave[k] ? adj.dihedral[k] : o.convexAngleScale * adj.dihedral[k];
+        const double theta = std::clamp(angle, o.minDihedral, kPi);
         p.edgeU.push_back(u);
         p.edgeV.push_back(v);
         p.edgeWeight.push_back(o.smoothnessWeight * -std::log(theta / kPi) * adj.edgeLength[k] / meanLen);

@@ -241,10 +241,15 @@ struct CosegOptions {
   double dataWeight = 1.0;        // omega_data of eq. 4.10; > 0
   double smoothnessWeight = 3.0;  // overall factor on eq. 4.11 (edge lengths are divided by the mean edge length); >= 0
   double minDihedral = 1e-3;      // guard for -log(theta / pi) at theta = 0, radians; (0, pi)
-  double maxDataCost = 30.0;      // cap of -log p(c|f) (keeps costs finite); > 0
-  int maxExpansionCycles = 10;    // alpha-expansion sweeps; >= 1
-  std::uint64_t seed = 1;         // every random step (SDF rays, EM init)
-  bool parallel = true;           // per-shape stages in parallel (TBB); results do not depend on it
+  // Pre-registered candidate CX (docs/RESULTS.md "Boundaries on concave creases in the refinement"):
+  // eq. 4.11 takes theta' = convexAngleScale x theta on a convex or flat edge (FaceAdjacency's concave
+  // flag unset) and theta on a concave one, so a boundary is cheap only on a concave crease (the minima
+  // rule; the supervised pipeline's factor is 1/5). 1 = the thesis (default); (0, 1].
+  double convexAngleScale = 1.0;
+  double maxDataCost = 30.0;    // cap of -log p(c|f) (keeps costs finite); > 0
+  int maxExpansionCycles = 10;  // alpha-expansion sweeps; >= 1
+  std::uint64_t seed = 1;       // every random step (SDF rays, EM init)
+  bool parallel = true;         // per-shape stages in parallel (TBB); results do not depend on it
 };
 
 struct CosegInputShape {
