@@ -45,3 +45,6 @@ partscope_add_bench(partscope-bench-cutpath bench_cutpath.cpp)
 
 # partscope-bench-segments: whole segments labelled with one click (the Segments tool, `segments`) on labeledDb.
 partscope_add_bench(partscope-bench-segments bench_segments.cpp)
+
+# partscope-bench-smoothing: Smooth boundary on ragged and shifted ground-truth boundaries of labeledDb.
+partscope_add_bench(partscope-bench-smoothing bench_smoothing.cpp)

@@ -18,7 +18,6 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <deque>
 #include <filesystem>
 #include <functional>
 #include <random>
@@ -37,31 +36,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The faces within `rings` edge steps of a face whose neighbour has another (non-empty) label: the band erased.
+// The faces within `rings` edge steps (through labelled faces) of a face whose neighbour has another (non-empty)
+// label: the band erased.
 std::vector<char> boundaryBand(const Mesh& m, const std::vector<int>& labels, int rings) {
-  const FaceAdjacency& adj = m.adjacency();
-  std::vector<int> ring(static_cast<std::size_t>(m.numFaces()), -1);
-  std::deque<int> queue;
-  for (int f = 0; f < m.numFaces(); ++f)
-    for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
-      const int g = adj.neighbours[e];
-      if (labels[f] != kUnlabelled && labels[g] != kUnlabelled && labels[g] != labels[f]) {
-        ring[f] = 1;
-        queue.push_back(f);
-        break;
-      }
-    }
-  while (!queue.empty()) {
-    const int f = queue.front();
-    queue.pop_front();
-    if (ring[f] >= rings) continue;
-    for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
-      const int g = adj.neighbours[e];
-      if (ring[g] >= 0) continue;
-      ring[g] = ring[f] + 1;
-      queue.push_back(g);
-    }
-  }
+  const std::vector<int> ring =
+      bench::ringsFromLabelBoundaries(m, labels, rings, [](int l) { return l != kUnlabelled; });
   std::vector<char> band(ring.size());
   for (std::size_t f = 0; f < ring.size(); ++f) band[f] = ring[f] >= 1;
   return band;

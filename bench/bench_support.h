@@ -4,6 +4,7 @@
 // running mean of per-shape scores (partscope-bench-transfer, -mirror).
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -130,6 +131,39 @@ std::vector<int> nearestCentroidParts(const Mesh& mesh, int parts, Rng& rng) {
     }
   }
   return labels;
+}
+
+// Per face, its distance in rings of faces from the boundaries between labels: 1 for a face with `admit(label)`
+// whose neighbour has another label with `admit`, then breadth-first through the faces with `admit(label)`, up to
+// maxRings; 0 for every other face (partscope-bench-growth: every labelled face; -smoothing: one pair of labels).
+template <class Admit>
+std::vector<int> ringsFromLabelBoundaries(const Mesh& m, const std::vector<int>& labels, int maxRings, Admit admit) {
+  const FaceAdjacency& adj = m.adjacency();
+  std::vector<int> ring(static_cast<std::size_t>(m.numFaces()), 0);
+  std::deque<int> queue;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    if (!admit(labels[f])) continue;
+    for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+      const int g = adj.neighbours[e];
+      if (admit(labels[g]) && labels[g] != labels[f]) {
+        ring[f] = 1;
+        queue.push_back(f);
+        break;
+      }
+    }
+  }
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop_front();
+    if (ring[f] >= maxRings) continue;
+    for (int e = adj.offsets[f]; e < adj.offsets[f + 1]; ++e) {
+      const int g = adj.neighbours[e];
+      if (ring[g] > 0 || !admit(labels[g])) continue;
+      ring[g] = ring[f] + 1;
+      queue.push_back(g);
+    }
+  }
+  return ring;
 }
 
 // Midpoint subdivision: each edge gets one new vertex, each triangle becomes 4 (face order:

@@ -48,6 +48,8 @@ BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<
     throw InvalidInput("smoothLabelBoundary: changePenalty must be finite and >= 0");
   if (!(options.minDihedral > 0) || !(options.minDihedral <= std::numbers::pi))
     throw InvalidInput("smoothLabelBoundary: minDihedral must be in (0, pi]");
+  if (!(options.convexAngleScale > 0) || !(options.convexAngleScale <= 1))
+    throw InvalidInput("smoothLabelBoundary: convexAngleScale must be in (0, 1]");
 
   BoundarySmoothingResult result;
   result.labels = faceLabels;
@@ -104,7 +106,8 @@ BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<
     for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
       const int g = adj.neighbours[k];
       if (local[g] <= i) continue;  // each undirected edge once, inside the band only
-      const double theta = std::clamp(adj.dihedral[k], options.minDihedral, std::numbers::pi);
+      const double angle = adj.concave[k] ? adj.dihedral[k] : options.convexAngleScale * adj.dihedral[k];
+      const double theta = std::clamp(angle, options.minDihedral, std::numbers::pi);
       const double w = -std::log(theta / std::numbers::pi) * adj.edgeLength[k];
       problem.edgeU.push_back(i);
       problem.edgeV.push_back(local[g]);

@@ -2,7 +2,8 @@
 // Boundary smoothing for the annotation tools: re-optimises the boundary between two labels with
 // an exact two-label graph cut over a band of faces around their current boundary. The pairwise
 // term is the thesis' eq. 4.11 boundary cost, -log(theta / pi) * edgeLength, so the cut prefers
-// sharp edges (large dihedral theta) and short boundaries; a small area-weighted penalty for
+// sharp edges (large dihedral theta) and short boundaries, with a convex edge's angle counted at a tenth (the
+// concave crease between two parts, not a part's own convex rim); a small area-weighted penalty for
 // changing a face's label keeps the result close to what the annotator painted.
 #include <vector>
 
@@ -16,6 +17,13 @@ struct BoundarySmoothingOptions {
   double changePenalty =
       0.05;                   // unary cost of changing a face's label, x face area / mean area x mean edge length; >= 0
   double minDihedral = 1e-3;  // radians; dihedral angles are clamped to [minDihedral, pi] before the -log; > 0
+  // A convex or flat edge (FaceAdjacency's concave flag unset) counts convexAngleScale x its angle, a concave one its
+  // whole angle, so the cut prefers the concave crease where two parts meet (the minima rule) to a part's own convex
+  // rim. 1 = eq. 4.11 as the thesis writes it. 0.1 was chosen by partscope-bench-smoothing on the dev half of
+  // labeledDb (the smallest of the grid 1, 0.5, 0.2, 0.1): 80.0% of a 3-ring band around ragged and shifted true
+  // boundaries right after smoothing against 78.5% with 1; held-out 77.4% against 76.4% (docs/RESULTS.md, "Smoothing a
+  // boundary onto the crease between two parts"); (0, 1].
+  double convexAngleScale = 0.1;
 };
 
 struct BoundarySmoothingResult {

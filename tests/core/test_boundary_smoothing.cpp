@@ -9,6 +9,7 @@
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
 #include "mesh/selection.h"
+#include "test_meshes.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -19,30 +20,39 @@ namespace {
 constexpr int kN = 16;    // cells per side
 constexpr int kFold = 8;  // the fold is the vertex column i == kFold
 
-// n x n grid of unit cells, 2 triangles per cell (faces 2c, 2c+1 for cell c = j*n + i); vertices
-// with i <= kFold lie in z = 0, the rest rise along z: a 90 degree fold at x = kFold.
-Mesh foldedGrid() {
-  Mesh::Vertices V((kN + 1) * (kN + 1), 3);
+// test::gridMesh(kN, kN, kN, kN) (unit cells, 2 triangles per cell: faces 2c, 2c+1 for cell c = j*n + i) with
+// vertex (i, j) moved to place(i, j).
+template <class Place>
+Mesh bentGrid(Place place, const char* name) {
+  const Mesh flat = test::gridMesh(kN, kN, kN, kN);
+  Mesh::Vertices V = flat.vertices();
   for (int j = 0; j <= kN; ++j)
-    for (int i = 0; i <= kN; ++i) {
-      if (i <= kFold)
-        V.row(j * (kN + 1) + i) << i, j, 0.0;
-      else
-        V.row(j * (kN + 1) + i) << kFold, j, i - kFold;
-    }
-  Mesh::Faces F(2 * kN * kN, 3);
-  int f = 0;
-  for (int j = 0; j < kN; ++j)
-    for (int i = 0; i < kN; ++i) {
-      const int a = j * (kN + 1) + i, b = a + 1, c = a + kN + 2, d = a + kN + 1;
-      F.row(f++) << a, b, c;
-      F.row(f++) << a, c, d;
-    }
-  return Mesh(V, F, {}, "folded");
+    for (int i = 0; i <= kN; ++i) V.row(j * (kN + 1) + i) = place(i, j).transpose();
+  return Mesh(V, flat.faces(), {}, name);
+}
+
+// Vertices with i <= kFold lie in z = 0, the rest rise along z: a 90 degree fold at x = kFold.
+Mesh foldedGrid() {
+  return bentGrid(
+      [](int i, int j) { return i <= kFold ? Eigen::Vector3d(i, j, 0.0) : Eigen::Vector3d(kFold, j, i - kFold); },
+      "folded");
 }
 
 int cellColumn(int face) { return (face / 2) % kN; }
 int cellRow(int face) { return (face / 2) / kN; }
+
+// The same grid bent into a step: a floor (cells 0-5, z = 0), a wall (cells 6-7, x = 6) and a top (cells 8-15,
+// z = 2). The floor meets the wall in a concave valley (between cells 5 and 6), the wall meets the top in a convex
+// ridge (between cells 7 and 8), both at 90 degrees.
+Mesh steppedGrid() {
+  return bentGrid(
+      [](int i, int j) {
+        return i <= 6   ? Eigen::Vector3d(i, j, 0.0)
+               : i <= 8 ? Eigen::Vector3d(6, j, i - 6)
+                        : Eigen::Vector3d(i - 2, j, 2);
+      },
+      "stepped");
+}
 
 }  // namespace
 
@@ -65,6 +75,36 @@ class TestBoundarySmoothing : public QObject {
     QCOMPARE(r.changedFaces, wrongBefore);
     QVERIFY(r.energyAfter < r.energyBefore);
     for (int f = 0; f < mesh.numFaces(); ++f) QCOMPARE(r.labels[f], cellColumn(f) < kFold ? A : B);
+  }
+
+  // A ragged boundary next to the convex ridge (cells < 8 or < 9 per row) with the valley two cells away. Both creases
+  // are straight, 16 long and at 90 degrees. With eq. 4.11 as written (convexAngleScale 1) they cut alike, and the
+  // ridge wins by changing fewer faces; with the default (0.1) the ridge's cut costs -log(0.05) = 3.0 per unit length
+  // against -log(0.5) = 0.69 on the valley, which wins by far more than the 64 more faces cost (0.05 x 1.14 each).
+  void convexRimLosesToConcaveCrease() {
+    const Mesh mesh = steppedGrid();
+    const FaceAdjacency& adj = mesh.adjacency();
+    int concave = 0, convex = 0;  // the creases as the mesh sees them
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+        if (adj.dihedral[k] > 1.0) (adj.concave[k] ? concave : convex) += 1;
+    QCOMPARE(concave, 2 * kN);  // each crease edge seen from both sides
+    QCOMPARE(convex, 2 * kN);
+    const int A = 0, B = 1;
+    std::vector<int> labels(mesh.numFaces());
+    for (int f = 0; f < mesh.numFaces(); ++f) labels[f] = cellColumn(f) < (cellRow(f) % 2 ? 9 : 8) ? A : B;
+    BoundarySmoothingOptions opt;
+    opt.bandRings = 8;
+    QCOMPARE(opt.convexAngleScale, 0.1);
+    const BoundarySmoothingResult onValley = smoothLabelBoundary(mesh, labels, A, B, opt);
+    for (int f = 0; f < mesh.numFaces(); ++f) QCOMPARE(onValley.labels[f], cellColumn(f) < 6 ? A : B);
+    opt.convexAngleScale = 1.0;
+    const BoundarySmoothingResult onRidge = smoothLabelBoundary(mesh, labels, A, B, opt);
+    for (int f = 0; f < mesh.numFaces(); ++f) QCOMPARE(onRidge.labels[f], cellColumn(f) < 8 ? A : B);
+    opt.convexAngleScale = 0.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothLabelBoundary(mesh, labels, A, B, opt));
+    opt.convexAngleScale = 1.5;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothLabelBoundary(mesh, labels, A, B, opt));
   }
 
   void facesOutsideBandAndOtherLabelsNeverChange() {
