@@ -17,6 +17,7 @@
 #include "geometry/label_transfer.h"
 #include "geometry/mirror.h"
 #include "mesh/export.h"
+#include "mesh/boundary_smoothing.h"
 #include "mesh/label_cleanup.h"
 #include "mesh/cut_path.h"
 #include "mesh/label_growth.h"
@@ -55,6 +56,28 @@ std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath
     return readLabels(*found, file.mesh);
   }
   return std::nullopt;
+}
+
+// MESH [LABELS] of the one-mesh edit commands (mirror-labels, grow-label, smooth-boundary, cut-label): the mesh and
+// its labels as labelsFor finds them (none: nullopt), after refusing an --out that is one of the inputs.
+struct MeshWithLabels {
+  MeshFile file;
+  std::optional<Labeling> labels;
+  std::string source;  // where the labels came from
+};
+MeshWithLabels readMeshWithLabels(const Args& args, const fs::path& path, const std::string& out) {
+  const std::optional<std::string> labelsArg =
+      args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
+  rejectOutputOverInputs("--out", out, {path.string(), labelsArg.value_or("")});
+  MeshWithLabels r{readMeshFile(path), std::nullopt, {}};
+  r.labels = labelsFor(r.file, path, labelsArg, &r.source, "--out", out);
+  return r;
+}
+// The same for a command that needs the labels.
+MeshWithLabels readMeshAndItsLabels(const Args& args, const fs::path& path, const std::string& out) {
+  MeshWithLabels r = readMeshWithLabels(args, path, out);
+  if (!r.labels) throw InvalidInput(path.string() + " has no labels: give LABELS, or put its label file beside it");
+  return r;
 }
 
 // info DIR: a dataset check. Per mesh of the folder: faces, components, holes, non-manifold and
@@ -605,9 +628,6 @@ int runMirrorLabels(const Args& args) {
   if (args.positional().size() > 2) throw UsageError("mirror-labels takes MESH and LABELS");
   const auto out = args.value("out");
   if (!out) throw UsageError("--out is required");
-  const std::optional<std::string> labelsArg =
-      args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
-  rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});
   MirrorLabelOptions o;
   o.from = choice<MirrorSource>(
       args, "from", "auto",
@@ -615,10 +635,10 @@ int runMirrorLabels(const Args& args) {
   o.swapSideNames = !args.flag("keep-names");
   o.maxDistance = args.doubleValue("max-distance", 100.0 * o.maxDistance) / 100.0;
   if (!(o.maxDistance > 0.0 && o.maxDistance <= 1.0)) throw UsageError("--max-distance PERCENT must be in (0, 100]");
-  const MeshFile file = readMeshFile(path);
-  std::string labelSource;
-  const auto labels = labelsFor(file, path, labelsArg, &labelSource, "--out", *out);
-  if (!labels) throw InvalidInput(path.string() + " has no labels: give LABELS, or put its label file beside it");
+  const MeshWithLabels input = readMeshAndItsLabels(args, path, *out);
+  const MeshFile& file = input.file;
+  const std::string& labelSource = input.source;
+  const std::optional<Labeling>& labels = input.labels;
   MirrorPlaneResult plane;
   MirrorLabelReport report;
   Labeling result;
@@ -1232,13 +1252,10 @@ int runGrowLabel(const Args& args) {
     fo.keepNames = args.values("keep");
     return runGrowLabelFolder(args, path, fo, *out);
   }
-  const std::optional<std::string> labelsArg =
-      args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
-  rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});
-  const MeshFile file = readMeshFile(path);
-  std::string labelSource;
-  const auto labels = labelsFor(file, path, labelsArg, &labelSource, "--out", *out);
-  if (!labels) throw InvalidInput(path.string() + " has no labels: give LABELS, or put its label file beside it");
+  const MeshWithLabels input = readMeshAndItsLabels(args, path, *out);
+  const MeshFile& file = input.file;
+  const std::string& labelSource = input.source;
+  const std::optional<Labeling>& labels = input.labels;
   o.distance = percent / 100.0 * file.mesh.boundingDiagonal();
   if (percent > 0.0 && !(o.distance > 0.0)) throw InvalidInput(path.string() + ": a mesh without extent");
   for (const std::string& keep : args.values("keep")) {
@@ -1293,6 +1310,68 @@ int runGrowLabel(const Args& args) {
   return 0;
 }
 
+// smooth-boundary: the boundary between two labels re-optimised by a graph cut over a band around it
+// (mesh/boundary_smoothing.h: the app's Edit > Smooth boundary), for one label file.
+int runSmoothBoundary(const Args& args) {
+  args.rejectUnknown({"out", "label", "with", "rings", "convex-scale", "json"});
+  const fs::path path = args.positional(0, "MESH");
+  if (args.positional().size() > 2) throw UsageError("smooth-boundary takes MESH and, optionally, LABELS");
+  const auto out = args.value("out");
+  if (!out) throw UsageError("--out FILE is required (the input stays)");
+  const auto name = args.value("label");
+  if (!name) throw UsageError("--label NAME is required (its boundary with --with, or with its longest neighbour)");
+  BoundarySmoothingOptions o;
+  o.bandRings = args.int32Value("rings", o.bandRings);
+  if (o.bandRings < 1) throw UsageError("--rings N must be >= 1");
+  o.convexAngleScale = args.doubleValue("convex-scale", o.convexAngleScale);
+  if (!(o.convexAngleScale > 0.0 && o.convexAngleScale <= 1.0))
+    throw UsageError("--convex-scale F must be in (0, 1] (1 = eq. 4.11 as the thesis writes it)");
+  const MeshWithLabels input = readMeshAndItsLabels(args, path, *out);
+  const MeshFile& file = input.file;
+  const std::string& labelSource = input.source;
+  const std::optional<Labeling>& labels = input.labels;
+  const int a = labels->findLabel(*name);
+  if (a < 0) throw InvalidInput(labelSource + ": --label " + *name + ": no label of that name");
+  int b = -1;
+  if (const auto with = args.value("with")) {
+    b = labels->findLabel(*with);
+    if (b < 0) throw InvalidInput(labelSource + ": --with " + *with + ": no label of that name");
+    if (b == a) throw UsageError("--with names the same label as --label");
+  } else {
+    b = longestBoundaryNeighbour(file.mesh, labels->faceLabels, a);
+    if (b < 0) throw InvalidInput(labelSource + ": label " + *name + " touches no other label");
+  }
+  BoundarySmoothingResult r;
+  try {
+    r = smoothLabelBoundary(file.mesh, labels->faceLabels, a, b, o);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(path.string() + ": " + e.what());
+  }
+  Labeling result = *labels;
+  result.faceLabels = r.labels;
+  writeLabels(*out, file.mesh, result);
+  const std::string& nameB = labels->names[static_cast<std::size_t>(b)];
+  if (args.flag("json")) {
+    nlohmann::json j{{"mesh", path.string()},
+                     {"labels", labelSource},
+                     {"out", *out},
+                     {"label", *name},
+                     {"with", nameB},
+                     {"rings", o.bandRings},
+                     {"convex_scale", o.convexAngleScale},
+                     {"band_faces", r.bandFaces},
+                     {"changed_faces", r.changedFaces},
+                     {"energy_before", r.energyBefore},
+                     {"energy_after", r.energyAfter}};
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s: smoothed the boundary of %s with %s (%d rings, %d band faces): %d faces changed; wrote %s\n",
+              path.string().c_str(), name->c_str(), nameB.c_str(), o.bandRings, r.bandFaces, r.changedFaces,
+              out->c_str());
+  return 0;
+}
+
 // cut-label: the faces on one side of a path through given vertices take a label (mesh/cut_path.h: the app's Cut
 // tool), for one label file; without labels the mesh starts unlabelled.
 int runCutLabel(const Args& args) {
@@ -1316,14 +1395,10 @@ int runCutLabel(const Args& args) {
       throw UsageError("--through takes vertex ids separated by commas (0-based), not " + std::to_string(v));
     points.push_back(static_cast<int>(v));
   }
-  const std::optional<std::string> labelsArg =
-      args.positional().size() > 1 ? std::optional<std::string>(args.positional()[1]) : std::nullopt;
-  rejectOutputOverInputs("--out", *out, {path.string(), labelsArg.value_or("")});
-  const MeshFile file = readMeshFile(path);
-  std::string labelSource;
-  const auto found = labelsFor(file, path, labelsArg, &labelSource, "--out", *out);
-  Labeling labels = found ? *found : Labeling::unlabelled(file.mesh.numFaces());
-  if (!found) labelSource = "(none: the mesh starts unlabelled)";
+  const MeshWithLabels input = readMeshWithLabels(args, path, *out);
+  const MeshFile& file = input.file;
+  Labeling labels = input.labels ? *input.labels : Labeling::unlabelled(file.mesh.numFaces());
+  const std::string labelSource = input.labels ? input.source : "(none: the mesh starts unlabelled)";
   std::vector<int> pathVertices, faces;
   try {
     const CutGraph graph(file.mesh, co);
@@ -1703,6 +1778,16 @@ PARTSCOPE_CLI_COMMAND(
     "name from RESULTDIR) to OUTDIR/NAME.json; a shape without the label is written as it is; a distance is a share "
     "of each mesh's diagonal.",
     {"shrink", "unlabelled-only", "fill-unlabelled", "json"}, runGrowLabel);
+PARTSCOPE_CLI_COMMAND(
+    "smooth-boundary",
+    "smooth-boundary MESH [LABELS] --out FILE --label NAME [--with NAME] [--rings N] [--convex-scale F] [--json]",
+    "Smooth the boundary between two labels, as the app's Edit > Smooth boundary does: the faces of either label "
+    "within "
+    "N rings of their boundary (default 3) are relabelled by a graph cut whose cut cost is eq. 4.11's -log(theta / "
+    "pi) x length, with a convex edge's angle counted at F (default 0.1: the boundary settles on the concave crease "
+    "between the parts, not on a part's own rim), and a small cost for each face changed. --with: the other label "
+    "(default: the one sharing the longest boundary with --label). LABELS: else in the file, else found by name.",
+    {"json"}, runSmoothBoundary);
 PARTSCOPE_CLI_COMMAND(
     "cut-label",
     "cut-label MESH [LABELS] --out FILE --through V,V,... [--closed] --at FACE --label NAME [--concavity A] [--json]",

@@ -6,6 +6,7 @@
 #include <QtTest>
 
 #include "eval/segmentation_metrics.h"
+#include "mesh/boundary_smoothing.h"
 #include "mesh/decimation.h"
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
@@ -660,6 +661,50 @@ class TestCliMesh : public QObject {
     }
   }
 
+  // smooth-boundary: the labels core's smoothLabelBoundary gives (the default convex factor 0.1, and 1 when asked),
+  // the other label found as the app finds it; bad input exits 1 with nothing written.
+  void smoothABoundary() {
+    const QString mesh = example("glasses/46.off");
+    const Mesh m = readMesh(mesh.toStdString());
+    const Labeling truth = readLabels(example("glasses/46_labels.txt").toStdString(), m);
+    const int lens = truth.findLabel("lens"), skeleton = truth.findLabel("skeleton");
+    QVERIFY(lens >= 0 && skeleton >= 0);
+    QCOMPARE(longestBoundaryNeighbour(m, truth.faceLabels, lens), skeleton);
+    CliRun r = runCli({"smooth-boundary", mesh, "--label", "lens", "--out", tmp("smooth.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    QJsonObject j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["with"].toString(), QString("skeleton"));
+    QCOMPARE(j["rings"].toInt(), 3);
+    QCOMPARE(j["convex_scale"].toDouble(), 0.1);
+    const BoundarySmoothingResult expect = smoothLabelBoundary(m, truth.faceLabels, lens, skeleton);
+    QVERIFY(expect.changedFaces > 0);
+    QCOMPARE(j["changed_faces"].toInt(), expect.changedFaces);
+    QCOMPARE(readLabels(tmp("smooth.json").toStdString(), m).faceLabels, expect.labels);
+    BoundarySmoothingOptions thesis;
+    thesis.convexAngleScale = 1.0;
+    const BoundarySmoothingResult expect1 = smoothLabelBoundary(m, truth.faceLabels, lens, skeleton, thesis);
+    QVERIFY(expect1.labels != expect.labels);
+    r = runCli({"smooth-boundary", mesh, example("glasses/46_labels.txt"), "--label", "skeleton", "--with", "lens",
+                "--convex-scale", "1", "--out", tmp("smooth1.json")});
+    QCOMPARE(r.code, 0);
+    QVERIFY2(r.out.contains("smoothed the boundary of skeleton with lens"), r.out.constData());
+    QCOMPARE(readLabels(tmp("smooth1.json").toStdString(), m).faceLabels,
+             smoothLabelBoundary(m, truth.faceLabels, skeleton, lens, thesis).labels);
+    // Bad input: the reason, exit 1, nothing written.
+    for (const QStringList& bad :
+         {QStringList{}, QStringList{"--label", "nose"}, QStringList{"--label", "lens", "--with", "lens"},
+          QStringList{"--label", "lens", "--with", "nose"}, QStringList{"--label", "lens", "--rings", "0"},
+          QStringList{"--label", "lens", "--convex-scale", "0"},
+          QStringList{"--label", "lens", "--convex-scale", "1.5"}}) {
+      r = runCli(QStringList{"smooth-boundary", mesh, "--out", tmp("badsmooth.json")} + bad);
+      QCOMPARE(r.code, 1);
+      QVERIFY2(!r.err.isEmpty(), qPrintable(bad.join(' ')));
+      QVERIFY(!QFile::exists(tmp("badsmooth.json")));
+    }
+    r = runCli({"smooth-boundary", mesh, "--label", "lens", "--out", example("glasses/46_labels.txt")});
+    QCOMPARE(r.code, 1);
+  }
+
   // cut-label: on a grid of unit cells, a closed path around a square labels the 32 faces inside it on a mesh
   // without labels; an open path across a label splits it; a path that separates nothing is said; bad input exits 1
   // with nothing written.
@@ -1178,12 +1223,12 @@ class TestCliMesh : public QObject {
     // takes: the options come from the command's own list (the unknown-option message), so an option added to
     // a command but not to its usage line fails here. Every command of `partscope-cli --help` is checked.
     const QStringList commands = {
-        "clean-labels",     "compare",         "convert",     "correspond",    "coseg",
-        "eval coseg",       "eval guided",     "eval labels", "eval partial",  "eval retrieval",
-        "eval supervised",  "export",          "info",        "label",         "partial",
-        "point-labels",     "rename-labels",   "split-label", "train",         "vertex-labels",
-        "import-partnet",   "transfer-labels", "symmetry",    "mirror-labels", "grow-label",
-        "consensus-labels", "cut-label",       "segments"};
+        "clean-labels",     "compare",         "convert",     "correspond",     "coseg",
+        "eval coseg",       "eval guided",     "eval labels", "eval partial",   "eval retrieval",
+        "eval supervised",  "export",          "info",        "label",          "partial",
+        "point-labels",     "rename-labels",   "split-label", "train",          "vertex-labels",
+        "import-partnet",   "transfer-labels", "symmetry",    "mirror-labels",  "grow-label",
+        "consensus-labels", "cut-label",       "segments",    "smooth-boundary"};
     const CliRun help = runCli({"--help"});
     QCOMPARE(help.code, 0);
     int listed = 0;  // one line per command: its name, then what it does
