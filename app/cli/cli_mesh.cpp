@@ -1310,65 +1310,123 @@ int runGrowLabel(const Args& args) {
   return 0;
 }
 
-// smooth-boundary: the boundary between two labels re-optimised by a graph cut over a band around it
-// (mesh/boundary_smoothing.h: the app's Edit > Smooth boundary), for one label file.
+// smooth-boundary: the boundary between two labels, or every boundary, re-optimised by a graph cut over a band
+// around it (mesh/boundary_smoothing.h: the app's Edit > Smooth boundary and Smooth every boundary), for one label
+// file or every labelled mesh of a folder.
+int runSmoothBoundaryFolder(const Args& args, const fs::path& shapesDir, const BoundarySmoothingOptions& o,
+                            const std::string& out) {
+  const fs::path resultDir = args.positional().size() > 1 ? fs::path(args.positional(1, "RESULTDIR")) : fs::path();
+  rejectOutIsResultDir(out, resultDir, "smoothed");
+  const FolderSmoothingReport report = smoothBoundariesInFolder(shapesDir, resultDir, out, o);
+  printSkipped(report.skipped);
+  if (report.shapes.empty()) throw noUsableLabelFiles(shapesDir, resultDir);
+  int changed = 0;
+  nlohmann::json shapes = nlohmann::json::array();
+  for (const SmoothedShape& sh : report.shapes) {
+    changed += sh.changedFaces > 0;
+    if (args.flag("json"))
+      shapes.push_back({{"name", sh.name},
+                        {"out", sh.out.string()},
+                        {"boundaries", sh.boundaries},
+                        {"changed_faces", sh.changedFaces},
+                        {"changed_area_percent", 100.0 * sh.changedAreaFraction}});
+    else
+      std::printf("%s: %d %s smoothed, %d faces changed (%.3f%% of the area)\n", sh.name.c_str(), sh.boundaries,
+                  sh.boundaries == 1 ? "boundary" : "boundaries", sh.changedFaces, 100.0 * sh.changedAreaFraction);
+  }
+  if (args.flag("json")) {
+    nlohmann::json j{{"folder", shapesDir.string()},       {"out", out},       {"rings", o.bandRings},
+                     {"convex_scale", o.convexAngleScale}, {"shapes", shapes}, {"skipped", nlohmann::json::array()}};
+    for (const auto& [name, why] : report.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("smoothed %zu label files into %s: %d changed%s\n", report.shapes.size(), out.c_str(), changed,
+                report.skipped.empty() ? "" : " (some skipped, see above)");
+  }
+  return 0;
+}
+
 int runSmoothBoundary(const Args& args) {
-  args.rejectUnknown({"out", "label", "with", "rings", "convex-scale", "json"});
-  const fs::path path = args.positional(0, "MESH");
-  if (args.positional().size() > 2) throw UsageError("smooth-boundary takes MESH and, optionally, LABELS");
+  args.rejectUnknown({"out", "label", "with", "all", "rings", "convex-scale", "json"});
+  const fs::path path = args.positional(0, "MESH or DIR");
+  if (args.positional().size() > 2) throw UsageError("smooth-boundary takes MESH and LABELS, or DIR and RESULTDIR");
   const auto out = args.value("out");
-  if (!out) throw UsageError("--out FILE is required (the input stays)");
+  if (!out) throw UsageError("--out is required (FILE for one label file, OUTDIR for a folder; the input stays)");
   const auto name = args.value("label");
-  if (!name) throw UsageError("--label NAME is required (its boundary with --with, or with its longest neighbour)");
+  const bool all = args.flag("all");
+  if (all == name.has_value())
+    throw UsageError("give --label NAME (its boundary with --with, or with its longest neighbour) or --all");
+  if (all && args.value("with")) throw UsageError("--with goes with --label, not --all");
   BoundarySmoothingOptions o;
   o.bandRings = args.int32Value("rings", o.bandRings);
   if (o.bandRings < 1) throw UsageError("--rings N must be >= 1");
   o.convexAngleScale = args.doubleValue("convex-scale", o.convexAngleScale);
   if (!(o.convexAngleScale > 0.0 && o.convexAngleScale <= 1.0))
     throw UsageError("--convex-scale F must be in (0, 1] (1 = eq. 4.11 as the thesis writes it)");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    if (!all) throw UsageError("a folder takes --all (every boundary of every labelled shape)");
+    return runSmoothBoundaryFolder(args, path, o, *out);
+  }
   const MeshWithLabels input = readMeshAndItsLabels(args, path, *out);
   const MeshFile& file = input.file;
   const std::string& labelSource = input.source;
-  const std::optional<Labeling>& labels = input.labels;
-  const int a = labels->findLabel(*name);
-  if (a < 0) throw InvalidInput(labelSource + ": --label " + *name + ": no label of that name");
-  int b = -1;
-  if (const auto with = args.value("with")) {
-    b = labels->findLabel(*with);
-    if (b < 0) throw InvalidInput(labelSource + ": --with " + *with + ": no label of that name");
-    if (b == a) throw UsageError("--with names the same label as --label");
+  const Labeling& labels = *input.labels;
+  Labeling result = labels;
+  nlohmann::json j{{"mesh", path.string()},
+                   {"labels", labelSource},
+                   {"out", *out},
+                   {"rings", o.bandRings},
+                   {"convex_scale", o.convexAngleScale}};
+  std::string what;
+  int changedFaces = 0;
+  if (all) {
+    AllBoundariesSmoothingResult r;
+    try {
+      r = smoothAllLabelBoundaries(file.mesh, labels.faceLabels, o);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(path.string() + ": " + e.what());
+    }
+    result.faceLabels = r.labels;
+    changedFaces = r.changedFaces;
+    j["boundaries"] = r.boundaries;
+    what = "smoothed " + std::to_string(r.boundaries) + (r.boundaries == 1 ? " boundary" : " boundaries");
   } else {
-    b = longestBoundaryNeighbour(file.mesh, labels->faceLabels, a);
-    if (b < 0) throw InvalidInput(labelSource + ": label " + *name + " touches no other label");
+    const int a = labels.findLabel(*name);
+    if (a < 0) throw InvalidInput(labelSource + ": --label " + *name + ": no label of that name");
+    int b = -1;
+    if (const auto with = args.value("with")) {
+      b = labels.findLabel(*with);
+      if (b < 0) throw InvalidInput(labelSource + ": --with " + *with + ": no label of that name");
+      if (b == a) throw UsageError("--with names the same label as --label");
+    } else {
+      b = longestBoundaryNeighbour(file.mesh, labels.faceLabels, a);
+      if (b < 0) throw InvalidInput(labelSource + ": label " + *name + " touches no other label");
+    }
+    BoundarySmoothingResult r;
+    try {
+      r = smoothLabelBoundary(file.mesh, labels.faceLabels, a, b, o);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(path.string() + ": " + e.what());
+    }
+    result.faceLabels = r.labels;
+    changedFaces = r.changedFaces;
+    const std::string& nameB = labels.names[static_cast<std::size_t>(b)];
+    j["label"] = *name;
+    j["with"] = nameB;
+    j["band_faces"] = r.bandFaces;
+    j["energy_before"] = r.energyBefore;
+    j["energy_after"] = r.energyAfter;
+    what = "smoothed the boundary of " + *name + " with " + nameB + " (" + std::to_string(r.bandFaces) + " band faces)";
   }
-  BoundarySmoothingResult r;
-  try {
-    r = smoothLabelBoundary(file.mesh, labels->faceLabels, a, b, o);
-  } catch (const InvalidInput& e) {
-    throw InvalidInput(path.string() + ": " + e.what());
-  }
-  Labeling result = *labels;
-  result.faceLabels = r.labels;
   writeLabels(*out, file.mesh, result);
-  const std::string& nameB = labels->names[static_cast<std::size_t>(b)];
+  j["changed_faces"] = changedFaces;
   if (args.flag("json")) {
-    nlohmann::json j{{"mesh", path.string()},
-                     {"labels", labelSource},
-                     {"out", *out},
-                     {"label", *name},
-                     {"with", nameB},
-                     {"rings", o.bandRings},
-                     {"convex_scale", o.convexAngleScale},
-                     {"band_faces", r.bandFaces},
-                     {"changed_faces", r.changedFaces},
-                     {"energy_before", r.energyBefore},
-                     {"energy_after", r.energyAfter}};
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
-  std::printf("%s: smoothed the boundary of %s with %s (%d rings, %d band faces): %d faces changed; wrote %s\n",
-              path.string().c_str(), name->c_str(), nameB.c_str(), o.bandRings, r.bandFaces, r.changedFaces,
-              out->c_str());
+  std::printf("%s: %s, %d rings: %d faces changed; wrote %s\n", path.string().c_str(), what.c_str(), o.bandRings,
+              changedFaces, out->c_str());
   return 0;
 }
 
@@ -1780,14 +1838,17 @@ PARTSCOPE_CLI_COMMAND(
     {"shrink", "unlabelled-only", "fill-unlabelled", "json"}, runGrowLabel);
 PARTSCOPE_CLI_COMMAND(
     "smooth-boundary",
-    "smooth-boundary MESH [LABELS] --out FILE --label NAME [--with NAME] [--rings N] [--convex-scale F] [--json]",
+    "smooth-boundary MESH [LABELS] --out FILE (--label NAME [--with NAME] | --all) [--rings N] [--convex-scale F] "
+    "[--json] | DIR [RESULTDIR] --all --out OUTDIR [...]",
     "Smooth the boundary between two labels, as the app's Edit > Smooth boundary does: the faces of either label "
     "within "
     "N rings of their boundary (default 3) are relabelled by a graph cut whose cut cost is eq. 4.11's -log(theta / "
     "pi) x length, with a convex edge's angle counted at F (default 0.1: the boundary settles on the concave crease "
     "between the parts, not on a part's own rim), and a small cost for each face changed. --with: the other label "
-    "(default: the one sharing the longest boundary with --label). LABELS: else in the file, else found by name.",
-    {"json"}, runSmoothBoundary);
+    "(default: the one sharing the longest boundary with --label). --all: every boundary in turn, the longest first "
+    "(Smooth every boundary). LABELS: else in the file, else found by name. For a folder: every labelled mesh (labels "
+    "beside it, or by name from RESULTDIR) to OUTDIR/NAME.json.",
+    {"all", "json"}, runSmoothBoundary);
 PARTSCOPE_CLI_COMMAND(
     "cut-label",
     "cut-label MESH [LABELS] --out FILE --through V,V,... [--closed] --at FACE --label NAME [--concavity A] [--json]",

@@ -318,6 +318,16 @@ int LabelDocument::smoothBoundary(int labelA, int labelB, int bandRings) {
   return pushLabelChanges(r.labels, QStringLiteral("Smooth boundary"));
 }
 
+int LabelDocument::smoothAllBoundaries(int* boundaries, int bandRings) {
+  if (boundaries) *boundaries = 0;
+  if (!m_mesh) return 0;
+  BoundarySmoothingOptions options;
+  options.bandRings = bandRings;
+  const AllBoundariesSmoothingResult r = smoothAllLabelBoundaries(*m_mesh, m_labels.faceLabels, options);
+  if (boundaries) *boundaries = r.boundaries;
+  return pushLabelChanges(r.labels, tr("Smooth every boundary"));
+}
+
 int LabelDocument::pushLabelChanges(const std::vector<int>& labels, const QString& text) {
   std::vector<int> changed, oldLabels, newLabels;
   m_leftAlone = 0;

@@ -91,6 +91,10 @@ class LabelDocument : public QObject {
   // cut over a band of bandRings rings) as ONE undoable step. Returns the number of changed faces
   // (0: nothing pushed). Throws InvalidInput (labels that do not exist or are equal).
   int smoothBoundary(int labelA, int labelB, int bandRings = 3);
+  // Edit > Smooth every boundary: every boundary between two labels, longest first (core smoothAllLabelBoundaries),
+  // as ONE undoable step; locked and hidden labels keep their faces. Returns the changed faces; *boundaries (when
+  // given) the pairs of labels smoothed.
+  int smoothAllBoundaries(int* boundaries = nullptr, int bandRings = 3);
   // Edit > Remove small pieces: every piece (edge-connected faces of one label) under maxAreaFraction
   // of the mesh's area takes the label it shares the longest boundary with, and small unlabelled
   // holes fill when fillHoles (core removeSmallPieces), as ONE undoable step; the pieces of locked and

@@ -549,6 +549,9 @@ void MainWindow::buildEditMenu() {
   // Pick tool): that face's label and the label sharing the longest boundary with it; otherwise
   // between the current label and a second label the user picks.
   edit->addAction(tr("S&mooth boundary..."), QKeySequence("S"), this, &MainWindow::smoothBoundaryCommand);
+  // Smooth every boundary (Alt+S): every boundary between two labels, longest first, as one undo step (for the
+  // boundaries an automatic result leaves).
+  edit->addAction(tr("Smooth e&very boundary"), QKeySequence("Alt+S"), this, [this] { smoothEveryBoundary(); });
   // Remove small pieces (Shift+S): the specks an automatic result or a brush leaves join the part around them.
   edit->addAction(tr("Remove small &pieces..."), QKeySequence("Shift+S"), this, &MainWindow::removeSmallPiecesCommand);
   // Grow / shrink label (G, Shift+G): the current label by one ring of faces; U: unlabelled faces take the nearest
@@ -1456,6 +1459,22 @@ void MainWindow::smoothBoundaryCommand() {
     m_statusText->setText(tr("Smooth boundary: %1 faces changed").arg(changed) + lockedNote());
   } catch (const Error& e) {
     QMessageBox::warning(this, tr("Smooth boundary"), QString::fromStdString(e.what()));
+  }
+}
+
+int MainWindow::smoothEveryBoundary() {
+  if (!m_doc->hasMesh()) return 0;
+  int boundaries = 0;
+  try {
+    const int changed = m_doc->smoothAllBoundaries(&boundaries);
+    m_statusText->setText(
+        boundaries == 0 ? tr("Smooth every boundary: no two labels meet")
+                        : tr("Smoothed %1 boundaries: %2 faces changed (one undo step)").arg(boundaries).arg(changed) +
+                              lockedNote());
+    return changed;
+  } catch (const Error& e) {
+    QMessageBox::warning(this, tr("Smooth every boundary"), QString::fromStdString(e.what()));
+    return 0;
   }
 }
 

@@ -157,6 +157,8 @@ class MainWindow : public QMainWindow {
   int growCurrentLabel(bool shrink);
   // Edit > Label the unlabelled faces (U): LabelDocument::fillUnlabelled, with the count in the status bar.
   int fillUnlabelledFaces();
+  // Edit > Smooth every boundary (Alt+S); returns the faces changed (tests).
+  int smoothEveryBoundary();
   // View > Go to the next / previous small piece (N, Shift+N): the camera looks at the next piece under
   // the remembered share of Remove small pieces (core findSmallPieces: smallest first; hidden labels'
   // pieces left out) from the side it faces (core facesView), and the status bar names it. Returns the

@@ -2,13 +2,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <string>
 
 #include "labeling/graph_labeling.h"
+#include "mesh/shape_set.h"
 #include "util/errors.h"
 
 namespace partscope {
+namespace {
+
+void checkOptions(const BoundarySmoothingOptions& options, const std::string& who) {
+  if (options.bandRings < 1) throw InvalidInput(who + ": bandRings must be >= 1");
+  if (!(options.changePenalty >= 0) || !std::isfinite(options.changePenalty))
+    throw InvalidInput(who + ": changePenalty must be finite and >= 0");
+  if (!(options.minDihedral > 0) || !(options.minDihedral <= std::numbers::pi))
+    throw InvalidInput(who + ": minDihedral must be in (0, pi]");
+  if (!(options.convexAngleScale > 0) || !(options.convexAngleScale <= 1))
+    throw InvalidInput(who + ": convexAngleScale must be in (0, 1]");
+}
+
+}  // namespace
 
 int longestBoundaryNeighbour(const Mesh& mesh, const std::vector<int>& faceLabels, int label) {
   const int n = mesh.numFaces();
@@ -43,13 +58,7 @@ BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<
   if (labelA < 0 || labelB < 0 || labelA == labelB)
     throw InvalidInput("smoothLabelBoundary: need two different non-negative labels (got " + std::to_string(labelA) +
                        ", " + std::to_string(labelB) + ")");
-  if (options.bandRings < 1) throw InvalidInput("smoothLabelBoundary: bandRings must be >= 1");
-  if (!(options.changePenalty >= 0) || !std::isfinite(options.changePenalty))
-    throw InvalidInput("smoothLabelBoundary: changePenalty must be finite and >= 0");
-  if (!(options.minDihedral > 0) || !(options.minDihedral <= std::numbers::pi))
-    throw InvalidInput("smoothLabelBoundary: minDihedral must be in (0, pi]");
-  if (!(options.convexAngleScale > 0) || !(options.convexAngleScale <= 1))
-    throw InvalidInput("smoothLabelBoundary: convexAngleScale must be in (0, 1]");
+  checkOptions(options, "smoothLabelBoundary");
 
   BoundarySmoothingResult result;
   result.labels = faceLabels;
@@ -133,7 +142,7 @@ BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<
 
   GraphLabelingOptions gopt;
   gopt.initialLabels = initial;
-  const GraphLabelingResult cut = alphaBetaSwap(problem, gopt, control);
+  const GraphLabelingResult cut = alphaBetaSwap(problem, gopt, control.sub(2.0 / 3.0, 1.0));
   result.energyBefore = cut.initialEnergy;
   result.energyAfter = cut.energy;
   for (int i = 0; i < m; ++i) {
@@ -145,6 +154,62 @@ BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<
   }
   control.checkpoint(3, 3, "boundary graph cut");
   return result;
+}
+
+AllBoundariesSmoothingResult smoothAllLabelBoundaries(const Mesh& mesh, const std::vector<int>& faceLabels,
+                                                      const BoundarySmoothingOptions& options,
+                                                      const RunControl& control) {
+  const int n = mesh.numFaces();
+  if (static_cast<int>(faceLabels.size()) != n)
+    throw InvalidInput("smoothAllLabelBoundaries: " + std::to_string(faceLabels.size()) + " labels for " +
+                       std::to_string(n) + " faces");
+  const FaceAdjacency& adj = mesh.adjacency();
+  std::map<std::pair<int, int>, double> shared;  // (a < b) -> length of their boundary
+  for (int f = 0; f < n; ++f)
+    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
+      const int a = faceLabels[static_cast<std::size_t>(f)];
+      const int b = faceLabels[static_cast<std::size_t>(adj.neighbours[static_cast<std::size_t>(k)])];
+      if (a >= 0 && b >= 0 && a < b) shared[{a, b}] += adj.edgeLength[static_cast<std::size_t>(k)];
+    }
+  std::vector<std::pair<std::pair<int, int>, double>> pairs(shared.begin(), shared.end());
+  std::stable_sort(pairs.begin(), pairs.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
+  AllBoundariesSmoothingResult result;
+  result.labels = faceLabels;
+  checkOptions(options, "smoothAllLabelBoundaries");
+  const double N = static_cast<double>(std::max<std::size_t>(1, pairs.size()));
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto [a, b] = pairs[i].first;
+    result.labels = smoothLabelBoundary(mesh, result.labels, a, b, options, control.sub(i / N, (i + 1) / N)).labels;
+    ++result.boundaries;
+  }
+  for (int f = 0; f < n; ++f)
+    result.changedFaces += result.labels[static_cast<std::size_t>(f)] != faceLabels[static_cast<std::size_t>(f)];
+  return result;
+}
+
+FolderSmoothingReport smoothBoundariesInFolder(const std::filesystem::path& shapesDir,
+                                               const std::filesystem::path& labelsDir,
+                                               const std::filesystem::path& outDir,
+                                               const BoundarySmoothingOptions& options, const RunControl& control) {
+  checkOptions(options, "smoothBoundariesInFolder");  // before any file is read
+  FolderSmoothingReport report;
+  report.skipped = rewriteLabelledFolder(
+      shapesDir, labelsDir, outDir, "smooth-boundary", "smoothing the boundaries",
+      [&](const ShapeEntry& e) {
+        const AllBoundariesSmoothingResult r = smoothAllLabelBoundaries(e.mesh, e.labels->faceLabels, options, control);
+        SmoothedShape s{e.name, outDir / (e.name + ".json"), r.changedFaces, r.boundaries, 0.0};
+        double changed = 0.0;
+        for (int f = 0; f < e.mesh.numFaces(); ++f)
+          if (r.labels[static_cast<std::size_t>(f)] != e.labels->faceLabels[static_cast<std::size_t>(f)])
+            changed += e.mesh.faceAreas()[f];
+        s.changedAreaFraction = e.mesh.totalArea() > 0.0 ? changed / e.mesh.totalArea() : 0.0;
+        report.shapes.push_back(std::move(s));
+        Labeling out = *e.labels;
+        out.faceLabels = r.labels;
+        return out;
+      },
+      control);
+  return report;
 }
 
 }  // namespace partscope

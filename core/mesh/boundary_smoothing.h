@@ -5,8 +5,12 @@
 // sharp edges (large dihedral theta) and short boundaries, with a convex edge's angle counted at a tenth (the
 // concave crease between two parts, not a part's own convex rim); a small area-weighted penalty for
 // changing a face's label keeps the result close to what the annotator painted.
+#include <filesystem>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "mesh/labels.h"
 #include "mesh/mesh.h"
 #include "util/run_control.h"
 
@@ -51,5 +55,40 @@ int longestBoundaryNeighbour(const Mesh& mesh, const std::vector<int>& faceLabel
 BoundarySmoothingResult smoothLabelBoundary(const Mesh& mesh, const std::vector<int>& faceLabels, int labelA,
                                             int labelB, const BoundarySmoothingOptions& options = {},
                                             const RunControl& control = {});
+
+// Every boundary between two labels smoothed in turn (Edit > Smooth every boundary, `partscope-cli smooth-boundary
+// --all`): the pairs of labels that share an edge in the input, longest shared boundary first (ties: the lower pair
+// of ids), each smoothed by smoothLabelBoundary on the labels the pairs before it left; a face changed by several
+// pairs counts once. For the boundaries an automatic method leaves. Pre, throws, threading: as smoothLabelBoundary
+// (no labelA/labelB to check).
+struct AllBoundariesSmoothingResult {
+  std::vector<int> labels;
+  int changedFaces = 0;  // faces whose label differs from the input
+  int boundaries = 0;    // pairs of labels smoothed
+};
+AllBoundariesSmoothingResult smoothAllLabelBoundaries(const Mesh& mesh, const std::vector<int>& faceLabels,
+                                                      const BoundarySmoothingOptions& options = {},
+                                                      const RunControl& control = {});
+
+// The same for every labelled shape of a folder (`partscope-cli smooth-boundary DIR [RESULTDIR] --all`): each
+// shape's labels, beside the meshes or by name in labelsDir, smoothed and written atomically as outDir/<name>.json
+// (rewriteLabelledFolder: never beside the meshes or over labelsDir). Throws InvalidInput (options), IoError,
+// Cancelled.
+struct SmoothedShape {
+  std::string name;
+  std::filesystem::path out;  // the file written
+  int changedFaces = 0;
+  int boundaries = 0;
+  double changedAreaFraction = 0.0;  // of the mesh's area
+};
+struct FolderSmoothingReport {
+  std::vector<SmoothedShape> shapes;                         // in the shapes' order
+  std::vector<std::pair<std::string, std::string>> skipped;  // shape name, why
+};
+FolderSmoothingReport smoothBoundariesInFolder(const std::filesystem::path& shapesDir,
+                                               const std::filesystem::path& labelsDir,
+                                               const std::filesystem::path& outDir,
+                                               const BoundarySmoothingOptions& options = {},
+                                               const RunControl& control = {});
 
 }  // namespace partscope

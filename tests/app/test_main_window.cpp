@@ -843,6 +843,27 @@ class TestMainWindow : public QObject {
     check(expectTop, "picked-face smoothing");
     w.tools()->setTool(app::ToolController::Tool::Camera);
 
+    // Smooth every boundary (Alt+S): core's smoothAllLabelBoundaries as one undo step; a locked label keeps its faces.
+    const AllBoundariesSmoothingResult all = smoothAllLabelBoundaries(m, before);
+    const std::vector<int>& expectAll = all.labels;
+    QCOMPARE(all.boundaries, 2);  // top/bottom and patch/bottom
+    QVERIFY(expectAll != expectTop && expectAll != expectPatch);
+    QCOMPARE(w.smoothEveryBoundary(), all.changedFaces);
+    QVERIFY(w.findChild<QLabel*>("statusText")->text().contains("Smoothed 2 boundaries"));
+    check(expectAll, "every boundary");
+    doc->setLabelLocked(2, true);  // the patch's faces stay as they are
+    w.smoothEveryBoundary();
+    bool held = false;
+    for (int f = 0; f < m.numFaces(); ++f) {
+      const std::size_t i = static_cast<std::size_t>(f);
+      held |= before[i] == 2 && expectAll[i] != 2;
+      QCOMPARE(doc->faceLabels()[i], before[i] == 2 ? 2 : expectAll[i]);
+    }
+    QVERIFY(held);
+    doc->undoStack()->undo();
+    doc->setLabelLocked(2, false);
+    QVERIFY(doc->faceLabels() == before);
+
     // The face under the mouse cursor decides (camera tool, nothing picked).
     QCursor::setPos(w.view()->mapToGlobal(overTop));
     if (w.view()->mapFromGlobal(QCursor::pos()) != overTop) QSKIP("this display cannot move the mouse cursor");

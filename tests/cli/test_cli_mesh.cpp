@@ -690,9 +690,28 @@ class TestCliMesh : public QObject {
     QVERIFY2(r.out.contains("smoothed the boundary of skeleton with lens"), r.out.constData());
     QCOMPARE(readLabels(tmp("smooth1.json").toStdString(), m).faceLabels,
              smoothLabelBoundary(m, truth.faceLabels, skeleton, lens, thesis).labels);
+    // --all: every boundary, as core's smoothAllLabelBoundaries; the folder form writes each shape's.
+    r = runCli({"smooth-boundary", mesh, "--all", "--out", tmp("smoothall.json"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    const AllBoundariesSmoothingResult all = smoothAllLabelBoundaries(m, truth.faceLabels);
+    QCOMPARE(j["boundaries"].toInt(), all.boundaries);
+    QCOMPARE(j["changed_faces"].toInt(), all.changedFaces);
+    QCOMPARE(readLabels(tmp("smoothall.json").toStdString(), m).faceLabels, all.labels);
+    r = runCli({"smooth-boundary", example("glasses"), "--all", "--out", tmp("smoothset"), "--json"});
+    QCOMPARE(r.code, 0);
+    j = QJsonDocument::fromJson(r.out).object();
+    QCOMPARE(j["shapes"].toArray().size(), 6);
+    QCOMPARE(j["shapes"].toArray()[0].toObject()["name"].toString(), QString("46"));
+    QCOMPARE(j["shapes"].toArray()[0].toObject()["changed_faces"].toInt(), all.changedFaces);
+    QCOMPARE(readLabels(tmp("smoothset/46.json").toStdString(), m).faceLabels, all.labels);
+    r = runCli({"smooth-boundary", example("glasses"), "--label", "lens", "--out", tmp("smoothset2")});
+    QCOMPARE(r.code, 1);
+    QVERIFY(!QFile::exists(tmp("smoothset2")));
     // Bad input: the reason, exit 1, nothing written.
     for (const QStringList& bad :
          {QStringList{}, QStringList{"--label", "nose"}, QStringList{"--label", "lens", "--with", "lens"},
+          QStringList{"--label", "lens", "--all"}, QStringList{"--all", "--with", "lens"},
           QStringList{"--label", "lens", "--with", "nose"}, QStringList{"--label", "lens", "--rings", "0"},
           QStringList{"--label", "lens", "--convex-scale", "0"},
           QStringList{"--label", "lens", "--convex-scale", "1.5"}}) {

@@ -1,9 +1,11 @@
 // Tests of core/mesh/boundary_smoothing: a grid folded at a right angle, whose true part boundary
 // is the fold (a sharp edge); a ragged A/B boundary next to it must move onto the fold.
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <algorithm>
 #include <map>
+#include <memory>
 
 #include "mesh/boundary_smoothing.h"
 #include "mesh/labels.h"
@@ -279,6 +281,101 @@ class TestBoundarySmoothing : public QObject {
     qInfo("CGAL meshes: %d edited, %d boundaries smoothed, %d refused with a message", meshes, smoothed, refused);
     QVERIFY(meshes >= 100);
     QVERIFY(smoothed >= 100);
+  }
+
+  // Every boundary at once on the stepped grid with three labels: A and B meet along a ragged line next to the ridge
+  // (rows 0-11), C covers rows 12-15 with a ragged edge against both. The result is the pairs smoothed one by one,
+  // longest shared boundary first (A/B, then the two edges of C), each on what the one before left: A/B lands on the
+  // valley below C. Progress runs over the pairs; cancelling throws.
+  void everyBoundaryInTurn() {
+    const Mesh mesh = steppedGrid();
+    const int A = 0, B = 1, C = 2;
+    std::vector<int> labels(mesh.numFaces());
+    for (int f = 0; f < mesh.numFaces(); ++f) {
+      const int row = cellRow(f), column = cellColumn(f);
+      labels[f] = row >= 12 + (column % 2) ? C : column < (row % 2 ? 9 : 8) ? A : B;
+    }
+    std::map<std::pair<int, int>, double> shared;
+    const FaceAdjacency& adj = mesh.adjacency();
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k)
+        if (labels[f] < labels[adj.neighbours[k]]) shared[{labels[f], labels[adj.neighbours[k]]}] += adj.edgeLength[k];
+    QCOMPARE(shared.size(), std::size_t(3));
+    std::vector<std::pair<double, std::pair<int, int>>> order;  // longest first
+    for (const auto& [pair, length] : shared) order.push_back({length, pair});
+    std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    QVERIFY(order[0].first > order[1].first && order[1].first > order[2].first);  // no tie to break
+    QCOMPARE(order[0].second, std::make_pair(A, B));
+    BoundarySmoothingOptions opt;
+    opt.bandRings = 8;
+    std::vector<int> expect = labels;
+    for (const auto& [length, pair] : order)
+      expect = smoothLabelBoundary(mesh, expect, pair.first, pair.second, opt).labels;
+    double last = -1.0;
+    int reports = 0;
+    const RunControl control(
+        [&](double fraction, std::string_view) {
+          QVERIFY(fraction >= last - 1e-12 && fraction <= 1.0);
+          last = fraction;
+          ++reports;
+        },
+        nullptr, std::chrono::milliseconds(0));
+    const AllBoundariesSmoothingResult r = smoothAllLabelBoundaries(mesh, labels, opt, control);
+    QCOMPARE(r.boundaries, 3);
+    QVERIFY(r.labels == expect);
+    QVERIFY(reports > 0);
+    int changed = 0;
+    for (int f = 0; f < mesh.numFaces(); ++f) changed += r.labels[f] != labels[f];
+    QCOMPARE(r.changedFaces, changed);
+    for (int f = 0; f < mesh.numFaces(); ++f)
+      if (cellRow(f) < 11) QCOMPARE(r.labels[f], cellColumn(f) < 6 ? A : B);
+    // One label, or none: nothing to smooth.
+    const std::vector<int> one(mesh.numFaces(), A);
+    const AllBoundariesSmoothingResult none = smoothAllLabelBoundaries(mesh, one);
+    QCOMPARE(none.boundaries, 0);
+    QCOMPARE(none.changedFaces, 0);
+    QVERIFY(none.labels == one);
+    auto token = std::make_shared<CancelToken>();
+    token->cancel();
+    QVERIFY_THROWS_EXCEPTION(Cancelled, smoothAllLabelBoundaries(mesh, labels, opt, RunControl({}, token)));
+    opt.convexAngleScale = 2.0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothAllLabelBoundaries(mesh, one, opt));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothAllLabelBoundaries(mesh, std::vector<int>(3, 0)));
+  }
+
+  // The folder form: each labelled shape smoothed as smoothAllLabelBoundaries does, written to outDir/<name>.json;
+  // a mesh without labels is left out, the inputs stay, the output may not be an input folder.
+  void everyShapeOfAFolder() {
+    QTemporaryDir tmp;
+    const std::filesystem::path root = tmp.path().toStdString(), shapes = root / "shapes";
+    std::filesystem::create_directories(shapes);
+    const Mesh mesh = steppedGrid();
+    Labeling labels;
+    labels.names = {"floor", "top"};
+    labels.colours = {defaultLabelColour(0), defaultLabelColour(1)};
+    labels.faceLabels.resize(mesh.numFaces());
+    for (int f = 0; f < mesh.numFaces(); ++f) labels.faceLabels[f] = cellColumn(f) < (cellRow(f) % 2 ? 9 : 8) ? 0 : 1;
+    writeMesh(shapes / "a.off", mesh);
+    writeLabels(shapes / "a.json", mesh, labels);
+    writeMesh(shapes / "b.off", mesh);  // no labels
+    const FolderSmoothingReport r = smoothBoundariesInFolder(shapes, {}, root / "out");
+    QCOMPARE(r.shapes.size(), std::size_t(1));
+    QCOMPARE(r.shapes[0].name, std::string("a"));
+    const AllBoundariesSmoothingResult expect = smoothAllLabelBoundaries(mesh, labels.faceLabels);
+    QVERIFY(expect.changedFaces > 0);
+    QCOMPARE(r.shapes[0].changedFaces, expect.changedFaces);
+    QCOMPARE(r.shapes[0].boundaries, 1);
+    QVERIFY(r.shapes[0].changedAreaFraction > 0.0 && r.shapes[0].changedAreaFraction < 1.0);
+    const Labeling written = readLabels(root / "out" / "a.json", mesh);
+    QVERIFY(written.faceLabels == expect.labels);
+    QCOMPARE(written.names, labels.names);
+    QVERIFY(!std::filesystem::exists(root / "out" / "b.json"));
+    QVERIFY(readLabels(shapes / "a.json", mesh).faceLabels == labels.faceLabels);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothBoundariesInFolder(shapes, {}, shapes));
+    BoundarySmoothingOptions bad;
+    bad.bandRings = 0;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothBoundariesInFolder(shapes, {}, root / "out2", bad));
+    QVERIFY(!std::filesystem::exists(root / "out2"));
   }
 
   void badInputThrows() {
