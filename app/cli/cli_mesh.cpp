@@ -1329,7 +1329,10 @@ int runSmoothBoundaryFolder(const Args& args, const fs::path& shapesDir, const B
                         {"out", sh.out.string()},
                         {"boundaries", sh.boundaries},
                         {"changed_faces", sh.changedFaces},
-                        {"changed_area_percent", 100.0 * sh.changedAreaFraction}});
+                        {"changed_area_percent", 100.0 * sh.changedAreaFraction},
+                        {"problem", sh.problem.empty() ? nlohmann::json() : nlohmann::json(sh.problem)}});
+    else if (!sh.problem.empty())
+      std::printf("%s: written as it is (%s)\n", sh.name.c_str(), sh.problem.c_str());
     else
       std::printf("%s: %d %s smoothed, %d faces changed (%.3f%% of the area)\n", sh.name.c_str(), sh.boundaries,
                   sh.boundaries == 1 ? "boundary" : "boundaries", sh.changedFaces, 100.0 * sh.changedAreaFraction);

@@ -196,8 +196,18 @@ FolderSmoothingReport smoothBoundariesInFolder(const std::filesystem::path& shap
   report.skipped = rewriteLabelledFolder(
       shapesDir, labelsDir, outDir, "smooth-boundary", "smoothing the boundaries",
       [&](const ShapeEntry& e) {
-        const AllBoundariesSmoothingResult r = smoothAllLabelBoundaries(e.mesh, e.labels->faceLabels, options, control);
-        SmoothedShape s{e.name, outDir / (e.name + ".json"), r.changedFaces, r.boundaries, 0.0};
+        SmoothedShape s;
+        s.name = e.name;
+        s.out = outDir / (e.name + ".json");
+        AllBoundariesSmoothingResult r;
+        try {  // cancellation only: the folder's progress is per shape
+          r = smoothAllLabelBoundaries(e.mesh, e.labels->faceLabels, options, RunControl({}, control.token()));
+        } catch (const InvalidInput& ex) {  // written as it is, with the reason
+          s.problem = ex.what();
+          r.labels = e.labels->faceLabels;
+        }
+        s.changedFaces = r.changedFaces;
+        s.boundaries = r.boundaries;
         double changed = 0.0;
         for (int f = 0; f < e.mesh.numFaces(); ++f)
           if (r.labels[static_cast<std::size_t>(f)] != e.labels->faceLabels[static_cast<std::size_t>(f)])

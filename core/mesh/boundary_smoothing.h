@@ -72,7 +72,8 @@ AllBoundariesSmoothingResult smoothAllLabelBoundaries(const Mesh& mesh, const st
 
 // The same for every labelled shape of a folder (`partscope-cli smooth-boundary DIR [RESULTDIR] --all`): each
 // shape's labels, beside the meshes or by name in labelsDir, smoothed and written atomically as outDir/<name>.json
-// (rewriteLabelledFolder: never beside the meshes or over labelsDir). Throws InvalidInput (options), IoError,
+// (rewriteLabelledFolder: never beside the meshes or over labelsDir). A shape whose smoothing refuses it
+// (InvalidInput) is written as it is, with the reason in its `problem`. Throws InvalidInput (options), IoError,
 // Cancelled.
 struct SmoothedShape {
   std::string name;
@@ -80,6 +81,7 @@ struct SmoothedShape {
   int changedFaces = 0;
   int boundaries = 0;
   double changedAreaFraction = 0.0;  // of the mesh's area
+  std::string problem;               // why the shape could not be smoothed (then written as it is); empty: none
 };
 struct FolderSmoothingReport {
   std::vector<SmoothedShape> shapes;                         // in the shapes' order

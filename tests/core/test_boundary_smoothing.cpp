@@ -365,6 +365,7 @@ class TestBoundarySmoothing : public QObject {
     QVERIFY(expect.changedFaces > 0);
     QCOMPARE(r.shapes[0].changedFaces, expect.changedFaces);
     QCOMPARE(r.shapes[0].boundaries, 1);
+    QVERIFY(r.shapes[0].problem.empty());
     QVERIFY(r.shapes[0].changedAreaFraction > 0.0 && r.shapes[0].changedAreaFraction < 1.0);
     const Labeling written = readLabels(root / "out" / "a.json", mesh);
     QVERIFY(written.faceLabels == expect.labels);
@@ -372,6 +373,9 @@ class TestBoundarySmoothing : public QObject {
     QVERIFY(!std::filesystem::exists(root / "out" / "b.json"));
     QVERIFY(readLabels(shapes / "a.json", mesh).faceLabels == labels.faceLabels);
     QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothBoundariesInFolder(shapes, {}, shapes));
+    auto token = std::make_shared<CancelToken>();
+    token->cancel();
+    QVERIFY_THROWS_EXCEPTION(Cancelled, smoothBoundariesInFolder(shapes, {}, root / "out3", {}, RunControl({}, token)));
     BoundarySmoothingOptions bad;
     bad.bandRings = 0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, smoothBoundariesInFolder(shapes, {}, root / "out2", bad));
