@@ -72,13 +72,7 @@ std::vector<int> nearestInSpace(const Mesh& m, const std::vector<int>& labels) {
 
 double restoredShare(const Mesh& m, const std::vector<int>& truth, const std::vector<char>& band,
                      const std::vector<int>& filled) {
-  double same = 0.0, total = 0.0;
-  for (int f = 0; f < m.numFaces(); ++f) {
-    if (!band[f] || truth[f] == kUnlabelled) continue;
-    total += m.faceAreas()[f];
-    if (filled[f] == truth[f]) same += m.faceAreas()[f];
-  }
-  return total > 0.0 ? same / total : 1.0;
+  return bench::bandShareRight(m, truth, filled, [&](int f) { return band[static_cast<std::size_t>(f)] != 0; });
 }
 
 }  // namespace

@@ -85,13 +85,7 @@ std::vector<int> shifted(const std::vector<int>& truth, const std::vector<int>& 
 // The area-weighted share of the band with its true label.
 double bandAccuracy(const Mesh& m, const std::vector<int>& truth, const std::vector<int>& ring,
                     const std::vector<int>& labels) {
-  double same = 0.0, total = 0.0;
-  for (int f = 0; f < m.numFaces(); ++f) {
-    if (ring[f] == 0) continue;
-    total += m.faceAreas()[f];
-    if (labels[f] == truth[f]) same += m.faceAreas()[f];
-  }
-  return total > 0.0 ? same / total : 1.0;
+  return bench::bandShareRight(m, truth, labels, [&](int f) { return ring[static_cast<std::size_t>(f)] > 0; });
 }
 
 struct ClassScores {
@@ -132,15 +126,9 @@ int main(int argc, char** argv) {
       if (!e.loaded || !e.labels) continue;
       const Mesh& m = e.mesh;
       const std::vector<int>& truth = e.labels->faceLabels;
-      const FaceAdjacency& adj = m.adjacency();
-      std::set<std::pair<int, int>> touching;
-      for (int f = 0; f < m.numFaces(); ++f)
-        for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
-          const int x = truth[f], y = truth[adj.neighbours[k]];
-          if (x >= 0 && y >= 0 && x < y) touching.insert({x, y});
-        }
       int unit = 0;
-      for (const auto& [a, b] : touching) {
+      for (const auto& [pair, length] : sharedBoundaryLengths(m, truth)) {
+        const auto [a, b] = pair;
         ++pairs;
         const std::vector<int> ring =
             bench::ringsFromLabelBoundaries(m, truth, kBandRings, [a, b](int l) { return l == a || l == b; });

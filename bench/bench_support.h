@@ -166,6 +166,20 @@ std::vector<int> ringsFromLabelBoundaries(const Mesh& m, const std::vector<int>&
   return ring;
 }
 
+// The area-weighted share of the faces with inBand(f) and a labelled truth that carry their true label in `labels`;
+// 1 when there is none (partscope-bench-growth: the erased band; -smoothing: the band around one boundary).
+template <class InBand>
+double bandShareRight(const Mesh& m, const std::vector<int>& truth, const std::vector<int>& labels, InBand inBand) {
+  double same = 0.0, total = 0.0;
+  for (int f = 0; f < m.numFaces(); ++f) {
+    const std::size_t i = static_cast<std::size_t>(f);
+    if (!inBand(f) || truth[i] < 0) continue;
+    total += m.faceAreas()[f];
+    if (labels[i] == truth[i]) same += m.faceAreas()[f];
+  }
+  return total > 0.0 ? same / total : 1.0;
+}
+
 // Midpoint subdivision: each edge gets one new vertex, each triangle becomes 4 (face order:
 // the 4 children of face i are faces 4i..4i+3).
 inline Mesh subdivideMidpoints(const Mesh& m) {

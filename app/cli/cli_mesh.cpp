@@ -58,6 +58,13 @@ std::optional<Labeling> labelsFor(const MeshFile& file, const fs::path& meshPath
   return std::nullopt;
 }
 
+// The shapes a folder command skipped or did not use, (name, why) each, as a JSON array of {"name", "why"}.
+nlohmann::json namesAndReasons(const std::vector<std::pair<std::string, std::string>>& list) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [name, why] : list) out.push_back({{"name", name}, {"why", why}});
+  return out;
+}
+
 // MESH [LABELS] of the one-mesh edit commands (mirror-labels, grow-label, smooth-boundary, cut-label): the mesh and
 // its labels as labelsFor finds them (none: nullopt), after refusing an --out that is one of the inputs.
 struct MeshWithLabels {
@@ -1044,10 +1051,12 @@ int runCleanLabelsFolder(const Args& args, const fs::path& shapesDir, double per
   for (const std::string& name : report.unusedKeepNames)
     std::fprintf(stderr, "warning: no label file has a label '%s' (--keep)\n", name.c_str());
   if (args.flag("json")) {
-    nlohmann::json j{
-        {"folder", shapesDir.string()},           {"out", outDir.string()}, {"max_area_percent", percent},
-        {"fill_holes", !args.flag("keep-holes")}, {"shapes", shapes},       {"skipped", nlohmann::json::array()}};
-    for (const auto& [name, why] : report.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
+    nlohmann::json j{{"folder", shapesDir.string()},
+                     {"out", outDir.string()},
+                     {"max_area_percent", percent},
+                     {"fill_holes", !args.flag("keep-holes")},
+                     {"shapes", shapes},
+                     {"skipped", namesAndReasons(report.skipped)}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("cleaned %zu label files into %s: %d pieces removed, %d files changed%s\n", report.cleaned.size(),
@@ -1207,8 +1216,7 @@ int runGrowLabelFolder(const Args& args, const fs::path& shapesDir, const Folder
   }
   if (args.flag("json")) {
     nlohmann::json j{
-        {"folder", shapesDir.string()}, {"out", out}, {"shapes", shapes}, {"skipped", nlohmann::json::array()}};
-    for (const auto& [name, why] : report.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
+        {"folder", shapesDir.string()}, {"out", out}, {"shapes", shapes}, {"skipped", namesAndReasons(report.skipped)}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("edited %zu label files into %s: %d changed%s\n", report.shapes.size(), out.c_str(), changed,
@@ -1338,9 +1346,9 @@ int runSmoothBoundaryFolder(const Args& args, const fs::path& shapesDir, const B
                   sh.boundaries == 1 ? "boundary" : "boundaries", sh.changedFaces, 100.0 * sh.changedAreaFraction);
   }
   if (args.flag("json")) {
-    nlohmann::json j{{"folder", shapesDir.string()},       {"out", out},       {"rings", o.bandRings},
-                     {"convex_scale", o.convexAngleScale}, {"shapes", shapes}, {"skipped", nlohmann::json::array()}};
-    for (const auto& [name, why] : report.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
+    nlohmann::json j{
+        {"folder", shapesDir.string()},       {"out", out},       {"rings", o.bandRings},
+        {"convex_scale", o.convexAngleScale}, {"shapes", shapes}, {"skipped", namesAndReasons(report.skipped)}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("smoothed %zu label files into %s: %d changed%s\n", report.shapes.size(), out.c_str(), changed,
@@ -1659,10 +1667,8 @@ int runConsensusFolder(const Args& args, const fs::path& shapesDir, const std::s
                              {"kappa", numberOrNull(sh.kappa)},
                              {"agreement", agreement}});
     }
-    j["skipped"] = nlohmann::json::array();
-    for (const auto& [name, why] : r.skipped) j["skipped"].push_back({{"name", name}, {"why", why}});
-    j["not_used"] = nlohmann::json::array();
-    for (const auto& [name, why] : r.problems) j["not_used"].push_back({{"name", name}, {"why", why}});
+    j["skipped"] = namesAndReasons(r.skipped);
+    j["not_used"] = namesAndReasons(r.problems);
     printJson(j.dump(2));
     return 0;
   }

@@ -25,26 +25,39 @@ void checkOptions(const BoundarySmoothingOptions& options, const std::string& wh
 
 }  // namespace
 
-int longestBoundaryNeighbour(const Mesh& mesh, const std::vector<int>& faceLabels, int label) {
+std::map<std::pair<int, int>, double> sharedBoundaryLengths(const Mesh& mesh, const std::vector<int>& faceLabels) {
   const int n = mesh.numFaces();
   if (static_cast<int>(faceLabels.size()) != n)
-    throw InvalidInput("longestBoundaryNeighbour: " + std::to_string(faceLabels.size()) + " labels for " +
+    throw InvalidInput("sharedBoundaryLengths: " + std::to_string(faceLabels.size()) + " labels for " +
                        std::to_string(n) + " faces");
-  if (label < 0) return -1;
   const FaceAdjacency& adj = mesh.adjacency();
-  std::vector<double> length;  // per neighbour label id
-  for (int f = 0; f < n; ++f) {
-    if (faceLabels[static_cast<std::size_t>(f)] != label) continue;
+  std::map<std::pair<int, int>, double> shared;  // each undirected edge once: from the face of the smaller label
+  for (int f = 0; f < n; ++f)
     for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
-      const int l = faceLabels[static_cast<std::size_t>(adj.neighbours[static_cast<std::size_t>(k)])];
-      if (l < 0 || l == label) continue;
-      if (static_cast<std::size_t>(l) >= length.size()) length.resize(static_cast<std::size_t>(l) + 1, 0.0);
-      length[static_cast<std::size_t>(l)] += adj.edgeLength[static_cast<std::size_t>(k)];
+      const int a = faceLabels[static_cast<std::size_t>(f)];
+      const int b = faceLabels[static_cast<std::size_t>(adj.neighbours[static_cast<std::size_t>(k)])];
+      if (a >= 0 && b >= 0 && a < b) shared[{a, b}] += adj.edgeLength[static_cast<std::size_t>(k)];
+    }
+  return shared;
+}
+
+int longestBoundaryNeighbour(const Mesh& mesh, const std::vector<int>& faceLabels, int label) {
+  if (static_cast<int>(faceLabels.size()) != mesh.numFaces())
+    throw InvalidInput("longestBoundaryNeighbour: " + std::to_string(faceLabels.size()) + " labels for " +
+                       std::to_string(mesh.numFaces()) + " faces");
+  if (label < 0) return -1;
+  int best = -1;
+  double bestLength = 0.0;
+  // The map's order meets label's neighbours in increasing id ((x, label) for x < label, then (label, y)), so the
+  // strict comparison keeps the smaller id on ties.
+  for (const auto& [pair, length] : sharedBoundaryLengths(mesh, faceLabels)) {
+    const int other = pair.first == label ? pair.second : pair.second == label ? pair.first : -1;
+    if (other < 0) continue;
+    if (length > bestLength) {
+      best = other;
+      bestLength = length;
     }
   }
-  int best = -1;
-  for (std::size_t l = 0; l < length.size(); ++l)
-    if (length[l] > 0.0 && (best < 0 || length[l] > length[static_cast<std::size_t>(best)])) best = static_cast<int>(l);
   return best;
 }
 
@@ -163,14 +176,7 @@ AllBoundariesSmoothingResult smoothAllLabelBoundaries(const Mesh& mesh, const st
   if (static_cast<int>(faceLabels.size()) != n)
     throw InvalidInput("smoothAllLabelBoundaries: " + std::to_string(faceLabels.size()) + " labels for " +
                        std::to_string(n) + " faces");
-  const FaceAdjacency& adj = mesh.adjacency();
-  std::map<std::pair<int, int>, double> shared;  // (a < b) -> length of their boundary
-  for (int f = 0; f < n; ++f)
-    for (int k = adj.offsets[f]; k < adj.offsets[f + 1]; ++k) {
-      const int a = faceLabels[static_cast<std::size_t>(f)];
-      const int b = faceLabels[static_cast<std::size_t>(adj.neighbours[static_cast<std::size_t>(k)])];
-      if (a >= 0 && b >= 0 && a < b) shared[{a, b}] += adj.edgeLength[static_cast<std::size_t>(k)];
-    }
+  const std::map<std::pair<int, int>, double> shared = sharedBoundaryLengths(mesh, faceLabels);
   std::vector<std::pair<std::pair<int, int>, double>> pairs(shared.begin(), shared.end());
   std::stable_sort(pairs.begin(), pairs.end(), [](const auto& x, const auto& y) { return x.second > y.second; });
   AllBoundariesSmoothingResult result;

@@ -6,6 +6,7 @@
 // concave crease between two parts, not a part's own convex rim); a small area-weighted penalty for
 // changing a face's label keeps the result close to what the annotator painted.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,6 +38,12 @@ struct BoundarySmoothingResult {
   double energyBefore = 0;  // graph-cut energy of the input labeling on the band
   double energyAfter = 0;   // energy of the result (<= energyBefore)
 };
+
+// Per pair of labels a < b that share an edge, the length of their boundary: the sum of the lengths of the edges
+// between a face of a and a face of b (unlabelled faces do not count).
+// Pre: faceLabels.size() == numFaces. Throws InvalidInput (size mismatch).
+// Threading: safe from any thread on a const mesh.
+std::map<std::pair<int, int>, double> sharedBoundaryLengths(const Mesh& mesh, const std::vector<int>& faceLabels);
 
 // The label that shares the longest boundary with `label` (sum of the lengths of the dual-graph
 // edges between a face of `label` and a face of the other label; unlabelled faces do not count),
