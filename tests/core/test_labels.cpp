@@ -417,8 +417,17 @@ class TestLabels : public QObject {
     QVERIFY(set.shapes[2].loaded && set.shapes[2].name == "b");
     QVERIFY2(QString::fromStdString(set.shapes[0].error).contains("same name (a.off)"), set.shapes[0].error.c_str());
     QVERIFY2(QString::fromStdString(set.shapes[1].error).contains("same name (a.obj)"), set.shapes[1].error.c_str());
+    // The message names the skipped file itself (the shape name alone, "a", does not say which of them).
+    QVERIFY2(set.shapes[0].error.starts_with("a.obj: another mesh"), set.shapes[0].error.c_str());
+    QVERIFY2(set.shapes[1].error.starts_with("a.off: another mesh"), set.shapes[1].error.c_str());
     const std::vector<fs::path> files = listMeshFiles(dir);
     QVERIFY(sameStemProblem(files, 2).empty());
+    // Three files of one name (the CGAL demo data has sphere.off, sphere.ply and sphere.stl): each names the other two.
+    const std::vector<fs::path> three{dir / "s.off", dir / "s.ply", dir / "s.stl", dir / "t.off"};
+    QCOMPARE(sameStemProblem(three, 1), std::string("s.ply: 2 other meshes of the folder have the same name (s.off and "
+                                                    "s.stl): they would share their label file and outputs; "
+                                                    "rename all but one"));
+    QVERIFY(sameStemProblem(three, 3).empty());
     // A .ply with per-face labels beside c.off is c's label file (not listed); a .ply without labels
     // beside d.off is a second mesh of that name: both are listed, and both say so.
     writeMesh(dir / "c.off", cube);
