@@ -128,18 +128,16 @@ std::vector<std::pair<std::string, std::string>> writeLabelledFolder(
 }
 
 std::string sameStemProblem(const std::vector<fs::path>& files, std::size_t i) {
-  std::vector<std::string> others;
+  std::vector<std::string> named;  // every file of this stem, files[i] among them, in the folder's order
   for (std::size_t j = 0; j < files.size(); ++j)
-    if (j != i && files[j].stem() == files[i].stem()) others.push_back(files[j].filename().string());
-  if (others.empty()) return {};
+    if (files[j].stem() == files[i].stem()) named.push_back(files[j].filename().string());
+  if (named.size() < 2) return {};
   std::string list;
-  for (std::size_t k = 0; k < others.size(); ++k)
-    list += (k == 0 ? "" : k + 1 == others.size() ? " and " : ", ") + others[k];
-  const bool one = others.size() == 1;
-  return files[i].filename().string() + ": " +
-         (one ? "another mesh" : std::to_string(others.size()) + " other meshes") + " of the folder " +
-         (one ? "has" : "have") + " the same name (" + list + "): " + (one ? "the two" : "they") +
-         " would share their label file and outputs; rename " + (one ? "one" : "all but one");
+  for (std::size_t k = 0; k < named.size(); ++k)
+    list += (k == 0 ? "" : k + 1 == named.size() ? " and " : ", ") + named[k];
+  const bool two = named.size() == 2;
+  return list + " have the same name: they would share their label file and outputs, so " + (two ? "neither" : "none") +
+         " is used; rename " + (two ? "one" : "all but one");
 }
 
 ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, const RunControl& control) {

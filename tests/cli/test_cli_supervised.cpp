@@ -211,13 +211,13 @@ class TestCliSupervised : public QObject {
     QVERIFY2(r.err.contains("input folder"), r.err.constData());
     r = runCli(QStringList{"label", m_model, in, "--out", out, "--truth", in + "/47_labels.txt"} + cache());
     QCOMPARE(r.code, 1);
-    // 47.obj beside 47.off: both would write 47.json, so both are skipped, each naming the other.
+    // 47.obj beside 47.off: both would write 47.json, so both are skipped, each line naming both files.
     QVERIFY(QFile::copy(in + "/47.off", in + "/47.obj"));
     const QString out2 = tmp("label_folder_out2");
     r = runCli(QStringList{"label", m_model, in, "--out", out2} + cache());
     QVERIFY2(r.code == 0, r.err.constData());
     QVERIFY2(r.out.contains("labelled 2 of 5 meshes"), r.out.constData());
-    QVERIFY2(r.err.contains("same name (47.obj)") && r.err.contains("same name (47.off)"), r.err.constData());
+    QVERIFY2(r.err.count("47.obj and 47.off have the same name") == 2, r.err.constData());
     QVERIFY(!QFile::exists(out2 + "/47.json"));
   }
   void labelRefusesToReplaceItsInputs() {

@@ -403,7 +403,7 @@ class TestLabels : public QObject {
 
   void meshesWithOneNameAreBothSkipped() {
     // "a.off" and "a.obj" would share a_labels.txt and every <name>.json/.seg output: neither is used,
-    // and each says which file it clashes with. A .ply beside a mesh stays that mesh's label file.
+    // and each says which files clash. A .ply beside a mesh stays that mesh's label file.
     const fs::path dir = tmp("same_stem");
     fs::create_directories(dir);
     const Mesh cube = test::unitCube();
@@ -415,18 +415,18 @@ class TestLabels : public QObject {
     QCOMPARE(static_cast<int>(set.shapes.size()), 3);
     QCOMPARE(set.numLoaded(), 1);
     QVERIFY(set.shapes[2].loaded && set.shapes[2].name == "b");
-    QVERIFY2(QString::fromStdString(set.shapes[0].error).contains("same name (a.off)"), set.shapes[0].error.c_str());
-    QVERIFY2(QString::fromStdString(set.shapes[1].error).contains("same name (a.obj)"), set.shapes[1].error.c_str());
-    // The message names the skipped file itself (the shape name alone, "a", does not say which of them).
-    QVERIFY2(set.shapes[0].error.starts_with("a.obj: another mesh"), set.shapes[0].error.c_str());
-    QVERIFY2(set.shapes[1].error.starts_with("a.off: another mesh"), set.shapes[1].error.c_str());
+    const std::string both =
+        "a.obj and a.off have the same name: they would share their label file and outputs, so "
+        "neither is used; rename one";
+    QCOMPARE(set.shapes[0].error, both);
+    QCOMPARE(set.shapes[1].error, both);
     const std::vector<fs::path> files = listMeshFiles(dir);
     QVERIFY(sameStemProblem(files, 2).empty());
-    // Three files of one name (the CGAL demo data has sphere.off, sphere.ply and sphere.stl): each names the other two.
+    // Three files of one name (the CGAL demo data has sphere.off, sphere.ply and sphere.stl): each names all three.
     const std::vector<fs::path> three{dir / "s.off", dir / "s.ply", dir / "s.stl", dir / "t.off"};
-    QCOMPARE(sameStemProblem(three, 1), std::string("s.ply: 2 other meshes of the folder have the same name (s.off and "
-                                                    "s.stl): they would share their label file and outputs; "
-                                                    "rename all but one"));
+    QCOMPARE(sameStemProblem(three, 1), std::string("s.off, s.ply and s.stl have the same name: they would share their "
+                                                    "label file and outputs, so none is used; rename all but one"));
+    QCOMPARE(sameStemProblem(three, 2), sameStemProblem(three, 0));
     QVERIFY(sameStemProblem(three, 3).empty());
     // A .ply with per-face labels beside c.off is c's label file (not listed); a .ply without labels
     // beside d.off is a second mesh of that name: both are listed, and both say so.
