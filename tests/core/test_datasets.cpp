@@ -1,14 +1,19 @@
 // Real data sets through the readers: every mesh of Debian's CGAL demo data (many with defects)
 // loads or fails cleanly, with the triangle count checked by an independent counter, and all
-// 240 labelled benchmark meshes load with labels that partition their faces.
+// 240 labelled benchmark meshes load with labels that partition their faces; the CGAL meshes as one
+// co-segmentation set complete with every shape used or skipped with its reason.
 #include <QElapsedTimer>
 #include <QtTest>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <sstream>
 
 #include "mesh/labels.h"
 #include "mesh/mesh_io.h"
+#include "mesh/shape_set.h"
+#include "methods/coseg/coseg.h"
+#include "methods/coseg/coseg_output.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -139,6 +144,52 @@ class TestDatasets : public QObject {
             << "unchecked," << skipped << "non-mesh files;" << totalFaces << "triangles";
     QVERIFY(loaded >= 100);
     QVERIFY(checked >= 100);
+  }
+
+  void everyCgalDemoMeshAsOneCosegSet() {
+    // The CGAL demo meshes as one co-segmentation set: not one family, so no accuracy, but every defect of
+    // the field's data at once (components, holes, non-manifold edges, degenerate and sliver faces, quads,
+    // a PLY without faces, three files named "sphere") through all five stages. The run completes, and
+    // every shape is either used, with a label of [0, numLabels) on every face, or skipped with its reason.
+    PARTSCOPE_REQUIRE_CGAL_MESHES();
+    ShapeSetOptions so;
+    so.loadLabels = false;
+    const ShapeSet set = loadShapeSet(test::cgalMeshes(), so);
+    QVERIFY2(set.shapes.size() >= 100, "expected the ~143 meshes of libcgal-demo");
+    CosegOptions o;
+    o.numLabels = 3;
+    o.descriptors.sdf.raysPerFace = 8;
+    const CosegResult r = cosegment(cosegInputs(set), o);
+    QCOMPARE(r.shapes.size(), set.shapes.size());
+    QCOMPARE(r.numLabels, 3);
+    int used = 0, noFaces = 0, sameName = 0;
+    for (std::size_t i = 0; i < r.shapes.size(); ++i) {
+      const CosegShapeResult& s = r.shapes[i];
+      const ShapeEntry& e = set.shapes[i];
+      QCOMPARE(s.name, e.name);
+      if (!e.loaded) {
+        QVERIFY2(!s.used && s.status.find(e.error) != std::string::npos, (s.name + ": " + s.status).c_str());
+        sameName += e.error.find("have the same name") != std::string::npos;
+        continue;
+      }
+      if (!s.used) {
+        QVERIFY2(!e.mesh.hasSurface() && s.status.find("no faces") != std::string::npos,
+                 (s.name + ": " + s.status).c_str());
+        ++noFaces;
+        continue;
+      }
+      ++used;
+      QCOMPARE(s.initialLabels.size(), std::size_t(e.mesh.numFaces()));
+      QCOMPARE(s.refinedLabels.size(), std::size_t(e.mesh.numFaces()));
+      for (std::size_t f = 0; f < s.refinedLabels.size(); ++f) {
+        QVERIFY(s.initialLabels[f] >= 0 && s.initialLabels[f] < r.numLabels);
+        QVERIFY(s.refinedLabels[f] >= 0 && s.refinedLabels[f] < r.numLabels);
+      }
+      QVERIFY2(std::isfinite(s.refinedEnergy), s.name.c_str());
+    }
+    qInfo() << used << "used," << noFaces << "without faces," << sameName << "sharing a name, of" << r.shapes.size();
+    QCOMPARE(used + noFaces + sameName, static_cast<int>(r.shapes.size()));  // no other reason to skip one
+    QVERIFY(used >= 130);
   }
 
   void labeledDbAll() {
