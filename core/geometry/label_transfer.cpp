@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "geometry/closest_point.h"
@@ -300,6 +301,9 @@ LabelTransferFolderReport transferLabelsInFolder(const std::filesystem::path& so
   requireOutputOutsideFolder(sourceFolder, out, "the transferred labels");
   requireOutputOutsideFolder(targetFolder, out, "the transferred labels");
   const std::vector<std::filesystem::path> targets = listMeshFiles(targetFolder);
+  const std::vector<std::string> targetClashes = sameStemProblems(targets);
+  std::map<std::string, std::size_t> targetByName;  // the first target of each name (all of a clash say so)
+  for (std::size_t t = 0; t < targets.size(); ++t) targetByName.emplace(targets[t].stem().string(), t);
   LabelledShapes sources = loadLabelledShapes(sourceFolder, {}, control.sub(0.0, 0.3));
   LabelTransferFolderReport report;
   report.skipped = std::move(sources.unusable);
@@ -311,11 +315,9 @@ LabelTransferFolderReport transferLabelsInFolder(const std::filesystem::path& so
     carrying.checkpoint(i, shapes.size(), "labels to the other meshes");
     std::filesystem::path targetPath;
     std::string problem;
-    for (std::size_t t = 0; t < targets.size(); ++t) {
-      if (targets[t].stem().string() != e.name) continue;
-      problem = sameStemProblem(targets, t);
-      targetPath = targets[t];
-      break;
+    if (const auto t = targetByName.find(e.name); t != targetByName.end()) {
+      problem = targetClashes[t->second];
+      targetPath = targets[t->second];
     }
     if (targetPath.empty()) problem = "no mesh named " + e.name + " in " + targetFolder.string();
     if (!problem.empty()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <map>
 
 #include "mesh/mesh_io.h"
 #include "util/atomic_file.h"
@@ -61,7 +62,7 @@ std::vector<fs::path> listMeshFiles(const fs::path& folder) {
     const std::string ext = lowerExtension(e.path());
     if (ext == ".off" || ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".gltf" || ext == ".glb") {
       // A .ply with per-face labels next to a mesh of the same stem is that mesh's label file, not a
-      // shape. A .ply without labels is a mesh: it is listed, and sameStemProblem reports the clash.
+      // shape. A .ply without labels is a mesh: it is listed, and sameStemProblems reports the clash.
       if (ext == ".ply") {
         bool beside = false;
         for (const char* other : {".off", ".obj", ".stl", ".gltf", ".glb"}) {
@@ -127,17 +128,21 @@ std::vector<std::pair<std::string, std::string>> writeLabelledFolder(
   return in.unusable;
 }
 
-std::string sameStemProblem(const std::vector<fs::path>& files, std::size_t i) {
-  std::vector<std::string> named;  // every file of this stem, files[i] among them, in the folder's order
-  for (std::size_t j = 0; j < files.size(); ++j)
-    if (files[j].stem() == files[i].stem()) named.push_back(files[j].filename().string());
-  if (named.size() < 2) return {};
-  std::string list;
-  for (std::size_t k = 0; k < named.size(); ++k)
-    list += (k == 0 ? "" : k + 1 == named.size() ? " and " : ", ") + named[k];
-  const bool two = named.size() == 2;
-  return list + " have the same name: they would share their label file and outputs, so " + (two ? "neither" : "none") +
-         " is used; rename " + (two ? "one" : "all but one");
+std::vector<std::string> sameStemProblems(const std::vector<fs::path>& files) {
+  std::map<fs::path, std::vector<std::size_t>> byStem;  // stem -> the files of that stem, in the folder's order
+  for (std::size_t i = 0; i < files.size(); ++i) byStem[files[i].stem()].push_back(i);
+  std::vector<std::string> problems(files.size());
+  for (const auto& [stem, named] : byStem) {
+    if (named.size() < 2) continue;
+    std::string list;
+    for (std::size_t k = 0; k < named.size(); ++k)
+      list += (k == 0 ? "" : k + 1 == named.size() ? " and " : ", ") + files[named[k]].filename().string();
+    const bool two = named.size() == 2;
+    const std::string problem = list + " have the same name: they would share their label file and outputs, so " +
+                                (two ? "neither" : "none") + " is used; rename " + (two ? "one" : "all but one");
+    for (std::size_t i : named) problems[i] = problem;
+  }
+  return problems;
 }
 
 ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, const RunControl& control) {
@@ -151,13 +156,14 @@ ShapeSet loadShapeSet(const fs::path& folder, const ShapeSetOptions& options, co
                                         ? "no label file found next to it"
                                         : "no label file for it in " + options.labelsFolder.string();
   Labeling vocabulary;
+  std::vector<std::string> clashes = sameStemProblems(files);
   for (std::size_t i = 0; i < files.size(); ++i) {
     control.checkpoint(i, files.size(), "loading shapes");
     ShapeEntry e;
     e.name = files[i].stem().string();
     e.meshPath = files[i];
-    if (std::string clash = sameStemProblem(files, i); !clash.empty()) {
-      e.error = std::move(clash);
+    if (!clashes[i].empty()) {
+      e.error = std::move(clashes[i]);
       set.shapes.push_back(std::move(e));
       continue;
     }

@@ -421,13 +421,14 @@ class TestLabels : public QObject {
     QCOMPARE(set.shapes[0].error, both);
     QCOMPARE(set.shapes[1].error, both);
     const std::vector<fs::path> files = listMeshFiles(dir);
-    QVERIFY(sameStemProblem(files, 2).empty());
+    QVERIFY(sameStemProblems(files)[2].empty());
     // Three files of one name (the CGAL demo data has sphere.off, sphere.ply and sphere.stl): each names all three.
     const std::vector<fs::path> three{dir / "s.off", dir / "s.ply", dir / "s.stl", dir / "t.off"};
-    QCOMPARE(sameStemProblem(three, 1), std::string("s.off, s.ply and s.stl have the same name: they would share their "
-                                                    "label file and outputs, so none is used; rename all but one"));
-    QCOMPARE(sameStemProblem(three, 2), sameStemProblem(three, 0));
-    QVERIFY(sameStemProblem(three, 3).empty());
+    QCOMPARE(sameStemProblems(three)[1],
+             std::string("s.off, s.ply and s.stl have the same name: they would share their "
+                         "label file and outputs, so none is used; rename all but one"));
+    QCOMPARE(sameStemProblems(three)[2], sameStemProblems(three)[0]);
+    QVERIFY(sameStemProblems(three)[3].empty());
     // A .ply with per-face labels beside c.off is c's label file (not listed); a .ply without labels
     // beside d.off is a second mesh of that name: both are listed, and both say so.
     writeMesh(dir / "c.off", cube);

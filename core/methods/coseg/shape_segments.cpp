@@ -180,11 +180,12 @@ FolderSegmentsReport segmentFolder(const std::filesystem::path& folder, const st
   const std::vector<std::filesystem::path> files = listMeshFiles(folder);
   FolderSegmentsReport report;
   bool created = false;
+  const std::vector<std::string> clashes = sameStemProblems(files);
   for (std::size_t i = 0; i < files.size(); ++i) {
     control.checkpoint(i, files.size(), "segments of every shape");
     const std::string file = files[i].filename().string();
-    if (const std::string clash = sameStemProblem(files, i); !clash.empty()) {
-      report.skipped.emplace_back(file, clash);
+    if (!clashes[i].empty()) {
+      report.skipped.emplace_back(file, clashes[i]);
       continue;
     }
     FolderSegmentsReport::Shape shape{files[i].stem().string(), out / (files[i].stem().string() + ".json")};

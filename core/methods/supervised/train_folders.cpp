@@ -134,13 +134,14 @@ FolderLabelingResult labelFolder(const SupervisedModel& model, const std::filesy
   createOutputFolder(outDir);
   FolderLabelingResult out;
   double sum = 0.0;
+  const std::vector<std::string> clashes = sameStemProblems(meshes);
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     control.throwIfCancelled();
     FolderLabelingShape s;
     s.meshPath = meshes[i];
     s.name = meshes[i].stem().string();
-    if (const std::string clash = sameStemProblem(meshes, i); !clash.empty()) {
-      s.status = "skipped: " + clash;
+    if (!clashes[i].empty()) {
+      s.status = "skipped: " + clashes[i];
       out.shapes.push_back(std::move(s));
       continue;
     }
