@@ -5,7 +5,8 @@
 # vertices per shape). Judged on the dev half only (docs/RESULTS.md, "Pairwise functional maps on the dev
 # half"). Needs Debian's python3-numpy and python3-scipy (run with /usr/bin/python3).
 #
-#   fmap_explore.py transfer CLASSDIR        ground-truth labels carried over the maps between the first 8 shapes
+#   fmap_explore.py transfer CLASSDIR        ground-truth labels carried over the maps between the first 8 shapes,
+#                                            and how much of the source each map's image covers (no truth)
 #   fmap_explore.py nearest CLASSDIR         the same with the nearest point in space instead of the maps
 #   fmap_explore.py latent CLASSDIR L OUT    consistent latent functions of the map network, k-means into L labels
 #   fmap_explore.py vote CLASSDIR RESULT OUT each face the label most of 10 other shapes give it through the maps
@@ -15,6 +16,7 @@ import sys, os, glob, time
 import numpy as np, scipy.sparse as sp, scipy.sparse.linalg as sla
 from scipy.spatial import cKDTree
 from scipy.cluster.vq import kmeans2
+from scipy.stats import spearmanr
 
 CACHE = os.environ.get('FM_CACHE', '/tmp/fm/cache')
 K, K0, STEP, SAMPLES = 60, 20, 5, 1000
@@ -117,7 +119,7 @@ def vertex_truth(s):
     return vl
 
 def transfer(d, spatial):
-    S = shapes(d, 8); acc = []
+    S = shapes(d, 8); acc = []; cover = []
     for s in S: s['vl'] = vertex_truth(s)
     for i in range(len(S)):
         for j in range(len(S)):
@@ -125,8 +127,12 @@ def transfer(d, spatial):
             if spatial: pi = cKDTree(S[i]['V']).query(S[j]['V'])[1]
             else: pi = cKDTree(S[i]['evecs'] @ fmap(S[i], S[j]).T).query(S[j]['evecs'])[1]
             w = S[j]['M'].diagonal(); acc.append((w * (S[i]['vl'][pi] == S[j]['vl'])).sum() / w.sum())
+            # a truth-free check of the map: the share of the source's area its image covers (a bijection covers all)
+            wi = S[i]['M'].diagonal(); hit = np.zeros(len(wi), bool); hit[pi] = True; cover.append(wi[hit].sum() / wi.sum())
     print(f"{d}: {'nearest point' if spatial else 'functional map'}: area-weighted vertex accuracy "
-          f"mean {100*np.mean(acc):.1f}%, median {100*np.median(acc):.1f}% over {len(acc)} ordered pairs")
+          f"mean {100*np.mean(acc):.1f}%, median {100*np.median(acc):.1f}% over {len(acc)} ordered pairs; "
+          f"source area covered mean {100*np.mean(cover):.1f}%, Spearman(cover, accuracy) over the pairs "
+          f"{spearmanr(cover, acc)[0]:+.2f}")
 
 def write(out, S, labs):
     os.makedirs(out, exist_ok=True)
