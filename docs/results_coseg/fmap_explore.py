@@ -29,7 +29,17 @@ def read_off(p):
     F = np.array(t[i:i+4*nf], int).reshape(nf, 4)[:, 1:]
     return V, F
 
-def laplacian(V, F):
+def face_areas(V, F):
+    return 0.5*np.linalg.norm(np.cross(V[F[:, 1]]-V[F[:, 0]], V[F[:, 2]]-V[F[:, 0]]), axis=1)
+
+def mass(V, F):
+    # lumped mass matrix: a third of each face's area at each corner; and the face areas
+    fa = face_areas(V, F); m = np.zeros(len(V))
+    for a in range(3): np.add.at(m, F[:, a], fa/3)
+    return sp.diags(m), fa
+
+def stiffness(V, F):
+    # the cotangent Laplacian (positive semi-definite)
     n = len(V); I = []; J = []; W = []
     for a in range(3):
         b, c = (a+1) % 3, (a+2) % 3
@@ -38,29 +48,23 @@ def laplacian(V, F):
         I += [F[:, b], F[:, c]]; J += [F[:, c], F[:, b]]; W += [0.5*cot, 0.5*cot]
     I = np.concatenate(I); J = np.concatenate(J); W = np.concatenate(W)
     A = sp.coo_matrix((W, (I, J)), (n, n)).tocsr()
-    L = sp.diags(np.asarray(A.sum(1)).ravel()) - A
-    fa = 0.5*np.linalg.norm(np.cross(V[F[:, 1]]-V[F[:, 0]], V[F[:, 2]]-V[F[:, 0]]), axis=1)
-    m = np.zeros(n)
-    for a in range(3): np.add.at(m, F[:, a], fa/3)
-    return L, sp.diags(m), fa
+    return sp.diags(np.asarray(A.sum(1)).ravel()) - A
 
 def load(path, K):
     cp = CACHE + '/' + path.replace('/', '_') + f'_{K}.npz'
     if os.path.exists(cp):
-        z = np.load(cp, allow_pickle=True); V, F = z['V'], z['F']
-        L, M, fa = laplacian(V, F)
-        return dict(V=V, F=F, L=L, M=M, fa=fa, evals=z['evals'], evecs=z['evecs'])
+        z = np.load(cp); V, F = z['V'], z['F']; M, fa = mass(V, F)
+        return dict(V=V, F=F, M=M, fa=fa, evals=z['evals'], evecs=z['evecs'])
     s = load_raw(path, K); os.makedirs(CACHE, exist_ok=True)
     np.savez(cp, V=s['V'], F=s['F'], evals=s['evals'], evecs=s['evecs']); return s
 
 def load_raw(path, K):
     V, F = read_off(path)
-    _, _, fa = laplacian(V, F)
-    V = (V - V.mean(0)) / np.sqrt(fa.sum())
-    L, M, fa = laplacian(V, F)
-    evals, evecs = sla.eigsh(L, k=K, M=M, sigma=-1e-4)
+    V = (V - V.mean(0)) / np.sqrt(face_areas(V, F).sum())
+    M, fa = mass(V, F)
+    evals, evecs = sla.eigsh(stiffness(V, F), k=K, M=M, sigma=-1e-4)
     o = np.argsort(evals); evals, evecs = np.maximum(evals[o], 0), evecs[:, o]
-    return dict(V=V, F=F, L=L, M=M, fa=fa, evals=evals, evecs=evecs)
+    return dict(V=V, F=F, M=M, fa=fa, evals=evals, evecs=evecs)
 
 def wks(ev, phi, ne=100):
     le = np.log(np.maximum(ev[1:], 1e-8)); e = np.linspace(le[0], le[-1], ne); s = 7*(e[1]-e[0])
@@ -88,15 +92,16 @@ def zoomout(Si, Sj, C, kmax, step):
     while k < kmax:
         pi = p2p(Si, Sj, C); k = min(k+step, kmax)
         C = Sj['evecs'][sj, :k].T @ (w[:, None] * Si['evecs'][pi, :k])
-    return C, None
+    return C
 
-GLOBAL = {}
+LABEL_IDS = {}  # one id per part name over all files: each file lists its parts in its own order
 def read_gt(path, nf):
-    lab = -np.ones(nf, int); names = []; t = open(path).read().split('\n'); i = 0
+    # a labeledDb _labels.txt: a part name, then the 1-based faces of that part, per pair of lines
+    lab = -np.ones(nf, int); t = open(path).read().split('\n'); i = 0
     while i < len(t):
         if t[i].strip() == '': i += 1; continue
-        names.append(t[i].strip()); idx = np.array(t[i+1].split(), int) - 1; lab[idx] = GLOBAL.setdefault(names[-1], len(GLOBAL)); i += 2
-    return lab, names
+        idx = np.array(t[i+1].split(), int) - 1; lab[idx] = LABEL_IDS.setdefault(t[i].strip(), len(LABEL_IDS)); i += 2
+    return lab
 
 
 def shapes(d, first=None):
@@ -110,10 +115,10 @@ def shapes(d, first=None):
 
 def fmap(Si, Sj):
     C = fmap_from_desc(Si, Sj, K0)
-    return zoomout(Si, Sj, C, K, STEP)[0]
+    return zoomout(Si, Sj, C, K, STEP)
 
 def vertex_truth(s):
-    lab, _ = read_gt(s['path'][:-4] + '_labels.txt', len(s['F']))
+    lab = read_gt(s['path'][:-4] + '_labels.txt', len(s['F']))
     vl = -np.ones(len(s['V']), int)
     for a in range(3): vl[s['F'][:, a]] = lab
     return vl
