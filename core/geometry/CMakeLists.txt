@@ -7,6 +7,8 @@ target_sources(partscope_core PRIVATE
   ray_caster.cpp
   shape_diameter.cpp
   geodesics.cpp
+  laplacian.cpp
+  functional_map.cpp
   upright.cpp
   coalign.cpp
   view_direction.cpp)

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "geometry/laplacian.h"
 #include "util/errors.h"
 
 namespace partscope {
@@ -189,8 +190,6 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const HeatGeodesicOptio
   if (mesh.numFaces() < 1) throw InvalidInput("HeatGeodesicSolver: the mesh has no faces");
   if (!(options.timeFactor > 0.0) || !std::isfinite(options.timeFactor))
     throw InvalidInput("HeatGeodesicSolver: timeFactor must be > 0");
-  if (!(options.mollifyFactor >= 0.0) || !std::isfinite(options.mollifyFactor))
-    throw InvalidInput("HeatGeodesicSolver: mollifyFactor must be >= 0");
   Impl& s = *m_impl;
   s.n = mesh.numVertices();
   s.V = mesh.vertices();
@@ -199,62 +198,15 @@ HeatGeodesicSolver::HeatGeodesicSolver(const Mesh& mesh, const HeatGeodesicOptio
   s.areas = mesh.faceAreas();
   const int m = mesh.numFaces();
 
-  // Edge lengths per face: l(f, k) is the length of the edge opposite corner k.
-  Eigen::Matrix<double, Eigen::Dynamic, 3> len(m, 3);
-  double sum = 0.0;
-  for (int f = 0; f < m; ++f)
-    for (int k = 0; k < 3; ++k) {
-      len(f, k) = (s.V.row(s.F(f, (k + 1) % 3)) - s.V.row(s.F(f, (k + 2) % 3))).norm();
-      sum += len(f, k);
-    }
-  const double h = sum / (3.0 * m);
-  if (!(h > 0.0)) throw InvalidInput("HeatGeodesicSolver: every edge has zero length");
-  // Intrinsic mollification [Sharp & Crane 2020, sec. 4.5]: add the smallest constant eps to
-  // every length so that each triangle satisfies the triangle inequality with margin delta.
-  const double delta = options.mollifyFactor * h;
-  double eps = 0.0;
-  for (int f = 0; f < m; ++f)
-    for (int k = 0; k < 3; ++k) eps = std::max(eps, delta - len(f, (k + 1) % 3) - len(f, (k + 2) % 3) + len(f, k));
-  len.array() += eps;
-
-  // Cotangents from lengths (law of cosines, Heron's area): cot(angle k) = (b^2 + c^2 - a^2) / 4A.
-  s.cot.resize(m, 3);
-  Eigen::VectorXd intrinsicArea(m);
-  for (int f = 0; f < m; ++f) {
-    const double a = len(f, 0), b = len(f, 1), c = len(f, 2);
-    const double p = 0.5 * (a + b + c);
-    const double area = std::sqrt(std::max(0.0, p * (p - a) * (p - b) * (p - c)));
-    intrinsicArea[f] = area;
-    for (int k = 0; k < 3; ++k) {
-      const double x = len(f, k), y = len(f, (k + 1) % 3), z = len(f, (k + 2) % 3);
-      s.cot(f, k) = area > 0.0 ? (y * y + z * z - x * x) / (4.0 * area) : 0.0;
-    }
-  }
-  control.throwIfCancelled();
-
-  // Stiffness L (positive semi-definite cotan Laplacian) and lumped mass M.
-  std::vector<Eigen::Triplet<double>> lt;
-  lt.reserve(static_cast<std::size_t>(m) * 12);
-  Eigen::VectorXd mass = Eigen::VectorXd::Zero(s.n);
-  for (int f = 0; f < m; ++f) {
-    for (int k = 0; k < 3; ++k) {
-      const int i = s.F(f, (k + 1) % 3), j = s.F(f, (k + 2) % 3);  // the edge opposite corner k
-      const double w = 0.5 * s.cot(f, k);
-      if (i == j) continue;
-      lt.emplace_back(i, j, -w);
-      lt.emplace_back(j, i, -w);
-      lt.emplace_back(i, i, w);
-      lt.emplace_back(j, j, w);
-      mass[s.F(f, k)] += intrinsicArea[f] / 3.0;
-    }
-  }
-  // Unused vertices: identity rows keep the systems non-singular (their distance is +inf anyway).
-  for (int v = 0; v < s.n; ++v)
-    if (!(mass[v] > 0.0)) mass[v] = h * h;
-  Eigen::SparseMatrix<double> L(s.n, s.n), M(s.n, s.n);
-  L.setFromTriplets(lt.begin(), lt.end());
+  // Stiffness L (positive semi-definite cotan Laplacian) and lumped mass M. Unused vertices: identity rows keep
+  // the systems non-singular (their distance is +inf anyway).
+  const CotanLaplacian lap = mollifiedCotanLaplacian(mesh, options.mollifyFactor, "HeatGeodesicSolver", control);
+  s.cot = lap.cot;
+  const double h = lap.meanEdgeLength;
+  const Eigen::SparseMatrix<double>& L = lap.stiffness;
+  Eigen::SparseMatrix<double> M(s.n, s.n);
   std::vector<Eigen::Triplet<double>> mt;
-  for (int v = 0; v < s.n; ++v) mt.emplace_back(v, v, mass[v]);
+  for (int v = 0; v < s.n; ++v) mt.emplace_back(v, v, lap.mass[v]);
   M.setFromTriplets(mt.begin(), mt.end());
 
   s.t = options.timeFactor * h * h;

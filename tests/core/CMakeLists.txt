@@ -25,6 +25,8 @@ partscope_add_test(test_gentle_boost SOURCES test_gentle_boost.cpp LABELS core)
 partscope_add_test(test_geometry SOURCES test_geometry.cpp LIBS TBB::tbb LABELS core geometry)
 set_target_properties(test_geometry PROPERTIES AUTOMOC ON)  # Q_OBJECT test class in the .cpp
 partscope_add_test(test_selection SOURCES test_selection.cpp LABELS core)
+partscope_add_test(test_functional_map SOURCES test_functional_map.cpp LABELS core geometry)
+set_target_properties(test_functional_map PROPERTIES AUTOMOC ON)  # the test includes its .moc
 partscope_add_test(test_boundary_smoothing SOURCES test_boundary_smoothing.cpp LABELS core)
 partscope_add_test(test_label_cleanup SOURCES test_label_cleanup.cpp LABELS core)
 set_target_properties(test_label_cleanup PROPERTIES AUTOMOC ON)
