@@ -74,6 +74,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "segment-context",
                         "position-features",
                         "refine-segments",
+                        "map-affinity",
                         "synchronize-labels"})
     own.emplace_back(f);
   return own;
@@ -81,8 +82,9 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
 
 // The value-less options among those (every co-segmentation command takes them), plus a command's own.
 std::vector<std::string> withMethodSwitches(std::vector<std::string> own) {
-  for (const char* f : {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides",
-                        "segment-context", "synchronize-labels", "position-features", "refine-segments"})
+  for (const char* f :
+       {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides", "segment-context",
+        "synchronize-labels", "position-features", "refine-segments", "map-affinity"})
     own.emplace_back(f);
   return own;
 }
@@ -120,6 +122,7 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.segmentContext = args.flag("segment-context");
   o.synchronizeLabels = args.flag("synchronize-labels");
   o.positionFeatures = args.flag("position-features");
+  o.mapAffinity = args.flag("map-affinity");
   if (args.flag("refine-segments")) o.refineUnit = CosegOptions::RefineUnit::Segments;
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
   o.gaussian.components = args.int32Value("gaussian-components", o.gaussian.components);
@@ -718,7 +721,7 @@ constexpr const char* kMethodUsage =
     "[--min-segment-area F] [--segment-features thesis|supervised|both] [--balance-terms] [--merge-opposite-sides] "
     "[--segment-context] [--position-features] [--sigma-scale F] [--sigma-neighbour K] [--local-scaling K] "
     "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches|subspace] "
-    "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] "
+    "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] [--map-affinity] "
     "[--data-term gaussian|self-trained] [--gaussian-components K] [--rich-model-dims K] [--data-weight W] "
     "[--smoothness-weight W] [--convex-scale F] "
     "[--refine-rounds N] [--refine-segments] [--ensemble N [--ensemble-mode vote|medoid]] [--bagging N] [--overcluster "

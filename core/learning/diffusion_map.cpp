@@ -157,6 +157,18 @@ DiffusionMapResult diffusionMap(const Eigen::MatrixXd& D, const DiffusionMapOpti
     r.sigma = options.sigma > 0.0 ? options.sigma : chooseDiffusionSigma(D, options.sigmaNeighbour, options.sigmaScale);
     W = diffusionAffinity(D, r.sigma);
   }
+  if (options.extraAffinity.size() > 0) {
+    const Eigen::MatrixXd& E = options.extraAffinity;
+    if (E.rows() != n || E.cols() != n || !E.allFinite() || (E.array() < 0.0).any() ||
+        E.diagonal().cwiseAbs().maxCoeff() > 0.0 ||
+        (E - E.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1.0 + E.maxCoeff()))
+      throw InvalidInput("diffusion map: extraAffinity must be n x n, symmetric, finite, >= 0 with a zero diagonal");
+    const double added = E.sum();
+    if (added > 0.0) {
+      r.extraAffinityScale = (W.sum() - W.diagonal().sum()) / added;
+      W += r.extraAffinityScale * E;
+    }
+  }
   const Eigen::VectorXd deg = W.rowwise().sum();  // >= 1 (W_ii = 1)
   const Eigen::VectorXd isd = deg.array().rsqrt();
   const Eigen::MatrixXd S = isd.asDiagonal() * W * isd.asDiagonal();

@@ -35,16 +35,21 @@ struct DiffusionMapOptions {
   // k = 7), so dense and sparse regions of the descriptor space both keep their local neighbours.
   // 0 = eq. 4.4 with the global sigma above (thesis).
   int localScalingNeighbour = 0;
+  // An affinity added to eq. 4.4's (empty = none; else n x n, symmetric, finite, >= 0, zero diagonal): W + g E with
+  // g = sum_{i != j} W_ij / sum E_ij, so the added term has the same total weight as the kernel's off-diagonal
+  // part (an all-zero E adds nothing). Used by the co-segmentation's map term (CosegOptions::mapAffinity).
+  Eigen::MatrixXd extraAffinity;
 };
 
 struct DiffusionMapResult {
-  Eigen::MatrixXd coordinates;     // n x dimensions: Psi_t of each item (eq. 4.5)
-  Eigen::VectorXd eigenvalues;     // all n eigenvalues of M, descending (lambda_0 = 1 first)
-  Eigen::MatrixXd eigenvectors;    // n x n right eigenvectors psi_k of M (columns, same order), pi-normalised
-  Eigen::VectorXd stationary;      // pi(z) = Deg_zz / sum Deg
-  double sigma = 0.0;              // the kernel width used
-  bool disconnected = false;       // lambda_1 within tolerance of 1
-  int numNearUnitEigenvalues = 1;  // eigenvalues > 1 - tolerance (= number of components when disconnected)
+  Eigen::MatrixXd coordinates;      // n x dimensions: Psi_t of each item (eq. 4.5)
+  Eigen::VectorXd eigenvalues;      // all n eigenvalues of M, descending (lambda_0 = 1 first)
+  Eigen::MatrixXd eigenvectors;     // n x n right eigenvectors psi_k of M (columns, same order), pi-normalised
+  Eigen::VectorXd stationary;       // pi(z) = Deg_zz / sum Deg
+  double sigma = 0.0;               // the kernel width used
+  double extraAffinityScale = 0.0;  // g applied to DiffusionMapOptions::extraAffinity (0 = none)
+  bool disconnected = false;        // lambda_1 within tolerance of 1
+  int numNearUnitEigenvalues = 1;   // eigenvalues > 1 - tolerance (= number of components when disconnected)
 };
 
 // Affinity W of eq. 4.4 for a symmetric dissimilarity matrix. Throws InvalidInput.

@@ -239,6 +239,40 @@ class TestCosegLearning : public QObject {
       QVERIFY(std::abs(r.coordinates(4 + i, 0) - r.coordinates(4, 0)) < 1e-9);
     }
   }
+  void diffusionMapExtraAffinity() {
+    // The two groups of the test above, and an added affinity linking item i of the first group to item 4 + i of
+    // the second: the graph is connected again, and the added term weighs as much as the kernel's off-diagonal part.
+    const int n = 8;
+    Eigen::MatrixXd D(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) D(i, j) = (i == j) ? 0.0 : ((i < 4) == (j < 4) ? 1.0 : 1e4);
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < 4; ++i) E(i, 4 + i) = E(4 + i, i) = 0.5;
+    DiffusionMapOptions o;
+    o.extraAffinity = E;
+    const DiffusionMapResult r = diffusionMap(D, o);
+    QVERIFY(!r.disconnected);
+    const Eigen::MatrixXd W = diffusionAffinity(D, r.sigma);
+    const double offDiagonal = W.sum() - W.diagonal().sum();  // 24 entries of exp(-1 / (2 sigma^2))
+    QVERIFY(std::abs(r.extraAffinityScale - offDiagonal / 4.0) < 1e-12 * offDiagonal);
+    QCOMPARE(r.sigma, diffusionMap(D).sigma);  // sigma is still chosen from D alone
+    // An all-zero term adds nothing.
+    o.extraAffinity = Eigen::MatrixXd::Zero(n, n);
+    const DiffusionMapResult z = diffusionMap(D, o);
+    QVERIFY(z.disconnected);
+    QCOMPARE(z.extraAffinityScale, 0.0);
+    QVERIFY(z.eigenvalues.isApprox(diffusionMap(D).eigenvalues));
+    // Wrong size, negative, not symmetric, a non-zero diagonal: refused.
+    for (int bad = 0; bad < 4; ++bad) {
+      Eigen::MatrixXd B = E;
+      if (bad == 0) B = Eigen::MatrixXd::Zero(n - 1, n - 1);
+      if (bad == 1) B(0, 4) = B(4, 0) = -0.5;
+      if (bad == 2) B(0, 5) = 0.1;
+      if (bad == 3) B(2, 2) = 1.0;
+      o.extraAffinity = B;
+      QVERIFY_THROWS_EXCEPTION(InvalidInput, diffusionMap(D, o));
+    }
+  }
   void diffusionMapBadInput() {
     Eigen::MatrixXd D = Eigen::MatrixXd::Zero(3, 3);
     D(0, 1) = 1.0;  // not symmetric

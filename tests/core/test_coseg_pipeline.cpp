@@ -365,6 +365,7 @@ class TestCosegPipeline : public QObject {
     // Variant 16: subspace clustering of the segment feature vectors (LRR).
     // Variant 17: class models over the face descriptors and 3 principal components of the 70 columns (RG).
     // Variant 18: twice L clusters merged across borders that are not creases (CM).
+    // Variant 20: functional maps between the shapes in the segment affinity (FMA).
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
@@ -377,7 +378,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 20; ++variant) {
+    for (int variant = 0; variant < 21; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -411,6 +412,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 16) v.clustering = CosegOptions::Clustering::Subspace;
       if (variant == 18) v.overclusterFactor = 2;
       if (variant == 19) v.convexAngleScale = 0.2;
+      if (variant == 20) v.mapAffinity = true;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -423,8 +425,10 @@ class TestCosegPipeline : public QObject {
       qInfo("variant %d: refined %.1f%%", variant, 100 * acc);
       // CM (18) is the exception: on these five octopuses it merges the bodies with legs (56.4% measured before its
       // dev look, docs/RESULTS.md "Merging clusters across borders that are not creases"); it is checked for its
-      // determinism and its note only.
-      if (variant != 18) QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
+      // determinism and its note only. So is FMA (20): it scores 50.5% on these five octopuses (measured while
+      // its dev look ran, docs/RESULTS.md "Functional maps in the segment affinity"); it is checked for its
+      // determinism and its report.
+      if (variant != 18 && variant != 20) QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
       if (variant == 0 || variant == 2 || variant == 12 || variant == 14 || variant == 17 || variant == 19) {
         // Rounds, the data term, the mixtures, the rich models and CX change stages 4-5 only: the initial clustering
         // is untouched.
@@ -501,6 +505,20 @@ class TestCosegPipeline : public QObject {
         QVERIFY2(a.sigma > r.sigma, qPrintable(QString("%1 vs %2").arg(a.sigma).arg(r.sigma)));
         QCOMPARE(a.dissimilarityTermMedians, r.dissimilarityTermMedians);
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+      } else if (variant == 20) {
+        // Stages 1-2 and the dissimilarities (so sigma) are the default's; the maps of all 20 ordered pairs were
+        // computed in their own stage, none left out, and their term was added (scale > 0) and changed the
+        // diffusion map.
+        QCOMPARE(a.sigma, r.sigma);
+        for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].segments, r.shapes[i].segments);
+        QVERIFY(std::any_of(a.timings.begin(), a.timings.end(),
+                            [](const CosegStageTime& t) { return t.stage == "functional maps"; }));
+        QVERIFY(a.mapFailures.empty());
+        QVERIFY2(a.mapAffinityScale > 0.0 && a.mapCoverage > 0.0 && a.mapCoverage <= 1.0,
+                 qPrintable(QString("scale %1, coverage %2").arg(a.mapAffinityScale).arg(a.mapCoverage)));
+        QCOMPARE(r.mapAffinityScale, 0.0);
+        QVERIFY(!a.eigenvalues.isApprox(r.eigenvalues));
+        qInfo("maps: scale %.3f, mean coverage %.3f", a.mapAffinityScale, a.mapCoverage);
       } else if (variant == 16) {
         // Stages 1-2 and the dissimilarities (so sigma and the diffusion map) are the default's; only the
         // grouping changes, and the note gives the rank (L) and the share of the energy it keeps.

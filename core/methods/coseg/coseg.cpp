@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <set>
@@ -66,6 +67,7 @@ void validate(const CosegOptions& o) {
                          " supervised descriptor columns (at most " + std::to_string(cols) + ")");
   }
   if (o.ensembleRuns < 1) bad("ensembleRuns must be >= 1");
+  if (o.mapSamples < 1) bad("mapSamples must be >= 1");
   if (o.baggingRounds < 0) bad("baggingRounds must be >= 0");
   if (!(o.baggingFraction > 0.0 && o.baggingFraction <= 1.0)) bad("baggingFraction must be in (0, 1]");
   if (o.baggingRounds > 0 && (o.clustering != CosegOptions::Clustering::CentroidLinkage || o.minClusterCoverage > 0.0))
@@ -454,6 +456,7 @@ struct CosegRun {
                                const RunControl& c);
   Eigen::MatrixXd dissimilarities(bool balance, std::array<double, kCosegDissimilarityTerms>* medians) const;
   std::vector<int> propagate(const Eigen::MatrixXd& Dm) const;
+  Eigen::MatrixXd mapAffinity();
   std::vector<int> mergeOverclusters(const std::vector<int>& cluster, int K, const Eigen::MatrixXd& coordinates);
   void fitModels(std::vector<int> CosegShapeResult::*labelsOf);
   Eigen::MatrixXd modelLogPosteriors(const Eigen::MatrixXd& X) const;
@@ -941,8 +944,13 @@ void CosegRun::clusteringStage() {
     DiffusionMapOptions dm = o.diffusion;
     if (o.clustering == CosegOptions::Clustering::KMeans) dm.dimensions = std::max(dm.dimensions, L);
     dm.dimensions = std::min(dm.dimensions, n - 1);
+    if (o.mapAffinity && !guided) {
+      dm.extraAffinity = mapAffinity();
+      endStage("functional maps");
+    }
     const DiffusionMapResult emb = diffusionMap(Dm, dm, control);
     res.sigma = emb.sigma;
+    res.mapAffinityScale = emb.extraAffinityScale;
     res.eigenvalues = emb.eigenvalues.head(std::min<Eigen::Index>(10, emb.eigenvalues.size()));
     res.disconnectedAffinity = emb.disconnected;
     if (emb.disconnected)
@@ -1054,6 +1062,90 @@ void CosegRun::clusteringStage() {
 }
 
 // Spreads exampleLabel to every segment over the cross-shape entries of Dm (see CosegOptions::Guidance).
+// Candidate FMA's map term E (CosegOptions::mapAffinity), n x n over the set's segments; see coseg.h. A shape whose
+// eigenbasis fails (too few vertices, no convergence) takes no part: its rows stay zero and it is named in
+// res.mapFailures. Deterministic for a seed: each shape draws its faces from its own generator, and every pair's
+// map is computed on its own.
+Eigen::MatrixXd CosegRun::mapAffinity() {
+  const int n = static_cast<int>(segDesc.size());
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, n);
+  std::vector<int> offset(S, -1);
+  std::vector<std::size_t> used;
+  for (std::size_t i = 0, g = 0; i < S; ++i)
+    if (res.shapes[i].used) {
+      offset[i] = static_cast<int>(g);
+      g += static_cast<std::size_t>(res.shapes[i].numSegments);
+      used.push_back(i);
+    }
+  std::vector<std::optional<SpectralShape>> spectral(S);
+  std::vector<std::vector<int>> sampleSegment(S);  // per drawn face, its segment (local id)
+  std::vector<std::string> failed(S);
+  forEachShape(used.size(), o.parallel, [&](std::size_t u) {
+    const std::size_t i = used[u];
+    const Mesh& mesh = normalized[i];
+    std::vector<int> faces(static_cast<std::size_t>(mesh.numFaces()));
+    std::iota(faces.begin(), faces.end(), 0);
+    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
+    const std::size_t draw = std::min<std::size_t>(faces.size(), static_cast<std::size_t>(o.mapSamples));
+    for (std::size_t k = 0; k < draw; ++k) std::swap(faces[k], faces[k + rng() % (faces.size() - k)]);
+    faces.resize(draw);
+    try {
+      const LaplaceBasis basis = laplaceBasis(mesh, o.mapBasis, control);
+      spectral[i] = spectralShapeAtFaces(mesh, basis, waveKernelSignature(basis), faces);
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const std::exception& e) {
+      failed[i] = e.what();
+      return;
+    }
+    for (int f : faces) sampleSegment[i].push_back(res.shapes[i].segments[static_cast<std::size_t>(f)]);
+  });
+  control.throwIfCancelled();
+  std::vector<std::size_t> mapped;
+  for (std::size_t i : used) {
+    if (spectral[i])
+      mapped.push_back(i);
+    else
+      res.mapFailures.push_back(res.shapes[i].name + ": " + failed[i]);
+  }
+  // share[i][j](b, a): of the drawn area of segment b of j, the share the map i -> j sends to segment a of i.
+  const std::size_t M = mapped.size();
+  std::vector<Eigen::MatrixXd> share(M * M);
+  std::vector<double> coverage(M * M, 0.0);
+  forEachShape(M * M, o.parallel, [&](std::size_t pair) {
+    const std::size_t si = pair / M, sj = pair % M;
+    if (si == sj) return;
+    control.throwIfCancelled();
+    const std::size_t i = mapped[si], j = mapped[sj];
+    const FunctionalMapResult map = functionalMap(*spectral[i], *spectral[j], o.mapOptions);
+    Eigen::MatrixXd s = Eigen::MatrixXd::Zero(res.shapes[j].numSegments, res.shapes[i].numSegments);
+    for (std::size_t q = 0; q < map.targetToSource.size(); ++q)
+      s(sampleSegment[j][q], sampleSegment[i][static_cast<std::size_t>(map.targetToSource[q])]) +=
+          spectral[j]->pointWeights[static_cast<Eigen::Index>(q)];
+    for (Eigen::Index b = 0; b < s.rows(); ++b) {
+      const double total = s.row(b).sum();
+      if (total > 0.0) s.row(b) /= total;
+    }
+    share[pair] = std::move(s);
+    coverage[pair] = map.coverage;
+  });
+  control.throwIfCancelled();
+  double coverageSum = 0.0;
+  for (std::size_t si = 0; si < M; ++si)
+    for (std::size_t sj = si + 1; sj < M; ++sj) {
+      const std::size_t i = mapped[si], j = mapped[sj];
+      const Eigen::MatrixXd& ij = share[si * M + sj];  // rows: segments of j; columns: segments of i
+      const Eigen::MatrixXd& ji = share[sj * M + si];  // rows: segments of i; columns: segments of j
+      const double tau = 0.5 * (coverage[si * M + sj] + coverage[sj * M + si]);
+      coverageSum += 2.0 * tau;
+      for (int a = 0; a < res.shapes[i].numSegments; ++a)
+        for (int b = 0; b < res.shapes[j].numSegments; ++b)
+          E(offset[i] + a, offset[j] + b) = E(offset[j] + b, offset[i] + a) = tau * 0.5 * (ij(b, a) + ji(a, b));
+    }
+  res.mapCoverage = M > 1 ? coverageSum / static_cast<double>(M * (M - 1)) : 0.0;
+  return E;
+}
+
 std::vector<int> CosegRun::propagate(const Eigen::MatrixXd& Dm) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<int> label = exampleLabel;

@@ -29,6 +29,7 @@
 #include "descriptors/coseg_descriptors.h"
 #include "descriptors/face_descriptors.h"
 #include "geometry/coalign.h"
+#include "geometry/functional_map.h"
 #include "learning/diffusion_map.h"
 #include "learning/gaussian_model.h"
 #include "mesh/mesh.h"
@@ -114,7 +115,7 @@ struct CosegOptions {
   // eq. 4.4-4.5: t = 3, 3 eigenvectors, sigma from the data with sigma^2 = 4 x the median distance to
   // the 5th nearest segment (with the 1st neighbour and scale 1 weakly linked segments became
   // singleton clusters: refined mean 64.2% vs 73.8% over the 12 classes, docs/RESULTS.md (co-segmentation)).
-  DiffusionMapOptions diffusion{3, 3, 0.0, 5, 4.0, 1e-6};
+  DiffusionMapOptions diffusion{3, 3, 0.0, 5, 4.0, 1e-6, 0, {}};
   // eq. 4.3 adds the five terms (three histogram EMDs, area fraction, geometry triple) unweighted,
   // so the term with the widest spread over the set dominates. true = each term is divided by its
   // median over all segment pairs of the set first (every term then has median 1), a weight chosen
@@ -170,6 +171,17 @@ struct CosegOptions {
   // rule). Centroid linkage only, no bagging. 1 = off (default); >= 1.
   int overclusterFactor = 1;
   double overclusterBorderShare = 0.1;  // a pair may merge when it shares this share of the smaller border; (0, 1]
+  // Functional maps in the segment affinity (pre-registered candidate FMA, docs/RESULTS.md "Functional maps in the
+  // segment affinity"): a functional map refined by ZoomOut between every ordered pair of used shapes
+  // (core/geometry/functional_map.h: 60 Laplace-Beltrami eigenpairs, the wave kernel signature, 1000 faces drawn
+  // per shape with the seed); for segments a of shape i and b of shape j, m_ab = the mean of the share of b's drawn
+  // area the map j -> i puts in a and the share of a's the map i -> j puts in b; E_ab = tau_ij m_ab with tau_ij
+  // the mean coverage of the two maps; eq. 4.4's W becomes W + g E, g giving E the total off-diagonal weight of W
+  // (DiffusionMapOptions::extraAffinity). Stage 3 only; not with guidance. Off (default).
+  bool mapAffinity = false;
+  LaplaceBasisOptions mapBasis;
+  FunctionalMapOptions mapOptions;
+  int mapSamples = 1000;  // faces drawn per shape (all when fewer); >= 1
   // Statistical model and refinement.
   // eq. 4.7: one Gaussian per cluster, as in the thesis (components = 1). components = K > 1 = a
   // mixture of K Gaussians per cluster fitted by EM (pre-registered candidate GM3, docs/RESULTS.md
@@ -312,6 +324,11 @@ struct CosegResult {
   double syncAgreementBefore = 0.0;
   double syncAgreementAfter = 0.0;
   int syncSweeps = 0;
+  // CosegOptions::mapAffinity: the factor g, the mean coverage of the maps, the shapes left out of the maps (their
+  // eigenbasis failed; no map term), and the maps' seconds (also in timings).
+  double mapAffinityScale = 0.0;
+  double mapCoverage = 0.0;
+  std::vector<std::string> mapFailures;
   // CosegOptions::ensembleRuns > 1: per other run (seed + 1, ...), the area-weighted share of the set's
   // faces (each shape weighing the same) whose aligned refined label equals the reference's; -1 for a run
   // that did not vote. Medoid mode: per run (seed, seed + 1, ...), its mean agreement with the other

@@ -107,6 +107,8 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
     j["label_sync"] = {{"agreement_before", r.syncAgreementBefore},
                        {"agreement_after", r.syncAgreementAfter},
                        {"sweeps", r.syncSweeps}};
+  if (o.mapAffinity)
+    j["map_affinity"] = {{"scale", r.mapAffinityScale}, {"mean_coverage", r.mapCoverage}, {"left_out", r.mapFailures}};
   if (o.ensembleRuns > 1) {
     j["ensemble_agreement"] = r.ensembleAgreement;
     j["ensemble_seed"] = r.ensembleSeed;  // the run returned (the reference when voting)
@@ -164,6 +166,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"merge_opposite_sides", o.mergeOppositeSides},
                   {"segment_context", o.segmentContext},
                   {"synchronize_labels", o.synchronizeLabels},
+                  {"map_affinity", o.mapAffinity},
                   {"position_features", o.positionFeatures},
                   {"rich_model_dims", o.richModelDimensions},
                   {"example_segments_only", o.exampleSegmentsOnly},
