@@ -199,6 +199,9 @@ FunctionalMapResult functionalMap(const SpectralShape& source, const SpectralSha
       throw InvalidInput("functionalMap: a shape has fewer than " + std::to_string(kmax) +
                          " eigenpairs or inconsistent sizes");
   if (source.probes.cols() != target.probes.cols()) throw InvalidInput("functionalMap: different probe functions");
+  if (kmax > k0 && target.points.rows() < kmax)
+    throw InvalidInput("functionalMap: ZoomOut to " + std::to_string(kmax) +
+                       " needs at least as many target samples (" + std::to_string(target.points.rows()) + ")");
 
   // Row r of C: argmin |c A_s - A_t(r)|^2 + w sum_c (lambda_s(c) - lambda_t(r))^2 c_c^2.
   const Eigen::MatrixXd As = source.probes.topRows(k0), At = target.probes.topRows(k0);

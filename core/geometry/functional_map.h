@@ -74,7 +74,8 @@ struct FunctionalMapResult {
 // The map from `source` to `target`: the least squares C A_source ~ A_target with Laplacian commutativity at
 // initialSize, row by row in closed form, then ZoomOut to finalSize (point map at the current size, then C as
 // the projection Phi_target^T W Phi_source[point map] at the next). Nearest neighbours by brute force (ties:
-// the lower index). Throws InvalidInput (sizes). Threading: pure.
+// the lower index). Pre: with ZoomOut (finalSize > initialSize), at least finalSize target samples, so that the
+// sampled basis has a pseudo-inverse. Throws InvalidInput (sizes). Threading: pure.
 FunctionalMapResult functionalMap(const SpectralShape& source, const SpectralShape& target,
                                   const FunctionalMapOptions& options = {});
 

@@ -232,6 +232,12 @@ class TestCosegPipeline : public QObject {
     // Nothing usable at all: InvalidInput.
     std::vector<CosegInputShape> none{{"missing", nullptr, "x"}};
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(none, o));
+    // The map term on the same set: the run completes; too few samples for ZoomOut is refused.
+    o.mapAffinity = true;
+    QVERIFY(cosegment(in, o).shapes[2].used);
+    o.mapSamples = 59;
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, o));
+    o.mapSamples = 1000;
     o.numLabels = 0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, cosegment(in, o));
   }

@@ -219,8 +219,12 @@ class TestFunctionalMap : public QObject {
     FunctionalMapOptions fo;
     fo.initialSize = 4;
     fo.finalSize = 8;
-    const FunctionalMapResult self = functionalMap(s, s, fo);
-    QCOMPARE(self.targetToSource.size(), std::size_t(3));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, functionalMap(s, s, fo));  // 3 samples cannot carry 8 functions
+    const SpectralShape ten = spectralShapeAtFaces(sphere, b, w, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9});
+    const FunctionalMapResult self = functionalMap(ten, ten, fo);
+    QCOMPARE(self.targetToSource.size(), std::size_t(10));
+    fo.finalSize = fo.initialSize = 3;
+    QCOMPARE(functionalMap(s, s, fo).C.rows(), Eigen::Index(3));  // no ZoomOut: the least squares alone
     fo.step = 0;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, functionalMap(s, s, fo));
   }

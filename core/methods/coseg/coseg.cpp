@@ -67,7 +67,8 @@ void validate(const CosegOptions& o) {
                          " supervised descriptor columns (at most " + std::to_string(cols) + ")");
   }
   if (o.ensembleRuns < 1) bad("ensembleRuns must be >= 1");
-  if (o.mapSamples < 1) bad("mapSamples must be >= 1");
+  if (o.mapAffinity && o.mapSamples < o.mapOptions.finalSize)
+    bad("mapSamples must be >= mapOptions.finalSize (ZoomOut's pseudo-inverse)");
   if (o.baggingRounds < 0) bad("baggingRounds must be >= 0");
   if (!(o.baggingFraction > 0.0 && o.baggingFraction <= 1.0)) bad("baggingFraction must be in (0, 1]");
   if (o.baggingRounds > 0 && (o.clustering != CosegOptions::Clustering::CentroidLinkage || o.minClusterCoverage > 0.0))
@@ -1089,6 +1090,11 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
     const std::size_t draw = std::min<std::size_t>(faces.size(), static_cast<std::size_t>(o.mapSamples));
     for (std::size_t k = 0; k < draw; ++k) std::swap(faces[k], faces[k + rng() % (faces.size() - k)]);
     faces.resize(draw);
+    if (static_cast<int>(draw) < o.mapOptions.finalSize) {
+      failed[i] = "only " + std::to_string(draw) + " faces, fewer than the " + std::to_string(o.mapOptions.finalSize) +
+                  " samples a map needs";
+      return;
+    }
     try {
       const LaplaceBasis basis = laplaceBasis(mesh, o.mapBasis, control);
       spectral[i] = spectralShapeAtFaces(mesh, basis, waveKernelSignature(basis), faces);

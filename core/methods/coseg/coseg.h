@@ -181,7 +181,8 @@ struct CosegOptions {
   bool mapAffinity = false;
   LaplaceBasisOptions mapBasis;
   FunctionalMapOptions mapOptions;
-  int mapSamples = 1000;  // faces drawn per shape (all when fewer); >= 1
+  int mapSamples = 1000;  // faces drawn per shape (all when fewer); >= mapOptions.finalSize (a shape with fewer
+                          // faces is left out of the maps, and named in CosegResult::mapFailures)
   // Statistical model and refinement.
   // eq. 4.7: one Gaussian per cluster, as in the thesis (components = 1). components = K > 1 = a
   // mixture of K Gaussians per cluster fitted by EM (pre-registered candidate GM3, docs/RESULTS.md
