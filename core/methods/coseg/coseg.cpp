@@ -30,6 +30,7 @@
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/hash.h"
+#include "util/sampling.h"
 
 namespace partscope {
 namespace {
@@ -1084,15 +1085,11 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
   forEachShape(used.size(), o.parallel, [&](std::size_t u) {
     const std::size_t i = used[u];
     const Mesh& mesh = normalized[i];
-    std::vector<int> faces(static_cast<std::size_t>(mesh.numFaces()));
-    std::iota(faces.begin(), faces.end(), 0);
     std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
-    const std::size_t draw = std::min<std::size_t>(faces.size(), static_cast<std::size_t>(o.mapSamples));
-    for (std::size_t k = 0; k < draw; ++k) std::swap(faces[k], faces[k + rng() % (faces.size() - k)]);
-    faces.resize(draw);
-    if (static_cast<int>(draw) < o.mapOptions.finalSize) {
-      failed[i] = "only " + std::to_string(draw) + " faces, fewer than the " + std::to_string(o.mapOptions.finalSize) +
-                  " samples a map needs";
+    const std::vector<int> faces = sampleIndices(mesh.numFaces(), o.mapSamples, rng);
+    if (static_cast<int>(faces.size()) < o.mapOptions.finalSize) {
+      failed[i] = "only " + std::to_string(faces.size()) + " faces, fewer than the " +
+                  std::to_string(o.mapOptions.finalSize) + " samples a map needs";
       return;
     }
     try {
@@ -1136,19 +1133,18 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
     coverage[pair] = map.coverage;
   });
   control.throwIfCancelled();
-  double coverageSum = 0.0;
   for (std::size_t si = 0; si < M; ++si)
     for (std::size_t sj = si + 1; sj < M; ++sj) {
       const std::size_t i = mapped[si], j = mapped[sj];
       const Eigen::MatrixXd& ij = share[si * M + sj];  // rows: segments of j; columns: segments of i
       const Eigen::MatrixXd& ji = share[sj * M + si];  // rows: segments of i; columns: segments of j
       const double tau = 0.5 * (coverage[si * M + sj] + coverage[sj * M + si]);
-      coverageSum += 2.0 * tau;
       for (int a = 0; a < res.shapes[i].numSegments; ++a)
         for (int b = 0; b < res.shapes[j].numSegments; ++b)
           E(offset[i] + a, offset[j] + b) = E(offset[j] + b, offset[i] + a) = tau * 0.5 * (ij(b, a) + ji(a, b));
     }
-  res.mapCoverage = M > 1 ? coverageSum / static_cast<double>(M * (M - 1)) : 0.0;
+  res.mapCoverage =
+      M > 1 ? std::accumulate(coverage.begin(), coverage.end(), 0.0) / static_cast<double>(M * (M - 1)) : 0.0;
   return E;
 }
 

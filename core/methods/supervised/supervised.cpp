@@ -20,6 +20,7 @@
 #include "util/errors.h"
 #include "util/hash.h"
 #include "util/json_number.h"
+#include "util/sampling.h"
 
 namespace partscope {
 namespace {
@@ -38,20 +39,6 @@ double areaAccuracy(const Mesh& mesh, const std::vector<int>& labels, const std:
     if (labels[f] == truth[f] && truth[f] != kUnlabelled) good += mesh.faceAreas()[f];
   }
   return all > 0.0 ? good / all : 0.0;
-}
-
-// Uniform sample of up to m distinct indices of [0, n), sorted, deterministic for rng.
-std::vector<int> sampleIndices(int n, int m, std::mt19937_64& rng) {
-  std::vector<int> idx(n);
-  std::iota(idx.begin(), idx.end(), 0);
-  m = std::min(m, n);
-  for (int i = 0; i < m; ++i) {
-    const int j = i + static_cast<int>(rng() % static_cast<std::uint64_t>(n - i));
-    std::swap(idx[i], idx[j]);
-  }
-  idx.resize(m);
-  std::sort(idx.begin(), idx.end());
-  return idx;
 }
 
 // Row-major copy of a descriptor block for kd-trees.
