@@ -1063,7 +1063,6 @@ void CosegRun::clusteringStage() {
   endStage("clustering");
 }
 
-// Spreads exampleLabel to every segment over the cross-shape entries of Dm (see CosegOptions::Guidance).
 // Candidate FMA's map term E (CosegOptions::mapAffinity), n x n over the set's segments; see coseg.h. A shape whose
 // eigenbasis fails (too few vertices, no convergence) takes no part: its rows stay zero and it is named in
 // res.mapFailures. Deterministic for a seed: each shape draws its faces from its own generator, and every pair's
@@ -1148,6 +1147,7 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
   return E;
 }
 
+// Spreads exampleLabel to every segment over the cross-shape entries of Dm (see CosegOptions::Guidance).
 std::vector<int> CosegRun::propagate(const Eigen::MatrixXd& Dm) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<int> label = exampleLabel;
