@@ -75,6 +75,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "position-features",
                         "refine-segments",
                         "map-affinity",
+                        "shape-adapted-models",
                         "synchronize-labels"})
     own.emplace_back(f);
   return own;
@@ -84,7 +85,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
 std::vector<std::string> withMethodSwitches(std::vector<std::string> own) {
   for (const char* f :
        {"initial-only", "no-cache", "snap-up", "balance-terms", "axis-angle", "merge-opposite-sides", "segment-context",
-        "synchronize-labels", "position-features", "refine-segments", "map-affinity"})
+        "synchronize-labels", "position-features", "refine-segments", "map-affinity", "shape-adapted-models"})
     own.emplace_back(f);
   return own;
 }
@@ -123,6 +124,7 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.synchronizeLabels = args.flag("synchronize-labels");
   o.positionFeatures = args.flag("position-features");
   o.mapAffinity = args.flag("map-affinity");
+  o.shapeAdaptedModels = args.flag("shape-adapted-models");
   if (args.flag("refine-segments")) o.refineUnit = CosegOptions::RefineUnit::Segments;
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
   o.gaussian.components = args.int32Value("gaussian-components", o.gaussian.components);
@@ -722,7 +724,8 @@ constexpr const char* kMethodUsage =
     "[--segment-context] [--position-features] [--sigma-scale F] [--sigma-neighbour K] [--local-scaling K] "
     "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches|subspace] "
     "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] [--map-affinity] "
-    "[--data-term gaussian|self-trained] [--gaussian-components K] [--rich-model-dims K] [--data-weight W] "
+    "[--data-term gaussian|self-trained] [--gaussian-components K] [--rich-model-dims K] [--shape-adapted-models] "
+    "[--data-weight W] "
     "[--smoothness-weight W] [--convex-scale F] "
     "[--refine-rounds N] [--refine-segments] [--ensemble N [--ensemble-mode vote|medoid]] [--bagging N] [--overcluster "
     "F]";

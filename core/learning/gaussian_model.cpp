@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <random>
+#include <string>
 
 #include "util/errors.h"
 
@@ -146,6 +147,84 @@ Eigen::MatrixXd classLogPosteriors(const std::vector<GaussianMixture>& models, c
     for (std::size_t c = 0; c < C; ++c) t[c] = models[c].logDensity(x) + std::log(priors[c] / ps);
     const double lse = logSumExp(t);
     out.row(i) = (t.array() - lse).transpose();
+  }
+  return out;
+}
+
+ShapeAdaptation shapeAdaptedShifts(const std::vector<ShapeClassMembers>& shapes) {
+  const std::size_t S = shapes.size();
+  Eigen::Index d = -1;
+  for (std::size_t i = 0; i < S; ++i) {
+    const ShapeClassMembers& m = shapes[i];
+    if (!m.features || !m.weights)
+      throw InvalidInput("shapeAdaptedShifts: shape " + std::to_string(i) + " has no data");
+    if (m.features->rows() != m.weights->size())
+      throw InvalidInput("shapeAdaptedShifts: shape " + std::to_string(i) + ": features and weights differ in size");
+    if (m.features->rows() == 0) continue;
+    if (d >= 0 && m.features->cols() != d) throw InvalidInput("shapeAdaptedShifts: shapes differ in dimension");
+    d = m.features->cols();
+    if (!m.features->allFinite() || !m.weights->allFinite() || (m.weights->array() < 0.0).any())
+      throw InvalidInput("shapeAdaptedShifts: shape " + std::to_string(i) + ": non-finite values or negative weights");
+    if (!(m.units > 0.0) || !std::isfinite(m.units))
+      throw InvalidInput("shapeAdaptedShifts: shape " + std::to_string(i) + " has members but no units");
+  }
+  if (d <= 0) throw InvalidInput("shapeAdaptedShifts: no members");
+  std::vector<double> mass(S, 0.0);
+  std::vector<Eigen::VectorXd> mean(S, Eigen::VectorXd::Zero(d));
+  Eigen::VectorXd mu = Eigen::VectorXd::Zero(d), within = Eigen::VectorXd::Zero(d);
+  double total = 0.0;
+  for (std::size_t i = 0; i < S; ++i) {
+    const ShapeClassMembers& m = shapes[i];
+    if (m.features->rows() == 0) continue;
+    mass[i] = m.weights->sum();
+    if (!(mass[i] > 0.0)) continue;
+    mean[i] = m.features->transpose() * *m.weights / mass[i];
+    within += ((m.features->rowwise() - mean[i].transpose()).array().square().colwise() * m.weights->array())
+                  .colwise()
+                  .sum()
+                  .transpose()
+                  .matrix();
+    mu += mass[i] * mean[i];
+    total += mass[i];
+  }
+  if (!(total > 0.0)) throw InvalidInput("shapeAdaptedShifts: the members weigh nothing");
+  mu /= total;
+  within /= total;
+  ShapeAdaptation out;
+  out.shift.assign(S, Eigen::VectorXd::Zero(d));
+  out.alpha.assign(S, Eigen::VectorXd::Zero(d));
+  std::vector<std::size_t> present;
+  for (std::size_t i = 0; i < S; ++i)
+    if (mass[i] > 0.0) present.push_back(i);
+  out.shapesWithMembers = static_cast<int>(present.size());
+  if (present.size() < 2) return out;
+  const double P = static_cast<double>(present.size());
+  Eigen::VectorXd centre = Eigen::VectorXd::Zero(d), noise = Eigen::VectorXd::Zero(d);
+  for (std::size_t i : present) {
+    centre += mean[i];
+    noise += within / shapes[i].units;
+  }
+  centre /= P;
+  noise /= P;
+  Eigen::VectorXd between = Eigen::VectorXd::Zero(d);
+  for (std::size_t i : present) between += (mean[i] - centre).array().square().matrix();
+  between /= P - 1.0;
+  const Eigen::VectorXd tau2 = (between - noise).cwiseMax(0.0);
+  for (std::size_t i : present)
+    for (Eigen::Index k = 0; k < d; ++k) {
+      if (!(tau2[k] > 0.0)) continue;
+      const double e = within[k] / shapes[i].units;
+      out.alpha[i][k] = tau2[k] / (tau2[k] + e);
+      out.shift[i][k] = out.alpha[i][k] * (mean[i][k] - mu[k]);
+    }
+  return out;
+}
+
+GaussianMixture translated(const GaussianMixture& model, const Eigen::VectorXd& shift) {
+  GaussianMixture out = model;
+  for (Gaussian& g : out.components) {
+    if (g.mean().size() != shift.size()) throw InvalidInput("translated: the shift and the model differ in dimension");
+    g = Gaussian(g.mean() + shift, g.covariance());
   }
   return out;
 }

@@ -58,4 +58,32 @@ GaussianMixture fitGaussianMixture(const Eigen::MatrixXd& X, const Eigen::Vector
 Eigen::MatrixXd classLogPosteriors(const std::vector<GaussianMixture>& models, const std::vector<double>& priors,
                                    const Eigen::MatrixXd& X);
 
+// One shape's members of one class, for shapeAdaptedShifts: their feature rows, their weights (e.g. area / shape
+// area), and how many independent units of evidence they are (co-segmentation: stage-2 segments, since the faces of
+// one segment are not independent draws). A shape without members has zero rows and units 0.
+struct ShapeClassMembers {
+  const Eigen::MatrixXd* features = nullptr;  // n x d
+  const Eigen::VectorXd* weights = nullptr;   // n, >= 0
+  double units = 0.0;                         // >= 0; > 0 whenever n > 0
+};
+
+// Per shape, how far a class model fitted to the whole set moves toward that shape's own members (co-segmentation
+// candidate SA, docs/RESULTS.md "Class models adapted to each shape"): per dimension d, with xbar_i the weighted
+// mean of shape i's members, mu the weighted mean of all members, v_d the pooled within-shape weighted variance,
+// e_id = v_d / units_i, B_d the unbiased variance of xbar_id over the P shapes with members (around their
+// unweighted mean), tau2_d = max(0, B_d - mean_i e_id) (the between-shape variance by the method of moments of
+// empirical Bayes), alpha_id = tau2_d / (tau2_d + e_id) (0 when tau2_d = 0) and shift_i = alpha_i * (xbar_i - mu).
+// No shift at all when P < 2; a shape without members gets no shift (alpha 0).
+struct ShapeAdaptation {
+  std::vector<Eigen::VectorXd> shift;  // per shape, d (zero: no shift)
+  std::vector<Eigen::VectorXd> alpha;  // per shape, d, in [0, 1]
+  int shapesWithMembers = 0;           // P
+};
+// Pre: every entry has features and weights of matching sizes, one d for all, finite values, units > 0 where
+// there are members, and some weight > 0 overall. Throws InvalidInput. Threading: pure.
+ShapeAdaptation shapeAdaptedShifts(const std::vector<ShapeClassMembers>& shapes);
+
+// The mixture translated by shift (every component's mean; weights and covariances unchanged).
+GaussianMixture translated(const GaussianMixture& model, const Eigen::VectorXd& shift);
+
 }  // namespace partscope

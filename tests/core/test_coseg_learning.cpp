@@ -848,6 +848,66 @@ class TestCosegLearning : public QObject {
     QVERIFY(classLogPosteriors({ga, gb}, {1, 1}, far).allFinite());
     QVERIFY_THROWS_EXCEPTION(InvalidInput, classLogPosteriors({ga, gb}, {1.0, 0.0}, X));
   }
+  void shapeAdaptedShiftsAnalytic() {
+    // Shape A: members 0 and 2 (mean 1), shape B: 4 and 6 (mean 5), equal weights, one unit each. Pooled variance
+    // within shapes 1, mu 3; noise of a shape mean e = 1 / 1; between-shape variance ((1-3)^2 + (5-3)^2) / 1 = 8;
+    // tau2 = 8 - 1 = 7, alpha = 7 / 8, shifts -+ 7/8 * 2.
+    Eigen::MatrixXd xa(2, 1), xb(2, 1), none(0, 1);
+    xa << 0, 2;
+    xb << 4, 6;
+    const Eigen::VectorXd w = Eigen::VectorXd::Constant(2, 0.5), wNone(0);
+    ShapeAdaptation a = shapeAdaptedShifts({{&xa, &w, 1.0}, {&xb, &w, 1.0}});
+    QCOMPARE(a.shapesWithMembers, 2);
+    QVERIFY(std::abs(a.alpha[0][0] - 7.0 / 8.0) < 1e-12 && std::abs(a.alpha[1][0] - 7.0 / 8.0) < 1e-12);
+    QVERIFY(std::abs(a.shift[0][0] + 1.75) < 1e-12 && std::abs(a.shift[1][0] - 1.75) < 1e-12);
+    // Four units in shape A: its mean is surer (e = 1/4), so it moves further: tau2 = 8 - (1/4 + 1)/2 = 7.375.
+    a = shapeAdaptedShifts({{&xa, &w, 4.0}, {&xb, &w, 1.0}});
+    QVERIFY(std::abs(a.alpha[0][0] - 7.375 / 7.625) < 1e-12 && std::abs(a.alpha[1][0] - 7.375 / 8.375) < 1e-12);
+    // A shape without members neither moves nor counts; with one shape left there is nothing to estimate.
+    a = shapeAdaptedShifts({{&xa, &w, 1.0}, {&none, &wNone, 0.0}, {&xb, &w, 1.0}});
+    QCOMPARE(a.shapesWithMembers, 2);
+    QCOMPARE(a.shift[1][0], 0.0);
+    QVERIFY(std::abs(a.shift[2][0] - 1.75) < 1e-12);
+    a = shapeAdaptedShifts({{&xa, &w, 1.0}, {&none, &wNone, 0.0}});
+    QCOMPARE(a.shapesWithMembers, 1);
+    QCOMPARE(a.shift[0][0], 0.0);
+    // Shapes with one mean: no between-shape variance, no shift, whatever the spread inside them.
+    Eigen::MatrixXd xc(2, 1);
+    xc << -1, 3;
+    a = shapeAdaptedShifts({{&xa, &w, 1.0}, {&xc, &w, 1.0}});
+    QCOMPARE(a.alpha[0][0], 0.0);
+    QCOMPARE(a.shift[1][0], 0.0);
+    // No spread inside the shapes: each shape's mean is exact, alpha = 1, the model moves onto it; per dimension,
+    // and the set mean mu is weighted by the members' weights (3 : 1 here, mu = 1).
+    Eigen::MatrixXd ya(1, 2), yb(1, 2);
+    ya << 0, 7;
+    yb << 4, 7;
+    const Eigen::VectorXd w3 = Eigen::VectorXd::Constant(1, 3.0), w1 = Eigen::VectorXd::Constant(1, 1.0);
+    a = shapeAdaptedShifts({{&ya, &w3, 1.0}, {&yb, &w1, 1.0}});
+    QVERIFY(std::abs(a.alpha[0][0] - 1.0) < 1e-12 && a.alpha[0][1] == 0.0);
+    QVERIFY(std::abs(a.shift[0][0] + 1.0) < 1e-12 && std::abs(a.shift[1][0] - 3.0) < 1e-12 && a.shift[1][1] == 0.0);
+    // Bad input.
+    const Eigen::VectorXd w1x = Eigen::VectorXd::Constant(1, 1.0), neg = Eigen::VectorXd::Constant(2, -1.0);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeAdaptedShifts({}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeAdaptedShifts({{&none, &wNone, 0.0}}));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeAdaptedShifts({{&xa, &w1x, 1.0}}));                 // sizes differ
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeAdaptedShifts({{&xa, &neg, 1.0}}));                 // negative weights
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeAdaptedShifts({{&xa, &w, 0.0}}));                   // members, no units
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeAdaptedShifts({{&xa, &w, 1.0}, {&ya, &w1, 1.0}}));  // dimensions
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, shapeAdaptedShifts({{nullptr, &w, 1.0}}));
+  }
+  void translatedMixtureScoresTheShiftedPoint() {
+    GaussianMixture gm;
+    gm.weights = {0.25, 0.75};
+    gm.components = {Gaussian(Eigen::Vector2d(0, 0), Eigen::Matrix2d::Identity()),
+                     Gaussian(Eigen::Vector2d(3, 1), 2.0 * Eigen::Matrix2d::Identity())};
+    const Eigen::Vector2d shift(-1.5, 0.5), x(0.7, -0.2);
+    const GaussianMixture moved = translated(gm, shift);
+    QCOMPARE(moved.weights, gm.weights);
+    QVERIFY(std::abs(moved.logDensity(x + shift) - gm.logDensity(x)) < 1e-12);
+    QVERIFY(moved.components[1].covariance().isApprox(gm.components[1].covariance()));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, translated(gm, Eigen::VectorXd::Zero(3)));
+  }
 };
 
 QTEST_APPLESS_MAIN(TestCosegLearning)

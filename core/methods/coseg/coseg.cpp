@@ -461,7 +461,8 @@ struct CosegRun {
   Eigen::MatrixXd mapAffinity();
   std::vector<int> mergeOverclusters(const std::vector<int>& cluster, int K, const Eigen::MatrixXd& coordinates);
   void fitModels(std::vector<int> CosegShapeResult::*labelsOf);
-  Eigen::MatrixXd modelLogPosteriors(const Eigen::MatrixXd& X) const;
+  void adaptModelsToShapes(std::vector<int> CosegShapeResult::*labelsOf);
+  Eigen::MatrixXd modelLogPosteriors(std::size_t shape) const;
   void trainSelf(std::vector<int> CosegShapeResult::*labelsOf, const RunControl& c);
   void refineAll(const RunControl& refControl);
 
@@ -500,6 +501,7 @@ struct CosegRun {
   // Stages 4-5.
   std::vector<GaussianMixture> models;
   std::vector<char> haveModel;
+  std::vector<std::vector<Eigen::VectorXd>> modelShift;  // shapeAdaptedModels: [shape][class] translation (empty: none)
   std::vector<Eigen::MatrixXd> selfLogP;
 };
 
@@ -1300,21 +1302,80 @@ void CosegRun::fitModels(std::vector<int> CosegShapeResult::*labelsOf) {
     models[c] = fitGaussianMixture(X, w, go);
     haveModel[c] = 1;
   }
+  if (o.shapeAdaptedModels) adaptModelsToShapes(labelsOf);
 }
 
-// log p(c | f) of eq. 4.8 over the classes that have a model; a class without one (guided mode:
-// no shape has that label) gets -inf, i.e. the capped data cost.
-Eigen::MatrixXd CosegRun::modelLogPosteriors(const Eigen::MatrixXd& X) const {
+// Candidate SA: per used shape and class with a model, the translation of the set's model toward the shape's own
+// faces of the class (shapeAdaptedShifts), over the labeling the models were just fitted to; one unit of evidence
+// per stage-2 segment (a segment split between classes counts by its area shares).
+void CosegRun::adaptModelsToShapes(std::vector<int> CosegShapeResult::*labelsOf) {
+  const bool first = modelShift.empty();
+  modelShift.assign(S, std::vector<Eigen::VectorXd>(static_cast<std::size_t>(L)));
+  std::vector<double> meanAlpha(static_cast<std::size_t>(L), 0.0);
+  for (int c = 0; c < L; ++c) {
+    if (!haveModel[c]) continue;
+    std::vector<Eigen::MatrixXd> X(S);
+    std::vector<Eigen::VectorXd> w(S);
+    std::vector<ShapeClassMembers> members(S);
+    for (std::size_t i = 0; i < S; ++i) {
+      members[i] = {&X[i], &w[i], 0.0};
+      const CosegShapeResult& sr = res.shapes[i];
+      if (!sr.used) continue;
+      const std::vector<int>& labels = sr.*labelsOf;
+      const Eigen::MatrixXd& F = modelFeatures(i);
+      const Eigen::VectorXd& area = normalized[i].faceAreas();
+      std::vector<int> rows;
+      std::vector<double> segArea(static_cast<std::size_t>(sr.numSegments), 0.0),
+          segInClass(static_cast<std::size_t>(sr.numSegments), 0.0);
+      for (int f = 0; f < static_cast<int>(labels.size()); ++f) {
+        const auto g = static_cast<std::size_t>(sr.segments[f]);
+        segArea[g] += area[f];
+        if (labels[f] != c) continue;
+        rows.push_back(f);
+        segInClass[g] += area[f];
+      }
+      X[i].resize(static_cast<Eigen::Index>(rows.size()), F.cols());
+      w[i].resize(static_cast<Eigen::Index>(rows.size()));
+      for (std::size_t k = 0; k < rows.size(); ++k) {
+        X[i].row(static_cast<Eigen::Index>(k)) = F.row(rows[k]);
+        w[i][static_cast<Eigen::Index>(k)] = area[rows[k]] / normalized[i].totalArea();
+      }
+      for (std::size_t g = 0; g < segArea.size(); ++g)
+        if (segArea[g] > 0.0) members[i].units += segInClass[g] / segArea[g];
+    }
+    bool any = false;
+    for (std::size_t i = 0; i < S; ++i) any = any || X[i].rows() > 0;
+    if (!any) continue;  // guided mode or a kept model: no face of the class now
+    const ShapeAdaptation a = shapeAdaptedShifts(members);
+    for (std::size_t i = 0; i < S; ++i) {
+      if (!res.shapes[i].used) continue;
+      modelShift[i][static_cast<std::size_t>(c)] = a.shift[i];
+      meanAlpha[static_cast<std::size_t>(c)] += a.alpha[i].mean() / usedShapes;
+    }
+  }
+  if (first) res.shapeAdaptation = meanAlpha;
+}
+
+// log p(c | f) of eq. 4.8 for the faces of one shape over the classes that have a model; a class without one
+// (guided mode: no shape has that label) gets -inf, i.e. the capped data cost. Candidate SA: the shape's
+// translated models.
+Eigen::MatrixXd CosegRun::modelLogPosteriors(std::size_t shape) const {
+  const Eigen::MatrixXd& X = modelFeatures(shape);
+  const auto model = [&](int c) {
+    const auto k = static_cast<std::size_t>(c);
+    if (modelShift.empty() || modelShift[shape][k].size() == 0) return models[k];
+    return translated(models[k], modelShift[shape][k]);
+  };
   std::vector<int> present;
   for (int c = 0; c < L; ++c)
     if (haveModel[c]) present.push_back(c);
-  if (static_cast<int>(present.size()) == L) return classLogPosteriors(models, res.clusterPriors, X);
   std::vector<GaussianMixture> pm;
   std::vector<double> pp;
   for (int c : present) {
-    pm.push_back(models[c]);
+    pm.push_back(model(c));
     pp.push_back(res.clusterPriors[c]);
   }
+  if (static_cast<int>(present.size()) == L) return classLogPosteriors(pm, pp, X);
   Eigen::MatrixXd out = Eigen::MatrixXd::Constant(X.rows(), L, -std::numeric_limits<double>::infinity());
   if (present.empty()) return out;
   const Eigen::MatrixXd lp = classLogPosteriors(pm, pp, X);
@@ -1343,7 +1404,7 @@ void CosegRun::refineAll(const RunControl& refControl) {
     LabelingProblem p;
     p.numNodes = F;
     p.numLabels = L;
-    const Eigen::MatrixXd lp = selfLogP[i].rows() == F ? selfLogP[i] : modelLogPosteriors(modelFeatures(i));
+    const Eigen::MatrixXd lp = selfLogP[i].rows() == F ? selfLogP[i] : modelLogPosteriors(i);
     p.unary = (-o.dataWeight * lp.array().max(-o.maxDataCost)).matrix();
     const FaceAdjacency& adj = m.adjacency();
     double meanLen = 0.0;

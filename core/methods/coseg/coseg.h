@@ -189,6 +189,13 @@ struct CosegOptions {
   // "Parts with several modes"): a part whose faces form several descriptor groups (the top and the
   // bottom of a seat, legs of different heights) is then modelled by one component each.
   GaussianFitOptions gaussian;
+  // Class models adapted to each shape (pre-registered candidate SA, docs/RESULTS.md "Class models adapted to each
+  // shape"): stage 5 scores a shape's faces with the set's models of stage 4, each translated toward that shape's
+  // own faces of the class by the empirical-Bayes shrinkage of shapeAdaptedShifts (learning/gaussian_model.h; the
+  // units of evidence are the stage-2 segments, the weights area / shape area), so that a part's model follows
+  // the part of each shape by as much as the shapes of the set differ. Covariances and priors stay the set's.
+  // Off (default).
+  bool shapeAdaptedModels = false;
   bool refine = true;  // run stage 5
   // Rounds of stage 4 + 5. The thesis fits the models once, to the initial clusters (1). Each later
   // round refits the Gaussians and priors to the previous round's refined labels of the whole set
@@ -330,6 +337,9 @@ struct CosegResult {
   double mapAffinityScale = 0.0;
   double mapCoverage = 0.0;
   std::vector<std::string> mapFailures;
+  // CosegOptions::shapeAdaptedModels: per class, the mean over the used shapes and the descriptor dimensions of the
+  // share alpha by which the shape's model moved toward its own faces (the first round's; empty = off).
+  std::vector<double> shapeAdaptation;
   // CosegOptions::ensembleRuns > 1: per other run (seed + 1, ...), the area-weighted share of the set's
   // faces (each shape weighing the same) whose aligned refined label equals the reference's; -1 for a run
   // that did not vote. Medoid mode: per run (seed, seed + 1, ...), its mean agreement with the other

@@ -109,6 +109,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                        {"sweeps", r.syncSweeps}};
   if (o.mapAffinity)
     j["map_affinity"] = {{"scale", r.mapAffinityScale}, {"mean_coverage", r.mapCoverage}, {"left_out", r.mapFailures}};
+  if (o.shapeAdaptedModels) j["shape_adaptation"] = r.shapeAdaptation;  // per class, the mean alpha
   if (o.ensembleRuns > 1) {
     j["ensemble_agreement"] = r.ensembleAgreement;
     j["ensemble_seed"] = r.ensembleSeed;  // the run returned (the reference when voting)
@@ -167,6 +168,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"segment_context", o.segmentContext},
                   {"synchronize_labels", o.synchronizeLabels},
                   {"map_affinity", o.mapAffinity},
+                  {"shape_adapted_models", o.shapeAdaptedModels},
                   {"position_features", o.positionFeatures},
                   {"rich_model_dims", o.richModelDimensions},
                   {"example_segments_only", o.exampleSegmentsOnly},
