@@ -372,6 +372,7 @@ class TestCosegPipeline : public QObject {
     // Variant 17: class models over the face descriptors and 3 principal components of the 70 columns (RG).
     // Variant 18: twice L clusters merged across borders that are not creases (CM).
     // Variant 20: functional maps between the shapes in the segment affinity (FMA).
+    // Variant 21: the class models translated toward each shape's own faces in stage 5 (SA).
     std::vector<CosegResult> seedRuns;
     auto singleRuns = [&]() -> const std::vector<CosegResult>& {
       if (seedRuns.empty()) {
@@ -384,7 +385,7 @@ class TestCosegPipeline : public QObject {
       }
       return seedRuns;
     };
-    for (int variant = 0; variant < 21; ++variant) {
+    for (int variant = 0; variant < 22; ++variant) {
       CosegOptions v = o;
       v.parallel = true;
       if (variant == 0) v.refineRounds = 3;
@@ -419,6 +420,7 @@ class TestCosegPipeline : public QObject {
       if (variant == 18) v.overclusterFactor = 2;
       if (variant == 19) v.convexAngleScale = 0.2;
       if (variant == 20) v.mapAffinity = true;
+      if (variant == 21) v.shapeAdaptedModels = true;
       const CosegResult a = cosegment(in, v);
       v.parallel = false;
       const CosegResult b = cosegment(in, v);
@@ -435,9 +437,10 @@ class TestCosegPipeline : public QObject {
       // its dev look ran, docs/RESULTS.md "Functional maps in the segment affinity"); it is checked for its
       // determinism and its report.
       if (variant != 18 && variant != 20) QVERIFY2(acc >= 0.90, qPrintable(QString::number(acc)));
-      if (variant == 0 || variant == 2 || variant == 12 || variant == 14 || variant == 17 || variant == 19) {
-        // Rounds, the data term, the mixtures, the rich models and CX change stages 4-5 only: the initial clustering
-        // is untouched.
+      if (variant == 0 || variant == 2 || variant == 12 || variant == 14 || variant == 17 || variant == 19 ||
+          variant == 21) {
+        // Rounds, the data term, the mixtures, the rich models, CX and SA change stages 4-5 only: the initial
+        // clustering is untouched.
         for (std::size_t i = 0; i < meshes.size(); ++i) QCOMPARE(a.shapes[i].initialLabels, r.shapes[i].initialLabels);
       }
       if (variant == 2) {
@@ -453,6 +456,20 @@ class TestCosegPipeline : public QObject {
         for (std::size_t i = 0; i < meshes.size(); ++i)
           differs |= a.shapes[i].refinedLabels != r.shapes[i].refinedLabels;
         QVERIFY(differs);
+      } else if (variant == 21) {
+        // The set's models, priors and fit are the default's; one mean share per class, in [0, 1], and none without
+        // the option.
+        QCOMPARE(a.clusterPriors, r.clusterPriors);
+        QCOMPARE(a.modelLogLikelihood, r.modelLogLikelihood);
+        QCOMPARE(static_cast<int>(a.shapeAdaptation.size()), a.numLabels);
+        for (double x : a.shapeAdaptation) QVERIFY2(x >= 0.0 && x <= 1.0, qPrintable(QString::number(x)));
+        QVERIFY(r.shapeAdaptation.empty());
+        // The translated models are in use: the refined labels differ from the default's on some face.
+        bool differs = false;
+        for (std::size_t i = 0; i < meshes.size(); ++i)
+          differs |= a.shapes[i].refinedLabels != r.shapes[i].refinedLabels;
+        QVERIFY(differs);
+        qInfo("shape adaptation: %.3f %.3f", a.shapeAdaptation[0], a.shapeAdaptation[1]);
       } else if (variant == 19) {
         // CX changes eq. 4.11 only: the labels differ from the thesis's refinement on some face.
         bool differs = false;
