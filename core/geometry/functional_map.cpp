@@ -171,21 +171,28 @@ SpectralShape spectralShapeAtFaces(const Mesh& mesh, const LaplaceBasis& basis, 
   s.eigenvalues = basis.eigenvalues;
   s.probes = basis.eigenvectors.transpose() * basis.mass.asDiagonal() * probes;
   const Eigen::Index k = basis.eigenvectors.cols();
+  s.pointWeights = sampleFaceWeights(mesh, sampleFaces);
   s.points.resize(static_cast<Eigen::Index>(sampleFaces.size()), k);
-  s.pointWeights.resize(static_cast<Eigen::Index>(sampleFaces.size()));
   for (std::size_t r = 0; r < sampleFaces.size(); ++r) {
-    const int f = sampleFaces[r];
-    if (f < 0 || f >= mesh.numFaces()) throw InvalidInput("spectralShapeAtFaces: sample face out of range");
-    const auto corners = mesh.faces().row(f);
+    const auto corners = mesh.faces().row(sampleFaces[r]);
     s.points.row(static_cast<Eigen::Index>(r)) =
         (basis.eigenvectors.row(corners[0]) + basis.eigenvectors.row(corners[1]) + basis.eigenvectors.row(corners[2])) /
         3.0;
-    s.pointWeights[static_cast<Eigen::Index>(r)] = mesh.faceAreas()[f];
   }
-  const double total = s.pointWeights.sum();
-  if (!(total > 0.0)) throw InvalidInput("spectralShapeAtFaces: the sample faces have no area");
-  s.pointWeights /= total;
   return s;
+}
+
+Eigen::VectorXd sampleFaceWeights(const Mesh& mesh, const std::vector<int>& sampleFaces) {
+  if (sampleFaces.empty()) throw InvalidInput("sampleFaceWeights: no sample faces");
+  Eigen::VectorXd w(static_cast<Eigen::Index>(sampleFaces.size()));
+  for (std::size_t r = 0; r < sampleFaces.size(); ++r) {
+    const int f = sampleFaces[r];
+    if (f < 0 || f >= mesh.numFaces()) throw InvalidInput("sampleFaceWeights: sample face out of range");
+    w[static_cast<Eigen::Index>(r)] = mesh.faceAreas()[f];
+  }
+  const double total = w.sum();
+  if (!(total > 0.0)) throw InvalidInput("sampleFaceWeights: the sample faces have no area");
+  return w / total;
 }
 
 FunctionalMapResult functionalMap(const SpectralShape& source, const SpectralShape& target,

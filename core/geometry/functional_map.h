@@ -53,6 +53,10 @@ struct SpectralShape {
   Eigen::VectorXd pointWeights;  // samples: the area each sample stands for, summing to 1 (as the unit-area shape)
 };
 
+// The area share of each of the given faces among them (their weights as samples of the unit-area shape). Pre: face
+// ids valid, some area. Throws InvalidInput.
+Eigen::VectorXd sampleFaceWeights(const Mesh& mesh, const std::vector<int>& sampleFaces);
+
 // The basis and the wave kernel signature of a mesh, sampled at the given faces (each face: the mean of its three
 // corners' rows; its weight its area share among the samples). Pre: face ids valid. Throws InvalidInput.
 SpectralShape spectralShapeAtFaces(const Mesh& mesh, const LaplaceBasis& basis, const Eigen::MatrixXd& probes,

@@ -542,6 +542,27 @@ class TestCosegPipeline : public QObject {
         QCOMPARE(r.mapAffinityScale, 0.0);
         QVERIFY(!a.eigenvalues.isApprox(r.eigenvalues));
         qInfo("maps: scale %.3f, mean coverage %.3f", a.mapAffinityScale, a.mapCoverage);
+        // With a cache folder the point maps are stored once for the set and read back by the next run (another L
+        // would reuse them: they do not depend on it), with the same labels; a damaged file is recomputed.
+        QTemporaryDir mapCache;
+        QVERIFY(mapCache.isValid());
+        CosegOptions cached = v;
+        cached.cacheFolder = mapCache.path().toStdString();
+        const CosegResult first = cosegment(in, cached);
+        const CosegResult again = cosegment(in, cached);
+        QVERIFY(!a.mapsFromCache && !first.mapsFromCache && again.mapsFromCache);
+        std::vector<fs::path> mapFiles;
+        for (const auto& e : fs::directory_iterator(cached.cacheFolder))
+          if (e.path().filename().string().rfind("coseg-maps-", 0) == 0) mapFiles.push_back(e.path());
+        QCOMPARE(mapFiles.size(), std::size_t(1));
+        fs::resize_file(mapFiles[0], fs::file_size(mapFiles[0]) - 3);
+        const CosegResult damaged = cosegment(in, cached);
+        QVERIFY(!damaged.mapsFromCache);
+        for (const CosegResult* c : {&first, &again, &damaged}) {
+          QCOMPARE(c->mapCoverage, a.mapCoverage);
+          for (std::size_t i = 0; i < meshes.size(); ++i)
+            QCOMPARE(c->shapes[i].refinedLabels, a.shapes[i].refinedLabels);
+        }
       } else if (variant == 16) {
         // Stages 1-2 and the dissimilarities (so sigma and the diffusion map) are the default's; only the
         // grouping changes, and the note gives the rank (L) and the share of the energy it keeps.

@@ -393,6 +393,118 @@ void storeSegments(const std::filesystem::path& path, const std::vector<int>& se
       true);
 }
 
+// Candidate FMA's point maps of a whole set (CosegRun::mapAffinity): per used shape, why it has no map ("" = it has
+// them); per ordered pair (si, sj) of the shapes with maps, si != sj, in the order of the set, the source sample
+// (of si) each target sample (of sj) goes to, and the map's coverage.
+struct SetPointMaps {
+  std::vector<std::string> failure;
+  std::vector<std::vector<int>> targetToSource;  // [si * M + sj]
+  std::vector<double> coverage;                  // [si * M + sj]
+};
+
+constexpr char kPointMapsMagic[8] = {'P', 'S', 'F', 'M', 'A', 'P', 'S', '1'};
+
+// Every input of the maps: the used shapes' meshes and drawn faces (they carry the seed), the basis, signature and
+// map options.
+std::uint64_t pointMapsKey(const std::vector<std::size_t>& used, const std::vector<const Mesh*>& meshes,
+                           const std::vector<std::vector<int>>& drawn, const CosegOptions& o) {
+  Hasher h;
+  h.text("coseg-point-maps").value(std::uint32_t{1}).value(used.size());
+  for (std::size_t i : used) {
+    h.value(meshes[i]->contentHash()).value(meshes[i]->numFaces()).value(drawn[i].size());
+    h.bytes(drawn[i].data(), drawn[i].size() * sizeof(int));
+  }
+  h.value(o.mapBasis.numEigenpairs).value(o.mapBasis.mollifyFactor).value(o.mapBasis.shift);
+  h.value(o.mapOptions.initialSize).value(o.mapOptions.finalSize).value(o.mapOptions.step);
+  h.value(o.mapOptions.commutativityWeight);
+  h.text("wks-100-7");  // waveKernelSignature's defaults, as mapAffinity calls it
+  return h.digest();
+}
+
+std::filesystem::path pointMapsPath(const std::filesystem::path& folder, std::uint64_t key) {
+  char name[64];
+  std::snprintf(name, sizeof name, "coseg-maps-%016llx.bin", static_cast<unsigned long long>(key));
+  return folder / name;
+}
+
+// Layout: magic[8], key u64, U u32 (used shapes), per used shape a u32 length and that many bytes of its failure,
+// then per ordered pair of the shapes with maps a coverage f64 and the target's samples' source ids i32[samples].
+// nullopt when absent, foreign, truncated, or not consistent with the drawn faces.
+std::optional<SetPointMaps> loadPointMaps(const std::filesystem::path& folder, std::uint64_t key,
+                                          const std::vector<std::size_t>& used,
+                                          const std::vector<std::vector<int>>& drawn) {
+  const std::optional<std::string> file = readFileIfPresent(pointMapsPath(folder, key));
+  if (!file) return std::nullopt;
+  const std::string& data = *file;
+  std::size_t at = 0;
+  const auto read = [&](void* out, std::size_t bytes) {
+    if (data.size() - at < bytes) return false;
+    std::memcpy(out, data.data() + at, bytes);
+    at += bytes;
+    return true;
+  };
+  char magic[8];
+  std::uint64_t k = 0;
+  std::uint32_t U = 0;
+  if (!read(magic, 8) || std::memcmp(magic, kPointMapsMagic, 8) != 0 || !read(&k, 8) || k != key || !read(&U, 4) ||
+      U != used.size())
+    return std::nullopt;
+  SetPointMaps m;
+  std::vector<std::size_t> ok;
+  for (std::size_t u = 0; u < used.size(); ++u) {
+    std::uint32_t len = 0;
+    if (!read(&len, 4) || data.size() - at < len) return std::nullopt;
+    m.failure.emplace_back(data.data() + at, len);
+    at += len;
+    if (m.failure.back().empty()) ok.push_back(used[u]);
+  }
+  const std::size_t M = ok.size();
+  m.targetToSource.assign(M * M, {});
+  m.coverage.assign(M * M, 0.0);
+  for (std::size_t pair = 0; pair < M * M; ++pair) {
+    const std::size_t si = pair / M, sj = pair % M;
+    if (si == sj) continue;
+    const std::size_t sources = drawn[ok[si]].size(), targets = drawn[ok[sj]].size();
+    std::vector<int>& t = m.targetToSource[pair];
+    t.resize(targets);
+    if (!read(&m.coverage[pair], 8) || !(m.coverage[pair] >= 0.0 && m.coverage[pair] <= 1.0) ||
+        !read(t.data(), 4 * targets))
+      return std::nullopt;
+    for (int p : t)
+      if (p < 0 || static_cast<std::size_t>(p) >= sources) return std::nullopt;
+  }
+  if (at != data.size()) return std::nullopt;
+  return m;
+}
+
+void storePointMaps(const std::filesystem::path& folder, std::uint64_t key, const SetPointMaps& m) {
+  std::error_code ec;
+  std::filesystem::create_directories(folder, ec);
+  if (ec) throw IoError(folder.string(), "cannot create cache folder: " + ec.message());
+  writeFileAtomically(
+      pointMapsPath(folder, key),
+      [&](std::ostream& os) {
+        os.write(kPointMapsMagic, 8);
+        os.write(reinterpret_cast<const char*>(&key), 8);
+        const auto U = static_cast<std::uint32_t>(m.failure.size());
+        os.write(reinterpret_cast<const char*>(&U), 4);
+        std::size_t M = 0;
+        for (const std::string& f : m.failure) {
+          const auto len = static_cast<std::uint32_t>(f.size());
+          os.write(reinterpret_cast<const char*>(&len), 4);
+          os.write(f.data(), len);
+          M += f.empty();
+        }
+        for (std::size_t pair = 0; pair < M * M; ++pair) {
+          if (pair / M == pair % M) continue;
+          os.write(reinterpret_cast<const char*>(&m.coverage[pair]), 8);
+          os.write(reinterpret_cast<const char*>(m.targetToSource[pair].data()),
+                   4 * static_cast<std::streamsize>(m.targetToSource[pair].size()));
+        }
+      },
+      true);
+}
+
 }  // namespace
 
 std::vector<int> cosegPerObjectSegmentation(const Mesh& mesh, const Eigen::MatrixXd& D, const CosegOptions& o) {
@@ -1068,7 +1180,8 @@ void CosegRun::clusteringStage() {
 // Candidate FMA's map term E (CosegOptions::mapAffinity), n x n over the set's segments; see coseg.h. A shape whose
 // eigenbasis fails (too few vertices, no convergence) takes no part: its rows stay zero and it is named in
 // res.mapFailures. Deterministic for a seed: each shape draws its faces from its own generator, and every pair's
-// map is computed on its own.
+// map is computed on its own. The point maps do not depend on L: with a cache folder they are kept in one file per
+// set (SetPointMaps), so that a re-run with another L skips the eigenbases and the maps.
 Eigen::MatrixXd CosegRun::mapAffinity() {
   const int n = static_cast<int>(segDesc.size());
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(n, n);
@@ -1080,60 +1193,93 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
       g += static_cast<std::size_t>(res.shapes[i].numSegments);
       used.push_back(i);
     }
-  std::vector<std::optional<SpectralShape>> spectral(S);
-  std::vector<std::vector<int>> sampleSegment(S);  // per drawn face, its segment (local id)
-  std::vector<std::string> failed(S);
-  forEachShape(used.size(), o.parallel, [&](std::size_t u) {
-    const std::size_t i = used[u];
-    const Mesh& mesh = normalized[i];
-    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
-    const std::vector<int> faces = sampleIndices(mesh.numFaces(), o.mapSamples, rng);
-    if (static_cast<int>(faces.size()) < o.mapOptions.finalSize) {
-      failed[i] = "only " + std::to_string(faces.size()) + " faces, fewer than the " +
-                  std::to_string(o.mapOptions.finalSize) + " samples a map needs";
-      return;
-    }
-    try {
-      const LaplaceBasis basis = laplaceBasis(mesh, o.mapBasis, control);
-      spectral[i] = spectralShapeAtFaces(mesh, basis, waveKernelSignature(basis), faces);
-    } catch (const Cancelled&) {
-      throw;
-    } catch (const std::exception& e) {
-      failed[i] = e.what();
-      return;
-    }
-    for (int f : faces) sampleSegment[i].push_back(res.shapes[i].segments[static_cast<std::size_t>(f)]);
-  });
-  control.throwIfCancelled();
-  std::vector<std::size_t> mapped;
+  std::vector<std::vector<int>> drawn(S);
+  std::vector<const Mesh*> meshes(S, nullptr);
   for (std::size_t i : used) {
-    if (spectral[i])
-      mapped.push_back(i);
+    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
+    drawn[i] = sampleIndices(normalized[i].numFaces(), o.mapSamples, rng);
+    meshes[i] = &normalized[i];
+  }
+  const std::uint64_t key = pointMapsKey(used, meshes, drawn, o);
+  std::optional<SetPointMaps> maps;
+  if (cachePtr) maps = loadPointMaps(o.cacheFolder, key, used, drawn);
+  res.mapsFromCache = maps.has_value();
+  if (!maps) {
+    maps.emplace();
+    maps->failure.assign(used.size(), "");
+    std::vector<std::optional<SpectralShape>> spectral(S);
+    forEachShape(used.size(), o.parallel, [&](std::size_t u) {
+      const std::size_t i = used[u];
+      if (static_cast<int>(drawn[i].size()) < o.mapOptions.finalSize) {
+        maps->failure[u] = "only " + std::to_string(drawn[i].size()) + " faces, fewer than the " +
+                           std::to_string(o.mapOptions.finalSize) + " samples a map needs";
+        return;
+      }
+      try {
+        const LaplaceBasis basis = laplaceBasis(normalized[i], o.mapBasis, control);
+        spectral[i] = spectralShapeAtFaces(normalized[i], basis, waveKernelSignature(basis), drawn[i]);
+      } catch (const Cancelled&) {
+        throw;
+      } catch (const std::exception& e) {
+        maps->failure[u] = e.what();
+      }
+    });
+    control.throwIfCancelled();
+    std::vector<std::size_t> ok;
+    for (std::size_t u = 0; u < used.size(); ++u)
+      if (maps->failure[u].empty()) ok.push_back(used[u]);
+    const std::size_t M = ok.size();
+    maps->targetToSource.assign(M * M, {});
+    maps->coverage.assign(M * M, 0.0);
+    forEachShape(M * M, o.parallel, [&](std::size_t pair) {
+      const std::size_t si = pair / M, sj = pair % M;
+      if (si == sj) return;
+      control.throwIfCancelled();
+      FunctionalMapResult map = functionalMap(*spectral[ok[si]], *spectral[ok[sj]], o.mapOptions);
+      maps->targetToSource[pair] = std::move(map.targetToSource);
+      maps->coverage[pair] = map.coverage;
+    });
+    control.throwIfCancelled();
+    if (cachePtr) {
+      try {
+        storePointMaps(o.cacheFolder, key, *maps);
+      } catch (const std::exception& e) {
+        res.notes.push_back(std::string("the functional maps were not cached: ") + e.what());
+      }
+    }
+  }
+  std::vector<std::size_t> mapped;
+  for (std::size_t u = 0; u < used.size(); ++u) {
+    if (maps->failure[u].empty())
+      mapped.push_back(used[u]);
     else
-      res.mapFailures.push_back(res.shapes[i].name + ": " + failed[i]);
+      res.mapFailures.push_back(res.shapes[used[u]].name + ": " + maps->failure[u]);
+  }
+  std::vector<std::vector<int>> sampleSegment(S);  // per drawn face, its segment (local id)
+  std::vector<Eigen::VectorXd> weight(S);          // per drawn face, its area share among the drawn faces
+  for (std::size_t i : mapped) {
+    for (int f : drawn[i]) sampleSegment[i].push_back(res.shapes[i].segments[static_cast<std::size_t>(f)]);
+    weight[i] = sampleFaceWeights(normalized[i], drawn[i]);
   }
   // share[i][j](b, a): of the drawn area of segment b of j, the share the map i -> j sends to segment a of i.
   const std::size_t M = mapped.size();
   std::vector<Eigen::MatrixXd> share(M * M);
-  std::vector<double> coverage(M * M, 0.0);
-  forEachShape(M * M, o.parallel, [&](std::size_t pair) {
+  const std::vector<double>& coverage = maps->coverage;
+  for (std::size_t pair = 0; pair < M * M; ++pair) {
     const std::size_t si = pair / M, sj = pair % M;
-    if (si == sj) return;
-    control.throwIfCancelled();
+    if (si == sj) continue;
     const std::size_t i = mapped[si], j = mapped[sj];
-    const FunctionalMapResult map = functionalMap(*spectral[i], *spectral[j], o.mapOptions);
+    const std::vector<int>& targetToSource = maps->targetToSource[pair];
     Eigen::MatrixXd s = Eigen::MatrixXd::Zero(res.shapes[j].numSegments, res.shapes[i].numSegments);
-    for (std::size_t q = 0; q < map.targetToSource.size(); ++q)
-      s(sampleSegment[j][q], sampleSegment[i][static_cast<std::size_t>(map.targetToSource[q])]) +=
-          spectral[j]->pointWeights[static_cast<Eigen::Index>(q)];
+    for (std::size_t q = 0; q < targetToSource.size(); ++q)
+      s(sampleSegment[j][q], sampleSegment[i][static_cast<std::size_t>(targetToSource[q])]) +=
+          weight[j][static_cast<Eigen::Index>(q)];
     for (Eigen::Index b = 0; b < s.rows(); ++b) {
       const double total = s.row(b).sum();
       if (total > 0.0) s.row(b) /= total;
     }
     share[pair] = std::move(s);
-    coverage[pair] = map.coverage;
-  });
-  control.throwIfCancelled();
+  }
   for (std::size_t si = 0; si < M; ++si)
     for (std::size_t sj = si + 1; sj < M; ++sj) {
       const std::size_t i = mapped[si], j = mapped[sj];

@@ -337,6 +337,7 @@ struct CosegResult {
   double mapAffinityScale = 0.0;
   double mapCoverage = 0.0;
   std::vector<std::string> mapFailures;
+  bool mapsFromCache = false;  // the point maps were read from the cache folder (another L, the same set)
   // CosegOptions::shapeAdaptedModels: per class, the mean over the used shapes and the descriptor dimensions of the
   // share alpha by which the shape's model moved toward its own faces (the first round's; empty = off).
   std::vector<double> shapeAdaptation;

@@ -108,7 +108,10 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                        {"agreement_after", r.syncAgreementAfter},
                        {"sweeps", r.syncSweeps}};
   if (o.mapAffinity)
-    j["map_affinity"] = {{"scale", r.mapAffinityScale}, {"mean_coverage", r.mapCoverage}, {"left_out", r.mapFailures}};
+    j["map_affinity"] = {{"scale", r.mapAffinityScale},
+                         {"mean_coverage", r.mapCoverage},
+                         {"left_out", r.mapFailures},
+                         {"from_cache", r.mapsFromCache}};
   if (o.shapeAdaptedModels) j["shape_adaptation"] = r.shapeAdaptation;  // per class, the mean alpha
   if (o.ensembleRuns > 1) {
     j["ensemble_agreement"] = r.ensembleAgreement;
