@@ -406,12 +406,12 @@ constexpr char kPointMapsMagic[8] = {'P', 'S', 'F', 'M', 'A', 'P', 'S', '1'};
 
 // Every input of the maps: the used shapes' meshes and drawn faces (they carry the seed), the basis, signature and
 // map options.
-std::uint64_t pointMapsKey(const std::vector<std::size_t>& used, const std::vector<const Mesh*>& meshes,
+std::uint64_t pointMapsKey(const std::vector<std::size_t>& used, const std::vector<Mesh>& meshes,
                            const std::vector<std::vector<int>>& drawn, const CosegOptions& o) {
   Hasher h;
   h.text("coseg-point-maps").value(std::uint32_t{1}).value(used.size());
   for (std::size_t i : used) {
-    h.value(meshes[i]->contentHash()).value(meshes[i]->numFaces()).value(drawn[i].size());
+    h.value(meshes[i].contentHash()).value(meshes[i].numFaces()).value(drawn[i].size());
     h.bytes(drawn[i].data(), drawn[i].size() * sizeof(int));
   }
   h.value(o.mapBasis.numEigenpairs).value(o.mapBasis.mollifyFactor).value(o.mapBasis.shift);
@@ -1194,13 +1194,11 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
       used.push_back(i);
     }
   std::vector<std::vector<int>> drawn(S);
-  std::vector<const Mesh*> meshes(S, nullptr);
   for (std::size_t i : used) {
     std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
     drawn[i] = sampleIndices(normalized[i].numFaces(), o.mapSamples, rng);
-    meshes[i] = &normalized[i];
   }
-  const std::uint64_t key = pointMapsKey(used, meshes, drawn, o);
+  const std::uint64_t key = pointMapsKey(used, normalized, drawn, o);
   std::optional<SetPointMaps> maps;
   if (cachePtr) maps = loadPointMaps(o.cacheFolder, key, used, drawn);
   res.mapsFromCache = maps.has_value();
@@ -1456,47 +1454,55 @@ void CosegRun::fitModels(std::vector<int> CosegShapeResult::*labelsOf) {
 // per stage-2 segment (a segment split between classes counts by its area shares).
 void CosegRun::adaptModelsToShapes(std::vector<int> CosegShapeResult::*labelsOf) {
   const bool first = modelShift.empty();
-  modelShift.assign(S, std::vector<Eigen::VectorXd>(static_cast<std::size_t>(L)));
-  std::vector<double> meanAlpha(static_cast<std::size_t>(L), 0.0);
-  for (int c = 0; c < L; ++c) {
+  const auto Lz = static_cast<std::size_t>(L);
+  modelShift.assign(S, std::vector<Eigen::VectorXd>(Lz));
+  // One pass over each shape's faces: its faces of every class, and every class's segments (by area shares).
+  std::vector<std::vector<std::vector<int>>> rows(S, std::vector<std::vector<int>>(Lz));
+  std::vector<std::vector<double>> units(S, std::vector<double>(Lz, 0.0));
+  for (std::size_t i = 0; i < S; ++i) {
+    const CosegShapeResult& sr = res.shapes[i];
+    if (!sr.used) continue;
+    const std::vector<int>& labels = sr.*labelsOf;
+    const Eigen::VectorXd& area = normalized[i].faceAreas();
+    std::vector<double> segArea(static_cast<std::size_t>(sr.numSegments), 0.0);
+    Eigen::MatrixXd segInClass = Eigen::MatrixXd::Zero(sr.numSegments, L);
+    for (int f = 0; f < static_cast<int>(labels.size()); ++f) {
+      const int g = sr.segments[f];
+      segArea[static_cast<std::size_t>(g)] += area[f];
+      segInClass(g, labels[f]) += area[f];
+      rows[i][static_cast<std::size_t>(labels[f])].push_back(f);
+    }
+    for (std::size_t c = 0; c < Lz; ++c)
+      for (std::size_t g = 0; g < segArea.size(); ++g)
+        if (segArea[g] > 0.0)
+          units[i][c] += segInClass(static_cast<Eigen::Index>(g), static_cast<Eigen::Index>(c)) / segArea[g];
+  }
+  std::vector<double> meanAlpha(Lz, 0.0);
+  for (std::size_t c = 0; c < Lz; ++c) {
     if (!haveModel[c]) continue;
     std::vector<Eigen::MatrixXd> X(S);
     std::vector<Eigen::VectorXd> w(S);
     std::vector<ShapeClassMembers> members(S);
-    for (std::size_t i = 0; i < S; ++i) {
-      members[i] = {&X[i], &w[i], 0.0};
-      const CosegShapeResult& sr = res.shapes[i];
-      if (!sr.used) continue;
-      const std::vector<int>& labels = sr.*labelsOf;
-      const Eigen::MatrixXd& F = modelFeatures(i);
-      const Eigen::VectorXd& area = normalized[i].faceAreas();
-      std::vector<int> rows;
-      std::vector<double> segArea(static_cast<std::size_t>(sr.numSegments), 0.0),
-          segInClass(static_cast<std::size_t>(sr.numSegments), 0.0);
-      for (int f = 0; f < static_cast<int>(labels.size()); ++f) {
-        const auto g = static_cast<std::size_t>(sr.segments[f]);
-        segArea[g] += area[f];
-        if (labels[f] != c) continue;
-        rows.push_back(f);
-        segInClass[g] += area[f];
-      }
-      X[i].resize(static_cast<Eigen::Index>(rows.size()), F.cols());
-      w[i].resize(static_cast<Eigen::Index>(rows.size()));
-      for (std::size_t k = 0; k < rows.size(); ++k) {
-        X[i].row(static_cast<Eigen::Index>(k)) = F.row(rows[k]);
-        w[i][static_cast<Eigen::Index>(k)] = area[rows[k]] / normalized[i].totalArea();
-      }
-      for (std::size_t g = 0; g < segArea.size(); ++g)
-        if (segArea[g] > 0.0) members[i].units += segInClass[g] / segArea[g];
-    }
     bool any = false;
-    for (std::size_t i = 0; i < S; ++i) any = any || X[i].rows() > 0;
+    for (std::size_t i = 0; i < S; ++i) {
+      members[i] = {&X[i], &w[i], units[i][c]};
+      if (!res.shapes[i].used) continue;
+      const std::vector<int>& r = rows[i][c];
+      const Eigen::MatrixXd& F = modelFeatures(i);
+      X[i].resize(static_cast<Eigen::Index>(r.size()), F.cols());
+      w[i].resize(static_cast<Eigen::Index>(r.size()));
+      for (std::size_t k = 0; k < r.size(); ++k) {
+        X[i].row(static_cast<Eigen::Index>(k)) = F.row(r[k]);
+        w[i][static_cast<Eigen::Index>(k)] = normalized[i].faceAreas()[r[k]] / normalized[i].totalArea();
+      }
+      any = any || !r.empty();
+    }
     if (!any) continue;  // guided mode or a kept model: no face of the class now
     const ShapeAdaptation a = shapeAdaptedShifts(members);
     for (std::size_t i = 0; i < S; ++i) {
       if (!res.shapes[i].used) continue;
-      modelShift[i][static_cast<std::size_t>(c)] = a.shift[i];
-      meanAlpha[static_cast<std::size_t>(c)] += a.alpha[i].mean() / usedShapes;
+      modelShift[i][c] = a.shift[i];
+      meanAlpha[c] += a.alpha[i].mean() / usedShapes;
     }
   }
   if (first) res.shapeAdaptation = meanAlpha;
