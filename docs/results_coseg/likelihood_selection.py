@@ -42,3 +42,24 @@ for score_name, score in SCORES.items():
         print(f"  {c:8s} Spearman(score, refined) {rho:+.2f}  run with the highest score: refined {best:.1f}"
               f"  (mean of the 15 runs {st.mean(acc):.1f}, default's five {st.mean(acc[:5]):.1f})")
     print(f"  dev mean refined of the highest-scoring runs: {st.mean(picked):.1f}")
+
+# Fortieth session, after candidate 36's look: the same question for the runs with functional maps in stage 3.
+# FMA (row 34) and FMAS (row 36) share stages 1-4 at a seed, so their likelihoods are equal in pairs; each keeps its
+# own refinement. Seeds 1-5 only: these are the runs the look scored, so this is in-sample.
+print("likelihood over the map-affinity runs (FMA and FMAS share it per seed)")
+for variant in ["fma", "fmas"]:
+    picked, means = [], []
+    for c in CLASSES:
+        x, acc = [], []
+        for s in range(1, 6):
+            d = json.load(open(f"dev_{variant}_seed{s}_{c}.json"))
+            x.append(d["model_log_likelihood"])
+            acc.append(d["refined_mean"])
+        rho = st.correlation(ranks(x), ranks(acc))
+        best = acc[x.index(max(x))]
+        picked.append(best)
+        means.append(st.mean(acc))
+        print(f"  {variant:5s} {c:8s} Spearman(likelihood, refined) {rho:+.2f}  highest: seed {x.index(max(x)) + 1}"
+              f" refined {best:.1f}  (five-seed mean {st.mean(acc):.1f}, best {max(acc):.1f})")
+    print(f"  {variant}: dev mean refined of the highest-likelihood runs {st.mean(picked):.2f}"
+          f" (five-seed mean {st.mean(means):.2f})")
