@@ -64,6 +64,8 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "rich-model-dims",
                         "ensemble",
                         "ensemble-mode",
+                        "map-samples",
+                        "map-seed",
                         "bagging",
                         "overcluster",
                         "convex-scale",
@@ -124,6 +126,13 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.synchronizeLabels = args.flag("synchronize-labels");
   o.positionFeatures = args.flag("position-features");
   o.mapAffinity = args.flag("map-affinity");
+  o.mapSamples = args.int32Value("map-samples", o.mapSamples);
+  if (o.mapSamples < o.mapOptions.finalSize)
+    throw UsageError("--map-samples N must be >= " + std::to_string(o.mapOptions.finalSize) +
+                     " (the functional map's final size)");
+  const long long mapSeed = args.intValue("map-seed", 0);
+  if (mapSeed < 0) throw UsageError("--map-seed N must be >= 0 (0 = the run's seed)");
+  o.mapSeed = static_cast<std::uint64_t>(mapSeed);
   o.shapeAdaptedModels = args.flag("shape-adapted-models");
   if (args.flag("refine-segments")) o.refineUnit = CosegOptions::RefineUnit::Segments;
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");
@@ -723,7 +732,8 @@ constexpr const char* kMethodUsage =
     "[--min-segment-area F] [--segment-features thesis|supervised|both] [--balance-terms] [--merge-opposite-sides] "
     "[--segment-context] [--position-features] [--sigma-scale F] [--sigma-neighbour K] [--local-scaling K] "
     "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches|subspace] "
-    "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] [--map-affinity] "
+    "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] [--map-affinity] [--map-samples N] "
+    "[--map-seed N] "
     "[--data-term gaussian|self-trained] [--gaussian-components K] [--rich-model-dims K] [--shape-adapted-models] "
     "[--data-weight W] "
     "[--smoothness-weight W] [--convex-scale F] "

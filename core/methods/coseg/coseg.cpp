@@ -1195,7 +1195,8 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
     }
   std::vector<std::vector<int>> drawn(S);
   for (std::size_t i : used) {
-    std::mt19937_64 rng(o.seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
+    const std::uint64_t seed = o.mapSeed != 0 ? o.mapSeed : o.seed;
+    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
     drawn[i] = sampleIndices(normalized[i].numFaces(), o.mapSamples, rng);
   }
   const std::uint64_t key = pointMapsKey(used, normalized, drawn, o);

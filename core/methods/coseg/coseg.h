@@ -183,6 +183,9 @@ struct CosegOptions {
   FunctionalMapOptions mapOptions;
   int mapSamples = 1000;  // faces drawn per shape (all when fewer); >= mapOptions.finalSize (a shape with fewer
                           // faces is left out of the maps, and named in CosegResult::mapFailures)
+  // The seed of the faces drawn for the maps; 0 = the run's seed. A diagnostic: it tells the maps' share of the
+  // variation over seeds from the rest's (the SDF rays), docs/RESULTS.md "Where FMA's variation over seeds comes from".
+  std::uint64_t mapSeed = 0;
   // Statistical model and refinement.
   // eq. 4.7: one Gaussian per cluster, as in the thesis (components = 1). components = K > 1 = a
   // mixture of K Gaussians per cluster fitted by EM (pre-registered candidate GM3, docs/RESULTS.md

@@ -171,6 +171,8 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"segment_context", o.segmentContext},
                   {"synchronize_labels", o.synchronizeLabels},
                   {"map_affinity", o.mapAffinity},
+                  {"map_samples", o.mapSamples},
+                  {"map_seed", o.mapSeed},
                   {"shape_adapted_models", o.shapeAdaptedModels},
                   {"position_features", o.positionFeatures},
                   {"rich_model_dims", o.richModelDimensions},
