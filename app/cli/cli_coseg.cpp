@@ -66,6 +66,7 @@ std::vector<std::string> withMethodFlags(std::vector<std::string> own) {
                         "ensemble-mode",
                         "map-samples",
                         "map-seed",
+                        "map-draw",
                         "bagging",
                         "overcluster",
                         "convex-scale",
@@ -130,6 +131,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   if (o.mapSamples < o.mapOptions.finalSize)
     throw UsageError("--map-samples N must be >= " + std::to_string(o.mapOptions.finalSize) +
                      " (the functional map's final size)");
+  o.mapDraw = choice<CosegOptions::MapDraw>(
+      args, "map-draw", "random", {{"random", CosegOptions::MapDraw::Random}, {"even", CosegOptions::MapDraw::Even}});
   const long long mapSeed = args.intValue("map-seed", 0);
   if (mapSeed < 0) throw UsageError("--map-seed N must be >= 0 (0 = the run's seed)");
   o.mapSeed = static_cast<std::uint64_t>(mapSeed);
@@ -733,7 +736,7 @@ constexpr const char* kMethodUsage =
     "[--segment-context] [--position-features] [--sigma-scale F] [--sigma-neighbour K] [--local-scaling K] "
     "[--diffusion-dims N] [--diffusion-time T] [--clustering linkage|kmeans|ward|spectral|matches|subspace] "
     "[--min-cluster-fraction F] [--min-cluster-coverage F] [--synchronize-labels] [--map-affinity] [--map-samples N] "
-    "[--map-seed N] "
+    "[--map-seed N] [--map-draw random|even] "
     "[--data-term gaussian|self-trained] [--gaussian-components K] [--rich-model-dims K] [--shape-adapted-models] "
     "[--data-weight W] "
     "[--smoothness-weight W] [--convex-scale F] "

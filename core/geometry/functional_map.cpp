@@ -162,16 +162,71 @@ Eigen::MatrixXd waveKernelSignature(const LaplaceBasis& basis, int numEnergies, 
   return D;
 }
 
+FaceSample evenFaceSample(const Mesh& mesh, int count) {
+  if (count < 1) throw InvalidInput("evenFaceSample: count must be >= 1");
+  if (!mesh.hasSurface()) throw InvalidInput("evenFaceSample: the mesh has no faces of positive area");
+  const int F = mesh.numFaces();
+  const int m = std::min(count, F);
+  const Mesh::Vertices& c = mesh.faceCentroids();
+  const Eigen::VectorXd& area = mesh.faceAreas();
+  const Eigen::RowVector3d centre = (area.asDiagonal() * c).colwise().sum() / area.sum();
+  // Farthest-point sampling; nearest[f] is the sample (order of choice) nearest to face f so far.
+  std::vector<double> dist(static_cast<std::size_t>(F));
+  for (int f = 0; f < F; ++f) dist[static_cast<std::size_t>(f)] = (c.row(f) - centre).squaredNorm();
+  std::vector<int> nearest(static_cast<std::size_t>(F), 0);
+  std::vector<int> chosen;
+  chosen.reserve(static_cast<std::size_t>(m));
+  for (int r = 0; r < m; ++r) {
+    // max_element keeps the first of equal values: ties go to the lower face id.
+    const int next = static_cast<int>(std::max_element(dist.begin(), dist.end()) - dist.begin());
+    chosen.push_back(next);
+    for (int f = 0; f < F; ++f) {
+      const double d = (c.row(f) - c.row(next)).squaredNorm();
+      // The first sample replaces the distances to the centre; later ones only a strictly larger distance, so a tie
+      // stays with the earlier sample.
+      if (r == 0 || d < dist[static_cast<std::size_t>(f)]) {
+        dist[static_cast<std::size_t>(f)] = d;
+        nearest[static_cast<std::size_t>(f)] = r;
+      }
+    }
+    dist[static_cast<std::size_t>(next)] = -1.0;  // never chosen twice, even when every distance left is 0
+  }
+  std::vector<double> cell(static_cast<std::size_t>(m), 0.0);
+  for (int f = 0; f < F; ++f) cell[static_cast<std::size_t>(nearest[static_cast<std::size_t>(f)])] += area[f];
+  std::vector<int> order(static_cast<std::size_t>(m));
+  for (int r = 0; r < m; ++r) order[static_cast<std::size_t>(r)] = r;
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return chosen[static_cast<std::size_t>(a)] < chosen[static_cast<std::size_t>(b)]; });
+  FaceSample out;
+  out.weights.resize(m);
+  for (int r = 0; r < m; ++r) {
+    const std::size_t from = static_cast<std::size_t>(order[static_cast<std::size_t>(r)]);
+    out.faces.push_back(chosen[from]);
+    out.weights[r] = cell[from] / mesh.totalArea();
+  }
+  return out;
+}
+
 SpectralShape spectralShapeAtFaces(const Mesh& mesh, const LaplaceBasis& basis, const Eigen::MatrixXd& probes,
                                    const std::vector<int>& sampleFaces) {
+  return spectralShapeAtFaces(mesh, basis, probes, sampleFaces, sampleFaceWeights(mesh, sampleFaces));
+}
+
+SpectralShape spectralShapeAtFaces(const Mesh& mesh, const LaplaceBasis& basis, const Eigen::MatrixXd& probes,
+                                   const std::vector<int>& sampleFaces, const Eigen::VectorXd& weights) {
   if (basis.eigenvectors.rows() != mesh.numVertices() || probes.rows() != mesh.numVertices())
     throw InvalidInput("spectralShapeAtFaces: the basis or the probes do not fit the mesh");
   if (sampleFaces.empty()) throw InvalidInput("spectralShapeAtFaces: no sample faces");
+  if (weights.size() != static_cast<Eigen::Index>(sampleFaces.size()) || !(weights.minCoeff() >= 0.0) ||
+      !(weights.sum() > 0.0))
+    throw InvalidInput("spectralShapeAtFaces: one weight >= 0 per sample face, with a positive sum");
+  for (int f : sampleFaces)
+    if (f < 0 || f >= mesh.numFaces()) throw InvalidInput("spectralShapeAtFaces: sample face out of range");
   SpectralShape s;
   s.eigenvalues = basis.eigenvalues;
   s.probes = basis.eigenvectors.transpose() * basis.mass.asDiagonal() * probes;
   const Eigen::Index k = basis.eigenvectors.cols();
-  s.pointWeights = sampleFaceWeights(mesh, sampleFaces);
+  s.pointWeights = weights / weights.sum();
   s.points.resize(static_cast<Eigen::Index>(sampleFaces.size()), k);
   for (std::size_t r = 0; r < sampleFaces.size(); ++r) {
     const auto corners = mesh.faces().row(sampleFaces[r]);

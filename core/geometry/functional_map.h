@@ -57,10 +57,27 @@ struct SpectralShape {
 // ids valid, some area. Throws InvalidInput.
 Eigen::VectorXd sampleFaceWeights(const Mesh& mesh, const std::vector<int>& sampleFaces);
 
+// Faces spread evenly over a mesh, with the area each stands for. Farthest-point sampling on the face centroids
+// (Euclidean, so several components are covered like one): the first face is the one whose centroid is farthest
+// from the area-weighted centroid of the mesh, each next one the face farthest from those chosen; ties to the lower
+// face id. weights[r]: the area share of the faces whose centroid is nearest to faces[r]'s (its Voronoi cell among
+// the samples; ties to the earlier sample), summing to 1. min(count, numFaces) faces, sorted by id; all faces, each
+// with its own area share, when count >= numFaces and the centroids are distinct. Deterministic (no seed). Cost:
+// O(count x numFaces). Pre: count >= 1, a mesh with faces of positive total area. Throws InvalidInput. Threading:
+// pure.
+struct FaceSample {
+  std::vector<int> faces;
+  Eigen::VectorXd weights;
+};
+FaceSample evenFaceSample(const Mesh& mesh, int count);
+
 // The basis and the wave kernel signature of a mesh, sampled at the given faces (each face: the mean of its three
 // corners' rows; its weight its area share among the samples). Pre: face ids valid. Throws InvalidInput.
 SpectralShape spectralShapeAtFaces(const Mesh& mesh, const LaplaceBasis& basis, const Eigen::MatrixXd& probes,
                                    const std::vector<int>& sampleFaces);
+// The same with the samples' weights given (weights[r] for sampleFaces[r]; >= 0, a positive sum; scaled to sum 1).
+SpectralShape spectralShapeAtFaces(const Mesh& mesh, const LaplaceBasis& basis, const Eigen::MatrixXd& probes,
+                                   const std::vector<int>& sampleFaces, const Eigen::VectorXd& weights);
 
 struct FunctionalMapOptions {
   int initialSize = 20;               // k of the least-squares fit; >= 1

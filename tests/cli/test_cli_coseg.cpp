@@ -258,6 +258,41 @@ class TestCliCoseg : public QObject {
     QVERIFY2(r.err.contains("--ensemble N must be >= 1"), r.err.constData());
   }
 
+  void mapDrawAndSeedReachTheReport() {
+    if (!haveGlasses()) QSKIP("examples/glasses not found");
+    const QString cache = m_dir.filePath("map_cache");
+    auto run = [&](QStringList extra) {
+      CliRun r = runCli(
+          QStringList{"eval", "coseg", glasses(), "--labels", "3", "--json", "--map-affinity", "--cache", cache} +
+          extra);
+      if (r.code != 0) qWarning("%s", r.err.constData());
+      return QJsonDocument::fromJson(r.out).object();
+    };
+    auto fromCache = [](const QJsonObject& j) { return j["map_affinity"].toObject()["from_cache"].toBool(); };
+    // The even draw has no seed: a run at another seed reads the maps the first one wrote.
+    const QJsonObject even1 = run({"--map-draw", "even", "--seed", "1"});
+    QCOMPARE(even1["options"].toObject()["map_draw"].toString(), QString("even"));
+    QVERIFY(!fromCache(even1));
+    QVERIFY(fromCache(run({"--map-draw", "even", "--seed", "2"})));
+    // The random draw follows the seed, or --map-seed when given.
+    const QJsonObject random1 = run({"--seed", "1"});
+    QCOMPARE(random1["options"].toObject()["map_draw"].toString(), QString("random"));
+    QVERIFY(!fromCache(random1));  // not the even draw's maps
+    QVERIFY(!fromCache(run({"--seed", "2"})));
+    const QJsonObject mapSeed1 = run({"--seed", "3", "--map-seed", "1"});
+    QVERIFY(fromCache(mapSeed1));
+    QCOMPARE(mapSeed1["options"].toObject()["map_seed"].toInt(), 1);
+    CliRun r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--map-affinity", "--map-draw", "grid"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--map-draw"), r.err.constData());
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--map-affinity", "--map-seed", "-1"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--map-seed N must be >= 0"), r.err.constData());
+    r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--map-affinity", "--map-samples", "59"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--map-samples N must be >= 60"), r.err.constData());
+  }
+
   void segmentsCsvListsEverySegment() {
     if (!haveGlasses()) QSKIP("examples/glasses not found");
     const QString csvPath = m_dir.filePath("segments.csv");

@@ -3,7 +3,9 @@
 // face left out and connected components counted by zero eigenvalues; the wave kernel signature unchanged by a
 // rigid motion; a map from an asymmetric shape to a turned copy with its vertices and faces renumbered sends
 // almost every sample to its own counterpart (and the map after ZoomOut does better than the least squares
-// alone); bad input.
+// alone); the even draw of sample faces (all faces when they are fewer, one per far component with its area,
+// spread by extent and not by face count on a rectangle meshed 16 times finer on one half, deterministic) and given
+// sample weights; bad input.
 #include <QtTest>
 
 #include <Eigen/Geometry>
@@ -20,6 +22,17 @@ using namespace partscope;
 using namespace partscope::test;
 
 namespace {
+
+// Two meshes as one (b's vertex ids shifted), moved by t first.
+Mesh joined(const Mesh& a, const Mesh& b, const Eigen::Vector3d& t) {
+  Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
+  V.topRows(a.numVertices()) = a.vertices();
+  V.bottomRows(b.numVertices()) = b.vertices().rowwise() + t.transpose();
+  Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
+  F.topRows(a.numFaces()) = a.faces();
+  F.bottomRows(b.numFaces()) = b.faces().array() + a.numVertices();
+  return Mesh(V, F, {}, "joined");
+}
 
 // A sphere with four bumps of different heights in directions with no symmetry: no isometry maps it onto itself
 // but the identity, so a correct map from it to a copy is the identity.
@@ -198,8 +211,57 @@ class TestFunctionalMap : public QObject {
              qPrintable(QString("ZoomOut %1 against the least squares %2").arg(shares.zoomed).arg(shares.fitted)));
   }
 
+  void evenSampleOfFewFaces() {
+    const Mesh grid = planeGrid(3);  // 18 faces of equal area
+    const FaceSample all = evenFaceSample(grid, 100);
+    std::vector<int> ids(18);
+    std::iota(ids.begin(), ids.end(), 0);
+    QCOMPARE(all.faces, ids);
+    for (Eigen::Index r = 0; r < all.weights.size(); ++r) QVERIFY(std::abs(all.weights[r] - 1.0 / 18.0) < 1e-12);
+  }
+
+  void evenSampleOfFarComponents() {
+    // Two spheres 100 apart, radii 1 and 2: two samples fall one on each, each weighing its sphere's area.
+    const Mesh a = icosphere(2, 1.0), b = icosphere(2, 2.0);
+    const Mesh both = joined(a, b, Eigen::Vector3d(100, 0, 0));
+    const FaceSample two = evenFaceSample(both, 2);
+    QCOMPARE(two.faces.size(), std::size_t(2));
+    QVERIFY(two.faces[0] < a.numFaces() && two.faces[1] >= a.numFaces());
+    const double shareA = a.totalArea() / both.totalArea();
+    QVERIFY(std::abs(two.weights[0] - shareA) < 1e-12);
+    QVERIFY(std::abs(two.weights[1] - (1.0 - shareA)) < 1e-12);
+  }
+
+  void evenSampleFollowsExtentNotFaceCount() {
+    // [0, 2] x [0, 1]: the left unit square in 40 x 40 squares (3200 faces), the right one in 10 x 10 (200). A
+    // random draw of 64 faces would put about 60 on the left; the even draw puts about half on each, and its
+    // Voronoi weights give each half about half the area.
+    const Mesh rect = joined(gridMesh(40, 40, 1.0, 1.0), gridMesh(10, 10, 1.0, 1.0), Eigen::Vector3d(1, 0, 0));
+    const FaceSample s = evenFaceSample(rect, 64);
+    QCOMPARE(s.faces.size(), std::size_t(64));
+    QVERIFY(std::is_sorted(s.faces.begin(), s.faces.end()));
+    QVERIFY(std::adjacent_find(s.faces.begin(), s.faces.end()) == s.faces.end());
+    int left = 0;
+    double leftWeight = 0.0;
+    for (std::size_t r = 0; r < s.faces.size(); ++r)
+      if (s.faces[r] < 3200) {
+        ++left;
+        leftWeight += s.weights[static_cast<Eigen::Index>(r)];
+      }
+    qInfo("even draw: %d of 64 samples on the finely meshed half, its weight %.3f", left, leftWeight);
+    QVERIFY2(left >= 24 && left <= 40, qPrintable(QString("%1 of 64 samples on the finely meshed half").arg(left)));
+    QVERIFY2(std::abs(leftWeight - 0.5) < 0.08, qPrintable(QString::number(leftWeight)));
+    QVERIFY(std::abs(s.weights.sum() - 1.0) < 1e-12);
+    QVERIFY(s.weights.minCoeff() > 0.0);
+    const FaceSample again = evenFaceSample(rect, 64);
+    QCOMPARE(again.faces, s.faces);
+    QCOMPARE(again.weights, s.weights);
+  }
+
   void badInput() {
     const Mesh sphere = icosphere(1);  // 42 vertices
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, evenFaceSample(sphere, 0));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, evenFaceSample(Mesh(), 10));
     LaplaceBasisOptions o;
     o.numEigenpairs = 42;
     QVERIFY_THROWS_EXCEPTION(InvalidInput, laplaceBasis(sphere, o));
@@ -215,6 +277,13 @@ class TestFunctionalMap : public QObject {
     QVERIFY_THROWS_EXCEPTION(InvalidInput, spectralShapeAtFaces(sphere, b, w, {}));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, spectralShapeAtFaces(sphere, b, w, {sphere.numFaces()}));
     const SpectralShape s = spectralShapeAtFaces(sphere, b, w, {0, 1, 2});
+    const SpectralShape given = spectralShapeAtFaces(sphere, b, w, {0, 1, 2}, Eigen::Vector3d(2, 2, 4));
+    QVERIFY((given.pointWeights - Eigen::Vector3d(0.25, 0.25, 0.5)).norm() < 1e-15);
+    QCOMPARE(given.points, s.points);
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, spectralShapeAtFaces(sphere, b, w, {0, 1, 2}, Eigen::Vector2d(1, 1)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, spectralShapeAtFaces(sphere, b, w, {0, 1, 2}, Eigen::Vector3d(1, -1, 1)));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, spectralShapeAtFaces(sphere, b, w, {0, 1, 2}, Eigen::Vector3d::Zero()));
+    QVERIFY_THROWS_EXCEPTION(InvalidInput, spectralShapeAtFaces(sphere, b, w, {0, 1, 99}, Eigen::Vector3d(1, 1, 1)));
     QVERIFY_THROWS_EXCEPTION(InvalidInput, functionalMap(s, s));  // 8 eigenpairs, the default asks 60
     FunctionalMapOptions fo;
     fo.initialSize = 4;

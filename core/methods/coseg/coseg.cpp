@@ -418,6 +418,9 @@ std::uint64_t pointMapsKey(const std::vector<std::size_t>& used, const std::vect
   h.value(o.mapOptions.initialSize).value(o.mapOptions.finalSize).value(o.mapOptions.step);
   h.value(o.mapOptions.commutativityWeight);
   h.text("wks-100-7");  // waveKernelSignature's defaults, as mapAffinity calls it
+  // The even draw's samples weigh their Voronoi areas, not their faces' (the random draw's key is as before it existed,
+  // so its cached maps stay valid).
+  if (o.mapDraw == CosegOptions::MapDraw::Even) h.text("even-draw-voronoi-weights");
   return h.digest();
 }
 
@@ -1194,11 +1197,25 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
       used.push_back(i);
     }
   std::vector<std::vector<int>> drawn(S);
-  for (std::size_t i : used) {
-    const std::uint64_t seed = o.mapSeed != 0 ? o.mapSeed : o.seed;
-    std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
-    drawn[i] = sampleIndices(normalized[i].numFaces(), o.mapSamples, rng);
-  }
+  std::vector<Eigen::VectorXd> weight(S);   // per drawn face, the area it stands for (summing to 1 per shape)
+  std::vector<std::string> drawFailure(S);  // why a shape's samples have no weights (it then takes no part)
+  forEachShape(used.size(), o.parallel, [&](std::size_t u) {
+    const std::size_t i = used[u];
+    try {
+      if (o.mapDraw == CosegOptions::MapDraw::Even) {
+        FaceSample sample = evenFaceSample(normalized[i], o.mapSamples);
+        drawn[i] = std::move(sample.faces);
+        weight[i] = std::move(sample.weights);
+      } else {
+        const std::uint64_t seed = o.mapSeed != 0 ? o.mapSeed : o.seed;
+        std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + 0xF3A9u + i);
+        drawn[i] = sampleIndices(normalized[i].numFaces(), o.mapSamples, rng);
+        weight[i] = sampleFaceWeights(normalized[i], drawn[i]);
+      }
+    } catch (const InvalidInput& e) {  // e.g. every drawn face of zero area
+      drawFailure[i] = e.what();
+    }
+  });
   const std::uint64_t key = pointMapsKey(used, normalized, drawn, o);
   std::optional<SetPointMaps> maps;
   if (cachePtr) maps = loadPointMaps(o.cacheFolder, key, used, drawn);
@@ -1209,6 +1226,10 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
     std::vector<std::optional<SpectralShape>> spectral(S);
     forEachShape(used.size(), o.parallel, [&](std::size_t u) {
       const std::size_t i = used[u];
+      if (!drawFailure[i].empty()) {
+        maps->failure[u] = drawFailure[i];
+        return;
+      }
       if (static_cast<int>(drawn[i].size()) < o.mapOptions.finalSize) {
         maps->failure[u] = "only " + std::to_string(drawn[i].size()) + " faces, fewer than the " +
                            std::to_string(o.mapOptions.finalSize) + " samples a map needs";
@@ -1216,7 +1237,7 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
       }
       try {
         const LaplaceBasis basis = laplaceBasis(normalized[i], o.mapBasis, control);
-        spectral[i] = spectralShapeAtFaces(normalized[i], basis, waveKernelSignature(basis), drawn[i]);
+        spectral[i] = spectralShapeAtFaces(normalized[i], basis, waveKernelSignature(basis), drawn[i], weight[i]);
       } catch (const Cancelled&) {
         throw;
       } catch (const std::exception& e) {
@@ -1255,11 +1276,8 @@ Eigen::MatrixXd CosegRun::mapAffinity() {
       res.mapFailures.push_back(res.shapes[used[u]].name + ": " + maps->failure[u]);
   }
   std::vector<std::vector<int>> sampleSegment(S);  // per drawn face, its segment (local id)
-  std::vector<Eigen::VectorXd> weight(S);          // per drawn face, its area share among the drawn faces
-  for (std::size_t i : mapped) {
+  for (std::size_t i : mapped)
     for (int f : drawn[i]) sampleSegment[i].push_back(res.shapes[i].segments[static_cast<std::size_t>(f)]);
-    weight[i] = sampleFaceWeights(normalized[i], drawn[i]);
-  }
   // share[i][j](b, a): of the drawn area of segment b of j, the share the map i -> j sends to segment a of i.
   const std::size_t M = mapped.size();
   std::vector<Eigen::MatrixXd> share(M * M);

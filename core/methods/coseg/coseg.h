@@ -186,6 +186,12 @@ struct CosegOptions {
   // The seed of the faces drawn for the maps; 0 = the run's seed. A diagnostic: it tells the maps' share of the
   // variation over seeds from the rest's (the SDF rays), docs/RESULTS.md "Where FMA's variation over seeds comes from".
   std::uint64_t mapSeed = 0;
+  // How each shape's faces for the maps are drawn (pre-registered candidate EVEN, docs/RESULTS.md "An even draw of the
+  // maps' faces"). Random (default): mapSamples faces at random with the seed (mapSeed), each weighing its own area.
+  // Even: farthest-point sampling on the face centroids (evenFaceSample, core/geometry/functional_map.h), each sample
+  // weighing its Voronoi area; no seed, so the maps are the same for every seed (one cache file per set).
+  enum class MapDraw { Random, Even };
+  MapDraw mapDraw = MapDraw::Random;
   // Statistical model and refinement.
   // eq. 4.7: one Gaussian per cluster, as in the thesis (components = 1). components = K > 1 = a
   // mixture of K Gaussians per cluster fitted by EM (pre-registered candidate GM3, docs/RESULTS.md

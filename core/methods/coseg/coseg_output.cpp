@@ -173,6 +173,7 @@ nlohmann::json cosegResultJson(const CosegResult& r, const CosegOptions& o) {
                   {"map_affinity", o.mapAffinity},
                   {"map_samples", o.mapSamples},
                   {"map_seed", o.mapSeed},
+                  {"map_draw", o.mapDraw == CosegOptions::MapDraw::Even ? "even" : "random"},
                   {"shape_adapted_models", o.shapeAdaptedModels},
                   {"position_features", o.positionFeatures},
                   {"rich_model_dims", o.richModelDimensions},
