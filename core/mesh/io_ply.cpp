@@ -328,9 +328,11 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
           for (const PlyProperty& o : e.properties)
             if (o.role == Role::Indices) p.role = Role::Other;  // keep the first index list
         } else if (!p.isList) {
-          if (n == "label" || n == "segment")
+          if (n == "label" || n == "segment") {
             p.role = Role::Label;
-          else if (n == "red" || n == "diffuse_red")
+            for (const PlyProperty& o : e.properties)
+              if (o.role == Role::Label) p.role = Role::Other;  // keep the first: one label per face
+          } else if (n == "red" || n == "diffuse_red")
             p.role = Role::Red;
           else if (n == "green" || n == "diffuse_green")
             p.role = Role::Green;

@@ -377,6 +377,29 @@ class TestIoFormats : public QObject {
     QCOMPARE(soup.vertexColours[2], (Rgb{255, 64, 0}));
   }
 
+  // A face element with both a 'label' and a 'segment' property gives one label per face, the first property's (two
+  // per face broke the one-label-per-polygon invariant; found by fuzz_ply).
+  void plyTwoFaceLabelProperties() {
+    for (bool binary : {false, true}) {
+      std::string h = std::string("ply\nformat ") + (binary ? "binary_little_endian" : "ascii") +
+                      " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 2\nproperty int label\nproperty int segment\n"
+                      "property list uchar int vertex_indices\nend_header\n";
+      const float v[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+      for (const auto& row : v)
+        for (float x : row) putPlyValue(h, "float", x, binary, false);
+      for (int f = 0; f < 2; ++f) {
+        putPlyValue(h, "int", 4 + f, binary, false);  // label
+        putPlyValue(h, "int", 7, binary, false);      // segment
+        putPlyValue(h, "uchar", 3, binary, false);
+        for (int i = 0; i < 3; ++i) putPlyValue(h, "int", f == 0 ? i : 2 - i, binary, false);
+      }
+      const PolygonSoup soup = parsePly(h, "two_labels.ply");
+      QCOMPARE(soup.numPolygons(), std::size_t(2));
+      QCOMPARE(soup.polygonLabels, (std::vector<int>{4, 5}));
+    }
+  }
+
   // The binary writer reads back identically to the ASCII writer (same header, same values).
   void plyBinaryMatchesAscii() {
     const Mesh mesh = makeGrid(3, 4, false);
