@@ -127,6 +127,9 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   o.synchronizeLabels = args.flag("synchronize-labels");
   o.positionFeatures = args.flag("position-features");
   o.mapAffinity = args.flag("map-affinity");
+  // The maps' options mean something to a --map-affinity run only: elsewhere they are refused, not ignored.
+  if (!o.mapAffinity && (args.value("map-samples") || args.value("map-seed") || args.value("map-draw")))
+    throw UsageError("--map-samples, --map-seed and --map-draw need --map-affinity");
   o.mapSamples = args.int32Value("map-samples", o.mapSamples);
   if (o.mapSamples < o.mapOptions.finalSize)
     throw UsageError("--map-samples N must be >= " + std::to_string(o.mapOptions.finalSize) +
@@ -136,6 +139,8 @@ CosegOptions optionsFrom(const Args& args, const fs::path& defaultCache, bool la
   const long long mapSeed = args.intValue("map-seed", 0);
   if (mapSeed < 0) throw UsageError("--map-seed N must be >= 0 (0 = the run's seed)");
   o.mapSeed = static_cast<std::uint64_t>(mapSeed);
+  if (o.mapSeed != 0 && o.mapDraw == CosegOptions::MapDraw::Even)
+    throw UsageError("--map-seed has no effect with --map-draw even (the even draw has no seed)");
   o.shapeAdaptedModels = args.flag("shape-adapted-models");
   if (args.flag("refine-segments")) o.refineUnit = CosegOptions::RefineUnit::Segments;
   if (o.refineRounds < 1) throw UsageError("--refine-rounds must be >= 1");

@@ -182,8 +182,8 @@ FaceSample evenFaceSample(const Mesh& mesh, int count) {
     chosen.push_back(next);
     for (int f = 0; f < F; ++f) {
       const double d = (c.row(f) - c.row(next)).squaredNorm();
-      // The first sample replaces the distances to the centre; later ones only a strictly larger distance, so a tie
-      // stays with the earlier sample.
+      // The first sample replaces the distances to the centre; a later one only the distances it makes strictly
+      // smaller, so a face as near to two samples stays with the earlier one.
       if (r == 0 || d < dist[static_cast<std::size_t>(f)]) {
         dist[static_cast<std::size_t>(f)] = d;
         nearest[static_cast<std::size_t>(f)] = r;

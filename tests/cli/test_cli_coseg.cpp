@@ -291,6 +291,14 @@ class TestCliCoseg : public QObject {
     r = runCli({"eval", "coseg", glasses(), "--labels", "3", "--map-affinity", "--map-samples", "59"});
     QCOMPARE(r.code, 1);
     QVERIFY2(r.err.contains("--map-samples N must be >= 60"), r.err.constData());
+    r = runCli(
+        {"eval", "coseg", glasses(), "--labels", "3", "--map-affinity", "--map-draw", "even", "--map-seed", "2"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("--map-seed has no effect with --map-draw even"), r.err.constData());
+    r = runCli({"coseg", glasses(), "--labels", "3", "--out", m_dir.filePath("no_maps"), "--map-draw", "even"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("need --map-affinity"), r.err.constData());
+    QVERIFY(!QFileInfo::exists(m_dir.filePath("no_maps")));
   }
 
   void segmentsCsvListsEverySegment() {
