@@ -56,6 +56,15 @@ inline Mesh movedMesh(const Mesh& m, const Eigen::Matrix3d& R, const Eigen::Vect
   return Mesh(std::move(V), m.faces(), {}, m.name());
 }
 
+// a and b as one mesh: a's vertices and faces first, then b's (its vertex ids shifted by a's vertex count).
+inline Mesh joinedMeshes(const Mesh& a, const Mesh& b, std::string name = "") {
+  Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
+  V << a.vertices(), b.vertices();
+  Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
+  F << a.faces(), (b.faces().array() + a.numVertices()).matrix();
+  return Mesh(std::move(V), std::move(F), {}, std::move(name));
+}
+
 // Unit cube [0,1]^3, 12 outward-oriented triangles, 8 vertices.
 inline Mesh unitCube() {
   Mesh::Vertices V(8, 3);

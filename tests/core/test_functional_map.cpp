@@ -23,17 +23,6 @@ using namespace partscope::test;
 
 namespace {
 
-// Two meshes as one (b's vertex ids shifted), moved by t first.
-Mesh joined(const Mesh& a, const Mesh& b, const Eigen::Vector3d& t) {
-  Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
-  V.topRows(a.numVertices()) = a.vertices();
-  V.bottomRows(b.numVertices()) = b.vertices().rowwise() + t.transpose();
-  Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
-  F.topRows(a.numFaces()) = a.faces();
-  F.bottomRows(b.numFaces()) = b.faces().array() + a.numVertices();
-  return Mesh(V, F, {}, "joined");
-}
-
 // A sphere with four bumps of different heights in directions with no symmetry: no isometry maps it onto itself
 // but the identity, so a correct map from it to a copy is the identity.
 Mesh bumpySphere(int levels) {
@@ -223,7 +212,7 @@ class TestFunctionalMap : public QObject {
   void evenSampleOfFarComponents() {
     // Two spheres 100 apart, radii 1 and 2: two samples fall one on each, each weighing its sphere's area.
     const Mesh a = icosphere(2, 1.0), b = icosphere(2, 2.0);
-    const Mesh both = joined(a, b, Eigen::Vector3d(100, 0, 0));
+    const Mesh both = joinedMeshes(a, movedMesh(b, Eigen::Matrix3d::Identity(), Eigen::Vector3d(100, 0, 0)), "joined");
     const FaceSample two = evenFaceSample(both, 2);
     QCOMPARE(two.faces.size(), std::size_t(2));
     QVERIFY(two.faces[0] < a.numFaces() && two.faces[1] >= a.numFaces());
@@ -236,7 +225,9 @@ class TestFunctionalMap : public QObject {
     // [0, 2] x [0, 1]: the left unit square in 40 x 40 squares (3200 faces), the right one in 10 x 10 (200). A
     // random draw of 64 faces would put about 60 on the left; the even draw puts about half on each, and its
     // Voronoi weights give each half about half the area.
-    const Mesh rect = joined(gridMesh(40, 40, 1.0, 1.0), gridMesh(10, 10, 1.0, 1.0), Eigen::Vector3d(1, 0, 0));
+    const Mesh rect = joinedMeshes(
+        gridMesh(40, 40, 1.0, 1.0),
+        movedMesh(gridMesh(10, 10, 1.0, 1.0), Eigen::Matrix3d::Identity(), Eigen::Vector3d(1, 0, 0)), "joined");
     const FaceSample s = evenFaceSample(rect, 64);
     QCOMPARE(s.faces.size(), std::size_t(64));
     QVERIFY(std::is_sorted(s.faces.begin(), s.faces.end()));

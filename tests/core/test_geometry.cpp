@@ -605,17 +605,6 @@ Mesh planeGrid(int n, double size) {
   b.grid({0, 0, 0}, {size, 0, 0}, {0, 0, size}, n, n);
   return b.build();
 }
-// Two meshes as one (second one's ids offset).
-Mesh concat(const Mesh& a, const Mesh& b) {
-  Builder bld;
-  for (const Mesh* p : {&a, &b}) {
-    const int base = static_cast<int>(bld.v.size());
-    for (int v = 0; v < p->numVertices(); ++v) bld.v.push_back(p->vertex(v));
-    for (int f = 0; f < p->numFaces(); ++f)
-      bld.f.push_back({base + p->faces()(f, 0), base + p->faces()(f, 1), base + p->faces()(f, 2)});
-  }
-  return bld.build();
-}
 }  // namespace
 
 void TestGeometry::faceGeodesicsPlaneVsEuclidean() {
@@ -671,7 +660,7 @@ void TestGeometry::faceGeodesicsPlaneVsEuclidean() {
 
 void TestGeometry::faceGeodesicsComponentsAndNonManifold() {
   const Mesh a = icosphere(1, 1.0), b = icosphere(1, 1.0, {5, 0, 0});
-  const Mesh m = concat(a, b);
+  const Mesh m = test::joinedMeshes(a, b);
   const Eigen::VectorXd d = faceGeodesicDistances(m, {0});
   for (int f = 0; f < a.numFaces(); ++f) QVERIFY(std::isfinite(d[f]) && d[f] < kPi * 1.3);
   for (int f = a.numFaces(); f < m.numFaces(); ++f) QVERIFY(std::isinf(d[f]) && d[f] > 0);
@@ -787,7 +776,7 @@ void TestGeometry::heatGeodesicsSphere() {
 void TestGeometry::heatGeodesicsRobustness() {
   // Degenerate faces, two components and an unused vertex: finite where reachable, inf elsewhere.
   const Mesh s = icosphere(2, 1.0), t = icosphere(1, 1.0, {4, 0, 0});
-  const Mesh two = concat(s, t);
+  const Mesh two = test::joinedMeshes(s, t);
   Mesh::Vertices V = two.vertices();
   V.conservativeResize(V.rows() + 1, 3);
   V.row(V.rows() - 1) << 9, 9, 9;  // unused
@@ -885,7 +874,7 @@ void TestGeometry::uprightComponents() {
   // A box with a sphere floating 1 above it: the sphere's field continues from its lowest faces
   // at (about) their straight-line gap to the box top, not at infinity.
   const Mesh b = box(2.0, 1.0, 2.0, 4), s = icosphere(2, 0.5, {1.0, 2.5, 1.0});
-  const Mesh m = concat(b, s);
+  const Mesh m = test::joinedMeshes(b, s);
   QCOMPARE(m.numComponents(), 7);  // the test box is a soup of six sides, plus the sphere
   const UprightResult r = computeUpright(m);
   for (int f = 0; f < m.numFaces(); ++f) QVERIFY(std::isfinite(r.baseDistance[f]));
@@ -1043,7 +1032,7 @@ Mesh bumpyBox() {
   Mesh bump = box(0.6, 0.6, 0.6, 2);
   Mesh::Vertices V = bump.vertices();
   for (Eigen::Index i = 0; i < V.rows(); ++i) V.row(i) += Eigen::RowVector3d(1.0, 0.2, 0.3);
-  return concat(box(1, 2, 4, 4), Mesh(V, bump.faces()));
+  return test::joinedMeshes(box(1, 2, 4, 4), Mesh(V, bump.faces()));
 }
 }  // namespace
 

@@ -246,11 +246,7 @@ class TestLabelGrowth : public QObject {
   void componentsWithoutALabelStayUnlabelled() {
     const Mesh a = test::planeGrid(4, 4.0);
     const Mesh b = test::movedMesh(a, Eigen::Matrix3d::Identity(), Eigen::Vector3d(10.0, 0.0, 0.0));
-    Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
-    V << a.vertices(), b.vertices();
-    Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
-    F << a.faces(), (b.faces().array() + a.numVertices()).matrix();
-    const Mesh two(V, F);
+    const Mesh two = test::joinedMeshes(a, b);
     std::vector<int> labels(static_cast<std::size_t>(two.numFaces()), kUnlabelled);
     labels[0] = 0;
     const LabelGrowthResult r = fillUnlabelled(two, labels, rings(-1));

@@ -286,11 +286,7 @@ class TestMirror : public QObject {
   // A part without a twin (a small ball on the negative side only) keeps its labels; its faces are counted.
   void partWithoutATwinKeepsItsLabels() {
     const Mesh body = bentSphere(3), ball = icosphere(2, 0.2, Eigen::Vector3d(-2.5, 0, 0));
-    Mesh::Vertices V(body.numVertices() + ball.numVertices(), 3);
-    V << body.vertices(), ball.vertices();
-    Mesh::Faces F(body.numFaces() + ball.numFaces(), 3);
-    F << body.faces(), (ball.faces().array() + body.numVertices()).matrix();
-    const Mesh m(V, F, {}, "with ball");
+    const Mesh m = joinedMeshes(body, ball, "with ball");
     Labeling l;
     l.names = {"body", "tag"};
     l.colours = {defaultLabelColour(0), defaultLabelColour(1)};

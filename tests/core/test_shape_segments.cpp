@@ -149,11 +149,7 @@ class TestShapeSegments : public QObject {
     QVERIFY(contractBroken(m, r, one).empty());
     // Two spheres apart: no segment has faces of both.
     Mesh a = test::icosphere(3, 1.0), b = test::icosphere(3, 0.5, {4.0, 0.0, 0.0});
-    Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
-    V << a.vertices(), b.vertices();
-    Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
-    F << a.faces(), (b.faces().array() + a.numVertices()).matrix();
-    const Mesh two(std::move(V), std::move(F), {}, "two spheres");
+    const Mesh two = test::joinedMeshes(a, b, "two spheres");
     const ShapeSegments s = segmentShape(two, {});
     QVERIFY2(contractBroken(two, s, {}).empty(), contractBroken(two, s, {}).c_str());  // the small one: 20%
     std::set<int> first, second;

@@ -73,14 +73,7 @@ inline Mesh gridBox(int n) {
 // Two icospheres in one mesh (radius r0 at c0, then radius r1 at c1; the faces of the first come first).
 inline Mesh spherePair(int level, double r0, const Eigen::Vector3d& c0, double r1, const Eigen::Vector3d& c1,
                        const std::string& name) {
-  const Mesh a = icosphere(level, r0, c0), b = icosphere(level, r1, c1);
-  Mesh::Vertices V(a.numVertices() + b.numVertices(), 3);
-  Mesh::Faces F(a.numFaces() + b.numFaces(), 3);
-  V.topRows(a.numVertices()) = a.vertices();
-  V.bottomRows(b.numVertices()) = b.vertices();
-  F.topRows(a.numFaces()) = a.faces();
-  F.bottomRows(b.numFaces()) = b.faces().array() + a.numVertices();
-  return Mesh(std::move(V), std::move(F), {}, name);
+  return joinedMeshes(icosphere(level, r0, c0), icosphere(level, r1, c1), name);
 }
 
 // Two unit spheres centred at x = -1.5 and x = +1.5 (faces of the first come first).
