@@ -325,14 +325,10 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
       } else if (e.kind == ElementKind::Face) {
         if (p.isList && (n == "vertex_indices" || n == "vertex_index")) {
           p.role = Role::Indices;
-          for (const PlyProperty& o : e.properties)
-            if (o.role == Role::Indices) p.role = Role::Other;  // keep the first index list
         } else if (!p.isList) {
-          if (n == "label" || n == "segment") {
+          if (n == "label" || n == "segment")
             p.role = Role::Label;
-            for (const PlyProperty& o : e.properties)
-              if (o.role == Role::Label) p.role = Role::Other;  // keep the first: one label per face
-          } else if (n == "red" || n == "diffuse_red")
+          else if (n == "red" || n == "diffuse_red")
             p.role = Role::Red;
           else if (n == "green" || n == "diffuse_green")
             p.role = Role::Green;
@@ -340,6 +336,10 @@ PlyHeader parseHeader(TextScanner& s, std::string_view data) {
             p.role = Role::Blue;
         }
       }
+      // One property per role in an element, the first one declared (vertex_indices and vertex_index, label and
+      // segment, red and diffuse_red name the same thing): the others are read and skipped.
+      for (const PlyProperty& o : e.properties)
+        if (p.role != Role::Other && o.role == p.role) p.role = Role::Other;
       e.properties.push_back(std::move(p));
     } else if (kw == "end_header") {
       if (s.moreOnLine()) s.fail("unexpected text after end_header");

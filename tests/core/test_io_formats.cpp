@@ -400,6 +400,20 @@ class TestIoFormats : public QObject {
     }
   }
 
+  // Two properties of one role (red and diffuse_red): the first is read, as for labels and index lists; the colours
+  // are kept, not dropped because four colour properties were counted.
+  void plyTwoRedPropertiesKeepTheColours() {
+    const std::string h =
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        "property uchar red\nproperty uchar green\nproperty uchar blue\nproperty uchar diffuse_red\n"
+        "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0 10 20 30 99\n1 0 0 11 21 31 99\n0 1 0 12 22 32 99\n3 0 1 2\n";
+    const PolygonSoup soup = parsePly(h, "two_reds.ply");
+    QCOMPARE(soup.vertexColours.size(), std::size_t(3));
+    QCOMPARE(soup.vertexColours[0], (Rgb{10, 20, 30}));
+    QCOMPARE(soup.vertexColours[2], (Rgb{12, 22, 32}));
+  }
+
   // The binary writer reads back identically to the ASCII writer (same header, same values).
   void plyBinaryMatchesAscii() {
     const Mesh mesh = makeGrid(3, 4, false);
